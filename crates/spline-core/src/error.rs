@@ -1,0 +1,137 @@
+//! The one error type of the core: what is wrong with the input, where, in a sentence for students.
+
+use core::fmt;
+
+/// Why a spline could not be computed. Every variant names the offending index where there is one.
+///
+/// [`SplineError::code`] is a stable machine-readable name; [`SplineError::template`] is the
+/// student-facing sentence with `{index}`, `{next}`, `{needed}` and `{got}` placeholders, filled by
+/// [`fmt::Display`] here and by the TypeScript wrapper on the web (so that the wasm module carries
+/// no number formatting).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SplineError {
+    /// The method needs `needed` points and `got` were given.
+    TooFewPoints {
+        /// Minimum number of points for this method and curve (2; 3 closed; 3 not-a-knot).
+        needed: usize,
+        /// Number of points given.
+        got: usize,
+    },
+    /// Point `index` has a coordinate that is NaN or infinite.
+    NonFiniteCoordinate {
+        /// Index of the point.
+        index: usize,
+    },
+    /// Custom knot `index` is NaN or infinite.
+    NonFiniteKnot {
+        /// Index of the knot.
+        index: usize,
+    },
+    /// Custom knot `index + 1` is not greater than knot `index`.
+    KnotsNotIncreasing {
+        /// Index of the first knot of the offending pair.
+        index: usize,
+    },
+    /// The number of custom knots is not the number of points (open) or points + 1 (closed).
+    KnotCountMismatch {
+        /// Number of knots this curve needs.
+        needed: usize,
+        /// Number of knots given.
+        got: usize,
+    },
+    /// Points `index` and `next` coincide, so a chordal or centripetal step would be zero.
+    CoincidentPoints {
+        /// Index of the first point of the pair.
+        index: usize,
+        /// Index of the second point (index + 1, or 0 when a closed curve wraps around).
+        next: usize,
+    },
+    /// The tension c is NaN or infinite.
+    NonFiniteTension,
+    /// The centripetal exponent α is NaN, infinite or outside [0, 1].
+    InvalidAlpha,
+    /// The clamped end condition was asked for without both end slopes.
+    MissingEndSlopes,
+    /// End slope `index` (0 at the start, 1 at the end) is NaN or infinite.
+    NonFiniteEndSlope {
+        /// 0 for the first knot's slope, 1 for the last.
+        index: usize,
+    },
+    /// The computation overflowed: the numbers are too large for f64 (e.g. coordinates near 1e308).
+    Overflow,
+}
+
+impl SplineError {
+    /// A stable kebab-case name for programs and tests, e.g. `"coincident-points"`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Self::TooFewPoints { .. } => "too-few-points",
+            Self::NonFiniteCoordinate { .. } => "non-finite-coordinate",
+            Self::NonFiniteKnot { .. } => "non-finite-knot",
+            Self::KnotsNotIncreasing { .. } => "knots-not-increasing",
+            Self::KnotCountMismatch { .. } => "knot-count-mismatch",
+            Self::CoincidentPoints { .. } => "coincident-points",
+            Self::NonFiniteTension => "non-finite-tension",
+            Self::InvalidAlpha => "invalid-alpha",
+            Self::MissingEndSlopes => "missing-end-slopes",
+            Self::NonFiniteEndSlope { .. } => "non-finite-end-slope",
+            Self::Overflow => "overflow",
+        }
+    }
+
+    /// The sentence for students, with `{index}`, `{next}`, `{needed}` and `{got}` placeholders.
+    pub fn template(&self) -> &'static str {
+        match self {
+            Self::TooFewPoints { .. } => "This curve needs at least {needed} points; it has {got}.",
+            Self::NonFiniteCoordinate { .. } => "Point P{index} has a coordinate that is not a finite number.",
+            Self::NonFiniteKnot { .. } => "Knot u{index} is not a finite number.",
+            Self::KnotsNotIncreasing { .. } => "Knots must increase: u{next} is not greater than u{index}.",
+            Self::KnotCountMismatch { .. } => "There must be {needed} knots for these points; {got} were given.",
+            Self::CoincidentPoints { .. } => "Points P{index} and P{next} coincide, so the knot step between them would be zero. Move one of them or use uniform knots.",
+            Self::NonFiniteTension => "The tension c is not a finite number.",
+            Self::InvalidAlpha => "The centripetal exponent α must be a number between 0 and 1.",
+            Self::MissingEndSlopes => "The clamped end condition needs both end slopes.",
+            Self::NonFiniteEndSlope { .. } => "End slope {index} has a component that is not a finite number.",
+            Self::Overflow => "The numbers are too large to compute with: scale the points down.",
+        }
+    }
+
+    /// The offending index, where the error has one (a point, a knot or an end slope).
+    pub fn index(&self) -> Option<usize> {
+        match *self {
+            Self::NonFiniteCoordinate { index }
+            | Self::NonFiniteKnot { index }
+            | Self::KnotsNotIncreasing { index }
+            | Self::CoincidentPoints { index, .. }
+            | Self::NonFiniteEndSlope { index } => Some(index),
+            _ => None,
+        }
+    }
+
+    /// The values of the `{next}`, `{needed}` and `{got}` placeholders, where the error has them.
+    pub fn details(&self) -> [Option<usize>; 3] {
+        match *self {
+            Self::TooFewPoints { needed, got } | Self::KnotCountMismatch { needed, got } => {
+                [None, Some(needed), Some(got)]
+            }
+            Self::CoincidentPoints { next, .. } => [Some(next), None, None],
+            Self::KnotsNotIncreasing { index } => [Some(index + 1), None, None],
+            _ => [None; 3],
+        }
+    }
+}
+
+impl fmt::Display for SplineError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [next, needed, got] = self.details();
+        let mut text = self.template().to_owned();
+        for (name, value) in [("{index}", self.index()), ("{next}", next), ("{needed}", needed), ("{got}", got)] {
+            if let Some(value) = value {
+                text = text.replace(name, &value.to_string());
+            }
+        }
+        f.write_str(&text)
+    }
+}
+
+impl std::error::Error for SplineError {}

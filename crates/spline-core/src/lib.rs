@@ -1,0 +1,31 @@
+//! Cubic Hermite splines as the Spline Lab course teaches them (`MATH.md` is the specification).
+//!
+//! The pipeline is the course's: choose knots u_i from the points ([`knots`]), compute a slope
+//! m_i = dP/du at every knot with one of the slope methods ([`Method`]), then turn each interval's
+//! end points and slopes into the local cubic a0 + a1 ū + a2 ū² + a3 ū³ ([`Hermite`]).
+//! The C2 methods also return the tridiagonal system they solved and the Thomas algorithm's
+//! steps ([`TridiagonalSystem`], [`ThomasSteps`]), so that a front end can show them.
+//!
+//! ```
+//! use spline_core::{solve, DVec2, Method, Options, Parametrization};
+//! let points = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 2.0), DVec2::new(3.0, 1.0)];
+//! let options = Options { closed: false, parametrization: Parametrization::Uniform, method: Method::Natural };
+//! let spline = solve(&points, &options).unwrap();
+//! assert_eq!(spline.intervals.len(), 2);
+//! ```
+#![forbid(unsafe_code)]
+
+mod error;
+mod hermite;
+mod knots;
+mod slopes;
+mod solve;
+mod tridiagonal;
+
+pub use error::SplineError;
+pub use glam::DVec2;
+pub use hermite::{Hermite, HermitePoint};
+pub use knots::{knots, Parametrization, DEFAULT_CENTRIPETAL_ALPHA};
+pub use slopes::{Method, DEFAULT_TENSION};
+pub use solve::{solve, Options, Spline};
+pub use tridiagonal::{CyclicCorrection, ThomasSteps, TridiagonalSystem};

@@ -1,0 +1,119 @@
+/**
+ * Mounts one Spline Lab into an element: a store, the frame loop, and the views in their slots.
+ * Flow of one edit: input -> store.update -> (next animation frame) one solve() -> every view
+ * renders that frame. Two instances on a page share nothing.
+ */
+import { SplineError, type SplineCore, type Solution } from '../core';
+import { DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
+import { Store } from '../state/store';
+import type { Frame, Target, View, ViewContext, ViewFactory } from './frame';
+
+export interface MountOptions {
+  readonly core: SplineCore;
+  /** Initial state (default: DEFAULT_STATE). It must solve; fall back to DEFAULT_STATE if not. */
+  readonly state?: EditorState;
+  /** Views by slot name, mounted in this order into `<div data-slot=NAME>` children of the root. */
+  readonly views: readonly (readonly [slot: string, factory: ViewFactory])[];
+  /** Called after each frame is rendered (e.g. to write the URL). */
+  readonly onFrame?: (frame: Frame) => void;
+}
+
+export interface SplineLab {
+  readonly store: Store;
+  /** The frame last rendered. */
+  readonly frame: Frame;
+  /** Solves and renders now instead of on the next animation frame (tests, exports). */
+  flush(): void;
+  destroy(): void;
+}
+
+export function mountSplineLab(root: HTMLElement, options: MountOptions): SplineLab {
+  const { core } = options;
+  const initial = options.state ?? DEFAULT_STATE;
+  const store = new Store(initial);
+  let solvedState = initial;
+  let solution: Solution;
+  let error: SplineError | null = null;
+  try {
+    solution = core.solve(toSplineInput(initial));
+  } catch (cause) {
+    error = asSplineError(cause);
+    solvedState = DEFAULT_STATE;
+    solution = core.solve(toSplineInput(DEFAULT_STATE));
+  }
+  let hover: Target | null = null;
+  let frame: Frame = { state: initial, solution, solvedState, stale: error !== null, error, hover };
+  let pending = 0;
+  let needsSolve = false;
+
+  const context: ViewContext = {
+    store,
+    core,
+    setHover(target) {
+      if (sameTarget(target, hover)) return;
+      hover = target;
+      schedule();
+    },
+  };
+
+  root.replaceChildren();
+  const views: View[] = options.views.map(([slot, factory]) => {
+    const element = document.createElement('div');
+    element.dataset.slot = slot;
+    root.append(element);
+    return factory(element, context);
+  });
+
+  function schedule(): void {
+    if (pending === 0) pending = requestAnimationFrame(flush);
+  }
+
+  function flush(): void {
+    if (pending !== 0) cancelAnimationFrame(pending);
+    pending = 0;
+    const state = store.state;
+    if (needsSolve) {
+      needsSolve = false;
+      try {
+        solution = core.solve(toSplineInput(state));
+        solvedState = state;
+        error = null;
+      } catch (cause) {
+        error = asSplineError(cause);
+      }
+    }
+    frame = { state, solution, solvedState, stale: solvedState !== state, error, hover };
+    for (const view of views) view.render(frame);
+    options.onFrame?.(frame);
+  }
+
+  const unsubscribe = store.subscribe(() => {
+    needsSolve = true;
+    schedule();
+  });
+  flush();
+
+  return {
+    store,
+    get frame() {
+      return frame;
+    },
+    flush,
+    destroy() {
+      unsubscribe();
+      if (pending !== 0) cancelAnimationFrame(pending);
+      for (const view of views) view.destroy();
+      root.replaceChildren();
+    },
+  };
+}
+
+function sameTarget(a: Target | null, b: Target | null): boolean {
+  return a === b || (a !== null && b !== null && a.kind === b.kind && a.index === b.index);
+}
+
+/** Anything solve() throws that is not a SplineError is a bug: rethrow it. */
+function asSplineError(cause: unknown): SplineError {
+  if (cause instanceof SplineError) return cause;
+  throw cause;
+}

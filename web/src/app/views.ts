@@ -1,0 +1,26 @@
+/**
+ * The views of the full app, by slot, in document order. Each module owns its slot's content.
+ */
+import { createCanvasView } from '../canvas/canvas-view';
+import { createKnotLine } from '../canvas/knot-line';
+import { createControls } from '../controls/controls';
+import { createSharePanel } from '../export/share-panel';
+import { overlayLayers } from '../overlays';
+import { createCoefficientsPanel } from '../panels/coefficients-panel';
+import { createMatrixPanel } from '../panels/matrix-panel';
+import { createPointsPanel } from '../panels/points-panel';
+import { createPlotsPanel } from '../plots/plots-panel';
+import { createStepperPanel } from '../stepper/stepper-panel';
+import type { ViewFactory } from './frame';
+
+export const APP_VIEWS: readonly (readonly [string, ViewFactory])[] = [
+  ['controls', createControls],
+  ['canvas', createCanvasView(overlayLayers)],
+  ['knot-line', createKnotLine],
+  ['points', createPointsPanel],
+  ['coefficients', createCoefficientsPanel],
+  ['matrix', createMatrixPanel],
+  ['stepper', createStepperPanel],
+  ['plots', createPlotsPanel],
+  ['share', createSharePanel],
+];

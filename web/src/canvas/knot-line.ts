@@ -1,0 +1,11 @@
+import type { ViewFactory } from '../app/frame';
+
+/** Placeholder until its issue lands. */
+export const createKnotLine: ViewFactory = (root) => ({
+  render() {
+    root.textContent = '';
+  },
+  destroy() {
+    root.replaceChildren();
+  },
+});

@@ -1,0 +1,101 @@
+/**
+ * The editor's state: everything a link or an undo step must restore. Plain, immutable data;
+ * every edit makes a new object. Transient view details (hover, pan and zoom) are not here.
+ */
+import type { Method, Parametrization, SplineInput, Vec2 } from '../core/types';
+
+/** The three curve families the course teaches. */
+export type CurveFamily = 'finite-difference' | 'cardinal' | 'natural';
+
+/** End condition of the C2 (natural-family) spline on an open curve. */
+export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
+
+/** Side panels that can be shown. */
+export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots';
+
+export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots'];
+
+/** The number of steps of the course's pipeline that the stepper follows. */
+export const PIPELINE_STEPS = 4;
+
+export interface EditorState {
+  readonly points: readonly Vec2[];
+  readonly closed: boolean;
+  readonly family: CurveFamily;
+  /** Cardinal tension c in [0, 1]. */
+  readonly tension: number;
+  readonly end: EndCondition;
+  /** Clamped end slopes dP/du at the first and last knot. */
+  readonly endSlopes: readonly [Vec2, Vec2];
+  readonly parametrization: Parametrization;
+  /** Centripetal exponent α in [0, 1]. */
+  readonly alpha: number;
+  /** Custom knots (n open, n + 1 closed); used when parametrization is 'custom'. */
+  readonly knots: readonly number[];
+  /** Selected control point, if any. */
+  readonly selectedPoint: number | null;
+  /** Selected interval, if any. */
+  readonly selectedInterval: number | null;
+  readonly panels: readonly PanelName[];
+  /** Stepper position: pipeline step 1..4 and the sub-step within it (0-based). */
+  readonly step: { readonly stage: number; readonly index: number };
+  /** Teaching overlays on the canvas. */
+  readonly overlays: Overlays;
+}
+
+/** The canvas overlays that show why methods differ (issue: step through the derivation). */
+export interface Overlays {
+  /** Curvature comb along the curve. */
+  readonly comb: boolean;
+  /** A second curve on the same points, with another method or parametrization. */
+  readonly compare: { readonly family: CurveFamily; readonly end: EndCondition; readonly parametrization: Parametrization } | null;
+  /** Shade how far each interval moved in the last drag. */
+  readonly locality: boolean;
+  /** Secant slopes and the averages at the selected knot. */
+  readonly slopeInspector: boolean;
+}
+
+export const DEFAULT_STATE: EditorState = {
+  points: [
+    [-3, -1],
+    [-1.5, 1.5],
+    [0.5, 0.8],
+    [2, 2.2],
+    [3.5, -0.5],
+  ],
+  closed: false,
+  family: 'natural',
+  tension: 0,
+  end: 'natural',
+  endSlopes: [
+    [1, 1],
+    [1, -1],
+  ],
+  parametrization: 'uniform',
+  alpha: 0.5,
+  knots: [0, 1, 2, 3, 4],
+  selectedPoint: null,
+  selectedInterval: null,
+  panels: ['points', 'coefficients', 'matrix'],
+  step: { stage: 1, index: 0 },
+  overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
+};
+
+/** The core method for a state: a family, and for the natural family its end condition. */
+export function methodOf(state: Pick<EditorState, 'family' | 'end'>): Method {
+  return state.family === 'natural' ? state.end : state.family;
+}
+
+/** The core's input for a state: the one translation from editor state to solve(). */
+export function toSplineInput(state: EditorState): SplineInput {
+  return {
+    points: state.points,
+    closed: state.closed,
+    parametrization: state.parametrization,
+    alpha: state.alpha,
+    knots: state.parametrization === 'custom' ? state.knots : undefined,
+    method: methodOf(state),
+    tension: state.tension,
+    endSlopes: state.endSlopes,
+  };
+}

@@ -1,0 +1,93 @@
+/**
+ * The editor's store: the current state, its undo and redo stacks, and the listeners.
+ * Each instance of the app owns one store; nothing here is global.
+ */
+import type { EditorState } from './state';
+
+export type Listener = (state: EditorState) => void;
+
+/** How an update enters the history. */
+export interface UpdateOptions {
+  /**
+   * Consecutive updates with the same key merge into one undo step (e.g. one drag, or one
+   * slider movement), so that undo returns to the state before the gesture.
+   */
+  readonly coalesce?: string;
+  /** Selection and stepper moves are not edits: they change the state but not the history. */
+  readonly history?: boolean;
+}
+
+/** The most undo steps kept; older ones are dropped. */
+export const MAX_UNDO_STEPS = 500;
+
+export class Store {
+  #state: EditorState;
+  #undo: EditorState[] = [];
+  #redo: EditorState[] = [];
+  #coalesceKey: string | null = null;
+  readonly #listeners = new Set<Listener>();
+
+  constructor(initial: EditorState) {
+    this.#state = initial;
+  }
+
+  get state(): EditorState {
+    return this.#state;
+  }
+
+  get canUndo(): boolean {
+    return this.#undo.length > 0;
+  }
+
+  get canRedo(): boolean {
+    return this.#redo.length > 0;
+  }
+
+  /** Replaces the state with `edit(state)` and notifies the listeners. */
+  update(edit: (state: EditorState) => EditorState, options: UpdateOptions = {}): void {
+    const next = edit(this.#state);
+    if (next === this.#state) return;
+    if (options.history !== false) {
+      const merge = options.coalesce !== undefined && options.coalesce === this.#coalesceKey;
+      if (!merge) {
+        this.#undo.push(this.#state);
+        if (this.#undo.length > MAX_UNDO_STEPS) this.#undo.shift();
+      }
+      this.#redo = [];
+      this.#coalesceKey = options.coalesce ?? null;
+    }
+    this.#set(next);
+  }
+
+  /** Ends a coalesced gesture, so that the next update starts a new undo step. */
+  endGesture(): void {
+    this.#coalesceKey = null;
+  }
+
+  undo(): void {
+    const previous = this.#undo.pop();
+    if (previous === undefined) return;
+    this.#redo.push(this.#state);
+    this.#coalesceKey = null;
+    this.#set(previous);
+  }
+
+  redo(): void {
+    const next = this.#redo.pop();
+    if (next === undefined) return;
+    this.#undo.push(this.#state);
+    this.#coalesceKey = null;
+    this.#set(next);
+  }
+
+  /** Calls `listener` after every change; returns the function that unsubscribes it. */
+  subscribe(listener: Listener): () => void {
+    this.#listeners.add(listener);
+    return () => this.#listeners.delete(listener);
+  }
+
+  #set(state: EditorState): void {
+    this.#state = state;
+    for (const listener of this.#listeners) listener(state);
+  }
+}
