@@ -26,6 +26,8 @@ export interface Frame {
 export interface ViewContext {
   readonly store: Store;
   readonly core: SplineCore;
+  /** An exercise: the method, parametrization and closed controls are fixed and hidden. */
+  readonly locked: boolean;
   /** Sets (or clears) the hover target shared by all views; causes a re-render, not a solve. */
   setHover(target: Target | null): void;
 }

@@ -14,6 +14,8 @@ export interface MountOptions {
   readonly state?: EditorState;
   /** Views by slot name, mounted in this order into `<div data-slot=NAME>` children of the root. */
   readonly views: readonly (readonly [slot: string, factory: ViewFactory])[];
+  /** An exercise: method, parametrization and closed cannot be changed (see ViewContext). */
+  readonly locked?: boolean;
   /** Called after each frame is rendered (e.g. to write the URL). */
   readonly onFrame?: (frame: Frame) => void;
 }
@@ -49,6 +51,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   const context: ViewContext = {
     store,
     core,
+    locked: options.locked ?? false,
     setHover(target) {
       if (sameTarget(target, hover)) return;
       hover = target;

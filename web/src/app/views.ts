@@ -6,6 +6,7 @@ import { createKnotLine } from '../canvas/knot-line';
 import { createControls } from '../controls/controls';
 import { createSharePanel } from '../export/share-panel';
 import { overlayLayers } from '../overlays';
+import { createInsightControls } from '../overlays/insight-controls';
 import { createCoefficientsPanel } from '../panels/coefficients-panel';
 import { createMatrixPanel } from '../panels/matrix-panel';
 import { createPointsPanel } from '../panels/points-panel';
@@ -17,6 +18,7 @@ export const APP_VIEWS: readonly (readonly [string, ViewFactory])[] = [
   ['controls', createControls],
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],
+  ['insight', createInsightControls],
   ['points', createPointsPanel],
   ['coefficients', createCoefficientsPanel],
   ['matrix', createMatrixPanel],
