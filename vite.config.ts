@@ -1,0 +1,66 @@
+/**
+ * Vite (the app) and Vitest (the tests) in one file.
+ *
+ * - The app lives in web/: `npm start` serves web/index.html; `vite build` writes dist/.
+ *   `base: './'` keeps every built URL relative, so dist/ works from any directory of a web host.
+ * - Tests run in two Vitest projects, both in Node:
+ *     unit     tests/**\/*.test.ts outside tests/browser   npx vitest run --project unit
+ *     browser  tests/browser/**\/*.test.ts                 npx vitest run --project browser
+ *   The browser tests drive the system Chromium through playwright-core (tests/browser/harness.ts),
+ *   so they need long timeouts and run one file at a time (2 cores, one Chromium).
+ *
+ * To add a page (e.g. embed.html), add it to `build.rollupOptions.input` below.
+ */
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vitest/config';
+
+const repoRoot = fileURLToPath(new URL('.', import.meta.url));
+const webRoot = fileURLToPath(new URL('./web', import.meta.url));
+const distDir = fileURLToPath(new URL('./dist', import.meta.url));
+
+/** Browser tests start a server and Chromium: generous limits, since CI has 2 shared cores. */
+const BROWSER_TEST_TIMEOUT_MS = 60_000;
+
+export default defineConfig({
+  root: webRoot,
+  base: './',
+  server: { host: '127.0.0.1' },
+  preview: { host: '127.0.0.1' },
+  build: {
+    outDir: distDir,
+    emptyOutDir: true,
+    rollupOptions: {
+      input: {
+        index: fileURLToPath(new URL('./web/index.html', import.meta.url)),
+      },
+    },
+  },
+  test: {
+    // Test files are found relative to the repository, not to web/.
+    dir: repoRoot,
+    projects: [
+      {
+        extends: true,
+        test: {
+          name: 'unit',
+          root: repoRoot,
+          include: ['tests/**/*.test.ts'],
+          exclude: ['tests/browser/**', '**/node_modules/**'],
+          environment: 'node',
+        },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'browser',
+          root: repoRoot,
+          include: ['tests/browser/**/*.test.ts'],
+          environment: 'node',
+          testTimeout: BROWSER_TEST_TIMEOUT_MS,
+          hookTimeout: BROWSER_TEST_TIMEOUT_MS,
+          fileParallelism: false,
+        },
+      },
+    ],
+  },
+});
