@@ -17,6 +17,8 @@ import { defineConfig } from 'vitest/config';
 const repoRoot = fileURLToPath(new URL('.', import.meta.url));
 const webRoot = fileURLToPath(new URL('./web', import.meta.url));
 const distDir = fileURLToPath(new URL('./dist', import.meta.url));
+/** Vite would put its cache beside root (web/node_modules); keep it in the repository's node_modules. */
+const cacheDir = fileURLToPath(new URL('./node_modules/.vite', import.meta.url));
 
 /** Browser tests start a server and Chromium: generous limits, since CI has 2 shared cores. */
 const BROWSER_TEST_TIMEOUT_MS = 60_000;
@@ -24,6 +26,7 @@ const BROWSER_TEST_TIMEOUT_MS = 60_000;
 export default defineConfig({
   root: webRoot,
   base: './',
+  cacheDir,
   server: { host: '127.0.0.1' },
   preview: { host: '127.0.0.1' },
   build: {

@@ -116,7 +116,7 @@ function ensureWasmBindgenCli(version) {
   runTool('cargo', ['install', 'wasm-bindgen-cli', '--version', version], { installHint: CARGO_HINT });
   const installed = queryTool('wasm-bindgen', ['--version']);
   if (installed !== `wasm-bindgen ${version}`) {
-    throw new Error(`after cargo install, \`wasm-bindgen --version\` reports ${installed ?? 'nothing'}: is ~/.cargo/bin on PATH?`);
+    throw new Error(`after cargo install, \`wasm-bindgen --version\` reports ${installed ?? "nothing"}: is another wasm-bindgen ahead of ~/.cargo/bin on PATH?`);
   }
   reportDone(`wasm-bindgen ${version} installed`);
 }
