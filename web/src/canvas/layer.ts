@@ -1,5 +1,5 @@
 /** A drawing pass on the canvas, in world coordinates, after the curve (overlays for teaching). */
-import type { Frame } from '../app/frame';
+import type { Frame, ViewContext } from '../app/frame';
 
 /** World (spline) coordinates to CSS pixels of the canvas: screen = world * scale + offset, y up. */
 export interface ViewTransform {
@@ -13,6 +13,10 @@ export interface ViewTransform {
 }
 
 export interface CanvasLayer {
-  /** Draws with ctx set to CSS-pixel units (device pixel ratio already applied). */
-  draw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform): void;
+  /**
+   * Draws with ctx set to CSS-pixel units (device pixel ratio already applied). `context` is the
+   * canvas view's own ViewContext: a layer that needs the core (e.g. to solve a second curve) or
+   * memory per app instance (keyed by `context.store`) takes it from there, never from a global.
+   */
+  draw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, context: ViewContext): void;
 }

@@ -37,8 +37,11 @@ export interface EditorState {
   /** Selected interval, if any. */
   readonly selectedInterval: number | null;
   readonly panels: readonly PanelName[];
-  /** Stepper position: pipeline step 1..4 and the sub-step within it (0-based). */
-  readonly step: { readonly stage: number; readonly index: number };
+  /**
+   * Stepper position: pipeline step 1..4 and the sub-step within it (0-based); `ubar` is the
+   * ū in [0, 1] of the point evaluated in step 4 (absent: the middle of the interval).
+   */
+  readonly step: { readonly stage: number; readonly index: number; readonly ubar?: number };
   /** Teaching overlays on the canvas. */
   readonly overlays: Overlays;
 }
