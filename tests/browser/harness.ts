@@ -25,9 +25,13 @@
  *     await close();
  *   });
  *
- * To test the production build under real response headers (e.g. a CSP), build it first
- * (`npx vite build` writes dist/) and serve it with `startStaticServer({ headers: { ... } })`
- * (scripts/lib/static-server.mjs: correct MIME types, application/wasm for .wasm).
+ * To test the production build under real response headers (e.g. a CSP), build it and serve it:
+ *
+ *   const distDir = await buildApp();         // vite build with vite.config.ts into dist/
+ *   const site = await startStaticServer({ root: distDir, headers: { 'Content-Security-Policy': CSP } });
+ *   ... openPage(browser, site.url) ...; await site.close();
+ *
+ * (scripts/lib/static-server.mjs: correct MIME types, application/wasm for .wasm, no caching).
  *
  * Chromium is $CHROMIUM_PATH or /usr/bin/chromium with the team's flags (scripts/lib/chromium.mjs);
  * every openPage() gets its own browser context (no shared storage, cookies or cache), and
@@ -36,7 +40,7 @@
  */
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
-import { createServer } from 'vite';
+import { build, createServer } from 'vite';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../scripts/lib/chromium.mjs';
 import { serveStatic, type StaticServer } from '../../scripts/lib/static-server.mjs';
 
@@ -89,6 +93,15 @@ export async function startServer(): Promise<AppServer> {
     throw new Error('the Vite dev server started but reported no local URL');
   }
   return { url, close: () => server.close() };
+}
+
+/**
+ * Builds the app for production with the repository's vite.config.ts (every page it lists) into
+ * `outDir` (default dist/), and resolves to that directory.
+ */
+export async function buildApp(outDir: string = DIST_DIR): Promise<string> {
+  await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
+  return outDir;
 }
 
 /**
