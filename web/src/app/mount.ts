@@ -12,12 +12,24 @@ export interface MountOptions {
   readonly core: SplineCore;
   /** Initial state (default: DEFAULT_STATE). It must solve; fall back to DEFAULT_STATE if not. */
   readonly state?: EditorState;
-  /** Views by slot name, mounted in this order into `<div data-slot=NAME>` children of the root. */
-  readonly views: readonly (readonly [slot: string, factory: ViewFactory])[];
+  /**
+   * Views by slot name, mounted in this order into `<div data-slot=NAME>` children of the root;
+   * a slot with a region goes into the root's `<div data-region=REGION>` instead (made at the
+   * place of its first slot), so that the layout can scroll a group of slots as one column.
+   */
+  readonly views: readonly (readonly [slot: string, factory: ViewFactory, region?: string])[];
   /** An exercise: method, parametrization and closed cannot be changed (see ViewContext). */
   readonly locked?: boolean;
   /** Called after each frame is rendered (e.g. to write the URL). */
   readonly onFrame?: (frame: Frame) => void;
+}
+
+/** How long the parts of one frame took, in milliseconds of performance.now() (benchmarks). */
+export interface FrameTiming {
+  /** The solve() call, or null when the frame needed none (e.g. only the hover changed). */
+  readonly solve: number | null;
+  /** Each view's render, by slot, in mount order. */
+  readonly views: readonly (readonly [slot: string, milliseconds: number])[];
 }
 
 export interface SplineLab {
@@ -26,6 +38,8 @@ export interface SplineLab {
   readonly frame: Frame;
   /** Solves and renders now instead of on the next animation frame (tests, exports). */
   flush(): void;
+  /** Reports the timing of every later frame to `listener` (null stops it). */
+  observeTiming(listener: ((timing: FrameTiming) => void) | null): void;
   destroy(): void;
 }
 
@@ -60,12 +74,27 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   };
 
   root.replaceChildren();
-  const views: View[] = options.views.map(([slot, factory]) => {
+  const regions = new Map<string, HTMLElement>();
+  const slots = options.views.map(([slot]) => slot);
+  const views: View[] = options.views.map(([slot, factory, region]) => {
     const element = document.createElement('div');
     element.dataset.slot = slot;
-    root.append(element);
+    regionElement(region).append(element);
     return factory(element, context);
   });
+  let timingListener: ((timing: FrameTiming) => void) | null = null;
+
+  function regionElement(region: string | undefined): HTMLElement {
+    if (region === undefined) return root;
+    let element = regions.get(region);
+    if (element === undefined) {
+      element = document.createElement('div');
+      element.dataset.region = region;
+      root.append(element);
+      regions.set(region, element);
+    }
+    return element;
+  }
 
   function schedule(): void {
     if (pending === 0) pending = requestAnimationFrame(flush);
@@ -75,8 +104,11 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     if (pending !== 0) cancelAnimationFrame(pending);
     pending = 0;
     const state = store.state;
+    const timing = timingListener;
+    let solveTime: number | null = null;
     if (needsSolve) {
       needsSolve = false;
+      const started = timing === null ? 0 : performance.now();
       try {
         solution = core.solve(toSplineInput(state));
         solvedState = state;
@@ -84,9 +116,19 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       } catch (cause) {
         error = asSplineError(cause);
       }
+      if (timing !== null) solveTime = performance.now() - started;
     }
     frame = { state, solution, solvedState, stale: solvedState !== state, error, hover };
-    for (const view of views) view.render(frame);
+    if (timing === null) {
+      for (const view of views) view.render(frame);
+    } else {
+      const viewTimes = views.map((view, i): readonly [string, number] => {
+        const started = performance.now();
+        view.render(frame);
+        return [slots[i] ?? '', performance.now() - started];
+      });
+      timing({ solve: solveTime, views: viewTimes });
+    }
     options.onFrame?.(frame);
   }
 
@@ -102,6 +144,9 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       return frame;
     },
     flush,
+    observeTiming(listener) {
+      timingListener = listener;
+    },
     destroy() {
       unsubscribe();
       if (pending !== 0) cancelAnimationFrame(pending);

@@ -1,5 +1,6 @@
 /**
  * The views of the full app, by slot, in document order. Each module owns its slot's content.
+ * The panels share the region "side": one column that the layout scrolls beside the canvas.
  */
 import { createCanvasView } from '../canvas/canvas-view';
 import { createKnotLine } from '../canvas/knot-line';
@@ -14,15 +15,18 @@ import { createPlotsPanel } from '../plots/plots-panel';
 import { createStepperPanel } from '../stepper/stepper-panel';
 import type { ViewFactory } from './frame';
 
-export const APP_VIEWS: readonly (readonly [string, ViewFactory])[] = [
+/** The region of the panels beside the canvas. */
+const SIDE = 'side';
+
+export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, region?: string])[] = [
   ['controls', createControls],
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],
   ['insight', createInsightControls],
-  ['points', createPointsPanel],
-  ['coefficients', createCoefficientsPanel],
-  ['matrix', createMatrixPanel],
-  ['stepper', createStepperPanel],
-  ['plots', createPlotsPanel],
-  ['share', createSharePanel],
+  ['points', createPointsPanel, SIDE],
+  ['coefficients', createCoefficientsPanel, SIDE],
+  ['matrix', createMatrixPanel, SIDE],
+  ['stepper', createStepperPanel, SIDE],
+  ['plots', createPlotsPanel, SIDE],
+  ['share', createSharePanel, SIDE],
 ];
