@@ -125,7 +125,12 @@ impl fmt::Display for SplineError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let [next, needed, got] = self.details();
         let mut text = self.template().to_owned();
-        for (name, value) in [("{index}", self.index()), ("{next}", next), ("{needed}", needed), ("{got}", got)] {
+        for (name, value) in [
+            ("{index}", self.index()),
+            ("{next}", next),
+            ("{needed}", needed),
+            ("{got}", got),
+        ] {
             if let Some(value) = value {
                 text = text.replace(name, &value.to_string());
             }

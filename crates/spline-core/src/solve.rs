@@ -2,7 +2,11 @@
 
 use glam::DVec2;
 
-use crate::{Hermite, Method, Parametrization, SplineError, TridiagonalSystem};
+use crate::knots::{check_point_count, check_points_finite, checked_knots};
+use crate::slopes::{
+    cardinal_slopes, finite_difference_slopes, natural_system, EndCondition, Intervals,
+};
+use crate::{Hermite, HermitePoint, Method, Parametrization, SplineError, TridiagonalSystem};
 
 /// How to make the curve through the points.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,6 +36,118 @@ pub struct Spline {
 ///
 /// Closed curves with a C2 method are periodic: every row of the system is an interior row with
 /// wrapped indices, whatever end condition the method names.
+///
+/// The course's pipeline: knots u_i ([`crate::knots`]), slopes m_i by the method, then per interval
+/// [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, h_i)`. O(n) time and memory.
+///
+/// # Errors
+/// In this order: [`SplineError::TooFewPoints`] (below [`Method::min_points`]),
+/// [`SplineError::NonFiniteCoordinate`], [`SplineError::NonFiniteTension`],
+/// [`SplineError::NonFiniteEndSlope`], then the parametrization's errors (see [`crate::knots`]), and
+/// [`SplineError::Overflow`] if any number of the result would not be finite (coordinates or knots
+/// near the limits of f64). A result never holds a NaN or an infinity, and no input panics.
 pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError> {
-    unimplemented!("{points:?} {options:?}")
+    check_point_count(points.len(), options.method.min_points(options.closed))?;
+    check_points_finite(points)?;
+    check_method(&options.method)?;
+    let knots = checked_knots(points, options.closed, &options.parametrization)?;
+    let intervals = Intervals::new(points, &knots);
+    let (slopes, system) = match options.method {
+        Method::FiniteDifference => (finite_difference_slopes(&intervals), None),
+        Method::Cardinal { tension } => (cardinal_slopes(&intervals, tension), None),
+        Method::Natural => c2_slopes(&intervals, EndCondition::Natural),
+        Method::Clamped { start, end } => {
+            c2_slopes(&intervals, EndCondition::Clamped { start, end })
+        }
+        Method::NotAKnot => c2_slopes(&intervals, EndCondition::NotAKnot),
+    };
+    let hermites = intervals
+        .iter()
+        .enumerate()
+        .map(|(i, interval)| {
+            let next = if i + 1 == points.len() { 0 } else { i + 1 };
+            Hermite::new(points[i], points[next], slopes[i], slopes[next], interval.h)
+        })
+        .collect();
+    let spline = Spline {
+        knots,
+        slopes,
+        intervals: hermites,
+        system,
+    };
+    if spline.is_finite() {
+        Ok(spline)
+    } else {
+        Err(SplineError::Overflow)
+    }
+}
+
+/// The method's own numbers must be finite: the tension c, the clamped end slopes s_0 and s_1.
+fn check_method(method: &Method) -> Result<(), SplineError> {
+    match *method {
+        Method::Cardinal { tension } if !tension.is_finite() => Err(SplineError::NonFiniteTension),
+        Method::Clamped { start, .. } if !start.is_finite() => {
+            Err(SplineError::NonFiniteEndSlope { index: 0 })
+        }
+        Method::Clamped { end, .. } if !end.is_finite() => {
+            Err(SplineError::NonFiniteEndSlope { index: 1 })
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The slopes of the C2 family (the solution of its system) and the system itself.
+fn c2_slopes(intervals: &Intervals, end: EndCondition) -> (Vec<DVec2>, Option<TridiagonalSystem>) {
+    let system = natural_system(intervals, end);
+    (system.solution().to_vec(), Some(system))
+}
+
+/// One sample of a spline for plotting: the interval it lies on, its parameter u and P, P', P'' there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// The interval i whose cubic is evaluated.
+    pub interval: usize,
+    /// u = u_i + ū h_i.
+    pub u: f64,
+    /// P(u), dP/du and d²P/du².
+    pub point: HermitePoint,
+}
+
+impl Spline {
+    /// `per_interval` samples on each interval at ū = k / per_interval, k = 0 .. per_interval - 1,
+    /// then the end of the last interval (ū = 1): per_interval · intervals + 1 samples in order of u.
+    /// A `per_interval` of 0 is taken as 1 (the knots alone).
+    pub fn samples(&self, per_interval: usize) -> impl Iterator<Item = Sample> + '_ {
+        let per_interval = per_interval.max(1);
+        let step = 1.0 / per_interval as f64;
+        let sample = |interval: usize, (hermite, &start): (&Hermite, &f64), ubar: f64| Sample {
+            interval,
+            u: start + ubar * hermite.h,
+            point: hermite.evaluate(ubar),
+        };
+        let inner =
+            self.intervals
+                .iter()
+                .zip(&self.knots)
+                .enumerate()
+                .flat_map(move |(interval, pair)| {
+                    (0..per_interval).map(move |k| sample(interval, pair, k as f64 * step))
+                });
+        let last = self.intervals.len().checked_sub(1);
+        let end = last.and_then(|interval| {
+            let pair = (self.intervals.get(interval)?, self.knots.get(interval)?);
+            Some(sample(interval, pair, 1.0))
+        });
+        inner.chain(end)
+    }
+
+    /// Whether every slope, coefficient and system entry is finite (knots are checked as they are made).
+    fn is_finite(&self) -> bool {
+        self.slopes.iter().all(|slope| slope.is_finite())
+            && self.intervals.iter().all(Hermite::is_finite)
+            && self
+                .system
+                .as_ref()
+                .map_or(true, TridiagonalSystem::is_finite)
+    }
 }

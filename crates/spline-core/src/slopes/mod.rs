@@ -4,8 +4,19 @@ mod cardinal;
 mod finite_difference;
 mod natural;
 
+use glam::DVec2;
+
+pub(crate) use cardinal::cardinal_slopes;
+pub(crate) use finite_difference::finite_difference_slopes;
+pub(crate) use natural::{natural_system, EndCondition};
+
+use crate::knots::{MIN_POINTS_CLOSED, MIN_POINTS_OPEN};
+
 /// Tension of the Catmull-Rom spline, the default cardinal spline.
 pub const DEFAULT_TENSION: f64 = 0.0;
+
+/// The fewest points of an open not-a-knot spline: with 3 it is the interpolating parabola.
+pub const MIN_POINTS_NOT_A_KNOT: usize = 3;
 
 /// How the slopes m_i at the knots are computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,5 +38,104 @@ pub enum Method {
         end: glam::DVec2,
     },
     /// C2 spline whose third derivative is continuous at u_1 and u_{n-2}.
+    ///
+    /// Needs [`MIN_POINTS_NOT_A_KNOT`] = 3 points on an open curve: with 3 the two conditions are
+    /// one, and the curve is the interpolating parabola.
     NotAKnot,
+}
+
+impl Method {
+    /// The fewest points this method needs: [`MIN_POINTS_CLOSED`] for any closed curve, otherwise
+    /// [`MIN_POINTS_NOT_A_KNOT`] for not-a-knot and [`MIN_POINTS_OPEN`] for the others.
+    pub fn min_points(&self, closed: bool) -> usize {
+        match (closed, self) {
+            (true, _) => MIN_POINTS_CLOSED,
+            (false, Method::NotAKnot) => MIN_POINTS_NOT_A_KNOT,
+            (false, _) => MIN_POINTS_OPEN,
+        }
+    }
+}
+
+/// Interval i of a curve in MATH.md's notation: h_i = u_{i+1} - u_i and the secant slope
+/// v_i = Δ_i / h_i with Δ_i = P_{i+1} - P_i.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Interval {
+    /// h_i.
+    pub h: f64,
+    /// v_i.
+    pub secant: DVec2,
+}
+
+/// The intervals of a curve through `points` with `knots`: n - 1 open, n closed (P_n = P_0).
+///
+/// The caller guarantees n ≥ 2 points and n (open) or n + 1 (closed) strictly increasing knots.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Intervals<'a> {
+    points: &'a [DVec2],
+    knots: &'a [f64],
+}
+
+impl<'a> Intervals<'a> {
+    /// The intervals between consecutive points and knots.
+    pub fn new(points: &'a [DVec2], knots: &'a [f64]) -> Self {
+        Self { points, knots }
+    }
+
+    /// The number of intervals, one fewer than the knots.
+    pub fn len(&self) -> usize {
+        self.knots.len() - 1
+    }
+
+    /// Whether the curve is closed (one knot more than points).
+    pub fn closed(&self) -> bool {
+        self.knots.len() > self.points.len()
+    }
+
+    /// Δ_i = P_{i+1} - P_i (P_n = P_0).
+    pub fn delta(&self, i: usize) -> DVec2 {
+        let next = if i + 1 == self.points.len() { 0 } else { i + 1 };
+        self.points[next] - self.points[i]
+    }
+
+    /// h_i and v_i of interval i.
+    pub fn get(&self, i: usize) -> Interval {
+        let h = self.knots[i + 1] - self.knots[i];
+        Interval {
+            h,
+            secant: self.delta(i) / h,
+        }
+    }
+
+    /// Every interval in order.
+    pub fn iter(&self) -> impl Iterator<Item = Interval> + '_ {
+        (0..self.len()).map(|i| self.get(i))
+    }
+}
+
+/// The slopes of a local method: m_i = interior(interval i - 1, interval i) at every knot with an
+/// interval on both sides (all of them when closed, indices wrapping), and on an open curve the
+/// one-sided ends m_0 = end(v_0), m_{n-1} = end(v_{n-2}).
+fn local_slopes(
+    intervals: &Intervals,
+    interior: impl Fn(Interval, Interval) -> DVec2,
+    end: impl Fn(DVec2) -> DVec2,
+) -> Vec<DVec2> {
+    let count = intervals.len();
+    let first = intervals.get(0);
+    let last = intervals.get(count - 1);
+    let mut slopes = Vec::with_capacity(count + 1);
+    slopes.push(if intervals.closed() {
+        interior(last, first)
+    } else {
+        end(first.secant)
+    });
+    let mut previous = first;
+    for next in intervals.iter().skip(1) {
+        slopes.push(interior(previous, next));
+        previous = next;
+    }
+    if !intervals.closed() {
+        slopes.push(end(last.secant));
+    }
+    slopes
 }
