@@ -1,0 +1,304 @@
+/**
+ * The URL-hash codec (web/src/state/url.ts): exact round trips of random states, and rejection
+ * with a message of every malformed, hostile, oversized, truncated or future hash.
+ */
+import { describe, expect, test } from 'vitest';
+import { ALL_PANELS, DEFAULT_STATE, PIPELINE_STEPS, type EditorState, type PanelName } from '../web/src/state/state';
+import {
+  END_CONDITIONS,
+  FAMILIES,
+  MAX_HASH_LENGTH,
+  MAX_MAGNITUDE,
+  MAX_POINTS,
+  PARAMETRIZATIONS,
+  SETTING_OF_FIELD,
+  decodeHash,
+  decodeSettings,
+  encodeHash,
+  encodeSettings,
+  type DecodeResult,
+} from '../web/src/state/url';
+
+/** mulberry32: a small seeded generator, so that a failing random case can be replayed. */
+function seededRandom(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/** Numbers that stress a decimal round trip: awkward fractions, tiny and huge magnitudes, -0. */
+const AWKWARD_NUMBERS = [0.1 + 0.2, 1 / 3, -2 / 3, 5e-324, -1e-300, MAX_MAGNITUDE, -MAX_MAGNITUDE, -0, 123456789.12345679, 1e-7];
+
+function randomState(random: () => number): EditorState {
+  const pick = <T>(values: readonly T[]): T => values[Math.floor(random() * values.length)] as T;
+  const coordinate = (): number => (random() < 0.2 ? pick(AWKWARD_NUMBERS) : (random() - 0.5) * 10 ** Math.floor(random() * 8));
+  const unit = (): number => (random() < 0.2 ? pick([0, 1, 0.5, 1 / 3]) : random());
+  const pointCount = Math.floor(random() * 40);
+  const closed = random() < 0.5;
+  const parametrization = pick(PARAMETRIZATIONS);
+  const knotCount = closed ? pointCount + 1 : pointCount;
+  const intervalCount = closed ? pointCount : Math.max(pointCount - 1, 0);
+  let knot = (random() - 0.5) * 100;
+  const knots = Array.from({ length: knotCount }, (_, i) =>
+    parametrization === 'custom' ? (knot += random() * 3) : i,
+  );
+  const panels = ALL_PANELS.filter(() => random() < 0.5);
+  const ubar = random() < 0.5 ? { ubar: unit() } : {};
+  return {
+    points: Array.from({ length: pointCount }, () => [coordinate(), coordinate()] as const),
+    closed,
+    family: pick(FAMILIES),
+    tension: unit(),
+    end: pick(END_CONDITIONS),
+    endSlopes: [
+      [coordinate(), coordinate()],
+      [coordinate(), coordinate()],
+    ],
+    parametrization,
+    alpha: unit(),
+    knots,
+    selectedPoint: pointCount > 0 && random() < 0.5 ? Math.floor(random() * pointCount) : null,
+    selectedInterval: intervalCount > 0 && random() < 0.5 ? Math.floor(random() * intervalCount) : null,
+    panels: random() < 0.5 ? panels : [...panels].reverse(),
+    step: { stage: 1 + Math.floor(random() * PIPELINE_STEPS), index: Math.floor(random() * 50), ...ubar },
+    overlays: {
+      comb: random() < 0.5,
+      locality: random() < 0.5,
+      slopeInspector: random() < 0.5,
+      compare: random() < 0.5 ? { family: pick(FAMILIES), end: pick(END_CONDITIONS), parametrization: pick(PARAMETRIZATIONS) } : null,
+    },
+  };
+}
+
+function decodedState(result: DecodeResult): EditorState {
+  if (!result.ok) throw new Error(`expected a state, got the message: ${result.message}`);
+  return result.state;
+}
+
+function rejection(result: DecodeResult): string {
+  if (result.ok) throw new Error('expected the hash to be rejected, but it decoded');
+  expect(result.message.length).toBeGreaterThan(10);
+  return result.message;
+}
+
+/** A hand-made hash without a check, from settings. */
+function hashOf(settings: Record<string, string>): string {
+  return `#v=1&${Object.entries(settings)
+    .map(([name, value]) => `${name}=${value}`)
+    .join('&')}`;
+}
+
+describe('round trips', () => {
+  test('the default state', () => {
+    expect(decodedState(decodeHash(encodeHash(DEFAULT_STATE)))).toEqual(DEFAULT_STATE);
+  });
+
+  test('500 random states come back exactly, -0 and 5e-324 included', () => {
+    const random = seededRandom(20261214);
+    for (let i = 0; i < 500; i++) {
+      const state = randomState(random);
+      const back = decodedState(decodeHash(encodeHash(state)));
+      expect(back).toEqual(state);
+      for (const [j, [x, y]] of state.points.entries()) {
+        expect(Object.is(back.points[j]?.[0], x) && Object.is(back.points[j]?.[1], y)).toBe(true);
+      }
+    }
+  });
+
+  test('the hash needs no %-escaping, so it survives being pasted as it is', () => {
+    const random = seededRandom(7);
+    for (let i = 0; i < 50; i++) {
+      const hash = encodeHash(randomState(random));
+      expect(hash).toMatch(/^#[A-Za-z0-9.,;=&+-]*$/);
+    }
+  });
+
+  test('every field of the state is written when it is set', () => {
+    const state: EditorState = {
+      ...DEFAULT_STATE,
+      parametrization: 'custom',
+      selectedPoint: 1,
+      selectedInterval: 2,
+      overlays: { ...DEFAULT_STATE.overlays, compare: { family: 'cardinal', end: 'natural', parametrization: 'chordal' } },
+    };
+    const written = new Set(encodeSettings(state).map(([name]) => name));
+    for (const field of Object.keys(state) as (keyof EditorState)[]) expect(written).toContain(SETTING_OF_FIELD[field]);
+  });
+
+  test('a state of MAX_POINTS points with custom knots, at the longest numbers, fits in a link', () => {
+    const longest = -1.2345678901234567e-100;
+    const state: EditorState = {
+      ...DEFAULT_STATE,
+      closed: true,
+      points: Array.from({ length: MAX_POINTS }, () => [longest, longest] as const),
+      parametrization: 'custom',
+      knots: Array.from({ length: MAX_POINTS + 1 }, () => longest),
+      selectedPoint: null,
+      selectedInterval: null,
+    };
+    const hash = encodeHash(state);
+    expect(hash.length).toBeLessThanOrEqual(MAX_HASH_LENGTH);
+    expect(decodedState(decodeHash(hash))).toEqual(state);
+  });
+});
+
+describe('hand-written settings', () => {
+  test('a hash without a version or check is version 1, over the defaults', () => {
+    const state = decodedState(decodeHash('#points=0,0;1,2;3,1&method=cardinal&tension=0.5'));
+    expect(state).toEqual({ ...DEFAULT_STATE, points: [[0, 0], [1, 2], [3, 1]], family: 'cardinal', tension: 0.5, knots: [0, 1, 2] });
+  });
+
+  test('points may be separated by spaces, as in an attribute, also %-escaped', () => {
+    expect(decodedState(decodeHash('#points=0,0%201,2%20%203,1')).points).toEqual([[0, 0], [1, 2], [3, 1]]);
+    const attributes = decodeSettings([['points', ' 0,0  1,2\n3,1 '], ['closed', '']], DEFAULT_STATE);
+    expect(decodedState(attributes)).toMatchObject({ points: [[0, 0], [1, 2], [3, 1]], closed: true, knots: [0, 1, 2, 3] });
+  });
+
+  test('the attribute form of the settings decodes to the same state', () => {
+    const random = seededRandom(99);
+    for (let i = 0; i < 50; i++) {
+      const state = randomState(random);
+      expect(decodedState(decodeSettings(encodeSettings(state, ' '), DEFAULT_STATE))).toEqual(state);
+    }
+  });
+
+  test('settings applied to a base keep the rest, follow the point count and clear stale selections', () => {
+    const base: EditorState = { ...DEFAULT_STATE, selectedPoint: 4, selectedInterval: 3, tension: 0.25 };
+    const state = decodedState(decodeSettings([['points', '0,0 1,1 2,0']], base));
+    expect(state).toMatchObject({ tension: 0.25, knots: [0, 1, 2], selectedPoint: null, selectedInterval: null });
+  });
+
+  test('custom knots must match the point count', () => {
+    expect(rejection(decodeHash(hashOf({ points: '0,0;1,1;2,0', parametrization: 'custom' })))).toContain('needs 3 values');
+    expect(rejection(decodeHash(hashOf({ points: '0,0;1,1', knots: '0,1,2' })))).toContain('knots');
+    expect(decodedState(decodeHash(hashOf({ points: '0,0;1,1', closed: 'true', parametrization: 'custom', knots: '0,1,3' }))).knots).toEqual([0, 1, 3]);
+  });
+});
+
+describe('rejected hashes', () => {
+  const payloads = [
+    '<script>alert(1)</script>',
+    '"><img src=x onerror=alert(1)>',
+    'javascript:alert(document.cookie)',
+    '</textarea><svg onload=alert(1)>',
+    '${alert(1)}',
+    '{{constructor.constructor("alert(1)")()}}',
+  ];
+
+  test.each(payloads)('script injection %s in every setting, as name and as value', (payload) => {
+    const escaped = encodeURIComponent(payload);
+    for (const name of ['points', 'method', 'end', 'end-slopes', 'tension', 'parametrization', 'alpha', 'knots', 'closed', 'panels', 'step', 'selected-point', 'selected-interval', 'overlays', 'compare']) {
+      rejection(decodeHash(hashOf({ [name]: escaped })));
+      rejection(decodeHash(hashOf({ [name]: payload })));
+    }
+    rejection(decodeHash(`#${escaped}=1`));
+    rejection(decodeHash(`#v=${escaped}`));
+  });
+
+  test('the message quotes at most a short piece of a bad value', () => {
+    const message = rejection(decodeHash(hashOf({ method: `<script>${'x'.repeat(1000)}</script>` })));
+    expect(message.length).toBeLessThan(200);
+  });
+
+  test('NaN, infinities, huge numbers and non-decimal forms are refused as coordinates, knots, tensions and slopes', () => {
+    for (const text of ['NaN', 'Infinity', '-Infinity', '1e400', '-1e309', '1e10', '9'.repeat(400), '0x10', '1_000', '', ' ', '1,5', '--1', '1e', '.']) {
+      rejection(decodeHash(hashOf({ points: `0,0;1,${text};2,0` })));
+      rejection(decodeHash(hashOf({ points: '0,0;1,1;2,0', parametrization: 'custom', knots: `0,1,${text}` })));
+      rejection(decodeHash(hashOf({ tension: text })));
+      rejection(decodeHash(hashOf({ 'end-slopes': `1,${text};1,1` })));
+    }
+  });
+
+  test('tension and alpha outside [0, 1], stages outside 1..4 and selections beyond the points', () => {
+    rejection(decodeHash(hashOf({ tension: '1.5' })));
+    rejection(decodeHash(hashOf({ alpha: '-0.1' })));
+    rejection(decodeHash(hashOf({ step: '0' })));
+    rejection(decodeHash(hashOf({ step: `${PIPELINE_STEPS + 1},0` })));
+    rejection(decodeHash(hashOf({ step: '2,-1' })));
+    rejection(decodeHash(hashOf({ step: '2,1,1.5' })));
+    rejection(decodeHash(hashOf({ 'selected-point': '5' })));
+    rejection(decodeHash(hashOf({ 'selected-interval': '4' })));
+    rejection(decodeHash(hashOf({ 'selected-point': '1.5' })));
+    expect(decodedState(decodeHash(hashOf({ closed: 'true', 'selected-interval': '4' }))).selectedInterval).toBe(4);
+  });
+
+  test('unknown names and enum values, repeats, and broken escapes', () => {
+    rejection(decodeHash(hashOf({ method: 'bezier' })));
+    rejection(decodeHash(hashOf({ end: 'periodic' })));
+    rejection(decodeHash(hashOf({ parametrization: 'Uniform' })));
+    rejection(decodeHash(hashOf({ panels: 'points,points' })));
+    rejection(decodeHash(hashOf({ panels: 'points,secrets' })));
+    rejection(decodeHash(hashOf({ overlays: 'comb,fire' })));
+    rejection(decodeHash(hashOf({ compare: 'natural,natural' })));
+    rejection(decodeHash(hashOf({ closed: 'maybe' })));
+    rejection(decodeHash(hashOf({ colour: 'red' })));
+    rejection(decodeHash('#v=1&tension=0.5&tension=0.6'));
+    rejection(decodeHash('#v=1&points=0,0%2'));
+    rejection(decodeHash('#v=1&points=0,0;1'));
+    rejection(decodeHash('#v=1&end-slopes=1,1'));
+  });
+
+  test('more points than the editor takes', () => {
+    const pointsOf = (count: number): string => Array.from({ length: count }, (_, i) => `${i},0`).join(';');
+    expect(decodedState(decodeHash(hashOf({ points: pointsOf(MAX_POINTS) }))).points).toHaveLength(MAX_POINTS);
+    expect(rejection(decodeHash(hashOf({ points: pointsOf(MAX_POINTS + 1) })))).toContain(String(MAX_POINTS));
+  });
+
+  test('hashes of hundreds of kilobytes', () => {
+    rejection(decodeHash(`#${'a'.repeat(300_000)}`));
+    rejection(decodeHash(`#v=1&points=${'1'.repeat(300_000)}`));
+    rejection(decodeHash(`#v=1&${'&'.repeat(300_000)}tension=x`));
+    expect(rejection(decodeHash(`#v=1&points=${'1,1;'.repeat(MAX_HASH_LENGTH / 4)}`))).toContain('too long');
+    expect(rejection(decodeSettings([['points', ' '.repeat(MAX_HASH_LENGTH + 1)]], DEFAULT_STATE))).toContain('too long');
+  });
+
+  test('every truncation of a link is rejected (or is the empty link, the defaults)', () => {
+    const random = seededRandom(3);
+    const state = { ...randomState(random), points: [[0.5, -1], [2, 3], [4, 1], [5.25, 0]] as const, parametrization: 'custom' as const, closed: false, knots: [0, 1.5, 2, 3] };
+    const hash = encodeHash(state);
+    for (let length = 1; length < hash.length; length++) {
+      const prefix = hash.slice(0, length);
+      const result = decodeHash(prefix);
+      if (result.ok) {
+        expect(['#', '#v=1', '#v=1&']).toContain(prefix);
+        expect(result.state).toEqual(DEFAULT_STATE);
+      }
+    }
+  });
+
+  test('a link changed after it was made fails its check; without the check it is read', () => {
+    const hash = encodeHash(DEFAULT_STATE).replace('tension=0', 'tension=1');
+    expect(rejection(decodeHash(hash))).toContain('check');
+    expect(decodedState(decodeHash(hash.replace(/check=[0-9a-f]+&/, ''))).tension).toBe(1);
+  });
+
+  test('a newer or unknown format version', () => {
+    expect(rejection(decodeHash('#v=2&points=0,0;1,1'))).toContain('made by a newer Spline Lab');
+    expect(rejection(decodeHash('#v=999999999'))).toContain('made by a newer Spline Lab');
+    for (const version of ['0', 'abc', '1.5', '-1', '', '1e3', '9999999999']) {
+      expect(rejection(decodeHash(`#v=${version}&points=0,0;1,1`))).not.toContain('newer');
+    }
+  });
+
+  test('random garbage never throws', () => {
+    const random = seededRandom(11);
+    const alphabet = 'v=1&;,.-e%#<>"\'0123456789abcdefghijklmnopqrstuvwxyz points method tension check';
+    for (let i = 0; i < 2000; i++) {
+      const length = Math.floor(random() * 80);
+      const text = Array.from({ length }, () => alphabet[Math.floor(random() * alphabet.length)]).join('');
+      const result = decodeHash(text);
+      expect(typeof result.ok).toBe('boolean');
+    }
+  });
+});
+
+test('the panel list keeps its order', () => {
+  const panels: PanelName[] = ['matrix', 'points'];
+  expect(decodedState(decodeHash(encodeHash({ ...DEFAULT_STATE, panels }))).panels).toEqual(panels);
+  expect(decodedState(decodeHash(hashOf({ panels: '' }))).panels).toEqual([]);
+});

@@ -1,0 +1,461 @@
+/**
+ * The editor's state as text: the URL hash of a link, and the same settings as the attributes of
+ * `<spline-lab>` and the hash of embed.html.
+ *
+ *   #v=1&check=1f0c3a9e&points=-3,-1;-1.5,1.5;0.5,0.8&method=natural&end=clamped&end-slopes=1,1;1,-1
+ *    &tension=0&parametrization=uniform&alpha=0.5&closed=false&panels=points,matrix&step=3,2
+ *
+ * Why readable key=value pairs rather than base64 of a JSON array: an instructor can read a link
+ * and change one setting by hand (method=cardinal), the `<spline-lab>` attributes are the same
+ * names with the same value syntax, so one parser validates links, embeds and elements alike,
+ * and numbers are written in JavaScript's shortest round-trip form (`String(x)`), so a link is
+ * exact and about as short as JSON (base64 would add a third and hide everything).
+ *
+ * `v` is the format version (a hash without one is version 1, the first: every later version must
+ * write it). `check` is an FNV-1a checksum of the settings after it, which the encoder always
+ * writes: a link cut short anywhere, or damaged in transit, is rejected instead of opening a
+ * different curve. A hand-edited link simply leaves `check` out.
+ *
+ * Decoding validates everything (known names, each at most once; number syntax, finiteness and
+ * range; counts; enum values; indices in range) and returns either a state or one sentence that
+ * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
+ */
+import type { Parametrization, Vec2 } from '../core/types';
+import {
+  ALL_PANELS,
+  DEFAULT_STATE,
+  PIPELINE_STEPS,
+  type CurveFamily,
+  type EditorState,
+  type EndCondition,
+  type Overlays,
+  type PanelName,
+} from './state';
+
+/** The format this module writes. */
+export const HASH_VERSION = 1;
+
+/** The most control points the editor takes (adding, loading a link, or an element attribute). */
+export const MAX_POINTS = 10_000;
+
+/**
+ * The longest number the encoder writes: the shortest round-trip form of a double within
+ * MAX_MAGNITUDE, e.g. "-1.2345678901234567e-100" (sign, 17 digits, point, exponent).
+ */
+const MAX_NUMBER_LENGTH = 24;
+
+/** Room for every setting other than the points and the knots (names, enums, separators). */
+const FIXED_SETTINGS_ALLOWANCE = 2_000;
+
+/**
+ * The longest hash (and attribute value) read, in characters: enough for MAX_POINTS points and
+ * MAX_POINTS + 1 custom knots at the longest number, so every state the editor can hold has a
+ * link; anything longer is rejected before it is parsed. (About 750 kB, within Chromium's 2 MB URLs.)
+ */
+export const MAX_HASH_LENGTH = MAX_POINTS * (2 * MAX_NUMBER_LENGTH + 2) + (MAX_POINTS + 1) * (MAX_NUMBER_LENGTH + 1) + FIXED_SETTINGS_ALLOWANCE;
+
+/**
+ * The largest magnitude of a coordinate, slope or knot: far beyond any drawing, and small enough
+ * that squares and sums over MAX_POINTS points stay finite in the core.
+ */
+export const MAX_MAGNITUDE = 1e9;
+
+/** The largest stepper sub-step accepted; the stepper clamps it to the steps the state has. */
+export const MAX_STEP_INDEX = 10 * MAX_POINTS;
+
+/** The settings, in the order the encoder writes them. */
+export const SETTING_NAMES = [
+  'points',
+  'method',
+  'end',
+  'end-slopes',
+  'tension',
+  'parametrization',
+  'alpha',
+  'knots',
+  'closed',
+  'panels',
+  'step',
+  'selected-point',
+  'selected-interval',
+  'overlays',
+  'compare',
+] as const;
+
+export type SettingName = (typeof SETTING_NAMES)[number];
+
+/**
+ * Which setting carries each field of the state. Adding a field to EditorState fails to compile
+ * here until the codec carries it (and the unit tests check that each is written).
+ */
+export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
+  points: 'points',
+  family: 'method',
+  end: 'end',
+  endSlopes: 'end-slopes',
+  tension: 'tension',
+  parametrization: 'parametrization',
+  alpha: 'alpha',
+  knots: 'knots',
+  closed: 'closed',
+  panels: 'panels',
+  step: 'step',
+  selectedPoint: 'selected-point',
+  selectedInterval: 'selected-interval',
+  overlays: 'overlays',
+};
+
+/** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
+const OVERLAY_FLAGS = {
+  comb: 'comb',
+  locality: 'locality',
+  'slope-inspector': 'slopeInspector',
+} as const satisfies Record<string, keyof Omit<Overlays, 'compare'>>;
+
+type OverlayFlagName = keyof typeof OVERLAY_FLAGS;
+
+export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural'];
+export const END_CONDITIONS: readonly EndCondition[] = ['natural', 'clamped', 'not-a-knot'];
+export const PARAMETRIZATIONS: readonly Parametrization[] = ['uniform', 'chordal', 'centripetal', 'custom'];
+
+/** The result of decoding: a complete state, or why there is none. */
+export type DecodeResult = { readonly ok: true; readonly state: EditorState } | { readonly ok: false; readonly message: string };
+
+/** One setting as text, e.g. ['tension', '0.5']. */
+export type Setting = readonly [name: SettingName, value: string];
+
+/** How lists of points are separated: ";" in a URL (no escaping needed), " " in an attribute. */
+export type PointSeparator = ';' | ' ';
+
+const HASH_POINT_SEPARATOR: PointSeparator = ';';
+const VERSION_KEY = 'v';
+const CHECK_KEY = 'check';
+const CHECK_DIGITS = 8;
+
+// ---------------------------------------------------------------------------------------------
+// Encoding
+
+/**
+ * The settings that reproduce `state`, in SETTING_NAMES order. Knots are written only for the
+ * custom parametrization (otherwise they follow from the points), the selections and the compare
+ * curve only when set.
+ */
+export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
+  const settings: Setting[] = [
+    ['points', formatPairs(state.points, pointSeparator)],
+    ['method', state.family],
+    ['end', state.end],
+    ['end-slopes', formatPairs(state.endSlopes, pointSeparator)],
+    ['tension', formatExact(state.tension)],
+    ['parametrization', state.parametrization],
+    ['alpha', formatExact(state.alpha)],
+  ];
+  if (state.parametrization === 'custom') settings.push(['knots', state.knots.map(formatExact).join(',')]);
+  settings.push(['closed', String(state.closed)], ['panels', state.panels.join(',')], ['step', formatStep(state.step)]);
+  if (state.selectedPoint !== null) settings.push(['selected-point', String(state.selectedPoint)]);
+  if (state.selectedInterval !== null) settings.push(['selected-interval', String(state.selectedInterval)]);
+  const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.overlays[OVERLAY_FLAGS[name]]);
+  settings.push(['overlays', flags.join(',')]);
+  const { compare } = state.overlays;
+  if (compare !== null) settings.push(['compare', [compare.family, compare.end, compare.parametrization].join(',')]);
+  return settings;
+}
+
+/** The hash of a link to `state`: "#v=1&check=...&points=...". */
+export function encodeHash(state: EditorState): string {
+  const body = encodeSettings(state)
+    .map(([name, value]) => `${name}=${value}`)
+    .join('&');
+  return `#${VERSION_KEY}=${HASH_VERSION}&${CHECK_KEY}=${checksum(body)}&${body}`;
+}
+
+/** A number in its shortest round-trip form; -0 keeps its sign. */
+function formatExact(value: number): string {
+  return Object.is(value, -0) ? '-0' : String(value);
+}
+
+function formatPairs(pairs: readonly Vec2[], separator: PointSeparator): string {
+  return pairs.map(([x, y]) => `${formatExact(x)},${formatExact(y)}`).join(separator);
+}
+
+function formatStep(step: EditorState['step']): string {
+  const parts = [String(step.stage), String(step.index)];
+  if (step.ubar !== undefined) parts.push(formatExact(step.ubar));
+  return parts.join(',');
+}
+
+/**
+ * 32-bit FNV-1a of the UTF-16 code units of `text`, as 8 hex digits:
+ * h_0 = 2166136261, h_{k+1} = (h_k XOR c_k) * 16777619 mod 2^32.
+ */
+function checksum(text: string): string {
+  let hash = 0x811c9dc5;
+  for (let i = 0; i < text.length; i++) {
+    hash ^= text.charCodeAt(i);
+    hash = Math.imul(hash, 0x01000193) >>> 0;
+  }
+  return hash.toString(16).padStart(CHECK_DIGITS, '0');
+}
+
+// ---------------------------------------------------------------------------------------------
+// Decoding
+
+/** Reads a link's hash ("#..." or without the "#") into a state built on DEFAULT_STATE. */
+export function decodeHash(hash: string): DecodeResult {
+  const text = hash.startsWith('#') ? hash.slice(1) : hash;
+  if (text.length > MAX_HASH_LENGTH) {
+    return fail(`The link is too long to be a Spline Lab state (${text.length} characters; at most ${MAX_HASH_LENGTH}).`);
+  }
+  const entries = new Map<string, string>();
+  const order: string[] = [];
+  for (const part of text.split('&')) {
+    if (part === '') continue;
+    const equals = part.indexOf('=');
+    if (equals < 0) return fail(`The link is damaged: ${quote(part)} is not of the form name=value.`);
+    const rawName = part.slice(0, equals);
+    const rawValue = part.slice(equals + 1);
+    let name: string;
+    let value: string;
+    try {
+      name = decodeURIComponent(rawName);
+      value = decodeURIComponent(rawValue);
+    } catch {
+      return fail(`The link is damaged: ${quote(part)} has a broken %-escape.`);
+    }
+    if (entries.has(name)) return fail(`The link gives the setting ${quote(name)} twice.`);
+    entries.set(name, value);
+    order.push(name);
+  }
+  const version = entries.get(VERSION_KEY);
+  if (version !== undefined) {
+    if (!/^\d{1,9}$/.test(version) || Number(version) < 1) return fail(`The link has an unknown format version ${quote(version)}.`);
+    if (Number(version) > HASH_VERSION) {
+      return fail(`The link was made by a newer Spline Lab (format version ${Number(version)}); this one reads version ${HASH_VERSION}. Open it with the newer Spline Lab.`);
+    }
+  }
+  const settings = order.filter((name) => name !== VERSION_KEY && name !== CHECK_KEY).map((name): readonly [string, string] => [name, entries.get(name) ?? '']);
+  const expected = entries.get(CHECK_KEY);
+  if (expected !== undefined && checksum(settings.map(([name, value]) => `${name}=${value}`).join('&')) !== expected.toLowerCase()) {
+    return fail('The link is incomplete or was changed after it was made (its check does not match). Copy the whole link again, or remove "check=…" to use a hand-edited link.');
+  }
+  return decodeSettings(settings, DEFAULT_STATE);
+}
+
+/**
+ * Applies `settings` (name, text) to `base`: every named setting is validated and replaces its
+ * field; settings not named keep `base`'s values, except that knots of a non-custom
+ * parametrization follow the point count and selections beyond the points are cleared.
+ */
+export function decodeSettings(settings: Iterable<readonly [string, string]>, base: EditorState): DecodeResult {
+  const given = new Map<SettingName, string>();
+  for (const [name, value] of settings) {
+    if (!isSettingName(name)) return fail(`Spline Lab has no setting ${quote(name)} (known: ${SETTING_NAMES.join(', ')}).`);
+    if (given.has(name)) return fail(`The setting ${quote(name)} is given twice.`);
+    if (value.length > MAX_HASH_LENGTH) return fail(`The setting ${quote(name)} is too long (${value.length} characters; at most ${MAX_HASH_LENGTH}).`);
+    given.set(name, value);
+  }
+  try {
+    return { ok: true, state: applySettings(given, base) };
+  } catch (error) {
+    if (error instanceof SettingError) return fail(error.message);
+    throw error;
+  }
+}
+
+/** A validation failure inside applySettings, turned into a DecodeResult by decodeSettings. */
+class SettingError extends Error {}
+
+function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorState): EditorState {
+  const read = <T>(name: SettingName, parse: (text: string, name: SettingName) => T, fallback: T): T => {
+    const text = given.get(name);
+    return text === undefined ? fallback : parse(text, name);
+  };
+  const points = read('points', parsePoints, base.points);
+  const closed = read('closed', parseBoolean, base.closed);
+  const parametrization = read('parametrization', (text, name) => parseEnum(text, name, PARAMETRIZATIONS), base.parametrization);
+  const knotCount = closed ? points.length + 1 : points.length;
+  const intervalCount = closed ? points.length : Math.max(points.length - 1, 0);
+
+  let knots = read('knots', parseNumberList, base.knots);
+  if (knots.length !== knotCount) {
+    if (given.has('knots') || parametrization === 'custom') {
+      const shape = closed ? `${points.length} points of a closed curve` : `${points.length} points`;
+      throw new SettingError(`The setting "knots" needs ${knotCount} values for ${shape} (it has ${knots.length}).`);
+    }
+    knots = Array.from({ length: knotCount }, (_, i) => i);
+  }
+
+  const selectedPoint = readSelection(given, 'selected-point', base.selectedPoint, points.length);
+  const selectedInterval = readSelection(given, 'selected-interval', base.selectedInterval, intervalCount);
+
+  const compareText = given.get('compare');
+  const flags = read('overlays', parseOverlayFlags, null);
+  const overlays: Overlays = {
+    comb: flags === null ? base.overlays.comb : flags.has('comb'),
+    locality: flags === null ? base.overlays.locality : flags.has('locality'),
+    slopeInspector: flags === null ? base.overlays.slopeInspector : flags.has('slope-inspector'),
+    compare: compareText === undefined ? base.overlays.compare : parseCompare(compareText),
+  };
+
+  return {
+    points,
+    closed,
+    family: read('method', (text, name) => parseEnum(text, name, FAMILIES), base.family),
+    tension: read('tension', parseUnitInterval, base.tension),
+    end: read('end', (text, name) => parseEnum(text, name, END_CONDITIONS), base.end),
+    endSlopes: read('end-slopes', parseEndSlopes, base.endSlopes),
+    parametrization,
+    alpha: read('alpha', parseUnitInterval, base.alpha),
+    knots,
+    selectedPoint,
+    selectedInterval,
+    panels: read('panels', parsePanels, base.panels),
+    step: read('step', parseStep, base.step),
+    overlays,
+  };
+}
+
+function isSettingName(name: string): name is SettingName {
+  return (SETTING_NAMES as readonly string[]).includes(name);
+}
+
+/** A decimal number: optional sign, digits with an optional point, optional exponent. */
+const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+const INDEX = /^\d{1,9}$/;
+
+/** A finite number within ±MAX_MAGNITUDE, written in decimal ("1e400", "NaN", "0x1" are refused). */
+function parseNumber(text: string, name: SettingName): number {
+  if (!DECIMAL.test(text)) throw new SettingError(`The setting "${name}" has ${quote(text)} where a number belongs.`);
+  const value = Number(text);
+  if (!Number.isFinite(value) || Math.abs(value) > MAX_MAGNITUDE) {
+    throw new SettingError(`The setting "${name}" has the number ${quote(text)}, beyond ±${MAX_MAGNITUDE.toExponential()}.`);
+  }
+  return value;
+}
+
+function parseUnitInterval(text: string, name: SettingName): number {
+  const value = parseNumber(text, name);
+  if (value < 0 || value > 1) throw new SettingError(`The setting "${name}" must be a number from 0 to 1 (it is ${quote(text)}).`);
+  return value;
+}
+
+/** "x,y" */
+function parsePair(text: string, name: SettingName): Vec2 {
+  const parts = text.split(',');
+  if (parts.length !== 2) throw new SettingError(`The setting "${name}" has ${quote(text)} where a pair "x,y" belongs.`);
+  return [parseNumber(parts[0] ?? '', name), parseNumber(parts[1] ?? '', name)];
+}
+
+/** Pairs "x,y" separated by ";" or white space; "" is no pairs. */
+function parsePairList(text: string, name: SettingName): Vec2[] {
+  const trimmed = text.trim();
+  return trimmed === '' ? [] : trimmed.split(/[\s;]+/).map((pair) => parsePair(pair, name));
+}
+
+function parsePoints(text: string, name: SettingName): Vec2[] {
+  const trimmed = text.trim();
+  // Count first, so that a list far too long is refused before its numbers are parsed.
+  const count = trimmed === '' ? 0 : trimmed.split(/[\s;]+/).length;
+  if (count > MAX_POINTS) throw new SettingError(`The setting "${name}" has ${count} points; Spline Lab takes at most ${MAX_POINTS}.`);
+  return parsePairList(trimmed, name);
+}
+
+function parseEndSlopes(text: string, name: SettingName): readonly [Vec2, Vec2] {
+  const pairs = parsePairList(text, name);
+  const [start, end] = pairs;
+  if (pairs.length !== 2 || start === undefined || end === undefined) {
+    throw new SettingError(`The setting "${name}" needs two slopes "x,y x,y" (start and end; it has ${pairs.length}).`);
+  }
+  return [start, end];
+}
+
+/** Numbers separated by commas, ";" or white space; "" is none. */
+function parseNumberList(text: string, name: SettingName): number[] {
+  const trimmed = text.trim();
+  if (trimmed === '') return [];
+  const parts = trimmed.split(/[\s,;]+/);
+  if (parts.length > MAX_POINTS + 1) throw new SettingError(`The setting "${name}" has ${parts.length} values; at most ${MAX_POINTS + 1} are used.`);
+  return parts.map((part) => parseNumber(part, name));
+}
+
+/** "true", "1" or "" (an attribute present without a value) are true; "false" and "0" false. */
+function parseBoolean(text: string, name: SettingName): boolean {
+  const normalized = text.trim().toLowerCase();
+  if (normalized === '' || normalized === 'true' || normalized === '1') return true;
+  if (normalized === 'false' || normalized === '0') return false;
+  throw new SettingError(`The setting "${name}" must be true or false (it is ${quote(text)}).`);
+}
+
+function parseEnum<T extends string>(text: string, name: SettingName, values: readonly T[]): T {
+  const value = values.find((candidate) => candidate === text.trim());
+  if (value === undefined) throw new SettingError(`The setting "${name}" must be one of ${values.join(', ')} (it is ${quote(text)}).`);
+  return value;
+}
+
+/** Distinct names from `values`, separated by commas or white space; "" is none. */
+function parseNameSet<T extends string>(text: string, name: SettingName, values: readonly T[]): T[] {
+  const trimmed = text.trim();
+  if (trimmed === '') return [];
+  const names = trimmed.split(/[\s,]+/).map((part) => parseEnum(part, name, values));
+  const repeated = names.find((value, i) => names.indexOf(value) !== i);
+  if (repeated !== undefined) throw new SettingError(`The setting "${name}" names ${quote(repeated)} twice.`);
+  return names;
+}
+
+function parsePanels(text: string, name: SettingName): PanelName[] {
+  return parseNameSet(text, name, ALL_PANELS);
+}
+
+function parseOverlayFlags(text: string, name: SettingName): Set<OverlayFlagName> {
+  return new Set(parseNameSet(text, name, Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]));
+}
+
+/** "family,end,parametrization" of the second curve. */
+function parseCompare(text: string): Overlays['compare'] {
+  const name: SettingName = 'compare';
+  const parts = text.trim().split(',');
+  if (parts.length !== 3) throw new SettingError(`The setting "${name}" needs "method,end,parametrization", e.g. "natural,natural,chordal" (it is ${quote(text)}).`);
+  const [family = '', end = '', parametrization = ''] = parts;
+  return {
+    family: parseEnum(family, name, FAMILIES),
+    end: parseEnum(end, name, END_CONDITIONS),
+    parametrization: parseEnum(parametrization, name, PARAMETRIZATIONS),
+  };
+}
+
+/** "stage", "stage,index" or "stage,index,ū": stage 1..PIPELINE_STEPS, index 0.., ū in [0, 1]. */
+function parseStep(text: string, name: SettingName): EditorState['step'] {
+  const parts = text.trim().split(',');
+  const [stageText = '', indexText = '0', ubarText] = parts;
+  if (parts.length > 3 || !INDEX.test(stageText) || !INDEX.test(indexText)) {
+    throw new SettingError(`The setting "${name}" needs "stage,sub-step", e.g. "3,2" (it is ${quote(text)}).`);
+  }
+  const stage = Number(stageText);
+  const index = Number(indexText);
+  if (stage < 1 || stage > PIPELINE_STEPS) throw new SettingError(`The setting "${name}" names stage ${stage}; the stages are 1 to ${PIPELINE_STEPS}.`);
+  if (index > MAX_STEP_INDEX) throw new SettingError(`The setting "${name}" names sub-step ${index}; at most ${MAX_STEP_INDEX}.`);
+  return ubarText === undefined ? { stage, index } : { stage, index, ubar: parseUnitInterval(ubarText, name) };
+}
+
+/** A selection given by `name` (a point or interval index below `count`), else `base`'s if still in range. */
+function readSelection(given: ReadonlyMap<SettingName, string>, name: SettingName, base: number | null, count: number): number | null {
+  const text = given.get(name);
+  if (text === undefined) return base !== null && base < count ? base : null;
+  const trimmed = text.trim();
+  if (!INDEX.test(trimmed)) throw new SettingError(`The setting "${name}" must be a whole number (it is ${quote(text)}).`);
+  const index = Number(trimmed);
+  if (index >= count) throw new SettingError(`The setting "${name}" is ${index}, but there are only ${count} to choose from (0 to ${count - 1}).`);
+  return index;
+}
+
+/** The longest part of a bad value quoted back in a message. */
+const QUOTE_LENGTH = 24;
+
+/** `text` in quotes, cut to QUOTE_LENGTH characters; shown with textContent, never as markup. */
+function quote(text: string): string {
+  return JSON.stringify(text.length > QUOTE_LENGTH ? `${text.slice(0, QUOTE_LENGTH)}…` : text);
+}
+
+function fail(message: string): DecodeResult {
+  return { ok: false, message };
+}
