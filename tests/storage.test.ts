@@ -1,0 +1,81 @@
+/** The saved state (web/src/state/storage.ts): debounced saves, and no failure without storage. */
+import { afterEach, beforeEach, expect, test, vi } from 'vitest';
+import { SAVE_DELAY_MS, STORAGE_KEY, openStateStorage } from '../web/src/state/storage';
+
+/** A Storage over a Map, counting writes. */
+function memoryStorage(): Storage & { writes: number } {
+  const items = new Map<string, string>();
+  return {
+    writes: 0,
+    get length() {
+      return items.size;
+    },
+    clear: () => items.clear(),
+    getItem: (key) => items.get(key) ?? null,
+    key: (index) => [...items.keys()][index] ?? null,
+    removeItem: (key) => void items.delete(key),
+    setItem(key, value) {
+      this.writes++;
+      items.set(key, value);
+    },
+  };
+}
+
+beforeEach(() => {
+  vi.useFakeTimers();
+});
+afterEach(() => {
+  vi.useRealTimers();
+});
+
+test('a burst of saves writes once, the last, after the delay', () => {
+  const storage = memoryStorage();
+  const saved = openStateStorage(() => storage);
+  expect(saved.load()).toBeNull();
+  for (let i = 0; i < 30; i++) {
+    saved.save(`#v=1&tension=${i / 100}`);
+    vi.advanceTimersByTime(SAVE_DELAY_MS / 4);
+  }
+  expect(storage.writes).toBe(0);
+  vi.advanceTimersByTime(SAVE_DELAY_MS);
+  expect(storage.writes).toBe(1);
+  expect(storage.getItem(STORAGE_KEY)).toBe('#v=1&tension=0.29');
+  expect(saved.load()).toBe('#v=1&tension=0.29');
+});
+
+test('flush writes a waiting save at once; dispose drops it', () => {
+  const storage = memoryStorage();
+  const saved = openStateStorage(() => storage);
+  saved.save('a');
+  saved.flush();
+  expect(storage.getItem(STORAGE_KEY)).toBe('a');
+  saved.save('b');
+  saved.dispose();
+  vi.advanceTimersByTime(10 * SAVE_DELAY_MS);
+  expect(storage.getItem(STORAGE_KEY)).toBe('a');
+});
+
+test('missing, blocked or full storage neither throws nor loads anything', () => {
+  const blocked = (): Storage => {
+    throw new DOMException('The operation is insecure.', 'SecurityError');
+  };
+  const full = memoryStorage();
+  full.setItem = () => {
+    throw new DOMException('quota', 'QuotaExceededError');
+  };
+  full.getItem = () => {
+    throw new DOMException('The operation is insecure.', 'SecurityError');
+  };
+  for (const storage of [() => null, blocked, () => full]) {
+    const saved = openStateStorage(storage);
+    expect(saved.load()).toBeNull();
+    saved.save('#v=1');
+    expect(() => vi.advanceTimersByTime(SAVE_DELAY_MS)).not.toThrow();
+    expect(() => saved.flush()).not.toThrow();
+  }
+  // Node has no localStorage: the default is unavailable storage, not an error.
+  const page = openStateStorage();
+  expect(page.load()).toBeNull();
+  page.save('#v=1');
+  page.flush();
+});
