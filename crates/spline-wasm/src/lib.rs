@@ -10,7 +10,7 @@
 #![forbid(unsafe_code)]
 
 use spline_core::{
-    DVec2, Hermite, HermitePoint, Method, Options, Parametrization, Spline, SplineError,
+    DVec2, Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError,
     ThomasSteps, TridiagonalSystem,
 };
 use wasm_bindgen::prelude::wasm_bindgen;
@@ -118,6 +118,67 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
             } = hermite.evaluate(ubar);
             vec![value.x, value.y, first.x, first.y, second.x, second.y]
         })
+}
+
+/// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
+/// at ū = k / per_interval on each interval, then the end of the last one (ū = 1).
+#[wasm_bindgen]
+pub fn sample(coefficients: &[f64], knots: &[f64], per_interval: usize) -> Samples {
+    // Sampling reads only the intervals and their knots.
+    let spline = Spline {
+        knots: knots.to_vec(),
+        slopes: Vec::new(),
+        intervals: intervals(coefficients, knots).collect(),
+        system: None,
+    };
+    let mut samples = Samples::default();
+    for Sample { interval, u, point } in spline.samples(per_interval) {
+        samples.u.push(u);
+        samples.value.extend([point.value.x, point.value.y]);
+        samples.first.extend([point.first.x, point.first.y]);
+        samples.second.extend([point.second.x, point.second.y]);
+        samples.interval.push(interval as u32);
+    }
+    samples
+}
+
+/// Samples of a spline and its derivatives: u, then P, dP/du and d²P/du² interleaved.
+#[wasm_bindgen]
+#[derive(Default)]
+pub struct Samples {
+    u: Vec<f64>,
+    value: Vec<f64>,
+    first: Vec<f64>,
+    second: Vec<f64>,
+    interval: Vec<u32>,
+}
+
+#[wasm_bindgen]
+impl Samples {
+    /// The parameter u of each sample.
+    pub fn u(&self) -> Vec<f64> {
+        self.u.clone()
+    }
+
+    /// P(u), interleaved.
+    pub fn value(&self) -> Vec<f64> {
+        self.value.clone()
+    }
+
+    /// dP/du, interleaved.
+    pub fn first(&self) -> Vec<f64> {
+        self.first.clone()
+    }
+
+    /// d²P/du², interleaved.
+    pub fn second(&self) -> Vec<f64> {
+        self.second.clone()
+    }
+
+    /// The interval of each sample.
+    pub fn interval(&self) -> Vec<u32> {
+        self.interval.clone()
+    }
 }
 
 /// A solved spline, read by the TypeScript wrapper through its getters and then freed.

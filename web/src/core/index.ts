@@ -1,0 +1,159 @@
+/**
+ * The one typed entry to the spline core (see API.md): loads the wasm module once, in the browser
+ * or in Node, and wraps its flat-array calls. Every wasm object is read and freed within the call
+ * that made it, so nothing here has to be kept alive or disposed of by the caller.
+ */
+import { SplineError } from './error';
+import { toWasmArguments } from './input';
+import { COORDINATES, pairAt } from './interleaved';
+import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
+import initWasm, {
+  evaluate as wasmEvaluate,
+  initSync,
+  sample as wasmSample,
+  solve as wasmSolve,
+  SolveError as WasmSolveError,
+  type SolveResult as WasmSolveResult,
+} from './wasm/spline_wasm.js';
+
+export * from './types';
+export { SplineError } from './error';
+
+export interface SplineCore {
+  /** One wasm call: knots, slopes, coefficients, Bézier, and the system for the C2 family. */
+  solve(input: SplineInput): Solution;
+  /** P, dP/du, d²P/du² on `interval` at ū in [0, 1] (computed by the core). */
+  evaluate(solution: Solution, interval: number, ubar: number): CurvePoint;
+  /** `perInterval` samples per interval (plus the end): u, P, P', P'' interleaved, computed by the core. */
+  sample(solution: Solution, perInterval: number): Samples;
+}
+
+export interface Samples {
+  readonly u: Float64Array;
+  readonly value: Float64Array;
+  readonly first: Float64Array;
+  readonly second: Float64Array;
+  /** interval of each sample */
+  readonly interval: Uint32Array;
+}
+
+/** The module wasm-bindgen writes next to this file (web/src/core/wasm/, built by the bootstrap). */
+const WASM_URL = new URL('./wasm/spline_wasm_bg.wasm', import.meta.url);
+/** Numbers per interval in Solution.coefficients and Solution.bezier: four (x, y) pairs. */
+const NUMBERS_PER_INTERVAL = 8;
+
+let loading: Promise<SplineCore> | null = null;
+
+/** Loads and instantiates the wasm module once (browser: fetch via Vite's URL; Node: read the file). */
+export function loadSplineCore(): Promise<SplineCore> {
+  loading ??= instantiate().then(
+    () => CORE,
+    (cause: unknown) => {
+      loading = null; // let a later call try again
+      throw cause;
+    },
+  );
+  return loading;
+}
+
+/** Node (a file: URL, where fetch cannot go) reads the module from disk; a browser fetches it. */
+async function instantiate(): Promise<void> {
+  if (WASM_URL.protocol === 'file:') {
+    const { readFile } = await import('node:fs/promises');
+    initSync({ module: await readFile(WASM_URL) });
+  } else {
+    await initWasm({ module_or_path: WASM_URL });
+  }
+}
+
+const CORE: SplineCore = { solve, evaluate, sample };
+
+function solve(input: SplineInput): Solution {
+  const args = toWasmArguments(input);
+  let result: WasmSolveResult;
+  try {
+    result = wasmSolve(args.points, args.closed, args.parametrization, args.alpha, args.knots, args.method, args.tension, args.endSlopes);
+  } catch (cause) {
+    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+  }
+  try {
+    return readSolution(result, args.points.length / COORDINATES);
+  } finally {
+    result.free();
+  }
+}
+
+function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
+  if (!Number.isInteger(interval) || interval < 0 || interval >= solution.intervalCount) {
+    throw new RangeError(`interval ${interval} is not in 0..${solution.intervalCount - 1}`);
+  }
+  if (!(ubar >= 0 && ubar <= 1)) throw new RangeError(`ū = ${ubar} is not in [0, 1]`);
+  const start = NUMBERS_PER_INTERVAL * interval;
+  const numbers = wasmEvaluate(
+    solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL),
+    solution.knots.subarray(interval, interval + 2),
+    ubar,
+  );
+  return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
+}
+
+function sample(solution: Solution, perInterval: number): Samples {
+  if (!Number.isInteger(perInterval) || perInterval < 1) {
+    throw new RangeError(`samples per interval must be a positive integer, not ${perInterval}`);
+  }
+  const samples = wasmSample(solution.coefficients, solution.knots, perInterval);
+  try {
+    return { u: samples.u(), value: samples.value(), first: samples.first(), second: samples.second(), interval: samples.interval() };
+  } finally {
+    samples.free();
+  }
+}
+
+/** Copies everything out of the wasm result (the caller frees it). */
+function readSolution(result: WasmSolveResult, pointCount: number): Solution {
+  const coefficients = result.coefficients();
+  return {
+    pointCount,
+    intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
+    knots: result.knots(),
+    slopes: result.slopes(),
+    coefficients,
+    bezier: result.bezier(),
+    system: result.has_system() ? readSystem(result) : null,
+  };
+}
+
+function readSystem(result: WasmSolveResult): TridiagonalSystem {
+  const gamma = result.cyclic_gamma();
+  return {
+    lower: result.lower(),
+    diagonal: result.diagonal(),
+    upper: result.upper(),
+    rhs: result.rhs(),
+    cyclic: result.cyclic(),
+    steps: {
+      pivot: result.pivot(),
+      upperPrime: result.upper_prime(),
+      rhsPrime: result.rhs_prime(),
+      solution: result.solution(),
+      cyclic:
+        gamma === undefined
+          ? null
+          : { gamma, z: result.cyclic_z(), factor: pairAt(result.cyclic_factor(), 0), solution: result.cyclic_solution() },
+    },
+  };
+}
+
+/** The core's error as a SplineError with its sentence filled in; frees the wasm object. */
+function fromWasmError(error: WasmSolveError): SplineError {
+  try {
+    return SplineError.fromTemplate(error.code() as SplineError['code'], error.template(), {
+      index: error.index(),
+      next: error.next(),
+      needed: error.needed(),
+      got: error.got(),
+    });
+  } finally {
+    error.free();
+  }
+}
