@@ -1,11 +1,214 @@
-import type { ViewFactory } from '../app/frame';
+/**
+ * The system panel. For the natural family (natural, clamped, not-a-knot, closed periodic): the
+ * tridiagonal system the core solved, in the course's scaling, as a banded grid with the unknowns
+ * and the right-hand sides for x and y. For finite differences and cardinal splines, which solve
+ * no system: the slope formula at each knot with its numbers substituted.
+ *
+ * Row i stands for knot i: it is highlighted when knot i is hovered or selected anywhere (the
+ * stepper drives the active row of the Thomas algorithm this way, through the selection).
+ */
+import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
+import type { TridiagonalSystem } from '../core/types';
+import { formatNumber } from '../format/number';
+import { methodOf } from '../state/state';
+import { element, setText, withSubscripts } from './cells';
+import { PanelShell } from './panel-shell';
+import { applyHighlight, linkRows, rowHighlight } from './row-linking';
+import { createFormulaRow, FORMULA_ROW_HEIGHT_PX, type FormulaMethod, type FormulaRow, symbolicFormulas, updateFormulaRow } from './slope-formulas';
+import {
+  columnsKey,
+  createSystemRow,
+  DENSE_MATRIX_LIMIT,
+  matrixColumns,
+  SYSTEM_ROW_HEIGHT_PX,
+  systemHeaderCells,
+  type SystemRow,
+  updateSystemRow,
+} from './system-table';
+import { columnHeader, createVirtualTable, type VirtualTable } from './virtual-rows';
 
-/** Placeholder until its issue lands. */
-export const createMatrixPanel: ViewFactory = (root) => ({
-  render() {
-    root.textContent = '';
-  },
-  destroy() {
-    root.replaceChildren();
-  },
-});
+/** Cells of a system row besides the matrix: the row label, x', y', "=", d_x, d_y. */
+const SYSTEM_EXTRA_COLUMNS = 6;
+
+/** The interior row of the C2 system in the course's scaling (MATH.md). */
+const INTERIOR_ROW = 'h_i x′_{i−1} + 2(h_{i−1} + h_i) x′_i + h_{i−1} x′_{i+1} = 3(h_i/h_{i−1})(x_i − x_{i−1}) + 3(h_{i−1}/h_i)(x_{i+1} − x_i)';
+
+/** The rows of the system for each end condition (a closed curve has only interior rows). */
+function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 'not-a-knot'): readonly string[] {
+  if (system.cyclic) {
+    return [
+      `Closed curve: every row is an interior row, row i: ${INTERIOR_ROW}, with indices modulo n;`,
+      'so the corner entries A[0][n−1] = h_0 (top right) and A[n−1][0] = h_{n−2} (bottom left) close the loop.',
+    ];
+  }
+  const interior = `row i: ${INTERIOR_ROW};`;
+  switch (end) {
+    case 'natural':
+      return [
+        'row 0: 2h_0 x′_0 + h_0 x′_1 = 3(x_1 − x_0)   (x″ = 0 at the start);',
+        interior,
+        'row n−1: h_{n−2} x′_{n−2} + 2h_{n−2} x′_{n−1} = 3(x_{n−1} − x_{n−2})   (x″ = 0 at the end).',
+        'With uniform knots (every h_i = 1) this is the course’s matrix 2 1 / 1 4 1 / … / 1 2 with d_i = 3(x_{i+1} − x_{i−1}).',
+      ];
+    case 'clamped':
+      return ['row 0: x′_0 = s_0, the given start slope;', interior, 'row n−1: x′_{n−1} = s_1, the given end slope.'];
+    case 'not-a-knot':
+      return [
+        'row 0: h_1 x′_0 + (h_0 + h_1) x′_1 = ((h_0 + 2(h_0 + h_1)) h_1 v_0 + h_0² v_1)/(h_0 + h_1), with v_i = (x_{i+1} − x_i)/h_i   (x‴ continuous at u_1);',
+        interior,
+        'row n−1: the mirror image of row 0 (x‴ continuous at u_{n−2}).',
+      ];
+  }
+}
+
+export const createMatrixPanel: ViewFactory = (root, context) => new MatrixPanel(root, context);
+
+class MatrixPanel implements View {
+  readonly #shell: PanelShell;
+  readonly #caption: HTMLElement;
+  readonly #windowNote: HTMLElement;
+  readonly #system: VirtualTable<SystemRow>;
+  readonly #systemHeader: HTMLTableRowElement;
+  readonly #formulas: VirtualTable<FormulaRow>;
+  readonly #unlink: readonly (() => void)[];
+  #frame: Frame | null = null;
+  #drawn: Frame | null = null;
+  #captionKey = '';
+  #headerKey = '';
+  #lastSelected: number | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext) {
+    this.#shell = new PanelShell(root, context, { name: 'matrix', title: 'System for the slopes', testId: 'matrix' });
+    this.#caption = element('div', 'sl-formula');
+    this.#windowNote = element('p', 'sl-panel__note');
+    this.#systemHeader = element('tr', null);
+    this.#system = createVirtualTable<SystemRow>({
+      label:
+        'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j; ' +
+        'then the solved unknowns x′_i and y′_i and the right-hand sides d_x and d_y (the same matrix gives y′). Empty cells are zeros.',
+      scrollerLabel: 'System table: the arrow keys select a row',
+      className: 'sl-system-table',
+      headerRows: [this.#systemHeader],
+      rowHeight: SYSTEM_ROW_HEIGHT_PX,
+      columnCount: SYSTEM_EXTRA_COLUMNS,
+      createRow: createSystemRow,
+      onWindowChange: () => this.#redraw(),
+    });
+    this.#formulas = createVirtualTable<FormulaRow>({
+      label: 'Slope at each knot: the formula with the numbers of the curve substituted, and its value',
+      scrollerLabel: 'Slope formulas: the arrow keys select a knot',
+      className: 'sl-formula-table',
+      headerRows: [
+        element(
+          'tr',
+          null,
+          columnHeader('i', 'Knot i'),
+          columnHeader(withSubscripts('slope formula at u_i'), 'The formula with the numbers put in'),
+          columnHeader('value', 'The slope the core computed'),
+        ),
+      ],
+      rowHeight: FORMULA_ROW_HEIGHT_PX,
+      columnCount: 3,
+      createRow: createFormulaRow,
+      onWindowChange: () => this.#redraw(),
+    });
+    const pointCount = (): number => context.store.state.points.length;
+    this.#unlink = [this.#system.scroller, this.#formulas.scroller].map((container) => linkRows({ container, context, kind: 'point', rowCount: pointCount }));
+    this.#shell.body.append(this.#caption, this.#windowNote, this.#system.scroller, this.#formulas.scroller);
+  }
+
+  render(frame: Frame): void {
+    this.#frame = frame;
+    if (!this.#shell.update(frame)) return;
+    const drawn = this.#drawn;
+    if (
+      drawn !== null &&
+      drawn.solution === frame.solution &&
+      drawn.solvedState === frame.solvedState &&
+      drawn.state.selectedPoint === frame.state.selectedPoint &&
+      drawn.state.closed === frame.state.closed &&
+      drawn.hover === frame.hover
+    ) {
+      return;
+    }
+    this.#drawn = frame;
+    const selected = frame.state.selectedPoint;
+    if (selected !== null && selected !== this.#lastSelected) {
+      this.#system.rows.scrollToRow(selected);
+      this.#formulas.rows.scrollToRow(selected);
+    }
+    this.#lastSelected = selected;
+    this.#redraw();
+  }
+
+  destroy(): void {
+    for (const unlink of this.#unlink) unlink();
+    this.#system.rows.destroy();
+    this.#formulas.rows.destroy();
+    this.#shell.destroy();
+  }
+
+  #redraw(): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const { system } = frame.solution;
+    this.#system.scroller.hidden = system === null;
+    this.#formulas.scroller.hidden = system !== null;
+    if (system === null) this.#drawFormulas(frame);
+    else this.#drawSystem(frame, system);
+  }
+
+  #drawSystem(frame: Frame, system: TridiagonalSystem): void {
+    const { end } = frame.solvedState;
+    this.#setCaption(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot:', systemFormulas(system, end));
+    const size = system.diagonal.length;
+    const rows = this.#system.rows;
+    const visible = rows.visibleRange(size);
+    const columns = matrixColumns(size, system.cyclic, visible);
+    const key = columnsKey(columns);
+    if (key !== this.#headerKey) {
+      this.#headerKey = key;
+      this.#systemHeader.replaceChildren(...systemHeaderCells(columns));
+      rows.setColumnCount(columns.length + SYSTEM_EXTRA_COLUMNS);
+    }
+    this.#windowNote.hidden = size <= DENSE_MATRIX_LIMIT;
+    if (size > DENSE_MATRIX_LIMIT) {
+      setText(
+        this.#windowNote,
+        `n = ${size}: only the band near rows ${visible.first}–${Math.max(visible.first, visible.last - 1)} is drawn${system.cyclic ? ', with the corner columns 0 and n−1' : ''}; ⋯ stands for zeros.`,
+      );
+    }
+    const input = { system, columns, columnsKey: key, slopes: frame.solution.slopes };
+    rows.render(size, (row, index) => {
+      updateSystemRow(row, index, input);
+      applyHighlight(row.element, rowHighlight(frame, 'point', index));
+    });
+  }
+
+  #drawFormulas(frame: Frame): void {
+    const { solvedState, solution } = frame;
+    const method = methodOf(solvedState) as FormulaMethod;
+    const tension = method === 'cardinal' ? `, here c = ${formatNumber(solvedState.tension)}` : '';
+    this.#setCaption(
+      `formula:${method}:${solvedState.closed}:${tension}`,
+      `${method === 'cardinal' ? 'Cardinal spline' : 'Finite differences'}: no system to solve, each slope is a formula${tension}:`,
+      symbolicFormulas(method, solvedState.closed),
+    );
+    this.#windowNote.hidden = true;
+    const input = { method, points: solvedState.points, knots: solution.knots, closed: solvedState.closed, tension: solvedState.tension };
+    this.#formulas.rows.render(solution.pointCount, (row, index) => {
+      updateFormulaRow(row, index, input, solution.slopes);
+      applyHighlight(row.element, rowHighlight(frame, 'point', index));
+    });
+  }
+
+  /** Replaces the caption when `key` changes: a lead sentence and one line per formula. */
+  #setCaption(key: string, lead: string, formulas: readonly string[]): void {
+    if (key === this.#captionKey) return;
+    this.#captionKey = key;
+    this.#caption.replaceChildren(
+      element('p', null, lead),
+      element('ul', 'sl-formula__list', ...formulas.map((formula) => element('li', null, withSubscripts(formula)))),
+    );
+  }
+}

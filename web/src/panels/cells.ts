@@ -1,0 +1,96 @@
+/**
+ * Table cells that write to the DOM only when what they show changes, so that re-rendering a
+ * frame in which little moved costs little.
+ */
+import { formatNumber } from '../format/number';
+
+/** A cell (a <td> unless given another element) showing one number, exact value in `data-value`. */
+export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
+  readonly element: E;
+  /** The value shown; undefined before the first set. */
+  #value: number | null | undefined;
+
+  constructor(element: E = document.createElement('td') as HTMLElement as E) {
+    this.element = element;
+    element.classList.add('sl-number');
+  }
+
+  /**
+   * Shows `value` rounded by formatNumber, with its full-precision decimal form in data-value
+   * (String(value) round-trips exactly). null shows an empty cell without data-value.
+   */
+  set(value: number | null): void {
+    if (Object.is(value, this.#value)) return;
+    this.#value = value;
+    if (value === null) {
+      this.element.textContent = '';
+      delete this.element.dataset.value;
+    } else {
+      this.element.textContent = formatNumber(value);
+      this.element.dataset.value = Number.isFinite(value) ? String(value) : '';
+    }
+  }
+
+  /** Shows `text` instead of a number (the next set writes its number again). */
+  showText(text: string): void {
+    this.#value = undefined;
+    delete this.element.dataset.value;
+    setText(this.element, text);
+  }
+}
+
+/** Sets `element.textContent` unless it already is `text` (reads the DOM, never lays out). */
+export function setText(element: Node, text: string): void {
+  if (element.textContent !== text) element.textContent = text;
+}
+
+/** Toggles `name` on `element` when its state differs from `on`. */
+export function setClass(element: Element, name: string, on: boolean): void {
+  if (element.classList.contains(name) !== on) element.classList.toggle(name, on);
+}
+
+/** Creates an element with a class and children (text or nodes). */
+export function element<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className: string | null,
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
+  const created = document.createElement(tag);
+  if (className !== null) created.className = className;
+  created.append(...children);
+  return created;
+}
+
+/** A symbol with a subscript, e.g. subscripted('x′', 'i') for x′ with subscript i. */
+export function subscripted(base: string, subscript: string): DocumentFragment {
+  const fragment = document.createDocumentFragment();
+  fragment.append(base, element('sub', null, subscript));
+  return fragment;
+}
+
+/** Ids made by uniqueId so far; ids only need to differ, also between two apps on one page. */
+let idCount = 0;
+
+/** A document-unique id for aria references (aria-describedby and the like). */
+export function uniqueId(prefix: string): string {
+  idCount += 1;
+  return `${prefix}-${idCount}`;
+}
+
+/**
+ * Text in the course's plain notation with subscripts written as in TeX, "x_{i+1} − x_i", turned
+ * into text nodes and <sub> elements (never parsed as markup).
+ */
+export function withSubscripts(text: string): DocumentFragment {
+  const fragment = document.createDocumentFragment();
+  const pattern = /_(\{[^}]*\}|.)/gu;
+  let start = 0;
+  for (const match of text.matchAll(pattern)) {
+    if (match.index > start) fragment.append(text.slice(start, match.index));
+    const subscript = match[1] ?? '';
+    fragment.append(element('sub', null, subscript.startsWith('{') ? subscript.slice(1, -1) : subscript));
+    start = match.index + match[0].length;
+  }
+  if (start < text.length) fragment.append(text.slice(start));
+  return fragment;
+}

@@ -1,0 +1,76 @@
+/**
+ * What every side panel shares: a <section> with a heading that opens and closes it (the panel
+ * is open when its name is in state.panels), and the note shown while the numbers are stale.
+ */
+import type { Frame, ViewContext } from '../app/frame';
+import type { PanelName } from '../state/state';
+import { element, setText } from './cells';
+
+export interface PanelShellOptions {
+  readonly name: PanelName;
+  readonly title: string;
+  /** A stable test hook on the section (data-testid). */
+  readonly testId?: string;
+}
+
+/** Shown while the state cannot be solved and the panel shows the last valid curve's numbers. */
+export const STALE_NOTE = 'These numbers belong to the last valid curve: the current one cannot be computed (see the message by the canvas).';
+
+export class PanelShell {
+  readonly section: HTMLElement;
+  /** The panel's content, hidden while the panel is closed. */
+  readonly body: HTMLElement;
+  readonly #toggle: HTMLButtonElement;
+  readonly #staleNote: HTMLElement;
+  readonly #root: HTMLElement;
+  readonly #name: PanelName;
+  #open: boolean | null = null;
+  #stale: boolean | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext, options: PanelShellOptions) {
+    this.#root = root;
+    this.#name = options.name;
+    this.#toggle = element('button', 'sl-panel__toggle', options.title);
+    this.#toggle.type = 'button';
+    this.#toggle.addEventListener('click', () => {
+      const name = this.#name;
+      context.store.update(
+        (state) => ({
+          ...state,
+          panels: state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name],
+        }),
+        { history: false },
+      );
+    });
+    this.#staleNote = element('p', 'sl-panel__stale');
+    this.#staleNote.setAttribute('role', 'status');
+    this.#staleNote.hidden = true;
+    this.body = element('div', 'sl-panel__body', this.#staleNote);
+    this.section = element('section', `sl-panel sl-panel--${options.name}`, element('h2', 'sl-panel__heading', this.#toggle), this.body);
+    this.section.setAttribute('aria-label', options.title);
+    if (options.testId !== undefined) this.section.dataset.testid = options.testId;
+    root.replaceChildren(this.section);
+  }
+
+  /** Shows or hides the body and the stale note for `frame`; returns whether the panel is open. */
+  update(frame: Frame): boolean {
+    const open = frame.state.panels.includes(this.#name);
+    if (open !== this.#open) {
+      this.#open = open;
+      this.body.hidden = !open;
+      this.#toggle.setAttribute('aria-expanded', String(open));
+      this.section.classList.toggle('is-collapsed', !open);
+    }
+    if (frame.stale !== this.#stale) {
+      this.#stale = frame.stale;
+      this.#staleNote.hidden = !frame.stale;
+      setText(this.#staleNote, frame.stale ? STALE_NOTE : '');
+      this.section.classList.toggle('is-stale', frame.stale);
+    }
+    return open;
+  }
+
+  destroy(): void {
+    this.#root.replaceChildren();
+  }
+}
