@@ -1,0 +1,110 @@
+/**
+ * Edits made on the canvas, the knot line and the controls: pure functions from a state to the
+ * next one. Custom knots (n for an open curve, n + 1 for a closed one) are kept in step with the
+ * points, and are never reordered: a knot that stops increasing is the core's error to report.
+ * (Deleting a point is the points table's deletePoint, in ../panels/point-edits.ts.)
+ */
+import type { Vec2 } from '../core/types';
+import type { EditorState } from '../state/state';
+
+/** The knot step used after the last knot when there is no previous step to copy. */
+const UNIT_KNOT_STEP = 1;
+
+/** The number of knots a curve of `pointCount` points needs: n open, n + 1 closed. */
+export function knotCount(pointCount: number, closed: boolean): number {
+  return closed ? pointCount + 1 : pointCount;
+}
+
+/** The state with P_index at `point` (unchanged if it is there already). */
+export function movePoint(state: EditorState, index: number, point: Vec2): EditorState {
+  const current = state.points[index];
+  if (current === undefined || (current[0] === point[0] && current[1] === point[1])) return state;
+  return { ...state, points: state.points.map((p, i) => (i === index ? point : p)) };
+}
+
+/**
+ * The state with `point` added after the last point (of an open curve; of a closed one, on the
+ * closing interval before P_0), selected. The new knot continues the last knot step.
+ */
+export function appendPoint(state: EditorState, point: Vec2): EditorState {
+  const n = state.points.length;
+  if (!state.closed || n === 0) {
+    const knots = state.knots;
+    const last = knots[n - 1];
+    const step = last !== undefined && knots[n - 2] !== undefined ? last - (knots[n - 2] as number) : UNIT_KNOT_STEP;
+    const knot = last !== undefined ? last + step : 0;
+    return withInsertedPoint(state, n, point, knot, n);
+  }
+  return insertPoint(state, n - 1, point, 1 / 2);
+}
+
+/**
+ * The state with `point` inserted on interval `interval` (between P_i and P_{i+1}, or P_{n-1} and
+ * P_0 when a closed curve wraps), selected. Its custom knot is u_i + ū h_i, where ū in (0, 1) is
+ * where on the interval the point was put, so that the knots keep increasing.
+ */
+export function insertPoint(state: EditorState, interval: number, point: Vec2, ubar: number): EditorState {
+  const start = state.knots[interval];
+  const end = state.knots[interval + 1];
+  const knot = start !== undefined && end !== undefined ? start + ubar * (end - start) : Number.NaN;
+  return withInsertedPoint(state, interval + 1, point, knot, interval + 1);
+}
+
+function withInsertedPoint(state: EditorState, index: number, point: Vec2, knot: number, knotIndex: number): EditorState {
+  const { points, knots } = state;
+  const keepKnots = knots.length === knotCount(points.length, state.closed) && Number.isFinite(knot);
+  return {
+    ...state,
+    points: [...points.slice(0, index), point, ...points.slice(index)],
+    knots: keepKnots ? [...knots.slice(0, knotIndex), knot, ...knots.slice(knotIndex)] : knots,
+    selectedPoint: index,
+    selectedInterval: null,
+  };
+}
+
+/** The state with the clamped end slope at the first (`end` 0) or last (1) knot set to `slope`. */
+export function setEndSlope(state: EditorState, end: 0 | 1, slope: Vec2): EditorState {
+  const [first, last] = state.endSlopes;
+  return { ...state, endSlopes: end === 0 ? [slope, last] : [first, slope] };
+}
+
+/**
+ * The state opened or closed. Custom knots keep their count right: closing adds the knot u_n of
+ * the closing interval (one more step like the last), opening drops it.
+ */
+export function setClosed(state: EditorState, closed: boolean): EditorState {
+  if (state.closed === closed) return state;
+  const { knots } = state;
+  const n = state.points.length;
+  let nextKnots = knots;
+  if (knots.length === knotCount(n, state.closed)) {
+    if (closed) {
+      const last = knots[knots.length - 1];
+      const previous = knots[knots.length - 2];
+      const step = last !== undefined && previous !== undefined ? last - previous : UNIT_KNOT_STEP;
+      nextKnots = last === undefined ? knots : [...knots, last + step];
+    } else {
+      nextKnots = knots.slice(0, n);
+    }
+  }
+  const intervals = closed ? n : n - 1;
+  const selectedInterval = state.selectedInterval !== null && state.selectedInterval < intervals ? state.selectedInterval : null;
+  return { ...state, closed, knots: nextKnots, selectedInterval };
+}
+
+/**
+ * The state switched to custom knots, starting from `computed` (the knots the core computed for
+ * the current parametrization) when they fit the points, else from uniform knots 0, 1, 2, ...
+ */
+export function useCustomKnots(state: EditorState, computed: ArrayLike<number> | null): EditorState {
+  if (state.parametrization === 'custom') return state;
+  const count = knotCount(state.points.length, state.closed);
+  const knots = computed !== null && computed.length === count ? Array.from(computed) : Array.from({ length: count }, (_, i) => i);
+  return { ...state, parametrization: 'custom', knots };
+}
+
+/** The state with custom knot u_index set to `value` (no reordering, no clamping). */
+export function setKnot(state: EditorState, index: number, value: number): EditorState {
+  if (state.knots[index] === undefined || state.knots[index] === value) return state;
+  return { ...state, knots: state.knots.map((knot, i) => (i === index ? value : knot)) };
+}

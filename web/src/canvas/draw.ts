@@ -1,0 +1,414 @@
+/**
+ * Drawing one frame on the canvas, in CSS pixels: grid and axes, the selected and hovered
+ * interval, the curve as each interval's exact cubic Bézier (Solution.bezier), the teaching
+ * overlays, the tangent handles, the clamped end-slope handles and the control points with their
+ * marks (selected, hovered, named by an error).
+ *
+ * For large n the detail follows what is visible: control points, tangents and labels are drawn
+ * only while few enough of them are on screen to tell apart, and intervals that span less than a
+ * pixel are drawn as straight lines; the marks of the selection, the hover and an error are
+ * always drawn.
+ */
+import type { Frame, Target } from '../app/frame';
+import type { Vec2 } from '../core/types';
+import { formatNumber } from '../format/number';
+import type { ViewTransform } from './layer';
+import { BEZIER_STRIDE, type EndSlopeHandles, tangentHandle } from './scene';
+import { niceStep } from './view-transform';
+
+/** The colours of the canvas, read from the app's CSS custom properties (app/layout.css). */
+export interface Palette {
+  readonly background: string;
+  readonly grid: string;
+  readonly axis: string;
+  readonly label: string;
+  readonly curve: string;
+  readonly point: string;
+  readonly tangent: string;
+  readonly selection: string;
+  readonly hover: string;
+  readonly error: string;
+}
+
+/** Each palette colour's custom property, and the colour used when the property is not set. */
+const PALETTE_PROPERTIES: Readonly<Record<keyof Palette, readonly [property: string, fallback: string]>> = {
+  background: ['--sl-bg', '#ffffff'],
+  grid: ['--sl-grid', '#eceef2'],
+  axis: ['--sl-axis', '#b4bac4'],
+  label: ['--sl-muted', '#5a606b'],
+  curve: ['--sl-curve', '#0072b2'],
+  point: ['--sl-point', '#1b1d21'],
+  tangent: ['--sl-tangent', '#009e73'],
+  selection: ['--sl-selection', '#cc79a7'],
+  hover: ['--sl-hover', '#56b4e9'],
+  error: ['--sl-error', '#d55e00'],
+};
+
+export function readPalette(element: Element): Palette {
+  const style = getComputedStyle(element);
+  const entries = Object.entries(PALETTE_PROPERTIES).map(([name, [property, fallback]]) => {
+    const value = style.getPropertyValue(property).trim();
+    return [name, value === '' ? fallback : value];
+  });
+  return Object.fromEntries(entries) as unknown as Palette;
+}
+
+/** Grid lines about this many CSS pixels apart (then rounded to a nice world step). */
+const GRID_SPACING_PX = 80;
+/** At most this many control points on screen are drawn one by one (else only their marks). */
+export const POINT_DETAIL_LIMIT = 1500;
+/** At most this many visible knots get tangent handles. */
+export const TANGENT_DETAIL_LIMIT = 400;
+/** At most this many visible points get labels P_i. */
+const LABEL_LIMIT = 40;
+/** Intervals whose control points are all within this many pixels of their chord are straight lines. */
+const FLAT_TOLERANCE_PX = 0.35;
+/** Things this far outside the canvas (pixels) may still reach into it (stroke widths, markers). */
+const CULL_MARGIN_PX = 16;
+
+export const POINT_RADIUS_PX = 4.5;
+const SELECTED_RING_PX = 9;
+const HOVER_RING_PX = 8;
+const ERROR_RING_PX = 11;
+const HANDLE_TIP_PX = 2.5;
+const END_HANDLE_PX = 6.5;
+const CURVE_WIDTH_PX = 2.25;
+const HIGHLIGHT_WIDTH_PX = 9;
+const HOVER_HIGHLIGHT_WIDTH_PX = 7;
+const HIGHLIGHT_ALPHA = 0.45;
+/** The last valid curve, drawn while the state has an error: dashed and faded. */
+const STALE_DASH: readonly number[] = [7, 5];
+const STALE_ALPHA = 0.6;
+const LABEL_FONT = '12px system-ui, sans-serif';
+const AXIS_FONT = '11px system-ui, sans-serif';
+const LABEL_OFFSET_PX = 8;
+/** Subscript digits for labels such as P₁₂. */
+const SUBSCRIPT_DIGITS = '₀₁₂₃₄₅₆₇₈₉';
+
+/** Everything drawScene needs besides the frame. */
+export interface SceneOptions {
+  readonly width: number;
+  readonly height: number;
+  readonly palette: Palette;
+  readonly endSlopes: EndSlopeHandles | null;
+  /** Drawn after the curve and before the handles and points (the teaching overlays). */
+  readonly drawLayers: () => void;
+}
+
+/** Draws `frame` in a canvas of options.width × options.height CSS pixels (ctx already scaled). */
+export function drawScene(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions): void {
+  const { width, height, palette } = options;
+  ctx.fillStyle = palette.background;
+  ctx.fillRect(0, 0, width, height);
+  drawGrid(ctx, transform, width, height, palette);
+
+  const { solution, state, error } = frame;
+  const selectedInterval = frame.stale ? null : state.selectedInterval;
+  const hoveredInterval = frame.stale || frame.hover?.kind !== 'interval' ? null : frame.hover.index;
+  if (hoveredInterval !== null && hoveredInterval !== selectedInterval) {
+    strokeInterval(ctx, solution.bezier, hoveredInterval, transform, palette.hover, HOVER_HIGHLIGHT_WIDTH_PX);
+  }
+  if (selectedInterval !== null) strokeInterval(ctx, solution.bezier, selectedInterval, transform, palette.selection, HIGHLIGHT_WIDTH_PX);
+
+  ctx.save();
+  if (frame.stale) {
+    ctx.setLineDash(STALE_DASH);
+    ctx.globalAlpha = STALE_ALPHA;
+  }
+  strokeCurve(ctx, solution.bezier, transform, width, height, palette.curve);
+  ctx.restore();
+
+  options.drawLayers();
+
+  const visible = visiblePointCount(state.points, transform, width, height);
+  if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent);
+  if (options.endSlopes !== null) drawEndSlopeHandles(ctx, options.endSlopes, transform, palette);
+  if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, palette);
+  drawMarks(ctx, frame.hover, state.selectedPoint, error?.points ?? [], state.points, transform, palette);
+  if (visible <= LABEL_LIMIT) drawLabels(ctx, state.points, transform, width, height, palette);
+}
+
+/** Light grid lines at a nice world step, the axes, and their numbers. */
+function drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, width: number, height: number, palette: Palette): void {
+  const step = niceStep(GRID_SPACING_PX / transform.scale);
+  const [left, top] = transform.toWorld(0, 0);
+  const [right, bottom] = transform.toWorld(width, height);
+  const firstColumn = Math.ceil(left / step);
+  const lastColumn = Math.floor(right / step);
+  const firstRow = Math.ceil(bottom / step);
+  const lastRow = Math.floor(top / step);
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = palette.grid;
+  ctx.beginPath();
+  for (let k = firstColumn; k <= lastColumn; k++) {
+    const x = Math.round(transform.toScreen(k * step, 0)[0]) + 0.5;
+    ctx.moveTo(x, 0);
+    ctx.lineTo(x, height);
+  }
+  for (let k = firstRow; k <= lastRow; k++) {
+    const y = Math.round(transform.toScreen(0, k * step)[1]) + 0.5;
+    ctx.moveTo(0, y);
+    ctx.lineTo(width, y);
+  }
+  ctx.stroke();
+
+  const [originX, originY] = transform.toScreen(0, 0);
+  ctx.strokeStyle = palette.axis;
+  ctx.beginPath();
+  if (originX >= 0 && originX <= width) {
+    ctx.moveTo(Math.round(originX) + 0.5, 0);
+    ctx.lineTo(Math.round(originX) + 0.5, height);
+  }
+  if (originY >= 0 && originY <= height) {
+    ctx.moveTo(0, Math.round(originY) + 0.5);
+    ctx.lineTo(width, Math.round(originY) + 0.5);
+  }
+  ctx.stroke();
+
+  // Numbers along the axes, or along the edges when an axis is off screen.
+  const labelY = Math.min(Math.max(originY, 0), height - 14) + 3;
+  const labelX = Math.min(Math.max(originX, 0), width - 40) + 4;
+  ctx.fillStyle = palette.label;
+  ctx.font = AXIS_FONT;
+  ctx.textBaseline = 'top';
+  ctx.textAlign = 'left';
+  for (let k = firstColumn; k <= lastColumn; k++) {
+    if (k === 0) continue;
+    ctx.fillText(formatNumber(k * step), transform.toScreen(k * step, 0)[0] + 3, labelY);
+  }
+  for (let k = firstRow; k <= lastRow; k++) {
+    if (k === 0) continue;
+    ctx.fillText(formatNumber(k * step), labelX, transform.toScreen(0, k * step)[1] + 2);
+  }
+}
+
+/** The whole curve as one path: each interval's Bézier, straight when flat within a fraction of a pixel. */
+function strokeCurve(ctx: CanvasRenderingContext2D, bezier: Float64Array, transform: ViewTransform, width: number, height: number, colour: string): void {
+  const { scale, offsetX, offsetY } = transform;
+  const intervals = Math.floor(bezier.length / BEZIER_STRIDE);
+  ctx.beginPath();
+  let penDown = false;
+  for (let i = 0; i < intervals; i++) {
+    const o = i * BEZIER_STRIDE;
+    const x0 = (bezier[o] as number) * scale + offsetX;
+    const y0 = offsetY - (bezier[o + 1] as number) * scale;
+    const x1 = (bezier[o + 2] as number) * scale + offsetX;
+    const y1 = offsetY - (bezier[o + 3] as number) * scale;
+    const x2 = (bezier[o + 4] as number) * scale + offsetX;
+    const y2 = offsetY - (bezier[o + 5] as number) * scale;
+    const x3 = (bezier[o + 6] as number) * scale + offsetX;
+    const y3 = offsetY - (bezier[o + 7] as number) * scale;
+    const minX = Math.min(x0, x1, x2, x3);
+    const maxX = Math.max(x0, x1, x2, x3);
+    const minY = Math.min(y0, y1, y2, y3);
+    const maxY = Math.max(y0, y1, y2, y3);
+    if (maxX < -CULL_MARGIN_PX || minX > width + CULL_MARGIN_PX || maxY < -CULL_MARGIN_PX || minY > height + CULL_MARGIN_PX) {
+      penDown = false;
+      continue;
+    }
+    if (!penDown) {
+      ctx.moveTo(x0, y0);
+      penDown = true;
+    }
+    if (isFlat(x0, y0, x1, y1, x2, y2, x3, y3)) ctx.lineTo(x3, y3);
+    else ctx.bezierCurveTo(x1, y1, x2, y2, x3, y3);
+  }
+  ctx.lineWidth = CURVE_WIDTH_PX;
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+  ctx.strokeStyle = colour;
+  ctx.stroke();
+}
+
+/**
+ * True when both inner control points are within FLAT_TOLERANCE_PX of the chord B0B3 (and
+ * between its ends), so that the Bézier, which lies in their convex hull, is a line to the eye.
+ */
+function isFlat(x0: number, y0: number, x1: number, y1: number, x2: number, y2: number, x3: number, y3: number): boolean {
+  const dx = x3 - x0;
+  const dy = y3 - y0;
+  const lengthSquared = dx * dx + dy * dy;
+  if (lengthSquared === 0) return Math.max(Math.abs(x1 - x0), Math.abs(y1 - y0), Math.abs(x2 - x0), Math.abs(y2 - y0)) <= FLAT_TOLERANCE_PX;
+  const tolerance = FLAT_TOLERANCE_PX * FLAT_TOLERANCE_PX * lengthSquared;
+  const cross1 = (x1 - x0) * dy - (y1 - y0) * dx;
+  const cross2 = (x2 - x0) * dy - (y2 - y0) * dx;
+  if (cross1 * cross1 > tolerance || cross2 * cross2 > tolerance) return false;
+  const along1 = (x1 - x0) * dx + (y1 - y0) * dy;
+  const along2 = (x2 - x0) * dx + (y2 - y0) * dy;
+  return along1 >= 0 && along1 <= lengthSquared && along2 >= 0 && along2 <= lengthSquared;
+}
+
+/** One interval's Bézier stroked wide and translucent: the selected or hovered interval. */
+function strokeInterval(ctx: CanvasRenderingContext2D, bezier: Float64Array, interval: number, transform: ViewTransform, colour: string, lineWidth: number): void {
+  const o = interval * BEZIER_STRIDE;
+  if (o + BEZIER_STRIDE > bezier.length || interval < 0) return;
+  const screen = (k: number) => transform.toScreen(bezier[o + k] as number, bezier[o + k + 1] as number);
+  const [x0, y0] = screen(0);
+  ctx.save();
+  ctx.beginPath();
+  ctx.moveTo(x0, y0);
+  ctx.bezierCurveTo(...screen(2), ...screen(4), ...screen(6));
+  ctx.globalAlpha = HIGHLIGHT_ALPHA;
+  ctx.lineWidth = lineWidth;
+  ctx.lineCap = 'round';
+  ctx.strokeStyle = colour;
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** The number of control points inside the canvas (with the cull margin). */
+function visiblePointCount(points: readonly Vec2[], transform: ViewTransform, width: number, height: number): number {
+  const [left, top] = transform.toWorld(-CULL_MARGIN_PX, -CULL_MARGIN_PX);
+  const [right, bottom] = transform.toWorld(width + CULL_MARGIN_PX, height + CULL_MARGIN_PX);
+  let count = 0;
+  for (const [x, y] of points) if (x >= left && x <= right && y >= bottom && y <= top) count++;
+  return count;
+}
+
+function onScreen(sx: number, sy: number, width: number, height: number): boolean {
+  return sx >= -CULL_MARGIN_PX && sx <= width + CULL_MARGIN_PX && sy >= -CULL_MARGIN_PX && sy <= height + CULL_MARGIN_PX;
+}
+
+/** At each visible knot, the segment between its two Bézier handles (see tangentHandle), with dots at the tips. */
+function drawTangents(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, width: number, height: number, colour: string): void {
+  const { solution, state } = frame;
+  const lines = new Path2D();
+  const tips = new Path2D();
+  for (let i = 0; i < solution.pointCount; i++) {
+    const handle = tangentHandle(solution, i, state.closed);
+    if (handle === null) continue;
+    const [px, py] = transform.toScreen(...handle.point);
+    if (!onScreen(px, py, width, height)) continue;
+    const [bx, by] = transform.toScreen(...handle.before);
+    const [ax, ay] = transform.toScreen(...handle.after);
+    lines.moveTo(bx, by);
+    lines.lineTo(ax, ay);
+    for (const [tx, ty] of [
+      [bx, by],
+      [ax, ay],
+    ] as const) {
+      tips.moveTo(tx + HANDLE_TIP_PX, ty);
+      tips.arc(tx, ty, HANDLE_TIP_PX, 0, 2 * Math.PI);
+    }
+  }
+  ctx.lineWidth = 1.5;
+  ctx.strokeStyle = colour;
+  ctx.stroke(lines);
+  ctx.fillStyle = colour;
+  ctx.fill(tips);
+}
+
+/** The clamped end slopes: an arrow from each end point to its draggable diamond tip. */
+function drawEndSlopeHandles(ctx: CanvasRenderingContext2D, handles: EndSlopeHandles, transform: ViewTransform, palette: Palette): void {
+  for (const end of [0, 1] as const) {
+    const [ax, ay] = transform.toScreen(...handles.anchors[end]);
+    const [tx, ty] = transform.toScreen(...handles.tips[end]);
+    ctx.beginPath();
+    ctx.moveTo(ax, ay);
+    ctx.lineTo(tx, ty);
+    ctx.lineWidth = 2.5;
+    ctx.strokeStyle = palette.tangent;
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(tx, ty - END_HANDLE_PX);
+    ctx.lineTo(tx + END_HANDLE_PX, ty);
+    ctx.lineTo(tx, ty + END_HANDLE_PX);
+    ctx.lineTo(tx - END_HANDLE_PX, ty);
+    ctx.closePath();
+    ctx.fillStyle = palette.tangent;
+    ctx.fill();
+    ctx.lineWidth = 1.5;
+    ctx.strokeStyle = palette.background;
+    ctx.stroke();
+  }
+}
+
+/** Every visible control point as a dot with a ring of the background colour. */
+function drawPoints(ctx: CanvasRenderingContext2D, points: readonly Vec2[], transform: ViewTransform, width: number, height: number, palette: Palette): void {
+  const dots = new Path2D();
+  for (const [x, y] of points) {
+    const [sx, sy] = transform.toScreen(x, y);
+    if (!onScreen(sx, sy, width, height)) continue;
+    dots.moveTo(sx + POINT_RADIUS_PX, sy);
+    dots.arc(sx, sy, POINT_RADIUS_PX, 0, 2 * Math.PI);
+  }
+  ctx.lineWidth = 1.5;
+  ctx.strokeStyle = palette.background;
+  ctx.stroke(dots);
+  ctx.fillStyle = palette.point;
+  ctx.fill(dots);
+}
+
+/**
+ * The marks drawn at any density: points named by the error (a thick ring and a cross), the
+ * hovered point (a ring) and the selected point (a thicker ring around a filled dot).
+ */
+function drawMarks(
+  ctx: CanvasRenderingContext2D,
+  hover: Target | null,
+  selected: number | null,
+  errorPoints: readonly number[],
+  points: readonly Vec2[],
+  transform: ViewTransform,
+  palette: Palette,
+): void {
+  for (const index of errorPoints) {
+    const point = points[index];
+    if (point === undefined) continue;
+    const [sx, sy] = transform.toScreen(...point);
+    ring(ctx, sx, sy, ERROR_RING_PX, palette.error, 3);
+    const arm = ERROR_RING_PX * Math.SQRT1_2;
+    ctx.beginPath();
+    ctx.moveTo(sx - arm, sy - arm);
+    ctx.lineTo(sx + arm, sy + arm);
+    ctx.moveTo(sx + arm, sy - arm);
+    ctx.lineTo(sx - arm, sy + arm);
+    ctx.lineWidth = 2;
+    ctx.stroke();
+  }
+  const hovered = hover?.kind === 'point' ? points[hover.index] : undefined;
+  if (hovered !== undefined && hover?.index !== selected) {
+    const [sx, sy] = transform.toScreen(...hovered);
+    ring(ctx, sx, sy, HOVER_RING_PX, palette.hover, 2.5);
+  }
+  const selectedPoint = selected === null ? undefined : points[selected];
+  if (selectedPoint !== undefined) {
+    const [sx, sy] = transform.toScreen(...selectedPoint);
+    ctx.beginPath();
+    ctx.arc(sx, sy, POINT_RADIUS_PX, 0, 2 * Math.PI);
+    ctx.fillStyle = palette.point;
+    ctx.fill();
+    ring(ctx, sx, sy, SELECTED_RING_PX, palette.selection, 3.5);
+  }
+}
+
+function ring(ctx: CanvasRenderingContext2D, x: number, y: number, radius: number, colour: string, lineWidth: number): void {
+  ctx.beginPath();
+  ctx.arc(x, y, radius, 0, 2 * Math.PI);
+  ctx.lineWidth = lineWidth;
+  ctx.strokeStyle = colour;
+  ctx.stroke();
+}
+
+/** "P₀", "P₁", ... beside each visible point, on a halo of the background colour. */
+function drawLabels(ctx: CanvasRenderingContext2D, points: readonly Vec2[], transform: ViewTransform, width: number, height: number, palette: Palette): void {
+  ctx.font = LABEL_FONT;
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'bottom';
+  ctx.lineJoin = 'round';
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = palette.background;
+  ctx.fillStyle = palette.point;
+  points.forEach(([x, y], i) => {
+    const [sx, sy] = transform.toScreen(x, y);
+    if (!onScreen(sx, sy, width, height)) return;
+    const label = pointLabel(i);
+    ctx.strokeText(label, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX / 2);
+    ctx.fillText(label, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX / 2);
+  });
+}
+
+/** "P" with the index in subscript digits: pointLabel(12) = "P₁₂". */
+export function pointLabel(index: number): string {
+  return `P${[...String(index)].map((digit) => SUBSCRIPT_DIGITS[Number(digit)]).join('')}`;
+}
