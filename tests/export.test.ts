@@ -1,0 +1,291 @@
+/**
+ * Exports (web/src/export): every table parses back to the core's numbers (CSV and JSON exactly,
+ * LaTeX to its digits), the LaTeX matrix is the course's, the SVG path is the core's Bézier, the
+ * SciPy snippet carries the exact knots, and the d3 curve it names draws what its note promises
+ * (checked against d3-shape itself). Share snippets decode to the state they were made from.
+ */
+import { beforeAll, describe, expect, test } from 'vitest';
+import * as d3 from 'd3-shape';
+import { loadSplineCore, type Solution, type SplineCore } from '../web/src/core';
+import { DEFAULT_STATE, toSplineInput, type EditorState } from '../web/src/state/state';
+import { decodeHash, decodeSettings } from '../web/src/state/url';
+import { escapeMarkup } from '../web/src/export/markup';
+import { elementSnippet, embedUrl, iframeSnippet, shareLink } from '../web/src/export/share-links';
+import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/export/snippets';
+import { bezierPath, curveSvg } from '../web/src/export/svg';
+import {
+  DENSE_LATEX_LIMIT,
+  LATEX_DIGITS,
+  coefficientsTable,
+  exportTables,
+  slopesTable,
+  systemTable,
+  toCsv,
+  toJson,
+  toLatex,
+  type Table,
+} from '../web/src/export/tables';
+
+let core: SplineCore;
+beforeAll(async () => {
+  core = await loadSplineCore();
+});
+
+/** Unevenly spaced points, so that uniform, chordal and centripetal knots all differ. */
+const POINTS = [
+  [0, 0],
+  [1, 2.5],
+  [1.5, 2.7],
+  [4, 1 / 3],
+  [5.2, -1.1],
+  [7, 0.4],
+] as const;
+
+const base: EditorState = { ...DEFAULT_STATE, points: POINTS, knots: [0, 1, 2, 3, 4, 5] };
+
+/** A named state of each method, parametrization and closure the exports treat differently. */
+const CASES: Record<string, EditorState> = {
+  'natural, uniform, open': base,
+  'clamped, chordal, open': { ...base, end: 'clamped', parametrization: 'chordal', endSlopes: [[0.5, 2], [1, -0.25]] },
+  'not-a-knot, centripetal, open': { ...base, end: 'not-a-knot', parametrization: 'centripetal' },
+  'natural, uniform, closed': { ...base, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
+  'natural, chordal, closed': { ...base, closed: true, parametrization: 'chordal', knots: [0, 1, 2, 3, 4, 5, 6] },
+  'cardinal 0.5, uniform, open': { ...base, family: 'cardinal', tension: 0.5 },
+  'cardinal 0.3, uniform, closed': { ...base, family: 'cardinal', tension: 0.3, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
+  'cardinal 0, centripetal, open': { ...base, family: 'cardinal', tension: 0, parametrization: 'centripetal' },
+  'cardinal 0, chordal, closed': { ...base, family: 'cardinal', tension: 0, parametrization: 'chordal', closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
+  'cardinal 0.5, custom, open': { ...base, family: 'cardinal', tension: 0.5, parametrization: 'custom', knots: [0, 0.5, 2, 2.25, 4, 7] },
+  'finite differences, uniform, open': { ...base, family: 'finite-difference' },
+  'finite differences, chordal, open': { ...base, family: 'finite-difference', parametrization: 'chordal' },
+};
+
+function solved(state: EditorState): Solution {
+  return core.solve(toSplineInput(state));
+}
+
+/** The cells of a CSV text (no quoting is needed for numbers and keys). */
+function parseCsv(text: string): string[][] {
+  expect(text.endsWith('\r\n')).toBe(true);
+  return text
+    .slice(0, -2)
+    .split('\r\n')
+    .map((line) => line.split(','));
+}
+
+/** Numbers of a LaTeX cell such as "$-1.5 \times 10^{-7}$". */
+function latexValue(cell: string): number {
+  const match = /^\$(-?\d+(?:\.\d+)?)(?: \\times 10\^\{(-?\d+)\})?\$$/.exec(cell.trim());
+  if (match === null) throw new Error(`not a LaTeX number: ${cell}`);
+  return Number(match[1]) * 10 ** Number(match[2] ?? 0);
+}
+
+/** Equal to LATEX_DIGITS significant digits (relative half a unit in the last digit, or absolute near 0). */
+function expectRounded(actual: number, expected: number): void {
+  const tolerance = 0.5 * 10 ** (1 - LATEX_DIGITS) * Math.max(Math.abs(expected), Number.MIN_VALUE) * (1 + 1e-9);
+  expect(Math.abs(actual - expected)).toBeLessThanOrEqual(tolerance);
+}
+
+describe.each(Object.entries(CASES))('%s', (_, state) => {
+  test('CSV, JSON and LaTeX of every table parse back to the same numbers', () => {
+    const solution = solved(state);
+    const tables = exportTables(state, solution);
+    expect(tables.map((table) => table.id)).toEqual(solution.system === null ? ['slopes', 'coefficients'] : ['slopes', 'coefficients', 'system']);
+    for (const table of tables) {
+      const [header, ...lines] = parseCsv(toCsv(table));
+      expect(header).toEqual(table.columns.map((column) => column.key));
+      expect(lines.map((line) => line.map(Number))).toEqual(table.rows);
+
+      const json = JSON.parse(toJson(table)) as { table: string; rows: Record<string, number>[] };
+      expect(json.table).toBe(table.id);
+      expect(json.rows.map((row) => table.columns.map((column) => row[column.key]))).toEqual(table.rows);
+
+      if (table.id !== 'system') {
+        const rows = toLatex(table)
+          .split('\n')
+          .filter((line) => line.trim().startsWith('$') && !line.includes('$i$') && line.trim().endsWith('\\\\'))
+          .map((line) => line.trim().slice(0, -2).split(' & ').map(latexValue));
+        expect(rows).toHaveLength(table.rows.length);
+        rows.forEach((row, i) => row.forEach((value, j) => expectRounded(value, table.rows[i]?.[j] ?? Number.NaN)));
+      }
+    }
+  });
+
+  test('the tables hold the points, knots, slopes and Hermite coefficients of the core', () => {
+    const solution = solved(state);
+    const slopes = slopesTable(state, solution);
+    slopes.rows.forEach(([i = -1, u, x, y, dx, dy]) => {
+      expect([u, x, y, dx, dy]).toEqual([solution.knots[i], POINTS[i]?.[0], POINTS[i]?.[1], solution.slopes[2 * i], solution.slopes[2 * i + 1]]);
+    });
+    // a0 = x_i and a1 = x'_i h_i (MATH.md, the Hermite form), for x and for y.
+    coefficientsTable(state, solution).rows.forEach(([i = -1, a0x, a1x, , , a0y, a1y]) => {
+      const h = (solution.knots[i + 1] ?? Number.NaN) - (solution.knots[i] ?? Number.NaN);
+      expect(a0x).toBe(POINTS[i]?.[0]);
+      expect(a0y).toBe(POINTS[i]?.[1]);
+      expect(a1x).toBeCloseTo((solution.slopes[2 * i] ?? Number.NaN) * h, 12);
+      expect(a1y).toBeCloseTo((solution.slopes[2 * i + 1] ?? Number.NaN) * h, 12);
+    });
+  });
+
+  test('the SVG path is the core\'s Bézier, y negated, with every control point', () => {
+    const solution = solved(state);
+    const svg = curveSvg(state.points, solution, state.closed, 'test');
+    const path = /<path d="([^"]*)"/.exec(svg)?.[1] ?? '';
+    expect(path).toBe(bezierPath(solution, state.closed));
+    const numbers = path.replace(/[MCZ]/g, ' ').trim().split(/\s+/).map(Number);
+    const expected: number[] = [solution.bezier[0] ?? NaN, -(solution.bezier[1] ?? NaN)];
+    for (let i = 0; i < solution.intervalCount; i++) {
+      for (let k = 1; k < 4; k++) expected.push(solution.bezier[8 * i + 2 * k] ?? NaN, -(solution.bezier[8 * i + 2 * k + 1] ?? NaN));
+    }
+    expect(numbers).toEqual(expected.map((value) => (Object.is(value, -0) ? 0 : value)));
+    expect(svg.match(/<circle /g)).toHaveLength(POINTS.length);
+    expect(path.endsWith('Z')).toBe(state.closed);
+  });
+
+  test('the SciPy snippet has the exact knots, points, end condition or slopes', () => {
+    const solution = solved(state);
+    const { code } = scipySnippet(state, solution);
+    const u = /^u = np\.array\(\[(.*)\]\)$/m.exec(code)?.[1]?.split(', ').map(Number);
+    expect(u).toEqual(Array.from(solution.knots));
+    const arrays = [...code.matchAll(/= np\.array\(\[\n((?: {4}\[.*\],\n)+)\]\)/g)].map((match) =>
+      (match[1] ?? '').trim().split('\n').map((line) => JSON.parse(line.trim().replace(/,$/, '')) as number[]),
+    );
+    const closedPoints = state.closed ? [...POINTS, POINTS[0]] : POINTS;
+    expect(arrays[0]).toEqual(closedPoints);
+    if (state.family === 'natural') {
+      const expected = state.closed ? '"periodic"' : state.end === 'clamped' ? '((1, [0.5, 2]), (1, [1, -0.25]))' : `"${state.end}"`;
+      expect(code).toContain(`CubicSpline(u, points, bc_type=${expected})`);
+    } else {
+      const slopes = Array.from({ length: POINTS.length }, (_, i) => [solution.slopes[2 * i], solution.slopes[2 * i + 1]]);
+      expect(arrays[1]).toEqual(state.closed ? [...slopes, slopes[0]] : slopes);
+      expect(code).toContain('CubicHermiteSpline(u, points, slopes)');
+    }
+  });
+
+  test('the d3 curve named in the snippet draws what its note says', () => {
+    const solution = solved(state);
+    const choice = chooseD3Curve(state);
+    const { code, note } = d3Snippet(state, solution);
+    const expression = choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${choice.parameter.value})`;
+    expect(code).toContain(`line().curve(${expression})(points)`);
+    expect(code).toContain(note);
+
+    let factory: d3.CurveFactory = d3[choice.curve] as d3.CurveFactory;
+    if (choice.parameter?.name === 'tension') factory = (d3[choice.curve] as d3.CurveCardinalFactory).tension(choice.parameter.value);
+    if (choice.parameter?.name === 'alpha') factory = (d3[choice.curve] as d3.CurveCatmullRomFactory).alpha(choice.parameter.value);
+    const drawn = d3Segments(factory, choice.repeatFirstPoint ? [...POINTS, POINTS[0]] : [...POINTS]);
+    // d3's closed curves start drawing at another point: align the segment that ends at P_1.
+    const offset = state.closed ? Math.max(drawn.findIndex(([, , , , x, y]) => x === POINTS[1][0] && y === POINTS[1][1]), 0) : 0;
+    const segments = drawn.map((_, i) => drawn[(i + offset) % drawn.length] ?? []);
+    const ours = Array.from({ length: solution.intervalCount }, (_, i) => Array.from(solution.bezier.subarray(8 * i + 2, 8 * i + 8)));
+    const compared = choice.agreement === 'all' ? ours.map((_, i) => i) : choice.agreement === 'interior' ? ours.map((_, i) => i).slice(1, -1) : [];
+    expect(segments).toHaveLength(ours.length);
+    for (const i of compared) (segments[i] ?? []).forEach((value, k) => expect(value).toBeCloseTo(ours[i]?.[k] ?? NaN, 9));
+    if (choice.agreement !== 'all') {
+      // The note is right that something differs: some segment is not ours.
+      const differs = ours.some((segment, i) => segment.some((value, k) => Math.abs(value - (segments[i]?.[k] ?? NaN)) > 1e-6));
+      expect(differs).toBe(true);
+    }
+  });
+
+  test('the link, the iframe and the element snippet open the same state', () => {
+    const app = new URL('https://course.example/spline-lab/');
+    const link = new URL(shareLink(app, state));
+    expect(link.origin + link.pathname).toBe(app.href);
+    expect(decodeHash(link.hash)).toEqual({ ok: true, state });
+
+    const iframe = iframeSnippet(app, state, { locked: true });
+    const src = unescapeMarkup(/<iframe src="([^"]*)"/.exec(iframe)?.[1] ?? '');
+    expect(src).toBe(embedUrl(app, state, { locked: true }));
+    const frame = new URL(src);
+    expect(frame.pathname).toBe('/spline-lab/embed.html');
+    expect(frame.search).toBe('?locked');
+    expect(decodeHash(frame.hash)).toEqual({ ok: true, state });
+    expect(iframe).toContain('event.origin !== "https://course.example"');
+
+    const element = elementSnippet(app, state, { locked: false });
+    expect(element).toContain('<script type="module" src="https://course.example/spline-lab/spline-lab.js"></script>');
+    const attributes = [...element.matchAll(/^ {2}([a-z-]+)="([^"]*)"$/gm)].map((match): [string, string] => [match[1] ?? '', unescapeMarkup(match[2] ?? '')]);
+    expect(decodeSettings(attributes, DEFAULT_STATE)).toEqual({ ok: true, state });
+    expect(element).not.toContain('locked');
+  });
+});
+
+/** The cubic segments a d3 curve draws: per segment [B1x, B1y, B2x, B2y, B3x, B3y]. */
+function d3Segments(curve: d3.CurveFactory, points: [number, number][] | readonly (readonly [number, number])[]): number[][] {
+  const segments: number[][] = [];
+  let current: [number, number] = [NaN, NaN];
+  const context = {
+    moveTo: (x: number, y: number) => void (current = [x, y]),
+    lineTo: (x: number, y: number) => {
+      // A straight segment (closing lines of zero length are skipped).
+      if (x !== current[0] || y !== current[1]) segments.push([current[0], current[1], x, y, x, y]);
+      current = [x, y];
+    },
+    bezierCurveTo: (x1: number, y1: number, x2: number, y2: number, x: number, y: number) => {
+      segments.push([x1, y1, x2, y2, x, y]);
+      current = [x, y];
+    },
+    closePath: () => undefined,
+  };
+  d3.line().curve(curve).context(context as unknown as CanvasRenderingContext2D)(points.map(([x, y]) => [x, y]));
+  return segments;
+}
+
+function unescapeMarkup(text: string): string {
+  return text.replace(/&(amp|lt|gt|quot|#39);/g, (_, name: string) => ({ amp: '&', lt: '<', gt: '>', quot: '"', '#39': "'" })[name] ?? '');
+}
+
+describe('LaTeX of the system', () => {
+  test('the uniform natural spline is the course\'s matrix [2 1; 1 4 1; ...; 1 2] with d = 3(x_{i+1} - x_{i-1})', () => {
+    const table = systemTable(base, solved(base)) as Table;
+    const latex = toLatex(table);
+    expect(latex).toContain(`\\left[\\begin{array}{${'c'.repeat(POINTS.length)}|cc}`);
+    const rows = latex
+      .split('\n')
+      .filter((line) => line.trim().endsWith('\\\\'))
+      .map((line) => line.trim().slice(0, -2).split(' & ').map((cell) => latexValue(`$${cell.trim()}$`)));
+    const n = POINTS.length;
+    const x = POINTS.map(([px]) => px);
+    const y = POINTS.map(([, py]) => py);
+    rows.forEach((row, i) => {
+      const expected = Array.from({ length: n }, (_, j) => (j === i ? (i === 0 || i === n - 1 ? 2 : 4) : Math.abs(i - j) === 1 ? 1 : 0));
+      const previous = Math.max(i - 1, 0);
+      const next = Math.min(i + 1, n - 1);
+      expected.push(3 * ((x[next] ?? NaN) - (x[previous] ?? NaN)), 3 * ((y[next] ?? NaN) - (y[previous] ?? NaN)));
+      row.forEach((value, j) => expectRounded(value, expected[j] ?? NaN));
+    });
+    expect(rows).toHaveLength(n);
+  });
+
+  test('a closed curve has its corner entries', () => {
+    const state = CASES['natural, uniform, closed'] as EditorState;
+    const rows = toLatex(systemTable(state, solved(state)) as Table)
+      .split('\n')
+      .filter((line) => line.trim().endsWith('\\\\'))
+      .map((line) => line.trim().slice(0, -2).split(' & ').map((cell) => latexValue(`$${cell.trim()}$`)));
+    const n = POINTS.length;
+    expect(rows[0]?.slice(0, n)).toEqual([4, 1, 0, 0, 0, 1]);
+    expect(rows[n - 1]?.slice(0, n)).toEqual([1, 0, 0, 0, 1, 4]);
+  });
+
+  test(`beyond ${DENSE_LATEX_LIMIT} unknowns it is a table of the bands, which parses back`, () => {
+    const points = Array.from({ length: DENSE_LATEX_LIMIT + 8 }, (_, i) => [i, Math.sin(i) * 1e-5] as const);
+    const state: EditorState = { ...DEFAULT_STATE, points, knots: points.map((_, i) => i) };
+    const table = systemTable(state, solved(state)) as Table;
+    const rows = toLatex(table)
+      .split('\n')
+      .filter((line) => line.trim().startsWith('$') && !line.includes('$i$'))
+      .map((line) => line.trim().slice(0, -2).split(' & ').map(latexValue));
+    expect(rows).toHaveLength(points.length);
+    rows.forEach((row, i) => row.forEach((value, j) => expectRounded(value, table.rows[i]?.[j] ?? NaN)));
+  });
+
+  test('finite differences and cardinal have no system to export', () => {
+    const state = CASES['cardinal 0.5, uniform, open'] as EditorState;
+    expect(systemTable(state, solved(state))).toBeNull();
+  });
+});
+
+test('markup escaping covers every character that could end an attribute or start a tag', () => {
+  expect(escapeMarkup(`<a href="x" title='y'>&</a>`)).toBe('&lt;a href=&quot;x&quot; title=&#39;y&#39;&gt;&amp;&lt;/a&gt;');
+});

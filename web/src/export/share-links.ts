@@ -1,0 +1,73 @@
+/**
+ * What the share control copies, for a state and the URL of the app's directory (where index.html,
+ * embed.html and spline-lab.js are): a link, an iframe snippet, and a `<spline-lab>` snippet.
+ * Pure text; attribute values are escaped, and the settings are url.ts's, so a snippet opens
+ * exactly the state it was made from.
+ */
+import type { EditorState } from '../state/state';
+import { encodeHash, encodeSettings } from '../state/url';
+import { escapeMarkup } from './markup';
+
+/** The element's script, next to index.html in dist/. */
+export const ELEMENT_SCRIPT = 'spline-lab.js';
+/** The page for iframes, next to index.html. */
+export const EMBED_PAGE = 'embed.html';
+/** The message type embed.html posts to its parent with its content height. */
+export const HEIGHT_MESSAGE_TYPE = 'spline-lab:height';
+/** The query parameter of embed.html that fixes the controls for an exercise. */
+export const LOCKED_PARAMETER = 'locked';
+/** The height of the iframe before it reports its own (CSS pixels). */
+const INITIAL_FRAME_HEIGHT = 720;
+
+export interface ShareOptions {
+  /** Fix method, parametrization and closed (an exercise). */
+  readonly locked: boolean;
+}
+
+/** A link that opens `state` in the app at `page` (the app's page or directory; its hash is replaced). */
+export function shareLink(page: URL, state: EditorState): string {
+  const url = new URL(page.href);
+  url.hash = encodeHash(state);
+  return url.href;
+}
+
+/** embed.html's URL for `state`. */
+export function embedUrl(appDirectory: URL, state: EditorState, options: ShareOptions): string {
+  const url = new URL(EMBED_PAGE, appDirectory);
+  if (options.locked) url.search = LOCKED_PARAMETER;
+  url.hash = encodeHash(state);
+  return url.href;
+}
+
+/**
+ * An iframe of embed.html showing `state`, and an optional listener for the host page that sets
+ * the frame's height from the messages embed.html posts (pages that allow no scripts, such as
+ * many LMS pages, keep the fixed height).
+ */
+export function iframeSnippet(appDirectory: URL, state: EditorState, options: ShareOptions): string {
+  const origin = appDirectory.origin;
+  return [
+    `<iframe src="${escapeMarkup(embedUrl(appDirectory, state, options))}" title="Spline Lab" width="100%" height="${INITIAL_FRAME_HEIGHT}" loading="lazy"></iframe>`,
+    '<!-- Optional: let the frame take the height of its content. -->',
+    '<script>',
+    "  addEventListener('message', (event) => {",
+    `    if (event.origin !== ${JSON.stringify(origin)} || event.data?.type !== ${JSON.stringify(HEIGHT_MESSAGE_TYPE)}) return;`,
+    "    for (const frame of document.querySelectorAll('iframe')) {",
+    "      if (frame.contentWindow === event.source) frame.style.height = `${event.data.height}px`;",
+    '    }',
+    '  });',
+    '</script>',
+    '',
+  ].join('\n');
+}
+
+/** The script tag of the element and one `<spline-lab>` with every setting of `state`. */
+export function elementSnippet(appDirectory: URL, state: EditorState, options: ShareOptions): string {
+  const attributes = encodeSettings(state, ' ').map(([name, value]) => `  ${name}="${escapeMarkup(value)}"`);
+  if (options.locked) attributes.push('  locked');
+  return [
+    `<script type="module" src="${escapeMarkup(new URL(ELEMENT_SCRIPT, appDirectory).href)}"></script>`,
+    `<spline-lab\n${attributes.join('\n')}\n></spline-lab>`,
+    '',
+  ].join('\n');
+}
