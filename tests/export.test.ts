@@ -248,7 +248,7 @@ describe('LaTeX of the system', () => {
     const x = POINTS.map(([px]) => px);
     const y = POINTS.map(([, py]) => py);
     rows.forEach((row, i) => {
-      const expected = Array.from({ length: n }, (_, j) => (j === i ? (i === 0 || i === n - 1 ? 2 : 4) : Math.abs(i - j) === 1 ? 1 : 0));
+      const expected: number[] = Array.from({ length: n }, (_, j) => (j === i ? (i === 0 || i === n - 1 ? 2 : 4) : Math.abs(i - j) === 1 ? 1 : 0));
       const previous = Math.max(i - 1, 0);
       const next = Math.min(i + 1, n - 1);
       expected.push(3 * ((x[next] ?? NaN) - (x[previous] ?? NaN)), 3 * ((y[next] ?? NaN) - (y[previous] ?? NaN)));
