@@ -56,11 +56,16 @@ export function loadSplineCore(): Promise<SplineCore> {
   return loading;
 }
 
-/** Node (a file: URL, where fetch cannot go) reads the module from disk; a browser fetches it. */
+/**
+ * Node (a file: URL, where fetch cannot go) reads the module from disk; a browser fetches it.
+ * Node's fs comes from process.getBuiltinModule (Node 20.16+), not an import, so that the browser
+ * build does not see it and the module works under any loader (Vite's module runner included).
+ */
 async function instantiate(): Promise<void> {
   if (WASM_URL.protocol === 'file:') {
-    const { readFile } = await import('node:fs/promises');
-    initSync({ module: await readFile(WASM_URL) });
+    const fs = globalThis.process?.getBuiltinModule?.('node:fs');
+    if (fs === undefined) throw new Error('Reading the wasm core from a file needs Node.js 20.16 or later');
+    initSync({ module: fs.readFileSync(WASM_URL) });
   } else {
     await initWasm({ module_or_path: WASM_URL });
   }
