@@ -46,7 +46,8 @@ impl Hermite {
         HermitePoint {
             value: a0 + ubar * (a1 + ubar * (a2 + ubar * a3)),
             first: (a1 + ubar * (2.0 * a2 + ubar * 3.0 * a3)) / self.h,
-            second: (2.0 * a2 + 6.0 * ubar * a3) / (self.h * self.h),
+            // Divided by h twice rather than by h², which underflows for h below 1e-154.
+            second: (2.0 * a2 + 6.0 * ubar * a3) / self.h / self.h,
         }
     }
 
@@ -63,9 +64,18 @@ impl Hermite {
         ]
     }
 
-    /// Whether h and every coefficient are finite numbers.
-    pub(crate) fn is_finite(&self) -> bool {
-        self.h.is_finite() && self.a.iter().all(|coefficient| coefficient.is_finite())
+    /// Whether this interval can be drawn and evaluated without overflow: h, the coefficients, the
+    /// Bézier points and P, dP/du, d²P/du² at every ū in [0, 1] are finite. Checked through bounds of
+    /// every intermediate value: 2 Σ|a_k| for P and the Bézier points, 6 (|a1| + |a2| + |a3|) for the
+    /// derivatives' numerators, and that bound / h / h, which is at least the bound / h when h < 1.
+    pub(crate) fn is_finite_on_the_interval(&self) -> bool {
+        let [a0, a1, a2, a3] = self.a.map(DVec2::abs);
+        let values = 2.0 * (a0 + a1 + a2 + a3).max_element();
+        let numerators = 6.0 * (a1 + a2 + a3).max_element();
+        self.h.is_finite()
+            && values.is_finite()
+            && numerators.is_finite()
+            && (numerators / self.h / self.h).is_finite()
     }
 }
 

@@ -141,13 +141,104 @@ impl Spline {
         inner.chain(end)
     }
 
-    /// Whether every slope, coefficient and system entry is finite (knots are checked as they are made).
+    /// Whether every slope and system entry is finite and every interval evaluates to finite numbers
+    /// (knots are checked as they are made).
     fn is_finite(&self) -> bool {
         self.slopes.iter().all(|slope| slope.is_finite())
-            && self.intervals.iter().all(Hermite::is_finite)
+            && self
+                .intervals
+                .iter()
+                .all(Hermite::is_finite_on_the_interval)
             && self
                 .system
                 .as_ref()
                 .map_or(true, TridiagonalSystem::is_finite)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spline(closed: bool) -> Spline {
+        let points = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 1.0),
+            DVec2::new(3.0, -1.0),
+        ];
+        let options = Options {
+            closed,
+            parametrization: Parametrization::Chordal,
+            method: Method::Natural,
+        };
+        solve(&points, &options).unwrap()
+    }
+
+    #[test]
+    fn samples_cover_every_interval_in_order_and_end_on_the_last_knot() {
+        for closed in [false, true] {
+            let spline = spline(closed);
+            let samples: Vec<Sample> = spline.samples(4).collect();
+            assert_eq!(samples.len(), 4 * spline.intervals.len() + 1);
+            assert!(samples.windows(2).all(|pair| pair[0].u < pair[1].u));
+            assert_eq!(samples[0].u, spline.knots[0]);
+            let last = samples.last().unwrap();
+            assert_eq!(last.interval, spline.intervals.len() - 1);
+            assert!((last.u - spline.knots.last().unwrap()).abs() < 1e-12);
+            assert_eq!(samples[5].interval, 1);
+            assert_eq!(samples[5].point, spline.intervals[1].evaluate(0.25));
+        }
+    }
+
+    #[test]
+    fn zero_samples_per_interval_give_the_knots() {
+        let spline = spline(false);
+        let u: Vec<f64> = spline.samples(0).map(|sample| sample.u).collect();
+        assert_eq!(u.len(), spline.knots.len());
+        assert!(u
+            .iter()
+            .zip(&spline.knots)
+            .all(|(a, b)| (a - b).abs() < 1e-12));
+    }
+
+    #[test]
+    fn the_slopes_of_a_c2_spline_are_its_system_solution() {
+        for closed in [false, true] {
+            let spline = spline(closed);
+            assert_eq!(
+                spline.system.as_ref().unwrap().solution(),
+                &spline.slopes[..]
+            );
+        }
+    }
+
+    #[test]
+    fn a_closed_c2_spline_is_periodic_whatever_end_condition_it_names() {
+        let points = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 1.0),
+            DVec2::new(3.0, -1.0),
+            DVec2::new(1.0, -2.0),
+        ];
+        let solved = |method| {
+            solve(
+                &points,
+                &Options {
+                    closed: true,
+                    parametrization: Parametrization::Uniform,
+                    method,
+                },
+            )
+            .unwrap()
+        };
+        let natural = solved(Method::Natural);
+        assert_eq!(solved(Method::NotAKnot), natural);
+        assert_eq!(
+            solved(Method::Clamped {
+                start: DVec2::X,
+                end: DVec2::Y
+            }),
+            natural
+        );
     }
 }
