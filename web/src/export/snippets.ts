@@ -47,6 +47,13 @@ function describe(state: EditorState): string {
   return `${method}, ${state.parametrization} knots, ${state.closed ? 'closed' : 'open'}`;
 }
 
+/** Where the SciPy snippet's curve differs from Spline Lab's. */
+export function scipyNote(state: EditorState): string {
+  if (state.family === 'natural') return 'The same curve: SciPy solves the same C2 system on the same knots with the same end condition.';
+  const method = state.family === 'cardinal' ? 'cardinal' : 'finite-difference';
+  return `The same curve, but SciPy has no ${method} method: the slopes are Spline Lab's numbers, so moving a point in Python does not update them.`;
+}
+
 /**
  * SciPy: the natural family as `CubicSpline(u, points, bc_type=...)` with the same knots
  * ('natural', clamped as ((1, s_0), (1, s_1)), 'not-a-knot', 'periodic' when closed); finite
@@ -60,7 +67,6 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
   const first = points[0];
   const closedPoints = state.closed && first !== undefined ? [...points, first] : points;
   const natural = state.family === 'natural';
-  let note: string;
   let construct: string;
   let imports: string;
   const slopeLines: string[] = [];
@@ -73,15 +79,14 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
         ? `((1, [${exact(start[0])}, ${exact(start[1])}]), (1, [${exact(end[0])}, ${exact(end[1])}]))`
         : `"${state.end}"`;
     construct = `spline = CubicSpline(u, points, bc_type=${bcType})`;
-    note = 'The same curve: SciPy solves the same C2 system on the same knots with the same end condition.';
   } else {
     imports = 'from scipy.interpolate import CubicHermiteSpline';
     const firstSlope = slopes[0];
     const closedSlopes = state.closed && firstSlope !== undefined ? [...slopes, firstSlope] : slopes;
     slopeLines.push(`# The slopes m_i = dP/du that Spline Lab computed (${state.family === 'cardinal' ? 'cardinal' : 'finite differences'}).`, `slopes = np.array(${pairArray(closedSlopes, '    ')})`);
     construct = 'spline = CubicHermiteSpline(u, points, slopes)';
-    note = `The same curve, but SciPy has no ${state.family === 'cardinal' ? 'cardinal' : 'finite-difference'} method: the slopes are Spline Lab's numbers, so moving a point in Python does not update them.`;
   }
+  const note = scipyNote(state);
   const code = [
     `# Spline Lab: ${describe(state)}`,
     `# ${note}`,
