@@ -11,7 +11,8 @@ import { PanelShell } from './panel-shell';
 import { applyHighlight, linkRows, rowHighlight } from './row-linking';
 import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } from './virtual-rows';
 
-const ROW_HEIGHT_PX = 28;
+/** Two lines per row: the x coefficients above the y coefficients. */
+const ROW_HEIGHT_PX = 48;
 
 /** a0..a3: the coefficients of one coordinate. */
 const COEFFICIENT_COUNT = 4;
@@ -19,8 +20,8 @@ const COEFFICIENT_COUNT = 4;
 /** Numbers per interval in Solution.coefficients: a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y. */
 const NUMBERS_PER_INTERVAL = 2 * COEFFICIENT_COUNT;
 
-/** The interval column, then a0..a3 for x and for y. */
-const COLUMN_COUNT = 1 + NUMBERS_PER_INTERVAL;
+/** The interval, the coordinate labels, then a0..a3. */
+const COLUMN_COUNT = 2 + COEFFICIENT_COUNT;
 
 const AXES = ['x', 'y'] as const;
 
@@ -36,7 +37,7 @@ interface IntervalRow extends VirtualRow {
   index: number;
   readonly label: HTMLTableCellElement;
   /** In the order of Solution.coefficients: a0x, a0y, a1x, ... */
-  readonly cells: readonly NumberCell[];
+  readonly cells: readonly NumberCell<HTMLDivElement>[];
 }
 
 export const createCoefficientsPanel: ViewFactory = (root, context) => new CoefficientsPanel(root, context);
@@ -56,18 +57,15 @@ class CoefficientsPanel implements View {
       'sl-formula',
       element('p', null, withSubscripts('On interval i, from P_i to P_{i+1}: x(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³ with ū = (u − u_i)/h_i, where')),
       element('ul', 'sl-formula__list', ...FORMULAS.map((formula) => element('li', null, withSubscripts(formula)))),
-      element('p', null, 'and the same with y for the y columns.'),
+      element('p', null, 'and the same for y(ū) on the second line of each row.'),
     );
-    const groupRow = element('tr', null, columnHeader('', ''), ...AXES.map((axis) => columnHeader(`${axis}(ū)`, `Coefficients of ${axis} on the interval`, COEFFICIENT_COUNT)));
-    const nameRow = element('tr', null, columnHeader('i', 'Interval i, from P_i to P_{i+1}'));
-    for (const axis of AXES) {
-      for (let k = 0; k < COEFFICIENT_COUNT; k++) nameRow.append(columnHeader(withSubscripts(`a_${k}`), `a${k} of ${axis}`));
-    }
+    const header = element('tr', null, columnHeader('i', 'Interval i, from P_i to P_{i+1}'), columnHeader('', 'The coordinate: x above, y below'));
+    for (let k = 0; k < COEFFICIENT_COUNT; k++) header.append(columnHeader(withSubscripts(`a_${k}`), `a${k} of x (first line) and of y (second line)`));
     const { scroller, rows } = createVirtualTable<IntervalRow>({
       label: 'Hermite coefficients a0 to a3 of x and of y, one row per interval',
       scrollerLabel: 'Coefficients table: the arrow keys select an interval',
       className: 'sl-coefficients-table',
-      headerRows: [groupRow, nameRow],
+      headerRows: [header],
       rowHeight: ROW_HEIGHT_PX,
       columnCount: COLUMN_COUNT,
       createRow: createIntervalRow,
@@ -94,7 +92,7 @@ class CoefficientsPanel implements View {
     }
     this.#drawn = frame;
     const selected = frame.state.selectedInterval;
-    if (selected !== null && selected !== this.#lastSelected) this.#rows.scrollToRow(selected);
+    if (selected !== null && selected !== this.#lastSelected) this.#rows.reveal(frame.solution.intervalCount, selected);
     this.#lastSelected = selected;
     this.#redraw();
   }
@@ -105,6 +103,7 @@ class CoefficientsPanel implements View {
     this.#shell.destroy();
   }
 
+  /** Renders the rows in the window from the last frame (also after a scroll). */
   #redraw(): void {
     const frame = this.#frame;
     if (frame === null) return;
@@ -126,14 +125,17 @@ class CoefficientsPanel implements View {
 function createIntervalRow(): IntervalRow {
   const label = element('th', 'sl-index');
   label.scope = 'row';
+  const axisLabels = element('td', 'sl-axis-labels', ...AXES.map((axis) => element('div', 'sl-line', `${axis}(ū)`)));
+  // One column per a_k, with a line for x over a line for y (Solution.coefficients interleaves them).
   const cells = Array.from({ length: NUMBERS_PER_INTERVAL }, (_, k) => {
-    const cell = new NumberCell();
+    const cell = new NumberCell(element('div', 'sl-line'));
     cell.element.dataset.coefficient = `a${Math.floor(k / 2)}${AXES[k % 2]}`;
     return cell;
   });
-  // Columns are a0x..a3x then a0y..a3y; Solution.coefficients interleaves x and y.
-  const ordered = [0, 1].flatMap((axis) => cells.filter((_, k) => k % 2 === axis).map((cell) => cell.element));
-  const tr = element('tr', 'sl-row', label, ...ordered);
+  const columns = Array.from({ length: COEFFICIENT_COUNT }, (_, k) =>
+    element('td', 'sl-number', (cells[2 * k] as NumberCell<HTMLDivElement>).element, (cells[2 * k + 1] as NumberCell<HTMLDivElement>).element),
+  );
+  const tr = element('tr', 'sl-row', label, axisLabels, ...columns);
   tr.style.height = `${ROW_HEIGHT_PX}px`;
   return { element: tr, index: -1, label, cells };
 }

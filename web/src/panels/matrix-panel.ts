@@ -27,8 +27,8 @@ import {
 } from './system-table';
 import { columnHeader, createVirtualTable, type VirtualTable } from './virtual-rows';
 
-/** Cells of a system row besides the matrix: the row label, x', y', "=", d_x, d_y. */
-const SYSTEM_EXTRA_COLUMNS = 6;
+/** Cells of a system row besides the matrix: the row label and the equation "x'_i = d_x d_y". */
+const SYSTEM_EXTRA_COLUMNS = 2;
 
 /** The interior row of the C2 system in the course's scaling (MATH.md). */
 const INTERIOR_ROW = 'h_i x′_{i−1} + 2(h_{i−1} + h_i) x′_i + h_{i−1} x′_{i+1} = 3(h_i/h_{i−1})(x_i − x_{i−1}) + 3(h_{i−1}/h_i)(x_{i+1} − x_i)';
@@ -85,7 +85,7 @@ class MatrixPanel implements View {
     this.#system = createVirtualTable<SystemRow>({
       label:
         'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j; ' +
-        'then the solved unknowns x′_i and y′_i and the right-hand sides d_x and d_y (the same matrix gives y′). Empty cells are zeros.',
+        'then the unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′). Empty cells are zeros.',
       scrollerLabel: 'System table: the arrow keys select a row',
       className: 'sl-system-table',
       headerRows: [this.#systemHeader],
@@ -133,9 +133,11 @@ class MatrixPanel implements View {
     }
     this.#drawn = frame;
     const selected = frame.state.selectedPoint;
+    const explicit = frame.solution.system === null;
+    this.#system.scroller.hidden = explicit;
+    this.#formulas.scroller.hidden = !explicit;
     if (selected !== null && selected !== this.#lastSelected) {
-      this.#system.rows.scrollToRow(selected);
-      this.#formulas.rows.scrollToRow(selected);
+      (explicit ? this.#formulas : this.#system).rows.reveal(frame.solution.pointCount, selected);
     }
     this.#lastSelected = selected;
     this.#redraw();
@@ -148,19 +150,18 @@ class MatrixPanel implements View {
     this.#shell.destroy();
   }
 
+  /** Renders the rows in the window from the last frame (also after a scroll). */
   #redraw(): void {
     const frame = this.#frame;
     if (frame === null) return;
     const { system } = frame.solution;
-    this.#system.scroller.hidden = system === null;
-    this.#formulas.scroller.hidden = system !== null;
     if (system === null) this.#drawFormulas(frame);
     else this.#drawSystem(frame, system);
   }
 
   #drawSystem(frame: Frame, system: TridiagonalSystem): void {
     const { end } = frame.solvedState;
-    this.#setCaption(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot:', systemFormulas(system, end));
+    this.#setCaption(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):', systemFormulas(system, end));
     const size = system.diagonal.length;
     const rows = this.#system.rows;
     const visible = rows.visibleRange(size);

@@ -18,7 +18,7 @@ import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } f
 const ROW_HEIGHT_PX = 32;
 
 /** Significant digits of a coordinate in its input: enough to edit without losing the point. */
-const INPUT_DIGITS = 6;
+const INPUT_DIGITS = 5;
 
 /** i, x, y, u, h, x', y'. */
 const COLUMN_COUNT = 7;
@@ -139,7 +139,7 @@ class PointsPanel implements View {
     this.#drawn = frame;
     this.#updateToolbar(frame);
     const selected = frame.state.selectedPoint;
-    if (selected !== null && selected !== this.#lastSelected) this.#rows.scrollToRow(selected);
+    if (selected !== null && selected !== this.#lastSelected) this.#rows.reveal(rowCount(frame), selected);
     this.#lastSelected = selected;
     this.#redraw();
   }
@@ -154,8 +154,7 @@ class PointsPanel implements View {
   #redraw(): void {
     const frame = this.#frame;
     if (frame === null) return;
-    const n = frame.state.points.length;
-    this.#rows.render(frame.state.closed ? n + 1 : n, (row, index) => this.#updateRow(row, index, frame));
+    this.#rows.render(rowCount(frame), (row, index) => this.#updateRow(row, index, frame));
   }
 
   #updateToolbar(frame: Frame): void {
@@ -310,6 +309,12 @@ class PointsPanel implements View {
       this.#message.hidden = true;
     }
   }
+}
+
+/** One row per point, and on a closed curve the closing row P_n = P_0. */
+function rowCount(frame: Frame): number {
+  const n = frame.state.points.length;
+  return frame.state.closed ? n + 1 : n;
 }
 
 const NO_HIGHLIGHT = { hovered: false, selected: false, related: false };

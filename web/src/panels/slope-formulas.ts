@@ -98,14 +98,14 @@ export function createFormulaRow(): FormulaRow {
   const label = element('th', 'sl-index');
   label.scope = 'row';
   const formulaCell = element('td', 'sl-formula-cell');
-  const valueCell = element('td', 'sl-formula-values');
+  const valueCell = element('td', 'sl-number');
   const createLine = (axis: 0 | 1): FormulaLine => {
     const subscript = element('sub', null);
     const substitution = element('span', 'sl-substitution');
     const value = new NumberCell(element('span', null));
     value.element.dataset.axis = axis === 0 ? 'x' : 'y';
-    formulaCell.append(element('div', 'sl-formula-line', element('span', 'sl-symbol', SLOPE_SYMBOLS[axis], subscript), ' = ', substitution, ' ='));
-    valueCell.append(element('div', 'sl-formula-line', value.element));
+    formulaCell.append(element('div', 'sl-line', element('span', 'sl-symbol', SLOPE_SYMBOLS[axis], subscript), ' = ', substitution, ' ='));
+    valueCell.append(element('div', 'sl-line', value.element));
     return { subscript, substitution, value };
   };
   const lines = [createLine(0), createLine(1)] as const;

@@ -9,6 +9,7 @@
  * the zeros left out. A small matrix is drawn whole.
  */
 import type { TridiagonalSystem } from '../core/types';
+import { formatNumber } from '../format/number';
 import { element, NumberCell, setClass, setText, withSubscripts } from './cells';
 import type { RowRange, VirtualRow } from './virtual-rows';
 
@@ -64,39 +65,37 @@ export function columnsKey(columns: readonly MatrixColumn[]): string {
 /** Row height in CSS pixels. */
 export const SYSTEM_ROW_HEIGHT_PX = 28;
 
-/** One equation: its matrix cells (as many as drawn columns), unknowns and right-hand sides. */
+/** One equation: its matrix cells (as many as drawn columns), its unknown and right-hand sides. */
 export interface SystemRow extends VirtualRow {
   index: number;
   /** The columnsKey the matrix cells were laid out for. */
   columns: string;
   readonly label: HTMLTableCellElement;
   readonly matrixCells: NumberCell[];
-  readonly unknownX: NumberCell;
-  readonly unknownY: NumberCell;
-  readonly rhsX: NumberCell;
-  readonly rhsY: NumberCell;
+  /**
+   * "x'_i = d_x d_y" in one cell that stays in view when the matrix scrolls sideways; the solved
+   * x'_i and y'_i are in its title.
+   */
+  readonly equation: HTMLTableCellElement;
+  readonly unknownIndex: HTMLElement;
+  readonly rhsX: NumberCell<HTMLSpanElement>;
+  readonly rhsY: NumberCell<HTMLSpanElement>;
 }
 
 export function createSystemRow(): SystemRow {
   const label = element('th', 'sl-index');
   label.scope = 'row';
-  const unknownX = new NumberCell();
-  const unknownY = new NumberCell();
-  const rhsX = new NumberCell();
-  const rhsY = new NumberCell();
-  unknownX.element.classList.add('sl-unknown', 'sl-vector-start');
-  unknownY.element.classList.add('sl-unknown', 'sl-vector-end');
-  unknownX.element.dataset.unknown = 'x';
-  unknownY.element.dataset.unknown = 'y';
-  rhsX.element.classList.add('sl-vector-start');
-  rhsY.element.classList.add('sl-vector-end');
+  const unknownIndex = element('sub', null);
+  const rhsX = new NumberCell(element('span', 'sl-rhs'));
+  const rhsY = new NumberCell(element('span', 'sl-rhs'));
   rhsX.element.dataset.rhs = 'x';
   rhsY.element.dataset.rhs = 'y';
-  const equals = element('td', 'sl-equals', '=');
+  const equals = element('span', 'sl-equals', '=');
   equals.setAttribute('aria-hidden', 'true');
-  const tr = element('tr', 'sl-row', label, unknownX.element, unknownY.element, equals, rhsX.element, rhsY.element);
+  const equation = element('td', 'sl-equation', element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element));
+  const tr = element('tr', 'sl-row', label, equation);
   tr.style.height = `${SYSTEM_ROW_HEIGHT_PX}px`;
-  return { element: tr, index: -1, columns: '', label, matrixCells: [], unknownX, unknownY, rhsX, rhsY };
+  return { element: tr, index: -1, columns: '', label, matrixCells: [], equation, unknownIndex, rhsX, rhsY };
 }
 
 /** What a system row shows: the system, the drawn columns, the slopes (the solved unknowns). */
@@ -112,6 +111,7 @@ export function updateSystemRow(row: SystemRow, index: number, input: SystemRowI
     row.index = index;
     row.element.dataset.row = String(index);
     setText(row.label, String(index));
+    setText(row.unknownIndex, String(index));
   }
   if (row.columns !== input.columnsKey) layOutMatrixCells(row, input.columns);
   const { system, columns } = input;
@@ -122,8 +122,8 @@ export function updateSystemRow(row: SystemRow, index: number, input: SystemRowI
     cell.set(entry);
     setClass(cell.element, 'is-zero', entry === null);
   });
-  row.unknownX.set(input.slopes[2 * index] ?? null);
-  row.unknownY.set(input.slopes[2 * index + 1] ?? null);
+  const solved = `solved: x′${index} = ${formatNumber(input.slopes[2 * index] ?? Number.NaN)}, y′${index} = ${formatNumber(input.slopes[2 * index + 1] ?? Number.NaN)}`;
+  if (row.equation.title !== solved) row.equation.title = solved;
   row.rhsX.set(system.rhs[2 * index] ?? null);
   row.rhsY.set(system.rhs[2 * index + 1] ?? null);
 }
@@ -134,7 +134,7 @@ function layOutMatrixCells(row: SystemRow, columns: readonly MatrixColumn[]): vo
   while (row.matrixCells.length > columns.length) row.matrixCells.pop()?.element.remove();
   while (row.matrixCells.length < columns.length) {
     const cell = new NumberCell();
-    row.element.insertBefore(cell.element, row.unknownX.element);
+    row.element.insertBefore(cell.element, row.equation);
     row.matrixCells.push(cell);
   }
   columns.forEach((column, k) => {
@@ -168,10 +168,10 @@ export function systemHeaderCells(columns: readonly MatrixColumn[]): HTMLTableCe
     ...columns.map((column) =>
       column.kind === 'gap' ? header('⋯', 'Columns of zeros left out', 'sl-gap') : header(String(column.index), `Column ${column.index}: the coefficient of x′${column.index}`),
     ),
-    header(withSubscripts('x′_i'), 'The unknowns x′_i, as solved', 'sl-unknown'),
-    header(withSubscripts('y′_i'), 'The unknowns y′_i, as solved', 'sl-unknown'),
-    header('', ''),
-    header(withSubscripts('d_x'), 'Right-hand side for x'),
-    header(withSubscripts('d_y'), 'Right-hand side for y'),
+    header(
+      element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′'), element('span', 'sl-equals'), element('span', 'sl-rhs', withSubscripts('d_x')), element('span', 'sl-rhs', withSubscripts('d_y'))),
+      'The unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′_i); hover a row for the solved slopes',
+      'sl-equation',
+    ),
   ];
 }

@@ -71,8 +71,12 @@ export class VirtualRows<R extends VirtualRow> {
       const entry = entries[entries.length - 1];
       if (entry === undefined) return;
       const height = entry.contentRect.height;
-      if (height === this.#viewportHeight) return;
+      // Layout is up to date here: a good moment to re-read the scroll position too (a hidden
+      // scroller loses it).
+      const scrollTop = options.scroller.scrollTop;
+      if (height === this.#viewportHeight && scrollTop === this.#scrollTop) return;
       this.#viewportHeight = height;
+      this.#scrollTop = scrollTop;
       if (this.#windowChanged()) options.onWindowChange();
     });
     this.#resizeObserver.observe(options.scroller);
@@ -84,8 +88,8 @@ export class VirtualRows<R extends VirtualRow> {
   }
 
   /**
-   * Shows rows [first, last) of `rowCount` around the current scroll position and calls
-   * `update(row, index)` for each of them (each row decides itself what changed).
+   * Shows the rows of `rowCount` around the current scroll position and calls
+   * `update(row, index)` for each row shown (each row decides itself what changed).
    */
   render(rowCount: number, update: (row: R, index: number) => void): void {
     this.#rowCount = rowCount;
@@ -106,18 +110,24 @@ export class VirtualRows<R extends VirtualRow> {
     }
   }
 
-  /** Scrolls the least distance that brings row `index` fully into view; true if it scrolled. */
-  scrollToRow(index: number): boolean {
+  /**
+   * Scrolls the least distance that brings row `index` of `rowCount` fully into view (sizing the
+   * spacers for `rowCount` first, so that the scroll position exists). Call before render.
+   */
+  reveal(rowCount: number, index: number): void {
+    if (index < 0 || index >= rowCount) return;
+    this.#rowCount = rowCount;
     const { rowHeight, headerHeight, scroller } = this.#options;
     const top = index * rowHeight;
     const bottom = headerHeight + (index + 1) * rowHeight - this.#viewportHeight;
     let target = this.#scrollTop;
     if (top < target) target = top;
     else if (bottom > target) target = bottom;
-    if (target === this.#scrollTop) return false;
+    if (target === this.#scrollTop) return;
+    if (this.#rowCount !== this.#placedCount) this.#place(this.#window);
     scroller.scrollTop = target;
-    this.#scrollTop = target;
-    return true;
+    // Read back what the browser allowed (a layout, but only when the selection moves).
+    this.#scrollTop = scroller.scrollTop;
   }
 
   destroy(): void {
@@ -154,7 +164,8 @@ export class VirtualRows<R extends VirtualRow> {
   }
 
   /** Moves the DOM to the window `next`: recycles rows that left it, reuses or creates the rest. */
-  #place(next: RowRange): void {
+  #place(range: RowRange): void {
+    const next = { first: Math.min(range.first, this.#rowCount), last: Math.min(range.last, this.#rowCount) };
     const kept = new Map<number, R>();
     for (const [index, row] of this.#rows) {
       if (index >= next.first && index < next.last) kept.set(index, row);
