@@ -1,11 +1,324 @@
-import type { ViewFactory } from '../app/frame';
+/**
+ * The stepper: the derivation of the curve on screen, one sub-step at a time, following the four
+ * stages of the course's pipeline (./steps.ts). The position lives in state.step (a selection, not
+ * an edit: no undo step), so a link opens it; each sub-step that concerns a knot, a row of the
+ * system or an interval selects it, which highlights it in the canvas and the panels.
+ *
+ * Previous / next: the buttons, or ← and → while the stepper has focus. Formulas are typeset by
+ * KaTeX, loaded the first time the panel is open (./math-renderer.ts).
+ */
+import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
+import { formatNumber } from '../format/number';
+import { readPalette } from '../canvas/draw';
+import { element, setText } from '../panels/cells';
+import { PanelShell } from '../panels/panel-shell';
+import { PIPELINE_STEPS, type EditorState } from '../state/state';
+import { SmallPlot, type PlotSeries } from '../plots/small-plot';
+import { loadMathRenderer, type MathRenderer } from './math-renderer';
+import { drawStepOf, HERMITE_BASIS } from './stage-draw';
+import type { Paragraph, Step, StepInput, StepPosition } from './step-types';
+import { buildStep, clampPosition, nextPosition, previousPosition, STAGE_TITLES, stepCount } from './steps';
+import { blockTex, texNumber } from './tex';
 
-/** Placeholder until its issue lands. */
-export const createStepperPanel: ViewFactory = (root) => ({
-  render() {
-    root.textContent = '';
-  },
-  destroy() {
-    root.replaceChildren();
-  },
-});
+/** The ū slider's resolution. */
+const UBAR_SLIDER_STEP = 0.01;
+/** Samples of each basis function in the basis plot. */
+const BASIS_SAMPLES = 64;
+/** Shown where a formula will be, until KaTeX has loaded. */
+const LOADING_TEXT = '…';
+/** The basis functions' colours: custom properties of the app's palette (app/layout.css). */
+const BASIS_COLOR_PROPERTIES: readonly (readonly [property: string, fallback: string])[] = [
+  ['--sl-curve', '#0072b2'],
+  ['--sl-tangent', '#009e73'],
+  ['--sl-compare', '#e69f00'],
+  ['--sl-selection', '#cc79a7'],
+];
+
+export const createStepperPanel: ViewFactory = (root, context) => new StepperPanel(root, context);
+
+class StepperPanel implements View {
+  readonly #context: ViewContext;
+  readonly #shell: PanelShell;
+  readonly #tabs: HTMLButtonElement[];
+  readonly #position: HTMLElement;
+  readonly #previous: HTMLButtonElement;
+  readonly #next: HTMLButtonElement;
+  readonly #announcer: HTMLElement;
+  readonly #title: HTMLElement;
+  readonly #prose: HTMLElement;
+  readonly #formulas: HTMLElement;
+  readonly #values: HTMLElement;
+  readonly #evaluation: HTMLElement;
+  readonly #slider: HTMLInputElement;
+  readonly #sliderOutput: HTMLOutputElement;
+  readonly #basisPlot: SmallPlot;
+  readonly #basisLegend: HTMLElement;
+  #math: MathRenderer | null = null;
+  #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
+  #frame: Frame | null = null;
+  /** What the article shows now, to skip rebuilding it when nothing in it changed. */
+  #shownKey = '';
+  #destroyed = false;
+
+  constructor(root: HTMLElement, context: ViewContext) {
+    this.#context = context;
+    this.#shell = new PanelShell(root, context, { name: 'stepper', title: 'Step through the derivation', testId: 'stepper' });
+    const section = this.#shell.section;
+
+    this.#tabs = STAGE_TITLES.map((title, k) => {
+      const tab = element('button', 'sl-stepper__stage', `${k + 1} ${title}`);
+      tab.type = 'button';
+      tab.dataset.stage = String(k + 1);
+      tab.addEventListener('click', () => this.#go({ stage: k + 1, index: 0 }));
+      return tab;
+    });
+    const stages = element('nav', 'sl-stepper__stages', ...this.#tabs);
+    stages.setAttribute('aria-label', 'Stages of the pipeline');
+
+    this.#previous = element('button', 'sl-stepper__previous', '← Previous');
+    this.#previous.type = 'button';
+    this.#previous.dataset.testid = 'stepper-previous';
+    this.#previous.addEventListener('click', () => this.#move(-1));
+    this.#next = element('button', 'sl-stepper__next', 'Next →');
+    this.#next.type = 'button';
+    this.#next.dataset.testid = 'stepper-next';
+    this.#next.addEventListener('click', () => this.#move(1));
+    this.#position = element('span', 'sl-stepper__position');
+    this.#position.dataset.testid = 'stepper-position';
+    const navigation = element('div', 'sl-stepper__navigation', this.#previous, this.#position, this.#next);
+
+    this.#announcer = element('p', 'sl-visually-hidden');
+    this.#announcer.setAttribute('aria-live', 'polite');
+    this.#title = element('h3', 'sl-stepper__title');
+    this.#prose = element('div', 'sl-stepper__prose');
+    this.#formulas = element('div', 'sl-stepper__formulas');
+    this.#values = element('dl', 'sl-stepper__values');
+    this.#values.dataset.testid = 'stepper-values';
+
+    this.#slider = element('input', 'sl-stepper__ubar');
+    this.#slider.type = 'range';
+    this.#slider.min = '0';
+    this.#slider.max = '1';
+    this.#slider.step = String(UBAR_SLIDER_STEP);
+    this.#slider.dataset.testid = 'stepper-ubar';
+    this.#slider.setAttribute('aria-label', 'ū, the local parameter of the evaluated point');
+    this.#slider.addEventListener('input', () => this.#setUbar(Number(this.#slider.value)));
+    this.#sliderOutput = element('output', 'sl-stepper__ubar-value');
+    const sliderLabel = element('label', 'sl-stepper__ubar-label', 'ū ', this.#slider, this.#sliderOutput);
+    this.#basisPlot = new SmallPlot('The Hermite basis functions h00, h10, h01 and h11 on [0, 1], with their values at ū');
+    this.#basisLegend = element('ul', 'sl-stepper__legend');
+    this.#evaluation = element('div', 'sl-stepper__evaluation', sliderLabel, this.#basisPlot.canvas, this.#basisLegend);
+    this.#evaluation.hidden = true;
+
+    const article = element('article', 'sl-stepper__step', this.#title, this.#prose, this.#evaluation, this.#formulas, this.#values);
+    article.tabIndex = 0;
+    article.setAttribute('aria-label', 'The current step (← and → move between steps)');
+    this.#shell.body.append(stages, navigation, this.#announcer, article);
+    section.addEventListener('keydown', (event) => this.#onKey(event));
+  }
+
+  render(frame: Frame): void {
+    this.#frame = frame;
+    if (!this.#shell.update(frame)) return;
+    this.#loadMath();
+    const input = this.#input(frame);
+    const position = this.#currentPosition(frame.state, input);
+    const step = buildStep(position, input);
+    this.#renderNavigation(position, input);
+    this.#renderStep(position, step);
+    this.#renderEvaluation(step);
+  }
+
+  destroy(): void {
+    this.#destroyed = true;
+    this.#basisPlot.destroy();
+    this.#shell.destroy();
+  }
+
+  /** The numbers come from the solved state; the position and ū from the current one. */
+  #input(frame: Frame): StepInput {
+    const solution = frame.solution;
+    const core = this.#context.core;
+    return {
+      state: { ...frame.solvedState, step: frame.state.step },
+      solution,
+      evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
+    };
+  }
+
+  /** state.step, clamped to the steps this curve has; stage 4 shows the selected interval. */
+  #currentPosition(state: EditorState, input: StepInput): StepPosition {
+    const position = clampPosition(state.step, input);
+    const selected = state.selectedInterval;
+    if (position.stage === PIPELINE_STEPS && selected !== null && selected < input.solution.intervalCount) return { stage: position.stage, index: drawStepOf(selected, position.index) };
+    return position;
+  }
+
+  #move(direction: 1 | -1): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const input = this.#input(frame);
+    const position = this.#currentPosition(frame.state, input);
+    const target = direction > 0 ? nextPosition(position, input) : previousPosition(position, input);
+    if (target !== null) this.#go(target);
+  }
+
+  /** Moves to `position` and selects what its step is about (no undo step). */
+  #go(position: StepPosition): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const input = this.#input(frame);
+    const target = clampPosition(position, input);
+    const { focus } = buildStep(target, input);
+    this.#context.store.update(
+      (state) => ({
+        ...state,
+        step: state.step.ubar === undefined ? target : { ...target, ubar: state.step.ubar },
+        selectedPoint: focus?.kind === 'point' ? focus.index : state.selectedPoint,
+        selectedInterval: focus?.kind === 'interval' ? focus.index : state.selectedInterval,
+      }),
+      { history: false },
+    );
+  }
+
+  #setUbar(ubar: number): void {
+    if (!Number.isFinite(ubar)) return;
+    this.#context.store.update((state) => ({ ...state, step: { ...state.step, ubar } }), { history: false });
+  }
+
+  #onKey(event: KeyboardEvent): void {
+    if (event.altKey || event.ctrlKey || event.metaKey) return;
+    if (event.key !== 'ArrowLeft' && event.key !== 'ArrowRight') return;
+    const target = event.target;
+    // The ū slider and any text field use the arrow keys themselves.
+    if (target instanceof HTMLInputElement || target instanceof HTMLSelectElement || target instanceof HTMLTextAreaElement) return;
+    event.preventDefault();
+    this.#move(event.key === 'ArrowRight' ? 1 : -1);
+  }
+
+  #loadMath(): void {
+    if (this.#mathState !== 'idle') return;
+    this.#mathState = 'loading';
+    loadMathRenderer(this.#shell.section).then(
+      (renderer) => {
+        this.#math = renderer;
+        this.#mathState = 'ready';
+        this.#shownKey = '';
+        if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
+      },
+      (cause: unknown) => {
+        this.#mathState = 'failed';
+        this.#shownKey = '';
+        setText(this.#formulas, `The formulas could not be loaded (${cause instanceof Error ? cause.message : String(cause)}). Reload the page to try again.`);
+      },
+    );
+  }
+
+  #renderNavigation(position: StepPosition, input: StepInput): void {
+    for (const [k, tab] of this.#tabs.entries()) {
+      const current = k + 1 === position.stage;
+      tab.classList.toggle('is-current', current);
+      if (current) tab.setAttribute('aria-current', 'step');
+      else tab.removeAttribute('aria-current');
+    }
+    const count = stepCount(position.stage, input);
+    setText(this.#position, `Step ${position.stage} of ${PIPELINE_STEPS} · ${position.index + 1} / ${count}`);
+    this.#previous.disabled = previousPosition(position, input) === null;
+    this.#next.disabled = nextPosition(position, input) === null;
+  }
+
+  #renderStep(position: StepPosition, step: Step): void {
+    const texts = step.blocks.map((block) => blockTex(block.formulas));
+    const key = JSON.stringify([position, this.#mathState, step.title, step.prose, step.blocks.map((block) => block.caption), texts, step.values]);
+    if (key === this.#shownKey) return;
+    this.#shownKey = key;
+    const section = this.#shell.section;
+    section.dataset.stage = String(position.stage);
+    section.dataset.index = String(position.index);
+    const heading = `${position.stage} · ${STAGE_TITLES[position.stage - 1] ?? ''}: ${step.title}`;
+    setText(this.#title, heading);
+    setText(this.#announcer, heading);
+    this.#prose.replaceChildren(...step.prose.map((paragraph) => this.#paragraph(paragraph)));
+    if (this.#mathState !== 'failed') {
+      this.#formulas.replaceChildren(
+        ...step.blocks.flatMap((block, k) => {
+          const formula = element('div', 'sl-stepper__formula');
+          this.#typeset(formula, texts[k] ?? '', true);
+          return block.caption === undefined ? [formula] : [this.#paragraph(block.caption), formula];
+        }),
+      );
+    }
+    this.#values.replaceChildren(
+      ...step.values.map((value) => {
+        const term = element('dt', null);
+        this.#typeset(term, value.label, false);
+        const shown = value.values.length === 1 ? formatNumber(value.values[0] ?? Number.NaN) : `(${value.values.map((v) => formatNumber(v)).join(', ')})`;
+        const entry = element('div', 'sl-stepper__value', term, element('dd', null, shown));
+        entry.dataset.key = value.key;
+        entry.dataset.values = value.values.map(String).join(' ');
+        return entry;
+      }),
+    );
+  }
+
+  #paragraph(paragraph: Paragraph): HTMLElement {
+    const p = element('p', null);
+    for (const part of paragraph) {
+      if (typeof part === 'string') p.append(part);
+      else {
+        const span = element('span', 'sl-stepper__math');
+        this.#typeset(span, part.tex, false);
+        p.append(span);
+      }
+    }
+    return p;
+  }
+
+  /** Typesets `tex` into `target`, or shows a placeholder until KaTeX is there (never raw TeX). */
+  #typeset(target: HTMLElement, tex: string, display: boolean): void {
+    if (this.#math === null) {
+      target.textContent = LOADING_TEXT;
+      target.classList.add('is-loading');
+      return;
+    }
+    target.classList.remove('is-loading');
+    this.#math.render(target, tex, display);
+  }
+
+  /** Stage 4: the ū slider, the basis functions at ū and their plot. */
+  #renderEvaluation(step: Step): void {
+    const evaluation = step.evaluation;
+    this.#evaluation.hidden = evaluation === null;
+    if (evaluation === null) return;
+    const ubar = evaluation.ubar;
+    if (Number(this.#slider.value) !== ubar) this.#slider.value = String(ubar);
+    setText(this.#sliderOutput, formatNumber(ubar));
+    const style = getComputedStyle(this.#shell.section);
+    const colors = BASIS_COLOR_PROPERTIES.map(([property, fallback]) => style.getPropertyValue(property).trim() || fallback);
+    const series: PlotSeries[] = HERMITE_BASIS.map((basis, k) => {
+      const points: number[] = [];
+      for (let s = 0; s <= BASIS_SAMPLES; s += 1) points.push(s / BASIS_SAMPLES, basis.at(s / BASIS_SAMPLES));
+      return { points, color: colors[k] ?? '' };
+    });
+    const palette = readPalette(this.#shell.section);
+    this.#basisPlot.draw({
+      xRange: [0, 1],
+      series,
+      marks: [{ x: ubar, color: palette.label, dashed: true }],
+      dots: HERMITE_BASIS.map((basis, k) => ({ x: ubar, y: basis.at(ubar), color: colors[k] ?? '' })),
+    });
+    const legendKey = JSON.stringify([colors, ubar, evaluation.interval, evaluation.next, this.#mathState]);
+    if (this.#basisLegend.dataset.key === legendKey) return;
+    this.#basisLegend.dataset.key = legendKey;
+    this.#basisLegend.replaceChildren(
+      ...HERMITE_BASIS.map((basis, k) => {
+        const swatch = element('span', 'sl-stepper__swatch');
+        swatch.style.backgroundColor = colors[k] ?? '';
+        const label = element('span', null);
+        const h = `h_{${basis.subscript}}`;
+        this.#typeset(label, `${h}(\\bar u) = ${basis.tex},\\quad ${h}(${texNumber(ubar)}) = ${texNumber(basis.at(ubar))}\\ \\text{weighs}\\ ${basis.weighs(evaluation.interval, evaluation.next)}`, false);
+        return element('li', null, swatch, label);
+      }),
+    );
+  }
+}
