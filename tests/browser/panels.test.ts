@@ -1,0 +1,531 @@
+/**
+ * Browser tests of the side panels (points and knots, coefficients, the system for the slopes).
+ *
+ * The panels are mounted on their own (mountSplineLab with only the three panel views) in a bare
+ * page of the Vite dev server, so that the tests drive the store directly and compare what the
+ * panels show (the exact data-value of each cell) with what the core's solve() returns for the
+ * same state, and with independent truths: the course's matrix for uniform knots
+ * (2 1 / 1 4 1 / ... / 1 2 with d_i = 3(x_{i+1} - x_{i-1})) and chord lengths for chordal knots.
+ */
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
+
+/** A bare page on the dev server's origin, so that the app's modules can be imported into it. */
+const FIXTURE_PATH = 'panels-under-test.html';
+const FIXTURE_HTML =
+  '<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Panels under test</title></head>' +
+  '<body><main id="root" class="spline-lab"></main></body></html>';
+
+/** The side column is at most 34rem wide: test the panels at about that width. */
+const VIEWPORT = { width: 540, height: 1400 };
+
+/** Rows the virtual tables may render at most (the rows in view plus the overscan). */
+const MAX_RENDERED_ROWS = 40;
+
+/** What a row element of a panel is (spacer rows are excluded). */
+const ROW = 'tr.sl-row';
+
+type Pair = [number, number];
+
+interface Reference {
+  knots: number[];
+  slopes: number[];
+  coefficients: number[];
+  pointCount: number;
+  intervalCount: number;
+  system: { lower: number[]; diagonal: number[]; upper: number[]; rhs: number[]; cyclic: boolean } | null;
+}
+
+const POINTS: Pair[] = [
+  [-3, -1],
+  [-1.5, 1.5],
+  [0.5, 0.8],
+  [2, 2.2],
+  [3.5, -0.5],
+];
+
+let server: AppServer | undefined;
+let browser: Browser | undefined;
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/**
+ * Opens the bare page with the three panels mounted on `overrides` of the default state. The app
+ * page is loaded first so that Vite has optimized every dependency before the panels load.
+ */
+async function openPanels(overrides: Record<string, unknown> = {}): Promise<OpenedPage> {
+  if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
+  const opened = await openPage(browser, server.url, { viewport: VIEWPORT });
+  const { page, errors } = opened;
+  await page.waitForLoadState('networkidle');
+  await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
+  await page.goto(new URL(FIXTURE_PATH, server.url).href, { waitUntil: 'load' });
+  errors.length = 0; // only what happens in the panels' page counts
+  await page.evaluate(`(async () => {
+    const { mountSplineLab } = await import('/src/app/mount.ts');
+    const { loadSplineCore } = await import('/src/core/index.ts');
+    const { adoptStyles } = await import('/src/app/styles.ts');
+    const { createPointsPanel } = await import('/src/panels/points-panel.ts');
+    const { createCoefficientsPanel } = await import('/src/panels/coefficients-panel.ts');
+    const { createMatrixPanel } = await import('/src/panels/matrix-panel.ts');
+    const { DEFAULT_STATE, toSplineInput } = await import('/src/state/state.ts');
+    adoptStyles(document);
+    const core = await loadSplineCore();
+    const state = { ...DEFAULT_STATE, ...${JSON.stringify(overrides)} };
+    const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
+    window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
+    window.referenceSolve = () => {
+      const s = core.solve(toSplineInput(window.panelsLab.store.state));
+      const list = (a) => Array.from(a);
+      return {
+        knots: list(s.knots), slopes: list(s.slopes), coefficients: list(s.coefficients),
+        pointCount: s.pointCount, intervalCount: s.intervalCount,
+        system: s.system && { lower: list(s.system.lower), diagonal: list(s.system.diagonal), upper: list(s.system.upper), rhs: list(s.system.rhs), cyclic: s.system.cyclic },
+      };
+    };
+  })()`);
+  return opened;
+}
+
+/** Replaces parts of the state (as an edit) and renders at once. */
+async function setState(page: Page, overrides: Record<string, unknown>): Promise<void> {
+  await page.evaluate(`(() => {
+    window.panelsLab.store.update((s) => ({ ...s, ...${JSON.stringify(overrides)} }));
+    window.panelsLab.flush();
+  })()`);
+}
+
+async function flush(page: Page): Promise<void> {
+  await page.evaluate('window.panelsLab.flush()');
+}
+
+function referenceSolve(page: Page): Promise<Reference> {
+  return page.evaluate('window.referenceSolve()') as Promise<Reference>;
+}
+
+function editorState(page: Page): Promise<{ points: Pair[]; selectedPoint: number | null; selectedInterval: number | null; panels: string[] }> {
+  return page.evaluate('window.panelsLab.store.state') as Promise<{ points: Pair[]; selectedPoint: number | null; selectedInterval: number | null; panels: string[] }>;
+}
+
+/** The exact numbers (data-value) of the elements matching `selector`, in document order. */
+function values(page: Page, selector: string): Promise<number[]> {
+  return page.$$eval(selector, (elements) => elements.map((element) => Number((element as HTMLElement).dataset.value)));
+}
+
+/** The exact number in one cell, or null when the cell shows no number (a zero of the matrix). */
+async function cellValue(page: Page, selector: string): Promise<number | null> {
+  const value = await page.locator(selector).getAttribute('data-value');
+  return value === null ? null : Number(value);
+}
+
+const points = '#root [data-testid="points"]';
+const coefficients = '#root [data-testid="coefficients"]';
+const matrix = '#root [data-testid="matrix"]';
+
+/** A rendered row: its data-row (null for the closing row of a closed curve) and its cells' data-value by key. */
+interface ShownRow {
+  row: number | null;
+  cells: Record<string, number | null>;
+}
+
+/**
+ * The rendered rows of a panel, each cell keyed by `keyOf(cell)` (null: not read), with its
+ * data-value (null when the cell shows no number).
+ */
+async function shownRows(page: Page, panel: string, key: 'points' | 'coefficients' | 'matrix'): Promise<ShownRow[]> {
+  return page.$$eval(
+    `${panel} .sl-scroller:not([hidden]) tr.sl-row`,
+    (rows, kind) =>
+      rows.map((row) => {
+        const cells: Record<string, number | null> = {};
+        const read = (name: string, element: Element | null): void => {
+          if (element === null) return;
+          const value = (element as HTMLElement).dataset.value;
+          cells[name] = value === undefined ? null : Number(value);
+        };
+        if (kind === 'points') {
+          for (const [name, column] of [['u', 4], ['h', 5], ['slopeX', 6], ['slopeY', 7]] as const) read(name, row.querySelector(`:scope > td:nth-child(${column})`));
+        } else if (kind === 'coefficients') {
+          for (const element of row.querySelectorAll('[data-coefficient]')) read((element as HTMLElement).dataset.coefficient ?? '', element);
+        } else {
+          for (const element of row.querySelectorAll('td[data-col]')) read(`col${(element as HTMLElement).dataset.col}`, element);
+          for (const element of row.querySelectorAll('[data-rhs], [data-axis]')) read((element as HTMLElement).dataset.rhs ? `rhs${(element as HTMLElement).dataset.rhs}` : `slope${(element as HTMLElement).dataset.axis}`, element);
+        }
+        const index = (row as HTMLElement).dataset.row;
+        return { row: index === undefined ? null : Number(index), cells };
+      }),
+    key,
+  );
+}
+
+/** A[i][j] of a tridiagonal system given by its three diagonals (corners when cyclic), else null. */
+function entryOf(system: NonNullable<Reference['system']>, i: number, j: number): number | null {
+  const n = system.diagonal.length;
+  if (j === i) return system.diagonal[i] ?? null;
+  if (j === i - 1) return system.lower[i] ?? null;
+  if (j === i + 1) return system.upper[i] ?? null;
+  if (system.cyclic && i === 0 && j === n - 1) return system.lower[0] ?? null;
+  if (system.cyclic && i === n - 1 && j === 0) return system.upper[n - 1] ?? null;
+  return null;
+}
+
+/** Checks every number the three panels show against the core's solve() for the same state. */
+async function expectPanelsToMatchSolve(page: Page): Promise<Reference> {
+  const reference = await referenceSolve(page);
+  const { knots, slopes, coefficients: expected, pointCount: n, intervalCount, system } = reference;
+
+  const pointRows = await shownRows(page, points, 'points');
+  expect(pointRows.length).toBeGreaterThan(0);
+  for (const { row, cells } of pointRows) {
+    if (row === null) {
+      expect(cells.u).toBe(knots[n]); // the closing row: u_n
+      continue;
+    }
+    expect(cells.u).toBe(knots[row]);
+    expect(cells.h).toBe(row < intervalCount ? (knots[row + 1] as number) - (knots[row] as number) : null);
+    expect(cells.slopeX).toBe(slopes[2 * row]);
+    expect(cells.slopeY).toBe(slopes[2 * row + 1]);
+  }
+
+  const intervalRows = await shownRows(page, coefficients, 'coefficients');
+  expect(intervalRows.length).toBe(Math.min(intervalCount, intervalRows.length));
+  for (const { row, cells } of intervalRows) {
+    const i = row as number;
+    const names = ['a0x', 'a0y', 'a1x', 'a1y', 'a2x', 'a2y', 'a3x', 'a3y'];
+    expect(names.map((name) => cells[name])).toEqual(expected.slice(8 * i, 8 * i + 8));
+  }
+
+  const systemRows = await shownRows(page, matrix, 'matrix');
+  expect(systemRows.length).toBeGreaterThan(0);
+  for (const { row, cells } of systemRows) {
+    const i = row as number;
+    if (system === null) {
+      expect(cells.slopex).toBe(slopes[2 * i]);
+      expect(cells.slopey).toBe(slopes[2 * i + 1]);
+      continue;
+    }
+    const columns = Object.keys(cells).filter((name) => name.startsWith('col'));
+    expect(columns.length).toBeGreaterThan(0);
+    for (const name of columns) expect(cells[name]).toBe(entryOf(system, i, Number(name.slice(3))));
+    expect(cells.rhsx).toBe(system.rhs[2 * i]);
+    expect(cells.rhsy).toBe(system.rhs[2 * i + 1]);
+  }
+  return reference;
+}
+
+describe('the panels show what solve() returns', () => {
+  const methods = [
+    { family: 'finite-difference' },
+    { family: 'cardinal', tension: 0.5 },
+    { family: 'natural', end: 'natural' },
+    { family: 'natural', end: 'clamped' },
+    { family: 'natural', end: 'not-a-knot' },
+  ];
+  for (const closed of [false, true]) {
+    for (const parametrization of ['uniform', 'chordal', 'centripetal']) {
+      test(`every method, ${closed ? 'closed' : 'open'}, ${parametrization} knots`, async () => {
+        const { page, errors, close } = await openPanels({ points: POINTS, closed, parametrization });
+        try {
+          for (const method of methods) {
+            await setState(page, method);
+            await expectPanelsToMatchSolve(page);
+          }
+          expect(errors).toEqual([]);
+        } finally {
+          await close();
+        }
+      });
+    }
+  }
+});
+
+test('uniform natural knots give the course’s matrix 2 1 / 1 4 1 / … / 1 2 with d_i = 3(x_{i+1} − x_{i−1})', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural', end: 'natural', parametrization: 'uniform' });
+  try {
+    const n = POINTS.length;
+    const x = (i: number): number => (POINTS[i] as Pair)[0];
+    const y = (i: number): number => (POINTS[i] as Pair)[1];
+    for (let i = 0; i < n; i++) {
+      const row = `${matrix} ${ROW}[data-row="${i}"]`;
+      const expected = Array.from({ length: n }, (_, j) => (j === i ? (i === 0 || i === n - 1 ? 2 : 4) : Math.abs(j - i) === 1 ? 1 : null));
+      const shown = [];
+      for (let j = 0; j < n; j++) shown.push(await cellValue(page, `${row} td[data-col="${j}"]`));
+      expect(shown).toEqual(expected);
+      const previous = Math.max(i - 1, 0);
+      const next = Math.min(i + 1, n - 1);
+      expect(await cellValue(page, `${row} [data-rhs="x"]`)).toBeCloseTo(3 * (x(next) - x(previous)), 12);
+      expect(await cellValue(page, `${row} [data-rhs="y"]`)).toBeCloseTo(3 * (y(next) - y(previous)), 12);
+    }
+    // Zeros are drawn as empty cells, not as numbers.
+    expect(await page.locator(`${matrix} ${ROW}[data-row="0"] td[data-col="3"]`).textContent()).toBe('');
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('a closed chordal curve shows the corner entries at their places: A[0][n−1] = h_0, A[n−1][0] = h_{n−2}', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, closed: true, family: 'natural', parametrization: 'chordal' });
+  try {
+    const n = POINTS.length;
+    const chord = (i: number): number => {
+      const [ax, ay] = POINTS[i] as Pair;
+      const [bx, by] = POINTS[(i + 1) % n] as Pair;
+      return Math.hypot(bx - ax, by - ay);
+    };
+    expect(await cellValue(page, `${matrix} ${ROW}[data-row="0"] td[data-col="${n - 1}"]`)).toBeCloseTo(chord(0), 12);
+    expect(await cellValue(page, `${matrix} ${ROW}[data-row="${n - 1}"] td[data-col="0"]`)).toBeCloseTo(chord(n - 2), 12);
+    // Interior row i: h_i, 2(h_{i-1} + h_i), h_{i-1}.
+    const row = `${matrix} ${ROW}[data-row="2"]`;
+    expect(await cellValue(page, `${row} td[data-col="1"]`)).toBeCloseTo(chord(2), 12);
+    expect(await cellValue(page, `${row} td[data-col="2"]`)).toBeCloseTo(2 * (chord(1) + chord(2)), 12);
+    expect(await cellValue(page, `${row} td[data-col="3"]`)).toBeCloseTo(chord(1), 12);
+    // The points table has the closing row P_n = P_0 at u_n, the sum of the chords.
+    const closing = page.locator(`${points} ${ROW}.sl-wrap-row`);
+    expect(await closing.count()).toBe(1);
+    const total = POINTS.reduce((sum, _, i) => sum + chord(i), 0);
+    expect(Number(await closing.locator('td:nth-child(4)').getAttribute('data-value'))).toBeCloseTo(total, 12);
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('the slope formulas of finite differences and cardinal splines evaluate to the slopes shown', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, parametrization: 'chordal' });
+  try {
+    for (const method of [{ family: 'finite-difference' }, { family: 'cardinal', tension: 0.25 }]) {
+      await setState(page, method);
+      const lines = await page.$$eval(`${matrix} ${ROW} .sl-substitution`, (elements) => elements.map((element) => element.textContent ?? ''));
+      const reference = await referenceSolve(page);
+      expect(lines).toHaveLength(reference.slopes.length);
+      lines.forEach((line, k) => {
+        // The substituted numbers are rounded to 4 digits: the result agrees to about 1e-3.
+        const value = evaluateArithmetic(line);
+        const slope = reference.slopes[k] as number;
+        expect(Math.abs(value - slope)).toBeLessThan(2e-3 * Math.max(1, Math.abs(slope)));
+      });
+    }
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+/** Evaluates "(0.5 − (-1.5))/(2·1) + ..." (numbers, + − · /, parentheses) as arithmetic. */
+function evaluateArithmetic(text: string): number {
+  const expression = text.replaceAll('·', '*').replaceAll('−', '-');
+  if (!/^[-+*/().\de\s]+$/.test(expression)) throw new Error(`not plain arithmetic: ${text}`);
+  return Number(new Function(`return (${expression});`)());
+}
+
+test('typing a coordinate moves the point and updates the numbers; a non-number is refused with a message', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural', parametrization: 'chordal' });
+  try {
+    const x2 = page.getByRole('textbox', { name: 'x of P2' });
+    await x2.fill('1.25');
+    await flush(page);
+    let state = await editorState(page);
+    expect(state.points[2]).toEqual([1.25, 0.8]);
+    expect(await cellValue(page, `${coefficients} ${ROW}[data-row="2"] [data-coefficient="a0x"]`)).toBe(1.25);
+    await expectPanelsToMatchSolve(page);
+
+    await x2.fill('abc');
+    await x2.press('Enter');
+    await flush(page);
+    const message = page.locator(`${points} .sl-panel__message`);
+    expect(await message.isVisible()).toBe(true);
+    expect(await message.textContent()).toContain('not a number');
+    expect(await x2.getAttribute('aria-invalid')).toBe('true');
+    state = await editorState(page);
+    expect(state.points[2]).toEqual([1.25, 0.8]);
+
+    for (const [text, reason] of [
+      ['', 'needs a number'],
+      ['1e999', 'too large'],
+    ] as const) {
+      await x2.fill(text);
+      await x2.press('Enter');
+      expect(await message.textContent()).toContain(reason);
+      expect((await editorState(page)).points[2]).toEqual([1.25, 0.8]);
+    }
+
+    // Escape restores the point's value; a valid number clears the message.
+    await x2.press('Escape');
+    expect(await x2.inputValue()).toBe('1.25');
+    expect(await x2.getAttribute('aria-invalid')).toBeNull();
+    expect(await message.isVisible()).toBe(false);
+    const y0 = page.getByRole('textbox', { name: 'y of P0' });
+    await y0.fill('−2'); // a typographic minus
+    await flush(page);
+    expect((await editorState(page)).points[0]).toEqual([-3, -2]);
+    await expectPanelsToMatchSolve(page);
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('adding and deleting points from the table', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, selectedPoint: 1 });
+  try {
+    await page.getByRole('button', { name: 'Add point after P1' }).click();
+    await flush(page);
+    let state = await editorState(page);
+    expect(state.points).toHaveLength(POINTS.length + 1);
+    expect(state.points[2]).toEqual([(-1.5 + 0.5) / 2, (1.5 + 0.8) / 2]);
+    expect(state.selectedPoint).toBe(2);
+    await expectPanelsToMatchSolve(page);
+    await page.getByRole('button', { name: 'Delete P2' }).click();
+    await flush(page);
+    state = await editorState(page);
+    expect(state.points).toEqual(POINTS);
+    await expectPanelsToMatchSolve(page);
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('hovering or selecting a row highlights the same knot or interval in the other panels', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural' });
+  try {
+    await page.locator(`${points} ${ROW}[data-row="3"] th`).hover();
+    await flush(page);
+    expect(await page.locator(`${points} ${ROW}[data-row="3"]`).getAttribute('class')).toContain('is-hovered');
+    expect(await page.locator(`${matrix} ${ROW}[data-row="3"]`).getAttribute('class')).toContain('is-hovered');
+    // The intervals that end at knot 3 are marked as related.
+    expect(await page.locator(`${coefficients} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row))).toEqual(['2', '3']);
+
+    await page.locator(`${coefficients} ${ROW}[data-row="1"] th`).hover();
+    await flush(page);
+    expect(await page.locator(`${coefficients} ${ROW}[data-row="1"]`).getAttribute('class')).toContain('is-hovered');
+    expect(await page.locator(`${points} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row))).toEqual(['1', '2']);
+    expect(await page.locator(`${matrix} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row))).toEqual(['1', '2']);
+
+    // Clicking a matrix row selects the knot everywhere (no undo step); a marker, not only colour.
+    await page.locator(`${matrix} ${ROW}[data-row="4"] th`).click();
+    await flush(page);
+    expect((await editorState(page)).selectedPoint).toBe(4);
+    const selected = page.locator(`${points} ${ROW}[data-row="4"]`);
+    expect(await selected.getAttribute('class')).toContain('is-selected');
+    expect(await selected.getAttribute('aria-current')).toBe('true');
+    expect(await page.locator(`${matrix} ${ROW}[data-row="4"]`).getAttribute('class')).toContain('is-selected');
+    expect(await selected.locator('th').evaluate((cell) => getComputedStyle(cell, '::before').content)).toContain('▶');
+    expect(await page.evaluate('window.panelsLab.store.canUndo')).toBe(false);
+
+    // The arrow keys on a focused table move the selection.
+    await page.locator(`${coefficients} .sl-scroller`).focus();
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('ArrowDown');
+    await flush(page);
+    expect((await editorState(page)).selectedInterval).toBe(1);
+    expect(await page.locator(`${coefficients} ${ROW}[data-row="1"]`).getAttribute('class')).toContain('is-selected');
+
+    // Leaving the table clears the hover.
+    await page.mouse.move(VIEWPORT.width - 1, VIEWPORT.height - 1);
+    await flush(page);
+    expect(await page.locator('#root .is-hovered').count()).toBe(0);
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('10,000 points render a bounded number of rows, and scrolling shows the rows in view', async () => {
+  const count = 10_000;
+  const many = Array.from({ length: count }, (_, i): Pair => [i / 100, Math.sin(i / 10)]);
+  const { page, errors, close } = await openPanels({ points: many, family: 'natural', closed: true });
+  try {
+    for (const panel of [points, coefficients, matrix]) {
+      const rendered = await page.locator(`${panel} ${ROW}`).count();
+      expect(rendered).toBeGreaterThan(0);
+      expect(rendered).toBeLessThanOrEqual(MAX_RENDERED_ROWS);
+    }
+    // The matrix draws the band around the rows in view, never n columns.
+    expect(await page.locator(`${matrix} td`).count()).toBeLessThan(MAX_RENDERED_ROWS * 20);
+    await expectPanelsToMatchSolve(page);
+
+    // Scroll the points table to the end: the last rows are there, still a bounded number.
+    await page.locator(`${points} .sl-scroller`).evaluate((scroller) => {
+      scroller.scrollTop = scroller.scrollHeight;
+    });
+    await page.waitForFunction((selector) => document.querySelector(`${selector} tr.sl-row[data-row="${9999}"]`) !== null, points);
+    expect(await page.locator(`${points} ${ROW}`).count()).toBeLessThanOrEqual(MAX_RENDERED_ROWS);
+    expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).count()).toBe(1);
+
+    // Selecting a knot far away brings its row into view in every panel (as the stepper does).
+    await setState(page, { selectedPoint: 5000, selectedInterval: 5000 });
+    for (const panel of [points, coefficients, matrix]) {
+      expect(await page.locator(`${panel} ${ROW}[data-row="5000"]`).isVisible()).toBe(true);
+    }
+    // The bottom-left corner entry is drawn at column 0 of the last row.
+    await setState(page, { selectedPoint: count - 1 });
+    const corner = await cellValue(page, `${matrix} ${ROW}[data-row="${count - 1}"] td[data-col="0"]`);
+    const reference = await referenceSolve(page);
+    expect(corner).toBe(reference.system?.upper[count - 1]);
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('a state that cannot be solved keeps the last valid numbers, dimmed, with a note', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS, parametrization: 'chordal' });
+  try {
+    // P1 on top of P0: chordal knots stop increasing.
+    const x1 = page.getByRole('textbox', { name: 'x of P1' });
+    const y1 = page.getByRole('textbox', { name: 'y of P1' });
+    await x1.fill('-3');
+    await flush(page);
+    const before = await referenceSolve(page); // the last valid curve
+    await y1.fill('-1');
+    await flush(page);
+    expect(await page.evaluate('window.panelsLab.frame.stale')).toBe(true);
+    for (const panel of [points, coefficients, matrix]) {
+      const note = page.locator(`${panel} .sl-panel__stale`);
+      expect(await note.isVisible()).toBe(true);
+      expect(await note.textContent()).toContain('last valid curve');
+    }
+    expect(await values(page, `${coefficients} [data-coefficient]`)).toHaveLength(before.coefficients.length);
+    expect(await cellValue(page, `${coefficients} ${ROW}[data-row="0"] [data-coefficient="a1x"]`)).toBe(before.coefficients[2]);
+    const opacity = await page.locator(`${coefficients} ${ROW}[data-row="0"] td.sl-number`).first().evaluate((cell) => getComputedStyle(cell).opacity);
+    expect(Number(opacity)).toBeLessThan(1);
+    // The inputs keep what was typed (no edit is lost).
+    expect(await x1.inputValue()).toBe('-3');
+    expect(await page.locator('#root').textContent()).not.toContain('NaN');
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
+
+test('the heading opens and closes a panel through the state', async () => {
+  const { page, errors, close } = await openPanels({ points: POINTS });
+  try {
+    const toggle = page.getByRole('button', { name: 'Coefficients' });
+    expect(await toggle.getAttribute('aria-expanded')).toBe('true');
+    await toggle.click();
+    await flush(page);
+    expect((await editorState(page)).panels).not.toContain('coefficients');
+    expect(await toggle.getAttribute('aria-expanded')).toBe('false');
+    expect(await page.locator(`${coefficients} table`).isVisible()).toBe(false);
+    await toggle.click();
+    await flush(page);
+    expect((await editorState(page)).panels).toContain('coefficients');
+    expect(await page.locator(`${coefficients} table`).isVisible()).toBe(true);
+    await expectPanelsToMatchSolve(page);
+    expect(errors).toEqual([]);
+  } finally {
+    await close();
+  }
+});
