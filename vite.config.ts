@@ -20,6 +20,12 @@ const distDir = fileURLToPath(new URL('./dist', import.meta.url));
 /** Vite would put its cache beside root (web/node_modules); keep it in the repository's node_modules. */
 const cacheDir = fileURLToPath(new URL('./node_modules/.vite', import.meta.url));
 
+/**
+ * The <spline-lab> element's entry (web/src/element.ts) is written as dist/spline-lab.js, a name
+ * that course pages can link to and that stays the same from build to build.
+ */
+const ELEMENT_ENTRY = 'spline-lab';
+
 /** Browser tests start a server and Chromium: generous limits, since CI has 2 shared cores. */
 const BROWSER_TEST_TIMEOUT_MS = 60_000;
 
@@ -32,9 +38,16 @@ export default defineConfig({
   build: {
     outDir: distDir,
     emptyOutDir: true,
+    // The polyfill would be an inline <script>, which the Content-Security-Policy forbids.
+    modulePreload: { polyfill: false },
     rollupOptions: {
       input: {
         index: fileURLToPath(new URL('./web/index.html', import.meta.url)),
+        embed: fileURLToPath(new URL('./web/embed.html', import.meta.url)),
+        [ELEMENT_ENTRY]: fileURLToPath(new URL('./web/src/element.ts', import.meta.url)),
+      },
+      output: {
+        entryFileNames: (chunk) => (chunk.name === ELEMENT_ENTRY ? `${ELEMENT_ENTRY}.js` : 'assets/[name]-[hash].js'),
       },
     },
   },

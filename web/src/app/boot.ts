@@ -16,7 +16,7 @@ import { openStateStorage, type StateStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
 import type { Frame } from './frame';
 import { mountSplineLab, type SplineLab } from './mount';
-import { showNotice } from './notice';
+import { linkRejectedMessage, linkUnreadMessage, showNotice } from './notice';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
@@ -31,11 +31,6 @@ export const HISTORY_ENTRY_INTERVAL_MS = 1000;
  * changing them rewrites the hash but never adds a history entry.
  */
 const VIEW_FIELDS: readonly (keyof EditorState)[] = ['selectedPoint', 'selectedInterval', 'step', 'panels', 'overlays'];
-
-/** The notice's sentence for a link that could not be read. */
-export function linkRejectedMessage(reason: string): string {
-  return `This link could not be opened. ${reason} The default curve is shown instead.`;
-}
 
 export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const core = await loadSplineCore();
@@ -56,7 +51,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const onNavigate = (): void => {
     const result = decodeHash(location.hash);
     if (!result.ok) {
-      showNotice(root, `This link could not be opened. ${result.message} The curve is unchanged.`);
+      showNotice(root, linkUnreadMessage(result.message));
       return;
     }
     if (encodeHash(result.state) === encodeHash(lab.store.state)) return;

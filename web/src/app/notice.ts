@@ -7,6 +7,16 @@ import { element } from '../panels/cells';
 /** The test hook of the notice. */
 export const NOTICE_TEST_ID = 'link-error';
 
+/** The notice for a link that could not be read when the page opened. */
+export function linkRejectedMessage(reason: string): string {
+  return `This link could not be opened. ${reason} The default curve is shown instead.`;
+}
+
+/** The notice for a link navigated to later, which leaves the curve as it was. */
+export function linkUnreadMessage(reason: string): string {
+  return `This link could not be opened. ${reason} The curve is unchanged.`;
+}
+
 /** Shows `message` before `anchor` (replacing an earlier notice there); returns the notice. */
 export function showNotice(anchor: Element, message: string): HTMLElement {
   const previous = anchor.previousElementSibling;
