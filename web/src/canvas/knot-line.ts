@@ -101,7 +101,7 @@ class KnotLine implements View {
       element('label', 'sl-control__label', this.#valueName, this.#value),
     );
     const section = element('section', 'sl-knots', head, this.#axis);
-    section.setAttribute('aria-label', 'Knots');
+    section.setAttribute('aria-label', 'Knot line');
     root.replaceChildren(section);
 
     this.#axis.addEventListener('pointerdown', this.#onPointerDown);

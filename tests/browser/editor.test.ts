@@ -1,0 +1,579 @@
+/**
+ * The interactive editor in Chromium: the canvas, its pointer (mouse and touch) and keyboard
+ * input, the controls and the knot line. Every check of a curve compares the page's solution
+ * with an independent solve() of the page's state in Node (the same core, another instance), and
+ * the geometry of drags with the view transform the canvas exposes on its element.
+ */
+import type { Browser, Locator, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { SplineLab } from '../../web/src/app/mount';
+import type { ViewTransform } from '../../web/src/canvas/layer';
+import { loadSplineCore, type Solution, type SplineCore } from '../../web/src/core';
+import { type EditorState, toSplineInput } from '../../web/src/state/state';
+import { launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
+
+let server: AppServer;
+let browser: Browser;
+let core: SplineCore;
+
+beforeAll(async () => {
+  [server, browser, core] = await Promise.all([startServer(), launchBrowser(), loadSplineCore()]);
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const CANVAS = '[data-testid="spline-canvas"]';
+const ERROR = '[data-testid="spline-error"]';
+const COEFFICIENTS = '[data-testid="coefficients"]';
+const DESKTOP = { width: 1280, height: 800 };
+
+/** The solution's arrays as plain numbers, as they cross from the page. */
+interface SolutionNumbers {
+  readonly intervalCount: number;
+  readonly knots: number[];
+  readonly slopes: number[];
+  readonly coefficients: number[];
+  readonly bezier: number[];
+}
+
+/** What the page's app shows: its state, the frame's solution and error. */
+interface Snapshot {
+  readonly state: EditorState;
+  readonly stale: boolean;
+  readonly error: { readonly code: string; readonly message: string; readonly points: readonly number[] } | null;
+  readonly solution: SolutionNumbers;
+  readonly canUndo: boolean;
+}
+
+function numbersOf(solution: Solution): SolutionNumbers {
+  return {
+    intervalCount: solution.intervalCount,
+    knots: Array.from(solution.knots),
+    slopes: Array.from(solution.slopes),
+    coefficients: Array.from(solution.coefficients),
+    bezier: Array.from(solution.bezier),
+  };
+}
+
+async function openEditor(options: { hasTouch?: boolean } = {}): Promise<OpenedPage> {
+  const opened = await openPage(browser, server.url, { viewport: DESKTOP, hasTouch: options.hasTouch ?? false });
+  await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
+  await opened.page.locator(CANVAS).waitFor();
+  return opened;
+}
+
+/** The controls above the canvas (other panels have labels of their own). */
+function controls(page: Page): Locator {
+  return page.locator('[data-slot="controls"]');
+}
+
+/** Renders any pending frame, then reads the app's state, solution and error. */
+function snapshot(page: Page): Promise<Snapshot> {
+  return page.evaluate(() => {
+    const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
+    lab.flush();
+    const { state, solution, error, stale } = lab.frame;
+    return {
+      state,
+      stale,
+      error: error === null ? null : { code: error.code, message: error.message, points: [...error.points] },
+      solution: {
+        intervalCount: solution.intervalCount,
+        knots: Array.from(solution.knots),
+        slopes: Array.from(solution.slopes),
+        coefficients: Array.from(solution.coefficients),
+        bezier: Array.from(solution.bezier),
+      },
+      canUndo: lab.store.canUndo,
+    };
+  });
+}
+
+/** The solution an independent solve() gives for the page's state. */
+function solveInNode(state: EditorState): SolutionNumbers {
+  return numbersOf(core.solve(toSplineInput(state)));
+}
+
+/** Page coordinates (CSS pixels) of the world point (x, y) on the canvas. */
+async function pageXY(page: Page, x: number, y: number): Promise<[number, number]> {
+  return page.evaluate(
+    ([wx, wy]) => {
+      const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
+      const rect = canvas.getBoundingClientRect();
+      const [sx, sy] = canvas.viewTransform.toScreen(wx, wy);
+      return [rect.left + sx, rect.top + sy] as [number, number];
+    },
+    [x, y] as const,
+  );
+}
+
+/** The view transform's scale (CSS pixels per world unit). */
+function viewScale(page: Page): Promise<number> {
+  return page.evaluate(() => (document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform }).viewTransform.scale);
+}
+
+/** The point of interval `i`'s Bézier at t (B(t) = Σ C(3,k)(1−t)^(3−k) t^k B_k). */
+function bezierPoint(bezier: readonly number[], interval: number, t: number): [number, number] {
+  const o = interval * 8;
+  const s = 1 - t;
+  const w = [s * s * s, 3 * s * s * t, 3 * s * t * t, t * t * t];
+  const at = (k: number) => bezier[o + k] as number;
+  return [0, 1].map((axis) => w.reduce((sum, weight, k) => sum + weight * at(2 * k + axis), 0)) as [number, number];
+}
+
+/** How many canvas pixels are "curve blue" (clearly bluer than red and green): the drawn curve. */
+function curvePixelCount(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement;
+    const data = (canvas.getContext('2d') as CanvasRenderingContext2D).getImageData(0, 0, canvas.width, canvas.height).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i] as number, data[i + 1] as number, data[i + 2] as number];
+      if (b - r > 60 && b > g + 15) count++;
+    }
+    return count;
+  });
+}
+
+/** Moves a range slider to `value` as a pointer would: the value, then input and change events. */
+async function setRange(slider: Locator, value: number): Promise<void> {
+  await slider.evaluate((element, to) => {
+    (element as HTMLInputElement).value = String(to);
+    element.dispatchEvent(new Event('input', { bubbles: true }));
+    element.dispatchEvent(new Event('change', { bubbles: true }));
+  }, value);
+}
+
+/** The number of pixels a drawn curve at least covers on the default 1280 × 800 page. */
+const MIN_CURVE_PIXELS = 500;
+
+async function withEditor(run: (opened: OpenedPage) => Promise<void>, options: { hasTouch?: boolean } = {}): Promise<void> {
+  const opened = await openEditor(options);
+  try {
+    await run(opened);
+    expect(opened.errors).toEqual([]);
+  } finally {
+    await opened.close();
+  }
+}
+
+describe('the editor page', () => {
+  test('loads without console errors, draws the curve and shows no error', async () => {
+    await withEditor(async ({ page }) => {
+      const { state, solution, error } = await snapshot(page);
+      expect(error).toBeNull();
+      expect(solution).toEqual(solveInNode(state));
+      expect(await page.locator(ERROR).isHidden()).toBe(true);
+      expect(await curvePixelCount(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
+      expect(await page.locator(CANVAS).getAttribute('tabindex')).toBe('0');
+      expect(await page.locator(CANVAS).getAttribute('aria-label')).toMatch(/Tab/);
+    });
+  });
+
+  test('dragging a point with the mouse moves it, changes the curve and the coefficients, in one undo step', async () => {
+    await withEditor(async ({ page }) => {
+      const before = await snapshot(page);
+      const coefficientsBefore = await page.locator(COEFFICIENTS).innerText();
+      const [x, y] = before.state.points[2] as [number, number];
+      const target: [number, number] = [x + 0.8, y - 0.6];
+      const start = await pageXY(page, x, y);
+      const end = await pageXY(page, ...target);
+      await page.mouse.move(...start);
+      await page.mouse.down();
+      await page.mouse.move(...end, { steps: 10 });
+      await page.mouse.up();
+
+      const after = await snapshot(page);
+      const moved = after.state.points[2] as [number, number];
+      const tolerance = 1.5 / (await viewScale(page)); // within about a pixel
+      expect(Math.abs(moved[0] - target[0])).toBeLessThan(tolerance);
+      expect(Math.abs(moved[1] - target[1])).toBeLessThan(tolerance);
+      expect(after.state.selectedPoint).toBe(2);
+      expect(after.solution).toEqual(solveInNode(after.state));
+      expect(after.solution.bezier).not.toEqual(before.solution.bezier);
+      expect(await page.locator(COEFFICIENTS).innerText()).not.toBe(coefficientsBefore);
+
+      // The whole drag is one undo step.
+      await page.locator(CANVAS).press('Control+z');
+      const undone = await snapshot(page);
+      expect(undone.state.points).toEqual(before.state.points);
+      expect(undone.solution).toEqual(before.solution);
+      await page.locator(CANVAS).press('Control+Shift+z');
+      expect((await snapshot(page)).state.points).toEqual(after.state.points);
+    });
+  });
+
+  test('the keyboard path: Tab selects points, arrows move them, Tab past the last leaves the canvas', async () => {
+    await withEditor(async ({ page }) => {
+      const canvas = page.locator(CANVAS);
+      const before = await snapshot(page);
+      const coefficientsBefore = await page.locator(COEFFICIENTS).innerText();
+      await canvas.focus();
+      await page.keyboard.press('Tab');
+      expect((await snapshot(page)).state.selectedPoint).toBe(0);
+      await page.keyboard.press('Tab');
+      expect((await snapshot(page)).state.selectedPoint).toBe(1);
+      await page.keyboard.press('ArrowRight');
+      await page.keyboard.press('ArrowUp');
+      const moved = await snapshot(page);
+      const [x0, y0] = before.state.points[1] as [number, number];
+      const [x1, y1] = moved.state.points[1] as [number, number];
+      expect(x1).toBeGreaterThan(x0);
+      expect(y1).toBeGreaterThan(y0);
+      expect(x1 - x0).toBeCloseTo(y1 - y0, 12);
+      expect(moved.solution).toEqual(solveInNode(moved.state));
+      expect(moved.solution.bezier).not.toEqual(before.solution.bezier);
+      expect(await page.locator(COEFFICIENTS).innerText()).not.toBe(coefficientsBefore);
+      // The live region names the selected point and where it is.
+      expect(await page.locator('[aria-live="polite"]', { hasText: 'selected' }).first().textContent()).toContain('P₁');
+
+      // Shift: a finer step.
+      await page.keyboard.press('Shift+ArrowRight');
+      const fine = await snapshot(page);
+      expect((fine.state.points[1] as [number, number])[0] - x1).toBeGreaterThan(0);
+      expect((fine.state.points[1] as [number, number])[0] - x1).toBeLessThan(x1 - x0);
+
+      // Delete removes the selected point, undo brings it back.
+      await page.keyboard.press('Delete');
+      expect((await snapshot(page)).state.points).toHaveLength(before.state.points.length - 1);
+      await page.keyboard.press('Control+z');
+      expect((await snapshot(page)).state.points).toEqual(fine.state.points);
+
+      // Shift+Tab goes back; before the first point, focus leaves the canvas.
+      await page.keyboard.press('Shift+Tab');
+      expect((await snapshot(page)).state.selectedPoint).toBe(0);
+      await page.keyboard.press('Shift+Tab');
+      expect(await canvas.evaluate((element) => document.activeElement === element)).toBe(false);
+
+      // Past the last point, Tab moves on out of the canvas.
+      await canvas.focus();
+      const count = before.state.points.length;
+      for (let i = 1; i < count; i++) await page.keyboard.press('Tab');
+      expect((await snapshot(page)).state.selectedPoint).toBe(count - 1);
+      await page.keyboard.press('Tab');
+      expect(await canvas.evaluate((element) => document.activeElement === element)).toBe(false);
+    });
+  });
+
+  test('double click adds a point at the end, or on the curve between the interval’s neighbours', async () => {
+    await withEditor(async ({ page }) => {
+      const before = await snapshot(page);
+      const n = before.state.points.length;
+      // Empty space: far from the curve, in the lower right.
+      const empty = await pageXY(page, 3, 2.8);
+      await page.mouse.dblclick(...empty);
+      const appended = await snapshot(page);
+      expect(appended.state.points).toHaveLength(n + 1);
+      expect(appended.state.selectedPoint).toBe(n);
+      expect(appended.solution).toEqual(solveInNode(appended.state));
+
+      // On the middle of interval 1 (from P1 to P2): inserted as the new P2.
+      const onCurve = bezierPoint(appended.solution.bezier, 1, 0.5);
+      await page.mouse.dblclick(...(await pageXY(page, ...onCurve)));
+      const inserted = await snapshot(page);
+      expect(inserted.state.points).toHaveLength(n + 2);
+      expect(inserted.state.selectedPoint).toBe(2);
+      expect(inserted.state.points[1]).toEqual(appended.state.points[1]);
+      expect(inserted.state.points[3]).toEqual(appended.state.points[2]);
+      const [x, y] = inserted.state.points[2] as [number, number];
+      const tolerance = 1.5 / (await viewScale(page));
+      expect(Math.abs(x - onCurve[0])).toBeLessThan(tolerance);
+      expect(Math.abs(y - onCurve[1])).toBeLessThan(tolerance);
+    });
+  });
+
+  test('touch: a finger drags a point, a double tap adds one', async () => {
+    await withEditor(
+      async ({ page }) => {
+        const session = await page.context().newCDPSession(page);
+        const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: readonly (readonly [number, number])[]) =>
+          session.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+        const before = await snapshot(page);
+        const [x, y] = before.state.points[3] as [number, number];
+        const start = await pageXY(page, x, y);
+        const end = await pageXY(page, x + 0.5, y + 0.5);
+        await touch('touchStart', [start]);
+        for (let step = 1; step <= 8; step++) {
+          const t = step / 8;
+          await touch('touchMove', [[start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1])]]);
+        }
+        await touch('touchEnd', []);
+        const dragged = await snapshot(page);
+        const [mx, my] = dragged.state.points[3] as [number, number];
+        const tolerance = 1.5 / (await viewScale(page));
+        expect(Math.abs(mx - (x + 0.5))).toBeLessThan(tolerance);
+        expect(Math.abs(my - (y + 0.5))).toBeLessThan(tolerance);
+        expect(dragged.solution).toEqual(solveInNode(dragged.state));
+
+        const empty = await pageXY(page, 3, 2.8);
+        for (let tap = 0; tap < 2; tap++) {
+          await touch('touchStart', [empty]);
+          await touch('touchEnd', []);
+        }
+        expect((await snapshot(page)).state.points).toHaveLength(before.state.points.length + 1);
+      },
+      { hasTouch: true },
+    );
+  });
+
+  test('the wheel zooms about the pointer, and Fit shows every point again', async () => {
+    await withEditor(async ({ page }) => {
+      const { state } = await snapshot(page);
+      const [x, y] = state.points[1] as [number, number];
+      const at = await pageXY(page, x, y);
+      const scale = await viewScale(page);
+      await page.mouse.move(...at);
+      await page.mouse.wheel(0, -400);
+      await page.waitForFunction((previous) => {
+        const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
+        return canvas.viewTransform.scale > previous;
+      }, scale);
+      const still = await pageXY(page, x, y);
+      expect(Math.abs(still[0] - at[0])).toBeLessThan(1);
+      expect(Math.abs(still[1] - at[1])).toBeLessThan(1);
+      await page.getByRole('button', { name: 'Fit the view to the points' }).click();
+      expect(await viewScale(page)).toBeCloseTo(scale, 9);
+    });
+  });
+});
+
+describe('the controls', () => {
+  test('each method, end condition and tension preset gives the solution solve() gives for the state', async () => {
+    await withEditor(async ({ page }) => {
+      const method = controls(page).getByLabel('Method');
+      let previous = (await snapshot(page)).solution.slopes;
+      /** The page's solution after a change: solve()'s for the state, without error, with new slopes. */
+      const check = async (expectation: (snapshot: Snapshot) => void): Promise<Snapshot> => {
+        const now = await snapshot(page);
+        expectation(now);
+        expect(now.error).toBeNull();
+        expect(now.solution).toEqual(solveInNode(now.state));
+        expect(now.solution.slopes).not.toEqual(previous);
+        previous = now.solution.slopes;
+        return now;
+      };
+
+      await method.selectOption('finite-difference');
+      const finiteDifferences = await check(({ state }) => expect(state.family).toBe('finite-difference'));
+      expect(await controls(page).getByLabel('Tension c').isHidden()).toBe(true);
+      expect(await controls(page).getByLabel('End condition').isHidden()).toBe(true);
+
+      await method.selectOption('cardinal');
+      const catmullRom = await snapshot(page);
+      expect(catmullRom.state).toMatchObject({ family: 'cardinal', tension: 0 });
+      expect(catmullRom.solution).toEqual(solveInNode(catmullRom.state));
+      // With uniform knots the Catmull-Rom slope (c = 0) is the plain average of finite differences (MATH.md).
+      catmullRom.solution.slopes.forEach((slope, i) => expect(slope).toBeCloseTo(finiteDifferences.solution.slopes[i] as number, 12));
+      await controls(page).getByRole('button', { name: 'Zigzag (c = 1)' }).click();
+      await check(({ state, solution }) => {
+        expect(state.tension).toBe(1);
+        // c = 1: every slope is zero.
+        for (const slope of solution.slopes) expect(Math.abs(slope)).toBe(0);
+      });
+      await setRange(controls(page).getByLabel('Tension c'), 0.5);
+      await check(({ state, solution }) => {
+        expect(state.tension).toBe(0.5);
+        // The cardinal slope is (1 − c) times the Catmull-Rom slope.
+        solution.slopes.forEach((slope, i) => expect(slope).toBeCloseTo(0.5 * (catmullRom.solution.slopes[i] as number), 12));
+      });
+      await controls(page).getByRole('button', { name: 'Catmull-Rom (c = 0)' }).click();
+      await check(({ state, solution }) => {
+        expect(state.tension).toBe(0);
+        expect(solution).toEqual(catmullRom.solution);
+      });
+
+      await method.selectOption('natural');
+      const end = controls(page).getByLabel('End condition');
+      await end.selectOption('not-a-knot');
+      await check(({ state }) => expect([state.family, state.end]).toEqual(['natural', 'not-a-knot']));
+      await end.selectOption('clamped');
+      await check(({ state, solution }) => {
+        expect(state.end).toBe('clamped');
+        // Clamped: the first and last slopes are the given end slopes.
+        expect(solution.slopes.slice(0, 2)).toEqual([...state.endSlopes[0]]);
+        expect(solution.slopes.slice(-2)).toEqual([...state.endSlopes[1]]);
+      });
+    });
+  });
+
+  test('each parametrization and the closed toggle give the solution solve() gives; custom starts from the computed knots', async () => {
+    await withEditor(async ({ page }) => {
+      const knots = controls(page).getByLabel('Knots');
+      await knots.selectOption('chordal');
+      const chordal = await snapshot(page);
+      expect(chordal.state.parametrization).toBe('chordal');
+      expect(chordal.solution).toEqual(solveInNode(chordal.state));
+      // Chordal: u_{i+1} − u_i = |P_{i+1} − P_i|.
+      chordal.state.points.slice(1).forEach(([x, y], i) => {
+        const [px, py] = chordal.state.points[i] as [number, number];
+        expect((chordal.solution.knots[i + 1] as number) - (chordal.solution.knots[i] as number)).toBeCloseTo(Math.hypot(x - px, y - py), 12);
+      });
+
+      await knots.selectOption('centripetal');
+      await setRange(controls(page).getByLabel('Exponent α'), 1);
+      const centripetal = await snapshot(page);
+      expect(centripetal.state.alpha).toBe(1);
+      // α = 1 is the chordal parametrization.
+      for (let i = 0; i < chordal.solution.knots.length; i++) expect(centripetal.solution.knots[i]).toBeCloseTo(chordal.solution.knots[i] as number, 12);
+      await setRange(controls(page).getByLabel('Exponent α'), 0.5);
+      const half = await snapshot(page);
+      expect(half.solution).toEqual(solveInNode(half.state));
+
+      await knots.selectOption('custom');
+      const custom = await snapshot(page);
+      expect(custom.state.parametrization).toBe('custom');
+      expect(custom.state.knots).toEqual(half.solution.knots);
+      expect(custom.solution).toEqual(half.solution);
+
+      await controls(page).getByLabel('Closed curve').check();
+      const closed = await snapshot(page);
+      expect(closed.state.closed).toBe(true);
+      expect(closed.state.knots).toHaveLength(closed.state.points.length + 1);
+      expect(closed.solution.intervalCount).toBe(closed.state.points.length);
+      expect(closed.solution).toEqual(solveInNode(closed.state));
+      // A closed curve ends where it starts.
+      const [endX, endY] = closed.solution.bezier.slice(-2) as [number, number];
+      expect(endX).toBeCloseTo(closed.solution.bezier[0] as number, 12);
+      expect(endY).toBeCloseTo(closed.solution.bezier[1] as number, 12);
+      expect(await controls(page).getByLabel('End condition').isHidden()).toBe(true);
+
+      await controls(page).getByLabel('Closed curve').uncheck();
+      await knots.selectOption('uniform');
+      const uniform = await snapshot(page);
+      expect(uniform.solution.knots).toEqual(uniform.state.points.map((_, i) => i));
+      expect(uniform.solution).toEqual(solveInNode(uniform.state));
+    });
+  });
+
+  test('undo and redo buttons step through the edits', async () => {
+    await withEditor(async ({ page }) => {
+      const undo = controls(page).getByRole('button', { name: 'Undo', exact: true });
+      const redo = controls(page).getByRole('button', { name: 'Redo', exact: true });
+      expect(await undo.isDisabled()).toBe(true);
+      await controls(page).getByLabel('Method').selectOption('finite-difference');
+      await controls(page).getByLabel('Closed curve').check();
+      await undo.click();
+      expect((await snapshot(page)).state).toMatchObject({ family: 'finite-difference', closed: false });
+      await undo.click();
+      expect((await snapshot(page)).state).toMatchObject({ family: 'natural', closed: false });
+      expect(await undo.isDisabled()).toBe(true);
+      await redo.click();
+      await redo.click();
+      expect((await snapshot(page)).state).toMatchObject({ family: 'finite-difference', closed: true });
+    });
+  });
+});
+
+describe('bad states', () => {
+  test('moving a point onto its neighbour under chordal knots names both points, keeps the last curve, and undo restores', async () => {
+    await withEditor(async ({ page }) => {
+      await controls(page).getByLabel('Knots').selectOption('chordal');
+      const canvas = page.locator(CANVAS);
+      await canvas.focus();
+      await page.keyboard.press('Tab');
+      await page.keyboard.press('Tab'); // P1
+      let now = await snapshot(page);
+      const [tx, ty] = now.state.points[2] as [number, number];
+      // Arrow keys (coarse, then fine steps) until P1 sits on P2; bounded.
+      for (let presses = 0; presses < 400 && now.error === null; presses++) {
+        const [x, y] = now.state.points[1] as [number, number];
+        const scale = await viewScale(page);
+        const coarse = (10 / scale) * 0.7;
+        const dx = tx - x;
+        const dy = ty - y;
+        const axisKey = Math.abs(dx) >= Math.abs(dy) ? (dx > 0 ? 'ArrowRight' : 'ArrowLeft') : dy > 0 ? 'ArrowUp' : 'ArrowDown';
+        const remaining = Math.max(Math.abs(dx), Math.abs(dy));
+        await page.keyboard.press(remaining > coarse ? axisKey : `Shift+${axisKey}`);
+        now = await snapshot(page);
+      }
+      expect(now.state.points[1]).toEqual(now.state.points[2]);
+      expect(now.error?.code).toBe('coincident-points');
+      expect(now.error?.points).toEqual([1, 2]);
+      expect(now.stale).toBe(true);
+      const message = page.locator(ERROR);
+      expect(await message.isVisible()).toBe(true);
+      expect(await message.getAttribute('role')).toBe('alert');
+      const text = await message.innerText();
+      expect(text).toContain('P1');
+      expect(text).toContain('P2');
+      // The last valid curve is still drawn.
+      expect(await curvePixelCount(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
+
+      // No edit is lost: undo returns to the last valid state, redo to the bad one.
+      const bad = now.state.points;
+      await canvas.press('Control+z');
+      const undone = await snapshot(page);
+      expect(undone.error).toBeNull();
+      expect(undone.solution).toEqual(solveInNode(undone.state));
+      expect(await message.isHidden()).toBe(true);
+      await canvas.press('Control+y');
+      expect((await snapshot(page)).state.points).toEqual(bad);
+    });
+  });
+
+  test('a custom knot typed below its neighbour is kept as typed, marked, and reported', async () => {
+    await withEditor(async ({ page }) => {
+      await controls(page).getByLabel('Knots').selectOption('custom');
+      const before = await snapshot(page);
+      await page.locator('.sl-knots__index').fill('2');
+      await page.locator('.sl-knots__index').press('Enter');
+      const value = page.locator('.sl-knots__value');
+      await value.fill('0.5');
+      await value.press('Enter');
+      const now = await snapshot(page);
+      expect(now.state.knots).toEqual([0, 1, 0.5, 3, 4]);
+      expect(now.error?.code).toBe('knots-not-increasing');
+      expect(await page.locator(ERROR).innerText()).toMatch(/u2.*u1|u1.*u2/);
+      expect(await curvePixelCount(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
+      await page.locator(CANVAS).press('Control+z');
+      const undone = await snapshot(page);
+      expect(undone.state.knots).toEqual(before.state.knots);
+      expect(undone.error).toBeNull();
+    });
+  });
+
+  test('the knot line moves a custom knot with the arrow keys', async () => {
+    await withEditor(async ({ page }) => {
+      await controls(page).getByLabel('Knots').selectOption('custom');
+      await page.locator('.sl-knots__index').fill('1');
+      await page.locator('.sl-knots__index').press('Enter');
+      const axis = page.locator('[data-testid="knot-line"]');
+      await axis.focus();
+      await page.keyboard.press('ArrowRight');
+      const now = await snapshot(page);
+      expect(now.state.knots[1]).toBeGreaterThan(1);
+      expect(now.state.knots[1]).toBeLessThan(2);
+      expect(now.solution).toEqual(solveInNode(now.state));
+    });
+  });
+});
+
+describe('clamped end slopes', () => {
+  test('dragging the end handle sets the slope at the first knot', async () => {
+    await withEditor(async ({ page }) => {
+      await controls(page).getByLabel('End condition').selectOption('clamped');
+      const before = await snapshot(page);
+      const [px, py] = before.state.points[0] as [number, number];
+      const h0 = (before.solution.knots[1] as number) - (before.solution.knots[0] as number);
+      const [s0x, s0y] = before.state.endSlopes[0];
+      // The handle's tip is P0 + h0 s0 / 3.
+      const tip = await pageXY(page, px + (h0 * s0x) / 3, py + (h0 * s0y) / 3);
+      const goal = await pageXY(page, px + 0.5, py - 0.25);
+      await page.mouse.move(...tip);
+      await page.mouse.down();
+      await page.mouse.move(...goal, { steps: 6 });
+      await page.mouse.up();
+      const now = await snapshot(page);
+      const [sx, sy] = now.state.endSlopes[0];
+      const tolerance = (3 * 1.5) / h0 / (await viewScale(page));
+      expect(Math.abs(sx - (3 * 0.5) / h0)).toBeLessThan(tolerance);
+      expect(Math.abs(sy - (3 * -0.25) / h0)).toBeLessThan(tolerance);
+      expect(now.state.points).toEqual(before.state.points);
+      expect(now.solution.slopes.slice(0, 2)).toEqual([sx, sy]);
+      expect(now.solution).toEqual(solveInNode(now.state));
+    });
+  });
+});
