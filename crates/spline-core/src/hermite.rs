@@ -28,6 +28,7 @@ impl Hermite {
     /// The interval from P_i = `start` to P_{i+1} = `end` with slopes m_i = `start_slope`,
     /// m_{i+1} = `end_slope` (dP/du) and length h = h_i in u:
     /// a0 = P_i, a1 = m_i h, a2 = 3(P_{i+1} - P_i) - 2 m_i h - m_{i+1} h, a3 = 2(P_i - P_{i+1}) + m_i h + m_{i+1} h.
+    #[inline]
     pub fn new(start: DVec2, end: DVec2, start_slope: DVec2, end_slope: DVec2, h: f64) -> Self {
         let delta = end - start;
         let (start_tangent, end_tangent) = (start_slope * h, end_slope * h);
@@ -67,15 +68,19 @@ impl Hermite {
     /// Whether this interval can be drawn and evaluated without overflow: h, the coefficients, the
     /// Bézier points and P, dP/du, d²P/du² at every ū in [0, 1] are finite. Checked through bounds of
     /// every intermediate value: 2 Σ|a_k| for P and the Bézier points, 6 (|a1| + |a2| + |a3|) for the
-    /// derivatives' numerators, and that bound / h / h, which is at least the bound / h when h < 1.
+    /// derivatives' numerators, and that bound / h², which is at least the bound / h when h < 1
+    /// (compared as bound <= f64::MAX h h, which needs no division).
+    #[inline]
     pub(crate) fn is_finite_on_the_interval(&self) -> bool {
         let [a0, a1, a2, a3] = self.a.map(DVec2::abs);
         let values = 2.0 * (a0 + a1 + a2 + a3).max_element();
         let numerators = 6.0 * (a1 + a2 + a3).max_element();
-        self.h.is_finite()
-            && values.is_finite()
-            && numerators.is_finite()
-            && (numerators / self.h / self.h).is_finite()
+        let h = self.h;
+        // `&`, not `&&`: no branches, as the check runs over every interval.
+        h.is_finite()
+            & values.is_finite()
+            & numerators.is_finite()
+            & (numerators <= f64::MAX * h * h)
     }
 }
 

@@ -16,6 +16,7 @@
 #![forbid(unsafe_code)]
 
 mod error;
+mod finite;
 mod hermite;
 mod knots;
 mod slopes;

@@ -2,6 +2,7 @@
 
 use glam::DVec2;
 
+use crate::finite::all_finite_vectors;
 use crate::knots::{check_point_count, check_points_finite, checked_knots};
 use crate::slopes::{
     cardinal_slopes, finite_difference_slopes, natural_system, EndCondition, Intervals,
@@ -61,12 +62,12 @@ pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError>
         }
         Method::NotAKnot => c2_slopes(&intervals, EndCondition::NotAKnot),
     };
-    let hermites = intervals
-        .iter()
-        .enumerate()
-        .map(|(i, interval)| {
-            let next = if i + 1 == points.len() { 0 } else { i + 1 };
-            Hermite::new(points[i], points[next], slopes[i], slopes[next], interval.h)
+    let hermites = knots
+        .windows(2)
+        .zip(points.iter().zip(successors(points)))
+        .zip(slopes.iter().zip(successors(&slopes)))
+        .map(|((u, (&start, &end)), (&start_slope, &end_slope))| {
+            Hermite::new(start, end, start_slope, end_slope, u[1] - u[0])
         })
         .collect();
     let spline = Spline {
@@ -80,6 +81,12 @@ pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError>
     } else {
         Err(SplineError::Overflow)
     }
+}
+
+/// Each value's successor along the curve, P_1 .. P_{n-1} and then P_0: interval i joins P_i and
+/// P_{i+1} with slopes m_i and m_{i+1}, and a closed curve's last interval ends on P_0 with m_0.
+fn successors(values: &[DVec2]) -> impl Iterator<Item = &DVec2> {
+    values.iter().skip(1).chain(values.first())
 }
 
 /// The method's own numbers must be finite: the tension c, the clamped end slopes s_0 and s_1.
@@ -144,11 +151,10 @@ impl Spline {
     /// Whether every slope and system entry is finite and every interval evaluates to finite numbers
     /// (knots are checked as they are made).
     fn is_finite(&self) -> bool {
-        self.slopes.iter().all(|slope| slope.is_finite())
-            && self
-                .intervals
-                .iter()
-                .all(Hermite::is_finite_on_the_interval)
+        all_finite_vectors(&self.slopes)
+            && self.intervals.iter().fold(true, |finite, hermite| {
+                finite & hermite.is_finite_on_the_interval()
+            })
             && self
                 .system
                 .as_ref()

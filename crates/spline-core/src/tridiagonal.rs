@@ -4,6 +4,8 @@ use core::ops::{Mul, Sub};
 
 use glam::DVec2;
 
+use crate::finite::{all_finite, all_finite_vectors};
+
 /// The system A m = d of a C2 spline in the course's scaling (MATH.md), both coordinates at once.
 ///
 /// Row i reads lower_i m_{i-1} + diagonal_i m_i + upper_i m_{i+1} = rhs_i. Open: lower_0 = 0 and
@@ -110,17 +112,12 @@ impl TridiagonalSystem {
             &steps.upper_prime,
         ];
         let vectors = [&self.rhs, &steps.rhs_prime, &steps.solution];
-        numbers
-            .iter()
-            .all(|column| column.iter().all(|value| value.is_finite()))
-            && vectors
-                .iter()
-                .all(|column| column.iter().all(|value| value.is_finite()))
+        numbers.iter().all(|column| all_finite(column))
+            && vectors.iter().all(|column| all_finite_vectors(column))
             && steps.cyclic.as_ref().map_or(true, |correction| {
-                correction.gamma.is_finite()
-                    && correction.factor.is_finite()
-                    && correction.z.iter().all(|value| value.is_finite())
-                    && correction.solution.iter().all(|value| value.is_finite())
+                all_finite(&[correction.gamma, correction.factor.x, correction.factor.y])
+                    && all_finite(&correction.z)
+                    && all_finite_vectors(&correction.solution)
             })
     }
 }

@@ -92,12 +92,14 @@ impl<'a> Intervals<'a> {
     }
 
     /// Δ_i = P_{i+1} - P_i (P_n = P_0).
+    #[inline]
     pub fn delta(&self, i: usize) -> DVec2 {
         let next = if i + 1 == self.points.len() { 0 } else { i + 1 };
         self.points[next] - self.points[i]
     }
 
     /// h_i and v_i of interval i.
+    #[inline]
     pub fn get(&self, i: usize) -> Interval {
         let h = self.knots[i + 1] - self.knots[i];
         Interval {

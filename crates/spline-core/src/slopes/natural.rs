@@ -80,6 +80,7 @@ impl Columns {
         }
     }
 
+    #[inline]
     fn push(&mut self, row: Row) {
         self.lower.push(row.lower);
         self.diagonal.push(row.diagonal);
@@ -90,6 +91,7 @@ impl Columns {
 
 /// Row i between interval i - 1 (`left`) and interval i (`right`):
 /// [h_i, 2h_i + 2h_{i-1}, h_{i-1} | 3(h_i v_{i-1} + h_{i-1} v_i)].
+#[inline]
 fn interior_row(left: Interval, right: Interval) -> Row {
     Row {
         lower: right.h,
