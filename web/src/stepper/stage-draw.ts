@@ -40,6 +40,11 @@ export function intervalOfDrawStep(index: number): number {
   return Math.floor(index / PARTS_PER_INTERVAL);
 }
 
+/** Whether stage 4's sub-step `index` is the evaluation at ū (not the coefficients). */
+export function isEvaluationStep(index: number): boolean {
+  return index % PARTS_PER_INTERVAL === EVALUATION_PART;
+}
+
 /** Stage 4's sub-step for `interval`, in the same part (coefficients or evaluation) as `index`. */
 export function drawStepOf(interval: number, index: number): number {
   return PARTS_PER_INTERVAL * interval + (index % PARTS_PER_INTERVAL);
@@ -68,7 +73,7 @@ function intervalParts(interval: number, { state, solution }: StepInput) {
 
 export function buildDrawStep(index: number, input: StepInput): Step {
   const interval = intervalOfDrawStep(index);
-  return index % PARTS_PER_INTERVAL === EVALUATION_PART ? evaluationStep(interval, input) : coefficientStep(interval, input);
+  return isEvaluationStep(index) ? evaluationStep(interval, input) : coefficientStep(interval, input);
 }
 
 function coefficientValues(i: number, coefficients: ReturnType<typeof coefficientsOf>): StepValue[] {

@@ -12,12 +12,12 @@ import { formatNumber } from '../format/number';
 import { readPalette } from '../canvas/draw';
 import { element, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
-import { PIPELINE_STEPS, type EditorState } from '../state/state';
+import { PIPELINE_STEPS } from '../state/state';
 import { SmallPlot, type PlotSeries } from '../plots/small-plot';
 import { loadMathRenderer, type MathRenderer } from './math-renderer';
-import { drawStepOf, HERMITE_BASIS } from './stage-draw';
+import { HERMITE_BASIS } from './stage-draw';
 import type { Paragraph, Step, StepInput, StepPosition } from './step-types';
-import { buildStep, clampPosition, nextPosition, previousPosition, STAGE_TITLES, stepCount } from './steps';
+import { buildStep, clampPosition, currentPosition, nextPosition, previousPosition, STAGE_TITLES, stepCount } from './steps';
 import { blockTex, texNumber } from './tex';
 
 /** The ū slider's resolution. */
@@ -122,7 +122,7 @@ class StepperPanel implements View {
     if (!this.#shell.update(frame)) return;
     this.#loadMath();
     const input = this.#input(frame);
-    const position = this.#currentPosition(frame.state, input);
+    const position = currentPosition(frame.state, input);
     const step = buildStep(position, input);
     this.#renderNavigation(position, input);
     this.#renderStep(position, step);
@@ -146,19 +146,11 @@ class StepperPanel implements View {
     };
   }
 
-  /** state.step, clamped to the steps this curve has; stage 4 shows the selected interval. */
-  #currentPosition(state: EditorState, input: StepInput): StepPosition {
-    const position = clampPosition(state.step, input);
-    const selected = state.selectedInterval;
-    if (position.stage === PIPELINE_STEPS && selected !== null && selected < input.solution.intervalCount) return { stage: position.stage, index: drawStepOf(selected, position.index) };
-    return position;
-  }
-
   #move(direction: 1 | -1): void {
     const frame = this.#frame;
     if (frame === null) return;
     const input = this.#input(frame);
-    const position = this.#currentPosition(frame.state, input);
+    const position = currentPosition(frame.state, input);
     const target = direction > 0 ? nextPosition(position, input) : previousPosition(position, input);
     if (target !== null) this.#go(target);
   }

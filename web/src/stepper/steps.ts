@@ -3,11 +3,12 @@
  * each cut into sub-steps, and the content of one sub-step built from the solved state. Only the
  * current sub-step is ever built, so a curve with 10,000 points costs no more than one with 5.
  */
-import { PIPELINE_STEPS } from '../state/state';
+import type { Solution } from '../core/types';
+import { PIPELINE_STEPS, type EditorState } from '../state/state';
 import type { Step, StepInput, StepPosition } from './step-types';
 import { buildSetupStep, setupStepCount } from './stage-setup';
 import { buildSlopeStep, slopeStepCount } from './stage-slopes';
-import { buildDrawStep, drawStepCount } from './stage-draw';
+import { buildDrawStep, drawStepCount, drawStepOf, intervalOfDrawStep, isEvaluationStep, ubarOf } from './stage-draw';
 
 /** The names of the pipeline's stages 1..4, as in the course notes. */
 export const STAGE_TITLES: readonly string[] = [
@@ -62,4 +63,26 @@ export function buildStep(position: StepPosition, input: StepInput): Step {
     default:
       return buildDrawStep(position.index, input);
   }
+}
+
+/**
+ * The stepper's position for `state`: state.step clamped to the steps this curve has; in stage 4
+ * the selected interval (selected on the canvas or in a panel) is the one shown.
+ */
+export function currentPosition(state: EditorState, input: Omit<StepInput, 'evaluate'>): StepPosition {
+  const position = clampPosition(state.step, input);
+  const selected = state.selectedInterval;
+  if (position.stage === PIPELINE_STEPS && selected !== null && selected < input.solution.intervalCount) return { stage: position.stage, index: drawStepOf(selected, position.index) };
+  return position;
+}
+
+/**
+ * The point the stepper evaluates now (stage 4, the sub-step with the ū slider), or null when the
+ * stepper is closed or elsewhere. `solved` is the state `solution` was solved from.
+ */
+export function evaluationTarget(state: EditorState, solved: EditorState, solution: Solution): { readonly interval: number; readonly ubar: number } | null {
+  if (!state.panels.includes('stepper')) return null;
+  const position = currentPosition(state, { state: solved, solution });
+  if (position.stage !== PIPELINE_STEPS || !isEvaluationStep(position.index)) return null;
+  return { interval: intervalOfDrawStep(position.index), ubar: ubarOf(state.step) };
 }
