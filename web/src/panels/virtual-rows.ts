@@ -17,7 +17,10 @@ export interface VirtualRow {
 }
 
 /** Rows rendered beyond each edge of the viewport, so that small scrolls show no blank rows. */
-export const OVERSCAN_ROWS = 4;
+export const OVERSCAN_ROWS = 3;
+
+/** Height of a header row (one line of text), in CSS pixels. */
+export const HEADER_ROW_HEIGHT_PX = 28;
 
 /** Viewport height assumed before the ResizeObserver has reported one, in rows. */
 const ASSUMED_VIEWPORT_ROWS = 12;
@@ -213,7 +216,7 @@ export interface VirtualTableOptions<R extends VirtualRow> {
   /** The scroll container's accessible name (it takes focus, for the arrow keys). */
   readonly scrollerLabel: string;
   readonly className: string;
-  /** Header rows (th scope=col); each gets the row height. */
+  /** Header rows (th scope=col), each HEADER_ROW_HEIGHT_PX high. */
   readonly headerRows: readonly HTMLTableRowElement[];
   readonly rowHeight: number;
   readonly columnCount: number;
@@ -235,13 +238,13 @@ export function createVirtualTable<R extends VirtualRow>(options: VirtualTableOp
   table.setAttribute('aria-label', options.label);
   const head = document.createElement('thead');
   for (const row of options.headerRows) {
-    row.style.height = `${options.rowHeight}px`;
+    row.style.height = `${HEADER_ROW_HEIGHT_PX}px`;
     head.append(row);
   }
   const body = document.createElement('tbody');
   table.append(head, body);
   const scroller = document.createElement('div');
-  scroller.className = 'sl-scroller';
+  scroller.className = `sl-scroller ${options.className}-scroller`;
   scroller.tabIndex = 0;
   scroller.setAttribute('aria-label', options.scrollerLabel);
   scroller.append(table);
@@ -249,7 +252,7 @@ export function createVirtualTable<R extends VirtualRow>(options: VirtualTableOp
     scroller,
     body,
     rowHeight: options.rowHeight,
-    headerHeight: options.headerRows.length * options.rowHeight,
+    headerHeight: options.headerRows.length * HEADER_ROW_HEIGHT_PX,
     columnCount: options.columnCount,
     createRow: options.createRow,
     onWindowChange: options.onWindowChange,
