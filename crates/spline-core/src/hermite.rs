@@ -69,12 +69,13 @@ impl Hermite {
     /// Bézier points and P, dP/du, d²P/du² at every ū in [0, 1] are finite. Checked through bounds of
     /// every intermediate value: 2 Σ|a_k| for P and the Bézier points, 6 (|a1| + |a2| + |a3|) for the
     /// derivatives' numerators, and that bound / h², which is at least the bound / h when h < 1
-    /// (compared as bound <= f64::MAX h h, which needs no division).
+    /// (compared as bound <= f64::MAX h h, which needs no division). The bounds add x and y rather
+    /// than take the larger, so that a NaN in either is not dropped.
     #[inline]
     pub(crate) fn is_finite_on_the_interval(&self) -> bool {
         let [a0, a1, a2, a3] = self.a.map(DVec2::abs);
-        let values = 2.0 * (a0 + a1 + a2 + a3).max_element();
-        let numerators = 6.0 * (a1 + a2 + a3).max_element();
+        let values = 2.0 * (a0 + a1 + a2 + a3).element_sum();
+        let numerators = 6.0 * (a1 + a2 + a3).element_sum();
         let h = self.h;
         // `&`, not `&&`: no branches, as the check runs over every interval.
         h.is_finite()
@@ -140,6 +141,28 @@ mod tests {
         assert!(b1.abs_diff_eq(start + h * start_slope / 3.0, TOLERANCE));
         assert!(b2.abs_diff_eq(end - h * end_slope / 3.0, TOLERANCE));
         assert!(b3.abs_diff_eq(end, TOLERANCE));
+    }
+
+    #[test]
+    fn a_nan_or_infinite_coefficient_in_either_coordinate_is_not_finite() {
+        let (start, end, start_slope, end_slope, h) = interval();
+        let finite = Hermite::new(start, end, start_slope, end_slope, h);
+        assert!(finite.is_finite_on_the_interval());
+        for bad in [f64::NAN, f64::INFINITY] {
+            for k in 0..4 {
+                let mut hermite = finite;
+                hermite.a[k].x = bad;
+                assert!(!hermite.is_finite_on_the_interval(), "a{k}.x = {bad}");
+            }
+        }
+        let steep = Hermite {
+            h: 1e-160,
+            ..finite
+        };
+        assert!(
+            !steep.is_finite_on_the_interval(),
+            "d²P/du² overflows for a tiny h"
+        );
     }
 
     #[test]

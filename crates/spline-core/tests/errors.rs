@@ -193,6 +193,17 @@ fn overflow_for_coordinates_near_the_limit_of_f64() {
     );
 }
 
+/// Found by the no-panic property: the slope -f64::MAX makes a2 = 3Δ - 2 m h - m h = -inf + inf = NaN
+/// in x while y stays finite.
+#[test]
+fn overflow_when_one_coordinate_of_a_coefficient_is_nan() {
+    let points = [DVec2::new(f64::MAX, 1e-308), DVec2::new(1e-308, 1e-308)];
+    assert_eq!(
+        solve(&points, &uniform(Method::FiniteDifference)),
+        Err(SplineError::Overflow)
+    );
+}
+
 #[test]
 fn overflow_for_custom_knots_too_far_apart() {
     let knots = vec![-1e308, 0.0, 1e308, f64::MAX];

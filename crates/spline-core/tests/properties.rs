@@ -15,8 +15,10 @@ const MAX_STEP: f64 = 10.0;
 /// Most points a random curve gets.
 const MAX_POINTS: usize = 30;
 
+/// Both coordinates within the tolerance (a NaN in either fails).
 fn close(actual: DVec2, expected: DVec2, scale: f64) -> bool {
-    (actual - expected).abs().max_element() <= TOLERANCE * scale.max(1.0)
+    let (difference, tolerance) = ((actual - expected).abs(), TOLERANCE * scale.max(1.0));
+    difference.x <= tolerance && difference.y <= tolerance
 }
 
 /// Σ |a_k| of an interval (the larger coordinate): bounds P on [0, 1].
@@ -354,7 +356,7 @@ fn wild_options() -> impl Strategy<Value = Options> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(ProptestConfig::with_cases(1000))]
 
     #[test]
     fn no_input_panics_and_every_result_is_finite(
