@@ -23,7 +23,7 @@ pub struct Options {
 /// A solved spline: knots, slopes and one [`Hermite`] per interval.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Spline {
-    /// u_0 = 0 < u_1 < ...: n knots for an open curve, n + 1 for a closed one.
+    /// u_0 < u_1 < ... (u_0 = 0 unless custom): n knots for an open curve, n + 1 for a closed one.
     pub knots: Vec<f64>,
     /// m_i = dP/du at each knot u_i, i in 0..n (a closed curve has n slopes).
     pub slopes: Vec<DVec2>,

@@ -32,16 +32,12 @@ pub(crate) fn natural_system(intervals: &Intervals, end: EndCondition) -> Tridia
     let count = intervals.len();
     let closed = intervals.closed();
     let mut columns = Columns::with_capacity(if closed { count } else { count + 1 });
-    let (start_row, end_row) = boundary_rows(intervals, end);
-    let mut previous = intervals.get(if closed { count - 1 } else { 0 });
-    if !closed {
+    if closed {
+        columns.extend(interior_rows(intervals));
+    } else {
+        let (start_row, end_row) = boundary_rows(intervals, end);
         columns.push(start_row);
-    }
-    for next in intervals.iter().skip(usize::from(!closed)) {
-        columns.push(interior_row(previous, next));
-        previous = next;
-    }
-    if !closed {
+        columns.extend(interior_rows(intervals));
         columns.push(end_row);
     }
     TridiagonalSystem::solved(
@@ -51,6 +47,21 @@ pub(crate) fn natural_system(intervals: &Intervals, end: EndCondition) -> Tridia
         columns.rhs,
         closed,
     )
+}
+
+/// The interior rows in order: rows 1 .. n-2 of an open curve; rows 0 .. n-1 of a closed one, where
+/// row 0 joins the last interval to the first.
+fn interior_rows<'a>(intervals: &'a Intervals) -> impl Iterator<Item = Row> + 'a {
+    let closed = intervals.closed();
+    let first_left = intervals.get(if closed { intervals.len() - 1 } else { 0 });
+    intervals
+        .iter()
+        .skip(usize::from(!closed))
+        .scan(first_left, |left, right| {
+            let row = interior_row(*left, right);
+            *left = right;
+            Some(row)
+        })
 }
 
 /// One row of the system: lower m_{i-1} + diagonal m_i + upper m_{i+1} = rhs.
@@ -87,6 +98,10 @@ impl Columns {
         self.upper.push(row.upper);
         self.rhs.push(row.rhs);
     }
+
+    fn extend(&mut self, rows: impl Iterator<Item = Row>) {
+        rows.for_each(|row| self.push(row));
+    }
 }
 
 /// Row i between interval i - 1 (`left`) and interval i (`right`):
@@ -101,7 +116,7 @@ fn interior_row(left: Interval, right: Interval) -> Row {
     }
 }
 
-/// Rows 0 and n-1 of an open curve (the caller uses them only when the curve is open):
+/// Rows 0 and n-1 of an open curve:
 /// - natural: [2h_0, h_0 | 3(x_1 - x_0)] and [h_{n-2}, 2h_{n-2} | 3(x_{n-1} - x_{n-2})];
 /// - clamped: [1 | s_0] and [1 | s_1], i.e. m_0 = s_0 and m_{n-1} = s_1;
 /// - not-a-knot: see [`not_a_knot_row`]; with 3 points the two conditions are one, and the rows are
