@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-/// Interval i as x_[i](ū) = a0 + a1 ū + a2 ū² + a3 ū³ for ū = (u - u_i)/h_i in [0, 1], per coordinate:
+/// Interval i as `x_[i](ū)` = a0 + a1 ū + a2 ū² + a3 ū³ for ū = (u - u_i)/h_i in [0, 1], per coordinate:
 /// a0 = P_i, a1 = m_i h_i, a2 = 3(P_{i+1} - P_i) - 2 m_i h_i - m_{i+1} h_i,
 /// a3 = 2(P_i - P_{i+1}) + m_i h_i + m_{i+1} h_i.
 #[derive(Clone, Copy, Debug, PartialEq)]

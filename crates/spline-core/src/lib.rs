@@ -1,6 +1,6 @@
 //! Cubic Hermite splines as the Spline Lab course teaches them (`MATH.md` is the specification).
 //!
-//! The pipeline is the course's: choose knots u_i from the points ([`knots`]), compute a slope
+//! The pipeline is the course's: choose knots u_i from the points ([`knots()`]), compute a slope
 //! m_i = dP/du at every knot with one of the slope methods ([`Method`]), then turn each interval's
 //! end points and slopes into the local cubic a0 + a1 ū + a2 ū² + a3 ū³ ([`Hermite`]).
 //! The C2 methods also return the tridiagonal system they solved and the Thomas algorithm's

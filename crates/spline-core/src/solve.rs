@@ -38,13 +38,13 @@ pub struct Spline {
 /// Closed curves with a C2 method are periodic: every row of the system is an interior row with
 /// wrapped indices, whatever end condition the method names.
 ///
-/// The course's pipeline: knots u_i ([`crate::knots`]), slopes m_i by the method, then per interval
+/// The course's pipeline: knots u_i ([`crate::knots()`]), slopes m_i by the method, then per interval
 /// [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, h_i)`. O(n) time and memory.
 ///
 /// # Errors
 /// In this order: [`SplineError::TooFewPoints`] (below [`Method::min_points`]),
 /// [`SplineError::NonFiniteCoordinate`], [`SplineError::NonFiniteTension`],
-/// [`SplineError::NonFiniteEndSlope`], then the parametrization's errors (see [`crate::knots`]), and
+/// [`SplineError::NonFiniteEndSlope`], then the parametrization's errors (see [`crate::knots()`]), and
 /// [`SplineError::Overflow`] if any number of the result would not be finite (coordinates or knots
 /// near the limits of f64). A result never holds a NaN or an infinity, and no input panics.
 pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError> {

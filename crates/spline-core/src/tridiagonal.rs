@@ -9,7 +9,7 @@ use crate::finite::{all_finite, all_finite_vectors};
 /// The system A m = d of a C2 spline in the course's scaling (MATH.md), both coordinates at once.
 ///
 /// Row i reads lower_i m_{i-1} + diagonal_i m_i + upper_i m_{i+1} = rhs_i. Open: lower_0 = 0 and
-/// upper_{n-1} = 0. Cyclic: lower_0 is the corner entry A[0][n-1] and upper_{n-1} the corner A[n-1][0].
+/// upper_{n-1} = 0. Cyclic: lower_0 is the corner entry `A[0][n-1]` and upper_{n-1} the corner `A[n-1][0]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TridiagonalSystem {
     /// Sub-diagonal (coefficient of m_{i-1}), one per row.

@@ -223,6 +223,8 @@ proptest! {
         let system = spline.system.as_ref().unwrap();
         prop_assert_eq!(system.cyclic, options.closed);
         prop_assert_eq!(system.solution(), &spline.slopes[..]);
+        // No pivoting is needed: every pivot is positive, the not-a-knot rows included.
+        prop_assert!(system.steps.pivot.iter().all(|&w| w > 0.0), "pivots {:?}", system.steps.pivot);
         for row in 0..spline.slopes.len() {
             let (residual, scale) = residual(&spline, row);
             prop_assert!(close(residual, DVec2::ZERO, scale), "row {row}: residual {residual}");

@@ -22,12 +22,17 @@ pub(crate) enum EndCondition {
 }
 
 /// Assembles and solves the C2 system A m = d in the course's scaling (MATH.md). Row i of the
-/// interior, from the continuity x''_[i-1](1) = x''_[i](0):
+/// interior, from the continuity `x''_[i-1](1) = x''_[i](0)`:
 ///   h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1}
 ///     = 3(h_i/h_{i-1})(x_i - x_{i-1}) + 3(h_{i-1}/h_i)(x_{i+1} - x_i) = 3(h_i v_{i-1} + h_{i-1} v_i).
 /// An open curve closes it with the end condition's rows 0 and n-1 (see [`boundary_rows`]); a closed
 /// curve is periodic: every row is an interior row with indices modulo n, so that row 0 has the corner
-/// A[0][n-1] = h_0 and row n-1 the corner A[n-1][0] = h_{n-2}.
+/// `A[0][n-1]` = h_0 and row n-1 the corner `A[n-1][0]` = h_{n-2}.
+///
+/// Thomas without pivoting is safe for every end condition: the natural, clamped and periodic rows
+/// are strictly diagonally dominant, and the not-a-knot end rows, which are not, still give positive
+/// pivots: w_0 = h_1, w_1 = h_0 + h_1, every interior c'_i < 1, and the last pivot exceeds
+/// h_{n-3}²/(h_{n-2} + 2h_{n-3}) (with 3 points the pivots are 1, 2h_0 + h_1, (h_0 + h_1)/(2h_0 + h_1)).
 pub(crate) fn natural_system(intervals: &Intervals, end: EndCondition) -> TridiagonalSystem {
     let count = intervals.len();
     let closed = intervals.closed();
