@@ -58,18 +58,13 @@ afterAll(async () => {
   await server?.close();
 });
 
-/**
- * Opens the bare page with the three panels mounted on `overrides` of the default state. The app
- * page is loaded first so that Vite has optimized every dependency before the panels load.
- */
+/** Opens the bare page (served by a route) with the three panels mounted on `overrides` of the default state. */
 async function openPanels(overrides: Record<string, unknown> = {}): Promise<OpenedPage> {
   if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-  const opened = await openPage(browser, server.url, { viewport: VIEWPORT });
-  const { page, errors } = opened;
-  await page.waitForLoadState('networkidle');
+  const opened = await openPage(browser, 'about:blank', { viewport: VIEWPORT });
+  const { page } = opened;
   await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
   await page.goto(new URL(FIXTURE_PATH, server.url).href, { waitUntil: 'load' });
-  errors.length = 0; // only what happens in the panels' page counts
   await page.evaluate(`(async () => {
     const { mountSplineLab } = await import('/src/app/mount.ts');
     const { loadSplineCore } = await import('/src/core/index.ts');

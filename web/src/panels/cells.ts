@@ -4,11 +4,18 @@
  */
 import { formatNumber } from '../format/number';
 
+/**
+ * Relative size below which a computed value is rounding noise: the result of a few double
+ * operations on numbers of size s that should cancel is off by a few s·2^-52 (about s·1e-16).
+ */
+export const ROUNDING_NOISE = 1e-12;
+
 /** A cell (a <td> unless given another element) showing one number, exact value in `data-value`. */
 export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
   readonly element: E;
   /** The value shown; undefined before the first set. */
   #value: number | null | undefined;
+  #scale = 0;
 
   constructor(element: E = document.createElement('td') as HTMLElement as E) {
     this.element = element;
@@ -17,16 +24,19 @@ export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
 
   /**
    * Shows `value` rounded by formatNumber, with its full-precision decimal form in data-value
-   * (String(value) round-trips exactly). null shows an empty cell without data-value.
+   * (String(value) round-trips exactly). null shows an empty cell without data-value. With the
+   * `scale` of the numbers it was computed from, a value within scale·ROUNDING_NOISE of 0 is shown
+   * as 0 (e.g. a2 = 5.6e-17 where the natural end condition makes it 0); data-value stays exact.
    */
-  set(value: number | null): void {
-    if (Object.is(value, this.#value)) return;
+  set(value: number | null, scale = 0): void {
+    if (Object.is(value, this.#value) && scale === this.#scale) return;
     this.#value = value;
+    this.#scale = scale;
     if (value === null) {
       this.element.textContent = '';
       delete this.element.dataset.value;
     } else {
-      this.element.textContent = formatNumber(value);
+      this.element.textContent = formatNumber(Math.abs(value) <= scale * ROUNDING_NOISE ? 0 : value);
       this.element.dataset.value = Number.isFinite(value) ? String(value) : '';
     }
   }
@@ -37,6 +47,13 @@ export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
     delete this.element.dataset.value;
     setText(this.element, text);
   }
+}
+
+/** The largest |values[start + k·stride]| for k < count (0 for none): the scale of a group of numbers. */
+export function largestMagnitude(values: ArrayLike<number>, start: number, stride: number, count: number): number {
+  let largest = 0;
+  for (let k = 0; k < count; k++) largest = Math.max(largest, Math.abs(values[start + k * stride] ?? 0));
+  return largest;
 }
 
 /** Sets `element.textContent` unless it already is `text` (reads the DOM, never lays out). */

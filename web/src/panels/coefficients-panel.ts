@@ -6,7 +6,7 @@
  * as the core computed them. Each cell carries the exact value in data-value.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
-import { element, NumberCell, setText, withSubscripts } from './cells';
+import { element, largestMagnitude, NumberCell, setText, withSubscripts } from './cells';
 import { PanelShell } from './panel-shell';
 import { applyHighlight, linkRows, rowHighlight } from './row-linking';
 import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } from './virtual-rows';
@@ -116,7 +116,8 @@ class CoefficientsPanel implements View {
         row.label.title = `From P${index} to P${index + 1 < pointCount ? index + 1 : 0}`;
       }
       const offset = NUMBERS_PER_INTERVAL * index;
-      row.cells.forEach((cell, k) => cell.set(coefficients[offset + k] ?? null));
+      const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
+      row.cells.forEach((cell, k) => cell.set(coefficients[offset + k] ?? null, scales[k % 2]));
       applyHighlight(row.element, rowHighlight(frame, 'interval', index));
     });
   }

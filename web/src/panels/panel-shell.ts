@@ -4,7 +4,7 @@
  */
 import type { Frame, ViewContext } from '../app/frame';
 import type { PanelName } from '../state/state';
-import { element, setText } from './cells';
+import { element, setText, uniqueId } from './cells';
 
 export interface PanelShellOptions {
   readonly name: PanelName;
@@ -32,6 +32,7 @@ export class PanelShell {
     this.#name = options.name;
     this.#toggle = element('button', 'sl-panel__toggle', options.title);
     this.#toggle.type = 'button';
+    this.#toggle.id = uniqueId(`sl-${options.name}-heading`);
     this.#toggle.addEventListener('click', () => {
       const name = this.#name;
       context.store.update(
@@ -47,7 +48,7 @@ export class PanelShell {
     this.#staleNote.hidden = true;
     this.body = element('div', 'sl-panel__body', this.#staleNote);
     this.section = element('section', `sl-panel sl-panel--${options.name}`, element('h2', 'sl-panel__heading', this.#toggle), this.body);
-    this.section.setAttribute('aria-label', options.title);
+    this.section.setAttribute('aria-labelledby', this.#toggle.id);
     if (options.testId !== undefined) this.section.dataset.testid = options.testId;
     root.replaceChildren(this.section);
   }

@@ -7,7 +7,7 @@
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
-import { element, NumberCell, setClass, setText, subscripted, uniqueId } from './cells';
+import { element, largestMagnitude, NumberCell, setClass, setText, subscripted, uniqueId } from './cells';
 import { parseNumber, refusalMessage } from './number-input';
 import { PanelShell } from './panel-shell';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from './point-edits';
@@ -215,8 +215,9 @@ class PointsPanel implements View {
     const to = knots[index + 1];
     row.step.set(index < intervals && from !== undefined && to !== undefined ? to - from : null);
     const hasSlope = !wraps && index < solution.pointCount;
-    row.slopeX.set(hasSlope ? (slopes[2 * index] ?? null) : null);
-    row.slopeY.set(hasSlope ? (slopes[2 * index + 1] ?? null) : null);
+    const scale = hasSlope ? largestMagnitude(slopes, 2 * index, 1, 2) : 0;
+    row.slopeX.set(hasSlope ? (slopes[2 * index] ?? null) : null, scale);
+    row.slopeY.set(hasSlope ? (slopes[2 * index + 1] ?? null) : null, scale);
     applyHighlight(row.element, wraps ? NO_HIGHLIGHT : rowHighlight(frame, 'point', index));
   }
 

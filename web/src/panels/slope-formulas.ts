@@ -10,7 +10,7 @@
  */
 import type { Vec2 } from '../core/types';
 import { formatNumber } from '../format/number';
-import { element, NumberCell, setText } from './cells';
+import { element, largestMagnitude, NumberCell, setText } from './cells';
 import { type VirtualRow } from './virtual-rows';
 
 /** The methods whose slopes are explicit formulas. */
@@ -122,8 +122,9 @@ export function updateFormulaRow(row: FormulaRow, index: number, input: FormulaI
     setText(row.label, String(index));
     for (const line of row.lines) setText(line.subscript, String(index));
   }
+  const scale = largestMagnitude(slopes, 2 * index, 1, 2);
   row.lines.forEach((line, axis) => {
     setText(line.substitution, index < input.points.length ? substitutedSlope(input, index, axis as 0 | 1) : '');
-    line.value.set(slopes[2 * index + axis] ?? null);
+    line.value.set(slopes[2 * index + axis] ?? null, scale);
   });
 }

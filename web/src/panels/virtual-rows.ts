@@ -246,6 +246,7 @@ export function createVirtualTable<R extends VirtualRow>(options: VirtualTableOp
   const scroller = document.createElement('div');
   scroller.className = `sl-scroller ${options.className}-scroller`;
   scroller.tabIndex = 0;
+  scroller.setAttribute('role', 'group');
   scroller.setAttribute('aria-label', options.scrollerLabel);
   scroller.append(table);
   const rows = new VirtualRows<R>({
