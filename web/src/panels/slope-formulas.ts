@@ -98,7 +98,7 @@ export function createFormulaRow(): FormulaRow {
   const label = element('th', 'sl-index');
   label.scope = 'row';
   const formulaCell = element('td', 'sl-formula-cell');
-  const valueCell = element('td', 'sl-number');
+  const valueCell = element('td', 'sl-number sl-sticky-end');
   const createLine = (axis: 0 | 1): FormulaLine => {
     const subscript = element('sub', null);
     const substitution = element('span', 'sl-substitution');

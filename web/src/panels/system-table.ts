@@ -92,7 +92,7 @@ export function createSystemRow(): SystemRow {
   rhsY.element.dataset.rhs = 'y';
   const equals = element('span', 'sl-equals', '=');
   equals.setAttribute('aria-hidden', 'true');
-  const equation = element('td', 'sl-equation', element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element));
+  const equation = element('td', 'sl-equation sl-sticky-end', element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element));
   const tr = element('tr', 'sl-row', label, equation);
   tr.style.height = `${SYSTEM_ROW_HEIGHT_PX}px`;
   return { element: tr, index: -1, columns: '', label, matrixCells: [], equation, unknownIndex, rhsX, rhsY };
@@ -171,7 +171,7 @@ export function systemHeaderCells(columns: readonly MatrixColumn[]): HTMLTableCe
     header(
       element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′'), element('span', 'sl-equals'), element('span', 'sl-rhs', withSubscripts('d_x')), element('span', 'sl-rhs', withSubscripts('d_y'))),
       'The unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′_i); hover a row for the solved slopes',
-      'sl-equation',
+      'sl-equation sl-sticky-end',
     ),
   ];
 }
