@@ -38,8 +38,10 @@ export default defineConfig({
   build: {
     outDir: distDir,
     emptyOutDir: true,
-    // The polyfill would be an inline <script>, which the Content-Security-Policy forbids.
+    // The polyfill would be an inline <script>, and inlined assets data: URLs (e.g. fonts), both
+    // of which the Content-Security-Policy forbids: every asset is a file of its own.
     modulePreload: { polyfill: false },
+    assetsInlineLimit: 0,
     rollupOptions: {
       input: {
         index: fileURLToPath(new URL('./web/index.html', import.meta.url)),

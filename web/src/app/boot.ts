@@ -126,7 +126,12 @@ class HistorySync {
     }
     if (frame.state !== this.#external && isEdit(previous, frame.state)) {
       const now = performance.now();
-      if (now - this.#lastEditAt >= HISTORY_ENTRY_INTERVAL_MS) this.#pushNext = true;
+      if (now - this.#lastEditAt >= HISTORY_ENTRY_INTERVAL_MS) {
+        // The entry being left keeps the state just before this edit (a selection made a moment
+        // ago may not be written yet): Back returns exactly there.
+        if (this.#timer !== null) this.#replaceHash(encodeHash(previous));
+        this.#pushNext = true;
+      }
       this.#lastEditAt = now;
     }
     this.#schedule();
@@ -159,11 +164,13 @@ class HistorySync {
     if (state === null) return;
     this.#lastWriteAt = performance.now();
     const hash = encodeHash(state);
-    if (location.hash !== hash) {
-      if (this.#pushNext) history.pushState(null, '', hash);
-      else history.replaceState(history.state, '', hash);
-    }
+    if (this.#pushNext && location.hash !== hash) history.pushState(null, '', hash);
+    else this.#replaceHash(hash);
     this.#pushNext = false;
     this.#storage.save(hash);
+  }
+
+  #replaceHash(hash: string): void {
+    if (location.hash !== hash) history.replaceState(history.state, '', hash);
   }
 }
