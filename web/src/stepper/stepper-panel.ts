@@ -58,6 +58,8 @@ class StepperPanel implements View {
   #frame: Frame | null = null;
   /** What the article shows now, to skip rebuilding it when nothing in it changed. */
   #shownKey = '';
+  /** What the basis legend shows now. */
+  #legendKey = '';
   #destroyed = false;
 
   constructor(root: HTMLElement, context: ViewContext) {
@@ -196,6 +198,7 @@ class StepperPanel implements View {
         this.#math = renderer;
         this.#mathState = 'ready';
         this.#shownKey = '';
+        this.#legendKey = '';
         if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
       },
       (cause: unknown) => {
@@ -300,8 +303,8 @@ class StepperPanel implements View {
       dots: HERMITE_BASIS.map((basis, k) => ({ x: ubar, y: basis.at(ubar), color: colors[k] ?? '' })),
     });
     const legendKey = JSON.stringify([colors, ubar, evaluation.interval, evaluation.next, this.#mathState]);
-    if (this.#basisLegend.dataset.key === legendKey) return;
-    this.#basisLegend.dataset.key = legendKey;
+    if (this.#legendKey === legendKey) return;
+    this.#legendKey = legendKey;
     this.#basisLegend.replaceChildren(
       ...HERMITE_BASIS.map((basis, k) => {
         const swatch = element('span', 'sl-stepper__swatch');
