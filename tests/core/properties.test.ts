@@ -6,8 +6,8 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadSplineCore, type Method, type Parametrization, type Solution, type SplineCore, type SplineInput, type Vec2 } from '../../web/src/core';
 import { pairAt } from '../../web/src/core/interleaved';
 import { expectClose } from './helpers';
-import { randomWalk, seededRandom } from './random';
-import { naturalSystem, thomas, type PlainSystem } from './thomas';
+import { randomWalk, seededRandom } from '../../web/src/cli/random-walk';
+import { naturalSystem, thomas, type PlainSystem } from '../../web/src/cli/plain-natural';
 
 /** Random inputs per property. */
 const TRIALS = 40;

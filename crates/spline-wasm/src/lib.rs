@@ -11,8 +11,9 @@
 
 use spline_core::{
     DVec2, Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError,
-    ThomasSteps, TridiagonalSystem,
 };
+use std::slice;
+
 use wasm_bindgen::prelude::wasm_bindgen;
 
 /// Numbers per interval in [`SolveResult::coefficients`] and [`SolveResult::bezier`]: four (x, y) pairs.
@@ -98,7 +99,7 @@ pub fn solve(
         method,
     };
     spline_core::solve(&points, &options)
-        .map(|spline| SolveResult { spline })
+        .map(|spline| SolveResult::new(&spline))
         .map_err(|error| SolveError { error })
 }
 
@@ -181,138 +182,179 @@ impl Samples {
     }
 }
 
-/// A solved spline, read by the TypeScript wrapper through its getters and then freed.
+/// The parts of a solved spline in [`SolveResult::into_numbers`], in this order; a part the spline
+/// does not have (the system of a cardinal spline, the cyclic correction of an open one) is empty.
+#[wasm_bindgen]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// u_i: n knots open, n + 1 closed.
+    Knots = 0,
+    /// m_i = dP/du, interleaved.
+    Slopes,
+    /// a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y of each interval.
+    Coefficients,
+    /// The Bézier control points B0..B3 of each interval, interleaved.
+    Bezier,
+    /// The sub-diagonal (lower_0 is the corner A[0][n-1] when cyclic).
+    Lower,
+    /// The main diagonal.
+    Diagonal,
+    /// The super-diagonal (upper_{n-1} is the corner A[n-1][0] when cyclic).
+    Upper,
+    /// The right-hand sides d_i, interleaved.
+    Rhs,
+    /// Thomas: the pivots w_i.
+    Pivot,
+    /// Thomas: the eliminated super-diagonal c'_i.
+    UpperPrime,
+    /// Thomas: the eliminated right-hand sides d'_i, interleaved.
+    RhsPrime,
+    /// Thomas: the back substitution's x_i, interleaved.
+    Solution,
+    /// Sherman-Morrison's γ (one number).
+    CyclicGamma,
+    /// Sherman-Morrison's z (A' z = u).
+    CyclicZ,
+    /// Sherman-Morrison's (v·y)/(1 + v·z) for x and y.
+    CyclicFactor,
+    /// Sherman-Morrison's corrected slopes m = y - factor z, interleaved.
+    CyclicSolution,
+}
+
+impl Part {
+    /// Every part, in the order of [`SolveResult::into_numbers`].
+    const ALL: [Part; 16] = [
+        Part::Knots,
+        Part::Slopes,
+        Part::Coefficients,
+        Part::Bezier,
+        Part::Lower,
+        Part::Diagonal,
+        Part::Upper,
+        Part::Rhs,
+        Part::Pivot,
+        Part::UpperPrime,
+        Part::RhsPrime,
+        Part::Solution,
+        Part::CyclicGamma,
+        Part::CyclicZ,
+        Part::CyclicFactor,
+        Part::CyclicSolution,
+    ];
+
+    /// Where this part's numbers are in `spline` (nothing, where the spline does not have the part).
+    fn source(self, spline: &Spline) -> Source<'_> {
+        let system = spline.system.as_ref();
+        let steps = system.map(|system| &system.steps);
+        let cyclic = steps.and_then(|steps| steps.cyclic.as_ref());
+        match self {
+            Part::Knots => Source::Numbers(&spline.knots),
+            Part::Slopes => Source::Vectors(&spline.slopes),
+            Part::Coefficients => Source::Coefficients(&spline.intervals),
+            Part::Bezier => Source::Bezier(&spline.intervals),
+            Part::Lower => Source::Numbers(system.map_or(&[], |system| &system.lower)),
+            Part::Diagonal => Source::Numbers(system.map_or(&[], |system| &system.diagonal)),
+            Part::Upper => Source::Numbers(system.map_or(&[], |system| &system.upper)),
+            Part::Rhs => Source::Vectors(system.map_or(&[], |system| &system.rhs)),
+            Part::Pivot => Source::Numbers(steps.map_or(&[], |steps| &steps.pivot)),
+            Part::UpperPrime => Source::Numbers(steps.map_or(&[], |steps| &steps.upper_prime)),
+            Part::RhsPrime => Source::Vectors(steps.map_or(&[], |steps| &steps.rhs_prime)),
+            Part::Solution => Source::Vectors(steps.map_or(&[], |steps| &steps.solution)),
+            Part::CyclicGamma => {
+                Source::Numbers(cyclic.map_or(&[], |cyclic| slice::from_ref(&cyclic.gamma)))
+            }
+            Part::CyclicZ => Source::Numbers(cyclic.map_or(&[], |cyclic| &cyclic.z)),
+            Part::CyclicFactor => {
+                Source::Vectors(cyclic.map_or(&[], |cyclic| slice::from_ref(&cyclic.factor)))
+            }
+            Part::CyclicSolution => Source::Vectors(cyclic.map_or(&[], |cyclic| &cyclic.solution)),
+        }
+    }
+}
+
+/// A solved spline as one flat array of numbers, so that JavaScript copies it out in one piece
+/// ([`SolveResult::into_numbers`]) and cuts it into its [`Part`]s at [`SolveResult::offsets`].
 #[wasm_bindgen]
 pub struct SolveResult {
-    spline: Spline,
+    numbers: Vec<f64>,
+    offsets: Vec<u32>,
 }
 
 #[wasm_bindgen]
 impl SolveResult {
-    /// u_i: n knots open, n + 1 closed.
-    pub fn knots(&self) -> Vec<f64> {
-        self.spline.knots.clone()
+    /// Where each [`Part`] starts in [`SolveResult::into_numbers`], and after the last its end:
+    /// part k is `numbers[offsets[k]..offsets[k + 1]]` (empty where the spline does not have it).
+    pub fn offsets(&self) -> Vec<u32> {
+        self.offsets.clone()
     }
 
-    /// m_i = dP/du, interleaved.
-    pub fn slopes(&self) -> Vec<f64> {
-        interleave(&self.spline.slopes)
-    }
-
-    /// a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y of each interval.
-    pub fn coefficients(&self) -> Vec<f64> {
-        self.spline
-            .intervals
-            .iter()
-            .flat_map(|hermite| hermite.a)
-            .flat_map(|a| [a.x, a.y])
-            .collect()
-    }
-
-    /// The Bézier control points B0..B3 of each interval, interleaved.
-    pub fn bezier(&self) -> Vec<f64> {
-        self.spline
-            .intervals
-            .iter()
-            .flat_map(Hermite::bezier)
-            .flat_map(|b| [b.x, b.y])
-            .collect()
-    }
-
-    /// Whether the slopes came from a tridiagonal system (the C2 family).
-    pub fn has_system(&self) -> bool {
-        self.spline.system.is_some()
-    }
-
-    /// Whether the system is cyclic (a closed C2 curve, with corner entries).
-    pub fn cyclic(&self) -> bool {
-        self.system().is_some_and(|system| system.cyclic)
-    }
-
-    /// The sub-diagonal (lower_0 is the corner A[0][n-1] when cyclic); empty without a system.
-    pub fn lower(&self) -> Vec<f64> {
-        self.system()
-            .map_or_else(Vec::new, |system| system.lower.clone())
-    }
-
-    /// The main diagonal; empty without a system.
-    pub fn diagonal(&self) -> Vec<f64> {
-        self.system()
-            .map_or_else(Vec::new, |system| system.diagonal.clone())
-    }
-
-    /// The super-diagonal (upper_{n-1} is the corner A[n-1][0] when cyclic); empty without a system.
-    pub fn upper(&self) -> Vec<f64> {
-        self.system()
-            .map_or_else(Vec::new, |system| system.upper.clone())
-    }
-
-    /// The right-hand sides d_i, interleaved; empty without a system.
-    pub fn rhs(&self) -> Vec<f64> {
-        self.system()
-            .map_or_else(Vec::new, |system| interleave(&system.rhs))
-    }
-
-    /// Thomas: the pivots w_i; empty without a system.
-    pub fn pivot(&self) -> Vec<f64> {
-        self.steps()
-            .map_or_else(Vec::new, |steps| steps.pivot.clone())
-    }
-
-    /// Thomas: the eliminated super-diagonal c'_i; empty without a system.
-    pub fn upper_prime(&self) -> Vec<f64> {
-        self.steps()
-            .map_or_else(Vec::new, |steps| steps.upper_prime.clone())
-    }
-
-    /// Thomas: the eliminated right-hand sides d'_i, interleaved; empty without a system.
-    pub fn rhs_prime(&self) -> Vec<f64> {
-        self.steps()
-            .map_or_else(Vec::new, |steps| interleave(&steps.rhs_prime))
-    }
-
-    /// Thomas: the back substitution's x_i, interleaved; empty without a system.
-    pub fn solution(&self) -> Vec<f64> {
-        self.steps()
-            .map_or_else(Vec::new, |steps| interleave(&steps.solution))
-    }
-
-    /// Sherman-Morrison's γ, for a cyclic system.
-    pub fn cyclic_gamma(&self) -> Option<f64> {
-        self.steps()
-            .and_then(|steps| steps.cyclic.as_ref())
-            .map(|cyclic| cyclic.gamma)
-    }
-
-    /// Sherman-Morrison's z (A' z = u); empty unless cyclic.
-    pub fn cyclic_z(&self) -> Vec<f64> {
-        self.steps()
-            .and_then(|steps| steps.cyclic.as_ref())
-            .map_or_else(Vec::new, |cyclic| cyclic.z.clone())
-    }
-
-    /// Sherman-Morrison's (v·y)/(1 + v·z) for x and y; empty unless cyclic.
-    pub fn cyclic_factor(&self) -> Vec<f64> {
-        self.steps()
-            .and_then(|steps| steps.cyclic.as_ref())
-            .map_or_else(Vec::new, |cyclic| interleave(&[cyclic.factor]))
-    }
-
-    /// Sherman-Morrison's corrected slopes m = y - factor z, interleaved; empty unless cyclic.
-    pub fn cyclic_solution(&self) -> Vec<f64> {
-        self.steps()
-            .and_then(|steps| steps.cyclic.as_ref())
-            .map_or_else(Vec::new, |cyclic| interleave(&cyclic.solution))
+    /// All the numbers, part after part; consumes the result (nothing is left to free).
+    pub fn into_numbers(self) -> Vec<f64> {
+        self.numbers
     }
 }
 
 impl SolveResult {
-    fn system(&self) -> Option<&TridiagonalSystem> {
-        self.spline.system.as_ref()
+    /// Lays `spline` out part by part (O(n): every number is written once, into one allocation).
+    fn new(spline: &Spline) -> Self {
+        let sources = Part::ALL.map(|part| part.source(spline));
+        let mut offsets = Vec::with_capacity(sources.len() + 1);
+        let mut total = 0;
+        for source in &sources {
+            offsets.push(total as u32);
+            total += source.len();
+        }
+        offsets.push(total as u32);
+        let mut numbers = vec![0.0; total];
+        for (source, bounds) in sources.iter().zip(offsets.windows(2)) {
+            source.write(&mut numbers[bounds[0] as usize..bounds[1] as usize]);
+        }
+        Self { numbers, offsets }
+    }
+}
+
+/// Where the numbers of one [`Part`] come from.
+enum Source<'a> {
+    Numbers(&'a [f64]),
+    /// Interleaved.
+    Vectors(&'a [DVec2]),
+    /// a0..a3 of each interval, interleaved.
+    Coefficients(&'a [Hermite]),
+    /// B0..B3 of each interval, interleaved.
+    Bezier(&'a [Hermite]),
+}
+
+impl Source<'_> {
+    /// How many numbers the part has.
+    fn len(&self) -> usize {
+        match self {
+            Self::Numbers(numbers) => numbers.len(),
+            Self::Vectors(vectors) => 2 * vectors.len(),
+            Self::Coefficients(intervals) | Self::Bezier(intervals) => {
+                NUMBERS_PER_INTERVAL * intervals.len()
+            }
+        }
     }
 
-    fn steps(&self) -> Option<&ThomasSteps> {
-        self.system().map(|system| &system.steps)
+    /// Writes the part into `slots` ([`Source::len`] of them).
+    fn write(&self, slots: &mut [f64]) {
+        match self {
+            Self::Numbers(numbers) => slots.copy_from_slice(numbers),
+            Self::Vectors(vectors) => write_vectors(slots, vectors.iter().copied()),
+            Self::Coefficients(intervals) => {
+                write_vectors(slots, intervals.iter().flat_map(|hermite| hermite.a))
+            }
+            Self::Bezier(intervals) => {
+                write_vectors(slots, intervals.iter().flat_map(Hermite::bezier))
+            }
+        }
+    }
+}
+
+/// Writes `vectors` interleaved into `slots`.
+fn write_vectors(slots: &mut [f64], vectors: impl Iterator<Item = DVec2>) {
+    for (pair, vector) in slots.chunks_exact_mut(2).zip(vectors) {
+        pair.copy_from_slice(&vector.to_array());
     }
 }
 
@@ -366,14 +408,6 @@ fn to_points(interleaved: &[f64]) -> Vec<DVec2> {
         .collect()
 }
 
-/// Points or vectors as interleaved x, y.
-fn interleave(vectors: &[DVec2]) -> Vec<f64> {
-    vectors
-        .iter()
-        .flat_map(|vector| [vector.x, vector.y])
-        .collect()
-}
-
 /// The intervals described by flat coefficients ([`NUMBERS_PER_INTERVAL`] each) and the knots
 /// u_0, u_1, ... that bound them (h_i = u_{i+1} - u_i), as many as both cover.
 fn intervals<'a>(coefficients: &'a [f64], knots: &'a [f64]) -> impl Iterator<Item = Hermite> + 'a {
@@ -389,4 +423,168 @@ fn intervals<'a>(coefficients: &'a [f64], knots: &'a [f64]) -> impl Iterator<Ite
             ],
             h: bounds[1] - bounds[0],
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SQUARE: [f64; 8] = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
+
+    fn part<'a>(numbers: &'a [f64], offsets: &[u32], part: Part) -> &'a [f64] {
+        let index = part as usize;
+        &numbers[offsets[index] as usize..offsets[index + 1] as usize]
+    }
+
+    #[test]
+    fn parts_are_listed_in_the_order_of_their_numbers() {
+        for (index, part) in Part::ALL.into_iter().enumerate() {
+            assert_eq!(part as usize, index);
+        }
+    }
+
+    #[test]
+    fn an_open_natural_spline_is_laid_out_part_by_part() {
+        let points = [0.0, 0.0, 1.0, 2.0, 3.0, 1.0];
+        let result = solve(
+            &points,
+            false,
+            ParametrizationCode::Uniform,
+            0.5,
+            &[],
+            MethodCode::Natural,
+            0.0,
+            &[],
+        )
+        .expect("three points solve");
+        let offsets = result.offsets();
+        let numbers = result.into_numbers();
+        assert_eq!(offsets.len(), Part::ALL.len() + 1);
+        assert_eq!(*offsets.last().unwrap() as usize, numbers.len());
+        assert_eq!(part(&numbers, &offsets, Part::Knots), [0.0, 1.0, 2.0]);
+        assert_eq!(
+            part(&numbers, &offsets, Part::Coefficients).len(),
+            2 * NUMBERS_PER_INTERVAL
+        );
+        assert_eq!(
+            &part(&numbers, &offsets, Part::Coefficients)[..2],
+            &points[..2]
+        );
+        assert_eq!(part(&numbers, &offsets, Part::Diagonal), [2.0, 4.0, 2.0]);
+        // rhs = 3(x_1 - x_0), 3(x_2 - x_0), 3(x_2 - x_1), interleaved.
+        assert_eq!(
+            part(&numbers, &offsets, Part::Rhs),
+            [3.0, 6.0, 9.0, 3.0, 6.0, -3.0]
+        );
+        assert_eq!(
+            part(&numbers, &offsets, Part::Slopes),
+            part(&numbers, &offsets, Part::Solution)
+        );
+        assert!(part(&numbers, &offsets, Part::CyclicGamma).is_empty());
+    }
+
+    #[test]
+    fn a_closed_natural_spline_has_the_cyclic_correction() {
+        let result = solve(
+            &SQUARE,
+            true,
+            ParametrizationCode::Chordal,
+            0.5,
+            &[],
+            MethodCode::Natural,
+            0.0,
+            &[],
+        )
+        .expect("a square solves");
+        let offsets = result.offsets();
+        let numbers = result.into_numbers();
+        assert_eq!(
+            part(&numbers, &offsets, Part::Knots),
+            [0.0, 1.0, 2.0, 3.0, 4.0]
+        );
+        assert_eq!(part(&numbers, &offsets, Part::CyclicGamma).len(), 1);
+        assert_eq!(part(&numbers, &offsets, Part::CyclicZ).len(), 4);
+        assert_eq!(part(&numbers, &offsets, Part::CyclicFactor).len(), 2);
+        assert_eq!(
+            part(&numbers, &offsets, Part::Slopes),
+            part(&numbers, &offsets, Part::CyclicSolution)
+        );
+    }
+
+    #[test]
+    fn a_cardinal_spline_has_no_system() {
+        let result = solve(
+            &SQUARE,
+            false,
+            ParametrizationCode::Uniform,
+            0.5,
+            &[],
+            MethodCode::Cardinal,
+            1.0,
+            &[],
+        )
+        .expect("a square solves");
+        let offsets = result.offsets();
+        let numbers = result.into_numbers();
+        assert_eq!(part(&numbers, &offsets, Part::Slopes), [0.0; 8]);
+        assert!(part(&numbers, &offsets, Part::Lower).is_empty());
+        assert!(part(&numbers, &offsets, Part::Solution).is_empty());
+    }
+
+    #[test]
+    fn clamped_without_four_end_slope_numbers_is_missing_end_slopes() {
+        let error = solve(
+            &SQUARE,
+            false,
+            ParametrizationCode::Uniform,
+            0.5,
+            &[],
+            MethodCode::Clamped,
+            0.0,
+            &[1.0, 0.0],
+        )
+        .err()
+        .expect("clamped needs both end slopes");
+        assert_eq!(error.code(), "missing-end-slopes");
+        assert_eq!(error.index(), None);
+    }
+
+    #[test]
+    fn errors_carry_the_values_of_their_placeholders() {
+        let points = [0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
+        let error = solve(
+            &points,
+            false,
+            ParametrizationCode::Chordal,
+            0.5,
+            &[],
+            MethodCode::Natural,
+            0.0,
+            &[],
+        )
+        .err()
+        .expect("coincident points");
+        assert_eq!(error.code(), "coincident-points");
+        assert!(error.template().contains("P{index} and P{next}"));
+        assert_eq!(
+            (error.index(), error.next(), error.needed(), error.got()),
+            (Some(1), Some(2), None, None)
+        );
+    }
+
+    #[test]
+    fn evaluate_and_sample_read_the_coefficients_they_are_given() {
+        // x(ū) = ū³ on u in [2, 4]: a3 = 1, h = 2.
+        let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let knots = [2.0, 4.0];
+        assert_eq!(
+            evaluate(&coefficients, &knots, 0.5),
+            [0.125, 0.0, 0.75 / 2.0, 0.0, 3.0 / 4.0, 0.0]
+        );
+        assert!(evaluate(&coefficients[..4], &knots, 0.5).is_empty());
+        let samples = sample(&coefficients, &knots, 2);
+        assert_eq!(samples.u(), [2.0, 3.0, 4.0]);
+        assert_eq!(samples.value(), [0.0, 0.0, 0.125, 0.0, 1.0, 0.0]);
+        assert_eq!(samples.interval(), [0, 0, 0]);
+    }
 }

@@ -6,10 +6,11 @@
 import { SplineError } from './error';
 import { toWasmArguments } from './input';
 import { COORDINATES, pairAt } from './interleaved';
-import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
+import type { CurvePoint, Solution, SplineInput } from './types';
 import initWasm, {
   evaluate as wasmEvaluate,
   initSync,
+  Part,
   sample as wasmSample,
   solve as wasmSolve,
   SolveError as WasmSolveError,
@@ -81,11 +82,9 @@ function solve(input: SplineInput): Solution {
   } catch (cause) {
     throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
   }
-  try {
-    return readSolution(result, args.points.length / COORDINATES);
-  } finally {
-    result.free();
-  }
+  // One copy out of wasm memory for everything; into_numbers() consumes (frees) the result.
+  const offsets = result.offsets();
+  return readSolution(result.into_numbers(), offsets, args.points.length / COORDINATES);
 }
 
 function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
@@ -114,38 +113,39 @@ function sample(solution: Solution, perInterval: number): Samples {
   }
 }
 
-/** Copies everything out of the wasm result (the caller frees it). */
-function readSolution(result: WasmSolveResult, pointCount: number): Solution {
-  const coefficients = result.coefficients();
+/** The Solution in `numbers`, whose part k (a Part of the wasm module) is numbers[offsets[k]..offsets[k + 1]]. */
+function readSolution(numbers: Float64Array, offsets: Uint32Array, pointCount: number): Solution {
+  const part = (which: Part): Float64Array => numbers.subarray(offsets[which], offsets[which + 1]);
+  const coefficients = part(Part.Coefficients);
+  const diagonal = part(Part.Diagonal);
+  const gamma = part(Part.CyclicGamma);
+  const cyclic = gamma.length > 0;
   return {
     pointCount,
     intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
-    knots: result.knots(),
-    slopes: result.slopes(),
+    knots: part(Part.Knots),
+    slopes: part(Part.Slopes),
     coefficients,
-    bezier: result.bezier(),
-    system: result.has_system() ? readSystem(result) : null,
-  };
-}
-
-function readSystem(result: WasmSolveResult): TridiagonalSystem {
-  const gamma = result.cyclic_gamma();
-  return {
-    lower: result.lower(),
-    diagonal: result.diagonal(),
-    upper: result.upper(),
-    rhs: result.rhs(),
-    cyclic: result.cyclic(),
-    steps: {
-      pivot: result.pivot(),
-      upperPrime: result.upper_prime(),
-      rhsPrime: result.rhs_prime(),
-      solution: result.solution(),
-      cyclic:
-        gamma === undefined
-          ? null
-          : { gamma, z: result.cyclic_z(), factor: pairAt(result.cyclic_factor(), 0), solution: result.cyclic_solution() },
-    },
+    bezier: part(Part.Bezier),
+    system:
+      diagonal.length === 0
+        ? null
+        : {
+            lower: part(Part.Lower),
+            diagonal,
+            upper: part(Part.Upper),
+            rhs: part(Part.Rhs),
+            cyclic,
+            steps: {
+              pivot: part(Part.Pivot),
+              upperPrime: part(Part.UpperPrime),
+              rhsPrime: part(Part.RhsPrime),
+              solution: part(Part.Solution),
+              cyclic: cyclic
+                ? { gamma: gamma[0] ?? Number.NaN, z: part(Part.CyclicZ), factor: pairAt(part(Part.CyclicFactor), 0), solution: part(Part.CyclicSolution) }
+                : null,
+            },
+          },
   };
 }
 
