@@ -61,12 +61,6 @@ function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 
   }
 }
 
-/** A header cell that stays at the right edge, like the cells below it. */
-function stickyEnd(cell: HTMLTableCellElement): HTMLTableCellElement {
-  cell.classList.add('sl-sticky-end');
-  return cell;
-}
-
 export const createMatrixPanel: ViewFactory = (root, context) => new MatrixPanel(root, context);
 
 class MatrixPanel implements View {
@@ -110,7 +104,7 @@ class MatrixPanel implements View {
           null,
           columnHeader('i', 'Knot i'),
           columnHeader(withSubscripts('slope formula at u_i'), 'The formula with the numbers put in'),
-          stickyEnd(columnHeader('value', 'The slope the core computed')),
+          columnHeader('value', 'The slope the core computed', 'sl-sticky-end'),
         ),
       ],
       rowHeight: FORMULA_ROW_HEIGHT_PX,

@@ -162,7 +162,8 @@ class PointsPanel implements View {
     const n = points.length;
     const after = selectedPoint !== null && selectedPoint < n ? selectedPoint : n - 1;
     const next = after + 1 < n ? after + 1 : closed ? 0 : null;
-    setText(this.#addButton, `Add point after P${after}`);
+    this.#addButton.disabled = n === 0;
+    setText(this.#addButton, n === 0 ? 'Add point' : `Add point after P${after}`);
     this.#addButton.title = next === null ? `Continues the last chord beyond P${after}` : `Adds the midpoint of P${after} and P${next}`;
     const canDelete = selectedPoint !== null && selectedPoint < n && n > MIN_KEPT_POINTS;
     setText(this.#deleteButton, selectedPoint !== null && selectedPoint < n ? `Delete P${selectedPoint}` : 'Delete point');

@@ -11,7 +11,7 @@
 import type { TridiagonalSystem } from '../core/types';
 import { formatNumber } from '../format/number';
 import { element, NumberCell, setClass, setText, withSubscripts } from './cells';
-import type { RowRange, VirtualRow } from './virtual-rows';
+import { columnHeader, type RowRange, type VirtualRow } from './virtual-rows';
 
 /** Up to this many unknowns the whole matrix is drawn. */
 export const DENSE_MATRIX_LIMIT = 12;
@@ -155,20 +155,16 @@ function layOutMatrixCells(row: SystemRow, columns: readonly MatrixColumn[]): vo
   });
 }
 
-/** The header row for the drawn columns: the row label, j for each column of A, then the vectors. */
+/** The header row for the drawn columns: the row label, j for each column of A, then the equation. */
 export function systemHeaderCells(columns: readonly MatrixColumn[]): HTMLTableCellElement[] {
-  const header = (content: Node | string, title: string, className: string | null = null): HTMLTableCellElement => {
-    const cell = element('th', className, content);
-    cell.scope = 'col';
-    if (title !== '') cell.title = title;
-    return cell;
-  };
   return [
-    header('row', 'Row i: the equation of knot i'),
+    columnHeader('row', 'Row i: the equation of knot i'),
     ...columns.map((column) =>
-      column.kind === 'gap' ? header('⋯', 'Columns of zeros left out', 'sl-gap') : header(String(column.index), `Column ${column.index}: the coefficient of x′${column.index}`),
+      column.kind === 'gap'
+        ? columnHeader('⋯', 'Columns of zeros left out', 'sl-gap')
+        : columnHeader(String(column.index), `Column ${column.index}: the coefficient of x′${column.index}`),
     ),
-    header(
+    columnHeader(
       element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′'), element('span', 'sl-equals'), element('span', 'sl-rhs', withSubscripts('d_x')), element('span', 'sl-rhs', withSubscripts('d_y'))),
       'The unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′_i); hover a row for the solved slopes',
       'sl-equation sl-sticky-end',

@@ -227,8 +227,6 @@ export interface VirtualTableOptions<R extends VirtualRow> {
 /** A scroller holding a <table> whose body rows are virtual (see VirtualRows). */
 export interface VirtualTable<R extends VirtualRow> {
   readonly scroller: HTMLElement;
-  readonly table: HTMLTableElement;
-  readonly head: HTMLTableSectionElement;
   readonly rows: VirtualRows<R>;
 }
 
@@ -258,15 +256,15 @@ export function createVirtualTable<R extends VirtualRow>(options: VirtualTableOp
     createRow: options.createRow,
     onWindowChange: options.onWindowChange,
   });
-  return { scroller, table, head, rows };
+  return { scroller, rows };
 }
 
-/** A header cell (scope col, or colgroup when it spans columns) with a tooltip for its symbol. */
-export function columnHeader(content: Node | string, description: string, span = 1): HTMLTableCellElement {
+/** A column header cell (scope col) with a tooltip that spells out its symbol, and optional classes. */
+export function columnHeader(content: Node | string, description: string, className: string | null = null): HTMLTableCellElement {
   const cell = document.createElement('th');
   cell.append(content);
-  cell.scope = span > 1 ? 'colgroup' : 'col';
-  if (span > 1) cell.colSpan = span;
+  cell.scope = 'col';
+  if (className !== null) cell.className = className;
   if (description !== '') cell.title = description;
   return cell;
 }
