@@ -525,3 +525,48 @@ test('the heading opens and closes a panel through the state', async () => {
     await close();
   }
 });
+
+describe('the panels’ pure helpers', () => {
+  test('typed numbers: decimals, exponents, a typographic minus and a decimal comma; the rest is refused with a reason', async () => {
+    const { parseNumber } = await import('../../web/src/panels/number-input');
+    expect(parseNumber(' -1.25 ')).toEqual({ ok: true, value: -1.25 });
+    expect(parseNumber('.5')).toEqual({ ok: true, value: 0.5 });
+    expect(parseNumber('3e-2')).toEqual({ ok: true, value: 0.03 });
+    expect(parseNumber('−2')).toEqual({ ok: true, value: -2 });
+    expect(parseNumber('1,5')).toEqual({ ok: true, value: 1.5 });
+    expect(parseNumber('')).toEqual({ ok: false, reason: 'empty' });
+    for (const text of ['abc', '1.2.3', '0x10', '1,000.5', 'Infinity', 'NaN', '1e', '--1']) expect(parseNumber(text)).toEqual({ ok: false, reason: 'not-a-number' });
+    expect(parseNumber('1e999')).toEqual({ ok: false, reason: 'too-large' });
+  });
+
+  test('the drawn matrix columns: all of a small matrix; the band, gaps and, when cyclic, the corner columns of a large one', async () => {
+    const { matrixColumns } = await import('../../web/src/panels/system-table');
+    const shown = (columns: ReturnType<typeof matrixColumns>): string => columns.map((column) => (column.kind === 'gap' ? '…' : column.index)).join(' ');
+    expect(shown(matrixColumns(5, true, { first: 0, last: 5 }))).toBe('0 1 2 3 4');
+    expect(shown(matrixColumns(1000, false, { first: 0, last: 4 }))).toBe('0 1 2 3 4 …');
+    expect(shown(matrixColumns(1000, false, { first: 500, last: 503 }))).toBe('… 499 500 501 502 503 …');
+    expect(shown(matrixColumns(1000, true, { first: 0, last: 3 }))).toBe('0 1 2 3 … 999');
+    expect(shown(matrixColumns(1000, true, { first: 500, last: 503 }))).toBe('0 … 499 500 501 502 503 … 999');
+    expect(shown(matrixColumns(1000, true, { first: 997, last: 1000 }))).toBe('0 … 996 997 998 999');
+  });
+
+  test('adding after a point inserts the midpoint (and the mid knot), after the last point of an open curve continues the chord; deleting keeps two points', async () => {
+    const { DEFAULT_STATE } = await import('../../web/src/state/state');
+    const { deletePoint, insertPointAfter, MIN_KEPT_POINTS } = await import('../../web/src/panels/point-edits');
+    const base = { ...DEFAULT_STATE, points: POINTS, knots: [0, 1, 2, 3, 4], parametrization: 'custom' as const };
+    const inserted = insertPointAfter(base, 1);
+    expect(inserted.points[2]).toEqual([-0.5, 1.15]);
+    expect(inserted.knots).toEqual([0, 1, 1.5, 2, 3, 4]);
+    expect(inserted.selectedPoint).toBe(2);
+    const appended = insertPointAfter(base, 4);
+    expect(appended.points[5]).toEqual([3.5 + 1.5 / 2, -0.5 - 2.7 / 2]);
+    const closed = insertPointAfter({ ...base, closed: true, knots: [0, 1, 2, 3, 4, 5] }, 4);
+    expect(closed.points[5]).toEqual([0.25, -0.75]); // the midpoint of P4 and P0
+    expect(closed.knots).toEqual([0, 1, 2, 3, 4, 4.5, 5]);
+    const deleted = deletePoint(inserted, 2);
+    expect(deleted.points).toEqual(POINTS);
+    expect(deleted.knots).toEqual([0, 1, 2, 3, 4]);
+    const two = { ...base, points: POINTS.slice(0, MIN_KEPT_POINTS), knots: [0, 1] };
+    expect(deletePoint(two, 0)).toBe(two);
+  });
+});
