@@ -233,11 +233,15 @@ class KnotLine implements View {
     ctx.lineTo(width - AXIS_PADDING_PX / 2, AXIS_Y_PX + 0.5);
     ctx.stroke();
 
+    // One tick per pixel column at most: thousands of knots draw as a solid band, not thousands of lines.
     const ticks = new Path2D();
+    let lastColumn = Number.NaN;
     for (let i = 0; i < knots.length; i++) {
-      const tick = Math.round(x(knots[i] as number)) + 0.5;
-      ticks.moveTo(tick, AXIS_Y_PX - TICK_HALF_HEIGHT_PX);
-      ticks.lineTo(tick, AXIS_Y_PX + TICK_HALF_HEIGHT_PX);
+      const column = Math.round(x(knots[i] as number));
+      if (column === lastColumn) continue;
+      lastColumn = column;
+      ticks.moveTo(column + 0.5, AXIS_Y_PX - TICK_HALF_HEIGHT_PX);
+      ticks.lineTo(column + 0.5, AXIS_Y_PX + TICK_HALF_HEIGHT_PX);
     }
     ctx.lineWidth = 1.5;
     ctx.strokeStyle = palette.point;

@@ -1,0 +1,243 @@
+/**
+ * The editor's frame budget, measured in headless Chromium (`npm run bench:ui`).
+ *
+ * It builds the app for production (into a temporary directory) and serves it. For each case (50
+ * points with every panel open; 10,000 points with every panel open) it opens the app, loads the points, fits the view, then drags the middle point with
+ * the mouse along a circle, one animation frame per move. The app's frame loop reports, per frame
+ * (SplineLab.observeTiming, performance.now() around each part):
+ *   solve     the one core.solve() call
+ *   canvas    the canvas view's render (drawing the curve, handles, points)
+ *   panels    the side panels' renders (points, coefficients, matrix, stepper, plots, share)
+ *   other     the controls, the knot line and the insight controls
+ *   layout    style and layout forced right after the renders (what the DOM changes cost)
+ *   frame     all of the above
+ * and, in the same page on the same canvas, the floor that drawing could reach: d3-shape's
+ * curveNatural computing and stroking the same points (mapped to the same screen coordinates),
+ * timed the same way. Both drawings are timed twice: recording the canvas commands, and with
+ * the rasterization forced by reading one pixel back (getImageData), since Chromium records 2D
+ * canvas commands and rasterizes them later.
+ *
+ * Targets: canvas within 1.5× of the floor; frame p95 under 8 ms at 50 points, 16 ms at 10,000.
+ * Timing on a shared machine varies: run it on a quiet one, and read the numbers, not one run.
+ */
+import { mkdtemp, readFile, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { build } from 'vite';
+import { CHROMIUM_FLAGS, chromiumPath } from './lib/chromium.mjs';
+import { serveStatic } from './lib/static-server.mjs';
+
+const REPO_ROOT = fileURLToPath(new URL('../', import.meta.url));
+const VITE_CONFIG = fileURLToPath(new URL('../vite.config.ts', import.meta.url));
+const D3_SCRIPTS = ['node_modules/d3-path/dist/d3-path.min.js', 'node_modules/d3-shape/dist/d3-shape.min.js'];
+
+const VIEWPORT = { width: 1280, height: 800 };
+const NO_CONTENT = 204;
+/** Frames of the drag, and of the floor's drawing loop. */
+const DRAG_FRAMES = 120;
+/** Frames at the start of each run that are not counted (JIT warm-up). */
+const WARM_UP_FRAMES = 10;
+/** The drag's circle, in CSS pixels. */
+const DRAG_RADIUS_PX = 60;
+const ALL_PANELS = ['points', 'coefficients', 'matrix', 'stepper', 'plots'];
+const SIDE_SLOTS = new Set(['points', 'coefficients', 'matrix', 'stepper', 'plots', 'share']);
+
+const CASES = [
+  { name: '50 points, every panel open', points: 50, panels: ALL_PANELS, frameTarget: 8 },
+  { name: '10,000 points, every panel open', points: 10_000, panels: ALL_PANELS, frameTarget: 16 },
+];
+/** Our canvas drawing may take at most this many times the d3 floor. */
+const FLOOR_RATIO_TARGET = 1.5;
+
+/** n points along a smooth wave over x in [−10, 10]: y = 2 sin(0.9x) + 0.6 cos(2.3x). */
+function wave(n) {
+  return Array.from({ length: n }, (_, i) => {
+    const x = -10 + (20 * i) / (n - 1);
+    return [x, 2 * Math.sin(0.9 * x) + 0.6 * Math.cos(2.3 * x)];
+  });
+}
+
+function percentile(sorted, p) {
+  if (sorted.length === 0) return NaN;
+  const index = Math.min(sorted.length - 1, Math.ceil((p / 100) * sorted.length) - 1);
+  return sorted[Math.max(index, 0)];
+}
+
+function summary(values) {
+  const sorted = [...values].sort((a, b) => a - b);
+  return { p50: percentile(sorted, 50), p95: percentile(sorted, 95), max: sorted[sorted.length - 1] ?? NaN };
+}
+
+const ms = (value) => (Number.isFinite(value) ? value.toFixed(2).padStart(7) : '      —');
+
+function row(label, values) {
+  const { p50, p95, max } = summary(values);
+  return `  ${label.padEnd(26)} ${ms(p50)} ${ms(p95)} ${ms(max)}`;
+}
+
+async function runCase(browser, url, benchCase) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  // Chromium asks for /favicon.ico on its own; the app links none.
+  await context.route('**/favicon.ico', (route) => route.fulfill({ status: NO_CONTENT }));
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  await page.goto(url);
+  await page.waitForFunction(() => document.getElementById('spline-lab')?.splineLab !== undefined);
+
+  // Load the points and panels, fit the view, and start recording frame timings.
+  const points = wave(benchCase.points);
+  await page.evaluate(
+    ({ points, panels }) => {
+      const root = document.getElementById('spline-lab');
+      const lab = root.splineLab;
+      lab.store.update((state) => ({ ...state, points, panels, parametrization: 'uniform', family: 'natural', end: 'natural', closed: false, selectedPoint: null, selectedInterval: null }));
+      lab.flush();
+      root.querySelector('button[aria-label="Fit the view to the points"]').click();
+      lab.flush();
+      window.benchFrames = [];
+      lab.observeTiming((timing) => {
+        const started = performance.now();
+        void root.offsetHeight; // style and layout of what the views changed
+        const layout = performance.now() - started;
+        const canvas = timing.views.find(([slot]) => slot === 'canvas')?.[1] ?? 0;
+        const canvasElement = root.querySelector('[data-testid="spline-canvas"]');
+        const rasterStarted = performance.now();
+        canvasElement.getContext('2d').getImageData(0, 0, 1, 1);
+        const raster = performance.now() - rasterStarted;
+        window.benchFrames.push({ solve: timing.solve, views: timing.views, canvas, layout, raster });
+      });
+    },
+    { points, panels: benchCase.panels },
+  );
+
+  // Drag the middle point around a circle, one frame per move.
+  const middle = Math.floor(points.length / 2);
+  const start = await page.evaluate((index) => {
+    const root = document.getElementById('spline-lab');
+    const canvas = root.querySelector('[data-testid="spline-canvas"]');
+    const rect = canvas.getBoundingClientRect();
+    const [sx, sy] = canvas.viewTransform.toScreen(...root.splineLab.store.state.points[index]);
+    return [rect.left + sx, rect.top + sy];
+  }, middle);
+  const nextFrame = () => page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => resolve())));
+  await page.mouse.move(start[0], start[1]);
+  await page.mouse.down();
+  for (let frame = 0; frame <= DRAG_FRAMES + WARM_UP_FRAMES; frame++) {
+    const angle = (2 * Math.PI * frame) / DRAG_FRAMES;
+    await page.mouse.move(start[0] + DRAG_RADIUS_PX * Math.sin(angle), start[1] + DRAG_RADIUS_PX * (1 - Math.cos(angle)));
+    await nextFrame();
+  }
+  await page.mouse.up();
+  await nextFrame();
+  const frames = (await page.evaluate(() => window.benchFrames)).filter((frame) => frame.solve !== null).slice(WARM_UP_FRAMES);
+  const dragged = await page.evaluate(() => document.getElementById('spline-lab').splineLab.store.state.points.length);
+
+  // The floor: d3's curveNatural on the same points, same canvas, same transform.
+  for (const script of D3_SCRIPTS) await page.addScriptTag({ content: await readFile(new URL(script, `file://${REPO_ROOT}`), 'utf8') });
+  const floor = await page.evaluate(
+    ({ frames, warmUp }) =>
+      new Promise((resolve) => {
+        const root = document.getElementById('spline-lab');
+        const lab = root.splineLab;
+        lab.observeTiming(null);
+        const canvas = root.querySelector('[data-testid="spline-canvas"]');
+        const ctx = canvas.getContext('2d');
+        const transform = canvas.viewTransform;
+        const width = canvas.getBoundingClientRect().width;
+        const height = canvas.getBoundingClientRect().height;
+        const ratio = canvas.width / width;
+        const points = lab.store.state.points;
+        const line = window.d3.line().curve(window.d3.curveNatural).context(ctx);
+        const record = [];
+        const raster = [];
+        let frame = 0;
+        const step = () => {
+          const started = performance.now();
+          ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+          ctx.fillStyle = '#ffffff';
+          ctx.fillRect(0, 0, width, height);
+          const screen = points.map(([x, y]) => transform.toScreen(x, y));
+          ctx.beginPath();
+          line(screen);
+          ctx.lineWidth = 2.25;
+          ctx.strokeStyle = '#0072b2';
+          ctx.stroke();
+          const drawn = performance.now();
+          ctx.getImageData(0, 0, 1, 1);
+          const flushed = performance.now();
+          if (frame >= warmUp) {
+            record.push(drawn - started);
+            raster.push(flushed - drawn);
+          }
+          frame++;
+          if (frame < frames + warmUp) requestAnimationFrame(step);
+          else resolve({ record, raster });
+        };
+        requestAnimationFrame(step);
+      }),
+    { frames: DRAG_FRAMES, warmUp: WARM_UP_FRAMES },
+  );
+  await context.close();
+
+  const sideTime = (frame) => frame.views.filter(([slot]) => SIDE_SLOTS.has(slot)).reduce((sum, [, time]) => sum + time, 0);
+  const otherTime = (frame) => frame.views.filter(([slot]) => slot !== 'canvas' && !SIDE_SLOTS.has(slot)).reduce((sum, [, time]) => sum + time, 0);
+  const total = (frame) => frame.solve + frame.views.reduce((sum, [, time]) => sum + time, 0) + frame.layout;
+  return {
+    frames: frames.length,
+    dragged,
+    errors,
+    solve: frames.map((frame) => frame.solve),
+    canvas: frames.map((frame) => frame.canvas),
+    canvasRaster: frames.map((frame) => frame.canvas + frame.raster),
+    panels: frames.map(sideTime),
+    other: frames.map(otherTime),
+    layout: frames.map((frame) => frame.layout),
+    frame: frames.map(total),
+    perSlot: Object.fromEntries((frames[0]?.views ?? []).map(([slot], i) => [slot, frames.map((frame) => frame.views[i][1])])),
+    floor: floor.record,
+    floorRaster: floor.record.map((time, i) => time + floor.raster[i]),
+  };
+}
+
+const outDir = await mkdtemp(join(tmpdir(), 'spline-lab-bench-'));
+await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
+const server = await serveStatic({ root: outDir });
+const url = server.url;
+const browser = await chromium.launch({ executablePath: chromiumPath(), args: [...CHROMIUM_FLAGS], headless: true });
+let failed = false;
+try {
+  console.log(`Spline Lab UI benchmark: headless Chromium ${browser.version()}, ${VIEWPORT.width}×${VIEWPORT.height}, ${DRAG_FRAMES} frames of a mouse drag per case.`);
+  for (const benchCase of CASES) {
+    const result = await runCase(browser, url, benchCase);
+    console.log(`\n${benchCase.name} (${result.frames} frames measured)`);
+    console.log(`  ${'per frame, ms'.padEnd(26)} ${'p50'.padStart(7)} ${'p95'.padStart(7)} ${'max'.padStart(7)}`);
+    console.log(row('solve (wasm)', result.solve));
+    console.log(row('canvas: record', result.canvas));
+    console.log(row('canvas: record + raster', result.canvasRaster));
+    console.log(row('panels', result.panels));
+    for (const [slot, times] of Object.entries(result.perSlot)) if (SIDE_SLOTS.has(slot)) console.log(row(`  ${slot}`, times));
+    console.log(row('controls, knot line', result.other));
+    console.log(row('layout', result.layout));
+    console.log(row('whole frame', result.frame));
+    console.log(row('d3 curveNatural: record', result.floor));
+    console.log(row('d3 curveNatural: + raster', result.floorRaster));
+    const ratio = summary(result.canvas).p50 / summary(result.floor).p50;
+    const rasterRatio = summary(result.canvasRaster).p50 / summary(result.floorRaster).p50;
+    const frameP95 = summary(result.frame).p95;
+    console.log(`  canvas / floor (p50): ${ratio.toFixed(2)}× recorded, ${rasterRatio.toFixed(2)}× with raster (target ≤ ${FLOOR_RATIO_TARGET}×)`);
+    console.log(`  whole frame p95: ${frameP95.toFixed(2)} ms (target < ${benchCase.frameTarget} ms)`);
+    if (result.errors.length > 0) console.log(`  page errors: ${result.errors.join(' | ')}`);
+    if (result.frames === 0 || result.errors.length > 0) failed = true;
+  }
+} finally {
+  await browser.close();
+  await server.close();
+  await rm(outDir, { recursive: true, force: true });
+}
+process.exitCode = failed ? 1 : 0;
