@@ -3,8 +3,8 @@
  * its state from the URL hash if it has a valid one, else from local storage, else the default.
  * A hash that cannot be read is named in a notice, and the default state is shown.
  *
- * As the user edits, the hash follows the state (history.replaceState, at most every
- * HASH_WRITE_INTERVAL_MS), and an edit after a pause of HISTORY_ENTRY_INTERVAL_MS starts a new
+ * As the user edits, the hash follows the state (history.replaceState, once it has rested for
+ * HASH_WRITE_DELAY_MS), and an edit after a pause of HISTORY_ENTRY_INTERVAL_MS starts a new
  * history entry (history.pushState), so that Back returns to the state before it without one
  * entry per frame of a drag. Navigating (Back, Forward, or a new hash typed in) loads that
  * hash's state. The state is also saved to local storage (storage.ts).
@@ -20,8 +20,11 @@ import { linkRejectedMessage, linkUnreadMessage, showNotice } from './notice';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
-/** The hash is rewritten at most this often while the state changes (a drag changes it per frame). */
-export const HASH_WRITE_INTERVAL_MS = 250;
+/**
+ * The hash is rewritten once the state has rested this long: a drag changes the state every
+ * frame, and encoding 10,000 points takes about 15 ms, which must not land inside the drag.
+ */
+export const HASH_WRITE_DELAY_MS = 200;
 
 /** An edit this long after the previous one starts a new history entry. */
 export const HISTORY_ENTRY_INTERVAL_MS = 1000;
@@ -45,8 +48,8 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const { state, rejection } = initialState(location.hash, storage);
   if (rejection !== null) showNotice(root, linkRejectedMessage(rejection));
 
-  const history = new HistorySync(storage);
-  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, onFrame: (frame) => history.onFrame(frame) });
+  const sync = new HistorySync(storage);
+  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, onFrame: (frame) => sync.onFrame(frame) });
 
   const onNavigate = (): void => {
     const result = decodeHash(location.hash);
@@ -55,7 +58,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
       return;
     }
     if (encodeHash(result.state) === encodeHash(lab.store.state)) return;
-    history.expectExternal(result.state);
+    sync.expectExternal(result.state);
     lab.store.update(() => result.state);
   };
   const onPageHide = (): void => storage.flush();
@@ -75,7 +78,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
       window.removeEventListener('hashchange', onNavigate);
       window.removeEventListener('popstate', onNavigate);
       window.removeEventListener('pagehide', onPageHide);
-      history.dispose();
+      sync.dispose();
       storage.flush();
       lab.destroy();
     },
@@ -108,7 +111,6 @@ class HistorySync {
   /** A state loaded by navigation: writing it must not add a history entry. */
   #external: EditorState | null = null;
   #lastEditAt = Number.NEGATIVE_INFINITY;
-  #lastWriteAt = Number.NEGATIVE_INFINITY;
   #pushNext = false;
   #timer: ReturnType<typeof setTimeout> | null = null;
 
@@ -151,18 +153,16 @@ class HistorySync {
   }
 
   #schedule(): void {
-    if (this.#timer !== null) return;
-    const delay = Math.max(0, this.#lastWriteAt + HASH_WRITE_INTERVAL_MS - performance.now());
+    if (this.#timer !== null) clearTimeout(this.#timer);
     this.#timer = setTimeout(() => {
       this.#timer = null;
       this.#write();
-    }, delay);
+    }, HASH_WRITE_DELAY_MS);
   }
 
   #write(): void {
     const state = this.#state;
     if (state === null) return;
-    this.#lastWriteAt = performance.now();
     const hash = encodeHash(state);
     if (this.#pushNext && location.hash !== hash) history.pushState(null, '', hash);
     else this.#replaceHash(hash);
