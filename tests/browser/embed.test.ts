@@ -20,6 +20,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
+import { iframeSnippet } from '../../web/src/export/share-links';
 import { MAX_HASH_LENGTH, MAX_POINTS, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, REPO_ROOT, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer } from './harness';
 
@@ -384,6 +385,8 @@ describe('embed.html in an iframe', () => {
       join(hostDir, 'host.html'),
       `<!doctype html><title>Host</title><script>window.messages = []; addEventListener('message', (event) => messages.push({ origin: event.origin, data: event.data })); const frame = document.createElement('iframe'); frame.id = 'frame'; frame.width = 900; frame.height = 500; frame.src = new URLSearchParams(location.search).get('src'); document.addEventListener('DOMContentLoaded', () => document.body.append(frame));</script>`,
     );
+    // A course page made of the share control's iframe snippet, listener included.
+    await writeFile(join(hostDir, 'snippet.html'), `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${iframeSnippet(new URL(server.url), SHARED_STATE, { locked: false })}`);
     host = await startStaticServer({ root: hostDir });
   });
 
@@ -417,6 +420,20 @@ describe('embed.html in an iframe', () => {
         iframe.contentWindow?.postMessage({ type: 'spline-lab:request-height' }, '*');
       });
       await expect.poll(() => page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.length)).toBe(count + 1);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+
+  test("the share control's iframe snippet, pasted into a page, takes the height of its content", async () => {
+    const { page, errors, close } = await openPage(browser, `${host.url}snippet.html`, { viewport: DESKTOP });
+    try {
+      const frame = page.frameLocator('iframe');
+      await frame.locator(CANVAS).waitFor();
+      const contentHeight = await frame.locator('html').evaluate((html) => Math.ceil(html.getBoundingClientRect().height));
+      await expect.poll(() => page.locator('iframe').evaluate((iframe) => iframe.clientHeight)).toBe(contentHeight);
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'iframe-snippet.png'), fullPage: true });
       expect(errors).toEqual([]);
     } finally {
       await close();
