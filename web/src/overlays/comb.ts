@@ -17,6 +17,7 @@ const SCALE_QUANTILE = 0.95;
 const STATIONARY_FRACTION = 1e-9;
 const TOOTH_ALPHA = 0.45;
 const OUTLINE_WIDTH_PX = 1.25;
+const TOOTH_WIDTH_PX = 1;
 
 export const combLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
@@ -59,7 +60,7 @@ export const combLayer: CanvasLayer = {
     // Sky blue (--sl-hover): apart from the curve's blue and the tangent handles' green.
     ctx.strokeStyle = palette.hover;
     ctx.globalAlpha = TOOTH_ALPHA;
-    ctx.lineWidth = 1;
+    ctx.lineWidth = TOOTH_WIDTH_PX;
     ctx.beginPath();
     for (let k = 0; k < count; k += 1) {
       const kappa = curvature[k] ?? Number.NaN;

@@ -15,6 +15,8 @@ const COMPARE_DASH: readonly number[] = [8, 6];
 const COMPARE_WIDTH_PX = 2;
 /** The label sits this far from the compared curve's middle, in CSS pixels. */
 const LABEL_OFFSET_PX = 10;
+/** The label is placed at the middle (this ū) of the middle interval. */
+const MIDDLE_UBAR = 0.5;
 
 /** The second curve of a state, or why it cannot be computed. */
 export type ComparedCurve = { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
@@ -67,7 +69,7 @@ export const compareLayer: CanvasLayer = {
     ctx.setLineDash([]);
     // The label at the middle of the middle interval, on the compared curve.
     const middle = Math.floor(solution.intervalCount / 2);
-    const point = context.core.evaluate(solution, middle, 0.5).value;
+    const point = context.core.evaluate(solution, middle, MIDDLE_UBAR).value;
     const [sx, sy] = transform.toScreen(point[0], point[1]);
     ctx.font = LABEL_FONT;
     drawLabel(ctx, `compare: ${comparedLabel(frame.state)}`, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX, palette.compare, palette.background);

@@ -11,6 +11,8 @@ const POINT_RADIUS_PX = 6;
 const RING_RADIUS_PX = 10;
 const TANGENT_LENGTH_PX = 36;
 const LABEL_OFFSET_PX = 12;
+const TANGENT_WIDTH_PX = 2;
+const RING_WIDTH_PX = 1.5;
 
 export const evaluationPointLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
@@ -26,7 +28,7 @@ export const evaluationPointLayer: CanvasLayer = {
       const dx = (point.first[0] / speed) * TANGENT_LENGTH_PX;
       const dy = (-point.first[1] / speed) * TANGENT_LENGTH_PX;
       ctx.strokeStyle = palette.selection;
-      ctx.lineWidth = 2;
+      ctx.lineWidth = TANGENT_WIDTH_PX;
       ctx.beginPath();
       ctx.moveTo(sx - dx, sy - dy);
       ctx.lineTo(sx + dx, sy + dy);
@@ -37,7 +39,7 @@ export const evaluationPointLayer: CanvasLayer = {
     ctx.arc(sx, sy, POINT_RADIUS_PX, 0, 2 * Math.PI);
     ctx.fill();
     ctx.strokeStyle = palette.point;
-    ctx.lineWidth = 1.5;
+    ctx.lineWidth = RING_WIDTH_PX;
     ctx.beginPath();
     ctx.arc(sx, sy, RING_RADIUS_PX, 0, 2 * Math.PI);
     ctx.stroke();

@@ -36,6 +36,9 @@ const MIN_SHADE_ALPHA = 0.15;
 const SHADE_ALPHA_RANGE = 0.55;
 const GHOST_DASH: readonly number[] = [3, 4];
 const GHOST_ALPHA = 0.7;
+const GHOST_WIDTH_PX = 1.25;
+/** Significant digits of the "moved" labels. */
+const MOVED_DIGITS = 2;
 /** Movement below this fraction of the largest movement counts as none (rounding). */
 const STILL_FRACTION = 1e-9;
 /** Intervals get a "moved" label only while there are at most this many. */
@@ -122,7 +125,7 @@ export const localityLayer: CanvasLayer = {
       ctx.stroke();
     }
     ctx.globalAlpha = GHOST_ALPHA;
-    ctx.lineWidth = 1.25;
+    ctx.lineWidth = GHOST_WIDTH_PX;
     ctx.lineCap = 'butt';
     ctx.strokeStyle = palette.label;
     ctx.setLineDash(GHOST_DASH);
@@ -137,7 +140,7 @@ export const localityLayer: CanvasLayer = {
         const share = (moved[interval] ?? 0) / largest;
         const middle = context.core.evaluate(current, interval, MIDDLE_UBAR).value;
         const [sx, sy] = transform.toScreen(middle[0], middle[1]);
-        drawLabel(ctx, share <= STILL_FRACTION ? 'did not move' : `moved ${formatNumber(moved[interval] ?? 0, 2)}`, sx + LABEL_OFFSET_PX, sy + LABEL_OFFSET_PX, palette.label, palette.background);
+        drawLabel(ctx, share <= STILL_FRACTION ? 'did not move' : `moved ${formatNumber(moved[interval] ?? 0, MOVED_DIGITS)}`, sx + LABEL_OFFSET_PX, sy + LABEL_OFFSET_PX, palette.label, palette.background);
       }
     }
     const what = memory.gesture?.startsWith('point ') === true ? `P${subscriptDigits(Number(memory.gesture.slice('point '.length)))}` : memory.gesture;

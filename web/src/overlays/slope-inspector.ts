@@ -13,6 +13,7 @@ import { compareSlopes } from './slope-comparison';
 /** An arrow shows slope m as m times this fraction of the mean of h_{i-1} and h_i (in u). */
 const ARROW_REACH = 0.5;
 const ARROW_WIDTH_PX = 2.25;
+const GUIDE_WIDTH_PX = 1.25;
 const ARROW_HEAD_PX = 8;
 const SECANT_DASH: readonly number[] = [2, 4];
 const CHORD_DASH: readonly number[] = [7, 5];
@@ -61,7 +62,7 @@ export const slopeInspectorLayer: CanvasLayer = {
     const palette = overlayPalette(ctx.canvas);
     const at = pointAt(points, knot);
     ctx.save();
-    ctx.lineWidth = 1.25;
+    ctx.lineWidth = GUIDE_WIDTH_PX;
     ctx.strokeStyle = palette.label;
     if (comparison.before !== null) segment(ctx, transform, pointAt(points, knot - 1), at, SECANT_DASH);
     if (comparison.after !== null) segment(ctx, transform, at, pointAt(points, knot + 1), SECANT_DASH);

@@ -42,6 +42,7 @@ const Y_MARGIN_FRACTION = 0.08;
 /** A range narrower than this (relative to its magnitude) is widened so the plot is not a smear. */
 const MIN_RELATIVE_RANGE = 1e-9;
 const LINE_WIDTH_PX = 1.75;
+const FRAME_WIDTH_PX = 1;
 const DOT_RADIUS_PX = 3.5;
 const MARK_DASH: readonly number[] = [3, 3];
 const AXIS_FONT = '10px system-ui, sans-serif';
@@ -115,7 +116,7 @@ function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, 
   const sx = (x: number): number => left + ((x - x0) / (x1 - x0 || 1)) * (right - left);
   const sy = (y: number): number => bottom - ((y - y0) / (y1 - y0 || 1)) * (bottom - top);
 
-  ctx.lineWidth = 1;
+  ctx.lineWidth = FRAME_WIDTH_PX;
   ctx.strokeStyle = palette.axis;
   ctx.strokeRect(left, top, right - left, bottom - top);
   if (y0 < 0 && y1 > 0) {

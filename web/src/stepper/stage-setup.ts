@@ -106,7 +106,7 @@ function parametrizationFormula(state: EditorState): Formula {
 }
 
 const PARAMETRIZATION_PROSE: Readonly<Record<EditorState['parametrization'], string>> = {
-  uniform: 'Uniform knots: every interval gets the same length h_i = 1, however far apart its points are.',
+  uniform: 'Uniform knots: every interval gets the same length 1 in u, however far apart its points are.',
   chordal: 'Chordal knots: each interval is as long as the chord between its points.',
   centripetal: 'Centripetal knots: each interval is as long as the square root (generally the power α) of its chord.',
   custom: 'Custom knots: the values typed or dragged on the knot line.',

@@ -275,6 +275,8 @@ interface RowDerivation {
   readonly coefficients: Formula[];
   /** d_i for x and y. */
   readonly rhs: Formula;
+  /** The secant slopes the right-hand side uses, if any. */
+  readonly secants?: Formula[];
 }
 
 /** Row i of the system, derived from its condition (C2, natural end, clamped end or not-a-knot). */
@@ -294,7 +296,13 @@ function systemRowStep(i: number, reader: SystemReader): Step {
   return {
     title: derivation.title,
     prose: derivation.prose,
-    blocks: [block(derivation.condition), block(derivation.coefficients, ['The coefficients of the row:']), block([derivation.rhs], ['Its right-hand side, for x and for y:']), block([assembled], ['Row ', math(String(i)), ' of the system, as it enters the matrix panel:'])],
+    blocks: [
+      block(derivation.condition),
+      block(derivation.coefficients, ['The coefficients of the row:']),
+      ...(derivation.secants === undefined ? [] : [block(derivation.secants, ['The secant slopes it uses:'])]),
+      block([derivation.rhs], ['Its right-hand side, for x and for y:']),
+      block([assembled], ['Row ', math(String(i)), ' of the system, as it enters the matrix panel:']),
+    ],
     values: [
       { key: `system.lower[${i}]`, label: `a_{${i}}`, values: [reader.a(i)] },
       { key: `system.diagonal[${i}]`, label: `b_{${i}}`, values: [reader.b(i)] },
@@ -434,6 +442,7 @@ function notAKnotRow(i: number, reader: SystemReader): RowDerivation {
       { lhs, symbols: rhsSymbols, lines: [] },
     ],
     coefficients: first ? [outerCoefficient, innerCoefficient] : [innerCoefficient, outerCoefficient],
+    secants: [secantFormula(Math.min(outer, inner), reader.input), secantFormula(Math.max(outer, inner), reader.input)],
     rhs: {
       lhs: `d_{${i}}`,
       symbols: rhsSymbols,
@@ -457,6 +466,7 @@ function parabolaRow(i: number, reader: SystemReader): RowDerivation {
     prose: [['With 3 points both not-a-knot conditions ask for one cubic through all of them: the interpolating parabola. Its slope is linear in ', math('u'), ', so on interval ', math(String(j)), ' the mean of the two end slopes is the secant slope:']],
     condition: [{ lhs: `x'_{${j}} + x'_{${j + 1}}`, symbols: `2 v_{${j}}`, lines: [] }],
     coefficients: [coefficient(`b_{${i}}`, '1', null, reader.b(i)), i === 0 ? coefficient('c_{0}', '1', null, reader.c(0)) : coefficient(`a_{${i}}`, '1', null, reader.a(i))],
+    secants: [secantFormula(j, reader.input)],
     rhs: { lhs: `d_{${i}}`, symbols: `2 v_{${j}}`, lines: coordinateLines(() => `d_{${i}}`, (_c, k) => `2\\cdot ${texOperand(secant[k])}`, reader.d(i)) },
   };
 }
@@ -485,7 +495,7 @@ function shermanMorrisonSetupStep(reader: SystemReader): Step {
           lines: [{ substituted: `${texNumber(reader.b(last))} - ${frac(`${texOperand(reader.a(0))}\\cdot ${texOperand(reader.c(last))}`, texNumber(reader.gamma))}`, result: texNumber(reader.bandB(last)) }],
         },
         ],
-        ["A' is A without its corners and with two diagonal entries changed, so that A' + u v", math('^{\\mathsf T}'), ' gives A back:'],
+        [math("A'"), ' is ', math('A'), ' without its corners and with two diagonal entries changed, so that ', math("A' + u\\,v^{\\mathsf T}"), ' gives ', math('A'), ' back:'],
       ),
     ],
     values: [{ key: 'system.steps.cyclic.gamma', label: '\\gamma', values: [reader.gamma] }],
