@@ -6,7 +6,6 @@
  *   TypeScript:  tsc --noEmit, then the Vitest `unit` project
  *   Browser:     makes sure Chromium is there, then the Vitest `browser` project
  */
-import { existsSync } from 'node:fs';
 import { DEFAULT_CHROMIUM_PATH, chromiumExists, chromiumPath } from './lib/chromium.mjs';
 import { MissingToolError, TOOL_ENV, queryTool, reportDone, reportFailure, reportStarting, runTool } from './lib/run.mjs';
 
@@ -46,7 +45,8 @@ function ensureChromium() {
     throw new MissingToolError(`CHROMIUM_PATH is ${path}, which does not exist: point it at a Chromium or Chrome executable`);
   }
   const isRoot = process.getuid?.() === 0;
-  if (!isRoot || !existsSync('/usr/bin/apt-get')) {
+  const hasAptGet = queryTool('apt-get', ['--version']) !== null;
+  if (!isRoot || !hasAptGet) {
     throw new MissingToolError(
       `Chromium is missing at ${DEFAULT_CHROMIUM_PATH}: install it (Debian/Ubuntu: sudo apt-get install chromium) or set CHROMIUM_PATH to a Chromium or Chrome executable`,
     );
