@@ -110,6 +110,13 @@ async function pageXY(page: Page, x: number, y: number): Promise<[number, number
   );
 }
 
+/** Page coordinates of a place on the canvas away from the default curve and the tool buttons: low on the left. */
+async function emptySpot(page: Page): Promise<[number, number]> {
+  const box = await page.locator(CANVAS).boundingBox();
+  if (box === null) throw new Error('the canvas has no box');
+  return [box.x + 0.3 * box.width, box.y + 0.85 * box.height];
+}
+
 /** The view transform's scale (CSS pixels per world unit). */
 function viewScale(page: Page): Promise<number> {
   return page.evaluate(() => (document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform }).viewTransform.scale);
@@ -262,8 +269,7 @@ describe('the editor page', () => {
     await withEditor(async ({ page }) => {
       const before = await snapshot(page);
       const n = before.state.points.length;
-      // Empty space: far from the curve, in the lower right.
-      const empty = await pageXY(page, 3, 2.8);
+      const empty = await emptySpot(page);
       await page.mouse.dblclick(...empty);
       const appended = await snapshot(page);
       expect(appended.state.points).toHaveLength(n + 1);
@@ -308,7 +314,7 @@ describe('the editor page', () => {
         expect(Math.abs(my - (y + 0.5))).toBeLessThan(tolerance);
         expect(dragged.solution).toEqual(solveInNode(dragged.state));
 
-        const empty = await pageXY(page, 3, 2.8);
+        const empty = await emptySpot(page);
         for (let tap = 0; tap < 2; tap++) {
           await touch('touchStart', [empty]);
           await touch('touchEnd', []);

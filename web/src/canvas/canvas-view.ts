@@ -18,7 +18,7 @@ import { element, setText } from '../panels/cells';
 import { deletePoint } from '../panels/point-edits';
 import { appendPoint, insertPoint, movePoint, setEndSlope } from './curve-edits';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
-import { drawScene, pointLabel, readPalette } from './draw';
+import { type Palette, pointLabel, readPalette, SceneRenderer } from './draw';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 import type { CanvasLayer, ViewTransform } from './layer';
 import { endSlopeHandles } from './scene';
@@ -45,6 +45,8 @@ const ARROW_STEP_PX = 10;
 const FINE_STEP_PX = 1;
 /** An arrow key without a selected point pans the view by this many pixels. */
 const ARROW_PAN_PX = 40;
+/** The palette is read again when this media query's answer changes (app/layout.css switches colours on it). */
+const DARK_SCHEME_QUERY = '(prefers-color-scheme: dark)';
 /** Main mouse button and the middle one (pans), as in PointerEvent.button. */
 const MAIN_BUTTON = 0;
 const MIDDLE_BUTTON = 1;
@@ -84,6 +86,10 @@ class CanvasView implements View {
   readonly #announcer: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
+  readonly #renderer = new SceneRenderer();
+  readonly #colourScheme: MediaQueryList;
+  /** The colours, read from the CSS once and again when the colour scheme or the size changes. */
+  #palette: Palette | null = null;
   #frame: Frame | null = null;
   #transform: ViewTransform = makeTransform(1, 0, 0);
   #fitted = false;
@@ -124,8 +130,8 @@ class CanvasView implements View {
     this.#error.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, tools, legend, this.#error, this.#announcer);
-    root.replaceChildren(wrapper);
+    wrapper.append(this.#canvas, tools, this.#error, this.#announcer);
+    root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
     Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
@@ -140,6 +146,8 @@ class CanvasView implements View {
     this.#canvas.addEventListener('keyup', this.#onKeyUp);
     this.#canvas.addEventListener('blur', this.#onBlur);
     this.#stopObservingSize = observeCanvasSize(this.#canvas, this.#onResize);
+    this.#colourScheme = matchMedia(DARK_SCHEME_QUERY);
+    this.#colourScheme.addEventListener('change', this.#onColourScheme);
   }
 
   render(frame: Frame): void {
@@ -152,6 +160,7 @@ class CanvasView implements View {
 
   destroy(): void {
     this.#stopObservingSize();
+    this.#colourScheme.removeEventListener('change', this.#onColourScheme);
     if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
     this.#root.replaceChildren();
   }
@@ -175,10 +184,12 @@ class CanvasView implements View {
     const ctx = this.#ctx;
     const transform = this.#transform;
     ctx.setTransform(this.#pixelRatio, 0, 0, this.#pixelRatio, 0, 0);
-    drawScene(ctx, frame, transform, {
+    this.#palette ??= readPalette(this.#canvas);
+    this.#renderer.draw(ctx, frame, transform, {
       width: this.#width,
       height: this.#height,
-      palette: readPalette(this.#canvas),
+      pixelRatio: this.#pixelRatio,
+      palette: this.#palette,
       endSlopes: endSlopeHandles(frame),
       drawLayers: () => {
         for (const layer of this.#layers) {
@@ -211,7 +222,13 @@ class CanvasView implements View {
     setText(this.#announcer, text);
   }
 
+  readonly #onColourScheme = (): void => {
+    this.#palette = null;
+    this.#requestRedraw();
+  };
+
   readonly #onResize = ({ width, height, pixelRatio }: CanvasSize): void => {
+    this.#palette = null;
     // Keep the world point at the centre where it was.
     if (this.#width > 0) this.#transform = panBy(this.#transform, (width - this.#width) / 2, (height - this.#height) / 2);
     this.#width = width;

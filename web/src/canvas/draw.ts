@@ -8,6 +8,10 @@
  * only while few enough of them are on screen to tell apart, and intervals that span less than a
  * pixel are drawn as straight lines; the marks of the selection, the hover and an error are
  * always drawn.
+ *
+ * What does not change from frame to frame is drawn once and copied (blitted): the grid with its
+ * numbers (redrawn when the view moves) and the dots of points and tangent tips (sprites). Many
+ * small antialiased circles in one path cost far more to rasterize than as many small copies.
  */
 import type { Frame, Target } from '../app/frame';
 import type { Vec2 } from '../core/types';
@@ -67,6 +71,8 @@ const FLAT_TOLERANCE_PX = 0.35;
 const CULL_MARGIN_PX = 16;
 
 export const POINT_RADIUS_PX = 4.5;
+const POINT_OUTLINE_PX = 1.5;
+const TANGENT_WIDTH_PX = 1.5;
 const SELECTED_RING_PX = 9;
 const HOVER_RING_PX = 8;
 const ERROR_RING_PX = 11;
@@ -85,47 +91,133 @@ const LABEL_OFFSET_PX = 8;
 /** Subscript digits for labels such as P₁₂. */
 const SUBSCRIPT_DIGITS = '₀₁₂₃₄₅₆₇₈₉';
 
-/** Everything drawScene needs besides the frame. */
+/** Everything a frame's drawing needs besides the frame and the transform. */
 export interface SceneOptions {
   readonly width: number;
   readonly height: number;
+  /** Device pixels per CSS pixel of the canvas's backing store. */
+  readonly pixelRatio: number;
   readonly palette: Palette;
   readonly endSlopes: EndSlopeHandles | null;
   /** Drawn after the curve and before the handles and points (the teaching overlays). */
   readonly drawLayers: () => void;
 }
 
-/** Draws `frame` in a canvas of options.width × options.height CSS pixels (ctx already scaled). */
-export function drawScene(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions): void {
-  const { width, height, palette } = options;
-  ctx.fillStyle = palette.background;
-  ctx.fillRect(0, 0, width, height);
-  drawGrid(ctx, transform, width, height, palette);
+/**
+ * Draws frames on one canvas, keeping what can be reused between them: the grid layer (for the
+ * last transform, size and palette) and the dot sprites (for the last palette and pixel ratio).
+ * One per canvas view; nothing is shared between views.
+ */
+export class SceneRenderer {
+  #grid: { readonly canvas: HTMLCanvasElement; key: string } | null = null;
+  #sprites: { readonly point: Sprite; readonly tip: Sprite; readonly palette: Palette; readonly pixelRatio: number } | null = null;
 
-  const { solution, state, error } = frame;
-  const selectedInterval = frame.stale ? null : state.selectedInterval;
-  const hoveredInterval = frame.stale || frame.hover?.kind !== 'interval' ? null : frame.hover.index;
-  if (hoveredInterval !== null && hoveredInterval !== selectedInterval) {
-    strokeInterval(ctx, solution.bezier, hoveredInterval, transform, palette.hover, HOVER_HIGHLIGHT_WIDTH_PX);
+  /** Draws `frame` in a canvas of options.width × options.height CSS pixels (ctx scaled by the pixel ratio). */
+  draw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions): void {
+    const { width, height, palette, pixelRatio } = options;
+    this.#drawGrid(ctx, transform, options);
+
+    const { solution, state, error } = frame;
+    const selectedInterval = frame.stale ? null : state.selectedInterval;
+    const hoveredInterval = frame.stale || frame.hover?.kind !== 'interval' ? null : frame.hover.index;
+    if (hoveredInterval !== null && hoveredInterval !== selectedInterval) {
+      strokeInterval(ctx, solution.bezier, hoveredInterval, transform, palette.hover, HOVER_HIGHLIGHT_WIDTH_PX);
+    }
+    if (selectedInterval !== null) strokeInterval(ctx, solution.bezier, selectedInterval, transform, palette.selection, HIGHLIGHT_WIDTH_PX);
+
+    ctx.save();
+    if (frame.stale) {
+      ctx.setLineDash(STALE_DASH);
+      ctx.globalAlpha = STALE_ALPHA;
+    }
+    strokeCurve(ctx, solution.bezier, transform, width, height, palette.curve);
+    ctx.restore();
+
+    options.drawLayers();
+
+    const sprites = this.#spritesFor(palette, pixelRatio);
+    const visible = visiblePointCount(state.points, transform, width, height);
+    if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent, sprites.tip);
+    if (options.endSlopes !== null) drawEndSlopeHandles(ctx, options.endSlopes, transform, palette);
+    if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, sprites.point);
+    drawMarks(ctx, frame.hover, state.selectedPoint, error?.points ?? [], state.points, transform, palette);
+    if (visible <= LABEL_LIMIT) drawLabels(ctx, state.points, transform, width, height, palette);
   }
-  if (selectedInterval !== null) strokeInterval(ctx, solution.bezier, selectedInterval, transform, palette.selection, HIGHLIGHT_WIDTH_PX);
 
-  ctx.save();
-  if (frame.stale) {
-    ctx.setLineDash(STALE_DASH);
-    ctx.globalAlpha = STALE_ALPHA;
+  /** Copies the grid layer, redrawing it first if the view, the size or the palette changed. */
+  #drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, options: SceneOptions): void {
+    const { width, height, pixelRatio, palette } = options;
+    const deviceWidth = Math.round(width * pixelRatio);
+    const deviceHeight = Math.round(height * pixelRatio);
+    const key = [transform.scale, transform.offsetX, transform.offsetY, deviceWidth, deviceHeight, pixelRatio, ...Object.values(palette)].join(' ');
+    let grid = this.#grid;
+    if (grid === null || grid.key !== key) {
+      const canvas = grid?.canvas ?? document.createElement('canvas');
+      canvas.width = deviceWidth;
+      canvas.height = deviceHeight;
+      const gridCtx = canvas.getContext('2d');
+      if (gridCtx === null) return;
+      gridCtx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+      gridCtx.fillStyle = palette.background;
+      gridCtx.fillRect(0, 0, width, height);
+      drawGrid(gridCtx, transform, width, height, palette);
+      grid = { canvas, key };
+      this.#grid = grid;
+    }
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(grid.canvas, 0, 0);
+    ctx.restore();
   }
-  strokeCurve(ctx, solution.bezier, transform, width, height, palette.curve);
-  ctx.restore();
 
-  options.drawLayers();
+  #spritesFor(palette: Palette, pixelRatio: number): { readonly point: Sprite; readonly tip: Sprite } {
+    const cached = this.#sprites;
+    if (cached !== null && cached.palette === palette && cached.pixelRatio === pixelRatio) return cached;
+    const sprites = {
+      point: makeSprite(POINT_RADIUS_PX, palette.point, palette.background, POINT_OUTLINE_PX, pixelRatio),
+      tip: makeSprite(HANDLE_TIP_PX, palette.tangent, null, 0, pixelRatio),
+      palette,
+      pixelRatio,
+    };
+    this.#sprites = sprites;
+    return sprites;
+  }
+}
 
-  const visible = visiblePointCount(state.points, transform, width, height);
-  if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent);
-  if (options.endSlopes !== null) drawEndSlopeHandles(ctx, options.endSlopes, transform, palette);
-  if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, palette);
-  drawMarks(ctx, frame.hover, state.selectedPoint, error?.points ?? [], state.points, transform, palette);
-  if (visible <= LABEL_LIMIT) drawLabels(ctx, state.points, transform, width, height, palette);
+/** A dot drawn once at device resolution, copied centred on each position it marks. */
+interface Sprite {
+  readonly canvas: HTMLCanvasElement;
+  /** Half its size in CSS pixels. */
+  readonly half: number;
+  readonly pixelRatio: number;
+}
+
+/** A filled circle of `radius` CSS pixels with an optional outline of `outline` pixels around it. */
+function makeSprite(radius: number, fill: string, outline: string | null, outlineWidth: number, pixelRatio: number): Sprite {
+  const half = Math.ceil(radius + outlineWidth + 1);
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = Math.ceil(2 * half * pixelRatio);
+  const ctx = canvas.getContext('2d');
+  if (ctx !== null) {
+    ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+    ctx.beginPath();
+    ctx.arc(half, half, radius, 0, 2 * Math.PI);
+    if (outline !== null) {
+      ctx.lineWidth = outlineWidth;
+      ctx.strokeStyle = outline;
+      ctx.stroke();
+    }
+    ctx.fillStyle = fill;
+    ctx.fill();
+  }
+  return { canvas, half, pixelRatio };
+}
+
+/** Copies `sprite` centred on (sx, sy), snapped to the device pixel grid so that the copy is exact. */
+function stamp(ctx: CanvasRenderingContext2D, sprite: Sprite, sx: number, sy: number): void {
+  const ratio = sprite.pixelRatio;
+  const size = sprite.canvas.width / ratio;
+  ctx.drawImage(sprite.canvas, Math.round((sx - sprite.half) * ratio) / ratio, Math.round((sy - sprite.half) * ratio) / ratio, size, size);
 }
 
 /** Light grid lines at a nice world step, the axes, and their numbers. */
@@ -270,32 +362,29 @@ function onScreen(sx: number, sy: number, width: number, height: number): boolea
 }
 
 /** At each visible knot, the segment between its two Bézier handles (see tangentHandle), with dots at the tips. */
-function drawTangents(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, width: number, height: number, colour: string): void {
+function drawTangents(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, width: number, height: number, colour: string, tip: Sprite): void {
   const { solution, state } = frame;
-  const lines = new Path2D();
-  const tips = new Path2D();
+  const { scale, offsetX, offsetY } = transform;
+  const tips: number[] = [];
+  ctx.beginPath();
   for (let i = 0; i < solution.pointCount; i++) {
     const handle = tangentHandle(solution, i, state.closed);
     if (handle === null) continue;
-    const [px, py] = transform.toScreen(...handle.point);
+    const px = handle.point[0] * scale + offsetX;
+    const py = offsetY - handle.point[1] * scale;
     if (!onScreen(px, py, width, height)) continue;
-    const [bx, by] = transform.toScreen(...handle.before);
-    const [ax, ay] = transform.toScreen(...handle.after);
-    lines.moveTo(bx, by);
-    lines.lineTo(ax, ay);
-    for (const [tx, ty] of [
-      [bx, by],
-      [ax, ay],
-    ] as const) {
-      tips.moveTo(tx + HANDLE_TIP_PX, ty);
-      tips.arc(tx, ty, HANDLE_TIP_PX, 0, 2 * Math.PI);
-    }
+    const bx = handle.before[0] * scale + offsetX;
+    const by = offsetY - handle.before[1] * scale;
+    const ax = handle.after[0] * scale + offsetX;
+    const ay = offsetY - handle.after[1] * scale;
+    ctx.moveTo(bx, by);
+    ctx.lineTo(ax, ay);
+    tips.push(bx, by, ax, ay);
   }
-  ctx.lineWidth = 1.5;
+  ctx.lineWidth = TANGENT_WIDTH_PX;
   ctx.strokeStyle = colour;
-  ctx.stroke(lines);
-  ctx.fillStyle = colour;
-  ctx.fill(tips);
+  ctx.stroke();
+  for (let k = 0; k < tips.length; k += 2) stamp(ctx, tip, tips[k] as number, tips[k + 1] as number);
 }
 
 /** The clamped end slopes: an arrow from each end point to its draggable diamond tip. */
@@ -324,19 +413,13 @@ function drawEndSlopeHandles(ctx: CanvasRenderingContext2D, handles: EndSlopeHan
 }
 
 /** Every visible control point as a dot with a ring of the background colour. */
-function drawPoints(ctx: CanvasRenderingContext2D, points: readonly Vec2[], transform: ViewTransform, width: number, height: number, palette: Palette): void {
-  const dots = new Path2D();
+function drawPoints(ctx: CanvasRenderingContext2D, points: readonly Vec2[], transform: ViewTransform, width: number, height: number, dot: Sprite): void {
+  const { scale, offsetX, offsetY } = transform;
   for (const [x, y] of points) {
-    const [sx, sy] = transform.toScreen(x, y);
-    if (!onScreen(sx, sy, width, height)) continue;
-    dots.moveTo(sx + POINT_RADIUS_PX, sy);
-    dots.arc(sx, sy, POINT_RADIUS_PX, 0, 2 * Math.PI);
+    const sx = x * scale + offsetX;
+    const sy = offsetY - y * scale;
+    if (onScreen(sx, sy, width, height)) stamp(ctx, dot, sx, sy);
   }
-  ctx.lineWidth = 1.5;
-  ctx.strokeStyle = palette.background;
-  ctx.stroke(dots);
-  ctx.fillStyle = palette.point;
-  ctx.fill(dots);
 }
 
 /**
