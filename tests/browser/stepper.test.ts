@@ -663,6 +663,46 @@ describe('loading the formulas', () => {
     }
   });
 
+  test('two <spline-lab> elements typeset in their shadow roots and step independently; only fonts reach the page', async () => {
+    if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
+    const { page, errors, close } = await openPage(browser, `${server.url}test-pages/two-elements.html`, { viewport: VIEWPORT });
+    try {
+      type LabElement = HTMLElement & { lab?: { store: { state: { step: { stage: number; index: number } } } } };
+      await page.waitForFunction(() => ['first', 'second'].every((id) => (document.getElementById(id) as LabElement | null)?.lab !== undefined));
+      await page.evaluate(() => {
+        for (const [id, step] of [
+          ['first', '3,2'],
+          ['second', '4,1'],
+        ]) {
+          const element = document.getElementById(id as string) as HTMLElement;
+          element.setAttribute('panels', 'stepper');
+          element.setAttribute('step', step as string);
+        }
+      });
+      for (const id of ['first', 'second']) await page.locator(`#${id} [data-testid="stepper"] .sl-stepper__step .katex`).first().waitFor();
+      await page.locator('#first [data-testid="stepper-next"]').click();
+      const steps = async (): Promise<{ stage: number; index: number }[]> =>
+        page.evaluate(() => ['first', 'second'].map((id) => (document.getElementById(id) as LabElement).lab?.store.state.step ?? { stage: 0, index: 0 }));
+      await expect.poll(steps).toEqual([expect.objectContaining({ stage: 3, index: 3 }), expect.objectContaining({ stage: 4, index: 1 })]);
+      const styles = await page.evaluate(async () => {
+        await document.fonts.ready;
+        const math = (document.getElementById('second') as HTMLElement).shadowRoot?.querySelector('[data-testid="stepper"] .katex .mord') as HTMLElement;
+        return {
+          family: getComputedStyle(math).fontFamily,
+          documentRules: document.adoptedStyleSheets.flatMap((sheet) => [...sheet.cssRules].map((rule) => rule.constructor.name)),
+          loaded: [...document.fonts].filter((font) => font.status === 'loaded').map((font) => font.family),
+        };
+      });
+      expect(styles.family).toMatch(/KaTeX/);
+      expect(styles.documentRules.length).toBeGreaterThan(0);
+      expect(new Set(styles.documentRules)).toEqual(new Set(['CSSFontFaceRule']));
+      expect(styles.loaded).toContain('KaTeX_Main');
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+
   test('the production build typesets under the CSP, with KaTeX fonts loaded', async () => {
     if (browser === undefined) throw new Error('beforeAll did not start the browser');
     const outDir = `${ARTIFACTS_DIR}stepper-dist/`;

@@ -1,9 +1,13 @@
 /**
  * Typesetting with KaTeX, loaded on first use (a dynamic import), so that a visit that never opens
  * the stepper does not download it. KaTeX's stylesheet is bundled by Vite (its fonts become
- * files next to the app) and adopted as a constructable stylesheet, which the CSP's
- * style-src 'self' allows: into the document (fonts declared in a shadow root are ignored) and
- * into the shadow root the stepper lives in, if any.
+ * files next to the app, their URLs relative to the module) and adopted as a constructable
+ * stylesheet, which the CSP's style-src 'self' allows.
+ *
+ * On the standalone page the whole sheet goes to the document. Inside a <spline-lab> element's
+ * shadow root the sheet goes to the shadow root, and only its @font-face rules to the document:
+ * fonts declared in a shadow root are not used, and the KaTeX_* font names style nothing of the
+ * host page.
  */
 import type katexModule from 'katex';
 
@@ -14,15 +18,32 @@ export interface MathRenderer {
   render(element: HTMLElement, tex: string, display: boolean): void;
 }
 
-/** KaTeX and its stylesheet, loaded once per page (they hold no state of any app instance). */
-let loading: Promise<{ readonly katex: Katex; readonly sheet: CSSStyleSheet }> | null = null;
+interface LoadedKatex {
+  readonly katex: Katex;
+  /** All of KaTeX's CSS. */
+  readonly sheet: CSSStyleSheet;
+  /** Only its @font-face rules. */
+  readonly fonts: CSSStyleSheet;
+}
 
-function loadKatex(): Promise<{ readonly katex: Katex; readonly sheet: CSSStyleSheet }> {
-  loading ??= Promise.all([import('katex'), import('katex/dist/katex.min.css?inline')]).then(([katex, css]) => {
-    const sheet = new CSSStyleSheet();
-    sheet.replaceSync(css.default);
-    return { katex: katex.default, sheet };
-  });
+/** KaTeX and its stylesheets, loaded once per page (they hold no state of any app instance). */
+let loading: Promise<LoadedKatex> | null = null;
+
+function loadKatex(): Promise<LoadedKatex> {
+  loading ??= Promise.all([import('katex'), import('katex/dist/katex.min.css?inline')]).then(
+    ([katex, css]) => {
+      const sheet = new CSSStyleSheet();
+      sheet.replaceSync(css.default);
+      const fonts = new CSSStyleSheet();
+      const fontFaces = [...sheet.cssRules].filter((rule) => rule instanceof CSSFontFaceRule).map((rule) => rule.cssText);
+      fonts.replaceSync(fontFaces.join('\n'));
+      return { katex: katex.default, sheet, fonts };
+    },
+    (cause: unknown) => {
+      loading = null; // let a later call try again
+      throw cause;
+    },
+  );
   return loading;
 }
 
@@ -36,10 +57,14 @@ function adopt(root: Document | ShadowRoot, sheet: CSSStyleSheet): void {
  * Errors in a formula are shown in place (throwOnError false), never thrown.
  */
 export async function loadMathRenderer(element: HTMLElement): Promise<MathRenderer> {
-  const { katex, sheet } = await loadKatex();
+  const { katex, sheet, fonts } = await loadKatex();
   const root = element.getRootNode();
-  adopt(element.ownerDocument, sheet);
-  if (root instanceof ShadowRoot) adopt(root, sheet);
+  if (root instanceof ShadowRoot) {
+    adopt(root, sheet);
+    adopt(element.ownerDocument, fonts);
+  } else {
+    adopt(element.ownerDocument, sheet);
+  }
   return {
     render(target, tex, display) {
       katex.render(tex, target, { displayMode: display, throwOnError: false, output: 'htmlAndMathml' });
