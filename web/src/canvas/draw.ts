@@ -9,15 +9,15 @@
  * pixel are drawn as straight lines; the marks of the selection, the hover and an error are
  * always drawn.
  *
- * What does not change from frame to frame is drawn once and copied (blitted): the grid with its
- * numbers (redrawn when the view moves) and the dots of points and tangent tips (sprites). Many
- * small antialiased circles in one path cost far more to rasterize than as many small copies.
+ * The control points' dot is drawn once and copied (a sprite): many small antialiased circles in
+ * one path cost far more to rasterize than as many small copies, and tangents are hairlines, which
+ * rasterize several times faster than wider strokes (both measured in headless Chromium).
  */
 import type { Frame, Target } from '../app/frame';
 import type { Vec2 } from '../core/types';
 import { formatNumber } from '../format/number';
 import type { ViewTransform } from './layer';
-import { BEZIER_STRIDE, type EndSlopeHandles, tangentHandle } from './scene';
+import { BEZIER_STRIDE, type EndSlopeHandles, forEachTangentHandle } from './scene';
 import { niceStep } from './view-transform';
 
 /** The colours of the canvas, read from the app's CSS custom properties (app/layout.css). */
@@ -72,10 +72,11 @@ const CULL_MARGIN_PX = 16;
 
 export const POINT_RADIUS_PX = 4.5;
 const POINT_OUTLINE_PX = 1.5;
-const TANGENT_WIDTH_PX = 1.5;
+const TANGENT_WIDTH_PX = 1;
 const SELECTED_RING_PX = 9;
 const HOVER_RING_PX = 8;
 const ERROR_RING_PX = 11;
+/** Half the side of the square at each tangent handle's tip. */
 const HANDLE_TIP_PX = 2.5;
 const END_HANDLE_PX = 6.5;
 const CURVE_WIDTH_PX = 2.25;
@@ -104,18 +105,18 @@ export interface SceneOptions {
 }
 
 /**
- * Draws frames on one canvas, keeping what can be reused between them: the grid layer (for the
- * last transform, size and palette) and the dot sprites (for the last palette and pixel ratio).
- * One per canvas view; nothing is shared between views.
+ * Draws frames on one canvas, keeping the control points' dot sprite (for the last palette and
+ * pixel ratio) between them. One per canvas view; nothing is shared between views.
  */
 export class SceneRenderer {
-  #grid: { readonly canvas: HTMLCanvasElement; key: string } | null = null;
-  #sprites: { readonly point: Sprite; readonly tip: Sprite; readonly palette: Palette; readonly pixelRatio: number } | null = null;
+  #pointSprite: Sprite | null = null;
 
   /** Draws `frame` in a canvas of options.width × options.height CSS pixels (ctx scaled by the pixel ratio). */
   draw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions): void {
     const { width, height, palette, pixelRatio } = options;
-    this.#drawGrid(ctx, transform, options);
+    ctx.fillStyle = palette.background;
+    ctx.fillRect(0, 0, width, height);
+    drawGrid(ctx, transform, width, height, palette);
 
     const { solution, state, error } = frame;
     const selectedInterval = frame.stale ? null : state.selectedInterval;
@@ -135,52 +136,19 @@ export class SceneRenderer {
 
     options.drawLayers();
 
-    const sprites = this.#spritesFor(palette, pixelRatio);
     const visible = visiblePointCount(state.points, transform, width, height);
-    if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent, sprites.tip);
+    if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent);
     if (options.endSlopes !== null) drawEndSlopeHandles(ctx, options.endSlopes, transform, palette);
-    if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, sprites.point);
+    if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, this.#pointSpriteFor(palette, pixelRatio));
     drawMarks(ctx, frame.hover, state.selectedPoint, error?.points ?? [], state.points, transform, palette);
     if (visible <= LABEL_LIMIT) drawLabels(ctx, state.points, transform, width, height, palette);
   }
 
-  /** Copies the grid layer, redrawing it first if the view, the size or the palette changed. */
-  #drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, options: SceneOptions): void {
-    const { width, height, pixelRatio, palette } = options;
-    const deviceWidth = Math.round(width * pixelRatio);
-    const deviceHeight = Math.round(height * pixelRatio);
-    const key = [transform.scale, transform.offsetX, transform.offsetY, deviceWidth, deviceHeight, pixelRatio, ...Object.values(palette)].join(' ');
-    let grid = this.#grid;
-    if (grid === null || grid.key !== key) {
-      const canvas = grid?.canvas ?? document.createElement('canvas');
-      canvas.width = deviceWidth;
-      canvas.height = deviceHeight;
-      const gridCtx = canvas.getContext('2d');
-      if (gridCtx === null) return;
-      gridCtx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
-      gridCtx.fillStyle = palette.background;
-      gridCtx.fillRect(0, 0, width, height);
-      drawGrid(gridCtx, transform, width, height, palette);
-      grid = { canvas, key };
-      this.#grid = grid;
-    }
-    ctx.save();
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(grid.canvas, 0, 0);
-    ctx.restore();
-  }
-
-  #spritesFor(palette: Palette, pixelRatio: number): { readonly point: Sprite; readonly tip: Sprite } {
-    const cached = this.#sprites;
+  #pointSpriteFor(palette: Palette, pixelRatio: number): Sprite {
+    const cached = this.#pointSprite;
     if (cached !== null && cached.palette === palette && cached.pixelRatio === pixelRatio) return cached;
-    const sprites = {
-      point: makeSprite(POINT_RADIUS_PX, palette.point, palette.background, POINT_OUTLINE_PX, pixelRatio),
-      tip: makeSprite(HANDLE_TIP_PX, palette.tangent, null, 0, pixelRatio),
-      palette,
-      pixelRatio,
-    };
-    this.#sprites = sprites;
-    return sprites;
+    this.#pointSprite = makeSprite(POINT_RADIUS_PX, palette, pixelRatio);
+    return this.#pointSprite;
   }
 }
 
@@ -189,12 +157,13 @@ interface Sprite {
   readonly canvas: HTMLCanvasElement;
   /** Half its size in CSS pixels. */
   readonly half: number;
+  readonly palette: Palette;
   readonly pixelRatio: number;
 }
 
-/** A filled circle of `radius` CSS pixels with an optional outline of `outline` pixels around it. */
-function makeSprite(radius: number, fill: string, outline: string | null, outlineWidth: number, pixelRatio: number): Sprite {
-  const half = Math.ceil(radius + outlineWidth + 1);
+/** A control point's dot: a circle of `radius` CSS pixels, outlined in the background colour. */
+function makeSprite(radius: number, palette: Palette, pixelRatio: number): Sprite {
+  const half = Math.ceil(radius + POINT_OUTLINE_PX + 1);
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = Math.ceil(2 * half * pixelRatio);
   const ctx = canvas.getContext('2d');
@@ -202,15 +171,13 @@ function makeSprite(radius: number, fill: string, outline: string | null, outlin
     ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
     ctx.beginPath();
     ctx.arc(half, half, radius, 0, 2 * Math.PI);
-    if (outline !== null) {
-      ctx.lineWidth = outlineWidth;
-      ctx.strokeStyle = outline;
-      ctx.stroke();
-    }
-    ctx.fillStyle = fill;
+    ctx.lineWidth = POINT_OUTLINE_PX;
+    ctx.strokeStyle = palette.background;
+    ctx.stroke();
+    ctx.fillStyle = palette.point;
     ctx.fill();
   }
-  return { canvas, half, pixelRatio };
+  return { canvas, half, palette, pixelRatio };
 }
 
 /** Copies `sprite` centred on (sx, sy), snapped to the device pixel grid so that the copy is exact. */
@@ -361,30 +328,32 @@ function onScreen(sx: number, sy: number, width: number, height: number): boolea
   return sx >= -CULL_MARGIN_PX && sx <= width + CULL_MARGIN_PX && sy >= -CULL_MARGIN_PX && sy <= height + CULL_MARGIN_PX;
 }
 
-/** At each visible knot, the segment between its two Bézier handles (see tangentHandle), with dots at the tips. */
-function drawTangents(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, width: number, height: number, colour: string, tip: Sprite): void {
-  const { solution, state } = frame;
+/**
+ * At each visible knot, the segment between its two Bézier handles (see forEachTangentHandle),
+ * with small squares at the tips. One CSS pixel wide: hairlines rasterize several times faster
+ * than wider strokes, which matters with many knots.
+ */
+function drawTangents(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, width: number, height: number, colour: string): void {
   const { scale, offsetX, offsetY } = transform;
   const tips: number[] = [];
   ctx.beginPath();
-  for (let i = 0; i < solution.pointCount; i++) {
-    const handle = tangentHandle(solution, i, state.closed);
-    if (handle === null) continue;
-    const px = handle.point[0] * scale + offsetX;
-    const py = offsetY - handle.point[1] * scale;
-    if (!onScreen(px, py, width, height)) continue;
-    const bx = handle.before[0] * scale + offsetX;
-    const by = offsetY - handle.before[1] * scale;
-    const ax = handle.after[0] * scale + offsetX;
-    const ay = offsetY - handle.after[1] * scale;
+  forEachTangentHandle(frame.solution, frame.state.closed, (px, py, beforeX, beforeY, afterX, afterY) => {
+    if (!onScreen(px * scale + offsetX, offsetY - py * scale, width, height)) return;
+    const bx = beforeX * scale + offsetX;
+    const by = offsetY - beforeY * scale;
+    const ax = afterX * scale + offsetX;
+    const ay = offsetY - afterY * scale;
     ctx.moveTo(bx, by);
     ctx.lineTo(ax, ay);
     tips.push(bx, by, ax, ay);
-  }
+  });
   ctx.lineWidth = TANGENT_WIDTH_PX;
   ctx.strokeStyle = colour;
   ctx.stroke();
-  for (let k = 0; k < tips.length; k += 2) stamp(ctx, tip, tips[k] as number, tips[k + 1] as number);
+  ctx.fillStyle = colour;
+  for (let k = 0; k < tips.length; k += 2) {
+    ctx.fillRect((tips[k] as number) - HANDLE_TIP_PX, (tips[k + 1] as number) - HANDLE_TIP_PX, 2 * HANDLE_TIP_PX, 2 * HANDLE_TIP_PX);
+  }
 }
 
 /** The clamped end slopes: an arrow from each end point to its draggable diamond tip. */

@@ -10,39 +10,35 @@ import type { Solution, Vec2 } from '../core/types';
 export const BEZIER_STRIDE = 8;
 
 /**
- * The Bézier handles of knot i, from the solution: `before` = B2 of interval i − 1 =
- * P_i − h_{i−1} m_i / 3 and `after` = B1 of interval i = P_i + h_i m_i / 3 (MATH.md, "Equivalent
- * cubic Bézier"). At the ends of an open curve the missing side mirrors the other one.
- * The tangent handle drawn at P_i is the segment from `before` to `after`.
+ * Calls `visit` with the Bézier handles of every knot i, from the solution: `before` = B2 of
+ * interval i − 1 = P_i − h_{i−1} m_i / 3 and `after` = B1 of interval i = P_i + h_i m_i / 3
+ * (MATH.md, "Equivalent cubic Bézier"), and P_i itself. At the ends of an open curve the missing
+ * side mirrors the other one. The tangent handle drawn at P_i is the segment from `before` to
+ * `after`. Coordinates are world ones, passed as numbers so that nothing is allocated per knot.
  */
-export function tangentHandle(solution: Solution, knot: number, closed: boolean): { point: Vec2; before: Vec2; after: Vec2 } | null {
+export function forEachTangentHandle(
+  solution: Solution,
+  closed: boolean,
+  visit: (px: number, py: number, beforeX: number, beforeY: number, afterX: number, afterY: number) => void,
+): void {
   const intervals = solution.intervalCount;
-  if (intervals === 0 || knot < 0 || knot >= solution.pointCount) return null;
   const bezier = solution.bezier;
-  const nextInterval = knot < intervals ? knot : null;
-  const previousInterval = knot > 0 ? knot - 1 : closed ? intervals - 1 : null;
-  let point: Vec2;
-  let after: Vec2 | null = null;
-  let before: Vec2 | null = null;
-  if (nextInterval !== null) {
-    const o = nextInterval * BEZIER_STRIDE;
-    point = [bezier[o] as number, bezier[o + 1] as number];
-    after = [bezier[o + 2] as number, bezier[o + 3] as number];
-  } else {
-    const o = (previousInterval as number) * BEZIER_STRIDE;
-    point = [bezier[o + 6] as number, bezier[o + 7] as number];
+  for (let knot = 0; knot < solution.pointCount && intervals > 0; knot++) {
+    const next = knot < intervals ? knot * BEZIER_STRIDE : -1;
+    const previousInterval = knot > 0 ? knot - 1 : closed ? intervals - 1 : -1;
+    const previous = previousInterval >= 0 ? previousInterval * BEZIER_STRIDE : -1;
+    const px = next >= 0 ? (bezier[next] as number) : (bezier[previous + 6] as number);
+    const py = next >= 0 ? (bezier[next + 1] as number) : (bezier[previous + 7] as number);
+    let afterX = next >= 0 ? (bezier[next + 2] as number) : Number.NaN;
+    let afterY = next >= 0 ? (bezier[next + 3] as number) : Number.NaN;
+    let beforeX = previous >= 0 ? (bezier[previous + 4] as number) : 2 * px - afterX;
+    let beforeY = previous >= 0 ? (bezier[previous + 5] as number) : 2 * py - afterY;
+    if (next < 0) {
+      afterX = 2 * px - beforeX;
+      afterY = 2 * py - beforeY;
+    }
+    visit(px, py, beforeX, beforeY, afterX, afterY);
   }
-  if (previousInterval !== null) {
-    const o = previousInterval * BEZIER_STRIDE;
-    before = [bezier[o + 4] as number, bezier[o + 5] as number];
-  }
-  before ??= mirror(point, after as Vec2);
-  after ??= mirror(point, before);
-  return { point, before, after };
-}
-
-function mirror(centre: Vec2, of: Vec2): Vec2 {
-  return [2 * centre[0] - of[0], 2 * centre[1] - of[1]];
 }
 
 /**
