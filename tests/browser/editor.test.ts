@@ -527,6 +527,10 @@ describe('bad states', () => {
       await page.locator('.sl-knots__index').fill('2');
       await page.locator('.sl-knots__index').press('Enter');
       const value = page.locator('.sl-knots__value');
+      await value.fill('two');
+      await value.press('Enter');
+      expect((await snapshot(page)).state.knots).toEqual(before.state.knots);
+      expect(await page.locator('.sl-knots__refusal').innerText()).toContain('not a number');
       await value.fill('0.5');
       await value.press('Enter');
       const now = await snapshot(page);

@@ -151,8 +151,10 @@ class CanvasView implements View {
   }
 
   render(frame: Frame): void {
+    const previous = this.#frame;
     this.#frame = frame;
     if (!this.#fitted && this.#width > 0) this.fit();
+    else if (previous !== null && previous.state.points !== frame.state.points && this.#pointsChangedElsewhere() && !this.#showsAllPoints()) this.fit();
     this.#draw();
     this.#showError(frame);
     if (this.#gesture === null) this.#announce(frame);
@@ -174,6 +176,23 @@ class CanvasView implements View {
     this.#transform = fitTransform(bounds, this.#width, this.#height, FIT_MARGIN_PX);
     this.#fitted = true;
     this.#requestRedraw();
+  }
+
+  /**
+   * True when the points were not changed on this canvas (which has the focus while it is used):
+   * e.g. a preset, a typed coordinate, a link. Those refit the view when a point leaves it;
+   * the canvas's own drags and keys never move the view under the student.
+   */
+  #pointsChangedElsewhere(): boolean {
+    return this.#gesture === null && !this.#canvas.matches(':focus');
+  }
+
+  #showsAllPoints(): boolean {
+    const points = this.#frame?.state.points ?? [];
+    return points.every(([x, y]) => {
+      const [sx, sy] = this.#transform.toScreen(x, y);
+      return sx >= 0 && sx <= this.#width && sy >= 0 && sy <= this.#height;
+    });
   }
 
   #draw(): void {

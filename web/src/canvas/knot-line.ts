@@ -11,6 +11,7 @@
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
 import { element, setText } from '../panels/cells';
+import { parseNumber, refusalMessage } from '../panels/number-input';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { setKnot } from './curve-edits';
 import { readPalette, type Palette } from './draw';
@@ -49,6 +50,8 @@ class KnotLine implements View {
   readonly #index: HTMLInputElement;
   readonly #value: HTMLInputElement;
   readonly #valueName: HTMLElement;
+  /** Why a typed knot was not taken, until the next entry. */
+  readonly #refusal: HTMLElement;
   readonly #stopObservingSize: () => void;
   #size: CanvasSize = { width: 0, height: 0, pixelRatio: 1 };
   #frame: Frame | null = null;
@@ -74,16 +77,20 @@ class KnotLine implements View {
       if (Number.isInteger(index)) this.#activate(index);
     });
     this.#value = document.createElement('input');
-    this.#value.type = 'number';
-    this.#value.step = 'any';
+    this.#value.type = 'text';
+    this.#value.inputMode = 'decimal';
     this.#value.className = 'sl-knots__value';
     this.#value.addEventListener('change', () => {
-      const value = this.#value.valueAsNumber;
-      // An empty or unreadable entry changes nothing; the next render shows the knot again.
-      if (Number.isFinite(value)) this.#setKnot(this.#active, value);
+      const text = this.#value.value;
+      const parsed = parseNumber(text);
+      // An empty or unreadable entry changes nothing, and says why; the knot is shown again.
+      setText(this.#refusal, parsed.ok ? '' : refusalMessage(text, `u${this.#active}`, parsed.reason));
+      if (parsed.ok) this.#setKnot(this.#active, parsed.value);
       else this.#renderFields();
     });
     this.#valueName = element('span', 'sl-control__name');
+    this.#refusal = element('p', 'sl-knots__refusal');
+    this.#refusal.setAttribute('role', 'status');
     this.#axis = element('canvas', 'sl-knots__axis');
     this.#axis.dataset.testid = 'knot-line';
     this.#axis.setAttribute('role', 'slider');
@@ -100,7 +107,7 @@ class KnotLine implements View {
       element('label', 'sl-control__label', element('span', 'sl-control__name', 'Knot'), this.#index),
       element('label', 'sl-control__label', this.#valueName, this.#value),
     );
-    const section = element('section', 'sl-knots', head, this.#axis);
+    const section = element('section', 'sl-knots', head, this.#refusal, this.#axis);
     section.setAttribute('aria-label', 'Knot line');
     root.replaceChildren(section);
 
@@ -160,10 +167,10 @@ class KnotLine implements View {
     if (this.#index.valueAsNumber !== this.#active) this.#index.value = String(this.#active);
     setText(this.#valueName, `u${this.#active} =`);
     this.#value.readOnly = !editable;
-    this.#value.step = editable ? String(this.#step(knots, false)) : 'any';
     // Leave the field alone while the student is typing into it.
     if (document.activeElement !== this.#value || !editable) {
-      const shown = value === undefined ? '' : String(value);
+      // Editable: the exact value, to edit; read-only: rounded like every number in the panels.
+      const shown = value === undefined ? '' : editable ? String(value) : formatNumber(value);
       if (this.#value.value !== shown) this.#value.value = shown;
     }
     this.#axis.tabIndex = editable ? 0 : -1;
