@@ -536,7 +536,7 @@ describe('step 4 and the keys', () => {
 /** The plotted data of the continuity plots panel (its per-instance property). */
 interface PlottedData {
   knots: number[];
-  intervals: { interval: number; samples: { u: number; second: Pair }[] }[];
+  runs: { firstInterval: number; lastInterval: number; samples: { u: number; second: Pair }[] }[];
   joins: { knot: number; u: number; left: { second: Pair }; right: { second: Pair } }[];
   ends: { start: { second: Pair }; end: { second: Pair } } | null;
 }
@@ -574,7 +574,7 @@ describe('continuity plots', () => {
 
       await setState(page, { family: 'natural', end: 'natural' });
       const natural = await plottedData(page);
-      const scale = Math.max(...natural.intervals.flatMap(({ samples }) => samples.map((sample) => Math.abs(sample.second[0]))));
+      const scale = Math.max(...natural.runs.flatMap(({ samples }) => samples.map((sample) => Math.abs(sample.second[0]))));
       expect(scale).toBeGreaterThan(0.01);
       for (const join of natural.joins) expect(Math.abs(join.right.second[0] - join.left.second[0])).toBeLessThan(1e-9 * scale);
       expect(natural.ends).not.toBeNull();
@@ -582,8 +582,9 @@ describe('continuity plots', () => {
         expect(Math.abs(natural.ends?.start.second[k] ?? Number.NaN)).toBeLessThan(1e-9 * scale);
         expect(Math.abs(natural.ends?.end.second[k] ?? Number.NaN)).toBeLessThan(1e-9 * scale);
       }
-      // Each interval's samples run from its knot to the next one.
-      for (const { interval, samples } of natural.intervals) {
+      // Each interval is plotted on its own, from its knot to the next one.
+      expect(natural.runs.map((run) => [run.firstInterval, run.lastInterval])).toEqual(POINTS.slice(1).map((_, interval) => [interval, interval]));
+      for (const { firstInterval: interval, samples } of natural.runs) {
         expect(samples[0]?.u).toBe(natural.knots[interval]);
         expect(samples[samples.length - 1]?.u).toBeCloseTo(natural.knots[interval + 1] as number, 12);
       }

@@ -8,13 +8,12 @@
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Solution } from '../core';
-import { readPalette } from '../canvas/draw';
 import { formatNumber } from '../format/number';
 import { element, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
 import { subscriptDigits } from '../stepper/tex';
 import { continuityData, largestSecondDerivativeJump, MAX_JOINS, secondDerivativeScale, type ContinuityData, type CurveSample } from './continuity';
-import { SmallPlot, type PlotDot, type PlotMark } from './small-plot';
+import { SmallPlot, type PlotDot, type PlotMark, type PlotSeries } from './small-plot';
 
 /** The plots panel's element, with the data it plots. */
 export interface PlotsPanelElement extends HTMLElement {
@@ -77,21 +76,21 @@ class PlotsPanel implements View {
   }
 
   #draw(data: ContinuityData, selected: number | null): void {
-    const palette = readPalette(this.#shell.section);
     const first = data.knots[0] ?? 0;
     const last = data.knots[data.knots.length - 1] ?? 1;
-    const marks: PlotMark[] = data.knots.map((u) => ({ x: u, color: palette.axis, dashed: true }));
+    // Past MAX_JOINS intervals the knots would be a grey wash: they are not marked.
+    const marks: PlotMark[] = data.knots.length > MAX_JOINS + 1 ? [] : data.knots.map((u) => ({ x: u, color: 'axis', dashed: true }));
     for (const [k, definition] of PLOTS.entries()) {
-      const series = data.intervals.map(({ interval, samples }) => ({
+      const series: PlotSeries[] = data.runs.map(({ firstInterval, lastInterval, samples }) => ({
         points: samples.flatMap((sample) => [sample.u, definition.read(sample)]),
-        color: interval === selected ? palette.selection : palette.curve,
+        color: firstInterval === lastInterval && firstInterval === selected ? 'selection' : 'curve',
       }));
       // The two one-sided values at each knot, where a jump would be.
       const dots: PlotDot[] =
         k === SECOND_DERIVATIVE_PLOT
           ? data.joins.flatMap((join) => [
-              { x: join.u, y: definition.read(join.left), color: palette.tangent },
-              { x: join.u, y: definition.read(join.right), color: palette.tangent },
+              { x: join.u, y: definition.read(join.left), color: 'tangent' },
+              { x: join.u, y: definition.read(join.right), color: 'tangent' },
             ])
           : [];
       this.#plots[k]?.draw({ xRange: [first, last], series, marks, dots });

@@ -1,27 +1,34 @@
 /**
  * A small function plot on a canvas: polylines (each drawn separately, so a jump between two of
  * them stays visible), vertical marks (knots, ū) and dots, with the axis range labelled. Crisp at
- * any device pixel ratio; redrawn when its width changes.
+ * any device pixel ratio.
+ *
+ * Drawing never forces a style or layout pass (views render right after other views changed the
+ * DOM): the width comes from a ResizeObserver, and the colours, given as roles of the app's
+ * palette, are read once and again only when the colour scheme changes.
  */
-import { readPalette, type Palette } from '../canvas/draw';
 import { formatNumber } from '../format/number';
+import { overlayPalette, type OverlayPalette } from '../overlays/overlay-support';
+
+/** A colour of the app's palette (app/layout.css). */
+export type PlotColor = keyof OverlayPalette;
 
 export interface PlotSeries {
   /** Interleaved (x, y) pairs in plot coordinates. */
   readonly points: readonly number[];
-  readonly color: string;
+  readonly color: PlotColor;
 }
 
 export interface PlotMark {
   readonly x: number;
-  readonly color: string;
+  readonly color: PlotColor;
   readonly dashed: boolean;
 }
 
 export interface PlotDot {
   readonly x: number;
   readonly y: number;
-  readonly color: string;
+  readonly color: PlotColor;
 }
 
 export interface PlotSpec {
@@ -46,12 +53,22 @@ const FRAME_WIDTH_PX = 1;
 const DOT_RADIUS_PX = 3.5;
 const MARK_DASH: readonly number[] = [3, 3];
 const AXIS_FONT = '10px system-ui, sans-serif';
+/** Significant digits of the axis labels. */
+const AXIS_DIGITS = 3;
+const DARK_SCHEME_QUERY = '(prefers-color-scheme: dark)';
 
 export class SmallPlot {
   readonly canvas: HTMLCanvasElement;
   #spec: PlotSpec | null = null;
-  readonly #resize: ResizeObserver;
+  /** The canvas's width in CSS pixels, as last observed (0 before the first layout). */
   #width = 0;
+  #palette: OverlayPalette | null = null;
+  readonly #resize: ResizeObserver;
+  readonly #scheme: MediaQueryList;
+  readonly #onSchemeChange = (): void => {
+    this.#palette = null;
+    this.#paint();
+  };
 
   constructor(label: string) {
     this.canvas = document.createElement('canvas');
@@ -59,18 +76,38 @@ export class SmallPlot {
     this.canvas.style.blockSize = `${PLOT_HEIGHT_PX}px`;
     this.canvas.setAttribute('role', 'img');
     this.canvas.setAttribute('aria-label', label);
-    this.#resize = new ResizeObserver(() => {
-      if (this.canvas.clientWidth !== this.#width && this.#spec !== null) this.draw(this.#spec);
+    this.#resize = new ResizeObserver((entries) => {
+      const width = entries[entries.length - 1]?.contentRect.width ?? 0;
+      if (width === this.#width) return;
+      this.#width = width;
+      this.#paint();
     });
     this.#resize.observe(this.canvas);
+    this.#scheme = window.matchMedia(DARK_SCHEME_QUERY);
+    this.#scheme.addEventListener('change', this.#onSchemeChange);
   }
 
-  /** Draws `spec` (and keeps it for redrawing on resize). */
+  /** The palette the plot draws with (read once). */
+  get palette(): OverlayPalette {
+    this.#palette ??= overlayPalette(this.canvas);
+    return this.#palette;
+  }
+
+  /** Draws `spec` now if the canvas has been laid out, else as soon as it is. */
   draw(spec: PlotSpec): void {
     this.#spec = spec;
-    const width = this.canvas.clientWidth;
-    this.#width = width;
-    if (width === 0) return;
+    this.#paint();
+  }
+
+  destroy(): void {
+    this.#resize.disconnect();
+    this.#scheme.removeEventListener('change', this.#onSchemeChange);
+  }
+
+  #paint(): void {
+    const spec = this.#spec;
+    const width = this.#width;
+    if (spec === null || width === 0) return;
     const ratio = window.devicePixelRatio || 1;
     const pixelWidth = Math.round(width * ratio);
     const pixelHeight = Math.round(PLOT_HEIGHT_PX * ratio);
@@ -79,11 +116,7 @@ export class SmallPlot {
     const ctx = this.canvas.getContext('2d');
     if (ctx === null) return;
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-    drawPlot(ctx, spec, width, PLOT_HEIGHT_PX, readPalette(this.canvas));
-  }
-
-  destroy(): void {
-    this.#resize.disconnect();
+    drawPlot(ctx, spec, width, PLOT_HEIGHT_PX, this.palette);
   }
 }
 
@@ -105,7 +138,7 @@ function dataRange(spec: PlotSpec): readonly [number, number] {
   return [low - span * Y_MARGIN_FRACTION, high + span * Y_MARGIN_FRACTION];
 }
 
-function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, height: number, palette: Palette): void {
+function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, height: number, palette: OverlayPalette): void {
   ctx.clearRect(0, 0, width, height);
   const [x0, x1] = spec.xRange;
   const [y0, y1] = spec.yRange ?? dataRange(spec);
@@ -130,21 +163,21 @@ function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, 
   ctx.font = AXIS_FONT;
   ctx.textAlign = 'right';
   ctx.textBaseline = 'top';
-  ctx.fillText(formatNumber(y1, 3), left - 4, top);
+  ctx.fillText(formatNumber(y1, AXIS_DIGITS), left - 4, top);
   ctx.textBaseline = 'bottom';
-  ctx.fillText(formatNumber(y0, 3), left - 4, bottom);
+  ctx.fillText(formatNumber(y0, AXIS_DIGITS), left - 4, bottom);
   ctx.textBaseline = 'top';
   ctx.textAlign = 'left';
-  ctx.fillText(formatNumber(x0, 3), left, bottom + 2);
+  ctx.fillText(formatNumber(x0, AXIS_DIGITS), left, bottom + 2);
   ctx.textAlign = 'right';
-  ctx.fillText(formatNumber(x1, 3), right, bottom + 2);
+  ctx.fillText(formatNumber(x1, AXIS_DIGITS), right, bottom + 2);
 
   ctx.save();
   ctx.beginPath();
   ctx.rect(left, top, right - left, bottom - top);
   ctx.clip();
   for (const mark of spec.marks) {
-    ctx.strokeStyle = mark.color;
+    ctx.strokeStyle = palette[mark.color];
     ctx.setLineDash(mark.dashed ? MARK_DASH : []);
     ctx.beginPath();
     ctx.moveTo(sx(mark.x), top);
@@ -155,7 +188,7 @@ function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, 
   ctx.lineWidth = LINE_WIDTH_PX;
   ctx.lineJoin = 'round';
   for (const series of spec.series) {
-    ctx.strokeStyle = series.color;
+    ctx.strokeStyle = palette[series.color];
     ctx.beginPath();
     for (let k = 0; k + 1 < series.points.length; k += 2) {
       const x = sx(series.points[k] ?? 0);
@@ -166,7 +199,7 @@ function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, 
     ctx.stroke();
   }
   for (const dot of spec.dots) {
-    ctx.fillStyle = dot.color;
+    ctx.fillStyle = palette[dot.color];
     ctx.beginPath();
     ctx.arc(sx(dot.x), sy(dot.y), DOT_RADIUS_PX, 0, 2 * Math.PI);
     ctx.fill();

@@ -9,16 +9,16 @@
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
-import { readPalette } from '../canvas/draw';
 import { element, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
 import { PIPELINE_STEPS } from '../state/state';
-import { SmallPlot, type PlotSeries } from '../plots/small-plot';
+import { SmallPlot, type PlotColor, type PlotSeries } from '../plots/small-plot';
 import { loadMathRenderer, type MathRenderer } from './math-renderer';
 import { HERMITE_BASIS } from './stage-draw';
 import type { Paragraph, Step, StepInput, StepPosition } from './step-types';
 import { buildStep, clampPosition, currentPosition, nextPosition, previousPosition, STAGE_TITLES, stepCount } from './steps';
 import { blockTex, texNumber } from './tex';
+import { TypesetPool } from './typeset-pool';
 
 /** The ū slider's resolution. */
 const UBAR_SLIDER_STEP = 0.01;
@@ -26,13 +26,8 @@ const UBAR_SLIDER_STEP = 0.01;
 const BASIS_SAMPLES = 64;
 /** Shown where a formula will be, until KaTeX has loaded. */
 const LOADING_TEXT = '…';
-/** The basis functions' colours: custom properties of the app's palette (app/layout.css). */
-const BASIS_COLOR_PROPERTIES: readonly (readonly [property: string, fallback: string])[] = [
-  ['--sl-curve', '#0072b2'],
-  ['--sl-tangent', '#009e73'],
-  ['--sl-compare', '#e69f00'],
-  ['--sl-selection', '#cc79a7'],
-];
+/** The basis functions' colours h00, h10, h01, h11 in the app's palette (app/layout.css). */
+const BASIS_COLORS: readonly PlotColor[] = ['curve', 'tangent', 'compare', 'selection'];
 
 export const createStepperPanel: ViewFactory = (root, context) => new StepperPanel(root, context);
 
@@ -60,6 +55,8 @@ class StepperPanel implements View {
   #shownKey = '';
   /** What the basis legend shows now. */
   #legendKey = '';
+  readonly #articleMath = new TypesetPool();
+  readonly #legendMath = new TypesetPool();
   #destroyed = false;
 
   constructor(root: HTMLElement, context: ViewContext) {
@@ -148,11 +145,12 @@ class StepperPanel implements View {
     };
   }
 
+  /** One sub-step on or back, from the store's state (a key repeat may be ahead of the last frame). */
   #move(direction: 1 | -1): void {
     const frame = this.#frame;
     if (frame === null) return;
     const input = this.#input(frame);
-    const position = currentPosition(frame.state, input);
+    const position = currentPosition(this.#context.store.state, input);
     const target = direction > 0 ? nextPosition(position, input) : previousPosition(position, input);
     if (target !== null) this.#go(target);
   }
@@ -199,6 +197,8 @@ class StepperPanel implements View {
         this.#mathState = 'ready';
         this.#shownKey = '';
         this.#legendKey = '';
+        this.#articleMath.clear();
+        this.#legendMath.clear();
         if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
       },
       (cause: unknown) => {
@@ -233,20 +233,19 @@ class StepperPanel implements View {
     const heading = `${position.stage} · ${STAGE_TITLES[position.stage - 1] ?? ''}: ${step.title}`;
     setText(this.#title, heading);
     setText(this.#announcer, heading);
-    this.#prose.replaceChildren(...step.prose.map((paragraph) => this.#paragraph(paragraph)));
+    const pool = this.#articleMath;
+    this.#prose.replaceChildren(...step.prose.map((paragraph) => this.#paragraph(paragraph, pool)));
     if (this.#mathState !== 'failed') {
       this.#formulas.replaceChildren(
         ...step.blocks.flatMap((block, k) => {
-          const formula = element('div', 'sl-stepper__formula');
-          this.#typeset(formula, texts[k] ?? '', true);
-          return block.caption === undefined ? [formula] : [this.#paragraph(block.caption), formula];
+          const formula = this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true);
+          return block.caption === undefined ? [formula] : [this.#paragraph(block.caption, pool), formula];
         }),
       );
     }
     this.#values.replaceChildren(
       ...step.values.map((value) => {
-        const term = element('dt', null);
-        this.#typeset(term, value.label, false);
+        const term = element('dt', null, this.#typeset(pool, 'span', null, value.label, false));
         const shown = value.values.length === 1 ? formatNumber(value.values[0] ?? Number.NaN) : `(${value.values.map((v) => formatNumber(v)).join(', ')})`;
         const entry = element('div', 'sl-stepper__value', term, element('dd', null, shown));
         entry.dataset.key = value.key;
@@ -254,66 +253,67 @@ class StepperPanel implements View {
         return entry;
       }),
     );
+    pool.commit();
   }
 
-  #paragraph(paragraph: Paragraph): HTMLElement {
-    const p = element('p', null);
-    for (const part of paragraph) {
-      if (typeof part === 'string') p.append(part);
-      else {
-        const span = element('span', 'sl-stepper__math');
-        this.#typeset(span, part.tex, false);
-        p.append(span);
+  #paragraph(paragraph: Paragraph, pool: TypesetPool): HTMLElement {
+    return element('p', null, ...paragraph.map((part) => (typeof part === 'string' ? part : this.#typeset(pool, 'span', 'sl-stepper__math', part.tex, false))));
+  }
+
+  /**
+   * An element of `tag` showing `tex` typeset (from `pool` if the last rebuild had it), or a
+   * placeholder until KaTeX is there (never raw TeX).
+   */
+  #typeset(pool: TypesetPool, tag: 'div' | 'span', className: string | null, tex: string, display: boolean): HTMLElement {
+    return pool.take(`${tag}|${className ?? ''}|${display}|${tex}`, () => {
+      const target = element(tag, className);
+      if (this.#math === null) {
+        target.textContent = LOADING_TEXT;
+        target.classList.add('is-loading');
+      } else {
+        this.#math.render(target, tex, display);
       }
-    }
-    return p;
+      return target;
+    });
   }
 
-  /** Typesets `tex` into `target`, or shows a placeholder until KaTeX is there (never raw TeX). */
-  #typeset(target: HTMLElement, tex: string, display: boolean): void {
-    if (this.#math === null) {
-      target.textContent = LOADING_TEXT;
-      target.classList.add('is-loading');
-      return;
-    }
-    target.classList.remove('is-loading');
-    this.#math.render(target, tex, display);
-  }
-
-  /** Stage 4: the ū slider, the basis functions at ū and their plot. */
+  /**
+   * Stage 4: the ū slider, the basis functions at ū and their plot. They depend on ū and the
+   * interval's indices only, so they are redrawn when those change (reading the colours and the
+   * plot's width forces a style and layout pass, which a drag must not pay every frame).
+   */
   #renderEvaluation(step: Step): void {
     const evaluation = step.evaluation;
     this.#evaluation.hidden = evaluation === null;
     if (evaluation === null) return;
     const ubar = evaluation.ubar;
+    const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#mathState]);
+    if (this.#legendKey === legendKey) return;
+    this.#legendKey = legendKey;
     if (Number(this.#slider.value) !== ubar) this.#slider.value = String(ubar);
     setText(this.#sliderOutput, formatNumber(ubar));
-    const style = getComputedStyle(this.#shell.section);
-    const colors = BASIS_COLOR_PROPERTIES.map(([property, fallback]) => style.getPropertyValue(property).trim() || fallback);
+    const color = (k: number): PlotColor => BASIS_COLORS[k] ?? 'curve';
     const series: PlotSeries[] = HERMITE_BASIS.map((basis, k) => {
       const points: number[] = [];
       for (let s = 0; s <= BASIS_SAMPLES; s += 1) points.push(s / BASIS_SAMPLES, basis.at(s / BASIS_SAMPLES));
-      return { points, color: colors[k] ?? '' };
+      return { points, color: color(k) };
     });
-    const palette = readPalette(this.#shell.section);
     this.#basisPlot.draw({
       xRange: [0, 1],
       series,
-      marks: [{ x: ubar, color: palette.label, dashed: true }],
-      dots: HERMITE_BASIS.map((basis, k) => ({ x: ubar, y: basis.at(ubar), color: colors[k] ?? '' })),
+      marks: [{ x: ubar, color: 'label', dashed: true }],
+      dots: HERMITE_BASIS.map((basis, k) => ({ x: ubar, y: basis.at(ubar), color: color(k) })),
     });
-    const legendKey = JSON.stringify([colors, ubar, evaluation.interval, evaluation.next, this.#mathState]);
-    if (this.#legendKey === legendKey) return;
-    this.#legendKey = legendKey;
+    const palette = this.#basisPlot.palette;
     this.#basisLegend.replaceChildren(
       ...HERMITE_BASIS.map((basis, k) => {
         const swatch = element('span', 'sl-stepper__swatch');
-        swatch.style.backgroundColor = colors[k] ?? '';
-        const label = element('span', null);
+        swatch.style.backgroundColor = palette[color(k)];
         const h = `h_{${basis.subscript}}`;
-        this.#typeset(label, `${h}(\\bar u) = ${basis.tex},\\quad ${h}(${texNumber(ubar)}) = ${texNumber(basis.at(ubar))}\\ \\text{weighs}\\ ${basis.weighs(evaluation.interval, evaluation.next)}`, false);
-        return element('li', null, swatch, label);
+        const tex = `${h}(\\bar u) = ${basis.tex},\\quad ${h}(${texNumber(ubar)}) = ${texNumber(basis.at(ubar))}\\ \\text{weighs}\\ ${basis.weighs(evaluation.interval, evaluation.next)}`;
+        return element('li', null, swatch, this.#typeset(this.#legendMath, 'span', null, tex, false));
       }),
     );
+    this.#legendMath.commit();
   }
 }
