@@ -67,7 +67,7 @@ async function openEditor(options: { hasTouch?: boolean } = {}): Promise<OpenedP
 
 /** The controls above the canvas (other panels have labels of their own). */
 function controls(page: Page): Locator {
-  return page.locator('[data-slot="controls"]');
+  return page.locator('#spline-lab [data-slot="controls"]');
 }
 
 /** Renders any pending frame, then reads the app's state, solution and error. */
@@ -291,7 +291,7 @@ describe('the editor page', () => {
     });
   });
 
-  test('touch: a finger drags a point, a double tap adds one', async () => {
+  test('touch: a finger drags a point, a double tap adds one, two fingers zoom', async () => {
     await withEditor(
       async ({ page }) => {
         const session = await page.context().newCDPSession(page);
@@ -320,6 +320,33 @@ describe('the editor page', () => {
           await touch('touchEnd', []);
         }
         expect((await snapshot(page)).state.points).toHaveLength(before.state.points.length + 1);
+
+        // Two fingers spreading apart zoom in about their midpoint, and move no point.
+        const box = await page.locator(CANVAS).boundingBox();
+        if (box === null) throw new Error('the canvas has no box');
+        const middle: [number, number] = [box.x + box.width / 2, box.y + box.height / 2];
+        const worldAtMiddle = await page.evaluate(
+          ([x, y]) => {
+            const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
+            const rect = canvas.getBoundingClientRect();
+            return canvas.viewTransform.toWorld(x - rect.left, y - rect.top);
+          },
+          middle,
+        );
+        const scale = await viewScale(page);
+        const pointsBefore = (await snapshot(page)).state.points;
+        const fingers = (spread: number): [number, number][] => [
+          [middle[0] - spread, middle[1]],
+          [middle[0] + spread, middle[1]],
+        ];
+        await touch('touchStart', fingers(40));
+        for (const spread of [50, 60, 70, 80]) await touch('touchMove', fingers(spread));
+        await touch('touchEnd', []);
+        expect(await viewScale(page)).toBeCloseTo(2 * scale, 6);
+        const stillThere = await pageXY(page, ...(worldAtMiddle as [number, number]));
+        expect(Math.abs(stillThere[0] - middle[0])).toBeLessThan(1);
+        expect(Math.abs(stillThere[1] - middle[1])).toBeLessThan(1);
+        expect((await snapshot(page)).state.points).toEqual(pointsBefore);
       },
       { hasTouch: true },
     );
@@ -469,6 +496,27 @@ describe('the controls', () => {
       await redo.click();
       await redo.click();
       expect((await snapshot(page)).state).toMatchObject({ family: 'finite-difference', closed: true });
+    });
+  });
+});
+
+describe('an exercise', () => {
+  test('a locked <spline-lab> hides and disables the method, end condition, parametrization and closed controls', async () => {
+    await withEditor(async ({ page }) => {
+      await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'));
+      await page.addScriptTag({ type: 'module', url: new URL('src/element.ts', server.url).href });
+      const exercise = page.locator('spline-lab[locked] [data-slot="controls"]');
+      await exercise.locator('form').waitFor();
+      for (const selector of ['select', 'input[type="checkbox"]']) {
+        for (const control of await exercise.locator(selector).all()) {
+          expect(await control.isDisabled()).toBe(true);
+          expect(await control.isHidden()).toBe(true);
+        }
+      }
+      // The tension is the exercise's parameter: it stays.
+      expect(await exercise.getByLabel('Tension c').isVisible()).toBe(true);
+      // The page's own editor is not locked.
+      expect(await controls(page).getByLabel('Method').isEnabled()).toBe(true);
     });
   });
 });
