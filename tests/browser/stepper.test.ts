@@ -588,7 +588,10 @@ describe('continuity plots', () => {
         expect(samples[0]?.u).toBe(natural.knots[interval]);
         expect(samples[samples.length - 1]?.u).toBeCloseTo(natural.knots[interval + 1] as number, 12);
       }
-      await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('continuous');
+      await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('x″ is continuous');
+      await page.locator(`${PLOTS} [data-testid="plots-coordinate"]`).selectOption('y');
+      await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('y″ is continuous');
+      expect(await page.locator(`${PLOTS} figcaption`).allTextContents()).toEqual(['x(u)', 'y(u)', 'y′(u)', 'y″(u)']);
       expect(errors).toEqual([]);
     } finally {
       await close();
@@ -603,18 +606,17 @@ describe('overlays and presets', () => {
       const presets = page.locator('#spline-lab [data-testid="presets"]');
       const ids = await presets.locator('option').evaluateAll((options) => options.map((option) => (option as HTMLOptionElement).value).filter((value) => value !== ''));
       expect(ids.length).toBeGreaterThanOrEqual(4);
-      for (const toggle of ['comb', 'locality', 'slopeInspector']) {
-        await page.locator(`#spline-lab [data-testid="overlay-${toggle}"]`).check();
-      }
-      await flush(page);
-      const toggled = await editorState(page);
-      expect(toggled.overlays).toMatchObject({ comb: true, locality: true, slopeInspector: true });
       for (const id of ids) {
         const before = (await editorState(page)).points;
         await presets.selectOption(id);
         await flush(page);
         const applied = await editorState(page);
         expect(applied.points).not.toEqual(before);
+        for (const toggle of ['comb', 'locality', 'slopeInspector']) {
+          await page.locator(`#spline-lab [data-testid="overlay-${toggle}"]`).check();
+        }
+        await flush(page);
+        expect((await editorState(page)).overlays).toMatchObject({ comb: true, locality: true, slopeInspector: true });
         await setState(page, { selectedPoint: 1, step: { stage: 4, index: 1 } });
         // A drag of P1, for the locality shading: three moves merged into one gesture.
         await page.evaluate(() => {

@@ -17,8 +17,12 @@ export interface Preset {
   readonly end: EndCondition;
   readonly tension: number;
   readonly parametrization: Parametrization;
+  /** The overlays that show the effect; the others are turned off. */
   readonly overlays: Partial<Overlays>;
 }
+
+/** Every overlay off: what a preset starts from. */
+const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false };
 
 export const PRESETS: readonly Preset[] = [
   {
@@ -41,19 +45,19 @@ export const PRESETS: readonly Preset[] = [
     end: 'natural',
     tension: 0,
     parametrization: 'uniform',
-    overlays: { compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' }, comb: false },
+    overlays: { compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' } },
   },
   {
     id: 'uneven-spacing',
     name: 'Uneven spacing: uniform knots fail',
     description:
-      'Three points close together, then long gaps. With uniform knots every interval gets the same share of u, so the long intervals bulge out and the short ones crowd. Chordal knots (dashed) give each interval the length of its chord.',
+      'Five points on a circle, three close together, then long gaps. With uniform knots every interval gets the same share of u, so the curve hurries through the long gaps and dawdles (even loops) in the short ones. Chordal knots (dashed) give each interval the length of its chord and stay close to the circle.',
     points: [
-      [-4, -1],
-      [-3.6, -0.4],
-      [-3.2, -1],
-      [1.5, 1.5],
-      [4, -1],
+      [-3, -1.5],
+      [-2.934, -0.876],
+      [-2.741, -0.28],
+      [0, 1.5],
+      [2.954, -0.979],
     ],
     closed: false,
     family: 'natural',
@@ -99,7 +103,7 @@ export const PRESETS: readonly Preset[] = [
     end: 'natural',
     tension: 0,
     parametrization: 'chordal',
-    overlays: { compare: null, comb: true },
+    overlays: { comb: true },
   },
   {
     id: 'local-global',
@@ -122,11 +126,11 @@ export const PRESETS: readonly Preset[] = [
     end: 'natural',
     tension: 0,
     parametrization: 'uniform',
-    overlays: { compare: null, locality: true },
+    overlays: { locality: true },
   },
 ];
 
-/** The state with `preset`'s points, method, parametrization and overlays; nothing selected. */
+/** The state with `preset`'s points, method, parametrization and overlays (only those); nothing selected. */
 export function applyPreset(state: EditorState, preset: Preset): EditorState {
   const count = knotCount(preset.points.length, preset.closed);
   return {
@@ -140,6 +144,6 @@ export function applyPreset(state: EditorState, preset: Preset): EditorState {
     knots: Array.from({ length: count }, (_, k) => k),
     selectedPoint: null,
     selectedInterval: null,
-    overlays: { ...state.overlays, ...preset.overlays },
+    overlays: { ...NO_OVERLAYS, ...preset.overlays },
   };
 }

@@ -23,18 +23,22 @@ export interface PlotsPanelElement extends HTMLElement {
 /** A jump smaller than this fraction of the largest |x''| is rounding, not a discontinuity. */
 export const CONTINUITY_TOLERANCE = 1e-9;
 
-/** One plot: its title and what it reads from a sample. */
+/** x or y: the coordinate whose derivatives are plotted. */
+type Coordinate = 0 | 1;
+const COORDINATE_NAMES = ['x', 'y'] as const;
+
+/** One plot: its title and what it reads from a sample, for the coordinate of the derivative plots. */
 interface PlotDefinition {
-  readonly title: string;
+  readonly title: (c: Coordinate) => string;
   readonly label: string;
-  readonly read: (sample: CurveSample) => number;
+  readonly read: (sample: CurveSample, c: Coordinate) => number;
 }
 
 const PLOTS: readonly PlotDefinition[] = [
-  { title: 'x(u)', label: 'x against u', read: (sample) => sample.value[0] },
-  { title: 'y(u)', label: 'y against u', read: (sample) => sample.value[1] },
-  { title: 'x′(u)', label: 'the first derivative of x in u', read: (sample) => sample.first[0] },
-  { title: 'x″(u)', label: 'the second derivative of x in u', read: (sample) => sample.second[0] },
+  { title: () => 'x(u)', label: 'x against u', read: (sample) => sample.value[0] },
+  { title: () => 'y(u)', label: 'y against u', read: (sample) => sample.value[1] },
+  { title: (c) => `${COORDINATE_NAMES[c]}′(u)`, label: 'the first derivative in u', read: (sample, c) => sample.first[c] },
+  { title: (c) => `${COORDINATE_NAMES[c]}″(u)`, label: 'the second derivative in u', read: (sample, c) => sample.second[c] },
 ];
 const SECOND_DERIVATIVE_PLOT = 3;
 
@@ -45,8 +49,11 @@ class PlotsPanel implements View {
   readonly #shell: PanelShell;
   readonly #plots: SmallPlot[];
   readonly #verdict: HTMLElement;
-  #plottedSolution: Solution | null = null;
-  #plottedSelection: number | null = null;
+  readonly #captions: HTMLElement[];
+  #frame: Frame | null = null;
+  /** Whose derivatives are plotted (a view setting of this panel, not part of the state). */
+  #coordinate: Coordinate = 0;
+  #plotted: { readonly solution: Solution; readonly selection: number | null; readonly coordinate: Coordinate } | null = null;
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
@@ -54,20 +61,32 @@ class PlotsPanel implements View {
     this.#plots = PLOTS.map((plot) => new SmallPlot(`${plot.label}, with the knots marked`));
     this.#verdict = element('p', 'sl-plots__verdict');
     this.#verdict.dataset.testid = 'plots-verdict';
-    const figures = PLOTS.map((plot, k) => element('figure', 'sl-plots__figure', element('figcaption', null, plot.title), this.#plots[k]?.canvas ?? ''));
-    this.#shell.body.append(element('p', 'sl-plots__intro', 'Each interval is drawn on its own, so a jump at a knot (dashed) shows as a gap.'), ...figures, this.#verdict);
+    this.#captions = PLOTS.map((plot) => element('figcaption', null, plot.title(this.#coordinate)));
+    const figures = PLOTS.map((_, k) => element('figure', 'sl-plots__figure', this.#captions[k] ?? '', this.#plots[k]?.canvas ?? ''));
+    const chooser = element('select', null, ...COORDINATE_NAMES.map((name) => new Option(name, name)));
+    chooser.dataset.testid = 'plots-coordinate';
+    chooser.addEventListener('change', () => {
+      this.#coordinate = chooser.value === COORDINATE_NAMES[1] ? 1 : 0;
+      if (this.#frame !== null) this.render(this.#frame);
+    });
+    const chooserLabel = element('label', 'sl-plots__chooser', 'Derivatives of ', chooser);
+    this.#shell.body.append(element('p', 'sl-plots__intro', 'Each interval is drawn on its own, so a jump at a knot (dashed) shows as a gap.'), chooserLabel, ...figures, this.#verdict);
   }
 
   render(frame: Frame): void {
+    this.#frame = frame;
     if (!this.#shell.update(frame)) return;
-    const selected = frame.state.selectedInterval;
-    if (frame.solution === this.#plottedSolution && selected === this.#plottedSelection) return;
-    this.#plottedSolution = frame.solution;
-    this.#plottedSelection = selected;
-    const data = continuityData(this.#context.core, frame.solution);
-    (this.#shell.section as PlotsPanelElement).continuityData = data;
-    this.#draw(data, selected);
-    setText(this.#verdict, verdict(data, frame.solution));
+    const selection = frame.state.selectedInterval;
+    const coordinate = this.#coordinate;
+    const plotted = this.#plotted;
+    if (plotted !== null && plotted.solution === frame.solution && plotted.selection === selection && plotted.coordinate === coordinate) return;
+    const element = this.#shell.section as PlotsPanelElement;
+    const data = plotted?.solution === frame.solution && element.continuityData !== undefined ? element.continuityData : continuityData(this.#context.core, frame.solution);
+    this.#plotted = { solution: frame.solution, selection, coordinate };
+    element.continuityData = data;
+    for (const [k, caption] of this.#captions.entries()) setText(caption, PLOTS[k]?.title(coordinate) ?? '');
+    this.#draw(data, selection, coordinate);
+    setText(this.#verdict, verdict(data, frame.solution, coordinate));
   }
 
   destroy(): void {
@@ -75,22 +94,22 @@ class PlotsPanel implements View {
     this.#shell.destroy();
   }
 
-  #draw(data: ContinuityData, selected: number | null): void {
+  #draw(data: ContinuityData, selected: number | null, coordinate: Coordinate): void {
     const first = data.knots[0] ?? 0;
     const last = data.knots[data.knots.length - 1] ?? 1;
     // Past MAX_JOINS intervals the knots would be a grey wash: they are not marked.
     const marks: PlotMark[] = data.knots.length > MAX_JOINS + 1 ? [] : data.knots.map((u) => ({ x: u, color: 'axis', dashed: true }));
     for (const [k, definition] of PLOTS.entries()) {
       const series: PlotSeries[] = data.runs.map(({ firstInterval, lastInterval, samples }) => ({
-        points: samples.flatMap((sample) => [sample.u, definition.read(sample)]),
+        points: samples.flatMap((sample) => [sample.u, definition.read(sample, coordinate)]),
         color: firstInterval === lastInterval && firstInterval === selected ? 'selection' : 'curve',
       }));
       // The two one-sided values at each knot, where a jump would be.
       const dots: PlotDot[] =
         k === SECOND_DERIVATIVE_PLOT
           ? data.joins.flatMap((join) => [
-              { x: join.u, y: definition.read(join.left), color: 'tangent' },
-              { x: join.u, y: definition.read(join.right), color: 'tangent' },
+              { x: join.u, y: definition.read(join.left, coordinate), color: 'tangent' },
+              { x: join.u, y: definition.read(join.right, coordinate), color: 'tangent' },
             ])
           : [];
       this.#plots[k]?.draw({ xRange: [first, last], series, marks, dots });
@@ -98,20 +117,21 @@ class PlotsPanel implements View {
   }
 }
 
-/** What the x'' plot shows, in one or two sentences with the numbers. */
-function verdict(data: ContinuityData, solution: Solution): string {
-  if (data.joins.length === 0 && solution.intervalCount > 1) return `With more than ${MAX_JOINS} intervals the plots do not compare x″ at each knot one by one.`;
+/** What the second-derivative plot shows, in one or two sentences with the numbers. */
+function verdict(data: ContinuityData, solution: Solution, coordinate: Coordinate): string {
+  const name = COORDINATE_NAMES[coordinate];
+  if (data.joins.length === 0 && solution.intervalCount > 1) return `With more than ${MAX_JOINS} intervals the plots do not compare ${name}″ at each knot one by one.`;
   const sentences: string[] = [];
-  const { jump, join } = largestSecondDerivativeJump(data, 0);
-  const scale = Math.max(secondDerivativeScale(data, 0), 1);
+  const { jump, join } = largestSecondDerivativeJump(data, coordinate);
+  const scale = Math.max(secondDerivativeScale(data, coordinate), 1);
   if (join === null) sentences.push('A single interval: one cubic, nothing to join.');
-  else if (jump <= CONTINUITY_TOLERANCE * scale) sentences.push('x″ is continuous at every knot: the curve is C².');
-  else sentences.push(`x″ jumps at the knots (by up to ${formatNumber(jump)}, at u${subscriptDigits(join.knot)} = ${formatNumber(join.u)}): the curve is C¹ but not C².`);
+  else if (jump <= CONTINUITY_TOLERANCE * scale) sentences.push(`${name}″ is continuous at every knot: the curve is C².`);
+  else sentences.push(`${name}″ jumps at the knots (by up to ${formatNumber(jump)}, at u${subscriptDigits(join.knot)} = ${formatNumber(join.u)}): the curve is C¹ but not C².`);
   if (data.ends !== null) {
-    const start = data.ends.start.second[0];
-    const end = data.ends.end.second[0];
+    const start = data.ends.start.second[coordinate];
+    const end = data.ends.end.second[coordinate];
     const zero = (value: number): boolean => Math.abs(value) <= CONTINUITY_TOLERANCE * scale;
-    sentences.push(zero(start) && zero(end) ? 'x″ = 0 at both ends: the natural end condition.' : `At the ends x″ = ${formatNumber(start)} and ${formatNumber(end)}.`);
+    sentences.push(zero(start) && zero(end) ? `${name}″ = 0 at both ends: the natural end condition.` : `At the ends ${name}″ = ${formatNumber(start)} and ${formatNumber(end)}.`);
   }
   return sentences.join(' ');
 }
