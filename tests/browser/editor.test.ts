@@ -472,6 +472,16 @@ describe('the controls', () => {
       expect(endX).toBeCloseTo(closed.solution.bezier[0] as number, 12);
       expect(endY).toBeCloseTo(closed.solution.bezier[1] as number, 12);
       expect(await controls(page).getByLabel('End condition').isHidden()).toBe(true);
+      // The closed curve reaches beyond the view fitted to the open one: the view refits to show all of it.
+      const box = await page.locator(CANVAS).boundingBox();
+      if (box === null) throw new Error('the canvas has no box');
+      for (let k = 0; k < closed.solution.bezier.length; k += 2) {
+        const [x, y] = await pageXY(page, closed.solution.bezier[k] as number, closed.solution.bezier[k + 1] as number);
+        expect(x).toBeGreaterThanOrEqual(box.x);
+        expect(x).toBeLessThanOrEqual(box.x + box.width);
+        expect(y).toBeGreaterThanOrEqual(box.y);
+        expect(y).toBeLessThanOrEqual(box.y + box.height);
+      }
 
       await controls(page).getByLabel('Closed curve').uncheck();
       await knots.selectOption('uniform');

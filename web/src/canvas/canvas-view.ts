@@ -152,9 +152,17 @@ class CanvasView implements View {
 
   render(frame: Frame): void {
     const previous = this.#frame;
+    // A change made elsewhere (a control, a preset, the points table, a link) that takes the
+    // curve out of a view that showed all of it refits the view; a view the student zoomed into,
+    // and the canvas's own drags and keys, are left alone.
+    const refit =
+      previous !== null &&
+      previous.solution !== frame.solution &&
+      this.#changedElsewhere() &&
+      this.#showsAll(previous) &&
+      !this.#showsAll(frame);
     this.#frame = frame;
-    if (!this.#fitted && this.#width > 0) this.fit();
-    else if (previous !== null && previous.state.points !== frame.state.points && this.#pointsChangedElsewhere() && !this.#showsAllPoints()) this.fit();
+    if ((!this.#fitted || refit) && this.#width > 0) this.fit();
     this.#draw();
     this.#showError(frame);
     if (this.#gesture === null) this.#announce(frame);
@@ -171,28 +179,29 @@ class CanvasView implements View {
   fit(): void {
     const frame = this.#frame;
     if (frame === null || this.#width === 0) return;
-    let bounds: Bounds | null = boundsOf(frame.state.points.flat());
-    if (!frame.stale) bounds = boundsOf(frame.solution.bezier, bounds);
-    this.#transform = fitTransform(bounds, this.#width, this.#height, FIT_MARGIN_PX);
+    this.#transform = fitTransform(this.#contentBounds(frame), this.#width, this.#height, FIT_MARGIN_PX);
     this.#fitted = true;
     this.#requestRedraw();
   }
 
-  /**
-   * True when the points were not changed on this canvas (which has the focus while it is used):
-   * e.g. a preset, a typed coordinate, a link. Those refit the view when a point leaves it;
-   * the canvas's own drags and keys never move the view under the student.
-   */
-  #pointsChangedElsewhere(): boolean {
+  /** True when the last change was not made on this canvas (which has the focus while it is used). */
+  #changedElsewhere(): boolean {
     return this.#gesture === null && !this.#canvas.matches(':focus');
   }
 
-  #showsAllPoints(): boolean {
-    const points = this.#frame?.state.points ?? [];
-    return points.every(([x, y]) => {
-      const [sx, sy] = this.#transform.toScreen(x, y);
-      return sx >= 0 && sx <= this.#width && sy >= 0 && sy <= this.#height;
-    });
+  /** True when the frame's points and curve are all inside the canvas. */
+  #showsAll(frame: Frame): boolean {
+    const bounds = this.#contentBounds(frame);
+    if (bounds === null) return true;
+    const [left, top] = this.#transform.toScreen(bounds.minX, bounds.maxY);
+    const [right, bottom] = this.#transform.toScreen(bounds.maxX, bounds.minY);
+    return left >= 0 && top >= 0 && right <= this.#width && bottom <= this.#height;
+  }
+
+  /** The box of the points and of the curve (whose Bézier control points hold it). */
+  #contentBounds(frame: Frame): Bounds | null {
+    const bounds = boundsOf(frame.state.points.flat());
+    return frame.stale ? bounds : boundsOf(frame.solution.bezier, bounds);
   }
 
   #draw(): void {
