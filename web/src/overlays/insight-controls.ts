@@ -199,8 +199,10 @@ class InsightControls implements View {
     const wrap = (index: number): number => ((index % n) + n) % n;
     const pair = (value: Vec2): string => `(${formatNumber(value[0])}, ${formatNumber(value[1])})`;
     const lines: (string | Node)[][] = [];
-    if (comparison.before !== null) lines.push([`secant v${subscriptDigits(wrap(knot - 1))} = (${point(knot)} − ${point(wrap(knot - 1))}) / h${subscriptDigits(wrap(knot - 1))} = ${pair(comparison.before)}`]);
-    if (comparison.after !== null) lines.push([`secant v${subscriptDigits(knot)} = (${point(wrap(knot + 1))} − ${point(knot)}) / h${subscriptDigits(knot)} = ${pair(comparison.after)}`]);
+    const secants: string[] = [];
+    if (comparison.before !== null) secants.push(`v${subscriptDigits(wrap(knot - 1))} = (${point(knot)} − ${point(wrap(knot - 1))}) / h${subscriptDigits(wrap(knot - 1))} = ${pair(comparison.before)}`);
+    if (comparison.after !== null) secants.push(`v${subscriptDigits(knot)} = (${point(wrap(knot + 1))} − ${point(knot)}) / h${subscriptDigits(knot)} = ${pair(comparison.after)}`);
+    lines.push([`${secants.length > 1 ? 'secants' : 'secant'} ${secants.join(' and ')}`]);
     const palette = overlayPalette(this.#root);
     const explanations: Readonly<Record<(typeof INSPECTED_SLOPES)[number]['key'], string>> = {
       average: 'plain average (finite differences)',
