@@ -24,7 +24,7 @@ export type ComparedCurve = { readonly solution: Solution; readonly error: null 
 const compared = new WeakMap<EditorState, ComparedCurve>();
 
 /** The state of the second curve: the same points and parameters, another method or parametrization. */
-export function comparedState(state: EditorState): EditorState | null {
+function comparedState(state: EditorState): EditorState | null {
   const compare = state.overlays.compare;
   return compare === null ? null : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
 }

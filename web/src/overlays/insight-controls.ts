@@ -169,7 +169,7 @@ class InsightControls implements View {
       this.#compare.value = current;
     }
     const curve = comparedCurve(this.#context.core, state);
-    setText(this.#compareNote, curve?.error === null || curve === null ? '' : `The second curve cannot be computed: ${curve.error.message}`);
+    setText(this.#compareNote, curve === null || curve.error === null ? '' : `The second curve cannot be computed: ${curve.error.message}`);
   }
 
   #renderPresetNote(state: EditorState): void {

@@ -53,7 +53,7 @@ function samePoint(a: Vec2 | undefined, b: Vec2 | undefined): boolean {
 }
 
 /** What changed from `before` to `after` in the curve's input: null (nothing), a gesture key, or RESET. */
-export function changeOf(before: EditorState, after: EditorState): string | null {
+function changeOf(before: EditorState, after: EditorState): string | null {
   if (before === after) return null;
   if (
     before.points.length !== after.points.length ||

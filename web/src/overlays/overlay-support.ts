@@ -46,7 +46,7 @@ const TOTAL_SAMPLES = 2400;
 const MAX_SAMPLES_PER_INTERVAL = 24;
 
 /** Samples per interval for a curve of `intervalCount` intervals: fine for few, at least 1. */
-export function samplesPerInterval(intervalCount: number): number {
+function samplesPerInterval(intervalCount: number): number {
   return Math.max(1, Math.min(MAX_SAMPLES_PER_INTERVAL, Math.floor(TOTAL_SAMPLES / Math.max(1, intervalCount))));
 }
 

@@ -7,7 +7,6 @@
  * Every result shown is the core's number; the substitutions only put the inputs in.
  */
 import type { Solution, TridiagonalSystem, Vec2 } from '../core/types';
-import type { EditorState } from '../state/state';
 import { isClosed, pairAt, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from './curve-parts';
 import { block, math, type FormulaBlock, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
 import { frac, texNumber, texOperand, texPair, type DerivationLine, type Formula } from './tex';
@@ -24,7 +23,7 @@ type Coordinate = (typeof COORDINATES)[number][0];
 const MAX_LISTED_ENTRIES = 8;
 
 /** Finite differences and cardinal: one sub-step per knot. The C2 family: see systemPhase. */
-export function slopeStepCount(_state: EditorState, solution: Solution): number {
+export function slopeStepCount(solution: Solution): number {
   const system = solution.system;
   const n = solution.pointCount;
   if (system === null) return n;
@@ -63,7 +62,7 @@ const CYCLIC_PHASES: readonly SystemPhase[] = ['row', 'setup', 'forward', 'back'
 const CYCLIC_PHASE_COUNTS: readonly ((n: number) => number)[] = [(n) => n, () => 1, (n) => n, (n) => n, () => 1, () => 1, (n) => n];
 
 /** Sub-step `index` of the C2 family as a phase and the row it is about (back substitution runs upwards). */
-export function systemPhase(index: number, n: number, cyclic: boolean): { readonly phase: SystemPhase; readonly row: number } {
+function systemPhase(index: number, n: number, cyclic: boolean): { readonly phase: SystemPhase; readonly row: number } {
   const phases = cyclic ? CYCLIC_PHASES : OPEN_PHASES;
   let start = 0;
   for (const [k, phase] of phases.entries()) {

@@ -25,7 +25,7 @@ export function stepCount(stage: number, input: Omit<StepInput, 'evaluate'>): nu
     case 2:
       return setupStepCount(stage, input.solution);
     case 3:
-      return slopeStepCount(input.state, input.solution);
+      return slopeStepCount(input.solution);
     default:
       return drawStepCount(input.solution);
   }
