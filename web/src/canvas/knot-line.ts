@@ -161,7 +161,7 @@ class KnotLine implements View {
       this.#mode,
       editable
         ? 'custom: drag a knot, use the arrow keys, or type its value'
-        : `${frame.state.parametrization}, computed${frame.stale ? ' for the last valid curve' : ''} (choose Custom knots to edit them)`,
+        : `${frame.state.parametrization}, computed${frame.stale ? ' for the last valid curve' : ''}${this.#context.locked ? '' : ' (choose Custom knots to edit them)'}`,
     );
     this.#index.max = String(Math.max(knots.length - 1, 0));
     if (this.#index.valueAsNumber !== this.#active) this.#index.value = String(this.#active);

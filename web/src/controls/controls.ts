@@ -61,7 +61,6 @@ class Controls implements View {
   readonly #alpha: HTMLInputElement;
   readonly #alphaValue: HTMLOutputElement;
   readonly #closed: HTMLInputElement;
-  readonly #locked: readonly HTMLElement[];
   readonly #undo: HTMLButtonElement;
   readonly #redo: HTMLButtonElement;
   readonly #delete: HTMLButtonElement;
@@ -124,7 +123,12 @@ class Controls implements View {
     });
     const actions = group('sl-control sl-control--actions', this.#undo, this.#redo, this.#delete);
 
-    this.#locked = [familyGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup];
+    if (context.locked) {
+      for (const fixed of [familyGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup]) {
+        fixed.hidden = true;
+        for (const control of fixed.querySelectorAll<HTMLInputElement | HTMLSelectElement>('select, input')) control.disabled = true;
+      }
+    }
     const form = element('form', 'sl-controls', familyGroup, this.#tensionGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup, actions);
     form.setAttribute('aria-label', 'Curve settings');
     form.addEventListener('submit', (event) => event.preventDefault());
@@ -135,7 +139,8 @@ class Controls implements View {
     const { state } = frame;
     const locked = this.#context.locked;
     const store = this.#context.store;
-    this.#computedKnots = frame.stale ? null : frame.solution.knots;
+    // The last valid curve's knots, when the current state cannot be solved (useCustomKnots checks their count).
+    this.#computedKnots = frame.solution.knots;
 
     setValue(this.#family, state.family);
     setValue(this.#end, state.end);
@@ -149,10 +154,6 @@ class Controls implements View {
     show(this.#tensionGroup, state.family === 'cardinal');
     show(this.#endGroup, !locked && state.family === 'natural' && !state.closed);
     show(this.#alphaGroup, !locked && state.parametrization === 'centripetal');
-    for (const lockedGroup of this.#locked) {
-      if (lockedGroup !== this.#endGroup && lockedGroup !== this.#alphaGroup) show(lockedGroup, !locked);
-      for (const control of lockedGroup.querySelectorAll('select, input')) (control as HTMLInputElement | HTMLSelectElement).disabled = locked;
-    }
 
     this.#undo.disabled = !store.canUndo;
     this.#redo.disabled = !store.canRedo;
