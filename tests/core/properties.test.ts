@@ -405,3 +405,19 @@ describe('the C2 family', () => {
     }
   });
 });
+
+describe('the solution', () => {
+  it('keeps the system of the points it was solved for, even when the caller changes them later', () => {
+    for (const trial of trials(20, C2_METHODS)) {
+      const points = Float64Array.from(trial.input.points);
+      const solution = core.solve({ ...trial.input, points });
+      const expected = core.solve({ ...trial.input, points: Float64Array.from(points) }).system;
+      points.fill(0);
+      expect(solution.system, describeTrial(trial)).toEqual(expected);
+    }
+  });
+
+  it('has no system for finite differences and cardinal splines', () => {
+    for (const trial of trials(21, ['finite-difference', 'cardinal'])) expect(trial.solution.system).toBeNull();
+  });
+});

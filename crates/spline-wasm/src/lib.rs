@@ -16,7 +16,8 @@ use std::slice;
 
 use wasm_bindgen::prelude::wasm_bindgen;
 
-/// Numbers per interval in [`SolveResult::coefficients`] and [`SolveResult::bezier`]: four (x, y) pairs.
+/// Numbers per interval in the coefficients ([`Part::Coefficients`]) and in [`bezier`]'s result:
+/// four (x, y) pairs.
 pub const NUMBERS_PER_INTERVAL: usize = 8;
 /// Numbers per point in [`evaluate`]'s result: P, dP/du, d²P/du², each an (x, y) pair.
 pub const NUMBERS_PER_CURVE_POINT: usize = 6;
@@ -99,7 +100,7 @@ pub fn solve(
         method,
     };
     spline_core::solve(&points, &options)
-        .map(|spline| SolveResult::new(&spline))
+        .map(SolveResult::new)
         .map_err(|error| SolveError { error })
 }
 
@@ -119,6 +120,14 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
             } = hermite.evaluate(ubar);
             vec![value.x, value.y, first.x, first.y, second.x, second.y]
         })
+}
+
+/// The cubic Bézier control points B0..B3 of each interval given by its coefficients and knots
+/// ([`Hermite::bezier`]), interleaved: [`NUMBERS_PER_INTERVAL`] numbers per interval.
+#[wasm_bindgen]
+pub fn bezier(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
+    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
+    interleave_intervals(&intervals, Hermite::bezier)
 }
 
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
@@ -182,8 +191,7 @@ impl Samples {
     }
 }
 
-/// The parts of a solved spline in [`SolveResult::into_numbers`], in this order; a part the spline
-/// does not have (the system of a cardinal spline, the cyclic correction of an open one) is empty.
+/// The parts of a solved spline, each read through [`SolveResult::pointer`] and [`SolveResult::length`].
 #[wasm_bindgen]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Part {
@@ -193,8 +201,6 @@ pub enum Part {
     Slopes,
     /// a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y of each interval.
     Coefficients,
-    /// The Bézier control points B0..B3 of each interval, interleaved.
-    Bezier,
     /// The sub-diagonal (lower_0 is the corner A[0][n-1] when cyclic).
     Lower,
     /// The main diagonal.
@@ -222,12 +228,11 @@ pub enum Part {
 }
 
 impl Part {
-    /// Every part, in the order of [`SolveResult::into_numbers`].
-    const ALL: [Part; 16] = [
+    /// Every part, in the order of the enum.
+    pub const ALL: [Part; 15] = [
         Part::Knots,
         Part::Slopes,
         Part::Coefficients,
-        Part::Bezier,
         Part::Lower,
         Part::Diagonal,
         Part::Upper,
@@ -241,121 +246,84 @@ impl Part {
         Part::CyclicFactor,
         Part::CyclicSolution,
     ];
-
-    /// Where this part's numbers are in `spline` (nothing, where the spline does not have the part).
-    fn source(self, spline: &Spline) -> Source<'_> {
-        let system = spline.system.as_ref();
-        let steps = system.map(|system| &system.steps);
-        let cyclic = steps.and_then(|steps| steps.cyclic.as_ref());
-        match self {
-            Part::Knots => Source::Numbers(&spline.knots),
-            Part::Slopes => Source::Vectors(&spline.slopes),
-            Part::Coefficients => Source::Coefficients(&spline.intervals),
-            Part::Bezier => Source::Bezier(&spline.intervals),
-            Part::Lower => Source::Numbers(system.map_or(&[], |system| &system.lower)),
-            Part::Diagonal => Source::Numbers(system.map_or(&[], |system| &system.diagonal)),
-            Part::Upper => Source::Numbers(system.map_or(&[], |system| &system.upper)),
-            Part::Rhs => Source::Vectors(system.map_or(&[], |system| &system.rhs)),
-            Part::Pivot => Source::Numbers(steps.map_or(&[], |steps| &steps.pivot)),
-            Part::UpperPrime => Source::Numbers(steps.map_or(&[], |steps| &steps.upper_prime)),
-            Part::RhsPrime => Source::Vectors(steps.map_or(&[], |steps| &steps.rhs_prime)),
-            Part::Solution => Source::Vectors(steps.map_or(&[], |steps| &steps.solution)),
-            Part::CyclicGamma => {
-                Source::Numbers(cyclic.map_or(&[], |cyclic| slice::from_ref(&cyclic.gamma)))
-            }
-            Part::CyclicZ => Source::Numbers(cyclic.map_or(&[], |cyclic| &cyclic.z)),
-            Part::CyclicFactor => {
-                Source::Vectors(cyclic.map_or(&[], |cyclic| slice::from_ref(&cyclic.factor)))
-            }
-            Part::CyclicSolution => Source::Vectors(cyclic.map_or(&[], |cyclic| &cyclic.solution)),
-        }
-    }
 }
 
-/// A solved spline as one flat array of numbers, so that JavaScript copies it out in one piece
-/// ([`SolveResult::into_numbers`]) and cuts it into its [`Part`]s at [`SolveResult::offsets`].
+/// A solved spline whose parts JavaScript copies straight out of the module's memory: each part is
+/// a run of [`SolveResult::length`] f64s at [`SolveResult::pointer`] (points and vectors
+/// interleaved, since `DVec2` is `repr(C)`), valid until the result is freed. Only the coefficients
+/// are laid out anew; every other part is the core's own array. (The Bézier points are not a part:
+/// [`bezier`] computes them from the coefficients when they are wanted.)
 #[wasm_bindgen]
 pub struct SolveResult {
-    numbers: Vec<f64>,
-    offsets: Vec<u32>,
+    spline: Spline,
+    /// a0..a3 of each interval, interleaved.
+    coefficients: Vec<f64>,
 }
 
 #[wasm_bindgen]
 impl SolveResult {
-    /// Where each [`Part`] starts in [`SolveResult::into_numbers`], and after the last its end:
-    /// part k is `numbers[offsets[k]..offsets[k + 1]]` (empty where the spline does not have it).
-    pub fn offsets(&self) -> Vec<u32> {
-        self.offsets.clone()
+    /// Where `part` starts in the module's memory (a byte address).
+    pub fn pointer(&self, part: Part) -> *const f64 {
+        match self.part(part) {
+            View::Numbers(numbers) => numbers.as_ptr(),
+            View::Vectors(vectors) => vectors.as_ptr().cast(),
+        }
     }
 
-    /// All the numbers, part after part; consumes the result (nothing is left to free).
-    pub fn into_numbers(self) -> Vec<f64> {
-        self.numbers
+    /// How many f64s `part` has (0 where the spline does not have it: the system of a cardinal
+    /// spline, the cyclic correction of an open one).
+    pub fn length(&self, part: Part) -> usize {
+        match self.part(part) {
+            View::Numbers(numbers) => numbers.len(),
+            View::Vectors(vectors) => 2 * vectors.len(),
+        }
     }
 }
 
 impl SolveResult {
-    /// Lays `spline` out part by part (O(n): every number is written once, into one allocation).
-    fn new(spline: &Spline) -> Self {
-        let sources = Part::ALL.map(|part| part.source(spline));
-        let mut offsets = Vec::with_capacity(sources.len() + 1);
-        let mut total = 0;
-        for source in &sources {
-            offsets.push(total as u32);
-            total += source.len();
+    /// Lays out the coefficients of `spline` (O(n)).
+    fn new(spline: Spline) -> Self {
+        let coefficients = interleave_intervals(&spline.intervals, |hermite| hermite.a);
+        Self {
+            spline,
+            coefficients,
         }
-        offsets.push(total as u32);
-        let mut numbers = vec![0.0; total];
-        for (source, bounds) in sources.iter().zip(offsets.windows(2)) {
-            source.write(&mut numbers[bounds[0] as usize..bounds[1] as usize]);
+    }
+
+    /// Where the numbers of `part` are.
+    fn part(&self, part: Part) -> View<'_> {
+        let system = self.spline.system.as_ref();
+        let steps = system.map(|system| &system.steps);
+        let cyclic = steps.and_then(|steps| steps.cyclic.as_ref());
+        match part {
+            Part::Knots => View::Numbers(&self.spline.knots),
+            Part::Slopes => View::Vectors(&self.spline.slopes),
+            Part::Coefficients => View::Numbers(&self.coefficients),
+            Part::Lower => View::Numbers(system.map_or(&[], |system| &system.lower)),
+            Part::Diagonal => View::Numbers(system.map_or(&[], |system| &system.diagonal)),
+            Part::Upper => View::Numbers(system.map_or(&[], |system| &system.upper)),
+            Part::Rhs => View::Vectors(system.map_or(&[], |system| &system.rhs)),
+            Part::Pivot => View::Numbers(steps.map_or(&[], |steps| &steps.pivot)),
+            Part::UpperPrime => View::Numbers(steps.map_or(&[], |steps| &steps.upper_prime)),
+            Part::RhsPrime => View::Vectors(steps.map_or(&[], |steps| &steps.rhs_prime)),
+            Part::Solution => View::Vectors(steps.map_or(&[], |steps| &steps.solution)),
+            Part::CyclicGamma => {
+                View::Numbers(cyclic.map_or(&[], |cyclic| slice::from_ref(&cyclic.gamma)))
+            }
+            Part::CyclicZ => View::Numbers(cyclic.map_or(&[], |cyclic| &cyclic.z)),
+            Part::CyclicFactor => {
+                View::Vectors(cyclic.map_or(&[], |cyclic| slice::from_ref(&cyclic.factor)))
+            }
+            Part::CyclicSolution => View::Vectors(cyclic.map_or(&[], |cyclic| &cyclic.solution)),
         }
-        Self { numbers, offsets }
     }
 }
 
-/// Where the numbers of one [`Part`] come from.
-enum Source<'a> {
+/// The numbers of one [`Part`]: plain, or vectors read as interleaved numbers (`DVec2` is
+/// `repr(C)`: x then y).
+enum View<'a> {
     Numbers(&'a [f64]),
-    /// Interleaved.
     Vectors(&'a [DVec2]),
-    /// a0..a3 of each interval, interleaved.
-    Coefficients(&'a [Hermite]),
-    /// B0..B3 of each interval, interleaved.
-    Bezier(&'a [Hermite]),
-}
-
-impl Source<'_> {
-    /// How many numbers the part has.
-    fn len(&self) -> usize {
-        match self {
-            Self::Numbers(numbers) => numbers.len(),
-            Self::Vectors(vectors) => 2 * vectors.len(),
-            Self::Coefficients(intervals) | Self::Bezier(intervals) => {
-                NUMBERS_PER_INTERVAL * intervals.len()
-            }
-        }
-    }
-
-    /// Writes the part into `slots` ([`Source::len`] of them).
-    fn write(&self, slots: &mut [f64]) {
-        match self {
-            Self::Numbers(numbers) => slots.copy_from_slice(numbers),
-            Self::Vectors(vectors) => write_vectors(slots, vectors.iter().copied()),
-            Self::Coefficients(intervals) => {
-                write_vectors(slots, intervals.iter().flat_map(|hermite| hermite.a))
-            }
-            Self::Bezier(intervals) => {
-                write_vectors(slots, intervals.iter().flat_map(Hermite::bezier))
-            }
-        }
-    }
-}
-
-/// Writes `vectors` interleaved into `slots`.
-fn write_vectors(slots: &mut [f64], vectors: impl Iterator<Item = DVec2>) {
-    for (pair, vector) in slots.chunks_exact_mut(2).zip(vectors) {
-        pair.copy_from_slice(&vector.to_array());
-    }
 }
 
 /// Why a solve failed, thrown to JavaScript: the core's [`SplineError`] taken apart into its code,
@@ -400,6 +368,22 @@ impl SolveError {
     }
 }
 
+/// Four vectors per interval, as `vectors` gives them, interleaved ([`NUMBERS_PER_INTERVAL`] each).
+fn interleave_intervals(
+    intervals: &[Hermite],
+    vectors: impl Fn(&Hermite) -> [DVec2; 4],
+) -> Vec<f64> {
+    let mut numbers = vec![0.0; NUMBERS_PER_INTERVAL * intervals.len()];
+    for (slots, hermite) in numbers
+        .chunks_exact_mut(NUMBERS_PER_INTERVAL)
+        .zip(intervals)
+    {
+        let [v0, v1, v2, v3] = vectors(hermite);
+        slots.copy_from_slice(&[v0.x, v0.y, v1.x, v1.y, v2.x, v2.y, v3.x, v3.y]);
+    }
+    numbers
+}
+
 /// Interleaved x, y pairs as points; a trailing odd number is dropped.
 fn to_points(interleaved: &[f64]) -> Vec<DVec2> {
     interleaved
@@ -431,9 +415,17 @@ mod tests {
 
     const SQUARE: [f64; 8] = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
 
-    fn part<'a>(numbers: &'a [f64], offsets: &[u32], part: Part) -> &'a [f64] {
-        let index = part as usize;
-        &numbers[offsets[index] as usize..offsets[index + 1] as usize]
+    /// The numbers of `part`, as JavaScript reads them.
+    fn part(result: &SolveResult, part: Part) -> Vec<f64> {
+        let numbers = match result.part(part) {
+            View::Numbers(numbers) => numbers.to_vec(),
+            View::Vectors(vectors) => vectors
+                .iter()
+                .flat_map(|vector| vector.to_array())
+                .collect(),
+        };
+        assert_eq!(numbers.len(), result.length(part));
+        numbers
     }
 
     #[test]
@@ -457,30 +449,17 @@ mod tests {
             &[],
         )
         .expect("three points solve");
-        let offsets = result.offsets();
-        let numbers = result.into_numbers();
-        assert_eq!(offsets.len(), Part::ALL.len() + 1);
-        assert_eq!(*offsets.last().unwrap() as usize, numbers.len());
-        assert_eq!(part(&numbers, &offsets, Part::Knots), [0.0, 1.0, 2.0]);
+        assert_eq!(part(&result, Part::Knots), [0.0, 1.0, 2.0]);
         assert_eq!(
-            part(&numbers, &offsets, Part::Coefficients).len(),
+            part(&result, Part::Coefficients).len(),
             2 * NUMBERS_PER_INTERVAL
         );
-        assert_eq!(
-            &part(&numbers, &offsets, Part::Coefficients)[..2],
-            &points[..2]
-        );
-        assert_eq!(part(&numbers, &offsets, Part::Diagonal), [2.0, 4.0, 2.0]);
+        assert_eq!(&part(&result, Part::Coefficients)[..2], &points[..2]);
+        assert_eq!(part(&result, Part::Diagonal), [2.0, 4.0, 2.0]);
         // rhs = 3(x_1 - x_0), 3(x_2 - x_0), 3(x_2 - x_1), interleaved.
-        assert_eq!(
-            part(&numbers, &offsets, Part::Rhs),
-            [3.0, 6.0, 9.0, 3.0, 6.0, -3.0]
-        );
-        assert_eq!(
-            part(&numbers, &offsets, Part::Slopes),
-            part(&numbers, &offsets, Part::Solution)
-        );
-        assert!(part(&numbers, &offsets, Part::CyclicGamma).is_empty());
+        assert_eq!(part(&result, Part::Rhs), [3.0, 6.0, 9.0, 3.0, 6.0, -3.0]);
+        assert_eq!(part(&result, Part::Slopes), part(&result, Part::Solution));
+        assert!(part(&result, Part::CyclicGamma).is_empty());
     }
 
     #[test]
@@ -496,18 +475,13 @@ mod tests {
             &[],
         )
         .expect("a square solves");
-        let offsets = result.offsets();
-        let numbers = result.into_numbers();
+        assert_eq!(part(&result, Part::Knots), [0.0, 1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(part(&result, Part::CyclicGamma).len(), 1);
+        assert_eq!(part(&result, Part::CyclicZ).len(), 4);
+        assert_eq!(part(&result, Part::CyclicFactor).len(), 2);
         assert_eq!(
-            part(&numbers, &offsets, Part::Knots),
-            [0.0, 1.0, 2.0, 3.0, 4.0]
-        );
-        assert_eq!(part(&numbers, &offsets, Part::CyclicGamma).len(), 1);
-        assert_eq!(part(&numbers, &offsets, Part::CyclicZ).len(), 4);
-        assert_eq!(part(&numbers, &offsets, Part::CyclicFactor).len(), 2);
-        assert_eq!(
-            part(&numbers, &offsets, Part::Slopes),
-            part(&numbers, &offsets, Part::CyclicSolution)
+            part(&result, Part::Slopes),
+            part(&result, Part::CyclicSolution)
         );
     }
 
@@ -524,11 +498,9 @@ mod tests {
             &[],
         )
         .expect("a square solves");
-        let offsets = result.offsets();
-        let numbers = result.into_numbers();
-        assert_eq!(part(&numbers, &offsets, Part::Slopes), [0.0; 8]);
-        assert!(part(&numbers, &offsets, Part::Lower).is_empty());
-        assert!(part(&numbers, &offsets, Part::Solution).is_empty());
+        assert_eq!(part(&result, Part::Slopes), [0.0; 8]);
+        assert!(part(&result, Part::Lower).is_empty());
+        assert!(part(&result, Part::Solution).is_empty());
     }
 
     #[test]

@@ -4,10 +4,11 @@
  * that made it, so nothing here has to be kept alive or disposed of by the caller.
  */
 import { SplineError } from './error';
-import { toWasmArguments } from './input';
+import { toWasmArguments, type WasmSolveArguments } from './input';
 import { COORDINATES, pairAt } from './interleaved';
-import type { CurvePoint, Solution, SplineInput } from './types';
+import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initWasm, {
+  bezier as wasmBezier,
   evaluate as wasmEvaluate,
   initSync,
   Part,
@@ -44,6 +45,8 @@ const WASM_URL = new URL('./wasm/spline_wasm_bg.wasm', import.meta.url);
 const NUMBERS_PER_INTERVAL = 8;
 
 let loading: Promise<SplineCore> | null = null;
+/** The memory of the loaded module, where solve() results are read. */
+let memory: WebAssembly.Memory | null = null;
 
 /** Loads and instantiates the wasm module once (browser: fetch via Vite's URL; Node: read the file). */
 export function loadSplineCore(): Promise<SplineCore> {
@@ -66,25 +69,113 @@ async function instantiate(): Promise<void> {
   if (WASM_URL.protocol === 'file:') {
     const fs = globalThis.process?.getBuiltinModule?.('node:fs');
     if (fs === undefined) throw new Error('Reading the wasm core from a file needs Node.js 20.16 or later');
-    initSync({ module: fs.readFileSync(WASM_URL) });
+    memory = initSync({ module: fs.readFileSync(WASM_URL) }).memory;
   } else {
-    await initWasm({ module_or_path: WASM_URL });
+    memory = (await initWasm({ module_or_path: WASM_URL })).memory;
   }
+}
+
+function wasmMemory(): WebAssembly.Memory {
+  if (memory === null) throw new Error('the wasm core is not loaded: await loadSplineCore() first');
+  return memory;
 }
 
 const CORE: SplineCore = { solve, evaluate, sample };
 
+/**
+ * One wasm solve; the knots, slopes and coefficients are copied out at once. The Bézier points and
+ * the system are computed by the core when first read (and then kept): the Bézier points from the
+ * coefficients, the system by solving the same input again. So a caller that only needs the curve
+ * copies 88 bytes per point out of wasm instead of 240, and the wasm result is freed before
+ * solve() returns.
+ */
 function solve(input: SplineInput): Solution {
   const args = toWasmArguments(input);
-  let result: WasmSolveResult;
+  const pointCount = args.points.length / COORDINATES;
+  const result = solveInWasm(args);
+  let solution: Solution;
   try {
-    result = wasmSolve(args.points, args.closed, args.parametrization, args.alpha, args.knots, args.method, args.tension, args.endSlopes);
+    const part = (which: Part): Float64Array => copyPart(result, which);
+    const knots = part(Part.Knots);
+    const coefficients = part(Part.Coefficients);
+    const hasSystem = result.length(Part.Diagonal) > 0;
+    // The points are not kept (the caller may change them): the system's solve takes them from the
+    // coefficients, where a0 of interval i is P_i, and the last point of an open curve from here.
+    const lastPoint = pairAt(args.points, pointCount - 1);
+    let bezier: Float64Array | undefined;
+    let system: TridiagonalSystem | undefined;
+    solution = {
+      pointCount,
+      intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
+      knots,
+      slopes: part(Part.Slopes),
+      coefficients,
+      get bezier() {
+        return (bezier ??= wasmBezier(coefficients, knots));
+      },
+      get system() {
+        if (!hasSystem) return null;
+        return (system ??= solveSystem({ ...args, points: pointsOf(coefficients, pointCount, lastPoint) }));
+      },
+    };
+  } finally {
+    result.free();
+  }
+  return solution;
+}
+
+/** P_0 .. P_{pointCount-1} interleaved: a0 of each interval, then `lastPoint` if there is no interval from it. */
+function pointsOf(coefficients: Float64Array, pointCount: number, lastPoint: Vec2): Float64Array {
+  const points = new Float64Array(COORDINATES * pointCount);
+  const intervalCount = coefficients.length / NUMBERS_PER_INTERVAL;
+  for (let interval = 0; interval < intervalCount; interval += 1) {
+    points[COORDINATES * interval] = coefficients[NUMBERS_PER_INTERVAL * interval] ?? Number.NaN;
+    points[COORDINATES * interval + 1] = coefficients[NUMBERS_PER_INTERVAL * interval + 1] ?? Number.NaN;
+  }
+  if (intervalCount < pointCount) points.set(lastPoint, COORDINATES * (pointCount - 1));
+  return points;
+}
+
+/** The wasm solve of `args`; the core's error becomes a SplineError. */
+function solveInWasm(args: WasmSolveArguments): WasmSolveResult {
+  try {
+    return wasmSolve(args.points, args.closed, args.parametrization, args.alpha, args.knots, args.method, args.tension, args.endSlopes);
   } catch (cause) {
     throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
   }
-  // One copy out of wasm memory for everything; into_numbers() consumes (frees) the result.
-  const offsets = result.offsets();
-  return readSolution(result.into_numbers(), offsets, args.points.length / COORDINATES);
+}
+
+/** A copy of one part of a wasm result, read from the module's memory. */
+function copyPart(result: WasmSolveResult, which: Part): Float64Array {
+  return new Float64Array(wasmMemory().buffer, result.pointer(which), result.length(which)).slice();
+}
+
+/** The tridiagonal system of `args`, which solved before with a C2 method. */
+function solveSystem(args: WasmSolveArguments): TridiagonalSystem {
+  const result = solveInWasm(args);
+  try {
+    const part = (which: Part): Float64Array => copyPart(result, which);
+    const gamma = part(Part.CyclicGamma);
+    const cyclic = gamma.length > 0;
+    return {
+      lower: part(Part.Lower),
+      diagonal: part(Part.Diagonal),
+      upper: part(Part.Upper),
+      rhs: part(Part.Rhs),
+      cyclic,
+      steps: {
+        pivot: part(Part.Pivot),
+        upperPrime: part(Part.UpperPrime),
+        rhsPrime: part(Part.RhsPrime),
+        solution: part(Part.Solution),
+        cyclic: cyclic
+          ? { gamma: gamma[0] ?? Number.NaN, z: part(Part.CyclicZ), factor: pairAt(part(Part.CyclicFactor), 0), solution: part(Part.CyclicSolution) }
+          : null,
+      },
+    };
+  } finally {
+    result.free();
+  }
 }
 
 function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
@@ -111,42 +202,6 @@ function sample(solution: Solution, perInterval: number): Samples {
   } finally {
     samples.free();
   }
-}
-
-/** The Solution in `numbers`, whose part k (a Part of the wasm module) is numbers[offsets[k]..offsets[k + 1]]. */
-function readSolution(numbers: Float64Array, offsets: Uint32Array, pointCount: number): Solution {
-  const part = (which: Part): Float64Array => numbers.subarray(offsets[which], offsets[which + 1]);
-  const coefficients = part(Part.Coefficients);
-  const diagonal = part(Part.Diagonal);
-  const gamma = part(Part.CyclicGamma);
-  const cyclic = gamma.length > 0;
-  return {
-    pointCount,
-    intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
-    knots: part(Part.Knots),
-    slopes: part(Part.Slopes),
-    coefficients,
-    bezier: part(Part.Bezier),
-    system:
-      diagonal.length === 0
-        ? null
-        : {
-            lower: part(Part.Lower),
-            diagonal,
-            upper: part(Part.Upper),
-            rhs: part(Part.Rhs),
-            cyclic,
-            steps: {
-              pivot: part(Part.Pivot),
-              upperPrime: part(Part.UpperPrime),
-              rhsPrime: part(Part.RhsPrime),
-              solution: part(Part.Solution),
-              cyclic: cyclic
-                ? { gamma: gamma[0] ?? Number.NaN, z: part(Part.CyclicZ), factor: pairAt(part(Part.CyclicFactor), 0), solution: part(Part.CyclicSolution) }
-                : null,
-            },
-          },
-  };
 }
 
 /** The core's error as a SplineError with its sentence filled in; frees the wasm object. */
