@@ -169,7 +169,9 @@ function wrapTerms(part: string, budget: number): string[] {
  * "head &= a = b = ..." on one row if it fits in `budget` (the room right of the aligned "="),
  * else one row per part, each broken between its terms where it is still too wide.
  */
-function chainRows(head: string, parts: readonly string[], budget: number): string[] {
+function chainRows(head: string, chain: readonly string[], budget: number): string[] {
+  // "b = 1 = 1" says nothing twice: a part equal to the one before it is left out.
+  const parts = chain.filter((part, k) => k === 0 || part !== chain[k - 1]);
   if (typesetWidth(parts.join(' = ')) <= budget) return [`${head} &= ${parts.join(' = ')}`];
   const rows: string[] = [];
   for (const [k, part] of parts.entries()) {
