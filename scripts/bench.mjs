@@ -2,7 +2,9 @@
  * `npm run bench`: the open natural spline (uniform knots, 2-D, slopes and coefficients) through
  * n = 10^3 .. 10^6 random-walk points, by
  *   native  the Rust core itself (`cargo bench -p spline-core --bench natural`, JSON lines),
- *   wasm    the same core through web/src/core's solve() (copies across the boundary included),
+ *   wasm    the same core through web/src/core's solve() (copies across the boundary included);
+ *           "wasm, all read" also reads the Bézier points and the system, which solve() leaves
+ *           to be computed when first read,
  *   d3      d3-shape's curveNatural into a no-op path context,
  *   plain   a plain TypeScript system + Thomas solve + Hermite coefficients,
  * and prints ns per point, the ratios wasm/native and d3/wasm, the wasm memory growth per point and
@@ -66,7 +68,7 @@ function nativeTimings() {
 }
 
 function printTable(rows) {
-  const header = ['n', 'native', 'wasm', 'd3', 'plain TS', 'wasm/native', 'd3/wasm', 'wasm memory'];
+  const header = ['n', 'native', 'wasm', 'wasm, all read', 'd3', 'plain TS', 'wasm/native', 'd3/wasm', 'wasm memory'];
   const body = rows.map((row) => {
     const wasmOverNative = row.wasm / row.native;
     const d3OverWasm = row.d3 / row.wasm;
@@ -74,6 +76,7 @@ function printTable(rows) {
       String(row.n),
       row.native.toFixed(1),
       row.wasm.toFixed(1),
+      row.wasmEverything.toFixed(1),
       row.d3.toFixed(1),
       row.plain.toFixed(1),
       `${wasmOverNative.toFixed(2)} ${mark(wasmOverNative <= MAX_WASM_OVER_NATIVE)}`,

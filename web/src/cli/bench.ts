@@ -1,11 +1,14 @@
 /**
  * The JavaScript half of `npm run bench` (scripts/bench.mjs adds the native core and prints the
  * table): the open natural spline through n random-walk points, uniform knots, timed
- *   - wasm:  solve() of web/src/core, which copies the points in and every result array out;
+ *   - wasm:  solve() of web/src/core (points copied in; knots, slopes, coefficients copied out),
+ *            and the same with every part of the Solution read (Bézier points, system);
  *   - d3:    d3-shape's curveNatural drawing into a context that does nothing;
  *   - plain: the plain TypeScript system, Thomas solve and Hermite coefficients (plain-natural.ts).
  * Each time is the median of as many runs as fit a budget of points (the native benchmark's rule),
- * after one untimed run, in nanoseconds per point.
+ * after one untimed run, in nanoseconds per point. The wasm solve copies the knots, slopes and
+ * coefficients out; its Bézier points and system are computed only when read (see
+ * web/src/core/index.ts), and are not read here.
  */
 import { readFileSync } from 'node:fs';
 import { curveNatural } from 'd3-shape';
@@ -28,6 +31,8 @@ export interface JsTimings {
   readonly n: number;
   readonly runs: number;
   readonly wasm: number;
+  /** The same, then reading the Bézier points and the system too (which solves again). */
+  readonly wasmEverything: number;
   readonly d3: number;
   readonly plain: number;
   /** Growth of the wasm memory since the module was loaded, per point, after solving n points. */
@@ -65,31 +70,38 @@ export async function measureJs(sizes: readonly number[], report: (timings: JsTi
     const ys = points.filter((_, index) => index % 2 === 1);
     const knots = uniformKnots(n);
     const runs = Math.min(MAX_RUNS, Math.max(MIN_RUNS, Math.floor(POINTS_PER_SIZE / n)));
-    const perPoint = (run: () => unknown): number => medianMilliseconds(run, runs) * (NANOSECONDS_PER_MILLISECOND / n);
-    const wasm = perPoint(() => core.solve({ points, method: 'natural' }));
-    const d3 = perPoint(() => {
-      const curve = curveNatural(NO_PATH);
-      curve.lineStart();
-      for (let index = 0; index < n; index += 1) curve.point(xs[index] as number, ys[index] as number);
-      curve.lineEnd();
-    });
-    const plain = perPoint(() => {
-      const slopes = thomas(naturalSystem(points, knots)).solution;
-      return hermiteCoefficients(points, slopes, knots);
-    });
-    report({ n, runs, wasm, d3, plain, wasmMemoryBytesPerPoint: (memory.buffer.byteLength - loadedBytes) / n });
+    const [wasm, wasmEverything, d3, plain] = medianMilliseconds(runs, [
+      () => core.solve({ points, method: 'natural' }),
+      () => {
+        const solution = core.solve({ points, method: 'natural' });
+        return [solution.bezier, solution.system];
+      },
+      () => {
+        const curve = curveNatural(NO_PATH);
+        curve.lineStart();
+        for (let index = 0; index < n; index += 1) curve.point(xs[index] as number, ys[index] as number);
+        curve.lineEnd();
+      },
+      () => hermiteCoefficients(points, thomas(naturalSystem(points, knots)).solution, knots),
+    ]).map((milliseconds) => milliseconds * (NANOSECONDS_PER_MILLISECOND / n)) as [number, number, number, number];
+    report({ n, runs, wasm, wasmEverything, d3, plain, wasmMemoryBytesPerPoint: (memory.buffer.byteLength - loadedBytes) / n });
   }
 }
 
-/** The median wall time of `runs` calls of `run`, after one untimed call, in milliseconds. */
-function medianMilliseconds(run: () => unknown, runs: number): number {
-  run();
-  const times: number[] = [];
-  for (let index = 0; index < runs; index += 1) {
-    const start = performance.now();
-    run();
-    times.push(performance.now() - start);
+/**
+ * The median wall time of `runs` calls of each of `contenders`, in milliseconds, after one untimed
+ * call of each. The contenders take turns within each run, so that a change in the machine's load
+ * (it is shared) falls on all of them alike.
+ */
+function medianMilliseconds(runs: number, contenders: readonly (() => unknown)[]): number[] {
+  for (const contender of contenders) contender();
+  const times = contenders.map((): number[] => []);
+  for (let run = 0; run < runs; run += 1) {
+    contenders.forEach((contender, index) => {
+      const start = performance.now();
+      contender();
+      times[index]?.push(performance.now() - start);
+    });
   }
-  times.sort((a, b) => a - b);
-  return times[Math.floor(runs / 2)] ?? Number.NaN;
+  return times.map((samples) => samples.sort((a, b) => a - b)[Math.floor(runs / 2)] ?? Number.NaN);
 }
