@@ -1,12 +1,15 @@
 //! The thin WebAssembly layer over `spline-core`: one [`solve`] call per curve over flat arrays.
 //!
-//! Points, slopes and right-hand sides cross the boundary interleaved (x0, y0, x1, y1, ...); a
-//! solved spline comes back as a [`SolveResult`] whose getters hand out flat `Vec<f64>`s, and bad
-//! input as a thrown [`SolveError`] carrying the core's stable code, its sentence template and the
-//! numbers for the template's placeholders. Nothing here formats a number or a message: the
-//! TypeScript wrapper (web/src/core/index.ts) fills the template, so the module carries no
-//! `core::fmt` for it. [`evaluate`] and [`sample`] are stateless: they take the coefficients and
-//! knots a solve returned, so JavaScript never has to keep a wasm object alive.
+//! Points, slopes and right-hand sides cross the boundary interleaved (x0, y0, x1, y1, ...). A
+//! solved spline comes back as a [`SolveResult`] that tells where each [`Part`] lies in the
+//! module's memory, so that JavaScript copies each part it needs once, straight from the core's own
+//! arrays, and then frees the result; bad input comes back as a thrown [`SolveError`] carrying the
+//! core's stable code, its sentence template and the numbers for the template's placeholders.
+//! Nothing here formats a number or a message: the TypeScript wrapper (web/src/core/index.ts) fills
+//! the template, so the module carries no `core::fmt` for it (what `core::fmt` it has is std's
+//! panic machinery). [`evaluate`], [`bezier`] and [`sample`] are stateless: they take the
+//! coefficients and knots a solve returned, so JavaScript never has to keep a wasm object alive.
+//! No `web-sys` or `js-sys`: nothing here touches the browser or JavaScript objects.
 #![forbid(unsafe_code)]
 
 use spline_core::{
@@ -19,8 +22,6 @@ use wasm_bindgen::prelude::wasm_bindgen;
 /// Numbers per interval in the coefficients ([`Part::Coefficients`]) and in [`bezier`]'s result:
 /// four (x, y) pairs.
 pub const NUMBERS_PER_INTERVAL: usize = 8;
-/// Numbers per point in [`evaluate`]'s result: P, dP/du, d²P/du², each an (x, y) pair.
-pub const NUMBERS_PER_CURVE_POINT: usize = 6;
 
 /// The slope method, as a number across the boundary.
 #[wasm_bindgen]
@@ -104,7 +105,7 @@ pub fn solve(
         .map_err(|error| SolveError { error })
 }
 
-/// P, dP/du and d²P/du² (interleaved, [`NUMBERS_PER_CURVE_POINT`] numbers) at `ubar` on the
+/// P, dP/du and d²P/du² (interleaved: six numbers) at `ubar` on the
 /// interval whose [`NUMBERS_PER_INTERVAL`] coefficients a0..a3 and two knots u_i, u_{i+1} are given.
 ///
 /// Empty if fewer coefficients or knots are given.

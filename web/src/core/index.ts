@@ -22,7 +22,7 @@ export * from './types';
 export { SplineError } from './error';
 
 export interface SplineCore {
-  /** One wasm call: knots, slopes, coefficients, Bézier, and the system for the C2 family. */
+  /** One wasm call: knots, slopes, coefficients, Bézier, and the system for the C2 family (the last two computed by the core when first read). */
   solve(input: SplineInput): Solution;
   /** P, dP/du, d²P/du² on `interval` at ū in [0, 1] (computed by the core). */
   evaluate(solution: Solution, interval: number, ubar: number): CurvePoint;
