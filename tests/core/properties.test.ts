@@ -421,3 +421,22 @@ describe('the solution', () => {
     for (const trial of trials(21, ['finite-difference', 'cardinal'])) expect(trial.solution.system).toBeNull();
   });
 });
+
+describe('defaults', () => {
+  it('are open, uniform knots, natural; centripetal α = 1/2 steps |P_{i+1} - P_i|^(1/2); cardinal c = 0 is Catmull-Rom', () => {
+    const random = seededRandom(22);
+    const points = randomWalk(random, 9, 3);
+    const plain = core.solve({ points });
+    expect(Array.from(plain.knots)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8]);
+    expect(plain.intervalCount).toBe(8);
+    expect(plain.system?.cyclic).toBe(false);
+    expectClose(plain.slopes, core.solve({ points, method: 'natural', parametrization: 'uniform', closed: false }).slopes, 'natural');
+    const centripetal = core.solve({ points, parametrization: 'centripetal' });
+    for (let i = 0; i + 1 < 9; i += 1) {
+      const [start, end] = [pairAt(points, i), pairAt(points, i + 1)];
+      const step = (centripetal.knots[i + 1] ?? Number.NaN) - (centripetal.knots[i] ?? Number.NaN);
+      expect(step).toBeCloseTo(Math.hypot(end[0] - start[0], end[1] - start[1]) ** 0.5, 12);
+    }
+    expectClose(core.solve({ points, method: 'cardinal' }).slopes, core.solve({ points, method: 'cardinal', tension: 0 }).slopes, 'cardinal');
+  });
+});

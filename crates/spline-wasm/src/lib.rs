@@ -14,6 +14,7 @@
 
 use spline_core::{
     DVec2, Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError,
+    DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION,
 };
 use std::slice;
 
@@ -56,30 +57,35 @@ pub enum ParametrizationCode {
 /// Solves the spline through `points` (interleaved x, y; a trailing odd number is ignored, the
 /// TypeScript wrapper rejects it) in one call.
 ///
-/// `alpha` is read only for centripetal knots, `knots` only for custom ones, `tension` only for
-/// cardinal slopes and `end_slopes` (m_0 then m_{n-1}, interleaved) only for clamped slopes, where
-/// fewer than four numbers are [`SplineError::MissingEndSlopes`].
+/// `alpha` is read only for centripetal knots (absent: [`DEFAULT_CENTRIPETAL_ALPHA`]), `knots` only
+/// for custom ones, `tension` only for cardinal slopes (absent: [`DEFAULT_TENSION`]) and
+/// `end_slopes` (m_0 then m_{n-1}, interleaved) only for clamped slopes, where fewer than four
+/// numbers are [`SplineError::MissingEndSlopes`].
 #[allow(clippy::too_many_arguments)]
 #[wasm_bindgen]
 pub fn solve(
     points: &[f64],
     closed: bool,
     parametrization: ParametrizationCode,
-    alpha: f64,
+    alpha: Option<f64>,
     knots: &[f64],
     method: MethodCode,
-    tension: f64,
+    tension: Option<f64>,
     end_slopes: &[f64],
 ) -> Result<SolveResult, SolveError> {
     let parametrization = match parametrization {
         ParametrizationCode::Uniform => Parametrization::Uniform,
         ParametrizationCode::Chordal => Parametrization::Chordal,
-        ParametrizationCode::Centripetal => Parametrization::Centripetal { alpha },
+        ParametrizationCode::Centripetal => Parametrization::Centripetal {
+            alpha: alpha.unwrap_or(DEFAULT_CENTRIPETAL_ALPHA),
+        },
         ParametrizationCode::Custom => Parametrization::Custom(knots.to_vec()),
     };
     let method = match method {
         MethodCode::FiniteDifference => Method::FiniteDifference,
-        MethodCode::Cardinal => Method::Cardinal { tension },
+        MethodCode::Cardinal => Method::Cardinal {
+            tension: tension.unwrap_or(DEFAULT_TENSION),
+        },
         MethodCode::Natural => Method::Natural,
         MethodCode::NotAKnot => Method::NotAKnot,
         MethodCode::Clamped => match *end_slopes {
@@ -443,10 +449,10 @@ mod tests {
             &points,
             false,
             ParametrizationCode::Uniform,
-            0.5,
+            None,
             &[],
             MethodCode::Natural,
-            0.0,
+            None,
             &[],
         )
         .expect("three points solve");
@@ -469,10 +475,10 @@ mod tests {
             &SQUARE,
             true,
             ParametrizationCode::Chordal,
-            0.5,
+            None,
             &[],
             MethodCode::Natural,
-            0.0,
+            None,
             &[],
         )
         .expect("a square solves");
@@ -492,10 +498,10 @@ mod tests {
             &SQUARE,
             false,
             ParametrizationCode::Uniform,
-            0.5,
+            None,
             &[],
             MethodCode::Cardinal,
-            1.0,
+            Some(1.0),
             &[],
         )
         .expect("a square solves");
@@ -510,10 +516,10 @@ mod tests {
             &SQUARE,
             false,
             ParametrizationCode::Uniform,
-            0.5,
+            None,
             &[],
             MethodCode::Clamped,
-            0.0,
+            None,
             &[1.0, 0.0],
         )
         .err()
@@ -529,10 +535,10 @@ mod tests {
             &points,
             false,
             ParametrizationCode::Chordal,
-            0.5,
+            None,
             &[],
             MethodCode::Natural,
-            0.0,
+            None,
             &[],
         )
         .err()

@@ -9,10 +9,6 @@ import { COORDINATES } from './interleaved';
 import type { Method, Parametrization, SplineInput, Vec2 } from './types';
 import { MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
 
-/** Cardinal tension c when none is given: 0, the Catmull-Rom spline (the core's DEFAULT_TENSION). */
-const DEFAULT_TENSION = 0;
-/** Centripetal exponent α when none is given: 1/2 (the core's DEFAULT_CENTRIPETAL_ALPHA). */
-const DEFAULT_ALPHA = 0.5;
 /** The slope method when none is given. */
 const DEFAULT_METHOD: Method = 'natural';
 /** The parametrization when none is given. */
@@ -49,15 +45,18 @@ export interface WasmSolveArguments {
   readonly points: Float64Array;
   readonly closed: boolean;
   readonly parametrization: ParametrizationCode;
-  readonly alpha: number;
+  /** Absent: the core's default, 1/2. */
+  readonly alpha: number | undefined;
   readonly knots: Float64Array;
   readonly method: MethodCode;
-  readonly tension: number;
+  /** Absent: the core's default, 0 (Catmull-Rom). */
+  readonly tension: number | undefined;
   readonly endSlopes: Float64Array;
 }
 
 /**
- * The wasm solve's arguments for `input`, with the defaults of SplineInput filled in.
+ * The wasm solve's arguments for `input`, with the defaults of SplineInput filled in (the core's
+ * own for α and the tension).
  * Throws a SplineError (code 'invalid-input') for an unknown method or parametrization, a
  * `closed` that is not a boolean, a point that is not a pair, or an odd count of interleaved numbers.
  * Missing custom knots and missing clamped end slopes are passed on empty, for the core to report.
@@ -79,10 +78,10 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
     points: interleavedPoints(input.points),
     closed,
     parametrization: parametrizationCode,
-    alpha: numberOr(input.alpha, DEFAULT_ALPHA),
+    alpha: optionalNumber(input.alpha),
     knots: parametrization === 'custom' && input.knots !== undefined ? numbers(input.knots) : NO_NUMBERS,
     method: methodCode,
-    tension: numberOr(input.tension, DEFAULT_TENSION),
+    tension: optionalNumber(input.tension),
     endSlopes: method === 'clamped' ? endSlopes(input.endSlopes) : NO_NUMBERS,
   };
 }
@@ -129,9 +128,9 @@ function numbers(values: ArrayLike<unknown>): Float64Array {
   return Float64Array.from({ length: values.length }, (_, index) => numberOrNaN(values[index]));
 }
 
-/** `value` if it is a number, `fallback` if it is absent, NaN otherwise. */
-function numberOr(value: unknown, fallback: number): number {
-  return value === undefined ? fallback : numberOrNaN(value);
+/** `value` if it is a number, undefined (for the core's default) if it is absent, NaN otherwise. */
+function optionalNumber(value: unknown): number | undefined {
+  return value === undefined ? undefined : numberOrNaN(value);
 }
 
 function numberOrNaN(value: unknown): number {
