@@ -34,6 +34,9 @@ export default defineConfig({
   base: './',
   cacheDir,
   server: { host: '127.0.0.1' },
+  // KaTeX is imported lazily (the stepper); listed here so the dev server pre-bundles it at start
+  // instead of discovering it mid-session and reloading open pages (which made browser tests flaky).
+  optimizeDeps: { include: ['katex'] },
   preview: { host: '127.0.0.1' },
   build: {
     outDir: distDir,
