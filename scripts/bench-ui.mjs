@@ -35,6 +35,7 @@ const D3_SCRIPTS = ['node_modules/d3-path/dist/d3-path.min.js', 'node_modules/d3
 
 const VIEWPORT = { width: 1280, height: 800 };
 const NO_CONTENT = 204;
+const CROSS_ORIGIN_ISOLATION = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' };
 /** Frames of the drag, and of the floor's drawing loop. */
 const DRAG_FRAMES = 120;
 /** Frames at the start of each run that are not counted (JIT warm-up). */
@@ -136,7 +137,7 @@ async function runCase(browser, url, benchCase) {
   await page.mouse.up();
   await nextFrame();
   const frames = (await page.evaluate(() => window.benchFrames)).filter((frame) => frame.solve !== null).slice(WARM_UP_FRAMES);
-  const dragged = await page.evaluate(() => document.getElementById('spline-lab').splineLab.store.state.points.length);
+  const isolated = await page.evaluate(() => crossOriginIsolated);
 
   // The floor: d3's curveNatural on the same points, same canvas, same transform.
   for (const script of D3_SCRIPTS) await page.addScriptTag({ content: await readFile(new URL(script, `file://${REPO_ROOT}`), 'utf8') });
@@ -190,7 +191,7 @@ async function runCase(browser, url, benchCase) {
   const total = (frame) => frame.solve + frame.views.reduce((sum, [, time]) => sum + time, 0) + frame.layout;
   return {
     frames: frames.length,
-    dragged,
+    isolated,
     errors,
     solve: frames.map((frame) => frame.solve),
     canvas: frames.map((frame) => frame.canvas),
@@ -207,7 +208,8 @@ async function runCase(browser, url, benchCase) {
 
 const outDir = await mkdtemp(join(tmpdir(), 'spline-lab-bench-'));
 await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
-const server = await serveStatic({ root: outDir });
+// Cross-origin isolation gives performance.now() a 5 µs resolution instead of 100 µs.
+const server = await serveStatic({ root: outDir, headers: CROSS_ORIGIN_ISOLATION });
 const url = server.url;
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: [...CHROMIUM_FLAGS], headless: true });
 let failed = false;
@@ -215,7 +217,7 @@ try {
   console.log(`Spline Lab UI benchmark: headless Chromium ${browser.version()}, ${VIEWPORT.width}×${VIEWPORT.height}, ${DRAG_FRAMES} frames of a mouse drag per case.`);
   for (const benchCase of CASES) {
     const result = await runCase(browser, url, benchCase);
-    console.log(`\n${benchCase.name} (${result.frames} frames measured)`);
+    console.log(`\n${benchCase.name} (${result.frames} frames measured; timer resolution ${result.isolated ? '5 µs' : '100 µs'})`);
     console.log(`  ${'per frame, ms'.padEnd(26)} ${'p50'.padStart(7)} ${'p95'.padStart(7)} ${'max'.padStart(7)}`);
     console.log(row('solve (wasm)', result.solve));
     console.log(row('canvas: record', result.canvas));

@@ -105,18 +105,25 @@ export interface SceneOptions {
 }
 
 /**
- * Draws frames on one canvas, keeping the control points' dot sprite (for the last palette and
- * pixel ratio) between them. One per canvas view; nothing is shared between views.
+ * Draws frames on one canvas, keeping between them the grid layer (for the last transform, size
+ * and palette) and the control points' dot sprite (for the last palette and pixel ratio). One per
+ * canvas view; nothing is shared between views.
  */
 export class SceneRenderer {
   #pointSprite: Sprite | null = null;
+  #grid: {
+    readonly canvas: HTMLCanvasElement;
+    readonly transform: ViewTransform;
+    readonly width: number;
+    readonly height: number;
+    readonly pixelRatio: number;
+    readonly palette: Palette;
+  } | null = null;
 
   /** Draws `frame` in a canvas of options.width × options.height CSS pixels (ctx scaled by the pixel ratio). */
   draw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions): void {
     const { width, height, palette, pixelRatio } = options;
-    ctx.fillStyle = palette.background;
-    ctx.fillRect(0, 0, width, height);
-    drawGrid(ctx, transform, width, height, palette);
+    this.#drawGridLayer(ctx, transform, options);
 
     const { solution, state, error } = frame;
     const selectedInterval = frame.stale ? null : state.selectedInterval;
@@ -142,6 +149,39 @@ export class SceneRenderer {
     if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, this.#pointSpriteFor(palette, pixelRatio));
     drawMarks(ctx, frame.hover, state.selectedPoint, error?.points ?? [], state.points, transform, palette);
     if (visible <= LABEL_LIMIT) drawLabels(ctx, state.points, transform, width, height, palette);
+  }
+
+  /**
+   * Copies the grid layer (background, grid, axes and their numbers), drawing it first when the
+   * view, the size or the palette changed: during a drag it is one copy instead of dozens of
+   * lines and texts.
+   */
+  #drawGridLayer(ctx: CanvasRenderingContext2D, transform: ViewTransform, options: SceneOptions): void {
+    const { width, height, pixelRatio, palette } = options;
+    let layer = this.#grid;
+    const current =
+      layer?.transform === transform &&
+      layer.width === width &&
+      layer.height === height &&
+      layer.pixelRatio === pixelRatio &&
+      layer.palette === palette;
+    if (!current || layer === null) {
+      const canvas = layer?.canvas ?? document.createElement('canvas');
+      canvas.width = Math.round(width * pixelRatio);
+      canvas.height = Math.round(height * pixelRatio);
+      const gridCtx = canvas.getContext('2d');
+      if (gridCtx === null) return;
+      gridCtx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+      gridCtx.fillStyle = palette.background;
+      gridCtx.fillRect(0, 0, width, height);
+      drawGrid(gridCtx, transform, width, height, palette);
+      layer = { canvas, transform, width, height, pixelRatio, palette };
+      this.#grid = layer;
+    }
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(layer.canvas, 0, 0);
+    ctx.restore();
   }
 
   #pointSpriteFor(palette: Palette, pixelRatio: number): Sprite {
