@@ -9,9 +9,10 @@
  * pixel are drawn as straight lines; the marks of the selection, the hover and an error are
  * always drawn.
  *
- * The control points' dot is drawn once and copied (a sprite): many small antialiased circles in
- * one path cost far more to rasterize than as many small copies, and tangents are hairlines, which
- * rasterize several times faster than wider strokes (both measured in headless Chromium).
+ * What a drag does not change is drawn once and copied: the grid layer with its numbers (until the
+ * view moves) and the control points' dot (a sprite; many small antialiased circles in one path
+ * cost far more to rasterize than as many small copies). Tangents are hairlines, which rasterize
+ * several times faster than wider strokes. (All measured in headless Chromium.)
  */
 import type { Frame, Target } from '../app/frame';
 import type { Vec2 } from '../core/types';
