@@ -2,9 +2,11 @@
  * Properties of solve(), evaluate() and sample() on seeded random inputs, each checked against the
  * defining equation in MATH.md or the course's matrices, not against the core's own output.
  */
+import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadSplineCore, type Method, type Parametrization, type Solution, type SplineCore, type SplineInput, type Vec2 } from '../../web/src/core';
 import { pairAt } from '../../web/src/core/interleaved';
+import { initSync } from '../../web/src/core/wasm/spline_wasm.js';
 import { expectClose } from './helpers';
 import { randomWalk, seededRandom } from '../../web/src/cli/random-walk';
 import { naturalSystem, thomas, type PlainSystem } from '../../web/src/cli/plain-natural';
@@ -415,6 +417,38 @@ describe('the solution', () => {
       points.fill(0);
       expect(solution.system, describeTrial(trial)).toEqual(expected);
     }
+  });
+
+  it('has the same system whether it is read at once, after the task that solved it, or after another solve', async () => {
+    for (const trial of trials(23, C2_METHODS).slice(0, 10)) {
+      const atOnce = core.solve(trial.input).system;
+      const later = core.solve(trial.input);
+      await Promise.resolve();
+      expect(later.system, `${describeTrial(trial)}: after the task`).toEqual(atOnce);
+      const beforeAnother = core.solve(trial.input);
+      core.solve({ points: [[0, 0], [1, 1], [2, 0]] });
+      expect(beforeAnother.system, `${describeTrial(trial)}: after another solve`).toEqual(atOnce);
+    }
+  });
+
+  it('leaves nothing behind in wasm memory: solving again and again does not grow it', async () => {
+    // Once loaded, initSync hands back the instance web/src/core made.
+    const { memory } = initSync({ module: readFileSync(new URL('../../web/src/core/wasm/spline_wasm_bg.wasm', import.meta.url)) });
+    const input = { points: randomWalk(seededRandom(24), 2_000), closed: true };
+    const solveAndRead = (): void => {
+      const solution = core.solve(input);
+      expect(solution.system?.cyclic).toBe(true);
+      expect(solution.bezier).toHaveLength(solution.coefficients.length);
+      core.sample(solution, 2);
+    };
+    solveAndRead();
+    await Promise.resolve();
+    const bytes = memory.buffer.byteLength;
+    for (let round = 0; round < 50; round += 1) {
+      solveAndRead();
+      if (round % 10 === 0) await Promise.resolve();
+    }
+    expect(memory.buffer.byteLength).toBe(bytes);
   });
 
   it('has no system for finite differences and cardinal splines', () => {

@@ -133,8 +133,11 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
 /// ([`Hermite::bezier`]), interleaved: [`NUMBERS_PER_INTERVAL`] numbers per interval.
 #[wasm_bindgen]
 pub fn bezier(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
-    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
-    interleave_intervals(&intervals, Hermite::bezier)
+    let count = (coefficients.len() / NUMBERS_PER_INTERVAL).min(knots.len().saturating_sub(1));
+    interleave_intervals(
+        count,
+        intervals(coefficients, knots).map(|hermite| hermite.bezier()),
+    )
 }
 
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
@@ -290,7 +293,10 @@ impl SolveResult {
 impl SolveResult {
     /// Lays out the coefficients of `spline` (O(n)).
     fn new(spline: Spline) -> Self {
-        let coefficients = interleave_intervals(&spline.intervals, |hermite| hermite.a);
+        let coefficients = interleave_intervals(
+            spline.intervals.len(),
+            spline.intervals.iter().map(|hermite| hermite.a),
+        );
         Self {
             spline,
             coefficients,
@@ -375,17 +381,10 @@ impl SolveError {
     }
 }
 
-/// Four vectors per interval, as `vectors` gives them, interleaved ([`NUMBERS_PER_INTERVAL`] each).
-fn interleave_intervals(
-    intervals: &[Hermite],
-    vectors: impl Fn(&Hermite) -> [DVec2; 4],
-) -> Vec<f64> {
-    let mut numbers = vec![0.0; NUMBERS_PER_INTERVAL * intervals.len()];
-    for (slots, hermite) in numbers
-        .chunks_exact_mut(NUMBERS_PER_INTERVAL)
-        .zip(intervals)
-    {
-        let [v0, v1, v2, v3] = vectors(hermite);
+/// Four vectors for each of `count` intervals, interleaved ([`NUMBERS_PER_INTERVAL`] numbers each).
+fn interleave_intervals(count: usize, vectors: impl Iterator<Item = [DVec2; 4]>) -> Vec<f64> {
+    let mut numbers = vec![0.0; NUMBERS_PER_INTERVAL * count];
+    for (slots, [v0, v1, v2, v3]) in numbers.chunks_exact_mut(NUMBERS_PER_INTERVAL).zip(vectors) {
         slots.copy_from_slice(&[v0.x, v0.y, v1.x, v1.y, v2.x, v2.y, v3.x, v3.y]);
     }
     numbers
@@ -552,7 +551,7 @@ mod tests {
     }
 
     #[test]
-    fn evaluate_and_sample_read_the_coefficients_they_are_given() {
+    fn evaluate_bezier_and_sample_read_the_coefficients_they_are_given() {
         // x(ū) = ū³ on u in [2, 4]: a3 = 1, h = 2.
         let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
         let knots = [2.0, 4.0];
@@ -561,6 +560,11 @@ mod tests {
             [0.125, 0.0, 0.75 / 2.0, 0.0, 3.0 / 4.0, 0.0]
         );
         assert!(evaluate(&coefficients[..4], &knots, 0.5).is_empty());
+        // B0 = a0, B1 = a0 + a1/3, B2 = a0 + (2 a1 + a2)/3, B3 = a0 + a1 + a2 + a3.
+        assert_eq!(
+            bezier(&coefficients, &knots),
+            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+        );
         let samples = sample(&coefficients, &knots, 2);
         assert_eq!(samples.u(), [2.0, 3.0, 4.0]);
         assert_eq!(samples.value(), [0.0, 0.0, 0.125, 0.0, 1.0, 0.0]);

@@ -1,7 +1,8 @@
 /**
  * The one typed entry to the spline core (see API.md): loads the wasm module once, in the browser
- * or in Node, and wraps its flat-array calls. Every wasm object is read and freed within the call
- * that made it, so nothing here has to be kept alive or disposed of by the caller.
+ * or in Node, and wraps its flat-array calls. Every wasm object is freed here, within the call
+ * that made it or (the latest solve's result, see `Kept`) when the current task ends, so nothing
+ * has to be kept alive or disposed of by the caller.
  */
 import { SplineError } from './error';
 import { toWasmArguments, type WasmSolveArguments } from './input';
@@ -85,43 +86,73 @@ const CORE: SplineCore = { solve, evaluate, sample };
 /**
  * One wasm solve; the knots, slopes and coefficients are copied out at once. The Bézier points and
  * the system are computed by the core when first read (and then kept): the Bézier points from the
- * coefficients, the system by solving the same input again. So a caller that only needs the curve
- * copies 88 bytes per point out of wasm instead of 240, and the wasm result is freed before
- * solve() returns.
+ * coefficients; the system is copied from the wasm result while that is kept (see `Kept`), and
+ * otherwise solved again from the same input. So a caller that only needs the curve copies 88
+ * bytes per point out of wasm instead of 240.
  */
 function solve(input: SplineInput): Solution {
   const args = toWasmArguments(input);
   const pointCount = args.points.length / COORDINATES;
+  releaseKept();
   const result = solveInWasm(args);
-  let solution: Solution;
+  let curve: { knots: Float64Array; slopes: Float64Array; coefficients: Float64Array };
   try {
-    const part = (which: Part): Float64Array => copyPart(result, which);
-    const knots = part(Part.Knots);
-    const coefficients = part(Part.Coefficients);
-    const hasSystem = result.length(Part.Diagonal) > 0;
-    // The points are not kept (the caller may change them): the system's solve takes them from the
-    // coefficients, where a0 of interval i is P_i, and the last point of an open curve from here.
-    const lastPoint = pairAt(args.points, pointCount - 1);
-    let bezier: Float64Array | undefined;
-    let system: TridiagonalSystem | undefined;
-    solution = {
-      pointCount,
-      intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
-      knots,
-      slopes: part(Part.Slopes),
-      coefficients,
-      get bezier() {
-        return (bezier ??= wasmBezier(coefficients, knots));
-      },
-      get system() {
-        if (!hasSystem) return null;
-        return (system ??= solveSystem({ ...args, points: pointsOf(coefficients, pointCount, lastPoint) }));
-      },
-    };
-  } finally {
+    curve = { knots: copyPart(result, Part.Knots), slopes: copyPart(result, Part.Slopes), coefficients: copyPart(result, Part.Coefficients) };
+  } catch (cause) {
     result.free();
+    throw cause;
   }
-  return solution;
+  const { knots, coefficients } = curve;
+  const retained = result.length(Part.Diagonal) > 0 ? keep(result) : null;
+  if (retained === null) result.free();
+  // The points are not kept (the caller may change them): solving again takes them from the
+  // coefficients, where a0 of interval i is P_i, and the last point of an open curve from here.
+  const lastPoint = pairAt(args.points, pointCount - 1);
+  let bezier: Float64Array | undefined;
+  let system: TridiagonalSystem | undefined;
+  return {
+    pointCount,
+    intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
+    ...curve,
+    get bezier() {
+      return (bezier ??= wasmBezier(coefficients, knots));
+    },
+    get system() {
+      if (retained === null) return null;
+      system ??=
+        retained.result === null
+          ? solveSystem({ ...args, points: pointsOf(coefficients, pointCount, lastPoint) })
+          : readSystem(retained.result);
+      return system;
+    },
+  };
+}
+
+/**
+ * The wasm result of the latest solve() of a C2 method, kept until the current task ends or the
+ * next solve() begins, whichever comes first: a frame that is rendered right after its solve
+ * copies the system from it instead of solving again, and at most one result is alive at a time.
+ */
+interface Kept {
+  result: WasmSolveResult | null;
+}
+
+let kept: Kept | null = null;
+
+function keep(result: WasmSolveResult): Kept {
+  const entry: Kept = { result };
+  kept = entry;
+  queueMicrotask(() => {
+    if (kept === entry) releaseKept();
+  });
+  return entry;
+}
+
+function releaseKept(): void {
+  if (kept === null) return;
+  kept.result?.free();
+  kept.result = null;
+  kept = null;
 }
 
 /** P_0 .. P_{pointCount-1} interleaved: a0 of each interval, then `lastPoint` if there is no interval from it. */
@@ -154,28 +185,33 @@ function copyPart(result: WasmSolveResult, which: Part): Float64Array {
 function solveSystem(args: WasmSolveArguments): TridiagonalSystem {
   const result = solveInWasm(args);
   try {
-    const part = (which: Part): Float64Array => copyPart(result, which);
-    const gamma = part(Part.CyclicGamma);
-    const cyclic = gamma.length > 0;
-    return {
-      lower: part(Part.Lower),
-      diagonal: part(Part.Diagonal),
-      upper: part(Part.Upper),
-      rhs: part(Part.Rhs),
-      cyclic,
-      steps: {
-        pivot: part(Part.Pivot),
-        upperPrime: part(Part.UpperPrime),
-        rhsPrime: part(Part.RhsPrime),
-        solution: part(Part.Solution),
-        cyclic: cyclic
-          ? { gamma: gamma[0] ?? Number.NaN, z: part(Part.CyclicZ), factor: pairAt(part(Part.CyclicFactor), 0), solution: part(Part.CyclicSolution) }
-          : null,
-      },
-    };
+    return readSystem(result);
   } finally {
     result.free();
   }
+}
+
+/** Copies the system out of a wasm result that has one. */
+function readSystem(result: WasmSolveResult): TridiagonalSystem {
+  const part = (which: Part): Float64Array => copyPart(result, which);
+  const gamma = part(Part.CyclicGamma);
+  const cyclic = gamma.length > 0;
+  return {
+    lower: part(Part.Lower),
+    diagonal: part(Part.Diagonal),
+    upper: part(Part.Upper),
+    rhs: part(Part.Rhs),
+    cyclic,
+    steps: {
+      pivot: part(Part.Pivot),
+      upperPrime: part(Part.UpperPrime),
+      rhsPrime: part(Part.RhsPrime),
+      solution: part(Part.Solution),
+      cyclic: cyclic
+        ? { gamma: gamma[0] ?? Number.NaN, z: part(Part.CyclicZ), factor: pairAt(part(Part.CyclicFactor), 0), solution: part(Part.CyclicSolution) }
+        : null,
+    },
+  };
 }
 
 function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
