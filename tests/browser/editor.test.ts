@@ -180,6 +180,27 @@ describe('the editor page', () => {
     });
   });
 
+  test('the canvas follows the colour scheme: light, then dark', async () => {
+    await withEditor(async ({ page }) => {
+      const cornerBrightness = () =>
+        page.evaluate(
+          () =>
+            new Promise<number>((resolve) =>
+              requestAnimationFrame(() => {
+                const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement;
+                const [r, g, b] = (canvas.getContext('2d') as CanvasRenderingContext2D).getImageData(1, 1, 1, 1).data;
+                resolve(((r as number) + (g as number) + (b as number)) / 3);
+              }),
+            ),
+        );
+      await page.emulateMedia({ colorScheme: 'light' });
+      await expect.poll(cornerBrightness).toBeGreaterThan(200);
+      await page.emulateMedia({ colorScheme: 'dark' });
+      await expect.poll(cornerBrightness).toBeLessThan(60);
+      expect(await curvePixelCount(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
+    });
+  });
+
   test('dragging a point with the mouse moves it, changes the curve and the coefficients, in one undo step', async () => {
     await withEditor(async ({ page }) => {
       const before = await snapshot(page);

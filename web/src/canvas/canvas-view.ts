@@ -18,7 +18,7 @@ import { element, setText } from '../panels/cells';
 import { deletePoint } from '../panels/point-edits';
 import { appendPoint, insertPoint, movePoint, setEndSlope } from './curve-edits';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
-import { type Palette, pointLabel, readPalette, SceneRenderer } from './draw';
+import { type Palette, pointLabel, readPalette, SceneRenderer, watchColourScheme } from './draw';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 import type { CanvasLayer, ViewTransform } from './layer';
 import { endSlopeHandles } from './scene';
@@ -45,8 +45,6 @@ const ARROW_STEP_PX = 10;
 const FINE_STEP_PX = 1;
 /** An arrow key without a selected point pans the view by this many pixels. */
 const ARROW_PAN_PX = 40;
-/** The palette is read again when this media query's answer changes (app/layout.css switches colours on it). */
-const DARK_SCHEME_QUERY = '(prefers-color-scheme: dark)';
 /** Main mouse button and the middle one (pans), as in PointerEvent.button. */
 const MAIN_BUTTON = 0;
 const MIDDLE_BUTTON = 1;
@@ -87,7 +85,7 @@ class CanvasView implements View {
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
   readonly #renderer = new SceneRenderer();
-  readonly #colourScheme: MediaQueryList;
+  readonly #stopWatchingColourScheme: () => void;
   /** The colours, read from the CSS once and again when the colour scheme or the size changes. */
   #palette: Palette | null = null;
   #frame: Frame | null = null;
@@ -146,8 +144,7 @@ class CanvasView implements View {
     this.#canvas.addEventListener('keyup', this.#onKeyUp);
     this.#canvas.addEventListener('blur', this.#onBlur);
     this.#stopObservingSize = observeCanvasSize(this.#canvas, this.#onResize);
-    this.#colourScheme = matchMedia(DARK_SCHEME_QUERY);
-    this.#colourScheme.addEventListener('change', this.#onColourScheme);
+    this.#stopWatchingColourScheme = watchColourScheme(this.#onColourScheme);
   }
 
   render(frame: Frame): void {
@@ -170,7 +167,7 @@ class CanvasView implements View {
 
   destroy(): void {
     this.#stopObservingSize();
-    this.#colourScheme.removeEventListener('change', this.#onColourScheme);
+    this.#stopWatchingColourScheme();
     if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
     this.#root.replaceChildren();
   }

@@ -49,6 +49,19 @@ const PALETTE_PROPERTIES: Readonly<Record<keyof Palette, readonly [property: str
   error: ['--sl-error', '#d55e00'],
 };
 
+/** app/layout.css switches the palette on this media query. */
+const DARK_SCHEME_QUERY = '(prefers-color-scheme: dark)';
+
+/**
+ * Calls `onChange` when the colour scheme (light or dark) changes, so that a view that keeps its
+ * palette can read it again; returns the function that stops watching.
+ */
+export function watchColourScheme(onChange: () => void): () => void {
+  const query = matchMedia(DARK_SCHEME_QUERY);
+  query.addEventListener('change', onChange);
+  return () => query.removeEventListener('change', onChange);
+}
+
 export function readPalette(element: Element): Palette {
   const style = getComputedStyle(element);
   const entries = Object.entries(PALETTE_PROPERTIES).map(([name, [property, fallback]]) => {

@@ -14,7 +14,7 @@ import { element, setText } from '../panels/cells';
 import { parseNumber, refusalMessage } from '../panels/number-input';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { setKnot } from './curve-edits';
-import { readPalette, type Palette } from './draw';
+import { readPalette, type Palette, watchColourScheme } from './draw';
 import { niceStep, roundToStepDecimals } from './view-transform';
 
 /** Space left and right of the first and last knot, in CSS pixels (room for labels). */
@@ -53,6 +53,9 @@ class KnotLine implements View {
   /** Why a typed knot was not taken, until the next entry. */
   readonly #refusal: HTMLElement;
   readonly #stopObservingSize: () => void;
+  readonly #stopWatchingColourScheme: () => void;
+  /** The colours, read from the CSS once and again when the colour scheme or the size changes. */
+  #palette: Palette | null = null;
   #size: CanvasSize = { width: 0, height: 0, pixelRatio: 1 };
   #frame: Frame | null = null;
   /** The knot edited by the field, the keys and the handle. */
@@ -120,6 +123,11 @@ class KnotLine implements View {
     this.#axis.addEventListener('blur', this.#onKeyUp);
     this.#stopObservingSize = observeCanvasSize(this.#axis, (size) => {
       this.#size = size;
+      this.#palette = null;
+      this.#draw();
+    });
+    this.#stopWatchingColourScheme = watchColourScheme(() => {
+      this.#palette = null;
       this.#draw();
     });
   }
@@ -139,6 +147,7 @@ class KnotLine implements View {
 
   destroy(): void {
     this.#stopObservingSize();
+    this.#stopWatchingColourScheme();
     this.#root.replaceChildren();
   }
 
@@ -163,21 +172,21 @@ class KnotLine implements View {
         ? 'custom: drag a knot, use the arrow keys, or type its value'
         : `${frame.state.parametrization}, computed${frame.stale ? ' for the last valid curve' : ''}${this.#context.locked ? '' : ' (choose Custom knots to edit them)'}`,
     );
-    this.#index.max = String(Math.max(knots.length - 1, 0));
+    setAttribute(this.#index, 'max', String(Math.max(knots.length - 1, 0)));
     if (this.#index.valueAsNumber !== this.#active) this.#index.value = String(this.#active);
     setText(this.#valueName, `u${this.#active} =`);
-    this.#value.readOnly = !editable;
+    if (this.#value.readOnly === editable) this.#value.readOnly = !editable;
     // Leave the field alone while the student is typing into it.
     if (document.activeElement !== this.#value || !editable) {
       // Editable: the exact value, to edit; read-only: rounded like every number in the panels.
       const shown = value === undefined ? '' : editable ? String(value) : formatNumber(value);
       if (this.#value.value !== shown) this.#value.value = shown;
     }
-    this.#axis.tabIndex = editable ? 0 : -1;
-    this.#axis.setAttribute('aria-label', editable ? `Knot u${this.#active}: arrow keys move it` : 'Knots (computed, read-only)');
-    this.#axis.setAttribute('aria-readonly', String(!editable));
-    this.#axis.setAttribute('aria-valuenow', String(value ?? 0));
-    this.#axis.setAttribute('aria-valuetext', value === undefined ? 'no knot' : `u${this.#active} = ${formatNumber(value)}`);
+    setAttribute(this.#axis, 'tabindex', editable ? '0' : '-1');
+    setAttribute(this.#axis, 'aria-label', editable ? `Knot u${this.#active}: arrow keys move it` : 'Knots (computed, read-only)');
+    setAttribute(this.#axis, 'aria-readonly', String(!editable));
+    setAttribute(this.#axis, 'aria-valuenow', String(value ?? 0));
+    setAttribute(this.#axis, 'aria-valuetext', value === undefined ? 'no knot' : `u${this.#active} = ${formatNumber(value)}`);
   }
 
   #axisScale(knots: ArrayLike<number>): AxisScale {
@@ -210,7 +219,8 @@ class KnotLine implements View {
     const { width, height, pixelRatio } = this.#size;
     if (frame === null || width === 0) return;
     const ctx = this.#ctx;
-    const palette = readPalette(this.#axis);
+    this.#palette ??= readPalette(this.#axis);
+    const palette = this.#palette;
     const knots = this.#knots(frame);
     const axis = this.#drag?.axis ?? this.#axisScale(knots);
     const x = (u: number) => axis.left + (u - axis.start) * axis.scale;
@@ -391,4 +401,9 @@ class KnotLine implements View {
     this.#keyboardMove = null;
     this.#context.store.endGesture();
   };
+}
+
+/** Sets an attribute only when its value changes: every frame renders, and a write invalidates style even when equal. */
+function setAttribute(target: Element, name: string, value: string): void {
+  if (target.getAttribute(name) !== value) target.setAttribute(name, value);
 }

@@ -155,10 +155,10 @@ class Controls implements View {
     show(this.#endGroup, !locked && state.family === 'natural' && !state.closed);
     show(this.#alphaGroup, !locked && state.parametrization === 'centripetal');
 
-    this.#undo.disabled = !store.canUndo;
-    this.#redo.disabled = !store.canRedo;
+    setDisabled(this.#undo, !store.canUndo);
+    setDisabled(this.#redo, !store.canRedo);
     const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
-    this.#delete.disabled = selected === null;
+    setDisabled(this.#delete, selected === null);
     setText(this.#delete, selected === null ? 'Delete point' : `Delete ${pointLabel(selected)}`);
   }
 
@@ -219,6 +219,11 @@ function actionButton(text: string, title: string, onClick: () => void): HTMLBut
 
 function setValue(control: HTMLInputElement | HTMLSelectElement, value: string): void {
   if (control.value !== value) control.value = value;
+}
+
+/** Writes `disabled` only when it changes (every frame renders the controls). */
+function setDisabled(control: HTMLButtonElement, disabled: boolean): void {
+  if (control.disabled !== disabled) control.disabled = disabled;
 }
 
 function show(target: HTMLElement, visible: boolean): void {
