@@ -1,9 +1,10 @@
 /**
  * The editor's frame budget, measured in headless Chromium (`npm run bench:ui`).
  *
- * It builds the app for production (into a temporary directory) and serves it. For each case (50
- * points with every panel open; 10,000 points with every panel open) it opens the app, loads the points, fits the view, then drags the middle point with
- * the mouse along a circle, one animation frame per move. The app's frame loop reports, per frame
+ * It builds the app for production (into a temporary directory) and serves it. For each case
+ * (50 points with every panel open; 10,000 points with every panel open, and with every panel
+ * closed) it opens the app, loads the points, fits the view, then drags the middle point with the
+ * mouse along a circle, one animation frame per move. The app's frame loop reports, per frame
  * (SplineLab.observeTiming, performance.now() around each part):
  *   solve     the one core.solve() call
  *   canvas    the canvas view's render (drawing the curve, handles, points)
@@ -48,6 +49,8 @@ const SIDE_SLOTS = new Set(['points', 'coefficients', 'matrix', 'stepper', 'plot
 const CASES = [
   { name: '50 points, every panel open', points: 50, panels: ALL_PANELS, frameTarget: 8 },
   { name: '10,000 points, every panel open', points: 10_000, panels: ALL_PANELS, frameTarget: 16 },
+  // The editor alone (canvas, controls, knot line): what the panels add is the difference.
+  { name: '10,000 points, every panel closed', points: 10_000, panels: [], frameTarget: 16 },
 ];
 /** Our canvas drawing may take at most this many times the d3 floor. */
 const FLOOR_RATIO_TARGET = 1.5;
