@@ -11,7 +11,7 @@
  *   panels    the side panels' renders (points, coefficients, matrix, stepper, plots, share)
  *   other     the controls, the knot line and the insight controls
  *   layout    style and layout forced right after the renders (what the DOM changes cost)
- *   frame     all of the above
+ *   frame     solve, every render and the layout (the canvas raster comes on top)
  * and, in the same page on the same canvas, the floor that drawing could reach: d3-shape's
  * curveNatural computing and stroking the same points (mapped to the same screen coordinates),
  * timed the same way. Both drawings are timed twice: recording the canvas commands, and with
