@@ -20,7 +20,7 @@ export interface ReferenceCase {
   readonly coefficients: Vec2[][];
 }
 
-export const REFERENCE_FILE = new URL('../fixtures/reference-splines.json', import.meta.url);
+const REFERENCE_FILE = new URL('../fixtures/reference-splines.json', import.meta.url);
 
 export function referenceCases(): readonly ReferenceCase[] {
   return (JSON.parse(readFileSync(REFERENCE_FILE, 'utf8')) as { cases: ReferenceCase[] }).cases;
@@ -39,10 +39,10 @@ export function referenceInput(reference: ReferenceCase): SplineInput {
 }
 
 /** The reference file's tolerance: |a - b| <= 1e-9 max(1, |b|). */
-export const REFERENCE_TOLERANCE = 1e-9;
+const REFERENCE_TOLERANCE = 1e-9;
 
 /** Whether |actual - expected| <= tolerance max(1, |expected|). */
-export function isClose(actual: number, expected: number, tolerance: number = REFERENCE_TOLERANCE): boolean {
+function isClose(actual: number, expected: number, tolerance: number = REFERENCE_TOLERANCE): boolean {
   return Math.abs(actual - expected) <= tolerance * Math.max(1, Math.abs(expected));
 }
 

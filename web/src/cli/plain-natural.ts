@@ -14,7 +14,7 @@ export interface PlainSystem {
 }
 
 /** What the Thomas algorithm computes, row by row (rhsPrime and solution interleaved). */
-export interface PlainSteps {
+interface PlainSteps {
   readonly pivot: Float64Array;
   readonly upperPrime: Float64Array;
   readonly rhsPrime: Float64Array;

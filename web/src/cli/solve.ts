@@ -20,11 +20,11 @@ export interface SolveIo {
 }
 
 /** Exit status: solved (in the many-case form, even when some cases were not). */
-export const EXIT_SOLVED = 0;
+const EXIT_SOLVED = 0;
 /** Exit status: the input could not be read or parsed, or the single case could not be solved. */
-export const EXIT_FAILED = 1;
+const EXIT_FAILED = 1;
 /** Exit status: the command line is wrong. */
-export const EXIT_USAGE = 2;
+const EXIT_USAGE = 2;
 
 /** The argument that reads the case from standard input. */
 const STDIN_ARGUMENT = '-';
@@ -35,7 +35,7 @@ const COEFFICIENTS_PER_INTERVAL = 4;
 const JSON_INDENT = 2;
 
 /** One case as printed: the reference file's shapes (pairs, and coefficients[i] = [a0, a1, a2, a3]). */
-export interface SolvedCase {
+interface SolvedCase {
   readonly name?: string;
   readonly knots: number[];
   readonly slopes: Vec2[];
@@ -44,7 +44,7 @@ export interface SolvedCase {
 }
 
 /** A case that could not be solved, as printed in the many-case form. */
-export interface FailedCase {
+interface FailedCase {
   readonly name?: string;
   readonly error: { readonly code: string; readonly message: string };
 }
@@ -87,7 +87,7 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
 }
 
 /** Solves one case of the file; throws a SplineError if it cannot. */
-export function solveCase(entry: unknown, core: SplineCore): SolvedCase {
+function solveCase(entry: unknown, core: SplineCore): SolvedCase {
   const solution = core.solve(toSplineInput(entry));
   return { ...nameOf(entry), ...printable(solution) };
 }
