@@ -2,7 +2,6 @@
 
 use glam::DVec2;
 
-use crate::finite::all_finite_vectors;
 use crate::knots::{check_point_count, check_points_finite, checked_knots};
 use crate::slopes::{
     cardinal_slopes, finite_difference_slopes, natural_system, EndCondition, Intervals,
@@ -62,31 +61,46 @@ pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError>
         }
         Method::NotAKnot => c2_slopes(&intervals, EndCondition::NotAKnot),
     };
-    let hermites = knots
-        .windows(2)
-        .zip(points.iter().zip(successors(points)))
-        .zip(slopes.iter().zip(successors(&slopes)))
-        .map(|((u, (&start, &end)), (&start_slope, &end_slope))| {
-            Hermite::new(start, end, start_slope, end_slope, u[1] - u[0])
-        })
-        .collect();
-    let spline = Spline {
+    if !system.as_ref().map_or(true, TridiagonalSystem::is_finite) {
+        return Err(SplineError::Overflow);
+    }
+    let intervals = hermite_intervals(points, &knots, &slopes).ok_or(SplineError::Overflow)?;
+    Ok(Spline {
         knots,
         slopes,
-        intervals: hermites,
+        intervals,
         system,
-    };
-    if spline.is_finite() {
-        Ok(spline)
-    } else {
-        Err(SplineError::Overflow)
-    }
+    })
 }
 
-/// Each value's successor along the curve, P_1 .. P_{n-1} and then P_0: interval i joins P_i and
-/// P_{i+1} with slopes m_i and m_{i+1}, and a closed curve's last interval ends on P_0 with m_0.
-fn successors(values: &[DVec2]) -> impl Iterator<Item = &DVec2> {
-    values.iter().skip(1).chain(values.first())
+/// Interval i = [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, u_{i+1} - u_i)` for each of the
+/// `knots.len() - 1` intervals (P_n = P_0 and m_n = m_0 on a closed curve's last interval), or
+/// `None` if a slope is not finite or an interval is not finite on [0, 1]
+/// ([`Hermite::is_finite_on_the_interval`]). One indexed pass that checks as it builds; every slope
+/// is checked, since each one starts or ends an interval.
+fn hermite_intervals(points: &[DVec2], knots: &[f64], slopes: &[DVec2]) -> Option<Vec<Hermite>> {
+    let count = knots.len() - 1;
+    let mut intervals = Vec::with_capacity(count);
+    let mut finite = slopes.first().is_some_and(|slope| slope.is_finite());
+    let mut push = |start: usize, end: usize| {
+        let hermite = Hermite::new(
+            points[start],
+            points[end],
+            slopes[start],
+            slopes[end],
+            knots[start + 1] - knots[start],
+        );
+        // `&`, not `&&`: no branches in the loop.
+        finite &= slopes[end].is_finite() & hermite.is_finite_on_the_interval();
+        intervals.push(hermite);
+    };
+    for end in 1..points.len() {
+        push(end - 1, end);
+    }
+    if count == points.len() {
+        push(count - 1, 0);
+    }
+    finite.then_some(intervals)
 }
 
 /// The method's own numbers must be finite: the tension c, the clamped end slopes s_0 and s_1.
@@ -146,19 +160,6 @@ impl Spline {
             Some(sample(interval, pair, 1.0))
         });
         inner.chain(end)
-    }
-
-    /// Whether every slope and system entry is finite and every interval evaluates to finite numbers
-    /// (knots are checked as they are made).
-    fn is_finite(&self) -> bool {
-        all_finite_vectors(&self.slopes)
-            && self.intervals.iter().fold(true, |finite, hermite| {
-                finite & hermite.is_finite_on_the_interval()
-            })
-            && self
-                .system
-                .as_ref()
-                .map_or(true, TridiagonalSystem::is_finite)
     }
 }
 

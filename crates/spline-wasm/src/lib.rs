@@ -2,8 +2,9 @@
 //!
 //! Points, slopes and right-hand sides cross the boundary interleaved (x0, y0, x1, y1, ...). A
 //! solved spline comes back as a [`SolveResult`] that tells where each [`Part`] lies in the
-//! module's memory, so that JavaScript copies each part it needs once, straight from the core's own
-//! arrays, and then frees the result; bad input comes back as a thrown [`SolveError`] carrying the
+//! module's memory, so that JavaScript copies each part it needs once (the knots, slopes and
+//! coefficients, which lie back to back, in one copy; the system straight from the core's own
+//! arrays), and then frees the result; bad input comes back as a thrown [`SolveError`] carrying the
 //! core's stable code, its sentence template and the numbers for the template's placeholders.
 //! Nothing here formats a number or a message: the TypeScript wrapper (web/src/core/index.ts) fills
 //! the template, so the module carries no `core::fmt` for it (what `core::fmt` it has is std's
@@ -14,7 +15,7 @@
 
 use spline_core::{
     DVec2, Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError,
-    DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION,
+    TridiagonalSystem, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION,
 };
 use std::slice;
 
@@ -133,11 +134,10 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
 /// ([`Hermite::bezier`]), interleaved: [`NUMBERS_PER_INTERVAL`] numbers per interval.
 #[wasm_bindgen]
 pub fn bezier(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
-    let count = (coefficients.len() / NUMBERS_PER_INTERVAL).min(knots.len().saturating_sub(1));
-    interleave_intervals(
-        count,
-        intervals(coefficients, knots).map(|hermite| hermite.bezier()),
-    )
+    let mut numbers = Vec::with_capacity(coefficients.len());
+    numbers
+        .extend(intervals(coefficients, knots).flat_map(|hermite| interleaved(hermite.bezier())));
+    numbers
 }
 
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
@@ -260,14 +260,21 @@ impl Part {
 
 /// A solved spline whose parts JavaScript copies straight out of the module's memory: each part is
 /// a run of [`SolveResult::length`] f64s at [`SolveResult::pointer`] (points and vectors
-/// interleaved, since `DVec2` is `repr(C)`), valid until the result is freed. Only the coefficients
-/// are laid out anew; every other part is the core's own array. (The Bézier points are not a part:
-/// [`bezier`] computes them from the coefficients when they are wanted.)
+/// interleaved, since `DVec2` is `repr(C)`), valid until the result is freed. The parts a drawing
+/// needs, [`Part::Knots`], [`Part::Slopes`] and [`Part::Coefficients`], lie one after the other in
+/// that order in one buffer, so that JavaScript copies them out at once; the system's parts are the
+/// core's own arrays. (The Bézier points are not a part: [`bezier`] computes them from the
+/// coefficients when they are wanted.)
 #[wasm_bindgen]
 pub struct SolveResult {
-    spline: Spline,
-    /// a0..a3 of each interval, interleaved.
-    coefficients: Vec<f64>,
+    /// The knots, the slopes (interleaved) and a0..a3 of each interval (interleaved), back to back.
+    curve: Vec<f64>,
+    /// Where the slopes start in `curve` (the number of knots).
+    slopes_start: usize,
+    /// Where the coefficients start in `curve`.
+    coefficients_start: usize,
+    /// The C2 family's system and the Thomas algorithm's steps.
+    system: Option<TridiagonalSystem>,
 }
 
 #[wasm_bindgen]
@@ -291,27 +298,39 @@ impl SolveResult {
 }
 
 impl SolveResult {
-    /// Lays out the coefficients of `spline` (O(n)).
+    /// Lays out the knots, slopes and coefficients of `spline` back to back (O(n)), and keeps its
+    /// system.
     fn new(spline: Spline) -> Self {
-        let coefficients = interleave_intervals(
-            spline.intervals.len(),
-            spline.intervals.iter().map(|hermite| hermite.a),
-        );
+        let Spline {
+            knots,
+            slopes,
+            intervals,
+            system,
+        } = spline;
+        let slopes_start = knots.len();
+        let coefficients_start = slopes_start + 2 * slopes.len();
+        let mut curve =
+            Vec::with_capacity(coefficients_start + NUMBERS_PER_INTERVAL * intervals.len());
+        curve.extend_from_slice(&knots);
+        curve.extend(slopes.iter().flat_map(|slope| slope.to_array()));
+        curve.extend(intervals.iter().flat_map(|hermite| interleaved(hermite.a)));
         Self {
-            spline,
-            coefficients,
+            curve,
+            slopes_start,
+            coefficients_start,
+            system,
         }
     }
 
     /// Where the numbers of `part` are.
     fn part(&self, part: Part) -> View<'_> {
-        let system = self.spline.system.as_ref();
+        let system = self.system.as_ref();
         let steps = system.map(|system| &system.steps);
         let cyclic = steps.and_then(|steps| steps.cyclic.as_ref());
         match part {
-            Part::Knots => View::Numbers(&self.spline.knots),
-            Part::Slopes => View::Vectors(&self.spline.slopes),
-            Part::Coefficients => View::Numbers(&self.coefficients),
+            Part::Knots => View::Numbers(&self.curve[..self.slopes_start]),
+            Part::Slopes => View::Numbers(&self.curve[self.slopes_start..self.coefficients_start]),
+            Part::Coefficients => View::Numbers(&self.curve[self.coefficients_start..]),
             Part::Lower => View::Numbers(system.map_or(&[], |system| &system.lower)),
             Part::Diagonal => View::Numbers(system.map_or(&[], |system| &system.diagonal)),
             Part::Upper => View::Numbers(system.map_or(&[], |system| &system.upper)),
@@ -381,13 +400,9 @@ impl SolveError {
     }
 }
 
-/// Four vectors for each of `count` intervals, interleaved ([`NUMBERS_PER_INTERVAL`] numbers each).
-fn interleave_intervals(count: usize, vectors: impl Iterator<Item = [DVec2; 4]>) -> Vec<f64> {
-    let mut numbers = vec![0.0; NUMBERS_PER_INTERVAL * count];
-    for (slots, [v0, v1, v2, v3]) in numbers.chunks_exact_mut(NUMBERS_PER_INTERVAL).zip(vectors) {
-        slots.copy_from_slice(&[v0.x, v0.y, v1.x, v1.y, v2.x, v2.y, v3.x, v3.y]);
-    }
-    numbers
+/// Four vectors as [`NUMBERS_PER_INTERVAL`] interleaved numbers: x0, y0, x1, y1, x2, y2, x3, y3.
+fn interleaved([v0, v1, v2, v3]: [DVec2; 4]) -> [f64; NUMBERS_PER_INTERVAL] {
+    [v0.x, v0.y, v1.x, v1.y, v2.x, v2.y, v3.x, v3.y]
 }
 
 /// Interleaved x, y pairs as points; a trailing odd number is dropped.
@@ -466,6 +481,24 @@ mod tests {
         assert_eq!(part(&result, Part::Rhs), [3.0, 6.0, 9.0, 3.0, 6.0, -3.0]);
         assert_eq!(part(&result, Part::Slopes), part(&result, Part::Solution));
         assert!(part(&result, Part::CyclicGamma).is_empty());
+    }
+
+    #[test]
+    fn knots_slopes_and_coefficients_lie_back_to_back() {
+        let result = solve(
+            &SQUARE,
+            true,
+            ParametrizationCode::Uniform,
+            None,
+            &[],
+            MethodCode::Natural,
+            None,
+            &[],
+        )
+        .expect("a square solves");
+        let end = |part| result.pointer(part).wrapping_add(result.length(part));
+        assert_eq!(end(Part::Knots), result.pointer(Part::Slopes));
+        assert_eq!(end(Part::Slopes), result.pointer(Part::Coefficients));
     }
 
     #[test]

@@ -84,7 +84,7 @@ function wasmMemory(): WebAssembly.Memory {
 const CORE: SplineCore = { solve, evaluate, sample };
 
 /**
- * One wasm solve; the knots, slopes and coefficients are copied out at once. The Bézier points and
+ * One wasm solve; the knots, slopes and coefficients are copied out at once, in one copy (see copyCurve). The Bézier points and
  * the system are computed by the core when first read (and then kept): the Bézier points from the
  * coefficients; the system is copied from the wasm result while that is kept (see `Kept`), and
  * otherwise solved again from the same input. So a caller that only needs the curve copies 88
@@ -95,9 +95,9 @@ function solve(input: SplineInput): Solution {
   const pointCount = args.points.length / COORDINATES;
   releaseKept();
   const result = solveInWasm(args);
-  let curve: { knots: Float64Array; slopes: Float64Array; coefficients: Float64Array };
+  let curve: Curve;
   try {
-    curve = { knots: copyPart(result, Part.Knots), slopes: copyPart(result, Part.Slopes), coefficients: copyPart(result, Part.Coefficients) };
+    curve = copyCurve(result);
   } catch (cause) {
     result.free();
     throw cause;
@@ -174,6 +174,31 @@ function solveInWasm(args: WasmSolveArguments): WasmSolveResult {
   } catch (cause) {
     throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
   }
+}
+
+/** The parts of a solution that drawing needs. */
+interface Curve {
+  readonly knots: Float64Array;
+  readonly slopes: Float64Array;
+  readonly coefficients: Float64Array;
+}
+
+/**
+ * The knots, slopes and coefficients of a wasm result in one copy: the result keeps them back to
+ * back in that order (see SolveResult in crates/spline-wasm), so one ArrayBuffer is copied out of
+ * the module's memory and each part is a view of its own run in it.
+ */
+function copyCurve(result: WasmSolveResult): Curve {
+  const lengths = [Part.Knots, Part.Slopes, Part.Coefficients].map((part) => result.length(part)) as [number, number, number];
+  const [knotCount, slopeCount, coefficientCount] = lengths;
+  const start = result.pointer(Part.Knots);
+  const end = start + Float64Array.BYTES_PER_ELEMENT * (knotCount + slopeCount + coefficientCount);
+  const buffer = wasmMemory().buffer.slice(start, end);
+  return {
+    knots: new Float64Array(buffer, 0, knotCount),
+    slopes: new Float64Array(buffer, Float64Array.BYTES_PER_ELEMENT * knotCount, slopeCount),
+    coefficients: new Float64Array(buffer, Float64Array.BYTES_PER_ELEMENT * (knotCount + slopeCount), coefficientCount),
+  };
 }
 
 /** A copy of one part of a wasm result, read from the module's memory. */
