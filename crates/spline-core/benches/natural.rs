@@ -1,8 +1,9 @@
 //! The open natural 2-D spline (knots, slopes by the tridiagonal solve, Hermite coefficients) at
 //! n = 10^3 .. 10^6 random-walk points, natively. Prints one JSON line per n on stdout,
-//! `{"n":…,"ns_per_point":…,"runs":…}`: the best of `runs` timed solves divided by n (the best, not the
-//! median, because the machine is shared and other work only ever adds time). `npm run bench` parses
-//! these lines beside the wasm, d3-shape and TypeScript timings, so nothing else goes to stdout.
+//! `{"n":…,"ns_per_point":…,"runs":…}`: the median of `runs` timed solves divided by n, each timing
+//! the solve and the freeing of its result, as `npm run bench` times the wasm, d3-shape and
+//! TypeScript contenders (the same statistic and the same work, so the ratios compare like with
+//! like). `npm run bench` parses these lines, so nothing else goes to stdout.
 //!
 //! Uniform knots, as d3-shape's `curveNatural` uses (it solves x and y separately against the index).
 
@@ -55,18 +56,20 @@ fn main() {
         let runs = (POINTS_PER_SIZE / n).clamp(MIN_RUNS, MAX_RUNS);
         // One untimed solve first, so that the allocator and caches are warm as in an app.
         black_box(solve(black_box(&points), &options).expect("a random walk solves"));
-        let best = (0..runs)
+        let mut seconds: Vec<f64> = (0..runs)
             .map(|_| {
                 let start = Instant::now();
-                let spline = solve(black_box(&points), &options).expect("a random walk solves");
-                let elapsed = start.elapsed().as_secs_f64();
-                black_box(spline);
-                elapsed
+                drop(black_box(
+                    solve(black_box(&points), &options).expect("a random walk solves"),
+                ));
+                start.elapsed().as_secs_f64()
             })
-            .fold(f64::INFINITY, f64::min);
+            .collect();
+        seconds.sort_by(f64::total_cmp);
+        let median = seconds[seconds.len() / 2];
         println!(
             "{{\"n\":{n},\"ns_per_point\":{:.3},\"runs\":{runs}}}",
-            best * 1e9 / n as f64
+            median * 1e9 / n as f64
         );
     }
 }
