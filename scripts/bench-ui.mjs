@@ -2,9 +2,10 @@
  * The editor's frame budget, measured in headless Chromium (`npm run bench:ui`).
  *
  * It builds the app for production (into a temporary directory) and serves it. For each case
- * (50 points with every panel open; 10,000 points with every panel open, and with every panel
- * closed) it opens the app, loads the points, fits the view, then drags the middle point with the
- * mouse along a circle, one animation frame per move. The app's frame loop reports, per frame
+ * (50 points with every panel open, with the side column at its top and scrolled to the stepper
+ * and the plots; 10,000 points with every panel open, and with every panel closed) it opens the
+ * app, loads the points, fits the view, then drags the middle point with the mouse along a circle,
+ * one animation frame per move. The app's frame loop reports, per frame
  * (SplineLab.observeTiming, performance.now() around each part):
  *   solve     the one core.solve() call
  *   canvas    the canvas view's render (drawing the curve, handles, points)
@@ -14,9 +15,12 @@
  *   frame     solve, every render and the layout (the canvas raster comes on top)
  * and, in the same page on the same canvas, the floor that drawing could reach: d3-shape's
  * curveNatural computing and stroking the same points (mapped to the same screen coordinates),
- * timed the same way. Both drawings are timed twice: recording the canvas commands, and with
- * the rasterization forced by reading one pixel back (getImageData), since Chromium records 2D
- * canvas commands and rasterizes them later.
+ * timed the same way. Beside it, like for like, the app's own curve pass alone (strokeCurve of
+ * web/src/canvas/draw.ts, built for the page): the background and the curve's one path from the
+ * frame's Bézier points, without the grid, tangents and points of the full canvas pass. Every
+ * drawing is timed twice: recording the canvas commands, and with the rasterization forced by
+ * reading one pixel back (getImageData), since Chromium records 2D canvas commands and
+ * rasterizes them later.
  *
  * Targets: canvas within 1.5× of the floor; frame p95 under 8 ms at 50 points, 16 ms at 10,000.
  * Timing on a shared machine varies: run it on a quiet one, and read the numbers, not one run.
@@ -33,6 +37,9 @@ import { serveStatic } from './lib/static-server.mjs';
 const REPO_ROOT = fileURLToPath(new URL('../', import.meta.url));
 const VITE_CONFIG = fileURLToPath(new URL('../vite.config.ts', import.meta.url));
 const D3_SCRIPTS = ['node_modules/d3-path/dist/d3-path.min.js', 'node_modules/d3-shape/dist/d3-shape.min.js'];
+/** The app's canvas drawing, built as a script for the page, where it is this global. */
+const DRAW_MODULE = fileURLToPath(new URL('../web/src/canvas/draw.ts', import.meta.url));
+const DRAW_GLOBAL = 'splineLabDraw';
 
 const VIEWPORT = { width: 1280, height: 800 };
 const NO_CONTENT = 204;
@@ -48,6 +55,9 @@ const SIDE_SLOTS = new Set(['points', 'coefficients', 'matrix', 'stepper', 'plot
 
 const CASES = [
   { name: '50 points, every panel open', points: 50, panels: ALL_PANELS, frameTarget: 8 },
+  // The panels below the fold on screen instead: the stepper at a step whose numbers the drag
+  // changes (forward elimination of the dragged row: sub-step n + i of stage 3), and the plots.
+  { name: '50 points, every panel open, scrolled to the stepper and plots', points: 50, panels: ALL_PANELS, scrollTo: 'stepper', step: { stage: 3, index: 50 + Math.floor(50 / 2) }, frameTarget: 8 },
   { name: '10,000 points, every panel open', points: 10_000, panels: ALL_PANELS, frameTarget: 16 },
   // The editor alone (canvas, controls, knot line): what the panels add is the difference.
   { name: '10,000 points, every panel closed', points: 10_000, panels: [], frameTarget: 16 },
@@ -97,13 +107,17 @@ async function runCase(browser, url, benchCase) {
   // Load the points and panels, fit the view, and start recording frame timings.
   const points = wave(benchCase.points);
   await page.evaluate(
-    ({ points, panels }) => {
+    ({ points, panels, step, scrollTo }) => {
       const root = document.getElementById('spline-lab');
       const lab = root.splineLab;
-      lab.store.update((state) => ({ ...state, points, panels, parametrization: 'uniform', family: 'natural', end: 'natural', closed: false, selectedPoint: null, selectedInterval: null }));
+      lab.store.update((state) => ({ ...state, points, panels, step: step ?? state.step, parametrization: 'uniform', family: 'natural', end: 'natural', closed: false, selectedPoint: null, selectedInterval: null }));
       lab.flush();
       root.querySelector('button[aria-label="Fit the view to the points"]').click();
       lab.flush();
+      if (scrollTo !== undefined) {
+        const side = root.querySelector('[data-region="side"]');
+        side.scrollTop += root.querySelector(`[data-slot="${scrollTo}"]`).getBoundingClientRect().top - side.getBoundingClientRect().top;
+      }
       window.benchFrames = [];
       lab.observeTiming((timing) => {
         const started = performance.now();
@@ -117,7 +131,7 @@ async function runCase(browser, url, benchCase) {
         window.benchFrames.push({ solve: timing.solve, views: timing.views, canvas, layout, raster });
       });
     },
-    { points, panels: benchCase.panels },
+    { points, panels: benchCase.panels, step: benchCase.step, scrollTo: benchCase.scrollTo },
   );
 
   // Drag the middle point around a circle, one frame per move.
@@ -142,51 +156,63 @@ async function runCase(browser, url, benchCase) {
   const frames = (await page.evaluate(() => window.benchFrames)).filter((frame) => frame.solve !== null).slice(WARM_UP_FRAMES);
   const isolated = await page.evaluate(() => crossOriginIsolated);
 
-  // The floor: d3's curveNatural on the same points, same canvas, same transform.
+  // The floor: d3's curveNatural on the same points, same canvas, same transform; and our own
+  // curve pass alone, from the Bézier points of the last frame, timed in the same loop.
   for (const script of D3_SCRIPTS) await page.addScriptTag({ content: await readFile(new URL(script, `file://${REPO_ROOT}`), 'utf8') });
-  const floor = await page.evaluate(
-    ({ frames, warmUp }) =>
-      new Promise((resolve) => {
-        const root = document.getElementById('spline-lab');
-        const lab = root.splineLab;
-        lab.observeTiming(null);
-        const canvas = root.querySelector('[data-testid="spline-canvas"]');
-        const ctx = canvas.getContext('2d');
-        const transform = canvas.viewTransform;
-        const width = canvas.getBoundingClientRect().width;
-        const height = canvas.getBoundingClientRect().height;
-        const ratio = canvas.width / width;
-        const points = lab.store.state.points;
-        const line = window.d3.line().curve(window.d3.curveNatural).context(ctx);
-        const record = [];
-        const raster = [];
-        let frame = 0;
-        const step = () => {
-          const started = performance.now();
-          ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-          ctx.fillStyle = '#ffffff';
-          ctx.fillRect(0, 0, width, height);
-          const screen = points.map(([x, y]) => transform.toScreen(x, y));
-          ctx.beginPath();
-          line(screen);
-          ctx.lineWidth = 2.25;
-          ctx.strokeStyle = '#0072b2';
-          ctx.stroke();
-          const drawn = performance.now();
-          ctx.getImageData(0, 0, 1, 1);
-          const flushed = performance.now();
-          if (frame >= warmUp) {
-            record.push(drawn - started);
-            raster.push(flushed - drawn);
-          }
-          frame++;
-          if (frame < frames + warmUp) requestAnimationFrame(step);
-          else resolve({ record, raster });
-        };
-        requestAnimationFrame(step);
-      }),
-    { frames: DRAG_FRAMES, warmUp: WARM_UP_FRAMES },
-  );
+  await page.addScriptTag({ content: drawScript });
+  const timeDrawing = (drawing) =>
+    page.evaluate(
+      ({ frames, warmUp, drawing, drawGlobal }) =>
+        new Promise((resolve) => {
+          const root = document.getElementById('spline-lab');
+          const lab = root.splineLab;
+          lab.observeTiming(null);
+          const canvas = root.querySelector('[data-testid="spline-canvas"]');
+          const ctx = canvas.getContext('2d');
+          const transform = canvas.viewTransform;
+          const width = canvas.getBoundingClientRect().width;
+          const height = canvas.getBoundingClientRect().height;
+          const ratio = canvas.width / width;
+          const points = lab.store.state.points;
+          const bezier = lab.frame.solution.bezier;
+          const line = window.d3.line().curve(window.d3.curveNatural).context(ctx);
+          const { strokeCurve } = window[drawGlobal];
+          const colour = '#0072b2';
+          const record = [];
+          const raster = [];
+          let frame = 0;
+          const step = () => {
+            const started = performance.now();
+            ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+            ctx.fillStyle = '#ffffff';
+            ctx.fillRect(0, 0, width, height);
+            if (drawing === 'd3') {
+              const screen = points.map(([x, y]) => transform.toScreen(x, y));
+              ctx.beginPath();
+              line(screen);
+              ctx.lineWidth = 2.25;
+              ctx.strokeStyle = colour;
+              ctx.stroke();
+            } else {
+              strokeCurve(ctx, bezier, transform, width, height, colour);
+            }
+            const drawn = performance.now();
+            ctx.getImageData(0, 0, 1, 1);
+            const flushed = performance.now();
+            if (frame >= warmUp) {
+              record.push(drawn - started);
+              raster.push(flushed - drawn);
+            }
+            frame++;
+            if (frame < frames + warmUp) requestAnimationFrame(step);
+            else resolve({ record, raster });
+          };
+          requestAnimationFrame(step);
+        }),
+      { frames: DRAG_FRAMES, warmUp: WARM_UP_FRAMES, drawing, drawGlobal: DRAW_GLOBAL },
+    );
+  const floor = await timeDrawing('d3');
+  const curveAlone = await timeDrawing('ours');
   await context.close();
 
   const sideTime = (frame) => frame.views.filter(([slot]) => SIDE_SLOTS.has(slot)).reduce((sum, [, time]) => sum + time, 0);
@@ -206,11 +232,22 @@ async function runCase(browser, url, benchCase) {
     perSlot: Object.fromEntries((frames[0]?.views ?? []).map(([slot], i) => [slot, frames.map((frame) => frame.views[i][1])])),
     floor: floor.record,
     floorRaster: floor.record.map((time, i) => time + floor.raster[i]),
+    curve: curveAlone.record,
+    curveRaster: curveAlone.record.map((time, i) => time + curveAlone.raster[i]),
   };
 }
 
 const outDir = await mkdtemp(join(tmpdir(), 'spline-lab-bench-'));
 await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
+const drawOutDir = await mkdtemp(join(tmpdir(), 'spline-lab-bench-draw-'));
+await build({
+  configFile: false,
+  logLevel: 'error',
+  clearScreen: false,
+  build: { outDir: drawOutDir, emptyOutDir: true, lib: { entry: DRAW_MODULE, formats: ['iife'], name: DRAW_GLOBAL, fileName: () => 'draw.js' } },
+});
+const drawScript = await readFile(join(drawOutDir, 'draw.js'), 'utf8');
+await rm(drawOutDir, { recursive: true, force: true });
 // Cross-origin isolation gives performance.now() a 5 µs resolution instead of 100 µs.
 const server = await serveStatic({ root: outDir, headers: CROSS_ORIGIN_ISOLATION });
 const url = server.url;
@@ -225,6 +262,8 @@ try {
     console.log(row('solve (wasm)', result.solve));
     console.log(row('canvas: record', result.canvas));
     console.log(row('canvas: record + raster', result.canvasRaster));
+    console.log(row('  curve alone: record', result.curve));
+    console.log(row('  curve alone: + raster', result.curveRaster));
     console.log(row('panels', result.panels));
     for (const [slot, times] of Object.entries(result.perSlot)) if (SIDE_SLOTS.has(slot)) console.log(row(`  ${slot}`, times));
     console.log(row('controls, knot line', result.other));
@@ -232,10 +271,14 @@ try {
     console.log(row('whole frame', result.frame));
     console.log(row('d3 curveNatural: record', result.floor));
     console.log(row('d3 curveNatural: + raster', result.floorRaster));
-    const ratio = summary(result.canvas).p50 / summary(result.floor).p50;
-    const rasterRatio = summary(result.canvasRaster).p50 / summary(result.floorRaster).p50;
+    const ratios = (ours, oursRaster) => {
+      const recorded = summary(ours).p50 / summary(result.floor).p50;
+      const rastered = summary(oursRaster).p50 / summary(result.floorRaster).p50;
+      return `${recorded.toFixed(2)}× recorded, ${rastered.toFixed(2)}× with raster`;
+    };
     const frameP95 = summary(result.frame).p95;
-    console.log(`  canvas / floor (p50): ${ratio.toFixed(2)}× recorded, ${rasterRatio.toFixed(2)}× with raster (target ≤ ${FLOOR_RATIO_TARGET}×)`);
+    console.log(`  canvas / floor (p50): ${ratios(result.canvas, result.canvasRaster)} (target ≤ ${FLOOR_RATIO_TARGET}×)`);
+    console.log(`  curve alone / floor (p50): ${ratios(result.curve, result.curveRaster)}`);
     console.log(`  whole frame p95: ${frameP95.toFixed(2)} ms (target < ${benchCase.frameTarget} ms)`);
     if (result.errors.length > 0) console.log(`  page errors: ${result.errors.join(' | ')}`);
     if (result.frames === 0 || result.errors.length > 0) failed = true;

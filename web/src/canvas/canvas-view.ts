@@ -14,7 +14,7 @@
 import type { Frame, Target, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Vec2 } from '../core/types';
 import { formatNumber } from '../format/number';
-import { element, setText } from '../panels/cells';
+import { element, setProperty, setText } from '../panels/cells';
 import { deletePoint } from '../panels/point-edits';
 import { appendPoint, insertPoint, movePoint, setEndSlope } from './curve-edits';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
@@ -233,7 +233,7 @@ class CanvasView implements View {
   #showError(frame: Frame): void {
     const message = frame.error === null ? '' : `${frame.error.message} The last valid curve is shown, dashed.`;
     setText(this.#error, message);
-    this.#error.hidden = frame.error === null;
+    setProperty(this.#error, 'hidden', frame.error === null);
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */

@@ -295,8 +295,11 @@ function drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, width
   }
 }
 
-/** The whole curve as one path: each interval's Bézier, straight when flat within a fraction of a pixel. */
-function strokeCurve(ctx: CanvasRenderingContext2D, bezier: Float64Array, transform: ViewTransform, width: number, height: number, colour: string): void {
+/**
+ * The whole curve as one path: each interval's Bézier, straight when flat within a fraction of a
+ * pixel. (Exported for `npm run bench:ui`, which times it alone beside d3-shape's curveNatural.)
+ */
+export function strokeCurve(ctx: CanvasRenderingContext2D, bezier: Float64Array, transform: ViewTransform, width: number, height: number, colour: string): void {
   const { scale, offsetX, offsetY } = transform;
   const intervals = Math.floor(bezier.length / BEZIER_STRIDE);
   ctx.beginPath();

@@ -3,13 +3,14 @@
  * current state; copy or download the slopes, coefficients or system as CSV, JSON or LaTeX; the
  * canvas as PNG, the curve as SVG; code for SciPy or d3. Texts are made when asked for, from the
  * frame last rendered (exports from its solved state, so they always match the numbers shown).
+ * While the disclosure is closed a frame is only kept, not rendered: opening it renders the last.
  *
  * Where the app lives comes from attributes on an ancestor (set by the page that mounts it):
  * LINK_PAGE_ATTRIBUTE, the page a link opens, and APP_DIRECTORY_ATTRIBUTE, the directory of
  * embed.html and spline-lab.js (absent in the single-file build: then only the link is offered).
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
-import { element, setText } from '../panels/cells';
+import { element, setProperty, setText } from '../panels/cells';
 import { curveSvg } from './svg';
 import { elementSnippet, iframeSnippet, shareLink, type ShareOptions } from './share-links';
 import { chooseD3Curve, d3Snippet, scipyNote, scipySnippet, type Snippet } from './snippets';
@@ -50,6 +51,7 @@ export const createSharePanel: ViewFactory = (root, context) => new SharePanel(r
 
 class SharePanel implements View {
   readonly #root: HTMLElement;
+  readonly #details: HTMLDetailsElement;
   #frame: Frame | null = null;
   readonly #locked: HTMLInputElement;
   readonly #tableSelect: HTMLSelectElement;
@@ -155,20 +157,24 @@ class SharePanel implements View {
     this.#fallbackLabel.hidden = true;
 
     const summary = element('summary', 'sl-panel__heading sl-share__summary', 'Share and export');
-    const details = element('details', 'sl-panel sl-share', summary, element('div', 'sl-panel__body', this.#staleNote, share, numbers, picture, code, this.#status, this.#fallbackLabel));
-    details.dataset.testid = 'share';
-    root.replaceChildren(details);
+    this.#details = element('details', 'sl-panel sl-share', summary, element('div', 'sl-panel__body', this.#staleNote, share, numbers, picture, code, this.#status, this.#fallbackLabel));
+    this.#details.dataset.testid = 'share';
+    this.#details.addEventListener('toggle', () => {
+      if (this.#frame !== null) this.render(this.#frame);
+    });
+    root.replaceChildren(this.#details);
   }
 
   render(frame: Frame): void {
     this.#frame = frame;
+    if (!this.#details.open) return;
     const hasSystem = frame.solution.system !== null;
     if (this.#systemOption.disabled === hasSystem) {
       this.#systemOption.disabled = !hasSystem;
       if (!hasSystem && this.#tableSelect.value === 'system') this.#tableSelect.value = 'coefficients';
     }
-    this.#staleNote.hidden = !frame.stale;
-    this.#embedButtons.hidden = this.#attribute(APP_DIRECTORY_ATTRIBUTE) === null;
+    setProperty(this.#staleNote, 'hidden', !frame.stale);
+    setProperty(this.#embedButtons, 'hidden', this.#attribute(APP_DIRECTORY_ATTRIBUTE) === null);
     this.#showCodeNote();
   }
 

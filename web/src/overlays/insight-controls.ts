@@ -8,7 +8,7 @@
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Parametrization, Vec2 } from '../core/types';
 import { formatNumber } from '../format/number';
-import { element, setText } from '../panels/cells';
+import { element, setProperty, setText } from '../panels/cells';
 import type { CurveFamily, EditorState, EndCondition, Overlays } from '../state/state';
 import { subscriptDigits } from '../stepper/tex';
 import { comparedCurve } from './compare';
@@ -175,7 +175,7 @@ class InsightControls implements View {
   #renderPresetNote(state: EditorState): void {
     const applied = this.#applied;
     const showing = applied !== null && applied.points === state.points;
-    this.#presetNote.hidden = !showing;
+    setProperty(this.#presetNote, 'hidden', !showing);
     setText(this.#presetNote, showing ? `${applied.preset.name}: ${applied.preset.description}` : '');
   }
 
@@ -184,7 +184,7 @@ class InsightControls implements View {
     const { state } = frame;
     const knot = state.selectedPoint;
     const on = state.overlays.slopeInspector;
-    this.#inspector.hidden = !on;
+    setProperty(this.#inspector, 'hidden', !on);
     if (!on) return;
     const comparison = knot === null ? null : compareSlopes(frame.solvedState.points, frame.solution, knot);
     const key = JSON.stringify([knot, comparison, frame.solvedState.family, frame.solvedState.end]);

@@ -1,6 +1,8 @@
 /**
  * Table cells that write to the DOM only when what they show changes, so that re-rendering a
- * frame in which little moved costs little.
+ * frame in which little moved costs little. New text goes into the element's existing text node
+ * (Text.data) rather than replacing it (textContent): the browser then only lays the text out
+ * again, without removing and creating a node, its style and its layout object.
  */
 import { formatNumber } from '../format/number';
 
@@ -33,10 +35,10 @@ export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
     this.#value = value;
     this.#scale = scale;
     if (value === null) {
-      this.element.textContent = '';
+      setText(this.element, '');
       delete this.element.dataset.value;
     } else {
-      this.element.textContent = formatNumber(Math.abs(value) <= scale * ROUNDING_NOISE ? 0 : value);
+      setText(this.element, formatNumber(Math.abs(value) <= scale * ROUNDING_NOISE ? 0 : value));
       this.element.dataset.value = Number.isFinite(value) ? String(value) : '';
     }
   }
@@ -56,9 +58,25 @@ export function largestMagnitude(values: ArrayLike<number>, start: number, strid
   return largest;
 }
 
-/** Sets `element.textContent` unless it already is `text` (reads the DOM, never lays out). */
+/**
+ * Makes `text` the text of `element` unless it already is (reads the DOM, never lays out). An
+ * element whose only child is a text node keeps that node, with new data; any other content is
+ * replaced by one text node (`text` empty: none).
+ */
 export function setText(element: Node, text: string): void {
-  if (element.textContent !== text) element.textContent = text;
+  if (element.textContent === text) return;
+  const only = element.firstChild;
+  if (only instanceof Text && only.nextSibling === null && text !== '') only.data = text;
+  else element.textContent = text;
+}
+
+/**
+ * Sets a property of `element` that reflects an attribute (hidden, disabled, title, ...) unless it
+ * already has `value`: writing the same value again still changes the attribute, which the
+ * browser then checks against the style sheets.
+ */
+export function setProperty<E extends HTMLElement, K extends keyof E>(element: E, name: K, value: E[K]): void {
+  if (element[name] !== value) element[name] = value;
 }
 
 /** Toggles `name` on `element` when its state differs from `on`. */

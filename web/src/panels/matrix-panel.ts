@@ -11,7 +11,7 @@ import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { TridiagonalSystem } from '../core/types';
 import { formatNumber } from '../format/number';
 import { methodOf } from '../state/state';
-import { element, setText, withSubscripts } from './cells';
+import { element, setProperty, setText, withSubscripts } from './cells';
 import { PanelShell } from './panel-shell';
 import { applyHighlight, linkRows, rowHighlight } from './row-linking';
 import { createFormulaRow, FORMULA_ROW_HEIGHT_PX, type FormulaMethod, type FormulaRow, symbolicFormulas, updateFormulaRow } from './slope-formulas';
@@ -134,8 +134,8 @@ class MatrixPanel implements View {
     this.#drawn = frame;
     const selected = frame.state.selectedPoint;
     const explicit = frame.solution.system === null;
-    this.#system.scroller.hidden = explicit;
-    this.#formulas.scroller.hidden = !explicit;
+    setProperty(this.#system.scroller, 'hidden', explicit);
+    setProperty(this.#formulas.scroller, 'hidden', !explicit);
     if (selected !== null && selected !== this.#lastSelected) {
       (explicit ? this.#formulas : this.#system).rows.reveal(frame.solution.pointCount, selected);
     }
@@ -172,7 +172,7 @@ class MatrixPanel implements View {
       this.#systemHeader.replaceChildren(...systemHeaderCells(columns));
       rows.setColumnCount(columns.length + SYSTEM_EXTRA_COLUMNS);
     }
-    this.#windowNote.hidden = size <= DENSE_MATRIX_LIMIT;
+    setProperty(this.#windowNote, 'hidden', size <= DENSE_MATRIX_LIMIT);
     if (size > DENSE_MATRIX_LIMIT) {
       setText(
         this.#windowNote,
@@ -195,7 +195,7 @@ class MatrixPanel implements View {
       `${method === 'cardinal' ? 'Cardinal spline' : 'Finite differences'}: no system to solve, each slope is a formula${tension}:`,
       symbolicFormulas(method, solvedState.closed),
     );
-    this.#windowNote.hidden = true;
+    setProperty(this.#windowNote, 'hidden', true);
     const input = { method, points: solvedState.points, knots: solution.knots, closed: solvedState.closed, tension: solvedState.tension };
     this.#formulas.rows.render(solution.pointCount, (row, index) => {
       updateFormulaRow(row, index, input, solution.slopes);

@@ -1,6 +1,8 @@
 /**
  * What every side panel shares: a <section> with a heading that opens and closes it (the panel
  * is open when its name is in state.panels), and the note shown while the numbers are stale.
+ * A panel whose rendering is costly (plots, typesetting) can also be told whether it is near the
+ * viewport, so that it skips frames while it is scrolled far out of view (see onNearViewport).
  */
 import type { Frame, ViewContext } from '../app/frame';
 import type { PanelName } from '../state/state';
@@ -11,7 +13,19 @@ export interface PanelShellOptions {
   readonly title: string;
   /** A stable test hook on the section (data-testid). */
   readonly testId?: string;
+  /**
+   * Watches whether the panel is near the viewport (`nearViewport`) and calls this when it comes
+   * near again after having been away: a panel that skips frames while it is away renders its
+   * latest frame here.
+   */
+  readonly onNearViewport?: () => void;
 }
+
+/**
+ * How far outside the viewport, and outside the view of the column that scrolls the panels, a
+ * panel still counts as near it: it is rendered before it scrolls into view.
+ */
+const NEAR_VIEWPORT_MARGIN = '200px';
 
 /** Shown while the state cannot be solved and the panel shows the last valid curve's numbers. */
 export const STALE_NOTE = 'These numbers belong to the last valid curve: the current one cannot be computed (see the message by the canvas).';
@@ -26,6 +40,8 @@ export class PanelShell {
   readonly #name: PanelName;
   #open: boolean | null = null;
   #stale: boolean | null = null;
+  #near = true;
+  readonly #nearObserver: IntersectionObserver | null = null;
 
   constructor(root: HTMLElement, context: ViewContext, options: PanelShellOptions) {
     this.#root = root;
@@ -51,6 +67,27 @@ export class PanelShell {
     this.section.setAttribute('aria-labelledby', this.#toggle.id);
     if (options.testId !== undefined) this.section.dataset.testid = options.testId;
     root.replaceChildren(this.section);
+    const onNear = options.onNearViewport;
+    if (onNear !== undefined) {
+      this.#nearObserver = new IntersectionObserver(
+        (entries) => {
+          const near = entries[entries.length - 1]?.isIntersecting ?? this.#near;
+          const cameNear = near && !this.#near;
+          this.#near = near;
+          if (cameNear) onNear();
+        },
+        { rootMargin: NEAR_VIEWPORT_MARGIN, scrollMargin: NEAR_VIEWPORT_MARGIN },
+      );
+      this.#nearObserver.observe(this.section);
+    }
+  }
+
+  /**
+   * Whether the panel is on screen or near it (always true without onNearViewport, and until the
+   * first observation).
+   */
+  get nearViewport(): boolean {
+    return this.#near;
   }
 
   /** Shows or hides the body and the stale note for `frame`; returns whether the panel is open. */
@@ -72,6 +109,7 @@ export class PanelShell {
   }
 
   destroy(): void {
+    this.#nearObserver?.disconnect();
     this.#root.replaceChildren();
   }
 }

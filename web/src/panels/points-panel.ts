@@ -7,7 +7,7 @@
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
-import { element, largestMagnitude, NumberCell, setClass, setText, subscripted, uniqueId } from './cells';
+import { element, largestMagnitude, NumberCell, setClass, setProperty, setText, subscripted, uniqueId } from './cells';
 import { parseNumber, refusalMessage } from './number-input';
 import { PanelShell } from './panel-shell';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from './point-edits';
@@ -162,18 +162,22 @@ class PointsPanel implements View {
     const n = points.length;
     const after = selectedPoint !== null && selectedPoint < n ? selectedPoint : n - 1;
     const next = after + 1 < n ? after + 1 : closed ? 0 : null;
-    this.#addButton.disabled = n === 0;
+    setProperty(this.#addButton, 'disabled', n === 0);
     setText(this.#addButton, n === 0 ? 'Add point' : `Add point after P${after}`);
-    this.#addButton.title = next === null ? `Continues the last chord beyond P${after}` : `Adds the midpoint of P${after} and P${next}`;
+    setProperty(this.#addButton, 'title', next === null ? `Continues the last chord beyond P${after}` : `Adds the midpoint of P${after} and P${next}`);
     const canDelete = selectedPoint !== null && selectedPoint < n && n > MIN_KEPT_POINTS;
     setText(this.#deleteButton, selectedPoint !== null && selectedPoint < n ? `Delete P${selectedPoint}` : 'Delete point');
-    this.#deleteButton.disabled = !canDelete;
-    this.#deleteButton.title = canDelete
-      ? `Removes P${selectedPoint}`
-      : n <= MIN_KEPT_POINTS
-        ? `A curve needs at least ${MIN_KEPT_POINTS} points`
-        : 'Select a point first (click its row or the point on the canvas)';
-    this.#closedNote.hidden = !closed;
+    setProperty(this.#deleteButton, 'disabled', !canDelete);
+    setProperty(
+      this.#deleteButton,
+      'title',
+      canDelete
+        ? `Removes P${selectedPoint}`
+        : n <= MIN_KEPT_POINTS
+          ? `A curve needs at least ${MIN_KEPT_POINTS} points`
+          : 'Select a point first (click its row or the point on the canvas)',
+    );
+    setProperty(this.#closedNote, 'hidden', !closed);
     if (closed) {
       setText(
         this.#closedNote,

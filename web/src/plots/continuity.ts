@@ -43,8 +43,11 @@ export interface ContinuityData {
   readonly ends: { readonly start: CurveSample; readonly end: CurveSample } | null;
 }
 
-/** About this many samples in all, however many intervals there are (at least one per interval). */
-const TOTAL_SAMPLES = 1200;
+/**
+ * About this many samples in all, however many intervals there are (at least one per interval):
+ * about one per CSS pixel across a plot in the side column (at most 34rem wide).
+ */
+const TOTAL_SAMPLES = 480;
 /** At most this many intervals are plotted one by one, with their ends and joins evaluated. */
 export const MAX_JOINS = 400;
 

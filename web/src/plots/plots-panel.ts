@@ -5,6 +5,8 @@
  * continuous x'' of the C2 family, and the zero end curvature of the natural spline.
  *
  * The plotted data is the panel element's `continuityData` property (per instance, for tests).
+ * While the panel is closed or scrolled far out of view it plots nothing; it plots the latest
+ * frame when it comes near the viewport again.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Solution } from '../core';
@@ -54,10 +56,19 @@ class PlotsPanel implements View {
   /** Whose derivatives are plotted (a view setting of this panel, not part of the state). */
   #coordinate: Coordinate = 0;
   #plotted: { readonly solution: Solution; readonly selection: number | null; readonly coordinate: Coordinate } | null = null;
+  /** Per plot, the (u, value) pairs of all its lines end to end, reused from frame to frame. */
+  readonly #pairs: Float64Array[] = PLOTS.map(() => new Float64Array(0));
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, { name: 'plots', title: 'Continuity plots', testId: 'plots' });
+    this.#shell = new PanelShell(root, context, {
+      name: 'plots',
+      title: 'Continuity plots',
+      testId: 'plots',
+      onNearViewport: () => {
+        if (this.#frame !== null) this.render(this.#frame);
+      },
+    });
     this.#plots = PLOTS.map((plot) => new SmallPlot(`${plot.label}, with the knots marked`));
     this.#verdict = element('p', 'sl-plots__verdict');
     this.#verdict.dataset.testid = 'plots-verdict';
@@ -75,7 +86,7 @@ class PlotsPanel implements View {
 
   render(frame: Frame): void {
     this.#frame = frame;
-    if (!this.#shell.update(frame)) return;
+    if (!this.#shell.update(frame) || !this.#shell.nearViewport) return;
     const selection = frame.state.selectedInterval;
     const coordinate = this.#coordinate;
     const plotted = this.#plotted;
@@ -99,11 +110,19 @@ class PlotsPanel implements View {
     const last = data.knots[data.knots.length - 1] ?? 1;
     // Past MAX_JOINS intervals the knots would be a grey wash: they are not marked.
     const marks: PlotMark[] = data.knots.length > MAX_JOINS + 1 ? [] : data.knots.map((u) => ({ x: u, color: 'axis', dashed: true }));
+    const sampleCount = data.runs.reduce((count, run) => count + run.samples.length, 0);
     for (const [k, definition] of PLOTS.entries()) {
-      const series: PlotSeries[] = data.runs.map(({ firstInterval, lastInterval, samples }) => ({
-        points: samples.flatMap((sample) => [sample.u, definition.read(sample, coordinate)]),
-        color: firstInterval === lastInterval && firstInterval === selected ? 'selection' : 'curve',
-      }));
+      let pairs = this.#pairs[k] ?? new Float64Array(0);
+      if (pairs.length < 2 * sampleCount) pairs = this.#pairs[k] = new Float64Array(2 * sampleCount);
+      let end = 0;
+      const series: PlotSeries[] = data.runs.map(({ firstInterval, lastInterval, samples }) => {
+        const start = end;
+        for (const sample of samples) {
+          pairs[end++] = sample.u;
+          pairs[end++] = definition.read(sample, coordinate);
+        }
+        return { points: pairs.subarray(start, end), color: firstInterval === lastInterval && firstInterval === selected ? 'selection' : 'curve' };
+      });
       // The two one-sided values at each knot, where a jump would be.
       const dots: PlotDot[] =
         k === SECOND_DERIVATIVE_PLOT

@@ -5,7 +5,9 @@
  *
  * Drawing never forces a style or layout pass (views render right after other views changed the
  * DOM): the width comes from a ResizeObserver, and the colours, given as roles of the app's
- * palette, are read once and again only when the colour scheme changes.
+ * palette, are read once and again only when the colour scheme changes. Everything of one colour
+ * (and dash) goes into one path, stroked or filled once: separate subpaths stay separate lines,
+ * at a fraction of the cost of one stroke per line.
  */
 import { formatNumber } from '../format/number';
 import { overlayPalette, type OverlayPalette } from '../overlays/overlay-support';
@@ -15,7 +17,7 @@ export type PlotColor = keyof OverlayPalette;
 
 export interface PlotSeries {
   /** Interleaved (x, y) pairs in plot coordinates. */
-  readonly points: readonly number[];
+  readonly points: ArrayLike<number>;
   readonly color: PlotColor;
 }
 
@@ -176,33 +178,56 @@ function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, 
   ctx.beginPath();
   ctx.rect(left, top, right - left, bottom - top);
   ctx.clip();
-  for (const mark of spec.marks) {
-    ctx.strokeStyle = palette[mark.color];
-    ctx.setLineDash(mark.dashed ? MARK_DASH : []);
-    ctx.beginPath();
-    ctx.moveTo(sx(mark.x), top);
-    ctx.lineTo(sx(mark.x), bottom);
-    ctx.stroke();
+  for (const color of colorsOf(spec.marks)) {
+    for (const dashed of [false, true]) {
+      if (!spec.marks.some((mark) => mark.color === color && mark.dashed === dashed)) continue;
+      ctx.strokeStyle = palette[color];
+      ctx.setLineDash(dashed ? MARK_DASH : []);
+      ctx.beginPath();
+      for (const mark of spec.marks) {
+        if (mark.color !== color || mark.dashed !== dashed) continue;
+        ctx.moveTo(sx(mark.x), top);
+        ctx.lineTo(sx(mark.x), bottom);
+      }
+      ctx.stroke();
+    }
   }
   ctx.setLineDash([]);
   ctx.lineWidth = LINE_WIDTH_PX;
   ctx.lineJoin = 'round';
-  for (const series of spec.series) {
-    ctx.strokeStyle = palette[series.color];
+  for (const color of colorsOf(spec.series)) {
+    ctx.strokeStyle = palette[color];
     ctx.beginPath();
-    for (let k = 0; k + 1 < series.points.length; k += 2) {
-      const x = sx(series.points[k] ?? 0);
-      const y = sy(series.points[k + 1] ?? 0);
-      if (k === 0) ctx.moveTo(x, y);
-      else ctx.lineTo(x, y);
+    for (const series of spec.series) {
+      if (series.color !== color) continue;
+      const points = series.points;
+      for (let k = 0; k + 1 < points.length; k += 2) {
+        const x = sx(points[k] ?? 0);
+        const y = sy(points[k + 1] ?? 0);
+        if (k === 0) ctx.moveTo(x, y);
+        else ctx.lineTo(x, y);
+      }
     }
     ctx.stroke();
   }
-  for (const dot of spec.dots) {
-    ctx.fillStyle = palette[dot.color];
+  for (const color of colorsOf(spec.dots)) {
+    ctx.fillStyle = palette[color];
     ctx.beginPath();
-    ctx.arc(sx(dot.x), sy(dot.y), DOT_RADIUS_PX, 0, 2 * Math.PI);
+    for (const dot of spec.dots) {
+      if (dot.color !== color) continue;
+      const x = sx(dot.x);
+      const y = sy(dot.y);
+      ctx.moveTo(x + DOT_RADIUS_PX, y);
+      ctx.arc(x, y, DOT_RADIUS_PX, 0, 2 * Math.PI);
+    }
     ctx.fill();
   }
   ctx.restore();
+}
+
+/** The colours of `items`, each once, in the order they first appear. */
+function colorsOf(items: readonly { readonly color: PlotColor }[]): PlotColor[] {
+  const colors: PlotColor[] = [];
+  for (const { color } of items) if (!colors.includes(color)) colors.push(color);
+  return colors;
 }

@@ -6,14 +6,21 @@
  *
  * Previous / next: the buttons, or ← and → while the stepper has focus. Formulas are typeset by
  * KaTeX, loaded the first time the panel is open (./math-renderer.ts).
+ *
+ * Typesetting is the stepper's cost. When only the numbers of the step on screen change (a point
+ * is dragged, a slider moves), its values are shown at once and its prose and formulas are
+ * typeset again in idle time (./idle-work.ts), dimmed until then; at rest they are the core's
+ * numbers again. While the panel is scrolled far out of view it renders nothing, and it renders
+ * the latest frame when it comes near the viewport.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
-import { element, setText } from '../panels/cells';
+import { element, setClass, setProperty, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
 import { PIPELINE_STEPS } from '../state/state';
 import { SmallPlot, type PlotColor, type PlotSeries } from '../plots/small-plot';
 import { loadMathRenderer, type MathRenderer } from './math-renderer';
+import { runWhenIdle, type IdleTask, type IdleWork } from './idle-work';
 import { HERMITE_BASIS } from './stage-draw';
 import type { Paragraph, Step, StepInput, StepPosition } from './step-types';
 import { buildStep, clampPosition, currentPosition, nextPosition, previousPosition, STAGE_TITLES, stepCount } from './steps';
@@ -28,6 +35,16 @@ const BASIS_SAMPLES = 64;
 const LOADING_TEXT = '…';
 /** The basis functions' colours h00, h10, h01, h11 in the app's palette (app/layout.css). */
 const BASIS_COLORS: readonly PlotColor[] = ['curve', 'tangent', 'compare', 'selection'];
+/** Typesetting a step whose numbers changed waits at most this long for idle time (ms). */
+const TYPESET_IDLE_TIMEOUT_MS = 300;
+/** On the prose and formulas while they wait to be typeset with the current numbers. */
+const PENDING_CLASS = 'is-pending';
+
+/** A step's prose paragraphs and formula blocks (with their captions), typeset. */
+interface ArticleParts {
+  readonly prose: readonly HTMLElement[];
+  readonly formulas: readonly HTMLElement[];
+}
 
 export const createStepperPanel: ViewFactory = (root, context) => new StepperPanel(root, context);
 
@@ -51,17 +68,30 @@ class StepperPanel implements View {
   #math: MathRenderer | null = null;
   #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
   #frame: Frame | null = null;
+  readonly #article: HTMLElement;
   /** What the article shows now, to skip rebuilding it when nothing in it changed. */
   #shownKey = '';
+  /** The position and math state the article was last built for. */
+  #shownPlace = '';
+  /** The prose and formulas being typeset in idle time, if any. */
+  #typesetting: IdleTask | null = null;
   /** What the basis legend shows now. */
   #legendKey = '';
   readonly #articleMath = new TypesetPool();
+  readonly #valueMath = new TypesetPool();
   readonly #legendMath = new TypesetPool();
   #destroyed = false;
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, { name: 'stepper', title: 'Step through the derivation', testId: 'stepper' });
+    this.#shell = new PanelShell(root, context, {
+      name: 'stepper',
+      title: 'Step through the derivation',
+      testId: 'stepper',
+      onNearViewport: () => {
+        if (this.#frame !== null) this.render(this.#frame);
+      },
+    });
     const section = this.#shell.section;
 
     this.#tabs = STAGE_TITLES.map((title, k) => {
@@ -112,13 +142,14 @@ class StepperPanel implements View {
     const article = element('article', 'sl-stepper__step', this.#title, this.#prose, this.#evaluation, this.#formulas, this.#values);
     article.tabIndex = 0;
     article.setAttribute('aria-label', 'The current step (← and → move between steps)');
+    this.#article = article;
     this.#shell.body.append(stages, navigation, this.#announcer, article);
     section.addEventListener('keydown', (event) => this.#onKey(event));
   }
 
   render(frame: Frame): void {
     this.#frame = frame;
-    if (!this.#shell.update(frame)) return;
+    if (!this.#shell.update(frame) || !this.#shell.nearViewport) return;
     this.#loadMath();
     const input = this.#input(frame);
     const position = currentPosition(frame.state, input);
@@ -130,6 +161,7 @@ class StepperPanel implements View {
 
   destroy(): void {
     this.#destroyed = true;
+    this.#typesetting?.cancel();
     this.#basisPlot.destroy();
     this.#shell.destroy();
   }
@@ -197,13 +229,16 @@ class StepperPanel implements View {
         this.#mathState = 'ready';
         this.#shownKey = '';
         this.#legendKey = '';
+        this.#cancelTypesetting();
         this.#articleMath.clear();
+        this.#valueMath.clear();
         this.#legendMath.clear();
         if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
       },
       (cause: unknown) => {
         this.#mathState = 'failed';
         this.#shownKey = '';
+        this.#cancelTypesetting();
         setText(this.#formulas, `The formulas could not be loaded (${cause instanceof Error ? cause.message : String(cause)}). Reload the page to try again.`);
       },
     );
@@ -212,14 +247,15 @@ class StepperPanel implements View {
   #renderNavigation(position: StepPosition, input: StepInput): void {
     for (const [k, tab] of this.#tabs.entries()) {
       const current = k + 1 === position.stage;
+      if (tab.classList.contains('is-current') === current) continue;
       tab.classList.toggle('is-current', current);
       if (current) tab.setAttribute('aria-current', 'step');
       else tab.removeAttribute('aria-current');
     }
     const count = stepCount(position.stage, input);
     setText(this.#position, `Step ${position.stage} of ${PIPELINE_STEPS} · ${position.index + 1} / ${count}`);
-    this.#previous.disabled = previousPosition(position, input) === null;
-    this.#next.disabled = nextPosition(position, input) === null;
+    setProperty(this.#previous, 'disabled', previousPosition(position, input) === null);
+    setProperty(this.#next, 'disabled', nextPosition(position, input) === null);
   }
 
   #renderStep(position: StepPosition, step: Step): void {
@@ -227,22 +263,80 @@ class StepperPanel implements View {
     const key = JSON.stringify([position, this.#mathState, step.title, step.prose, step.blocks.map((block) => block.caption), texts, step.values]);
     if (key === this.#shownKey) return;
     this.#shownKey = key;
+    const place = JSON.stringify([position, this.#mathState]);
+    const onlyNumbersChanged = place === this.#shownPlace;
+    this.#shownPlace = place;
     const section = this.#shell.section;
     section.dataset.stage = String(position.stage);
     section.dataset.index = String(position.index);
     const heading = `${position.stage} · ${STAGE_TITLES[position.stage - 1] ?? ''}: ${step.title}`;
     setText(this.#title, heading);
     setText(this.#announcer, heading);
-    const pool = this.#articleMath;
-    this.#prose.replaceChildren(...step.prose.map((paragraph) => this.#paragraph(paragraph, pool)));
-    if (this.#mathState !== 'failed') {
-      this.#formulas.replaceChildren(
-        ...step.blocks.flatMap((block, k) => {
-          const formula = this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true);
-          return block.caption === undefined ? [formula] : [this.#paragraph(block.caption, pool), formula];
-        }),
-      );
+    this.#renderValues(step);
+    this.#cancelTypesetting();
+    const parts = this.#typesetArticle(step, texts);
+    if (onlyNumbersChanged && this.#mathState === 'ready') {
+      this.#showPending(true);
+      this.#typesetting = runWhenIdle(parts, TYPESET_IDLE_TIMEOUT_MS, (typeset) => {
+        this.#typesetting = null;
+        this.#showArticle(typeset);
+      });
+      return;
     }
+    let next = parts.next();
+    while (next.done !== true) next = parts.next();
+    this.#showArticle(next.value);
+  }
+
+  /**
+   * The prose and formulas of `step` typeset, from the article's pool where the TeX is unchanged:
+   * one piece (paragraph or formula block) per generator step.
+   */
+  *#typesetArticle(step: Step, texts: readonly string[]): IdleWork<ArticleParts> {
+    const pool = this.#articleMath;
+    const prose: HTMLElement[] = [];
+    for (const paragraph of step.prose) {
+      prose.push(this.#paragraph(paragraph, pool));
+      yield;
+    }
+    const formulas: HTMLElement[] = [];
+    if (this.#mathState !== 'failed') {
+      for (const [k, block] of step.blocks.entries()) {
+        if (block.caption !== undefined) formulas.push(this.#paragraph(block.caption, pool));
+        formulas.push(this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true));
+        yield;
+      }
+    }
+    return { prose, formulas };
+  }
+
+  #showArticle({ prose, formulas }: ArticleParts): void {
+    this.#prose.replaceChildren(...prose);
+    if (this.#mathState !== 'failed') this.#formulas.replaceChildren(...formulas);
+    this.#articleMath.commit();
+    this.#showPending(false);
+  }
+
+  /** Stops typesetting a step in idle time (what it took goes back to the pool). */
+  #cancelTypesetting(): void {
+    if (this.#typesetting === null) return;
+    this.#typesetting.cancel();
+    this.#typesetting = null;
+    this.#articleMath.abandon();
+  }
+
+  /** Dims the prose and formulas (and tells assistive technology) while they wait for idle time. */
+  #showPending(pending: boolean): void {
+    if (this.#formulas.classList.contains(PENDING_CLASS) === pending) return;
+    setClass(this.#prose, PENDING_CLASS, pending);
+    setClass(this.#formulas, PENDING_CLASS, pending);
+    if (pending) this.#article.setAttribute('aria-busy', 'true');
+    else this.#article.removeAttribute('aria-busy');
+  }
+
+  /** The step's values: the numbers as the core computed them, labels typeset. */
+  #renderValues(step: Step): void {
+    const pool = this.#valueMath;
     this.#values.replaceChildren(
       ...step.values.map((value) => {
         const term = element('dt', null, this.#typeset(pool, 'span', null, value.label, false));
@@ -284,7 +378,7 @@ class StepperPanel implements View {
    */
   #renderEvaluation(step: Step): void {
     const evaluation = step.evaluation;
-    this.#evaluation.hidden = evaluation === null;
+    setProperty(this.#evaluation, 'hidden', evaluation === null);
     if (evaluation === null) return;
     const ubar = evaluation.ubar;
     const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#mathState]);

@@ -23,6 +23,16 @@ export class TypesetPool {
     this.#current = new Map();
   }
 
+  /** Gives back what a rebuild took, unshown (a rebuild given up for a newer one). */
+  abandon(): void {
+    for (const [key, elements] of this.#current) {
+      const kept = this.#previous.get(key);
+      if (kept === undefined) this.#previous.set(key, elements);
+      else kept.push(...elements);
+    }
+    this.#current = new Map();
+  }
+
   /** Forgets every element (e.g. placeholders, once the real renderer is there). */
   clear(): void {
     this.#previous = new Map();
