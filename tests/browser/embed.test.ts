@@ -19,9 +19,9 @@ import { pathToFileURL } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
+import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
 import { iframeSnippet } from '../../web/src/export/share-links';
-import { MAX_HASH_LENGTH, MAX_POINTS, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
+import { MAX_HASH_LENGTH, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, REPO_ROOT, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer } from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";

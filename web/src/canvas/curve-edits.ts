@@ -5,7 +5,7 @@
  * (Deleting a point is the points table's deletePoint, in ../panels/point-edits.ts.)
  */
 import type { Vec2 } from '../core/types';
-import type { EditorState } from '../state/state';
+import { MAX_POINTS, type EditorState } from '../state/state';
 
 /** The knot step used after the last knot when there is no previous step to copy. */
 const UNIT_KNOT_STEP = 1;
@@ -50,8 +50,10 @@ export function insertPoint(state: EditorState, interval: number, point: Vec2, u
   return withInsertedPoint(state, interval + 1, point, knot, interval + 1);
 }
 
+/** Every added point comes through here; a curve of MAX_POINTS points takes no more (unchanged state). */
 function withInsertedPoint(state: EditorState, index: number, point: Vec2, knot: number, knotIndex: number): EditorState {
   const { points, knots } = state;
+  if (points.length >= MAX_POINTS) return state;
   const keepKnots = knots.length === knotCount(points.length, state.closed) && Number.isFinite(knot);
   return {
     ...state,

@@ -15,6 +15,9 @@ export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plot
 
 export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots'];
 
+/** The most control points the editor takes (adding, loading a link, or an element attribute). */
+export const MAX_POINTS = 10_000;
+
 /** The number of steps of the course's pipeline that the stepper follows. */
 export const PIPELINE_STEPS = 4;
 

@@ -24,6 +24,7 @@ import type { Parametrization, Vec2 } from '../core/types';
 import {
   ALL_PANELS,
   DEFAULT_STATE,
+  MAX_POINTS,
   PIPELINE_STEPS,
   type CurveFamily,
   type EditorState,
@@ -35,8 +36,6 @@ import {
 /** The format this module writes. */
 export const HASH_VERSION = 1;
 
-/** The most control points the editor takes (adding, loading a link, or an element attribute). */
-export const MAX_POINTS = 10_000;
 
 /**
  * The longest number the encoder writes: the shortest round-trip form of a double within
