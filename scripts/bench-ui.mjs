@@ -2,17 +2,19 @@
  * The editor's frame budget, measured in headless Chromium (`npm run bench:ui`).
  *
  * It builds the app for production (into a temporary directory) and serves it. For each case
- * (50 points with every panel open, with the side column at its top and scrolled to the stepper
- * and the plots; 10,000 points with every panel open, and with every panel closed) it opens the
- * app, loads the points, fits the view, then drags the middle point with the mouse along a circle,
- * one animation frame per move. The app's frame loop reports, per frame
- * (SplineLab.observeTiming, performance.now() around each part):
+ * (50 and 10,000 points with every panel open, with the side column at its top and scrolled to
+ * the stepper and the plots; 10,000 points with every panel closed) it opens the app, loads the
+ * points, fits the view, then drags the middle point with the mouse along a circle, one animation
+ * frame per move. The app's frame loop reports, per frame (SplineLab.observeTiming,
+ * performance.now() around each part):
  *   solve     the one core.solve() call
  *   canvas    the canvas view's render (drawing the curve, handles, points)
  *   panels    the side panels' renders (points, coefficients, matrix, stepper, plots, share)
  *   other     the controls, the knot line and the insight controls
  *   layout    style and layout forced right after the renders (what the DOM changes cost)
  *   frame     solve, every render and the layout (the canvas raster comes on top)
+ * and, outside the frames, each idle callback the app ran during the drag (the stepper typesets
+ * numbers that changed in idle time), timed by wrapping requestIdleCallback;
  * and, in the same page on the same canvas, the floor that drawing could reach: d3-shape's
  * curveNatural computing and stroking the same points (mapped to the same screen coordinates),
  * timed the same way. Beside it, like for like, the app's own curve pass alone (strokeCurve of
@@ -53,12 +55,15 @@ const DRAG_RADIUS_PX = 60;
 const ALL_PANELS = ['points', 'coefficients', 'matrix', 'stepper', 'plots'];
 const SIDE_SLOTS = new Set(['points', 'coefficients', 'matrix', 'stepper', 'plots', 'share']);
 
+/** The stepper's forward elimination of the middle row (sub-step n + i of stage 3): numbers the drag changes. */
+const eliminationOfMiddleRow = (n) => ({ stage: 3, index: n + Math.floor(n / 2) });
+
 const CASES = [
   { name: '50 points, every panel open', points: 50, panels: ALL_PANELS, frameTarget: 8 },
-  // The panels below the fold on screen instead: the stepper at a step whose numbers the drag
-  // changes (forward elimination of the dragged row: sub-step n + i of stage 3), and the plots.
-  { name: '50 points, every panel open, scrolled to the stepper and plots', points: 50, panels: ALL_PANELS, scrollTo: 'stepper', step: { stage: 3, index: 50 + Math.floor(50 / 2) }, frameTarget: 8 },
+  // The panels below the fold on screen instead: the stepper at a step that the drag changes, and the plots.
+  { name: '50 points, every panel open, scrolled to the stepper and plots', points: 50, panels: ALL_PANELS, scrollTo: 'stepper', step: eliminationOfMiddleRow(50), frameTarget: 8 },
   { name: '10,000 points, every panel open', points: 10_000, panels: ALL_PANELS, frameTarget: 16 },
+  { name: '10,000 points, every panel open, scrolled to the stepper and plots', points: 10_000, panels: ALL_PANELS, scrollTo: 'stepper', step: eliminationOfMiddleRow(10_000), frameTarget: 16 },
   // The editor alone (canvas, controls, knot line): what the panels add is the difference.
   { name: '10,000 points, every panel closed', points: 10_000, panels: [], frameTarget: 16 },
 ];
@@ -119,6 +124,17 @@ async function runCase(browser, url, benchCase) {
         side.scrollTop += root.querySelector(`[data-slot="${scrollTo}"]`).getBoundingClientRect().top - side.getBoundingClientRect().top;
       }
       window.benchFrames = [];
+      window.benchIdle = [];
+      const requestIdle = window.requestIdleCallback.bind(window);
+      window.requestIdleCallback = (callback, options) =>
+        requestIdle((deadline) => {
+          const started = performance.now();
+          try {
+            callback(deadline);
+          } finally {
+            window.benchIdle.push(performance.now() - started);
+          }
+        }, options);
       lab.observeTiming((timing) => {
         const started = performance.now();
         void root.offsetHeight; // style and layout of what the views changed
@@ -154,6 +170,7 @@ async function runCase(browser, url, benchCase) {
   await page.mouse.up();
   await nextFrame();
   const frames = (await page.evaluate(() => window.benchFrames)).filter((frame) => frame.solve !== null).slice(WARM_UP_FRAMES);
+  const idle = await page.evaluate(() => window.benchIdle);
   const isolated = await page.evaluate(() => crossOriginIsolated);
 
   // The floor: d3's curveNatural on the same points, same canvas, same transform; and our own
@@ -229,6 +246,7 @@ async function runCase(browser, url, benchCase) {
     other: frames.map(otherTime),
     layout: frames.map((frame) => frame.layout),
     frame: frames.map(total),
+    idle,
     perSlot: Object.fromEntries((frames[0]?.views ?? []).map(([slot], i) => [slot, frames.map((frame) => frame.views[i][1])])),
     floor: floor.record,
     floorRaster: floor.record.map((time, i) => time + floor.raster[i]),
@@ -269,6 +287,7 @@ try {
     console.log(row('controls, knot line', result.other));
     console.log(row('layout', result.layout));
     console.log(row('whole frame', result.frame));
+    console.log(row(`idle callbacks (${result.idle.length})`, result.idle));
     console.log(row('d3 curveNatural: record', result.floor));
     console.log(row('d3 curveNatural: + raster', result.floorRaster));
     const ratios = (ours, oursRaster) => {

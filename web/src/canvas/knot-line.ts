@@ -173,10 +173,11 @@ class KnotLine implements View {
         : `${frame.state.parametrization}, computed${frame.stale ? ' for the last valid curve' : ''}${this.#context.locked ? '' : ' (choose Custom knots to edit them)'}`,
     );
     setAttribute(this.#index, 'max', String(Math.max(knots.length - 1, 0)));
-    if (this.#index.valueAsNumber !== this.#active) this.#index.value = String(this.#active);
+    // Leave the fields alone while the student is typing into them (a frame may come between a
+    // keystroke and the change that commits it).
+    if (document.activeElement !== this.#index && this.#index.valueAsNumber !== this.#active) this.#index.value = String(this.#active);
     setText(this.#valueName, `u${this.#active} =`);
     if (this.#value.readOnly === editable) this.#value.readOnly = !editable;
-    // Leave the field alone while the student is typing into it.
     if (document.activeElement !== this.#value || !editable) {
       // Editable: the exact value, to edit; read-only: rounded like every number in the panels.
       const shown = value === undefined ? '' : editable ? String(value) : formatNumber(value);
@@ -321,6 +322,7 @@ class KnotLine implements View {
     if (frame === null) return;
     const count = this.#knots(frame).length;
     if (index < 0 || index >= count) {
+      this.#index.value = String(this.#active);
       this.#renderFields();
       return;
     }

@@ -84,6 +84,25 @@ export function setClass(element: Element, name: string, on: boolean): void {
   if (element.classList.contains(name) !== on) element.classList.toggle(name, on);
 }
 
+/**
+ * Makes `nodes` the children of `parent`, in order, leaving in place every node that already is
+ * (replaceChildren would take each one out and put it back, which makes the browser style and lay
+ * it out again): children not in `nodes` are removed, then the missing nodes are inserted.
+ */
+export function setChildren(parent: Node, nodes: readonly Node[]): void {
+  const kept = new Set(nodes);
+  for (let child = parent.firstChild; child !== null; ) {
+    const next = child.nextSibling;
+    if (!kept.has(child)) parent.removeChild(child);
+    child = next;
+  }
+  let at = parent.firstChild;
+  for (const node of nodes) {
+    if (at === node) at = at.nextSibling;
+    else parent.insertBefore(node, at);
+  }
+}
+
 /** Creates an element with a class and children (text or nodes). */
 export function element<K extends keyof HTMLElementTagNameMap>(
   tag: K,

@@ -51,7 +51,7 @@ class CoefficientsPanel implements View {
   #lastSelected: number | null = null;
 
   constructor(root: HTMLElement, context: ViewContext) {
-    this.#shell = new PanelShell(root, context, { name: 'coefficients', title: 'Coefficients', testId: 'coefficients' });
+    this.#shell = new PanelShell(root, context, { name: 'coefficients', title: 'Coefficients', testId: 'coefficients', render: (frame) => this.render(frame) });
     const caption = element(
       'div',
       'sl-formula',

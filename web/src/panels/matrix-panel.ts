@@ -78,7 +78,7 @@ class MatrixPanel implements View {
   #lastSelected: number | null = null;
 
   constructor(root: HTMLElement, context: ViewContext) {
-    this.#shell = new PanelShell(root, context, { name: 'matrix', title: 'System for the slopes', testId: 'matrix' });
+    this.#shell = new PanelShell(root, context, { name: 'matrix', title: 'System for the slopes', testId: 'matrix', render: (frame) => this.render(frame) });
     this.#caption = element('div', 'sl-formula');
     this.#windowNote = element('p', 'sl-panel__note');
     this.#systemHeader = element('tr', null);

@@ -1,8 +1,11 @@
 /**
  * What every side panel shares: a <section> with a heading that opens and closes it (the panel
  * is open when its name is in state.panels), and the note shown while the numbers are stale.
- * A panel whose rendering is costly (plots, typesetting) can also be told whether it is near the
- * viewport, so that it skips frames while it is scrolled far out of view (see onNearViewport).
+ *
+ * A panel renders a frame only while it is open and on screen or near it: closed, or scrolled
+ * far out of view (an IntersectionObserver watches), it keeps nothing but the latest frame, which
+ * it renders when it is opened or comes near the viewport again. So a drag costs only what the
+ * student can see.
  */
 import type { Frame, ViewContext } from '../app/frame';
 import type { PanelName } from '../state/state';
@@ -13,12 +16,8 @@ export interface PanelShellOptions {
   readonly title: string;
   /** A stable test hook on the section (data-testid). */
   readonly testId?: string;
-  /**
-   * Watches whether the panel is near the viewport (`nearViewport`) and calls this when it comes
-   * near again after having been away: a panel that skips frames while it is away renders its
-   * latest frame here.
-   */
-  readonly onNearViewport?: () => void;
+  /** The panel's render: called with the latest frame when the panel comes near the viewport again. */
+  readonly render: (frame: Frame) => void;
 }
 
 /**
@@ -40,8 +39,11 @@ export class PanelShell {
   readonly #name: PanelName;
   #open: boolean | null = null;
   #stale: boolean | null = null;
+  /** Whether the section is on screen or near it (true until the first observation). */
   #near = true;
-  readonly #nearObserver: IntersectionObserver | null = null;
+  readonly #nearObserver: IntersectionObserver;
+  /** The latest frame given to update(). */
+  #latest: Frame | null = null;
 
   constructor(root: HTMLElement, context: ViewContext, options: PanelShellOptions) {
     this.#root = root;
@@ -67,31 +69,24 @@ export class PanelShell {
     this.section.setAttribute('aria-labelledby', this.#toggle.id);
     if (options.testId !== undefined) this.section.dataset.testid = options.testId;
     root.replaceChildren(this.section);
-    const onNear = options.onNearViewport;
-    if (onNear !== undefined) {
-      this.#nearObserver = new IntersectionObserver(
-        (entries) => {
-          const near = entries[entries.length - 1]?.isIntersecting ?? this.#near;
-          const cameNear = near && !this.#near;
-          this.#near = near;
-          if (cameNear) onNear();
-        },
-        { rootMargin: NEAR_VIEWPORT_MARGIN, scrollMargin: NEAR_VIEWPORT_MARGIN },
-      );
-      this.#nearObserver.observe(this.section);
-    }
+    this.#nearObserver = new IntersectionObserver(
+      (entries) => {
+        const near = entries[entries.length - 1]?.isIntersecting ?? this.#near;
+        const cameNear = near && !this.#near;
+        this.#near = near;
+        if (cameNear && this.#latest !== null) options.render(this.#latest);
+      },
+      { rootMargin: NEAR_VIEWPORT_MARGIN, scrollMargin: NEAR_VIEWPORT_MARGIN },
+    );
+    this.#nearObserver.observe(this.section);
   }
 
   /**
-   * Whether the panel is on screen or near it (always true without onNearViewport, and until the
-   * first observation).
+   * Shows or hides the body and the stale note for `frame`; returns whether the panel should
+   * render it: it is open, and on screen or near it.
    */
-  get nearViewport(): boolean {
-    return this.#near;
-  }
-
-  /** Shows or hides the body and the stale note for `frame`; returns whether the panel is open. */
   update(frame: Frame): boolean {
+    this.#latest = frame;
     const open = frame.state.panels.includes(this.#name);
     if (open !== this.#open) {
       this.#open = open;
@@ -105,7 +100,7 @@ export class PanelShell {
       setText(this.#staleNote, frame.stale ? STALE_NOTE : '');
       this.section.classList.toggle('is-stale', frame.stale);
     }
-    return open;
+    return open && this.#near;
   }
 
   destroy(): void {

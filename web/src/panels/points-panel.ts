@@ -71,7 +71,7 @@ class PointsPanel implements View {
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, { name: 'points', title: 'Points and knots', testId: 'points' });
+    this.#shell = new PanelShell(root, context, { name: 'points', title: 'Points and knots', testId: 'points', render: (frame) => this.render(frame) });
 
     this.#addButton = element('button', 'sl-button');
     this.#addButton.type = 'button';

@@ -1,7 +1,8 @@
 /**
  * What the continuity plots show: x(u), y(u) and their first and second derivatives in u along the
  * curve, sampled by the core, and at every knot where two intervals join the values from the left
- * (interval i-1 at ū = 1) and from the right (interval i at ū = 0), evaluated by the core. A
+ * (interval i-1 at ū = 1, evaluated by the core) and from the right (interval i at ū = 0, its
+ * first sample). A
  * Hermite spline is always C¹ (P and P' agree at a join); x'' jumps for finite differences and
  * cardinal curves and is continuous for the C2 family, whose natural ends have x'' = 0.
  */
@@ -45,9 +46,10 @@ export interface ContinuityData {
 
 /**
  * About this many samples in all, however many intervals there are (at least one per interval):
- * about one per CSS pixel across a plot in the side column (at most 34rem wide).
+ * one every two CSS pixels across a plot in the side column (at most 34rem wide), which a cubic
+ * between them cannot bend away from by a visible amount.
  */
-const TOTAL_SAMPLES = 480;
+const TOTAL_SAMPLES = 240;
 /** At most this many intervals are plotted one by one, with their ends and joins evaluated. */
 export const MAX_JOINS = 400;
 
@@ -65,33 +67,32 @@ function sampleAt(sampled: Samples, k: number): CurveSample {
 }
 
 /**
- * The plotted data of `solution`: core.sample along every interval and core.evaluate at each
- * interval's end. Past MAX_JOINS intervals: one run of about TOTAL_SAMPLES samples along the curve.
+ * The plotted data of `solution`: core.sample along every interval (each from ū = 0, the last one
+ * also at ū = 1) and core.evaluate at the end of every other interval. Past MAX_JOINS intervals:
+ * one run of about TOTAL_SAMPLES samples along the curve.
  */
 export function continuityData(core: SplineCore, solution: Solution): ContinuityData {
   const count = solution.intervalCount;
   const knots = Array.from(solution.knots);
   const closed = count === solution.pointCount;
-  const ends = closed
-    ? null
-    : {
-        start: fromCurvePoint(knots[0] ?? Number.NaN, core.evaluate(solution, 0, 0)),
-        end: fromCurvePoint(knots[count] ?? Number.NaN, core.evaluate(solution, count - 1, 1)),
-      };
   const perInterval = Math.max(1, Math.floor(TOTAL_SAMPLES / count));
   const sampled = core.sample(solution, perInterval);
+  const last = sampled.u.length - 1;
+  const ends = closed ? null : { start: sampleAt(sampled, 0), end: sampleAt(sampled, last) };
   if (count > MAX_JOINS) {
     const stride = Math.max(1, Math.ceil(sampled.u.length / TOTAL_SAMPLES));
     const samples: CurveSample[] = [];
     for (let k = 0; k < sampled.u.length; k += stride) samples.push(sampleAt(sampled, k));
-    const last = sampled.u.length - 1;
     if (last % stride !== 0) samples.push(sampleAt(sampled, last));
     return { knots, runs: [{ firstInterval: 0, lastInterval: count - 1, samples }], joins: [], ends };
   }
   const runs = Array.from({ length: count }, (_, interval) => ({ firstInterval: interval, lastInterval: interval, samples: [] as CurveSample[] }));
   for (let k = 0; k < sampled.u.length; k += 1) runs[sampled.interval[k] ?? 0]?.samples.push(sampleAt(sampled, k));
-  // The end of each interval but the last (which core.sample ends with): the limit from the left.
-  const intervalEnds = Array.from({ length: count }, (_, interval) => fromCurvePoint(knots[interval + 1] ?? Number.NaN, core.evaluate(solution, interval, 1)));
+  // The end of each interval, the limit from the left: evaluated, but for the last interval,
+  // whose end core.sample gives.
+  const intervalEnds = Array.from({ length: count }, (_, interval) =>
+    interval + 1 < count ? fromCurvePoint(knots[interval + 1] ?? Number.NaN, core.evaluate(solution, interval, 1)) : sampleAt(sampled, last),
+  );
   for (let interval = 0; interval + 1 < count; interval += 1) {
     const end = intervalEnds[interval];
     if (end !== undefined) runs[interval]?.samples.push(end);
@@ -99,9 +100,9 @@ export function continuityData(core: SplineCore, solution: Solution): Continuity
   const joins: Join[] = [];
   for (let knot = 1; knot < count + (closed ? 1 : 0); knot += 1) {
     const left = intervalEnds[knot - 1];
-    const rightInterval = knot % count;
-    const right = fromCurvePoint(knots[rightInterval] ?? Number.NaN, core.evaluate(solution, rightInterval, 0));
-    if (left !== undefined) joins.push({ knot, u: knots[knot] ?? Number.NaN, left, right });
+    // The limit from the right: the first sample of the next interval, at ū = 0.
+    const right = runs[knot % count]?.samples[0];
+    if (left !== undefined && right !== undefined) joins.push({ knot, u: knots[knot] ?? Number.NaN, left, right });
   }
   return { knots, runs, joins, ends };
 }

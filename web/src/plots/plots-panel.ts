@@ -5,8 +5,6 @@
  * continuous x'' of the C2 family, and the zero end curvature of the natural spline.
  *
  * The plotted data is the panel element's `continuityData` property (per instance, for tests).
- * While the panel is closed or scrolled far out of view it plots nothing; it plots the latest
- * frame when it comes near the viewport again.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Solution } from '../core';
@@ -61,14 +59,7 @@ class PlotsPanel implements View {
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, {
-      name: 'plots',
-      title: 'Continuity plots',
-      testId: 'plots',
-      onNearViewport: () => {
-        if (this.#frame !== null) this.render(this.#frame);
-      },
-    });
+    this.#shell = new PanelShell(root, context, { name: 'plots', title: 'Continuity plots', testId: 'plots', render: (frame) => this.render(frame) });
     this.#plots = PLOTS.map((plot) => new SmallPlot(`${plot.label}, with the knots marked`));
     this.#verdict = element('p', 'sl-plots__verdict');
     this.#verdict.dataset.testid = 'plots-verdict';
@@ -86,7 +77,7 @@ class PlotsPanel implements View {
 
   render(frame: Frame): void {
     this.#frame = frame;
-    if (!this.#shell.update(frame) || !this.#shell.nearViewport) return;
+    if (!this.#shell.update(frame)) return;
     const selection = frame.state.selectedInterval;
     const coordinate = this.#coordinate;
     const plotted = this.#plotted;

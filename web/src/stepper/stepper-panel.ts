@@ -10,12 +10,11 @@
  * Typesetting is the stepper's cost. When only the numbers of the step on screen change (a point
  * is dragged, a slider moves), its values are shown at once and its prose and formulas are
  * typeset again in idle time (./idle-work.ts), dimmed until then; at rest they are the core's
- * numbers again. While the panel is scrolled far out of view it renders nothing, and it renders
- * the latest frame when it comes near the viewport.
+ * numbers again.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
-import { element, setClass, setProperty, setText } from '../panels/cells';
+import { element, setChildren, setClass, setProperty, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
 import { PIPELINE_STEPS } from '../state/state';
 import { SmallPlot, type PlotColor, type PlotSeries } from '../plots/small-plot';
@@ -84,14 +83,7 @@ class StepperPanel implements View {
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, {
-      name: 'stepper',
-      title: 'Step through the derivation',
-      testId: 'stepper',
-      onNearViewport: () => {
-        if (this.#frame !== null) this.render(this.#frame);
-      },
-    });
+    this.#shell = new PanelShell(root, context, { name: 'stepper', title: 'Step through the derivation', testId: 'stepper', render: (frame) => this.render(frame) });
     const section = this.#shell.section;
 
     this.#tabs = STAGE_TITLES.map((title, k) => {
@@ -149,7 +141,7 @@ class StepperPanel implements View {
 
   render(frame: Frame): void {
     this.#frame = frame;
-    if (!this.#shell.update(frame) || !this.#shell.nearViewport) return;
+    if (!this.#shell.update(frame)) return;
     this.#loadMath();
     const input = this.#input(frame);
     const position = currentPosition(frame.state, input);
@@ -277,9 +269,8 @@ class StepperPanel implements View {
     const parts = this.#typesetArticle(step, texts);
     if (onlyNumbersChanged && this.#mathState === 'ready') {
       this.#showPending(true);
-      this.#typesetting = runWhenIdle(parts, TYPESET_IDLE_TIMEOUT_MS, (typeset) => {
+      this.#typesetting = runWhenIdle(this.#showWhenTypeset(parts), TYPESET_IDLE_TIMEOUT_MS, () => {
         this.#typesetting = null;
-        this.#showArticle(typeset);
       });
       return;
     }
@@ -310,9 +301,20 @@ class StepperPanel implements View {
     return { prose, formulas };
   }
 
+  /**
+   * `parts` typeset, then shown, then styled and laid out, each a piece of idle work: the layout
+   * is done while the browser is idle rather than when the next frame (or the next pointer
+   * event's hit test) needs it.
+   */
+  *#showWhenTypeset(parts: IdleWork<ArticleParts>): IdleWork<void> {
+    this.#showArticle(yield* parts);
+    yield;
+    void this.#article.offsetHeight;
+  }
+
   #showArticle({ prose, formulas }: ArticleParts): void {
-    this.#prose.replaceChildren(...prose);
-    if (this.#mathState !== 'failed') this.#formulas.replaceChildren(...formulas);
+    setChildren(this.#prose, prose);
+    if (this.#mathState !== 'failed') setChildren(this.#formulas, formulas);
     this.#articleMath.commit();
     this.#showPending(false);
   }
@@ -334,24 +336,35 @@ class StepperPanel implements View {
     else this.#article.removeAttribute('aria-busy');
   }
 
-  /** The step's values: the numbers as the core computed them, labels typeset. */
+  /**
+   * The step's values: the numbers as the core computed them, labels typeset. An entry with the
+   * same key and label as one shown is kept, with its numbers updated.
+   */
   #renderValues(step: Step): void {
     const pool = this.#valueMath;
-    this.#values.replaceChildren(
-      ...step.values.map((value) => {
+    const entries = step.values.map((value) => {
+      const entry = pool.take(`value|${value.key}|${value.label}`, () => {
         const term = element('dt', null, this.#typeset(pool, 'span', null, value.label, false));
-        const shown = value.values.length === 1 ? formatNumber(value.values[0] ?? Number.NaN) : `(${value.values.map((v) => formatNumber(v)).join(', ')})`;
-        const entry = element('div', 'sl-stepper__value', term, element('dd', null, shown));
-        entry.dataset.key = value.key;
-        entry.dataset.values = value.values.map(String).join(' ');
-        return entry;
-      }),
-    );
+        const created = element('div', 'sl-stepper__value', term, element('dd', null));
+        created.dataset.key = value.key;
+        return created;
+      });
+      const shown = value.values.length === 1 ? formatNumber(value.values[0] ?? Number.NaN) : `(${value.values.map((v) => formatNumber(v)).join(', ')})`;
+      const numbers = entry.lastElementChild;
+      if (numbers !== null) setText(numbers, shown);
+      const exact = value.values.map(String).join(' ');
+      if (entry.dataset.values !== exact) entry.dataset.values = exact;
+      return entry;
+    });
+    setChildren(this.#values, entries);
     pool.commit();
   }
 
+  /** A paragraph of prose with its math typeset (the last rebuild's element when it is the same). */
   #paragraph(paragraph: Paragraph, pool: TypesetPool): HTMLElement {
-    return element('p', null, ...paragraph.map((part) => (typeof part === 'string' ? part : this.#typeset(pool, 'span', 'sl-stepper__math', part.tex, false))));
+    return pool.take(`p|${JSON.stringify(paragraph)}`, () =>
+      element('p', null, ...paragraph.map((part) => (typeof part === 'string' ? part : this.#typeset(pool, 'span', 'sl-stepper__math', part.tex, false)))),
+    );
   }
 
   /**
