@@ -45,9 +45,9 @@ export interface ContinuityData {
 }
 
 /**
- * About this many samples in all, however many intervals there are (at least one per interval):
- * one every two CSS pixels across a plot in the side column (at most 34rem wide), which a cubic
- * between them cannot bend away from by a visible amount.
+ * About this many samples in all, however many intervals there are: one every two CSS pixels
+ * across a plot in the side column (at most 34rem wide), which a cubic between them cannot bend
+ * away from by a visible amount. Up to MAX_JOINS intervals every interval has at least one.
  */
 const TOTAL_SAMPLES = 240;
 /** At most this many intervals are plotted one by one, with their ends and joins evaluated. */
@@ -69,23 +69,26 @@ function sampleAt(sampled: Samples, k: number): CurveSample {
 /**
  * The plotted data of `solution`: core.sample along every interval (each from ū = 0, the last one
  * also at ū = 1) and core.evaluate at the end of every other interval. Past MAX_JOINS intervals:
- * one run of about TOTAL_SAMPLES samples along the curve.
+ * one run along the curve, core.evaluate at the start of about TOTAL_SAMPLES evenly spread
+ * intervals and at the end of the last.
  */
 export function continuityData(core: SplineCore, solution: Solution): ContinuityData {
   const count = solution.intervalCount;
-  const knots = Array.from(solution.knots);
+  const knots = toArray(solution.knots);
   const closed = count === solution.pointCount;
+  if (count > MAX_JOINS) {
+    const stride = Math.ceil(count / TOTAL_SAMPLES);
+    const samples: CurveSample[] = [];
+    for (let interval = 0; interval < count; interval += stride) samples.push(fromCurvePoint(knots[interval] ?? Number.NaN, core.evaluate(solution, interval, 0)));
+    const end = fromCurvePoint(knots[count] ?? Number.NaN, core.evaluate(solution, count - 1, 1));
+    samples.push(end);
+    const start = samples[0] ?? end;
+    return { knots, runs: [{ firstInterval: 0, lastInterval: count - 1, samples }], joins: [], ends: closed ? null : { start, end } };
+  }
   const perInterval = Math.max(1, Math.floor(TOTAL_SAMPLES / count));
   const sampled = core.sample(solution, perInterval);
   const last = sampled.u.length - 1;
   const ends = closed ? null : { start: sampleAt(sampled, 0), end: sampleAt(sampled, last) };
-  if (count > MAX_JOINS) {
-    const stride = Math.max(1, Math.ceil(sampled.u.length / TOTAL_SAMPLES));
-    const samples: CurveSample[] = [];
-    for (let k = 0; k < sampled.u.length; k += stride) samples.push(sampleAt(sampled, k));
-    if (last % stride !== 0) samples.push(sampleAt(sampled, last));
-    return { knots, runs: [{ firstInterval: 0, lastInterval: count - 1, samples }], joins: [], ends };
-  }
   const runs = Array.from({ length: count }, (_, interval) => ({ firstInterval: interval, lastInterval: interval, samples: [] as CurveSample[] }));
   for (let k = 0; k < sampled.u.length; k += 1) runs[sampled.interval[k] ?? 0]?.samples.push(sampleAt(sampled, k));
   // The end of each interval, the limit from the left: evaluated, but for the last interval,
@@ -105,6 +108,13 @@ export function continuityData(core: SplineCore, solution: Solution): Continuity
     if (left !== undefined && right !== undefined) joins.push({ knot, u: knots[knot] ?? Number.NaN, left, right });
   }
   return { knots, runs, joins, ends };
+}
+
+/** The numbers of `values` as an array (a loop: several times faster than Array.from on 10,000 knots). */
+function toArray(values: Float64Array): number[] {
+  const array = new Array<number>(values.length);
+  for (let k = 0; k < values.length; k += 1) array[k] = values[k] ?? Number.NaN;
+  return array;
 }
 
 /** The largest |x''(u+) - x''(u-)| over the joins, and where it is. */
