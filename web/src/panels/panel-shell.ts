@@ -104,7 +104,7 @@ export class PanelShell {
   }
 
   destroy(): void {
-    this.#nearObserver?.disconnect();
+    this.#nearObserver.disconnect();
     this.#root.replaceChildren();
   }
 }

@@ -2,9 +2,9 @@
  * What the continuity plots show: x(u), y(u) and their first and second derivatives in u along the
  * curve, sampled by the core, and at every knot where two intervals join the values from the left
  * (interval i-1 at ū = 1, evaluated by the core) and from the right (interval i at ū = 0, its
- * first sample). A
- * Hermite spline is always C¹ (P and P' agree at a join); x'' jumps for finite differences and
- * cardinal curves and is continuous for the C2 family, whose natural ends have x'' = 0.
+ * first sample). A Hermite spline is always C¹ (P and P' agree at a join); x'' jumps for finite
+ * differences and cardinal curves and is continuous for the C2 family, whose natural ends have
+ * x'' = 0.
  */
 import type { Samples, SplineCore, Solution } from '../core';
 import type { CurvePoint } from '../core/types';

@@ -1,15 +1,16 @@
 /**
- * Work done a piece at a time in the browser's idle time (requestIdleCallback), so that it never
- * lengthens an animation frame: the stepper typesets a step whose numbers changed during a drag
- * this way. Each piece is one step of a generator; pieces run while the idle period lasts, and
- * all that is left runs at once when the work has waited `timeout` milliseconds. Without
- * requestIdleCallback (Safari) the work runs whole in a task after the frame.
+ * Work done a piece at a time in the browser's idle time (requestIdleCallback), between animation
+ * frames rather than in them: the stepper typesets a step whose numbers changed during a drag
+ * this way. Each piece is one step of a generator; pieces start while the idle period lasts (so
+ * the last one may overrun it by its own length), and all that is left runs at once when the
+ * work has waited `timeout` milliseconds. Without requestIdleCallback (Safari) the work runs
+ * whole in a task after the frame.
  */
 
 /** A generator whose steps are the pieces of the work and whose return value is its result. */
 export type IdleWork<T> = Generator<void, T, void>;
 
-/** Work under way: cancel() stops it (the generator is closed, `done` never called). */
+/** Work under way: cancel() stops it (the rest of the generator never runs, `done` is not called). */
 export interface IdleTask {
   cancel(): void;
 }
@@ -29,7 +30,6 @@ export function runWhenIdle<T>(work: IdleWork<T>, timeout: number, done: (result
     cancel() {
       if (handle !== null) unschedule(handle);
       handle = null;
-      work.return(undefined as never);
     },
   };
 }

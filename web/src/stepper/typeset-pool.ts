@@ -1,8 +1,9 @@
 /**
- * Typeset formulas of the last rebuild, kept for the next one: typesetting is the stepper's main
- * cost, and while a point is dragged most formulas of a step (its symbols, its prose) do not
- * change. A rebuild takes each element it needs from the pool by its TeX, or typesets a new one;
- * what it did not take is dropped when it ends.
+ * Typeset elements of the last rebuild (formulas, and the paragraphs and entries that hold them),
+ * kept for the next one: typesetting is the stepper's main cost, and while a point is dragged
+ * most formulas of a step (its symbols, its prose) do not change. A rebuild takes each element it
+ * needs from the pool by its key (the TeX and how it is set), or makes a new one; what it did not
+ * take is dropped when it ends.
  */
 export class TypesetPool {
   #previous = new Map<string, HTMLElement[]>();
