@@ -96,12 +96,15 @@ describe('links: the state in the hash, history and storage', () => {
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
 
-      // A burst of edits (one gesture) becomes one entry.
-      const x1 = page.getByLabel('x of P1');
-      for (const value of ['-1.4', '-1.3', '-1.2']) {
-        await x1.fill(value);
-        await x1.press('Enter');
-      }
+      // A burst of edits (one gesture) becomes one entry. They are made in one call so that a
+      // loaded machine cannot stretch the burst past HISTORY_ENTRY_INTERVAL_MS.
+      await page.evaluate(() => {
+        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+        for (const x of [-1.4, -1.3, -1.2]) {
+          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 1 ? ([x, p[1]] as const) : p)) }));
+          lab.flush();
+        }
+      });
       await page.waitForFunction(() => location.hash.includes('points=-3,-1;-1.2,1.5'));
       const afterFirst = await pageState(page);
       expect(await page.evaluate(() => history.length)).toBe(startLength + 1);
@@ -117,11 +120,13 @@ describe('links: the state in the hash, history and storage', () => {
       await page.goBack();
       await page.waitForFunction(() => location.hash.includes('method=natural'));
       expect(await pageState(page)).toEqual(afterFirst);
-      // The first entry also took the selection made just before the edit (a view change, not an edit).
       await page.goBack();
-      expect(await pageState(page)).toEqual({ ...DEFAULT_STATE, selectedPoint: afterFirst.selectedPoint });
+      await page.waitForFunction(() => !location.hash.includes('-1.2,1.5'));
+      expect(await pageState(page)).toEqual(DEFAULT_STATE);
       await page.goForward();
+      await page.waitForFunction(() => location.hash.includes('-1.2,1.5'));
       await page.goForward();
+      await page.waitForFunction(() => location.hash.includes('method=cardinal'));
       expect(await pageState(page)).toEqual(afterSecond);
 
       await page.reload();
