@@ -1,4 +1,4 @@
-//! Cubic Hermite splines as the Spline Lab course teaches them (`MATH.md` is the specification).
+//! Cubic Hermite splines as the Spline Lab course teaches them (`docs/MATH.md` of the repository is the specification).
 //!
 //! The pipeline is the course's: choose knots u_i from the points ([`knots()`]), compute a slope
 //! m_i = dP/du at every knot with one of the slope methods ([`Method`]), then turn each interval's
