@@ -3,7 +3,7 @@
  * offending index, the points the message names, and a sentence that names them.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadSplineCore, SplineError, type SplineCore, type SplineErrorCode, type SplineInput, type Vec2 } from '../../web/src/core';
+import { accuracyWarning, loadSplineCore, MIN_TRUSTED_DIGITS, SplineError, type SplineCore, type SplineErrorCode, type SplineInput, type Vec2 } from '../../web/src/core';
 
 let core: SplineCore;
 
@@ -163,15 +163,42 @@ describe('parameters', () => {
     expectError({ points: SQUARE, method: 'clamped', endSlopes: oneSlope }, { code: 'missing-end-slopes', message: 'The clamped end condition needs both end slopes.' });
   });
 
-  it.each([-0.5, 1.5, Number.NaN])('the centripetal exponent α = %s is invalid', (alpha) => {
-    expectError({ points: SQUARE, parametrization: 'centripetal', alpha }, { code: 'invalid-alpha', message: 'The centripetal exponent α must be a number between 0 and 1.' });
+  it.each([-0.5, 1.5])('the centripetal exponent α = %s is invalid', (alpha) => {
+    expectError({ points: SQUARE, parametrization: 'centripetal', alpha }, { code: 'invalid-alpha', message: `The centripetal exponent α is ${alpha}; it must be a number from 0 to 1.` });
+  });
+
+  it('a centripetal exponent that is not a number is invalid', () => {
+    expectError({ points: SQUARE, parametrization: 'centripetal', alpha: Number.NaN }, { code: 'invalid-alpha', message: 'The centripetal exponent α is not a finite number.' });
+  });
+
+  it.each([5, -3])('the tension %s is refused, also by a method that ignores it', (tension) => {
+    for (const method of ['cardinal', 'natural'] as const) {
+      expectError({ points: SQUARE, method, tension }, { code: 'invalid-tension', message: `The tension c is ${tension}; it must be a number from 0 to 1.` });
+    }
+  });
+
+  it('null is the same as a field left out', async () => {
+    const core = await loadSplineCore();
+    const absent = core.solve({ points: SQUARE });
+    const nulls = { points: SQUARE, method: null, tension: null, alpha: null, knots: null, endSlopes: null, closed: null, parametrization: null };
+    expect(Array.from(core.solve(nulls as unknown as SplineInput).slopes)).toEqual(Array.from(absent.slopes));
+  });
+
+  it('an object where a name belongs is refused without converting it', () => {
+    const method = { toString: 1 } as unknown as SplineInput['method'];
+    expectError({ points: SQUARE, method }, { code: 'invalid-input', message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot; it is an object.' });
+  });
+
+  it('a huge unknown name is echoed cut short', () => {
+    const method = 'x'.repeat(10_000_000) as SplineInput['method'];
+    expectError({ points: SQUARE, method }, { code: 'invalid-input', message: `"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot; it is "${'x'.repeat(24)}…".` });
   });
 
   it('an unknown method is named', () => {
     const method = 'bezier' as SplineInput['method'];
     expectError(
       { points: SQUARE, method },
-      { code: 'invalid-input', message: 'Unknown method "bezier": use one of finite-difference, cardinal, natural, clamped, not-a-knot.' },
+      { code: 'invalid-input', message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot; it is "bezier".' },
     );
   });
 
@@ -179,7 +206,7 @@ describe('parameters', () => {
     const parametrization = 'arc-length' as SplineInput['parametrization'];
     expectError(
       { points: SQUARE, parametrization },
-      { code: 'invalid-input', message: 'Unknown parametrization "arc-length": use one of uniform, chordal, centripetal, custom.' },
+      { code: 'invalid-input', message: '"parametrization" must be one of uniform, chordal, centripetal, custom; it is "arc-length".' },
     );
   });
 
@@ -195,10 +222,39 @@ describe('parameters', () => {
     );
   });
 
-  it('numbers too large for f64 overflow instead of giving infinities', () => {
+  it('numbers beyond the limit of every entry are refused with the one sentence, naming the number', () => {
+    const beyond = 'beyond ±1e9: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.';
+    expectError({ points: [[-1e308, 0], [1e308, 0], [-1e308, 1]], parametrization: 'chordal' }, { code: 'beyond-limit', message: `x of P0 is -1e+308, ${beyond}`, index: 0, points: [0] });
+    expectError({ points: [[0, 0], [1, 1e10]] }, { code: 'beyond-limit', message: `y of P1 is 10000000000, ${beyond}`, index: 1, points: [1] });
+    expectError({ points: SQUARE, parametrization: 'custom', knots: [0, 1, 2e9, 3e9] }, { code: 'beyond-limit', message: `Knot u2 is 2000000000, ${beyond}`, index: 2 });
+    // In fields the method ignores too.
+    expectError({ points: SQUARE, knots: [0, 1, 2, 1e12] }, { code: 'beyond-limit', message: `Knot u3 is 1000000000000, ${beyond}`, index: 3 });
+    expectError({ points: SQUARE, endSlopes: [[0, 0], [2e9, 0]] }, { code: 'beyond-limit', message: `x of end slope 1 is 2000000000, ${beyond}`, index: 1 });
+    expectError({ points: SQUARE, knots: [0, Number.NaN, 2, 3] }, { code: 'non-finite-knot', message: 'Knot u1 is not a finite number.', index: 1 });
+  });
+
+  it('points or knots too close together to compute with are named as such, not as numbers too large', () => {
     expectError(
-      { points: [[-1e308, 0], [1e308, 0], [-1e308, 1]], parametrization: 'chordal' },
-      { code: 'overflow', message: 'The numbers are too large to compute with: scale the points down.' },
+      { points: [[0, 0], [5e-324, 0], [1e-323, 0]], parametrization: 'chordal' },
+      { code: 'points-too-close', message: 'Points P0 and P1 are too close together to compute with: move them apart or use uniform knots.', index: 0, points: [0, 1] },
     );
+    expectError(
+      { points: SQUARE, parametrization: 'custom', knots: [0, 1e-300, 1, 2] },
+      { code: 'knots-too-close', message: 'Knots u0 and u1 are too close together to compute with, compared with the other knot gaps: move them apart.', index: 0 },
+    );
+  });
+
+  it('an ill-conditioned not-a-knot system is flagged with the digits its bound trusts', async () => {
+    const core = await loadSplineCore();
+    const points: Vec2[] = [[0, 0], [1, 2], [3, -1], [4, 1.5]];
+    const illConditioned = core.solve({ points, method: 'not-a-knot', parametrization: 'custom', knots: [0, 1, 1 + 1e-10, 2] });
+    expect(illConditioned.trustedDigits).toBe(0);
+    expect(accuracyWarning(illConditioned)).toBe(
+      'The system is ill-conditioned (knot gaps of very different sizes): not even the first significant digit of the slopes can be trusted. Spread the knots more evenly.',
+    );
+    const wellSpread = core.solve({ points, method: 'not-a-knot' });
+    expect(wellSpread.trustedDigits).toBeGreaterThanOrEqual(MIN_TRUSTED_DIGITS);
+    expect(accuracyWarning(wellSpread)).toBeNull();
+    expect(core.solve({ points, method: 'cardinal' }).trustedDigits).toBeNull();
   });
 });

@@ -57,6 +57,20 @@ pub enum SplineError {
         /// 0 for the first knot's slope, 1 for the last.
         index: usize,
     },
+    /// Knots u_index and u_{index+1} are so close, compared with the other knot gaps, that the
+    /// system's ratios h_{i-1}/h_i (or 1/h_i itself) overflow f64.
+    KnotsTooClose {
+        /// Index of the first knot of the pair.
+        index: usize,
+    },
+    /// Points `index` and `next` are so close that their chordal or centripetal knot step is too
+    /// small to compute with (e.g. 5e-324 apart), though not zero.
+    PointsTooClose {
+        /// Index of the first point of the pair.
+        index: usize,
+        /// Index of the second point (index + 1, or 0 when a closed curve wraps around).
+        next: usize,
+    },
     /// The computation overflowed: the numbers are too large for f64 (e.g. coordinates near 1e308).
     Overflow,
 }
@@ -75,6 +89,8 @@ impl SplineError {
             Self::InvalidAlpha => "invalid-alpha",
             Self::MissingEndSlopes => "missing-end-slopes",
             Self::NonFiniteEndSlope { .. } => "non-finite-end-slope",
+            Self::KnotsTooClose { .. } => "knots-too-close",
+            Self::PointsTooClose { .. } => "points-too-close",
             Self::Overflow => "overflow",
         }
     }
@@ -92,6 +108,8 @@ impl SplineError {
             Self::InvalidAlpha => "The centripetal exponent α must be a number between 0 and 1.",
             Self::MissingEndSlopes => "The clamped end condition needs both end slopes.",
             Self::NonFiniteEndSlope { .. } => "End slope {index} has a component that is not a finite number.",
+            Self::KnotsTooClose { .. } => "Knots u{index} and u{next} are too close together to compute with, compared with the other knot gaps: move them apart.",
+            Self::PointsTooClose { .. } => "Points P{index} and P{next} are too close together to compute with: move them apart or use uniform knots.",
             Self::Overflow => "The numbers are too large to compute with: scale the points down.",
         }
     }
@@ -103,6 +121,8 @@ impl SplineError {
             | Self::NonFiniteKnot { index }
             | Self::KnotsNotIncreasing { index }
             | Self::CoincidentPoints { index, .. }
+            | Self::KnotsTooClose { index }
+            | Self::PointsTooClose { index, .. }
             | Self::NonFiniteEndSlope { index } => Some(index),
             _ => None,
         }
@@ -114,8 +134,12 @@ impl SplineError {
             Self::TooFewPoints { needed, got } | Self::KnotCountMismatch { needed, got } => {
                 [None, Some(needed), Some(got)]
             }
-            Self::CoincidentPoints { next, .. } => [Some(next), None, None],
-            Self::KnotsNotIncreasing { index } => [Some(index + 1), None, None],
+            Self::CoincidentPoints { next, .. } | Self::PointsTooClose { next, .. } => {
+                [Some(next), None, None]
+            }
+            Self::KnotsNotIncreasing { index } | Self::KnotsTooClose { index } => {
+                [Some(index + 1), None, None]
+            }
             _ => [None; 3],
         }
     }

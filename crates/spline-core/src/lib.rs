@@ -15,6 +15,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+mod accuracy;
 mod error;
 mod finite;
 mod hermite;
@@ -23,6 +24,7 @@ mod slopes;
 mod solve;
 mod tridiagonal;
 
+pub use accuracy::MAX_TRUSTED_DIGITS;
 pub use error::SplineError;
 pub use glam::DVec2;
 pub use hermite::{Hermite, HermitePoint};

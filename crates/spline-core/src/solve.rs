@@ -44,8 +44,9 @@ pub struct Spline {
 /// In this order: [`SplineError::TooFewPoints`] (below [`Method::min_points`]),
 /// [`SplineError::NonFiniteCoordinate`], [`SplineError::NonFiniteTension`],
 /// [`SplineError::NonFiniteEndSlope`], then the parametrization's errors (see [`crate::knots()`]), and
-/// [`SplineError::Overflow`] if any number of the result would not be finite (coordinates or knots
-/// near the limits of f64). A result never holds a NaN or an infinity, and no input panics.
+/// [`SplineError::PointsTooClose`] or [`SplineError::KnotsTooClose`] (a knot gap too small to compute
+/// with), or [`SplineError::Overflow`], if any number of the result would not be finite (coordinates
+/// or knots near the limits of f64). A result never holds a NaN or an infinity, and no input panics.
 pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError> {
     check_point_count(points.len(), options.method.min_points(options.closed))?;
     check_points_finite(points)?;
@@ -61,10 +62,11 @@ pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError>
         }
         Method::NotAKnot => c2_slopes(&intervals, EndCondition::NotAKnot),
     };
+    let overflow = || overflow_error(points, &knots, &options.parametrization);
     if !system.as_ref().map_or(true, TridiagonalSystem::is_finite) {
-        return Err(SplineError::Overflow);
+        return Err(overflow());
     }
-    let intervals = hermite_intervals(points, &knots, &slopes).ok_or(SplineError::Overflow)?;
+    let intervals = hermite_intervals(points, &knots, &slopes).ok_or_else(overflow)?;
     Ok(Spline {
         knots,
         slopes,
@@ -101,6 +103,37 @@ fn hermite_intervals(points: &[DVec2], knots: &[f64], slopes: &[DVec2]) -> Optio
         push(count - 1, 0);
     }
     finite.then_some(intervals)
+}
+
+/// The largest ratio of two knot gaps that the C2 rows take: h_{i-1}/h_i and its square stay
+/// within f64 (about 1e308) with room for the factors of the right-hand side.
+const MAX_KNOT_GAP_RATIO: f64 = 1e150;
+
+/// Why a solve overflowed: two points or knots too close together (the gap h_i is subnormal, or
+/// far smaller than the largest gap: [`MAX_KNOT_GAP_RATIO`]), named by the smallest gap;
+/// otherwise [`SplineError::Overflow`], numbers too large.
+fn overflow_error(
+    points: &[DVec2],
+    knots: &[f64],
+    parametrization: &Parametrization,
+) -> SplineError {
+    let gaps = knots.windows(2).map(|pair| pair[1] - pair[0]);
+    let largest = gaps.clone().fold(0.0_f64, f64::max);
+    let Some((index, smallest)) = gaps.enumerate().min_by(|a, b| a.1.total_cmp(&b.1)) else {
+        return SplineError::Overflow;
+    };
+    if smallest >= f64::MIN_POSITIVE && largest / smallest <= MAX_KNOT_GAP_RATIO {
+        return SplineError::Overflow;
+    }
+    match parametrization {
+        Parametrization::Chordal | Parametrization::Centripetal { .. } => {
+            SplineError::PointsTooClose {
+                index,
+                next: (index + 1) % points.len(),
+            }
+        }
+        _ => SplineError::KnotsTooClose { index },
+    }
 }
 
 /// The method's own numbers must be finite: the tension c, the clamped end slopes s_0 and s_1.

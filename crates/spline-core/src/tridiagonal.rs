@@ -141,11 +141,11 @@ fn thomas(lower: &[f64], diagonal: &[f64], upper: &[f64], rhs: &[DVec2]) -> Thom
 }
 
 /// Every value one Thomas sweep produces.
-struct Sweep<T> {
+pub(crate) struct Sweep<T> {
     pivot: Vec<f64>,
     upper_prime: Vec<f64>,
     rhs_prime: Vec<T>,
-    solution: Vec<T>,
+    pub(crate) solution: Vec<T>,
 }
 
 /// One Thomas sweep over the band: forward elimination w_i = b_i - a_i c'_{i-1}, c'_i = c_i / w_i,
@@ -154,7 +154,7 @@ struct Sweep<T> {
 ///
 /// Generic so that the slopes (DVec2: x and y in one sweep) and Sherman-Morrison's z (f64) share one
 /// implementation. d' is multiplied by 1/w_i, which takes the division off the chain from row to row.
-fn sweep<T>(
+pub(crate) fn sweep<T>(
     lower: &[f64],
     diagonal: &[f64],
     upper: &[f64],

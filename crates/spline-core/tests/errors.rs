@@ -265,3 +265,39 @@ fn the_public_knots_function_checks_its_own_input() {
         Err(SplineError::NonFiniteCoordinate { index: 1 })
     );
 }
+
+#[test]
+fn points_too_close_for_chordal_knots_are_named() {
+    let tiny = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(5e-324, 0.0),
+        DVec2::new(1e-323, 0.0),
+    ];
+    let error = solve(&tiny, &natural(false, Parametrization::Chordal)).unwrap_err();
+    assert_eq!(error, SplineError::PointsTooClose { index: 0, next: 1 });
+    assert_eq!(error.code(), "points-too-close");
+    assert_eq!(
+        error.to_string(),
+        "Points P0 and P1 are too close together to compute with: move them apart or use uniform knots."
+    );
+}
+
+#[test]
+fn knots_too_close_compared_with_the_other_gaps_are_named() {
+    let knots = vec![0.0, 1e-300, 1.0, 2.0];
+    for method in [Method::FiniteDifference, Method::Natural, Method::NotAKnot] {
+        let options = Options {
+            closed: false,
+            parametrization: Parametrization::Custom(knots.clone()),
+            method,
+        };
+        let Err(error) = solve(&square(), &options) else {
+            continue; // a method whose numbers stay finite is not an error
+        };
+        assert_eq!(error, SplineError::KnotsTooClose { index: 0 }, "{method:?}");
+        assert_eq!(
+            error.to_string(),
+            "Knots u0 and u1 are too close together to compute with, compared with the other knot gaps: move them apart."
+        );
+    }
+}

@@ -275,6 +275,8 @@ pub struct SolveResult {
     coefficients_start: usize,
     /// The C2 family's system and the Thomas algorithm's steps.
     system: Option<TridiagonalSystem>,
+    /// [`TridiagonalSystem::trusted_digits`] of the system, if there is one.
+    trusted_digits: Option<u32>,
 }
 
 #[wasm_bindgen]
@@ -285,6 +287,13 @@ impl SolveResult {
             View::Numbers(numbers) => numbers.as_ptr(),
             View::Vectors(vectors) => vectors.as_ptr().cast(),
         }
+    }
+
+    /// The significant digits of the slopes that the core's error bound guarantees
+    /// ([`TridiagonalSystem::trusted_digits`]); none for the local methods, whose slopes are
+    /// formulas rather than the solution of a system.
+    pub fn trusted_digits(&self) -> Option<u32> {
+        self.trusted_digits
     }
 
     /// How many f64s `part` has (0 where the spline does not have it: the system of a cardinal
@@ -318,6 +327,7 @@ impl SolveResult {
             curve,
             slopes_start,
             coefficients_start,
+            trusted_digits: system.as_ref().map(TridiagonalSystem::trusted_digits),
             system,
         }
     }

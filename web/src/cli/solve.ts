@@ -1,20 +1,28 @@
 /**
  * `npm run solve -- FILE` (or `-` for standard input): solves one case in the format of
  * tests/fixtures/reference-splines.json, or `{"cases": [...]}` of them, and prints the knots,
- * slopes, coefficients and (for the C2 family) the system as JSON, in the reference file's shapes.
+ * slopes, coefficients and (for the C2 family) the system and the digits its error bound trusts,
+ * as JSON in the reference file's shapes.
  *
  * A case: `points` ([x, y] pairs), `closed`, `parametrization` (a name; "custom", or omitted
  * with `knots` given, takes the knots as the parametrization), `method`, `tension`, `alpha`,
- * `end_slopes` (clamped). In the many-case form a bad case prints `{"error": {"code", "message"}}`
- * in its place and the others are still solved; a bad single case is an error (exit status 1).
+ * `end_slopes` (clamped); `null` is the same as leaving a field out. Every field is validated as
+ * on the page, with the same sentences (web/src/core/limits.ts).
+ *
+ * In the many-case form a bad case prints `{"error": {"code", "message"}}` in its place and every
+ * other case is still solved; a bad single case prints its one-line message on stderr and exits 1.
+ * Nothing prints a stack trace. The output is written as it is made (json-stream.ts), so a
+ * solution of any size fits in memory.
  */
-import { SplineError, type Method, type Parametrization, type SplineCore, type SplineInput, type Solution, type Vec2 } from '../core';
-import { toPairs } from '../core/interleaved';
+import { accuracyWarning, SplineError, type SplineCore, type SplineInput, type Solution } from '../core';
+import { COORDINATES } from '../core/interleaved';
+import { LazyArray, writeJson } from './json-stream';
 
 /** Where the command reads and writes; `main.ts` wires it to the process. */
 export interface SolveIo {
   readFile(path: string): Promise<string>;
   readStdin(): Promise<string>;
+  /** Called with the output a chunk at a time, in order. */
   writeOut(text: string): void;
   writeError(text: string): void;
 }
@@ -31,17 +39,8 @@ const STDIN_ARGUMENT = '-';
 const USAGE = 'usage: npm run solve -- FILE   (FILE is a case or {"cases": [...]} as JSON; - reads standard input)';
 /** Hermite coefficients per interval and coordinate: a0, a1, a2, a3. */
 const COEFFICIENTS_PER_INTERVAL = 4;
-/** Indentation of the printed JSON. */
-const JSON_INDENT = 2;
-
-/** One case as printed: the reference file's shapes (pairs, and coefficients[i] = [a0, a1, a2, a3]). */
-interface SolvedCase {
-  readonly name?: string;
-  readonly knots: number[];
-  readonly slopes: Vec2[];
-  readonly coefficients: Vec2[][];
-  readonly system?: { lower: number[]; diagonal: number[]; upper: number[]; rhs: Vec2[]; cyclic: boolean };
-}
+/** The error code of a failure that is not the input's fault (a bug of Spline Lab's). */
+const INTERNAL_ERROR = 'internal-error';
 
 /** A case that could not be solved, as printed in the many-case form. */
 interface FailedCase {
@@ -61,87 +60,93 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
   try {
     text = source === STDIN_ARGUMENT ? await io.readStdin() : await io.readFile(source);
   } catch (cause) {
-    io.writeError(`Cannot read ${label}: ${cause instanceof Error ? cause.message : String(cause)}\n`);
+    io.writeError(`Cannot read ${label}: ${messageOf(cause)}\n`);
     return EXIT_FAILED;
   }
   let document: unknown;
   try {
     document = JSON.parse(text);
   } catch (cause) {
-    io.writeError(`${label} is not valid JSON: ${cause instanceof Error ? cause.message : String(cause)}\n`);
+    io.writeError(`${label} is not valid JSON: ${messageOf(cause)}\n`);
     return EXIT_FAILED;
   }
   if (isRecord(document) && Array.isArray(document.cases)) {
-    const cases = document.cases.map((entry: unknown) => solveOrReport(entry, core));
-    io.writeOut(`${toJson({ cases })}\n`);
+    const cases: unknown[] = document.cases;
+    // Each case is solved as it is written, so only one solution is held at a time.
+    writeJson({ cases: new LazyArray(cases.length, (index) => solveOrReport(cases[index], core)) }, io.writeOut);
     return EXIT_SOLVED;
   }
+  let solved: ReturnType<typeof printable>;
   try {
-    io.writeOut(`${toJson(solveCase(document, core))}\n`);
-    return EXIT_SOLVED;
+    solved = { ...nameOf(document), ...printable(core.solve(toSplineInput(document))) };
   } catch (cause) {
-    if (!(cause instanceof SplineError)) throw cause;
-    io.writeError(`${cause.message}\n`);
+    io.writeError(`${failureOf(cause).message}\n`);
     return EXIT_FAILED;
   }
+  writeJson(solved, io.writeOut);
+  return EXIT_SOLVED;
 }
 
-/** Solves one case of the file; throws a SplineError if it cannot. */
-function solveCase(entry: unknown, core: SplineCore): SolvedCase {
-  const solution = core.solve(toSplineInput(entry));
-  return { ...nameOf(entry), ...printable(solution) };
-}
-
-function solveOrReport(entry: unknown, core: SplineCore): SolvedCase | FailedCase {
+/** One case of the many-case form: its solution, or its error in its place. */
+function solveOrReport(entry: unknown, core: SplineCore): object {
   try {
-    return solveCase(entry, core);
+    return { ...nameOf(entry), ...printable(core.solve(toSplineInput(entry))) };
   } catch (cause) {
-    if (!(cause instanceof SplineError)) throw cause;
-    return { ...nameOf(entry), error: { code: cause.code, message: cause.message } };
+    return { ...nameOf(entry), error: failureOf(cause) } satisfies FailedCase;
   }
 }
 
-/** A case of the reference file as the core's input (its expected knots are ignored unless custom). */
+/** The code and one-line message of anything a solve threw: a SplineError's, or an internal error's. */
+function failureOf(cause: unknown): FailedCase['error'] {
+  if (cause instanceof SplineError) return { code: cause.code, message: cause.message };
+  return { code: INTERNAL_ERROR, message: `Spline Lab failed on this case (${messageOf(cause)}); please report it.` };
+}
+
+/** The first line of an error's message, never its stack. */
+function messageOf(cause: unknown): string {
+  const message = cause instanceof Error ? cause.message : typeof cause === 'string' ? cause : 'unknown error';
+  return message.split('\n', 1)[0] ?? '';
+}
+
+/** A case of the reference file as the core's input, which validates every field (its expected knots are ignored unless custom). */
 function toSplineInput(entry: unknown): SplineInput {
   if (!isRecord(entry)) throw new SplineError('invalid-input', 'A case must be a JSON object with "points" and "method".');
-  const { points, closed, method, tension, alpha, knots } = entry;
-  const parametrization = entry.parametrization ?? (knots === undefined ? undefined : 'custom');
+  const { points, knots } = entry;
   if (!Array.isArray(points)) throw new SplineError('invalid-input', 'A case needs "points", a list of [x, y] pairs.');
-  if (knots !== undefined && !Array.isArray(knots)) throw new SplineError('invalid-input', '"knots" must be a list of numbers.');
+  const parametrization = entry.parametrization ?? (knots == null ? undefined : 'custom');
+  // The core's input checks the types of what it is given; the casts only name the fields.
   return {
-    points: points as Vec2[],
-    closed: closed as boolean | undefined,
-    parametrization: parametrization as Parametrization | undefined,
-    alpha: alpha as number | undefined,
-    knots: knots as number[] | undefined,
-    method: method as Method | undefined,
-    tension: tension as number | undefined,
-    endSlopes: entry.end_slopes as [Vec2, Vec2] | undefined,
+    points: points as SplineInput['points'],
+    closed: (entry.closed ?? undefined) as SplineInput['closed'],
+    parametrization: parametrization as SplineInput['parametrization'],
+    alpha: entry.alpha as SplineInput['alpha'],
+    knots: knots as SplineInput['knots'],
+    method: (entry.method ?? undefined) as SplineInput['method'],
+    tension: entry.tension as SplineInput['tension'],
+    endSlopes: entry.end_slopes as SplineInput['endSlopes'],
   };
 }
 
-/** The solution in the reference file's shapes. */
-function printable(solution: Solution): Omit<SolvedCase, 'name'> {
-  const coefficientPairs = toPairs(solution.coefficients);
-  const coefficients = Array.from({ length: solution.intervalCount }, (_, interval) =>
-    coefficientPairs.slice(COEFFICIENTS_PER_INTERVAL * interval, COEFFICIENTS_PER_INTERVAL * (interval + 1)),
-  );
-  const { system } = solution;
+/** The solution in the reference file's shapes, made as it is written. */
+function printable(solution: Solution) {
+  const pairs = (numbers: Float64Array): LazyArray =>
+    new LazyArray(numbers.length / COORDINATES, (index) => [numbers[COORDINATES * index], numbers[COORDINATES * index + 1]]);
+  const { coefficients, system } = solution;
+  const pairsPerInterval = COEFFICIENTS_PER_INTERVAL;
+  const warning = accuracyWarning(solution);
   return {
-    knots: Array.from(solution.knots),
-    slopes: toPairs(solution.slopes),
-    coefficients,
+    knots: solution.knots,
+    slopes: pairs(solution.slopes),
+    coefficients: new LazyArray(solution.intervalCount, (interval) =>
+      pairs(coefficients.subarray(COORDINATES * pairsPerInterval * interval, COORDINATES * pairsPerInterval * (interval + 1))),
+    ),
     ...(system === null
       ? {}
       : {
-          system: {
-            lower: Array.from(system.lower),
-            diagonal: Array.from(system.diagonal),
-            upper: Array.from(system.upper),
-            rhs: toPairs(system.rhs),
-            cyclic: system.cyclic,
-          },
+          system: { lower: system.lower, diagonal: system.diagonal, upper: system.upper, rhs: pairs(system.rhs), cyclic: system.cyclic },
+          trusted_digits: solution.trustedDigits,
         }),
+    ...(warning === null ? {} : { warning }),
   };
 }
 
@@ -151,12 +156,4 @@ function nameOf(entry: unknown): { name?: string } {
 
 function isRecord(value: unknown): value is Record<string, unknown> {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
-}
-
-/** An array of numbers (or other plain values) spread over lines by JSON.stringify. */
-const MULTILINE_FLAT_ARRAY = /\[\n\s*([^[\]{}"]*?)\n\s*\]/g;
-
-/** Indented JSON with each innermost array of numbers on one line: `[x, y]`, `[0, 1, 2]`. */
-function toJson(value: unknown): string {
-  return JSON.stringify(value, null, JSON_INDENT).replace(MULTILINE_FLAT_ARRAY, (_, items: string) => `[${items.split(/,\s*/).join(', ')}]`);
 }

@@ -21,6 +21,8 @@ import initWasm, {
 
 export * from './types';
 export { SplineError } from './error';
+export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
+export * from './limits';
 
 export interface SplineCore {
   /** One wasm call: knots, slopes, coefficients, Bézier, and the system for the C2 family (the last two computed by the core when first read). */
@@ -103,6 +105,7 @@ function solve(input: SplineInput): Solution {
     throw cause;
   }
   const { knots, coefficients } = curve;
+  const trustedDigits = result.trusted_digits() ?? null;
   const retained = result.length(Part.Diagonal) > 0 ? keep(result) : null;
   if (retained === null) result.free();
   // The points are not kept (the caller may change them): solving again takes them from the
@@ -114,6 +117,7 @@ function solve(input: SplineInput): Solution {
     pointCount,
     intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
     ...curve,
+    trustedDigits,
     get bezier() {
       return (bezier ??= wasmBezier(coefficients, knots));
     },

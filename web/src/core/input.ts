@@ -1,12 +1,27 @@
 /**
  * The TypeScript half of input validation: what the wasm module cannot check because it only
- * sees numbers (names of methods and parametrizations, the shape of points, knots and end slopes).
- * Anything that is not a number becomes NaN, so that the core reports it as non-finite with the
- * index of the point, knot or end slope it belongs to.
+ * sees numbers (names of methods and parametrizations, the shape of points, knots and end slopes),
+ * and the limits every entry shares (limits.ts): numbers within ±MAX_MAGNITUDE, tension and α in
+ * [0, 1], checked in every field given, also those the method ignores. `null` is the same as
+ * absent. Anything else that is not a number becomes NaN, so that the core reports it as
+ * non-finite with the index of the point, knot or end slope it belongs to.
  */
 import { SplineError } from './error';
 import { COORDINATES } from './interleaved';
-import type { Method, Parametrization, SplineInput, Vec2 } from './types';
+import {
+  ALPHA_SUBJECT,
+  beyondLimitMessage,
+  echo,
+  endSlopeSubject,
+  isWithinLimit,
+  knotSubject,
+  notFiniteMessage,
+  outsideUnitRangeMessage,
+  pointSubject,
+  TENSION_SUBJECT,
+  UNIT_RANGE,
+} from './limits';
+import type { Method, Parametrization, SplineErrorCode, SplineInput, Vec2 } from './types';
 import { MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
 
 /** The slope method when none is given. */
@@ -57,33 +72,99 @@ export interface WasmSolveArguments {
 /**
  * The wasm solve's arguments for `input`, with the defaults of SplineInput filled in (the core's
  * own for α and the tension).
- * Throws a SplineError (code 'invalid-input') for an unknown method or parametrization, a
- * `closed` that is not a boolean, a point that is not a pair, or an odd count of interleaved numbers.
+ * Throws a SplineError: 'invalid-input' for an unknown method or parametrization, a `closed` that
+ * is not a boolean, a point that is not a pair, or an odd count of interleaved numbers;
+ * 'beyond-limit' for a number beyond ±MAX_MAGNITUDE; 'invalid-tension' or 'invalid-alpha' outside
+ * [0, 1]; 'non-finite-knot' or 'non-finite-end-slope' in knots or end slopes the method ignores.
  * Missing custom knots and missing clamped end slopes are passed on empty, for the core to report.
  */
 export function toWasmArguments(input: SplineInput): WasmSolveArguments {
+  if (!isRecord(input)) throw invalidInput('The input must be an object with "points".');
   const method = input.method ?? DEFAULT_METHOD;
   const parametrization = input.parametrization ?? DEFAULT_PARAMETRIZATION;
   const methodCode = lookUp(METHOD_CODES, method);
   if (methodCode === undefined) {
-    throw invalidInput(`Unknown method "${String(method)}": use one of ${METHODS.join(', ')}.`);
+    throw invalidInput(`"method" must be one of ${METHODS.join(', ')}; it is ${describe(method)}.`);
   }
   const parametrizationCode = lookUp(PARAMETRIZATION_CODES, parametrization);
   if (parametrizationCode === undefined) {
-    throw invalidInput(`Unknown parametrization "${String(parametrization)}": use one of ${PARAMETRIZATIONS.join(', ')}.`);
+    throw invalidInput(`"parametrization" must be one of ${PARAMETRIZATIONS.join(', ')}; it is ${describe(parametrization)}.`);
   }
   const closed = input.closed ?? false;
   if (typeof closed !== 'boolean') throw invalidInput('"closed" must be true or false.');
+  const points = interleavedPoints(input.points);
+  checkLimits(points, (i) => beyondLimit('beyond-limit', pointSubject(i >> 1, axisOf(i)), points[i], i >> 1, [i >> 1]));
+  const knots = optionalNumbers(input.knots, '"knots" must be a list of numbers.');
+  const usesKnots = parametrization === 'custom';
+  checkLimits(knots, (i) => beyondLimit('beyond-limit', knotSubject(i), knots[i], i), usesKnots ? null : (i) => notFinite('non-finite-knot', knotSubject(i), i));
+  const slopes = input.endSlopes == null ? NO_NUMBERS : endSlopes(input.endSlopes);
+  const usesSlopes = method === 'clamped';
+  const slopeSubject = (i: number): string => endSlopeSubject(i >> 1, axisOf(i));
+  checkLimits(slopes, (i) => beyondLimit('beyond-limit', slopeSubject(i), slopes[i], i >> 1), usesSlopes ? null : (i) => notFinite('non-finite-end-slope', slopeSubject(i), i >> 1));
   return {
-    points: interleavedPoints(input.points),
+    points,
     closed,
     parametrization: parametrizationCode,
-    alpha: optionalNumber(input.alpha),
-    knots: parametrization === 'custom' && input.knots !== undefined ? numbers(input.knots) : NO_NUMBERS,
+    alpha: unitNumber(input.alpha, ALPHA_SUBJECT, 'invalid-alpha', 'invalid-alpha'),
+    knots: usesKnots ? knots : NO_NUMBERS,
     method: methodCode,
-    tension: optionalNumber(input.tension),
-    endSlopes: method === 'clamped' ? endSlopes(input.endSlopes) : NO_NUMBERS,
+    tension: unitNumber(input.tension, TENSION_SUBJECT, 'non-finite-tension', 'invalid-tension'),
+    endSlopes: usesSlopes ? slopes : NO_NUMBERS,
   };
+}
+
+/**
+ * Throws the error `beyond(i)` makes for the first number beyond ±MAX_MAGNITUDE, and, when
+ * `notFinite` is given, `notFinite(i)` for the first NaN or infinity (otherwise the core names those).
+ */
+function checkLimits(numbers: Float64Array, beyond: (index: number) => SplineError, notFinite: ((index: number) => SplineError) | null = null): void {
+  for (let i = 0; i < numbers.length; i += 1) {
+    const value = numbers[i] as number;
+    if (isWithinLimit(value)) continue;
+    if (Number.isFinite(value)) throw beyond(i);
+    if (notFinite !== null) throw notFinite(i);
+  }
+}
+
+function beyondLimit(code: 'beyond-limit', subject: string, value: number | undefined, index: number, points: readonly number[] = []): SplineError {
+  return new SplineError(code, beyondLimitMessage(subject, value ?? Number.NaN), index, points);
+}
+
+function notFinite(code: 'non-finite-knot' | 'non-finite-end-slope', subject: string, index: number): SplineError {
+  return new SplineError(code, notFiniteMessage(subject), index);
+}
+
+/** A tension or α: absent (the core's default), or a finite number in [0, 1]. */
+function unitNumber(value: unknown, subject: string, notFiniteCode: SplineErrorCode, outsideCode: SplineErrorCode): number | undefined {
+  if (value == null) return undefined;
+  const number = numberOrNaN(value);
+  if (!Number.isFinite(number)) throw new SplineError(notFiniteCode, notFiniteMessage(subject));
+  if (number < UNIT_RANGE.min || number > UNIT_RANGE.max) throw new SplineError(outsideCode, outsideUnitRangeMessage(subject, number));
+  return number;
+}
+
+/** A list of numbers, or none when absent; anything else that is not a list is refused with `refusal`. */
+function optionalNumbers(values: unknown, refusal: string): Float64Array {
+  if (values == null) return NO_NUMBERS;
+  if (!isArrayLike(values) || typeof values === 'string') throw invalidInput(refusal);
+  return numbers(values);
+}
+
+/** 0 for x, 1 for y: the coordinate of interleaved number `index`. */
+function axisOf(index: number): 0 | 1 {
+  return index % COORDINATES === 0 ? 0 : 1;
+}
+
+/** A value quoted back in a message without converting it (an object may throw on toString, a list may nest 5,000 deep). */
+function describe(value: unknown): string {
+  if (typeof value === 'string') return JSON.stringify(echo(value));
+  if (typeof value === 'number' || typeof value === 'boolean') return String(value);
+  if (Array.isArray(value)) return 'a list';
+  return value === null ? 'null' : typeof value === 'object' ? 'an object' : `a ${typeof value}`;
+}
+
+function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
 /** The points as interleaved x, y: pairs are flattened, an interleaved Float64Array is used as is. */
@@ -126,11 +207,6 @@ function endSlopes(slopes: readonly [Vec2, Vec2] | undefined): Float64Array {
 /** Each entry as a number; anything else becomes NaN. */
 function numbers(values: ArrayLike<unknown>): Float64Array {
   return Float64Array.from({ length: values.length }, (_, index) => numberOrNaN(values[index]));
-}
-
-/** `value` if it is a number, undefined (for the core's default) if it is absent, NaN otherwise. */
-function optionalNumber(value: unknown): number | undefined {
-  return value === undefined ? undefined : numberOrNaN(value);
 }
 
 function numberOrNaN(value: unknown): number {

@@ -83,6 +83,12 @@ export interface Solution {
   readonly bezier: Float64Array;
   /** Present for natural, clamped and not-a-knot (and closed natural). */
   readonly system: TridiagonalSystem | null;
+  /**
+   * For the C2 family: the significant digits of the largest slopes that the core's forward error
+   * bound guarantees (0 to 15; see crates/spline-core/src/accuracy.rs). Null for the local methods,
+   * whose slopes are formulas rather than the solution of a system.
+   */
+  readonly trustedDigits: number | null;
 }
 
 /** P(u), dP/du and d²P/du² at one parameter value. */
@@ -104,5 +110,9 @@ export type SplineErrorCode =
   | 'invalid-alpha'
   | 'missing-end-slopes'
   | 'non-finite-end-slope'
+  | 'knots-too-close'
+  | 'points-too-close'
   | 'overflow'
+  | 'beyond-limit'
+  | 'invalid-tension'
   | 'invalid-input';

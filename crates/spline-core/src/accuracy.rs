@@ -1,0 +1,214 @@
+//! How far the computed slopes of a C2 system can be trusted: a forward error bound.
+//!
+//! Thomas without pivoting solves the system exactly for a nearby matrix, but the slopes are only
+//! as good as the system's conditioning allows: with not-a-knot ends and knot gaps whose ratios
+//! reach 1e-8, a few digits survive, or none. The bound is LAPACK's (`dgerfs`, Higham, *Accuracy
+//! and Stability of Numerical Algorithms*, §7.2 and §15.3): for the computed slopes m̂ with
+//! residual r̂ = d - A m̂,
+//!
+//!   ‖m - m̂‖∞ ≤ ‖ |A⁻¹| g ‖∞,   g = |r̂| + γ (|A| |m̂| + |d|),   γ = [`ROUNDING_ALLOWANCE`] · ε,
+//!
+//! where γ also covers the rounding of the residual and of the system's own entries. ‖ |A⁻¹| g ‖∞
+//! comes from the Thomas pivots when every row is strictly diagonally dominant, and from Hager's
+//! estimator otherwise (see [`inverse_weighted_norm`]).
+
+use glam::DVec2;
+
+use crate::tridiagonal::sweep;
+use crate::TridiagonalSystem;
+
+/// γ / ε: a few roundings per entry of the residual, of |A| |m̂| and of the assembled rows.
+const ROUNDING_ALLOWANCE: f64 = 16.0;
+
+/// The most iterations of Hager's estimator; it usually stops after two.
+const MAX_ESTIMATOR_ITERATIONS: usize = 5;
+
+/// The most significant digits an f64 result can have (⌊53 log10 2⌋).
+pub const MAX_TRUSTED_DIGITS: u32 = 15;
+
+impl TridiagonalSystem {
+    /// A bound on the slopes' error relative to the largest slope, ‖m - m̂‖∞ / ‖m̂‖∞ (see the
+    /// module documentation); 0 when every slope is 0 and the system is solved exactly. O(n) time:
+    /// one residual pass, and for a system that is not strictly diagonally dominant (not-a-knot
+    /// ends, the 3-point parabola) a few Thomas solves with A and Aᵀ.
+    pub fn relative_error_bound(&self) -> f64 {
+        let slopes = self.solution();
+        let largest = slopes.iter().fold(0.0_f64, |largest, slope| {
+            largest.max(slope.abs().max_element())
+        });
+        let weights = self.error_weights(slopes);
+        let bound = [
+            weights.iter().map(|w| w.x).collect::<Vec<_>>(),
+            weights.iter().map(|w| w.y).collect(),
+        ]
+        .iter()
+        .map(|weights| self.inverse_weighted_norm(weights))
+        .fold(0.0_f64, f64::max);
+        if bound == 0.0 {
+            0.0
+        } else {
+            bound / largest
+        }
+    }
+
+    /// The significant digits of the largest slopes that the error bound guarantees,
+    /// ⌊-log10 [`Self::relative_error_bound`]⌋ within 0 ..= [`MAX_TRUSTED_DIGITS`].
+    pub fn trusted_digits(&self) -> u32 {
+        let bound = self.relative_error_bound();
+        if bound.is_nan() || bound >= 1.0 {
+            return 0;
+        }
+        let digits = -bound.log10();
+        // `as` saturates: an infinite number of digits (a zero bound) becomes u32::MAX.
+        (digits.floor() as u32).min(MAX_TRUSTED_DIGITS)
+    }
+
+    /// g_i = |r̂_i| + γ ((|A| |m̂|)_i + |d_i|) per coordinate, with r̂ = d - A m̂.
+    fn error_weights(&self, slopes: &[DVec2]) -> Vec<DVec2> {
+        let gamma = ROUNDING_ALLOWANCE * f64::EPSILON;
+        (0..self.diagonal.len())
+            .map(|i| {
+                let (product, magnitude) = self.row_terms(i, slopes);
+                (self.rhs[i] - product).abs() + gamma * (magnitude + self.rhs[i].abs())
+            })
+            .collect()
+    }
+
+    /// Row i of A m and of |A| |m|: the band, and the corners of a cyclic system.
+    fn row_terms(&self, i: usize, m: &[DVec2]) -> (DVec2, DVec2) {
+        let rows = m.len();
+        let mut product = self.diagonal[i] * m[i];
+        let mut magnitude = self.diagonal[i].abs() * m[i].abs();
+        if i > 0 || self.cyclic {
+            let left = m[(i + rows - 1) % rows];
+            product += self.lower[i] * left;
+            magnitude += self.lower[i].abs() * left.abs();
+        }
+        if i + 1 < rows || self.cyclic {
+            let right = m[(i + 1) % rows];
+            product += self.upper[i] * right;
+            magnitude += self.upper[i].abs() * right.abs();
+        }
+        (product, magnitude)
+    }
+
+    /// Each row's off-diagonal magnitude over its diagonal, (|a_i| + |c_i|) / |b_i|.
+    fn off_diagonal_ratios(&self) -> impl Iterator<Item = f64> + '_ {
+        let rows = self.diagonal.len();
+        (0..rows).map(move |i| {
+            let lower = if i > 0 || self.cyclic {
+                self.lower[i].abs()
+            } else {
+                0.0
+            };
+            let upper = if i + 1 < rows || self.cyclic {
+                self.upper[i].abs()
+            } else {
+                0.0
+            };
+            (lower + upper) / self.diagonal[i].abs()
+        })
+    }
+
+    /// ‖ |A⁻¹| g ‖∞ for weights g ≥ 0.
+    ///
+    /// Strictly diagonally dominant rows, ρ = max_i (|a_i| + |c_i|) / |b_i| < 1 (natural, clamped,
+    /// periodic): with D = diag(b), ‖(D⁻¹A)⁻¹‖∞ ≤ 1 / (1 - ρ) (Varah), so
+    /// ‖ |A⁻¹| g ‖∞ ≤ max_i (g_i / |b_i|) / (1 - ρ). Otherwise ‖ |A⁻¹| g ‖∞ = ‖A⁻¹ diag(g)‖∞ =
+    /// ‖diag(g) A⁻ᵀ‖₁, estimated by Hager's method with Higham's extra test vector
+    /// ([`hager_one_norm`]); a cyclic system is always dominant for increasing knots.
+    fn inverse_weighted_norm(&self, weights: &[f64]) -> f64 {
+        let dominance = self.off_diagonal_ratios().fold(0.0_f64, f64::max);
+        if dominance < 1.0 || self.cyclic {
+            let scaled = weights
+                .iter()
+                .zip(&self.diagonal)
+                .fold(0.0_f64, |largest, (g, b)| largest.max(g / b.abs()));
+            return scaled / (1.0 - dominance.min(1.0 - f64::EPSILON));
+        }
+        let (lower_t, upper_t) = self.transposed_band();
+        let apply = |vector: &[f64]| -> Vec<f64> {
+            let solved = band_solve(&lower_t, &self.diagonal, &upper_t, vector);
+            solved.iter().zip(weights).map(|(x, g)| x * g).collect()
+        };
+        let apply_transpose = |vector: &[f64]| -> Vec<f64> {
+            let weighted: Vec<f64> = vector.iter().zip(weights).map(|(x, g)| x * g).collect();
+            band_solve(&self.lower, &self.diagonal, &self.upper, &weighted)
+        };
+        hager_one_norm(weights.len(), apply, apply_transpose)
+    }
+
+    /// The off-diagonals of Aᵀ of an open system: lowerᵀ_i = c_{i-1}, upperᵀ_i = a_{i+1}.
+    fn transposed_band(&self) -> (Vec<f64>, Vec<f64>) {
+        let rows = self.diagonal.len();
+        let lower = (0..rows)
+            .map(|i| if i == 0 { 0.0 } else { self.upper[i - 1] })
+            .collect();
+        let upper = (0..rows)
+            .map(|i| {
+                if i + 1 == rows {
+                    0.0
+                } else {
+                    self.lower[i + 1]
+                }
+            })
+            .collect();
+        (lower, upper)
+    }
+}
+
+/// x with A x = v for the open band (lower, diagonal, upper), by the slopes' own Thomas sweep.
+fn band_solve(lower: &[f64], diagonal: &[f64], upper: &[f64], v: &[f64]) -> Vec<f64> {
+    sweep(lower, diagonal, upper, v.iter().copied()).solution
+}
+
+/// An estimate of ‖M‖₁ (a lower bound, nearly always within a factor 3, usually exact) of an n × n
+/// matrix known through products M v (`apply`) and Mᵀ v (`apply_transpose`): Hager's method
+/// (LAPACK `dlacon`), then the larger of its result and 2 ‖M b‖₁ / (3n) for Higham's vector
+/// b_i = (-1)^i (1 + i/(n-1)), which catches the matrices that mislead the first part.
+fn hager_one_norm(
+    n: usize,
+    apply: impl Fn(&[f64]) -> Vec<f64>,
+    apply_transpose: impl Fn(&[f64]) -> Vec<f64>,
+) -> f64 {
+    if n == 0 {
+        return 0.0;
+    }
+    let one_norm = |v: &[f64]| v.iter().map(|x| x.abs()).sum::<f64>();
+    let mut x = vec![1.0 / n as f64; n];
+    let mut estimate = 0.0_f64;
+    let mut previous_index = None;
+    for _ in 0..MAX_ESTIMATOR_ITERATIONS {
+        let y = apply(&x);
+        estimate = estimate.max(one_norm(&y));
+        let signs: Vec<f64> = y
+            .iter()
+            .map(|&value| if value < 0.0 { -1.0 } else { 1.0 })
+            .collect();
+        let z = apply_transpose(&signs);
+        let (index, largest) =
+            z.iter()
+                .enumerate()
+                .fold((0, f64::NEG_INFINITY), |best, (i, value)| {
+                    if value.abs() > best.1 {
+                        (i, value.abs())
+                    } else {
+                        best
+                    }
+                });
+        let along_x: f64 = z.iter().zip(&x).map(|(z, x)| z * x).sum();
+        if largest <= along_x || previous_index == Some(index) {
+            break;
+        }
+        previous_index = Some(index);
+        x = vec![0.0; n];
+        x[index] = 1.0;
+    }
+    let alternating: Vec<f64> = (0..n)
+        .map(|i| {
+            let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+            sign * (1.0 + i as f64 / (n.max(2) - 1) as f64)
+        })
+        .collect();
+    estimate.max(2.0 * one_norm(&apply(&alternating)) / (3.0 * n as f64))
+}
