@@ -3,12 +3,12 @@
  * with a message of every malformed, hostile, oversized, truncated or future hash.
  */
 import { describe, expect, test } from 'vitest';
+import { MAX_MAGNITUDE } from '../web/src/core/limits';
 import { ALL_PANELS, DEFAULT_STATE, MAX_POINTS, PIPELINE_STEPS, type EditorState, type PanelName } from '../web/src/state/state';
 import {
   END_CONDITIONS,
   FAMILIES,
   MAX_HASH_LENGTH,
-  MAX_MAGNITUDE,
   PARAMETRIZATIONS,
   SETTING_OF_FIELD,
   decodeHash,

@@ -346,7 +346,8 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
 
     for (const [text, reason] of [
       ['', 'needs a number'],
-      ['1e999', 'too large'],
+      ['1e999', 'beyond ±1e9'],
+      ['1e10', 'x of P2 is 1e10, beyond ±1e9: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.'],
     ] as const) {
       await x2.fill(text);
       await x2.press('Enter');
@@ -536,7 +537,8 @@ describe('the panels’ pure helpers', () => {
     expect(parseNumber('1,5')).toEqual({ ok: true, value: 1.5 });
     expect(parseNumber('')).toEqual({ ok: false, reason: 'empty' });
     for (const text of ['abc', '1.2.3', '0x10', '1,000.5', 'Infinity', 'NaN', '1e', '--1']) expect(parseNumber(text)).toEqual({ ok: false, reason: 'not-a-number' });
-    expect(parseNumber('1e999')).toEqual({ ok: false, reason: 'too-large' });
+    for (const text of ['1e999', '1e10', '-1000000001']) expect(parseNumber(text)).toEqual({ ok: false, reason: 'beyond-limit' });
+    expect(parseNumber('-1e9')).toEqual({ ok: true, value: -1e9 });
   });
 
   test('the drawn matrix columns: all of a small matrix; the band, gaps and, when cyclic, the corner columns of a large one', async () => {

@@ -40,7 +40,7 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
   root.setAttribute(APP_DIRECTORY_ATTRIBUTE, appDirectory);
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
-  if (fromHash !== null && !fromHash.ok) showNotice(root, linkRejectedMessage(fromHash.message));
+  if (fromHash !== null && !fromHash.ok) showNotice(root, linkRejectedMessage(fromHash.message, false));
   const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked });
   // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
   Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });

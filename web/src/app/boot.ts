@@ -1,7 +1,9 @@
 /**
  * Starts the standalone page: loads the core, adopts the styles, and mounts the full app with
  * its state from the URL hash if it has a valid one, else from local storage, else the default.
- * A hash that cannot be read is named in a notice, and the default state is shown.
+ * A hash that cannot be read is named in a notice, and the default state is shown; nothing is
+ * written to the hash or to storage until the student edits, so a refused link never replaces
+ * their saved curve, and the notice offers to open that curve instead.
  *
  * As the user edits, the hash follows the state (history.replaceState, once it has rested for
  * HASH_WRITE_DELAY_MS), and an edit after a pause of HISTORY_ENTRY_INTERVAL_MS starts a new
@@ -16,7 +18,7 @@ import { openStateStorage, type StateStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
 import type { Frame } from './frame';
 import { mountSplineLab, type SplineLab } from './mount';
-import { linkRejectedMessage, linkUnreadMessage, showNotice } from './notice';
+import { linkRejectedMessage, linkUnreadMessage, OPEN_SAVED_LABEL, showNotice } from './notice';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
@@ -45,11 +47,13 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   if (import.meta.env.MODE !== 'single') root.setAttribute(APP_DIRECTORY_ATTRIBUTE, new URL('.', page).href);
 
   const storage = openStateStorage();
-  const { state, rejection } = initialState(location.hash, storage);
-  if (rejection !== null) showNotice(root, linkRejectedMessage(rejection));
-
-  const sync = new HistorySync(storage);
+  const { state, rejection, saved } = initialState(location.hash, storage);
+  const sync = new HistorySync(storage, rejection !== null);
   const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, onFrame: (frame) => sync.onFrame(frame) });
+  if (rejection !== null) {
+    const openSaved = saved === null ? undefined : { label: OPEN_SAVED_LABEL, run: () => lab.store.update(() => saved) };
+    showNotice(root, linkRejectedMessage(rejection, saved !== null), openSaved);
+  }
 
   const onNavigate = (): void => {
     const result = decodeHash(location.hash);
@@ -85,19 +89,29 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   };
 }
 
-/** The state to start from, and why the hash was rejected (if it was). */
-function initialState(hash: string, storage: StateStorage): { state: EditorState; rejection: string | null } {
+/** Where the page starts: the state, why the hash was rejected (if it was), and the saved state if there is one. */
+interface InitialState {
+  readonly state: EditorState;
+  readonly rejection: string | null;
+  readonly saved: EditorState | null;
+}
+
+/** The state to start from: the hash's, else the saved one, else the default (a refused hash shows the default). */
+function initialState(hash: string, storage: StateStorage): InitialState {
+  const saved = savedState(storage);
   if (hash !== '' && hash !== '#') {
     const fromHash = decodeHash(hash);
-    return fromHash.ok ? { state: fromHash.state, rejection: null } : { state: DEFAULT_STATE, rejection: fromHash.message };
+    return fromHash.ok ? { state: fromHash.state, rejection: null, saved } : { state: DEFAULT_STATE, rejection: fromHash.message, saved };
   }
+  return { state: saved ?? DEFAULT_STATE, rejection: null, saved };
+}
+
+/** The state in storage, if it can be read (a saved state from another version, or damaged, is dropped without a word). */
+function savedState(storage: StateStorage): EditorState | null {
   const saved = storage.load();
-  if (saved !== null) {
-    // A saved state from another version, or damaged, is dropped without a word.
-    const fromStorage = decodeHash(saved);
-    if (fromStorage.ok) return { state: fromStorage.state, rejection: null };
-  }
-  return { state: DEFAULT_STATE, rejection: null };
+  if (saved === null) return null;
+  const decoded = decodeHash(saved);
+  return decoded.ok ? decoded.state : null;
 }
 
 function isEdit(before: EditorState, after: EditorState): boolean {
@@ -107,6 +121,8 @@ function isEdit(before: EditorState, after: EditorState): boolean {
 /** Writes frames' states to the URL hash and to storage (see the module comment). */
 class HistorySync {
   readonly #storage: StateStorage;
+  /** Nothing is written until the first edit (the page opened on a refused link). */
+  #holding: boolean;
   #state: EditorState | null = null;
   /** A state loaded by navigation: writing it must not add a history entry. */
   #external: EditorState | null = null;
@@ -114,8 +130,9 @@ class HistorySync {
   #pushNext = false;
   #timer: ReturnType<typeof setTimeout> | null = null;
 
-  constructor(storage: StateStorage) {
+  constructor(storage: StateStorage, holdUntilEdit: boolean) {
     this.#storage = storage;
+    this.#holding = holdUntilEdit;
   }
 
   onFrame(frame: Frame): void {
@@ -127,6 +144,7 @@ class HistorySync {
       return;
     }
     if (frame.state !== this.#external && isEdit(previous, frame.state)) {
+      this.#holding = false;
       const now = performance.now();
       if (now - this.#lastEditAt >= HISTORY_ENTRY_INTERVAL_MS) {
         // The entry being left keeps the state just before this edit (a selection made a moment
@@ -162,7 +180,7 @@ class HistorySync {
 
   #write(): void {
     const state = this.#state;
-    if (state === null) return;
+    if (state === null || this.#holding) return;
     const hash = encodeHash(state);
     if (this.#pushNext && location.hash !== hash) history.pushState(null, '', hash);
     else this.#replaceHash(hash);

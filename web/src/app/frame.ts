@@ -11,11 +11,16 @@ export type Target = { readonly kind: 'point'; readonly index: number } | { read
 
 export interface Frame {
   readonly state: EditorState;
-  /** The solution of `state`, or the last valid one when `error` is set (`stale` is then true). */
+  /**
+   * The solution of `state`, or the last valid one when `error` is set (`stale` is then true), or,
+   * when no state has been solved yet, NO_CURVE: no points, no numbers.
+   */
   readonly solution: Solution;
   /** The state that `solution` was computed from (equals `state` unless `stale`). */
   readonly solvedState: EditorState;
   readonly stale: boolean;
+  /** False while no state has been solved yet: `solution` is then NO_CURVE, the last valid curve of nothing. */
+  readonly hasValidCurve: boolean;
   /** Why `state` could not be solved, if it could not. */
   readonly error: SplineError | null;
   /** What the pointer is over in any view (transient, not part of the state). */

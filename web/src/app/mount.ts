@@ -10,7 +10,10 @@ import type { Frame, Target, View, ViewContext, ViewFactory } from './frame';
 
 export interface MountOptions {
   readonly core: SplineCore;
-  /** Initial state (default: DEFAULT_STATE). It must solve; fall back to DEFAULT_STATE if not. */
+  /**
+   * Initial state (default: DEFAULT_STATE). If it cannot be solved, the frames carry its error and
+   * NO_CURVE (no numbers of another curve) until a state is solved.
+   */
   readonly state?: EditorState;
   /**
    * Views by slot name, mounted in this order into `<div data-slot=NAME>` children of the root;
@@ -48,17 +51,17 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   const initial = options.state ?? DEFAULT_STATE;
   const store = new Store(initial);
   let solvedState = initial;
-  let solution: Solution;
+  let solution: Solution = NO_CURVE;
   let error: SplineError | null = null;
   try {
     solution = core.solve(toSplineInput(initial));
   } catch (cause) {
     error = asSplineError(cause);
-    solvedState = DEFAULT_STATE;
-    solution = core.solve(toSplineInput(DEFAULT_STATE));
   }
+  let hasValidCurve = error === null;
   let hover: Target | null = null;
-  let frame: Frame = { state: initial, solution, solvedState, stale: error !== null, error, hover };
+  const frameOf = (state: EditorState): Frame => ({ state, solution, solvedState, stale: error !== null, hasValidCurve, error, hover });
+  let frame = frameOf(initial);
   let pending = 0;
   let needsSolve = false;
 
@@ -113,12 +116,13 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
         solution = core.solve(toSplineInput(state));
         solvedState = state;
         error = null;
+        hasValidCurve = true;
       } catch (cause) {
         error = asSplineError(cause);
       }
       if (timing !== null) solveTime = performance.now() - started;
     }
-    frame = { state, solution, solvedState, stale: solvedState !== state, error, hover };
+    frame = frameOf(state);
     if (timing === null) {
       for (const view of views) view.render(frame);
     } else {
@@ -155,6 +159,21 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     },
   };
 }
+
+/**
+ * The solution of no curve: what a frame carries while no state has been solved yet (a link whose
+ * points cannot make a curve), so that no view shows another curve's numbers beside them.
+ */
+export const NO_CURVE: Solution = {
+  pointCount: 0,
+  intervalCount: 0,
+  knots: new Float64Array(0),
+  slopes: new Float64Array(0),
+  coefficients: new Float64Array(0),
+  bezier: new Float64Array(0),
+  system: null,
+  trustedDigits: null,
+};
 
 function sameTarget(a: Target | null, b: Target | null): boolean {
   return a === b || (a !== null && b !== null && a.kind === b.kind && a.index === b.index);

@@ -13,6 +13,7 @@
  */
 import type { Frame, Target, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Vec2 } from '../core/types';
+import { accuracyWarning } from '../core/accuracy';
 import { formatNumber } from '../format/number';
 import { element, setProperty, setText } from '../panels/cells';
 import { deletePoint } from '../panels/point-edits';
@@ -22,7 +23,7 @@ import { type Palette, pointLabel, readPalette, SceneRenderer, watchColourScheme
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 import type { CanvasLayer, ViewTransform } from './layer';
 import { endSlopeHandles } from './scene';
-import { anchorAt, type Bounds, boundsOf, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, zoomAbout } from './view-transform';
+import { anchorAt, type Bounds, boundsOf, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, withinReach, zoomAbout } from './view-transform';
 
 /** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
 const GRAB_RADIUS_PX = { fine: 9, coarse: 18 } as const;
@@ -81,6 +82,8 @@ class CanvasView implements View {
   readonly #canvas: HTMLCanvasElement;
   readonly #ctx: CanvasRenderingContext2D;
   readonly #error: HTMLElement;
+  /** The core's warning when the slopes keep few trusted digits (shown when there is no error). */
+  readonly #warning: HTMLElement;
   readonly #announcer: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
@@ -126,9 +129,13 @@ class CanvasView implements View {
     this.#error.dataset.testid = 'spline-error';
     this.#error.setAttribute('role', 'alert');
     this.#error.hidden = true;
+    this.#warning = element('div', 'sl-canvas-error sl-canvas-error--warning');
+    this.#warning.dataset.testid = 'accuracy-warning';
+    this.#warning.setAttribute('role', 'status');
+    this.#warning.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, tools, this.#error, this.#announcer);
+    wrapper.append(this.#canvas, tools, this.#error, this.#warning, this.#announcer);
     root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
@@ -195,10 +202,10 @@ class CanvasView implements View {
     return left >= 0 && top >= 0 && right <= this.#width && bottom <= this.#height;
   }
 
-  /** The box of the points and of the curve (whose Bézier control points hold it). */
+  /** The box of the points and of the curve (whose Bézier control points hold it), within reach of the points (withinReach). */
   #contentBounds(frame: Frame): Bounds | null {
     const bounds = boundsOf(frame.state.points.flat());
-    return frame.stale ? bounds : boundsOf(frame.solution.bezier, bounds);
+    return frame.stale ? bounds : withinReach(boundsOf(frame.solution.bezier, bounds), bounds);
   }
 
   #draw(): void {
@@ -231,9 +238,13 @@ class CanvasView implements View {
   }
 
   #showError(frame: Frame): void {
-    const message = frame.error === null ? '' : `${frame.error.message} The last valid curve is shown, dashed.`;
+    const shown = frame.hasValidCurve ? ' The last valid curve is shown, dashed.' : ' No curve can be drawn through these points yet.';
+    const message = frame.error === null ? '' : `${frame.error.message}${shown}`;
     setText(this.#error, message);
     setProperty(this.#error, 'hidden', frame.error === null);
+    const warning = frame.error === null ? accuracyWarning(frame.solution) : null;
+    setText(this.#warning, warning ?? '');
+    setProperty(this.#warning, 'hidden', warning === null);
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */

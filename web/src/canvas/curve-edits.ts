@@ -2,8 +2,11 @@
  * Edits made on the canvas, the knot line and the controls: pure functions from a state to the
  * next one. Custom knots (n for an open curve, n + 1 for a closed one) are kept in step with the
  * points, and are never reordered: a knot that stops increasing is the core's error to report.
+ * Every coordinate, slope and knot is clamped to the limit every entry shares (±1e9,
+ * core/limits.ts), so that a drag or a key can carry nothing where a link could not follow.
  * (Deleting a point is the points table's deletePoint, in ../panels/point-edits.ts.)
  */
+import { clampToLimit } from '../core/limits';
 import type { Vec2 } from '../core/types';
 import { MAX_POINTS, type EditorState } from '../state/state';
 
@@ -15,8 +18,16 @@ export function knotCount(pointCount: number, closed: boolean): number {
   return closed ? pointCount + 1 : pointCount;
 }
 
-/** The state with P_index at `point` (unchanged if it is there already). */
-export function movePoint(state: EditorState, index: number, point: Vec2): EditorState {
+/** `vector` with each coordinate clamped to ±MAX_MAGNITUDE. */
+function clampVector(vector: Vec2): Vec2 {
+  const [x, y] = vector;
+  const clamped: Vec2 = [clampToLimit(x), clampToLimit(y)];
+  return clamped[0] === x && clamped[1] === y ? vector : clamped;
+}
+
+/** The state with P_index at `point`, clamped to the limit (unchanged if it is there already). */
+export function movePoint(state: EditorState, index: number, target: Vec2): EditorState {
+  const point = clampVector(target);
   const current = state.points[index];
   if (current === undefined || (current[0] === point[0] && current[1] === point[1])) return state;
   return { ...state, points: state.points.map((p, i) => (i === index ? point : p)) };
@@ -51,9 +62,11 @@ export function insertPoint(state: EditorState, interval: number, point: Vec2, u
 }
 
 /** Every added point comes through here; a curve of MAX_POINTS points takes no more (unchanged state). */
-function withInsertedPoint(state: EditorState, index: number, point: Vec2, knot: number, knotIndex: number): EditorState {
+function withInsertedPoint(state: EditorState, index: number, target: Vec2, unclampedKnot: number, knotIndex: number): EditorState {
   const { points, knots } = state;
   if (points.length >= MAX_POINTS) return state;
+  const point = clampVector(target);
+  const knot = clampToLimit(unclampedKnot);
   const keepKnots = knots.length === knotCount(points.length, state.closed) && Number.isFinite(knot);
   return {
     ...state,
@@ -64,8 +77,9 @@ function withInsertedPoint(state: EditorState, index: number, point: Vec2, knot:
   };
 }
 
-/** The state with the clamped end slope at the first (`end` 0) or last (1) knot set to `slope`. */
-export function setEndSlope(state: EditorState, end: 0 | 1, slope: Vec2): EditorState {
+/** The state with the clamped end slope at the first (`end` 0) or last (1) knot set to `slope` (within the limit). */
+export function setEndSlope(state: EditorState, end: 0 | 1, target: Vec2): EditorState {
+  const slope = clampVector(target);
   const [first, last] = state.endSlopes;
   return { ...state, endSlopes: end === 0 ? [slope, last] : [first, slope] };
 }
@@ -105,8 +119,9 @@ export function useCustomKnots(state: EditorState, computed: ArrayLike<number> |
   return { ...state, parametrization: 'custom', knots };
 }
 
-/** The state with custom knot u_index set to `value` (no reordering, no clamping). */
-export function setKnot(state: EditorState, index: number, value: number): EditorState {
+/** The state with custom knot u_index set to `target` within the limit (no reordering: the core names knots that stop increasing). */
+export function setKnot(state: EditorState, index: number, target: number): EditorState {
+  const value = clampToLimit(target);
   if (state.knots[index] === undefined || state.knots[index] === value) return state;
   return { ...state, knots: state.knots.map((knot, i) => (i === index ? value : knot)) };
 }

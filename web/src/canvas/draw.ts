@@ -246,20 +246,18 @@ function drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, width
   const step = niceStep(GRID_SPACING_PX / transform.scale);
   const [left, top] = transform.toWorld(0, 0);
   const [right, bottom] = transform.toWorld(width, height);
-  const firstColumn = Math.ceil(left / step);
-  const lastColumn = Math.floor(right / step);
-  const firstRow = Math.ceil(bottom / step);
-  const lastRow = Math.floor(top / step);
+  const columns = gridMultiples(left, right, step, lineLimit(width));
+  const rows = gridMultiples(bottom, top, step, lineLimit(height));
   ctx.lineWidth = 1;
   ctx.strokeStyle = palette.grid;
   ctx.beginPath();
-  for (let k = firstColumn; k <= lastColumn; k++) {
-    const x = Math.round(transform.toScreen(k * step, 0)[0]) + 0.5;
+  for (const value of columns) {
+    const x = Math.round(transform.toScreen(value, 0)[0]) + 0.5;
     ctx.moveTo(x, 0);
     ctx.lineTo(x, height);
   }
-  for (let k = firstRow; k <= lastRow; k++) {
-    const y = Math.round(transform.toScreen(0, k * step)[1]) + 0.5;
+  for (const value of rows) {
+    const y = Math.round(transform.toScreen(0, value)[1]) + 0.5;
     ctx.moveTo(0, y);
     ctx.lineTo(width, y);
   }
@@ -285,14 +283,36 @@ function drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, width
   ctx.font = AXIS_FONT;
   ctx.textBaseline = 'top';
   ctx.textAlign = 'left';
-  for (let k = firstColumn; k <= lastColumn; k++) {
-    if (k === 0) continue;
-    ctx.fillText(formatNumber(k * step), transform.toScreen(k * step, 0)[0] + 3, labelY);
+  for (const value of columns) {
+    if (value !== 0) ctx.fillText(formatNumber(value), transform.toScreen(value, 0)[0] + 3, labelY);
   }
-  for (let k = firstRow; k <= lastRow; k++) {
-    if (k === 0) continue;
-    ctx.fillText(formatNumber(k * step), labelX, transform.toScreen(0, k * step)[1] + 2);
+  for (const value of rows) {
+    if (value !== 0) ctx.fillText(formatNumber(value), labelX, transform.toScreen(0, value)[1] + 2);
   }
+}
+
+/**
+ * The most grid lines across `pixels`: a nice step is at least half of GRID_SPACING_PX on screen,
+ * so this bounds every loop over the screen by the pixels it draws, whatever the numbers.
+ */
+function lineLimit(pixels: number): number {
+  return Math.ceil((2 * pixels) / GRID_SPACING_PX) + 2;
+}
+
+/**
+ * The distinct multiples k·step in [from, to], at most `limit` of them. Counting k itself would
+ * never end once k passes 2^53 (where k + 1 = k), or step is below the spacing of the doubles there;
+ * stepping an index bounded by `limit` always ends, and equal values are kept once.
+ */
+export function gridMultiples(from: number, to: number, step: number, limit: number): number[] {
+  const first = Math.ceil(from / step);
+  const values: number[] = [];
+  for (let index = 0; index < limit; index += 1) {
+    const value = (first + index) * step;
+    if (!(value <= to)) break;
+    if (value !== values[values.length - 1]) values.push(value);
+  }
+  return values;
 }
 
 /**

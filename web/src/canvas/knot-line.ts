@@ -12,6 +12,7 @@ import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import { formatNumber } from '../format/number';
 import { element, setText } from '../panels/cells';
 import { parseNumber, refusalMessage } from '../panels/number-input';
+import { knotSubject } from '../core/limits';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { setKnot } from './curve-edits';
 import { readPalette, type Palette, watchColourScheme } from './draw';
@@ -87,7 +88,7 @@ class KnotLine implements View {
       const text = this.#value.value;
       const parsed = parseNumber(text);
       // An empty or unreadable entry changes nothing, and says why; the knot is shown again.
-      setText(this.#refusal, parsed.ok ? '' : refusalMessage(text, `u${this.#active}`, parsed.reason));
+      setText(this.#refusal, parsed.ok ? '' : refusalMessage(text, knotSubject(this.#active), parsed.reason));
       if (parsed.ok) this.#setKnot(this.#active, parsed.value);
       else this.#renderFields();
     });
@@ -170,7 +171,7 @@ class KnotLine implements View {
       this.#mode,
       editable
         ? 'custom: drag a knot, use the arrow keys, or type its value'
-        : `${frame.state.parametrization}, computed${frame.stale ? ' for the last valid curve' : ''}${this.#context.locked ? '' : ' (choose Custom knots to edit them)'}`,
+        : `${frame.state.parametrization}, computed${frame.stale ? (frame.hasValidCurve ? ' for the last valid curve' : ': none yet') : ''}${this.#context.locked ? '' : ' (choose Custom knots to edit them)'}`,
     );
     setAttribute(this.#index, 'max', String(Math.max(knots.length - 1, 0)));
     // Leave the fields alone while the student is typing into them (a frame may come between a

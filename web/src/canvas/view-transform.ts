@@ -6,8 +6,11 @@
  */
 import type { ViewTransform } from './layer';
 
-/** The closest zoom out and in (CSS pixels per world unit), so that the numbers stay finite. */
-export const MIN_SCALE = 1e-6;
+/**
+ * The closest zoom out and in (CSS pixels per world unit), so that the numbers stay finite: far
+ * enough out to show points at ±1e9 (core/limits.ts) with the curve's reach around them.
+ */
+export const MIN_SCALE = 1e-9;
 export const MAX_SCALE = 1e9;
 
 /** A box in world coordinates. */
@@ -49,6 +52,29 @@ export function boundsOf(coordinates: ArrayLike<number>, into: Bounds | null = n
     if (y > maxY) maxY = y;
   }
   return minX <= maxX ? { minX, minY, maxX, maxY } : null;
+}
+
+/**
+ * How far beyond the points' box, in multiples of its larger side, a fit follows the curve. A
+ * curve may reach much further (Bézier handles near 1e26 for points within 1e9, from knot gaps of
+ * 1e-9 and 1e9): a fit that followed it would shrink the points to one pixel.
+ */
+export const FIT_REACH = 2;
+
+/**
+ * `curve` (a box holding the points) cut to the points' box grown by FIT_REACH times its larger
+ * side (LONE_POINT_SPAN for a lone point) on every side: what a fit shows.
+ */
+export function withinReach(curve: Bounds | null, points: Bounds | null): Bounds | null {
+  if (curve === null || points === null) return curve ?? points;
+  const side = Math.max(points.maxX - points.minX, points.maxY - points.minY) || LONE_POINT_SPAN;
+  const reach = FIT_REACH * side;
+  return {
+    minX: Math.max(curve.minX, points.minX - reach),
+    minY: Math.max(curve.minY, points.minY - reach),
+    maxX: Math.min(curve.maxX, points.maxX + reach),
+    maxY: Math.min(curve.maxY, points.maxY + reach),
+  };
 }
 
 /**

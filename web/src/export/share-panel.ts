@@ -21,6 +21,11 @@ export const LINK_PAGE_ATTRIBUTE = 'data-spline-lab-page';
 /** On an ancestor of the panel: the URL of the directory with embed.html and spline-lab.js. */
 export const APP_DIRECTORY_ATTRIBUTE = 'data-spline-lab-app';
 
+/** Shown while the state cannot be computed. */
+const STALE_EXPORT_NOTE = 'The current state cannot be computed: the exports show the last valid curve.';
+/** Shown instead while no state has been computed yet. */
+const NO_CURVE_EXPORT_NOTE = 'These points do not make a curve yet: the exports have no curve to show.';
+
 /** How long "Copied …" stays in the status line. */
 const STATUS_CLEAR_MS = 4000;
 /** A blob URL is revoked this long after its download started. */
@@ -143,7 +148,7 @@ class SharePanel implements View {
       this.#codeNote,
     );
 
-    this.#staleNote = element('p', 'sl-panel__stale', 'The current state cannot be computed: the exports show the last valid curve.');
+    this.#staleNote = element('p', 'sl-panel__stale', STALE_EXPORT_NOTE);
     this.#staleNote.hidden = true;
     this.#status = element('p', 'sl-panel__note');
     this.#status.setAttribute('role', 'status');
@@ -174,6 +179,7 @@ class SharePanel implements View {
       if (!hasSystem && this.#tableSelect.value === 'system') this.#tableSelect.value = 'coefficients';
     }
     setProperty(this.#staleNote, 'hidden', !frame.stale);
+    setText(this.#staleNote, frame.hasValidCurve ? STALE_EXPORT_NOTE : NO_CURVE_EXPORT_NOTE);
     setProperty(this.#embedButtons, 'hidden', this.#attribute(APP_DIRECTORY_ATTRIBUTE) === null);
     this.#showCodeNote();
   }

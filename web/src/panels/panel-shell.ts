@@ -28,6 +28,8 @@ const NEAR_VIEWPORT_MARGIN = '200px';
 
 /** Shown while the state cannot be solved and the panel shows the last valid curve's numbers. */
 export const STALE_NOTE = 'These numbers belong to the last valid curve: the current one cannot be computed (see the message by the canvas).';
+/** Shown instead while no state has been solved yet: there are no numbers to show. */
+export const NO_CURVE_NOTE = 'No numbers yet: these points do not make a curve (see the message by the canvas).';
 
 export class PanelShell {
   readonly section: HTMLElement;
@@ -38,7 +40,7 @@ export class PanelShell {
   readonly #root: HTMLElement;
   readonly #name: PanelName;
   #open: boolean | null = null;
-  #stale: boolean | null = null;
+  #stale: string | null = null;
   /** Whether the section is on screen or near it (true until the first observation). */
   #near = true;
   readonly #nearObserver: IntersectionObserver;
@@ -94,10 +96,11 @@ export class PanelShell {
       this.#toggle.setAttribute('aria-expanded', String(open));
       this.section.classList.toggle('is-collapsed', !open);
     }
-    if (frame.stale !== this.#stale) {
-      this.#stale = frame.stale;
+    const note = !frame.stale ? '' : frame.hasValidCurve ? STALE_NOTE : NO_CURVE_NOTE;
+    if (note !== this.#stale) {
+      this.#stale = note;
       this.#staleNote.hidden = !frame.stale;
-      setText(this.#staleNote, frame.stale ? STALE_NOTE : '');
+      setText(this.#staleNote, note);
       this.section.classList.toggle('is-stale', frame.stale);
     }
     return open && this.#near;

@@ -6,6 +6,7 @@
  * A closed curve gets one more row, P_n = P_0 at u_n, and h_{n-1} runs from P_{n-1} back to P_0.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
+import { pointSubject } from '../core/limits';
 import { formatNumber } from '../format/number';
 import { element, largestMagnitude, NumberCell, setClass, setProperty, setText, subscripted, uniqueId } from './cells';
 import { parseNumber, refusalMessage } from './number-input';
@@ -277,7 +278,7 @@ class PointsPanel implements View {
         store.endGesture();
         return;
       }
-      this.#refuse(field, refusalMessage(input.value, `${AXIS_NAMES[axis]} of P${row.index}`, parsed.reason));
+      this.#refuse(field, refusalMessage(input.value, pointSubject(row.index, axis), parsed.reason));
     });
     input.addEventListener('keydown', (event) => {
       if (event.key !== 'Escape') return;

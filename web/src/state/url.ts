@@ -20,6 +20,18 @@
  * range; counts; enum values; indices in range) and returns either a state or one sentence that
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
+import {
+  ALPHA_SUBJECT,
+  beyondLimitMessage,
+  echo,
+  endSlopeSubject,
+  isWithinLimit,
+  knotSubject,
+  outsideUnitRangeMessage,
+  pointSubject,
+  TENSION_SUBJECT,
+  UNIT_RANGE,
+} from '../core/limits';
 import type { Parametrization, Vec2 } from '../core/types';
 import {
   ALL_PANELS,
@@ -39,7 +51,7 @@ export const HASH_VERSION = 1;
 
 /**
  * The longest number the encoder writes: the shortest round-trip form of a double within
- * MAX_MAGNITUDE, e.g. "-1.2345678901234567e-100" (sign, 17 digits, point, exponent).
+ * core/limits.ts's MAX_MAGNITUDE, e.g. "-1.2345678901234567e-100" (sign, 17 digits, point, exponent).
  */
 const MAX_NUMBER_LENGTH = 24;
 
@@ -52,12 +64,6 @@ const FIXED_SETTINGS_ALLOWANCE = 2_000;
  * link; anything longer is rejected before it is parsed. (About 750 kB, within Chromium's 2 MB URLs.)
  */
 export const MAX_HASH_LENGTH = MAX_POINTS * (2 * MAX_NUMBER_LENGTH + 2) + (MAX_POINTS + 1) * (MAX_NUMBER_LENGTH + 1) + FIXED_SETTINGS_ALLOWANCE;
-
-/**
- * The largest magnitude of a coordinate, slope or knot: far beyond any drawing, and small enough
- * that squares and sums over MAX_POINTS points stay finite in the core.
- */
-export const MAX_MAGNITUDE = 1e9;
 
 /** The largest stepper sub-step accepted; the stepper clamps it to the steps the state has. */
 export const MAX_STEP_INDEX = 10 * MAX_POINTS;
@@ -300,11 +306,11 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     points,
     closed,
     family: read('method', (text, name) => parseEnum(text, name, FAMILIES), base.family),
-    tension: read('tension', parseUnitInterval, base.tension),
+    tension: read('tension', (text, name) => parseUnitInterval(text, name, TENSION_SUBJECT), base.tension),
     end: read('end', (text, name) => parseEnum(text, name, END_CONDITIONS), base.end),
     endSlopes: read('end-slopes', parseEndSlopes, base.endSlopes),
     parametrization,
-    alpha: read('alpha', parseUnitInterval, base.alpha),
+    alpha: read('alpha', (text, name) => parseUnitInterval(text, name, ALPHA_SUBJECT), base.alpha),
     knots,
     selectedPoint,
     selectedInterval,
@@ -322,33 +328,39 @@ function isSettingName(name: string): name is SettingName {
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 const INDEX = /^\d{1,9}$/;
 
-/** A finite number within ±MAX_MAGNITUDE, written in decimal ("1e400", "NaN", "0x1" are refused). */
-function parseNumber(text: string, name: SettingName): number {
+/**
+ * A finite number written in decimal ("1e400", "NaN", "0x1" are refused) and, where it is one of
+ * the values every entry limits (`subject` names it: "x of P3", "knot u2"), within ±MAX_MAGNITUDE,
+ * refused with the sentence of core/limits.ts.
+ */
+function parseNumber(text: string, name: SettingName, subject: string | null = null): number {
   if (!DECIMAL.test(text)) throw new SettingError(`The setting "${name}" has ${quote(text)} where a number belongs.`);
   const value = Number(text);
-  if (!Number.isFinite(value) || Math.abs(value) > MAX_MAGNITUDE) {
-    throw new SettingError(`The setting "${name}" has the number ${quote(text)}, beyond ±${MAX_MAGNITUDE.toExponential()}.`);
+  if (!Number.isFinite(value)) throw new SettingError(`The setting "${name}" has the number ${quote(text)}, too large for any computer.`);
+  if (subject !== null && !isWithinLimit(value)) throw new SettingError(beyondLimitMessage(subject, text));
+  return value;
+}
+
+/** A number from 0 to 1: the tension, α (`subject` names it for the shared sentence) or ū. */
+function parseUnitInterval(text: string, name: SettingName, subject: string | null = null): number {
+  const value = parseNumber(text, name);
+  if (value < UNIT_RANGE.min || value > UNIT_RANGE.max) {
+    throw new SettingError(subject === null ? `The setting "${name}" must be a number from 0 to 1 (it is ${quote(text)}).` : outsideUnitRangeMessage(subject, text));
   }
   return value;
 }
 
-function parseUnitInterval(text: string, name: SettingName): number {
-  const value = parseNumber(text, name);
-  if (value < 0 || value > 1) throw new SettingError(`The setting "${name}" must be a number from 0 to 1 (it is ${quote(text)}).`);
-  return value;
-}
-
-/** "x,y" */
-function parsePair(text: string, name: SettingName): Vec2 {
+/** "x,y", the `index`th pair of a list, whose coordinates `subjectOf(index, axis)` names. */
+function parsePair(text: string, name: SettingName, index: number, subjectOf: (index: number, axis: 0 | 1) => string): Vec2 {
   const parts = text.split(',');
   if (parts.length !== 2) throw new SettingError(`The setting "${name}" has ${quote(text)} where a pair "x,y" belongs.`);
-  return [parseNumber(parts[0] ?? '', name), parseNumber(parts[1] ?? '', name)];
+  return [parseNumber(parts[0] ?? '', name, subjectOf(index, 0)), parseNumber(parts[1] ?? '', name, subjectOf(index, 1))];
 }
 
 /** Pairs "x,y" separated by ";" or white space; "" is no pairs. */
-function parsePairList(text: string, name: SettingName): Vec2[] {
+function parsePairList(text: string, name: SettingName, subjectOf: (index: number, axis: 0 | 1) => string): Vec2[] {
   const trimmed = text.trim();
-  return trimmed === '' ? [] : trimmed.split(/[\s;]+/).map((pair) => parsePair(pair, name));
+  return trimmed === '' ? [] : trimmed.split(/[\s;]+/).map((pair, index) => parsePair(pair, name, index, subjectOf));
 }
 
 function parsePoints(text: string, name: SettingName): Vec2[] {
@@ -356,11 +368,11 @@ function parsePoints(text: string, name: SettingName): Vec2[] {
   // Count first, so that a list far too long is refused before its numbers are parsed.
   const count = trimmed === '' ? 0 : trimmed.split(/[\s;]+/).length;
   if (count > MAX_POINTS) throw new SettingError(`The setting "${name}" has ${count} points; Spline Lab takes at most ${MAX_POINTS}.`);
-  return parsePairList(trimmed, name);
+  return parsePairList(trimmed, name, pointSubject);
 }
 
 function parseEndSlopes(text: string, name: SettingName): readonly [Vec2, Vec2] {
-  const pairs = parsePairList(text, name);
+  const pairs = parsePairList(text, name, endSlopeSubject);
   const [start, end] = pairs;
   if (pairs.length !== 2 || start === undefined || end === undefined) {
     throw new SettingError(`The setting "${name}" needs two slopes "x,y x,y" (start and end; it has ${pairs.length}).`);
@@ -374,7 +386,7 @@ function parseNumberList(text: string, name: SettingName): number[] {
   if (trimmed === '') return [];
   const parts = trimmed.split(/[\s,;]+/);
   if (parts.length > MAX_POINTS + 1) throw new SettingError(`The setting "${name}" has ${parts.length} values; at most ${MAX_POINTS + 1} are used.`);
-  return parts.map((part) => parseNumber(part, name));
+  return parts.map((part, index) => parseNumber(part, name, knotSubject(index)));
 }
 
 /** "true", "1" or "" (an attribute present without a value) are true; "false" and "0" false. */
@@ -447,12 +459,9 @@ function readSelection(given: ReadonlyMap<SettingName, string>, name: SettingNam
   return index;
 }
 
-/** The longest part of a bad value quoted back in a message. */
-const QUOTE_LENGTH = 24;
-
-/** `text` in quotes, cut to QUOTE_LENGTH characters; shown with textContent, never as markup. */
+/** `text` in quotes, cut short (core/limits.ts's echo); shown with textContent, never as markup. */
 function quote(text: string): string {
-  return JSON.stringify(text.length > QUOTE_LENGTH ? `${text.slice(0, QUOTE_LENGTH)}…` : text);
+  return JSON.stringify(echo(text));
 }
 
 function fail(message: string): DecodeResult {

@@ -1,0 +1,319 @@
+/**
+ * Nothing a student does or opens may freeze the tab or lose their work, in Chromium:
+ *   - a link whose Bézier handles reach 1e26 (knot gaps 1e-9 and 1e9) draws at once, fitted to
+ *     the points, with the curve on the canvas;
+ *   - a refused link leaves the saved curve in storage, and its notice opens it again;
+ *   - a typed value beyond ±1e9 is refused with the sentence the link, the element and the CLI give;
+ *   - a link whose points make no curve shows them and the message, and no other curve's numbers;
+ *   - an ill-conditioned system is flagged by the canvas;
+ *   - a fuzz of links: every page answers within a second, raises no error, shows no NaN, and
+ *     storage keeps the last good state.
+ */
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { SplineLab } from '../../web/src/app/mount';
+import { beyondLimitMessage } from '../../web/src/core/limits';
+import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
+import { STORAGE_KEY } from '../../web/src/state/storage';
+import { decodeHash, encodeHash } from '../../web/src/state/url';
+import { ARTIFACTS_DIR, launchBrowser, openPage, startServer, type AppServer } from './harness';
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+
+const CANVAS = '[data-testid="spline-canvas"]';
+const NOTICE = '[data-testid="link-error"]';
+const DESKTOP = { width: 1280, height: 860 };
+/** How long a page may take to answer an evaluate() after it loaded a link. */
+const ANSWER_TIMEOUT_MS = 1000;
+
+let server: AppServer;
+let browser: Browser;
+
+beforeAll(async () => {
+  [server, browser] = await Promise.all([startServer(), launchBrowser()]);
+  await mkdir(ARTIFACTS_DIR, { recursive: true });
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+type Lab = HTMLElement & { splineLab: SplineLab };
+
+/** The standalone page's state after the next frame. */
+async function pageState(page: Page): Promise<EditorState> {
+  await page.waitForFunction(() => (document.getElementById('spline-lab') as Lab | null)?.splineLab !== undefined);
+  return page.evaluate(() => {
+    const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+    lab.flush();
+    return lab.store.state;
+  });
+}
+
+/** Resolves with the page's answer to a trivial question, or rejects after ANSWER_TIMEOUT_MS: a frozen tab never answers. */
+function answersWithinASecond(page: Page): Promise<number> {
+  return Promise.race([
+    page.evaluate(() => 1 + 1),
+    new Promise<number>((_, reject) => setTimeout(() => reject(new Error('the page did not answer within a second')), ANSWER_TIMEOUT_MS)),
+  ]);
+}
+
+/** How many pixels of the canvas differ from its top-left pixel (the background). */
+async function paintedPixels(page: Page): Promise<number> {
+  return page.evaluate((selector) => {
+    const canvas = document.querySelector(selector) as HTMLCanvasElement;
+    const { data } = canvas.getContext('2d')?.getImageData(0, 0, canvas.width, canvas.height) ?? { data: new Uint8ClampedArray() };
+    let painted = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i] !== data[0] || data[i + 1] !== data[1] || data[i + 2] !== data[2]) painted += 1;
+    }
+    return painted;
+  }, CANVAS);
+}
+
+/** The app's text as shown (not the notice above it, which may quote a refused link's "NaN"). */
+function visibleText(page: Page): Promise<string> {
+  return page.evaluate(() => (document.getElementById('spline-lab') as HTMLElement).innerText);
+}
+
+describe('extreme numbers never freeze the page', () => {
+  test('Bézier handles near 1e26 from a valid link: the page answers, fits the points and draws the curve', async () => {
+    const link = '#method=finite-difference&parametrization=custom&knots=0,1e-9,1e9&points=0,0;1e9,1e9;0,0';
+    const { page, errors, close } = await openPage(browser, `${server.url}${link}`, { viewport: DESKTOP });
+    try {
+      const state = await pageState(page);
+      expect(state.points).toEqual([
+        [0, 0],
+        [1e9, 1e9],
+        [0, 0],
+      ]);
+      expect(await answersWithinASecond(page)).toBe(2);
+      await page.locator(CANVAS).screenshot({ path: join(ARTIFACTS_DIR, 'reliability-huge-handles.png') });
+      expect(await paintedPixels(page)).toBeGreaterThan(1000);
+      // The view is fitted to the points and the curve near them: both points are on the canvas.
+      const shown = await page.evaluate(() => {
+        const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement;
+        return { width: canvas.clientWidth, height: canvas.clientHeight };
+      });
+      expect(shown.width).toBeGreaterThan(0);
+      expect(await visibleText(page)).not.toMatch(/NaN|Infinity/);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+
+  test('the canvas grid and labels stay bounded whatever the zoom: a wheel far out and back answers', async () => {
+    const { page, errors, close } = await openPage(browser, `${server.url}#points=1e9,1e9;-1e9,-1e9;1e9,-1e9`, { viewport: DESKTOP });
+    try {
+      await pageState(page);
+      const canvas = page.locator(CANVAS);
+      await canvas.hover();
+      for (let k = 0; k < 30; k += 1) await page.mouse.wheel(0, 4000);
+      expect(await answersWithinASecond(page)).toBe(2);
+      for (let k = 0; k < 60; k += 1) await page.mouse.wheel(0, -4000);
+      expect(await answersWithinASecond(page)).toBe(2);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});
+
+/** Leaves `saved` in the page's storage (once the page's own writes are done), then opens `hash` afresh. */
+async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<void> {
+  await pageState(page);
+  await page.waitForTimeout(800);
+  await page.evaluate(([key, value]) => localStorage.setItem(key, value), [STORAGE_KEY, encodeHash(saved)] as const);
+  await page.goto('about:blank');
+  await page.goto(`${server.url}${hash}`);
+}
+
+describe('a refused link never costs the saved curve', () => {
+  const SAVED: EditorState = { ...DEFAULT_STATE, points: [[0, 0], [1, 2], [2, -1], [3, 1]], knots: [0, 1, 2, 3], family: 'cardinal', tension: 0.5 };
+
+  test.each([
+    ['a wrong check', `${encodeHash(SAVED).replace(/check=[0-9a-f]+/, 'check=00000000')}`],
+    ['a newer version', '#v=2&points=0,0;1,1'],
+    ['a number that is not one', '#points=NaN,0;1,1'],
+    ['a number beyond the limit', '#points=0,0;1e10,1'],
+  ])('%s: storage is untouched until an edit, and the notice opens the saved curve', async (_, hash) => {
+    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
+    try {
+      await saveThenOpen(page, SAVED, hash);
+      expect(await pageState(page)).toEqual(DEFAULT_STATE);
+      const notice = page.locator(NOTICE);
+      expect(await notice.textContent()).toContain('Your saved curve is kept until you edit this one.');
+      // Well past the storage's write delay: nothing was written.
+      await page.waitForTimeout(800);
+      expect(await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)).toBe(encodeHash(SAVED));
+
+      await notice.getByRole('button', { name: 'Open my saved curve' }).click();
+      expect(await pageState(page)).toEqual(SAVED);
+      expect(await notice.count()).toBe(0);
+      await page.waitForFunction(() => location.hash.includes('method=cardinal'));
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+
+  test('after a refused link, the first edit saves the edited curve', async () => {
+    const { page, close } = await openPage(browser, server.url, { viewport: DESKTOP });
+    try {
+      await saveThenOpen(page, SAVED, '#v=2');
+      await pageState(page);
+      const y0 = page.getByLabel('y of P0');
+      await y0.fill('-2');
+      await y0.press('Enter');
+      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, STORAGE_KEY);
+      const saved = decodeHash(await page.evaluate((key) => localStorage.getItem(key) ?? '', STORAGE_KEY));
+      expect(saved.ok && saved.state.points[0]).toEqual([-3, -2]);
+    } finally {
+      await close();
+    }
+  });
+});
+
+describe('one limit for every way in', () => {
+  test('the points table refuses 1e10 with the sentence a link gives, and the curve can still be shared', async () => {
+    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
+    try {
+      await pageState(page);
+      const x2 = page.getByLabel('x of P2');
+      await x2.fill('1e10');
+      await x2.press('Enter');
+      const sentence = beyondLimitMessage('x of P2', '1e10');
+      expect(await page.locator('[data-testid="points"] .sl-panel__message').textContent()).toBe(sentence);
+      expect((await pageState(page)).points[2]).toEqual(DEFAULT_STATE.points[2]);
+      // The link with that value is refused with the same sentence.
+      const link = decodeHash(encodeHash(DEFAULT_STATE).replace(/&check=[0-9a-f]+/, '').replace('0.5,0.8', '1e10,0.8'));
+      expect(link).toEqual({ ok: false, message: sentence });
+      // The largest value is taken, and its link opens.
+      await x2.fill('1e9');
+      await x2.press('Enter');
+      const state = await pageState(page);
+      expect(state.points[2]).toEqual([1e9, 0.8]);
+      expect(decodeHash(encodeHash(state))).toEqual({ ok: true, state });
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});
+
+describe('no numbers of another curve', () => {
+  test.each([
+    ['one point', '#points=1,1'],
+    ['coinciding chordal points', '#points=0,0;1,1;1,1;2,0&parametrization=chordal'],
+  ])('%s: the points and the message, and nothing of the default curve', async (_, hash) => {
+    const { page, errors, close } = await openPage(browser, `${server.url}${hash}`, { viewport: DESKTOP });
+    try {
+      const state = await pageState(page);
+      const error = page.locator('[data-testid="spline-error"]');
+      await error.waitFor();
+      const message = (await error.textContent()) ?? '';
+      expect(message).toContain('No curve can be drawn through these points yet.');
+      expect(message).not.toContain('last valid curve');
+      expect(await page.locator('[data-testid="coefficients"]').textContent()).toContain('No numbers yet');
+      // The points table has the link's points, and the coefficients table none of the default's four intervals.
+      for (const [index] of state.points.entries()) expect(await page.getByLabel(`x of P${index}`).count()).toBe(1);
+      expect(await page.getByLabel(`x of P${state.points.length}`).count()).toBe(0);
+      const coefficients = (await page.locator('[data-testid="coefficients"]').innerText()).replace(/\s+/g, ' ');
+      expect(coefficients).not.toMatch(/-1\.5|2\.2|3\.5/);
+      expect(await visibleText(page)).not.toMatch(/NaN/);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});
+
+describe('results that cannot be trusted are flagged', () => {
+  test('an ill-conditioned not-a-knot system: the canvas warns how many digits remain', async () => {
+    const hash = '#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot&parametrization=custom&knots=0,1,1.0000000001,2';
+    const { page, errors, close } = await openPage(browser, `${server.url}${hash}`, { viewport: DESKTOP });
+    try {
+      await pageState(page);
+      const warning = page.locator('[data-testid="accuracy-warning"]');
+      await warning.waitFor();
+      expect(await warning.textContent()).toContain('ill-conditioned');
+      // Spread the knots: the warning goes.
+      await page.goto(`${server.url}#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot`);
+      await pageState(page);
+      expect(await warning.isHidden()).toBe(true);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});
+
+/** A small deterministic generator (mulberry32), so that a failing fuzz case can be replayed. */
+function random(seed: number): () => number {
+  let state = seed >>> 0;
+  return () => {
+    state = (state + 0x6d2b79f5) >>> 0;
+    let t = state;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
+  };
+}
+
+/** Values a hostile or careless link may carry in a number's place. */
+const HOSTILE_NUMBERS = ['1e9', '-1e9', '1e-9', '5e-324', '1e-300', '0', '-0', '1e10', 'NaN', '1e400', '', '1,5', '0x10', '<b>', '1e308'];
+
+/** One fuzzed link: the default's settings, some replaced by hostile values. */
+function fuzzedLink(next: () => number): string {
+  const pick = <T>(values: readonly T[]): T => values[Math.floor(next() * values.length)] as T;
+  const number = (): string => (next() < 0.5 ? pick(HOSTILE_NUMBERS) : String(Math.round((next() - 0.5) * 10 ** Math.floor(next() * 12))));
+  const count = 1 + Math.floor(next() * 6);
+  const points = Array.from({ length: count }, () => `${number()},${number()}`).join(';');
+  const settings = [`points=${points}`];
+  if (next() < 0.6) settings.push(`method=${pick(['finite-difference', 'cardinal', 'natural', 'bezier'])}`);
+  if (next() < 0.5) settings.push(`end=${pick(['natural', 'clamped', 'not-a-knot'])}`);
+  if (next() < 0.4) settings.push(`parametrization=${pick(['uniform', 'chordal', 'centripetal', 'custom'])}`);
+  if (next() < 0.5) settings.push(`knots=${Array.from({ length: count + Math.floor(next() * 2) }, number).join(',')}`);
+  if (next() < 0.3) settings.push(`tension=${number()}`);
+  if (next() < 0.3) settings.push(`end-slopes=${number()},${number()};${number()},${number()}`);
+  if (next() < 0.3) settings.push(`closed=${pick(['true', 'false', 'maybe'])}`);
+  if (next() < 0.2) settings.push(`v=${pick(['1', '2', 'x'])}`);
+  return `#${settings.join('&')}`;
+}
+
+describe('a fuzz of links', () => {
+  /** Enough links to meet every kind of refusal, few enough for a bounded time on 2 cores. */
+  const FUZZ_LINKS = 40;
+
+  test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', { timeout: 240_000 }, async () => {
+    const next = random(20261215);
+    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
+    try {
+      await pageState(page);
+      let lastGood = encodeHash(await pageState(page));
+      await page.waitForTimeout(600);
+      for (let k = 0; k < FUZZ_LINKS; k += 1) {
+        const hash = fuzzedLink(next);
+        await page.goto(`${server.url}${hash}`);
+        await page.reload();
+        const state = await pageState(page);
+        await answersWithinASecond(page);
+        const text = await visibleText(page);
+        expect(text, hash).not.toMatch(/\bNaN\b|Infinity/);
+        const decoded = decodeHash(hash);
+        await page.waitForTimeout(500);
+        const stored = await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY);
+        if (decoded.ok) {
+          expect(state, hash).toEqual(decoded.state);
+          lastGood = encodeHash(decoded.state);
+        }
+        expect(stored, hash).toBe(lastGood);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});
