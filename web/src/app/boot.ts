@@ -7,9 +7,11 @@
  * HASH_WRITE_DELAY_MS), and an edit after a pause of HISTORY_ENTRY_INTERVAL_MS starts a new
  * history entry (history.pushState), so that Back returns to the state before it without one
  * entry per frame of a drag. Navigating (Back, Forward, or a new hash typed in) loads that
- * hash's state. The state is also saved to local storage (storage.ts).
+ * hash's state. The state is also saved to local storage (storage.ts). `index.html?locked` is an
+ * exercise, as on embed.html: the method is fixed and its controls hidden.
  */
 import { loadSplineCore } from '../core';
+import { isLockedQuery } from '../export/share-links';
 import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../export/share-panel';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { openStateStorage, type StateStorage } from '../state/storage';
@@ -49,7 +51,8 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   if (rejection !== null) showNotice(root, linkRejectedMessage(rejection));
 
   const sync = new HistorySync(storage);
-  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, onFrame: (frame) => sync.onFrame(frame) });
+  const locked = isLockedQuery(page.searchParams);
+  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, locked, onFrame: (frame) => sync.onFrame(frame) });
 
   const onNavigate = (): void => {
     const result = decodeHash(location.hash);
