@@ -10,7 +10,7 @@ import { loadSplineCore, type Solution, type SplineCore } from '../web/src/core'
 import { DEFAULT_STATE, toSplineInput, type EditorState } from '../web/src/state/state';
 import { decodeHash, decodeSettings } from '../web/src/state/url';
 import { escapeMarkup } from '../web/src/export/markup';
-import { elementSnippet, embedUrl, iframeSnippet, shareLink } from '../web/src/export/share-links';
+import { elementSnippet, embedUrl, iframeSnippet, isLockedQuery, shareLink } from '../web/src/export/share-links';
 import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/export/snippets';
 import { bezierPath, curveSvg } from '../web/src/export/svg';
 import {
@@ -189,9 +189,16 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
   test('the link, the iframe and the element snippet open the same state', () => {
     const app = new URL('https://course.example/spline-lab/');
-    const link = new URL(shareLink(app, state));
+    const link = new URL(shareLink(app, state, { locked: false }));
     expect(link.origin + link.pathname).toBe(app.href);
+    expect(link.search).toBe('');
     expect(decodeHash(link.hash)).toEqual({ ok: true, state });
+    // An exercise's link keeps the lock, beside the page's other parameters, and only once.
+    const exercise = new URL(shareLink(new URL('https://course.example/spline-lab/index.html?lang=en&locked'), state, { locked: true }));
+    expect(exercise.search).toBe('?lang=en&locked');
+    expect(isLockedQuery(exercise.searchParams)).toBe(true);
+    expect(new URL(shareLink(exercise, state, { locked: false })).search).toBe('?lang=en');
+    expect(isLockedQuery(new URLSearchParams('locked=false'))).toBe(false);
 
     const iframe = iframeSnippet(app, state, { locked: true });
     const src = unescapeMarkup(/<iframe src="([^"]*)"/.exec(iframe)?.[1] ?? '');

@@ -16,7 +16,7 @@ import { linkRejectedMessage, linkUnreadMessage, showNotice } from './app/notice
 import { adoptStyles } from './app/styles';
 import { APP_VIEWS } from './app/views';
 import { loadSplineCore } from './core';
-import { HEIGHT_MESSAGE_TYPE, LOCKED_PARAMETER } from './export/share-links';
+import { HEIGHT_MESSAGE_TYPE, isLockedQuery } from './export/share-links';
 import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from './export/share-panel';
 import { DEFAULT_STATE } from './state/state';
 import { decodeHash } from './state/url';
@@ -34,7 +34,7 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
   const core = await loadSplineCore();
   adoptStyles(document);
   const query = new URLSearchParams(location.search);
-  const locked = query.has(LOCKED_PARAMETER) && query.get(LOCKED_PARAMETER) !== 'false';
+  const locked = isLockedQuery(query);
   const appDirectory = new URL('.', location.href).href;
   root.setAttribute(LINK_PAGE_ATTRIBUTE, appDirectory);
   root.setAttribute(APP_DIRECTORY_ATTRIBUTE, appDirectory);

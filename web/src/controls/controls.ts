@@ -3,8 +3,8 @@
  * the Catmull-Rom and zigzag presets, natural spline with its end condition), the
  * parametrization (uniform, chordal, centripetal with α, custom), open or closed, and undo, redo
  * and delete. Each is a labelled form element; every change goes through the store. In an
- * exercise (context.locked) the method, end condition, parametrization and closed controls are
- * disabled and hidden.
+ * exercise (context.locked) every control that changes the curve's method is disabled and hidden:
+ * the method, the tension with its presets, the end condition, the parametrization with α, and closed.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Parametrization } from '../core/types';
@@ -124,9 +124,9 @@ class Controls implements View {
     const actions = group('sl-control sl-control--actions', this.#undo, this.#redo, this.#delete);
 
     if (context.locked) {
-      for (const fixed of [familyGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup]) {
+      for (const fixed of [familyGroup, this.#tensionGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup]) {
         fixed.hidden = true;
-        for (const control of fixed.querySelectorAll<HTMLInputElement | HTMLSelectElement>('select, input')) control.disabled = true;
+        for (const control of fixed.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLButtonElement>('select, input, button')) control.disabled = true;
       }
     }
     const form = element('form', 'sl-controls', familyGroup, this.#tensionGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup, actions);
@@ -151,7 +151,7 @@ class Controls implements View {
     setText(this.#alphaValue, formatNumber(state.alpha));
     if (this.#closed.checked !== state.closed) this.#closed.checked = state.closed;
 
-    show(this.#tensionGroup, state.family === 'cardinal');
+    show(this.#tensionGroup, !locked && state.family === 'cardinal');
     show(this.#endGroup, !locked && state.family === 'natural' && !state.closed);
     show(this.#alphaGroup, !locked && state.parametrization === 'centripetal');
 

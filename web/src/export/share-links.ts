@@ -20,13 +20,22 @@ export const LOCKED_PARAMETER = 'locked';
 const INITIAL_FRAME_HEIGHT = 720;
 
 export interface ShareOptions {
-  /** Fix method, parametrization and closed (an exercise). */
+  /** Fix the method and hide its controls (an exercise). */
   readonly locked: boolean;
 }
 
-/** A link that opens `state` in the app at `page` (the app's page or directory; its hash is replaced). */
-export function shareLink(page: URL, state: EditorState): string {
+/** Whether a page's query asks for an exercise: `?locked`, with any value but "false". */
+export function isLockedQuery(query: URLSearchParams): boolean {
+  return query.has(LOCKED_PARAMETER) && query.get(LOCKED_PARAMETER) !== 'false';
+}
+
+/**
+ * A link that opens `state` in the app at `page` (the app's page or directory; its hash is
+ * replaced), as an exercise when `options.locked` (`?locked`, beside the page's other parameters).
+ */
+export function shareLink(page: URL, state: EditorState, options: ShareOptions): string {
   const url = new URL(page.href);
+  setLocked(url, options.locked);
   url.hash = encodeHash(state);
   return url.href;
 }
@@ -34,9 +43,17 @@ export function shareLink(page: URL, state: EditorState): string {
 /** embed.html's URL for `state`. */
 export function embedUrl(appDirectory: URL, state: EditorState, options: ShareOptions): string {
   const url = new URL(EMBED_PAGE, appDirectory);
-  if (options.locked) url.search = LOCKED_PARAMETER;
+  setLocked(url, options.locked);
   url.hash = encodeHash(state);
   return url.href;
+}
+
+/** Adds or removes `?locked` on `url`, keeping its other query parameters. */
+function setLocked(url: URL, locked: boolean): void {
+  const query = new URLSearchParams(url.search);
+  query.delete(LOCKED_PARAMETER);
+  const others = query.toString();
+  url.search = locked ? [others, LOCKED_PARAMETER].filter((part) => part !== '').join('&') : others;
 }
 
 /**

@@ -72,6 +72,8 @@ class SharePanel implements View {
     this.#locked = element('input', null);
     this.#locked.type = 'checkbox';
     this.#locked.checked = context.locked;
+    // An exercise shares exercises only: its links, like its snippets, keep the lock.
+    this.#locked.disabled = context.locked;
     this.#locked.dataset.testid = 'share-locked';
     const copyLink = this.#button('Copy link', 'share-link', () => this.#copy('the link', this.#link()));
     const copyIframe = this.#button('Copy iframe', 'share-iframe', () => this.#copyWithApp('the iframe snippet', iframeSnippet));
@@ -82,7 +84,7 @@ class SharePanel implements View {
       'sl-share__group',
       element('h3', 'sl-share__title', 'Share this state'),
       element('div', 'sl-toolbar', copyLink, this.#embedButtons),
-      element('label', 'sl-share__check', this.#locked, ' As an exercise: method, parametrization and closed fixed'),
+      element('label', 'sl-share__check', this.#locked, ' As an exercise: the method fixed and its controls hidden'),
     );
 
     this.#tableSelect = element('select', null);
@@ -200,7 +202,7 @@ class SharePanel implements View {
     const frame = this.#frame;
     if (frame === null) return '';
     const page = this.#attribute(LINK_PAGE_ATTRIBUTE) ?? this.#attribute(APP_DIRECTORY_ATTRIBUTE) ?? document.baseURI;
-    return shareLink(new URL(page, document.baseURI), frame.state);
+    return shareLink(new URL(page, document.baseURI), frame.state, { locked: this.#locked.checked });
   }
 
   #copyWithApp(what: string, snippet: (app: URL, state: Frame['state'], options: ShareOptions) => string): void {

@@ -3,7 +3,8 @@
  * locality, slope inspector), the compare menu (a second curve with another parametrization or
  * method), the presets, and the slope inspector's numbers written out. Toggles are view settings
  * (no undo step); a preset is an edit (one undo step). In an exercise (context.locked) the presets,
- * which change the method, are hidden.
+ * which change the method, and the compare menu, which shows the curve of another method, are
+ * disabled and hidden.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Parametrization, Vec2 } from '../core/types';
@@ -75,7 +76,6 @@ class InsightControls implements View {
   readonly #compare: HTMLSelectElement;
   readonly #compareNote: HTMLElement;
   readonly #presets: HTMLSelectElement;
-  readonly #presetControl: HTMLElement;
   readonly #presetNote: HTMLElement;
   readonly #inspector: HTMLElement;
   #compareMenuKey = '';
@@ -103,12 +103,16 @@ class InsightControls implements View {
     const compare = element('label', 'sl-insight__control', 'Compare with ', this.#compare);
     this.#compareNote = element('span', 'sl-insight__note');
     this.#compareNote.setAttribute('role', 'status');
+    compare.hidden = context.locked;
+    this.#compare.disabled = context.locked;
 
     this.#presets = element('select', null);
     this.#presets.dataset.testid = 'presets';
     this.#presets.append(new Option('Choose a classic case…', PRESET_PROMPT), ...PRESETS.map((preset) => new Option(preset.name, preset.id)));
     this.#presets.addEventListener('change', () => this.#applyPreset(this.#presets.value));
-    this.#presetControl = element('label', 'sl-insight__control', 'Presets ', this.#presets);
+    const presetControl = element('label', 'sl-insight__control', 'Presets ', this.#presets);
+    presetControl.hidden = context.locked;
+    this.#presets.disabled = context.locked;
     this.#presetNote = element('p', 'sl-insight__preset-note');
     this.#presetNote.hidden = true;
 
@@ -116,7 +120,7 @@ class InsightControls implements View {
     this.#inspector.dataset.testid = 'slope-inspector';
     this.#inspector.hidden = true;
 
-    const bar = element('div', 'sl-insight__bar', ...toggles, compare, this.#compareNote, this.#presetControl);
+    const bar = element('div', 'sl-insight__bar', ...toggles, compare, this.#compareNote, presetControl);
     const section = element('section', 'sl-insight', bar, this.#presetNote, this.#inspector);
     section.setAttribute('aria-label', 'Why methods differ: overlays and presets');
     section.dataset.testid = 'insight';
@@ -126,7 +130,6 @@ class InsightControls implements View {
   render(frame: Frame): void {
     const { state } = frame;
     for (const [key, input] of this.#checks) input.checked = state.overlays[key];
-    this.#presetControl.hidden = this.#context.locked;
     this.#renderCompare(state);
     this.#renderPresetNote(state);
     this.#renderInspector(frame);
@@ -191,7 +194,7 @@ class InsightControls implements View {
     if (key === this.#inspectorKey) return;
     this.#inspectorKey = key;
     if (knot === null || comparison === null) {
-      this.#inspector.replaceChildren(element('p', null, 'Select a control point (click it, or Tab on the canvas) to compare the slopes at it.'));
+      this.#inspector.replaceChildren(element('p', null, 'Select a control point (click it, or press ] on the canvas) to compare the slopes at it.'));
       return;
     }
     const point = (index: number): string => `P${subscriptDigits(index)}`;
