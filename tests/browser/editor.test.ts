@@ -176,7 +176,9 @@ describe('the editor page', () => {
       expect(await page.locator(ERROR).isHidden()).toBe(true);
       expect(await curvePixelCount(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
       expect(await page.locator(CANVAS).getAttribute('tabindex')).toBe('0');
-      expect(await page.locator(CANVAS).getAttribute('aria-label')).toMatch(/Tab/);
+      // The keys are the canvas's description (the hint shown over it while it has the focus).
+      const hintId = await page.locator(CANVAS).getAttribute('aria-describedby');
+      expect(await page.locator(`[id="${hintId}"]`).textContent()).toMatch(/\] and \[/);
     });
   });
 
@@ -234,15 +236,15 @@ describe('the editor page', () => {
     });
   });
 
-  test('the keyboard path: Tab selects points, arrows move them, Tab past the last leaves the canvas', async () => {
+  test('the keyboard path: ] and [ select points, arrows move them, Tab leaves the canvas', async () => {
     await withEditor(async ({ page }) => {
       const canvas = page.locator(CANVAS);
       const before = await snapshot(page);
       const coefficientsBefore = await page.locator(COEFFICIENTS).innerText();
       await canvas.focus();
-      await page.keyboard.press('Tab');
+      await page.keyboard.press(']');
       expect((await snapshot(page)).state.selectedPoint).toBe(0);
-      await page.keyboard.press('Tab');
+      await page.keyboard.press('PageDown');
       expect((await snapshot(page)).state.selectedPoint).toBe(1);
       await page.keyboard.press('ArrowRight');
       await page.keyboard.press('ArrowUp');
@@ -270,18 +272,25 @@ describe('the editor page', () => {
       await page.keyboard.press('Control+z');
       expect((await snapshot(page)).state.points).toEqual(fine.state.points);
 
-      // Shift+Tab goes back; before the first point, focus leaves the canvas.
-      await page.keyboard.press('Shift+Tab');
+      // [ goes back and stops at the first point; End and Home jump to the ends; ] stops at the last.
+      await page.keyboard.press('[');
       expect((await snapshot(page)).state.selectedPoint).toBe(0);
-      await page.keyboard.press('Shift+Tab');
-      expect(await canvas.evaluate((element) => document.activeElement === element)).toBe(false);
-
-      // Past the last point, Tab moves on out of the canvas.
-      await canvas.focus();
+      await page.keyboard.press('[');
+      expect((await snapshot(page)).state.selectedPoint).toBe(0);
       const count = before.state.points.length;
-      for (let i = 1; i < count; i++) await page.keyboard.press('Tab');
+      await page.keyboard.press('End');
       expect((await snapshot(page)).state.selectedPoint).toBe(count - 1);
+      await page.keyboard.press(']');
+      expect((await snapshot(page)).state.selectedPoint).toBe(count - 1);
+      await page.keyboard.press('Home');
+      expect((await snapshot(page)).state.selectedPoint).toBe(0);
+
+      // The canvas is one Tab stop: Tab and Shift+Tab leave it whatever is selected.
       await page.keyboard.press('Tab');
+      expect(await canvas.evaluate((element) => document.activeElement === element)).toBe(false);
+      await page.keyboard.press('Shift+Tab');
+      expect(await canvas.evaluate((element) => document.activeElement === element)).toBe(true);
+      await page.keyboard.press('Shift+Tab');
       expect(await canvas.evaluate((element) => document.activeElement === element)).toBe(false);
     });
   });
@@ -532,20 +541,24 @@ describe('the controls', () => {
 });
 
 describe('an exercise', () => {
-  test('a locked <spline-lab> hides and disables the method, end condition, parametrization and closed controls', async () => {
+  test('a locked <spline-lab> hides and disables every control of the method: method, tension and its presets, end condition, parametrization, closed', async () => {
     await withEditor(async ({ page }) => {
       await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'));
       await page.addScriptTag({ type: 'module', url: new URL('src/element.ts', server.url).href });
       const exercise = page.locator('spline-lab[locked] [data-slot="controls"]');
       await exercise.locator('form').waitFor();
-      for (const selector of ['select', 'input[type="checkbox"]']) {
+      for (const selector of ['select', 'input', '.sl-control__preset']) {
         for (const control of await exercise.locator(selector).all()) {
           expect(await control.isDisabled()).toBe(true);
           expect(await control.isHidden()).toBe(true);
         }
       }
-      // The tension is the exercise's parameter: it stays.
-      expect(await exercise.getByLabel('Tension c').isVisible()).toBe(true);
+      // The tension is part of the exercise's method: fixed too.
+      expect(await exercise.getByLabel('Tension c').isHidden()).toBe(true);
+      // Compare with and the presets would show or set another method: hidden as well.
+      const insight = page.locator('spline-lab[locked] [data-slot="insight"]');
+      expect(await insight.getByTestId('overlay-compare').isHidden()).toBe(true);
+      expect(await insight.getByTestId('presets').isHidden()).toBe(true);
       // The page's own editor is not locked.
       expect(await controls(page).getByLabel('Method').isEnabled()).toBe(true);
     });
@@ -558,8 +571,8 @@ describe('bad states', () => {
       await controls(page).getByLabel('Knots').selectOption('chordal');
       const canvas = page.locator(CANVAS);
       await canvas.focus();
-      await page.keyboard.press('Tab');
-      await page.keyboard.press('Tab'); // P1
+      await page.keyboard.press(']');
+      await page.keyboard.press(']'); // P1
       let now = await snapshot(page);
       const [tx, ty] = now.state.points[2] as [number, number];
       // Arrow keys (coarse, then fine steps) until P1 sits on P2; bounded.

@@ -7,21 +7,27 @@
  * clamped end-slope handle; drag empty space (or with the middle button) to pan; wheel or pinch
  * to zoom about the pointer; click or tap to select a point or an interval; double click or
  * double tap adds a point, on the curve between the interval's neighbours, elsewhere at the end.
- * Keyboard (the canvas is focusable): Tab / Shift+Tab select the next / previous point and leave
- * the canvas past the last / first; arrows move the selected point (Shift: fine) or pan; Delete
- * or Backspace removes it; Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo; + and − zoom, 0 fits.
+ * Keyboard (the canvas is one Tab stop, with roving selection inside it, so that Tab passes it
+ * however many points there are): ] and [ (or Page Down and Page Up) select the next and previous
+ * point, Home and End the first and last; arrows move the selected point (Shift: fine) or pan;
+ * Delete or Backspace removes it, Escape clears the selection; Ctrl+Z undo, Ctrl+Shift+Z or
+ * Ctrl+Y redo; + and − zoom, 0 fits. The keys are listed in a hint shown while the canvas has the
+ * focus (its description), and the selected point is announced in a live region.
+ *
+ * In an exercise (context.locked) the clamped end slopes are part of the fixed method: their
+ * handles are neither drawn nor draggable.
  */
 import type { Frame, Target, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Vec2 } from '../core/types';
 import { formatNumber } from '../format/number';
-import { element, setProperty, setText } from '../panels/cells';
+import { element, setProperty, setText, uniqueId } from '../panels/cells';
 import { deletePoint } from '../panels/point-edits';
-import { appendPoint, insertPoint, movePoint, setEndSlope } from './curve-edits';
+import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from './curve-edits';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { type Palette, pointLabel, readPalette, SceneRenderer, watchColourScheme } from './draw';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 import type { CanvasLayer, ViewTransform } from './layer';
-import { endSlopeHandles } from './scene';
+import { endSlopeHandles, type EndSlopeHandles } from './scene';
 import { anchorAt, type Bounds, boundsOf, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, zoomAbout } from './view-transform';
 
 /** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
@@ -56,11 +62,25 @@ const ARROW_DIRECTIONS: Readonly<Record<string, Vec2>> = {
   ArrowDown: [0, -1],
 };
 
-const CANVAS_LABEL =
-  'Spline canvas. Tab and Shift+Tab select the next and previous control point; the arrow keys move it (Shift for fine steps); ' +
-  'Delete removes it; Ctrl+Z undoes and Ctrl+Shift+Z redoes. Double click adds a point. Without a selected point the arrow keys pan; + and − zoom; 0 fits the view.';
+/** Keys that select the previous and next point (the roving selection inside the one Tab stop). */
+const SELECTION_STEPS: Readonly<Record<string, -1 | 1>> = {
+  '[': -1,
+  ']': 1,
+  PageUp: -1,
+  PageDown: 1,
+};
+
+const CANVAS_LABEL = 'Spline canvas';
+
+/** The canvas's description, also shown over it while it has the focus. */
+const KEYS_HINT =
+  'Keys: ] and [ (or Page Down and Page Up) select the next and previous point, Home and End the first and last; ' +
+  'the arrow keys move it (Shift: fine steps), or pan without a selection; Delete removes it; Escape deselects; ' +
+  'Ctrl+Z undoes, Ctrl+Shift+Z redoes; + and − zoom, 0 fits. Double click adds a point. Tab leaves the canvas.';
 
 const TANGENT_LEGEND = 'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.';
+
+const END_SLOPE_LEGEND = 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.';
 
 /** What a pressed pointer is doing. */
 type Gesture =
@@ -82,6 +102,7 @@ class CanvasView implements View {
   readonly #ctx: CanvasRenderingContext2D;
   readonly #error: HTMLElement;
   readonly #announcer: HTMLElement;
+  readonly #endSlopeLegend: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
   readonly #renderer = new SceneRenderer();
@@ -111,6 +132,9 @@ class CanvasView implements View {
     this.#canvas.setAttribute('role', 'application');
     this.#canvas.setAttribute('aria-roledescription', 'spline editor');
     this.#canvas.setAttribute('aria-label', CANVAS_LABEL);
+    const keysHint = element('p', 'sl-canvas-keys', KEYS_HINT);
+    keysHint.id = uniqueId('sl-canvas-keys');
+    this.#canvas.setAttribute('aria-describedby', keysHint.id);
     const ctx = this.#canvas.getContext('2d');
     if (ctx === null) throw new Error('This browser cannot draw on a canvas (no 2D context).');
     this.#ctx = ctx;
@@ -121,14 +145,16 @@ class CanvasView implements View {
       button('−', 'Zoom out', () => this.#zoomCentre(1 / KEY_ZOOM_FACTOR)),
       button('Fit', 'Fit the view to the points', () => this.fit()),
     );
-    const legend = element('p', 'sl-canvas-legend', TANGENT_LEGEND);
+    this.#endSlopeLegend = element('span', null, ` ${END_SLOPE_LEGEND}`);
+    this.#endSlopeLegend.hidden = true;
+    const legend = element('p', 'sl-canvas-legend', TANGENT_LEGEND, this.#endSlopeLegend);
     this.#error = element('div', 'sl-canvas-error');
     this.#error.dataset.testid = 'spline-error';
     this.#error.setAttribute('role', 'alert');
     this.#error.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, tools, this.#error, this.#announcer);
+    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#announcer);
     root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
@@ -162,6 +188,7 @@ class CanvasView implements View {
     if ((!this.#fitted || refit) && this.#width > 0) this.fit();
     this.#draw();
     this.#showError(frame);
+    setProperty(this.#endSlopeLegend, 'hidden', this.#endSlopeHandles(frame) === null);
     if (this.#gesture === null) this.#announce(frame);
   }
 
@@ -195,10 +222,17 @@ class CanvasView implements View {
     return left >= 0 && top >= 0 && right <= this.#width && bottom <= this.#height;
   }
 
-  /** The box of the points and of the curve (whose Bézier control points hold it). */
+  /** The box of the points, of the curve (whose Bézier control points hold it) and of the end-slope handles' tips. */
   #contentBounds(frame: Frame): Bounds | null {
     const bounds = boundsOf(frame.state.points.flat());
-    return frame.stale ? bounds : boundsOf(frame.solution.bezier, bounds);
+    if (frame.stale) return bounds;
+    const handles = this.#endSlopeHandles(frame);
+    return boundsOf(frame.solution.bezier, handles === null ? bounds : boundsOf(handles.tips.flat(), bounds));
+  }
+
+  /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise). */
+  #endSlopeHandles(frame: Frame): EndSlopeHandles | null {
+    return this.#context.locked ? null : endSlopeHandles(frame);
   }
 
   #draw(): void {
@@ -215,7 +249,7 @@ class CanvasView implements View {
       height: this.#height,
       pixelRatio: this.#pixelRatio,
       palette: this.#palette,
-      endSlopes: endSlopeHandles(frame),
+      endSlopes: this.#endSlopeHandles(frame),
       drawLayers: () => {
         for (const layer of this.#layers) {
           ctx.save();
@@ -276,7 +310,7 @@ class CanvasView implements View {
     if (frame === null) return { target: null, endSlope: null, ubar: 0 };
     const radius = GRAB_RADIUS_PX[precision(pointerType)];
     const [sx, sy] = position;
-    const endSlope = hitEndSlope(endSlopeHandles(frame), this.#transform, sx, sy, radius);
+    const endSlope = hitEndSlope(this.#endSlopeHandles(frame), this.#transform, sx, sy, radius);
     if (endSlope !== null) return { target: null, endSlope, ubar: 0 };
     const point = hitPoint(frame.state.points, this.#transform, sx, sy, radius);
     if (point !== null) return { target: { kind: 'point', index: point }, endSlope: null, ubar: 0 };
@@ -344,7 +378,7 @@ class CanvasView implements View {
       const point: Vec2 = [wx + gesture.offset[0], wy + gesture.offset[1]];
       store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
     } else if (gesture.kind === 'end-slope') {
-      const handles = this.#frame === null ? null : endSlopeHandles(this.#frame);
+      const handles = this.#frame === null ? null : this.#endSlopeHandles(this.#frame);
       if (handles === null) return;
       const [ax, ay] = handles.anchors[gesture.end];
       const scale = handles.scale[gesture.end];
@@ -471,14 +505,6 @@ class CanvasView implements View {
     const state = store.state;
     const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
     const command = event.ctrlKey || event.metaKey;
-    if (event.key === 'Tab' && !command && !event.altKey) {
-      const next = event.shiftKey ? (selected === null ? -1 : selected - 1) : selected === null ? 0 : selected + 1;
-      // Past the last (or before the first) point, Tab leaves the canvas: no keyboard trap.
-      if (next < 0 || next >= state.points.length) return;
-      event.preventDefault();
-      this.#select(next);
-      return;
-    }
     if (command && !event.altKey && (event.key === 'z' || event.key === 'Z' || event.key === 'y' || event.key === 'Y')) {
       event.preventDefault();
       const redo = event.key === 'y' || event.key === 'Y' || event.shiftKey;
@@ -503,7 +529,19 @@ class CanvasView implements View {
       store.update((current) => movePoint(current, selected, moved), { coalesce });
       return;
     }
+    const selectionStep = SELECTION_STEPS[event.key];
+    if (selectionStep !== undefined) {
+      event.preventDefault();
+      this.#select(steppedSelection(selected, state.points.length, selectionStep));
+      return;
+    }
     switch (event.key) {
+      case 'Home':
+      case 'End':
+        if (state.points.length === 0) return;
+        event.preventDefault();
+        this.#select(event.key === 'Home' ? 0 : state.points.length - 1);
+        return;
       case 'Delete':
       case 'Backspace':
         if (selected === null) return;

@@ -64,10 +64,30 @@ function withInsertedPoint(state: EditorState, index: number, point: Vec2, knot:
   };
 }
 
-/** The state with the clamped end slope at the first (`end` 0) or last (1) knot set to `slope`. */
+/** The state with the clamped end slope at the first (`end` 0) or last (1) knot set to `slope` (unchanged if it is that already). */
 export function setEndSlope(state: EditorState, end: 0 | 1, slope: Vec2): EditorState {
   const [first, last] = state.endSlopes;
+  const current = state.endSlopes[end];
+  if (current[0] === slope[0] && current[1] === slope[1]) return state;
   return { ...state, endSlopes: end === 0 ? [slope, last] : [first, slope] };
+}
+
+/** The state with component `axis` (0 for x′, 1 for y′) of the clamped end slope at `end` set to `value`. */
+export function setEndSlopeComponent(state: EditorState, end: 0 | 1, axis: 0 | 1, value: number): EditorState {
+  const [x, y] = state.endSlopes[end];
+  return setEndSlope(state, end, axis === 0 ? [value, y] : [x, value]);
+}
+
+/**
+ * The point selected after stepping `step` points from the selection (the keyboard's previous and
+ * next point): without a selection, the first point going forwards and the last going backwards;
+ * the ends stop it (no wrapping, so a held key settles on the first or last point). Null when
+ * there are no points.
+ */
+export function steppedSelection(selected: number | null, pointCount: number, step: -1 | 1): number | null {
+  if (pointCount === 0) return null;
+  if (selected === null || selected >= pointCount) return step > 0 ? 0 : pointCount - 1;
+  return Math.min(Math.max(selected + step, 0), pointCount - 1);
 }
 
 /**
