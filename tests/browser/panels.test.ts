@@ -148,7 +148,11 @@ async function shownRows(page: Page, panel: string, key: 'points' | 'coefficient
           cells[name] = value === undefined ? null : Number(value);
         };
         if (kind === 'points') {
-          for (const [name, column] of [['u', 4], ['h', 5], ['slopeX', 6], ['slopeY', 7]] as const) read(name, row.querySelector(`:scope > td:nth-child(${column})`));
+          for (const [name, column] of [['u', 4], ['h', 5], ['slopeX', 6], ['slopeY', 7]] as const) {
+            // A slope cell holds its number in a span, beside the (hidden) input of a clamped end slope.
+            const cell = row.querySelector(`:scope > td:nth-child(${column})`);
+            read(name, cell?.querySelector('[data-value]') ?? cell);
+          }
         } else if (kind === 'coefficients') {
           for (const element of row.querySelectorAll('[data-coefficient]')) read((element as HTMLElement).dataset.coefficient ?? '', element);
         } else {
@@ -373,14 +377,14 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
 test('adding and deleting points from the table', async () => {
   const { page, errors, close } = await openPanels({ points: POINTS, selectedPoint: 1 });
   try {
-    await page.getByRole('button', { name: 'Add point after P1' }).click();
+    await page.getByRole('button', { name: 'Add point after P₁' }).click();
     await flush(page);
     let state = await editorState(page);
     expect(state.points).toHaveLength(POINTS.length + 1);
     expect(state.points[2]).toEqual([(-1.5 + 0.5) / 2, (1.5 + 0.8) / 2]);
     expect(state.selectedPoint).toBe(2);
     await expectPanelsToMatchSolve(page);
-    await page.getByRole('button', { name: 'Delete P2' }).click();
+    await page.getByRole('button', { name: 'Delete P₂' }).click();
     await flush(page);
     state = await editorState(page);
     expect(state.points).toEqual(POINTS);
