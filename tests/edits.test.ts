@@ -3,7 +3,7 @@
  * points, and the editor's limit of MAX_POINTS points.
  */
 import { describe, expect, test } from 'vitest';
-import { appendPoint, insertPoint } from '../web/src/canvas/curve-edits';
+import { appendPoint, insertPoint, setEndSlopeComponent, steppedSelection } from '../web/src/canvas/curve-edits';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../web/src/state/state';
 
 function withPoints(count: number): EditorState {
@@ -30,5 +30,28 @@ describe('adding points', () => {
     expect(appendPoint(full, [1, 1])).toBe(full);
     expect(insertPoint(full, 0, [0.5, 0.5], 0.5)).toBe(full);
     expect(appendPoint(withPoints(MAX_POINTS - 1), [1, 1]).points).toHaveLength(MAX_POINTS);
+  });
+});
+
+describe('the keyboard’s selection inside the canvas', () => {
+  test('the next and previous point start at the first or last, and stop at the ends', () => {
+    expect(steppedSelection(null, 5, 1)).toBe(0);
+    expect(steppedSelection(null, 5, -1)).toBe(4);
+    expect(steppedSelection(2, 5, 1)).toBe(3);
+    expect(steppedSelection(2, 5, -1)).toBe(1);
+    expect(steppedSelection(4, 5, 1)).toBe(4);
+    expect(steppedSelection(0, 5, -1)).toBe(0);
+    // A selection left over from more points counts as none.
+    expect(steppedSelection(7, 5, 1)).toBe(0);
+    expect(steppedSelection(null, 0, 1)).toBeNull();
+  });
+});
+
+describe('typed end slopes', () => {
+  test('one component of s0 or s1 changes, the other and the other end stay; the same value changes nothing', () => {
+    const state: EditorState = { ...DEFAULT_STATE, end: 'clamped', endSlopes: [[1, 1], [1, -1]] };
+    expect(setEndSlopeComponent(state, 0, 1, 0).endSlopes).toEqual([[1, 0], [1, -1]]);
+    expect(setEndSlopeComponent(state, 1, 0, -2.5).endSlopes).toEqual([[1, 1], [-2.5, -1]]);
+    expect(setEndSlopeComponent(state, 0, 0, 1)).toBe(state);
   });
 });

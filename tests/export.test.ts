@@ -141,6 +141,29 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     expect(path.endsWith('Z')).toBe(state.closed);
   });
 
+  test('the handout SVG adds axes with their values, the labels P₀… and one tangent handle per knot; the plain one has none', () => {
+    const solution = solved(state);
+    const plain = curveSvg(state.points, solution, state.closed, 'test');
+    expect(plain).not.toMatch(/<line |<text /);
+    const handout = curveSvg(state.points, solution, state.closed, 'test', { details: true });
+    // The curve is still the core's.
+    expect(/<path d="([^"]*)"/.exec(handout)?.[1]).toBe(bezierPath(solution, state.closed));
+    const group = (name: string): string => new RegExp(`<g class="${name}"[^>]*>([\\s\\S]*?)</g>`).exec(handout)?.[1] ?? '';
+    expect(group('point-labels').match(/<text /g)).toHaveLength(POINTS.length);
+    expect(group('point-labels')).toContain('>P₀<');
+    expect(group('tangent-handles').match(/<line /g)).toHaveLength(solution.pointCount);
+    // Two axis lines and their ticks; the values are nice numbers, y the spline's (upwards).
+    expect((group('axes').match(/<line /g) ?? []).length).toBeGreaterThan(2);
+    const values = [...group('axis-values').matchAll(/>([^<]+)</g)].map((match) => Number(match[1]));
+    expect(values.length).toBeGreaterThan(2);
+    for (const value of values) expect(Number.isFinite(value)).toBe(true);
+    // Every handle is the segment from B2 of the interval before the knot to B1 of the one after.
+    const first = /<line x1="([^"]+)" y1="([^"]+)" x2="([^"]+)" y2="([^"]+)"/.exec(group('tangent-handles'))?.slice(1).map(Number);
+    const b = solution.bezier;
+    expect(first?.[2]).toBe(b[2]);
+    expect(first?.[3]).toBe(-(b[3] as number));
+  });
+
   test('the SciPy snippet has the exact knots, points, end condition or slopes', () => {
     const solution = solved(state);
     const { code } = scipySnippet(state, solution);

@@ -14,6 +14,10 @@
  * Ctrl+Y redo; + and − zoom, 0 fits. The keys are listed in a hint shown while the canvas has the
  * focus (its description), and the selected point is announced in a live region.
  *
+ * Printing draws the canvas at PRINT_PIXEL_RATIO (sharp on paper), and the canvas element's
+ * renderImage(pixelRatio) draws the current view into a new canvas at any resolution (the PNG
+ * export at 2× and 3×).
+ *
  * In an exercise (context.locked) the clamped end slopes are part of the fixed method: their
  * handles are neither drawn nor draggable.
  */
@@ -51,6 +55,9 @@ const ARROW_STEP_PX = 10;
 const FINE_STEP_PX = 1;
 /** An arrow key without a selected point pans the view by this many pixels. */
 const ARROW_PAN_PX = 40;
+/** Device pixels per CSS pixel while printing: about 300 dpi on paper. */
+const PRINT_PIXEL_RATIO = 3;
+const PRINT_QUERY = 'print';
 /** Main mouse button and the middle one (pans), as in PointerEvent.button. */
 const MAIN_BUTTON = 0;
 const MIDDLE_BUTTON = 1;
@@ -89,6 +96,12 @@ type Gesture =
   | { readonly kind: 'pan'; readonly start: Vec2; last: Vec2; moved: boolean; readonly tap: Target | null; readonly ubar: number }
   | { readonly kind: 'pinch'; readonly distance: number; readonly anchor: Vec2; readonly scale: number };
 
+/** The canvas element of a canvas view, with the export hook the share panel uses. */
+export interface ExportableCanvas extends HTMLCanvasElement {
+  /** A new canvas with the current view drawn at `pixelRatio` device pixels per CSS pixel. */
+  renderImage(pixelRatio: number): HTMLCanvasElement;
+}
+
 /** The factory of the canvas view, drawing `layers` (the teaching overlays) after the curve. */
 export function createCanvasView(layers: readonly CanvasLayer[]): ViewFactory {
   return (root, context) => new CanvasView(root, context, layers);
@@ -107,6 +120,7 @@ class CanvasView implements View {
   readonly #pointers = new Map<number, Vec2>();
   readonly #renderer = new SceneRenderer();
   readonly #stopWatchingColourScheme: () => void;
+  readonly #printQuery = matchMedia(PRINT_QUERY);
   /** The colours, read from the CSS once and again when the colour scheme or the size changes. */
   #palette: Palette | null = null;
   #frame: Frame | null = null;
@@ -159,6 +173,7 @@ class CanvasView implements View {
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
     Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
+    Object.defineProperty(this.#canvas, 'renderImage', { value: (pixelRatio: number) => this.#renderImage(pixelRatio), configurable: true });
 
     this.#canvas.addEventListener('pointerdown', this.#onPointerDown);
     this.#canvas.addEventListener('pointermove', this.#onPointerMove);
@@ -171,6 +186,7 @@ class CanvasView implements View {
     this.#canvas.addEventListener('blur', this.#onBlur);
     this.#stopObservingSize = observeCanvasSize(this.#canvas, this.#onResize);
     this.#stopWatchingColourScheme = watchColourScheme(this.#onColourScheme);
+    this.#printQuery.addEventListener('change', this.#onPrint);
   }
 
   render(frame: Frame): void {
@@ -195,6 +211,7 @@ class CanvasView implements View {
   destroy(): void {
     this.#stopObservingSize();
     this.#stopWatchingColourScheme();
+    this.#printQuery.removeEventListener('change', this.#onPrint);
     if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
     this.#root.replaceChildren();
   }
@@ -236,18 +253,29 @@ class CanvasView implements View {
   }
 
   #draw(): void {
-    const frame = this.#frame;
-    if (frame === null || this.#width === 0) return;
+    if (this.#frame === null || this.#width === 0) return;
     if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
     this.#redraw = 0;
-    const ctx = this.#ctx;
+    let pixelRatio = this.#pixelRatio;
+    if (this.#printQuery.matches) {
+      pixelRatio = Math.max(pixelRatio, PRINT_PIXEL_RATIO);
+      this.#canvas.width = Math.round(this.#width * pixelRatio);
+      this.#canvas.height = Math.round(this.#height * pixelRatio);
+    }
+    this.#drawInto(this.#ctx, pixelRatio);
+  }
+
+  /** Draws the last frame into `ctx`, whose canvas is the view's size times `pixelRatio`. */
+  #drawInto(ctx: CanvasRenderingContext2D, pixelRatio: number): void {
+    const frame = this.#frame;
+    if (frame === null) return;
     const transform = this.#transform;
-    ctx.setTransform(this.#pixelRatio, 0, 0, this.#pixelRatio, 0, 0);
+    ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
     this.#palette ??= readPalette(this.#canvas);
     this.#renderer.draw(ctx, frame, transform, {
       width: this.#width,
       height: this.#height,
-      pixelRatio: this.#pixelRatio,
+      pixelRatio,
       palette: this.#palette,
       endSlopes: this.#endSlopeHandles(frame),
       drawLayers: () => {
@@ -258,6 +286,15 @@ class CanvasView implements View {
         }
       },
     });
+  }
+
+  #renderImage(pixelRatio: number): HTMLCanvasElement {
+    const image = document.createElement('canvas');
+    image.width = Math.round(this.#width * pixelRatio);
+    image.height = Math.round(this.#height * pixelRatio);
+    const ctx = image.getContext('2d');
+    if (ctx !== null) this.#drawInto(ctx, pixelRatio);
+    return image;
   }
 
   #requestRedraw(): void {
@@ -280,6 +317,15 @@ class CanvasView implements View {
         : `${pointLabel(index)} of ${frame.state.points.length} selected, at x ${formatNumber(point[0])}, y ${formatNumber(point[1])}.`;
     setText(this.#announcer, text);
   }
+
+  /** Printing starts or ends: draw at the print resolution, or back at the screen's. */
+  readonly #onPrint = (): void => {
+    if (!this.#printQuery.matches) {
+      this.#canvas.width = Math.round(this.#width * this.#pixelRatio);
+      this.#canvas.height = Math.round(this.#height * this.#pixelRatio);
+    }
+    this.#draw();
+  };
 
   readonly #onColourScheme = (): void => {
     this.#palette = null;

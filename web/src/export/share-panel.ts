@@ -1,7 +1,8 @@
 /**
  * The share and export panel: copy a link, an iframe snippet or a `<spline-lab>` snippet of the
  * current state; copy or download the slopes, coefficients or system as CSV, JSON or LaTeX; the
- * canvas as PNG, the curve as SVG; code for SciPy or d3. Texts are made when asked for, from the
+ * canvas as PNG (at the screen's resolution, 2× or 3×), the curve as SVG (for handouts optionally
+ * with axes, point labels and tangent handles); code for SciPy or d3. Texts are made when asked for, from the
  * frame last rendered (exports from its solved state, so they always match the numbers shown).
  * While the disclosure is closed a frame is only kept, not rendered: opening it renders the last.
  *
@@ -10,6 +11,7 @@
  * embed.html and spline-lab.js (absent in the single-file build: then only the link is offered).
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
+import type { ExportableCanvas } from '../canvas/canvas-view';
 import { element, setProperty, setText } from '../panels/cells';
 import { curveSvg } from './svg';
 import { elementSnippet, iframeSnippet, shareLink, type ShareOptions } from './share-links';
@@ -42,6 +44,14 @@ const TABLE_LABELS: Readonly<Record<TableId, string>> = {
   system: 'Matrix and right-hand sides',
 };
 
+/** The PNG's resolutions: the canvas as the screen shows it, or 2 and 3 device pixels per CSS pixel. */
+const PNG_SCALES: readonly (readonly [string, string])[] = [
+  ['screen', 'Screen resolution'],
+  ['2', '2×'],
+  ['3', '3×'],
+];
+const SCREEN_SCALE = 'screen';
+
 const CODE_TARGETS: readonly (readonly [CodeTarget, string, string])[] = [
   ['scipy', 'SciPy', 'py'],
   ['d3', 'd3-shape', 'js'],
@@ -57,6 +67,8 @@ class SharePanel implements View {
   readonly #tableSelect: HTMLSelectElement;
   readonly #systemOption: HTMLOptionElement;
   readonly #formatSelect: HTMLSelectElement;
+  readonly #pngScale: HTMLSelectElement;
+  readonly #svgDetails: HTMLInputElement;
   readonly #codeSelect: HTMLSelectElement;
   readonly #codeNote: HTMLElement;
   readonly #staleNote: HTMLElement;
@@ -115,11 +127,24 @@ class SharePanel implements View {
       ),
     );
 
+    this.#pngScale = element('select', null);
+    this.#pngScale.setAttribute('aria-label', 'PNG resolution');
+    this.#pngScale.dataset.testid = 'export-png-scale';
+    for (const [scale, label] of PNG_SCALES) this.#pngScale.append(option(scale, label));
+    this.#svgDetails = element('input', null);
+    this.#svgDetails.type = 'checkbox';
+    this.#svgDetails.dataset.testid = 'export-svg-details';
     const picture = element(
       'div',
       'sl-share__group',
       element('h3', 'sl-share__title', 'Export the picture'),
-      element('div', 'sl-toolbar', this.#button('Download PNG', 'export-png', () => this.#downloadPng()), this.#button('Download SVG', 'export-svg', () => this.#downloadSvg())),
+      element('div', 'sl-toolbar', this.#pngScale, this.#button('Download PNG', 'export-png', () => this.#downloadPng())),
+      element(
+        'div',
+        'sl-toolbar',
+        this.#button('Download SVG', 'export-svg', () => this.#downloadSvg()),
+        element('label', 'sl-share__check', this.#svgDetails, ' with axes, point labels and tangent handles'),
+      ),
     );
 
     this.#codeSelect = element('select', null);
@@ -269,10 +294,10 @@ class SharePanel implements View {
   }
 
   /** This instance's canvas: the nearest one among the ancestors' descendants. */
-  #canvas(): HTMLCanvasElement | null {
+  #canvas(): ExportableCanvas | null {
     for (let node = this.#root.parentElement; node !== null; node = node.parentElement) {
       const canvas = node.querySelector('canvas[data-testid="spline-canvas"]');
-      if (canvas instanceof HTMLCanvasElement) return canvas;
+      if (canvas instanceof HTMLCanvasElement) return canvas as ExportableCanvas;
     }
     return null;
   }
@@ -283,7 +308,9 @@ class SharePanel implements View {
       this.#say('There is no canvas to export.');
       return;
     }
-    canvas.toBlob((blob) => {
+    const scale = this.#pngScale.value;
+    const image = scale === SCREEN_SCALE ? canvas : canvas.renderImage(Number(scale));
+    image.toBlob((blob) => {
       if (blob === null) this.#say('The canvas could not be exported.');
       else download(blob, 'spline-lab-curve.png');
     }, 'image/png');
@@ -293,7 +320,7 @@ class SharePanel implements View {
     const frame = this.#frame;
     if (frame === null) return;
     const { solvedState, solution } = frame;
-    const svg = curveSvg(solvedState.points.slice(0, solution.pointCount), solution, solvedState.closed, 'Spline Lab curve');
+    const svg = curveSvg(solvedState.points.slice(0, solution.pointCount), solution, solvedState.closed, 'Spline Lab curve', { details: this.#svgDetails.checked });
     download(new Blob([svg], { type: 'image/svg+xml' }), 'spline-lab-curve.svg');
   }
 }
