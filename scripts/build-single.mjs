@@ -26,6 +26,9 @@ const DEFAULT_OUT = join(REPO_ROOT, 'dist', 'spline-lab.html');
 const SINGLE_MODE = 'single';
 /** Assets written into the file as data: URLs; other assets (older font formats) are dropped. */
 const INLINED_ASSET = /\.(wasm|woff2)$/i;
+/** The page's icon link (web/public/favicon.svg, copied beside index.html), inlined as a data: URL. */
+const ICON_LINK = /(<link rel="icon"[^>]*href=")\.\/favicon\.svg(")/;
+const ICON_FILE = 'favicon.svg';
 /** Vite warns about chunks above this many kB; the single file's one chunk is about 1 MB. */
 const SINGLE_FILE_WARNING_KB = 4000;
 /** The entry script tag Vite writes into index.html. */
@@ -77,7 +80,10 @@ export async function buildSingleFile(outFile = DEFAULT_OUT) {
     if (scripts.length !== 1) throw new Error(`expected one script after inlining dynamic imports, found ${scripts.join(', ')}`);
     if (/<link[^>]+rel="(?:stylesheet|modulepreload)"/.test(html)) throw new Error('the built index.html links a stylesheet or preload that would not be inlined');
     const code = await readFile(join(workDir, entry[1]), 'utf8');
-    const single = html.replace(ENTRY_SCRIPT, () => `<script type="module">${inlineScriptText(code)}</script>`);
+    const icon = await readFile(join(workDir, ICON_FILE));
+    const single = html
+      .replace(ENTRY_SCRIPT, () => `<script type="module">${inlineScriptText(code)}</script>`)
+      .replace(ICON_LINK, (_, before, after) => `${before}data:image/svg+xml;base64,${icon.toString('base64')}${after}`);
     await mkdir(dirname(outFile), { recursive: true });
     await writeFile(outFile, single);
     return Buffer.byteLength(single);

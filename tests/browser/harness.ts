@@ -35,7 +35,8 @@
  *
  * Chromium is $CHROMIUM_PATH or /usr/bin/chromium with the team's flags (scripts/lib/chromium.mjs);
  * every openPage() gets its own browser context (no shared storage, cookies or cache), and
- * Chromium's unasked request for /favicon.ico is answered with 204 rather than a 404 error.
+ * a request for /favicon.ico (the pages link favicon.svg; a page without a link would ask) is
+ * answered with 204 rather than a 404 error.
  * Screenshots for a human to look at go to tests/artifacts/ (ignored by git): see ARTIFACTS_DIR.
  */
 import { fileURLToPath } from 'node:url';
@@ -128,8 +129,8 @@ export function launchBrowser(): Promise<Browser> {
  */
 export async function openPage(browser: Browser, url: string, contextOptions: BrowserContextOptions = {}): Promise<OpenedPage> {
   const context = await browser.newContext(contextOptions);
-  // Chromium asks every origin for /favicon.ico on its own; the app links no icon, so answer
-  // "no content" instead of letting a 404 appear as a console error the app did not cause.
+  // Chromium asks for /favicon.ico on its own when a page links no icon (the app's pages link
+  // favicon.svg; test pages may not): answer "no content" instead of a 404 console error.
   await context.route(FAVICON_PATTERN, (route) => route.fulfill({ status: HTTP_NO_CONTENT }));
   const page = await context.newPage();
   const errors: string[] = [];

@@ -13,7 +13,9 @@
  *
  * Each element has its own shadow root (the app's stylesheets adopted there, so that neither the
  * page's styles nor ours cross it), its own store and frame loop, and is destroyed when it
- * leaves the document: several on one page are independent.
+ * leaves the document: several on one page are independent. Each is a region landmark named
+ * "Spline Lab", numbered in document order when the page has more than one, so that a screen
+ * reader's list of landmarks tells them apart.
  */
 import { mountSplineLab, type SplineLab } from './app/mount';
 import { showNotice } from './app/notice';
@@ -26,6 +28,7 @@ import { SETTING_NAMES, decodeSettings, type DecodeResult } from './state/url';
 
 export const ELEMENT_NAME = 'spline-lab';
 const LOCKED_ATTRIBUTE = 'locked';
+const LANDMARK_NAME = 'Spline Lab';
 
 /**
  * The app's directory (index.html, embed.html, spline-lab.js): this module is dist/spline-lab.js
@@ -54,6 +57,7 @@ export class SplineLabElement extends HTMLElement {
     adoptStyles(shadow);
     this.#container = document.createElement('div');
     this.#container.className = 'spline-lab';
+    this.#container.setAttribute('role', 'region');
     this.#container.setAttribute(LINK_PAGE_ATTRIBUTE, APP_DIRECTORY.href);
     this.#container.setAttribute(APP_DIRECTORY_ATTRIBUTE, APP_DIRECTORY.href);
     shadow.append(this.#container);
@@ -66,6 +70,7 @@ export class SplineLabElement extends HTMLElement {
 
   connectedCallback(): void {
     const connection = ++this.#connection;
+    this.#nameLandmarks();
     loadSplineCore().then(
       (core) => {
         if (connection !== this.#connection || !this.isConnected) return;
@@ -79,6 +84,15 @@ export class SplineLabElement extends HTMLElement {
         showNotice(this.#container, `Spline Lab could not start: its WebAssembly module did not load (${reason}).`);
       },
     );
+  }
+
+  /** Names every connected element's landmark by its place in the document (renumbering the others too). */
+  #nameLandmarks(): void {
+    const elements = [...document.querySelectorAll(ELEMENT_NAME)].filter((candidate) => candidate instanceof SplineLabElement);
+    elements.forEach((candidate, index) => {
+      const name = elements.length === 1 ? LANDMARK_NAME : `${LANDMARK_NAME} ${index + 1}`;
+      candidate.#container.setAttribute('aria-label', name);
+    });
   }
 
   disconnectedCallback(): void {

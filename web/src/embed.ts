@@ -41,7 +41,7 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
   if (fromHash !== null && !fromHash.ok) showNotice(root, linkRejectedMessage(fromHash.message));
-  const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked });
+  const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked, persistent: false });
   // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
   Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
 

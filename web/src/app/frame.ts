@@ -28,6 +28,8 @@ export interface ViewContext {
   readonly core: SplineCore;
   /** An exercise: the method, parametrization and closed controls are fixed and hidden. */
   readonly locked: boolean;
+  /** Whether views may keep small preferences in local storage (embed.html keeps nothing there). */
+  readonly persistent: boolean;
   /** Sets (or clears) the hover target shared by all views; causes a re-render, not a solve. */
   setHover(target: Target | null): void;
 }

@@ -20,6 +20,8 @@ export interface MountOptions {
   readonly views: readonly (readonly [slot: string, factory: ViewFactory, region?: string])[];
   /** An exercise: method, parametrization and closed cannot be changed (see ViewContext). */
   readonly locked?: boolean;
+  /** Whether views may keep small preferences in local storage (default true; see ViewContext). */
+  readonly persistent?: boolean;
   /** Called after each frame is rendered (e.g. to write the URL). */
   readonly onFrame?: (frame: Frame) => void;
 }
@@ -66,6 +68,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     store,
     core,
     locked: options.locked ?? false,
+    persistent: options.persistent ?? true,
     setHover(target) {
       if (sameTarget(target, hover)) return;
       hover = target;

@@ -13,12 +13,14 @@ import { createMatrixPanel } from '../panels/matrix-panel';
 import { createPointsPanel } from '../panels/points-panel';
 import { createPlotsPanel } from '../plots/plots-panel';
 import { createStepperPanel } from '../stepper/stepper-panel';
+import { createWelcome } from '../welcome/welcome';
 import type { ViewFactory } from './frame';
 
 /** The region of the panels beside the canvas. */
 const SIDE = 'side';
 
 export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, region?: string])[] = [
+  ['welcome', createWelcome],
   ['controls', createControls],
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],

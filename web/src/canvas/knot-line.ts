@@ -186,19 +186,16 @@ class KnotLine implements View {
     setAttribute(this.#axis, 'tabindex', editable ? '0' : '-1');
     setAttribute(this.#axis, 'aria-label', editable ? `Knot u${this.#active}: arrow keys move it` : 'Knots (computed, read-only)');
     setAttribute(this.#axis, 'aria-readonly', String(!editable));
+    // The slider's range is the axis drawn: from the smallest knot to the largest.
+    const [min, max] = knotRange(knots);
+    setAttribute(this.#axis, 'aria-valuemin', String(Number.isFinite(min) ? min : 0));
+    setAttribute(this.#axis, 'aria-valuemax', String(Number.isFinite(max) ? max : 0));
     setAttribute(this.#axis, 'aria-valuenow', String(value ?? 0));
     setAttribute(this.#axis, 'aria-valuetext', value === undefined ? 'no knot' : `u${this.#active} = ${formatNumber(value)}`);
   }
 
   #axisScale(knots: ArrayLike<number>): AxisScale {
-    let min = Infinity;
-    let max = -Infinity;
-    for (let i = 0; i < knots.length; i++) {
-      const knot = knots[i] as number;
-      if (!Number.isFinite(knot)) continue;
-      min = Math.min(min, knot);
-      max = Math.max(max, knot);
-    }
+    let [min, max] = knotRange(knots);
     if (!(min < max)) {
       const centre = Number.isFinite(min) ? min : 0;
       min = centre - DEGENERATE_SPAN / 2;
@@ -408,4 +405,17 @@ class KnotLine implements View {
 /** Sets an attribute only when its value changes: every frame renders, and a write invalidates style even when equal. */
 function setAttribute(target: Element, name: string, value: string): void {
   if (target.getAttribute(name) !== value) target.setAttribute(name, value);
+}
+
+/** The smallest and largest finite knot ([Infinity, −Infinity] when there is none). */
+function knotRange(knots: ArrayLike<number>): [number, number] {
+  let min = Infinity;
+  let max = -Infinity;
+  for (let i = 0; i < knots.length; i++) {
+    const knot = knots[i] as number;
+    if (!Number.isFinite(knot)) continue;
+    min = Math.min(min, knot);
+    max = Math.max(max, knot);
+  }
+  return [min, max];
 }
