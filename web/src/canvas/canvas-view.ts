@@ -81,9 +81,8 @@ const CANVAS_LABEL = 'Spline canvas';
 
 /** The canvas's description, also shown over it while it has the focus. */
 const KEYS_HINT =
-  'Keys: ] and [ (or Page Down and Page Up) select the next and previous point, Home and End the first and last; ' +
-  'the arrow keys move it (Shift: fine steps), or pan without a selection; Delete removes it; Escape deselects; ' +
-  'Ctrl+Z undoes, Ctrl+Shift+Z redoes; + and − zoom, 0 fits. Double click adds a point. Tab leaves the canvas.';
+  '] and [ (Page Down, Page Up): next and previous point · Home, End: first, last · arrows: move it (Shift: fine), or pan · ' +
+  'Delete: remove · Escape: deselect · Ctrl+Z, Ctrl+Shift+Z: undo, redo · + − 0: zoom, fit · Tab leaves the canvas.';
 
 const TANGENT_LEGEND = 'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.';
 
