@@ -571,6 +571,10 @@ describe('production builds', () => {
         expect(await index.violations()).toEqual([]);
         expect(index.errors).toEqual([]);
         expect(index.wasmTypes).toEqual(['application/wasm']);
+        // The icon the pages link is in the build, beside them (no /favicon.ico request, no 404).
+        const icon = await index.page.locator('link[rel="icon"]').evaluate((link) => (link as HTMLLinkElement).href);
+        expect(icon).toBe(`${app}favicon.svg`);
+        expect((await index.page.request.get(icon)).status()).toBe(200);
 
         // The element snippet, pasted into a page of the same host, shows the same state.
         await index.page.locator('[data-testid="share-element"]').click();
@@ -626,6 +630,8 @@ describe('production builds', () => {
       expect(await pageState(opened.page)).toEqual(SHARED_STATE);
       await opened.page.locator(CANVAS).waitFor();
       expect(requests.filter((request) => !request.startsWith('file:') && !request.startsWith('data:'))).toEqual([]);
+      // The icon is in the file too, as a data: URL.
+      expect(await opened.page.locator('link[rel="icon"]').getAttribute('href')).toMatch(/^data:image\/svg\+xml;base64,/);
       // The stepper's formulas (KaTeX, its fonts inlined) render from the file too.
       await opened.page.locator('[data-slot="stepper"] button').first().click();
       await opened.page.locator('[data-slot="stepper"] .katex').first().waitFor();
