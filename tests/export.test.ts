@@ -10,7 +10,7 @@ import { loadSplineCore, type Solution, type SplineCore } from '../web/src/core'
 import { DEFAULT_STATE, toSplineInput, type EditorState } from '../web/src/state/state';
 import { decodeHash, decodeSettings } from '../web/src/state/url';
 import { escapeMarkup } from '../web/src/export/markup';
-import { elementSnippet, embedUrl, iframeSnippet, shareLink } from '../web/src/export/share-links';
+import { elementSnippet, embedUrl, iframeSnippet, isLockedQuery, shareLink } from '../web/src/export/share-links';
 import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/export/snippets';
 import { bezierPath, curveSvg } from '../web/src/export/svg';
 import {
@@ -141,6 +141,29 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     expect(path.endsWith('Z')).toBe(state.closed);
   });
 
+  test('the handout SVG adds axes with their values, the labels P₀… and one tangent handle per knot; the plain one has none', () => {
+    const solution = solved(state);
+    const plain = curveSvg(state.points, solution, state.closed, 'test');
+    expect(plain).not.toMatch(/<line |<text /);
+    const handout = curveSvg(state.points, solution, state.closed, 'test', { details: true });
+    // The curve is still the core's.
+    expect(/<path d="([^"]*)"/.exec(handout)?.[1]).toBe(bezierPath(solution, state.closed));
+    const group = (name: string): string => new RegExp(`<g class="${name}"[^>]*>([\\s\\S]*?)</g>`).exec(handout)?.[1] ?? '';
+    expect(group('point-labels').match(/<text /g)).toHaveLength(POINTS.length);
+    expect(group('point-labels')).toContain('>P₀<');
+    expect(group('tangent-handles').match(/<line /g)).toHaveLength(solution.pointCount);
+    // Two axis lines and their ticks; the values are nice numbers, y the spline's (upwards).
+    expect((group('axes').match(/<line /g) ?? []).length).toBeGreaterThan(2);
+    const values = [...group('axis-values').matchAll(/>([^<]+)</g)].map((match) => Number(match[1]));
+    expect(values.length).toBeGreaterThan(2);
+    for (const value of values) expect(Number.isFinite(value)).toBe(true);
+    // Every handle is the segment from B2 of the interval before the knot to B1 of the one after.
+    const first = /<line x1="([^"]+)" y1="([^"]+)" x2="([^"]+)" y2="([^"]+)"/.exec(group('tangent-handles'))?.slice(1).map(Number);
+    const b = solution.bezier;
+    expect(first?.[2]).toBe(b[2]);
+    expect(first?.[3]).toBe(-(b[3] as number));
+  });
+
   test('the SciPy snippet has the exact knots, points, end condition or slopes', () => {
     const solution = solved(state);
     const { code } = scipySnippet(state, solution);
@@ -189,9 +212,16 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
   test('the link, the iframe and the element snippet open the same state', () => {
     const app = new URL('https://course.example/spline-lab/');
-    const link = new URL(shareLink(app, state));
+    const link = new URL(shareLink(app, state, { locked: false }));
     expect(link.origin + link.pathname).toBe(app.href);
+    expect(link.search).toBe('');
     expect(decodeHash(link.hash)).toEqual({ ok: true, state });
+    // An exercise's link keeps the lock, beside the page's other parameters, and only once.
+    const exercise = new URL(shareLink(new URL('https://course.example/spline-lab/index.html?lang=en&locked'), state, { locked: true }));
+    expect(exercise.search).toBe('?lang=en&locked');
+    expect(isLockedQuery(exercise.searchParams)).toBe(true);
+    expect(new URL(shareLink(exercise, state, { locked: false })).search).toBe('?lang=en');
+    expect(isLockedQuery(new URLSearchParams('locked=false'))).toBe(false);
 
     const iframe = iframeSnippet(app, state, { locked: true });
     const src = unescapeMarkup(/<iframe src="([^"]*)"/.exec(iframe)?.[1] ?? '');

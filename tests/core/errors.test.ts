@@ -229,7 +229,7 @@ describe('parameters', () => {
     expectError({ points: SQUARE, parametrization: 'custom', knots: [0, 1, 2e9, 3e9] }, { code: 'beyond-limit', message: `Knot u2 is 2000000000, ${beyond}`, index: 2 });
     // In fields the method ignores too.
     expectError({ points: SQUARE, knots: [0, 1, 2, 1e12] }, { code: 'beyond-limit', message: `Knot u3 is 1000000000000, ${beyond}`, index: 3 });
-    expectError({ points: SQUARE, endSlopes: [[0, 0], [2e9, 0]] }, { code: 'beyond-limit', message: `x of end slope 1 is 2000000000, ${beyond}`, index: 1 });
+    expectError({ points: SQUARE, endSlopes: [[0, 0], [2e9, 0]] }, { code: 'beyond-limit', message: `x′ of the clamped end slope s₁ is 2000000000, ${beyond}`, index: 1 });
     expectError({ points: SQUARE, knots: [0, Number.NaN, 2, 3] }, { code: 'non-finite-knot', message: 'Knot u1 is not a finite number.', index: 1 });
   });
 

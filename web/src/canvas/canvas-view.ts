@@ -7,22 +7,32 @@
  * clamped end-slope handle; drag empty space (or with the middle button) to pan; wheel or pinch
  * to zoom about the pointer; click or tap to select a point or an interval; double click or
  * double tap adds a point, on the curve between the interval's neighbours, elsewhere at the end.
- * Keyboard (the canvas is focusable): Tab / Shift+Tab select the next / previous point and leave
- * the canvas past the last / first; arrows move the selected point (Shift: fine) or pan; Delete
- * or Backspace removes it; Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo; + and − zoom, 0 fits.
+ * Keyboard (the canvas is one Tab stop, with roving selection inside it, so that Tab passes it
+ * however many points there are): ] and [ (or Page Down and Page Up) select the next and previous
+ * point, Home and End the first and last; arrows move the selected point (Shift: fine) or pan;
+ * Delete or Backspace removes it, Escape clears the selection; Ctrl+Z undo, Ctrl+Shift+Z or
+ * Ctrl+Y redo; + and − zoom, 0 fits. The keys are listed in a hint shown while the canvas has the
+ * focus (its description), and the selected point is announced in a live region.
+ *
+ * Printing draws the canvas at PRINT_PIXEL_RATIO (sharp on paper), and the canvas element's
+ * renderImage(pixelRatio) draws the current view into a new canvas at any resolution (the PNG
+ * export at 2× and 3×).
+ *
+ * In an exercise (context.locked) the clamped end slopes are part of the fixed method: their
+ * handles are neither drawn nor draggable.
  */
 import type { Frame, Target, View, ViewContext, ViewFactory } from '../app/frame';
 import type { Vec2 } from '../core/types';
 import { accuracyWarning } from '../core/accuracy';
 import { formatNumber } from '../format/number';
-import { element, setProperty, setText } from '../panels/cells';
+import { element, setProperty, setText, uniqueId } from '../panels/cells';
 import { deletePoint } from '../panels/point-edits';
-import { appendPoint, insertPoint, movePoint, setEndSlope } from './curve-edits';
+import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from './curve-edits';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { type Palette, pointLabel, readPalette, SceneRenderer, watchColourScheme } from './draw';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 import type { CanvasLayer, ViewTransform } from './layer';
-import { endSlopeHandles } from './scene';
+import { endSlopeHandles, type EndSlopeHandles } from './scene';
 import { anchorAt, type Bounds, boundsOf, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, withinReach, zoomAbout } from './view-transform';
 
 /** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
@@ -46,6 +56,9 @@ const ARROW_STEP_PX = 10;
 const FINE_STEP_PX = 1;
 /** An arrow key without a selected point pans the view by this many pixels. */
 const ARROW_PAN_PX = 40;
+/** Device pixels per CSS pixel while printing: about 300 dpi on paper. */
+const PRINT_PIXEL_RATIO = 3;
+const PRINT_QUERY = 'print';
 /** Main mouse button and the middle one (pans), as in PointerEvent.button. */
 const MAIN_BUTTON = 0;
 const MIDDLE_BUTTON = 1;
@@ -57,11 +70,24 @@ const ARROW_DIRECTIONS: Readonly<Record<string, Vec2>> = {
   ArrowDown: [0, -1],
 };
 
-const CANVAS_LABEL =
-  'Spline canvas. Tab and Shift+Tab select the next and previous control point; the arrow keys move it (Shift for fine steps); ' +
-  'Delete removes it; Ctrl+Z undoes and Ctrl+Shift+Z redoes. Double click adds a point. Without a selected point the arrow keys pan; + and − zoom; 0 fits the view.';
+/** Keys that select the previous and next point (the roving selection inside the one Tab stop). */
+const SELECTION_STEPS: Readonly<Record<string, -1 | 1>> = {
+  '[': -1,
+  ']': 1,
+  PageUp: -1,
+  PageDown: 1,
+};
+
+const CANVAS_LABEL = 'Spline canvas';
+
+/** The canvas's description, also shown over it while it has the focus. */
+const KEYS_HINT =
+  '] and [ (Page Down, Page Up): next and previous point · Home, End: first, last · arrows: move it (Shift: fine), or pan · ' +
+  'Delete: remove · Escape: deselect · Ctrl+Z, Ctrl+Shift+Z: undo, redo · + − 0: zoom, fit · Tab leaves the canvas.';
 
 const TANGENT_LEGEND = 'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.';
+
+const END_SLOPE_LEGEND = 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.';
 
 /** What a pressed pointer is doing. */
 type Gesture =
@@ -69,6 +95,12 @@ type Gesture =
   | { readonly kind: 'end-slope'; readonly end: 0 | 1; readonly start: Vec2; moved: boolean; readonly coalesce: string }
   | { readonly kind: 'pan'; readonly start: Vec2; last: Vec2; moved: boolean; readonly tap: Target | null; readonly ubar: number }
   | { readonly kind: 'pinch'; readonly distance: number; readonly anchor: Vec2; readonly scale: number };
+
+/** The canvas element of a canvas view, with the export hook the share panel uses. */
+export interface ExportableCanvas extends HTMLCanvasElement {
+  /** A new canvas with the current view drawn at `pixelRatio` device pixels per CSS pixel. */
+  renderImage(pixelRatio: number): HTMLCanvasElement;
+}
 
 /** The factory of the canvas view, drawing `layers` (the teaching overlays) after the curve. */
 export function createCanvasView(layers: readonly CanvasLayer[]): ViewFactory {
@@ -85,10 +117,12 @@ class CanvasView implements View {
   /** The core's warning when the slopes keep few trusted digits (shown when there is no error). */
   readonly #warning: HTMLElement;
   readonly #announcer: HTMLElement;
+  readonly #endSlopeLegend: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
   readonly #renderer = new SceneRenderer();
   readonly #stopWatchingColourScheme: () => void;
+  readonly #printQuery = matchMedia(PRINT_QUERY);
   /** The colours, read from the CSS once and again when the colour scheme or the size changes. */
   #palette: Palette | null = null;
   #frame: Frame | null = null;
@@ -114,6 +148,9 @@ class CanvasView implements View {
     this.#canvas.setAttribute('role', 'application');
     this.#canvas.setAttribute('aria-roledescription', 'spline editor');
     this.#canvas.setAttribute('aria-label', CANVAS_LABEL);
+    const keysHint = element('p', 'sl-canvas-keys', KEYS_HINT);
+    keysHint.id = uniqueId('sl-canvas-keys');
+    this.#canvas.setAttribute('aria-describedby', keysHint.id);
     const ctx = this.#canvas.getContext('2d');
     if (ctx === null) throw new Error('This browser cannot draw on a canvas (no 2D context).');
     this.#ctx = ctx;
@@ -124,7 +161,9 @@ class CanvasView implements View {
       button('−', 'Zoom out', () => this.#zoomCentre(1 / KEY_ZOOM_FACTOR)),
       button('Fit', 'Fit the view to the points', () => this.fit()),
     );
-    const legend = element('p', 'sl-canvas-legend', TANGENT_LEGEND);
+    this.#endSlopeLegend = element('span', null, ` ${END_SLOPE_LEGEND}`);
+    this.#endSlopeLegend.hidden = true;
+    const legend = element('p', 'sl-canvas-legend', TANGENT_LEGEND, this.#endSlopeLegend);
     this.#error = element('div', 'sl-canvas-error');
     this.#error.dataset.testid = 'spline-error';
     this.#error.setAttribute('role', 'alert');
@@ -135,11 +174,12 @@ class CanvasView implements View {
     this.#warning.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, tools, this.#error, this.#warning, this.#announcer);
+    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#warning, this.#announcer);
     root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
     Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
+    Object.defineProperty(this.#canvas, 'renderImage', { value: (pixelRatio: number) => this.#renderImage(pixelRatio), configurable: true });
 
     this.#canvas.addEventListener('pointerdown', this.#onPointerDown);
     this.#canvas.addEventListener('pointermove', this.#onPointerMove);
@@ -152,6 +192,7 @@ class CanvasView implements View {
     this.#canvas.addEventListener('blur', this.#onBlur);
     this.#stopObservingSize = observeCanvasSize(this.#canvas, this.#onResize);
     this.#stopWatchingColourScheme = watchColourScheme(this.#onColourScheme);
+    this.#printQuery.addEventListener('change', this.#onPrint);
   }
 
   render(frame: Frame): void {
@@ -169,12 +210,14 @@ class CanvasView implements View {
     if ((!this.#fitted || refit) && this.#width > 0) this.fit();
     this.#draw();
     this.#showError(frame);
+    setProperty(this.#endSlopeLegend, 'hidden', this.#endSlopeHandles(frame) === null);
     if (this.#gesture === null) this.#announce(frame);
   }
 
   destroy(): void {
     this.#stopObservingSize();
     this.#stopWatchingColourScheme();
+    this.#printQuery.removeEventListener('change', this.#onPrint);
     if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
     this.#root.replaceChildren();
   }
@@ -202,27 +245,49 @@ class CanvasView implements View {
     return left >= 0 && top >= 0 && right <= this.#width && bottom <= this.#height;
   }
 
-  /** The box of the points and of the curve (whose Bézier control points hold it), within reach of the points (withinReach). */
+  /**
+   * The box of the points, of the curve (whose Bézier control points hold it) and of the end-slope
+   * handles' tips, within reach of the points (withinReach).
+   */
   #contentBounds(frame: Frame): Bounds | null {
     const bounds = boundsOf(frame.state.points.flat());
-    return frame.stale ? bounds : withinReach(boundsOf(frame.solution.bezier, bounds), bounds);
+    if (frame.stale) return bounds;
+    const handles = this.#endSlopeHandles(frame);
+    const withHandles = handles === null ? bounds : boundsOf(handles.tips.flat(), bounds);
+    return withinReach(boundsOf(frame.solution.bezier, withHandles), bounds);
+  }
+
+  /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise). */
+  #endSlopeHandles(frame: Frame): EndSlopeHandles | null {
+    return this.#context.locked ? null : endSlopeHandles(frame);
   }
 
   #draw(): void {
-    const frame = this.#frame;
-    if (frame === null || this.#width === 0) return;
+    if (this.#frame === null || this.#width === 0) return;
     if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
     this.#redraw = 0;
-    const ctx = this.#ctx;
+    let pixelRatio = this.#pixelRatio;
+    if (this.#printQuery.matches) {
+      pixelRatio = Math.max(pixelRatio, PRINT_PIXEL_RATIO);
+      this.#canvas.width = Math.round(this.#width * pixelRatio);
+      this.#canvas.height = Math.round(this.#height * pixelRatio);
+    }
+    this.#drawInto(this.#ctx, pixelRatio);
+  }
+
+  /** Draws the last frame into `ctx`, whose canvas is the view's size times `pixelRatio`. */
+  #drawInto(ctx: CanvasRenderingContext2D, pixelRatio: number): void {
+    const frame = this.#frame;
+    if (frame === null) return;
     const transform = this.#transform;
-    ctx.setTransform(this.#pixelRatio, 0, 0, this.#pixelRatio, 0, 0);
+    ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
     this.#palette ??= readPalette(this.#canvas);
     this.#renderer.draw(ctx, frame, transform, {
       width: this.#width,
       height: this.#height,
-      pixelRatio: this.#pixelRatio,
+      pixelRatio,
       palette: this.#palette,
-      endSlopes: endSlopeHandles(frame),
+      endSlopes: this.#endSlopeHandles(frame),
       drawLayers: () => {
         for (const layer of this.#layers) {
           ctx.save();
@@ -231,6 +296,15 @@ class CanvasView implements View {
         }
       },
     });
+  }
+
+  #renderImage(pixelRatio: number): HTMLCanvasElement {
+    const image = document.createElement('canvas');
+    image.width = Math.round(this.#width * pixelRatio);
+    image.height = Math.round(this.#height * pixelRatio);
+    const ctx = image.getContext('2d');
+    if (ctx !== null) this.#drawInto(ctx, pixelRatio);
+    return image;
   }
 
   #requestRedraw(): void {
@@ -257,6 +331,15 @@ class CanvasView implements View {
         : `${pointLabel(index)} of ${frame.state.points.length} selected, at x ${formatNumber(point[0])}, y ${formatNumber(point[1])}.`;
     setText(this.#announcer, text);
   }
+
+  /** Printing starts or ends: draw at the print resolution, or back at the screen's. */
+  readonly #onPrint = (): void => {
+    if (!this.#printQuery.matches) {
+      this.#canvas.width = Math.round(this.#width * this.#pixelRatio);
+      this.#canvas.height = Math.round(this.#height * this.#pixelRatio);
+    }
+    this.#draw();
+  };
 
   readonly #onColourScheme = (): void => {
     this.#palette = null;
@@ -287,7 +370,7 @@ class CanvasView implements View {
     if (frame === null) return { target: null, endSlope: null, ubar: 0 };
     const radius = GRAB_RADIUS_PX[precision(pointerType)];
     const [sx, sy] = position;
-    const endSlope = hitEndSlope(endSlopeHandles(frame), this.#transform, sx, sy, radius);
+    const endSlope = hitEndSlope(this.#endSlopeHandles(frame), this.#transform, sx, sy, radius);
     if (endSlope !== null) return { target: null, endSlope, ubar: 0 };
     const point = hitPoint(frame.state.points, this.#transform, sx, sy, radius);
     if (point !== null) return { target: { kind: 'point', index: point }, endSlope: null, ubar: 0 };
@@ -355,7 +438,7 @@ class CanvasView implements View {
       const point: Vec2 = [wx + gesture.offset[0], wy + gesture.offset[1]];
       store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
     } else if (gesture.kind === 'end-slope') {
-      const handles = this.#frame === null ? null : endSlopeHandles(this.#frame);
+      const handles = this.#frame === null ? null : this.#endSlopeHandles(this.#frame);
       if (handles === null) return;
       const [ax, ay] = handles.anchors[gesture.end];
       const scale = handles.scale[gesture.end];
@@ -482,14 +565,6 @@ class CanvasView implements View {
     const state = store.state;
     const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
     const command = event.ctrlKey || event.metaKey;
-    if (event.key === 'Tab' && !command && !event.altKey) {
-      const next = event.shiftKey ? (selected === null ? -1 : selected - 1) : selected === null ? 0 : selected + 1;
-      // Past the last (or before the first) point, Tab leaves the canvas: no keyboard trap.
-      if (next < 0 || next >= state.points.length) return;
-      event.preventDefault();
-      this.#select(next);
-      return;
-    }
     if (command && !event.altKey && (event.key === 'z' || event.key === 'Z' || event.key === 'y' || event.key === 'Y')) {
       event.preventDefault();
       const redo = event.key === 'y' || event.key === 'Y' || event.shiftKey;
@@ -514,7 +589,19 @@ class CanvasView implements View {
       store.update((current) => movePoint(current, selected, moved), { coalesce });
       return;
     }
+    const selectionStep = SELECTION_STEPS[event.key];
+    if (selectionStep !== undefined) {
+      event.preventDefault();
+      this.#select(steppedSelection(selected, state.points.length, selectionStep));
+      return;
+    }
     switch (event.key) {
+      case 'Home':
+      case 'End':
+        if (state.points.length === 0) return;
+        event.preventDefault();
+        this.#select(event.key === 'Home' ? 0 : state.points.length - 1);
+        return;
       case 'Delete':
       case 'Backspace':
         if (selected === null) return;

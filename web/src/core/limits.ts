@@ -33,7 +33,7 @@ export function isWithinLimit(value: number): boolean {
 /**
  * The sentence for a number beyond ±MAX_MAGNITUDE, e.g. "x of P3 is 10000000000, beyond ±1e9: Spline
  * Lab takes coordinates, slopes and knots from -1e9 to 1e9." `subject` names the value ("x of P3",
- * "knot u2", "y of end slope 1"); `value` is shown as typed, or in JavaScript's shortest form.
+ * "knot u2", "y′ of the clamped end slope s₁"); `value` is shown as typed, or in JavaScript's shortest form.
  */
 export function beyondLimitMessage(subject: string, value: number | string): string {
   return sentence(`${subject} is ${echo(String(value))}, beyond ${LIMIT_TEXT}: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.`);
@@ -63,9 +63,9 @@ export function knotSubject(index: number): string {
   return `knot u${index}`;
 }
 
-/** The subject of coordinate `axis` of clamped end slope `end` (0 at the start, 1 at the end): "y of end slope 1". */
+/** The subject of coordinate `axis` of clamped end slope `end` (0 at the start, 1 at the end): "y′ of the clamped end slope s₁". */
 export function endSlopeSubject(end: number, axis: 0 | 1): string {
-  return `${axis === 0 ? 'x' : 'y'} of end slope ${end}`;
+  return `${axis === 0 ? 'x′' : 'y′'} of the clamped end slope s${end === 0 ? '₀' : '₁'}`;
 }
 
 /** `text` cut to MAX_ECHO_LENGTH characters (with "…"), for quoting user input back. */
@@ -75,5 +75,5 @@ export function echo(text: string): string {
 
 /** `text` with its first letter in capitals, except a coordinate's name, which keeps its case ("x of P3 ..."). */
 function sentence(text: string): string {
-  return /^[xy] of /.test(text) ? text : text.charAt(0).toUpperCase() + text.slice(1);
+  return /^[xy]′? of /.test(text) ? text : text.charAt(0).toUpperCase() + text.slice(1);
 }
