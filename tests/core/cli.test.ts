@@ -2,7 +2,7 @@
  * `npm run solve` from the outside: scripts/solve.mjs run as a child process on files and standard
  * input, its output checked against the course's reference cases.
  */
-import { execFile } from 'node:child_process';
+import { execFile, spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -124,5 +124,88 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
     const broken = await solve([path]);
     expect(broken.status).not.toBe(0);
     expect(broken.stderr).toMatch(/broken\.json is not valid JSON/);
+  });
+
+  it('never loses a good case of a batch: objects, deep lists, nulls and out-of-range values are reported in place', async () => {
+    // A method nested 5,000 lists deep, written by hand (JSON.stringify itself would overflow the stack).
+    const DEEP = 5000;
+    const deepMarker = '"deep-method"';
+    const good = { name: 'good', points: [[0, 0], [1, 2], [3, 1]], method: 'natural' };
+    const cases = [
+      { name: 'object', points: good.points, method: { toString: 1 } },
+      good,
+      { name: 'deep', points: good.points, method: 'deep-method' },
+      { name: 'nulls', points: good.points, method: null, tension: null, alpha: null, closed: null, knots: null, end_slopes: null },
+      { name: 'tension', points: good.points, method: 'cardinal', tension: 5 },
+      { name: 'ignored', points: good.points, method: 'natural', tension: -3 },
+      { name: 'huge name', points: good.points, method: 'x'.repeat(1_000_000) },
+      { name: 'beyond', points: [[0, 0], [1e10, 1]] },
+      'not a case',
+    ];
+    const path = join(directory, 'hostile.json');
+    writeFileSync(path, JSON.stringify({ cases }).replace(deepMarker, `${'['.repeat(DEEP)}"natural"${']'.repeat(DEEP)}`));
+    const run = await solve([path]);
+    expect(run.stderr).toBe('');
+    expect(run.status).toBe(0);
+    const printed = (JSON.parse(run.stdout) as { cases: PrintedCase[] }).cases;
+    expect(printed.map((entry) => entry.error?.code ?? 'solved')).toEqual([
+      'invalid-input',
+      'solved',
+      'invalid-input',
+      'solved',
+      'invalid-tension',
+      'invalid-tension',
+      'invalid-input',
+      'beyond-limit',
+      'invalid-input',
+    ]);
+    expect(printed[1]?.slopes).toEqual(printed[3]?.slopes);
+    expect(printed[4]?.error?.message).toBe('The tension c is 5; it must be a number from 0 to 1.');
+    expect(printed[6]?.error?.message.length).toBeLessThan(200);
+    expect(printed[7]?.error?.message).toBe('x of P1 is 10000000000, beyond ±1e9: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.');
+  });
+
+  it('a bad single case exits 1 with one line on stderr, never a stack trace', async () => {
+    for (const entry of [{ points: [[0, 0], [1, 1]], method: { toString: 1 } }, { points: [[0, 0], [1, 1]], tension: 7 }, [1, 2, 3]]) {
+      const run = await solve(['-'], JSON.stringify(entry));
+      expect(run.status).toBe(1);
+      expect(run.stdout).toBe('');
+      expect(run.stderr.split('\n')).toHaveLength(2);
+      expect(run.stderr).not.toMatch(/\n\s+at /);
+    }
+  });
+
+  it('prints the digits an ill-conditioned system trusts, and a warning', async () => {
+    const entry = { points: [[0, 0], [1, 2], [3, -1], [4, 1.5]], method: 'not-a-knot', knots: [0, 1, 1 + 1e-10, 2] };
+    const printed = JSON.parse((await solve(['-'], JSON.stringify(entry))).stdout) as PrintedCase & { trusted_digits: number; warning?: string };
+    expect(printed.trusted_digits).toBe(0);
+    expect(printed.warning).toContain('ill-conditioned');
+    const spread = JSON.parse((await solve(['-'], JSON.stringify({ ...entry, knots: undefined }))).stdout) as PrintedCase & { trusted_digits: number; warning?: string };
+    expect(spread.trusted_digits).toBeGreaterThanOrEqual(13);
+    expect(spread.warning).toBeUndefined();
+  });
+
+  it('streams a solution of 2×10⁶ points, which no single string could hold', { timeout: 180_000 }, async () => {
+    const n = 2_000_000;
+    const points = Array.from({ length: n }, (_, i) => [i / 1000, Math.sin(i / 100)]);
+    const path = writeCase('two-million.json', { points, method: 'natural' });
+    const { status, bytes, lines, tail } = await new Promise<{ status: number | null; bytes: number; lines: number; tail: string }>((resolve) => {
+      const child = spawn(process.execPath, [SOLVE_SCRIPT, path]);
+      let bytes = 0;
+      let lines = 0;
+      let tail = '';
+      child.stdout.setEncoding('utf8');
+      child.stdout.on('data', (chunk: string) => {
+        bytes += chunk.length;
+        for (const character of chunk) if (character === '\n') lines += 1;
+        tail = (tail + chunk).slice(-200);
+      });
+      child.on('close', (code) => resolve({ status: code, bytes, lines, tail }));
+    });
+    expect(status).toBe(0);
+    expect(bytes).toBeGreaterThan(2 ** 29); // beyond V8's longest string
+    // A slope and a right-hand side per point, four coefficient pairs per interval, each on a line.
+    expect(lines).toBeGreaterThan(6 * n);
+    expect(tail).toMatch(/"trusted_digits": \d+\n}\n$/);
   });
 });

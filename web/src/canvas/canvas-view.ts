@@ -246,15 +246,15 @@ class CanvasView implements View {
   }
 
   /**
-   * The box of the points, of the curve (whose Bézier control points hold it) and of the end-slope
-   * handles' tips, within reach of the points (withinReach).
+   * The box of what the student placed (the points and the end-slope handles' tips), and of the
+   * curve within reach of it (withinReach; the Bézier control points hold the curve).
    */
   #contentBounds(frame: Frame): Bounds | null {
-    const bounds = boundsOf(frame.state.points.flat());
-    if (frame.stale) return bounds;
+    const points = boundsOf(frame.state.points.flat());
+    if (frame.stale) return points;
     const handles = this.#endSlopeHandles(frame);
-    const withHandles = handles === null ? bounds : boundsOf(handles.tips.flat(), bounds);
-    return withinReach(boundsOf(frame.solution.bezier, withHandles), bounds);
+    const placed = handles === null ? points : boundsOf(handles.tips.flat(), points);
+    return withinReach(boundsOf(frame.solution.bezier, placed), placed);
   }
 
   /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise). */

@@ -283,8 +283,12 @@ function drawGrid(ctx: CanvasRenderingContext2D, transform: ViewTransform, width
   ctx.font = AXIS_FONT;
   ctx.textBaseline = 'top';
   ctx.textAlign = 'left';
+  // A number that would run past the right edge is left out rather than cut.
   for (const value of columns) {
-    if (value !== 0) ctx.fillText(formatNumber(value), transform.toScreen(value, 0)[0] + 3, labelY);
+    if (value === 0) continue;
+    const text = formatNumber(value);
+    const x = transform.toScreen(value, 0)[0] + 3;
+    if (x + ctx.measureText(text).width <= width) ctx.fillText(text, x, labelY);
   }
   for (const value of rows) {
     if (value !== 0) ctx.fillText(formatNumber(value), labelX, transform.toScreen(0, value)[1] + 2);
