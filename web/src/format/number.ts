@@ -4,6 +4,12 @@
 export const DISPLAY_DIGITS = 4;
 
 /**
+ * Relative size below which a computed value is rounding noise: the result of a few double
+ * operations on numbers of size s that should cancel is off by a few s·2^-52 (about s·1e-16).
+ */
+export const ROUNDING_NOISE = 1e-12;
+
+/**
  * A finite number with `digits` significant digits, without trailing zeros, in exponent form
  * outside [1e-4, 1e6); "-0" is shown as "0". Non-finite values are shown as "—", never "NaN".
  */
@@ -16,6 +22,21 @@ export function formatNumber(value: number, digits: number = DISPLAY_DIGITS): st
     return `${trimZeros(mantissa ?? '')}e${exponent}`;
   }
   return trimZeros(value.toPrecision(digits));
+}
+
+/**
+ * `value`, or 0 when |value| <= scale·ROUNDING_NOISE: a value computed from numbers of size
+ * `scale` (e.g. a row's or an interval's largest entry) that is that close to 0 is an exact 0
+ * blurred by rounding (a2 = 5.6e-17 where the natural end condition makes it 0). Scale 0 keeps
+ * every value.
+ */
+export function withoutRoundingNoise(value: number, scale: number): number {
+  return Math.abs(value) <= scale * ROUNDING_NOISE ? 0 : value;
+}
+
+/** A computed number as displayed everywhere: formatNumber of withoutRoundingNoise(value, scale). */
+export function formatComputed(value: number, scale: number): string {
+  return formatNumber(withoutRoundingNoise(value, scale));
 }
 
 function trimZeros(text: string): string {

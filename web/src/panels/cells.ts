@@ -4,13 +4,7 @@
  * (Text.data) rather than replacing it (textContent): the browser then only lays the text out
  * again, without removing and creating a node, its style and its layout object.
  */
-import { formatNumber } from '../format/number';
-
-/**
- * Relative size below which a computed value is rounding noise: the result of a few double
- * operations on numbers of size s that should cancel is off by a few s·2^-52 (about s·1e-16).
- */
-export const ROUNDING_NOISE = 1e-12;
+import { formatComputed } from '../format/number';
 
 /** A cell (a <td> unless given another element) showing one number, exact value in `data-value`. */
 export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
@@ -25,10 +19,9 @@ export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
   }
 
   /**
-   * Shows `value` rounded by formatNumber, with its full-precision decimal form in data-value
-   * (String(value) round-trips exactly). null shows an empty cell without data-value. With the
-   * `scale` of the numbers it was computed from, a value within scale·ROUNDING_NOISE of 0 is shown
-   * as 0 (e.g. a2 = 5.6e-17 where the natural end condition makes it 0); data-value stays exact.
+   * Shows `value` as formatComputed rounds it with the `scale` of the numbers it was computed from
+   * (rounding noise about an exact 0 is shown as 0), with its full-precision decimal form in
+   * data-value (String(value) round-trips exactly). null shows an empty cell without data-value.
    */
   set(value: number | null, scale = 0): void {
     if (Object.is(value, this.#value) && scale === this.#scale) return;
@@ -38,7 +31,7 @@ export class NumberCell<E extends HTMLElement = HTMLTableCellElement> {
       setText(this.element, '');
       delete this.element.dataset.value;
     } else {
-      setText(this.element, formatNumber(Math.abs(value) <= scale * ROUNDING_NOISE ? 0 : value));
+      setText(this.element, formatComputed(value, scale));
       this.element.dataset.value = Number.isFinite(value) ? String(value) : '';
     }
   }

@@ -17,9 +17,6 @@ import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } f
 /** Row height in CSS pixels (fits a text input). */
 const ROW_HEIGHT_PX = 32;
 
-/** Significant digits of a coordinate in its input: enough to edit without losing the point. */
-const INPUT_DIGITS = 5;
-
 /** i, x, y, u, h, x', y'. */
 const COLUMN_COUNT = 7;
 
@@ -207,7 +204,7 @@ class PointsPanel implements View {
     const point = state.points[index];
     for (const field of row.fields) {
       if (point === undefined || field.focused || field.invalid) continue;
-      const text = formatNumber(point[field.axis], INPUT_DIGITS);
+      const text = formatNumber(point[field.axis]);
       if (text !== field.shown) {
         field.input.value = text;
         field.shown = text;
@@ -290,7 +287,7 @@ class PointsPanel implements View {
   #showStateValue(row: PointRow, field: CoordinateField): void {
     const point = this.#context.store.state.points[row.index];
     if (point === undefined) return;
-    const text = formatNumber(point[field.axis], INPUT_DIGITS);
+    const text = formatNumber(point[field.axis]);
     field.input.value = text;
     field.shown = text;
   }

@@ -47,6 +47,16 @@ export function slopeAt(solution: Solution, index: number): Vec2 {
   return pairAt(solution.slopes, wrapIndex(index, solution.pointCount));
 }
 
+/**
+ * For x and for y, the largest |a0..a3| of `coefficients`: the scale the coefficients panel rounds
+ * them with (formatComputed), so that the stepper shows the same numbers.
+ */
+export function coefficientScales(coefficients: IntervalCoefficients): Vec2 {
+  const { a0, a1, a2, a3 } = coefficients;
+  const largest = (k: 0 | 1): number => Math.max(Math.abs(a0[k]), Math.abs(a1[k]), Math.abs(a2[k]), Math.abs(a3[k]));
+  return [largest(0), largest(1)];
+}
+
 /** a0..a3 of `interval`, as the core computed them. */
 export function coefficientsOf(solution: Solution, interval: number): IntervalCoefficients {
   const at = (k: number): number => solution.coefficients[interval * COEFFICIENTS_PER_INTERVAL + k] ?? Number.NaN;

@@ -5,7 +5,7 @@
  * weighted by the Hermite basis functions, and as the polynomial in ū.
  */
 import type { Solution, Vec2 } from '../core/types';
-import { coefficientsOf, pointAt, slopeAt, spanAt, wrapIndex } from './curve-parts';
+import { coefficientScales, coefficientsOf, pointAt, slopeAt, spanAt, wrapIndex } from './curve-parts';
 import { block, DEFAULT_UBAR, math, type Step, type StepInput, type StepValue } from './step-types';
 import { subscriptDigits, texNumber, texOperand, type Formula } from './tex';
 
@@ -77,25 +77,27 @@ export function buildDrawStep(index: number, input: StepInput): Step {
 }
 
 function coefficientValues(i: number, coefficients: ReturnType<typeof coefficientsOf>): StepValue[] {
-  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({ key: `coefficients[${i}].${name}`, label: `a_{[${i}]${k}}`, values: coefficients[name] }));
+  const scales = coefficientScales(coefficients);
+  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({ key: `coefficients[${i}].${name}`, label: `a_{[${i}]${k}}`, values: coefficients[name], scales }));
 }
 
 /** Interval i's a0..a3 for x and for y, from the Hermite formulas. */
 function coefficientStep(interval: number, input: StepInput): Step {
   const { i, j, h, start, end, slopeStart, slopeEnd, coefficients } = intervalParts(interval, input);
   const { a0, a1, a2, a3 } = coefficients;
+  const scales = coefficientScales(coefficients);
   const coordinate = (c: 'x' | 'y', k: 0 | 1): Formula[] => [
-    { lhs: `a_{[${i}]0}^{${c}}`, symbols: `${c}_{${i}}`, lines: [{ result: texNumber(a0[k]) }] },
-    { lhs: `a_{[${i}]1}^{${c}}`, symbols: `${c}'_{${i}} h_{${i}}`, lines: [{ substituted: `${texOperand(slopeStart[k])}\\cdot ${texOperand(h)}`, result: texNumber(a1[k]) }] },
+    { lhs: `a_{[${i}]0}^{${c}}`, symbols: `${c}_{${i}}`, lines: [{ result: texNumber(a0[k], scales[k]) }] },
+    { lhs: `a_{[${i}]1}^{${c}}`, symbols: `${c}'_{${i}} h_{${i}}`, lines: [{ substituted: `${texOperand(slopeStart[k])}\\cdot ${texOperand(h)}`, result: texNumber(a1[k], scales[k]) }] },
     {
       lhs: `a_{[${i}]2}^{${c}}`,
       symbols: `3(${c}_{${j}} - ${c}_{${i}}) - 2${c}'_{${i}} h_{${i}} - ${c}'_{${j}} h_{${i}}`,
-      lines: [{ substituted: `3(${texNumber(end[k])} - ${texOperand(start[k])}) - 2\\cdot ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} - ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a2[k]) }],
+      lines: [{ substituted: `3(${texNumber(end[k])} - ${texOperand(start[k])}) - 2\\cdot ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} - ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a2[k], scales[k]) }],
     },
     {
       lhs: `a_{[${i}]3}^{${c}}`,
       symbols: `2(${c}_{${i}} - ${c}_{${j}}) + ${c}'_{${i}} h_{${i}} + ${c}'_{${j}} h_{${i}}`,
-      lines: [{ substituted: `2(${texNumber(start[k])} - ${texOperand(end[k])}) + ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} + ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a3[k]) }],
+      lines: [{ substituted: `2(${texNumber(start[k])} - ${texOperand(end[k])}) + ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} + ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a3[k], scales[k]) }],
     },
   ];
   return {

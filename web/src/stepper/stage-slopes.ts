@@ -91,8 +91,11 @@ function indexLabel(index: number, n: number, closed: boolean): string {
   return String(closed ? wrapIndex(index, n) : index);
 }
 
+/** m_knot, rounded with the scale the points panel gives it: the larger of |x′| and |y′|. */
 function slopeValue(solution: Solution, knot: number): StepValue {
-  return { key: `slopes[${knot}]`, label: `m_{${knot}}`, values: slopeAt(solution, knot) };
+  const slope = slopeAt(solution, knot);
+  const scale = Math.max(Math.abs(slope[0]), Math.abs(slope[1]));
+  return { key: `slopes[${knot}]`, label: `m_{${knot}}`, values: slope, scales: [scale, scale] };
 }
 
 /** Finite differences at knot k: the plain average of v_{k-1} and v_k, one-sided at open ends. */

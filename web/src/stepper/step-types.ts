@@ -31,6 +31,11 @@ export interface StepValue {
   readonly label: string;
   /** One number, or x and y. */
   readonly values: readonly number[];
+  /**
+   * For each value, the size of the numbers it was computed from (formatComputed's scale), so
+   * that it is rounded as the panels round it; absent: shown as computed.
+   */
+  readonly scales?: readonly number[];
 }
 
 /** The evaluation point of stage 4. */

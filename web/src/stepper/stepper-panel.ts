@@ -13,7 +13,7 @@
  * numbers again.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
-import { formatNumber } from '../format/number';
+import { formatComputed, formatNumber } from '../format/number';
 import { element, setChildren, setClass, setProperty, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
 import { PIPELINE_STEPS } from '../state/state';
@@ -349,9 +349,10 @@ class StepperPanel implements View {
         created.dataset.key = value.key;
         return created;
       });
-      const shown = value.values.length === 1 ? formatNumber(value.values[0] ?? Number.NaN) : `(${value.values.map((v) => formatNumber(v)).join(', ')})`;
-      const numbers = entry.lastElementChild;
-      if (numbers !== null) setText(numbers, shown);
+      const numbers = value.values.map((v, k) => formatComputed(v, value.scales?.[k] ?? 0));
+      const shown = numbers.length === 1 ? (numbers[0] ?? '') : `(${numbers.join(', ')})`;
+      const description = entry.lastElementChild;
+      if (description !== null) setText(description, shown);
       const exact = value.values.map(String).join(' ');
       if (entry.dataset.values !== exact) entry.dataset.values = exact;
       return entry;

@@ -3,7 +3,7 @@
  * formatNumber: no string a user typed ever reaches the math renderer unescaped.
  */
 import type { Vec2 } from '../core/types';
-import { formatNumber } from '../format/number';
+import { formatComputed } from '../format/number';
 
 /** What formatNumber shows for a non-finite value. */
 const NOT_A_NUMBER_TEXT = '—';
@@ -27,9 +27,12 @@ export function texText(text: string): string {
   return `\\text{${text.replace(/[\\{}$&#^_%~]/g, (character) => TEXT_ESCAPES[character] ?? '')}}`;
 }
 
-/** A number as TeX: formatNumber's digits; 1.2e-5 becomes 1.2·10^{-5}; non-finite a dash. */
-export function texNumber(value: number): string {
-  const text = formatNumber(value);
+/**
+ * A number as TeX, rounded as every panel rounds it (formatComputed, with the `scale` of the
+ * numbers it was computed from); 1.2e-5 becomes 1.2·10^{-5}; non-finite a dash.
+ */
+export function texNumber(value: number, scale = 0): string {
+  const text = formatComputed(value, scale);
   if (text === NOT_A_NUMBER_TEXT) return texText(NOT_A_NUMBER_TEXT);
   const [mantissa, exponent] = text.split('e');
   return exponent === undefined ? text : `${mantissa}\\cdot 10^{${Number(exponent)}}`;
