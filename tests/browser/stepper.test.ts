@@ -14,7 +14,7 @@ import { mkdirSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { SplineCore } from '../../web/src/core';
-import type { formatNumber } from '../../web/src/format/number';
+import type { formatComputed } from '../../web/src/format/number';
 import type { toSplineInput } from '../../web/src/state/state';
 import { ARTIFACTS_DIR, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer, type OpenedPage } from './harness';
 
@@ -66,13 +66,13 @@ afterAll(async () => {
 interface Reference {
   core: SplineCore;
   toSplineInput: typeof toSplineInput;
-  formatNumber: typeof formatNumber;
+  formatComputed: typeof formatComputed;
 }
 
 type WithReference = Window & { stepperReference: Reference };
 
 /**
- * Imports the core, the state's translation to solve() input and formatNumber into the page, as
+ * Imports the core, the state's translation to solve() input and formatComputed into the page, as
  * window.stepperReference (test scaffolding only). A string, because Vitest rewrites import() in
  * functions it compiles.
  */
@@ -80,8 +80,8 @@ async function loadReference(page: Page): Promise<void> {
   await page.evaluate(`(async () => {
     const { loadSplineCore } = await import('/src/core/index.ts');
     const { toSplineInput } = await import('/src/state/state.ts');
-    const { formatNumber } = await import('/src/format/number.ts');
-    window.stepperReference = { core: await loadSplineCore(), toSplineInput, formatNumber };
+    const { formatComputed } = await import('/src/format/number.ts');
+    window.stepperReference = { core: await loadSplineCore(), toSplineInput, formatComputed };
   })()`);
 }
 
@@ -152,8 +152,8 @@ function snapshotStep(section: Element): ShownStep {
       values: (entry.dataset.values ?? '').split(' ').map(Number),
       shown: entry.querySelector('dd')?.textContent ?? '',
     })),
-    previousDisabled: (section.querySelector('[data-testid="stepper-previous"]') as HTMLButtonElement).disabled,
-    nextDisabled: (section.querySelector('[data-testid="stepper-next"]') as HTMLButtonElement).disabled,
+    previousDisabled: section.querySelector('[data-testid="stepper-previous"]')?.getAttribute('aria-disabled') === 'true',
+    nextDisabled: section.querySelector('[data-testid="stepper-next"]')?.getAttribute('aria-disabled') === 'true',
   };
 }
 
@@ -185,11 +185,13 @@ interface ReferenceRequest {
 
 /**
  * What the core returns for each request in the current state (solve() again, in the page): the
- * independent reference of every number a step shows, and how formatNumber writes it.
+ * independent reference of every number a step shows, and how formatComputed writes it: with the
+ * scale the panels round it with (an interval's largest |a0..a3| per coordinate for a coefficient,
+ * the larger of |x′| and |y′| for a slope; none for the rest), so that noise about 0 reads 0.
  */
 async function referenceValues(page: Page, requests: readonly ReferenceRequest[]): Promise<{ values: number[][]; formatted: string[] }> {
   return page.evaluate((requests) => {
-    const { core, toSplineInput, formatNumber } = (window as unknown as WithReference).stepperReference;
+    const { core, toSplineInput, formatComputed } = (window as unknown as WithReference).stepperReference;
     const state = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }).splineLab.store.state;
     const solution = core.solve(toSplineInput(state));
     const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
@@ -254,13 +256,26 @@ async function referenceValues(page: Page, requests: readonly ReferenceRequest[]
       }
       throw new Error(`unknown key ${key}`);
     };
+    const scales = ({ key }: ReferenceRequest, value: number[]): number[] => {
+      const coefficient = /^coefficients\[(\d+)\]/.exec(key);
+      if (coefficient !== null) {
+        const base = 8 * Number(coefficient[1]);
+        return [0, 1].map((axis) => Math.max(...[0, 1, 2, 3].map((k) => Math.abs(solution.coefficients[base + 2 * k + axis] as number))));
+      }
+      if (key.startsWith('slopes[')) return value.map(() => Math.max(...value.map(Math.abs)));
+      return value.map(() => 0);
+    };
     const values = requests.map(resolve);
-    const formatted = values.map((value) => (value.length === 1 ? formatNumber(value[0] as number) : `(${value.map((v) => formatNumber(v)).join(', ')})`));
+    const formatted = values.map((value, r) => {
+      const scale = scales(requests[r] as ReferenceRequest, value);
+      const texts = value.map((v, k) => formatComputed(v, scale[k] as number));
+      return texts.length === 1 ? (texts[0] as string) : `(${texts.join(', ')})`;
+    });
     return { values, formatted };
   }, requests);
 }
 
-/** The numbers a set of steps shows equal the core's, exactly, and on screen as formatNumber writes them. */
+/** The numbers a set of steps shows equal the core's, exactly, and on screen as formatComputed writes them. */
 async function expectCoreNumbers(page: Page, steps: readonly ShownStep[], ubar: number): Promise<void> {
   const requests: ReferenceRequest[] = [];
   const shown: { step: ShownStep; value: ShownValue }[] = [];

@@ -10,7 +10,7 @@
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { TridiagonalSystem } from '../core/types';
 import { formatNumber } from '../format/number';
-import { methodOf } from '../state/state';
+import { methodOf, PARABOLA_POINT_COUNT } from '../state/state';
 import { element, setProperty, setText, withSubscripts } from './cells';
 import { PanelShell } from './panel-shell';
 import { applyHighlight, linkRows, rowHighlight } from './row-linking';
@@ -26,6 +26,10 @@ import {
   updateSystemRow,
 } from './system-table';
 import { columnHeader, createVirtualTable, type VirtualTable } from './virtual-rows';
+
+/** The panel's heading while it shows the tridiagonal system, and while it shows explicit formulas. */
+const SYSTEM_TITLE = 'System for the slopes';
+const FORMULAS_TITLE = 'Formulas for the slopes';
 
 /** Cells of a system row besides the matrix: the row label and the equation "x'_i = d_x d_y". */
 const SYSTEM_EXTRA_COLUMNS = 2;
@@ -53,6 +57,14 @@ function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 
     case 'clamped':
       return ['row 0: x′_0 = s_0, the given start slope;', interior, 'row n−1: x′_{n−1} = s_1, the given end slope.'];
     case 'not-a-knot':
+      if (system.diagonal.length === PARABOLA_POINT_COUNT) {
+        return [
+          'n = 3: the one inner knot u_1 joins nothing (x‴ continuous there), so the curve is one cubic through the three points: the interpolating parabola. Its slope is linear in u, so on each interval the mean of the end slopes is the secant slope v_i = (x_{i+1} − x_i)/h_i:',
+          'row 0: x′_0 + x′_1 = 2v_0;',
+          `row 1: ${INTERIOR_ROW};`,
+          'row 2: x′_1 + x′_2 = 2v_1.',
+        ];
+      }
       return [
         'row 0: h_1 x′_0 + (h_0 + h_1) x′_1 = ((h_0 + 2(h_0 + h_1)) h_1 v_0 + h_0² v_1)/(h_0 + h_1), with v_i = (x_{i+1} − x_i)/h_i   (x‴ continuous at u_1);',
         interior,
@@ -78,7 +90,7 @@ class MatrixPanel implements View {
   #lastSelected: number | null = null;
 
   constructor(root: HTMLElement, context: ViewContext) {
-    this.#shell = new PanelShell(root, context, { name: 'matrix', title: 'System for the slopes', testId: 'matrix', render: (frame) => this.render(frame) });
+    this.#shell = new PanelShell(root, context, { name: 'matrix', title: SYSTEM_TITLE, testId: 'matrix', render: (frame) => this.render(frame) });
     this.#caption = element('div', 'sl-formula');
     this.#windowNote = element('p', 'sl-panel__note');
     this.#systemHeader = element('tr', null);
@@ -119,6 +131,8 @@ class MatrixPanel implements View {
 
   render(frame: Frame): void {
     this.#frame = frame;
+    // Finite differences and cardinal splines solve no system: the heading says what is shown, open or closed.
+    this.#shell.setTitle(frame.solution.system === null ? FORMULAS_TITLE : SYSTEM_TITLE);
     if (!this.#shell.update(frame)) return;
     const drawn = this.#drawn;
     if (

@@ -103,6 +103,11 @@ export class PanelShell {
     return open && this.#near;
   }
 
+  /** Renames the panel (its heading), e.g. when what it shows changes with the method. */
+  setTitle(title: string): void {
+    setText(this.#toggle, title);
+  }
+
   destroy(): void {
     this.#nearObserver.disconnect();
     this.#root.replaceChildren();

@@ -10,6 +10,12 @@ export type CurveFamily = 'finite-difference' | 'cardinal' | 'natural';
 /** End condition of the C2 (natural-family) spline on an open curve. */
 export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
 
+/**
+ * With this many points the not-a-knot spline is the interpolating parabola: its one inner knot
+ * joins nothing, and rows 0 and n-1 are x'_0 + x'_1 = 2v_0 and x'_1 + x'_2 = 2v_1 (MATH.md).
+ */
+export const PARABOLA_POINT_COUNT = 3;
+
 /** Side panels that can be shown. */
 export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots';
 

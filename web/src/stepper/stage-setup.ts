@@ -3,7 +3,7 @@
  * control points and the knots u_i with the chosen parametrization (MATH.md, "Parametrizations").
  */
 import type { Solution } from '../core/types';
-import type { EditorState } from '../state/state';
+import { PARABOLA_POINT_COUNT, type EditorState } from '../state/state';
 import { isClosed, knotAt, pointAt, spanAt, wrapIndex } from './curve-parts';
 import { block, math, type FormulaBlock, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
 import { sub, subscriptDigits, texNumber, texOperand, texPair, texText, type Formula } from './tex';
@@ -40,6 +40,12 @@ function methodProse(state: EditorState): Paragraph[] {
         case 'clamped':
           return [['Clamped spline: C² at every inner knot, with the two end slopes given. The slopes come from one tridiagonal system.']];
         case 'not-a-knot':
+          if (state.points.length === PARABOLA_POINT_COUNT) {
+            return [
+              ['Not-a-knot spline with 3 points: ', math('u_1 = u_{n-2}'), ' is the only inner knot, and ', math("x'''"), ' continuous there makes the two intervals one cubic through the three points: the interpolating parabola (MATH.md).'],
+              ['So rows 0 and 2 are the parabola’s: ', math("x'_0 + x'_1 = 2 v_0"), ' and ', math("x'_1 + x'_2 = 2 v_1"), ' (its slope is linear in ', math('u'), ', so on each interval the mean of the end slopes is the secant slope); row 1 is the C² row. The slopes come from this tridiagonal system.'],
+            ];
+          }
           return [['Not-a-knot spline: C² at every inner knot, and ', math("x'''"), ' continuous at ', math('u_1'), ' and ', math('u_{n-2}'), ' (the first and last inner knots are not real joins). The slopes come from one tridiagonal system.']];
       }
   }

@@ -7,6 +7,7 @@
  * Every result shown is the core's number; the substitutions only put the inputs in.
  */
 import type { Solution, TridiagonalSystem, Vec2 } from '../core/types';
+import { PARABOLA_POINT_COUNT } from '../state/state';
 import { isClosed, pairAt, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from './curve-parts';
 import { block, math, type FormulaBlock, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
 import { frac, texNumber, texOperand, texPair, type DerivationLine, type Formula } from './tex';
@@ -321,7 +322,7 @@ function rowDerivation(i: number, reader: SystemReader): RowDerivation {
   const n = reader.n;
   if (reader.cyclic || (i > 0 && i < n - 1)) return interiorRow(i, reader);
   if (state.end === 'clamped') return clampedRow(i, reader);
-  if (state.end === 'not-a-knot') return n === 3 ? parabolaRow(i, reader) : notAKnotRow(i, reader);
+  if (state.end === 'not-a-knot') return n === PARABOLA_POINT_COUNT ? parabolaRow(i, reader) : notAKnotRow(i, reader);
   return naturalEndRow(i, reader);
 }
 

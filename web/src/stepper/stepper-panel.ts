@@ -45,6 +45,16 @@ interface ArticleParts {
   readonly formulas: readonly HTMLElement[];
 }
 
+/**
+ * Marks a button as having nothing to do with aria-disabled rather than `disabled`, which would
+ * take it out of the focus order: *Next →* pressed at the last step keeps the focus in the
+ * stepper, so ← and → go on working (a click then does nothing: there is no step to go to).
+ */
+function setUnavailable(button: HTMLButtonElement, unavailable: boolean): void {
+  const value = String(unavailable);
+  if (button.getAttribute('aria-disabled') !== value) button.setAttribute('aria-disabled', value);
+}
+
 export const createStepperPanel: ViewFactory = (root, context) => new StepperPanel(root, context);
 
 class StepperPanel implements View {
@@ -246,8 +256,8 @@ class StepperPanel implements View {
     }
     const count = stepCount(position.stage, input);
     setText(this.#position, `Step ${position.stage} of ${PIPELINE_STEPS} · ${position.index + 1} / ${count}`);
-    setProperty(this.#previous, 'disabled', previousPosition(position, input) === null);
-    setProperty(this.#next, 'disabled', nextPosition(position, input) === null);
+    setUnavailable(this.#previous, previousPosition(position, input) === null);
+    setUnavailable(this.#next, nextPosition(position, input) === null);
   }
 
   #renderStep(position: StepPosition, step: Step): void {
