@@ -16,10 +16,13 @@ import { PanelShell } from './panel-shell';
 import { applyHighlight, linkRows, rowHighlight } from './row-linking';
 import { createFormulaRow, FORMULA_ROW_HEIGHT_PX, type FormulaMethod, type FormulaRow, symbolicFormulas, updateFormulaRow } from './slope-formulas';
 import {
+  BAND_COLUMNS,
   columnsKey,
   createSystemRow,
-  DENSE_MATRIX_LIMIT,
   matrixColumns,
+  type MatrixLayout,
+  narrowerLayout,
+  widestLayout,
   SYSTEM_ROW_HEIGHT_PX,
   systemHeaderCells,
   type SystemRow,
@@ -88,6 +91,16 @@ class MatrixPanel implements View {
   #captionKey = '';
   #headerKey = '';
   #lastSelected: number | null = null;
+  /**
+   * The system's layout: the widest that fits the scroller's width. The last narrowing happened
+   * for `#narrowedSize` unknowns at the scroller width `#narrowedWidth`; a wider scroller or
+   * another size starts again from the widest (so the layout cannot flip back and forth at one
+   * width).
+   */
+  #layout: MatrixLayout = 'whole';
+  #narrowedSize = 0;
+  #narrowedWidth = 0;
+  readonly #fitObserver: ResizeObserver;
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#shell = new PanelShell(root, context, { name: 'matrix', title: SYSTEM_TITLE, testId: 'matrix', render: (frame) => this.render(frame) });
@@ -127,6 +140,34 @@ class MatrixPanel implements View {
     const pointCount = (): number => context.store.state.points.length;
     this.#unlink = [this.#system.scroller, this.#formulas.scroller].map((container) => linkRows({ container, context, kind: 'point', rowCount: pointCount }));
     this.#shell.body.append(this.#caption, this.#windowNote, this.#system.scroller, this.#formulas.scroller);
+    // Observers report after layout: reading the widths there forces none.
+    this.#fitObserver = new ResizeObserver(() => this.#fitLayout());
+    this.#fitObserver.observe(this.#system.scroller);
+    const table = this.#system.scroller.firstElementChild;
+    if (table !== null) this.#fitObserver.observe(table);
+  }
+
+  /**
+   * Narrows the system's layout while it is wider than the scroller (the right-hand sides would
+   * cover the last columns, or the student would have to find a sideways scroll), and starts from
+   * the widest again once the scroller has grown past the width that was too narrow.
+   */
+  #fitLayout(): void {
+    const scroller = this.#system.scroller;
+    const width = scroller.clientWidth;
+    const size = this.#frame?.solution.system?.diagonal.length ?? 0;
+    if (width === 0 || size === 0) return;
+    let next = this.#layout;
+    if (width > this.#narrowedWidth && next !== widestLayout(size)) {
+      next = widestLayout(size);
+    } else if (scroller.scrollWidth > width && next !== 'band') {
+      next = narrowerLayout(next);
+      this.#narrowedSize = size;
+      this.#narrowedWidth = width;
+    }
+    if (next === this.#layout) return;
+    this.#layout = next;
+    this.#redraw();
   }
 
   render(frame: Frame): void {
@@ -159,6 +200,7 @@ class MatrixPanel implements View {
 
   destroy(): void {
     for (const unlink of this.#unlink) unlink();
+    this.#fitObserver.disconnect();
     this.#system.rows.destroy();
     this.#formulas.rows.destroy();
     this.#shell.destroy();
@@ -177,17 +219,29 @@ class MatrixPanel implements View {
     const { end } = frame.solvedState;
     this.#setCaption(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):', systemFormulas(system, end));
     const size = system.diagonal.length;
+    if (size !== this.#narrowedSize) {
+      this.#layout = widestLayout(size);
+      this.#narrowedSize = size;
+      this.#narrowedWidth = 0;
+    }
     const rows = this.#system.rows;
     const visible = rows.visibleRange(size);
-    const columns = matrixColumns(size, system.cyclic, visible);
+    const band = this.#layout === 'band';
+    const columns = band ? BAND_COLUMNS : matrixColumns(size, system.cyclic, visible, this.#layout === 'whole');
     const key = columnsKey(columns);
     if (key !== this.#headerKey) {
       this.#headerKey = key;
       this.#systemHeader.replaceChildren(...systemHeaderCells(columns));
       rows.setColumnCount(columns.length + SYSTEM_EXTRA_COLUMNS);
     }
-    setProperty(this.#windowNote, 'hidden', size <= DENSE_MATRIX_LIMIT);
-    if (size > DENSE_MATRIX_LIMIT) {
+    setProperty(this.#windowNote, 'hidden', this.#layout === 'whole');
+    if (band) {
+      setText(
+        this.#windowNote,
+        `n = ${size}: the ${size} columns do not fit this panel, so each row i shows only its band, the coefficients of x′ in columns i−1, i and i+1` +
+          `${system.cyclic ? ' (the corners: row 0’s column i−1 is column n−1, row n−1’s column i+1 is column 0)' : ''}; every other entry is 0. Hover an entry for its column.`,
+      );
+    } else if (this.#layout === 'window') {
       setText(
         this.#windowNote,
         `n = ${size}: only the band near rows ${visible.first}–${Math.max(visible.first, visible.last - 1)} is drawn${system.cyclic ? ', with the corner columns 0 and n−1' : ''}; ⋯ stands for zeros.`,
