@@ -14,6 +14,7 @@ import { element, setText } from '../panels/cells';
 import { parseNumber, refusalMessage } from '../panels/number-input';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { setKnot } from './curve-edits';
+import { placeLabel, publishLabelBoxes, type LabelBox } from './label-boxes';
 import { readPalette, type Palette, watchColourScheme } from './draw';
 import { niceStep, roundToStepDecimals } from './view-transform';
 
@@ -26,6 +27,11 @@ const HANDLE_RADIUS_PX = 6;
 /** The axis's vertical position, from the top of its canvas. */
 const AXIS_Y_PX = 16;
 const LABEL_FONT = '11px system-ui, sans-serif';
+/** A label's box: the line height of LABEL_FONT, and the least space between two labels. */
+const LABEL_HEIGHT_PX = 13;
+const LABEL_SPACING_PX = 8;
+/** The name the labels' boxes are kept under on the axis canvas (label-boxes.ts). */
+export const KNOT_LINE_LABELS = 'knotLine';
 /** An arrow key moves the knot by a nice step near this fraction of the knots' span (Shift: a tenth of it). */
 const ARROW_STEP_FRACTION = 1 / 50;
 const FINE_STEP_DIVISOR = 10;
@@ -272,19 +278,26 @@ class KnotLine implements View {
     const active = knots[this.#active];
     if (active !== undefined) this.#handle(ctx, x(active), palette.selection, this.#editable(frame));
 
-    // Labels: the first and last knot, and the active one.
+    // Labels: the active knot, then the first and the last (left- and right-aligned at the ends);
+    // one that would overlap a label already drawn is left out, and none leaves the canvas.
     ctx.font = LABEL_FONT;
     ctx.fillStyle = palette.label;
     ctx.textBaseline = 'top';
+    ctx.textAlign = 'left';
     const labelY = AXIS_Y_PX + TICK_HALF_HEIGHT_PX + 4;
-    const labelled = new Set([0, knots.length - 1, this.#active]);
-    for (const i of labelled) {
+    const last = knots.length - 1;
+    const boxes: LabelBox[] = [];
+    for (const i of new Set([this.#active, 0, last])) {
       const knot = knots[i];
       if (knot === undefined) continue;
-      ctx.textAlign = i === 0 ? 'left' : i === knots.length - 1 ? 'right' : 'center';
-      const at = i === 0 ? Math.max(x(knot) - AXIS_PADDING_PX / 2, 0) : i === knots.length - 1 ? Math.min(x(knot) + AXIS_PADDING_PX / 2, width) : x(knot);
-      ctx.fillText(`u${i} = ${formatNumber(knot)}`, at, labelY);
+      const text = `u${i} = ${formatNumber(knot)}`;
+      const textWidth = ctx.measureText(text).width;
+      const textLeft = i === 0 ? x(knot) - AXIS_PADDING_PX / 2 : i === last ? x(knot) + AXIS_PADDING_PX / 2 - textWidth : x(knot) - textWidth / 2;
+      const wanted = { left: textLeft - LABEL_SPACING_PX / 2, top: labelY, width: textWidth + LABEL_SPACING_PX, height: LABEL_HEIGHT_PX };
+      const box = placeLabel([wanted], boxes, width, height);
+      if (box !== null) ctx.fillText(text, box.left + LABEL_SPACING_PX / 2, box.top);
     }
+    publishLabelBoxes(this.#axis, KNOT_LINE_LABELS, boxes);
   }
 
   /** The two knots of a "knots must increase" error, in the error colour. */

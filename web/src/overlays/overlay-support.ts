@@ -7,6 +7,7 @@ import type { Samples, SplineCore } from '../core';
 import type { Solution } from '../core/types';
 import { readPalette, type Palette } from '../canvas/draw';
 import type { ViewTransform } from '../canvas/layer';
+import { placeLabel, stackedPlaces, type LabelBox } from '../canvas/label-boxes';
 import { BEZIER_STRIDE } from '../canvas/scene';
 
 export interface OverlayPalette extends Palette {
@@ -66,15 +67,33 @@ export function samplesOf(core: SplineCore, solution: Solution): Samples {
 export const LABEL_FONT = '12px system-ui, sans-serif';
 const LABEL_PADDING_PX = 3;
 const LABEL_BACKGROUND_ALPHA = 0.85;
+/** A label that would overlap one drawn before it tries this many steps of its height down and up. */
+const LABEL_TRIES = 4;
 
-/** Draws `text` (in ctx.font) on a background of `background`, so it reads over the curve and the grid. */
-export function drawLabel(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, color: string, background: string): void {
+/**
+ * Draws `text` (in ctx.font), starting at x on the baseline y, on a background of `background`
+ * so that it reads over the curve and the grid. The label is kept inside the canvas and off the
+ * boxes in `taken` (moved down or up by its height, else left out); returns its box, which is
+ * added to `taken`, or null when it was left out.
+ */
+export function drawLabel(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, color: string, background: string, taken: LabelBox[] = []): LabelBox | null {
   const metrics = ctx.measureText(text);
-  const height = metrics.actualBoundingBoxAscent + metrics.actualBoundingBoxDescent;
+  const ascent = metrics.actualBoundingBoxAscent;
+  const wanted: LabelBox = {
+    left: x - LABEL_PADDING_PX,
+    top: y - ascent - LABEL_PADDING_PX,
+    width: metrics.width + 2 * LABEL_PADDING_PX,
+    height: ascent + metrics.actualBoundingBoxDescent + 2 * LABEL_PADDING_PX,
+  };
+  // ctx is in CSS pixels: its transform's scale is the device pixel ratio.
+  const ratio = ctx.getTransform().a || 1;
+  const box = placeLabel(stackedPlaces(wanted, wanted.height, LABEL_TRIES), taken, ctx.canvas.width / ratio, ctx.canvas.height / ratio);
+  if (box === null) return null;
   ctx.fillStyle = background;
   ctx.globalAlpha = LABEL_BACKGROUND_ALPHA;
-  ctx.fillRect(x - LABEL_PADDING_PX, y - metrics.actualBoundingBoxAscent - LABEL_PADDING_PX, metrics.width + 2 * LABEL_PADDING_PX, height + 2 * LABEL_PADDING_PX);
+  ctx.fillRect(box.left, box.top, box.width, box.height);
   ctx.globalAlpha = 1;
   ctx.fillStyle = color;
-  ctx.fillText(text, x, y);
+  ctx.fillText(text, box.left + LABEL_PADDING_PX, box.top + LABEL_PADDING_PX + ascent);
+  return box;
 }

@@ -5,6 +5,7 @@
  * of the curve on screen. The numbers are written out in the insight controls.
  */
 import type { Vec2 } from '../core/types';
+import { publishLabelBoxes, type LabelBox } from '../canvas/label-boxes';
 import type { CanvasLayer, ViewTransform } from '../canvas/layer';
 import { pointAt } from '../stepper/curve-parts';
 import { drawLabel, LABEL_FONT, overlayPalette, type OverlayPalette } from './overlay-support';
@@ -17,9 +18,10 @@ const GUIDE_WIDTH_PX = 1.25;
 const ARROW_HEAD_PX = 8;
 const SECANT_DASH: readonly number[] = [2, 4];
 const CHORD_DASH: readonly number[] = [7, 5];
-/** Labels of arrows that end close together are stacked this far apart. */
-const LABEL_STEP_PX = 14;
+/** A label starts this far right of its arrow's tip (labels that would overlap move down or up). */
 const LABEL_GAP_PX = 6;
+/** The name its label boxes are kept under on the canvas (label-boxes.ts). */
+export const SLOPE_INSPECTOR_LABELS = 'slopeInspector';
 
 /** The arrows of the inspector: label, which colour of the palette, and the slope it shows. */
 export const INSPECTED_SLOPES = [
@@ -75,7 +77,7 @@ export const slopeInspectorLayer: CanvasLayer = {
     const origin = transform.toScreen(at[0], at[1]);
     ctx.lineWidth = ARROW_WIDTH_PX;
     ctx.font = LABEL_FONT;
-    const tips: (readonly [number, number])[] = [];
+    const labels: LabelBox[] = [];
     for (const { key, label, color } of INSPECTED_SLOPES) {
       const slope = comparison[key];
       if (slope === null) continue;
@@ -83,10 +85,9 @@ export const slopeInspectorLayer: CanvasLayer = {
       ctx.strokeStyle = palette[color];
       ctx.fillStyle = palette[color];
       arrow(ctx, origin, tip);
-      const crowded = tips.filter((other) => Math.hypot(other[0] - tip[0], other[1] - tip[1]) < LABEL_STEP_PX).length;
-      tips.push(tip);
-      drawLabel(ctx, label, tip[0] + LABEL_GAP_PX, tip[1] + crowded * LABEL_STEP_PX, palette[color], palette.background);
+      drawLabel(ctx, label, tip[0] + LABEL_GAP_PX, tip[1], palette[color], palette.background, labels);
     }
     ctx.restore();
+    publishLabelBoxes(ctx.canvas, SLOPE_INSPECTOR_LABELS, labels);
   },
 };
