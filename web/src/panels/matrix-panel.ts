@@ -157,17 +157,18 @@ class MatrixPanel implements View {
     const width = scroller.clientWidth;
     const size = this.#frame?.solution.system?.diagonal.length ?? 0;
     if (width === 0 || size === 0) return;
-    let next = this.#layout;
-    if (width > this.#narrowedWidth && next !== widestLayout(size)) {
-      next = widestLayout(size);
-    } else if (scroller.scrollWidth > width && next !== 'band') {
-      next = narrowerLayout(next);
+    if (width > this.#narrowedWidth && this.#layout !== widestLayout(size)) {
+      this.#layout = widestLayout(size);
+      this.#redraw();
+    }
+    // Narrower until it fits: measuring again after a redraw lays out at once, but only while the
+    // layout narrows (a narrower layout may be no narrower, e.g. the window of a small matrix).
+    while (scroller.scrollWidth > width && this.#layout !== 'band') {
+      this.#layout = narrowerLayout(this.#layout);
       this.#narrowedSize = size;
       this.#narrowedWidth = width;
+      this.#redraw();
     }
-    if (next === this.#layout) return;
-    this.#layout = next;
-    this.#redraw();
   }
 
   render(frame: Frame): void {

@@ -115,8 +115,8 @@ export interface SystemRow extends VirtualRow {
   readonly label: HTMLTableCellElement;
   readonly matrixCells: NumberCell[];
   /**
-   * "x'_i = d_x d_y" in one cell that stays in view when the matrix scrolls sideways; the solved
-   * x'_i and y'_i are in its title.
+   * "x'_i = d_x d_y" in one cell, right of the matrix (never over it: the layout fits the panel);
+   * the solved x'_i and y'_i are in its title.
    */
   readonly equation: HTMLTableCellElement;
   readonly unknownIndex: HTMLElement;
@@ -134,7 +134,7 @@ export function createSystemRow(): SystemRow {
   rhsY.element.dataset.rhs = 'y';
   const equals = element('span', 'sl-equals', '=');
   equals.setAttribute('aria-hidden', 'true');
-  const equation = element('td', 'sl-equation sl-sticky-end', element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element));
+  const equation = element('td', 'sl-equation', element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element));
   const tr = element('tr', 'sl-row', label, equation);
   tr.style.height = `${SYSTEM_ROW_HEIGHT_PX}px`;
   return { element: tr, index: -1, columns: '', label, matrixCells: [], equation, unknownIndex, rhsX, rhsY };
@@ -228,7 +228,7 @@ export function systemHeaderCells(columns: readonly MatrixColumn[]): HTMLTableCe
     columnHeader(
       element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′'), element('span', 'sl-equals'), element('span', 'sl-rhs', withSubscripts('d_x')), element('span', 'sl-rhs', withSubscripts('d_y'))),
       'The unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′_i); hover a row for the solved slopes',
-      'sl-equation sl-sticky-end',
+      'sl-equation',
     ),
   ];
 }
