@@ -9,6 +9,18 @@ import { boxesOverlap, keepInside, placeLabel, stackedPlaces, type LabelBox } fr
 import { formatComputed, formatNumber, ROUNDING_NOISE, withoutRoundingNoise } from '../web/src/format/number';
 import { BAND_COLUMNS, bandColumnIndex, columnsKey, DENSE_MATRIX_LIMIT, matrixColumns, narrowerLayout, widestLayout } from '../web/src/panels/system-table';
 
+describe('formatNumber', () => {
+  test('numbers in [1e-4, 1e6) are written without an exponent, however many digits they have', () => {
+    expect(formatNumber(10000)).toBe('10000');
+    expect(formatNumber(12345)).toBe('12350');
+    expect(formatNumber(999999)).toBe('1000000');
+    expect(formatNumber(14000, 3)).toBe('14000');
+    expect(formatNumber(1e6)).toBe('1e+6');
+    expect(formatNumber(0.00012346)).toBe('0.0001235');
+    expect(formatNumber(-45.9236)).toBe('-45.92');
+  });
+});
+
 describe('rounding noise', () => {
   test('a value within a few ulps of 0, relative to its scale, is 0; anything larger is kept', () => {
     expect(withoutRoundingNoise(5.551e-17, 1.5)).toBe(0);

@@ -21,7 +21,9 @@ export function formatNumber(value: number, digits: number = DISPLAY_DIGITS): st
     const [mantissa, exponent] = value.toExponential(digits - 1).split('e');
     return `${trimZeros(mantissa ?? '')}e${exponent}`;
   }
-  return trimZeros(value.toPrecision(digits));
+  // toPrecision writes 12345 to 4 digits as "1.235e+4": inside [1e-4, 1e6) it is 12350.
+  const rounded = value.toPrecision(digits);
+  return rounded.includes('e') ? String(Number(rounded)) : trimZeros(rounded);
 }
 
 /**
