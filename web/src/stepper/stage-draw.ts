@@ -116,6 +116,7 @@ function coefficientStep(interval: number, input: StepInput): Step {
 function evaluationStep(interval: number, input: StepInput): Step {
   const { i, j, h, start, end, slopeStart, slopeEnd, coefficients } = intervalParts(interval, input);
   const { a0, a1, a2, a3 } = coefficients;
+  const scales = coefficientScales(coefficients);
   const ubar = ubarOf(input.state.step);
   const point = input.evaluate(interval, ubar);
   const [w00, w10, w01, w11] = HERMITE_BASIS.map((basis) => basis.at(ubar)) as [number, number, number, number];
@@ -142,7 +143,7 @@ function evaluationStep(interval: number, input: StepInput): Step {
     lines: coordinates.map(([c, k]) => ({
       label: c,
       lhs: `${c}(${u})`,
-      substituted: `${texNumber(a0[k])} + ${texOperand(a1[k])}\\cdot ${u} + ${texOperand(a2[k])}\\cdot ${u}^2 + ${texOperand(a3[k])}\\cdot ${u}^3`,
+      substituted: `${texNumber(a0[k], scales[k])} + ${texOperand(a1[k], scales[k])}\\cdot ${u} + ${texOperand(a2[k], scales[k])}\\cdot ${u}^2 + ${texOperand(a3[k], scales[k])}\\cdot ${u}^3`,
       result: texNumber(point.value[k]),
     })),
   };

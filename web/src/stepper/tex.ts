@@ -38,9 +38,9 @@ export function texNumber(value: number, scale = 0): string {
   return exponent === undefined ? text : `${mantissa}\\cdot 10^{${Number(exponent)}}`;
 }
 
-/** A number substituted after an operator or as a factor: negative numbers in parentheses. */
-export function texOperand(value: number): string {
-  const text = texNumber(value);
+/** A number substituted after an operator or as a factor (negative in parentheses); `scale` as in texNumber. */
+export function texOperand(value: number, scale = 0): string {
+  const text = texNumber(value, scale);
   return text.startsWith('-') ? `\\left(${text}\\right)` : text;
 }
 
