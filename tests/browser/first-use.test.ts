@@ -287,8 +287,13 @@ describe('rounding', () => {
       await setState(page, { points: noisy.points, step: { stage: 4, index: 0 }, selectedInterval: 0 });
       await page.locator(`${STEPPER} .sl-stepper__step .katex`).first().waitFor();
       await expect.poll(() => page.locator(`${STEPPER} [data-key="coefficients[0].a2"] dd`).textContent()).toBe('(0, 0)');
-      const formulas = (await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '';
-      expect(formulas).not.toMatch(/10−1[0-9]/u);
+      // Neither the coefficient step nor the evaluation step writes the noise (e.g. 5.551·10⁻¹⁷).
+      const noise = /10−1[0-9]/u;
+      expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
+      await setState(page, { step: { stage: 4, index: 1 } });
+      await expect.poll(() => page.locator(STEPPER).getAttribute('data-index')).toBe('1');
+      await page.locator(`${STEPPER} .sl-stepper__formulas .katex`).first().waitFor();
+      expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
       for (const axis of ['x', 'y']) {
         expect(await page.locator(`${LAB} [data-testid="coefficients"] tr[data-row="0"] [data-coefficient="a2${axis}"]`).textContent()).toBe('0');
       }
