@@ -380,6 +380,28 @@ describe('labels', () => {
   });
 });
 
+describe('the compare label', () => {
+  test('stays inside the canvas of embed.html (as in an iframe) when the compared curve runs along its edge', async () => {
+    if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
+    const { page, errors, close } = await openPage(browser, new URL('embed.html', server.url).href, { viewport: { width: 480, height: 360 } });
+    try {
+      await page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
+      // The middle of the middle interval (P1 to P2) is at the right edge of the fitted view.
+      const edge: Pair[] = [[-3, 0], [3, 1], [3.2, -1], [-3, -1]];
+      await setState(page, { points: edge, overlays: { comb: false, compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' }, locality: false, slopeInspector: false } });
+      await flush(page);
+      await expect.poll(async () => (await labelBoxes(page, `${LAB} canvas`, 'compare')).length).toBeGreaterThan(0);
+      const drawn = await labelBoxes(page, `${LAB} canvas`, 'compare');
+      expectApart(drawn, 'compare');
+      expect(drawn[0]?.boxes.length, 'the label is drawn').toBe(1);
+      await screenshot(page, `${LAB} [data-testid="spline-canvas"]`, 'compare-embed-480');
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});
+
 describe('panel chrome', () => {
   test('the Share panel has the other panels’ disclosure marker, open and closed', async () => {
     const { page, errors, close } = await openApp(1400, { panels: [] });

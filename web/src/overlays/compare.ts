@@ -8,6 +8,7 @@ import { SplineError, type SplineCore } from '../core';
 import type { Solution } from '../core/types';
 import type { CanvasLayer } from '../canvas/layer';
 import { toSplineInput, type EditorState } from '../state/state';
+import { publishLabelBoxes } from '../canvas/label-boxes';
 import { methodName, PARAMETRIZATION_NAMES } from './names';
 import { drawLabel, LABEL_FONT, overlayPalette, traceCurve } from './overlay-support';
 
@@ -17,6 +18,8 @@ const COMPARE_WIDTH_PX = 2;
 const LABEL_OFFSET_PX = 10;
 /** The label is placed at the middle (this ū) of the middle interval. */
 const MIDDLE_UBAR = 0.5;
+/** The name its label's box is kept under on the canvas (label-boxes.ts). */
+export const COMPARE_LABELS = 'compare';
 
 /** The second curve of a state, or why it cannot be computed. */
 export type ComparedCurve = { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
@@ -72,7 +75,8 @@ export const compareLayer: CanvasLayer = {
     const point = context.core.evaluate(solution, middle, MIDDLE_UBAR).value;
     const [sx, sy] = transform.toScreen(point[0], point[1]);
     ctx.font = LABEL_FONT;
-    drawLabel(ctx, `compare: ${comparedLabel(frame.state)}`, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX, palette.compare, palette.background);
+    const label = drawLabel(ctx, `compare: ${comparedLabel(frame.state)}`, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX, palette.compare, palette.background);
     ctx.restore();
+    publishLabelBoxes(ctx.canvas, COMPARE_LABELS, label === null ? [] : [label]);
   },
 };
