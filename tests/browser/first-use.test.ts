@@ -411,6 +411,8 @@ describe('panel chrome', () => {
       const toggle = `${MATRIX} .sl-panel__toggle`;
       expect(await page.locator(share).evaluate((element) => getComputedStyle(element).display)).not.toBe('list-item');
       expect(await marker(share)).toBe(await marker(toggle));
+      const height = (selector: string): Promise<number> => page.locator(selector).evaluate((element) => element.getBoundingClientRect().height);
+      expect(await height(`${LAB} [data-testid="share"]`), 'closed, as high as a closed panel').toBeCloseTo(await height(MATRIX), 0);
       await page.locator(share).click();
       await setState(page, { panels: ['matrix'] });
       expect(await marker(share)).toBe(await marker(toggle));
