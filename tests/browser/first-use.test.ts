@@ -303,6 +303,10 @@ describe('rounding', () => {
       const a0 = await page.locator(`${LAB} [data-testid="coefficients"] tr[data-row="1"] [data-coefficient="a0x"]`).textContent();
       expect(field).toBe(a0);
       expect(field).toBe('-1.239');
+      // So does the knot line's field for a custom knot, like the u column.
+      await setState(page, { parametrization: 'custom', knots: [0, 1.23856, 2, 3], selectedPoint: 1 });
+      expect(await page.locator(`${LAB} .sl-knots__value`).inputValue()).toBe('1.239');
+      expect(await page.locator(`${POINTS_PANEL} tr[data-row="1"] td:nth-child(4)`).textContent()).toBe('1.239');
       expect(errors).toEqual([]);
     } finally {
       await close();

@@ -185,8 +185,9 @@ class KnotLine implements View {
     setText(this.#valueName, `u${this.#active} =`);
     if (this.#value.readOnly === editable) this.#value.readOnly = !editable;
     if (document.activeElement !== this.#value || !editable) {
-      // Editable: the exact value, to edit; read-only: rounded like every number in the panels.
-      const shown = value === undefined ? '' : editable ? String(value) : formatNumber(value);
+      // Rounded like every number in the panels (the u column, the point fields): the field only
+      // changes the knot when the student types into it.
+      const shown = value === undefined ? '' : formatNumber(value);
       if (this.#value.value !== shown) this.#value.value = shown;
     }
     setAttribute(this.#axis, 'tabindex', editable ? '0' : '-1');
