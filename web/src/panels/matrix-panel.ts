@@ -109,7 +109,8 @@ class MatrixPanel implements View {
     this.#systemHeader = element('tr', null);
     this.#system = createVirtualTable<SystemRow>({
       label:
-        'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j; ' +
+        'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j ' +
+        '(when the columns do not fit, each row shows only its band, columns i−1, i and i+1); ' +
         'then the unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′). Empty cells are zeros.',
       scrollerLabel: 'System table: the arrow keys select a row',
       className: 'sl-system-table',
@@ -240,7 +241,7 @@ class MatrixPanel implements View {
       setText(
         this.#windowNote,
         `n = ${size}: the ${size} columns do not fit this panel, so each row i shows only its band, the coefficients of x′ in columns i−1, i and i+1` +
-          `${system.cyclic ? ' (the corners: row 0’s column i−1 is column n−1, row n−1’s column i+1 is column 0)' : ''}; every other entry is 0. Hover an entry for its column.`,
+          `${system.cyclic ? ' (the corners: row 0’s column i−1 is column n−1, row n−1’s column i+1 is column 0)' : ''}; every other entry is 0.`,
       );
     } else if (this.#layout === 'window') {
       setText(
