@@ -10,22 +10,29 @@
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
 import type { TridiagonalSystem } from '../core/types';
 import { formatNumber } from '../format/number';
-import { methodOf } from '../state/state';
+import { methodOf, PARABOLA_POINT_COUNT } from '../state/state';
 import { element, setProperty, setText, withSubscripts } from './cells';
 import { PanelShell } from './panel-shell';
 import { applyHighlight, linkRows, rowHighlight } from './row-linking';
 import { createFormulaRow, FORMULA_ROW_HEIGHT_PX, type FormulaMethod, type FormulaRow, symbolicFormulas, updateFormulaRow } from './slope-formulas';
 import {
+  BAND_COLUMNS,
   columnsKey,
   createSystemRow,
-  DENSE_MATRIX_LIMIT,
   matrixColumns,
+  type MatrixLayout,
+  narrowerLayout,
+  widestLayout,
   SYSTEM_ROW_HEIGHT_PX,
   systemHeaderCells,
   type SystemRow,
   updateSystemRow,
 } from './system-table';
 import { columnHeader, createVirtualTable, type VirtualTable } from './virtual-rows';
+
+/** The panel's heading while it shows the tridiagonal system, and while it shows explicit formulas. */
+const SYSTEM_TITLE = 'System for the slopes';
+const FORMULAS_TITLE = 'Formulas for the slopes';
 
 /** Cells of a system row besides the matrix: the row label and the equation "x'_i = d_x d_y". */
 const SYSTEM_EXTRA_COLUMNS = 2;
@@ -53,6 +60,14 @@ function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 
     case 'clamped':
       return ['row 0: x′_0 = s_0, the given start slope;', interior, 'row n−1: x′_{n−1} = s_1, the given end slope.'];
     case 'not-a-knot':
+      if (system.diagonal.length === PARABOLA_POINT_COUNT) {
+        return [
+          'n = 3: the one inner knot u_1 joins nothing (x‴ continuous there), so the curve is one cubic through the three points: the interpolating parabola. Its slope is linear in u, so on each interval the mean of the end slopes is the secant slope v_i = (x_{i+1} − x_i)/h_i:',
+          'row 0: x′_0 + x′_1 = 2v_0;',
+          `row 1: ${INTERIOR_ROW};`,
+          'row 2: x′_1 + x′_2 = 2v_1.',
+        ];
+      }
       return [
         'row 0: h_1 x′_0 + (h_0 + h_1) x′_1 = ((h_0 + 2(h_0 + h_1)) h_1 v_0 + h_0² v_1)/(h_0 + h_1), with v_i = (x_{i+1} − x_i)/h_i   (x‴ continuous at u_1);',
         interior,
@@ -76,15 +91,26 @@ class MatrixPanel implements View {
   #captionKey = '';
   #headerKey = '';
   #lastSelected: number | null = null;
+  /**
+   * The system's layout: the widest that fits the scroller's width. The last narrowing happened
+   * for `#narrowedSize` unknowns at the scroller width `#narrowedWidth`; a wider scroller or
+   * another size starts again from the widest (so the layout cannot flip back and forth at one
+   * width).
+   */
+  #layout: MatrixLayout = 'whole';
+  #narrowedSize = 0;
+  #narrowedWidth = 0;
+  readonly #fitObserver: ResizeObserver;
 
   constructor(root: HTMLElement, context: ViewContext) {
-    this.#shell = new PanelShell(root, context, { name: 'matrix', title: 'System for the slopes', testId: 'matrix', render: (frame) => this.render(frame) });
+    this.#shell = new PanelShell(root, context, { name: 'matrix', title: SYSTEM_TITLE, testId: 'matrix', render: (frame) => this.render(frame) });
     this.#caption = element('div', 'sl-formula');
     this.#windowNote = element('p', 'sl-panel__note');
     this.#systemHeader = element('tr', null);
     this.#system = createVirtualTable<SystemRow>({
       label:
-        'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j; ' +
+        'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j ' +
+        '(when the columns do not fit, each row shows only its band, columns i−1, i and i+1); ' +
         'then the unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′). Empty cells are zeros.',
       scrollerLabel: 'System table: the arrow keys select a row',
       className: 'sl-system-table',
@@ -115,10 +141,41 @@ class MatrixPanel implements View {
     const pointCount = (): number => context.store.state.points.length;
     this.#unlink = [this.#system.scroller, this.#formulas.scroller].map((container) => linkRows({ container, context, kind: 'point', rowCount: pointCount }));
     this.#shell.body.append(this.#caption, this.#windowNote, this.#system.scroller, this.#formulas.scroller);
+    // Observers report after layout: reading the widths there forces none.
+    this.#fitObserver = new ResizeObserver(() => this.#fitLayout());
+    this.#fitObserver.observe(this.#system.scroller);
+    const table = this.#system.scroller.firstElementChild;
+    if (table !== null) this.#fitObserver.observe(table);
+  }
+
+  /**
+   * Narrows the system's layout while it is wider than the scroller (the right-hand sides would
+   * cover the last columns, or the student would have to find a sideways scroll), and starts from
+   * the widest again once the scroller has grown past the width that was too narrow.
+   */
+  #fitLayout(): void {
+    const scroller = this.#system.scroller;
+    const width = scroller.clientWidth;
+    const size = this.#frame?.solution.system?.diagonal.length ?? 0;
+    if (width === 0 || size === 0) return;
+    if (width > this.#narrowedWidth && this.#layout !== widestLayout(size)) {
+      this.#layout = widestLayout(size);
+      this.#redraw();
+    }
+    // Narrower until it fits: measuring again after a redraw lays out at once, but only while the
+    // layout narrows (a narrower layout may be no narrower, e.g. the window of a small matrix).
+    while (scroller.scrollWidth > width && this.#layout !== 'band') {
+      this.#layout = narrowerLayout(this.#layout);
+      this.#narrowedSize = size;
+      this.#narrowedWidth = width;
+      this.#redraw();
+    }
   }
 
   render(frame: Frame): void {
     this.#frame = frame;
+    // Finite differences and cardinal splines solve no system: the heading says what is shown, open or closed.
+    this.#shell.setTitle(frame.solution.system === null ? FORMULAS_TITLE : SYSTEM_TITLE);
     if (!this.#shell.update(frame)) return;
     const drawn = this.#drawn;
     if (
@@ -145,6 +202,7 @@ class MatrixPanel implements View {
 
   destroy(): void {
     for (const unlink of this.#unlink) unlink();
+    this.#fitObserver.disconnect();
     this.#system.rows.destroy();
     this.#formulas.rows.destroy();
     this.#shell.destroy();
@@ -163,17 +221,29 @@ class MatrixPanel implements View {
     const { end } = frame.solvedState;
     this.#setCaption(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):', systemFormulas(system, end));
     const size = system.diagonal.length;
+    if (size !== this.#narrowedSize) {
+      this.#layout = widestLayout(size);
+      this.#narrowedSize = size;
+      this.#narrowedWidth = 0;
+    }
     const rows = this.#system.rows;
     const visible = rows.visibleRange(size);
-    const columns = matrixColumns(size, system.cyclic, visible);
+    const band = this.#layout === 'band';
+    const columns = band ? BAND_COLUMNS : matrixColumns(size, system.cyclic, visible, this.#layout === 'whole');
     const key = columnsKey(columns);
     if (key !== this.#headerKey) {
       this.#headerKey = key;
       this.#systemHeader.replaceChildren(...systemHeaderCells(columns));
       rows.setColumnCount(columns.length + SYSTEM_EXTRA_COLUMNS);
     }
-    setProperty(this.#windowNote, 'hidden', size <= DENSE_MATRIX_LIMIT);
-    if (size > DENSE_MATRIX_LIMIT) {
+    setProperty(this.#windowNote, 'hidden', this.#layout === 'whole');
+    if (band) {
+      setText(
+        this.#windowNote,
+        `n = ${size}: the ${size} columns do not fit this panel, so each row i shows only its band, the coefficients of x′ in columns i−1, i and i+1` +
+          `${system.cyclic ? ' (the corners: row 0’s column i−1 is column n−1, row n−1’s column i+1 is column 0)' : ''}; every other entry is 0.`,
+      );
+    } else if (this.#layout === 'window') {
       setText(
         this.#windowNote,
         `n = ${size}: only the band near rows ${visible.first}–${Math.max(visible.first, visible.last - 1)} is drawn${system.cyclic ? ', with the corner columns 0 and n−1' : ''}; ⋯ stands for zeros.`,

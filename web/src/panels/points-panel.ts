@@ -26,9 +26,6 @@ import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } f
 /** Row height in CSS pixels (fits a text input). */
 const ROW_HEIGHT_PX = 32;
 
-/** Significant digits of a coordinate in its input: enough to edit without losing the point. */
-const INPUT_DIGITS = 5;
-
 /** i, x, y, u, h, x', y'. */
 const COLUMN_COUNT = 7;
 
@@ -327,7 +324,7 @@ class PointsPanel implements View {
   /** Shows `value` in the field unless the student is typing into it or it holds refused text. */
   #follow(field: NumberField, value: number): void {
     if (field.editing || field.invalid) return;
-    const text = formatNumber(value, INPUT_DIGITS);
+    const text = formatNumber(value);
     if (text !== field.shown) {
       field.input.value = text;
       field.shown = text;

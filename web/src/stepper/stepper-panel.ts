@@ -13,7 +13,7 @@
  * numbers again.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../app/frame';
-import { formatNumber } from '../format/number';
+import { formatComputed, formatNumber } from '../format/number';
 import { element, setChildren, setClass, setProperty, setText } from '../panels/cells';
 import { PanelShell } from '../panels/panel-shell';
 import { PIPELINE_STEPS } from '../state/state';
@@ -43,6 +43,16 @@ const PENDING_CLASS = 'is-pending';
 interface ArticleParts {
   readonly prose: readonly HTMLElement[];
   readonly formulas: readonly HTMLElement[];
+}
+
+/**
+ * Marks a button as having nothing to do with aria-disabled rather than `disabled`, which would
+ * take it out of the focus order: *Next →* pressed at the last step keeps the focus in the
+ * stepper, so ← and → go on working (a click then does nothing: there is no step to go to).
+ */
+function setUnavailable(button: HTMLButtonElement, unavailable: boolean): void {
+  const value = String(unavailable);
+  if (button.getAttribute('aria-disabled') !== value) button.setAttribute('aria-disabled', value);
 }
 
 export const createStepperPanel: ViewFactory = (root, context) => new StepperPanel(root, context);
@@ -246,8 +256,8 @@ class StepperPanel implements View {
     }
     const count = stepCount(position.stage, input);
     setText(this.#position, `Step ${position.stage} of ${PIPELINE_STEPS} · ${position.index + 1} / ${count}`);
-    setProperty(this.#previous, 'disabled', previousPosition(position, input) === null);
-    setProperty(this.#next, 'disabled', nextPosition(position, input) === null);
+    setUnavailable(this.#previous, previousPosition(position, input) === null);
+    setUnavailable(this.#next, nextPosition(position, input) === null);
   }
 
   #renderStep(position: StepPosition, step: Step): void {
@@ -349,9 +359,10 @@ class StepperPanel implements View {
         created.dataset.key = value.key;
         return created;
       });
-      const shown = value.values.length === 1 ? formatNumber(value.values[0] ?? Number.NaN) : `(${value.values.map((v) => formatNumber(v)).join(', ')})`;
-      const numbers = entry.lastElementChild;
-      if (numbers !== null) setText(numbers, shown);
+      const numbers = value.values.map((v, k) => formatComputed(v, value.scales?.[k] ?? 0));
+      const shown = numbers.length === 1 ? (numbers[0] ?? '') : `(${numbers.join(', ')})`;
+      const description = entry.lastElementChild;
+      if (description !== null) setText(description, shown);
       const exact = value.values.map(String).join(' ');
       if (entry.dataset.values !== exact) entry.dataset.values = exact;
       return entry;
