@@ -3,7 +3,10 @@
  * points, and the editor's limit of MAX_POINTS points.
  */
 import { describe, expect, test } from 'vitest';
-import { appendPoint, insertPoint, setEndSlopeComponent, steppedSelection } from '../web/src/canvas/curve-edits';
+import { appendPoint, insertPoint, movePoint, setEndSlope, setEndSlopeComponent, setKnot, steppedSelection } from '../web/src/canvas/curve-edits';
+import { beyondLimitMessage, MAX_MAGNITUDE } from '../web/src/core/limits';
+import { refusalMessage } from '../web/src/panels/number-input';
+import { decodeHash, encodeHash } from '../web/src/state/url';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../web/src/state/state';
 
 function withPoints(count: number): EditorState {
@@ -53,5 +56,32 @@ describe('typed end slopes', () => {
     expect(setEndSlopeComponent(state, 0, 1, 0).endSlopes).toEqual([[1, 0], [1, -1]]);
     expect(setEndSlopeComponent(state, 1, 0, -2.5).endSlopes).toEqual([[1, 1], [-2.5, -1]]);
     expect(setEndSlopeComponent(state, 0, 0, 1)).toBe(state);
+  });
+});
+
+describe('one limit for every way in', () => {
+  test('a drag or a key carries a point, a slope or a knot no further than ±MAX_MAGNITUDE', () => {
+    const state = withPoints(3);
+    expect(movePoint(state, 1, [5e12, -Infinity]).points[1]).toEqual([MAX_MAGNITUDE, -MAX_MAGNITUDE]);
+    expect(appendPoint(state, [-2e9, 3]).points[3]).toEqual([-MAX_MAGNITUDE, 3]);
+    expect(setEndSlope(state, 1, [1e300, 0]).endSlopes[1]).toEqual([MAX_MAGNITUDE, 0]);
+    expect(setKnot(state, 2, 1e25).knots[2]).toBe(MAX_MAGNITUDE);
+    // Within the limit, a value is taken as it is.
+    expect(movePoint(state, 1, [-MAX_MAGNITUDE, 0.5]).points[1]).toEqual([-MAX_MAGNITUDE, 0.5]);
+  });
+
+  test('the typed field and the link refuse the same value with the same sentence', () => {
+    const sentence = beyondLimitMessage('x of P2', '1e10');
+    expect(refusalMessage('1e10', 'x of P2', 'beyond-limit')).toBe(sentence);
+    const link = encodeHash(withPoints(3)).replace(/&check=[0-9a-f]+/, '').replace('points=0,0;1,1;2,2', 'points=0,0;1,1;1e10,2');
+    expect(decodeHash(link)).toEqual({ ok: false, message: sentence });
+    // The edge itself is taken, and its link opens.
+    const edge = movePoint(withPoints(3), 2, [MAX_MAGNITUDE, 2]);
+    expect(decodeHash(encodeHash(edge))).toEqual({ ok: true, state: edge });
+  });
+
+  test('tension and α out of [0, 1] in a link get the sentence the core gives', () => {
+    expect(decodeHash('#tension=5')).toEqual({ ok: false, message: 'The tension c is 5; it must be a number from 0 to 1.' });
+    expect(decodeHash('#alpha=-1')).toEqual({ ok: false, message: 'The centripetal exponent α is -1; it must be a number from 0 to 1.' });
   });
 });

@@ -317,3 +317,35 @@ describe('a fuzz of links', () => {
     }
   });
 });
+
+describe('history', () => {
+  test('a student who never pauses still gets a Back step per gesture, not one for the whole session', async () => {
+    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
+    try {
+      await pageState(page);
+      await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
+      const startLength = await page.evaluate(() => history.length);
+      // Ten gestures, each 300 ms after the last: never a pause of a second.
+      await page.evaluate(async () => {
+        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+        for (let gesture = 0; gesture < 10; gesture += 1) {
+          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) }), { coalesce: `gesture-${gesture}` });
+          lab.store.endGesture();
+          lab.flush();
+          await new Promise((resolve) => setTimeout(resolve, 300));
+        }
+      });
+      await page.waitForFunction(() => location.hash.includes('points=-3,9;'));
+      const entries = (await page.evaluate(() => history.length)) - startLength;
+      expect(entries).toBeGreaterThanOrEqual(2);
+      expect(entries).toBeLessThanOrEqual(10);
+      await page.goBack();
+      await page.waitForFunction(() => !location.hash.includes('points=-3,9;'));
+      const back = await pageState(page);
+      expect(back.points[0]?.[1]).toBeGreaterThan(0);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  });
+});

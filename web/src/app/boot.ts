@@ -30,7 +30,11 @@ import { APP_VIEWS } from './views';
  */
 export const HASH_WRITE_DELAY_MS = 200;
 
-/** An edit this long after the previous one starts a new history entry. */
+/**
+ * An edit this long after the previous one starts a new history entry; so does a new gesture once
+ * the entry is this old, so that a student who never pauses still gets one Back step per gesture
+ * (a drag is one gesture however long, a burst of edits within this time one entry).
+ */
 export const HISTORY_ENTRY_INTERVAL_MS = 1000;
 
 /**
@@ -52,7 +56,10 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const { state, rejection, saved } = initialState(location.hash, storage);
   const sync = new HistorySync(storage, rejection !== null);
   const locked = isLockedQuery(page.searchParams);
-  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, locked, onFrame: (frame) => sync.onFrame(frame) });
+  // The first frame is rendered inside mountSplineLab, before `mounted` is set; it starts no entry.
+  let mounted: SplineLab | null = null;
+  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, locked, onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0) });
+  mounted = lab;
   if (rejection !== null) {
     const openSaved = saved === null ? undefined : { label: OPEN_SAVED_LABEL, run: () => lab.store.update(() => saved) };
     showNotice(root, linkRejectedMessage(rejection, saved !== null), openSaved);
@@ -130,6 +137,9 @@ class HistorySync {
   /** A state loaded by navigation: writing it must not add a history entry. */
   #external: EditorState | null = null;
   #lastEditAt = Number.NEGATIVE_INFINITY;
+  /** When the current history entry's first edit was made, and the store's step count then. */
+  #entryStartedAt = Number.NEGATIVE_INFINITY;
+  #entryStep = 0;
   #pushNext = false;
   #timer: ReturnType<typeof setTimeout> | null = null;
 
@@ -138,7 +148,8 @@ class HistorySync {
     this.#holding = holdUntilEdit;
   }
 
-  onFrame(frame: Frame): void {
+  /** `stepCount`: the store's undo steps so far (a new one is a new gesture). */
+  onFrame(frame: Frame, stepCount: number): void {
     const previous = this.#state;
     if (frame.state === previous) return; // only the hover changed
     this.#state = frame.state;
@@ -149,12 +160,16 @@ class HistorySync {
     if (frame.state !== this.#external && isEdit(previous, frame.state)) {
       this.#holding = false;
       const now = performance.now();
-      if (now - this.#lastEditAt >= HISTORY_ENTRY_INTERVAL_MS) {
+      const paused = now - this.#lastEditAt >= HISTORY_ENTRY_INTERVAL_MS;
+      const newGestureOfAnOldEntry = stepCount !== this.#entryStep && now - this.#entryStartedAt >= HISTORY_ENTRY_INTERVAL_MS;
+      if (paused || newGestureOfAnOldEntry) {
+        this.#entryStartedAt = now;
         // The entry being left keeps the state just before this edit (a selection made a moment
         // ago may not be written yet): Back returns exactly there.
         if (this.#timer !== null) this.#replaceHash(encodeHash(previous));
         this.#pushNext = true;
       }
+      this.#entryStep = stepCount;
       this.#lastEditAt = now;
     }
     this.#schedule();

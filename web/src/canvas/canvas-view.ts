@@ -435,7 +435,7 @@ class CanvasView implements View {
     const store = this.#context.store;
     const [wx, wy] = this.#transform.toWorld(...position);
     if (gesture.kind === 'point') {
-      const point: Vec2 = [wx + gesture.offset[0], wy + gesture.offset[1]];
+      const point: Vec2 = [this.#toPixel(wx + gesture.offset[0]), this.#toPixel(wy + gesture.offset[1])];
       store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
     } else if (gesture.kind === 'end-slope') {
       const handles = this.#frame === null ? null : this.#endSlopeHandles(this.#frame);
@@ -443,7 +443,7 @@ class CanvasView implements View {
       const [ax, ay] = handles.anchors[gesture.end];
       const scale = handles.scale[gesture.end];
       if (!(scale > 0)) return;
-      const slope: Vec2 = [(wx - ax) / scale, (wy - ay) / scale];
+      const slope: Vec2 = [this.#toPixel((wx - ax) / scale), this.#toPixel((wy - ay) / scale)];
       store.update((state) => setEndSlope(state, gesture.end, slope), { coalesce: gesture.coalesce });
     } else {
       this.#transform = panBy(this.#transform, position[0] - gesture.last[0], position[1] - gesture.last[1]);
@@ -452,6 +452,15 @@ class CanvasView implements View {
     }
     this.#setCursor();
   };
+
+  /**
+   * A dragged coordinate rounded to the decimals of one CSS pixel at this zoom: the same point to
+   * the eye, and a number a link, an export and the fields write as short as the student sees it
+   * (-1.24, not -1.2386058981233243).
+   */
+  #toPixel(value: number): number {
+    return roundToStepDecimals(value, niceStep(1 / this.#transform.scale));
+  }
 
   readonly #onPointerUp = (event: PointerEvent): void => {
     const gesture = this.#gesture;

@@ -25,6 +25,7 @@ export class Store {
   #undo: EditorState[] = [];
   #redo: EditorState[] = [];
   #coalesceKey: string | null = null;
+  #stepCount = 0;
   readonly #listeners = new Set<Listener>();
 
   constructor(initial: EditorState) {
@@ -43,6 +44,11 @@ export class Store {
     return this.#redo.length > 0;
   }
 
+  /** How many undo steps (gestures, or single edits) have been started; merged updates do not count. */
+  get stepCount(): number {
+    return this.#stepCount;
+  }
+
   /** Replaces the state with `edit(state)` and notifies the listeners. */
   update(edit: (state: EditorState) => EditorState, options: UpdateOptions = {}): void {
     const next = edit(this.#state);
@@ -50,6 +56,7 @@ export class Store {
     if (options.history !== false) {
       const merge = options.coalesce !== undefined && options.coalesce === this.#coalesceKey;
       if (!merge) {
+        this.#stepCount += 1;
         this.#undo.push(this.#state);
         if (this.#undo.length > MAX_UNDO_STEPS) this.#undo.shift();
       }
