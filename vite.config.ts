@@ -21,7 +21,7 @@ const distDir = fileURLToPath(new URL('./dist', import.meta.url));
 const cacheDir = fileURLToPath(new URL('./node_modules/.vite', import.meta.url));
 
 /**
- * The <spline-lab> element's entry (web/src/element.ts) is written as dist/spline-lab.js, a name
+ * The <spline-lab> element's entry (web/src/app/element.ts) is written as dist/spline-lab.js, a name
  * that course pages can link to and that stays the same from build to build.
  */
 const ELEMENT_ENTRY = 'spline-lab';
@@ -49,7 +49,7 @@ export default defineConfig({
       input: {
         index: fileURLToPath(new URL('./web/index.html', import.meta.url)),
         embed: fileURLToPath(new URL('./web/embed.html', import.meta.url)),
-        [ELEMENT_ENTRY]: fileURLToPath(new URL('./web/src/element.ts', import.meta.url)),
+        [ELEMENT_ENTRY]: fileURLToPath(new URL('./web/src/app/element.ts', import.meta.url)),
       },
       output: {
         entryFileNames: (chunk) => (chunk.name === ELEMENT_ENTRY ? `${ELEMENT_ENTRY}.js` : 'assets/[name]-[hash].js'),

@@ -18,7 +18,7 @@
  * and, in the same page on the same canvas, the floor that drawing could reach: d3-shape's
  * curveNatural computing and stroking the same points (mapped to the same screen coordinates),
  * timed the same way. Beside it, like for like, the app's own curve pass alone (strokeCurve of
- * web/src/canvas/draw.ts, built for the page): the background and the curve's one path from the
+ * web/src/views/canvas/draw.ts, built for the page): the background and the curve's one path from the
  * frame's Bézier points, without the grid, tangents and points of the full canvas pass. Every
  * drawing is timed twice: recording the canvas commands, and with the rasterization forced by
  * reading one pixel back (getImageData), since Chromium records 2D canvas commands and
@@ -40,7 +40,7 @@ const REPO_ROOT = fileURLToPath(new URL('../', import.meta.url));
 const VITE_CONFIG = fileURLToPath(new URL('../vite.config.ts', import.meta.url));
 const D3_SCRIPTS = ['node_modules/d3-path/dist/d3-path.min.js', 'node_modules/d3-shape/dist/d3-shape.min.js'];
 /** The app's canvas drawing, built as a script for the page, where it is this global. */
-const DRAW_MODULE = fileURLToPath(new URL('../web/src/canvas/draw.ts', import.meta.url));
+const DRAW_MODULE = fileURLToPath(new URL('../web/src/views/canvas/draw.ts', import.meta.url));
 const DRAW_GLOBAL = 'splineLabDraw';
 
 const VIEWPORT = { width: 1280, height: 800 };

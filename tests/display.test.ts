@@ -1,13 +1,13 @@
 /**
  * The pure helpers behind what issue 9's new users saw: the one rounding rule for displayed
- * numbers (web/src/format/number.ts), the matrix layouts of the system panel
- * (web/src/panels/system-table.ts) and the placement of canvas labels
- * (web/src/canvas/label-boxes.ts).
+ * numbers (web/src/ui/format.ts), the matrix layouts of the system panel
+ * (web/src/views/panels/system-table.ts) and the placement of canvas labels
+ * (web/src/ui/label-boxes.ts).
  */
 import { describe, expect, test } from 'vitest';
-import { boxesOverlap, keepInside, placeLabel, stackedPlaces, type LabelBox } from '../web/src/canvas/label-boxes';
-import { formatComputed, formatNumber, ROUNDING_NOISE, withoutRoundingNoise } from '../web/src/format/number';
-import { BAND_COLUMNS, bandColumnIndex, columnsKey, DENSE_MATRIX_LIMIT, matrixColumns, narrowerLayout, widestLayout } from '../web/src/panels/system-table';
+import { boxesOverlap, keepInside, placeLabel, stackedPlaces, type LabelBox } from '../web/src/ui/label-boxes';
+import { formatComputed, formatNumber, ROUNDING_NOISE, withoutRoundingNoise } from '../web/src/ui/format';
+import { BAND_COLUMNS, bandColumnIndex, columnsKey, DENSE_MATRIX_LIMIT, matrixColumns, narrowerLayout, widestLayout } from '../web/src/views/panels/system-table';
 
 describe('formatNumber', () => {
   test('numbers in [1e-4, 1e6) are written without an exponent, however many digits they have', () => {

@@ -1,11 +1,11 @@
 /**
- * The editor's point edits (web/src/canvas/curve-edits.ts): custom knots kept in step with the
+ * The editor's point edits (web/src/state/curve-edits.ts): custom knots kept in step with the
  * points, and the editor's limit of MAX_POINTS points.
  */
 import { describe, expect, test } from 'vitest';
-import { appendPoint, insertPoint, movePoint, setEndSlope, setEndSlopeComponent, setKnot, steppedSelection } from '../web/src/canvas/curve-edits';
+import { appendPoint, insertPoint, movePoint, setEndSlope, setEndSlopeComponent, setKnot, steppedSelection } from '../web/src/state/curve-edits';
 import { beyondLimitMessage, MAX_MAGNITUDE } from '../web/src/core/limits';
-import { refusalMessage } from '../web/src/panels/number-input';
+import { refusalMessage } from '../web/src/ui/number-input';
 import { decodeHash, encodeHash } from '../web/src/state/url';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../web/src/state/state';
 

@@ -9,10 +9,10 @@ import * as d3 from 'd3-shape';
 import { loadSplineCore, type Solution, type SplineCore } from '../web/src/core';
 import { DEFAULT_STATE, toSplineInput, type EditorState } from '../web/src/state/state';
 import { decodeHash, decodeSettings } from '../web/src/state/url';
-import { escapeMarkup } from '../web/src/export/markup';
-import { elementSnippet, embedUrl, iframeSnippet, isLockedQuery, shareLink } from '../web/src/export/share-links';
-import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/export/snippets';
-import { bezierPath, curveSvg } from '../web/src/export/svg';
+import { escapeMarkup } from '../web/src/ui/markup';
+import { elementSnippet, embedUrl, iframeSnippet, isLockedQuery, shareLink } from '../web/src/ui/share-links';
+import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/views/export/snippets';
+import { bezierPath, curveSvg } from '../web/src/views/export/svg';
 import {
   DENSE_LATEX_LIMIT,
   LATEX_DIGITS,
@@ -24,7 +24,7 @@ import {
   toJson,
   toLatex,
   type Table,
-} from '../web/src/export/tables';
+} from '../web/src/views/export/tables';
 
 let core: SplineCore;
 beforeAll(async () => {

@@ -7,7 +7,7 @@
 import type { Browser, Locator, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import type { ViewTransform } from '../../web/src/canvas/layer';
+import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { loadSplineCore, type Solution, type SplineCore } from '../../web/src/core';
 import { type EditorState, toSplineInput } from '../../web/src/state/state';
 import { launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';

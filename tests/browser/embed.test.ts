@@ -20,7 +20,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
-import { iframeSnippet } from '../../web/src/export/share-links';
+import { iframeSnippet } from '../../web/src/ui/share-links';
 import { MAX_HASH_LENGTH, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, REPO_ROOT, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer } from './harness';
 

@@ -17,7 +17,7 @@
 import { mkdirSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import type { LabelBox } from '../../web/src/canvas/label-boxes';
+import type { LabelBox } from '../../web/src/ui/label-boxes';
 import { ARTIFACTS_DIR, launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
 
 /** A phone, a laptop and a desktop. */

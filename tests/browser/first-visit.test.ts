@@ -12,7 +12,7 @@ import { join } from 'node:path';
 import type { Browser, Locator, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import type { ViewTransform } from '../../web/src/canvas/layer';
+import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';

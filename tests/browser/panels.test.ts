@@ -69,9 +69,9 @@ async function openPanels(overrides: Record<string, unknown> = {}): Promise<Open
     const { mountSplineLab } = await import('/src/app/mount.ts');
     const { loadSplineCore } = await import('/src/core/index.ts');
     const { adoptStyles } = await import('/src/app/styles.ts');
-    const { createPointsPanel } = await import('/src/panels/points-panel.ts');
-    const { createCoefficientsPanel } = await import('/src/panels/coefficients-panel.ts');
-    const { createMatrixPanel } = await import('/src/panels/matrix-panel.ts');
+    const { createPointsPanel } = await import('/src/views/panels/points-panel.ts');
+    const { createCoefficientsPanel } = await import('/src/views/panels/coefficients-panel.ts');
+    const { createMatrixPanel } = await import('/src/views/panels/matrix-panel.ts');
     const { DEFAULT_STATE, toSplineInput } = await import('/src/state/state.ts');
     adoptStyles(document);
     const core = await loadSplineCore();
@@ -533,7 +533,7 @@ test('the heading opens and closes a panel through the state', async () => {
 
 describe('the panels’ pure helpers', () => {
   test('typed numbers: decimals, exponents, a typographic minus and a decimal comma; the rest is refused with a reason', async () => {
-    const { parseNumber } = await import('../../web/src/panels/number-input');
+    const { parseNumber } = await import('../../web/src/ui/number-input');
     expect(parseNumber(' -1.25 ')).toEqual({ ok: true, value: -1.25 });
     expect(parseNumber('.5')).toEqual({ ok: true, value: 0.5 });
     expect(parseNumber('3e-2')).toEqual({ ok: true, value: 0.03 });
@@ -546,7 +546,7 @@ describe('the panels’ pure helpers', () => {
   });
 
   test('the drawn matrix columns: all of a small matrix; the band, gaps and, when cyclic, the corner columns of a large one', async () => {
-    const { matrixColumns } = await import('../../web/src/panels/system-table');
+    const { matrixColumns } = await import('../../web/src/views/panels/system-table');
     const shown = (columns: ReturnType<typeof matrixColumns>): string => columns.map((column) => (column.kind === 'gap' ? '…' : column.index)).join(' ');
     expect(shown(matrixColumns(5, true, { first: 0, last: 5 }))).toBe('0 1 2 3 4');
     expect(shown(matrixColumns(1000, false, { first: 0, last: 4 }))).toBe('0 1 2 3 4 …');
@@ -558,7 +558,7 @@ describe('the panels’ pure helpers', () => {
 
   test('adding after a point inserts the midpoint (and the mid knot), after the last point of an open curve continues the chord; deleting keeps two points', async () => {
     const { DEFAULT_STATE } = await import('../../web/src/state/state');
-    const { deletePoint, insertPointAfter, MIN_KEPT_POINTS } = await import('../../web/src/panels/point-edits');
+    const { deletePoint, insertPointAfter, MIN_KEPT_POINTS } = await import('../../web/src/state/point-edits');
     const base = { ...DEFAULT_STATE, points: POINTS, knots: [0, 1, 2, 3, 4], parametrization: 'custom' as const };
     const inserted = insertPointAfter(base, 1);
     expect(inserted.points[2]).toEqual([-0.5, 1.15]);

@@ -14,7 +14,7 @@ import { mkdirSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { SplineCore } from '../../web/src/core';
-import type { formatComputed } from '../../web/src/format/number';
+import type { formatComputed } from '../../web/src/ui/format';
 import type { toSplineInput } from '../../web/src/state/state';
 import { ARTIFACTS_DIR, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer, type OpenedPage } from './harness';
 
@@ -80,7 +80,7 @@ async function loadReference(page: Page): Promise<void> {
   await page.evaluate(`(async () => {
     const { loadSplineCore } = await import('/src/core/index.ts');
     const { toSplineInput } = await import('/src/state/state.ts');
-    const { formatComputed } = await import('/src/format/number.ts');
+    const { formatComputed } = await import('/src/ui/format.ts');
     window.stepperReference = { core: await loadSplineCore(), toSplineInput, formatComputed };
   })()`);
 }

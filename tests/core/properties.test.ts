@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadSplineCore, type Method, type Parametrization, type Solution, type SplineCore, type SplineInput, type Vec2 } from '../../web/src/core';
-import { pairAt } from '../../web/src/core/interleaved';
+import { pairAt } from '../../web/src/core/layout';
 import { initSync } from '../../web/src/core/wasm/spline_wasm.js';
 import { expectClose } from './helpers';
 import { randomWalk, seededRandom } from '../../web/src/cli/random-walk';

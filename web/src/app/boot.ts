@@ -13,14 +13,14 @@
  * exercise, as on embed.html: the method is fixed and its controls hidden.
  */
 import { loadSplineCore } from '../core';
-import { isLockedQuery } from '../export/share-links';
-import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../export/share-panel';
+import { isLockedQuery } from '../ui/share-links';
+import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../views/export/share-panel';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { openStateStorage, type StateStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
-import type { Frame } from './frame';
+import type { Frame } from '../view/frame';
 import { mountSplineLab, type SplineLab } from './mount';
-import { linkRejectedMessage, linkUnreadMessage, OPEN_SAVED_LABEL, showNotice } from './notice';
+import { linkRejectedMessage, linkUnreadMessage, OPEN_SAVED_LABEL, showNotice } from '../ui/notice';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 

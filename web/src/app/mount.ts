@@ -6,7 +6,7 @@
 import { SplineError, type SplineCore, type Solution } from '../core';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
-import type { Frame, Target, View, ViewContext, ViewFactory } from './frame';
+import type { Frame, Target, View, ViewContext, ViewFactory } from '../view/frame';
 
 export interface MountOptions {
   readonly core: SplineCore;

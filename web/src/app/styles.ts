@@ -4,19 +4,22 @@
  * no <style> element, so they pass the Content-Security-Policy `style-src 'self'`.
  */
 
-/** Each stylesheet's text by its path, e.g. "../app/layout.css" or "../canvas/canvas.css". */
+/** Each stylesheet's text by its path, e.g. "../app/layout.css" or "../views/canvas/canvas.css". */
 const STYLE_TEXTS = import.meta.glob<string>('../**/*.css', { query: '?inline', import: 'default', eager: true });
 
 /**
- * The sheets in a fixed order: by path, so that ../app/layout.css (the palette and the grid)
- * comes before the modules' own sheets, which may override it. Built once: a constructed sheet can be
+ * The sheets in a fixed order: layout.css (the palette and the grid) first, then the others by
+ * path, so that the modules' own sheets may override it. Built once: a constructed sheet can be
  * adopted by any number of roots of this document.
  */
 let sheets: readonly CSSStyleSheet[] | null = null;
 
+/** The sheet that comes first. */
+const LAYOUT_SHEET = '../app/layout.css';
+
 function appSheets(): readonly CSSStyleSheet[] {
   sheets ??= Object.keys(STYLE_TEXTS)
-    .sort()
+    .sort((a, b) => Number(b === LAYOUT_SHEET) - Number(a === LAYOUT_SHEET) || (a < b ? -1 : a > b ? 1 : 0))
     .map((path) => {
       const sheet = new CSSStyleSheet();
       sheet.replaceSync(STYLE_TEXTS[path] ?? '');

@@ -2,19 +2,19 @@
  * The views of the full app, by slot, in document order. Each module owns its slot's content.
  * The panels share the region "side": one column that the layout scrolls beside the canvas.
  */
-import { createCanvasView } from '../canvas/canvas-view';
-import { createKnotLine } from '../canvas/knot-line';
-import { createControls } from '../controls/controls';
-import { createSharePanel } from '../export/share-panel';
-import { overlayLayers } from '../overlays';
-import { createInsightControls } from '../overlays/insight-controls';
-import { createCoefficientsPanel } from '../panels/coefficients-panel';
-import { createMatrixPanel } from '../panels/matrix-panel';
-import { createPointsPanel } from '../panels/points-panel';
-import { createPlotsPanel } from '../plots/plots-panel';
-import { createStepperPanel } from '../stepper/stepper-panel';
-import { createWelcome } from '../welcome/welcome';
-import type { ViewFactory } from './frame';
+import { createCanvasView } from '../views/canvas/canvas-view';
+import { createKnotLine } from '../views/canvas/knot-line';
+import { createControls } from '../views/controls/controls';
+import { createSharePanel } from '../views/export/share-panel';
+import { overlayLayers } from '../views/overlays';
+import { createInsightControls } from '../views/overlays/insight-controls';
+import { createCoefficientsPanel } from '../views/panels/coefficients-panel';
+import { createMatrixPanel } from '../views/panels/matrix-panel';
+import { createPointsPanel } from '../views/panels/points-panel';
+import { createPlotsPanel } from '../views/plots/plots-panel';
+import { createStepperPanel } from '../views/stepper/stepper-panel';
+import { createWelcome } from '../views/welcome/welcome';
+import type { ViewFactory } from '../view/frame';
 
 /** The region of the panels beside the canvas. */
 const SIDE = 'side';

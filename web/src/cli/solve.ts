@@ -15,7 +15,7 @@
  * solution of any size fits in memory.
  */
 import { accuracyWarning, SplineError, type SplineCore, type SplineInput, type Solution } from '../core';
-import { COORDINATES } from '../core/interleaved';
+import { COORDINATES } from '../core/layout';
 import { LazyArray, writeJson } from './json-stream';
 
 /** Where the command reads and writes; `main.ts` wires it to the process. */

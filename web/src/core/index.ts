@@ -6,7 +6,7 @@
  */
 import { SplineError } from './error';
 import { toWasmArguments, type WasmSolveArguments } from './input';
-import { COORDINATES, pairAt } from './interleaved';
+import { COORDINATES, pairAt } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initWasm, {
   bezier as wasmBezier,

@@ -7,7 +7,7 @@
  * non-finite with the index of the point, knot or end slope it belongs to.
  */
 import { SplineError } from './error';
-import { COORDINATES } from './interleaved';
+import { COORDINATES } from './layout';
 import {
   ALPHA_SUBJECT,
   beyondLimitMessage,

@@ -1,0 +1,155 @@
+/**
+ * `<spline-lab>`: the whole app as a custom element, for course pages.
+ *
+ *   <script type="module" src="https://example.org/spline-lab/spline-lab.js"></script>
+ *   <spline-lab points="0,0 1,2 3,1 4,3" method="cardinal" tension="0.5" panels="points,coefficients"></spline-lab>
+ *
+ * The attributes are the settings of a link (url.ts: points, method, end, end-slopes, tension,
+ * parametrization, alpha, knots, closed, panels, step, selected-point, selected-interval,
+ * overlays, compare), with points separated by spaces, plus `locked`, which fixes method,
+ * parametrization and closed for an exercise. Attributes that cannot be read are named in a
+ * notice and the default curve is shown. Changing an attribute later applies it to the current
+ * state (removing one resets the element to what its attributes say).
+ *
+ * Each element has its own shadow root (the app's stylesheets adopted there, so that neither the
+ * page's styles nor ours cross it), its own store and frame loop, and is destroyed when it
+ * leaves the document: several on one page are independent. Each is a region landmark named
+ * "Spline Lab", numbered in document order when the page has more than one, so that a screen
+ * reader's list of landmarks tells them apart.
+ */
+import { mountSplineLab, type SplineLab } from './mount';
+import { showNotice } from '../ui/notice';
+import { adoptStyles } from './styles';
+import { APP_VIEWS } from './views';
+import { loadSplineCore, type SplineCore } from '../core';
+import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../views/export/share-panel';
+import { DEFAULT_STATE, type EditorState } from '../state/state';
+import { SETTING_NAMES, decodeSettings, type DecodeResult } from '../state/url';
+
+export const ELEMENT_NAME = 'spline-lab';
+const LOCKED_ATTRIBUTE = 'locked';
+const LANDMARK_NAME = 'Spline Lab';
+
+/**
+ * The app's directory (index.html, embed.html, spline-lab.js): this module is dist/spline-lab.js
+ * in the build, and web/src/element.ts under the dev server, one level below web/.
+ */
+const APP_DIRECTORY = new URL(import.meta.env.DEV ? '../' : './', import.meta.url);
+
+function attributesRejected(reason: string): string {
+  return `This <spline-lab> element's attributes could not be read. ${reason} The default curve is shown instead.`;
+}
+
+export class SplineLabElement extends HTMLElement {
+  static readonly observedAttributes: readonly string[] = [...SETTING_NAMES, LOCKED_ATTRIBUTE];
+
+  readonly #container: HTMLElement;
+  #lab: SplineLab | null = null;
+  #core: SplineCore | null = null;
+  /** Counts connections, so that a mount that finishes after a disconnect is dropped. */
+  #connection = 0;
+  /** Attributes changed since the state last took them (applied together in a microtask). */
+  readonly #changed = new Set<string>();
+
+  constructor() {
+    super();
+    const shadow = this.attachShadow({ mode: 'open' });
+    adoptStyles(shadow);
+    this.#container = document.createElement('div');
+    this.#container.className = 'spline-lab';
+    this.#container.setAttribute('role', 'region');
+    this.#container.setAttribute(LINK_PAGE_ATTRIBUTE, APP_DIRECTORY.href);
+    this.#container.setAttribute(APP_DIRECTORY_ATTRIBUTE, APP_DIRECTORY.href);
+    shadow.append(this.#container);
+  }
+
+  /** The element's mounted app (null until the core has loaded, and after disconnection). */
+  get lab(): SplineLab | null {
+    return this.#lab;
+  }
+
+  connectedCallback(): void {
+    const connection = ++this.#connection;
+    this.#nameLandmarks();
+    loadSplineCore().then(
+      (core) => {
+        if (connection !== this.#connection || !this.isConnected) return;
+        const result = this.#decodeAll();
+        if (!result.ok) showNotice(this.#container, attributesRejected(result.message));
+        this.#mount(result.ok ? result.state : DEFAULT_STATE, core);
+      },
+      (cause: unknown) => {
+        if (connection !== this.#connection) return;
+        const reason = cause instanceof Error ? cause.message : String(cause);
+        showNotice(this.#container, `Spline Lab could not start: its WebAssembly module did not load (${reason}).`);
+      },
+    );
+  }
+
+  /** Names every connected element's landmark by its place in the document (renumbering the others too). */
+  #nameLandmarks(): void {
+    const elements = [...document.querySelectorAll(ELEMENT_NAME)].filter((candidate) => candidate instanceof SplineLabElement);
+    elements.forEach((candidate, index) => {
+      const name = elements.length === 1 ? LANDMARK_NAME : `${LANDMARK_NAME} ${index + 1}`;
+      candidate.#container.setAttribute('aria-label', name);
+    });
+  }
+
+  disconnectedCallback(): void {
+    this.#connection++;
+    this.#changed.clear();
+    this.#lab?.destroy();
+    this.#lab = null;
+  }
+
+  attributeChangedCallback(name: string, previous: string | null, value: string | null): void {
+    if (this.#lab === null || previous === value) return;
+    if (this.#changed.size === 0) queueMicrotask(() => this.#applyChanges());
+    this.#changed.add(name);
+  }
+
+  #mount(state: EditorState, core: SplineCore): void {
+    this.#core = core;
+    this.#lab = mountSplineLab(this.#container, { core, state, views: APP_VIEWS, locked: this.hasAttribute(LOCKED_ATTRIBUTE) });
+  }
+
+  /** The state the attributes describe, on the default state. */
+  #decodeAll(): DecodeResult {
+    return decodeSettings(this.#settings(SETTING_NAMES), DEFAULT_STATE);
+  }
+
+  /** The present attributes among `names`, as settings. */
+  #settings(names: Iterable<string>): [string, string][] {
+    const settings: [string, string][] = [];
+    for (const name of names) {
+      const value = this.getAttribute(name);
+      if (value !== null) settings.push([name, value]);
+    }
+    return settings;
+  }
+
+  #applyChanges(): void {
+    const lab = this.#lab;
+    const core = this.#core;
+    const changed = [...this.#changed];
+    this.#changed.clear();
+    if (lab === null || core === null) return;
+    let state = lab.store.state;
+    const settings = changed.filter((name) => name !== LOCKED_ATTRIBUTE);
+    if (settings.length > 0) {
+      const removed = settings.some((name) => !this.hasAttribute(name));
+      const result = removed ? this.#decodeAll() : decodeSettings(this.#settings(settings), state);
+      if (result.ok) state = result.state;
+      else showNotice(this.#container, `This <spline-lab> element's new attributes could not be read. ${result.message} The curve is unchanged.`);
+    }
+    if (changed.includes(LOCKED_ATTRIBUTE)) {
+      // `locked` is fixed when the app is mounted: mount it again around the state.
+      lab.destroy();
+      this.#mount(state, core);
+    } else if (state !== lab.store.state) {
+      lab.store.update(() => state);
+    }
+  }
+}
+
+if (customElements.get(ELEMENT_NAME) === undefined) customElements.define(ELEMENT_NAME, SplineLabElement);

@@ -1,0 +1,91 @@
+/**
+ * embed.html: the app for an iframe in a course page (an LMS page that allows only iframes).
+ *
+ *   <iframe src="https://example.org/spline-lab/embed.html?locked#v=1&points=0,0;1,2;3,1"></iframe>
+ *
+ * The state comes from the hash (the settings of a link, url.ts), `?locked` fixes the controls
+ * for an exercise. The page posts its content height to the host page as
+ * `{ type: 'spline-lab:height', height }` whenever it changes, to one origin only: the one in
+ * `?parent=https://host.example`, else the origin of document.referrer; with neither it posts
+ * nothing. A host may ask again with `{ type: 'spline-lab:request-height' }`, which is answered
+ * only from that origin and from the parent window. The embed never writes its own hash or history
+ * (that would add entries to the host page's Back button) nor local storage.
+ */
+import { mountSplineLab } from './mount';
+import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
+import { adoptStyles } from './styles';
+import { APP_VIEWS } from './views';
+import { loadSplineCore } from '../core';
+import { HEIGHT_MESSAGE_TYPE, isLockedQuery } from '../ui/share-links';
+import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../views/export/share-panel';
+import { DEFAULT_STATE } from '../state/state';
+import { decodeHash } from '../state/url';
+
+/** The message a host page may send to be told the height again. */
+export const HEIGHT_REQUEST_TYPE = 'spline-lab:request-height';
+/** The query parameter naming the host page's origin. */
+export const PARENT_PARAMETER = 'parent';
+
+const root = document.getElementById('spline-lab');
+if (root === null) throw new Error('embed.html has no #spline-lab element');
+void bootEmbed(root);
+
+async function bootEmbed(root: HTMLElement): Promise<void> {
+  const core = await loadSplineCore();
+  adoptStyles(document);
+  const query = new URLSearchParams(location.search);
+  const locked = isLockedQuery(query);
+  const appDirectory = new URL('.', location.href).href;
+  root.setAttribute(LINK_PAGE_ATTRIBUTE, appDirectory);
+  root.setAttribute(APP_DIRECTORY_ATTRIBUTE, appDirectory);
+
+  const fromHash = location.hash === '' ? null : decodeHash(location.hash);
+  if (fromHash !== null && !fromHash.ok) showNotice(root, linkRejectedMessage(fromHash.message, false));
+  const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked, persistent: false });
+  // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
+  Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
+
+  // The host may switch the state by changing the frame's hash.
+  window.addEventListener('hashchange', () => {
+    const result = decodeHash(location.hash);
+    if (result.ok) lab.store.update(() => result.state);
+    else showNotice(root, linkUnreadMessage(result.message));
+  });
+
+  const parentOrigin = hostOrigin(query);
+  if (parentOrigin !== null) reportHeight(parentOrigin);
+}
+
+/** The host page's origin: ?parent=, else the referrer's; null when unknown or not in a frame. */
+function hostOrigin(query: URLSearchParams): string | null {
+  if (window.parent === window) return null;
+  return webOrigin(query.get(PARENT_PARAMETER)) ?? webOrigin(document.referrer);
+}
+
+/** The origin of an http(s) URL, or null (opaque origins such as "null" or file: are refused). */
+function webOrigin(url: string | null): string | null {
+  if (url === null || url === '') return null;
+  try {
+    const parsed = new URL(url);
+    return parsed.protocol === 'http:' || parsed.protocol === 'https:' ? parsed.origin : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Posts the document's height to `origin` now and on every change, and when asked. */
+function reportHeight(origin: string): void {
+  let reported = -1;
+  const post = (force: boolean): void => {
+    const height = Math.ceil(document.documentElement.getBoundingClientRect().height);
+    if (height === reported && !force) return;
+    reported = height;
+    window.parent.postMessage({ type: HEIGHT_MESSAGE_TYPE, height }, origin);
+  };
+  new ResizeObserver(() => post(false)).observe(document.documentElement);
+  window.addEventListener('message', (event: MessageEvent<unknown>) => {
+    if (event.origin !== origin || event.source !== window.parent) return;
+    const data = event.data;
+    if (typeof data === 'object' && data !== null && (data as { type?: unknown }).type === HEIGHT_REQUEST_TYPE) post(true);
+  });
+}

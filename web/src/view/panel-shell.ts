@@ -1,0 +1,118 @@
+/**
+ * What every side panel shares: a <section> with a heading that opens and closes it (the panel
+ * is open when its name is in state.panels), and the note shown while the numbers are stale.
+ *
+ * A panel renders a frame only while it is open and on screen or near it: closed, or scrolled
+ * far out of view (an IntersectionObserver watches), it keeps nothing but the latest frame, which
+ * it renders when it is opened or comes near the viewport again. So a drag costs only what the
+ * student can see.
+ */
+import type { Frame, ViewContext } from './frame';
+import type { PanelName } from '../state/state';
+import { element, setText, uniqueId } from '../ui/cells';
+
+export interface PanelShellOptions {
+  readonly name: PanelName;
+  readonly title: string;
+  /** A stable test hook on the section (data-testid). */
+  readonly testId?: string;
+  /** The panel's render: called with the latest frame when the panel comes near the viewport again. */
+  readonly render: (frame: Frame) => void;
+}
+
+/**
+ * How far outside the viewport, and outside the view of the column that scrolls the panels, a
+ * panel still counts as near it: it is rendered before it scrolls into view.
+ */
+const NEAR_VIEWPORT_MARGIN = '200px';
+
+/** Shown while the state cannot be solved and the panel shows the last valid curve's numbers. */
+export const STALE_NOTE = 'These numbers belong to the last valid curve: the current one cannot be computed (see the message by the canvas).';
+/** Shown instead while no state has been solved yet: there are no numbers to show. */
+export const NO_CURVE_NOTE = 'No numbers yet: these points do not make a curve (see the message by the canvas).';
+
+export class PanelShell {
+  readonly section: HTMLElement;
+  /** The panel's content, hidden while the panel is closed. */
+  readonly body: HTMLElement;
+  readonly #toggle: HTMLButtonElement;
+  readonly #staleNote: HTMLElement;
+  readonly #root: HTMLElement;
+  readonly #name: PanelName;
+  #open: boolean | null = null;
+  #stale: string | null = null;
+  /** Whether the section is on screen or near it (true until the first observation). */
+  #near = true;
+  readonly #nearObserver: IntersectionObserver;
+  /** The latest frame given to update(). */
+  #latest: Frame | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext, options: PanelShellOptions) {
+    this.#root = root;
+    this.#name = options.name;
+    this.#toggle = element('button', 'sl-panel__toggle', options.title);
+    this.#toggle.type = 'button';
+    this.#toggle.id = uniqueId(`sl-${options.name}-heading`);
+    this.#toggle.addEventListener('click', () => {
+      const name = this.#name;
+      context.store.update(
+        (state) => ({
+          ...state,
+          panels: state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name],
+        }),
+        { history: false },
+      );
+    });
+    this.#staleNote = element('p', 'sl-panel__stale');
+    this.#staleNote.setAttribute('role', 'status');
+    this.#staleNote.hidden = true;
+    this.body = element('div', 'sl-panel__body', this.#staleNote);
+    this.section = element('section', `sl-panel sl-panel--${options.name}`, element('h2', 'sl-panel__heading', this.#toggle), this.body);
+    this.section.setAttribute('aria-labelledby', this.#toggle.id);
+    if (options.testId !== undefined) this.section.dataset.testid = options.testId;
+    root.replaceChildren(this.section);
+    this.#nearObserver = new IntersectionObserver(
+      (entries) => {
+        const near = entries[entries.length - 1]?.isIntersecting ?? this.#near;
+        const cameNear = near && !this.#near;
+        this.#near = near;
+        if (cameNear && this.#latest !== null) options.render(this.#latest);
+      },
+      { rootMargin: NEAR_VIEWPORT_MARGIN, scrollMargin: NEAR_VIEWPORT_MARGIN },
+    );
+    this.#nearObserver.observe(this.section);
+  }
+
+  /**
+   * Shows or hides the body and the stale note for `frame`; returns whether the panel should
+   * render it: it is open, and on screen or near it.
+   */
+  update(frame: Frame): boolean {
+    this.#latest = frame;
+    const open = frame.state.panels.includes(this.#name);
+    if (open !== this.#open) {
+      this.#open = open;
+      this.body.hidden = !open;
+      this.#toggle.setAttribute('aria-expanded', String(open));
+      this.section.classList.toggle('is-collapsed', !open);
+    }
+    const note = !frame.stale ? '' : frame.hasValidCurve ? STALE_NOTE : NO_CURVE_NOTE;
+    if (note !== this.#stale) {
+      this.#stale = note;
+      this.#staleNote.hidden = !frame.stale;
+      setText(this.#staleNote, note);
+      this.section.classList.toggle('is-stale', frame.stale);
+    }
+    return open && this.#near;
+  }
+
+  /** Renames the panel (its heading), e.g. when what it shows changes with the method. */
+  setTitle(title: string): void {
+    setText(this.#toggle, title);
+  }
+
+  destroy(): void {
+    this.#nearObserver.disconnect();
+    this.#root.replaceChildren();
+  }
+}

@@ -1,0 +1,670 @@
+/**
+ * The canvas view: draws each frame (see draw.ts) and turns pointer, wheel and keyboard input
+ * into store updates. Pan and zoom are this view's own transient state; redrawing after them
+ * uses the last frame, never a new solve.
+ *
+ * Pointer (mouse, touch, pen, via Pointer Events): drag a point (one undo step per drag); drag a
+ * clamped end-slope handle; drag empty space (or with the middle button) to pan; wheel or pinch
+ * to zoom about the pointer; click or tap to select a point or an interval; double click or
+ * double tap adds a point, on the curve between the interval's neighbours, elsewhere at the end.
+ * Keyboard (the canvas is one Tab stop, with roving selection inside it, so that Tab passes it
+ * however many points there are): ] and [ (or Page Down and Page Up) select the next and previous
+ * point, Home and End the first and last; arrows move the selected point (Shift: fine) or pan;
+ * Delete or Backspace removes it, Escape clears the selection; Ctrl+Z undo, Ctrl+Shift+Z or
+ * Ctrl+Y redo; + and − zoom, 0 fits. The keys are listed in a hint shown while the canvas has the
+ * focus (its description), and the selected point is announced in a live region.
+ *
+ * Printing draws the canvas at PRINT_PIXEL_RATIO (sharp on paper), and the canvas element's
+ * renderImage(pixelRatio) draws the current view into a new canvas at any resolution (the PNG
+ * export at 2× and 3×).
+ *
+ * In an exercise (context.locked) the clamped end slopes are part of the fixed method: their
+ * handles are neither drawn nor draggable.
+ */
+import type { Frame, Target, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { Vec2 } from '../../core/types';
+import { accuracyWarning } from '../../core/accuracy';
+import { formatNumber } from '../../ui/format';
+import { element, setProperty, setText, uniqueId } from '../../ui/cells';
+import { deletePoint } from '../../state/point-edits';
+import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
+import { type CanvasSize, observeCanvasSize } from './canvas-size';
+import { SceneRenderer } from './draw';
+import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
+import { pointLabel } from '../../ui/names';
+import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
+import type { CanvasLayer } from '../../view/layer';
+import { endSlopeHandles, type EndSlopeHandles } from '../../ui/scene';
+import { anchorAt, type Bounds, boundsOf, type ViewTransform, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, withinReach, zoomAbout } from '../../ui/view-transform';
+
+/** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
+const GRAB_RADIUS_PX = { fine: 9, coarse: 18 } as const;
+/** Movement (CSS pixels) before a press becomes a drag rather than a click or tap. */
+const DRAG_THRESHOLD_PX = { fine: 3, coarse: 8 } as const;
+/** Two taps at most this far apart in time (ms) and space (CSS pixels) are a double tap. */
+const DOUBLE_TAP_MS = 400;
+const DOUBLE_TAP_PX = 12;
+/** Space kept free around the points when fitting the view. */
+const FIT_MARGIN_PX = 36;
+/** Zoom per wheel pixel (exponential, so that zooming in and out again returns to the start). */
+const WHEEL_ZOOM_PER_PX = 0.0015;
+/** Wheel deltas in lines or pages, in pixels. */
+const WHEEL_LINE_PX = 16;
+const WHEEL_PAGE_PX = 400;
+/** Zoom per press of + or − and of the zoom buttons. */
+const KEY_ZOOM_FACTOR = 1.25;
+/** An arrow key moves the selected point by a nice step near this many pixels (Shift: the fine step). */
+const ARROW_STEP_PX = 10;
+const FINE_STEP_PX = 1;
+/** An arrow key without a selected point pans the view by this many pixels. */
+const ARROW_PAN_PX = 40;
+/** Device pixels per CSS pixel while printing: about 300 dpi on paper. */
+const PRINT_PIXEL_RATIO = 3;
+const PRINT_QUERY = 'print';
+/** Main mouse button and the middle one (pans), as in PointerEvent.button. */
+const MAIN_BUTTON = 0;
+const MIDDLE_BUTTON = 1;
+
+const ARROW_DIRECTIONS: Readonly<Record<string, Vec2>> = {
+  ArrowLeft: [-1, 0],
+  ArrowRight: [1, 0],
+  ArrowUp: [0, 1],
+  ArrowDown: [0, -1],
+};
+
+/** Keys that select the previous and next point (the roving selection inside the one Tab stop). */
+const SELECTION_STEPS: Readonly<Record<string, -1 | 1>> = {
+  '[': -1,
+  ']': 1,
+  PageUp: -1,
+  PageDown: 1,
+};
+
+const CANVAS_LABEL = 'Spline canvas';
+
+/** The canvas's description, also shown over it while it has the focus. */
+const KEYS_HINT =
+  '] and [ (Page Down, Page Up): next and previous point · Home, End: first, last · arrows: move it (Shift: fine), or pan · ' +
+  'Delete: remove · Escape: deselect · Ctrl+Z, Ctrl+Shift+Z: undo, redo · + − 0: zoom, fit · Tab leaves the canvas.';
+
+const TANGENT_LEGEND = 'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.';
+
+const END_SLOPE_LEGEND = 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.';
+
+/** What a pressed pointer is doing. */
+type Gesture =
+  | { readonly kind: 'point'; readonly index: number; readonly offset: Vec2; readonly start: Vec2; moved: boolean; readonly coalesce: string }
+  | { readonly kind: 'end-slope'; readonly end: 0 | 1; readonly start: Vec2; moved: boolean; readonly coalesce: string }
+  | { readonly kind: 'pan'; readonly start: Vec2; last: Vec2; moved: boolean; readonly tap: Target | null; readonly ubar: number }
+  | { readonly kind: 'pinch'; readonly distance: number; readonly anchor: Vec2; readonly scale: number };
+
+/** The canvas element of a canvas view, with the export hook the share panel uses. */
+export interface ExportableCanvas extends HTMLCanvasElement {
+  /** A new canvas with the current view drawn at `pixelRatio` device pixels per CSS pixel. */
+  renderImage(pixelRatio: number): HTMLCanvasElement;
+}
+
+/** The factory of the canvas view, drawing `layers` (the teaching overlays) after the curve. */
+export function createCanvasView(layers: readonly CanvasLayer[]): ViewFactory {
+  return (root, context) => new CanvasView(root, context, layers);
+}
+
+class CanvasView implements View {
+  readonly #context: ViewContext;
+  readonly #layers: readonly CanvasLayer[];
+  readonly #root: HTMLElement;
+  readonly #canvas: HTMLCanvasElement;
+  readonly #ctx: CanvasRenderingContext2D;
+  readonly #error: HTMLElement;
+  /** The core's warning when the slopes keep few trusted digits (shown when there is no error). */
+  readonly #warning: HTMLElement;
+  readonly #announcer: HTMLElement;
+  readonly #endSlopeLegend: HTMLElement;
+  readonly #stopObservingSize: () => void;
+  readonly #pointers = new Map<number, Vec2>();
+  readonly #renderer = new SceneRenderer();
+  readonly #stopWatchingColourScheme: () => void;
+  readonly #printQuery = matchMedia(PRINT_QUERY);
+  /** The colours, read from the CSS once and again when the colour scheme or the size changes. */
+  #palette: Palette | null = null;
+  #frame: Frame | null = null;
+  #transform: ViewTransform = makeTransform(1, 0, 0);
+  #fitted = false;
+  #width = 0;
+  #height = 0;
+  #pixelRatio = 1;
+  #gesture: Gesture | null = null;
+  #gestureCount = 0;
+  #lastTap: { readonly at: number; readonly position: Vec2 } | null = null;
+  #redraw = 0;
+  #keyboardMove: string | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext, layers: readonly CanvasLayer[]) {
+    this.#root = root;
+    this.#context = context;
+    this.#layers = layers;
+    const wrapper = element('div', 'sl-canvas');
+    this.#canvas = element('canvas', 'sl-canvas-surface');
+    this.#canvas.dataset.testid = 'spline-canvas';
+    this.#canvas.tabIndex = 0;
+    this.#canvas.setAttribute('role', 'application');
+    this.#canvas.setAttribute('aria-roledescription', 'spline editor');
+    this.#canvas.setAttribute('aria-label', CANVAS_LABEL);
+    const keysHint = element('p', 'sl-canvas-keys', KEYS_HINT);
+    keysHint.id = uniqueId('sl-canvas-keys');
+    this.#canvas.setAttribute('aria-describedby', keysHint.id);
+    const ctx = this.#canvas.getContext('2d');
+    if (ctx === null) throw new Error('This browser cannot draw on a canvas (no 2D context).');
+    this.#ctx = ctx;
+
+    const tools = element('div', 'sl-canvas-tools');
+    tools.append(
+      button('+', 'Zoom in', () => this.#zoomCentre(KEY_ZOOM_FACTOR)),
+      button('−', 'Zoom out', () => this.#zoomCentre(1 / KEY_ZOOM_FACTOR)),
+      button('Fit', 'Fit the view to the points', () => this.fit()),
+    );
+    this.#endSlopeLegend = element('span', null, ` ${END_SLOPE_LEGEND}`);
+    this.#endSlopeLegend.hidden = true;
+    const legend = element('p', 'sl-canvas-legend', TANGENT_LEGEND, this.#endSlopeLegend);
+    this.#error = element('div', 'sl-canvas-error');
+    this.#error.dataset.testid = 'spline-error';
+    this.#error.setAttribute('role', 'alert');
+    this.#error.hidden = true;
+    this.#warning = element('div', 'sl-canvas-error sl-canvas-error--warning');
+    this.#warning.dataset.testid = 'accuracy-warning';
+    this.#warning.setAttribute('role', 'status');
+    this.#warning.hidden = true;
+    this.#announcer = element('div', 'sl-visually-hidden');
+    this.#announcer.setAttribute('aria-live', 'polite');
+    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#warning, this.#announcer);
+    root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
+
+    // Test and benchmark hook, per instance: where the world is on this canvas.
+    Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
+    Object.defineProperty(this.#canvas, 'renderImage', { value: (pixelRatio: number) => this.#renderImage(pixelRatio), configurable: true });
+
+    this.#canvas.addEventListener('pointerdown', this.#onPointerDown);
+    this.#canvas.addEventListener('pointermove', this.#onPointerMove);
+    this.#canvas.addEventListener('pointerup', this.#onPointerUp);
+    this.#canvas.addEventListener('pointercancel', this.#onPointerCancel);
+    this.#canvas.addEventListener('pointerleave', this.#onPointerLeave);
+    this.#canvas.addEventListener('wheel', this.#onWheel, { passive: false });
+    this.#canvas.addEventListener('keydown', this.#onKeyDown);
+    this.#canvas.addEventListener('keyup', this.#onKeyUp);
+    this.#canvas.addEventListener('blur', this.#onBlur);
+    this.#stopObservingSize = observeCanvasSize(this.#canvas, this.#onResize);
+    this.#stopWatchingColourScheme = watchColourScheme(this.#onColourScheme);
+    this.#printQuery.addEventListener('change', this.#onPrint);
+  }
+
+  render(frame: Frame): void {
+    const previous = this.#frame;
+    // A change made elsewhere (a control, a preset, the points table, a link) that takes the
+    // curve out of a view that showed all of it refits the view; a view the student zoomed into,
+    // and the canvas's own drags and keys, are left alone.
+    const refit =
+      previous !== null &&
+      previous.solution !== frame.solution &&
+      this.#changedElsewhere() &&
+      this.#showsAll(previous) &&
+      !this.#showsAll(frame);
+    this.#frame = frame;
+    if ((!this.#fitted || refit) && this.#width > 0) this.fit();
+    this.#draw();
+    this.#showError(frame);
+    setProperty(this.#endSlopeLegend, 'hidden', this.#endSlopeHandles(frame) === null);
+    if (this.#gesture === null) this.#announce(frame);
+  }
+
+  destroy(): void {
+    this.#stopObservingSize();
+    this.#stopWatchingColourScheme();
+    this.#printQuery.removeEventListener('change', this.#onPrint);
+    if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
+    this.#root.replaceChildren();
+  }
+
+  /** Fits the view to the points and the curve (the Bézier control points hold the curve). */
+  fit(): void {
+    const frame = this.#frame;
+    if (frame === null || this.#width === 0) return;
+    this.#transform = fitTransform(this.#contentBounds(frame), this.#width, this.#height, FIT_MARGIN_PX);
+    this.#fitted = true;
+    this.#requestRedraw();
+  }
+
+  /** True when the last change was not made on this canvas (which has the focus while it is used). */
+  #changedElsewhere(): boolean {
+    return this.#gesture === null && !this.#canvas.matches(':focus');
+  }
+
+  /** True when the frame's points and curve are all inside the canvas. */
+  #showsAll(frame: Frame): boolean {
+    const bounds = this.#contentBounds(frame);
+    if (bounds === null) return true;
+    const [left, top] = this.#transform.toScreen(bounds.minX, bounds.maxY);
+    const [right, bottom] = this.#transform.toScreen(bounds.maxX, bounds.minY);
+    return left >= 0 && top >= 0 && right <= this.#width && bottom <= this.#height;
+  }
+
+  /**
+   * The box of what the student placed (the points and the end-slope handles' tips), and of the
+   * curve within reach of it (withinReach; the Bézier control points hold the curve).
+   */
+  #contentBounds(frame: Frame): Bounds | null {
+    const points = boundsOf(frame.state.points.flat());
+    if (frame.stale) return points;
+    const handles = this.#endSlopeHandles(frame);
+    const placed = handles === null ? points : boundsOf(handles.tips.flat(), points);
+    return withinReach(boundsOf(frame.solution.bezier, placed), placed);
+  }
+
+  /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise). */
+  #endSlopeHandles(frame: Frame): EndSlopeHandles | null {
+    return this.#context.locked ? null : endSlopeHandles(frame);
+  }
+
+  #draw(): void {
+    if (this.#frame === null || this.#width === 0) return;
+    if (this.#redraw !== 0) cancelAnimationFrame(this.#redraw);
+    this.#redraw = 0;
+    let pixelRatio = this.#pixelRatio;
+    if (this.#printQuery.matches) {
+      pixelRatio = Math.max(pixelRatio, PRINT_PIXEL_RATIO);
+      this.#canvas.width = Math.round(this.#width * pixelRatio);
+      this.#canvas.height = Math.round(this.#height * pixelRatio);
+    }
+    this.#drawInto(this.#ctx, pixelRatio);
+  }
+
+  /** Draws the last frame into `ctx`, whose canvas is the view's size times `pixelRatio`. */
+  #drawInto(ctx: CanvasRenderingContext2D, pixelRatio: number): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const transform = this.#transform;
+    ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+    this.#palette ??= readPalette(this.#canvas);
+    this.#renderer.draw(ctx, frame, transform, {
+      width: this.#width,
+      height: this.#height,
+      pixelRatio,
+      palette: this.#palette,
+      endSlopes: this.#endSlopeHandles(frame),
+      drawLayers: () => {
+        for (const layer of this.#layers) {
+          ctx.save();
+          layer.draw(ctx, frame, transform, this.#context);
+          ctx.restore();
+        }
+      },
+    });
+  }
+
+  #renderImage(pixelRatio: number): HTMLCanvasElement {
+    const image = document.createElement('canvas');
+    image.width = Math.round(this.#width * pixelRatio);
+    image.height = Math.round(this.#height * pixelRatio);
+    const ctx = image.getContext('2d');
+    if (ctx !== null) this.#drawInto(ctx, pixelRatio);
+    return image;
+  }
+
+  #requestRedraw(): void {
+    if (this.#redraw === 0) this.#redraw = requestAnimationFrame(() => this.#draw());
+  }
+
+  #showError(frame: Frame): void {
+    const shown = frame.hasValidCurve ? ' The last valid curve is shown, dashed.' : ' No curve can be drawn through these points yet.';
+    const message = frame.error === null ? '' : `${frame.error.message}${shown}`;
+    setText(this.#error, message);
+    setProperty(this.#error, 'hidden', frame.error === null);
+    const warning = frame.error === null ? accuracyWarning(frame.solution) : null;
+    setText(this.#warning, warning ?? '');
+    setProperty(this.#warning, 'hidden', warning === null);
+  }
+
+  /** Tells screen readers which point is selected and where (only when that changes). */
+  #announce(frame: Frame): void {
+    const index = frame.state.selectedPoint;
+    const point = index === null ? undefined : frame.state.points[index];
+    const text =
+      index === null || point === undefined
+        ? ''
+        : `${pointLabel(index)} of ${frame.state.points.length} selected, at x ${formatNumber(point[0])}, y ${formatNumber(point[1])}.`;
+    setText(this.#announcer, text);
+  }
+
+  /** Printing starts or ends: draw at the print resolution, or back at the screen's. */
+  readonly #onPrint = (): void => {
+    if (!this.#printQuery.matches) {
+      this.#canvas.width = Math.round(this.#width * this.#pixelRatio);
+      this.#canvas.height = Math.round(this.#height * this.#pixelRatio);
+    }
+    this.#draw();
+  };
+
+  readonly #onColourScheme = (): void => {
+    this.#palette = null;
+    this.#requestRedraw();
+  };
+
+  readonly #onResize = ({ width, height, pixelRatio }: CanvasSize): void => {
+    this.#palette = null;
+    // Keep the world point at the centre where it was.
+    if (this.#width > 0) this.#transform = panBy(this.#transform, (width - this.#width) / 2, (height - this.#height) / 2);
+    this.#width = width;
+    this.#height = height;
+    this.#pixelRatio = pixelRatio;
+    if (!this.#fitted) this.fit();
+    this.#draw();
+  };
+
+  // ── pointer input ────────────────────────────────────────────────────────────────────────
+
+  #position(event: PointerEvent | WheelEvent): Vec2 {
+    const rect = this.#canvas.getBoundingClientRect();
+    return [event.clientX - rect.left, event.clientY - rect.top];
+  }
+
+  /** What is under a screen point, in drawing order from the top: handle, point, curve. */
+  #hit(position: Vec2, pointerType: string): { target: Target | null; endSlope: 0 | 1 | null; ubar: number } {
+    const frame = this.#frame;
+    if (frame === null) return { target: null, endSlope: null, ubar: 0 };
+    const radius = GRAB_RADIUS_PX[precision(pointerType)];
+    const [sx, sy] = position;
+    const endSlope = hitEndSlope(this.#endSlopeHandles(frame), this.#transform, sx, sy, radius);
+    if (endSlope !== null) return { target: null, endSlope, ubar: 0 };
+    const point = hitPoint(frame.state.points, this.#transform, sx, sy, radius);
+    if (point !== null) return { target: { kind: 'point', index: point }, endSlope: null, ubar: 0 };
+    const curve = frame.stale ? null : hitCurve(frame.solution.bezier, this.#transform, sx, sy, radius);
+    if (curve !== null) return { target: { kind: 'interval', index: curve.interval }, endSlope: null, ubar: curve.ubar };
+    return { target: null, endSlope: null, ubar: 0 };
+  }
+
+  readonly #onPointerDown = (event: PointerEvent): void => {
+    if (event.pointerType === 'mouse' && event.button !== MAIN_BUTTON && event.button !== MIDDLE_BUTTON) return;
+    event.preventDefault();
+    this.#canvas.focus({ preventScroll: true });
+    this.#canvas.setPointerCapture(event.pointerId);
+    const position = this.#position(event);
+    this.#pointers.set(event.pointerId, position);
+    if (this.#pointers.size === 2) {
+      this.#startPinch();
+      return;
+    }
+    if (this.#pointers.size > 2 || this.#gesture !== null) return;
+    if (event.button === MIDDLE_BUTTON) {
+      this.#gesture = { kind: 'pan', start: position, last: position, moved: true, tap: null, ubar: 0 };
+      return;
+    }
+    const hit = this.#hit(position, event.pointerType);
+    const coalesce = `canvas-drag-${++this.#gestureCount}`;
+    if (hit.endSlope !== null) {
+      this.#gesture = { kind: 'end-slope', end: hit.endSlope, start: position, moved: false, coalesce };
+    } else if (hit.target?.kind === 'point') {
+      const index = hit.target.index;
+      const point = this.#frame?.state.points[index] as Vec2;
+      const [wx, wy] = this.#transform.toWorld(...position);
+      this.#gesture = { kind: 'point', index, offset: [point[0] - wx, point[1] - wy], start: position, moved: false, coalesce };
+      this.#select(index);
+    } else {
+      this.#gesture = { kind: 'pan', start: position, last: position, moved: false, tap: hit.target, ubar: hit.ubar };
+    }
+    this.#setCursor();
+  };
+
+  readonly #onPointerMove = (event: PointerEvent): void => {
+    const position = this.#position(event);
+    if (this.#pointers.has(event.pointerId)) this.#pointers.set(event.pointerId, position);
+    const gesture = this.#gesture;
+    if (gesture === null) {
+      if (this.#pointers.size === 0) {
+        const hit = this.#hit(position, event.pointerType);
+        this.#context.setHover(hit.target);
+        this.#setCursor(hit);
+      }
+      return;
+    }
+    if (gesture.kind === 'pinch') {
+      this.#movePinch();
+      return;
+    }
+    if (!gesture.moved) {
+      const threshold = DRAG_THRESHOLD_PX[precision(event.pointerType)];
+      if (Math.hypot(position[0] - gesture.start[0], position[1] - gesture.start[1]) < threshold) return;
+      gesture.moved = true;
+    }
+    const store = this.#context.store;
+    const [wx, wy] = this.#transform.toWorld(...position);
+    if (gesture.kind === 'point') {
+      const point: Vec2 = [this.#toPixel(wx + gesture.offset[0]), this.#toPixel(wy + gesture.offset[1])];
+      store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
+    } else if (gesture.kind === 'end-slope') {
+      const handles = this.#frame === null ? null : this.#endSlopeHandles(this.#frame);
+      if (handles === null) return;
+      const [ax, ay] = handles.anchors[gesture.end];
+      const scale = handles.scale[gesture.end];
+      if (!(scale > 0)) return;
+      const slope: Vec2 = [this.#toPixel((wx - ax) / scale), this.#toPixel((wy - ay) / scale)];
+      store.update((state) => setEndSlope(state, gesture.end, slope), { coalesce: gesture.coalesce });
+    } else {
+      this.#transform = panBy(this.#transform, position[0] - gesture.last[0], position[1] - gesture.last[1]);
+      gesture.last = position;
+      this.#requestRedraw();
+    }
+    this.#setCursor();
+  };
+
+  /**
+   * A dragged coordinate rounded to the decimals of one CSS pixel at this zoom: the same point to
+   * the eye, and a number a link, an export and the fields write as short as the student sees it
+   * (-1.24, not -1.2386058981233243).
+   */
+  #toPixel(value: number): number {
+    return roundToStepDecimals(value, niceStep(1 / this.#transform.scale));
+  }
+
+  readonly #onPointerUp = (event: PointerEvent): void => {
+    const gesture = this.#gesture;
+    const position = this.#position(event);
+    this.#endPointer(event.pointerId);
+    if (gesture === null || gesture.kind === 'pinch') return;
+    if (gesture.kind !== 'pan') {
+      this.#context.store.endGesture();
+      if (this.#frame !== null) this.#announce(this.#frame);
+      return;
+    }
+    if (gesture.moved) return;
+    const now = event.timeStamp;
+    const last = this.#lastTap;
+    const isDouble = last !== null && now - last.at <= DOUBLE_TAP_MS && Math.hypot(position[0] - last.position[0], position[1] - last.position[1]) <= DOUBLE_TAP_PX;
+    this.#lastTap = isDouble ? null : { at: now, position };
+    if (isDouble) this.#addPoint(position, gesture.tap, gesture.ubar);
+    else this.#tap(gesture.tap);
+  };
+
+  readonly #onPointerCancel = (event: PointerEvent): void => {
+    const gesture = this.#gesture;
+    this.#endPointer(event.pointerId);
+    if (gesture !== null && (gesture.kind === 'point' || gesture.kind === 'end-slope')) this.#context.store.endGesture();
+  };
+
+  readonly #onPointerLeave = (): void => {
+    if (this.#gesture === null) this.#context.setHover(null);
+  };
+
+  #endPointer(pointerId: number): void {
+    this.#pointers.delete(pointerId);
+    if (this.#canvas.hasPointerCapture(pointerId)) this.#canvas.releasePointerCapture(pointerId);
+    // After a pinch, the remaining finger does nothing until it is lifted too.
+    if (this.#gesture?.kind !== 'pinch' || this.#pointers.size === 0) this.#gesture = null;
+    this.#setCursor();
+  }
+
+  #startPinch(): void {
+    const gesture = this.#gesture;
+    if (gesture !== null && gesture.kind !== 'pan' && gesture.kind !== 'pinch') this.#context.store.endGesture();
+    const [a, b] = [...this.#pointers.values()] as [Vec2, Vec2];
+    const middle: Vec2 = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+    this.#gesture = {
+      kind: 'pinch',
+      distance: Math.max(Math.hypot(a[0] - b[0], a[1] - b[1]), 1),
+      anchor: this.#transform.toWorld(...middle),
+      scale: this.#transform.scale,
+    };
+  }
+
+  /** Zooms by the change of the fingers' distance, keeping the world point under their midpoint. */
+  #movePinch(): void {
+    const gesture = this.#gesture;
+    if (gesture?.kind !== 'pinch' || this.#pointers.size < 2) return;
+    const [a, b] = [...this.#pointers.values()] as [Vec2, Vec2];
+    const distance = Math.max(Math.hypot(a[0] - b[0], a[1] - b[1]), 1);
+    const scale = (gesture.scale * distance) / gesture.distance;
+    this.#transform = anchorAt(gesture.anchor[0], gesture.anchor[1], (a[0] + b[0]) / 2, (a[1] + b[1]) / 2, scale);
+    this.#requestRedraw();
+  }
+
+  readonly #onWheel = (event: WheelEvent): void => {
+    event.preventDefault();
+    const unit = event.deltaMode === WheelEvent.DOM_DELTA_LINE ? WHEEL_LINE_PX : event.deltaMode === WheelEvent.DOM_DELTA_PAGE ? WHEEL_PAGE_PX : 1;
+    const [sx, sy] = this.#position(event);
+    this.#transform = zoomAbout(this.#transform, Math.exp(-event.deltaY * unit * WHEEL_ZOOM_PER_PX), sx, sy);
+    this.#requestRedraw();
+  };
+
+  #zoomCentre(factor: number): void {
+    this.#transform = zoomAbout(this.#transform, factor, this.#width / 2, this.#height / 2);
+    this.#requestRedraw();
+  }
+
+  /** A click or tap without a drag: select the interval under it, or clear the point selection. */
+  #tap(target: Target | null): void {
+    if (target?.kind === 'interval') {
+      this.#context.store.update((state) => ({ ...state, selectedInterval: target.index, selectedPoint: null }), { history: false });
+    } else {
+      this.#context.store.update((state) => (state.selectedPoint === null ? state : { ...state, selectedPoint: null }), { history: false });
+    }
+  }
+
+  /** Double click or tap: insert on the interval under the pointer, else add after the last point. */
+  #addPoint(position: Vec2, target: Target | null, ubar: number): void {
+    const point = this.#transform.toWorld(...position);
+    const store = this.#context.store;
+    if (target?.kind === 'interval') store.update((state) => insertPoint(state, target.index, point, ubar));
+    else store.update((state) => appendPoint(state, point));
+  }
+
+  #select(index: number | null): void {
+    this.#context.store.update((state) => (state.selectedPoint === index ? state : { ...state, selectedPoint: index }), { history: false });
+  }
+
+  #setCursor(hit?: { target: Target | null; endSlope: 0 | 1 | null }): void {
+    const gesture = this.#gesture;
+    let cursor = 'crosshair';
+    if (gesture !== null) cursor = gesture.kind === 'pan' && !gesture.moved ? 'crosshair' : 'grabbing';
+    else if (hit?.endSlope !== null && hit?.endSlope !== undefined) cursor = 'grab';
+    else if (hit?.target?.kind === 'point') cursor = 'grab';
+    else if (hit?.target?.kind === 'interval') cursor = 'pointer';
+    if (this.#canvas.style.cursor !== cursor) this.#canvas.style.cursor = cursor;
+  }
+
+  // ── keyboard input ───────────────────────────────────────────────────────────────────────
+
+  readonly #onKeyDown = (event: KeyboardEvent): void => {
+    const store = this.#context.store;
+    const state = store.state;
+    const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
+    const command = event.ctrlKey || event.metaKey;
+    if (command && !event.altKey && (event.key === 'z' || event.key === 'Z' || event.key === 'y' || event.key === 'Y')) {
+      event.preventDefault();
+      const redo = event.key === 'y' || event.key === 'Y' || event.shiftKey;
+      if (redo) store.redo();
+      else store.undo();
+      return;
+    }
+    if (command || event.altKey) return;
+    const direction = ARROW_DIRECTIONS[event.key];
+    if (direction !== undefined) {
+      event.preventDefault();
+      if (selected === null) {
+        this.#transform = panBy(this.#transform, -direction[0] * ARROW_PAN_PX, direction[1] * ARROW_PAN_PX);
+        this.#requestRedraw();
+        return;
+      }
+      const step = niceStep((event.shiftKey ? FINE_STEP_PX : ARROW_STEP_PX) / this.#transform.scale);
+      const [x, y] = state.points[selected] as Vec2;
+      const moved: Vec2 = [roundToStepDecimals(x + direction[0] * step, step), roundToStepDecimals(y + direction[1] * step, step)];
+      const coalesce = this.#keyboardMove ?? `canvas-keys-${++this.#gestureCount}`;
+      this.#keyboardMove = coalesce;
+      store.update((current) => movePoint(current, selected, moved), { coalesce });
+      return;
+    }
+    const selectionStep = SELECTION_STEPS[event.key];
+    if (selectionStep !== undefined) {
+      event.preventDefault();
+      this.#select(steppedSelection(selected, state.points.length, selectionStep));
+      return;
+    }
+    switch (event.key) {
+      case 'Home':
+      case 'End':
+        if (state.points.length === 0) return;
+        event.preventDefault();
+        this.#select(event.key === 'Home' ? 0 : state.points.length - 1);
+        return;
+      case 'Delete':
+      case 'Backspace':
+        if (selected === null) return;
+        event.preventDefault();
+        store.update((current) => deletePoint(current, selected));
+        return;
+      case 'Escape':
+        if (selected === null) return;
+        event.preventDefault();
+        this.#select(null);
+        return;
+      case '+':
+      case '=':
+        event.preventDefault();
+        this.#zoomCentre(KEY_ZOOM_FACTOR);
+        return;
+      case '-':
+        event.preventDefault();
+        this.#zoomCentre(1 / KEY_ZOOM_FACTOR);
+        return;
+      case '0':
+        event.preventDefault();
+        this.fit();
+        return;
+    }
+  };
+
+  /** Releasing an arrow key ends its undo step: holding an arrow down is one edit. */
+  readonly #onKeyUp = (event: KeyboardEvent): void => {
+    if (ARROW_DIRECTIONS[event.key] !== undefined && this.#keyboardMove !== null) this.#endKeyboardMove();
+  };
+
+  readonly #onBlur = (): void => {
+    if (this.#keyboardMove !== null) this.#endKeyboardMove();
+  };
+
+  #endKeyboardMove(): void {
+    this.#keyboardMove = null;
+    this.#context.store.endGesture();
+  }
+}
+
+/** "fine" for a mouse or pen, "coarse" for a finger. */
+function precision(pointerType: string): 'fine' | 'coarse' {
+  return pointerType === 'touch' ? 'coarse' : 'fine';
+}
+
+function button(text: string, label: string, onClick: () => void): HTMLButtonElement {
+  const created = element('button', 'sl-canvas-tool', text);
+  created.type = 'button';
+  created.title = label;
+  created.setAttribute('aria-label', label);
+  created.addEventListener('click', onClick);
+  return created;
+}

@@ -1,0 +1,354 @@
+/**
+ * The share and export panel: copy a link, an iframe snippet or a `<spline-lab>` snippet of the
+ * current state; copy or download the slopes, coefficients or system as CSV, JSON or LaTeX; the
+ * canvas as PNG (at the screen's resolution, 2× or 3×), the curve as SVG (for handouts optionally
+ * with axes, point labels and tangent handles); code for SciPy or d3. Texts are made when asked for, from the
+ * frame last rendered (exports from its solved state, so they always match the numbers shown).
+ * While the disclosure is closed a frame is only kept, not rendered: opening it renders the last.
+ *
+ * Where the app lives comes from attributes on an ancestor (set by the page that mounts it):
+ * LINK_PAGE_ATTRIBUTE, the page a link opens, and APP_DIRECTORY_ATTRIBUTE, the directory of
+ * embed.html and spline-lab.js (absent in the single-file build: then only the link is offered).
+ */
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { ExportableCanvas } from '../canvas/canvas-view';
+import { element, setProperty, setText } from '../../ui/cells';
+import { curveSvg } from './svg';
+import { elementSnippet, iframeSnippet, shareLink, type ShareOptions } from '../../ui/share-links';
+import { chooseD3Curve, d3Snippet, scipyNote, scipySnippet, type Snippet } from './snippets';
+import { exportTables, toCsv, toJson, toLatex, type Table, type TableId } from './tables';
+
+/** On an ancestor of the panel: the URL of the page that a shared link opens. */
+export const LINK_PAGE_ATTRIBUTE = 'data-spline-lab-page';
+/** On an ancestor of the panel: the URL of the directory with embed.html and spline-lab.js. */
+export const APP_DIRECTORY_ATTRIBUTE = 'data-spline-lab-app';
+
+/** Shown while the state cannot be computed. */
+const STALE_EXPORT_NOTE = 'The current state cannot be computed: the exports show the last valid curve.';
+/** Shown instead while no state has been computed yet. */
+const NO_CURVE_EXPORT_NOTE = 'These points do not make a curve yet: the exports have no curve to show.';
+
+/** How long "Copied …" stays in the status line. */
+const STATUS_CLEAR_MS = 4000;
+/** A blob URL is revoked this long after its download started. */
+const REVOKE_DELAY_MS = 1000;
+
+type TableFormat = 'csv' | 'json' | 'latex';
+type CodeTarget = 'scipy' | 'd3';
+
+const TABLE_FORMATS: readonly (readonly [TableFormat, string, string, string])[] = [
+  // format, label, file extension, MIME type
+  ['csv', 'CSV', 'csv', 'text/csv'],
+  ['json', 'JSON', 'json', 'application/json'],
+  ['latex', 'LaTeX', 'tex', 'application/x-tex'],
+];
+
+const TABLE_LABELS: Readonly<Record<TableId, string>> = {
+  slopes: 'Points, knots and slopes',
+  coefficients: 'Coefficients a0..a3',
+  system: 'Matrix and right-hand sides',
+};
+
+/** The PNG's resolutions: the canvas as the screen shows it, or 2 and 3 device pixels per CSS pixel. */
+const PNG_SCALES: readonly (readonly [string, string])[] = [
+  ['screen', 'Screen resolution'],
+  ['2', '2×'],
+  ['3', '3×'],
+];
+const SCREEN_SCALE = 'screen';
+
+const CODE_TARGETS: readonly (readonly [CodeTarget, string, string])[] = [
+  ['scipy', 'SciPy', 'py'],
+  ['d3', 'd3-shape', 'js'],
+];
+
+export const createSharePanel: ViewFactory = (root, context) => new SharePanel(root, context);
+
+class SharePanel implements View {
+  readonly #root: HTMLElement;
+  readonly #details: HTMLDetailsElement;
+  #frame: Frame | null = null;
+  readonly #locked: HTMLInputElement;
+  readonly #tableSelect: HTMLSelectElement;
+  readonly #systemOption: HTMLOptionElement;
+  readonly #formatSelect: HTMLSelectElement;
+  readonly #pngScale: HTMLSelectElement;
+  readonly #svgDetails: HTMLInputElement;
+  readonly #codeSelect: HTMLSelectElement;
+  readonly #codeNote: HTMLElement;
+  readonly #staleNote: HTMLElement;
+  readonly #status: HTMLElement;
+  readonly #fallback: HTMLTextAreaElement;
+  readonly #fallbackLabel: HTMLElement;
+  readonly #embedButtons: HTMLElement;
+  #statusTimer: ReturnType<typeof setTimeout> | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext) {
+    this.#root = root;
+
+    this.#locked = element('input', null);
+    this.#locked.type = 'checkbox';
+    this.#locked.checked = context.locked;
+    // An exercise shares exercises only: its links, like its snippets, keep the lock.
+    this.#locked.disabled = context.locked;
+    this.#locked.dataset.testid = 'share-locked';
+    const copyLink = this.#button('Copy link', 'share-link', () => this.#copy('the link', this.#link()));
+    const copyIframe = this.#button('Copy iframe', 'share-iframe', () => this.#copyWithApp('the iframe snippet', iframeSnippet));
+    const copyElement = this.#button('Copy <spline-lab>', 'share-element', () => this.#copyWithApp('the <spline-lab> snippet', elementSnippet));
+    this.#embedButtons = element('span', 'sl-share__embed', copyIframe, copyElement);
+    const share = element(
+      'div',
+      'sl-share__group',
+      element('h3', 'sl-share__title', 'Share this state'),
+      element('div', 'sl-toolbar', copyLink, this.#embedButtons),
+      element('label', 'sl-share__check', this.#locked, ' As an exercise: the method fixed and its controls hidden'),
+    );
+
+    this.#tableSelect = element('select', null);
+    this.#tableSelect.setAttribute('aria-label', 'Table');
+    this.#tableSelect.dataset.testid = 'export-table';
+    for (const id of Object.keys(TABLE_LABELS) as TableId[]) this.#tableSelect.append(option(id, TABLE_LABELS[id]));
+    this.#systemOption = this.#tableSelect.options[2] as HTMLOptionElement;
+    this.#formatSelect = element('select', null);
+    this.#formatSelect.setAttribute('aria-label', 'Format');
+    this.#formatSelect.dataset.testid = 'export-format';
+    for (const [format, label] of TABLE_FORMATS) this.#formatSelect.append(option(format, label));
+    const numbers = element(
+      'div',
+      'sl-share__group',
+      element('h3', 'sl-share__title', 'Export the numbers'),
+      element(
+        'div',
+        'sl-toolbar',
+        this.#tableSelect,
+        this.#formatSelect,
+        this.#button('Copy', 'export-copy', () => this.#withTable((table, format) => this.#copy(`the ${TABLE_LABELS[table.id].toLowerCase()}`, tableText(table, format)))),
+        this.#button('Download', 'export-download', () =>
+          this.#withTable((table, format) => {
+            const [, , extension, type] = TABLE_FORMATS.find(([candidate]) => candidate === format) ?? TABLE_FORMATS[0] ?? ['csv', 'CSV', 'csv', 'text/csv'];
+            download(new Blob([tableText(table, format)], { type }), `spline-lab-${table.id}.${extension}`);
+          }),
+        ),
+      ),
+    );
+
+    this.#pngScale = element('select', null);
+    this.#pngScale.setAttribute('aria-label', 'PNG resolution');
+    this.#pngScale.dataset.testid = 'export-png-scale';
+    for (const [scale, label] of PNG_SCALES) this.#pngScale.append(option(scale, label));
+    this.#svgDetails = element('input', null);
+    this.#svgDetails.type = 'checkbox';
+    this.#svgDetails.dataset.testid = 'export-svg-details';
+    const picture = element(
+      'div',
+      'sl-share__group',
+      element('h3', 'sl-share__title', 'Export the picture'),
+      element('div', 'sl-toolbar', this.#pngScale, this.#button('Download PNG', 'export-png', () => this.#downloadPng())),
+      element(
+        'div',
+        'sl-toolbar',
+        this.#button('Download SVG', 'export-svg', () => this.#downloadSvg()),
+        element('label', 'sl-share__check', this.#svgDetails, ' with axes, point labels and tangent handles'),
+      ),
+    );
+
+    this.#codeSelect = element('select', null);
+    this.#codeSelect.setAttribute('aria-label', 'Library');
+    this.#codeSelect.dataset.testid = 'export-code-target';
+    for (const [target, label] of CODE_TARGETS) this.#codeSelect.append(option(target, label));
+    this.#codeSelect.addEventListener('change', () => this.#showCodeNote());
+    this.#codeNote = element('p', 'sl-panel__note');
+    this.#codeNote.dataset.testid = 'export-code-note';
+    const code = element(
+      'div',
+      'sl-share__group',
+      element('h3', 'sl-share__title', 'The same curve in code'),
+      element(
+        'div',
+        'sl-toolbar',
+        this.#codeSelect,
+        this.#button('Copy code', 'export-code-copy', () => this.#withSnippet((snippet) => this.#copy('the code', snippet.code))),
+        this.#button('Download code', 'export-code-download', () =>
+          this.#withSnippet((snippet, extension) => download(new Blob([snippet.code], { type: 'text/plain' }), `spline-lab.${extension}`)),
+        ),
+      ),
+      this.#codeNote,
+    );
+
+    this.#staleNote = element('p', 'sl-panel__stale', STALE_EXPORT_NOTE);
+    this.#staleNote.hidden = true;
+    this.#status = element('p', 'sl-panel__note');
+    this.#status.setAttribute('role', 'status');
+    this.#status.dataset.testid = 'share-status';
+    this.#fallback = element('textarea', 'sl-share__fallback');
+    this.#fallback.readOnly = true;
+    this.#fallback.rows = 4;
+    this.#fallback.dataset.testid = 'share-fallback';
+    this.#fallback.addEventListener('focus', () => this.#fallback.select());
+    this.#fallbackLabel = element('label', 'sl-share__fallback-label', 'Copying is not allowed here: select the text below and copy it yourself.', this.#fallback);
+    this.#fallbackLabel.hidden = true;
+
+    const summary = element('summary', 'sl-panel__heading sl-share__summary', 'Share and export');
+    this.#details = element('details', 'sl-panel sl-share', summary, element('div', 'sl-panel__body', this.#staleNote, share, numbers, picture, code, this.#status, this.#fallbackLabel));
+    this.#details.dataset.testid = 'share';
+    this.#details.addEventListener('toggle', () => {
+      if (this.#frame !== null) this.render(this.#frame);
+    });
+    root.replaceChildren(this.#details);
+  }
+
+  render(frame: Frame): void {
+    this.#frame = frame;
+    if (!this.#details.open) return;
+    const hasSystem = frame.solution.system !== null;
+    if (this.#systemOption.disabled === hasSystem) {
+      this.#systemOption.disabled = !hasSystem;
+      if (!hasSystem && this.#tableSelect.value === 'system') this.#tableSelect.value = 'coefficients';
+    }
+    setProperty(this.#staleNote, 'hidden', !frame.stale);
+    setText(this.#staleNote, frame.hasValidCurve ? STALE_EXPORT_NOTE : NO_CURVE_EXPORT_NOTE);
+    setProperty(this.#embedButtons, 'hidden', this.#attribute(APP_DIRECTORY_ATTRIBUTE) === null);
+    this.#showCodeNote();
+  }
+
+  destroy(): void {
+    if (this.#statusTimer !== null) clearTimeout(this.#statusTimer);
+    this.#root.replaceChildren();
+  }
+
+  #button(label: string, testId: string, action: () => void): HTMLButtonElement {
+    const button = element('button', null, label);
+    button.type = 'button';
+    button.dataset.testid = testId;
+    button.addEventListener('click', action);
+    return button;
+  }
+
+  /** The value of `name` on the nearest ancestor that has it (inside this shadow root or document). */
+  #attribute(name: string): string | null {
+    return this.#root.closest(`[${name}]`)?.getAttribute(name) ?? null;
+  }
+
+  #link(): string {
+    const frame = this.#frame;
+    if (frame === null) return '';
+    const page = this.#attribute(LINK_PAGE_ATTRIBUTE) ?? this.#attribute(APP_DIRECTORY_ATTRIBUTE) ?? document.baseURI;
+    return shareLink(new URL(page, document.baseURI), frame.state, { locked: this.#locked.checked });
+  }
+
+  #copyWithApp(what: string, snippet: (app: URL, state: Frame['state'], options: ShareOptions) => string): void {
+    const app = this.#attribute(APP_DIRECTORY_ATTRIBUTE);
+    if (this.#frame === null || app === null) return;
+    this.#copy(what, snippet(new URL(app, document.baseURI), this.#frame.state, { locked: this.#locked.checked }));
+  }
+
+  #withTable(action: (table: Table, format: TableFormat) => void): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const table = exportTables(frame.solvedState, frame.solution).find((candidate) => candidate.id === this.#tableSelect.value);
+    if (table !== undefined) action(table, this.#formatSelect.value as TableFormat);
+  }
+
+  #snippet(): { snippet: Snippet; extension: string } | null {
+    const frame = this.#frame;
+    if (frame === null) return null;
+    const target = CODE_TARGETS.find(([candidate]) => candidate === this.#codeSelect.value) ?? CODE_TARGETS[0];
+    if (target === undefined) return null;
+    const make = target[0] === 'scipy' ? scipySnippet : d3Snippet;
+    return { snippet: make(frame.solvedState, frame.solution), extension: target[2] };
+  }
+
+  #withSnippet(action: (snippet: Snippet, extension: string) => void): void {
+    const made = this.#snippet();
+    if (made !== null) action(made.snippet, made.extension);
+  }
+
+  /** The note of the chosen library on the current curve (without making the code). */
+  #showCodeNote(): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const state = frame.solvedState;
+    setText(this.#codeNote, this.#codeSelect.value === 'd3' ? chooseD3Curve(state).note : scipyNote(state));
+  }
+
+  #copy(what: string, text: string): void {
+    const clipboard = navigator.clipboard as Clipboard | undefined;
+    this.#fallbackLabel.hidden = true;
+    if (clipboard === undefined) {
+      this.#showFallback(text);
+      return;
+    }
+    clipboard.writeText(text).then(
+      () => this.#say(`Copied ${what}.`),
+      () => this.#showFallback(text),
+    );
+  }
+
+  /** Without clipboard access: the text in a read-only field, selected, to copy by hand. */
+  #showFallback(text: string): void {
+    this.#fallback.value = text;
+    this.#fallbackLabel.hidden = false;
+    this.#fallback.focus();
+    this.#fallback.select();
+    this.#say('');
+  }
+
+  #say(message: string): void {
+    setText(this.#status, message);
+    if (this.#statusTimer !== null) clearTimeout(this.#statusTimer);
+    this.#statusTimer = message === '' ? null : setTimeout(() => setText(this.#status, ''), STATUS_CLEAR_MS);
+  }
+
+  /** This instance's canvas: the nearest one among the ancestors' descendants. */
+  #canvas(): ExportableCanvas | null {
+    for (let node = this.#root.parentElement; node !== null; node = node.parentElement) {
+      const canvas = node.querySelector('canvas[data-testid="spline-canvas"]');
+      if (canvas instanceof HTMLCanvasElement) return canvas as ExportableCanvas;
+    }
+    return null;
+  }
+
+  #downloadPng(): void {
+    const canvas = this.#canvas();
+    if (canvas === null) {
+      this.#say('There is no canvas to export.');
+      return;
+    }
+    const scale = this.#pngScale.value;
+    const image = scale === SCREEN_SCALE ? canvas : canvas.renderImage(Number(scale));
+    image.toBlob((blob) => {
+      if (blob === null) this.#say('The canvas could not be exported.');
+      else download(blob, 'spline-lab-curve.png');
+    }, 'image/png');
+  }
+
+  #downloadSvg(): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    const { solvedState, solution } = frame;
+    const svg = curveSvg(solvedState.points.slice(0, solution.pointCount), solution, solvedState.closed, 'Spline Lab curve', { details: this.#svgDetails.checked });
+    download(new Blob([svg], { type: 'image/svg+xml' }), 'spline-lab-curve.svg');
+  }
+}
+
+function option(value: string, label: string): HTMLOptionElement {
+  const created = element('option', null, label);
+  created.value = value;
+  return created;
+}
+
+function tableText(table: Table, format: TableFormat): string {
+  if (format === 'csv') return toCsv(table);
+  if (format === 'json') return toJson(table);
+  return toLatex(table);
+}
+
+/** Saves `blob` as `name` through a temporary link (no markup, no navigation). */
+function download(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  const link = document.createElement('a');
+  link.href = url;
+  link.download = name;
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(url), REVOKE_DELAY_MS);
+}

@@ -1,0 +1,204 @@
+/**
+ * The numbers of a solved curve as tables (the slopes, the coefficients, the tridiagonal system)
+ * and each table as CSV, JSON and LaTeX. Pure functions of the solution: CSV and JSON carry every
+ * number at full precision (JavaScript's shortest round-trip form), LaTeX at LATEX_DIGITS
+ * significant digits for a document.
+ */
+import type { Solution } from '../../core/types';
+import { formatNumber } from '../../ui/format';
+import { methodOf, type EditorState } from '../../state/state';
+
+export type TableId = 'slopes' | 'coefficients' | 'system';
+
+export interface TableColumn {
+  /** The CSV header and JSON key, e.g. "a1_x". */
+  readonly key: string;
+  /** The LaTeX header (math mode), e.g. "a_{1,x}". */
+  readonly latex: string;
+  /** Whole numbers (indices), written without digits limits in LaTeX too. */
+  readonly index?: boolean;
+}
+
+export interface Table {
+  readonly id: TableId;
+  /** For people: "Slopes", "Coefficients", "Tridiagonal system". */
+  readonly title: string;
+  readonly columns: readonly TableColumn[];
+  readonly rows: readonly (readonly number[])[];
+  /** What the numbers are, e.g. "natural, uniform knots, open". */
+  readonly description: string;
+}
+
+/** Significant digits of the numbers in LaTeX exports. */
+export const LATEX_DIGITS = 6;
+
+/** Up to this many unknowns the LaTeX system is the full augmented matrix; beyond, its three bands. */
+export const DENSE_LATEX_LIMIT = 12;
+
+/** Numbers per interval in Solution.coefficients: a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y. */
+const NUMBERS_PER_INTERVAL = 8;
+const CUBIC_TERMS = 4;
+
+/** "natural, chordal knots, closed" */
+function describe(state: EditorState): string {
+  const method = state.family === 'cardinal' ? `cardinal (c = ${formatNumber(state.tension)})` : methodOf(state);
+  return `${method}, ${state.parametrization} knots, ${state.closed ? 'closed' : 'open'}`;
+}
+
+/** One row per control point: i, u_i, P_i and the slope m_i = dP/du. */
+export function slopesTable(state: EditorState, solution: Solution): Table {
+  const rows = Array.from({ length: solution.pointCount }, (_, i) => [
+    i,
+    at(solution.knots, i),
+    state.points[i]?.[0] ?? Number.NaN,
+    state.points[i]?.[1] ?? Number.NaN,
+    at(solution.slopes, 2 * i),
+    at(solution.slopes, 2 * i + 1),
+  ]);
+  return {
+    id: 'slopes',
+    title: 'Slopes',
+    description: describe(state),
+    columns: [
+      { key: 'i', latex: 'i', index: true },
+      { key: 'u', latex: 'u_i' },
+      { key: 'x', latex: 'x_i' },
+      { key: 'y', latex: 'y_i' },
+      { key: 'dx_du', latex: "x'_i" },
+      { key: 'dy_du', latex: "y'_i" },
+    ],
+    rows,
+  };
+}
+
+/** One row per interval: a0..a3 of x, then of y (x_[i](ū) = a0 + a1 ū + a2 ū² + a3 ū³). */
+export function coefficientsTable(state: EditorState, solution: Solution): Table {
+  const rows = Array.from({ length: solution.intervalCount }, (_, i) => {
+    const start = NUMBERS_PER_INTERVAL * i;
+    const term = (power: number, axis: number): number => at(solution.coefficients, start + 2 * power + axis);
+    return [i, ...[0, 1, 2, 3].map((power) => term(power, 0)), ...[0, 1, 2, 3].map((power) => term(power, 1))];
+  });
+  const terms = (axis: 'x' | 'y'): TableColumn[] =>
+    Array.from({ length: CUBIC_TERMS }, (_, power) => ({ key: `a${power}_${axis}`, latex: `a_{${power},${axis}}` }));
+  return {
+    id: 'coefficients',
+    title: 'Coefficients',
+    description: describe(state),
+    columns: [{ key: 'interval', latex: 'i', index: true }, ...terms('x'), ...terms('y')],
+    rows,
+  };
+}
+
+/**
+ * The system A m = d in the course's scaling, one row per unknown m_i: its three entries
+ * (lower_i m_{i-1} + diagonal_i m_i + upper_i m_{i+1}; on a closed curve lower_0 and upper_{n-1}
+ * are the corner entries A[0][n-1] and A[n-1][0]) and the right-hand sides for x and y.
+ * Null for finite differences and cardinal, which solve no system.
+ */
+export function systemTable(state: EditorState, solution: Solution): Table | null {
+  const { system } = solution;
+  if (system === null) return null;
+  const rows = Array.from({ length: system.diagonal.length }, (_, i) => [
+    i,
+    at(system.lower, i),
+    at(system.diagonal, i),
+    at(system.upper, i),
+    at(system.rhs, 2 * i),
+    at(system.rhs, 2 * i + 1),
+  ]);
+  return {
+    id: 'system',
+    title: 'Tridiagonal system',
+    description: `${describe(state)}${system.cyclic ? '; cyclic: lower of row 0 and upper of the last row are the corner entries' : ''}`,
+    columns: [
+      { key: 'row', latex: 'i', index: true },
+      { key: 'lower', latex: 'A_{i,i-1}' },
+      { key: 'diagonal', latex: 'A_{i,i}' },
+      { key: 'upper', latex: 'A_{i,i+1}' },
+      { key: 'rhs_x', latex: 'd_{i,x}' },
+      { key: 'rhs_y', latex: 'd_{i,y}' },
+    ],
+    rows,
+  };
+}
+
+/** The tables a solution has, in panel order (the system only for the natural family). */
+export function exportTables(state: EditorState, solution: Solution): Table[] {
+  const system = systemTable(state, solution);
+  return [slopesTable(state, solution), coefficientsTable(state, solution), ...(system === null ? [] : [system])];
+}
+
+function at(values: Float64Array, index: number): number {
+  return values[index] ?? Number.NaN;
+}
+
+/** A number in its shortest round-trip form (String(x): parsing it gives back x exactly). */
+function exact(value: number): string {
+  return Object.is(value, -0) ? '-0' : String(value);
+}
+
+/** RFC 4180 CSV: a header of the column keys, one line per row, CRLF line ends. */
+export function toCsv(table: Table): string {
+  const lines = [table.columns.map((column) => column.key).join(','), ...table.rows.map((row) => row.map(exact).join(','))];
+  return `${lines.join('\r\n')}\r\n`;
+}
+
+/** JSON: what the table is, and its rows as objects keyed by column (numbers at full precision). */
+export function toJson(table: Table): string {
+  const rows = table.rows.map((row) => Object.fromEntries(table.columns.map((column, j) => [column.key, row[j]])));
+  return `${JSON.stringify({ table: table.id, description: table.description, rows }, null, 2)}\n`;
+}
+
+/** A number for LaTeX: LATEX_DIGITS significant digits, "1.5e-7" as "1.5 \times 10^{-7}". */
+export function latexNumber(value: number): string {
+  const [mantissa = '', exponent] = formatNumber(value, LATEX_DIGITS).split('e');
+  return exponent === undefined ? mantissa : `${mantissa} \\times 10^{${Number(exponent)}}`;
+}
+
+function latexCell(value: number, column: TableColumn | undefined): string {
+  return `$${column?.index === true ? String(value) : latexNumber(value)}$`;
+}
+
+/**
+ * LaTeX: a tabular with the columns' symbols as its header; the system of up to
+ * DENSE_LATEX_LIMIT unknowns as the augmented matrix [A | d_x d_y] instead.
+ */
+export function toLatex(table: Table): string {
+  if (table.id === 'system' && table.rows.length <= DENSE_LATEX_LIMIT) return augmentedMatrixLatex(table);
+  const header = table.columns.map((column) => `$${column.latex}$`).join(' & ');
+  const body = table.rows.map((row) => `  ${row.map((value, j) => latexCell(value, table.columns[j])).join(' & ')} \\\\`);
+  return [
+    `% ${table.title}: ${table.description} (Spline Lab)`,
+    `\\begin{tabular}{${'r'.repeat(table.columns.length)}}`,
+    '  \\hline',
+    `  ${header} \\\\`,
+    '  \\hline',
+    ...body,
+    '  \\hline',
+    '\\end{tabular}',
+    '',
+  ].join('\n');
+}
+
+/** [A | d_x d_y] with every entry of A, zeros included (rows: lower, diagonal, upper, rhs_x, rhs_y). */
+function augmentedMatrixLatex(table: Table): string {
+  const n = table.rows.length;
+  const lines = table.rows.map((row, i) => {
+    const [, lower = 0, diagonal = 0, upper = 0, rhsX = 0, rhsY = 0] = row;
+    const entries = new Array<number>(n).fill(0);
+    // On an open curve lower_0 = upper_{n-1} = 0; on a closed one they wrap to the corners.
+    if (n > 1) {
+      entries[(i - 1 + n) % n] = (entries[(i - 1 + n) % n] ?? 0) + lower;
+      entries[(i + 1) % n] = (entries[(i + 1) % n] ?? 0) + upper;
+    }
+    entries[i] = diagonal;
+    return `  ${[...entries, rhsX, rhsY].map(latexNumber).join(' & ')} \\\\`;
+  });
+  return [
+    `% ${table.title} [A | d_x d_y]: ${table.description} (Spline Lab)`,
+    `\\left[\\begin{array}{${'c'.repeat(n)}|cc}`,
+    ...lines,
+    '\\end{array}\\right]',
+    '',
+  ].join('\n');
+}

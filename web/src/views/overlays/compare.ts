@@ -1,0 +1,83 @@
+/**
+ * Compare: a second curve through the same points with another method or parametrization (the
+ * course's "the result depends on the parametrization!"), dashed and labelled. It is solved here,
+ * by the core, once per state (a state is immutable, so a WeakMap keyed by it never goes stale);
+ * it is not the main solve and changes nothing else.
+ */
+import { SplineError, type SplineCore } from '../../core';
+import type { Solution } from '../../core/types';
+import type { CanvasLayer } from '../../view/layer';
+import { toSplineInput, type EditorState } from '../../state/state';
+import { publishLabelBoxes } from '../../ui/label-boxes';
+import { methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
+import { drawLabel, LABEL_FONT, traceCurve } from './overlay-support';
+import { overlayPalette } from '../../ui/palette';
+
+const COMPARE_DASH: readonly number[] = [8, 6];
+const COMPARE_WIDTH_PX = 2;
+/** The label sits this far from the compared curve's middle, in CSS pixels. */
+const LABEL_OFFSET_PX = 10;
+/** The label is placed at the middle (this ū) of the middle interval. */
+const MIDDLE_UBAR = 0.5;
+/** The name its label's box is kept under on the canvas (label-boxes.ts). */
+export const COMPARE_LABELS = 'compare';
+
+/** The second curve of a state, or why it cannot be computed. */
+export type ComparedCurve = { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
+
+const compared = new WeakMap<EditorState, ComparedCurve>();
+
+/** The state of the second curve: the same points and parameters, another method or parametrization. */
+function comparedState(state: EditorState): EditorState | null {
+  const compare = state.overlays.compare;
+  return compare === null ? null : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
+}
+
+/** The second curve of `state` (null when compare is off), solved once per state. */
+export function comparedCurve(core: SplineCore, state: EditorState): ComparedCurve | null {
+  const other = comparedState(state);
+  if (other === null) return null;
+  let curve = compared.get(state);
+  if (curve === undefined) {
+    try {
+      curve = { solution: core.solve(toSplineInput(other)), error: null };
+    } catch (cause) {
+      if (!(cause instanceof SplineError)) throw cause;
+      curve = { solution: null, error: cause };
+    }
+    compared.set(state, curve);
+  }
+  return curve;
+}
+
+/** "chordal, natural spline": what the second curve is. */
+export function comparedLabel(state: EditorState): string {
+  const compare = state.overlays.compare;
+  if (compare === null) return '';
+  return `${PARAMETRIZATION_NAMES[compare.parametrization]}, ${methodName(compare.family, compare.end)}`;
+}
+
+export const compareLayer: CanvasLayer = {
+  draw(ctx, frame, transform, context) {
+    const curve = comparedCurve(context.core, frame.state);
+    if (curve === null || curve.solution === null) return;
+    const solution = curve.solution;
+    const palette = overlayPalette(ctx.canvas);
+    ctx.save();
+    ctx.strokeStyle = palette.compare;
+    ctx.lineWidth = COMPARE_WIDTH_PX;
+    ctx.setLineDash(COMPARE_DASH);
+    ctx.beginPath();
+    traceCurve(ctx, solution, transform);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    // The label at the middle of the middle interval, on the compared curve.
+    const middle = Math.floor(solution.intervalCount / 2);
+    const point = context.core.evaluate(solution, middle, MIDDLE_UBAR).value;
+    const [sx, sy] = transform.toScreen(point[0], point[1]);
+    ctx.font = LABEL_FONT;
+    const label = drawLabel(ctx, `compare: ${comparedLabel(frame.state)}`, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX, palette.compare, palette.background);
+    ctx.restore();
+    publishLabelBoxes(ctx.canvas, COMPARE_LABELS, label === null ? [] : [label]);
+  },
+};

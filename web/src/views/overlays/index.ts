@@ -1,0 +1,14 @@
+/**
+ * The teaching overlays, drawn after the curve in this order: the locality shading under
+ * everything, the compared curve, the curvature comb, the slope inspector, and the point the
+ * stepper evaluates on top. Each draws only when its toggle in state.overlays is on (the
+ * evaluation point: while the stepper shows step 4's point at ū).
+ */
+import type { CanvasLayer } from '../../view/layer';
+import { combLayer } from './comb';
+import { compareLayer } from './compare';
+import { evaluationPointLayer } from './evaluation-point';
+import { localityLayer } from './locality';
+import { slopeInspectorLayer } from './slope-inspector';
+
+export const overlayLayers: readonly CanvasLayer[] = [localityLayer, compareLayer, combLayer, slopeInspectorLayer, evaluationPointLayer];

@@ -1,0 +1,231 @@
+/**
+ * The insight controls under the canvas: the toggles of the teaching overlays (curvature comb,
+ * locality, slope inspector), the compare menu (a second curve with another parametrization or
+ * method), the presets, and the slope inspector's numbers written out. Toggles are view settings
+ * (no undo step); a preset is an edit (one undo step). In an exercise (context.locked) the presets,
+ * which change the method, and the compare menu, which shows the curve of another method, are
+ * disabled and hidden.
+ */
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { Parametrization, Vec2 } from '../../core/types';
+import { formatNumber } from '../../ui/format';
+import { element, setProperty, setText } from '../../ui/cells';
+import type { CurveFamily, EditorState, EndCondition, Overlays } from '../../state/state';
+import { subscriptDigits } from '../../ui/tex';
+import { comparedCurve } from './compare';
+import { FAMILY_NAMES, methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
+import { overlayPalette } from '../../ui/palette';
+import { applyPreset, PRESETS, type Preset } from '../../state/presets';
+import { compareSlopes } from './slope-comparison';
+import { INSPECTED_SLOPES } from './slope-inspector';
+
+type Toggle = 'comb' | 'locality' | 'slopeInspector';
+
+const TOGGLES: readonly (readonly [Toggle, string, string])[] = [
+  ['comb', 'Curvature comb', 'Teeth along the normal, as long as the curvature'],
+  ['locality', 'Locality', 'After a drag, shade how far each interval moved'],
+  ['slopeInspector', 'Slope inspector', 'The secant slopes and their averages at the selected point'],
+];
+
+const NO_COMPARE = 'none';
+const PRESET_PROMPT = '';
+
+/** The compare menu's value for a second curve. */
+function compareValue(compare: Overlays['compare']): string {
+  return compare === null ? NO_COMPARE : `${compare.family}|${compare.end}|${compare.parametrization}`;
+}
+
+function parseCompareValue(value: string): Overlays['compare'] {
+  if (value === NO_COMPARE) return null;
+  const [family, end, parametrization] = value.split('|') as [CurveFamily, EndCondition, Parametrization];
+  return { family, end, parametrization };
+}
+
+/** The menu entries for a state: the other parametrizations (same method), then the other methods (same knots). */
+function compareOptions(state: EditorState): { readonly group: string; readonly options: readonly (readonly [string, string])[] }[] {
+  const parametrizations: Parametrization[] = ['uniform', 'chordal', 'centripetal'];
+  const methods: (readonly [CurveFamily, EndCondition])[] = [
+    ['finite-difference', state.end],
+    ['cardinal', state.end],
+    ['natural', 'natural'],
+    ['natural', 'clamped'],
+    ['natural', 'not-a-knot'],
+  ];
+  return [
+    {
+      group: `Same method (${methodName(state.family, state.end)}), other knots`,
+      options: parametrizations
+        .filter((p) => p !== state.parametrization)
+        .map((parametrization) => [compareValue({ family: state.family, end: state.end, parametrization }), `${PARAMETRIZATION_NAMES[parametrization]} knots`] as const),
+    },
+    {
+      group: `Same knots (${PARAMETRIZATION_NAMES[state.parametrization]}), other method`,
+      options: methods
+        .filter(([family, end]) => family !== state.family || (family === 'natural' && end !== state.end))
+        .map(([family, end]) => [compareValue({ family, end, parametrization: state.parametrization }), family === 'natural' ? methodName(family, end) : FAMILY_NAMES[family]] as const),
+    },
+  ];
+}
+
+export const createInsightControls: ViewFactory = (root, context) => new InsightControls(root, context);
+
+class InsightControls implements View {
+  readonly #root: HTMLElement;
+  readonly #context: ViewContext;
+  readonly #checks = new Map<Toggle, HTMLInputElement>();
+  readonly #compare: HTMLSelectElement;
+  readonly #compareNote: HTMLElement;
+  readonly #presets: HTMLSelectElement;
+  readonly #presetNote: HTMLElement;
+  readonly #inspector: HTMLElement;
+  #compareMenuKey = '';
+  #inspectorKey = '';
+  /** The preset applied last and the points it set: its description shows until they change. */
+  #applied: { readonly preset: Preset; readonly points: EditorState['points'] } | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext) {
+    this.#root = root;
+    this.#context = context;
+    const toggles = TOGGLES.map(([key, label, hint]) => {
+      const input = element('input', null);
+      input.type = 'checkbox';
+      input.dataset.testid = `overlay-${key}`;
+      input.addEventListener('change', () => this.#setOverlay({ [key]: input.checked }));
+      this.#checks.set(key, input);
+      const control = element('label', 'sl-insight__toggle', input, ` ${label}`);
+      control.title = hint;
+      return control;
+    });
+
+    this.#compare = element('select', null);
+    this.#compare.dataset.testid = 'overlay-compare';
+    this.#compare.addEventListener('change', () => this.#setOverlay({ compare: parseCompareValue(this.#compare.value) }));
+    const compare = element('label', 'sl-insight__control', 'Compare with ', this.#compare);
+    this.#compareNote = element('span', 'sl-insight__note');
+    this.#compareNote.setAttribute('role', 'status');
+    compare.hidden = context.locked;
+    this.#compare.disabled = context.locked;
+
+    this.#presets = element('select', null);
+    this.#presets.dataset.testid = 'presets';
+    this.#presets.append(new Option('Choose a classic case…', PRESET_PROMPT), ...PRESETS.map((preset) => new Option(preset.name, preset.id)));
+    this.#presets.addEventListener('change', () => this.#applyPreset(this.#presets.value));
+    const presetControl = element('label', 'sl-insight__control', 'Presets ', this.#presets);
+    presetControl.hidden = context.locked;
+    this.#presets.disabled = context.locked;
+    this.#presetNote = element('p', 'sl-insight__preset-note');
+    this.#presetNote.hidden = true;
+
+    this.#inspector = element('div', 'sl-insight__inspector');
+    this.#inspector.dataset.testid = 'slope-inspector';
+    this.#inspector.hidden = true;
+
+    const bar = element('div', 'sl-insight__bar', ...toggles, compare, this.#compareNote, presetControl);
+    const section = element('section', 'sl-insight', bar, this.#presetNote, this.#inspector);
+    section.setAttribute('aria-label', 'Why methods differ: overlays and presets');
+    section.dataset.testid = 'insight';
+    root.replaceChildren(section);
+  }
+
+  render(frame: Frame): void {
+    const { state } = frame;
+    for (const [key, input] of this.#checks) input.checked = state.overlays[key];
+    this.#renderCompare(state);
+    this.#renderPresetNote(state);
+    this.#renderInspector(frame);
+  }
+
+  destroy(): void {
+    this.#root.replaceChildren();
+  }
+
+  #setOverlay(change: Partial<Overlays>): void {
+    this.#context.store.update((state) => ({ ...state, overlays: { ...state.overlays, ...change } }), { history: false });
+  }
+
+  #applyPreset(id: string): void {
+    const preset = PRESETS.find((candidate) => candidate.id === id);
+    this.#presets.value = PRESET_PROMPT;
+    if (preset === undefined) return;
+    this.#applied = { preset, points: preset.points };
+    this.#context.store.update((state) => applyPreset(state, preset));
+  }
+
+  #renderCompare(state: EditorState): void {
+    const groups = compareOptions(state);
+    const current = compareValue(state.overlays.compare);
+    const menuKey = JSON.stringify([groups, current]);
+    if (menuKey !== this.#compareMenuKey) {
+      this.#compareMenuKey = menuKey;
+      const listed = groups.some(({ options }) => options.some(([value]) => value === current));
+      const extra = state.overlays.compare !== null && !listed ? [new Option(`${PARAMETRIZATION_NAMES[state.overlays.compare.parametrization]}, ${methodName(state.overlays.compare.family, state.overlays.compare.end)}`, current)] : [];
+      this.#compare.replaceChildren(
+        new Option('nothing', NO_COMPARE),
+        ...extra,
+        ...groups.map(({ group, options }) => {
+          const optgroup = element('optgroup', null);
+          optgroup.label = group;
+          optgroup.append(...options.map(([value, label]) => new Option(label, value)));
+          return optgroup;
+        }),
+      );
+      this.#compare.value = current;
+    }
+    const curve = comparedCurve(this.#context.core, state);
+    setText(this.#compareNote, curve === null || curve.error === null ? '' : `The second curve cannot be computed: ${curve.error.message}`);
+  }
+
+  #renderPresetNote(state: EditorState): void {
+    const applied = this.#applied;
+    const showing = applied !== null && applied.points === state.points;
+    setProperty(this.#presetNote, 'hidden', !showing);
+    setText(this.#presetNote, showing ? `${applied.preset.name}: ${applied.preset.description}` : '');
+  }
+
+  /** The slope inspector's numbers at the selected knot, with the colours of its arrows. */
+  #renderInspector(frame: Frame): void {
+    const { state } = frame;
+    const knot = state.selectedPoint;
+    const on = state.overlays.slopeInspector;
+    setProperty(this.#inspector, 'hidden', !on);
+    if (!on) return;
+    const comparison = knot === null ? null : compareSlopes(frame.solvedState.points, frame.solution, knot);
+    const key = JSON.stringify([knot, comparison, frame.solvedState.family, frame.solvedState.end]);
+    if (key === this.#inspectorKey) return;
+    this.#inspectorKey = key;
+    if (knot === null || comparison === null) {
+      this.#inspector.replaceChildren(element('p', null, 'Select a control point (click it, or press ] on the canvas) to compare the slopes at it.'));
+      return;
+    }
+    const point = (index: number): string => `P${subscriptDigits(index)}`;
+    const n = frame.solution.pointCount;
+    const wrap = (index: number): number => ((index % n) + n) % n;
+    const pair = (value: Vec2): string => `(${formatNumber(value[0])}, ${formatNumber(value[1])})`;
+    const lines: (string | Node)[][] = [];
+    const secants: string[] = [];
+    if (comparison.before !== null) secants.push(`v${subscriptDigits(wrap(knot - 1))} = (${point(knot)} − ${point(wrap(knot - 1))}) / h${subscriptDigits(wrap(knot - 1))} = ${pair(comparison.before)}`);
+    if (comparison.after !== null) secants.push(`v${subscriptDigits(knot)} = (${point(wrap(knot + 1))} − ${point(knot)}) / h${subscriptDigits(knot)} = ${pair(comparison.after)}`);
+    lines.push([`${secants.length > 1 ? 'secants' : 'secant'} ${secants.join(' and ')}`]);
+    const palette = overlayPalette(this.#root);
+    const explanations: Readonly<Record<(typeof INSPECTED_SLOPES)[number]['key'], string>> = {
+      average: 'plain average (finite differences)',
+      catmullRom: 'weighted by the opposite interval (Catmull-Rom)',
+      chord: `chord (${point(wrap(knot + 1))} − ${point(wrap(knot - 1))}) / (h${subscriptDigits(wrap(knot - 1))} + h${subscriptDigits(knot)})`,
+      slope: `this curve (${methodName(frame.solvedState.family, frame.solvedState.end)}): m${subscriptDigits(knot)}`,
+    };
+    for (const { key: name, color } of INSPECTED_SLOPES) {
+      const value = comparison[name];
+      if (value === null) continue;
+      const swatch = element('span', 'sl-insight__swatch');
+      swatch.style.backgroundColor = palette[color];
+      lines.push([swatch, `${explanations[name]} = ${pair(value)}`]);
+    }
+    const summary =
+      comparison.average === null
+        ? `${point(knot)} is an end point: there is one secant only, and every method starts from it.`
+        : comparison.spanBefore === comparison.spanAfter
+          ? 'The two intervals have the same length here, so the three averages agree.'
+          : 'The two intervals differ in length, so the three averages differ.';
+    this.#inspector.replaceChildren(element('p', 'sl-insight__inspector-title', `Slopes at ${point(knot)}`), element('ul', null, ...lines.map((line) => element('li', null, ...line))), element('p', null, summary));
+  }
+}

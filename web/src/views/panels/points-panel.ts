@@ -1,0 +1,413 @@
+/**
+ * The points and knots panel: one row per control point P_i = (x_i, y_i) with its knot u_i, the
+ * step h_i = u_{i+1} - u_i of the interval that starts at P_i, and the slope m_i = (x'_i, y'_i).
+ * The coordinates are text inputs: typing a number moves the point (the keyboard alternative to
+ * dragging, WCAG 2.5.7); anything else is refused with a message and the point stays where it is.
+ * A closed curve gets one more row, P_n = P_0 at u_n, and h_{n-1} runs from P_{n-1} back to P_0.
+ * With the clamped end condition the slopes of the first and last rows are the given end slopes
+ * s_0 and s_1, and are inputs too (fixed in an exercise). In every input ↑ and ↓ step the value
+ * (Shift: finer). A field shows the state's value, also while it has the focus, until the student
+ * types into it: then it keeps their text until it loses the focus or Escape is pressed.
+ */
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { setEndSlopeComponent } from '../../state/curve-edits';
+import { pointLabel } from '../../ui/names';
+import { roundToStepDecimals } from '../../ui/view-transform';
+import { endSlopeSubject, pointSubject } from '../../core/limits';
+import { formatNumber } from '../../ui/format';
+import type { EditorState } from '../../state/state';
+import { element, largestMagnitude, NumberCell, setClass, setProperty, setText, subscripted, uniqueId } from '../../ui/cells';
+import { parseNumber, refusalMessage } from '../../ui/number-input';
+import { PanelShell } from '../../view/panel-shell';
+import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
+import { applyHighlight, linkRows, rowHighlight } from './row-linking';
+import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } from './virtual-rows';
+
+/** Row height in CSS pixels (fits a text input). */
+const ROW_HEIGHT_PX = 32;
+
+/** i, x, y, u, h, x', y'. */
+const COLUMN_COUNT = 7;
+
+/** ↑ and ↓ in an input change its value by this much (Shift: by FINE_KEY_STEP). */
+const KEY_STEP = 0.1;
+const FINE_KEY_STEP = 0.01;
+
+const AXIS_NAMES = ['x', 'y'] as const;
+
+type Axis = 0 | 1;
+
+/** A number input of a row: a coordinate of P_i, or a component of a clamped end slope. */
+interface NumberField {
+  readonly axis: Axis;
+  readonly input: HTMLInputElement;
+  /** The text last written into the input by render. */
+  shown: string | null;
+  /** The student has typed since the input got the focus: render leaves their text alone. */
+  editing: boolean;
+  /** The input holds refused text; render leaves it alone until it is fixed or escaped. */
+  invalid: boolean;
+}
+
+interface CoordinateField extends NumberField {
+  /** Shown instead of the input on the closing row of a closed curve ("= x₀"). */
+  readonly wrapText: HTMLElement;
+}
+
+/** What a field shows and edits in the state, for the row it is in. */
+interface FieldBinding {
+  /** The field's name in messages, e.g. "x of P3" or "x′ of the end slope s0". */
+  name(): string;
+  /** The state's value shown in the field (undefined: none). */
+  value(state: EditorState): number | undefined;
+  edit(state: EditorState, value: number): EditorState;
+  /** The coalesce key: one undo step per field edit. */
+  gesture(): string;
+}
+
+interface PointRow extends VirtualRow {
+  /** The point this row shows now (rows are reused as the window scrolls). */
+  index: number;
+  readonly label: HTMLTableCellElement;
+  readonly fields: readonly [CoordinateField, CoordinateField];
+  readonly knot: NumberCell;
+  readonly step: NumberCell;
+  /** The slope m_i, shown as numbers, or on an end row of a clamped curve as the end slope's inputs. */
+  readonly slopes: readonly [NumberCell<HTMLElement>, NumberCell<HTMLElement>];
+  readonly slopeFields: readonly [NumberField, NumberField];
+}
+
+export const createPointsPanel: ViewFactory = (root, context) => new PointsPanel(root, context);
+
+class PointsPanel implements View {
+  readonly #context: ViewContext;
+  readonly #shell: PanelShell;
+  readonly #rows: VirtualRows<PointRow>;
+  readonly #addButton: HTMLButtonElement;
+  readonly #deleteButton: HTMLButtonElement;
+  readonly #closedNote: HTMLElement;
+  readonly #message: HTMLElement;
+  readonly #messageId = uniqueId('sl-points-message');
+  readonly #unlink: () => void;
+  /** The field whose refusal the message explains. */
+  #messageOwner: NumberField | null = null;
+  #frame: Frame | null = null;
+  /** The frame last drawn into the rows, to skip frames in which nothing shown changed. */
+  #drawn: Frame | null = null;
+  #lastSelected: number | null = null;
+
+  constructor(root: HTMLElement, context: ViewContext) {
+    this.#context = context;
+    this.#shell = new PanelShell(root, context, { name: 'points', title: 'Points and knots', testId: 'points', render: (frame) => this.render(frame) });
+
+    this.#addButton = element('button', 'sl-button');
+    this.#addButton.type = 'button';
+    this.#addButton.addEventListener('click', () => {
+      context.store.update((state) => insertPointAfter(state, state.selectedPoint));
+    });
+    this.#deleteButton = element('button', 'sl-button');
+    this.#deleteButton.type = 'button';
+    this.#deleteButton.addEventListener('click', () => {
+      const selected = context.store.state.selectedPoint;
+      if (selected !== null) context.store.update((state) => deletePoint(state, selected));
+    });
+    this.#message = element('p', 'sl-panel__message');
+    this.#message.id = this.#messageId;
+    this.#message.setAttribute('aria-live', 'polite');
+    this.#message.hidden = true;
+    this.#closedNote = element('p', 'sl-panel__note');
+    this.#closedNote.hidden = true;
+
+    const { scroller, rows } = createVirtualTable<PointRow>({
+      label: 'Control points P_i with their knots u_i, steps h_i and slopes',
+      scrollerLabel: 'Points table: the arrow keys select a point',
+      className: 'sl-points-table',
+      headerRows: [
+        element(
+          'tr',
+          null,
+          columnHeader('i', 'Index of the point'),
+          columnHeader(subscripted('x', 'i'), 'x coordinate of P_i (editable)'),
+          columnHeader(subscripted('y', 'i'), 'y coordinate of P_i (editable)'),
+          columnHeader(subscripted('u', 'i'), 'Knot u_i'),
+          columnHeader(subscripted('h', 'i'), 'h_i = u_{i+1} − u_i, the interval from P_i to the next point'),
+          columnHeader(subscripted('x′', 'i'), 'Slope x′_i = dx/du at u_i (editable at the ends when clamped)'),
+          columnHeader(subscripted('y′', 'i'), 'Slope y′_i = dy/du at u_i (editable at the ends when clamped)'),
+        ),
+      ],
+      rowHeight: ROW_HEIGHT_PX,
+      columnCount: COLUMN_COUNT,
+      createRow: () => this.#createRow(),
+      onWindowChange: () => this.#redraw(),
+    });
+    this.#rows = rows;
+    this.#unlink = linkRows({ container: scroller, context, kind: 'point', rowCount: () => context.store.state.points.length });
+
+    const toolbar = element('div', 'sl-toolbar', this.#addButton, this.#deleteButton);
+    this.#shell.body.append(toolbar, this.#message, this.#closedNote, scroller);
+  }
+
+  render(frame: Frame): void {
+    this.#frame = frame;
+    if (!this.#shell.update(frame)) return;
+    const drawn = this.#drawn;
+    if (
+      drawn !== null &&
+      drawn.solution === frame.solution &&
+      drawn.state.points === frame.state.points &&
+      drawn.state.endSlopes === frame.state.endSlopes &&
+      drawn.state.closed === frame.state.closed &&
+      drawn.state.selectedPoint === frame.state.selectedPoint &&
+      drawn.state.selectedInterval === frame.state.selectedInterval &&
+      drawn.hover === frame.hover &&
+      drawn.stale === frame.stale
+    ) {
+      return;
+    }
+    this.#drawn = frame;
+    this.#updateToolbar(frame);
+    const selected = frame.state.selectedPoint;
+    if (selected !== null && selected !== this.#lastSelected) this.#rows.reveal(rowCount(frame), selected);
+    this.#lastSelected = selected;
+    this.#redraw();
+  }
+
+  destroy(): void {
+    this.#unlink();
+    this.#rows.destroy();
+    this.#shell.destroy();
+  }
+
+  /** Renders the rows in the window from the last frame (also after a scroll). */
+  #redraw(): void {
+    const frame = this.#frame;
+    if (frame === null) return;
+    this.#rows.render(rowCount(frame), (row, index) => this.#updateRow(row, index, frame));
+  }
+
+  #updateToolbar(frame: Frame): void {
+    const { points, selectedPoint, closed } = frame.state;
+    const n = points.length;
+    const after = selectedPoint !== null && selectedPoint < n ? selectedPoint : n - 1;
+    const next = after + 1 < n ? after + 1 : closed ? 0 : null;
+    setProperty(this.#addButton, 'disabled', n === 0);
+    setText(this.#addButton, n === 0 ? 'Add point' : `Add point after ${pointLabel(after)}`);
+    setProperty(this.#addButton, 'title', next === null ? `Continues the last chord beyond ${pointLabel(after)}` : `Adds the midpoint of ${pointLabel(after)} and ${pointLabel(next)}`);
+    const canDelete = selectedPoint !== null && selectedPoint < n && n > MIN_KEPT_POINTS;
+    setText(this.#deleteButton, selectedPoint !== null && selectedPoint < n ? `Delete ${pointLabel(selectedPoint)}` : 'Delete point');
+    setProperty(this.#deleteButton, 'disabled', !canDelete);
+    setProperty(
+      this.#deleteButton,
+      'title',
+      canDelete
+        ? `Removes ${pointLabel(selectedPoint)}`
+        : n <= MIN_KEPT_POINTS
+          ? `A curve needs at least ${MIN_KEPT_POINTS} points`
+          : 'Select a point first (click its row or the point on the canvas)',
+    );
+    setProperty(this.#closedNote, 'hidden', !closed);
+    if (closed) {
+      setText(
+        this.#closedNote,
+        `Closed curve: h${n - 1} is the interval from ${pointLabel(n - 1)} back to ${pointLabel(0)}, and the last row, u${n}, is the knot where the curve returns to ${pointLabel(0)}.`,
+      );
+    }
+  }
+
+  #updateRow(row: PointRow, index: number, frame: Frame): void {
+    const { state, solution } = frame;
+    const n = state.points.length;
+    const wraps = index === n;
+    if (row.index !== index) {
+      row.index = index;
+      setText(row.label, String(index));
+      if (wraps) delete row.element.dataset.row;
+      else row.element.dataset.row = String(index);
+      setClass(row.element, 'sl-wrap-row', wraps);
+      for (const field of row.fields) {
+        this.#clearRefusal(field);
+        field.shown = null;
+        field.input.setAttribute('aria-label', `${AXIS_NAMES[field.axis]} of P${index}`);
+        field.input.hidden = wraps;
+        field.wrapText.hidden = !wraps;
+      }
+    }
+    const point = state.points[index];
+    for (const field of row.fields) if (point !== undefined) this.#follow(field, point[field.axis]);
+    const { knots, slopes } = solution;
+    const intervals = solution.intervalCount;
+    row.knot.set(knots[index] ?? null);
+    const from = knots[index];
+    const to = knots[index + 1];
+    row.step.set(index < intervals && from !== undefined && to !== undefined ? to - from : null);
+    const hasSlope = !wraps && index < solution.pointCount;
+    const scale = hasSlope ? largestMagnitude(slopes, 2 * index, 1, 2) : 0;
+    const end = this.#editableEnd(state, index);
+    for (const axis of [0, 1] as const) {
+      const field = row.slopeFields[axis];
+      const cell = row.slopes[axis];
+      if (field.input.hidden !== (end === null)) {
+        this.#clearRefusal(field);
+        field.input.hidden = end === null;
+        cell.element.hidden = end !== null;
+        field.shown = null;
+      }
+      // The number stays current behind an end slope's input too (its data-value is the solution's).
+      cell.set(hasSlope ? (slopes[2 * index + axis] ?? null) : null, scale);
+      if (end !== null) {
+        field.input.setAttribute('aria-label', endSlopeSubject(end, axis));
+        this.#follow(field, state.endSlopes[end][axis]);
+      }
+    }
+    applyHighlight(row.element, wraps ? NO_HIGHLIGHT : rowHighlight(frame, 'point', index));
+  }
+
+  #createRow(): PointRow {
+    const label = element('th', 'sl-index');
+    label.scope = 'row';
+    const fields = [this.#createCoordinateField(0), this.#createCoordinateField(1)] as const;
+    const knot = new NumberCell();
+    const step = new NumberCell();
+    const slopes = [new NumberCell<HTMLElement>(element('span', null)), new NumberCell<HTMLElement>(element('span', null))] as const;
+    const slopeFields = [this.#createField(0), this.#createField(1)] as const;
+    for (const field of slopeFields) field.input.hidden = true;
+    const cells = fields.map((field) => element('td', 'sl-input-cell', field.input, field.wrapText));
+    const slopeCells = ([0, 1] as const).map((axis) => element('td', 'sl-number sl-input-cell', slopes[axis].element, slopeFields[axis].input));
+    const tr = element('tr', 'sl-row', label, ...cells, knot.element, step.element, ...slopeCells);
+    tr.style.height = `${ROW_HEIGHT_PX}px`;
+    const row: PointRow = { element: tr, index: -1, label, fields, knot, step, slopes, slopeFields };
+    for (const field of fields) {
+      const { axis } = field;
+      this.#listen(field, {
+        name: () => pointSubject(row.index, axis),
+        value: (state) => state.points[row.index]?.[axis],
+        edit: (state, value) => setCoordinate(state, row.index, axis, value),
+        gesture: () => `points-panel:P${row.index}.${axis}`,
+      });
+    }
+    for (const field of slopeFields) {
+      const { axis } = field;
+      // The field is shown only on an end row of a clamped curve: the end is the row's.
+      const end = (): 0 | 1 => (row.index === 0 ? 0 : 1);
+      this.#listen(field, {
+        name: () => endSlopeSubject(end(), axis),
+        value: (state) => state.endSlopes[end()][axis],
+        edit: (state, value) => setEndSlopeComponent(state, end(), axis, value),
+        gesture: () => `points-panel:s${end()}.${axis}`,
+      });
+    }
+    return row;
+  }
+
+  #createCoordinateField(axis: Axis): CoordinateField {
+    const wrapText = element('span', 'sl-wrap-text', '= ', subscripted(AXIS_NAMES[axis], '0'));
+    wrapText.hidden = true;
+    return { ...this.#createField(axis), wrapText };
+  }
+
+  #createField(axis: Axis): NumberField {
+    const input = element('input', 'sl-coordinate');
+    input.type = 'text';
+    input.inputMode = 'decimal';
+    input.autocomplete = 'off';
+    input.spellcheck = false;
+    return { axis, input, shown: null, editing: false, invalid: false };
+  }
+
+  /** The end (0 first, 1 last) whose clamped slope row `index` edits, or null when its slopes are only shown. */
+  #editableEnd(state: EditorState, index: number): 0 | 1 | null {
+    const n = state.points.length;
+    if (this.#context.locked || state.closed || state.family !== 'natural' || state.end !== 'clamped') return null;
+    return index === 0 ? 0 : index === n - 1 ? 1 : null;
+  }
+
+  /** Shows `value` in the field unless the student is typing into it or it holds refused text. */
+  #follow(field: NumberField, value: number): void {
+    if (field.editing || field.invalid) return;
+    const text = formatNumber(value);
+    if (text !== field.shown) {
+      field.input.value = text;
+      field.shown = text;
+    }
+  }
+
+  /** Typing a valid number (or ↑ and ↓) edits the state at once (one undo step per field edit). */
+  #listen(field: NumberField, binding: FieldBinding): void {
+    const { store } = this.#context;
+    const { input } = field;
+    const showStateValue = (): void => {
+      field.editing = false;
+      const value = binding.value(store.state);
+      if (value !== undefined) this.#follow(field, value);
+    };
+    const apply = (value: number): void => {
+      this.#clearRefusal(field);
+      store.update((state) => binding.edit(state, value), { coalesce: binding.gesture() });
+    };
+    input.addEventListener('blur', () => {
+      field.editing = false;
+      if (!field.invalid) showStateValue();
+    });
+    input.addEventListener('input', () => {
+      field.editing = true;
+      const parsed = parseNumber(input.value);
+      if (parsed.ok) apply(parsed.value);
+    });
+    input.addEventListener('change', () => {
+      const parsed = parseNumber(input.value);
+      if (parsed.ok) {
+        store.endGesture();
+        return;
+      }
+      this.#refuse(field, refusalMessage(input.value, binding.name(), parsed.reason));
+    });
+    input.addEventListener('keydown', (event) => {
+      if (event.key === 'Escape') {
+        this.#clearRefusal(field);
+        field.shown = null;
+        showStateValue();
+        return;
+      }
+      if (event.key !== 'ArrowUp' && event.key !== 'ArrowDown') return;
+      const current = binding.value(store.state);
+      if (current === undefined) return;
+      event.preventDefault();
+      const step = event.shiftKey ? FINE_KEY_STEP : KEY_STEP;
+      field.editing = false;
+      apply(roundToStepDecimals(current + (event.key === 'ArrowUp' ? step : -step), step));
+    });
+    input.addEventListener('keyup', (event) => {
+      if (event.key === 'ArrowUp' || event.key === 'ArrowDown') store.endGesture();
+    });
+  }
+
+  #refuse(field: NumberField, message: string): void {
+    field.invalid = true;
+    field.input.setAttribute('aria-invalid', 'true');
+    field.input.setAttribute('aria-describedby', this.#messageId);
+    this.#messageOwner = field;
+    this.#message.textContent = message;
+    this.#message.hidden = false;
+  }
+
+  #clearRefusal(field: NumberField): void {
+    if (!field.invalid) return;
+    field.invalid = false;
+    field.input.removeAttribute('aria-invalid');
+    field.input.removeAttribute('aria-describedby');
+    if (this.#messageOwner === field) {
+      this.#messageOwner = null;
+      this.#message.textContent = '';
+      this.#message.hidden = true;
+    }
+  }
+}
+
+/** One row per point, and on a closed curve the closing row P_n = P_0. */
+function rowCount(frame: Frame): number {
+  const n = frame.state.points.length;
+  return frame.state.closed ? n + 1 : n;
+}
+
+const NO_HIGHLIGHT = { hovered: false, selected: false, related: false };
+

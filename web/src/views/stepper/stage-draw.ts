@@ -1,0 +1,160 @@
+/**
+ * Stage 4 of the pipeline: draw with interpolation (MATH.md, "One interval: the cubic Hermite
+ * form"). Two sub-steps per interval: a0..a3 from the Hermite formulas with the numbers put in;
+ * then the point at ū, as the sum of the contributions of P_i, h_i m_i, P_{i+1} and h_i m_{i+1}
+ * weighted by the Hermite basis functions, and as the polynomial in ū.
+ */
+import type { Solution, Vec2 } from '../../core/types';
+import { coefficientScales, coefficientsOf, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import { block, DEFAULT_UBAR, math, type Step, type StepInput, type StepValue } from './step-types';
+import { subscriptDigits, texNumber, texOperand, type Formula } from '../../ui/tex';
+
+export interface HermiteBasisFunction {
+  /** "00", "10", "01" or "11". */
+  readonly subscript: string;
+  /** The polynomial in ū, as TeX. */
+  readonly tex: string;
+  /** What it weighs on interval i (from P_i to P_j), as TeX. */
+  readonly weighs: (i: number, j: number) => string;
+  readonly at: (ubar: number) => number;
+}
+
+/** The cubic Hermite basis on [0, 1]: h00, h10, h01, h11 (weights of P_i, h m_i, P_{i+1}, h m_{i+1}). */
+export const HERMITE_BASIS: readonly HermiteBasisFunction[] = [
+  { subscript: '00', tex: '2\\bar u^3 - 3\\bar u^2 + 1', weighs: (i) => `P_{${i}}`, at: (t) => 2 * t ** 3 - 3 * t ** 2 + 1 },
+  { subscript: '10', tex: '\\bar u^3 - 2\\bar u^2 + \\bar u', weighs: (i) => `h_{${i}} m_{${i}}`, at: (t) => t ** 3 - 2 * t ** 2 + t },
+  { subscript: '01', tex: '-2\\bar u^3 + 3\\bar u^2', weighs: (_i, j) => `P_{${j}}`, at: (t) => -2 * t ** 3 + 3 * t ** 2 },
+  { subscript: '11', tex: '\\bar u^3 - \\bar u^2', weighs: (i, j) => `h_{${i}} m_{${j}}`, at: (t) => t ** 3 - t ** 2 },
+];
+
+/** Sub-steps per interval: its coefficients, then its point at ū. */
+const PARTS_PER_INTERVAL = 2;
+const EVALUATION_PART = 1;
+
+export function drawStepCount(solution: Solution): number {
+  return PARTS_PER_INTERVAL * solution.intervalCount;
+}
+
+/** The interval of stage 4's sub-step `index`. */
+export function intervalOfDrawStep(index: number): number {
+  return Math.floor(index / PARTS_PER_INTERVAL);
+}
+
+/** Whether stage 4's sub-step `index` is the evaluation at ū (not the coefficients). */
+export function isEvaluationStep(index: number): boolean {
+  return index % PARTS_PER_INTERVAL === EVALUATION_PART;
+}
+
+/** Stage 4's sub-step for `interval`, in the same part (coefficients or evaluation) as `index`. */
+export function drawStepOf(interval: number, index: number): number {
+  return PARTS_PER_INTERVAL * interval + (index % PARTS_PER_INTERVAL);
+}
+
+/** ū of the state's step, in [0, 1]. */
+export function ubarOf(step: { readonly ubar?: number }): number {
+  const ubar = step.ubar ?? DEFAULT_UBAR;
+  return Number.isFinite(ubar) ? Math.min(1, Math.max(0, ubar)) : DEFAULT_UBAR;
+}
+
+/** The numbers of one interval, as the core computed them (points, slopes, h, coefficients). */
+function intervalParts(interval: number, { state, solution }: StepInput) {
+  const j = wrapIndex(interval + 1, solution.pointCount);
+  return {
+    i: interval,
+    j,
+    h: spanAt(solution, interval),
+    start: pointAt(state.points, interval),
+    end: pointAt(state.points, j),
+    slopeStart: slopeAt(solution, interval),
+    slopeEnd: slopeAt(solution, j),
+    coefficients: coefficientsOf(solution, interval),
+  };
+}
+
+export function buildDrawStep(index: number, input: StepInput): Step {
+  const interval = intervalOfDrawStep(index);
+  return isEvaluationStep(index) ? evaluationStep(interval, input) : coefficientStep(interval, input);
+}
+
+function coefficientValues(i: number, coefficients: ReturnType<typeof coefficientsOf>): StepValue[] {
+  const scales = coefficientScales(coefficients);
+  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({ key: `coefficients[${i}].${name}`, label: `a_{[${i}]${k}}`, values: coefficients[name], scales }));
+}
+
+/** Interval i's a0..a3 for x and for y, from the Hermite formulas. */
+function coefficientStep(interval: number, input: StepInput): Step {
+  const { i, j, h, start, end, slopeStart, slopeEnd, coefficients } = intervalParts(interval, input);
+  const { a0, a1, a2, a3 } = coefficients;
+  const scales = coefficientScales(coefficients);
+  const coordinate = (c: 'x' | 'y', k: 0 | 1): Formula[] => [
+    { lhs: `a_{[${i}]0}^{${c}}`, symbols: `${c}_{${i}}`, lines: [{ result: texNumber(a0[k], scales[k]) }] },
+    { lhs: `a_{[${i}]1}^{${c}}`, symbols: `${c}'_{${i}} h_{${i}}`, lines: [{ substituted: `${texOperand(slopeStart[k])}\\cdot ${texOperand(h)}`, result: texNumber(a1[k], scales[k]) }] },
+    {
+      lhs: `a_{[${i}]2}^{${c}}`,
+      symbols: `3(${c}_{${j}} - ${c}_{${i}}) - 2${c}'_{${i}} h_{${i}} - ${c}'_{${j}} h_{${i}}`,
+      lines: [{ substituted: `3(${texNumber(end[k])} - ${texOperand(start[k])}) - 2\\cdot ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} - ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a2[k], scales[k]) }],
+    },
+    {
+      lhs: `a_{[${i}]3}^{${c}}`,
+      symbols: `2(${c}_{${i}} - ${c}_{${j}}) + ${c}'_{${i}} h_{${i}} + ${c}'_{${j}} h_{${i}}`,
+      lines: [{ substituted: `2(${texNumber(start[k])} - ${texOperand(end[k])}) + ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} + ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a3[k], scales[k]) }],
+    },
+  ];
+  return {
+    title: `Interval ${i}, from P${subscriptDigits(i)} to P${subscriptDigits(j)}: the coefficients`,
+    prose: [
+      ['On interval ', math(String(i)), ' the cubic passes through ', math(`P_{${i}}`), ' at ', math('\\bar u = 0'), ' and ', math(`P_{${j}}`), ' at ', math('\\bar u = 1'), ', with the slopes ', math(`m_{${i}}`), ' and ', math(`m_{${j}}`), '. They are slopes in ', math('u'), ', and ', math('u'), ' advances by ', math(`h_{${i}} = ${texNumber(h)}`), ' while ', math('\\bar u'), ' goes from 0 to 1, so they enter times ', math(`h_{${i}}`), ':'],
+    ],
+    blocks: [block(coordinate('x', 0)), block(coordinate('y', 1))],
+    values: coefficientValues(i, coefficients),
+    focus: { kind: 'interval', index: i },
+    evaluation: null,
+  };
+}
+
+/** The point of interval i at ū: the four weighted contributions, and the polynomial. */
+function evaluationStep(interval: number, input: StepInput): Step {
+  const { i, j, h, start, end, slopeStart, slopeEnd, coefficients } = intervalParts(interval, input);
+  const { a0, a1, a2, a3 } = coefficients;
+  const scales = coefficientScales(coefficients);
+  const ubar = ubarOf(input.state.step);
+  const point = input.evaluate(interval, ubar);
+  const [w00, w10, w01, w11] = HERMITE_BASIS.map((basis) => basis.at(ubar)) as [number, number, number, number];
+  const scaledStart: Vec2 = [h * slopeStart[0], h * slopeStart[1]];
+  const scaledEnd: Vec2 = [h * slopeEnd[0], h * slopeEnd[1]];
+  const u = texNumber(ubar);
+  const coordinates = [
+    ['x', 0],
+    ['y', 1],
+  ] as const;
+  const sum: Formula = {
+    lhs: 'P(\\bar u)',
+    symbols: `h_{00}P_{${i}} + h_{10}h_{${i}} m_{${i}} + h_{01}P_{${j}} + h_{11}h_{${i}} m_{${j}}`,
+    lines: coordinates.map(([c, k]) => ({
+      label: c,
+      lhs: `${c}(${u})`,
+      substituted: `${texNumber(w00)}\\cdot ${texOperand(start[k])} + ${texOperand(w10)}\\cdot ${texOperand(scaledStart[k])} + ${texOperand(w01)}\\cdot ${texOperand(end[k])} + ${texOperand(w11)}\\cdot ${texOperand(scaledEnd[k])}`,
+      result: texNumber(point.value[k]),
+    })),
+  };
+  const polynomial: Formula = {
+    lhs: `x_{[${i}]}(\\bar u)`,
+    symbols: `a_{[${i}]0} + a_{[${i}]1}\\bar u + a_{[${i}]2}\\bar u^2 + a_{[${i}]3}\\bar u^3`,
+    lines: coordinates.map(([c, k]) => ({
+      label: c,
+      lhs: `${c}(${u})`,
+      substituted: `${texNumber(a0[k], scales[k])} + ${texOperand(a1[k], scales[k])}\\cdot ${u} + ${texOperand(a2[k], scales[k])}\\cdot ${u}^2 + ${texOperand(a3[k], scales[k])}\\cdot ${u}^3`,
+      result: texNumber(point.value[k]),
+    })),
+  };
+  return {
+    title: `Interval ${i}, from P${subscriptDigits(i)} to P${subscriptDigits(j)}: the point at ū`,
+    prose: [
+      ['Move ', math('\\bar u'), ' with the slider: the point on the canvas follows. Each Hermite basis function weighs one of the four data of the interval: the two points and the two slopes times ', math(`h_{${i}}`), '. At ', math('\\bar u = 0'), ' only ', math(`P_{${i}}`), ' counts, at ', math('\\bar u = 1'), ' only ', math(`P_{${j}}`), '.'],
+    ],
+    blocks: [block([sum]), block([polynomial], ['The same point from the coefficients of the previous step:'])],
+    values: [{ key: 'evaluate.value', label: `P(${u})`, values: point.value }],
+    focus: { kind: 'interval', index: i },
+    evaluation: { interval: i, next: j, ubar, point },
+  };
+}
