@@ -15,7 +15,7 @@
  * solution of any size fits in memory.
  */
 import { accuracyWarning, SplineError, type SplineCore, type SplineInput, type Solution } from '../core';
-import { COORDINATES } from '../core/layout';
+import { COORDINATES, NUMBERS_PER_INTERVAL } from '../core/layout';
 import { LazyArray, writeJson } from './json-stream';
 
 /** Where the command reads and writes; `main.ts` wires it to the process. */
@@ -37,8 +37,6 @@ const EXIT_USAGE = 2;
 /** The argument that reads the case from standard input. */
 const STDIN_ARGUMENT = '-';
 const USAGE = 'usage: npm run solve -- FILE   (FILE is a case or {"cases": [...]} as JSON; - reads standard input)';
-/** Hermite coefficients per interval and coordinate: a0, a1, a2, a3. */
-const COEFFICIENTS_PER_INTERVAL = 4;
 /** The error code of a failure that is not the input's fault (a bug of Spline Lab's). */
 const INTERNAL_ERROR = 'internal-error';
 
@@ -132,13 +130,12 @@ function printable(solution: Solution) {
   const pairs = (numbers: Float64Array): LazyArray =>
     new LazyArray(numbers.length / COORDINATES, (index) => [numbers[COORDINATES * index], numbers[COORDINATES * index + 1]]);
   const { coefficients, system } = solution;
-  const pairsPerInterval = COEFFICIENTS_PER_INTERVAL;
   const warning = accuracyWarning(solution);
   return {
     knots: solution.knots,
     slopes: pairs(solution.slopes),
     coefficients: new LazyArray(solution.intervalCount, (interval) =>
-      pairs(coefficients.subarray(COORDINATES * pairsPerInterval * interval, COORDINATES * pairsPerInterval * (interval + 1))),
+      pairs(coefficients.subarray(NUMBERS_PER_INTERVAL * interval, NUMBERS_PER_INTERVAL * (interval + 1))),
     ),
     ...(system === null
       ? {}

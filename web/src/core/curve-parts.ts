@@ -3,23 +3,9 @@
  * the wrap-around of closed curves (P_n = P_0, indices of m, h, v modulo n). Nothing here
  * computes a result the core computes: it only reads the Solution and the points it came from.
  */
+import { type IntervalCoefficients, pairAt } from './layout';
 import type { Solution, Vec2 } from './types';
 
-/** The numbers of one interval's Hermite coefficients a0..a3, each for x and y. */
-export interface IntervalCoefficients {
-  readonly a0: Vec2;
-  readonly a1: Vec2;
-  readonly a2: Vec2;
-  readonly a3: Vec2;
-}
-
-/** Numbers per interval in Solution.coefficients: a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y. */
-const COEFFICIENTS_PER_INTERVAL = 8;
-
-/** Pair `index` of an interleaved array (x0, y0, x1, y1, ...). */
-export function pairAt(values: ArrayLike<number>, index: number): Vec2 {
-  return [values[2 * index] ?? Number.NaN, values[2 * index + 1] ?? Number.NaN];
-}
 
 /** `index` modulo `count`, in [0, count). */
 export function wrapIndex(index: number, count: number): number {
@@ -55,12 +41,6 @@ export function coefficientScales(coefficients: IntervalCoefficients): Vec2 {
   const { a0, a1, a2, a3 } = coefficients;
   const largest = (k: 0 | 1): number => Math.max(Math.abs(a0[k]), Math.abs(a1[k]), Math.abs(a2[k]), Math.abs(a3[k]));
   return [largest(0), largest(1)];
-}
-
-/** a0..a3 of `interval`, as the core computed them. */
-export function coefficientsOf(solution: Solution, interval: number): IntervalCoefficients {
-  const at = (k: number): number => solution.coefficients[interval * COEFFICIENTS_PER_INTERVAL + k] ?? Number.NaN;
-  return { a0: [at(0), at(1)], a1: [at(2), at(3)], a2: [at(4), at(5)], a3: [at(6), at(7)] };
 }
 
 /** Whether the solution is of a closed curve (as many intervals as points). */

@@ -6,7 +6,7 @@
  */
 import { SplineError } from './error';
 import { toWasmArguments, type WasmSolveArguments } from './input';
-import { COORDINATES, pairAt } from './layout';
+import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initWasm, {
   bezier as wasmBezier,
@@ -44,8 +44,6 @@ export interface Samples {
 
 /** The module wasm-bindgen writes next to this file (web/src/core/wasm/, built by the bootstrap). */
 const WASM_URL = new URL('./wasm/spline_wasm_bg.wasm', import.meta.url);
-/** Numbers per interval in Solution.coefficients and Solution.bezier: four (x, y) pairs. */
-const NUMBERS_PER_INTERVAL = 8;
 
 let loading: Promise<SplineCore> | null = null;
 /** The memory of the loaded module, where solve() results are read. */

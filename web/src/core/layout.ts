@@ -1,8 +1,18 @@
-/** Reading interleaved arrays (x0, y0, x1, y1, ...) as the pairs they hold. */
-import type { Vec2 } from './types';
+/**
+ * The data layout of a Solution, published once for every reader: interleaved arrays
+ * (x0, y0, x1, y1, ...), NUMBERS_PER_INTERVAL numbers per interval in the coefficients and the
+ * Bézier points, and the readers of one pair, one interval's a0..a3 and one interval's B0..B3.
+ */
+import type { Solution, Vec2 } from './types';
 
 /** Numbers per point or vector when interleaved: x, y. */
 export const COORDINATES = 2;
+
+/** Numbers per interval in Solution.coefficients (a0x, a0y, ..., a3x, a3y) and Solution.bezier (B0x, B0y, ..., B3x, B3y). */
+export const NUMBERS_PER_INTERVAL = 8;
+
+/** Pairs per interval in the coefficients (a0..a3) and the Bézier points (B0..B3). */
+export const PAIRS_PER_INTERVAL = NUMBERS_PER_INTERVAL / COORDINATES;
 
 /** Pair `index` of interleaved `values` (NaN where `values` is too short). */
 export function pairAt(values: ArrayLike<number>, index: number): Vec2 {
@@ -12,4 +22,25 @@ export function pairAt(values: ArrayLike<number>, index: number): Vec2 {
 /** All pairs of interleaved `values`. */
 export function toPairs(values: ArrayLike<number>): Vec2[] {
   return Array.from({ length: Math.floor(values.length / COORDINATES) }, (_, index) => pairAt(values, index));
+}
+
+/** The numbers of one interval's Hermite coefficients a0..a3, each for x and y. */
+export interface IntervalCoefficients {
+  readonly a0: Vec2;
+  readonly a1: Vec2;
+  readonly a2: Vec2;
+  readonly a3: Vec2;
+}
+
+/** a0..a3 of `interval`, as the core computed them: P(ū) = a0 + a1 ū + a2 ū² + a3 ū³. */
+export function coefficientsOf(solution: Solution, interval: number): IntervalCoefficients {
+  const start = PAIRS_PER_INTERVAL * interval;
+  const at = (k: number): Vec2 => pairAt(solution.coefficients, start + k);
+  return { a0: at(0), a1: at(1), a2: at(2), a3: at(3) };
+}
+
+/** B0..B3 of `interval`, the cubic Bézier form of the same cubic (MATH.md, "Equivalent cubic Bézier"). */
+export function bezierOf(solution: Solution, interval: number): readonly [Vec2, Vec2, Vec2, Vec2] {
+  const start = PAIRS_PER_INTERVAL * interval;
+  return [pairAt(solution.bezier, start), pairAt(solution.bezier, start + 1), pairAt(solution.bezier, start + 2), pairAt(solution.bezier, start + 3)];
 }

@@ -174,8 +174,8 @@ export function encodeHash(state: EditorState): string {
   return `#${VERSION_KEY}=${HASH_VERSION}&${CHECK_KEY}=${checksum(body)}&${body}`;
 }
 
-/** A number in its shortest round-trip form; -0 keeps its sign. */
-function formatExact(value: number): string {
+/** A number in its shortest round-trip form (parsing it gives back the same double); -0 keeps its sign. */
+export function formatExact(value: number): string {
   return Object.is(value, -0) ? '-0' : String(value);
 }
 

@@ -4,10 +4,9 @@
  * slope handles.
  */
 import type { Frame } from '../view/frame';
+import { NUMBERS_PER_INTERVAL } from '../core/layout';
 import type { Solution, Vec2 } from '../core/types';
 
-/** Numbers per interval in Solution.bezier: B0..B3, interleaved. */
-export const BEZIER_STRIDE = 8;
 
 /**
  * Calls `visit` with the Bézier handles of every knot i, from the solution: `before` = B2 of
@@ -24,9 +23,9 @@ export function forEachTangentHandle(
   const intervals = solution.intervalCount;
   const bezier = solution.bezier;
   for (let knot = 0; knot < solution.pointCount && intervals > 0; knot++) {
-    const next = knot < intervals ? knot * BEZIER_STRIDE : -1;
+    const next = knot < intervals ? knot * NUMBERS_PER_INTERVAL : -1;
     const previousInterval = knot > 0 ? knot - 1 : closed ? intervals - 1 : -1;
-    const previous = previousInterval >= 0 ? previousInterval * BEZIER_STRIDE : -1;
+    const previous = previousInterval >= 0 ? previousInterval * NUMBERS_PER_INTERVAL : -1;
     const px = next >= 0 ? (bezier[next] as number) : (bezier[previous + 6] as number);
     const py = next >= 0 ? (bezier[next + 1] as number) : (bezier[previous + 7] as number);
     let afterX = next >= 0 ? (bezier[next + 2] as number) : Number.NaN;

@@ -17,7 +17,8 @@
 import type { Frame, Target } from '../../view/frame';
 import type { Vec2 } from '../../core/types';
 import { formatNumber } from '../../ui/format';
-import { BEZIER_STRIDE, type EndSlopeHandles, forEachTangentHandle } from '../../ui/scene';
+import { NUMBERS_PER_INTERVAL } from '../../core/layout';
+import { type EndSlopeHandles, forEachTangentHandle } from '../../ui/scene';
 import { pointLabel } from '../../ui/names';
 import type { Palette } from '../../ui/palette';
 import { niceStep, type ViewTransform } from '../../ui/view-transform';
@@ -275,11 +276,11 @@ export function gridMultiples(from: number, to: number, step: number, limit: num
  */
 export function strokeCurve(ctx: CanvasRenderingContext2D, bezier: Float64Array, transform: ViewTransform, width: number, height: number, colour: string): void {
   const { scale, offsetX, offsetY } = transform;
-  const intervals = Math.floor(bezier.length / BEZIER_STRIDE);
+  const intervals = Math.floor(bezier.length / NUMBERS_PER_INTERVAL);
   ctx.beginPath();
   let penDown = false;
   for (let i = 0; i < intervals; i++) {
-    const o = i * BEZIER_STRIDE;
+    const o = i * NUMBERS_PER_INTERVAL;
     const x0 = (bezier[o] as number) * scale + offsetX;
     const y0 = offsetY - (bezier[o + 1] as number) * scale;
     const x1 = (bezier[o + 2] as number) * scale + offsetX;
@@ -330,8 +331,8 @@ function isFlat(x0: number, y0: number, x1: number, y1: number, x2: number, y2: 
 
 /** One interval's Bézier stroked wide and translucent: the selected or hovered interval. */
 function strokeInterval(ctx: CanvasRenderingContext2D, bezier: Float64Array, interval: number, transform: ViewTransform, colour: string, lineWidth: number): void {
-  const o = interval * BEZIER_STRIDE;
-  if (o + BEZIER_STRIDE > bezier.length || interval < 0) return;
+  const o = interval * NUMBERS_PER_INTERVAL;
+  if (o + NUMBERS_PER_INTERVAL > bezier.length || interval < 0) return;
   const screen = (k: number) => transform.toScreen(bezier[o + k] as number, bezier[o + k + 1] as number);
   const [x0, y0] = screen(0);
   ctx.save();

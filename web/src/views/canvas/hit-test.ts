@@ -4,7 +4,8 @@
  */
 import type { Vec2 } from '../../core/types';
 import type { ViewTransform } from '../../ui/view-transform';
-import { BEZIER_STRIDE, type EndSlopeHandles } from '../../ui/scene';
+import { NUMBERS_PER_INTERVAL } from '../../core/layout';
+import type { EndSlopeHandles } from '../../ui/scene';
 
 /** Samples per interval when measuring the distance to a Bézier (then refined once). */
 const CURVE_SAMPLES = 24;
@@ -53,15 +54,15 @@ export function hitCurve(bezier: Float64Array, transform: ViewTransform, sx: num
   const worldRadius = radius / transform.scale;
   let best: CurveHit | null = null;
   let bestDistance = worldRadius;
-  const intervals = Math.floor(bezier.length / BEZIER_STRIDE);
+  const intervals = Math.floor(bezier.length / NUMBERS_PER_INTERVAL);
   for (let i = 0; i < intervals; i++) {
-    const o = i * BEZIER_STRIDE;
+    const o = i * NUMBERS_PER_INTERVAL;
     // The curve lies in the convex hull of its control points: skip boxes too far away.
     let minX = Infinity;
     let minY = Infinity;
     let maxX = -Infinity;
     let maxY = -Infinity;
-    for (let k = 0; k < BEZIER_STRIDE; k += 2) {
+    for (let k = 0; k < NUMBERS_PER_INTERVAL; k += 2) {
       const x = bezier[o + k] as number;
       const y = bezier[o + k + 1] as number;
       minX = Math.min(minX, x);

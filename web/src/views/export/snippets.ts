@@ -4,6 +4,7 @@
  * Numbers are written in their shortest round-trip form, so the code has the exact knots, points
  * and slopes.
  */
+import { formatExact } from '../../state/url';
 import type { Solution, Vec2 } from '../../core/types';
 import { formatNumber } from '../../ui/format';
 import { methodOf, type EditorState } from '../../state/state';
@@ -29,17 +30,13 @@ export interface D3Choice {
   readonly note: string;
 }
 
-function exact(value: number): string {
-  return Object.is(value, -0) ? '-0' : String(value);
-}
-
 function pairsOf(interleaved: Float64Array, count: number): Vec2[] {
   return Array.from({ length: count }, (_, i) => [interleaved[2 * i] ?? Number.NaN, interleaved[2 * i + 1] ?? Number.NaN] as const);
 }
 
 /** Rows "[x, y]," indented by `indent`, inside brackets. */
 function pairArray(pairs: readonly Vec2[], indent: string): string {
-  return `[\n${pairs.map(([x, y]) => `${indent}[${exact(x)}, ${exact(y)}],`).join('\n')}\n]`;
+  return `[\n${pairs.map(([x, y]) => `${indent}[${formatExact(x)}, ${formatExact(y)}],`).join('\n')}\n]`;
 }
 
 function describe(state: EditorState): string {
@@ -76,7 +73,7 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
     const bcType = state.closed
       ? '"periodic"'
       : state.end === 'clamped'
-        ? `((1, [${exact(start[0])}, ${exact(start[1])}]), (1, [${exact(end[0])}, ${exact(end[1])}]))`
+        ? `((1, [${formatExact(start[0])}, ${formatExact(start[1])}]), (1, [${formatExact(end[0])}, ${formatExact(end[1])}]))`
         : `"${state.end}"`;
     construct = `spline = CubicSpline(u, points, bc_type=${bcType})`;
   } else {
@@ -94,7 +91,7 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
     imports,
     '',
     `# The knots u_i (${state.parametrization})${state.closed ? ', up to u_n where the curve is back at P_0' : ''}.`,
-    `u = np.array([${Array.from(solution.knots, exact).join(', ')}])`,
+    `u = np.array([${Array.from(solution.knots, formatExact).join(', ')}])`,
     `points = np.array(${pairArray(closedPoints, '    ')})`,
     ...slopeLines,
     construct,
@@ -176,7 +173,7 @@ export function d3Snippet(state: EditorState, solution: Solution): Snippet {
   const points = state.points.slice(0, solution.pointCount);
   const first = points[0];
   const given = choice.repeatFirstPoint && first !== undefined ? [...points, first] : points;
-  const curve = choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${exact(choice.parameter.value)})`;
+  const curve = choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${formatExact(choice.parameter.value)})`;
   const code = [
     `// Spline Lab: ${describe(state)}`,
     `// ${choice.note}`,

@@ -8,6 +8,7 @@
 import { forEachTangentHandle } from '../../ui/scene';
 import { pointLabel } from '../../ui/names';
 import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
+import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution, Vec2 } from '../../core/types';
 import { escapeMarkup } from '../../ui/markup';
 
@@ -40,20 +41,20 @@ const TICKS_PER_EXTENT = 8;
 /** Tick length and label size, as fractions of the larger extent. */
 const TICK_FRACTION = 0.008;
 const FONT_FRACTION = 0.025;
+/** A number in its shortest round-trip form, with -0 (a negated y of 0) written 0. */
+function svgNumber(value: number): string {
+  return Object.is(value, -0) ? '0' : String(value);
+}
+
 /** A point's label sits this far (a fraction of the larger extent) up and right of it. */
 const LABEL_OFFSET_FRACTION = 0.015;
 
-const NUMBERS_PER_INTERVAL = 8;
-
-function exact(value: number): string {
-  return Object.is(value, -0) ? '0' : String(value);
-}
 
 /** "M x y C ..." of the Bézier segments, y negated; closed curves end with Z. */
 export function bezierPath(solution: Solution, closed: boolean): string {
   const { bezier, intervalCount } = solution;
   if (intervalCount === 0) return '';
-  const point = (index: number): string => `${exact(bezier[2 * index] ?? 0)} ${exact(-(bezier[2 * index + 1] ?? 0))}`;
+  const point = (index: number): string => `${svgNumber(bezier[2 * index] ?? 0)} ${svgNumber(-(bezier[2 * index + 1] ?? 0))}`;
   const segments = Array.from({ length: intervalCount }, (_, i) => {
     const base = (NUMBERS_PER_INTERVAL * i) / 2;
     return `C ${point(base + 1)} ${point(base + 2)} ${point(base + 3)}`;
@@ -84,7 +85,7 @@ export function curveSvg(points: readonly Vec2[], solution: Solution, closed: bo
   const width = maxX - minX + 2 * margin;
   const height = maxY - minY + 2 * margin;
   const radius = POINT_RADIUS_FRACTION * extent;
-  const circles = points.map(([x, y]) => `    <circle cx="${exact(x)}" cy="${exact(-y)}" r="${exact(radius)}"/>`);
+  const circles = points.map(([x, y]) => `    <circle cx="${svgNumber(x)}" cy="${svgNumber(-y)}" r="${svgNumber(radius)}"/>`);
   const details = options.details
     ? [
         ...axesSvg({ minX: minX - margin, maxX: maxX + margin, minY: minY - margin, maxY: maxY + margin }, extent),
@@ -94,7 +95,7 @@ export function curveSvg(points: readonly Vec2[], solution: Solution, closed: bo
     : [];
   return [
     '<?xml version="1.0" encoding="UTF-8"?>',
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${SVG_WIDTH}" height="${Math.round((SVG_WIDTH * height) / width)}" viewBox="${exact(minX - margin)} ${exact(minY - margin)} ${exact(width)} ${exact(height)}">`,
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${SVG_WIDTH}" height="${Math.round((SVG_WIDTH * height) / width)}" viewBox="${svgNumber(minX - margin)} ${svgNumber(minY - margin)} ${svgNumber(width)} ${svgNumber(height)}">`,
     `  <title>${escapeMarkup(title)}</title>`,
     ...details,
     `  <path d="${bezierPath(solution, closed)}" fill="none" stroke="${CURVE_COLOUR}" stroke-width="${STROKE_PX}" vector-effect="non-scaling-stroke"/>`,
@@ -125,23 +126,23 @@ function axesSvg(box: SvgBox, extent: number): string[] {
   const axisY = Math.min(Math.max(0, box.minY), box.maxY);
   const axisX = Math.min(Math.max(0, box.minX), box.maxX);
   const line = (x1: number, y1: number, x2: number, y2: number): string =>
-    `    <line x1="${exact(x1)}" y1="${exact(y1)}" x2="${exact(x2)}" y2="${exact(y2)}" vector-effect="non-scaling-stroke"/>`;
+    `    <line x1="${svgNumber(x1)}" y1="${svgNumber(y1)}" x2="${svgNumber(x2)}" y2="${svgNumber(y2)}" vector-effect="non-scaling-stroke"/>`;
   const lines = [line(box.minX, axisY, box.maxX, axisY), line(axisX, box.minY, axisX, box.maxY)];
   const labels: string[] = [];
   for (const value of multiplesWithin(box.minX, box.maxX, step)) {
     lines.push(line(value, axisY - tick, value, axisY + tick));
-    if (value !== 0) labels.push(`    <text x="${exact(value)}" y="${exact(axisY + tick + font)}" text-anchor="middle">${roundToStepDecimals(value, step)}</text>`);
+    if (value !== 0) labels.push(`    <text x="${svgNumber(value)}" y="${svgNumber(axisY + tick + font)}" text-anchor="middle">${roundToStepDecimals(value, step)}</text>`);
   }
   for (const value of multiplesWithin(box.minY, box.maxY, step)) {
     lines.push(line(axisX - tick, value, axisX + tick, value));
     // SVG's y is the negated spline y: the label shows the spline's.
-    if (value !== 0) labels.push(`    <text x="${exact(axisX - 2 * tick)}" y="${exact(value + font / 3)}" text-anchor="end">${roundToStepDecimals(-value, step)}</text>`);
+    if (value !== 0) labels.push(`    <text x="${svgNumber(axisX - 2 * tick)}" y="${svgNumber(value + font / 3)}" text-anchor="end">${roundToStepDecimals(-value, step)}</text>`);
   }
   return [
     `  <g class="axes" stroke="${AXIS_COLOUR}" stroke-width="${THIN_STROKE_PX}">`,
     ...lines,
     '  </g>',
-    `  <g class="axis-values" fill="${AXIS_COLOUR}" font-family="sans-serif" font-size="${exact(font)}">`,
+    `  <g class="axis-values" fill="${AXIS_COLOUR}" font-family="sans-serif" font-size="${svgNumber(font)}">`,
     ...labels,
     '  </g>',
   ];
@@ -158,7 +159,7 @@ function multiplesWithin(min: number, max: number, step: number): number[] {
 function handlesSvg(solution: Solution, closed: boolean): string[] {
   const handles: string[] = [];
   forEachTangentHandle(solution, closed, (_px, _py, beforeX, beforeY, afterX, afterY) => {
-    handles.push(`    <line x1="${exact(beforeX)}" y1="${exact(-beforeY)}" x2="${exact(afterX)}" y2="${exact(-afterY)}" vector-effect="non-scaling-stroke"/>`);
+    handles.push(`    <line x1="${svgNumber(beforeX)}" y1="${svgNumber(-beforeY)}" x2="${svgNumber(afterX)}" y2="${svgNumber(-afterY)}" vector-effect="non-scaling-stroke"/>`);
   });
   return [`  <g class="tangent-handles" stroke="${TANGENT_COLOUR}" stroke-width="${THIN_STROKE_PX}">`, ...handles, '  </g>'];
 }
@@ -167,6 +168,6 @@ function handlesSvg(solution: Solution, closed: boolean): string[] {
 function labelsSvg(points: readonly Vec2[], extent: number): string[] {
   const font = FONT_FRACTION * extent;
   const offset = LABEL_OFFSET_FRACTION * extent;
-  const labels = points.map(([x, y], i) => `    <text x="${exact(x + offset)}" y="${exact(-y - offset)}">${pointLabel(i)}</text>`);
-  return [`  <g class="point-labels" fill="${TEXT_COLOUR}" font-family="sans-serif" font-size="${exact(font)}">`, ...labels, '  </g>'];
+  const labels = points.map(([x, y], i) => `    <text x="${svgNumber(x + offset)}" y="${svgNumber(-y - offset)}">${pointLabel(i)}</text>`);
+  return [`  <g class="point-labels" fill="${TEXT_COLOUR}" font-family="sans-serif" font-size="${svgNumber(font)}">`, ...labels, '  </g>'];
 }

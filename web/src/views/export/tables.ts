@@ -4,6 +4,8 @@
  * number at full precision (JavaScript's shortest round-trip form), LaTeX at LATEX_DIGITS
  * significant digits for a document.
  */
+import { NUMBERS_PER_INTERVAL } from '../../core/layout';
+import { formatExact } from '../../state/url';
 import type { Solution } from '../../core/types';
 import { formatNumber } from '../../ui/format';
 import { methodOf, type EditorState } from '../../state/state';
@@ -35,8 +37,6 @@ export const LATEX_DIGITS = 6;
 /** Up to this many unknowns the LaTeX system is the full augmented matrix; beyond, its three bands. */
 export const DENSE_LATEX_LIMIT = 12;
 
-/** Numbers per interval in Solution.coefficients: a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y. */
-const NUMBERS_PER_INTERVAL = 8;
 const CUBIC_TERMS = 4;
 
 /** "natural, chordal knots, closed" */
@@ -132,14 +132,9 @@ function at(values: Float64Array, index: number): number {
   return values[index] ?? Number.NaN;
 }
 
-/** A number in its shortest round-trip form (String(x): parsing it gives back x exactly). */
-function exact(value: number): string {
-  return Object.is(value, -0) ? '-0' : String(value);
-}
-
 /** RFC 4180 CSV: a header of the column keys, one line per row, CRLF line ends. */
 export function toCsv(table: Table): string {
-  const lines = [table.columns.map((column) => column.key).join(','), ...table.rows.map((row) => row.map(exact).join(','))];
+  const lines = [table.columns.map((column) => column.key).join(','), ...table.rows.map((row) => row.map(formatExact).join(','))];
   return `${lines.join('\r\n')}\r\n`;
 }
 

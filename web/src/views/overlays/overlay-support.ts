@@ -7,11 +7,11 @@ import type { Samples, SplineCore } from '../../core';
 import type { Solution } from '../../core/types';
 import type { ViewTransform } from '../../ui/view-transform';
 import { placeLabel, stackedPlaces, type LabelBox } from '../../ui/label-boxes';
-import { BEZIER_STRIDE } from '../../ui/scene';
+import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 
 /** Adds interval `interval` of `bezier` (B0..B3 per interval) to the current path. */
 export function traceInterval(ctx: CanvasRenderingContext2D, bezier: Float64Array, interval: number, transform: ViewTransform, move: boolean): void {
-  const o = interval * BEZIER_STRIDE;
+  const o = interval * NUMBERS_PER_INTERVAL;
   const at = (k: number): readonly [number, number] => transform.toScreen(bezier[o + 2 * k] ?? Number.NaN, bezier[o + 2 * k + 1] ?? Number.NaN);
   const [x0, y0] = at(0);
   const [x1, y1] = at(1);

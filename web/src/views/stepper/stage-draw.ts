@@ -5,7 +5,8 @@
  * weighted by the Hermite basis functions, and as the polynomial in ū.
  */
 import type { Solution, Vec2 } from '../../core/types';
-import { coefficientScales, coefficientsOf, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import { coefficientScales, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import { coefficientsOf } from '../../core/layout';
 import { block, DEFAULT_UBAR, math, type Step, type StepInput, type StepValue } from './step-types';
 import { subscriptDigits, texNumber, texOperand, type Formula } from '../../ui/tex';
 

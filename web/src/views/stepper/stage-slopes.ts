@@ -8,7 +8,8 @@
  */
 import type { Solution, TridiagonalSystem, Vec2 } from '../../core/types';
 import { PARABOLA_POINT_COUNT } from '../../state/state';
-import { isClosed, pairAt, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import { isClosed, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import { pairAt } from '../../core/layout';
 import { block, math, type FormulaBlock, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
 import { frac, texNumber, texOperand, texPair, type DerivationLine, type Formula } from '../../ui/tex';
 
