@@ -82,7 +82,10 @@ const BATCHES = 6;
 /** Single cases run one by one (each checks the exit status and stderr). */
 const SINGLE_CASES = 300;
 
-describe('a fuzz of the CLI', () => {
+/** Generous: other test files (a 2×10⁶-point CLI run among them) share the 2 cores. */
+const FUZZ_TIMEOUT_MS = 60_000;
+
+describe('a fuzz of the CLI', { timeout: FUZZ_TIMEOUT_MS }, () => {
   it('every batch gives every case its result or its error, with finite numbers only', async () => {
     const next = random(8);
     let solved = 0;

@@ -8,7 +8,7 @@
 //! core's stable code, its sentence template and the numbers for the template's placeholders.
 //! Nothing here formats a number or a message: the TypeScript wrapper (web/src/core/index.ts) fills
 //! the template, so the module carries no `core::fmt` for it (what `core::fmt` it has is std's
-//! panic machinery). [`evaluate`], [`bezier`] and [`sample`] are stateless: they take the
+//! panic machinery). [`evaluate`] and [`sample`] are stateless: they take the
 //! coefficients and knots a solve returned, so JavaScript never has to keep a wasm object alive.
 //! No `web-sys` or `js-sys`: nothing here touches the browser or JavaScript objects.
 #![forbid(unsafe_code)]
@@ -21,7 +21,7 @@ use std::slice;
 
 use wasm_bindgen::prelude::wasm_bindgen;
 
-/// Numbers per interval in the coefficients ([`Part::Coefficients`]) and in [`bezier`]'s result:
+/// Numbers per interval in the coefficients ([`Part::Coefficients`]) and the Bézier points ([`Part::Bezier`]):
 /// four (x, y) pairs.
 pub const NUMBERS_PER_INTERVAL: usize = 8;
 
@@ -130,16 +130,6 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
         })
 }
 
-/// The cubic Bézier control points B0..B3 of each interval given by its coefficients and knots
-/// ([`Hermite::bezier`]), interleaved: [`NUMBERS_PER_INTERVAL`] numbers per interval.
-#[wasm_bindgen]
-pub fn bezier(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
-    let mut numbers = Vec::with_capacity(coefficients.len());
-    numbers
-        .extend(intervals(coefficients, knots).flat_map(|hermite| interleaved(hermite.bezier())));
-    numbers
-}
-
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
 /// at ū = k / per_interval on each interval, then the end of the last one (ū = 1).
 #[wasm_bindgen]
@@ -235,11 +225,13 @@ pub enum Part {
     CyclicFactor,
     /// Sherman-Morrison's corrected slopes m = y - factor z, interleaved.
     CyclicSolution,
+    /// The cubic Bézier control points B0..B3 of each interval ([`Hermite::bezier`]), interleaved.
+    Bezier,
 }
 
 impl Part {
     /// Every part, in the order of the enum.
-    pub const ALL: [Part; 15] = [
+    pub const ALL: [Part; 16] = [
         Part::Knots,
         Part::Slopes,
         Part::Coefficients,
@@ -255,24 +247,26 @@ impl Part {
         Part::CyclicZ,
         Part::CyclicFactor,
         Part::CyclicSolution,
+        Part::Bezier,
     ];
 }
 
 /// A solved spline whose parts JavaScript copies straight out of the module's memory: each part is
 /// a run of [`SolveResult::length`] f64s at [`SolveResult::pointer`] (points and vectors
 /// interleaved, since `DVec2` is `repr(C)`), valid until the result is freed. The parts a drawing
-/// needs, [`Part::Knots`], [`Part::Slopes`] and [`Part::Coefficients`], lie one after the other in
-/// that order in one buffer, so that JavaScript copies them out at once; the system's parts are the
-/// core's own arrays. (The Bézier points are not a part: [`bezier`] computes them from the
-/// coefficients when they are wanted.)
+/// needs, [`Part::Knots`], [`Part::Slopes`], [`Part::Coefficients`] and [`Part::Bezier`], lie one
+/// after the other in that order in one buffer, so that JavaScript copies them out at once; the
+/// system's parts are the core's own arrays.
 #[wasm_bindgen]
 pub struct SolveResult {
-    /// The knots, the slopes (interleaved) and a0..a3 of each interval (interleaved), back to back.
+    /// The knots, the slopes, a0..a3 and B0..B3 of each interval (all interleaved), back to back.
     curve: Vec<f64>,
     /// Where the slopes start in `curve` (the number of knots).
     slopes_start: usize,
     /// Where the coefficients start in `curve`.
     coefficients_start: usize,
+    /// Where the Bézier points start in `curve`.
+    bezier_start: usize,
     /// The C2 family's system and the Thomas algorithm's steps.
     system: Option<TridiagonalSystem>,
     /// [`TridiagonalSystem::trusted_digits`] of the system, if there is one.
@@ -307,8 +301,8 @@ impl SolveResult {
 }
 
 impl SolveResult {
-    /// Lays out the knots, slopes and coefficients of `spline` back to back (O(n)), and keeps its
-    /// system.
+    /// Lays out the knots, slopes, coefficients and Bézier points of `spline` back to back (O(n)),
+    /// and keeps its system.
     fn new(spline: Spline) -> Self {
         let Spline {
             knots,
@@ -318,15 +312,21 @@ impl SolveResult {
         } = spline;
         let slopes_start = knots.len();
         let coefficients_start = slopes_start + 2 * slopes.len();
-        let mut curve =
-            Vec::with_capacity(coefficients_start + NUMBERS_PER_INTERVAL * intervals.len());
+        let bezier_start = coefficients_start + NUMBERS_PER_INTERVAL * intervals.len();
+        let mut curve = Vec::with_capacity(bezier_start + NUMBERS_PER_INTERVAL * intervals.len());
         curve.extend_from_slice(&knots);
         curve.extend(slopes.iter().flat_map(|slope| slope.to_array()));
         curve.extend(intervals.iter().flat_map(|hermite| interleaved(hermite.a)));
+        curve.extend(
+            intervals
+                .iter()
+                .flat_map(|hermite| interleaved(hermite.bezier())),
+        );
         Self {
             curve,
             slopes_start,
             coefficients_start,
+            bezier_start,
             trusted_digits: system.as_ref().map(TridiagonalSystem::trusted_digits),
             system,
         }
@@ -340,7 +340,10 @@ impl SolveResult {
         match part {
             Part::Knots => View::Numbers(&self.curve[..self.slopes_start]),
             Part::Slopes => View::Numbers(&self.curve[self.slopes_start..self.coefficients_start]),
-            Part::Coefficients => View::Numbers(&self.curve[self.coefficients_start..]),
+            Part::Coefficients => {
+                View::Numbers(&self.curve[self.coefficients_start..self.bezier_start])
+            }
+            Part::Bezier => View::Numbers(&self.curve[self.bezier_start..]),
             Part::Lower => View::Numbers(system.map_or(&[], |system| &system.lower)),
             Part::Diagonal => View::Numbers(system.map_or(&[], |system| &system.diagonal)),
             Part::Upper => View::Numbers(system.map_or(&[], |system| &system.upper)),
@@ -491,6 +494,25 @@ mod tests {
         assert_eq!(part(&result, Part::Rhs), [3.0, 6.0, 9.0, 3.0, 6.0, -3.0]);
         assert_eq!(part(&result, Part::Slopes), part(&result, Part::Solution));
         assert!(part(&result, Part::CyclicGamma).is_empty());
+        // B0 = a0, B1 = a0 + a1/3, B2 = a0 + (2 a1 + a2)/3, B3 = a0 + a1 + a2 + a3 (P_1).
+        let (coefficients, bezier) = (
+            part(&result, Part::Coefficients),
+            part(&result, Part::Bezier),
+        );
+        assert_eq!(bezier.len(), 2 * NUMBERS_PER_INTERVAL);
+        for k in 0..2 {
+            let a = |i: usize| coefficients[2 * i + k];
+            let expected = [
+                a(0),
+                a(0) + a(1) / 3.0,
+                a(0) + (2.0 * a(1) + a(2)) / 3.0,
+                a(0) + a(1) + a(2) + a(3),
+            ];
+            for (i, value) in expected.into_iter().enumerate() {
+                assert!((bezier[2 * i + k] - value).abs() < 1e-12, "B{i}");
+            }
+        }
+        assert_eq!(&bezier[6..8], &points[2..4]);
     }
 
     #[test]
@@ -594,7 +616,7 @@ mod tests {
     }
 
     #[test]
-    fn evaluate_bezier_and_sample_read_the_coefficients_they_are_given() {
+    fn evaluate_and_sample_read_the_coefficients_they_are_given() {
         // x(ū) = ū³ on u in [2, 4]: a3 = 1, h = 2.
         let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
         let knots = [2.0, 4.0];
@@ -603,11 +625,6 @@ mod tests {
             [0.125, 0.0, 0.75 / 2.0, 0.0, 3.0 / 4.0, 0.0]
         );
         assert!(evaluate(&coefficients[..4], &knots, 0.5).is_empty());
-        // B0 = a0, B1 = a0 + a1/3, B2 = a0 + (2 a1 + a2)/3, B3 = a0 + a1 + a2 + a3.
-        assert_eq!(
-            bezier(&coefficients, &knots),
-            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0]
-        );
         let samples = sample(&coefficients, &knots, 2);
         assert_eq!(samples.u(), [2.0, 3.0, 4.0]);
         assert_eq!(samples.value(), [0.0, 0.0, 0.125, 0.0, 1.0, 0.0]);

@@ -1,15 +1,14 @@
 /**
  * The one typed entry to the spline core (see API.md): loads the wasm module once, in the browser
  * or in Node, and wraps its flat-array calls. Every wasm object is freed here, within the call
- * that made it or (the latest solve's result, see `Kept`) when the current task ends, so nothing
- * has to be kept alive or disposed of by the caller.
+ * that made it, so nothing has to be kept alive or disposed of by the caller, and what solve()
+ * returns is plain data: reading any part of it, at any time, calls no wasm.
  */
 import { SplineError } from './error';
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt } from './layout';
-import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
+import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
 import initWasm, {
-  bezier as wasmBezier,
   evaluate as wasmEvaluate,
   initSync,
   Part,
@@ -24,9 +23,19 @@ export { SplineError } from './error';
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
 export * from './limits';
 
+/** What a solve copies out of wasm besides the curve. */
+export interface SolveOptions {
+  /**
+   * The C2 family's system and the Thomas (and Sherman-Morrison) records (default true). The
+   * frame loop asks for them only while a view that shows them is open; without them
+   * `Solution.system` is null.
+   */
+  readonly system?: boolean;
+}
+
 export interface SplineCore {
-  /** One wasm call: knots, slopes, coefficients, Bézier, and the system for the C2 family (the last two computed by the core when first read). */
-  solve(input: SplineInput): Solution;
+  /** One wasm solve, copied out as plain data: knots, slopes, coefficients, Bézier points, and the system when asked for. */
+  solve(input: SplineInput, options?: SolveOptions): Solution;
   /** P, dP/du, d²P/du² on `interval` at ū in [0, 1] (computed by the core). */
   evaluate(solution: Solution, interval: number, ubar: number): CurvePoint;
   /** `perInterval` samples per interval (plus the end): u, P, P', P'' interleaved, computed by the core. */
@@ -84,93 +93,38 @@ function wasmMemory(): WebAssembly.Memory {
 const CORE: SplineCore = { solve, evaluate, sample };
 
 /**
- * One wasm solve; the knots, slopes and coefficients are copied out at once, in one copy (see copyCurve). The Bézier points and
- * the system are computed by the core when first read (and then kept): the Bézier points from the
- * coefficients; the system is copied from the wasm result while that is kept (see `Kept`), and
- * otherwise solved again from the same input. So a caller that only needs the curve copies 88
- * bytes per point out of wasm instead of 240.
+ * One wasm solve: the knots, slopes, coefficients and Bézier points are copied out in one copy
+ * (see copyCurve), the system when `options.system` asks for it, and the wasm result is freed.
  */
-function solve(input: SplineInput): Solution {
+function solve(input: SplineInput, options: SolveOptions = {}): Solution {
   const args = toWasmArguments(input);
-  const pointCount = args.points.length / COORDINATES;
-  releaseKept();
   const result = solveInWasm(args);
-  let curve: Curve;
   try {
-    curve = copyCurve(result);
-  } catch (cause) {
+    const curve = copyCurve(result);
+    const wantsSystem = options.system ?? true;
+    return {
+      pointCount: args.points.length / COORDINATES,
+      intervalCount: curve.coefficients.length / NUMBERS_PER_INTERVAL,
+      ...curve,
+      system: wantsSystem && result.length(Part.Diagonal) > 0 ? readSystem(result) : null,
+      trustedDigits: result.trusted_digits() ?? null,
+    };
+  } finally {
     result.free();
-    throw cause;
   }
-  const { knots, coefficients } = curve;
-  const trustedDigits = result.trusted_digits() ?? null;
-  const retained = result.length(Part.Diagonal) > 0 ? keep(result) : null;
-  if (retained === null) result.free();
-  // The points are not kept (the caller may change them): solving again takes them from the
-  // coefficients, where a0 of interval i is P_i, and the last point of an open curve from here.
-  const lastPoint = pairAt(args.points, pointCount - 1);
-  let bezier: Float64Array | undefined;
-  let system: TridiagonalSystem | undefined;
-  return {
-    pointCount,
-    intervalCount: coefficients.length / NUMBERS_PER_INTERVAL,
-    ...curve,
-    trustedDigits,
-    get bezier() {
-      return (bezier ??= wasmBezier(coefficients, knots));
-    },
-    get system() {
-      if (retained === null) return null;
-      system ??=
-        retained.result === null
-          ? solveSystem({ ...args, points: pointsOf(coefficients, pointCount, lastPoint) })
-          : readSystem(retained.result);
-      return system;
-    },
-  };
 }
 
-/**
- * The wasm result of the latest solve() of a C2 method, kept until the current task ends or the
- * next solve() begins, whichever comes first: a frame that is rendered right after its solve
- * copies the system from it instead of solving again, and at most one result is alive at a time.
- */
-interface Kept {
-  result: WasmSolveResult | null;
-}
+/** How many wasm solves this module has made: the count tests and benchmarks compare per frame. */
+let wasmSolves = 0;
 
-let kept: Kept | null = null;
-
-function keep(result: WasmSolveResult): Kept {
-  const entry: Kept = { result };
-  kept = entry;
-  queueMicrotask(() => {
-    if (kept === entry) releaseKept();
-  });
-  return entry;
-}
-
-function releaseKept(): void {
-  if (kept === null) return;
-  kept.result?.free();
-  kept.result = null;
-  kept = null;
-}
-
-/** P_0 .. P_{pointCount-1} interleaved: a0 of each interval, then `lastPoint` if there is no interval from it. */
-function pointsOf(coefficients: Float64Array, pointCount: number, lastPoint: Vec2): Float64Array {
-  const points = new Float64Array(COORDINATES * pointCount);
-  const intervalCount = coefficients.length / NUMBERS_PER_INTERVAL;
-  for (let interval = 0; interval < intervalCount; interval += 1) {
-    points[COORDINATES * interval] = coefficients[NUMBERS_PER_INTERVAL * interval] ?? Number.NaN;
-    points[COORDINATES * interval + 1] = coefficients[NUMBERS_PER_INTERVAL * interval + 1] ?? Number.NaN;
-  }
-  if (intervalCount < pointCount) points.set(lastPoint, COORDINATES * (pointCount - 1));
-  return points;
+/** The number of wasm solves so far (solve() makes exactly one per call). */
+export function wasmSolveCount(): number {
+  return wasmSolves;
 }
 
 /** The wasm solve of `args`; the core's error becomes a SplineError. */
 function solveInWasm(args: WasmSolveArguments): WasmSolveResult {
+  wasmSolves += 1;
   try {
     return wasmSolve(args.points, args.closed, args.parametrization, args.alpha, args.knots, args.method, args.tension, args.endSlopes);
   } catch (cause) {
@@ -183,39 +137,34 @@ interface Curve {
   readonly knots: Float64Array;
   readonly slopes: Float64Array;
   readonly coefficients: Float64Array;
+  readonly bezier: Float64Array;
 }
 
+/** The curve's parts, in the order the wasm result keeps them back to back. */
+const CURVE_PARTS = [Part.Knots, Part.Slopes, Part.Coefficients, Part.Bezier] as const;
+
 /**
- * The knots, slopes and coefficients of a wasm result in one copy: the result keeps them back to
- * back in that order (see SolveResult in crates/spline-wasm), so one ArrayBuffer is copied out of
- * the module's memory and each part is a view of its own run in it.
+ * The knots, slopes, coefficients and Bézier points of a wasm result in one copy: the result keeps
+ * them back to back in that order (see SolveResult in crates/spline-wasm), so one ArrayBuffer is
+ * copied out of the module's memory and each part is a view of its own run in it.
  */
 function copyCurve(result: WasmSolveResult): Curve {
-  const lengths = [Part.Knots, Part.Slopes, Part.Coefficients].map((part) => result.length(part)) as [number, number, number];
-  const [knotCount, slopeCount, coefficientCount] = lengths;
+  const lengths = CURVE_PARTS.map((part) => result.length(part));
   const start = result.pointer(Part.Knots);
-  const end = start + Float64Array.BYTES_PER_ELEMENT * (knotCount + slopeCount + coefficientCount);
-  const buffer = wasmMemory().buffer.slice(start, end);
-  return {
-    knots: new Float64Array(buffer, 0, knotCount),
-    slopes: new Float64Array(buffer, Float64Array.BYTES_PER_ELEMENT * knotCount, slopeCount),
-    coefficients: new Float64Array(buffer, Float64Array.BYTES_PER_ELEMENT * (knotCount + slopeCount), coefficientCount),
-  };
+  const total = lengths.reduce((sum, length) => sum + length, 0);
+  const buffer = wasmMemory().buffer.slice(start, start + Float64Array.BYTES_PER_ELEMENT * total);
+  let offset = 0;
+  const [knots, slopes, coefficients, bezier] = lengths.map((length) => {
+    const view = new Float64Array(buffer, Float64Array.BYTES_PER_ELEMENT * offset, length);
+    offset += length;
+    return view;
+  }) as [Float64Array, Float64Array, Float64Array, Float64Array];
+  return { knots, slopes, coefficients, bezier };
 }
 
 /** A copy of one part of a wasm result, read from the module's memory. */
 function copyPart(result: WasmSolveResult, which: Part): Float64Array {
   return new Float64Array(wasmMemory().buffer, result.pointer(which), result.length(which)).slice();
-}
-
-/** The tridiagonal system of `args`, which solved before with a C2 method. */
-function solveSystem(args: WasmSolveArguments): TridiagonalSystem {
-  const result = solveInWasm(args);
-  try {
-    return readSystem(result);
-  } finally {
-    result.free();
-  }
 }
 
 /** Copies the system out of a wasm result that has one. */
