@@ -14,7 +14,6 @@
  */
 import { loadSplineCore } from '../core';
 import { isLockedQuery } from '../ui/share-links';
-import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../views/export/share-panel';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { openStateStorage, type StateStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
@@ -48,9 +47,8 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   adoptStyles(document);
   const page = new URL(location.href);
   page.hash = '';
-  root.setAttribute(LINK_PAGE_ATTRIBUTE, page.href);
   // The single-file build has no embed.html or element script beside it to share.
-  if (import.meta.env.MODE !== 'single') root.setAttribute(APP_DIRECTORY_ATTRIBUTE, new URL('.', page).href);
+  const addresses = { page: page.href, appDirectory: import.meta.env.MODE === 'single' ? null : new URL('.', page).href };
 
   const storage = openStateStorage();
   const { state, rejection, saved } = initialState(location.hash, storage);
@@ -58,7 +56,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const locked = isLockedQuery(page.searchParams);
   // The first frame is rendered inside mountSplineLab, before `mounted` is set; it starts no entry.
   let mounted: SplineLab | null = null;
-  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, locked, onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0) });
+  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, locked, addresses, onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0) });
   mounted = lab;
   if (rejection !== null) {
     const openSaved = saved === null ? undefined : { label: OPEN_SAVED_LABEL, run: () => lab.store.update(() => saved) };

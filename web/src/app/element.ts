@@ -22,7 +22,6 @@ import { showNotice } from '../ui/notice';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 import { loadSplineCore, type SplineCore } from '../core';
-import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../views/export/share-panel';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { SETTING_NAMES, decodeSettings, type DecodeResult } from '../state/url';
 
@@ -58,8 +57,6 @@ export class SplineLabElement extends HTMLElement {
     this.#container = document.createElement('div');
     this.#container.className = 'spline-lab';
     this.#container.setAttribute('role', 'region');
-    this.#container.setAttribute(LINK_PAGE_ATTRIBUTE, APP_DIRECTORY.href);
-    this.#container.setAttribute(APP_DIRECTORY_ATTRIBUTE, APP_DIRECTORY.href);
     shadow.append(this.#container);
   }
 
@@ -110,7 +107,8 @@ export class SplineLabElement extends HTMLElement {
 
   #mount(state: EditorState, core: SplineCore): void {
     this.#core = core;
-    this.#lab = mountSplineLab(this.#container, { core, state, views: APP_VIEWS, locked: this.hasAttribute(LOCKED_ATTRIBUTE) });
+    const addresses = { page: APP_DIRECTORY.href, appDirectory: APP_DIRECTORY.href };
+    this.#lab = mountSplineLab(this.#container, { core, state, views: APP_VIEWS, locked: this.hasAttribute(LOCKED_ATTRIBUTE), addresses });
   }
 
   /** The state the attributes describe, on the default state. */

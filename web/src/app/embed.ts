@@ -17,7 +17,6 @@ import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 import { loadSplineCore } from '../core';
 import { HEIGHT_MESSAGE_TYPE, isLockedQuery } from '../ui/share-links';
-import { APP_DIRECTORY_ATTRIBUTE, LINK_PAGE_ATTRIBUTE } from '../views/export/share-panel';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
 
@@ -36,12 +35,10 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
   const query = new URLSearchParams(location.search);
   const locked = isLockedQuery(query);
   const appDirectory = new URL('.', location.href).href;
-  root.setAttribute(LINK_PAGE_ATTRIBUTE, appDirectory);
-  root.setAttribute(APP_DIRECTORY_ATTRIBUTE, appDirectory);
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
   if (fromHash !== null && !fromHash.ok) showNotice(root, linkRejectedMessage(fromHash.message, false));
-  const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked, persistent: false });
+  const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked, persistent: false, addresses: { page: appDirectory, appDirectory } });
   // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
   Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
 

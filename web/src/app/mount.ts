@@ -1,12 +1,13 @@
 /**
  * Mounts one Spline Lab into an element: a store, the frame loop, and the views in their slots.
- * Flow of one edit: input -> store.update -> (next animation frame) one solve() -> every view
- * renders that frame. Two instances on a page share nothing.
+ * Flow of one edit: input -> store.update -> (next animation frame) the frame's solves -> every
+ * view renders that frame. A frame solves once (twice with compare on: the compared curve, which
+ * needs no system), and no view solves. Two instances on a page share nothing.
  */
 import { SplineError, type SplineCore, type Solution } from '../core';
-import { DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
+import { comparedState, DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
-import type { Frame, Target, View, ViewContext, ViewFactory } from '../view/frame';
+import type { Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
 
 export interface MountOptions {
   readonly core: SplineCore;
@@ -21,6 +22,8 @@ export interface MountOptions {
    * place of its first slot), so that the layout can scroll a group of slots as one column.
    */
   readonly views: readonly (readonly [slot: string, factory: ViewFactory, region?: string])[];
+  /** Where links and snippets point (default: this document, and no app directory). */
+  readonly addresses?: Addresses;
   /** An exercise: method, parametrization and closed cannot be changed (see ViewContext). */
   readonly locked?: boolean;
   /** Whether views may keep small preferences in local storage (default true; see ViewContext). */
@@ -55,14 +58,25 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let solvedState = initial;
   let solution: Solution = NO_CURVE;
   let error: SplineError | null = null;
-  try {
-    solution = core.solve(toSplineInput(initial));
-  } catch (cause) {
-    error = asSplineError(cause);
-  }
-  let hasValidCurve = error === null;
+  let compare: ComparedCurve | null = null;
+  let hasValidCurve = false;
   let hover: Target | null = null;
-  const frameOf = (state: EditorState): Frame => ({ state, solution, solvedState, stale: error !== null, hasValidCurve, error, hover });
+
+  /** The solves of one frame: `state`'s curve (kept as the last valid one if it cannot be solved) and its compared curve. */
+  function solveFrame(state: EditorState): void {
+    try {
+      solution = core.solve(toSplineInput(state));
+      solvedState = state;
+      error = null;
+      hasValidCurve = true;
+    } catch (cause) {
+      error = asSplineError(cause);
+    }
+    compare = solveCompared(core, state);
+  }
+
+  solveFrame(initial);
+  const frameOf = (state: EditorState): Frame => ({ state, solution, solvedState, stale: error !== null, hasValidCurve, error, compare, hover });
   let frame = frameOf(initial);
   let pending = 0;
   let needsSolve = false;
@@ -70,6 +84,8 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   const context: ViewContext = {
     store,
     core,
+    addresses: options.addresses ?? { page: document.baseURI, appDirectory: null },
+    picture: pictureSlot(),
     locked: options.locked ?? false,
     persistent: options.persistent ?? true,
     setHover(target) {
@@ -115,14 +131,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     if (needsSolve) {
       needsSolve = false;
       const started = timing === null ? 0 : performance.now();
-      try {
-        solution = core.solve(toSplineInput(state));
-        solvedState = state;
-        error = null;
-        hasValidCurve = true;
-      } catch (cause) {
-        error = asSplineError(cause);
-      }
+      solveFrame(state);
       if (timing !== null) solveTime = performance.now() - started;
     }
     frame = frameOf(state);
@@ -161,6 +170,28 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       root.replaceChildren();
     },
   };
+}
+
+/** The picture the canvas view provides, for the views that export it. */
+function pictureSlot(): Picture {
+  let draw: ((pixelRatio: number | null) => HTMLCanvasElement) | null = null;
+  return {
+    provide(render) {
+      draw = render;
+    },
+    render: (pixelRatio) => draw?.(pixelRatio) ?? null,
+  };
+}
+
+/** The compared curve of `state` (null when compare is off), or why it cannot be computed. */
+function solveCompared(core: SplineCore, state: EditorState): ComparedCurve | null {
+  const other = comparedState(state);
+  if (other === null) return null;
+  try {
+    return { solution: core.solve(toSplineInput(other), { system: false }), error: null };
+  } catch (cause) {
+    return { solution: null, error: asSplineError(cause) };
+  }
 }
 
 /**

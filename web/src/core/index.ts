@@ -26,9 +26,8 @@ export * from './limits';
 /** What a solve copies out of wasm besides the curve. */
 export interface SolveOptions {
   /**
-   * The C2 family's system and the Thomas (and Sherman-Morrison) records (default true). The
-   * frame loop asks for them only while a view that shows them is open; without them
-   * `Solution.system` is null.
+   * The C2 family's system and the Thomas (and Sherman-Morrison) records (default true); without
+   * them `Solution.system` is null (compare's second curve and the benchmarks' curve-only solves).
    */
   readonly system?: boolean;
 }

@@ -98,6 +98,12 @@ export function methodOf(state: Pick<EditorState, 'family' | 'end'>): Method {
   return state.family === 'natural' ? state.end : state.family;
 }
 
+/** The state of compare's second curve: the same points and parameters, another method or parametrization; null when compare is off. */
+export function comparedState(state: EditorState): EditorState | null {
+  const compare = state.overlays.compare;
+  return compare === null ? null : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
+}
+
 /** The core's input for a state: the one translation from editor state to solve(). */
 export function toSplineInput(state: EditorState): SplineInput {
   return {

@@ -3,7 +3,7 @@
  * drawn is exactly what can be grabbed: the tangent handles at each knot and the clamped end
  * slope handles.
  */
-import type { Frame } from '../view/frame';
+import type { EditorState } from '../state/state';
 import { NUMBERS_PER_INTERVAL } from '../core/layout';
 import type { Solution, Vec2 } from '../core/types';
 
@@ -55,9 +55,8 @@ export interface EndSlopeHandles {
 /** One third: the Bézier control points sit a third of h m away from the knot. */
 const BEZIER_THIRD = 1 / 3;
 
-export function endSlopeHandles(frame: Frame): EndSlopeHandles | null {
-  const { state, solution } = frame;
-  if (frame.stale || state.closed || state.family !== 'natural' || state.end !== 'clamped') return null;
+export function endSlopeHandles(state: EditorState, solution: Solution, stale: boolean): EndSlopeHandles | null {
+  if (stale || state.closed || state.family !== 'natural' || state.end !== 'clamped') return null;
   const n = solution.pointCount;
   const knots = solution.knots;
   if (n < 2 || knots.length < n) return null;

@@ -1,6 +1,8 @@
 /**
- * What every view renders from: one state, the one solve made from it, and the hover target.
- * Views never solve, never read each other, and change the state only through the store.
+ * What every view renders from: one state, the solves made from it in one frame (the curve and,
+ * with compare on, the compared curve), and the hover target. Views never solve (their context's
+ * core reads a solution, it cannot solve one), never read each other, and change the state only
+ * through the store.
  */
 import type { SplineCore, SplineError, Solution } from '../core';
 import type { EditorState } from '../state/state';
@@ -23,14 +25,43 @@ export interface Frame {
   readonly hasValidCurve: boolean;
   /** Why `state` could not be solved, if it could not. */
   readonly error: SplineError | null;
+  /** The second curve of compare (state.overlays.compare), or null when compare is off. */
+  readonly compare: ComparedCurve | null;
   /** What the pointer is over in any view (transient, not part of the state). */
   readonly hover: Target | null;
+}
+
+/** The compared curve's solution, or why it cannot be computed. */
+export type ComparedCurve = { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
+
+/** What a view may ask of the core: reading a solution (P, P', P'' at ū; samples), never solving one. */
+export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample'>;
+
+/** Where links and snippets point, given by the app (the page, the element or embed.html). */
+export interface Addresses {
+  /** The page a shared link opens. */
+  readonly page: string;
+  /** The directory with embed.html and spline-lab.js, or null where there is none (the single file). */
+  readonly appDirectory: string | null;
+}
+
+/** The canvas's picture for exports: the canvas view provides it, the share panel asks for it. */
+export interface Picture {
+  /**
+   * How to draw the current view at `pixelRatio` device pixels per CSS pixel (null: the canvas as
+   * the screen shows it); null when the canvas view goes.
+   */
+  provide(render: ((pixelRatio: number | null) => HTMLCanvasElement) | null): void;
+  /** The picture, or null when no canvas view is mounted. */
+  render(pixelRatio: number | null): HTMLCanvasElement | null;
 }
 
 /** What a view is given when it is mounted. */
 export interface ViewContext {
   readonly store: Store;
-  readonly core: SplineCore;
+  readonly core: CoreReader;
+  readonly addresses: Addresses;
+  readonly picture: Picture;
   /** An exercise: the method, parametrization and closed controls are fixed and hidden. */
   readonly locked: boolean;
   /** Whether views may keep small preferences in local storage (embed.html keeps nothing there). */

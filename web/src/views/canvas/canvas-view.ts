@@ -98,12 +98,6 @@ type Gesture =
   | { readonly kind: 'pan'; readonly start: Vec2; last: Vec2; moved: boolean; readonly tap: Target | null; readonly ubar: number }
   | { readonly kind: 'pinch'; readonly distance: number; readonly anchor: Vec2; readonly scale: number };
 
-/** The canvas element of a canvas view, with the export hook the share panel uses. */
-export interface ExportableCanvas extends HTMLCanvasElement {
-  /** A new canvas with the current view drawn at `pixelRatio` device pixels per CSS pixel. */
-  renderImage(pixelRatio: number): HTMLCanvasElement;
-}
-
 /** The factory of the canvas view, drawing `layers` (the teaching overlays) after the curve. */
 export function createCanvasView(layers: readonly CanvasLayer[]): ViewFactory {
   return (root, context) => new CanvasView(root, context, layers);
@@ -181,7 +175,8 @@ class CanvasView implements View {
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
     Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
-    Object.defineProperty(this.#canvas, 'renderImage', { value: (pixelRatio: number) => this.#renderImage(pixelRatio), configurable: true });
+    // The picture the exports take: as on screen, or drawn again at another resolution.
+    context.picture.provide((pixelRatio) => (pixelRatio === null ? this.#canvas : this.#renderImage(pixelRatio)));
 
     this.#canvas.addEventListener('pointerdown', this.#onPointerDown);
     this.#canvas.addEventListener('pointermove', this.#onPointerMove);
@@ -217,6 +212,7 @@ class CanvasView implements View {
   }
 
   destroy(): void {
+    this.#context.picture.provide(null);
     this.#stopObservingSize();
     this.#stopWatchingColourScheme();
     this.#printQuery.removeEventListener('change', this.#onPrint);
@@ -261,7 +257,7 @@ class CanvasView implements View {
 
   /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise). */
   #endSlopeHandles(frame: Frame): EndSlopeHandles | null {
-    return this.#context.locked ? null : endSlopeHandles(frame);
+    return this.#context.locked ? null : endSlopeHandles(frame.state, frame.solution, frame.stale);
   }
 
   #draw(): void {

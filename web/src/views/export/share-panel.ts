@@ -6,22 +6,16 @@
  * frame last rendered (exports from its solved state, so they always match the numbers shown).
  * While the disclosure is closed a frame is only kept, not rendered: opening it renders the last.
  *
- * Where the app lives comes from attributes on an ancestor (set by the page that mounts it):
- * LINK_PAGE_ATTRIBUTE, the page a link opens, and APP_DIRECTORY_ATTRIBUTE, the directory of
- * embed.html and spline-lab.js (absent in the single-file build: then only the link is offered).
+ * Where the app lives comes from the context's addresses (given by the page, the element or
+ * embed.html): the page a link opens, and the directory of embed.html and spline-lab.js (none in
+ * the single-file build: then only the link is offered). The PNG is the context's picture.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
-import type { ExportableCanvas } from '../canvas/canvas-view';
 import { element, setProperty, setText } from '../../ui/cells';
 import { curveSvg } from './svg';
 import { elementSnippet, iframeSnippet, shareLink, type ShareOptions } from '../../ui/share-links';
 import { chooseD3Curve, d3Snippet, scipyNote, scipySnippet, type Snippet } from './snippets';
 import { exportTables, toCsv, toJson, toLatex, type Table, type TableId } from './tables';
-
-/** On an ancestor of the panel: the URL of the page that a shared link opens. */
-export const LINK_PAGE_ATTRIBUTE = 'data-spline-lab-page';
-/** On an ancestor of the panel: the URL of the directory with embed.html and spline-lab.js. */
-export const APP_DIRECTORY_ATTRIBUTE = 'data-spline-lab-app';
 
 /** Shown while the state cannot be computed. */
 const STALE_EXPORT_NOTE = 'The current state cannot be computed: the exports show the last valid curve.';
@@ -66,6 +60,7 @@ export const createSharePanel: ViewFactory = (root, context) => new SharePanel(r
 
 class SharePanel implements View {
   readonly #root: HTMLElement;
+  readonly #context: ViewContext;
   readonly #details: HTMLDetailsElement;
   #frame: Frame | null = null;
   readonly #locked: HTMLInputElement;
@@ -85,6 +80,7 @@ class SharePanel implements View {
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#root = root;
+    this.#context = context;
 
     this.#locked = element('input', null);
     this.#locked.type = 'checkbox';
@@ -207,7 +203,7 @@ class SharePanel implements View {
     }
     setProperty(this.#staleNote, 'hidden', !frame.stale);
     setText(this.#staleNote, frame.hasValidCurve ? STALE_EXPORT_NOTE : NO_CURVE_EXPORT_NOTE);
-    setProperty(this.#embedButtons, 'hidden', this.#attribute(APP_DIRECTORY_ATTRIBUTE) === null);
+    setProperty(this.#embedButtons, 'hidden', this.#context.addresses.appDirectory === null);
     this.#showCodeNote();
   }
 
@@ -224,20 +220,15 @@ class SharePanel implements View {
     return button;
   }
 
-  /** The value of `name` on the nearest ancestor that has it (inside this shadow root or document). */
-  #attribute(name: string): string | null {
-    return this.#root.closest(`[${name}]`)?.getAttribute(name) ?? null;
-  }
-
   #link(): string {
     const frame = this.#frame;
     if (frame === null) return '';
-    const page = this.#attribute(LINK_PAGE_ATTRIBUTE) ?? this.#attribute(APP_DIRECTORY_ATTRIBUTE) ?? document.baseURI;
+    const page = this.#context.addresses.page;
     return shareLink(new URL(page, document.baseURI), frame.state, { locked: this.#locked.checked });
   }
 
   #copyWithApp(what: string, snippet: (app: URL, state: Frame['state'], options: ShareOptions) => string): void {
-    const app = this.#attribute(APP_DIRECTORY_ATTRIBUTE);
+    const app = this.#context.addresses.appDirectory;
     if (this.#frame === null || app === null) return;
     this.#copy(what, snippet(new URL(app, document.baseURI), this.#frame.state, { locked: this.#locked.checked }));
   }
@@ -299,23 +290,13 @@ class SharePanel implements View {
     this.#statusTimer = message === '' ? null : setTimeout(() => setText(this.#status, ''), STATUS_CLEAR_MS);
   }
 
-  /** This instance's canvas: the nearest one among the ancestors' descendants. */
-  #canvas(): ExportableCanvas | null {
-    for (let node = this.#root.parentElement; node !== null; node = node.parentElement) {
-      const canvas = node.querySelector('canvas[data-testid="spline-canvas"]');
-      if (canvas instanceof HTMLCanvasElement) return canvas as ExportableCanvas;
-    }
-    return null;
-  }
-
   #downloadPng(): void {
-    const canvas = this.#canvas();
-    if (canvas === null) {
+    const scale = this.#pngScale.value;
+    const image = this.#context.picture.render(scale === SCREEN_SCALE ? null : Number(scale));
+    if (image === null) {
       this.#say('There is no canvas to export.');
       return;
     }
-    const scale = this.#pngScale.value;
-    const image = scale === SCREEN_SCALE ? canvas : canvas.renderImage(Number(scale));
     image.toBlob((blob) => {
       if (blob === null) this.#say('The canvas could not be exported.');
       else download(blob, 'spline-lab-curve.png');

@@ -1,13 +1,10 @@
 /**
  * Compare: a second curve through the same points with another method or parametrization (the
- * course's "the result depends on the parametrization!"), dashed and labelled. It is solved here,
- * by the core, once per state (a state is immutable, so a WeakMap keyed by it never goes stale);
- * it is not the main solve and changes nothing else.
+ * course's "the result depends on the parametrization!"), dashed and labelled. The frame loop
+ * solves it with the main curve (Frame.compare); it changes nothing else.
  */
-import { SplineError, type SplineCore } from '../../core';
-import type { Solution } from '../../core/types';
 import type { CanvasLayer } from '../../view/layer';
-import { toSplineInput, type EditorState } from '../../state/state';
+import type { EditorState } from '../../state/state';
 import { publishLabelBoxes } from '../../ui/label-boxes';
 import { methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
 import { drawLabel, LABEL_FONT, traceCurve } from './overlay-support';
@@ -22,34 +19,6 @@ const MIDDLE_UBAR = 0.5;
 /** The name its label's box is kept under on the canvas (label-boxes.ts). */
 export const COMPARE_LABELS = 'compare';
 
-/** The second curve of a state, or why it cannot be computed. */
-export type ComparedCurve = { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
-
-const compared = new WeakMap<EditorState, ComparedCurve>();
-
-/** The state of the second curve: the same points and parameters, another method or parametrization. */
-function comparedState(state: EditorState): EditorState | null {
-  const compare = state.overlays.compare;
-  return compare === null ? null : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
-}
-
-/** The second curve of `state` (null when compare is off), solved once per state. */
-export function comparedCurve(core: SplineCore, state: EditorState): ComparedCurve | null {
-  const other = comparedState(state);
-  if (other === null) return null;
-  let curve = compared.get(state);
-  if (curve === undefined) {
-    try {
-      curve = { solution: core.solve(toSplineInput(other)), error: null };
-    } catch (cause) {
-      if (!(cause instanceof SplineError)) throw cause;
-      curve = { solution: null, error: cause };
-    }
-    compared.set(state, curve);
-  }
-  return curve;
-}
-
 /** "chordal, natural spline": what the second curve is. */
 export function comparedLabel(state: EditorState): string {
   const compare = state.overlays.compare;
@@ -59,7 +28,7 @@ export function comparedLabel(state: EditorState): string {
 
 export const compareLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    const curve = comparedCurve(context.core, frame.state);
+    const curve = frame.compare;
     if (curve === null || curve.solution === null) return;
     const solution = curve.solution;
     const palette = overlayPalette(ctx.canvas);

@@ -12,7 +12,6 @@ import { formatNumber } from '../../ui/format';
 import { element, setProperty, setText } from '../../ui/cells';
 import type { CurveFamily, EditorState, EndCondition, Overlays } from '../../state/state';
 import { subscriptDigits } from '../../ui/tex';
-import { comparedCurve } from './compare';
 import { FAMILY_NAMES, methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
 import { overlayPalette } from '../../ui/palette';
 import { applyPreset, PRESETS, type Preset } from '../../state/presets';
@@ -130,7 +129,7 @@ class InsightControls implements View {
   render(frame: Frame): void {
     const { state } = frame;
     for (const [key, input] of this.#checks) input.checked = state.overlays[key];
-    this.#renderCompare(state);
+    this.#renderCompare(frame);
     this.#renderPresetNote(state);
     this.#renderInspector(frame);
   }
@@ -151,7 +150,8 @@ class InsightControls implements View {
     this.#context.store.update((state) => applyPreset(state, preset));
   }
 
-  #renderCompare(state: EditorState): void {
+  #renderCompare(frame: Frame): void {
+    const { state } = frame;
     const groups = compareOptions(state);
     const current = compareValue(state.overlays.compare);
     const menuKey = JSON.stringify([groups, current]);
@@ -171,7 +171,7 @@ class InsightControls implements View {
       );
       this.#compare.value = current;
     }
-    const curve = comparedCurve(this.#context.core, state);
+    const curve = frame.compare;
     setText(this.#compareNote, curve === null || curve.error === null ? '' : `The second curve cannot be computed: ${curve.error.message}`);
   }
 

@@ -3,7 +3,8 @@
  * exact Bézier path of a curve's intervals, and the core's samples of a solution, computed once
  * per solution (a solution is immutable, so a WeakMap keyed by it never goes stale).
  */
-import type { Samples, SplineCore } from '../../core';
+import type { Samples } from '../../core';
+import type { CoreReader } from '../../view/frame';
 import type { Solution } from '../../core/types';
 import type { ViewTransform } from '../../ui/view-transform';
 import { placeLabel, stackedPlaces, type LabelBox } from '../../ui/label-boxes';
@@ -39,7 +40,7 @@ function samplesPerInterval(intervalCount: number): number {
 const sampleCache = new WeakMap<Solution, Samples>();
 
 /** core.sample(solution, samplesPerInterval(...)), computed once per solution. */
-export function samplesOf(core: SplineCore, solution: Solution): Samples {
+export function samplesOf(core: CoreReader, solution: Solution): Samples {
   let samples = sampleCache.get(solution);
   if (samples === undefined) {
     samples = core.sample(solution, samplesPerInterval(solution.intervalCount));

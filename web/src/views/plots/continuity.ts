@@ -6,7 +6,8 @@
  * differences and cardinal curves and is continuous for the C2 family, whose natural ends have
  * x'' = 0.
  */
-import type { Samples, SplineCore, Solution } from '../../core';
+import type { Samples, Solution } from '../../core';
+import type { CoreReader } from '../../view/frame';
 import type { CurvePoint } from '../../core/types';
 
 /** x and y, and their first and second derivatives in u, at one parameter value. */
@@ -72,7 +73,7 @@ function sampleAt(sampled: Samples, k: number): CurveSample {
  * one run along the curve, core.evaluate at the start of about TOTAL_SAMPLES evenly spread
  * intervals and at the end of the last.
  */
-export function continuityData(core: SplineCore, solution: Solution): ContinuityData {
+export function continuityData(core: CoreReader, solution: Solution): ContinuityData {
   const count = solution.intervalCount;
   const knots = toArray(solution.knots);
   const closed = count === solution.pointCount;
