@@ -36,6 +36,7 @@ import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 import type { CanvasLayer } from '../../view/layer';
 import { endSlopeHandles, type EndSlopeHandles } from '../../ui/scene';
 import { anchorAt, type Bounds, boundsOf, type ViewTransform, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, withinReach, zoomAbout } from '../../ui/view-transform';
+import { selectInterval, selectPoint } from '../../state/selection';
 
 /** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
 const GRAB_RADIUS_PX = { fine: 9, coarse: 18 } as const;
@@ -537,9 +538,9 @@ class CanvasView implements View {
   /** A click or tap without a drag: select the interval under it, or clear the point selection. */
   #tap(target: Target | null): void {
     if (target?.kind === 'interval') {
-      this.#context.store.update((state) => ({ ...state, selectedInterval: target.index, selectedPoint: null }), { history: false });
+      this.#context.store.update((state) => selectInterval(state, target.index), { history: false });
     } else {
-      this.#context.store.update((state) => (state.selectedPoint === null ? state : { ...state, selectedPoint: null }), { history: false });
+      this.#context.store.update((state) => selectPoint(state, null), { history: false });
     }
   }
 
@@ -552,7 +553,7 @@ class CanvasView implements View {
   }
 
   #select(index: number | null): void {
-    this.#context.store.update((state) => (state.selectedPoint === index ? state : { ...state, selectedPoint: index }), { history: false });
+    this.#context.store.update((state) => selectPoint(state, index), { history: false });
   }
 
   #setCursor(hit?: { target: Target | null; endSlope: 0 | 1 | null }): void {

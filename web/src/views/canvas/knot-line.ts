@@ -18,6 +18,7 @@ import { setKnot } from '../../state/curve-edits';
 import { placeLabel, publishLabelBoxes, type LabelBox } from '../../ui/label-boxes';
 import { readPalette, type Palette, watchColourScheme } from '../../ui/palette';
 import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
+import { selectPoint } from '../../state/selection';
 
 /** Space left and right of the first and last knot, in CSS pixels (room for labels). */
 const AXIS_PADDING_PX = 22;
@@ -341,7 +342,7 @@ class KnotLine implements View {
     this.#active = index;
     const selectedPoint = index < frame.state.points.length ? index : null;
     this.#lastSelectedPoint = selectedPoint;
-    this.#context.store.update((state) => (state.selectedPoint === selectedPoint ? state : { ...state, selectedPoint }), { history: false });
+    this.#context.store.update((state) => selectPoint(state, selectedPoint), { history: false });
     this.#renderFields();
     this.#draw();
   }

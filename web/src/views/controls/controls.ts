@@ -14,6 +14,7 @@ import { deletePoint } from '../../state/point-edits';
 import type { CurveFamily, EditorState, EndCondition } from '../../state/state';
 import { setClosed, useCustomKnots } from '../../state/curve-edits';
 import { pointLabel } from '../../ui/names';
+import { setAlpha, setEndCondition, setFamily, setParametrization, setTension } from '../../state/settings';
 
 const FAMILIES: readonly (readonly [CurveFamily, string])[] = [
   ['finite-difference', 'Finite differences'],
@@ -71,29 +72,29 @@ class Controls implements View {
     this.#root = root;
     this.#context = context;
 
-    this.#family = select(FAMILIES, (family) => this.#edit((state) => ({ ...state, family })));
+    this.#family = select(FAMILIES, (family) => this.#edit((state) => setFamily(state, family)));
     const familyGroup = group('sl-control', labelled('Method', this.#family));
 
     this.#tension = range(TENSION_STEP);
     this.#tension.addEventListener('input', () => {
       const tension = this.#tension.valueAsNumber;
-      this.#edit((state) => ({ ...state, tension }), TENSION_GESTURE);
+      this.#edit((state) => setTension(state, tension), TENSION_GESTURE);
     });
     this.#tension.addEventListener('change', () => context.store.endGesture());
     this.#tensionValue = element('output', 'sl-control__value');
     this.#tensionGroup = group(
       'sl-control sl-control--tension',
       labelled('Tension c', this.#tension, this.#tensionValue),
-      presetButton('Catmull-Rom (c = 0)', () => this.#edit((state) => ({ ...state, tension: CATMULL_ROM_TENSION }))),
-      presetButton('Zigzag (c = 1)', () => this.#edit((state) => ({ ...state, tension: ZIGZAG_TENSION }))),
+      presetButton('Catmull-Rom (c = 0)', () => this.#edit((state) => setTension(state, CATMULL_ROM_TENSION))),
+      presetButton('Zigzag (c = 1)', () => this.#edit((state) => setTension(state, ZIGZAG_TENSION))),
     );
 
-    this.#end = select(END_CONDITIONS, (end) => this.#edit((state) => ({ ...state, end })));
+    this.#end = select(END_CONDITIONS, (end) => this.#edit((state) => setEndCondition(state, end)));
     this.#endGroup = group('sl-control', labelled('End condition', this.#end));
 
     this.#parametrization = select(PARAMETRIZATIONS, (parametrization) =>
       this.#edit((state) =>
-        parametrization === 'custom' ? useCustomKnots(state, this.#computedKnots) : { ...state, parametrization },
+        parametrization === 'custom' ? useCustomKnots(state, this.#computedKnots) : setParametrization(state, parametrization),
       ),
     );
     const parametrizationGroup = group('sl-control', labelled('Knots', this.#parametrization));
@@ -101,7 +102,7 @@ class Controls implements View {
     this.#alpha = range(ALPHA_STEP);
     this.#alpha.addEventListener('input', () => {
       const alpha = this.#alpha.valueAsNumber;
-      this.#edit((state) => ({ ...state, alpha }), ALPHA_GESTURE);
+      this.#edit((state) => setAlpha(state, alpha), ALPHA_GESTURE);
     });
     this.#alpha.addEventListener('change', () => context.store.endGesture());
     this.#alphaValue = element('output', 'sl-control__value');

@@ -17,6 +17,7 @@ import { overlayPalette } from '../../ui/palette';
 import { applyPreset, PRESETS, type Preset } from '../../state/presets';
 import { compareSlopes } from './slope-comparison';
 import { INSPECTED_SLOPES } from './slope-inspector';
+import { setOverlays } from '../../state/settings';
 
 type Toggle = 'comb' | 'locality' | 'slopeInspector';
 
@@ -139,7 +140,7 @@ class InsightControls implements View {
   }
 
   #setOverlay(change: Partial<Overlays>): void {
-    this.#context.store.update((state) => ({ ...state, overlays: { ...state.overlays, ...change } }), { history: false });
+    this.#context.store.update((state) => setOverlays(state, change), { history: false });
   }
 
   #applyPreset(id: string): void {

@@ -1,0 +1,45 @@
+/**
+ * The settings the controls, the overlays' controls and the panel headings change: pure functions
+ * from a state to the next one. Each returns the same state when the value is the one it has.
+ */
+import type { Parametrization } from '../core/types';
+import type { CurveFamily, EditorState, EndCondition, Overlays, PanelName } from './state';
+
+/** The state with the slope method's family (finite differences, cardinal, the C² spline). */
+export function setFamily(state: EditorState, family: CurveFamily): EditorState {
+  return state.family === family ? state : { ...state, family };
+}
+
+/** The state with the C² spline's end condition. */
+export function setEndCondition(state: EditorState, end: EndCondition): EditorState {
+  return state.end === end ? state : { ...state, end };
+}
+
+/** The state with the cardinal tension c (0 Catmull-Rom, 1 the zigzag). */
+export function setTension(state: EditorState, tension: number): EditorState {
+  return state.tension === tension ? state : { ...state, tension };
+}
+
+/**
+ * The state with a parametrization that computes its knots (uniform, chordal, centripetal);
+ * switching to custom knots is useCustomKnots (curve-edits.ts), which also chooses their values.
+ */
+export function setParametrization(state: EditorState, parametrization: Exclude<Parametrization, 'custom'>): EditorState {
+  return state.parametrization === parametrization ? state : { ...state, parametrization };
+}
+
+/** The state with the centripetal exponent α. */
+export function setAlpha(state: EditorState, alpha: number): EditorState {
+  return state.alpha === alpha ? state : { ...state, alpha };
+}
+
+/** The state with some of the teaching overlays changed (comb, compare, locality, slope inspector). */
+export function setOverlays(state: EditorState, change: Partial<Overlays>): EditorState {
+  return { ...state, overlays: { ...state.overlays, ...change } };
+}
+
+/** The state with panel `name` opened if it was closed, closed if it was open. */
+export function togglePanel(state: EditorState, name: PanelName): EditorState {
+  const panels = state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name];
+  return { ...state, panels };
+}
