@@ -3,7 +3,8 @@
  * scripts/bootstrap.mjs. Ends with one line per stage: passed, failed or not run, and its time.
  *
  *   Rust:        cargo fmt --check, clippy (native with tests, and wasm32), cargo test
- *   TypeScript:  tsc --noEmit, then the Vitest `unit` project
+ *   TypeScript:  Biome (format and lint, `biome ci`), the layer rule check (check-layers.mjs),
+ *                tsc --noEmit, then the Vitest `unit` project
  *   Browser:     makes sure Chromium is there, then the Vitest `browser` project
  */
 import { DEFAULT_CHROMIUM_PATH, chromiumExists, chromiumPath } from './lib/chromium.mjs';
@@ -20,6 +21,8 @@ const STAGES = [
   command('cargo clippy', 'cargo', ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings']),
   command('cargo clippy (wasm32)', 'cargo', ['clippy', '--workspace', '--target', 'wasm32-unknown-unknown', '--', '-D', 'warnings']),
   command('cargo test', 'cargo', ['test', '--workspace']),
+  command('biome', 'npx', ['biome', 'ci', '.']),
+  command('layers', 'node', ['scripts/check-layers.mjs']),
   command('tsc', 'npx', ['tsc', '--noEmit', '-p', '.']),
   command('vitest unit', 'npx', ['vitest', 'run', '--project', 'unit']),
   { name: 'chromium', run: ensureChromium },
