@@ -1,8 +1,34 @@
-/** Short names of the methods, parametrizations and points, for labels, menus and buttons. */
+/**
+ * The one table of names of the methods, parametrizations and points: the controls' menu labels,
+ * and the short names running text and the overlays' labels use.
+ */
 import type { Parametrization } from '../core/types';
 import type { CurveFamily, EndCondition } from '../state/state';
 import { subscriptDigits } from './tex';
 
+/** The method menu's labels. */
+export const FAMILY_LABELS: Readonly<Record<CurveFamily, string>> = {
+  'finite-difference': 'Finite differences',
+  cardinal: 'Cardinal',
+  natural: 'Natural spline (C²)',
+};
+
+/** The end-condition menu's labels. */
+export const END_LABELS: Readonly<Record<EndCondition, string>> = {
+  natural: 'Natural (x″ = 0)',
+  clamped: 'Clamped (given slopes)',
+  'not-a-knot': 'Not-a-knot',
+};
+
+/** The knots menu's labels. */
+export const PARAMETRIZATION_LABELS: Readonly<Record<Parametrization, string>> = {
+  uniform: 'Uniform',
+  chordal: 'Chordal',
+  centripetal: 'Centripetal',
+  custom: 'Custom',
+};
+
+/** Short names in running text. */
 export const FAMILY_NAMES: Readonly<Record<CurveFamily, string>> = {
   'finite-difference': 'finite differences',
   cardinal: 'cardinal',

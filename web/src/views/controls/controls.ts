@@ -7,33 +7,19 @@
  * the method, the tension with its presets, the end condition, the parametrization with α, and closed.
  */
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
-import type { Parametrization } from '../../core/types';
 import { formatNumber } from '../../ui/format';
 import { element, setText } from '../../ui/cells';
 import { deletePoint } from '../../state/point-edits';
-import type { CurveFamily, EditorState, EndCondition } from '../../state/state';
+import type { EditorState } from '../../state/state';
 import { setClosed, useCustomKnots } from '../../state/curve-edits';
-import { pointLabel } from '../../ui/names';
+import { END_LABELS, FAMILY_LABELS, PARAMETRIZATION_LABELS, pointLabel } from '../../ui/names';
+import { END_CONDITIONS, FAMILIES, PARAMETRIZATIONS } from '../../state/url';
 import { setAlpha, setEndCondition, setFamily, setParametrization, setTension } from '../../state/settings';
 
-const FAMILIES: readonly (readonly [CurveFamily, string])[] = [
-  ['finite-difference', 'Finite differences'],
-  ['cardinal', 'Cardinal'],
-  ['natural', 'Natural spline (C²)'],
-];
-
-const END_CONDITIONS: readonly (readonly [EndCondition, string])[] = [
-  ['natural', 'Natural (x″ = 0)'],
-  ['clamped', 'Clamped (given slopes)'],
-  ['not-a-knot', 'Not-a-knot'],
-];
-
-const PARAMETRIZATIONS: readonly (readonly [Parametrization, string])[] = [
-  ['uniform', 'Uniform'],
-  ['chordal', 'Chordal'],
-  ['centripetal', 'Centripetal'],
-  ['custom', 'Custom'],
-];
+/** Each menu's choices in the order of the URL codec's lists, with their labels. */
+const FAMILY_CHOICES = FAMILIES.map((family) => [family, FAMILY_LABELS[family]] as const);
+const END_CHOICES = END_CONDITIONS.map((end) => [end, END_LABELS[end]] as const);
+const PARAMETRIZATION_CHOICES = PARAMETRIZATIONS.map((parametrization) => [parametrization, PARAMETRIZATION_LABELS[parametrization]] as const);
 
 /** The tension presets of the course: c = 0 is Catmull-Rom, c = 1 gives zero slopes (the zigzag). */
 const CATMULL_ROM_TENSION = 0;
@@ -72,7 +58,7 @@ class Controls implements View {
     this.#root = root;
     this.#context = context;
 
-    this.#family = select(FAMILIES, (family) => this.#edit((state) => setFamily(state, family)));
+    this.#family = select(FAMILY_CHOICES, (family) => this.#edit((state) => setFamily(state, family)));
     const familyGroup = group('sl-control', labelled('Method', this.#family));
 
     this.#tension = range(TENSION_STEP);
@@ -89,10 +75,10 @@ class Controls implements View {
       presetButton('Zigzag (c = 1)', () => this.#edit((state) => setTension(state, ZIGZAG_TENSION))),
     );
 
-    this.#end = select(END_CONDITIONS, (end) => this.#edit((state) => setEndCondition(state, end)));
+    this.#end = select(END_CHOICES, (end) => this.#edit((state) => setEndCondition(state, end)));
     this.#endGroup = group('sl-control', labelled('End condition', this.#end));
 
-    this.#parametrization = select(PARAMETRIZATIONS, (parametrization) =>
+    this.#parametrization = select(PARAMETRIZATION_CHOICES, (parametrization) =>
       this.#edit((state) =>
         parametrization === 'custom' ? useCustomKnots(state, this.#computedKnots) : setParametrization(state, parametrization),
       ),
