@@ -93,14 +93,16 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
   const closed = input.closed ?? false;
   if (typeof closed !== 'boolean') throw invalidInput('"closed" must be true or false.');
   const points = interleavedPoints(input.points);
-  checkLimits(points, (i) => beyondLimit('beyond-limit', pointSubject(i >> 1, axisOf(i)), points[i], i >> 1, [i >> 1]));
+  checkLimits(points, (i) => beyondLimit(pointSubject(pairOf(i), axisOf(i)), points[i], pairOf(i), [pairOf(i)]));
   const knots = optionalNumbers(input.knots, '"knots" must be a list of numbers.');
   const usesKnots = parametrization === 'custom';
-  checkLimits(knots, (i) => beyondLimit('beyond-limit', knotSubject(i), knots[i], i), usesKnots ? null : (i) => notFinite('non-finite-knot', knotSubject(i), i));
+  const knotNotFinite = (i: number): SplineError => notFinite('non-finite-knot', knotSubject(i), i);
+  checkLimits(knots, (i) => beyondLimit(knotSubject(i), knots[i], i), usesKnots ? null : knotNotFinite);
   const slopes = input.endSlopes == null ? NO_NUMBERS : endSlopes(input.endSlopes);
   const usesSlopes = method === 'clamped';
-  const slopeSubject = (i: number): string => endSlopeSubject(i >> 1, axisOf(i));
-  checkLimits(slopes, (i) => beyondLimit('beyond-limit', slopeSubject(i), slopes[i], i >> 1), usesSlopes ? null : (i) => notFinite('non-finite-end-slope', slopeSubject(i), i >> 1));
+  const slopeSubject = (i: number): string => endSlopeSubject(pairOf(i), axisOf(i));
+  const slopeNotFinite = (i: number): SplineError => notFinite('non-finite-end-slope', slopeSubject(i), pairOf(i));
+  checkLimits(slopes, (i) => beyondLimit(slopeSubject(i), slopes[i], pairOf(i)), usesSlopes ? null : slopeNotFinite);
   return {
     points,
     closed,
@@ -126,8 +128,8 @@ function checkLimits(numbers: Float64Array, beyond: (index: number) => SplineErr
   }
 }
 
-function beyondLimit(code: 'beyond-limit', subject: string, value: number | undefined, index: number, points: readonly number[] = []): SplineError {
-  return new SplineError(code, beyondLimitMessage(subject, value ?? Number.NaN), index, points);
+function beyondLimit(subject: string, value: number | undefined, index: number, points: readonly number[] = []): SplineError {
+  return new SplineError('beyond-limit', beyondLimitMessage(subject, value ?? Number.NaN), index, points);
 }
 
 function notFinite(code: 'non-finite-knot' | 'non-finite-end-slope', subject: string, index: number): SplineError {
@@ -148,6 +150,11 @@ function optionalNumbers(values: unknown, refusal: string): Float64Array {
   if (values == null) return NO_NUMBERS;
   if (!isArrayLike(values) || typeof values === 'string') throw invalidInput(refusal);
   return numbers(values);
+}
+
+/** The pair (point or slope) that interleaved number `index` belongs to. */
+function pairOf(index: number): number {
+  return Math.floor(index / COORDINATES);
 }
 
 /** 0 for x, 1 for y: the coordinate of interleaved number `index`. */
