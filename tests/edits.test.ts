@@ -1,9 +1,10 @@
 /**
- * The editor's point edits (web/src/state/curve-edits.ts): custom knots kept in step with the
- * points, and the editor's limit of MAX_POINTS points.
+ * The editor's point edits (web/src/state/curve-edits.ts and point-edits.ts): custom knots kept in
+ * step with the points, the editor's limit of MAX_POINTS points, and the limit of every number.
  */
 import { describe, expect, test } from 'vitest';
-import { appendPoint, insertPoint, movePoint, setEndSlope, setEndSlopeComponent, setKnot, steppedSelection } from '../web/src/state/curve-edits';
+import { appendPoint, insertPoint, movePoint, setClosed, setEndSlope, setEndSlopeComponent, setKnot, steppedSelection, useCustomKnots } from '../web/src/state/curve-edits';
+import { deletePoint, insertPointAfter, setCoordinate } from '../web/src/state/point-edits';
 import { beyondLimitMessage, MAX_MAGNITUDE } from '../web/src/core/limits';
 import { refusalMessage } from '../web/src/ui/number-input';
 import { decodeHash, encodeHash } from '../web/src/state/url';
@@ -83,5 +84,45 @@ describe('one limit for every way in', () => {
   test('tension and α out of [0, 1] in a link get the sentence the core gives', () => {
     expect(decodeHash('#tension=5')).toEqual({ ok: false, message: 'The tension c is 5; it must be a number from 0 to 1.' });
     expect(decodeHash('#alpha=-1')).toEqual({ ok: false, message: 'The centripetal exponent α is -1; it must be a number from 0 to 1.' });
+  });
+});
+
+describe('the points table’s edits and opening or closing', () => {
+  test('a coordinate typed changes that coordinate only', () => {
+    const state = withPoints(3);
+    expect(setCoordinate(state, 1, 0, 7).points).toEqual([[0, 0], [7, 1], [2, 2]]);
+    expect(setCoordinate(state, 1, 1, 7).points).toEqual([[0, 0], [1, 7], [2, 2]]);
+    expect(setCoordinate(state, 9, 0, 7)).toBe(state);
+  });
+
+  test('inserting after a point puts the midpoint and the middle knot there, selected', () => {
+    const next = insertPointAfter(withPoints(3), 0);
+    expect(next.points[1]).toEqual([0.5, 0.5]);
+    expect(next.knots).toEqual([0, 0.5, 1, 2]);
+    expect(next.selectedPoint).toBe(1);
+    // After the last point of an open curve: the last chord continued by half.
+    expect(insertPointAfter(withPoints(3), 2).points[3]).toEqual([2.5, 2.5]);
+  });
+
+  test('deleting a point drops its knot and keeps at least two points', () => {
+    const next = deletePoint(withPoints(4), 1);
+    expect(next.points).toEqual([[0, 0], [2, 2], [3, 0]]);
+    expect(next.knots).toEqual([0, 2, 3]);
+    expect(next.selectedPoint).toBe(1);
+    const two = withPoints(2);
+    expect(deletePoint(two, 0)).toBe(two);
+  });
+
+  test('closing adds the knot of the closing interval, opening drops it', () => {
+    const closed = setClosed(withPoints(3), true);
+    expect(closed.knots).toEqual([0, 1, 2, 3]);
+    expect(setClosed(closed, false).knots).toEqual([0, 1, 2]);
+  });
+
+  test('custom knots start from the computed ones when they fit the points, else from 0, 1, 2, ...', () => {
+    const uniform: EditorState = { ...withPoints(3), parametrization: 'chordal' };
+    expect(useCustomKnots(uniform, [0, 1.5, 4]).knots).toEqual([0, 1.5, 4]);
+    expect(useCustomKnots(uniform, [0, 1]).knots).toEqual([0, 1, 2]);
+    expect(useCustomKnots(uniform, null).parametrization).toBe('custom');
   });
 });
