@@ -4,7 +4,7 @@
  */
 import type { CanvasLayer } from '../../view/layer';
 import { formatNumber } from '../../ui/format';
-import { evaluationTarget } from '../stepper/steps';
+import { evaluationTarget } from '../../state/derivation';
 import { drawLabel, LABEL_FONT } from './overlay-support';
 import { overlayPalette } from '../../ui/palette';
 
@@ -17,7 +17,7 @@ const RING_WIDTH_PX = 1.5;
 
 export const evaluationPointLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    const target = evaluationTarget(frame.state, frame.solvedState, frame.solution);
+    const target = evaluationTarget(frame.state, { state: frame.solvedState, solution: frame.solution });
     if (target === null) return;
     const point = context.core.evaluate(frame.solution, target.interval, target.ubar);
     const [sx, sy] = transform.toScreen(point.value[0], point.value[1]);

@@ -4,10 +4,12 @@
  * then the point at ū, as the sum of the contributions of P_i, h_i m_i, P_{i+1} and h_i m_{i+1}
  * weighted by the Hermite basis functions, and as the polynomial in ū.
  */
-import type { Solution, Vec2 } from '../../core/types';
+import type { Vec2 } from '../../core/types';
 import { coefficientScales, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import { coefficientsOf } from '../../core/layout';
-import { block, DEFAULT_UBAR, math, type Step, type StepInput, type StepValue } from './step-types';
+import { intervalOfDrawStep, isEvaluationStep, ubarOf } from '../../state/derivation';
+import { COORDINATES } from './slope-parts';
+import { block, math, type Step, type StepInput, type StepValue } from './step-types';
 import { subscriptDigits, texNumber, texOperand, type Formula } from '../../ui/tex';
 
 export interface HermiteBasisFunction {
@@ -28,35 +30,6 @@ export const HERMITE_BASIS: readonly HermiteBasisFunction[] = [
   { subscript: '11', tex: '\\bar u^3 - \\bar u^2', weighs: (i, j) => `h_{${i}} m_{${j}}`, at: (t) => t ** 3 - t ** 2 },
 ];
 
-/** Sub-steps per interval: its coefficients, then its point at ū. */
-const PARTS_PER_INTERVAL = 2;
-const EVALUATION_PART = 1;
-
-export function drawStepCount(solution: Solution): number {
-  return PARTS_PER_INTERVAL * solution.intervalCount;
-}
-
-/** The interval of stage 4's sub-step `index`. */
-export function intervalOfDrawStep(index: number): number {
-  return Math.floor(index / PARTS_PER_INTERVAL);
-}
-
-/** Whether stage 4's sub-step `index` is the evaluation at ū (not the coefficients). */
-export function isEvaluationStep(index: number): boolean {
-  return index % PARTS_PER_INTERVAL === EVALUATION_PART;
-}
-
-/** Stage 4's sub-step for `interval`, in the same part (coefficients or evaluation) as `index`. */
-export function drawStepOf(interval: number, index: number): number {
-  return PARTS_PER_INTERVAL * interval + (index % PARTS_PER_INTERVAL);
-}
-
-/** ū of the state's step, in [0, 1]. */
-export function ubarOf(step: { readonly ubar?: number }): number {
-  const ubar = step.ubar ?? DEFAULT_UBAR;
-  return Number.isFinite(ubar) ? Math.min(1, Math.max(0, ubar)) : DEFAULT_UBAR;
-}
-
 /** The numbers of one interval, as the core computed them (points, slopes, h, coefficients). */
 function intervalParts(interval: number, { state, solution }: StepInput) {
   const j = wrapIndex(interval + 1, solution.pointCount);
@@ -72,6 +45,7 @@ function intervalParts(interval: number, { state, solution }: StepInput) {
   };
 }
 
+/** Stage 4's sub-step `index`: the coefficients of its interval, or the point at ū on it. */
 export function buildDrawStep(index: number, input: StepInput): Step {
   const interval = intervalOfDrawStep(index);
   return isEvaluationStep(index) ? evaluationStep(interval, input) : coefficientStep(interval, input);
@@ -79,7 +53,7 @@ export function buildDrawStep(index: number, input: StepInput): Step {
 
 function coefficientValues(i: number, coefficients: ReturnType<typeof coefficientsOf>): StepValue[] {
   const scales = coefficientScales(coefficients);
-  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({ key: `coefficients[${i}].${name}`, label: `a_{[${i}]${k}}`, values: coefficients[name], scales }));
+  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({ key: 'coefficients', index: i, coefficient: name, label: `a_{[${i}]${k}}`, value: coefficients[name], scales }));
 }
 
 /** Interval i's a0..a3 for x and for y, from the Hermite formulas. */
@@ -108,7 +82,6 @@ function coefficientStep(interval: number, input: StepInput): Step {
     ],
     blocks: [block(coordinate('x', 0)), block(coordinate('y', 1))],
     values: coefficientValues(i, coefficients),
-    focus: { kind: 'interval', index: i },
     evaluation: null,
   };
 }
@@ -124,14 +97,10 @@ function evaluationStep(interval: number, input: StepInput): Step {
   const scaledStart: Vec2 = [h * slopeStart[0], h * slopeStart[1]];
   const scaledEnd: Vec2 = [h * slopeEnd[0], h * slopeEnd[1]];
   const u = texNumber(ubar);
-  const coordinates = [
-    ['x', 0],
-    ['y', 1],
-  ] as const;
   const sum: Formula = {
     lhs: 'P(\\bar u)',
     symbols: `h_{00}P_{${i}} + h_{10}h_{${i}} m_{${i}} + h_{01}P_{${j}} + h_{11}h_{${i}} m_{${j}}`,
-    lines: coordinates.map(([c, k]) => ({
+    lines: COORDINATES.map(([c, k]) => ({
       label: c,
       lhs: `${c}(${u})`,
       substituted: `${texNumber(w00)}\\cdot ${texOperand(start[k])} + ${texOperand(w10)}\\cdot ${texOperand(scaledStart[k])} + ${texOperand(w01)}\\cdot ${texOperand(end[k])} + ${texOperand(w11)}\\cdot ${texOperand(scaledEnd[k])}`,
@@ -141,7 +110,7 @@ function evaluationStep(interval: number, input: StepInput): Step {
   const polynomial: Formula = {
     lhs: `x_{[${i}]}(\\bar u)`,
     symbols: `a_{[${i}]0} + a_{[${i}]1}\\bar u + a_{[${i}]2}\\bar u^2 + a_{[${i}]3}\\bar u^3`,
-    lines: coordinates.map(([c, k]) => ({
+    lines: COORDINATES.map(([c, k]) => ({
       label: c,
       lhs: `${c}(${u})`,
       substituted: `${texNumber(a0[k], scales[k])} + ${texOperand(a1[k], scales[k])}\\cdot ${u} + ${texOperand(a2[k], scales[k])}\\cdot ${u}^2 + ${texOperand(a3[k], scales[k])}\\cdot ${u}^3`,
@@ -154,8 +123,7 @@ function evaluationStep(interval: number, input: StepInput): Step {
       ['Move ', math('\\bar u'), ' with the slider: the point on the canvas follows. Each Hermite basis function weighs one of the four data of the interval: the two points and the two slopes times ', math(`h_{${i}}`), '. At ', math('\\bar u = 0'), ' only ', math(`P_{${i}}`), ' counts, at ', math('\\bar u = 1'), ' only ', math(`P_{${j}}`), '.'],
     ],
     blocks: [block([sum]), block([polynomial], ['The same point from the coefficients of the previous step:'])],
-    values: [{ key: 'evaluate.value', label: `P(${u})`, values: point.value }],
-    focus: { kind: 'interval', index: i },
+    values: [{ key: 'evaluate.value', label: `P(${u})`, value: point.value }],
     evaluation: { interval: i, next: j, ubar, point },
   };
 }

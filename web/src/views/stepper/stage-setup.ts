@@ -2,7 +2,6 @@
  * Stages 1 and 2 of the pipeline: instantiate the curve (method and its parameters), then set the
  * control points and the knots u_i with the chosen parametrization (MATH.md, "Parametrizations").
  */
-import type { Solution } from '../../core/types';
 import { PARABOLA_POINT_COUNT, type EditorState } from '../../state/state';
 import { isClosed, knotAt, pointAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import { block, math, type FormulaBlock, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
@@ -11,11 +10,7 @@ import { sub, subscriptDigits, texNumber, texOperand, texPair, texText, type For
 /** How many control points stage 2's overview lists before "…". */
 const MAX_LISTED_POINTS = 8;
 
-/** Stage 1 has one sub-step; stage 2 an overview, then one per interval (its u_{i+1} and h_i). */
-export function setupStepCount(stage: number, solution: Solution): number {
-  return stage === 1 ? 1 : 1 + solution.intervalCount;
-}
-
+/** Stage 1's one sub-step; stage 2's overview, then one per interval (its u_{i+1} and h_i). */
 export function buildSetupStep(stage: number, index: number, input: StepInput): Step {
   if (stage === 1) return instantiateStep(input);
   return index === 0 ? pointsOverviewStep(input) : knotStep(index - 1, input);
@@ -65,12 +60,12 @@ function instantiateStep({ state, solution }: StepInput): Step {
   };
   const blocks: FormulaBlock[] = [block([intervals]), block([hermite])];
   const values: StepValue[] = [
-    { key: 'pointCount', label: 'n', values: [n] },
-    { key: 'intervalCount', label: texText('intervals'), values: [solution.intervalCount] },
+    { key: 'pointCount', label: 'n', value: n },
+    { key: 'intervalCount', label: texText('intervals'), value: solution.intervalCount },
   ];
   if (state.family === 'cardinal') {
     blocks.push(block([{ lhs: '1 - c', symbols: `1 - ${texOperand(state.tension)}`, lines: [{ result: texNumber(1 - state.tension) }] }]));
-    values.push({ key: 'tension', label: 'c', values: [state.tension] });
+    values.push({ key: 'tension', label: 'c', value: state.tension });
   }
   if (state.family === 'natural' && state.end === 'clamped' && !closed) {
     const [start, end] = state.endSlopes;
@@ -92,7 +87,6 @@ function instantiateStep({ state, solution }: StepInput): Step {
     prose: [...methodProse(state), shape, ['On every interval the curve is a cubic in the local parameter ', math('\\bar u'), ': four coefficients per coordinate, fixed by the two end points and the two end slopes.']],
     blocks,
     values,
-    focus: null,
     evaluation: null,
   };
 }
@@ -138,8 +132,7 @@ function pointsOverviewStep({ state, solution }: StepInput): Step {
     title: 'Points and parametrization',
     prose,
     blocks: [block([points]), block([parametrizationFormula(state), spans])],
-    values: [{ key: 'knots[0]', label: 'u_{0}', values: [knotAt(solution, 0)] }],
-    focus: null,
+    values: [{ key: 'knots', index: 0, label: 'u_{0}', value: knotAt(solution, 0) }],
     evaluation: null,
   };
 }
@@ -191,10 +184,9 @@ function knotStep(interval: number, { state, solution }: StepInput): Step {
     prose: [['Interval ', math(String(interval)), ' joins ', math(sub('P', a)), ' and ', math(sub('P', b)), ': its length in u is ', math(sub('h', a)), '.'], ...closing],
     blocks: [block([knot, span])],
     values: [
-      { key: `knots[${interval + 1}]`, label: sub('u', interval + 1), values: [next] },
-      { key: `h[${interval}]`, label: sub('h', interval), values: [h] },
+      { key: 'knots', index: interval + 1, label: sub('u', interval + 1), value: next },
+      { key: 'h', index: interval, label: sub('h', interval), value: h },
     ],
-    focus: { kind: 'interval', index: interval },
     evaluation: null,
   };
 }

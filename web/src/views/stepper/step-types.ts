@@ -1,11 +1,10 @@
-/** The types of the stepper's model (see ./steps.ts): a sub-step's prose, formulas and values. */
-import type { Target } from '../../view/frame';
-import type { CurvePoint, Solution } from '../../core/types';
-import type { EditorState } from '../../state/state';
+/**
+ * The types of the stepper's model (see ./steps.ts): a sub-step's prose, formulas and values, as
+ * plain data (TeX strings and numbers) that the panel renders; nothing here needs the DOM.
+ */
+import type { CurvePoint, Vec2 } from '../../core/types';
+import type { Solved } from '../../state/derivation';
 import type { Formula } from '../../ui/tex';
-
-/** ū of the evaluated point in stage 4 when the state names none: the middle of the interval. */
-export const DEFAULT_UBAR = 0.5;
 
 /** Inline math inside a paragraph (TeX from ./tex.ts). */
 export interface InlineMath {
@@ -22,15 +21,46 @@ export interface FormulaBlock {
 }
 
 /**
- * A number the step produced, as the core computed it. `key` names where it lives in the
- * Solution (e.g. "steps.pivot[2]", "slopes[1]", "coefficients[0].a2") so that a test can compare it.
+ * Where a value lives: a path into the Solution (e.g. "system.steps.pivot" is
+ * solution.system.steps.pivot); "h" is knots[i + 1] - knots[i], "tension" the state's c and
+ * "evaluate.value" the core's evaluate() at the step's interval and ū.
+ */
+export type ValueKey =
+  | 'pointCount'
+  | 'intervalCount'
+  | 'tension'
+  | 'knots'
+  | 'h'
+  | 'slopes'
+  | 'coefficients'
+  | 'evaluate.value'
+  | 'system.lower'
+  | 'system.diagonal'
+  | 'system.upper'
+  | 'system.rhs'
+  | 'system.steps.pivot'
+  | 'system.steps.upperPrime'
+  | 'system.steps.rhsPrime'
+  | 'system.steps.solution'
+  | 'system.steps.cyclic.gamma'
+  | 'system.steps.cyclic.z'
+  | 'system.steps.cyclic.factor'
+  | 'system.steps.cyclic.solution';
+
+/**
+ * A number the step shows, as the core computed it, with the part of the Solution it is (`key`,
+ * and `index` into it where it is one of many) so that a test can compare it.
  */
 export interface StepValue {
-  readonly key: string;
+  readonly key: ValueKey;
+  /** The knot, row or interval (absent for a single number such as γ). */
+  readonly index?: number;
+  /** Which of an interval's coefficients (key "coefficients" only). */
+  readonly coefficient?: 'a0' | 'a1' | 'a2' | 'a3';
   /** The symbol, as TeX (e.g. "w_{2}"). */
   readonly label: string;
   /** One number, or x and y. */
-  readonly values: readonly number[];
+  readonly value: number | Vec2;
   /**
    * For each value, the size of the numbers it was computed from (formatComputed's scale), so
    * that it is rounded as the panels round it; absent: shown as computed.
@@ -53,24 +83,27 @@ export interface Step {
   readonly prose: readonly Paragraph[];
   readonly blocks: readonly FormulaBlock[];
   readonly values: readonly StepValue[];
-  /** The knot (matrix row) or interval the step is about: highlighted everywhere. */
-  readonly focus: Target | null;
   /** Stage 4 only: the point evaluated at ū. */
   readonly evaluation: StepEvaluation | null;
 }
 
-/** What a step is built from: the state the solution was solved from, and that solution. */
-export interface StepInput {
-  readonly state: EditorState;
-  readonly solution: Solution;
-  /** The core's evaluation of the solution (for stage 4). */
+/**
+ * What a step is built from: the state the solution was solved from (with the stepper's position
+ * and ū), that solution, and the core's evaluation of it (for stage 4).
+ */
+export interface StepInput extends Solved {
   readonly evaluate: (interval: number, ubar: number) => CurvePoint;
 }
 
-/** A position in the pipeline: stage 1..4 and the 0-based sub-step within it. */
-export interface StepPosition {
-  readonly stage: number;
-  readonly index: number;
+/** Where `value` lives, as one string (e.g. "system.steps.pivot[2]", "coefficients[0].a2"): the key the panel shows it under. */
+export function valuePath(value: StepValue): string {
+  const indexed = value.index === undefined ? value.key : `${value.key}[${value.index}]`;
+  return value.coefficient === undefined ? indexed : `${indexed}.${value.coefficient}`;
+}
+
+/** The numbers of `value`: one, or x and y. */
+export function numbersOf(value: StepValue): readonly number[] {
+  return typeof value.value === 'number' ? [value.value] : value.value;
 }
 
 /** A block of formulas, with the paragraph that leads into it. */

@@ -17,12 +17,13 @@ import { formatComputed, formatNumber } from '../../ui/format';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
 import { PanelShell } from '../../view/panel-shell';
 import { PIPELINE_STEPS } from '../../state/state';
+import { currentPosition, goToStep, nextPosition, previousPosition, setUbar, stepBack, stepCount, stepForward, type StepPosition } from '../../state/derivation';
 import { SmallPlot, type PlotColor, type PlotSeries } from '../../ui/small-plot';
 import { loadMathRenderer, type MathRenderer } from './math-renderer';
 import { runWhenIdle, type IdleTask, type IdleWork } from './idle-work';
 import { HERMITE_BASIS } from './stage-draw';
-import type { Paragraph, Step, StepInput, StepPosition } from './step-types';
-import { buildStep, clampPosition, currentPosition, nextPosition, previousPosition, STAGE_TITLES, stepCount } from './steps';
+import { numbersOf, valuePath, type Paragraph, type Step, type StepInput } from './step-types';
+import { buildStep, STAGE_TITLES } from './steps';
 import { blockTex, texNumber } from '../../ui/tex';
 import { TypesetPool } from './typeset-pool';
 
@@ -184,9 +185,7 @@ class StepperPanel implements View {
     const frame = this.#frame;
     if (frame === null) return;
     const input = this.#input(frame);
-    const position = currentPosition(this.#context.store.state, input);
-    const target = direction > 0 ? nextPosition(position, input) : previousPosition(position, input);
-    if (target !== null) this.#go(target);
+    this.#context.store.update((state) => (direction > 0 ? stepForward(state, input) : stepBack(state, input)), { history: false });
   }
 
   /** Moves to `position` and selects what its step is about (no undo step). */
@@ -194,22 +193,11 @@ class StepperPanel implements View {
     const frame = this.#frame;
     if (frame === null) return;
     const input = this.#input(frame);
-    const target = clampPosition(position, input);
-    const { focus } = buildStep(target, input);
-    this.#context.store.update(
-      (state) => ({
-        ...state,
-        step: state.step.ubar === undefined ? target : { ...target, ubar: state.step.ubar },
-        selectedPoint: focus?.kind === 'point' ? focus.index : state.selectedPoint,
-        selectedInterval: focus?.kind === 'interval' ? focus.index : state.selectedInterval,
-      }),
-      { history: false },
-    );
+    this.#context.store.update((state) => goToStep(state, position, input), { history: false });
   }
 
   #setUbar(ubar: number): void {
-    if (!Number.isFinite(ubar)) return;
-    this.#context.store.update((state) => ({ ...state, step: { ...state.step, ubar } }), { history: false });
+    this.#context.store.update((state) => setUbar(state, ubar), { history: false });
   }
 
   #onKey(event: KeyboardEvent): void {
@@ -353,17 +341,19 @@ class StepperPanel implements View {
   #renderValues(step: Step): void {
     const pool = this.#valueMath;
     const entries = step.values.map((value) => {
-      const entry = pool.take(`value|${value.key}|${value.label}`, () => {
+      const key = valuePath(value);
+      const entry = pool.take(`value|${key}|${value.label}`, () => {
         const term = element('dt', null, this.#typeset(pool, 'span', null, value.label, false));
         const created = element('div', 'sl-stepper__value', term, element('dd', null));
-        created.dataset.key = value.key;
+        created.dataset.key = key;
         return created;
       });
-      const numbers = value.values.map((v, k) => formatComputed(v, value.scales?.[k] ?? 0));
+      const values = numbersOf(value);
+      const numbers = values.map((v, k) => formatComputed(v, value.scales?.[k] ?? 0));
       const shown = numbers.length === 1 ? (numbers[0] ?? '') : `(${numbers.join(', ')})`;
       const description = entry.lastElementChild;
       if (description !== null) setText(description, shown);
-      const exact = value.values.map(String).join(' ');
+      const exact = values.map(String).join(' ');
       if (entry.dataset.values !== exact) entry.dataset.values = exact;
       return entry;
     });

@@ -1,0 +1,51 @@
+/**
+ * What the step builders share: the two coordinates and a derivation line per coordinate, the
+ * index labels of a closed curve, the slope value and the secant slope formula.
+ */
+import type { Solution, Vec2 } from '../../core/types';
+import { isClosed, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import type { StepInput, StepValue } from './step-types';
+import { frac, texNumber, texPair, type DerivationLine, type Formula } from '../../ui/tex';
+
+/** The two coordinates every formula acts on separately. */
+export const COORDINATES = [
+  ['x', 0],
+  ['y', 1],
+] as const;
+
+export type Coordinate = (typeof COORDINATES)[number][0];
+
+/** A derivation line per coordinate: `substitute` puts coordinate c's numbers in, `results` are the core's. */
+export function coordinateLines(lhs: (c: Coordinate) => string, substitute: ((c: Coordinate, k: 0 | 1) => string) | null, results: Vec2): DerivationLine[] {
+  return COORDINATES.map(([c, k]) => ({
+    label: c,
+    lhs: lhs(c),
+    ...(substitute === null ? {} : { substituted: substitute(c, k) }),
+    result: texNumber(results[k]),
+  }));
+}
+
+/** Index labels of a curve: wrapped modulo n on a closed curve (P_{-1} is P_{n-1}). */
+export function indexLabel(index: number, n: number, closed: boolean): string {
+  return String(closed ? wrapIndex(index, n) : index);
+}
+
+/** m_knot, rounded with the scale the points panel gives it: the larger of |x′| and |y′|. */
+export function slopeValue(solution: Solution, knot: number): StepValue {
+  const slope = slopeAt(solution, knot);
+  const scale = Math.max(Math.abs(slope[0]), Math.abs(slope[1]));
+  return { key: 'slopes', index: knot, label: `m_{${knot}}`, value: slope, scales: [scale, scale] };
+}
+
+/** v_j = (P_{j+1} - P_j)/h_j in symbols and with numbers (an input of the cardinal formula). */
+export function secantFormula(j: number, { state, solution }: StepInput): Formula {
+  const n = solution.pointCount;
+  const closed = isClosed(solution);
+  const at = (i: number): string => indexLabel(i, n, closed);
+  const secant = secantSlope(state.points, solution, j) ?? [Number.NaN, Number.NaN];
+  return {
+    lhs: `v_{${at(j)}}`,
+    symbols: frac(`P_{${at(j + 1)}} - P_{${at(j)}}`, `h_{${at(j)}}`),
+    lines: [{ substituted: frac(`${texPair(pointAt(state.points, j + 1))} - ${texPair(pointAt(state.points, j))}`, texNumber(spanAt(solution, j))), result: texPair(secant) }],
+  };
+}
