@@ -7,7 +7,7 @@
 import type { Vec2 } from '../../core/types';
 import { coefficientScales, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import { coefficientsOf } from '../../core/layout';
-import { intervalOfDrawStep, isEvaluationStep, ubarOf } from '../../state/derivation';
+import { intervalOfDrawStep, isEvaluationStep } from '../../state/derivation';
 import { COORDINATES } from './slope-parts';
 import { block, math, type Step, type StepInput, type StepValue } from './step-types';
 import { subscriptDigits, texNumber, texOperand, type Formula } from '../../ui/tex';
@@ -91,7 +91,7 @@ function evaluationStep(interval: number, input: StepInput): Step {
   const { i, j, h, start, end, slopeStart, slopeEnd, coefficients } = intervalParts(interval, input);
   const { a0, a1, a2, a3 } = coefficients;
   const scales = coefficientScales(coefficients);
-  const ubar = ubarOf(input.state.step);
+  const ubar = input.ubar;
   const point = input.evaluate(interval, ubar);
   const [w00, w10, w01, w11] = HERMITE_BASIS.map((basis) => basis.at(ubar)) as [number, number, number, number];
   const scaledStart: Vec2 = [h * slopeStart[0], h * slopeStart[1]];

@@ -88,10 +88,11 @@ export interface Step {
 }
 
 /**
- * What a step is built from: the state the solution was solved from (with the stepper's position
- * and ū), that solution, and the core's evaluation of it (for stage 4).
+ * What a step is built from: the state the solution was solved from, that solution, and for
+ * stage 4 the ū of the evaluated point (the current state's: ubarOf) and the core's evaluation.
  */
 export interface StepInput extends Solved {
+  readonly ubar: number;
   readonly evaluate: (interval: number, ubar: number) => CurvePoint;
 }
 

@@ -17,7 +17,7 @@ import { formatComputed, formatNumber } from '../../ui/format';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
 import { PanelShell } from '../../view/panel-shell';
 import { PIPELINE_STEPS } from '../../state/state';
-import { currentPosition, goToStep, nextPosition, previousPosition, setUbar, stepBack, stepCount, stepForward, type StepPosition } from '../../state/derivation';
+import { currentPosition, goToStep, nextPosition, previousPosition, setUbar, stepBack, stepCount, stepForward, ubarOf, type StepPosition } from '../../state/derivation';
 import { SmallPlot, type PlotColor, type PlotSeries } from '../../ui/small-plot';
 import { loadMathRenderer, type MathRenderer } from './math-renderer';
 import { runWhenIdle, type IdleTask, type IdleWork } from './idle-work';
@@ -169,13 +169,14 @@ class StepperPanel implements View {
     this.#shell.destroy();
   }
 
-  /** The numbers come from the solved state; the position and ū from the current one. */
+  /** The numbers come from the solved state; ū from the current one. */
   #input(frame: Frame): StepInput {
     const solution = frame.solution;
     const core = this.#context.core;
     return {
-      state: { ...frame.solvedState, step: frame.state.step },
+      state: frame.solvedState,
       solution,
+      ubar: ubarOf(frame.state.step),
       evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
     };
   }
