@@ -9,6 +9,13 @@ export const FAMILY_NAMES: Readonly<Record<CurveFamily, string>> = {
   natural: 'C² spline',
 };
 
+/** The families at the start of a sentence: "Finite differences: ...", "Cardinal spline: ...". */
+export const FAMILY_TITLES: Readonly<Record<CurveFamily, string>> = {
+  'finite-difference': 'Finite differences',
+  cardinal: 'Cardinal spline',
+  natural: 'C² spline',
+};
+
 export const END_NAMES: Readonly<Record<EndCondition, string>> = {
   natural: 'natural',
   clamped: 'clamped',

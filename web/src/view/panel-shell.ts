@@ -9,6 +9,7 @@
  */
 import type { Frame, ViewContext } from './frame';
 import type { PanelName } from '../state/state';
+import { togglePanel } from '../state/selection';
 import { element, setText, uniqueId } from '../ui/cells';
 
 export interface PanelShellOptions {
@@ -55,13 +56,7 @@ export class PanelShell {
     this.#toggle.id = uniqueId(`sl-${options.name}-heading`);
     this.#toggle.addEventListener('click', () => {
       const name = this.#name;
-      context.store.update(
-        (state) => ({
-          ...state,
-          panels: state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name],
-        }),
-        { history: false },
-      );
+      context.store.update((state) => togglePanel(state, name), { history: false });
     });
     this.#staleNote = element('p', 'sl-panel__stale');
     this.#staleNote.setAttribute('role', 'status');

@@ -5,20 +5,17 @@
  *   a3 = 2(x_i - x_{i+1}) + x'_i h_i + x'_{i+1} h_i,
  * as the core computed them. Each cell carries the exact value in data-value.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { ViewFactory } from '../../view/frame';
+import { NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL } from '../../core/layout';
 import { element, largestMagnitude, NumberCell, setText, withSubscripts } from '../../ui/cells';
-import { PanelShell } from '../../view/panel-shell';
-import { applyHighlight, linkRows, rowHighlight } from './row-linking';
-import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } from './virtual-rows';
+import { createTablePanel, panelTable } from './table-panel';
+import { columnHeader, type VirtualRow } from './virtual-rows';
 
 /** Two lines per row: the x coefficients above the y coefficients. */
 const ROW_HEIGHT_PX = 48;
 
 /** a0..a3: the coefficients of one coordinate. */
-const COEFFICIENT_COUNT = 4;
-
-/** Numbers per interval in Solution.coefficients: a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y. */
-const NUMBERS_PER_INTERVAL = 2 * COEFFICIENT_COUNT;
+const COEFFICIENT_COUNT = PAIRS_PER_INTERVAL;
 
 /** The interval, the coordinate labels, then a0..a3. */
 const COLUMN_COUNT = 2 + COEFFICIENT_COUNT;
@@ -40,28 +37,18 @@ interface IntervalRow extends VirtualRow {
   readonly cells: readonly NumberCell<HTMLDivElement>[];
 }
 
-export const createCoefficientsPanel: ViewFactory = (root, context) => new CoefficientsPanel(root, context);
-
-class CoefficientsPanel implements View {
-  readonly #shell: PanelShell;
-  readonly #rows: VirtualRows<IntervalRow>;
-  readonly #unlink: () => void;
-  #frame: Frame | null = null;
-  #drawn: Frame | null = null;
-  #lastSelected: number | null = null;
-
-  constructor(root: HTMLElement, context: ViewContext) {
-    this.#shell = new PanelShell(root, context, { name: 'coefficients', title: 'Coefficients', testId: 'coefficients', render: (frame) => this.render(frame) });
-    const caption = element(
-      'div',
-      'sl-formula',
-      element('p', null, withSubscripts('On interval i, from P_i to P_{i+1}: x(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³ with ū = (u − u_i)/h_i, where')),
-      element('ul', 'sl-formula__list', ...FORMULAS.map((formula) => element('li', null, withSubscripts(formula)))),
-      element('p', null, 'and the same for y(ū) on the second line of each row.'),
-    );
-    const header = element('tr', null, columnHeader('i', 'Interval i, from P_i to P_{i+1}'), columnHeader('', 'The coordinate: x above, y below'));
-    for (let k = 0; k < COEFFICIENT_COUNT; k++) header.append(columnHeader(withSubscripts(`a_${k}`), `a${k} of x (first line) and of y (second line)`));
-    const { scroller, rows } = createVirtualTable<IntervalRow>({
+export const createCoefficientsPanel: ViewFactory = (root, context) => {
+  const caption = element(
+    'div',
+    'sl-formula',
+    element('p', null, withSubscripts('On interval i, from P_i to P_{i+1}: x(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³ with ū = (u − u_i)/h_i, where')),
+    element('ul', 'sl-formula__list', ...FORMULAS.map((formula) => element('li', null, withSubscripts(formula)))),
+    element('p', null, 'and the same for y(ū) on the second line of each row.'),
+  );
+  const header = element('tr', null, columnHeader('i', 'Interval i, from P_i to P_{i+1}'), columnHeader('', 'The coordinate: x above, y below'));
+  for (let k = 0; k < COEFFICIENT_COUNT; k++) header.append(columnHeader(withSubscripts(`a_${k}`), `a${k} of x (first line) and of y (second line)`));
+  const table = panelTable<IntervalRow>({
+    table: {
       label: 'Hermite coefficients a0 to a3 of x and of y, one row per interval',
       scrollerLabel: 'Coefficients table: the arrow keys select an interval',
       className: 'sl-coefficients-table',
@@ -69,59 +56,34 @@ class CoefficientsPanel implements View {
       rowHeight: ROW_HEIGHT_PX,
       columnCount: COLUMN_COUNT,
       createRow: createIntervalRow,
-      onWindowChange: () => this.#redraw(),
-    });
-    this.#rows = rows;
-    this.#unlink = linkRows({ container: scroller, context, kind: 'interval', rowCount: () => this.#frame?.solution.intervalCount ?? 0 });
-    this.#shell.body.append(caption, scroller);
-  }
-
-  render(frame: Frame): void {
-    this.#frame = frame;
-    if (!this.#shell.update(frame)) return;
-    const drawn = this.#drawn;
-    if (
-      drawn !== null &&
-      drawn.solution === frame.solution &&
-      drawn.state.closed === frame.state.closed &&
-      drawn.state.points.length === frame.state.points.length &&
-      drawn.state.selectedInterval === frame.state.selectedInterval &&
-      drawn.hover === frame.hover
-    ) {
-      return;
-    }
-    this.#drawn = frame;
-    const selected = frame.state.selectedInterval;
-    if (selected !== null && selected !== this.#lastSelected) this.#rows.reveal(frame.solution.intervalCount, selected);
-    this.#lastSelected = selected;
-    this.#redraw();
-  }
-
-  destroy(): void {
-    this.#unlink();
-    this.#rows.destroy();
-    this.#shell.destroy();
-  }
-
-  /** Renders the rows in the window from the last frame (also after a scroll). */
-  #redraw(): void {
-    const frame = this.#frame;
-    if (frame === null) return;
-    const { coefficients, intervalCount, pointCount } = frame.solution;
-    this.#rows.render(intervalCount, (row, index) => {
-      if (row.index !== index) {
-        row.index = index;
-        row.element.dataset.row = String(index);
-        setText(row.label, String(index));
-        row.label.title = `From P${index} to P${index + 1 < pointCount ? index + 1 : 0}`;
-      }
-      const offset = NUMBERS_PER_INTERVAL * index;
-      const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
-      row.cells.forEach((cell, k) => cell.set(coefficients[offset + k] ?? null, scales[k % 2]));
-      applyHighlight(row.element, rowHighlight(frame, 'interval', index));
-    });
-  }
-}
+    },
+    kind: 'interval',
+    selectableRows: (frame) => frame.solution.intervalCount,
+    rowCount: (frame) => frame.solution.intervalCount,
+    draw: (frame) => {
+      const { coefficients, pointCount } = frame.solution;
+      return (row, index) => {
+        if (row.index !== index) {
+          row.index = index;
+          row.element.dataset.row = String(index);
+          setText(row.label, String(index));
+          row.label.title = `From P${index} to P${index + 1 < pointCount ? index + 1 : 0}`;
+        }
+        const offset = NUMBERS_PER_INTERVAL * index;
+        const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
+        row.cells.forEach((cell, k) => cell.set(coefficients[offset + k] ?? null, scales[k % 2]));
+      };
+    },
+  });
+  return createTablePanel(root, context, {
+    name: 'coefficients',
+    title: 'Coefficients',
+    testId: 'coefficients',
+    above: [caption],
+    tables: [table],
+    redrawWhen: ({ solution, state, hover }) => [solution, state.closed, state.points.length, state.selectedInterval, hover],
+  });
+};
 
 function createIntervalRow(): IntervalRow {
   const label = element('th', 'sl-index');

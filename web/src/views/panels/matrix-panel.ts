@@ -7,13 +7,13 @@
  * Row i stands for knot i: it is highlighted when knot i is hovered or selected anywhere (the
  * stepper drives the active row of the Thomas algorithm this way, through the selection).
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { Frame, ViewFactory } from '../../view/frame';
 import type { TridiagonalSystem } from '../../core/types';
 import { formatNumber } from '../../ui/format';
 import { methodOf, PARABOLA_POINT_COUNT } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
-import { PanelShell } from '../../view/panel-shell';
-import { applyHighlight, linkRows, rowHighlight } from './row-linking';
+import { FAMILY_TITLES } from '../../ui/names';
+import { createTablePanel, type PanelTable, panelTable, type TablePanelAccess } from './table-panel';
 import { createFormulaRow, FORMULA_ROW_HEIGHT_PX, type FormulaMethod, type FormulaRow, symbolicFormulas, updateFormulaRow } from './slope-formulas';
 import {
   BAND_COLUMNS,
@@ -28,7 +28,7 @@ import {
   type SystemRow,
   updateSystemRow,
 } from './system-table';
-import { columnHeader, createVirtualTable, type VirtualTable } from './virtual-rows';
+import { columnHeader, type VirtualRow, type VirtualRows } from './virtual-rows';
 
 /** The panel's heading while it shows the tridiagonal system, and while it shows explicit formulas. */
 const SYSTEM_TITLE = 'System for the slopes';
@@ -76,21 +76,58 @@ function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 
   }
 }
 
-export const createMatrixPanel: ViewFactory = (root, context) => new MatrixPanel(root, context);
+export const createMatrixPanel: ViewFactory = (root, context) => {
+  const system = new SystemTable();
+  const formulas = formulaTable(system.caption, system.windowNote);
+  return createTablePanel(root, context, {
+    name: 'matrix',
+    title: SYSTEM_TITLE,
+    testId: 'matrix',
+    // Finite differences and cardinal splines solve no system: the heading says what is shown, open or closed.
+    titleOf: (frame) => (frame.solution.system === null ? FORMULAS_TITLE : SYSTEM_TITLE),
+    above: [system.caption.element, system.windowNote],
+    tables: [panelTable(system), formulas],
+    tableOf: (frame) => (frame.solution.system === null ? 1 : 0),
+    redrawWhen: ({ solution, solvedState, state, hover }) => [solution, solvedState, state.selectedPoint, state.closed, hover],
+    attach: (panel) => system.fitToWidth(panel),
+  });
+};
 
-class MatrixPanel implements View {
-  readonly #shell: PanelShell;
-  readonly #caption: HTMLElement;
-  readonly #windowNote: HTMLElement;
-  readonly #system: VirtualTable<SystemRow>;
-  readonly #systemHeader: HTMLTableRowElement;
-  readonly #formulas: VirtualTable<FormulaRow>;
-  readonly #unlink: readonly (() => void)[];
-  #frame: Frame | null = null;
-  #drawn: Frame | null = null;
-  #captionKey = '';
+/** The panel's caption: a lead sentence and one line per formula, replaced when what it explains changes. */
+class Caption {
+  readonly element = element('div', 'sl-formula');
+  #key = '';
+
+  /** Replaces the caption when `key` changes. */
+  set(key: string, lead: string, formulas: readonly string[]): void {
+    if (key === this.#key) return;
+    this.#key = key;
+    this.element.replaceChildren(
+      element('p', null, lead),
+      element('ul', 'sl-formula__list', ...formulas.map((formula) => element('li', null, withSubscripts(formula)))),
+    );
+  }
+}
+
+/** The tridiagonal system as a table: one row per knot, in the layout that fits the panel's width. */
+class SystemTable implements PanelTable<SystemRow> {
+  readonly kind = 'point' as const;
+  readonly caption = new Caption();
+  readonly windowNote = element('p', 'sl-panel__note');
+  readonly #header = element('tr', null);
+  readonly table = {
+    label:
+      'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j ' +
+      '(when the columns do not fit, each row shows only its band, columns i−1, i and i+1); ' +
+      'then the unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′). Empty cells are zeros.',
+    scrollerLabel: 'System table: the arrow keys select a row',
+    className: 'sl-system-table',
+    headerRows: [this.#header],
+    rowHeight: SYSTEM_ROW_HEIGHT_PX,
+    columnCount: SYSTEM_EXTRA_COLUMNS,
+    createRow: createSystemRow,
+  };
   #headerKey = '';
-  #lastSelected: number | null = null;
   /**
    * The system's layout: the widest that fits the scroller's width. The last narrowing happened
    * for `#narrowedSize` unknowns at the scroller width `#narrowedWidth`; a wider scroller or
@@ -100,27 +137,92 @@ class MatrixPanel implements View {
   #layout: MatrixLayout = 'whole';
   #narrowedSize = 0;
   #narrowedWidth = 0;
-  readonly #fitObserver: ResizeObserver;
 
-  constructor(root: HTMLElement, context: ViewContext) {
-    this.#shell = new PanelShell(root, context, { name: 'matrix', title: SYSTEM_TITLE, testId: 'matrix', render: (frame) => this.render(frame) });
-    this.#caption = element('div', 'sl-formula');
-    this.#windowNote = element('p', 'sl-panel__note');
-    this.#systemHeader = element('tr', null);
-    this.#system = createVirtualTable<SystemRow>({
-      label:
-        'Tridiagonal system A x′ = d: row i is the equation of knot i and column j holds the coefficient of the unknown x′_j ' +
-        '(when the columns do not fit, each row shows only its band, columns i−1, i and i+1); ' +
-        'then the unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′). Empty cells are zeros.',
-      scrollerLabel: 'System table: the arrow keys select a row',
-      className: 'sl-system-table',
-      headerRows: [this.#systemHeader],
-      rowHeight: SYSTEM_ROW_HEIGHT_PX,
-      columnCount: SYSTEM_EXTRA_COLUMNS,
-      createRow: createSystemRow,
-      onWindowChange: () => this.#redraw(),
-    });
-    this.#formulas = createVirtualTable<FormulaRow>({
+  selectableRows(frame: Frame): number {
+    return frame.state.points.length;
+  }
+
+  rowCount(frame: Frame): number {
+    return frame.solution.system?.diagonal.length ?? 0;
+  }
+
+  /**
+   * Narrows the system's layout while it is wider than the scroller (the right-hand sides would
+   * cover the last columns, or the student would have to find a sideways scroll), and starts from
+   * the widest again once the scroller has grown past the width that was too narrow. Returns
+   * what stops watching the widths.
+   */
+  fitToWidth(panel: TablePanelAccess): () => void {
+    const scroller = panel.scrollers[0] as HTMLElement;
+    const fit = (): void => {
+      const width = scroller.clientWidth;
+      const size = panel.frame?.solution.system?.diagonal.length ?? 0;
+      if (width === 0 || size === 0) return;
+      if (width > this.#narrowedWidth && this.#layout !== widestLayout(size)) {
+        this.#layout = widestLayout(size);
+        panel.redraw();
+      }
+      // Narrower until it fits: measuring again after a redraw lays out at once, but only while the
+      // layout narrows (a narrower layout may be no narrower, e.g. the window of a small matrix).
+      while (scroller.scrollWidth > width && this.#layout !== 'band') {
+        this.#layout = narrowerLayout(this.#layout);
+        this.#narrowedSize = size;
+        this.#narrowedWidth = width;
+        panel.redraw();
+      }
+    };
+    // Observers report after layout: reading the widths there forces none.
+    const observer = new ResizeObserver(fit);
+    observer.observe(scroller);
+    const table = scroller.firstElementChild;
+    if (table !== null) observer.observe(table);
+    return () => observer.disconnect();
+  }
+
+  draw(frame: Frame, rows: VirtualRows<SystemRow>): (row: SystemRow, index: number) => void {
+    const system = frame.solution.system as TridiagonalSystem;
+    const { end } = frame.solvedState;
+    this.caption.set(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):', systemFormulas(system, end));
+    const size = system.diagonal.length;
+    if (size !== this.#narrowedSize) {
+      this.#layout = widestLayout(size);
+      this.#narrowedSize = size;
+      this.#narrowedWidth = 0;
+    }
+    const visible = rows.visibleRange(size);
+    const band = this.#layout === 'band';
+    const columns = band ? BAND_COLUMNS : matrixColumns(size, system.cyclic, visible, this.#layout === 'whole');
+    const key = columnsKey(columns);
+    if (key !== this.#headerKey) {
+      this.#headerKey = key;
+      this.#header.replaceChildren(...systemHeaderCells(columns));
+      rows.setColumnCount(columns.length + SYSTEM_EXTRA_COLUMNS);
+    }
+    setProperty(this.windowNote, 'hidden', this.#layout === 'whole');
+    if (band) {
+      setText(
+        this.windowNote,
+        `n = ${size}: the ${size} columns do not fit this panel, so each row i shows only its band, the coefficients of x′ in columns i−1, i and i+1` +
+          `${system.cyclic ? ' (the corners: row 0’s column i−1 is column n−1, row n−1’s column i+1 is column 0)' : ''}; every other entry is 0.`,
+      );
+    } else if (this.#layout === 'window') {
+      setText(
+        this.windowNote,
+        `n = ${size}: only the band near rows ${visible.first}–${Math.max(visible.first, visible.last - 1)} is drawn${system.cyclic ? ', with the corner columns 0 and n−1' : ''}; ⋯ stands for zeros.`,
+      );
+    }
+    const input = { system, columns, columnsKey: key, slopes: frame.solution.slopes };
+    return (row, index) => updateSystemRow(row, index, input);
+  }
+}
+
+/**
+ * The slope formula at each knot with the numbers substituted, for the methods that solve no
+ * system; it shares the system's caption and hides its window note.
+ */
+function formulaTable(caption: Caption, windowNote: HTMLElement): PanelTable<VirtualRow> {
+  return panelTable<FormulaRow>({
+    table: {
       label: 'Slope at each knot: the formula with the numbers of the curve substituted, and its value',
       scrollerLabel: 'Slope formulas: the arrow keys select a knot',
       className: 'sl-formula-table',
@@ -136,150 +238,22 @@ class MatrixPanel implements View {
       rowHeight: FORMULA_ROW_HEIGHT_PX,
       columnCount: 3,
       createRow: createFormulaRow,
-      onWindowChange: () => this.#redraw(),
-    });
-    const pointCount = (): number => context.store.state.points.length;
-    this.#unlink = [this.#system.scroller, this.#formulas.scroller].map((container) => linkRows({ container, context, kind: 'point', rowCount: pointCount }));
-    this.#shell.body.append(this.#caption, this.#windowNote, this.#system.scroller, this.#formulas.scroller);
-    // Observers report after layout: reading the widths there forces none.
-    this.#fitObserver = new ResizeObserver(() => this.#fitLayout());
-    this.#fitObserver.observe(this.#system.scroller);
-    const table = this.#system.scroller.firstElementChild;
-    if (table !== null) this.#fitObserver.observe(table);
-  }
-
-  /**
-   * Narrows the system's layout while it is wider than the scroller (the right-hand sides would
-   * cover the last columns, or the student would have to find a sideways scroll), and starts from
-   * the widest again once the scroller has grown past the width that was too narrow.
-   */
-  #fitLayout(): void {
-    const scroller = this.#system.scroller;
-    const width = scroller.clientWidth;
-    const size = this.#frame?.solution.system?.diagonal.length ?? 0;
-    if (width === 0 || size === 0) return;
-    if (width > this.#narrowedWidth && this.#layout !== widestLayout(size)) {
-      this.#layout = widestLayout(size);
-      this.#redraw();
-    }
-    // Narrower until it fits: measuring again after a redraw lays out at once, but only while the
-    // layout narrows (a narrower layout may be no narrower, e.g. the window of a small matrix).
-    while (scroller.scrollWidth > width && this.#layout !== 'band') {
-      this.#layout = narrowerLayout(this.#layout);
-      this.#narrowedSize = size;
-      this.#narrowedWidth = width;
-      this.#redraw();
-    }
-  }
-
-  render(frame: Frame): void {
-    this.#frame = frame;
-    // Finite differences and cardinal splines solve no system: the heading says what is shown, open or closed.
-    this.#shell.setTitle(frame.solution.system === null ? FORMULAS_TITLE : SYSTEM_TITLE);
-    if (!this.#shell.update(frame)) return;
-    const drawn = this.#drawn;
-    if (
-      drawn !== null &&
-      drawn.solution === frame.solution &&
-      drawn.solvedState === frame.solvedState &&
-      drawn.state.selectedPoint === frame.state.selectedPoint &&
-      drawn.state.closed === frame.state.closed &&
-      drawn.hover === frame.hover
-    ) {
-      return;
-    }
-    this.#drawn = frame;
-    const selected = frame.state.selectedPoint;
-    const explicit = frame.solution.system === null;
-    setProperty(this.#system.scroller, 'hidden', explicit);
-    setProperty(this.#formulas.scroller, 'hidden', !explicit);
-    if (selected !== null && selected !== this.#lastSelected) {
-      (explicit ? this.#formulas : this.#system).rows.reveal(frame.solution.pointCount, selected);
-    }
-    this.#lastSelected = selected;
-    this.#redraw();
-  }
-
-  destroy(): void {
-    for (const unlink of this.#unlink) unlink();
-    this.#fitObserver.disconnect();
-    this.#system.rows.destroy();
-    this.#formulas.rows.destroy();
-    this.#shell.destroy();
-  }
-
-  /** Renders the rows in the window from the last frame (also after a scroll). */
-  #redraw(): void {
-    const frame = this.#frame;
-    if (frame === null) return;
-    const { system } = frame.solution;
-    if (system === null) this.#drawFormulas(frame);
-    else this.#drawSystem(frame, system);
-  }
-
-  #drawSystem(frame: Frame, system: TridiagonalSystem): void {
-    const { end } = frame.solvedState;
-    this.#setCaption(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):', systemFormulas(system, end));
-    const size = system.diagonal.length;
-    if (size !== this.#narrowedSize) {
-      this.#layout = widestLayout(size);
-      this.#narrowedSize = size;
-      this.#narrowedWidth = 0;
-    }
-    const rows = this.#system.rows;
-    const visible = rows.visibleRange(size);
-    const band = this.#layout === 'band';
-    const columns = band ? BAND_COLUMNS : matrixColumns(size, system.cyclic, visible, this.#layout === 'whole');
-    const key = columnsKey(columns);
-    if (key !== this.#headerKey) {
-      this.#headerKey = key;
-      this.#systemHeader.replaceChildren(...systemHeaderCells(columns));
-      rows.setColumnCount(columns.length + SYSTEM_EXTRA_COLUMNS);
-    }
-    setProperty(this.#windowNote, 'hidden', this.#layout === 'whole');
-    if (band) {
-      setText(
-        this.#windowNote,
-        `n = ${size}: the ${size} columns do not fit this panel, so each row i shows only its band, the coefficients of x′ in columns i−1, i and i+1` +
-          `${system.cyclic ? ' (the corners: row 0’s column i−1 is column n−1, row n−1’s column i+1 is column 0)' : ''}; every other entry is 0.`,
+    },
+    kind: 'point',
+    selectableRows: (frame) => frame.state.points.length,
+    rowCount: (frame) => frame.solution.pointCount,
+    draw: (frame) => {
+      const { solvedState, solution } = frame;
+      const method = methodOf(solvedState) as FormulaMethod;
+      const tension = method === 'cardinal' ? `, here c = ${formatNumber(solvedState.tension)}` : '';
+      caption.set(
+        `formula:${method}:${solvedState.closed}:${tension}`,
+        `${FAMILY_TITLES[method]}: no system to solve, each slope is a formula${tension}:`,
+        symbolicFormulas(method, solvedState.closed),
       );
-    } else if (this.#layout === 'window') {
-      setText(
-        this.#windowNote,
-        `n = ${size}: only the band near rows ${visible.first}–${Math.max(visible.first, visible.last - 1)} is drawn${system.cyclic ? ', with the corner columns 0 and n−1' : ''}; ⋯ stands for zeros.`,
-      );
-    }
-    const input = { system, columns, columnsKey: key, slopes: frame.solution.slopes };
-    rows.render(size, (row, index) => {
-      updateSystemRow(row, index, input);
-      applyHighlight(row.element, rowHighlight(frame, 'point', index));
-    });
-  }
-
-  #drawFormulas(frame: Frame): void {
-    const { solvedState, solution } = frame;
-    const method = methodOf(solvedState) as FormulaMethod;
-    const tension = method === 'cardinal' ? `, here c = ${formatNumber(solvedState.tension)}` : '';
-    this.#setCaption(
-      `formula:${method}:${solvedState.closed}:${tension}`,
-      `${method === 'cardinal' ? 'Cardinal spline' : 'Finite differences'}: no system to solve, each slope is a formula${tension}:`,
-      symbolicFormulas(method, solvedState.closed),
-    );
-    setProperty(this.#windowNote, 'hidden', true);
-    const input = { method, points: solvedState.points, knots: solution.knots, closed: solvedState.closed, tension: solvedState.tension };
-    this.#formulas.rows.render(solution.pointCount, (row, index) => {
-      updateFormulaRow(row, index, input, solution.slopes);
-      applyHighlight(row.element, rowHighlight(frame, 'point', index));
-    });
-  }
-
-  /** Replaces the caption when `key` changes: a lead sentence and one line per formula. */
-  #setCaption(key: string, lead: string, formulas: readonly string[]): void {
-    if (key === this.#captionKey) return;
-    this.#captionKey = key;
-    this.#caption.replaceChildren(
-      element('p', null, lead),
-      element('ul', 'sl-formula__list', ...formulas.map((formula) => element('li', null, withSubscripts(formula)))),
-    );
-  }
+      setProperty(windowNote, 'hidden', true);
+      const input = { method, points: solvedState.points, knots: solution.knots, closed: solvedState.closed, tension: solvedState.tension };
+      return (row, index) => updateFormulaRow(row, index, input, solution.slopes);
+    },
+  });
 }

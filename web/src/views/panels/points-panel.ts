@@ -9,7 +9,7 @@
  * (Shift: finer). A field shows the state's value, also while it has the focus, until the student
  * types into it: then it keeps their text until it loses the focus or Escape is pressed.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { Frame, ViewContext, ViewFactory } from '../../view/frame';
 import { setEndSlopeComponent } from '../../state/curve-edits';
 import { pointLabel } from '../../ui/names';
 import { roundToStepDecimals } from '../../ui/view-transform';
@@ -18,10 +18,9 @@ import { formatNumber } from '../../ui/format';
 import type { EditorState } from '../../state/state';
 import { element, largestMagnitude, NumberCell, setClass, setProperty, setText, subscripted, uniqueId } from '../../ui/cells';
 import { parseNumber, refusalMessage } from '../../ui/number-input';
-import { PanelShell } from '../../view/panel-shell';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
-import { applyHighlight, linkRows, rowHighlight } from './row-linking';
-import { columnHeader, createVirtualTable, type VirtualRow, type VirtualRows } from './virtual-rows';
+import { createTablePanel, type PanelTable, panelTable } from './table-panel';
+import { columnHeader, type VirtualRow } from './virtual-rows';
 
 /** Row height in CSS pixels (fits a text input). */
 const ROW_HEIGHT_PX = 32;
@@ -77,29 +76,64 @@ interface PointRow extends VirtualRow {
   readonly slopeFields: readonly [NumberField, NumberField];
 }
 
-export const createPointsPanel: ViewFactory = (root, context) => new PointsPanel(root, context);
+export const createPointsPanel: ViewFactory = (root, context) => {
+  const points = new PointsTable(context);
+  return createTablePanel(root, context, {
+    name: 'points',
+    title: 'Points and knots',
+    testId: 'points',
+    above: [points.toolbar, points.message, points.closedNote],
+    tables: [panelTable(points)],
+    redrawWhen: ({ solution, state, hover, stale }) => [
+      solution,
+      state.points,
+      state.endSlopes,
+      state.closed,
+      state.selectedPoint,
+      state.selectedInterval,
+      hover,
+      stale,
+    ],
+    beforeDraw: (frame) => points.updateToolbar(frame),
+  });
+};
 
-class PointsPanel implements View {
+/** The points table with its toolbar (add, delete), its refusal message and the closed curve's note. */
+class PointsTable implements PanelTable<PointRow> {
+  readonly kind = 'point' as const;
+  readonly toolbar: HTMLElement;
+  readonly message: HTMLElement;
+  readonly closedNote: HTMLElement;
+  readonly table = {
+    label: 'Control points P_i with their knots u_i, steps h_i and slopes',
+    scrollerLabel: 'Points table: the arrow keys select a point',
+    className: 'sl-points-table',
+    headerRows: [
+      element(
+        'tr',
+        null,
+        columnHeader('i', 'Index of the point'),
+        columnHeader(subscripted('x', 'i'), 'x coordinate of P_i (editable)'),
+        columnHeader(subscripted('y', 'i'), 'y coordinate of P_i (editable)'),
+        columnHeader(subscripted('u', 'i'), 'Knot u_i'),
+        columnHeader(subscripted('h', 'i'), 'h_i = u_{i+1} − u_i, the interval from P_i to the next point'),
+        columnHeader(subscripted('x′', 'i'), 'Slope x′_i = dx/du at u_i (editable at the ends when clamped)'),
+        columnHeader(subscripted('y′', 'i'), 'Slope y′_i = dy/du at u_i (editable at the ends when clamped)'),
+      ),
+    ],
+    rowHeight: ROW_HEIGHT_PX,
+    columnCount: COLUMN_COUNT,
+    createRow: (): PointRow => this.#createRow(),
+  };
   readonly #context: ViewContext;
-  readonly #shell: PanelShell;
-  readonly #rows: VirtualRows<PointRow>;
   readonly #addButton: HTMLButtonElement;
   readonly #deleteButton: HTMLButtonElement;
-  readonly #closedNote: HTMLElement;
-  readonly #message: HTMLElement;
   readonly #messageId = uniqueId('sl-points-message');
-  readonly #unlink: () => void;
   /** The field whose refusal the message explains. */
   #messageOwner: NumberField | null = null;
-  #frame: Frame | null = null;
-  /** The frame last drawn into the rows, to skip frames in which nothing shown changed. */
-  #drawn: Frame | null = null;
-  #lastSelected: number | null = null;
 
-  constructor(root: HTMLElement, context: ViewContext) {
+  constructor(context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, { name: 'points', title: 'Points and knots', testId: 'points', render: (frame) => this.render(frame) });
-
     this.#addButton = element('button', 'sl-button');
     this.#addButton.type = 'button';
     this.#addButton.addEventListener('click', () => {
@@ -111,81 +145,31 @@ class PointsPanel implements View {
       const selected = context.store.state.selectedPoint;
       if (selected !== null) context.store.update((state) => deletePoint(state, selected));
     });
-    this.#message = element('p', 'sl-panel__message');
-    this.#message.id = this.#messageId;
-    this.#message.setAttribute('aria-live', 'polite');
-    this.#message.hidden = true;
-    this.#closedNote = element('p', 'sl-panel__note');
-    this.#closedNote.hidden = true;
-
-    const { scroller, rows } = createVirtualTable<PointRow>({
-      label: 'Control points P_i with their knots u_i, steps h_i and slopes',
-      scrollerLabel: 'Points table: the arrow keys select a point',
-      className: 'sl-points-table',
-      headerRows: [
-        element(
-          'tr',
-          null,
-          columnHeader('i', 'Index of the point'),
-          columnHeader(subscripted('x', 'i'), 'x coordinate of P_i (editable)'),
-          columnHeader(subscripted('y', 'i'), 'y coordinate of P_i (editable)'),
-          columnHeader(subscripted('u', 'i'), 'Knot u_i'),
-          columnHeader(subscripted('h', 'i'), 'h_i = u_{i+1} − u_i, the interval from P_i to the next point'),
-          columnHeader(subscripted('x′', 'i'), 'Slope x′_i = dx/du at u_i (editable at the ends when clamped)'),
-          columnHeader(subscripted('y′', 'i'), 'Slope y′_i = dy/du at u_i (editable at the ends when clamped)'),
-        ),
-      ],
-      rowHeight: ROW_HEIGHT_PX,
-      columnCount: COLUMN_COUNT,
-      createRow: () => this.#createRow(),
-      onWindowChange: () => this.#redraw(),
-    });
-    this.#rows = rows;
-    this.#unlink = linkRows({ container: scroller, context, kind: 'point', rowCount: () => context.store.state.points.length });
-
-    const toolbar = element('div', 'sl-toolbar', this.#addButton, this.#deleteButton);
-    this.#shell.body.append(toolbar, this.#message, this.#closedNote, scroller);
+    this.toolbar = element('div', 'sl-toolbar', this.#addButton, this.#deleteButton);
+    this.message = element('p', 'sl-panel__message');
+    this.message.id = this.#messageId;
+    this.message.setAttribute('aria-live', 'polite');
+    this.message.hidden = true;
+    this.closedNote = element('p', 'sl-panel__note');
+    this.closedNote.hidden = true;
   }
 
-  render(frame: Frame): void {
-    this.#frame = frame;
-    if (!this.#shell.update(frame)) return;
-    const drawn = this.#drawn;
-    if (
-      drawn !== null &&
-      drawn.solution === frame.solution &&
-      drawn.state.points === frame.state.points &&
-      drawn.state.endSlopes === frame.state.endSlopes &&
-      drawn.state.closed === frame.state.closed &&
-      drawn.state.selectedPoint === frame.state.selectedPoint &&
-      drawn.state.selectedInterval === frame.state.selectedInterval &&
-      drawn.hover === frame.hover &&
-      drawn.stale === frame.stale
-    ) {
-      return;
-    }
-    this.#drawn = frame;
-    this.#updateToolbar(frame);
-    const selected = frame.state.selectedPoint;
-    if (selected !== null && selected !== this.#lastSelected) this.#rows.reveal(rowCount(frame), selected);
-    this.#lastSelected = selected;
-    this.#redraw();
+  selectableRows(frame: Frame): number {
+    return frame.state.points.length;
   }
 
-  destroy(): void {
-    this.#unlink();
-    this.#rows.destroy();
-    this.#shell.destroy();
+  /** One row per point, and on a closed curve the closing row P_n = P_0. */
+  rowCount(frame: Frame): number {
+    const n = frame.state.points.length;
+    return frame.state.closed ? n + 1 : n;
   }
 
-  /** Renders the rows in the window from the last frame (also after a scroll). */
-  #redraw(): void {
-    const frame = this.#frame;
-    if (frame === null) return;
-    this.#rows.render(rowCount(frame), (row, index) => this.#updateRow(row, index, frame));
+  draw(frame: Frame): (row: PointRow, index: number) => void {
+    return (row, index) => this.#updateRow(row, index, frame);
   }
 
-  #updateToolbar(frame: Frame): void {
+  /** Names the add and delete buttons after the selection, and explains a closed curve's last rows. */
+  updateToolbar(frame: Frame): void {
     const { points, selectedPoint, closed } = frame.state;
     const n = points.length;
     const after = selectedPoint !== null && selectedPoint < n ? selectedPoint : n - 1;
@@ -205,10 +189,10 @@ class PointsPanel implements View {
           ? `A curve needs at least ${MIN_KEPT_POINTS} points`
           : 'Select a point first (click its row or the point on the canvas)',
     );
-    setProperty(this.#closedNote, 'hidden', !closed);
+    setProperty(this.closedNote, 'hidden', !closed);
     if (closed) {
       setText(
-        this.#closedNote,
+        this.closedNote,
         `Closed curve: h${n - 1} is the interval from ${pointLabel(n - 1)} back to ${pointLabel(0)}, and the last row, u${n}, is the knot where the curve returns to ${pointLabel(0)}.`,
       );
     }
@@ -259,7 +243,6 @@ class PointsPanel implements View {
         this.#follow(field, state.endSlopes[end][axis]);
       }
     }
-    applyHighlight(row.element, wraps ? NO_HIGHLIGHT : rowHighlight(frame, 'point', index));
   }
 
   #createRow(): PointRow {
@@ -386,8 +369,8 @@ class PointsPanel implements View {
     field.input.setAttribute('aria-invalid', 'true');
     field.input.setAttribute('aria-describedby', this.#messageId);
     this.#messageOwner = field;
-    this.#message.textContent = message;
-    this.#message.hidden = false;
+    this.message.textContent = message;
+    this.message.hidden = false;
   }
 
   #clearRefusal(field: NumberField): void {
@@ -397,17 +380,8 @@ class PointsPanel implements View {
     field.input.removeAttribute('aria-describedby');
     if (this.#messageOwner === field) {
       this.#messageOwner = null;
-      this.#message.textContent = '';
-      this.#message.hidden = true;
+      this.message.textContent = '';
+      this.message.hidden = true;
     }
   }
 }
-
-/** One row per point, and on a closed curve the closing row P_n = P_0. */
-function rowCount(frame: Frame): number {
-  const n = frame.state.points.length;
-  return frame.state.closed ? n + 1 : n;
-}
-
-const NO_HIGHLIGHT = { hovered: false, selected: false, related: false };
-

@@ -6,21 +6,10 @@
  * touch it (interval i joins knots i and i + 1) are marked as related.
  */
 import type { Frame, Target, ViewContext } from '../../view/frame';
-import type { EditorState } from '../../state/state';
+import { select, selectedIndex } from '../../state/selection';
 import { setClass } from '../../ui/cells';
 
 export type RowKind = Target['kind'];
-
-/** The state with `index` selected as a point or an interval. */
-export function selectRow(state: EditorState, kind: RowKind, index: number): EditorState {
-  if (kind === 'point') return state.selectedPoint === index ? state : { ...state, selectedPoint: index };
-  return state.selectedInterval === index ? state : { ...state, selectedInterval: index };
-}
-
-/** The selected index of `kind` in `state`. */
-export function selectedIndex(state: EditorState, kind: RowKind): number | null {
-  return kind === 'point' ? state.selectedPoint : state.selectedInterval;
-}
 
 /** Whether knot `point` is an end of interval `interval` (P_n = P_0 on a closed curve). */
 export function touches(point: number, interval: number, pointCount: number, closed: boolean): boolean {
@@ -33,6 +22,9 @@ export interface RowHighlight {
   readonly selected: boolean;
   readonly related: boolean;
 }
+
+/** A row that stands for nothing (the closing row P_n = P_0 of a closed curve): never highlighted. */
+export const NO_HIGHLIGHT: RowHighlight = { hovered: false, selected: false, related: false };
 
 export function rowHighlight(frame: Frame, kind: RowKind, index: number): RowHighlight {
   const { hover, state } = frame;
@@ -69,7 +61,7 @@ export interface RowLinkingOptions {
 /** Attaches the hover, click, focus and arrow-key linking; returns the function that detaches it. */
 export function linkRows(options: RowLinkingOptions): () => void {
   const { container, context, kind } = options;
-  const select = (index: number): void => context.store.update((state) => selectRow(state, kind, index), { history: false });
+  const selectRow = (index: number): void => context.store.update((state) => select(state, kind, index), { history: false });
 
   const onPointerOver = (event: PointerEvent): void => {
     const index = rowIndexOf(event.target, container);
@@ -78,12 +70,12 @@ export function linkRows(options: RowLinkingOptions): () => void {
   const onPointerLeave = (): void => context.setHover(null);
   const onClick = (event: MouseEvent): void => {
     const index = rowIndexOf(event.target, container);
-    if (index !== null) select(index);
+    if (index !== null) selectRow(index);
   };
   const onFocusIn = (event: FocusEvent): void => {
     if (event.target === container) return;
     const index = rowIndexOf(event.target, container);
-    if (index !== null) select(index);
+    if (index !== null) selectRow(index);
   };
   const onKeyDown = (event: KeyboardEvent): void => {
     if (event.target !== container) return;
@@ -93,7 +85,7 @@ export function linkRows(options: RowLinkingOptions): () => void {
     const next = nextIndex(event.key, current, count);
     if (next === null) return;
     event.preventDefault();
-    select(next);
+    selectRow(next);
   };
 
   container.addEventListener('pointerover', onPointerOver);

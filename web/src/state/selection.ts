@@ -1,0 +1,35 @@
+/**
+ * What the student selects and opens, as pure functions from a state to the next one: the selected
+ * point or interval (from a table row, its inputs or the arrow keys) and the open panels (from a
+ * panel's heading). Neither is an edit: the views apply them without an undo step.
+ */
+import type { EditorState, PanelName } from './state';
+
+/** What a table row stands for: a knot (control point) or an interval. */
+export type SelectionKind = 'point' | 'interval';
+
+/** The state with P_index selected (the same state when it already is). */
+export function selectPoint(state: EditorState, index: number): EditorState {
+  return state.selectedPoint === index ? state : { ...state, selectedPoint: index };
+}
+
+/** The state with interval `index` selected (the same state when it already is). */
+export function selectInterval(state: EditorState, index: number): EditorState {
+  return state.selectedInterval === index ? state : { ...state, selectedInterval: index };
+}
+
+/** The state with `index` selected as a point or an interval. */
+export function select(state: EditorState, kind: SelectionKind, index: number): EditorState {
+  return kind === 'point' ? selectPoint(state, index) : selectInterval(state, index);
+}
+
+/** The selected index of `kind` in `state`. */
+export function selectedIndex(state: EditorState, kind: SelectionKind): number | null {
+  return kind === 'point' ? state.selectedPoint : state.selectedInterval;
+}
+
+/** The state with panel `name` opened when it is closed, and closed when it is open. */
+export function togglePanel(state: EditorState, name: PanelName): EditorState {
+  const panels = state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name];
+  return { ...state, panels };
+}
