@@ -182,7 +182,11 @@ class SystemTable implements PanelTable<SystemRow> {
   draw(frame: Frame, rows: VirtualRows<SystemRow>): (row: SystemRow, index: number) => void {
     const system = frame.solution.system as TridiagonalSystem;
     const { end } = frame.solvedState;
-    this.caption.set(`system:${end}:${system.cyclic}`, 'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):', systemFormulas(system, end));
+    this.caption.set(
+      `system:${end}:${system.cyclic}`,
+      'The system A x′ = d in the course’s scaling, one row per knot (the same A with d_y gives y′):',
+      systemFormulas(system, end),
+    );
     const size = system.diagonal.length;
     if (size !== this.#narrowedSize) {
       this.#layout = widestLayout(size);

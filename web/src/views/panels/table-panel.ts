@@ -109,9 +109,10 @@ class TablePanel implements View, TablePanelAccess {
     });
     this.#shell.body.append(...options.above, ...this.scrollers);
     this.#detach = [
-      ...this.#tables.map(({ spec, scroller }) =>
-        linkRows({ container: scroller, context, kind: spec.kind, rowCount: () => (this.#frame === null ? 0 : spec.selectableRows(this.#frame)) }),
-      ),
+      ...this.#tables.map(({ spec, scroller }) => {
+        const rowCount = (): number => (this.#frame === null ? 0 : spec.selectableRows(this.#frame));
+        return linkRows({ container: scroller, context, kind: spec.kind, rowCount });
+      }),
       ...(options.attach === undefined ? [] : [options.attach(this)]),
     ];
   }
