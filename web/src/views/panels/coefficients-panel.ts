@@ -58,7 +58,7 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
       createRow: createIntervalRow,
     },
     kind: 'interval',
-    selectableRows: (frame) => frame.solution.intervalCount,
+    selectableRows: (latest) => latest?.solution.intervalCount ?? 0,
     rowCount: (frame) => frame.solution.intervalCount,
     draw: (frame) => {
       const { coefficients, pointCount } = frame.solution;

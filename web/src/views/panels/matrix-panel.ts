@@ -77,8 +77,10 @@ function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 
 }
 
 export const createMatrixPanel: ViewFactory = (root, context) => {
-  const system = new SystemTable();
-  const formulas = formulaTable(system.caption, system.windowNote);
+  // Every knot's row can be selected, in both tables.
+  const selectableRows = (): number => context.store.state.points.length;
+  const system = new SystemTable(selectableRows);
+  const formulas = formulaTable(system.caption, system.windowNote, selectableRows);
   return createTablePanel(root, context, {
     name: 'matrix',
     title: SYSTEM_TITLE,
@@ -137,9 +139,11 @@ class SystemTable implements PanelTable<SystemRow> {
   #layout: MatrixLayout = 'whole';
   #narrowedSize = 0;
   #narrowedWidth = 0;
+  readonly selectableRows: () => number;
 
-  selectableRows(frame: Frame): number {
-    return frame.state.points.length;
+  /** `selectableRows`: the rows the arrow keys select among now. */
+  constructor(selectableRows: () => number) {
+    this.selectableRows = selectableRows;
   }
 
   rowCount(frame: Frame): number {
@@ -224,7 +228,7 @@ class SystemTable implements PanelTable<SystemRow> {
  * The slope formula at each knot with the numbers substituted, for the methods that solve no
  * system; it shares the system's caption and hides its window note.
  */
-function formulaTable(caption: Caption, windowNote: HTMLElement): PanelTable<VirtualRow> {
+function formulaTable(caption: Caption, windowNote: HTMLElement, selectableRows: () => number): PanelTable<VirtualRow> {
   return panelTable<FormulaRow>({
     table: {
       label: 'Slope at each knot: the formula with the numbers of the curve substituted, and its value',
@@ -244,7 +248,7 @@ function formulaTable(caption: Caption, windowNote: HTMLElement): PanelTable<Vir
       createRow: createFormulaRow,
     },
     kind: 'point',
-    selectableRows: (frame) => frame.state.points.length,
+    selectableRows,
     rowCount: (frame) => frame.solution.pointCount,
     draw: (frame) => {
       const { solvedState, solution } = frame;

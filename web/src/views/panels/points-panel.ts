@@ -154,8 +154,8 @@ class PointsTable implements PanelTable<PointRow> {
     this.closedNote.hidden = true;
   }
 
-  selectableRows(frame: Frame): number {
-    return frame.state.points.length;
+  selectableRows(): number {
+    return this.#context.store.state.points.length;
   }
 
   /** One row per point, and on a closed curve the closing row P_n = P_0. */

@@ -25,8 +25,8 @@ export interface PanelTable<R extends VirtualRow> {
   readonly table: Omit<VirtualTableOptions<R>, 'onWindowChange'>;
   /** What the rows stand for: knots or intervals (hover, selection, highlight). */
   readonly kind: RowKind;
-  /** The rows that the arrow keys select among, in the latest frame. */
-  selectableRows(frame: Frame): number;
+  /** The rows that the arrow keys select among now; `latest` is the latest frame given to the panel. */
+  selectableRows(latest: Frame | null): number;
   /** The rows `frame` shows (a newly selected one of them is scrolled into view). */
   rowCount(frame: Frame): number;
   /**
@@ -110,8 +110,7 @@ class TablePanel implements View, TablePanelAccess {
     this.#shell.body.append(...options.above, ...this.scrollers);
     this.#detach = [
       ...this.#tables.map(({ spec, scroller }) => {
-        const rowCount = (): number => (this.#frame === null ? 0 : spec.selectableRows(this.#frame));
-        return linkRows({ container: scroller, context, kind: spec.kind, rowCount });
+        return linkRows({ container: scroller, context, kind: spec.kind, rowCount: () => spec.selectableRows(this.#frame) });
       }),
       ...(options.attach === undefined ? [] : [options.attach(this)]),
     ];
