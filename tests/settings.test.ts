@@ -1,11 +1,11 @@
 /**
- * The named state changes of the controls, the panel headings and the selection
- * (web/src/state/settings.ts, web/src/state/selection.ts): each changes its one field, keeps the
- * rest, and gives back the same state when nothing changes (so that no frame is made for nothing).
+ * The named state changes of the controls and the overlays' controls (web/src/state/settings.ts),
+ * with a panel toggled (state/selection.ts) among them: each changes its one field, keeps the rest,
+ * and gives back the same state when nothing changes (so that no frame is made for nothing).
  */
 import { describe, expect, test } from 'vitest';
-import { selectInterval, selectPoint } from '../web/src/state/selection';
-import { setAlpha, setEndCondition, setFamily, setOverlays, setParametrization, setTension, togglePanel } from '../web/src/state/settings';
+import { togglePanel } from '../web/src/state/selection';
+import { setAlpha, setEndCondition, setFamily, setOverlays, setParametrization, setTension } from '../web/src/state/settings';
 import { comparedState, DEFAULT_STATE, type EditorState } from '../web/src/state/state';
 
 /** The fields of `after` that differ from `before`. */
@@ -47,20 +47,5 @@ describe('settings', () => {
     expect(state.overlays).toEqual({ ...DEFAULT_STATE.overlays, compare, locality: true });
     expect(comparedState(state)).toEqual({ ...state, family: 'cardinal', end: 'natural', parametrization: 'chordal' });
     expect(comparedState(DEFAULT_STATE)).toBeNull();
-  });
-});
-
-describe('selection', () => {
-  test('selecting a point, and none', () => {
-    const selected = selectPoint(DEFAULT_STATE, 2);
-    expect(selected.selectedPoint).toBe(2);
-    expect(selectPoint(selected, 2)).toBe(selected);
-    expect(selectPoint(selected, null).selectedPoint).toBeNull();
-  });
-
-  test('selecting an interval clears the point selection', () => {
-    const state = selectInterval(selectPoint(DEFAULT_STATE, 1), 3);
-    expect([state.selectedInterval, state.selectedPoint]).toEqual([3, null]);
-    expect(selectInterval(state, 3)).toBe(state);
   });
 });

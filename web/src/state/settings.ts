@@ -1,9 +1,9 @@
 /**
- * The settings the controls, the overlays' controls and the panel headings change: pure functions
- * from a state to the next one. Each returns the same state when the value is the one it has.
+ * The settings the controls and the overlays' controls change: pure functions from a state to the
+ * next one. Each returns the same state when the value is the one it has.
  */
 import type { Parametrization } from '../core/types';
-import type { CurveFamily, EditorState, EndCondition, Overlays, PanelName } from './state';
+import type { CurveFamily, EditorState, EndCondition, Overlays } from './state';
 
 /** The state with the slope method's family (finite differences, cardinal, the C² spline). */
 export function setFamily(state: EditorState, family: CurveFamily): EditorState {
@@ -36,10 +36,4 @@ export function setAlpha(state: EditorState, alpha: number): EditorState {
 /** The state with some of the teaching overlays changed (comb, compare, locality, slope inspector). */
 export function setOverlays(state: EditorState, change: Partial<Overlays>): EditorState {
   return { ...state, overlays: { ...state.overlays, ...change } };
-}
-
-/** The state with panel `name` opened if it was closed, closed if it was open. */
-export function togglePanel(state: EditorState, name: PanelName): EditorState {
-  const panels = state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name];
-  return { ...state, panels };
 }

@@ -9,8 +9,8 @@
  */
 import type { Frame, ViewContext } from './frame';
 import type { PanelName } from '../state/state';
+import { togglePanel } from '../state/selection';
 import { element, setText, uniqueId } from '../ui/cells';
-import { togglePanel } from '../state/settings';
 
 export interface PanelShellOptions {
   readonly name: PanelName;

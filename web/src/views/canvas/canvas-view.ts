@@ -538,7 +538,7 @@ class CanvasView implements View {
   /** A click or tap without a drag: select the interval under it, or clear the point selection. */
   #tap(target: Target | null): void {
     if (target?.kind === 'interval') {
-      this.#context.store.update((state) => selectInterval(state, target.index), { history: false });
+      this.#context.store.update((state) => selectPoint(selectInterval(state, target.index), null), { history: false });
     } else {
       this.#context.store.update((state) => selectPoint(state, null), { history: false });
     }
