@@ -73,6 +73,25 @@ pub enum SplineError {
     },
     /// The computation overflowed: the numbers are too large for f64 (e.g. coordinates near 1e308).
     Overflow,
+    /// An exercise asks for entry `index` (an interval, knot, row or power k of a_k) of a curve that
+    /// has only `got` of them.
+    TargetOutOfRange {
+        /// The index asked for.
+        index: usize,
+        /// How many there are (valid indices are 0 .. got - 1).
+        got: usize,
+    },
+    /// An exercise asks for a value its curve does not compute: a formula slope of a C2 method, a
+    /// computed knot of uniform or custom knots, or a system row or Thomas step of a local method or
+    /// a closed curve.
+    TargetNotInMethod,
+    /// An answer to an exercise has `got` numbers where it needs `needed` (one, or four for a row).
+    AnswerCountMismatch {
+        /// Numbers the exercise needs.
+        needed: usize,
+        /// Numbers given.
+        got: usize,
+    },
 }
 
 impl SplineError {
@@ -92,6 +111,9 @@ impl SplineError {
             Self::KnotsTooClose { .. } => "knots-too-close",
             Self::PointsTooClose { .. } => "points-too-close",
             Self::Overflow => "overflow",
+            Self::TargetOutOfRange { .. } => "target-out-of-range",
+            Self::TargetNotInMethod => "target-not-in-method",
+            Self::AnswerCountMismatch { .. } => "answer-count-mismatch",
         }
     }
 
@@ -111,6 +133,9 @@ impl SplineError {
             Self::KnotsTooClose { .. } => "Knots u{index} and u{next} are too close together to compute with, compared with the other knot gaps: move them apart.",
             Self::PointsTooClose { .. } => "Points P{index} and P{next} are too close together to compute with: move them apart or use uniform knots.",
             Self::Overflow => "The numbers are too large to compute with: scale the points down.",
+            Self::TargetOutOfRange { .. } => "The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).",
+            Self::TargetNotInMethod => "The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.",
+            Self::AnswerCountMismatch { .. } => "This answer needs {needed} numbers; {got} were given.",
         }
     }
 
@@ -123,7 +148,8 @@ impl SplineError {
             | Self::CoincidentPoints { index, .. }
             | Self::KnotsTooClose { index }
             | Self::PointsTooClose { index, .. }
-            | Self::NonFiniteEndSlope { index } => Some(index),
+            | Self::NonFiniteEndSlope { index }
+            | Self::TargetOutOfRange { index, .. } => Some(index),
             _ => None,
         }
     }
@@ -131,9 +157,10 @@ impl SplineError {
     /// The values of the `{next}`, `{needed}` and `{got}` placeholders, where the error has them.
     pub fn details(&self) -> [Option<usize>; 3] {
         match *self {
-            Self::TooFewPoints { needed, got } | Self::KnotCountMismatch { needed, got } => {
-                [None, Some(needed), Some(got)]
-            }
+            Self::TooFewPoints { needed, got }
+            | Self::KnotCountMismatch { needed, got }
+            | Self::AnswerCountMismatch { needed, got } => [None, Some(needed), Some(got)],
+            Self::TargetOutOfRange { got, .. } => [None, None, Some(got)],
             Self::CoincidentPoints { next, .. } | Self::PointsTooClose { next, .. } => {
                 [Some(next), None, None]
             }

@@ -17,6 +17,7 @@
 
 mod accuracy;
 mod error;
+mod exercise;
 mod finite;
 mod hermite;
 mod knots;
@@ -26,6 +27,10 @@ mod tridiagonal;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
 pub use error::SplineError;
+pub use exercise::{
+    agrees_to_shown_digits, Answer, Axis, Exercise, ExerciseKind, Given, Grade, Quantity, Slip,
+    Target, ThomasQuantity, MAX_GRADED_DIGITS, MIN_GRADED_DIGITS, ROW_ANSWER_COUNT,
+};
 pub use glam::DVec2;
 pub use hermite::{Hermite, HermitePoint};
 pub use knots::{
