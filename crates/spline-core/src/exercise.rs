@@ -378,7 +378,8 @@ pub struct Grade {
 /// [`MIN_GRADED_DIGITS`] ..= [`MAX_GRADED_DIGITS`] (so at least 3 are required), the answer is right
 /// when |answer - right| is less than one unit in the d-th significant digit of `right`,
 /// 10^(E - d + 1) with E = ⌊log10 |right|⌋: rounding and cutting off both pass ("2.34" and "2.35"
-/// for 2.345), a last digit one off does not ("2.33"). The unit is shortened by [`UNIT_MARGIN`] of
+/// for 2.345), and so does any answer less than a unit away ("2.237" for 2.23607, 0.93 of a unit);
+/// a unit or more away does not ("2.33" for 2.345). The unit is shortened by [`UNIT_MARGIN`] of
 /// itself so that the core's rounding of `right` does not decide an edge. A right value within
 /// [`ZERO_FRACTION`] of `size` is 0, and then the answer must be within one unit of the d-th digit
 /// of a number of size one, 10^(1 - d). A non-finite answer never agrees.
