@@ -117,6 +117,16 @@ impl ThomasQuantity {
         Self::Solution,
     ];
 
+    /// A stable kebab-case name: `"pivot"`, `"upper-prime"`, `"rhs-prime"`, `"solution"`.
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::Pivot => "pivot",
+            Self::UpperPrime => "upper-prime",
+            Self::RhsPrime => "rhs-prime",
+            Self::Solution => "solution",
+        }
+    }
+
     /// Whether the value differs between x and y (d'_i and x'_i do; w_i and c'_i are shared).
     pub fn has_axis(self) -> bool {
         matches!(self, Self::RhsPrime | Self::Solution)
@@ -171,6 +181,25 @@ pub enum Target {
 }
 
 impl Target {
+    /// A stable kebab-case name: `"coefficient"`, `"slope"`, `"knot"`, `"system-row"`, `"thomas-step"`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Self::Knot { .. } => "knot",
+            _ => self.kind().code(),
+        }
+    }
+
+    /// The coordinate asked for, where the value has one (not a knot, w_i or c'_i).
+    pub fn axis(&self) -> Option<Axis> {
+        match *self {
+            Self::Coefficient { axis, .. }
+            | Self::Slope { axis, .. }
+            | Self::SystemRow { axis, .. } => Some(axis),
+            Self::ThomasStep { quantity, axis, .. } => quantity.has_axis().then_some(axis),
+            Self::Knot { .. } => None,
+        }
+    }
+
     /// The kind of exercise this target belongs to.
     pub fn kind(&self) -> ExerciseKind {
         match self {

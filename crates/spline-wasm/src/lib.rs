@@ -10,12 +10,15 @@
 //! the template, so the module carries no `core::fmt` for it (what `core::fmt` it has is std's
 //! panic machinery). [`evaluate`] and [`sample`] are stateless: they take the
 //! coefficients and knots a solve returned, so JavaScript never has to keep a wasm object alive.
+//! So are the exercise exports ([`exercise_prompt`], [`grade_exercise`], [`exercise_answer`],
+//! [`exercise_slips`]): each draws the exercise again from its kind and seed.
 //! No `web-sys` or `js-sys`: nothing here touches the browser or JavaScript objects.
 #![forbid(unsafe_code)]
 
 use spline_core::{
-    DVec2, Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError,
-    TridiagonalSystem, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION,
+    Answer, Axis, DVec2, Exercise, ExerciseKind, Given, Grade, Hermite, HermitePoint, Method,
+    Options, Parametrization, Sample, Spline, SplineError, Target, TridiagonalSystem,
+    DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION,
 };
 use std::slice;
 
@@ -413,6 +416,292 @@ impl SolveError {
     }
 }
 
+/// The kind of exercise, as a number across the boundary ([`ExerciseKind`]).
+#[wasm_bindgen]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExerciseKindCode {
+    /// [`ExerciseKind::Coefficient`].
+    Coefficient = 0,
+    /// [`ExerciseKind::Slope`] (a slope or a knot).
+    Slope = 1,
+    /// [`ExerciseKind::SystemRow`].
+    SystemRow = 2,
+    /// [`ExerciseKind::ThomasStep`].
+    ThomasStep = 3,
+}
+
+/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]): every export below draws it
+/// again from the two numbers, so that JavaScript keeps no exercise alive in wasm.
+fn drawn(kind: ExerciseKindCode, seed: u32) -> Exercise {
+    let kind = match kind {
+        ExerciseKindCode::Coefficient => ExerciseKind::Coefficient,
+        ExerciseKindCode::Slope => ExerciseKind::Slope,
+        ExerciseKindCode::SystemRow => ExerciseKind::SystemRow,
+        ExerciseKindCode::ThomasStep => ExerciseKind::ThomasStep,
+    };
+    Exercise::from_seed(kind, u64::from(seed))
+}
+
+/// What the student is given of the exercise of `kind` and `seed`: the curve, the target and the
+/// [`Exercise::givens`], never the answer.
+#[wasm_bindgen]
+pub fn exercise_prompt(kind: ExerciseKindCode, seed: u32) -> ExercisePrompt {
+    ExercisePrompt {
+        exercise: drawn(kind, seed),
+    }
+}
+
+/// The right value(s) of the exercise of `kind` and `seed` ([`Exercise::answer`]): for the answer
+/// key only.
+#[wasm_bindgen]
+pub fn exercise_answer(kind: ExerciseKindCode, seed: u32) -> Vec<f64> {
+    drawn(kind, seed).answer()
+}
+
+/// The slips the core recognises in the exercise of `kind` and `seed` and the value(s) each gives
+/// ([`Exercise::slips`]), for an answer key's "usual wrong answers".
+#[wasm_bindgen]
+pub fn exercise_slips(kind: ExerciseKindCode, seed: u32) -> ExerciseSlips {
+    let (codes, values) = drawn(kind, seed)
+        .slips()
+        .into_iter()
+        .map(|(slip, values)| (slip.code().to_owned(), values))
+        .unzip::<_, _, Vec<String>, Vec<Vec<f64>>>();
+    ExerciseSlips {
+        codes,
+        values: values.concat(),
+    }
+}
+
+/// Grades an answer to the exercise of `kind` and `seed` ([`Exercise::grade`]): `values[i]`
+/// written with `digits[i]` significant digits (a value without its count is graded to the
+/// fewest digits, [`spline_core::MIN_GRADED_DIGITS`]).
+///
+/// # Errors
+/// [`SplineError::AnswerCountMismatch`] unless there are as many values as the exercise needs.
+#[wasm_bindgen]
+pub fn grade_exercise(
+    kind: ExerciseKindCode,
+    seed: u32,
+    values: &[f64],
+    digits: &[u32],
+) -> Result<ExerciseGrade, SolveError> {
+    let answer: Vec<Answer> = values
+        .iter()
+        .enumerate()
+        .map(|(index, &value)| Answer {
+            value,
+            digits: digits.get(index).copied().unwrap_or(0),
+        })
+        .collect();
+    drawn(kind, seed)
+        .grade(&answer)
+        .map(|grade| ExerciseGrade { grade })
+        .map_err(|error| SolveError { error })
+}
+
+/// An exercise's prompt, read through its getters: the curve in [`solve`]'s terms, the target,
+/// and the givens as parallel lists.
+#[wasm_bindgen]
+pub struct ExercisePrompt {
+    exercise: Exercise,
+}
+
+#[wasm_bindgen]
+impl ExercisePrompt {
+    /// The points, interleaved.
+    pub fn points(&self) -> Vec<f64> {
+        self.exercise
+            .points()
+            .iter()
+            .flat_map(|point| point.to_array())
+            .collect()
+    }
+
+    /// Whether the curve is closed.
+    pub fn closed(&self) -> bool {
+        self.exercise.options().closed
+    }
+
+    /// The parametrization.
+    pub fn parametrization(&self) -> ParametrizationCode {
+        match self.exercise.options().parametrization {
+            Parametrization::Uniform => ParametrizationCode::Uniform,
+            Parametrization::Chordal => ParametrizationCode::Chordal,
+            Parametrization::Centripetal { .. } => ParametrizationCode::Centripetal,
+            Parametrization::Custom(_) => ParametrizationCode::Custom,
+        }
+    }
+
+    /// The centripetal exponent α, for centripetal knots.
+    pub fn alpha(&self) -> Option<f64> {
+        match self.exercise.options().parametrization {
+            Parametrization::Centripetal { alpha } => Some(alpha),
+            _ => None,
+        }
+    }
+
+    /// The custom knots (empty for the other parametrizations).
+    pub fn knots(&self) -> Vec<f64> {
+        match &self.exercise.options().parametrization {
+            Parametrization::Custom(knots) => knots.clone(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The slope method.
+    pub fn method(&self) -> MethodCode {
+        match self.exercise.options().method {
+            Method::FiniteDifference => MethodCode::FiniteDifference,
+            Method::Cardinal { .. } => MethodCode::Cardinal,
+            Method::Natural => MethodCode::Natural,
+            Method::Clamped { .. } => MethodCode::Clamped,
+            Method::NotAKnot => MethodCode::NotAKnot,
+        }
+    }
+
+    /// The cardinal tension c, for cardinal slopes.
+    pub fn tension(&self) -> Option<f64> {
+        match self.exercise.options().method {
+            Method::Cardinal { tension } => Some(tension),
+            _ => None,
+        }
+    }
+
+    /// The clamped end slopes m_0 and m_{n-1}, interleaved (empty for the other methods).
+    pub fn end_slopes(&self) -> Vec<f64> {
+        match self.exercise.options().method {
+            Method::Clamped { start, end } => vec![start.x, start.y, end.x, end.y],
+            _ => Vec::new(),
+        }
+    }
+
+    /// [`Target::code`]: what the target is.
+    pub fn target(&self) -> String {
+        self.exercise.target().code().to_owned()
+    }
+
+    /// [`Target::index`]: the interval, knot or row.
+    pub fn target_index(&self) -> usize {
+        self.exercise.target().index()
+    }
+
+    /// k of a_k, for a coefficient.
+    pub fn target_power(&self) -> Option<u32> {
+        match self.exercise.target() {
+            Target::Coefficient { power, .. } => u32::try_from(power).ok(),
+            _ => None,
+        }
+    }
+
+    /// `"x"` or `"y"`, where the value has a coordinate ([`Target::axis`]).
+    pub fn target_axis(&self) -> Option<String> {
+        self.exercise
+            .target()
+            .axis()
+            .map(|axis| axis.code().to_owned())
+    }
+
+    /// [`ThomasQuantity::code`](spline_core::ThomasQuantity::code), for a Thomas step.
+    pub fn target_quantity(&self) -> Option<String> {
+        match self.exercise.target() {
+            Target::ThomasStep { quantity, .. } => Some(quantity.code().to_owned()),
+            _ => None,
+        }
+    }
+
+    /// How many numbers the answer has ([`Target::answer_count`]).
+    pub fn answer_count(&self) -> usize {
+        self.exercise.target().answer_count()
+    }
+
+    /// [`Quantity::code`](spline_core::Quantity::code) of each given.
+    pub fn given_quantities(&self) -> Vec<String> {
+        self.givens(|given| given.quantity.code().to_owned())
+    }
+
+    /// The index of each given.
+    pub fn given_indices(&self) -> Vec<u32> {
+        self.givens(|given| u32::try_from(given.index).unwrap_or(u32::MAX))
+    }
+
+    /// The coordinate of each given, `"x"`, `"y"`, or `""` where it has none.
+    pub fn given_axes(&self) -> Vec<String> {
+        self.givens(|given| given.axis.map_or("", Axis::code).to_owned())
+    }
+
+    /// The value of each given.
+    pub fn given_values(&self) -> Vec<f64> {
+        self.givens(|given| given.value)
+    }
+}
+
+impl ExercisePrompt {
+    /// One field of every given, in order.
+    fn givens<T>(&self, field: impl Fn(&Given) -> T) -> Vec<T> {
+        self.exercise.givens().iter().map(field).collect()
+    }
+}
+
+/// The slips of an exercise and their values: slip i gives the run of
+/// [`ExercisePrompt::answer_count`] numbers at i · answer_count in [`ExerciseSlips::values`].
+#[wasm_bindgen]
+pub struct ExerciseSlips {
+    codes: Vec<String>,
+    values: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl ExerciseSlips {
+    /// [`Slip::code`](spline_core::Slip::code) of each slip, in the order grading tries them.
+    pub fn codes(&self) -> Vec<String> {
+        self.codes.clone()
+    }
+
+    /// Their values, back to back.
+    pub fn values(&self) -> Vec<f64> {
+        self.values.clone()
+    }
+}
+
+/// The grade of an answer ([`Grade`]), with the slip's sentences for the TypeScript wrapper.
+#[wasm_bindgen]
+pub struct ExerciseGrade {
+    grade: Grade,
+}
+
+#[wasm_bindgen]
+impl ExerciseGrade {
+    /// Whether every number is right.
+    pub fn correct(&self) -> bool {
+        self.grade.correct
+    }
+
+    /// 1 for each number that is right, 0 for each that is not.
+    pub fn entries(&self) -> Vec<u8> {
+        self.grade
+            .entries
+            .iter()
+            .map(|&right| u8::from(right))
+            .collect()
+    }
+
+    /// [`Slip::code`](spline_core::Slip::code) of the slip the answer shows, if it shows one.
+    pub fn slip(&self) -> Option<String> {
+        self.grade.slip.map(|slip| slip.code().to_owned())
+    }
+
+    /// [`Slip::template`](spline_core::Slip::template): what the student did.
+    pub fn slip_template(&self) -> Option<String> {
+        self.grade.slip.map(|slip| slip.template().to_owned())
+    }
+
+    /// [`Slip::hint`](spline_core::Slip::hint): what to look at next.
+    pub fn slip_hint(&self) -> Option<String> {
+        self.grade.slip.map(|slip| slip.hint().to_owned())
+    }
+}
+
 /// Four vectors as [`NUMBERS_PER_INTERVAL`] interleaved numbers: x0, y0, x1, y1, x2, y2, x3, y3.
 fn interleaved([v0, v1, v2, v3]: [DVec2; 4]) -> [f64; NUMBERS_PER_INTERVAL] {
     [v0.x, v0.y, v1.x, v1.y, v2.x, v2.y, v3.x, v3.y]
@@ -629,5 +918,42 @@ mod tests {
         assert_eq!(samples.u(), [2.0, 3.0, 4.0]);
         assert_eq!(samples.value(), [0.0, 0.0, 0.125, 0.0, 1.0, 0.0]);
         assert_eq!(samples.interval(), [0, 0, 0]);
+    }
+    #[test]
+    fn an_exercise_is_drawn_again_from_its_kind_and_seed_and_grades_its_own_answer() {
+        for kind in [
+            ExerciseKindCode::Coefficient,
+            ExerciseKindCode::Slope,
+            ExerciseKindCode::SystemRow,
+            ExerciseKindCode::ThomasStep,
+        ] {
+            let prompt = exercise_prompt(kind, 7);
+            assert_eq!(prompt.points(), exercise_prompt(kind, 7).points());
+            let answer = exercise_answer(kind, 7);
+            assert_eq!(answer.len(), prompt.answer_count());
+            let grade = grade_exercise(kind, 7, &answer, &[17; 4]).expect("the right count");
+            assert!(grade.correct() && grade.slip().is_none());
+            assert!(grade.entries().iter().all(|&right| right == 1));
+            let slips = exercise_slips(kind, 7);
+            assert_eq!(slips.values().len(), slips.codes().len() * answer.len());
+            let count = prompt.given_values().len();
+            assert_eq!(prompt.given_quantities().len(), count);
+            assert_eq!(prompt.given_axes().len(), count);
+        }
+    }
+
+    #[test]
+    fn a_slip_comes_with_its_sentences_and_a_wrong_count_is_an_error() {
+        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7);
+        let answer = &slips.values()[..1];
+        let grade =
+            grade_exercise(ExerciseKindCode::Coefficient, 7, answer, &[17]).expect("one number");
+        assert!(!grade.correct());
+        assert_eq!(grade.slip().as_deref(), Some(slips.codes()[0].as_str()));
+        assert!(grade.slip_template().is_some() && grade.slip_hint().is_some());
+        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, &[1.0], &[3])
+            .err()
+            .expect("a row needs four numbers");
+        assert_eq!(error.code(), "answer-count-mismatch");
     }
 }
