@@ -4,6 +4,7 @@
  * so that the wasm module formats nothing.
  */
 import type { SplineErrorCode } from './types';
+import type { SolveError as WasmSolveError } from './wasm/spline_wasm.js';
 
 /** The values of a core template's placeholders `{index}`, `{next}`, `{needed}` and `{got}`. */
 export interface TemplateValues {
@@ -49,5 +50,19 @@ export class SplineError extends Error {
       .map((match) => valueOf(match[1] ?? ''))
       .filter((value): value is number => value !== undefined);
     return new SplineError(code, message, values.index ?? null, points);
+  }
+}
+
+/** The core's error thrown by a wasm call, as a SplineError with its sentence filled in; frees the wasm object. */
+export function fromWasmError(error: WasmSolveError): SplineError {
+  try {
+    return SplineError.fromTemplate(error.code() as SplineErrorCode, error.template(), {
+      index: error.index(),
+      next: error.next(),
+      needed: error.needed(),
+      got: error.got(),
+    });
+  } finally {
+    error.free();
   }
 }

@@ -4,7 +4,18 @@
  * that made it, so nothing has to be kept alive or disposed of by the caller, and what solve()
  * returns is plain data: reading any part of it, at any time, calls no wasm.
  */
-import { SplineError } from './error';
+import { fromWasmError } from './error';
+import {
+  type AnswerInput,
+  type Exercise,
+  type ExerciseGrade,
+  type ExerciseSpec,
+  exerciseAnswer,
+  exerciseSlips,
+  gradeExercise,
+  makeExercise,
+  type SlipValues,
+} from './exercise';
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
@@ -22,6 +33,23 @@ export * from './types';
 export { SplineError } from './error';
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
 export * from './limits';
+export { EXERCISE_KINDS, MAX_SEED, readAnswer } from './exercise';
+export type {
+  AnswerInput,
+  AnswerNumber,
+  Axis,
+  Exercise,
+  ExerciseGrade,
+  ExerciseKind,
+  ExerciseSpec,
+  ExerciseTarget,
+  Given,
+  GivenQuantity,
+  Slip,
+  SlipCode,
+  SlipValues,
+  ThomasQuantity,
+} from './exercise';
 
 /** What a solve copies out of wasm besides the curve. */
 export interface SolveOptions {
@@ -39,6 +67,14 @@ export interface SplineCore {
   evaluate(solution: Solution, interval: number, ubar: number): CurvePoint;
   /** `perInterval` samples per interval (plus the end): u, P, P', P'' interleaved, computed by the core. */
   sample(solution: Solution, perInterval: number): Samples;
+  /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
+  exercise(spec: ExerciseSpec): Exercise;
+  /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
+  gradeExercise(spec: ExerciseSpec, answer: AnswerInput): ExerciseGrade;
+  /** The right value(s) of an exercise: for the answer key only. */
+  exerciseAnswer(spec: ExerciseSpec): number[];
+  /** The slips the core recognises in an exercise, in the order grading tries them, and the value(s) each gives. */
+  exerciseSlips(spec: ExerciseSpec): SlipValues[];
 }
 
 export interface Samples {
@@ -89,7 +125,7 @@ function wasmMemory(): WebAssembly.Memory {
   return memory;
 }
 
-const CORE: SplineCore = { solve, evaluate, sample };
+const CORE: SplineCore = { solve, evaluate, sample, exercise: makeExercise, gradeExercise, exerciseAnswer, exerciseSlips };
 
 /**
  * One wasm solve: the knots, slopes, coefficients and Bézier points are copied out in one copy
@@ -212,19 +248,5 @@ function sample(solution: Solution, perInterval: number): Samples {
     return { u: samples.u(), value: samples.value(), first: samples.first(), second: samples.second(), interval: samples.interval() };
   } finally {
     samples.free();
-  }
-}
-
-/** The core's error as a SplineError with its sentence filled in; frees the wasm object. */
-function fromWasmError(error: WasmSolveError): SplineError {
-  try {
-    return SplineError.fromTemplate(error.code() as SplineError['code'], error.template(), {
-      index: error.index(),
-      next: error.next(),
-      needed: error.needed(),
-      got: error.got(),
-    });
-  } finally {
-    error.free();
   }
 }

@@ -46,6 +46,23 @@ const PARAMETRIZATION_CODES: Readonly<Record<Parametrization, ParametrizationCod
   custom: ParametrizationCode.Custom,
 };
 
+/** The name of a method's wasm code (the inverse of METHOD_CODES). */
+export function methodOf(code: MethodCode): Method {
+  return nameOf(METHOD_CODES, code, 'method');
+}
+
+/** The name of a parametrization's wasm code (the inverse of PARAMETRIZATION_CODES). */
+export function parametrizationOf(code: ParametrizationCode): Parametrization {
+  return nameOf(PARAMETRIZATION_CODES, code, 'parametrization');
+}
+
+/** The name whose code is `code`; a code the record lacks is a bug between the two halves of the core. */
+function nameOf<Name extends string, Code>(codes: Readonly<Record<Name, Code>>, code: Code, what: string): Name {
+  const found = (Object.keys(codes) as Name[]).find((name) => codes[name] === code);
+  if (found === undefined) throw new Error(`the wasm core returned an unknown ${what} code ${String(code)}`);
+  return found;
+}
+
 /** The method names solve() accepts. */
 const METHODS = Object.keys(METHOD_CODES) as readonly Method[];
 /** The parametrization names solve() accepts. */

@@ -113,6 +113,9 @@ export type SplineErrorCode =
   | 'knots-too-close'
   | 'points-too-close'
   | 'overflow'
+  | 'target-out-of-range'
+  | 'target-not-in-method'
+  | 'answer-count-mismatch'
   | 'beyond-limit'
   | 'invalid-tension'
   | 'invalid-input';

@@ -1,0 +1,351 @@
+/**
+ * Exercises the tool checks (crates/spline-core/src/exercise.rs): an exercise is drawn by the core
+ * from its kind and seed; the student computes one value of its curve; the core grades the answer
+ * to the digits it shows and names the usual slip. This module reads the answer text, words the
+ * feedback and keeps nothing alive in wasm: every call draws the exercise again from its spec.
+ *
+ * How an answer is read (readAnswer):
+ * - one text per number (an array of texts, e.g. the four fields of a row, or one text for a
+ *   one-number exercise): leading and trailing spaces are ignored, "−" is a minus, and a single
+ *   comma with no point is a decimal comma ("1,5" is 1.5), since such a field holds one number;
+ * - one text for a row's four numbers: the numbers are separated by spaces, commas or semicolons,
+ *   so there the decimal separator is the point only;
+ * - numbers: taken as they are, with the significant digits of their shortest form.
+ * An empty field, a text that is not a number, a number beyond f64 (1e400) or one too small to tell
+ * from 0 (1e-400), and the wrong count of numbers give one sentence and count as no attempt.
+ */
+import { fromWasmError, SplineError } from './error';
+import { methodOf, parametrizationOf } from './input';
+import { toPairs } from './layout';
+import { echo } from './limits';
+import type { SplineInput, Vec2 } from './types';
+import {
+  ExerciseKindCode,
+  exercise_answer as wasmExerciseAnswer,
+  exercise_prompt as wasmExercisePrompt,
+  exercise_slips as wasmExerciseSlips,
+  grade_exercise as wasmGradeExercise,
+  SolveError as WasmSolveError,
+} from './wasm/spline_wasm.js';
+
+/** What an exercise asks for; a 'slope' exercise asks for a slope m_i or a chordal or centripetal knot u_i. */
+export type ExerciseKind = 'coefficient' | 'slope' | 'system-row' | 'thomas-step';
+
+/** Each kind and its code across the wasm boundary. */
+const KIND_CODES: Readonly<Record<ExerciseKind, ExerciseKindCode>> = {
+  coefficient: ExerciseKindCode.Coefficient,
+  slope: ExerciseKindCode.Slope,
+  'system-row': ExerciseKindCode.SystemRow,
+  'thomas-step': ExerciseKindCode.ThomasStep,
+};
+
+/** The kinds, in the core's order. */
+export const EXERCISE_KINDS = Object.keys(KIND_CODES) as readonly ExerciseKind[];
+
+/** The largest seed: seeds are whole numbers from 0 to 2³² - 1. */
+export const MAX_SEED = 0xffff_ffff;
+
+/** An exercise in two numbers: the same spec gives the same exercise on every machine. */
+export interface ExerciseSpec {
+  readonly kind: ExerciseKind;
+  readonly seed: number;
+}
+
+/** A coordinate: every formula acts on x and y separately. */
+export type Axis = 'x' | 'y';
+
+/** A value of the Thomas algorithm: w_i, c′_i, d′_i (forward sweep) or x′_i (back substitution). */
+export type ThomasQuantity = 'pivot' | 'upper-prime' | 'rhs-prime' | 'solution';
+
+/** The value an exercise asks for (see Target in exercise.rs for the formulas). */
+export type ExerciseTarget =
+  | { readonly type: 'coefficient'; readonly interval: number; readonly power: number; readonly axis: Axis }
+  | { readonly type: 'slope'; readonly knot: number; readonly axis: Axis }
+  | { readonly type: 'knot'; readonly index: number }
+  | { readonly type: 'system-row'; readonly row: number; readonly axis: Axis }
+  /** `axis` is null for w_i and c′_i, which x and y share. */
+  | { readonly type: 'thomas-step'; readonly quantity: ThomasQuantity; readonly row: number; readonly axis: Axis | null };
+
+/** What a given number is: a knot, a slope, a system entry a_i, b_i, c_i, d_i, or a Thomas value c′_i, d′_i, x′_i. */
+export type GivenQuantity = 'knot' | 'slope' | 'lower' | 'diagonal' | 'upper' | 'rhs' | 'upper-prime' | 'rhs-prime' | 'solution';
+
+/** A number the student is given besides the curve (never the answer); show it to at least 6 significant digits. */
+export interface Given {
+  readonly quantity: GivenQuantity;
+  readonly index: number;
+  readonly axis: Axis | null;
+  readonly value: number;
+}
+
+/** What the student sees of an exercise: the curve, the target and the givens. */
+export interface Exercise extends ExerciseSpec {
+  /** The curve, as solve() takes it: points as pairs, and every setting written out. */
+  readonly curve: SplineInput & { readonly points: readonly Vec2[] };
+  readonly target: ExerciseTarget;
+  readonly givens: readonly Given[];
+  /** 1, or 4 for a row (lower_i, diagonal_i, upper_i, d_i). */
+  readonly answerCount: number;
+}
+
+/** The slips the core names, by their stable codes (Slip::code in exercise.rs). */
+export type SlipCode =
+  | 'swapped-a2-a3'
+  | 'knot-gaps-left-out'
+  | 'plain-average'
+  | 'uniform-knots'
+  | 'natural-end-row'
+  | 'diagonal-instead-of-pivot'
+  | 'sign-flipped'
+  | 'off-by-one';
+
+/** A slip the answer shows: what the student did and what to look at next. */
+export interface Slip {
+  readonly code: SlipCode;
+  readonly message: string;
+  readonly hint: string;
+}
+
+/** A slip the core recognises in an exercise and the value(s) it gives: an answer key's usual wrong answers. */
+export interface SlipValues {
+  readonly code: SlipCode;
+  readonly values: readonly number[];
+}
+
+/** What grading says. */
+export interface ExerciseGrade {
+  /** False when the answer could not be read (empty, not a number, the wrong count): it counts as no attempt. */
+  readonly attempted: boolean;
+  readonly correct: boolean;
+  /** Whether each number is right, in order (empty when not attempted). */
+  readonly entries: readonly boolean[];
+  readonly slip: Slip | null;
+  /** The sentence for the student. */
+  readonly message: string;
+  /** What to look at next; null when the answer is right. */
+  readonly hint: string | null;
+}
+
+/** An answer: one text per number, one text for all of them, or the numbers. */
+export type AnswerInput = string | readonly string[] | readonly number[];
+
+/** One number of an answer and the significant digits it was written with. */
+export interface AnswerNumber {
+  readonly value: number;
+  readonly digits: number;
+}
+
+/** The names of a row answer's numbers, in order, as the sentences call them. */
+const ROW_ENTRY_NAMES = ['lower_i', 'diagonal_i', 'upper_i', 'd_i'] as const;
+
+/** A number as a field may hold it: sign, digits with at most one point, an optional exponent. */
+const NUMBER_SYNTAX = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+/** What separates the numbers of a row written in one text. */
+const ROW_SEPARATORS = /[\s,;]+/;
+
+/** The spec checked: a known kind and a whole seed from 0 to MAX_SEED; throws an 'invalid-input' SplineError otherwise. */
+function kindCode(spec: ExerciseSpec): ExerciseKindCode {
+  const { kind, seed } = spec;
+  if (typeof kind !== 'string' || !Object.hasOwn(KIND_CODES, kind)) {
+    throw new SplineError('invalid-input', `The exercise kind must be one of ${EXERCISE_KINDS.join(', ')}.`);
+  }
+  if (!Number.isInteger(seed) || seed < 0 || seed > MAX_SEED) {
+    throw new SplineError('invalid-input', `The seed must be a whole number from 0 to ${MAX_SEED}.`);
+  }
+  return KIND_CODES[kind];
+}
+
+/** The exercise of `spec` as the student sees it. */
+export function makeExercise(spec: ExerciseSpec): Exercise {
+  const prompt = wasmExercisePrompt(kindCode(spec), spec.seed);
+  try {
+    const [start, end] = toPairs(prompt.end_slopes());
+    const parametrization = parametrizationOf(prompt.parametrization());
+    const alpha = prompt.alpha();
+    const tension = prompt.tension();
+    const curve = {
+      points: toPairs(prompt.points()),
+      closed: prompt.closed(),
+      parametrization,
+      ...(alpha === undefined ? {} : { alpha }),
+      ...(parametrization === 'custom' ? { knots: Array.from(prompt.knots()) } : {}),
+      method: methodOf(prompt.method()),
+      ...(tension === undefined ? {} : { tension }),
+      ...(start === undefined || end === undefined ? {} : { endSlopes: [start, end] as const }),
+    };
+    const [quantities, indices, axes, values] = [prompt.given_quantities(), prompt.given_indices(), prompt.given_axes(), prompt.given_values()];
+    const givens = quantities.map(
+      (quantity, i): Given => ({ quantity: quantity as GivenQuantity, index: indices[i] ?? 0, axis: axisOrNull(axes[i] ?? ''), value: values[i] ?? Number.NaN }),
+    );
+    const target = readTarget(prompt.target(), prompt.target_index(), prompt.target_power(), prompt.target_axis(), prompt.target_quantity());
+    return { kind: spec.kind, seed: spec.seed, curve, target, givens, answerCount: prompt.answer_count() };
+  } finally {
+    prompt.free();
+  }
+}
+
+/** The right value(s) of the exercise of `spec`: for the answer key only. */
+export function exerciseAnswer(spec: ExerciseSpec): number[] {
+  return Array.from(wasmExerciseAnswer(kindCode(spec), spec.seed));
+}
+
+/** The slips the core recognises in the exercise of `spec`, in the order grading tries them, with their values. */
+export function exerciseSlips(spec: ExerciseSpec): SlipValues[] {
+  const slips = wasmExerciseSlips(kindCode(spec), spec.seed);
+  try {
+    const codes = slips.codes() as SlipCode[];
+    const values = slips.values();
+    const count = codes.length === 0 ? 0 : values.length / codes.length;
+    return codes.map((code, i) => ({ code, values: Array.from(values.subarray(count * i, count * (i + 1))) }));
+  } finally {
+    slips.free();
+  }
+}
+
+/**
+ * Grades `answer` to the exercise of `spec` (an Exercise is a spec): right when every number
+ * agrees with the core's value to the digits it shows (at least 3; see agrees_to_shown_digits in
+ * exercise.rs), otherwise the slip it shows, if any. An answer that cannot be read is no attempt.
+ */
+export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): ExerciseGrade {
+  const code = kindCode(spec);
+  const exercise = makeExercise(spec);
+  const read = readAnswer(answer, exercise.answerCount);
+  if (typeof read === 'string') return { attempted: false, correct: false, entries: [], slip: null, message: read, hint: null };
+  let grade: ReturnType<typeof wasmGradeExercise>;
+  try {
+    grade = wasmGradeExercise(
+      code,
+      spec.seed,
+      Float64Array.from(read, (number) => number.value),
+      Uint32Array.from(read, (number) => number.digits),
+    );
+  } catch (cause) {
+    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+  }
+  try {
+    const entries = Array.from(grade.entries(), (entry) => entry === 1);
+    if (grade.correct()) return { attempted: true, correct: true, entries, slip: null, message: 'Right.', hint: null };
+    const slipCode = grade.slip();
+    const slip: Slip | null =
+      slipCode === undefined ? null : { code: slipCode as SlipCode, message: grade.slip_template() ?? '', hint: grade.slip_hint() ?? '' };
+    return {
+      attempted: true,
+      correct: false,
+      entries,
+      slip,
+      message: slip?.message ?? notRightMessage(entries),
+      hint: slip?.hint ?? formulaOf(exercise),
+    };
+  } finally {
+    grade.free();
+  }
+}
+
+/**
+ * The numbers of `answer` with their significant digits, or the one sentence that says why it
+ * cannot be read (see the module comment for the rules). `count` is how many numbers it needs.
+ */
+export function readAnswer(answer: AnswerInput, count: number): AnswerNumber[] | string {
+  const fields: readonly (string | number)[] = typeof answer === 'string' ? splitAnswer(answer, count) : answer;
+  if (fields.length !== count) {
+    return count === 1
+      ? `This answer is one number; ${fields.length} were given.`
+      : `This answer needs ${count} numbers (${ROW_ENTRY_NAMES.join(', ')}); ${fields.length} were given.`;
+  }
+  const numbers: AnswerNumber[] = [];
+  for (const [index, field] of fields.entries()) {
+    const label = count === 1 ? 'Your answer' : ROW_ENTRY_NAMES[index] ?? `Number ${index + 1}`;
+    const number = typeof field === 'number' ? fromNumber(field, label) : fromText(field, label, typeof answer !== 'string' || count === 1);
+    if (typeof number === 'string') return number;
+    numbers.push(number);
+  }
+  return numbers;
+}
+
+/** The fields of one text: itself for a one-number answer, else its numbers split at spaces, commas and semicolons. */
+function splitAnswer(text: string, count: number): string[] {
+  if (count === 1) return [text];
+  const trimmed = text.trim();
+  return trimmed === '' ? [] : trimmed.split(ROW_SEPARATORS);
+}
+
+/** A number given as a number: finite, with the significant digits of its shortest form. */
+function fromNumber(value: number, label: string): AnswerNumber | string {
+  if (!Number.isFinite(value)) return `${label} is not a finite number.`;
+  return { value, digits: significantDigits(String(Math.abs(value))) };
+}
+
+/** A number typed in a field; `decimalComma`: a single comma with no point is the decimal separator. */
+function fromText(field: string, label: string, decimalComma: boolean): AnswerNumber | string {
+  let text = field.trim().replace(/\u2212/g, '-');
+  if (text === '') return `${label} is empty: type a number.`;
+  if (decimalComma && !text.includes('.') && text.split(',').length === 2) text = text.replace(',', '.');
+  if (!NUMBER_SYNTAX.test(text)) return `${label}, "${echo(field.trim())}", is not a number: write it like 2.5, -0.75 or 1.2e3.`;
+  const value = Number(text);
+  const mantissa = text.split(/[eE]/)[0] ?? '';
+  if (!Number.isFinite(value)) return `${label}, ${echo(text)}, is too large to be a number.`;
+  if (value === 0 && /[1-9]/.test(mantissa)) return `${label}, ${echo(text)}, is too small to tell from 0: write 0.`;
+  return { value, digits: significantDigits(mantissa) };
+}
+
+/** The significant digits of a written number's mantissa: every digit after the leading zeros ("0.050" has 2, "200" has 3). */
+function significantDigits(mantissa: string): number {
+  return mantissa.replace(/[^0-9]/g, '').replace(/^0+/, '').length;
+}
+
+/** The sentence for a wrong answer that shows no known slip. */
+function notRightMessage(entries: readonly boolean[]): string {
+  if (entries.length <= 1) return 'Not right yet.';
+  const wrong = ROW_ENTRY_NAMES.filter((_, i) => entries[i] === false);
+  return `Not right yet: ${wrong.join(', ')} ${wrong.length === 1 ? 'is' : 'are'} off.`;
+}
+
+/** The formula of the exercise's value, as the hint for a wrong answer without a known slip. */
+function formulaOf(exercise: Exercise): string {
+  const { target, curve } = exercise;
+  switch (target.type) {
+    case 'coefficient':
+      return 'a0 = x_i, a1 = m_i h_i, a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i, a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i, with h_i = u_{i+1} - u_i.';
+    case 'slope':
+      return curve.method === 'cardinal'
+        ? 'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) with v_i = (x_{i+1} - x_i)/h_i; at the ends of an open curve (1 - c) v_0 and (1 - c) v_{n-2}.'
+        : 'm_i = (v_{i-1} + v_i)/2 with v_i = (x_{i+1} - x_i)/h_i; at the ends of an open curve m_0 = v_0 and m_{n-1} = v_{n-2}.';
+    case 'knot':
+      return 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or + |P_{i+1} - P_i|^α (centripetal).';
+    case 'system-row':
+      return 'Row i: h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i); rows 0 and n-1 follow the end condition.';
+    case 'thomas-step':
+      return THOMAS_FORMULAS[target.quantity];
+  }
+}
+
+/** Each Thomas value's recurrence. */
+const THOMAS_FORMULAS: Readonly<Record<ThomasQuantity, string>> = {
+  pivot: 'w_i = b_i - a_i c′_{i-1}.',
+  'upper-prime': 'c′_i = c_i / w_i, with w_i = b_i - a_i c′_{i-1}.',
+  'rhs-prime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, with w_i = b_i - a_i c′_{i-1}.',
+  solution: 'x′_i = d′_i - c′_i x′_{i+1} (and x′_{n-1} = d′_{n-1}).',
+};
+
+/** The target from the prompt's getters. */
+function readTarget(type: string, index: number, power: number | undefined, axis: string | undefined, quantity: string | undefined): ExerciseTarget {
+  const coordinate = axisOrNull(axis ?? '') ?? 'x';
+  switch (type) {
+    case 'coefficient':
+      return { type, interval: index, power: power ?? 0, axis: coordinate };
+    case 'slope':
+      return { type, knot: index, axis: coordinate };
+    case 'knot':
+      return { type, index };
+    case 'system-row':
+      return { type, row: index, axis: coordinate };
+    case 'thomas-step':
+      return { type, quantity: quantity as ThomasQuantity, row: index, axis: axisOrNull(axis ?? '') };
+    default:
+      throw new Error(`the wasm core returned an unknown exercise target ${type}`);
+  }
+}
+
+function axisOrNull(axis: string): Axis | null {
+  return axis === 'x' || axis === 'y' ? axis : null;
+}
