@@ -1,0 +1,243 @@
+/**
+ * `npm run exercise -- --kind KIND --seed N [--count C] [--format json|csv|latex]`: the exercises of
+ * seeds N, N + 1, ..., N + C - 1 (C = 1 unless given, at most MAX_COUNT) of one kind, each with its
+ * answer, the usual wrong answers the core recognises, a link that opens its curve in the editor
+ * and its own spec ({"kind", "seed"}) as JSON beside the link.
+ *
+ * - json (the default): `{"exercises": [...]}`, each with spec, link, question, curve, target,
+ *   givens, answer and usual_wrong_answers; numbers in their shortest round-trip form;
+ * - csv: one line per exercise: kind, seed, question, answer (numbers separated by spaces), link, spec;
+ * - latex: a printable sheet (one question per exercise, the givens to 6 significant digits), then
+ *   the answer key (answers to 6 significant digits, which the grading accepts, links and specs).
+ *
+ * The link is the editor's URL hash (web/src/state/url.ts) with the curve's settings only: points,
+ * method, end and its slopes, tension, parametrization, α, knots, closed. It leaves out `v` and
+ * `check`, as a hand-written link may; an `exercise=` setting is for the editor to add.
+ */
+import { EXERCISE_KINDS, type Exercise, type ExerciseKind, type ExerciseTarget, type Given, MAX_SEED, type SplineCore, type Vec2 } from '../core';
+import { type ChunkSink, writeJson } from './json-stream';
+import type { SolveIo } from './solve';
+
+/** Exit status: the exercises were printed. */
+const EXIT_PRINTED = 0;
+/** Exit status: the command line is wrong. */
+const EXIT_USAGE = 2;
+
+/** The most exercises one run prints. */
+export const MAX_COUNT = 1000;
+/** Significant digits of the numbers on the printed sheet and in its key. */
+const SHEET_DIGITS = 6;
+
+const FORMATS = ['json', 'csv', 'latex'] as const;
+type Format = (typeof FORMATS)[number];
+
+const USAGE = `usage: npm run exercise -- --kind ${EXERCISE_KINDS.join('|')} --seed N [--count C] [--format ${FORMATS.join('|')}]`;
+
+/** The command line, read. */
+interface Request {
+  readonly kind: ExerciseKind;
+  readonly seed: number;
+  readonly count: number;
+  readonly format: Format;
+}
+
+/** One exercise as printed. */
+interface Printed {
+  readonly exercise: Exercise;
+  readonly link: string;
+  readonly question: string;
+  readonly answer: readonly number[];
+  readonly usualWrongAnswers: readonly { readonly slip: string; readonly values: readonly number[] }[];
+}
+
+/** Runs the command with `args` (the words after `npm run exercise --`); returns the exit status. */
+export async function runExercise(args: readonly string[], core: SplineCore, io: Pick<SolveIo, 'writeOut' | 'writeError'>): Promise<number> {
+  const request = readRequest(args);
+  if (typeof request === 'string') {
+    io.writeError(`${request}\n${USAGE}\n`);
+    return EXIT_USAGE;
+  }
+  const printed = Array.from({ length: request.count }, (_, i) => printable(core, request.kind, request.seed + i));
+  FORMATTERS[request.format](printed, io.writeOut);
+  return EXIT_PRINTED;
+}
+
+/** The request of `args`, or the sentence that says what is wrong with them. */
+function readRequest(args: readonly string[]): Request | string {
+  const options = new Map<string, string>();
+  for (let i = 0; i < args.length; i += 2) {
+    const [name, value] = [args[i] ?? '', args[i + 1]];
+    if (!['--kind', '--seed', '--count', '--format'].includes(name)) return `Unknown option ${JSON.stringify(name)}.`;
+    if (value === undefined) return `${name} needs a value.`;
+    if (options.has(name)) return `${name} is given twice.`;
+    options.set(name, value);
+  }
+  const kind = options.get('--kind');
+  if (kind === undefined || !(EXERCISE_KINDS as readonly string[]).includes(kind)) return `--kind must be one of ${EXERCISE_KINDS.join(', ')}.`;
+  const seed = wholeNumber(options.get('--seed'));
+  if (seed === null || seed > MAX_SEED) return `--seed must be a whole number from 0 to ${MAX_SEED}.`;
+  const count = options.has('--count') ? wholeNumber(options.get('--count')) : 1;
+  if (count === null || count < 1 || count > MAX_COUNT) return `--count must be a whole number from 1 to ${MAX_COUNT}.`;
+  if (seed + count - 1 > MAX_SEED) return `--seed plus --count must stay within ${MAX_SEED}.`;
+  const format = options.get('--format') ?? 'json';
+  if (!(FORMATS as readonly string[]).includes(format)) return `--format must be one of ${FORMATS.join(', ')}.`;
+  return { kind: kind as ExerciseKind, seed, count, format: format as Format };
+}
+
+/** A whole number written in decimal digits, or null. */
+function wholeNumber(text: string | undefined): number | null {
+  return text !== undefined && /^\d{1,10}$/.test(text) ? Number(text) : null;
+}
+
+/** Everything printed of the exercise of `kind` and `seed`. */
+function printable(core: SplineCore, kind: ExerciseKind, seed: number): Printed {
+  const exercise = core.exercise({ kind, seed });
+  return {
+    exercise,
+    link: linkOf(exercise),
+    question: questionOf(exercise.target),
+    answer: core.exerciseAnswer(exercise),
+    usualWrongAnswers: core.exerciseSlips(exercise).map(({ code, values }) => ({ slip: code, values })),
+  };
+}
+
+/** The editor's URL hash for the exercise's curve (see the module comment). */
+export function linkOf(exercise: Exercise): string {
+  const { curve } = exercise;
+  const method = curve.method ?? 'natural';
+  const c2 = method === 'natural' || method === 'clamped' || method === 'not-a-knot';
+  const settings: [string, string][] = [
+    ['points', pairs(curve.points)],
+    ['method', c2 ? 'natural' : method],
+  ];
+  if (c2) settings.push(['end', method]);
+  if (curve.endSlopes !== undefined) settings.push(['end-slopes', pairs(curve.endSlopes)]);
+  if (curve.tension !== undefined) settings.push(['tension', String(curve.tension)]);
+  settings.push(['parametrization', curve.parametrization ?? 'uniform']);
+  if (curve.alpha !== undefined) settings.push(['alpha', String(curve.alpha)]);
+  if (curve.knots !== undefined) settings.push(['knots', Array.from(curve.knots, String).join(',')]);
+  settings.push(['closed', String(curve.closed ?? false)]);
+  return `#${settings.map(([name, value]) => `${name}=${value}`).join('&')}`;
+}
+
+function pairs(points: readonly Vec2[]): string {
+  return points.map(([x, y]) => `${x},${y}`).join(';');
+}
+
+/** Thomas values by the names the course gives them. */
+const THOMAS_NAMES = { pivot: "w", 'upper-prime': "c'", 'rhs-prime': "d'", solution: "x'" } as const;
+
+/** The question in words: "a2 of y on interval 1", "row 3 of the system (lower, diagonal, upper, d) for x". */
+export function questionOf(target: ExerciseTarget): string {
+  switch (target.type) {
+    case 'coefficient':
+      return `a${target.power} of ${target.axis} on interval ${target.interval}`;
+    case 'slope':
+      return `the slope m_${target.knot} of ${target.axis}`;
+    case 'knot':
+      return `the knot u_${target.index}`;
+    case 'system-row':
+      return `row ${target.row} of the system (lower, diagonal, upper, d) for ${target.axis}`;
+    case 'thomas-step':
+      return `${THOMAS_NAMES[target.quantity]}_${target.row} of the Thomas algorithm${target.axis === null ? '' : ` for ${target.axis}`}`;
+  }
+}
+
+/** Each format's writer of the printed exercises. */
+const FORMATTERS: Readonly<Record<Format, (printed: readonly Printed[], write: ChunkSink) => void>> = {
+  json: (printed, write) => writeJson({ exercises: printed.map(jsonOf) }, write),
+  csv: (printed, write) => {
+    for (const row of [['kind', 'seed', 'question', 'answer', 'link', 'spec'], ...printed.map(csvRow)]) write(`${row.map(csvField).join(',')}\n`);
+  },
+  latex: (printed, write) => write(latexSheet(printed)),
+};
+
+function jsonOf({ exercise, link, question, answer, usualWrongAnswers }: Printed): object {
+  const { kind, seed, curve, target, givens } = exercise;
+  return { spec: { kind, seed }, link, question, curve, target, givens, answer, usual_wrong_answers: usualWrongAnswers };
+}
+
+function csvRow({ exercise, link, question, answer }: Printed): string[] {
+  const { kind, seed } = exercise;
+  return [kind, String(seed), question, answer.join(' '), link, JSON.stringify({ kind, seed })];
+}
+
+/** A CSV field, quoted (with doubled quotes) when it holds a comma, a quote or a line break. */
+function csvField(field: string): string {
+  return /[",\n]/.test(field) ? `"${field.replaceAll('"', '""')}"` : field;
+}
+
+/** A number on the sheet: SHEET_DIGITS significant digits, without trailing zeros. */
+function sheetNumber(value: number): string {
+  return String(Number(value.toPrecision(SHEET_DIGITS)));
+}
+
+/** Characters LaTeX reads as commands, escaped for running text. */
+function latexText(text: string): string {
+  return text.replace(/[\\#$%&_{}~^]/g, (character) => (character === '\\' ? '\\textbackslash{}' : character === '~' || character === '^' ? `\\${character}{}` : `\\${character}`));
+}
+
+/** The names of the givens in LaTeX: u_i, m_i, a_i, b_i, c_i, d_i, c'_i, d'_i, x'_i. */
+const GIVEN_SYMBOLS: Readonly<Record<Given['quantity'], string>> = {
+  knot: 'u',
+  slope: 'm',
+  lower: 'a',
+  diagonal: 'b',
+  upper: 'c',
+  rhs: 'd',
+  'upper-prime': "c'",
+  'rhs-prime': "d'",
+  solution: "x'",
+};
+
+function latexGiven(given: Given): string {
+  const axis = given.axis === null ? '' : `^{(${given.axis})}`;
+  return `$${GIVEN_SYMBOLS[given.quantity]}_{${given.index}}${axis} = ${sheetNumber(given.value)}$`;
+}
+
+/** The curve in a sentence: points, closed or open, knots, method. */
+function latexCurve(exercise: Exercise): string {
+  const { curve } = exercise;
+  const points = curve.points.map(([x, y], i) => `$P_{${i}} = (${x}, ${y})$`).join(', ');
+  const knots = curve.parametrization === 'centripetal' ? `centripetal knots ($\\alpha = ${curve.alpha}$)` : `${curve.parametrization} knots`;
+  const method = curve.method === 'cardinal' ? `cardinal slopes ($c = ${curve.tension}$)` : curve.method === 'clamped' ? clampedText(curve.endSlopes) : `${curve.method} slopes`;
+  return `${points}; ${curve.closed === true ? 'closed' : 'open'} curve, ${knots}, ${method}.`;
+}
+
+function clampedText(endSlopes: readonly [Vec2, Vec2] | undefined): string {
+  const [start, end] = endSlopes ?? [
+    [Number.NaN, Number.NaN],
+    [Number.NaN, Number.NaN],
+  ];
+  return `clamped ends ($s_0 = (${start[0]}, ${start[1]})$, $s_1 = (${end[0]}, ${end[1]})$)`;
+}
+
+function latexSheet(printed: readonly Printed[]): string {
+  const kind = printed[0]?.exercise.kind ?? '';
+  const questions = printed.map(({ exercise, question }) => {
+    const givens = exercise.givens.length === 0 ? '' : ` Given: ${exercise.givens.map(latexGiven).join(', ')}.`;
+    return `\\item (seed ${exercise.seed}) ${latexCurve(exercise)}${givens}\\\\\n  Compute ${latexText(question)}.\\\\[1ex] Answer: \\rule{6cm}{0.4pt}\n`;
+  });
+  const key = printed.map(({ exercise, answer, link }) => {
+    const spec = JSON.stringify({ kind: exercise.kind, seed: exercise.seed });
+    return `\\item (seed ${exercise.seed}) ${answer.map((value) => `$${sheetNumber(value)}$`).join(', ')}\\\\\n  \\texttt{${latexText(link)}}\\\\ \\texttt{${latexText(spec)}}\n`;
+  });
+  return [
+    '\\documentclass{article}',
+    '\\usepackage[margin=2cm]{geometry}',
+    '\\usepackage[T1]{fontenc}',
+    '\\begin{document}',
+    `\\section*{Spline Lab exercises: ${latexText(kind)}}`,
+    'Write each answer to at least 3 significant digits.',
+    '\\begin{enumerate}',
+    ...questions,
+    '\\end{enumerate}',
+    '\\newpage',
+    '\\section*{Answer key}',
+    '\\begin{enumerate}',
+    ...key,
+    '\\end{enumerate}',
+    '\\end{document}',
+    '',
+  ].join('\n');
+}
