@@ -202,13 +202,13 @@ fn the_right_values_are_the_core_solves_values() {
         exercise.answer(),
         vec![2.0, 6.0, 1.0, 3.0 * (2.0 * 2.0 + 0.5)]
     );
-    let exercise = super_coefficient();
+    let exercise = uniform_natural_a2_of_y();
     let hermite = exercise.spline().intervals[1];
     assert_eq!(exercise.answer(), vec![hermite.a[2].y]);
 }
 
 /// a2 of y on interval 1 of the uniform natural spline.
-fn super_coefficient() -> Exercise {
+fn uniform_natural_a2_of_y() -> Exercise {
     let target = Target::Coefficient {
         interval: 1,
         power: 2,
@@ -236,7 +236,7 @@ fn a_row_grades_each_entry() {
 
 #[test]
 fn swapped_a2_and_a3_are_named() {
-    let exercise = super_coefficient();
+    let exercise = uniform_natural_a2_of_y();
     let a3 = exercise.spline().intervals[1].a[3].y;
     assert_eq!(slip_of(&exercise, &[a3]), Some(Slip::SwappedA2A3));
 }
