@@ -141,6 +141,9 @@ describe('exercises', () => {
       return read[0]?.digits ?? -1;
     };
     expect([digits('2.50'), digits('0.050'), digits('200'), digits('-1.25e3'), digits('0'), digits('3,14159')]).toEqual([3, 2, 3, 3, 0, 6]);
+    const numbers = readAnswer([1.5e21], 1);
+    expect(numbers).toEqual([{ value: 1.5e21, digits: 2 }]);
+    expect(readAnswer([-0.675], 1)).toEqual([{ value: -0.675, digits: 3 }]);
   });
 
   it('gives the same exercise for the same seed, run after run', () => {

@@ -740,7 +740,7 @@ impl Exercise {
 
     /// The same exercise on another curve of the same points (another parametrization or method),
     /// if that curve solves.
-    fn respun(&self, options: Options) -> Option<Vec<f64>> {
+    fn on_other_curve(&self, options: Options) -> Option<Vec<f64>> {
         let spline = solve(&self.points, &options).ok()?;
         values_of(&spline, self.target)
     }
@@ -750,7 +750,7 @@ impl Exercise {
         if self.options.parametrization == Parametrization::Uniform {
             return None;
         }
-        self.respun(Options {
+        self.on_other_curve(Options {
             parametrization: Parametrization::Uniform,
             ..self.options.clone()
         })
@@ -803,7 +803,7 @@ impl Exercise {
         if row != 0 && row + 1 != self.points.len() {
             return None;
         }
-        self.respun(Options {
+        self.on_other_curve(Options {
             method: Method::Natural,
             ..self.options.clone()
         })

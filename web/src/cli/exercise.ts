@@ -24,7 +24,7 @@ const EXIT_PRINTED = 0;
 const EXIT_USAGE = 2;
 
 /** The most exercises one run prints. */
-export const MAX_COUNT = 1000;
+const MAX_COUNT = 1000;
 /** Significant digits of the numbers on the printed sheet and in its key. */
 const SHEET_DIGITS = 6;
 
@@ -102,7 +102,7 @@ function printable(core: SplineCore, kind: ExerciseKind, seed: number): Printed 
 }
 
 /** The editor's URL hash for the exercise's curve (see the module comment). */
-export function linkOf(exercise: Exercise): string {
+function linkOf(exercise: Exercise): string {
   const { curve } = exercise;
   const method = curve.method ?? 'natural';
   const c2 = method === 'natural' || method === 'clamped' || method === 'not-a-knot';
@@ -128,7 +128,7 @@ function pairs(points: readonly Vec2[]): string {
 const THOMAS_NAMES = { pivot: "w", 'upper-prime': "c'", 'rhs-prime': "d'", solution: "x'" } as const;
 
 /** The question in words: "a2 of y on interval 1", "row 3 of the system (lower, diagonal, upper, d) for x". */
-export function questionOf(target: ExerciseTarget): string {
+function questionOf(target: ExerciseTarget): string {
   switch (target.type) {
     case 'coefficient':
       return `a${target.power} of ${target.axis} on interval ${target.interval}`;

@@ -272,7 +272,7 @@ function splitAnswer(text: string, count: number): string[] {
 /** A number given as a number: finite, with the significant digits of its shortest form. */
 function fromNumber(value: number, label: string): AnswerNumber | string {
   if (!Number.isFinite(value)) return `${label} is not a finite number.`;
-  return { value, digits: significantDigits(String(Math.abs(value))) };
+  return { value, digits: significantDigits(String(value).split('e')[0] ?? '') };
 }
 
 /** A number typed in a field; `decimalComma`: a single comma with no point is the decimal separator. */
