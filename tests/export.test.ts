@@ -105,7 +105,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
           .filter((line) => line.trim().startsWith('$') && !line.includes('$i$') && line.trim().endsWith('\\\\'))
           .map((line) => line.trim().slice(0, -2).split(' & ').map(latexValue));
         expect(rows).toHaveLength(table.rows.length);
-        rows.forEach((row, i) => row.forEach((value, j) => expectRounded(value, table.rows[i]?.[j] ?? Number.NaN)));
+        for (const [i, row] of rows.entries()) for (const [j, value] of row.entries()) expectRounded(value, table.rows[i]?.[j] ?? Number.NaN);
       }
     }
   });
@@ -202,7 +202,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     const ours = Array.from({ length: solution.intervalCount }, (_, i) => Array.from(solution.bezier.subarray(8 * i + 2, 8 * i + 8)));
     const compared = choice.agreement === 'all' ? ours.map((_, i) => i) : choice.agreement === 'interior' ? ours.map((_, i) => i).slice(1, -1) : [];
     expect(segments).toHaveLength(ours.length);
-    for (const i of compared) (segments[i] ?? []).forEach((value, k) => expect(value).toBeCloseTo(ours[i]?.[k] ?? NaN, 9));
+    for (const i of compared) for (const [k, value] of (segments[i] ?? []).entries()) expect(value).toBeCloseTo(ours[i]?.[k] ?? NaN, 9);
     if (choice.agreement !== 'all') {
       // The note is right that something differs: some segment is not ours.
       const differs = ours.some((segment, i) => segment.some((value, k) => Math.abs(value - (segments[i]?.[k] ?? NaN)) > 1e-6));
@@ -245,7 +245,9 @@ function d3Segments(curve: d3.CurveFactory, points: [number, number][] | readonl
   const segments: number[][] = [];
   let current: [number, number] = [NaN, NaN];
   const context = {
-    moveTo: (x: number, y: number) => void (current = [x, y]),
+    moveTo: (x: number, y: number) => {
+      current = [x, y];
+    },
     lineTo: (x: number, y: number) => {
       // A straight segment (closing lines of zero length are skipped).
       if (x !== current[0] || y !== current[1]) segments.push([current[0], current[1], x, y, x, y]);
@@ -282,7 +284,7 @@ describe('LaTeX of the system', () => {
       const previous = Math.max(i - 1, 0);
       const next = Math.min(i + 1, n - 1);
       expected.push(3 * ((x[next] ?? NaN) - (x[previous] ?? NaN)), 3 * ((y[next] ?? NaN) - (y[previous] ?? NaN)));
-      row.forEach((value, j) => expectRounded(value, expected[j] ?? NaN));
+      for (const [j, value] of row.entries()) expectRounded(value, expected[j] ?? NaN);
     });
     expect(rows).toHaveLength(n);
   });
@@ -307,7 +309,7 @@ describe('LaTeX of the system', () => {
       .filter((line) => line.trim().startsWith('$') && !line.includes('$i$'))
       .map((line) => line.trim().slice(0, -2).split(' & ').map(latexValue));
     expect(rows).toHaveLength(points.length);
-    rows.forEach((row, i) => row.forEach((value, j) => expectRounded(value, table.rows[i]?.[j] ?? NaN)));
+    for (const [i, row] of rows.entries()) for (const [j, value] of row.entries()) expectRounded(value, table.rows[i]?.[j] ?? NaN);
   });
 
   test('finite differences and cardinal have no system to export', () => {

@@ -43,9 +43,11 @@ function randomState(random: () => number): EditorState {
   const knotCount = closed ? pointCount + 1 : pointCount;
   const intervalCount = closed ? pointCount : Math.max(pointCount - 1, 0);
   let knot = (random() - 0.5) * 100;
-  const knots = Array.from({ length: knotCount }, (_, i) =>
-    parametrization === 'custom' ? (knot += random() * 3) : i,
-  );
+  const knots = Array.from({ length: knotCount }, (_, i) => {
+    if (parametrization !== 'custom') return i;
+    knot += random() * 3;
+    return knot;
+  });
   const panels = ALL_PANELS.filter(() => random() < 0.5);
   const ubar = random() < 0.5 ? { ubar: unit() } : {};
   return {

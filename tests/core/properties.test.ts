@@ -149,7 +149,7 @@ describe('every method', () => {
           [end[0] - (h * endSlope[0]) / 3, end[1] - (h * endSlope[1]) / 3],
           end,
         ];
-        expected.forEach((point, k) => expectNear(pairAt(solution.bezier, 4 * interval + k), point, tolerance, `${describeTrial(trial)} B${k}`));
+        for (const [k, point] of expected.entries()) expectNear(pairAt(solution.bezier, 4 * interval + k), point, tolerance, `${describeTrial(trial)} B${k}`);
       }
     }
   });

@@ -41,13 +41,13 @@ export class SplineError extends Error {
    * its `P{index}` and `P{next}` placeholders.
    */
   static fromTemplate(code: SplineErrorCode, template: string, values: TemplateValues): SplineError {
-    const valueOf = (name: string): number | undefined => values[name as keyof TemplateValues];
+    const valueNamed = (name: string): number | undefined => values[name as keyof TemplateValues];
     const message = template.replace(PLACEHOLDER, (placeholder, name: string) => {
-      const value = valueOf(name);
+      const value = valueNamed(name);
       return value === undefined ? placeholder : String(value);
     });
     const points = [...template.matchAll(POINT_PLACEHOLDER)]
-      .map((match) => valueOf(match[1] ?? ''))
+      .map((match) => valueNamed(match[1] ?? ''))
       .filter((value): value is number => value !== undefined);
     return new SplineError(code, message, values.index ?? null, points);
   }

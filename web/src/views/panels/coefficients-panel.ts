@@ -71,7 +71,7 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
         }
         const offset = NUMBERS_PER_INTERVAL * index;
         const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
-        row.cells.forEach((cell, k) => cell.set(coefficients[offset + k] ?? null, scales[k % 2]));
+        for (const [k, cell] of row.cells.entries()) cell.set(coefficients[offset + k] ?? null, scales[k % 2]);
       };
     },
   });
