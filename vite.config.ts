@@ -6,8 +6,11 @@
  * - Tests run in two Vitest projects, both in Node:
  *     unit     tests/**\/*.test.ts outside tests/browser   npx vitest run --project unit
  *     browser  tests/browser/**\/*.test.ts                 npx vitest run --project browser
- *   The browser tests drive the system Chromium through playwright-core (tests/browser/harness.ts),
- *   so they need long timeouts and run one file at a time (2 cores, one Chromium).
+ *   The browser tests drive the system Chromium through playwright-core (tests/browser/harness.ts).
+ *   One Vite dev server and one Chromium serve every browser file: the project's globalSetup
+ *   (tests/browser/global-setup.ts) starts both before the first file and closes both after the
+ *   last, and each file connects to them (setupFiles: tests/browser/setup.ts disconnects it).
+ *   The files run one at a time (2 cores, one Chromium), with long timeouts.
  *
  * To add a page (e.g. embed.html), add it to `build.rollupOptions.input` below.
  */
@@ -26,7 +29,7 @@ const cacheDir = fileURLToPath(new URL('./node_modules/.vite', import.meta.url))
  */
 const ELEMENT_ENTRY = 'spline-lab';
 
-/** Browser tests start a server and Chromium: generous limits, since CI has 2 shared cores. */
+/** Browser tests drive a real Chromium (and some build the app): generous limits, since CI has 2 shared cores. */
 const BROWSER_TEST_TIMEOUT_MS = 60_000;
 
 export default defineConfig({
@@ -80,6 +83,8 @@ export default defineConfig({
           testTimeout: BROWSER_TEST_TIMEOUT_MS,
           hookTimeout: BROWSER_TEST_TIMEOUT_MS,
           fileParallelism: false,
+          globalSetup: ['tests/browser/global-setup.ts'],
+          setupFiles: ['tests/browser/setup.ts'],
         },
       },
     ],

@@ -4,25 +4,18 @@
  * with an independent solve() of the page's state in Node (the same core, another instance), and
  * the geometry of drags with the view transform the canvas exposes on its element.
  */
-import type { Browser, Locator, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Locator, Page } from 'playwright-core';
+import { beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { loadSplineCore, type Solution, type SplineCore } from '../../web/src/core';
 import { type EditorState, toSplineInput } from '../../web/src/state/state';
-import { launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
+import { appUrl, withPage, type PageSession } from './harness';
 
-let server: AppServer;
-let browser: Browser;
 let core: SplineCore;
 
 beforeAll(async () => {
-  [server, browser, core] = await Promise.all([startServer(), launchBrowser(), loadSplineCore()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
+  core = await loadSplineCore();
 });
 
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -56,13 +49,6 @@ function numbersOf(solution: Solution): SolutionNumbers {
     coefficients: Array.from(solution.coefficients),
     bezier: Array.from(solution.bezier),
   };
-}
-
-async function openEditor(options: { hasTouch?: boolean } = {}): Promise<OpenedPage> {
-  const opened = await openPage(browser, server.url, { viewport: DESKTOP, hasTouch: options.hasTouch ?? false });
-  await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
-  await opened.page.locator(CANVAS).waitFor();
-  return opened;
 }
 
 /** The controls above the canvas (other panels have labels of their own). */
@@ -157,14 +143,13 @@ async function setRange(slider: Locator, value: number): Promise<void> {
 /** The number of pixels a drawn curve at least covers on the default 1280 × 800 page. */
 const MIN_CURVE_PIXELS = 500;
 
-async function withEditor(run: (opened: OpenedPage) => Promise<void>, options: { hasTouch?: boolean } = {}): Promise<void> {
-  const opened = await openEditor(options);
-  try {
+/** Opens the editor (index.html) and, once the app is mounted, runs `run` on it (withPage: no page errors, the context closed). */
+async function withEditor(run: (opened: PageSession) => Promise<void>, options: { hasTouch?: boolean } = {}): Promise<void> {
+  await withPage({ viewport: DESKTOP, hasTouch: options.hasTouch ?? false }, async (opened) => {
+    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
+    await opened.page.locator(CANVAS).waitFor();
     await run(opened);
-    expect(opened.errors).toEqual([]);
-  } finally {
-    await opened.close();
-  }
+  });
 }
 
 describe('the editor page', () => {
@@ -544,7 +529,7 @@ describe('an exercise', () => {
   test('a locked <spline-lab> hides and disables every control of the method: method, tension and its presets, end condition, parametrization, closed', async () => {
     await withEditor(async ({ page }) => {
       await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'));
-      await page.addScriptTag({ type: 'module', url: new URL('src/element.ts', server.url).href });
+      await page.addScriptTag({ type: 'module', url: appUrl('src/element.ts') });
       const exercise = page.locator('spline-lab[locked] [data-slot="controls"]');
       await exercise.locator('form').waitFor();
       for (const selector of ['select', 'input', '.sl-control__preset']) {

@@ -16,13 +16,13 @@ import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
 import { iframeSnippet } from '../../web/src/ui/share-links';
 import { MAX_HASH_LENGTH, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, REPO_ROOT, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer } from './harness';
+import { ARTIFACTS_DIR, REPO_ROOT, appUrl, buildApp, startStaticServer, withPage, type PageSession } from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -31,17 +31,8 @@ const DESKTOP = { width: 1280, height: 860 };
 /** A build of several seconds on 2 shared cores. */
 const BUILD_TIMEOUT_MS = 180_000;
 
-let server: AppServer;
-let browser: Browser;
-
 beforeAll(async () => {
-  [server, browser] = await Promise.all([startServer(), launchBrowser()]);
   await mkdir(ARTIFACTS_DIR, { recursive: true });
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 /** A state unlike the default in every kind of setting. */
@@ -90,8 +81,7 @@ const PWNED = 'window.__pwned=1';
 
 describe('links: the state in the hash, history and storage', () => {
   test('edits rewrite the hash; one history entry per pause; Back, reload and a bare URL restore', async () => {
-    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       expect(await pageState(page)).toEqual(DEFAULT_STATE);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
@@ -134,18 +124,14 @@ describe('links: the state in the hash, history and storage', () => {
 
       // The same browser without a hash: the state saved in local storage.
       await page.waitForTimeout(600);
-      await page.goto(server.url);
+      await page.goto(appUrl());
       expect(await pageState(page)).toEqual(afterSecond);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('a link from the share control opens the state it was copied from', async () => {
     const permissions = { viewport: DESKTOP, permissions: ['clipboard-read', 'clipboard-write'] };
-    const { page, errors, close } = await openPage(browser, `${server.url}${encodeHash(SHARED_STATE)}`, permissions);
-    try {
+    await withPage({ url: encodeHash(SHARED_STATE), ...permissions }, async ({ page }) => {
       expect(await pageState(page)).toEqual(SHARED_STATE);
       // Edit it, then share.
       const y3 = page.getByLabel('y of P3');
@@ -157,15 +143,11 @@ describe('links: the state in the hash, history and storage', () => {
       await page.locator('[data-testid="share-link"]').click();
       await expect.poll(() => page.locator('[data-testid="share-status"]').textContent()).toBe('Copied the link.');
       const link = await page.evaluate(() => navigator.clipboard.readText());
-      expect(new URL(link).origin).toBe(new URL(server.url).origin);
+      expect(new URL(link).origin).toBe(new URL(appUrl()).origin);
 
-      const opened = await openPage(browser, link, { viewport: DESKTOP });
-      try {
+      await withPage({ url: link, viewport: DESKTOP }, async (opened) => {
         expect(await pageState(opened.page)).toEqual(edited);
-        expect(opened.errors).toEqual([]);
-      } finally {
-        await opened.close();
-      }
+      });
 
       // The iframe snippet's embed.html opens the same state, locked when asked.
       await page.locator('[data-testid="share-locked"]').check();
@@ -174,24 +156,16 @@ describe('links: the state in the hash, history and storage', () => {
       const snippet = await page.evaluate(() => navigator.clipboard.readText());
       const src = (/<iframe src="([^"]*)"/.exec(snippet)?.[1] ?? '').replaceAll('&amp;', '&');
       expect(new URL(src).pathname).toBe('/embed.html');
-      const embedded = await openPage(browser, src, { viewport: DESKTOP });
-      try {
+      await withPage({ url: src, viewport: DESKTOP }, async (embedded) => {
         expect(await pageState(embedded.page)).toEqual(edited);
         // Locked: the method cannot be changed.
         expect(await embedded.page.locator('[data-slot="controls"]').getByLabel('Method').isDisabled()).toBe(true);
-        expect(embedded.errors).toEqual([]);
-      } finally {
-        await embedded.close();
-      }
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+      });
+    });
   });
 
   test('without clipboard access the share control shows the text in a read-only field', async () => {
-    const { page, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
       // No permission granted and the API removed: the fallback must carry the link.
       await page.evaluate(() => Object.defineProperty(navigator, 'clipboard', { value: undefined, configurable: true }));
@@ -202,9 +176,7 @@ describe('links: the state in the hash, history and storage', () => {
       expect(await field.getAttribute('readonly')).not.toBeNull();
       const link = await field.inputValue();
       expect(decodeHash(new URL(link).hash)).toEqual({ ok: true, state: await pageState(page) });
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -228,13 +200,12 @@ describe('hostile hashes', () => {
   };
 
   test.each(Object.entries(hostile))('%s: the page works, shows the message, runs nothing', async (_, hash) => {
-    const { page, errors, close } = await openPage(browser, `${server.url}${hash}`, { viewport: DESKTOP });
-    const dialogs: string[] = [];
-    page.on('dialog', (dialog) => {
-      dialogs.push(dialog.message());
-      void dialog.dismiss();
-    });
-    try {
+    await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
+      const dialogs: string[] = [];
+      page.on('dialog', (dialog) => {
+        dialogs.push(dialog.message());
+        void dialog.dismiss();
+      });
       expect(await pageState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
       await notice.waitFor();
@@ -253,15 +224,11 @@ describe('hostile hashes', () => {
       expect((await pageState(page)).points[0]).toEqual([-2.5, -1]);
       await notice.getByRole('button', { name: 'Dismiss' }).click();
       expect(await page.locator(NOTICE).count()).toBe(0);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('a hostile hash typed in later leaves the curve as it was', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}${encodeHash(SHARED_STATE)}`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: encodeHash(SHARED_STATE), viewport: DESKTOP }, async ({ page }) => {
       expect(await pageState(page)).toEqual(SHARED_STATE);
       await page.evaluate((hash) => {
         location.hash = hash;
@@ -269,10 +236,7 @@ describe('hostile hashes', () => {
       await page.locator(NOTICE).waitFor();
       expect(await pageState(page)).toEqual(SHARED_STATE);
       expect(await page.evaluate(() => (window as { __pwned?: number }).__pwned)).toBeUndefined();
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -280,8 +244,7 @@ describe('<spline-lab> elements', () => {
   const PAGE = 'test-pages/two-elements.html';
 
   test('two on one page are edited independently, and styles cross neither way', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}${PAGE}`, { viewport: { width: 1280, height: 1400 } });
-    try {
+    await withPage({ url: PAGE, viewport: { width: 1280, height: 1400 } }, async ({ page }) => {
       const first = await elementState(page, 'first');
       const second = await elementState(page, 'second');
       // The attributes, decoded as a link's settings would be.
@@ -321,15 +284,11 @@ describe('<spline-lab> elements', () => {
       expect(await page.evaluate(() => document.adoptedStyleSheets.length)).toBe(0);
 
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'two-elements.png'), fullPage: true });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('attribute changes update the state; bad attributes show a message; removal destroys', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}${PAGE}`, { viewport: { width: 1280, height: 1400 } });
-    try {
+    await withPage({ url: PAGE, viewport: { width: 1280, height: 1400 } }, async ({ page }) => {
       await elementState(page, 'first');
       await page.evaluate(() => {
         const element = document.getElementById('first') as HTMLElement;
@@ -368,10 +327,7 @@ describe('<spline-lab> elements', () => {
         return { lab: element.lab, children: element.shadowRoot?.querySelector('.spline-lab')?.childElementCount };
       });
       expect(removed).toEqual({ lab: null, children: 0 });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -391,7 +347,7 @@ describe('embed.html in an iframe', () => {
       `<!doctype html><title>Host</title><script>window.messages = []; addEventListener('message', (event) => messages.push({ origin: event.origin, data: event.data })); const frame = document.createElement('iframe'); frame.id = 'frame'; frame.width = 900; frame.height = 500; frame.src = new URLSearchParams(location.search).get('src'); document.addEventListener('DOMContentLoaded', () => document.body.append(frame));</script>`,
     );
     // A course page made of the share control's iframe snippet, listener included.
-    await writeFile(join(hostDir, 'snippet.html'), `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${iframeSnippet(new URL(server.url), SHARED_STATE, { locked: false })}`);
+    await writeFile(join(hostDir, 'snippet.html'), `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${iframeSnippet(new URL(appUrl()), SHARED_STATE, { locked: false })}`);
     host = await startStaticServer({ root: hostDir });
   });
 
@@ -400,20 +356,20 @@ describe('embed.html in an iframe', () => {
     if (hostDir !== undefined) await rm(hostDir, { recursive: true, force: true });
   });
 
-  async function openHost(src: string) {
-    return openPage(browser, `${host.url}host.html?src=${encodeURIComponent(src)}`, { viewport: DESKTOP });
+  /** Runs `body` on the host page with `src` in its iframe. */
+  function withHost(src: string, body: (session: PageSession) => Promise<void>): Promise<void> {
+    return withPage({ url: `${host.url}host.html?src=${encodeURIComponent(src)}`, viewport: DESKTOP }, body);
   }
 
   test('reports its height to the parent origin taken from the referrer, and answers requests', async () => {
-    const { page, errors, close } = await openHost(`${server.url}embed.html${encodeHash(SHARED_STATE)}`);
-    try {
+    await withHost(appUrl(`embed.html${encodeHash(SHARED_STATE)}`), async ({ page }) => {
       await expect.poll(() => page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.length), { timeout: 20_000 }).toBeGreaterThan(0);
       const messages = await page.evaluate(() => (window as unknown as { messages: { origin: string; data: { type: string; height: number } }[] }).messages);
       const frame = page.frameLocator('#frame');
       const contentHeight = await frame.locator('html').evaluate((html) => Math.ceil(html.getBoundingClientRect().height));
       const last = messages.at(-1);
-      expect(last?.origin).toBe(new URL(server.url).origin);
-      expect(new URL(host.url).origin).not.toBe(new URL(server.url).origin);
+      expect(last?.origin).toBe(new URL(appUrl()).origin);
+      expect(new URL(host.url).origin).not.toBe(new URL(appUrl()).origin);
       expect(last?.data).toEqual({ type: 'spline-lab:height', height: contentHeight });
       expect(contentHeight).toBeGreaterThan(200);
       expect(await frame.locator(CANVAS).count()).toBe(1);
@@ -425,42 +381,31 @@ describe('embed.html in an iframe', () => {
         iframe.contentWindow?.postMessage({ type: 'spline-lab:request-height' }, '*');
       });
       await expect.poll(() => page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.length)).toBe(count + 1);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test("the share control's iframe snippet, pasted into a page, takes the height of its content", async () => {
-    const { page, errors, close } = await openPage(browser, `${host.url}snippet.html`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: `${host.url}snippet.html`, viewport: DESKTOP }, async ({ page }) => {
       const frame = page.frameLocator('iframe');
       await frame.locator(CANVAS).waitFor();
       const contentHeight = await frame.locator('html').evaluate((html) => Math.ceil(html.getBoundingClientRect().height));
       await expect.poll(() => page.locator('iframe').evaluate((iframe) => iframe.clientHeight)).toBe(contentHeight);
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'iframe-snippet.png'), fullPage: true });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('with ?parent= naming another origin, this host receives nothing', async () => {
-    const { page, close } = await openHost(`${server.url}embed.html?parent=${encodeURIComponent('https://elsewhere.test')}${encodeHash(SHARED_STATE)}`);
-    try {
+    await withHost(appUrl(`embed.html?parent=${encodeURIComponent('https://elsewhere.test')}${encodeHash(SHARED_STATE)}`), async ({ page }) => {
       await page.frameLocator('#frame').locator(CANVAS).waitFor();
       await page.waitForTimeout(1000);
       expect(await page.evaluate(() => (window as unknown as { messages: unknown[] }).messages)).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('exports from the page', () => {
   test('CSV, JSON, LaTeX, PNG and SVG downloads parse back to the page\'s numbers', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}${encodeHash({ ...SHARED_STATE, family: 'natural', end: 'clamped' })}`, { viewport: DESKTOP, acceptDownloads: true });
-    try {
+    await withPage({ url: `${encodeHash({ ...SHARED_STATE, family: 'natural', end: 'clamped' })}`, viewport: DESKTOP, acceptDownloads: true }, async ({ page }) => {
       await pageState(page);
       const frame = await page.evaluate(() => {
         const lab = (document.getElementById('spline-lab') as Lab).splineLab;
@@ -518,10 +463,7 @@ describe('exports from the page', () => {
       expect(numbers.slice(-2)).toEqual([frame.bezier.at(-2), -(frame.bezier.at(-1) ?? NaN) + 0]);
 
       await page.locator('[data-testid="share"]').screenshot({ path: join(ARTIFACTS_DIR, 'share-panel.png') });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -539,22 +481,29 @@ describe('production builds', () => {
     if (workDir !== undefined) await rm(workDir, { recursive: true, force: true });
   });
 
-  /** Opens `path` of the CSP-served build, recording CSP violation events from the start. */
-  async function openUnderCsp(url: string, setup?: (page: Page) => Promise<unknown>) {
-    const opened = await openPage(browser, 'about:blank', { viewport: DESKTOP, permissions: ['clipboard-read', 'clipboard-write'] });
-    await opened.page.addInitScript(() => {
-      const violations: string[] = [];
-      (window as unknown as { cspViolations: string[] }).cspViolations = violations;
-      document.addEventListener('securitypolicyviolation', (event) => violations.push(`${event.violatedDirective}: ${event.blockedURI} ${event.sourceFile}:${event.lineNumber}`));
+  /** What a page of the CSP-served build gives: its session, its CSP violations and the Content-Types its .wasm came with. */
+  interface CspSession extends PageSession {
+    violations(): Promise<string[]>;
+    readonly wasmTypes: string[];
+  }
+
+  /** Opens `url` of the CSP-served build, recording CSP violation events from the start, and runs `body` on it. */
+  function withUnderCsp(url: string, body: (session: CspSession) => Promise<void>, setup?: (page: Page) => Promise<unknown>): Promise<void> {
+    return withPage({ url: 'about:blank', viewport: DESKTOP, permissions: ['clipboard-read', 'clipboard-write'] }, async (opened) => {
+      await opened.page.addInitScript(() => {
+        const violations: string[] = [];
+        (window as unknown as { cspViolations: string[] }).cspViolations = violations;
+        document.addEventListener('securitypolicyviolation', (event) => violations.push(`${event.violatedDirective}: ${event.blockedURI} ${event.sourceFile}:${event.lineNumber}`));
+      });
+      const wasmTypes: string[] = [];
+      opened.page.on('response', (response) => {
+        if (response.url().endsWith('.wasm')) wasmTypes.push(response.headers()['content-type'] ?? '');
+      });
+      await setup?.(opened.page);
+      await opened.page.goto(url, { waitUntil: 'load' });
+      const violations = (): Promise<string[]> => opened.page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
+      await body({ ...opened, violations, wasmTypes });
     });
-    const wasmTypes: string[] = [];
-    opened.page.on('response', (response) => {
-      if (response.url().endsWith('.wasm')) wasmTypes.push(response.headers()['content-type'] ?? '');
-    });
-    await setup?.(opened.page);
-    await opened.page.goto(url, { waitUntil: 'load' });
-    const violations = (): Promise<string[]> => opened.page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
-    return { ...opened, violations, wasmTypes };
   }
 
   test('dist/ from a sub-path under the strict CSP: index.html with every panel, embed.html and the element', async () => {
@@ -562,8 +511,7 @@ describe('production builds', () => {
     try {
       const app = new URL(SUB_PATH, host.url).href;
       const allPanels: EditorState = { ...SHARED_STATE, panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'], step: { stage: 3, index: 1 } };
-      const index = await openUnderCsp(`${app}${encodeHash(allPanels)}`);
-      try {
+      await withUnderCsp(`${app}${encodeHash(allPanels)}`, async (index) => {
         expect(await pageState(index.page)).toEqual(allPanels);
         await index.page.locator('[data-testid="share"] summary').click();
         await index.page.waitForLoadState('networkidle');
@@ -582,32 +530,25 @@ describe('production builds', () => {
         const snippet = await index.page.evaluate(() => navigator.clipboard.readText());
         expect(snippet).toContain(`src="${app}spline-lab.js"`);
         const coursePage = new URL('course-page.html', host.url).href;
-        const element = await openUnderCsp(coursePage, (page) =>
-          page.context().route(coursePage, (route) =>
-            route.fulfill({ contentType: 'text/html', headers: { 'Content-Security-Policy': CSP }, body: `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${snippet.replace('<spline-lab', '<spline-lab id="lab"')}` }),
-          ),
+        await withUnderCsp(
+          coursePage,
+          async (element) => {
+            expect(await elementState(element.page, 'lab')).toEqual(allPanels);
+            await element.page.waitForLoadState('networkidle');
+            expect(await element.violations()).toEqual([]);
+          },
+          (page) =>
+            page.context().route(coursePage, (route) =>
+              route.fulfill({ contentType: 'text/html', headers: { 'Content-Security-Policy': CSP }, body: `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${snippet.replace('<spline-lab', '<spline-lab id="lab"')}` }),
+            ),
         );
-        try {
-          expect(await elementState(element.page, 'lab')).toEqual(allPanels);
-          await element.page.waitForLoadState('networkidle');
-          expect(await element.violations()).toEqual([]);
-          expect(element.errors).toEqual([]);
-        } finally {
-          await element.close();
-        }
-      } finally {
-        await index.close();
-      }
+      });
 
-      const embed = await openUnderCsp(`${app}embed.html?locked${encodeHash(SHARED_STATE)}`);
-      try {
+      await withUnderCsp(`${app}embed.html?locked${encodeHash(SHARED_STATE)}`, async (embed) => {
         expect(await pageState(embed.page)).toEqual(SHARED_STATE);
         await embed.page.waitForLoadState('networkidle');
         expect(await embed.violations()).toEqual([]);
-        expect(embed.errors).toEqual([]);
-      } finally {
-        await embed.close();
-      }
+      });
 
       const html = await readFile(join(workDir, SUB_PATH, 'index.html'), 'utf8');
       expect(html).not.toMatch(/<script(?![^>]*\bsrc=)[^>]*>/);
@@ -622,10 +563,9 @@ describe('production builds', () => {
     const result = spawnSync(process.execPath, [join(REPO_ROOT, 'scripts', 'build-single.mjs'), '--out', file], { encoding: 'utf8', timeout: BUILD_TIMEOUT_MS });
     expect(result.status, result.stderr).toBe(0);
     const url = `${pathToFileURL(file).href}${encodeHash(SHARED_STATE)}`;
-    const opened = await openPage(browser, 'about:blank', { viewport: DESKTOP });
-    const requests: string[] = [];
-    opened.page.on('request', (request) => requests.push(request.url().slice(0, 40)));
-    try {
+    await withPage({ url: 'about:blank', viewport: DESKTOP }, async (opened) => {
+      const requests: string[] = [];
+      opened.page.on('request', (request) => requests.push(request.url().slice(0, 40)));
       await opened.page.goto(url, { waitUntil: 'load' });
       expect(await pageState(opened.page)).toEqual(SHARED_STATE);
       await opened.page.locator(CANVAS).waitFor();
@@ -641,9 +581,6 @@ describe('production builds', () => {
       });
       expect(katexFonts).toBeGreaterThan(0);
       await opened.page.screenshot({ path: join(ARTIFACTS_DIR, 'single-file.png') });
-      expect(opened.errors).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    });
   }, BUILD_TIMEOUT_MS);
 });

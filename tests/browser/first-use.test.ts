@@ -15,10 +15,10 @@
  * Screenshots of the panels at each width, light and dark, go to tests/artifacts/.
  */
 import { mkdirSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { beforeAll, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
 import type { LabelBox } from '../../web/src/ui/label-boxes';
-import { ARTIFACTS_DIR, launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
+import { ARTIFACTS_DIR, withPage, type PageSession } from './harness';
 
 /** A phone, a laptop and a desktop. */
 const WIDTHS = [390, 1280, 1400] as const;
@@ -39,27 +39,20 @@ function zigzag(count: number): Pair[] {
   return Array.from({ length: count }, (_, i) => [i * 1.3 + (i % 3) * 0.4 - 4, i % 2 === 0 ? -1 - (i % 5) * 0.3 : 1.5 + (i % 4) * 0.2]);
 }
 
-let server: AppServer | undefined;
-let browser: Browser | undefined;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
+beforeAll(() => {
   mkdirSync(ARTIFACTS_DIR, { recursive: true });
 });
 
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
-/** Opens the app at `width` and sets `overrides` of its state (no undo step). */
-async function openApp(width: number, overrides: Record<string, unknown> = {}): Promise<OpenedPage> {
-  if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-  const opened = await openPage(browser, server.url, { viewport: { width, height: VIEWPORT_HEIGHT } });
-  await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
-  await setState(opened.page, overrides);
-  return opened;
+/**
+ * Opens the app at `width`, sets `overrides` of its state (no undo step) and runs `body` on it
+ * (withPage: no page errors, the context closed).
+ */
+function withApp(width: number, overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
+  return withPage({ viewport: { width, height: VIEWPORT_HEIGHT } }, async (opened) => {
+    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
+    await setState(opened.page, overrides);
+    await body(opened);
+  });
 }
 
 /** Replaces parts of the state (a view change, no undo step) and renders at once. */
@@ -154,8 +147,7 @@ describe('the system for the slopes', () => {
   ];
 
   test.each(WIDTHS)('at %i px every entry of the band in the rows shown is visible, for 5, 12 and many points', async (width) => {
-    const { page, errors, close } = await openApp(width, { panels: ['matrix'], family: 'natural', end: 'natural' });
-    try {
+    await withApp(width, { panels: ['matrix'], family: 'natural', end: 'natural' }, async ({ page }) => {
       for (const [name, overrides] of cases) {
         await setState(page, overrides);
         await page.locator(MATRIX).scrollIntoViewIfNeeded();
@@ -178,30 +170,22 @@ describe('the system for the slopes', () => {
           await page.emulateMedia({ colorScheme: 'light' });
         }
       }
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('the heading names what the panel shows: the system, or the formulas of a method without one', async () => {
-    const { page, errors, close } = await openApp(1400, { panels: ['matrix'], family: 'finite-difference' });
-    try {
+    await withApp(1400, { panels: ['matrix'], family: 'finite-difference' }, async ({ page }) => {
       const heading = page.locator(`${MATRIX} .sl-panel__toggle`);
       expect(await heading.textContent()).toBe('Formulas for the slopes');
       await setState(page, { family: 'cardinal' });
       expect(await heading.textContent()).toBe('Formulas for the slopes');
       await setState(page, { family: 'natural', end: 'clamped' });
       expect(await heading.textContent()).toBe('System for the slopes');
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('3-point not-a-knot: the panel and the stepper say the rows are the parabola’s', async () => {
-    const { page, errors, close } = await openApp(1400, { points: zigzag(3), panels: ['matrix', 'stepper'], family: 'natural', end: 'not-a-knot', parametrization: 'uniform', step: { stage: 1, index: 0 } });
-    try {
+    await withApp(1400, { points: zigzag(3), panels: ['matrix', 'stepper'], family: 'natural', end: 'not-a-knot', parametrization: 'uniform', step: { stage: 1, index: 0 } }, async ({ page }) => {
       const caption = (await page.locator(`${MATRIX} .sl-formula`).textContent()) ?? '';
       expect(caption).toContain('parabola');
       expect(caption).toContain('row 0: x′0 + x′1 = 2v0');
@@ -215,17 +199,13 @@ describe('the system for the slopes', () => {
       const prose = (await page.locator(`${STEPPER} .sl-stepper__prose`).textContent()) ?? '';
       expect(prose).toContain('interpolating parabola');
       expect(prose).not.toContain('continuous at u1 and un−2');
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('the stepper', () => {
   test('at the last and at the first step the focus stays in the stepper, and ← / → go on working', async () => {
-    const { page, errors, close } = await openApp(1400, { points: zigzag(5), panels: ['stepper'], step: { stage: 4, index: 0 } });
-    try {
+    await withApp(1400, { points: zigzag(5), panels: ['stepper'], step: { stage: 4, index: 0 } }, async ({ page }) => {
       const next = page.locator(`${STEPPER} [data-testid="stepper-next"]`);
       const previous = page.locator(`${STEPPER} [data-testid="stepper-previous"]`);
       const focusInStepper = (): Promise<boolean> => page.evaluate((selector) => document.activeElement?.closest(selector) !== null, STEPPER);
@@ -256,17 +236,13 @@ describe('the stepper', () => {
       await page.keyboard.press('ArrowRight');
       await flush(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 0 });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('rounding', () => {
   test('noise about an exact 0 reads 0 in the stepper and the coefficients panel; a field shows its a0’s digits', async () => {
-    const { page, errors, close } = await openApp(1400, { panels: ['points', 'coefficients', 'stepper'], family: 'natural', end: 'natural', parametrization: 'chordal' });
-    try {
+    await withApp(1400, { panels: ['points', 'coefficients', 'stepper'], family: 'natural', end: 'natural', parametrization: 'chordal' }, async ({ page }) => {
       // A curve whose a2 on interval 0 (0 exactly, by the natural end) comes out as rounding noise.
       // A string, because Vitest rewrites import() in functions it compiles.
       const noisy = (await page.evaluate(`(async () => {
@@ -307,10 +283,7 @@ describe('rounding', () => {
       await setState(page, { parametrization: 'custom', knots: [0, 1.23856, 2, 3], selectedPoint: 1 });
       expect(await page.locator(`${LAB} .sl-knots__value`).inputValue()).toBe('1.239');
       expect(await page.locator(`${POINTS_PANEL} tr[data-row="1"] td:nth-child(4)`).textContent()).toBe('1.239');
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -345,8 +318,7 @@ function expectApart(drawn: { boxes: LabelBox[]; width: number; height: number }
 describe('labels', () => {
   test.each(WIDTHS)('at %i px the knot line’s labels never overlap, whichever knot is active', async (width) => {
     const points = zigzag(40);
-    const { page, errors, close } = await openApp(width, { points, parametrization: 'chordal' });
-    try {
+    await withApp(width, { points, parametrization: 'chordal' }, async ({ page }) => {
       for (const selectedPoint of [39, 0, 1, 20, 38]) {
         await setState(page, { selectedPoint });
         await flush(page);
@@ -357,17 +329,13 @@ describe('labels', () => {
       }
       await setState(page, { selectedPoint: 39 });
       await screenshot(page, `${LAB} [data-testid="knot-line"]`, `knot-line-${width}`);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test.each(WIDTHS)('at %i px the slope inspector’s labels never overlap, even where its arrows coincide', async (width) => {
     // On a line every slope is the same: the four arrows end at one tip.
     const line: Pair[] = [[-3, -1], [-1, 0], [1, 1], [3, 2]];
-    const { page, errors, close } = await openApp(width, { points: line, selectedPoint: 1, overlays: { comb: false, compare: null, locality: false, slopeInspector: true } });
-    try {
+    await withApp(width, { points: line, selectedPoint: 1, overlays: { comb: false, compare: null, locality: false, slopeInspector: true } }, async ({ page }) => {
       for (const points of [line, zigzag(5)]) {
         await setState(page, { points, selectedPoint: 1 });
         await flush(page);
@@ -377,18 +345,13 @@ describe('labels', () => {
       }
       await setState(page, { points: line });
       await screenshot(page, `${LAB} [data-testid="spline-canvas"]`, `slope-inspector-${width}`);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('the compare label', () => {
   test('stays inside the canvas of embed.html (as in an iframe) when the compared curve runs along its edge', async () => {
-    if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-    const { page, errors, close } = await openPage(browser, new URL('embed.html', server.url).href, { viewport: { width: 480, height: 360 } });
-    try {
+    await withPage({ url: 'embed.html', viewport: { width: 480, height: 360 } }, async ({ page }) => {
       await page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
       // The middle of the middle interval (P1 to P2) is at the right edge of the fitted view.
       const edge: Pair[] = [[-3, 0], [3, 1], [3.2, -1], [-3, -1]];
@@ -399,17 +362,13 @@ describe('the compare label', () => {
       expectApart(drawn, 'compare');
       expect(drawn[0]?.boxes.length, 'the label is drawn').toBe(1);
       await screenshot(page, `${LAB} [data-testid="spline-canvas"]`, 'compare-embed-480');
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('panel chrome', () => {
   test('the Share panel has the other panels’ disclosure marker, open and closed', async () => {
-    const { page, errors, close } = await openApp(1400, { panels: [] });
-    try {
+    await withApp(1400, { panels: [] }, async ({ page }) => {
       const marker = (selector: string): Promise<string> => page.locator(selector).evaluate((element) => getComputedStyle(element, '::before').content);
       const share = `${LAB} [data-testid="share"] summary`;
       const toggle = `${MATRIX} .sl-panel__toggle`;
@@ -420,15 +379,11 @@ describe('panel chrome', () => {
       await page.locator(share).click();
       await setState(page, { panels: ['matrix'] });
       expect(await marker(share)).toBe(await marker(toggle));
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('on a phone the points table shows a cue at its right edge, and its x′ and y′ columns can be scrolled to', async () => {
-    const { page, errors, close } = await openApp(390, { points: zigzag(5), panels: ['points'] });
-    try {
+    await withApp(390, { points: zigzag(5), panels: ['points'] }, async ({ page }) => {
       const scroller = page.locator(`${POINTS_PANEL} .sl-scroller`);
       await scroller.scrollIntoViewIfNeeded();
       const overflow = await scroller.evaluate((element) => ({ scrollWidth: element.scrollWidth, clientWidth: element.clientWidth, background: getComputedStyle(element).backgroundImage }));
@@ -447,9 +402,6 @@ describe('panel chrome', () => {
         return headers.every((box) => box.left >= view.left - 0.5 && box.right <= view.left + element.clientLeft + element.clientWidth + 0.5);
       });
       expect(reached).toBe(true);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });

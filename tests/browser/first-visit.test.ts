@@ -9,25 +9,13 @@
  */
 import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
-import type { Browser, Locator, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Locator, Page } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
-
-let server: AppServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startServer(), launchBrowser()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+import { ARTIFACTS_DIR, appUrl, withPage, type PageSession } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const DESKTOP = { width: 1280, height: 800 };
@@ -35,23 +23,21 @@ const CLAMPED: EditorState = { ...DEFAULT_STATE, end: 'clamped', endSlopes: [[1,
 /** WCAG 2.x AA contrast for normal text. */
 const AA_CONTRAST = 4.5;
 
-/** Opens index.html (or `path`) with `state` in the hash, once the app is mounted. */
-async function openApp(state: EditorState | null, options: { path?: string; viewport?: { width: number; height: number }; permissions?: string[] } = {}): Promise<OpenedPage> {
+/**
+ * Opens index.html (or `path`) with `state` in the hash and, once the app is mounted, runs `run`
+ * on it (withPage: no page errors, the context closed).
+ */
+async function withApp(
+  state: EditorState | null,
+  run: (opened: PageSession) => Promise<void>,
+  options: { path?: string; viewport?: { width: number; height: number }; permissions?: string[] } = {},
+): Promise<void> {
   const hash = state === null ? '' : encodeHash(state);
-  const opened = await openPage(browser, `${server.url}${options.path ?? ''}${hash}`, { viewport: options.viewport ?? DESKTOP, permissions: options.permissions ?? [] });
-  await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
-  await opened.page.locator(CANVAS).waitFor();
-  return opened;
-}
-
-async function withApp(state: EditorState | null, run: (opened: OpenedPage) => Promise<void>, options: Parameters<typeof openApp>[1] = {}): Promise<void> {
-  const opened = await openApp(state, options);
-  try {
+  await withPage({ url: `${options.path ?? ''}${hash}`, viewport: options.viewport ?? DESKTOP, permissions: options.permissions ?? [] }, async (opened) => {
+    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
+    await opened.page.locator(CANVAS).waitFor();
     await run(opened);
-    expect(opened.errors).toEqual([]);
-  } finally {
-    await opened.close();
-  }
+  });
 }
 
 /** Renders any pending frame and returns the page's state. */
@@ -218,13 +204,14 @@ describe('exercises', () => {
         await expect.poll(() => page.getByTestId('share-status').textContent()).toBe('Copied the link.');
         const link = new URL(await page.evaluate(() => navigator.clipboard.readText()));
         expect(link.search).toBe('?locked');
-        const opened = await openApp(null, { path: `${link.pathname.slice(1)}${link.search}${link.hash}` });
-        try {
-          expect(await opened.page.locator('[data-slot="controls"]').getByLabel('Tension c').isDisabled()).toBe(true);
-          expect((await pageState(opened.page)).tension).toBe(0.5);
-        } finally {
-          await opened.close();
-        }
+        await withApp(
+          null,
+          async (opened) => {
+            expect(await opened.page.locator('[data-slot="controls"]').getByLabel('Tension c').isDisabled()).toBe(true);
+            expect((await pageState(opened.page)).tension).toBe(0.5);
+          },
+          { path: `${link.pathname.slice(1)}${link.search}${link.hash}` },
+        );
       },
       { path: '?locked', permissions: ['clipboard-read', 'clipboard-write'] },
     );
@@ -241,9 +228,7 @@ describe('exercises', () => {
 
 describe('a first visit', () => {
   test('a title and a help line; dismissed, it stays dismissed; storage that fails is ignored', async () => {
-    const opened = await openApp(null);
-    try {
-      const { page } = opened;
+    await withApp(null, async ({ page }) => {
       expect(await page.getByRole('heading', { level: 1 }).textContent()).toContain('Spline Lab');
       const help = page.getByTestId('help');
       expect(await help.textContent()).toContain('Double click');
@@ -253,14 +238,10 @@ describe('a first visit', () => {
       await page.locator(CANVAS).waitFor();
       expect(await page.getByRole('heading', { level: 1 }).count()).toBe(1);
       expect(await page.getByTestId('help').count()).toBe(0);
-      expect(opened.errors).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    });
 
     // Local storage that throws: the help line shows, and hides, without an error.
-    const context = await browser.newContext({ viewport: DESKTOP });
-    try {
+    await withPage({ url: 'about:blank', viewport: DESKTOP }, async ({ page, context }) => {
       await context.addInitScript(() => {
         const refuse = (): never => {
           throw new DOMException('blocked', 'SecurityError');
@@ -268,17 +249,11 @@ describe('a first visit', () => {
         Storage.prototype.getItem = refuse;
         Storage.prototype.setItem = refuse;
       });
-      const page = await context.newPage();
-      const errors: string[] = [];
-      page.on('pageerror', (error) => errors.push(error.message));
-      await page.goto(server.url);
+      await page.goto(appUrl());
       await page.getByTestId('help').waitFor();
       await page.getByRole('button', { name: 'Hide this help' }).click();
       expect(await page.getByTestId('help').count()).toBe(0);
-      expect(errors).toEqual([]);
-    } finally {
-      await context.close();
-    }
+    });
   });
 
   test('panel names without the triangle, stale numbers at AA contrast in light and dark, the knot slider’s range, the icon', async () => {
@@ -305,7 +280,7 @@ describe('a first visit', () => {
       expect(Number(await slider.getAttribute('aria-valuemax'))).toBeGreaterThan(0);
 
       const icon = await page.locator('link[rel="icon"]').getAttribute('href');
-      const response = await page.request.get(new URL(icon ?? '', server.url).href);
+      const response = await page.request.get(new URL(icon ?? '', appUrl()).href);
       expect(response.status()).toBe(200);
       expect(await response.text()).toContain('<svg');
     });
@@ -314,7 +289,7 @@ describe('a first visit', () => {
   test('two <spline-lab> elements on a page have distinct landmark names', async () => {
     await withApp(DEFAULT_STATE, async ({ page }) => {
       await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab id="one"></spline-lab><spline-lab id="two" locked></spline-lab>'));
-      await page.addScriptTag({ type: 'module', url: new URL('src/element.ts', server.url).href });
+      await page.addScriptTag({ type: 'module', url: appUrl('src/element.ts') });
       await page.locator('#two [data-slot="canvas"] canvas').waitFor();
       const names = await page.locator('spline-lab').evaluateAll((elements) => elements.map((element) => element.shadowRoot?.querySelector('[role="region"]')?.getAttribute('aria-label')));
       expect(names).toEqual(['Spline Lab 1', 'Spline Lab 2']);

@@ -1,46 +1,51 @@
 /**
- * Browser-test harness: a server for the app, the system Chromium, and pages that record errors.
+ * Browser-test harness: one server for the app and one Chromium for every test file, and pages
+ * that fail their test when they report an error.
  *
- * Usage in a test file under tests/browser/ (run with `npx vitest run --project browser`):
+ * The browser project's globalSetup (tests/browser/global-setup.ts, named in vite.config.ts) starts
+ * the Vite dev server over web/ and the system Chromium once, before the first file, and closes
+ * both after the last, whether tests passed or not. Each test file connects to that Chromium
+ * (tests/browser/setup.ts disconnects after the file). Usage in a test file under tests/browser/
+ * (run with `npx vitest run --project browser`):
  *
- *   import { afterAll, beforeAll, expect, test } from 'vitest';
- *   import type { Browser } from 'playwright-core';
- *   import { launchBrowser, openPage, startServer, type AppServer } from './harness';
- *
- *   let server: AppServer;
- *   let browser: Browser;
- *   beforeAll(async () => {
- *     server = await startServer();          // Vite dev server over web/, e.g. http://127.0.0.1:41234/
- *     browser = await launchBrowser();
- *   });
- *   afterAll(async () => {
- *     await browser?.close();
- *     await server?.close();
- *   });
+ *   import { expect, test } from 'vitest';
+ *   import { appUrl, withPage } from './harness';
  *
  *   test('the page loads', async () => {
- *     const { page, errors, close } = await openPage(browser, server.url);   // or new URL('embed.html', server.url).href
- *     await page.locator('[data-testid="spline-canvas"]').waitFor();
- *     expect(errors).toEqual([]);             // console errors and uncaught page errors, as text
- *     await close();
+ *     await withPage({ viewport: { width: 1280, height: 800 } }, async ({ page }) => {   // the app: index.html
+ *       await page.locator('[data-testid="spline-canvas"]').waitFor();
+ *       expect(page.url()).toBe(appUrl());    // the dev server, e.g. http://127.0.0.1:41234/
+ *     });
  *   });
+ *
+ * withPage(options, body) opens `options.url` (default the app; a path such as 'embed.html' or
+ * '#points=0,0;1,1' is taken relative to the app, an absolute URL as it is) in a page of a new
+ * browser context made with the other options (viewport, permissions, ...: BrowserContextOptions),
+ * runs the body, then fails the test if the page reported console errors or uncaught exceptions,
+ * and always closes the context. A test that expects errors says which: `expectErrors: [/pattern/]`
+ * lets through the errors that match one of the patterns (the body may check `errors` itself).
  *
  * To test the production build under real response headers (e.g. a CSP), build it and serve it:
  *
  *   const distDir = await buildApp();         // vite build with vite.config.ts into dist/
  *   const site = await startStaticServer({ root: distDir, headers: { 'Content-Security-Policy': CSP } });
- *   ... openPage(browser, site.url) ...; await site.close();
+ *   try {
+ *     await withPage({ url: site.url }, async ({ page }) => { ... });
+ *   } finally {
+ *     await site.close();
+ *   }
  *
  * (scripts/lib/static-server.mjs: correct MIME types, application/wasm for .wasm, no caching).
  *
  * Chromium is $CHROMIUM_PATH or /usr/bin/chromium with the team's flags (scripts/lib/chromium.mjs);
- * every openPage() gets its own browser context (no shared storage, cookies or cache), and
+ * every withPage() gets its own browser context (no shared storage, cookies or cache), and
  * a request for /favicon.ico (the pages link favicon.svg; a page without a link would ask) is
  * answered with 204 rather than a 404 error.
  * Screenshots for a human to look at go to tests/artifacts/ (ignored by git): see ARTIFACTS_DIR.
  */
 import { fileURLToPath } from 'node:url';
-import { chromium, type Browser, type BrowserContextOptions, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type BrowserServer, type Page } from 'playwright-core';
+import { expect, inject } from 'vitest';
 import { build, createServer } from 'vite';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../scripts/lib/chromium.mjs';
 import { serveStatic, type StaticServer } from '../../scripts/lib/static-server.mjs';
@@ -51,13 +56,30 @@ export interface AppServer {
   close(): Promise<void>;
 }
 
-/** A page in its own browser context, and every error it has reported so far. */
-export interface OpenedPage {
+/** What withPage() gives its body: a page in its own browser context, and every error it has reported so far. */
+export interface PageSession {
   readonly page: Page;
+  readonly context: BrowserContext;
   /** Console messages of type "error" and uncaught exceptions, in the order they happened. */
   readonly errors: string[];
-  /** Closes the page and its context. */
-  close(): Promise<void>;
+}
+
+/** withPage()'s options: where to go, what the page may report, and the browser context's own options. */
+export interface PageOptions extends BrowserContextOptions {
+  /** The address to open: a path relative to the app (e.g. 'embed.html', '#points=0,0;1,1'), or an absolute URL. Default: the app. */
+  readonly url?: string;
+  /** Errors the test expects: each error that matches one of these is let through. Default: none. */
+  readonly expectErrors?: readonly RegExp[];
+}
+
+declare module 'vitest' {
+  /** What tests/browser/global-setup.ts provides to the browser test files. */
+  export interface ProvidedContext {
+    /** The Vite dev server's URL, ending in "/". */
+    appUrl: string;
+    /** The shared Chromium's Playwright endpoint, for chromium.connect(). */
+    chromiumEndpoint: string;
+  }
 }
 
 /** The repository's root directory (ends in a path separator). */
@@ -113,9 +135,12 @@ export function startStaticServer(options: { root?: string; headers?: Record<str
   return serveStatic({ root: options.root ?? DIST_DIR, headers: options.headers ?? {} });
 }
 
-/** Launches the system Chromium headless, with a fresh temporary profile. */
-export function launchBrowser(): Promise<Browser> {
-  return chromium.launch({
+/**
+ * Launches the system Chromium headless, with a fresh temporary profile, for test files to
+ * connect to (globalSetup does this once for the browser project).
+ */
+export function launchBrowserServer(): Promise<BrowserServer> {
+  return chromium.launchServer({
     executablePath: chromiumPath(),
     args: [...CHROMIUM_FLAGS],
     // playwright-core adds its own --headless; ours is in CHROMIUM_FLAGS already.
@@ -123,24 +148,60 @@ export function launchBrowser(): Promise<Browser> {
   });
 }
 
+/** The app on the shared dev server, followed by `path` (e.g. 'embed.html' or '#points=0,0;1,1'), as text. */
+export function appUrl(path = ''): string {
+  return `${inject('appUrl')}${path}`;
+}
+
+/** This test file's connection to the shared Chromium, made on first use. */
+let connection: Promise<Browser> | undefined;
+
+/** The shared Chromium, connected to once per test file. */
+export function browser(): Promise<Browser> {
+  connection ??= chromium.connect(inject('chromiumEndpoint'));
+  return connection;
+}
+
+/** Closes this test file's connection to the shared Chromium, if it has one (tests/browser/setup.ts, after each file). */
+export async function disconnectBrowser(): Promise<void> {
+  const open = connection;
+  connection = undefined;
+  if (open !== undefined) await (await open).close();
+}
+
+/** An absolute URL as it is; anything else after the app's URL. */
+function resolveUrl(url: string | undefined): string {
+  return url !== undefined && /^[a-z][a-z0-9+.-]*:/i.test(url) ? url : appUrl(url);
+}
+
 /**
- * Opens `url` in a new context and page, recording console errors and uncaught page errors
- * from the start. Resolves once the page's load event has fired.
+ * Opens `options.url` (default the app) in a new context and page, recording console errors and
+ * uncaught page errors from the start, and once the load event has fired runs `body`. Then the
+ * test fails if the page reported an error that `options.expectErrors` does not let through.
+ * The context is closed in every case.
  */
-export async function openPage(browser: Browser, url: string, contextOptions: BrowserContextOptions = {}): Promise<OpenedPage> {
-  const context = await browser.newContext(contextOptions);
-  // Chromium asks for /favicon.ico on its own when a page links no icon (the app's pages link
-  // favicon.svg; test pages may not): answer "no content" instead of a 404 console error.
-  await context.route(FAVICON_PATTERN, (route) => route.fulfill({ status: HTTP_NO_CONTENT }));
-  const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('console', (message) => {
-    if (message.type() === 'error') {
-      const { url: source, lineNumber } = message.location();
-      errors.push(`console.error: ${message.text()}${source ? ` (${source}:${lineNumber})` : ''}`);
-    }
-  });
-  page.on('pageerror', (error) => errors.push(`uncaught: ${error.stack ?? error.message}`));
-  await page.goto(url, { waitUntil: 'load' });
-  return { page, errors, close: () => context.close() };
+export async function withPage<T>(options: PageOptions, body: (session: PageSession) => Promise<T>): Promise<T> {
+  const { url, expectErrors = [], ...contextOptions } = options;
+  const context = await (await browser()).newContext(contextOptions);
+  try {
+    // Chromium asks for /favicon.ico on its own when a page links no icon (the app's pages link
+    // favicon.svg; test pages may not): answer "no content" instead of a 404 console error.
+    await context.route(FAVICON_PATTERN, (route) => route.fulfill({ status: HTTP_NO_CONTENT }));
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('console', (message) => {
+      if (message.type() === 'error') {
+        const { url: source, lineNumber } = message.location();
+        errors.push(`console.error: ${message.text()}${source ? ` (${source}:${lineNumber})` : ''}`);
+      }
+    });
+    page.on('pageerror', (error) => errors.push(`uncaught: ${error.stack ?? error.message}`));
+    await page.goto(resolveUrl(url), { waitUntil: 'load' });
+    const result = await body({ page, context, errors });
+    const unexpected = errors.filter((error) => !expectErrors.some((pattern) => pattern.test(error)));
+    expect(unexpected, 'console errors and uncaught exceptions on the page').toEqual([]);
+    return result;
+  } finally {
+    await context.close();
+  }
 }

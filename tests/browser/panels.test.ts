@@ -7,9 +7,9 @@
  * same state, and with independent truths: the course's matrix for uniform knots
  * (2 1 / 1 4 1 / ... / 1 2 with d_i = 3(x_{i+1} - x_{i-1})) and chord lengths for chordal knots.
  */
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
+import { describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { appUrl, withPage, type PageSession } from './harness';
 
 /** A bare page on the dev server's origin, so that the app's modules can be imported into it. */
 const FIXTURE_PATH = 'panels-under-test.html';
@@ -45,50 +45,40 @@ const POINTS: Pair[] = [
   [3.5, -0.5],
 ];
 
-let server: AppServer | undefined;
-let browser: Browser | undefined;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
-/** Opens the bare page (served by a route) with the three panels mounted on `overrides` of the default state. */
-async function openPanels(overrides: Record<string, unknown> = {}): Promise<OpenedPage> {
-  if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-  const opened = await openPage(browser, 'about:blank', { viewport: VIEWPORT });
-  const { page } = opened;
-  await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
-  await page.goto(new URL(FIXTURE_PATH, server.url).href, { waitUntil: 'load' });
-  await page.evaluate(`(async () => {
-    const { mountSplineLab } = await import('/src/app/mount.ts');
-    const { loadSplineCore } = await import('/src/core/index.ts');
-    const { adoptStyles } = await import('/src/app/styles.ts');
-    const { createPointsPanel } = await import('/src/views/panels/points-panel.ts');
-    const { createCoefficientsPanel } = await import('/src/views/panels/coefficients-panel.ts');
-    const { createMatrixPanel } = await import('/src/views/panels/matrix-panel.ts');
-    const { DEFAULT_STATE, toSplineInput } = await import('/src/state/state.ts');
-    adoptStyles(document);
-    const core = await loadSplineCore();
-    const state = { ...DEFAULT_STATE, ...${JSON.stringify(overrides)} };
-    const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
-    window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
-    window.referenceSolve = () => {
-      const s = core.solve(toSplineInput(window.panelsLab.store.state));
-      const list = (a) => Array.from(a);
-      return {
-        knots: list(s.knots), slopes: list(s.slopes), coefficients: list(s.coefficients),
-        pointCount: s.pointCount, intervalCount: s.intervalCount,
-        system: s.system && { lower: list(s.system.lower), diagonal: list(s.system.diagonal), upper: list(s.system.upper), rhs: list(s.system.rhs), cyclic: s.system.cyclic },
+/**
+ * Opens the bare page (served by a route) with the three panels mounted on `overrides` of the
+ * default state, and runs `body` on it (withPage: no page errors, the context closed).
+ */
+function withPanels(overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
+  return withPage({ url: 'about:blank', viewport: VIEWPORT }, async (opened) => {
+    const { page } = opened;
+    await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
+    await page.goto(appUrl(FIXTURE_PATH), { waitUntil: 'load' });
+    await page.evaluate(`(async () => {
+      const { mountSplineLab } = await import('/src/app/mount.ts');
+      const { loadSplineCore } = await import('/src/core/index.ts');
+      const { adoptStyles } = await import('/src/app/styles.ts');
+      const { createPointsPanel } = await import('/src/views/panels/points-panel.ts');
+      const { createCoefficientsPanel } = await import('/src/views/panels/coefficients-panel.ts');
+      const { createMatrixPanel } = await import('/src/views/panels/matrix-panel.ts');
+      const { DEFAULT_STATE, toSplineInput } = await import('/src/state/state.ts');
+      adoptStyles(document);
+      const core = await loadSplineCore();
+      const state = { ...DEFAULT_STATE, ...${JSON.stringify(overrides)} };
+      const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
+      window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
+      window.referenceSolve = () => {
+        const s = core.solve(toSplineInput(window.panelsLab.store.state));
+        const list = (a) => Array.from(a);
+        return {
+          knots: list(s.knots), slopes: list(s.slopes), coefficients: list(s.coefficients),
+          pointCount: s.pointCount, intervalCount: s.intervalCount,
+          system: s.system && { lower: list(s.system.lower), diagonal: list(s.system.diagonal), upper: list(s.system.upper), rhs: list(s.system.rhs), cyclic: s.system.cyclic },
+        };
       };
-    };
-  })()`);
-  return opened;
+    })()`);
+    await body(opened);
+  });
 }
 
 /** Replaces parts of the state (as an edit) and renders at once. */
@@ -232,24 +222,19 @@ describe('the panels show what solve() returns', () => {
   for (const closed of [false, true]) {
     for (const parametrization of ['uniform', 'chordal', 'centripetal']) {
       test(`every method, ${closed ? 'closed' : 'open'}, ${parametrization} knots`, async () => {
-        const { page, errors, close } = await openPanels({ points: POINTS, closed, parametrization });
-        try {
+        await withPanels({ points: POINTS, closed, parametrization }, async ({ page }) => {
           for (const method of methods) {
             await setState(page, method);
             await expectPanelsToMatchSolve(page);
           }
-          expect(errors).toEqual([]);
-        } finally {
-          await close();
-        }
+        });
       });
     }
   }
 });
 
 test('uniform natural knots give the course’s matrix 2 1 / 1 4 1 / … / 1 2 with d_i = 3(x_{i+1} − x_{i−1})', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural', end: 'natural', parametrization: 'uniform' });
-  try {
+  await withPanels({ points: POINTS, family: 'natural', end: 'natural', parametrization: 'uniform' }, async ({ page }) => {
     const n = POINTS.length;
     const x = (i: number): number => (POINTS[i] as Pair)[0];
     const y = (i: number): number => (POINTS[i] as Pair)[1];
@@ -266,15 +251,11 @@ test('uniform natural knots give the course’s matrix 2 1 / 1 4 1 / … / 1 2 w
     }
     // Zeros are drawn as empty cells, not as numbers.
     expect(await page.locator(`${matrix} ${ROW}[data-row="0"] td[data-col="3"]`).textContent()).toBe('');
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('a closed chordal curve shows the corner entries at their places: A[0][n−1] = h_0, A[n−1][0] = h_{n−2}', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, closed: true, family: 'natural', parametrization: 'chordal' });
-  try {
+  await withPanels({ points: POINTS, closed: true, family: 'natural', parametrization: 'chordal' }, async ({ page }) => {
     const n = POINTS.length;
     const chord = (i: number): number => {
       const [ax, ay] = POINTS[i] as Pair;
@@ -293,15 +274,11 @@ test('a closed chordal curve shows the corner entries at their places: A[0][n−
     expect(await closing.count()).toBe(1);
     const total = POINTS.reduce((sum, _, i) => sum + chord(i), 0);
     expect(Number(await closing.locator('td:nth-child(4)').getAttribute('data-value'))).toBeCloseTo(total, 12);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('the slope formulas of finite differences and cardinal splines evaluate to the slopes shown', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, parametrization: 'chordal' });
-  try {
+  await withPanels({ points: POINTS, parametrization: 'chordal' }, async ({ page }) => {
     for (const method of [{ family: 'finite-difference' }, { family: 'cardinal', tension: 0.25 }]) {
       await setState(page, method);
       const lines = await page.$$eval(`${matrix} ${ROW} .sl-substitution`, (elements) => elements.map((element) => element.textContent ?? ''));
@@ -314,10 +291,7 @@ test('the slope formulas of finite differences and cardinal splines evaluate to 
         expect(Math.abs(value - slope)).toBeLessThan(2e-3 * Math.max(1, Math.abs(slope)));
       });
     }
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 /** Evaluates "(0.5 − (-1.5))/(2·1) + ..." (numbers, + − · /, parentheses) as arithmetic. */
@@ -328,8 +302,7 @@ function evaluateArithmetic(text: string): number {
 }
 
 test('typing a coordinate moves the point and updates the numbers; a non-number is refused with a message', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural', parametrization: 'chordal' });
-  try {
+  await withPanels({ points: POINTS, family: 'natural', parametrization: 'chordal' }, async ({ page }) => {
     const x2 = page.getByRole('textbox', { name: 'x of P2' });
     await x2.fill('1.25');
     await flush(page);
@@ -369,15 +342,11 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
     await flush(page);
     expect((await editorState(page)).points[0]).toEqual([-3, -2]);
     await expectPanelsToMatchSolve(page);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('adding and deleting points from the table', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, selectedPoint: 1 });
-  try {
+  await withPanels({ points: POINTS, selectedPoint: 1 }, async ({ page }) => {
     await page.getByRole('button', { name: 'Add point after P₁' }).click();
     await flush(page);
     let state = await editorState(page);
@@ -390,15 +359,11 @@ test('adding and deleting points from the table', async () => {
     state = await editorState(page);
     expect(state.points).toEqual(POINTS);
     await expectPanelsToMatchSolve(page);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('hovering or selecting a row highlights the same knot or interval in the other panels', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural' });
-  try {
+  await withPanels({ points: POINTS, family: 'natural' }, async ({ page }) => {
     await page.locator(`${points} ${ROW}[data-row="3"] th`).hover();
     await flush(page);
     expect(await page.locator(`${points} ${ROW}[data-row="3"]`).getAttribute('class')).toContain('is-hovered');
@@ -435,17 +400,13 @@ test('hovering or selecting a row highlights the same knot or interval in the ot
     await page.mouse.move(VIEWPORT.width - 1, VIEWPORT.height - 1);
     await flush(page);
     expect(await page.locator('#root .is-hovered').count()).toBe(0);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('10,000 points render a bounded number of rows, and scrolling shows the rows in view', async () => {
   const count = 10_000;
   const many = Array.from({ length: count }, (_, i): Pair => [i / 100, Math.sin(i / 10)]);
-  const { page, errors, close } = await openPanels({ points: many, family: 'natural', closed: true });
-  try {
+  await withPanels({ points: many, family: 'natural', closed: true }, async ({ page }) => {
     for (const panel of [points, coefficients, matrix]) {
       const rendered = await page.locator(`${panel} ${ROW}`).count();
       expect(rendered).toBeGreaterThan(0);
@@ -473,15 +434,11 @@ test('10,000 points render a bounded number of rows, and scrolling shows the row
     const corner = await cellValue(page, `${matrix} ${ROW}[data-row="${count - 1}"] td[data-col="0"]`);
     const reference = await referenceSolve(page);
     expect(corner).toBe(reference.system?.upper[count - 1]);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('a state that cannot be solved keeps the last valid numbers, dimmed, with a note', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, parametrization: 'chordal' });
-  try {
+  await withPanels({ points: POINTS, parametrization: 'chordal' }, async ({ page }) => {
     // P1 on top of P0: chordal knots stop increasing.
     const x1 = page.getByRole('textbox', { name: 'x of P1' });
     const y1 = page.getByRole('textbox', { name: 'y of P1' });
@@ -504,15 +461,11 @@ test('a state that cannot be solved keeps the last valid numbers, dimmed, with a
     // The inputs keep what was typed (no edit is lost).
     expect(await x1.inputValue()).toBe('-3');
     expect(await page.locator('#root').textContent()).not.toContain('NaN');
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('the heading opens and closes a panel through the state', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS });
-  try {
+  await withPanels({ points: POINTS }, async ({ page }) => {
     const toggle = page.getByRole('button', { name: 'Coefficients' });
     expect(await toggle.getAttribute('aria-expanded')).toBe('true');
     await toggle.click();
@@ -525,10 +478,7 @@ test('the heading opens and closes a panel through the state', async () => {
     expect((await editorState(page)).panels).toContain('coefficients');
     expect(await page.locator(`${coefficients} table`).isVisible()).toBe(true);
     await expectPanelsToMatchSolve(page);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 describe('the panels’ pure helpers', () => {

@@ -9,14 +9,14 @@
  *   - a fuzz of links: every page answers within a second, raises no error, shows no NaN, and
  *     storage keeps the last good state.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { beyondLimitMessage } from '../../web/src/core/limits';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { STORAGE_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, launchBrowser, openPage, startServer, type AppServer } from './harness';
+import { ARTIFACTS_DIR, appUrl, withPage } from './harness';
 import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
@@ -26,17 +26,8 @@ const DESKTOP = { width: 1280, height: 860 };
 /** How long a page may take to answer an evaluate() after it loaded a link. */
 const ANSWER_TIMEOUT_MS = 1000;
 
-let server: AppServer;
-let browser: Browser;
-
 beforeAll(async () => {
-  [server, browser] = await Promise.all([startServer(), launchBrowser()]);
   await mkdir(ARTIFACTS_DIR, { recursive: true });
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 type Lab = HTMLElement & { splineLab: SplineLab };
@@ -80,8 +71,7 @@ function visibleText(page: Page): Promise<string> {
 describe('extreme numbers never freeze the page', () => {
   test('Bézier handles near 1e26 from a valid link: the page answers, fits the points and draws the curve', async () => {
     const link = '#method=finite-difference&parametrization=custom&knots=0,1e-9,1e9&points=0,0;1e9,1e9;0,0';
-    const { page, errors, close } = await openPage(browser, `${server.url}${link}`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: link, viewport: DESKTOP }, async ({ page }) => {
       const state = await pageState(page);
       expect(state.points).toEqual([
         [0, 0],
@@ -98,15 +88,11 @@ describe('extreme numbers never freeze the page', () => {
       });
       expect(shown.width).toBeGreaterThan(0);
       expect(await visibleText(page)).not.toMatch(/NaN|Infinity/);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('the canvas grid and labels stay bounded whatever the zoom: a wheel far out and back answers', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}#points=1e9,1e9;-1e9,-1e9;1e9,-1e9`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: '#points=1e9,1e9;-1e9,-1e9;1e9,-1e9', viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
       const canvas = page.locator(CANVAS);
       await canvas.hover();
@@ -114,10 +100,7 @@ describe('extreme numbers never freeze the page', () => {
       expect(await answersWithinASecond(page)).toBe(2);
       for (let k = 0; k < 60; k += 1) await page.mouse.wheel(0, -4000);
       expect(await answersWithinASecond(page)).toBe(2);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -127,7 +110,7 @@ async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promi
   await page.waitForTimeout(800);
   await page.evaluate(([key, value]) => localStorage.setItem(key, value), [STORAGE_KEY, encodeHash(saved)] as const);
   await page.goto('about:blank');
-  await page.goto(`${server.url}${hash}`);
+  await page.goto(appUrl(hash));
 }
 
 describe('a refused link never costs the saved curve', () => {
@@ -139,8 +122,7 @@ describe('a refused link never costs the saved curve', () => {
     ['a number that is not one', '#points=NaN,0;1,1'],
     ['a number beyond the limit', '#points=0,0;1e10,1'],
   ])('%s: storage is untouched until an edit, and the notice opens the saved curve', async (_, hash) => {
-    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await saveThenOpen(page, SAVED, hash);
       expect(await pageState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
@@ -153,15 +135,11 @@ describe('a refused link never costs the saved curve', () => {
       expect(await pageState(page)).toEqual(SAVED);
       expect(await notice.count()).toBe(0);
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('after a refused link, the first edit saves the edited curve', async () => {
-    const { page, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await saveThenOpen(page, SAVED, '#v=2');
       await pageState(page);
       const y0 = page.getByLabel('y of P0');
@@ -170,16 +148,13 @@ describe('a refused link never costs the saved curve', () => {
       await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, STORAGE_KEY);
       const saved = decodeHash(await page.evaluate((key) => localStorage.getItem(key) ?? '', STORAGE_KEY));
       expect(saved.ok && saved.state.points[0]).toEqual([-3, -2]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('one limit for every way in', () => {
   test('the points table refuses 1e10 with the sentence a link gives, and the curve can still be shared', async () => {
-    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
       const x2 = page.getByLabel('x of P2');
       await x2.fill('1e10');
@@ -196,10 +171,7 @@ describe('one limit for every way in', () => {
       const state = await pageState(page);
       expect(state.points[2]).toEqual([1e9, 0.8]);
       expect(decodeHash(encodeHash(state))).toEqual({ ok: true, state });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -208,8 +180,7 @@ describe('no numbers of another curve', () => {
     ['one point', '#points=1,1'],
     ['coinciding chordal points', '#points=0,0;1,1;1,1;2,0&parametrization=chordal'],
   ])('%s: the points and the message, and nothing of the default curve', async (_, hash) => {
-    const { page, errors, close } = await openPage(browser, `${server.url}${hash}`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
       const state = await pageState(page);
       const error = page.locator('[data-testid="spline-error"]');
       await error.waitFor();
@@ -223,30 +194,23 @@ describe('no numbers of another curve', () => {
       const coefficients = (await page.locator('[data-testid="coefficients"]').innerText()).replace(/\s+/g, ' ');
       expect(coefficients).not.toMatch(/-1\.5|2\.2|3\.5/);
       expect(await visibleText(page)).not.toMatch(/NaN/);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('results that cannot be trusted are flagged', () => {
   test('an ill-conditioned not-a-knot system: the canvas warns how many digits remain', async () => {
     const hash = '#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot&parametrization=custom&knots=0,1,1.0000000001,2';
-    const { page, errors, close } = await openPage(browser, `${server.url}${hash}`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
       const warning = page.locator('[data-testid="accuracy-warning"]');
       await warning.waitFor();
       expect(await warning.textContent()).toContain('ill-conditioned');
       // Spread the knots: the warning goes.
-      await page.goto(`${server.url}#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot`);
+      await page.goto(appUrl('#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot'));
       await pageState(page);
       expect(await warning.isHidden()).toBe(true);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -289,14 +253,13 @@ describe('a fuzz of links', () => {
 
   test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', { timeout: 240_000 }, async () => {
     const next = random(20261215);
-    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
       let lastGood = encodeHash(await pageState(page));
       await page.waitForTimeout(600);
       for (let k = 0; k < FUZZ_LINKS; k += 1) {
         const hash = fuzzedLink(next);
-        await page.goto(`${server.url}${hash}`);
+        await page.goto(appUrl(hash));
         await page.reload();
         const state = await pageState(page);
         await answersWithinASecond(page);
@@ -311,17 +274,13 @@ describe('a fuzz of links', () => {
         }
         expect(stored, hash).toBe(lastGood);
       }
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('history', () => {
   test('a student who never pauses still gets a Back step per gesture, not one for the whole session', async () => {
-    const { page, errors, close } = await openPage(browser, server.url, { viewport: DESKTOP });
-    try {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
@@ -343,9 +302,6 @@ describe('history', () => {
       await page.waitForFunction(() => !location.hash.includes('points=-3,9;'));
       const back = await pageState(page);
       expect(back.points[0]?.[1]).toBeGreaterThan(0);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });

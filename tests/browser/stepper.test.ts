@@ -11,12 +11,12 @@
  * the plotted one-sided second derivatives equal x'' = (2a2 + 6a3 ū)/h² from the coefficients.
  */
 import { mkdirSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
 import type { SplineCore } from '../../web/src/core';
 import type { formatComputed } from '../../web/src/ui/format';
 import type { toSplineInput } from '../../web/src/state/state';
-import { ARTIFACTS_DIR, buildApp, launchBrowser, openPage, startServer, startStaticServer, type AppServer, type OpenedPage } from './harness';
+import { ARTIFACTS_DIR, buildApp, startStaticServer, withPage, type PageSession } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -49,19 +49,6 @@ const METHODS: readonly (readonly [string, Record<string, unknown>])[] = [
   ['closed cardinal, custom knots', { family: 'cardinal', tension: 0, parametrization: 'custom', closed: true, knots: [0, 1, 3, 4, 6, 7] }],
 ];
 
-let server: AppServer | undefined;
-let browser: Browser | undefined;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
 /** The modules the tests compute their references with, as the page has them (see loadReference). */
 interface Reference {
   core: SplineCore;
@@ -85,14 +72,17 @@ async function loadReference(page: Page): Promise<void> {
   })()`);
 }
 
-/** Opens the app and sets `overrides` of its state (no undo step), with the stepper and the matrix open. */
-async function openApp(overrides: Record<string, unknown> = {}): Promise<OpenedPage> {
-  if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-  const opened = await openPage(browser, server.url, { viewport: VIEWPORT });
-  await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
-  await loadReference(opened.page);
-  await setState(opened.page, { points: POINTS, panels: ['stepper', 'matrix'], ...overrides });
-  return opened;
+/**
+ * Opens the app and sets `overrides` of its state (no undo step), with the stepper and the matrix
+ * open, and runs `body` on it (withPage: no page errors, the context closed).
+ */
+function withApp(overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
+  return withPage({ viewport: VIEWPORT }, async (opened) => {
+    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
+    await loadReference(opened.page);
+    await setState(opened.page, { points: POINTS, panels: ['stepper', 'matrix'], ...overrides });
+    await body(opened);
+  });
 }
 
 /** Replaces parts of the state (a view change, no undo step) and renders at once. */
@@ -335,8 +325,7 @@ function relativelyEqual(actual: number, expected: number, scale: number): void 
 describe('stepping through the derivation', () => {
   for (const [name, overrides] of METHODS) {
     test(`${name}: every step, forwards and back, shows typeset math whose numbers are the core's`, async () => {
-      const { page, errors, close } = await openApp(overrides);
-      try {
+      await withApp(overrides, async ({ page }) => {
         const steps = await walk(page);
         const points = (overrides.points as Pair[] | undefined) ?? POINTS;
         const closed = overrides.closed === true;
@@ -351,10 +340,7 @@ describe('stepping through the derivation', () => {
           const slope = shown.get(`slopes[${i}]`) ?? shown.get(closed ? `system.steps.cyclic.solution[${i}]` : `system.steps.solution[${i}]`);
           expect(slope, `slope ${i} shown`).toBeDefined();
         }
-        expect(errors).toEqual([]);
-      } finally {
-        await close();
-      }
+      });
     });
   }
 });
@@ -362,8 +348,7 @@ describe('stepping through the derivation', () => {
 describe('the numbers of the Thomas algorithm', () => {
   for (const closed of [false, true]) {
     test(`${closed ? 'closed (Sherman-Morrison)' : 'open'}: the values shown satisfy the recurrences, and the slopes solve the system shown`, async () => {
-      const { page, errors, close } = await openApp({ family: 'natural', end: 'natural', parametrization: 'chordal', closed });
-      try {
+      await withApp({ family: 'natural', end: 'natural', parametrization: 'chordal', closed }, async ({ page }) => {
         const steps = await walk(page);
         const v = new Map<string, number[]>();
         for (const step of steps) for (const value of step.values) v.set(value.key, value.values);
@@ -410,16 +395,12 @@ describe('the numbers of the Thomas algorithm', () => {
             relativelyEqual(left, d(i)[k] as number, d(i)[k] as number);
           }
         }
-        expect(errors).toEqual([]);
-      } finally {
-        await close();
-      }
+      });
     });
   }
 
   test('a row of the system is highlighted in the matrix panel while its step is shown', async () => {
-    const { page, errors, close } = await openApp({ family: 'natural', end: 'natural', parametrization: 'uniform', closed: false });
-    try {
+    await withApp({ family: 'natural', end: 'natural', parametrization: 'uniform', closed: false }, async ({ page }) => {
       const n = POINTS.length;
       // Row 2, then forward elimination of row 3 (sub-step n + 3), then back substitution of row 1.
       for (const [index, row] of [
@@ -432,15 +413,11 @@ describe('the numbers of the Thomas algorithm', () => {
         expect((await editorState(page)).selectedPoint).toBe(row);
         await expect.poll(() => page.locator(`${MATRIX} [data-row="${row}"].is-selected`).count()).toBe(1);
       }
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('finite-difference and cardinal slopes shown follow their formulas (MATH.md)', async () => {
-    const { page, errors, close } = await openApp({ family: 'finite-difference', parametrization: 'chordal' });
-    try {
+    await withApp({ family: 'finite-difference', parametrization: 'chordal' }, async ({ page }) => {
       const shownValues = async (): Promise<Map<string, number[]>> => {
         const map = new Map<string, number[]>();
         for (let index = 0; index < POINTS.length; index += 1) {
@@ -475,17 +452,13 @@ describe('the numbers of the Thomas algorithm', () => {
       check(await shownValues(), null);
       await setState(page, { family: 'cardinal', tension: 0.25 });
       check(await shownValues(), 0.25);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('step 4 and the keys', () => {
   test('the ū slider moves the evaluated point to the value core.evaluate gives', async () => {
-    const { page, errors, close } = await openApp({ family: 'natural', parametrization: 'chordal', step: { stage: 4, index: 3 }, selectedInterval: null });
-    try {
+    await withApp({ family: 'natural', parametrization: 'chordal', step: { stage: 4, index: 3 }, selectedInterval: null }, async ({ page }) => {
       const slider = page.locator(`${STEPPER} [data-testid="stepper-ubar"]`);
       for (const ubar of [0, 0.3, 0.85, 1]) {
         await slider.fill(String(ubar));
@@ -512,15 +485,11 @@ describe('step 4 and the keys', () => {
       const after = await editorState(page);
       expect(after.step.stage).toBe(4);
       expect(after.step.ubar).toBeGreaterThan(0);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('← and → move between steps while the stepper has focus', async () => {
-    const { page, errors, close } = await openApp({ step: { stage: 2, index: 0 } });
-    try {
+    await withApp({ step: { stage: 2, index: 0 } }, async ({ page }) => {
       await page.locator(`${STEPPER} .sl-stepper__step`).focus();
       await page.keyboard.press('ArrowRight');
       await flush(page);
@@ -541,10 +510,7 @@ describe('step 4 and the keys', () => {
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: POINTS.length - 1 });
       // A step is not an edit: nothing to undo.
       expect(await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { store: { canUndo: boolean } } }).splineLab.store.canUndo)).toBe(false);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
@@ -563,8 +529,7 @@ async function plottedData(page: Page): Promise<PlottedData> {
 
 describe('continuity plots', () => {
   test('x″ jumps at the knots of a cardinal curve and is continuous, with zero ends, for the natural spline', async () => {
-    const { page, errors, close } = await openApp({ panels: ['plots'], family: 'cardinal', tension: 0, parametrization: 'chordal' });
-    try {
+    await withApp({ panels: ['plots'], family: 'cardinal', tension: 0, parametrization: 'chordal' }, async ({ page }) => {
       const cardinal = await plottedData(page);
       expect(cardinal.joins.map((join) => join.knot)).toEqual([1, 2, 3]);
       // The one-sided values are those of the Hermite form: x''(1) = (2a2 + 6a3)/h² on the left, 2a2/h² on the right.
@@ -607,17 +572,13 @@ describe('continuity plots', () => {
       await page.locator(`${PLOTS} [data-testid="plots-coordinate"]`).selectOption('y');
       await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('y″ is continuous');
       expect(await page.locator(`${PLOTS} figcaption`).allTextContents()).toEqual(['x(u)', 'y(u)', 'y′(u)', 'y″(u)']);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('overlays and presets', () => {
   test('every overlay draws for every preset without an error, and a preset is one undo step', async () => {
-    const { page, errors, close } = await openApp({ panels: ['stepper', 'plots'], selectedPoint: 2 });
-    try {
+    await withApp({ panels: ['stepper', 'plots'], selectedPoint: 2 }, async ({ page }) => {
       const presets = page.locator('#spline-lab [data-testid="presets"]');
       const ids = await presets.locator('option').evaluateAll((options) => options.map((option) => (option as HTMLOptionElement).value).filter((value) => value !== ''));
       expect(ids.length).toBeGreaterThanOrEqual(4);
@@ -653,19 +614,13 @@ describe('overlays and presets', () => {
         await flush(page);
         expect((await editorState(page)).points).toEqual(before);
       }
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });
 
 describe('loading the formulas', () => {
   test('KaTeX is not fetched until the stepper is opened', async () => {
-    if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-    const opened = await openPage(browser, server.url, { viewport: VIEWPORT });
-    const { page, errors, close } = opened;
-    try {
+    await withPage({ viewport: VIEWPORT }, async ({ page }) => {
       const requested: string[] = [];
       page.on('request', (request) => requested.push(request.url()));
       await page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
@@ -675,16 +630,11 @@ describe('loading the formulas', () => {
       await page.locator(`${STEPPER} .sl-panel__toggle`).click();
       await page.locator(`${STEPPER} .katex`).first().waitFor();
       expect(requested.filter((url) => /katex/i.test(url)).length).toBeGreaterThan(0);
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('two <spline-lab> elements typeset in their shadow roots and step independently; only fonts reach the page', async () => {
-    if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-    const { page, errors, close } = await openPage(browser, `${server.url}test-pages/two-elements.html`, { viewport: VIEWPORT });
-    try {
+    await withPage({ url: 'test-pages/two-elements.html', viewport: VIEWPORT }, async ({ page }) => {
       type LabElement = HTMLElement & { lab?: { store: { state: { step: { stage: number; index: number } } } } };
       await page.waitForFunction(() => ['first', 'second'].every((id) => (document.getElementById(id) as LabElement | null)?.lab !== undefined));
       await page.evaluate(() => {
@@ -715,36 +665,31 @@ describe('loading the formulas', () => {
       expect(styles.documentRules.length).toBeGreaterThan(0);
       expect(new Set(styles.documentRules)).toEqual(new Set(['CSSFontFaceRule']));
       expect(styles.loaded).toContain('KaTeX_Main');
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('the production build typesets under the CSP, with KaTeX fonts loaded', async () => {
-    if (browser === undefined) throw new Error('beforeAll did not start the browser');
     const outDir = `${ARTIFACTS_DIR}stepper-dist/`;
     mkdirSync(outDir, { recursive: true });
     await buildApp(outDir);
     const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
     const site = await startStaticServer({ root: outDir, headers: { 'Content-Security-Policy': csp } });
-    const { page, errors, close } = await openPage(browser, `${site.url}#panels=stepper&step=3,2`, { viewport: VIEWPORT });
     try {
-      await page.locator(`${STEPPER} .katex`).first().waitFor();
-      const fonts = await page.evaluate(async () => {
-        await document.fonts.ready;
-        const element = document.querySelector('[data-testid="stepper"] .katex .mord') as HTMLElement;
-        return {
-          family: getComputedStyle(element).fontFamily,
-          loaded: [...document.fonts].filter((font) => font.family.includes('KaTeX') && font.status === 'loaded').map((font) => font.family),
-        };
+      await withPage({ url: `${site.url}#panels=stepper&step=3,2`, viewport: VIEWPORT }, async ({ page }) => {
+        await page.locator(`${STEPPER} .katex`).first().waitFor();
+        const fonts = await page.evaluate(async () => {
+          await document.fonts.ready;
+          const element = document.querySelector('[data-testid="stepper"] .katex .mord') as HTMLElement;
+          return {
+            family: getComputedStyle(element).fontFamily,
+            loaded: [...document.fonts].filter((font) => font.family.includes('KaTeX') && font.status === 'loaded').map((font) => font.family),
+          };
+        });
+        expect(fonts.family).toMatch(/KaTeX/);
+        expect(fonts.loaded).toContain('KaTeX_Main');
+        expect(fonts.loaded).toContain('KaTeX_Math');
       });
-      expect(fonts.family).toMatch(/KaTeX/);
-      expect(fonts.loaded).toContain('KaTeX_Main');
-      expect(fonts.loaded).toContain('KaTeX_Math');
-      expect(errors).toEqual([]);
     } finally {
-      await close();
       await site.close();
     }
   });
