@@ -91,7 +91,7 @@ export const ARTIFACTS_DIR = fileURLToPath(new URL('../artifacts/', import.meta.
 /** The production build that `npx vite build` writes. */
 export const DIST_DIR = fileURLToPath(new URL('../../dist/', import.meta.url));
 
-/** The icon Chromium requests unasked, and the status it gets from openPage()'s pages. */
+/** The icon Chromium requests unasked, and the status it gets from withPage()'s pages. */
 const FAVICON_PATTERN = '**/favicon.ico';
 const HTTP_NO_CONTENT = 204;
 
@@ -198,7 +198,7 @@ export async function withPage<T>(options: PageOptions, body: (session: PageSess
     page.on('pageerror', (error) => errors.push(`uncaught: ${error.stack ?? error.message}`));
     await page.goto(resolveUrl(url), { waitUntil: 'load' });
     const result = await body({ page, context, errors });
-    const unexpected = errors.filter((error) => !expectErrors.some((pattern) => pattern.test(error)));
+    const unexpected = errors.filter((error) => !expectErrors.some((pattern) => error.search(pattern) !== -1));
     expect(unexpected, 'console errors and uncaught exceptions on the page').toEqual([]);
     return result;
   } finally {
