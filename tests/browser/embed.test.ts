@@ -22,7 +22,7 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
 import { iframeSnippet } from '../../web/src/ui/share-links';
 import { MAX_HASH_LENGTH, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, REPO_ROOT, appUrl, buildApp, startStaticServer, withPage, type PageSession } from './harness';
+import { ARTIFACTS_DIR, REPO_ROOT, appUrl, buildApp, downloaded, startStaticServer, withPage, type PageSession } from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -430,7 +430,7 @@ describe('exports from the page', () => {
         await page.locator('[data-testid="export-table"]').selectOption(table);
         await page.locator('[data-testid="export-format"]').selectOption(format);
         const [file] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-download"]').click()]);
-        return readFile((await file.path()) ?? '', 'utf8');
+        return (await downloaded(file)).toString('utf8');
       }
 
       const coefficientsCsv = (await download('coefficients', 'csv')).trim().split('\r\n').slice(1).map((line) => line.split(',').map(Number));
@@ -451,12 +451,12 @@ describe('exports from the page', () => {
       expect(a1x).toBeCloseTo(frame.coefficients[2] ?? NaN, 4);
 
       const [png] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-png"]').click()]);
-      const pngBytes = await readFile((await png.path()) ?? '');
+      const pngBytes = await downloaded(png);
       expect(pngBytes.subarray(1, 4).toString('latin1')).toBe('PNG');
       expect([pngBytes.readUInt32BE(16), pngBytes.readUInt32BE(20)]).toEqual(frame.canvas);
 
       const [svg] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-svg"]').click()]);
-      const path = /<path d="([^"]*)"/.exec(await readFile((await svg.path()) ?? '', 'utf8'))?.[1] ?? '';
+      const path = /<path d="([^"]*)"/.exec((await downloaded(svg)).toString('utf8'))?.[1] ?? '';
       const numbers = path.replace(/[MCZ]/g, ' ').trim().split(/\s+/).map(Number);
       // y is negated (SVG's y points down); + 0 turns -0 into the 0 the file writes.
       expect(numbers.slice(0, 2)).toEqual([frame.bezier[0], -(frame.bezier[1] ?? NaN) + 0]);

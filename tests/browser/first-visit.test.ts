@@ -7,7 +7,6 @@
  * exports. Screenshots of the pages at 390, 1280 and 1400 px, light and dark, go to
  * tests/artifacts/.
  */
-import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import type { Locator, Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
@@ -15,7 +14,7 @@ import type { SplineLab } from '../../web/src/app/mount';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, appUrl, withPage, type PageSession } from './harness';
+import { ARTIFACTS_DIR, appUrl, downloaded, withPage, type PageSession } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const DESKTOP = { width: 1280, height: 800 };
@@ -307,7 +306,7 @@ describe('printing and handouts', () => {
         for (const scale of [2, 3]) {
           await page.getByTestId('export-png-scale').selectOption(String(scale));
           const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-png').click()]);
-          const png = await readFile((await download.path()) ?? '');
+          const png = await downloaded(download);
           const box = await canvas.evaluate((element) => [element.getBoundingClientRect().width, element.getBoundingClientRect().height]);
           // The view's CSS size may be fractional: the image is that size times the scale, rounded.
           const size = [png.readUInt32BE(16), png.readUInt32BE(20)];
@@ -315,7 +314,7 @@ describe('printing and handouts', () => {
         }
         await page.getByTestId('export-svg-details').check();
         const [svgDownload] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-svg').click()]);
-        const svg = await readFile((await svgDownload.path()) ?? '', 'utf8');
+        const svg = (await downloaded(svgDownload)).toString('utf8');
         for (const group of ['axes', 'axis-values', 'tangent-handles', 'point-labels']) expect(svg).toContain(`<g class="${group}"`);
 
         await page.emulateMedia({ media: 'print' });

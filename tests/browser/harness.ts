@@ -44,7 +44,7 @@
  * Screenshots for a human to look at go to tests/artifacts/ (ignored by git): see ARTIFACTS_DIR.
  */
 import { fileURLToPath } from 'node:url';
-import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type BrowserServer, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type BrowserServer, type Download, type Page } from 'playwright-core';
 import { expect, inject } from 'vitest';
 import { build, createServer } from 'vite';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../scripts/lib/chromium.mjs';
@@ -167,6 +167,16 @@ export async function disconnectBrowser(): Promise<void> {
   const open = connection;
   connection = undefined;
   if (open !== undefined) await (await open).close();
+}
+
+/**
+ * The bytes of a finished download. (download.path() is not available to a browser connected
+ * remotely, as the shared Chromium is: the file is streamed over the connection instead.)
+ */
+export async function downloaded(download: Download): Promise<Buffer> {
+  const chunks: Buffer[] = [];
+  for await (const chunk of await download.createReadStream()) chunks.push(chunk as Buffer);
+  return Buffer.concat(chunks);
 }
 
 /** An absolute URL as it is; anything else after the app's URL. */
