@@ -529,7 +529,7 @@ describe('an exercise', () => {
   test('a locked <spline-lab> hides and disables every control of the method: method, tension and its presets, end condition, parametrization, closed', async () => {
     await withEditor(async ({ page }) => {
       await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'));
-      await page.addScriptTag({ type: 'module', url: appUrl('src/element.ts') });
+      await page.addScriptTag({ type: 'module', url: appUrl('src/app/element.ts') });
       const exercise = page.locator('spline-lab[locked] [data-slot="controls"]');
       await exercise.locator('form').waitFor();
       for (const selector of ['select', 'input', '.sl-control__preset']) {

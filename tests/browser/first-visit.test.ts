@@ -288,7 +288,7 @@ describe('a first visit', () => {
   test('two <spline-lab> elements on a page have distinct landmark names', async () => {
     await withApp(DEFAULT_STATE, async ({ page }) => {
       await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab id="one"></spline-lab><spline-lab id="two" locked></spline-lab>'));
-      await page.addScriptTag({ type: 'module', url: appUrl('src/element.ts') });
+      await page.addScriptTag({ type: 'module', url: appUrl('src/app/element.ts') });
       await page.locator('#two [data-slot="canvas"] canvas').waitFor();
       const names = await page.locator('spline-lab').evaluateAll((elements) => elements.map((element) => element.shadowRoot?.querySelector('[role="region"]')?.getAttribute('aria-label')));
       expect(names).toEqual(['Spline Lab 1', 'Spline Lab 2']);
