@@ -4,25 +4,13 @@
  * afterwards makes none, and a frame that only moves the hover makes none. Counted at the wasm
  * boundary (core's wasmSolveCount), so that a solve hidden anywhere in a view would show.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { ALL_PANELS } from '../../web/src/state/state';
-import { launchBrowser, openPage, startServer, type AppServer } from './harness';
+import { withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
-
-let server: AppServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startServer(), launchBrowser()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
 
 type Lab = HTMLElement & { splineLab: SplineLab };
 
@@ -57,24 +45,15 @@ async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: num
 
 describe('one solve per frame', () => {
   test('every panel open: an edit is one wasm solve, reading the frame none, a hover none', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}#panels=${ALL_PANELS.join(',')}&method=natural&end=not-a-knot`, { viewport: DESKTOP });
-    try {
+    await withPage({ url: `#panels=${ALL_PANELS.join(',')}&method=natural&end=not-a-knot`, viewport: DESKTOP }, async ({ page }) => {
       expect(await solvesOfOneEdit(page)).toEqual({ edit: 1, reading: 0, hover: 0 });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 
   test('with compare on: two, the curve and the compared curve', async () => {
-    const { page, errors, close } = await openPage(browser, `${server.url}#panels=${ALL_PANELS.join(',')}&compare=natural,natural,chordal&overlays=comb,slope-inspector`, {
-      viewport: DESKTOP,
-    });
-    try {
+    const url = `#panels=${ALL_PANELS.join(',')}&compare=natural,natural,chordal&overlays=comb,slope-inspector`;
+    await withPage({ url, viewport: DESKTOP }, async ({ page }) => {
       expect(await solvesOfOneEdit(page)).toEqual({ edit: 2, reading: 0, hover: 0 });
-      expect(errors).toEqual([]);
-    } finally {
-      await close();
-    }
+    });
   });
 });

@@ -7,9 +7,9 @@
  *
  * The panels are mounted on their own in a bare page of the Vite dev server, as in panels.test.ts.
  */
-import { afterAll, beforeAll, expect, test } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { launchBrowser, openPage, startServer, type AppServer, type OpenedPage } from './harness';
+import type { Page } from 'playwright-core';
+import { expect, test } from 'vitest';
+import { appUrl, type PageSession, withPage } from './harness';
 
 /** A bare page on the dev server's origin, so that the app's modules can be imported into it. */
 const FIXTURE_PATH = 'table-panel-under-test.html';
@@ -33,26 +33,15 @@ const POINTS = [
   [3.5, -0.5],
 ];
 
-let server: AppServer | undefined;
-let browser: Browser | undefined;
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
-/** Opens the bare page with the three table panels mounted on `overrides` of the default state. */
-async function openPanels(overrides: Record<string, unknown>): Promise<OpenedPage> {
-  if (server === undefined || browser === undefined) throw new Error('beforeAll did not start the server and browser');
-  const opened = await openPage(browser, 'about:blank', { viewport: VIEWPORT });
+/**
+ * Opens the bare page with the three table panels mounted on `overrides` of the default state, and
+ * runs `body` on it (withPage: no page errors, the context closed).
+ */
+function withPanels(overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
+  return withPage({ url: 'about:blank', viewport: VIEWPORT }, async (opened) => {
   const { page } = opened;
   await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
-  await page.goto(new URL(FIXTURE_PATH, server.url).href, { waitUntil: 'load' });
+  await page.goto(appUrl(FIXTURE_PATH), { waitUntil: 'load' });
   await page.evaluate(`(async () => {
     const { mountSplineLab } = await import('/src/app/mount.ts');
     const { loadSplineCore } = await import('/src/core/index.ts');
@@ -67,7 +56,8 @@ async function openPanels(overrides: Record<string, unknown>): Promise<OpenedPag
     const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
     window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
   })()`);
-  return opened;
+  await body(opened);
+  });
 }
 
 /** Replaces parts of the state (as an edit) and renders at once. */
@@ -89,8 +79,7 @@ async function matrixShows(page: Page): Promise<{ heading: string; lead: string;
 }
 
 test('the matrix panel shows the table the method needs, named from the one table of method names', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, family: 'finite-difference' });
-  try {
+  await withPanels({ points: POINTS, family: 'finite-difference' }, async ({ page }) => {
     expect(await matrixShows(page)).toEqual({
       heading: 'Formulas for the slopes',
       lead: 'Finite differences: no system to solve, each slope is a formula:',
@@ -112,15 +101,11 @@ test('the matrix panel shows the table the method needs, named from the one tabl
     expect(shown).toMatchObject({ heading: 'System for the slopes', system: true, formulas: false });
     expect(shown.lead).toMatch(/^The system A x′ = d/);
     expect(await page.locator(`${matrix} .sl-system-table ${ROW}`).count()).toBe(POINTS.length);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
 
 test('on a closed curve the closing row is never highlighted, and the arrow keys stop at the last point', async () => {
-  const { page, errors, close } = await openPanels({ points: POINTS, family: 'natural', closed: true });
-  try {
+  await withPanels({ points: POINTS, family: 'natural', closed: true }, async ({ page }) => {
     const last = POINTS.length - 1;
     // The closing row P_n = P_0 is shown but stands for no knot of its own.
     expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).count()).toBe(1);
@@ -143,8 +128,5 @@ test('on a closed curve the closing row is never highlighted, and the arrow keys
     await page.evaluate('window.panelsLab.flush()');
     expect(await page.evaluate('window.panelsLab.store.state.selectedPoint')).toBe(last);
     expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).getAttribute('class')).not.toMatch(/is-(selected|hovered|related)/);
-    expect(errors).toEqual([]);
-  } finally {
-    await close();
-  }
+  });
 });
