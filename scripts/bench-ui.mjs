@@ -61,9 +61,23 @@ const eliminationOfMiddleRow = (n) => ({ stage: 3, index: n + Math.floor(n / 2) 
 const CASES = [
   { name: '50 points, every panel open', points: 50, panels: ALL_PANELS, frameTarget: 8 },
   // The panels below the fold on screen instead: the stepper at a step that the drag changes, and the plots.
-  { name: '50 points, every panel open, scrolled to the stepper and plots', points: 50, panels: ALL_PANELS, scrollTo: 'stepper', step: eliminationOfMiddleRow(50), frameTarget: 8 },
+  {
+    name: '50 points, every panel open, scrolled to the stepper and plots',
+    points: 50,
+    panels: ALL_PANELS,
+    scrollTo: 'stepper',
+    step: eliminationOfMiddleRow(50),
+    frameTarget: 8,
+  },
   { name: '10,000 points, every panel open', points: 10_000, panels: ALL_PANELS, frameTarget: 16 },
-  { name: '10,000 points, every panel open, scrolled to the stepper and plots', points: 10_000, panels: ALL_PANELS, scrollTo: 'stepper', step: eliminationOfMiddleRow(10_000), frameTarget: 16 },
+  {
+    name: '10,000 points, every panel open, scrolled to the stepper and plots',
+    points: 10_000,
+    panels: ALL_PANELS,
+    scrollTo: 'stepper',
+    step: eliminationOfMiddleRow(10_000),
+    frameTarget: 16,
+  },
   // The editor alone (canvas, controls, knot line): what the panels add is the difference.
   { name: '10,000 points, every panel closed', points: 10_000, panels: [], frameTarget: 16 },
 ];
@@ -115,7 +129,18 @@ async function runCase(browser, url, benchCase) {
     ({ points, panels, step, scrollTo }) => {
       const root = document.getElementById('spline-lab');
       const lab = root.splineLab;
-      lab.store.update((state) => ({ ...state, points, panels, step: step ?? state.step, parametrization: 'uniform', family: 'natural', end: 'natural', closed: false, selectedPoint: null, selectedInterval: null }));
+      lab.store.update((state) => ({
+        ...state,
+        points,
+        panels,
+        step: step ?? state.step,
+        parametrization: 'uniform',
+        family: 'natural',
+        end: 'natural',
+        closed: false,
+        selectedPoint: null,
+        selectedInterval: null,
+      }));
       lab.flush();
       root.querySelector('button[aria-label="Fit the view to the points"]').click();
       lab.flush();
@@ -233,7 +258,8 @@ async function runCase(browser, url, benchCase) {
   await context.close();
 
   const sideTime = (frame) => frame.views.filter(([slot]) => SIDE_SLOTS.has(slot)).reduce((sum, [, time]) => sum + time, 0);
-  const otherTime = (frame) => frame.views.filter(([slot]) => slot !== 'canvas' && !SIDE_SLOTS.has(slot)).reduce((sum, [, time]) => sum + time, 0);
+  const otherTime = (frame) =>
+    frame.views.filter(([slot]) => slot !== 'canvas' && !SIDE_SLOTS.has(slot)).reduce((sum, [, time]) => sum + time, 0);
   const total = (frame) => frame.solve + frame.views.reduce((sum, [, time]) => sum + time, 0) + frame.layout;
   return {
     frames: frames.length,
@@ -262,7 +288,11 @@ await build({
   configFile: false,
   logLevel: 'error',
   clearScreen: false,
-  build: { outDir: drawOutDir, emptyOutDir: true, lib: { entry: DRAW_MODULE, formats: ['iife'], name: DRAW_GLOBAL, fileName: () => 'draw.js' } },
+  build: {
+    outDir: drawOutDir,
+    emptyOutDir: true,
+    lib: { entry: DRAW_MODULE, formats: ['iife'], name: DRAW_GLOBAL, fileName: () => 'draw.js' },
+  },
 });
 const drawScript = await readFile(join(drawOutDir, 'draw.js'), 'utf8');
 await rm(drawOutDir, { recursive: true, force: true });
@@ -272,7 +302,9 @@ const url = server.url;
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: [...CHROMIUM_FLAGS], headless: true });
 let failed = false;
 try {
-  console.log(`Spline Lab UI benchmark: headless Chromium ${browser.version()}, ${VIEWPORT.width}×${VIEWPORT.height}, ${DRAG_FRAMES} frames of a mouse drag per case.`);
+  console.log(
+    `Spline Lab UI benchmark: headless Chromium ${browser.version()}, ${VIEWPORT.width}×${VIEWPORT.height}, ${DRAG_FRAMES} frames of a mouse drag per case.`,
+  );
   for (const benchCase of CASES) {
     const result = await runCase(browser, url, benchCase);
     console.log(`\n${benchCase.name} (${result.frames} frames measured; timer resolution ${result.isolated ? '5 µs' : '100 µs'})`);

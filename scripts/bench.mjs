@@ -89,7 +89,9 @@ function printTable(rows) {
   console.log('Open natural spline, uniform knots, random walk: ns per point (median)');
   console.log(line(header));
   for (const cells of body) console.log(line(cells));
-  console.log(`targets: wasm/native <= ${MAX_WASM_OVER_NATIVE}, d3/wasm >= ${MIN_D3_OVER_WASM}; wasm memory: growth since load per point (linear in n if constant)`);
+  console.log(
+    `targets: wasm/native <= ${MAX_WASM_OVER_NATIVE}, d3/wasm >= ${MIN_D3_OVER_WASM}; wasm memory: growth since load per point (linear in n if constant)`,
+  );
 }
 
 function mark(met) {

@@ -16,10 +16,10 @@ import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   MissingToolError,
-  REPO_ROOT,
   newestModification,
   oldestModification,
   queryTool,
+  REPO_ROOT,
   reportDone,
   reportFailure,
   reportStarting,
@@ -52,7 +52,9 @@ function ensureNpmPackages() {
     reportDone('npm packages installed');
     return;
   }
-  reportStarting(installedAt === null ? 'installing npm packages (npm ci)' : 'package-lock.json changed: reinstalling npm packages (npm ci)');
+  reportStarting(
+    installedAt === null ? 'installing npm packages (npm ci)' : 'package-lock.json changed: reinstalling npm packages (npm ci)',
+  );
   runTool('npm', ['ci', '--no-audit', '--no-fund'], { installHint: 'install Node.js 20 or later (https://nodejs.org)' });
   reportDone('npm packages installed');
 }
@@ -68,7 +70,8 @@ function installMatchesLock(lockFile, installRecord) {
   const installed = JSON.parse(readFileSync(installRecord, 'utf8')).packages ?? {};
   const ROOT_PACKAGE = '';
   const lockedPresent = Object.entries(locked).every(
-    ([path, entry]) => path === ROOT_PACKAGE || entry.optional === true || entry.devOptional === true || installed[path]?.version === entry.version,
+    ([path, entry]) =>
+      path === ROOT_PACKAGE || entry.optional === true || entry.devOptional === true || installed[path]?.version === entry.version,
   );
   const noneUnlocked = Object.entries(installed).every(([path, entry]) => locked[path]?.version === entry.version);
   return lockedPresent && noneUnlocked;
@@ -97,7 +100,8 @@ function lockedWasmBindgenVersion() {
   const lock = readFileSync(lockPath, 'utf8');
   // Cargo.lock lists packages as [[package]] tables: name = "..." followed by version = "...".
   const entry = /\[\[package\]\]\s*\nname = "wasm-bindgen"\s*\nversion = "([^"]+)"/.exec(lock);
-  if (entry === null || entry[1] === undefined) throw new Error(`Cargo.lock has no wasm-bindgen package: does crates/${WASM_CRATE} depend on wasm-bindgen?`);
+  if (entry === null || entry[1] === undefined)
+    throw new Error(`Cargo.lock has no wasm-bindgen package: does crates/${WASM_CRATE} depend on wasm-bindgen?`);
   return entry[1];
 }
 
@@ -116,7 +120,9 @@ function ensureWasmBindgenCli(version) {
   runTool('cargo', ['install', 'wasm-bindgen-cli', '--version', version], { installHint: CARGO_HINT });
   const installed = queryTool('wasm-bindgen', ['--version']);
   if (installed !== `wasm-bindgen ${version}`) {
-    throw new Error(`after cargo install, \`wasm-bindgen --version\` reports ${installed ?? "nothing"}: is another wasm-bindgen ahead of ~/.cargo/bin on PATH?`);
+    throw new Error(
+      `after cargo install, \`wasm-bindgen --version\` reports ${installed ?? 'nothing'}: is another wasm-bindgen ahead of ~/.cargo/bin on PATH?`,
+    );
   }
   reportDone(`wasm-bindgen ${version} installed`);
 }

@@ -12,7 +12,7 @@
  * share panel offers only the link (there is no embed.html beside the file). No Content-Security-
  * Policy applies to a file opened from disk; the build for web hosts is `npm run build`.
  */
-import { mkdtemp, mkdir, readFile, readdir, rm, writeFile } from 'node:fs/promises';
+import { mkdir, mkdtemp, readdir, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -78,7 +78,8 @@ export async function buildSingleFile(outFile = DEFAULT_OUT) {
     if (entry === null) throw new Error('the built index.html has no entry <script type="module" src="...">');
     const scripts = (await readdir(join(workDir, 'assets'))).filter((name) => name.endsWith('.js'));
     if (scripts.length !== 1) throw new Error(`expected one script after inlining dynamic imports, found ${scripts.join(', ')}`);
-    if (/<link[^>]+rel="(?:stylesheet|modulepreload)"/.test(html)) throw new Error('the built index.html links a stylesheet or preload that would not be inlined');
+    if (/<link[^>]+rel="(?:stylesheet|modulepreload)"/.test(html))
+      throw new Error('the built index.html links a stylesheet or preload that would not be inlined');
     const code = await readFile(join(workDir, entry[1]), 'utf8');
     const icon = await readFile(join(workDir, ICON_FILE));
     const single = html

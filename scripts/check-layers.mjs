@@ -33,7 +33,8 @@ const ALLOWED = {
 };
 
 /** Every import specifier in `text`. */
-const IMPORT_PATTERN = /(?:^|[\s;])(?:import|export)\s+(?:type\s+)?(?:[^'";]*?\sfrom\s+)?['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g;
+const IMPORT_PATTERN =
+  /(?:^|[\s;])(?:import|export)\s+(?:type\s+)?(?:[^'";]*?\sfrom\s+)?['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g;
 
 /** Files under `directory` that are TypeScript sources (the wasm-bindgen output is left out). */
 function sourceFiles(directory) {
@@ -81,7 +82,9 @@ for (const file of files) {
     const sameLayer = to.layer === from.layer;
     const allowed = sameLayer ? from.layer !== 'views' || to.part === from.part : ALLOWED[from.layer].includes(to.layer);
     if (!allowed) {
-      const why = sameLayer ? 'a view imports another view' : `${from.layer} may import only ${[from.layer, ...ALLOWED[from.layer]].join(', ')}`;
+      const why = sameLayer
+        ? 'a view imports another view'
+        : `${from.layer} may import only ${[from.layer, ...ALLOWED[from.layer]].join(', ')}`;
       problems.push(`${relative(SOURCE_ROOT, file)} imports ${specifier} (${to.part}): ${why}`);
     }
   }

@@ -8,7 +8,7 @@
  *
  * Run `npm run build` first. Exits 1 when the first visit is above TARGET_BYTES.
  */
-import { readFile, readdir } from 'node:fs/promises';
+import { readdir, readFile } from 'node:fs/promises';
 import { extname, join, relative, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
@@ -30,7 +30,9 @@ const VISIT_TIMEOUT_MS = 30_000;
 /** Every file under `directory`, as paths relative to it with "/" separators. */
 async function listFiles(directory) {
   const entries = await readdir(directory, { recursive: true, withFileTypes: true });
-  return entries.filter((entry) => entry.isFile()).map((entry) => relative(directory, join(entry.parentPath, entry.name)).split(sep).join('/'));
+  return entries
+    .filter((entry) => entry.isFile())
+    .map((entry) => relative(directory, join(entry.parentPath, entry.name)).split(sep).join('/'));
 }
 
 /** The paths (relative to dist/) that a fresh visit to index.html requests. */

@@ -7,8 +7,8 @@
  *                tsc --noEmit, then the Vitest `unit` project
  *   Browser:     makes sure Chromium is there, then the Vitest `browser` project
  */
-import { DEFAULT_CHROMIUM_PATH, chromiumExists, chromiumPath } from './lib/chromium.mjs';
-import { MissingToolError, TOOL_ENV, queryTool, reportDone, reportFailure, reportStarting, runTool } from './lib/run.mjs';
+import { chromiumExists, chromiumPath, DEFAULT_CHROMIUM_PATH } from './lib/chromium.mjs';
+import { MissingToolError, queryTool, reportDone, reportFailure, reportStarting, runTool, TOOL_ENV } from './lib/run.mjs';
 
 const MS_PER_SECOND = 1000;
 

@@ -5,21 +5,21 @@
  */
 import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type SplineCore } from '../web/src/core';
-import { DEFAULT_STATE, PIPELINE_STEPS, toSplineInput, type EditorState } from '../web/src/state/state';
 import {
   clampPosition,
   currentPosition,
   DEFAULT_UBAR,
   evaluationTarget,
   goToStep,
+  type Solved,
   setUbar,
   slopePhaseAt,
   stepBack,
   stepCount,
   stepForward,
   ubarOf,
-  type Solved,
 } from '../web/src/state/derivation';
+import { DEFAULT_STATE, type EditorState, PIPELINE_STEPS, toSplineInput } from '../web/src/state/state';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -125,7 +125,10 @@ describe('stepping (state changes)', () => {
     expect(goToStep(start, { stage: 4, index: 7 }, curve).selectedInterval).toBe(3);
     expect(goToStep(start, { stage: 1, index: 0 }, curve)).toMatchObject({ selectedPoint: null, selectedInterval: null });
     // Out of range: clamped.
-    expect(goToStep({ ...start, step: { stage: 1, index: 0 } }, { stage: 7, index: 99 }, curve).step).toEqual({ stage: 4, index: 2 * N - 1 });
+    expect(goToStep({ ...start, step: { stage: 1, index: 0 } }, { stage: 7, index: 99 }, curve).step).toEqual({
+      stage: 4,
+      index: 2 * N - 1,
+    });
   });
 
   test('ū: set when finite, read clamped to [0, 1]', () => {
@@ -141,7 +144,8 @@ describe('stepping (state changes)', () => {
 describe('the evaluated point', () => {
   test('only on stage 4’s evaluation sub-step, with the stepper open', () => {
     const curve = solved();
-    const at = (step: EditorState['step'], panels: EditorState['panels'] = ['stepper']) => evaluationTarget({ ...curve.state, step, panels }, curve);
+    const at = (step: EditorState['step'], panels: EditorState['panels'] = ['stepper']) =>
+      evaluationTarget({ ...curve.state, step, panels }, curve);
     expect(at({ stage: 4, index: 3, ubar: 0.2 })).toEqual({ interval: 1, ubar: 0.2 });
     expect(at({ stage: 4, index: 2, ubar: 0.2 })).toBeNull();
     expect(at({ stage: 3, index: 3 })).toBeNull();

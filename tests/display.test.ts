@@ -5,9 +5,17 @@
  * (web/src/ui/label-boxes.ts).
  */
 import { describe, expect, test } from 'vitest';
-import { boxesOverlap, keepInside, placeLabel, stackedPlaces, type LabelBox } from '../web/src/ui/label-boxes';
 import { formatComputed, formatNumber, ROUNDING_NOISE, withoutRoundingNoise } from '../web/src/ui/format';
-import { BAND_COLUMNS, bandColumnIndex, columnsKey, DENSE_MATRIX_LIMIT, matrixColumns, narrowerLayout, widestLayout } from '../web/src/views/panels/system-table';
+import { boxesOverlap, keepInside, type LabelBox, placeLabel, stackedPlaces } from '../web/src/ui/label-boxes';
+import {
+  BAND_COLUMNS,
+  bandColumnIndex,
+  columnsKey,
+  DENSE_MATRIX_LIMIT,
+  matrixColumns,
+  narrowerLayout,
+  widestLayout,
+} from '../web/src/views/panels/system-table';
 
 describe('formatNumber', () => {
   test('numbers in [1e-4, 1e6) are written without an exponent, however many digits they have', () => {

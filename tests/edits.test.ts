@@ -3,12 +3,22 @@
  * step with the points, the editor's limit of MAX_POINTS points, and the limit of every number.
  */
 import { describe, expect, test } from 'vitest';
-import { appendPoint, insertPoint, movePoint, setClosed, setEndSlope, setEndSlopeComponent, setKnot, steppedSelection, useCustomKnots } from '../web/src/state/curve-edits';
-import { deletePoint, insertPointAfter, setCoordinate } from '../web/src/state/point-edits';
 import { beyondLimitMessage, MAX_MAGNITUDE } from '../web/src/core/limits';
-import { refusalMessage } from '../web/src/ui/number-input';
+import {
+  appendPoint,
+  insertPoint,
+  movePoint,
+  setClosed,
+  setEndSlope,
+  setEndSlopeComponent,
+  setKnot,
+  steppedSelection,
+  useCustomKnots,
+} from '../web/src/state/curve-edits';
+import { deletePoint, insertPointAfter, setCoordinate } from '../web/src/state/point-edits';
+import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../web/src/state/state';
 import { decodeHash, encodeHash } from '../web/src/state/url';
-import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../web/src/state/state';
+import { refusalMessage } from '../web/src/ui/number-input';
 
 function withPoints(count: number): EditorState {
   const points = Array.from({ length: count }, (_, i) => [i, (i * 7) % 3] as const);
@@ -18,7 +28,12 @@ function withPoints(count: number): EditorState {
 describe('adding points', () => {
   test('inserting on an interval puts the point and its knot between the neighbours', () => {
     const next = insertPoint(withPoints(3), 1, [1.5, 9], 0.25);
-    expect(next.points).toEqual([[0, 0], [1, 1], [1.5, 9], [2, 2]]);
+    expect(next.points).toEqual([
+      [0, 0],
+      [1, 1],
+      [1.5, 9],
+      [2, 2],
+    ]);
     expect(next.knots).toEqual([0, 1, 1.25, 2]);
     expect(next.selectedPoint).toBe(2);
   });
@@ -53,9 +68,22 @@ describe('the keyboard’s selection inside the canvas', () => {
 
 describe('typed end slopes', () => {
   test('one component of s0 or s1 changes, the other and the other end stay; the same value changes nothing', () => {
-    const state: EditorState = { ...DEFAULT_STATE, end: 'clamped', endSlopes: [[1, 1], [1, -1]] };
-    expect(setEndSlopeComponent(state, 0, 1, 0).endSlopes).toEqual([[1, 0], [1, -1]]);
-    expect(setEndSlopeComponent(state, 1, 0, -2.5).endSlopes).toEqual([[1, 1], [-2.5, -1]]);
+    const state: EditorState = {
+      ...DEFAULT_STATE,
+      end: 'clamped',
+      endSlopes: [
+        [1, 1],
+        [1, -1],
+      ],
+    };
+    expect(setEndSlopeComponent(state, 0, 1, 0).endSlopes).toEqual([
+      [1, 0],
+      [1, -1],
+    ]);
+    expect(setEndSlopeComponent(state, 1, 0, -2.5).endSlopes).toEqual([
+      [1, 1],
+      [-2.5, -1],
+    ]);
     expect(setEndSlopeComponent(state, 0, 0, 1)).toBe(state);
   });
 });
@@ -74,7 +102,9 @@ describe('one limit for every way in', () => {
   test('the typed field and the link refuse the same value with the same sentence', () => {
     const sentence = beyondLimitMessage('x of P2', '1e10');
     expect(refusalMessage('1e10', 'x of P2', 'beyond-limit')).toBe(sentence);
-    const link = encodeHash(withPoints(3)).replace(/&check=[0-9a-f]+/, '').replace('points=0,0;1,1;2,2', 'points=0,0;1,1;1e10,2');
+    const link = encodeHash(withPoints(3))
+      .replace(/&check=[0-9a-f]+/, '')
+      .replace('points=0,0;1,1;2,2', 'points=0,0;1,1;1e10,2');
     expect(decodeHash(link)).toEqual({ ok: false, message: sentence });
     // The edge itself is taken, and its link opens.
     const edge = movePoint(withPoints(3), 2, [MAX_MAGNITUDE, 2]);
@@ -90,8 +120,16 @@ describe('one limit for every way in', () => {
 describe('the points table’s edits and opening or closing', () => {
   test('a coordinate typed changes that coordinate only', () => {
     const state = withPoints(3);
-    expect(setCoordinate(state, 1, 0, 7).points).toEqual([[0, 0], [7, 1], [2, 2]]);
-    expect(setCoordinate(state, 1, 1, 7).points).toEqual([[0, 0], [1, 7], [2, 2]]);
+    expect(setCoordinate(state, 1, 0, 7).points).toEqual([
+      [0, 0],
+      [7, 1],
+      [2, 2],
+    ]);
+    expect(setCoordinate(state, 1, 1, 7).points).toEqual([
+      [0, 0],
+      [1, 7],
+      [2, 2],
+    ]);
     expect(setCoordinate(state, 9, 0, 7)).toBe(state);
   });
 
@@ -106,7 +144,11 @@ describe('the points table’s edits and opening or closing', () => {
 
   test('deleting a point drops its knot and keeps at least two points', () => {
     const next = deletePoint(withPoints(4), 1);
-    expect(next.points).toEqual([[0, 0], [2, 2], [3, 0]]);
+    expect(next.points).toEqual([
+      [0, 0],
+      [2, 2],
+      [3, 0],
+    ]);
     expect(next.knots).toEqual([0, 2, 3]);
     expect(next.selectedPoint).toBe(1);
     const two = withPoints(2);

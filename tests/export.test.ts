@@ -4,26 +4,27 @@
  * SciPy snippet carries the exact knots, and the d3 curve it names draws what its note promises
  * (checked against d3-shape itself). Share snippets decode to the state they were made from.
  */
-import { beforeAll, describe, expect, test } from 'vitest';
+
 import * as d3 from 'd3-shape';
+import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type Solution, type SplineCore } from '../web/src/core';
-import { DEFAULT_STATE, toSplineInput, type EditorState } from '../web/src/state/state';
+import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { decodeHash, decodeSettings } from '../web/src/state/url';
 import { escapeMarkup } from '../web/src/ui/markup';
 import { elementSnippet, embedUrl, iframeSnippet, isLockedQuery, shareLink } from '../web/src/ui/share-links';
 import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/views/export/snippets';
 import { bezierPath, curveSvg } from '../web/src/views/export/svg';
 import {
-  DENSE_LATEX_LIMIT,
-  LATEX_DIGITS,
   coefficientsTable,
+  DENSE_LATEX_LIMIT,
   exportTables,
+  LATEX_DIGITS,
   slopesTable,
   systemTable,
+  type Table,
   toCsv,
   toJson,
   toLatex,
-  type Table,
 } from '../web/src/views/export/tables';
 
 let core: SplineCore;
@@ -46,14 +47,29 @@ const base: EditorState = { ...DEFAULT_STATE, points: POINTS, knots: [0, 1, 2, 3
 /** A named state of each method, parametrization and closure the exports treat differently. */
 const CASES: Record<string, EditorState> = {
   'natural, uniform, open': base,
-  'clamped, chordal, open': { ...base, end: 'clamped', parametrization: 'chordal', endSlopes: [[0.5, 2], [1, -0.25]] },
+  'clamped, chordal, open': {
+    ...base,
+    end: 'clamped',
+    parametrization: 'chordal',
+    endSlopes: [
+      [0.5, 2],
+      [1, -0.25],
+    ],
+  },
   'not-a-knot, centripetal, open': { ...base, end: 'not-a-knot', parametrization: 'centripetal' },
   'natural, uniform, closed': { ...base, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
   'natural, chordal, closed': { ...base, closed: true, parametrization: 'chordal', knots: [0, 1, 2, 3, 4, 5, 6] },
   'cardinal 0.5, uniform, open': { ...base, family: 'cardinal', tension: 0.5 },
   'cardinal 0.3, uniform, closed': { ...base, family: 'cardinal', tension: 0.3, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
   'cardinal 0, centripetal, open': { ...base, family: 'cardinal', tension: 0, parametrization: 'centripetal' },
-  'cardinal 0, chordal, closed': { ...base, family: 'cardinal', tension: 0, parametrization: 'chordal', closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
+  'cardinal 0, chordal, closed': {
+    ...base,
+    family: 'cardinal',
+    tension: 0,
+    parametrization: 'chordal',
+    closed: true,
+    knots: [0, 1, 2, 3, 4, 5, 6],
+  },
   'cardinal 0.5, custom, open': { ...base, family: 'cardinal', tension: 0.5, parametrization: 'custom', knots: [0, 0.5, 2, 2.25, 4, 7] },
   'finite differences, uniform, open': { ...base, family: 'finite-difference' },
   'finite differences, chordal, open': { ...base, family: 'finite-difference', parametrization: 'chordal' },
@@ -89,7 +105,9 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
   test('CSV, JSON and LaTeX of every table parse back to the same numbers', () => {
     const solution = solved(state);
     const tables = exportTables(state, solution);
-    expect(tables.map((table) => table.id)).toEqual(solution.system === null ? ['slopes', 'coefficients'] : ['slopes', 'coefficients', 'system']);
+    expect(tables.map((table) => table.id)).toEqual(
+      solution.system === null ? ['slopes', 'coefficients'] : ['slopes', 'coefficients', 'system'],
+    );
     for (const table of tables) {
       const [header, ...lines] = parseCsv(toCsv(table));
       expect(header).toEqual(table.columns.map((column) => column.key));
@@ -105,7 +123,8 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
           .filter((line) => line.trim().startsWith('$') && !line.includes('$i$') && line.trim().endsWith('\\\\'))
           .map((line) => line.trim().slice(0, -2).split(' & ').map(latexValue));
         expect(rows).toHaveLength(table.rows.length);
-        for (const [i, row] of rows.entries()) for (const [j, value] of row.entries()) expectRounded(value, table.rows[i]?.[j] ?? Number.NaN);
+        for (const [i, row] of rows.entries())
+          for (const [j, value] of row.entries()) expectRounded(value, table.rows[i]?.[j] ?? Number.NaN);
       }
     }
   });
@@ -114,7 +133,13 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     const solution = solved(state);
     const slopes = slopesTable(state, solution);
     slopes.rows.forEach(([i = -1, u, x, y, dx, dy]) => {
-      expect([u, x, y, dx, dy]).toEqual([solution.knots[i], POINTS[i]?.[0], POINTS[i]?.[1], solution.slopes[2 * i], solution.slopes[2 * i + 1]]);
+      expect([u, x, y, dx, dy]).toEqual([
+        solution.knots[i],
+        POINTS[i]?.[0],
+        POINTS[i]?.[1],
+        solution.slopes[2 * i],
+        solution.slopes[2 * i + 1],
+      ]);
     });
     // a0 = x_i and a1 = x'_i h_i (MATH.md, the Hermite form), for x and for y.
     coefficientsTable(state, solution).rows.forEach(([i = -1, a0x, a1x, , , a0y, a1y]) => {
@@ -126,7 +151,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     });
   });
 
-  test('the SVG path is the core\'s Bézier, y negated, with every control point', () => {
+  test("the SVG path is the core's Bézier, y negated, with every control point", () => {
     const solution = solved(state);
     const svg = curveSvg(state.points, solution, state.closed, 'test');
     const path = /<path d="([^"]*)"/.exec(svg)?.[1] ?? '';
@@ -170,7 +195,10 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     const u = /^u = np\.array\(\[(.*)\]\)$/m.exec(code)?.[1]?.split(', ').map(Number);
     expect(u).toEqual(Array.from(solution.knots));
     const arrays = [...code.matchAll(/= np\.array\(\[\n((?: {4}\[.*\],\n)+)\]\)/g)].map((match) =>
-      (match[1] ?? '').trim().split('\n').map((line) => JSON.parse(line.trim().replace(/,$/, '')) as number[]),
+      (match[1] ?? '')
+        .trim()
+        .split('\n')
+        .map((line) => JSON.parse(line.trim().replace(/,$/, '')) as number[]),
     );
     const closedPoints = state.closed ? [...POINTS, POINTS[0]] : POINTS;
     expect(arrays[0]).toEqual(closedPoints);
@@ -197,10 +225,16 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     if (choice.parameter?.name === 'alpha') factory = (d3[choice.curve] as d3.CurveCatmullRomFactory).alpha(choice.parameter.value);
     const drawn = d3Segments(factory, choice.repeatFirstPoint ? [...POINTS, POINTS[0]] : [...POINTS]);
     // d3's closed curves start drawing at another point: align the segment that ends at P_1.
-    const offset = state.closed ? Math.max(drawn.findIndex(([, , , , x, y]) => x === POINTS[1][0] && y === POINTS[1][1]), 0) : 0;
+    const offset = state.closed
+      ? Math.max(
+          drawn.findIndex(([, , , , x, y]) => x === POINTS[1][0] && y === POINTS[1][1]),
+          0,
+        )
+      : 0;
     const segments = drawn.map((_, i) => drawn[(i + offset) % drawn.length] ?? []);
     const ours = Array.from({ length: solution.intervalCount }, (_, i) => Array.from(solution.bezier.subarray(8 * i + 2, 8 * i + 8)));
-    const compared = choice.agreement === 'all' ? ours.map((_, i) => i) : choice.agreement === 'interior' ? ours.map((_, i) => i).slice(1, -1) : [];
+    const compared =
+      choice.agreement === 'all' ? ours.map((_, i) => i) : choice.agreement === 'interior' ? ours.map((_, i) => i).slice(1, -1) : [];
     expect(segments).toHaveLength(ours.length);
     for (const i of compared) for (const [k, value] of (segments[i] ?? []).entries()) expect(value).toBeCloseTo(ours[i]?.[k] ?? NaN, 9);
     if (choice.agreement !== 'all') {
@@ -234,7 +268,10 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
     const element = elementSnippet(app, state, { locked: false });
     expect(element).toContain('<script type="module" src="https://course.example/spline-lab/spline-lab.js"></script>');
-    const attributes = [...element.matchAll(/^ {2}([a-z-]+)="([^"]*)"$/gm)].map((match): [string, string] => [match[1] ?? '', unescapeMarkup(match[2] ?? '')]);
+    const attributes = [...element.matchAll(/^ {2}([a-z-]+)="([^"]*)"$/gm)].map((match): [string, string] => [
+      match[1] ?? '',
+      unescapeMarkup(match[2] ?? ''),
+    ]);
     expect(decodeSettings(attributes, DEFAULT_STATE)).toEqual({ ok: true, state });
     expect(element).not.toContain('locked');
   });
@@ -259,7 +296,10 @@ function d3Segments(curve: d3.CurveFactory, points: [number, number][] | readonl
     },
     closePath: () => undefined,
   };
-  d3.line().curve(curve).context(context as unknown as CanvasRenderingContext2D)(points.map(([x, y]) => [x, y]));
+  d3
+    .line()
+    .curve(curve)
+    .context(context as unknown as CanvasRenderingContext2D)(points.map(([x, y]) => [x, y]));
   return segments;
 }
 
@@ -268,19 +308,27 @@ function unescapeMarkup(text: string): string {
 }
 
 describe('LaTeX of the system', () => {
-  test('the uniform natural spline is the course\'s matrix [2 1; 1 4 1; ...; 1 2] with d = 3(x_{i+1} - x_{i-1})', () => {
+  test("the uniform natural spline is the course's matrix [2 1; 1 4 1; ...; 1 2] with d = 3(x_{i+1} - x_{i-1})", () => {
     const table = systemTable(base, solved(base)) as Table;
     const latex = toLatex(table);
     expect(latex).toContain(`\\left[\\begin{array}{${'c'.repeat(POINTS.length)}|cc}`);
     const rows = latex
       .split('\n')
       .filter((line) => line.trim().endsWith('\\\\'))
-      .map((line) => line.trim().slice(0, -2).split(' & ').map((cell) => latexValue(`$${cell.trim()}$`)));
+      .map((line) =>
+        line
+          .trim()
+          .slice(0, -2)
+          .split(' & ')
+          .map((cell) => latexValue(`$${cell.trim()}$`)),
+      );
     const n = POINTS.length;
     const x = POINTS.map(([px]) => px);
     const y = POINTS.map(([, py]) => py);
     rows.forEach((row, i) => {
-      const expected: number[] = Array.from({ length: n }, (_, j) => (j === i ? (i === 0 || i === n - 1 ? 2 : 4) : Math.abs(i - j) === 1 ? 1 : 0));
+      const expected: number[] = Array.from({ length: n }, (_, j) =>
+        j === i ? (i === 0 || i === n - 1 ? 2 : 4) : Math.abs(i - j) === 1 ? 1 : 0,
+      );
       const previous = Math.max(i - 1, 0);
       const next = Math.min(i + 1, n - 1);
       expected.push(3 * ((x[next] ?? NaN) - (x[previous] ?? NaN)), 3 * ((y[next] ?? NaN) - (y[previous] ?? NaN)));
@@ -294,7 +342,13 @@ describe('LaTeX of the system', () => {
     const rows = toLatex(systemTable(state, solved(state)) as Table)
       .split('\n')
       .filter((line) => line.trim().endsWith('\\\\'))
-      .map((line) => line.trim().slice(0, -2).split(' & ').map((cell) => latexValue(`$${cell.trim()}$`)));
+      .map((line) =>
+        line
+          .trim()
+          .slice(0, -2)
+          .split(' & ')
+          .map((cell) => latexValue(`$${cell.trim()}$`)),
+      );
     const n = POINTS.length;
     expect(rows[0]?.slice(0, n)).toEqual([4, 1, 0, 0, 0, 1]);
     expect(rows[n - 1]?.slice(0, n)).toEqual([1, 0, 0, 0, 1, 4]);

@@ -7,10 +7,10 @@
  */
 import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type Solution, type SplineCore, type Vec2 } from '../web/src/core';
-import { DEFAULT_STATE, PIPELINE_STEPS, toSplineInput, type EditorState } from '../web/src/state/state';
-import { stepCount, ubarOf, type Solved } from '../web/src/state/derivation';
+import { type Solved, stepCount, ubarOf } from '../web/src/state/derivation';
+import { DEFAULT_STATE, type EditorState, PIPELINE_STEPS, toSplineInput } from '../web/src/state/state';
+import { numbersOf, type Step, type StepInput, type StepValue, valuePath } from '../web/src/views/stepper/step-types';
 import { buildStep } from '../web/src/views/stepper/steps';
-import { numbersOf, valuePath, type Step, type StepInput, type StepValue } from '../web/src/views/stepper/step-types';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -124,7 +124,14 @@ describe('every value a step shows is the Solution’s at its key', () => {
       test(`${name}, ${parametrization}`, () => {
         const points = overrides.points ?? POINTS;
         const closed = overrides.closed === true;
-        const state: EditorState = { ...DEFAULT_STATE, points, knots: [], ...overrides, parametrization, step: { stage: 1, index: 0, ubar: UBAR } };
+        const state: EditorState = {
+          ...DEFAULT_STATE,
+          points,
+          knots: [],
+          ...overrides,
+          parametrization,
+          step: { stage: 1, index: 0, ubar: UBAR },
+        };
         const solution = core.solve(toSplineInput(state));
         const n = points.length;
         const steps = allSteps(state, solution);
@@ -145,10 +152,21 @@ describe('every value a step shows is the Solution’s at its key', () => {
         const slopeKey = system === null ? 'slopes' : closed ? 'system.steps.cyclic.solution' : 'system.steps.solution';
         for (const i of rows) expect(shown, `slope ${i}`).toContain(`${slopeKey}[${i}]`);
         if (system !== null) {
-          for (const key of ['system.lower', 'system.diagonal', 'system.upper', 'system.rhs', 'system.steps.pivot', 'system.steps.upperPrime', 'system.steps.rhsPrime', 'system.steps.solution']) {
+          for (const key of [
+            'system.lower',
+            'system.diagonal',
+            'system.upper',
+            'system.rhs',
+            'system.steps.pivot',
+            'system.steps.upperPrime',
+            'system.steps.rhsPrime',
+            'system.steps.solution',
+          ]) {
             for (const i of rows) expect(shown, `${key}[${i}]`).toContain(`${key}[${i}]`);
           }
-          if (closed) for (const key of ['system.steps.cyclic.gamma', 'system.steps.cyclic.factor', 'system.steps.cyclic.z[0]']) expect(shown).toContain(key);
+          if (closed)
+            for (const key of ['system.steps.cyclic.gamma', 'system.steps.cyclic.factor', 'system.steps.cyclic.z[0]'])
+              expect(shown).toContain(key);
         }
         for (let interval = 0; interval < solution.intervalCount; interval += 1) expect(shown).toContain(`coefficients[${interval}].a3`);
         expect(shown).toContain('evaluate.value');

@@ -1,6 +1,6 @@
 /** The saved state (web/src/state/storage.ts): debounced saves, and no failure without storage. */
 import { afterEach, beforeEach, expect, test, vi } from 'vitest';
-import { SAVE_DELAY_MS, STORAGE_KEY, openStateStorage } from '../web/src/state/storage';
+import { openStateStorage, SAVE_DELAY_MS, STORAGE_KEY } from '../web/src/state/storage';
 
 /** A Storage over a Map, counting writes. */
 function memoryStorage(): Storage & { writes: number } {

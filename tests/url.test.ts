@@ -4,18 +4,18 @@
  */
 import { describe, expect, test } from 'vitest';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
-import { ALL_PANELS, DEFAULT_STATE, MAX_POINTS, PIPELINE_STEPS, type EditorState, type PanelName } from '../web/src/state/state';
+import { ALL_PANELS, DEFAULT_STATE, type EditorState, MAX_POINTS, type PanelName, PIPELINE_STEPS } from '../web/src/state/state';
 import {
+  type DecodeResult,
+  decodeHash,
+  decodeSettings,
   END_CONDITIONS,
+  encodeHash,
+  encodeSettings,
   FAMILIES,
   MAX_HASH_LENGTH,
   PARAMETRIZATIONS,
   SETTING_OF_FIELD,
-  decodeHash,
-  decodeSettings,
-  encodeHash,
-  encodeSettings,
-  type DecodeResult,
 } from '../web/src/state/url';
 
 /** mulberry32: a small seeded generator, so that a failing random case can be replayed. */
@@ -151,13 +151,41 @@ describe('round trips', () => {
 describe('hand-written settings', () => {
   test('a hash without a version or check is version 1, over the defaults', () => {
     const state = decodedState(decodeHash('#points=0,0;1,2;3,1&method=cardinal&tension=0.5'));
-    expect(state).toEqual({ ...DEFAULT_STATE, points: [[0, 0], [1, 2], [3, 1]], family: 'cardinal', tension: 0.5, knots: [0, 1, 2] });
+    expect(state).toEqual({
+      ...DEFAULT_STATE,
+      points: [
+        [0, 0],
+        [1, 2],
+        [3, 1],
+      ],
+      family: 'cardinal',
+      tension: 0.5,
+      knots: [0, 1, 2],
+    });
   });
 
   test('points may be separated by spaces, as in an attribute, also %-escaped', () => {
-    expect(decodedState(decodeHash('#points=0,0%201,2%20%203,1')).points).toEqual([[0, 0], [1, 2], [3, 1]]);
-    const attributes = decodeSettings([['points', ' 0,0  1,2\n3,1 '], ['closed', '']], DEFAULT_STATE);
-    expect(decodedState(attributes)).toMatchObject({ points: [[0, 0], [1, 2], [3, 1]], closed: true, knots: [0, 1, 2, 3] });
+    expect(decodedState(decodeHash('#points=0,0%201,2%20%203,1')).points).toEqual([
+      [0, 0],
+      [1, 2],
+      [3, 1],
+    ]);
+    const attributes = decodeSettings(
+      [
+        ['points', ' 0,0  1,2\n3,1 '],
+        ['closed', ''],
+      ],
+      DEFAULT_STATE,
+    );
+    expect(decodedState(attributes)).toMatchObject({
+      points: [
+        [0, 0],
+        [1, 2],
+        [3, 1],
+      ],
+      closed: true,
+      knots: [0, 1, 2, 3],
+    });
   });
 
   test('the attribute form of the settings decodes to the same state', () => {
@@ -177,7 +205,9 @@ describe('hand-written settings', () => {
   test('custom knots must match the point count', () => {
     expect(rejection(decodeHash(hashOf({ points: '0,0;1,1;2,0', parametrization: 'custom' })))).toContain('needs 3 values');
     expect(rejection(decodeHash(hashOf({ points: '0,0;1,1', knots: '0,1,2' })))).toContain('knots');
-    expect(decodedState(decodeHash(hashOf({ points: '0,0;1,1', closed: 'true', parametrization: 'custom', knots: '0,1,3' }))).knots).toEqual([0, 1, 3]);
+    expect(
+      decodedState(decodeHash(hashOf({ points: '0,0;1,1', closed: 'true', parametrization: 'custom', knots: '0,1,3' }))).knots,
+    ).toEqual([0, 1, 3]);
   });
 });
 
@@ -193,7 +223,23 @@ describe('rejected hashes', () => {
 
   test.each(payloads)('script injection %s in every setting, as name and as value', (payload) => {
     const escaped = encodeURIComponent(payload);
-    for (const name of ['points', 'method', 'end', 'end-slopes', 'tension', 'parametrization', 'alpha', 'knots', 'closed', 'panels', 'step', 'selected-point', 'selected-interval', 'overlays', 'compare']) {
+    for (const name of [
+      'points',
+      'method',
+      'end',
+      'end-slopes',
+      'tension',
+      'parametrization',
+      'alpha',
+      'knots',
+      'closed',
+      'panels',
+      'step',
+      'selected-point',
+      'selected-interval',
+      'overlays',
+      'compare',
+    ]) {
       rejection(decodeHash(hashOf({ [name]: escaped })));
       rejection(decodeHash(hashOf({ [name]: payload })));
     }
@@ -207,7 +253,23 @@ describe('rejected hashes', () => {
   });
 
   test('NaN, infinities, huge numbers and non-decimal forms are refused as coordinates, knots, tensions and slopes', () => {
-    for (const text of ['NaN', 'Infinity', '-Infinity', '1e400', '-1e309', '1e10', '9'.repeat(400), '0x10', '1_000', '', ' ', '1,5', '--1', '1e', '.']) {
+    for (const text of [
+      'NaN',
+      'Infinity',
+      '-Infinity',
+      '1e400',
+      '-1e309',
+      '1e10',
+      '9'.repeat(400),
+      '0x10',
+      '1_000',
+      '',
+      ' ',
+      '1,5',
+      '--1',
+      '1e',
+      '.',
+    ]) {
       rejection(decodeHash(hashOf({ points: `0,0;1,${text};2,0` })));
       rejection(decodeHash(hashOf({ points: '0,0;1,1;2,0', parametrization: 'custom', knots: `0,1,${text}` })));
       rejection(decodeHash(hashOf({ tension: text })));
@@ -260,7 +322,18 @@ describe('rejected hashes', () => {
 
   test('every truncation of a link is rejected (or is the empty link, the defaults)', () => {
     const random = seededRandom(3);
-    const state = { ...randomState(random), points: [[0.5, -1], [2, 3], [4, 1], [5.25, 0]] as const, parametrization: 'custom' as const, closed: false, knots: [0, 1.5, 2, 3] };
+    const state = {
+      ...randomState(random),
+      points: [
+        [0.5, -1],
+        [2, 3],
+        [4, 1],
+        [5.25, 0],
+      ] as const,
+      parametrization: 'custom' as const,
+      closed: false,
+      knots: [0, 1.5, 2, 3],
+    };
     const hash = encodeHash(state);
     for (let length = 1; length < hash.length; length++) {
       const prefix = hash.slice(0, length);

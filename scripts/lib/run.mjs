@@ -63,7 +63,9 @@ export function runTool(command, args, options = {}) {
   const shown = [command, ...args].join(' ');
   if (result.error !== undefined) {
     if (/** @type {NodeJS.ErrnoException} */ (result.error).code === 'ENOENT') {
-      throw new MissingToolError(`${command} is not installed (needed for \`${shown}\`)${options.installHint ? `: ${options.installHint}` : ''}`);
+      throw new MissingToolError(
+        `${command} is not installed (needed for \`${shown}\`)${options.installHint ? `: ${options.installHint}` : ''}`,
+      );
     }
     throw new Error(`\`${shown}\` could not start: ${result.error.message}`);
   }

@@ -9,8 +9,9 @@
  *   // server.url is e.g. "http://127.0.0.1:40123/"; a path ending in "/" serves its index.html.
  *   await server.close();
  */
-import { createServer } from 'node:http';
+
 import { readFile, stat } from 'node:fs/promises';
+import { createServer } from 'node:http';
 import { extname, join, resolve, sep } from 'node:path';
 
 /** Content types by lower-case file extension; anything else is served as octet-stream. */

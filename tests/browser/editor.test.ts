@@ -7,10 +7,10 @@
 import type { Locator, Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { loadSplineCore, type Solution, type SplineCore } from '../../web/src/core';
 import { type EditorState, toSplineInput } from '../../web/src/state/state';
-import { appUrl, withPage, type PageSession } from './harness';
+import type { ViewTransform } from '../../web/src/ui/view-transform';
+import { appUrl, type PageSession, withPage } from './harness';
 
 let core: SplineCore;
 
@@ -105,7 +105,10 @@ async function emptySpot(page: Page): Promise<[number, number]> {
 
 /** The view transform's scale (CSS pixels per world unit). */
 function viewScale(page: Page): Promise<number> {
-  return page.evaluate(() => (document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform }).viewTransform.scale);
+  return page.evaluate(
+    () =>
+      (document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform }).viewTransform.scale,
+  );
 }
 
 /** The point of interval `i`'s Bézier at t (B(t) = Σ C(3,k)(1−t)^(3−k) t^k B_k). */
@@ -146,7 +149,9 @@ const MIN_CURVE_PIXELS = 500;
 /** Opens the editor (index.html) and, once the app is mounted, runs `run` on it (withPage: no page errors, the context closed). */
 async function withEditor(run: (opened: PageSession) => Promise<void>, options: { hasTouch?: boolean } = {}): Promise<void> {
   await withPage({ viewport: DESKTOP, hasTouch: options.hasTouch ?? false }, async (opened) => {
-    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
+    await opened.page.waitForFunction(
+      () => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined,
+    );
     await opened.page.locator(CANVAS).waitFor();
     await run(opened);
   });
@@ -340,14 +345,11 @@ describe('the editor page', () => {
         const box = await page.locator(CANVAS).boundingBox();
         if (box === null) throw new Error('the canvas has no box');
         const middle: [number, number] = [box.x + box.width / 2, box.y + box.height / 2];
-        const worldAtMiddle = await page.evaluate(
-          ([x, y]) => {
-            const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
-            const rect = canvas.getBoundingClientRect();
-            return canvas.viewTransform.toWorld(x - rect.left, y - rect.top);
-          },
-          middle,
-        );
+        const worldAtMiddle = await page.evaluate(([x, y]) => {
+          const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
+          const rect = canvas.getBoundingClientRect();
+          return canvas.viewTransform.toWorld(x - rect.left, y - rect.top);
+        }, middle);
         const scale = await viewScale(page);
         const pointsBefore = (await snapshot(page)).state.points;
         const fingers = (spread: number): [number, number][] => [
@@ -414,7 +416,8 @@ describe('the controls', () => {
       expect(catmullRom.state).toMatchObject({ family: 'cardinal', tension: 0 });
       expect(catmullRom.solution).toEqual(solveInNode(catmullRom.state));
       // With uniform knots the Catmull-Rom slope (c = 0) is the plain average of finite differences (MATH.md).
-      catmullRom.solution.slopes.forEach((slope, i) => expect(slope).toBeCloseTo(finiteDifferences.solution.slopes[i] as number, 12));
+      for (const [i, slope] of catmullRom.solution.slopes.entries())
+        expect(slope).toBeCloseTo(finiteDifferences.solution.slopes[i] as number, 12);
       await controls(page).getByRole('button', { name: 'Zigzag (c = 1)' }).click();
       await check(({ state, solution }) => {
         expect(state.tension).toBe(1);
@@ -425,7 +428,7 @@ describe('the controls', () => {
       await check(({ state, solution }) => {
         expect(state.tension).toBe(0.5);
         // The cardinal slope is (1 − c) times the Catmull-Rom slope.
-        solution.slopes.forEach((slope, i) => expect(slope).toBeCloseTo(0.5 * (catmullRom.solution.slopes[i] as number), 12));
+        for (const [i, slope] of solution.slopes.entries()) expect(slope).toBeCloseTo(0.5 * (catmullRom.solution.slopes[i] as number), 12);
       });
       await controls(page).getByRole('button', { name: 'Catmull-Rom (c = 0)' }).click();
       await check(({ state, solution }) => {
@@ -457,7 +460,10 @@ describe('the controls', () => {
       // Chordal: u_{i+1} − u_i = |P_{i+1} − P_i|.
       chordal.state.points.slice(1).forEach(([x, y], i) => {
         const [px, py] = chordal.state.points[i] as [number, number];
-        expect((chordal.solution.knots[i + 1] as number) - (chordal.solution.knots[i] as number)).toBeCloseTo(Math.hypot(x - px, y - py), 12);
+        expect((chordal.solution.knots[i + 1] as number) - (chordal.solution.knots[i] as number)).toBeCloseTo(
+          Math.hypot(x - px, y - py),
+          12,
+        );
       });
 
       await knots.selectOption('centripetal');
@@ -465,7 +471,8 @@ describe('the controls', () => {
       const centripetal = await snapshot(page);
       expect(centripetal.state.alpha).toBe(1);
       // α = 1 is the chordal parametrization.
-      for (let i = 0; i < chordal.solution.knots.length; i++) expect(centripetal.solution.knots[i]).toBeCloseTo(chordal.solution.knots[i] as number, 12);
+      for (let i = 0; i < chordal.solution.knots.length; i++)
+        expect(centripetal.solution.knots[i]).toBeCloseTo(chordal.solution.knots[i] as number, 12);
       await setRange(controls(page).getByLabel('Exponent α'), 0.5);
       const half = await snapshot(page);
       expect(half.solution).toEqual(solveInNode(half.state));
@@ -528,7 +535,9 @@ describe('the controls', () => {
 describe('an exercise', () => {
   test('a locked <spline-lab> hides and disables every control of the method: method, tension and its presets, end condition, parametrization, closed', async () => {
     await withEditor(async ({ page }) => {
-      await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'));
+      await page.evaluate(() =>
+        document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'),
+      );
       await page.addScriptTag({ type: 'module', url: appUrl('src/app/element.ts') });
       const exercise = page.locator('spline-lab[locked] [data-slot="controls"]');
       await exercise.locator('form').waitFor();

@@ -19,10 +19,10 @@ import { pathToFileURL } from 'node:url';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
+import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
+import { decodeHash, decodeSettings, encodeHash, MAX_HASH_LENGTH } from '../../web/src/state/url';
 import { iframeSnippet } from '../../web/src/ui/share-links';
-import { MAX_HASH_LENGTH, decodeHash, decodeSettings, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, REPO_ROOT, appUrl, buildApp, downloaded, startStaticServer, withPage, type PageSession } from './harness';
+import { ARTIFACTS_DIR, appUrl, buildApp, downloaded, type PageSession, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -68,7 +68,10 @@ async function pageState(page: Page): Promise<EditorState> {
 
 /** The state of the <spline-lab> element with this id, once mounted. */
 async function elementState(page: Page, id: string): Promise<EditorState> {
-  await page.waitForFunction((elementId) => (document.getElementById(elementId) as (HTMLElement & { lab: SplineLab | null }) | null)?.lab != null, id);
+  await page.waitForFunction(
+    (elementId) => (document.getElementById(elementId) as (HTMLElement & { lab: SplineLab | null }) | null)?.lab != null,
+    id,
+  );
   return page.evaluate((elementId) => {
     const { lab } = document.getElementById(elementId) as HTMLElement & { lab: SplineLab };
     lab.flush();
@@ -189,8 +192,8 @@ describe('hostile hashes', () => {
     'an svg with onload, as a name': `#${encodeURIComponent(`<svg onload=${PWNED}>`)}=1`,
     'a javascript: URL': `#v=1&compare=${encodeURIComponent(`javascript:${PWNED}`)}`,
     'a huge number': '#v=1&tension=1e400',
-    'NaN': '#v=1&points=0,0;NaN,1;2,0',
-    'Infinity': '#v=1&alpha=Infinity',
+    NaN: '#v=1&points=0,0;NaN,1;2,0',
+    Infinity: '#v=1&alpha=Infinity',
     'more points than allowed': `#v=1&points=${manyPoints}`,
     'hundreds of kilobytes': `#v=1&points=${'9'.repeat(300_000)}`,
     'longer than any state': `#v=1&knots=${'1,'.repeat(MAX_HASH_LENGTH / 2 + 1)}`,
@@ -230,9 +233,12 @@ describe('hostile hashes', () => {
   test('a hostile hash typed in later leaves the curve as it was', async () => {
     await withPage({ url: encodeHash(SHARED_STATE), viewport: DESKTOP }, async ({ page }) => {
       expect(await pageState(page)).toEqual(SHARED_STATE);
-      await page.evaluate((hash) => {
-        location.hash = hash;
-      }, `#v=1&points=${encodeURIComponent(`<img src=x onerror=${PWNED}>`)}`);
+      await page.evaluate(
+        (hash) => {
+          location.hash = hash;
+        },
+        `#v=1&points=${encodeURIComponent(`<img src=x onerror=${PWNED}>`)}`,
+      );
       await page.locator(NOTICE).waitFor();
       expect(await pageState(page)).toEqual(SHARED_STATE);
       expect(await page.evaluate(() => (window as { __pwned?: number }).__pwned)).toBeUndefined();
@@ -248,11 +254,23 @@ describe('<spline-lab> elements', () => {
       const first = await elementState(page, 'first');
       const second = await elementState(page, 'second');
       // The attributes, decoded as a link's settings would be.
-      const declared = decodeSettings([['points', '0,0 1,2 3,1 4,3'], ['method', 'cardinal'], ['tension', '0.5'], ['panels', 'points,coefficients']], DEFAULT_STATE);
+      const declared = decodeSettings(
+        [
+          ['points', '0,0 1,2 3,1 4,3'],
+          ['method', 'cardinal'],
+          ['tension', '0.5'],
+          ['panels', 'points,coefficients'],
+        ],
+        DEFAULT_STATE,
+      );
       expect(declared.ok).toBe(true);
       expect({ ok: true, state: first }).toEqual(declared);
       expect(second.family).toBe('natural');
-      expect(second.points).toEqual([[0, 0], [2, 1], [4, 0]]);
+      expect(second.points).toEqual([
+        [0, 0],
+        [2, 1],
+        [4, 0],
+      ]);
 
       // Editing the first leaves the second alone, and the other way round.
       const firstX = page.locator('#first').getByLabel('x of P1');
@@ -269,16 +287,23 @@ describe('<spline-lab> elements', () => {
       expect((await elementState(page, 'second')).family).toBe('finite-difference');
 
       // The page's red Comic Sans with dashed borders does not reach inside; ours does not reach out.
-      const inside = await page.locator('#first [data-slot="controls"] select').first().evaluate((select) => {
-        const style = getComputedStyle(select);
-        return { font: style.fontFamily, color: style.color, border: style.borderTopStyle };
-      });
+      const inside = await page
+        .locator('#first [data-slot="controls"] select')
+        .first()
+        .evaluate((select) => {
+          const style = getComputedStyle(select);
+          return { font: style.fontFamily, color: style.color, border: style.borderTopStyle };
+        });
       expect(inside.font).not.toContain('Comic Sans');
       expect(inside.color).not.toBe('rgb(255, 0, 0)');
       expect(inside.border).not.toBe('dashed');
-      const letterSpacing = await page.locator('#first [data-slot="controls"]').evaluate((element) => getComputedStyle(element).letterSpacing);
+      const letterSpacing = await page
+        .locator('#first [data-slot="controls"]')
+        .evaluate((element) => getComputedStyle(element).letterSpacing);
       expect(letterSpacing).not.toBe('3px');
-      const outside = await page.locator('.host-text').evaluate((element) => ({ color: getComputedStyle(element).color, font: getComputedStyle(element).fontFamily }));
+      const outside = await page
+        .locator('.host-text')
+        .evaluate((element) => ({ color: getComputedStyle(element).color, font: getComputedStyle(element).fontFamily }));
       expect(outside.color).toBe('rgb(0, 0, 255)');
       expect(outside.font).not.toContain('system-ui');
       expect(await page.evaluate(() => document.adoptedStyleSheets.length)).toBe(0);
@@ -298,7 +323,10 @@ describe('<spline-lab> elements', () => {
       await expect.poll(async () => (await elementState(page, 'first')).tension).toBe(0.8);
       expect((await elementState(page, 'first')).closed).toBe(true);
 
-      await page.evaluate((payload) => document.getElementById('second')?.setAttribute('method', payload), `<img src=x onerror="${PWNED}">`);
+      await page.evaluate(
+        (payload) => document.getElementById('second')?.setAttribute('method', payload),
+        `<img src=x onerror="${PWNED}">`,
+      );
       const notice = page.locator(`#second ${NOTICE}`);
       await notice.waitFor();
       expect(await notice.textContent()).toContain('could not be read');
@@ -347,7 +375,10 @@ describe('embed.html in an iframe', () => {
       `<!doctype html><title>Host</title><script>window.messages = []; addEventListener('message', (event) => messages.push({ origin: event.origin, data: event.data })); const frame = document.createElement('iframe'); frame.id = 'frame'; frame.width = 900; frame.height = 500; frame.src = new URLSearchParams(location.search).get('src'); document.addEventListener('DOMContentLoaded', () => document.body.append(frame));</script>`,
     );
     // A course page made of the share control's iframe snippet, listener included.
-    await writeFile(join(hostDir, 'snippet.html'), `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${iframeSnippet(new URL(appUrl()), SHARED_STATE, { locked: false })}`);
+    await writeFile(
+      join(hostDir, 'snippet.html'),
+      `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${iframeSnippet(new URL(appUrl()), SHARED_STATE, { locked: false })}`,
+    );
     host = await startStaticServer({ root: hostDir });
   });
 
@@ -363,8 +394,12 @@ describe('embed.html in an iframe', () => {
 
   test('reports its height to the parent origin taken from the referrer, and answers requests', async () => {
     await withHost(appUrl(`embed.html${encodeHash(SHARED_STATE)}`), async ({ page }) => {
-      await expect.poll(() => page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.length), { timeout: 20_000 }).toBeGreaterThan(0);
-      const messages = await page.evaluate(() => (window as unknown as { messages: { origin: string; data: { type: string; height: number } }[] }).messages);
+      await expect
+        .poll(() => page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.length), { timeout: 20_000 })
+        .toBeGreaterThan(0);
+      const messages = await page.evaluate(
+        () => (window as unknown as { messages: { origin: string; data: { type: string; height: number } }[] }).messages,
+      );
       const frame = page.frameLocator('#frame');
       const contentHeight = await frame.locator('html').evaluate((html) => Math.ceil(html.getBoundingClientRect().height));
       const last = messages.at(-1);
@@ -395,75 +430,100 @@ describe('embed.html in an iframe', () => {
   });
 
   test('with ?parent= naming another origin, this host receives nothing', async () => {
-    await withHost(appUrl(`embed.html?parent=${encodeURIComponent('https://elsewhere.test')}${encodeHash(SHARED_STATE)}`), async ({ page }) => {
-      await page.frameLocator('#frame').locator(CANVAS).waitFor();
-      await page.waitForTimeout(1000);
-      expect(await page.evaluate(() => (window as unknown as { messages: unknown[] }).messages)).toEqual([]);
-    });
+    await withHost(
+      appUrl(`embed.html?parent=${encodeURIComponent('https://elsewhere.test')}${encodeHash(SHARED_STATE)}`),
+      async ({ page }) => {
+        await page.frameLocator('#frame').locator(CANVAS).waitFor();
+        await page.waitForTimeout(1000);
+        expect(await page.evaluate(() => (window as unknown as { messages: unknown[] }).messages)).toEqual([]);
+      },
+    );
   });
 });
 
 describe('exports from the page', () => {
-  test('CSV, JSON, LaTeX, PNG and SVG downloads parse back to the page\'s numbers', async () => {
-    await withPage({ url: `${encodeHash({ ...SHARED_STATE, family: 'natural', end: 'clamped' })}`, viewport: DESKTOP, acceptDownloads: true }, async ({ page }) => {
-      await pageState(page);
-      const frame = await page.evaluate(() => {
-        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-        lab.flush();
-        const { solution } = lab.frame;
-        return {
-          coefficients: Array.from(solution.coefficients),
-          slopes: Array.from(solution.slopes),
-          knots: Array.from(solution.knots),
-          diagonal: Array.from(solution.system?.diagonal ?? []),
-          rhs: Array.from(solution.system?.rhs ?? []),
-          bezier: Array.from(solution.bezier),
-          canvas: (() => {
-            const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement;
-            return [canvas.width, canvas.height];
-          })(),
-        };
-      });
-      await page.locator('[data-testid="share"] summary').click();
+  test("CSV, JSON, LaTeX, PNG and SVG downloads parse back to the page's numbers", async () => {
+    await withPage(
+      { url: `${encodeHash({ ...SHARED_STATE, family: 'natural', end: 'clamped' })}`, viewport: DESKTOP, acceptDownloads: true },
+      async ({ page }) => {
+        await pageState(page);
+        const frame = await page.evaluate(() => {
+          const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+          lab.flush();
+          const { solution } = lab.frame;
+          return {
+            coefficients: Array.from(solution.coefficients),
+            slopes: Array.from(solution.slopes),
+            knots: Array.from(solution.knots),
+            diagonal: Array.from(solution.system?.diagonal ?? []),
+            rhs: Array.from(solution.system?.rhs ?? []),
+            bezier: Array.from(solution.bezier),
+            canvas: (() => {
+              const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement;
+              return [canvas.width, canvas.height];
+            })(),
+          };
+        });
+        await page.locator('[data-testid="share"] summary').click();
 
-      async function download(table: string, format: string): Promise<string> {
-        await page.locator('[data-testid="export-table"]').selectOption(table);
-        await page.locator('[data-testid="export-format"]').selectOption(format);
-        const [file] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-download"]').click()]);
-        return (await downloaded(file)).toString('utf8');
-      }
+        async function download(table: string, format: string): Promise<string> {
+          await page.locator('[data-testid="export-table"]').selectOption(table);
+          await page.locator('[data-testid="export-format"]').selectOption(format);
+          const [file] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-download"]').click()]);
+          return (await downloaded(file)).toString('utf8');
+        }
 
-      const coefficientsCsv = (await download('coefficients', 'csv')).trim().split('\r\n').slice(1).map((line) => line.split(',').map(Number));
-      expect(coefficientsCsv.flatMap(([, a0x = NaN, a1x = NaN, a2x = NaN, a3x = NaN, a0y = NaN, a1y = NaN, a2y = NaN, a3y = NaN]) => [a0x, a0y, a1x, a1y, a2x, a2y, a3x, a3y])).toEqual(frame.coefficients);
+        const coefficientsCsv = (await download('coefficients', 'csv'))
+          .trim()
+          .split('\r\n')
+          .slice(1)
+          .map((line) => line.split(',').map(Number));
+        expect(
+          coefficientsCsv.flatMap(([, a0x = NaN, a1x = NaN, a2x = NaN, a3x = NaN, a0y = NaN, a1y = NaN, a2y = NaN, a3y = NaN]) => [
+            a0x,
+            a0y,
+            a1x,
+            a1y,
+            a2x,
+            a2y,
+            a3x,
+            a3y,
+          ]),
+        ).toEqual(frame.coefficients);
 
-      const slopesJson = JSON.parse(await download('slopes', 'json')) as { rows: { u: number; dx_du: number; dy_du: number }[] };
-      expect(slopesJson.rows.flatMap((row) => [row.dx_du, row.dy_du])).toEqual(frame.slopes);
-      expect(slopesJson.rows.map((row) => row.u)).toEqual(frame.knots);
+        const slopesJson = JSON.parse(await download('slopes', 'json')) as { rows: { u: number; dx_du: number; dy_du: number }[] };
+        expect(slopesJson.rows.flatMap((row) => [row.dx_du, row.dy_du])).toEqual(frame.slopes);
+        expect(slopesJson.rows.map((row) => row.u)).toEqual(frame.knots);
 
-      const systemCsv = (await download('system', 'csv')).trim().split('\r\n').slice(1).map((line) => line.split(',').map(Number));
-      expect(systemCsv.map((row) => row[2])).toEqual(frame.diagonal);
-      expect(systemCsv.flatMap((row) => [row[4], row[5]])).toEqual(frame.rhs);
+        const systemCsv = (await download('system', 'csv'))
+          .trim()
+          .split('\r\n')
+          .slice(1)
+          .map((line) => line.split(',').map(Number));
+        expect(systemCsv.map((row) => row[2])).toEqual(frame.diagonal);
+        expect(systemCsv.flatMap((row) => [row[4], row[5]])).toEqual(frame.rhs);
 
-      const latex = await download('coefficients', 'latex');
-      expect(latex).toContain('\\begin{tabular}');
-      const firstRow = latex.split('\n').find((line) => line.trim().startsWith('$0$')) ?? '';
-      const a1x = Number(/\$([-\d.]+)\$/.exec(firstRow.split(' & ')[2] ?? '')?.[1]);
-      expect(a1x).toBeCloseTo(frame.coefficients[2] ?? NaN, 4);
+        const latex = await download('coefficients', 'latex');
+        expect(latex).toContain('\\begin{tabular}');
+        const firstRow = latex.split('\n').find((line) => line.trim().startsWith('$0$')) ?? '';
+        const a1x = Number(/\$([-\d.]+)\$/.exec(firstRow.split(' & ')[2] ?? '')?.[1]);
+        expect(a1x).toBeCloseTo(frame.coefficients[2] ?? NaN, 4);
 
-      const [png] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-png"]').click()]);
-      const pngBytes = await downloaded(png);
-      expect(pngBytes.subarray(1, 4).toString('latin1')).toBe('PNG');
-      expect([pngBytes.readUInt32BE(16), pngBytes.readUInt32BE(20)]).toEqual(frame.canvas);
+        const [png] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-png"]').click()]);
+        const pngBytes = await downloaded(png);
+        expect(pngBytes.subarray(1, 4).toString('latin1')).toBe('PNG');
+        expect([pngBytes.readUInt32BE(16), pngBytes.readUInt32BE(20)]).toEqual(frame.canvas);
 
-      const [svg] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-svg"]').click()]);
-      const path = /<path d="([^"]*)"/.exec((await downloaded(svg)).toString('utf8'))?.[1] ?? '';
-      const numbers = path.replace(/[MCZ]/g, ' ').trim().split(/\s+/).map(Number);
-      // y is negated (SVG's y points down); + 0 turns -0 into the 0 the file writes.
-      expect(numbers.slice(0, 2)).toEqual([frame.bezier[0], -(frame.bezier[1] ?? NaN) + 0]);
-      expect(numbers.slice(-2)).toEqual([frame.bezier.at(-2), -(frame.bezier.at(-1) ?? NaN) + 0]);
+        const [svg] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-svg"]').click()]);
+        const path = /<path d="([^"]*)"/.exec((await downloaded(svg)).toString('utf8'))?.[1] ?? '';
+        const numbers = path.replace(/[MCZ]/g, ' ').trim().split(/\s+/).map(Number);
+        // y is negated (SVG's y points down); + 0 turns -0 into the 0 the file writes.
+        expect(numbers.slice(0, 2)).toEqual([frame.bezier[0], -(frame.bezier[1] ?? NaN) + 0]);
+        expect(numbers.slice(-2)).toEqual([frame.bezier.at(-2), -(frame.bezier.at(-1) ?? NaN) + 0]);
 
-      await page.locator('[data-testid="share"]').screenshot({ path: join(ARTIFACTS_DIR, 'share-panel.png') });
-    });
+        await page.locator('[data-testid="share"]').screenshot({ path: join(ARTIFACTS_DIR, 'share-panel.png') });
+      },
+    );
   });
 });
 
@@ -488,12 +548,18 @@ describe('production builds', () => {
   }
 
   /** Opens `url` of the CSP-served build, recording CSP violation events from the start, and runs `body` on it. */
-  function withUnderCsp(url: string, body: (session: CspSession) => Promise<void>, setup?: (page: Page) => Promise<unknown>): Promise<void> {
+  function withUnderCsp(
+    url: string,
+    body: (session: CspSession) => Promise<void>,
+    setup?: (page: Page) => Promise<unknown>,
+  ): Promise<void> {
     return withPage({ url: 'about:blank', viewport: DESKTOP, permissions: ['clipboard-read', 'clipboard-write'] }, async (opened) => {
       await opened.page.addInitScript(() => {
         const violations: string[] = [];
         (window as unknown as { cspViolations: string[] }).cspViolations = violations;
-        document.addEventListener('securitypolicyviolation', (event) => violations.push(`${event.violatedDirective}: ${event.blockedURI} ${event.sourceFile}:${event.lineNumber}`));
+        document.addEventListener('securitypolicyviolation', (event) =>
+          violations.push(`${event.violatedDirective}: ${event.blockedURI} ${event.sourceFile}:${event.lineNumber}`),
+        );
       });
       const wasmTypes: string[] = [];
       opened.page.on('response', (response) => {
@@ -501,7 +567,8 @@ describe('production builds', () => {
       });
       await setup?.(opened.page);
       await opened.page.goto(url, { waitUntil: 'load' });
-      const violations = (): Promise<string[]> => opened.page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
+      const violations = (): Promise<string[]> =>
+        opened.page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations);
       await body({ ...opened, violations, wasmTypes });
     });
   }
@@ -510,7 +577,11 @@ describe('production builds', () => {
     const host = await startStaticServer({ root: workDir, headers: { 'Content-Security-Policy': CSP } });
     try {
       const app = new URL(SUB_PATH, host.url).href;
-      const allPanels: EditorState = { ...SHARED_STATE, panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'], step: { stage: 3, index: 1 } };
+      const allPanels: EditorState = {
+        ...SHARED_STATE,
+        panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'],
+        step: { stage: 3, index: 1 },
+      };
       await withUnderCsp(`${app}${encodeHash(allPanels)}`, async (index) => {
         expect(await pageState(index.page)).toEqual(allPanels);
         await index.page.locator('[data-testid="share"] summary').click();
@@ -539,7 +610,11 @@ describe('production builds', () => {
           },
           (page) =>
             page.context().route(coursePage, (route) =>
-              route.fulfill({ contentType: 'text/html', headers: { 'Content-Security-Policy': CSP }, body: `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${snippet.replace('<spline-lab', '<spline-lab id="lab"')}` }),
+              route.fulfill({
+                contentType: 'text/html',
+                headers: { 'Content-Security-Policy': CSP },
+                body: `<!doctype html><title>Course</title><h1>Lecture 7</h1>\n${snippet.replace('<spline-lab', '<spline-lab id="lab"')}`,
+              }),
             ),
         );
       });
@@ -558,29 +633,36 @@ describe('production builds', () => {
     }
   });
 
-  test('the single file works from file://, fetching nothing', async () => {
-    const file = join(workDir, 'single', 'spline-lab.html');
-    const result = spawnSync(process.execPath, [join(REPO_ROOT, 'scripts', 'build-single.mjs'), '--out', file], { encoding: 'utf8', timeout: BUILD_TIMEOUT_MS });
-    expect(result.status, result.stderr).toBe(0);
-    const url = `${pathToFileURL(file).href}${encodeHash(SHARED_STATE)}`;
-    await withPage({ url: 'about:blank', viewport: DESKTOP }, async (opened) => {
-      const requests: string[] = [];
-      opened.page.on('request', (request) => requests.push(request.url().slice(0, 40)));
-      await opened.page.goto(url, { waitUntil: 'load' });
-      expect(await pageState(opened.page)).toEqual(SHARED_STATE);
-      await opened.page.locator(CANVAS).waitFor();
-      expect(requests.filter((request) => !request.startsWith('file:') && !request.startsWith('data:'))).toEqual([]);
-      // The icon is in the file too, as a data: URL.
-      expect(await opened.page.locator('link[rel="icon"]').getAttribute('href')).toMatch(/^data:image\/svg\+xml;base64,/);
-      // The stepper's formulas (KaTeX, its fonts inlined) render from the file too.
-      await opened.page.locator('[data-slot="stepper"] button').first().click();
-      await opened.page.locator('[data-slot="stepper"] .katex').first().waitFor();
-      const katexFonts = await opened.page.evaluate(async () => {
-        await document.fonts.ready;
-        return [...document.fonts].filter((font) => font.family.includes('KaTeX') && font.status === 'loaded').length;
+  test(
+    'the single file works from file://, fetching nothing',
+    async () => {
+      const file = join(workDir, 'single', 'spline-lab.html');
+      const result = spawnSync(process.execPath, [join(REPO_ROOT, 'scripts', 'build-single.mjs'), '--out', file], {
+        encoding: 'utf8',
+        timeout: BUILD_TIMEOUT_MS,
       });
-      expect(katexFonts).toBeGreaterThan(0);
-      await opened.page.screenshot({ path: join(ARTIFACTS_DIR, 'single-file.png') });
-    });
-  }, BUILD_TIMEOUT_MS);
+      expect(result.status, result.stderr).toBe(0);
+      const url = `${pathToFileURL(file).href}${encodeHash(SHARED_STATE)}`;
+      await withPage({ url: 'about:blank', viewport: DESKTOP }, async (opened) => {
+        const requests: string[] = [];
+        opened.page.on('request', (request) => requests.push(request.url().slice(0, 40)));
+        await opened.page.goto(url, { waitUntil: 'load' });
+        expect(await pageState(opened.page)).toEqual(SHARED_STATE);
+        await opened.page.locator(CANVAS).waitFor();
+        expect(requests.filter((request) => !request.startsWith('file:') && !request.startsWith('data:'))).toEqual([]);
+        // The icon is in the file too, as a data: URL.
+        expect(await opened.page.locator('link[rel="icon"]').getAttribute('href')).toMatch(/^data:image\/svg\+xml;base64,/);
+        // The stepper's formulas (KaTeX, its fonts inlined) render from the file too.
+        await opened.page.locator('[data-slot="stepper"] button').first().click();
+        await opened.page.locator('[data-slot="stepper"] .katex').first().waitFor();
+        const katexFonts = await opened.page.evaluate(async () => {
+          await document.fonts.ready;
+          return [...document.fonts].filter((font) => font.family.includes('KaTeX') && font.status === 'loaded').length;
+        });
+        expect(katexFonts).toBeGreaterThan(0);
+        await opened.page.screenshot({ path: join(ARTIFACTS_DIR, 'single-file.png') });
+      });
+    },
+    BUILD_TIMEOUT_MS,
+  );
 });

@@ -15,10 +15,10 @@
  * Screenshots of the panels at each width, light and dark, go to tests/artifacts/.
  */
 import { mkdirSync } from 'node:fs';
-import { beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
+import { beforeAll, describe, expect, test } from 'vitest';
 import type { LabelBox } from '../../web/src/ui/label-boxes';
-import { ARTIFACTS_DIR, withPage, type PageSession } from './harness';
+import { ARTIFACTS_DIR, type PageSession, withPage } from './harness';
 
 /** A phone, a laptop and a desktop. */
 const WIDTHS = [390, 1280, 1400] as const;
@@ -49,7 +49,9 @@ beforeAll(() => {
  */
 function withApp(width: number, overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
   return withPage({ viewport: { width, height: VIEWPORT_HEIGHT } }, async (opened) => {
-    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
+    await opened.page.waitForFunction(
+      () => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined,
+    );
     await setState(opened.page, overrides);
     await body(opened);
   });
@@ -58,7 +60,11 @@ function withApp(width: number, overrides: Record<string, unknown>, body: (sessi
 /** Replaces parts of the state (a view change, no undo step) and renders at once. */
 async function setState(page: Page, overrides: Record<string, unknown>): Promise<void> {
   await page.evaluate((changes) => {
-    const lab = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { update(edit: (s: object) => object, options: object): void }; flush(): void } }).splineLab;
+    const lab = (
+      document.getElementById('spline-lab') as unknown as {
+        splineLab: { store: { update(edit: (s: object) => object, options: object): void }; flush(): void };
+      }
+    ).splineLab;
     lab.store.update((state) => ({ ...state, ...changes }), { history: false });
     lab.flush();
   }, overrides);
@@ -69,7 +75,11 @@ async function flush(page: Page): Promise<void> {
 }
 
 async function editorState(page: Page): Promise<{ step: { stage: number; index: number } }> {
-  return page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: { step: { stage: number; index: number } } } } }).splineLab.store.state);
+  return page.evaluate(
+    () =>
+      (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: { step: { stage: number; index: number } } } } })
+        .splineLab.store.state,
+  );
 }
 
 /**
@@ -82,7 +92,9 @@ async function editorState(page: Page): Promise<{ step: { stage: number; index: 
 function bandProblems(selector: string): { problems: string[]; rows: number } {
   const panel = document.querySelector(selector) as HTMLElement;
   const scroller = panel.querySelector('.sl-system-table-scroller') as HTMLElement;
-  const { points, closed: cyclic } = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: { points: unknown[]; closed: boolean } } } }).splineLab.store.state;
+  const { points, closed: cyclic } = (
+    document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: { points: unknown[]; closed: boolean } } } }
+  ).splineLab.store.state;
   const n = points.length;
   const clips: { left: number; right: number }[] = [];
   for (let element: HTMLElement | null = scroller; element !== null; element = element.parentElement) {
@@ -112,7 +124,8 @@ function bandProblems(selector: string): { problems: string[]; rows: number } {
       }
       const box = cell.getBoundingClientRect();
       for (const clip of clips) {
-        if (box.left < clip.left - 0.5 || box.right > clip.right + 0.5) problems.push(`row ${i}: A[${i}][${j}] is clipped (${box.left}–${box.right} outside ${clip.left}–${clip.right})`);
+        if (box.left < clip.left - 0.5 || box.right > clip.right + 0.5)
+          problems.push(`row ${i}: A[${i}][${j}] is clipped (${box.left}–${box.right} outside ${clip.left}–${clip.right})`);
       }
       if (box.right > equation.left + 0.5) problems.push(`row ${i}: A[${i}][${j}] is under the right-hand sides`);
       if ((cell.textContent ?? '').trim() === '') problems.push(`row ${i}: A[${i}][${j}] shows no number`);
@@ -125,10 +138,16 @@ function bandProblems(selector: string): { problems: string[]; rows: number } {
 async function expectBandVisible(page: Page, label: string): Promise<void> {
   await flush(page);
   await expect
-    .poll(async () => {
-      const { problems, rows } = (await page.evaluate(`(${bandProblems.toString()})(${JSON.stringify(MATRIX)})`)) as { problems: string[]; rows: number };
-      return rows === 0 ? ['no row in view'] : problems;
-    }, { message: label })
+    .poll(
+      async () => {
+        const { problems, rows } = (await page.evaluate(`(${bandProblems.toString()})(${JSON.stringify(MATRIX)})`)) as {
+          problems: string[];
+          rows: number;
+        };
+        return rows === 0 ? ['no row in view'] : problems;
+      },
+      { message: label },
+    )
     .toEqual([]);
 }
 
@@ -185,21 +204,36 @@ describe('the system for the slopes', () => {
   });
 
   test('3-point not-a-knot: the panel and the stepper say the rows are the parabola’s', async () => {
-    await withApp(1400, { points: zigzag(3), panels: ['matrix', 'stepper'], family: 'natural', end: 'not-a-knot', parametrization: 'uniform', step: { stage: 1, index: 0 } }, async ({ page }) => {
-      const caption = (await page.locator(`${MATRIX} .sl-formula`).textContent()) ?? '';
-      expect(caption).toContain('parabola');
-      expect(caption).toContain('row 0: x′0 + x′1 = 2v0');
-      expect(caption).toContain('row 2: x′1 + x′2 = 2v1');
-      expect(caption).not.toContain('mirror image');
-      // The rows shown are [1 1 | 2v_0] and [1 1 | 2v_1].
-      for (const [row, columns] of [[0, [0, 1]], [2, [1, 2]]] as const) {
-        for (const j of columns) expect(await page.locator(`${MATRIX} tr[data-row="${row}"] td[data-col="${j}"]`).getAttribute('data-value')).toBe('1');
-      }
-      await page.locator(`${STEPPER} .sl-stepper__step .katex`).first().waitFor();
-      const prose = (await page.locator(`${STEPPER} .sl-stepper__prose`).textContent()) ?? '';
-      expect(prose).toContain('interpolating parabola');
-      expect(prose).not.toContain('continuous at u1 and un−2');
-    });
+    await withApp(
+      1400,
+      {
+        points: zigzag(3),
+        panels: ['matrix', 'stepper'],
+        family: 'natural',
+        end: 'not-a-knot',
+        parametrization: 'uniform',
+        step: { stage: 1, index: 0 },
+      },
+      async ({ page }) => {
+        const caption = (await page.locator(`${MATRIX} .sl-formula`).textContent()) ?? '';
+        expect(caption).toContain('parabola');
+        expect(caption).toContain('row 0: x′0 + x′1 = 2v0');
+        expect(caption).toContain('row 2: x′1 + x′2 = 2v1');
+        expect(caption).not.toContain('mirror image');
+        // The rows shown are [1 1 | 2v_0] and [1 1 | 2v_1].
+        for (const [row, columns] of [
+          [0, [0, 1]],
+          [2, [1, 2]],
+        ] as const) {
+          for (const j of columns)
+            expect(await page.locator(`${MATRIX} tr[data-row="${row}"] td[data-col="${j}"]`).getAttribute('data-value')).toBe('1');
+        }
+        await page.locator(`${STEPPER} .sl-stepper__step .katex`).first().waitFor();
+        const prose = (await page.locator(`${STEPPER} .sl-stepper__prose`).textContent()) ?? '';
+        expect(prose).toContain('interpolating parabola');
+        expect(prose).not.toContain('continuous at u1 and un−2');
+      },
+    );
   });
 });
 
@@ -208,7 +242,8 @@ describe('the stepper', () => {
     await withApp(1400, { points: zigzag(5), panels: ['stepper'], step: { stage: 4, index: 0 } }, async ({ page }) => {
       const next = page.locator(`${STEPPER} [data-testid="stepper-next"]`);
       const previous = page.locator(`${STEPPER} [data-testid="stepper-previous"]`);
-      const focusInStepper = (): Promise<boolean> => page.evaluate((selector) => document.activeElement?.closest(selector) !== null, STEPPER);
+      const focusInStepper = (): Promise<boolean> =>
+        page.evaluate((selector) => document.activeElement?.closest(selector) !== null, STEPPER);
       await next.focus();
       for (let k = 0; k < MAX_STEPS && (await next.getAttribute('aria-disabled')) !== 'true'; k++) {
         await page.keyboard.press('Enter');
@@ -242,10 +277,13 @@ describe('the stepper', () => {
 
 describe('rounding', () => {
   test('noise about an exact 0 reads 0 in the stepper and the coefficients panel; a field shows its a0’s digits', async () => {
-    await withApp(1400, { panels: ['points', 'coefficients', 'stepper'], family: 'natural', end: 'natural', parametrization: 'chordal' }, async ({ page }) => {
-      // A curve whose a2 on interval 0 (0 exactly, by the natural end) comes out as rounding noise.
-      // A string, because Vitest rewrites import() in functions it compiles.
-      const noisy = (await page.evaluate(`(async () => {
+    await withApp(
+      1400,
+      { panels: ['points', 'coefficients', 'stepper'], family: 'natural', end: 'natural', parametrization: 'chordal' },
+      async ({ page }) => {
+        // A curve whose a2 on interval 0 (0 exactly, by the natural end) comes out as rounding noise.
+        // A string, because Vitest rewrites import() in functions it compiles.
+        const noisy = (await page.evaluate(`(async () => {
         const { loadSplineCore } = await import('/src/core/index.ts');
         const { toSplineInput } = await import('/src/state/state.ts');
         const core = await loadSplineCore();
@@ -258,32 +296,42 @@ describe('rounding', () => {
         }
         return null;
       })()`)) as { points: Pair[]; a2: number[] } | null;
-      expect(noisy, 'a curve with rounding noise in a2').not.toBeNull();
-      if (noisy === null) return;
-      await setState(page, { points: noisy.points, step: { stage: 4, index: 0 }, selectedInterval: 0 });
-      await page.locator(`${STEPPER} .sl-stepper__step .katex`).first().waitFor();
-      await expect.poll(() => page.locator(`${STEPPER} [data-key="coefficients[0].a2"] dd`).textContent()).toBe('(0, 0)');
-      // Neither the coefficient step nor the evaluation step writes the noise (e.g. 5.551·10⁻¹⁷).
-      const noise = /10−1[0-9]/u;
-      expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
-      await setState(page, { step: { stage: 4, index: 1 } });
-      await expect.poll(() => page.locator(STEPPER).getAttribute('data-index')).toBe('1');
-      await page.locator(`${STEPPER} .sl-stepper__formulas .katex`).first().waitFor();
-      expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
-      for (const axis of ['x', 'y']) {
-        expect(await page.locator(`${LAB} [data-testid="coefficients"] tr[data-row="0"] [data-coefficient="a2${axis}"]`).textContent()).toBe('0');
-      }
-      // A point's field and its a0 show the same digits.
-      await setState(page, { points: [[-3, -1], [-1.2386, 1.5], [0.5, 0.8], [2, 2.2]] });
-      const field = await page.locator(`${POINTS_PANEL} tr[data-row="1"] input.sl-coordinate`).first().inputValue();
-      const a0 = await page.locator(`${LAB} [data-testid="coefficients"] tr[data-row="1"] [data-coefficient="a0x"]`).textContent();
-      expect(field).toBe(a0);
-      expect(field).toBe('-1.239');
-      // So does the knot line's field for a custom knot, like the u column.
-      await setState(page, { parametrization: 'custom', knots: [0, 1.23856, 2, 3], selectedPoint: 1 });
-      expect(await page.locator(`${LAB} .sl-knots__value`).inputValue()).toBe('1.239');
-      expect(await page.locator(`${POINTS_PANEL} tr[data-row="1"] td:nth-child(4)`).textContent()).toBe('1.239');
-    });
+        expect(noisy, 'a curve with rounding noise in a2').not.toBeNull();
+        if (noisy === null) return;
+        await setState(page, { points: noisy.points, step: { stage: 4, index: 0 }, selectedInterval: 0 });
+        await page.locator(`${STEPPER} .sl-stepper__step .katex`).first().waitFor();
+        await expect.poll(() => page.locator(`${STEPPER} [data-key="coefficients[0].a2"] dd`).textContent()).toBe('(0, 0)');
+        // Neither the coefficient step nor the evaluation step writes the noise (e.g. 5.551·10⁻¹⁷).
+        const noise = /10−1[0-9]/u;
+        expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
+        await setState(page, { step: { stage: 4, index: 1 } });
+        await expect.poll(() => page.locator(STEPPER).getAttribute('data-index')).toBe('1');
+        await page.locator(`${STEPPER} .sl-stepper__formulas .katex`).first().waitFor();
+        expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
+        for (const axis of ['x', 'y']) {
+          expect(
+            await page.locator(`${LAB} [data-testid="coefficients"] tr[data-row="0"] [data-coefficient="a2${axis}"]`).textContent(),
+          ).toBe('0');
+        }
+        // A point's field and its a0 show the same digits.
+        await setState(page, {
+          points: [
+            [-3, -1],
+            [-1.2386, 1.5],
+            [0.5, 0.8],
+            [2, 2.2],
+          ],
+        });
+        const field = await page.locator(`${POINTS_PANEL} tr[data-row="1"] input.sl-coordinate`).first().inputValue();
+        const a0 = await page.locator(`${LAB} [data-testid="coefficients"] tr[data-row="1"] [data-coefficient="a0x"]`).textContent();
+        expect(field).toBe(a0);
+        expect(field).toBe('-1.239');
+        // So does the knot line's field for a custom knot, like the u column.
+        await setState(page, { parametrization: 'custom', knots: [0, 1.23856, 2, 3], selectedPoint: 1 });
+        expect(await page.locator(`${LAB} .sl-knots__value`).inputValue()).toBe('1.239');
+        expect(await page.locator(`${POINTS_PANEL} tr[data-row="1"] td:nth-child(4)`).textContent()).toBe('1.239');
+      },
+    );
   });
 });
 
@@ -292,7 +340,10 @@ async function labelBoxes(page: Page, selector: string, drawing: string): Promis
   return page.locator(selector).evaluateAll(
     (canvases, name) =>
       canvases
-        .map((canvas) => ({ canvas: canvas as HTMLCanvasElement & { labelBoxes?: Record<string, LabelBox[]> }, rect: canvas.getBoundingClientRect() }))
+        .map((canvas) => ({
+          canvas: canvas as HTMLCanvasElement & { labelBoxes?: Record<string, LabelBox[]> },
+          rect: canvas.getBoundingClientRect(),
+        }))
         .filter(({ canvas }) => canvas.labelBoxes?.[name] !== undefined)
         .map(({ canvas, rect }) => ({ boxes: canvas.labelBoxes?.[name] ?? [], width: rect.width, height: rect.height })),
     drawing,
@@ -308,7 +359,11 @@ function expectApart(drawn: { boxes: LabelBox[]; width: number; height: number }
       expect(box.left + box.width).toBeLessThanOrEqual(width + 0.5);
       expect(box.top + box.height).toBeLessThanOrEqual(height + 0.5);
       for (const other of boxes.slice(k + 1)) {
-        const apart = box.left + box.width <= other.left || other.left + other.width <= box.left || box.top + box.height <= other.top || other.top + other.height <= box.top;
+        const apart =
+          box.left + box.width <= other.left ||
+          other.left + other.width <= box.left ||
+          box.top + box.height <= other.top ||
+          other.top + other.height <= box.top;
         expect(apart, `${label}: labels ${JSON.stringify(box)} and ${JSON.stringify(other)} overlap`).toBe(true);
       }
     }
@@ -334,18 +389,27 @@ describe('labels', () => {
 
   test.each(WIDTHS)('at %i px the slope inspector’s labels never overlap, even where its arrows coincide', async (width) => {
     // On a line every slope is the same: the four arrows end at one tip.
-    const line: Pair[] = [[-3, -1], [-1, 0], [1, 1], [3, 2]];
-    await withApp(width, { points: line, selectedPoint: 1, overlays: { comb: false, compare: null, locality: false, slopeInspector: true } }, async ({ page }) => {
-      for (const points of [line, zigzag(5)]) {
-        await setState(page, { points, selectedPoint: 1 });
-        await flush(page);
-        const drawn = await labelBoxes(page, `${LAB} canvas`, 'slopeInspector');
-        expectApart(drawn, `${width} px`);
-        expect(drawn[0]?.boxes.length, 'every arrow labelled').toBe(4);
-      }
-      await setState(page, { points: line });
-      await screenshot(page, `${LAB} [data-testid="spline-canvas"]`, `slope-inspector-${width}`);
-    });
+    const line: Pair[] = [
+      [-3, -1],
+      [-1, 0],
+      [1, 1],
+      [3, 2],
+    ];
+    await withApp(
+      width,
+      { points: line, selectedPoint: 1, overlays: { comb: false, compare: null, locality: false, slopeInspector: true } },
+      async ({ page }) => {
+        for (const points of [line, zigzag(5)]) {
+          await setState(page, { points, selectedPoint: 1 });
+          await flush(page);
+          const drawn = await labelBoxes(page, `${LAB} canvas`, 'slopeInspector');
+          expectApart(drawn, `${width} px`);
+          expect(drawn[0]?.boxes.length, 'every arrow labelled').toBe(4);
+        }
+        await setState(page, { points: line });
+        await screenshot(page, `${LAB} [data-testid="spline-canvas"]`, `slope-inspector-${width}`);
+      },
+    );
   });
 });
 
@@ -354,8 +418,21 @@ describe('the compare label', () => {
     await withPage({ url: 'embed.html', viewport: { width: 480, height: 360 } }, async ({ page }) => {
       await page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
       // The middle of the middle interval (P1 to P2) is at the right edge of the fitted view.
-      const edge: Pair[] = [[-3, 0], [3, 1], [3.2, -1], [-3, -1]];
-      await setState(page, { points: edge, overlays: { comb: false, compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' }, locality: false, slopeInspector: false } });
+      const edge: Pair[] = [
+        [-3, 0],
+        [3, 1],
+        [3.2, -1],
+        [-3, -1],
+      ];
+      await setState(page, {
+        points: edge,
+        overlays: {
+          comb: false,
+          compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' },
+          locality: false,
+          slopeInspector: false,
+        },
+      });
       await flush(page);
       await expect.poll(async () => (await labelBoxes(page, `${LAB} canvas`, 'compare')).length).toBeGreaterThan(0);
       const drawn = await labelBoxes(page, `${LAB} canvas`, 'compare');
@@ -369,12 +446,14 @@ describe('the compare label', () => {
 describe('panel chrome', () => {
   test('the Share panel has the other panels’ disclosure marker, open and closed', async () => {
     await withApp(1400, { panels: [] }, async ({ page }) => {
-      const marker = (selector: string): Promise<string> => page.locator(selector).evaluate((element) => getComputedStyle(element, '::before').content);
+      const marker = (selector: string): Promise<string> =>
+        page.locator(selector).evaluate((element) => getComputedStyle(element, '::before').content);
       const share = `${LAB} [data-testid="share"] summary`;
       const toggle = `${MATRIX} .sl-panel__toggle`;
       expect(await page.locator(share).evaluate((element) => getComputedStyle(element).display)).not.toBe('list-item');
       expect(await marker(share)).toBe(await marker(toggle));
-      const height = (selector: string): Promise<number> => page.locator(selector).evaluate((element) => element.getBoundingClientRect().height);
+      const height = (selector: string): Promise<number> =>
+        page.locator(selector).evaluate((element) => element.getBoundingClientRect().height);
       expect(await height(`${LAB} [data-testid="share"]`), 'closed, as high as a closed panel').toBeCloseTo(await height(MATRIX), 0);
       await page.locator(share).click();
       await setState(page, { panels: ['matrix'] });
@@ -386,7 +465,11 @@ describe('panel chrome', () => {
     await withApp(390, { points: zigzag(5), panels: ['points'] }, async ({ page }) => {
       const scroller = page.locator(`${POINTS_PANEL} .sl-scroller`);
       await scroller.scrollIntoViewIfNeeded();
-      const overflow = await scroller.evaluate((element) => ({ scrollWidth: element.scrollWidth, clientWidth: element.clientWidth, background: getComputedStyle(element).backgroundImage }));
+      const overflow = await scroller.evaluate((element) => ({
+        scrollWidth: element.scrollWidth,
+        clientWidth: element.clientWidth,
+        background: getComputedStyle(element).backgroundImage,
+      }));
       expect(overflow.scrollWidth).toBeGreaterThan(overflow.clientWidth);
       expect(overflow.background.match(/linear-gradient/g)?.length, 'the edge shadow and its cover').toBe(2);
       for (const scheme of ['light', 'dark'] as const) {
@@ -399,7 +482,9 @@ describe('panel chrome', () => {
       const reached = await scroller.evaluate((element) => {
         const view = element.getBoundingClientRect();
         const headers = [...element.querySelectorAll('thead th')].slice(-2).map((cell) => cell.getBoundingClientRect());
-        return headers.every((box) => box.left >= view.left - 0.5 && box.right <= view.left + element.clientLeft + element.clientWidth + 0.5);
+        return headers.every(
+          (box) => box.left >= view.left - 0.5 && box.right <= view.left + element.clientLeft + element.clientWidth + 0.5,
+        );
       });
       expect(reached).toBe(true);
     });

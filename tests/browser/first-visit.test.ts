@@ -11,14 +11,21 @@ import { join } from 'node:path';
 import type { Locator, Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import type { ViewTransform } from '../../web/src/ui/view-transform';
-import { DEFAULT_STATE, MAX_POINTS, type EditorState } from '../../web/src/state/state';
+import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, appUrl, downloaded, withPage, type PageSession } from './harness';
+import type { ViewTransform } from '../../web/src/ui/view-transform';
+import { ARTIFACTS_DIR, appUrl, downloaded, type PageSession, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const DESKTOP = { width: 1280, height: 800 };
-const CLAMPED: EditorState = { ...DEFAULT_STATE, end: 'clamped', endSlopes: [[1, 1], [1, -1]] };
+const CLAMPED: EditorState = {
+  ...DEFAULT_STATE,
+  end: 'clamped',
+  endSlopes: [
+    [1, 1],
+    [1, -1],
+  ],
+};
 /** WCAG 2.x AA contrast for normal text. */
 const AA_CONTRAST = 4.5;
 
@@ -32,11 +39,16 @@ async function withApp(
   options: { path?: string; viewport?: { width: number; height: number }; permissions?: string[] } = {},
 ): Promise<void> {
   const hash = state === null ? '' : encodeHash(state);
-  await withPage({ url: `${options.path ?? ''}${hash}`, viewport: options.viewport ?? DESKTOP, permissions: options.permissions ?? [] }, async (opened) => {
-    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined);
-    await opened.page.locator(CANVAS).waitFor();
-    await run(opened);
-  });
+  await withPage(
+    { url: `${options.path ?? ''}${hash}`, viewport: options.viewport ?? DESKTOP, permissions: options.permissions ?? [] },
+    async (opened) => {
+      await opened.page.waitForFunction(
+        () => (document.getElementById('spline-lab') as (HTMLElement & { splineLab?: unknown }) | null)?.splineLab !== undefined,
+      );
+      await opened.page.locator(CANVAS).waitFor();
+      await run(opened);
+    },
+  );
 }
 
 /** Renders any pending frame and returns the page's state. */
@@ -97,7 +109,9 @@ describe('the keyboard', () => {
       await page.keyboard.press(']');
       await page.keyboard.press(']');
       expect((await pageState(page)).selectedPoint).toBe(1);
-      await expect.poll(() => page.locator('[aria-live="polite"]', { hasText: 'selected' }).first().textContent()).toContain('P₁ of 10000 selected');
+      await expect
+        .poll(() => page.locator('[aria-live="polite"]', { hasText: 'selected' }).first().textContent())
+        .toContain('P₁ of 10000 selected');
       await page.keyboard.press('End');
       expect((await pageState(page)).selectedPoint).toBe(MAX_POINTS - 1);
       await page.keyboard.press('Tab');
@@ -116,7 +130,10 @@ describe('clamped end slopes', () => {
       await sx.fill('1');
       await sy.fill('0');
       await sy.press('Enter');
-      expect((await pageState(page)).endSlopes).toEqual([[1, 0], [1, -1]]);
+      expect((await pageState(page)).endSlopes).toEqual([
+        [1, 0],
+        [1, -1],
+      ]);
       await sy.press('ArrowUp');
       expect((await pageState(page)).endSlopes[0]).toEqual([1, 0.1]);
       await sy.press('Shift+ArrowDown');
@@ -217,11 +234,15 @@ describe('exercises', () => {
   });
 
   test('embed.html?locked hides the tension, its presets and Compare with too', async () => {
-    await withApp({ ...DEFAULT_STATE, family: 'cardinal', end: 'clamped' }, async ({ page }) => {
-      expect(await page.locator('[data-slot="controls"]').getByLabel('Tension c').isHidden()).toBe(true);
-      expect(await page.getByRole('button', { name: 'Zigzag (c = 1)' }).count()).toBe(0);
-      expect(await page.getByTestId('overlay-compare').isHidden()).toBe(true);
-    }, { path: 'embed.html?locked' });
+    await withApp(
+      { ...DEFAULT_STATE, family: 'cardinal', end: 'clamped' },
+      async ({ page }) => {
+        expect(await page.locator('[data-slot="controls"]').getByLabel('Tension c').isHidden()).toBe(true);
+        expect(await page.getByRole('button', { name: 'Zigzag (c = 1)' }).count()).toBe(0);
+        expect(await page.getByTestId('overlay-compare').isHidden()).toBe(true);
+      },
+      { path: 'embed.html?locked' },
+    );
   });
 });
 
@@ -263,7 +284,11 @@ describe('a first visit', () => {
       // Two points on one place under chordal knots: the state cannot be solved, the numbers go stale.
       await page.evaluate(() => {
         const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
-        lab.store.update((state) => ({ ...state, parametrization: 'chordal', points: state.points.map((p, i) => (i === 1 ? state.points[0] ?? p : p)) }));
+        lab.store.update((state) => ({
+          ...state,
+          parametrization: 'chordal',
+          points: state.points.map((p, i) => (i === 1 ? (state.points[0] ?? p) : p)),
+        }));
         lab.flush();
       });
       const staleCell = page.locator('[data-testid="coefficients"].is-stale tbody td.sl-number').first();
@@ -287,10 +312,16 @@ describe('a first visit', () => {
 
   test('two <spline-lab> elements on a page have distinct landmark names', async () => {
     await withApp(DEFAULT_STATE, async ({ page }) => {
-      await page.evaluate(() => document.body.insertAdjacentHTML('beforeend', '<spline-lab id="one"></spline-lab><spline-lab id="two" locked></spline-lab>'));
+      await page.evaluate(() =>
+        document.body.insertAdjacentHTML('beforeend', '<spline-lab id="one"></spline-lab><spline-lab id="two" locked></spline-lab>'),
+      );
       await page.addScriptTag({ type: 'module', url: appUrl('src/app/element.ts') });
       await page.locator('#two [data-slot="canvas"] canvas').waitFor();
-      const names = await page.locator('spline-lab').evaluateAll((elements) => elements.map((element) => element.shadowRoot?.querySelector('[role="region"]')?.getAttribute('aria-label')));
+      const names = await page
+        .locator('spline-lab')
+        .evaluateAll((elements) =>
+          elements.map((element) => element.shadowRoot?.querySelector('[role="region"]')?.getAttribute('aria-label')),
+        );
       expect(names).toEqual(['Spline Lab 1', 'Spline Lab 2']);
     });
   });
@@ -310,7 +341,7 @@ describe('printing and handouts', () => {
           const box = await canvas.evaluate((element) => [element.getBoundingClientRect().width, element.getBoundingClientRect().height]);
           // The view's CSS size may be fractional: the image is that size times the scale, rounded.
           const size = [png.readUInt32BE(16), png.readUInt32BE(20)];
-          box.forEach((css, axis) => expect(Math.abs((size[axis] as number) - css * scale)).toBeLessThanOrEqual(1));
+          for (const [axis, css] of box.entries()) expect(Math.abs((size[axis] as number) - css * scale)).toBeLessThanOrEqual(1);
         }
         await page.getByTestId('export-svg-details').check();
         const [svgDownload] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-svg').click()]);
@@ -318,7 +349,9 @@ describe('printing and handouts', () => {
         for (const group of ['axes', 'axis-values', 'tangent-handles', 'point-labels']) expect(svg).toContain(`<g class="${group}"`);
 
         await page.emulateMedia({ media: 'print' });
-        await expect.poll(() => canvas.evaluate((element) => (element as HTMLCanvasElement).width / element.clientWidth)).toBeGreaterThanOrEqual(3);
+        await expect
+          .poll(() => canvas.evaluate((element) => (element as HTMLCanvasElement).width / element.clientWidth))
+          .toBeGreaterThanOrEqual(3);
         expect(await page.locator('[data-slot="controls"]').isHidden()).toBe(true);
         expect(await page.locator('[data-slot="share"]').isHidden()).toBe(true);
         expect(await page.getByTestId('help').isHidden()).toBe(true);
@@ -326,7 +359,9 @@ describe('printing and handouts', () => {
         await page.pdf({ path: join(ARTIFACTS_DIR, 'print.pdf') });
         await page.screenshot({ path: join(ARTIFACTS_DIR, 'print.png'), fullPage: true });
         await page.emulateMedia({ media: 'screen' });
-        await expect.poll(() => canvas.evaluate((element) => Math.round((element as HTMLCanvasElement).width / element.clientWidth))).toBe(1);
+        await expect
+          .poll(() => canvas.evaluate((element) => Math.round((element as HTMLCanvasElement).width / element.clientWidth)))
+          .toBe(1);
       },
       { viewport: DESKTOP },
     );

@@ -31,12 +31,26 @@ async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: num
     await new Promise((resolve) => setTimeout(resolve, 300));
     const afterEdit = wasmSolveCount();
     const { solution, compare } = lab.frame;
-    const parts = [solution.knots, solution.slopes, solution.coefficients, solution.bezier, solution.system?.steps.pivot, compare?.solution?.bezier];
+    const parts = [
+      solution.knots,
+      solution.slopes,
+      solution.coefficients,
+      solution.bezier,
+      solution.system?.steps.pivot,
+      compare?.solution?.bezier,
+    ];
     for (const part of parts) void part?.length;
     const afterReading = wasmSolveCount();
     const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement;
     const box = canvas.getBoundingClientRect();
-    canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: box.left + box.width / 2, clientY: box.top + box.height / 2, pointerType: 'mouse', bubbles: true }));
+    canvas.dispatchEvent(
+      new PointerEvent('pointermove', {
+        clientX: box.left + box.width / 2,
+        clientY: box.top + box.height / 2,
+        pointerType: 'mouse',
+        bubbles: true,
+      }),
+    );
     lab.flush();
     await new Promise((resolve) => setTimeout(resolve, 100));
     return { edit: afterEdit - before, reading: afterReading - afterEdit, hover: wasmSolveCount() - afterReading };

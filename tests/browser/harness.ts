@@ -44,11 +44,19 @@
  * Screenshots for a human to look at go to tests/artifacts/ (ignored by git): see ARTIFACTS_DIR.
  */
 import { fileURLToPath } from 'node:url';
-import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type BrowserServer, type Download, type Page } from 'playwright-core';
-import { expect, inject } from 'vitest';
+import {
+  type Browser,
+  type BrowserContext,
+  type BrowserContextOptions,
+  type BrowserServer,
+  chromium,
+  type Download,
+  type Page,
+} from 'playwright-core';
 import { build, createServer } from 'vite';
+import { expect, inject } from 'vitest';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../scripts/lib/chromium.mjs';
-import { serveStatic, type StaticServer } from '../../scripts/lib/static-server.mjs';
+import { type StaticServer, serveStatic } from '../../scripts/lib/static-server.mjs';
 
 /** A running server: `url` ends in "/" and serves index.html. */
 export interface AppServer {

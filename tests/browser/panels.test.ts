@@ -7,9 +7,10 @@
  * same state, and with independent truths: the course's matrix for uniform knots
  * (2 1 / 1 4 1 / ... / 1 2 with d_i = 3(x_{i+1} - x_{i-1})) and chord lengths for chordal knots.
  */
-import { describe, expect, test } from 'vitest';
+
 import type { Page } from 'playwright-core';
-import { appUrl, withPage, type PageSession } from './harness';
+import { describe, expect, test } from 'vitest';
+import { appUrl, type PageSession, withPage } from './harness';
 
 /** A bare page on the dev server's origin, so that the app's modules can be imported into it. */
 const FIXTURE_PATH = 'panels-under-test.html';
@@ -97,8 +98,15 @@ function referenceSolve(page: Page): Promise<Reference> {
   return page.evaluate('window.referenceSolve()') as Promise<Reference>;
 }
 
-function editorState(page: Page): Promise<{ points: Pair[]; selectedPoint: number | null; selectedInterval: number | null; panels: string[] }> {
-  return page.evaluate('window.panelsLab.store.state') as Promise<{ points: Pair[]; selectedPoint: number | null; selectedInterval: number | null; panels: string[] }>;
+function editorState(
+  page: Page,
+): Promise<{ points: Pair[]; selectedPoint: number | null; selectedInterval: number | null; panels: string[] }> {
+  return page.evaluate('window.panelsLab.store.state') as Promise<{
+    points: Pair[];
+    selectedPoint: number | null;
+    selectedInterval: number | null;
+    panels: string[];
+  }>;
 }
 
 /** The exact numbers (data-value) of the elements matching `selector`, in document order. */
@@ -138,16 +146,28 @@ async function shownRows(page: Page, panel: string, key: 'points' | 'coefficient
           cells[name] = value === undefined ? null : Number(value);
         };
         if (kind === 'points') {
-          for (const [name, column] of [['u', 4], ['h', 5], ['slopeX', 6], ['slopeY', 7]] as const) {
+          for (const [name, column] of [
+            ['u', 4],
+            ['h', 5],
+            ['slopeX', 6],
+            ['slopeY', 7],
+          ] as const) {
             // A slope cell holds its number in a span, beside the (hidden) input of a clamped end slope.
             const cell = row.querySelector(`:scope > td:nth-child(${column})`);
             read(name, cell?.querySelector('[data-value]') ?? cell);
           }
         } else if (kind === 'coefficients') {
-          for (const element of row.querySelectorAll('[data-coefficient]')) read((element as HTMLElement).dataset.coefficient ?? '', element);
+          for (const element of row.querySelectorAll('[data-coefficient]'))
+            read((element as HTMLElement).dataset.coefficient ?? '', element);
         } else {
           for (const element of row.querySelectorAll('td[data-col]')) read(`col${(element as HTMLElement).dataset.col}`, element);
-          for (const element of row.querySelectorAll('[data-rhs], [data-axis]')) read((element as HTMLElement).dataset.rhs ? `rhs${(element as HTMLElement).dataset.rhs}` : `slope${(element as HTMLElement).dataset.axis}`, element);
+          for (const element of row.querySelectorAll('[data-rhs], [data-axis]'))
+            read(
+              (element as HTMLElement).dataset.rhs
+                ? `rhs${(element as HTMLElement).dataset.rhs}`
+                : `slope${(element as HTMLElement).dataset.axis}`,
+              element,
+            );
         }
         const index = (row as HTMLElement).dataset.row;
         return { row: index === undefined ? null : Number(index), cells };
@@ -281,7 +301,9 @@ test('the slope formulas of finite differences and cardinal splines evaluate to 
   await withPanels({ points: POINTS, parametrization: 'chordal' }, async ({ page }) => {
     for (const method of [{ family: 'finite-difference' }, { family: 'cardinal', tension: 0.25 }]) {
       await setState(page, method);
-      const lines = await page.$$eval(`${matrix} ${ROW} .sl-substitution`, (elements) => elements.map((element) => element.textContent ?? ''));
+      const lines = await page.$$eval(`${matrix} ${ROW} .sl-substitution`, (elements) =>
+        elements.map((element) => element.textContent ?? ''),
+      );
       const reference = await referenceSolve(page);
       expect(lines).toHaveLength(reference.slopes.length);
       lines.forEach((line, k) => {
@@ -369,13 +391,19 @@ test('hovering or selecting a row highlights the same knot or interval in the ot
     expect(await page.locator(`${points} ${ROW}[data-row="3"]`).getAttribute('class')).toContain('is-hovered');
     expect(await page.locator(`${matrix} ${ROW}[data-row="3"]`).getAttribute('class')).toContain('is-hovered');
     // The intervals that end at knot 3 are marked as related.
-    expect(await page.locator(`${coefficients} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row))).toEqual(['2', '3']);
+    expect(
+      await page.locator(`${coefficients} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row)),
+    ).toEqual(['2', '3']);
 
     await page.locator(`${coefficients} ${ROW}[data-row="1"] th`).hover();
     await flush(page);
     expect(await page.locator(`${coefficients} ${ROW}[data-row="1"]`).getAttribute('class')).toContain('is-hovered');
-    expect(await page.locator(`${points} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row))).toEqual(['1', '2']);
-    expect(await page.locator(`${matrix} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row))).toEqual(['1', '2']);
+    expect(
+      await page.locator(`${points} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row)),
+    ).toEqual(['1', '2']);
+    expect(
+      await page.locator(`${matrix} ${ROW}.is-related`).evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row)),
+    ).toEqual(['1', '2']);
 
     // Clicking a matrix row selects the knot everywhere (no undo step); a marker, not only colour.
     await page.locator(`${matrix} ${ROW}[data-row="4"] th`).click();
@@ -456,7 +484,10 @@ test('a state that cannot be solved keeps the last valid numbers, dimmed, with a
     expect(await values(page, `${coefficients} [data-coefficient]`)).toHaveLength(before.coefficients.length);
     expect(await cellValue(page, `${coefficients} ${ROW}[data-row="0"] [data-coefficient="a1x"]`)).toBe(before.coefficients[2]);
     // Dimmed, and set apart by more than colour: in italics.
-    const style = await page.locator(`${coefficients} ${ROW}[data-row="0"] td.sl-number`).first().evaluate((cell) => getComputedStyle(cell).fontStyle);
+    const style = await page
+      .locator(`${coefficients} ${ROW}[data-row="0"] td.sl-number`)
+      .first()
+      .evaluate((cell) => getComputedStyle(cell).fontStyle);
     expect(style).toBe('italic');
     // The inputs keep what was typed (no edit is lost).
     expect(await x1.inputValue()).toBe('-3');
@@ -490,14 +521,16 @@ describe('the panels’ pure helpers', () => {
     expect(parseNumber('−2')).toEqual({ ok: true, value: -2 });
     expect(parseNumber('1,5')).toEqual({ ok: true, value: 1.5 });
     expect(parseNumber('')).toEqual({ ok: false, reason: 'empty' });
-    for (const text of ['abc', '1.2.3', '0x10', '1,000.5', 'Infinity', 'NaN', '1e', '--1']) expect(parseNumber(text)).toEqual({ ok: false, reason: 'not-a-number' });
+    for (const text of ['abc', '1.2.3', '0x10', '1,000.5', 'Infinity', 'NaN', '1e', '--1'])
+      expect(parseNumber(text)).toEqual({ ok: false, reason: 'not-a-number' });
     for (const text of ['1e999', '1e10', '-1000000001']) expect(parseNumber(text)).toEqual({ ok: false, reason: 'beyond-limit' });
     expect(parseNumber('-1e9')).toEqual({ ok: true, value: -1e9 });
   });
 
   test('the drawn matrix columns: all of a small matrix; the band, gaps and, when cyclic, the corner columns of a large one', async () => {
     const { matrixColumns } = await import('../../web/src/views/panels/system-table');
-    const shown = (columns: ReturnType<typeof matrixColumns>): string => columns.map((column) => (column.kind === 'gap' ? '…' : column.index)).join(' ');
+    const shown = (columns: ReturnType<typeof matrixColumns>): string =>
+      columns.map((column) => (column.kind === 'gap' ? '…' : column.index)).join(' ');
     expect(shown(matrixColumns(5, true, { first: 0, last: 5 }))).toBe('0 1 2 3 4');
     expect(shown(matrixColumns(1000, false, { first: 0, last: 4 }))).toBe('0 1 2 3 4 …');
     expect(shown(matrixColumns(1000, false, { first: 500, last: 503 }))).toBe('… 499 500 501 502 503 …');

@@ -9,6 +9,9 @@
  *   - a fuzz of links: every page answers within a second, raises no error, shows no NaN, and
  *     storage keeps the last good state.
  */
+
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
@@ -17,8 +20,6 @@ import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { STORAGE_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, appUrl, withPage } from './harness';
-import { mkdir } from 'node:fs/promises';
-import { join } from 'node:path';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
@@ -65,7 +66,7 @@ async function paintedPixels(page: Page): Promise<number> {
 
 /** The app's text as shown (not the notice above it, which may quote a refused link's "NaN"). */
 function visibleText(page: Page): Promise<string> {
-  return page.evaluate(() => (document.getElementById('spline-lab') as HTMLElement).innerText);
+  return page.evaluate(() => (document.getElementById('spline-lab') as HTMLElement).textContent);
 }
 
 describe('extreme numbers never freeze the page', () => {
@@ -114,7 +115,18 @@ async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promi
 }
 
 describe('a refused link never costs the saved curve', () => {
-  const SAVED: EditorState = { ...DEFAULT_STATE, points: [[0, 0], [1, 2], [2, -1], [3, 1]], knots: [0, 1, 2, 3], family: 'cardinal', tension: 0.5 };
+  const SAVED: EditorState = {
+    ...DEFAULT_STATE,
+    points: [
+      [0, 0],
+      [1, 2],
+      [2, -1],
+      [3, 1],
+    ],
+    knots: [0, 1, 2, 3],
+    family: 'cardinal',
+    tension: 0.5,
+  };
 
   test.each([
     ['a wrong check', `${encodeHash(SAVED).replace(/check=[0-9a-f]+/, 'check=00000000')}`],
@@ -163,7 +175,11 @@ describe('one limit for every way in', () => {
       expect(await page.locator('[data-testid="points"] .sl-panel__message').textContent()).toBe(sentence);
       expect((await pageState(page)).points[2]).toEqual(DEFAULT_STATE.points[2]);
       // The link with that value is refused with the same sentence.
-      const link = decodeHash(encodeHash(DEFAULT_STATE).replace(/&check=[0-9a-f]+/, '').replace('0.5,0.8', '1e10,0.8'));
+      const link = decodeHash(
+        encodeHash(DEFAULT_STATE)
+          .replace(/&check=[0-9a-f]+/, '')
+          .replace('0.5,0.8', '1e10,0.8'),
+      );
       expect(link).toEqual({ ok: false, message: sentence });
       // The largest value is taken, and its link opens.
       await x2.fill('1e9');
@@ -251,7 +267,9 @@ describe('a fuzz of links', () => {
   /** Enough links to meet every kind of refusal, few enough for a bounded time on 2 cores. */
   const FUZZ_LINKS = 40;
 
-  test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', { timeout: 240_000 }, async () => {
+  test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', {
+    timeout: 240_000,
+  }, async () => {
     const next = random(20261215);
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await pageState(page);
@@ -288,7 +306,9 @@ describe('history', () => {
       await page.evaluate(async () => {
         const lab = (document.getElementById('spline-lab') as Lab).splineLab;
         for (let gesture = 0; gesture < 10; gesture += 1) {
-          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) }), { coalesce: `gesture-${gesture}` });
+          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) }), {
+            coalesce: `gesture-${gesture}`,
+          });
           lab.store.endGesture();
           lab.flush();
           await new Promise((resolve) => setTimeout(resolve, 300));

@@ -11,12 +11,12 @@
  * the plotted one-sided second derivatives equal x'' = (2a2 + 6a3 ū)/h² from the coefficients.
  */
 import { mkdirSync } from 'node:fs';
-import { describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
 import type { SplineCore } from '../../web/src/core';
-import type { formatComputed } from '../../web/src/ui/format';
 import type { toSplineInput } from '../../web/src/state/state';
-import { ARTIFACTS_DIR, buildApp, startStaticServer, withPage, type PageSession } from './harness';
+import type { formatComputed } from '../../web/src/ui/format';
+import { ARTIFACTS_DIR, buildApp, type PageSession, startStaticServer, withPage } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -44,7 +44,10 @@ const METHODS: readonly (readonly [string, Record<string, unknown>])[] = [
   ['natural, uniform', { family: 'natural', end: 'natural', parametrization: 'uniform', closed: false }],
   ['clamped, chordal', { family: 'natural', end: 'clamped', parametrization: 'chordal', closed: false }],
   ['not-a-knot, uniform', { family: 'natural', end: 'not-a-knot', parametrization: 'uniform', closed: false }],
-  ['not-a-knot with 3 points', { family: 'natural', end: 'not-a-knot', parametrization: 'uniform', closed: false, points: POINTS.slice(0, 3) }],
+  [
+    'not-a-knot with 3 points',
+    { family: 'natural', end: 'not-a-knot', parametrization: 'uniform', closed: false, points: POINTS.slice(0, 3) },
+  ],
   ['closed natural (periodic), chordal', { family: 'natural', end: 'natural', parametrization: 'chordal', closed: true }],
   ['closed cardinal, custom knots', { family: 'cardinal', tension: 0, parametrization: 'custom', closed: true, knots: [0, 1, 3, 4, 6, 7] }],
 ];
@@ -78,7 +81,9 @@ async function loadReference(page: Page): Promise<void> {
  */
 function withApp(overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
   return withPage({ viewport: VIEWPORT }, async (opened) => {
-    await opened.page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
+    await opened.page.waitForFunction(
+      () => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined,
+    );
     await loadReference(opened.page);
     await setState(opened.page, { points: POINTS, panels: ['stepper', 'matrix'], ...overrides });
     await body(opened);
@@ -88,7 +93,11 @@ function withApp(overrides: Record<string, unknown>, body: (session: PageSession
 /** Replaces parts of the state (a view change, no undo step) and renders at once. */
 async function setState(page: Page, overrides: Record<string, unknown>): Promise<void> {
   await page.evaluate((changes) => {
-    const lab = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { update(edit: (s: object) => object, options: object): void }; flush(): void } }).splineLab;
+    const lab = (
+      document.getElementById('spline-lab') as unknown as {
+        splineLab: { store: { update(edit: (s: object) => object, options: object): void }; flush(): void };
+      }
+    ).splineLab;
     lab.store.update((state) => ({ ...state, ...changes }), { history: false });
     lab.flush();
   }, overrides);
@@ -98,8 +107,20 @@ async function flush(page: Page): Promise<void> {
   await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { flush(): void } }).splineLab.flush());
 }
 
-function editorState(page: Page): Promise<{ step: { stage: number; index: number; ubar?: number }; selectedPoint: number | null; selectedInterval: number | null; points: Pair[]; overlays: Record<string, unknown> }> {
-  return page.evaluate(() => JSON.parse(JSON.stringify((document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: unknown } } }).splineLab.store.state)));
+function editorState(page: Page): Promise<{
+  step: { stage: number; index: number; ubar?: number };
+  selectedPoint: number | null;
+  selectedInterval: number | null;
+  points: Pair[];
+  overlays: Record<string, unknown>;
+}> {
+  return page.evaluate(() =>
+    JSON.parse(
+      JSON.stringify(
+        (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: unknown } } }).splineLab.store.state,
+      ),
+    ),
+  );
 }
 
 /** One value a step shows: its key into the solution, the exact numbers, and the text on screen. */
@@ -182,7 +203,9 @@ interface ReferenceRequest {
 async function referenceValues(page: Page, requests: readonly ReferenceRequest[]): Promise<{ values: number[][]; formatted: string[] }> {
   return page.evaluate((requests) => {
     const { core, toSplineInput, formatComputed } = (window as unknown as WithReference).stepperReference;
-    const state = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }).splineLab.store.state;
+    const state = (
+      document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }
+    ).splineLab.store.state;
     const solution = core.solve(toSplineInput(state));
     const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
     const system = solution.system;
@@ -337,7 +360,8 @@ describe('stepping through the derivation', () => {
         // Every slope was shown (stage 3 of finite differences and cardinal, or the solves of the C2 family).
         const n = points.length;
         for (let i = 0; i < n; i += 1) {
-          const slope = shown.get(`slopes[${i}]`) ?? shown.get(closed ? `system.steps.cyclic.solution[${i}]` : `system.steps.solution[${i}]`);
+          const slope =
+            shown.get(`slopes[${i}]`) ?? shown.get(closed ? `system.steps.cyclic.solution[${i}]` : `system.steps.solution[${i}]`);
           expect(slope, `slope ${i} shown`).toBeDefined();
         }
       });
@@ -367,7 +391,8 @@ describe('the numbers of the Thomas algorithm', () => {
         // The band the elimination runs on: A (open) or A' (closed: no corners, two diagonal entries changed).
         const bandA = (i: number): number => (i === 0 ? 0 : a(i));
         const bandC = (i: number): number => (i === n - 1 ? 0 : c(i));
-        const bandB = (i: number): number => (!closed ? b(i) : i === 0 ? b(0) - gamma : i === n - 1 ? b(i) - (a(0) * c(n - 1)) / gamma : b(i));
+        const bandB = (i: number): number =>
+          !closed ? b(i) : i === 0 ? b(0) - gamma : i === n - 1 ? b(i) - (a(0) * c(n - 1)) / gamma : b(i);
         const w = (i: number): number => get(`system.steps.pivot[${i}]`)[0] as number;
         const cp = (i: number): number => get(`system.steps.upperPrime[${i}]`)[0] as number;
         const dp = (i: number): number[] => get(`system.steps.rhsPrime[${i}]`);
@@ -375,23 +400,38 @@ describe('the numbers of the Thomas algorithm', () => {
         for (let i = 0; i < n; i += 1) {
           relativelyEqual(w(i), bandB(i) - bandA(i) * (i === 0 ? 0 : cp(i - 1)), bandB(i));
           relativelyEqual(cp(i), bandC(i) / w(i), cp(i));
-          for (const k of [0, 1]) relativelyEqual(dp(i)[k] as number, ((d(i)[k] as number) - bandA(i) * (i === 0 ? 0 : (dp(i - 1)[k] as number))) / w(i), dp(i)[k] as number);
+          for (const k of [0, 1])
+            relativelyEqual(
+              dp(i)[k] as number,
+              ((d(i)[k] as number) - bandA(i) * (i === 0 ? 0 : (dp(i - 1)[k] as number))) / w(i),
+              dp(i)[k] as number,
+            );
         }
         for (let i = n - 1; i >= 0; i -= 1) {
-          for (const k of [0, 1]) relativelyEqual(x(i)[k] as number, (dp(i)[k] as number) - cp(i) * (i === n - 1 ? 0 : (x(i + 1)[k] as number)), x(i)[k] as number);
+          for (const k of [0, 1])
+            relativelyEqual(
+              x(i)[k] as number,
+              (dp(i)[k] as number) - cp(i) * (i === n - 1 ? 0 : (x(i + 1)[k] as number)),
+              x(i)[k] as number,
+            );
         }
         const slope = (i: number): number[] => (closed ? get(`system.steps.cyclic.solution[${i}]`) : x(i));
         if (closed) {
           const z = (i: number): number => get(`system.steps.cyclic.z[${i}]`)[0] as number;
           const f = get('system.steps.cyclic.factor');
-          for (let i = 0; i < n; i += 1) for (const k of [0, 1]) relativelyEqual(slope(i)[k] as number, (x(i)[k] as number) - (f[k] as number) * z(i), slope(i)[k] as number);
+          for (let i = 0; i < n; i += 1)
+            for (const k of [0, 1])
+              relativelyEqual(slope(i)[k] as number, (x(i)[k] as number) - (f[k] as number) * z(i), slope(i)[k] as number);
         }
         // A m = d, row by row (with the corner entries of a closed curve).
         for (let i = 0; i < n; i += 1) {
           const previous = closed ? (i + n - 1) % n : i - 1;
           const next = closed ? (i + 1) % n : i + 1;
           for (const k of [0, 1]) {
-            const left = (previous >= 0 ? a(i) * (slope(previous)[k] as number) : 0) + b(i) * (slope(i)[k] as number) + (next < n ? c(i) * (slope(next)[k] as number) : 0);
+            const left =
+              (previous >= 0 ? a(i) * (slope(previous)[k] as number) : 0) +
+              b(i) * (slope(i)[k] as number) +
+              (next < n ? c(i) * (slope(next)[k] as number) : 0);
             relativelyEqual(left, d(i)[k] as number, d(i)[k] as number);
           }
         }
@@ -458,34 +498,37 @@ describe('the numbers of the Thomas algorithm', () => {
 
 describe('step 4 and the keys', () => {
   test('the ū slider moves the evaluated point to the value core.evaluate gives', async () => {
-    await withApp({ family: 'natural', parametrization: 'chordal', step: { stage: 4, index: 3 }, selectedInterval: null }, async ({ page }) => {
-      const slider = page.locator(`${STEPPER} [data-testid="stepper-ubar"]`);
-      for (const ubar of [0, 0.3, 0.85, 1]) {
-        await slider.fill(String(ubar));
+    await withApp(
+      { family: 'natural', parametrization: 'chordal', step: { stage: 4, index: 3 }, selectedInterval: null },
+      async ({ page }) => {
+        const slider = page.locator(`${STEPPER} [data-testid="stepper-ubar"]`);
+        for (const ubar of [0, 0.3, 0.85, 1]) {
+          await slider.fill(String(ubar));
+          await flush(page);
+          const state = await editorState(page);
+          expect(state.step.ubar).toBe(ubar);
+          expect(state.selectedInterval ?? Math.floor(state.step.index / 2)).toBe(1);
+          const step = await shownStep(page);
+          const evaluated = step.values.find((value) => value.key === 'evaluate.value') as ShownValue;
+          const reference = await referenceValues(page, [{ key: 'evaluate.value', evaluation: { interval: 1, ubar } }]);
+          expect(evaluated.values).toEqual(reference.values[0]);
+          expect(evaluated.shown).toBe(reference.formatted[0]);
+          expectTypeset(step);
+        }
+        // At the ends of the interval the point is P_1 and P_2.
+        await slider.fill('0');
         await flush(page);
-        const state = await editorState(page);
-        expect(state.step.ubar).toBe(ubar);
-        expect(state.selectedInterval ?? Math.floor(state.step.index / 2)).toBe(1);
-        const step = await shownStep(page);
-        const evaluated = step.values.find((value) => value.key === 'evaluate.value') as ShownValue;
-        const reference = await referenceValues(page, [{ key: 'evaluate.value', evaluation: { interval: 1, ubar } }]);
-        expect(evaluated.values).toEqual(reference.values[0]);
-        expect(evaluated.shown).toBe(reference.formatted[0]);
-        expectTypeset(step);
-      }
-      // At the ends of the interval the point is P_1 and P_2.
-      await slider.fill('0');
-      await flush(page);
-      const start = (await shownStep(page)).values.find((value) => value.key === 'evaluate.value') as ShownValue;
-      start.values.forEach((value, k) => relativelyEqual(value, (POINTS[1] as Pair)[k] as number, value));
-      // The arrow keys on the slider move ū, not the step.
-      await slider.focus();
-      await page.keyboard.press('ArrowRight');
-      await flush(page);
-      const after = await editorState(page);
-      expect(after.step.stage).toBe(4);
-      expect(after.step.ubar).toBeGreaterThan(0);
-    });
+        const start = (await shownStep(page)).values.find((value) => value.key === 'evaluate.value') as ShownValue;
+        for (const [k, value] of start.values.entries()) relativelyEqual(value, (POINTS[1] as Pair)[k] as number, value);
+        // The arrow keys on the slider move ū, not the step.
+        await slider.focus();
+        await page.keyboard.press('ArrowRight');
+        await flush(page);
+        const after = await editorState(page);
+        expect(after.step.stage).toBe(4);
+        expect(after.step.ubar).toBeGreaterThan(0);
+      },
+    );
   });
 
   test('← and → move between steps while the stepper has focus', async () => {
@@ -509,7 +552,12 @@ describe('step 4 and the keys', () => {
       await flush(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: POINTS.length - 1 });
       // A step is not an edit: nothing to undo.
-      expect(await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { store: { canUndo: boolean } } }).splineLab.store.canUndo)).toBe(false);
+      expect(
+        await page.evaluate(
+          () =>
+            (document.getElementById('spline-lab') as unknown as { splineLab: { store: { canUndo: boolean } } }).splineLab.store.canUndo,
+        ),
+      ).toBe(false);
     });
   });
 });
@@ -524,7 +572,9 @@ interface PlottedData {
 
 async function plottedData(page: Page): Promise<PlottedData> {
   await flush(page);
-  return page.locator(PLOTS).evaluate((panel) => JSON.parse(JSON.stringify((panel as HTMLElement & { continuityData?: unknown }).continuityData ?? null)));
+  return page
+    .locator(PLOTS)
+    .evaluate((panel) => JSON.parse(JSON.stringify((panel as HTMLElement & { continuityData?: unknown }).continuityData ?? null)));
 }
 
 describe('continuity plots', () => {
@@ -535,7 +585,9 @@ describe('continuity plots', () => {
       // The one-sided values are those of the Hermite form: x''(1) = (2a2 + 6a3)/h² on the left, 2a2/h² on the right.
       const coefficients = await page.evaluate(() => {
         const { core, toSplineInput } = (window as unknown as WithReference).stepperReference;
-        const state = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }).splineLab.store.state;
+        const state = (
+          document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }
+        ).splineLab.store.state;
         const solution = core.solve(toSplineInput(state));
         return { coefficients: Array.from(solution.coefficients), knots: Array.from(solution.knots) };
       });
@@ -563,7 +615,9 @@ describe('continuity plots', () => {
         expect(Math.abs(natural.ends?.end.second[k] ?? Number.NaN)).toBeLessThan(1e-9 * scale);
       }
       // Each interval is plotted on its own, from its knot to the next one.
-      expect(natural.runs.map((run) => [run.firstInterval, run.lastInterval])).toEqual(POINTS.slice(1).map((_, interval) => [interval, interval]));
+      expect(natural.runs.map((run) => [run.firstInterval, run.lastInterval])).toEqual(
+        POINTS.slice(1).map((_, interval) => [interval, interval]),
+      );
       for (const { firstInterval: interval, samples } of natural.runs) {
         expect(samples[0]?.u).toBe(natural.knots[interval]);
         expect(samples[samples.length - 1]?.u).toBeCloseTo(natural.knots[interval + 1] as number, 12);
@@ -580,7 +634,9 @@ describe('overlays and presets', () => {
   test('every overlay draws for every preset without an error, and a preset is one undo step', async () => {
     await withApp({ panels: ['stepper', 'plots'], selectedPoint: 2 }, async ({ page }) => {
       const presets = page.locator('#spline-lab [data-testid="presets"]');
-      const ids = await presets.locator('option').evaluateAll((options) => options.map((option) => (option as HTMLOptionElement).value).filter((value) => value !== ''));
+      const ids = await presets
+        .locator('option')
+        .evaluateAll((options) => options.map((option) => (option as HTMLOptionElement).value).filter((value) => value !== ''));
       expect(ids.length).toBeGreaterThanOrEqual(4);
       for (const id of ids) {
         const before = (await editorState(page)).points;
@@ -596,9 +652,18 @@ describe('overlays and presets', () => {
         await setState(page, { selectedPoint: 1, step: { stage: 4, index: 1 } });
         // A drag of P1, for the locality shading: three moves merged into one gesture.
         await page.evaluate(() => {
-          const lab = (document.getElementById('spline-lab') as unknown as { splineLab: { store: { update(edit: (s: { points: Pair[] }) => object, options: object): void; endGesture(): void }; flush(): void } }).splineLab;
+          const lab = (
+            document.getElementById('spline-lab') as unknown as {
+              splineLab: {
+                store: { update(edit: (s: { points: Pair[] }) => object, options: object): void; endGesture(): void };
+                flush(): void;
+              };
+            }
+          ).splineLab;
           for (let k = 0; k < 3; k += 1) {
-            lab.store.update((s) => ({ ...s, points: s.points.map((p, i) => (i === 1 ? [p[0] + 0.1, p[1] + 0.2] : p)) }), { coalesce: 'test-drag' });
+            lab.store.update((s) => ({ ...s, points: s.points.map((p, i) => (i === 1 ? [p[0] + 0.1, p[1] + 0.2] : p)) }), {
+              coalesce: 'test-drag',
+            });
             lab.flush();
           }
           lab.store.endGesture();
@@ -608,9 +673,13 @@ describe('overlays and presets', () => {
         expect((await editorState(page)).overlays.compare).not.toBeNull();
         await expect.poll(() => page.locator('#spline-lab [data-testid="slope-inspector"]').textContent()).toContain('Slopes at P₁');
         // Undo: the drag, then the preset.
-        await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo());
+        await page.evaluate(() =>
+          (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo(),
+        );
         expect((await editorState(page)).points).toEqual(applied.points);
-        await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo());
+        await page.evaluate(() =>
+          (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo(),
+        );
         await flush(page);
         expect((await editorState(page)).points).toEqual(before);
       }
@@ -625,7 +694,9 @@ describe('loading the formulas', () => {
       page.on('request', (request) => requested.push(request.url()));
       await page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
       await page.waitForLoadState('networkidle');
-      expect((await editorState(page)) as unknown as { panels: string[] }).not.toMatchObject({ panels: expect.arrayContaining(['stepper']) });
+      expect((await editorState(page)) as unknown as { panels: string[] }).not.toMatchObject({
+        panels: expect.arrayContaining(['stepper']),
+      });
       expect(requested.filter((url) => /katex/i.test(url))).toEqual([]);
       await page.locator(`${STEPPER} .sl-panel__toggle`).click();
       await page.locator(`${STEPPER} .katex`).first().waitFor();
@@ -636,7 +707,9 @@ describe('loading the formulas', () => {
   test('two <spline-lab> elements typeset in their shadow roots and step independently; only fonts reach the page', async () => {
     await withPage({ url: 'test-pages/two-elements.html', viewport: VIEWPORT }, async ({ page }) => {
       type LabElement = HTMLElement & { lab?: { store: { state: { step: { stage: number; index: number } } } } };
-      await page.waitForFunction(() => ['first', 'second'].every((id) => (document.getElementById(id) as LabElement | null)?.lab !== undefined));
+      await page.waitForFunction(() =>
+        ['first', 'second'].every((id) => (document.getElementById(id) as LabElement | null)?.lab !== undefined),
+      );
       await page.evaluate(() => {
         for (const [id, step] of [
           ['first', '3,2'],
@@ -650,11 +723,15 @@ describe('loading the formulas', () => {
       for (const id of ['first', 'second']) await page.locator(`#${id} [data-testid="stepper"] .sl-stepper__step .katex`).first().waitFor();
       await page.locator('#first [data-testid="stepper-next"]').click();
       const steps = async (): Promise<{ stage: number; index: number }[]> =>
-        page.evaluate(() => ['first', 'second'].map((id) => (document.getElementById(id) as LabElement).lab?.store.state.step ?? { stage: 0, index: 0 }));
+        page.evaluate(() =>
+          ['first', 'second'].map((id) => (document.getElementById(id) as LabElement).lab?.store.state.step ?? { stage: 0, index: 0 }),
+        );
       await expect.poll(steps).toEqual([expect.objectContaining({ stage: 3, index: 3 }), expect.objectContaining({ stage: 4, index: 1 })]);
       const styles = await page.evaluate(async () => {
         await document.fonts.ready;
-        const math = (document.getElementById('second') as HTMLElement).shadowRoot?.querySelector('[data-testid="stepper"] .katex .mord') as HTMLElement;
+        const math = (document.getElementById('second') as HTMLElement).shadowRoot?.querySelector(
+          '[data-testid="stepper"] .katex .mord',
+        ) as HTMLElement;
         return {
           family: getComputedStyle(math).fontFamily,
           documentRules: document.adoptedStyleSheets.flatMap((sheet) => [...sheet.cssRules].map((rule) => rule.constructor.name)),
@@ -682,7 +759,9 @@ describe('loading the formulas', () => {
           const element = document.querySelector('[data-testid="stepper"] .katex .mord') as HTMLElement;
           return {
             family: getComputedStyle(element).fontFamily,
-            loaded: [...document.fonts].filter((font) => font.family.includes('KaTeX') && font.status === 'loaded').map((font) => font.family),
+            loaded: [...document.fonts]
+              .filter((font) => font.family.includes('KaTeX') && font.status === 'loaded')
+              .map((font) => font.family),
           };
         });
         expect(fonts.family).toMatch(/KaTeX/);

@@ -39,10 +39,10 @@ const POINTS = [
  */
 function withPanels(overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
   return withPage({ url: 'about:blank', viewport: VIEWPORT }, async (opened) => {
-  const { page } = opened;
-  await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
-  await page.goto(appUrl(FIXTURE_PATH), { waitUntil: 'load' });
-  await page.evaluate(`(async () => {
+    const { page } = opened;
+    await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
+    await page.goto(appUrl(FIXTURE_PATH), { waitUntil: 'load' });
+    await page.evaluate(`(async () => {
     const { mountSplineLab } = await import('/src/app/mount.ts');
     const { loadSplineCore } = await import('/src/core/index.ts');
     const { adoptStyles } = await import('/src/app/styles.ts');
@@ -56,7 +56,7 @@ function withPanels(overrides: Record<string, unknown>, body: (session: PageSess
     const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
     window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
   })()`);
-  await body(opened);
+    await body(opened);
   });
 }
 

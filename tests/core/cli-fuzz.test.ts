@@ -4,8 +4,8 @@
  * result or an error in its place, an error is one line, and every number printed is finite.
  */
 import { describe, expect, it } from 'vitest';
-import { loadSplineCore } from '../../web/src/core';
 import { runSolve, type SolveIo } from '../../web/src/cli/solve';
+import { loadSplineCore } from '../../web/src/core';
 
 /** A small deterministic generator (mulberry32), so that a failing case can be replayed. */
 function random(seed: number): () => number {
@@ -41,11 +41,16 @@ function fuzzedCase(next: () => number): unknown {
   const name = (names: readonly string[]): unknown => maybeOdd(next() < ODD_CHANCE ? pick(UNKNOWN_NAMES) : pick(names));
   if (next() < 0.8) entry.method = name(METHODS);
   if (next() < 0.5) entry.parametrization = name(PARAMETRIZATIONS);
-  if (next() < 0.4) entry.knots = maybeOdd(Array.from({ length: count + Math.floor(next() * 2) }, (_, i) => (next() < 0.9 ? i * (1 + next()) : number())));
+  if (next() < 0.4)
+    entry.knots = maybeOdd(Array.from({ length: count + Math.floor(next() * 2) }, (_, i) => (next() < 0.9 ? i * (1 + next()) : number())));
   if (next() < 0.3) entry.tension = next() < EXTREME_CHANCE ? number() : next();
   if (next() < 0.3) entry.alpha = next() < EXTREME_CHANCE ? number() : next();
   if (next() < 0.3) entry.closed = maybeOdd(next() < 0.5);
-  if (next() < 0.3) entry.end_slopes = maybeOdd([[number(), number()], [number(), number()]]);
+  if (next() < 0.3)
+    entry.end_slopes = maybeOdd([
+      [number(), number()],
+      [number(), number()],
+    ]);
   return next() < 0.03 ? pick(ODD_VALUES) : entry;
 }
 

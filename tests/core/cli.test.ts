@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Vec2 } from '../../web/src/core';
-import { expectClose, referenceCases, type ReferenceCase } from './helpers';
+import { expectClose, type ReferenceCase, referenceCases } from './helpers';
 
 const SOLVE_SCRIPT = fileURLToPath(new URL('../../scripts/solve.mjs', import.meta.url));
 /** Each run starts Vite's module runner; the machine is shared. */
@@ -80,7 +80,17 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
   });
 
   it('solves many cases, printing an error in place of a bad one', async () => {
-    const bad = { name: 'bad', points: [[0, 0], [1, 1], [1, 1], [2, 0]], parametrization: 'chordal', method: 'natural' };
+    const bad = {
+      name: 'bad',
+      points: [
+        [0, 0],
+        [1, 1],
+        [1, 1],
+        [2, 0],
+      ],
+      parametrization: 'chordal',
+      method: 'natural',
+    };
     const run = await solve([writeCase('many.json', { cases: [cardinal, bad, closedNatural] })]);
     expect(run.status).toBe(0);
     const { cases } = JSON.parse(run.stdout) as { cases: PrintedCase[] };
@@ -100,7 +110,18 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
   });
 
   it('reads standard input for -, and takes given knots as the parametrization', async () => {
-    const run = await solve(['-'], JSON.stringify({ points: [[0, 0], [1, 2], [3, 1]], knots: [0, 1, 4], method: 'finite-difference' }));
+    const run = await solve(
+      ['-'],
+      JSON.stringify({
+        points: [
+          [0, 0],
+          [1, 2],
+          [3, 1],
+        ],
+        knots: [0, 1, 4],
+        method: 'finite-difference',
+      }),
+    );
     expect(run.status).toBe(0);
     const printed = JSON.parse(run.stdout) as PrintedCase;
     expect(printed.knots).toEqual([0, 1, 4]);
@@ -130,7 +151,15 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
     // A method nested 5,000 lists deep, written by hand (JSON.stringify itself would overflow the stack).
     const DEEP = 5000;
     const deepMarker = '"deep-method"';
-    const good = { name: 'good', points: [[0, 0], [1, 2], [3, 1]], method: 'natural' };
+    const good = {
+      name: 'good',
+      points: [
+        [0, 0],
+        [1, 2],
+        [3, 1],
+      ],
+      method: 'natural',
+    };
     const cases = [
       { name: 'object', points: good.points, method: { toString: 1 } },
       good,
@@ -139,7 +168,13 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
       { name: 'tension', points: good.points, method: 'cardinal', tension: 5 },
       { name: 'ignored', points: good.points, method: 'natural', tension: -3 },
       { name: 'huge name', points: good.points, method: 'x'.repeat(1_000_000) },
-      { name: 'beyond', points: [[0, 0], [1e10, 1]] },
+      {
+        name: 'beyond',
+        points: [
+          [0, 0],
+          [1e10, 1],
+        ],
+      },
       'not a case',
     ];
     const path = join(directory, 'hostile.json');
@@ -162,11 +197,29 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
     expect(printed[1]?.slopes).toEqual(printed[3]?.slopes);
     expect(printed[4]?.error?.message).toBe('The tension c is 5; it must be a number from 0 to 1.');
     expect(printed[6]?.error?.message.length).toBeLessThan(200);
-    expect(printed[7]?.error?.message).toBe('x of P1 is 10000000000, beyond ±1e9: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.');
+    expect(printed[7]?.error?.message).toBe(
+      'x of P1 is 10000000000, beyond ±1e9: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.',
+    );
   });
 
   it('a bad single case exits 1 with one line on stderr, never a stack trace', async () => {
-    for (const entry of [{ points: [[0, 0], [1, 1]], method: { toString: 1 } }, { points: [[0, 0], [1, 1]], tension: 7 }, [1, 2, 3]]) {
+    for (const entry of [
+      {
+        points: [
+          [0, 0],
+          [1, 1],
+        ],
+        method: { toString: 1 },
+      },
+      {
+        points: [
+          [0, 0],
+          [1, 1],
+        ],
+        tension: 7,
+      },
+      [1, 2, 3],
+    ]) {
       const run = await solve(['-'], JSON.stringify(entry));
       expect(run.status).toBe(1);
       expect(run.stdout).toBe('');
@@ -176,11 +229,26 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
   });
 
   it('prints the digits an ill-conditioned system trusts, and a warning', async () => {
-    const entry = { points: [[0, 0], [1, 2], [3, -1], [4, 1.5]], method: 'not-a-knot', knots: [0, 1, 1 + 1e-10, 2] };
-    const printed = JSON.parse((await solve(['-'], JSON.stringify(entry))).stdout) as PrintedCase & { trusted_digits: number; warning?: string };
+    const entry = {
+      points: [
+        [0, 0],
+        [1, 2],
+        [3, -1],
+        [4, 1.5],
+      ],
+      method: 'not-a-knot',
+      knots: [0, 1, 1 + 1e-10, 2],
+    };
+    const printed = JSON.parse((await solve(['-'], JSON.stringify(entry))).stdout) as PrintedCase & {
+      trusted_digits: number;
+      warning?: string;
+    };
     expect(printed.trusted_digits).toBe(0);
     expect(printed.warning).toContain('ill-conditioned');
-    const spread = JSON.parse((await solve(['-'], JSON.stringify({ ...entry, knots: undefined }))).stdout) as PrintedCase & { trusted_digits: number; warning?: string };
+    const spread = JSON.parse((await solve(['-'], JSON.stringify({ ...entry, knots: undefined }))).stdout) as PrintedCase & {
+      trusted_digits: number;
+      warning?: string;
+    };
     expect(spread.trusted_digits).toBeGreaterThanOrEqual(13);
     expect(spread.warning).toBeUndefined();
   });
@@ -189,19 +257,21 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
     const n = 2_000_000;
     const points = Array.from({ length: n }, (_, i) => [i / 1000, Math.sin(i / 100)]);
     const path = writeCase('two-million.json', { points, method: 'natural' });
-    const { status, bytes, lines, tail } = await new Promise<{ status: number | null; bytes: number; lines: number; tail: string }>((resolve) => {
-      const child = spawn(process.execPath, [SOLVE_SCRIPT, path]);
-      let bytes = 0;
-      let lines = 0;
-      let tail = '';
-      child.stdout.setEncoding('utf8');
-      child.stdout.on('data', (chunk: string) => {
-        bytes += chunk.length;
-        for (const character of chunk) if (character === '\n') lines += 1;
-        tail = (tail + chunk).slice(-200);
-      });
-      child.on('close', (code) => resolve({ status: code, bytes, lines, tail }));
-    });
+    const { status, bytes, lines, tail } = await new Promise<{ status: number | null; bytes: number; lines: number; tail: string }>(
+      (resolve) => {
+        const child = spawn(process.execPath, [SOLVE_SCRIPT, path]);
+        let bytes = 0;
+        let lines = 0;
+        let tail = '';
+        child.stdout.setEncoding('utf8');
+        child.stdout.on('data', (chunk: string) => {
+          bytes += chunk.length;
+          for (const character of chunk) if (character === '\n') lines += 1;
+          tail = (tail + chunk).slice(-200);
+        });
+        child.on('close', (code) => resolve({ status: code, bytes, lines, tail }));
+      },
+    );
     expect(status).toBe(0);
     expect(bytes).toBeGreaterThan(2 ** 29); // beyond V8's longest string
     // A slope and a right-hand side per point, four coefficient pairs per interval, each on a line.

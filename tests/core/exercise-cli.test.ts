@@ -6,7 +6,15 @@
 import { execFile } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { EXERCISE_KINDS, type ExerciseKind, type ExerciseSpec, loadSplineCore, type SplineCore, type SplineInput, type Vec2 } from '../../web/src/core';
+import {
+  EXERCISE_KINDS,
+  type ExerciseKind,
+  type ExerciseSpec,
+  loadSplineCore,
+  type SplineCore,
+  type SplineInput,
+  type Vec2,
+} from '../../web/src/core';
 import { decodeHash } from '../../web/src/state/url';
 
 const EXERCISE_SCRIPT = fileURLToPath(new URL('../../scripts/exercise.mjs', import.meta.url));
@@ -103,7 +111,15 @@ describe('npm run exercise', { timeout: CLI_TIMEOUT_MS }, () => {
   });
 
   it('refuses a wrong command line with a sentence and the usage', async () => {
-    for (const args of [[], ['--kind', 'spline', '--seed', '1'], ['--kind', 'slope'], ['--kind', 'slope', '--seed', '-1'], ['--kind', 'slope', '--seed', '1', '--count', '0'], ['--kind', 'slope', '--seed', '1', '--format', 'pdf'], ['--kind', 'slope', '--seed', '1', '--seed', '2']]) {
+    for (const args of [
+      [],
+      ['--kind', 'spline', '--seed', '1'],
+      ['--kind', 'slope'],
+      ['--kind', 'slope', '--seed', '-1'],
+      ['--kind', 'slope', '--seed', '1', '--count', '0'],
+      ['--kind', 'slope', '--seed', '1', '--format', 'pdf'],
+      ['--kind', 'slope', '--seed', '1', '--seed', '2'],
+    ]) {
       const run = await exercise(args);
       expect(run.status, args.join(' ')).toBe(2);
       expect(run.stdout).toBe('');
@@ -114,5 +130,7 @@ describe('npm run exercise', { timeout: CLI_TIMEOUT_MS }, () => {
 
 /** The fields of one CSV line (quoted fields with doubled quotes). */
 function csvFields(line: string): string[] {
-  return [...line.matchAll(/("(?:[^"]|"")*"|[^,]*)(?:,|$)/g)].slice(0, 6).map(([, field = '']) => (field.startsWith('"') ? field.slice(1, -1).replaceAll('""', '"') : field));
+  return [...line.matchAll(/("(?:[^"]|"")*"|[^,]*)(?:,|$)/g)]
+    .slice(0, 6)
+    .map(([, field = '']) => (field.startsWith('"') ? field.slice(1, -1).replaceAll('""', '"') : field));
 }

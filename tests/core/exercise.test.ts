@@ -4,7 +4,15 @@
  * same exercise.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { EXERCISE_KINDS, type ExerciseSpec, loadSplineCore, readAnswer, type SlipCode, type SplineCore, SplineError } from '../../web/src/core';
+import {
+  EXERCISE_KINDS,
+  type ExerciseSpec,
+  loadSplineCore,
+  readAnswer,
+  type SlipCode,
+  type SplineCore,
+  SplineError,
+} from '../../web/src/core';
 
 let core: SplineCore;
 
@@ -105,7 +113,12 @@ describe('exercises', () => {
       expect(core.gradeExercise(spec, answer).correct, String(answer)).toBe(true);
     }
     const grade = core.gradeExercise(spec, '1.5 8 2 -22.675');
-    expect(grade).toMatchObject({ correct: false, entries: [true, false, true, true], slip: null, message: 'Not right yet: diagonal_i is off.' });
+    expect(grade).toMatchObject({
+      correct: false,
+      entries: [true, false, true, true],
+      slip: null,
+      message: 'Not right yet: diagonal_i is off.',
+    });
     expect(core.gradeExercise(spec, '1 4 1 -21.6').slip?.code).toBe('knot-gaps-left-out');
   });
 

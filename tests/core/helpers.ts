@@ -47,7 +47,12 @@ function isClose(actual: number, expected: number, tolerance: number = REFERENCE
 }
 
 /** Asserts that two lists of numbers have the same length and agree to `tolerance` (relative). */
-export function expectClose(actual: ArrayLike<number>, expected: ArrayLike<number>, label: string, tolerance: number = REFERENCE_TOLERANCE): void {
+export function expectClose(
+  actual: ArrayLike<number>,
+  expected: ArrayLike<number>,
+  label: string,
+  tolerance: number = REFERENCE_TOLERANCE,
+): void {
   expect(actual.length, `${label}: length`).toBe(expected.length);
   for (let index = 0; index < expected.length; index += 1) {
     const [a, b] = [actual[index] ?? Number.NaN, expected[index] ?? Number.NaN];

@@ -4,12 +4,20 @@
  */
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadSplineCore, type Method, type Parametrization, type Solution, type SplineCore, type SplineInput, type Vec2 } from '../../web/src/core';
+import { naturalSystem, type PlainSystem, thomas } from '../../web/src/cli/plain-natural';
+import { randomWalk, seededRandom } from '../../web/src/cli/random-walk';
+import {
+  loadSplineCore,
+  type Method,
+  type Parametrization,
+  type Solution,
+  type SplineCore,
+  type SplineInput,
+  type Vec2,
+} from '../../web/src/core';
 import { pairAt } from '../../web/src/core/layout';
 import { initSync } from '../../web/src/core/wasm/spline_wasm.js';
 import { expectClose } from './helpers';
-import { randomWalk, seededRandom } from '../../web/src/cli/random-walk';
-import { naturalSystem, thomas, type PlainSystem } from '../../web/src/cli/plain-natural';
 
 /** Random inputs per property. */
 const TRIALS = 40;
@@ -42,7 +50,11 @@ function pick<T>(random: () => number, items: readonly T[]): T {
   return items[Math.floor(random() * items.length)] as T;
 }
 
-function randomInput(random: () => number, methods: readonly Method[], closedToo: boolean): SplineInput & { readonly points: Float64Array } {
+function randomInput(
+  random: () => number,
+  methods: readonly Method[],
+  closedToo: boolean,
+): SplineInput & { readonly points: Float64Array } {
   const closed = closedToo && random() < 0.5;
   const count = 4 + Math.floor(random() * (MAX_POINTS - 3));
   const slope = (): Vec2 => [10 * random() - 5, 10 * random() - 5];
@@ -74,7 +86,8 @@ function scaleOf(numbers: ArrayLike<number>): number {
 
 function expectNear(actual: Vec2, expected: Vec2, tolerance: number, label: string): void {
   const distance = Math.hypot(actual[0] - expected[0], actual[1] - expected[1]);
-  if (!(distance <= tolerance)) expect.fail(`${label}: (${actual.join(', ')}) is ${distance} from (${expected.join(', ')}), more than ${tolerance}`);
+  if (!(distance <= tolerance))
+    expect.fail(`${label}: (${actual.join(', ')}) is ${distance} from (${expected.join(', ')}), more than ${tolerance}`);
 }
 
 function describeTrial(trial: Trial): string {
@@ -149,7 +162,8 @@ describe('every method', () => {
           [end[0] - (h * endSlope[0]) / 3, end[1] - (h * endSlope[1]) / 3],
           end,
         ];
-        for (const [k, point] of expected.entries()) expectNear(pairAt(solution.bezier, 4 * interval + k), point, tolerance, `${describeTrial(trial)} B${k}`);
+        for (const [k, point] of expected.entries())
+          expectNear(pairAt(solution.bezier, 4 * interval + k), point, tolerance, `${describeTrial(trial)} B${k}`);
       }
     }
   });
@@ -252,7 +266,12 @@ describe('the C2 family', () => {
       for (let interval = 0; interval < solution.intervalCount; interval += 1) {
         const next = nextInterval(solution, interval, closed);
         if (next === null) continue;
-        expectNear(core.evaluate(solution, interval, 1).second, core.evaluate(solution, next, 0).second, tolerance, `${describeTrial(trial)} knot ${interval + 1}`);
+        expectNear(
+          core.evaluate(solution, interval, 1).second,
+          core.evaluate(solution, next, 0).second,
+          tolerance,
+          `${describeTrial(trial)} knot ${interval + 1}`,
+        );
       }
     }
   });
@@ -305,7 +324,9 @@ describe('the C2 family', () => {
       expect(Array.from(system?.diagonal ?? [])).toEqual(Array.from({ length: n }, (_, i) => (i === 0 || i === n - 1 ? 2 : 4)));
       expect(Array.from(system?.lower ?? [])).toEqual(Array.from({ length: n }, (_, i) => (i === 0 ? 0 : 1)));
       expect(Array.from(system?.upper ?? [])).toEqual(Array.from({ length: n }, (_, i) => (i === n - 1 ? 0 : 1)));
-      const rhs = Array.from({ length: n }, (_, i) => [0, 1].map((k) => 3 * (x(Math.min(i + 1, n - 1), k) - x(Math.max(i - 1, 0), k)))).flat();
+      const rhs = Array.from({ length: n }, (_, i) =>
+        [0, 1].map((k) => 3 * (x(Math.min(i + 1, n - 1), k) - x(Math.max(i - 1, 0), k))),
+      ).flat();
       expectClose(system?.rhs ?? [], rhs, `${describeTrial(trial)} rhs`);
     }
   });
@@ -368,8 +389,14 @@ describe('the C2 family', () => {
       const diagonal = Float64Array.from(system.diagonal);
       diagonal[0] = (diagonal[0] ?? Number.NaN) - gamma;
       diagonal[n - 1] = (diagonal[n - 1] ?? Number.NaN) - (a0 * cLast) / gamma;
-      const withoutCorners = (values: Float64Array, corner: number): Float64Array => Float64Array.from(values, (value, i) => (i === corner ? 0 : value));
-      const reduced: PlainSystem = { lower: withoutCorners(system.lower, 0), diagonal, upper: withoutCorners(system.upper, n - 1), rhs: system.rhs };
+      const withoutCorners = (values: Float64Array, corner: number): Float64Array =>
+        Float64Array.from(values, (value, i) => (i === corner ? 0 : value));
+      const reduced: PlainSystem = {
+        lower: withoutCorners(system.lower, 0),
+        diagonal,
+        upper: withoutCorners(system.upper, n - 1),
+        rhs: system.rhs,
+      };
       const y = thomas(reduced);
       expectClose(system.steps.pivot, y.pivot, `${label} pivot`, C2_TOLERANCE);
       expectClose(system.steps.solution, y.solution, `${label} y`, C2_TOLERANCE);
@@ -380,10 +407,15 @@ describe('the C2 family', () => {
       const z = thomas({ ...reduced, rhs: u }).solution.filter((_, k) => k % 2 === 0);
       expectClose(cyclic.z, z, `${label} z`, C2_TOLERANCE);
       // m = y - (v·y)/(1 + v·z) z with v = (1, 0, .., 0, a_0/γ).
-      const vz = (z[0] ?? Number.NaN) + ((a0 / gamma) * (z[n - 1] ?? Number.NaN));
-      const factor = [0, 1].map((k) => ((y.solution[k] ?? Number.NaN) + (a0 / gamma) * (y.solution[2 * (n - 1) + k] ?? Number.NaN)) / (1 + vz));
+      const vz = (z[0] ?? Number.NaN) + (a0 / gamma) * (z[n - 1] ?? Number.NaN);
+      const factor = [0, 1].map(
+        (k) => ((y.solution[k] ?? Number.NaN) + (a0 / gamma) * (y.solution[2 * (n - 1) + k] ?? Number.NaN)) / (1 + vz),
+      );
       expectClose(cyclic.factor, factor, `${label} factor`, C2_TOLERANCE);
-      const slopes = Array.from({ length: 2 * n }, (_, k) => (y.solution[k] ?? Number.NaN) - (factor[k % 2] ?? Number.NaN) * (z[Math.floor(k / 2)] ?? Number.NaN));
+      const slopes = Array.from(
+        { length: 2 * n },
+        (_, k) => (y.solution[k] ?? Number.NaN) - (factor[k % 2] ?? Number.NaN) * (z[Math.floor(k / 2)] ?? Number.NaN),
+      );
       expectClose(cyclic.solution, slopes, `${label} m`, C2_TOLERANCE);
       expectClose(solution.slopes, cyclic.solution, `${label} slopes`, C2_TOLERANCE);
     }
@@ -426,7 +458,13 @@ describe('the solution', () => {
       await Promise.resolve();
       expect(later.system, `${describeTrial(trial)}: after the task`).toEqual(atOnce);
       const beforeAnother = core.solve(trial.input);
-      core.solve({ points: [[0, 0], [1, 1], [2, 0]] });
+      core.solve({
+        points: [
+          [0, 0],
+          [1, 1],
+          [2, 0],
+        ],
+      });
       expect(beforeAnother.system, `${describeTrial(trial)}: after another solve`).toEqual(atOnce);
     }
   });
@@ -471,6 +509,10 @@ describe('defaults', () => {
       const step = (centripetal.knots[i + 1] ?? Number.NaN) - (centripetal.knots[i] ?? Number.NaN);
       expect(step).toBeCloseTo(Math.hypot(end[0] - start[0], end[1] - start[1]) ** 0.5, 12);
     }
-    expectClose(core.solve({ points, method: 'cardinal' }).slopes, core.solve({ points, method: 'cardinal', tension: 0 }).slopes, 'cardinal');
+    expectClose(
+      core.solve({ points, method: 'cardinal' }).slopes,
+      core.solve({ points, method: 'cardinal', tension: 0 }).slopes,
+      'cardinal',
+    );
   });
 });

@@ -18,15 +18,20 @@ describe('reference cases through wasm', () => {
     expect(CASES).toHaveLength(60);
   });
 
-  it.each(CASES.map((reference) => [`${reference.name} (${reference.method}, ${reference.parametrization}, ${reference.closed ? 'closed' : 'open'})`, reference] as const))(
-    '%s',
-    (_, reference) => {
-      const solution = core.solve(referenceInput(reference));
-      expectClose(solution.knots, reference.knots, 'knots');
-      expectClose(solution.slopes, reference.slopes.flat(), 'slopes');
-      expectClose(solution.coefficients, reference.coefficients.flat(2), 'coefficients');
-      expect(solution.pointCount).toBe(reference.points.length);
-      expect(solution.intervalCount).toBe(reference.coefficients.length);
-    },
-  );
+  it.each(
+    CASES.map(
+      (reference) =>
+        [
+          `${reference.name} (${reference.method}, ${reference.parametrization}, ${reference.closed ? 'closed' : 'open'})`,
+          reference,
+        ] as const,
+    ),
+  )('%s', (_, reference) => {
+    const solution = core.solve(referenceInput(reference));
+    expectClose(solution.knots, reference.knots, 'knots');
+    expectClose(solution.slopes, reference.slopes.flat(), 'slopes');
+    expectClose(solution.coefficients, reference.coefficients.flat(2), 'coefficients');
+    expect(solution.pointCount).toBe(reference.points.length);
+    expect(solution.intervalCount).toBe(reference.coefficients.length);
+  });
 });

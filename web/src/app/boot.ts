@@ -13,13 +13,13 @@
  * exercise, as on embed.html: the method is fixed and its controls hidden.
  */
 import { loadSplineCore } from '../core';
-import { isLockedQuery } from '../ui/share-links';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { openStateStorage, type StateStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
+import { linkRejectedMessage, linkUnreadMessage, OPEN_SAVED_LABEL, showNotice } from '../ui/notice';
+import { isLockedQuery } from '../ui/share-links';
 import type { Frame } from '../view/frame';
 import { mountSplineLab, type SplineLab } from './mount';
-import { linkRejectedMessage, linkUnreadMessage, OPEN_SAVED_LABEL, showNotice } from '../ui/notice';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
@@ -56,7 +56,14 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const locked = isLockedQuery(page.searchParams);
   // The first frame is rendered inside mountSplineLab, before `mounted` is set; it starts no entry.
   let mounted: SplineLab | null = null;
-  const lab = mountSplineLab(root, { core, state, views: APP_VIEWS, locked, addresses, onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0) });
+  const lab = mountSplineLab(root, {
+    core,
+    state,
+    views: APP_VIEWS,
+    locked,
+    addresses,
+    onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0),
+  });
   mounted = lab;
   if (rejection !== null) {
     const openSaved = saved === null ? undefined : { label: OPEN_SAVED_LABEL, run: () => lab.store.update(() => saved) };

@@ -17,13 +17,14 @@
  * "Spline Lab", numbered in document order when the page has more than one, so that a screen
  * reader's list of landmarks tells them apart.
  */
-import { mountSplineLab, type SplineLab } from './mount';
-import { showNotice } from '../ui/notice';
-import { adoptStyles } from './styles';
-import { APP_VIEWS } from './views';
+
 import { loadSplineCore, type SplineCore } from '../core';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
-import { SETTING_NAMES, decodeSettings, type DecodeResult } from '../state/url';
+import { type DecodeResult, decodeSettings, SETTING_NAMES } from '../state/url';
+import { showNotice } from '../ui/notice';
+import { mountSplineLab, type SplineLab } from './mount';
+import { adoptStyles } from './styles';
+import { APP_VIEWS } from './views';
 
 export const ELEMENT_NAME = 'spline-lab';
 const LOCKED_ATTRIBUTE = 'locked';
@@ -138,7 +139,11 @@ export class SplineLabElement extends HTMLElement {
       const removed = settings.some((name) => !this.hasAttribute(name));
       const result = removed ? this.#decodeAll() : decodeSettings(this.#settings(settings), state);
       if (result.ok) state = result.state;
-      else showNotice(this.#container, `This <spline-lab> element's new attributes could not be read. ${result.message} The curve is unchanged.`);
+      else
+        showNotice(
+          this.#container,
+          `This <spline-lab> element's new attributes could not be read. ${result.message} The curve is unchanged.`,
+        );
     }
     if (changed.includes(LOCKED_ATTRIBUTE)) {
       // `locked` is fixed when the app is mounted: mount it again around the state.

@@ -11,14 +11,15 @@
  * only from that origin and from the parent window. The embed never writes its own hash or history
  * (that would add entries to the host page's Back button) nor local storage.
  */
-import { mountSplineLab } from './mount';
-import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
-import { adoptStyles } from './styles';
-import { APP_VIEWS } from './views';
+
 import { loadSplineCore } from '../core';
-import { HEIGHT_MESSAGE_TYPE, isLockedQuery } from '../ui/share-links';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
+import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
+import { HEIGHT_MESSAGE_TYPE, isLockedQuery } from '../ui/share-links';
+import { mountSplineLab } from './mount';
+import { adoptStyles } from './styles';
+import { APP_VIEWS } from './views';
 
 /** The message a host page may send to be told the height again. */
 export const HEIGHT_REQUEST_TYPE = 'spline-lab:request-height';
@@ -38,7 +39,14 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
   if (fromHash !== null && !fromHash.ok) showNotice(root, linkRejectedMessage(fromHash.message, false));
-  const lab = mountSplineLab(root, { core, state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE, views: APP_VIEWS, locked, persistent: false, addresses: { page: appDirectory, appDirectory } });
+  const lab = mountSplineLab(root, {
+    core,
+    state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE,
+    views: APP_VIEWS,
+    locked,
+    persistent: false,
+    addresses: { page: appDirectory, appDirectory },
+  });
   // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
   Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
 

@@ -4,7 +4,7 @@
  * view renders that frame. A frame solves once (twice with compare on: the compared curve, which
  * needs no system), and no view solves. Two instances on a page share nothing.
  */
-import { SplineError, type SplineCore, type Solution } from '../core';
+import { type Solution, type SplineCore, SplineError } from '../core';
 import { comparedState, DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import type { Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
@@ -76,7 +76,16 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   }
 
   solveFrame(initial);
-  const frameOf = (state: EditorState): Frame => ({ state, solution, solvedState, stale: error !== null, hasValidCurve, error, compare, hover });
+  const frameOf = (state: EditorState): Frame => ({
+    state,
+    solution,
+    solvedState,
+    stale: error !== null,
+    hasValidCurve,
+    error,
+    compare,
+    hover,
+  });
   let frame = frameOf(initial);
   let pending = 0;
   let needsSolve = false;

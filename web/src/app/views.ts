@@ -2,6 +2,8 @@
  * The views of the full app, by slot, in document order. Each module owns its slot's content.
  * The panels share the region "side": one column that the layout scrolls beside the canvas.
  */
+
+import type { ViewFactory } from '../view/frame';
 import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
 import { createControls } from '../views/controls/controls';
@@ -14,7 +16,6 @@ import { createPointsPanel } from '../views/panels/points-panel';
 import { createPlotsPanel } from '../views/plots/plots-panel';
 import { createStepperPanel } from '../views/stepper/stepper-panel';
 import { createWelcome } from '../views/welcome/welcome';
-import type { ViewFactory } from '../view/frame';
 
 /** The region of the panels beside the canvas. */
 const SIDE = 'side';

@@ -14,7 +14,16 @@
  * method, end and its slopes, tension, parametrization, α, knots, closed. It leaves out `v` and
  * `check`, as a hand-written link may; an `exercise=` setting is for the editor to add.
  */
-import { EXERCISE_KINDS, type Exercise, type ExerciseKind, type ExerciseTarget, type Given, MAX_SEED, type SplineCore, type Vec2 } from '../core';
+import {
+  EXERCISE_KINDS,
+  type Exercise,
+  type ExerciseKind,
+  type ExerciseTarget,
+  type Given,
+  MAX_SEED,
+  type SplineCore,
+  type Vec2,
+} from '../core';
 import { type ChunkSink, writeJson } from './json-stream';
 import type { SolveIo } from './solve';
 
@@ -51,7 +60,11 @@ interface Printed {
 }
 
 /** Runs the command with `args` (the words after `npm run exercise --`); returns the exit status. */
-export async function runExercise(args: readonly string[], core: SplineCore, io: Pick<SolveIo, 'writeOut' | 'writeError'>): Promise<number> {
+export async function runExercise(
+  args: readonly string[],
+  core: SplineCore,
+  io: Pick<SolveIo, 'writeOut' | 'writeError'>,
+): Promise<number> {
   const request = readRequest(args);
   if (typeof request === 'string') {
     io.writeError(`${request}\n${USAGE}\n`);
@@ -73,7 +86,8 @@ function readRequest(args: readonly string[]): Request | string {
     options.set(name, value);
   }
   const kind = options.get('--kind');
-  if (kind === undefined || !(EXERCISE_KINDS as readonly string[]).includes(kind)) return `--kind must be one of ${EXERCISE_KINDS.join(', ')}.`;
+  if (kind === undefined || !(EXERCISE_KINDS as readonly string[]).includes(kind))
+    return `--kind must be one of ${EXERCISE_KINDS.join(', ')}.`;
   const seed = wholeNumber(options.get('--seed'));
   if (seed === null || seed > MAX_SEED) return `--seed must be a whole number from 0 to ${MAX_SEED}.`;
   const count = options.has('--count') ? wholeNumber(options.get('--count')) : 1;
@@ -125,7 +139,7 @@ function pairs(points: readonly Vec2[]): string {
 }
 
 /** Thomas values by the names the course gives them. */
-const THOMAS_NAMES = { pivot: "w", 'upper-prime': "c'", 'rhs-prime': "d'", solution: "x'" } as const;
+const THOMAS_NAMES = { pivot: 'w', 'upper-prime': "c'", 'rhs-prime': "d'", solution: "x'" } as const;
 
 /** The question in words: "a2 of y on interval 1", "row 3 of the system (lower, diagonal, upper, d) for x". */
 function questionOf(target: ExerciseTarget): string {
@@ -147,7 +161,8 @@ function questionOf(target: ExerciseTarget): string {
 const FORMATTERS: Readonly<Record<Format, (printed: readonly Printed[], write: ChunkSink) => void>> = {
   json: (printed, write) => writeJson({ exercises: printed.map(jsonOf) }, write),
   csv: (printed, write) => {
-    for (const row of [['kind', 'seed', 'question', 'answer', 'link', 'spec'], ...printed.map(csvRow)]) write(`${row.map(csvField).join(',')}\n`);
+    for (const row of [['kind', 'seed', 'question', 'answer', 'link', 'spec'], ...printed.map(csvRow)])
+      write(`${row.map(csvField).join(',')}\n`);
   },
   latex: (printed, write) => write(latexSheet(printed)),
 };
@@ -174,7 +189,9 @@ function sheetNumber(value: number): string {
 
 /** Characters LaTeX reads as commands, escaped for running text. */
 function latexText(text: string): string {
-  return text.replace(/[\\#$%&_{}~^]/g, (character) => (character === '\\' ? '\\textbackslash{}' : character === '~' || character === '^' ? `\\${character}{}` : `\\${character}`));
+  return text.replace(/[\\#$%&_{}~^]/g, (character) =>
+    character === '\\' ? '\\textbackslash{}' : character === '~' || character === '^' ? `\\${character}{}` : `\\${character}`,
+  );
 }
 
 /** The names of the givens in LaTeX: u_i, m_i, a_i, b_i, c_i, d_i, c'_i, d'_i, x'_i. */
@@ -199,8 +216,14 @@ function latexGiven(given: Given): string {
 function latexCurve(exercise: Exercise): string {
   const { curve } = exercise;
   const points = curve.points.map(([x, y], i) => `$P_{${i}} = (${x}, ${y})$`).join(', ');
-  const knots = curve.parametrization === 'centripetal' ? `centripetal knots ($\\alpha = ${curve.alpha}$)` : `${curve.parametrization} knots`;
-  const method = curve.method === 'cardinal' ? `cardinal slopes ($c = ${curve.tension}$)` : curve.method === 'clamped' ? clampedText(curve.endSlopes) : `${curve.method} slopes`;
+  const knots =
+    curve.parametrization === 'centripetal' ? `centripetal knots ($\\alpha = ${curve.alpha}$)` : `${curve.parametrization} knots`;
+  const method =
+    curve.method === 'cardinal'
+      ? `cardinal slopes ($c = ${curve.tension}$)`
+      : curve.method === 'clamped'
+        ? clampedText(curve.endSlopes)
+        : `${curve.method} slopes`;
   return `${points}; ${curve.closed === true ? 'closed' : 'open'} curve, ${knots}, ${method}.`;
 }
 

@@ -90,7 +90,14 @@ function writeInline(values: ArrayLike<unknown>, writer: ChunkWriter): void {
 }
 
 /** An array with one item per line, indented one level deeper than `depth`. */
-function writeLines(count: number, itemAt: (index: number) => unknown, depth: number, writer: ChunkWriter, open: string, close: string): void {
+function writeLines(
+  count: number,
+  itemAt: (index: number) => unknown,
+  depth: number,
+  writer: ChunkWriter,
+  open: string,
+  close: string,
+): void {
   if (count === 0) {
     writer.append(`${open}${close}`);
     return;

@@ -34,7 +34,8 @@ export function naturalSystem(points: Float64Array, knots: Float64Array): PlainS
   const upper = new Float64Array(n);
   const rhs = new Float64Array(2 * n);
   const step = (i: number): number => (knots[i + 1] as number) - (knots[i] as number);
-  const delta = (i: number, coordinate: number): number => (points[2 * i + 2 + coordinate] as number) - (points[2 * i + coordinate] as number);
+  const delta = (i: number, coordinate: number): number =>
+    (points[2 * i + 2 + coordinate] as number) - (points[2 * i + coordinate] as number);
   const h0 = step(0);
   diagonal[0] = 2 * h0;
   upper[0] = h0;

@@ -14,7 +14,7 @@
  * Nothing prints a stack trace. The output is written as it is made (json-stream.ts), so a
  * solution of any size fits in memory.
  */
-import { accuracyWarning, SplineError, type SplineCore, type SplineInput, type Solution } from '../core';
+import { accuracyWarning, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
 import { COORDINATES, NUMBERS_PER_INTERVAL } from '../core/layout';
 import { LazyArray, writeJson } from './json-stream';
 

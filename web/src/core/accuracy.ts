@@ -15,6 +15,7 @@ export const MIN_TRUSTED_DIGITS = 8;
 export function accuracyWarning(solution: Pick<Solution, 'trustedDigits'>): string | null {
   const digits = solution.trustedDigits;
   if (digits === null || digits >= MIN_TRUSTED_DIGITS) return null;
-  const trusted = digits === 0 ? 'not even the first significant digit' : `only about ${digits} significant digit${digits === 1 ? '' : 's'}`;
+  const trusted =
+    digits === 0 ? 'not even the first significant digit' : `only about ${digits} significant digit${digits === 1 ? '' : 's'}`;
   return `The system is ill-conditioned (knot gaps of very different sizes): ${trusted} of the slopes can be trusted. Spread the knots more evenly.`;
 }

@@ -6,7 +6,6 @@
 import { type IntervalCoefficients, pairAt } from './layout';
 import type { Solution, Vec2 } from './types';
 
-
 /** `index` modulo `count`, in [0, count). */
 export function wrapIndex(index: number, count: number): number {
   return ((index % count) + count) % count;

@@ -21,11 +21,11 @@ import { echo } from './limits';
 import type { SplineInput, Vec2 } from './types';
 import {
   ExerciseKindCode,
+  SolveError as WasmSolveError,
   exercise_answer as wasmExerciseAnswer,
   exercise_prompt as wasmExercisePrompt,
   exercise_slips as wasmExerciseSlips,
   grade_exercise as wasmGradeExercise,
-  SolveError as WasmSolveError,
 } from './wasm/spline_wasm.js';
 
 /** What an exercise asks for; a 'slope' exercise asks for a slope m_i or a chordal or centripetal knot u_i. */
@@ -172,11 +172,27 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
       ...(tension === undefined ? {} : { tension }),
       ...(start === undefined || end === undefined ? {} : { endSlopes: [start, end] as const }),
     };
-    const [quantities, indices, axes, values] = [prompt.given_quantities(), prompt.given_indices(), prompt.given_axes(), prompt.given_values()];
+    const [quantities, indices, axes, values] = [
+      prompt.given_quantities(),
+      prompt.given_indices(),
+      prompt.given_axes(),
+      prompt.given_values(),
+    ];
     const givens = quantities.map(
-      (quantity, i): Given => ({ quantity: quantity as GivenQuantity, index: indices[i] ?? 0, axis: axisOrNull(axes[i] ?? ''), value: values[i] ?? Number.NaN }),
+      (quantity, i): Given => ({
+        quantity: quantity as GivenQuantity,
+        index: indices[i] ?? 0,
+        axis: axisOrNull(axes[i] ?? ''),
+        value: values[i] ?? Number.NaN,
+      }),
     );
-    const target = readTarget(prompt.target(), prompt.target_index(), prompt.target_power(), prompt.target_axis(), prompt.target_quantity());
+    const target = readTarget(
+      prompt.target(),
+      prompt.target_index(),
+      prompt.target_power(),
+      prompt.target_axis(),
+      prompt.target_quantity(),
+    );
     return { kind: spec.kind, seed: spec.seed, curve, target, givens, answerCount: prompt.answer_count() };
   } finally {
     prompt.free();
@@ -254,7 +270,7 @@ export function readAnswer(answer: AnswerInput, count: number): AnswerNumber[] |
   }
   const numbers: AnswerNumber[] = [];
   for (const [index, field] of fields.entries()) {
-    const label = count === 1 ? 'Your answer' : ROW_ENTRY_NAMES[index] ?? `Number ${index + 1}`;
+    const label = count === 1 ? 'Your answer' : (ROW_ENTRY_NAMES[index] ?? `Number ${index + 1}`);
     const number = typeof field === 'number' ? fromNumber(field, label) : fromText(field, label, typeof answer !== 'string' || count === 1);
     if (typeof number === 'string') return number;
     numbers.push(number);
@@ -328,7 +344,13 @@ const THOMAS_FORMULAS: Readonly<Record<ThomasQuantity, string>> = {
 };
 
 /** The target from the prompt's getters. */
-function readTarget(type: string, index: number, power: number | undefined, axis: string | undefined, quantity: string | undefined): ExerciseTarget {
+function readTarget(
+  type: string,
+  index: number,
+  power: number | undefined,
+  axis: string | undefined,
+  quantity: string | undefined,
+): ExerciseTarget {
   const coordinate = axisOrNull(axis ?? '') ?? 'x';
   switch (type) {
     case 'coefficient':

@@ -20,20 +20,17 @@ import { toWasmArguments, type WasmSolveArguments } from './input';
 import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
 import initWasm, {
-  evaluate as wasmEvaluate,
   initSync,
   Part,
-  sample as wasmSample,
-  solve as wasmSolve,
   SolveError as WasmSolveError,
   type SolveResult as WasmSolveResult,
+  evaluate as wasmEvaluate,
+  sample as wasmSample,
+  solve as wasmSolve,
 } from './wasm/spline_wasm.js';
 
-export * from './types';
-export { SplineError } from './error';
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
-export * from './limits';
-export { EXERCISE_KINDS, MAX_SEED, readAnswer } from './exercise';
+export { SplineError } from './error';
 export type {
   AnswerInput,
   AnswerNumber,
@@ -50,6 +47,9 @@ export type {
   SlipValues,
   ThomasQuantity,
 } from './exercise';
+export { EXERCISE_KINDS, MAX_SEED, readAnswer } from './exercise';
+export * from './limits';
+export * from './types';
 
 /** What a solve copies out of wasm besides the curve. */
 export interface SolveOptions {
@@ -219,7 +219,12 @@ function readSystem(result: WasmSolveResult): TridiagonalSystem {
       rhsPrime: part(Part.RhsPrime),
       solution: part(Part.Solution),
       cyclic: cyclic
-        ? { gamma: gamma[0] ?? Number.NaN, z: part(Part.CyclicZ), factor: pairAt(part(Part.CyclicFactor), 0), solution: part(Part.CyclicSolution) }
+        ? {
+            gamma: gamma[0] ?? Number.NaN,
+            z: part(Part.CyclicZ),
+            factor: pairAt(part(Part.CyclicFactor), 0),
+            solution: part(Part.CyclicSolution),
+          }
         : null,
     },
   };

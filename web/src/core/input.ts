@@ -136,7 +136,11 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
  * Throws the error `beyond(i)` makes for the first number beyond ±MAX_MAGNITUDE, and, when
  * `notFinite` is given, `notFinite(i)` for the first NaN or infinity (otherwise the core names those).
  */
-function checkLimits(numbers: Float64Array, beyond: (index: number) => SplineError, notFinite: ((index: number) => SplineError) | null = null): void {
+function checkLimits(
+  numbers: Float64Array,
+  beyond: (index: number) => SplineError,
+  notFinite: ((index: number) => SplineError) | null = null,
+): void {
   for (let i = 0; i < numbers.length; i += 1) {
     const value = numbers[i] as number;
     if (isWithinLimit(value)) continue;

@@ -42,5 +42,10 @@ export function coefficientsOf(solution: Solution, interval: number): IntervalCo
 /** B0..B3 of `interval`, the cubic Bézier form of the same cubic (MATH.md, "Equivalent cubic Bézier"). */
 export function bezierOf(solution: Solution, interval: number): readonly [Vec2, Vec2, Vec2, Vec2] {
   const start = PAIRS_PER_INTERVAL * interval;
-  return [pairAt(solution.bezier, start), pairAt(solution.bezier, start + 1), pairAt(solution.bezier, start + 2), pairAt(solution.bezier, start + 3)];
+  return [
+    pairAt(solution.bezier, start),
+    pairAt(solution.bezier, start + 1),
+    pairAt(solution.bezier, start + 2),
+    pairAt(solution.bezier, start + 3),
+  ];
 }

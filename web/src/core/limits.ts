@@ -36,7 +36,9 @@ export function isWithinLimit(value: number): boolean {
  * "knot u2", "y′ of the clamped end slope s₁"); `value` is shown as typed, or in JavaScript's shortest form.
  */
 export function beyondLimitMessage(subject: string, value: number | string): string {
-  return sentence(`${subject} is ${echo(String(value))}, beyond ${LIMIT_TEXT}: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.`);
+  return sentence(
+    `${subject} is ${echo(String(value))}, beyond ${LIMIT_TEXT}: Spline Lab takes coordinates, slopes and knots from -1e9 to 1e9.`,
+  );
 }
 
 /** The sentence for a value that is not a finite number where one belongs, e.g. "knot u2 is not a finite number." */

@@ -8,7 +8,7 @@
  */
 import { clampToLimit } from '../core/limits';
 import type { Vec2 } from '../core/types';
-import { MAX_POINTS, type EditorState } from './state';
+import { type EditorState, MAX_POINTS } from './state';
 
 /** The knot step used after the last knot when there is no previous step to copy. */
 const UNIT_KNOT_STEP = 1;

@@ -6,7 +6,7 @@
  * applied without an undo step. Both the stepper and the canvas's evaluation point read it.
  */
 import type { Solution } from '../core/types';
-import { PIPELINE_STEPS, type EditorState } from './state';
+import { type EditorState, PIPELINE_STEPS } from './state';
 
 /** A solution and the state it was solved from (the stepper's numbers come from these). */
 export interface Solved {
@@ -139,7 +139,10 @@ export function stepCount(stage: number, solved: Solved): number {
     case 2:
       return 1 + solution.intervalCount;
     case 3:
-      return SLOPE_PHASES.reduce((sum, declaration) => sum + (phaseApplies(declaration.curves, solved) ? phaseCount(declaration, solution.pointCount) : 0), 0);
+      return SLOPE_PHASES.reduce(
+        (sum, declaration) => sum + (phaseApplies(declaration.curves, solved) ? phaseCount(declaration, solution.pointCount) : 0),
+        0,
+      );
     default:
       return PARTS_PER_INTERVAL * solution.intervalCount;
   }
@@ -173,7 +176,8 @@ export function previousPosition(position: StepPosition, solved: Solved): StepPo
 export function currentPosition(state: EditorState, solved: Solved): StepPosition {
   const position = clampPosition(state.step, solved);
   const selected = state.selectedInterval;
-  if (position.stage === PIPELINE_STEPS && selected !== null && selected < solved.solution.intervalCount) return { stage: position.stage, index: drawStepOf(selected, position.index) };
+  if (position.stage === PIPELINE_STEPS && selected !== null && selected < solved.solution.intervalCount)
+    return { stage: position.stage, index: drawStepOf(selected, position.index) };
   return position;
 }
 

@@ -3,8 +3,9 @@
  * next one, keeping custom knots (n open, n + 1 closed) in step with the points. Moving and
  * inserting are in curve-edits.ts; deleting is here.
  */
-import { appendPoint, insertPoint, knotCount, movePoint } from './curve-edits';
+
 import type { Vec2 } from '../core/types';
+import { appendPoint, insertPoint, knotCount, movePoint } from './curve-edits';
 import type { EditorState } from './state';
 
 /** The fewest points the table lets a student keep: a single straight segment. */

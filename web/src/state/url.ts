@@ -35,19 +35,18 @@ import {
 import type { Parametrization, Vec2 } from '../core/types';
 import {
   ALL_PANELS,
-  DEFAULT_STATE,
-  MAX_POINTS,
-  PIPELINE_STEPS,
   type CurveFamily,
+  DEFAULT_STATE,
   type EditorState,
   type EndCondition,
+  MAX_POINTS,
   type Overlays,
   type PanelName,
+  PIPELINE_STEPS,
 } from './state';
 
 /** The format this module writes. */
 export const HASH_VERSION = 1;
-
 
 /**
  * The longest number the encoder writes: the shortest round-trip form of a double within
@@ -63,7 +62,8 @@ const FIXED_SETTINGS_ALLOWANCE = 2_000;
  * MAX_POINTS + 1 custom knots at the longest number, so every state the editor can hold has a
  * link; anything longer is rejected before it is parsed. (About 750 kB, within Chromium's 2 MB URLs.)
  */
-export const MAX_HASH_LENGTH = MAX_POINTS * (2 * MAX_NUMBER_LENGTH + 2) + (MAX_POINTS + 1) * (MAX_NUMBER_LENGTH + 1) + FIXED_SETTINGS_ALLOWANCE;
+export const MAX_HASH_LENGTH =
+  MAX_POINTS * (2 * MAX_NUMBER_LENGTH + 2) + (MAX_POINTS + 1) * (MAX_NUMBER_LENGTH + 1) + FIXED_SETTINGS_ALLOWANCE;
 
 /** The largest stepper sub-step accepted; the stepper clamps it to the steps the state has. */
 export const MAX_STEP_INDEX = 10 * MAX_POINTS;
@@ -235,13 +235,19 @@ export function decodeHash(hash: string): DecodeResult {
   if (version !== undefined) {
     if (!/^\d{1,9}$/.test(version) || Number(version) < 1) return fail(`The link has an unknown format version ${quote(version)}.`);
     if (Number(version) > HASH_VERSION) {
-      return fail(`The link was made by a newer Spline Lab (format version ${Number(version)}); this one reads version ${HASH_VERSION}. Open it with the newer Spline Lab.`);
+      return fail(
+        `The link was made by a newer Spline Lab (format version ${Number(version)}); this one reads version ${HASH_VERSION}. Open it with the newer Spline Lab.`,
+      );
     }
   }
-  const settings = order.filter((name) => name !== VERSION_KEY && name !== CHECK_KEY).map((name): readonly [string, string] => [name, entries.get(name) ?? '']);
+  const settings = order
+    .filter((name) => name !== VERSION_KEY && name !== CHECK_KEY)
+    .map((name): readonly [string, string] => [name, entries.get(name) ?? '']);
   const expected = entries.get(CHECK_KEY);
   if (expected !== undefined && checksum(settings.map(([name, value]) => `${name}=${value}`).join('&')) !== expected.toLowerCase()) {
-    return fail('The link is incomplete or was changed after it was made (its check does not match). Copy the whole link again, or remove "check=…" to use a hand-edited link.');
+    return fail(
+      'The link is incomplete or was changed after it was made (its check does not match). Copy the whole link again, or remove "check=…" to use a hand-edited link.',
+    );
   }
   return decodeSettings(settings, DEFAULT_STATE);
 }
@@ -256,7 +262,8 @@ export function decodeSettings(settings: Iterable<readonly [string, string]>, ba
   for (const [name, value] of settings) {
     if (!isSettingName(name)) return fail(`Spline Lab has no setting ${quote(name)} (known: ${SETTING_NAMES.join(', ')}).`);
     if (given.has(name)) return fail(`The setting ${quote(name)} is given twice.`);
-    if (value.length > MAX_HASH_LENGTH) return fail(`The setting ${quote(name)} is too long (${value.length} characters; at most ${MAX_HASH_LENGTH}).`);
+    if (value.length > MAX_HASH_LENGTH)
+      return fail(`The setting ${quote(name)} is too long (${value.length} characters; at most ${MAX_HASH_LENGTH}).`);
     given.set(name, value);
   }
   try {
@@ -345,7 +352,11 @@ function parseNumber(text: string, name: SettingName, subject: string | null = n
 function parseUnitInterval(text: string, name: SettingName, subject: string | null = null): number {
   const value = parseNumber(text, name);
   if (value < UNIT_RANGE.min || value > UNIT_RANGE.max) {
-    throw new SettingError(subject === null ? `The setting "${name}" must be a number from 0 to 1 (it is ${quote(text)}).` : outsideUnitRangeMessage(subject, text));
+    throw new SettingError(
+      subject === null
+        ? `The setting "${name}" must be a number from 0 to 1 (it is ${quote(text)}).`
+        : outsideUnitRangeMessage(subject, text),
+    );
   }
   return value;
 }
@@ -385,7 +396,8 @@ function parseNumberList(text: string, name: SettingName): number[] {
   const trimmed = text.trim();
   if (trimmed === '') return [];
   const parts = trimmed.split(/[\s,;]+/);
-  if (parts.length > MAX_POINTS + 1) throw new SettingError(`The setting "${name}" has ${parts.length} values; at most ${MAX_POINTS + 1} are used.`);
+  if (parts.length > MAX_POINTS + 1)
+    throw new SettingError(`The setting "${name}" has ${parts.length} values; at most ${MAX_POINTS + 1} are used.`);
   return parts.map((part, index) => parseNumber(part, name, knotSubject(index)));
 }
 
@@ -425,7 +437,10 @@ function parseOverlayFlags(text: string, name: SettingName): Set<OverlayFlagName
 function parseCompare(text: string): Overlays['compare'] {
   const name: SettingName = 'compare';
   const parts = text.trim().split(',');
-  if (parts.length !== 3) throw new SettingError(`The setting "${name}" needs "method,end,parametrization", e.g. "natural,natural,chordal" (it is ${quote(text)}).`);
+  if (parts.length !== 3)
+    throw new SettingError(
+      `The setting "${name}" needs "method,end,parametrization", e.g. "natural,natural,chordal" (it is ${quote(text)}).`,
+    );
   const [family = '', end = '', parametrization = ''] = parts;
   return {
     family: parseEnum(family, name, FAMILIES),
@@ -443,7 +458,8 @@ function parseStep(text: string, name: SettingName): EditorState['step'] {
   }
   const stage = Number(stageText);
   const index = Number(indexText);
-  if (stage < 1 || stage > PIPELINE_STEPS) throw new SettingError(`The setting "${name}" names stage ${stage}; the stages are 1 to ${PIPELINE_STEPS}.`);
+  if (stage < 1 || stage > PIPELINE_STEPS)
+    throw new SettingError(`The setting "${name}" names stage ${stage}; the stages are 1 to ${PIPELINE_STEPS}.`);
   if (index > MAX_STEP_INDEX) throw new SettingError(`The setting "${name}" names sub-step ${index}; at most ${MAX_STEP_INDEX}.`);
   return ubarText === undefined ? { stage, index } : { stage, index, ubar: parseUnitInterval(ubarText, name) };
 }
@@ -455,7 +471,8 @@ function readSelection(given: ReadonlyMap<SettingName, string>, name: SettingNam
   const trimmed = text.trim();
   if (!INDEX.test(trimmed)) throw new SettingError(`The setting "${name}" must be a whole number (it is ${quote(text)}).`);
   const index = Number(trimmed);
-  if (index >= count) throw new SettingError(`The setting "${name}" is ${index}, but there are only ${count} to choose from (0 to ${count - 1}).`);
+  if (index >= count)
+    throw new SettingError(`The setting "${name}" is ${index}, but there are only ${count} to choose from (0 to ${count - 1}).`);
   return index;
 }
 

@@ -3,10 +3,10 @@
  * drawn is exactly what can be grabbed: the tangent handles at each knot and the clamped end
  * slope handles.
  */
-import type { EditorState } from '../state/state';
+
 import { NUMBERS_PER_INTERVAL } from '../core/layout';
 import type { Solution, Vec2 } from '../core/types';
-
+import type { EditorState } from '../state/state';
 
 /**
  * Calls `visit` with the Bézier handles of every knot i, from the solution: `before` = B2 of
@@ -30,8 +30,8 @@ export function forEachTangentHandle(
     const py = next >= 0 ? (bezier[next + 1] as number) : (bezier[previous + 7] as number);
     let afterX = next >= 0 ? (bezier[next + 2] as number) : Number.NaN;
     let afterY = next >= 0 ? (bezier[next + 3] as number) : Number.NaN;
-    let beforeX = previous >= 0 ? (bezier[previous + 4] as number) : 2 * px - afterX;
-    let beforeY = previous >= 0 ? (bezier[previous + 5] as number) : 2 * py - afterY;
+    const beforeX = previous >= 0 ? (bezier[previous + 4] as number) : 2 * px - afterX;
+    const beforeY = previous >= 0 ? (bezier[previous + 5] as number) : 2 * py - afterY;
     if (next < 0) {
       afterX = 2 * px - beforeX;
       afterY = 2 * py - beforeY;

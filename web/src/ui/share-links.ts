@@ -70,7 +70,7 @@ export function iframeSnippet(appDirectory: URL, state: EditorState, options: Sh
     "  addEventListener('message', (event) => {",
     `    if (event.origin !== ${JSON.stringify(origin)} || event.data?.type !== ${JSON.stringify(HEIGHT_MESSAGE_TYPE)}) return;`,
     "    for (const frame of document.querySelectorAll('iframe')) {",
-    "      if (frame.contentWindow === event.source) frame.style.height = `${event.data.height}px`;",
+    '      if (frame.contentWindow === event.source) frame.style.height = `${event.data.height}px`;',
     '    }',
     '  });',
     '</script>',

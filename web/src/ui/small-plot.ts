@@ -10,7 +10,7 @@
  * at a fraction of the cost of one stroke per line.
  */
 import { formatNumber } from './format';
-import { overlayPalette, type OverlayPalette } from './palette';
+import { type OverlayPalette, overlayPalette } from './palette';
 
 /** A colour of the app's palette (app/layout.css). */
 export type PlotColor = keyof OverlayPalette;

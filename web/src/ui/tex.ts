@@ -109,7 +109,11 @@ export function typesetWidth(tex: string): number {
     const numerator = bracedGroup(tex, start + '\\frac'.length);
     const denominator = numerator === null ? null : bracedGroup(tex, numerator.end);
     if (numerator !== null && denominator !== null) {
-      return typesetWidth(tex.slice(0, start)) + Math.max(typesetWidth(numerator.text), typesetWidth(denominator.text)) + typesetWidth(tex.slice(denominator.end));
+      return (
+        typesetWidth(tex.slice(0, start)) +
+        Math.max(typesetWidth(numerator.text), typesetWidth(denominator.text)) +
+        typesetWidth(tex.slice(denominator.end))
+      );
     }
   }
   return tex
@@ -189,7 +193,12 @@ function chainRows(head: string, chain: readonly string[], budget: number): stri
 /** The left-hand sides of a formula's rows (empty for a row that continues the one above). */
 function headsOf(formula: Formula): string[] {
   const plain = (line: DerivationLine): boolean => line.label === undefined && line.lhs === undefined;
-  return [formula.lhs, ...formula.lines.filter((line) => !plain(line)).map((line) => `${line.label === undefined ? '' : `${texText(`${line.label}:`)}\\quad `}${line.lhs ?? formula.lhs}`)];
+  return [
+    formula.lhs,
+    ...formula.lines
+      .filter((line) => !plain(line))
+      .map((line) => `${line.label === undefined ? '' : `${texText(`${line.label}:`)}\\quad `}${line.lhs ?? formula.lhs}`),
+  ];
 }
 
 /**
@@ -201,7 +210,8 @@ function formulaRows(formula: Formula, budget: number): string[] {
   const [only] = formula.lines;
   const plain = (line: DerivationLine): boolean => line.label === undefined && line.lhs === undefined;
   const steps = (line: DerivationLine): string[] => (line.substituted === undefined ? [line.result] : [line.substituted, line.result]);
-  if (formula.lines.length === 1 && only !== undefined && plain(only)) return chainRows(formula.lhs, [formula.symbols, ...steps(only)], budget);
+  if (formula.lines.length === 1 && only !== undefined && plain(only))
+    return chainRows(formula.lhs, [formula.symbols, ...steps(only)], budget);
   const rows = chainRows(formula.lhs, [formula.symbols], budget);
   for (const line of formula.lines) {
     const label = line.label === undefined ? '' : `${texText(`${line.label}:`)}\\quad `;

@@ -34,7 +34,12 @@ export interface Bounds {
 /** The world span shown around a single point (or no point) by fitTransform. */
 const LONE_POINT_SPAN = 4;
 /** The world box shown when there is nothing to fit. */
-const EMPTY_BOUNDS: Bounds = { minX: -LONE_POINT_SPAN / 2, minY: -LONE_POINT_SPAN / 2, maxX: LONE_POINT_SPAN / 2, maxY: LONE_POINT_SPAN / 2 };
+const EMPTY_BOUNDS: Bounds = {
+  minX: -LONE_POINT_SPAN / 2,
+  minY: -LONE_POINT_SPAN / 2,
+  maxX: LONE_POINT_SPAN / 2,
+  maxY: LONE_POINT_SPAN / 2,
+};
 
 export function makeTransform(scale: number, offsetX: number, offsetY: number): ViewTransform {
   return {

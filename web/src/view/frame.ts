@@ -4,7 +4,7 @@
  * core reads a solution, it cannot solve one), never read each other, and change the state only
  * through the store.
  */
-import type { SplineCore, SplineError, Solution } from '../core';
+import type { Solution, SplineCore, SplineError } from '../core';
 import type { EditorState } from '../state/state';
 import type { Store } from '../state/store';
 
@@ -32,7 +32,8 @@ export interface Frame {
 }
 
 /** The compared curve's solution, or why it cannot be computed. */
-export type ComparedCurve = { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
+export type ComparedCurve =
+  { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
 
 /** What a view may ask of the core: reading a solution (P, P', P'' at ū; samples), never solving one. */
 export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample'>;

@@ -1,6 +1,7 @@
 /** A drawing pass on the canvas, in world coordinates, after the curve (overlays for teaching). */
-import type { Frame, ViewContext } from './frame';
+
 import type { ViewTransform } from '../ui/view-transform';
+import type { Frame, ViewContext } from './frame';
 
 export interface CanvasLayer {
   /**

@@ -7,10 +7,11 @@
  * it renders when it is opened or comes near the viewport again. So a drag costs only what the
  * student can see.
  */
-import type { Frame, ViewContext } from './frame';
-import type { PanelName } from '../state/state';
+
 import { togglePanel } from '../state/selection';
+import type { PanelName } from '../state/state';
 import { element, setText, uniqueId } from '../ui/cells';
+import type { Frame, ViewContext } from './frame';
 
 export interface PanelShellOptions {
   readonly name: PanelName;
@@ -28,7 +29,8 @@ export interface PanelShellOptions {
 const NEAR_VIEWPORT_MARGIN = '200px';
 
 /** Shown while the state cannot be solved and the panel shows the last valid curve's numbers. */
-export const STALE_NOTE = 'These numbers belong to the last valid curve: the current one cannot be computed (see the message by the canvas).';
+export const STALE_NOTE =
+  'These numbers belong to the last valid curve: the current one cannot be computed (see the message by the canvas).';
 /** Shown instead while no state has been solved yet: there are no numbers to show. */
 export const NO_CURVE_NOTE = 'No numbers yet: these points do not make a curve (see the message by the canvas).';
 

@@ -21,22 +21,35 @@
  * In an exercise (context.locked) the clamped end slopes are part of the fixed method: their
  * handles are neither drawn nor draggable.
  */
-import type { Frame, Target, View, ViewContext, ViewFactory } from '../../view/frame';
-import type { Vec2 } from '../../core/types';
+
 import { accuracyWarning } from '../../core/accuracy';
-import { formatNumber } from '../../ui/format';
-import { element, setProperty, setText, uniqueId } from '../../ui/cells';
-import { deletePoint } from '../../state/point-edits';
+import type { Vec2 } from '../../core/types';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
+import { deletePoint } from '../../state/point-edits';
+import { selectInterval, selectPoint } from '../../state/selection';
+import { element, setProperty, setText, uniqueId } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
+import { pointLabel } from '../../ui/names';
+import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
+import { type EndSlopeHandles, endSlopeHandles } from '../../ui/scene';
+import {
+  anchorAt,
+  type Bounds,
+  boundsOf,
+  fitTransform,
+  makeTransform,
+  niceStep,
+  panBy,
+  roundToStepDecimals,
+  type ViewTransform,
+  withinReach,
+  zoomAbout,
+} from '../../ui/view-transform';
+import type { Frame, Target, View, ViewContext, ViewFactory } from '../../view/frame';
+import type { CanvasLayer } from '../../view/layer';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { SceneRenderer } from './draw';
-import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
-import { pointLabel } from '../../ui/names';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
-import type { CanvasLayer } from '../../view/layer';
-import { endSlopeHandles, type EndSlopeHandles } from '../../ui/scene';
-import { anchorAt, type Bounds, boundsOf, type ViewTransform, fitTransform, makeTransform, niceStep, panBy, roundToStepDecimals, withinReach, zoomAbout } from '../../ui/view-transform';
-import { selectInterval, selectPoint } from '../../state/selection';
 
 /** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
 const GRAB_RADIUS_PX = { fine: 9, coarse: 18 } as const;
@@ -88,13 +101,21 @@ const KEYS_HINT =
   '] and [ (Page Down, Page Up): next and previous point · Home, End: first, last · arrows: move it (Shift: fine), or pan · ' +
   'Delete: remove · Escape: deselect · Ctrl+Z, Ctrl+Shift+Z: undo, redo · + − 0: zoom, fit · Tab leaves the canvas.';
 
-const TANGENT_LEGEND = 'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.';
+const TANGENT_LEGEND =
+  'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.';
 
 const END_SLOPE_LEGEND = 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.';
 
 /** What a pressed pointer is doing. */
 type Gesture =
-  | { readonly kind: 'point'; readonly index: number; readonly offset: Vec2; readonly start: Vec2; moved: boolean; readonly coalesce: string }
+  | {
+      readonly kind: 'point';
+      readonly index: number;
+      readonly offset: Vec2;
+      readonly start: Vec2;
+      moved: boolean;
+      readonly coalesce: string;
+    }
   | { readonly kind: 'end-slope'; readonly end: 0 | 1; readonly start: Vec2; moved: boolean; readonly coalesce: string }
   | { readonly kind: 'pan'; readonly start: Vec2; last: Vec2; moved: boolean; readonly tap: Target | null; readonly ubar: number }
   | { readonly kind: 'pinch'; readonly distance: number; readonly anchor: Vec2; readonly scale: number };
@@ -474,7 +495,10 @@ class CanvasView implements View {
     if (gesture.moved) return;
     const now = event.timeStamp;
     const last = this.#lastTap;
-    const isDouble = last !== null && now - last.at <= DOUBLE_TAP_MS && Math.hypot(position[0] - last.position[0], position[1] - last.position[1]) <= DOUBLE_TAP_PX;
+    const isDouble =
+      last !== null &&
+      now - last.at <= DOUBLE_TAP_MS &&
+      Math.hypot(position[0] - last.position[0], position[1] - last.position[1]) <= DOUBLE_TAP_PX;
     this.#lastTap = isDouble ? null : { at: now, position };
     if (isDouble) this.#addPoint(position, gesture.tap, gesture.ubar);
     else this.#tap(gesture.tap);
@@ -524,7 +548,8 @@ class CanvasView implements View {
 
   readonly #onWheel = (event: WheelEvent): void => {
     event.preventDefault();
-    const unit = event.deltaMode === WheelEvent.DOM_DELTA_LINE ? WHEEL_LINE_PX : event.deltaMode === WheelEvent.DOM_DELTA_PAGE ? WHEEL_PAGE_PX : 1;
+    const unit =
+      event.deltaMode === WheelEvent.DOM_DELTA_LINE ? WHEEL_LINE_PX : event.deltaMode === WheelEvent.DOM_DELTA_PAGE ? WHEEL_PAGE_PX : 1;
     const [sx, sy] = this.#position(event);
     this.#transform = zoomAbout(this.#transform, Math.exp(-event.deltaY * unit * WHEEL_ZOOM_PER_PX), sx, sy);
     this.#requestRedraw();

@@ -14,14 +14,15 @@
  * cost far more to rasterize than as many small copies). Tangents are hairlines, which rasterize
  * several times faster than wider strokes. (All measured in headless Chromium.)
  */
-import type { Frame, Target } from '../../view/frame';
+
+import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Vec2 } from '../../core/types';
 import { formatNumber } from '../../ui/format';
-import { NUMBERS_PER_INTERVAL } from '../../core/layout';
-import { type EndSlopeHandles, forEachTangentHandle } from '../../ui/scene';
 import { pointLabel } from '../../ui/names';
 import type { Palette } from '../../ui/palette';
+import { type EndSlopeHandles, forEachTangentHandle } from '../../ui/scene';
 import { niceStep, type ViewTransform } from '../../ui/view-transform';
+import type { Frame, Target } from '../../view/frame';
 
 /** Grid lines about this many CSS pixels apart (then rounded to a nice world step). */
 const GRID_SPACING_PX = 80;
@@ -274,7 +275,14 @@ export function gridMultiples(from: number, to: number, step: number, limit: num
  * The whole curve as one path: each interval's Bézier, straight when flat within a fraction of a
  * pixel. (Exported for `npm run bench:ui`, which times it alone beside d3-shape's curveNatural.)
  */
-export function strokeCurve(ctx: CanvasRenderingContext2D, bezier: Float64Array, transform: ViewTransform, width: number, height: number, colour: string): void {
+export function strokeCurve(
+  ctx: CanvasRenderingContext2D,
+  bezier: Float64Array,
+  transform: ViewTransform,
+  width: number,
+  height: number,
+  colour: string,
+): void {
   const { scale, offsetX, offsetY } = transform;
   const intervals = Math.floor(bezier.length / NUMBERS_PER_INTERVAL);
   ctx.beginPath();
@@ -330,7 +338,14 @@ function isFlat(x0: number, y0: number, x1: number, y1: number, x2: number, y2: 
 }
 
 /** One interval's Bézier stroked wide and translucent: the selected or hovered interval. */
-function strokeInterval(ctx: CanvasRenderingContext2D, bezier: Float64Array, interval: number, transform: ViewTransform, colour: string, lineWidth: number): void {
+function strokeInterval(
+  ctx: CanvasRenderingContext2D,
+  bezier: Float64Array,
+  interval: number,
+  transform: ViewTransform,
+  colour: string,
+  lineWidth: number,
+): void {
   const o = interval * NUMBERS_PER_INTERVAL;
   if (o + NUMBERS_PER_INTERVAL > bezier.length || interval < 0) return;
   const screen = (k: number) => transform.toScreen(bezier[o + k] as number, bezier[o + k + 1] as number);
@@ -365,7 +380,14 @@ function onScreen(sx: number, sy: number, width: number, height: number): boolea
  * with small squares at the tips. One CSS pixel wide: hairlines rasterize several times faster
  * than wider strokes, which matters with many knots.
  */
-function drawTangents(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, width: number, height: number, colour: string): void {
+function drawTangents(
+  ctx: CanvasRenderingContext2D,
+  frame: Frame,
+  transform: ViewTransform,
+  width: number,
+  height: number,
+  colour: string,
+): void {
   const { scale, offsetX, offsetY } = transform;
   const tips: number[] = [];
   ctx.beginPath();
@@ -414,7 +436,14 @@ function drawEndSlopeHandles(ctx: CanvasRenderingContext2D, handles: EndSlopeHan
 }
 
 /** Every visible control point as a dot with a ring of the background colour. */
-function drawPoints(ctx: CanvasRenderingContext2D, points: readonly Vec2[], transform: ViewTransform, width: number, height: number, dot: Sprite): void {
+function drawPoints(
+  ctx: CanvasRenderingContext2D,
+  points: readonly Vec2[],
+  transform: ViewTransform,
+  width: number,
+  height: number,
+  dot: Sprite,
+): void {
   const { scale, offsetX, offsetY } = transform;
   for (const [x, y] of points) {
     const sx = x * scale + offsetX;
@@ -475,7 +504,14 @@ function ring(ctx: CanvasRenderingContext2D, x: number, y: number, radius: numbe
 }
 
 /** "P₀", "P₁", ... beside each visible point, on a halo of the background colour. */
-function drawLabels(ctx: CanvasRenderingContext2D, points: readonly Vec2[], transform: ViewTransform, width: number, height: number, palette: Palette): void {
+function drawLabels(
+  ctx: CanvasRenderingContext2D,
+  points: readonly Vec2[],
+  transform: ViewTransform,
+  width: number,
+  height: number,
+  palette: Palette,
+): void {
   ctx.font = LABEL_FONT;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'bottom';

@@ -2,10 +2,11 @@
  * What is under a screen point: a control point, a clamped end-slope handle, or a place on an
  * interval of the curve. Distances are in CSS pixels, so that a grab radius is the same at any zoom.
  */
-import type { Vec2 } from '../../core/types';
-import type { ViewTransform } from '../../ui/view-transform';
+
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
+import type { Vec2 } from '../../core/types';
 import type { EndSlopeHandles } from '../../ui/scene';
+import type { ViewTransform } from '../../ui/view-transform';
 
 /** Samples per interval when measuring the distance to a Bézier (then refined once). */
 const CURVE_SAMPLES = 24;
@@ -33,7 +34,13 @@ export function hitPoint(points: readonly Vec2[], transform: ViewTransform, sx: 
 }
 
 /** The clamped end (0 first, 1 last) whose handle tip is within `radius` of (sx, sy), or null. */
-export function hitEndSlope(handles: EndSlopeHandles | null, transform: ViewTransform, sx: number, sy: number, radius: number): 0 | 1 | null {
+export function hitEndSlope(
+  handles: EndSlopeHandles | null,
+  transform: ViewTransform,
+  sx: number,
+  sy: number,
+  radius: number,
+): 0 | 1 | null {
   if (handles === null) return null;
   for (const end of [1, 0] as const) {
     const [tx, ty] = transform.toScreen(...handles.tips[end]);
@@ -114,6 +121,7 @@ function distanceAt(bezier: Float64Array, o: number, t: number, x: number, y: nu
   const w2 = 3 * s * t * t;
   const w3 = t * t * t;
   const bx = w0 * (bezier[o] as number) + w1 * (bezier[o + 2] as number) + w2 * (bezier[o + 4] as number) + w3 * (bezier[o + 6] as number);
-  const by = w0 * (bezier[o + 1] as number) + w1 * (bezier[o + 3] as number) + w2 * (bezier[o + 5] as number) + w3 * (bezier[o + 7] as number);
+  const by =
+    w0 * (bezier[o + 1] as number) + w1 * (bezier[o + 3] as number) + w2 * (bezier[o + 5] as number) + w3 * (bezier[o + 7] as number);
   return Math.hypot(bx - x, by - y);
 }

@@ -8,17 +8,18 @@
  * The active knot follows the selected point (knot i belongs to P_i); the closing knot u_n of a
  * closed curve is chosen with the knot number field.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
-import { formatNumber } from '../../ui/format';
-import { element, setText } from '../../ui/cells';
-import { parseNumber, refusalMessage } from '../../ui/number-input';
+
 import { knotSubject } from '../../core/limits';
-import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { setKnot } from '../../state/curve-edits';
-import { placeLabel, publishLabelBoxes, type LabelBox } from '../../ui/label-boxes';
-import { readPalette, type Palette, watchColourScheme } from '../../ui/palette';
-import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
 import { selectPoint } from '../../state/selection';
+import { element, setText } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
+import { type LabelBox, placeLabel, publishLabelBoxes } from '../../ui/label-boxes';
+import { parseNumber, refusalMessage } from '../../ui/number-input';
+import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
+import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { type CanvasSize, observeCanvasSize } from './canvas-size';
 
 /** Space left and right of the first and last knot, in CSS pixels (room for labels). */
 const AXIS_PADDING_PX = 22;
@@ -292,7 +293,8 @@ class KnotLine implements View {
       if (knot === undefined) continue;
       const text = `u${i} = ${formatNumber(knot)}`;
       const textWidth = ctx.measureText(text).width;
-      const textLeft = i === 0 ? x(knot) - AXIS_PADDING_PX / 2 : i === last ? x(knot) + AXIS_PADDING_PX / 2 - textWidth : x(knot) - textWidth / 2;
+      const textLeft =
+        i === 0 ? x(knot) - AXIS_PADDING_PX / 2 : i === last ? x(knot) + AXIS_PADDING_PX / 2 - textWidth : x(knot) - textWidth / 2;
       const wanted = { left: textLeft - LABEL_SPACING_PX / 2, top: labelY, width: textWidth + LABEL_SPACING_PX, height: LABEL_HEIGHT_PX };
       const box = placeLabel([wanted], boxes, width, height);
       if (box !== null) ctx.fillText(text, box.left + LABEL_SPACING_PX / 2, box.top);
@@ -398,7 +400,8 @@ class KnotLine implements View {
   readonly #onKeyDown = (event: KeyboardEvent): void => {
     const frame = this.#frame;
     if (frame === null || !this.#editable(frame) || event.ctrlKey || event.metaKey || event.altKey) return;
-    const direction = event.key === 'ArrowRight' || event.key === 'ArrowUp' ? 1 : event.key === 'ArrowLeft' || event.key === 'ArrowDown' ? -1 : 0;
+    const direction =
+      event.key === 'ArrowRight' || event.key === 'ArrowUp' ? 1 : event.key === 'ArrowLeft' || event.key === 'ArrowDown' ? -1 : 0;
     if (direction === 0) return;
     event.preventDefault();
     const knots = frame.state.knots;

@@ -6,20 +6,23 @@
  * exercise (context.locked) every control that changes the curve's method is disabled and hidden:
  * the method, the tension with its presets, the end condition, the parametrization with α, and closed.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
-import { formatNumber } from '../../ui/format';
-import { element, setText } from '../../ui/cells';
-import { deletePoint } from '../../state/point-edits';
-import type { EditorState } from '../../state/state';
+
 import { setClosed, useCustomKnots } from '../../state/curve-edits';
-import { END_LABELS, FAMILY_LABELS, PARAMETRIZATION_LABELS, pointLabel } from '../../ui/names';
-import { END_CONDITIONS, FAMILIES, PARAMETRIZATIONS } from '../../state/url';
+import { deletePoint } from '../../state/point-edits';
 import { setAlpha, setEndCondition, setFamily, setParametrization, setTension } from '../../state/settings';
+import type { EditorState } from '../../state/state';
+import { END_CONDITIONS, FAMILIES, PARAMETRIZATIONS } from '../../state/url';
+import { element, setText } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
+import { END_LABELS, FAMILY_LABELS, PARAMETRIZATION_LABELS, pointLabel } from '../../ui/names';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 
 /** Each menu's choices in the order of the URL codec's lists, with their labels. */
 const FAMILY_CHOICES = FAMILIES.map((family) => [family, FAMILY_LABELS[family]] as const);
 const END_CHOICES = END_CONDITIONS.map((end) => [end, END_LABELS[end]] as const);
-const PARAMETRIZATION_CHOICES = PARAMETRIZATIONS.map((parametrization) => [parametrization, PARAMETRIZATION_LABELS[parametrization]] as const);
+const PARAMETRIZATION_CHOICES = PARAMETRIZATIONS.map(
+  (parametrization) => [parametrization, PARAMETRIZATION_LABELS[parametrization]] as const,
+);
 
 /** The tension presets of the course: c = 0 is Catmull-Rom, c = 1 gives zero slopes (the zigzag). */
 const CATMULL_ROM_TENSION = 0;
@@ -113,10 +116,21 @@ class Controls implements View {
     if (context.locked) {
       for (const fixed of [familyGroup, this.#tensionGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup]) {
         fixed.hidden = true;
-        for (const control of fixed.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLButtonElement>('select, input, button')) control.disabled = true;
+        for (const control of fixed.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLButtonElement>('select, input, button'))
+          control.disabled = true;
       }
     }
-    const form = element('form', 'sl-controls', familyGroup, this.#tensionGroup, this.#endGroup, parametrizationGroup, this.#alphaGroup, closedGroup, actions);
+    const form = element(
+      'form',
+      'sl-controls',
+      familyGroup,
+      this.#tensionGroup,
+      this.#endGroup,
+      parametrizationGroup,
+      this.#alphaGroup,
+      closedGroup,
+      actions,
+    );
     form.setAttribute('aria-label', 'Curve settings');
     form.addEventListener('submit', (event) => event.preventDefault());
     root.replaceChildren(form);

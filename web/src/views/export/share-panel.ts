@@ -10,12 +10,13 @@
  * embed.html): the page a link opens, and the directory of embed.html and spline-lab.js (none in
  * the single-file build: then only the link is offered). The PNG is the context's picture.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+
 import { element, setProperty, setText } from '../../ui/cells';
+import { elementSnippet, iframeSnippet, type ShareOptions, shareLink } from '../../ui/share-links';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { chooseD3Curve, d3Snippet, type Snippet, scipyNote, scipySnippet } from './snippets';
 import { curveSvg } from './svg';
-import { elementSnippet, iframeSnippet, shareLink, type ShareOptions } from '../../ui/share-links';
-import { chooseD3Curve, d3Snippet, scipyNote, scipySnippet, type Snippet } from './snippets';
-import { exportTables, toCsv, toJson, toLatex, type Table, type TableId } from './tables';
+import { exportTables, type Table, type TableId, toCsv, toJson, toLatex } from './tables';
 
 /** Shown while the state cannot be computed. */
 const STALE_EXPORT_NOTE = 'The current state cannot be computed: the exports show the last valid curve.';
@@ -90,7 +91,9 @@ class SharePanel implements View {
     this.#locked.dataset.testid = 'share-locked';
     const copyLink = this.#button('Copy link', 'share-link', () => this.#copy('the link', this.#link()));
     const copyIframe = this.#button('Copy iframe', 'share-iframe', () => this.#copyWithApp('the iframe snippet', iframeSnippet));
-    const copyElement = this.#button('Copy <spline-lab>', 'share-element', () => this.#copyWithApp('the <spline-lab> snippet', elementSnippet));
+    const copyElement = this.#button('Copy <spline-lab>', 'share-element', () =>
+      this.#copyWithApp('the <spline-lab> snippet', elementSnippet),
+    );
     this.#embedButtons = element('span', 'sl-share__embed', copyIframe, copyElement);
     const share = element(
       'div',
@@ -118,10 +121,13 @@ class SharePanel implements View {
         'sl-toolbar',
         this.#tableSelect,
         this.#formatSelect,
-        this.#button('Copy', 'export-copy', () => this.#withTable((table, format) => this.#copy(`the ${TABLE_LABELS[table.id].toLowerCase()}`, tableText(table, format)))),
+        this.#button('Copy', 'export-copy', () =>
+          this.#withTable((table, format) => this.#copy(`the ${TABLE_LABELS[table.id].toLowerCase()}`, tableText(table, format))),
+        ),
         this.#button('Download', 'export-download', () =>
           this.#withTable((table, format) => {
-            const [, , extension, type] = TABLE_FORMATS.find(([candidate]) => candidate === format) ?? TABLE_FORMATS[0] ?? ['csv', 'CSV', 'csv', 'text/csv'];
+            const [, , extension, type] = TABLE_FORMATS.find(([candidate]) => candidate === format) ??
+              TABLE_FORMATS[0] ?? ['csv', 'CSV', 'csv', 'text/csv'];
             download(new Blob([tableText(table, format)], { type }), `spline-lab-${table.id}.${extension}`);
           }),
         ),
@@ -139,7 +145,12 @@ class SharePanel implements View {
       'div',
       'sl-share__group',
       element('h3', 'sl-share__title', 'Export the picture'),
-      element('div', 'sl-toolbar', this.#pngScale, this.#button('Download PNG', 'export-png', () => this.#downloadPng())),
+      element(
+        'div',
+        'sl-toolbar',
+        this.#pngScale,
+        this.#button('Download PNG', 'export-png', () => this.#downloadPng()),
+      ),
       element(
         'div',
         'sl-toolbar',
@@ -181,11 +192,21 @@ class SharePanel implements View {
     this.#fallback.rows = 4;
     this.#fallback.dataset.testid = 'share-fallback';
     this.#fallback.addEventListener('focus', () => this.#fallback.select());
-    this.#fallbackLabel = element('label', 'sl-share__fallback-label', 'Copying is not allowed here: select the text below and copy it yourself.', this.#fallback);
+    this.#fallbackLabel = element(
+      'label',
+      'sl-share__fallback-label',
+      'Copying is not allowed here: select the text below and copy it yourself.',
+      this.#fallback,
+    );
     this.#fallbackLabel.hidden = true;
 
     const summary = element('summary', 'sl-panel__heading sl-share__summary', 'Share and export');
-    this.#details = element('details', 'sl-panel sl-share', summary, element('div', 'sl-panel__body', this.#staleNote, share, numbers, picture, code, this.#status, this.#fallbackLabel));
+    this.#details = element(
+      'details',
+      'sl-panel sl-share',
+      summary,
+      element('div', 'sl-panel__body', this.#staleNote, share, numbers, picture, code, this.#status, this.#fallbackLabel),
+    );
     this.#details.dataset.testid = 'share';
     this.#details.addEventListener('toggle', () => {
       if (this.#frame !== null) this.render(this.#frame);
@@ -307,7 +328,9 @@ class SharePanel implements View {
     const frame = this.#frame;
     if (frame === null) return;
     const { solvedState, solution } = frame;
-    const svg = curveSvg(solvedState.points.slice(0, solution.pointCount), solution, solvedState.closed, 'Spline Lab curve', { details: this.#svgDetails.checked });
+    const svg = curveSvg(solvedState.points.slice(0, solution.pointCount), solution, solvedState.closed, 'Spline Lab curve', {
+      details: this.#svgDetails.checked,
+    });
     download(new Blob([svg], { type: 'image/svg+xml' }), 'spline-lab-curve.svg');
   }
 }

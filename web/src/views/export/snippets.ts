@@ -4,10 +4,11 @@
  * Numbers are written in their shortest round-trip form, so the code has the exact knots, points
  * and slopes.
  */
-import { formatExact } from '../../state/url';
+
 import type { Solution, Vec2 } from '../../core/types';
+import { type EditorState, methodOf } from '../../state/state';
+import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
-import { methodOf, type EditorState } from '../../state/state';
 
 export interface Snippet {
   readonly language: 'python' | 'javascript';
@@ -80,7 +81,10 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
     imports = 'from scipy.interpolate import CubicHermiteSpline';
     const firstSlope = slopes[0];
     const closedSlopes = state.closed && firstSlope !== undefined ? [...slopes, firstSlope] : slopes;
-    slopeLines.push(`# The slopes m_i = dP/du that Spline Lab computed (${state.family === 'cardinal' ? 'cardinal' : 'finite differences'}).`, `slopes = np.array(${pairArray(closedSlopes, '    ')})`);
+    slopeLines.push(
+      `# The slopes m_i = dP/du that Spline Lab computed (${state.family === 'cardinal' ? 'cardinal' : 'finite differences'}).`,
+      `slopes = np.array(${pairArray(closedSlopes, '    ')})`,
+    );
     construct = 'spline = CubicHermiteSpline(u, points, slopes)';
   }
   const note = scipyNote(state);
@@ -134,9 +138,14 @@ export function chooseD3Curve(state: EditorState): D3Choice {
 
   if (state.family === 'natural') {
     const differences: string[] = [];
-    if (closed) differences.push('d3 has no periodic spline: curveNatural on the points with P_0 repeated closes the shape, with natural ends (a corner) at P_0 instead of the periodic condition.');
-    else if (state.end !== 'natural') differences.push(`d3 knows only the natural end condition, not ${state.end}, so the curve differs, most near the ends.`);
-    if (state.parametrization !== 'uniform') differences.push(`d3's curveNatural is uniform only (u_i = i): on ${state.parametrization} knots the curve differs.`);
+    if (closed)
+      differences.push(
+        'd3 has no periodic spline: curveNatural on the points with P_0 repeated closes the shape, with natural ends (a corner) at P_0 instead of the periodic condition.',
+      );
+    else if (state.end !== 'natural')
+      differences.push(`d3 knows only the natural end condition, not ${state.end}, so the curve differs, most near the ends.`);
+    if (state.parametrization !== 'uniform')
+      differences.push(`d3's curveNatural is uniform only (u_i = i): on ${state.parametrization} knots the curve differs.`);
     return {
       curve: 'curveNatural',
       parameter: null,
@@ -152,19 +161,39 @@ export function chooseD3Curve(state: EditorState): D3Choice {
       return cardinal(c, inner, `d3's tension is the same c: inside, its tangents are (1 - c)(P_{i+1} - P_{i-1})/2 as here.${endsNote}`);
     }
     if (c === 0 && exponent !== null) {
-      return catmullRom(exponent, inner, `The same knot steps |P_{i+1} - P_i|^${formatNumber(exponent)} and tangents inside; scale x and y alike, since the knots depend on distances.${endsNote}`);
+      return catmullRom(
+        exponent,
+        inner,
+        `The same knot steps |P_{i+1} - P_i|^${formatNumber(exponent)} and tangents inside; scale x and y alike, since the knots depend on distances.${endsNote}`,
+      );
     }
-    return cardinal(c, 'none', `d3 has no cardinal curve on ${state.parametrization} knots${c === 0 ? '' : ' with a tension'}: curveCardinal is the uniform one, so the curve differs where the intervals differ in length.`);
+    return cardinal(
+      c,
+      'none',
+      `d3 has no cardinal curve on ${state.parametrization} knots${c === 0 ? '' : ' with a tension'}: curveCardinal is the uniform one, so the curve differs where the intervals differ in length.`,
+    );
   }
 
   // Finite differences.
   if (state.parametrization === 'uniform') {
-    return cardinal(0, inner, `With uniform knots the finite-difference slope (v_{i-1} + v_i)/2 = (P_{i+1} - P_{i-1})/2 is the Catmull-Rom tangent, so d3's curveCardinal.tension(0) is the same curve inside.${endsNote}`);
+    return cardinal(
+      0,
+      inner,
+      `With uniform knots the finite-difference slope (v_{i-1} + v_i)/2 = (P_{i+1} - P_{i-1})/2 is the Catmull-Rom tangent, so d3's curveCardinal.tension(0) is the same curve inside.${endsNote}`,
+    );
   }
   if (exponent !== null) {
-    return catmullRom(exponent, 'none', `d3 has no finite-difference curve: curveCatmullRom uses the same ${state.parametrization} knots but weights the two secant slopes by the opposite interval, where finite differences take their plain average.`);
+    return catmullRom(
+      exponent,
+      'none',
+      `d3 has no finite-difference curve: curveCatmullRom uses the same ${state.parametrization} knots but weights the two secant slopes by the opposite interval, where finite differences take their plain average.`,
+    );
   }
-  return cardinal(0, 'none', 'd3 has no finite-difference curve, and no custom knots: curveCardinal.tension(0) is the uniform Catmull-Rom curve, which differs where the intervals differ in length.');
+  return cardinal(
+    0,
+    'none',
+    'd3 has no finite-difference curve, and no custom knots: curveCardinal.tension(0) is the uniform Catmull-Rom curve, which differs where the intervals differ in length.',
+  );
 }
 
 /** d3-shape: `line().curve(...)` with the nearest curve to the state (see chooseD3Curve). */
@@ -173,7 +202,8 @@ export function d3Snippet(state: EditorState, solution: Solution): Snippet {
   const points = state.points.slice(0, solution.pointCount);
   const first = points[0];
   const given = choice.repeatFirstPoint && first !== undefined ? [...points, first] : points;
-  const curve = choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${formatExact(choice.parameter.value)})`;
+  const curve =
+    choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${formatExact(choice.parameter.value)})`;
   const code = [
     `// Spline Lab: ${describe(state)}`,
     `// ${choice.note}`,

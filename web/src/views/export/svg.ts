@@ -5,12 +5,13 @@
  * (the segments from B2 of one interval to B1 of the next, as on the canvas). y points up in the
  * spline's coordinates and down in SVG's, so every y is negated; coordinates keep full precision.
  */
-import { forEachTangentHandle } from '../../ui/scene';
-import { pointLabel } from '../../ui/names';
-import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
+
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution, Vec2 } from '../../core/types';
 import { escapeMarkup } from '../../ui/markup';
+import { pointLabel } from '../../ui/names';
+import { forEachTangentHandle } from '../../ui/scene';
+import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
 
 export interface SvgOptions {
   /** Axes with ticks and values, point labels and tangent handles (for printed handouts). */
@@ -49,7 +50,6 @@ function svgNumber(value: number): string {
 /** A point's label sits this far (a fraction of the larger extent) up and right of it. */
 const LABEL_OFFSET_FRACTION = 0.015;
 
-
 /** "M x y C ..." of the Bézier segments, y negated; closed curves end with Z. */
 export function bezierPath(solution: Solution, closed: boolean): string {
   const { bezier, intervalCount } = solution;
@@ -63,7 +63,13 @@ export function bezierPath(solution: Solution, closed: boolean): string {
 }
 
 /** A standalone SVG document of the curve and its control points (and with `details`, the axes, labels and handles). */
-export function curveSvg(points: readonly Vec2[], solution: Solution, closed: boolean, title: string, options: SvgOptions = { details: false }): string {
+export function curveSvg(
+  points: readonly Vec2[],
+  solution: Solution,
+  closed: boolean,
+  title: string,
+  options: SvgOptions = { details: false },
+): string {
   let minX = Infinity;
   let minY = Infinity;
   let maxX = -Infinity;
@@ -131,12 +137,18 @@ function axesSvg(box: SvgBox, extent: number): string[] {
   const labels: string[] = [];
   for (const value of multiplesWithin(box.minX, box.maxX, step)) {
     lines.push(line(value, axisY - tick, value, axisY + tick));
-    if (value !== 0) labels.push(`    <text x="${svgNumber(value)}" y="${svgNumber(axisY + tick + font)}" text-anchor="middle">${roundToStepDecimals(value, step)}</text>`);
+    if (value !== 0)
+      labels.push(
+        `    <text x="${svgNumber(value)}" y="${svgNumber(axisY + tick + font)}" text-anchor="middle">${roundToStepDecimals(value, step)}</text>`,
+      );
   }
   for (const value of multiplesWithin(box.minY, box.maxY, step)) {
     lines.push(line(axisX - tick, value, axisX + tick, value));
     // SVG's y is the negated spline y: the label shows the spline's.
-    if (value !== 0) labels.push(`    <text x="${svgNumber(axisX - 2 * tick)}" y="${svgNumber(value + font / 3)}" text-anchor="end">${roundToStepDecimals(-value, step)}</text>`);
+    if (value !== 0)
+      labels.push(
+        `    <text x="${svgNumber(axisX - 2 * tick)}" y="${svgNumber(value + font / 3)}" text-anchor="end">${roundToStepDecimals(-value, step)}</text>`,
+      );
   }
   return [
     `  <g class="axes" stroke="${AXIS_COLOUR}" stroke-width="${THIN_STROKE_PX}">`,
@@ -159,7 +171,9 @@ function multiplesWithin(min: number, max: number, step: number): number[] {
 function handlesSvg(solution: Solution, closed: boolean): string[] {
   const handles: string[] = [];
   forEachTangentHandle(solution, closed, (_px, _py, beforeX, beforeY, afterX, afterY) => {
-    handles.push(`    <line x1="${svgNumber(beforeX)}" y1="${svgNumber(-beforeY)}" x2="${svgNumber(afterX)}" y2="${svgNumber(-afterY)}" vector-effect="non-scaling-stroke"/>`);
+    handles.push(
+      `    <line x1="${svgNumber(beforeX)}" y1="${svgNumber(-beforeY)}" x2="${svgNumber(afterX)}" y2="${svgNumber(-afterY)}" vector-effect="non-scaling-stroke"/>`,
+    );
   });
   return [`  <g class="tangent-handles" stroke="${TANGENT_COLOUR}" stroke-width="${THIN_STROKE_PX}">`, ...handles, '  </g>'];
 }

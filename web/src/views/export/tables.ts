@@ -5,10 +5,10 @@
  * significant digits for a document.
  */
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
-import { formatExact } from '../../state/url';
 import type { Solution } from '../../core/types';
+import { type EditorState, methodOf } from '../../state/state';
+import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
-import { methodOf, type EditorState } from '../../state/state';
 
 export type TableId = 'slopes' | 'coefficients' | 'system';
 

@@ -4,9 +4,10 @@
  * outside of a bend, their tips joined, so a jump of curvature at a knot (finite differences,
  * cardinal) shows as a step in the outline and a C2 curve's outline bends smoothly through it.
  */
+
+import { overlayPalette } from '../../ui/palette';
 import type { CanvasLayer } from '../../view/layer';
 import { samplesOf } from './overlay-support';
-import { overlayPalette } from '../../ui/palette';
 
 /** The longest ordinary tooth, in CSS pixels (the 95th percentile of |κ| is scaled to it). */
 const COMB_LENGTH_PX = 44;

@@ -3,12 +3,13 @@
  * course's "the result depends on the parametrization!"), dashed and labelled. The frame loop
  * solves it with the main curve (Frame.compare); it changes nothing else.
  */
-import type { CanvasLayer } from '../../view/layer';
+
 import type { EditorState } from '../../state/state';
 import { publishLabelBoxes } from '../../ui/label-boxes';
 import { methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
-import { drawLabel, LABEL_FONT, traceCurve } from './overlay-support';
 import { overlayPalette } from '../../ui/palette';
+import type { CanvasLayer } from '../../view/layer';
+import { drawLabel, LABEL_FONT, traceCurve } from './overlay-support';
 
 const COMPARE_DASH: readonly number[] = [8, 6];
 const COMPARE_WIDTH_PX = 2;
@@ -45,7 +46,14 @@ export const compareLayer: CanvasLayer = {
     const point = context.core.evaluate(solution, middle, MIDDLE_UBAR).value;
     const [sx, sy] = transform.toScreen(point[0], point[1]);
     ctx.font = LABEL_FONT;
-    const label = drawLabel(ctx, `compare: ${comparedLabel(frame.state)}`, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX, palette.compare, palette.background);
+    const label = drawLabel(
+      ctx,
+      `compare: ${comparedLabel(frame.state)}`,
+      sx + LABEL_OFFSET_PX,
+      sy - LABEL_OFFSET_PX,
+      palette.compare,
+      palette.background,
+    );
     ctx.restore();
     publishLabelBoxes(ctx.canvas, COMPARE_LABELS, label === null ? [] : [label]);
   },

@@ -2,11 +2,12 @@
  * The point of the stepper's step 4 on the canvas: P(ū) on the shown interval, evaluated by the
  * core, with its tangent direction; it moves with the ū slider.
  */
-import type { CanvasLayer } from '../../view/layer';
-import { formatNumber } from '../../ui/format';
+
 import { evaluationTarget } from '../../state/derivation';
-import { drawLabel, LABEL_FONT } from './overlay-support';
+import { formatNumber } from '../../ui/format';
 import { overlayPalette } from '../../ui/palette';
+import type { CanvasLayer } from '../../view/layer';
+import { drawLabel, LABEL_FONT } from './overlay-support';
 
 const POINT_RADIUS_PX = 6;
 const RING_RADIUS_PX = 10;
@@ -45,7 +46,14 @@ export const evaluationPointLayer: CanvasLayer = {
     ctx.arc(sx, sy, RING_RADIUS_PX, 0, 2 * Math.PI);
     ctx.stroke();
     ctx.font = LABEL_FONT;
-    drawLabel(ctx, `P(ū = ${formatNumber(target.ubar)}) on interval ${target.interval}`, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX, palette.point, palette.background);
+    drawLabel(
+      ctx,
+      `P(ū = ${formatNumber(target.ubar)}) on interval ${target.interval}`,
+      sx + LABEL_OFFSET_PX,
+      sy - LABEL_OFFSET_PX,
+      palette.point,
+      palette.background,
+    );
     ctx.restore();
   },
 };

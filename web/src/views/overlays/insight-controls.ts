@@ -6,18 +6,19 @@
  * which change the method, and the compare menu, which shows the curve of another method, are
  * disabled and hidden.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+
 import type { Parametrization, Vec2 } from '../../core/types';
-import { formatNumber } from '../../ui/format';
-import { element, setProperty, setText } from '../../ui/cells';
+import { applyPreset, PRESETS, type Preset } from '../../state/presets';
+import { setOverlays } from '../../state/settings';
 import type { CurveFamily, EditorState, EndCondition, Overlays } from '../../state/state';
-import { subscriptDigits } from '../../ui/tex';
+import { element, setProperty, setText } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
 import { FAMILY_NAMES, methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
 import { overlayPalette } from '../../ui/palette';
-import { applyPreset, PRESETS, type Preset } from '../../state/presets';
+import { subscriptDigits } from '../../ui/tex';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { compareSlopes } from './slope-comparison';
 import { INSPECTED_SLOPES } from './slope-inspector';
-import { setOverlays } from '../../state/settings';
 
 type Toggle = 'comb' | 'locality' | 'slopeInspector';
 
@@ -56,13 +57,25 @@ function compareOptions(state: EditorState): { readonly group: string; readonly 
       group: `Same method (${methodName(state.family, state.end)}), other knots`,
       options: parametrizations
         .filter((p) => p !== state.parametrization)
-        .map((parametrization) => [compareValue({ family: state.family, end: state.end, parametrization }), `${PARAMETRIZATION_NAMES[parametrization]} knots`] as const),
+        .map(
+          (parametrization) =>
+            [
+              compareValue({ family: state.family, end: state.end, parametrization }),
+              `${PARAMETRIZATION_NAMES[parametrization]} knots`,
+            ] as const,
+        ),
     },
     {
       group: `Same knots (${PARAMETRIZATION_NAMES[state.parametrization]}), other method`,
       options: methods
         .filter(([family, end]) => family !== state.family || (family === 'natural' && end !== state.end))
-        .map(([family, end]) => [compareValue({ family, end, parametrization: state.parametrization }), family === 'natural' ? methodName(family, end) : FAMILY_NAMES[family]] as const),
+        .map(
+          ([family, end]) =>
+            [
+              compareValue({ family, end, parametrization: state.parametrization }),
+              family === 'natural' ? methodName(family, end) : FAMILY_NAMES[family],
+            ] as const,
+        ),
     },
   ];
 }
@@ -108,7 +121,10 @@ class InsightControls implements View {
 
     this.#presets = element('select', null);
     this.#presets.dataset.testid = 'presets';
-    this.#presets.append(new Option('Choose a classic case…', PRESET_PROMPT), ...PRESETS.map((preset) => new Option(preset.name, preset.id)));
+    this.#presets.append(
+      new Option('Choose a classic case…', PRESET_PROMPT),
+      ...PRESETS.map((preset) => new Option(preset.name, preset.id)),
+    );
     this.#presets.addEventListener('change', () => this.#applyPreset(this.#presets.value));
     const presetControl = element('label', 'sl-insight__control', 'Presets ', this.#presets);
     presetControl.hidden = context.locked;
@@ -159,7 +175,15 @@ class InsightControls implements View {
     if (menuKey !== this.#compareMenuKey) {
       this.#compareMenuKey = menuKey;
       const listed = groups.some(({ options }) => options.some(([value]) => value === current));
-      const extra = state.overlays.compare !== null && !listed ? [new Option(`${PARAMETRIZATION_NAMES[state.overlays.compare.parametrization]}, ${methodName(state.overlays.compare.family, state.overlays.compare.end)}`, current)] : [];
+      const extra =
+        state.overlays.compare !== null && !listed
+          ? [
+              new Option(
+                `${PARAMETRIZATION_NAMES[state.overlays.compare.parametrization]}, ${methodName(state.overlays.compare.family, state.overlays.compare.end)}`,
+                current,
+              ),
+            ]
+          : [];
       this.#compare.replaceChildren(
         new Option('nothing', NO_COMPARE),
         ...extra,
@@ -195,7 +219,9 @@ class InsightControls implements View {
     if (key === this.#inspectorKey) return;
     this.#inspectorKey = key;
     if (knot === null || comparison === null) {
-      this.#inspector.replaceChildren(element('p', null, 'Select a control point (click it, or press ] on the canvas) to compare the slopes at it.'));
+      this.#inspector.replaceChildren(
+        element('p', null, 'Select a control point (click it, or press ] on the canvas) to compare the slopes at it.'),
+      );
       return;
     }
     const point = (index: number): string => `P${subscriptDigits(index)}`;
@@ -204,8 +230,14 @@ class InsightControls implements View {
     const pair = (value: Vec2): string => `(${formatNumber(value[0])}, ${formatNumber(value[1])})`;
     const lines: (string | Node)[][] = [];
     const secants: string[] = [];
-    if (comparison.before !== null) secants.push(`v${subscriptDigits(wrap(knot - 1))} = (${point(knot)} − ${point(wrap(knot - 1))}) / h${subscriptDigits(wrap(knot - 1))} = ${pair(comparison.before)}`);
-    if (comparison.after !== null) secants.push(`v${subscriptDigits(knot)} = (${point(wrap(knot + 1))} − ${point(knot)}) / h${subscriptDigits(knot)} = ${pair(comparison.after)}`);
+    if (comparison.before !== null)
+      secants.push(
+        `v${subscriptDigits(wrap(knot - 1))} = (${point(knot)} − ${point(wrap(knot - 1))}) / h${subscriptDigits(wrap(knot - 1))} = ${pair(comparison.before)}`,
+      );
+    if (comparison.after !== null)
+      secants.push(
+        `v${subscriptDigits(knot)} = (${point(wrap(knot + 1))} − ${point(knot)}) / h${subscriptDigits(knot)} = ${pair(comparison.after)}`,
+      );
     lines.push([`${secants.length > 1 ? 'secants' : 'secant'} ${secants.join(' and ')}`]);
     const palette = overlayPalette(this.#root);
     const explanations: Readonly<Record<(typeof INSPECTED_SLOPES)[number]['key'], string>> = {
@@ -227,6 +259,10 @@ class InsightControls implements View {
         : comparison.spanBefore === comparison.spanAfter
           ? 'The two intervals have the same length here, so the three averages agree.'
           : 'The two intervals differ in length, so the three averages differ.';
-    this.#inspector.replaceChildren(element('p', 'sl-insight__inspector-title', `Slopes at ${point(knot)}`), element('ul', null, ...lines.map((line) => element('li', null, ...line))), element('p', null, summary));
+    this.#inspector.replaceChildren(
+      element('p', 'sl-insight__inspector-title', `Slopes at ${point(knot)}`),
+      element('ul', null, ...lines.map((line) => element('li', null, ...line))),
+      element('p', null, summary),
+    );
   }
 }

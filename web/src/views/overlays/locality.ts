@@ -8,15 +8,16 @@
  * knots); any other change of the curve (a method, a parameter, the number of points) ends it
  * without shading. The memory is kept per app instance, keyed by its store.
  */
-import type { Frame } from '../../view/frame';
+
 import type { Solution, Vec2 } from '../../core/types';
-import type { CanvasLayer } from '../../view/layer';
-import { formatNumber } from '../../ui/format';
 import type { EditorState } from '../../state/state';
 import type { Store } from '../../state/store';
-import { subscriptDigits } from '../../ui/tex';
-import { drawLabel, LABEL_FONT, samplesOf, traceCurve, traceInterval } from './overlay-support';
+import { formatNumber } from '../../ui/format';
 import { overlayPalette } from '../../ui/palette';
+import { subscriptDigits } from '../../ui/tex';
+import type { Frame } from '../../view/frame';
+import type { CanvasLayer } from '../../view/layer';
+import { drawLabel, LABEL_FONT, samplesOf, traceCurve, traceInterval } from './overlay-support';
 
 interface LocalityMemory {
   /** The solved state and its solution, as last drawn. */
@@ -71,7 +72,11 @@ function changeOf(before: EditorState, after: EditorState): string | null {
   for (let k = 0; k < after.points.length; k += 1) if (!samePoint(before.points[k], after.points[k])) moved.push(k);
   const slopesMoved = !samePoint(before.endSlopes[0], after.endSlopes[0]) || !samePoint(before.endSlopes[1], after.endSlopes[1]);
   const knotsMoved = before.knots.length !== after.knots.length || before.knots.some((u, k) => u !== after.knots[k]);
-  const changes = [...moved.map((k) => `point ${k}`), ...(slopesMoved ? ['end slopes'] : []), ...(knotsMoved && after.parametrization === 'custom' ? ['knots'] : [])];
+  const changes = [
+    ...moved.map((k) => `point ${k}`),
+    ...(slopesMoved ? ['end slopes'] : []),
+    ...(knotsMoved && after.parametrization === 'custom' ? ['knots'] : []),
+  ];
   if (changes.length === 0) return null;
   return changes.length === 1 ? (changes[0] ?? RESET) : RESET;
 }
@@ -107,7 +112,10 @@ export const localityLayer: CanvasLayer = {
     const moved = new Float64Array(current.intervalCount);
     for (let k = 0; k < now.u.length && k < before.u.length; k += 1) {
       const interval = now.interval[k] ?? 0;
-      const distance = Math.hypot((now.value[2 * k] ?? 0) - (before.value[2 * k] ?? 0), (now.value[2 * k + 1] ?? 0) - (before.value[2 * k + 1] ?? 0));
+      const distance = Math.hypot(
+        (now.value[2 * k] ?? 0) - (before.value[2 * k] ?? 0),
+        (now.value[2 * k + 1] ?? 0) - (before.value[2 * k + 1] ?? 0),
+      );
       moved[interval] = Math.max(moved[interval] ?? 0, distance);
     }
     const largest = Math.max(...moved);
@@ -141,11 +149,26 @@ export const localityLayer: CanvasLayer = {
         const share = (moved[interval] ?? 0) / largest;
         const middle = context.core.evaluate(current, interval, MIDDLE_UBAR).value;
         const [sx, sy] = transform.toScreen(middle[0], middle[1]);
-        drawLabel(ctx, share <= STILL_FRACTION ? 'did not move' : `moved ${formatNumber(moved[interval] ?? 0, MOVED_DIGITS)}`, sx + LABEL_OFFSET_PX, sy + LABEL_OFFSET_PX, palette.label, palette.background);
+        drawLabel(
+          ctx,
+          share <= STILL_FRACTION ? 'did not move' : `moved ${formatNumber(moved[interval] ?? 0, MOVED_DIGITS)}`,
+          sx + LABEL_OFFSET_PX,
+          sy + LABEL_OFFSET_PX,
+          palette.label,
+          palette.background,
+        );
       }
     }
-    const what = memory.gesture?.startsWith('point ') === true ? `P${subscriptDigits(Number(memory.gesture.slice('point '.length)))}` : memory.gesture;
-    drawLabel(ctx, `Locality: how far each interval moved since you began to move ${what}; dashed: the curve before.`, CAPTION_INSET_PX, CAPTION_INSET_PX + LABEL_OFFSET_PX, palette.label, palette.background);
+    const what =
+      memory.gesture?.startsWith('point ') === true ? `P${subscriptDigits(Number(memory.gesture.slice('point '.length)))}` : memory.gesture;
+    drawLabel(
+      ctx,
+      `Locality: how far each interval moved since you began to move ${what}; dashed: the curve before.`,
+      CAPTION_INSET_PX,
+      CAPTION_INSET_PX + LABEL_OFFSET_PX,
+      palette.label,
+      palette.background,
+    );
     ctx.restore();
   },
 };

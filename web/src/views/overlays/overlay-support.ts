@@ -4,16 +4,23 @@
  * per solution (a solution is immutable, so a WeakMap keyed by it never goes stale).
  */
 import type { Samples } from '../../core';
-import type { CoreReader } from '../../view/frame';
-import type { Solution } from '../../core/types';
-import type { ViewTransform } from '../../ui/view-transform';
-import { placeLabel, stackedPlaces, type LabelBox } from '../../ui/label-boxes';
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
+import type { Solution } from '../../core/types';
+import { type LabelBox, placeLabel, stackedPlaces } from '../../ui/label-boxes';
+import type { ViewTransform } from '../../ui/view-transform';
+import type { CoreReader } from '../../view/frame';
 
 /** Adds interval `interval` of `bezier` (B0..B3 per interval) to the current path. */
-export function traceInterval(ctx: CanvasRenderingContext2D, bezier: Float64Array, interval: number, transform: ViewTransform, move: boolean): void {
+export function traceInterval(
+  ctx: CanvasRenderingContext2D,
+  bezier: Float64Array,
+  interval: number,
+  transform: ViewTransform,
+  move: boolean,
+): void {
   const o = interval * NUMBERS_PER_INTERVAL;
-  const at = (k: number): readonly [number, number] => transform.toScreen(bezier[o + 2 * k] ?? Number.NaN, bezier[o + 2 * k + 1] ?? Number.NaN);
+  const at = (k: number): readonly [number, number] =>
+    transform.toScreen(bezier[o + 2 * k] ?? Number.NaN, bezier[o + 2 * k + 1] ?? Number.NaN);
   const [x0, y0] = at(0);
   const [x1, y1] = at(1);
   const [x2, y2] = at(2);
@@ -24,7 +31,8 @@ export function traceInterval(ctx: CanvasRenderingContext2D, bezier: Float64Arra
 
 /** Adds the whole curve of `solution` to the current path, one continuous stroke. */
 export function traceCurve(ctx: CanvasRenderingContext2D, solution: Solution, transform: ViewTransform): void {
-  for (let interval = 0; interval < solution.intervalCount; interval += 1) traceInterval(ctx, solution.bezier, interval, transform, interval === 0);
+  for (let interval = 0; interval < solution.intervalCount; interval += 1)
+    traceInterval(ctx, solution.bezier, interval, transform, interval === 0);
 }
 
 /** About this many samples of a curve in all, however many intervals it has. */
@@ -62,7 +70,15 @@ const LABEL_TRIES = 4;
  * boxes in `taken` (moved down or up by its height, else left out); returns its box, which is
  * added to `taken`, or null when it was left out.
  */
-export function drawLabel(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, color: string, background: string, taken: LabelBox[] = []): LabelBox | null {
+export function drawLabel(
+  ctx: CanvasRenderingContext2D,
+  text: string,
+  x: number,
+  y: number,
+  color: string,
+  background: string,
+  taken: LabelBox[] = [],
+): LabelBox | null {
   const metrics = ctx.measureText(text);
   const ascent = metrics.actualBoundingBoxAscent;
   const wanted: LabelBox = {

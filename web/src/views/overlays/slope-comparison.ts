@@ -5,8 +5,9 @@
  * neighbours (weighted by the same interval), and the slope m_i the core computed for this curve.
  * The three averages agree when h_{i-1} = h_i.
  */
-import type { Solution, Vec2 } from '../../core/types';
+
 import { isClosed, pointAt, secantSlopesAt, slopeAt, spanAt } from '../../core/curve-parts';
+import type { Solution, Vec2 } from '../../core/types';
 
 export interface SlopeComparison {
   readonly knot: number;

@@ -4,13 +4,14 @@
  * secant slopes (finite differences), the Catmull-Rom weighting, the chord's slope and the slope
  * of the curve on screen. The numbers are written out in the insight controls.
  */
-import type { Vec2 } from '../../core/types';
-import { publishLabelBoxes, type LabelBox } from '../../ui/label-boxes';
-import type { CanvasLayer } from '../../view/layer';
-import type { ViewTransform } from '../../ui/view-transform';
+
 import { pointAt } from '../../core/curve-parts';
+import type { Vec2 } from '../../core/types';
+import { type LabelBox, publishLabelBoxes } from '../../ui/label-boxes';
+import { type OverlayPalette, overlayPalette } from '../../ui/palette';
+import type { ViewTransform } from '../../ui/view-transform';
+import type { CanvasLayer } from '../../view/layer';
 import { drawLabel, LABEL_FONT } from './overlay-support';
-import { overlayPalette, type OverlayPalette } from '../../ui/palette';
 import { compareSlopes } from './slope-comparison';
 
 /** An arrow shows slope m as m times this fraction of the mean of h_{i-1} and h_i (in u). */

@@ -5,9 +5,10 @@
  *   a3 = 2(x_i - x_{i+1}) + x'_i h_i + x'_{i+1} h_i,
  * as the core computed them. Each cell carries the exact value in data-value.
  */
-import type { ViewFactory } from '../../view/frame';
+
 import { NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL } from '../../core/layout';
 import { element, largestMagnitude, NumberCell, setText, withSubscripts } from '../../ui/cells';
+import type { ViewFactory } from '../../view/frame';
 import { createTablePanel, panelTable } from './table-panel';
 import { columnHeader, type VirtualRow } from './virtual-rows';
 
@@ -41,12 +42,22 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
   const caption = element(
     'div',
     'sl-formula',
-    element('p', null, withSubscripts('On interval i, from P_i to P_{i+1}: x(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³ with ū = (u − u_i)/h_i, where')),
+    element(
+      'p',
+      null,
+      withSubscripts('On interval i, from P_i to P_{i+1}: x(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³ with ū = (u − u_i)/h_i, where'),
+    ),
     element('ul', 'sl-formula__list', ...FORMULAS.map((formula) => element('li', null, withSubscripts(formula)))),
     element('p', null, 'and the same for y(ū) on the second line of each row.'),
   );
-  const header = element('tr', null, columnHeader('i', 'Interval i, from P_i to P_{i+1}'), columnHeader('', 'The coordinate: x above, y below'));
-  for (let k = 0; k < COEFFICIENT_COUNT; k++) header.append(columnHeader(withSubscripts(`a_${k}`), `a${k} of x (first line) and of y (second line)`));
+  const header = element(
+    'tr',
+    null,
+    columnHeader('i', 'Interval i, from P_i to P_{i+1}'),
+    columnHeader('', 'The coordinate: x above, y below'),
+  );
+  for (let k = 0; k < COEFFICIENT_COUNT; k++)
+    header.append(columnHeader(withSubscripts(`a_${k}`), `a${k} of x (first line) and of y (second line)`));
   const table = panelTable<IntervalRow>({
     table: {
       label: 'Hermite coefficients a0 to a3 of x and of y, one row per interval',
@@ -96,7 +107,12 @@ function createIntervalRow(): IntervalRow {
     return cell;
   });
   const columns = Array.from({ length: COEFFICIENT_COUNT }, (_, k) =>
-    element('td', 'sl-number', (cells[2 * k] as NumberCell<HTMLDivElement>).element, (cells[2 * k + 1] as NumberCell<HTMLDivElement>).element),
+    element(
+      'td',
+      'sl-number',
+      (cells[2 * k] as NumberCell<HTMLDivElement>).element,
+      (cells[2 * k + 1] as NumberCell<HTMLDivElement>).element,
+    ),
   );
   const tr = element('tr', 'sl-row', label, axisLabels, ...columns);
   tr.style.height = `${ROW_HEIGHT_PX}px`;

@@ -7,27 +7,35 @@
  * Row i stands for knot i: it is highlighted when knot i is hovered or selected anywhere (the
  * stepper drives the active row of the Thomas algorithm this way, through the selection).
  */
-import type { Frame, ViewFactory } from '../../view/frame';
+
 import type { TridiagonalSystem } from '../../core/types';
-import { formatNumber } from '../../ui/format';
 import { methodOf, PARABOLA_POINT_COUNT } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
 import { FAMILY_TITLES } from '../../ui/names';
-import { createTablePanel, type PanelTable, panelTable, type TablePanelAccess } from './table-panel';
-import { createFormulaRow, FORMULA_ROW_HEIGHT_PX, type FormulaMethod, type FormulaRow, symbolicFormulas, updateFormulaRow } from './slope-formulas';
+import type { Frame, ViewFactory } from '../../view/frame';
+import {
+  createFormulaRow,
+  FORMULA_ROW_HEIGHT_PX,
+  type FormulaMethod,
+  type FormulaRow,
+  symbolicFormulas,
+  updateFormulaRow,
+} from './slope-formulas';
 import {
   BAND_COLUMNS,
   columnsKey,
   createSystemRow,
-  matrixColumns,
   type MatrixLayout,
+  matrixColumns,
   narrowerLayout,
-  widestLayout,
   SYSTEM_ROW_HEIGHT_PX,
-  systemHeaderCells,
   type SystemRow,
+  systemHeaderCells,
   updateSystemRow,
+  widestLayout,
 } from './system-table';
+import { createTablePanel, type PanelTable, panelTable, type TablePanelAccess } from './table-panel';
 import { columnHeader, type VirtualRow, type VirtualRows } from './virtual-rows';
 
 /** The panel's heading while it shows the tridiagonal system, and while it shows explicit formulas. */
@@ -38,7 +46,8 @@ const FORMULAS_TITLE = 'Formulas for the slopes';
 const SYSTEM_EXTRA_COLUMNS = 2;
 
 /** The interior row of the C2 system in the course's scaling (MATH.md). */
-const INTERIOR_ROW = 'h_i x′_{i−1} + 2(h_{i−1} + h_i) x′_i + h_{i−1} x′_{i+1} = 3(h_i/h_{i−1})(x_i − x_{i−1}) + 3(h_{i−1}/h_i)(x_{i+1} − x_i)';
+const INTERIOR_ROW =
+  'h_i x′_{i−1} + 2(h_{i−1} + h_i) x′_i + h_{i−1} x′_{i+1} = 3(h_i/h_{i−1})(x_i − x_{i−1}) + 3(h_{i−1}/h_i)(x_{i+1} − x_i)';
 
 /** The rows of the system for each end condition (a closed curve has only interior rows). */
 function systemFormulas(system: TridiagonalSystem, end: 'natural' | 'clamped' | 'not-a-knot'): readonly string[] {

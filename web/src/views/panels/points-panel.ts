@@ -9,16 +9,17 @@
  * (Shift: finer). A field shows the state's value, also while it has the focus, until the student
  * types into it: then it keeps their text until it loses the focus or Escape is pressed.
  */
-import type { Frame, ViewContext, ViewFactory } from '../../view/frame';
-import { setEndSlopeComponent } from '../../state/curve-edits';
-import { pointLabel } from '../../ui/names';
-import { roundToStepDecimals } from '../../ui/view-transform';
+
 import { endSlopeSubject, pointSubject } from '../../core/limits';
-import { formatNumber } from '../../ui/format';
+import { setEndSlopeComponent } from '../../state/curve-edits';
+import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
 import type { EditorState } from '../../state/state';
 import { element, largestMagnitude, NumberCell, setClass, setProperty, setText, subscripted, uniqueId } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
+import { pointLabel } from '../../ui/names';
 import { parseNumber, refusalMessage } from '../../ui/number-input';
-import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
+import { roundToStepDecimals } from '../../ui/view-transform';
+import type { Frame, ViewContext, ViewFactory } from '../../view/frame';
 import { createTablePanel, type PanelTable, panelTable } from './table-panel';
 import { columnHeader, type VirtualRow } from './virtual-rows';
 
@@ -176,7 +177,13 @@ class PointsTable implements PanelTable<PointRow> {
     const next = after + 1 < n ? after + 1 : closed ? 0 : null;
     setProperty(this.#addButton, 'disabled', n === 0);
     setText(this.#addButton, n === 0 ? 'Add point' : `Add point after ${pointLabel(after)}`);
-    setProperty(this.#addButton, 'title', next === null ? `Continues the last chord beyond ${pointLabel(after)}` : `Adds the midpoint of ${pointLabel(after)} and ${pointLabel(next)}`);
+    setProperty(
+      this.#addButton,
+      'title',
+      next === null
+        ? `Continues the last chord beyond ${pointLabel(after)}`
+        : `Adds the midpoint of ${pointLabel(after)} and ${pointLabel(next)}`,
+    );
     const canDelete = selectedPoint !== null && selectedPoint < n && n > MIN_KEPT_POINTS;
     setText(this.#deleteButton, selectedPoint !== null && selectedPoint < n ? `Delete ${pointLabel(selectedPoint)}` : 'Delete point');
     setProperty(this.#deleteButton, 'disabled', !canDelete);
@@ -255,7 +262,9 @@ class PointsTable implements PanelTable<PointRow> {
     const slopeFields = [this.#createField(0), this.#createField(1)] as const;
     for (const field of slopeFields) field.input.hidden = true;
     const cells = fields.map((field) => element('td', 'sl-input-cell', field.input, field.wrapText));
-    const slopeCells = ([0, 1] as const).map((axis) => element('td', 'sl-number sl-input-cell', slopes[axis].element, slopeFields[axis].input));
+    const slopeCells = ([0, 1] as const).map((axis) =>
+      element('td', 'sl-number sl-input-cell', slopes[axis].element, slopeFields[axis].input),
+    );
     const tr = element('tr', 'sl-row', label, ...cells, knot.element, step.element, ...slopeCells);
     tr.style.height = `${ROW_HEIGHT_PX}px`;
     const row: PointRow = { element: tr, index: -1, label, fields, knot, step, slopes, slopeFields };

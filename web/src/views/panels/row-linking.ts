@@ -5,9 +5,10 @@
  * A row is highlighted when it is the hover target or the selection; rows of the other kind that
  * touch it (interval i joins knots i and i + 1) are marked as related.
  */
-import type { Frame, Target, ViewContext } from '../../view/frame';
+
 import { select, selectedIndex } from '../../state/selection';
 import { setClass } from '../../ui/cells';
+import type { Frame, Target, ViewContext } from '../../view/frame';
 
 export type RowKind = Target['kind'];
 

@@ -9,9 +9,9 @@
  * On a closed curve every knot is interior and the indices wrap modulo n.
  */
 import type { Vec2 } from '../../core/types';
-import { formatNumber } from '../../ui/format';
 import { element, largestMagnitude, NumberCell, setText } from '../../ui/cells';
-import { type VirtualRow } from './virtual-rows';
+import { formatNumber } from '../../ui/format';
+import type { VirtualRow } from './virtual-rows';
 
 /** The methods whose slopes are explicit formulas. */
 export type FormulaMethod = 'finite-difference' | 'cardinal';

@@ -12,8 +12,8 @@
  * of the rows in view is on screen at any width.
  */
 import type { TridiagonalSystem } from '../../core/types';
-import { formatNumber } from '../../ui/format';
 import { element, NumberCell, setClass, setText, withSubscripts } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
 import { columnHeader, type RowRange, type VirtualRow } from './virtual-rows';
 
 /** Up to this many unknowns the whole matrix is drawn. */
@@ -101,7 +101,9 @@ export function matrixEntry(system: TridiagonalSystem, i: number, j: number): nu
 
 /** A key that changes exactly when the drawn columns change. */
 export function columnsKey(columns: readonly MatrixColumn[]): string {
-  return columns.map((column) => (column.kind === 'gap' ? '~' : column.kind === 'diagonal' ? `d${column.offset}` : String(column.index))).join(',');
+  return columns
+    .map((column) => (column.kind === 'gap' ? '~' : column.kind === 'diagonal' ? `d${column.offset}` : String(column.index)))
+    .join(',');
 }
 
 /** Row height in CSS pixels. */
@@ -134,7 +136,11 @@ export function createSystemRow(): SystemRow {
   rhsY.element.dataset.rhs = 'y';
   const equals = element('span', 'sl-equals', '=');
   equals.setAttribute('aria-hidden', 'true');
-  const equation = element('td', 'sl-equation', element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element));
+  const equation = element(
+    'td',
+    'sl-equation',
+    element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element),
+  );
   const tr = element('tr', 'sl-row', label, equation);
   tr.style.height = `${SYSTEM_ROW_HEIGHT_PX}px`;
   return { element: tr, index: -1, columns: '', label, matrixCells: [], equation, unknownIndex, rhsX, rhsY };
@@ -221,12 +227,20 @@ export function systemHeaderCells(columns: readonly MatrixColumn[]): HTMLTableCe
     columnHeader('row', 'Row i: the equation of knot i'),
     ...columns.map((column) => {
       if (column.kind === 'gap') return columnHeader('⋯', 'Columns of zeros left out', 'sl-gap');
-      if (column.kind === 'column') return columnHeader(String(column.index), `Column ${column.index}: the coefficient of x′${column.index}`);
+      if (column.kind === 'column')
+        return columnHeader(String(column.index), `Column ${column.index}: the coefficient of x′${column.index}`);
       const name = BAND_COLUMN_NAMES[column.offset + 1] ?? '';
       return columnHeader(name, `Column ${name} in row i: the coefficient of x′${name === 'i' ? 'i' : `(${name})`}`);
     }),
     columnHeader(
-      element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′'), element('span', 'sl-equals'), element('span', 'sl-rhs', withSubscripts('d_x')), element('span', 'sl-rhs', withSubscripts('d_y'))),
+      element(
+        'span',
+        'sl-equation__grid',
+        element('span', 'sl-unknown', 'x′'),
+        element('span', 'sl-equals'),
+        element('span', 'sl-rhs', withSubscripts('d_x')),
+        element('span', 'sl-rhs', withSubscripts('d_y')),
+      ),
       'The unknown x′_i and the right-hand sides d_x and d_y (the same matrix with d_y gives y′_i); hover a row for the solved slopes',
       'sl-equation',
     ),

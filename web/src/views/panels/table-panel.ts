@@ -11,12 +11,13 @@
  * table's rows to the rest of the editor (row-linking.ts); rows with a `data-row` are highlighted
  * as the hover target, the selection, or related to them.
  */
-import type { Frame, View, ViewContext } from '../../view/frame';
-import type { PanelName } from '../../state/state';
+
 import { selectedIndex } from '../../state/selection';
+import type { PanelName } from '../../state/state';
 import { setProperty } from '../../ui/cells';
+import type { Frame, View, ViewContext } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
-import { applyHighlight, linkRows, NO_HIGHLIGHT, rowHighlight, type RowKind } from './row-linking';
+import { applyHighlight, linkRows, NO_HIGHLIGHT, type RowKind, rowHighlight } from './row-linking';
 import { createVirtualTable, type VirtualRow, type VirtualRows, type VirtualTableOptions } from './virtual-rows';
 
 /** One virtual table of a table panel. */

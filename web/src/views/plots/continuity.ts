@@ -7,8 +7,8 @@
  * x'' = 0.
  */
 import type { Samples, Solution } from '../../core';
-import type { CoreReader } from '../../view/frame';
 import type { CurvePoint } from '../../core/types';
+import type { CoreReader } from '../../view/frame';
 
 /** x and y, and their first and second derivatives in u, at one parameter value. */
 export interface CurveSample {
@@ -80,7 +80,8 @@ export function continuityData(core: CoreReader, solution: Solution): Continuity
   if (count > MAX_JOINS) {
     const stride = Math.ceil(count / TOTAL_SAMPLES);
     const samples: CurveSample[] = [];
-    for (let interval = 0; interval < count; interval += stride) samples.push(fromCurvePoint(knots[interval] ?? Number.NaN, core.evaluate(solution, interval, 0)));
+    for (let interval = 0; interval < count; interval += stride)
+      samples.push(fromCurvePoint(knots[interval] ?? Number.NaN, core.evaluate(solution, interval, 0)));
     const end = fromCurvePoint(knots[count] ?? Number.NaN, core.evaluate(solution, count - 1, 1));
     samples.push(end);
     const start = samples[0] ?? end;
@@ -90,12 +91,18 @@ export function continuityData(core: CoreReader, solution: Solution): Continuity
   const sampled = core.sample(solution, perInterval);
   const last = sampled.u.length - 1;
   const ends = closed ? null : { start: sampleAt(sampled, 0), end: sampleAt(sampled, last) };
-  const runs = Array.from({ length: count }, (_, interval) => ({ firstInterval: interval, lastInterval: interval, samples: [] as CurveSample[] }));
+  const runs = Array.from({ length: count }, (_, interval) => ({
+    firstInterval: interval,
+    lastInterval: interval,
+    samples: [] as CurveSample[],
+  }));
   for (let k = 0; k < sampled.u.length; k += 1) runs[sampled.interval[k] ?? 0]?.samples.push(sampleAt(sampled, k));
   // The end of each interval, the limit from the left: evaluated, but for the last interval,
   // whose end core.sample gives.
   const intervalEnds = Array.from({ length: count }, (_, interval) =>
-    interval + 1 < count ? fromCurvePoint(knots[interval + 1] ?? Number.NaN, core.evaluate(solution, interval, 1)) : sampleAt(sampled, last),
+    interval + 1 < count
+      ? fromCurvePoint(knots[interval + 1] ?? Number.NaN, core.evaluate(solution, interval, 1))
+      : sampleAt(sampled, last),
   );
   for (let interval = 0; interval + 1 < count; interval += 1) {
     const end = intervalEnds[interval];
@@ -119,7 +126,10 @@ function toArray(values: Float64Array): number[] {
 }
 
 /** The largest |x''(u+) - x''(u-)| over the joins, and where it is. */
-export function largestSecondDerivativeJump(data: ContinuityData, coordinate: 0 | 1): { readonly jump: number; readonly join: Join | null } {
+export function largestSecondDerivativeJump(
+  data: ContinuityData,
+  coordinate: 0 | 1,
+): { readonly jump: number; readonly join: Join | null } {
   let largest = 0;
   let where: Join | null = null;
   for (const join of data.joins) {

@@ -6,14 +6,22 @@
  *
  * The plotted data is the panel element's `continuityData` property (per instance, for tests).
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+
 import type { Solution } from '../../core';
-import { formatNumber } from '../../ui/format';
 import { element, setText } from '../../ui/cells';
-import { PanelShell } from '../../view/panel-shell';
+import { formatNumber } from '../../ui/format';
+import { type PlotDot, type PlotMark, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { subscriptDigits } from '../../ui/tex';
-import { continuityData, largestSecondDerivativeJump, MAX_JOINS, secondDerivativeScale, type ContinuityData, type CurveSample } from './continuity';
-import { SmallPlot, type PlotDot, type PlotMark, type PlotSeries } from '../../ui/small-plot';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { PanelShell } from '../../view/panel-shell';
+import {
+  type ContinuityData,
+  type CurveSample,
+  continuityData,
+  largestSecondDerivativeJump,
+  MAX_JOINS,
+  secondDerivativeScale,
+} from './continuity';
 
 /** The plots panel's element, with the data it plots. */
 export interface PlotsPanelElement extends HTMLElement {
@@ -59,7 +67,12 @@ class PlotsPanel implements View {
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, { name: 'plots', title: 'Continuity plots', testId: 'plots', render: (frame) => this.render(frame) });
+    this.#shell = new PanelShell(root, context, {
+      name: 'plots',
+      title: 'Continuity plots',
+      testId: 'plots',
+      render: (frame) => this.render(frame),
+    });
     this.#plots = PLOTS.map((plot) => new SmallPlot(`${plot.label}, with the knots marked`));
     this.#verdict = element('p', 'sl-plots__verdict');
     this.#verdict.dataset.testid = 'plots-verdict';
@@ -72,7 +85,12 @@ class PlotsPanel implements View {
       if (this.#frame !== null) this.render(this.#frame);
     });
     const chooserLabel = element('label', 'sl-plots__chooser', 'Derivatives of ', chooser);
-    this.#shell.body.append(element('p', 'sl-plots__intro', 'Each interval is drawn on its own, so a jump at a knot (dashed) shows as a gap.'), chooserLabel, ...figures, this.#verdict);
+    this.#shell.body.append(
+      element('p', 'sl-plots__intro', 'Each interval is drawn on its own, so a jump at a knot (dashed) shows as a gap.'),
+      chooserLabel,
+      ...figures,
+      this.#verdict,
+    );
   }
 
   render(frame: Frame): void {
@@ -81,9 +99,13 @@ class PlotsPanel implements View {
     const selection = frame.state.selectedInterval;
     const coordinate = this.#coordinate;
     const plotted = this.#plotted;
-    if (plotted !== null && plotted.solution === frame.solution && plotted.selection === selection && plotted.coordinate === coordinate) return;
+    if (plotted !== null && plotted.solution === frame.solution && plotted.selection === selection && plotted.coordinate === coordinate)
+      return;
     const element = this.#shell.section as PlotsPanelElement;
-    const data = plotted?.solution === frame.solution && element.continuityData !== undefined ? element.continuityData : continuityData(this.#context.core, frame.solution);
+    const data =
+      plotted?.solution === frame.solution && element.continuityData !== undefined
+        ? element.continuityData
+        : continuityData(this.#context.core, frame.solution);
     this.#plotted = { solution: frame.solution, selection, coordinate };
     element.continuityData = data;
     for (const [k, caption] of this.#captions.entries()) setText(caption, PLOTS[k]?.title(coordinate) ?? '');
@@ -112,7 +134,10 @@ class PlotsPanel implements View {
           pairs[end++] = sample.u;
           pairs[end++] = definition.read(sample, coordinate);
         }
-        return { points: pairs.subarray(start, end), color: firstInterval === lastInterval && firstInterval === selected ? 'selection' : 'curve' };
+        return {
+          points: pairs.subarray(start, end),
+          color: firstInterval === lastInterval && firstInterval === selected ? 'selection' : 'curve',
+        };
       });
       // The two one-sided values at each knot, where a jump would be.
       const dots: PlotDot[] =
@@ -130,18 +155,26 @@ class PlotsPanel implements View {
 /** What the second-derivative plot shows, in one or two sentences with the numbers. */
 function verdict(data: ContinuityData, solution: Solution, coordinate: Coordinate): string {
   const name = COORDINATE_NAMES[coordinate];
-  if (data.joins.length === 0 && solution.intervalCount > 1) return `With more than ${MAX_JOINS} intervals the plots do not compare ${name}″ at each knot one by one.`;
+  if (data.joins.length === 0 && solution.intervalCount > 1)
+    return `With more than ${MAX_JOINS} intervals the plots do not compare ${name}″ at each knot one by one.`;
   const sentences: string[] = [];
   const { jump, join } = largestSecondDerivativeJump(data, coordinate);
   const scale = Math.max(secondDerivativeScale(data, coordinate), 1);
   if (join === null) sentences.push('A single interval: one cubic, nothing to join.');
   else if (jump <= CONTINUITY_TOLERANCE * scale) sentences.push(`${name}″ is continuous at every knot: the curve is C².`);
-  else sentences.push(`${name}″ jumps at the knots (by up to ${formatNumber(jump)}, at u${subscriptDigits(join.knot)} = ${formatNumber(join.u)}): the curve is C¹ but not C².`);
+  else
+    sentences.push(
+      `${name}″ jumps at the knots (by up to ${formatNumber(jump)}, at u${subscriptDigits(join.knot)} = ${formatNumber(join.u)}): the curve is C¹ but not C².`,
+    );
   if (data.ends !== null) {
     const start = data.ends.start.second[coordinate];
     const end = data.ends.end.second[coordinate];
     const zero = (value: number): boolean => Math.abs(value) <= CONTINUITY_TOLERANCE * scale;
-    sentences.push(zero(start) && zero(end) ? `${name}″ = 0 at both ends: the natural end condition.` : `At the ends ${name}″ = ${formatNumber(start)} and ${formatNumber(end)}.`);
+    sentences.push(
+      zero(start) && zero(end)
+        ? `${name}″ = 0 at both ends: the natural end condition.`
+        : `At the ends ${name}″ = ${formatNumber(start)} and ${formatNumber(end)}.`,
+    );
   }
   return sentences.join(' ');
 }

@@ -2,10 +2,11 @@
  * What the step builders share: the two coordinates and a derivation line per coordinate, the
  * index labels of a closed curve, the slope value and the secant slope formula.
  */
-import type { Solution, Vec2 } from '../../core/types';
+
 import { isClosed, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import type { Solution, Vec2 } from '../../core/types';
+import { type DerivationLine, type Formula, frac, texNumber, texPair } from '../../ui/tex';
 import type { StepInput, StepValue } from './step-types';
-import { frac, texNumber, texPair, type DerivationLine, type Formula } from '../../ui/tex';
 
 /** The two coordinates every formula acts on separately. */
 export const COORDINATES = [
@@ -16,7 +17,11 @@ export const COORDINATES = [
 export type Coordinate = (typeof COORDINATES)[number][0];
 
 /** A derivation line per coordinate: `substitute` puts coordinate c's numbers in, `results` are the core's. */
-export function coordinateLines(lhs: (c: Coordinate) => string, substitute: ((c: Coordinate, k: 0 | 1) => string) | null, results: Vec2): DerivationLine[] {
+export function coordinateLines(
+  lhs: (c: Coordinate) => string,
+  substitute: ((c: Coordinate, k: 0 | 1) => string) | null,
+  results: Vec2,
+): DerivationLine[] {
   return COORDINATES.map(([c, k]) => ({
     label: c,
     lhs: lhs(c),
@@ -46,6 +51,14 @@ export function secantFormula(j: number, { state, solution }: StepInput): Formul
   return {
     lhs: `v_{${at(j)}}`,
     symbols: frac(`P_{${at(j + 1)}} - P_{${at(j)}}`, `h_{${at(j)}}`),
-    lines: [{ substituted: frac(`${texPair(pointAt(state.points, j + 1))} - ${texPair(pointAt(state.points, j))}`, texNumber(spanAt(solution, j))), result: texPair(secant) }],
+    lines: [
+      {
+        substituted: frac(
+          `${texPair(pointAt(state.points, j + 1))} - ${texPair(pointAt(state.points, j))}`,
+          texNumber(spanAt(solution, j)),
+        ),
+        result: texPair(secant),
+      },
+    ],
   };
 }

@@ -3,11 +3,12 @@
  * its numbers put in. Every result shown is the core's number; the substitutions only put the
  * inputs in.
  */
-import type { Vec2 } from '../../core/types';
+
 import { isClosed, pointAt, secantSlope, slopeAt, spanAt } from '../../core/curve-parts';
-import { block, math, type Paragraph, type Step, type StepInput } from './step-types';
+import type { Vec2 } from '../../core/types';
+import { type Formula, frac, texNumber, texOperand } from '../../ui/tex';
 import { coordinateLines, indexLabel, secantFormula, slopeValue } from './slope-parts';
-import { frac, texNumber, texOperand, type Formula } from '../../ui/tex';
+import { block, math, type Paragraph, type Step, type StepInput } from './step-types';
 
 /** Finite differences at knot k: the plain average of v_{k-1} and v_k, one-sided at open ends. */
 export function finiteDifferenceStep(k: number, { state, solution }: StepInput): Step {
@@ -20,25 +21,43 @@ export function finiteDifferenceStep(k: number, { state, solution }: StepInput):
   let formula: Formula;
   let prose: Paragraph;
   if (closed || (k > 0 && k < n - 1)) {
-    const symbols = (c: string): string => `${frac(`${c}_{${at(k + 1)}} - ${c}_{${at(k)}}`, `2h_{${at(k)}}`)} + ${frac(`${c}_{${at(k)}} - ${c}_{${at(k - 1)}}`, `2h_{${at(k - 1)}}`)}`;
+    const symbols = (c: string): string =>
+      `${frac(`${c}_{${at(k + 1)}} - ${c}_{${at(k)}}`, `2h_{${at(k)}}`)} + ${frac(`${c}_{${at(k)}} - ${c}_{${at(k - 1)}}`, `2h_{${at(k - 1)}}`)}`;
     formula = {
       lhs: `x'_{${k}}`,
       symbols: symbols('x'),
       lines: coordinateLines(
         (c) => `${c}'_{${k}}`,
-        (_c, i) => `${frac(`${texNumber(p(k + 1)[i])} - ${texOperand(p(k)[i])}`, `2\\cdot ${texOperand(h(k))}`)} + ${frac(`${texNumber(p(k)[i])} - ${texOperand(p(k - 1)[i])}`, `2\\cdot ${texOperand(h(k - 1))}`)}`,
+        (_c, i) =>
+          `${frac(`${texNumber(p(k + 1)[i])} - ${texOperand(p(k)[i])}`, `2\\cdot ${texOperand(h(k))}`)} + ${frac(`${texNumber(p(k)[i])} - ${texOperand(p(k - 1)[i])}`, `2\\cdot ${texOperand(h(k - 1))}`)}`,
         slope,
       ),
     };
-    prose = ['An inner knot: the plain average of the secant slopes ', math(`v_{${at(k - 1)}}`), ' and ', math(`v_{${at(k)}}`), ' on either side (the same formula for y).'];
+    prose = [
+      'An inner knot: the plain average of the secant slopes ',
+      math(`v_{${at(k - 1)}}`),
+      ' and ',
+      math(`v_{${at(k)}}`),
+      ' on either side (the same formula for y).',
+    ];
   } else {
     const [a, b] = k === 0 ? [0, 1] : [n - 2, n - 1];
     formula = {
       lhs: `x'_{${k}}`,
       symbols: frac(`x_{${b}} - x_{${a}}`, `h_{${a}}`),
-      lines: coordinateLines((c) => `${c}'_{${k}}`, (_c, i) => frac(`${texNumber(p(b)[i])} - ${texOperand(p(a)[i])}`, texNumber(h(a))), slope),
+      lines: coordinateLines(
+        (c) => `${c}'_{${k}}`,
+        (_c, i) => frac(`${texNumber(p(b)[i])} - ${texOperand(p(a)[i])}`, texNumber(h(a))),
+        slope,
+      ),
     };
-    prose = [k === 0 ? 'The first knot has only one neighbour: the one-sided difference, the secant slope ' : 'The last knot has only one neighbour: the one-sided difference, the secant slope ', math(`v_{${a}}`), '.'];
+    prose = [
+      k === 0
+        ? 'The first knot has only one neighbour: the one-sided difference, the secant slope '
+        : 'The last knot has only one neighbour: the one-sided difference, the secant slope ',
+      math(`v_{${a}}`),
+      '.',
+    ];
   }
   return {
     title: `Slope at knot ${k}`,
@@ -70,12 +89,24 @@ export function cardinalStep(k: number, input: StepInput): Step {
       symbols: `(1-c)${frac(`h_{${at(k)}} v_{${at(k - 1)}} + h_{${at(k - 1)}} v_{${at(k)}}`, `h_{${at(k - 1)}} + h_{${at(k)}}`)}`,
       lines: coordinateLines(
         (c) => `${c}'_{${k}}`,
-        (_c, i) => `${scale}${frac(`${texOperand(h(k))}\\cdot ${texOperand(before[i])} + ${texOperand(h(k - 1))}\\cdot ${texOperand(after[i])}`, `${texNumber(h(k - 1))} + ${texOperand(h(k))}`)}`,
+        (_c, i) =>
+          `${scale}${frac(`${texOperand(h(k))}\\cdot ${texOperand(before[i])} + ${texOperand(h(k - 1))}\\cdot ${texOperand(after[i])}`, `${texNumber(h(k - 1))} + ${texOperand(h(k))}`)}`,
         slope,
       ),
     };
-    prose.push(['An inner knot: the secant slopes on either side, each weighted by the length of the opposite interval, then scaled by ', math('1 - c'), '.']);
-    if (state.parametrization === 'uniform') prose.push(['With uniform knots (all ', math('h = 1'), ') this is the notes\u2019 ', math(`(1-c)\\,${frac(`x_{${at(k + 1)}} - x_{${at(k - 1)}}`, '2')}`), '.']);
+    prose.push([
+      'An inner knot: the secant slopes on either side, each weighted by the length of the opposite interval, then scaled by ',
+      math('1 - c'),
+      '.',
+    ]);
+    if (state.parametrization === 'uniform')
+      prose.push([
+        'With uniform knots (all ',
+        math('h = 1'),
+        ') this is the notes\u2019 ',
+        math(`(1-c)\\,${frac(`x_{${at(k + 1)}} - x_{${at(k - 1)}}`, '2')}`),
+        '.',
+      ]);
   } else {
     const j = k === 0 ? 0 : n - 2;
     secants = [secantFormula(j, input)];
@@ -83,7 +114,11 @@ export function cardinalStep(k: number, input: StepInput): Step {
     formula = {
       lhs: `x'_{${k}}`,
       symbols: `(1-c)\\,v_{${j}}`,
-      lines: coordinateLines((c) => `${c}'_{${k}}`, (_c, i) => `${scale}\\cdot ${texOperand(secant[i])}`, slope),
+      lines: coordinateLines(
+        (c) => `${c}'_{${k}}`,
+        (_c, i) => `${scale}\\cdot ${texOperand(secant[i])}`,
+        slope,
+      ),
     };
     prose.push([k === 0 ? 'The first knot: ' : 'The last knot: ', math('1 - c'), ' times the one secant slope beside it.']);
   }

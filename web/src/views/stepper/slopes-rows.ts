@@ -5,13 +5,14 @@
  * enters the matrix. Every result shown is the core's number; the substitutions only put the
  * inputs in.
  */
+
+import { pointAt, secantSlope, spanAt } from '../../core/curve-parts';
 import type { Vec2 } from '../../core/types';
 import { PARABOLA_POINT_COUNT } from '../../state/state';
-import { pointAt, secantSlope, spanAt } from '../../core/curve-parts';
-import { block, math, type Paragraph, type Step } from './step-types';
+import { type Formula, frac, texNumber, texOperand, texPair } from '../../ui/tex';
 import { coordinateLines, indexLabel, secantFormula } from './slope-parts';
+import { block, math, type Paragraph, type Step } from './step-types';
 import type { SystemReader } from './system-reader';
-import { frac, texNumber, texOperand, texPair, type Formula } from '../../ui/tex';
 
 /** The row's derivation: which condition it comes from, in symbols. */
 interface RowDerivation {
@@ -39,7 +40,10 @@ export function systemRowStep(i: number, reader: SystemReader): Step {
   const assembled: Formula = {
     lhs: terms.join(' + '),
     symbols: `d_{${i}}`,
-    lines: [{ label: 'x', result: texNumber(reader.d(i)[0]) }, { label: 'y', lhs: terms.join(' + ').replaceAll("x'", "y'"), result: texNumber(reader.d(i)[1]) }],
+    lines: [
+      { label: 'x', result: texNumber(reader.d(i)[0]) },
+      { label: 'y', lhs: terms.join(' + ').replaceAll("x'", "y'"), result: texNumber(reader.d(i)[1]) },
+    ],
   };
   return {
     title: derivation.title,
@@ -91,10 +95,45 @@ function interiorRow(i: number, reader: SystemReader): RowDerivation {
   const [l, r] = [at(i - 1), at(i)];
   const next = at(i + 1);
   const lhs = `h_{${r}} x'_{${l}} + 2(h_{${l}} + h_{${r}})\\,x'_{${r}} + h_{${l}} x'_{${next}}`;
-  const rhsSymbols = (c: string): string => `3${frac(`h_{${r}}`, `h_{${l}}`)}(${c}_{${r}} - ${c}_{${l}}) + 3${frac(`h_{${l}}`, `h_{${r}}`)}(${c}_{${next}} - ${c}_{${r}})`;
-  const prose: Paragraph[] = [['Row ', math(String(i)), ' says that the curve bends continuously through ', math(`P_{${r}}`), ': the second derivative at the end of interval ', math(l), ' equals the one at the start of interval ', math(r), '. Put the Hermite coefficients in and multiply by ', math(`h_{${l}} h_{${r}}/2`), ':']];
-  if (reader.cyclic && i === 0) prose.push(['The curve is closed, so the interval before ', math('P_0'), ' is interval ', math(l), ': ', math(`a_0`), ' multiplies ', math(`x'_{${l}}`), ', the corner entry at the top right of the matrix.']);
-  if (reader.cyclic && i === reader.n - 1) prose.push(['The curve is closed, so ', math(`x'_{${next}}`), ' is ', math("x'_0"), ': ', math(`c_{${i}}`), ' is the corner entry at the bottom left of the matrix.']);
+  const rhsSymbols = (c: string): string =>
+    `3${frac(`h_{${r}}`, `h_{${l}}`)}(${c}_{${r}} - ${c}_{${l}}) + 3${frac(`h_{${l}}`, `h_{${r}}`)}(${c}_{${next}} - ${c}_{${r}})`;
+  const prose: Paragraph[] = [
+    [
+      'Row ',
+      math(String(i)),
+      ' says that the curve bends continuously through ',
+      math(`P_{${r}}`),
+      ': the second derivative at the end of interval ',
+      math(l),
+      ' equals the one at the start of interval ',
+      math(r),
+      '. Put the Hermite coefficients in and multiply by ',
+      math(`h_{${l}} h_{${r}}/2`),
+      ':',
+    ],
+  ];
+  if (reader.cyclic && i === 0)
+    prose.push([
+      'The curve is closed, so the interval before ',
+      math('P_0'),
+      ' is interval ',
+      math(l),
+      ': ',
+      math(`a_0`),
+      ' multiplies ',
+      math(`x'_{${l}}`),
+      ', the corner entry at the top right of the matrix.',
+    ]);
+  if (reader.cyclic && i === reader.n - 1)
+    prose.push([
+      'The curve is closed, so ',
+      math(`x'_{${next}}`),
+      ' is ',
+      math("x'_0"),
+      ': ',
+      math(`c_{${i}}`),
+      ' is the corner entry at the bottom left of the matrix.',
+    ]);
   return {
     title: `Row ${i}: C² at knot ${r}`,
     prose,
@@ -112,7 +151,8 @@ function interiorRow(i: number, reader: SystemReader): RowDerivation {
       symbols: rhsSymbols('x'),
       lines: coordinateLines(
         () => `d_{${i}}`,
-        (_c, k) => `3\\cdot${frac(texNumber(h(i)), texNumber(h(i - 1)))}(${texNumber(p(i)[k])} - ${texOperand(p(i - 1)[k])}) + 3\\cdot${frac(texNumber(h(i - 1)), texNumber(h(i)))}(${texNumber(p(i + 1)[k])} - ${texOperand(p(i)[k])})`,
+        (_c, k) =>
+          `3\\cdot${frac(texNumber(h(i)), texNumber(h(i - 1)))}(${texNumber(p(i)[k])} - ${texOperand(p(i - 1)[k])}) + 3\\cdot${frac(texNumber(h(i - 1)), texNumber(h(i)))}(${texNumber(p(i + 1)[k])} - ${texOperand(p(i)[k])})`,
         reader.d(i),
       ),
     },
@@ -129,10 +169,23 @@ function naturalEndRow(i: number, reader: SystemReader): RowDerivation {
   const lhs = first ? `2h_{0} x'_{0} + h_{0} x'_{1}` : `h_{${j}} x'_{${j}} + 2h_{${j}} x'_{${i}}`;
   const coefficients = first
     ? [coefficient('b_{0}', '2h_{0}', `2\\cdot ${texOperand(h(0))}`, reader.b(0)), coefficient('c_{0}', 'h_{0}', null, reader.c(0))]
-    : [coefficient(`a_{${i}}`, `h_{${j}}`, null, reader.a(i)), coefficient(`b_{${i}}`, `2h_{${j}}`, `2\\cdot ${texOperand(h(j))}`, reader.b(i))];
+    : [
+        coefficient(`a_{${i}}`, `h_{${j}}`, null, reader.a(i)),
+        coefficient(`b_{${i}}`, `2h_{${j}}`, `2\\cdot ${texOperand(h(j))}`, reader.b(i)),
+      ];
   return {
     title: `Row ${i}: natural end, x″ = 0 at knot ${i}`,
-    prose: [['The natural end condition: no curvature at ', math(`P_{${i}}`), ', so ', math(`x''_{[${j}]}(${first ? 0 : 1}) = 0`), '. With the Hermite coefficients and times ', math(`h_{${j}}/2`), ' it becomes:']],
+    prose: [
+      [
+        'The natural end condition: no curvature at ',
+        math(`P_{${i}}`),
+        ', so ',
+        math(`x''_{[${j}]}(${first ? 0 : 1}) = 0`),
+        '. With the Hermite coefficients and times ',
+        math(`h_{${j}}/2`),
+        ' it becomes:',
+      ],
+    ],
     condition: [
       { lhs: `x''_{[${j}]}(${first ? 0 : 1})`, symbols: '0', lines: [] },
       { lhs, symbols: rhsSymbols('x'), lines: [] },
@@ -141,7 +194,11 @@ function naturalEndRow(i: number, reader: SystemReader): RowDerivation {
     rhs: {
       lhs: `d_{${i}}`,
       symbols: rhsSymbols('x'),
-      lines: coordinateLines(() => `d_{${i}}`, (_c, k) => `3(${texNumber(p(b)[k])} - ${texOperand(p(a)[k])})`, reader.d(i)),
+      lines: coordinateLines(
+        () => `d_{${i}}`,
+        (_c, k) => `3(${texNumber(p(b)[k])} - ${texOperand(p(a)[k])})`,
+        reader.d(i),
+      ),
     },
   };
 }
@@ -154,7 +211,17 @@ function clampedRow(i: number, reader: SystemReader): RowDerivation {
   const given = reader.input.state.endSlopes[first ? 0 : 1];
   return {
     title: `Row ${i}: clamped end, the slope at knot ${i} is given`,
-    prose: [['A clamped end: the slope at ', math(`P_{${i}}`), ' is not computed but given, ', math(`${s} = ${texPair(given)}`), '. The row is simply ', math(`x'_{${i}} = ${s}`), '.']],
+    prose: [
+      [
+        'A clamped end: the slope at ',
+        math(`P_{${i}}`),
+        ' is not computed but given, ',
+        math(`${s} = ${texPair(given)}`),
+        '. The row is simply ',
+        math(`x'_{${i}} = ${s}`),
+        '.',
+      ],
+    ],
     condition: [{ lhs: `x'_{${i}}`, symbols: s, lines: [] }],
     coefficients: [coefficient(`b_{${i}}`, '1', null, reader.b(i))],
     rhs: { lhs: `d_{${i}}`, symbols: s, lines: coordinateLines(() => `d_{${i}}`, null, reader.d(i)) },
@@ -182,7 +249,19 @@ function notAKnotRow(i: number, reader: SystemReader): RowDerivation {
   return {
     title: `Row ${i}: not-a-knot at knot ${joint}`,
     prose: [
-      ['Not-a-knot: the third derivative is continuous at ', math(`u_{${joint}}`), ', so intervals ', math(String(Math.min(outer, inner))), ' and ', math(String(Math.max(outer, inner))), ' are one cubic. Eliminating ', math(`x'_{${first ? 2 : i - 2}}`), ' with the C² row ', math(String(joint)), ' keeps the system tridiagonal (this row is not diagonally dominant):'],
+      [
+        'Not-a-knot: the third derivative is continuous at ',
+        math(`u_{${joint}}`),
+        ', so intervals ',
+        math(String(Math.min(outer, inner))),
+        ' and ',
+        math(String(Math.max(outer, inner))),
+        ' are one cubic. Eliminating ',
+        math(`x'_{${first ? 2 : i - 2}}`),
+        ' with the C² row ',
+        math(String(joint)),
+        ' keeps the system tridiagonal (this row is not diagonally dominant):',
+      ],
     ],
     condition: [
       { lhs: `x'''_{[${Math.min(outer, inner)}]}(1)`, symbols: `x'''_{[${Math.max(outer, inner)}]}(0)`, lines: [] },
@@ -195,7 +274,11 @@ function notAKnotRow(i: number, reader: SystemReader): RowDerivation {
       symbols: rhsSymbols,
       lines: coordinateLines(
         () => `d_{${i}}`,
-        (_c, k) => frac(`(${texNumber(ho)} + 2(${texNumber(ho)} + ${texOperand(hi)}))\\cdot ${texOperand(hi)}\\cdot ${texOperand(vOuter[k])} + ${texOperand(ho)}^2\\cdot ${texOperand(vInner[k])}`, `${texNumber(ho)} + ${texOperand(hi)}`),
+        (_c, k) =>
+          frac(
+            `(${texNumber(ho)} + 2(${texNumber(ho)} + ${texOperand(hi)}))\\cdot ${texOperand(hi)}\\cdot ${texOperand(vOuter[k])} + ${texOperand(ho)}^2\\cdot ${texOperand(vInner[k])}`,
+            `${texNumber(ho)} + ${texOperand(hi)}`,
+          ),
         reader.d(i),
       ),
     },
@@ -210,10 +293,29 @@ function parabolaRow(i: number, reader: SystemReader): RowDerivation {
   const secant = secantSlope(state.points, solution, j) ?? [Number.NaN, Number.NaN];
   return {
     title: `Row ${i}: not-a-knot with 3 points (the parabola)`,
-    prose: [['With 3 points both not-a-knot conditions ask for one cubic through all of them: the interpolating parabola. Its slope is linear in ', math('u'), ', so on interval ', math(String(j)), ' the mean of the two end slopes is the secant slope:']],
+    prose: [
+      [
+        'With 3 points both not-a-knot conditions ask for one cubic through all of them: the interpolating parabola. Its slope is linear in ',
+        math('u'),
+        ', so on interval ',
+        math(String(j)),
+        ' the mean of the two end slopes is the secant slope:',
+      ],
+    ],
     condition: [{ lhs: `x'_{${j}} + x'_{${j + 1}}`, symbols: `2 v_{${j}}`, lines: [] }],
-    coefficients: [coefficient(`b_{${i}}`, '1', null, reader.b(i)), i === 0 ? coefficient('c_{0}', '1', null, reader.c(0)) : coefficient(`a_{${i}}`, '1', null, reader.a(i))],
+    coefficients: [
+      coefficient(`b_{${i}}`, '1', null, reader.b(i)),
+      i === 0 ? coefficient('c_{0}', '1', null, reader.c(0)) : coefficient(`a_{${i}}`, '1', null, reader.a(i)),
+    ],
     secants: [secantFormula(j, reader.input)],
-    rhs: { lhs: `d_{${i}}`, symbols: `2 v_{${j}}`, lines: coordinateLines(() => `d_{${i}}`, (_c, k) => `2\\cdot ${texOperand(secant[k])}`, reader.d(i)) },
+    rhs: {
+      lhs: `d_{${i}}`,
+      symbols: `2 v_{${j}}`,
+      lines: coordinateLines(
+        () => `d_{${i}}`,
+        (_c, k) => `2\\cdot ${texOperand(secant[k])}`,
+        reader.d(i),
+      ),
+    },
   };
 }

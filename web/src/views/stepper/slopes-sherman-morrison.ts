@@ -4,10 +4,10 @@
  * Every result shown is the core's number; the substitutions only put the inputs in.
  */
 import { pairAt } from '../../core/layout';
-import { block, math, type Step } from './step-types';
-import { coordinateLines, type Coordinate } from './slope-parts';
-import type { SystemReader } from './system-reader';
 import { frac, texNumber, texOperand } from '../../ui/tex';
+import { type Coordinate, coordinateLines } from './slope-parts';
+import { block, math, type Step } from './step-types';
+import type { SystemReader } from './system-reader';
 
 /** How many of z's entries the Sherman-Morrison step lists before "…". */
 const MAX_LISTED_ENTRIES = 8;
@@ -19,24 +19,62 @@ export function shermanMorrisonSetupStep(reader: SystemReader): Step {
   return {
     title: 'Sherman-Morrison: removing the corners',
     prose: [
-      ['The matrix of a closed curve has two corner entries, ', math(`a_0`), ' and ', math(`c_{${last}}`), ', so it is not tridiagonal. Write it as a tridiagonal ', math("A'"), ' plus a rank-one term, ', math("A = A' + u\\,v^{\\mathsf T}"), ', solve two tridiagonal systems with the Thomas algorithm, and combine them.'],
+      [
+        'The matrix of a closed curve has two corner entries, ',
+        math(`a_0`),
+        ' and ',
+        math(`c_{${last}}`),
+        ', so it is not tridiagonal. Write it as a tridiagonal ',
+        math("A'"),
+        ' plus a rank-one term, ',
+        math("A = A' + u\\,v^{\\mathsf T}"),
+        ', solve two tridiagonal systems with the Thomas algorithm, and combine them.',
+      ],
     ],
     blocks: [
-      block([{ lhs: '\\gamma', symbols: '-b_0', lines: [{ substituted: `-${texOperand(reader.b(0))}`, result: texNumber(reader.gamma) }] }]),
       block([
-        { lhs: 'u', symbols: `(\\gamma, 0, \\dots, 0, c_{${last}})`, lines: [{ result: `(${texNumber(reader.gamma)}, 0, \\dots, 0, ${texNumber(reader.c(last))})` }] },
-        { lhs: 'v', symbols: `(1, 0, \\dots, 0, a_0/\\gamma)`, lines: [{ result: `(1, 0, \\dots, 0, ${texNumber(reader.a(0) / reader.gamma)})` }] },
+        { lhs: '\\gamma', symbols: '-b_0', lines: [{ substituted: `-${texOperand(reader.b(0))}`, result: texNumber(reader.gamma) }] },
+      ]),
+      block([
+        {
+          lhs: 'u',
+          symbols: `(\\gamma, 0, \\dots, 0, c_{${last}})`,
+          lines: [{ result: `(${texNumber(reader.gamma)}, 0, \\dots, 0, ${texNumber(reader.c(last))})` }],
+        },
+        {
+          lhs: 'v',
+          symbols: `(1, 0, \\dots, 0, a_0/\\gamma)`,
+          lines: [{ result: `(1, 0, \\dots, 0, ${texNumber(reader.a(0) / reader.gamma)})` }],
+        },
       ]),
       block(
         [
-        { lhs: "b'_0", symbols: 'b_0 - \\gamma', lines: [{ substituted: `${texNumber(reader.b(0))} - ${texOperand(reader.gamma)}`, result: texNumber(reader.bandB(0)) }] },
-        {
-          lhs: `b'_{${last}}`,
-          symbols: `b_{${last}} - ${frac(`a_0 c_{${last}}`, '\\gamma')}`,
-          lines: [{ substituted: `${texNumber(reader.b(last))} - ${frac(`${texOperand(reader.a(0))}\\cdot ${texOperand(reader.c(last))}`, texNumber(reader.gamma))}`, result: texNumber(reader.bandB(last)) }],
-        },
+          {
+            lhs: "b'_0",
+            symbols: 'b_0 - \\gamma',
+            lines: [{ substituted: `${texNumber(reader.b(0))} - ${texOperand(reader.gamma)}`, result: texNumber(reader.bandB(0)) }],
+          },
+          {
+            lhs: `b'_{${last}}`,
+            symbols: `b_{${last}} - ${frac(`a_0 c_{${last}}`, '\\gamma')}`,
+            lines: [
+              {
+                substituted: `${texNumber(reader.b(last))} - ${frac(`${texOperand(reader.a(0))}\\cdot ${texOperand(reader.c(last))}`, texNumber(reader.gamma))}`,
+                result: texNumber(reader.bandB(last)),
+              },
+            ],
+          },
         ],
-        [math("A'"), ' is ', math('A'), ' without its corners and with two diagonal entries changed, so that ', math("A' + u\\,v^{\\mathsf T}"), ' gives ', math('A'), ' back:'],
+        [
+          math("A'"),
+          ' is ',
+          math('A'),
+          ' without its corners and with two diagonal entries changed, so that ',
+          math("A' + u\\,v^{\\mathsf T}"),
+          ' gives ',
+          math('A'),
+          ' back:',
+        ],
       ),
     ],
     values: [{ key: 'system.steps.cyclic.gamma', label: '\\gamma', value: reader.gamma }],
@@ -50,10 +88,27 @@ export function correctionVectorStep(reader: SystemReader): Step {
   const listed = Array.from(z.slice(0, MAX_LISTED_ENTRIES), (value) => texNumber(value));
   if (z.length > MAX_LISTED_ENTRIES) listed.push('\\dots');
   return {
-    title: "Sherman-Morrison: solving A′z = u",
-    prose: [["The same elimination (the pivots ", math('w_i'), ' and ', math("c'_i"), ' do not change) applied to the right-hand side ', math('u'), ' gives ', math('z'), ':']],
+    title: 'Sherman-Morrison: solving A′z = u',
+    prose: [
+      [
+        'The same elimination (the pivots ',
+        math('w_i'),
+        ' and ',
+        math("c'_i"),
+        ' do not change) applied to the right-hand side ',
+        math('u'),
+        ' gives ',
+        math('z'),
+        ':',
+      ],
+    ],
     blocks: [block([{ lhs: "A' z", symbols: 'u', lines: [{ lhs: 'z', result: `(${listed.join(',\\ ')})` }] }])],
-    values: Array.from(z.slice(0, MAX_LISTED_ENTRIES), (value, i) => ({ key: 'system.steps.cyclic.z', index: i, label: `z_{${i}}`, value })),
+    values: Array.from(z.slice(0, MAX_LISTED_ENTRIES), (value, i) => ({
+      key: 'system.steps.cyclic.z',
+      index: i,
+      label: `z_{${i}}`,
+      value,
+    })),
     evaluation: null,
   };
 }
@@ -76,7 +131,11 @@ export function factorStep(reader: SystemReader): Step {
           symbols: `${frac('v\\cdot\\hat m', '1 + v\\cdot z')} = ${frac(`${x(0)} + \\frac{a_0}{\\gamma}${x(last)}`, `1 + z_0 + \\frac{a_0}{\\gamma} z_{${last}}`)}`,
           lines: coordinateLines(
             (c) => `f_${c}`,
-            (_c, k) => frac(`${texNumber(reader.x(0)[k])} + ${texOperand(ratio)}\\cdot ${texOperand(reader.x(last)[k])}`, `1 + ${texOperand(z[0] ?? Number.NaN)} + ${texOperand(ratio)}\\cdot ${texOperand(z[last] ?? Number.NaN)}`),
+            (_c, k) =>
+              frac(
+                `${texNumber(reader.x(0)[k])} + ${texOperand(ratio)}\\cdot ${texOperand(reader.x(last)[k])}`,
+                `1 + ${texOperand(z[0] ?? Number.NaN)} + ${texOperand(ratio)}\\cdot ${texOperand(z[last] ?? Number.NaN)}`,
+              ),
             factor,
           ),
         },
@@ -92,11 +151,35 @@ export function correctedSlopeStep(i: number, reader: SystemReader): Step {
   const cyclic = reader.system.steps.cyclic;
   const z = cyclic?.z[i] ?? Number.NaN;
   const factor = cyclic?.factor ?? [Number.NaN, Number.NaN];
-  const slope = cyclic === null || cyclic === undefined ? [Number.NaN, Number.NaN] as const : pairAt(cyclic.solution, i);
+  const slope = cyclic === null || cyclic === undefined ? ([Number.NaN, Number.NaN] as const) : pairAt(cyclic.solution, i);
   return {
     title: `Corrected slope at knot ${i}`,
-    prose: [['The slope of the closed curve at ', math(`P_{${i}}`), ': ', math(reader.xSymbol(i)), ' minus ', math('f'), ' times ', math(`z_{${i}}`), '.']],
-    blocks: [block([{ lhs: `m_{${i}}`, symbols: `${reader.xSymbol(i)} - f\\,z_{${i}}`, lines: coordinateLines((c) => `${c}'_{${i}}`, (_c, k) => `${texNumber(reader.x(i)[k])} - ${texOperand(factor[k])}\\cdot ${texOperand(z)}`, slope) }])],
+    prose: [
+      [
+        'The slope of the closed curve at ',
+        math(`P_{${i}}`),
+        ': ',
+        math(reader.xSymbol(i)),
+        ' minus ',
+        math('f'),
+        ' times ',
+        math(`z_{${i}}`),
+        '.',
+      ],
+    ],
+    blocks: [
+      block([
+        {
+          lhs: `m_{${i}}`,
+          symbols: `${reader.xSymbol(i)} - f\\,z_{${i}}`,
+          lines: coordinateLines(
+            (c) => `${c}'_{${i}}`,
+            (_c, k) => `${texNumber(reader.x(i)[k])} - ${texOperand(factor[k])}\\cdot ${texOperand(z)}`,
+            slope,
+          ),
+        },
+      ]),
+    ],
     values: [{ key: 'system.steps.cyclic.solution', index: i, label: `m_{${i}}`, value: slope }],
     evaluation: null,
   };

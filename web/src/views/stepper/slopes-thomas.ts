@@ -4,10 +4,11 @@
  * runs on A' (see ./slopes-sherman-morrison.ts). Every result shown is the core's number; the
  * substitutions only put the inputs in.
  */
-import { block, math, type FormulaBlock, type Paragraph, type Step } from './step-types';
-import { coordinateLines, type Coordinate } from './slope-parts';
+
+import { type Formula, frac, texNumber, texOperand } from '../../ui/tex';
+import { type Coordinate, coordinateLines } from './slope-parts';
+import { block, type FormulaBlock, math, type Paragraph, type Step } from './step-types';
 import type { SystemReader } from './system-reader';
-import { frac, texNumber, texOperand, type Formula } from '../../ui/tex';
 
 /** Forward elimination at row i: w_i, c'_i, d'_i (on A' for a closed curve). */
 export function forwardStep(i: number, reader: SystemReader): Step {
@@ -15,29 +16,86 @@ export function forwardStep(i: number, reader: SystemReader): Step {
   const b = reader.cyclic && (i === 0 || i === reader.n - 1) ? `b'_{${i}}` : `b_{${i}}`;
   const blocks: FormulaBlock[] = [];
   if (i === 0) {
-    blocks.push(block([
-      { lhs: 'w_0', symbols: b, lines: [{ result: texNumber(reader.w(0)) }] },
-      { lhs: "c'_0", symbols: frac('c_0', 'w_0'), lines: [{ substituted: frac(texNumber(reader.bandC(0)), texNumber(reader.w(0))), result: texNumber(reader.cPrime(0)) }] },
-    ]));
-    blocks.push(block([{ lhs: "d'_0", symbols: frac('d_0', 'w_0'), lines: coordinateLines(() => "d'_0", (_c, k) => frac(texNumber(reader.d(0)[k]), texNumber(reader.w(0))), reader.dPrime(0)) }]));
+    blocks.push(
+      block([
+        { lhs: 'w_0', symbols: b, lines: [{ result: texNumber(reader.w(0)) }] },
+        {
+          lhs: "c'_0",
+          symbols: frac('c_0', 'w_0'),
+          lines: [{ substituted: frac(texNumber(reader.bandC(0)), texNumber(reader.w(0))), result: texNumber(reader.cPrime(0)) }],
+        },
+      ]),
+    );
+    blocks.push(
+      block([
+        {
+          lhs: "d'_0",
+          symbols: frac('d_0', 'w_0'),
+          lines: coordinateLines(
+            () => "d'_0",
+            (_c, k) => frac(texNumber(reader.d(0)[k]), texNumber(reader.w(0))),
+            reader.dPrime(0),
+          ),
+        },
+      ]),
+    );
   } else {
     const cSymbol = i === reader.n - 1 ? (reader.cyclic ? '0' : `c_{${i}}`) : `c_{${i}}`;
-    blocks.push(block([
-      { lhs: `w_{${i}}`, symbols: `${b} - a_{${i}} c'_{${i - 1}}`, lines: [{ substituted: `${texNumber(reader.bandB(i))} - ${texOperand(reader.bandA(i))}\\cdot ${texOperand(reader.cPrime(i - 1))}`, result: texNumber(reader.w(i)) }] },
-      { lhs: `c'_{${i}}`, symbols: frac(cSymbol, `w_{${i}}`), lines: [{ substituted: frac(texNumber(reader.bandC(i)), texNumber(reader.w(i))), result: texNumber(reader.cPrime(i)) }] },
-    ]));
-    blocks.push(block([
-      {
-        lhs: `d'_{${i}}`,
-        symbols: frac(`d_{${i}} - a_{${i}} d'_{${i - 1}}`, `w_{${i}}`),
-        lines: coordinateLines(() => `d'_{${i}}`, (_c, k) => frac(`${texNumber(reader.d(i)[k])} - ${texOperand(reader.bandA(i))}\\cdot ${texOperand(reader.dPrime(i - 1)[k])}`, texNumber(reader.w(i))), reader.dPrime(i)),
-      },
-    ]));
+    blocks.push(
+      block([
+        {
+          lhs: `w_{${i}}`,
+          symbols: `${b} - a_{${i}} c'_{${i - 1}}`,
+          lines: [
+            {
+              substituted: `${texNumber(reader.bandB(i))} - ${texOperand(reader.bandA(i))}\\cdot ${texOperand(reader.cPrime(i - 1))}`,
+              result: texNumber(reader.w(i)),
+            },
+          ],
+        },
+        {
+          lhs: `c'_{${i}}`,
+          symbols: frac(cSymbol, `w_{${i}}`),
+          lines: [{ substituted: frac(texNumber(reader.bandC(i)), texNumber(reader.w(i))), result: texNumber(reader.cPrime(i)) }],
+        },
+      ]),
+    );
+    blocks.push(
+      block([
+        {
+          lhs: `d'_{${i}}`,
+          symbols: frac(`d_{${i}} - a_{${i}} d'_{${i - 1}}`, `w_{${i}}`),
+          lines: coordinateLines(
+            () => `d'_{${i}}`,
+            (_c, k) =>
+              frac(
+                `${texNumber(reader.d(i)[k])} - ${texOperand(reader.bandA(i))}\\cdot ${texOperand(reader.dPrime(i - 1)[k])}`,
+                texNumber(reader.w(i)),
+              ),
+            reader.dPrime(i),
+          ),
+        },
+      ]),
+    );
   }
   const prose: Paragraph[] = [
     i === 0
-      ? ['Forward elimination starts at the top row of ', math(matrix), ': divide it by its pivot ', math('w_0'), ' so that its diagonal entry becomes 1.']
-      : ['Forward elimination, row ', math(String(i)), ': subtract ', math(`a_{${i}}`), ' times the row above (already divided by its pivot) to clear the sub-diagonal entry, then divide by the new pivot ', math(`w_{${i}}`), '.'],
+      ? [
+          'Forward elimination starts at the top row of ',
+          math(matrix),
+          ': divide it by its pivot ',
+          math('w_0'),
+          ' so that its diagonal entry becomes 1.',
+        ]
+      : [
+          'Forward elimination, row ',
+          math(String(i)),
+          ': subtract ',
+          math(`a_{${i}}`),
+          ' times the row above (already divided by its pivot) to clear the sub-diagonal entry, then divide by the new pivot ',
+          math(`w_{${i}}`),
+          '.',
+        ],
   ];
   if (i === reader.n - 1) prose.push(['The last row has no entry right of the diagonal in the band, so ', math(`c'_{${i}} = 0`), '.']);
   return {
@@ -63,15 +121,29 @@ export function backStep(i: number, reader: SystemReader): Step {
     : {
         lhs: x(i),
         symbols: `d'_{${i}} - c'_{${i}}\\,${x(i + 1)}`,
-        lines: coordinateLines((c) => x(i, c), (_c, k) => `${texNumber(reader.dPrime(i)[k])} - ${texOperand(reader.cPrime(i))}\\cdot ${texOperand(reader.x(i + 1)[k])}`, result),
+        lines: coordinateLines(
+          (c) => x(i, c),
+          (_c, k) => `${texNumber(reader.dPrime(i)[k])} - ${texOperand(reader.cPrime(i))}\\cdot ${texOperand(reader.x(i + 1)[k])}`,
+          result,
+        ),
       };
   const prose: Paragraph[] = [
     last
       ? ['Back substitution starts at the bottom: after elimination the last row reads ', math(`${x(i)} = d'_{${i}}`), '.']
-      : ['Back substitution, row ', math(String(i)), ': the row now reads ', math(`${x(i)} + c'_{${i}} ${x(i + 1)} = d'_{${i}}`), ', and ', math(x(i + 1)), ' is known from the row below.'],
+      : [
+          'Back substitution, row ',
+          math(String(i)),
+          ': the row now reads ',
+          math(`${x(i)} + c'_{${i}} ${x(i + 1)} = d'_{${i}}`),
+          ', and ',
+          math(x(i + 1)),
+          ' is known from the row below.',
+        ],
   ];
-  if (!reader.cyclic && i === 0) prose.push(['That is the last unknown: every slope ', math('m_i'), ' is known, in ', math('O(n)'), ' operations and memory.']);
-  if (reader.cyclic) prose.push(['For the closed curve this solves ', math("A'\\hat{m} = d"), '; the corners are put back in the last steps.']);
+  if (!reader.cyclic && i === 0)
+    prose.push(['That is the last unknown: every slope ', math('m_i'), ' is known, in ', math('O(n)'), ' operations and memory.']);
+  if (reader.cyclic)
+    prose.push(['For the closed curve this solves ', math("A'\\hat{m} = d"), '; the corners are put back in the last steps.']);
   return {
     title: `Back substitution, row ${i}`,
     prose,

@@ -4,13 +4,14 @@
  * then the point at ū, as the sum of the contributions of P_i, h_i m_i, P_{i+1} and h_i m_{i+1}
  * weighted by the Hermite basis functions, and as the polynomial in ū.
  */
-import type { Vec2 } from '../../core/types';
+
 import { coefficientScales, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import { coefficientsOf } from '../../core/layout';
+import type { Vec2 } from '../../core/types';
 import { intervalOfDrawStep, isEvaluationStep } from '../../state/derivation';
+import { type Formula, subscriptDigits, texNumber, texOperand } from '../../ui/tex';
 import { COORDINATES } from './slope-parts';
 import { block, math, type Step, type StepInput, type StepValue } from './step-types';
-import { subscriptDigits, texNumber, texOperand, type Formula } from '../../ui/tex';
 
 export interface HermiteBasisFunction {
   /** "00", "10", "01" or "11". */
@@ -53,7 +54,14 @@ export function buildDrawStep(index: number, input: StepInput): Step {
 
 function coefficientValues(i: number, coefficients: ReturnType<typeof coefficientsOf>): StepValue[] {
   const scales = coefficientScales(coefficients);
-  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({ key: 'coefficients', index: i, coefficient: name, label: `a_{[${i}]${k}}`, value: coefficients[name], scales }));
+  return (['a0', 'a1', 'a2', 'a3'] as const).map((name, k) => ({
+    key: 'coefficients',
+    index: i,
+    coefficient: name,
+    label: `a_{[${i}]${k}}`,
+    value: coefficients[name],
+    scales,
+  }));
 }
 
 /** Interval i's a0..a3 for x and for y, from the Hermite formulas. */
@@ -63,22 +71,62 @@ function coefficientStep(interval: number, input: StepInput): Step {
   const scales = coefficientScales(coefficients);
   const coordinate = (c: 'x' | 'y', k: 0 | 1): Formula[] => [
     { lhs: `a_{[${i}]0}^{${c}}`, symbols: `${c}_{${i}}`, lines: [{ result: texNumber(a0[k], scales[k]) }] },
-    { lhs: `a_{[${i}]1}^{${c}}`, symbols: `${c}'_{${i}} h_{${i}}`, lines: [{ substituted: `${texOperand(slopeStart[k])}\\cdot ${texOperand(h)}`, result: texNumber(a1[k], scales[k]) }] },
+    {
+      lhs: `a_{[${i}]1}^{${c}}`,
+      symbols: `${c}'_{${i}} h_{${i}}`,
+      lines: [{ substituted: `${texOperand(slopeStart[k])}\\cdot ${texOperand(h)}`, result: texNumber(a1[k], scales[k]) }],
+    },
     {
       lhs: `a_{[${i}]2}^{${c}}`,
       symbols: `3(${c}_{${j}} - ${c}_{${i}}) - 2${c}'_{${i}} h_{${i}} - ${c}'_{${j}} h_{${i}}`,
-      lines: [{ substituted: `3(${texNumber(end[k])} - ${texOperand(start[k])}) - 2\\cdot ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} - ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a2[k], scales[k]) }],
+      lines: [
+        {
+          substituted: `3(${texNumber(end[k])} - ${texOperand(start[k])}) - 2\\cdot ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} - ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`,
+          result: texNumber(a2[k], scales[k]),
+        },
+      ],
     },
     {
       lhs: `a_{[${i}]3}^{${c}}`,
       symbols: `2(${c}_{${i}} - ${c}_{${j}}) + ${c}'_{${i}} h_{${i}} + ${c}'_{${j}} h_{${i}}`,
-      lines: [{ substituted: `2(${texNumber(start[k])} - ${texOperand(end[k])}) + ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} + ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`, result: texNumber(a3[k], scales[k]) }],
+      lines: [
+        {
+          substituted: `2(${texNumber(start[k])} - ${texOperand(end[k])}) + ${texOperand(slopeStart[k])}\\cdot ${texOperand(h)} + ${texOperand(slopeEnd[k])}\\cdot ${texOperand(h)}`,
+          result: texNumber(a3[k], scales[k]),
+        },
+      ],
     },
   ];
   return {
     title: `Interval ${i}, from P${subscriptDigits(i)} to P${subscriptDigits(j)}: the coefficients`,
     prose: [
-      ['On interval ', math(String(i)), ' the cubic passes through ', math(`P_{${i}}`), ' at ', math('\\bar u = 0'), ' and ', math(`P_{${j}}`), ' at ', math('\\bar u = 1'), ', with the slopes ', math(`m_{${i}}`), ' and ', math(`m_{${j}}`), '. They are slopes in ', math('u'), ', and ', math('u'), ' advances by ', math(`h_{${i}} = ${texNumber(h)}`), ' while ', math('\\bar u'), ' goes from 0 to 1, so they enter times ', math(`h_{${i}}`), ':'],
+      [
+        'On interval ',
+        math(String(i)),
+        ' the cubic passes through ',
+        math(`P_{${i}}`),
+        ' at ',
+        math('\\bar u = 0'),
+        ' and ',
+        math(`P_{${j}}`),
+        ' at ',
+        math('\\bar u = 1'),
+        ', with the slopes ',
+        math(`m_{${i}}`),
+        ' and ',
+        math(`m_{${j}}`),
+        '. They are slopes in ',
+        math('u'),
+        ', and ',
+        math('u'),
+        ' advances by ',
+        math(`h_{${i}} = ${texNumber(h)}`),
+        ' while ',
+        math('\\bar u'),
+        ' goes from 0 to 1, so they enter times ',
+        math(`h_{${i}}`),
+        ':',
+      ],
     ],
     blocks: [block(coordinate('x', 0)), block(coordinate('y', 1))],
     values: coefficientValues(i, coefficients),
@@ -120,7 +168,21 @@ function evaluationStep(interval: number, input: StepInput): Step {
   return {
     title: `Interval ${i}, from P${subscriptDigits(i)} to P${subscriptDigits(j)}: the point at ū`,
     prose: [
-      ['Move ', math('\\bar u'), ' with the slider: the point on the canvas follows. Each Hermite basis function weighs one of the four data of the interval: the two points and the two slopes times ', math(`h_{${i}}`), '. At ', math('\\bar u = 0'), ' only ', math(`P_{${i}}`), ' counts, at ', math('\\bar u = 1'), ' only ', math(`P_{${j}}`), '.'],
+      [
+        'Move ',
+        math('\\bar u'),
+        ' with the slider: the point on the canvas follows. Each Hermite basis function weighs one of the four data of the interval: the two points and the two slopes times ',
+        math(`h_{${i}}`),
+        '. At ',
+        math('\\bar u = 0'),
+        ' only ',
+        math(`P_{${i}}`),
+        ' counts, at ',
+        math('\\bar u = 1'),
+        ' only ',
+        math(`P_{${j}}`),
+        '.',
+      ],
     ],
     blocks: [block([sum]), block([polynomial], ['The same point from the coefficients of the previous step:'])],
     values: [{ key: 'evaluate.value', label: `P(${u})`, value: point.value }],

@@ -2,10 +2,11 @@
  * Stages 1 and 2 of the pipeline: instantiate the curve (method and its parameters), then set the
  * control points and the knots u_i with the chosen parametrization (MATH.md, "Parametrizations").
  */
-import { PARABOLA_POINT_COUNT, type EditorState } from '../../state/state';
+
 import { isClosed, knotAt, pointAt, spanAt, wrapIndex } from '../../core/curve-parts';
-import { block, math, type FormulaBlock, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
-import { sub, subscriptDigits, texNumber, texOperand, texPair, texText, type Formula } from '../../ui/tex';
+import { type EditorState, PARABOLA_POINT_COUNT } from '../../state/state';
+import { type Formula, sub, subscriptDigits, texNumber, texOperand, texPair, texText } from '../../ui/tex';
+import { block, type FormulaBlock, math, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
 
 /** How many control points stage 2's overview lists before "…". */
 const MAX_LISTED_POINTS = 8;
@@ -21,27 +22,77 @@ function methodProse(state: EditorState): Paragraph[] {
   const closed = state.closed;
   switch (state.family) {
     case 'finite-difference':
-      return [['Finite differences: each slope ', math("x'_i"), ' is the plain average of the two secant slopes beside its knot', closed ? ' (indices wrap around the closed curve).' : ', one-sided at the two ends.']];
+      return [
+        [
+          'Finite differences: each slope ',
+          math("x'_i"),
+          ' is the plain average of the two secant slopes beside its knot',
+          closed ? ' (indices wrap around the closed curve).' : ', one-sided at the two ends.',
+        ],
+      ];
     case 'cardinal':
       return [
-        ['Cardinal spline with tension ', math(`c = ${texNumber(state.tension)}`), ': the slopes are ', math('(1-c)'), ' times the Catmull-Rom tangent.'],
+        [
+          'Cardinal spline with tension ',
+          math(`c = ${texNumber(state.tension)}`),
+          ': the slopes are ',
+          math('(1-c)'),
+          ' times the Catmull-Rom tangent.',
+        ],
         [math('c = 0'), ' gives the Catmull-Rom spline, ', math('c = 1'), ' zero slopes: the zigzag polyline.'],
       ];
     case 'natural':
-      if (closed) return [['Periodic C² spline: ', math("x''"), ' is continuous at every knot, including where the curve closes; the end condition does not apply. The slopes come from one cyclic tridiagonal system.']];
+      if (closed)
+        return [
+          [
+            'Periodic C² spline: ',
+            math("x''"),
+            ' is continuous at every knot, including where the curve closes; the end condition does not apply. The slopes come from one cyclic tridiagonal system.',
+          ],
+        ];
       switch (state.end) {
         case 'natural':
-          return [['Natural spline: ', math("x''"), ' is continuous at every inner knot (C²) and zero at both ends. The slopes come from one tridiagonal system.']];
+          return [
+            [
+              'Natural spline: ',
+              math("x''"),
+              ' is continuous at every inner knot (C²) and zero at both ends. The slopes come from one tridiagonal system.',
+            ],
+          ];
         case 'clamped':
           return [['Clamped spline: C² at every inner knot, with the two end slopes given. The slopes come from one tridiagonal system.']];
         case 'not-a-knot':
           if (state.points.length === PARABOLA_POINT_COUNT) {
             return [
-              ['Not-a-knot spline with 3 points: ', math('u_1 = u_{n-2}'), ' is the only inner knot, and ', math("x'''"), ' continuous there makes the two intervals one cubic through the three points: the interpolating parabola (MATH.md).'],
-              ['So rows 0 and 2 are the parabola’s: ', math("x'_0 + x'_1 = 2 v_0"), ' and ', math("x'_1 + x'_2 = 2 v_1"), ' (its slope is linear in ', math('u'), ', so on each interval the mean of the end slopes is the secant slope); row 1 is the C² row. The slopes come from this tridiagonal system.'],
+              [
+                'Not-a-knot spline with 3 points: ',
+                math('u_1 = u_{n-2}'),
+                ' is the only inner knot, and ',
+                math("x'''"),
+                ' continuous there makes the two intervals one cubic through the three points: the interpolating parabola (MATH.md).',
+              ],
+              [
+                'So rows 0 and 2 are the parabola’s: ',
+                math("x'_0 + x'_1 = 2 v_0"),
+                ' and ',
+                math("x'_1 + x'_2 = 2 v_1"),
+                ' (its slope is linear in ',
+                math('u'),
+                ', so on each interval the mean of the end slopes is the secant slope); row 1 is the C² row. The slopes come from this tridiagonal system.',
+              ],
             ];
           }
-          return [['Not-a-knot spline: C² at every inner knot, and ', math("x'''"), ' continuous at ', math('u_1'), ' and ', math('u_{n-2}'), ' (the first and last inner knots are not real joins). The slopes come from one tridiagonal system.']];
+          return [
+            [
+              'Not-a-knot spline: C² at every inner knot, and ',
+              math("x'''"),
+              ' continuous at ',
+              math('u_1'),
+              ' and ',
+              math('u_{n-2}'),
+              ' (the first and last inner knots are not real joins). The slopes come from one tridiagonal system.',
+            ],
+          ];
       }
   }
 }
@@ -84,7 +135,15 @@ function instantiateStep({ state, solution }: StepInput): Step {
     : [`An open curve through n = ${n} points, so it has ${solution.intervalCount} intervals.`];
   return {
     title: 'The method and its parameters',
-    prose: [...methodProse(state), shape, ['On every interval the curve is a cubic in the local parameter ', math('\\bar u'), ': four coefficients per coordinate, fixed by the two end points and the two end slopes.']],
+    prose: [
+      ...methodProse(state),
+      shape,
+      [
+        'On every interval the curve is a cubic in the local parameter ',
+        math('\\bar u'),
+        ': four coefficients per coordinate, fixed by the two end points and the two end slopes.',
+      ],
+    ],
     blocks,
     values,
     evaluation: null,
@@ -99,7 +158,11 @@ function parametrizationFormula(state: EditorState): Formula {
     case 'chordal':
       return { lhs: 'u_{i+1}', symbols: 'u_i + \\lVert P_{i+1} - P_i \\rVert', lines: [] };
     case 'centripetal':
-      return { lhs: 'u_{i+1}', symbols: 'u_i + \\lVert P_{i+1} - P_i \\rVert^{\\alpha}', lines: [{ lhs: '\\alpha', result: texNumber(state.alpha) }] };
+      return {
+        lhs: 'u_{i+1}',
+        symbols: 'u_i + \\lVert P_{i+1} - P_i \\rVert^{\\alpha}',
+        lines: [{ lhs: '\\alpha', result: texNumber(state.alpha) }],
+      };
     case 'custom':
       return { lhs: 'u_i', symbols: texText('given (strictly increasing)'), lines: [] };
   }
@@ -124,10 +187,25 @@ function pointsOverviewStep({ state, solution }: StepInput): Step {
   };
   const spans: Formula = { lhs: 'h_i', symbols: 'u_{i+1} - u_i', lines: [] };
   const prose: Paragraph[] = [
-    [`The ${n} control points fill the notes' val, the knots `, math('u_0 < u_1 < \\dots'), " fill pos, starting at ", math('u_0 = 0'), '.'],
+    [
+      `The ${n} control points fill the notes' val, the knots `,
+      math('u_0 < u_1 < \\dots'),
+      ' fill pos, starting at ',
+      math('u_0 = 0'),
+      '.',
+    ],
     [PARAMETRIZATION_PROSE[state.parametrization], ' The result depends on the parametrization!'],
   ];
-  if (isClosed(solution)) prose.push(['The curve is closed: one more knot ', math(`u_{${n}}`), ' ends the interval from ', math(`P_{${n - 1}}`), ' back to ', math('P_0'), '.']);
+  if (isClosed(solution))
+    prose.push([
+      'The curve is closed: one more knot ',
+      math(`u_{${n}}`),
+      ' ends the interval from ',
+      math(`P_{${n - 1}}`),
+      ' back to ',
+      math('P_0'),
+      '.',
+    ]);
   return {
     title: 'Points and parametrization',
     prose,
@@ -160,13 +238,22 @@ function knotStep(interval: number, { state, solution }: StepInput): Step {
       knot = { lhs, symbols: `${sub('u', a)} + 1`, lines: [{ substituted: `${texNumber(previous)} + 1`, result: texNumber(next) }] };
       break;
     case 'chordal':
-      knot = { lhs, symbols: `${sub('u', a)} + ${chord}`, lines: [{ substituted: `${texNumber(previous)} + ${chordTex(from, to)}`, result: texNumber(next) }] };
+      knot = {
+        lhs,
+        symbols: `${sub('u', a)} + ${chord}`,
+        lines: [{ substituted: `${texNumber(previous)} + ${chordTex(from, to)}`, result: texNumber(next) }],
+      };
       break;
     case 'centripetal':
       knot = {
         lhs,
         symbols: `${sub('u', a)} + ${chord}^{\\alpha}`,
-        lines: [{ substituted: `${texNumber(previous)} + \\left(${chordTex(from, to)}\\right)^{${texNumber(state.alpha)}}`, result: texNumber(next) }],
+        lines: [
+          {
+            substituted: `${texNumber(previous)} + \\left(${chordTex(from, to)}\\right)^{${texNumber(state.alpha)}}`,
+            result: texNumber(next),
+          },
+        ],
       };
       break;
     case 'custom':
@@ -178,10 +265,26 @@ function knotStep(interval: number, { state, solution }: StepInput): Step {
     symbols: `${sub('u', a + 1)} - ${sub('u', a)}`,
     lines: [{ substituted: `${texNumber(next)} - ${texOperand(previous)}`, result: texNumber(h) }],
   };
-  const closing = b !== a + 1 ? [['This interval closes the curve: it runs from ', math(sub('P', a)), ' back to ', math(`P_{${b}}`), '.']] satisfies Paragraph[] : [];
+  const closing =
+    b !== a + 1
+      ? ([['This interval closes the curve: it runs from ', math(sub('P', a)), ' back to ', math(`P_{${b}}`), '.']] satisfies Paragraph[])
+      : [];
   return {
     title: `Knot u${subscriptDigits(interval + 1)} and h${subscriptDigits(interval)}`,
-    prose: [['Interval ', math(String(interval)), ' joins ', math(sub('P', a)), ' and ', math(sub('P', b)), ': its length in u is ', math(sub('h', a)), '.'], ...closing],
+    prose: [
+      [
+        'Interval ',
+        math(String(interval)),
+        ' joins ',
+        math(sub('P', a)),
+        ' and ',
+        math(sub('P', b)),
+        ': its length in u is ',
+        math(sub('h', a)),
+        '.',
+      ],
+      ...closing,
+    ],
     blocks: [block([knot, span])],
     values: [
       { key: 'knots', index: interval + 1, label: sub('u', interval + 1), value: next },

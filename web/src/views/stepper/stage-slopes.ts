@@ -6,16 +6,20 @@
  *   Thomas algorithm, forward elimination and back substitution (./slopes-thomas.ts); for a
  *   closed curve the Sherman-Morrison parts on top (./slopes-sherman-morrison.ts).
  */
-import { slopePhaseAt, type RowPhase, type SinglePhase, type SlopePhase } from '../../state/derivation';
-import type { Step, StepInput } from './step-types';
+import { type RowPhase, type SinglePhase, type SlopePhase, slopePhaseAt } from '../../state/derivation';
 import { cardinalStep, finiteDifferenceStep } from './slopes-local';
 import { systemRowStep } from './slopes-rows';
-import { backStep, forwardStep } from './slopes-thomas';
 import { correctedSlopeStep, correctionVectorStep, factorStep, shermanMorrisonSetupStep } from './slopes-sherman-morrison';
+import { backStep, forwardStep } from './slopes-thomas';
+import type { Step, StepInput } from './step-types';
 import { SystemReader } from './system-reader';
 
 /** A phase's builder: of the sub-step about a row, or of its single sub-step. */
-type PhaseBuilder<P extends SlopePhase> = P extends RowPhase ? (row: number, input: StepInput) => Step : P extends SinglePhase ? (input: StepInput) => Step : never;
+type PhaseBuilder<P extends SlopePhase> = P extends RowPhase
+  ? (row: number, input: StepInput) => Step
+  : P extends SinglePhase
+    ? (input: StepInput) => Step
+    : never;
 
 /** The reader of the C2 family's system (stage 3 has phases of the system only when there is one). */
 function reader(input: StepInput): SystemReader {

@@ -116,4 +116,3 @@ export function block(formulas: readonly Formula[], caption?: Paragraph): Formul
 export function math(tex: string): InlineMath {
   return { tex };
 }
-

@@ -12,19 +12,31 @@
  * typeset again in idle time (./idle-work.ts), dimmed until then; at rest they are the core's
  * numbers again.
  */
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
-import { formatComputed, formatNumber } from '../../ui/format';
-import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
-import { PanelShell } from '../../view/panel-shell';
+
+import {
+  currentPosition,
+  goToStep,
+  nextPosition,
+  previousPosition,
+  type StepPosition,
+  setUbar,
+  stepBack,
+  stepCount,
+  stepForward,
+  ubarOf,
+} from '../../state/derivation';
 import { PIPELINE_STEPS } from '../../state/state';
-import { currentPosition, goToStep, nextPosition, previousPosition, setUbar, stepBack, stepCount, stepForward, ubarOf, type StepPosition } from '../../state/derivation';
-import { SmallPlot, type PlotColor, type PlotSeries } from '../../ui/small-plot';
-import { loadMathRenderer, type MathRenderer } from './math-renderer';
-import { runWhenIdle, type IdleTask, type IdleWork } from './idle-work';
-import { HERMITE_BASIS } from './stage-draw';
-import { numbersOf, valuePath, type Paragraph, type Step, type StepInput } from './step-types';
-import { buildStep, STAGE_TITLES } from './steps';
+import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
+import { formatComputed, formatNumber } from '../../ui/format';
+import { type PlotColor, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { blockTex, texNumber } from '../../ui/tex';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { PanelShell } from '../../view/panel-shell';
+import { type IdleTask, type IdleWork, runWhenIdle } from './idle-work';
+import { loadMathRenderer, type MathRenderer } from './math-renderer';
+import { HERMITE_BASIS } from './stage-draw';
+import { numbersOf, type Paragraph, type Step, type StepInput, valuePath } from './step-types';
+import { buildStep, STAGE_TITLES } from './steps';
 import { TypesetPool } from './typeset-pool';
 
 /** The ū slider's resolution. */
@@ -94,7 +106,12 @@ class StepperPanel implements View {
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#context = context;
-    this.#shell = new PanelShell(root, context, { name: 'stepper', title: 'Step through the derivation', testId: 'stepper', render: (frame) => this.render(frame) });
+    this.#shell = new PanelShell(root, context, {
+      name: 'stepper',
+      title: 'Step through the derivation',
+      testId: 'stepper',
+      render: (frame) => this.render(frame),
+    });
     const section = this.#shell.section;
 
     this.#tabs = STAGE_TITLES.map((title, k) => {
@@ -230,7 +247,10 @@ class StepperPanel implements View {
         this.#mathState = 'failed';
         this.#shownKey = '';
         this.#cancelTypesetting();
-        setText(this.#formulas, `The formulas could not be loaded (${cause instanceof Error ? cause.message : String(cause)}). Reload the page to try again.`);
+        setText(
+          this.#formulas,
+          `The formulas could not be loaded (${cause instanceof Error ? cause.message : String(cause)}). Reload the page to try again.`,
+        );
       },
     );
   }
@@ -251,7 +271,15 @@ class StepperPanel implements View {
 
   #renderStep(position: StepPosition, step: Step): void {
     const texts = step.blocks.map((block) => blockTex(block.formulas));
-    const key = JSON.stringify([position, this.#mathState, step.title, step.prose, step.blocks.map((block) => block.caption), texts, step.values]);
+    const key = JSON.stringify([
+      position,
+      this.#mathState,
+      step.title,
+      step.prose,
+      step.blocks.map((block) => block.caption),
+      texts,
+      step.values,
+    ]);
     if (key === this.#shownKey) return;
     this.#shownKey = key;
     const place = JSON.stringify([position, this.#mathState]);
@@ -365,7 +393,11 @@ class StepperPanel implements View {
   /** A paragraph of prose with its math typeset (the last rebuild's element when it is the same). */
   #paragraph(paragraph: Paragraph, pool: TypesetPool): HTMLElement {
     return pool.take(`p|${JSON.stringify(paragraph)}`, () =>
-      element('p', null, ...paragraph.map((part) => (typeof part === 'string' ? part : this.#typeset(pool, 'span', 'sl-stepper__math', part.tex, false)))),
+      element(
+        'p',
+        null,
+        ...paragraph.map((part) => (typeof part === 'string' ? part : this.#typeset(pool, 'span', 'sl-stepper__math', part.tex, false))),
+      ),
     );
   }
 

@@ -4,10 +4,10 @@
  * current sub-step is ever built, so a curve with 10,000 points costs no more than one with 5.
  */
 import type { StepPosition } from '../../state/derivation';
-import type { Step, StepInput } from './step-types';
+import { buildDrawStep } from './stage-draw';
 import { buildSetupStep } from './stage-setup';
 import { buildSlopeStep } from './stage-slopes';
-import { buildDrawStep } from './stage-draw';
+import type { Step, StepInput } from './step-types';
 
 /** The names of the pipeline's stages 1..4, as in the course notes. */
 export const STAGE_TITLES: readonly string[] = [

@@ -1,8 +1,9 @@
 /** The C2 family's tridiagonal system and its recorded steps, read by the Thomas algorithm's names. */
-import type { TridiagonalSystem, Vec2 } from '../../core/types';
+
 import { pairAt } from '../../core/layout';
-import type { StepInput } from './step-types';
+import type { TridiagonalSystem, Vec2 } from '../../core/types';
 import type { Coordinate } from './slope-parts';
+import type { StepInput } from './step-types';
 
 /**
  * Reads the system and its recorded steps by the Thomas algorithm's names: row i is

@@ -5,8 +5,9 @@
  * storage that cannot be read or written (private modes, blocked storage) is silently ignored:
  * the help line then just shows again next time.
  */
-import type { View, ViewContext, ViewFactory } from '../../view/frame';
+
 import { element } from '../../ui/cells';
+import type { View, ViewContext, ViewFactory } from '../../view/frame';
 
 /** The local-storage key of the dismissal. */
 export const HELP_DISMISSED_KEY = 'spline-lab:help-dismissed';
