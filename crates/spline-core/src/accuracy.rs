@@ -33,17 +33,34 @@ impl TridiagonalSystem {
     /// ends, the 3-point parabola) a few Thomas solves with A and Aᵀ.
     pub fn relative_error_bound(&self) -> f64 {
         let slopes = self.solution();
-        let largest = slopes.iter().fold(0.0_f64, |largest, slope| {
-            largest.max(slope.abs().max_element())
-        });
-        let weights = self.error_weights(slopes);
-        let bound = [
-            weights.iter().map(|w| w.x).collect::<Vec<_>>(),
-            weights.iter().map(|w| w.y).collect(),
-        ]
-        .iter()
-        .map(|weights| self.inverse_weighted_norm(weights))
-        .fold(0.0_f64, f64::max);
+        // One pass: the largest slope, the rows' dominance ρ = max_i (|a_i| + |c_i|) / |b_i| and
+        // max_i g_i / |b_i|, all that Varah's bound needs (see
+        // `hager_inverse_weighted_norm`).
+        let (largest, dominance, scaled) = (0..slopes.len()).fold(
+            (0.0_f64, 0.0_f64, DVec2::ZERO),
+            |(largest, dominance, scaled), i| {
+                let diagonal = self.diagonal[i].abs();
+                (
+                    largest.max(slopes[i].abs().max_element()),
+                    dominance.max(self.off_diagonal(i) / diagonal),
+                    scaled.max(self.error_weight(i, slopes) / diagonal),
+                )
+            },
+        );
+        let bound = if dominance < 1.0 || self.cyclic {
+            scaled.max_element() / (1.0 - dominance.min(1.0 - f64::EPSILON))
+        } else {
+            let weights: Vec<DVec2> = (0..slopes.len())
+                .map(|i| self.error_weight(i, slopes))
+                .collect();
+            [
+                weights.iter().map(|w| w.x).collect::<Vec<_>>(),
+                weights.iter().map(|w| w.y).collect(),
+            ]
+            .iter()
+            .map(|weights| self.hager_inverse_weighted_norm(weights))
+            .fold(0.0_f64, f64::max)
+        };
         if bound == 0.0 {
             0.0
         } else {
@@ -63,15 +80,11 @@ impl TridiagonalSystem {
         (digits.floor() as u32).min(MAX_TRUSTED_DIGITS)
     }
 
-    /// g_i = |r̂_i| + γ ((|A| |m̂|)_i + |d_i|) per coordinate, with r̂ = d - A m̂.
-    fn error_weights(&self, slopes: &[DVec2]) -> Vec<DVec2> {
+    /// g_i = |r̂_i| + γ ((|A| |m̂|)_i + |d_i|) for both coordinates, with r̂ = d - A m̂.
+    fn error_weight(&self, i: usize, slopes: &[DVec2]) -> DVec2 {
         let gamma = ROUNDING_ALLOWANCE * f64::EPSILON;
-        (0..self.diagonal.len())
-            .map(|i| {
-                let (product, magnitude) = self.row_terms(i, slopes);
-                (self.rhs[i] - product).abs() + gamma * (magnitude + self.rhs[i].abs())
-            })
-            .collect()
+        let (product, magnitude) = self.row_terms(i, slopes);
+        (self.rhs[i] - product).abs() + gamma * (magnitude + self.rhs[i].abs())
     }
 
     /// Row i of A m and of |A| |m|: the band, and the corners of a cyclic system.
@@ -79,53 +92,52 @@ impl TridiagonalSystem {
         let rows = m.len();
         let mut product = self.diagonal[i] * m[i];
         let mut magnitude = self.diagonal[i].abs() * m[i].abs();
-        if i > 0 || self.cyclic {
-            let left = m[(i + rows - 1) % rows];
-            product += self.lower[i] * left;
-            magnitude += self.lower[i].abs() * left.abs();
+        // The neighbours' indices wrap only on a cyclic system (no division in the loop).
+        let left = if i > 0 {
+            Some(i - 1)
+        } else {
+            self.cyclic.then(|| rows - 1)
+        };
+        let right = if i + 1 < rows {
+            Some(i + 1)
+        } else {
+            self.cyclic.then_some(0)
+        };
+        if let Some(left) = left {
+            product += self.lower[i] * m[left];
+            magnitude += self.lower[i].abs() * m[left].abs();
         }
-        if i + 1 < rows || self.cyclic {
-            let right = m[(i + 1) % rows];
-            product += self.upper[i] * right;
-            magnitude += self.upper[i].abs() * right.abs();
+        if let Some(right) = right {
+            product += self.upper[i] * m[right];
+            magnitude += self.upper[i].abs() * m[right].abs();
         }
         (product, magnitude)
     }
 
-    /// Each row's off-diagonal magnitude over its diagonal, (|a_i| + |c_i|) / |b_i|.
-    fn off_diagonal_ratios(&self) -> impl Iterator<Item = f64> + '_ {
+    /// Row i's off-diagonal magnitude |a_i| + |c_i| (the corners count on a cyclic system).
+    fn off_diagonal(&self, i: usize) -> f64 {
         let rows = self.diagonal.len();
-        (0..rows).map(move |i| {
-            let lower = if i > 0 || self.cyclic {
-                self.lower[i].abs()
-            } else {
-                0.0
-            };
-            let upper = if i + 1 < rows || self.cyclic {
-                self.upper[i].abs()
-            } else {
-                0.0
-            };
-            (lower + upper) / self.diagonal[i].abs()
-        })
+        let lower = if i > 0 || self.cyclic {
+            self.lower[i].abs()
+        } else {
+            0.0
+        };
+        let upper = if i + 1 < rows || self.cyclic {
+            self.upper[i].abs()
+        } else {
+            0.0
+        };
+        lower + upper
     }
 
-    /// ‖ |A⁻¹| g ‖∞ for weights g ≥ 0.
-    ///
-    /// Strictly diagonally dominant rows, ρ = max_i (|a_i| + |c_i|) / |b_i| < 1 (natural, clamped,
-    /// periodic): with D = diag(b), ‖(D⁻¹A)⁻¹‖∞ ≤ 1 / (1 - ρ) (Varah), so
-    /// ‖ |A⁻¹| g ‖∞ ≤ max_i (g_i / |b_i|) / (1 - ρ). Otherwise ‖ |A⁻¹| g ‖∞ = ‖A⁻¹ diag(g)‖∞ =
-    /// ‖diag(g) A⁻ᵀ‖₁, estimated by Hager's method with Higham's extra test vector
-    /// ([`hager_one_norm`]); a cyclic system is always dominant for increasing knots.
-    fn inverse_weighted_norm(&self, weights: &[f64]) -> f64 {
-        let dominance = self.off_diagonal_ratios().fold(0.0_f64, f64::max);
-        if dominance < 1.0 || self.cyclic {
-            let scaled = weights
-                .iter()
-                .zip(&self.diagonal)
-                .fold(0.0_f64, |largest, (g, b)| largest.max(g / b.abs()));
-            return scaled / (1.0 - dominance.min(1.0 - f64::EPSILON));
-        }
+    /// ‖ |A⁻¹| g ‖∞ for weights g ≥ 0. For strictly diagonally dominant rows, ρ < 1 (natural,
+    /// clamped, periodic; a cyclic system always is, for increasing knots), Varah's
+    /// ‖(D⁻¹A)⁻¹‖∞ ≤ 1 / (1 - ρ) with D = diag(b) gives ‖ |A⁻¹| g ‖∞ ≤ max_i (g_i / |b_i|) / (1 - ρ),
+    /// computed in [`Self::relative_error_bound`]'s one pass. Otherwise, here:
+    /// ‖ |A⁻¹| g ‖∞ = ‖A⁻¹ diag(g)‖∞ = ‖diag(g) A⁻ᵀ‖₁ for weights g ≥ 0 of one coordinate, estimated
+    /// by Hager's method with Higham's extra test vector ([`hager_one_norm`]): for the rows that are
+    /// not diagonally dominant (not-a-knot ends, the 3-point parabola).
+    fn hager_inverse_weighted_norm(&self, weights: &[f64]) -> f64 {
         let (lower_t, upper_t) = self.transposed_band();
         let apply = |vector: &[f64]| -> Vec<f64> {
             let solved = band_solve(&lower_t, &self.diagonal, &upper_t, vector);
