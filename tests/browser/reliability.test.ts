@@ -325,3 +325,39 @@ describe('history', () => {
     });
   });
 });
+
+describe('what is stored is what the student sees', () => {
+  test('a dragged point is stored to the decimals of one pixel, so its link and the fields are short', async () => {
+    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+      const before = await pageState(page);
+      const [x, y] = before.points[2] as readonly [number, number];
+      const [sx, sy] = await page.evaluate(
+        ([wx, wy]) => {
+          const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & {
+            viewTransform: { scale: number; toScreen(x: number, y: number): readonly [number, number] };
+          };
+          const rect = canvas.getBoundingClientRect();
+          const [px, py] = canvas.viewTransform.toScreen(wx, wy);
+          return [rect.left + px, rect.top + py] as const;
+        },
+        [x, y] as const,
+      );
+      await page.mouse.move(sx, sy);
+      await page.mouse.down();
+      // An odd distance in small steps, so that the pointer lands between round numbers.
+      for (let k = 1; k <= 7; k += 1) await page.mouse.move(sx + 4.37 * k, sy - 2.91 * k);
+      await page.mouse.up();
+      const moved = (await pageState(page)).points[2] as readonly [number, number];
+      expect(moved).not.toEqual([x, y]);
+      const scale = await page.evaluate(
+        () =>
+          (document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: { scale: number } })
+            .viewTransform.scale,
+      );
+      // One pixel is 1/scale world units: no more decimals than that needs.
+      const decimals = Math.max(0, Math.ceil(Math.log10(scale)));
+      for (const coordinate of moved) expect(String(coordinate).split('.')[1]?.length ?? 0).toBeLessThanOrEqual(decimals);
+      expect(encodeHash(await pageState(page))).toContain(`${moved[0]},${moved[1]}`);
+    });
+  });
+});
