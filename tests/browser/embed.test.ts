@@ -22,7 +22,7 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { decodeHash, decodeSettings, encodeHash, MAX_HASH_LENGTH } from '../../web/src/state/url';
 import { iframeSnippet } from '../../web/src/ui/share-links';
-import { ARTIFACTS_DIR, appUrl, buildApp, downloaded, type PageSession, REPO_ROOT, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, buildApp, downloaded, type PageSession, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -56,16 +56,6 @@ const SHARED_STATE: EditorState = {
 
 type Lab = HTMLElement & { splineLab: SplineLab };
 
-/** Waits for the standalone page's (or embed's) app and returns its state after the next frame. */
-async function pageState(page: Page): Promise<EditorState> {
-  await page.waitForFunction(() => (document.getElementById('spline-lab') as Lab | null)?.splineLab !== undefined);
-  return page.evaluate(() => {
-    const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-    lab.flush();
-    return lab.store.state;
-  });
-}
-
 /** The state of the <spline-lab> element with this id, once mounted. */
 async function elementState(page: Page, id: string): Promise<EditorState> {
   await page.waitForFunction(
@@ -85,7 +75,7 @@ const PWNED = 'window.__pwned=1';
 describe('links: the state in the hash, history and storage', () => {
   test('edits rewrite the hash; one history entry per pause; Back, reload and a bare URL restore', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      expect(await pageState(page)).toEqual(DEFAULT_STATE);
+      expect(await appState(page)).toEqual(DEFAULT_STATE);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
 
@@ -99,7 +89,7 @@ describe('links: the state in the hash, history and storage', () => {
         }
       });
       await page.waitForFunction(() => location.hash.includes('points=-3,-1;-1.2,1.5'));
-      const afterFirst = await pageState(page);
+      const afterFirst = await appState(page);
       expect(await page.evaluate(() => history.length)).toBe(startLength + 1);
 
       // After a pause, the next edit starts another entry.
@@ -107,40 +97,40 @@ describe('links: the state in the hash, history and storage', () => {
       await page.locator('[data-slot="controls"]').getByLabel('Method').selectOption('cardinal');
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
       expect(await page.evaluate(() => history.length)).toBe(startLength + 2);
-      const afterSecond = await pageState(page);
+      const afterSecond = await appState(page);
       expect(decodeHash(await page.evaluate(() => location.hash))).toEqual({ ok: true, state: afterSecond });
 
       await page.goBack();
       await page.waitForFunction(() => location.hash.includes('method=natural'));
-      expect(await pageState(page)).toEqual(afterFirst);
+      expect(await appState(page)).toEqual(afterFirst);
       await page.goBack();
       await page.waitForFunction(() => !location.hash.includes('-1.2,1.5'));
-      expect(await pageState(page)).toEqual(DEFAULT_STATE);
+      expect(await appState(page)).toEqual(DEFAULT_STATE);
       await page.goForward();
       await page.waitForFunction(() => location.hash.includes('-1.2,1.5'));
       await page.goForward();
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
-      expect(await pageState(page)).toEqual(afterSecond);
+      expect(await appState(page)).toEqual(afterSecond);
 
       await page.reload();
-      expect(await pageState(page)).toEqual(afterSecond);
+      expect(await appState(page)).toEqual(afterSecond);
 
       // The same browser without a hash: the state saved in local storage.
       await page.waitForTimeout(600);
       await page.goto(appUrl());
-      expect(await pageState(page)).toEqual(afterSecond);
+      expect(await appState(page)).toEqual(afterSecond);
     });
   });
 
   test('a link from the share control opens the state it was copied from', async () => {
     const permissions = { viewport: DESKTOP, permissions: ['clipboard-read', 'clipboard-write'] };
     await withPage({ url: encodeHash(SHARED_STATE), ...permissions }, async ({ page }) => {
-      expect(await pageState(page)).toEqual(SHARED_STATE);
+      expect(await appState(page)).toEqual(SHARED_STATE);
       // Edit it, then share.
       const y3 = page.getByLabel('y of P3');
       await y3.fill('2.5');
       await y3.press('Enter');
-      const edited = await pageState(page);
+      const edited = await appState(page);
       expect(edited.points[3]).toEqual([4.5, 2.5]);
       await page.locator('[data-testid="share"] summary').click();
       await page.locator('[data-testid="share-link"]').click();
@@ -149,7 +139,7 @@ describe('links: the state in the hash, history and storage', () => {
       expect(new URL(link).origin).toBe(new URL(appUrl()).origin);
 
       await withPage({ url: link, viewport: DESKTOP }, async (opened) => {
-        expect(await pageState(opened.page)).toEqual(edited);
+        expect(await appState(opened.page)).toEqual(edited);
       });
 
       // The iframe snippet's embed.html opens the same state, locked when asked.
@@ -160,7 +150,7 @@ describe('links: the state in the hash, history and storage', () => {
       const src = (/<iframe src="([^"]*)"/.exec(snippet)?.[1] ?? '').replaceAll('&amp;', '&');
       expect(new URL(src).pathname).toBe('/embed.html');
       await withPage({ url: src, viewport: DESKTOP }, async (embedded) => {
-        expect(await pageState(embedded.page)).toEqual(edited);
+        expect(await appState(embedded.page)).toEqual(edited);
         // Locked: the method cannot be changed.
         expect(await embedded.page.locator('[data-slot="controls"]').getByLabel('Method').isDisabled()).toBe(true);
       });
@@ -169,7 +159,7 @@ describe('links: the state in the hash, history and storage', () => {
 
   test('without clipboard access the share control shows the text in a read-only field', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      await pageState(page);
+      await appState(page);
       // No permission granted and the API removed: the fallback must carry the link.
       await page.evaluate(() => Object.defineProperty(navigator, 'clipboard', { value: undefined, configurable: true }));
       await page.locator('[data-testid="share"] summary').click();
@@ -178,7 +168,7 @@ describe('links: the state in the hash, history and storage', () => {
       await field.waitFor();
       expect(await field.getAttribute('readonly')).not.toBeNull();
       const link = await field.inputValue();
-      expect(decodeHash(new URL(link).hash)).toEqual({ ok: true, state: await pageState(page) });
+      expect(decodeHash(new URL(link).hash)).toEqual({ ok: true, state: await appState(page) });
     });
   });
 });
@@ -209,7 +199,7 @@ describe('hostile hashes', () => {
         dialogs.push(dialog.message());
         void dialog.dismiss();
       });
-      expect(await pageState(page)).toEqual(DEFAULT_STATE);
+      expect(await appState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
       await notice.waitFor();
       const text = (await notice.textContent()) ?? '';
@@ -224,7 +214,7 @@ describe('hostile hashes', () => {
       const x0 = page.getByLabel('x of P0');
       await x0.fill('-2.5');
       await x0.press('Enter');
-      expect((await pageState(page)).points[0]).toEqual([-2.5, -1]);
+      expect((await appState(page)).points[0]).toEqual([-2.5, -1]);
       await notice.getByRole('button', { name: 'Dismiss' }).click();
       expect(await page.locator(NOTICE).count()).toBe(0);
     });
@@ -232,7 +222,7 @@ describe('hostile hashes', () => {
 
   test('a hostile hash typed in later leaves the curve as it was', async () => {
     await withPage({ url: encodeHash(SHARED_STATE), viewport: DESKTOP }, async ({ page }) => {
-      expect(await pageState(page)).toEqual(SHARED_STATE);
+      expect(await appState(page)).toEqual(SHARED_STATE);
       await page.evaluate(
         (hash) => {
           location.hash = hash;
@@ -240,7 +230,7 @@ describe('hostile hashes', () => {
         `#v=1&points=${encodeURIComponent(`<img src=x onerror=${PWNED}>`)}`,
       );
       await page.locator(NOTICE).waitFor();
-      expect(await pageState(page)).toEqual(SHARED_STATE);
+      expect(await appState(page)).toEqual(SHARED_STATE);
       expect(await page.evaluate(() => (window as { __pwned?: number }).__pwned)).toBeUndefined();
     });
   });
@@ -446,7 +436,7 @@ describe('exports from the page', () => {
     await withPage(
       { url: `${encodeHash({ ...SHARED_STATE, family: 'natural', end: 'clamped' })}`, viewport: DESKTOP, acceptDownloads: true },
       async ({ page }) => {
-        await pageState(page);
+        await appState(page);
         const frame = await page.evaluate(() => {
           const lab = (document.getElementById('spline-lab') as Lab).splineLab;
           lab.flush();
@@ -583,7 +573,7 @@ describe('production builds', () => {
         step: { stage: 3, index: 1 },
       };
       await withUnderCsp(`${app}${encodeHash(allPanels)}`, async (index) => {
-        expect(await pageState(index.page)).toEqual(allPanels);
+        expect(await appState(index.page)).toEqual(allPanels);
         await index.page.locator('[data-testid="share"] summary').click();
         await index.page.waitForLoadState('networkidle');
         await index.page.screenshot({ path: join(ARTIFACTS_DIR, 'dist-csp.png') });
@@ -620,7 +610,7 @@ describe('production builds', () => {
       });
 
       await withUnderCsp(`${app}embed.html?locked${encodeHash(SHARED_STATE)}`, async (embed) => {
-        expect(await pageState(embed.page)).toEqual(SHARED_STATE);
+        expect(await appState(embed.page)).toEqual(SHARED_STATE);
         await embed.page.waitForLoadState('networkidle');
         expect(await embed.violations()).toEqual([]);
       });
@@ -647,7 +637,7 @@ describe('production builds', () => {
         const requests: string[] = [];
         opened.page.on('request', (request) => requests.push(request.url().slice(0, 40)));
         await opened.page.goto(url, { waitUntil: 'load' });
-        expect(await pageState(opened.page)).toEqual(SHARED_STATE);
+        expect(await appState(opened.page)).toEqual(SHARED_STATE);
         await opened.page.locator(CANVAS).waitFor();
         expect(requests.filter((request) => !request.startsWith('file:') && !request.startsWith('data:'))).toEqual([]);
         // The icon is in the file too, as a data: URL.

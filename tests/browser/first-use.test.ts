@@ -18,7 +18,7 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import type { LabelBox } from '../../web/src/ui/label-boxes';
-import { ARTIFACTS_DIR, type PageSession, withPage } from './harness';
+import { ARTIFACTS_DIR, flushApp, type PageSession, setAppState, withPage } from './harness';
 
 /** A phone, a laptop and a desktop. */
 const WIDTHS = [390, 1280, 1400] as const;
@@ -52,26 +52,9 @@ function withApp(width: number, overrides: Record<string, unknown>, body: (sessi
     await opened.page.waitForFunction(
       () => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined,
     );
-    await setState(opened.page, overrides);
+    await setAppState(opened.page, overrides);
     await body(opened);
   });
-}
-
-/** Replaces parts of the state (a view change, no undo step) and renders at once. */
-async function setState(page: Page, overrides: Record<string, unknown>): Promise<void> {
-  await page.evaluate((changes) => {
-    const lab = (
-      document.getElementById('spline-lab') as unknown as {
-        splineLab: { store: { update(edit: (s: object) => object, options: object): void }; flush(): void };
-      }
-    ).splineLab;
-    lab.store.update((state) => ({ ...state, ...changes }), { history: false });
-    lab.flush();
-  }, overrides);
-}
-
-async function flush(page: Page): Promise<void> {
-  await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { flush(): void } }).splineLab.flush());
 }
 
 async function editorState(page: Page): Promise<{ step: { stage: number; index: number } }> {
@@ -136,7 +119,7 @@ function bandProblems(selector: string): { problems: string[]; rows: number } {
 
 /** The band problems of the rows in view, once the panel has settled on its layout. */
 async function expectBandVisible(page: Page, label: string): Promise<void> {
-  await flush(page);
+  await flushApp(page);
   await expect
     .poll(
       async () => {
@@ -168,7 +151,7 @@ describe('the system for the slopes', () => {
   test.each(WIDTHS)('at %i px every entry of the band in the rows shown is visible, for 5, 12 and many points', async (width) => {
     await withApp(width, { panels: ['matrix'], family: 'natural', end: 'natural' }, async ({ page }) => {
       for (const [name, overrides] of cases) {
-        await setState(page, overrides);
+        await setAppState(page, overrides);
         await page.locator(MATRIX).scrollIntoViewIfNeeded();
         await expectBandVisible(page, `${width} px, ${name}: the first rows`);
         const pointCount = (overrides.points as Pair[]).length;
@@ -196,9 +179,9 @@ describe('the system for the slopes', () => {
     await withApp(1400, { panels: ['matrix'], family: 'finite-difference' }, async ({ page }) => {
       const heading = page.locator(`${MATRIX} .sl-panel__toggle`);
       expect(await heading.textContent()).toBe('Formulas for the slopes');
-      await setState(page, { family: 'cardinal' });
+      await setAppState(page, { family: 'cardinal' });
       expect(await heading.textContent()).toBe('Formulas for the slopes');
-      await setState(page, { family: 'natural', end: 'clamped' });
+      await setAppState(page, { family: 'natural', end: 'clamped' });
       expect(await heading.textContent()).toBe('System for the slopes');
     });
   });
@@ -247,29 +230,29 @@ describe('the stepper', () => {
       await next.focus();
       for (let k = 0; k < MAX_STEPS && (await next.getAttribute('aria-disabled')) !== 'true'; k++) {
         await page.keyboard.press('Enter');
-        await flush(page);
+        await flushApp(page);
       }
       expect(await next.getAttribute('aria-disabled')).toBe('true');
       const last = (await editorState(page)).step;
       await page.keyboard.press('Enter');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject(last);
       expect(await focusInStepper()).toBe(true);
       await page.keyboard.press('ArrowLeft');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject({ stage: last.stage, index: last.index - 1 });
       expect(await next.getAttribute('aria-disabled')).toBe('false');
 
-      await setState(page, { step: { stage: 2, index: 0 } });
+      await setAppState(page, { step: { stage: 2, index: 0 } });
       await previous.focus();
       for (let k = 0; k < MAX_STEPS && (await previous.getAttribute('aria-disabled')) !== 'true'; k++) {
         await page.keyboard.press('Enter');
-        await flush(page);
+        await flushApp(page);
       }
       expect((await editorState(page)).step).toMatchObject({ stage: 1, index: 0 });
       expect(await focusInStepper()).toBe(true);
       await page.keyboard.press('ArrowRight');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 0 });
     });
   });
@@ -298,13 +281,13 @@ describe('rounding', () => {
       })()`)) as { points: Pair[]; a2: number[] } | null;
         expect(noisy, 'a curve with rounding noise in a2').not.toBeNull();
         if (noisy === null) return;
-        await setState(page, { points: noisy.points, step: { stage: 4, index: 0 }, selectedInterval: 0 });
+        await setAppState(page, { points: noisy.points, step: { stage: 4, index: 0 }, selectedInterval: 0 });
         await page.locator(`${STEPPER} .sl-stepper__step .katex`).first().waitFor();
         await expect.poll(() => page.locator(`${STEPPER} [data-key="coefficients[0].a2"] dd`).textContent()).toBe('(0, 0)');
         // Neither the coefficient step nor the evaluation step writes the noise (e.g. 5.551·10⁻¹⁷).
         const noise = /10−1[0-9]/u;
         expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
-        await setState(page, { step: { stage: 4, index: 1 } });
+        await setAppState(page, { step: { stage: 4, index: 1 } });
         await expect.poll(() => page.locator(STEPPER).getAttribute('data-index')).toBe('1');
         await page.locator(`${STEPPER} .sl-stepper__formulas .katex`).first().waitFor();
         expect((await page.locator(`${STEPPER} .sl-stepper__formulas`).textContent()) ?? '').not.toMatch(noise);
@@ -314,7 +297,7 @@ describe('rounding', () => {
           ).toBe('0');
         }
         // A point's field and its a0 show the same digits.
-        await setState(page, {
+        await setAppState(page, {
           points: [
             [-3, -1],
             [-1.2386, 1.5],
@@ -327,7 +310,7 @@ describe('rounding', () => {
         expect(field).toBe(a0);
         expect(field).toBe('-1.239');
         // So does the knot line's field for a custom knot, like the u column.
-        await setState(page, { parametrization: 'custom', knots: [0, 1.23856, 2, 3], selectedPoint: 1 });
+        await setAppState(page, { parametrization: 'custom', knots: [0, 1.23856, 2, 3], selectedPoint: 1 });
         expect(await page.locator(`${LAB} .sl-knots__value`).inputValue()).toBe('1.239');
         expect(await page.locator(`${POINTS_PANEL} tr[data-row="1"] td:nth-child(4)`).textContent()).toBe('1.239');
       },
@@ -375,14 +358,14 @@ describe('labels', () => {
     const points = zigzag(40);
     await withApp(width, { points, parametrization: 'chordal' }, async ({ page }) => {
       for (const selectedPoint of [39, 0, 1, 20, 38]) {
-        await setState(page, { selectedPoint });
-        await flush(page);
+        await setAppState(page, { selectedPoint });
+        await flushApp(page);
         const drawn = await labelBoxes(page, `${LAB} [data-testid="knot-line"]`, 'knotLine');
         expectApart(drawn, `${width} px, u${selectedPoint} active`);
         // The active knot's label is the one always drawn.
         expect(drawn[0]?.boxes.length).toBeGreaterThanOrEqual(1);
       }
-      await setState(page, { selectedPoint: 39 });
+      await setAppState(page, { selectedPoint: 39 });
       await screenshot(page, `${LAB} [data-testid="knot-line"]`, `knot-line-${width}`);
     });
   });
@@ -400,13 +383,13 @@ describe('labels', () => {
       { points: line, selectedPoint: 1, overlays: { comb: false, compare: null, locality: false, slopeInspector: true } },
       async ({ page }) => {
         for (const points of [line, zigzag(5)]) {
-          await setState(page, { points, selectedPoint: 1 });
-          await flush(page);
+          await setAppState(page, { points, selectedPoint: 1 });
+          await flushApp(page);
           const drawn = await labelBoxes(page, `${LAB} canvas`, 'slopeInspector');
           expectApart(drawn, `${width} px`);
           expect(drawn[0]?.boxes.length, 'every arrow labelled').toBe(4);
         }
-        await setState(page, { points: line });
+        await setAppState(page, { points: line });
         await screenshot(page, `${LAB} [data-testid="spline-canvas"]`, `slope-inspector-${width}`);
       },
     );
@@ -424,7 +407,7 @@ describe('the compare label', () => {
         [3.2, -1],
         [-3, -1],
       ];
-      await setState(page, {
+      await setAppState(page, {
         points: edge,
         overlays: {
           comb: false,
@@ -433,7 +416,7 @@ describe('the compare label', () => {
           slopeInspector: false,
         },
       });
-      await flush(page);
+      await flushApp(page);
       await expect.poll(async () => (await labelBoxes(page, `${LAB} canvas`, 'compare')).length).toBeGreaterThan(0);
       const drawn = await labelBoxes(page, `${LAB} canvas`, 'compare');
       expectApart(drawn, 'compare');
@@ -456,7 +439,7 @@ describe('panel chrome', () => {
         page.locator(selector).evaluate((element) => element.getBoundingClientRect().height);
       expect(await height(`${LAB} [data-testid="share"]`), 'closed, as high as a closed panel').toBeCloseTo(await height(MATRIX), 0);
       await page.locator(share).click();
-      await setState(page, { panels: ['matrix'] });
+      await setAppState(page, { panels: ['matrix'] });
       expect(await marker(share)).toBe(await marker(toggle));
     });
   });

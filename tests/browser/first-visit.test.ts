@@ -8,13 +8,13 @@
  * tests/artifacts/.
  */
 import { join } from 'node:path';
-import type { Locator, Page } from 'playwright-core';
+import type { Locator } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
-import { ARTIFACTS_DIR, appUrl, downloaded, type PageSession, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, downloaded, type PageSession, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const DESKTOP = { width: 1280, height: 800 };
@@ -49,15 +49,6 @@ async function withApp(
       await run(opened);
     },
   );
-}
-
-/** Renders any pending frame and returns the page's state. */
-function pageState(page: Page): Promise<EditorState> {
-  return page.evaluate(() => {
-    const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
-    lab.flush();
-    return lab.store.state;
-  });
 }
 
 function isFocused(locator: Locator): Promise<boolean> {
@@ -108,12 +99,12 @@ describe('the keyboard', () => {
       expect(await hint.textContent()).toContain('Tab leaves the canvas');
       await page.keyboard.press(']');
       await page.keyboard.press(']');
-      expect((await pageState(page)).selectedPoint).toBe(1);
+      expect((await appState(page)).selectedPoint).toBe(1);
       await expect
         .poll(() => page.locator('[aria-live="polite"]', { hasText: 'selected' }).first().textContent())
         .toContain('P₁ of 10000 selected');
       await page.keyboard.press('End');
-      expect((await pageState(page)).selectedPoint).toBe(MAX_POINTS - 1);
+      expect((await appState(page)).selectedPoint).toBe(MAX_POINTS - 1);
       await page.keyboard.press('Tab');
       expect(await isFocused(canvas)).toBe(false);
       expect(await page.getByRole('button', { name: 'Zoom in' }).evaluate((element) => document.activeElement === element)).toBe(true);
@@ -130,14 +121,14 @@ describe('clamped end slopes', () => {
       await sx.fill('1');
       await sy.fill('0');
       await sy.press('Enter');
-      expect((await pageState(page)).endSlopes).toEqual([
+      expect((await appState(page)).endSlopes).toEqual([
         [1, 0],
         [1, -1],
       ]);
       await sy.press('ArrowUp');
-      expect((await pageState(page)).endSlopes[0]).toEqual([1, 0.1]);
+      expect((await appState(page)).endSlopes[0]).toEqual([1, 0.1]);
       await sy.press('Shift+ArrowDown');
-      expect((await pageState(page)).endSlopes[0]).toEqual([1, 0.09]);
+      expect((await appState(page)).endSlopes[0]).toEqual([1, 0.09]);
       // The middle rows' slopes are computed, not inputs.
       expect(await page.getByRole('textbox', { name: /end slope s₁/ }).count()).toBe(2);
       expect(await page.getByRole('textbox', { name: /end slope/ }).count()).toBe(4);
@@ -148,7 +139,7 @@ describe('clamped end slopes', () => {
       await far.fill('60');
       await far.press('Enter');
       await page.getByRole('button', { name: 'Fit the view to the points' }).click();
-      const state = await pageState(page);
+      const state = await appState(page);
       const inside = await page.evaluate((tipX) => {
         const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
         const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
@@ -193,7 +184,7 @@ describe('the points table', () => {
       // One naming: P₂ in the table's buttons as in the controls.
       // (Focusing the row's field selected P1.)
       await page.locator(CANVAS).press(']');
-      expect((await pageState(page)).selectedPoint).toBe(2);
+      expect((await appState(page)).selectedPoint).toBe(2);
       expect(await page.locator('[data-testid="points"]').getByRole('button', { name: 'Delete P₂' }).count()).toBe(1);
       expect(await page.locator('[data-slot="controls"]').getByRole('button', { name: 'Delete P₂' }).count()).toBe(1);
     });
@@ -224,7 +215,7 @@ describe('exercises', () => {
           null,
           async (opened) => {
             expect(await opened.page.locator('[data-slot="controls"]').getByLabel('Tension c').isDisabled()).toBe(true);
-            expect((await pageState(opened.page)).tension).toBe(0.5);
+            expect((await appState(opened.page)).tension).toBe(0.5);
           },
           { path: `${link.pathname.slice(1)}${link.search}${link.hash}` },
         );

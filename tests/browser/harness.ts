@@ -57,6 +57,8 @@ import { build, createServer } from 'vite';
 import { expect, inject } from 'vitest';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../scripts/lib/chromium.mjs';
 import { type StaticServer, serveStatic } from '../../scripts/lib/static-server.mjs';
+import type { SplineLab } from '../../web/src/app/mount';
+import type { EditorState } from '../../web/src/state/state';
 
 /** A running server: `url` ends in "/" and serves index.html. */
 export interface AppServer {
@@ -185,6 +187,33 @@ export async function downloaded(download: Download): Promise<Buffer> {
   const chunks: Buffer[] = [];
   for await (const chunk of await download.createReadStream()) chunks.push(chunk as Buffer);
   return Buffer.concat(chunks);
+}
+
+/** The app mounted on the page's #spline-lab (index.html, embed.html), as main.ts and embed.ts expose it. */
+type LabElement = HTMLElement & { splineLab: SplineLab };
+
+/** The page's app state after the next frame, once the app is mounted. */
+export async function appState(page: Page): Promise<EditorState> {
+  await page.waitForFunction(() => (document.getElementById('spline-lab') as LabElement | null)?.splineLab !== undefined);
+  return page.evaluate(() => {
+    const lab = (document.getElementById('spline-lab') as LabElement).splineLab;
+    lab.flush();
+    return lab.store.state;
+  });
+}
+
+/** Replaces parts of the page's app state (a view change, no undo step) and renders at once. */
+export async function setAppState(page: Page, overrides: Record<string, unknown>): Promise<void> {
+  await page.evaluate((changes) => {
+    const lab = (document.getElementById('spline-lab') as LabElement).splineLab;
+    lab.store.update((state) => ({ ...state, ...changes }), { history: false });
+    lab.flush();
+  }, overrides);
+}
+
+/** Renders the page's app at once instead of on the next animation frame. */
+export async function flushApp(page: Page): Promise<void> {
+  await page.evaluate(() => (document.getElementById('spline-lab') as LabElement).splineLab.flush());
 }
 
 /** An absolute URL as it is; anything else after the app's URL. */

@@ -19,7 +19,7 @@ import { beyondLimitMessage } from '../../web/src/core/limits';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { STORAGE_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, appUrl, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
@@ -32,16 +32,6 @@ beforeAll(async () => {
 });
 
 type Lab = HTMLElement & { splineLab: SplineLab };
-
-/** The standalone page's state after the next frame. */
-async function pageState(page: Page): Promise<EditorState> {
-  await page.waitForFunction(() => (document.getElementById('spline-lab') as Lab | null)?.splineLab !== undefined);
-  return page.evaluate(() => {
-    const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-    lab.flush();
-    return lab.store.state;
-  });
-}
 
 /** Resolves with the page's answer to a trivial question, or rejects after ANSWER_TIMEOUT_MS: a frozen tab never answers. */
 function answersWithinASecond(page: Page): Promise<number> {
@@ -73,7 +63,7 @@ describe('extreme numbers never freeze the page', () => {
   test('Bézier handles near 1e26 from a valid link: the page answers, fits the points and draws the curve', async () => {
     const link = '#method=finite-difference&parametrization=custom&knots=0,1e-9,1e9&points=0,0;1e9,1e9;0,0';
     await withPage({ url: link, viewport: DESKTOP }, async ({ page }) => {
-      const state = await pageState(page);
+      const state = await appState(page);
       expect(state.points).toEqual([
         [0, 0],
         [1e9, 1e9],
@@ -94,7 +84,7 @@ describe('extreme numbers never freeze the page', () => {
 
   test('the canvas grid and labels stay bounded whatever the zoom: a wheel far out and back answers', async () => {
     await withPage({ url: '#points=1e9,1e9;-1e9,-1e9;1e9,-1e9', viewport: DESKTOP }, async ({ page }) => {
-      await pageState(page);
+      await appState(page);
       const canvas = page.locator(CANVAS);
       await canvas.hover();
       for (let k = 0; k < 30; k += 1) await page.mouse.wheel(0, 4000);
@@ -107,7 +97,7 @@ describe('extreme numbers never freeze the page', () => {
 
 /** Leaves `saved` in the page's storage (once the page's own writes are done), then opens `hash` afresh. */
 async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<void> {
-  await pageState(page);
+  await appState(page);
   await page.waitForTimeout(800);
   await page.evaluate(([key, value]) => localStorage.setItem(key, value), [STORAGE_KEY, encodeHash(saved)] as const);
   await page.goto('about:blank');
@@ -136,7 +126,7 @@ describe('a refused link never costs the saved curve', () => {
   ])('%s: storage is untouched until an edit, and the notice opens the saved curve', async (_, hash) => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await saveThenOpen(page, SAVED, hash);
-      expect(await pageState(page)).toEqual(DEFAULT_STATE);
+      expect(await appState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
       expect(await notice.textContent()).toContain('Your saved curve is kept until you edit this one.');
       // Well past the storage's write delay: nothing was written.
@@ -144,7 +134,7 @@ describe('a refused link never costs the saved curve', () => {
       expect(await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)).toBe(encodeHash(SAVED));
 
       await notice.getByRole('button', { name: 'Open my saved curve' }).click();
-      expect(await pageState(page)).toEqual(SAVED);
+      expect(await appState(page)).toEqual(SAVED);
       expect(await notice.count()).toBe(0);
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
     });
@@ -153,7 +143,7 @@ describe('a refused link never costs the saved curve', () => {
   test('after a refused link, the first edit saves the edited curve', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await saveThenOpen(page, SAVED, '#v=2');
-      await pageState(page);
+      await appState(page);
       const y0 = page.getByLabel('y of P0');
       await y0.fill('-2');
       await y0.press('Enter');
@@ -167,13 +157,13 @@ describe('a refused link never costs the saved curve', () => {
 describe('one limit for every way in', () => {
   test('the points table refuses 1e10 with the sentence a link gives, and the curve can still be shared', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      await pageState(page);
+      await appState(page);
       const x2 = page.getByLabel('x of P2');
       await x2.fill('1e10');
       await x2.press('Enter');
       const sentence = beyondLimitMessage('x of P2', '1e10');
       expect(await page.locator('[data-testid="points"] .sl-panel__message').textContent()).toBe(sentence);
-      expect((await pageState(page)).points[2]).toEqual(DEFAULT_STATE.points[2]);
+      expect((await appState(page)).points[2]).toEqual(DEFAULT_STATE.points[2]);
       // The link with that value is refused with the same sentence.
       const link = decodeHash(
         encodeHash(DEFAULT_STATE)
@@ -184,7 +174,7 @@ describe('one limit for every way in', () => {
       // The largest value is taken, and its link opens.
       await x2.fill('1e9');
       await x2.press('Enter');
-      const state = await pageState(page);
+      const state = await appState(page);
       expect(state.points[2]).toEqual([1e9, 0.8]);
       expect(decodeHash(encodeHash(state))).toEqual({ ok: true, state });
     });
@@ -197,7 +187,7 @@ describe('no numbers of another curve', () => {
     ['coinciding chordal points', '#points=0,0;1,1;1,1;2,0&parametrization=chordal'],
   ])('%s: the points and the message, and nothing of the default curve', async (_, hash) => {
     await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
-      const state = await pageState(page);
+      const state = await appState(page);
       const error = page.locator('[data-testid="spline-error"]');
       await error.waitFor();
       const message = (await error.textContent()) ?? '';
@@ -218,13 +208,13 @@ describe('results that cannot be trusted are flagged', () => {
   test('an ill-conditioned not-a-knot system: the canvas warns how many digits remain', async () => {
     const hash = '#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot&parametrization=custom&knots=0,1,1.0000000001,2';
     await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
-      await pageState(page);
+      await appState(page);
       const warning = page.locator('[data-testid="accuracy-warning"]');
       await warning.waitFor();
       expect(await warning.textContent()).toContain('ill-conditioned');
       // Spread the knots: the warning goes.
       await page.goto(appUrl('#points=0,0;1,2;3,-1;4,1.5&method=natural&end=not-a-knot'));
-      await pageState(page);
+      await appState(page);
       expect(await warning.isHidden()).toBe(true);
     });
   });
@@ -272,14 +262,14 @@ describe('a fuzz of links', () => {
   }, async () => {
     const next = random(20261215);
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      await pageState(page);
-      let lastGood = encodeHash(await pageState(page));
+      await appState(page);
+      let lastGood = encodeHash(await appState(page));
       await page.waitForTimeout(600);
       for (let k = 0; k < FUZZ_LINKS; k += 1) {
         const hash = fuzzedLink(next);
         await page.goto(appUrl(hash));
         await page.reload();
-        const state = await pageState(page);
+        const state = await appState(page);
         await answersWithinASecond(page);
         const text = await visibleText(page);
         expect(text, hash).not.toMatch(/\bNaN\b|Infinity/);
@@ -299,7 +289,7 @@ describe('a fuzz of links', () => {
 describe('history', () => {
   test('a student who never pauses still gets a Back step per gesture, not one for the whole session', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      await pageState(page);
+      await appState(page);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
       // Ten gestures, each 300 ms after the last: never a pause of a second.
@@ -320,7 +310,7 @@ describe('history', () => {
       expect(entries).toBeLessThanOrEqual(10);
       await page.goBack();
       await page.waitForFunction(() => !location.hash.includes('points=-3,9;'));
-      const back = await pageState(page);
+      const back = await appState(page);
       expect(back.points[0]?.[1]).toBeGreaterThan(0);
     });
   });
@@ -329,7 +319,7 @@ describe('history', () => {
 describe('what is stored is what the student sees', () => {
   test('a dragged point is stored to the decimals of one pixel, so its link and the fields are short', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      const before = await pageState(page);
+      const before = await appState(page);
       const [x, y] = before.points[2] as readonly [number, number];
       const [sx, sy] = await page.evaluate(
         ([wx, wy]) => {
@@ -347,7 +337,7 @@ describe('what is stored is what the student sees', () => {
       // An odd distance in small steps, so that the pointer lands between round numbers.
       for (let k = 1; k <= 7; k += 1) await page.mouse.move(sx + 4.37 * k, sy - 2.91 * k);
       await page.mouse.up();
-      const moved = (await pageState(page)).points[2] as readonly [number, number];
+      const moved = (await appState(page)).points[2] as readonly [number, number];
       expect(moved).not.toEqual([x, y]);
       const scale = await page.evaluate(
         () =>
@@ -357,7 +347,7 @@ describe('what is stored is what the student sees', () => {
       // One pixel is 1/scale world units: no more decimals than that needs.
       const decimals = Math.max(0, Math.ceil(Math.log10(scale)));
       for (const coordinate of moved) expect(String(coordinate).split('.')[1]?.length ?? 0).toBeLessThanOrEqual(decimals);
-      expect(encodeHash(await pageState(page))).toContain(`${moved[0]},${moved[1]}`);
+      expect(encodeHash(await appState(page))).toContain(`${moved[0]},${moved[1]}`);
     });
   });
 });

@@ -16,7 +16,7 @@ import { describe, expect, test } from 'vitest';
 import type { SplineCore } from '../../web/src/core';
 import type { toSplineInput } from '../../web/src/state/state';
 import type { formatComputed } from '../../web/src/ui/format';
-import { ARTIFACTS_DIR, buildApp, type PageSession, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, buildApp, flushApp, type PageSession, setAppState, startStaticServer, withPage } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -85,26 +85,9 @@ function withApp(overrides: Record<string, unknown>, body: (session: PageSession
       () => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined,
     );
     await loadReference(opened.page);
-    await setState(opened.page, { points: POINTS, panels: ['stepper', 'matrix'], ...overrides });
+    await setAppState(opened.page, { points: POINTS, panels: ['stepper', 'matrix'], ...overrides });
     await body(opened);
   });
-}
-
-/** Replaces parts of the state (a view change, no undo step) and renders at once. */
-async function setState(page: Page, overrides: Record<string, unknown>): Promise<void> {
-  await page.evaluate((changes) => {
-    const lab = (
-      document.getElementById('spline-lab') as unknown as {
-        splineLab: { store: { update(edit: (s: object) => object, options: object): void }; flush(): void };
-      }
-    ).splineLab;
-    lab.store.update((state) => ({ ...state, ...changes }), { history: false });
-    lab.flush();
-  }, overrides);
-}
-
-async function flush(page: Page): Promise<void> {
-  await page.evaluate(() => (document.getElementById('spline-lab') as unknown as { splineLab: { flush(): void } }).splineLab.flush());
 }
 
 function editorState(page: Page): Promise<{
@@ -184,7 +167,7 @@ function expectTypeset(step: ShownStep): void {
 
 async function clickAndRender(page: Page, testId: 'stepper-next' | 'stepper-previous'): Promise<void> {
   await page.locator(`${STEPPER} [data-testid="${testId}"]`).click();
-  await flush(page);
+  await flushApp(page);
 }
 
 /** One number (or pair) to look up in the core's result: a key into the solution, and for
@@ -310,7 +293,7 @@ async function expectCoreNumbers(page: Page, steps: readonly ShownStep[], ubar: 
  * the page, each step rendered at once); returns the steps seen going forwards and going back.
  */
 async function walk(page: Page): Promise<ShownStep[]> {
-  await setState(page, { step: { stage: 1, index: 0 } });
+  await setAppState(page, { step: { stage: 1, index: 0 } });
   await shownStep(page); // KaTeX is loaded: from here on every step renders at once
   const { forward, backward } = (await page.evaluate(`(() => {
     const snapshot = ${snapshotStep.toString()};
@@ -448,7 +431,7 @@ describe('the numbers of the Thomas algorithm', () => {
         [n + 3, 3],
         [2 * n + (n - 1 - 1), 1],
       ] as const) {
-        await setState(page, { step: { stage: 3, index: index - 1 } });
+        await setAppState(page, { step: { stage: 3, index: index - 1 } });
         await clickAndRender(page, 'stepper-next');
         expect((await editorState(page)).selectedPoint).toBe(row);
         await expect.poll(() => page.locator(`${MATRIX} [data-row="${row}"].is-selected`).count()).toBe(1);
@@ -461,12 +444,12 @@ describe('the numbers of the Thomas algorithm', () => {
       const shownValues = async (): Promise<Map<string, number[]>> => {
         const map = new Map<string, number[]>();
         for (let index = 0; index < POINTS.length; index += 1) {
-          await setState(page, { step: { stage: 3, index } });
+          await setAppState(page, { step: { stage: 3, index } });
           for (const value of (await shownStep(page)).values) map.set(value.key, value.values);
         }
-        await setState(page, { step: { stage: 2, index: 0 } });
+        await setAppState(page, { step: { stage: 2, index: 0 } });
         for (let index = 0; index <= POINTS.length - 1; index += 1) {
-          await setState(page, { step: { stage: 2, index } });
+          await setAppState(page, { step: { stage: 2, index } });
           for (const value of (await shownStep(page)).values) map.set(value.key, value.values);
         }
         return map;
@@ -490,7 +473,7 @@ describe('the numbers of the Thomas algorithm', () => {
         }
       };
       check(await shownValues(), null);
-      await setState(page, { family: 'cardinal', tension: 0.25 });
+      await setAppState(page, { family: 'cardinal', tension: 0.25 });
       check(await shownValues(), 0.25);
     });
   });
@@ -504,7 +487,7 @@ describe('step 4 and the keys', () => {
         const slider = page.locator(`${STEPPER} [data-testid="stepper-ubar"]`);
         for (const ubar of [0, 0.3, 0.85, 1]) {
           await slider.fill(String(ubar));
-          await flush(page);
+          await flushApp(page);
           const state = await editorState(page);
           expect(state.step.ubar).toBe(ubar);
           expect(state.selectedInterval ?? Math.floor(state.step.index / 2)).toBe(1);
@@ -517,13 +500,13 @@ describe('step 4 and the keys', () => {
         }
         // At the ends of the interval the point is P_1 and P_2.
         await slider.fill('0');
-        await flush(page);
+        await flushApp(page);
         const start = (await shownStep(page)).values.find((value) => value.key === 'evaluate.value') as ShownValue;
         for (const [k, value] of start.values.entries()) relativelyEqual(value, (POINTS[1] as Pair)[k] as number, value);
         // The arrow keys on the slider move ū, not the step.
         await slider.focus();
         await page.keyboard.press('ArrowRight');
-        await flush(page);
+        await flushApp(page);
         const after = await editorState(page);
         expect(after.step.stage).toBe(4);
         expect(after.step.ubar).toBeGreaterThan(0);
@@ -535,21 +518,21 @@ describe('step 4 and the keys', () => {
     await withApp({ step: { stage: 2, index: 0 } }, async ({ page }) => {
       await page.locator(`${STEPPER} .sl-stepper__step`).focus();
       await page.keyboard.press('ArrowRight');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 1 });
       expect((await shownStep(page)).index).toBe(1);
       await page.keyboard.press('ArrowRight');
       await page.keyboard.press('ArrowRight');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 3 });
       await page.keyboard.press('ArrowLeft');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 2 });
       // From the first sub-step of a stage, ← goes to the last of the one before.
-      await setState(page, { step: { stage: 3, index: 0 } });
+      await setAppState(page, { step: { stage: 3, index: 0 } });
       await page.locator(`${STEPPER} .sl-stepper__step`).focus();
       await page.keyboard.press('ArrowLeft');
-      await flush(page);
+      await flushApp(page);
       expect((await editorState(page)).step).toMatchObject({ stage: 2, index: POINTS.length - 1 });
       // A step is not an edit: nothing to undo.
       expect(
@@ -571,7 +554,7 @@ interface PlottedData {
 }
 
 async function plottedData(page: Page): Promise<PlottedData> {
-  await flush(page);
+  await flushApp(page);
   return page
     .locator(PLOTS)
     .evaluate((panel) => JSON.parse(JSON.stringify((panel as HTMLElement & { continuityData?: unknown }).continuityData ?? null)));
@@ -604,7 +587,7 @@ describe('continuity plots', () => {
       expect(largestJump).toBeGreaterThan(0.01);
       await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('jumps');
 
-      await setState(page, { family: 'natural', end: 'natural' });
+      await setAppState(page, { family: 'natural', end: 'natural' });
       const natural = await plottedData(page);
       const scale = Math.max(...natural.runs.flatMap(({ samples }) => samples.map((sample) => Math.abs(sample.second[0]))));
       expect(scale).toBeGreaterThan(0.01);
@@ -641,15 +624,15 @@ describe('overlays and presets', () => {
       for (const id of ids) {
         const before = (await editorState(page)).points;
         await presets.selectOption(id);
-        await flush(page);
+        await flushApp(page);
         const applied = await editorState(page);
         expect(applied.points).not.toEqual(before);
         for (const toggle of ['comb', 'locality', 'slopeInspector']) {
           await page.locator(`#spline-lab [data-testid="overlay-${toggle}"]`).check();
         }
-        await flush(page);
+        await flushApp(page);
         expect((await editorState(page)).overlays).toMatchObject({ comb: true, locality: true, slopeInspector: true });
-        await setState(page, { selectedPoint: 1, step: { stage: 4, index: 1 } });
+        await setAppState(page, { selectedPoint: 1, step: { stage: 4, index: 1 } });
         // A drag of P1, for the locality shading: three moves merged into one gesture.
         await page.evaluate(() => {
           const lab = (
@@ -669,7 +652,7 @@ describe('overlays and presets', () => {
           lab.store.endGesture();
         });
         await page.locator('#spline-lab [data-testid="overlay-compare"]').selectOption({ index: 1 });
-        await flush(page);
+        await flushApp(page);
         expect((await editorState(page)).overlays.compare).not.toBeNull();
         await expect.poll(() => page.locator('#spline-lab [data-testid="slope-inspector"]').textContent()).toContain('Slopes at P₁');
         // Undo: the drag, then the preset.
@@ -680,7 +663,7 @@ describe('overlays and presets', () => {
         await page.evaluate(() =>
           (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo(),
         );
-        await flush(page);
+        await flushApp(page);
         expect((await editorState(page)).points).toEqual(before);
       }
     });
