@@ -3,6 +3,7 @@
  * with a message of every malformed, hostile, oversized, truncated or future hash.
  */
 import { describe, expect, test } from 'vitest';
+import { seededRandom } from '../web/src/cli/random-walk';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
 import { ALL_PANELS, DEFAULT_STATE, type EditorState, MAX_POINTS, type PanelName, PIPELINE_STEPS } from '../web/src/state/state';
 import {
@@ -17,18 +18,6 @@ import {
   PARAMETRIZATIONS,
   SETTING_OF_FIELD,
 } from '../web/src/state/url';
-
-/** mulberry32: a small seeded generator, so that a failing random case can be replayed. */
-function seededRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** Numbers that stress a decimal round trip: awkward fractions, tiny and huge magnitudes, -0. */
 const AWKWARD_NUMBERS = [0.1 + 0.2, 1 / 3, -2 / 3, 5e-324, -1e-300, MAX_MAGNITUDE, -MAX_MAGNITUDE, -0, 123456789.12345679, 1e-7];

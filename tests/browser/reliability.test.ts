@@ -15,6 +15,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
+import { seededRandom } from '../../web/src/cli/random-walk';
 import { beyondLimitMessage } from '../../web/src/core/limits';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { STORAGE_KEY } from '../../web/src/state/storage';
@@ -220,18 +221,6 @@ describe('results that cannot be trusted are flagged', () => {
   });
 });
 
-/** A small deterministic generator (mulberry32), so that a failing fuzz case can be replayed. */
-function random(seed: number): () => number {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
-  };
-}
-
 /** Values a hostile or careless link may carry in a number's place. */
 const HOSTILE_NUMBERS = ['1e9', '-1e9', '1e-9', '5e-324', '1e-300', '0', '-0', '1e10', 'NaN', '1e400', '', '1,5', '0x10', '<b>', '1e308'];
 
@@ -260,7 +249,7 @@ describe('a fuzz of links', () => {
   test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', {
     timeout: 240_000,
   }, async () => {
-    const next = random(20261215);
+    const next = seededRandom(20261215);
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await appState(page);
       let lastGood = encodeHash(await appState(page));

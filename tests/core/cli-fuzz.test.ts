@@ -4,20 +4,9 @@
  * result or an error in its place, an error is one line, and every number printed is finite.
  */
 import { describe, expect, it } from 'vitest';
+import { seededRandom } from '../../web/src/cli/random-walk';
 import { runSolve, type SolveIo } from '../../web/src/cli/solve';
 import { loadSplineCore } from '../../web/src/core';
-
-/** A small deterministic generator (mulberry32), so that a failing case can be replayed. */
-function random(seed: number): () => number {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
-  };
-}
 
 const NUMBERS = [0, -0, 1, -1, 0.5, 1e9, -1e9, 1e10, 1e-9, 5e-324, 1e-300, 1e308, 2, 3.25];
 const ODD_VALUES: unknown[] = [null, true, 'NaN', '1', [], {}, { toString: 1 }, [[1]], 'natural'];
@@ -92,7 +81,7 @@ const FUZZ_TIMEOUT_MS = 60_000;
 
 describe('a fuzz of the CLI', { timeout: FUZZ_TIMEOUT_MS }, () => {
   it('every batch gives every case its result or its error, with finite numbers only', async () => {
-    const next = random(8);
+    const next = seededRandom(8);
     let solved = 0;
     for (let batch = 0; batch < BATCHES; batch += 1) {
       const cases = Array.from({ length: CASES_PER_BATCH }, () => fuzzedCase(next));
@@ -117,7 +106,7 @@ describe('a fuzz of the CLI', { timeout: FUZZ_TIMEOUT_MS }, () => {
   });
 
   it('every single case exits 0 with its result or 1 with one line on stderr', async () => {
-    const next = random(15);
+    const next = seededRandom(15);
     for (let k = 0; k < SINGLE_CASES; k += 1) {
       const entry = fuzzedCase(next);
       const { status, out, error } = await solveText(JSON.stringify(entry));
