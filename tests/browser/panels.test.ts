@@ -559,3 +559,75 @@ describe('the panels’ pure helpers', () => {
     expect(deletePoint(two, 0)).toBe(two);
   });
 });
+
+/** The matrix panel's heading, the lead of its caption, and which of its two tables is shown. */
+async function matrixShows(page: Page): Promise<{ heading: string; lead: string; system: boolean; formulas: boolean }> {
+  return {
+    heading: (await page.locator(`${matrix} .sl-panel__toggle`).textContent()) ?? '',
+    lead: (await page.locator(`${matrix} .sl-formula p`).first().textContent()) ?? '',
+    system: await page.locator(`${matrix} .sl-system-table-scroller`).isVisible(),
+    formulas: await page.locator(`${matrix} .sl-formula-table-scroller`).isVisible(),
+  };
+}
+
+/**
+ * The one table panel (web/src/views/panels/table-panel.ts) through its configurations: the table
+ * a frame needs is the one shown (the matrix panel's system or slope formulas, with the heading and
+ * caption naming the method from ui/names.ts), the arrow keys select among the rows that stand for
+ * a knot or interval, and a row that stands for nothing (the closing row P_n = P_0 of a closed
+ * curve) is never highlighted.
+ */
+describe('the one table panel', () => {
+  test('the matrix panel shows the table the method needs, named from the one table of method names', async () => {
+    await withPanels({ points: POINTS, family: 'finite-difference' }, async ({ page }) => {
+      expect(await matrixShows(page)).toEqual({
+        heading: 'Formulas for the slopes',
+        lead: 'Finite differences: no system to solve, each slope is a formula:',
+        system: false,
+        formulas: true,
+      });
+      expect(await page.locator(`${matrix} .sl-formula-table ${ROW}`).count()).toBe(POINTS.length);
+
+      await setState(page, { family: 'cardinal', tension: 0.5 });
+      expect(await matrixShows(page)).toEqual({
+        heading: 'Formulas for the slopes',
+        lead: 'Cardinal spline: no system to solve, each slope is a formula, here c = 0.5:',
+        system: false,
+        formulas: true,
+      });
+
+      await setState(page, { family: 'natural', end: 'natural' });
+      const shown = await matrixShows(page);
+      expect(shown).toMatchObject({ heading: 'System for the slopes', system: true, formulas: false });
+      expect(shown.lead).toMatch(/^The system A x′ = d/);
+      expect(await page.locator(`${matrix} .sl-system-table ${ROW}`).count()).toBe(POINTS.length);
+    });
+  });
+
+  test('on a closed curve the closing row is never highlighted, and the arrow keys stop at the last point', async () => {
+    await withPanels({ points: POINTS, family: 'natural', closed: true }, async ({ page }) => {
+      const last = POINTS.length - 1;
+      // The closing row P_n = P_0 is shown but stands for no knot of its own.
+      expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).count()).toBe(1);
+      expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).getAttribute('data-row')).toBeNull();
+
+      // Interval n−1 runs from P_{n−1} back to P_0: those two knots are related, the closing row is not.
+      await page.locator(`${coefficients} ${ROW}[data-row="${last}"] th`).hover();
+      await flush(page);
+      const related = await page
+        .locator(`${points} ${ROW}.is-related`)
+        .evaluateAll((rows) => rows.map((row) => (row as HTMLElement).dataset.row ?? 'closing'));
+      expect(related.sort()).toEqual(['0', String(last)]);
+
+      // End selects the last point, not the closing row.
+      await page.locator(`${points} .sl-scroller`).focus();
+      await page.keyboard.press('End');
+      await flush(page);
+      expect(await page.evaluate('window.panelsLab.store.state.selectedPoint')).toBe(last);
+      await page.keyboard.press('ArrowDown');
+      await flush(page);
+      expect(await page.evaluate('window.panelsLab.store.state.selectedPoint')).toBe(last);
+      expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).getAttribute('class')).not.toMatch(/is-(selected|hovered|related)/);
+    });
+  });
+});
