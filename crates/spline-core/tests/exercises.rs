@@ -57,6 +57,14 @@ fn slip_of(exercise: &Exercise, values: &[f64]) -> Option<Slip> {
     grade.slip
 }
 
+/// Whether the core knows what `slip` would give in `exercise` (it can name that slip there).
+fn offers(exercise: &Exercise, slip: Slip) -> bool {
+    exercise
+        .slips()
+        .iter()
+        .any(|(candidate, _)| *candidate == slip)
+}
+
 /// The values `slip` gives in `exercise` (the first, where it gives two).
 fn slip_values(exercise: &Exercise, slip: Slip) -> Vec<f64> {
     exercise
@@ -308,10 +316,7 @@ fn no_knot_gap_slip_on_uniform_knots() {
             axis: Axis::X,
         },
     );
-    assert!(exercise
-        .slips()
-        .iter()
-        .all(|(slip, _)| *slip != Slip::KnotGapsLeftOut));
+    assert!(!offers(&exercise, Slip::KnotGapsLeftOut));
 }
 
 #[test]
@@ -325,10 +330,7 @@ fn the_plain_average_is_named_for_a_cardinal_slope() {
         },
     );
     // v_0 = 1, v_1 = 2/2 = 1 in x: the averages agree, so look at y: v_0 = 2, v_1 = 0.5.
-    assert!(exercise
-        .slips()
-        .iter()
-        .all(|(slip, _)| *slip != Slip::PlainAverage));
+    assert!(!offers(&exercise, Slip::PlainAverage));
     let exercise = make(
         custom(),
         Method::Cardinal { tension: 0.5 },
@@ -389,10 +391,7 @@ fn the_natural_end_row_is_named_for_a_clamped_end() {
             axis: Axis::X,
         },
     );
-    assert!(inner
-        .slips()
-        .iter()
-        .all(|(slip, _)| *slip != Slip::NaturalEndRow));
+    assert!(!offers(&inner, Slip::NaturalEndRow));
 }
 
 #[test]
@@ -476,10 +475,7 @@ fn a_flipped_sign_is_named_in_every_kind_but_knots() {
         Method::FiniteDifference,
         Target::Knot { index: 2 },
     );
-    assert!(knot
-        .slips()
-        .iter()
-        .all(|(slip, _)| *slip != Slip::SignFlipped));
+    assert!(!offers(&knot, Slip::SignFlipped));
 }
 
 #[test]
