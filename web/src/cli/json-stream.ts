@@ -55,12 +55,12 @@ class ChunkWriter {
 
 function writeValue(value: unknown, depth: number, writer: ChunkWriter): void {
   if (value instanceof LazyArray) {
-    writeLines(value.count, value.itemAt, depth, writer, '[', ']');
+    writeLines(value.count, value.itemAt, depth, writer);
   } else if (ArrayBuffer.isView(value) && !(value instanceof DataView)) {
     writeInline(value as unknown as ArrayLike<unknown>, writer);
   } else if (Array.isArray(value)) {
     if (value.every(isPlain)) writeInline(value, writer);
-    else writeLines(value.length, (index) => value[index], depth, writer, '[', ']');
+    else writeLines(value.length, (index) => value[index], depth, writer);
   } else if (typeof value === 'object' && value !== null) {
     const entries = Object.entries(value).filter(([, entry]) => entry !== undefined);
     if (entries.length === 0) {
@@ -90,26 +90,19 @@ function writeInline(values: ArrayLike<unknown>, writer: ChunkWriter): void {
 }
 
 /** An array with one item per line, indented one level deeper than `depth`. */
-function writeLines(
-  count: number,
-  itemAt: (index: number) => unknown,
-  depth: number,
-  writer: ChunkWriter,
-  open: string,
-  close: string,
-): void {
+function writeLines(count: number, itemAt: (index: number) => unknown, depth: number, writer: ChunkWriter): void {
   if (count === 0) {
-    writer.append(`${open}${close}`);
+    writer.append('[]');
     return;
   }
   const inner = INDENT.repeat(depth + 1);
-  writer.append(`${open}\n`);
+  writer.append('[\n');
   for (let index = 0; index < count; index += 1) {
     writer.append(inner);
     writeValue(itemAt(index), depth + 1, writer);
     writer.append(index + 1 < count ? ',\n' : '\n');
   }
-  writer.append(`${INDENT.repeat(depth)}${close}`);
+  writer.append(`${INDENT.repeat(depth)}]`);
 }
 
 function isPlain(value: unknown): boolean {
