@@ -92,6 +92,14 @@ pub enum SplineError {
         /// Numbers given.
         got: usize,
     },
+    /// A "make it so" exercise moves its points but keeps their number: the curve checked has
+    /// `got` points where the exercise has `needed`.
+    PointCountChanged {
+        /// The exercise's points.
+        needed: usize,
+        /// The points of the curve checked.
+        got: usize,
+    },
 }
 
 impl SplineError {
@@ -114,6 +122,7 @@ impl SplineError {
             Self::TargetOutOfRange { .. } => "target-out-of-range",
             Self::TargetNotInMethod => "target-not-in-method",
             Self::AnswerCountMismatch { .. } => "answer-count-mismatch",
+            Self::PointCountChanged { .. } => "point-count-changed",
         }
     }
 
@@ -136,6 +145,7 @@ impl SplineError {
             Self::TargetOutOfRange { .. } => "The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).",
             Self::TargetNotInMethod => "The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.",
             Self::AnswerCountMismatch { .. } => "This answer needs {needed} numbers; {got} were given.",
+            Self::PointCountChanged { .. } => "This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).",
         }
     }
 
@@ -159,7 +169,8 @@ impl SplineError {
         match *self {
             Self::TooFewPoints { needed, got }
             | Self::KnotCountMismatch { needed, got }
-            | Self::AnswerCountMismatch { needed, got } => [None, Some(needed), Some(got)],
+            | Self::AnswerCountMismatch { needed, got }
+            | Self::PointCountChanged { needed, got } => [None, Some(needed), Some(got)],
             Self::TargetOutOfRange { got, .. } => [None, None, Some(got)],
             Self::CoincidentPoints { next, .. } | Self::PointsTooClose { next, .. } => {
                 [Some(next), None, None]

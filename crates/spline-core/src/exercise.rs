@@ -982,7 +982,7 @@ impl Exercise {
     ///
     /// Should a draw not solve, the next numbers of the same sequence are drawn.
     pub fn from_seed(kind: ExerciseKind, seed: u64) -> Self {
-        let mut random = SplitMix64 { state: seed };
+        let mut random = SplitMix64::new(seed);
         loop {
             if let Ok(exercise) = draw(kind, &mut random) {
                 return exercise;
@@ -993,13 +993,18 @@ impl Exercise {
 
 /// SplitMix64 (Steele, Lea and Flood, 2014): state += 0x9E3779B97F4A7C15, then two xor-shift
 /// multiplies of the state. Small, fast and the same everywhere.
-struct SplitMix64 {
+pub(crate) struct SplitMix64 {
     state: u64,
 }
 
 impl SplitMix64 {
+    /// The sequence of `seed`.
+    pub(crate) fn new(seed: u64) -> Self {
+        Self { state: seed }
+    }
+
     /// The next 64 random bits.
-    fn next_bits(&mut self) -> u64 {
+    pub(crate) fn next_bits(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -1009,22 +1014,22 @@ impl SplitMix64 {
 
     /// An integer in 0..count (count > 0) by Lemire's multiply-shift: ⌊bits · count / 2^64⌋, biased
     /// by less than count / 2^64.
-    fn below(&mut self, count: usize) -> usize {
+    pub(crate) fn below(&mut self, count: usize) -> usize {
         ((u128::from(self.next_bits()) * count as u128) >> 64) as usize
     }
 
     /// One of `choices` (not empty).
-    fn pick<T: Clone>(&mut self, choices: &[T]) -> T {
+    pub(crate) fn pick<T: Clone>(&mut self, choices: &[T]) -> T {
         choices[self.below(choices.len())].clone()
     }
 
     /// An integer in -limit..=limit.
-    fn integer(&mut self, limit: i64) -> f64 {
+    pub(crate) fn integer(&mut self, limit: i64) -> f64 {
         (self.below((2 * limit + 1) as usize) as i64 - limit) as f64
     }
 
     /// A friendly coordinate: an integer in -4..=4, or with odds 1 in 4 a one-decimal k/10 there.
-    fn coordinate(&mut self) -> f64 {
+    pub(crate) fn coordinate(&mut self) -> f64 {
         if self.below(ONE_DECIMAL_ODDS) == 0 {
             self.integer(10 * COORDINATE_LIMIT) / 10.0
         } else {
@@ -1033,7 +1038,7 @@ impl SplitMix64 {
     }
 
     /// Whether an event of odds 1 in `odds` happens.
-    fn one_in(&mut self, odds: usize) -> bool {
+    pub(crate) fn one_in(&mut self, odds: usize) -> bool {
         self.below(odds) == 0
     }
 }
@@ -1113,7 +1118,7 @@ fn draw(kind: ExerciseKind, random: &mut SplitMix64) -> Result<Exercise, SplineE
 }
 
 /// `count` friendly points, no two consecutive ones equal (nor the last and the first, closed).
-fn friendly_points(random: &mut SplitMix64, count: usize, closed: bool) -> Vec<DVec2> {
+pub(crate) fn friendly_points(random: &mut SplitMix64, count: usize, closed: bool) -> Vec<DVec2> {
     let mut points: Vec<DVec2> = Vec::with_capacity(count);
     while points.len() < count {
         let point = DVec2::new(random.coordinate(), random.coordinate());

@@ -23,9 +23,11 @@ mod exercise;
 mod finite;
 mod hermite;
 mod knots;
+mod make_it_so;
 mod slopes;
 mod solve;
 mod tridiagonal;
+mod which_curve;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
 pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
@@ -44,6 +46,14 @@ pub use hermite::{Hermite, HermitePoint};
 pub use knots::{
     knots, Parametrization, DEFAULT_CENTRIPETAL_ALPHA, MIN_POINTS_CLOSED, MIN_POINTS_OPEN,
 };
+pub use make_it_so::{
+    Editable, Goal, GoalCheck, MakeItSo, OVERSHOOT_TOLERANCE, PASS_THROUGH_TOLERANCE,
+    SECOND_DERIVATIVE_TOLERANCE, TANGENT_TOLERANCE_DEGREES,
+};
 pub use slopes::{Method, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
 pub use solve::{solve, Options, Sample, Spline};
 pub use tridiagonal::{CyclicCorrection, ThomasSteps, TridiagonalSystem};
+pub use which_curve::{
+    curve_distance, ChoiceGrade, CurveSlip, Question, WhichCurve, MIN_VISIBLE_DIFFERENCE,
+    SAME_CURVE_SAMPLES, SAME_CURVE_TOLERANCE,
+};
