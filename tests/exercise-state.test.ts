@@ -11,6 +11,7 @@ import {
   type ExerciseKind,
   type ExerciseSpec,
   type ExerciseTarget,
+  isCurveKind,
   loadSplineCore,
   MAX_SEED,
   type Solution,
@@ -49,16 +50,17 @@ const SEEDS = Array.from({ length: 24 }, (_, i) => i * 7 + 1);
 
 /** The state of a link to `spec` with `attempts`, started on the core's curve. */
 function started(spec: ExerciseSpec, attempts = DEFAULT_ATTEMPTS): EditorState {
-  return withExerciseCurve(setExercise(DEFAULT_STATE, { ...spec, attemptsAllowed: attempts }), (given) => core.exercise(given));
+  return withExerciseCurve(setExercise(DEFAULT_STATE, { ...spec, attemptsAllowed: attempts }), (given) => core.anyExercise(given));
 }
 
 /** `state` after the answer `texts`, graded by the core. */
 function answered(state: EditorState, texts: readonly string[]): EditorState {
   const exercise = state.exercise;
-  if (exercise === null) throw new Error('no exercise');
-  const grade = core.gradeExercise(exercise, texts);
+  if (exercise === null || isCurveKind(exercise.kind)) throw new Error('no exercise of a value');
+  const spec = { kind: exercise.kind, seed: exercise.seed };
+  const grade = core.gradeExercise(spec, texts);
   const numbers = grade.attempted ? texts.map(Number) : null;
-  return recordAnswer(state, grade, numbers, core.exercise(exercise).target);
+  return recordAnswer(state, grade, numbers, core.exercise(spec).target);
 }
 
 /** The right answer's texts, written in full. */

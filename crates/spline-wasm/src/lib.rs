@@ -11,7 +11,8 @@
 //! panic machinery). [`evaluate`] and [`sample`] are stateless: they take the
 //! coefficients and knots a solve returned, so JavaScript never has to keep a wasm object alive.
 //! So are the exercise exports ([`exercise_prompt`], [`grade_exercise`], [`exercise_answer`],
-//! [`exercise_slips`]): each draws the exercise again from its kind and seed.
+//! [`exercise_slips`]; and kinds 5 and 6 in [`curve_exercises`]): each draws the exercise again
+//! from its kind and seed.
 //! No `web-sys` or `js-sys`: nothing here touches the browser or JavaScript objects.
 #![forbid(unsafe_code)]
 
@@ -21,6 +22,9 @@ use spline_core::{
     Trend, TridiagonalSystem, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION, NUMBERS_PER_INTERVAL,
 };
 use std::slice;
+
+mod curve_exercises;
+pub use curve_exercises::*;
 
 use wasm_bindgen::prelude::wasm_bindgen;
 
@@ -391,6 +395,27 @@ impl SolveError {
     }
 }
 
+/// The code of a method across the boundary.
+pub(crate) fn method_code(method: &Method) -> MethodCode {
+    match method {
+        Method::FiniteDifference => MethodCode::FiniteDifference,
+        Method::Cardinal { .. } => MethodCode::Cardinal,
+        Method::Natural => MethodCode::Natural,
+        Method::Clamped { .. } => MethodCode::Clamped,
+        Method::NotAKnot => MethodCode::NotAKnot,
+    }
+}
+
+/// The code of a parametrization across the boundary.
+pub(crate) fn parametrization_code(parametrization: &Parametrization) -> ParametrizationCode {
+    match parametrization {
+        Parametrization::Uniform => ParametrizationCode::Uniform,
+        Parametrization::Chordal => ParametrizationCode::Chordal,
+        Parametrization::Centripetal { .. } => ParametrizationCode::Centripetal,
+        Parametrization::Custom(_) => ParametrizationCode::Custom,
+    }
+}
+
 /// The kind of exercise, as a number across the boundary ([`ExerciseKind`]).
 #[wasm_bindgen]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -500,12 +525,7 @@ impl ExercisePrompt {
 
     /// The parametrization.
     pub fn parametrization(&self) -> ParametrizationCode {
-        match self.exercise.options().parametrization {
-            Parametrization::Uniform => ParametrizationCode::Uniform,
-            Parametrization::Chordal => ParametrizationCode::Chordal,
-            Parametrization::Centripetal { .. } => ParametrizationCode::Centripetal,
-            Parametrization::Custom(_) => ParametrizationCode::Custom,
-        }
+        parametrization_code(&self.exercise.options().parametrization)
     }
 
     /// The centripetal exponent α, for centripetal knots.
@@ -526,13 +546,7 @@ impl ExercisePrompt {
 
     /// The slope method.
     pub fn method(&self) -> MethodCode {
-        match self.exercise.options().method {
-            Method::FiniteDifference => MethodCode::FiniteDifference,
-            Method::Cardinal { .. } => MethodCode::Cardinal,
-            Method::Natural => MethodCode::Natural,
-            Method::Clamped { .. } => MethodCode::Clamped,
-            Method::NotAKnot => MethodCode::NotAKnot,
-        }
+        method_code(&self.exercise.options().method)
     }
 
     /// The cardinal tension c, for cardinal slopes.

@@ -9,7 +9,7 @@
  */
 import { type Solution, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
-import { exerciseIsOpen, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
+import { exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
 import { comparedState, DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
@@ -69,7 +69,7 @@ export interface SplineLab {
 export function mountSplineLab(root: HTMLElement, options: MountOptions): SplineLab {
   const { core } = options;
   // An exercise is started on the core's curve, which stays fixed while the exercise is open.
-  const startExercise = (state: EditorState): EditorState => withExerciseCurve(state, (spec) => core.exercise(spec));
+  const startExercise = (state: EditorState): EditorState => withExerciseCurve(state, (spec) => core.anyExercise(spec));
   const initial = startExercise(options.state ?? DEFAULT_STATE);
   const store = new Store(initial, (before, after) => startExercise(keepExerciseCurve(before, after)));
   let solvedState = initial;
@@ -85,7 +85,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   function solveFrame(state: EditorState): void {
     try {
       // An open exercise withholds the views that show the system (it holds the answers): none is computed.
-      const system = !exerciseIsOpen(state.exercise) && views.some((view) => view.needsSystem?.(state) ?? false);
+      const system = !exerciseWithholdsNumbers(state.exercise) && views.some((view) => view.needsSystem?.(state) ?? false);
       solution = curveSolver.solve(toSplineInput(state), { system });
       solvedState = state;
       error = null;

@@ -112,9 +112,20 @@ export type SlipCode =
   | 'sign-flipped'
   | 'off-by-one';
 
+/** The confusions the core names in a wrong pick of kind 5 (CurveSlip::code in which_curve.rs; see ./curve-exercise.ts). */
+export type CurveSlipCode =
+  | 'ends-confused'
+  | 'clamped-confused'
+  | 'chordal-centripetal'
+  | 'uniform-knots-confused'
+  | 'tension-too-low'
+  | 'tension-too-high'
+  | 'local-versus-c2'
+  | 'average-versus-cardinal';
+
 /** A slip the answer shows: what the student did and what to look at next. */
 export interface Slip {
-  readonly code: SlipCode;
+  readonly code: SlipCode | CurveSlipCode;
   readonly message: string;
   readonly hint: string;
   /** `message` and `hint` as messages of the catalogue, for the page to say in the student's language. */

@@ -10,6 +10,19 @@
  *   Reading such a Solution calls no wasm; its getters only make new views when the module's
  *   memory has grown (growth detaches the old views). Reading it after its lifetime throws.
  */
+import {
+  type AnyExerciseSpec,
+  type CurveExercise,
+  type CurveExerciseKind,
+  checkMakeItSo,
+  curveExercise,
+  gradeWhichCurve,
+  type MakeItSoExercise,
+  isCurveKind,
+  makeItSoAnswer,
+  type StudentCurve,
+  whichCurveAnswer,
+} from './curve-exercise';
 import { type CurveDescription, NO_DESCRIPTION, readDescription } from './description';
 import { fromWasmError } from './error';
 import {
@@ -39,6 +52,21 @@ import initWasm, {
 
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
 export type {
+  AnyExerciseKind,
+  AnyExerciseSpec,
+  CurveChoice,
+  CurveExercise,
+  CurveExerciseKind,
+  CurveQuestion,
+  EditableSetting,
+  ExerciseCurve,
+  Goal,
+  MakeItSoExercise,
+  StudentCurve,
+  WhichCurveExercise,
+} from './curve-exercise';
+export { ALL_EXERCISE_KINDS, choiceInput, goalValues, isCurveKind } from './curve-exercise';
+export type {
   ContinuityOrder,
   Crossing,
   CurveDescription,
@@ -61,6 +89,7 @@ export type {
   ExerciseGrade,
   ExerciseKind,
   ExerciseSpec,
+  CurveSlipCode,
   ExerciseTarget,
   Given,
   GivenQuantity,
@@ -114,6 +143,18 @@ export interface SplineCore {
   exerciseAnswer(spec: ExerciseSpec): number[];
   /** The slips the core recognises in an exercise, in the order grading tries them, and the value(s) each gives. */
   exerciseSlips(spec: ExerciseSpec): SlipValues[];
+  /** The exercise of any of the six kinds, as the student sees it (exercise() or curveExercise()). */
+  anyExercise(spec: AnyExerciseSpec): Exercise | CurveExercise;
+  /** Kind 5 or 6 of a seed as the student sees it (./curve-exercise.ts). */
+  curveExercise(spec: { readonly kind: CurveExerciseKind; readonly seed: number }): CurveExercise;
+  /** Grades a pick of kind 5 by comparing its curve with the drawn one; no pick (null) is no attempt. */
+  gradeWhichCurve(seed: number, choice: number | null): ExerciseGrade;
+  /** Every pick of kind 5 that makes the drawn curve: for the answer key only. */
+  whichCurveAnswer(seed: number): number[];
+  /** Checks the student's curve against the goal of kind 6 and says how far off it is. */
+  checkMakeItSo(exercise: MakeItSoExercise, curve: StudentCurve): ExerciseGrade;
+  /** A curve that meets the goal of kind 6: for the answer key only. */
+  makeItSoAnswer(seed: number): StudentCurve;
 }
 
 export interface Samples {
@@ -174,6 +215,12 @@ const CORE: SplineCore = {
   gradeExercise,
   exerciseAnswer,
   exerciseSlips,
+  anyExercise: ({ kind, seed }) => (isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed })),
+  curveExercise,
+  gradeWhichCurve,
+  whichCurveAnswer,
+  checkMakeItSo,
+  makeItSoAnswer,
 };
 
 /** One wasm solve copied out as plain data; the wasm result is freed before it returns. */

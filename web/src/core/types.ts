@@ -116,6 +116,7 @@ export type SplineErrorCode =
   | 'target-out-of-range'
   | 'target-not-in-method'
   | 'answer-count-mismatch'
+  | 'point-count-changed'
   | 'beyond-limit'
   | 'invalid-tension'
   | 'invalid-input';

@@ -56,6 +56,7 @@ export const en = {
   'error.target-not-in-method':
     'The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.',
   'error.answer-count-mismatch': 'This answer needs {needed} numbers; {got} were given.',
+  'error.point-count-changed': 'This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).',
 
   // ui/names.ts: the methods, end conditions and knots
   'names.familyLabel.finite-difference': 'Finite differences',
@@ -624,6 +625,56 @@ export const en = {
   'exercise.slipHint.sign-flipped': 'Check the order of each difference (x_{i+1} - x_i, not x_i - x_{i+1}) and each minus of the formula.',
   'exercise.slip.off-by-one': 'This is the value one interval, knot or row over: check the index.',
   'exercise.slipHint.off-by-one': 'Interval i runs from P_i to P_{i+1}; row i is the equation at knot u_i; counting starts at 0.',
+  // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
+  'exercise.noChoice': 'Pick one of the choices first.',
+  'exercise.notThisCurve': 'This setting makes another curve.',
+  'exercise.hint.compareCurves':
+    'Compare the curve with each choice where they differ most: near the ends, around short intervals, and in how tightly it bends through the points.',
+  'exercise.slip.ends-confused':
+    'Natural and not-a-knot agree in the middle and differ at the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.',
+  'exercise.slipHint.ends-confused':
+    'Look at the first and the last interval: does the curve straighten out as it reaches the end point (natural), or keep bending (not-a-knot)?',
+  'exercise.slip.clamped-confused':
+    'A clamped end leaves its end point along the given slope s_0 and arrives along s_1; natural and not-a-knot compute their end slopes from the points.',
+  'exercise.slipHint.clamped-confused':
+    "Compare the curve's direction at P_0 and at the last point with the end slopes s_0 and s_1 given for clamped.",
+  'exercise.slip.chordal-centripetal':
+    'Chordal and centripetal knots both follow the distances between the points; centripetal takes their square root, so a long chord counts for less and the curve stays closer to the points there.',
+  'exercise.slipHint.chordal-centripetal': 'Look where a long chord meets a short one: chordal swings wider on the long side.',
+  'exercise.slip.uniform-knots-confused':
+    'Uniform knots give every interval the same length in u whatever the distance between its points; chordal and centripetal knots follow the distances.',
+  'exercise.slipHint.uniform-knots-confused':
+    'Look at a short interval between long ones: on uniform knots the curve overshoots or loops there.',
+  'exercise.slip.tension-too-low': 'This curve is tighter than that: its tangents are shorter, so its tension c is higher.',
+  'exercise.slipHint.tension-too-low':
+    "The tangents are (1 - c) times Catmull-Rom's: the higher c, the closer the curve stays to the polygon of the points.",
+  'exercise.slip.tension-too-high': 'This curve is looser than that: its tangents are longer, so its tension c is lower.',
+  'exercise.slipHint.tension-too-high':
+    "The tangents are (1 - c) times Catmull-Rom's: the lower c, the wider the curve swings around the points.",
+  'exercise.slip.local-versus-c2':
+    'A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous, and its curve swings more widely between far-apart points.',
+  'exercise.slipHint.local-versus-c2':
+    'Look at how the curve bends through each point: a sudden change of bending at a point means a local method.',
+  'exercise.slip.average-versus-cardinal':
+    'Finite differences take the plain average of the two secant slopes at full length; the cardinal slope weights each secant by the opposite interval and shortens it by (1 - c).',
+  'exercise.slipHint.average-versus-cardinal':
+    'On uniform knots finite differences and Catmull-Rom (c = 0) coincide; look at the length of the tangents at the points.',
+  'exercise.goal.pass-through.off': 'The curve passes {off} from the target {target}; it must come within {tolerance}.',
+  'exercise.goal.pass-through.met': 'Done: the curve passes {off} from the target {target}, within {tolerance}.',
+  'exercise.goal.pass-through.hint':
+    'The tension c scales every tangent by (1 - c): a higher c pulls the curve toward the polygon of the points, a lower one lets it swing wider.',
+  'exercise.goal.tangent-along.off': 'The tangent at P_{{knot}} is {off}° off the direction {direction}; it must be within {tolerance}°.',
+  'exercise.goal.tangent-along.met': 'Done: the tangent at P_{{knot}} is {off}° off the direction {direction}, within {tolerance}°.',
+  'exercise.goal.tangent-along.hint':
+    'With finite differences on uniform knots, m_{{knot}} = (P_{{after}} - P_{{before}})/2: move P_{{before}} or P_{{after}}.',
+  'exercise.goal.no-overshoot.off': 'Interval {interval} still goes {off} beyond its points in {axis}; at most {tolerance} is allowed.',
+  'exercise.goal.no-overshoot.met':
+    'Done: interval {interval} stays between the {axis} of P_{{interval}} and P_{{next}}, within {tolerance}.',
+  'exercise.goal.no-overshoot.hint': 'A higher tension shortens the tangents; at c = 1 they vanish, and no interval overshoots.',
+  'exercise.goal.second-derivative-continuous.off': '{axis}″ still jumps by {off} at P_{{knot}}; at most {tolerance} is allowed.',
+  'exercise.goal.second-derivative-continuous.met': 'Done: {axis}″ jumps by {off} at P_{{knot}}, within {tolerance}.',
+  'exercise.goal.second-derivative-continuous.hint':
+    'On Catmull-Rom the jump of {axis}″ at P_{{knot}} does not change when P_{{knot}} itself moves (its weights cancel): move P_{{before}} or P_{{after}}.',
 
   // views/exercise: the exercise the student answers
   'exercise.heading': 'Exercise: {kind}',
@@ -669,6 +720,37 @@ export const en = {
   'exercise.curve.centripetal': 'centripetal (α = {alpha})',
   'exercise.curve.centripetalKnots': 'centripetal knots (α = {alpha})',
   'exercise.curve.endSlopes': ', end slopes {start} and {end}',
+  'exercise.kind.which-curve': 'Which one made this curve?',
+  'exercise.kind.make-it-so': 'Make it so',
+  'exercise.fixedSettings': 'The curve is fixed and its settings are hidden until you are done.',
+  'exercise.prompt.which.method': 'This {shape} curve on {knots} was made by one of these methods. Which one?',
+  'exercise.prompt.which.end-condition': 'This open C² spline on {knots} has one of these end conditions. Which one?',
+  'exercise.prompt.which.tension': 'This {shape} cardinal spline on {knots} has one of these tensions c. Which one?',
+  'exercise.prompt.which.parametrization': 'This open {method} was made on one of these knots. Which ones?',
+  'exercise.choicesLegend': 'Your choice',
+  'exercise.choice.catmullRom': 'Catmull-Rom (cardinal, c = 0)',
+  'exercise.choice.cardinal': 'cardinal, c = {tension}',
+  'exercise.choice.clamped': 'clamped, end slopes {start} and {end}',
+  'exercise.choice.tension': 'c = {tension}',
+  'exercise.choice.centripetal': 'centripetal (α = {alpha})',
+  'exercise.picked': 'You picked: {choice}.',
+  'exercise.madeWith': 'The curve was made with: {choice}.',
+  'exercise.sameCurve': 'On these points {choices} make the same curve.',
+  'exercise.compareShown': 'The canvas shows your pick beside the curve (compare).',
+  'exercise.prompt.goal.pass-through':
+    'Set the tension c so that the curve passes through the target {target} (the ring on the canvas), within {tolerance}.',
+  'exercise.prompt.goal.tangent-along':
+    'Move the points so that the tangent at P_{{knot}} points along {direction} (the dashed line through P_{{knot}}), within {tolerance}°.',
+  'exercise.prompt.goal.no-overshoot':
+    'Set the tension c so that interval {interval} (from P_{{interval}} to P_{{next}}, shaded on the canvas) does not overshoot: its {axis} stays between those of its two points, within {tolerance}.',
+  'exercise.prompt.goal.second-derivative-continuous':
+    'Move the points so that {axis}″ is continuous at P_{{knot}} (ringed on the canvas): its jump there at most {tolerance}.',
+  'exercise.editable.points':
+    'Only the points move (drag them, or select one and use the arrow keys) until you are done; then press Check.',
+  'exercise.editable.tension': 'Only the tension c changes (the slider above the canvas) until you are done; then press Check.',
+  'exercise.checkCurve': 'Check the curve',
+  'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
+  'exercise.solution.points': 'One way to meet it: move {point} to {position}.',
 
   // views/export/exercise-section.ts: the Share panel's Exercise section
   'shareExercise.title': 'Make an exercise',
@@ -696,6 +778,8 @@ export const en = {
   'description.knots.chordal': 'chordal',
   'description.knots.centripetal': 'centripetal',
   'description.knots.custom': 'custom knots',
+  'description.methodWithheld': 'a curve whose method is the exercise',
+  'description.knotsWithheld': 'knots not shown',
   'description.summary.one': '{^method}, {knots}: {points} points, {intervals} interval, {shape}.',
   'description.summary.other': '{^method}, {knots}: {points} points, {intervals} intervals, {shape}.',
   'description.open': 'open',

@@ -60,6 +60,8 @@ export const fr = {
   'error.target-not-in-method':
     'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou not-a-knot sur une courbe ouverte.',
   'error.answer-count-mismatch': 'Cette réponse demande {needed} nombres ; il y en a {got}.',
+  'error.point-count-changed':
+    'Cet exercice garde ses {needed} points : déplacez-les, sans en ajouter ni en supprimer (la courbe en a {got}).',
 
   // ui/names.ts: the methods, end conditions and knots
   'names.familyLabel.finite-difference': 'Différences finies',
@@ -645,6 +647,63 @@ export const fr = {
     'Vérifiez l’ordre de chaque différence (x_{i+1} - x_i, et non x_i - x_{i+1}) et chaque signe moins de la formule.',
   'exercise.slip.off-by-one': 'C’est la valeur de l’intervalle, du nœud ou de la ligne d’à côté : vérifiez l’indice.',
   'exercise.slipHint.off-by-one': 'L’intervalle i va de P_i à P_{i+1} ; la ligne i est l’équation au nœud u_i ; on compte à partir de 0.',
+  // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
+  'exercise.noChoice': 'Choisissez d’abord l’une des propositions.',
+  'exercise.notThisCurve': 'Ce réglage donne une autre courbe.',
+  'exercise.hint.compareCurves':
+    'Comparez la courbe avec chaque proposition là où elles diffèrent le plus : près des bords, autour des intervalles courts, et dans la façon dont elle se courbe aux points.',
+  'exercise.slip.ends-confused':
+    'Naturelle et not-a-knot coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; not-a-knot fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
+  'exercise.slipHint.ends-confused':
+    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (not-a-knot) ?',
+  'exercise.slip.clamped-confused':
+    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et not-a-knot calculent leurs pentes aux bords à partir des points.',
+  'exercise.slipHint.clamped-confused':
+    'Comparez la direction de la courbe en P_0 et au dernier point avec les pentes s_0 et s_1 données pour l’encastrement.',
+  'exercise.slip.chordal-centripetal':
+    'Les nœuds cordaux et centripètes suivent tous deux les distances entre les points ; les centripètes en prennent la racine carrée, une longue corde compte donc moins et la courbe y reste plus près des points.',
+  'exercise.slipHint.chordal-centripetal':
+    'Regardez là où une longue corde rencontre une courte : la cordale s’écarte davantage du côté long.',
+  'exercise.slip.uniform-knots-confused':
+    'Des nœuds uniformes donnent à chaque intervalle la même longueur en u, quelle que soit la distance entre ses points ; les nœuds cordaux et centripètes suivent les distances.',
+  'exercise.slipHint.uniform-knots-confused':
+    'Regardez un intervalle court entre deux longs : avec des nœuds uniformes, la courbe y dépasse ou y fait une boucle.',
+  'exercise.slip.tension-too-low':
+    'Cette courbe est plus tendue que cela : ses tangentes sont plus courtes, sa tension c est donc plus forte.',
+  'exercise.slipHint.tension-too-low':
+    'Les tangentes valent (1 - c) fois celles de Catmull-Rom : plus c est grand, plus la courbe reste près du polygone des points.',
+  'exercise.slip.tension-too-high':
+    'Cette courbe est plus lâche que cela : ses tangentes sont plus longues, sa tension c est donc plus faible.',
+  'exercise.slipHint.tension-too-high':
+    'Les tangentes valent (1 - c) fois celles de Catmull-Rom : plus c est petit, plus la courbe s’écarte autour des points.',
+  'exercise.slip.local-versus-c2':
+    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue, et sa courbe s’écarte davantage entre des points éloignés.',
+  'exercise.slipHint.local-versus-c2':
+    'Regardez comment la courbe se courbe à chaque point : un changement brusque de courbure en un point signale une méthode locale.',
+  'exercise.slip.average-versus-cardinal':
+    'Les différences finies prennent la moyenne simple des pentes des deux sécantes, à pleine longueur ; la pente cardinale pondère chaque sécante par l’intervalle opposé et la raccourcit de (1 - c).',
+  'exercise.slipHint.average-versus-cardinal':
+    'Sur des nœuds uniformes, différences finies et Catmull-Rom (c = 0) coïncident ; regardez la longueur des tangentes aux points.',
+  'exercise.goal.pass-through.off': 'La courbe passe à {off} de la cible {target} ; elle doit en passer à moins de {tolerance}.',
+  'exercise.goal.pass-through.met': 'C’est fait : la courbe passe à {off} de la cible {target}, à moins de {tolerance}.',
+  'exercise.goal.pass-through.hint':
+    'La tension c multiplie chaque tangente par (1 - c) : un c plus grand rapproche la courbe du polygone des points, un plus petit la laisse s’écarter.',
+  'exercise.goal.tangent-along.off':
+    'La tangente en P_{{knot}} s’écarte de {off}° de la direction {direction} ; l’écart doit rester sous {tolerance}°.',
+  'exercise.goal.tangent-along.met':
+    'C’est fait : la tangente en P_{{knot}} s’écarte de {off}° de la direction {direction}, sous {tolerance}°.',
+  'exercise.goal.tangent-along.hint':
+    'Avec les différences finies sur des nœuds uniformes, m_{{knot}} = (P_{{after}} - P_{{before}})/2 : déplacez P_{{before}} ou P_{{after}}.',
+  'exercise.goal.no-overshoot.off':
+    'L’intervalle {interval} dépasse encore ses points de {off} en {axis} ; au plus {tolerance} est permis.',
+  'exercise.goal.no-overshoot.met':
+    'C’est fait : l’intervalle {interval} reste entre les {axis} de P_{{interval}} et P_{{next}}, à {tolerance} près.',
+  'exercise.goal.no-overshoot.hint':
+    'Une tension plus forte raccourcit les tangentes ; à c = 1 elles s’annulent, et aucun intervalle ne dépasse.',
+  'exercise.goal.second-derivative-continuous.off': '{axis}″ saute encore de {off} en P_{{knot}} ; au plus {tolerance} est permis.',
+  'exercise.goal.second-derivative-continuous.met': 'C’est fait : {axis}″ saute de {off} en P_{{knot}}, sous {tolerance}.',
+  'exercise.goal.second-derivative-continuous.hint':
+    'Avec Catmull-Rom, le saut de {axis}″ en P_{{knot}} ne change pas quand P_{{knot}} lui-même bouge (ses poids s’annulent) : déplacez P_{{before}} ou P_{{after}}.',
 
   // views/exercise: the exercise the student answers
   'exercise.heading': 'Exercice : {kind}',
@@ -690,6 +749,37 @@ export const fr = {
   'exercise.curve.centripetal': 'centripète (α = {alpha})',
   'exercise.curve.centripetalKnots': 'nœuds centripètes, α = {alpha}',
   'exercise.curve.endSlopes': ', pentes aux bords {start} et {end}',
+  'exercise.kind.which-curve': 'Quel réglage a fait cette courbe ?',
+  'exercise.kind.make-it-so': 'Faites en sorte que…',
+  'exercise.fixedSettings': 'La courbe reste fixe et ses réglages restent cachés jusqu’à la fin de l’exercice.',
+  'exercise.prompt.which.method': 'Cette courbe {shape} sur {knots} a été faite par l’une de ces méthodes. Laquelle ?',
+  'exercise.prompt.which.end-condition': 'Cette spline C² ouverte sur {knots} a l’une de ces conditions aux bords. Laquelle ?',
+  'exercise.prompt.which.tension': 'Cette spline cardinale {shape} sur {knots} a l’une de ces tensions c. Laquelle ?',
+  'exercise.prompt.which.parametrization': 'Cette {method} ouverte a été faite sur l’un de ces nœuds. Lesquels ?',
+  'exercise.choicesLegend': 'Votre choix',
+  'exercise.choice.catmullRom': 'Catmull-Rom (cardinale, c = 0)',
+  'exercise.choice.cardinal': 'cardinale, c = {tension}',
+  'exercise.choice.clamped': 'encastrée, pentes aux bords {start} et {end}',
+  'exercise.choice.tension': 'c = {tension}',
+  'exercise.choice.centripetal': 'centripètes (α = {alpha})',
+  'exercise.picked': 'Vous avez choisi : {choice}.',
+  'exercise.madeWith': 'La courbe a été faite avec : {choice}.',
+  'exercise.sameCurve': 'Sur ces points, {choices} donnent la même courbe.',
+  'exercise.compareShown': 'Le canevas montre votre choix à côté de la courbe (comparaison).',
+  'exercise.prompt.goal.pass-through':
+    'Réglez la tension c pour que la courbe passe par la cible {target} (l’anneau sur le canevas), à {tolerance} près.',
+  'exercise.prompt.goal.tangent-along':
+    'Déplacez les points pour que la tangente en P_{{knot}} suive la direction {direction} (la ligne en tirets par P_{{knot}}), à {tolerance}° près.',
+  'exercise.prompt.goal.no-overshoot':
+    'Réglez la tension c pour que l’intervalle {interval} (de P_{{interval}} à P_{{next}}, ombré sur le canevas) ne dépasse pas : son {axis} reste entre ceux de ses deux points, à {tolerance} près.',
+  'exercise.prompt.goal.second-derivative-continuous':
+    'Déplacez les points pour que {axis}″ soit continue en P_{{knot}} (entouré sur le canevas) : son saut y reste sous {tolerance}.',
+  'exercise.editable.points':
+    'Seuls les points bougent (faites-les glisser, ou sélectionnez-en un et utilisez les flèches) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.editable.tension': 'Seule la tension c change (le curseur au-dessus du canevas) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.checkCurve': 'Vérifier la courbe',
+  'exercise.solution.tension': 'Une tension qui convient : c = {tension}.',
+  'exercise.solution.points': 'Une façon d’y arriver : déplacer {point} en {position}.',
 
   // views/export/exercise-section.ts: the Share panel's Exercise section
   'shareExercise.title': 'Créer un exercice',
@@ -719,6 +809,8 @@ export const fr = {
   'description.knots.chordal': 'nœuds chordaux',
   'description.knots.centripetal': 'nœuds centripètes',
   'description.knots.custom': 'nœuds personnalisés',
+  'description.methodWithheld': 'une courbe dont la méthode est l’exercice',
+  'description.knotsWithheld': 'nœuds non montrés',
   'description.summary.one': '{^method}, {knots} : {points} points, {intervals} intervalle, {shape}.',
   'description.summary.other': '{^method}, {knots} : {points} points, {intervals} intervalles, {shape}.',
   'description.open': 'courbe ouverte',

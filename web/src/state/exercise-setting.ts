@@ -2,7 +2,8 @@
  * The exercise's part of the editor's state (state.ts's `exercise`), apart from its state changes
  * (./exercise.ts) so that the state and the changes need not import each other.
  */
-import type { ExerciseGrade, ExerciseSpec } from '../core/exercise';
+import type { AnyExerciseKind, EditableSetting } from '../core/curve-exercise';
+import type { ExerciseGrade } from '../core/exercise';
 
 /** The attempts a student has when the instructor names none. */
 export const DEFAULT_ATTEMPTS = 3;
@@ -10,7 +11,11 @@ export const DEFAULT_ATTEMPTS = 3;
 export const MAX_ATTEMPTS = 20;
 
 /** What the instructor sets: the exercise (kind and seed) and the attempts allowed. */
-export interface ExerciseSetting extends ExerciseSpec {
+export interface ExerciseSetting {
+  /** Any of the six kinds (core/exercise.ts's four, core/curve-exercise.ts's two). */
+  readonly kind: AnyExerciseKind;
+  /** The seed the core draws the exercise from (0 to MAX_SEED). */
+  readonly seed: number;
   /** Graded attempts before the exercise closes and shows the worked step (1 to MAX_ATTEMPTS). */
   readonly attemptsAllowed: number;
 }
@@ -26,6 +31,8 @@ export interface ExerciseProgress {
   readonly grade: ExerciseGrade | null;
   /** Whether the student asked for the hint of the last grade. */
   readonly hintShown: boolean;
+  /** What the student may change while a "make it so" exercise is open (null: nothing of the curve). */
+  readonly editable: EditableSetting | null;
 }
 
 /** An exercise of the state; `progress` is null until it is started on the core's curve (startExercise). */

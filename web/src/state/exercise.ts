@@ -6,10 +6,17 @@
  * core grades the answer against that curve.
  *
  * An exercise is open until the answer is right or the attempts are used up. While it is open the
- * panels and overlays that would show the answer are withheld (views ask exerciseIsOpen); when it
- * closes without a right answer, the stepper opens at the worked step of the target.
+ * panels and overlays that would show the answer are withheld (views ask exerciseWithholdsNumbers);
+ * when it closes without a right answer, the stepper opens at the worked step of the target.
+ *
+ * Kinds 5 and 6 (core/curve-exercise.ts) differ: "which one made this curve" also hides the
+ * curve's settings (exerciseHidesSettings: the method menus, the tension, the end slopes' handles,
+ * the description's method), and when it closes without a right pick the canvas compares the last
+ * pick with the curve; "make it so" withholds nothing and lets the student change the one setting
+ * its goal needs (the points, moved but not added or deleted, or the tension: editableSetting).
  */
-import type { Exercise, ExerciseGrade, ExerciseSpec, ExerciseTarget, SlipCode } from '../core/exercise';
+import type { CurveChoice, CurveExercise, EditableSetting } from '../core/curve-exercise';
+import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
 import type { StepPosition } from './derivation';
 import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
 import type { EditorState, PanelName } from './state';
@@ -19,17 +26,20 @@ export type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercis
 /** What a course page receives after each graded attempt (the `spline-lab:result` event's detail). */
 export interface ExerciseResult {
   /** The kind of exercise. */
-  readonly exercise: ExerciseSpec['kind'];
+  readonly exercise: ExerciseSetting['kind'];
   readonly seed: number;
   readonly correct: boolean;
   readonly attempts: number;
-  /** The numbers the student gave in this attempt. */
+  /**
+   * The numbers the student gave in this attempt; for kind 5 the index of the pick, for kind 6
+   * the tension set (a tension goal) or the points moved, interleaved.
+   */
   readonly answer: readonly number[];
-  /** The slip the answer shows (its code), or null. */
-  readonly diagnosis: SlipCode | null;
+  /** The slip the answer shows (its code), or null (always null for kind 6, whose sentence says how far off it is). */
+  readonly diagnosis: SlipCode | CurveSlipCode | null;
 }
 
-const NO_PROGRESS: ExerciseProgress = { attempts: 0, correct: false, answer: null, grade: null, hintShown: false };
+const NO_PROGRESS: ExerciseProgress = { attempts: 0, correct: false, answer: null, grade: null, hintShown: false, editable: null };
 
 /** The fields of the state that make the curve: fixed while an exercise is open. */
 const CURVE_FIELDS = [
@@ -52,6 +62,21 @@ export function exerciseIsOpen(exercise: ExerciseState | null): boolean {
   return !progress.correct && progress.attempts < exercise.attemptsAllowed;
 }
 
+/** Whether an open exercise withholds the panels, overlays and exports that show the curve's numbers (every kind but "make it so"). */
+export function exerciseWithholdsNumbers(exercise: ExerciseState | null): boolean {
+  return exerciseIsOpen(exercise) && exercise?.kind !== 'make-it-so';
+}
+
+/** Whether an open exercise hides the curve's settings themselves ("which one made this curve"). */
+export function exerciseHidesSettings(exercise: ExerciseState | null): boolean {
+  return exerciseIsOpen(exercise) && exercise?.kind === 'which-curve';
+}
+
+/** What the student may change of the curve while the exercise is open ("make it so"), or null. */
+export function editableSetting(exercise: ExerciseState | null): EditableSetting | null {
+  return exerciseIsOpen(exercise) ? (exercise?.progress?.editable ?? null) : null;
+}
+
 /** `state` with `setting` as its exercise, not started yet (the app starts it on the core's curve). */
 export function setExercise(state: EditorState, setting: ExerciseSetting | null): EditorState {
   return { ...state, exercise: setting === null ? null : { ...setting, progress: null } };
@@ -59,16 +84,18 @@ export function setExercise(state: EditorState, setting: ExerciseSetting | null)
 
 /**
  * `state` with the curve of the core's `exercise` (points and every setting), its overlays off,
- * the target's knot or interval selected, and the attempts counted from zero.
+ * the target's knot or interval selected (kinds 1 to 4), and the attempts counted from zero.
  */
-export function startExercise(state: EditorState, exercise: Exercise): EditorState {
+export function startExercise(state: EditorState, exercise: Exercise | CurveExercise): EditorState {
   const setting = state.exercise;
   if (setting === null) return state;
-  const { curve, target } = exercise;
+  const { curve } = exercise;
   const { method } = curve;
   const natural = method === 'natural' || method === 'clamped' || method === 'not-a-knot';
   const pointCount = curve.points.length;
   const knotCount = curve.closed ? pointCount + 1 : pointCount;
+  const target = 'target' in exercise ? exercise.target : null;
+  const selectedPoint = target === null || target.type === 'coefficient' || targetIndex(target) >= pointCount ? null : targetIndex(target);
   return {
     ...state,
     points: curve.points,
@@ -80,15 +107,15 @@ export function startExercise(state: EditorState, exercise: Exercise): EditorSta
     parametrization: curve.parametrization ?? 'uniform',
     alpha: curve.alpha ?? state.alpha,
     knots: curve.knots === undefined ? Array.from({ length: knotCount }, (_, i) => i) : Array.from(curve.knots),
-    selectedPoint: target.type === 'coefficient' || targetIndex(target) >= pointCount ? null : targetIndex(target),
-    selectedInterval: target.type === 'coefficient' ? target.interval : null,
+    selectedPoint,
+    selectedInterval: target?.type === 'coefficient' ? target.interval : null,
     overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
-    exercise: { ...setting, progress: NO_PROGRESS },
+    exercise: { ...setting, progress: { ...NO_PROGRESS, editable: exercise.kind === 'make-it-so' ? exercise.editable : null } },
   };
 }
 
 /** `state` with its exercise started by `exerciseOf` if it is not started yet; otherwise `state` itself. */
-export function withExerciseCurve(state: EditorState, exerciseOf: (spec: ExerciseSpec) => Exercise): EditorState {
+export function withExerciseCurve(state: EditorState, exerciseOf: (setting: ExerciseSetting) => Exercise | CurveExercise): EditorState {
   const exercise = state.exercise;
   return exercise === null || exercise.progress !== null ? state : startExercise(state, exerciseOf(exercise));
 }
@@ -97,23 +124,42 @@ export function withExerciseCurve(state: EditorState, exerciseOf: (spec: Exercis
  * `state` after the student answered `answer` (the numbers read) and the core graded it `grade`:
  * an answer that could not be read only shows its sentence; a graded one counts as an attempt.
  * When the exercise closes without a right answer, the stepper opens at the worked step of
- * `target` (on a curve of `pointCount` points).
+ * `target` (none for kinds 5 and 6, whose answer is a curve: see recordPick).
  */
 export function recordAnswer(
   state: EditorState,
   grade: ExerciseGrade,
   answer: readonly number[] | null,
-  target: ExerciseTarget,
+  target: ExerciseTarget | null,
 ): EditorState {
   const exercise = state.exercise;
   if (exercise === null || !exerciseIsOpen(exercise)) return state;
   const progress = exercise.progress ?? NO_PROGRESS;
   if (!grade.attempted) return withProgress(state, exercise, { ...progress, grade, hintShown: false });
-  const next: ExerciseProgress = { attempts: progress.attempts + 1, correct: grade.correct, answer, grade, hintShown: false };
+  const next: ExerciseProgress = { ...progress, attempts: progress.attempts + 1, correct: grade.correct, answer, grade, hintShown: false };
   const answered = withProgress(state, exercise, next);
-  if (next.correct || next.attempts < exercise.attemptsAllowed) return answered;
+  if (next.correct || next.attempts < exercise.attemptsAllowed || target === null) return answered;
   const panels: readonly PanelName[] = answered.panels.includes('stepper') ? answered.panels : [...answered.panels, 'stepper'];
   return { ...answered, panels, step: workedStep(target, state.points.length) };
+}
+
+/**
+ * `state` after the student picked choice `choice` (`picked`, or null for no pick) of a "which one
+ * made this curve" exercise and the core graded it `grade`. When the exercise closes without a
+ * right pick, the canvas compares the last pick with the curve, where compare can draw it (another
+ * method, end condition or parametrization; a tension differs only in words).
+ */
+export function recordPick(state: EditorState, grade: ExerciseGrade, choice: number | null, picked: CurveChoice | null): EditorState {
+  const answered = recordAnswer(state, grade, choice === null ? null : [choice], null);
+  if (picked === null || exerciseIsOpen(answered.exercise) || answered.exercise?.progress?.correct !== false) return answered;
+  const natural = picked.method === 'natural' || picked.method === 'clamped' || picked.method === 'not-a-knot';
+  const compare = {
+    family: natural ? 'natural' : picked.method,
+    end: natural ? picked.method : answered.end,
+    parametrization: picked.parametrization,
+  } as const;
+  const same = compare.family === answered.family && compare.end === answered.end && compare.parametrization === answered.parametrization;
+  return same ? answered : { ...answered, overlays: { ...answered.overlays, compare } };
 }
 
 /** `state` with the hint of the last grade shown (nothing changes before a wrong answer). */
@@ -140,15 +186,21 @@ export function exerciseResult(exercise: ExerciseState | null): ExerciseResult |
 
 /**
  * The state change allowed while an exercise is open: `after` with the curve of `before` (its
- * points, method, parametrization, knots and overlays), so that the curve stays the core's;
- * `before` itself when nothing else changed (no undo step), and `after` when no exercise is open.
+ * points, method, parametrization, knots and overlays), so that the curve stays the core's, but
+ * for the setting a "make it so" exercise lets the student change (the tension, or the points
+ * moved: as many as before); `before` itself when nothing else changed (no undo step), and
+ * `after` when no exercise is open.
  */
 export function keepExerciseCurve(before: EditorState, after: EditorState): EditorState {
   const exercise = before.exercise;
   if (exercise === null || exercise.progress === null || !exerciseIsOpen(exercise) || after.exercise?.progress == null) return after;
-  if (CURVE_FIELDS.every((field) => before[field] === after[field])) return after;
+  const editable = editableSetting(exercise);
+  const free = (field: (typeof CURVE_FIELDS)[number]): boolean =>
+    field === editable && (field !== 'points' || after.points.length === before.points.length);
+  const fixed = CURVE_FIELDS.filter((field) => !free(field));
+  if (fixed.every((field) => before[field] === after[field])) return after;
   const kept = { ...after };
-  for (const field of CURVE_FIELDS) Object.assign(kept, { [field]: before[field] });
+  for (const field of fixed) Object.assign(kept, { [field]: before[field] });
   const changed = (Object.keys(kept) as (keyof EditorState)[]).some((field) => kept[field] !== before[field]);
   return changed ? kept : before;
 }

@@ -6,7 +6,9 @@
  *    &tension=0&parametrization=uniform&alpha=0.5&closed=false&panels=points,matrix&step=3,2
  *
  * and, for an exercise, `exercise=kind,seed,attempts` (e.g. `exercise=coefficient,7,3`): the core
- * draws its curve from the seed when the app starts it (state/exercise.ts).
+ * draws its curve from the seed when the app starts it (state/exercise.ts). A "which one made this
+ * curve" exercise is written as that setting alone (and `present`): its curve's settings are its
+ * answer, and the seed reproduces them.
  *
  * Why readable key=value pairs rather than base64 of a JSON array: an instructor can read a link
  * and change one setting by hand (method=cardinal), the `<spline-lab>` attributes are the same
@@ -24,7 +26,8 @@
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
 
-import { EXERCISE_KINDS, MAX_SEED } from '../core/exercise';
+import { ALL_EXERCISE_KINDS } from '../core/curve-exercise';
+import { MAX_SEED } from '../core/exercise';
 import {
   ALPHA_SUBJECT,
   beyondLimitMessage,
@@ -165,6 +168,8 @@ const CHECK_DIGITS = 8;
  * curve only when set.
  */
 export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
+  // "Which one made this curve": the settings are the answer. The seed reproduces the curve.
+  if (state.exercise?.kind === 'which-curve') return exerciseOnly(state.exercise, state.present);
   const settings: Setting[] = [
     ['points', formatPairs(state.points, pointSeparator)],
     ['method', state.family],
@@ -184,6 +189,13 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   if (compare !== null) settings.push(['compare', [compare.family, compare.end, compare.parametrization].join(',')]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
   if (state.present) settings.push(['present', 'true']);
+  return settings;
+}
+
+/** The settings of a state whose exercise draws its own curve and must not name its settings: the exercise (and presentation mode). */
+function exerciseOnly(exercise: ExerciseState, present: boolean): Setting[] {
+  const settings: Setting[] = [['exercise', formatExercise(exercise)]];
+  if (present) settings.push(['present', 'true']);
   return settings;
 }
 
@@ -482,7 +494,7 @@ function parseCompare(text: string): Overlays['compare'] {
 }
 
 /**
- * "kind,seed" or "kind,seed,attempts": a kind of core/exercise.ts's EXERCISE_KINDS, a whole seed
+ * "kind,seed" or "kind,seed,attempts": a kind of core/curve-exercise.ts's ALL_EXERCISE_KINDS, a whole seed
  * from 0 to MAX_SEED, and the attempts allowed, 1 to MAX_ATTEMPTS (default DEFAULT_ATTEMPTS).
  * The exercise starts afresh: its progress is not part of a link.
  */
@@ -490,8 +502,8 @@ function parseExercise(text: string, name: SettingName): ExerciseState {
   const parts = text.trim().split(',');
   const [kindText = '', seedText = '', attemptsText = String(DEFAULT_ATTEMPTS)] = parts;
   if (parts.length < 2 || parts.length > 3) throw settingError('url.exerciseShape', name, { value: quote(text) });
-  const kind = EXERCISE_KINDS.find((candidate) => candidate === kindText);
-  if (kind === undefined) throw settingError('url.exerciseKind', name, { value: quote(kindText), known: EXERCISE_KINDS.join(', ') });
+  const kind = ALL_EXERCISE_KINDS.find((candidate) => candidate === kindText);
+  if (kind === undefined) throw settingError('url.exerciseKind', name, { value: quote(kindText), known: ALL_EXERCISE_KINDS.join(', ') });
   if (!SEED.test(seedText) || Number(seedText) > MAX_SEED)
     throw settingError('url.exerciseSeed', name, { value: quote(seedText), max: MAX_SEED });
   const attemptsAllowed = Number(attemptsText);

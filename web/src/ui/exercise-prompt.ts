@@ -3,13 +3,15 @@
  * and the Share panel's preview (views/export) both show it: the target the core drew and the
  * curve in words (its shape, method, tension, knots and end slopes). Symbols are written in the
  * course's plain notation with TeX subscripts ("m_{2}", "x′_{3}"), which ui/cells.ts's
- * withSubscripts renders.
+ * withSubscripts renders. Kinds 5 and 6 (core/curve-exercise.ts) have their own questions: the
+ * question of what to pick (curvePromptOf) with each choice's words (choiceWords), and the goal.
  */
+import { type CurveChoice, type CurveExercise, type CurveQuestion, goalValues } from '../core/curve-exercise';
 import type { ExerciseTarget, ThomasQuantity } from '../core/exercise';
 import { type Message, type MessageKey, message, type Translator } from '../messages';
 import { type EditorState, methodOf } from '../state/state';
 import { formatNumber } from './format';
-import { KNOTS_NAMES, methodName, PARAMETRIZATION_NAMES } from './names';
+import { END_LABELS, FAMILY_LABELS, KNOTS_NAMES, methodName, PARAMETRIZATION_LABELS, PARAMETRIZATION_NAMES } from './names';
 
 /** The Thomas values' symbols and names. */
 const THOMAS_NAMES: Readonly<Record<ThomasQuantity, MessageKey>> = {
@@ -72,4 +74,51 @@ function curveWords(t: Translator, state: EditorState): string {
 
 function slopePair([x, y]: readonly [number, number]): Message {
   return message('format.pair', { x: formatNumber(x), y: formatNumber(y) });
+}
+
+/**
+ * The question of a curve exercise: what to pick on which curve (its shape and the settings that
+ * are not the question: the knots of a method question, the method of a knots question), or the
+ * goal of "make it so" with its target and tolerance.
+ */
+export function curvePromptOf(t: Translator, exercise: CurveExercise): string {
+  if (exercise.kind === 'make-it-so') {
+    const tolerance = formatNumber(exercise.tolerance);
+    return t(`exercise.prompt.goal.${exercise.goal.type}` as MessageKey, { ...goalValues(exercise.goal), tolerance });
+  }
+  const { curve, question } = exercise;
+  const shape = t(curve.closed ? 'exercise.curve.closed' : 'exercise.curve.open');
+  const knots = t(KNOTS_NAMES[curve.parametrization ?? 'uniform']);
+  const method = curve.method === 'natural' ? t('names.spline.natural') : t('exercise.choice.catmullRom');
+  return t(`exercise.prompt.which.${question}` as MessageKey, { shape, knots, method });
+}
+
+/** The words of one choice, as the question offers it: a method, an end condition, a tension or knots. */
+export function choiceWords(t: Translator, choice: CurveChoice, question: CurveQuestion): string {
+  const tension = formatNumber(choice.tension ?? 0);
+  switch (question) {
+    case 'tension':
+      return t('exercise.choice.tension', { tension });
+    case 'parametrization':
+      return choice.parametrization === 'centripetal'
+        ? t('exercise.choice.centripetal', { alpha: formatNumber(choice.alpha ?? 0) })
+        : t(PARAMETRIZATION_LABELS[choice.parametrization]);
+    default:
+      break;
+  }
+  switch (choice.method) {
+    case 'cardinal':
+      return choice.tension === 0 ? t('exercise.choice.catmullRom') : t('exercise.choice.cardinal', { tension });
+    case 'clamped': {
+      const [start, end] = choice.endSlopes ?? [
+        [0, 0],
+        [0, 0],
+      ];
+      return t('exercise.choice.clamped', { start: slopePair(start), end: slopePair(end) });
+    }
+    case 'finite-difference':
+      return t(FAMILY_LABELS['finite-difference']);
+    default:
+      return t(question === 'method' ? FAMILY_LABELS.natural : END_LABELS[choice.method]);
+  }
 }

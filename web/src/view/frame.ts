@@ -40,7 +40,19 @@ export type ComparedCurve =
  * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
  * like, `describe`) and an exercise's prompt and grade, never solving one.
  */
-export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample' | 'describe' | 'exercise' | 'gradeExercise'>;
+export type CoreReader = Pick<
+  SplineCore,
+  | 'evaluate'
+  | 'sample'
+  | 'describe'
+  | 'exercise'
+  | 'gradeExercise'
+  | 'anyExercise'
+  | 'gradeWhichCurve'
+  | 'checkMakeItSo'
+  | 'whichCurveAnswer'
+  | 'makeItSoAnswer'
+>;
 
 /** Where links and snippets point, given by the app (the page, the element or embed.html). */
 export interface Addresses {

@@ -8,7 +8,7 @@
  * student can see.
  */
 
-import { exerciseIsOpen } from '../state/exercise';
+import { exerciseWithholdsNumbers } from '../state/exercise';
 import { togglePanel } from '../state/selection';
 import type { PanelName } from '../state/state';
 import { element, setText, uniqueId } from '../ui/cells';
@@ -83,8 +83,9 @@ export class PanelShell {
    */
   update(frame: Frame): boolean {
     this.#latest = frame;
-    // An open exercise withholds every panel: each shows knots, slopes, coefficients or the system.
-    const withheld = exerciseIsOpen(frame.state.exercise);
+    // An open exercise withholds every panel: each shows knots, slopes, coefficients or the system
+    // ("make it so" has no number to give away: its panels stay).
+    const withheld = exerciseWithholdsNumbers(frame.state.exercise);
     this.section.hidden = withheld;
     const open = !withheld && frame.state.panels.includes(this.#name);
     if (open !== this.#open) {

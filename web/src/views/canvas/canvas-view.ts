@@ -25,6 +25,7 @@
 import { accuracyWarning } from '../../core/accuracy';
 import type { Vec2 } from '../../core/types';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
+import { exerciseHidesSettings } from '../../state/exercise';
 import { deletePoint } from '../../state/point-edits';
 import { selectInterval, selectPoint } from '../../state/selection';
 import { element, setProperty, setText, uniqueId } from '../../ui/cells';
@@ -295,9 +296,10 @@ class CanvasView implements View {
     return withinReach(boundsOf(frame.solution.bezier, placed), placed);
   }
 
-  /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise). */
+  /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise, nor where they would name its answer). */
   #endSlopeHandles(frame: Frame): EndSlopeHandles | null {
-    return this.#context.locked ? null : endSlopeHandles(frame.state, frame.solution, frame.stale);
+    const hidden = this.#context.locked || exerciseHidesSettings(frame.state.exercise);
+    return hidden ? null : endSlopeHandles(frame.state, frame.solution, frame.stale);
   }
 
   #draw(): void {

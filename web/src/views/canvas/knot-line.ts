@@ -11,7 +11,7 @@
 
 import { knotSubject } from '../../core/limits';
 import { setKnot } from '../../state/curve-edits';
-import { exerciseIsOpen } from '../../state/exercise';
+import { exerciseWithholdsNumbers } from '../../state/exercise';
 import { selectPoint } from '../../state/selection';
 import { element, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
@@ -146,7 +146,7 @@ class KnotLine implements View {
 
   render(frame: Frame): void {
     // An open exercise may ask for a knot: the line waits until it is answered.
-    const withheld = exerciseIsOpen(frame.state.exercise);
+    const withheld = exerciseWithholdsNumbers(frame.state.exercise);
     this.#root.hidden = withheld;
     if (withheld) return;
     this.#frame = frame;

@@ -6,12 +6,14 @@
  * exercise (context.locked) every control that changes the curve's method is disabled and hidden:
  * the method, the tension with its presets, the end condition, the parametrization with α, and closed.
  * While an exercise is open (state/exercise.ts) those controls and delete, undo and redo are
- * disabled: the curve is the one the core drew for it.
+ * disabled: the curve is the one the core drew for it. "Which one made this curve" hides them and
+ * leaves their values unwritten (they are its answer); "make it so" leaves the tension enabled,
+ * and shown even when locked, when its goal is reached by the tension.
  */
 
 import type { MessageKey, Translator } from '../../messages';
 import { setClosed, useCustomKnots } from '../../state/curve-edits';
-import { exerciseIsOpen } from '../../state/exercise';
+import { editableSetting, exerciseHidesSettings, exerciseIsOpen } from '../../state/exercise';
 import { deletePoint } from '../../state/point-edits';
 import { setAlpha, setEndCondition, setFamily, setParametrization, setPresenting, setTension } from '../../state/settings';
 import type { EditorState } from '../../state/state';
@@ -60,6 +62,8 @@ class Controls implements View {
   readonly #present: HTMLButtonElement;
   readonly #redo: HTMLButtonElement;
   readonly #delete: HTMLButtonElement;
+  /** The method, knots and closed groups, hidden while the settings are an exercise's answer. */
+  readonly #settingGroups: readonly HTMLElement[];
   /** The knots of the last frame, from which "custom" starts. */
   #computedKnots: Float64Array | null = null;
 
@@ -123,6 +127,7 @@ class Controls implements View {
       context.store.update((state) => setPresenting(state, present), { history: false });
     });
     this.#present.dataset.testid = 'present';
+    this.#settingGroups = [familyGroup, parametrizationGroup, closedGroup];
     const actions = group('sl-control sl-control--actions', this.#undo, this.#redo, this.#delete, this.#present);
 
     if (context.locked) {
@@ -151,9 +156,16 @@ class Controls implements View {
   render(frame: Frame): void {
     const { state } = frame;
     const locked = this.#context.locked;
-    const store = this.#context.store;
     // The last valid curve's knots, when the current state cannot be solved (useCustomKnots checks their count).
     this.#computedKnots = frame.solution.knots;
+    const hidden = exerciseHidesSettings(state.exercise);
+    const editable = editableSetting(state.exercise);
+    for (const settingGroup of this.#settingGroups) show(settingGroup, !locked && !hidden);
+    show(this.#tensionGroup, editable === 'tension' || (!locked && !hidden && state.family === 'cardinal'));
+    show(this.#endGroup, !locked && !hidden && state.family === 'natural' && !state.closed);
+    show(this.#alphaGroup, !locked && !hidden && state.parametrization === 'centripetal');
+    this.#showActions(state);
+    if (hidden) return;
 
     setValue(this.#family, state.family);
     setValue(this.#end, state.end);
@@ -163,14 +175,15 @@ class Controls implements View {
     setValue(this.#alpha, String(state.alpha));
     setText(this.#alphaValue, this.#context.t.number(formatNumber(state.alpha)));
     if (this.#closed.checked !== state.closed) this.#closed.checked = state.closed;
-
-    show(this.#tensionGroup, !locked && state.family === 'cardinal');
-    show(this.#endGroup, !locked && state.family === 'natural' && !state.closed);
-    show(this.#alphaGroup, !locked && state.parametrization === 'centripetal');
-
     const fixed = exerciseIsOpen(state.exercise);
-    for (const control of [this.#family, this.#tension, this.#end, this.#parametrization, this.#alpha, this.#closed])
-      setDisabled(control, locked || fixed);
+    for (const control of [this.#family, this.#end, this.#parametrization, this.#alpha, this.#closed]) setDisabled(control, locked || fixed);
+    setDisabled(this.#tension, editable !== 'tension' && (locked || fixed));
+  }
+
+  /** Undo, redo, delete and presentation mode: undo, redo and delete wait while an exercise is open. */
+  #showActions(state: EditorState): void {
+    const store = this.#context.store;
+    const fixed = exerciseIsOpen(state.exercise);
     setDisabled(this.#undo, fixed || !store.canUndo);
     setDisabled(this.#redo, fixed || !store.canRedo);
     const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;

@@ -7,6 +7,7 @@
 import type { CurveDescription, DescribedAxis, Joint, Parametrization, Solution, Vec2 } from '../../core';
 import { pairAt } from '../../core/layout';
 import { type Message, type MessageKey, message, type Translator } from '../../messages';
+import { exerciseHidesSettings } from '../../state/exercise';
 import type { EditorState } from '../../state/state';
 import { formatNumber } from '../../ui/format';
 import { methodName } from '../../ui/names';
@@ -45,8 +46,9 @@ const KNOTS_WORDS: Readonly<Record<Parametrization, MessageKey>> = {
   custom: 'description.knots.custom',
 };
 
-/** The method and the knots of `state`, as the summary, the tree and the announcements name them. */
+/** The method and the knots of `state`, as the summary, the tree and the announcements name them (not while they are an exercise's answer). */
 export function methodWords(t: Translator, state: EditorState): { method: string; knots: string } {
+  if (exerciseHidesSettings(state.exercise)) return { method: t('description.methodWithheld'), knots: t('description.knotsWithheld') };
   return { method: methodName(t, state.family, state.end), knots: t(KNOTS_WORDS[state.parametrization]) };
 }
 
@@ -117,7 +119,7 @@ export function summaryOf(t: Translator, { state, solution, description }: Descr
       shape: message(state.closed ? 'description.closed' : 'description.open'),
     }),
   ];
-  if (state.family === 'cardinal') parts.push(t('description.tension', { tension: spoken(state.tension) }));
+  if (state.family === 'cardinal' && !exerciseHidesSettings(state.exercise)) parts.push(t('description.tension', { tension: spoken(state.tension) }));
   const overshooting = overshootingIntervals(description);
   parts.push(
     overshooting.length > 0

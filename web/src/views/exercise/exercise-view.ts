@@ -6,14 +6,29 @@
  * (state/exercise.ts's recordAnswer) and goes out as a `spline-lab:result` event that bubbles out
  * of the element (composed, so it crosses the shadow root), with the shape of ExerciseResult.
  * An answer the core cannot read (empty, "1,5" in a row, 1e400) shows its sentence and is no attempt.
+ *
+ * Kind 5 ("which one made this curve") offers its choices as radio buttons (`exercise-choice`):
+ * the curve's settings are hidden, and when it closes the view names the setting that made the
+ * curve and those that make the same one. Kind 6 ("make it so") has no field: the student changes
+ * the curve (the points or the tension) and Check grades the current curve.
  */
-import { type Axis, type Exercise, type ExerciseSpec, GIVEN_SYMBOLS, type GivenQuantity, readAnswer } from '../../core';
+import {
+  type Axis,
+  type CurveExercise,
+  type Exercise,
+  type ExerciseSpec,
+  GIVEN_SYMBOLS,
+  type GivenQuantity,
+  type MakeItSoExercise,
+  readAnswer,
+  type WhichCurveExercise,
+} from '../../core';
 import { type MessageKey, message, type Translator } from '../../messages';
-import { exerciseIsOpen, exerciseResult, recordAnswer, showHint } from '../../state/exercise';
+import { exerciseIsOpen, exerciseResult, recordAnswer, recordPick, showHint } from '../../state/exercise';
 import type { ExerciseState } from '../../state/exercise-setting';
 import type { EditorState } from '../../state/state';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
-import { promptOf } from '../../ui/exercise-prompt';
+import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
 import { RESULT_EVENT_TYPE } from '../../ui/share-links';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
@@ -48,7 +63,7 @@ class ExerciseView implements View {
   readonly #closing: HTMLElement;
   #inputs: HTMLInputElement[] = [];
   /** The exercise drawn for the spec last shown, and that spec's key. */
-  #exercise: Exercise | null = null;
+  #exercise: Exercise | CurveExercise | null = null;
   /** The text each sentence in the course's notation shows (so that it is rebuilt only when it changes). */
   readonly #notations = new Map<HTMLElement, string>();
   #specKey = '';
@@ -117,10 +132,11 @@ class ExerciseView implements View {
     const key = `${exercise.kind}:${exercise.seed}`;
     if (key !== this.#specKey) {
       this.#specKey = key;
-      this.#exercise = this.#context.core.exercise(exercise);
-      this.#showQuestion(this.#exercise, frame.state);
+      const drawn = this.#context.core.anyExercise(exercise);
+      this.#exercise = drawn;
+      this.#showQuestion(drawn, frame.state);
     }
-    this.#showProgress(exercise);
+    this.#showProgress(exercise, frame.state);
   }
 
   destroy(): void {
@@ -128,9 +144,16 @@ class ExerciseView implements View {
   }
 
   /** The title, the question, the givens and fresh answer fields of `exercise`. */
-  #showQuestion(exercise: Exercise, state: EditorState): void {
+  #showQuestion(exercise: Exercise | CurveExercise, state: EditorState): void {
     const { t } = this.#context;
     setText(this.#title, t('exercise.heading', { kind: message(`exercise.kind.${exercise.kind}`) }));
+    setText(this.#check, t(exercise.kind === 'make-it-so' ? 'exercise.checkCurve' : 'exercise.check'));
+    if (exercise.kind === 'which-curve' || exercise.kind === 'make-it-so') {
+      this.#prompt.replaceChildren(withSubscripts(curvePromptOf(t, exercise)));
+      this.#givens.replaceChildren(pointsTable(t, state));
+      this.#inputs = exercise.kind === 'which-curve' ? this.#choiceInputs(exercise) : [];
+      return;
+    }
     this.#prompt.replaceChildren(withSubscripts(promptOf(t, exercise.target, state)));
     this.#givens.replaceChildren(pointsTable(t, state), givenList(t, exercise));
     const row = exercise.target.type === 'system-row' ? exercise.target.row : null;
@@ -152,8 +175,29 @@ class ExerciseView implements View {
     );
   }
 
+  /** One radio button per choice of `exercise`, in a fieldset (arrow keys move between them, Enter checks). */
+  #choiceInputs(exercise: WhichCurveExercise): HTMLInputElement[] {
+    const { t } = this.#context;
+    const name = uniqueId('sl-exercise-choice');
+    const radios = exercise.choices.map((_, i) => {
+      const radio = element('input', null);
+      radio.type = 'radio';
+      radio.name = name;
+      radio.value = String(i);
+      radio.dataset.testid = 'exercise-choice';
+      return radio;
+    });
+    const labels = radios.map((radio, i) => {
+      const choice = exercise.choices[i];
+      const words = choice === undefined ? '' : choiceWords(t, choice, exercise.question);
+      return element('label', 'sl-exercise__choice', radio, element('span', null, withSubscripts(words)));
+    });
+    this.#fields.replaceChildren(element('fieldset', 'sl-exercise__choices', element('legend', null, t('exercise.choicesLegend')), ...labels));
+    return radios;
+  }
+
   /** The feedback, hint, attempts and whether the fields still take answers. */
-  #showProgress(exercise: ExerciseState): void {
+  #showProgress(exercise: ExerciseState, state: EditorState): void {
     const progress = exercise.progress;
     if (progress === null) return;
     const { t } = this.#context;
@@ -171,16 +215,36 @@ class ExerciseView implements View {
         ? attemptsWords(t, progress.attempts, exercise.attemptsAllowed)
         : t('exercise.outOfAttempts', { allowed: exercise.attemptsAllowed }),
     );
-    const answer =
-      progress.answer === null
-        ? ''
-        : t('exercise.answered', {
-            numbers: progress.answer.map((value) => t.number(formatNumber(value, GIVEN_DIGITS))).join(t('exercise.answerSeparator')),
-          });
-    setText(this.#closing, open ? '' : [answer, progress.correct ? t('exercise.solved') : ''].filter((part) => part !== '').join(' '));
+    setText(this.#closing, open ? '' : this.#closingWords(progress.answer, progress.correct, state));
+    setText(this.#fixedNote, this.#fixedWords());
     setProperty(this.#fixedNote, 'hidden', !open);
     setProperty(this.#check, 'disabled', !open);
     for (const input of this.#inputs) setProperty(input, 'disabled', !open);
+  }
+
+  /** What the student may do while the exercise is open. */
+  #fixedWords(): string {
+    const { t } = this.#context;
+    const exercise = this.#exercise;
+    if (exercise?.kind === 'which-curve') return t('exercise.fixedSettings');
+    if (exercise?.kind === 'make-it-so') return t(exercise.editable === 'points' ? 'exercise.editable.points' : 'exercise.editable.tension');
+    return t('exercise.fixedCurve');
+  }
+
+  /** What the view says once the exercise is closed: the answer given and, for the curve kinds, the right one. */
+  #closingWords(answer: readonly number[] | null, correct: boolean, state: EditorState): string {
+    const { t } = this.#context;
+    const exercise = this.#exercise;
+    const solved = correct ? t('exercise.solved') : '';
+    if (exercise?.kind === 'which-curve') return [...whichCurveClosing(this.#context, exercise, answer, state), solved].filter((part) => part !== '').join(' ');
+    if (exercise?.kind === 'make-it-so') return correct ? solved : makeItSoSolution(this.#context, exercise);
+    const given =
+      answer === null
+        ? ''
+        : t('exercise.answered', {
+            numbers: answer.map((value) => t.number(formatNumber(value, GIVEN_DIGITS))).join(t('exercise.answerSeparator')),
+          });
+    return [given, solved].filter((part) => part !== '').join(' ');
   }
 
   /** Shows `text`, in the course's notation ("m_{i-1}" with a subscript), in `target`. */
@@ -190,21 +254,74 @@ class ExerciseView implements View {
     target.replaceChildren(withSubscripts(text));
   }
 
-  /** Grades the fields' texts, records the answer and tells the course page. */
+  /** Grades the answer (the fields' texts, the pick, or the current curve), records it and tells the course page. */
   #grade(): void {
     const state = this.#context.store.state;
     const exercise = this.#exercise;
     if (exercise === null || !exerciseIsOpen(state.exercise)) return;
-    const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed };
-    const texts = this.#inputs.map((input) => input.value);
-    const grade = this.#context.core.gradeExercise(spec, texts);
-    const read = readAnswer(texts, exercise.answerCount);
-    const numbers = typeof read === 'string' ? null : read.map((number) => number.value);
-    this.#context.store.update((current) => recordAnswer(current, grade, numbers, exercise.target), { history: false });
-    const result = grade.attempted ? exerciseResult(this.#context.store.state.exercise) : null;
+    const { store, core } = this.#context;
+    let grade: ReturnType<typeof core.gradeExercise>;
+    if (exercise.kind === 'which-curve') {
+      const checked = this.#inputs.findIndex((input) => input.checked);
+      const choice = checked < 0 ? null : checked;
+      grade = core.gradeWhichCurve(exercise.seed, choice);
+      store.update((current) => recordPick(current, grade, choice, choice === null ? null : (exercise.choices[choice] ?? null)), { history: false });
+    } else if (exercise.kind === 'make-it-so') {
+      grade = core.checkMakeItSo(exercise, { points: state.points, tension: state.tension });
+      const answer = exercise.editable === 'tension' ? [state.tension] : state.points.flat();
+      store.update((current) => recordAnswer(current, grade, answer, null), { history: false });
+    } else {
+      const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed };
+      const texts = this.#inputs.map((input) => input.value);
+      grade = core.gradeExercise(spec, texts);
+      const read = readAnswer(texts, exercise.answerCount);
+      const numbers = typeof read === 'string' ? null : read.map((number) => number.value);
+      store.update((current) => recordAnswer(current, grade, numbers, exercise.target), { history: false });
+    }
+    const result = grade.attempted ? exerciseResult(store.state.exercise) : null;
     if (result !== null) this.#root.dispatchEvent(new CustomEvent(RESULT_EVENT_TYPE, { detail: result, bubbles: true, composed: true }));
-    if (!grade.attempted || !grade.correct) this.#inputs[firstWrong(grade.entries)]?.focus();
+    if (!grade.attempted || !grade.correct) this.#returnFocus(grade.entries);
   }
+
+  /** Focus back on the first wrong field, the pick (or the first choice), or Check for a curve. */
+  #returnFocus(entries: readonly boolean[]): void {
+    if (this.#exercise?.kind === 'make-it-so') return;
+    const checked = this.#inputs.find((input) => input.checked);
+    (checked ?? this.#inputs[firstWrong(entries)])?.focus();
+  }
+}
+
+/** The pick, the setting that made the curve, and the choices that make the same curve. */
+function whichCurveClosing(context: ViewContext, exercise: WhichCurveExercise, answer: readonly number[] | null, state: EditorState): string[] {
+  const { t, core } = context;
+  const words = (index: number): string => {
+    const choice = exercise.choices[index];
+    return choice === undefined ? '' : choiceWords(t, choice, exercise.question);
+  };
+  const right = core.whichCurveAnswer(exercise.seed);
+  const picked = answer?.[0];
+  const parts = [
+    picked === undefined ? '' : t('exercise.picked', { choice: words(picked) }),
+    t('exercise.madeWith', { choice: words(right[0] ?? 0) }),
+  ];
+  if (right.length > 1) parts.push(t('exercise.sameCurve', { choices: right.map(words).join(t('exercise.answerSeparator')) }));
+  if (state.overlays.compare !== null) parts.push(t('exercise.compareShown'));
+  return parts;
+}
+
+/** A curve that meets the goal, once the attempts are used up. */
+function makeItSoSolution(context: ViewContext, exercise: MakeItSoExercise): string {
+  const { t, core } = context;
+  const solution = core.makeItSoAnswer(exercise.seed);
+  if (exercise.editable === 'tension') return t('exercise.solution.tension', { tension: formatNumber(solution.tension) });
+  const moved = solution.points.findIndex(([x, y], i) => {
+    const [startX, startY] = exercise.curve.points[i] ?? [x, y];
+    return x !== startX || y !== startY;
+  });
+  const position = solution.points[moved];
+  if (position === undefined) return '';
+  const pair = message('format.pair', { x: formatNumber(position[0], 3), y: formatNumber(position[1], 3) });
+  return t('exercise.solution.points', { point: `P${moved}`, position: pair });
 }
 
 /** The field to return to: the first wrong number (or the first field). */

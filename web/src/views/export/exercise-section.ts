@@ -5,12 +5,12 @@
  * `<spline-lab exercise="…">` snippet. The target (interval, knot or row) comes with the seed,
  * as the core draws it; the preview names it.
  */
-import { EXERCISE_KINDS, type ExerciseKind, MAX_SEED } from '../../core';
+import { ALL_EXERCISE_KINDS, type AnyExerciseKind, MAX_SEED } from '../../core';
 import { setExercise, startExercise } from '../../state/exercise';
 import { DEFAULT_ATTEMPTS, type ExerciseSetting, MAX_ATTEMPTS } from '../../state/exercise-setting';
 import { DEFAULT_STATE } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
-import { promptOf } from '../../ui/exercise-prompt';
+import { curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { exerciseElementSnippet, exerciseLink } from '../../ui/share-links';
 import type { ViewContext } from '../../view/frame';
 
@@ -36,7 +36,7 @@ export class ExerciseSection {
     const { t } = context;
     this.#kind = element('select', null);
     this.#kind.dataset.testid = 'share-exercise-kind';
-    for (const kind of EXERCISE_KINDS) {
+    for (const kind of ALL_EXERCISE_KINDS) {
       const option = element('option', null, t(`exercise.kind.${kind}`));
       option.value = kind;
       this.#kind.append(option);
@@ -95,10 +95,11 @@ export class ExerciseSection {
       this.#snippet.value = '';
       return;
     }
-    const exercise = this.#context.core.exercise(setting);
+    const exercise = this.#context.core.anyExercise(setting);
     const state = startExercise(setExercise(DEFAULT_STATE, setting), exercise);
     const { t } = this.#context;
-    this.#preview.replaceChildren(withSubscripts(t('shareExercise.preview', { prompt: promptOf(t, exercise.target, state) })));
+    const prompt = exercise.kind === 'which-curve' || exercise.kind === 'make-it-so' ? curvePromptOf(t, exercise) : promptOf(t, exercise.target, state);
+    this.#preview.replaceChildren(withSubscripts(t('shareExercise.preview', { prompt })));
     const { addresses } = this.#context;
     const options = { locked: this.#locked.checked };
     this.#link.value = exerciseLink(new URL(addresses.page, document.baseURI), setting, options);
@@ -114,7 +115,7 @@ export class ExerciseSection {
     if (seed === null) return this.#context.t('exercise.badSeed', { max: String(MAX_SEED) });
     const attemptsAllowed = wholeNumber(this.#attempts.value, 1, MAX_ATTEMPTS);
     if (attemptsAllowed === null) return this.#context.t('shareExercise.badAttempts', { max: MAX_ATTEMPTS });
-    return { kind: this.#kind.value as ExerciseKind, seed, attemptsAllowed };
+    return { kind: this.#kind.value as AnyExerciseKind, seed, attemptsAllowed };
   }
 }
 
