@@ -14,18 +14,27 @@
  * method, end and its slopes, tension, parametrization, α, knots, closed) and the exercise itself,
  * `exercise=kind,seed`, which opens the exercise with the editor's default attempts. It leaves out
  * `v` and `check`, as a hand-written link may.
+ *
+ * Kinds 5 and 6 (./curve-exercise-key.ts) print the same way: "which one made this curve" its
+ * choices, the right ones and the confusion each wrong one shows, with a link that is the
+ * exercise alone (the curve's settings are its answer); "make it so" its goal, its tolerance and a
+ * curve that meets it.
  */
 import {
-  EXERCISE_KINDS,
+  ALL_EXERCISE_KINDS,
+  type AnyExerciseKind,
   type Exercise,
   type ExerciseKind,
   type ExerciseTarget,
   GIVEN_SYMBOLS,
   type Given,
+  isCurveKind,
   MAX_SEED,
   type SplineCore,
   type Vec2,
 } from '../core';
+import { curveExercisePrinted } from './curve-exercise-key';
+import { latexText, type Printed, sheetNumber } from './exercise-printed';
 import { type ChunkSink, writeJson } from './json-stream';
 import type { SolveIo } from './solve';
 
@@ -36,29 +45,18 @@ const EXIT_USAGE = 2;
 
 /** The most exercises one run prints. */
 const MAX_COUNT = 1000;
-/** Significant digits of the numbers on the printed sheet and in its key. */
-const SHEET_DIGITS = 6;
 
 const FORMATS = ['json', 'csv', 'latex'] as const;
 type Format = (typeof FORMATS)[number];
 
-const USAGE = `usage: npm run exercise -- --kind ${EXERCISE_KINDS.join('|')} --seed N [--count C] [--format ${FORMATS.join('|')}]`;
+const USAGE = `usage: npm run exercise -- --kind ${ALL_EXERCISE_KINDS.join('|')} --seed N [--count C] [--format ${FORMATS.join('|')}]`;
 
 /** The command line, read. */
 interface Request {
-  readonly kind: ExerciseKind;
+  readonly kind: AnyExerciseKind;
   readonly seed: number;
   readonly count: number;
   readonly format: Format;
-}
-
-/** One exercise as printed. */
-interface Printed {
-  readonly exercise: Exercise;
-  readonly link: string;
-  readonly question: string;
-  readonly answer: readonly number[];
-  readonly usualWrongAnswers: readonly { readonly slip: string; readonly values: readonly number[] }[];
 }
 
 /** Runs the command with `args` (the words after `npm run exercise --`); returns the exit status. */
@@ -88,8 +86,8 @@ function readRequest(args: readonly string[]): Request | string {
     options.set(name, value);
   }
   const kind = options.get('--kind');
-  if (kind === undefined || !(EXERCISE_KINDS as readonly string[]).includes(kind))
-    return `--kind must be one of ${EXERCISE_KINDS.join(', ')}.`;
+  if (kind === undefined || !(ALL_EXERCISE_KINDS as readonly string[]).includes(kind))
+    return `--kind must be one of ${ALL_EXERCISE_KINDS.join(', ')}.`;
   const seed = wholeNumber(options.get('--seed'));
   if (seed === null || seed > MAX_SEED) return `--seed must be a whole number from 0 to ${MAX_SEED}.`;
   const count = options.has('--count') ? wholeNumber(options.get('--count')) : 1;
@@ -97,7 +95,7 @@ function readRequest(args: readonly string[]): Request | string {
   if (seed + count - 1 > MAX_SEED) return `--seed plus --count must stay within ${MAX_SEED}.`;
   const format = options.get('--format') ?? 'json';
   if (!(FORMATS as readonly string[]).includes(format)) return `--format must be one of ${FORMATS.join(', ')}.`;
-  return { kind: kind as ExerciseKind, seed, count, format: format as Format };
+  return { kind: kind as AnyExerciseKind, seed, count, format: format as Format };
 }
 
 /** A whole number written in decimal digits, or null. */
@@ -106,14 +104,28 @@ function wholeNumber(text: string | undefined): number | null {
 }
 
 /** Everything printed of the exercise of `kind` and `seed`. */
-function printable(core: SplineCore, kind: ExerciseKind, seed: number): Printed {
+function printable(core: SplineCore, kind: AnyExerciseKind, seed: number): Printed {
+  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, kind, seed);
+}
+
+/** An exercise of kinds 1 to 4: its question, answer and usual wrong answers. */
+function valueExercisePrinted(core: SplineCore, kind: ExerciseKind, seed: number): Printed {
   const exercise = core.exercise({ kind, seed });
+  const link = linkOf(exercise);
+  const question = questionOf(exercise.target);
+  const answer = core.exerciseAnswer(exercise);
+  const usualWrongAnswers = core.exerciseSlips(exercise).map(({ code, values }) => ({ slip: code, values }));
+  const { curve, target, givens } = exercise;
+  const givenText = givens.length === 0 ? '' : ` Given: ${givens.map(latexGiven).join(', ')}.`;
   return {
-    exercise,
-    link: linkOf(exercise),
-    question: questionOf(exercise.target),
-    answer: core.exerciseAnswer(exercise),
-    usualWrongAnswers: core.exerciseSlips(exercise).map(({ code, values }) => ({ slip: code, values })),
+    kind,
+    seed,
+    link,
+    json: { spec: { kind, seed }, link, question, curve, target, givens, answer, usual_wrong_answers: usualWrongAnswers },
+    question,
+    answerText: answer.join(' '),
+    sheetItem: `${latexCurve(exercise)}${givenText}\\\\\n  Compute ${latexText(question)}.\\\\[1ex] Answer: \\rule{6cm}{0.4pt}`,
+    keyItem: answer.map((value) => `$${sheetNumber(value)}$`).join(', '),
   };
 }
 
@@ -161,7 +173,7 @@ function questionOf(target: ExerciseTarget): string {
 
 /** Each format's writer of the printed exercises. */
 const FORMATTERS: Readonly<Record<Format, (printed: readonly Printed[], write: ChunkSink) => void>> = {
-  json: (printed, write) => writeJson({ exercises: printed.map(jsonOf) }, write),
+  json: (printed, write) => writeJson({ exercises: printed.map(({ json }) => json) }, write),
   csv: (printed, write) => {
     for (const row of [['kind', 'seed', 'question', 'answer', 'link', 'spec'], ...printed.map(csvRow)])
       write(`${row.map(csvField).join(',')}\n`);
@@ -169,31 +181,13 @@ const FORMATTERS: Readonly<Record<Format, (printed: readonly Printed[], write: C
   latex: (printed, write) => write(latexSheet(printed)),
 };
 
-function jsonOf({ exercise, link, question, answer, usualWrongAnswers }: Printed): object {
-  const { kind, seed, curve, target, givens } = exercise;
-  return { spec: { kind, seed }, link, question, curve, target, givens, answer, usual_wrong_answers: usualWrongAnswers };
-}
-
-function csvRow({ exercise, link, question, answer }: Printed): string[] {
-  const { kind, seed } = exercise;
-  return [kind, String(seed), question, answer.join(' '), link, JSON.stringify({ kind, seed })];
+function csvRow({ kind, seed, link, question, answerText }: Printed): string[] {
+  return [kind, String(seed), question, answerText, link, JSON.stringify({ kind, seed })];
 }
 
 /** A CSV field, quoted (with doubled quotes) when it holds a comma, a quote or a line break. */
 function csvField(field: string): string {
   return /[",\n]/.test(field) ? `"${field.replaceAll('"', '""')}"` : field;
-}
-
-/** A number on the sheet: SHEET_DIGITS significant digits, without trailing zeros. */
-function sheetNumber(value: number): string {
-  return String(Number(value.toPrecision(SHEET_DIGITS)));
-}
-
-/** Characters LaTeX reads as commands, escaped for running text. */
-function latexText(text: string): string {
-  return text.replace(/[\\#$%&_{}~^]/g, (character) =>
-    character === '\\' ? '\\textbackslash{}' : character === '~' || character === '^' ? `\\${character}{}` : `\\${character}`,
-  );
 }
 
 function latexGiven(given: Given): string {
@@ -225,14 +219,11 @@ function clampedText(endSlopes: readonly [Vec2, Vec2] | undefined): string {
 }
 
 function latexSheet(printed: readonly Printed[]): string {
-  const kind = printed[0]?.exercise.kind ?? '';
-  const questions = printed.map(({ exercise, question }) => {
-    const givens = exercise.givens.length === 0 ? '' : ` Given: ${exercise.givens.map(latexGiven).join(', ')}.`;
-    return `\\item (seed ${exercise.seed}) ${latexCurve(exercise)}${givens}\\\\\n  Compute ${latexText(question)}.\\\\[1ex] Answer: \\rule{6cm}{0.4pt}\n`;
-  });
-  const key = printed.map(({ exercise, answer, link }) => {
-    const spec = JSON.stringify({ kind: exercise.kind, seed: exercise.seed });
-    return `\\item (seed ${exercise.seed}) ${answer.map((value) => `$${sheetNumber(value)}$`).join(', ')}\\\\\n  \\texttt{${latexText(link)}}\\\\ \\texttt{${latexText(spec)}}\n`;
+  const kind = printed[0]?.kind ?? '';
+  const questions = printed.map(({ seed, sheetItem }) => `\\item (seed ${seed}) ${sheetItem}\n`);
+  const key = printed.map(({ kind, seed, keyItem, link }) => {
+    const spec = JSON.stringify({ kind, seed });
+    return `\\item (seed ${seed}) ${keyItem}\\\\\n  \\texttt{${latexText(link)}}\\\\ \\texttt{${latexText(spec)}}\n`;
   });
   return [
     '\\documentclass{article}',

@@ -19,10 +19,10 @@ import type { Method, Parametrization, SplineInput, Vec2 } from './types';
 import {
   type MethodCode,
   type ParametrizationCode,
+  SolveError as WasmSolveError,
   check_make_it_so as wasmCheckMakeItSo,
   grade_which_curve as wasmGradeWhichCurve,
   make_it_so_prompt as wasmMakeItSoPrompt,
-  SolveError as WasmSolveError,
   which_curve_prompt as wasmWhichCurvePrompt,
 } from './wasm/spline_wasm.js';
 
@@ -123,7 +123,12 @@ function calling<T>(call: () => T): T {
 export function makeWhichCurve(seed: number): WhichCurveExercise {
   const prompt = wasmWhichCurvePrompt(checkedSeed(seed));
   try {
-    const [tensions, alphas, parametrizations, slopes] = [prompt.tensions(), prompt.alphas(), prompt.parametrizations(), prompt.end_slopes()];
+    const [tensions, alphas, parametrizations, slopes] = [
+      prompt.tensions(),
+      prompt.alphas(),
+      prompt.parametrizations(),
+      prompt.end_slopes(),
+    ];
     const choices = Array.from(prompt.methods(), (code, i): CurveChoice => {
       const [start, end] = toPairs(slopes.subarray(4 * i, 4 * i + 4));
       return {
@@ -176,7 +181,12 @@ export function gradeWhichCurve(seed: number, choice: number | null): ExerciseGr
   try {
     if (grade.correct()) return graded({ attempted: true, correct: true, slip: null }, message('exercise.right'), null);
     const code = grade.slip() as CurveSlipCode | undefined;
-    if (code === undefined) return graded({ attempted: true, correct: false, slip: null }, message('exercise.notThisCurve'), message('exercise.hint.compareCurves'));
+    if (code === undefined)
+      return graded(
+        { attempted: true, correct: false, slip: null },
+        message('exercise.notThisCurve'),
+        message('exercise.hint.compareCurves'),
+      );
     const slip = {
       code,
       message: grade.slip_template() ?? '',
@@ -237,7 +247,11 @@ export function checkMakeItSo(exercise: MakeItSoExercise, curve: StudentCurve): 
     const met = check.met();
     const values = { ...goalValues(exercise.goal), off: shown(check.off()), tolerance: shown(check.tolerance()) };
     const key = `exercise.goal.${exercise.goal.type}.${met ? 'met' : 'off'}` as MessageKey;
-    return graded({ attempted: true, correct: met, slip: null }, message(key, values), met ? null : message(GOAL_HINTS[exercise.goal.type], values));
+    return graded(
+      { attempted: true, correct: met, slip: null },
+      message(key, values),
+      met ? null : message(GOAL_HINTS[exercise.goal.type], values),
+    );
   } finally {
     check.free();
   }

@@ -176,7 +176,8 @@ class Controls implements View {
     setText(this.#alphaValue, this.#context.t.number(formatNumber(state.alpha)));
     if (this.#closed.checked !== state.closed) this.#closed.checked = state.closed;
     const fixed = exerciseIsOpen(state.exercise);
-    for (const control of [this.#family, this.#end, this.#parametrization, this.#alpha, this.#closed]) setDisabled(control, locked || fixed);
+    for (const control of [this.#family, this.#end, this.#parametrization, this.#alpha, this.#closed])
+      setDisabled(control, locked || fixed);
     setDisabled(this.#tension, editable !== 'tension' && (locked || fixed));
   }
 

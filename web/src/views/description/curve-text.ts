@@ -119,7 +119,8 @@ export function summaryOf(t: Translator, { state, solution, description }: Descr
       shape: message(state.closed ? 'description.closed' : 'description.open'),
     }),
   ];
-  if (state.family === 'cardinal' && !exerciseHidesSettings(state.exercise)) parts.push(t('description.tension', { tension: spoken(state.tension) }));
+  if (state.family === 'cardinal' && !exerciseHidesSettings(state.exercise))
+    parts.push(t('description.tension', { tension: spoken(state.tension) }));
   const overshooting = overshootingIntervals(description);
   parts.push(
     overshooting.length > 0

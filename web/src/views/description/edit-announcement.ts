@@ -4,6 +4,7 @@
  * that now overshoots or no longer does, a loop that appears or goes). Pure, tested in Node.
  */
 import type { Translator } from '../../messages';
+import { exerciseHidesSettings } from '../../state/exercise';
 import type { EditorState } from '../../state/state';
 import { type Described, intervalNames, methodWords, overshootingIntervals, spoken, spokenPair, spokenPoint } from './curve-text';
 
@@ -62,7 +63,9 @@ function settingsChange(t: Translator, before: EditorState, after: EditorState):
   if (before.family !== after.family || before.end !== after.end || before.parametrization !== after.parametrization) {
     return t('description.nowMethod', methodWords(t, after));
   }
-  if (before.tension !== after.tension) return t('description.nowTension', { tension: spoken(after.tension) });
+  // While the settings are the exercise's answer, the tension is not said either.
+  if (before.tension !== after.tension && !exerciseHidesSettings(after.exercise))
+    return t('description.nowTension', { tension: spoken(after.tension) });
   if (before.closed !== after.closed) return t(after.closed ? 'description.nowClosed' : 'description.nowOpen');
   const reshaping = ['alpha', 'knots', 'endSlopes'] as const;
   return reshaping.some((key) => before[key] !== after[key]) ? t('description.reshaped') : null;

@@ -192,7 +192,9 @@ class ExerciseView implements View {
       const words = choice === undefined ? '' : choiceWords(t, choice, exercise.question);
       return element('label', 'sl-exercise__choice', radio, element('span', null, withSubscripts(words)));
     });
-    this.#fields.replaceChildren(element('fieldset', 'sl-exercise__choices', element('legend', null, t('exercise.choicesLegend')), ...labels));
+    this.#fields.replaceChildren(
+      element('fieldset', 'sl-exercise__choices', element('legend', null, t('exercise.choicesLegend')), ...labels),
+    );
     return radios;
   }
 
@@ -227,7 +229,8 @@ class ExerciseView implements View {
     const { t } = this.#context;
     const exercise = this.#exercise;
     if (exercise?.kind === 'which-curve') return t('exercise.fixedSettings');
-    if (exercise?.kind === 'make-it-so') return t(exercise.editable === 'points' ? 'exercise.editable.points' : 'exercise.editable.tension');
+    if (exercise?.kind === 'make-it-so')
+      return t(exercise.editable === 'points' ? 'exercise.editable.points' : 'exercise.editable.tension');
     return t('exercise.fixedCurve');
   }
 
@@ -236,7 +239,8 @@ class ExerciseView implements View {
     const { t } = this.#context;
     const exercise = this.#exercise;
     const solved = correct ? t('exercise.solved') : '';
-    if (exercise?.kind === 'which-curve') return [...whichCurveClosing(this.#context, exercise, answer, state), solved].filter((part) => part !== '').join(' ');
+    if (exercise?.kind === 'which-curve')
+      return [...whichCurveClosing(this.#context, exercise, answer, state), solved].filter((part) => part !== '').join(' ');
     if (exercise?.kind === 'make-it-so') return correct ? solved : makeItSoSolution(this.#context, exercise);
     const given =
       answer === null
@@ -265,7 +269,9 @@ class ExerciseView implements View {
       const checked = this.#inputs.findIndex((input) => input.checked);
       const choice = checked < 0 ? null : checked;
       grade = core.gradeWhichCurve(exercise.seed, choice);
-      store.update((current) => recordPick(current, grade, choice, choice === null ? null : (exercise.choices[choice] ?? null)), { history: false });
+      store.update((current) => recordPick(current, grade, choice, choice === null ? null : (exercise.choices[choice] ?? null)), {
+        history: false,
+      });
     } else if (exercise.kind === 'make-it-so') {
       grade = core.checkMakeItSo(exercise, { points: state.points, tension: state.tension });
       const answer = exercise.editable === 'tension' ? [state.tension] : state.points.flat();
@@ -292,7 +298,12 @@ class ExerciseView implements View {
 }
 
 /** The pick, the setting that made the curve, and the choices that make the same curve. */
-function whichCurveClosing(context: ViewContext, exercise: WhichCurveExercise, answer: readonly number[] | null, state: EditorState): string[] {
+function whichCurveClosing(
+  context: ViewContext,
+  exercise: WhichCurveExercise,
+  answer: readonly number[] | null,
+  state: EditorState,
+): string[] {
   const { t, core } = context;
   const words = (index: number): string => {
     const choice = exercise.choices[index];

@@ -98,7 +98,8 @@ export class ExerciseSection {
     const exercise = this.#context.core.anyExercise(setting);
     const state = startExercise(setExercise(DEFAULT_STATE, setting), exercise);
     const { t } = this.#context;
-    const prompt = exercise.kind === 'which-curve' || exercise.kind === 'make-it-so' ? curvePromptOf(t, exercise) : promptOf(t, exercise.target, state);
+    const prompt =
+      exercise.kind === 'which-curve' || exercise.kind === 'make-it-so' ? curvePromptOf(t, exercise) : promptOf(t, exercise.target, state);
     this.#preview.replaceChildren(withSubscripts(t('shareExercise.preview', { prompt })));
     const { addresses } = this.#context;
     const options = { locked: this.#locked.checked };
