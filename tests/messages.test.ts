@@ -94,6 +94,15 @@ describe('the core errors', () => {
     for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
   });
 
+  test('the English of every confusion the core names in a "which one made this curve" pick, and of its hint, is the Rust core sentence', () => {
+    const templates = coreSentences('which_curve.rs', 'template', 'hint');
+    const hints = coreSentences('which_curve.rs', 'hint', 'between');
+    expect(templates.size).toBe(8);
+    expect(hints.size).toBe(8);
+    for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
+    for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
+  });
+
   test('an error of the core says its sentence in English on .message and in French through its reason', async () => {
     const core = await loadSplineCore();
     let caught: unknown = null;

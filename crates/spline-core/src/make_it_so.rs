@@ -23,7 +23,7 @@ pub const SECOND_DERIVATIVE_TOLERANCE: f64 = 0.1;
 /// A drawn goal is off at the start by at least this many tolerances, so that there is work to do.
 const MIN_START_OFF: f64 = 6.0;
 /// The tensions a pass-through target is drawn on.
-const TARGET_TENSIONS: [f64; 4] = [0.3, 0.5, 0.7, 0.9];
+const TARGET_TENSIONS: [f64; 3] = [0.5, 0.7, 0.9];
 /// A target point is written with this many decimals.
 const TARGET_DECIMALS: i32 = 2;
 /// The directions a tangent goal asks for.
@@ -351,19 +351,21 @@ impl MakeItSo {
     /// points of [`crate::Exercise::from_seed`]; 5 points, uniform knots, open). Each goal is
     /// equally likely:
     /// - pass through: Catmull-Rom (c = 0) at the start; the target is the middle (ū = 1/2) of a
-    ///   drawn interval at a tension c in {0.3, 0.5, 0.7, 0.9}, written to 2 decimals;
+    ///   drawn interval at a tension c in {0.5, 0.7, 0.9}, written to 2 decimals;
     /// - tangent: finite differences; an inner knot; the direction (1, 0), (0, 1), (1, 1) or
     ///   (1, -1); P_{i+1} moved onto the line through P_{i-1} along it meets the goal;
     /// - no overshoot: Catmull-Rom at the start; an interval and coordinate that overshoot;
     /// - second derivative: Catmull-Rom; an inner knot, x or y; moving that coordinate of P_{i+1}
     ///   (of P_{i-1} at the last inner knot) meets it.
     ///
-    /// A draw is kept when the start is off by at least 6 tolerances and
-    /// [`MakeItSo::solution`] meets the goal; otherwise the next numbers are drawn.
+    /// The goal is drawn first; then a draw of the points and the goal's numbers is kept when the
+    /// start is off by at least 6 tolerances and [`MakeItSo::solution`] meets the goal; otherwise
+    /// the next numbers are drawn for the same goal.
     pub fn from_seed(seed: u64) -> Self {
         let mut random = SplitMix64::new(seed);
+        let goal = random.below(GOAL_COUNT);
         loop {
-            if let Some(exercise) = draw(&mut random) {
+            if let Some(exercise) = draw(&mut random, goal) {
                 return exercise;
             }
         }
@@ -397,8 +399,11 @@ fn distance_to(spline: &Spline, target: DVec2) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// One draw (see [`MakeItSo::from_seed`]), or `None` to draw again.
-fn draw(random: &mut SplitMix64) -> Option<MakeItSo> {
+/// The number of goals [`MakeItSo::from_seed`] draws from.
+const GOAL_COUNT: usize = 4;
+
+/// One draw of goal number `goal` (see [`MakeItSo::from_seed`]), or `None` to draw again.
+fn draw(random: &mut SplitMix64, goal: usize) -> Option<MakeItSo> {
     const COUNT: usize = 5;
     let points = friendly_points(random, COUNT, false);
     let options = |method| Options {
@@ -409,7 +414,7 @@ fn draw(random: &mut SplitMix64) -> Option<MakeItSo> {
     let catmull_rom = options(Method::Cardinal { tension: 0.0 });
     let axis = |random: &mut SplitMix64| random.pick(&[Axis::X, Axis::Y]);
     let inner_knot = |random: &mut SplitMix64| 1 + random.below(COUNT - 2);
-    let (options, goal) = match random.below(4) {
+    let (options, goal) = match goal {
         0 => {
             let interval = random.below(COUNT - 1);
             let tension = random.pick(&TARGET_TENSIONS);

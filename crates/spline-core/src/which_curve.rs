@@ -78,7 +78,7 @@ pub enum CurveSlip {
     /// Chordal taken for centripetal, or the other way round.
     ChordalCentripetal,
     /// Uniform knots taken for knots that follow the distances, or the other way round.
-    UniformKnots,
+    UniformKnotsConfused,
     /// A lower tension than the curve's: the curve is tighter than that.
     TensionTooLow,
     /// A higher tension than the curve's: the curve is looser than that.
@@ -95,7 +95,7 @@ impl CurveSlip {
         Self::EndsConfused,
         Self::ClampedConfused,
         Self::ChordalCentripetal,
-        Self::UniformKnots,
+        Self::UniformKnotsConfused,
         Self::TensionTooLow,
         Self::TensionTooHigh,
         Self::LocalVersusC2,
@@ -108,7 +108,7 @@ impl CurveSlip {
             Self::EndsConfused => "ends-confused",
             Self::ClampedConfused => "clamped-confused",
             Self::ChordalCentripetal => "chordal-centripetal",
-            Self::UniformKnots => "uniform-knots-confused",
+            Self::UniformKnotsConfused => "uniform-knots-confused",
             Self::TensionTooLow => "tension-too-low",
             Self::TensionTooHigh => "tension-too-high",
             Self::LocalVersusC2 => "local-versus-c2",
@@ -122,7 +122,7 @@ impl CurveSlip {
             Self::EndsConfused => "Natural and not-a-knot agree in the middle and differ at the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.",
             Self::ClampedConfused => "A clamped end leaves its end point along the given slope s_0 and arrives along s_1; natural and not-a-knot compute their end slopes from the points.",
             Self::ChordalCentripetal => "Chordal and centripetal knots both follow the distances between the points; centripetal takes their square root, so a long chord counts for less and the curve stays closer to the points there.",
-            Self::UniformKnots => "Uniform knots give every interval the same length in u whatever the distance between its points; chordal and centripetal knots follow the distances.",
+            Self::UniformKnotsConfused => "Uniform knots give every interval the same length in u whatever the distance between its points; chordal and centripetal knots follow the distances.",
             Self::TensionTooLow => "This curve is tighter than that: its tangents are shorter, so its tension c is higher.",
             Self::TensionTooHigh => "This curve is looser than that: its tangents are longer, so its tension c is lower.",
             Self::LocalVersusC2 => "A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous, and its curve swings more widely between far-apart points.",
@@ -136,7 +136,7 @@ impl CurveSlip {
             Self::EndsConfused => "Look at the first and the last interval: does the curve straighten out as it reaches the end point (natural), or keep bending (not-a-knot)?",
             Self::ClampedConfused => "Compare the curve's direction at P_0 and at the last point with the end slopes s_0 and s_1 given for clamped.",
             Self::ChordalCentripetal => "Look where a long chord meets a short one: chordal swings wider on the long side.",
-            Self::UniformKnots => "Look at a short interval between long ones: on uniform knots the curve overshoots or loops there.",
+            Self::UniformKnotsConfused => "Look at a short interval between long ones: on uniform knots the curve overshoots or loops there.",
             Self::TensionTooLow => "The tangents are (1 - c) times Catmull-Rom's: the higher c, the closer the curve stays to the polygon of the points.",
             Self::TensionTooHigh => "The tangents are (1 - c) times Catmull-Rom's: the lower c, the wider the curve swings around the points.",
             Self::LocalVersusC2 => "Look at how the curve bends through each point: a sudden change of bending at a point means a local method.",
@@ -152,7 +152,7 @@ impl CurveSlip {
                 return Some(Self::ChordalCentripetal)
             }
             (Uniform, Chordal | Centripetal { .. }) | (Chordal | Centripetal { .. }, Uniform) => {
-                return Some(Self::UniformKnots)
+                return Some(Self::UniformKnotsConfused)
             }
             _ => {}
         }
@@ -329,13 +329,15 @@ impl WhichCurve {
     /// - parametrization: uniform, chordal or centripetal (α = 1/2) knots, Catmull-Rom or natural,
     ///   open.
     ///
-    /// The drawn setting is any of the choices. A draw is kept when every choice solves, some
-    /// choice is wrong, and every wrong one differs visibly ([`MIN_VISIBLE_DIFFERENCE`]); otherwise
-    /// the next numbers of the same sequence are drawn.
+    /// The question is drawn first, and the drawn setting is any of the choices. A draw is kept
+    /// when every choice solves, some choice is wrong, and every wrong one differs visibly
+    /// ([`MIN_VISIBLE_DIFFERENCE`]); otherwise the next numbers of the same sequence are drawn for
+    /// the same question.
     pub fn from_seed(seed: u64) -> Self {
         let mut random = SplitMix64::new(seed);
+        let question = random.pick(&Question::ALL);
         loop {
-            if let Some(exercise) = draw(&mut random) {
+            if let Some(exercise) = draw(&mut random, question) {
                 return exercise;
             }
         }
@@ -362,9 +364,8 @@ pub fn curve_distance(a: &Spline, b: &Spline) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// One draw (see [`WhichCurve::from_seed`]), or `None` to draw again.
-fn draw(random: &mut SplitMix64) -> Option<WhichCurve> {
-    let question = random.pick(&Question::ALL);
+/// One draw for `question` (see [`WhichCurve::from_seed`]), or `None` to draw again.
+fn draw(random: &mut SplitMix64, question: Question) -> Option<WhichCurve> {
     let closed =
         matches!(question, Question::Method | Question::Tension) && random.one_in(CLOSED_ODDS);
     let count = random.pick(&[4, 5]);

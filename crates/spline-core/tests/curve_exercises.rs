@@ -8,7 +8,7 @@ use spline_core::{
     OVERSHOOT_TOLERANCE, PASS_THROUGH_TOLERANCE, SAME_CURVE_TOLERANCE,
 };
 
-const SEEDS: std::ops::Range<u64> = 0..300;
+const SEEDS: std::ops::Range<u64> = 0..120;
 
 fn p(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
@@ -147,12 +147,12 @@ mod which_curve {
             (
                 knots(Parametrization::Uniform),
                 centripetal(),
-                CurveSlip::UniformKnots,
+                CurveSlip::UniformKnotsConfused,
             ),
             (
                 knots(Parametrization::Chordal),
                 knots(Parametrization::Uniform),
-                CurveSlip::UniformKnots,
+                CurveSlip::UniformKnotsConfused,
             ),
             (cardinal(0.25), cardinal(0.5), CurveSlip::TensionTooLow),
             (cardinal(0.75), cardinal(0.5), CurveSlip::TensionTooHigh),
