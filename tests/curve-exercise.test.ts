@@ -63,7 +63,8 @@ function distance(a: SplineInput, b: SplineInput): number {
   const [first, second] = [core.solve(a), core.solve(b)];
   const [p, q] = [core.sample(first, 8).value, core.sample(second, 8).value];
   let largest = p.length === q.length ? 0 : Number.POSITIVE_INFINITY;
-  for (let i = 0; i + 1 < p.length; i += 2) largest = Math.max(largest, Math.hypot((p[i] ?? 0) - (q[i] ?? 0), (p[i + 1] ?? 0) - (q[i + 1] ?? 0)));
+  for (let i = 0; i + 1 < p.length; i += 2)
+    largest = Math.max(largest, Math.hypot((p[i] ?? 0) - (q[i] ?? 0), (p[i + 1] ?? 0) - (q[i + 1] ?? 0)));
   return largest;
 }
 
@@ -76,7 +77,11 @@ describe('which one made this curve', () => {
       expect(right.length).toBeGreaterThan(0);
       expect(right.length).toBeLessThan(exercise.choices.length);
       for (const [i, choice] of exercise.choices.entries()) {
-        const apart = distance(toSplineInput(state), { points: exercise.curve.points, closed: exercise.curve.closed, ...choiceInput(choice) });
+        const apart = distance(toSplineInput(state), {
+          points: exercise.curve.points,
+          closed: exercise.curve.closed,
+          ...choiceInput(choice),
+        });
         const grade = core.gradeWhichCurve(seed, i);
         expect(grade.attempted).toBe(true);
         // Same curve (to rounding) or visibly another one: never in between.
@@ -195,7 +200,14 @@ describe('make it so', () => {
     const grade = core.checkMakeItSo(exercise, { points: state.points, tension: state.tension });
     state = recordAnswer(state, grade, [state.tension], null);
     expect(exerciseIsOpen(state.exercise)).toBe(false);
-    expect(exerciseResult(state.exercise)).toEqual({ exercise: 'make-it-so', seed, correct: true, attempts: 1, answer: [key.tension], diagnosis: null });
+    expect(exerciseResult(state.exercise)).toEqual({
+      exercise: 'make-it-so',
+      seed,
+      correct: true,
+      attempts: 1,
+      answer: [key.tension],
+      diagnosis: null,
+    });
   });
 
   test('a curve with another number of points is no attempt, with the core sentence', () => {

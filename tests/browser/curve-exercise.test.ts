@@ -121,9 +121,16 @@ describe('which one made this curve', () => {
         { exercise: 'which-curve', seed, correct: true, attempts: 2, answer: [target], diagnosis: null },
       ]);
       // Closed: the view names the setting that made the curve; the controls are back.
-      expect(await page.locator('.sl-controls').getByRole('combobox', { name: english('controls.method'), exact: true }).isVisible()).toBe(true);
+      expect(
+        await page
+          .locator('.sl-controls')
+          .getByRole('combobox', { name: english('controls.method'), exact: true })
+          .isVisible(),
+      ).toBe(true);
       const closing = (await page.locator('.sl-exercise__closing').textContent()) ?? '';
-      expect(closing).toContain(`The curve was made with: ${choiceWords(english, exercise.choices[target] ?? exercise.choices[0], exercise.question)}.`);
+      const made = exercise.choices[target];
+      if (made === undefined) throw new Error('a right choice');
+      expect(closing).toContain(`The curve was made with: ${choiceWords(english, made, exercise.question)}.`);
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-which-curve-done.png'), fullPage: true });
     });
   });
@@ -138,13 +145,17 @@ describe('which one made this curve', () => {
         // The visible text outside the question (the controls, the description, the Share panel but
         // its exercise builder, which previews another exercise for the instructor).
         await page.locator('[data-testid="share"] summary').click();
-        const outside = await page.evaluate((selectors) => {
-          const parts = selectors.map((selector) => document.querySelector(selector) as HTMLElement);
-          for (const part of parts) part.hidden = true;
-          const text = document.body.innerText;
-          for (const part of parts) part.hidden = false;
-          return text;
-        }, [SECTION, '[data-testid="share-exercise"]']);
+        const outside = await page.evaluate(
+          (selectors) => {
+            const parts = selectors.map((selector) => document.querySelector(selector) as HTMLElement);
+            for (const part of parts) part.hidden = true;
+            // biome-ignore lint/performance/useDomNodeTextContent: the text shown is what is asked, not hidden menus' options
+            const text = document.body.innerText;
+            for (const part of parts) part.hidden = false;
+            return text;
+          },
+          [SECTION, '[data-testid="share-exercise"]'],
+        );
         const names = [
           choiceWords(english, drawn, exercise.question),
           ...Object.values(SPLINE_NAMES).map((key) => english(key)),
@@ -156,7 +167,9 @@ describe('which one made this curve', () => {
         for (const name of [english('controls.method'), english('controls.end'), english('controls.knots')])
           expect(await controls.getByRole('combobox', { name, exact: true }).isVisible(), name).toBe(false);
         expect(await controls.getByRole('slider', { name: english('controls.tension'), exact: true }).isVisible()).toBe(false);
-        await expect.poll(() => page.evaluate(() => decodeURIComponent(location.hash))).toMatch(new RegExp(`exercise=which-curve,${seed},3$`));
+        await expect
+          .poll(() => page.evaluate(() => decodeURIComponent(location.hash)))
+          .toMatch(new RegExp(`exercise=which-curve,${seed},3$`));
         expect(await page.evaluate(() => location.hash)).not.toMatch(/method|tension|parametrization|end=/);
         await page.screenshot({ path: join(ARTIFACTS_DIR, `exercise-which-curve-${exercise.question}.png`) });
         await expectNoAxeViolations(page, `which-curve ${seed} open`);
@@ -195,7 +208,14 @@ describe('make it so', () => {
         [false, 1],
         [true, 2],
       ]);
-      expect(recorded[1]).toEqual({ exercise: 'make-it-so', seed, correct: true, attempts: 2, answer: [expect.closeTo(key.tension, 9)], diagnosis: null });
+      expect(recorded[1]).toEqual({
+        exercise: 'make-it-so',
+        seed,
+        correct: true,
+        attempts: 2,
+        answer: [expect.closeTo(key.tension, 9)],
+        diagnosis: null,
+      });
       expect(exercise.goal.type).toBe('pass-through');
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-make-it-so-done.png') });
     });

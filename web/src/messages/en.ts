@@ -729,10 +729,10 @@ export const en = {
   'exercise.prompt.which.parametrization': 'This open {method} was made on one of these knots. Which ones?',
   'exercise.choicesLegend': 'Your choice',
   'exercise.choice.catmullRom': 'Catmull-Rom (cardinal, c = 0)',
-  'exercise.choice.cardinal': 'cardinal, c = {tension}',
-  'exercise.choice.clamped': 'clamped, end slopes {start} and {end}',
+  'exercise.choice.cardinal': 'Cardinal, c = {tension}',
+  'exercise.choice.clamped': 'Clamped, end slopes {start} and {end}',
   'exercise.choice.tension': 'c = {tension}',
-  'exercise.choice.centripetal': 'centripetal (α = {alpha})',
+  'exercise.choice.centripetal': 'Centripetal (α = {alpha})',
   'exercise.picked': 'You picked: {choice}.',
   'exercise.madeWith': 'The curve was made with: {choice}.',
   'exercise.sameCurve': 'On these points {choices} make the same curve.',
@@ -742,7 +742,7 @@ export const en = {
   'exercise.prompt.goal.tangent-along':
     'Move the points so that the tangent at P_{{knot}} points along {direction} (the dashed line through P_{{knot}}), within {tolerance}°.',
   'exercise.prompt.goal.no-overshoot':
-    'Set the tension c so that interval {interval} (from P_{{interval}} to P_{{next}}, shaded on the canvas) does not overshoot: its {axis} stays between those of its two points, within {tolerance}.',
+    'Set the tension c so that interval {interval} (from P_{{interval}} to P_{{next}}) does not overshoot: its {axis} stays between those of its two points (the shaded band), within {tolerance}.',
   'exercise.prompt.goal.second-derivative-continuous':
     'Move the points so that {axis}″ is continuous at P_{{knot}} (ringed on the canvas): its jump there at most {tolerance}.',
   'exercise.editable.points':

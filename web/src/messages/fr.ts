@@ -758,10 +758,10 @@ export const fr = {
   'exercise.prompt.which.parametrization': 'Cette {method} ouverte a été faite sur l’un de ces nœuds. Lesquels ?',
   'exercise.choicesLegend': 'Votre choix',
   'exercise.choice.catmullRom': 'Catmull-Rom (cardinale, c = 0)',
-  'exercise.choice.cardinal': 'cardinale, c = {tension}',
-  'exercise.choice.clamped': 'encastrée, pentes aux bords {start} et {end}',
+  'exercise.choice.cardinal': 'Cardinale, c = {tension}',
+  'exercise.choice.clamped': 'Encastrée, pentes aux bords {start} et {end}',
   'exercise.choice.tension': 'c = {tension}',
-  'exercise.choice.centripetal': 'centripètes (α = {alpha})',
+  'exercise.choice.centripetal': 'Centripètes (α = {alpha})',
   'exercise.picked': 'Vous avez choisi : {choice}.',
   'exercise.madeWith': 'La courbe a été faite avec : {choice}.',
   'exercise.sameCurve': 'Sur ces points, {choices} donnent la même courbe.',
@@ -771,7 +771,7 @@ export const fr = {
   'exercise.prompt.goal.tangent-along':
     'Déplacez les points pour que la tangente en P_{{knot}} suive la direction {direction} (la ligne en tirets par P_{{knot}}), à {tolerance}° près.',
   'exercise.prompt.goal.no-overshoot':
-    'Réglez la tension c pour que l’intervalle {interval} (de P_{{interval}} à P_{{next}}, ombré sur le canevas) ne dépasse pas : son {axis} reste entre ceux de ses deux points, à {tolerance} près.',
+    'Réglez la tension c pour que l’intervalle {interval} (de P_{{interval}} à P_{{next}}) ne dépasse pas : son {axis} reste entre ceux de ses deux points (la bande ombrée), à {tolerance} près.',
   'exercise.prompt.goal.second-derivative-continuous':
     'Déplacez les points pour que {axis}″ soit continue en P_{{knot}} (entouré sur le canevas) : son saut y reste sous {tolerance}.',
   'exercise.editable.points':

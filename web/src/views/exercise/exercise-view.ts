@@ -241,7 +241,8 @@ class ExerciseView implements View {
     const solved = correct ? t('exercise.solved') : '';
     if (exercise?.kind === 'which-curve')
       return [...whichCurveClosing(this.#context, exercise, answer, state), solved].filter((part) => part !== '').join(' ');
-    if (exercise?.kind === 'make-it-so') return correct ? solved : makeItSoSolution(this.#context, exercise);
+    // "Make it so" withheld no panel; its feedback already says the goal is met.
+    if (exercise?.kind === 'make-it-so') return correct ? '' : makeItSoSolution(this.#context, exercise);
     const given =
       answer === null
         ? ''
@@ -312,7 +313,7 @@ function whichCurveClosing(
   const right = core.whichCurveAnswer(exercise.seed);
   const picked = answer?.[0];
   const parts = [
-    picked === undefined ? '' : t('exercise.picked', { choice: words(picked) }),
+    picked === undefined || right.includes(picked) ? '' : t('exercise.picked', { choice: words(picked) }),
     t('exercise.madeWith', { choice: words(right[0] ?? 0) }),
   ];
   if (right.length > 1) parts.push(t('exercise.sameCurve', { choices: right.map(words).join(t('exercise.answerSeparator')) }));

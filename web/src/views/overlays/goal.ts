@@ -1,7 +1,7 @@
 /**
  * The goal of a "make it so" exercise on the canvas (core/curve-exercise.ts's Goal): the target
  * point as a ring with its coordinates, the asked tangent as a dashed line through its knot, the
- * band an interval must stay in (the two points' coordinates, dashed, across the interval), or a
+ * band an interval must stay in (the two points' coordinates, dashed, across the canvas), or a
  * ring around the knot where x″ or y″ must be continuous. The exercise is drawn again only when
  * its seed changes (kept per app instance, keyed by its store).
  */
@@ -98,7 +98,10 @@ function dashedThrough(ctx: CanvasRenderingContext2D, transform: ViewTransform, 
   ctx.stroke();
 }
 
-/** The range an interval must stay in: the two points' `axis` coordinates as dashed lines across it, the band between them shaded. */
+/**
+ * The range an interval must stay in: the two points' `axis` coordinates as dashed lines across
+ * the whole canvas (horizontal for y, vertical for x), the band between them shaded.
+ */
 function band(
   ctx: CanvasRenderingContext2D,
   transform: ViewTransform,
@@ -107,29 +110,29 @@ function band(
   axis: 'x' | 'y',
   palette: OverlayPalette,
 ): void {
-  // The band runs along the other coordinate, from one point to the other, between the two values of `axis`.
-  const [startAlong, endAlong, startAcross, endAcross] =
-    axis === 'y' ? [start[0], end[0], start[1], end[1]] : [start[1], end[1], start[0], end[0]];
-  const [from, to] = [Math.min(startAlong, endAlong), Math.max(startAlong, endAlong)];
-  const [low, high] = [Math.min(startAcross, endAcross), Math.max(startAcross, endAcross)];
-  const corner = (a: number, b: number): readonly [number, number] => (axis === 'y' ? transform.toScreen(a, b) : transform.toScreen(b, a));
-  const corners = [corner(from, low), corner(to, low), corner(to, high), corner(from, high)];
+  const { width, height } = ctx.canvas.getBoundingClientRect();
+  const index = axis === 'x' ? 0 : 1;
+  const [low, high] = [Math.min(start[index], end[index]), Math.max(start[index], end[index])];
+  // Screen positions of the two values: x along the canvas's width, y (downwards) along its height.
+  const [from, to] = [low, high].map((value) => (axis === 'x' ? transform.toScreen(value, 0)[0] : transform.toScreen(0, value)[1])) as [
+    number,
+    number,
+  ];
   ctx.fillStyle = palette.selection;
   ctx.globalAlpha = BAND_ALPHA;
-  ctx.beginPath();
-  for (const [sx, sy] of corners) ctx.lineTo(sx, sy);
-  ctx.closePath();
-  ctx.fill();
+  if (axis === 'x') ctx.fillRect(from, 0, to - from, height);
+  else ctx.fillRect(0, to, width, from - to);
   ctx.globalAlpha = 1;
   ctx.setLineDash(DASH);
   ctx.beginPath();
-  for (const [a, b] of [
-    [corners[0], corners[1]],
-    [corners[3], corners[2]],
-  ] as const) {
-    if (a === undefined || b === undefined) continue;
-    ctx.moveTo(a[0], a[1]);
-    ctx.lineTo(b[0], b[1]);
+  for (const position of [from, to]) {
+    if (axis === 'x') {
+      ctx.moveTo(position, 0);
+      ctx.lineTo(position, height);
+    } else {
+      ctx.moveTo(0, position);
+      ctx.lineTo(width, position);
+    }
   }
   ctx.stroke();
 }
