@@ -22,6 +22,8 @@ pub const SECOND_DERIVATIVE_TOLERANCE: f64 = 0.1;
 
 /// A drawn goal is off at the start by at least this many tolerances, so that there is work to do.
 const MIN_START_OFF: f64 = 6.0;
+/// A no-overshoot goal's interval joins points at least this far apart, so that its dip is seen.
+const MIN_OVERSHOOT_CHORD: f64 = 2.0;
 /// The tensions a pass-through target is drawn on.
 const TARGET_TENSIONS: [f64; 3] = [0.5, 0.7, 0.9];
 /// A target point is written with this many decimals.
@@ -354,7 +356,8 @@ impl MakeItSo {
     ///   drawn interval at a tension c in {0.5, 0.7, 0.9}, written to 2 decimals;
     /// - tangent: finite differences; an inner knot; the direction (1, 0), (0, 1), (1, 1) or
     ///   (1, -1); P_{i+1} moved onto the line through P_{i-1} along it meets the goal;
-    /// - no overshoot: Catmull-Rom at the start; an interval and coordinate that overshoot;
+    /// - no overshoot: Catmull-Rom at the start; an interval (its points at least 2 apart) and a
+    ///   coordinate that overshoot;
     /// - second derivative: Catmull-Rom; an inner knot, x or y; moving that coordinate of P_{i+1}
     ///   (of P_{i-1} at the last inner knot) meets it.
     ///
@@ -432,8 +435,12 @@ fn draw(random: &mut SplitMix64, goal: usize) -> Option<MakeItSo> {
             (options(Method::FiniteDifference), goal)
         }
         2 => {
+            let interval = random.below(COUNT - 1);
+            if points[interval].distance(points[interval + 1]) < MIN_OVERSHOOT_CHORD {
+                return None;
+            }
             let goal = Goal::NoOvershoot {
-                interval: random.below(COUNT - 1),
+                interval,
                 axis: axis(random),
             };
             (catmull_rom, goal)
