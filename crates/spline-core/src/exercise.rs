@@ -991,6 +991,20 @@ impl Exercise {
     }
 }
 
+impl Exercise {
+    /// The exercise of `kind` drawn from `seed` with the instructor's target `index` (the interval,
+    /// knot or row) in place of the drawn one: the same curve, and the same value asked (the same
+    /// coefficient a_k and axis, the same Thomas value) at that index.
+    ///
+    /// # Errors
+    /// [`SplineError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
+    pub fn from_seed_at(kind: ExerciseKind, seed: u64, index: usize) -> Result<Self, SplineError> {
+        let drawn = Self::from_seed(kind, seed);
+        let target = drawn.target.at(index);
+        Self::new(drawn.points, drawn.options, target)
+    }
+}
+
 /// SplitMix64 (Steele, Lea and Flood, 2014): state += 0x9E3779B97F4A7C15, then two xor-shift
 /// multiplies of the state. Small, fast and the same everywhere.
 pub(crate) struct SplitMix64 {

@@ -933,3 +933,36 @@ proptest! {
         prop_assert!(grade.correct);
     }
 }
+
+#[test]
+fn the_instructor_names_the_target_on_the_seed_s_curve_and_an_index_beyond_it_is_refused() {
+    for kind in ExerciseKind::ALL {
+        for seed in 0..40 {
+            let drawn = Exercise::from_seed(kind, seed);
+            let count = drawn.spline().knots.len();
+            for index in 0..count + 1 {
+                match Exercise::from_seed_at(kind, seed, index) {
+                    Ok(named) => {
+                        assert_eq!(named.points(), drawn.points());
+                        assert_eq!(named.options(), drawn.options());
+                        assert_eq!(named.target().index(), index);
+                        assert_eq!(named.target().code(), drawn.target().code());
+                        assert_eq!(named.target().axis(), drawn.target().axis());
+                        // Its answer is the value the core's solve has there.
+                        let grade = named.grade(&answers(&named.answer())).unwrap();
+                        assert!(grade.correct);
+                    }
+                    Err(error) => {
+                        assert!(
+                            matches!(error, SplineError::TargetOutOfRange { index: at, got } if at == index && got <= index),
+                            "{kind:?} {seed} {index}: {error:?}"
+                        );
+                    }
+                }
+            }
+            // The drawn index is always accepted, and gives the drawn exercise.
+            let at = Exercise::from_seed_at(kind, seed, drawn.target().index()).unwrap();
+            assert_eq!(at, drawn);
+        }
+    }
+}

@@ -430,47 +430,74 @@ pub enum ExerciseKindCode {
     ThomasStep = 3,
 }
 
-/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]): every export below draws it
-/// again from the two numbers, so that JavaScript keeps no exercise alive in wasm.
-fn drawn(kind: ExerciseKindCode, seed: u32) -> Exercise {
+/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]), at the instructor's
+/// `target` index if one is named ([`Exercise::from_seed_at`]): every export below draws it again
+/// from these numbers, so that JavaScript keeps no exercise alive in wasm.
+///
+/// # Errors
+/// [`SplineError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
+fn drawn(kind: ExerciseKindCode, seed: u32, target: Option<u32>) -> Result<Exercise, SolveError> {
     let kind = match kind {
         ExerciseKindCode::Coefficient => ExerciseKind::Coefficient,
         ExerciseKindCode::Slope => ExerciseKind::Slope,
         ExerciseKindCode::SystemRow => ExerciseKind::SystemRow,
         ExerciseKindCode::ThomasStep => ExerciseKind::ThomasStep,
     };
-    Exercise::from_seed(kind, u64::from(seed))
+    match target {
+        None => Ok(Exercise::from_seed(kind, u64::from(seed))),
+        Some(index) => Exercise::from_seed_at(kind, u64::from(seed), index as usize)
+            .map_err(|error| SolveError { error }),
+    }
 }
 
-/// What the student is given of the exercise of `kind` and `seed`: the curve, the target and the
-/// [`Exercise::givens`], never the answer.
+/// What the student is given of the exercise of `kind`, `seed` and `target`: the curve, the
+/// target and the [`Exercise::givens`], never the answer.
+///
+/// # Errors
+/// Those of `drawn`: a target the curve does not have.
 #[wasm_bindgen]
-pub fn exercise_prompt(kind: ExerciseKindCode, seed: u32) -> ExercisePrompt {
-    ExercisePrompt {
-        exercise: drawn(kind, seed),
-    }
+pub fn exercise_prompt(
+    kind: ExerciseKindCode,
+    seed: u32,
+    target: Option<u32>,
+) -> Result<ExercisePrompt, SolveError> {
+    drawn(kind, seed, target).map(|exercise| ExercisePrompt { exercise })
 }
 
 /// The right value(s) of the exercise of `kind` and `seed` ([`Exercise::answer`]): for the answer
 /// key only.
+///
+/// # Errors
+/// Those of `drawn`.
 #[wasm_bindgen]
-pub fn exercise_answer(kind: ExerciseKindCode, seed: u32) -> Vec<f64> {
-    drawn(kind, seed).answer()
+pub fn exercise_answer(
+    kind: ExerciseKindCode,
+    seed: u32,
+    target: Option<u32>,
+) -> Result<Vec<f64>, SolveError> {
+    drawn(kind, seed, target).map(|exercise| exercise.answer())
 }
 
 /// The slips the core recognises in the exercise of `kind` and `seed` and the value(s) each gives
 /// ([`Exercise::slips`]), for an answer key's "usual wrong answers".
+///
+/// # Errors
+/// Those of `drawn`.
 #[wasm_bindgen]
-pub fn exercise_slips(kind: ExerciseKindCode, seed: u32) -> ExerciseSlips {
-    let (codes, values) = drawn(kind, seed)
+pub fn exercise_slips(
+    kind: ExerciseKindCode,
+    seed: u32,
+    target: Option<u32>,
+) -> Result<ExerciseSlips, SolveError> {
+    let (codes, values) = drawn(kind, seed, target)?
         .slips()
         .into_iter()
         .map(|(slip, values)| (slip.code().to_owned(), values))
         .unzip::<_, _, Vec<String>, Vec<Vec<f64>>>();
-    ExerciseSlips {
+    Ok(ExerciseSlips {
         codes,
         values: values.concat(),
-    }
+    })
 }
 
 /// Grades an answer to the exercise of `kind` and `seed` ([`Exercise::grade`]): `values[i]`
@@ -478,11 +505,13 @@ pub fn exercise_slips(kind: ExerciseKindCode, seed: u32) -> ExerciseSlips {
 /// fewest digits, [`spline_core::MIN_GRADED_DIGITS`]).
 ///
 /// # Errors
-/// [`SplineError::AnswerCountMismatch`] unless there are as many values as the exercise needs.
+/// [`SplineError::AnswerCountMismatch`] unless there are as many values as the exercise needs;
+/// those of `drawn`.
 #[wasm_bindgen]
 pub fn grade_exercise(
     kind: ExerciseKindCode,
     seed: u32,
+    target: Option<u32>,
     values: &[f64],
     digits: &[u32],
 ) -> Result<ExerciseGrade, SolveError> {
@@ -494,7 +523,7 @@ pub fn grade_exercise(
             digits: digits.get(index).copied().unwrap_or(0),
         })
         .collect();
-    drawn(kind, seed)
+    drawn(kind, seed, target)?
         .grade(&answer)
         .map(|grade| ExerciseGrade { grade })
         .map_err(|error| SolveError { error })
@@ -1078,14 +1107,17 @@ mod tests {
             ExerciseKindCode::SystemRow,
             ExerciseKindCode::ThomasStep,
         ] {
-            let prompt = exercise_prompt(kind, 7);
-            assert_eq!(prompt.points(), exercise_prompt(kind, 7).points());
-            let answer = exercise_answer(kind, 7);
+            let prompt = exercise_prompt(kind, 7, None).expect("drawn");
+            assert_eq!(
+                prompt.points(),
+                exercise_prompt(kind, 7, None).expect("drawn").points()
+            );
+            let answer = exercise_answer(kind, 7, None).expect("drawn");
             assert_eq!(answer.len(), prompt.answer_count());
-            let grade = grade_exercise(kind, 7, &answer, &[17; 4]).expect("the right count");
+            let grade = grade_exercise(kind, 7, None, &answer, &[17; 4]).expect("the right count");
             assert!(grade.correct() && grade.slip().is_none());
             assert!(grade.entries().iter().all(|&right| right == 1));
-            let slips = exercise_slips(kind, 7);
+            let slips = exercise_slips(kind, 7, None).expect("drawn");
             assert_eq!(slips.values().len(), slips.codes().len() * answer.len());
             let count = prompt.given_values().len();
             assert_eq!(prompt.given_quantities().len(), count);
@@ -1095,17 +1127,23 @@ mod tests {
 
     #[test]
     fn a_slip_comes_with_its_sentences_and_a_wrong_count_is_an_error() {
-        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7);
+        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7, None).expect("drawn");
         let answer = &slips.values()[..1];
-        let grade =
-            grade_exercise(ExerciseKindCode::Coefficient, 7, answer, &[17]).expect("one number");
+        let grade = grade_exercise(ExerciseKindCode::Coefficient, 7, None, answer, &[17])
+            .expect("one number");
         assert!(!grade.correct());
         assert_eq!(grade.slip().as_deref(), Some(slips.codes()[0].as_str()));
         assert!(grade.slip_template().is_some() && grade.slip_hint().is_some());
-        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, &[1.0], &[3])
+        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, None, &[1.0], &[3])
             .err()
             .expect("a row needs four numbers");
         assert_eq!(error.code(), "answer-count-mismatch");
+        let beyond = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(99))
+            .err()
+            .expect("no interval 99");
+        assert_eq!(beyond.code(), "target-out-of-range");
+        let named = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(1)).expect("interval 1");
+        assert_eq!(named.target_index(), 1);
     }
 
     #[test]

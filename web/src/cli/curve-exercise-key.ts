@@ -39,6 +39,7 @@ function whichCurvePrinted(core: SplineCore, exercise: WhichCurveExercise): Prin
   return {
     kind,
     seed,
+    spec: { kind, seed },
     link,
     json: {
       spec: { kind, seed },
@@ -73,6 +74,7 @@ function makeItSoPrinted(core: SplineCore, exercise: MakeItSoExercise): Printed 
   return {
     kind,
     seed,
+    spec: { kind, seed },
     link,
     json: { spec: { kind, seed }, link, question, curve, goal, editable, tolerance, answer: solution },
     question,

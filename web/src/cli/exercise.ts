@@ -1,6 +1,8 @@
 /**
- * `npm run exercise -- --kind KIND --seed N [--count C] [--format json|csv|latex]`: the exercises of
- * seeds N, N + 1, ..., N + C - 1 (C = 1 unless given, at most MAX_COUNT) of one kind, each with its
+ * `npm run exercise -- --kind KIND --seed N [--count C] [--target T] [--format json|csv|latex]`: the
+ * exercises of seeds N, N + 1, ..., N + C - 1 (C = 1 unless given, at most MAX_COUNT) of one kind,
+ * at the instructor's interval, knot or row T if given (kinds 1 to 4; the core refuses a T that a
+ * seed's curve does not have, and the command names the seed and the sentence), each with its
  * answer, the usual wrong answers the core recognises, a link that opens its curve in the editor
  * and its own spec ({"kind", "seed"}) as JSON beside the link.
  *
@@ -12,7 +14,8 @@
  *
  * The link is the editor's URL hash (web/src/state/url.ts) with the curve's settings (points,
  * method, end and its slopes, tension, parametrization, α, knots, closed) and the exercise itself,
- * `exercise=kind,seed`, which opens the exercise with the editor's default attempts. It leaves out
+ * `exercise=kind,seed` (`exercise=kind,seed,,T` with a target), which opens the exercise with the
+ * editor's default attempts. It leaves out
  * `v` and `check`, as a hand-written link may.
  *
  * Kinds 5 and 6 (./curve-exercise-key.ts) print the same way: "which one made this curve" its
@@ -24,13 +27,14 @@ import {
   ALL_EXERCISE_KINDS,
   type AnyExerciseKind,
   type Exercise,
-  type ExerciseKind,
+  type ExerciseSpec,
   type ExerciseTarget,
   GIVEN_SYMBOLS,
   type Given,
   isCurveKind,
   MAX_SEED,
   type SplineCore,
+  SplineError,
   type Vec2,
 } from '../core';
 import { curveExercisePrinted } from './curve-exercise-key';
@@ -49,13 +53,15 @@ const MAX_COUNT = 1000;
 const FORMATS = ['json', 'csv', 'latex'] as const;
 type Format = (typeof FORMATS)[number];
 
-const USAGE = `usage: npm run exercise -- --kind ${ALL_EXERCISE_KINDS.join('|')} --seed N [--count C] [--format ${FORMATS.join('|')}]`;
+const USAGE = `usage: npm run exercise -- --kind ${ALL_EXERCISE_KINDS.join('|')} --seed N [--count C] [--target T] [--format ${FORMATS.join('|')}]`;
 
 /** The command line, read. */
 interface Request {
   readonly kind: AnyExerciseKind;
   readonly seed: number;
   readonly count: number;
+  /** The instructor's interval, knot or row, or null for each seed's own. */
+  readonly at: number | null;
   readonly format: Format;
 }
 
@@ -70,7 +76,16 @@ export async function runExercise(
     io.writeError(`${request}\n${USAGE}\n`);
     return EXIT_USAGE;
   }
-  const printed = Array.from({ length: request.count }, (_, i) => printable(core, request.kind, request.seed + i));
+  const printed: Printed[] = [];
+  for (let seed = request.seed; seed < request.seed + request.count; seed += 1) {
+    try {
+      printed.push(printable(core, request.kind, seed, request.at));
+    } catch (cause) {
+      if (!(cause instanceof SplineError)) throw cause;
+      io.writeError(`--target ${request.at} on seed ${seed}: ${cause.message}\n`);
+      return EXIT_USAGE;
+    }
+  }
   FORMATTERS[request.format](printed, io.writeOut);
   return EXIT_PRINTED;
 }
@@ -80,7 +95,7 @@ function readRequest(args: readonly string[]): Request | string {
   const options = new Map<string, string>();
   for (let i = 0; i < args.length; i += 2) {
     const [name, value] = [args[i] ?? '', args[i + 1]];
-    if (!['--kind', '--seed', '--count', '--format'].includes(name)) return `Unknown option ${JSON.stringify(name)}.`;
+    if (!['--kind', '--seed', '--count', '--target', '--format'].includes(name)) return `Unknown option ${JSON.stringify(name)}.`;
     if (value === undefined) return `${name} needs a value.`;
     if (options.has(name)) return `${name} is given twice.`;
     options.set(name, value);
@@ -93,9 +108,13 @@ function readRequest(args: readonly string[]): Request | string {
   const count = options.has('--count') ? wholeNumber(options.get('--count')) : 1;
   if (count === null || count < 1 || count > MAX_COUNT) return `--count must be a whole number from 1 to ${MAX_COUNT}.`;
   if (seed + count - 1 > MAX_SEED) return `--seed plus --count must stay within ${MAX_SEED}.`;
+  const at = options.has('--target') ? wholeNumber(options.get('--target')) : null;
+  if (options.has('--target') && (at === null || at > MAX_SEED))
+    return `--target must be a whole number (an interval, knot or row, from 0).`;
+  if (at !== null && isCurveKind(kind as AnyExerciseKind)) return `--target names an interval, knot or row: ${kind} has none.`;
   const format = options.get('--format') ?? 'json';
   if (!(FORMATS as readonly string[]).includes(format)) return `--format must be one of ${FORMATS.join(', ')}.`;
-  return { kind: kind as AnyExerciseKind, seed, count, format: format as Format };
+  return { kind: kind as AnyExerciseKind, seed, count, at, format: format as Format };
 }
 
 /** A whole number written in decimal digits, or null. */
@@ -104,13 +123,14 @@ function wholeNumber(text: string | undefined): number | null {
 }
 
 /** Everything printed of the exercise of `kind` and `seed`. */
-function printable(core: SplineCore, kind: AnyExerciseKind, seed: number): Printed {
-  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, kind, seed);
+function printable(core: SplineCore, kind: AnyExerciseKind, seed: number, at: number | null): Printed {
+  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at });
 }
 
 /** An exercise of kinds 1 to 4: its question, answer and usual wrong answers. */
-function valueExercisePrinted(core: SplineCore, kind: ExerciseKind, seed: number): Printed {
-  const exercise = core.exercise({ kind, seed });
+function valueExercisePrinted(core: SplineCore, spec: ExerciseSpec): Printed {
+  const exercise = core.exercise(spec);
+  const { kind, seed } = spec;
   const link = linkOf(exercise);
   const question = questionOf(exercise.target);
   const answer = core.exerciseAnswer(exercise);
@@ -121,7 +141,8 @@ function valueExercisePrinted(core: SplineCore, kind: ExerciseKind, seed: number
     kind,
     seed,
     link,
-    json: { spec: { kind, seed }, link, question, curve, target, givens, answer, usual_wrong_answers: usualWrongAnswers },
+    spec: exerciseSpecOf(exercise),
+    json: { spec: exerciseSpecOf(exercise), link, question, curve, target, givens, answer, usual_wrong_answers: usualWrongAnswers },
     question,
     answerText: answer.join(' '),
     sheetItem: `${latexCurve(exercise)}${givenText}\\\\\n  Compute ${latexText(question)}.\\\\[1ex] Answer: \\rule{6cm}{0.4pt}`,
@@ -144,8 +165,18 @@ function linkOf(exercise: Exercise): string {
   settings.push(['parametrization', curve.parametrization ?? 'uniform']);
   if (curve.alpha !== undefined) settings.push(['alpha', String(curve.alpha)]);
   if (curve.knots !== undefined) settings.push(['knots', Array.from(curve.knots, String).join(',')]);
-  settings.push(['closed', String(curve.closed ?? false)], ['exercise', `${exercise.kind},${exercise.seed}`]);
+  const at = exercise.at ?? null;
+  settings.push(
+    ['closed', String(curve.closed ?? false)],
+    ['exercise', `${exercise.kind},${exercise.seed}${at === null ? '' : `,,${at}`}`],
+  );
   return `#${settings.map(([name, value]) => `${name}=${value}`).join('&')}`;
+}
+
+/** The spec as printed: kind and seed, and the target where the instructor named one. */
+function exerciseSpecOf(exercise: Exercise): Printed['spec'] {
+  const { kind, seed, at } = exercise;
+  return at === undefined || at === null ? { kind, seed } : { kind, seed, at };
 }
 
 function pairs(points: readonly Vec2[]): string {
@@ -181,8 +212,8 @@ const FORMATTERS: Readonly<Record<Format, (printed: readonly Printed[], write: C
   latex: (printed, write) => write(latexSheet(printed)),
 };
 
-function csvRow({ kind, seed, link, question, answerText }: Printed): string[] {
-  return [kind, String(seed), question, answerText, link, JSON.stringify({ kind, seed })];
+function csvRow({ kind, seed, spec, link, question, answerText }: Printed): string[] {
+  return [kind, String(seed), question, answerText, link, JSON.stringify(spec)];
 }
 
 /** A CSV field, quoted (with doubled quotes) when it holds a comma, a quote or a line break. */
@@ -221,8 +252,8 @@ function clampedText(endSlopes: readonly [Vec2, Vec2] | undefined): string {
 function latexSheet(printed: readonly Printed[]): string {
   const kind = printed[0]?.kind ?? '';
   const questions = printed.map(({ seed, sheetItem }) => `\\item (seed ${seed}) ${sheetItem}\n`);
-  const key = printed.map(({ kind, seed, keyItem, link }) => {
-    const spec = JSON.stringify({ kind, seed });
+  const key = printed.map(({ seed, spec: opened, keyItem, link }) => {
+    const spec = JSON.stringify(opened);
     return `\\item (seed ${seed}) ${keyItem}\\\\\n  \\texttt{${latexText(link)}}\\\\ \\texttt{${latexText(spec)}}\n`;
   });
   return [

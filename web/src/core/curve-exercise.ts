@@ -10,16 +10,15 @@
  * course page treat every kind alike. Nothing is kept alive in wasm.
  */
 import { english, type Message, type MessageKey, message } from '../messages';
-import { fromWasmError, SplineError } from './error';
+import { SplineError } from './error';
 import type { Axis, CurveSlipCode, ExerciseGrade, ExerciseKind } from './exercise';
-import { EXERCISE_KINDS, MAX_SEED } from './exercise';
+import { callingCore, EXERCISE_KINDS, MAX_SEED } from './exercise';
 import { methodOf, parametrizationOf } from './input';
 import { toPairs } from './layout';
 import type { Method, Parametrization, SplineInput, Vec2 } from './types';
 import {
   type MethodCode,
   type ParametrizationCode,
-  SolveError as WasmSolveError,
   check_make_it_so as wasmCheckMakeItSo,
   grade_which_curve as wasmGradeWhichCurve,
   make_it_so_prompt as wasmMakeItSoPrompt,
@@ -40,10 +39,11 @@ export function isCurveKind(kind: AnyExerciseKind): kind is CurveExerciseKind {
   return kind === 'which-curve' || kind === 'make-it-so';
 }
 
-/** An exercise of any kind in two numbers. */
+/** An exercise of any kind in two numbers (and, for kinds 1 to 4, the instructor's target: ExerciseSpec's `at`). */
 export interface AnyExerciseSpec {
   readonly kind: AnyExerciseKind;
   readonly seed: number;
+  readonly at?: number | null;
 }
 
 /** A curve as solve() takes it, with its points as pairs. */
@@ -110,15 +110,6 @@ function checkedSeed(seed: number): number {
   return seed;
 }
 
-/** A wasm call that may throw the core's error, rethrown as a SplineError. */
-function calling<T>(call: () => T): T {
-  try {
-    return call();
-  } catch (cause) {
-    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
-  }
-}
-
 /** The "which one made this curve" exercise of `seed`. */
 export function makeWhichCurve(seed: number): WhichCurveExercise {
   const prompt = wasmWhichCurvePrompt(checkedSeed(seed));
@@ -177,7 +168,7 @@ export function whichCurveAnswer(seed: number): number[] {
 /** Grades pick `choice` (an index of the exercise's choices); no pick (null) is no attempt. */
 export function gradeWhichCurve(seed: number, choice: number | null): ExerciseGrade {
   if (choice === null) return graded({ attempted: false, correct: false, slip: null }, message('exercise.noChoice'), null);
-  const grade = calling(() => wasmGradeWhichCurve(checkedSeed(seed), choice));
+  const grade = callingCore(() => wasmGradeWhichCurve(checkedSeed(seed), choice));
   try {
     if (grade.correct()) return graded({ attempted: true, correct: true, slip: null }, message('exercise.right'), null);
     const code = grade.slip() as CurveSlipCode | undefined;
@@ -238,7 +229,7 @@ export function checkMakeItSo(exercise: MakeItSoExercise, curve: StudentCurve): 
   const points = Float64Array.from(curve.points.flat());
   let check: ReturnType<typeof wasmCheckMakeItSo>;
   try {
-    check = calling(() => wasmCheckMakeItSo(checkedSeed(exercise.seed), points, curve.tension));
+    check = callingCore(() => wasmCheckMakeItSo(checkedSeed(exercise.seed), points, curve.tension));
   } catch (cause) {
     if (!(cause instanceof SplineError) || cause.reason === null || cause.code === 'invalid-input') throw cause;
     return graded({ attempted: false, correct: false, slip: null }, cause.reason, null);

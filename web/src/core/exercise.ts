@@ -50,6 +50,11 @@ export const MAX_SEED = 0xffff_ffff;
 export interface ExerciseSpec {
   readonly kind: ExerciseKind;
   readonly seed: number;
+  /**
+   * The instructor's interval, knot or row in place of the one the seed draws (the same curve and
+   * the same value asked there); absent or null: the seed's. One the curve lacks is refused.
+   */
+  readonly at?: number | null;
 }
 
 /** A coordinate: every formula acts on x and y separately. */
@@ -173,6 +178,25 @@ const NUMBER_SYNTAX = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 /** What separates the numbers of a row written in one text. */
 const ROW_SEPARATORS = /[\s,;]+/;
 
+/** The instructor's target across the boundary: a whole number, or undefined for the seed's own. */
+function namedIndex(spec: ExerciseSpec): number | undefined {
+  const { at } = spec;
+  if (at === undefined || at === null) return undefined;
+  if (!Number.isInteger(at) || at < 0 || at > MAX_SEED) {
+    throw new SplineError('invalid-input', message('exercise.badTarget', { max: String(MAX_SEED) }));
+  }
+  return at;
+}
+
+/** A wasm call of the exercises, its refusal (a target the curve lacks, say) rethrown as a SplineError with the core's sentence. */
+export function callingCore<T>(call: () => T): T {
+  try {
+    return call();
+  } catch (cause) {
+    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+  }
+}
+
 /** The spec checked: a known kind and a whole seed from 0 to MAX_SEED; throws an 'invalid-input' SplineError otherwise. */
 function kindCode(spec: ExerciseSpec): ExerciseKindCode {
   const { kind, seed } = spec;
@@ -185,9 +209,10 @@ function kindCode(spec: ExerciseSpec): ExerciseKindCode {
   return KIND_CODES[kind];
 }
 
-/** The exercise of `spec` as the student sees it. */
+/** The exercise of `spec` as the student sees it; a target its curve lacks throws the core's 'target-out-of-range' SplineError. */
 export function makeExercise(spec: ExerciseSpec): Exercise {
-  const prompt = wasmExercisePrompt(kindCode(spec), spec.seed);
+  const code = kindCode(spec);
+  const prompt = callingCore(() => wasmExercisePrompt(code, spec.seed, namedIndex(spec)));
   try {
     const [start, end] = toPairs(prompt.end_slopes());
     const parametrization = parametrizationOf(prompt.parametrization());
@@ -224,7 +249,16 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
       prompt.target_axis(),
       prompt.target_quantity(),
     );
-    return { kind: spec.kind, seed: spec.seed, curve, target, givens, answerCount: prompt.answer_count() };
+    const at = namedIndex(spec);
+    return {
+      kind: spec.kind,
+      seed: spec.seed,
+      ...(at === undefined ? {} : { at }),
+      curve,
+      target,
+      givens,
+      answerCount: prompt.answer_count(),
+    };
   } finally {
     prompt.free();
   }
@@ -232,12 +266,14 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
 
 /** The right value(s) of the exercise of `spec`: for the answer key only. */
 export function exerciseAnswer(spec: ExerciseSpec): number[] {
-  return Array.from(wasmExerciseAnswer(kindCode(spec), spec.seed));
+  const code = kindCode(spec);
+  return Array.from(callingCore(() => wasmExerciseAnswer(code, spec.seed, namedIndex(spec))));
 }
 
 /** The slips the core recognises in the exercise of `spec`, in the order grading tries them, with their values. */
 export function exerciseSlips(spec: ExerciseSpec): SlipValues[] {
-  const slips = wasmExerciseSlips(kindCode(spec), spec.seed);
+  const code = kindCode(spec);
+  const slips = callingCore(() => wasmExerciseSlips(code, spec.seed, namedIndex(spec)));
   try {
     const codes = slips.codes() as SlipCode[];
     const values = slips.values();
@@ -258,17 +294,15 @@ export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): Exercise
   const exercise = makeExercise(spec);
   const read = readAnswerNumbers(answer, exercise.answerCount);
   if (!Array.isArray(read)) return graded({ attempted: false, correct: false, entries: [], slip: null }, read as Message, null);
-  let grade: ReturnType<typeof wasmGradeExercise>;
-  try {
-    grade = wasmGradeExercise(
+  const grade = callingCore(() =>
+    wasmGradeExercise(
       code,
       spec.seed,
+      namedIndex(spec),
       Float64Array.from(read, (number) => number.value),
       Uint32Array.from(read, (number) => number.digits),
-    );
-  } catch (cause) {
-    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
-  }
+    ),
+  );
   try {
     const entries = Array.from(grade.entries(), (entry) => entry === 1);
     if (grade.correct()) return graded({ attempted: true, correct: true, entries, slip: null }, message('exercise.right'), null);

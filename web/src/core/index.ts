@@ -215,7 +215,7 @@ const CORE: SplineCore = {
   gradeExercise,
   exerciseAnswer,
   exerciseSlips,
-  anyExercise: ({ kind, seed }) => (isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed })),
+  anyExercise: ({ kind, seed, at }) => (isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at })),
   curveExercise,
   gradeWhichCurve,
   whichCurveAnswer,

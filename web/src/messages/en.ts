@@ -121,10 +121,13 @@ export const en = {
   'url.selectionRange': 'The setting {name} is {index}, but there are only {count} to choose from (0 to {last}).',
   'traits.unknown': 'Spline Lab has no trait {name} (known: {known}).',
   'traits.badValue': 'The trait {name} cannot be {value}.',
-  'url.exerciseShape': 'The setting {name} needs "kind,seed" or "kind,seed,attempts", e.g. "coefficient,7,3" (it is {value}).',
+  'url.exerciseShape':
+    'The setting {name} needs "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target", e.g. "coefficient,7,3" (it is {value}).',
   'url.exerciseKind': 'The setting {name} names the kind {value}; the kinds are {known}.',
   'url.exerciseSeed': 'The setting {name} has the seed {value}; a seed is a whole number from 0 to {max}.',
   'url.exerciseAttempts': 'The setting {name} allows {value} attempts; allow a whole number from 1 to {max}.',
+  'url.exerciseTarget': 'The setting {name} names the target {value}; a target is an interval, knot or row, a whole number counted from 0.',
+  'url.exerciseTargetKind': 'The setting {name} names a target, but a {kind} exercise has none: its answer is a curve.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'This link could not be opened. {reason} The default curve is shown instead.',
@@ -625,6 +628,7 @@ export const en = {
   'exercise.slipHint.sign-flipped': 'Check the order of each difference (x_{i+1} - x_i, not x_i - x_{i+1}) and each minus of the formula.',
   'exercise.slip.off-by-one': 'This is the value one interval, knot or row over: check the index.',
   'exercise.slipHint.off-by-one': 'Interval i runs from P_i to P_{i+1}; row i is the equation at knot u_i; counting starts at 0.',
+  'exercise.badTarget': 'The target must be a whole number from 0 to {max}: an interval, knot or row, counted from 0.',
   // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
   'exercise.noChoice': 'Pick one of the choices first.',
   'exercise.notThisCurve': 'This setting makes another curve.',
@@ -767,6 +771,9 @@ export const en = {
   'shareExercise.link': 'Link',
   'shareExercise.element': 'Element',
   'shareExercise.badAttempts': 'Allow a whole number of attempts from 1 to {max}.',
+  'shareExercise.target': 'Target (interval, knot or row, from 0)',
+  'shareExercise.targetNote':
+    'Leave it empty for the one the seed draws; the value asked (which coefficient, which Thomas value) stays the seed’s.',
 
   // views/description: the curve's description in words and what an edit did
   'description.heading': 'Description',

@@ -128,10 +128,13 @@ export const fr = {
   'traits.unknown': 'Spline Lab n’a pas de trait {name} (traits connus : {known}).',
   'traits.badValue': 'Le trait {name} ne peut pas valoir {value}.',
   'url.exerciseShape':
-    'Le réglage {name} demande « type,graine » ou « type,graine,essais », par exemple « coefficient,7,3 » (il vaut {value}).',
+    'Le réglage {name} demande « type,graine », « type,graine,essais » ou « type,graine,essais,cible », par exemple « coefficient,7,3 » (il vaut {value}).',
   'url.exerciseKind': 'Le réglage {name} désigne le type {value} ; les types sont {known}.',
   'url.exerciseSeed': 'Le réglage {name} a la graine {value} ; une graine est un nombre entier de 0 à {max}.',
   'url.exerciseAttempts': 'Le réglage {name} permet {value} essais ; permettez un nombre entier de 1 à {max}.',
+  'url.exerciseTarget':
+    'Le réglage {name} désigne la cible {value} ; une cible est un intervalle, un nœud ou une ligne, un nombre entier compté à partir de 0.',
+  'url.exerciseTargetKind': 'Le réglage {name} désigne une cible, mais un exercice {kind} n’en a pas : sa réponse est une courbe.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'Ce lien n’a pas pu être ouvert. {reason} La courbe par défaut est affichée à la place.',
@@ -647,6 +650,7 @@ export const fr = {
     'Vérifiez l’ordre de chaque différence (x_{i+1} - x_i, et non x_i - x_{i+1}) et chaque signe moins de la formule.',
   'exercise.slip.off-by-one': 'C’est la valeur de l’intervalle, du nœud ou de la ligne d’à côté : vérifiez l’indice.',
   'exercise.slipHint.off-by-one': 'L’intervalle i va de P_i à P_{i+1} ; la ligne i est l’équation au nœud u_i ; on compte à partir de 0.',
+  'exercise.badTarget': 'La cible doit être un nombre entier de 0 à {max} : un intervalle, un nœud ou une ligne, compté à partir de 0.',
   // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
   'exercise.noChoice': 'Choisissez d’abord l’une des propositions.',
   'exercise.notThisCurve': 'Ce réglage donne une autre courbe.',
@@ -797,6 +801,9 @@ export const fr = {
   'shareExercise.link': 'Lien',
   'shareExercise.element': 'Élément',
   'shareExercise.badAttempts': 'Permettez un nombre entier d’essais, de 1 à {max}.',
+  'shareExercise.target': 'Cible (intervalle, nœud ou ligne, à partir de 0)',
+  'shareExercise.targetNote':
+    'Laissez vide pour celle que tire la graine ; la valeur demandée (quel coefficient, quelle valeur de Thomas) reste celle de la graine.',
 
   // views/description: the curve's description in words and what an edit did
   'description.heading': 'Description',

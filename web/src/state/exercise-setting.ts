@@ -16,6 +16,8 @@ export interface ExerciseSetting {
   readonly kind: AnyExerciseKind;
   /** The seed the core draws the exercise from (0 to MAX_SEED). */
   readonly seed: number;
+  /** Kinds 1 to 4: the instructor's interval, knot or row in place of the seed's (core/exercise.ts's ExerciseSpec `at`); absent or null: the seed's. */
+  readonly at?: number | null;
   /** Graded attempts before the exercise closes and shows the worked step (1 to MAX_ATTEMPTS). */
   readonly attemptsAllowed: number;
 }

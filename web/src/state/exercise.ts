@@ -16,6 +16,7 @@
  * its goal needs (the points, moved but not added or deleted, or the tension: editableSetting).
  */
 import type { CurveChoice, CurveExercise, EditableSetting } from '../core/curve-exercise';
+import { SplineError } from '../core/error';
 import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
 import type { StepPosition } from './derivation';
 import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
@@ -114,10 +115,21 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
   };
 }
 
-/** `state` with its exercise started by `exerciseOf` if it is not started yet; otherwise `state` itself. */
+/**
+ * `state` with its exercise started by `exerciseOf` if it is not started yet; otherwise `state`
+ * itself. A target the seed's curve does not have (a link edited by hand: the Share panel and the
+ * CLI refuse one with the core's sentence) gives way to the seed's own.
+ */
 export function withExerciseCurve(state: EditorState, exerciseOf: (setting: ExerciseSetting) => Exercise | CurveExercise): EditorState {
   const exercise = state.exercise;
-  return exercise === null || exercise.progress !== null ? state : startExercise(state, exerciseOf(exercise));
+  if (exercise === null || exercise.progress !== null) return state;
+  try {
+    return startExercise(state, exerciseOf(exercise));
+  } catch (cause) {
+    if (!(cause instanceof SplineError) || cause.code !== 'target-out-of-range' || exercise.at == null) throw cause;
+    const seedsOwn = { ...exercise, at: null };
+    return startExercise({ ...state, exercise: seedsOwn }, exerciseOf(seedsOwn));
+  }
 }
 
 /**

@@ -26,7 +26,7 @@
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
 
-import { ALL_EXERCISE_KINDS } from '../core/curve-exercise';
+import { ALL_EXERCISE_KINDS, isCurveKind } from '../core/curve-exercise';
 import { MAX_SEED } from '../core/exercise';
 import {
   ALPHA_SUBJECT,
@@ -216,9 +216,13 @@ function formatPairs(pairs: readonly Vec2[], separator: PointSeparator): string 
   return pairs.map(([x, y]) => `${formatExact(x)},${formatExact(y)}`).join(separator);
 }
 
-/** An exercise as "kind,seed,attempts", e.g. "coefficient,7,3" (what it asks and how often; never its progress). */
-export function formatExercise(exercise: Pick<ExerciseState, 'kind' | 'seed' | 'attemptsAllowed'>): string {
-  return [exercise.kind, exercise.seed, exercise.attemptsAllowed].join(',');
+/**
+ * An exercise as "kind,seed,attempts", e.g. "coefficient,7,3", and ",target" after them when the
+ * instructor names one, e.g. "system-row,12,4,2" (what it asks and how often; never its progress).
+ */
+export function formatExercise(exercise: Pick<ExerciseState, 'kind' | 'seed' | 'attemptsAllowed' | 'at'>): string {
+  const parts = [exercise.kind, exercise.seed, exercise.attemptsAllowed];
+  return (exercise.at === undefined || exercise.at === null ? parts : [...parts, exercise.at]).join(',');
 }
 
 function formatStep(step: EditorState['step']): string {
@@ -494,14 +498,18 @@ function parseCompare(text: string): Overlays['compare'] {
 }
 
 /**
- * "kind,seed" or "kind,seed,attempts": a kind of core/curve-exercise.ts's ALL_EXERCISE_KINDS, a whole seed
- * from 0 to MAX_SEED, and the attempts allowed, 1 to MAX_ATTEMPTS (default DEFAULT_ATTEMPTS).
+ * "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target": a kind of core/curve-exercise.ts's
+ * ALL_EXERCISE_KINDS, a whole seed from 0 to MAX_SEED, the attempts allowed, 1 to MAX_ATTEMPTS
+ * (default DEFAULT_ATTEMPTS, also when left empty: "slope,3,,2"), and the instructor's interval, knot or row (a whole number; only for
+ * the kinds that ask for a value: the core checks it against the seed's curve when it starts).
  * The exercise starts afresh: its progress is not part of a link.
  */
 function parseExercise(text: string, name: SettingName): ExerciseState {
   const parts = text.trim().split(',');
-  const [kindText = '', seedText = '', attemptsText = String(DEFAULT_ATTEMPTS)] = parts;
-  if (parts.length < 2 || parts.length > 3) throw settingError('url.exerciseShape', name, { value: quote(text) });
+  const [kindText = '', seedText = '', given = '', targetText] = parts;
+  // Attempts left out, or left empty before a target ("slope,3,,2"): the default.
+  const attemptsText = given === '' ? String(DEFAULT_ATTEMPTS) : given;
+  if (parts.length < 2 || parts.length > 4) throw settingError('url.exerciseShape', name, { value: quote(text) });
   const kind = ALL_EXERCISE_KINDS.find((candidate) => candidate === kindText);
   if (kind === undefined) throw settingError('url.exerciseKind', name, { value: quote(kindText), known: ALL_EXERCISE_KINDS.join(', ') });
   if (!SEED.test(seedText) || Number(seedText) > MAX_SEED)
@@ -510,7 +518,11 @@ function parseExercise(text: string, name: SettingName): ExerciseState {
   if (!INDEX.test(attemptsText) || attemptsAllowed < 1 || attemptsAllowed > MAX_ATTEMPTS) {
     throw settingError('url.exerciseAttempts', name, { value: quote(attemptsText), max: MAX_ATTEMPTS });
   }
-  return { kind, seed: Number(seedText), attemptsAllowed, progress: null };
+  const setting = { kind, seed: Number(seedText), attemptsAllowed, progress: null };
+  if (targetText === undefined) return setting;
+  if (!SEED.test(targetText) || Number(targetText) > MAX_SEED) throw settingError('url.exerciseTarget', name, { value: quote(targetText) });
+  if (isCurveKind(kind)) throw settingError('url.exerciseTargetKind', name, { kind });
+  return { ...setting, at: Number(targetText) };
 }
 
 /** "stage", "stage,index" or "stage,index,ū": stage 1..PIPELINE_STEPS, index 0.., ū in [0, 1]. */

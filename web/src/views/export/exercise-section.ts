@@ -3,9 +3,10 @@
  * student), how many attempts, and whether the method controls are locked; the section shows what
  * the student will be asked (never the answer) and copies the exercise's link and its
  * `<spline-lab exercise="…">` snippet. The target (interval, knot or row) comes with the seed,
- * as the core draws it; the preview names it.
+ * as the core draws it, unless the instructor names one (kinds 1 to 4), which the core checks
+ * against the seed's curve; the preview names it, or says why the core refuses it.
  */
-import { ALL_EXERCISE_KINDS, type AnyExerciseKind, MAX_SEED } from '../../core';
+import { ALL_EXERCISE_KINDS, type AnyExerciseKind, isCurveKind, MAX_SEED, SplineError } from '../../core';
 import { setExercise, startExercise } from '../../state/exercise';
 import { DEFAULT_ATTEMPTS, type ExerciseSetting, MAX_ATTEMPTS } from '../../state/exercise-setting';
 import { DEFAULT_STATE } from '../../state/state';
@@ -23,6 +24,7 @@ export class ExerciseSection {
   readonly #kind: HTMLSelectElement;
   readonly #seed: HTMLInputElement;
   readonly #attempts: HTMLInputElement;
+  readonly #target: HTMLInputElement;
   readonly #locked: HTMLInputElement;
   readonly #preview: HTMLElement;
   readonly #link: HTMLInputElement;
@@ -43,6 +45,7 @@ export class ExerciseSection {
     }
     this.#seed = numberField('share-exercise-seed', 0, MAX_SEED, FIRST_SEED);
     this.#attempts = numberField('share-exercise-attempts', 1, MAX_ATTEMPTS, DEFAULT_ATTEMPTS);
+    this.#target = numberField('share-exercise-target', 0, MAX_SEED, null);
     this.#locked = element('input', null);
     this.#locked.type = 'checkbox';
     this.#locked.dataset.testid = 'share-exercise-locked';
@@ -71,6 +74,8 @@ export class ExerciseSection {
       element('label', 'sl-share__field', t('shareExercise.seed'), this.#seed),
       element('p', 'sl-panel__note', t('shareExercise.seedNote')),
       element('label', 'sl-share__field', t('shareExercise.attempts'), this.#attempts),
+      element('label', 'sl-share__field', t('shareExercise.target'), this.#target),
+      element('p', 'sl-panel__note', t('shareExercise.targetNote')),
       element('label', 'sl-share__check', this.#locked, ` ${t('shareExercise.locked')}`),
       this.#preview,
       element('label', 'sl-share__field', t('shareExercise.link'), this.#link),
@@ -78,24 +83,31 @@ export class ExerciseSection {
       element('div', 'sl-toolbar', copyLink, this.#copyElement),
     );
     this.element.dataset.testid = 'share-exercise';
-    for (const control of [this.#kind, this.#seed, this.#attempts, this.#locked]) control.addEventListener('input', () => this.update());
+    for (const control of [this.#kind, this.#seed, this.#attempts, this.#target, this.#locked])
+      control.addEventListener('input', () => this.update());
     this.update();
   }
 
   /** The preview, the link and the snippet for the form's values (or the sentence that says which value is wrong). */
   update(): void {
+    setProperty(this.#target, 'disabled', isCurveKind(this.#kind.value as AnyExerciseKind));
     const setting = this.#setting();
     const valid = typeof setting !== 'string';
-    setProperty(this.#link, 'disabled', !valid);
-    setProperty(this.#snippet, 'disabled', !valid);
-    setProperty(this.#copyElement, 'disabled', !valid);
     if (!valid) {
-      setText(this.#preview, setting);
-      this.#link.value = '';
-      this.#snippet.value = '';
+      this.#refuse(setting);
       return;
     }
-    const exercise = this.#context.core.anyExercise(setting);
+    setProperty(this.#snippet, 'disabled', false);
+    setProperty(this.#copyElement, 'disabled', false);
+    let exercise: ReturnType<ViewContext['core']['anyExercise']>;
+    try {
+      exercise = this.#context.core.anyExercise(setting);
+    } catch (cause) {
+      if (!(cause instanceof SplineError) || cause.reason === null) throw cause;
+      this.#refuse(this.#context.t.say(cause.reason));
+      return;
+    }
+    setProperty(this.#link, 'disabled', false);
     const state = startExercise(setExercise(DEFAULT_STATE, setting), exercise);
     const { t } = this.#context;
     const prompt =
@@ -110,13 +122,25 @@ export class ExerciseSection {
     this.#snippet.value = app === null ? '' : exerciseElementSnippet(new URL(app, document.baseURI), setting, options);
   }
 
+  /** No link or snippet, and `why` in the preview. */
+  #refuse(why: string): void {
+    for (const output of [this.#link, this.#snippet, this.#copyElement]) setProperty(output, 'disabled', true);
+    setText(this.#preview, why);
+    this.#link.value = '';
+    this.#snippet.value = '';
+  }
+
   /** The form's exercise, or why it has none. */
   #setting(): ExerciseSetting | string {
     const seed = wholeNumber(this.#seed.value, 0, MAX_SEED);
     if (seed === null) return this.#context.t('exercise.badSeed', { max: String(MAX_SEED) });
     const attemptsAllowed = wholeNumber(this.#attempts.value, 1, MAX_ATTEMPTS);
     if (attemptsAllowed === null) return this.#context.t('shareExercise.badAttempts', { max: MAX_ATTEMPTS });
-    return { kind: this.#kind.value as AnyExerciseKind, seed, attemptsAllowed };
+    const kind = this.#kind.value as AnyExerciseKind;
+    if (isCurveKind(kind) || this.#target.value.trim() === '') return { kind, seed, attemptsAllowed };
+    const at = wholeNumber(this.#target.value, 0, MAX_SEED);
+    if (at === null) return this.#context.t('exercise.badTarget', { max: String(MAX_SEED) });
+    return { kind, seed, attemptsAllowed, at };
   }
 }
 
@@ -128,13 +152,14 @@ function wholeNumber(text: string, min: number, max: number): number | null {
   return value >= min && value <= max ? value : null;
 }
 
-function numberField(testId: string, min: number, max: number, value: number): HTMLInputElement {
+/** A whole-number field from `min` to `max`, starting at `value` (empty for null). */
+function numberField(testId: string, min: number, max: number, value: number | null): HTMLInputElement {
   const input = element('input', null);
   input.type = 'number';
   input.min = String(min);
   input.max = String(max);
   input.step = '1';
-  input.value = String(value);
+  input.value = value === null ? '' : String(value);
   input.dataset.testid = testId;
   return input;
 }
