@@ -219,6 +219,54 @@ describe('make it so', () => {
   });
 });
 
+describe("the instructor's target", () => {
+  test('a link names it after the attempts (or after an empty place for them); it round-trips', () => {
+    const named = decodeHash('#exercise=system-row,12,4,2');
+    expect(named.ok && named.state.exercise).toEqual({ kind: 'system-row', seed: 12, attemptsAllowed: 4, at: 2, progress: null });
+    const defaulted = decodeHash('#exercise=slope,3,,1');
+    expect(defaulted.ok && defaulted.state.exercise).toEqual({ kind: 'slope', seed: 3, attemptsAllowed: 3, at: 1, progress: null });
+    if (!named.ok) throw new Error(named.message);
+    const state = withExerciseCurve(named.state, (setting) => core.anyExercise(setting));
+    expect(state.selectedPoint).toBe(2);
+    expect(encodeHash(state)).toContain('&exercise=system-row,12,4,2');
+  });
+
+  test("the started exercise asks the seed's value at the named index; one the curve lacks gives way to the seed's own", () => {
+    const seedsOwn = core.exercise({ kind: 'coefficient', seed: 7 });
+    const named = core.exercise({ kind: 'coefficient', seed: 7, at: 1 });
+    expect(named.curve).toEqual(seedsOwn.curve);
+    expect(named.target).toEqual({ ...seedsOwn.target, interval: 1 });
+    expect(() => core.exercise({ kind: 'coefficient', seed: 7, at: 40 })).toThrow(/number 40, but this curve has only/);
+    const beyond = decodeHash('#exercise=coefficient,7,3,40');
+    if (!beyond.ok) throw new Error(beyond.message);
+    const started = withExerciseCurve(beyond.state, (setting) => core.anyExercise(setting));
+    expect(started.exercise?.at).toBeNull();
+    expect(started.points).toEqual(seedsOwn.curve.points);
+  });
+
+  test("--target: the key's answer at the named row is right in the page's grading; a row the curve lacks is refused", async () => {
+    let out = '';
+    let error = '';
+    const io = {
+      writeOut: (text: string) => {
+        out += text;
+      },
+      writeError: (text: string) => {
+        error += text;
+      },
+    };
+    expect(await runExercise(['--kind', 'system-row', '--seed', '12', '--count', '3', '--target', '1'], core, io)).toBe(0);
+    const { exercises } = JSON.parse(out) as { exercises: { spec: { kind: 'system-row'; seed: number; at: number }; link: string; answer: number[] }[] };
+    for (const printed of exercises) {
+      expect(printed.spec.at).toBe(1);
+      expect(printed.link).toContain(`exercise=system-row,${printed.spec.seed},,1`);
+      expect(core.gradeExercise(printed.spec, printed.answer.map(String)).correct).toBe(true);
+    }
+    expect(await runExercise(['--kind', 'system-row', '--seed', '12', '--target', '9'], core, io)).toBe(2);
+    expect(error).toContain('--target 9 on seed 12: The exercise asks for number 9');
+  });
+});
+
 describe('the answer key of npm run exercise', () => {
   async function key(kind: string, seed: number, count: number): Promise<{ exercises: Record<string, unknown>[] }> {
     let out = '';

@@ -16,7 +16,7 @@ import type { ExerciseResult } from '../../web/src/state/exercise';
 import { choiceWords } from '../../web/src/ui/exercise-prompt';
 import { KNOTS_NAMES, SPLINE_NAMES } from '../../web/src/ui/names';
 import { expectNoAxeViolations } from './axe';
-import { ARTIFACTS_DIR, appState, flushApp, type PageSession, pageXY, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, flushApp, type PageSession, pageXY, withPage } from './harness';
 
 const SECTION = '[data-testid="exercise"]';
 const PROMPT = '[data-testid="exercise-prompt"]';
@@ -266,5 +266,32 @@ describe('make it so', () => {
         await page.screenshot({ path: join(ARTIFACTS_DIR, `exercise-make-it-so-${exercise.goal.type}.png`) });
       });
     }
+  });
+});
+
+describe("the Share panel's Exercise section", () => {
+  test('offers kinds 5 and 6 and names a target for the others; a target the curve lacks gets the core sentence', async () => {
+    await withPage({ url: '', viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator('[data-testid="share"] summary').click();
+      const section = page.locator('[data-testid="share-exercise"]');
+      const field = (name: string) => section.locator(`[data-testid="share-exercise-${name}"]`);
+      await field('kind').selectOption('which-curve');
+      expect(await field('target').isDisabled()).toBe(true);
+      expect(await field('link').inputValue()).toBe(appUrl('#exercise=which-curve,1,3'));
+      expect(await field('preview').textContent()).toMatch(/^The student is asked: This .* Which one\?$/);
+      await field('kind').selectOption('system-row');
+      await field('seed').fill('12');
+      await field('target').fill('2');
+      expect(await field('link').inputValue()).toBe(appUrl('#exercise=system-row,12,3,2'));
+      expect(await field('preview').textContent()).toContain('Fill row 2 of the system');
+      await field('target').fill('9');
+      expect(await field('preview').textContent()).toBe(
+        'The exercise asks for number 9, but this curve has only 5 of them (counted from 0).',
+      );
+      expect(await field('link').inputValue()).toBe('');
+      await field('target').fill('');
+      expect(await field('link').inputValue()).toBe(appUrl('#exercise=system-row,12,3'));
+      await section.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-share-target.png') });
+    });
   });
 });

@@ -758,7 +758,8 @@ export const en = {
 
   // views/export/exercise-section.ts: the Share panel's Exercise section
   'shareExercise.title': 'Make an exercise',
-  'shareExercise.intro': 'The student computes one number of a curve the tool draws; the tool grades it and names the usual slip.',
+  'shareExercise.intro':
+    'The student computes one number of a curve the tool draws, picks the setting that made a curve, or changes a curve until it does what is asked; the tool grades it and names the usual slip.',
   'shareExercise.kind': 'Kind',
   'shareExercise.seed': 'Seed',
   'shareExercise.seedNote':

@@ -788,7 +788,7 @@ export const fr = {
   // views/export/exercise-section.ts: the Share panel's Exercise section
   'shareExercise.title': 'Créer un exercice',
   'shareExercise.intro':
-    'L’élève calcule un nombre d’une courbe que l’outil trace ; l’outil corrige sa réponse et nomme l’erreur classique.',
+    'L’élève calcule un nombre d’une courbe que l’outil trace, choisit le réglage qui a fait une courbe, ou modifie une courbe jusqu’à ce qu’elle fasse ce qui est demandé ; l’outil corrige sa réponse et nomme l’erreur classique.',
   'shareExercise.kind': 'Type',
   'shareExercise.seed': 'Graine',
   'shareExercise.seedNote':
