@@ -256,7 +256,9 @@ describe("the instructor's target", () => {
       },
     };
     expect(await runExercise(['--kind', 'system-row', '--seed', '12', '--count', '3', '--target', '1'], core, io)).toBe(0);
-    const { exercises } = JSON.parse(out) as { exercises: { spec: { kind: 'system-row'; seed: number; at: number }; link: string; answer: number[] }[] };
+    const { exercises } = JSON.parse(out) as {
+      exercises: { spec: { kind: 'system-row'; seed: number; at: number }; link: string; answer: number[] }[];
+    };
     for (const printed of exercises) {
       expect(printed.spec.at).toBe(1);
       expect(printed.link).toContain(`exercise=system-row,${printed.spec.seed},,1`);

@@ -16,7 +16,7 @@ import type { ExerciseResult } from '../../web/src/state/exercise';
 import { choiceWords } from '../../web/src/ui/exercise-prompt';
 import { KNOTS_NAMES, SPLINE_NAMES } from '../../web/src/ui/names';
 import { expectNoAxeViolations } from './axe';
-import { ARTIFACTS_DIR, appState, appUrl, flushApp, type PageSession, pageXY, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, flushApp, type PageSession, pageXY, recordedResults, recordResults, withPage } from './harness';
 
 const SECTION = '[data-testid="exercise"]';
 const PROMPT = '[data-testid="exercise-prompt"]';
@@ -51,17 +51,13 @@ function makeItSo(seed: number): MakeItSoExercise {
 function withExercise<T>(hash: string, body: (session: PageSession) => Promise<T>): Promise<T> {
   return withPage({ url: `#exercise=${hash}`, viewport: VIEWPORT }, async (session) => {
     await session.page.locator(PROMPT).waitFor();
-    await session.page.evaluate(() => {
-      const recorded: unknown[] = [];
-      Object.assign(window, { results: recorded });
-      document.addEventListener('spline-lab:result', (event) => recorded.push((event as CustomEvent).detail));
-    });
+    await recordResults(session.page);
     return body(session);
   });
 }
 
-async function results(page: Page): Promise<ExerciseResult[]> {
-  return page.evaluate(() => (window as unknown as { results: ExerciseResult[] }).results);
+function results(page: Page): Promise<ExerciseResult[]> {
+  return recordedResults<ExerciseResult>(page);
 }
 
 async function feedback(page: Page): Promise<{ text: string; correct: string | null }> {

@@ -17,7 +17,17 @@ import { runExercise } from '../../web/src/cli/exercise';
 import { type ExerciseKind, type ExerciseSpec, loadSplineCore, readAnswer, type SplineCore } from '../../web/src/core';
 import type { ExerciseResult } from '../../web/src/state/exercise';
 import { formatNumber } from '../../web/src/ui/format';
-import { ARTIFACTS_DIR, appState, appUrl, flushApp, type PageSession, startStaticServer, withPage } from './harness';
+import {
+  ARTIFACTS_DIR,
+  appState,
+  appUrl,
+  flushApp,
+  type PageSession,
+  recordedResults,
+  recordResults,
+  startStaticServer,
+  withPage,
+} from './harness';
 
 const SECTION = '[data-testid="exercise"]';
 const PROMPT = '[data-testid="exercise-prompt"]';
@@ -49,11 +59,7 @@ function withExercise<T>(spec: ExerciseSpec, attempts: number, body: (session: P
   const url = `${locked ? '?locked' : ''}#exercise=${spec.kind},${spec.seed},${attempts}`;
   return withPage({ url, viewport: VIEWPORT }, async (session) => {
     await session.page.locator(PROMPT).waitFor();
-    await session.page.evaluate(() => {
-      const recorded: unknown[] = [];
-      Object.assign(window, { results: recorded });
-      document.addEventListener('spline-lab:result', (event) => recorded.push((event as CustomEvent).detail));
-    });
+    await recordResults(session.page);
     return body(session);
   });
 }
@@ -77,8 +83,8 @@ async function feedback(page: Page): Promise<{ text: string; correct: string | n
   return { text: (await element.textContent()) ?? '', correct: await element.getAttribute('data-correct') };
 }
 
-async function results(page: Page): Promise<ExerciseResult[]> {
-  return page.evaluate(() => (window as unknown as { results: ExerciseResult[] }).results);
+function results(page: Page): Promise<ExerciseResult[]> {
+  return recordedResults<ExerciseResult>(page);
 }
 
 /** The answer's texts in full. */

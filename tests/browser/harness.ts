@@ -246,6 +246,20 @@ export async function pageXY(page: Page, x: number, y: number): Promise<[number,
   );
 }
 
+/** Starts recording the detail of every `spline-lab:result` event of the page (read with recordedResults). */
+export async function recordResults(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const recorded: unknown[] = [];
+    Object.assign(window, { results: recorded });
+    document.addEventListener('spline-lab:result', (event) => recorded.push((event as CustomEvent).detail));
+  });
+}
+
+/** The details recorded since recordResults, in order. */
+export function recordedResults<T>(page: Page): Promise<T[]> {
+  return page.evaluate(() => (window as unknown as { results: never[] }).results);
+}
+
 /** Renders the page's app at once instead of on the next animation frame. */
 export async function flushApp(page: Page): Promise<void> {
   await page.evaluate(() => (document.getElementById('spline-lab') as LabElement).splineLab.flush());

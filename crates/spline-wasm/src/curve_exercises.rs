@@ -5,17 +5,11 @@
 //! of [`crate::solve`].
 
 use spline_core::{
-    Axis, ChoiceGrade, DVec2, Goal, GoalCheck, MakeItSo, Method, Options, Parametrization,
-    WhichCurve,
+    Axis, ChoiceGrade, Goal, GoalCheck, MakeItSo, Method, Options, Parametrization, WhichCurve,
 };
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::{method_code, parametrization_code, to_points, SolveError};
-
-/// The points of a curve, interleaved.
-fn interleaved(points: &[DVec2]) -> Vec<f64> {
-    points.iter().flat_map(|point| point.to_array()).collect()
-}
+use crate::{interleaved, method_code, parametrization_code, tension_of, to_points, SolveError};
 
 /// What the student is shown of the "which one made this curve" exercise of `seed`: the points and
 /// the choices ([`WhichCurve::from_seed`]). The drawn choice is there for the page to draw the curve
@@ -83,10 +77,7 @@ impl WhichCurvePrompt {
 
     /// The tension c of each choice (NaN where its method has none).
     pub fn tensions(&self) -> Vec<f64> {
-        self.choices(|options| match options.method {
-            Method::Cardinal { tension } => tension,
-            _ => f64::NAN,
-        })
+        self.choices(|options| tension_of(&options.method).unwrap_or(f64::NAN))
     }
 
     /// The clamped end slopes of each choice, four numbers each (NaN where its method has none).
@@ -205,10 +196,7 @@ impl MakeItSoPrompt {
 
     /// The tension at the start, for cardinal slopes.
     pub fn tension(&self) -> Option<f64> {
-        match self.exercise.options().method {
-            Method::Cardinal { tension } => Some(tension),
-            _ => None,
-        }
+        tension_of(&self.exercise.options().method)
     }
 
     /// [`Goal::code`].

@@ -395,6 +395,19 @@ impl SolveError {
     }
 }
 
+/// Points as they cross the boundary, interleaved.
+pub(crate) fn interleaved(points: &[DVec2]) -> Vec<f64> {
+    points.iter().flat_map(|point| point.to_array()).collect()
+}
+
+/// The tension c of a cardinal method, none for the others.
+pub(crate) fn tension_of(method: &Method) -> Option<f64> {
+    match *method {
+        Method::Cardinal { tension } => Some(tension),
+        _ => None,
+    }
+}
+
 /// The code of a method across the boundary.
 pub(crate) fn method_code(method: &Method) -> MethodCode {
     match method {
@@ -540,11 +553,7 @@ pub struct ExercisePrompt {
 impl ExercisePrompt {
     /// The points, interleaved.
     pub fn points(&self) -> Vec<f64> {
-        self.exercise
-            .points()
-            .iter()
-            .flat_map(|point| point.to_array())
-            .collect()
+        interleaved(self.exercise.points())
     }
 
     /// Whether the curve is closed.
@@ -580,10 +589,7 @@ impl ExercisePrompt {
 
     /// The cardinal tension c, for cardinal slopes.
     pub fn tension(&self) -> Option<f64> {
-        match self.exercise.options().method {
-            Method::Cardinal { tension } => Some(tension),
-            _ => None,
-        }
+        tension_of(&self.exercise.options().method)
     }
 
     /// The clamped end slopes m_0 and m_{n-1}, interleaved (empty for the other methods).
