@@ -33,6 +33,8 @@ import {
 import { setTension } from '../web/src/state/settings';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { decodeHash, encodeHash } from '../web/src/state/url';
+import type { TreeNode } from '../web/src/ui/tree';
+import { curveText } from '../web/src/views/description/curve-text';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -149,6 +151,18 @@ describe('which one made this curve', () => {
     // The links of kinds 1 to 4 are read as before.
     const old = decodeHash('#exercise=coefficient,7,3');
     expect(old.ok && old.state.exercise).toEqual({ kind: 'coefficient', seed: 7, attemptsAllowed: 3, progress: null });
+  });
+
+  test("the description says the curve's shape but neither its method, its knots, its tension nor its slopes", () => {
+    for (const seed of SEEDS.slice(0, 8)) {
+      const state = started('which-curve', seed);
+      const solution = core.solve(toSplineInput(state));
+      const { summary, tree } = curveText(english, { state, solution, description: core.describe(solution) });
+      const words = (node: TreeNode): string[] => [node.label, ...node.children().flatMap(words)];
+      const text = [summary, ...words(tree)].join('\n');
+      expect(text).toContain('A curve whose method is the exercise, knots not shown');
+      expect(text).not.toMatch(/u = |slope|spline,|chordal|centripetal|uniform|Tension/i);
+    }
   });
 
   test('while it is open no edit changes the curve', () => {

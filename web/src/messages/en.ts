@@ -808,6 +808,7 @@ export const en = {
   'description.intervalName': 'interval {interval}',
   'description.intervalItem': 'Interval {interval}, {from} to {to}: {shape}',
   'description.knotItem': '{point} at {position}, u = {u}{joint}',
+  'description.knotItemWithheld': '{point} at {position}{joint}',
   'description.curveStart': '; the curve starts here',
   'description.curveEnd': '; the curve ends here',
   'description.joint': '; {continuity}',

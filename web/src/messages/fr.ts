@@ -838,6 +838,7 @@ export const fr = {
   'description.intervalName': 'l’intervalle {interval}',
   'description.intervalItem': 'Intervalle {interval}, de {from} à {to} : {shape}',
   'description.knotItem': '{point} en {position}, u = {u}{joint}',
+  'description.knotItemWithheld': '{point} en {position}{joint}',
   'description.curveStart': ' ; la courbe commence ici',
   'description.curveEnd': ' ; la courbe finit ici',
   'description.joint': ' ; {continuity}',

@@ -7,7 +7,7 @@
 import type { CurveDescription, DescribedAxis, Joint, Parametrization, Solution, Vec2 } from '../../core';
 import { pairAt } from '../../core/layout';
 import { type Message, type MessageKey, message, type Translator } from '../../messages';
-import { exerciseHidesSettings } from '../../state/exercise';
+import { exerciseHidesSettings, exerciseWithholdsNumbers } from '../../state/exercise';
 import type { EditorState } from '../../state/state';
 import { formatNumber } from '../../ui/format';
 import { methodName } from '../../ui/names';
@@ -158,13 +158,20 @@ function knotNode(t: Translator, { state, solution, description }: Described, po
           ? t('description.curveEnd')
           : '';
   const slope = pairAt(solution.slopes, point);
+  // An open exercise may ask for a knot or a slope, or for the knots that made the curve: they wait.
+  const withheld = exerciseWithholdsNumbers(state.exercise);
   const children = (): TreeNode[] => [
     leaf(`knot-${point}-position`, t('description.coordinates', { x: spoken(position[0]), y: spoken(position[1]) })),
-    leaf(`knot-${point}-u`, t('description.knotValue', { u: spoken(u) })),
-    leaf(`knot-${point}-slope`, t('description.slope', { slope: spokenPair(slope) })),
+    ...(withheld
+      ? []
+      : [
+          leaf(`knot-${point}-u`, t('description.knotValue', { u: spoken(u) })),
+          leaf(`knot-${point}-slope`, t('description.slope', { slope: spokenPair(slope) })),
+        ]),
     ...(joint === undefined ? [] : jointLeaves(t, joint)),
   ];
-  const label = t('description.knotItem', { point: spokenPoint(point), position: spokenPair(position), u: spoken(u), joint: where });
+  const named = { point: spokenPoint(point), position: spokenPair(position), joint: where };
+  const label = withheld ? t('description.knotItemWithheld', named) : t('description.knotItem', { ...named, u: spoken(u) });
   return branch(`knot-${point}`, label, children);
 }
 
