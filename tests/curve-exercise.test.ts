@@ -119,7 +119,9 @@ describe('which one made this curve', () => {
     state = recordPick(state, core.gradeWhichCurve(seed, null), null, null);
     expect(state.exercise?.progress?.attempts).toBe(0);
     for (let attempt = 1; attempt <= 2; attempt += 1) {
-      state = recordPick(state, core.gradeWhichCurve(seed, wrong), wrong, exercise.choices[wrong] ?? null);
+      // As the store applies it: through keepExerciseCurve.
+      const before = state;
+      state = keepExerciseCurve(before, recordPick(before, core.gradeWhichCurve(seed, wrong), wrong, exercise.choices[wrong] ?? null));
       expect(state.exercise?.progress?.attempts).toBe(attempt);
     }
     expect(exerciseIsOpen(state.exercise)).toBe(false);

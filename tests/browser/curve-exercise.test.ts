@@ -131,6 +131,29 @@ describe('which one made this curve', () => {
     });
   });
 
+  test('with the attempts used up, the canvas compares the last pick with the curve and the view names both', async () => {
+    const seed = WHICH.knots;
+    const exercise = which(seed);
+    const right = core.whichCurveAnswer(seed);
+    const wrong = exercise.choices.findIndex((_, i) => !right.includes(i));
+    const picked = exercise.choices[wrong];
+    const made = exercise.choices[right[0] ?? 0];
+    if (picked === undefined || made === undefined) throw new Error('a wrong and a right choice');
+    await withExercise(`which-curve,${seed},1`, async ({ page }) => {
+      await page.locator(CHOICE).nth(wrong).check();
+      await page.locator(CHECK).click();
+      await flushApp(page);
+      const state = await appState(page);
+      expect(state.overlays.compare?.parametrization).toBe(picked.parametrization);
+      const closing = (await page.locator('.sl-exercise__closing').textContent()) ?? '';
+      expect(closing).toBe(
+        `You picked: ${choiceWords(english, picked, exercise.question)}. The curve was made with: ${choiceWords(english, made, exercise.question)}. The canvas shows your pick beside the curve (compare).`,
+      );
+      expect(await page.locator(CHOICE).nth(0).isDisabled()).toBe(true);
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-which-curve-worked.png') });
+    });
+  });
+
   test('while it is open the page names none of the settings asked, the link holds the exercise alone, and axe passes', async () => {
     for (const seed of Object.values(WHICH)) {
       const exercise = which(seed);

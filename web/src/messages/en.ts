@@ -701,6 +701,7 @@ export const en = {
   'exercise.attemptsAllowed.other': '{allowed} attempts.',
   'exercise.attempt': 'Attempt {used} of {allowed}.',
   'exercise.outOfAttempts': 'No attempts left ({allowed} used). The stepper below shows the worked step with your numbers.',
+  'exercise.outOfAttemptsCurve': 'No attempts left ({allowed} used).',
   'exercise.answered': 'You answered {numbers}.',
   'exercise.answerSeparator': ', ',
   'exercise.solved': 'Done: every panel is open again.',

@@ -730,6 +730,7 @@ export const fr = {
   'exercise.attemptsAllowed.other': '{allowed} essais.',
   'exercise.attempt': 'Essai {used} sur {allowed}.',
   'exercise.outOfAttempts': 'Plus d’essai ({allowed} utilisés). Le pas-à-pas ci-dessous montre l’étape résolue avec vos nombres.',
+  'exercise.outOfAttemptsCurve': 'Plus d’essai ({allowed} utilisés).',
   'exercise.answered': 'Vous avez répondu {numbers}.',
   'exercise.answerSeparator': ' ; ',
   'exercise.solved': 'Terminé : tous les panneaux sont de nouveau ouverts.',

@@ -201,11 +201,13 @@ export function exerciseResult(exercise: ExerciseState | null): ExerciseResult |
  * points, method, parametrization, knots and overlays), so that the curve stays the core's, but
  * for the setting a "make it so" exercise lets the student change (the tension, or the points
  * moved: as many as before); `before` itself when nothing else changed (no undo step), and
- * `after` when no exercise is open.
+ * `after` when no exercise is open or `after` closes it.
  */
 export function keepExerciseCurve(before: EditorState, after: EditorState): EditorState {
   const exercise = before.exercise;
   if (exercise === null || exercise.progress === null || !exerciseIsOpen(exercise) || after.exercise?.progress == null) return after;
+  // The answer that closes the exercise may show its worked step on the curve (compare a pick).
+  if (!exerciseIsOpen(after.exercise)) return after;
   const editable = editableSetting(exercise);
   const free = (field: (typeof CURVE_FIELDS)[number]): boolean =>
     field === editable && (field !== 'points' || after.points.length === before.points.length);

@@ -19,6 +19,7 @@ import {
   type ExerciseSpec,
   GIVEN_SYMBOLS,
   type GivenQuantity,
+  isCurveKind,
   type MakeItSoExercise,
   readAnswer,
   type WhichCurveExercise,
@@ -215,7 +216,7 @@ class ExerciseView implements View {
       this.#attempts,
       open || progress.correct
         ? attemptsWords(t, progress.attempts, exercise.attemptsAllowed)
-        : t('exercise.outOfAttempts', { allowed: exercise.attemptsAllowed }),
+        : t(isCurveKind(exercise.kind) ? 'exercise.outOfAttemptsCurve' : 'exercise.outOfAttempts', { allowed: exercise.attemptsAllowed }),
     );
     setText(this.#closing, open ? '' : this.#closingWords(progress.answer, progress.correct, state));
     setText(this.#fixedNote, this.#fixedWords());
