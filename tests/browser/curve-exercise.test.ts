@@ -314,3 +314,35 @@ describe("the Share panel's Exercise section", () => {
     });
   });
 });
+
+describe('<spline-lab exercise="make-it-so,…" locked>', () => {
+  test('the tension a goal needs stays shown and enabled though the element is locked; the result leaves the element', async () => {
+    const seed = GOAL.passThrough;
+    const key = core.makeItSoAnswer(seed);
+    await withPage({ url: 'test-pages/exercise-element.html', viewport: VIEWPORT }, async ({ page }) => {
+      const element = page.locator('#exercise');
+      await element.locator(PROMPT).waitFor();
+      await page.evaluate((value) => document.getElementById('exercise')?.setAttribute('exercise', value), `make-it-so,${seed},3`);
+      await expect.poll(() => element.locator('.sl-exercise__title').textContent()).toBe('Exercise: Make it so');
+      const slider = element.getByRole('slider', { name: english('controls.tension'), exact: true });
+      expect(await slider.isVisible()).toBe(true);
+      expect(await slider.isEnabled()).toBe(true);
+      // No field of the exercise before: the curve is the answer.
+      expect(await element.locator('[data-testid="exercise-answer"]').count()).toBe(0);
+      // Locked: the method menu stays hidden.
+      expect(await element.getByRole('combobox', { name: english('controls.method'), exact: true }).isVisible()).toBe(false);
+      await slider.focus();
+      for (let step = 0; step < Math.round(key.tension * 100); step += 1) await page.keyboard.press('ArrowRight');
+      await element.locator(CHECK).click();
+      await expect.poll(() => page.evaluate(() => (window as unknown as { results: unknown[] }).results.length)).toBe(1);
+      const [recorded] = await page.evaluate(() => (window as unknown as { results: unknown[] }).results);
+      expect(recorded).toEqual({
+        target: 'exercise',
+        bubbles: true,
+        composed: true,
+        detail: { exercise: 'make-it-so', seed, correct: true, attempts: 1, answer: [expect.closeTo(key.tension, 9)], diagnosis: null },
+      });
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-make-it-so-element.png') });
+    });
+  });
+});

@@ -267,16 +267,22 @@ impl MakeItSo {
     }
 
     /// A curve that meets the goal, as the answer key gives it: the points and the tension.
-    /// Tension goals: the first tension of 0, 0.01, ..., 1 that meets it (every larger tension of a
-    /// no-overshoot goal meets it too). Point goals: one point moved (see [`MakeItSo::from_seed`]).
+    /// Tension goals, among the tensions 0, 0.01, ..., 1: the one that comes nearest the target, or
+    /// the first without overshoot (every larger one has none either). Point goals: one point moved
+    /// (see [`MakeItSo::from_seed`]).
     pub fn solution(&self) -> Option<(Vec<DVec2>, f64)> {
         let tension = self.tension();
         let meets = |points: &[DVec2], tension: f64| {
             self.check(points, tension).is_ok_and(|check| check.met)
         };
+        let mut steps = (0..=TENSION_STEPS).map(|step| step as f64 / TENSION_STEPS as f64);
         match self.goal {
-            Goal::PassThrough { .. } | Goal::NoOvershoot { .. } => (0..=TENSION_STEPS)
-                .map(|step| step as f64 / TENSION_STEPS as f64)
+            Goal::PassThrough { .. } => steps
+                .filter_map(|tension| Some((tension, self.check(&self.points, tension).ok()?)))
+                .filter(|(_, check)| check.met)
+                .min_by(|a, b| a.1.off.total_cmp(&b.1.off))
+                .map(|(tension, _)| (self.points.clone(), tension)),
+            Goal::NoOvershoot { .. } => steps
                 .find(|&tension| meets(&self.points, tension))
                 .map(|tension| (self.points.clone(), tension)),
             Goal::TangentAlong { knot, direction } => {

@@ -153,6 +153,7 @@ class ExerciseView implements View {
       this.#prompt.replaceChildren(withSubscripts(curvePromptOf(t, exercise)));
       this.#givens.replaceChildren(pointsTable(t, state));
       this.#inputs = exercise.kind === 'which-curve' ? this.#choiceInputs(exercise) : [];
+      if (exercise.kind === 'make-it-so') this.#fields.replaceChildren();
       return;
     }
     this.#prompt.replaceChildren(withSubscripts(promptOf(t, exercise.target, state)));
