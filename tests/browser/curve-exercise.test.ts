@@ -346,3 +346,27 @@ describe('<spline-lab exercise="make-it-so,…" locked>', () => {
     });
   });
 });
+
+describe('in French', () => {
+  test('both kinds ask, answer and grade in French, and axe passes', async () => {
+    await withPage({ url: `#exercise=which-curve,${WHICH.endCondition},3&lang=fr`, viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator(PROMPT).waitFor();
+      expect(await page.locator(PROMPT).textContent()).toBe(
+        'Cette spline C² ouverte sur nœuds uniformes a l’une de ces conditions aux bords. Laquelle\u202f?',
+      );
+      await page.locator(CHECK).click();
+      expect(await page.locator(FEEDBACK).textContent()).toBe('Choisissez d’abord l’une des propositions.');
+      await expectNoAxeViolations(page, 'which-curve in French');
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-which-curve-fr.png') });
+    });
+    await withPage({ url: `#exercise=make-it-so,${GOAL.passThrough},3&lang=fr`, viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator(PROMPT).waitFor();
+      await page.locator(CHECK).click();
+      // The numbers and the pair in French, each ";" after a narrow no-break space.
+      expect(await page.locator(FEEDBACK).textContent()).toMatch(
+        /^La courbe passe à \d+,\d+ de la cible \(3,37\u202f; -2,46\)\u202f; elle doit en passer à moins de 0,05\.$/,
+      );
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-make-it-so-fr.png') });
+    });
+  });
+});
