@@ -130,7 +130,7 @@ export const PRESETS: readonly Preset[] = [
   },
 ];
 
-/** The state with `preset`'s points, method, parametrization and overlays (only those); nothing selected. */
+/** The state with `preset`'s points, method, parametrization and overlays (only those), as a parametric curve with no knot shapes of its own; nothing selected. */
 export function applyPreset(state: EditorState, preset: Preset): EditorState {
   const count = knotCount(preset.points.length, preset.closed);
   return {
@@ -142,6 +142,8 @@ export function applyPreset(state: EditorState, preset: Preset): EditorState {
     tension: preset.tension,
     parametrization: preset.parametrization,
     knots: Array.from({ length: count }, (_, k) => k),
+    mode: 'curve',
+    knotShapes: [],
     selectedPoint: null,
     selectedInterval: null,
     overlays: { ...NO_OVERLAYS, ...preset.overlays },

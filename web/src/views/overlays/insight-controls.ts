@@ -51,20 +51,32 @@ function compareOptions(state: EditorState): { readonly group: string; readonly 
     ['natural', 'natural'],
     ['natural', 'clamped'],
     ['natural', 'not-a-knot'],
+    ['kochanek-bartels', state.end],
+    // The methods of a function y(x) only; in function mode the knots are the x values, so there are no other knots to compare.
+    ...(state.mode === 'function'
+      ? ([
+          ['monotone', state.end],
+          ['akima', state.end],
+        ] as const)
+      : []),
   ];
   return [
-    {
-      group: `Same method (${methodName(state.family, state.end)}), other knots`,
-      options: parametrizations
-        .filter((p) => p !== state.parametrization)
-        .map(
-          (parametrization) =>
-            [
-              compareValue({ family: state.family, end: state.end, parametrization }),
-              `${PARAMETRIZATION_NAMES[parametrization]} knots`,
-            ] as const,
-        ),
-    },
+    ...(state.mode === 'function'
+      ? []
+      : [
+          {
+            group: `Same method (${methodName(state.family, state.end)}), other knots`,
+            options: parametrizations
+              .filter((p) => p !== state.parametrization)
+              .map(
+                (parametrization) =>
+                  [
+                    compareValue({ family: state.family, end: state.end, parametrization }),
+                    `${PARAMETRIZATION_NAMES[parametrization]} knots`,
+                  ] as const,
+              ),
+          },
+        ]),
     {
       group: `Same knots (${PARAMETRIZATION_NAMES[state.parametrization]}), other method`,
       options: methods
