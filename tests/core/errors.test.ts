@@ -280,7 +280,7 @@ describe('parameters', () => {
       { points: SQUARE, method },
       {
         code: 'invalid-input',
-        message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot; it is an object.',
+        message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is an object.',
       },
     );
   });
@@ -291,7 +291,7 @@ describe('parameters', () => {
       { points: SQUARE, method },
       {
         code: 'invalid-input',
-        message: `"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot; it is "${'x'.repeat(24)}…".`,
+        message: `"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is "${'x'.repeat(24)}…".`,
       },
     );
   });
@@ -302,7 +302,7 @@ describe('parameters', () => {
       { points: SQUARE, method },
       {
         code: 'invalid-input',
-        message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot; it is "bezier".',
+        message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is "bezier".',
       },
     );
   });
