@@ -1,8 +1,9 @@
 /**
  * The spline family of issue 15 through the typed entry and `npm run solve`: every case of
  * tests/fixtures/family-splines.json (SciPy's PchipInterpolator and Akima1DInterpolator, and the
- * published Kochanek–Bartels tangents; written by tests/fixtures/generate-family.py), the
- * special cases of Kochanek–Bartels, and the sentences for bad parameters.
+ * published Kochanek–Bartels tangents, arc lengths by SciPy's quad; written by
+ * tests/fixtures/generate-family.py), the special cases of Kochanek–Bartels, and the sentences
+ * for bad parameters.
  */
 import { execFile } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -18,7 +19,7 @@ interface FamilyCase {
   readonly closed?: boolean;
   readonly mode?: 'function';
   readonly parametrization?: 'uniform';
-  readonly method: 'monotone' | 'akima' | 'kochanek-bartels';
+  readonly method: string;
   readonly tension?: number[];
   readonly continuity?: number[];
   readonly bias?: number[];
@@ -26,10 +27,16 @@ interface FamilyCase {
   readonly slopes: Vec2[];
   readonly incoming_slopes?: Vec2[];
   readonly coefficients: Vec2[][];
+  readonly length: true;
+  readonly lengths: { intervals: number[]; total: number };
 }
 
 const FAMILY_FILE = fileURLToPath(new URL('../fixtures/family-splines.json', import.meta.url));
 const CASES = (JSON.parse(readFileSync(FAMILY_FILE, 'utf8')) as { cases: FamilyCase[] }).cases;
+/** The cases of the family's methods (the others are course cases with their arc lengths). */
+const FAMILY_CASES = CASES.filter((reference) => ['monotone', 'akima', 'kochanek-bartels'].includes(reference.method));
+/** quad's lengths aim at 1e-13; the core's too. */
+const LENGTH_TOLERANCE = 1e-11;
 const SOLVE_SCRIPT = fileURLToPath(new URL('../../scripts/solve.mjs', import.meta.url));
 /** The CLI starts Vite's module runner; the machine is shared. */
 const CLI_TIMEOUT_MS = 60_000;
@@ -48,7 +55,7 @@ function familyInput(reference: FamilyCase): SplineInput {
     closed: reference.closed,
     mode: reference.mode,
     parametrization: reference.parametrization,
-    method: reference.method,
+    method: reference.method as SplineInput['method'],
     knotShapes: tension.map((t, i) => ({ tension: t, continuity: continuity[i], bias: bias[i] })),
   };
 }
@@ -66,14 +73,18 @@ function expectCase(
 }
 
 describe('the family reference cases', () => {
-  it('has 20 cases: monotone and Akima against SciPy, Kochanek–Bartels against its published tangents', () => {
-    expect(CASES).toHaveLength(20);
-    expect(new Set(CASES.map((reference) => reference.method))).toEqual(new Set(['monotone', 'akima', 'kochanek-bartels']));
+  it('has 28 cases: monotone and Akima against SciPy, Kochanek–Bartels against its published tangents, 8 course cases for arc length', () => {
+    expect(CASES).toHaveLength(28);
+    expect(FAMILY_CASES).toHaveLength(20);
+    expect(CASES.every((reference) => reference.length)).toBe(true);
   });
 
-  it.each(CASES.map((reference) => [reference.name, reference] as const))('%s through wasm', (_, reference) => {
+  it.each(FAMILY_CASES.map((reference) => [reference.name, reference] as const))('%s through wasm', (_, reference) => {
     const solution = core.solve(familyInput(reference));
     expectCase({ ...solution, incoming: solution.incomingSlopes }, reference);
+    const lengths = core.lengths(solution);
+    expectClose(lengths.intervals, reference.lengths.intervals, `${reference.name} lengths`, LENGTH_TOLERANCE);
+    expectClose([lengths.total], [reference.lengths.total], `${reference.name} length`, LENGTH_TOLERANCE);
   });
 
   it(
@@ -85,7 +96,15 @@ describe('the family reference cases', () => {
         );
       });
       const printed = (
-        JSON.parse(stdout) as { cases: { knots: number[]; slopes: Vec2[]; incoming_slopes?: Vec2[]; coefficients: Vec2[][] }[] }
+        JSON.parse(stdout) as {
+          cases: {
+            knots: number[];
+            slopes: Vec2[];
+            incoming_slopes?: Vec2[];
+            coefficients: Vec2[][];
+            lengths: { intervals: number[]; total: number };
+          }[];
+        }
       ).cases;
       expect(printed).toHaveLength(CASES.length);
       printed.forEach((result, index) => {
@@ -99,6 +118,8 @@ describe('the family reference cases', () => {
           },
           reference,
         );
+        expectClose(result.lengths.intervals, reference.lengths.intervals, `${reference.name} lengths`, LENGTH_TOLERANCE);
+        expectClose([result.lengths.total], [reference.lengths.total], `${reference.name} length`, LENGTH_TOLERANCE);
       });
     },
     CLI_TIMEOUT_MS,

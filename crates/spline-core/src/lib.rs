@@ -16,6 +16,7 @@
 #![forbid(unsafe_code)]
 
 mod accuracy;
+mod arc_length;
 mod error;
 mod exercise;
 mod finite;

@@ -1,18 +1,23 @@
 //! The spline family of issue 15 against independent truths: the monotone (PCHIP) and Akima cubics
-//! against SciPy, Kochanek–Bartels against its published tangents (both in
-//! tests/fixtures/family-splines.json, written by tests/fixtures/generate-family.py), and
-//! Kochanek–Bartels's special cases: cardinal, Catmull-Rom and the polyline.
+//! against SciPy, Kochanek–Bartels against its published tangents, arc lengths against SciPy's
+//! quad (all in tests/fixtures/family-splines.json, written by tests/fixtures/generate-family.py),
+//! and Kochanek–Bartels's special cases: cardinal, Catmull-Rom and the polyline.
 
 use serde_json::Value;
 use spline_core::{
-    solve, DVec2, Method, Options, Parametrization, SplineError, TensionContinuityBias,
+    solve, DVec2, Hermite, Method, Options, Parametrization, SplineError, TensionContinuityBias,
 };
 
 /// |a - b| <= RELATIVE_TOLERANCE * max(1, |b|), b the reference value.
 const RELATIVE_TOLERANCE: f64 = 1e-9;
 
-/// The number of cases in the family's reference file.
-const FAMILY_CASE_COUNT: usize = 20;
+/// The number of cases in the family's reference file, and how many of them are of the family's
+/// methods (the others are course cases with arc lengths).
+const FAMILY_CASE_COUNT: usize = 28;
+const FAMILY_METHOD_CASE_COUNT: usize = 20;
+
+/// The arc lengths agree with quad's to this, relative (both aim at 1e-13).
+const LENGTH_TOLERANCE: f64 = 1e-11;
 
 const FAMILY: &str = include_str!("../../../tests/fixtures/family-splines.json");
 
@@ -83,11 +88,20 @@ fn cases() -> Vec<Value> {
     family["cases"].as_array().expect("a list of cases").clone()
 }
 
+fn is_family_method(case: &Value) -> bool {
+    matches!(
+        case["method"].as_str(),
+        Some("monotone" | "akima" | "kochanek-bartels")
+    )
+}
+
 #[test]
 fn every_case_of_the_family_reference_is_reproduced() {
     let cases = cases();
     assert_eq!(cases.len(), FAMILY_CASE_COUNT);
-    for case in &cases {
+    let family: Vec<&Value> = cases.iter().filter(|case| is_family_method(case)).collect();
+    assert_eq!(family.len(), FAMILY_METHOD_CASE_COUNT);
+    for case in family {
         let name = case["name"].as_str().expect("a name");
         let spline = solve(&pairs(&case["points"]), &options(case)).unwrap();
         assert_eq!(spline.knots, numbers(&case["knots"]), "{name}: knots");
@@ -108,6 +122,39 @@ fn every_case_of_the_family_reference_is_reproduced() {
             }
         }
     }
+}
+
+#[test]
+fn arc_lengths_agree_with_scipy_quad() {
+    let cases = cases();
+    let mut measured = 0;
+    for case in cases
+        .iter()
+        .filter(|case| case["length"] == Value::Bool(true))
+    {
+        let name = case["name"].as_str().expect("a name");
+        let knots = numbers(&case["knots"]);
+        let expected = numbers(&case["lengths"]["intervals"]);
+        let coefficients = case["coefficients"].as_array().expect("coefficients");
+        let mut total = 0.0;
+        for (i, (interval, expected)) in coefficients.iter().zip(&expected).enumerate() {
+            let a = pairs(interval);
+            let hermite = Hermite {
+                a: [a[0], a[1], a[2], a[3]],
+                h: knots[i + 1] - knots[i],
+            };
+            let length = hermite.length();
+            total += length;
+            assert!(
+                (length - expected).abs() <= LENGTH_TOLERANCE * expected.max(1.0),
+                "{name}: interval {i} has length {length}, quad {expected}"
+            );
+        }
+        let expected_total = number(&case["lengths"]["total"]);
+        assert!((total - expected_total).abs() <= LENGTH_TOLERANCE * expected_total.max(1.0));
+        measured += 1;
+    }
+    assert_eq!(measured, FAMILY_CASE_COUNT);
 }
 
 fn zigzag() -> Vec<DVec2> {

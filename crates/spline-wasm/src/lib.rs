@@ -148,6 +148,16 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
         })
 }
 
+/// The length of each interval of the spline given by its coefficients and knots
+/// ([`Hermite::length`]: ∫ |P′(u)| du over [u_i, u_{i+1}], adaptive Gauss–Legendre); the curve's
+/// length is their sum.
+#[wasm_bindgen]
+pub fn interval_lengths(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
+    intervals(coefficients, knots)
+        .map(|hermite| hermite.length())
+        .collect()
+}
+
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
 /// at ū = k / per_interval on each interval, then the end of the last one (ū = 1).
 #[wasm_bindgen]

@@ -9,7 +9,8 @@
  * `end_slopes` (clamped), `mode` ("function": y(x), knots = x; for "monotone" and "akima"), and for
  * "kochanek-bartels" `tension`, `continuity` and `bias`, each one number for every knot or a list
  * of one per point; `null` is the same as leaving a field out. A one-sided method's solution adds
- * `incoming_slopes` (m_i⁻) beside `slopes` (m_i⁺). Every field is validated as
+ * `incoming_slopes` (m_i⁻) beside `slopes` (m_i⁺); `"length": true` adds `lengths`, the arc
+ * length of each interval and of the curve (`{"intervals": [...], "total"}`). Every field is validated as
  * on the page, with the same sentences (web/src/core/limits.ts).
  *
  * In the many-case form a bad case prints `{"error": {"code", "message"}}` in its place and every
@@ -79,7 +80,7 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
   }
   let solved: ReturnType<typeof printable>;
   try {
-    solved = { ...nameOf(document), ...printable(core.solve(toSplineInput(document))) };
+    solved = { ...nameOf(document), ...printable(core.solve(toSplineInput(document)), core, wantsLength(document)) };
   } catch (cause) {
     io.writeError(`${failureOf(cause).message}\n`);
     return EXIT_FAILED;
@@ -91,7 +92,7 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
 /** One case of the many-case form: its solution, or its error in its place. */
 function solveOrReport(entry: unknown, core: SplineCore): object {
   try {
-    return { ...nameOf(entry), ...printable(core.solve(toSplineInput(entry))) };
+    return { ...nameOf(entry), ...printable(core.solve(toSplineInput(entry)), core, wantsLength(entry)) };
   } catch (cause) {
     return { ...nameOf(entry), error: failureOf(cause) } satisfies FailedCase;
   }
@@ -146,8 +147,15 @@ function knotShapesOf(entry: Record<string, unknown>): Partial<SplineInput> {
   return { tension: undefined, continuity: undefined, bias: undefined, ...defaults, knotShapes } as Partial<SplineInput>;
 }
 
-/** The solution in the reference file's shapes, made as it is written. */
-function printable(solution: Solution) {
+/** Whether a case asks for its arc lengths: `"length": true` (anything else but absent or null is refused). */
+function wantsLength(entry: unknown): boolean {
+  const length = isRecord(entry) ? (entry.length ?? false) : false;
+  if (typeof length !== 'boolean') throw new SplineError('invalid-input', '"length" must be true or false.');
+  return length;
+}
+
+/** The solution in the reference file's shapes, made as it is written; with its arc lengths when asked for. */
+function printable(solution: Solution, core: SplineCore, withLengths: boolean) {
   const pairs = (numbers: Float64Array): LazyArray =>
     new LazyArray(numbers.length / COORDINATES, (index) => [numbers[COORDINATES * index], numbers[COORDINATES * index + 1]]);
   const { coefficients, system } = solution;
@@ -166,6 +174,7 @@ function printable(solution: Solution) {
           trusted_digits: solution.trustedDigits,
         }),
     ...(warning === null ? {} : { warning }),
+    ...(withLengths ? { lengths: core.lengths(solution) } : {}),
   };
 }
 

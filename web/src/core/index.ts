@@ -25,6 +25,7 @@ import initWasm, {
   SolveError as WasmSolveError,
   type SolveResult as WasmSolveResult,
   evaluate as wasmEvaluate,
+  interval_lengths as wasmIntervalLengths,
   sample as wasmSample,
   solve as wasmSolve,
 } from './wasm/spline_wasm.js';
@@ -67,6 +68,8 @@ export interface SplineCore {
   evaluate(solution: Solution, interval: number, ubar: number): CurvePoint;
   /** `perInterval` samples per interval (plus the end): u, P, P', P'' interleaved, computed by the core. */
   sample(solution: Solution, perInterval: number): Samples;
+  /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
+  lengths(solution: Solution): ArcLengths;
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -75,6 +78,13 @@ export interface SplineCore {
   exerciseAnswer(spec: ExerciseSpec): number[];
   /** The slips the core recognises in an exercise, in the order grading tries them, and the value(s) each gives. */
   exerciseSlips(spec: ExerciseSpec): SlipValues[];
+}
+
+export interface ArcLengths {
+  /** L_i of each interval, in order. */
+  readonly intervals: Float64Array;
+  /** The length of the curve, the sum of the L_i. */
+  readonly total: number;
 }
 
 export interface Samples {
@@ -125,7 +135,7 @@ function wasmMemory(): WebAssembly.Memory {
   return memory;
 }
 
-const CORE: SplineCore = { solve, evaluate, sample, exercise: makeExercise, gradeExercise, exerciseAnswer, exerciseSlips };
+const CORE: SplineCore = { solve, evaluate, sample, lengths, exercise: makeExercise, gradeExercise, exerciseAnswer, exerciseSlips };
 
 /**
  * One wasm solve: the knots, slopes, coefficients and Bézier points are copied out in one copy
@@ -253,6 +263,11 @@ function evaluate(solution: Solution, interval: number, ubar: number): CurvePoin
     ubar,
   );
   return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
+}
+
+function lengths(solution: Solution): ArcLengths {
+  const intervals = wasmIntervalLengths(solution.coefficients, solution.knots);
+  return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
 }
 
 function sample(solution: Solution, perInterval: number): Samples {
