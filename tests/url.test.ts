@@ -68,6 +68,7 @@ function randomState(random: () => number): EditorState {
       comb: random() < 0.5,
       locality: random() < 0.5,
       slopeInspector: random() < 0.5,
+      arcLength: random() < 0.5,
       compare: random() < 0.5 ? { family: pick(FAMILIES), end: pick(END_CONDITIONS), parametrization: pick(PARAMETRIZATIONS) } : null,
     },
   };

@@ -154,3 +154,20 @@ describe('the function mode y(x)', () => {
     });
   });
 });
+
+describe('arc length', () => {
+  test('the overlay marks equal steps of length and of u, and the plots show the speed', async () => {
+    const link = '#points=-3,-1;-1.5,1.5;0.5,0.8;2,2.2;3.5,-0.5&overlays=arc-length&panels=plots';
+    await withPage({ url: link, viewport: { width: 1400, height: 1300 } }, async ({ page }) => {
+      expect((await appState(page)).overlays.arcLength).toBe(true);
+      const toggle = page.getByLabel('Arc length');
+      expect(await toggle.isChecked()).toBe(true);
+      const plots = page.locator('[data-testid="plots"]');
+      await expect.poll(() => plots.textContent()).toContain('|P′(u)|, the speed');
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'family-arc-length.png') });
+      await toggle.uncheck();
+      await flushApp(page);
+      expect((await appState(page)).overlays.arcLength).toBe(false);
+    });
+  });
+});

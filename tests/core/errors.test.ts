@@ -280,7 +280,8 @@ describe('parameters', () => {
       { points: SQUARE, method },
       {
         code: 'invalid-input',
-        message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is an object.',
+        message:
+          '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is an object.',
       },
     );
   });
@@ -302,7 +303,8 @@ describe('parameters', () => {
       { points: SQUARE, method },
       {
         code: 'invalid-input',
-        message: '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is "bezier".',
+        message:
+          '"method" must be one of finite-difference, cardinal, natural, clamped, not-a-knot, kochanek-bartels, monotone, akima; it is "bezier".',
       },
     );
   });

@@ -196,3 +196,47 @@ describe('the function mode y(x)', () => {
     );
   });
 });
+
+describe('arc length', () => {
+  it('points at equal lengths are evenly spaced along a line traced at two speeds, unlike equal steps of u', () => {
+    // Chordal knots on a line with uneven gaps: constant speed in u already; uniform knots: not.
+    const points: Vec2[] = [
+      [0, 0],
+      [1, 0],
+      [4, 0],
+    ];
+    const solution = core.solve({ points, method: 'kochanek-bartels', continuity: -1 });
+    const along = core.pointsAtEqualLengths(solution, 8);
+    expect(along).toHaveLength(18);
+    expect(core.lengths(solution).total).toBeCloseTo(4, 12);
+    for (let k = 0; k <= 8; k += 1) {
+      expect(along[2 * k] as number).toBeCloseTo(0.5 * k, 9);
+      expect(along[2 * k + 1] as number).toBeCloseTo(0, 12);
+    }
+  });
+
+  it('the steps along a curve are equal: at 200 steps each chord is the step to the curvature’s 1 - κ²s²/24', () => {
+    const solution = core.solve({
+      points: [
+        [-3, -1],
+        [-1.5, 1.5],
+        [0.5, 0.8],
+        [2, 2.2],
+        [3.5, -0.5],
+      ],
+      method: 'natural',
+    });
+    const steps = 200;
+    const along = core.pointsAtEqualLengths(solution, steps);
+    const total = core.lengths(solution).total;
+    // A chord of an arc s with curvature κ is s(1 - κ²s²/24 + ...): here within 0.5% of the step, and never longer.
+    for (let k = 0; k < steps; k += 1) {
+      const chord = Math.hypot(
+        (along[2 * k + 2] as number) - (along[2 * k] as number),
+        (along[2 * k + 3] as number) - (along[2 * k + 1] as number),
+      );
+      expect(chord / (total / steps)).toBeGreaterThan(0.995);
+      expect(chord / (total / steps)).toBeLessThanOrEqual(1 + 1e-12);
+    }
+  });
+});

@@ -1,6 +1,8 @@
 //! Arc length of the cubics ([`Hermite::length`]): L_i = ∫ |P′(u)| du over [u_i, u_{i+1}] = ∫₀¹ |dP/dū| dū, by adaptive
 //! Gauss–Legendre quadrature.
 
+use glam::DVec2;
+
 use crate::Hermite;
 
 /// The 8-point Gauss–Legendre nodes on [-1, 1] (positive half; the rule is symmetric) and weights.
@@ -25,18 +27,93 @@ const RELATIVE_TOLERANCE: f64 = 1e-13;
 /// (a cusp, where P′ = 0) can matter.
 const MAX_DEPTH: u32 = 30;
 
+/// Newton steps at most when finding ū at a length (each one at least halves the bracket).
+const MAX_NEWTON_STEPS: u32 = 60;
+
 impl Hermite {
     /// The length of the interval's curve, ∫₀¹ |a1 + 2 a2 ū + 3 a3 ū²| dū (the same in u or ū:
-    /// |dP/du| du = |dP/dū| dū). The 8-point Gauss–Legendre rule on [0, 1], each panel halved
-    /// until the two halves agree with the whole to 1e-13 relative; exact for a straight segment
-    /// at constant speed, and accurate near a cusp, where the speed is not smooth.
+    /// |dP/du| du = |dP/dū| dū). The 8-point Gauss–Legendre rule, each panel halved until the two
+    /// halves agree with the whole to 1e-13 relative; exact for a straight segment at constant
+    /// speed, and accurate near a cusp, where the speed is not smooth.
     pub fn length(&self) -> f64 {
-        let [_, a1, a2, a3] = self.a;
-        let speed = |ubar: f64| (a1 + ubar * (2.0 * a2 + ubar * 3.0 * a3)).length();
-        let whole = gauss_legendre(&speed, 0.0, 1.0);
-        let scale = (a1.length() + a2.length() + a3.length()).max(f64::MIN_POSITIVE);
-        adaptive(&speed, 0.0, 1.0, whole, RELATIVE_TOLERANCE * scale, 0)
+        self.length_to(1.0)
     }
+
+    /// The length of the curve from ū = 0 to `ubar`, ∫₀^ū |dP/dū| dū, as [`Hermite::length`].
+    pub fn length_to(&self, ubar: f64) -> f64 {
+        let speed = |t: f64| self.speed_in_ubar(t);
+        let whole = gauss_legendre(&speed, 0.0, ubar);
+        let [_, a1, a2, a3] = self.a;
+        let scale = (a1.length() + a2.length() + a3.length()).max(f64::MIN_POSITIVE);
+        adaptive(&speed, 0.0, ubar, whole, RELATIVE_TOLERANCE * scale, 0)
+    }
+
+    /// The ū in [0, 1] at which the length from ū = 0 is `length` (clamped to the interval's own):
+    /// Newton's method on length_to(ū) - length, whose derivative is the speed |dP/dū|, kept in a
+    /// bracket that it halves where a step would leave it (at a cusp the speed is 0).
+    pub fn ubar_at_length(&self, length: f64) -> f64 {
+        let total = self.length();
+        if length <= 0.0 || total <= 0.0 {
+            return 0.0;
+        }
+        if length >= total {
+            return 1.0;
+        }
+        let (mut low, mut high) = (0.0, 1.0);
+        let mut ubar = length / total;
+        for _ in 0..MAX_NEWTON_STEPS {
+            let error = self.length_to(ubar) - length;
+            if error.abs() <= RELATIVE_TOLERANCE * total {
+                break;
+            }
+            if error > 0.0 {
+                high = ubar;
+            } else {
+                low = ubar;
+            }
+            let step = ubar - error / self.speed_in_ubar(ubar);
+            ubar = if step > low && step < high {
+                step
+            } else {
+                0.5 * (low + high)
+            };
+        }
+        ubar
+    }
+
+    /// |dP/dū| = |a1 + 2 a2 ū + 3 a3 ū²|.
+    fn speed_in_ubar(&self, ubar: f64) -> f64 {
+        let [_, a1, a2, a3] = self.a;
+        (a1 + ubar * (2.0 * a2 + ubar * 3.0 * a3)).length()
+    }
+}
+
+/// The points of a curve at `count` + 1 equal steps of its length, s_k = k L / count (k = 0 ..=
+/// count): where a point moving along it at constant speed is at equal times (a point moving at
+/// constant u is at the knots' equal steps instead). Each found in its interval with
+/// [`Hermite::ubar_at_length`]. Empty for no intervals or a `count` of 0.
+pub fn points_at_equal_lengths(intervals: &[Hermite], count: usize) -> Vec<DVec2> {
+    if intervals.is_empty() || count == 0 {
+        return Vec::new();
+    }
+    let lengths: Vec<f64> = intervals.iter().map(Hermite::length).collect();
+    let total: f64 = lengths.iter().sum();
+    let mut points = Vec::with_capacity(count + 1);
+    let (mut interval, mut before) = (0, 0.0);
+    for k in 0..=count {
+        let target = total * k as f64 / count as f64;
+        while interval + 1 < intervals.len() && before + lengths[interval] < target {
+            before += lengths[interval];
+            interval += 1;
+        }
+        let hermite = &intervals[interval];
+        points.push(
+            hermite
+                .evaluate(hermite.ubar_at_length(target - before))
+                .value,
+        );
+    }
+    points
 }
 
 /// ∫ speed over [a, b] by the 8-point Gauss–Legendre rule.
@@ -74,7 +151,6 @@ fn adaptive(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::DVec2;
 
     #[test]
     fn a_straight_segment_at_constant_speed_has_its_chord_length() {
@@ -114,5 +190,23 @@ mod tests {
         };
         let half = (13.0 * 13.0_f64.sqrt() - 8.0) / 27.0;
         assert!((hermite.length() - 2.0 * half).abs() < 1e-12);
+        // By symmetry half the length is at the cusp.
+        assert!((hermite.ubar_at_length(half) - 0.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn equal_lengths_are_evenly_spaced_on_a_line_traced_at_two_speeds() {
+        // Two intervals of different speeds on a straight line: the points are evenly spaced in
+        // space, not in u.
+        let slow = Hermite::new(DVec2::ZERO, DVec2::X, DVec2::X, DVec2::X, 1.0);
+        let fast = Hermite::new(DVec2::X, DVec2::new(4.0, 0.0), DVec2::X, DVec2::X, 3.0);
+        let points = points_at_equal_lengths(&[slow, fast], 8);
+        assert_eq!(points.len(), 9);
+        for (k, point) in points.iter().enumerate() {
+            assert!(
+                point.abs_diff_eq(DVec2::new(0.5 * k as f64, 0.0), 1e-9),
+                "{k}: {point}"
+            );
+        }
     }
 }

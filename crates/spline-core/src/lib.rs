@@ -27,6 +27,7 @@ mod solve;
 mod tridiagonal;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
+pub use arc_length::points_at_equal_lengths;
 pub use error::SplineError;
 pub use exercise::{
     agrees_to_shown_digits, Answer, Axis, Exercise, ExerciseKind, Given, Grade, Quantity, Slip,

@@ -158,6 +158,17 @@ pub fn interval_lengths(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// [`spline_core::points_at_equal_lengths`] of the spline given by its coefficients and knots,
+/// interleaved: `count` + 1 points at equal steps of its length.
+#[wasm_bindgen]
+pub fn points_at_equal_lengths(coefficients: &[f64], knots: &[f64], count: usize) -> Vec<f64> {
+    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
+    spline_core::points_at_equal_lengths(&intervals, count)
+        .iter()
+        .flat_map(|point| point.to_array())
+        .collect()
+}
+
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
 /// at ū = k / per_interval on each interval, then the end of the last one (ū = 1).
 #[wasm_bindgen]

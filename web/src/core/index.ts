@@ -26,6 +26,7 @@ import initWasm, {
   type SolveResult as WasmSolveResult,
   evaluate as wasmEvaluate,
   interval_lengths as wasmIntervalLengths,
+  points_at_equal_lengths as wasmPointsAtEqualLengths,
   sample as wasmSample,
   solve as wasmSolve,
 } from './wasm/spline_wasm.js';
@@ -70,6 +71,8 @@ export interface SplineCore {
   sample(solution: Solution, perInterval: number): Samples;
   /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
   lengths(solution: Solution): ArcLengths;
+  /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
+  pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -135,7 +138,17 @@ function wasmMemory(): WebAssembly.Memory {
   return memory;
 }
 
-const CORE: SplineCore = { solve, evaluate, sample, lengths, exercise: makeExercise, gradeExercise, exerciseAnswer, exerciseSlips };
+const CORE: SplineCore = {
+  solve,
+  evaluate,
+  sample,
+  lengths,
+  pointsAtEqualLengths,
+  exercise: makeExercise,
+  gradeExercise,
+  exerciseAnswer,
+  exerciseSlips,
+};
 
 /**
  * One wasm solve: the knots, slopes, coefficients and Bézier points are copied out in one copy
@@ -268,6 +281,11 @@ function evaluate(solution: Solution, interval: number, ubar: number): CurvePoin
 function lengths(solution: Solution): ArcLengths {
   const intervals = wasmIntervalLengths(solution.coefficients, solution.knots);
   return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+}
+
+function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
+  if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
+  return wasmPointsAtEqualLengths(solution.coefficients, solution.knots, count);
 }
 
 function sample(solution: Solution, perInterval: number): Samples {

@@ -22,7 +22,7 @@ export interface Preset {
 }
 
 /** Every overlay off: what a preset starts from. */
-const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false };
+const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false };
 
 export const PRESETS: readonly Preset[] = [
   {

@@ -76,6 +76,8 @@ export interface Overlays {
   readonly locality: boolean;
   /** Secant slopes and the averages at the selected knot. */
   readonly slopeInspector: boolean;
+  /** Points at equal steps of arc length beside points at equal steps of u. */
+  readonly arcLength: boolean;
 }
 
 export const DEFAULT_STATE: EditorState = {
@@ -105,7 +107,7 @@ export const DEFAULT_STATE: EditorState = {
   selectedInterval: null,
   panels: ['points', 'coefficients', 'matrix'],
   step: { stage: 1, index: 0 },
-  overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
+  overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
 };
 
 /** The core method for a state: a family, and for the natural family its end condition. */

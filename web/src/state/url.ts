@@ -129,6 +129,7 @@ const OVERLAY_FLAGS = {
   comb: 'comb',
   locality: 'locality',
   'slope-inspector': 'slopeInspector',
+  'arc-length': 'arcLength',
 } as const satisfies Record<string, keyof Omit<Overlays, 'compare'>>;
 
 type OverlayFlagName = keyof typeof OVERLAY_FLAGS;
@@ -335,6 +336,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     comb: flags === null ? base.overlays.comb : flags.has('comb'),
     locality: flags === null ? base.overlays.locality : flags.has('locality'),
     slopeInspector: flags === null ? base.overlays.slopeInspector : flags.has('slope-inspector'),
+    arcLength: flags === null ? base.overlays.arcLength : flags.has('arc-length'),
     compare: compareText === undefined ? base.overlays.compare : parseCompare(compareText),
   };
 

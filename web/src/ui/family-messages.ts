@@ -40,6 +40,15 @@ export const FAMILY_MESSAGES = {
   /** The knot line in function mode. */
   functionKnotLine: 'the x values of the points (function mode y(x))',
 
+  /** The continuity plots' speed plot. */
+  speedTitle: '|P′(u)|, the speed',
+  speedLabel: 'the speed |P′(u)|',
+
+  /** The overlay of points at equal arc length and at equal u. */
+  arcLengthToggle: 'Arc length',
+  arcLengthHint: 'Where a point moving at constant speed is at equal times (rings), beside one moving at constant u (dots)',
+  arcLengthLegend: (length: string) => `rings: constant speed, dots: constant u; length ${length}`,
+
   // The exports.
   functionKnots: 'knots u_i = x_i (function y(x))',
   scipyNotes: {

@@ -35,8 +35,8 @@ export interface Frame {
 export type ComparedCurve =
   { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
 
-/** What a view may ask of the core: reading a solution (P, P', P'' at ū; samples), never solving one. */
-export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample'>;
+/** What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; arc lengths), never solving one. */
+export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample' | 'lengths' | 'pointsAtEqualLengths'>;
 
 /** Where links and snippets point, given by the app (the page, the element or embed.html). */
 export interface Addresses {

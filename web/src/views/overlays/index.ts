@@ -1,10 +1,11 @@
 /**
  * The teaching overlays, drawn after the curve in this order: the locality shading under
- * everything, the compared curve, the curvature comb, a function's overshoot flags, the slope inspector, and the point the
+ * everything, the compared curve, the curvature comb, a function's overshoot flags, the arc length's equal steps, the slope inspector, and the point the
  * stepper evaluates on top. Each draws only when its toggle in state.overlays is on (the
  * evaluation point: while the stepper shows step 4's point at ū).
  */
 import type { CanvasLayer } from '../../view/layer';
+import { arcLengthLayer } from './arc-length';
 import { combLayer } from './comb';
 import { compareLayer } from './compare';
 import { evaluationPointLayer } from './evaluation-point';
@@ -17,6 +18,7 @@ export const overlayLayers: readonly CanvasLayer[] = [
   compareLayer,
   combLayer,
   overshootLayer,
+  arcLengthLayer,
   slopeInspectorLayer,
   evaluationPointLayer,
 ];

@@ -12,6 +12,7 @@ import { applyPreset, PRESETS, type Preset } from '../../state/presets';
 import { setOverlays } from '../../state/settings';
 import type { CurveFamily, EditorState, EndCondition, Overlays } from '../../state/state';
 import { element, setProperty, setText } from '../../ui/cells';
+import { FAMILY_MESSAGES } from '../../ui/family-messages';
 import { formatNumber } from '../../ui/format';
 import { FAMILY_NAMES, methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
 import { overlayPalette } from '../../ui/palette';
@@ -20,12 +21,13 @@ import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { compareSlopes } from './slope-comparison';
 import { INSPECTED_SLOPES } from './slope-inspector';
 
-type Toggle = 'comb' | 'locality' | 'slopeInspector';
+type Toggle = 'comb' | 'locality' | 'slopeInspector' | 'arcLength';
 
 const TOGGLES: readonly (readonly [Toggle, string, string])[] = [
   ['comb', 'Curvature comb', 'Teeth along the normal, as long as the curvature'],
   ['locality', 'Locality', 'After a drag, shade how far each interval moved'],
   ['slopeInspector', 'Slope inspector', 'The secant slopes and their averages at the selected point'],
+  ['arcLength', FAMILY_MESSAGES.arcLengthToggle, FAMILY_MESSAGES.arcLengthHint],
 ];
 
 const NO_COMPARE = 'none';

@@ -9,6 +9,7 @@
 
 import type { Solution } from '../../core';
 import { element, setText } from '../../ui/cells';
+import { FAMILY_MESSAGES } from '../../ui/family-messages';
 import { formatNumber } from '../../ui/format';
 import { type PlotDot, type PlotMark, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { subscriptDigits } from '../../ui/tex';
@@ -47,6 +48,12 @@ const PLOTS: readonly PlotDefinition[] = [
   { title: () => 'y(u)', label: 'y against u', read: (sample) => sample.value[1] },
   { title: (c) => `${COORDINATE_NAMES[c]}′(u)`, label: 'the first derivative in u', read: (sample, c) => sample.first[c] },
   { title: (c) => `${COORDINATE_NAMES[c]}″(u)`, label: 'the second derivative in u', read: (sample, c) => sample.second[c] },
+  // The speed |P′(u)| = √(x′² + y′²) of the core's derivative: continuous wherever P′ is, 0 at a cusp.
+  {
+    title: () => FAMILY_MESSAGES.speedTitle,
+    label: FAMILY_MESSAGES.speedLabel,
+    read: (sample) => Math.hypot(sample.first[0], sample.first[1]),
+  },
 ];
 const SECOND_DERIVATIVE_PLOT = 3;
 
