@@ -10,6 +10,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadSplineCore, type SplineCore, SplineError, type SplineInput, type Vec2 } from '../../web/src/core';
+import { DEFAULT_STATE } from '../../web/src/state/state';
 import { expectClose } from './helpers';
 
 /** One case of the family's reference file, in the CLI's case format. */
@@ -216,16 +217,7 @@ describe('arc length', () => {
   });
 
   it('the steps along a curve are equal: at 200 steps each chord is the step to the curvature’s 1 - κ²s²/24', () => {
-    const solution = core.solve({
-      points: [
-        [-3, -1],
-        [-1.5, 1.5],
-        [0.5, 0.8],
-        [2, 2.2],
-        [3.5, -0.5],
-      ],
-      method: 'natural',
-    });
+    const solution = core.solve({ points: DEFAULT_STATE.points, method: 'natural' });
     const steps = 200;
     const along = core.pointsAtEqualLengths(solution, steps);
     const total = core.lengths(solution).total;

@@ -917,20 +917,22 @@ mod tests {
     #[test]
     fn kochanek_bartels_lays_out_its_incoming_slopes_after_the_bezier_points() {
         let points = [0.0, 0.0, 1.0, 2.0, 3.0, 1.0];
+        let solved = |method, shapes: &[f64]| {
+            solve(
+                &points,
+                false,
+                ParametrizationCode::Uniform,
+                None,
+                &[],
+                method,
+                None,
+                &[],
+                shapes,
+            )
+        };
         // Knot 1 has continuity 1/2: its two slopes differ.
         let shapes = [0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0];
-        let result = solve(
-            &points,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::KochanekBartels,
-            None,
-            &[],
-            &shapes,
-        )
-        .expect("three points solve");
+        let result = solved(MethodCode::KochanekBartels, &shapes).expect("three points solve");
         let (outgoing, incoming) = (
             part(&result, Part::Slopes),
             part(&result, Part::IncomingSlopes),
@@ -943,30 +945,9 @@ mod tests {
                 .pointer(Part::Bezier)
                 .wrapping_add(result.length(Part::Bezier)),
         );
-        let natural = solve(
-            &points,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::Natural,
-            None,
-            &[],
-            &[],
-        )
-        .expect("three points solve");
+        let natural = solved(MethodCode::Natural, &[]).expect("three points solve");
         assert!(part(&natural, Part::IncomingSlopes).is_empty());
-        let short = solve(
-            &points,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::KochanekBartels,
-            None,
-            &[],
-            &shapes[..7],
-        );
+        let short = solved(MethodCode::KochanekBartels, &shapes[..7]);
         assert_eq!(
             short.err().map(|error| error.code()),
             Some("knot-shape-count-mismatch".to_owned())
