@@ -103,5 +103,7 @@ export const FAMILY_MESSAGES = {
     `${first ? 'The first' : 'The last'} knot: the three-point estimate from the two nearest secants, set to 0 if it has the wrong sign, and limited to 3 times the end secant where the data turn.`,
   akimaKnot:
     'The weights are how much the secant slopes change on the far sides: a slope sits closer to the secant on the side where the data are straighter.',
+  akimaFlat:
+    'The secant slopes do not change on either far side, so both weights are 0: the slope is the mean of the two outer secants instead (as SciPy does).',
   akimaEnd: 'Beyond the ends the secant slopes are continued along straight lines: v₋₁ = 2v₀ - v₁, and so on.',
 } as const;

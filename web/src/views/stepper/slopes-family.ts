@@ -146,6 +146,27 @@ export function monotoneStep(k: number, input: StepInput): Step {
 }
 
 /**
+ * The y of secant slope v_j, continued along straight lines beyond the ends as Akima does:
+ * v_{-1} = 2v_0 - v_1, v_{-2} = 2v_{-1} - v_0, v_{n-1} = 2v_{n-2} - v_{n-3}, v_n = 2v_{n-1} - v_{n-2}
+ * (with one interval, every v_j is v_0). These are the inputs of the formula, not its result.
+ */
+function akimaSecant(j: number, input: StepInput): number {
+  const last = input.solution.pointCount - 2;
+  if (j >= 0 && j <= last) return secantOf(j, input)[1];
+  if (last === 0) return secantOf(0, input)[1];
+  return j < 0 ? 2 * akimaSecant(j + 1, input) - akimaSecant(j + 2, input) : 2 * akimaSecant(j - 1, input) - akimaSecant(j - 2, input);
+}
+
+/** Akima's weights count as 0 below this share of the largest sum of weights (SciPy's, and the core's, 1e-9). */
+const AKIMA_NEGLIGIBLE_WEIGHT = 1e-9;
+
+/** |v_{i+1} - v_i| + |v_{i-1} - v_{i-2}|, the sum of Akima's two weights at knot i. */
+function akimaWeightSum(i: number, input: StepInput): number {
+  const v = (j: number): number => akimaSecant(j, input);
+  return Math.abs(v(i + 1) - v(i)) + Math.abs(v(i - 1) - v(i - 2));
+}
+
+/**
  * Akima at knot k: m_k = (|v_{k+1} - v_k| v_{k-1} + |v_{k-1} - v_{k-2}| v_k)/(|v_{k+1} - v_k| + |v_{k-1} - v_{k-2}|),
  * with the secants continued along straight lines beyond the ends.
  */
@@ -153,15 +174,36 @@ export function akimaStep(k: number, input: StepInput): Step {
   const { solution } = input;
   const n = solution.pointCount;
   const secants = [k - 1, k].filter((j) => j >= 0 && j < n - 1).map((j) => secantFormula(j, input));
-  const formula: Formula = {
-    lhs: `y'_{${k}}`,
-    symbols: frac(
-      `|v_{${k + 1}} - v_{${k}}|\\,v_{${k - 1}} + |v_{${k - 1}} - v_{${k - 2}}|\\,v_{${k}}`,
-      `|v_{${k + 1}} - v_{${k}}| + |v_{${k - 1}} - v_{${k - 2}}|`,
-    ),
-    lines: [{ label: 'y', lhs: `y'_{${k}}`, result: texNumber(slopeAt(solution, k)[1]) }],
-  };
-  const prose: Paragraph[] = [[FAMILY_MESSAGES.akimaKnot]];
+  const v = (j: number): string => texOperand(akimaSecant(j, input));
+  const ahead = `|${v(k + 1)} - ${v(k)}|`;
+  const behind = `|${v(k - 1)} - ${v(k - 2)}|`;
+  // The weights of every knot, as the core compares them with the largest (SciPy's rule).
+  const weights = Array.from({ length: n }, (_, i) => akimaWeightSum(i, input));
+  const negligible = (weights[k] ?? 0) <= AKIMA_NEGLIGIBLE_WEIGHT * Math.max(...weights);
+  const formula: Formula = negligible
+    ? {
+        lhs: `y'_{${k}}`,
+        symbols: frac(`v_{${k - 2}} + v_{${k + 1}}`, '2'),
+        lines: [
+          { label: 'y', lhs: `y'_{${k}}`, substituted: frac(`${v(k - 2)} + ${v(k + 1)}`, '2'), result: texNumber(slopeAt(solution, k)[1]) },
+        ],
+      }
+    : {
+        lhs: `y'_{${k}}`,
+        symbols: frac(
+          `|v_{${k + 1}} - v_{${k}}|\\,v_{${k - 1}} + |v_{${k - 1}} - v_{${k - 2}}|\\,v_{${k}}`,
+          `|v_{${k + 1}} - v_{${k}}| + |v_{${k - 1}} - v_{${k - 2}}|`,
+        ),
+        lines: [
+          {
+            label: 'y',
+            lhs: `y'_{${k}}`,
+            substituted: frac(`${ahead}\\cdot ${v(k - 1)} + ${behind}\\cdot ${v(k)}`, `${ahead} + ${behind}`),
+            result: texNumber(slopeAt(solution, k)[1]),
+          },
+        ],
+      };
+  const prose: Paragraph[] = [[negligible ? FAMILY_MESSAGES.akimaFlat : FAMILY_MESSAGES.akimaKnot]];
   if (k < 2 || k > n - 3) prose.push([FAMILY_MESSAGES.akimaEnd]);
   return {
     title: FAMILY_MESSAGES.slopeTitle(k),
