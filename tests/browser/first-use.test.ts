@@ -464,7 +464,7 @@ describe('panel chrome', () => {
       });
       const reached = await scroller.evaluate((element) => {
         const view = element.getBoundingClientRect();
-        const headers = [...element.querySelectorAll('thead th')].slice(-2).map((cell) => cell.getBoundingClientRect());
+        const headers = [...element.querySelectorAll('thead th:not([hidden])')].slice(-2).map((cell) => cell.getBoundingClientRect());
         return headers.every(
           (box) => box.left >= view.left - 0.5 && box.right <= view.left + element.clientLeft + element.clientWidth + 0.5,
         );
