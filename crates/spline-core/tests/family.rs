@@ -271,6 +271,37 @@ fn continuity_minus_one_on_uniform_knots_is_the_polyline() {
 }
 
 #[test]
+fn each_interval_starts_with_its_knots_outgoing_slope_and_ends_with_the_next_knots_incoming_one() {
+    let shapes = (0..zigzag().len())
+        .map(|i| TensionContinuityBias {
+            tension: 0.1 * i as f64,
+            continuity: 0.7 - 0.35 * i as f64,
+            bias: 0.2 * i as f64 - 0.4,
+        })
+        .collect();
+    for closed in [false, true] {
+        let spline = spline_with(
+            Method::KochanekBartels(Vec::clone(&shapes)),
+            closed,
+            Parametrization::Chordal,
+        );
+        let incoming = spline.incoming_slopes.as_ref().expect("one-sided slopes");
+        let n = spline.slopes.len();
+        for (i, hermite) in spline.intervals.iter().enumerate() {
+            // dP/du at ū = 0 and ū = 1 of the Hermite piece: the defining conditions.
+            assert!(hermite
+                .evaluate(0.0)
+                .first
+                .abs_diff_eq(spline.slopes[i], 1e-12));
+            assert!(hermite
+                .evaluate(1.0)
+                .first
+                .abs_diff_eq(incoming[(i + 1) % n], 1e-12));
+        }
+    }
+}
+
+#[test]
 fn kochanek_bartels_needs_one_finite_shape_per_point() {
     let solved = |parameters| {
         solve(
