@@ -1,4 +1,5 @@
-//! The curve alone: knots, slopes and a0..a3 of every interval in one flat buffer, with nothing
+//! The curve alone: knots, slopes (both one-sided slopes of Kochanek–Bartels) and a0..a3 of every
+//! interval in one flat buffer, with nothing
 //! of the derivation kept. It is what drawing reads, and what a front end asks for while no view
 //! shows the system or the Thomas steps ([`crate::solve`] keeps those). The Bézier points are not
 //! stored either: they are the power form's conversion B0 = a0, B1 = a0 + a1/3,
@@ -14,19 +15,24 @@ use glam::DVec2;
 
 use crate::accuracy::{trusted_digits_of, DominantBound};
 use crate::slopes::{for_each_row, natural_system, EndCondition, Intervals, Row};
-use crate::solve::{checked_input, each_hermite, overflow_error, slope_source, SlopeSource};
+use crate::solve::{
+    checked_input, each_hermite, is_function, overflow_error, slope_source, SlopeSource,
+};
 use crate::{Hermite, Options, Spline, SplineError};
 
 /// Numbers per interval in the coefficients: a0x, a0y, ..., a3x, a3y.
 pub const NUMBERS_PER_INTERVAL: usize = 8;
 
-/// A solved curve in one buffer, back to back: the knots u_i, the slopes m_i (x, y interleaved) and
+/// A solved curve in one buffer, back to back: the knots u_i, the slopes m_i (x, y interleaved),
+/// for Kochanek–Bartels the incoming slopes m_i⁻ (interleaved; [`Spline::incoming_slopes`]), and
 /// a0..a3 of each interval ([`NUMBERS_PER_INTERVAL`] numbers each).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Curve {
     numbers: Vec<f64>,
     knot_count: usize,
     slope_count: usize,
+    /// slope_count for a method with one-sided slopes, otherwise 0.
+    incoming_count: usize,
     trusted_digits: Option<u32>,
 }
 
@@ -41,9 +47,17 @@ impl Curve {
         &self.numbers[..self.knot_count]
     }
 
-    /// m_i = dP/du at each knot, interleaved (a closed curve has n slopes).
+    /// m_i = dP/du at each knot, interleaved (a closed curve has n slopes); m_i⁺ for
+    /// Kochanek–Bartels.
     pub fn slopes(&self) -> &[f64] {
-        &self.numbers[self.knot_count..self.coefficients_start()]
+        &self.numbers[self.knot_count..self.incoming_start()]
+    }
+
+    /// Kochanek–Bartels's m_i⁻ at each knot, interleaved; `None` for a method with one slope per
+    /// knot.
+    pub fn incoming_slopes(&self) -> Option<&[f64]> {
+        (self.incoming_count > 0)
+            .then(|| &self.numbers[self.incoming_start()..self.coefficients_start()])
     }
 
     /// a0..a3 of each interval, interleaved.
@@ -64,10 +78,12 @@ impl Curve {
 
     /// The curve of a spline solved with its system, laid out the same way.
     pub fn of_spline(spline: &Spline) -> Self {
-        let mut curve = Self::zeroed(spline.knots.len(), spline.slopes.len());
+        let incoming = spline.incoming_slopes.as_deref();
+        let mut curve = Self::zeroed(spline.knots.len(), spline.slopes.len(), incoming.is_some());
         curve.knots_mut().copy_from_slice(&spline.knots);
-        for (i, slope) in spline.slopes.iter().enumerate() {
-            set_pair(curve.slopes_mut(), i, *slope);
+        write_pairs(curve.slopes_mut(), &spline.slopes);
+        if let Some(incoming) = incoming {
+            write_pairs(curve.incoming_slopes_mut(), incoming);
         }
         let coefficients_start = curve.coefficients_start();
         let coefficients = &mut curve.numbers[coefficients_start..];
@@ -78,19 +94,26 @@ impl Curve {
         curve
     }
 
-    /// A buffer of zeros for `knot_count` knots and `slope_count` slopes.
-    fn zeroed(knot_count: usize, slope_count: usize) -> Self {
+    /// A buffer of zeros for `knot_count` knots and `slope_count` slopes (twice, if `one_sided`).
+    fn zeroed(knot_count: usize, slope_count: usize, one_sided: bool) -> Self {
         let intervals = knot_count - 1;
+        let incoming_count = if one_sided { slope_count } else { 0 };
+        let slope_numbers = 2 * (slope_count + incoming_count);
         Self {
-            numbers: vec![0.0; knot_count + 2 * slope_count + NUMBERS_PER_INTERVAL * intervals],
+            numbers: vec![0.0; knot_count + slope_numbers + NUMBERS_PER_INTERVAL * intervals],
             knot_count,
             slope_count,
+            incoming_count,
             trusted_digits: None,
         }
     }
 
-    fn coefficients_start(&self) -> usize {
+    fn incoming_start(&self) -> usize {
         self.knot_count + 2 * self.slope_count
+    }
+
+    fn coefficients_start(&self) -> usize {
+        self.incoming_start() + 2 * self.incoming_count
     }
 
     fn knots_mut(&mut self) -> &mut [f64] {
@@ -100,6 +123,19 @@ impl Curve {
     fn slopes_mut(&mut self) -> &mut [f64] {
         let start = self.knot_count;
         &mut self.numbers[start..start + 2 * self.slope_count]
+    }
+
+    fn incoming_slopes_mut(&mut self) -> &mut [f64] {
+        let (start, end) = (self.incoming_start(), self.coefficients_start());
+        &mut self.numbers[start..end]
+    }
+
+    /// A function y(x)'s slopes, both kinds: dx/du = 1 ([`crate::solve`]'s `as_function_slopes`).
+    fn make_function_slopes(&mut self) {
+        let (start, end) = (self.knot_count, self.coefficients_start());
+        for x in self.numbers[start..end].iter_mut().step_by(2) {
+            *x = 1.0;
+        }
     }
 
     /// The slopes, and the coefficients' part as scratch for the sweeps: 8 numbers per interval,
@@ -113,15 +149,21 @@ impl Curve {
     /// Writes a0..a3 of every interval from the points, the knots and the slopes in
     /// the buffer ([`each_hermite`]); returns whether all of them are finite.
     fn fill_intervals(&mut self, points: &[DVec2], knots: &[f64]) -> bool {
-        let (head, coefficients) = self
-            .numbers
-            .split_at_mut(self.knot_count + 2 * self.slope_count);
+        let coefficients_start = self.coefficients_start();
+        let (head, coefficients) = self.numbers.split_at_mut(coefficients_start);
         let slopes = &head[self.knot_count..];
+        // m⁻ follows m⁺ in the buffer when the method has both, else it is the same slope.
+        let incoming_offset = if self.incoming_count > 0 {
+            self.slope_count
+        } else {
+            0
+        };
         let mut interval = 0;
         each_hermite(
             points,
             knots,
             |i| pair(slopes, i),
+            |i| pair(slopes, incoming_offset + i),
             |hermite| {
                 write_interval(coefficients, interval, &hermite);
                 interval += 1;
@@ -140,15 +182,24 @@ impl Curve {
 pub fn solve_curve(points: &[DVec2], options: &Options) -> Result<Curve, SplineError> {
     let knots = checked_input(points, options)?;
     let intervals = Intervals::new(points, &knots);
-    let mut curve = Curve::zeroed(knots.len(), points.len());
+    let source = slope_source(&options.method, &intervals);
+    let one_sided = matches!(source, SlopeSource::OneSided(_));
+    let mut curve = Curve::zeroed(knots.len(), points.len(), one_sided);
     curve.knots_mut().copy_from_slice(&knots);
     let overflow = || overflow_error(points, &knots, &options.parametrization);
-    match slope_source(&options.method, &intervals) {
-        SlopeSource::Local(slopes) => copy_slopes(&mut curve, &slopes),
+    match source {
+        SlopeSource::Local(slopes) => write_pairs(curve.slopes_mut(), &slopes),
+        SlopeSource::OneSided(slopes) => {
+            write_pairs(curve.slopes_mut(), &slopes.outgoing);
+            write_pairs(curve.incoming_slopes_mut(), &slopes.incoming);
+        }
         SlopeSource::System(end) => {
             let digits = c2_slopes(&mut curve, &intervals, end).ok_or_else(overflow)?;
             curve.trusted_digits = Some(digits);
         }
+    }
+    if is_function(options) {
+        curve.make_function_slopes();
     }
     if curve.fill_intervals(points, &knots) {
         Ok(curve)
@@ -164,7 +215,7 @@ fn c2_slopes(curve: &mut Curve, intervals: &Intervals, end: EndCondition) -> Opt
     let closed = intervals.closed();
     if end == EndCondition::NotAKnot && !closed {
         let system = natural_system(intervals, end);
-        copy_slopes(curve, system.solution());
+        write_pairs(curve.slopes_mut(), system.solution());
         return system.is_finite().then(|| system.trusted_digits());
     }
     let (slopes, scratch) = curve.slopes_and_scratch();
@@ -298,11 +349,10 @@ fn row_is_finite(row: &Row) -> bool {
     row.lower.is_finite() & row.diagonal.is_finite() & row.upper.is_finite() & row.rhs.is_finite()
 }
 
-/// The slopes of a method that computes them as vectors, written interleaved.
-fn copy_slopes(curve: &mut Curve, slopes: &[DVec2]) {
-    let numbers = curve.slopes_mut();
-    for (i, slope) in slopes.iter().enumerate() {
-        set_pair(numbers, i, *slope);
+/// Writes `values` interleaved into `numbers`.
+fn write_pairs(numbers: &mut [f64], values: &[DVec2]) {
+    for (i, value) in values.iter().enumerate() {
+        set_pair(numbers, i, *value);
     }
 }
 

@@ -16,6 +16,7 @@
 #![forbid(unsafe_code)]
 
 mod accuracy;
+mod arc_length;
 mod curve;
 mod describe;
 mod error;
@@ -28,6 +29,7 @@ mod solve;
 mod tridiagonal;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
+pub use arc_length::points_at_equal_lengths;
 pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
 pub use describe::{
     describe, describe_intervals, quadratic_roots_inside, Continuity, Crossing, Cusp, Description,
@@ -44,6 +46,6 @@ pub use hermite::{Hermite, HermitePoint};
 pub use knots::{
     knots, Parametrization, DEFAULT_CENTRIPETAL_ALPHA, MIN_POINTS_CLOSED, MIN_POINTS_OPEN,
 };
-pub use slopes::{Method, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
+pub use slopes::{Method, TensionContinuityBias, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
 pub use solve::{solve, Options, Sample, Spline};
 pub use tridiagonal::{CyclicCorrection, ThomasSteps, TridiagonalSystem};

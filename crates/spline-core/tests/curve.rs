@@ -1,9 +1,12 @@
 //! `solve_curve`, which keeps no system, against `solve`, which keeps it: the same knots, slopes,
 //! coefficients and trusted digits to the last bit, and the same error, for every
-//! method, parametrization and open or closed curve, including points that make it fail.
+//! method (Kochanek–Bartels's two slopes per knot included), parametrization (the function mode
+//! included) and open or closed curve, including points that make it fail.
 
 use proptest::prelude::*;
-use spline_core::{solve, solve_curve, Curve, DVec2, Method, Options, Parametrization};
+use spline_core::{
+    solve, solve_curve, Curve, DVec2, Method, Options, Parametrization, TensionContinuityBias,
+};
 
 fn any_method() -> impl Strategy<Value = Method> {
     prop_oneof![
@@ -15,7 +18,33 @@ fn any_method() -> impl Strategy<Value = Method> {
             end: DVec2::new(c, d),
         }),
         Just(Method::NotAKnot),
+        // One shape per point of the longest curve; the test trims them to the curve's points.
+        prop::collection::vec((-1.0..1.0, -1.0..1.0, -1.0..1.0), 12).prop_map(|shapes| {
+            Method::KochanekBartels(
+                shapes
+                    .into_iter()
+                    .map(|(tension, continuity, bias)| TensionContinuityBias {
+                        tension,
+                        continuity,
+                        bias,
+                    })
+                    .collect(),
+            )
+        }),
+        Just(Method::Monotone),
+        Just(Method::Akima),
     ]
+}
+
+/// Kochanek–Bartels with one shape per point (the strategy draws the most a curve has).
+fn fitted(method: Method, point_count: usize) -> Method {
+    match method {
+        Method::KochanekBartels(mut shapes) => {
+            shapes.truncate(point_count);
+            Method::KochanekBartels(shapes)
+        }
+        method => method,
+    }
 }
 
 fn any_parametrization() -> impl Strategy<Value = Parametrization> {
@@ -27,6 +56,7 @@ fn any_parametrization() -> impl Strategy<Value = Parametrization> {
             knots.sort_by(f64::total_cmp);
             Parametrization::Custom(knots)
         }),
+        Just(Parametrization::FunctionOfX),
     ]
 }
 
@@ -55,11 +85,17 @@ proptest! {
 
     #[test]
     fn the_curve_alone_is_the_full_solve_s_curve_bit_for_bit(
-        points in any_points(),
+        mut points in any_points(),
+        sort_by_x: bool,
         closed: bool,
         parametrization in any_parametrization(),
         method in any_method(),
     ) {
+        if sort_by_x {
+            // So that the function mode, which needs x increasing, often solves.
+            points.sort_by(|a, b| a.x.total_cmp(&b.x));
+        }
+        let method = fitted(method, points.len());
         let options = Options { closed, parametrization, method };
         let (curve, full) = (solve_curve(&points, &options), full(&points, &options));
         match (&curve, &full) {

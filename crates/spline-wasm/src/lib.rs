@@ -18,7 +18,8 @@
 use spline_core::{
     Answer, Axis, Continuity, Curve, DVec2, Description, Exercise, ExerciseKind, Given, Grade,
     Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError, Target,
-    Trend, TridiagonalSystem, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION, NUMBERS_PER_INTERVAL,
+    TensionContinuityBias, Trend, TridiagonalSystem, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION,
+    NUMBERS_PER_INTERVAL,
 };
 use std::slice;
 
@@ -38,6 +39,12 @@ pub enum MethodCode {
     Clamped = 3,
     /// [`Method::NotAKnot`].
     NotAKnot = 4,
+    /// [`Method::KochanekBartels`] with the given tension, continuity and bias per knot.
+    KochanekBartels = 5,
+    /// [`Method::Monotone`].
+    Monotone = 6,
+    /// [`Method::Akima`].
+    Akima = 7,
 }
 
 /// The parametrization, as a number across the boundary.
@@ -52,6 +59,8 @@ pub enum ParametrizationCode {
     Centripetal = 2,
     /// [`Parametrization::Custom`] with the given knots.
     Custom = 3,
+    /// [`Parametrization::FunctionOfX`]: the function mode y(x).
+    FunctionOfX = 4,
 }
 
 /// Solves the spline through `points` (interleaved x, y; a trailing odd number is ignored, the
@@ -60,7 +69,9 @@ pub enum ParametrizationCode {
 /// `alpha` is read only for centripetal knots (absent: [`DEFAULT_CENTRIPETAL_ALPHA`]), `knots` only
 /// for custom ones, `tension` only for cardinal slopes (absent: [`DEFAULT_TENSION`]) and
 /// `end_slopes` (m_0 then m_{n-1}, interleaved) only for clamped slopes, where fewer than four
-/// numbers are [`SplineError::MissingEndSlopes`].
+/// numbers are [`SplineError::MissingEndSlopes`], and `knot_shapes` (t_i, c_i, b_i of each knot,
+/// in threes) only for Kochanek–Bartels slopes, where a count that is not three per point is
+/// [`SplineError::KnotShapeCountMismatch`].
 ///
 /// With `with_system`, the C2 family's system and the Thomas (and Sherman–Morrison) steps are kept
 /// for [`Part::Lower`] .. [`Part::CyclicSolution`] ([`spline_core::solve`]); without, only the curve
@@ -76,6 +87,7 @@ pub fn solve(
     method: MethodCode,
     tension: Option<f64>,
     end_slopes: &[f64],
+    knot_shapes: &[f64],
     with_system: bool,
 ) -> Result<SolveResult, SolveError> {
     let parametrization = match parametrization {
@@ -85,6 +97,7 @@ pub fn solve(
             alpha: alpha.unwrap_or(DEFAULT_CENTRIPETAL_ALPHA),
         },
         ParametrizationCode::Custom => Parametrization::Custom(knots.to_vec()),
+        ParametrizationCode::FunctionOfX => Parametrization::FunctionOfX,
     };
     let method = match method {
         MethodCode::FiniteDifference => Method::FiniteDifference,
@@ -93,6 +106,9 @@ pub fn solve(
         },
         MethodCode::Natural => Method::Natural,
         MethodCode::NotAKnot => Method::NotAKnot,
+        MethodCode::KochanekBartels => Method::KochanekBartels(to_knot_shapes(knot_shapes)),
+        MethodCode::Monotone => Method::Monotone,
+        MethodCode::Akima => Method::Akima,
         MethodCode::Clamped => match *end_slopes {
             [start_x, start_y, end_x, end_y] => Method::Clamped {
                 start: DVec2::new(start_x, start_y),
@@ -137,6 +153,27 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
         })
 }
 
+/// The length of each interval of the spline given by its coefficients and knots
+/// ([`Hermite::length`]: ∫ |P′(u)| du over [u_i, u_{i+1}], adaptive Gauss–Legendre); the curve's
+/// length is their sum.
+#[wasm_bindgen]
+pub fn interval_lengths(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
+    intervals(coefficients, knots)
+        .map(|hermite| hermite.length())
+        .collect()
+}
+
+/// [`spline_core::points_at_equal_lengths`] of the spline given by its coefficients and knots,
+/// interleaved: `count` + 1 points at equal steps of its length.
+#[wasm_bindgen]
+pub fn points_at_equal_lengths(coefficients: &[f64], knots: &[f64], count: usize) -> Vec<f64> {
+    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
+    spline_core::points_at_equal_lengths(&intervals, count)
+        .iter()
+        .flat_map(|point| point.to_array())
+        .collect()
+}
+
 /// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
 /// at ū = k / per_interval on each interval, then the end of the last one (ū = 1).
 #[wasm_bindgen]
@@ -145,6 +182,7 @@ pub fn sample(coefficients: &[f64], knots: &[f64], per_interval: usize) -> Sampl
     let spline = Spline {
         knots: knots.to_vec(),
         slopes: Vec::new(),
+        incoming_slopes: None,
         intervals: intervals(coefficients, knots).collect(),
         system: None,
     };
@@ -232,11 +270,14 @@ pub enum Part {
     CyclicFactor,
     /// Sherman-Morrison's corrected slopes m = y - factor z, interleaved.
     CyclicSolution,
+    /// m_i⁻, the slopes the intervals end with, interleaved, where they differ from
+    /// [`Part::Slopes`] by method ([`Spline::incoming_slopes`]); empty otherwise.
+    IncomingSlopes,
 }
 
 impl Part {
     /// Every part, in the order of the enum.
-    pub const ALL: [Part; 15] = [
+    pub const ALL: [Part; 16] = [
         Part::Knots,
         Part::Slopes,
         Part::Coefficients,
@@ -252,18 +293,19 @@ impl Part {
         Part::CyclicZ,
         Part::CyclicFactor,
         Part::CyclicSolution,
+        Part::IncomingSlopes,
     ];
 }
 
 /// A solved spline whose parts JavaScript reads straight out of the module's memory: each part is
 /// a run of [`SolveResult::length`] f64s at [`SolveResult::pointer`] (points and vectors
 /// interleaved, since `DVec2` is `repr(C)`), valid until the result is freed. The curve's parts,
-/// [`Part::Knots`], [`Part::Slopes`] and [`Part::Coefficients`], lie one after the other in that
-/// order in one buffer ([`Curve`]); the system's parts are the core's own arrays. The Bézier points
+/// [`Part::Knots`], [`Part::Slopes`], [`Part::IncomingSlopes`] and [`Part::Coefficients`], lie one
+/// after the other in that order in one buffer ([`Curve`]); the system's parts are the core's own arrays. The Bézier points
 /// are not stored: they are a0..a3 converted ([`Hermite::bezier`]), which the reader computes.
 #[wasm_bindgen]
 pub struct SolveResult {
-    /// The knots, the slopes and a0..a3 of each interval, back to back.
+    /// The knots, the slopes (both kinds) and a0..a3 of each interval, back to back.
     curve: Curve,
     /// The C2 family's system and the Thomas algorithm's steps, when asked for.
     system: Option<TridiagonalSystem>,
@@ -322,6 +364,7 @@ impl SolveResult {
             Part::Knots => View::Numbers(self.curve.knots()),
             Part::Slopes => View::Numbers(self.curve.slopes()),
             Part::Coefficients => View::Numbers(self.curve.coefficients()),
+            Part::IncomingSlopes => View::Numbers(self.curve.incoming_slopes().unwrap_or(&[])),
             Part::Lower => View::Numbers(system.map_or(&[], |system| &system.lower)),
             Part::Diagonal => View::Numbers(system.map_or(&[], |system| &system.diagonal)),
             Part::Upper => View::Numbers(system.map_or(&[], |system| &system.upper)),
@@ -505,6 +548,7 @@ impl ExercisePrompt {
             Parametrization::Chordal => ParametrizationCode::Chordal,
             Parametrization::Centripetal { .. } => ParametrizationCode::Centripetal,
             Parametrization::Custom(_) => ParametrizationCode::Custom,
+            Parametrization::FunctionOfX => ParametrizationCode::FunctionOfX,
         }
     }
 
@@ -532,6 +576,9 @@ impl ExercisePrompt {
             Method::Natural => MethodCode::Natural,
             Method::Clamped { .. } => MethodCode::Clamped,
             Method::NotAKnot => MethodCode::NotAKnot,
+            Method::KochanekBartels(_) => MethodCode::KochanekBartels,
+            Method::Monotone => MethodCode::Monotone,
+            Method::Akima => MethodCode::Akima,
         }
     }
 
@@ -675,6 +722,19 @@ impl ExerciseGrade {
     pub fn slip_hint(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.hint().to_owned())
     }
+}
+
+/// Numbers in threes (t, c, b) as one [`TensionContinuityBias`] per knot; one or two trailing
+/// numbers are dropped (the TypeScript wrapper rejects them), as in [`to_points`].
+fn to_knot_shapes(numbers: &[f64]) -> Vec<TensionContinuityBias> {
+    numbers
+        .chunks_exact(3)
+        .map(|shape| TensionContinuityBias {
+            tension: shape[0],
+            continuity: shape[1],
+            bias: shape[2],
+        })
+        .collect()
 }
 
 /// Interleaved x, y pairs read in place as points (`DVec2` is `repr(C)`: x then y, aligned as
@@ -893,6 +953,7 @@ mod tests {
             MethodCode::Natural,
             None,
             &[],
+            &[],
             true,
         )
         .expect("three points solve");
@@ -921,6 +982,7 @@ mod tests {
                 MethodCode::Natural,
                 None,
                 &[],
+                &[],
                 with_system,
             )
             .expect("a square solves")
@@ -937,6 +999,47 @@ mod tests {
     }
 
     #[test]
+    fn kochanek_bartels_lays_out_its_incoming_slopes_between_the_slopes_and_the_coefficients() {
+        let points = [0.0, 0.0, 1.0, 2.0, 3.0, 1.0];
+        let solved = |method, shapes: &[f64]| {
+            solve(
+                &points,
+                false,
+                ParametrizationCode::Uniform,
+                None,
+                &[],
+                method,
+                None,
+                &[],
+                shapes,
+                false,
+            )
+        };
+        // Knot 1 has continuity 1/2: its two slopes differ.
+        let shapes = [0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0];
+        let result = solved(MethodCode::KochanekBartels, &shapes).expect("three points solve");
+        let (outgoing, incoming) = (
+            part(&result, Part::Slopes),
+            part(&result, Part::IncomingSlopes),
+        );
+        assert_eq!(incoming.len(), outgoing.len());
+        assert_ne!(incoming[2..4], outgoing[2..4]);
+        let end = |part| result.pointer(part).wrapping_add(result.length(part));
+        assert_eq!(result.pointer(Part::IncomingSlopes), end(Part::Slopes));
+        assert_eq!(
+            result.pointer(Part::Coefficients),
+            end(Part::IncomingSlopes)
+        );
+        let natural = solved(MethodCode::Natural, &[]).expect("three points solve");
+        assert!(part(&natural, Part::IncomingSlopes).is_empty());
+        let short = solved(MethodCode::KochanekBartels, &shapes[..7]);
+        assert_eq!(
+            short.err().map(|error| error.code()),
+            Some("knot-shape-count-mismatch".to_owned())
+        );
+    }
+
+    #[test]
     fn knots_slopes_and_coefficients_lie_back_to_back() {
         let result = solve(
             &SQUARE,
@@ -946,6 +1049,7 @@ mod tests {
             &[],
             MethodCode::Natural,
             None,
+            &[],
             &[],
             true,
         )
@@ -965,6 +1069,7 @@ mod tests {
             &[],
             MethodCode::Natural,
             None,
+            &[],
             &[],
             true,
         )
@@ -990,6 +1095,7 @@ mod tests {
             MethodCode::Cardinal,
             Some(1.0),
             &[],
+            &[],
             true,
         )
         .expect("a square solves");
@@ -1009,6 +1115,7 @@ mod tests {
             MethodCode::Clamped,
             None,
             &[1.0, 0.0],
+            &[],
             true,
         )
         .err()
@@ -1028,6 +1135,7 @@ mod tests {
             &[],
             MethodCode::Natural,
             None,
+            &[],
             &[],
             true,
         )
@@ -1106,6 +1214,7 @@ mod tests {
             &[],
             MethodCode::Cardinal,
             Some(1.0),
+            &[],
             &[],
             true,
         )

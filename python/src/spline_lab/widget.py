@@ -20,7 +20,9 @@ import traitlets
 WIDGET_MODULE = Path(__file__).parent / "static" / "widget.js"
 
 #: The slope method's family; for "natural", ``end`` is the C² spline's end condition.
-METHODS = ("finite-difference", "cardinal", "natural")
+METHODS = ("finite-difference", "cardinal", "natural", "kochanek-bartels", "monotone", "akima")
+#: A parametric curve P(u), or a function y(x) whose knots are the points' x.
+MODES = ("curve", "function")
 END_CONDITIONS = ("natural", "clamped", "not-a-knot")
 PARAMETRIZATIONS = ("uniform", "chordal", "centripetal", "custom")
 PANELS = ("points", "coefficients", "matrix", "stepper", "plots")
@@ -77,6 +79,13 @@ def _unit_interval(value, what: str) -> float:
     return number
 
 
+def _signed_unit_interval(value, what: str) -> float:
+    number = _number(value, what)
+    if not -1 <= number <= 1:
+        raise traitlets.TraitError(f"{what} must be between -1 and 1, not {value!r}.")
+    return number
+
+
 class SplineLab(anywidget.AnyWidget):
     """The Spline Lab editor in a notebook cell.
 
@@ -85,7 +94,8 @@ class SplineLab(anywidget.AnyWidget):
     >>> w  # shows the editor; drag a point, then read w.points, w.slopes, w.coefficients
 
     The curve's settings (both ways): ``points``, ``method``, ``end``, ``end_slopes``,
-    ``tension``, ``parametrization``, ``alpha``, ``knots``, ``closed``, ``panels``.
+    ``tension``, ``parametrization``, ``alpha``, ``knots``, ``closed``, ``panels``, and the spline
+    family's ``mode`` ("function" for y(x)), ``continuity``, ``bias`` and ``knot_shapes``.
     The core's results (read-only, sent by the editor after each change once it is shown):
     ``coefficients``, ``slopes``, ``system``, ``error``.
     """
@@ -100,7 +110,7 @@ class SplineLab(anywidget.AnyWidget):
     end_slopes = traitlets.List(list(DEFAULT_END_SLOPES), help="Clamped end slopes dP/du at the first and last knot.").tag(
         sync=True
     )
-    tension = traitlets.Float(0.0, help="Cardinal tension c in [0, 1] (0: Catmull-Rom).").tag(sync=True)
+    tension = traitlets.Float(0.0, help="Cardinal tension c (Kochanek–Bartels's t) in [0, 1] (0: Catmull-Rom).").tag(sync=True)
     parametrization = traitlets.Unicode("uniform", help=f"The knots: one of {', '.join(PARAMETRIZATIONS)}.").tag(sync=True)
     alpha = traitlets.Float(0.5, help="Centripetal exponent α in [0, 1].").tag(sync=True)
     knots = traitlets.List(
@@ -121,6 +131,13 @@ class SplineLab(anywidget.AnyWidget):
         help="The C² family's system A m = d: lower, diagonal, upper, rhs (x, y per row), cyclic; None for local methods.",
     ).tag(sync=True)
     error = traitlets.Unicode("", read_only=True, help="Why the curve cannot be solved; '' when it can.").tag(sync=True)
+
+    mode = traitlets.Unicode("curve", help=f"One of {', '.join(MODES)}: a curve P(u), or a function y(x).").tag(sync=True)
+    continuity = traitlets.Float(0.0, help="Kochanek–Bartels's continuity c in [-1, 1] at every knot.").tag(sync=True)
+    bias = traitlets.Float(0.0, help="Kochanek–Bartels's bias b in [-1, 1] at every knot.").tag(sync=True)
+    knot_shapes = traitlets.List(
+        [], help="Kochanek–Bartels's own values of some knots, as (i, t, c, b) for knot u_i."
+    ).tag(sync=True)
 
     # The list traits' own validation refuses a value that is not a list ("expected a list, not
     # the int 5"; a string becomes a list of one); the validators below check what is in the list.
@@ -168,6 +185,33 @@ class SplineLab(anywidget.AnyWidget):
             if values[index] <= values[index - 1]:
                 raise traitlets.TraitError(f"knots must increase: u{index} is not greater than u{index - 1}.")
         return values
+
+    @traitlets.validate("mode")
+    def _valid_mode(self, proposal):
+        return _choice(proposal["value"], "mode", MODES)
+
+    @traitlets.validate("continuity", "bias")
+    def _valid_signed_unit(self, proposal):
+        return _signed_unit_interval(proposal["value"], proposal["trait"].name)
+
+    @traitlets.validate("knot_shapes")
+    def _valid_knot_shapes(self, proposal):
+        shapes = []
+        for entry in proposal["value"]:
+            if isinstance(entry, (str, bytes)) or not hasattr(entry, "__len__") or len(entry) != 4:
+                raise traitlets.TraitError(f"each knot shape must be (i, t, c, b), not {entry!r}.")
+            knot = entry[0]
+            if isinstance(knot, bool) or not isinstance(knot, numbers.Integral) or knot < 0:
+                raise traitlets.TraitError(f"a knot shape's index must be a whole number from 0, not {knot!r}.")
+            shapes.append(
+                [
+                    int(knot),
+                    _unit_interval(entry[1], f"the tension t at knot u{knot}"),
+                    _signed_unit_interval(entry[2], f"the continuity c at knot u{knot}"),
+                    _signed_unit_interval(entry[3], f"the bias b at knot u{knot}"),
+                ]
+            )
+        return shapes
 
     @traitlets.validate("panels")
     def _valid_panels(self, proposal):

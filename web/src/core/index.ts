@@ -33,6 +33,8 @@ import initWasm, {
   type SolveResult as WasmSolveResult,
   describe as wasmDescribe,
   evaluate as wasmEvaluate,
+  interval_lengths as wasmIntervalLengths,
+  points_at_equal_lengths as wasmPointsAtEqualLengths,
   sample as wasmSample,
   solve as wasmSolve,
 } from './wasm/spline_wasm.js';
@@ -106,6 +108,10 @@ export interface SplineCore {
   sample(solution: Solution, perInterval: number): Samples;
   /** What the curve looks like (rises and falls, extrema, overshoots, continuity, cusps, loops), computed by the core from a solution. */
   describe(solution: Solution): CurveDescription;
+  /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
+  lengths(solution: Solution): ArcLengths;
+  /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
+  pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -114,6 +120,13 @@ export interface SplineCore {
   exerciseAnswer(spec: ExerciseSpec): number[];
   /** The slips the core recognises in an exercise, in the order grading tries them, and the value(s) each gives. */
   exerciseSlips(spec: ExerciseSpec): SlipValues[];
+}
+
+export interface ArcLengths {
+  /** L_i of each interval, in order. */
+  readonly intervals: Float64Array;
+  /** The length of the curve, the sum of the L_i. */
+  readonly total: number;
 }
 
 export interface Samples {
@@ -170,6 +183,8 @@ const CORE: SplineCore = {
   evaluate,
   sample,
   describe,
+  lengths,
+  pointsAtEqualLengths,
   exercise: makeExercise,
   gradeExercise,
   exerciseAnswer,
@@ -229,6 +244,7 @@ function solveInWasm(args: WasmSolveArguments, options: SolveOptions): WasmSolve
       args.method,
       args.tension,
       args.endSlopes,
+      args.knotShapes,
       withSystem,
     );
   } catch (cause) {
@@ -249,6 +265,7 @@ class ResultView implements Solution {
   readonly trustedDigits: number | null;
   readonly #result: WasmSolveResult;
   readonly #hasSystem: boolean;
+  readonly #hasIncomingSlopes: boolean;
   readonly #bezierBuffer: { buffer: Float64Array };
   #bezier: Float64Array | null = null;
   #buffer: ArrayBufferLike | null = null;
@@ -263,6 +280,7 @@ class ResultView implements Solution {
     this.intervalCount = result.length(Part.Coefficients) / NUMBERS_PER_INTERVAL;
     this.trustedDigits = result.trusted_digits() ?? null;
     this.#hasSystem = result.length(Part.Diagonal) > 0;
+    this.#hasIncomingSlopes = result.length(Part.IncomingSlopes) > 0;
   }
 
   get knots(): Float64Array {
@@ -271,6 +289,10 @@ class ResultView implements Solution {
 
   get slopes(): Float64Array {
     return this.#part(Part.Slopes);
+  }
+
+  get incomingSlopes(): Float64Array | null {
+    return this.#hasIncomingSlopes ? this.#part(Part.IncomingSlopes) : null;
   }
 
   get coefficients(): Float64Array {
@@ -328,6 +350,7 @@ export function copySolution(solution: Solution): Solution {
     intervalCount: solution.intervalCount,
     knots: solution.knots.slice(),
     slopes: solution.slopes.slice(),
+    incomingSlopes: solution.incomingSlopes?.slice() ?? null,
     coefficients: solution.coefficients.slice(),
     bezier: solution.bezier.slice(),
     system: system === null ? null : copySystem(system),
@@ -401,6 +424,16 @@ function evaluate(solution: Solution, interval: number, ubar: number): CurvePoin
     ubar,
   );
   return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
+}
+
+function lengths(solution: Solution): ArcLengths {
+  const intervals = wasmIntervalLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
+  return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+}
+
+function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
+  if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
+  return wasmPointsAtEqualLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots), count);
 }
 
 function sample(solution: Solution, perInterval: number): Samples {

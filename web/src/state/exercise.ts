@@ -82,7 +82,7 @@ export function startExercise(state: EditorState, exercise: Exercise): EditorSta
     knots: curve.knots === undefined ? Array.from({ length: knotCount }, (_, i) => i) : Array.from(curve.knots),
     selectedPoint: target.type === 'coefficient' || targetIndex(target) >= pointCount ? null : targetIndex(target),
     selectedInterval: target.type === 'coefficient' ? target.interval : null,
-    overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
+    overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
     exercise: { ...setting, progress: NO_PROGRESS },
   };
 }

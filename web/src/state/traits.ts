@@ -9,7 +9,7 @@
  * a link and an element validate alike and reject a value with the same sentence.
  */
 
-import type { Parametrization, Vec2 } from '../core/types';
+import type { CurveMode, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, message } from '../messages';
 import type { CurveFamily, EditorState, EndCondition, PanelName } from './state';
 import { type DecodeResult, decodeSettings, formatExact, SETTING_NAMES, type SettingName } from './url';
@@ -26,6 +26,11 @@ export interface CurveTraits {
   readonly knots: readonly number[];
   readonly closed: boolean;
   readonly panels: readonly PanelName[];
+  readonly mode: CurveMode;
+  readonly continuity: number;
+  readonly bias: number;
+  /** Kochanek–Bartels: [i, t, c, b] of each knot i that has values of its own. */
+  readonly knot_shapes: readonly (readonly [number, number, number, number])[];
 }
 
 export type TraitName = keyof CurveTraits;
@@ -75,6 +80,12 @@ export function traitsOf(state: EditorState): CurveTraits {
     knots: state.parametrization === 'custom' ? state.knots : [],
     closed: state.closed,
     panels: state.panels,
+    mode: state.mode,
+    continuity: state.continuity,
+    bias: state.bias,
+    knot_shapes: state.knotShapes.flatMap((shape, knot) =>
+      shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias] as const],
+    ),
   };
 }
 

@@ -3,7 +3,7 @@
  * and the short names running text and the overlays' labels use, as keys of the message
  * catalogue (web/src/messages), which gives each its words in each language.
  */
-import type { Parametrization } from '../core/types';
+import type { CurveMode, Parametrization } from '../core/types';
 import type { MessageKey, Translator } from '../messages';
 import type { CurveFamily, EndCondition } from '../state/state';
 import { subscriptDigits } from './tex';
@@ -13,6 +13,15 @@ export const FAMILY_LABELS: Readonly<Record<CurveFamily, MessageKey>> = {
   'finite-difference': 'names.familyLabel.finite-difference',
   cardinal: 'names.familyLabel.cardinal',
   natural: 'names.familyLabel.natural',
+  'kochanek-bartels': 'names.familyLabel.kochanek-bartels',
+  monotone: 'names.familyLabel.monotone',
+  akima: 'names.familyLabel.akima',
+};
+
+/** The mode menu's labels. */
+export const MODE_LABELS: Readonly<Record<CurveMode, MessageKey>> = {
+  curve: 'names.modeLabel.curve',
+  function: 'names.modeLabel.function',
 };
 
 /** The end-condition menu's labels. */
@@ -35,6 +44,9 @@ export const FAMILY_NAMES: Readonly<Record<CurveFamily, MessageKey>> = {
   'finite-difference': 'names.family.finite-difference',
   cardinal: 'names.family.cardinal',
   natural: 'names.family.natural',
+  'kochanek-bartels': 'names.family.kochanek-bartels',
+  monotone: 'names.family.monotone',
+  akima: 'names.family.akima',
 };
 
 /** The families at the start of a sentence: "Finite differences: ...", "Cardinal spline: ...". */
@@ -42,6 +54,9 @@ export const FAMILY_TITLES: Readonly<Record<CurveFamily, MessageKey>> = {
   'finite-difference': 'names.familyTitle.finite-difference',
   cardinal: 'names.familyTitle.cardinal',
   natural: 'names.familyTitle.natural',
+  'kochanek-bartels': 'names.familyTitle.kochanek-bartels',
+  monotone: 'names.familyTitle.monotone',
+  akima: 'names.familyTitle.akima',
 };
 
 /** The C² splines by their end condition, in running text: "natural spline", "not-a-knot spline". */

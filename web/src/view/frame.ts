@@ -38,9 +38,12 @@ export type ComparedCurve =
 
 /**
  * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
- * like, `describe`) and an exercise's prompt and grade, never solving one.
+ * like, `describe`; arc lengths) and an exercise's prompt and grade, never solving one.
  */
-export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample' | 'describe' | 'exercise' | 'gradeExercise'>;
+export type CoreReader = Pick<
+  SplineCore,
+  'evaluate' | 'sample' | 'describe' | 'lengths' | 'pointsAtEqualLengths' | 'exercise' | 'gradeExercise'
+>;
 
 /** Where links and snippets point, given by the app (the page, the element or embed.html). */
 export interface Addresses {

@@ -10,6 +10,7 @@
 
 import type { TridiagonalSystem } from '../../core/types';
 import type { Translator } from '../../messages';
+import { knotShapeAt } from '../../state/family-edits';
 import { methodOf, PARABOLA_POINT_COUNT, solvesSystem } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
@@ -253,10 +254,24 @@ function formulaTable(t: Translator, caption: Caption, windowNote: HTMLElement, 
       const lead =
         method === 'cardinal'
           ? t('matrix.formulaLeadTension', { family, tension: formatNumber(solvedState.tension) })
-          : t('matrix.formulaLead', { family });
+          : method === 'kochanek-bartels'
+            ? t('matrix.formulaLeadShapes', {
+                family,
+                tension: formatNumber(solvedState.tension),
+                continuity: formatNumber(solvedState.continuity),
+                bias: formatNumber(solvedState.bias),
+              })
+            : t('matrix.formulaLead', { family });
       caption.set(`formula:${method}:${solvedState.closed}:${lead}`, lead, symbolicFormulas(t, method, solvedState.closed));
       setProperty(windowNote, 'hidden', true);
-      const input = { method, points: solvedState.points, knots: solution.knots, closed: solvedState.closed, tension: solvedState.tension };
+      const input = {
+        method,
+        points: solvedState.points,
+        knots: solution.knots,
+        closed: solvedState.closed,
+        tension: solvedState.tension,
+        shapeAt: (knot: number) => knotShapeAt(solvedState, knot),
+      };
       return (row, index) => updateFormulaRow(row, index, input, solution.slopes);
     },
   });
