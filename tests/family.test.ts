@@ -6,7 +6,6 @@
  */
 import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type SplineCore, type Vec2 } from '../web/src/core';
-import { overshootsOf } from '../web/src/core/overshoot';
 import { insertPoint } from '../web/src/state/curve-edits';
 import { knotShapeAt, setBias, setContinuity, setCurveMode, setKnotShape } from '../web/src/state/family-edits';
 import { deletePoint } from '../web/src/state/point-edits';
@@ -106,7 +105,7 @@ describe('overshoot of a function y(x)', () => {
   test('the natural spline at a step: each flagged interval is where the samples leave the data, by as much', () => {
     const state: EditorState = { ...DEFAULT_STATE, mode: 'function', points: STEP };
     const sampled = sampledBeyond(state);
-    const flagged = overshootsOf(core.solve(toSplineInput(state)));
+    const flagged = core.overshoots(core.solve(toSplineInput(state)));
     expect(flagged.map((overshoot) => overshoot.interval)).toEqual(
       sampled.flatMap((beyond, interval) => (beyond > 1e-9 ? [interval] : [])),
     );
@@ -115,9 +114,9 @@ describe('overshoot of a function y(x)', () => {
 
   test('the monotone cubic never overshoots; Akima keeps a straight run straight', () => {
     const monotone = core.solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'monotone', points: STEP }));
-    expect(overshootsOf(monotone)).toEqual([]);
+    expect(core.overshoots(monotone)).toEqual([]);
     const akima = core.solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'akima', points: STEP }));
-    expect(overshootsOf(akima)).toEqual([]);
+    expect(core.overshoots(akima)).toEqual([]);
   });
 });
 

@@ -179,6 +179,17 @@ pub fn describe(spline: &Spline, closed: bool) -> Description {
     describe_intervals(&spline.intervals, closed)
 }
 
+/// Where coordinate `axis` of each interval leaves the range of its two points, at most once per
+/// interval, in order: the [`Description::overshoots`] of [`describe_intervals`] for one
+/// coordinate, without the rest of the description. For a function y(x), the overshoots in y.
+pub fn overshoots(intervals: &[Hermite], axis: Axis) -> Vec<Overshoot> {
+    let mut found = Description::default();
+    for (index, hermite) in intervals.iter().enumerate() {
+        describe_coordinate(index, axis, hermite, &mut found);
+    }
+    found.overshoots
+}
+
 /// Describes the curve made of `intervals` (the last one joining the first when `closed`).
 /// O(n) but for the crossings, which test the pairs of intervals whose bounding boxes overlap.
 pub fn describe_intervals(intervals: &[Hermite], closed: bool) -> Description {

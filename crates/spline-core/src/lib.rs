@@ -32,9 +32,9 @@ pub use accuracy::MAX_TRUSTED_DIGITS;
 pub use arc_length::points_at_equal_lengths;
 pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
 pub use describe::{
-    describe, describe_intervals, quadratic_roots_inside, Continuity, Crossing, Cusp, Description,
-    Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE, MAX_COMPARISONS,
-    MAX_CROSSINGS,
+    describe, describe_intervals, overshoots, quadratic_roots_inside, Continuity, Crossing, Cusp,
+    Description, Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE,
+    MAX_COMPARISONS, MAX_CROSSINGS,
 };
 pub use error::SplineError;
 pub use exercise::{

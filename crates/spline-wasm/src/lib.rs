@@ -755,6 +755,27 @@ pub fn describe(coefficients: &[f64], knots: &[f64], closed: bool) -> CurveDescr
     }
 }
 
+/// Where the spline given by its coefficients and knots goes beyond the y of its two points on an
+/// interval ([`spline_core::overshoots`] in y, for a function y(x)): per overshoot 5 numbers,
+/// interval, ū, x and y of the point furthest beyond, and how far beyond.
+#[wasm_bindgen]
+pub fn overshoots_in_y(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
+    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
+    spline_core::overshoots(&intervals, Axis::Y)
+        .iter()
+        .flat_map(|overshoot| {
+            let point = intervals[overshoot.interval].evaluate(overshoot.ubar).value;
+            [
+                overshoot.interval as f64,
+                overshoot.ubar,
+                point.x,
+                point.y,
+                overshoot.beyond,
+            ]
+        })
+        .collect()
+}
+
 /// What [`describe`] found. Each getter returns fixed-size records back to back; an axis is 0 for
 /// x and 1 for y, a flag 1 or 0.
 #[wasm_bindgen]

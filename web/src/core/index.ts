@@ -25,7 +25,7 @@ import {
 } from './exercise';
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
-import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
+import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initWasm, {
   initSync,
   Part,
@@ -34,6 +34,7 @@ import initWasm, {
   describe as wasmDescribe,
   evaluate as wasmEvaluate,
   interval_lengths as wasmIntervalLengths,
+  overshoots_in_y as wasmOvershootsInY,
   points_at_equal_lengths as wasmPointsAtEqualLengths,
   sample as wasmSample,
   solve as wasmSolve,
@@ -112,6 +113,8 @@ export interface SplineCore {
   lengths(solution: Solution): ArcLengths;
   /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
   pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
+  /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
+  overshoots(solution: Solution): FunctionOvershoot[];
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -127,6 +130,15 @@ export interface ArcLengths {
   readonly intervals: Float64Array;
   /** The length of the curve, the sum of the L_i. */
   readonly total: number;
+}
+
+/** Where interval `interval` of a function y(x) goes furthest beyond its data: at ū, the point there, and by how much in y. */
+export interface FunctionOvershoot {
+  readonly interval: number;
+  readonly ubar: number;
+  readonly point: Vec2;
+  /** How far above max(y_i, y_{i+1}) or below min(y_i, y_{i+1}), > 0. */
+  readonly beyond: number;
 }
 
 export interface Samples {
@@ -185,6 +197,7 @@ const CORE: SplineCore = {
   describe,
   lengths,
   pointsAtEqualLengths,
+  overshoots,
   exercise: makeExercise,
   gradeExercise,
   exerciseAnswer,
@@ -434,6 +447,17 @@ function lengths(solution: Solution): ArcLengths {
 function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
   if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
   return wasmPointsAtEqualLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots), count);
+}
+
+/** The numbers per overshoot of the wasm result: interval, ū, x, y, beyond. */
+const OVERSHOOT_RECORD = 5;
+
+function overshoots(solution: Solution): FunctionOvershoot[] {
+  const records = wasmOvershootsInY(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
+  return Array.from({ length: records.length / OVERSHOOT_RECORD }, (_, k) => {
+    const at = (offset: number): number => records[OVERSHOOT_RECORD * k + offset] ?? Number.NaN;
+    return { interval: at(0), ubar: at(1), point: [at(2), at(3)], beyond: at(4) };
+  });
 }
 
 function sample(solution: Solution, perInterval: number): Samples {

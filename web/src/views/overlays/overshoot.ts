@@ -4,7 +4,6 @@
  * dashed line at the data value it passes. Drawn in function mode only, whatever the method.
  */
 
-import { overshootsOf } from '../../core/overshoot';
 import { formatNumber } from '../../ui/format';
 import { overlayPalette } from '../../ui/palette';
 import type { CanvasLayer } from '../../view/layer';
@@ -21,7 +20,7 @@ export const overshootLayer: CanvasLayer = {
     const palette = overlayPalette(ctx.canvas);
     ctx.save();
     ctx.font = LABEL_FONT;
-    for (const { interval, point, beyond } of overshootsOf(frame.solution)) {
+    for (const { interval, point, beyond } of context.core.overshoots(frame.solution)) {
       const [sx, sy] = transform.toScreen(point[0], point[1]);
       const data = frame.solvedState.points;
       const [start, end] = [data[interval], data[interval + 1]];
