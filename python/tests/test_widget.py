@@ -38,14 +38,27 @@ class Refusals(unittest.TestCase):
         self.assertEqual(str(refused.exception), message)
 
     def test_a_method_that_does_not_exist_names_the_allowed_ones(self):
-        self.assertRefused("method must be one of 'finite-difference', 'cardinal', 'natural', not 'spline'.", method="spline")
+        self.assertRefused(
+            "method must be one of 'finite-difference', 'cardinal', 'natural', 'kochanek-bartels', 'monotone', 'akima', "
+            "not 'spline'.",
+            method="spline",
+        )
 
     def test_an_end_condition_given_as_method_says_where_it_goes(self):
         self.assertRefused(
-            "method must be one of 'finite-difference', 'cardinal', 'natural', not 'clamped'. "
+            "method must be one of 'finite-difference', 'cardinal', 'natural', 'kochanek-bartels', 'monotone', 'akima', "
+            "not 'clamped'. "
             "('clamped' is an end condition: set method='natural', end='clamped'.)",
             method="clamped",
         )
+
+    def test_the_family_s_traits(self):
+        self.assertRefused("mode must be one of 'curve', 'function', not 'graph'.", mode="graph")
+        self.assertRefused("continuity must be between -1 and 1, not 2.0.", continuity=2)
+        self.assertRefused("the bias b at knot u1 must be between -1 and 1, not -1.5.", knot_shapes=[(1, 0, 0, -1.5)])
+        self.assertRefused("each knot shape must be (i, t, c, b), not (1, 0).", knot_shapes=[(1, 0)])
+        widget = SplineLab(method="kochanek-bartels", knot_shapes=[(2, 0.5, -1, 0)])
+        self.assertEqual(widget.knot_shapes, [[2, 0.5, -1.0, 0.0]])
 
     def test_points(self):
         self.assertRefused("points must have between 2 and 10000 points; it has 1.", points=[(0, 0)])

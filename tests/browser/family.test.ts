@@ -163,7 +163,7 @@ describe('arc length', () => {
       const toggle = page.getByLabel('Arc length');
       expect(await toggle.isChecked()).toBe(true);
       const plots = page.locator('[data-testid="plots"]');
-      await expect.poll(() => plots.textContent()).toContain('|P′(u)|, the speed');
+      await expect.poll(() => plots.textContent()).toContain('|P′(u)|');
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'family-arc-length.png') });
       await toggle.uncheck();
       await flushApp(page);

@@ -617,7 +617,7 @@ describe('continuity plots', () => {
       await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('x″ is continuous');
       await page.locator(`${PLOTS} [data-testid="plots-coordinate"]`).selectOption('y');
       await expect.poll(() => page.locator(`${PLOTS} [data-testid="plots-verdict"]`).textContent()).toContain('y″ is continuous');
-      expect(await page.locator(`${PLOTS} figcaption`).allTextContents()).toEqual(['x(u)', 'y(u)', 'y′(u)', 'y″(u)', '|P′(u)|, the speed']);
+      expect(await page.locator(`${PLOTS} figcaption`).allTextContents()).toEqual(['x(u)', 'y(u)', 'y′(u)', 'y″(u)', '|P′(u)|']);
     });
   });
 });

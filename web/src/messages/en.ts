@@ -656,6 +656,7 @@ export const en = {
   'stepper.position': 'Step {stage} of {stages} · {index} / {count}',
   'stepper.heading': '{stage} · {stageTitle}: {title}',
   'stepper.weighs': 'weighs',
+  'stepper.kochanekBartels.title': 'Slopes at knot {knot}',
   'stepper.kochanekBartels.inner':
     'An inner knot: the two secant slopes, weighted by the opposite interval as for the cardinal spline, each scaled by its own factor of tension, continuity and bias.',
   'stepper.kochanekBartels.innerOwn':

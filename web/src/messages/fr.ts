@@ -680,6 +680,7 @@ export const fr = {
   'stepper.position': 'Étape {stage} sur {stages} · {index} / {count}',
   'stepper.heading': '{stage} · {stageTitle} : {title}',
   'stepper.weighs': 'pondère',
+  'stepper.kochanekBartels.title': 'Pentes au nœud {knot}',
   'stepper.kochanekBartels.inner':
     'Un nœud intérieur : les deux pentes des sécantes, pondérées par l’intervalle opposé comme pour la spline cardinale, chacune multipliée par son propre facteur de tension, de continuité et de biais.',
   'stepper.kochanekBartels.innerOwn':

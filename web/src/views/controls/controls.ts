@@ -237,7 +237,7 @@ class Controls implements View {
     show(this.#shapeGroup, !locked && state.family === 'kochanek-bartels');
     for (const [input, output, get] of this.#shapeSliders) {
       setValue(input, String(get(state)));
-      setText(output, formatNumber(get(state)));
+      setText(output, this.#context.t.number(formatNumber(get(state))));
     }
 
     const fixed = exerciseIsOpen(state.exercise);

@@ -84,7 +84,7 @@ export function kochanekBartelsStep(k: number, input: StepInput): Step {
     prose.push(paragraph(input.t, k === 0 ? 'stepper.kochanekBartels.first' : 'stepper.kochanekBartels.last'));
   }
   return {
-    title: input.t('stepper.local.title', { knot: k }),
+    title: input.t('stepper.kochanekBartels.title', { knot: k }),
     prose,
     blocks: [block(secants), block(formulas)],
     values: [slopeValue(solution, k), incomingValue(k, input)],
