@@ -72,6 +72,11 @@ export function setProperty<E extends HTMLElement, K extends keyof E>(element: E
   if (element[name] !== value) element[name] = value;
 }
 
+/** Sets an attribute only when its value changes: every frame renders, and a write invalidates style even when equal. */
+export function setAttribute(target: Element, name: string, value: string): void {
+  if (target.getAttribute(name) !== value) target.setAttribute(name, value);
+}
+
 /** Toggles `name` on `element` when its state differs from `on`. */
 export function setClass(element: Element, name: string, on: boolean): void {
   if (element.classList.contains(name) !== on) element.classList.toggle(name, on);

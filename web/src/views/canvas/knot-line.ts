@@ -13,7 +13,7 @@ import { knotSubject } from '../../core/limits';
 import { setKnot } from '../../state/curve-edits';
 import { exerciseIsOpen } from '../../state/exercise';
 import { selectPoint } from '../../state/selection';
-import { element, setText } from '../../ui/cells';
+import { element, setAttribute, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { type LabelBox, placeLabel, publishLabelBoxes } from '../../ui/label-boxes';
 import { PARAMETRIZATION_NAMES } from '../../ui/names';
@@ -446,11 +446,6 @@ class KnotLine implements View {
     this.#keyboardMove = null;
     this.#context.store.endGesture();
   };
-}
-
-/** Sets an attribute only when its value changes: every frame renders, and a write invalidates style even when equal. */
-function setAttribute(target: Element, name: string, value: string): void {
-  if (target.getAttribute(name) !== value) target.setAttribute(name, value);
 }
 
 /** The smallest and largest finite knot ([Infinity, −Infinity] when there is none). */

@@ -76,6 +76,8 @@ class Controls implements View {
   readonly #delete: HTMLButtonElement;
   /** The knots of the last frame, from which "custom" starts. */
   #computedKnots: Float64Array | null = null;
+  /** What the last render showed (controlsShown): a frame that changes none of it, as a drag's, writes nothing. */
+  #shown: readonly unknown[] = [];
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#root = root;
@@ -214,6 +216,9 @@ class Controls implements View {
     const store = this.#context.store;
     // The last valid curve's knots, when the current state cannot be solved (useCustomKnots checks their count).
     this.#computedKnots = frame.solution.knots;
+    const shown = controlsShown(state, store.canUndo, store.canRedo);
+    if (shown.length === this.#shown.length && shown.every((value, k) => value === this.#shown[k])) return;
+    this.#shown = shown;
 
     setValue(this.#family, state.family);
     setValue(this.#end, state.end);
@@ -265,6 +270,30 @@ class Controls implements View {
   #edit(edit: (state: EditorState) => EditorState, coalesce?: string): void {
     this.#context.store.update(edit, coalesce === undefined ? {} : { coalesce });
   }
+}
+
+/**
+ * Everything of a frame that the controls show: the state's settings, undo and redo, the selected
+ * point (the delete button names it) and the presentation mode; not the points, which a drag moves.
+ */
+function controlsShown(state: EditorState, canUndo: boolean, canRedo: boolean): readonly unknown[] {
+  const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
+  return [
+    state.family,
+    state.end,
+    state.parametrization,
+    state.tension,
+    state.alpha,
+    state.closed,
+    state.mode,
+    state.continuity,
+    state.bias,
+    state.exercise,
+    state.present,
+    selected,
+    canUndo,
+    canRedo,
+  ];
 }
 
 function select<T extends string>(

@@ -30,7 +30,7 @@ import { setEndSlopeComponent } from '../../state/curve-edits';
 import { knotShapeAt, setKnotShape } from '../../state/family-edits';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
 import type { EditorState } from '../../state/state';
-import { element, largestMagnitude, NumberCell, setClass, setProperty, setText, subscripted, uniqueId } from '../../ui/cells';
+import { element, largestMagnitude, NumberCell, setAttribute, setClass, setProperty, setText, subscripted, uniqueId } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { pointLabel } from '../../ui/names';
 import { parseNumber, refusalMessage } from '../../ui/number-input';
@@ -299,7 +299,7 @@ class PointsTable implements PanelTable<PointRow> {
       // The number stays current behind an end slope's input too (its data-value is the solution's).
       cell.set(hasSlope ? (slopes[2 * index + axis] ?? null) : null, scale);
       if (end !== null) {
-        field.input.setAttribute('aria-label', this.#context.t.say(endSlopeSubject(end, axis)));
+        setAttribute(field.input, 'aria-label', this.#context.t.say(endSlopeSubject(end, axis)));
         this.#follow(field, state.endSlopes[end][axis]);
       }
     }
@@ -309,20 +309,20 @@ class PointsTable implements PanelTable<PointRow> {
   /** Kochanek–Bartels's cells: the knot's t, c, b (its own marked, editable unless locked) and m⁻. */
   #updateShapeCells(row: PointRow, index: number, frame: Frame): void {
     const { state, solution } = frame;
-    const shaped = state.family === 'kochanek-bartels' && index < state.points.length;
-    for (const cell of row.shapeCells) setProperty(cell, 'hidden', state.family !== 'kochanek-bartels');
-    if (!shaped) {
+    const method = state.family === 'kochanek-bartels';
+    for (const cell of row.shapeCells) setProperty(cell, 'hidden', !method);
+    if (!method || index >= state.points.length) {
       setText(row.incoming, '');
-      for (const field of row.shapeFields) field.input.hidden = true;
+      for (const field of row.shapeFields) setProperty(field.input, 'hidden', true);
       return;
     }
     const shape = knotShapeAt(state, index);
     const own = (state.knotShapes[index] ?? null) !== null;
     SHAPE_PARAMETERS.forEach(([parameter, subject], k) => {
       const field = row.shapeFields[k] as NumberField;
-      field.input.hidden = false;
-      field.input.disabled = this.#context.locked;
-      field.input.setAttribute('aria-label', this.#context.t.say(atKnotSubject(subject, index)));
+      setProperty(field.input, 'hidden', false);
+      setProperty(field.input, 'disabled', this.#context.locked);
+      setAttribute(field.input, 'aria-label', this.#context.t.say(atKnotSubject(subject, index)));
       setClass(field.input, 'sl-coordinate--own', own);
       this.#follow(field, shape[parameter]);
     });
