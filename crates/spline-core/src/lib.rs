@@ -16,6 +16,7 @@
 #![forbid(unsafe_code)]
 
 mod accuracy;
+mod arc_length;
 mod curve;
 mod describe;
 mod error;
@@ -30,11 +31,12 @@ mod tridiagonal;
 mod which_curve;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
+pub use arc_length::points_at_equal_lengths;
 pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
 pub use describe::{
-    describe, describe_intervals, quadratic_roots_inside, Continuity, Crossing, Cusp, Description,
-    Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE, MAX_COMPARISONS,
-    MAX_CROSSINGS,
+    describe, describe_intervals, overshoots, quadratic_roots_inside, Continuity, Crossing, Cusp,
+    Description, Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE,
+    MAX_COMPARISONS, MAX_CROSSINGS,
 };
 pub use error::SplineError;
 pub use exercise::{
@@ -50,7 +52,7 @@ pub use make_it_so::{
     Editable, Goal, GoalCheck, MakeItSo, OVERSHOOT_TOLERANCE, PASS_THROUGH_TOLERANCE,
     SECOND_DERIVATIVE_TOLERANCE, TANGENT_TOLERANCE_DEGREES,
 };
-pub use slopes::{Method, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
+pub use slopes::{Method, TensionContinuityBias, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
 pub use solve::{solve, Options, Sample, Spline};
 pub use tridiagonal::{CyclicCorrection, ThomasSteps, TridiagonalSystem};
 pub use which_curve::{

@@ -4,7 +4,8 @@ use glam::DVec2;
 
 use crate::knots::{check_point_count, check_points_finite, checked_knots};
 use crate::slopes::{
-    cardinal_slopes, finite_difference_slopes, natural_system, EndCondition, Intervals,
+    akima_slopes, cardinal_slopes, finite_difference_slopes, kochanek_bartels_slopes,
+    monotone_slopes, natural_system, EndCondition, Intervals, OneSidedSlopes,
 };
 use crate::{Hermite, HermitePoint, Method, Parametrization, SplineError, TridiagonalSystem};
 
@@ -24,8 +25,14 @@ pub struct Options {
 pub struct Spline {
     /// u_0 < u_1 < ... (u_0 = 0 unless custom): n knots for an open curve, n + 1 for a closed one.
     pub knots: Vec<f64>,
-    /// m_i = dP/du at each knot u_i, i in 0..n (a closed curve has n slopes).
+    /// m_i = dP/du at each knot u_i, i in 0..n (a closed curve has n slopes): the slope interval i
+    /// starts with, and, unless [`Spline::incoming_slopes`] says otherwise, the one interval i - 1
+    /// ends with.
     pub slopes: Vec<DVec2>,
+    /// For a method with one-sided tangents (Kochanek–Bartels), m_i⁻ at each knot: the slope
+    /// interval i - 1 ends with (interval n - 1 ends with m_0⁻ on a closed curve), while
+    /// [`Spline::slopes`] holds the m_i⁺ interval i starts with. `None`: one slope per knot.
+    pub incoming_slopes: Option<Vec<DVec2>>,
     /// Interval i joins P_i and P_{i+1} (P_n = P_0 when closed): n - 1 open, n closed.
     pub intervals: Vec<Hermite>,
     /// For the C2 methods (natural, clamped, not-a-knot, closed natural): the system solved.
@@ -50,87 +57,137 @@ pub struct Spline {
 pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError> {
     let knots = checked_input(points, options)?;
     let intervals = Intervals::new(points, &knots);
-    let (slopes, system) = match slope_source(&options.method, &intervals) {
-        SlopeSource::Local(slopes) => (slopes, None),
-        SlopeSource::System(end) => c2_slopes(&intervals, end),
+    let (mut slopes, mut incoming_slopes, system) = match slope_source(&options.method, &intervals)
+    {
+        SlopeSource::Local(slopes) => (slopes, None, None),
+        SlopeSource::OneSided(one_sided) => (one_sided.outgoing, Some(one_sided.incoming), None),
+        SlopeSource::System(end) => {
+            let (slopes, system) = c2_slopes(&intervals, end);
+            (slopes, None, system)
+        }
     };
+    if is_function(options) {
+        as_function_slopes(&mut slopes);
+        if let Some(incoming) = incoming_slopes.as_mut() {
+            as_function_slopes(incoming);
+        }
+    }
     let overflow = || overflow_error(points, &knots, &options.parametrization);
     if !system.as_ref().map_or(true, TridiagonalSystem::is_finite) {
         return Err(overflow());
     }
-    let intervals = hermite_intervals(points, &knots, &slopes).ok_or_else(overflow)?;
+    let incoming = incoming_slopes.as_deref().unwrap_or(&slopes);
+    let intervals = hermite_intervals(points, &knots, &slopes, incoming).ok_or_else(overflow)?;
     Ok(Spline {
         knots,
         slopes,
+        incoming_slopes,
         intervals,
         system,
     })
 }
 
 /// Checks the input in the order [`solve`] documents (the point count, the coordinates, the
-/// method's own numbers, then the parametrization) and returns the knots u_i.
+/// method's own numbers, whether it needs the function mode, then the parametrization) and returns
+/// the knots u_i.
 pub(crate) fn checked_input(points: &[DVec2], options: &Options) -> Result<Vec<f64>, SplineError> {
     check_point_count(points.len(), options.method.min_points(options.closed))?;
     check_points_finite(points)?;
-    check_method(&options.method)?;
+    check_method(&options.method, points.len())?;
+    if options.method.is_for_functions_only() && !is_function(options) {
+        return Err(SplineError::NeedsFunctionMode);
+    }
     checked_knots(points, options.closed, &options.parametrization)
+}
+
+/// Whether the curve is a function y(x) ([`Parametrization::FunctionOfX`]).
+pub(crate) fn is_function(options: &Options) -> bool {
+    options.parametrization == Parametrization::FunctionOfX
 }
 
 /// Where a method's slopes come from: a local formula (computed here), or the C2 system with its
 /// end condition (solved by the caller, which decides what of it to keep).
 pub(crate) enum SlopeSource {
-    /// The finite-difference or cardinal slopes.
+    /// The finite-difference, cardinal, monotone or Akima slopes: one per knot.
     Local(Vec<DVec2>),
+    /// Kochanek–Bartels's two slopes per knot.
+    OneSided(OneSidedSlopes),
     /// The C2 family's end condition (a closed curve's system is periodic whatever it names).
     System(EndCondition),
 }
 
 /// The slopes of `method` on `intervals`, or the end condition of its system.
 pub(crate) fn slope_source(method: &Method, intervals: &Intervals) -> SlopeSource {
-    match *method {
+    match method {
         Method::FiniteDifference => SlopeSource::Local(finite_difference_slopes(intervals)),
-        Method::Cardinal { tension } => SlopeSource::Local(cardinal_slopes(intervals, tension)),
+        Method::Cardinal { tension } => SlopeSource::Local(cardinal_slopes(intervals, *tension)),
         Method::Natural => SlopeSource::System(EndCondition::Natural),
-        Method::Clamped { start, end } => SlopeSource::System(EndCondition::Clamped { start, end }),
+        Method::Clamped { start, end } => SlopeSource::System(EndCondition::Clamped {
+            start: *start,
+            end: *end,
+        }),
         Method::NotAKnot => SlopeSource::System(EndCondition::NotAKnot),
+        Method::KochanekBartels(shapes) => {
+            SlopeSource::OneSided(kochanek_bartels_slopes(intervals, shapes))
+        }
+        Method::Monotone => SlopeSource::Local(monotone_slopes(intervals)),
+        Method::Akima => SlopeSource::Local(akima_slopes(intervals)),
     }
 }
 
-/// Interval i = [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, u_{i+1} - u_i)` for each of the
-/// `knots.len() - 1` intervals (P_n = P_0 and m_n = m_0 on a closed curve's last interval), or
-/// `None` if a slope is not finite or an interval is not finite on [0, 1].
-fn hermite_intervals(points: &[DVec2], knots: &[f64], slopes: &[DVec2]) -> Option<Vec<Hermite>> {
+/// The slopes of a function y(x), whose curve is (u, y(u)) with u = x: dx/du = 1 exactly at every
+/// knot (every method gives 1 for the x of points whose knots are their x, up to rounding; the
+/// clamped end slopes give dy/dx in their y and nothing in their x), dy/du = dy/dx as computed.
+pub(crate) fn as_function_slopes(slopes: &mut [DVec2]) {
+    for slope in slopes {
+        slope.x = 1.0;
+    }
+}
+
+/// Interval i = [`Hermite::new`]`(P_i, P_{i+1}, m_i⁺, m_{i+1}⁻, u_{i+1} - u_i)` for each of the
+/// `knots.len() - 1` intervals (P_n = P_0 and m_n = m_0 on a closed curve's last interval), with
+/// m⁺ from `outgoing` and m⁻ from `incoming` (the same slice for a method with one slope per knot),
+/// or `None` if a slope is not finite or an interval is not finite on [0, 1].
+fn hermite_intervals(
+    points: &[DVec2],
+    knots: &[f64],
+    outgoing: &[DVec2],
+    incoming: &[DVec2],
+) -> Option<Vec<Hermite>> {
     let mut intervals = Vec::with_capacity(knots.len() - 1);
     each_hermite(
         points,
         knots,
-        |i| slopes[i],
+        |i| outgoing[i],
+        |i| incoming[i],
         |hermite| intervals.push(hermite),
     )
     .then_some(intervals)
 }
 
-/// Calls `take` with interval i = [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, u_{i+1} - u_i)` for
-/// each of the `knots.len() - 1` intervals in order (P_n = P_0 and m_n = m_0 on a closed curve's
-/// last interval), `slope(i)` giving m_i; returns whether every slope is finite and every interval
-/// finite on [0, 1] ([`Hermite::is_finite_on_the_interval`]). One indexed pass that checks as it
-/// builds; every slope is checked, since each one starts or ends an interval.
+/// Calls `take` with interval i = [`Hermite::new`]`(P_i, P_{i+1}, m_i⁺, m_{i+1}⁻, u_{i+1} - u_i)`
+/// for each of the `knots.len() - 1` intervals in order (P_n = P_0 and m_n = m_0 on a closed
+/// curve's last interval), `outgoing(i)` giving m_i⁺ and `incoming(i)` m_i⁻ (the same slope for a
+/// method with one slope per knot); returns whether every slope is finite and every interval finite
+/// on [0, 1] ([`Hermite::is_finite_on_the_interval`]). One indexed pass that checks as it builds;
+/// every slope is checked, since each one starts or ends an interval.
 pub(crate) fn each_hermite(
     points: &[DVec2],
     knots: &[f64],
-    slope: impl Fn(usize) -> DVec2,
+    outgoing: impl Fn(usize) -> DVec2,
+    incoming: impl Fn(usize) -> DVec2,
     mut take: impl FnMut(Hermite),
 ) -> bool {
     let count = knots.len() - 1;
-    let mut start_slope = slope(0);
-    let mut finite = start_slope.is_finite();
+    let mut start_slope = outgoing(0);
+    let mut finite = start_slope.is_finite() & incoming(0).is_finite();
     for start in 0..count {
         let end = if start + 1 == points.len() {
             0
         } else {
             start + 1
         };
-        let end_slope = slope(end);
+        let end_slope = incoming(end);
         let hermite = Hermite::new(
             points[start],
             points[end],
@@ -138,10 +195,11 @@ pub(crate) fn each_hermite(
             end_slope,
             knots[start + 1] - knots[start],
         );
+        start_slope = outgoing(end);
         // `&`, not `&&`: no branches in the loop.
-        finite &= end_slope.is_finite() & hermite.is_finite_on_the_interval();
+        finite &= start_slope.is_finite() & end_slope.is_finite();
+        finite &= hermite.is_finite_on_the_interval();
         take(hermite);
-        start_slope = end_slope;
     }
     finite
 }
@@ -177,9 +235,22 @@ pub(crate) fn overflow_error(
     }
 }
 
-/// The method's own numbers must be finite: the tension c, the clamped end slopes s_0 and s_1.
-fn check_method(method: &Method) -> Result<(), SplineError> {
+/// The method's own numbers must be finite: the tension c, the clamped end slopes s_0 and s_1, and
+/// Kochanek–Bartels's tension, continuity and bias, one set for each of the `point_count` points.
+fn check_method(method: &Method, point_count: usize) -> Result<(), SplineError> {
     match *method {
+        Method::KochanekBartels(ref parameters) if parameters.len() != point_count => {
+            Err(SplineError::KnotShapeCountMismatch {
+                needed: point_count,
+                got: parameters.len(),
+            })
+        }
+        Method::KochanekBartels(ref parameters) => {
+            match parameters.iter().position(|shape| !shape.is_finite()) {
+                Some(index) => Err(SplineError::NonFiniteKnotShape { index }),
+                None => Ok(()),
+            }
+        }
         Method::Cardinal { tension } if !tension.is_finite() => Err(SplineError::NonFiniteTension),
         Method::Clamped { start, .. } if !start.is_finite() => {
             Err(SplineError::NonFiniteEndSlope { index: 0 })

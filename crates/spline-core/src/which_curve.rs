@@ -158,7 +158,7 @@ impl CurveSlip {
         }
         let local =
             |method: &Method| matches!(method, Method::FiniteDifference | Method::Cardinal { .. });
-        match (chosen.method, truth.method) {
+        match (&chosen.method, &truth.method) {
             (Method::Natural, Method::NotAKnot) | (Method::NotAKnot, Method::Natural) => {
                 Some(Self::EndsConfused)
             }
@@ -180,7 +180,7 @@ impl CurveSlip {
             | (Method::Cardinal { .. }, Method::FiniteDifference) => {
                 Some(Self::AverageVersusCardinal)
             }
-            (picked, made) if local(&picked) != local(&made) => Some(Self::LocalVersusC2),
+            (picked, made) if local(picked) != local(made) => Some(Self::LocalVersusC2),
             _ => None,
         }
     }
@@ -419,7 +419,7 @@ fn draw(random: &mut SplitMix64, question: Question) -> Option<WhichCurve> {
                 Parametrization::Centripetal { alpha: 0.5 },
             ]
             .iter()
-            .map(|parametrization| with(parametrization, method))
+            .map(|parametrization| with(parametrization, method.clone()))
             .collect()
         }
     };

@@ -38,7 +38,7 @@ import {
 } from './exercise';
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
-import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
+import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initWasm, {
   initSync,
   Part,
@@ -46,6 +46,9 @@ import initWasm, {
   type SolveResult as WasmSolveResult,
   describe as wasmDescribe,
   evaluate as wasmEvaluate,
+  interval_lengths as wasmIntervalLengths,
+  overshoots_in_y as wasmOvershootsInY,
+  points_at_equal_lengths as wasmPointsAtEqualLengths,
   sample as wasmSample,
   solve as wasmSolve,
 } from './wasm/spline_wasm.js';
@@ -135,6 +138,12 @@ export interface SplineCore {
   sample(solution: Solution, perInterval: number): Samples;
   /** What the curve looks like (rises and falls, extrema, overshoots, continuity, cusps, loops), computed by the core from a solution. */
   describe(solution: Solution): CurveDescription;
+  /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
+  lengths(solution: Solution): ArcLengths;
+  /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
+  pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
+  /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
+  overshoots(solution: Solution): FunctionOvershoot[];
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -155,6 +164,22 @@ export interface SplineCore {
   checkMakeItSo(exercise: MakeItSoExercise, curve: StudentCurve): ExerciseGrade;
   /** A curve that meets the goal of kind 6: for the answer key only. */
   makeItSoAnswer(seed: number): StudentCurve;
+}
+
+export interface ArcLengths {
+  /** L_i of each interval, in order. */
+  readonly intervals: Float64Array;
+  /** The length of the curve, the sum of the L_i. */
+  readonly total: number;
+}
+
+/** Where interval `interval` of a function y(x) goes furthest beyond its data: at ū, the point there, and by how much in y. */
+export interface FunctionOvershoot {
+  readonly interval: number;
+  readonly ubar: number;
+  readonly point: Vec2;
+  /** How far above max(y_i, y_{i+1}) or below min(y_i, y_{i+1}), > 0. */
+  readonly beyond: number;
 }
 
 export interface Samples {
@@ -211,6 +236,9 @@ const CORE: SplineCore = {
   evaluate,
   sample,
   describe,
+  lengths,
+  pointsAtEqualLengths,
+  overshoots,
   exercise: makeExercise,
   gradeExercise,
   exerciseAnswer,
@@ -276,6 +304,7 @@ function solveInWasm(args: WasmSolveArguments, options: SolveOptions): WasmSolve
       args.method,
       args.tension,
       args.endSlopes,
+      args.knotShapes,
       withSystem,
     );
   } catch (cause) {
@@ -296,6 +325,7 @@ class ResultView implements Solution {
   readonly trustedDigits: number | null;
   readonly #result: WasmSolveResult;
   readonly #hasSystem: boolean;
+  readonly #hasIncomingSlopes: boolean;
   readonly #bezierBuffer: { buffer: Float64Array };
   #bezier: Float64Array | null = null;
   #buffer: ArrayBufferLike | null = null;
@@ -310,6 +340,7 @@ class ResultView implements Solution {
     this.intervalCount = result.length(Part.Coefficients) / NUMBERS_PER_INTERVAL;
     this.trustedDigits = result.trusted_digits() ?? null;
     this.#hasSystem = result.length(Part.Diagonal) > 0;
+    this.#hasIncomingSlopes = result.length(Part.IncomingSlopes) > 0;
   }
 
   get knots(): Float64Array {
@@ -318,6 +349,10 @@ class ResultView implements Solution {
 
   get slopes(): Float64Array {
     return this.#part(Part.Slopes);
+  }
+
+  get incomingSlopes(): Float64Array | null {
+    return this.#hasIncomingSlopes ? this.#part(Part.IncomingSlopes) : null;
   }
 
   get coefficients(): Float64Array {
@@ -375,6 +410,7 @@ export function copySolution(solution: Solution): Solution {
     intervalCount: solution.intervalCount,
     knots: solution.knots.slice(),
     slopes: solution.slopes.slice(),
+    incomingSlopes: solution.incomingSlopes?.slice() ?? null,
     coefficients: solution.coefficients.slice(),
     bezier: solution.bezier.slice(),
     system: system === null ? null : copySystem(system),
@@ -448,6 +484,27 @@ function evaluate(solution: Solution, interval: number, ubar: number): CurvePoin
     ubar,
   );
   return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
+}
+
+function lengths(solution: Solution): ArcLengths {
+  const intervals = wasmIntervalLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
+  return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+}
+
+function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
+  if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
+  return wasmPointsAtEqualLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots), count);
+}
+
+/** The numbers per overshoot of the wasm result: interval, ū, x, y, beyond. */
+const OVERSHOOT_RECORD = 5;
+
+function overshoots(solution: Solution): FunctionOvershoot[] {
+  const records = wasmOvershootsInY(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
+  return Array.from({ length: records.length / OVERSHOOT_RECORD }, (_, k) => {
+    const at = (offset: number): number => records[OVERSHOOT_RECORD * k + offset] ?? Number.NaN;
+    return { interval: at(0), ubar: at(1), point: [at(2), at(3)], beyond: at(4) };
+  });
 }
 
 function sample(solution: Solution, perInterval: number): Samples {

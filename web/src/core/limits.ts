@@ -15,6 +15,9 @@ export const MAX_MAGNITUDE = 1e9;
 /** The range of the cardinal tension c and of the centripetal exponent α. */
 export const UNIT_RANGE = { min: 0, max: 1 } as const;
 
+/** The range of Kochanek–Bartels's continuity c and bias b. */
+export const SIGNED_UNIT_RANGE = { min: -1, max: 1 } as const;
+
 /** The longest part of a bad value echoed back in a message, so that a 10 MB name is not. */
 export const MAX_ECHO_LENGTH = 24;
 
@@ -45,6 +48,26 @@ export function notFiniteMessage(subject: Message): Message {
 /** The sentence for a tension or α outside [0, 1]: "The tension c is 5; it must be a number from 0 to 1." */
 export function outsideUnitRangeMessage(subject: Message, value: number | string): Message {
   return message('limits.outsideUnitRange', { subject, value: echo(String(value)), min: UNIT_RANGE.min, max: UNIT_RANGE.max });
+}
+
+/** The sentence for a continuity or bias outside [-1, 1]: "The continuity c is 2; it must be a number from -1 to 1." */
+export function outsideSignedUnitRangeMessage(subject: Message, value: number | string): Message {
+  return message('limits.outsideUnitRange', {
+    subject,
+    value: echo(String(value)),
+    min: SIGNED_UNIT_RANGE.min,
+    max: SIGNED_UNIT_RANGE.max,
+  });
+}
+
+/** What the sentences call Kochanek–Bartels's tension (t, beside the continuity c), continuity and bias. */
+export const KNOT_TENSION_SUBJECT = message('limits.subject.knotTension');
+export const CONTINUITY_SUBJECT = message('limits.subject.continuity');
+export const BIAS_SUBJECT = message('limits.subject.bias');
+
+/** `subject` ("the bias b") at knot `index`: "the bias b at knot u2". */
+export function atKnotSubject(subject: Message, index: number): Message {
+  return message('limits.subject.atKnot', { subject, index: String(index) });
 }
 
 /** What the sentences call the cardinal tension and the centripetal exponent. */

@@ -18,6 +18,10 @@ export const en = {
   'limits.subject.knot': 'knot u{index}',
   'limits.subject.endSlopeX': 'x′ of the clamped end slope s{end}',
   'limits.subject.endSlopeY': 'y′ of the clamped end slope s{end}',
+  'limits.subject.knotTension': 'the tension t',
+  'limits.subject.continuity': 'the continuity c',
+  'limits.subject.bias': 'the bias b',
+  'limits.subject.atKnot': '{subject} at knot u{index}',
 
   // core/input.ts: what the typed entry refuses
   'input.notAnObject': 'The input must be an object with "points".',
@@ -28,6 +32,11 @@ export const en = {
   'input.pointsNotList': 'The points must be a list of [x, y] pairs.',
   'input.oddInterleaved': 'Interleaved points need an even count of numbers (x, y, x, y, ...); {got} were given.',
   'input.pointNotPair': 'Point P{index} must be a pair of numbers [x, y].',
+  'input.unknownMode': '"mode" must be one of {known}; it is {value}.',
+  'input.functionParametrization': 'A function y(x) takes its knots from the x values: leave "parametrization" out in function mode.',
+  'input.knotShapesNotList': '"knotShapes" must be a list with one entry per point.',
+  'input.tooManyKnotShapes': 'There are {got} knot shapes for {count} points; give at most one per point.',
+  'input.knotShapeNotObject': 'The knot shape of u{knot} must be an object with tension, continuity and bias.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -56,12 +65,23 @@ export const en = {
   'error.target-not-in-method':
     'The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.',
   'error.answer-count-mismatch': 'This answer needs {needed} numbers; {got} were given.',
+  'error.non-finite-knot-shape': 'The tension, continuity or bias at knot u{index} is not a finite number.',
+  'error.knot-shape-count-mismatch':
+    'Kochanek–Bartels needs a tension, continuity and bias for each of the {needed} points; {got} were given.',
+  'error.closed-function': 'A function y(x) cannot be a closed curve: open the curve or leave function mode.',
+  'error.equal-x':
+    'Points P{index} and P{next} have the same x, so a function y(x) cannot pass through both: move one of them left or right.',
+  'error.x-not-increasing': 'Point P{next} lies left of P{index}: in function mode the points go from left to right, in order of x.',
+  'error.needs-function-mode': 'Monotone and Akima slopes interpolate a function y(x): switch to function mode.',
   'error.point-count-changed': 'This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).',
 
   // ui/names.ts: the methods, end conditions and knots
   'names.familyLabel.finite-difference': 'Finite differences',
   'names.familyLabel.cardinal': 'Cardinal',
   'names.familyLabel.natural': 'Natural spline (C²)',
+  'names.familyLabel.kochanek-bartels': 'Kochanek–Bartels (TCB)',
+  'names.familyLabel.monotone': 'Monotone cubic (PCHIP)',
+  'names.familyLabel.akima': 'Akima',
   'names.endLabel.natural': 'Natural (x″ = 0)',
   'names.endLabel.clamped': 'Clamped (given slopes)',
   'names.endLabel.not-a-knot': 'Not-a-knot',
@@ -72,9 +92,15 @@ export const en = {
   'names.family.finite-difference': 'finite differences',
   'names.family.cardinal': 'cardinal',
   'names.family.natural': 'C² spline',
+  'names.family.kochanek-bartels': 'Kochanek–Bartels',
+  'names.family.monotone': 'monotone cubic',
+  'names.family.akima': 'Akima',
   'names.familyTitle.finite-difference': 'Finite differences',
   'names.familyTitle.cardinal': 'Cardinal spline',
   'names.familyTitle.natural': 'C² spline',
+  'names.familyTitle.kochanek-bartels': 'Kochanek–Bartels spline',
+  'names.familyTitle.monotone': 'Monotone cubic',
+  'names.familyTitle.akima': 'Akima spline',
   'names.spline.natural': 'natural spline',
   'names.spline.clamped': 'clamped spline',
   'names.spline.not-a-knot': 'not-a-knot spline',
@@ -86,6 +112,8 @@ export const en = {
   'names.knots.chordal': 'chordal knots',
   'names.knots.centripetal': 'centripetal knots',
   'names.knots.custom': 'custom knots',
+  'names.modeLabel.curve': 'Curve P(u)',
+  'names.modeLabel.function': 'Function y(x)',
 
   // state/url.ts: what a link or an attribute cannot say
   'url.tooLong': 'The link is too long to be a Spline Lab state ({length} characters; at most {max}).',
@@ -126,6 +154,9 @@ export const en = {
   'url.exerciseKind': 'The setting {name} names the kind {value}; the kinds are {known}.',
   'url.exerciseSeed': 'The setting {name} has the seed {value}; a seed is a whole number from 0 to {max}.',
   'url.exerciseAttempts': 'The setting {name} allows {value} attempts; allow a whole number from 1 to {max}.',
+  'url.knotShapeShape': 'The setting {name} has {value} where "knot,tension,continuity,bias" belongs.',
+  'url.knotShapeRange': 'The setting {name} names knot u{knot}, but there are only {count} points.',
+  'url.knotShapeTwice': 'The setting {name} names knot u{knot} twice.',
   'url.exerciseTarget': 'The setting {name} names the target {value}; a target is an interval, knot or row, a whole number counted from 0.',
   'url.exerciseTargetKind': 'The setting {name} names a target, but a {kind} exercise has none: its answer is a curve.',
 
@@ -162,6 +193,8 @@ export const en = {
   'canvas.lastValidShown': 'The last valid curve is shown, dashed.',
   'canvas.noCurveYet': 'No curve can be drawn through these points yet.',
   'canvas.selected': '{point} of {count} selected, at x {x}, y {y}.',
+  'canvas.arcLengthLegend': 'rings: constant speed, dots: constant u; length {length}',
+  'canvas.overshoot': 'overshoot {beyond}',
 
   // views/canvas/knot-line.ts: the knot line under the canvas
   'knotLine.title': 'Knots u',
@@ -175,6 +208,7 @@ export const en = {
   'knotLine.axisEditable': 'Knot u{index}: arrow keys move it',
   'knotLine.axisReadOnly': 'Knots (computed, read-only)',
   'knotLine.noKnot': 'no knot',
+  'knotLine.functionMode': 'the x values of the points (function mode y(x))',
 
   // views/controls: the curve's settings
   'controls.label': 'Curve settings',
@@ -197,6 +231,12 @@ export const en = {
   'controls.presentHint': 'Presentation mode for a projector: large type, thick lines, high contrast, full screen (Escape leaves)',
   'controls.leavePresentation': 'Leave presentation',
   'controls.leaveHint': 'Back to the editor (Escape in full screen)',
+  'controls.mode': 'Mode',
+  'controls.shapeTension': 'Tension t',
+  'controls.continuity': 'Continuity c',
+  'controls.bias': 'Bias b',
+  'controls.cardinalPreset': 'Cardinal (c = b = 0)',
+  'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Overshoot at a step',
@@ -254,6 +294,8 @@ export const en = {
   'insight.sameLength': 'The two intervals have the same length here, so the three averages agree.',
   'insight.differentLength': 'The two intervals differ in length, so the three averages differ.',
   'insight.slopesAt': 'Slopes at {point}',
+  'insight.arcLength': 'Arc length',
+  'insight.arcLengthHint': 'Where a point moving at constant speed is at equal times (rings), beside one moving at constant u (dots)',
 
   // Small pieces of prose shared by the views
   'format.pair': '({x}, {y})',
@@ -273,6 +315,8 @@ export const en = {
   'points.column.h': 'h_i = u_{i+1} − u_i, the interval from P_i to the next point',
   'points.column.xSlope': 'Slope x′_i = dx/du at u_i (editable at the ends when clamped)',
   'points.column.ySlope': 'Slope y′_i = dy/du at u_i (editable at the ends when clamped)',
+  'points.column.knotShape': "{^subject} at knot u_i (editable: a value typed here is the knot's own)",
+  'points.column.incomingSlope': 'm⁻_i: the slope the interval before P_i ends with (differs from m_i = m⁺_i where c_i ≠ 0)',
   'points.add': 'Add point',
   'points.addAfter': 'Add point after {point}',
   'points.addBeyond': 'Continues the last chord beyond {point}',
@@ -335,6 +379,8 @@ export const en = {
   'matrix.column.valueHint': 'The slope the core computed',
   'matrix.formulaLead': '{family}: no system to solve, each slope is a formula:',
   'matrix.formulaLeadTension': '{family}: no system to solve, each slope is a formula, here c = {tension}:',
+  'matrix.formulaLeadShapes':
+    '{family}: no system to solve, each slope is a formula, here t = {tension}, c = {continuity}, b = {bias} where a knot has no values of its own:',
 
   // views/panels/slope-formulas.ts: the slope formulas of the local methods
   'formulas.closed': 'Closed curve: every knot uses its two neighbours, indices modulo n (P_{−1} = P_{n−1}, P_n = P_0).',
@@ -342,6 +388,16 @@ export const en = {
   'formulas.finiteDifferenceEnds': 'one-sided at the ends: x′_0 = (x_1 − x_0)/h_0 and x′_{n−1} = (x_{n−1} − x_{n−2})/h_{n−2}.',
   'formulas.cardinal': 'x′_i = (1 − c)(h_i v_{i−1} + h_{i−1} v_i)/(h_{i−1} + h_i) with the secant slopes v_i = (x_{i+1} − x_i)/h_i;',
   'formulas.cardinalEnds': 'at the ends: x′_0 = (1 − c) v_0 and x′_{n−1} = (1 − c) v_{n−2}.',
+  'formulas.kochanekBartels':
+    'm⁺_i = (1 − t)((1 + b)(1 + c) h_i v_{i−1} + (1 − b)(1 − c) h_{i−1} v_i)/(h_{i−1} + h_i) starts interval i; m⁻_i, with (1 − c) and (1 + c) exchanged, ends interval i − 1 (in the points table);',
+  'formulas.kochanekBartelsEnds': 'at the ends: (1 − t) v_0 and (1 − t) v_{n−2}.',
+  'formulas.monotone':
+    'y′_i = 0 where v_{i−1} and v_i differ in sign or one is 0, else (w_1 + w_2)/(w_1/v_{i−1} + w_2/v_i) with w_1 = 2h_i + h_{i−1}, w_2 = h_i + 2h_{i−1};',
+  'formulas.monotoneEnds':
+    'at the ends the three-point estimate, limited so that the curve does not overshoot (as SciPy’s PchipInterpolator); x′_i = 1.',
+  'formulas.akima':
+    'y′_i = (|v_{i+1} − v_i| v_{i−1} + |v_{i−1} − v_{i−2}| v_i)/(|v_{i+1} − v_i| + |v_{i−1} − v_{i−2}|), the mean of v_{i−2} and v_{i+1} where both weights are 0;',
+  'formulas.akimaEnds': 'beyond the ends the secants continue along straight lines (as SciPy’s Akima1DInterpolator); x′_i = 1.',
 
   // views/panels/system-table.ts: the rows of the system
   'system.solved': 'solved: x′{index} = {x}, y′{index} = {y}',
@@ -377,6 +433,7 @@ export const en = {
   'plots.jumps': '{name}″ jumps at the knots (by up to {jump}, at {knot} = {u}): the curve is C¹ but not C².',
   'plots.naturalEnds': '{name}″ = 0 at both ends: the natural end condition.',
   'plots.ends': 'At the ends {name}″ = {start} and {end}.',
+  'plots.speed': 'the speed |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
   'share.title': 'Share and export',
@@ -425,6 +482,11 @@ export const en = {
     "The same curve, but SciPy has no cardinal method: the slopes are Spline Lab's numbers, so moving a point in Python does not update them.",
   'snippets.scipy.finiteDifference':
     "The same curve, but SciPy has no finite-difference method: the slopes are Spline Lab's numbers, so moving a point in Python does not update them.",
+  'snippets.scipy.monotone': "The same curve: SciPy's PchipInterpolator on the same x (the knots) and points.",
+  'snippets.scipy.akima':
+    'The same curve: SciPy\'s Akima1DInterpolator (its default method, "akima") on the same x (the knots) and points.',
+  'snippets.scipy.kochanek-bartels':
+    'The same curve, but SciPy has no Kochanek–Bartels method: PPoly holds the cubics Spline Lab computed, so moving a point in Python does not update them.',
   'snippets.d3.ends':
     'At the two ends d3 puts the Bézier handle on the end point (a zero end slope) where Spline Lab uses the one-sided slope, so the first and last intervals differ.',
   'snippets.d3.noPeriodic':
@@ -444,6 +506,13 @@ export const en = {
     'd3 has no finite-difference curve: curveCatmullRom uses the same {knots} but weights the two secant slopes by the opposite interval, where finite differences take their plain average.',
   'snippets.d3.noCustom':
     'd3 has no finite-difference curve, and no custom knots: curveCardinal.tension(0) is the uniform Catmull-Rom curve, which differs where the intervals differ in length.',
+  'snippets.d3.monotone':
+    "d3's curveMonotoneX is monotone too, but takes its slopes from Steffen's method rather than Fritsch–Carlson's, and its ends differ: the curves are close, not the same.",
+  'snippets.d3.akima': 'd3 has no Akima curve; curveMonotoneX is the nearest one that does not overshoot, and differs where the data bend.',
+  'snippets.d3.kochanek-bartels':
+    'd3 has no Kochanek–Bartels curve: curveCardinal with the same tension is the one with continuity and bias 0 on uniform knots, so the curve differs.',
+  'snippets.d3.cardinalShaped':
+    "Continuity and bias are 0 on uniform knots: this is the cardinal spline, and d3's curveCardinal with the same tension is the same curve inside.",
 
   // views/stepper/steps.ts: the stages of the pipeline (the course notes' names)
   'stepper.stage.1': 'Instantiate the curve',
@@ -470,6 +539,21 @@ export const en = {
     'So rows 0 and 2 are the parabola’s: {first} and {last} (its slope is linear in {u}, so on each interval the mean of the end slopes is the secant slope); row 1 is the C² row. The slopes come from this tridiagonal system.',
   'stepper.method.notAKnot':
     'Not-a-knot spline: C² at every inner knot, and {third} continuous at {first} and {last} (the first and last inner knots are not real joins). The slopes come from one tridiagonal system.',
+  'stepper.method.functionMode':
+    'Function mode: the points go from left to right and their x are the knots, u_i = x_i, so the curve is the graph of y(x).',
+  'stepper.method.kochanekBartels':
+    'Kochanek–Bartels spline with tension {tension}, continuity {continuity} and bias {bias} (knots can have their own values, in the points table).',
+  'stepper.method.kochanekBartelsSlopes':
+    'Each knot has two slopes: m⁻ ends the interval before it and m⁺ starts the interval after it; they are equal unless c ≠ 0, which puts a corner in the curve.',
+  'stepper.method.kochanekBartelsCases':
+    'With c = b = 0 it is the cardinal spline with tension t; with t = c = b = 0 the Catmull-Rom spline.',
+  'stepper.method.monotone': 'Monotone cubic (PCHIP, Fritsch–Carlson): the curve is the function y(x) and never overshoots the data.',
+  'stepper.method.monotoneSlopes':
+    'Where the data turn (two secants of different sign, or a flat one) the slope is 0; otherwise it is a weighted harmonic mean of the two secants.',
+  'stepper.method.akima':
+    'Akima spline: the curve is the function y(x); each slope comes from the four nearest secant slopes, weighted by how much they change on either side.',
+  'stepper.method.akimaLines':
+    'Three points on a line keep the slope of that line, so a straight run of data stays straight next to a bend.',
   'stepper.intervals': 'intervals',
   'stepper.givenEndSlopes': 'The given end slopes:',
   'stepper.closedShape': 'A closed curve through n = {n} points: {closing}, so it has {intervals} intervals.',
@@ -576,6 +660,29 @@ export const en = {
   'stepper.position': 'Step {stage} of {stages} · {index} / {count}',
   'stepper.heading': '{stage} · {stageTitle}: {title}',
   'stepper.weighs': 'weighs',
+  'stepper.kochanekBartels.title': 'Slopes at knot {knot}',
+  'stepper.kochanekBartels.inner':
+    'An inner knot: the two secant slopes, weighted by the opposite interval as for the cardinal spline, each scaled by its own factor of tension, continuity and bias.',
+  'stepper.kochanekBartels.innerOwn':
+    'An inner knot: the two secant slopes, weighted by the opposite interval as for the cardinal spline, each scaled by its own factor of tension, continuity and bias (this knot has its own values).',
+  'stepper.kochanekBartels.first':
+    'The first knot has one neighbour: (1 - t) times the one secant slope beside it; continuity and bias have nothing to act on.',
+  'stepper.kochanekBartels.last':
+    'The last knot has one neighbour: (1 - t) times the one secant slope beside it; continuity and bias have nothing to act on.',
+  'stepper.kochanekBartels.corner': 'c ≠ 0, so m⁻ and m⁺ differ: the curve has a corner at this knot.',
+  'stepper.monotone.turn':
+    'The secant slopes on either side differ in sign or one is 0: the data turn here, so the slope is 0 and the curve does not overshoot.',
+  'stepper.monotone.mean':
+    'The secant slopes on either side have the same sign: their weighted harmonic mean, which is never larger than three times the smaller one.',
+  'stepper.monotone.first':
+    'The first knot: the three-point estimate from the two nearest secants, set to 0 if it has the wrong sign, and limited to 3 times the end secant where the data turn.',
+  'stepper.monotone.last':
+    'The last knot: the three-point estimate from the two nearest secants, set to 0 if it has the wrong sign, and limited to 3 times the end secant where the data turn.',
+  'stepper.akima.knot':
+    'The weights are how much the secant slopes change on the far sides: a slope sits closer to the secant on the side where the data are straighter.',
+  'stepper.akima.flat':
+    'The secant slopes do not change on either far side, so both weights are 0: the slope is the mean of the two outer secants instead (as SciPy does).',
+  'stepper.akima.ends': 'Beyond the ends the secant slopes are continued along straight lines: v₋₁ = 2v₀ - v₁, and so on.',
 
   // core/exercise.ts: the exercises the core grades
   'exercise.unknownKind': 'The exercise kind must be one of {known}.',

@@ -20,6 +20,10 @@ export const fr = {
   'limits.subject.knot': 'le nœud u{index}',
   'limits.subject.endSlopeX': 'x′ de la pente imposée s{end}',
   'limits.subject.endSlopeY': 'y′ de la pente imposée s{end}',
+  'limits.subject.knotTension': 'la tension t',
+  'limits.subject.continuity': 'la continuité c',
+  'limits.subject.bias': 'le biais b',
+  'limits.subject.atKnot': '{subject} au nœud u{index}',
 
   // core/input.ts: what the typed entry refuses
   'input.notAnObject': 'L’entrée doit être un objet avec « points ».',
@@ -30,6 +34,12 @@ export const fr = {
   'input.pointsNotList': 'Les points doivent être une liste de couples [x, y].',
   'input.oddInterleaved': 'Des points entrelacés demandent un nombre pair de valeurs (x, y, x, y, …) ; il y en a {got}.',
   'input.pointNotPair': 'Le point P{index} doit être un couple de nombres [x, y].',
+  'input.unknownMode': '« mode » doit être l’une des valeurs {known} ; elle vaut {value}.',
+  'input.functionParametrization':
+    'Une fonction y(x) prend ses nœuds dans les valeurs de x : omettez « parametrization » en mode fonction.',
+  'input.knotShapesNotList': '« knotShapes » doit être une liste avec une entrée par point.',
+  'input.tooManyKnotShapes': 'Il y a {got} formes de nœuds pour {count} points ; donnez-en au plus une par point.',
+  'input.knotShapeNotObject': 'La forme du nœud u{knot} doit être un objet avec tension, continuity et bias.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -60,6 +70,15 @@ export const fr = {
   'error.target-not-in-method':
     'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou not-a-knot sur une courbe ouverte.',
   'error.answer-count-mismatch': 'Cette réponse demande {needed} nombres ; il y en a {got}.',
+  'error.non-finite-knot-shape': 'La tension, la continuité ou le biais au nœud u{index} n’est pas un nombre fini.',
+  'error.knot-shape-count-mismatch':
+    'Kochanek–Bartels demande une tension, une continuité et un biais pour chacun des {needed} points ; {got} ont été donnés.',
+  'error.closed-function': 'Une fonction y(x) ne peut pas être une courbe fermée : ouvrez la courbe ou quittez le mode fonction.',
+  'error.equal-x':
+    'Les points P{index} et P{next} ont le même x, donc une fonction y(x) ne peut pas passer par les deux : déplacez l’un d’eux vers la gauche ou la droite.',
+  'error.x-not-increasing':
+    'Le point P{next} est à gauche de P{index} : en mode fonction les points vont de gauche à droite, dans l’ordre des x.',
+  'error.needs-function-mode': 'Les pentes monotones et d’Akima interpolent une fonction y(x) : passez en mode fonction.',
   'error.point-count-changed':
     'Cet exercice garde ses {needed} points : déplacez-les, sans en ajouter ni en supprimer (la courbe en a {got}).',
 
@@ -67,6 +86,9 @@ export const fr = {
   'names.familyLabel.finite-difference': 'Différences finies',
   'names.familyLabel.cardinal': 'Cardinale',
   'names.familyLabel.natural': 'Spline C² (naturelle)',
+  'names.familyLabel.kochanek-bartels': 'Kochanek–Bartels (tension, continuité, biais)',
+  'names.familyLabel.monotone': 'Cubique monotone (PCHIP)',
+  'names.familyLabel.akima': 'Akima',
   'names.endLabel.natural': 'Naturelle (x″ = 0)',
   'names.endLabel.clamped': 'Pentes imposées',
   'names.endLabel.not-a-knot': 'Not-a-knot',
@@ -77,9 +99,15 @@ export const fr = {
   'names.family.finite-difference': 'différences finies',
   'names.family.cardinal': 'spline cardinale',
   'names.family.natural': 'spline C²',
+  'names.family.kochanek-bartels': 'Kochanek–Bartels',
+  'names.family.monotone': 'cubique monotone',
+  'names.family.akima': 'Akima',
   'names.familyTitle.finite-difference': 'Différences finies',
   'names.familyTitle.cardinal': 'Spline cardinale',
   'names.familyTitle.natural': 'Spline C²',
+  'names.familyTitle.kochanek-bartels': 'Spline de Kochanek–Bartels',
+  'names.familyTitle.monotone': 'Cubique monotone',
+  'names.familyTitle.akima': 'Spline d’Akima',
   'names.spline.natural': 'spline naturelle',
   'names.spline.clamped': 'spline à pentes imposées',
   'names.spline.not-a-knot': 'spline not-a-knot',
@@ -91,6 +119,8 @@ export const fr = {
   'names.knots.chordal': 'nœuds chordaux',
   'names.knots.centripetal': 'nœuds centripètes',
   'names.knots.custom': 'nœuds personnalisés',
+  'names.modeLabel.curve': 'Courbe P(u)',
+  'names.modeLabel.function': 'Fonction y(x)',
 
   // state/url.ts: what a link or an attribute cannot say
   'url.tooLong': 'Le lien est trop long pour être un état de Spline Lab ({length} caractères ; au plus {max}).',
@@ -132,6 +162,9 @@ export const fr = {
   'url.exerciseKind': 'Le réglage {name} désigne le type {value} ; les types sont {known}.',
   'url.exerciseSeed': 'Le réglage {name} a la graine {value} ; une graine est un nombre entier de 0 à {max}.',
   'url.exerciseAttempts': 'Le réglage {name} permet {value} essais ; permettez un nombre entier de 1 à {max}.',
+  'url.knotShapeShape': 'Le réglage {name} contient {value} là où « nœud,tension,continuité,biais » est attendu.',
+  'url.knotShapeRange': 'Le réglage {name} nomme le nœud u{knot}, mais il n’y a que {count} points.',
+  'url.knotShapeTwice': 'Le réglage {name} nomme deux fois le nœud u{knot}.',
   'url.exerciseTarget':
     'Le réglage {name} désigne la cible {value} ; une cible est un intervalle, un nœud ou une ligne, un nombre entier compté à partir de 0.',
   'url.exerciseTargetKind': 'Le réglage {name} désigne une cible, mais un exercice {kind} n’en a pas : sa réponse est une courbe.',
@@ -172,6 +205,8 @@ export const fr = {
   'canvas.lastValidShown': 'La dernière courbe valide est affichée en pointillés.',
   'canvas.noCurveYet': 'Aucune courbe ne peut encore passer par ces points.',
   'canvas.selected': '{point} sélectionné sur {count}, en x = {x}, y = {y}.',
+  'canvas.arcLengthLegend': 'anneaux : vitesse constante, points : u constant ; longueur {length}',
+  'canvas.overshoot': 'dépassement {beyond}',
 
   // views/canvas/knot-line.ts: the knot line under the canvas
   'knotLine.title': 'Nœuds u',
@@ -185,6 +220,7 @@ export const fr = {
   'knotLine.axisEditable': 'Nœud u{index} : les flèches le déplacent',
   'knotLine.axisReadOnly': 'Nœuds (calculés, en lecture seule)',
   'knotLine.noKnot': 'aucun nœud',
+  'knotLine.functionMode': 'les x des points (mode fonction y(x))',
 
   // views/controls: the curve's settings
   'controls.label': 'Réglages de la courbe',
@@ -208,6 +244,12 @@ export const fr = {
     'Mode présentation pour un vidéoprojecteur : gros caractères, traits épais, fort contraste, plein écran (Échap pour quitter)',
   'controls.leavePresentation': 'Quitter la présentation',
   'controls.leaveHint': 'Retour à l’éditeur (Échap en plein écran)',
+  'controls.mode': 'Mode',
+  'controls.shapeTension': 'Tension t',
+  'controls.continuity': 'Continuité c',
+  'controls.bias': 'Biais b',
+  'controls.cardinalPreset': 'Cardinale (c = b = 0)',
+  'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Dépassement à une marche',
@@ -267,6 +309,9 @@ export const fr = {
   'insight.sameLength': 'Les deux intervalles ont ici la même longueur : les trois moyennes coïncident.',
   'insight.differentLength': 'Les deux intervalles n’ont pas la même longueur : les trois moyennes diffèrent.',
   'insight.slopesAt': 'Pentes en {point}',
+  'insight.arcLength': 'Longueur d’arc',
+  'insight.arcLengthHint':
+    'Où se trouve à intervalles de temps égaux un point qui avance à vitesse constante (anneaux), à côté d’un point qui avance à u constant (points)',
 
   // Small pieces of prose shared by the views
   'format.pair': '({x} ; {y})',
@@ -287,6 +332,8 @@ export const fr = {
   'points.column.h': 'h_i = u_{i+1} − u_i, l’intervalle de P_i au point suivant',
   'points.column.xSlope': 'Pente x′_i = dx/du en u_i (modifiable aux extrémités quand les pentes sont imposées)',
   'points.column.ySlope': 'Pente y′_i = dy/du en u_i (modifiable aux extrémités quand les pentes sont imposées)',
+  'points.column.knotShape': '{^subject} au nœud u_i (modifiable : une valeur saisie ici devient celle du nœud)',
+  'points.column.incomingSlope': 'm⁻_i : la pente par laquelle finit l’intervalle avant P_i (diffère de m_i = m⁺_i là où c_i ≠ 0)',
   'points.add': 'Ajouter un point',
   'points.addAfter': 'Ajouter un point après {point}',
   'points.addBeyond': 'Prolonge la dernière corde au-delà de {point}',
@@ -350,6 +397,8 @@ export const fr = {
   'matrix.column.valueHint': 'La pente calculée par le noyau',
   'matrix.formulaLead': '{family} : pas de système à résoudre, chaque pente est donnée par une formule :',
   'matrix.formulaLeadTension': '{family} : pas de système à résoudre, chaque pente est donnée par une formule, ici c = {tension} :',
+  'matrix.formulaLeadShapes':
+    '{family} : pas de système à résoudre, chaque pente est donnée par une formule, ici t = {tension}, c = {continuity}, b = {bias} là où un nœud n’a pas ses propres valeurs :',
 
   // views/panels/slope-formulas.ts: the slope formulas of the local methods
   'formulas.closed': 'Courbe fermée : chaque nœud utilise ses deux voisins, indices modulo n (P_{−1} = P_{n−1}, P_n = P_0).',
@@ -357,6 +406,17 @@ export const fr = {
   'formulas.finiteDifferenceEnds': 'décentrée aux extrémités : x′_0 = (x_1 − x_0)/h_0 et x′_{n−1} = (x_{n−1} − x_{n−2})/h_{n−2}.',
   'formulas.cardinal': 'x′_i = (1 − c)(h_i v_{i−1} + h_{i−1} v_i)/(h_{i−1} + h_i) avec les pentes des sécantes v_i = (x_{i+1} − x_i)/h_i ;',
   'formulas.cardinalEnds': 'aux extrémités : x′_0 = (1 − c) v_0 et x′_{n−1} = (1 − c) v_{n−2}.',
+  'formulas.kochanekBartels':
+    'm⁺_i = (1 − t)((1 + b)(1 + c) h_i v_{i−1} + (1 − b)(1 − c) h_{i−1} v_i)/(h_{i−1} + h_i) commence l’intervalle i ; m⁻_i, avec (1 − c) et (1 + c) échangés, termine l’intervalle i − 1 (dans le tableau des points) ;',
+  'formulas.kochanekBartelsEnds': 'aux extrémités : (1 − t) v_0 et (1 − t) v_{n−2}.',
+  'formulas.monotone':
+    'y′_i = 0 là où v_{i−1} et v_i sont de signes contraires ou l’un est nul, sinon (w_1 + w_2)/(w_1/v_{i−1} + w_2/v_i) avec w_1 = 2h_i + h_{i−1}, w_2 = h_i + 2h_{i−1} ;',
+  'formulas.monotoneEnds':
+    'aux extrémités l’estimation à trois points, limitée pour que la courbe ne dépasse pas (comme PchipInterpolator de SciPy) ; x′_i = 1.',
+  'formulas.akima':
+    'y′_i = (|v_{i+1} − v_i| v_{i−1} + |v_{i−1} − v_{i−2}| v_i)/(|v_{i+1} − v_i| + |v_{i−1} − v_{i−2}|), la moyenne de v_{i−2} et v_{i+1} là où les deux poids sont nuls ;',
+  'formulas.akimaEnds':
+    'au-delà des extrémités les sécantes se prolongent en ligne droite (comme Akima1DInterpolator de SciPy) ; x′_i = 1.',
 
   // views/panels/system-table.ts: the rows of the system
   'system.solved': 'solution : x′{index} = {x}, y′{index} = {y}',
@@ -392,6 +452,7 @@ export const fr = {
   'plots.jumps': '{name}″ fait des sauts aux nœuds (jusqu’à {jump}, en {knot} = {u}) : la courbe est C¹ mais pas C².',
   'plots.naturalEnds': '{name}″ = 0 aux deux extrémités : la condition aux bords naturelle.',
   'plots.ends': 'Aux extrémités, {name}″ = {start} et {end}.',
+  'plots.speed': 'la vitesse |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
   'share.title': 'Partager et exporter',
@@ -440,6 +501,11 @@ export const fr = {
     'La même courbe, mais SciPy n’a pas de méthode cardinale : les pentes sont les nombres de Spline Lab, et déplacer un point en Python ne les met pas à jour.',
   'snippets.scipy.finiteDifference':
     'La même courbe, mais SciPy n’a pas de méthode des différences finies : les pentes sont les nombres de Spline Lab, et déplacer un point en Python ne les met pas à jour.',
+  'snippets.scipy.monotone': 'La même courbe : PchipInterpolator de SciPy sur les mêmes x (les nœuds) et les mêmes points.',
+  'snippets.scipy.akima':
+    'La même courbe : Akima1DInterpolator de SciPy (sa méthode par défaut, « akima ») sur les mêmes x (les nœuds) et les mêmes points.',
+  'snippets.scipy.kochanek-bartels':
+    'La même courbe, mais SciPy n’a pas de méthode de Kochanek–Bartels : PPoly contient les cubiques calculées par Spline Lab, donc déplacer un point en Python ne les met pas à jour.',
   'snippets.d3.ends':
     'Aux deux extrémités, d3 place la poignée de Bézier sur le point extrême (une pente nulle) là où Spline Lab prend la pente décentrée : le premier et le dernier intervalle diffèrent.',
   'snippets.d3.noPeriodic':
@@ -461,6 +527,14 @@ export const fr = {
     'd3 n’a pas de courbe des différences finies : curveCatmullRom prend les mêmes {knots} mais pondère les pentes des deux sécantes par l’intervalle opposé, là où les différences finies en prennent la moyenne simple.',
   'snippets.d3.noCustom':
     'd3 n’a ni courbe des différences finies ni nœuds personnalisés : curveCardinal.tension(0) est la courbe de Catmull-Rom uniforme, qui diffère là où les intervalles n’ont pas la même longueur.',
+  'snippets.d3.monotone':
+    'curveMonotoneX de d3 est monotone aussi, mais prend ses pentes de la méthode de Steffen plutôt que de celle de Fritsch–Carlson, et ses extrémités diffèrent : les courbes sont proches, pas identiques.',
+  'snippets.d3.akima':
+    'd3 n’a pas de courbe d’Akima ; curveMonotoneX est la plus proche qui ne dépasse pas, et diffère là où les données s’infléchissent.',
+  'snippets.d3.kochanek-bartels':
+    'd3 n’a pas de courbe de Kochanek–Bartels : curveCardinal avec la même tension est celle de continuité et de biais nuls sur des nœuds uniformes, donc la courbe diffère.',
+  'snippets.d3.cardinalShaped':
+    'Continuité et biais nuls sur des nœuds uniformes : c’est la spline cardinale, et curveCardinal de d3 avec la même tension donne la même courbe à l’intérieur.',
 
   // views/stepper/steps.ts: the stages of the pipeline (the course notes' names)
   'stepper.stage.1': 'Instancier la courbe',
@@ -487,6 +561,21 @@ export const fr = {
     'Les lignes 0 et 2 sont donc celles de la parabole : {first} et {last} (sa pente est affine en {u}, donc sur chaque intervalle la moyenne des pentes aux extrémités est la pente de la sécante) ; la ligne 1 est la ligne C². Les pentes sont données par ce système tridiagonal.',
   'stepper.method.notAKnot':
     'Spline not-a-knot : C² en chaque nœud intérieur, et {third} continue en {first} et en {last} (le premier et le dernier nœud intérieur ne sont pas de vrais raccords). Les pentes sont données par un seul système tridiagonal.',
+  'stepper.method.functionMode':
+    'Mode fonction : les points vont de gauche à droite et leurs x sont les nœuds, u_i = x_i, donc la courbe est le graphe de y(x).',
+  'stepper.method.kochanekBartels':
+    'Spline de Kochanek–Bartels de tension {tension}, de continuité {continuity} et de biais {bias} (un nœud peut avoir ses propres valeurs, dans le tableau des points).',
+  'stepper.method.kochanekBartelsSlopes':
+    'Chaque nœud a deux pentes : m⁻ termine l’intervalle qui le précède et m⁺ commence celui qui le suit ; elles sont égales sauf si c ≠ 0, ce qui met un angle dans la courbe.',
+  'stepper.method.kochanekBartelsCases':
+    'Avec c = b = 0 c’est la spline cardinale de tension t ; avec t = c = b = 0 la spline de Catmull-Rom.',
+  'stepper.method.monotone': 'Cubique monotone (PCHIP, Fritsch–Carlson) : la courbe est la fonction y(x) et ne dépasse jamais les données.',
+  'stepper.method.monotoneSlopes':
+    'Là où les données tournent (deux sécantes de signes contraires, ou une plate) la pente est nulle ; sinon c’est une moyenne harmonique pondérée des deux sécantes.',
+  'stepper.method.akima':
+    'Spline d’Akima : la courbe est la fonction y(x) ; chaque pente vient des quatre pentes de sécantes les plus proches, pondérées par leur variation de chaque côté.',
+  'stepper.method.akimaLines':
+    'Trois points alignés gardent la pente de leur droite, donc une suite de données alignées reste droite à côté d’un coude.',
   'stepper.intervals': 'intervalles',
   'stepper.givenEndSlopes': 'Les pentes imposées aux extrémités :',
   'stepper.closedShape': 'Une courbe fermée passant par n = {n} points : {closing}, elle a donc {intervals} intervalles.',
@@ -596,6 +685,29 @@ export const fr = {
   'stepper.position': 'Étape {stage} sur {stages} · {index} / {count}',
   'stepper.heading': '{stage} · {stageTitle} : {title}',
   'stepper.weighs': 'pondère',
+  'stepper.kochanekBartels.title': 'Pentes au nœud {knot}',
+  'stepper.kochanekBartels.inner':
+    'Un nœud intérieur : les deux pentes des sécantes, pondérées par l’intervalle opposé comme pour la spline cardinale, chacune multipliée par son propre facteur de tension, de continuité et de biais.',
+  'stepper.kochanekBartels.innerOwn':
+    'Un nœud intérieur : les deux pentes des sécantes, pondérées par l’intervalle opposé comme pour la spline cardinale, chacune multipliée par son propre facteur de tension, de continuité et de biais (ce nœud a ses propres valeurs).',
+  'stepper.kochanekBartels.first':
+    'Le premier nœud n’a qu’un voisin : (1 - t) fois la pente de la seule sécante à côté ; la continuité et le biais n’ont rien sur quoi agir.',
+  'stepper.kochanekBartels.last':
+    'Le dernier nœud n’a qu’un voisin : (1 - t) fois la pente de la seule sécante à côté ; la continuité et le biais n’ont rien sur quoi agir.',
+  'stepper.kochanekBartels.corner': 'c ≠ 0, donc m⁻ et m⁺ diffèrent : la courbe a un angle en ce nœud.',
+  'stepper.monotone.turn':
+    'Les pentes des sécantes de part et d’autre sont de signes contraires ou l’une est nulle : les données tournent ici, donc la pente est nulle et la courbe ne dépasse pas.',
+  'stepper.monotone.mean':
+    'Les pentes des sécantes de part et d’autre ont le même signe : leur moyenne harmonique pondérée, jamais plus grande que trois fois la plus petite.',
+  'stepper.monotone.first':
+    'Le premier nœud : l’estimation à trois points à partir des deux sécantes les plus proches, mise à 0 si elle a le mauvais signe, et limitée à 3 fois la sécante d’extrémité là où les données tournent.',
+  'stepper.monotone.last':
+    'Le dernier nœud : l’estimation à trois points à partir des deux sécantes les plus proches, mise à 0 si elle a le mauvais signe, et limitée à 3 fois la sécante d’extrémité là où les données tournent.',
+  'stepper.akima.knot':
+    'Les poids mesurent la variation des pentes des sécantes plus loin de chaque côté : une pente se rapproche de la sécante du côté où les données sont plus droites.',
+  'stepper.akima.flat':
+    'Les pentes des sécantes ne varient ni d’un côté ni de l’autre, donc les deux poids sont nuls : la pente est alors la moyenne des deux sécantes extérieures (comme le fait SciPy).',
+  'stepper.akima.ends': 'Au-delà des extrémités les pentes des sécantes se prolongent en ligne droite : v₋₁ = 2v₀ - v₁, et ainsi de suite.',
 
   // core/exercise.ts: the exercises the core grades
   'exercise.unknownKind': 'Le type d’exercice doit être l’un de {known}.',

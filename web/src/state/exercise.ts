@@ -110,7 +110,7 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
     knots: curve.knots === undefined ? Array.from({ length: knotCount }, (_, i) => i) : Array.from(curve.knots),
     selectedPoint,
     selectedInterval: target?.type === 'coefficient' ? target.interval : null,
-    overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
+    overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
     exercise: { ...setting, progress: { ...NO_PROGRESS, editable: exercise.kind === 'make-it-so' ? exercise.editable : null } },
   };
 }

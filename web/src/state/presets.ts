@@ -24,7 +24,7 @@ export interface Preset {
 }
 
 /** Every overlay off: what a preset starts from. */
-const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false };
+const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false };
 
 export const PRESETS: readonly Preset[] = [
   {
@@ -127,7 +127,7 @@ export const PRESETS: readonly Preset[] = [
   },
 ];
 
-/** The state with `preset`'s points, method, parametrization and overlays (only those); nothing selected. */
+/** The state with `preset`'s points, method, parametrization and overlays (only those), as a parametric curve with no knot shapes of its own; nothing selected. */
 export function applyPreset(state: EditorState, preset: Preset): EditorState {
   const count = knotCount(preset.points.length, preset.closed);
   return {
@@ -139,6 +139,8 @@ export function applyPreset(state: EditorState, preset: Preset): EditorState {
     tension: preset.tension,
     parametrization: preset.parametrization,
     knots: Array.from({ length: count }, (_, k) => k),
+    mode: 'curve',
+    knotShapes: [],
     selectedPoint: null,
     selectedInterval: null,
     overlays: { ...NO_OVERLAYS, ...preset.overlays },

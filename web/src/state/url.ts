@@ -30,17 +30,23 @@ import { ALL_EXERCISE_KINDS, isCurveKind } from '../core/curve-exercise';
 import { MAX_SEED } from '../core/exercise';
 import {
   ALPHA_SUBJECT,
+  atKnotSubject,
+  BIAS_SUBJECT,
   beyondLimitMessage,
+  CONTINUITY_SUBJECT,
   echo,
   endSlopeSubject,
   isWithinLimit,
+  KNOT_TENSION_SUBJECT,
   knotSubject,
+  outsideSignedUnitRangeMessage,
   outsideUnitRangeMessage,
   pointSubject,
+  SIGNED_UNIT_RANGE,
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from '../core/limits';
-import type { Parametrization, Vec2 } from '../core/types';
+import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
 import {
@@ -97,6 +103,10 @@ export const SETTING_NAMES = [
   'compare',
   'exercise',
   'present',
+  'mode',
+  'continuity',
+  'bias',
+  'knot-shapes',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
@@ -122,6 +132,10 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   overlays: 'overlays',
   exercise: 'exercise',
   present: 'present',
+  mode: 'mode',
+  continuity: 'continuity',
+  bias: 'bias',
+  knotShapes: 'knot-shapes',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -129,11 +143,13 @@ const OVERLAY_FLAGS = {
   comb: 'comb',
   locality: 'locality',
   'slope-inspector': 'slopeInspector',
+  'arc-length': 'arcLength',
 } as const satisfies Record<string, keyof Omit<Overlays, 'compare'>>;
 
 type OverlayFlagName = keyof typeof OVERLAY_FLAGS;
 
-export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural'];
+export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural', 'kochanek-bartels', 'monotone', 'akima'];
+export const CURVE_MODES: readonly CurveMode[] = ['curve', 'function'];
 export const END_CONDITIONS: readonly EndCondition[] = ['natural', 'clamped', 'not-a-knot'];
 export const PARAMETRIZATIONS: readonly Parametrization[] = ['uniform', 'chordal', 'centripetal', 'custom'];
 
@@ -189,6 +205,13 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   if (compare !== null) settings.push(['compare', [compare.family, compare.end, compare.parametrization].join(',')]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
   if (state.present) settings.push(['present', 'true']);
+  // The family of issue 15, written only where it differs from the defaults, so that the links of
+  // the course's three methods stay as they were.
+  if (state.mode !== DEFAULT_STATE.mode) settings.push(['mode', state.mode]);
+  if (state.continuity !== DEFAULT_STATE.continuity) settings.push(['continuity', formatExact(state.continuity)]);
+  if (state.bias !== DEFAULT_STATE.bias) settings.push(['bias', formatExact(state.bias)]);
+  const shapes = formatKnotShapes(state.knotShapes, pointSeparator);
+  if (shapes !== '') settings.push(['knot-shapes', shapes]);
   return settings;
 }
 
@@ -197,6 +220,13 @@ function exerciseOnly(exercise: ExerciseState, present: boolean): Setting[] {
   const settings: Setting[] = [['exercise', formatExercise(exercise)]];
   if (present) settings.push(['present', 'true']);
   return settings;
+}
+
+/** The knots' own shapes as "i,t,c,b" for each knot that has one, e.g. "1,0.5,0,0;3,0,-1,0.25". */
+function formatKnotShapes(shapes: EditorState['knotShapes'], separator: PointSeparator): string {
+  return shapes
+    .flatMap((shape, knot) => (shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias].map(formatExact).join(',')]))
+    .join(separator);
 }
 
 /** The hash of a link to `state`: "#v=1&check=...&points=...". */
@@ -356,6 +386,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     comb: flags === null ? base.overlays.comb : flags.has('comb'),
     locality: flags === null ? base.overlays.locality : flags.has('locality'),
     slopeInspector: flags === null ? base.overlays.slopeInspector : flags.has('slope-inspector'),
+    arcLength: flags === null ? base.overlays.arcLength : flags.has('arc-length'),
     compare: compareText === undefined ? base.overlays.compare : parseCompare(compareText),
   };
 
@@ -376,7 +407,39 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     overlays,
     exercise: read('exercise', parseExercise, base.exercise),
     present: read('present', parseBoolean, base.present),
+    mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), base.mode),
+    continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), base.continuity),
+    bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), base.bias),
+    knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
   };
+}
+
+/** A number from -1 to 1: a continuity or bias, which `subject` names for the shared sentence. */
+function parseSignedUnitInterval(text: string, name: SettingName, subject: Message): number {
+  const value = parseNumber(text, name);
+  if (value < SIGNED_UNIT_RANGE.min || value > SIGNED_UNIT_RANGE.max) throw new SettingError(outsideSignedUnitRangeMessage(subject, text));
+  return value;
+}
+
+/** "i,t,c,b" entries separated by ";" or white space, each knot i below `pointCount` at most once. */
+function parseKnotShapes(text: string, name: SettingName, pointCount: number): (KnotShape | null)[] {
+  const trimmed = text.trim();
+  const shapes: (KnotShape | null)[] = [];
+  if (trimmed === '') return shapes;
+  for (const entry of trimmed.split(/[\s;]+/)) {
+    const match = /^(\d{1,9}),([^,]*),([^,]*),([^,]*)$/.exec(entry);
+    if (match === null) throw settingError('url.knotShapeShape', name, { value: quote(entry) });
+    const knot = Number(match[1]);
+    if (knot >= pointCount) throw settingError('url.knotShapeRange', name, { knot: String(knot), count: pointCount });
+    if (shapes[knot] != null) throw settingError('url.knotShapeTwice', name, { knot: String(knot) });
+    while (shapes.length < knot) shapes.push(null);
+    shapes[knot] = {
+      tension: parseUnitInterval(match[2] ?? '', name, atKnotSubject(KNOT_TENSION_SUBJECT, knot)),
+      continuity: parseSignedUnitInterval(match[3] ?? '', name, atKnotSubject(CONTINUITY_SUBJECT, knot)),
+      bias: parseSignedUnitInterval(match[4] ?? '', name, atKnotSubject(BIAS_SUBJECT, knot)),
+    };
+  }
+  return shapes;
 }
 
 function isSettingName(name: string): name is SettingName {

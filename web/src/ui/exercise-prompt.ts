@@ -116,9 +116,12 @@ export function choiceWords(t: Translator, choice: CurveChoice, question: CurveQ
       ];
       return t('exercise.choice.clamped', { start: slopePair(start), end: slopePair(end) });
     }
-    case 'finite-difference':
-      return t(FAMILY_LABELS['finite-difference']);
+    case 'natural':
+      return t(question === 'method' ? FAMILY_LABELS.natural : END_LABELS.natural);
+    case 'not-a-knot':
+      return t(END_LABELS['not-a-knot']);
     default:
-      return t(question === 'method' ? FAMILY_LABELS.natural : END_LABELS[choice.method]);
+      // Finite differences (and the methods no question offers).
+      return t(FAMILY_LABELS[choice.method]);
   }
 }

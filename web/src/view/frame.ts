@@ -38,13 +38,16 @@ export type ComparedCurve =
 
 /**
  * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
- * like, `describe`) and an exercise's prompt and grade, never solving one.
+ * like, `describe`; arc lengths) and an exercise's prompt and grade, never solving one.
  */
 export type CoreReader = Pick<
   SplineCore,
   | 'evaluate'
   | 'sample'
   | 'describe'
+  | 'lengths'
+  | 'pointsAtEqualLengths'
+  | 'overshoots'
   | 'exercise'
   | 'gradeExercise'
   | 'anyExercise'

@@ -13,7 +13,7 @@ import { knotSubject } from '../../core/limits';
 import { setKnot } from '../../state/curve-edits';
 import { exerciseWithholdsNumbers } from '../../state/exercise';
 import { selectPoint } from '../../state/selection';
-import { element, setText } from '../../ui/cells';
+import { element, setAttribute, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { type LabelBox, placeLabel, publishLabelBoxes } from '../../ui/label-boxes';
 import { PARAMETRIZATION_NAMES } from '../../ui/names';
@@ -173,7 +173,7 @@ class KnotLine implements View {
   }
 
   #editable(frame: Frame): boolean {
-    return frame.state.parametrization === 'custom';
+    return frame.state.parametrization === 'custom' && frame.state.mode !== 'function';
   }
 
   #renderFields(): void {
@@ -191,7 +191,13 @@ class KnotLine implements View {
     );
     setText(
       this.#mode,
-      editable ? t('knotLine.customMode') : this.#context.locked ? computed : `${computed} ${t('knotLine.chooseCustom')}`,
+      editable
+        ? t('knotLine.customMode')
+        : frame.state.mode === 'function'
+          ? t('knotLine.functionMode')
+          : this.#context.locked
+            ? computed
+            : `${computed} ${t('knotLine.chooseCustom')}`,
     );
     setAttribute(this.#index, 'max', String(Math.max(knots.length - 1, 0)));
     // Leave the fields alone while the student is typing into them (a frame may come between a
@@ -440,11 +446,6 @@ class KnotLine implements View {
     this.#keyboardMove = null;
     this.#context.store.endGesture();
   };
-}
-
-/** Sets an attribute only when its value changes: every frame renders, and a write invalidates style even when equal. */
-function setAttribute(target: Element, name: string, value: string): void {
-  if (target.getAttribute(name) !== value) target.setAttribute(name, value);
 }
 
 /** The smallest and largest finite knot ([Infinity, −Infinity] when there is none). */

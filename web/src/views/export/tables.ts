@@ -39,14 +39,15 @@ export const DENSE_LATEX_LIMIT = 12;
 
 const CUBIC_TERMS = 4;
 
-/** "natural, chordal knots, closed" */
-function describe(state: EditorState): string {
+/** "natural, chordal knots, closed": the curve in the exports' English comments and captions. */
+export function describeCurve(state: EditorState): string {
   const method = state.family === 'cardinal' ? `cardinal (c = ${formatNumber(state.tension)})` : methodOf(state);
-  return `${method}, ${state.parametrization} knots, ${state.closed ? 'closed' : 'open'}`;
+  return `${method}, ${state.mode === 'function' ? 'knots u_i = x_i (function y(x))' : `${state.parametrization} knots`}, ${state.closed ? 'closed' : 'open'}`;
 }
 
-/** One row per control point: i, u_i, P_i and the slope m_i = dP/du. */
+/** One row per control point: i, u_i, P_i and the slope m_i = dP/du, and m⁻_i where the method has incoming slopes of its own. */
 export function slopesTable(state: EditorState, solution: Solution): Table {
+  const incoming = solution.incomingSlopes;
   const rows = Array.from({ length: solution.pointCount }, (_, i) => [
     i,
     at(solution.knots, i),
@@ -54,11 +55,12 @@ export function slopesTable(state: EditorState, solution: Solution): Table {
     state.points[i]?.[1] ?? Number.NaN,
     at(solution.slopes, 2 * i),
     at(solution.slopes, 2 * i + 1),
+    ...(incoming === null ? [] : [at(incoming, 2 * i), at(incoming, 2 * i + 1)]),
   ]);
   return {
     id: 'slopes',
     title: 'Slopes',
-    description: describe(state),
+    description: describeCurve(state),
     columns: [
       { key: 'i', latex: 'i', index: true },
       { key: 'u', latex: 'u_i' },
@@ -66,6 +68,12 @@ export function slopesTable(state: EditorState, solution: Solution): Table {
       { key: 'y', latex: 'y_i' },
       { key: 'dx_du', latex: "x'_i" },
       { key: 'dy_du', latex: "y'_i" },
+      ...(incoming === null
+        ? []
+        : [
+            { key: 'dx_du_incoming', latex: "x'^-_i" },
+            { key: 'dy_du_incoming', latex: "y'^-_i" },
+          ]),
     ],
     rows,
   };
@@ -83,7 +91,7 @@ export function coefficientsTable(state: EditorState, solution: Solution): Table
   return {
     id: 'coefficients',
     title: 'Coefficients',
-    description: describe(state),
+    description: describeCurve(state),
     columns: [{ key: 'interval', latex: 'i', index: true }, ...terms('x'), ...terms('y')],
     rows,
   };
@@ -109,7 +117,7 @@ export function systemTable(state: EditorState, solution: Solution): Table | nul
   return {
     id: 'system',
     title: 'Tridiagonal system',
-    description: `${describe(state)}${system.cyclic ? '; cyclic: lower of row 0 and upper of the last row are the corner entries' : ''}`,
+    description: `${describeCurve(state)}${system.cyclic ? '; cyclic: lower of row 0 and upper of the last row are the corner entries' : ''}`,
     columns: [
       { key: 'row', latex: 'i', index: true },
       { key: 'lower', latex: 'A_{i,i-1}' },

@@ -23,12 +23,13 @@ import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { compareSlopes } from './slope-comparison';
 import { INSPECTED_SLOPES } from './slope-inspector';
 
-type Toggle = 'comb' | 'locality' | 'slopeInspector';
+type Toggle = 'comb' | 'locality' | 'slopeInspector' | 'arcLength';
 
 const TOGGLES: readonly (readonly [Toggle, MessageKey, MessageKey])[] = [
   ['comb', 'insight.comb', 'insight.combHint'],
   ['locality', 'insight.locality', 'insight.localityHint'],
   ['slopeInspector', 'insight.slopeInspector', 'insight.slopeInspectorHint'],
+  ['arcLength', 'insight.arcLength', 'insight.arcLengthHint'],
 ];
 
 const NO_COMPARE = 'none';
@@ -57,17 +58,29 @@ function compareOptions(
     ['natural', 'natural'],
     ['natural', 'clamped'],
     ['natural', 'not-a-knot'],
+    ['kochanek-bartels', state.end],
+    // The methods of a function y(x) only; in function mode the knots are the x values, so there are no other knots to compare.
+    ...(state.mode === 'function'
+      ? ([
+          ['monotone', state.end],
+          ['akima', state.end],
+        ] as const)
+      : []),
   ];
   return [
-    {
-      group: t('insight.sameMethod', { method: methodName(t, state.family, state.end) }),
-      options: parametrizations
-        .filter((p) => p !== state.parametrization)
-        .map(
-          (parametrization) =>
-            [compareValue({ family: state.family, end: state.end, parametrization }), t(KNOTS_NAMES[parametrization])] as const,
-        ),
-    },
+    ...(state.mode === 'function'
+      ? []
+      : [
+          {
+            group: t('insight.sameMethod', { method: methodName(t, state.family, state.end) }),
+            options: parametrizations
+              .filter((p) => p !== state.parametrization)
+              .map(
+                (parametrization) =>
+                  [compareValue({ family: state.family, end: state.end, parametrization }), t(KNOTS_NAMES[parametrization])] as const,
+              ),
+          },
+        ]),
     {
       group: t('insight.sameKnots', { knots: t(PARAMETRIZATION_NAMES[state.parametrization]) }),
       options: methods

@@ -48,6 +48,8 @@ const PLOTS: readonly PlotDefinition[] = [
   { title: () => 'y(u)', label: 'plots.y', read: (sample) => sample.value[1] },
   { title: (c) => `${COORDINATE_NAMES[c]}′(u)`, label: 'plots.first', read: (sample, c) => sample.first[c] },
   { title: (c) => `${COORDINATE_NAMES[c]}″(u)`, label: 'plots.second', read: (sample, c) => sample.second[c] },
+  // The speed |P′(u)| = √(x′² + y′²) of the core's derivative: continuous wherever P′ is, 0 at a cusp.
+  { title: () => '|P′(u)|', label: 'plots.speed', read: (sample) => Math.hypot(sample.first[0], sample.first[1]) },
 ];
 const SECOND_DERIVATIVE_PLOT = 3;
 
