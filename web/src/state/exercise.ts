@@ -18,9 +18,10 @@
 import type { CurveChoice, CurveExercise, EditableSetting } from '../core/curve-exercise';
 import { SplineError } from '../core/error';
 import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
+import type { Method } from '../core/types';
 import type { StepPosition } from './derivation';
 import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
-import type { EditorState, PanelName } from './state';
+import type { CurveFamily, EditorState, EndCondition, PanelName } from './state';
 
 export type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
 
@@ -91,8 +92,6 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
   const setting = state.exercise;
   if (setting === null) return state;
   const { curve } = exercise;
-  const { method } = curve;
-  const natural = method === 'natural' || method === 'clamped' || method === 'not-a-knot';
   const pointCount = curve.points.length;
   const knotCount = curve.closed ? pointCount + 1 : pointCount;
   const target = 'target' in exercise ? exercise.target : null;
@@ -101,8 +100,7 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
     ...state,
     points: curve.points,
     closed: curve.closed ?? false,
-    family: natural ? 'natural' : (method ?? 'natural'),
-    end: natural ? method : state.end,
+    ...familyAndEnd(curve.method ?? 'natural', state.end),
     tension: curve.tension ?? state.tension,
     endSlopes: curve.endSlopes ?? state.endSlopes,
     parametrization: curve.parametrization ?? 'uniform',
@@ -164,12 +162,7 @@ export function recordAnswer(
 export function recordPick(state: EditorState, grade: ExerciseGrade, choice: number | null, picked: CurveChoice | null): EditorState {
   const answered = recordAnswer(state, grade, choice === null ? null : [choice], null);
   if (picked === null || exerciseIsOpen(answered.exercise) || answered.exercise?.progress?.correct !== false) return answered;
-  const natural = picked.method === 'natural' || picked.method === 'clamped' || picked.method === 'not-a-knot';
-  const compare = {
-    family: natural ? 'natural' : picked.method,
-    end: natural ? picked.method : answered.end,
-    parametrization: picked.parametrization,
-  } as const;
+  const compare = { ...familyAndEnd(picked.method, answered.end), parametrization: picked.parametrization };
   const same = compare.family === answered.family && compare.end === answered.end && compare.parametrization === answered.parametrization;
   return same ? answered : { ...answered, overlays: { ...answered.overlays, compare } };
 }
@@ -254,6 +247,13 @@ export function targetIndex(target: ExerciseTarget): number {
     case 'thomas-step':
       return target.row;
   }
+}
+
+/** The editor's family and end condition of a core method (state.ts's methodOf backwards); `end` stays for a method without one. */
+function familyAndEnd(method: Method, end: EndCondition): { readonly family: CurveFamily; readonly end: EndCondition } {
+  return method === 'natural' || method === 'clamped' || method === 'not-a-knot'
+    ? { family: 'natural', end: method }
+    : { family: method, end };
 }
 
 function withProgress(state: EditorState, exercise: ExerciseState, progress: ExerciseProgress): EditorState {
