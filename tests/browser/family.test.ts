@@ -170,4 +170,15 @@ describe('arc length', () => {
       expect((await appState(page)).overlays.arcLength).toBe(false);
     });
   });
+  test('the coefficients panel gives each interval its length: 5 for each 3-4-5 step of a straight line', async () => {
+    // Equal steps along a line: every method's curve is the line, traced at constant speed.
+    const link = '#points=0,0;3,4;6,8;9,12&panels=coefficients';
+    await withPage({ url: link, viewport: DESKTOP }, async ({ page }) => {
+      const lengths = page.locator('[data-testid="coefficients"] [data-testid="interval-length"]');
+      await expect.poll(() => lengths.count()).toBe(3);
+      for (const value of await lengths.evaluateAll((cells) => cells.map((cell) => Number((cell as HTMLElement).dataset.value))))
+        expect(value).toBeCloseTo(5, 12);
+      expect(await lengths.first().textContent()).toBe('5');
+    });
+  });
 });

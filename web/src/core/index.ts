@@ -111,6 +111,8 @@ export interface SplineCore {
   describe(solution: Solution): CurveDescription;
   /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
   lengths(solution: Solution): ArcLengths;
+  /** The arc length of one interval, as `lengths` computes it: for a table that shows a few rows of many. */
+  intervalLength(solution: Solution, interval: number): number;
   /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
   pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
   /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
@@ -196,6 +198,7 @@ const CORE: SplineCore = {
   sample,
   describe,
   lengths,
+  intervalLength,
   pointsAtEqualLengths,
   overshoots,
   exercise: makeExercise,
@@ -425,23 +428,33 @@ function outsideWasm(values: Float64Array): Float64Array {
   return values.buffer === wasmMemory().buffer ? values.slice() : values;
 }
 
-function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
+/** Interval `interval`'s coefficients and its two knots, as a wasm call may take them; a RangeError for an interval the solution lacks. */
+function oneInterval(solution: Solution, interval: number): [coefficients: Float64Array, knots: Float64Array] {
   if (!Number.isInteger(interval) || interval < 0 || interval >= solution.intervalCount) {
     throw new RangeError(`interval ${interval} is not in 0..${solution.intervalCount - 1}`);
   }
-  if (!(ubar >= 0 && ubar <= 1)) throw new RangeError(`ū = ${ubar} is not in [0, 1]`);
   const start = NUMBERS_PER_INTERVAL * interval;
-  const numbers = wasmEvaluate(
+  return [
     outsideWasm(solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL)),
     outsideWasm(solution.knots.subarray(interval, interval + 2)),
-    ubar,
-  );
+  ];
+}
+
+function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
+  const [coefficients, knots] = oneInterval(solution, interval);
+  if (!(ubar >= 0 && ubar <= 1)) throw new RangeError(`ū = ${ubar} is not in [0, 1]`);
+  const numbers = wasmEvaluate(coefficients, knots, ubar);
   return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
 }
 
 function lengths(solution: Solution): ArcLengths {
   const intervals = wasmIntervalLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
   return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+}
+
+function intervalLength(solution: Solution, interval: number): number {
+  const [coefficients, knots] = oneInterval(solution, interval);
+  return wasmIntervalLengths(coefficients, knots)[0] ?? Number.NaN;
 }
 
 function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {

@@ -331,6 +331,7 @@ export const en = {
   'coefficients.column.coordinate': 'The coordinate: x above, y below',
   'coefficients.column.coordinateName': 'coordinate',
   'coefficients.column.a': 'a{k} of x (first line) and of y (second line)',
+  'coefficients.column.length': 'L_i, the arc length of interval i: ∫ |P′(u)| du from u_i to u_{i+1}',
   'coefficients.tableLabel': 'Hermite coefficients a0 to a3 of x and of y, one row per interval',
   'coefficients.scrollerLabel': 'Coefficients table: the arrow keys select an interval',
   'coefficients.rowTitle': 'From P{from} to P{to}',

@@ -347,6 +347,7 @@ export const fr = {
   'coefficients.column.coordinate': 'La coordonnée : x en haut, y en bas',
   'coefficients.column.coordinateName': 'coordonnée',
   'coefficients.column.a': 'a{k} de x (première ligne) et de y (seconde ligne)',
+  'coefficients.column.length': 'L_i, la longueur d’arc de l’intervalle i : ∫ |P′(u)| du de u_i à u_{i+1}',
   'coefficients.tableLabel': 'Coefficients de Hermite a0 à a3 de x et de y, une rangée par intervalle',
   'coefficients.scrollerLabel': 'Tableau des coefficients : les flèches sélectionnent un intervalle',
   'coefficients.rowTitle': 'De P{from} à P{to}',

@@ -42,7 +42,7 @@ export type ComparedCurve =
  */
 export type CoreReader = Pick<
   SplineCore,
-  'evaluate' | 'sample' | 'describe' | 'lengths' | 'pointsAtEqualLengths' | 'overshoots' | 'exercise' | 'gradeExercise'
+  'evaluate' | 'sample' | 'describe' | 'lengths' | 'intervalLength' | 'pointsAtEqualLengths' | 'overshoots' | 'exercise' | 'gradeExercise'
 >;
 
 /** Where links and snippets point, given by the app (the page, the element or embed.html). */

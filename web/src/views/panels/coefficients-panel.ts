@@ -3,7 +3,8 @@
  * local cubic x(ū) = a0 + a1 ū + a2 ū² + a3 ū³ and the same for y, with the Hermite formulas
  *   a0 = x_i,  a1 = x'_i h_i,  a2 = 3(x_{i+1} - x_i) - 2 x'_i h_i - x'_{i+1} h_i,
  *   a3 = 2(x_i - x_{i+1}) + x'_i h_i + x'_{i+1} h_i,
- * as the core computed them. Each cell carries the exact value in data-value.
+ * as the core computed them, and the interval's arc length L_i = ∫ |P′(u)| du over [u_i, u_{i+1}]
+ * (the core's Gauss–Legendre, for the rows on screen). Each cell carries the exact value in data-value.
  */
 
 import { NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL } from '../../core/layout';
@@ -18,8 +19,8 @@ const ROW_HEIGHT_PX = 48;
 /** a0..a3: the coefficients of one coordinate. */
 const COEFFICIENT_COUNT = PAIRS_PER_INTERVAL;
 
-/** The interval, the coordinate labels, then a0..a3. */
-const COLUMN_COUNT = 2 + COEFFICIENT_COUNT;
+/** The interval, the coordinate labels, a0..a3, then the arc length. */
+const COLUMN_COUNT = 3 + COEFFICIENT_COUNT;
 
 const AXES = ['x', 'y'] as const;
 
@@ -36,6 +37,8 @@ interface IntervalRow extends VirtualRow {
   readonly label: HTMLTableCellElement;
   /** In the order of Solution.coefficients: a0x, a0y, a1x, ... */
   readonly cells: readonly NumberCell<HTMLDivElement>[];
+  /** L_i, on the row's first line. */
+  readonly length: NumberCell<HTMLDivElement>;
 }
 
 export const createCoefficientsPanel: ViewFactory = (root, context) => {
@@ -55,6 +58,7 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
   );
   for (let k = 0; k < COEFFICIENT_COUNT; k++)
     header.append(columnHeader(withSubscripts(`a_${k}`), t('coefficients.column.a', { k: String(k) })));
+  header.append(columnHeader(withSubscripts('L_i'), t('coefficients.column.length')));
   const table = panelTable<IntervalRow>({
     table: {
       label: t('coefficients.tableLabel'),
@@ -80,6 +84,7 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
         const offset = NUMBERS_PER_INTERVAL * index;
         const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
         for (const [k, cell] of row.cells.entries()) cell.set(coefficients[offset + k] ?? null, scales[k % 2]);
+        row.length.set(context.core.intervalLength(frame.solution, index));
       };
     },
   });
@@ -111,7 +116,9 @@ function createIntervalRow(): IntervalRow {
       (cells[2 * k + 1] as NumberCell<HTMLDivElement>).element,
     ),
   );
-  const tr = element('tr', 'sl-row', label, axisLabels, ...columns);
+  const length = new NumberCell(element('div', 'sl-line'));
+  length.element.dataset.testid = 'interval-length';
+  const tr = element('tr', 'sl-row', label, axisLabels, ...columns, element('td', 'sl-number', length.element));
   tr.style.height = `${ROW_HEIGHT_PX}px`;
-  return { element: tr, index: -1, label, cells };
+  return { element: tr, index: -1, label, cells, length };
 }
