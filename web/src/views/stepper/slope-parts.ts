@@ -6,7 +6,7 @@
 import { isClosed, pointAt, secantSlope, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import type { Solution, Vec2 } from '../../core/types';
 import { type DerivationLine, type Formula, frac, texNumber, texPair } from '../../ui/tex';
-import type { StepInput, StepValue } from './step-types';
+import { block, type Paragraph, type Step, type StepInput, type StepValue } from './step-types';
 
 /** The two coordinates every formula acts on separately. */
 export const COORDINATES = [
@@ -36,6 +36,20 @@ export function indexLabel(index: number, n: number, closed: boolean): string {
 }
 
 /** m_knot, rounded with the scale the points panel gives it: the larger of |x′| and |y′|. */
+/**
+ * Stage 3's sub-step at knot k of a method whose slope is a formula of the secants: the secants it
+ * takes (if shown), then the formula with the student's numbers; the value shown is the core's m_k.
+ */
+export function knotSlopeStep(k: number, input: StepInput, prose: Paragraph[], secants: Formula[], formula: Formula): Step {
+  return {
+    title: input.t('stepper.local.title', { knot: k }),
+    prose,
+    blocks: secants.length === 0 ? [block([formula])] : [block(secants), block([formula])],
+    values: [slopeValue(input.solution, k)],
+    evaluation: null,
+  };
+}
+
 export function slopeValue(solution: Solution, knot: number): StepValue {
   const slope = slopeAt(solution, knot);
   const scale = Math.max(Math.abs(slope[0]), Math.abs(slope[1]));

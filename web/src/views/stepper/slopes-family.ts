@@ -9,7 +9,7 @@ import { incomingSlopeAt, isClosed, secantSlope, slopeAt, spanAt } from '../../c
 import type { Vec2 } from '../../core/types';
 import { knotShapeAt } from '../../state/family-edits';
 import { type Formula, frac, texNumber, texOperand } from '../../ui/tex';
-import { coordinateLines, indexLabel, secantFormula, slopeValue } from './slope-parts';
+import { coordinateLines, indexLabel, knotSlopeStep, secantFormula, slopeValue } from './slope-parts';
 import { block, type Paragraph, paragraph, type Step, type StepInput, type StepValue } from './step-types';
 
 /** Whether knot k has an interval on both sides (every knot of a closed curve). */
@@ -135,13 +135,7 @@ export function monotoneStep(k: number, input: StepInput): Step {
     };
     prose = paragraph(input.t, k === 0 ? 'stepper.monotone.first' : 'stepper.monotone.last');
   }
-  return {
-    title: input.t('stepper.local.title', { knot: k }),
-    prose: [prose],
-    blocks: [block(secants), block([formula])],
-    values: [slopeValue(solution, k)],
-    evaluation: null,
-  };
+  return knotSlopeStep(k, input, [prose], secants, formula);
 }
 
 /**
@@ -204,11 +198,5 @@ export function akimaStep(k: number, input: StepInput): Step {
       };
   const prose: Paragraph[] = [paragraph(input.t, negligible ? 'stepper.akima.flat' : 'stepper.akima.knot')];
   if (k < 2 || k > n - 3) prose.push(paragraph(input.t, 'stepper.akima.ends'));
-  return {
-    title: input.t('stepper.local.title', { knot: k }),
-    prose,
-    blocks: [block(secants), block([formula])],
-    values: [slopeValue(solution, k)],
-    evaluation: null,
-  };
+  return knotSlopeStep(k, input, prose, secants, formula);
 }

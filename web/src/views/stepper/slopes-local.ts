@@ -7,8 +7,8 @@
 import { isClosed, pointAt, secantSlope, slopeAt, spanAt } from '../../core/curve-parts';
 import type { Vec2 } from '../../core/types';
 import { type Formula, frac, texNumber, texOperand } from '../../ui/tex';
-import { coordinateLines, indexLabel, secantFormula, slopeValue } from './slope-parts';
-import { block, math, type Paragraph, paragraph, type Step, type StepInput } from './step-types';
+import { coordinateLines, indexLabel, knotSlopeStep, secantFormula } from './slope-parts';
+import { math, type Paragraph, paragraph, type Step, type StepInput } from './step-types';
 
 /** Finite differences at knot k: the plain average of v_{k-1} and v_k, one-sided at open ends. */
 export function finiteDifferenceStep(k: number, input: StepInput): Step {
@@ -48,13 +48,7 @@ export function finiteDifferenceStep(k: number, input: StepInput): Step {
     };
     prose = paragraph(input.t, k === 0 ? 'stepper.local.firstOneSided' : 'stepper.local.lastOneSided', { secant: math(`v_{${a}}`) });
   }
-  return {
-    title: input.t('stepper.local.title', { knot: k }),
-    prose: [prose],
-    blocks: [block([formula])],
-    values: [slopeValue(solution, k)],
-    evaluation: null,
-  };
+  return knotSlopeStep(k, input, [prose], [], formula);
 }
 
 /** Cardinal at knot k: (1-c) times the Catmull-Rom tangent, the secants weighted by the opposite interval. */
@@ -106,11 +100,5 @@ export function cardinalStep(k: number, input: StepInput): Step {
     };
     prose.push(paragraph(input.t, k === 0 ? 'stepper.local.firstScaled' : 'stepper.local.lastScaled', { scale: math('1 - c') }));
   }
-  return {
-    title: input.t('stepper.local.title', { knot: k }),
-    prose,
-    blocks: [block(secants), block([formula])],
-    values: [slopeValue(solution, k)],
-    evaluation: null,
-  };
+  return knotSlopeStep(k, input, prose, secants, formula);
 }
