@@ -5,6 +5,9 @@
 //! end points and slopes into the local cubic a0 + a1 ū + a2 ū² + a3 ū³ ([`Hermite`]).
 //! The C2 methods also return the tridiagonal system they solved and the Thomas algorithm's
 //! steps ([`TridiagonalSystem`], [`ThomasSteps`]), so that a front end can show them.
+//! One interval's cubic also has a Hermite and a Bézier form, with the basis matrices between the
+//! three and de Casteljau's construction ([`hermite_to_power`], [`de_casteljau`]); the uniform cubic
+//! B-spline on the same points is the approximating curve to compare with ([`uniform_bspline`]).
 //!
 //! ```
 //! use spline_core::{solve, DVec2, Method, Options, Parametrization};
@@ -16,11 +19,13 @@
 #![forbid(unsafe_code)]
 
 mod accuracy;
+mod bspline;
 mod curve;
 mod describe;
 mod error;
 mod exercise;
 mod finite;
+mod forms;
 mod hermite;
 mod knots;
 mod slopes;
@@ -28,6 +33,10 @@ mod solve;
 mod tridiagonal;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
+pub use bspline::{
+    bspline_min_points, bspline_segment_points, uniform_bspline, BSPLINE_TO_BEZIER,
+    BSPLINE_TO_POWER, MIN_POINTS_BSPLINE_CLOSED, MIN_POINTS_BSPLINE_OPEN,
+};
 pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
 pub use describe::{
     describe, describe_intervals, quadratic_roots_inside, Continuity, Crossing, Cusp, Description,
@@ -38,6 +47,10 @@ pub use error::SplineError;
 pub use exercise::{
     agrees_to_shown_digits, Answer, Axis, Exercise, ExerciseKind, Given, Grade, Quantity, Slip,
     Target, ThomasQuantity, MAX_GRADED_DIGITS, MIN_GRADED_DIGITS, ROW_ANSWER_COUNT,
+};
+pub use forms::{
+    apply, bezier_to_hermite, de_casteljau, hermite_to_bezier, hermite_to_power, multiply, Basis,
+    DeCasteljau, HermiteForm, BEZIER_TO_POWER, POWER_TO_BEZIER,
 };
 pub use glam::DVec2;
 pub use hermite::{Hermite, HermitePoint};
