@@ -16,9 +16,10 @@
 #![forbid(unsafe_code)]
 
 use spline_core::{
-    Answer, Axis, Continuity, Curve, DVec2, Description, Exercise, ExerciseKind, Given, Grade,
-    Hermite, HermitePoint, Method, Options, Parametrization, Sample, Spline, SplineError, Target,
-    Trend, TridiagonalSystem, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION, NUMBERS_PER_INTERVAL,
+    Answer, Axis, Basis, Continuity, Curve, DVec2, DeCasteljau, Description, Exercise,
+    ExerciseKind, Given, Grade, Hermite, HermitePoint, Method, Options, Parametrization, Sample,
+    Spline, SplineError, Target, Trend, TridiagonalSystem, BEZIER_TO_POWER, BSPLINE_TO_BEZIER,
+    DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION, NUMBERS_PER_INTERVAL,
 };
 use std::slice;
 
@@ -838,6 +839,83 @@ impl CurveDescription {
     }
 }
 
+/// The forms of the interval whose [`NUMBERS_PER_INTERVAL`] coefficients a0..a3 and two knots u_i,
+/// u_{i+1} are given (its power form is those coefficients, its Bézier form B = M_B⁻¹ a), 56 numbers:
+/// its Hermite form P_i, P_{i+1}, m_i, m_{i+1} interleaved ([`Hermite::hermite_form`]), then, row by
+/// row, M_H(h) ([`spline_core::hermite_to_power`]), M_HB(h) ([`spline_core::hermite_to_bezier`]) and
+/// M_B ([`BEZIER_TO_POWER`]). Empty if fewer coefficients or knots are given.
+#[wasm_bindgen]
+pub fn cubic_forms(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
+    intervals(coefficients, knots)
+        .next()
+        .map_or_else(Vec::new, |hermite| {
+            let form = hermite.hermite_form();
+            let matrices = [
+                spline_core::hermite_to_power(hermite.h),
+                spline_core::hermite_to_bezier(hermite.h),
+                BEZIER_TO_POWER,
+            ];
+            flat_points(&form.column())
+                .chain(matrices.iter().flat_map(flat_matrix))
+                .collect()
+        })
+}
+
+/// De Casteljau's construction at `t` on the Bézier points B0..B3 (interleaved, 8 numbers), 12
+/// numbers: the first level's three points, the second level's two, and the point B(t)
+/// ([`spline_core::de_casteljau`]). Empty if fewer than 8 numbers are given.
+#[wasm_bindgen]
+pub fn de_casteljau(bezier: &[f64], t: f64) -> Vec<f64> {
+    to_points(bezier)
+        .first_chunk::<4>()
+        .map_or_else(Vec::new, |bezier| {
+            let DeCasteljau {
+                first,
+                second,
+                point,
+            } = spline_core::de_casteljau(*bezier, t);
+            flat_points(&first)
+                .chain(flat_points(&second))
+                .chain([point.x, point.y])
+                .collect()
+        })
+}
+
+/// The uniform cubic B-spline on the control points `points` (interleaved), read like a solve's
+/// result: its joints' knots 0, 1, .., the slopes there and a0..a3 of each segment
+/// ([`spline_core::uniform_bspline`]); no system.
+#[wasm_bindgen]
+pub fn uniform_bspline(points: &[f64], closed: bool) -> Result<SolveResult, SolveError> {
+    spline_core::uniform_bspline(to_points(points), closed)
+        .map(SolveResult::with_system)
+        .map_err(|error| SolveError { error })
+}
+
+/// The Bézier form of one B-spline segment drawn by D_k .. D_{k+3} (interleaved, 8 numbers), 24
+/// numbers: M_SB row by row ([`BSPLINE_TO_BEZIER`], the 1/3, 2/3 rule), then B0..B3 = M_SB D
+/// interleaved. Empty if fewer than 8 numbers are given.
+#[wasm_bindgen]
+pub fn bspline_segment_bezier(control: &[f64]) -> Vec<f64> {
+    to_points(control)
+        .first_chunk::<4>()
+        .map_or_else(Vec::new, |control| {
+            let bezier = spline_core::apply(&BSPLINE_TO_BEZIER, *control);
+            flat_matrix(&BSPLINE_TO_BEZIER)
+                .chain(flat_points(&bezier))
+                .collect()
+        })
+}
+
+/// The numbers of `points`, interleaved.
+fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
+    points.iter().flat_map(|point| [point.x, point.y])
+}
+
+/// The 16 numbers of `matrix`, row by row.
+fn flat_matrix(matrix: &Basis) -> impl Iterator<Item = f64> + '_ {
+    matrix.iter().flatten().copied()
+}
+
 /// The intervals described by flat coefficients ([`NUMBERS_PER_INTERVAL`] each) and the knots
 /// u_0, u_1, ... that bound them (h_i = u_{i+1} - u_i), as many as both cover.
 fn intervals<'a>(coefficients: &'a [f64], knots: &'a [f64]) -> impl Iterator<Item = Hermite> + 'a {
@@ -1121,5 +1199,54 @@ mod tests {
         assert_eq!(crossings.len(), 6);
         assert_eq!((crossings[0], crossings[2]), (0.0, 2.0));
         assert!((crossings[4] - 1.0).abs() < 1e-6 && (crossings[5] - 1.0).abs() < 1e-6);
+    }
+    #[test]
+    fn the_forms_of_one_interval_come_as_the_hermite_form_then_three_matrices() {
+        // x(ū) = ū³ on u in [2, 4]: P_i = 0, P_{i+1} = (1, 0), m_i = 0, m_{i+1} = 3/h = (1.5, 0).
+        let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let forms = cubic_forms(&coefficients, &[2.0, 4.0]);
+        assert_eq!(forms.len(), 8 + 3 * 16);
+        assert_eq!(&forms[..8], &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.5, 0.0]);
+        // M_H(2)'s second row is (0, 0, h, 0); M_B's last row is (-1, 3, -3, 1).
+        assert_eq!(&forms[12..16], &[0.0, 0.0, 2.0, 0.0]);
+        assert_eq!(&forms[52..56], &[-1.0, 3.0, -3.0, 1.0]);
+        assert!(cubic_forms(&coefficients, &[2.0]).is_empty());
+    }
+
+    #[test]
+    fn de_casteljau_gives_three_then_two_then_one_point() {
+        let bezier = [0.0, 0.0, 0.0, 2.0, 2.0, 2.0, 2.0, 0.0];
+        let levels = de_casteljau(&bezier, 0.5);
+        assert_eq!(
+            levels,
+            [0.0, 1.0, 1.0, 2.0, 2.0, 1.0, 0.5, 1.5, 1.5, 1.5, 1.0, 1.5]
+        );
+        assert!(de_casteljau(&bezier[..6], 0.5).is_empty());
+    }
+
+    #[test]
+    fn a_uniform_bspline_reads_like_a_curve_without_a_system() {
+        let result = uniform_bspline(&SQUARE, true).expect("a closed square");
+        assert_eq!(part(&result, Part::Knots), [0.0, 1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(
+            part(&result, Part::Coefficients).len(),
+            4 * NUMBERS_PER_INTERVAL
+        );
+        assert!(part(&result, Part::Diagonal).is_empty());
+        let error = uniform_bspline(&SQUARE[..6], false)
+            .err()
+            .expect("three points are too few open");
+        assert_eq!(
+            (error.code(), error.needed()),
+            ("too-few-points".into(), Some(4))
+        );
+        // D = (0,0), (6,0), (6,6), (0,6): B0 = (5, 1), B1 = (6, 2), B2 = (6, 4), B3 = (5, 5).
+        let segment = bspline_segment_bezier(&[0.0, 0.0, 6.0, 0.0, 6.0, 6.0, 0.0, 6.0]);
+        assert_eq!(segment.len(), 16 + 8);
+        let bezier: Vec<f64> = segment[16..]
+            .iter()
+            .map(|x| (x * 1e9).round() / 1e9)
+            .collect();
+        assert_eq!(bezier, [5.0, 1.0, 6.0, 2.0, 6.0, 4.0, 5.0, 5.0]);
     }
 }

@@ -23,18 +23,31 @@ import {
   makeExercise,
   type SlipValues,
 } from './exercise';
+import {
+  type BSplineSegmentBezier,
+  type CubicForms,
+  type DeCasteljauConstruction,
+  type FourPoints,
+  readBSplineSegmentBezier,
+  readCubicForms,
+  readDeCasteljau,
+} from './forms';
 import { toWasmArguments, type WasmSolveArguments } from './input';
-import { COORDINATES, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
+import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
 import initWasm, {
   initSync,
   Part,
   SolveError as WasmSolveError,
   type SolveResult as WasmSolveResult,
+  bspline_segment_bezier as wasmBSplineSegmentBezier,
+  cubic_forms as wasmCubicForms,
+  de_casteljau as wasmDeCasteljau,
   describe as wasmDescribe,
   evaluate as wasmEvaluate,
   sample as wasmSample,
   solve as wasmSolve,
+  uniform_bspline as wasmUniformBSpline,
 } from './wasm/spline_wasm.js';
 
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
@@ -70,6 +83,8 @@ export type {
   ThomasQuantity,
 } from './exercise';
 export { EXERCISE_KINDS, GIVEN_SYMBOLS, MAX_SEED, readAnswer } from './exercise';
+export type { Basis, BSplineSegmentBezier, CubicForms, DeCasteljauConstruction, FourPoints, HermiteForm } from './forms';
+export { bsplineSegmentBeside, bsplineSegmentPoints } from './forms';
 export * from './layout';
 export * from './limits';
 export * from './types';
@@ -91,6 +106,8 @@ export interface SolveOptions {
 export interface Solver {
   /** One wasm solve; the previous result is freed once this one succeeds. */
   solve(input: SplineInput, options?: SolveOptions): Solution;
+  /** The uniform cubic B-spline on `input`'s points (its `closed` too; nothing else is read), held as a solve's result is. */
+  bspline(input: SplineInput): Solution;
   /** Frees the result held (the last Solution returned can no longer be read). */
   release(): void;
 }
@@ -106,6 +123,18 @@ export interface SplineCore {
   sample(solution: Solution, perInterval: number): Samples;
   /** What the curve looks like (rises and falls, extrema, overshoots, continuity, cusps, loops), computed by the core from a solution. */
   describe(solution: Solution): CurveDescription;
+  /** `interval`'s Hermite, power and Bézier forms and the basis matrices between them, computed by the core from a solution. */
+  forms(solution: Solution, interval: number): CubicForms;
+  /** De Casteljau's construction at ū in [0, 1] on `interval`'s Bézier points, computed by the core. */
+  deCasteljau(solution: Solution, interval: number, ubar: number): DeCasteljauConstruction;
+  /**
+   * The uniform cubic B-spline on `input`'s points (open: n - 3 segments, closed: n; nothing but the
+   * points and `closed` is read), copied out as a Solution: a Hermite spline through its joints,
+   * knots 0, 1, ..., no system.
+   */
+  bspline(input: SplineInput): Solution;
+  /** The Bézier points of the B-spline segment drawn by the control points D_k .. D_{k+3}, and the matrix M_SB. */
+  bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier;
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -170,6 +199,10 @@ const CORE: SplineCore = {
   evaluate,
   sample,
   describe,
+  forms,
+  deCasteljau,
+  bspline,
+  bsplineSegmentBezier,
   exercise: makeExercise,
   gradeExercise,
   exerciseAnswer,
@@ -196,12 +229,18 @@ function createSolver(): Solver {
     held.result.free();
     held = null;
   };
+  /** Keeps `result` (freeing the one held before) and returns its Solution. */
+  const hold = (result: WasmSolveResult): Solution => {
+    release();
+    held = { result, view: new ResultView(result, bezier) };
+    return held.view;
+  };
   return {
     solve(input, options = {}) {
-      const result = solveInWasm(toWasmArguments(input), options);
-      release();
-      held = { result, view: new ResultView(result, bezier) };
-      return held.view;
+      return hold(solveInWasm(toWasmArguments(input), options));
+    },
+    bspline(input) {
+      return hold(bsplineInWasm(toWasmArguments(input)));
     },
     release,
   };
@@ -233,6 +272,26 @@ function solveInWasm(args: WasmSolveArguments, options: SolveOptions): WasmSolve
     );
   } catch (cause) {
     throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+  }
+}
+
+/** The wasm B-spline of `args`' points (counted as a solve: it is a curve of the frame); the core's error becomes a SplineError. */
+function bsplineInWasm(args: WasmSolveArguments): WasmSolveResult {
+  wasmSolves += 1;
+  try {
+    return wasmUniformBSpline(args.points, args.closed);
+  } catch (cause) {
+    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+  }
+}
+
+/** The uniform cubic B-spline on `input`'s points, copied out; the wasm result is freed before it returns. */
+function bspline(input: SplineInput): Solution {
+  const result = bsplineInWasm(toWasmArguments(input));
+  try {
+    return copySolution(new ResultView(result, { buffer: new Float64Array(0) }));
+  } finally {
+    result.free();
   }
 }
 
@@ -390,11 +449,8 @@ function outsideWasm(values: Float64Array): Float64Array {
 }
 
 function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
-  if (!Number.isInteger(interval) || interval < 0 || interval >= solution.intervalCount) {
-    throw new RangeError(`interval ${interval} is not in 0..${solution.intervalCount - 1}`);
-  }
-  if (!(ubar >= 0 && ubar <= 1)) throw new RangeError(`ū = ${ubar} is not in [0, 1]`);
-  const start = NUMBERS_PER_INTERVAL * interval;
+  const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
+  checkUbar(ubar);
   const numbers = wasmEvaluate(
     outsideWasm(solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL)),
     outsideWasm(solution.knots.subarray(interval, interval + 2)),
@@ -425,4 +481,39 @@ function describe(solution: Solution): CurveDescription {
   } finally {
     description.free();
   }
+}
+
+/** The interval index checked against `solution`: a whole number below its interval count. */
+function checkedInterval(solution: Solution, interval: number): number {
+  if (!Number.isInteger(interval) || interval < 0 || interval >= solution.intervalCount) {
+    throw new RangeError(`interval ${interval} is not in 0..${solution.intervalCount - 1}`);
+  }
+  return interval;
+}
+
+/** Throws unless ū is in [0, 1]. */
+function checkUbar(ubar: number): void {
+  if (!(ubar >= 0 && ubar <= 1)) throw new RangeError(`ū = ${ubar} is not in [0, 1]`);
+}
+
+function forms(solution: Solution, interval: number): CubicForms {
+  const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
+  const numbers = wasmCubicForms(
+    outsideWasm(solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL)),
+    outsideWasm(solution.knots.subarray(interval, interval + 2)),
+  );
+  const { a0, a1, a2, a3 } = coefficientsOf(solution, interval);
+  const h = (solution.knots[interval + 1] ?? Number.NaN) - (solution.knots[interval] ?? Number.NaN);
+  return readCubicForms(numbers, interval, h, [a0, a1, a2, a3], bezierOf(solution, interval));
+}
+
+function deCasteljau(solution: Solution, interval: number, ubar: number): DeCasteljauConstruction {
+  const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
+  checkUbar(ubar);
+  const numbers = wasmDeCasteljau(outsideWasm(solution.bezier.subarray(start, start + NUMBERS_PER_INTERVAL)), ubar);
+  return readDeCasteljau(numbers, interval, ubar, bezierOf(solution, interval));
+}
+
+function bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier {
+  return readBSplineSegmentBezier(wasmBSplineSegmentBezier(Float64Array.from(control.flat())), control);
 }

@@ -1,0 +1,158 @@
+/**
+ * The core entry's forms of one cubic, de Casteljau and the uniform B-spline, against their
+ * defining equations: the Hermite form is the curve's points and slopes, each matrix maps one form
+ * onto the other, de Casteljau's point is the curve at ū, and the B-spline is C2 with the values
+ * worked out by hand in the Rust tests (crates/spline-core/tests/forms.rs).
+ */
+import { beforeAll, describe, expect, it } from 'vitest';
+import {
+  type Basis,
+  bsplineSegmentBeside,
+  bsplineSegmentPoints,
+  type FourPoints,
+  loadSplineCore,
+  pairAt,
+  type SplineCore,
+  SplineError,
+  type SplineInput,
+  type Vec2,
+  wasmSolveCount,
+} from '../../web/src/core';
+
+let core: SplineCore;
+
+beforeAll(async () => {
+  core = await loadSplineCore();
+});
+
+const POINTS: Vec2[] = [
+  [-3, -1],
+  [-1.5, 1.5],
+  [0.5, 0.8],
+  [2, 2.2],
+  [3.5, -0.5],
+];
+/** Chordal knots, so that every h_i differs from 1. */
+const CURVE: SplineInput = { points: POINTS, method: 'natural', parametrization: 'chordal' };
+const DIGITS = 12;
+
+/** M G, row by row, for x and y alike. */
+function apply(matrix: Basis, column: FourPoints): Vec2[] {
+  return matrix.map((row): Vec2 => [
+    row.reduce((sum, weight, j) => sum + weight * (column[j] as Vec2)[0], 0),
+    row.reduce((sum, weight, j) => sum + weight * (column[j] as Vec2)[1], 0),
+  ]);
+}
+
+function expectPointsClose(actual: readonly Vec2[], expected: readonly Vec2[]): void {
+  expect(actual.length).toBe(expected.length);
+  actual.forEach((point, k) => {
+    expect(point[0]).toBeCloseTo((expected[k] as Vec2)[0], DIGITS);
+    expect(point[1]).toBeCloseTo((expected[k] as Vec2)[1], DIGITS);
+  });
+}
+
+describe('the forms of one interval', () => {
+  it('are the points and slopes of the curve, and each matrix maps one form onto the next', () => {
+    const solution = core.solve(CURVE);
+    for (let i = 0; i < solution.intervalCount; i += 1) {
+      const forms = core.forms(solution, i);
+      expect(forms.h).toBeCloseTo(Math.hypot(POINTS[i + 1]![0] - POINTS[i]![0], POINTS[i + 1]![1] - POINTS[i]![1]), DIGITS);
+      const { start, end, startSlope, endSlope } = forms.hermite;
+      expectPointsClose([start, end], [POINTS[i]!, POINTS[i + 1]!]);
+      expectPointsClose([startSlope, endSlope], [pairAt(solution.slopes, i), pairAt(solution.slopes, i + 1)]);
+      const hermite: FourPoints = [start, end, startSlope, endSlope];
+      expectPointsClose(apply(forms.hermiteToPower, hermite), forms.power);
+      expectPointsClose(apply(forms.hermiteToBezier, hermite), forms.bezier);
+      expectPointsClose(apply(forms.bezierToPower, forms.bezier), forms.power);
+      // The knots enter where MATH.md says: a1 = h m_i, B1 = P_i + h m_i / 3.
+      expect(forms.hermiteToPower[1]).toEqual([0, 0, forms.h, 0]);
+      expect(forms.hermiteToBezier[1]?.[2]).toBeCloseTo(forms.h / 3, DIGITS);
+    }
+  });
+
+  it('refuses an interval the solution does not have', () => {
+    const solution = core.solve(CURVE);
+    expect(() => core.forms(solution, 4)).toThrow(RangeError);
+    expect(() => core.deCasteljau(solution, 0, 1.5)).toThrow(RangeError);
+  });
+});
+
+describe("de Casteljau's construction", () => {
+  it('ends on the curve at ū, each level dividing the legs of the one before at ū', () => {
+    const solution = core.solve(CURVE);
+    for (const ubar of [0, 0.2, 0.5, 0.9, 1]) {
+      const construction = core.deCasteljau(solution, 2, ubar);
+      expectPointsClose([construction.point], [core.evaluate(solution, 2, ubar).value]);
+      const between = (a: Vec2, b: Vec2): Vec2 => [(1 - ubar) * a[0] + ubar * b[0], (1 - ubar) * a[1] + ubar * b[1]];
+      const [b0, b1, b2, b3] = construction.control;
+      expectPointsClose(construction.first, [between(b0, b1), between(b1, b2), between(b2, b3)]);
+      const [f0, f1, f2] = construction.first;
+      expectPointsClose(construction.second, [between(f0, f1), between(f1, f2)]);
+    }
+  });
+});
+
+describe('the uniform cubic B-spline', () => {
+  const SQUARE: Vec2[] = [
+    [0, 0],
+    [6, 0],
+    [6, 6],
+    [0, 6],
+  ];
+
+  it('of a square starts at (5, 1), passes (5.75, 3) and ends at (5, 5)', () => {
+    const bspline = core.bspline({ points: SQUARE });
+    expect(bspline.intervalCount).toBe(1);
+    expectPointsClose(
+      [0, 0.5, 1].map((t) => core.evaluate(bspline, 0, t).value),
+      [
+        [5, 1],
+        [5.75, 3],
+        [5, 5],
+      ],
+    );
+    // Its Bézier points by the 1/3, 2/3 rule are the Bézier form of its one segment.
+    const segment = core.bsplineSegmentBezier(bsplineSegmentPoints(SQUARE, 0));
+    expectPointsClose(segment.bezier, [
+      [5, 1],
+      [6, 2],
+      [6, 4],
+      [5, 5],
+    ]);
+    expectPointsClose(segment.bezier, [0, 1, 2, 3].map((k) => pairAt(bspline.bezier, k)));
+  });
+
+  it('is C2 at every joint, open and closed, as the core describes it', () => {
+    for (const closed of [false, true]) {
+      const bspline = core.bspline({ points: POINTS, closed, method: 'cardinal' });
+      expect(bspline.intervalCount).toBe(closed ? POINTS.length : POINTS.length - 3);
+      const joints = core.describe(bspline).joints;
+      expect(joints.length).toBeGreaterThan(0);
+      for (const joint of joints) expect(joint.continuity).toBe(2);
+    }
+  });
+
+  it('lies beside the interpolating curve: segment i - 1 beside interval i, none at the ends of an open curve', () => {
+    expect([0, 1, 2, 3].map((i) => bsplineSegmentBeside(5, false, i))).toEqual([null, 0, 1, null]);
+    expect([0, 1, 4].map((i) => bsplineSegmentBeside(5, true, i))).toEqual([4, 0, 3]);
+    expect(bsplineSegmentPoints(POINTS, 4)).toEqual([POINTS[4], POINTS[0], POINTS[1], POINTS[2]]);
+  });
+
+  it('names what is wrong with too few points, and counts as one solve', () => {
+    const before = wasmSolveCount();
+    const error = (() => {
+      try {
+        core.bspline({ points: SQUARE.slice(0, 3) });
+      } catch (cause) {
+        return cause;
+      }
+      return null;
+    })();
+    expect(error).toBeInstanceOf(SplineError);
+    expect((error as SplineError).code).toBe('too-few-points');
+    expect((error as SplineError).message).toBe('This curve needs at least 4 points; it has 3.');
+    expect(core.bspline({ points: SQUARE.slice(0, 3), closed: true }).intervalCount).toBe(3);
+    expect(wasmSolveCount() - before).toBe(2);
+  });
+});
