@@ -75,6 +75,7 @@ function randomState(random: () => number): EditorState {
           }
         : null,
     present: random() < 0.5,
+    formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.formsUbar,
   };
 }
 
@@ -130,6 +131,7 @@ describe('round trips', () => {
       overlays: { ...DEFAULT_STATE.overlays, compare: { family: 'cardinal', end: 'natural', parametrization: 'chordal' } },
       exercise: { kind: 'slope', seed: 3, attemptsAllowed: 2, progress: null },
       present: true,
+      formsUbar: 0.25,
     };
     const written = new Set(encodeSettings(state).map(([name]) => name));
     for (const field of Object.keys(state) as (keyof EditorState)[]) expect(written).toContain(SETTING_OF_FIELD[field]);

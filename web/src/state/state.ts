@@ -18,12 +18,15 @@ export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
 export const PARABOLA_POINT_COUNT = 3;
 
 /** Side panels that can be shown. */
-export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots';
+export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots' | 'forms';
 
-export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots'];
+export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms'];
 
 /** The most control points the editor takes (adding, loading a link, or an element attribute). */
 export const MAX_POINTS = 10_000;
+
+/** The ū of the Forms panel's de Casteljau construction until the student moves it: the middle of the interval. */
+export const DEFAULT_FORMS_UBAR = 0.5;
 
 /** The number of steps of the course's pipeline that the stepper follows. */
 export const PIPELINE_STEPS = 4;
@@ -58,6 +61,8 @@ export interface EditorState {
   readonly exercise: ExerciseState | null;
   /** Presentation mode, for a projector: large type, thick lines, high contrast, the canvas large (full screen where allowed). */
   readonly present: boolean;
+  /** The ū in [0, 1] of the de Casteljau construction the Forms panel shows on the selected interval. */
+  readonly formsUbar: number;
 }
 
 /** The canvas overlays that show why methods differ (issue: step through the derivation). */
@@ -98,6 +103,7 @@ export const DEFAULT_STATE: EditorState = {
   overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
   exercise: null,
   present: false,
+  formsUbar: DEFAULT_FORMS_UBAR,
 };
 
 /** Whether `state`'s slopes come from the tridiagonal system (the C2 family: natural, clamped, not-a-knot). */

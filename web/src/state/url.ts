@@ -43,6 +43,7 @@ import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-s
 import {
   ALL_PANELS,
   type CurveFamily,
+  DEFAULT_FORMS_UBAR,
   DEFAULT_STATE,
   type EditorState,
   type EndCondition,
@@ -94,6 +95,7 @@ export const SETTING_NAMES = [
   'compare',
   'exercise',
   'present',
+  'forms-ubar',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
@@ -119,6 +121,7 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   overlays: 'overlays',
   exercise: 'exercise',
   present: 'present',
+  formsUbar: 'forms-ubar',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -162,7 +165,7 @@ const CHECK_DIGITS = 8;
 /**
  * The settings that reproduce `state`, in SETTING_NAMES order. Knots are written only for the
  * custom parametrization (otherwise they follow from the points), the selections and the compare
- * curve only when set.
+ * curve only when set, the Forms panel's ū only when moved from the middle.
  */
 export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
   const settings: Setting[] = [
@@ -184,6 +187,7 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   if (compare !== null) settings.push(['compare', [compare.family, compare.end, compare.parametrization].join(',')]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
   if (state.present) settings.push(['present', 'true']);
+  if (state.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.formsUbar)]);
   return settings;
 }
 
@@ -360,6 +364,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     overlays,
     exercise: read('exercise', parseExercise, base.exercise),
     present: read('present', parseBoolean, base.present),
+    formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
   };
 }
 

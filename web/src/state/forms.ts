@@ -1,0 +1,12 @@
+/**
+ * What the Forms panel changes: the ū of its de Casteljau construction. Like the stepper's ū, a
+ * view setting rather than an edit of the curve: the panel applies it without an undo step.
+ */
+import type { EditorState } from './state';
+
+/** The state with the de Casteljau construction at ū = `ubar`, kept in [0, 1]; the same state for a value that is not a finite number. */
+export function setFormsUbar(state: EditorState, ubar: number): EditorState {
+  if (!Number.isFinite(ubar)) return state;
+  const kept = Math.min(1, Math.max(0, ubar));
+  return state.formsUbar === kept ? state : { ...state, formsUbar: kept };
+}
