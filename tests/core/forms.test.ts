@@ -38,10 +38,12 @@ const DIGITS = 12;
 
 /** M G, row by row, for x and y alike. */
 function apply(matrix: Basis, column: FourPoints): Vec2[] {
-  return matrix.map((row): Vec2 => [
-    row.reduce((sum, weight, j) => sum + weight * (column[j] as Vec2)[0], 0),
-    row.reduce((sum, weight, j) => sum + weight * (column[j] as Vec2)[1], 0),
-  ]);
+  return matrix.map(
+    (row): Vec2 => [
+      row.reduce((sum, weight, j) => sum + weight * (column[j] as Vec2)[0], 0),
+      row.reduce((sum, weight, j) => sum + weight * (column[j] as Vec2)[1], 0),
+    ],
+  );
 }
 
 function expectPointsClose(actual: readonly Vec2[], expected: readonly Vec2[]): void {
@@ -57,9 +59,11 @@ describe('the forms of one interval', () => {
     const solution = core.solve(CURVE);
     for (let i = 0; i < solution.intervalCount; i += 1) {
       const forms = core.forms(solution, i);
-      expect(forms.h).toBeCloseTo(Math.hypot(POINTS[i + 1]![0] - POINTS[i]![0], POINTS[i + 1]![1] - POINTS[i]![1]), DIGITS);
+      const [from, to] = [POINTS[i] as Vec2, POINTS[i + 1] as Vec2];
+      // Chordal knots: h_i = |P_{i+1} - P_i|.
+      expect(forms.h).toBeCloseTo(Math.hypot(to[0] - from[0], to[1] - from[1]), DIGITS);
       const { start, end, startSlope, endSlope } = forms.hermite;
-      expectPointsClose([start, end], [POINTS[i]!, POINTS[i + 1]!]);
+      expectPointsClose([start, end], [from, to]);
       expectPointsClose([startSlope, endSlope], [pairAt(solution.slopes, i), pairAt(solution.slopes, i + 1)]);
       const hermite: FourPoints = [start, end, startSlope, endSlope];
       expectPointsClose(apply(forms.hermiteToPower, hermite), forms.power);
@@ -120,7 +124,10 @@ describe('the uniform cubic B-spline', () => {
       [6, 4],
       [5, 5],
     ]);
-    expectPointsClose(segment.bezier, [0, 1, 2, 3].map((k) => pairAt(bspline.bezier, k)));
+    expectPointsClose(
+      segment.bezier,
+      [0, 1, 2, 3].map((k) => pairAt(bspline.bezier, k)),
+    );
   });
 
   it('is C2 at every joint, open and closed, as the core describes it', () => {

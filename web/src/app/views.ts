@@ -11,6 +11,7 @@ import { createControls } from '../views/controls/controls';
 import { createDescriptionView } from '../views/description/description-view';
 import { createExerciseView } from '../views/exercise/exercise-view';
 import { createSharePanel } from '../views/export/share-panel';
+import { createFormsPanel } from '../views/forms/forms-panel';
 import { overlayLayers } from '../views/overlays';
 import { createInsightControls } from '../views/overlays/insight-controls';
 import { createCoefficientsPanel } from '../views/panels/coefficients-panel';
@@ -35,6 +36,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['matrix', createMatrixPanel, SIDE],
   ['stepper', createStepperPanel, SIDE],
   ['plots', createPlotsPanel, SIDE],
+  ['forms', createFormsPanel, SIDE],
   ['share', createSharePanel, SIDE],
   // Last in the column, so that the panels keep their places; the canvas names the description
   // (aria-describedby), so a screen reader hears it wherever it is.

@@ -15,6 +15,9 @@ export type FourPoints = readonly [Vec2, Vec2, Vec2, Vec2];
 /** A 4×4 basis matrix, row by row: out_k = Σ_j M[k][j] in_j, for x and y alike. */
 export type Basis = readonly (readonly number[])[];
 
+/** The fewest control points of an open uniform cubic B-spline: its one segment takes four (the core's MIN_POINTS_BSPLINE_OPEN). */
+export const MIN_BSPLINE_POINTS_OPEN = 4;
+
 /** Numbers in one basis matrix. */
 const MATRIX_NUMBERS = 16;
 /** The size of a matrix's side, and the count of points in a form. */
@@ -80,9 +83,7 @@ export function fourPointsAt(numbers: ArrayLike<number>, first: number): FourPoi
 
 /** The 4×4 matrix whose 16 numbers, row by row, start at `start` of `numbers`. */
 export function matrixAt(numbers: ArrayLike<number>, start: number): Basis {
-  return Array.from({ length: SIDE }, (_, k) =>
-    Array.from({ length: SIDE }, (_, j) => numbers[start + SIDE * k + j] ?? Number.NaN),
-  );
+  return Array.from({ length: SIDE }, (_, k) => Array.from({ length: SIDE }, (_, j) => numbers[start + SIDE * k + j] ?? Number.NaN));
 }
 
 /**
@@ -129,7 +130,7 @@ export function readBSplineSegmentBezier(numbers: ArrayLike<number>, control: Fo
 export function bsplineSegmentBeside(pointCount: number, closed: boolean, interval: number): number | null {
   if (closed) return pointCount >= 3 ? (interval - 1 + pointCount) % pointCount : null;
   const segment = interval - 1;
-  return segment >= 0 && segment + 3 < pointCount ? segment : null;
+  return segment >= 0 && segment + MIN_BSPLINE_POINTS_OPEN <= pointCount ? segment : null;
 }
 
 /** D_k .. D_{k+3}, the control points of B-spline segment k (indices modulo n). */

@@ -84,7 +84,7 @@ export type {
 } from './exercise';
 export { EXERCISE_KINDS, GIVEN_SYMBOLS, MAX_SEED, readAnswer } from './exercise';
 export type { Basis, BSplineSegmentBezier, CubicForms, DeCasteljauConstruction, FourPoints, HermiteForm } from './forms';
-export { bsplineSegmentBeside, bsplineSegmentPoints } from './forms';
+export { bsplineSegmentBeside, bsplineSegmentPoints, MIN_BSPLINE_POINTS_OPEN } from './forms';
 export * from './layout';
 export * from './limits';
 export * from './types';

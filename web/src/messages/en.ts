@@ -780,6 +780,33 @@ export const en = {
   'audio.stopped': 'Stopped.',
   'audio.noCurve': 'There is no curve to play.',
   'audio.noAudio': 'This browser cannot play sound (no Web Audio).',
+
+  // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'forms.title': 'Forms of one cubic',
+  'forms.intro':
+    'The cubic of one interval written three ways: by its end points and slopes (the Hermite form), by its coefficients (the power form) and by four control points (the Bézier form). A basis matrix turns one form into another. The knots enter through h_i: the slopes m are per unit of u, while ū runs from 0 to 1.',
+  'forms.intervalLabel': 'Interval',
+  'forms.intervalRange': 'from P_{{from}} to P_{{to}}',
+  'forms.contentLabel': 'The forms of the interval (a wide matrix scrolls sideways)',
+  'forms.hermiteHeading': 'Hermite form',
+  'forms.hermiteText': 'The two end points and the slopes dP/du there, as the slope method computed them.',
+  'forms.powerHeading': 'Power form',
+  'forms.powerText':
+    'P(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³. The Hermite matrix M_H turns the Hermite form into the coefficients (the Coefficients panel lists them for every interval):',
+  'forms.bezierHeading': 'Bézier form',
+  'forms.bezierText':
+    'P(ū) = (1 − ū)³ B_0 + 3(1 − ū)²ū B_1 + 3(1 − ū)ū² B_2 + ū³ B_3. The inner control points lie a third of h_i m along the tangents:',
+  'forms.bezierToPowerText': 'and back to the coefficients with a matrix that is the same for every interval:',
+  'forms.casteljauHeading': 'De Casteljau at ū',
+  'forms.casteljauText':
+    'Cut each leg of the control polygon at ū, then each leg of the new points, until one point is left: it is P(ū). The canvas draws the construction while this panel is open.',
+  'forms.ubarLabel': 'ū, where the de Casteljau construction cuts the legs',
+  'forms.bsplineHeading': 'Uniform cubic B-spline',
+  'forms.bsplineText':
+    'An approximating curve on the same points: C² everywhere, it passes near the points, not through them. Its piece beside interval {interval} is drawn by the four points P{first} to P{last}, and the 1/3, 2/3 rule gives its Bézier points:',
+  'forms.bsplineNone': 'An open B-spline has no piece beside the first or the last interval: choose an interval from 1 to {last}.',
+  'forms.bsplineFewPoints': 'An open uniform B-spline needs at least 4 points; this curve has {count}.',
+  'forms.casteljauLabel': 'de Casteljau at ū = {ubar}',
 } as const;
 
 /** A language's messages: every key of the English catalogue, no other. */

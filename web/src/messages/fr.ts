@@ -803,4 +803,32 @@ export const fr = {
   'audio.stopped': 'Arrêté.',
   'audio.noCurve': 'Il n’y a pas de courbe à jouer.',
   'audio.noAudio': 'Ce navigateur ne peut pas jouer de son (pas de Web Audio).',
+
+  // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'forms.title': 'Les formes d’une cubique',
+  'forms.intro':
+    'La cubique d’un intervalle écrite de trois façons : par ses extrémités et ses pentes (la forme de Hermite), par ses coefficients (la forme polynomiale) et par quatre points de contrôle (la forme de Bézier). Une matrice de base fait passer d’une forme à l’autre. Les nœuds interviennent par h_i : les pentes m sont par unité de u, tandis que ū va de 0 à 1.',
+  'forms.intervalLabel': 'Intervalle',
+  'forms.intervalRange': 'de P_{{from}} à P_{{to}}',
+  'forms.contentLabel': 'Les formes de l’intervalle (une matrice large défile horizontalement)',
+  'forms.hermiteHeading': 'Forme de Hermite',
+  'forms.hermiteText': 'Les deux extrémités et les pentes dP/du en ces points, telles que la méthode les a calculées.',
+  'forms.powerHeading': 'Forme polynomiale',
+  'forms.powerText':
+    'P(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³. La matrice de Hermite M_H donne les coefficients à partir de la forme de Hermite (le panneau Coefficients les donne pour chaque intervalle) :',
+  'forms.bezierHeading': 'Forme de Bézier',
+  'forms.bezierText':
+    'P(ū) = (1 − ū)³ B_0 + 3(1 − ū)²ū B_1 + 3(1 − ū)ū² B_2 + ū³ B_3. Les points de contrôle intérieurs sont au tiers de h_i m le long des tangentes :',
+  'forms.bezierToPowerText': 'et retour aux coefficients, par une matrice qui est la même pour tous les intervalles :',
+  'forms.casteljauHeading': 'De Casteljau en ū',
+  'forms.casteljauText':
+    'Coupez chaque côté du polygone de contrôle en ū, puis chaque côté des nouveaux points, jusqu’à ce qu’il reste un seul point : c’est P(ū). La zone de tracé montre la construction tant que ce panneau est ouvert.',
+  'forms.ubarLabel': 'ū, où la construction de De Casteljau coupe les côtés',
+  'forms.bsplineHeading': 'B-spline cubique uniforme',
+  'forms.bsplineText':
+    'Une courbe d’approximation sur les mêmes points : C² partout, elle passe près des points, pas par eux. Son morceau à côté de l’intervalle {interval} est tracé par les quatre points P{first} à P{last}, et la règle du tiers et des deux tiers donne ses points de Bézier :',
+  'forms.bsplineNone':
+    'Une B-spline ouverte n’a pas de morceau à côté du premier ni du dernier intervalle : choisissez un intervalle de 1 à {last}.',
+  'forms.bsplineFewPoints': 'Une B-spline uniforme ouverte demande au moins 4 points ; cette courbe en a {count}.',
+  'forms.casteljauLabel': 'De Casteljau en ū = {ubar}',
 } as const satisfies Catalogue;

@@ -10,3 +10,15 @@ export function setFormsUbar(state: EditorState, ubar: number): EditorState {
   const kept = Math.min(1, Math.max(0, ubar));
   return state.formsUbar === kept ? state : { ...state, formsUbar: kept };
 }
+
+/** The interval the Forms panel shows: the selected one while it is on a curve of `intervalCount` intervals, else the first (null: no interval). */
+export function formsInterval(state: EditorState, intervalCount: number): number | null {
+  if (intervalCount <= 0) return null;
+  const selected = state.selectedInterval;
+  return selected !== null && selected < intervalCount ? selected : 0;
+}
+
+/** Whether the Forms panel, and with it the de Casteljau construction on the canvas, is open. */
+export function formsAreOpen(state: EditorState): boolean {
+  return state.panels.includes('forms');
+}

@@ -44,9 +44,14 @@ export function texOperand(value: number, scale = 0): string {
   return text.startsWith('-') ? `\\left(${text}\\right)` : text;
 }
 
-/** A point or vector as a row pair (x, y). */
-export function texPair(value: Vec2): string {
-  return `\\left(${texNumber(value[0])},\\ ${texNumber(value[1])}\\right)`;
+/** A point or vector as a row pair (x, y); `scale` as in texNumber. */
+export function texPair(value: Vec2, scale = 0): string {
+  return `\\left(${texNumber(value[0], scale)},\\ ${texNumber(value[1], scale)}\\right)`;
+}
+
+/** A matrix in brackets, row by row, from entries already written in TeX. */
+export function bmatrix(rows: readonly (readonly string[])[]): string {
+  return `\\begin{bmatrix}${rows.map((row) => row.join(' & ')).join(' \\\\ ')}\\end{bmatrix}`;
 }
 
 /** A subscripted symbol such as x_{i+1}; the subscript is our own index text. */

@@ -38,9 +38,13 @@ export type ComparedCurve =
 
 /**
  * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
- * like, `describe`) and an exercise's prompt and grade, never solving one.
+ * like, `describe`; an interval's forms and de Casteljau's construction; a B-spline segment's
+ * Bézier form) and an exercise's prompt and grade, never solving one.
  */
-export type CoreReader = Pick<SplineCore, 'evaluate' | 'sample' | 'describe' | 'exercise' | 'gradeExercise'>;
+export type CoreReader = Pick<
+  SplineCore,
+  'evaluate' | 'sample' | 'describe' | 'exercise' | 'gradeExercise' | 'forms' | 'deCasteljau' | 'bsplineSegmentBezier'
+>;
 
 /** Where links and snippets point, given by the app (the page, the element or embed.html). */
 export interface Addresses {

@@ -1,14 +1,23 @@
 /**
  * The teaching overlays, drawn after the curve in this order: the locality shading under
- * everything, the compared curve, the curvature comb, the slope inspector, and the point the
- * stepper evaluates on top. Each draws only when its toggle in state.overlays is on (the
- * evaluation point: while the stepper shows step 4's point at ū).
+ * everything, the compared curve, the curvature comb, the slope inspector, de Casteljau's
+ * construction, and the point the stepper evaluates on top. Each draws only when its toggle in
+ * state.overlays is on (de Casteljau's construction: while the Forms panel is open; the evaluation
+ * point: while the stepper shows step 4's point at ū).
  */
 import type { CanvasLayer } from '../../view/layer';
 import { combLayer } from './comb';
 import { compareLayer } from './compare';
+import { deCasteljauLayer } from './de-casteljau';
 import { evaluationPointLayer } from './evaluation-point';
 import { localityLayer } from './locality';
 import { slopeInspectorLayer } from './slope-inspector';
 
-export const overlayLayers: readonly CanvasLayer[] = [localityLayer, compareLayer, combLayer, slopeInspectorLayer, evaluationPointLayer];
+export const overlayLayers: readonly CanvasLayer[] = [
+  localityLayer,
+  compareLayer,
+  combLayer,
+  slopeInspectorLayer,
+  deCasteljauLayer,
+  evaluationPointLayer,
+];

@@ -5,7 +5,7 @@
  * system or an interval selects it, which highlights it in the canvas and the panels.
  *
  * Previous / next: the buttons, or ← and → while the stepper has focus. Formulas are typeset by
- * KaTeX, loaded the first time the panel is open (./math-renderer.ts).
+ * KaTeX, loaded the first time the panel is open (ui/math-renderer.ts).
  *
  * Typesetting is the stepper's cost. When only the numbers of the step on screen change (a point
  * is dragged, a slider moves), its values are shown at once and its prose and formulas are
@@ -28,12 +28,12 @@ import {
 import { type EditorState, PIPELINE_STEPS } from '../../state/state';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
 import { formatComputed, formatNumber } from '../../ui/format';
+import { loadMathRenderer, type MathRenderer } from '../../ui/math-renderer';
 import { type PlotColor, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { blockTex, texNumber } from '../../ui/tex';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import { type IdleTask, type IdleWork, runWhenIdle } from './idle-work';
-import { loadMathRenderer, type MathRenderer } from './math-renderer';
 import { HERMITE_BASIS } from './stage-draw';
 import { numbersOf, type Paragraph, type Step, type StepInput, valuePath } from './step-types';
 import { buildStep, STAGE_TITLES } from './steps';

@@ -1,6 +1,6 @@
 /**
  * Typesetting with KaTeX, loaded on first use (a dynamic import), so that a visit that never opens
- * the stepper does not download it. KaTeX's stylesheet is bundled by Vite (its fonts become
+ * the stepper or the Forms panel does not download it. KaTeX's stylesheet is bundled by Vite (its fonts become
  * files next to the app, their URLs relative to the module) and adopted as a constructable
  * stylesheet, which the CSP's style-src 'self' allows.
  *

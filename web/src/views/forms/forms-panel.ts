@@ -1,0 +1,268 @@
+/**
+ * The Forms panel: for the selected interval (the first while none is), the cubic's Hermite form
+ * G_H = (P_i, P_{i+1}, m_i, m_{i+1}), its power form a0..a3 and its Bézier form B0..B3, with the
+ * basis matrices between them, first in symbols and then with the student's numbers
+ * (a = M_H(h_i) G_H, B = M_HB(h_i) G_H, a = M_B B); a slider for the ū of de Casteljau's
+ * construction, which the canvas draws while the panel is open (views/overlays/de-casteljau.ts),
+ * with its levels' numbers; and the uniform cubic B-spline's piece beside the interval with its
+ * Bézier conversion (the 1/3, 2/3 rule).
+ *
+ * Everything comes from the core through the frame's solution (core.forms, core.deCasteljau,
+ * core.bsplineSegmentBezier: readings of a solution, never a solve). KaTeX typesets the formulas
+ * with MathML beside them, which screen readers read; each formula carries its exact numbers in
+ * data-values.
+ */
+
+import { bsplineSegmentBeside, bsplineSegmentPoints, type FourPoints, MIN_BSPLINE_POINTS_OPEN, type Vec2 } from '../../core';
+import { formsInterval, setFormsUbar } from '../../state/forms';
+import { selectInterval } from '../../state/selection';
+import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
+import { formatNumber } from '../../ui/format';
+import { loadMathRenderer, type MathRenderer } from '../../ui/math-renderer';
+import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { PanelShell } from '../../view/panel-shell';
+import {
+  bezierToPowerTex,
+  bsplineBezierTex,
+  bsplineNumbersTex,
+  deCasteljauLevelsTex,
+  deCasteljauRuleTex,
+  hermiteTex,
+  hermiteToBezierNumbersTex,
+  hermiteToBezierSymbolsTex,
+  hermiteToPowerNumbersTex,
+  hermiteToPowerSymbolsTex,
+  intervalLengthTex,
+} from './forms-tex';
+
+/** The ū slider's resolution. */
+const UBAR_STEP = 0.01;
+/** What a formula shows until KaTeX is there (never raw TeX). */
+const LOADING_TEXT = '…';
+
+/** The formulas of the panel, in document order. */
+const FORMULAS = [
+  'hermite',
+  'length',
+  'hermiteToPower',
+  'power',
+  'hermiteToBezier',
+  'bezier',
+  'bezierToPower',
+  'casteljauRule',
+  'casteljauLevels',
+  'bsplineSymbols',
+  'bsplineNumbers',
+] as const;
+
+type FormulaName = (typeof FORMULAS)[number];
+
+/** A typeset formula: its element, the TeX it shows and whether that was typeset. */
+interface Formula {
+  readonly element: HTMLElement;
+  tex: string;
+  typeset: boolean;
+}
+
+export const createFormsPanel: ViewFactory = (root, context) => new FormsPanel(root, context);
+
+class FormsPanel implements View {
+  readonly #context: ViewContext;
+  readonly #shell: PanelShell;
+  readonly #intervalInput: HTMLInputElement;
+  readonly #intervalRange: HTMLElement;
+  readonly #slider: HTMLInputElement;
+  readonly #sliderOutput: HTMLOutputElement;
+  readonly #bsplineText: HTMLElement;
+  readonly #bspline: HTMLElement;
+  readonly #content: HTMLElement;
+  readonly #formulas = new Map<FormulaName, Formula>();
+  #math: MathRenderer | null = null;
+  #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
+  #frame: Frame | null = null;
+  #destroyed = false;
+
+  constructor(root: HTMLElement, context: ViewContext) {
+    this.#context = context;
+    const { t } = context;
+    this.#shell = new PanelShell(root, context, {
+      name: 'forms',
+      title: t('forms.title'),
+      testId: 'forms',
+      render: (frame) => this.render(frame),
+    });
+    for (const name of FORMULAS) {
+      const formula = element('div', 'sl-forms__formula');
+      formula.dataset.formula = name;
+      this.#formulas.set(name, { element: formula, tex: '', typeset: false });
+    }
+    const formula = (name: FormulaName): HTMLElement => this.#formulas.get(name)?.element ?? element('div', null);
+    this.#intervalInput = element('input', 'sl-forms__interval');
+    this.#intervalInput.type = 'number';
+    this.#intervalInput.min = '0';
+    this.#intervalInput.step = '1';
+    this.#intervalInput.id = uniqueId('sl-forms-interval');
+    this.#intervalInput.dataset.testid = 'forms-interval';
+    this.#intervalInput.addEventListener('change', () => this.#selectInterval(Number(this.#intervalInput.value)));
+    const intervalLabel = element('label', null, t('forms.intervalLabel'));
+    intervalLabel.htmlFor = this.#intervalInput.id;
+    this.#intervalRange = element('span', 'sl-forms__range');
+    this.#slider = element('input', 'sl-forms__ubar');
+    this.#slider.type = 'range';
+    this.#slider.min = '0';
+    this.#slider.max = '1';
+    this.#slider.step = String(UBAR_STEP);
+    this.#slider.dataset.testid = 'forms-ubar';
+    this.#slider.setAttribute('aria-label', t('forms.ubarLabel'));
+    this.#slider.addEventListener('input', () => {
+      const ubar = Number(this.#slider.value);
+      context.store.update((state) => setFormsUbar(state, ubar), { history: false });
+    });
+    this.#sliderOutput = element('output', 'sl-forms__ubar-value');
+    this.#bsplineText = element('p', null);
+    this.#bspline = element('div', null, formula('bsplineSymbols'), formula('bsplineNumbers'));
+    const section = (heading: string, ...children: Node[]): HTMLElement =>
+      element('section', 'sl-forms__section', element('h3', 'sl-forms__heading', heading), ...children);
+    const prose = (text: string): HTMLElement => element('p', null, withSubscripts(text));
+    this.#content = element(
+      'div',
+      'sl-forms',
+      element('p', 'sl-forms__intro', withSubscripts(t('forms.intro'))),
+      element('div', 'sl-forms__choice', intervalLabel, this.#intervalInput, this.#intervalRange),
+      section(t('forms.hermiteHeading'), prose(t('forms.hermiteText')), formula('hermite'), formula('length')),
+      section(t('forms.powerHeading'), prose(t('forms.powerText')), formula('hermiteToPower'), formula('power')),
+      section(
+        t('forms.bezierHeading'),
+        prose(t('forms.bezierText')),
+        formula('hermiteToBezier'),
+        formula('bezier'),
+        prose(t('forms.bezierToPowerText')),
+        formula('bezierToPower'),
+      ),
+      section(
+        t('forms.casteljauHeading'),
+        prose(t('forms.casteljauText')),
+        element('label', 'sl-forms__ubar-label', 'ū ', this.#slider, this.#sliderOutput),
+        formula('casteljauRule'),
+        formula('casteljauLevels'),
+      ),
+      section(t('forms.bsplineHeading'), this.#bsplineText, this.#bspline),
+    );
+    // One scroll region for every wide matrix, reachable with the keyboard.
+    this.#content.tabIndex = 0;
+    this.#content.setAttribute('role', 'group');
+    this.#content.setAttribute('aria-label', t('forms.contentLabel'));
+    this.#shell.body.append(this.#content);
+  }
+
+  render(frame: Frame): void {
+    this.#frame = frame;
+    if (!this.#shell.update(frame)) return;
+    this.#loadMath();
+    const { solution, solvedState } = frame;
+    const interval = formsInterval(frame.state, solution.intervalCount);
+    setProperty(this.#content, 'hidden', interval === null);
+    if (interval === null) return;
+    const { t, core } = this.#context;
+    const next = interval + 1 < solution.pointCount ? interval + 1 : 0;
+    setProperty(this.#intervalInput, 'max', String(solution.intervalCount - 1));
+    if (this.#intervalInput.value !== String(interval) && document.activeElement !== this.#intervalInput)
+      this.#intervalInput.value = String(interval);
+    const range = t('forms.intervalRange', { from: interval, to: next });
+    if (this.#intervalRange.dataset.text !== range) {
+      this.#intervalRange.dataset.text = range;
+      this.#intervalRange.replaceChildren(withSubscripts(range));
+    }
+
+    const forms = core.forms(solution, interval);
+    const { start, end, startSlope, endSlope } = forms.hermite;
+    this.#show('hermite', hermiteTex(forms, next), [...start, ...end, ...startSlope, ...endSlope]);
+    this.#show('length', intervalLengthTex(forms), [forms.h]);
+    this.#show('hermiteToPower', hermiteToPowerSymbolsTex(interval, next), []);
+    this.#show('power', hermiteToPowerNumbersTex(forms), [...forms.hermiteToPower.flat(), ...forms.power.flat()]);
+    this.#show('hermiteToBezier', hermiteToBezierSymbolsTex(interval, next), []);
+    this.#show('bezier', hermiteToBezierNumbersTex(forms), [...forms.hermiteToBezier.flat(), ...forms.bezier.flat()]);
+    this.#show('bezierToPower', bezierToPowerTex(forms), forms.bezierToPower.flat());
+
+    const ubar = frame.state.formsUbar;
+    if (Number(this.#slider.value) !== ubar) this.#slider.value = String(ubar);
+    setText(this.#sliderOutput, t.number(formatNumber(ubar)));
+    const construction = core.deCasteljau(solution, interval, ubar);
+    this.#show('casteljauRule', deCasteljauRuleTex(ubar), [ubar]);
+    this.#show('casteljauLevels', deCasteljauLevelsTex(construction), [
+      ...construction.first.flat(),
+      ...construction.second.flat(),
+      ...construction.point,
+    ]);
+
+    this.#renderBSpline(solvedState.points, solvedState.closed, interval);
+  }
+
+  destroy(): void {
+    this.#destroyed = true;
+    this.#shell.destroy();
+  }
+
+  /** The B-spline's piece beside `interval`, or why an open one has none. */
+  #renderBSpline(points: readonly Vec2[], closed: boolean, interval: number): void {
+    const { t, core } = this.#context;
+    const segment = bsplineSegmentBeside(points.length, closed, interval);
+    setProperty(this.#bspline, 'hidden', segment === null);
+    if (segment === null) {
+      setText(
+        this.#bsplineText,
+        points.length < MIN_BSPLINE_POINTS_OPEN
+          ? t('forms.bsplineFewPoints', { count: points.length })
+          : t('forms.bsplineNone', { last: points.length - 3 }),
+      );
+      return;
+    }
+    const control: FourPoints = bsplineSegmentPoints(points, segment);
+    const conversion = core.bsplineSegmentBezier(control);
+    const last = (segment + 3) % points.length;
+    setText(this.#bsplineText, t('forms.bsplineText', { interval, first: segment, last }));
+    this.#show('bsplineSymbols', bsplineBezierTex(conversion, segment, points.length), conversion.toBezier.flat());
+    this.#show('bsplineNumbers', bsplineNumbersTex(conversion), [...control.flat(), ...conversion.bezier.flat()]);
+  }
+
+  /** Shows `tex` in formula `name` (typeset again only when it changed), its exact numbers in data-values. */
+  #show(name: FormulaName, tex: string, values: readonly number[]): void {
+    const formula = this.#formulas.get(name);
+    if (formula === undefined) return;
+    const exact = values.map(String).join(' ');
+    if (formula.element.dataset.values !== exact) formula.element.dataset.values = exact;
+    const typeset = this.#math !== null;
+    if (formula.tex === tex && formula.typeset === typeset) return;
+    formula.tex = tex;
+    formula.typeset = typeset;
+    if (this.#math === null) {
+      formula.element.textContent = LOADING_TEXT;
+      formula.element.classList.add('is-loading');
+    } else {
+      formula.element.classList.remove('is-loading');
+      this.#math.render(formula.element, tex, true);
+    }
+  }
+
+  #selectInterval(index: number): void {
+    const count = this.#frame?.solution.intervalCount ?? 0;
+    if (!Number.isInteger(index) || index < 0 || index >= count) return;
+    this.#context.store.update((state) => selectInterval(state, index), { history: false });
+  }
+
+  #loadMath(): void {
+    if (this.#mathState !== 'idle') return;
+    this.#mathState = 'loading';
+    loadMathRenderer(this.#shell.section).then(
+      (renderer) => {
+        this.#math = renderer;
+        this.#mathState = 'ready';
+        if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
+      },
+      (cause: unknown) => {
+        this.#mathState = 'failed';
+        setText(this.#content, this.#context.t('stepper.mathFailed', { reason: cause instanceof Error ? cause.message : String(cause) }));
+      },
+    );
+  }
+}
