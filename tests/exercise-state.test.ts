@@ -129,7 +129,7 @@ describe('starting an exercise', () => {
       const solution = core.solve(input);
       expect(targetValues(exercise.target, solution)).toEqual(answer.map((value) => expect.closeTo(value, 9)));
       expect(exerciseIsOpen(state.exercise)).toBe(true);
-      expect(state.overlays).toEqual({ comb: false, compare: null, locality: false, slopeInspector: false });
+      expect(state.overlays).toEqual({ comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false });
     }
   });
 

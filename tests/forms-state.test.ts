@@ -1,10 +1,19 @@
 /**
  * The Forms panel's state: its ū (a named state change, kept in [0, 1]) and the link that carries
- * it and the open panel, written only when moved from the middle and refused outside [0, 1].
+ * it and the open panel, written only when moved from the middle and refused outside [0, 1]; and
+ * the uniform B-spline as compare's curve, which no state's solve makes and a link names.
  */
 import { describe, expect, test } from 'vitest';
 import { setFormsUbar } from '../web/src/state/forms';
-import { DEFAULT_FORMS_UBAR, DEFAULT_STATE, type EditorState } from '../web/src/state/state';
+import { setOverlays } from '../web/src/state/settings';
+import {
+  BSPLINE_COMPARE,
+  comparedState,
+  DEFAULT_FORMS_UBAR,
+  DEFAULT_STATE,
+  type EditorState,
+  isBSplineCompare,
+} from '../web/src/state/state';
 import { decodeHash, encodeHash } from '../web/src/state/url';
 
 describe('setFormsUbar', () => {
@@ -47,5 +56,27 @@ describe('the link', () => {
       expect(result.ok).toBe(false);
       if (!result.ok) expect(result.message).toContain('"forms-ubar"');
     }
+  });
+});
+
+describe('the uniform B-spline as the compared curve', () => {
+  const withBSpline = setOverlays(DEFAULT_STATE, { compare: BSPLINE_COMPARE });
+
+  test('is no state of another method: the frame computes it from the points', () => {
+    expect(isBSplineCompare(withBSpline.overlays.compare)).toBe(true);
+    expect(comparedState(withBSpline)).toBeNull();
+    const other = setOverlays(DEFAULT_STATE, { compare: { family: 'cardinal', end: 'natural', parametrization: 'chordal' } });
+    expect(isBSplineCompare(other.overlays.compare)).toBe(false);
+    expect(comparedState(other)?.family).toBe('cardinal');
+  });
+
+  test('goes into a link as compare=uniform-b-spline and comes back', () => {
+    const hash = encodeHash(withBSpline);
+    expect(hash).toContain('compare=uniform-b-spline');
+    const back = decodeHash(hash);
+    expect(back.ok && back.state).toEqual(withBSpline);
+    const wrong = decodeHash('#v=1&compare=uniform-b-splines');
+    expect(wrong.ok).toBe(false);
+    if (!wrong.ok) expect(wrong.message).toContain('"uniform-b-spline"');
   });
 });

@@ -52,7 +52,8 @@ async function curvePointPixel(page: Page, interval: number, ubar: number): Prom
       const reach = 2;
       const data = context.getImageData(Math.round(sx * ratio) - reach, Math.round(sy * ratio) - reach, 2 * reach + 1, 2 * reach + 1).data;
       let darkest = 255;
-      for (let k = 0; k < data.length; k += 4) darkest = Math.min(darkest, Math.max(data[k] as number, data[k + 1] as number, data[k + 2] as number));
+      for (let k = 0; k < data.length; k += 4)
+        darkest = Math.min(darkest, Math.max(data[k] as number, data[k + 1] as number, data[k + 2] as number));
       return { darkest };
     },
     [interval, ubar] as const,
@@ -103,7 +104,8 @@ describe('the Forms panel', () => {
         // The last pair is P(ū): the power form at ū.
         const point = await page.evaluate(
           ([t]) => {
-            const c = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab.frame.solution.coefficients;
+            const c = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab.frame.solution
+              .coefficients;
             return [0, 1].map((axis) => [0, 1, 2, 3].reduce((sum, k) => sum + (c[8 + 2 * k + axis] as number) * t ** k, 0));
           },
           [ubar] as const,

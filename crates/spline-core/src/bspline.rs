@@ -91,6 +91,8 @@ pub fn uniform_bspline(points: &[DVec2], closed: bool) -> Result<Spline, SplineE
     Ok(Spline {
         knots: (0..=segment_count).map(|k| k as f64).collect(),
         slopes,
+        // One slope per joint: a B-spline is C2 there.
+        incoming_slopes: None,
         intervals,
         system: None,
     })

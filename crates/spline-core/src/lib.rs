@@ -19,6 +19,7 @@
 #![forbid(unsafe_code)]
 
 mod accuracy;
+mod arc_length;
 mod bspline;
 mod curve;
 mod describe;
@@ -33,6 +34,7 @@ mod solve;
 mod tridiagonal;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
+pub use arc_length::points_at_equal_lengths;
 pub use bspline::{
     bspline_min_points, bspline_segment_points, uniform_bspline, BSPLINE_TO_BEZIER,
     BSPLINE_TO_POWER, MIN_POINTS_BSPLINE_CLOSED, MIN_POINTS_BSPLINE_OPEN,
@@ -57,6 +59,6 @@ pub use hermite::{Hermite, HermitePoint};
 pub use knots::{
     knots, Parametrization, DEFAULT_CENTRIPETAL_ALPHA, MIN_POINTS_CLOSED, MIN_POINTS_OPEN,
 };
-pub use slopes::{Method, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
+pub use slopes::{Method, TensionContinuityBias, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
 pub use solve::{solve, Options, Sample, Spline};
 pub use tridiagonal::{CyclicCorrection, ThomasSteps, TridiagonalSystem};

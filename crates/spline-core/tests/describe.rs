@@ -273,7 +273,7 @@ fn neighbours_meeting_at_their_knot_and_a_smooth_closed_curve_do_not_cross() {
         Method::Cardinal { tension: 0.0 },
         Method::Cardinal { tension: 1.0 },
     ] {
-        let spline = uniform(&square, method, true);
+        let spline = uniform(&square, method.clone(), true);
         let description = describe(&spline, true);
         assert!(
             description.crossings.is_empty(),

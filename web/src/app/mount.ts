@@ -10,7 +10,7 @@
 import { type Solution, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
 import { exerciseIsOpen, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
-import { comparedState, DEFAULT_STATE, type EditorState, toSplineInput } from '../state/state';
+import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
 import type { ActionSlot, Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
@@ -247,13 +247,15 @@ function actionSlot(): ActionSlot {
 
 /** The compared curve of `state` (null when compare is off), or why it cannot be computed. */
 function solveCompared(solver: Solver, state: EditorState): ComparedCurve | null {
+  const bspline = isBSplineCompare(state.overlays.compare);
   const other = comparedState(state);
-  if (other === null) {
+  if (other === null && !bspline) {
     solver.release();
     return null;
   }
   try {
-    return { solution: solver.solve(toSplineInput(other), { system: false }), error: null };
+    const solution = other === null ? solver.bspline(toSplineInput(state)) : solver.solve(toSplineInput(other), { system: false });
+    return { solution, error: null };
   } catch (cause) {
     return { solution: null, error: asSplineError(cause) };
   }
@@ -270,6 +272,7 @@ export const NO_CURVE: Solution = {
   slopes: new Float64Array(0),
   coefficients: new Float64Array(0),
   bezier: new Float64Array(0),
+  incomingSlopes: null,
   system: null,
   trustedDigits: null,
 };

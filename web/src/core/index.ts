@@ -45,6 +45,8 @@ import initWasm, {
   de_casteljau as wasmDeCasteljau,
   describe as wasmDescribe,
   evaluate as wasmEvaluate,
+  interval_lengths as wasmIntervalLengths,
+  points_at_equal_lengths as wasmPointsAtEqualLengths,
   sample as wasmSample,
   solve as wasmSolve,
   uniform_bspline as wasmUniformBSpline,
@@ -123,6 +125,10 @@ export interface SplineCore {
   sample(solution: Solution, perInterval: number): Samples;
   /** What the curve looks like (rises and falls, extrema, overshoots, continuity, cusps, loops), computed by the core from a solution. */
   describe(solution: Solution): CurveDescription;
+  /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
+  lengths(solution: Solution): ArcLengths;
+  /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
+  pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
   /** `interval`'s Hermite, power and Bézier forms and the basis matrices between them, computed by the core from a solution. */
   forms(solution: Solution, interval: number): CubicForms;
   /** De Casteljau's construction at ū in [0, 1] on `interval`'s Bézier points, computed by the core. */
@@ -143,6 +149,13 @@ export interface SplineCore {
   exerciseAnswer(spec: ExerciseSpec): number[];
   /** The slips the core recognises in an exercise, in the order grading tries them, and the value(s) each gives. */
   exerciseSlips(spec: ExerciseSpec): SlipValues[];
+}
+
+export interface ArcLengths {
+  /** L_i of each interval, in order. */
+  readonly intervals: Float64Array;
+  /** The length of the curve, the sum of the L_i. */
+  readonly total: number;
 }
 
 export interface Samples {
@@ -199,6 +212,8 @@ const CORE: SplineCore = {
   evaluate,
   sample,
   describe,
+  lengths,
+  pointsAtEqualLengths,
   forms,
   deCasteljau,
   bspline,
@@ -268,6 +283,7 @@ function solveInWasm(args: WasmSolveArguments, options: SolveOptions): WasmSolve
       args.method,
       args.tension,
       args.endSlopes,
+      args.knotShapes,
       withSystem,
     );
   } catch (cause) {
@@ -308,6 +324,7 @@ class ResultView implements Solution {
   readonly trustedDigits: number | null;
   readonly #result: WasmSolveResult;
   readonly #hasSystem: boolean;
+  readonly #hasIncomingSlopes: boolean;
   readonly #bezierBuffer: { buffer: Float64Array };
   #bezier: Float64Array | null = null;
   #buffer: ArrayBufferLike | null = null;
@@ -322,6 +339,7 @@ class ResultView implements Solution {
     this.intervalCount = result.length(Part.Coefficients) / NUMBERS_PER_INTERVAL;
     this.trustedDigits = result.trusted_digits() ?? null;
     this.#hasSystem = result.length(Part.Diagonal) > 0;
+    this.#hasIncomingSlopes = result.length(Part.IncomingSlopes) > 0;
   }
 
   get knots(): Float64Array {
@@ -330,6 +348,10 @@ class ResultView implements Solution {
 
   get slopes(): Float64Array {
     return this.#part(Part.Slopes);
+  }
+
+  get incomingSlopes(): Float64Array | null {
+    return this.#hasIncomingSlopes ? this.#part(Part.IncomingSlopes) : null;
   }
 
   get coefficients(): Float64Array {
@@ -387,6 +409,7 @@ export function copySolution(solution: Solution): Solution {
     intervalCount: solution.intervalCount,
     knots: solution.knots.slice(),
     slopes: solution.slopes.slice(),
+    incomingSlopes: solution.incomingSlopes?.slice() ?? null,
     coefficients: solution.coefficients.slice(),
     bezier: solution.bezier.slice(),
     system: system === null ? null : copySystem(system),
@@ -457,6 +480,16 @@ function evaluate(solution: Solution, interval: number, ubar: number): CurvePoin
     ubar,
   );
   return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
+}
+
+function lengths(solution: Solution): ArcLengths {
+  const intervals = wasmIntervalLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
+  return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+}
+
+function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
+  if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
+  return wasmPointsAtEqualLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots), count);
 }
 
 function sample(solution: Solution, perInterval: number): Samples {

@@ -2,11 +2,14 @@
  * The editor's state: everything a link or an undo step must restore. Plain, immutable data;
  * every edit makes a new object. Transient view details (hover, pan and zoom) are not here.
  */
-import type { Method, Parametrization, SplineInput, Vec2 } from '../core/types';
+import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
 import type { ExerciseState } from './exercise-setting';
 
-/** The three curve families the course teaches. */
-export type CurveFamily = 'finite-difference' | 'cardinal' | 'natural';
+/**
+ * The three curve families the course teaches, and those of issue 15: Kochanek–Bartels, and for
+ * a function y(x) the monotone cubic and Akima's.
+ */
+export type CurveFamily = 'finite-difference' | 'cardinal' | 'natural' | 'kochanek-bartels' | 'monotone' | 'akima';
 
 /** End condition of the C2 (natural-family) spline on an open curve. */
 export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
@@ -35,8 +38,16 @@ export interface EditorState {
   readonly points: readonly Vec2[];
   readonly closed: boolean;
   readonly family: CurveFamily;
-  /** Cardinal tension c in [0, 1]. */
+  /** Cardinal tension c in [0, 1]; Kochanek–Bartels's tension t at every knot without its own. */
   readonly tension: number;
+  /** Kochanek–Bartels's continuity c in [-1, 1] at every knot without its own. */
+  readonly continuity: number;
+  /** Kochanek–Bartels's bias b in [-1, 1] at every knot without its own. */
+  readonly bias: number;
+  /** Kochanek–Bartels: knot i's own t, c, b (null, or beyond the list: the defaults above); kept in step with the points. */
+  readonly knotShapes: readonly (KnotShape | null)[];
+  /** A parametric curve, or the function y(x) whose knots are the points' x. */
+  readonly mode: CurveMode;
   readonly end: EndCondition;
   /** Clamped end slopes dP/du at the first and last knot. */
   readonly endSlopes: readonly [Vec2, Vec2];
@@ -65,16 +76,38 @@ export interface EditorState {
   readonly formsUbar: number;
 }
 
+/** Compare's interpolating curve: the same points with another method or parametrization. */
+export interface SplineCompare {
+  readonly family: CurveFamily;
+  readonly end: EndCondition;
+  readonly parametrization: Parametrization;
+}
+
+/** Compare's approximating curve: the uniform cubic B-spline on the same points (C2, near the points, not through them). */
+export interface BSplineCompare {
+  readonly curve: 'uniform-b-spline';
+}
+
+/** The B-spline as compare's choice. */
+export const BSPLINE_COMPARE: BSplineCompare = { curve: 'uniform-b-spline' };
+
+/** Whether compare's curve is the uniform cubic B-spline. */
+export function isBSplineCompare(compare: Overlays['compare']): compare is BSplineCompare {
+  return compare !== null && 'curve' in compare;
+}
+
 /** The canvas overlays that show why methods differ (issue: step through the derivation). */
 export interface Overlays {
   /** Curvature comb along the curve. */
   readonly comb: boolean;
-  /** A second curve on the same points, with another method or parametrization. */
-  readonly compare: { readonly family: CurveFamily; readonly end: EndCondition; readonly parametrization: Parametrization } | null;
+  /** A second curve on the same points: another method or parametrization, or the uniform cubic B-spline. */
+  readonly compare: SplineCompare | BSplineCompare | null;
   /** Shade how far each interval moved in the last drag. */
   readonly locality: boolean;
   /** Secant slopes and the averages at the selected knot. */
   readonly slopeInspector: boolean;
+  /** Points at equal steps of arc length beside points at equal steps of u. */
+  readonly arcLength: boolean;
 }
 
 export const DEFAULT_STATE: EditorState = {
@@ -88,6 +121,10 @@ export const DEFAULT_STATE: EditorState = {
   closed: false,
   family: 'natural',
   tension: 0,
+  continuity: 0,
+  bias: 0,
+  knotShapes: [],
+  mode: 'curve',
   end: 'natural',
   endSlopes: [
     [1, 1],
@@ -100,7 +137,7 @@ export const DEFAULT_STATE: EditorState = {
   selectedInterval: null,
   panels: ['points', 'coefficients', 'matrix'],
   step: { stage: 1, index: 0 },
-  overlays: { comb: false, compare: null, locality: false, slopeInspector: false },
+  overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
   exercise: null,
   present: false,
   formsUbar: DEFAULT_FORMS_UBAR,
@@ -116,22 +153,32 @@ export function methodOf(state: Pick<EditorState, 'family' | 'end'>): Method {
   return state.family === 'natural' ? state.end : state.family;
 }
 
-/** The state of compare's second curve: the same points and parameters, another method or parametrization; null when compare is off. */
+/**
+ * The state of compare's second curve: the same points and parameters, another method or
+ * parametrization; null when compare is off or is the B-spline (which no state's solve makes).
+ */
 export function comparedState(state: EditorState): EditorState | null {
   const compare = state.overlays.compare;
-  return compare === null ? null : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
+  return compare === null || isBSplineCompare(compare)
+    ? null
+    : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
 }
 
 /** The core's input for a state: the one translation from editor state to solve(). */
 export function toSplineInput(state: EditorState): SplineInput {
+  const asFunction = state.mode === 'function';
   return {
     points: state.points,
     closed: state.closed,
-    parametrization: state.parametrization,
+    parametrization: asFunction ? undefined : state.parametrization,
     alpha: state.alpha,
-    knots: state.parametrization === 'custom' ? state.knots : undefined,
+    knots: state.parametrization === 'custom' && !asFunction ? state.knots : undefined,
     method: methodOf(state),
     tension: state.tension,
     endSlopes: state.endSlopes,
+    continuity: state.continuity,
+    bias: state.bias,
+    knotShapes: state.knotShapes.slice(0, state.points.length),
+    mode: state.mode,
   };
 }

@@ -27,26 +27,34 @@
 import { EXERCISE_KINDS, MAX_SEED } from '../core/exercise';
 import {
   ALPHA_SUBJECT,
+  atKnotSubject,
+  BIAS_SUBJECT,
   beyondLimitMessage,
+  CONTINUITY_SUBJECT,
   echo,
   endSlopeSubject,
   isWithinLimit,
+  KNOT_TENSION_SUBJECT,
   knotSubject,
+  outsideSignedUnitRangeMessage,
   outsideUnitRangeMessage,
   pointSubject,
+  SIGNED_UNIT_RANGE,
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from '../core/limits';
-import type { Parametrization, Vec2 } from '../core/types';
+import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
 import {
   ALL_PANELS,
+  BSPLINE_COMPARE,
   type CurveFamily,
   DEFAULT_FORMS_UBAR,
   DEFAULT_STATE,
   type EditorState,
   type EndCondition,
+  isBSplineCompare,
   MAX_POINTS,
   type Overlays,
   type PanelName,
@@ -95,6 +103,10 @@ export const SETTING_NAMES = [
   'compare',
   'exercise',
   'present',
+  'mode',
+  'continuity',
+  'bias',
+  'knot-shapes',
   'forms-ubar',
 ] as const;
 
@@ -121,6 +133,10 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   overlays: 'overlays',
   exercise: 'exercise',
   present: 'present',
+  mode: 'mode',
+  continuity: 'continuity',
+  bias: 'bias',
+  knotShapes: 'knot-shapes',
   formsUbar: 'forms-ubar',
 };
 
@@ -129,11 +145,13 @@ const OVERLAY_FLAGS = {
   comb: 'comb',
   locality: 'locality',
   'slope-inspector': 'slopeInspector',
+  'arc-length': 'arcLength',
 } as const satisfies Record<string, keyof Omit<Overlays, 'compare'>>;
 
 type OverlayFlagName = keyof typeof OVERLAY_FLAGS;
 
-export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural'];
+export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural', 'kochanek-bartels', 'monotone', 'akima'];
+export const CURVE_MODES: readonly CurveMode[] = ['curve', 'function'];
 export const END_CONDITIONS: readonly EndCondition[] = ['natural', 'clamped', 'not-a-knot'];
 export const PARAMETRIZATIONS: readonly Parametrization[] = ['uniform', 'chordal', 'centripetal', 'custom'];
 
@@ -184,11 +202,25 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.overlays[OVERLAY_FLAGS[name]]);
   settings.push(['overlays', flags.join(',')]);
   const { compare } = state.overlays;
-  if (compare !== null) settings.push(['compare', [compare.family, compare.end, compare.parametrization].join(',')]);
+  if (compare !== null) settings.push(['compare', formatCompare(compare)]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
   if (state.present) settings.push(['present', 'true']);
+  // The family of issue 15, written only where it differs from the defaults, so that the links of
+  // the course's three methods stay as they were.
+  if (state.mode !== DEFAULT_STATE.mode) settings.push(['mode', state.mode]);
+  if (state.continuity !== DEFAULT_STATE.continuity) settings.push(['continuity', formatExact(state.continuity)]);
+  if (state.bias !== DEFAULT_STATE.bias) settings.push(['bias', formatExact(state.bias)]);
+  const shapes = formatKnotShapes(state.knotShapes, pointSeparator);
+  if (shapes !== '') settings.push(['knot-shapes', shapes]);
   if (state.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.formsUbar)]);
   return settings;
+}
+
+/** The knots' own shapes as "i,t,c,b" for each knot that has one, e.g. "1,0.5,0,0;3,0,-1,0.25". */
+function formatKnotShapes(shapes: EditorState['knotShapes'], separator: PointSeparator): string {
+  return shapes
+    .flatMap((shape, knot) => (shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias].map(formatExact).join(',')]))
+    .join(separator);
 }
 
 /** The hash of a link to `state`: "#v=1&check=...&points=...". */
@@ -206,6 +238,11 @@ export function formatExact(value: number): string {
 
 function formatPairs(pairs: readonly Vec2[], separator: PointSeparator): string {
   return pairs.map(([x, y]) => `${formatExact(x)},${formatExact(y)}`).join(separator);
+}
+
+/** Compare's curve as "family,end,parametrization", or "uniform-b-spline". */
+function formatCompare(compare: NonNullable<Overlays['compare']>): string {
+  return isBSplineCompare(compare) ? compare.curve : [compare.family, compare.end, compare.parametrization].join(',');
 }
 
 /** An exercise as "kind,seed,attempts", e.g. "coefficient,7,3" (what it asks and how often; never its progress). */
@@ -344,6 +381,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     comb: flags === null ? base.overlays.comb : flags.has('comb'),
     locality: flags === null ? base.overlays.locality : flags.has('locality'),
     slopeInspector: flags === null ? base.overlays.slopeInspector : flags.has('slope-inspector'),
+    arcLength: flags === null ? base.overlays.arcLength : flags.has('arc-length'),
     compare: compareText === undefined ? base.overlays.compare : parseCompare(compareText),
   };
 
@@ -364,8 +402,40 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     overlays,
     exercise: read('exercise', parseExercise, base.exercise),
     present: read('present', parseBoolean, base.present),
+    mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), base.mode),
+    continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), base.continuity),
+    bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), base.bias),
+    knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
     formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
   };
+}
+
+/** A number from -1 to 1: a continuity or bias, which `subject` names for the shared sentence. */
+function parseSignedUnitInterval(text: string, name: SettingName, subject: Message): number {
+  const value = parseNumber(text, name);
+  if (value < SIGNED_UNIT_RANGE.min || value > SIGNED_UNIT_RANGE.max) throw new SettingError(outsideSignedUnitRangeMessage(subject, text));
+  return value;
+}
+
+/** "i,t,c,b" entries separated by ";" or white space, each knot i below `pointCount` at most once. */
+function parseKnotShapes(text: string, name: SettingName, pointCount: number): (KnotShape | null)[] {
+  const trimmed = text.trim();
+  const shapes: (KnotShape | null)[] = [];
+  if (trimmed === '') return shapes;
+  for (const entry of trimmed.split(/[\s;]+/)) {
+    const match = /^(\d{1,9}),([^,]*),([^,]*),([^,]*)$/.exec(entry);
+    if (match === null) throw settingError('url.knotShapeShape', name, { value: quote(entry) });
+    const knot = Number(match[1]);
+    if (knot >= pointCount) throw settingError('url.knotShapeRange', name, { knot: String(knot), count: pointCount });
+    if (shapes[knot] != null) throw settingError('url.knotShapeTwice', name, { knot: String(knot) });
+    while (shapes.length < knot) shapes.push(null);
+    shapes[knot] = {
+      tension: parseUnitInterval(match[2] ?? '', name, atKnotSubject(KNOT_TENSION_SUBJECT, knot)),
+      continuity: parseSignedUnitInterval(match[3] ?? '', name, atKnotSubject(CONTINUITY_SUBJECT, knot)),
+      bias: parseSignedUnitInterval(match[4] ?? '', name, atKnotSubject(BIAS_SUBJECT, knot)),
+    };
+  }
+  return shapes;
 }
 
 function isSettingName(name: string): name is SettingName {
@@ -473,9 +543,10 @@ function parseOverlayFlags(text: string, name: SettingName): Set<OverlayFlagName
   return new Set(parseNameSet(text, name, Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]));
 }
 
-/** "family,end,parametrization" of the second curve. */
+/** "family,end,parametrization" of the second curve, or "uniform-b-spline". */
 function parseCompare(text: string): Overlays['compare'] {
   const name: SettingName = 'compare';
+  if (text.trim() === BSPLINE_COMPARE.curve) return BSPLINE_COMPARE;
   const parts = text.trim().split(',');
   if (parts.length !== 3) throw settingError('url.compareShape', name, { value: quote(text) });
   const [family = '', end = '', parametrization = ''] = parts;

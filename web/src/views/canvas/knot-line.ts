@@ -173,7 +173,7 @@ class KnotLine implements View {
   }
 
   #editable(frame: Frame): boolean {
-    return frame.state.parametrization === 'custom';
+    return frame.state.parametrization === 'custom' && frame.state.mode !== 'function';
   }
 
   #renderFields(): void {
@@ -191,7 +191,13 @@ class KnotLine implements View {
     );
     setText(
       this.#mode,
-      editable ? t('knotLine.customMode') : this.#context.locked ? computed : `${computed} ${t('knotLine.chooseCustom')}`,
+      editable
+        ? t('knotLine.customMode')
+        : frame.state.mode === 'function'
+          ? t('knotLine.functionMode')
+          : this.#context.locked
+            ? computed
+            : `${computed} ${t('knotLine.chooseCustom')}`,
     );
     setAttribute(this.#index, 'max', String(Math.max(knots.length - 1, 0)));
     // Leave the fields alone while the student is typing into them (a frame may come between a

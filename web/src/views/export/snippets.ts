@@ -5,12 +5,14 @@
  * and slopes.
  */
 
+import { coefficientsOf } from '../../core/layout';
 import type { Solution, Vec2 } from '../../core/types';
 import { english, type Message, message, type Translator } from '../../messages';
-import { type EditorState, methodOf } from '../../state/state';
+import type { EditorState } from '../../state/state';
 import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
 import { KNOTS_NAMES, SPLINE_NAMES } from '../../ui/names';
+import { describeCurve } from './tables';
 
 export interface Snippet {
   readonly language: 'python' | 'javascript';
@@ -23,7 +25,7 @@ export interface Snippet {
 /** The d3 curve chosen for a state, and how much of Spline Lab's curve it reproduces. */
 export interface D3Choice {
   /** The d3-shape export, e.g. "curveCardinal". */
-  readonly curve: 'curveNatural' | 'curveCardinal' | 'curveCardinalClosed' | 'curveCatmullRom' | 'curveCatmullRomClosed';
+  readonly curve: 'curveNatural' | 'curveCardinal' | 'curveCardinalClosed' | 'curveCatmullRom' | 'curveCatmullRomClosed' | 'curveMonotoneX';
   /** Its parameter: curveCardinal's tension or curveCatmullRom's alpha. */
   readonly parameter: { readonly name: 'tension' | 'alpha'; readonly value: number } | null;
   /** d3 is given P_0 again at the end (a closed shape from an open curve). */
@@ -48,15 +50,18 @@ function pairArray(pairs: readonly Vec2[], indent: string): string {
   return `[\n${pairs.map(([x, y]) => `${indent}[${formatExact(x)}, ${formatExact(y)}],`).join('\n')}\n]`;
 }
 
-function describe(state: EditorState): string {
-  const method = state.family === 'cardinal' ? `cardinal (c = ${formatNumber(state.tension)})` : methodOf(state);
-  return `${method}, ${state.parametrization} knots, ${state.closed ? 'closed' : 'open'}`;
-}
-
 /** Where the SciPy snippet's curve differs from Spline Lab's. */
 export function scipyNote(state: EditorState): readonly Message[] {
-  if (state.family === 'natural') return [message('snippets.scipy.same')];
-  return [message(state.family === 'cardinal' ? 'snippets.scipy.cardinal' : 'snippets.scipy.finiteDifference')];
+  switch (state.family) {
+    case 'natural':
+      return [message('snippets.scipy.same')];
+    case 'cardinal':
+      return [message('snippets.scipy.cardinal')];
+    case 'finite-difference':
+      return [message('snippets.scipy.finiteDifference')];
+    default:
+      return [message(`snippets.scipy.${state.family}`)];
+  }
 }
 
 /**
@@ -75,7 +80,18 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
   let construct: string;
   let imports: string;
   const slopeLines: string[] = [];
-  if (natural) {
+  if (state.family === 'monotone' || state.family === 'akima') {
+    const scipyName = state.family === 'monotone' ? 'PchipInterpolator' : 'Akima1DInterpolator';
+    imports = `from scipy.interpolate import ${scipyName}`;
+    construct = `spline = ${scipyName}(u, points)`;
+  } else if (state.family === 'kochanek-bartels') {
+    imports = 'from scipy.interpolate import PPoly';
+    slopeLines.push(
+      '# The cubics Spline Lab computed: c[k][i] multiplies (u - u_i)**(3 - k) on interval i.',
+      `c = np.array(${ppolyArray(solution)})`,
+    );
+    construct = 'spline = PPoly(c, u)';
+  } else if (natural) {
     imports = 'from scipy.interpolate import CubicSpline';
     const [start, end] = state.endSlopes;
     const bcType = state.closed
@@ -96,7 +112,7 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
   }
   const note = noteText(english, scipyNote(state));
   const code = [
-    `# Spline Lab: ${describe(state)}`,
+    `# Spline Lab: ${describeCurve(state)}`,
     `# ${note}`,
     'import numpy as np',
     imports,
@@ -110,6 +126,23 @@ export function scipySnippet(state: EditorState, solution: Solution): Snippet {
     '',
   ].join('\n');
   return { language: 'python', code, note };
+}
+
+/**
+ * The core's cubics as SciPy's PPoly coefficients, shape (4, intervals, 2): c[k][i] multiplies
+ * (u - u_i)^(3-k), so c[k][i] = a_{3-k} / h_i^(3-k) of interval i (ū = (u - u_i)/h_i).
+ */
+function ppolyArray(solution: Solution): string {
+  const rows = [3, 2, 1, 0].map((power) => {
+    const intervals = Array.from({ length: solution.intervalCount }, (_, i) => {
+      const h = (solution.knots[i + 1] ?? Number.NaN) - (solution.knots[i] ?? Number.NaN);
+      const { a0, a1, a2, a3 } = coefficientsOf(solution, i);
+      const [x, y] = [a0, a1, a2, a3][power] as Vec2;
+      return `[${formatExact(x / h ** power)}, ${formatExact(y / h ** power)}]`;
+    });
+    return `    [${intervals.join(', ')}],`;
+  });
+  return `[\n${rows.join('\n')}\n]`;
 }
 
 /** The d3 exponent α of a parametrization with knot steps |P_{i+1} - P_i|^α. */
@@ -140,6 +173,25 @@ export function chooseD3Curve(state: EditorState): D3Choice {
     note,
   });
   const exponent = knotExponent(state);
+
+  if (state.family === 'monotone' || state.family === 'akima') {
+    return {
+      curve: 'curveMonotoneX',
+      parameter: null,
+      repeatFirstPoint: false,
+      agreement: 'none',
+      note: [message(`snippets.d3.${state.family}`)],
+    };
+  }
+  if (state.family === 'kochanek-bartels') {
+    const cardinalShaped =
+      state.continuity === 0 &&
+      state.bias === 0 &&
+      state.knotShapes.every((shape) => shape === null || (shape.continuity === 0 && shape.bias === 0 && shape.tension === state.tension));
+    return cardinalShaped && state.parametrization === 'uniform'
+      ? cardinal(state.tension, inner, [message('snippets.d3.cardinalShaped'), ...endsNote])
+      : cardinal(state.tension, 'none', [message('snippets.d3.kochanek-bartels')]);
+  }
 
   if (state.family === 'natural') {
     const differences: Message[] = [];
@@ -189,7 +241,7 @@ export function d3Snippet(state: EditorState, solution: Solution): Snippet {
     choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${formatExact(choice.parameter.value)})`;
   const note = noteText(english, choice.note);
   const code = [
-    `// Spline Lab: ${describe(state)}`,
+    `// Spline Lab: ${describeCurve(state)}`,
     `// ${note}`,
     `import { line, ${choice.curve} } from 'd3-shape';`,
     '',

@@ -1,11 +1,12 @@
 /**
  * Compare: a second curve through the same points with another method or parametrization (the
- * course's "the result depends on the parametrization!"), dashed and labelled. The frame loop
- * solves it with the main curve (Frame.compare); it changes nothing else.
+ * course's "the result depends on the parametrization!"), or the uniform cubic B-spline on them
+ * with its control polygon (the points themselves), dashed and labelled. The frame loop solves it
+ * with the main curve (Frame.compare); it changes nothing else.
  */
 
 import type { Translator } from '../../messages';
-import type { EditorState } from '../../state/state';
+import { type EditorState, isBSplineCompare } from '../../state/state';
 import { publishLabelBoxes } from '../../ui/label-boxes';
 import { methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
 import { overlayPalette } from '../../ui/palette';
@@ -14,6 +15,9 @@ import { drawLabel, LABEL_FONT, traceCurve } from './overlay-support';
 
 const COMPARE_DASH: readonly number[] = [8, 6];
 const COMPARE_WIDTH_PX = 2;
+/** The B-spline's control polygon: thin and finely dotted, under its curve. */
+const POLYGON_WIDTH_PX = 1;
+const POLYGON_DASH: readonly number[] = [2, 4];
 /** The label sits this far from the compared curve's middle, in CSS pixels. */
 const LABEL_OFFSET_PX = 10;
 /** The label is placed at the middle (this ū) of the middle interval. */
@@ -21,10 +25,11 @@ const MIDDLE_UBAR = 0.5;
 /** The name its label's box is kept under on the canvas (label-boxes.ts). */
 export const COMPARE_LABELS = 'compare';
 
-/** "chordal, natural spline": what the second curve is. */
+/** "chordal, natural spline" or "uniform cubic B-spline (approximating)": what the second curve is. */
 export function comparedLabel(t: Translator, state: EditorState): string {
   const compare = state.overlays.compare;
   if (compare === null) return '';
+  if (isBSplineCompare(compare)) return t('compare.bspline');
   return t('compare.what', {
     parametrization: t(PARAMETRIZATION_NAMES[compare.parametrization]),
     method: methodName(t, compare.family, compare.end),
@@ -39,6 +44,19 @@ export const compareLayer: CanvasLayer = {
     const palette = overlayPalette(ctx.canvas);
     ctx.save();
     ctx.strokeStyle = palette.compare;
+    if (isBSplineCompare(frame.state.overlays.compare)) {
+      // The B-spline's control polygon: the points it approximates, in order (closed: back to the first).
+      ctx.lineWidth = POLYGON_WIDTH_PX;
+      ctx.setLineDash(POLYGON_DASH);
+      ctx.beginPath();
+      for (const [k, [x, y]] of frame.state.points.entries()) {
+        const [sx, sy] = transform.toScreen(x, y);
+        if (k === 0) ctx.moveTo(sx, sy);
+        else ctx.lineTo(sx, sy);
+      }
+      if (frame.state.closed) ctx.closePath();
+      ctx.stroke();
+    }
     ctx.lineWidth = COMPARE_WIDTH_PX;
     ctx.setLineDash(COMPARE_DASH);
     ctx.beginPath();

@@ -12,7 +12,7 @@ import type { MessageKey, Translator } from '../../messages';
 import { exerciseIsOpen } from '../../state/exercise';
 import { applyPreset, PRESETS, type Preset } from '../../state/presets';
 import { setOverlays } from '../../state/settings';
-import type { CurveFamily, EditorState, EndCondition, Overlays } from '../../state/state';
+import { BSPLINE_COMPARE, type CurveFamily, type EditorState, type EndCondition, isBSplineCompare, type Overlays } from '../../state/state';
 import { element, setProperty, setText } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
@@ -20,15 +20,17 @@ import { FAMILY_NAMES, KNOTS_NAMES, methodName, PARAMETRIZATION_NAMES } from '..
 import { overlayPalette } from '../../ui/palette';
 import { subscriptDigits } from '../../ui/tex';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { comparedLabel } from './compare';
 import { compareSlopes } from './slope-comparison';
 import { INSPECTED_SLOPES } from './slope-inspector';
 
-type Toggle = 'comb' | 'locality' | 'slopeInspector';
+type Toggle = 'comb' | 'locality' | 'slopeInspector' | 'arcLength';
 
 const TOGGLES: readonly (readonly [Toggle, MessageKey, MessageKey])[] = [
   ['comb', 'insight.comb', 'insight.combHint'],
   ['locality', 'insight.locality', 'insight.localityHint'],
   ['slopeInspector', 'insight.slopeInspector', 'insight.slopeInspectorHint'],
+  ['arcLength', 'insight.arcLength', 'insight.arcLengthHint'],
 ];
 
 const NO_COMPARE = 'none';
@@ -36,16 +38,21 @@ const PRESET_PROMPT = '';
 
 /** The compare menu's value for a second curve. */
 function compareValue(compare: Overlays['compare']): string {
-  return compare === null ? NO_COMPARE : `${compare.family}|${compare.end}|${compare.parametrization}`;
+  if (compare === null) return NO_COMPARE;
+  return isBSplineCompare(compare) ? compare.curve : `${compare.family}|${compare.end}|${compare.parametrization}`;
 }
 
 function parseCompareValue(value: string): Overlays['compare'] {
   if (value === NO_COMPARE) return null;
+  if (value === BSPLINE_COMPARE.curve) return BSPLINE_COMPARE;
   const [family, end, parametrization] = value.split('|') as [CurveFamily, EndCondition, Parametrization];
   return { family, end, parametrization };
 }
 
-/** The menu entries for a state: the other parametrizations (same method), then the other methods (same knots). */
+/**
+ * The menu entries for a state: the other parametrizations (same method), then the other methods
+ * (same knots), then the approximating uniform cubic B-spline.
+ */
 function compareOptions(
   t: Translator,
   state: EditorState,
@@ -57,17 +64,29 @@ function compareOptions(
     ['natural', 'natural'],
     ['natural', 'clamped'],
     ['natural', 'not-a-knot'],
+    ['kochanek-bartels', state.end],
+    // The methods of a function y(x) only; in function mode the knots are the x values, so there are no other knots to compare.
+    ...(state.mode === 'function'
+      ? ([
+          ['monotone', state.end],
+          ['akima', state.end],
+        ] as const)
+      : []),
   ];
   return [
-    {
-      group: t('insight.sameMethod', { method: methodName(t, state.family, state.end) }),
-      options: parametrizations
-        .filter((p) => p !== state.parametrization)
-        .map(
-          (parametrization) =>
-            [compareValue({ family: state.family, end: state.end, parametrization }), t(KNOTS_NAMES[parametrization])] as const,
-        ),
-    },
+    ...(state.mode === 'function'
+      ? []
+      : [
+          {
+            group: t('insight.sameMethod', { method: methodName(t, state.family, state.end) }),
+            options: parametrizations
+              .filter((p) => p !== state.parametrization)
+              .map(
+                (parametrization) =>
+                  [compareValue({ family: state.family, end: state.end, parametrization }), t(KNOTS_NAMES[parametrization])] as const,
+              ),
+          },
+        ]),
     {
       group: t('insight.sameKnots', { knots: t(PARAMETRIZATION_NAMES[state.parametrization]) }),
       options: methods
@@ -80,6 +99,7 @@ function compareOptions(
             ] as const,
         ),
     },
+    { group: t('insight.otherCurve'), options: [[compareValue(BSPLINE_COMPARE), t('compare.bspline')]] },
   ];
 }
 
@@ -184,18 +204,7 @@ class InsightControls implements View {
     if (menuKey !== this.#compareMenuKey) {
       this.#compareMenuKey = menuKey;
       const listed = groups.some(({ options }) => options.some(([value]) => value === current));
-      const extra =
-        state.overlays.compare !== null && !listed
-          ? [
-              new Option(
-                t('compare.what', {
-                  parametrization: t(PARAMETRIZATION_NAMES[state.overlays.compare.parametrization]),
-                  method: methodName(t, state.overlays.compare.family, state.overlays.compare.end),
-                }),
-                current,
-              ),
-            ]
-          : [];
+      const extra = state.overlays.compare !== null && !listed ? [new Option(comparedLabel(t, state), current)] : [];
       this.#compare.replaceChildren(
         new Option(t('insight.compareNothing'), NO_COMPARE),
         ...extra,

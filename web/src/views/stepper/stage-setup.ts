@@ -18,10 +18,29 @@ export function buildSetupStep(stage: number, index: number, input: StepInput): 
   return index === 0 ? pointsOverviewStep(input) : knotStep(index - 1, input);
 }
 
-/** What the method does, in one sentence per family (the course's words). */
+/** What the method does, in one sentence per family (the course's words), after the function mode's. */
 function methodProse(t: Translator, state: EditorState): Paragraph[] {
+  const prose = familyProse(t, state);
+  return state.mode === 'function' ? [paragraph(t, 'stepper.method.functionMode'), ...prose] : prose;
+}
+
+function familyProse(t: Translator, state: EditorState): Paragraph[] {
   const closed = state.closed;
   switch (state.family) {
+    case 'kochanek-bartels':
+      return [
+        paragraph(t, 'stepper.method.kochanekBartels', {
+          tension: math(`t = ${texNumber(state.tension)}`),
+          continuity: math(`c = ${texNumber(state.continuity)}`),
+          bias: math(`b = ${texNumber(state.bias)}`),
+        }),
+        paragraph(t, 'stepper.method.kochanekBartelsSlopes'),
+        paragraph(t, 'stepper.method.kochanekBartelsCases'),
+      ];
+    case 'monotone':
+      return [paragraph(t, 'stepper.method.monotone'), paragraph(t, 'stepper.method.monotoneSlopes')];
+    case 'akima':
+      return [paragraph(t, 'stepper.method.akima'), paragraph(t, 'stepper.method.akimaLines')];
     case 'finite-difference':
       return [paragraph(t, closed ? 'stepper.method.finiteDifferenceClosed' : 'stepper.method.finiteDifference', { slope: math("x'_i") })];
     case 'cardinal':

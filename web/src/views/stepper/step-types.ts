@@ -33,6 +33,7 @@ export type ValueKey =
   | 'knots'
   | 'h'
   | 'slopes'
+  | 'incomingSlopes'
   | 'coefficients'
   | 'evaluate.value'
   | 'system.lower'
