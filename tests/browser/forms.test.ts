@@ -75,7 +75,10 @@ describe('the Forms panel', () => {
       expect(hermite.slice(0, 4)).toEqual([...(state.points[2] ?? []), ...(state.points[3] ?? [])]);
       // Uniform knots: h_2 = 1, so M_H's second row is (0, 0, 1, 0).
       expect(power.slice(4, 8)).toEqual([0, 0, 1, 0]);
+      // Tall enough for the whole panel in one picture.
+      await page.setViewportSize({ width: VIEWPORT.width, height: 3000 });
       await page.locator(FORMS).screenshot({ path: `${ARTIFACTS_DIR}forms-panel.png` });
+      await page.setViewportSize(VIEWPORT);
 
       await page.locator('[data-testid="forms-interval"]').fill('3');
       await page.locator('[data-testid="forms-interval"]').press('Enter');
@@ -118,6 +121,51 @@ describe('the Forms panel', () => {
       await page.locator(`${FORMS} .sl-panel__toggle`).click();
       await flushApp(page);
       expect((await curvePointPixel(page, 1, 0.8)).darkest).toBeGreaterThan(POINT_CHANNEL_MAX);
+    });
+  });
+
+  test('compare draws the uniform B-spline of the points, where its basis puts it', async () => {
+    // ū = 0.9 keeps the de Casteljau point off the B-spline's middle, where the test looks.
+    await withPage({ url: '#v=1&panels=forms&selected-interval=1&forms-ubar=0.9', viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator('[data-testid="overlay-compare"]').selectOption('uniform-b-spline');
+      await flushApp(page);
+      const state = await appState(page);
+      expect(state.overlays.compare).toEqual({ curve: 'uniform-b-spline' });
+      const found = await page.evaluate(() => {
+        type Lab = HTMLElement & { splineLab: SplineLab };
+        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+        const points = lab.frame.state.points;
+        // S_0(1/2) = (D0 + 23 D1 + 23 D2 + D3) / 48, the basis (1/6)[1 4 1 0; ...] at t = 1/2.
+        const weights = [1, 23, 23, 1];
+        const at = (axis: 0 | 1): number => weights.reduce((sum, w, k) => sum + w * (points[k]?.[axis] as number), 0) / 48;
+        const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & { viewTransform: ViewTransform };
+        const [sx, sy] = canvas.viewTransform.toScreen(at(0), at(1));
+        const ratio = canvas.width / canvas.getBoundingClientRect().width;
+        const reach = 4;
+        const data = (canvas.getContext('2d') as CanvasRenderingContext2D).getImageData(
+          Math.round(sx * ratio) - reach,
+          Math.round(sy * ratio) - reach,
+          2 * reach + 1,
+          2 * reach + 1,
+        ).data;
+        let orange = 0;
+        // The compare colour, #e69f00: much more red than blue.
+        for (let k = 0; k < data.length; k += 4) if ((data[k] as number) - (data[k + 2] as number) > 120) orange += 1;
+        return { segments: lab.frame.compare?.solution?.intervalCount ?? null, orange };
+      });
+      expect(found.segments).toBe(state.points.length - 3);
+      expect(found.orange).toBeGreaterThan(0);
+      await expect.poll(() => page.locator(`${FORMS} [data-formula="bsplineNumbers"]`).getAttribute('data-values')).not.toBeNull();
+      // The panel's Bézier points of the piece beside interval 1 (drawn by P0..P3): B0 = (P0 + 4 P1 + P2)/6.
+      const numbers = await formulaValues(page, 'bsplineNumbers');
+      const [p0, p1, p2] = state.points as [readonly [number, number], readonly [number, number], readonly [number, number]];
+      expect(numbers[8]).toBeCloseTo((p0[0] + 4 * p1[0] + p2[0]) / 6, 12);
+      expect(numbers[9]).toBeCloseTo((p0[1] + 4 * p1[1] + p2[1]) / 6, 12);
+      await page.locator('[data-testid="spline-canvas"]').screenshot({ path: `${ARTIFACTS_DIR}forms-bspline-compare.png` });
+      await page
+        .locator(`${FORMS} .sl-forms__section`)
+        .last()
+        .screenshot({ path: `${ARTIFACTS_DIR}forms-bspline-section.png` });
     });
   });
 

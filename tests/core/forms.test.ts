@@ -75,6 +75,17 @@ describe('the forms of one interval', () => {
     }
   });
 
+  it('name the slopes an interval starts and ends with where they are one-sided (Kochanek–Bartels)', () => {
+    const solution = core.solve({ points: POINTS, method: 'kochanek-bartels', continuity: 0.5 });
+    const incoming = solution.incomingSlopes;
+    expect(incoming).not.toBeNull();
+    expect(Array.from(incoming ?? [])).not.toEqual(Array.from(solution.slopes));
+    for (let i = 0; i < solution.intervalCount; i += 1) {
+      const { startSlope, endSlope } = core.forms(solution, i).hermite;
+      expectPointsClose([startSlope, endSlope], [pairAt(solution.slopes, i), pairAt(incoming ?? [], i + 1)]);
+    }
+  });
+
   it('refuses an interval the solution does not have', () => {
     const solution = core.solve(CURVE);
     expect(() => core.forms(solution, 4)).toThrow(RangeError);

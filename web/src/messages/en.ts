@@ -912,7 +912,7 @@ export const en = {
   'forms.ubarLabel': 'ū, where the de Casteljau construction cuts the legs',
   'forms.bsplineHeading': 'Uniform cubic B-spline',
   'forms.bsplineText':
-    'An approximating curve on the same points: C² everywhere, it passes near the points, not through them. Its piece beside interval {interval} is drawn by the four points P{first} to P{last}, and the 1/3, 2/3 rule gives its Bézier points:',
+    'An approximating curve on the same points: C² everywhere, it passes near the points, not through them. Its piece beside interval {interval} is drawn by the four points P_{{first}} to P_{{last}}, and the 1/3, 2/3 rule gives its Bézier points (choose it in “Compare with” under the canvas to see it drawn):',
   'forms.bsplineNone': 'An open B-spline has no piece beside the first or the last interval: choose an interval from 1 to {last}.',
   'forms.bsplineFewPoints': 'An open uniform B-spline needs at least 4 points; this curve has {count}.',
   'forms.casteljauLabel': 'de Casteljau at ū = {ubar}',

@@ -939,7 +939,7 @@ export const fr = {
   'forms.ubarLabel': 'ū, où la construction de De Casteljau coupe les côtés',
   'forms.bsplineHeading': 'B-spline cubique uniforme',
   'forms.bsplineText':
-    'Une courbe d’approximation sur les mêmes points : C² partout, elle passe près des points, pas par eux. Son morceau à côté de l’intervalle {interval} est tracé par les quatre points P{first} à P{last}, et la règle du tiers et des deux tiers donne ses points de Bézier :',
+    'Une courbe d’approximation sur les mêmes points : C² partout, elle passe près des points, pas par eux. Son morceau à côté de l’intervalle {interval} est tracé par les quatre points P_{{first}} à P_{{last}}, et la règle du tiers et des deux tiers donne ses points de Bézier (choisissez-la dans « Comparer avec » sous la zone de tracé pour la voir) :',
   'forms.bsplineNone':
     'Une B-spline ouverte n’a pas de morceau à côté du premier ni du dernier intervalle : choisissez un intervalle de 1 à {last}.',
   'forms.bsplineFewPoints': 'Une B-spline uniforme ouverte demande au moins 4 points ; cette courbe en a {count}.',

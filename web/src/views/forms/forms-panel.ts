@@ -168,19 +168,16 @@ class FormsPanel implements View {
     setProperty(this.#intervalInput, 'max', String(solution.intervalCount - 1));
     if (this.#intervalInput.value !== String(interval) && document.activeElement !== this.#intervalInput)
       this.#intervalInput.value = String(interval);
-    const range = t('forms.intervalRange', { from: interval, to: next });
-    if (this.#intervalRange.dataset.text !== range) {
-      this.#intervalRange.dataset.text = range;
-      this.#intervalRange.replaceChildren(withSubscripts(range));
-    }
+    this.#setProse(this.#intervalRange, t('forms.intervalRange', { from: interval, to: next }));
 
     const forms = core.forms(solution, interval);
+    const oneSided = solution.incomingSlopes !== null;
     const { start, end, startSlope, endSlope } = forms.hermite;
-    this.#show('hermite', hermiteTex(forms, next), [...start, ...end, ...startSlope, ...endSlope]);
+    this.#show('hermite', hermiteTex(forms, next, oneSided), [...start, ...end, ...startSlope, ...endSlope]);
     this.#show('length', intervalLengthTex(forms), [forms.h]);
-    this.#show('hermiteToPower', hermiteToPowerSymbolsTex(interval, next), []);
+    this.#show('hermiteToPower', hermiteToPowerSymbolsTex(interval, next, oneSided), []);
     this.#show('power', hermiteToPowerNumbersTex(forms), [...forms.hermiteToPower.flat(), ...forms.power.flat()]);
-    this.#show('hermiteToBezier', hermiteToBezierSymbolsTex(interval, next), []);
+    this.#show('hermiteToBezier', hermiteToBezierSymbolsTex(interval, next, oneSided), []);
     this.#show('bezier', hermiteToBezierNumbersTex(forms), [...forms.hermiteToBezier.flat(), ...forms.bezier.flat()]);
     this.#show('bezierToPower', bezierToPowerTex(forms), forms.bezierToPower.flat());
 
@@ -209,7 +206,7 @@ class FormsPanel implements View {
     const segment = bsplineSegmentBeside(points.length, closed, interval);
     setProperty(this.#bspline, 'hidden', segment === null);
     if (segment === null) {
-      setText(
+      this.#setProse(
         this.#bsplineText,
         points.length < MIN_BSPLINE_POINTS_OPEN
           ? t('forms.bsplineFewPoints', { count: points.length })
@@ -220,9 +217,16 @@ class FormsPanel implements View {
     const control: FourPoints = bsplineSegmentPoints(points, segment);
     const conversion = core.bsplineSegmentBezier(control);
     const last = (segment + 3) % points.length;
-    setText(this.#bsplineText, t('forms.bsplineText', { interval, first: segment, last }));
+    this.#setProse(this.#bsplineText, t('forms.bsplineText', { interval, first: segment, last }));
     this.#show('bsplineSymbols', bsplineBezierTex(conversion, segment, points.length), conversion.toBezier.flat());
     this.#show('bsplineNumbers', bsplineNumbersTex(conversion), [...control.flat(), ...conversion.bezier.flat()]);
+  }
+
+  /** Shows `text` (the course's notation, P_{i} for subscripts) in `target`, unless it shows it already. */
+  #setProse(target: HTMLElement, text: string): void {
+    if (target.dataset.text === text) return;
+    target.dataset.text = text;
+    target.replaceChildren(withSubscripts(text));
   }
 
   /** Shows `tex` in formula `name` (typeset again only when it changed), its exact numbers in data-values. */

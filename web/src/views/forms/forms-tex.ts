@@ -34,16 +34,21 @@ function point(index: number): string {
   return `P_{${index}}`;
 }
 
-/** The Hermite form's symbols: P_i, P_{i+1}, m_i, m_{i+1} (`next` is i + 1, or 0 where a closed curve's last interval ends). */
-function hermiteSymbols(i: number, next: number): string[] {
-  return [point(i), point(next), `m_{${i}}`, `m_{${next}}`];
+/**
+ * The Hermite form's symbols: P_i, P_{i+1}, m_i, m_{i+1} (`next` is i + 1, or 0 where a closed
+ * curve's last interval ends); with one-sided slopes (Kochanek–Bartels) m⁺_i and m⁻_{i+1}, the
+ * slopes the interval starts and ends with.
+ */
+function hermiteSymbols(i: number, next: number, oneSided: boolean): string[] {
+  const [start, end] = oneSided ? ['m^+', 'm^-'] : ['m', 'm'];
+  return [point(i), point(next), `${start}_{${i}}`, `${end}_{${next}}`];
 }
 
 const POWER_SYMBOLS = ['a_0', 'a_1', 'a_2', 'a_3'];
 const BEZIER_SYMBOLS = ['B_0', 'B_1', 'B_2', 'B_3'];
 
 /** G_H = (P_i, P_{i+1}, m_i, m_{i+1}) with the curve's numbers. */
-export function hermiteTex(forms: CubicForms, next: number): string {
+export function hermiteTex(forms: CubicForms, next: number, oneSided: boolean): string {
   const { start, end, startSlope, endSlope } = forms.hermite;
   const scale = scaleOf([start, end]);
   const slopeScale = scaleOf([startSlope, endSlope]);
@@ -53,7 +58,7 @@ export function hermiteTex(forms: CubicForms, next: number): string {
     [texPair(startSlope, slopeScale)],
     [texPair(endSlope, slopeScale)],
   ]);
-  return `G_H = ${symbols(hermiteSymbols(forms.interval, next))} = ${column}`;
+  return `G_H = ${symbols(hermiteSymbols(forms.interval, next, oneSided))} = ${column}`;
 }
 
 /** h_i with its number: the interval's length in u. */
@@ -62,7 +67,7 @@ export function intervalLengthTex(forms: CubicForms): string {
 }
 
 /** a = M_H(h_i) G_H in symbols, M_H written out (MATH.md's coefficients as a matrix). */
-export function hermiteToPowerSymbolsTex(i: number, next: number): string {
+export function hermiteToPowerSymbolsTex(i: number, next: number, oneSided: boolean): string {
   const h = `h_{${i}}`;
   const matrix = bmatrix([
     ['1', '0', '0', '0'],
@@ -70,7 +75,7 @@ export function hermiteToPowerSymbolsTex(i: number, next: number): string {
     ['-3', '3', `-2${h}`, `-${h}`],
     ['2', '-2', h, h],
   ]);
-  return `${symbols(POWER_SYMBOLS)} = ${matrix} ${symbols(hermiteSymbols(i, next))}`;
+  return `${symbols(POWER_SYMBOLS)} = ${matrix} ${symbols(hermiteSymbols(i, next, oneSided))}`;
 }
 
 /** M_H(h_i) with the number of h_i in, and the coefficients it gives. */
@@ -79,7 +84,7 @@ export function hermiteToPowerNumbersTex(forms: CubicForms): string {
 }
 
 /** B = M_HB(h_i) G_H in symbols: B1 = P_i + h_i m_i / 3, B2 = P_{i+1} - h_i m_{i+1} / 3. */
-export function hermiteToBezierSymbolsTex(i: number, next: number): string {
+export function hermiteToBezierSymbolsTex(i: number, next: number, oneSided: boolean): string {
   const third = `\\tfrac{h_{${i}}}{3}`;
   const matrix = bmatrix([
     ['1', '0', '0', '0'],
@@ -87,7 +92,7 @@ export function hermiteToBezierSymbolsTex(i: number, next: number): string {
     ['0', '1', '0', `-${third}`],
     ['0', '1', '0', '0'],
   ]);
-  return `${symbols(BEZIER_SYMBOLS)} = ${matrix} ${symbols(hermiteSymbols(i, next))}`;
+  return `${symbols(BEZIER_SYMBOLS)} = ${matrix} ${symbols(hermiteSymbols(i, next, oneSided))}`;
 }
 
 /** M_HB(h_i) with its numbers, and the Bézier points it gives. */
