@@ -2,9 +2,11 @@
  * The core entry's forms of one cubic, de Casteljau and the uniform B-spline, against their
  * defining equations: the Hermite form is the curve's points and slopes, each matrix maps one form
  * onto the other, de Casteljau's point is the curve at ū, and the B-spline is C2 with the values
- * worked out by hand in the Rust tests (crates/spline-core/tests/forms.rs).
+ * worked out by hand in the Rust tests (crates/spline-core/tests/forms.rs); and the CLI's
+ * "bspline": true, which prints the B-spline's segments as Bézier points.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
+import { runSolve, type SolveIo } from '../../web/src/cli/solve';
 import {
   type Basis,
   bsplineSegmentBeside,
@@ -172,5 +174,101 @@ describe('the uniform cubic B-spline', () => {
     expect((error as SplineError).message).toBe('This curve needs at least 4 points; it has 3.');
     expect(core.bspline({ points: SQUARE.slice(0, 3), closed: true }).intervalCount).toBe(3);
     expect(wasmSolveCount() - before).toBe(2);
+  });
+});
+
+describe('npm run solve with "bspline": true', () => {
+  /** runSolve on `text` as standard input, with its output collected. */
+  async function solveText(text: string): Promise<{ status: number; out: string; error: string }> {
+    let out = '';
+    let error = '';
+    const io: SolveIo = {
+      readFile: () => Promise.reject(new Error('no files here')),
+      readStdin: () => Promise.resolve(text),
+      writeOut: (chunk) => {
+        out += chunk;
+      },
+      writeError: (chunk) => {
+        error += chunk;
+      },
+    };
+    return { status: await runSolve(['-'], core, io), out, error };
+  }
+
+  it("adds the B-spline's segments as Bézier points: the square's (5, 1), (6, 2), (6, 4), (5, 5)", async () => {
+    const run = await solveText(
+      JSON.stringify({
+        cases: [
+          {
+            name: 'square',
+            points: [
+              [0, 0],
+              [6, 0],
+              [6, 6],
+              [0, 6],
+            ],
+            bspline: true,
+          },
+        ],
+      }),
+    );
+    expect(run.status).toBe(0);
+    const [square] = (JSON.parse(run.out) as { cases: { name: string; bspline: { segments: Vec2[][] }; knots: number[] }[] }).cases;
+    expect(square?.knots).toEqual([0, 1, 2, 3]);
+    const [segment] = square?.bspline.segments ?? [];
+    expectPointsClose(segment ?? [], [
+      [5, 1],
+      [6, 2],
+      [6, 4],
+      [5, 5],
+    ]);
+  });
+
+  it('closed, a segment per point; a case without it has none; a flag that is not a boolean is named', async () => {
+    const closed = await solveText(
+      JSON.stringify({
+        points: [
+          [0, 0],
+          [6, 0],
+          [6, 6],
+        ],
+        closed: true,
+        bspline: true,
+      }),
+    );
+    expect((JSON.parse(closed.out) as { bspline: { segments: unknown[] } }).bspline.segments).toHaveLength(3);
+    const plain = await solveText(
+      JSON.stringify({
+        points: [
+          [0, 0],
+          [6, 0],
+          [6, 6],
+        ],
+      }),
+    );
+    expect(JSON.parse(plain.out)).not.toHaveProperty('bspline');
+    const wrong = await solveText(
+      JSON.stringify({
+        points: [
+          [0, 0],
+          [6, 0],
+          [6, 6],
+        ],
+        bspline: 'yes',
+      }),
+    );
+    expect(wrong.status).toBe(1);
+    expect(wrong.error).toBe('"bspline" must be true or false.\n');
+    const few = await solveText(
+      JSON.stringify({
+        points: [
+          [0, 0],
+          [6, 0],
+          [6, 6],
+        ],
+        bspline: true,
+      }),
+    );
+    expect(few.error).toBe('This curve needs at least 4 points; it has 3.\n');
   });
 });

@@ -10,7 +10,9 @@
  * "kochanek-bartels" `tension`, `continuity` and `bias`, each one number for every knot or a list
  * of one per point; `null` is the same as leaving a field out. A one-sided method's solution adds
  * `incoming_slopes` (m_i⁻) beside `slopes` (m_i⁺); `"length": true` adds `lengths`, the arc
- * length of each interval and of the curve (`{"intervals": [...], "total"}`). Every field is validated as
+ * length of each interval and of the curve (`{"intervals": [...], "total"}`); `"bspline": true` adds
+ * `bspline`, the uniform cubic B-spline on the same points (`closed` too), as the Bézier points of
+ * each segment (`{"segments": [[B0, B1, B2, B3], ...]}`: n - 3 open, n closed). Every field is validated as
  * on the page, with the same sentences (web/src/core/limits.ts).
  *
  * In the many-case form a bad case prints `{"error": {"code", "message"}}` in its place and every
@@ -20,7 +22,7 @@
  */
 
 import { accuracyWarning, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
-import { COORDINATES, NUMBERS_PER_INTERVAL } from '../core/layout';
+import { COORDINATES, NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL, pairAt } from '../core/layout';
 import { english } from '../messages';
 import { LazyArray, writeJson } from './json-stream';
 
@@ -80,9 +82,9 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
     writeJson({ cases: new LazyArray(cases.length, (index) => solveOrReport(cases[index], core)) }, io.writeOut);
     return EXIT_SOLVED;
   }
-  let solved: ReturnType<typeof printable>;
+  let solved: object;
   try {
-    solved = { ...nameOf(document), ...printable(core.solve(toSplineInput(document)), core, wantsLength(document)) };
+    solved = solvedCase(document, core);
   } catch (cause) {
     io.writeError(`${failureOf(cause).message}\n`);
     return EXIT_FAILED;
@@ -91,10 +93,17 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
   return EXIT_SOLVED;
 }
 
+/** One case solved and printable: its name, its solution, and its arc lengths and B-spline when it asks for them. */
+function solvedCase(entry: unknown, core: SplineCore): object {
+  const input = toSplineInput(entry);
+  const bspline = asksFor(entry, 'bspline') ? { bspline: bsplineSegments(core.bspline(input)) } : {};
+  return { ...nameOf(entry), ...printable(core.solve(input), core, asksFor(entry, 'length')), ...bspline };
+}
+
 /** One case of the many-case form: its solution, or its error in its place. */
 function solveOrReport(entry: unknown, core: SplineCore): object {
   try {
-    return { ...nameOf(entry), ...printable(core.solve(toSplineInput(entry)), core, wantsLength(entry)) };
+    return solvedCase(entry, core);
   } catch (cause) {
     return { ...nameOf(entry), error: failureOf(cause) } satisfies FailedCase;
   }
@@ -149,11 +158,23 @@ function knotShapesOf(entry: Record<string, unknown>): Partial<SplineInput> {
   return { tension: undefined, continuity: undefined, bias: undefined, ...defaults, knotShapes } as Partial<SplineInput>;
 }
 
-/** Whether a case asks for its arc lengths: `"length": true` (anything else but absent or null is refused). */
-function wantsLength(entry: unknown): boolean {
-  const length = isRecord(entry) ? (entry.length ?? false) : false;
-  if (typeof length !== 'boolean') throw new SplineError('invalid-input', '"length" must be true or false.');
-  return length;
+/**
+ * Whether a case asks for an addition: `"length": true` (its arc lengths) or `"bspline": true` (the
+ * uniform B-spline on its points); anything else but absent or null is refused.
+ */
+function asksFor(entry: unknown, addition: 'length' | 'bspline'): boolean {
+  const value = isRecord(entry) ? (entry[addition] ?? false) : false;
+  if (typeof value !== 'boolean') throw new SplineError('invalid-input', `"${addition}" must be true or false.`);
+  return value;
+}
+
+/** The uniform B-spline's segments, each as its Bézier points B0..B3 (the 1/3, 2/3 rule), made as they are written. */
+function bsplineSegments(bspline: Solution): { segments: LazyArray } {
+  return {
+    segments: new LazyArray(bspline.intervalCount, (segment) =>
+      [0, 1, 2, 3].map((k) => pairAt(bspline.bezier, PAIRS_PER_INTERVAL * segment + k)),
+    ),
+  };
 }
 
 /** The solution in the reference file's shapes, made as it is written; with its arc lengths when asked for. */
