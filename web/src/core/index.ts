@@ -34,7 +34,7 @@ import {
 } from './forms';
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
-import type { CurvePoint, Solution, SplineInput, TridiagonalSystem } from './types';
+import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initWasm, {
   initSync,
   Part,
@@ -46,6 +46,7 @@ import initWasm, {
   describe as wasmDescribe,
   evaluate as wasmEvaluate,
   interval_lengths as wasmIntervalLengths,
+  overshoots_in_y as wasmOvershootsInY,
   points_at_equal_lengths as wasmPointsAtEqualLengths,
   sample as wasmSample,
   solve as wasmSolve,
@@ -129,6 +130,8 @@ export interface SplineCore {
   lengths(solution: Solution): ArcLengths;
   /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
   pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
+  /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
+  overshoots(solution: Solution): FunctionOvershoot[];
   /** `interval`'s Hermite, power and Bézier forms and the basis matrices between them, computed by the core from a solution. */
   forms(solution: Solution, interval: number): CubicForms;
   /** De Casteljau's construction at ū in [0, 1] on `interval`'s Bézier points, computed by the core. */
@@ -156,6 +159,15 @@ export interface ArcLengths {
   readonly intervals: Float64Array;
   /** The length of the curve, the sum of the L_i. */
   readonly total: number;
+}
+
+/** Where interval `interval` of a function y(x) goes furthest beyond its data: at ū, the point there, and by how much in y. */
+export interface FunctionOvershoot {
+  readonly interval: number;
+  readonly ubar: number;
+  readonly point: Vec2;
+  /** How far above max(y_i, y_{i+1}) or below min(y_i, y_{i+1}), > 0. */
+  readonly beyond: number;
 }
 
 export interface Samples {
@@ -214,6 +226,7 @@ const CORE: SplineCore = {
   describe,
   lengths,
   pointsAtEqualLengths,
+  overshoots,
   forms,
   deCasteljau,
   bspline,
@@ -490,6 +503,17 @@ function lengths(solution: Solution): ArcLengths {
 function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
   if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
   return wasmPointsAtEqualLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots), count);
+}
+
+/** The numbers per overshoot of the wasm result: interval, ū, x, y, beyond. */
+const OVERSHOOT_RECORD = 5;
+
+function overshoots(solution: Solution): FunctionOvershoot[] {
+  const records = wasmOvershootsInY(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
+  return Array.from({ length: records.length / OVERSHOOT_RECORD }, (_, k) => {
+    const at = (offset: number): number => records[OVERSHOOT_RECORD * k + offset] ?? Number.NaN;
+    return { interval: at(0), ubar: at(1), point: [at(2), at(3)], beyond: at(4) };
+  });
 }
 
 function sample(solution: Solution, perInterval: number): Samples {

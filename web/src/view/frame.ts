@@ -48,6 +48,7 @@ export type CoreReader = Pick<
   | 'describe'
   | 'lengths'
   | 'pointsAtEqualLengths'
+  | 'overshoots'
   | 'exercise'
   | 'gradeExercise'
   | 'forms'
