@@ -20,6 +20,7 @@ import {
   type Vec2,
   wasmSolveCount,
 } from '../../web/src/core';
+import { DEFAULT_STATE } from '../../web/src/state/state';
 
 let core: SplineCore;
 
@@ -27,13 +28,8 @@ beforeAll(async () => {
   core = await loadSplineCore();
 });
 
-const POINTS: Vec2[] = [
-  [-3, -1],
-  [-1.5, 1.5],
-  [0.5, 0.8],
-  [2, 2.2],
-  [3.5, -0.5],
-];
+/** The page's first curve: five unevenly spaced points. */
+const POINTS = DEFAULT_STATE.points;
 /** Chordal knots, so that every h_i differs from 1. */
 const CURVE: SplineInput = { points: POINTS, method: 'natural', parametrization: 'chordal' };
 const DIGITS = 12;

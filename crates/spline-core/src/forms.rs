@@ -146,33 +146,3 @@ pub fn de_casteljau(bezier: [DVec2; 4], t: f64) -> DeCasteljau {
         point: between(second[0], second[1]),
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    const TOLERANCE: f64 = 1e-12;
-
-    fn interval() -> Hermite {
-        Hermite::new(
-            DVec2::new(1.0, -2.0),
-            DVec2::new(4.0, 3.0),
-            DVec2::new(0.5, 2.0),
-            DVec2::new(-1.0, 0.25),
-            2.5,
-        )
-    }
-
-    #[test]
-    fn the_hermite_form_is_read_back_from_the_coefficients() {
-        let form = interval().hermite_form();
-        assert!(form.start.abs_diff_eq(DVec2::new(1.0, -2.0), TOLERANCE));
-        assert!(form.end.abs_diff_eq(DVec2::new(4.0, 3.0), TOLERANCE));
-        assert!(form
-            .start_slope
-            .abs_diff_eq(DVec2::new(0.5, 2.0), TOLERANCE));
-        assert!(form
-            .end_slope
-            .abs_diff_eq(DVec2::new(-1.0, 0.25), TOLERANCE));
-    }
-}

@@ -17,8 +17,8 @@ import { bsplineSegmentBeside, bsplineSegmentPoints, type FourPoints, MIN_BSPLIN
 import { formsInterval, setFormsUbar } from '../../state/forms';
 import { selectInterval } from '../../state/selection';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
-import { formatNumber } from '../../ui/format';
 import { loadMathRenderer, type MathRenderer } from '../../ui/math-renderer';
+import { UbarSlider } from '../../ui/ubar-slider';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import {
@@ -35,8 +35,6 @@ import {
   intervalLengthTex,
 } from './forms-tex';
 
-/** The ū slider's resolution. */
-const UBAR_STEP = 0.01;
 /** What a formula shows until KaTeX is there (never raw TeX). */
 const LOADING_TEXT = '…';
 
@@ -71,8 +69,7 @@ class FormsPanel implements View {
   readonly #shell: PanelShell;
   readonly #intervalInput: HTMLInputElement;
   readonly #intervalRange: HTMLElement;
-  readonly #slider: HTMLInputElement;
-  readonly #sliderOutput: HTMLOutputElement;
+  readonly #slider: UbarSlider;
   readonly #bsplineText: HTMLElement;
   readonly #bspline: HTMLElement;
   readonly #content: HTMLElement;
@@ -107,18 +104,9 @@ class FormsPanel implements View {
     const intervalLabel = element('label', null, t('forms.intervalLabel'));
     intervalLabel.htmlFor = this.#intervalInput.id;
     this.#intervalRange = element('span', 'sl-forms__range');
-    this.#slider = element('input', 'sl-forms__ubar');
-    this.#slider.type = 'range';
-    this.#slider.min = '0';
-    this.#slider.max = '1';
-    this.#slider.step = String(UBAR_STEP);
-    this.#slider.dataset.testid = 'forms-ubar';
-    this.#slider.setAttribute('aria-label', t('forms.ubarLabel'));
-    this.#slider.addEventListener('input', () => {
-      const ubar = Number(this.#slider.value);
-      context.store.update((state) => setFormsUbar(state, ubar), { history: false });
-    });
-    this.#sliderOutput = element('output', 'sl-forms__ubar-value');
+    this.#slider = new UbarSlider(t('forms.ubarLabel'), 'forms-ubar', (ubar) =>
+      context.store.update((state) => setFormsUbar(state, ubar), { history: false }),
+    );
     this.#bsplineText = element('p', null);
     this.#bspline = element('div', null, formula('bsplineSymbols'), formula('bsplineNumbers'));
     const section = (heading: string, ...children: Node[]): HTMLElement =>
@@ -142,7 +130,7 @@ class FormsPanel implements View {
       section(
         t('forms.casteljauHeading'),
         prose(t('forms.casteljauText')),
-        element('label', 'sl-forms__ubar-label', 'ū ', this.#slider, this.#sliderOutput),
+        this.#slider.element,
         formula('casteljauRule'),
         formula('casteljauLevels'),
       ),
@@ -182,8 +170,7 @@ class FormsPanel implements View {
     this.#show('bezierToPower', bezierToPowerTex(forms), forms.bezierToPower.flat());
 
     const ubar = frame.state.formsUbar;
-    if (Number(this.#slider.value) !== ubar) this.#slider.value = String(ubar);
-    setText(this.#sliderOutput, t.number(formatNumber(ubar)));
+    this.#slider.show(ubar, t);
     const construction = core.deCasteljau(solution, interval, ubar);
     this.#show('casteljauRule', deCasteljauRuleTex(ubar), [ubar]);
     this.#show('casteljauLevels', deCasteljauLevelsTex(construction), [

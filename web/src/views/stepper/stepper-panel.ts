@@ -27,10 +27,11 @@ import {
 } from '../../state/derivation';
 import { type EditorState, PIPELINE_STEPS } from '../../state/state';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
-import { formatComputed, formatNumber } from '../../ui/format';
+import { formatComputed } from '../../ui/format';
 import { loadMathRenderer, type MathRenderer } from '../../ui/math-renderer';
 import { type PlotColor, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { blockTex, texNumber } from '../../ui/tex';
+import { UbarSlider } from '../../ui/ubar-slider';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import { type IdleTask, type IdleWork, runWhenIdle } from './idle-work';
@@ -39,8 +40,6 @@ import { numbersOf, type Paragraph, type Step, type StepInput, valuePath } from 
 import { buildStep, STAGE_TITLES } from './steps';
 import { TypesetPool } from './typeset-pool';
 
-/** The ū slider's resolution. */
-const UBAR_SLIDER_STEP = 0.01;
 /** Samples of each basis function in the basis plot. */
 const BASIS_SAMPLES = 64;
 /** Shown where a formula will be, until KaTeX has loaded. */
@@ -83,8 +82,7 @@ class StepperPanel implements View {
   readonly #formulas: HTMLElement;
   readonly #values: HTMLElement;
   readonly #evaluation: HTMLElement;
-  readonly #slider: HTMLInputElement;
-  readonly #sliderOutput: HTMLOutputElement;
+  readonly #slider: UbarSlider;
   readonly #basisPlot: SmallPlot;
   readonly #basisLegend: HTMLElement;
   #math: MathRenderer | null = null;
@@ -147,19 +145,10 @@ class StepperPanel implements View {
     this.#values = element('dl', 'sl-stepper__values');
     this.#values.dataset.testid = 'stepper-values';
 
-    this.#slider = element('input', 'sl-stepper__ubar');
-    this.#slider.type = 'range';
-    this.#slider.min = '0';
-    this.#slider.max = '1';
-    this.#slider.step = String(UBAR_SLIDER_STEP);
-    this.#slider.dataset.testid = 'stepper-ubar';
-    this.#slider.setAttribute('aria-label', t('stepper.ubarLabel'));
-    this.#slider.addEventListener('input', () => this.#setUbar(Number(this.#slider.value)));
-    this.#sliderOutput = element('output', 'sl-stepper__ubar-value');
-    const sliderLabel = element('label', 'sl-stepper__ubar-label', 'ū ', this.#slider, this.#sliderOutput);
+    this.#slider = new UbarSlider(t('stepper.ubarLabel'), 'stepper-ubar', (ubar) => this.#setUbar(ubar));
     this.#basisPlot = new SmallPlot(t('stepper.basisPlotLabel'));
     this.#basisLegend = element('ul', 'sl-stepper__legend');
-    this.#evaluation = element('div', 'sl-stepper__evaluation', sliderLabel, this.#basisPlot.canvas, this.#basisLegend);
+    this.#evaluation = element('div', 'sl-stepper__evaluation', this.#slider.element, this.#basisPlot.canvas, this.#basisLegend);
     this.#evaluation.hidden = true;
 
     const article = element('article', 'sl-stepper__step', this.#title, this.#prose, this.#evaluation, this.#formulas, this.#values);
@@ -446,8 +435,7 @@ class StepperPanel implements View {
     const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#mathState]);
     if (this.#legendKey === legendKey) return;
     this.#legendKey = legendKey;
-    if (Number(this.#slider.value) !== ubar) this.#slider.value = String(ubar);
-    setText(this.#sliderOutput, this.#context.t.number(formatNumber(ubar)));
+    this.#slider.show(ubar, this.#context.t);
     const color = (k: number): PlotColor => BASIS_COLORS[k] ?? 'curve';
     const series: PlotSeries[] = HERMITE_BASIS.map((basis, k) => {
       const points: number[] = [];
