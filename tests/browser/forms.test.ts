@@ -169,6 +169,16 @@ describe('the Forms panel', () => {
     });
   });
 
+  test("the stepper's point at ū is written in the Bézier form too", async () => {
+    await withPage({ url: '#v=1&panels=stepper&step=4,3,0.3', viewport: VIEWPORT }, async ({ page }) => {
+      const stepper = page.locator('[data-testid="stepper"]');
+      await expect.poll(() => stepper.locator('.sl-stepper__formula .katex').count()).toBe(3);
+      expect(await stepper.textContent()).toContain('And from the interval’s Bézier points');
+      await page.setViewportSize({ width: VIEWPORT.width, height: 2000 });
+      await stepper.screenshot({ path: `${ARTIFACTS_DIR}forms-stepper-bezier.png` });
+    });
+  });
+
   test('axe finds nothing to fix with the panel open, in English and in French', async () => {
     for (const language of ['en', 'fr']) {
       await withPage({ url: `?lang=${language}#v=1&panels=forms&selected-interval=1`, viewport: VIEWPORT }, async ({ page }) => {

@@ -20,7 +20,10 @@ import {
   type Vec2,
   wasmSolveCount,
 } from '../../web/src/core';
-import { DEFAULT_STATE } from '../../web/src/state/state';
+import { english } from '../../web/src/messages';
+import { DEFAULT_STATE, toSplineInput } from '../../web/src/state/state';
+import { texNumber, texOperand } from '../../web/src/ui/tex';
+import { buildStep } from '../../web/src/views/stepper/steps';
 
 let core: SplineCore;
 
@@ -103,6 +106,25 @@ describe("de Casteljau's construction", () => {
       const [f0, f1, f2] = construction.first;
       expectPointsClose(construction.second, [between(f0, f1), between(f1, f2)]);
     }
+  });
+});
+
+describe("the stepper's point at ū", () => {
+  it('is also written as the Bézier form of the interval, with its B0..B3 and Bernstein weights', () => {
+    const state = { ...DEFAULT_STATE, step: { stage: 4, index: 3, ubar: 0.3 } };
+    const solution = core.solve(toSplineInput(state));
+    const input = { state, solution, t: english, ubar: 0.3, evaluate: (i: number, t: number) => core.evaluate(solution, i, t) };
+    // Sub-step 3 of stage 4 is the point at ū on interval 1.
+    const step = buildStep({ stage: 4, index: 3 }, input);
+    const [x] = step.blocks[2]?.formulas[0]?.lines ?? [];
+    const b = [0, 1, 2, 3].map((k) => pairAt(solution.bezier, 4 + k)[0]);
+    // (1 - ū)³, 3(1 - ū)²ū, 3(1 - ū)ū², ū³ at ū = 0.3: 0.343, 0.441, 0.189, 0.027.
+    const weights = [0.343, 0.441, 0.189, 0.027];
+    expect(x?.substituted).toBe(
+      weights.map((w, k) => `${k === 0 ? texNumber(w) : texOperand(w)}\\cdot ${texOperand(b[k] as number)}`).join(' + '),
+    );
+    expect(x?.result).toBe(texNumber(core.evaluate(solution, 1, 0.3).value[0]));
+    expect(weights.reduce((sum, w, k) => sum + w * (b[k] as number), 0)).toBeCloseTo(core.evaluate(solution, 1, 0.3).value[0], 12);
   });
 });
 

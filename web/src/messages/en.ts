@@ -646,6 +646,8 @@ export const en = {
   'stepper.draw.point':
     'Move {ubar} with the slider: the point on the canvas follows. Each Hermite basis function weighs one of the four data of the interval: the two points and the two slopes times {span}. At {start} only {from} counts, at {end} only {to}.',
   'stepper.draw.samePoint': 'The same point from the coefficients of the previous step:',
+  'stepper.draw.sameByBezier':
+    'And from the interval’s Bézier points {points} (the “Forms of one cubic” panel shows them, and draws de Casteljau’s construction of this point):',
 
   // views/stepper/stepper-panel.ts: the stepper
   'stepper.title': 'Step through the derivation',

@@ -669,6 +669,8 @@ export const fr = {
   'stepper.draw.point':
     'Déplacez {ubar} avec le curseur : le point suit dans la zone de tracé. Chaque fonction de base de Hermite pondère l’une des quatre données de l’intervalle : les deux points et les deux pentes multipliées par {span}. En {start}, seul {from} compte ; en {end}, seul {to}.',
   'stepper.draw.samePoint': 'Le même point à partir des coefficients de l’étape précédente :',
+  'stepper.draw.sameByBezier':
+    'Et à partir des points de Bézier {points} de l’intervalle (le panneau « Les formes d’une cubique » les donne, et trace la construction de De Casteljau de ce point) :',
 
   // views/stepper/stepper-panel.ts: the stepper
   'stepper.title': 'La dérivation pas à pas',

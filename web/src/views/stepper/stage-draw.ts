@@ -2,11 +2,13 @@
  * Stage 4 of the pipeline: draw with interpolation (MATH.md, "One interval: the cubic Hermite
  * form"). Two sub-steps per interval: a0..a3 from the Hermite formulas with the numbers put in;
  * then the point at ū, as the sum of the contributions of P_i, h_i m_i, P_{i+1} and h_i m_{i+1}
- * weighted by the Hermite basis functions, and as the polynomial in ū.
+ * weighted by the Hermite basis functions, as the polynomial in ū, and as the Bézier form
+ * (1-ū)³ B0 + 3(1-ū)²ū B1 + 3(1-ū)ū² B2 + ū³ B3 of the same cubic, whose de Casteljau construction
+ * the Forms panel draws.
  */
 
 import { coefficientScales, pointAt, slopeAt, spanAt, wrapIndex } from '../../core/curve-parts';
-import { coefficientsOf } from '../../core/layout';
+import { bezierOf, coefficientsOf } from '../../core/layout';
 import type { Vec2 } from '../../core/types';
 import { intervalOfDrawStep, isEvaluationStep } from '../../state/derivation';
 import { type Formula, subscriptDigits, texNumber, texOperand } from '../../ui/tex';
@@ -152,6 +154,21 @@ function evaluationStep(interval: number, input: StepInput): Step {
       result: texNumber(point.value[k]),
     })),
   };
+  const bezier = bezierOf(input.solution, interval);
+  const rest = 1 - ubar;
+  const bernstein = [rest ** 3, 3 * rest ** 2 * ubar, 3 * rest * ubar ** 2, ubar ** 3];
+  const bezierForm: Formula = {
+    lhs: 'P(\\bar u)',
+    symbols: '(1-\\bar u)^3 B_0 + 3(1-\\bar u)^2\\bar u\\, B_1 + 3(1-\\bar u)\\bar u^2 B_2 + \\bar u^3 B_3',
+    lines: COORDINATES.map(([c, k]) => ({
+      label: c,
+      lhs: `${c}(${u})`,
+      substituted: bernstein
+        .map((weight, n) => `${n === 0 ? texNumber(weight) : texOperand(weight)}\\cdot ${texOperand((bezier[n] as Vec2)[k])}`)
+        .join(' + '),
+      result: texNumber(point.value[k]),
+    })),
+  };
   const { t } = input;
   return {
     title: t('stepper.draw.pointTitle', { interval: i, from: `P${subscriptDigits(i)}`, to: `P${subscriptDigits(j)}` }),
@@ -165,7 +182,11 @@ function evaluationStep(interval: number, input: StepInput): Step {
         to: math(`P_{${j}}`),
       }),
     ],
-    blocks: [block([sum]), block([polynomial], [t('stepper.draw.samePoint')])],
+    blocks: [
+      block([sum]),
+      block([polynomial], [t('stepper.draw.samePoint')]),
+      block([bezierForm], paragraph(t, 'stepper.draw.sameByBezier', { points: math('B_0, \\dots, B_3') })),
+    ],
     values: [{ key: 'evaluate.value', label: `P(${u})`, value: point.value }],
     evaluation: { interval: i, next: j, ubar, point },
   };
