@@ -68,7 +68,7 @@ class Refusals(unittest.TestCase):
             "parametrization must be one of 'uniform', 'chordal', 'centripetal', 'custom', not 'arc'.", parametrization="arc"
         )
         self.assertRefused(
-            "each panel must be one of 'points', 'coefficients', 'matrix', 'stepper', 'plots', not 'table'.", panels=["table"]
+            "each panel must be one of 'points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms', not 'table'.", panels=["table"]
         )
 
     def test_knots_and_end_slopes(self):

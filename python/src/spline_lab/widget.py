@@ -25,7 +25,7 @@ METHODS = ("finite-difference", "cardinal", "natural", "kochanek-bartels", "mono
 MODES = ("curve", "function")
 END_CONDITIONS = ("natural", "clamped", "not-a-knot")
 PARAMETRIZATIONS = ("uniform", "chordal", "centripetal", "custom")
-PANELS = ("points", "coefficients", "matrix", "stepper", "plots")
+PANELS = ("points", "coefficients", "matrix", "stepper", "plots", "forms")
 
 #: The editor's limits (web/src/state/state.ts MAX_POINTS, web/src/core/limits.ts MAX_MAGNITUDE).
 MIN_POINTS = 2

@@ -47,6 +47,7 @@ const VIEW_SETTINGS = [
   'compare',
   'exercise',
   'present',
+  'forms-ubar',
 ] as const satisfies readonly SettingName[];
 
 type CurveSetting = Exclude<SettingName, (typeof VIEW_SETTINGS)[number]>;
