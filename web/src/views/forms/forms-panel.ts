@@ -73,7 +73,9 @@ class FormsPanel implements View {
   readonly #bsplineText: HTMLElement;
   readonly #bspline: HTMLElement;
   readonly #content: HTMLElement;
-  readonly #formulas = new Map<FormulaName, Formula>();
+  readonly #formulas: Readonly<Record<FormulaName, Formula>>;
+  /** Why the formulas cannot be typeset, when KaTeX could not be loaded. */
+  readonly #mathNote: HTMLElement;
   #math: MathRenderer | null = null;
   #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
   #frame: Frame | null = null;
@@ -88,12 +90,16 @@ class FormsPanel implements View {
       testId: 'forms',
       render: (frame) => this.render(frame),
     });
-    for (const name of FORMULAS) {
-      const formula = element('div', 'sl-forms__formula');
-      formula.dataset.formula = name;
-      this.#formulas.set(name, { element: formula, tex: '', typeset: false });
-    }
-    const formula = (name: FormulaName): HTMLElement => this.#formulas.get(name)?.element ?? element('div', null);
+    const formulas = FORMULAS.map((name): [FormulaName, Formula] => {
+      const shown = element('div', 'sl-forms__formula');
+      shown.dataset.formula = name;
+      return [name, { element: shown, tex: '', typeset: false }];
+    });
+    this.#formulas = Object.fromEntries(formulas) as Record<FormulaName, Formula>;
+    const formula = (name: FormulaName): HTMLElement => this.#formulas[name].element;
+    this.#mathNote = element('p', 'sl-panel__message');
+    this.#mathNote.setAttribute('role', 'status');
+    this.#mathNote.hidden = true;
     this.#intervalInput = element('input', 'sl-forms__interval');
     this.#intervalInput.type = 'number';
     this.#intervalInput.min = '0';
@@ -116,6 +122,7 @@ class FormsPanel implements View {
       'div',
       'sl-forms',
       element('p', 'sl-forms__intro', withSubscripts(t('forms.intro'))),
+      this.#mathNote,
       element('div', 'sl-forms__choice', intervalLabel, this.#intervalInput, this.#intervalRange),
       section(t('forms.hermiteHeading'), prose(t('forms.hermiteText')), formula('hermite'), formula('length')),
       section(t('forms.powerHeading'), prose(t('forms.powerText')), formula('hermiteToPower'), formula('power')),
@@ -197,7 +204,7 @@ class FormsPanel implements View {
         this.#bsplineText,
         points.length < MIN_BSPLINE_POINTS_OPEN
           ? t('forms.bsplineFewPoints', { count: points.length })
-          : t('forms.bsplineNone', { last: points.length - 3 }),
+          : t('forms.bsplineNone', { last: points.length - MIN_BSPLINE_POINTS_OPEN + 1 }),
       );
       return;
     }
@@ -218,8 +225,7 @@ class FormsPanel implements View {
 
   /** Shows `tex` in formula `name` (typeset again only when it changed), its exact numbers in data-values. */
   #show(name: FormulaName, tex: string, values: readonly number[]): void {
-    const formula = this.#formulas.get(name);
-    if (formula === undefined) return;
+    const formula = this.#formulas[name];
     const exact = values.map(String).join(' ');
     if (formula.element.dataset.values !== exact) formula.element.dataset.values = exact;
     const typeset = this.#math !== null;
@@ -252,7 +258,8 @@ class FormsPanel implements View {
       },
       (cause: unknown) => {
         this.#mathState = 'failed';
-        setText(this.#content, this.#context.t('stepper.mathFailed', { reason: cause instanceof Error ? cause.message : String(cause) }));
+        this.#mathNote.hidden = false;
+        setText(this.#mathNote, this.#context.t('stepper.mathFailed', { reason: cause instanceof Error ? cause.message : String(cause) }));
       },
     );
   }
