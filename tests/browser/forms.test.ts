@@ -84,6 +84,12 @@ describe('the Forms panel', () => {
       await page.locator('[data-testid="forms-interval"]').press('Enter');
       await flushApp(page);
       expect((await appState(page)).selectedInterval).toBe(3);
+      // A number that is no interval of the curve leaves the selection and gives the field its interval back.
+      await page.locator('[data-testid="forms-interval"]').fill('9');
+      await page.locator('[data-testid="forms-interval"]').press('Enter');
+      await flushApp(page);
+      expect((await appState(page)).selectedInterval).toBe(3);
+      expect(await page.locator('[data-testid="forms-interval"]').inputValue()).toBe('3');
       expect((await formulaValues(page, 'power')).slice(16)).toEqual(await coefficientCells(page, 3));
       // Interval 3 is the last of five points: an open B-spline has no piece beside it.
       await expect.poll(() => page.locator(FORMS).textContent()).toContain('no piece beside the first or the last interval');

@@ -241,10 +241,16 @@ class FormsPanel implements View {
     }
   }
 
+  /** Selects interval `index`; a number that is no interval of the curve gives the field back its interval. */
   #selectInterval(index: number): void {
-    const count = this.#frame?.solution.intervalCount ?? 0;
-    if (!Number.isInteger(index) || index < 0 || index >= count) return;
-    this.#context.store.update((state) => selectInterval(state, index), { history: false });
+    const frame = this.#frame;
+    const count = frame?.solution.intervalCount ?? 0;
+    if (Number.isInteger(index) && index >= 0 && index < count) {
+      this.#context.store.update((state) => selectInterval(state, index), { history: false });
+      return;
+    }
+    const shown = frame === null ? null : formsInterval(frame.state, count);
+    this.#intervalInput.value = shown === null ? '' : String(shown);
   }
 
   #loadMath(): void {
