@@ -1,8 +1,9 @@
 /**
  * Typesetting with KaTeX, loaded on first use (a dynamic import), so that a visit that never opens
- * the stepper or the Forms panel does not download it. KaTeX's stylesheet is bundled by Vite (its fonts become
- * files next to the app, their URLs relative to the module) and adopted as a constructable
- * stylesheet, which the CSP's style-src 'self' allows.
+ * the stepper or the Forms panel does not download it; each of those views keeps a MathLoader.
+ * KaTeX's stylesheet is bundled by Vite (its fonts become files next to the app, their URLs
+ * relative to the module) and adopted as a constructable stylesheet, which the CSP's style-src
+ * 'self' allows.
  *
  * On the standalone page the whole sheet goes to the document. Inside a <spline-lab> element's
  * shadow root the sheet goes to the shadow root, and only its @font-face rules to the document:
@@ -14,7 +15,7 @@ import type katexModule from 'katex';
 type Katex = typeof katexModule;
 
 /** Renders TeX (built by ./tex.ts from our templates) into an element. */
-export interface MathRenderer {
+interface MathRenderer {
   render(element: HTMLElement, tex: string, display: boolean): void;
 }
 
@@ -56,7 +57,7 @@ function adopt(root: Document | ShadowRoot, sheet: CSSStyleSheet): void {
  * Loads KaTeX (once) and makes its styles apply where `element` lives; resolves to a renderer.
  * Errors in a formula are shown in place (throwOnError false), never thrown.
  */
-export async function loadMathRenderer(element: HTMLElement): Promise<MathRenderer> {
+async function loadMathRenderer(element: HTMLElement): Promise<MathRenderer> {
   const { katex, sheet, fonts } = await loadKatex();
   const root = element.getRootNode();
   if (root instanceof ShadowRoot) {
@@ -70,4 +71,54 @@ export async function loadMathRenderer(element: HTMLElement): Promise<MathRender
       katex.render(tex, target, { displayMode: display, throwOnError: false, output: 'htmlAndMathml' });
     },
   };
+}
+
+/** Where a view's KaTeX is: not asked for yet, on its way, there, or not loadable. */
+export type MathState = 'idle' | 'loading' | 'ready' | 'failed';
+
+/** What a formula shows until KaTeX is there (never raw TeX). */
+const LOADING_TEXT = '…';
+
+/**
+ * KaTeX for one view, loaded the first time the view asks for it (`load`): until it is there, and
+ * when it cannot be loaded, `typeset` shows a placeholder.
+ */
+export class MathLoader {
+  #state: MathState = 'idle';
+  #renderer: MathRenderer | null = null;
+
+  get state(): MathState {
+    return this.#state;
+  }
+
+  /**
+   * Loads KaTeX where `element` lives, the first time it is called: `ready` runs once it is there
+   * (for the view to typeset again), `failed` with the error's message when it cannot be loaded.
+   */
+  load(element: HTMLElement, ready: () => void, failed: (reason: string) => void): void {
+    if (this.#state !== 'idle') return;
+    this.#state = 'loading';
+    loadMathRenderer(element).then(
+      (renderer) => {
+        this.#renderer = renderer;
+        this.#state = 'ready';
+        ready();
+      },
+      (cause: unknown) => {
+        this.#state = 'failed';
+        failed(cause instanceof Error ? cause.message : String(cause));
+      },
+    );
+  }
+
+  /** Typesets `tex` into `target`, or shows the placeholder while KaTeX is not there. */
+  typeset(target: HTMLElement, tex: string, display: boolean): void {
+    if (this.#renderer === null) {
+      target.textContent = LOADING_TEXT;
+      target.classList.add('is-loading');
+    } else {
+      target.classList.remove('is-loading');
+      this.#renderer.render(target, tex, display);
+    }
+  }
 }

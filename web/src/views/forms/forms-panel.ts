@@ -17,7 +17,7 @@ import { bsplineSegmentBeside, bsplineSegmentPoints, type FourPoints, MIN_BSPLIN
 import { formsInterval, setFormsUbar } from '../../state/forms';
 import { selectInterval } from '../../state/selection';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
-import { loadMathRenderer, type MathRenderer } from '../../ui/math-renderer';
+import { MathLoader } from '../../ui/math-renderer';
 import { UbarSlider } from '../../ui/ubar-slider';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
@@ -34,9 +34,6 @@ import {
   hermiteToPowerSymbolsTex,
   intervalLengthTex,
 } from './forms-tex';
-
-/** What a formula shows until KaTeX is there (never raw TeX). */
-const LOADING_TEXT = '…';
 
 /** The formulas of the panel, in document order. */
 const FORMULAS = [
@@ -76,8 +73,7 @@ class FormsPanel implements View {
   readonly #formulas: Readonly<Record<FormulaName, Formula>>;
   /** Why the formulas cannot be typeset, when KaTeX could not be loaded. */
   readonly #mathNote: HTMLElement;
-  #math: MathRenderer | null = null;
-  #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
+  readonly #math = new MathLoader();
   #frame: Frame | null = null;
   #destroyed = false;
 
@@ -228,17 +224,11 @@ class FormsPanel implements View {
     const formula = this.#formulas[name];
     const exact = values.map(String).join(' ');
     if (formula.element.dataset.values !== exact) formula.element.dataset.values = exact;
-    const typeset = this.#math !== null;
+    const typeset = this.#math.state === 'ready';
     if (formula.tex === tex && formula.typeset === typeset) return;
     formula.tex = tex;
     formula.typeset = typeset;
-    if (this.#math === null) {
-      formula.element.textContent = LOADING_TEXT;
-      formula.element.classList.add('is-loading');
-    } else {
-      formula.element.classList.remove('is-loading');
-      this.#math.render(formula.element, tex, true);
-    }
+    this.#math.typeset(formula.element, tex, true);
   }
 
   /** Selects interval `index`; a number that is no interval of the curve gives the field back its interval. */
@@ -254,18 +244,14 @@ class FormsPanel implements View {
   }
 
   #loadMath(): void {
-    if (this.#mathState !== 'idle') return;
-    this.#mathState = 'loading';
-    loadMathRenderer(this.#shell.section).then(
-      (renderer) => {
-        this.#math = renderer;
-        this.#mathState = 'ready';
+    this.#math.load(
+      this.#shell.section,
+      () => {
         if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
       },
-      (cause: unknown) => {
-        this.#mathState = 'failed';
+      (reason) => {
         this.#mathNote.hidden = false;
-        setText(this.#mathNote, this.#context.t('stepper.mathFailed', { reason: cause instanceof Error ? cause.message : String(cause) }));
+        setText(this.#mathNote, this.#context.t('stepper.mathFailed', { reason }));
       },
     );
   }

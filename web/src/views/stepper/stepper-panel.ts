@@ -28,7 +28,7 @@ import {
 import { type EditorState, PIPELINE_STEPS } from '../../state/state';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
 import { formatComputed } from '../../ui/format';
-import { loadMathRenderer, type MathRenderer } from '../../ui/math-renderer';
+import { MathLoader } from '../../ui/math-renderer';
 import { type PlotColor, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { blockTex, texNumber } from '../../ui/tex';
 import { UbarSlider } from '../../ui/ubar-slider';
@@ -42,8 +42,6 @@ import { TypesetPool } from './typeset-pool';
 
 /** Samples of each basis function in the basis plot. */
 const BASIS_SAMPLES = 64;
-/** Shown where a formula will be, until KaTeX has loaded. */
-const LOADING_TEXT = '…';
 /** The basis functions' colours h00, h10, h01, h11 in the app's palette (app/layout.css). */
 const BASIS_COLORS: readonly PlotColor[] = ['curve', 'tangent', 'compare', 'selection'];
 /** Typesetting a step whose numbers changed waits at most this long for idle time (ms). */
@@ -85,8 +83,7 @@ class StepperPanel implements View {
   readonly #slider: UbarSlider;
   readonly #basisPlot: SmallPlot;
   readonly #basisLegend: HTMLElement;
-  #math: MathRenderer | null = null;
-  #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
+  readonly #math = new MathLoader();
   #frame: Frame | null = null;
   readonly #article: HTMLElement;
   /** What the article shows now, to skip rebuilding it when nothing in it changed. */
@@ -227,12 +224,9 @@ class StepperPanel implements View {
   }
 
   #loadMath(): void {
-    if (this.#mathState !== 'idle') return;
-    this.#mathState = 'loading';
-    loadMathRenderer(this.#shell.section).then(
-      (renderer) => {
-        this.#math = renderer;
-        this.#mathState = 'ready';
+    this.#math.load(
+      this.#shell.section,
+      () => {
         this.#shownKey = '';
         this.#legendKey = '';
         this.#cancelTypesetting();
@@ -241,11 +235,10 @@ class StepperPanel implements View {
         this.#legendMath.clear();
         if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
       },
-      (cause: unknown) => {
-        this.#mathState = 'failed';
+      (reason) => {
         this.#shownKey = '';
         this.#cancelTypesetting();
-        setText(this.#formulas, this.#context.t('stepper.mathFailed', { reason: cause instanceof Error ? cause.message : String(cause) }));
+        setText(this.#formulas, this.#context.t('stepper.mathFailed', { reason }));
       },
     );
   }
@@ -271,7 +264,7 @@ class StepperPanel implements View {
     const texts = step.blocks.map((block) => blockTex(block.formulas));
     const key = JSON.stringify([
       position,
-      this.#mathState,
+      this.#math.state,
       step.title,
       step.prose,
       step.blocks.map((block) => block.caption),
@@ -280,7 +273,7 @@ class StepperPanel implements View {
     ]);
     if (key === this.#shownKey) return;
     this.#shownKey = key;
-    const place = JSON.stringify([position, this.#mathState]);
+    const place = JSON.stringify([position, this.#math.state]);
     const onlyNumbersChanged = place === this.#shownPlace;
     this.#shownPlace = place;
     const section = this.#shell.section;
@@ -298,7 +291,7 @@ class StepperPanel implements View {
     this.#renderValues(step);
     this.#cancelTypesetting();
     const parts = this.#typesetArticle(step, texts);
-    if (onlyNumbersChanged && this.#mathState === 'ready') {
+    if (onlyNumbersChanged && this.#math.state === 'ready') {
       this.#showPending(true);
       this.#typesetting = runWhenIdle(this.#showWhenTypeset(parts), TYPESET_IDLE_TIMEOUT_MS, () => {
         this.#typesetting = null;
@@ -322,7 +315,7 @@ class StepperPanel implements View {
       yield;
     }
     const formulas: HTMLElement[] = [];
-    if (this.#mathState !== 'failed') {
+    if (this.#math.state !== 'failed') {
       for (const [k, block] of step.blocks.entries()) {
         if (block.caption !== undefined) formulas.push(this.#paragraph(block.caption, pool));
         formulas.push(this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true));
@@ -345,7 +338,7 @@ class StepperPanel implements View {
 
   #showArticle({ prose, formulas }: ArticleParts): void {
     setChildren(this.#prose, prose);
-    if (this.#mathState !== 'failed') setChildren(this.#formulas, formulas);
+    if (this.#math.state !== 'failed') setChildren(this.#formulas, formulas);
     this.#articleMath.commit();
     this.#showPending(false);
   }
@@ -412,12 +405,7 @@ class StepperPanel implements View {
   #typeset(pool: TypesetPool, tag: 'div' | 'span', className: string | null, tex: string, display: boolean): HTMLElement {
     return pool.take(`${tag}|${className ?? ''}|${display}|${tex}`, () => {
       const target = element(tag, className);
-      if (this.#math === null) {
-        target.textContent = LOADING_TEXT;
-        target.classList.add('is-loading');
-      } else {
-        this.#math.render(target, tex, display);
-      }
+      this.#math.typeset(target, tex, display);
       return target;
     });
   }
@@ -432,7 +420,7 @@ class StepperPanel implements View {
     setProperty(this.#evaluation, 'hidden', evaluation === null);
     if (evaluation === null) return;
     const ubar = evaluation.ubar;
-    const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#mathState]);
+    const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#math.state]);
     if (this.#legendKey === legendKey) return;
     this.#legendKey = legendKey;
     this.#slider.show(ubar, this.#context.t);
