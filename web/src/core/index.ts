@@ -10,6 +10,7 @@
  *   Reading such a Solution calls no wasm; its getters only make new views when the module's
  *   memory has grown (growth detaches the old views). Reading it after its lifetime throws.
  */
+import { spanAt } from './curve-parts';
 import { type CurveDescription, NO_DESCRIPTION, readDescription } from './description';
 import { fromWasmError } from './error';
 import {
@@ -128,6 +129,8 @@ export interface SplineCore {
   describe(solution: Solution): CurveDescription;
   /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
   lengths(solution: Solution): ArcLengths;
+  /** The arc length of one interval, as `lengths` computes it: for a table that shows a few rows of many. */
+  intervalLength(solution: Solution, interval: number): number;
   /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
   pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
   /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
@@ -225,6 +228,7 @@ const CORE: SplineCore = {
   sample,
   describe,
   lengths,
+  intervalLength,
   pointsAtEqualLengths,
   overshoots,
   forms,
@@ -484,20 +488,30 @@ function outsideWasm(values: Float64Array): Float64Array {
   return values.buffer === wasmMemory().buffer ? values.slice() : values;
 }
 
-function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
+/** Interval `interval`'s coefficients and its two knots, as a wasm call may take them; a RangeError for an interval the solution lacks. */
+function oneInterval(solution: Solution, interval: number): [coefficients: Float64Array, knots: Float64Array] {
   const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
-  checkUbar(ubar);
-  const numbers = wasmEvaluate(
+  return [
     outsideWasm(solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL)),
     outsideWasm(solution.knots.subarray(interval, interval + 2)),
-    ubar,
-  );
+  ];
+}
+
+function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
+  const [coefficients, knots] = oneInterval(solution, interval);
+  checkUbar(ubar);
+  const numbers = wasmEvaluate(coefficients, knots, ubar);
   return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
 }
 
 function lengths(solution: Solution): ArcLengths {
   const intervals = wasmIntervalLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
   return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+}
+
+function intervalLength(solution: Solution, interval: number): number {
+  const [coefficients, knots] = oneInterval(solution, interval);
+  return wasmIntervalLengths(coefficients, knots)[0] ?? Number.NaN;
 }
 
 function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
@@ -554,14 +568,9 @@ function checkUbar(ubar: number): void {
 }
 
 function forms(solution: Solution, interval: number): CubicForms {
-  const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
-  const numbers = wasmCubicForms(
-    outsideWasm(solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL)),
-    outsideWasm(solution.knots.subarray(interval, interval + 2)),
-  );
+  const numbers = wasmCubicForms(...oneInterval(solution, interval));
   const { a0, a1, a2, a3 } = coefficientsOf(solution, interval);
-  const h = (solution.knots[interval + 1] ?? Number.NaN) - (solution.knots[interval] ?? Number.NaN);
-  return readCubicForms(numbers, interval, h, [a0, a1, a2, a3], bezierOf(solution, interval));
+  return readCubicForms(numbers, interval, spanAt(solution, interval), [a0, a1, a2, a3], bezierOf(solution, interval));
 }
 
 function deCasteljau(solution: Solution, interval: number, ubar: number): DeCasteljauConstruction {

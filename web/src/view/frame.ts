@@ -47,6 +47,7 @@ export type CoreReader = Pick<
   | 'sample'
   | 'describe'
   | 'lengths'
+  | 'intervalLength'
   | 'pointsAtEqualLengths'
   | 'overshoots'
   | 'exercise'
