@@ -140,7 +140,8 @@ export const en = {
   'url.notBoolean': 'The setting {name} must be true or false (it is {value}).',
   'url.notOneOf': 'The setting {name} must be one of {known} (it is {value}).',
   'url.namedTwice': 'The setting {name} names {value} twice.',
-  'url.compareShape': 'The setting {name} needs "method,end,parametrization", e.g. "natural,natural,chordal" (it is {value}).',
+  'url.compareShape':
+    'The setting {name} needs "method,end,parametrization", e.g. "natural,natural,chordal", or "uniform-b-spline" (it is {value}).',
   'url.stepShape': 'The setting {name} needs "stage,sub-step", e.g. "3,2" (it is {value}).',
   'url.stageRange': 'The setting {name} names stage {stage}; the stages are 1 to {last}.',
   'url.subStepRange': 'The setting {name} names sub-step {index}; at most {max}.',
@@ -254,6 +255,7 @@ export const en = {
   // views/overlays: the teaching overlays and the insight controls
   'compare.what': '{parametrization}, {method}',
   'compare.label': 'compare: {what}',
+  'compare.bspline': 'uniform cubic B-spline (approximating)',
   'evaluationPoint.label': 'P(ū = {ubar}) on interval {interval}',
   'locality.still': 'did not move',
   'locality.moved': 'moved {distance}',
@@ -274,6 +276,7 @@ export const en = {
   'insight.sameKnots': 'Same knots ({knots}), other method',
   'insight.compareWith': 'Compare with',
   'insight.compareNothing': 'nothing',
+  'insight.otherCurve': 'Another kind of curve on the same points',
   'insight.compareError': 'The second curve cannot be computed: {reason}',
   'insight.choosePreset': 'Choose a classic case…',
   'insight.presets': 'Presets',
@@ -644,6 +647,8 @@ export const en = {
   'stepper.draw.point':
     'Move {ubar} with the slider: the point on the canvas follows. Each Hermite basis function weighs one of the four data of the interval: the two points and the two slopes times {span}. At {start} only {from} counts, at {end} only {to}.',
   'stepper.draw.samePoint': 'The same point from the coefficients of the previous step:',
+  'stepper.draw.sameByBezier':
+    'And from the interval’s Bézier points {points} (the “Forms of one cubic” panel shows them, and draws de Casteljau’s construction of this point):',
 
   // views/stepper/stepper-panel.ts: the stepper
   'stepper.title': 'Step through the derivation',
@@ -888,6 +893,33 @@ export const en = {
   'audio.stopped': 'Stopped.',
   'audio.noCurve': 'There is no curve to play.',
   'audio.noAudio': 'This browser cannot play sound (no Web Audio).',
+
+  // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'forms.title': 'Forms of one cubic',
+  'forms.intro':
+    'The cubic of one interval written three ways: by its end points and slopes (the Hermite form), by its coefficients (the power form) and by four control points (the Bézier form). A basis matrix turns one form into another. The knots enter through h_i: the slopes m are per unit of u, while ū runs from 0 to 1.',
+  'forms.intervalLabel': 'Interval',
+  'forms.intervalRange': 'from P_{{from}} to P_{{to}}',
+  'forms.contentLabel': 'The forms of the interval (a wide matrix scrolls sideways)',
+  'forms.hermiteHeading': 'Hermite form',
+  'forms.hermiteText': 'The two end points and the slopes dP/du there, as the slope method computed them.',
+  'forms.powerHeading': 'Power form',
+  'forms.powerText':
+    'P(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³. The Hermite matrix M_H turns the Hermite form into the coefficients (the Coefficients panel lists them for every interval):',
+  'forms.bezierHeading': 'Bézier form',
+  'forms.bezierText':
+    'P(ū) = (1 − ū)³ B_0 + 3(1 − ū)²ū B_1 + 3(1 − ū)ū² B_2 + ū³ B_3. The inner control points lie a third of h_i m along the tangents:',
+  'forms.bezierToPowerText': 'and back to the coefficients with a matrix that is the same for every interval:',
+  'forms.casteljauHeading': 'De Casteljau at ū',
+  'forms.casteljauText':
+    'Cut each leg of the control polygon at ū, then each leg of the new points, until one point is left: it is P(ū). The canvas draws the construction while this panel is open.',
+  'forms.ubarLabel': 'ū, where the de Casteljau construction cuts the legs',
+  'forms.bsplineHeading': 'Uniform cubic B-spline',
+  'forms.bsplineText':
+    'An approximating curve on the same points: C² everywhere, it passes near the points, not through them. Its piece beside interval {interval} is drawn by the four points P_{{first}} to P_{{last}}, and the 1/3, 2/3 rule gives its Bézier points (choose it in “Compare with” under the canvas to see it drawn):',
+  'forms.bsplineNone': 'An open B-spline has no piece beside the first or the last interval: choose an interval from 1 to {last}.',
+  'forms.bsplineFewPoints': 'An open uniform B-spline needs at least 4 points; this curve has {count}.',
+  'forms.casteljauLabel': 'de Casteljau at ū = {ubar}',
 } as const;
 
 /** A language's messages: every key of the English catalogue, no other. */

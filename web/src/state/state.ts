@@ -21,12 +21,15 @@ export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
 export const PARABOLA_POINT_COUNT = 3;
 
 /** Side panels that can be shown. */
-export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots';
+export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots' | 'forms';
 
-export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots'];
+export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms'];
 
 /** The most control points the editor takes (adding, loading a link, or an element attribute). */
 export const MAX_POINTS = 10_000;
+
+/** The ū of the Forms panel's de Casteljau construction until the student moves it: the middle of the interval. */
+export const DEFAULT_FORMS_UBAR = 0.5;
 
 /** The number of steps of the course's pipeline that the stepper follows. */
 export const PIPELINE_STEPS = 4;
@@ -69,14 +72,36 @@ export interface EditorState {
   readonly exercise: ExerciseState | null;
   /** Presentation mode, for a projector: large type, thick lines, high contrast, the canvas large (full screen where allowed). */
   readonly present: boolean;
+  /** The ū in [0, 1] of the de Casteljau construction the Forms panel shows on the selected interval. */
+  readonly formsUbar: number;
+}
+
+/** Compare's interpolating curve: the same points with another method or parametrization. */
+export interface SplineCompare {
+  readonly family: CurveFamily;
+  readonly end: EndCondition;
+  readonly parametrization: Parametrization;
+}
+
+/** Compare's approximating curve: the uniform cubic B-spline on the same points (C2, near the points, not through them). */
+export interface BSplineCompare {
+  readonly curve: 'uniform-b-spline';
+}
+
+/** The B-spline as compare's choice. */
+export const BSPLINE_COMPARE: BSplineCompare = { curve: 'uniform-b-spline' };
+
+/** Whether compare's curve is the uniform cubic B-spline. */
+export function isBSplineCompare(compare: Overlays['compare']): compare is BSplineCompare {
+  return compare !== null && 'curve' in compare;
 }
 
 /** The canvas overlays that show why methods differ (issue: step through the derivation). */
 export interface Overlays {
   /** Curvature comb along the curve. */
   readonly comb: boolean;
-  /** A second curve on the same points, with another method or parametrization. */
-  readonly compare: { readonly family: CurveFamily; readonly end: EndCondition; readonly parametrization: Parametrization } | null;
+  /** A second curve on the same points: another method or parametrization, or the uniform cubic B-spline. */
+  readonly compare: SplineCompare | BSplineCompare | null;
   /** Shade how far each interval moved in the last drag. */
   readonly locality: boolean;
   /** Secant slopes and the averages at the selected knot. */
@@ -115,6 +140,7 @@ export const DEFAULT_STATE: EditorState = {
   overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
   exercise: null,
   present: false,
+  formsUbar: DEFAULT_FORMS_UBAR,
 };
 
 /** Whether `state`'s slopes come from the tridiagonal system (the C2 family: natural, clamped, not-a-knot). */
@@ -127,10 +153,15 @@ export function methodOf(state: Pick<EditorState, 'family' | 'end'>): Method {
   return state.family === 'natural' ? state.end : state.family;
 }
 
-/** The state of compare's second curve: the same points and parameters, another method or parametrization; null when compare is off. */
+/**
+ * The state of compare's second curve: the same points and parameters, another method or
+ * parametrization; null when compare is off or is the B-spline (which no state's solve makes).
+ */
 export function comparedState(state: EditorState): EditorState | null {
   const compare = state.overlays.compare;
-  return compare === null ? null : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
+  return compare === null || isBSplineCompare(compare)
+    ? null
+    : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
 }
 
 /** The core's input for a state: the one translation from editor state to solve(). */

@@ -48,10 +48,13 @@ import { english, type Message, type MessageKey, type MessageParams, message } f
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
 import {
   ALL_PANELS,
+  BSPLINE_COMPARE,
   type CurveFamily,
+  DEFAULT_FORMS_UBAR,
   DEFAULT_STATE,
   type EditorState,
   type EndCondition,
+  isBSplineCompare,
   MAX_POINTS,
   type Overlays,
   type PanelName,
@@ -104,6 +107,7 @@ export const SETTING_NAMES = [
   'continuity',
   'bias',
   'knot-shapes',
+  'forms-ubar',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
@@ -133,6 +137,7 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   continuity: 'continuity',
   bias: 'bias',
   knotShapes: 'knot-shapes',
+  formsUbar: 'forms-ubar',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -178,7 +183,7 @@ const CHECK_DIGITS = 8;
 /**
  * The settings that reproduce `state`, in SETTING_NAMES order. Knots are written only for the
  * custom parametrization (otherwise they follow from the points), the selections and the compare
- * curve only when set.
+ * curve only when set, the Forms panel's ū only when moved from the middle.
  */
 export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
   const settings: Setting[] = [
@@ -197,7 +202,7 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.overlays[OVERLAY_FLAGS[name]]);
   settings.push(['overlays', flags.join(',')]);
   const { compare } = state.overlays;
-  if (compare !== null) settings.push(['compare', [compare.family, compare.end, compare.parametrization].join(',')]);
+  if (compare !== null) settings.push(['compare', formatCompare(compare)]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
   if (state.present) settings.push(['present', 'true']);
   // The family of issue 15, written only where it differs from the defaults, so that the links of
@@ -207,6 +212,7 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   if (state.bias !== DEFAULT_STATE.bias) settings.push(['bias', formatExact(state.bias)]);
   const shapes = formatKnotShapes(state.knotShapes, pointSeparator);
   if (shapes !== '') settings.push(['knot-shapes', shapes]);
+  if (state.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.formsUbar)]);
   return settings;
 }
 
@@ -232,6 +238,11 @@ export function formatExact(value: number): string {
 
 function formatPairs(pairs: readonly Vec2[], separator: PointSeparator): string {
   return pairs.map(([x, y]) => `${formatExact(x)},${formatExact(y)}`).join(separator);
+}
+
+/** Compare's curve as "family,end,parametrization", or "uniform-b-spline". */
+function formatCompare(compare: NonNullable<Overlays['compare']>): string {
+  return isBSplineCompare(compare) ? compare.curve : [compare.family, compare.end, compare.parametrization].join(',');
 }
 
 /** An exercise as "kind,seed,attempts", e.g. "coefficient,7,3" (what it asks and how often; never its progress). */
@@ -395,6 +406,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), base.continuity),
     bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), base.bias),
     knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
+    formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
   };
 }
 
@@ -531,9 +543,10 @@ function parseOverlayFlags(text: string, name: SettingName): Set<OverlayFlagName
   return new Set(parseNameSet(text, name, Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]));
 }
 
-/** "family,end,parametrization" of the second curve. */
+/** "family,end,parametrization" of the second curve, or "uniform-b-spline". */
 function parseCompare(text: string): Overlays['compare'] {
   const name: SettingName = 'compare';
+  if (text.trim() === BSPLINE_COMPARE.curve) return BSPLINE_COMPARE;
   const parts = text.trim().split(',');
   if (parts.length !== 3) throw settingError('url.compareShape', name, { value: quote(text) });
   const [family = '', end = '', parametrization = ''] = parts;

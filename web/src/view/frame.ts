@@ -38,11 +38,23 @@ export type ComparedCurve =
 
 /**
  * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
- * like, `describe`; arc lengths) and an exercise's prompt and grade, never solving one.
+ * like, `describe`; arc lengths; an interval's forms and de Casteljau's construction; a B-spline
+ * segment's Bézier form) and an exercise's prompt and grade, never solving one.
  */
 export type CoreReader = Pick<
   SplineCore,
-  'evaluate' | 'sample' | 'describe' | 'lengths' | 'intervalLength' | 'pointsAtEqualLengths' | 'overshoots' | 'exercise' | 'gradeExercise'
+  | 'evaluate'
+  | 'sample'
+  | 'describe'
+  | 'lengths'
+  | 'intervalLength'
+  | 'pointsAtEqualLengths'
+  | 'overshoots'
+  | 'exercise'
+  | 'gradeExercise'
+  | 'forms'
+  | 'deCasteljau'
+  | 'bsplineSegmentBezier'
 >;
 
 /** Where links and snippets point, given by the app (the page, the element or embed.html). */
