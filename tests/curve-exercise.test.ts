@@ -129,7 +129,7 @@ describe('which one made this curve', () => {
     const picked = exercise.choices[wrong];
     const compare = state.overlays.compare;
     expect(compare).not.toBeNull();
-    expect(compare?.parametrization).toBe(picked?.parametrization);
+    expect(compare).toMatchObject({ parametrization: picked?.parametrization });
     expect(exerciseResult(state.exercise)).toEqual({
       exercise: 'which-curve',
       seed,

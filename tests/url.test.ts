@@ -7,7 +7,15 @@ import { seededRandom } from '../web/src/cli/random-walk';
 import { EXERCISE_KINDS, MAX_SEED } from '../web/src/core/exercise';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
 import { MAX_ATTEMPTS } from '../web/src/state/exercise-setting';
-import { ALL_PANELS, DEFAULT_STATE, type EditorState, MAX_POINTS, type PanelName, PIPELINE_STEPS } from '../web/src/state/state';
+import {
+  ALL_PANELS,
+  BSPLINE_COMPARE,
+  DEFAULT_STATE,
+  type EditorState,
+  MAX_POINTS,
+  type PanelName,
+  PIPELINE_STEPS,
+} from '../web/src/state/state';
 import {
   type DecodeResult,
   decodeHash,
@@ -72,7 +80,11 @@ function randomState(random: () => number): EditorState {
       locality: random() < 0.5,
       slopeInspector: random() < 0.5,
       arcLength: random() < 0.5,
-      compare: random() < 0.5 ? { family: pick(FAMILIES), end: pick(END_CONDITIONS), parametrization: pick(PARAMETRIZATIONS) } : null,
+      compare: pick([
+        null,
+        BSPLINE_COMPARE,
+        { family: pick(FAMILIES), end: pick(END_CONDITIONS), parametrization: pick(PARAMETRIZATIONS) },
+      ]),
     },
     exercise:
       random() < 0.5
@@ -84,6 +96,7 @@ function randomState(random: () => number): EditorState {
           }
         : null,
     present: random() < 0.5,
+    formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.formsUbar,
   };
 }
 
@@ -143,6 +156,7 @@ describe('round trips', () => {
       continuity: 0.5,
       bias: -0.25,
       knotShapes: [null, { tension: 0, continuity: -1, bias: 1 }],
+      formsUbar: 0.25,
     };
     const written = new Set(encodeSettings(state).map(([name]) => name));
     for (const field of Object.keys(state) as (keyof EditorState)[]) expect(written).toContain(SETTING_OF_FIELD[field]);

@@ -144,7 +144,7 @@ describe('which one made this curve', () => {
       await page.locator(CHECK).click();
       await flushApp(page);
       const state = await appState(page);
-      expect(state.overlays.compare?.parametrization).toBe(picked.parametrization);
+      expect(state.overlays.compare).toMatchObject({ parametrization: picked.parametrization });
       const closing = (await page.locator('.sl-exercise__closing').textContent()) ?? '';
       expect(closing).toBe(
         `You picked: ${choiceWords(english, picked, exercise.question)}. The curve was made with: ${choiceWords(english, made, exercise.question)}. The canvas shows your pick beside the curve (compare).`,

@@ -149,7 +149,7 @@ export const fr = {
   'url.notOneOf': 'Le réglage {name} doit être l’une des valeurs {known} (il vaut {value}).',
   'url.namedTwice': 'Le réglage {name} nomme deux fois {value}.',
   'url.compareShape':
-    'Le réglage {name} demande « méthode,bord,paramétrisation », par exemple « natural,natural,chordal » (il vaut {value}).',
+    'Le réglage {name} demande « méthode,bord,paramétrisation », par exemple « natural,natural,chordal », ou « uniform-b-spline » (il vaut {value}).',
   'url.stepShape': 'Le réglage {name} demande « étape,sous-étape », par exemple « 3,2 » (il vaut {value}).',
   'url.stageRange': 'Le réglage {name} désigne l’étape {stage} ; les étapes vont de 1 à {last}.',
   'url.subStepRange': 'Le réglage {name} désigne la sous-étape {index} ; au plus {max}.',
@@ -271,6 +271,7 @@ export const fr = {
   // views/overlays: the teaching overlays and the insight controls
   'compare.what': '{parametrization}, {method}',
   'compare.label': 'comparaison : {what}',
+  'compare.bspline': 'B-spline cubique uniforme (approximante)',
   'evaluationPoint.label': 'P(ū = {ubar}) sur l’intervalle {interval}',
   'locality.still': 'n’a pas bougé',
   'locality.moved': 'a bougé de {distance}',
@@ -292,6 +293,7 @@ export const fr = {
   'insight.sameKnots': 'Mêmes nœuds ({knots}), autre méthode',
   'insight.compareWith': 'Comparer avec',
   'insight.compareNothing': 'rien',
+  'insight.otherCurve': 'Une autre sorte de courbe sur les mêmes points',
   'insight.compareError': 'La seconde courbe ne peut pas être calculée : {reason}',
   'insight.choosePreset': 'Choisir un cas classique…',
   'insight.presets': 'Exemples',
@@ -352,6 +354,7 @@ export const fr = {
   'coefficients.column.coordinate': 'La coordonnée : x en haut, y en bas',
   'coefficients.column.coordinateName': 'coordonnée',
   'coefficients.column.a': 'a{k} de x (première ligne) et de y (seconde ligne)',
+  'coefficients.column.length': 'L_i, la longueur d’arc de l’intervalle i : ∫ |P′(u)| du de u_i à u_{i+1}',
   'coefficients.tableLabel': 'Coefficients de Hermite a0 à a3 de x et de y, une rangée par intervalle',
   'coefficients.scrollerLabel': 'Tableau des coefficients : les flèches sélectionnent un intervalle',
   'coefficients.rowTitle': 'De P{from} à P{to}',
@@ -672,6 +675,8 @@ export const fr = {
   'stepper.draw.point':
     'Déplacez {ubar} avec le curseur : le point suit dans la zone de tracé. Chaque fonction de base de Hermite pondère l’une des quatre données de l’intervalle : les deux points et les deux pentes multipliées par {span}. En {start}, seul {from} compte ; en {end}, seul {to}.',
   'stepper.draw.samePoint': 'Le même point à partir des coefficients de l’étape précédente :',
+  'stepper.draw.sameByBezier':
+    'Et à partir des points de Bézier {points} de l’intervalle (le panneau « Les formes d’une cubique » les donne, et trace la construction de De Casteljau de ce point) :',
 
   // views/stepper/stepper-panel.ts: the stepper
   'stepper.title': 'La dérivation pas à pas',
@@ -1016,4 +1021,32 @@ export const fr = {
   'audio.stopped': 'Arrêté.',
   'audio.noCurve': 'Il n’y a pas de courbe à jouer.',
   'audio.noAudio': 'Ce navigateur ne peut pas jouer de son (pas de Web Audio).',
+
+  // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'forms.title': 'Les formes d’une cubique',
+  'forms.intro':
+    'La cubique d’un intervalle écrite de trois façons : par ses extrémités et ses pentes (la forme de Hermite), par ses coefficients (la forme polynomiale) et par quatre points de contrôle (la forme de Bézier). Une matrice de base fait passer d’une forme à l’autre. Les nœuds interviennent par h_i : les pentes m sont par unité de u, tandis que ū va de 0 à 1.',
+  'forms.intervalLabel': 'Intervalle',
+  'forms.intervalRange': 'de P_{{from}} à P_{{to}}',
+  'forms.contentLabel': 'Les formes de l’intervalle (une matrice large défile horizontalement)',
+  'forms.hermiteHeading': 'Forme de Hermite',
+  'forms.hermiteText': 'Les deux extrémités et les pentes dP/du en ces points, telles que la méthode les a calculées.',
+  'forms.powerHeading': 'Forme polynomiale',
+  'forms.powerText':
+    'P(ū) = a_0 + a_1 ū + a_2 ū² + a_3 ū³. La matrice de Hermite M_H donne les coefficients à partir de la forme de Hermite (le panneau Coefficients les donne pour chaque intervalle) :',
+  'forms.bezierHeading': 'Forme de Bézier',
+  'forms.bezierText':
+    'P(ū) = (1 − ū)³ B_0 + 3(1 − ū)²ū B_1 + 3(1 − ū)ū² B_2 + ū³ B_3. Les points de contrôle intérieurs sont au tiers de h_i m le long des tangentes :',
+  'forms.bezierToPowerText': 'et retour aux coefficients, par une matrice qui est la même pour tous les intervalles :',
+  'forms.casteljauHeading': 'De Casteljau en ū',
+  'forms.casteljauText':
+    'Coupez chaque côté du polygone de contrôle en ū, puis chaque côté des nouveaux points, jusqu’à ce qu’il reste un seul point : c’est P(ū). La zone de tracé montre la construction tant que ce panneau est ouvert.',
+  'forms.ubarLabel': 'ū, où la construction de De Casteljau coupe les côtés',
+  'forms.bsplineHeading': 'B-spline cubique uniforme',
+  'forms.bsplineText':
+    'Une courbe d’approximation sur les mêmes points : C² partout, elle passe près des points, pas par eux. Son morceau à côté de l’intervalle {interval} est tracé par les quatre points P_{{first}} à P_{{last}}, et la règle du tiers et des deux tiers donne ses points de Bézier (choisissez-la dans « Comparer avec » sous la zone de tracé pour la voir) :',
+  'forms.bsplineNone':
+    'Une B-spline ouverte n’a pas de morceau à côté du premier ni du dernier intervalle : choisissez un intervalle de 1 à {last}.',
+  'forms.bsplineFewPoints': 'Une B-spline uniforme ouverte demande au moins 4 points ; cette courbe en a {count}.',
+  'forms.casteljauLabel': 'De Casteljau en ū = {ubar}',
 } as const satisfies Catalogue;

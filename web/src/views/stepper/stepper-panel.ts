@@ -5,7 +5,7 @@
  * system or an interval selects it, which highlights it in the canvas and the panels.
  *
  * Previous / next: the buttons, or ← and → while the stepper has focus. Formulas are typeset by
- * KaTeX, loaded the first time the panel is open (./math-renderer.ts).
+ * KaTeX, loaded the first time the panel is open (ui/math-renderer.ts).
  *
  * Typesetting is the stepper's cost. When only the numbers of the step on screen change (a point
  * is dragged, a slider moves), its values are shown at once and its prose and formulas are
@@ -27,24 +27,21 @@ import {
 } from '../../state/derivation';
 import { type EditorState, PIPELINE_STEPS } from '../../state/state';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
-import { formatComputed, formatNumber } from '../../ui/format';
+import { formatComputed } from '../../ui/format';
+import { MathLoader } from '../../ui/math-renderer';
 import { type PlotColor, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { blockTex, texNumber } from '../../ui/tex';
+import { UbarSlider } from '../../ui/ubar-slider';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import { type IdleTask, type IdleWork, runWhenIdle } from './idle-work';
-import { loadMathRenderer, type MathRenderer } from './math-renderer';
 import { HERMITE_BASIS } from './stage-draw';
 import { numbersOf, type Paragraph, type Step, type StepInput, valuePath } from './step-types';
 import { buildStep, STAGE_TITLES } from './steps';
 import { TypesetPool } from './typeset-pool';
 
-/** The ū slider's resolution. */
-const UBAR_SLIDER_STEP = 0.01;
 /** Samples of each basis function in the basis plot. */
 const BASIS_SAMPLES = 64;
-/** Shown where a formula will be, until KaTeX has loaded. */
-const LOADING_TEXT = '…';
 /** The basis functions' colours h00, h10, h01, h11 in the app's palette (app/layout.css). */
 const BASIS_COLORS: readonly PlotColor[] = ['curve', 'tangent', 'compare', 'selection'];
 /** Typesetting a step whose numbers changed waits at most this long for idle time (ms). */
@@ -83,12 +80,10 @@ class StepperPanel implements View {
   readonly #formulas: HTMLElement;
   readonly #values: HTMLElement;
   readonly #evaluation: HTMLElement;
-  readonly #slider: HTMLInputElement;
-  readonly #sliderOutput: HTMLOutputElement;
+  readonly #slider: UbarSlider;
   readonly #basisPlot: SmallPlot;
   readonly #basisLegend: HTMLElement;
-  #math: MathRenderer | null = null;
-  #mathState: 'idle' | 'loading' | 'ready' | 'failed' = 'idle';
+  readonly #math = new MathLoader();
   #frame: Frame | null = null;
   readonly #article: HTMLElement;
   /** What the article shows now, to skip rebuilding it when nothing in it changed. */
@@ -147,19 +142,10 @@ class StepperPanel implements View {
     this.#values = element('dl', 'sl-stepper__values');
     this.#values.dataset.testid = 'stepper-values';
 
-    this.#slider = element('input', 'sl-stepper__ubar');
-    this.#slider.type = 'range';
-    this.#slider.min = '0';
-    this.#slider.max = '1';
-    this.#slider.step = String(UBAR_SLIDER_STEP);
-    this.#slider.dataset.testid = 'stepper-ubar';
-    this.#slider.setAttribute('aria-label', t('stepper.ubarLabel'));
-    this.#slider.addEventListener('input', () => this.#setUbar(Number(this.#slider.value)));
-    this.#sliderOutput = element('output', 'sl-stepper__ubar-value');
-    const sliderLabel = element('label', 'sl-stepper__ubar-label', 'ū ', this.#slider, this.#sliderOutput);
+    this.#slider = new UbarSlider(t('stepper.ubarLabel'), 'stepper-ubar', (ubar) => this.#setUbar(ubar));
     this.#basisPlot = new SmallPlot(t('stepper.basisPlotLabel'));
     this.#basisLegend = element('ul', 'sl-stepper__legend');
-    this.#evaluation = element('div', 'sl-stepper__evaluation', sliderLabel, this.#basisPlot.canvas, this.#basisLegend);
+    this.#evaluation = element('div', 'sl-stepper__evaluation', this.#slider.element, this.#basisPlot.canvas, this.#basisLegend);
     this.#evaluation.hidden = true;
 
     const article = element('article', 'sl-stepper__step', this.#title, this.#prose, this.#evaluation, this.#formulas, this.#values);
@@ -238,12 +224,9 @@ class StepperPanel implements View {
   }
 
   #loadMath(): void {
-    if (this.#mathState !== 'idle') return;
-    this.#mathState = 'loading';
-    loadMathRenderer(this.#shell.section).then(
-      (renderer) => {
-        this.#math = renderer;
-        this.#mathState = 'ready';
+    this.#math.load(
+      this.#shell.section,
+      () => {
         this.#shownKey = '';
         this.#legendKey = '';
         this.#cancelTypesetting();
@@ -252,11 +235,10 @@ class StepperPanel implements View {
         this.#legendMath.clear();
         if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
       },
-      (cause: unknown) => {
-        this.#mathState = 'failed';
+      (reason) => {
         this.#shownKey = '';
         this.#cancelTypesetting();
-        setText(this.#formulas, this.#context.t('stepper.mathFailed', { reason: cause instanceof Error ? cause.message : String(cause) }));
+        setText(this.#formulas, this.#context.t('stepper.mathFailed', { reason }));
       },
     );
   }
@@ -282,7 +264,7 @@ class StepperPanel implements View {
     const texts = step.blocks.map((block) => blockTex(block.formulas));
     const key = JSON.stringify([
       position,
-      this.#mathState,
+      this.#math.state,
       step.title,
       step.prose,
       step.blocks.map((block) => block.caption),
@@ -291,7 +273,7 @@ class StepperPanel implements View {
     ]);
     if (key === this.#shownKey) return;
     this.#shownKey = key;
-    const place = JSON.stringify([position, this.#mathState]);
+    const place = JSON.stringify([position, this.#math.state]);
     const onlyNumbersChanged = place === this.#shownPlace;
     this.#shownPlace = place;
     const section = this.#shell.section;
@@ -309,7 +291,7 @@ class StepperPanel implements View {
     this.#renderValues(step);
     this.#cancelTypesetting();
     const parts = this.#typesetArticle(step, texts);
-    if (onlyNumbersChanged && this.#mathState === 'ready') {
+    if (onlyNumbersChanged && this.#math.state === 'ready') {
       this.#showPending(true);
       this.#typesetting = runWhenIdle(this.#showWhenTypeset(parts), TYPESET_IDLE_TIMEOUT_MS, () => {
         this.#typesetting = null;
@@ -333,7 +315,7 @@ class StepperPanel implements View {
       yield;
     }
     const formulas: HTMLElement[] = [];
-    if (this.#mathState !== 'failed') {
+    if (this.#math.state !== 'failed') {
       for (const [k, block] of step.blocks.entries()) {
         if (block.caption !== undefined) formulas.push(this.#paragraph(block.caption, pool));
         formulas.push(this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true));
@@ -356,7 +338,7 @@ class StepperPanel implements View {
 
   #showArticle({ prose, formulas }: ArticleParts): void {
     setChildren(this.#prose, prose);
-    if (this.#mathState !== 'failed') setChildren(this.#formulas, formulas);
+    if (this.#math.state !== 'failed') setChildren(this.#formulas, formulas);
     this.#articleMath.commit();
     this.#showPending(false);
   }
@@ -423,12 +405,7 @@ class StepperPanel implements View {
   #typeset(pool: TypesetPool, tag: 'div' | 'span', className: string | null, tex: string, display: boolean): HTMLElement {
     return pool.take(`${tag}|${className ?? ''}|${display}|${tex}`, () => {
       const target = element(tag, className);
-      if (this.#math === null) {
-        target.textContent = LOADING_TEXT;
-        target.classList.add('is-loading');
-      } else {
-        this.#math.render(target, tex, display);
-      }
+      this.#math.typeset(target, tex, display);
       return target;
     });
   }
@@ -443,11 +420,10 @@ class StepperPanel implements View {
     setProperty(this.#evaluation, 'hidden', evaluation === null);
     if (evaluation === null) return;
     const ubar = evaluation.ubar;
-    const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#mathState]);
+    const legendKey = JSON.stringify([ubar, evaluation.interval, evaluation.next, this.#math.state]);
     if (this.#legendKey === legendKey) return;
     this.#legendKey = legendKey;
-    if (Number(this.#slider.value) !== ubar) this.#slider.value = String(ubar);
-    setText(this.#sliderOutput, this.#context.t.number(formatNumber(ubar)));
+    this.#slider.show(ubar, this.#context.t);
     const color = (k: number): PlotColor => BASIS_COLORS[k] ?? 'curve';
     const series: PlotSeries[] = HERMITE_BASIS.map((basis, k) => {
       const points: number[] = [];
