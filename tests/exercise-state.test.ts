@@ -34,6 +34,7 @@ import {
   workedStep,
 } from '../web/src/state/exercise';
 import { DEFAULT_ATTEMPTS, MAX_ATTEMPTS } from '../web/src/state/exercise-setting';
+import { setContinuity, setCurveMode, setKnotShape } from '../web/src/state/family-edits';
 import { selectPoint } from '../web/src/state/selection';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { decodeHash, encodeHash } from '../web/src/state/url';
@@ -224,6 +225,21 @@ describe("the curve stays the core's while the exercise is open", () => {
     const kept = keepExerciseCurve(state, both);
     expect(kept.points).toBe(state.points);
     expect(kept.selectedPoint).toBe(1);
+  });
+
+  test("the family's settings are the curve's too: the mode, continuity, bias and knot shapes stay", () => {
+    const state = started({ kind: 'slope', seed: 4 });
+    expect(keepExerciseCurve(state, setCurveMode(state, 'function'))).toBe(state);
+    expect(keepExerciseCurve(state, setContinuity(state, 0.5))).toBe(state);
+    expect(keepExerciseCurve(state, setKnotShape(state, 1, { bias: 1 }))).toBe(state);
+  });
+
+  test("starting an exercise from a function with its own knot shapes gives the core's parametric curve", () => {
+    const shaped = setKnotShape(setContinuity(setCurveMode(DEFAULT_STATE, 'function'), 0.5), 1, { bias: 1 });
+    const state = withExerciseCurve(setExercise(shaped, { kind: 'coefficient', seed: 11, attemptsAllowed: DEFAULT_ATTEMPTS }), (given) =>
+      core.anyExercise(given),
+    );
+    expect([state.mode, state.continuity, state.bias, state.knotShapes]).toEqual(['curve', 0, 0, []]);
   });
 
   test('once the exercise is closed, or for a new exercise, edits pass', () => {

@@ -21,7 +21,7 @@ import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode }
 import type { Method } from '../core/types';
 import type { StepPosition } from './derivation';
 import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
-import type { CurveFamily, EditorState, EndCondition, PanelName } from './state';
+import { type CurveFamily, DEFAULT_STATE, type EditorState, type EndCondition, type PanelName } from './state';
 
 export type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
 
@@ -54,6 +54,10 @@ const CURVE_FIELDS = [
   'parametrization',
   'alpha',
   'knots',
+  'mode',
+  'continuity',
+  'bias',
+  'knotShapes',
   'overlays',
 ] as const satisfies readonly (keyof EditorState)[];
 
@@ -106,9 +110,14 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
     parametrization: curve.parametrization ?? 'uniform',
     alpha: curve.alpha ?? state.alpha,
     knots: curve.knots === undefined ? Array.from({ length: knotCount }, (_, i) => i) : Array.from(curve.knots),
+    // The core's exercise curves are parametric, with one slope per knot.
+    mode: DEFAULT_STATE.mode,
+    continuity: DEFAULT_STATE.continuity,
+    bias: DEFAULT_STATE.bias,
+    knotShapes: DEFAULT_STATE.knotShapes,
     selectedPoint,
     selectedInterval: target?.type === 'coefficient' ? target.interval : null,
-    overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
+    overlays: DEFAULT_STATE.overlays,
     exercise: { ...setting, progress: { ...NO_PROGRESS, editable: exercise.kind === 'make-it-so' ? exercise.editable : null } },
   };
 }

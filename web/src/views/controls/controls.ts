@@ -260,8 +260,11 @@ class Controls implements View {
     const fixed = exerciseIsOpen(state.exercise);
     for (const control of [this.#family, this.#end, this.#parametrization, this.#alpha, this.#closed, this.#mode])
       setDisabled(control, locked || fixed);
-    setDisabled(this.#tension, editable !== 'tension' && (locked || fixed));
-    for (const [input] of this.#shapeSliders) setDisabled(input, locked || fixed);
+    // The tension's slider and presets, and Kochanek–Bartels's sliders and presets.
+    for (const control of this.#tensionGroup.querySelectorAll<HTMLInputElement | HTMLButtonElement>('input, button'))
+      setDisabled(control, editable !== 'tension' && (locked || fixed));
+    for (const control of this.#shapeGroup.querySelectorAll<HTMLInputElement | HTMLButtonElement>('input, button'))
+      setDisabled(control, locked || fixed);
     setDisabled(this.#undo, fixed || !store.canUndo);
     setDisabled(this.#redo, fixed || !store.canRedo);
     const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
