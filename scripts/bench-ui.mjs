@@ -10,7 +10,8 @@
  *   solve     the one core.solve() call
  *   canvas    the canvas view's render (drawing the curve, handles, points)
  *   panels    the side panels' renders (points, coefficients, matrix, stepper, plots, share)
- *   other     the controls, the knot line and the insight controls
+ *   other     every other view: the controls, the knot line, the insight controls, the
+ *             description, the Listen section, the exercise, ... (each listed)
  *   layout    style and layout forced right after the renders (what the DOM changes cost)
  *   frame     solve, every render and the layout (the canvas raster comes on top)
  * and, outside the frames, each idle callback the app ran during the drag (the stepper typesets
@@ -339,7 +340,8 @@ try {
     say(row('  curve alone: + raster', result.curveRaster));
     say(row('panels', result.panels));
     for (const [slot, times] of Object.entries(result.perSlot)) if (SIDE_SLOTS.has(slot)) say(row(`  ${slot}`, times));
-    say(row('controls, knot line', result.other));
+    say(row('other views', result.other));
+    for (const [slot, times] of Object.entries(result.perSlot)) if (slot !== 'canvas' && !SIDE_SLOTS.has(slot)) say(row(`  ${slot}`, times));
     say(row('layout', result.layout));
     say(row('whole frame', result.frame));
     say(row(`idle callbacks (${result.idle.length})`, result.idle));

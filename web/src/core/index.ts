@@ -158,8 +158,8 @@ export interface SplineCore {
   describe(solution: Solution): CurveDescription;
   /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
   lengths(solution: Solution): ArcLengths;
-  /** The arc length of one interval, as `lengths` computes it: for a table that shows a few rows of many. */
-  intervalLength(solution: Solution, interval: number): number;
+  /** The arc lengths of intervals `from` to `to` - 1, as `lengths` computes them: for a table that shows a few rows of many. */
+  intervalLengths(solution: Solution, from: number, to: number): Float64Array;
   /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
   pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
   /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
@@ -269,7 +269,7 @@ const CORE: SplineCore = {
   sample,
   describe,
   lengths,
-  intervalLength,
+  intervalLengths,
   pointsAtEqualLengths,
   overshoots,
   forms,
@@ -556,9 +556,14 @@ function lengths(solution: Solution): ArcLengths {
   return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
 }
 
-function intervalLength(solution: Solution, interval: number): number {
-  const [coefficients, knots] = oneInterval(solution, interval);
-  return wasmIntervalLengths(coefficients, knots)[0] ?? Number.NaN;
+function intervalLengths(solution: Solution, from: number, to: number): Float64Array {
+  if (!Number.isInteger(from) || !Number.isInteger(to) || from < 0 || to > solution.intervalCount || from > to) {
+    throw new RangeError(`intervals ${from} to ${to} are not within 0..${solution.intervalCount}`);
+  }
+  return wasmIntervalLengths(
+    outsideWasm(solution.coefficients.subarray(NUMBERS_PER_INTERVAL * from, NUMBERS_PER_INTERVAL * to)),
+    outsideWasm(solution.knots.subarray(from, to + 1)),
+  );
 }
 
 function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {

@@ -47,7 +47,7 @@ export type CoreReader = Pick<
   | 'sample'
   | 'describe'
   | 'lengths'
-  | 'intervalLength'
+  | 'intervalLengths'
   | 'pointsAtEqualLengths'
   | 'overshoots'
   | 'exercise'

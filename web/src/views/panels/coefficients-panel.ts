@@ -8,8 +8,9 @@
  */
 
 import { NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL } from '../../core/layout';
+import type { Solution } from '../../core/types';
 import { element, largestMagnitude, NumberCell, setText, withSubscripts } from '../../ui/cells';
-import type { ViewFactory } from '../../view/frame';
+import type { CoreReader, ViewFactory } from '../../view/frame';
 import { createTablePanel, panelTable } from './table-panel';
 import { columnHeader, type VirtualRow } from './virtual-rows';
 
@@ -74,6 +75,7 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
     rowCount: (frame) => frame.solution.intervalCount,
     draw: (frame) => {
       const { coefficients, pointCount } = frame.solution;
+      const lengthOf = lengthsInChunks(context.core, frame.solution);
       return (row, index) => {
         if (row.index !== index) {
           row.index = index;
@@ -84,7 +86,7 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
         const offset = NUMBERS_PER_INTERVAL * index;
         const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
         for (const [k, cell] of row.cells.entries()) cell.set(coefficients[offset + k] ?? null, scales[k % 2]);
-        row.length.set(context.core.intervalLength(frame.solution, index));
+        row.length.set(lengthOf(index));
       };
     },
   });
@@ -97,6 +99,22 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
     redrawWhen: ({ solution, state, hover }) => [solution, state.closed, state.points.length, state.selectedInterval, hover],
   });
 };
+
+/** Intervals whose lengths one core call computes: about the rows a panel shows at once. */
+const LENGTH_CHUNK = 16;
+
+/** L_i of the rows a frame draws, read from the core LENGTH_CHUNK intervals at a time from the first row that needs them (the rows come in order: one call for a screen of rows). */
+function lengthsInChunks(core: CoreReader, solution: Solution): (interval: number) => number {
+  let from = 0;
+  let chunk: Float64Array = new Float64Array(0);
+  return (interval) => {
+    if (interval < from || interval >= from + chunk.length) {
+      from = interval;
+      chunk = core.intervalLengths(solution, from, Math.min(from + LENGTH_CHUNK, solution.intervalCount));
+    }
+    return chunk[interval - from] ?? Number.NaN;
+  };
+}
 
 function createIntervalRow(): IntervalRow {
   const label = element('th', 'sl-index');

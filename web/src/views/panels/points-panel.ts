@@ -107,6 +107,8 @@ interface PointRow extends VirtualRow {
   readonly shapeFields: readonly [NumberField, NumberField, NumberField];
   readonly incoming: HTMLElement;
   readonly shapeCells: readonly HTMLElement[];
+  /** Whether the row shows Kochanek–Bartels's cells now (null before its first draw). */
+  shaped: boolean | null;
 }
 
 export const createPointsPanel: ViewFactory = (root, context) => {
@@ -310,8 +312,12 @@ class PointsTable implements PanelTable<PointRow> {
   #updateShapeCells(row: PointRow, index: number, frame: Frame): void {
     const { state, solution } = frame;
     const method = state.family === 'kochanek-bartels';
+    const shaped = method && index < state.points.length;
+    // Every other method leaves the cells as they are: a drag's frames write nothing to them.
+    if (!shaped && row.shaped === false && row.shapeCells[0]?.hidden === !method) return;
+    row.shaped = shaped;
     for (const cell of row.shapeCells) setProperty(cell, 'hidden', !method);
-    if (!method || index >= state.points.length) {
+    if (!shaped) {
       setText(row.incoming, '');
       for (const field of row.shapeFields) setProperty(field.input, 'hidden', true);
       return;
@@ -368,6 +374,7 @@ class PointsTable implements PanelTable<PointRow> {
       shapeFields,
       incoming,
       shapeCells,
+      shaped: null,
     };
     SHAPE_PARAMETERS.forEach(([parameter, subject, range, outsideMessage], k) => {
       const name = (): Message => atKnotSubject(subject, row.index);
