@@ -142,7 +142,7 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
   const slopeSubject = (i: number): Message => endSlopeSubject(pairOf(i), axisOf(i));
   const slopeNotFinite = (i: number): SplineError => notFinite('non-finite-end-slope', slopeSubject(i), pairOf(i));
   checkLimits(slopes, (i) => beyondLimit(slopeSubject(i), slopes[i], pairOf(i)), usesSlopes ? null : slopeNotFinite);
-  const shapes = knotShapes(input, points.length / COORDINATES);
+  const shapes = knotShapes(input, points.length / COORDINATES, method === 'kochanek-bartels');
   return {
     points,
     closed,
@@ -152,7 +152,7 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
     method: methodCode,
     tension: unitNumber(input.tension, TENSION_SUBJECT, 'non-finite-tension', 'invalid-tension'),
     endSlopes: usesSlopes ? slopes : NO_NUMBERS,
-    knotShapes: method === 'kochanek-bartels' ? shapes : NO_NUMBERS,
+    knotShapes: shapes,
   };
 }
 
@@ -160,11 +160,12 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
 const DEFAULT_KNOT_SHAPE: KnotShape = { tension: 0, continuity: 0, bias: 0 };
 
 /**
- * t, c, b of each of `count` knots in threes: the knot's own values where `input.knotShapes` has
- * them, else the input's tension, continuity and bias, else 0. Every value given is checked, for
- * every method: t in [0, 1], c and b in [-1, 1].
+ * t, c, b of each of `count` knots in threes, for Kochanek–Bartels (`wanted`; otherwise none): the
+ * knot's own values where `input.knotShapes` has them, else the input's tension, continuity and
+ * bias, else 0. Every value given is checked, for every method: t in [0, 1], c and b in [-1, 1].
+ * O(n) only for Kochanek–Bartels, and for the knots that have values of their own.
  */
-function knotShapes(input: SplineInput, count: number): Float64Array {
+function knotShapes(input: SplineInput, count: number, wanted: boolean): Float64Array {
   const defaults: KnotShape = {
     tension: unitNumber(input.tension, TENSION_SUBJECT, 'non-finite-tension', 'invalid-tension') ?? DEFAULT_KNOT_SHAPE.tension,
     continuity: signedUnitNumber(input.continuity, CONTINUITY_SUBJECT, 'invalid-continuity') ?? DEFAULT_KNOT_SHAPE.continuity,
@@ -173,16 +174,24 @@ function knotShapes(input: SplineInput, count: number): Float64Array {
   const own: unknown = input.knotShapes ?? [];
   if (!Array.isArray(own)) throw invalidInput(message('input.knotShapesNotList'));
   if (own.length > count) throw invalidInput(message('input.tooManyKnotShapes', { got: own.length, count }));
-  const shapes = new Float64Array(3 * count);
-  for (let knot = 0; knot < count; knot += 1) {
-    const shape: unknown = own[knot];
-    const given = isRecord(shape) ? shape : {};
-    if (shape != null && !isRecord(shape)) throw invalidInput(message('input.knotShapeNotObject', { knot: String(knot) }));
-    const at = (subject: Message): Message => atKnotSubject(subject, knot);
-    shapes[3 * knot] = unitNumber(given.tension, at(KNOT_TENSION_SUBJECT), 'non-finite-knot-shape', 'invalid-tension') ?? defaults.tension;
-    shapes[3 * knot + 1] = signedUnitNumber(given.continuity, at(CONTINUITY_SUBJECT), 'invalid-continuity') ?? defaults.continuity;
-    shapes[3 * knot + 2] = signedUnitNumber(given.bias, at(BIAS_SUBJECT), 'invalid-bias') ?? defaults.bias;
+  const shapes = wanted ? new Float64Array(3 * count) : NO_NUMBERS;
+  for (let knot = 0; wanted && knot < count; knot += 1) {
+    shapes[3 * knot] = defaults.tension;
+    shapes[3 * knot + 1] = defaults.continuity;
+    shapes[3 * knot + 2] = defaults.bias;
   }
+  own.forEach((shape: unknown, knot) => {
+    if (shape == null) return;
+    if (!isRecord(shape)) throw invalidInput(message('input.knotShapeNotObject', { knot: String(knot) }));
+    const at = (subject: Message): Message => atKnotSubject(subject, knot);
+    const tension = unitNumber(shape.tension, at(KNOT_TENSION_SUBJECT), 'non-finite-knot-shape', 'invalid-tension');
+    const continuity = signedUnitNumber(shape.continuity, at(CONTINUITY_SUBJECT), 'invalid-continuity');
+    const bias = signedUnitNumber(shape.bias, at(BIAS_SUBJECT), 'invalid-bias');
+    if (!wanted) return;
+    shapes[3 * knot] = tension ?? defaults.tension;
+    shapes[3 * knot + 1] = continuity ?? defaults.continuity;
+    shapes[3 * knot + 2] = bias ?? defaults.bias;
+  });
   return shapes;
 }
 
