@@ -15,6 +15,7 @@ import { elementSnippet, embedUrl, iframeSnippet, isLockedQuery, shareLink } fro
 import { chooseD3Curve, d3Snippet, scipySnippet } from '../web/src/views/export/snippets';
 import { bezierPath, curveSvg } from '../web/src/views/export/svg';
 import {
+  bezierTable,
   coefficientsTable,
   DENSE_LATEX_LIMIT,
   exportTables,
@@ -106,7 +107,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     const solution = solved(state);
     const tables = exportTables(state, solution);
     expect(tables.map((table) => table.id)).toEqual(
-      solution.system === null ? ['slopes', 'coefficients'] : ['slopes', 'coefficients', 'system'],
+      solution.system === null ? ['slopes', 'coefficients', 'bezier'] : ['slopes', 'coefficients', 'bezier', 'system'],
     );
     for (const table of tables) {
       const [header, ...lines] = parseCsv(toCsv(table));
@@ -149,6 +150,19 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
       expect(a1x).toBeCloseTo((solution.slopes[2 * i] ?? Number.NaN) * h, 12);
       expect(a1y).toBeCloseTo((solution.slopes[2 * i + 1] ?? Number.NaN) * h, 12);
     });
+  });
+
+  test("the Bézier table: each interval's B0..B3 in Bernstein form pass through the core's curve", () => {
+    const solution = solved(state);
+    for (const [i = -1, ...numbers] of bezierTable(state, solution).rows) {
+      for (const ubar of [0, 0.25, 0.5, 0.8, 1]) {
+        const bernstein = [(1 - ubar) ** 3, 3 * ubar * (1 - ubar) ** 2, 3 * ubar ** 2 * (1 - ubar), ubar ** 3];
+        const point = [0, 1].map((axis) => bernstein.reduce((sum, weight, k) => sum + weight * (numbers[2 * k + axis] ?? NaN), 0));
+        const { value } = core.evaluate(solution, i, ubar);
+        expect(point[0]).toBeCloseTo(value[0], 10);
+        expect(point[1]).toBeCloseTo(value[1], 10);
+      }
+    }
   });
 
   test("the SVG path is the core's Bézier, y negated, with every control point", () => {

@@ -482,6 +482,13 @@ describe('exports from the page', () => {
           ]),
         ).toEqual(frame.coefficients);
 
+        const bezierCsv = (await download('bezier', 'csv'))
+          .trim()
+          .split('\r\n')
+          .slice(1)
+          .map((line) => line.split(',').map(Number));
+        expect(bezierCsv.flatMap(([, ...points]) => points)).toEqual(frame.bezier);
+
         const slopesJson = JSON.parse(await download('slopes', 'json')) as { rows: { u: number; dx_du: number; dy_du: number }[] };
         expect(slopesJson.rows.flatMap((row) => [row.dx_du, row.dy_du])).toEqual(frame.slopes);
         expect(slopesJson.rows.map((row) => row.u)).toEqual(frame.knots);

@@ -41,6 +41,7 @@ const TABLE_FORMATS: readonly (readonly [TableFormat, string, string, string])[]
 const TABLE_LABELS: Readonly<Record<TableId, MessageKey>> = {
   slopes: 'share.table.slopes',
   coefficients: 'share.table.coefficients',
+  bezier: 'share.table.bezier',
   system: 'share.table.system',
 };
 
@@ -48,6 +49,7 @@ const TABLE_LABELS: Readonly<Record<TableId, MessageKey>> = {
 const TABLE_COPIED: Readonly<Record<TableId, MessageKey>> = {
   slopes: 'share.copied.slopes',
   coefficients: 'share.copied.coefficients',
+  bezier: 'share.copied.bezier',
   system: 'share.copied.system',
 };
 

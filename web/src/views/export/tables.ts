@@ -1,5 +1,6 @@
 /**
- * The numbers of a solved curve as tables (the slopes, the coefficients, the tridiagonal system)
+ * The numbers of a solved curve as tables (the slopes, the coefficients, the Bézier control points,
+ * the tridiagonal system)
  * and each table as CSV, JSON and LaTeX. Pure functions of the solution: CSV and JSON carry every
  * number at full precision (JavaScript's shortest round-trip form), LaTeX at LATEX_DIGITS
  * significant digits for a document.
@@ -10,7 +11,7 @@ import { type EditorState, methodOf } from '../../state/state';
 import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
 
-export type TableId = 'slopes' | 'coefficients' | 'system';
+export type TableId = 'slopes' | 'coefficients' | 'bezier' | 'system';
 
 export interface TableColumn {
   /** The CSV header and JSON key, e.g. "a1_x". */
@@ -98,6 +99,29 @@ export function coefficientsTable(state: EditorState, solution: Solution): Table
 }
 
 /**
+ * One row per interval: its Bézier form's control points B0..B3 (x then y of each), the power form
+ * converted (B0 = a0, B1 = a0 + a1/3, B2 = a0 + (2 a1 + a2)/3, B3 = a0 + a1 + a2 + a3), as the
+ * Forms panel shows them.
+ */
+export function bezierTable(state: EditorState, solution: Solution): Table {
+  const rows = Array.from({ length: solution.intervalCount }, (_, i) => {
+    const start = NUMBERS_PER_INTERVAL * i;
+    return [i, ...Array.from({ length: NUMBERS_PER_INTERVAL }, (_, k) => at(solution.bezier, start + k))];
+  });
+  const point = (k: number): TableColumn[] => [
+    { key: `B${k}_x`, latex: `B_{${k},x}` },
+    { key: `B${k}_y`, latex: `B_{${k},y}` },
+  ];
+  return {
+    id: 'bezier',
+    title: 'Bezier control points',
+    description: describeCurve(state),
+    columns: [{ key: 'interval', latex: 'i', index: true }, ...[0, 1, 2, 3].flatMap(point)],
+    rows,
+  };
+}
+
+/**
  * The system A m = d in the course's scaling, one row per unknown m_i: its three entries
  * (lower_i m_{i-1} + diagonal_i m_i + upper_i m_{i+1}; on a closed curve lower_0 and upper_{n-1}
  * are the corner entries A[0][n-1] and A[n-1][0]) and the right-hand sides for x and y.
@@ -133,7 +157,12 @@ export function systemTable(state: EditorState, solution: Solution): Table | nul
 /** The tables a solution has, in panel order (the system only for the natural family). */
 export function exportTables(state: EditorState, solution: Solution): Table[] {
   const system = systemTable(state, solution);
-  return [slopesTable(state, solution), coefficientsTable(state, solution), ...(system === null ? [] : [system])];
+  return [
+    slopesTable(state, solution),
+    coefficientsTable(state, solution),
+    bezierTable(state, solution),
+    ...(system === null ? [] : [system]),
+  ];
 }
 
 function at(values: Float64Array, index: number): number {
