@@ -341,7 +341,8 @@ try {
     say(row('panels', result.panels));
     for (const [slot, times] of Object.entries(result.perSlot)) if (SIDE_SLOTS.has(slot)) say(row(`  ${slot}`, times));
     say(row('other views', result.other));
-    for (const [slot, times] of Object.entries(result.perSlot)) if (slot !== 'canvas' && !SIDE_SLOTS.has(slot)) say(row(`  ${slot}`, times));
+    for (const [slot, times] of Object.entries(result.perSlot))
+      if (slot !== 'canvas' && !SIDE_SLOTS.has(slot)) say(row(`  ${slot}`, times));
     say(row('layout', result.layout));
     say(row('whole frame', result.frame));
     say(row(`idle callbacks (${result.idle.length})`, result.idle));
