@@ -252,6 +252,11 @@ describe('make it so', () => {
       // Fit the view to the key's point as well, so that the drag stays on the canvas.
       await page.evaluate(() => document.querySelector<HTMLElement>('[data-testid="spline-canvas"]')?.focus());
       expect(await page.getByRole('slider', { name: /tension/i }).isVisible()).toBe(false);
+      // The points can move but not be added or deleted: the points table's buttons say so.
+      const points = page.locator('[data-testid="points"]');
+      await points.getByRole('row').nth(2).click();
+      expect(await points.getByRole('button', { name: /^Add point/ }).isDisabled()).toBe(true);
+      expect(await points.getByRole('button', { name: /^Delete/ }).isDisabled()).toBe(true);
       const [startX, startY] = await pageXY(page, from[0], from[1]);
       const [endX, endY] = await pageXY(page, to[0], to[1]);
       await page.mouse.move(startX, startY);

@@ -27,6 +27,7 @@ import {
 import type { KnotShape } from '../../core/types';
 import type { Message } from '../../messages';
 import { setEndSlopeComponent } from '../../state/curve-edits';
+import { exerciseIsOpen } from '../../state/exercise';
 import { knotShapeAt, setKnotShape } from '../../state/family-edits';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
 import type { EditorState } from '../../state/state';
@@ -222,7 +223,9 @@ class PointsTable implements PanelTable<PointRow> {
     const n = points.length;
     const after = selectedPoint !== null && selectedPoint < n ? selectedPoint : n - 1;
     const next = after + 1 < n ? after + 1 : closed ? 0 : null;
-    setProperty(this.#addButton, 'disabled', n === 0);
+    // An open exercise keeps its points (a "make it so" lets the student move them, not add or delete one).
+    const fixed = exerciseIsOpen(frame.state.exercise);
+    setProperty(this.#addButton, 'disabled', n === 0 || fixed);
     const { t } = this.#context;
     setText(this.#addButton, n === 0 ? t('points.add') : t('points.addAfter', { point: pointLabel(after) }));
     setProperty(
@@ -239,7 +242,7 @@ class PointsTable implements PanelTable<PointRow> {
         ? t('controls.deleteThis', { point: pointLabel(selectedPoint) })
         : t('controls.deletePoint'),
     );
-    setProperty(this.#deleteButton, 'disabled', !canDelete);
+    setProperty(this.#deleteButton, 'disabled', !canDelete || fixed);
     setProperty(
       this.#deleteButton,
       'title',
