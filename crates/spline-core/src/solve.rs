@@ -45,12 +45,17 @@ pub struct Spline {
 /// wrapped indices, whatever end condition the method names.
 ///
 /// The course's pipeline: knots u_i ([`crate::knots()`]), slopes m_i by the method, then per interval
-/// [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, h_i)`. O(n) time and memory.
+/// [`Hermite::new`]`(P_i, P_{i+1}, m_i, m_{i+1}, h_i)` (m_i⁺ and m_{i+1}⁻ for a method with one-sided
+/// slopes, [`Spline::incoming_slopes`]). O(n) time and memory.
 ///
 /// # Errors
 /// In this order: [`SplineError::TooFewPoints`] (below [`Method::min_points`]),
 /// [`SplineError::NonFiniteCoordinate`], [`SplineError::NonFiniteTension`],
-/// [`SplineError::NonFiniteEndSlope`], then the parametrization's errors (see [`crate::knots()`]), and
+/// [`SplineError::NonFiniteEndSlope`], [`SplineError::KnotShapeCountMismatch`] and
+/// [`SplineError::NonFiniteKnotShape`] (Kochanek–Bartels), [`SplineError::NeedsFunctionMode`]
+/// (monotone and Akima on a parametric curve), then the parametrization's errors (see
+/// [`crate::knots()`]; the function mode's are [`SplineError::ClosedFunction`],
+/// [`SplineError::EqualX`] and [`SplineError::XNotIncreasing`]), and
 /// [`SplineError::PointsTooClose`] or [`SplineError::KnotsTooClose`] (a knot gap too small to compute
 /// with), or [`SplineError::Overflow`], if any number of the result would not be finite (coordinates
 /// or knots near the limits of f64). A result never holds a NaN or an infinity, and no input panics.
