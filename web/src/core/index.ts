@@ -535,13 +535,18 @@ function outsideWasm(values: Float64Array): Float64Array {
   return values.buffer === wasmMemory().buffer ? values.slice() : values;
 }
 
-/** Interval `interval`'s coefficients and its two knots, as a wasm call may take them; a RangeError for an interval the solution lacks. */
-function oneInterval(solution: Solution, interval: number): [coefficients: Float64Array, knots: Float64Array] {
-  const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
+/** Intervals `from` to `to` - 1: their coefficients and the knots that bound them, as a wasm call may take them. */
+function intervalsOf(solution: Solution, from: number, to: number): [coefficients: Float64Array, knots: Float64Array] {
   return [
-    outsideWasm(solution.coefficients.subarray(start, start + NUMBERS_PER_INTERVAL)),
-    outsideWasm(solution.knots.subarray(interval, interval + 2)),
+    outsideWasm(solution.coefficients.subarray(NUMBERS_PER_INTERVAL * from, NUMBERS_PER_INTERVAL * to)),
+    outsideWasm(solution.knots.subarray(from, to + 1)),
   ];
+}
+
+/** Interval `interval`'s coefficients and its two knots (intervalsOf); a RangeError for an interval the solution lacks. */
+function oneInterval(solution: Solution, interval: number): [coefficients: Float64Array, knots: Float64Array] {
+  const checked = checkedInterval(solution, interval);
+  return intervalsOf(solution, checked, checked + 1);
 }
 
 function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
@@ -560,10 +565,7 @@ function intervalLengths(solution: Solution, from: number, to: number): Float64A
   if (!Number.isInteger(from) || !Number.isInteger(to) || from < 0 || to > solution.intervalCount || from > to) {
     throw new RangeError(`intervals ${from} to ${to} are not within 0..${solution.intervalCount}`);
   }
-  return wasmIntervalLengths(
-    outsideWasm(solution.coefficients.subarray(NUMBERS_PER_INTERVAL * from, NUMBERS_PER_INTERVAL * to)),
-    outsideWasm(solution.knots.subarray(from, to + 1)),
-  );
+  return wasmIntervalLengths(...intervalsOf(solution, from, to));
 }
 
 function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
