@@ -221,7 +221,8 @@ class Controls implements View {
     const store = this.#context.store;
     // The last valid curve's knots, when the current state cannot be solved (useCustomKnots checks their count).
     this.#computedKnots = frame.solution.knots;
-    const shown = controlsShown(state, store.canUndo, store.canRedo);
+    const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
+    const shown = controlsShown(state, selected, store.canUndo, store.canRedo);
     if (shown.length === this.#shown.length && shown.every((value, k) => value === this.#shown[k])) return;
     this.#shown = shown;
     // "Which one made this curve": the settings are the answer; they are neither shown nor written.
@@ -267,7 +268,6 @@ class Controls implements View {
       setDisabled(control, locked || fixed);
     setDisabled(this.#undo, fixed || !store.canUndo);
     setDisabled(this.#redo, fixed || !store.canRedo);
-    const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
     setDisabled(this.#delete, fixed || selected === null);
     setText(
       this.#delete,
@@ -292,8 +292,7 @@ class Controls implements View {
  * Everything of a frame that the controls show: the state's settings, undo and redo, the selected
  * point (the delete button names it) and the presentation mode; not the points, which a drag moves.
  */
-function controlsShown(state: EditorState, canUndo: boolean, canRedo: boolean): readonly unknown[] {
-  const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
+function controlsShown(state: EditorState, selected: number | null, canUndo: boolean, canRedo: boolean): readonly unknown[] {
   return [
     state.family,
     state.end,
