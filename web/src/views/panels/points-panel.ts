@@ -108,8 +108,8 @@ interface PointRow extends VirtualRow {
   readonly shapeFields: readonly [NumberField, NumberField, NumberField];
   readonly incoming: HTMLElement;
   readonly shapeCells: readonly HTMLElement[];
-  /** Whether the row shows Kochanek–Bartels's cells now (null before its first draw). */
-  shaped: boolean | null;
+  /** What its Kochanek–Bartels cells show: nothing (another method), empty cells (a closed curve's closing row) or a knot's values; null before the first draw. */
+  shapeView: 'hidden' | 'empty' | 'knot' | null;
 }
 
 export const createPointsPanel: ViewFactory = (root, context) => {
@@ -314,13 +314,12 @@ class PointsTable implements PanelTable<PointRow> {
   /** Kochanek–Bartels's cells: the knot's t, c, b (its own marked, editable unless locked) and m⁻. */
   #updateShapeCells(row: PointRow, index: number, frame: Frame): void {
     const { state, solution } = frame;
-    const method = state.family === 'kochanek-bartels';
-    const shaped = method && index < state.points.length;
-    // Every other method leaves the cells as they are: a drag's frames write nothing to them.
-    if (!shaped && row.shaped === false && row.shapeCells[0]?.hidden === !method) return;
-    row.shaped = shaped;
-    for (const cell of row.shapeCells) setProperty(cell, 'hidden', !method);
-    if (!shaped) {
+    const view = state.family !== 'kochanek-bartels' ? 'hidden' : index < state.points.length ? 'knot' : 'empty';
+    // Cells without a knot's values stay as they are: with another method a drag's frames write nothing to them.
+    if (view !== 'knot' && view === row.shapeView) return;
+    row.shapeView = view;
+    for (const cell of row.shapeCells) setProperty(cell, 'hidden', view === 'hidden');
+    if (view !== 'knot') {
       setText(row.incoming, '');
       for (const field of row.shapeFields) setProperty(field.input, 'hidden', true);
       return;
@@ -377,7 +376,7 @@ class PointsTable implements PanelTable<PointRow> {
       shapeFields,
       incoming,
       shapeCells,
-      shaped: null,
+      shapeView: null,
     };
     SHAPE_PARAMETERS.forEach(([parameter, subject, range, outsideMessage], k) => {
       const name = (): Message => atKnotSubject(subject, row.index);
