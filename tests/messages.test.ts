@@ -57,11 +57,11 @@ describe('every language is complete', () => {
 });
 
 /**
- * The Rust core's sentence of each variant, by its code ("TooFewPoints" is "too-few-points"), read
- * from the source `file` between `pub fn <from>` and `pub fn <to>`.
+ * The Rust crates' sentence of each variant, by its code ("TooFewPoints" is "too-few-points"), read
+ * from the source `file` (under crates/) between `pub fn <from>` and `pub fn <to>`.
  */
 function coreSentences(file: string, from: string, to: string): Map<string, string> {
-  const source = readFileSync(new URL(`../crates/spline-core/src/${file}`, import.meta.url), 'utf8');
+  const source = readFileSync(new URL(`../crates/${file}`, import.meta.url), 'utf8');
   const start = source.indexOf(`pub fn ${from}`);
   const body = source.slice(start, source.indexOf(`pub fn ${to}`, start));
   const sentences = new Map<string, string>();
@@ -73,9 +73,15 @@ function coreSentences(file: string, from: string, to: string): Map<string, stri
   return sentences;
 }
 
-/** The Rust core's template of each error variant (crates/spline-core/src/error.rs). */
+/**
+ * The template of each error variant of the Rust core (crates/spline-core/src/error.rs) and of the
+ * exercises (crates/spline-exercises/src/error.rs).
+ */
 function coreTemplates(): Map<SplineErrorCode, string> {
-  return coreSentences('error.rs', 'template', 'index') as Map<SplineErrorCode, string>;
+  return new Map([
+    ...coreSentences('spline-core/src/error.rs', 'template', 'index'),
+    ...coreSentences('spline-exercises/src/error.rs', 'template', 'index'),
+  ]) as Map<SplineErrorCode, string>;
 }
 
 describe('the core errors', () => {
@@ -86,8 +92,8 @@ describe('the core errors', () => {
   });
 
   test('the English of every slip the core recognises in an exercise, and of its hint, is the Rust core sentence', () => {
-    const templates = coreSentences('exercise.rs', 'template', 'hint');
-    const hints = coreSentences('exercise.rs', 'hint', 'new');
+    const templates = coreSentences('spline-exercises/src/exercise.rs', 'template', 'hint');
+    const hints = coreSentences('spline-exercises/src/exercise.rs', 'hint', 'new');
     expect(templates.size).toBe(8);
     expect(hints.size).toBe(8);
     for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
@@ -95,8 +101,8 @@ describe('the core errors', () => {
   });
 
   test('the English of every confusion the core names in a "which one made this curve" pick, and of its hint, is the Rust core sentence', () => {
-    const templates = coreSentences('which_curve.rs', 'template', 'hint');
-    const hints = coreSentences('which_curve.rs', 'hint', 'between');
+    const templates = coreSentences('spline-exercises/src/which_curve.rs', 'template', 'hint');
+    const hints = coreSentences('spline-exercises/src/which_curve.rs', 'hint', 'between');
     expect(templates.size).toBe(8);
     expect(hints.size).toBe(8);
     for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);

@@ -9,12 +9,39 @@
 
 use glam::DVec2;
 
-use crate::{Axis, Hermite, Spline};
+use crate::{Hermite, Spline};
 
 /// How close to zero, relative to the size of the numbers it is computed from, a derivative, a jump
 /// or an excess counts as zero: far above the rounding of a solve (about 1e-15 relative), far below
 /// anything a student could see.
 pub const DESCRIPTION_TOLERANCE: f64 = 1e-9;
+
+/// A coordinate of the curve: every formula acts on x and y separately.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// The x coordinate.
+    X,
+    /// The y coordinate.
+    Y,
+}
+
+impl Axis {
+    /// `"x"` or `"y"`.
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::X => "x",
+            Self::Y => "y",
+        }
+    }
+
+    /// This coordinate of `vector`.
+    pub fn of(self, vector: DVec2) -> f64 {
+        match self {
+            Self::X => vector.x,
+            Self::Y => vector.y,
+        }
+    }
+}
 
 /// Whether a coordinate rises, falls or stays constant over part of an interval.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -219,17 +246,9 @@ pub fn describe_intervals(intervals: &[Hermite], closed: bool) -> Description {
     description
 }
 
-/// The coordinate `axis` of a point or vector.
-fn component(vector: DVec2, axis: Axis) -> f64 {
-    match axis {
-        Axis::X => vector.x,
-        Axis::Y => vector.y,
-    }
-}
-
 /// The pieces, extrema, inflection and overshoot of one coordinate x(ū) of one interval.
 fn describe_coordinate(interval: usize, axis: Axis, hermite: &Hermite, into: &mut Description) {
-    let [a0, a1, a2, a3] = hermite.a.map(|a| component(a, axis));
+    let [a0, a1, a2, a3] = hermite.a.map(|a| axis.of(a));
     let value = |ubar: f64| a0 + ubar * (a1 + ubar * (a2 + ubar * a3));
     let slope = |ubar: f64| a1 + ubar * (2.0 * a2 + ubar * 3.0 * a3);
     let slope_scale = a1.abs() + 2.0 * a2.abs() + 3.0 * a3.abs();
@@ -363,13 +382,8 @@ fn cusps(interval: usize, hermite: &Hermite) -> Vec<Cusp> {
     let [_, a1, a2, a3] = hermite.a;
     let derivative = |ubar: f64| a1 + ubar * (2.0 * a2 + ubar * 3.0 * a3);
     let scale = (a1.abs() + 2.0 * a2.abs() + 3.0 * a3.abs()).max_element();
-    let roots = |axis: Axis| {
-        quadratic_roots_inside(
-            component(a1, axis),
-            2.0 * component(a2, axis),
-            3.0 * component(a3, axis),
-        )
-    };
+    let roots =
+        |axis: Axis| quadratic_roots_inside(axis.of(a1), 2.0 * axis.of(a2), 3.0 * axis.of(a3));
     let x_constant = (a1.x.abs() + a2.x.abs() + a3.x.abs()) <= DESCRIPTION_TOLERANCE * scale;
     let candidates = if x_constant {
         roots(Axis::Y)
@@ -443,8 +457,7 @@ fn loop_within(interval: usize, hermite: &Hermite) -> Option<Crossing> {
     } else {
         Axis::Y
     };
-    let product =
-        sum * sum + (component(a1, axis) + component(a2, axis) * sum) / component(a3, axis);
+    let product = sum * sum + (axis.of(a1) + axis.of(a2) * sum) / axis.of(a3);
     let discriminant = sum * sum - 4.0 * product;
     if discriminant <= DESCRIPTION_TOLERANCE {
         return None;
@@ -545,7 +558,7 @@ fn crossings_between(intervals: &[Hermite], closed: bool) -> (Vec<Crossing>, boo
 /// Rising or Falling when coordinate `axis` of `hermite` does so on the whole interval (x' has no
 /// root inside it and is not zero throughout), else None.
 fn strict_trend(hermite: &Hermite, axis: Axis) -> Option<Trend> {
-    let [_, a1, a2, a3] = hermite.a.map(|a| component(a, axis));
+    let [_, a1, a2, a3] = hermite.a.map(|a| axis.of(a));
     if !quadratic_roots_inside(a1, 2.0 * a2, 3.0 * a3).is_empty() {
         return None;
     }

@@ -103,33 +103,6 @@ pub enum SplineError {
     },
     /// Monotone or Akima slopes were asked for on a parametric curve rather than a function y(x).
     NeedsFunctionMode,
-    /// An exercise asks for entry `index` (an interval, knot, row or power k of a_k) of a curve that
-    /// has only `got` of them.
-    TargetOutOfRange {
-        /// The index asked for.
-        index: usize,
-        /// How many there are (valid indices are 0 .. got - 1).
-        got: usize,
-    },
-    /// An exercise asks for a value its curve does not compute: a formula slope of a C2 method, a
-    /// computed knot of uniform or custom knots, or a system row or Thomas step of a local method or
-    /// a closed curve.
-    TargetNotInMethod,
-    /// An answer to an exercise has `got` numbers where it needs `needed` (one, or four for a row).
-    AnswerCountMismatch {
-        /// Numbers the exercise needs.
-        needed: usize,
-        /// Numbers given.
-        got: usize,
-    },
-    /// A "make it so" exercise moves its points but keeps their number: the curve checked has
-    /// `got` points where the exercise has `needed`.
-    PointCountChanged {
-        /// The exercise's points.
-        needed: usize,
-        /// The points of the curve checked.
-        got: usize,
-    },
 }
 
 impl SplineError {
@@ -155,10 +128,6 @@ impl SplineError {
             Self::EqualX { .. } => "equal-x",
             Self::XNotIncreasing { .. } => "x-not-increasing",
             Self::NeedsFunctionMode => "needs-function-mode",
-            Self::TargetOutOfRange { .. } => "target-out-of-range",
-            Self::TargetNotInMethod => "target-not-in-method",
-            Self::AnswerCountMismatch { .. } => "answer-count-mismatch",
-            Self::PointCountChanged { .. } => "point-count-changed",
         }
     }
 
@@ -184,10 +153,6 @@ impl SplineError {
             Self::EqualX { .. } => "Points P{index} and P{next} have the same x, so a function y(x) cannot pass through both: move one of them left or right.",
             Self::XNotIncreasing { .. } => "Point P{next} lies left of P{index}: in function mode the points go from left to right, in order of x.",
             Self::NeedsFunctionMode => "Monotone and Akima slopes interpolate a function y(x): switch to function mode.",
-            Self::TargetOutOfRange { .. } => "The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).",
-            Self::TargetNotInMethod => "The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.",
-            Self::AnswerCountMismatch { .. } => "This answer needs {needed} numbers; {got} were given.",
-            Self::PointCountChanged { .. } => "This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).",
         }
     }
 
@@ -203,8 +168,7 @@ impl SplineError {
             | Self::NonFiniteEndSlope { index }
             | Self::NonFiniteKnotShape { index }
             | Self::EqualX { index, .. }
-            | Self::XNotIncreasing { index, .. }
-            | Self::TargetOutOfRange { index, .. } => Some(index),
+            | Self::XNotIncreasing { index, .. } => Some(index),
             _ => None,
         }
     }
@@ -214,10 +178,7 @@ impl SplineError {
         match *self {
             Self::TooFewPoints { needed, got }
             | Self::KnotCountMismatch { needed, got }
-            | Self::KnotShapeCountMismatch { needed, got }
-            | Self::AnswerCountMismatch { needed, got }
-            | Self::PointCountChanged { needed, got } => [None, Some(needed), Some(got)],
-            Self::TargetOutOfRange { got, .. } => [None, None, Some(got)],
+            | Self::KnotShapeCountMismatch { needed, got } => [None, Some(needed), Some(got)],
             Self::CoincidentPoints { next, .. }
             | Self::PointsTooClose { next, .. }
             | Self::EqualX { next, .. }
@@ -232,20 +193,32 @@ impl SplineError {
 
 impl fmt::Display for SplineError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let [next, needed, got] = self.details();
-        let mut text = self.template().to_owned();
-        for (name, value) in [
-            ("{index}", self.index()),
-            ("{next}", next),
-            ("{needed}", needed),
-            ("{got}", got),
-        ] {
-            if let Some(value) = value {
-                text = text.replace(name, &value.to_string());
-            }
-        }
-        f.write_str(&text)
+        f.write_str(&fill_template(
+            self.template(),
+            self.index(),
+            self.details(),
+        ))
     }
 }
 
 impl std::error::Error for SplineError {}
+
+/// `template` with its `{index}`, `{next}`, `{needed}` and `{got}` placeholders replaced by `index`
+/// and `details` (`[next, needed, got]`, as [`SplineError::details`] gives them); a placeholder
+/// without a value stays as it is. Shared by the errors of the crates built on this one.
+#[must_use]
+pub fn fill_template(template: &str, index: Option<usize>, details: [Option<usize>; 3]) -> String {
+    let [next, needed, got] = details;
+    let mut text = template.to_owned();
+    for (name, value) in [
+        ("{index}", index),
+        ("{next}", next),
+        ("{needed}", needed),
+        ("{got}", got),
+    ] {
+        if let Some(value) = value {
+            text = text.replace(name, &value.to_string());
+        }
+    }
+    text
+}

@@ -24,16 +24,13 @@ mod bspline;
 mod curve;
 mod describe;
 mod error;
-mod exercise;
 mod finite;
 mod forms;
 mod hermite;
 mod knots;
-mod make_it_so;
 mod slopes;
 mod solve;
 mod tridiagonal;
-mod which_curve;
 
 pub use accuracy::MAX_TRUSTED_DIGITS;
 pub use arc_length::points_at_equal_lengths;
@@ -43,15 +40,11 @@ pub use bspline::{
 };
 pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
 pub use describe::{
-    describe, describe_intervals, overshoots, quadratic_roots_inside, Continuity, Crossing, Cusp,
-    Description, Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE,
+    describe, describe_intervals, overshoots, quadratic_roots_inside, Axis, Continuity, Crossing,
+    Cusp, Description, Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE,
     MAX_COMPARISONS, MAX_CROSSINGS,
 };
-pub use error::SplineError;
-pub use exercise::{
-    agrees_to_shown_digits, Answer, Axis, Exercise, ExerciseKind, Given, Grade, Quantity, Slip,
-    Target, ThomasQuantity, MAX_GRADED_DIGITS, MIN_GRADED_DIGITS, ROW_ANSWER_COUNT,
-};
+pub use error::{fill_template, SplineError};
 pub use forms::{
     apply, bezier_to_hermite, de_casteljau, hermite_to_bezier, hermite_to_power, multiply, Basis,
     DeCasteljau, HermiteForm, BEZIER_TO_POWER, POWER_TO_BEZIER,
@@ -61,14 +54,6 @@ pub use hermite::{Hermite, HermitePoint};
 pub use knots::{
     knots, Parametrization, DEFAULT_CENTRIPETAL_ALPHA, MIN_POINTS_CLOSED, MIN_POINTS_OPEN,
 };
-pub use make_it_so::{
-    Editable, Goal, GoalCheck, MakeItSo, OVERSHOOT_TOLERANCE, PASS_THROUGH_TOLERANCE,
-    SECOND_DERIVATIVE_TOLERANCE, TANGENT_TOLERANCE_DEGREES,
-};
 pub use slopes::{Method, TensionContinuityBias, DEFAULT_TENSION, MIN_POINTS_NOT_A_KNOT};
 pub use solve::{solve, Options, Sample, Spline};
 pub use tridiagonal::{CyclicCorrection, ThomasSteps, TridiagonalSystem};
-pub use which_curve::{
-    curve_distance, ChoiceGrade, CurveSlip, Question, WhichCurve, MIN_VISIBLE_DIFFERENCE,
-    SAME_CURVE_SAMPLES, SAME_CURVE_TOLERANCE,
-};

@@ -4,9 +4,8 @@
 //! seed, so that JavaScript keeps nothing alive in wasm, and a curve's settings cross as the codes
 //! of [`crate::solve`].
 
-use spline_core::{
-    Axis, ChoiceGrade, Goal, GoalCheck, MakeItSo, Method, Options, Parametrization, WhichCurve,
-};
+use spline_core::{Axis, Method, Options, Parametrization};
+use spline_exercises::{ChoiceGrade, Goal, GoalCheck, MakeItSo, WhichCurve};
 use wasm_bindgen::prelude::wasm_bindgen;
 
 use crate::{interleaved, method_code, parametrization_code, tension_of, to_points, SolveError};
@@ -24,13 +23,13 @@ pub fn which_curve_prompt(seed: u32) -> WhichCurvePrompt {
 /// Grades choice `choice` of the exercise of `seed` ([`WhichCurve::grade`]).
 ///
 /// # Errors
-/// [`spline_core::SplineError::TargetOutOfRange`] if `choice` is not the index of a choice.
+/// [`spline_exercises::ExerciseError::TargetOutOfRange`] if `choice` is not the index of a choice.
 #[wasm_bindgen]
 pub fn grade_which_curve(seed: u32, choice: usize) -> Result<WhichCurveGrade, SolveError> {
     WhichCurve::from_seed(u64::from(seed))
         .grade(choice)
         .map(|grade| WhichCurveGrade { grade })
-        .map_err(|error| SolveError { error })
+        .map_err(SolveError::from)
 }
 
 /// A "which one made this curve" exercise, read through its getters; choice i's settings are entry
@@ -52,7 +51,7 @@ impl WhichCurvePrompt {
         self.exercise.options().closed
     }
 
-    /// [`spline_core::Question::code`]: what the student picks.
+    /// [`spline_exercises::Question::code`]: what the student picks.
     pub fn question(&self) -> String {
         self.exercise.question().code().to_owned()
     }
@@ -123,17 +122,17 @@ impl WhichCurveGrade {
         self.grade.correct
     }
 
-    /// [`spline_core::CurveSlip::code`] of the confusion the choice shows, if it is a known one.
+    /// [`spline_exercises::CurveSlip::code`] of the confusion the choice shows, if it is a known one.
     pub fn slip(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.code().to_owned())
     }
 
-    /// [`spline_core::CurveSlip::template`]: what distinguishes the two settings.
+    /// [`spline_exercises::CurveSlip::template`]: what distinguishes the two settings.
     pub fn slip_template(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.template().to_owned())
     }
 
-    /// [`spline_core::CurveSlip::hint`]: what to look at.
+    /// [`spline_exercises::CurveSlip::hint`]: what to look at.
     pub fn slip_hint(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.hint().to_owned())
     }
@@ -153,7 +152,7 @@ pub fn make_it_so_prompt(seed: u32) -> MakeItSoPrompt {
 /// (interleaved; read when the goal moves the points) and their `tension` (read when it sets it).
 ///
 /// # Errors
-/// [`spline_core::SplineError::PointCountChanged`], or the errors of a solve of the student's curve.
+/// [`spline_exercises::ExerciseError::PointCountChanged`], or the errors of a solve of the student's curve.
 #[wasm_bindgen]
 pub fn check_make_it_so(
     seed: u32,
@@ -163,7 +162,7 @@ pub fn check_make_it_so(
     MakeItSo::from_seed(u64::from(seed))
         .check(to_points(points), tension)
         .map(|check| GoalCheckResult { check })
-        .map_err(|error| SolveError { error })
+        .map_err(SolveError::from)
 }
 
 /// A "make it so" exercise, read through its getters.
@@ -236,7 +235,7 @@ impl MakeItSoPrompt {
         }
     }
 
-    /// [`spline_core::Editable::code`]: what the student may change.
+    /// [`spline_exercises::Editable::code`]: what the student may change.
     pub fn editable(&self) -> String {
         self.exercise.goal().editable().code().to_owned()
     }

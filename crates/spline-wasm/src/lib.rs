@@ -17,11 +17,12 @@
 #![forbid(unsafe_code)]
 
 use spline_core::{
-    Answer, Axis, Basis, Continuity, Curve, DVec2, DeCasteljau, Description, Exercise,
-    ExerciseKind, Given, Grade, Hermite, HermitePoint, Method, Options, Parametrization, Sample,
-    Spline, SplineError, Target, TensionContinuityBias, Trend, TridiagonalSystem, BEZIER_TO_POWER,
-    BSPLINE_TO_BEZIER, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION, NUMBERS_PER_INTERVAL,
+    Axis, Basis, Continuity, Curve, DVec2, DeCasteljau, Description, Hermite, HermitePoint, Method,
+    Options, Parametrization, Sample, Spline, SplineError, TensionContinuityBias, Trend,
+    TridiagonalSystem, BEZIER_TO_POWER, BSPLINE_TO_BEZIER, DEFAULT_CENTRIPETAL_ALPHA,
+    DEFAULT_TENSION, NUMBERS_PER_INTERVAL,
 };
+use spline_exercises::{Answer, Exercise, ExerciseError, ExerciseKind, Given, Grade, Target};
 use std::slice;
 
 mod curve_exercises;
@@ -118,11 +119,7 @@ pub fn solve(
                 start: DVec2::new(start_x, start_y),
                 end: DVec2::new(end_x, end_y),
             },
-            _ => {
-                return Err(SolveError {
-                    error: SplineError::MissingEndSlopes,
-                })
-            }
+            _ => return Err(SplineError::MissingEndSlopes.into()),
         },
     };
     let points = to_points(points);
@@ -136,7 +133,7 @@ pub fn solve(
     } else {
         spline_core::solve_curve(points, &options).map(SolveResult::curve_only)
     };
-    result.map_err(|error| SolveError { error })
+    result.map_err(SolveError::from)
 }
 
 /// P, dP/du and d²P/du² (interleaved: six numbers) at `ubar` on the
@@ -396,45 +393,72 @@ enum View<'a> {
     Vectors(&'a [DVec2]),
 }
 
-/// Why a solve failed, thrown to JavaScript: the core's [`SplineError`] taken apart into its code,
-/// its template and the values of the template's placeholders (`{index}`, `{next}`, `{needed}`,
-/// `{got}`), for the TypeScript wrapper to turn into a sentence.
+/// Why a solve or an exercise failed, thrown to JavaScript: the core's [`SplineError`] (or the
+/// exercises' [`ExerciseError`]) taken apart into its code, its template and the values of the
+/// template's placeholders (`{index}`, `{next}`, `{needed}`, `{got}`), for the TypeScript wrapper
+/// to turn into a sentence.
 #[wasm_bindgen]
 #[derive(Debug)]
 pub struct SolveError {
-    error: SplineError,
+    code: &'static str,
+    template: &'static str,
+    index: Option<usize>,
+    /// `{next}`, `{needed}` and `{got}`.
+    details: [Option<usize>; 3],
+}
+
+impl From<SplineError> for SolveError {
+    fn from(error: SplineError) -> Self {
+        Self {
+            code: error.code(),
+            template: error.template(),
+            index: error.index(),
+            details: error.details(),
+        }
+    }
+}
+
+impl From<ExerciseError> for SolveError {
+    fn from(error: ExerciseError) -> Self {
+        Self {
+            code: error.code(),
+            template: error.template(),
+            index: error.index(),
+            details: error.details(),
+        }
+    }
 }
 
 #[wasm_bindgen]
 impl SolveError {
     /// The stable kebab-case code, e.g. `"coincident-points"`.
     pub fn code(&self) -> String {
-        self.error.code().to_owned()
+        self.code.to_owned()
     }
 
     /// The sentence for students, with its placeholders unfilled.
     pub fn template(&self) -> String {
-        self.error.template().to_owned()
+        self.template.to_owned()
     }
 
     /// `{index}`: the offending point, knot or end slope, where there is one.
     pub fn index(&self) -> Option<usize> {
-        self.error.index()
+        self.index
     }
 
     /// `{next}`: the second point of a pair, where there is one.
     pub fn next(&self) -> Option<usize> {
-        self.error.details()[0]
+        self.details[0]
     }
 
     /// `{needed}`: how many points or knots were needed, where that is the problem.
     pub fn needed(&self) -> Option<usize> {
-        self.error.details()[1]
+        self.details[1]
     }
 
     /// `{got}`: how many points or knots were given, where that is the problem.
     pub fn got(&self) -> Option<usize> {
-        self.error.details()[2]
+        self.details[2]
     }
 }
 
@@ -495,7 +519,7 @@ pub enum ExerciseKindCode {
 /// from these numbers, so that JavaScript keeps no exercise alive in wasm.
 ///
 /// # Errors
-/// [`SplineError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
+/// [`ExerciseError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
 fn drawn(kind: ExerciseKindCode, seed: u32, target: Option<u32>) -> Result<Exercise, SolveError> {
     let kind = match kind {
         ExerciseKindCode::Coefficient => ExerciseKind::Coefficient,
@@ -505,8 +529,9 @@ fn drawn(kind: ExerciseKindCode, seed: u32, target: Option<u32>) -> Result<Exerc
     };
     match target {
         None => Ok(Exercise::from_seed(kind, u64::from(seed))),
-        Some(index) => Exercise::from_seed_at(kind, u64::from(seed), index as usize)
-            .map_err(|error| SolveError { error }),
+        Some(index) => {
+            Exercise::from_seed_at(kind, u64::from(seed), index as usize).map_err(SolveError::from)
+        }
     }
 }
 
@@ -562,10 +587,10 @@ pub fn exercise_slips(
 
 /// Grades an answer to the exercise of `kind` and `seed` ([`Exercise::grade`]): `values[i]`
 /// written with `digits[i]` significant digits (a value without its count is graded to the
-/// fewest digits, [`spline_core::MIN_GRADED_DIGITS`]).
+/// fewest digits, [`spline_exercises::MIN_GRADED_DIGITS`]).
 ///
 /// # Errors
-/// [`SplineError::AnswerCountMismatch`] unless there are as many values as the exercise needs;
+/// [`ExerciseError::AnswerCountMismatch`] unless there are as many values as the exercise needs;
 /// those of `drawn`.
 #[wasm_bindgen]
 pub fn grade_exercise(
@@ -586,7 +611,7 @@ pub fn grade_exercise(
     drawn(kind, seed, target)?
         .grade(&answer)
         .map(|grade| ExerciseGrade { grade })
-        .map_err(|error| SolveError { error })
+        .map_err(SolveError::from)
 }
 
 /// An exercise's prompt, read through its getters: the curve in [`solve`]'s terms, the target,
@@ -673,7 +698,7 @@ impl ExercisePrompt {
             .map(|axis| axis.code().to_owned())
     }
 
-    /// [`ThomasQuantity::code`](spline_core::ThomasQuantity::code), for a Thomas step.
+    /// [`ThomasQuantity::code`](spline_exercises::ThomasQuantity::code), for a Thomas step.
     pub fn target_quantity(&self) -> Option<String> {
         match self.exercise.target() {
             Target::ThomasStep { quantity, .. } => Some(quantity.code().to_owned()),
@@ -686,7 +711,7 @@ impl ExercisePrompt {
         self.exercise.target().answer_count()
     }
 
-    /// [`Quantity::code`](spline_core::Quantity::code) of each given.
+    /// [`Quantity::code`](spline_exercises::Quantity::code) of each given.
     pub fn given_quantities(&self) -> Vec<String> {
         self.givens(|given| given.quantity.code().to_owned())
     }
@@ -724,7 +749,7 @@ pub struct ExerciseSlips {
 
 #[wasm_bindgen]
 impl ExerciseSlips {
-    /// [`Slip::code`](spline_core::Slip::code) of each slip, in the order grading tries them.
+    /// [`Slip::code`](spline_exercises::Slip::code) of each slip, in the order grading tries them.
     pub fn codes(&self) -> Vec<String> {
         self.codes.clone()
     }
@@ -757,17 +782,17 @@ impl ExerciseGrade {
             .collect()
     }
 
-    /// [`Slip::code`](spline_core::Slip::code) of the slip the answer shows, if it shows one.
+    /// [`Slip::code`](spline_exercises::Slip::code) of the slip the answer shows, if it shows one.
     pub fn slip(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.code().to_owned())
     }
 
-    /// [`Slip::template`](spline_core::Slip::template): what the student did.
+    /// [`Slip::template`](spline_exercises::Slip::template): what the student did.
     pub fn slip_template(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.template().to_owned())
     }
 
-    /// [`Slip::hint`](spline_core::Slip::hint): what to look at next.
+    /// [`Slip::hint`](spline_exercises::Slip::hint): what to look at next.
     pub fn slip_hint(&self) -> Option<String> {
         self.grade.slip.map(|slip| slip.hint().to_owned())
     }
@@ -1017,7 +1042,7 @@ pub fn de_casteljau(bezier: &[f64], t: f64) -> Vec<f64> {
 pub fn uniform_bspline(points: &[f64], closed: bool) -> Result<SolveResult, SolveError> {
     spline_core::uniform_bspline(to_points(points), closed)
         .map(SolveResult::with_system)
-        .map_err(|error| SolveError { error })
+        .map_err(SolveError::from)
 }
 
 /// The Bézier form of one B-spline segment drawn by D_k .. D_{k+3} (interleaved, 8 numbers), 24

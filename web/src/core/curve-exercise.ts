@@ -1,5 +1,5 @@
 /**
- * Exercise kinds 5 and 6 (crates/spline-core/src/which_curve.rs and make_it_so.rs), drawn by the
+ * Exercise kinds 5 and 6 (crates/spline-exercises/src/which_curve.rs and make_it_so.rs), drawn by the
  * core from their seed like kinds 1 to 4 (./exercise.ts):
  * - "which one made this curve": the curve of one of a few settings is drawn; the student picks
  *   the setting; the core grades the pick by comparing the curves (two settings may make the same

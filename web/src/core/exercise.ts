@@ -1,5 +1,5 @@
 /**
- * Exercises the tool checks (crates/spline-core/src/exercise.rs): an exercise is drawn by the core
+ * Exercises the tool checks (crates/spline-exercises/src/exercise.rs): an exercise is drawn by the core
  * from its kind and seed; the student computes one value of its curve; the core grades the answer
  * to the digits it shows and names the usual slip. This module reads the answer text, words the
  * feedback and keeps nothing alive in wasm: every call draws the exercise again from its spec.

@@ -45,7 +45,7 @@ export const en = {
   'accuracy.digits.one': 'only about {digits} significant digit',
   'accuracy.digits.other': 'only about {digits} significant digits',
 
-  // The core's errors (crates/spline-core/src/error.rs): the English is the core's template
+  // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'This curve needs at least {needed} points; it has {got}.',
   'error.non-finite-coordinate': 'Point P{index} has a coordinate that is not a finite number.',
   'error.non-finite-knot': 'Knot u{index} is not a finite number.',
@@ -722,7 +722,7 @@ export const en = {
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, with w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.solution': 'x′_i = d′_i - c′_i x′_{i+1} (and x′_{n-1} = d′_{n-1}).',
 
-  // The slips the core recognises (crates/spline-core/src/exercise.rs): the English is the core's
+  // The slips the core recognises (crates/spline-exercises/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'This is the value of the other one of a2 and a3: the two are swapped.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
   'exercise.slip.knot-gaps-left-out':
@@ -744,7 +744,7 @@ export const en = {
   'exercise.slip.off-by-one': 'This is the value one interval, knot or row over: check the index.',
   'exercise.slipHint.off-by-one': 'Interval i runs from P_i to P_{i+1}; row i is the equation at knot u_i; counting starts at 0.',
   'exercise.badTarget': 'The target must be a whole number from 0 to {max}: an interval, knot or row, counted from 0.',
-  // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
+  // Kinds 5 and 6 (crates/spline-exercises/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
   'exercise.noChoice': 'Pick one of the choices first.',
   'exercise.notThisCurve': 'This setting makes another curve.',
   'exercise.hint.compareCurves':

@@ -48,7 +48,7 @@ export const fr = {
   'accuracy.digits.one': 'environ {digits} chiffre significatif',
   'accuracy.digits.other': 'environ {digits} chiffres significatifs',
 
-  // The core's errors (crates/spline-core/src/error.rs): the English is the core's template
+  // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'Cette courbe demande au moins {needed} points ; elle en a {got}.',
   'error.non-finite-coordinate': 'Le point P{index} a une coordonnée qui n’est pas un nombre fini.',
   'error.non-finite-knot': 'Le nœud u{index} n’est pas un nombre fini.',
@@ -746,7 +746,7 @@ export const fr = {
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, avec w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.solution': 'x′_i = d′_i - c′_i x′_{i+1} (et x′_{n-1} = d′_{n-1}).',
 
-  // The slips the core recognises (crates/spline-core/src/exercise.rs): the English is the core's
+  // The slips the core recognises (crates/spline-exercises/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'C’est la valeur de l’autre coefficient, a2 ou a3 : les deux sont inversés.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
   'exercise.slip.knot-gaps-left-out':
@@ -770,7 +770,7 @@ export const fr = {
   'exercise.slip.off-by-one': 'C’est la valeur de l’intervalle, du nœud ou de la ligne d’à côté : vérifiez l’indice.',
   'exercise.slipHint.off-by-one': 'L’intervalle i va de P_i à P_{i+1} ; la ligne i est l’équation au nœud u_i ; on compte à partir de 0.',
   'exercise.badTarget': 'La cible doit être un nombre entier de 0 à {max} : un intervalle, un nœud ou une ligne, compté à partir de 0.',
-  // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
+  // Kinds 5 and 6 (crates/spline-exercises/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
   'exercise.noChoice': 'Choisissez d’abord l’une des propositions.',
   'exercise.notThisCurve': 'Ce réglage donne une autre courbe.',
   'exercise.hint.compareCurves':

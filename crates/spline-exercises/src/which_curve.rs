@@ -10,8 +10,10 @@
 
 use glam::DVec2;
 
+use spline_core::{solve, Method, Options, Parametrization, Spline};
+
 use crate::exercise::{friendly_points, SplitMix64};
-use crate::{solve, Method, Options, Parametrization, Spline, SplineError};
+use crate::ExerciseError;
 
 /// Each interval is compared at ū = k / SAME_CURVE_SAMPLES, k = 0 ..= SAME_CURVE_SAMPLES.
 pub const SAME_CURVE_SAMPLES: usize = 16;
@@ -209,7 +211,7 @@ impl WhichCurve {
     /// The exercise on `points` asking for `question`, its curve made by `choices[drawn]`.
     ///
     /// # Errors
-    /// The errors of [`solve`] for any choice; [`SplineError::TargetOutOfRange`] if `drawn` is not
+    /// The errors of [`solve`] for any choice; [`ExerciseError::TargetOutOfRange`] if `drawn` is not
     /// the index of a choice (fewer than two choices are an exercise with nothing to pick:
     /// `TargetOutOfRange` too, with index 1).
     pub fn new(
@@ -217,15 +219,15 @@ impl WhichCurve {
         question: Question,
         choices: Vec<Options>,
         drawn: usize,
-    ) -> Result<Self, SplineError> {
+    ) -> Result<Self, ExerciseError> {
         if choices.len() < 2 {
-            return Err(SplineError::TargetOutOfRange {
+            return Err(ExerciseError::TargetOutOfRange {
                 index: 1,
                 got: choices.len(),
             });
         }
         if drawn >= choices.len() {
-            return Err(SplineError::TargetOutOfRange {
+            return Err(ExerciseError::TargetOutOfRange {
                 index: drawn,
                 got: choices.len(),
             });
@@ -301,10 +303,10 @@ impl WhichCurve {
     /// otherwise the confusion between it and the drawn setting, if known ([`CurveSlip::between`]).
     ///
     /// # Errors
-    /// [`SplineError::TargetOutOfRange`] if `choice` is not the index of a choice.
-    pub fn grade(&self, choice: usize) -> Result<ChoiceGrade, SplineError> {
+    /// [`ExerciseError::TargetOutOfRange`] if `choice` is not the index of a choice.
+    pub fn grade(&self, choice: usize) -> Result<ChoiceGrade, ExerciseError> {
         let Some(chosen) = self.choices.get(choice) else {
-            return Err(SplineError::TargetOutOfRange {
+            return Err(ExerciseError::TargetOutOfRange {
                 index: choice,
                 got: self.choices.len(),
             });

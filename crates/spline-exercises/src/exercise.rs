@@ -10,11 +10,13 @@
 //! [`ExerciseKind`] from a seed, the same on every machine.
 //!
 //! Nothing here formats a number: slips carry fixed sentences ([`Slip::template`],
-//! [`Slip::hint`]), like [`SplineError::template`].
+//! [`Slip::hint`]), like [`ExerciseError::template`].
 
 use glam::DVec2;
 
-use crate::{solve, Hermite, Method, Options, Parametrization, Spline, SplineError};
+use spline_core::{solve, Axis, Hermite, Method, Options, Parametrization, Spline};
+
+use crate::ExerciseError;
 
 /// The fewest significant digits an answer is graded to: "2" for 2.4 is not right, "2" for 2 is.
 pub const MIN_GRADED_DIGITS: u32 = 3;
@@ -33,33 +35,6 @@ const UNIT_MARGIN: f64 = 1e-6;
 
 /// The numbers of a system-row answer: lower_i, diagonal_i, upper_i and d_i.
 pub const ROW_ANSWER_COUNT: usize = 4;
-
-/// A coordinate of the curve: every formula acts on x and y separately.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Axis {
-    /// The x coordinate.
-    X,
-    /// The y coordinate.
-    Y,
-}
-
-impl Axis {
-    /// `"x"` or `"y"`.
-    pub fn code(self) -> &'static str {
-        match self {
-            Self::X => "x",
-            Self::Y => "y",
-        }
-    }
-
-    /// This coordinate of `vector`.
-    pub fn of(self, vector: DVec2) -> f64 {
-        match self {
-            Self::X => vector.x,
-            Self::Y => vector.y,
-        }
-    }
-}
 
 /// What an exercise asks for, as the generator draws it ([`Exercise::from_seed`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,7 +70,7 @@ impl ExerciseKind {
     }
 }
 
-/// A value the Thomas algorithm computes (see [`crate::ThomasSteps`]).
+/// A value the Thomas algorithm computes (see [`spline_core::ThomasSteps`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ThomasQuantity {
     /// w_i = b_i - a_i c'_{i-1}.
@@ -441,10 +416,14 @@ impl Exercise {
     /// The exercise asking for `target` of the curve through `points`.
     ///
     /// # Errors
-    /// The errors of [`solve`]; [`SplineError::TargetNotInMethod`] for a slope of a C2 method, a knot
+    /// The errors of [`solve`]; [`ExerciseError::TargetNotInMethod`] for a slope of a C2 method, a knot
     /// of uniform or custom knots, or a row or Thomas step of a local method or a closed curve;
-    /// [`SplineError::TargetOutOfRange`] for an interval, knot, row or power k beyond the curve's.
-    pub fn new(points: Vec<DVec2>, options: Options, target: Target) -> Result<Self, SplineError> {
+    /// [`ExerciseError::TargetOutOfRange`] for an interval, knot, row or power k beyond the curve's.
+    pub fn new(
+        points: Vec<DVec2>,
+        options: Options,
+        target: Target,
+    ) -> Result<Self, ExerciseError> {
         let spline = solve(&points, &options)?;
         let exercise = Self {
             points,
@@ -652,11 +631,11 @@ impl Exercise {
     /// whose values the answer agrees with by the same rule, if any.
     ///
     /// # Errors
-    /// [`SplineError::AnswerCountMismatch`] unless the answer has [`Target::answer_count`] numbers.
-    pub fn grade(&self, answer: &[Answer]) -> Result<Grade, SplineError> {
+    /// [`ExerciseError::AnswerCountMismatch`] unless the answer has [`Target::answer_count`] numbers.
+    pub fn grade(&self, answer: &[Answer]) -> Result<Grade, ExerciseError> {
         let needed = self.target.answer_count();
         if answer.len() != needed {
-            return Err(SplineError::AnswerCountMismatch {
+            return Err(ExerciseError::AnswerCountMismatch {
                 needed,
                 got: answer.len(),
             });
@@ -687,16 +666,16 @@ impl Exercise {
     }
 
     /// The system of a C2 exercise (checked by [`Exercise::new`]).
-    fn system(&self) -> &crate::TridiagonalSystem {
+    fn system(&self) -> &spline_core::TridiagonalSystem {
         self.spline
             .system
             .as_ref()
             .expect("rows and Thomas steps are only asked of C2 splines")
     }
 
-    /// [`SplineError::TargetNotInMethod`] or [`SplineError::TargetOutOfRange`] if the target is not
+    /// [`ExerciseError::TargetNotInMethod`] or [`ExerciseError::TargetOutOfRange`] if the target is not
     /// a value of this spline.
-    fn check_target(&self) -> Result<(), SplineError> {
+    fn check_target(&self) -> Result<(), ExerciseError> {
         let options = &self.options;
         let in_method = match self.target {
             Target::Coefficient { .. } => true,
@@ -715,11 +694,11 @@ impl Exercise {
                 .is_some_and(|system| !system.cyclic),
         };
         if !in_method {
-            return Err(SplineError::TargetNotInMethod);
+            return Err(ExerciseError::TargetNotInMethod);
         }
         if let Target::Coefficient { power, .. } = self.target {
             if power > 3 {
-                return Err(SplineError::TargetOutOfRange {
+                return Err(ExerciseError::TargetOutOfRange {
                     index: power,
                     got: 4,
                 });
@@ -733,7 +712,7 @@ impl Exercise {
             Target::SystemRow { .. } | Target::ThomasStep { .. } => self.system().diagonal.len(),
         };
         if index >= got {
-            return Err(SplineError::TargetOutOfRange { index, got });
+            return Err(ExerciseError::TargetOutOfRange { index, got });
         }
         Ok(())
     }
@@ -997,8 +976,12 @@ impl Exercise {
     /// coefficient a_k and axis, the same Thomas value) at that index.
     ///
     /// # Errors
-    /// [`SplineError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
-    pub fn from_seed_at(kind: ExerciseKind, seed: u64, index: usize) -> Result<Self, SplineError> {
+    /// [`ExerciseError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
+    pub fn from_seed_at(
+        kind: ExerciseKind,
+        seed: u64,
+        index: usize,
+    ) -> Result<Self, ExerciseError> {
         let drawn = Self::from_seed(kind, seed);
         let target = drawn.target.at(index);
         Self::new(drawn.points, drawn.options, target)
@@ -1058,7 +1041,7 @@ impl SplitMix64 {
 }
 
 /// One draw of an exercise of `kind` (see [`Exercise::from_seed`]).
-fn draw(kind: ExerciseKind, random: &mut SplitMix64) -> Result<Exercise, SplineError> {
+fn draw(kind: ExerciseKind, random: &mut SplitMix64) -> Result<Exercise, ExerciseError> {
     let count = random.pick(&POINT_COUNTS);
     let closed = matches!(kind, ExerciseKind::Coefficient | ExerciseKind::Slope)
         && random.one_in(CLOSED_ODDS);

@@ -2,10 +2,10 @@
 //! confusion named, and "make it so" checked against hand-computed curves; the seeded draws'
 //! determinism and reachability; bad input.
 
-use spline_core::{
-    curve_distance, solve, Axis, CurveSlip, DVec2, Editable, Goal, MakeItSo, Method, Options,
-    Parametrization, Question, SplineError, WhichCurve, MIN_VISIBLE_DIFFERENCE,
-    OVERSHOOT_TOLERANCE, PASS_THROUGH_TOLERANCE, SAME_CURVE_TOLERANCE,
+use spline_core::{solve, Axis, DVec2, Method, Options, Parametrization, SplineError};
+use spline_exercises::{
+    curve_distance, CurveSlip, Editable, ExerciseError, Goal, MakeItSo, Question, WhichCurve,
+    MIN_VISIBLE_DIFFERENCE, OVERSHOOT_TOLERANCE, PASS_THROUGH_TOLERANCE, SAME_CURVE_TOLERANCE,
 };
 
 const SEEDS: std::ops::Range<u64> = 0..120;
@@ -203,15 +203,15 @@ mod which_curve {
         let exercise = which(uneven(), Question::EndCondition, choices(), 0);
         assert_eq!(
             exercise.grade(2),
-            Err(SplineError::TargetOutOfRange { index: 2, got: 2 })
+            Err(ExerciseError::TargetOutOfRange { index: 2, got: 2 })
         );
         assert_eq!(
             WhichCurve::new(uneven(), Question::EndCondition, choices(), 5).unwrap_err(),
-            SplineError::TargetOutOfRange { index: 5, got: 2 }
+            ExerciseError::TargetOutOfRange { index: 5, got: 2 }
         );
         assert_eq!(
             WhichCurve::new(uneven(), Question::Method, choices()[..1].to_vec(), 0).unwrap_err(),
-            SplineError::TargetOutOfRange { index: 1, got: 1 }
+            ExerciseError::TargetOutOfRange { index: 1, got: 1 }
         );
         let repeated = vec![p(0.0, 0.0), p(0.0, 0.0), p(1.0, 1.0)];
         let knots = vec![
@@ -220,7 +220,7 @@ mod which_curve {
         ];
         assert_eq!(
             WhichCurve::new(repeated, Question::Parametrization, knots, 0).unwrap_err(),
-            SplineError::CoincidentPoints { index: 0, next: 1 }
+            ExerciseError::Curve(SplineError::CoincidentPoints { index: 0, next: 1 })
         );
     }
 
@@ -387,25 +387,27 @@ mod make_it_so {
         let exercise = MakeItSo::new(points.clone(), catmull_rom(), tangent).unwrap();
         assert_eq!(
             exercise.check(&points[..4], 0.0),
-            Err(SplineError::PointCountChanged { needed: 5, got: 4 })
+            Err(ExerciseError::PointCountChanged { needed: 5, got: 4 })
         );
         let mut broken = points.clone();
         broken[3] = p(f64::NAN, 0.0);
         assert_eq!(
             exercise.check(&broken, 0.0),
-            Err(SplineError::NonFiniteCoordinate { index: 3 })
+            Err(ExerciseError::Curve(SplineError::NonFiniteCoordinate {
+                index: 3
+            }))
         );
         let pass = Goal::PassThrough {
             target: p(0.0, 0.0),
         };
         assert_eq!(
             MakeItSo::new(points.clone(), uniform(Method::Natural), pass).unwrap_err(),
-            SplineError::TargetNotInMethod
+            ExerciseError::TargetNotInMethod
         );
         let tension_goal = MakeItSo::new(points.clone(), catmull_rom(), pass).unwrap();
         assert_eq!(
             tension_goal.check(&points, f64::INFINITY),
-            Err(SplineError::NonFiniteTension)
+            Err(ExerciseError::Curve(SplineError::NonFiniteTension))
         );
         let far = Goal::TangentAlong {
             knot: 7,
@@ -413,7 +415,7 @@ mod make_it_so {
         };
         assert_eq!(
             MakeItSo::new(points.clone(), catmull_rom(), far).unwrap_err(),
-            SplineError::TargetOutOfRange { index: 7, got: 5 }
+            ExerciseError::TargetOutOfRange { index: 7, got: 5 }
         );
         let end = Goal::SecondDerivativeContinuous {
             knot: 0,
@@ -421,7 +423,7 @@ mod make_it_so {
         };
         assert_eq!(
             MakeItSo::new(points, catmull_rom(), end).unwrap_err(),
-            SplineError::TargetOutOfRange { index: 0, got: 5 }
+            ExerciseError::TargetOutOfRange { index: 0, got: 5 }
         );
     }
 

@@ -8,8 +8,10 @@
 
 use glam::DVec2;
 
+use spline_core::{describe, solve, Axis, Method, Options, Parametrization, Spline};
+
 use crate::exercise::{friendly_points, SplitMix64};
-use crate::{describe, solve, Axis, Method, Options, Parametrization, Spline, SplineError};
+use crate::ExerciseError;
 
 /// The curve passes through the target when it comes this close (in the points' units).
 pub const PASS_THROUGH_TOLERANCE: f64 = 0.05;
@@ -202,14 +204,14 @@ impl MakeItSo {
     /// The exercise that starts on the curve through `points` and asks for `goal`.
     ///
     /// # Errors
-    /// The errors of [`solve`]; [`SplineError::TargetNotInMethod`] for a tension goal on a method
-    /// other than cardinal; [`SplineError::TargetOutOfRange`] for a knot or interval the curve does
+    /// The errors of [`solve`]; [`ExerciseError::TargetNotInMethod`] for a tension goal on a method
+    /// other than cardinal; [`ExerciseError::TargetOutOfRange`] for a knot or interval the curve does
     /// not have (a second-derivative goal needs an inner knot: 1 to n - 2 open).
-    pub fn new(points: Vec<DVec2>, options: Options, goal: Goal) -> Result<Self, SplineError> {
+    pub fn new(points: Vec<DVec2>, options: Options, goal: Goal) -> Result<Self, ExerciseError> {
         let spline = solve(&points, &options)?;
         let cardinal = matches!(options.method, Method::Cardinal { .. });
         if goal.editable() == Editable::Tension && !cardinal {
-            return Err(SplineError::TargetNotInMethod);
+            return Err(ExerciseError::TargetNotInMethod);
         }
         let (index, got) = match goal {
             Goal::PassThrough { .. } => (0, 1),
@@ -220,7 +222,7 @@ impl MakeItSo {
         };
         // A second-derivative goal at an end knot has no joint: `off` is None there.
         if index >= got || goal.off(&spline, options.closed).is_none() {
-            return Err(SplineError::TargetOutOfRange { index, got });
+            return Err(ExerciseError::TargetOutOfRange { index, got });
         }
         Ok(Self {
             points,
@@ -248,10 +250,10 @@ impl MakeItSo {
     /// points, and with tension `tension` if it sets the tension (the other one is ignored).
     ///
     /// # Errors
-    /// [`SplineError::PointCountChanged`] if the points are moved and their number is not the
+    /// [`ExerciseError::PointCountChanged`] if the points are moved and their number is not the
     /// exercise's; the errors of [`solve`] for the student's curve (e.g. two points dragged onto
     /// one with chordal knots).
-    pub fn check(&self, points: &[DVec2], tension: f64) -> Result<GoalCheck, SplineError> {
+    pub fn check(&self, points: &[DVec2], tension: f64) -> Result<GoalCheck, ExerciseError> {
         let (points, options) = self.student_curve(points, tension)?;
         let spline = solve(points, &options)?;
         let off = self
@@ -338,7 +340,7 @@ impl MakeItSo {
         &'a self,
         points: &'a [DVec2],
         tension: f64,
-    ) -> Result<(&'a [DVec2], Options), SplineError> {
+    ) -> Result<(&'a [DVec2], Options), ExerciseError> {
         let mut options = self.options.clone();
         match self.goal.editable() {
             Editable::Tension => {
@@ -346,7 +348,7 @@ impl MakeItSo {
                 Ok((&self.points, options))
             }
             Editable::Points if points.len() != self.points.len() => {
-                Err(SplineError::PointCountChanged {
+                Err(ExerciseError::PointCountChanged {
                     needed: self.points.len(),
                     got: points.len(),
                 })

@@ -2,9 +2,10 @@
 //! seeded generator's determinism and distribution, and that no input panics.
 
 use proptest::prelude::*;
-use spline_core::{
-    agrees_to_shown_digits, Answer, Axis, DVec2, Exercise, ExerciseKind, Method, Options,
-    Parametrization, Quantity, Slip, SplineError, Target, ThomasQuantity, MAX_GRADED_DIGITS,
+use spline_core::{Axis, DVec2, Method, Options, Parametrization};
+use spline_exercises::{
+    agrees_to_shown_digits, Answer, Exercise, ExerciseError, ExerciseKind, Quantity, Slip, Target,
+    ThomasQuantity, MAX_GRADED_DIGITS,
 };
 
 /// An answer written with every digit the grading reads.
@@ -583,16 +584,16 @@ fn targets_the_curve_does_not_have_are_refused() {
     let x = Axis::X;
     assert_eq!(
         new(Method::Natural, Target::Slope { knot: 1, axis: x }),
-        Err(SplineError::TargetNotInMethod)
+        Err(ExerciseError::TargetNotInMethod)
     );
     assert_eq!(
         new(Method::Natural, Target::Knot { index: 1 }),
-        Err(SplineError::TargetNotInMethod)
+        Err(ExerciseError::TargetNotInMethod)
     );
     let row = Target::SystemRow { row: 1, axis: x };
     assert_eq!(
         new(Method::FiniteDifference, row),
-        Err(SplineError::TargetNotInMethod)
+        Err(ExerciseError::TargetNotInMethod)
     );
     let closed = Options {
         closed: true,
@@ -600,7 +601,7 @@ fn targets_the_curve_does_not_have_are_refused() {
     };
     assert_eq!(
         Exercise::new(points(), closed, row).map(|_| ()),
-        Err(SplineError::TargetNotInMethod)
+        Err(ExerciseError::TargetNotInMethod)
     );
     let interval = Target::Coefficient {
         interval: 4,
@@ -609,7 +610,7 @@ fn targets_the_curve_does_not_have_are_refused() {
     };
     assert_eq!(
         new(Method::Natural, interval),
-        Err(SplineError::TargetOutOfRange { index: 4, got: 4 })
+        Err(ExerciseError::TargetOutOfRange { index: 4, got: 4 })
     );
     let power = Target::Coefficient {
         interval: 0,
@@ -618,7 +619,7 @@ fn targets_the_curve_does_not_have_are_refused() {
     };
     assert_eq!(
         new(Method::Natural, power),
-        Err(SplineError::TargetOutOfRange { index: 4, got: 4 })
+        Err(ExerciseError::TargetOutOfRange { index: 4, got: 4 })
     );
     let thomas = Target::ThomasStep {
         quantity: ThomasQuantity::Pivot,
@@ -627,9 +628,9 @@ fn targets_the_curve_does_not_have_are_refused() {
     };
     assert_eq!(
         new(Method::Natural, thomas),
-        Err(SplineError::TargetOutOfRange { index: 5, got: 5 })
+        Err(ExerciseError::TargetOutOfRange { index: 5, got: 5 })
     );
-    let error = SplineError::TargetOutOfRange { index: 5, got: 5 };
+    let error = ExerciseError::TargetOutOfRange { index: 5, got: 5 };
     assert_eq!(
         error.to_string(),
         "The exercise asks for number 5, but this curve has only 5 of them (counted from 0)."
@@ -646,7 +647,7 @@ fn an_answer_of_the_wrong_count_is_refused() {
             axis: Axis::Y,
         },
     );
-    let error = SplineError::AnswerCountMismatch { needed: 4, got: 1 };
+    let error = ExerciseError::AnswerCountMismatch { needed: 4, got: 1 };
     assert_eq!(exercise.grade(&answers(&[1.0])), Err(error));
     assert_eq!(
         error.to_string(),
@@ -954,7 +955,7 @@ fn the_instructor_names_the_target_on_the_seed_s_curve_and_an_index_beyond_it_is
                     }
                     Err(error) => {
                         assert!(
-                            matches!(error, SplineError::TargetOutOfRange { index: at, got } if at == index && got <= index),
+                            matches!(error, ExerciseError::TargetOutOfRange { index: at, got } if at == index && got <= index),
                             "{kind:?} {seed} {index}: {error:?}"
                         );
                     }
