@@ -13,12 +13,10 @@ import { english, type Message, type MessageKey, message } from '../messages';
 import { SplineError } from './error';
 import type { Axis, CurveSlipCode, ExerciseGrade, ExerciseKind } from './exercise';
 import { callingCore, EXERCISE_KINDS, MAX_SEED } from './exercise';
-import { methodOf, parametrizationOf } from './input';
+import { readCurveSettings } from './input';
 import { toPairs } from './layout';
 import type { Method, Parametrization, SplineInput, Vec2 } from './types';
 import {
-  type MethodCode,
-  type ParametrizationCode,
   check_make_it_so as wasmCheckMakeItSo,
   grade_which_curve as wasmGradeWhichCurve,
   make_it_so_prompt as wasmMakeItSoPrompt,
@@ -114,21 +112,11 @@ function checkedSeed(seed: number): number {
 export function makeWhichCurve(seed: number): WhichCurveExercise {
   const prompt = wasmWhichCurvePrompt(checkedSeed(seed));
   try {
-    const [tensions, alphas, parametrizations, slopes] = [
-      prompt.tensions(),
-      prompt.alphas(),
-      prompt.parametrizations(),
-      prompt.end_slopes(),
-    ];
-    const choices = Array.from(prompt.methods(), (code, i): CurveChoice => {
-      const [start, end] = toPairs(slopes.subarray(4 * i, 4 * i + 4));
-      return {
-        method: methodOf(code as MethodCode),
-        tension: numberOrNull(tensions[i]),
-        endSlopes: start === undefined || end === undefined || Number.isNaN(start[0]) ? null : [start, end],
-        parametrization: parametrizationOf(parametrizations[i] as ParametrizationCode),
-        alpha: numberOrNull(alphas[i]),
-      };
+    const choices = Array.from({ length: prompt.choice_count() }, (_, index): CurveChoice => {
+      const settings = prompt.choice(index);
+      if (settings === undefined) throw new Error(`the wasm core lists no choice ${index}`);
+      const { method = 'natural', parametrization = 'uniform', tension, alpha, endSlopes } = readCurveSettings(settings);
+      return { method, tension: tension ?? null, endSlopes: endSlopes ?? null, parametrization, alpha: alpha ?? null };
     });
     const drawn = choices[prompt.drawn()];
     if (drawn === undefined) throw new Error('the wasm core drew a choice it does not list');
@@ -195,14 +183,7 @@ export function gradeWhichCurve(seed: number, choice: number | null): ExerciseGr
 export function makeMakeItSo(seed: number): MakeItSoExercise {
   const prompt = wasmMakeItSoPrompt(checkedSeed(seed));
   try {
-    const tension = prompt.tension();
-    const curve = {
-      points: toPairs(prompt.points()),
-      closed: prompt.closed(),
-      parametrization: parametrizationOf(prompt.parametrization()),
-      method: methodOf(prompt.method()),
-      ...(tension === undefined ? {} : { tension }),
-    };
+    const curve = { points: toPairs(prompt.points()), ...readCurveSettings(prompt.curve()) };
     const goal = readGoal(prompt.goal(), prompt.goal_index(), prompt.goal_axis(), toPairs(prompt.goal_vector())[0]);
     return { kind: 'make-it-so', seed, curve, goal, editable: prompt.editable() as EditableSetting, tolerance: prompt.tolerance() };
   } finally {
@@ -311,8 +292,4 @@ function readGoal(type: string, index: number | undefined, axis: string | undefi
     default:
       throw new Error(`the wasm core returned an unknown goal ${type}`);
   }
-}
-
-function numberOrNull(value: number | undefined): number | null {
-  return value === undefined || Number.isNaN(value) ? null : value;
 }

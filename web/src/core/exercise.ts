@@ -16,7 +16,7 @@
  */
 import { english, type Message, type MessageKey, message } from '../messages';
 import { fromWasmError, SplineError } from './error';
-import { methodOf, parametrizationOf } from './input';
+import { readCurveSettings } from './input';
 import { toPairs } from './layout';
 import { echo } from './limits';
 import type { SplineInput, Vec2 } from './types';
@@ -214,20 +214,7 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
   const code = kindCode(spec);
   const prompt = callingCore(() => wasmExercisePrompt(code, spec.seed, namedIndex(spec)));
   try {
-    const [start, end] = toPairs(prompt.end_slopes());
-    const parametrization = parametrizationOf(prompt.parametrization());
-    const alpha = prompt.alpha();
-    const tension = prompt.tension();
-    const curve = {
-      points: toPairs(prompt.points()),
-      closed: prompt.closed(),
-      parametrization,
-      ...(alpha === undefined ? {} : { alpha }),
-      ...(parametrization === 'custom' ? { knots: Array.from(prompt.knots()) } : {}),
-      method: methodOf(prompt.method()),
-      ...(tension === undefined ? {} : { tension }),
-      ...(start === undefined || end === undefined ? {} : { endSlopes: [start, end] as const }),
-    };
+    const curve = { points: toPairs(prompt.points()), ...readCurveSettings(prompt.curve()) };
     const [quantities, indices, axes, values] = [
       prompt.given_quantities(),
       prompt.given_indices(),

@@ -8,7 +8,7 @@
  */
 import { type Message, message } from '../messages';
 import { SplineError } from './error';
-import { COORDINATES } from './layout';
+import { COORDINATES, toPairs } from './layout';
 import {
   ALPHA_SUBJECT,
   atKnotSubject,
@@ -29,7 +29,7 @@ import {
   UNIT_RANGE,
 } from './limits';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineErrorCode, SplineInput, Vec2 } from './types';
-import { MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
+import { type CurveSettings, MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
 
 /** The slope method when none is given. */
 const DEFAULT_METHOD: Method = 'natural';
@@ -67,6 +67,40 @@ export function methodOf(code: MethodCode): Method {
 /** The name of a parametrization's wasm code (the inverse of PARAMETRIZATION_CODES). */
 export function parametrizationOf(code: ParametrizationCode): Parametrization {
   return nameOf(PARAMETRIZATION_CODES, code, 'parametrization');
+}
+
+/** The numbers of one Kochanek–Bartels knot shape across the boundary: t, c, b. */
+const NUMBERS_PER_KNOT_SHAPE = 3;
+
+/**
+ * A curve's settings as the core gives them back (an exercise's curve, a choice of "which one made
+ * this curve"), as solve() takes them: the inverse of toWasmArguments but for the points. Frees
+ * `settings`.
+ */
+export function readCurveSettings(settings: CurveSettings): Omit<SplineInput, 'points'> & { readonly closed: boolean } {
+  try {
+    const code = settings.parametrization();
+    const parametrization = code === ParametrizationCode.FunctionOfX ? null : parametrizationOf(code);
+    const [alpha, tension] = [settings.alpha(), settings.tension()];
+    const [start, end] = toPairs(settings.end_slopes());
+    const shapes = settings.knot_shapes();
+    const knotShapes = Array.from({ length: shapes.length / NUMBERS_PER_KNOT_SHAPE }, (_, knot): KnotShape => {
+      const [t = 0, c = 0, b = 0] = shapes.subarray(NUMBERS_PER_KNOT_SHAPE * knot, NUMBERS_PER_KNOT_SHAPE * (knot + 1));
+      return { tension: t, continuity: c, bias: b };
+    });
+    return {
+      closed: settings.closed(),
+      ...(parametrization === null ? { mode: 'function' as const } : { parametrization }),
+      ...(alpha === undefined ? {} : { alpha }),
+      ...(parametrization === 'custom' ? { knots: Array.from(settings.knots()) } : {}),
+      method: methodOf(settings.method()),
+      ...(tension === undefined ? {} : { tension }),
+      ...(start === undefined || end === undefined ? {} : { endSlopes: [start, end] as const }),
+      ...(knotShapes.length === 0 ? {} : { knotShapes }),
+    };
+  } finally {
+    settings.free();
+  }
 }
 
 /** The name whose code is `code`; a code the record lacks is a bug between the two halves of the core. */

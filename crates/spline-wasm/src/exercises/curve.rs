@@ -2,13 +2,14 @@
 //! ([`which_curve_prompt`], [`grade_which_curve`]) and "make it so" ([`make_it_so_prompt`],
 //! [`check_make_it_so`]). As for kinds 1 to 4, every export draws the exercise again from its
 //! seed, so that JavaScript keeps nothing alive in wasm, and a curve's settings cross as the codes
-//! of [`crate::solve`].
+//! of [`crate::solve()`] in one [`CurveSettings`].
 
-use spline_core::{Axis, Method, Options, Parametrization};
+use spline_core::Axis;
 use spline_exercises::{ChoiceGrade, Goal, GoalCheck, MakeItSo, WhichCurve};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::{interleaved, method_code, parametrization_code, tension_of, to_points, SolveError};
+use crate::settings::CurveSettings;
+use crate::{interleaved, to_points, SolveError};
 
 /// What the student is shown of the "which one made this curve" exercise of `seed`: the points and
 /// the choices ([`WhichCurve::from_seed`]). The drawn choice is there for the page to draw the curve
@@ -32,8 +33,8 @@ pub fn grade_which_curve(seed: u32, choice: usize) -> Result<WhichCurveGrade, So
         .map_err(SolveError::from)
 }
 
-/// A "which one made this curve" exercise, read through its getters; choice i's settings are entry
-/// i of each list.
+/// A "which one made this curve" exercise, read through its getters; choice i's settings are
+/// [`WhichCurvePrompt::choice`] i.
 #[wasm_bindgen]
 pub struct WhichCurvePrompt {
     exercise: WhichCurve,
@@ -69,43 +70,15 @@ impl WhichCurvePrompt {
             .collect()
     }
 
-    /// The method of each choice ([`crate::MethodCode`] as a number).
-    pub fn methods(&self) -> Vec<u8> {
-        self.choices(|options| method_code(&options.method) as u8)
+    /// How many choices there are.
+    pub fn choice_count(&self) -> usize {
+        self.exercise.choices().len()
     }
 
-    /// The tension c of each choice (NaN where its method has none).
-    pub fn tensions(&self) -> Vec<f64> {
-        self.choices(|options| tension_of(&options.method).unwrap_or(f64::NAN))
-    }
-
-    /// The clamped end slopes of each choice, four numbers each (NaN where its method has none).
-    pub fn end_slopes(&self) -> Vec<f64> {
-        let slopes = |options: &Options| match options.method {
-            Method::Clamped { start, end } => [start.x, start.y, end.x, end.y],
-            _ => [f64::NAN; 4],
-        };
-        self.choices(slopes).concat()
-    }
-
-    /// The parametrization of each choice ([`crate::ParametrizationCode`] as a number).
-    pub fn parametrizations(&self) -> Vec<u8> {
-        self.choices(|options| parametrization_code(&options.parametrization) as u8)
-    }
-
-    /// The centripetal α of each choice (NaN where its knots have none).
-    pub fn alphas(&self) -> Vec<f64> {
-        self.choices(|options| match options.parametrization {
-            Parametrization::Centripetal { alpha } => alpha,
-            _ => f64::NAN,
-        })
-    }
-}
-
-impl WhichCurvePrompt {
-    /// One field of every choice, in order.
-    fn choices<T>(&self, field: impl Fn(&Options) -> T) -> Vec<T> {
-        self.exercise.choices().iter().map(field).collect()
+    /// The settings of choice `index` (none beyond the last).
+    pub fn choice(&self, index: usize) -> Option<CurveSettings> {
+        let choice = self.exercise.choices().get(index)?;
+        Some(CurveSettings::from(choice.clone()))
     }
 }
 
@@ -178,24 +151,9 @@ impl MakeItSoPrompt {
         interleaved(self.exercise.points())
     }
 
-    /// Whether the curve is closed.
-    pub fn closed(&self) -> bool {
-        self.exercise.options().closed
-    }
-
-    /// The parametrization.
-    pub fn parametrization(&self) -> crate::ParametrizationCode {
-        parametrization_code(&self.exercise.options().parametrization)
-    }
-
-    /// The method.
-    pub fn method(&self) -> crate::MethodCode {
-        method_code(&self.exercise.options().method)
-    }
-
-    /// The tension at the start, for cardinal slopes.
-    pub fn tension(&self) -> Option<f64> {
-        tension_of(&self.exercise.options().method)
+    /// The curve's settings at the start.
+    pub fn curve(&self) -> CurveSettings {
+        self.exercise.options().clone().into()
     }
 
     /// [`Goal::code`].
@@ -289,12 +247,13 @@ mod tests {
     #[test]
     fn a_which_curve_prompt_lists_every_choice_and_grades_its_drawn_one_right() {
         let prompt = which_curve_prompt(7);
-        let count = prompt.methods().len();
+        let count = prompt.choice_count();
         assert!(count >= 3);
-        assert_eq!(prompt.tensions().len(), count);
-        assert_eq!(prompt.parametrizations().len(), count);
-        assert_eq!(prompt.alphas().len(), count);
-        assert_eq!(prompt.end_slopes().len(), 4 * count);
+        let closed = prompt.closed();
+        assert!((0..count).all(|index| prompt
+            .choice(index)
+            .is_some_and(|choice| choice.closed() == closed)));
+        assert!(prompt.choice(count).is_none());
         assert!(grade_which_curve(7, prompt.drawn())
             .expect("a choice")
             .correct());
@@ -305,7 +264,7 @@ mod tests {
     #[test]
     fn a_make_it_so_prompt_is_checked_at_its_start_and_at_its_solution() {
         let prompt = make_it_so_prompt(7);
-        let start = check_make_it_so(7, &prompt.points(), prompt.tension().unwrap_or(0.0))
+        let start = check_make_it_so(7, &prompt.points(), prompt.curve().tension().unwrap_or(0.0))
             .expect("the start solves");
         assert!(!start.met() && start.off() > start.tolerance());
         let tension = prompt.solution_tension().expect("reachable");

@@ -1,0 +1,117 @@
+//! The forms of one interval of a solved curve ([`cubic_forms`]: Hermite, power and Bézier, with
+//! the basis matrices between them), de Casteljau's construction ([`de_casteljau`]) and the Bézier
+//! form of a B-spline segment ([`bspline_segment_bezier`]).
+
+use spline_core::{Basis, DVec2, DeCasteljau, BEZIER_TO_POWER, BSPLINE_TO_BEZIER};
+use wasm_bindgen::prelude::wasm_bindgen;
+
+use crate::readers::intervals;
+use crate::to_points;
+
+/// The forms of the interval whose [`spline_core::NUMBERS_PER_INTERVAL`] coefficients a0..a3 and two knots u_i,
+/// u_{i+1} are given (its power form is those coefficients, its Bézier form B = M_B⁻¹ a), 56 numbers:
+/// its Hermite form P_i, P_{i+1}, m_i, m_{i+1} interleaved ([`spline_core::Hermite::hermite_form`]), then, row by
+/// row, M_H(h) ([`spline_core::hermite_to_power`]), M_HB(h) ([`spline_core::hermite_to_bezier`]) and
+/// M_B ([`BEZIER_TO_POWER`]). Empty if fewer coefficients or knots are given.
+#[wasm_bindgen]
+pub fn cubic_forms(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
+    intervals(coefficients, knots)
+        .next()
+        .map_or_else(Vec::new, |hermite| {
+            let form = hermite.hermite_form();
+            let matrices = [
+                spline_core::hermite_to_power(hermite.h),
+                spline_core::hermite_to_bezier(hermite.h),
+                BEZIER_TO_POWER,
+            ];
+            flat_points(&form.column())
+                .chain(matrices.iter().flat_map(flat_matrix))
+                .collect()
+        })
+}
+
+/// De Casteljau's construction at `t` on the Bézier points B0..B3 (interleaved, 8 numbers), 12
+/// numbers: the first level's three points, the second level's two, and the point B(t)
+/// ([`spline_core::de_casteljau`]). Empty if fewer than 8 numbers are given.
+#[wasm_bindgen]
+pub fn de_casteljau(bezier: &[f64], t: f64) -> Vec<f64> {
+    to_points(bezier)
+        .first_chunk::<4>()
+        .map_or_else(Vec::new, |bezier| {
+            let DeCasteljau {
+                first,
+                second,
+                point,
+            } = spline_core::de_casteljau(*bezier, t);
+            flat_points(&first)
+                .chain(flat_points(&second))
+                .chain([point.x, point.y])
+                .collect()
+        })
+}
+
+/// The Bézier form of one B-spline segment drawn by D_k .. D_{k+3} (interleaved, 8 numbers), 24
+/// numbers: M_SB row by row ([`BSPLINE_TO_BEZIER`], the 1/3, 2/3 rule), then B0..B3 = M_SB D
+/// interleaved. Empty if fewer than 8 numbers are given.
+#[wasm_bindgen]
+pub fn bspline_segment_bezier(control: &[f64]) -> Vec<f64> {
+    to_points(control)
+        .first_chunk::<4>()
+        .map_or_else(Vec::new, |control| {
+            let bezier = spline_core::apply(&BSPLINE_TO_BEZIER, *control);
+            flat_matrix(&BSPLINE_TO_BEZIER)
+                .chain(flat_points(&bezier))
+                .collect()
+        })
+}
+
+/// The numbers of `points`, interleaved.
+fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
+    points.iter().flat_map(|point| [point.x, point.y])
+}
+
+/// The 16 numbers of `matrix`, row by row.
+fn flat_matrix(matrix: &Basis) -> impl Iterator<Item = f64> + '_ {
+    matrix.iter().flatten().copied()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_forms_of_one_interval_come_as_the_hermite_form_then_three_matrices() {
+        // x(ū) = ū³ on u in [2, 4]: P_i = 0, P_{i+1} = (1, 0), m_i = 0, m_{i+1} = 3/h = (1.5, 0).
+        let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let forms = cubic_forms(&coefficients, &[2.0, 4.0]);
+        assert_eq!(forms.len(), 8 + 3 * 16);
+        assert_eq!(&forms[..8], &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.5, 0.0]);
+        // M_H(2)'s second row is (0, 0, h, 0); M_B's last row is (-1, 3, -3, 1).
+        assert_eq!(&forms[12..16], &[0.0, 0.0, 2.0, 0.0]);
+        assert_eq!(&forms[52..56], &[-1.0, 3.0, -3.0, 1.0]);
+        assert!(cubic_forms(&coefficients, &[2.0]).is_empty());
+    }
+
+    #[test]
+    fn de_casteljau_gives_three_then_two_then_one_point() {
+        let bezier = [0.0, 0.0, 0.0, 2.0, 2.0, 2.0, 2.0, 0.0];
+        let levels = de_casteljau(&bezier, 0.5);
+        assert_eq!(
+            levels,
+            [0.0, 1.0, 1.0, 2.0, 2.0, 1.0, 0.5, 1.5, 1.5, 1.5, 1.0, 1.5]
+        );
+        assert!(de_casteljau(&bezier[..6], 0.5).is_empty());
+    }
+
+    #[test]
+    fn a_bspline_segment_has_the_bezier_points_of_the_one_third_two_thirds_rule() {
+        // D = (0,0), (6,0), (6,6), (0,6): B0 = (5, 1), B1 = (6, 2), B2 = (6, 4), B3 = (5, 5).
+        let segment = bspline_segment_bezier(&[0.0, 0.0, 6.0, 0.0, 6.0, 6.0, 0.0, 6.0]);
+        assert_eq!(segment.len(), 16 + 8);
+        let bezier: Vec<f64> = segment[16..]
+            .iter()
+            .map(|x| (x * 1e9).round() / 1e9)
+            .collect();
+        assert_eq!(bezier, [5.0, 1.0, 6.0, 2.0, 6.0, 4.0, 5.0, 5.0]);
+    }
+}
