@@ -22,8 +22,8 @@ const POINTS: SplineInput['points'] = [
 ];
 
 function traced(input: SplineInput, quantity: 'y' | 'first' | 'second') {
-  const solution = core.solve(input);
-  const samples = core.sample(solution, TRACE_SAMPLES_PER_INTERVAL);
+  const solution = core.solver().solve(input);
+  const samples = solution.sample(TRACE_SAMPLES_PER_INTERVAL);
   const schedule = traceSchedule(samples, solution.knots, quantity);
   if (schedule === null) throw new Error('a curve has a schedule');
   return { solution, samples, schedule };
@@ -73,8 +73,8 @@ describe('the audio schedule', () => {
   });
 
   it('traces one interval alone, from its start, with a tick at both its knots', () => {
-    const solution = core.solve({ points: POINTS, method: 'natural' });
-    const samples = core.sample(solution, TRACE_SAMPLES_PER_INTERVAL);
+    const solution = core.solver().solve({ points: POINTS, method: 'natural' });
+    const samples = solution.sample(TRACE_SAMPLES_PER_INTERVAL);
     const schedule = traceSchedule(samples, solution.knots, 'first', { kind: 'interval', index: 2 });
     expect(schedule?.duration).toBe(SECONDS_PER_INTERVAL);
     expect(schedule?.times[0]).toBe(0);

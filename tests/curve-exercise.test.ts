@@ -62,8 +62,8 @@ function started(kind: 'which-curve' | 'make-it-so', seed: number, attempts = 3)
 
 /** The largest distance between two curves at the same ū of the same interval (sampled by the core). */
 function distance(a: SplineInput, b: SplineInput): number {
-  const [first, second] = [core.solve(a), core.solve(b)];
-  const [p, q] = [core.sample(first, 8).value, core.sample(second, 8).value];
+  const [first, second] = [core.solver().solve(a), core.solver().solve(b)];
+  const [p, q] = [first.sample(8).value, second.sample(8).value];
   let largest = p.length === q.length ? 0 : Number.POSITIVE_INFINITY;
   for (let i = 0; i + 1 < p.length; i += 2)
     largest = Math.max(largest, Math.hypot((p[i] ?? 0) - (q[i] ?? 0), (p[i + 1] ?? 0) - (q[i + 1] ?? 0)));
@@ -158,8 +158,8 @@ describe('which one made this curve', () => {
   test("the description says the curve's shape but neither its method, its knots, its tension nor its slopes", () => {
     for (const seed of SEEDS.slice(0, 8)) {
       const state = started('which-curve', seed);
-      const solution = core.solve(toSplineInput(state));
-      const { summary, tree } = curveText(english, { state, solution, description: core.describe(solution) });
+      const solution = core.solver().solve(toSplineInput(state));
+      const { summary, tree } = curveText(english, { state, solution, description: solution.describe() });
       const words = (node: TreeNode): string[] => [node.label, ...node.children().flatMap(words)];
       const text = [summary, ...words(tree)].join('\n');
       expect(text).toContain('A curve whose method is the exercise, knots not shown');

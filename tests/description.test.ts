@@ -16,8 +16,8 @@ beforeAll(async () => {
 });
 
 function described(state: EditorState): Described {
-  const solution = core.solve(toSplineInput(state));
-  return { state, solution, description: core.describe(solution) };
+  const solution = core.solver().solve(toSplineInput(state));
+  return { state, solution, description: solution.describe() };
 }
 
 /** Three points on a line, x = 0, 1, 2 and y = 0, 0, 0: a straight natural spline, x = u. */

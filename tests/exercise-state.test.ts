@@ -258,13 +258,13 @@ describe('the worked step', () => {
       const spec = { kind, seed };
       const state = started(spec);
       const { target } = core.exercise(spec);
-      const solution = core.solve(toSplineInput(state));
+      const solution = core.solver().solve(toSplineInput(state));
       const position = workedStep(target, state.points.length);
       const step = buildStep(position, {
         state,
         solution,
         ubar: ubarOf(state.step),
-        evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
+        evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
         t: english,
       });
       const shown = step.values.flatMap((value) => numbersOf(value));

@@ -7,7 +7,7 @@
 
 import * as d3 from 'd3-shape';
 import { beforeAll, describe, expect, test } from 'vitest';
-import { loadSplineCore, type Solution, type SplineCore } from '../web/src/core';
+import { type HeldSolution, loadSplineCore, type SplineCore } from '../web/src/core';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { decodeHash, decodeSettings } from '../web/src/state/url';
 import { escapeMarkup } from '../web/src/ui/markup';
@@ -76,8 +76,8 @@ const CASES: Record<string, EditorState> = {
   'finite differences, chordal, open': { ...base, family: 'finite-difference', parametrization: 'chordal' },
 };
 
-function solved(state: EditorState): Solution {
-  return core.solve(toSplineInput(state));
+function solved(state: EditorState): HeldSolution {
+  return core.solver().solve(toSplineInput(state));
 }
 
 /** The cells of a CSV text (no quoting is needed for numbers and keys). */
@@ -158,7 +158,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
       for (const ubar of [0, 0.25, 0.5, 0.8, 1]) {
         const bernstein = [(1 - ubar) ** 3, 3 * ubar * (1 - ubar) ** 2, 3 * ubar ** 2 * (1 - ubar), ubar ** 3];
         const point = [0, 1].map((axis) => bernstein.reduce((sum, weight, k) => sum + weight * (numbers[2 * k + axis] ?? NaN), 0));
-        const { value } = core.evaluate(solution, i, ubar);
+        const { value } = solution.evaluate(i, ubar);
         expect(point[0]).toBeCloseTo(value[0], 10);
         expect(point[1]).toBeCloseTo(value[1], 10);
       }

@@ -90,8 +90,8 @@ describe('overshoot of a function y(x)', () => {
 
   /** The largest excursion of interval i beyond its data, from 2000 samples of the core's curve. */
   function sampledBeyond(state: EditorState): number[] {
-    const solution = core.solve(toSplineInput(state));
-    const samples = core.sample(solution, 2000);
+    const solution = core.solver().solve(toSplineInput(state));
+    const samples = solution.sample(2000);
     const beyond = Array.from({ length: solution.intervalCount }, () => 0);
     samples.interval.forEach((interval, k) => {
       const [start, end] = [state.points[interval] as Vec2, state.points[interval + 1] as Vec2];
@@ -105,7 +105,7 @@ describe('overshoot of a function y(x)', () => {
   test('the natural spline at a step: each flagged interval is where the samples leave the data, by as much', () => {
     const state: EditorState = { ...DEFAULT_STATE, mode: 'function', points: STEP };
     const sampled = sampledBeyond(state);
-    const flagged = core.overshoots(core.solve(toSplineInput(state)));
+    const flagged = core.solver().solve(toSplineInput(state)).overshoots();
     expect(flagged.map((overshoot) => overshoot.interval)).toEqual(
       sampled.flatMap((beyond, interval) => (beyond > 1e-9 ? [interval] : [])),
     );
@@ -113,17 +113,17 @@ describe('overshoot of a function y(x)', () => {
   });
 
   test('the monotone cubic never overshoots; Akima keeps a straight run straight', () => {
-    const monotone = core.solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'monotone', points: STEP }));
-    expect(core.overshoots(monotone)).toEqual([]);
-    const akima = core.solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'akima', points: STEP }));
-    expect(core.overshoots(akima)).toEqual([]);
+    const monotone = core.solver().solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'monotone', points: STEP }));
+    expect(monotone.overshoots()).toEqual([]);
+    const akima = core.solver().solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'akima', points: STEP }));
+    expect(akima.overshoots()).toEqual([]);
   });
 });
 
 describe('exports of the family', () => {
   test('the SciPy snippet of a Kochanek–Bartels curve is PPoly of the core’s cubics', () => {
     const state = setKnotShape(KB, 2, { continuity: -0.8 });
-    const solution = core.solve(toSplineInput(state));
+    const solution = core.solver().solve(toSplineInput(state));
     const { code } = scipySnippet(state, solution);
     expect(code).toContain('spline = PPoly(c, u)');
     // Python's trailing commas dropped, the array is JSON.
@@ -134,7 +134,7 @@ describe('exports of the family', () => {
       for (const ubar of [0, 0.3, 1]) {
         const t = ubar * h;
         const value = ([0, 1] as const).map((axis) => c.reduce((sum, row) => sum * t + (row[interval] as Vec2)[axis], 0));
-        const expected = core.evaluate(solution, interval, ubar).value;
+        const expected = solution.evaluate(interval, ubar).value;
         expect(value[0]).toBeCloseTo(expected[0], 12);
         expect(value[1]).toBeCloseTo(expected[1], 12);
       }

@@ -28,8 +28,8 @@ afterAll(async () => {
 const SOLVE_SCRIPT = `
 import { loadSplineCore, coefficientsOf } from 'spline-lab/core';
 const core = await loadSplineCore();
-const solution = core.solve(JSON.parse(process.argv[2]));
-const sampled = core.sample(solution, 4);
+const solution = core.solver().solve(JSON.parse(process.argv[2]));
+const sampled = solution.sample(4);
 console.log(JSON.stringify({
   knots: [...solution.knots],
   slopes: [...solution.slopes],

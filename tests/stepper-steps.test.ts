@@ -6,7 +6,7 @@
  * number the Thomas algorithm records is shown by some step; no formula shows a missing number.
  */
 import { beforeAll, describe, expect, test } from 'vitest';
-import { loadSplineCore, type Solution, type SplineCore, type Vec2 } from '../web/src/core';
+import { type HeldSolution, loadSplineCore, type SplineCore, type Vec2 } from '../web/src/core';
 import { english } from '../web/src/messages';
 import { type Solved, stepCount, ubarOf } from '../web/src/state/derivation';
 import { DEFAULT_STATE, type EditorState, PIPELINE_STEPS, toSplineInput } from '../web/src/state/state';
@@ -67,7 +67,7 @@ function pair(array: Float64Array, i: number): number[] {
 }
 
 /** What the Solution (or the core's evaluation, or the state) has at `value`'s key: the independent reference. */
-function expected(value: StepValue, step: Step, state: EditorState, solution: Solution): number[] {
+function expected(value: StepValue, step: Step, state: EditorState, solution: HeldSolution): number[] {
   const i = value.index ?? Number.NaN;
   const system = solution.system;
   const cyclic = system?.steps.cyclic ?? null;
@@ -96,7 +96,7 @@ function expected(value: StepValue, step: Step, state: EditorState, solution: So
     }
     case 'evaluate.value': {
       const evaluation = need(step.evaluation);
-      return [...core.evaluate(solution, evaluation.interval, evaluation.ubar).value];
+      return [...solution.evaluate(evaluation.interval, evaluation.ubar).value];
     }
     case 'system.lower':
       return [need(system).lower[i] as number];
@@ -126,13 +126,13 @@ function expected(value: StepValue, step: Step, state: EditorState, solution: So
 }
 
 /** Every sub-step of every stage, built for `state` as the stepper builds it. */
-function allSteps(state: EditorState, solution: Solution): Step[] {
+function allSteps(state: EditorState, solution: HeldSolution): Step[] {
   const solved: Solved = { state, solution };
   const input: StepInput = {
     ...solved,
     t: english,
     ubar: ubarOf(state.step),
-    evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
+    evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
   };
   const steps: Step[] = [];
   for (let stage = 1; stage <= PIPELINE_STEPS; stage += 1) {
@@ -155,7 +155,7 @@ describe('every value a step shows is the Solution’s at its key', () => {
           parametrization,
           step: { stage: 1, index: 0, ubar: UBAR },
         };
-        const solution = core.solve(toSplineInput(state));
+        const solution = core.solver().solve(toSplineInput(state));
         const n = points.length;
         const steps = allSteps(state, solution);
         const shown = new Set<string>();

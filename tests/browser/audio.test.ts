@@ -39,8 +39,8 @@ function renderInPage(input: SplineInput, quantity: string): string {
     const { traceSchedule, TRACE_SAMPLES_PER_INTERVAL } = await import('/src/views/audio/audio-schedule.ts');
     const { playTrace } = await import('/src/views/audio/audio-player.ts');
     const core = await loadSplineCore();
-    const solution = core.solve(${JSON.stringify(input)});
-    const schedule = traceSchedule(core.sample(solution, TRACE_SAMPLES_PER_INTERVAL), solution.knots, '${quantity}');
+    const solution = core.solver().solve(${JSON.stringify(input)});
+    const schedule = traceSchedule(solution.sample(TRACE_SAMPLES_PER_INTERVAL), solution.knots, '${quantity}');
     const context = new OfflineAudioContext(2, Math.ceil(${SAMPLE_RATE} * schedule.duration), ${SAMPLE_RATE});
     playTrace(context, schedule, 0, false);
     const buffer = await context.startRendering();

@@ -253,6 +253,30 @@ describe('the panels show what solve() returns', () => {
   }
 });
 
+test('a core call that grows the wasm memory while the rows are drawn leaves no cell empty: no view of it is kept across the call', async () => {
+  await withPanels({ points: POINTS }, async ({ page }) => {
+    // From here on every interval-length call of a held result first grows the module's memory by
+    // one page, which detaches every typed-array view of the memory made before the call.
+    await page.evaluate(`(async () => {
+      const glue = await import('/src/core/wasm/spline_wasm.js');
+      const { memory } = await glue.default();
+      const lengths = glue.SolveResult.prototype.interval_lengths;
+      window.memoryGrowths = 0;
+      glue.SolveResult.prototype.interval_lengths = function (from, to) {
+        memory.grow(1);
+        window.memoryGrowths += 1;
+        return lengths.call(this, from, to);
+      };
+    })()`);
+    await setState(page, { points: POINTS.map(([x, y]) => [x, y + 0.5]) });
+    expect(await page.evaluate('window.memoryGrowths')).toBeGreaterThan(0);
+    await expectPanelsToMatchSolve(page);
+    const lengths = await values(page, `${coefficients} [data-testid="interval-length"]`);
+    expect(lengths).toHaveLength(POINTS.length - 1);
+    for (const length of lengths) expect(length).toBeGreaterThan(0);
+  });
+});
+
 test('uniform natural knots give the course’s matrix 2 1 / 1 4 1 / … / 1 2 with d_i = 3(x_{i+1} − x_{i−1})', async () => {
   await withPanels({ points: POINTS, family: 'natural', end: 'natural', parametrization: 'uniform' }, async ({ page }) => {
     const n = POINTS.length;

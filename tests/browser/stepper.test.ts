@@ -198,7 +198,7 @@ async function referenceValues(page: Page, requests: readonly ReferenceRequest[]
     const state = (
       document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }
     ).splineLab.store.state;
-    const solution = core.solve(toSplineInput(state));
+    const solution = core.solver().solve(toSplineInput(state));
     const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
     const system = solution.system;
     const resolve = ({ key, evaluation }: ReferenceRequest): number[] => {
@@ -225,7 +225,7 @@ async function referenceValues(page: Page, requests: readonly ReferenceRequest[]
         }
         case 'evaluate.value':
           if (evaluation === null) throw new Error('an evaluation needs its interval and ū');
-          return [...core.evaluate(solution, evaluation.interval, evaluation.ubar).value];
+          return [...solution.evaluate(evaluation.interval, evaluation.ubar).value];
       }
       if (system === null) throw new Error(`${key}: the solution has no system`);
       const steps = system.steps;

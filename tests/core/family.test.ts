@@ -9,7 +9,7 @@ import { execFile } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadSplineCore, type SplineCore, SplineError, type SplineInput, type Vec2 } from '../../web/src/core';
+import { copySolution, loadSplineCore, type SplineCore, SplineError, type SplineInput, type Vec2 } from '../../web/src/core';
 import { DEFAULT_STATE } from '../../web/src/state/state';
 import { expectClose } from './helpers';
 
@@ -81,9 +81,10 @@ describe('the family reference cases', () => {
   });
 
   it.each(FAMILY_CASES.map((reference) => [reference.name, reference] as const))('%s through wasm', (_, reference) => {
-    const solution = core.solve(familyInput(reference));
+    const held = core.solver().solve(familyInput(reference));
+    const solution = copySolution(held);
     expectCase({ ...solution, incoming: solution.incomingSlopes }, reference);
-    const lengths = core.lengths(solution);
+    const lengths = held.lengths();
     expectClose(lengths.intervals, reference.lengths.intervals, `${reference.name} lengths`, LENGTH_TOLERANCE);
     expectClose([lengths.total], [reference.lengths.total], `${reference.name} length`, LENGTH_TOLERANCE);
   });
@@ -206,10 +207,10 @@ describe('arc length', () => {
       [1, 0],
       [4, 0],
     ];
-    const solution = core.solve({ points, method: 'kochanek-bartels', continuity: -1 });
-    const along = core.pointsAtEqualLengths(solution, 8);
+    const solution = core.solver().solve({ points, method: 'kochanek-bartels', continuity: -1 });
+    const along = solution.pointsAtEqualLengths(8);
     expect(along).toHaveLength(18);
-    expect(core.lengths(solution).total).toBeCloseTo(4, 12);
+    expect(solution.lengths().total).toBeCloseTo(4, 12);
     for (let k = 0; k <= 8; k += 1) {
       expect(along[2 * k] as number).toBeCloseTo(0.5 * k, 9);
       expect(along[2 * k + 1] as number).toBeCloseTo(0, 12);
@@ -217,10 +218,10 @@ describe('arc length', () => {
   });
 
   it('the steps along a curve are equal: at 200 steps each chord is the step to the curvature’s 1 - κ²s²/24', () => {
-    const solution = core.solve({ points: DEFAULT_STATE.points, method: 'natural' });
+    const solution = core.solver().solve({ points: DEFAULT_STATE.points, method: 'natural' });
     const steps = 200;
-    const along = core.pointsAtEqualLengths(solution, steps);
-    const total = core.lengths(solution).total;
+    const along = solution.pointsAtEqualLengths(steps);
+    const total = solution.lengths().total;
     // A chord of an arc s with curvature κ is s(1 - κ²s²/24 + ...): here within 0.5% of the step, and never longer.
     for (let k = 0; k < steps; k += 1) {
       const chord = Math.hypot(

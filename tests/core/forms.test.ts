@@ -57,9 +57,9 @@ function expectPointsClose(actual: readonly Vec2[], expected: readonly Vec2[]): 
 
 describe('the forms of one interval', () => {
   it('are the points and slopes of the curve, and each matrix maps one form onto the next', () => {
-    const solution = core.solve(CURVE);
+    const solution = core.solver().solve(CURVE);
     for (let i = 0; i < solution.intervalCount; i += 1) {
-      const forms = core.forms(solution, i);
+      const forms = solution.forms(i);
       const [from, to] = [POINTS[i] as Vec2, POINTS[i + 1] as Vec2];
       // Chordal knots: h_i = |P_{i+1} - P_i|.
       expect(forms.h).toBeCloseTo(Math.hypot(to[0] - from[0], to[1] - from[1]), DIGITS);
@@ -77,29 +77,29 @@ describe('the forms of one interval', () => {
   });
 
   it('name the slopes an interval starts and ends with where they are one-sided (Kochanek–Bartels)', () => {
-    const solution = core.solve({ points: POINTS, method: 'kochanek-bartels', continuity: 0.5 });
+    const solution = core.solver().solve({ points: POINTS, method: 'kochanek-bartels', continuity: 0.5 });
     const incoming = solution.incomingSlopes;
     expect(incoming).not.toBeNull();
     expect(Array.from(incoming ?? [])).not.toEqual(Array.from(solution.slopes));
     for (let i = 0; i < solution.intervalCount; i += 1) {
-      const { startSlope, endSlope } = core.forms(solution, i).hermite;
+      const { startSlope, endSlope } = solution.forms(i).hermite;
       expectPointsClose([startSlope, endSlope], [pairAt(solution.slopes, i), pairAt(incoming ?? [], i + 1)]);
     }
   });
 
   it('refuses an interval the solution does not have', () => {
-    const solution = core.solve(CURVE);
-    expect(() => core.forms(solution, 4)).toThrow(RangeError);
-    expect(() => core.deCasteljau(solution, 0, 1.5)).toThrow(RangeError);
+    const solution = core.solver().solve(CURVE);
+    expect(() => solution.forms(4)).toThrow(RangeError);
+    expect(() => solution.deCasteljau(0, 1.5)).toThrow(RangeError);
   });
 });
 
 describe("de Casteljau's construction", () => {
   it('ends on the curve at ū, each level dividing the legs of the one before at ū', () => {
-    const solution = core.solve(CURVE);
+    const solution = core.solver().solve(CURVE);
     for (const ubar of [0, 0.2, 0.5, 0.9, 1]) {
-      const construction = core.deCasteljau(solution, 2, ubar);
-      expectPointsClose([construction.point], [core.evaluate(solution, 2, ubar).value]);
+      const construction = solution.deCasteljau(2, ubar);
+      expectPointsClose([construction.point], [solution.evaluate(2, ubar).value]);
       const between = (a: Vec2, b: Vec2): Vec2 => [(1 - ubar) * a[0] + ubar * b[0], (1 - ubar) * a[1] + ubar * b[1]];
       const [b0, b1, b2, b3] = construction.control;
       expectPointsClose(construction.first, [between(b0, b1), between(b1, b2), between(b2, b3)]);
@@ -112,8 +112,8 @@ describe("de Casteljau's construction", () => {
 describe("the stepper's point at ū", () => {
   it('is also written as the Bézier form of the interval, with its B0..B3 and Bernstein weights', () => {
     const state = { ...DEFAULT_STATE, step: { stage: 4, index: 3, ubar: 0.3 } };
-    const solution = core.solve(toSplineInput(state));
-    const input = { state, solution, t: english, ubar: 0.3, evaluate: (i: number, t: number) => core.evaluate(solution, i, t) };
+    const solution = core.solver().solve(toSplineInput(state));
+    const input = { state, solution, t: english, ubar: 0.3, evaluate: (i: number, t: number) => solution.evaluate(i, t) };
     // Sub-step 3 of stage 4 is the point at ū on interval 1.
     const step = buildStep({ stage: 4, index: 3 }, input);
     const [x] = step.blocks[2]?.formulas[0]?.lines ?? [];
@@ -123,8 +123,8 @@ describe("the stepper's point at ū", () => {
     expect(x?.substituted).toBe(
       weights.map((w, k) => `${k === 0 ? texNumber(w) : texOperand(w)}\\cdot ${texOperand(b[k] as number)}`).join(' + '),
     );
-    expect(x?.result).toBe(texNumber(core.evaluate(solution, 1, 0.3).value[0]));
-    expect(weights.reduce((sum, w, k) => sum + w * (b[k] as number), 0)).toBeCloseTo(core.evaluate(solution, 1, 0.3).value[0], 12);
+    expect(x?.result).toBe(texNumber(solution.evaluate(1, 0.3).value[0]));
+    expect(weights.reduce((sum, w, k) => sum + w * (b[k] as number), 0)).toBeCloseTo(solution.evaluate(1, 0.3).value[0], 12);
   });
 });
 
@@ -137,10 +137,10 @@ describe('the uniform cubic B-spline', () => {
   ];
 
   it('of a square starts at (5, 1), passes (5.75, 3) and ends at (5, 5)', () => {
-    const bspline = core.bspline({ points: SQUARE });
+    const bspline = core.solver().bspline({ points: SQUARE });
     expect(bspline.intervalCount).toBe(1);
     expectPointsClose(
-      [0, 0.5, 1].map((t) => core.evaluate(bspline, 0, t).value),
+      [0, 0.5, 1].map((t) => bspline.evaluate(0, t).value),
       [
         [5, 1],
         [5.75, 3],
@@ -163,9 +163,9 @@ describe('the uniform cubic B-spline', () => {
 
   it('is C2 at every joint, open and closed, as the core describes it', () => {
     for (const closed of [false, true]) {
-      const bspline = core.bspline({ points: POINTS, closed, method: 'cardinal' });
+      const bspline = core.solver().bspline({ points: POINTS, closed, method: 'cardinal' });
       expect(bspline.intervalCount).toBe(closed ? POINTS.length : POINTS.length - 3);
-      const joints = core.describe(bspline).joints;
+      const joints = bspline.describe().joints;
       expect(joints.length).toBeGreaterThan(0);
       for (const joint of joints) expect(joint.continuity).toBe(2);
     }

@@ -7,6 +7,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { naturalSystem, type PlainSystem, thomas } from '../../web/src/cli/plain-natural';
 import { randomWalk, seededRandom } from '../../web/src/cli/random-walk';
 import {
+  type HeldSolution,
   loadSplineCore,
   type Method,
   type Parametrization,
@@ -43,7 +44,7 @@ beforeAll(async () => {
 /** One random case: points, curve and method drawn from `random`. */
 interface Trial {
   readonly input: SplineInput & { readonly points: Float64Array };
-  readonly solution: Solution;
+  readonly solution: HeldSolution;
 }
 
 function pick<T>(random: () => number, items: readonly T[]): T {
@@ -73,7 +74,7 @@ function trials(seed: number, methods: readonly Method[], closedToo = true): Tri
   const random = seededRandom(seed);
   return Array.from({ length: TRIALS }, () => {
     const input = randomInput(random, methods, closedToo);
-    return { input, solution: core.solve(input) };
+    return { input, solution: core.solver().solve(input) };
   });
 }
 
@@ -109,8 +110,8 @@ describe('every method', () => {
       const n = points.length / 2;
       for (let interval = 0; interval < trial.solution.intervalCount; interval += 1) {
         const label = `${describeTrial(trial)} interval ${interval}`;
-        expectNear(core.evaluate(trial.solution, interval, 0).value, pairAt(points, interval), tolerance, `${label} at ū = 0`);
-        expectNear(core.evaluate(trial.solution, interval, 1).value, pairAt(points, (interval + 1) % n), tolerance, `${label} at ū = 1`);
+        expectNear(trial.solution.evaluate(interval, 0).value, pairAt(points, interval), tolerance, `${label} at ū = 0`);
+        expectNear(trial.solution.evaluate(interval, 1).value, pairAt(points, (interval + 1) % n), tolerance, `${label} at ū = 1`);
       }
     }
   });
@@ -122,8 +123,8 @@ describe('every method', () => {
       const n = solution.slopes.length / 2;
       for (let interval = 0; interval < solution.intervalCount; interval += 1) {
         const label = `${describeTrial(trial)} interval ${interval}`;
-        expectNear(core.evaluate(solution, interval, 0).first, pairAt(solution.slopes, interval), tolerance, `${label} start`);
-        expectNear(core.evaluate(solution, interval, 1).first, pairAt(solution.slopes, (interval + 1) % n), tolerance, `${label} end`);
+        expectNear(solution.evaluate(interval, 0).first, pairAt(solution.slopes, interval), tolerance, `${label} start`);
+        expectNear(solution.evaluate(interval, 1).first, pairAt(solution.slopes, (interval + 1) % n), tolerance, `${label} end`);
       }
     }
   });
@@ -139,7 +140,7 @@ describe('every method', () => {
       const cubic = (c: Axis): number => a0[c] + ubar * (a1[c] + ubar * (a2[c] + ubar * a3[c]));
       const first = (c: Axis): number => (a1[c] + 2 * a2[c] * ubar + 3 * a3[c] * ubar * ubar) / h;
       const second = (c: Axis): number => (2 * a2[c] + 6 * a3[c] * ubar) / (h * h);
-      const point = core.evaluate(solution, interval, ubar);
+      const point = solution.evaluate(interval, ubar);
       expectNear(point.value, [cubic(0), cubic(1)], tolerance, `${describeTrial(trial)} value`);
       expectNear(point.first, [first(0), first(1)], tolerance / h, `${describeTrial(trial)} first`);
       expectNear(point.second, [second(0), second(1)], tolerance / (h * h), `${describeTrial(trial)} second`);
@@ -172,7 +173,7 @@ describe('every method', () => {
     for (const trial of trials(5, METHODS).slice(0, 10)) {
       const { solution } = trial;
       const perInterval = 7;
-      const samples = core.sample(solution, perInterval);
+      const samples = solution.sample(perInterval);
       const count = perInterval * solution.intervalCount + 1;
       expect(samples.u).toHaveLength(count);
       expect(samples.value).toHaveLength(2 * count);
@@ -182,7 +183,7 @@ describe('every method', () => {
         const ubar = index === count - 1 ? 1 : (index % perInterval) / perInterval;
         const start = solution.knots[interval] ?? Number.NaN;
         const h = (solution.knots[interval + 1] ?? Number.NaN) - start;
-        const point = core.evaluate(solution, interval, ubar);
+        const point = solution.evaluate(interval, ubar);
         expect(samples.interval[index]).toBe(interval);
         expect(samples.u[index]).toBeCloseTo(start + ubar * h, 9);
         expectNear(pairAt(samples.value, index), point.value, TOLERANCE * scaleOf(samples.value), 'value');
@@ -198,10 +199,10 @@ describe('every method', () => {
       const points = randomWalk(random, 2, 10);
       const method = pick(random, ['finite-difference', 'cardinal', 'natural'] as const);
       const input: SplineInput = { points, method, parametrization: pick(random, PARAMETRIZATIONS), tension: random() };
-      const solution = core.solve(input);
+      const solution = core.solver().solve(input);
       const [start, end] = [pairAt(points, 0), pairAt(points, 1)];
       const direction: Vec2 = [end[0] - start[0], end[1] - start[1]];
-      const samples = core.sample(solution, 16);
+      const samples = solution.sample(16);
       for (let index = 0; index < samples.u.length; index += 1) {
         const [x, y] = pairAt(samples.value, index);
         const cross = (x - start[0]) * direction[1] - (y - start[1]) * direction[0];
@@ -215,9 +216,9 @@ describe('cardinal', () => {
   it('with c = 1 is the polyline: zero slopes, every sample on its segment', () => {
     for (const trial of trials(7, ['cardinal'])) {
       const input = { ...trial.input, tension: 1 };
-      const solution = core.solve(input);
+      const solution = core.solver().solve(input);
       expect(Array.from(solution.slopes).every((slope) => slope === 0)).toBe(true);
-      const samples = core.sample(solution, 9);
+      const samples = solution.sample(9);
       const n = solution.pointCount;
       const scale = scaleOf(input.points);
       for (let index = 0; index < samples.u.length; index += 1) {
@@ -237,7 +238,7 @@ describe('cardinal', () => {
   it('on uniform knots has the course slopes (1-c)(x_{i+1} - x_{i-1})/2, ends (1-c)(x_1 - x_0) and (1-c)(x_{n-1} - x_{n-2})', () => {
     for (const trial of trials(8, ['cardinal'], false)) {
       const input = { ...trial.input, parametrization: 'uniform' as const };
-      const solution = core.solve(input);
+      const solution = core.solver().solve(input);
       const c = input.tension ?? 0;
       const n = solution.pointCount;
       const x = (i: number, coordinate: number): number => input.points[2 * i + coordinate] ?? Number.NaN;
@@ -260,15 +261,15 @@ describe('the C2 family', () => {
       const closed = trial.input.closed ?? false;
       const ends: Vec2[] = [];
       for (let interval = 0; interval < solution.intervalCount; interval += 1) {
-        ends.push(core.evaluate(solution, interval, 0).second, core.evaluate(solution, interval, 1).second);
+        ends.push(solution.evaluate(interval, 0).second, solution.evaluate(interval, 1).second);
       }
       const tolerance = C2_TOLERANCE * scaleOf(ends.flat());
       for (let interval = 0; interval < solution.intervalCount; interval += 1) {
         const next = nextInterval(solution, interval, closed);
         if (next === null) continue;
         expectNear(
-          core.evaluate(solution, interval, 1).second,
-          core.evaluate(solution, next, 0).second,
+          solution.evaluate(interval, 1).second,
+          solution.evaluate(next, 0).second,
           tolerance,
           `${describeTrial(trial)} knot ${interval + 1}`,
         );
@@ -280,10 +281,10 @@ describe('the C2 family', () => {
     for (const trial of trials(10, ['natural'], false)) {
       const { solution } = trial;
       const last = solution.intervalCount - 1;
-      const inner = Array.from({ length: solution.intervalCount }, (_, interval) => core.evaluate(solution, interval, 0.5).second).flat();
+      const inner = Array.from({ length: solution.intervalCount }, (_, interval) => solution.evaluate(interval, 0.5).second).flat();
       const tolerance = C2_TOLERANCE * scaleOf(inner);
-      expectNear(core.evaluate(solution, 0, 0).second, [0, 0], tolerance, `${describeTrial(trial)} start`);
-      expectNear(core.evaluate(solution, last, 1).second, [0, 0], tolerance, `${describeTrial(trial)} end`);
+      expectNear(solution.evaluate(0, 0).second, [0, 0], tolerance, `${describeTrial(trial)} start`);
+      expectNear(solution.evaluate(last, 1).second, [0, 0], tolerance, `${describeTrial(trial)} end`);
     }
   });
 
@@ -473,13 +474,18 @@ describe('the solution', () => {
     // Once loaded, initSync hands back the instance web/src/core made.
     const { memory } = initSync({ module: readFileSync(new URL('../../web/src/core/wasm/spline_wasm_bg.wasm', import.meta.url)) });
     const input = { points: randomWalk(seededRandom(24), 2_000), closed: true };
+    // One solver: each solve frees the result before it, which its readers read in place.
+    const solver = core.solver();
     const solveAndRead = (): void => {
-      const solution = core.solve(input);
+      const solution = solver.solve(input);
       expect(solution.system?.cyclic).toBe(true);
       expect(solution.bezier).toHaveLength(solution.coefficients.length);
-      core.sample(solution, 2);
+      solution.sample(2);
     };
-    solveAndRead();
+    // Rounds before measuring: a solve makes its result before it frees the one held, and the
+    // allocator settles its free lists over the first rounds; a leak would grow the memory by a
+    // result (about 400 KB here) in every round after.
+    for (let round = 0; round < 20; round += 1) solveAndRead();
     await Promise.resolve();
     const bytes = memory.buffer.byteLength;
     for (let round = 0; round < 50; round += 1) {
@@ -487,6 +493,7 @@ describe('the solution', () => {
       if (round % 10 === 0) await Promise.resolve();
     }
     expect(memory.buffer.byteLength).toBe(bytes);
+    solver.release();
   });
 
   it('has no system for finite differences and cardinal splines', () => {

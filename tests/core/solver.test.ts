@@ -5,7 +5,7 @@
  * solve that stores no system.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadSplineCore, type Solution, type SplineCore, SplineError, type SplineInput } from '../../web/src/core';
+import { coefficientsOf, loadSplineCore, type Solution, type SplineCore, SplineError, type SplineInput } from '../../web/src/core';
 import { expectClose, referenceCases, referenceInput } from './helpers';
 
 let core: SplineCore;
@@ -93,13 +93,18 @@ describe('a solver', () => {
     solver.release();
   });
 
-  it('lets the core evaluate and sample a Solution read in place', () => {
+  it('answers the readers of its curve from the held result: P(ū) = a0 + a1 ū + a2 ū² + a3 ū³, and none after it is released', () => {
     const solver = core.solver();
     const solution = solver.solve(CURVE);
-    const copy = core.solve(CURVE);
-    expect(core.evaluate(solution, 1, 0.25)).toEqual(core.evaluate(copy, 1, 0.25));
-    expect(Array.from(core.sample(solution, 8).value)).toEqual(Array.from(core.sample(copy, 8).value));
+    const { a0, a1, a2, a3 } = coefficientsOf(solution, 1);
+    const ubar = 0.25;
+    const power = ([0, 1] as const).map((axis) => a0[axis] + ubar * (a1[axis] + ubar * (a2[axis] + ubar * a3[axis])));
+    expectClose(solution.evaluate(1, ubar).value, power, 'P(1/4) on interval 1');
+    const samples = solution.sample(4);
+    expectClose(samples.value.subarray(2 * 5, 2 * 6), power, 'the sample at ū = 1/4 of interval 1');
     solver.release();
+    expect(() => solution.evaluate(1, ubar)).toThrow(/released/);
+    expect(() => solution.lengths()).toThrow(/released/);
   });
 
   it('gives each interval the Bézier points of its Hermite form: P_i, P_i + h m_i/3, P_{i+1} - h m_{i+1}/3, P_{i+1}', () => {

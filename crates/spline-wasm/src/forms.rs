@@ -1,23 +1,22 @@
-//! The forms of one interval of a solved curve ([`cubic_forms`]: Hermite, power and Bézier, with
-//! the basis matrices between them), de Casteljau's construction ([`de_casteljau`]) and the Bézier
-//! form of a B-spline segment ([`bspline_segment_bezier`]).
+//! The forms of one interval of a held curve ([`SolveResult::forms`]: Hermite, power and Bézier,
+//! with the basis matrices between them), de Casteljau's construction on it
+//! ([`SolveResult::de_casteljau`]), and the Bézier form of a B-spline segment
+//! ([`bspline_segment_bezier`]).
 
-use spline_core::{Basis, DVec2, DeCasteljau, BEZIER_TO_POWER, BSPLINE_TO_BEZIER};
+use spline_core::{Basis, DeCasteljau, BEZIER_TO_POWER, BSPLINE_TO_BEZIER};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::readers::intervals;
-use crate::to_points;
+use crate::{flat_points, to_points, SolveResult};
 
-/// The forms of the interval whose [`spline_core::NUMBERS_PER_INTERVAL`] coefficients a0..a3 and two knots u_i,
-/// u_{i+1} are given (its power form is those coefficients, its Bézier form B = M_B⁻¹ a), 56 numbers:
-/// its Hermite form P_i, P_{i+1}, m_i, m_{i+1} interleaved ([`spline_core::Hermite::hermite_form`]), then, row by
-/// row, M_H(h) ([`spline_core::hermite_to_power`]), M_HB(h) ([`spline_core::hermite_to_bezier`]) and
-/// M_B ([`BEZIER_TO_POWER`]). Empty if fewer coefficients or knots are given.
 #[wasm_bindgen]
-pub fn cubic_forms(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
-    intervals(coefficients, knots)
-        .next()
-        .map_or_else(Vec::new, |hermite| {
+impl SolveResult {
+    /// The forms of interval `interval` (its power form is its coefficients a0..a3, its Bézier form
+    /// B = M_B⁻¹ a), 56 numbers: its Hermite form P_i, P_{i+1}, m_i, m_{i+1} interleaved
+    /// ([`spline_core::Hermite::hermite_form`]), then, row by row, M_H(h)
+    /// ([`spline_core::hermite_to_power`]), M_HB(h) ([`spline_core::hermite_to_bezier`]) and M_B
+    /// ([`BEZIER_TO_POWER`]). Empty beyond the last interval.
+    pub fn forms(&self, interval: usize) -> Vec<f64> {
+        self.interval(interval).map_or_else(Vec::new, |hermite| {
             let form = hermite.hermite_form();
             let matrices = [
                 spline_core::hermite_to_power(hermite.h),
@@ -28,26 +27,25 @@ pub fn cubic_forms(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
                 .chain(matrices.iter().flat_map(flat_matrix))
                 .collect()
         })
-}
+    }
 
-/// De Casteljau's construction at `t` on the Bézier points B0..B3 (interleaved, 8 numbers), 12
-/// numbers: the first level's three points, the second level's two, and the point B(t)
-/// ([`spline_core::de_casteljau`]). Empty if fewer than 8 numbers are given.
-#[wasm_bindgen]
-pub fn de_casteljau(bezier: &[f64], t: f64) -> Vec<f64> {
-    to_points(bezier)
-        .first_chunk::<4>()
-        .map_or_else(Vec::new, |bezier| {
+    /// De Casteljau's construction at `t` on interval `interval`'s Bézier points B0..B3
+    /// ([`spline_core::Hermite::bezier`]), 12 numbers: the first level's three points, the second
+    /// level's two, and the point B(t) ([`spline_core::de_casteljau`]). Empty beyond the last
+    /// interval.
+    pub fn de_casteljau(&self, interval: usize, t: f64) -> Vec<f64> {
+        self.interval(interval).map_or_else(Vec::new, |hermite| {
             let DeCasteljau {
                 first,
                 second,
                 point,
-            } = spline_core::de_casteljau(*bezier, t);
+            } = spline_core::de_casteljau(hermite.bezier(), t);
             flat_points(&first)
                 .chain(flat_points(&second))
                 .chain([point.x, point.y])
                 .collect()
         })
+    }
 }
 
 /// The Bézier form of one B-spline segment drawn by D_k .. D_{k+3} (interleaved, 8 numbers), 24
@@ -65,11 +63,6 @@ pub fn bspline_segment_bezier(control: &[f64]) -> Vec<f64> {
         })
 }
 
-/// The numbers of `points`, interleaved.
-fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
-    points.iter().flat_map(|point| [point.x, point.y])
-}
-
 /// The 16 numbers of `matrix`, row by row.
 fn flat_matrix(matrix: &Basis) -> impl Iterator<Item = f64> + '_ {
     matrix.iter().flatten().copied()
@@ -79,28 +72,45 @@ fn flat_matrix(matrix: &Basis) -> impl Iterator<Item = f64> + '_ {
 mod tests {
     use super::*;
 
+    /// The held curve x(ū) = ū³, y = 0 on u in [2, 4] (a3 = 1, h = 2), made from its two points,
+    /// its slopes and its knots with clamped end slopes: x'(u) = 3ū²/h, so m_0 = 0 and m_1 = 3/2.
+    fn cube() -> SolveResult {
+        crate::solve(
+            &[0.0, 0.0, 1.0, 0.0],
+            false,
+            crate::ParametrizationCode::Custom,
+            None,
+            &[2.0, 4.0],
+            crate::MethodCode::Clamped,
+            None,
+            &[0.0, 0.0, 1.5, 0.0],
+            &[],
+            false,
+        )
+        .expect("two points solve")
+    }
+
     #[test]
     fn the_forms_of_one_interval_come_as_the_hermite_form_then_three_matrices() {
-        // x(ū) = ū³ on u in [2, 4]: P_i = 0, P_{i+1} = (1, 0), m_i = 0, m_{i+1} = 3/h = (1.5, 0).
-        let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
-        let forms = cubic_forms(&coefficients, &[2.0, 4.0]);
+        // P_i = 0, P_{i+1} = (1, 0), m_i = 0, m_{i+1} = 3/h = (1.5, 0).
+        let forms = cube().forms(0);
         assert_eq!(forms.len(), 8 + 3 * 16);
         assert_eq!(&forms[..8], &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.5, 0.0]);
         // M_H(2)'s second row is (0, 0, h, 0); M_B's last row is (-1, 3, -3, 1).
         assert_eq!(&forms[12..16], &[0.0, 0.0, 2.0, 0.0]);
         assert_eq!(&forms[52..56], &[-1.0, 3.0, -3.0, 1.0]);
-        assert!(cubic_forms(&coefficients, &[2.0]).is_empty());
+        assert!(cube().forms(1).is_empty());
     }
 
     #[test]
     fn de_casteljau_gives_three_then_two_then_one_point() {
-        let bezier = [0.0, 0.0, 0.0, 2.0, 2.0, 2.0, 2.0, 0.0];
-        let levels = de_casteljau(&bezier, 0.5);
+        // x = ū³: B = (0, 0), (0, 0), (0, 0), (1, 0); at t = 1/2 the levels are 0, 0, 1/2; 0, 1/4; 1/8.
+        let levels = cube().de_casteljau(0, 0.5);
         assert_eq!(
             levels,
-            [0.0, 1.0, 1.0, 2.0, 2.0, 1.0, 0.5, 1.5, 1.5, 1.5, 1.0, 1.5]
+            [0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.25, 0.0, 0.125, 0.0]
         );
-        assert!(de_casteljau(&bezier[..6], 0.5).is_empty());
+        assert!(cube().de_casteljau(1, 0.5).is_empty());
     }
 
     #[test]

@@ -112,7 +112,12 @@ impl SolveError {
 
 /// Points as they cross the boundary, interleaved.
 pub(crate) fn interleaved(points: &[DVec2]) -> Vec<f64> {
-    points.iter().flat_map(|point| point.to_array()).collect()
+    flat_points(points).collect()
+}
+
+/// The numbers of `points`, interleaved (x0, y0, x1, y1, ...).
+pub(crate) fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
+    points.iter().flat_map(|point| [point.x, point.y])
 }
 
 /// Interleaved x, y pairs read in place as points (`DVec2` is `repr(C)`: x then y, aligned as

@@ -1,22 +1,20 @@
-//! Readers of a solved curve: its points and derivatives ([`evaluate`], [`sample`]), its arc lengths
-//! ([`interval_lengths`], [`points_at_equal_lengths`]) and what it looks like ([`describe`],
-//! [`overshoots_in_y`]).
+//! Readers of a solved curve, answered by the held [`SolveResult`] itself so that nothing is copied
+//! out of wasm and back in: its points and derivatives ([`SolveResult::evaluate`],
+//! [`SolveResult::sample`]), its arc lengths ([`SolveResult::interval_lengths`],
+//! [`SolveResult::points_at_equal_lengths`]) and what it looks like ([`SolveResult::describe`],
+//! [`SolveResult::overshoots_in_y`]).
 
-use spline_core::{
-    Axis, Continuity, DVec2, Description, Hermite, HermitePoint, Sample, Spline, Trend,
-    NUMBERS_PER_INTERVAL,
-};
+use spline_core::{Axis, Continuity, Description, Hermite, HermitePoint, Sample, Spline, Trend};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-/// P, dP/du and d²P/du² (interleaved: six numbers) at `ubar` on the
-/// interval whose [`NUMBERS_PER_INTERVAL`] coefficients a0..a3 and two knots u_i, u_{i+1} are given.
-///
-/// Empty if fewer coefficients or knots are given.
+use crate::{interleaved, SolveResult};
+
 #[wasm_bindgen]
-pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
-    intervals(coefficients, knots)
-        .next()
-        .map_or_else(Vec::new, |hermite| {
+impl SolveResult {
+    /// P, dP/du and d²P/du² (interleaved: six numbers) at `ubar` on interval `interval`; empty
+    /// beyond the last interval.
+    pub fn evaluate(&self, interval: usize, ubar: f64) -> Vec<f64> {
+        self.interval(interval).map_or_else(Vec::new, |hermite| {
             let HermitePoint {
                 value,
                 first,
@@ -24,50 +22,77 @@ pub fn evaluate(coefficients: &[f64], knots: &[f64], ubar: f64) -> Vec<f64> {
             } = hermite.evaluate(ubar);
             vec![value.x, value.y, first.x, first.y, second.x, second.y]
         })
-}
-
-/// The length of each interval of the spline given by its coefficients and knots
-/// ([`Hermite::length`]: ∫ |P′(u)| du over [u_i, u_{i+1}], adaptive Gauss–Legendre); the curve's
-/// length is their sum.
-#[wasm_bindgen]
-pub fn interval_lengths(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
-    intervals(coefficients, knots)
-        .map(|hermite| hermite.length())
-        .collect()
-}
-
-/// [`spline_core::points_at_equal_lengths`] of the spline given by its coefficients and knots,
-/// interleaved: `count` + 1 points at equal steps of its length.
-#[wasm_bindgen]
-pub fn points_at_equal_lengths(coefficients: &[f64], knots: &[f64], count: usize) -> Vec<f64> {
-    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
-    spline_core::points_at_equal_lengths(&intervals, count)
-        .iter()
-        .flat_map(|point| point.to_array())
-        .collect()
-}
-
-/// [`Spline::samples`] of the spline given by its coefficients and knots: `per_interval` samples
-/// at ū = k / per_interval on each interval, then the end of the last one (ū = 1).
-#[wasm_bindgen]
-pub fn sample(coefficients: &[f64], knots: &[f64], per_interval: usize) -> Samples {
-    // Sampling reads only the intervals and their knots.
-    let spline = Spline {
-        knots: knots.to_vec(),
-        slopes: Vec::new(),
-        incoming_slopes: None,
-        intervals: intervals(coefficients, knots).collect(),
-        system: None,
-    };
-    let mut samples = Samples::default();
-    for Sample { interval, u, point } in spline.samples(per_interval) {
-        samples.u.push(u);
-        samples.value.extend([point.value.x, point.value.y]);
-        samples.first.extend([point.first.x, point.first.y]);
-        samples.second.extend([point.second.x, point.second.y]);
-        samples.interval.push(interval as u32);
     }
-    samples
+
+    /// The length of intervals `from` to `to` - 1, as many as there are ([`Hermite::length`]:
+    /// ∫ |P′(u)| du over [u_i, u_{i+1}], adaptive Gauss–Legendre); the curve's length is the sum
+    /// over all of them.
+    pub fn interval_lengths(&self, from: usize, to: usize) -> Vec<f64> {
+        self.intervals()
+            .take(to)
+            .skip(from)
+            .map(|hermite| hermite.length())
+            .collect()
+    }
+
+    /// [`spline_core::points_at_equal_lengths`], interleaved: `count` + 1 points at equal steps of
+    /// the curve's length.
+    pub fn points_at_equal_lengths(&self, count: usize) -> Vec<f64> {
+        let intervals: Vec<Hermite> = self.intervals().collect();
+        interleaved(&spline_core::points_at_equal_lengths(&intervals, count))
+    }
+
+    /// [`Spline::samples`]: `per_interval` samples at ū = k / per_interval on each interval, then
+    /// the end of the last one (ū = 1).
+    pub fn sample(&self, per_interval: usize) -> Samples {
+        // Sampling reads only the intervals and their knots.
+        let spline = Spline {
+            knots: self.knots().to_vec(),
+            slopes: Vec::new(),
+            incoming_slopes: None,
+            intervals: self.intervals().collect(),
+            system: None,
+        };
+        let mut samples = Samples::default();
+        for Sample { interval, u, point } in spline.samples(per_interval) {
+            samples.u.push(u);
+            samples.value.extend([point.value.x, point.value.y]);
+            samples.first.extend([point.first.x, point.first.y]);
+            samples.second.extend([point.second.x, point.second.y]);
+            samples.interval.push(interval as u32);
+        }
+        samples
+    }
+
+    /// [`spline_core::describe_intervals`] of the curve (its last interval joining the first when it
+    /// is closed), as flat records of numbers (see [`CurveDescription`]); formatting them into
+    /// sentences is the TypeScript side's work.
+    pub fn describe(&self) -> CurveDescription {
+        let intervals: Vec<Hermite> = self.intervals().collect();
+        CurveDescription {
+            description: spline_core::describe_intervals(&intervals, self.closed()),
+        }
+    }
+
+    /// Where the curve goes beyond the y of its two points on an interval
+    /// ([`spline_core::overshoots`] in y, for a function y(x)): per overshoot 5 numbers, interval,
+    /// ū, x and y of the point furthest beyond, and how far beyond.
+    pub fn overshoots_in_y(&self) -> Vec<f64> {
+        let intervals: Vec<Hermite> = self.intervals().collect();
+        spline_core::overshoots(&intervals, Axis::Y)
+            .iter()
+            .flat_map(|overshoot| {
+                let point = intervals[overshoot.interval].evaluate(overshoot.ubar).value;
+                [
+                    overshoot.interval as f64,
+                    overshoot.ubar,
+                    point.x,
+                    point.y,
+                    overshoot.beyond,
+                ]
+            })
+            .collect()
+    }
 }
 
 /// Samples of a spline and its derivatives: u, then P, dP/du and d²P/du² interleaved.
@@ -109,39 +134,7 @@ impl Samples {
     }
 }
 
-/// [`spline_core::describe_intervals`] of the spline given by its coefficients and knots (the
-/// last interval joining the first when `closed`), as flat records of numbers (see
-/// [`CurveDescription`]); formatting them into sentences is the TypeScript side's work.
-#[wasm_bindgen]
-pub fn describe(coefficients: &[f64], knots: &[f64], closed: bool) -> CurveDescription {
-    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
-    CurveDescription {
-        description: spline_core::describe_intervals(&intervals, closed),
-    }
-}
-
-/// Where the spline given by its coefficients and knots goes beyond the y of its two points on an
-/// interval ([`spline_core::overshoots`] in y, for a function y(x)): per overshoot 5 numbers,
-/// interval, ū, x and y of the point furthest beyond, and how far beyond.
-#[wasm_bindgen]
-pub fn overshoots_in_y(coefficients: &[f64], knots: &[f64]) -> Vec<f64> {
-    let intervals: Vec<Hermite> = intervals(coefficients, knots).collect();
-    spline_core::overshoots(&intervals, Axis::Y)
-        .iter()
-        .flat_map(|overshoot| {
-            let point = intervals[overshoot.interval].evaluate(overshoot.ubar).value;
-            [
-                overshoot.interval as f64,
-                overshoot.ubar,
-                point.x,
-                point.y,
-                overshoot.beyond,
-            ]
-        })
-        .collect()
-}
-
-/// What [`describe`] found. Each getter returns fixed-size records back to back; an axis is 0 for
+/// What [`SolveResult::describe`] found. Each getter returns fixed-size records back to back; an axis is 0 for
 /// x and 1 for y, a flag 1 or 0.
 #[wasm_bindgen]
 pub struct CurveDescription {
@@ -284,75 +277,80 @@ impl CurveDescription {
     }
 }
 
-/// The intervals described by flat coefficients ([`NUMBERS_PER_INTERVAL`] each) and the knots
-/// u_0, u_1, ... that bound them (h_i = u_{i+1} - u_i), as many as both cover.
-pub(crate) fn intervals<'a>(
-    coefficients: &'a [f64],
-    knots: &'a [f64],
-) -> impl Iterator<Item = Hermite> + 'a {
-    coefficients
-        .chunks_exact(NUMBERS_PER_INTERVAL)
-        .zip(knots.windows(2))
-        .map(|(numbers, bounds)| Hermite {
-            a: [
-                DVec2::new(numbers[0], numbers[1]),
-                DVec2::new(numbers[2], numbers[3]),
-                DVec2::new(numbers[4], numbers[5]),
-                DVec2::new(numbers[6], numbers[7]),
-            ],
-            h: bounds[1] - bounds[0],
-        })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solve::tests::part;
-    use crate::{solve, MethodCode, ParametrizationCode, Part};
+    use crate::{solve, MethodCode, ParametrizationCode};
+
+    /// The curve through `points` (interleaved) with `method`'s slopes on uniform knots.
+    fn solved(points: &[f64], method: MethodCode, tension: Option<f64>) -> SolveResult {
+        solve(
+            points,
+            false,
+            ParametrizationCode::Uniform,
+            None,
+            &[],
+            method,
+            tension,
+            &[],
+            &[],
+            false,
+        )
+        .expect("a valid curve")
+    }
+
+    /// Whether `numbers` are `expected` to within rounding.
+    fn close_to(numbers: &[f64], expected: &[f64]) -> bool {
+        numbers.len() == expected.len()
+            && numbers
+                .iter()
+                .zip(expected)
+                .all(|(a, b)| (a - b).abs() < 1e-12)
+    }
 
     #[test]
-    fn evaluate_and_sample_read_the_coefficients_they_are_given() {
-        // x(ū) = ū³ on u in [2, 4]: a3 = 1, h = 2.
-        let coefficients = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
-        let knots = [2.0, 4.0];
-        assert_eq!(
-            evaluate(&coefficients, &knots, 0.5),
-            [0.125, 0.0, 0.75 / 2.0, 0.0, 3.0 / 4.0, 0.0]
-        );
-        assert!(evaluate(&coefficients[..4], &knots, 0.5).is_empty());
-        let samples = sample(&coefficients, &knots, 2);
-        assert_eq!(samples.u(), [2.0, 3.0, 4.0]);
-        assert_eq!(samples.value(), [0.0, 0.0, 0.125, 0.0, 1.0, 0.0]);
-        assert_eq!(samples.interval(), [0, 0, 0]);
+    fn evaluate_sample_and_lengths_read_the_held_intervals() {
+        // Finite differences through (0, 0), (1, 0), (2, 0) on uniform knots: x(u) = u, y(u) = 0.
+        let points = [0.0, 0.0, 1.0, 0.0, 2.0, 0.0];
+        let result = solved(&points, MethodCode::FiniteDifference, None);
+        assert!(close_to(
+            &result.evaluate(1, 0.5),
+            &[1.5, 0.0, 1.0, 0.0, 0.0, 0.0]
+        ));
+        assert!(result.evaluate(2, 0.5).is_empty());
+        let samples = result.sample(2);
+        assert!(close_to(&samples.u(), &[0.0, 0.5, 1.0, 1.5, 2.0]));
+        assert_eq!(samples.interval(), [0, 0, 1, 1, 1]);
+        assert!(close_to(&samples.value()[2..4], &[0.5, 0.0]));
+        assert!(close_to(&result.interval_lengths(0, 2), &[1.0, 1.0]));
+        assert!(close_to(&result.interval_lengths(1, 9), &[1.0]));
+        assert!(result.interval_lengths(2, 1).is_empty());
+        assert!(close_to(
+            &result.points_at_equal_lengths(4)[2..4],
+            &[0.5, 0.0]
+        ));
     }
 
     #[test]
     fn a_description_comes_as_records_of_fixed_size() {
         // Zigzag (tension 1) through (0,0), (2,2), (2,0), (0,2): segments 0 and 2 cross at (1, 1).
         let points = [0.0, 0.0, 2.0, 2.0, 2.0, 0.0, 0.0, 2.0];
-        let result = solve(
-            &points,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::Cardinal,
-            Some(1.0),
-            &[],
-            &[],
-            true,
-        )
-        .expect("a valid curve");
-        let (knots, coefficients) = (
-            part(&result, Part::Knots),
-            part(&result, Part::Coefficients),
-        );
-        let description = describe(&coefficients, &knots, false);
+        let description = solved(&points, MethodCode::Cardinal, Some(1.0)).describe();
         assert_eq!(description.joints().len(), 2 * 12);
         assert_eq!(description.pieces().len() % 5, 0);
         let crossings = description.crossings();
         assert_eq!(crossings.len(), 6);
         assert_eq!((crossings[0], crossings[2]), (0.0, 2.0));
         assert!((crossings[4] - 1.0).abs() < 1e-6 && (crossings[5] - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_function_that_overshoots_is_found_at_its_furthest_point() {
+        // Catmull-Rom through (0, 0), (1, 0), (2, 1), (3, 1): interval 0 dips below y = 0.
+        let points = [0.0, 0.0, 1.0, 0.0, 2.0, 1.0, 3.0, 1.0];
+        let records = solved(&points, MethodCode::Cardinal, Some(0.0)).overshoots_in_y();
+        assert_eq!(records.len() % 5, 0);
+        assert_eq!(records[0], 0.0);
+        assert!(records[4] > 0.0 && records[3] < 0.0);
     }
 }

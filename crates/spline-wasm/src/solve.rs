@@ -3,7 +3,7 @@
 
 use std::slice;
 
-use spline_core::{Curve, DVec2, Spline, TridiagonalSystem};
+use spline_core::{Curve, DVec2, Hermite, Spline, TridiagonalSystem, NUMBERS_PER_INTERVAL};
 use wasm_bindgen::prelude::wasm_bindgen;
 
 use crate::settings::{options_of, MethodCode, ParametrizationCode, SettingNumbers};
@@ -48,9 +48,10 @@ pub fn solve(
     })?;
     let points = to_points(points);
     let result = if with_system {
-        spline_core::solve(points, &options).map(SolveResult::with_system)
+        spline_core::solve(points, &options).map(|spline| SolveResult::with_system(spline, closed))
     } else {
-        spline_core::solve_curve(points, &options).map(SolveResult::curve_only)
+        spline_core::solve_curve(points, &options)
+            .map(|curve| SolveResult::curve_only(curve, closed))
     };
     result.map_err(SolveError::from)
 }
@@ -128,6 +129,8 @@ pub struct SolveResult {
     curve: Curve,
     /// The C2 family's system and the Thomas algorithm's steps, when asked for.
     system: Option<TridiagonalSystem>,
+    /// Whether the last interval joins the last point to the first.
+    closed: bool,
 }
 
 #[wasm_bindgen]
@@ -159,19 +162,50 @@ impl SolveResult {
 
 impl SolveResult {
     /// The curve of `spline` laid out in one buffer (O(n)), and its system.
-    fn with_system(spline: Spline) -> Self {
+    fn with_system(spline: Spline, closed: bool) -> Self {
         Self {
             curve: Curve::of_spline(&spline),
             system: spline.system,
+            closed,
         }
     }
 
     /// A curve solved without its system.
-    fn curve_only(curve: Curve) -> Self {
+    fn curve_only(curve: Curve, closed: bool) -> Self {
         Self {
             curve,
             system: None,
+            closed,
         }
+    }
+
+    /// The knots u_i.
+    pub(crate) fn knots(&self) -> &[f64] {
+        self.curve.knots()
+    }
+
+    /// Whether the curve is closed (its last interval joins the last point to the first).
+    pub(crate) fn closed(&self) -> bool {
+        self.closed
+    }
+
+    /// Each interval's cubic, read in place from its coefficients and knots ([`hermite_of`]).
+    pub(crate) fn intervals(&self) -> impl ExactSizeIterator<Item = Hermite> + '_ {
+        let coefficients = self.curve.coefficients().chunks_exact(NUMBERS_PER_INTERVAL);
+        coefficients
+            .zip(self.curve.knots().windows(2))
+            .map(|(numbers, bounds)| hermite_of(numbers, bounds))
+    }
+
+    /// Interval `index`'s cubic (none beyond the last).
+    pub(crate) fn interval(&self, index: usize) -> Option<Hermite> {
+        let numbers = self
+            .curve
+            .coefficients()
+            .chunks_exact(NUMBERS_PER_INTERVAL)
+            .nth(index)?;
+        let bounds = self.curve.knots().get(index..index + 2)?;
+        Some(hermite_of(numbers, bounds))
     }
 
     /// Where the numbers of `part` are.
@@ -204,6 +238,20 @@ impl SolveResult {
     }
 }
 
+/// The cubic of an interval from its [`NUMBERS_PER_INTERVAL`] coefficients a0..a3 (interleaved)
+/// and the two knots u_i, u_{i+1} that bound it (h_i = u_{i+1} - u_i).
+fn hermite_of(numbers: &[f64], bounds: &[f64]) -> Hermite {
+    Hermite {
+        a: [
+            DVec2::new(numbers[0], numbers[1]),
+            DVec2::new(numbers[2], numbers[3]),
+            DVec2::new(numbers[4], numbers[5]),
+            DVec2::new(numbers[6], numbers[7]),
+        ],
+        h: bounds[1] - bounds[0],
+    }
+}
+
 /// The numbers of one [`Part`]: plain, or vectors read as interleaved numbers (`DVec2` is
 /// `repr(C)`: x then y).
 enum View<'a> {
@@ -217,14 +265,13 @@ enum View<'a> {
 #[wasm_bindgen]
 pub fn uniform_bspline(points: &[f64], closed: bool) -> Result<SolveResult, SolveError> {
     spline_core::uniform_bspline(to_points(points), closed)
-        .map(SolveResult::with_system)
+        .map(|spline| SolveResult::with_system(spline, closed))
         .map_err(SolveError::from)
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use spline_core::NUMBERS_PER_INTERVAL;
 
     pub(crate) const SQUARE: [f64; 8] = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
 

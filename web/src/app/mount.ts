@@ -7,7 +7,7 @@
  * frame's Solutions are read in place in wasm memory (one core Solver per curve), valid until the
  * next frame's solve. Two instances on a page share nothing.
  */
-import { type Solution, type Solver, type SplineCore, SplineError } from '../core';
+import { type HeldSolution, NO_CURVE, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
 import { exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
 import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
@@ -75,7 +75,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let solvedState = initial;
   const curveSolver = core.solver();
   const comparedSolver = core.solver();
-  let solution: Solution = NO_CURVE;
+  let solution: HeldSolution = NO_CURVE;
   let error: SplineError | null = null;
   let compare: ComparedCurve | null = null;
   let hasValidCurve = false;
@@ -260,22 +260,6 @@ function solveCompared(solver: Solver, state: EditorState): ComparedCurve | null
     return { solution: null, error: asSplineError(cause) };
   }
 }
-
-/**
- * The solution of no curve: what a frame carries while no state has been solved yet (a link whose
- * points cannot make a curve), so that no view shows another curve's numbers beside them.
- */
-export const NO_CURVE: Solution = {
-  pointCount: 0,
-  intervalCount: 0,
-  knots: new Float64Array(0),
-  slopes: new Float64Array(0),
-  coefficients: new Float64Array(0),
-  bezier: new Float64Array(0),
-  incomingSlopes: null,
-  system: null,
-  trustedDigits: null,
-};
 
 function sameTarget(a: Target | null, b: Target | null): boolean {
   return a === b || (a !== null && b !== null && a.kind === b.kind && a.index === b.index);

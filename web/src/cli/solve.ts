@@ -21,7 +21,7 @@
  * solution of any size fits in memory.
  */
 
-import { accuracyWarning, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
+import { type ArcLengths, accuracyWarning, copySolution, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
 import { COORDINATES, NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL, pairAt } from '../core/layout';
 import { english } from '../messages';
 import { LazyArray, writeJson } from './json-stream';
@@ -97,7 +97,18 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
 function solvedCase(entry: unknown, core: SplineCore): object {
   const input = toSplineInput(entry);
   const bspline = asksFor(entry, 'bspline') ? { bspline: bsplineSegments(core.bspline(input)) } : {};
-  return { ...nameOf(entry), ...printable(core.solve(input), core, asksFor(entry, 'length')), ...bspline };
+  return { ...nameOf(entry), ...solvedWithLengths(input, core, asksFor(entry, 'length')), ...bspline };
+}
+
+/** The printable solution of `input` (one solve), with the arc lengths its held result gives when they are asked for. */
+function solvedWithLengths(input: SplineInput, core: SplineCore, withLengths: boolean): object {
+  const solver = core.solver();
+  try {
+    const held = solver.solve(input);
+    return printable(copySolution(held), withLengths ? held.lengths() : null);
+  } finally {
+    solver.release();
+  }
 }
 
 /** One case of the many-case form: its solution, or its error in its place. */
@@ -177,8 +188,8 @@ function bsplineSegments(bspline: Solution): { segments: LazyArray } {
   };
 }
 
-/** The solution in the reference file's shapes, made as it is written; with its arc lengths when asked for. */
-function printable(solution: Solution, core: SplineCore, withLengths: boolean) {
+/** The solution in the reference file's shapes, made as it is written; with its arc lengths when given. */
+function printable(solution: Solution, lengths: ArcLengths | null) {
   const pairs = (numbers: Float64Array): LazyArray =>
     new LazyArray(numbers.length / COORDINATES, (index) => [numbers[COORDINATES * index], numbers[COORDINATES * index + 1]]);
   const { coefficients, system } = solution;
@@ -197,7 +208,7 @@ function printable(solution: Solution, core: SplineCore, withLengths: boolean) {
           trusted_digits: solution.trustedDigits,
         }),
     ...(warning === null ? {} : { warning: english.say(warning) }),
-    ...(withLengths ? { lengths: core.lengths(solution) } : {}),
+    ...(lengths === null ? {} : { lengths }),
   };
 }
 

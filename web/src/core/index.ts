@@ -4,11 +4,14 @@
  *
  * - `core.solve()` returns plain data owned by the caller (each part copied out of wasm memory,
  *   the wasm result freed within the call): for the CLI, the tests and anything that keeps results.
- * - `core.solver().solve()` copies nothing: the Solution's arrays are views of the wasm result,
- *   which the solver keeps alive until its next successful solve or `release()` (a failed solve
- *   keeps the previous one). This is what the frame loop uses, one solver per curve it draws.
- *   Reading such a Solution calls no wasm; its getters only make new views when the module's
- *   memory has grown (growth detaches the old views). Reading it after its lifetime throws.
+ * - `core.solver().solve()` copies nothing: the HeldSolution's arrays are views of the wasm
+ *   result, which the solver keeps alive until its next successful solve or `release()` (a failed
+ *   solve keeps the previous one). This is what the frame loop uses, one solver per curve it draws.
+ *   Reading its arrays calls no wasm; its getters only make new views when the module's memory has
+ *   grown (growth detaches the old views, so read a getter again after any core call rather than
+ *   keeping an array across one). Its readers (evaluate, sample, describe, lengths, forms, ...)
+ *   are answered by the wasm result itself: nothing is copied out of wasm and back in. Reading it
+ *   after its lifetime throws.
  */
 import {
   type AnyExerciseSpec,
@@ -55,14 +58,6 @@ import initWasm, {
   SolveError as WasmSolveError,
   type SolveResult as WasmSolveResult,
   bspline_segment_bezier as wasmBSplineSegmentBezier,
-  cubic_forms as wasmCubicForms,
-  de_casteljau as wasmDeCasteljau,
-  describe as wasmDescribe,
-  evaluate as wasmEvaluate,
-  interval_lengths as wasmIntervalLengths,
-  overshoots_in_y as wasmOvershootsInY,
-  points_at_equal_lengths as wasmPointsAtEqualLengths,
-  sample as wasmSample,
   solve as wasmSolve,
   uniform_bspline as wasmUniformBSpline,
 } from './wasm/spline_wasm.js';
@@ -133,14 +128,41 @@ export interface SolveOptions {
 }
 
 /**
- * Solves one curve at a time and keeps its wasm result alive: the Solution that solve() returns
- * reads the result in wasm memory, valid until this solver's next successful solve or release().
+ * A Solution held in wasm memory by a solver, which answers the readers of its curve itself: each
+ * is one call on the wasm result, which already holds the numbers (nothing is copied in). A range
+ * that is not the curve's (an interval it lacks, ū outside [0, 1], a count below 1) is a RangeError.
+ */
+export interface HeldSolution extends Solution {
+  /** P, dP/du, d²P/du² on `interval` at ū in [0, 1] (computed by the core). */
+  evaluate(interval: number, ubar: number): CurvePoint;
+  /** `perInterval` samples per interval (plus the end): u, P, P', P'' interleaved, computed by the core. */
+  sample(perInterval: number): Samples;
+  /** What the curve looks like (rises and falls, extrema, overshoots, continuity, cusps, loops), computed by the core. */
+  describe(): CurveDescription;
+  /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
+  lengths(): ArcLengths;
+  /** The arc lengths of intervals `from` to `to` - 1, as `lengths` computes them: for a table that shows a few rows of many. */
+  intervalLengths(from: number, to: number): Float64Array;
+  /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
+  pointsAtEqualLengths(count: number): Float64Array;
+  /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
+  overshoots(): FunctionOvershoot[];
+  /** `interval`'s Hermite, power and Bézier forms and the basis matrices between them, computed by the core. */
+  forms(interval: number): CubicForms;
+  /** De Casteljau's construction at ū in [0, 1] on `interval`'s Bézier points, computed by the core. */
+  deCasteljau(interval: number, ubar: number): DeCasteljauConstruction;
+}
+
+/**
+ * Solves one curve at a time and keeps its wasm result alive: the HeldSolution that solve()
+ * returns reads the result in wasm memory, valid until this solver's next successful solve or
+ * release().
  */
 export interface Solver {
   /** One wasm solve; the previous result is freed once this one succeeds. */
-  solve(input: SplineInput, options?: SolveOptions): Solution;
+  solve(input: SplineInput, options?: SolveOptions): HeldSolution;
   /** The uniform cubic B-spline on `input`'s points (its `closed` too; nothing else is read), held as a solve's result is. */
-  bspline(input: SplineInput): Solution;
+  bspline(input: SplineInput): HeldSolution;
   /** Frees the result held (the last Solution returned can no longer be read). */
   release(): void;
 }
@@ -148,26 +170,8 @@ export interface Solver {
 export interface SplineCore {
   /** One wasm solve, copied out as plain data: knots, slopes, coefficients, Bézier points, and the system when asked for. */
   solve(input: SplineInput, options?: SolveOptions): Solution;
-  /** A solver whose Solutions are read in place in wasm memory (see Solver). */
+  /** A solver whose HeldSolutions are read in place in wasm memory and answer the curve's readers (see Solver). */
   solver(): Solver;
-  /** P, dP/du, d²P/du² on `interval` at ū in [0, 1] (computed by the core). */
-  evaluate(solution: Solution, interval: number, ubar: number): CurvePoint;
-  /** `perInterval` samples per interval (plus the end): u, P, P', P'' interleaved, computed by the core. */
-  sample(solution: Solution, perInterval: number): Samples;
-  /** What the curve looks like (rises and falls, extrema, overshoots, continuity, cusps, loops), computed by the core from a solution. */
-  describe(solution: Solution): CurveDescription;
-  /** The arc length of each interval, ∫ |P′(u)| du over [u_i, u_{i+1}] (adaptive Gauss–Legendre in the core), and of the curve. */
-  lengths(solution: Solution): ArcLengths;
-  /** The arc lengths of intervals `from` to `to` - 1, as `lengths` computes them: for a table that shows a few rows of many. */
-  intervalLengths(solution: Solution, from: number, to: number): Float64Array;
-  /** `count` + 1 points at equal steps of the curve's length, interleaved: where a point moving at constant speed is at equal times. */
-  pointsAtEqualLengths(solution: Solution, count: number): Float64Array;
-  /** Where a function y(x) goes beyond its data: each interval whose cubic leaves the range of its two y values, at its furthest point (the core's overshoot finder, as in `describe`). */
-  overshoots(solution: Solution): FunctionOvershoot[];
-  /** `interval`'s Hermite, power and Bézier forms and the basis matrices between them, computed by the core from a solution. */
-  forms(solution: Solution, interval: number): CubicForms;
-  /** De Casteljau's construction at ū in [0, 1] on `interval`'s Bézier points, computed by the core. */
-  deCasteljau(solution: Solution, interval: number, ubar: number): DeCasteljauConstruction;
   /**
    * The uniform cubic B-spline on `input`'s points (open: n - 3 segments, closed: n; nothing but the
    * points and `closed` is read), copied out as a Solution: a Hermite spline through its joints,
@@ -265,15 +269,6 @@ function wasmMemory(): WebAssembly.Memory {
 const CORE: SplineCore = {
   solve,
   solver: createSolver,
-  evaluate,
-  sample,
-  describe,
-  lengths,
-  intervalLengths,
-  pointsAtEqualLengths,
-  overshoots,
-  forms,
-  deCasteljau,
   bspline,
   bsplineSegmentBezier,
   exercise: makeExercise,
@@ -308,8 +303,8 @@ function createSolver(): Solver {
     held.result.free();
     held = null;
   };
-  /** Keeps `result` (freeing the one held before) and returns its Solution. */
-  const hold = (result: WasmSolveResult): Solution => {
+  /** Keeps `result` (freeing the one held before) and returns its HeldSolution. */
+  const hold = (result: WasmSolveResult): HeldSolution => {
     release();
     held = { result, view: new ResultView(result, bezier) };
     return held.view;
@@ -380,9 +375,10 @@ function bspline(input: SplineInput): Solution {
  * The views are made again when the memory has grown (which detaches the old ones); after
  * release() every read throws, so that a Solution read beyond its lifetime cannot show another
  * curve's numbers. The Bézier points, which the core does not store, are computed from a0..a3 on
- * the first read (writeBezier) into a buffer the solver keeps from solve to solve.
+ * the first read (writeBezier) into a buffer the solver keeps from solve to solve. The readers are
+ * methods of the wasm result, which holds the numbers they read.
  */
-class ResultView implements Solution {
+class ResultView implements HeldSolution {
   readonly pointCount: number;
   readonly intervalCount: number;
   readonly trustedDigits: number | null;
@@ -440,6 +436,71 @@ class ResultView implements Solution {
     return this.#system;
   }
 
+  evaluate(interval: number, ubar: number): CurvePoint {
+    checkUbar(ubar);
+    const numbers = this.#live().evaluate(checkedInterval(this, interval), ubar);
+    return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
+  }
+
+  sample(perInterval: number): Samples {
+    if (!Number.isInteger(perInterval) || perInterval < 1) {
+      throw new RangeError(`samples per interval must be a positive integer, not ${perInterval}`);
+    }
+    const samples = this.#live().sample(perInterval);
+    try {
+      return { u: samples.u(), value: samples.value(), first: samples.first(), second: samples.second(), interval: samples.interval() };
+    } finally {
+      samples.free();
+    }
+  }
+
+  describe(): CurveDescription {
+    if (this.intervalCount === 0) return NO_DESCRIPTION;
+    const description = this.#live().describe();
+    try {
+      return readDescription(description);
+    } finally {
+      description.free();
+    }
+  }
+
+  lengths(): ArcLengths {
+    const intervals = this.intervalLengths(0, this.intervalCount);
+    return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
+  }
+
+  intervalLengths(from: number, to: number): Float64Array {
+    if (!Number.isInteger(from) || !Number.isInteger(to) || from < 0 || to > this.intervalCount || from > to) {
+      throw new RangeError(`intervals ${from} to ${to} are not within 0..${this.intervalCount}`);
+    }
+    return this.#live().interval_lengths(from, to);
+  }
+
+  pointsAtEqualLengths(count: number): Float64Array {
+    if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
+    return this.#live().points_at_equal_lengths(count);
+  }
+
+  overshoots(): FunctionOvershoot[] {
+    const records = this.#live().overshoots_in_y();
+    return Array.from({ length: records.length / OVERSHOOT_RECORD }, (_, k) => {
+      const at = (offset: number): number => records[OVERSHOOT_RECORD * k + offset] ?? Number.NaN;
+      return { interval: at(0), ubar: at(1), point: [at(2), at(3)], beyond: at(4) };
+    });
+  }
+
+  forms(interval: number): CubicForms {
+    const numbers = this.#live().forms(checkedInterval(this, interval));
+    const { a0, a1, a2, a3 } = coefficientsOf(this, interval);
+    return readCubicForms(numbers, interval, spanAt(this, interval), [a0, a1, a2, a3], bezierOf(this, interval));
+  }
+
+  deCasteljau(interval: number, ubar: number): DeCasteljauConstruction {
+    checkUbar(ubar);
+    const numbers = this.#live().de_casteljau(checkedInterval(this, interval), ubar);
+    return readDeCasteljau(numbers, interval, ubar, bezierOf(this, interval));
+  }
+
   release(): void {
     this.#released = true;
     this.#parts.clear();
@@ -447,9 +508,15 @@ class ResultView implements Solution {
     this.#bezier = null;
   }
 
+  /** The wasm result, while it is held; throws once it is released. */
+  #live(): WasmSolveResult {
+    if (this.#released) throw new Error('this Solution was released: its solver has solved again or been released');
+    return this.#result;
+  }
+
   /** The view of `which`, made again if the module's memory has grown since the last one. */
   #part(which: Part): Float64Array {
-    if (this.#released) throw new Error('this Solution was released: its solver has solved again or been released');
+    const result = this.#live();
     const { buffer } = wasmMemory();
     if (buffer !== this.#buffer) {
       this.#buffer = buffer;
@@ -458,12 +525,51 @@ class ResultView implements Solution {
     }
     let view = this.#parts.get(which);
     if (view === undefined) {
-      view = new Float64Array(buffer, this.#result.pointer(which), this.#result.length(which));
+      view = new Float64Array(buffer, result.pointer(which), result.length(which));
       this.#parts.set(which, view);
     }
     return view;
   }
 }
+
+/**
+ * The HeldSolution of no curve: no points, no numbers, and readers that answer as for a curve of no
+ * intervals (no samples, no length, NO_DESCRIPTION; any interval is a RangeError). What a frame
+ * carries while no state has been solved yet (a link whose points cannot make a curve), so that no
+ * view shows another curve's numbers beside them.
+ */
+export const NO_CURVE: HeldSolution = {
+  pointCount: 0,
+  intervalCount: 0,
+  knots: new Float64Array(0),
+  slopes: new Float64Array(0),
+  coefficients: new Float64Array(0),
+  bezier: new Float64Array(0),
+  incomingSlopes: null,
+  system: null,
+  trustedDigits: null,
+  evaluate: (interval) => {
+    throw intervalOutside(interval, 0);
+  },
+  sample: () => ({
+    u: new Float64Array(0),
+    value: new Float64Array(0),
+    first: new Float64Array(0),
+    second: new Float64Array(0),
+    interval: new Uint32Array(0),
+  }),
+  describe: () => NO_DESCRIPTION,
+  lengths: () => ({ intervals: new Float64Array(0), total: 0 }),
+  intervalLengths: () => new Float64Array(0),
+  pointsAtEqualLengths: () => new Float64Array(0),
+  overshoots: () => [],
+  forms: (interval) => {
+    throw intervalOutside(interval, 0);
+  },
+  deCasteljau: (interval) => {
+    throw intervalOutside(interval, 0);
+  },
+};
 
 /** A Solution's numbers copied out: plain data that outlives the wasm result (and a solver's next solve). */
 export function copySolution(solution: Solution): Solution {
@@ -527,111 +633,24 @@ function readSystem(part: (which: Part) => Float64Array): TridiagonalSystem {
   };
 }
 
-/**
- * `values` as a wasm call may take it: a view of wasm memory is copied first, since the call's own
- * allocation may grow the memory and detach the view before it is read.
- */
-function outsideWasm(values: Float64Array): Float64Array {
-  return values.buffer === wasmMemory().buffer ? values.slice() : values;
-}
-
-/** Intervals `from` to `to` - 1: their coefficients and the knots that bound them, as a wasm call may take them. */
-function intervalsOf(solution: Solution, from: number, to: number): [coefficients: Float64Array, knots: Float64Array] {
-  return [
-    outsideWasm(solution.coefficients.subarray(NUMBERS_PER_INTERVAL * from, NUMBERS_PER_INTERVAL * to)),
-    outsideWasm(solution.knots.subarray(from, to + 1)),
-  ];
-}
-
-/** Interval `interval`'s coefficients and its two knots (intervalsOf); a RangeError for an interval the solution lacks. */
-function oneInterval(solution: Solution, interval: number): [coefficients: Float64Array, knots: Float64Array] {
-  const checked = checkedInterval(solution, interval);
-  return intervalsOf(solution, checked, checked + 1);
-}
-
-function evaluate(solution: Solution, interval: number, ubar: number): CurvePoint {
-  const [coefficients, knots] = oneInterval(solution, interval);
-  checkUbar(ubar);
-  const numbers = wasmEvaluate(coefficients, knots, ubar);
-  return { value: pairAt(numbers, 0), first: pairAt(numbers, 1), second: pairAt(numbers, 2) };
-}
-
-function lengths(solution: Solution): ArcLengths {
-  const intervals = wasmIntervalLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
-  return { intervals, total: intervals.reduce((sum, length) => sum + length, 0) };
-}
-
-function intervalLengths(solution: Solution, from: number, to: number): Float64Array {
-  if (!Number.isInteger(from) || !Number.isInteger(to) || from < 0 || to > solution.intervalCount || from > to) {
-    throw new RangeError(`intervals ${from} to ${to} are not within 0..${solution.intervalCount}`);
-  }
-  return wasmIntervalLengths(...intervalsOf(solution, from, to));
-}
-
-function pointsAtEqualLengths(solution: Solution, count: number): Float64Array {
-  if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
-  return wasmPointsAtEqualLengths(outsideWasm(solution.coefficients), outsideWasm(solution.knots), count);
-}
-
 /** The numbers per overshoot of the wasm result: interval, ū, x, y, beyond. */
 const OVERSHOOT_RECORD = 5;
 
-function overshoots(solution: Solution): FunctionOvershoot[] {
-  const records = wasmOvershootsInY(outsideWasm(solution.coefficients), outsideWasm(solution.knots));
-  return Array.from({ length: records.length / OVERSHOOT_RECORD }, (_, k) => {
-    const at = (offset: number): number => records[OVERSHOOT_RECORD * k + offset] ?? Number.NaN;
-    return { interval: at(0), ubar: at(1), point: [at(2), at(3)], beyond: at(4) };
-  });
-}
-
-function sample(solution: Solution, perInterval: number): Samples {
-  if (!Number.isInteger(perInterval) || perInterval < 1) {
-    throw new RangeError(`samples per interval must be a positive integer, not ${perInterval}`);
-  }
-  const samples = wasmSample(outsideWasm(solution.coefficients), outsideWasm(solution.knots), perInterval);
-  try {
-    return { u: samples.u(), value: samples.value(), first: samples.first(), second: samples.second(), interval: samples.interval() };
-  } finally {
-    samples.free();
-  }
-}
-
-/** The description of `solution`: a closed curve has as many intervals as points (its last joins the first). */
-function describe(solution: Solution): CurveDescription {
-  if (solution.intervalCount === 0) return NO_DESCRIPTION;
-  const closed = solution.intervalCount === solution.pointCount;
-  const description = wasmDescribe(outsideWasm(solution.coefficients), outsideWasm(solution.knots), closed);
-  try {
-    return readDescription(description);
-  } finally {
-    description.free();
-  }
-}
-
 /** The interval index checked against `solution`: a whole number below its interval count. */
 function checkedInterval(solution: Solution, interval: number): number {
-  if (!Number.isInteger(interval) || interval < 0 || interval >= solution.intervalCount) {
-    throw new RangeError(`interval ${interval} is not in 0..${solution.intervalCount - 1}`);
-  }
+  if (!Number.isInteger(interval) || interval < 0 || interval >= solution.intervalCount)
+    throw intervalOutside(interval, solution.intervalCount);
   return interval;
+}
+
+/** The RangeError of an interval that a curve of `count` intervals lacks. */
+function intervalOutside(interval: number, count: number): RangeError {
+  return new RangeError(`interval ${interval} is not in 0..${count - 1}`);
 }
 
 /** Throws unless ū is in [0, 1]. */
 function checkUbar(ubar: number): void {
   if (!(ubar >= 0 && ubar <= 1)) throw new RangeError(`ū = ${ubar} is not in [0, 1]`);
-}
-
-function forms(solution: Solution, interval: number): CubicForms {
-  const numbers = wasmCubicForms(...oneInterval(solution, interval));
-  const { a0, a1, a2, a3 } = coefficientsOf(solution, interval);
-  return readCubicForms(numbers, interval, spanAt(solution, interval), [a0, a1, a2, a3], bezierOf(solution, interval));
-}
-
-function deCasteljau(solution: Solution, interval: number, ubar: number): DeCasteljauConstruction {
-  const start = NUMBERS_PER_INTERVAL * checkedInterval(solution, interval);
-  checkUbar(ubar);
-  const numbers = wasmDeCasteljau(outsideWasm(solution.bezier.subarray(start, start + NUMBERS_PER_INTERVAL)), ubar);
-  return readDeCasteljau(numbers, interval, ubar, bezierOf(solution, interval));
 }
 
 function bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier {

@@ -4,7 +4,7 @@
  * core reads a solution, it cannot solve one), never read each other, and change the state only
  * through the store.
  */
-import type { Solution, SplineCore, SplineError } from '../core';
+import type { HeldSolution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
 import type { EditorState } from '../state/state';
 import type { Store } from '../state/store';
@@ -18,7 +18,7 @@ export interface Frame {
    * The solution of `state`, or the last valid one when `error` is set (`stale` is then true), or,
    * when no state has been solved yet, NO_CURVE: no points, no numbers.
    */
-  readonly solution: Solution;
+  readonly solution: HeldSolution;
   /** The state that `solution` was computed from (equals `state` unless `stale`). */
   readonly solvedState: EditorState;
   readonly stale: boolean;
@@ -34,22 +34,16 @@ export interface Frame {
 
 /** The compared curve's solution, or why it cannot be computed. */
 export type ComparedCurve =
-  { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
+  { readonly solution: HeldSolution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
 
 /**
- * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
- * like, `describe`; arc lengths; an interval's forms and de Casteljau's construction; a B-spline
- * segment's Bézier form) and an exercise's prompt and grade, never solving one.
+ * What a view may ask of the core besides the frame's solutions (which answer the readers of their
+ * curve themselves: P, P', P'' at ū, samples, `describe`, arc lengths, an interval's forms and de
+ * Casteljau's construction): a B-spline segment's Bézier form, and an exercise's prompt and grade,
+ * never a solve.
  */
 export type CoreReader = Pick<
   SplineCore,
-  | 'evaluate'
-  | 'sample'
-  | 'describe'
-  | 'lengths'
-  | 'intervalLengths'
-  | 'pointsAtEqualLengths'
-  | 'overshoots'
   | 'exercise'
   | 'gradeExercise'
   | 'anyExercise'
@@ -57,8 +51,6 @@ export type CoreReader = Pick<
   | 'checkMakeItSo'
   | 'whichCurveAnswer'
   | 'makeItSoAnswer'
-  | 'forms'
-  | 'deCasteljau'
   | 'bsplineSegmentBezier'
 >;
 

@@ -1,5 +1,5 @@
 /**
- * The audio trace as numbers: from samples of the curve (core.sample of the Frame's solution) to
+ * The audio trace as numbers: from samples of the curve (solution.sample of the Frame's solution) to
  * what the sound does over time. Time runs with the parameter u; the pitch follows the chosen
  * quantity q (y(u), x'(u) or x''(u)) on an exponential scale, so that equal steps of q are equal
  * musical intervals:
@@ -45,7 +45,7 @@ function quantityAt(samples: Samples, quantity: TraceQuantity, k: number): numbe
 }
 
 /**
- * The schedule of `samples` (u ascending, as core.sample gives them) for `quantity`, over
+ * The schedule of `samples` (u ascending, as solution.sample gives them) for `quantity`, over
  * `part`; the knots u_i give the ticks. Null when the part has fewer than two samples.
  */
 export function traceSchedule(

@@ -1,7 +1,7 @@
 /**
  * The audio trace's controls: what the pitch follows (y, x' or x''), Play (also S on the canvas,
  * through context.playAudioTrace), the previous and next interval (also [ and ] here), Stop. A
- * play samples the frame's solution (core.sample, which reads it and solves nothing), makes the
+ * play samples the frame's solution (solution.sample, which reads it and solves nothing), makes the
  * schedule (audio-schedule.ts) and plays it (audio-player.ts) on one AudioContext, made on the
  * first play (a browser allows sound only after a click or a key). Nothing moves on screen while
  * it plays, so there is no motion for prefers-reduced-motion to stop.
@@ -113,7 +113,7 @@ class AudioView implements View {
       return;
     }
     const quantity = this.#quantity.value as TraceQuantity;
-    const samples = this.#context.core.sample(frame.solution, TRACE_SAMPLES_PER_INTERVAL);
+    const samples = frame.solution.sample(TRACE_SAMPLES_PER_INTERVAL);
     const schedule = traceSchedule(samples, frame.solution.knots, quantity, part);
     if (schedule === null) {
       setText(this.#status, this.#context.t('audio.noCurve'));

@@ -5,7 +5,7 @@
  * live region says what each edit did once the edit settles: after a drag or a run of key
  * repeats, not during it (the announcement waits until no new curve came for SETTLE_MS).
  *
- * The words come from the core's description of the frame's solution (core.describe, which reads
+ * The words come from the core's description of the frame's solution (solution.describe, which reads
  * the solution and solves nothing). Describing a long curve takes time (crossings are searched
  * between intervals), so the first curve is described at once and every later one once it has
  * settled, like the announcement: a drag costs no description per frame. The view keeps a copy of
@@ -81,7 +81,7 @@ class DescriptionView implements View {
     const described: Described = {
       state: frame.solvedState,
       solution: copySolution(frame.solution),
-      description: this.#context.core.describe(frame.solution),
+      description: frame.solution.describe(),
     };
     const text = curveText(this.#context.t, described);
     this.#summary.textContent = text.summary;

@@ -7,7 +7,7 @@
  * with its levels' numbers; and the uniform cubic B-spline's piece beside the interval with its
  * Bézier conversion (the 1/3, 2/3 rule).
  *
- * Everything comes from the core through the frame's solution (core.forms, core.deCasteljau,
+ * Everything comes from the core through the frame's solution (solution.forms, solution.deCasteljau,
  * core.bsplineSegmentBezier: readings of a solution, never a solve). KaTeX typesets the formulas
  * with MathML beside them, which screen readers read; each formula carries its exact numbers in
  * data-values.
@@ -154,14 +154,14 @@ class FormsPanel implements View {
     const interval = formsInterval(frame.state, solution.intervalCount);
     setProperty(this.#content, 'hidden', interval === null);
     if (interval === null) return;
-    const { t, core } = this.#context;
+    const { t } = this.#context;
     const next = interval + 1 < solution.pointCount ? interval + 1 : 0;
     setProperty(this.#intervalInput, 'max', String(solution.intervalCount - 1));
     if (this.#intervalInput.value !== String(interval) && document.activeElement !== this.#intervalInput)
       this.#intervalInput.value = String(interval);
     this.#setProse(this.#intervalRange, t('forms.intervalRange', { from: interval, to: next }));
 
-    const forms = core.forms(solution, interval);
+    const forms = solution.forms(interval);
     const oneSided = solution.incomingSlopes !== null;
     const { start, end, startSlope, endSlope } = forms.hermite;
     this.#show('hermite', hermiteTex(forms, next, oneSided), [...start, ...end, ...startSlope, ...endSlope]);
@@ -174,7 +174,7 @@ class FormsPanel implements View {
 
     const ubar = frame.state.formsUbar;
     this.#slider.show(ubar, t);
-    const construction = core.deCasteljau(solution, interval, ubar);
+    const construction = solution.deCasteljau(interval, ubar);
     this.#show('casteljauRule', deCasteljauRuleTex(ubar), [ubar]);
     this.#show('casteljauLevels', deCasteljauLevelsTex(construction), [
       ...construction.first.flat(),

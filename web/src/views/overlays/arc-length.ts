@@ -6,11 +6,10 @@
  * spaced. A legend gives the curve's length.
  */
 
+import type { HeldSolution } from '../../core';
 import { knotAt } from '../../core/curve-parts';
-import type { Solution } from '../../core/types';
 import { formatNumber } from '../../ui/format';
 import { overlayPalette } from '../../ui/palette';
-import type { CoreReader } from '../../view/frame';
 import type { CanvasLayer } from '../../view/layer';
 import { drawLabel, LABEL_FONT } from './overlay-support';
 
@@ -22,10 +21,10 @@ const RING_WIDTH_PX = 1.5;
 const LEGEND_OFFSET_PX = 12;
 
 /** The points of a solution, computed once per solution (a solution is immutable). */
-const cache = new WeakMap<Solution, { readonly equalLength: Float64Array; readonly equalU: Float64Array; readonly length: number }>();
+const cache = new WeakMap<HeldSolution, { readonly equalLength: Float64Array; readonly equalU: Float64Array; readonly length: number }>();
 
 /** Points at equal steps of u from u_0 to the last knot: each in its interval, at ū = (u - u_i)/h_i. */
-function pointsAtEqualU(core: CoreReader, solution: Solution): Float64Array {
+function pointsAtEqualU(solution: HeldSolution): Float64Array {
   const first = knotAt(solution, 0);
   const last = knotAt(solution, solution.intervalCount);
   const points = new Float64Array(2 * (STEPS + 1));
@@ -35,19 +34,19 @@ function pointsAtEqualU(core: CoreReader, solution: Solution): Float64Array {
     while (interval + 1 < solution.intervalCount && knotAt(solution, interval + 1) < u) interval += 1;
     const start = knotAt(solution, interval);
     const ubar = Math.min(Math.max((u - start) / (knotAt(solution, interval + 1) - start), 0), 1);
-    const { value } = core.evaluate(solution, interval, ubar);
+    const { value } = solution.evaluate(interval, ubar);
     points.set(value, 2 * k);
   }
   return points;
 }
 
-function pointsOf(core: CoreReader, solution: Solution) {
+function pointsOf(solution: HeldSolution) {
   let points = cache.get(solution);
   if (points === undefined) {
     points = {
-      equalLength: core.pointsAtEqualLengths(solution, STEPS),
-      equalU: pointsAtEqualU(core, solution),
-      length: core.lengths(solution).total,
+      equalLength: solution.pointsAtEqualLengths(STEPS),
+      equalU: pointsAtEqualU(solution),
+      length: solution.lengths().total,
     };
     cache.set(solution, points);
   }
@@ -57,7 +56,7 @@ function pointsOf(core: CoreReader, solution: Solution) {
 export const arcLengthLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
     if (!frame.state.overlays.arcLength || frame.solution.intervalCount === 0) return;
-    const { equalLength, equalU, length } = pointsOf(context.core, frame.solution);
+    const { equalLength, equalU, length } = pointsOf(frame.solution);
     const palette = overlayPalette(ctx.canvas);
     ctx.save();
     ctx.strokeStyle = palette.compare;

@@ -1,6 +1,6 @@
 /**
  * The curvature comb: at samples along the curve, a tooth along the normal whose length is the
- * signed curvature κ = (x'y'' - y'x'') / |P'|³ (derivatives in u, from core.sample). Teeth on the
+ * signed curvature κ = (x'y'' - y'x'') / |P'|³ (derivatives in u, from solution.sample). Teeth on the
  * outside of a bend, their tips joined, so a jump of curvature at a knot (finite differences,
  * cardinal) shows as a step in the outline and a C2 curve's outline bends smoothly through it.
  */
@@ -22,9 +22,9 @@ const OUTLINE_WIDTH_PX = 1.25;
 const TOOTH_WIDTH_PX = 1;
 
 export const combLayer: CanvasLayer = {
-  draw(ctx, frame, transform, context) {
+  draw(ctx, frame, transform) {
     if (!frame.state.overlays.comb) return;
-    const samples = samplesOf(context.core, frame.solution);
+    const samples = samplesOf(frame.solution);
     const count = samples.u.length;
     const speed = new Float64Array(count);
     const curvature = new Float64Array(count);

@@ -65,7 +65,7 @@ export const compareLayer: CanvasLayer = {
     ctx.setLineDash([]);
     // The label at the middle of the middle interval, on the compared curve.
     const middle = Math.floor(solution.intervalCount / 2);
-    const point = context.core.evaluate(solution, middle, MIDDLE_UBAR).value;
+    const point = solution.evaluate(middle, MIDDLE_UBAR).value;
     const [sx, sy] = transform.toScreen(point[0], point[1]);
     ctx.font = LABEL_FONT;
     const label = drawLabel(

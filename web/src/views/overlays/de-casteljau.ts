@@ -2,7 +2,7 @@
  * De Casteljau's construction on the canvas while the Forms panel is open: on the interval the
  * panel shows, the control polygon B0 B1 B2 B3, the first level (three points on its legs, at ū),
  * the second (two points), and the point P(ū) they end on, computed by the core
- * (core.deCasteljau) from the frame's solution; it moves with the panel's ū slider.
+ * (solution.deCasteljau) from the frame's solution; it moves with the panel's ū slider.
  */
 
 import type { Vec2 } from '../../core/types';
@@ -57,7 +57,7 @@ export const deCasteljauLayer: CanvasLayer = {
       publishLabelBoxes(ctx.canvas, DE_CASTELJAU_LABELS, []);
       return;
     }
-    const construction = context.core.deCasteljau(solution, interval, state.formsUbar);
+    const construction = solution.deCasteljau(interval, state.formsUbar);
     const { control, first, second, point } = construction;
     const palette = overlayPalette(ctx.canvas);
     ctx.save();

@@ -20,7 +20,7 @@ export const evaluationPointLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
     const target = evaluationTarget(frame.state, { state: frame.solvedState, solution: frame.solution });
     if (target === null) return;
-    const point = context.core.evaluate(frame.solution, target.interval, target.ubar);
+    const point = frame.solution.evaluate(target.interval, target.ubar);
     const [sx, sy] = transform.toScreen(point.value[0], point.value[1]);
     const palette = overlayPalette(ctx.canvas);
     ctx.save();

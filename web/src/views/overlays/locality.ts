@@ -8,10 +8,10 @@
  * knots); any other change of the curve (a method, a parameter, the number of points) ends it
  * without shading. The memory is kept per app instance, keyed by its store. A frame's Solution
  * lives only until the next frame's solve, so while the overlay is on the memory keeps a copy of
- * the curve last drawn, which becomes the baseline when a gesture begins.
+ * the curve last drawn and its samples, which become the baseline when a gesture begins.
  */
 
-import { copySolution } from '../../core';
+import { copySolution, type HeldSolution, type Samples } from '../../core';
 import type { Solution, Vec2 } from '../../core/types';
 import type { EditorState } from '../../state/state';
 import type { Store } from '../../state/store';
@@ -22,11 +22,17 @@ import type { Frame } from '../../view/frame';
 import type { CanvasLayer } from '../../view/layer';
 import { drawLabel, LABEL_FONT, samplesOf, traceCurve, traceInterval } from './overlay-support';
 
+/** A curve as drawn: a copy of its solution (for its outline) and its samples (for how far it moved since). */
+interface DrawnCurve {
+  readonly solution: Solution;
+  readonly samples: Samples;
+}
+
 interface LocalityMemory {
-  /** The solved state and a copy of its solution (null while the overlay is off), as last drawn. */
-  last: { readonly state: EditorState; readonly solution: Solution | null };
+  /** The solved state and its curve (null while the overlay is off), as last drawn. */
+  last: { readonly state: EditorState; readonly curve: DrawnCurve | null };
   /** The curve when the current gesture began, or null. */
-  baseline: Solution | null;
+  baseline: DrawnCurve | null;
   /** What the current gesture changes, e.g. "point 3"; null when there is none. */
   gesture: string | null;
 }
@@ -84,10 +90,15 @@ function changeOf(before: EditorState, after: EditorState): string | null {
   return changes.length === 1 ? (changes[0] ?? RESET) : RESET;
 }
 
+/** `solution` as drawn now, kept beyond its solver's next solve. */
+function drawnCurve(solution: HeldSolution): DrawnCurve {
+  return { solution: copySolution(solution), samples: samplesOf(solution) };
+}
+
 /** Follows the gestures of one app instance from frame to frame. */
 function remember(store: Store, frame: Frame): LocalityMemory {
   let memory = memories.get(store);
-  const last = { state: frame.solvedState, solution: frame.state.overlays.locality ? copySolution(frame.solution) : null };
+  const last = { state: frame.solvedState, curve: frame.state.overlays.locality ? drawnCurve(frame.solution) : null };
   if (memory === undefined) {
     memory = { last, baseline: null, gesture: null };
     memories.set(store, memory);
@@ -98,7 +109,7 @@ function remember(store: Store, frame: Frame): LocalityMemory {
     memory.baseline = null;
     memory.gesture = null;
   } else if (change !== null && change !== memory.gesture) {
-    memory.baseline = memory.last.solution;
+    memory.baseline = memory.last.curve;
     memory.gesture = change;
   }
   memory.last = last;
@@ -110,9 +121,9 @@ export const localityLayer: CanvasLayer = {
     const memory = remember(context.store, frame);
     const baseline = memory.baseline;
     const current = frame.solution;
-    if (!frame.state.overlays.locality || baseline === null || baseline.intervalCount !== current.intervalCount) return;
-    const before = samplesOf(context.core, baseline);
-    const now = samplesOf(context.core, current);
+    if (!frame.state.overlays.locality || baseline === null || baseline.solution.intervalCount !== current.intervalCount) return;
+    const before = baseline.samples;
+    const now = samplesOf(current);
     const moved = new Float64Array(current.intervalCount);
     for (let k = 0; k < now.u.length && k < before.u.length; k += 1) {
       const interval = now.interval[k] ?? 0;
@@ -143,7 +154,7 @@ export const localityLayer: CanvasLayer = {
     ctx.strokeStyle = palette.label;
     ctx.setLineDash(GHOST_DASH);
     ctx.beginPath();
-    traceCurve(ctx, baseline, transform);
+    traceCurve(ctx, baseline.solution, transform);
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.globalAlpha = 1;
@@ -151,7 +162,7 @@ export const localityLayer: CanvasLayer = {
     if (current.intervalCount <= LABEL_LIMIT) {
       for (let interval = 0; interval < current.intervalCount; interval += 1) {
         const share = (moved[interval] ?? 0) / largest;
-        const middle = context.core.evaluate(current, interval, MIDDLE_UBAR).value;
+        const middle = current.evaluate(interval, MIDDLE_UBAR).value;
         const [sx, sy] = transform.toScreen(middle[0], middle[1]);
         drawLabel(
           ctx,

@@ -3,12 +3,11 @@
  * exact Bézier path of a curve's intervals, and the core's samples of a solution, computed once
  * per solution (a solution is immutable, so a WeakMap keyed by it never goes stale).
  */
-import type { Samples } from '../../core';
+import type { HeldSolution, Samples } from '../../core';
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution } from '../../core/types';
 import { type LabelBox, placeLabel, stackedPlaces } from '../../ui/label-boxes';
 import type { ViewTransform } from '../../ui/view-transform';
-import type { CoreReader } from '../../view/frame';
 
 /** Adds interval `interval` of `bezier` (B0..B3 per interval) to the current path. */
 export function traceInterval(
@@ -45,13 +44,13 @@ function samplesPerInterval(intervalCount: number): number {
   return Math.max(1, Math.min(MAX_SAMPLES_PER_INTERVAL, Math.floor(TOTAL_SAMPLES / Math.max(1, intervalCount))));
 }
 
-const sampleCache = new WeakMap<Solution, Samples>();
+const sampleCache = new WeakMap<HeldSolution, Samples>();
 
-/** core.sample(solution, samplesPerInterval(...)), computed once per solution. */
-export function samplesOf(core: CoreReader, solution: Solution): Samples {
+/** solution.sample(samplesPerInterval(...)), computed once per solution. */
+export function samplesOf(solution: HeldSolution): Samples {
   let samples = sampleCache.get(solution);
   if (samples === undefined) {
-    samples = core.sample(solution, samplesPerInterval(solution.intervalCount));
+    samples = solution.sample(samplesPerInterval(solution.intervalCount));
     sampleCache.set(solution, samples);
   }
   return samples;

@@ -20,7 +20,7 @@ export const overshootLayer: CanvasLayer = {
     const palette = overlayPalette(ctx.canvas);
     ctx.save();
     ctx.font = LABEL_FONT;
-    for (const { interval, point, beyond } of context.core.overshoots(frame.solution)) {
+    for (const { interval, point, beyond } of frame.solution.overshoots()) {
       const [sx, sy] = transform.toScreen(point[0], point[1]);
       const data = frame.solvedState.points;
       const [start, end] = [data[interval], data[interval + 1]];

@@ -7,10 +7,10 @@
  * (the core's Gauss–Legendre, for the rows on screen). Each cell carries the exact value in data-value.
  */
 
+import type { HeldSolution } from '../../core';
 import { NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL } from '../../core/layout';
-import type { Solution } from '../../core/types';
 import { element, largestMagnitude, NumberCell, setText, withSubscripts } from '../../ui/cells';
-import type { CoreReader, ViewFactory } from '../../view/frame';
+import type { ViewFactory } from '../../view/frame';
 import { createTablePanel, panelTable } from './table-panel';
 import { columnHeader, type VirtualRow } from './virtual-rows';
 
@@ -74,8 +74,9 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
     selectableRows: (latest) => latest?.solution.intervalCount ?? 0,
     rowCount: (frame) => frame.solution.intervalCount,
     draw: (frame) => {
-      const { coefficients, pointCount } = frame.solution;
-      const lengthOf = lengthsInChunks(context.core, frame.solution);
+      const { solution } = frame;
+      const { pointCount } = solution;
+      const lengthOf = lengthsInChunks(solution);
       return (row, index) => {
         if (row.index !== index) {
           row.index = index;
@@ -83,10 +84,13 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
           setText(row.label, String(index));
           row.label.title = t('coefficients.rowTitle', { from: String(index), to: String(index + 1 < pointCount ? index + 1 : 0) });
         }
+        // The length first: its core call may grow wasm memory, which detaches any view of it read
+        // before, so the coefficients are read after it, and again for every row.
+        row.length.set(lengthOf(index));
+        const coefficients = solution.coefficients;
         const offset = NUMBERS_PER_INTERVAL * index;
         const scales = [0, 1].map((axis) => largestMagnitude(coefficients, offset + axis, 2, COEFFICIENT_COUNT));
         for (const [k, cell] of row.cells.entries()) cell.set(coefficients[offset + k] ?? null, scales[k % 2]);
-        row.length.set(lengthOf(index));
       };
     },
   });
@@ -104,13 +108,13 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
 const LENGTH_CHUNK = 16;
 
 /** L_i of the rows a frame draws, read from the core LENGTH_CHUNK intervals at a time from the first row that needs them (the rows come in order: one call for a screen of rows). */
-function lengthsInChunks(core: CoreReader, solution: Solution): (interval: number) => number {
+function lengthsInChunks(solution: HeldSolution): (interval: number) => number {
   let from = 0;
   let chunk: Float64Array = new Float64Array(0);
   return (interval) => {
     if (interval < from || interval >= from + chunk.length) {
       from = interval;
-      chunk = core.intervalLengths(solution, from, Math.min(from + LENGTH_CHUNK, solution.intervalCount));
+      chunk = solution.intervalLengths(from, Math.min(from + LENGTH_CHUNK, solution.intervalCount));
     }
     return chunk[interval - from] ?? Number.NaN;
   };

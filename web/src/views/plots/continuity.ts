@@ -6,9 +6,8 @@
  * differences and cardinal curves and is continuous for the C2 family, whose natural ends have
  * x'' = 0.
  */
-import type { Samples, Solution } from '../../core';
+import type { HeldSolution, Samples } from '../../core';
 import type { CurvePoint } from '../../core/types';
-import type { CoreReader } from '../../view/frame';
 
 /** x and y, and their first and second derivatives in u, at one parameter value. */
 export interface CurveSample {
@@ -68,12 +67,12 @@ function sampleAt(sampled: Samples, k: number): CurveSample {
 }
 
 /**
- * The plotted data of `solution`: core.sample along every interval (each from ū = 0, the last one
- * also at ū = 1) and core.evaluate at the end of every other interval. Past MAX_JOINS intervals:
- * one run along the curve, core.evaluate at the start of about TOTAL_SAMPLES evenly spread
+ * The plotted data of `solution`: solution.sample along every interval (each from ū = 0, the last
+ * one also at ū = 1) and solution.evaluate at the end of every other interval. Past MAX_JOINS
+ * intervals: one run along the curve, solution.evaluate at the start of about TOTAL_SAMPLES evenly spread
  * intervals and at the end of the last.
  */
-export function continuityData(core: CoreReader, solution: Solution): ContinuityData {
+export function continuityData(solution: HeldSolution): ContinuityData {
   const count = solution.intervalCount;
   const knots = toArray(solution.knots);
   const closed = count === solution.pointCount;
@@ -81,14 +80,14 @@ export function continuityData(core: CoreReader, solution: Solution): Continuity
     const stride = Math.ceil(count / TOTAL_SAMPLES);
     const samples: CurveSample[] = [];
     for (let interval = 0; interval < count; interval += stride)
-      samples.push(fromCurvePoint(knots[interval] ?? Number.NaN, core.evaluate(solution, interval, 0)));
-    const end = fromCurvePoint(knots[count] ?? Number.NaN, core.evaluate(solution, count - 1, 1));
+      samples.push(fromCurvePoint(knots[interval] ?? Number.NaN, solution.evaluate(interval, 0)));
+    const end = fromCurvePoint(knots[count] ?? Number.NaN, solution.evaluate(count - 1, 1));
     samples.push(end);
     const start = samples[0] ?? end;
     return { knots, runs: [{ firstInterval: 0, lastInterval: count - 1, samples }], joins: [], ends: closed ? null : { start, end } };
   }
   const perInterval = Math.max(1, Math.floor(TOTAL_SAMPLES / count));
-  const sampled = core.sample(solution, perInterval);
+  const sampled = solution.sample(perInterval);
   const last = sampled.u.length - 1;
   const ends = closed ? null : { start: sampleAt(sampled, 0), end: sampleAt(sampled, last) };
   const runs = Array.from({ length: count }, (_, interval) => ({
@@ -98,11 +97,9 @@ export function continuityData(core: CoreReader, solution: Solution): Continuity
   }));
   for (let k = 0; k < sampled.u.length; k += 1) runs[sampled.interval[k] ?? 0]?.samples.push(sampleAt(sampled, k));
   // The end of each interval, the limit from the left: evaluated, but for the last interval,
-  // whose end core.sample gives.
+  // whose end solution.sample gives.
   const intervalEnds = Array.from({ length: count }, (_, interval) =>
-    interval + 1 < count
-      ? fromCurvePoint(knots[interval + 1] ?? Number.NaN, core.evaluate(solution, interval, 1))
-      : sampleAt(sampled, last),
+    interval + 1 < count ? fromCurvePoint(knots[interval + 1] ?? Number.NaN, solution.evaluate(interval, 1)) : sampleAt(sampled, last),
   );
   for (let interval = 0; interval + 1 < count; interval += 1) {
     const end = intervalEnds[interval];

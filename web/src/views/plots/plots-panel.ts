@@ -104,7 +104,7 @@ class PlotsPanel implements View {
     const data =
       plotted?.solution === frame.solution && element.continuityData !== undefined
         ? element.continuityData
-        : continuityData(this.#context.core, frame.solution);
+        : continuityData(frame.solution);
     this.#plotted = { solution: frame.solution, selection, coordinate };
     element.continuityData = data;
     for (const [k, caption] of this.#captions.entries()) setText(caption, PLOTS[k]?.title(coordinate) ?? '');

@@ -183,13 +183,12 @@ class StepperPanel implements View {
   /** The numbers come from the solved state; ū from the current one. */
   #input(frame: Frame): StepInput {
     const solution = frame.solution;
-    const core = this.#context.core;
     return {
       t: this.#context.t,
       state: frame.solvedState,
       solution,
       ubar: ubarOf(frame.state.step),
-      evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
+      evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
     };
   }
 
