@@ -64,6 +64,7 @@ impl TridiagonalSystem {
 
     /// The significant digits of the largest slopes that the error bound guarantees,
     /// ⌊-log10 [`Self::relative_error_bound`]⌋ within 0 ..= [`MAX_TRUSTED_DIGITS`].
+    #[must_use]
     pub fn trusted_digits(&self) -> u32 {
         trusted_digits_of(self.relative_error_bound())
     }

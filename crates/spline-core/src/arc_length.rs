@@ -35,11 +35,13 @@ impl Hermite {
     /// |dP/du| du = |dP/dū| dū). The 8-point Gauss–Legendre rule, each panel halved until the two
     /// halves agree with the whole to 1e-13 relative; exact for a straight segment at constant
     /// speed, and accurate near a cusp, where the speed is not smooth.
+    #[must_use]
     pub fn length(&self) -> f64 {
         self.length_to(1.0)
     }
 
     /// The length of the curve from ū = 0 to `ubar`, ∫₀^ū |dP/dū| dū, as [`Hermite::length`].
+    #[must_use]
     pub fn length_to(&self, ubar: f64) -> f64 {
         let speed = |t: f64| self.speed_in_ubar(t);
         let whole = gauss_legendre(&speed, 0.0, ubar);
@@ -51,6 +53,7 @@ impl Hermite {
     /// The ū in [0, 1] at which the length from ū = 0 is `length` (clamped to the interval's own):
     /// Newton's method on length_to(ū) - length, whose derivative is the speed |dP/dū|, kept in a
     /// bracket that it halves where a step would leave it (at a cusp the speed is 0).
+    #[must_use]
     pub fn ubar_at_length(&self, length: f64) -> f64 {
         let total = self.length();
         if length <= 0.0 || total <= 0.0 {

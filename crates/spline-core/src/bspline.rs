@@ -45,6 +45,7 @@ pub const BSPLINE_TO_BEZIER: Basis = [
 ];
 
 /// The minimum number of control points of the uniform cubic B-spline, open or closed.
+#[must_use]
 pub fn bspline_min_points(closed: bool) -> usize {
     if closed {
         MIN_POINTS_BSPLINE_CLOSED
@@ -55,6 +56,7 @@ pub fn bspline_min_points(closed: bool) -> usize {
 
 /// The control points D_k .. D_{k+3} of segment k (indices modulo n, for a closed curve).
 /// `points` must have at least [`MIN_POINTS_BSPLINE_CLOSED`] points and k < n.
+#[must_use]
 pub fn bspline_segment_points(points: &[DVec2], k: usize) -> [DVec2; 4] {
     core::array::from_fn(|j| points[(k + j) % points.len()])
 }

@@ -38,45 +38,53 @@ pub struct Curve {
 
 impl Curve {
     /// Every number, in the order of the type's documentation.
+    #[must_use]
     pub fn numbers(&self) -> &[f64] {
         &self.numbers
     }
 
     /// u_0 < u_1 < ...: n knots open, n + 1 closed.
+    #[must_use]
     pub fn knots(&self) -> &[f64] {
         &self.numbers[..self.knot_count]
     }
 
     /// m_i = dP/du at each knot, interleaved (a closed curve has n slopes); m_i⁺ for
     /// Kochanek–Bartels.
+    #[must_use]
     pub fn slopes(&self) -> &[f64] {
         &self.numbers[self.knot_count..self.incoming_start()]
     }
 
     /// Kochanek–Bartels's m_i⁻ at each knot, interleaved; `None` for a method with one slope per
     /// knot.
+    #[must_use]
     pub fn incoming_slopes(&self) -> Option<&[f64]> {
         (self.incoming_count > 0)
             .then(|| &self.numbers[self.incoming_start()..self.coefficients_start()])
     }
 
     /// a0..a3 of each interval, interleaved.
+    #[must_use]
     pub fn coefficients(&self) -> &[f64] {
         &self.numbers[self.coefficients_start()..]
     }
 
     /// The number of intervals: n - 1 open, n closed.
+    #[must_use]
     pub fn interval_count(&self) -> usize {
         self.knot_count - 1
     }
 
     /// The significant digits of the C2 slopes that the error bound guarantees (see
     /// [`crate::TridiagonalSystem::trusted_digits`]); none for the local methods.
+    #[must_use]
     pub fn trusted_digits(&self) -> Option<u32> {
         self.trusted_digits
     }
 
     /// The curve of a spline solved with its system, laid out the same way.
+    #[must_use]
     pub fn of_spline(spline: &Spline) -> Self {
         let incoming = spline.incoming_slopes.as_deref();
         let mut curve = Self::zeroed(spline.knots.len(), spline.slopes.len(), incoming.is_some());

@@ -27,6 +27,7 @@ pub enum Axis {
 
 impl Axis {
     /// `"x"` or `"y"`.
+    #[must_use]
     pub fn code(self) -> &'static str {
         match self {
             Self::X => "x",
@@ -35,6 +36,7 @@ impl Axis {
     }
 
     /// This coordinate of `vector`.
+    #[must_use]
     pub fn of(self, vector: DVec2) -> f64 {
         match self {
             Self::X => vector.x,
@@ -202,6 +204,7 @@ pub const MAX_CROSSINGS: usize = 64;
 pub const MAX_COMPARISONS: u32 = 2_000_000;
 
 /// Describes a solved spline (see [`describe_intervals`]).
+#[must_use]
 pub fn describe(spline: &Spline, closed: bool) -> Description {
     describe_intervals(&spline.intervals, closed)
 }
@@ -209,6 +212,7 @@ pub fn describe(spline: &Spline, closed: bool) -> Description {
 /// Where coordinate `axis` of each interval leaves the range of its two points, at most once per
 /// interval, in order: the [`Description::overshoots`] of [`describe_intervals`] for one
 /// coordinate, without the rest of the description. For a function y(x), the overshoots in y.
+#[must_use]
 pub fn overshoots(intervals: &[Hermite], axis: Axis) -> Vec<Overshoot> {
     let mut found = Description::default();
     for (index, hermite) in intervals.iter().enumerate() {
@@ -219,6 +223,7 @@ pub fn overshoots(intervals: &[Hermite], axis: Axis) -> Vec<Overshoot> {
 
 /// Describes the curve made of `intervals` (the last one joining the first when `closed`).
 /// O(n) but for the crossings, which test the pairs of intervals whose bounding boxes overlap.
+#[must_use]
 pub fn describe_intervals(intervals: &[Hermite], closed: bool) -> Description {
     let mut description = Description::default();
     for (index, hermite) in intervals.iter().enumerate() {

@@ -107,6 +107,7 @@ pub enum SplineError {
 
 impl SplineError {
     /// A stable kebab-case name for programs and tests, e.g. `"coincident-points"`.
+    #[must_use]
     pub fn code(&self) -> &'static str {
         match self {
             Self::TooFewPoints { .. } => "too-few-points",
@@ -132,6 +133,7 @@ impl SplineError {
     }
 
     /// The sentence for students, with `{index}`, `{next}`, `{needed}` and `{got}` placeholders.
+    #[must_use]
     pub fn template(&self) -> &'static str {
         match self {
             Self::TooFewPoints { .. } => "This curve needs at least {needed} points; it has {got}.",
@@ -157,6 +159,7 @@ impl SplineError {
     }
 
     /// The offending index, where the error has one (a point, a knot or an end slope).
+    #[must_use]
     pub fn index(&self) -> Option<usize> {
         match *self {
             Self::NonFiniteCoordinate { index }
@@ -174,6 +177,7 @@ impl SplineError {
     }
 
     /// The values of the `{next}`, `{needed}` and `{got}` placeholders, where the error has them.
+    #[must_use]
     pub fn details(&self) -> [Option<usize>; 3] {
         match *self {
             Self::TooFewPoints { needed, got }

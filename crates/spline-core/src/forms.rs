@@ -30,6 +30,7 @@ pub struct HermiteForm {
 
 impl HermiteForm {
     /// The column G_H = (P_i, P_{i+1}, m_i, m_{i+1}).
+    #[must_use]
     pub fn column(&self) -> [DVec2; 4] {
         [self.start, self.end, self.start_slope, self.end_slope]
     }
@@ -38,6 +39,7 @@ impl HermiteForm {
 /// The Hermite matrix: a = M_H(h) G_H for G_H = (P_i, P_{i+1}, m_i, m_{i+1}), the coefficients of
 /// MATH.md as a matrix: a0 = P_i, a1 = h m_i, a2 = -3 P_i + 3 P_{i+1} - 2h m_i - h m_{i+1},
 /// a3 = 2 P_i - 2 P_{i+1} + h m_i + h m_{i+1}.
+#[must_use]
 pub fn hermite_to_power(h: f64) -> Basis {
     [
         [1.0, 0.0, 0.0, 0.0],
@@ -68,6 +70,7 @@ pub const POWER_TO_BEZIER: Basis = [
 
 /// B = M_HB(h) G_H: B0 = P_i, B1 = P_i + h m_i/3, B2 = P_{i+1} - h m_{i+1}/3, B3 = P_{i+1}
 /// (MATH.md, "Equivalent cubic Bézier"); it equals M_B⁻¹ M_H(h).
+#[must_use]
 pub fn hermite_to_bezier(h: f64) -> Basis {
     let third = h / 3.0;
     [
@@ -80,6 +83,7 @@ pub fn hermite_to_bezier(h: f64) -> Basis {
 
 /// The inverse of [`hermite_to_bezier`]: P_i = B0, P_{i+1} = B3, m_i = 3(B1 - B0)/h,
 /// m_{i+1} = 3(B3 - B2)/h (h > 0).
+#[must_use]
 pub fn bezier_to_hermite(h: f64) -> Basis {
     let scale = 3.0 / h;
     [
@@ -91,6 +95,7 @@ pub fn bezier_to_hermite(h: f64) -> Basis {
 }
 
 /// M G: out_k = Σ_j M[k][j] G_j, for x and y alike.
+#[must_use]
 pub fn apply(matrix: &Basis, column: [DVec2; 4]) -> [DVec2; 4] {
     matrix.map(|row| {
         row.iter()
@@ -100,6 +105,7 @@ pub fn apply(matrix: &Basis, column: [DVec2; 4]) -> [DVec2; 4] {
 }
 
 /// The product A B: (A B)[k][j] = Σ_l A[k][l] B[l][j].
+#[must_use]
 pub fn multiply(a: &Basis, b: &Basis) -> Basis {
     a.map(|row| core::array::from_fn(|j| (0..4).map(|l| row[l] * b[l][j]).sum()))
 }
@@ -109,6 +115,7 @@ impl Hermite {
     /// P_i = a0, P_{i+1} = a0 + a1 + a2 + a3, m_i = a1/h, m_{i+1} = (a1 + 2 a2 + 3 a3)/h (the
     /// value and dP/du = (a1 + 2 a2 ū + 3 a3 ū²)/h at ū = 0 and 1). Read from the cubic itself,
     /// so it names the slopes the interval really starts and ends with.
+    #[must_use]
     pub fn hermite_form(&self) -> HermiteForm {
         let [a0, a1, a2, a3] = self.a;
         HermiteForm {
@@ -135,6 +142,7 @@ pub struct DeCasteljau {
 
 /// De Casteljau's construction of B(t) on `bezier` (see [`DeCasteljau`]); t outside [0, 1]
 /// extrapolates the same cubic.
+#[must_use]
 pub fn de_casteljau(bezier: [DVec2; 4], t: f64) -> DeCasteljau {
     let between = |a: DVec2, b: DVec2| (1.0 - t) * a + t * b;
     let [b0, b1, b2, b3] = bezier;

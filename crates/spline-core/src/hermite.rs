@@ -29,6 +29,7 @@ impl Hermite {
     /// m_{i+1} = `end_slope` (dP/du) and length h = h_i in u:
     /// a0 = P_i, a1 = m_i h, a2 = 3(P_{i+1} - P_i) - 2 m_i h - m_{i+1} h, a3 = 2(P_i - P_{i+1}) + m_i h + m_{i+1} h.
     #[inline]
+    #[must_use]
     pub fn new(start: DVec2, end: DVec2, start_slope: DVec2, end_slope: DVec2, h: f64) -> Self {
         let delta = end - start;
         let (start_tangent, end_tangent) = (start_slope * h, end_slope * h);
@@ -42,6 +43,7 @@ impl Hermite {
 
     /// P, dP/du and d²P/du² at ū (ū in [0, 1] on the interval; other values extrapolate the cubic):
     /// P = a0 + a1 ū + a2 ū² + a3 ū³, dP/du = (a1 + 2 a2 ū + 3 a3 ū²)/h, d²P/du² = (2 a2 + 6 a3 ū)/h².
+    #[must_use]
     pub fn evaluate(&self, ubar: f64) -> HermitePoint {
         let [a0, a1, a2, a3] = self.a;
         HermitePoint {
@@ -55,6 +57,7 @@ impl Hermite {
     /// The exact cubic Bézier of the interval, for drawing: B0 = P_i, B1 = P_i + h m_i/3,
     /// B2 = P_{i+1} - h m_{i+1}/3, B3 = P_{i+1}; from the coefficients B1 = a0 + a1/3,
     /// B2 = a0 + (2 a1 + a2)/3 and B3 = a0 + a1 + a2 + a3.
+    #[must_use]
     pub fn bezier(&self) -> [DVec2; 4] {
         let [a0, a1, a2, a3] = self.a;
         [

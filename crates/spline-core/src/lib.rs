@@ -17,6 +17,8 @@
 //! assert_eq!(spline.intervals.len(), 2);
 //! ```
 #![forbid(unsafe_code)]
+// Every pure function and constructor says that its result is the point of calling it, as glam's do.
+#![warn(clippy::must_use_candidate)]
 
 mod accuracy;
 mod arc_length;

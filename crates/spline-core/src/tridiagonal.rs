@@ -94,6 +94,7 @@ impl TridiagonalSystem {
 
     /// The solution m of A m = d: [`ThomasSteps::solution`] for an open system,
     /// [`CyclicCorrection::solution`] (m = y - factor z) for a cyclic one.
+    #[must_use]
     pub fn solution(&self) -> &[DVec2] {
         match &self.steps.cyclic {
             Some(correction) => &correction.solution,

@@ -21,6 +21,7 @@ pub struct TensionContinuityBias {
 
 impl TensionContinuityBias {
     /// The cardinal spline's knot: tension c, continuity and bias 0.
+    #[must_use]
     pub const fn cardinal(tension: f64) -> Self {
         Self {
             tension,

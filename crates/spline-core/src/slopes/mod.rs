@@ -65,6 +65,7 @@ pub enum Method {
 impl Method {
     /// The fewest points this method needs: [`MIN_POINTS_CLOSED`] for any closed curve, otherwise
     /// [`MIN_POINTS_NOT_A_KNOT`] for not-a-knot and [`MIN_POINTS_OPEN`] for the others.
+    #[must_use]
     pub fn min_points(&self, closed: bool) -> usize {
         match (closed, self) {
             (true, _) => MIN_POINTS_CLOSED,
@@ -75,6 +76,7 @@ impl Method {
 
     /// Whether the method interpolates a function y(x) only (monotone and Akima): its slopes
     /// need [`crate::Parametrization::FunctionOfX`].
+    #[must_use]
     pub fn is_for_functions_only(&self) -> bool {
         matches!(self, Method::Monotone | Method::Akima)
     }
