@@ -12,15 +12,25 @@
  *   app    mount, boot, element, embed                 everything
  *   cli    the command line                            messages, core
  *
+ * A relative import is resolved as TypeScript's bundler resolution does (the path itself, then
+ * `.ts`, `/index.ts`, and `.js` standing for `.ts`); one that names no file breaks the rule too,
+ * since the check cannot place it. The one exception is the wasm-bindgen output (core/wasm/),
+ * which scripts/bootstrap.mjs writes and which may not be built yet. Package imports are tsc's.
+ *
  * Prints each broken rule with the importing file and the import, and exits 1 if there is one.
  * Imports are read from the source text (static `import … from`, `export … from`, side-effect
  * `import '…'` and `import('…')`), which is all web/src uses.
+ *
+ *   node scripts/check-layers.mjs            checks web/src
+ *   node scripts/check-layers.mjs DIR        checks DIR laid out as web/src (tests/layers.test.ts)
  */
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
-import { dirname, join, normalize, relative, sep } from 'node:path';
+import { dirname, join, normalize, relative, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-const SOURCE_ROOT = fileURLToPath(new URL('../web/src/', import.meta.url));
+const SOURCE_ROOT = process.argv[2] === undefined ? fileURLToPath(new URL('../web/src/', import.meta.url)) : resolve(process.argv[2]);
+/** The folder, relative to the source root, that scripts/bootstrap.mjs fills with wasm-bindgen's output. */
+const GENERATED_DIR = join('core', 'wasm');
 
 /** Each layer and the layers it may import, besides itself. */
 const ALLOWED = {
@@ -53,12 +63,21 @@ function placeOf(file) {
   return { layer, part: layer === 'views' ? `views/${part}` : layer };
 }
 
-/** The source file an import names, or null for packages, styles and the wasm module. */
+/**
+ * The file a relative import names: a path under the source root, or null when it names no file.
+ * Candidates in TypeScript's order: the path, `.ts` added, `/index.ts`, and `x.js` read as `x.ts`.
+ * An import into the generated wasm folder resolves by its path alone (see GENERATED_DIR).
+ */
 function resolveImport(fromFile, specifier) {
-  if (!specifier.startsWith('.')) return null;
   const base = normalize(join(dirname(fromFile), specifier.split('?')[0]));
-  const candidates = [base, `${base}.ts`, join(base, 'index.ts')];
-  return candidates.find((candidate) => candidate.endsWith('.ts') && existsSync(candidate)) ?? null;
+  if (relative(SOURCE_ROOT, base).startsWith(`${GENERATED_DIR}${sep}`)) return base;
+  const candidates = [base, `${base}.ts`, join(base, 'index.ts'), base.replace(/\.js$/, '.ts')];
+  return candidates.find((candidate) => existsSync(candidate) && statSync(candidate).isFile()) ?? null;
+}
+
+/** Whether an import is a path (resolved and checked here) rather than a package (left to tsc). */
+function isPathImport(specifier) {
+  return specifier.startsWith('.');
 }
 
 function importsOf(file) {
@@ -76,10 +95,17 @@ for (const file of files) {
     problems.push(`${relative(SOURCE_ROOT, file)} is in no layer (put it under ${Object.keys(ALLOWED).join(', ')})`);
     continue;
   }
-  for (const specifier of importsOf(file)) {
+  for (const specifier of importsOf(file).filter(isPathImport)) {
     const target = resolveImport(file, specifier);
-    if (target === null) continue;
-    graph.get(file)?.push(target);
+    if (target === null) {
+      problems.push(`${relative(SOURCE_ROOT, file)} imports ${specifier}, which names no file: the check cannot place it in a layer`);
+      continue;
+    }
+    if (relative(SOURCE_ROOT, target).split(sep)[0] === '..') {
+      problems.push(`${relative(SOURCE_ROOT, file)} imports ${specifier}, which is outside the source tree: no layer may import it`);
+      continue;
+    }
+    if (graph.has(target)) graph.get(file)?.push(target);
     const to = placeOf(relative(SOURCE_ROOT, target));
     const sameLayer = to.layer === from.layer;
     const allowed = sameLayer ? from.layer !== 'views' || to.part === from.part : ALLOWED[from.layer].includes(to.layer);
