@@ -12,7 +12,8 @@
  * posts each graded attempt to the same origin as `{ type: 'spline-lab:result', exercise, seed,
  * correct, attempts, answer, diagnosis }` (the fields of the element's `spline-lab:result` event).
  * The embed never writes its own hash or history
- * (that would add entries to the host page's Back button) nor local storage.
+ * (that would add entries to the host page's Back button) nor local storage, but for the
+ * exercise's progress (state/progress.ts: a reload gives no attempt back).
  */
 
 import { loadSplineCore } from '../core';

@@ -9,10 +9,12 @@
  */
 import { type Solution, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
-import { exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
+import { type ExerciseResult, exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
+import { keepProgress, openProgressStorage, type ProgressKeeper, resumeProgress } from '../state/progress';
 import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
+import { RESULT_EVENT_TYPE } from '../ui/share-links';
 import type { ActionSlot, Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
 import { presentation } from './presentation';
 
@@ -39,6 +41,16 @@ export interface MountOptions {
   readonly language?: Language;
   /** Called after each frame is rendered (e.g. to write the URL). */
   readonly onFrame?: (frame: Frame) => void;
+  /**
+   * Where each exercise's progress is kept and found again (state/progress.ts): default local
+   * storage; null keeps nothing beyond the page. A SCORM package keeps it in the LMS (app/scorm.ts).
+   */
+  readonly progress?: ProgressKeeper | null;
+  /**
+   * Called with each graded attempt, once the progress is kept: the way for the code that mounted
+   * this lab to hear its results (a `spline-lab:result` event, which any script can dispatch, is for pages).
+   */
+  readonly onResult?: (result: ExerciseResult) => void;
 }
 
 /**
@@ -68,10 +80,22 @@ export interface SplineLab {
 
 export function mountSplineLab(root: HTMLElement, options: MountOptions): SplineLab {
   const { core } = options;
-  // An exercise is started on the core's curve, which stays fixed while the exercise is open.
-  const startExercise = (state: EditorState): EditorState => withExerciseCurve(state, (spec) => core.anyExercise(spec));
+  const keeper = options.progress === undefined ? openProgressStorage() : options.progress;
+  /** `state` with the kept progress of its exercise, where it is further on. */
+  const resumed = (state: EditorState): EditorState => {
+    const kept = state.exercise === null ? null : (keeper?.recall(state.exercise) ?? null);
+    return kept === null ? state : resumeProgress(state, kept);
+  };
+  // An exercise is started on the core's curve, which stays fixed while the exercise is open, and
+  // on the progress kept for it; no update (undo and redo included) gives an attempt back.
+  const startExercise = (state: EditorState): EditorState => {
+    const started = withExerciseCurve(state, (spec) => core.anyExercise(spec));
+    return started === state ? state : resumed(started);
+  };
   const initial = startExercise(options.state ?? DEFAULT_STATE);
-  const store = new Store(initial, (before, after) => startExercise(keepExerciseCurve(before, after)));
+  const store = new Store(initial, (before, after) => startExercise(keepProgress(before, keepExerciseCurve(before, after))));
+  // Another tab's attempt at the same exercise moves this one on.
+  const stopWatching = keeper?.watch?.(() => store.update(resumed, { history: false }));
   let solvedState = initial;
   const curveSolver = core.solver();
   const comparedSolver = core.solver();
@@ -128,6 +152,12 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     solveAgain() {
       needsSolve = true;
       schedule();
+    },
+    reportResult(result) {
+      const setting = store.state.exercise;
+      if (setting !== null) keeper?.keep(setting, result);
+      options.onResult?.(result);
+      root.dispatchEvent(new CustomEvent(RESULT_EVENT_TYPE, { detail: result, bubbles: true, composed: true }));
     },
   };
 
@@ -210,6 +240,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     },
     destroy() {
       unsubscribe();
+      stopWatching?.();
       if (pending !== 0) cancelAnimationFrame(pending);
       for (const view of views) view.destroy();
       curveSolver.release();

@@ -22,6 +22,18 @@ export interface ExerciseSetting {
   readonly attemptsAllowed: number;
 }
 
+/** Whether `a` and `b` are the same exercise: kind, seed, target and attempts allowed (state/progress.ts's key). */
+export function sameSetting(a: ExerciseSetting | null, b: ExerciseSetting | null): boolean {
+  return (
+    a !== null &&
+    b !== null &&
+    a.kind === b.kind &&
+    a.seed === b.seed &&
+    (a.at ?? null) === (b.at ?? null) &&
+    a.attemptsAllowed === b.attemptsAllowed
+  );
+}
+
 /** How far the student got. */
 export interface ExerciseProgress {
   /** Graded attempts so far (an answer that could not be read is none). */

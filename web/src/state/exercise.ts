@@ -20,7 +20,7 @@ import { SplineError } from '../core/error';
 import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
 import type { Method } from '../core/types';
 import type { StepPosition } from './derivation';
-import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
+import { type ExerciseProgress, type ExerciseSetting, type ExerciseState, sameSetting } from './exercise-setting';
 import { type CurveFamily, DEFAULT_STATE, type EditorState, type EndCondition, type PanelName } from './state';
 
 export type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
@@ -208,6 +208,8 @@ export function exerciseResult(exercise: ExerciseState | null): ExerciseResult |
 export function keepExerciseCurve(before: EditorState, after: EditorState): EditorState {
   const exercise = before.exercise;
   if (exercise === null || exercise.progress === null || !exerciseIsOpen(exercise) || after.exercise?.progress == null) return after;
+  // Another exercise (an undo past an attribute that changed it) brings its own curve.
+  if (!sameSetting(exercise, after.exercise)) return after;
   // The answer that closes the exercise may show its worked step on the curve (compare a pick).
   if (!exerciseIsOpen(after.exercise)) return after;
   const editable = editableSetting(exercise);

@@ -7,8 +7,9 @@ import type { EditorState } from './state';
 export type Listener = (state: EditorState) => void;
 
 /**
- * What every update passes through: the state an edit of `before` may give, from the state
- * `after` it asks for (e.g. state/exercise.ts's keepExerciseCurve); `before` itself is no change.
+ * What every update, undo and redo passes through: the state an edit of `before` may give, from
+ * the state `after` it asks for (e.g. state/exercise.ts's keepExerciseCurve, state/progress.ts's
+ * keepProgress: no undo gives an attempt back); `before` itself is no change.
  */
 export type Guard = (before: EditorState, after: EditorState) => EditorState;
 
@@ -59,8 +60,7 @@ export class Store {
 
   /** Replaces the state with `edit(state)` and notifies the listeners. */
   update(edit: (state: EditorState) => EditorState, options: UpdateOptions = {}): void {
-    const asked = edit(this.#state);
-    const next = this.#guard === null ? asked : this.#guard(this.#state, asked);
+    const next = this.#guarded(edit(this.#state));
     if (next === this.#state) return;
     if (options.history !== false) {
       const merge = options.coalesce !== undefined && options.coalesce === this.#coalesceKey;
@@ -85,7 +85,7 @@ export class Store {
     if (previous === undefined) return;
     this.#redo.push(this.#state);
     this.#coalesceKey = null;
-    this.#set(previous);
+    this.#set(this.#guarded(previous));
   }
 
   redo(): void {
@@ -93,13 +93,18 @@ export class Store {
     if (next === undefined) return;
     this.#undo.push(this.#state);
     this.#coalesceKey = null;
-    this.#set(next);
+    this.#set(this.#guarded(next));
   }
 
   /** Calls `listener` after every change; returns the function that unsubscribes it. */
   subscribe(listener: Listener): () => void {
     this.#listeners.add(listener);
     return () => this.#listeners.delete(listener);
+  }
+
+  /** The state the guard lets `asked` become from the current one. */
+  #guarded(asked: EditorState): EditorState {
+    return this.#guard === null ? asked : this.#guard(this.#state, asked);
   }
 
   #set(state: EditorState): void {

@@ -6,6 +6,7 @@
  */
 import type { Solution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
+import type { ExerciseResult } from '../state/exercise';
 import type { EditorState } from '../state/state';
 import type { Store } from '../state/store';
 
@@ -112,6 +113,11 @@ export interface ViewContext {
   setHover(target: Target | null): void;
   /** Asks for a frame with a new solve: for a view whose needsSystem() changed without a state change. */
   solveAgain(): void;
+  /**
+   * Reports a graded attempt (the exercise view, after recording it in the store): the progress is
+   * kept, the code that mounted the app hears it, and a `spline-lab:result` event leaves the app.
+   */
+  reportResult(result: ExerciseResult): void;
 }
 
 /** A mounted view: it renders frames into its element until destroyed. */

@@ -3,8 +3,8 @@
  * the numbers the student is given (the points, and the knots, slopes or system values the core
  * names: never the answer), one field per number of the answer, Check (or Enter in a field), and
  * the core's sentence, with its hint on request. Each graded attempt is a state change
- * (state/exercise.ts's recordAnswer) and goes out as a `spline-lab:result` event that bubbles out
- * of the element (composed, so it crosses the shadow root), with the shape of ExerciseResult.
+ * (state/exercise.ts's recordAnswer) and is reported to the app (ViewContext.reportResult, with the
+ * shape of ExerciseResult), which keeps the progress and sends the `spline-lab:result` event.
  * An answer the core cannot read (empty, "1,5" in a row, 1e400) shows its sentence and is no attempt.
  *
  * Kind 5 ("which one made this curve") offers its choices as radio buttons (`exercise-choice`):
@@ -31,7 +31,6 @@ import type { EditorState } from '../../state/state';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
 import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
-import { RESULT_EVENT_TYPE } from '../../ui/share-links';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 
 /** Given numbers are shown to this many significant digits (the core's rule: at least 6). */
@@ -288,7 +287,7 @@ class ExerciseView implements View {
       store.update((current) => recordAnswer(current, grade, numbers, exercise.target), { history: false });
     }
     const result = grade.attempted ? exerciseResult(store.state.exercise) : null;
-    if (result !== null) this.#root.dispatchEvent(new CustomEvent(RESULT_EVENT_TYPE, { detail: result, bubbles: true, composed: true }));
+    if (result !== null) this.#context.reportResult(result);
     if (!grade.attempted || !grade.correct) this.#returnFocus(grade.entries);
   }
 
