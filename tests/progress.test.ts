@@ -170,9 +170,7 @@ describe("the store's guard: no attempt given back", () => {
     const exercise = core.anyExercise(setting);
     if (exercise.kind !== 'make-it-so') throw new Error('not a make-it-so exercise');
     const editable = exercise.editable;
-    store.update((state) =>
-      editable === 'points' ? movePoint(state, 0, [state.points[0]?.[0] ?? 0, 5]) : { ...state, tension: 0.9 },
-    );
+    store.update((state) => (editable === 'points' ? movePoint(state, 0, [state.points[0]?.[0] ?? 0, 5]) : { ...state, tension: 0.9 }));
     store.update(
       (state) => recordAnswer(state, core.checkMakeItSo(exercise, { points: state.points, tension: state.tension }), [1], null),
       { history: false },

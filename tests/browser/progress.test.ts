@@ -90,10 +90,10 @@ describe("an exercise's attempts, once spent, stay spent", () => {
       await first.locator(PROMPT).waitFor();
       const second = await openTab(context, exerciseLink(2));
       await answer(first, false);
-      await second.waitForFunction(
-        ([selector, words]) => document.querySelector(selector)?.textContent === words,
-        [ATTEMPTS, english('exercise.attempt', { used: 1, allowed: 2 })] as const,
-      );
+      await second.waitForFunction(([selector, words]) => document.querySelector(selector)?.textContent === words, [
+        ATTEMPTS,
+        english('exercise.attempt', { used: 1, allowed: 2 }),
+      ] as const);
       await answer(second, false);
       expect((await recordedResults<ExerciseResult>(second)).map((result) => result.attempts)).toEqual([2]);
       await first.waitForFunction((selector) => (document.querySelector(selector) as HTMLButtonElement | null)?.disabled === true, CHECK);
