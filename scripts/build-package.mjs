@@ -1,6 +1,7 @@
 /**
  * `npm run build:package`: the npm package `spline-lab` in dist-package/ (or the directory given
- * with --out), ready for `npm pack` or `npm publish` from there:
+ * with --out), ready for `npm pack` or `npm publish` from there, built in production mode whatever
+ * NODE_ENV the caller has (scripts/lib/production-build.mjs):
  *
  *   spline-lab.js   import 'spline-lab'        defines <spline-lab> (web/src/app/element.ts)
  *   core.js         import 'spline-lab/core'   the typed core: loadSplineCore, solve, evaluate,
@@ -8,21 +9,27 @@
  *   index.html, embed.html                     the app's pages, as `npm run build` writes them
  *                                              (the element's Share panel links to them)
  *   assets/                                    shared code, KaTeX (loaded on first use), the wasm
- *                                              module and the fonts, each a file of its own
- *   types/          the declarations tsc writes for both entries
- *   package.json, README.md (packaging/npm/README.md)
+ *                                              module and the woff2 fonts, each a file of its own
+ *   types/          the declarations of the public API: both entries and what their
+ *                   declarations import (internals marked @internal are stripped, files no
+ *                   entry reaches are left out)
+ *   package.json (with a `files` list), README.md and CHANGELOG.md (packaging/npm/), LICENSE
+ *   (the project's), LICENSE-KaTeX (KaTeX's, which the package bundles)
  *
  * Every module is a plain ES module with no bare imports (KaTeX is bundled, so the package has
  * no dependencies), and every asset URL is `new URL('assets/…', import.meta.url)`: the wasm is
  * read from its file: URL in Node and fetched next to the module in a browser, so the same files
- * work from node_modules through a bundler, and from a CDN path as <script type="module">.
+ * work from node_modules through a bundler that follows such URLs (Vite, webpack), and from a CDN
+ * path as <script type="module">; a bundler that does not (esbuild, Rollup) needs the files of
+ * assets/ copied beside its output (packaging/npm/README.md).
  */
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { copyFile, mkdir, readdir, readFile, rm, writeFile } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { build } from 'vite';
+import { woff2FontsOnly } from './lib/katex-fonts.mjs';
+import { productionBuild } from './lib/production-build.mjs';
 
 const REPO_ROOT = fileURLToPath(new URL('..', import.meta.url));
 const VITE_CONFIG = join(REPO_ROOT, 'vite.config.ts');
@@ -48,6 +55,26 @@ const APP_PAGES = Object.freeze({
   embed: join(REPO_ROOT, 'web', 'embed.html'),
 });
 
+/** The licences the package carries: the project's, and KaTeX's (bundled into assets/). */
+const LICENSES = Object.freeze({
+  LICENSE: join(REPO_ROOT, 'LICENSE'),
+  'LICENSE-KaTeX': join(REPO_ROOT, 'node_modules', 'katex', 'LICENSE'),
+});
+/** The package's own documents, from packaging/npm/. */
+const DOCUMENTS = ['README.md', 'CHANGELOG.md'];
+/** What `npm pack` takes (package.json and README.md always go in): never a tarball left beside them. */
+const PACKAGE_FILES = [
+  'spline-lab.js',
+  'core.js',
+  'index.html',
+  'embed.html',
+  'favicon.svg',
+  'assets/',
+  'types/',
+  'CHANGELOG.md',
+  ...Object.keys(LICENSES),
+];
+
 /** Vite's build options for the app's pages and `modules`, the modules at `<name>.js` beside them. */
 function sitePlugin(modules) {
   return {
@@ -68,15 +95,15 @@ function sitePlugin(modules) {
 /**
  * Builds the site (index.html, embed.html, as `npm run build` does) and `modules` (output name →
  * source module) as plain ES modules beside it into `outDir`, with the repository's
- * vite.config.ts: the same styles and assets as the app. The SCORM build
- * (scripts/build-scorm.mjs) uses it too.
+ * vite.config.ts: the same styles and assets as the app, in production mode, with KaTeX's woff2
+ * fonts only. The SCORM build (scripts/build-scorm.mjs) uses it too.
  */
 export async function buildSite(outDir, modules) {
-  await build({
+  await productionBuild({
     configFile: VITE_CONFIG,
     logLevel: 'warn',
     clearScreen: false,
-    plugins: [sitePlugin(modules)],
+    plugins: [sitePlugin(modules), woff2FontsOnly()],
     build: { outDir, emptyOutDir: true },
   });
 }
@@ -119,6 +146,43 @@ async function addDeclarationExtensions(typesDir) {
   }
 }
 
+/** The declaration files that `entries` (paths) import, directly or not, the entries included. */
+async function reachableDeclarations(entries) {
+  const reached = new Set();
+  const waiting = [...entries];
+  while (waiting.length > 0) {
+    const path = waiting.pop();
+    if (reached.has(path)) continue;
+    reached.add(path);
+    const text = await readFile(path, 'utf8');
+    for (const [, , , specifier] of text.matchAll(RELATIVE_SPECIFIER)) {
+      waiting.push(resolve(dirname(path), specifier.replace(/\.js$/, '.d.ts')));
+    }
+  }
+  return reached;
+}
+
+/**
+ * Leaves in the package `outDir` only the declarations its entries reach: tsc writes one for
+ * every module the entries' sources import (the whole app), most of which no public type names.
+ */
+async function keepPublicDeclarations(outDir) {
+  const typesDir = join(outDir, TYPES_DIR);
+  const reached = await reachableDeclarations([ELEMENT_TYPES, CORE_TYPES].map((entry) => join(outDir, entry)));
+  for (const file of await readdir(typesDir, { recursive: true })) {
+    const path = join(typesDir, file);
+    if (path.endsWith('.d.ts') && !reached.has(path)) await rm(path);
+  }
+  // Directories left empty.
+  const directories = (await readdir(typesDir, { recursive: true, withFileTypes: true })).filter((entry) => entry.isDirectory());
+  for (const directory of directories
+    .map((entry) => join(entry.parentPath, entry.name))
+    .sort()
+    .reverse()) {
+    if ((await readdir(directory)).length === 0) await rm(directory, { recursive: true });
+  }
+}
+
 /** The package's package.json: name, version, licence and description from the repository's. */
 async function packageManifest() {
   const root = JSON.parse(await readFile(join(REPO_ROOT, 'package.json'), 'utf8'));
@@ -137,6 +201,7 @@ async function packageManifest() {
     },
     // Importing the element defines it: a bundler must keep that module even if nothing is used.
     sideEffects: ['./spline-lab.js', './assets/*.js'],
+    files: PACKAGE_FILES,
     engines: root.engines,
     keywords: ['spline', 'hermite', 'catmull-rom', 'web-component', 'custom-element', 'webassembly', 'teaching'],
   };
@@ -154,8 +219,10 @@ export async function buildPackage(outDir = DEFAULT_PACKAGE_DIR) {
     join(outDir, TYPES_DIR, 'core', 'wasm', 'spline_wasm.d.ts'),
   );
   await addDeclarationExtensions(join(outDir, TYPES_DIR));
+  await keepPublicDeclarations(outDir);
   await writeFile(join(outDir, 'package.json'), `${JSON.stringify(await packageManifest(), null, 2)}\n`);
-  await copyFile(join(REPO_ROOT, 'packaging', 'npm', 'README.md'), join(outDir, 'README.md'));
+  for (const document of DOCUMENTS) await copyFile(join(REPO_ROOT, 'packaging', 'npm', document), join(outDir, document));
+  for (const [name, source] of Object.entries(LICENSES)) await copyFile(source, join(outDir, name));
   return outDir;
 }
 

@@ -14,18 +14,16 @@ import { copyFile, mkdir, mkdtemp, rm, stat } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { build } from 'vite';
+import { woff2FontsOnly } from './lib/katex-fonts.mjs';
+import { productionBuild } from './lib/production-build.mjs';
 
 const REPO_ROOT = fileURLToPath(new URL('..', import.meta.url));
 const VITE_CONFIG = join(REPO_ROOT, 'vite.config.ts');
 const WIDGET_ENTRY = join(REPO_ROOT, 'web', 'src', 'app', 'widget.ts');
 const WIDGET_MODULE = join(REPO_ROOT, 'python', 'src', 'spline_lab', 'static', 'widget.js');
 const WIDGET_FILE = 'widget.js';
-/** Assets written into the module as data: URLs; other assets (older font formats) are dropped. */
+/** Assets written into the module as data: URLs (woff2FontsOnly leaves no other fonts). */
 const INLINED_ASSET = /\.(wasm|woff2)$/i;
-/** A fallback after woff2 in KaTeX's `src:` lists, e.g. `,url(fonts/KaTeX_Main-Bold.woff) format("woff")`. */
-const FONT_FALLBACK = /,url\([^)]*\.(?:woff|ttf)\) format\("(?:woff|truetype)"\)/g;
-const KATEX_STYLESHEET = /katex(?:\.min)?\.css/;
 /** Vite warns about chunks above this many kB; the widget's one chunk is about 1 MB. */
 const WIDGET_WARNING_KB = 4000;
 
@@ -46,9 +44,6 @@ function widgetModulePlugin() {
         output: { format: 'es', codeSplitting: false, entryFileNames: WIDGET_FILE },
       };
     },
-    transform(code, id) {
-      return KATEX_STYLESHEET.test(id) ? code.replace(FONT_FALLBACK, '') : null;
-    },
   };
 }
 
@@ -56,11 +51,11 @@ function widgetModulePlugin() {
 async function buildWidget() {
   const workDir = await mkdtemp(join(tmpdir(), 'spline-lab-widget-'));
   try {
-    await build({
+    await productionBuild({
       configFile: VITE_CONFIG,
       logLevel: 'warn',
       clearScreen: false,
-      plugins: [widgetModulePlugin()],
+      plugins: [widgetModulePlugin(), woff2FontsOnly()],
       build: { outDir: workDir, emptyOutDir: true },
     });
     await mkdir(dirname(WIDGET_MODULE), { recursive: true });

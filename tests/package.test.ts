@@ -1,12 +1,17 @@
 /**
  * The npm package `spline-lab` in Node, installed from its packed tarball into a fresh project
  * (tests/package-fixture.ts): the tarball holds the entries, the app's pages, the wasm, the
- * declarations and the README; `import { loadSplineCore } from 'spline-lab/core'` solves a course reference case
- * (SciPy's numbers) with the wasm read from the package's file: URL; and the declarations type
- * a TypeScript user's code (a wrong call is an error, so the types are not `any`).
+ * woff2 fonts alone, the public declarations alone, the README, the CHANGELOG and both licences,
+ * and only what its `files` list names (a tarball left in the package's folder is not packed
+ * again); `npm publish --dry-run` warns of nothing but the missing login; `import { loadSplineCore }
+ * from 'spline-lab/core'` solves a course reference case (SciPy's numbers) with the wasm read from
+ * the package's file: URL; and the declarations type a TypeScript user's code under
+ * `skipLibCheck: false` (a wrong call is an error, so the types are not `any`; the element's events
+ * are typed with their details).
  */
 import { execFile } from 'node:child_process';
-import { writeFile } from 'node:fs/promises';
+import { copyFile, cp, mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
@@ -48,10 +53,13 @@ const core = await loadSplineCore();
 const solution: Solution = core.solve({ points: [[0, 0], [1, 2], [3, 1]], method: 'natural' });
 const knots: Float64Array = solution.knots;
 const element = document.createElement('spline-lab');
-const mounted = element.lab !== null;
+let correct: boolean | null = null;
+element.addEventListener('spline-lab:result', (event) => {
+  correct = event.detail.correct;
+});
 // @ts-expect-error: 'quintic' is no method of the core
 core.solve({ points: [[0, 0], [1, 1]], method: 'quintic' });
-export { knots, mounted };
+export { correct, knots };
 `;
 
 const TYPED_USE_CONFIG = {
@@ -63,19 +71,57 @@ const TYPED_USE_CONFIG = {
     types: [],
     strict: true,
     noEmit: true,
-    skipLibCheck: true,
+    skipLibCheck: false,
   },
   files: ['use.ts'],
 };
 
+/** The declarations of the element's internals (the mounted app, its store, views and frames), which the public API names nowhere. */
+const INTERNAL_DECLARATIONS = [
+  'types/app/mount.d.ts',
+  'types/state/store.d.ts',
+  'types/view/frame.d.ts',
+  'types/core/wasm/spline_wasm.d.ts',
+];
+
 describe('the npm package, installed from its tarball', () => {
-  test("the tarball holds both entries, the app's pages, the wasm, the declarations and the README", () => {
+  test("the tarball holds both entries, the app's pages, the wasm, the public declarations, the documents and both licences", () => {
     const files = installed.files;
-    const entries = ['package.json', 'README.md', 'spline-lab.js', 'core.js', 'index.html', 'embed.html'];
+    const entries = [
+      'package.json',
+      'README.md',
+      'CHANGELOG.md',
+      'LICENSE',
+      'LICENSE-KaTeX',
+      'spline-lab.js',
+      'core.js',
+      'index.html',
+      'embed.html',
+    ];
     for (const file of [...entries, 'types/app/element.d.ts', 'types/core/index.d.ts']) {
       expect(files, file).toContain(file);
     }
     expect(files.filter((file) => file.endsWith('.wasm'))).toHaveLength(1);
+    for (const internal of INTERNAL_DECLARATIONS) expect(files, internal).not.toContain(internal);
+    const fonts = files.filter((file) => /\.(woff2?|ttf|otf|eot)$/.test(file));
+    expect(fonts.length).toBeGreaterThan(0);
+    expect(fonts.filter((file) => !file.endsWith('.woff2'))).toEqual([]);
+  });
+
+  test("the package's files list leaves out a tarball packed before, and `npm publish --dry-run` warns of nothing but the login", async () => {
+    const folder = await mkdtemp(join(tmpdir(), 'spline-lab-republish-'));
+    try {
+      await cp(installed.packageDir, folder, { recursive: true });
+      await copyFile(installed.tarball, join(folder, 'spline-lab-0.0.0.tgz'));
+      const { stdout } = await run('npm', ['pack', '--dry-run', '--json'], { cwd: folder });
+      const [packed] = JSON.parse(stdout) as [{ files: { path: string }[] }];
+      expect(packed.files.map((file) => file.path).sort()).toEqual([...installed.files].sort());
+      const published = await run('npm', ['publish', '--dry-run'], { cwd: folder });
+      const warnings = published.stderr.split('\n').filter((line) => /npm warn/i.test(line) && !/logged in/.test(line));
+      expect(warnings).toEqual([]);
+    } finally {
+      await rm(folder, { recursive: true, force: true });
+    }
   });
 
   test("Node: 'spline-lab/core' solves a reference case to SciPy's numbers", async () => {

@@ -1,7 +1,9 @@
 /**
  * The npm package `spline-lab` in Chromium, installed from its packed tarball into a fresh
  * project (tests/package-fixture.ts):
- *   - a Vite app of that project that only says `import 'spline-lab'` builds, and its page draws
+ *   - an app of that project that only says `import 'spline-lab'`, built for production as its
+ *     author builds it (`vite build` with no NODE_ENV; esbuild's `--bundle --splitting --minify`
+ *     with the package's assets copied beside the bundle, as packaging/npm/README.md says), draws
  *     the curve of the element's attributes;
  *   - the installed package's files, served under a deep path as a CDN serves them
  *     (/npm/spline-lab@0.1.0/), load as a plain <script type="module">, with no bundler: the
@@ -10,14 +12,17 @@
  * "Draws" is read from the canvas's pixels; the curve's numbers from the element's frame, against
  * the Bézier points the core gives for the same attributes.
  */
-import { cp, mkdir, readFile, writeFile } from 'node:fs/promises';
+import { execFile } from 'node:child_process';
+import { cp, mkdir, readdir, readFile, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
+import { promisify } from 'node:util';
 import type { Page } from 'playwright-core';
-import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { decodeHash } from '../../web/src/state/url';
 import { type InstalledPackage, installPackedPackage, PACKAGE_NAME, PACKAGE_TIMEOUT_MS } from '../package-fixture';
-import { ARTIFACTS_DIR, appState, curvePixelCount, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, curvePixelCount, REPO_ROOT, startStaticServer, withPage } from './harness';
+
+const run = promisify(execFile);
 
 const POINTS = '0,0 1,2 3,1 4,3';
 const ELEMENT = `<spline-lab id="lab" points="${POINTS}" method="natural" style="display: block; height: 480px"></spline-lab>`;
@@ -50,33 +55,73 @@ function elementPoints(page: Page): Promise<readonly (readonly [number, number])
   return page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.points);
 }
 
-describe('the npm package in a browser', () => {
-  test("a Vite app that imports 'spline-lab' builds and draws the element's curve", async () => {
-    const appDir = join(installed.projectDir, 'app');
-    await mkdir(appDir, { recursive: true });
-    await writeFile(join(appDir, 'main.js'), `import '${PACKAGE_NAME}';\n`);
-    await writeFile(
-      join(appDir, 'index.html'),
-      `<!doctype html><html lang="en"><title>Course page</title><script type="module" src="./main.js"></script><body>${ELEMENT}</body></html>`,
-    );
-    const outDir = join(installed.projectDir, 'app-dist');
-    await build({ root: appDir, base: './', configFile: false, logLevel: 'error', build: { outDir, emptyOutDir: true } });
-    const site = await startStaticServer({ root: outDir });
-    try {
-      await withPage({ url: site.url, viewport: VIEWPORT }, async ({ page }) => {
-        expect(await drawnCurvePixels(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
-        expect(await elementPoints(page)).toEqual([
-          [0, 0],
-          [1, 2],
-          [3, 1],
-          [4, 3],
-        ]);
-        await page.screenshot({ path: join(ARTIFACTS_DIR, 'package-vite-app.png') });
-      });
-    } finally {
-      await site.close();
-    }
+/** The course author's app: a page with the element and a module that imports the package. */
+async function writeApp(appDir: string): Promise<void> {
+  await mkdir(appDir, { recursive: true });
+  await writeFile(join(appDir, 'main.js'), `import '${PACKAGE_NAME}';\n`);
+  await writeFile(
+    join(appDir, 'index.html'),
+    `<!doctype html><html lang="en"><title>Course page</title><script type="module" src="./main.js"></script><body>${ELEMENT}</body></html>`,
+  );
+}
+
+/** The environment of a build run by its author: no NODE_ENV (Vitest's "test" would make Vite build for development). */
+function authorEnvironment(): NodeJS.ProcessEnv {
+  const { NODE_ENV: _testRunners, ...environment } = process.env;
+  return environment;
+}
+
+/**
+ * The app built by `bundler` as its author runs it, into a directory of its own; resolves to that
+ * directory. esbuild leaves `new URL('…', import.meta.url)` as it is, so the package's assets (the
+ * wasm, the fonts) are copied beside the bundle's chunks, as packaging/npm/README.md says.
+ */
+async function buildApp(bundler: 'vite' | 'esbuild'): Promise<string> {
+  const appDir = join(installed.projectDir, 'app');
+  await writeApp(appDir);
+  const outDir = join(installed.projectDir, `${bundler}-dist`);
+  const env = authorEnvironment();
+  if (bundler === 'vite') {
+    const vite = join(REPO_ROOT, 'node_modules', 'vite', 'bin', 'vite.js');
+    await run(process.execPath, [vite, 'build', '--base', './', '--outDir', outDir, '--emptyOutDir', '--logLevel', 'error'], {
+      cwd: appDir,
+      env,
+    });
+    return outDir;
+  }
+  const esbuild = join(REPO_ROOT, 'node_modules', 'esbuild', 'bin', 'esbuild');
+  await run(esbuild, ['main.js', '--bundle', '--format=esm', '--splitting', '--minify', `--outdir=${outDir}`, '--log-level=error'], {
+    cwd: appDir,
+    env,
   });
+  await cp(join(appDir, 'index.html'), join(outDir, 'index.html'));
+  const assets = join(installed.packageDir, 'assets');
+  for (const asset of (await readdir(assets)).filter((name) => !name.endsWith('.js'))) await cp(join(assets, asset), join(outDir, asset));
+  return outDir;
+}
+
+describe('the npm package in a browser', () => {
+  test.each(['vite', 'esbuild'] as const)(
+    "an app that imports 'spline-lab', built for production by %s, draws the element's curve",
+    async (bundler) => {
+      const outDir = await buildApp(bundler);
+      const site = await startStaticServer({ root: outDir });
+      try {
+        await withPage({ url: site.url, viewport: VIEWPORT }, async ({ page }) => {
+          expect(await drawnCurvePixels(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
+          expect(await elementPoints(page)).toEqual([
+            [0, 0],
+            [1, 2],
+            [3, 1],
+            [4, 3],
+          ]);
+          await page.screenshot({ path: join(ARTIFACTS_DIR, `package-${bundler}-app.png`) });
+        });
+      } finally {
+        await site.close();
+      }
+    },
+  );
 
   test('served from a CDN path, the package loads as a plain module script: the element draws and the core solves', async () => {
     const { version } = JSON.parse(await readFile(join(installed.packageDir, 'package.json'), 'utf8')) as { version: string };

@@ -23,13 +23,17 @@
 
 import { loadSplineCore, type SplineCore } from '../core';
 import { type Translator, translatorFor } from '../messages';
+import type { ExerciseResult } from '../state/exercise';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { type DecodeResult, decodeSettings, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';
+import { ELEMENT_SCRIPT } from '../ui/share-links';
 import { languageFor } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
+
+export type { ExerciseResult } from '../state/exercise';
 
 export const ELEMENT_NAME = 'spline-lab';
 const LOCKED_ATTRIBUTE = 'locked';
@@ -38,10 +42,28 @@ const LANGUAGE_ATTRIBUTE = 'lang';
 const LANDMARK_NAME = 'Spline Lab';
 
 /**
- * The app's directory (index.html, embed.html, spline-lab.js): this module is dist/spline-lab.js
- * in the build, and web/src/element.ts under the dev server, one level below web/.
+ * The app's directory (index.html, embed.html beside spline-lab.js), or null where there is none.
+ * The package's spline-lab.js lies beside the app's pages, so when this module is that file (a CDN
+ * path, a copy of the package or of dist/), its directory is the app's; bundled into a course
+ * site (Vite, esbuild, Rollup) the module is part of one of the site's own chunks, beside which
+ * there is no app, and the Share panel offers no iframe or element snippet. Under the dev server
+ * this module is web/src/app/element.ts, two levels below web/.
+ *
+ * The module's URL is passed as a value: bundlers rewrite `new URL('literal', import.meta.url)`
+ * as an asset's address (Vite turned './' into the package's entry inlined as a data: URL, against
+ * which nothing resolves, and the element never mounted).
  */
-const APP_DIRECTORY = new URL(import.meta.env.DEV ? '../' : './', import.meta.url);
+function appDirectoryOf(moduleUrl: string, development: boolean): URL | null {
+  try {
+    if (development) return new URL('../../', moduleUrl);
+    const module = new URL(moduleUrl);
+    return module.pathname.endsWith(`/${ELEMENT_SCRIPT}`) ? new URL('.', module) : null;
+  } catch {
+    return null; // a module URL that is no base (data:, blob:)
+  }
+}
+
+const APP_DIRECTORY = appDirectoryOf(import.meta.url, import.meta.env.DEV);
 
 /**
  * A key typed into one of the app's form fields, or one the app handled (it prevented the
@@ -79,7 +101,10 @@ export class SplineLabElement extends HTMLElement {
     shadow.addEventListener('keydown', keepKeysInside);
   }
 
-  /** The element's mounted app (null until the core has loaded, and after disconnection). */
+  /**
+   * The element's mounted app (null until the core has loaded, and after disconnection).
+   * @internal the app's own state and frames, for the repository's tests: not in the package's declarations
+   */
   get lab(): SplineLab | null {
     return this.#lab;
   }
@@ -138,7 +163,7 @@ export class SplineLabElement extends HTMLElement {
 
   #mount(state: EditorState, core: SplineCore): void {
     this.#core = core;
-    const addresses = { page: APP_DIRECTORY.href, appDirectory: APP_DIRECTORY.href };
+    const addresses = { page: APP_DIRECTORY?.href ?? document.baseURI, appDirectory: APP_DIRECTORY?.href ?? null };
     this.#lab = mountSplineLab(this.#container, {
       core,
       state,
@@ -199,6 +224,10 @@ export class SplineLabElement extends HTMLElement {
 declare global {
   interface HTMLElementTagNameMap {
     'spline-lab': SplineLabElement;
+  }
+  /** The element's events, so that `addEventListener('spline-lab:result', (event) => event.detail…)` is typed. */
+  interface HTMLElementEventMap {
+    'spline-lab:result': CustomEvent<ExerciseResult>;
   }
 }
 

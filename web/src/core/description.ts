@@ -120,7 +120,10 @@ function records<T>(numbers: Float64Array, size: number, read: (at: (k: number) 
 
 const axisOf = (code: number): DescribedAxis => AXES[code] ?? 'x';
 
-/** The wasm description's records as typed objects (the wasm object is freed by the caller). */
+/**
+ * The wasm description's records as typed objects (the wasm object is freed by the caller).
+ * @internal the core's own reader, not in the package's declarations
+ */
 export function readDescription(wasm: WasmDescription): CurveDescription {
   return {
     pieces: records(wasm.pieces(), RECORD_SIZE.pieces, (at) => ({

@@ -58,7 +58,10 @@ export class SplineError extends Error {
   }
 }
 
-/** The core's error thrown by a wasm call, as a SplineError with its sentence filled in; frees the wasm object. */
+/**
+ * The core's error thrown by a wasm call, as a SplineError with its sentence filled in; frees the wasm object.
+ * @internal the core's own reader, not in the package's declarations
+ */
 export function fromWasmError(error: WasmSolveError): SplineError {
   try {
     return SplineError.fromTemplate(error.code() as SplineErrorCode, error.template(), {
