@@ -65,10 +65,12 @@ function coreSentences(file: string, from: string, to: string): Map<string, stri
   const start = source.indexOf(`pub fn ${from}`);
   const body = source.slice(start, source.indexOf(`pub fn ${to}`, start));
   const sentences = new Map<string, string>();
-  for (const match of body.matchAll(/Self::(\w+)(?: \{ \.\. \})? => "([^"]+)"/g)) {
-    const variant = match[1] ?? '';
-    const code = variant.replace(/[A-Z]/g, (letter, offset: number) => `${offset === 0 ? '' : '-'}${letter.toLowerCase()}`);
-    sentences.set(code, match[2] ?? '');
+  // An arm may name several variants (`Self::A | Self::B => "..."`): each has the sentence.
+  for (const match of body.matchAll(/((?:Self::\w+(?: \{ \.\. \})?\s*\|\s*)*Self::\w+(?: \{ \.\. \})?) => "([^"]+)"/g)) {
+    for (const [, variant = ''] of (match[1] ?? '').matchAll(/Self::(\w+)/g)) {
+      const code = variant.replace(/[A-Z]/g, (letter, offset: number) => `${offset === 0 ? '' : '-'}${letter.toLowerCase()}`);
+      sentences.set(code, match[2] ?? '');
+    }
   }
   return sentences;
 }
@@ -88,8 +90,8 @@ describe('the core errors', () => {
   test('the English of every slip the core recognises in an exercise, and of its hint, is the Rust core sentence', () => {
     const templates = coreSentences('exercise.rs', 'template', 'hint');
     const hints = coreSentences('exercise.rs', 'hint', 'new');
-    expect(templates.size).toBe(8);
-    expect(hints.size).toBe(8);
+    expect(templates.size).toBe(24);
+    expect(hints.size).toBe(24);
     for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
     for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
   });
@@ -97,8 +99,8 @@ describe('the core errors', () => {
   test('the English of every confusion the core names in a "which one made this curve" pick, and of its hint, is the Rust core sentence', () => {
     const templates = coreSentences('which_curve.rs', 'template', 'hint');
     const hints = coreSentences('which_curve.rs', 'hint', 'between');
-    expect(templates.size).toBe(8);
-    expect(hints.size).toBe(8);
+    expect(templates.size).toBe(10);
+    expect(hints.size).toBe(10);
     for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
     for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
   });

@@ -23,13 +23,30 @@ beforeAll(async () => {
 /** Enough seeds of each kind for every slip to show up. */
 const SEEDS = Array.from({ length: 120 }, (_, seed) => seed);
 
+/** Every slip of the catalogue (docs/SLIPS.md). */
 const ALL_SLIPS: readonly SlipCode[] = [
   'swapped-a2-a3',
+  'difference-reversed',
   'knot-gaps-left-out',
+  'swapped-a2-a3-sign-flipped',
+  'tension-factor-left-out',
   'plain-average',
+  'same-interval-average',
+  'opposite-interval-average',
+  'finite-difference-slope',
+  'average-not-divided',
   'uniform-knots',
+  'chordal-for-centripetal',
+  'centripetal-for-chordal',
+  'distance-not-rooted',
+  'step-not-summed',
   'natural-end-row',
+  'gaps-swapped',
+  'lower-upper-swapped',
+  'factor-three-left-out',
+  'gaps-swapped-sign-flipped',
   'diagonal-instead-of-pivot',
+  'division-left-out',
   'sign-flipped',
   'off-by-one',
 ];
@@ -80,9 +97,10 @@ describe('exercises', () => {
       for (const seed of SEEDS) {
         const spec = { kind, seed };
         for (const { code, values } of core.exerciseSlips(spec)) {
-          if (named.has(code)) continue;
+          // No two slips listed give one value, so each listed value is graded as its own slip.
           const grade = core.gradeExercise(spec, values);
-          if (grade.slip?.code !== code) continue; // an earlier, likelier slip gives the same value
+          expect(grade.slip?.code, `${kind} ${seed}`).toBe(code);
+          if (named.has(code) || grade.slip === null) continue;
           expect(grade.correct).toBe(false);
           expect(grade.message).toBe(grade.slip.message);
           expect(grade.hint).toBe(grade.slip.hint);

@@ -301,23 +301,67 @@ impl Quantity {
     }
 }
 
-/// A usual slip, recognised by the value it gives ([`Exercise::slips`]).
+/// A usual slip, recognised by the value it gives ([`Exercise::slips`]): each variant's doc gives
+/// the wrong value's formula, in the course's notation (x_i a coordinate of P_i, m_i its slope,
+/// h_i = u_{i+1} - u_i, v_i = (x_{i+1} - x_i)/h_i). docs/SLIPS.md lists them per kind.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Slip {
-    /// a2 and a3 swapped (coefficients).
+    /// a2 and a3 swapped (coefficients): a_{5-k} for a_k.
     SwappedA2A3,
+    /// The difference of the points the wrong way round (coefficients a2, a3):
+    /// 3(x_i - x_{i+1}) - 2 m_i h_i - m_{i+1} h_i for a2, 2(x_{i+1} - x_i) + m_i h_i + m_{i+1} h_i
+    /// for a3.
+    DifferenceReversed,
     /// The uniform formula on non-uniform knots, every h_i taken as 1 (coefficients, formula
     /// slopes, system rows). Uniform knots used for the slopes or rows of chordal knots give the
     /// same value and are named this, since the knots are given in those exercises.
     KnotGapsLeftOut,
-    /// The plain average (v_{i-1} + v_i)/2 instead of the weighted one (cardinal slopes).
+    /// a2 and a3 swapped and the sign flipped (coefficients): -a_{5-k} for a_k.
+    SwappedA2A3SignFlipped,
+    /// The cardinal slope without its factor (1 - c): the Catmull-Rom slope
+    /// (h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i), or v_0, v_{n-2} at the ends (cardinal slopes).
+    TensionFactorLeftOut,
+    /// The plain average (1 - c)(v_{i-1} + v_i)/2 instead of the weighted one (cardinal slopes).
     PlainAverage,
+    /// The average weighted by the same interval, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}), times
+    /// (1 - c) for cardinal (finite-difference and cardinal slopes at inner knots).
+    SameIntervalAverage,
+    /// The Catmull-Rom weights, (h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i), where finite
+    /// differences take the plain average (finite-difference slopes at inner knots).
+    OppositeIntervalAverage,
+    /// The finite-difference slope (v_{i-1} + v_i)/2, neither weighted nor shortened by (1 - c),
+    /// where the cardinal one is asked (cardinal slopes at inner knots).
+    FiniteDifferenceSlope,
+    /// The sum of the average not divided: v_{i-1} + v_i (finite differences), or
+    /// (1 - c)(h_i v_{i-1} + h_{i-1} v_i) without the division by h_{i-1} + h_i (cardinal).
+    AverageNotDivided,
     /// u_i = i where chordal or centripetal knots were asked for (knots).
     UniformKnots,
+    /// The chordal sum |P_1 - P_0| + ... + |P_i - P_{i-1}| where the knots are centripetal (knots).
+    ChordalForCentripetal,
+    /// The centripetal sum of |P_{j+1} - P_j|^(1/2) where the knots are chordal (knots).
+    CentripetalForChordal,
+    /// The squared distances (Δx² + Δy²)^α summed, the square root of the distance left out
+    /// (knots; for centripetal α = 1/2 this is the chordal sum, named that first).
+    DistanceNotRooted,
+    /// The last step |P_i - P_{i-1}|^α alone, not added to u_{i-1} (knots).
+    StepNotSummed,
     /// The natural end row [2h_0, h_0 | 3Δ_0] where the end is clamped (system rows 0 and n-1).
     NaturalEndRow,
+    /// h_i and h_{i-1} swapped in an inner row: [h_{i-1}, 2h_i + 2h_{i-1}, h_i |
+    /// 3(h_{i-1}/h_i)(x_i - x_{i-1}) + 3(h_i/h_{i-1})(x_{i+1} - x_i)], or with
+    /// d_i = 3(h_{i-1} v_{i-1} + h_i v_i) (system rows).
+    GapsSwapped,
+    /// The entries left and right of the diagonal swapped, d_i right (system rows).
+    LowerUpperSwapped,
+    /// d_i without its factor 3 (system rows whose d_i has one: inner rows, natural end rows).
+    FactorThreeLeftOut,
+    /// h_i and h_{i-1} swapped ([`Slip::GapsSwapped`]) and d_i negated (system rows).
+    GapsSwappedSignFlipped,
     /// Divided by the diagonal b_i instead of the pivot w_i (Thomas c'_i and d'_i).
     DiagonalInsteadOfPivot,
+    /// Not divided by the pivot at all: c'_i = c_i, d'_i = d_i - a_i d'_{i-1} (Thomas steps).
+    DivisionLeftOut,
     /// A sign flipped: the value negated (coefficients, slopes), d_i negated (rows), or a minus
     /// of the recurrence taken as a plus (Thomas steps).
     SignFlipped,
@@ -327,13 +371,29 @@ pub enum Slip {
 
 impl Slip {
     /// Every slip, in the order of the enum.
-    pub const ALL: [Slip; 8] = [
+    pub const ALL: [Slip; 24] = [
         Self::SwappedA2A3,
+        Self::DifferenceReversed,
         Self::KnotGapsLeftOut,
+        Self::SwappedA2A3SignFlipped,
+        Self::TensionFactorLeftOut,
         Self::PlainAverage,
+        Self::SameIntervalAverage,
+        Self::OppositeIntervalAverage,
+        Self::FiniteDifferenceSlope,
+        Self::AverageNotDivided,
         Self::UniformKnots,
+        Self::ChordalForCentripetal,
+        Self::CentripetalForChordal,
+        Self::DistanceNotRooted,
+        Self::StepNotSummed,
         Self::NaturalEndRow,
+        Self::GapsSwapped,
+        Self::LowerUpperSwapped,
+        Self::FactorThreeLeftOut,
+        Self::GapsSwappedSignFlipped,
         Self::DiagonalInsteadOfPivot,
+        Self::DivisionLeftOut,
         Self::SignFlipped,
         Self::OffByOne,
     ];
@@ -342,25 +402,58 @@ impl Slip {
     pub fn code(self) -> &'static str {
         match self {
             Self::SwappedA2A3 => "swapped-a2-a3",
+            Self::DifferenceReversed => "difference-reversed",
             Self::KnotGapsLeftOut => "knot-gaps-left-out",
+            Self::SwappedA2A3SignFlipped => "swapped-a2-a3-sign-flipped",
+            Self::TensionFactorLeftOut => "tension-factor-left-out",
             Self::PlainAverage => "plain-average",
+            Self::SameIntervalAverage => "same-interval-average",
+            Self::OppositeIntervalAverage => "opposite-interval-average",
+            Self::FiniteDifferenceSlope => "finite-difference-slope",
+            Self::AverageNotDivided => "average-not-divided",
             Self::UniformKnots => "uniform-knots",
+            Self::ChordalForCentripetal => "chordal-for-centripetal",
+            Self::CentripetalForChordal => "centripetal-for-chordal",
+            Self::DistanceNotRooted => "distance-not-rooted",
+            Self::StepNotSummed => "step-not-summed",
             Self::NaturalEndRow => "natural-end-row",
+            Self::GapsSwapped => "gaps-swapped",
+            Self::LowerUpperSwapped => "lower-upper-swapped",
+            Self::FactorThreeLeftOut => "factor-three-left-out",
+            Self::GapsSwappedSignFlipped => "gaps-swapped-sign-flipped",
             Self::DiagonalInsteadOfPivot => "diagonal-instead-of-pivot",
+            Self::DivisionLeftOut => "division-left-out",
             Self::SignFlipped => "sign-flipped",
             Self::OffByOne => "off-by-one",
         }
     }
 
-    /// What the student did, in a sentence.
+    /// What the student did, in a sentence. It is true wherever the slip is offered: a slip is
+    /// offered only where its value differs from the right one ([`Exercise::slips`]).
     pub fn template(self) -> &'static str {
         match self {
             Self::SwappedA2A3 => "This is the value of the other one of a2 and a3: the two are swapped.",
+            Self::DifferenceReversed => "The difference of the two points is the wrong way round: x_i - x_{i+1} where the formula has x_{i+1} - x_i, or the other way.",
             Self::KnotGapsLeftOut => "This is what the uniform formula gives: the knot gaps h_i were left out, but these knots are not uniform.",
+            Self::SwappedA2A3SignFlipped => "This is the other one of a2 and a3 with its sign flipped: the two are swapped, and a sign too.",
+            Self::TensionFactorLeftOut => "This is the Catmull-Rom slope: the factor (1 - c) of the tension is left out.",
             Self::PlainAverage => "This is the plain average of the two secant slopes; the cardinal slope weights each one by the opposite interval.",
+            Self::SameIntervalAverage => "This weights each secant slope by its own interval, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}); on these knots the intervals on both sides differ, so that is another average.",
+            Self::OppositeIntervalAverage => "This weights each secant slope by the opposite interval, as Catmull-Rom does; finite differences take the plain average.",
+            Self::FiniteDifferenceSlope => "This is the finite-difference slope (the plain average at full length); the cardinal slope weights each secant by the opposite interval and multiplies by (1 - c).",
+            Self::AverageNotDivided => "The sum of the two weighted secant slopes is not divided: the average is missing its denominator.",
             Self::UniformKnots => "These are uniform knots (u_i = i); this curve's knots add up the distances between the points.",
+            Self::ChordalForCentripetal => "This is the chordal sum of the distances; centripetal knots add up their square roots.",
+            Self::CentripetalForChordal => "This adds up the square roots of the distances, as centripetal knots do; chordal knots add up the distances themselves.",
+            Self::DistanceNotRooted => "This adds up squared distances: the square root of Δx² + Δy² is left out.",
+            Self::StepNotSummed => "This is the last step alone: u_i is u_{i-1} plus that step, the sum of every step from P_0.",
             Self::NaturalEndRow => "This is the natural end's row; this end is clamped, so its row fixes the slope.",
+            Self::GapsSwapped => "h_i and h_{i-1} are swapped: in row i, h_i multiplies x′_{i-1} and h_{i-1} multiplies x′_{i+1}.",
+            Self::LowerUpperSwapped => "The entries left and right of the diagonal are swapped.",
+            Self::FactorThreeLeftOut => "d_i is missing its factor 3.",
+            Self::GapsSwappedSignFlipped => "h_i and h_{i-1} are swapped, and the sign of d_i is flipped.",
             Self::DiagonalInsteadOfPivot => "This divides by the diagonal entry b_i; the forward sweep divides by the pivot w_i.",
+            Self::DivisionLeftOut => "This is not divided by the pivot w_i.",
             Self::SignFlipped => "A sign is flipped: the value is right up to its sign, or a minus became a plus.",
             Self::OffByOne => "This is the value one interval, knot or row over: check the index.",
         }
@@ -369,12 +462,20 @@ impl Slip {
     /// What to look at next, in a sentence.
     pub fn hint(self) -> &'static str {
         match self {
-            Self::SwappedA2A3 => "a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.",
+            Self::SwappedA2A3 | Self::SwappedA2A3SignFlipped => "a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.",
+            Self::DifferenceReversed => "a2 starts with 3(x_{i+1} - x_i) and a3 with 2(x_i - x_{i+1}): the next point first in a2, this one first in a3.",
             Self::KnotGapsLeftOut => "Put h_i = u_{i+1} - u_i back into the formula wherever the uniform case has a 1.",
-            Self::PlainAverage => "m_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.",
-            Self::UniformKnots => "u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or its power α (centripetal).",
-            Self::NaturalEndRow => "A clamped end's row is 1 · m_0 = s_0 (and 1 · m_{n-1} = s_1 at the other end).",
-            Self::DiagonalInsteadOfPivot => "First w_i = b_i - a_i c'_{i-1}, then c'_i = c_i / w_i and d'_i = (d_i - a_i d'_{i-1}) / w_i.",
+            Self::TensionFactorLeftOut => "The cardinal slope is (1 - c) times the Catmull-Rom slope.",
+            Self::PlainAverage | Self::SameIntervalAverage | Self::FiniteDifferenceSlope => "m_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.",
+            Self::OppositeIntervalAverage => "m_i = (v_{i-1} + v_i)/2, the plain average of the two secant slopes v_i = (x_{i+1} - x_i)/h_i.",
+            Self::AverageNotDivided => "Divide by 2 for the plain average (v_{i-1} + v_i)/2, or by h_{i-1} + h_i for the weighted one.",
+            Self::UniformKnots | Self::StepNotSummed => "u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or its power α (centripetal).",
+            Self::ChordalForCentripetal => "u_{i+1} = u_i + |P_{i+1} - P_i|^α with α = 1/2: the square root of each distance.",
+            Self::CentripetalForChordal => "u_{i+1} = u_i + |P_{i+1} - P_i|: the distances themselves.",
+            Self::DistanceNotRooted => "|P_{i+1} - P_i| = √(Δx² + Δy²).",
+            Self::NaturalEndRow => "A clamped end's row is 1 · x′_0 = s_0 (and 1 · x′_{n-1} = s_1 at the other end).",
+            Self::GapsSwapped | Self::GapsSwappedSignFlipped | Self::LowerUpperSwapped | Self::FactorThreeLeftOut => "Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).",
+            Self::DiagonalInsteadOfPivot | Self::DivisionLeftOut => "First w_i = b_i - a_i c′_{i-1}, then c′_i = c_i / w_i and d′_i = (d_i - a_i d′_{i-1}) / w_i.",
             Self::SignFlipped => "Check the order of each difference (x_{i+1} - x_i, not x_i - x_{i+1}) and each minus of the formula.",
             Self::OffByOne => "Interval i runs from P_i to P_{i+1}; row i is the equation at knot u_i; counting starts at 0.",
         }
@@ -574,77 +675,72 @@ impl Exercise {
     }
 
     /// The value(s) each slip that makes sense for this exercise gives, in the order grading tries
-    /// them, which is the order of likelihood: the slip of the kind's own formula first, then a
+    /// them, which is the order of likelihood: the slips of the kind's own formula first, then a
     /// flipped sign, then an interval, knot or row off by one (i - 1 before i + 1). A slip whose
-    /// value is the right one is left out. Per kind:
-    /// - coefficient: [`Slip::SwappedA2A3`] (a2, a3), [`Slip::KnotGapsLeftOut`] (a1..a3 with h_i = 1
-    ///   and the given slopes), [`Slip::SignFlipped`], [`Slip::OffByOne`];
-    /// - slope: [`Slip::PlainAverage`] (cardinal, inner knots), [`Slip::KnotGapsLeftOut`] (the
-    ///   formula on uniform knots), [`Slip::SignFlipped`], [`Slip::OffByOne`];
-    /// - knot: [`Slip::UniformKnots`], [`Slip::OffByOne`];
-    /// - system row: [`Slip::NaturalEndRow`] (clamped end rows), [`Slip::KnotGapsLeftOut`] (the
-    ///   uniform rows), [`Slip::SignFlipped`] (d_i negated), [`Slip::OffByOne`];
-    /// - Thomas step: [`Slip::DiagonalInsteadOfPivot`] (c'_i, d'_i), [`Slip::SignFlipped`] (every
-    ///   minus of the step's formula a plus: w_i = b_i + a_i c'_{i-1}, c'_i = c_i/(b_i + a_i c'_{i-1}),
-    ///   d'_i = (d_i + a_i d'_{i-1})/w_i, x'_i = d'_i + c'_i x'_{i+1}), [`Slip::OffByOne`].
+    /// value is the right one, or the value of a slip listed before it, is left out, so that every
+    /// slip listed is one an answer can show and its sentences are true of this curve (uniform
+    /// knots, or equal intervals on both sides of a knot, make the slips of the knot gaps vanish).
+    /// Per kind (each value's formula is at its [`Slip`]):
+    /// - coefficient: [`Slip::SwappedA2A3`] and [`Slip::DifferenceReversed`] (a2, a3),
+    ///   [`Slip::KnotGapsLeftOut`], [`Slip::SwappedA2A3SignFlipped`] (a2, a3);
+    /// - slope, cardinal: [`Slip::TensionFactorLeftOut`], then at inner knots
+    ///   [`Slip::PlainAverage`], [`Slip::SameIntervalAverage`], [`Slip::FiniteDifferenceSlope`],
+    ///   [`Slip::AverageNotDivided`]; finite differences, at inner knots:
+    ///   [`Slip::SameIntervalAverage`], [`Slip::OppositeIntervalAverage`],
+    ///   [`Slip::AverageNotDivided`]; both: [`Slip::KnotGapsLeftOut`];
+    /// - knot: [`Slip::UniformKnots`], [`Slip::ChordalForCentripetal`] or
+    ///   [`Slip::CentripetalForChordal`], [`Slip::DistanceNotRooted`], [`Slip::StepNotSummed`];
+    /// - system row: [`Slip::NaturalEndRow`] (clamped end rows), [`Slip::GapsSwapped`] (inner
+    ///   rows, d_i in either form), [`Slip::LowerUpperSwapped`], [`Slip::FactorThreeLeftOut`],
+    ///   [`Slip::KnotGapsLeftOut`] (the uniform rows), [`Slip::GapsSwappedSignFlipped`];
+    /// - Thomas step: [`Slip::DiagonalInsteadOfPivot`] and [`Slip::DivisionLeftOut`] (c'_i, d'_i);
+    ///
+    /// then, every kind but knots, [`Slip::SignFlipped`] (the value negated; d_i negated in a row;
+    /// every minus of a Thomas step's formula a plus: w_i = b_i + a_i c'_{i-1},
+    /// c'_i = c_i/(b_i + a_i c'_{i-1}), d'_i = (d_i + a_i d'_{i-1})/w_i, x'_i = d'_i + c'_i x'_{i+1}),
+    /// and [`Slip::OffByOne`].
     pub fn slips(&self) -> Vec<(Slip, Vec<f64>)> {
-        let mut slips = Vec::new();
-        let mut add = |slip: Slip, values: Option<Vec<f64>>| {
-            if let Some(values) = values {
-                slips.push((slip, values));
-            }
-        };
-        match self.target {
+        let mut slips = match self.target {
             Target::Coefficient {
                 interval,
                 power,
                 axis,
-            } => {
-                let hermite = &self.spline.intervals[interval];
-                if power >= 2 {
-                    add(Slip::SwappedA2A3, Some(vec![axis.of(hermite.a[5 - power])]));
-                }
-                add(
-                    Slip::KnotGapsLeftOut,
-                    Some(vec![self.coefficient_without_gap(interval, power, axis)]),
-                );
-            }
-            Target::Slope { knot, axis } => {
-                add(
-                    Slip::PlainAverage,
-                    self.plain_average(knot).map(|slope| vec![axis.of(slope)]),
-                );
-                add(Slip::KnotGapsLeftOut, self.on_uniform_knots());
-            }
-            Target::Knot { index } => add(Slip::UniformKnots, Some(vec![index as f64])),
-            Target::SystemRow { row, .. } => {
-                add(Slip::NaturalEndRow, self.natural_end_row(row));
-                add(Slip::KnotGapsLeftOut, self.on_uniform_knots());
-            }
+            } => self.coefficient_slips(interval, power, axis),
+            Target::Slope { knot, axis } => self.slope_slips(knot, axis),
+            Target::Knot { index } => self.knot_slips(index),
+            Target::SystemRow { row, axis } => self.row_slips(row, axis),
             Target::ThomasStep {
                 quantity,
                 row,
                 axis,
-            } => {
-                add(
-                    Slip::DiagonalInsteadOfPivot,
-                    self.divided_by_diagonal(quantity, row, axis),
-                );
-            }
+            } => self.thomas_slips(quantity, row, axis),
+        };
+        if let Some(values) = self.sign_flipped() {
+            slips.push((Slip::SignFlipped, values));
         }
-        add(Slip::SignFlipped, self.sign_flipped());
         for index in [
             self.target.index().checked_sub(1),
             Some(self.target.index() + 1),
         ] {
-            add(
-                Slip::OffByOne,
-                index.and_then(|index| values_of(&self.spline, self.target.at(index))),
-            );
+            if let Some(values) =
+                index.and_then(|index| values_of(&self.spline, self.target.at(index)))
+            {
+                slips.push((Slip::OffByOne, values));
+            }
         }
         let (right, size) = (self.answer(), self.size());
-        slips.retain(|(_, values)| !same_values(values, &right, size));
-        slips
+        let mut kept: Vec<(Slip, Vec<f64>)> = Vec::with_capacity(slips.len());
+        for (slip, values) in slips {
+            let finite = values.iter().all(|value| value.is_finite());
+            let known = same_values(&values, &right, size)
+                || kept
+                    .iter()
+                    .any(|(_, earlier)| same_values(&values, earlier, size));
+            if finite && !known {
+                kept.push((slip, values));
+            }
+        }
+        kept
     }
 
     /// Grades `answer` (one number, or four for a row): right when every number agrees with its
@@ -756,43 +852,223 @@ impl Exercise {
         })
     }
 
-    /// a_k of the interval with h_i = 1 and the curve's own slopes: Hermite::new(P_i, P_{i+1}, m_i,
-    /// m_{i+1}, 1).
-    fn coefficient_without_gap(&self, interval: usize, power: usize, axis: Axis) -> f64 {
-        let count = self.points.len();
-        let next = (interval + 1) % count;
+    /// P_i, P_{i+1}, m_i and m_{i+1} of interval i (P_n = P_0 and m_n = m_0 closed).
+    fn interval_ends(&self, interval: usize) -> (DVec2, DVec2, DVec2, DVec2) {
+        let next = (interval + 1) % self.points.len();
         let slopes = &self.spline.slopes;
-        let hermite = Hermite::new(
+        (
             self.points[interval],
             self.points[next],
             slopes[interval],
-            slopes[next % slopes.len()],
-            1.0,
-        );
-        axis.of(hermite.a[power])
+            slopes[(interval + 1) % slopes.len()],
+        )
     }
 
-    /// The cardinal slope with the plain average, (1 - c)(v_{i-1} + v_i)/2, at a knot with an
-    /// interval on both sides (every knot of a closed curve).
-    fn plain_average(&self, knot: usize) -> Option<DVec2> {
-        let Method::Cardinal { tension } = self.options.method else {
-            return None;
-        };
-        let intervals = self.spline.intervals.len();
-        let before = match (knot.checked_sub(1), self.options.closed) {
-            (Some(before), _) => before,
-            (None, true) => intervals - 1,
-            (None, false) => return None,
-        };
-        if knot == intervals {
+    /// a_k of the interval with h_i = 1 and the curve's own slopes: Hermite::new(P_i, P_{i+1}, m_i,
+    /// m_{i+1}, 1).
+    fn coefficient_without_gap(&self, interval: usize, power: usize, axis: Axis) -> f64 {
+        let (start, end, from, to) = self.interval_ends(interval);
+        axis.of(Hermite::new(start, end, from, to, 1.0).a[power])
+    }
+
+    /// The slips of a coefficient a_k (see [`Exercise::slips`]).
+    fn coefficient_slips(
+        &self,
+        interval: usize,
+        power: usize,
+        axis: Axis,
+    ) -> Vec<(Slip, Vec<f64>)> {
+        let a = |k: usize| axis.of(self.spline.intervals[interval].a[k]);
+        let mut slips = Vec::new();
+        if power >= 2 {
+            slips.push((Slip::SwappedA2A3, vec![a(5 - power)]));
+            let reversed = self.coefficient_with_difference_reversed(interval, power, axis);
+            slips.push((Slip::DifferenceReversed, vec![reversed]));
+        }
+        let without_gap = self.coefficient_without_gap(interval, power, axis);
+        slips.push((Slip::KnotGapsLeftOut, vec![without_gap]));
+        // Combined, where the swap changes the value (else it is the sign flip alone).
+        if power >= 2 && a(2) != a(3) {
+            slips.push((Slip::SwappedA2A3SignFlipped, vec![-a(5 - power)]));
+        }
+        slips
+    }
+
+    /// a2 = 3(x_i - x_{i+1}) - 2 m_i h_i - m_{i+1} h_i or a3 = 2(x_{i+1} - x_i) + m_i h_i +
+    /// m_{i+1} h_i ([`Slip::DifferenceReversed`]; `power` is 2 or 3).
+    fn coefficient_with_difference_reversed(
+        &self,
+        interval: usize,
+        power: usize,
+        axis: Axis,
+    ) -> f64 {
+        let h = self.spline.intervals[interval].h;
+        let (start, end, from, to) = self.interval_ends(interval);
+        let (x0, x1) = (axis.of(start), axis.of(end));
+        let (m0, m1) = (axis.of(from) * h, axis.of(to) * h);
+        if power == 2 {
+            3.0 * (x0 - x1) - 2.0 * m0 - m1
+        } else {
+            2.0 * (x1 - x0) + m0 + m1
+        }
+    }
+
+    /// h_i of interval i.
+    fn gap(&self, interval: usize) -> f64 {
+        self.spline.intervals[interval].h
+    }
+
+    /// The secant slope v_i = (P_{i+1} - P_i)/h_i (P_n = P_0 closed).
+    fn secant(&self, interval: usize) -> DVec2 {
+        let next = (interval + 1) % self.points.len();
+        (self.points[next] - self.points[interval]) / self.gap(interval)
+    }
+
+    /// The intervals i - 1 and i on both sides of knot i (interval n - 1 before knot 0 of a closed
+    /// curve), or `None` at an end of an open curve.
+    fn intervals_around(&self, knot: usize) -> Option<(usize, usize)> {
+        let count = self.spline.intervals.len();
+        if knot >= count {
             return None;
         }
-        let secant = |i: usize| {
-            let hermite = &self.spline.intervals[i];
-            let next = (i + 1) % self.points.len();
-            (self.points[next] - self.points[i]) / hermite.h
+        match knot.checked_sub(1) {
+            Some(before) => Some((before, knot)),
+            None if self.options.closed => Some((count - 1, knot)),
+            None => None,
+        }
+    }
+
+    /// The slips of a finite-difference or cardinal slope m_i (see [`Exercise::slips`]).
+    fn slope_slips(&self, knot: usize, axis: Axis) -> Vec<(Slip, Vec<f64>)> {
+        let keep = match self.options.method {
+            Method::Cardinal { tension } => Some(1.0 - tension),
+            _ => None,
         };
-        Some((1.0 - tension) * (secant(before) + secant(knot)) / 2.0)
+        let mut slips = Vec::new();
+        let mut add = |slip: Slip, value: f64| slips.push((slip, vec![value]));
+        match self.intervals_around(knot) {
+            Some((before, after)) => {
+                let (h0, h1) = (self.gap(before), self.gap(after));
+                let (v0, v1) = (axis.of(self.secant(before)), axis.of(self.secant(after)));
+                let plain = (v0 + v1) / 2.0;
+                let opposite_sum = h1 * v0 + h0 * v1;
+                let opposite = opposite_sum / (h0 + h1);
+                let same = (h0 * v0 + h1 * v1) / (h0 + h1);
+                if let Some(keep) = keep {
+                    add(Slip::TensionFactorLeftOut, opposite);
+                    add(Slip::PlainAverage, keep * plain);
+                    add(Slip::SameIntervalAverage, keep * same);
+                    add(Slip::FiniteDifferenceSlope, plain);
+                    add(Slip::AverageNotDivided, keep * opposite_sum);
+                } else {
+                    add(Slip::SameIntervalAverage, same);
+                    add(Slip::OppositeIntervalAverage, opposite);
+                    add(Slip::AverageNotDivided, v0 + v1);
+                }
+            }
+            // An end of an open curve: the one-sided secant v_0 or v_{n-2}.
+            None if keep.is_some() => {
+                add(
+                    Slip::TensionFactorLeftOut,
+                    axis.of(self.secant(knot.min(self.spline.intervals.len() - 1))),
+                );
+            }
+            None => {}
+        }
+        if let Some(values) = self.on_uniform_knots() {
+            slips.push((Slip::KnotGapsLeftOut, values));
+        }
+        slips
+    }
+
+    /// The slips of a chordal or centripetal knot u_i (see [`Exercise::slips`]).
+    fn knot_slips(&self, index: usize) -> Vec<(Slip, Vec<f64>)> {
+        let count = self.points.len();
+        let distances: Vec<f64> = (0..index)
+            .map(|j| self.points[(j + 1) % count].distance(self.points[j % count]))
+            .collect();
+        let sum = |power: f64| {
+            distances
+                .iter()
+                .map(|distance| distance.powf(power))
+                .sum::<f64>()
+        };
+        let alpha = match self.options.parametrization {
+            Parametrization::Centripetal { alpha } => alpha,
+            _ => 1.0,
+        };
+        let mut slips = vec![(Slip::UniformKnots, vec![index as f64])];
+        match self.options.parametrization {
+            Parametrization::Centripetal { .. } => {
+                slips.push((Slip::ChordalForCentripetal, vec![sum(1.0)]));
+            }
+            _ => slips.push((Slip::CentripetalForChordal, vec![sum(0.5)])),
+        }
+        slips.push((Slip::DistanceNotRooted, vec![sum(2.0 * alpha)]));
+        if let Some(last) = distances.last() {
+            slips.push((Slip::StepNotSummed, vec![last.powf(alpha)]));
+        }
+        slips
+    }
+
+    /// The slips of a row of the system (see [`Exercise::slips`]).
+    fn row_slips(&self, row: usize, axis: Axis) -> Vec<(Slip, Vec<f64>)> {
+        let right = self.answer();
+        let [lower, diagonal, upper, rhs] = [right[0], right[1], right[2], right[3]];
+        let mut slips = Vec::new();
+        if let Some(values) = self.natural_end_row(row) {
+            slips.push((Slip::NaturalEndRow, values));
+        }
+        let swapped = self.row_with_gaps_swapped(row, axis);
+        for values in &swapped {
+            slips.push((Slip::GapsSwapped, values.to_vec()));
+        }
+        slips.push((Slip::LowerUpperSwapped, vec![upper, diagonal, lower, rhs]));
+        if self.rhs_has_factor_three(row) {
+            slips.push((
+                Slip::FactorThreeLeftOut,
+                vec![lower, diagonal, upper, rhs / 3.0],
+            ));
+        }
+        if let Some(values) = self.on_uniform_knots() {
+            slips.push((Slip::KnotGapsLeftOut, values));
+        }
+        for [lower, diagonal, upper, rhs] in swapped {
+            slips.push((
+                Slip::GapsSwappedSignFlipped,
+                vec![lower, diagonal, upper, -rhs],
+            ));
+        }
+        slips
+    }
+
+    /// Whether row i is an inner row (it has a row on both sides).
+    fn is_inner_row(&self, row: usize) -> bool {
+        row > 0 && row + 1 < self.points.len()
+    }
+
+    /// Whether d_i of row i carries the factor 3: every inner row and the natural end rows
+    /// (3(x_1 - x_0)); not a clamped end (d = s) nor a not-a-knot end.
+    fn rhs_has_factor_three(&self, row: usize) -> bool {
+        self.is_inner_row(row) || self.options.method == Method::Natural
+    }
+
+    /// Inner row i with h_i and h_{i-1} swapped ([`Slip::GapsSwapped`]), its d_i in both of the
+    /// course's forms: 3(h_{i-1}/h_i)(x_i - x_{i-1}) + 3(h_i/h_{i-1})(x_{i+1} - x_i), and
+    /// 3(h_{i-1} v_{i-1} + h_i v_i). None for an end row, or where h_{i-1} = h_i (the swap changes
+    /// nothing).
+    fn row_with_gaps_swapped(&self, row: usize, axis: Axis) -> Vec<[f64; 4]> {
+        if !self.is_inner_row(row) || self.gap(row - 1) == self.gap(row) {
+            return Vec::new();
+        }
+        let (h0, h1) = (self.gap(row - 1), self.gap(row));
+        let x = |index: usize| axis.of(self.points[index]);
+        let (before, here, after) = (x(row - 1), x(row), x(row + 1));
+        let diagonal = 2.0 * h1 + 2.0 * h0;
+        let ratios = 3.0 * (h0 / h1) * (here - before) + 3.0 * (h1 / h0) * (after - here);
+        let (v0, v1) = ((here - before) / h0, (after - here) / h1);
+        let secants = 3.0 * (h0 * v0 + h1 * v1);
+        vec![[h0, diagonal, h1, ratios], [h0, diagonal, h1, secants]]
     }
 
     /// Row 0 or n-1 of the natural end where this curve's end is clamped.
@@ -800,7 +1076,7 @@ impl Exercise {
         let Method::Clamped { .. } = self.options.method else {
             return None;
         };
-        if row != 0 && row + 1 != self.points.len() {
+        if self.is_inner_row(row) {
             return None;
         }
         self.on_other_curve(Options {
@@ -809,23 +1085,26 @@ impl Exercise {
         })
     }
 
-    /// c'_i = c_i / b_i or d'_i = (d_i - a_i d'_{i-1}) / b_i: the diagonal where the pivot belongs.
-    fn divided_by_diagonal(
+    /// The slips of a Thomas step (see [`Exercise::slips`]): c'_i = c_i / b_i or
+    /// d'_i = (d_i - a_i d'_{i-1}) / b_i, the diagonal where the pivot belongs, and the same
+    /// without any division.
+    fn thomas_slips(
         &self,
         quantity: ThomasQuantity,
         row: usize,
         axis: Axis,
-    ) -> Option<Vec<f64>> {
+    ) -> Vec<(Slip, Vec<f64>)> {
         let system = self.system();
         let diagonal = system.diagonal[row];
-        match quantity {
-            ThomasQuantity::UpperPrime => Some(vec![system.upper[row] / diagonal]),
-            ThomasQuantity::RhsPrime => {
-                let eliminated = self.eliminated_rhs(row, axis, -1.0);
-                Some(vec![eliminated / diagonal])
-            }
-            ThomasQuantity::Pivot | ThomasQuantity::Solution => None,
-        }
+        let undivided = match quantity {
+            ThomasQuantity::UpperPrime => system.upper[row],
+            ThomasQuantity::RhsPrime => self.eliminated_rhs(row, axis, -1.0),
+            ThomasQuantity::Pivot | ThomasQuantity::Solution => return Vec::new(),
+        };
+        vec![
+            (Slip::DiagonalInsteadOfPivot, vec![undivided / diagonal]),
+            (Slip::DivisionLeftOut, vec![undivided]),
+        ]
     }
 
     /// d_i + sign · a_i d'_{i-1} of the axis (d_i alone on row 0).

@@ -85,13 +85,20 @@ pub enum CurveSlip {
     TensionTooHigh,
     /// A local method (finite differences, cardinal) taken for a C2 one, or the other way round.
     LocalVersusC2,
-    /// Finite differences taken for a cardinal spline, or the other way round.
+    /// Finite differences taken for a cardinal spline with c ≠ 0, or the other way round, on knots
+    /// that are not evenly spaced: the weights and the length of the tangents differ.
     AverageVersusCardinal,
+    /// Finite differences taken for Catmull-Rom (c = 0), or the other way round, on knots that are
+    /// not evenly spaced: only the weights of the two secant slopes differ.
+    AverageVersusCatmullRom,
+    /// Finite differences taken for a cardinal spline with c ≠ 0, or the other way round, on evenly
+    /// spaced knots, where finite differences are Catmull-Rom: only the factor (1 - c) differs.
+    TensionShortensTangents,
 }
 
 impl CurveSlip {
     /// Every slip, in the order of the enum.
-    pub const ALL: [CurveSlip; 8] = [
+    pub const ALL: [CurveSlip; 10] = [
         Self::EndsConfused,
         Self::ClampedConfused,
         Self::ChordalCentripetal,
@@ -100,6 +107,8 @@ impl CurveSlip {
         Self::TensionTooHigh,
         Self::LocalVersusC2,
         Self::AverageVersusCardinal,
+        Self::AverageVersusCatmullRom,
+        Self::TensionShortensTangents,
     ];
 
     /// A stable kebab-case name, e.g. `"ends-confused"`.
@@ -113,6 +122,8 @@ impl CurveSlip {
             Self::TensionTooHigh => "tension-too-high",
             Self::LocalVersusC2 => "local-versus-c2",
             Self::AverageVersusCardinal => "average-versus-cardinal",
+            Self::AverageVersusCatmullRom => "average-versus-catmull-rom",
+            Self::TensionShortensTangents => "tension-shortens-tangents",
         }
     }
 
@@ -125,8 +136,10 @@ impl CurveSlip {
             Self::UniformKnotsConfused => "Uniform knots give every interval the same length in u whatever the distance between its points; chordal and centripetal knots follow the distances.",
             Self::TensionTooLow => "This curve is tighter than that: its tangents are shorter, so its tension c is higher.",
             Self::TensionTooHigh => "This curve is looser than that: its tangents are longer, so its tension c is lower.",
-            Self::LocalVersusC2 => "A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous, and its curve swings more widely between far-apart points.",
+            Self::LocalVersusC2 => "A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous.",
             Self::AverageVersusCardinal => "Finite differences take the plain average of the two secant slopes at full length; the cardinal slope weights each secant by the opposite interval and shortens it by (1 - c).",
+            Self::AverageVersusCatmullRom => "Finite differences take the plain average of the two secant slopes; Catmull-Rom weights each secant by the opposite interval, and these knots are not evenly spaced.",
+            Self::TensionShortensTangents => "On these evenly spaced knots finite differences make the Catmull-Rom curve; a cardinal spline with c > 0 shortens every tangent by (1 - c).",
         }
     }
 
@@ -139,13 +152,17 @@ impl CurveSlip {
             Self::UniformKnotsConfused => "Look at a short interval between long ones: on uniform knots the curve overshoots or loops there.",
             Self::TensionTooLow => "The tangents are (1 - c) times Catmull-Rom's: the higher c, the closer the curve stays to the polygon of the points.",
             Self::TensionTooHigh => "The tangents are (1 - c) times Catmull-Rom's: the lower c, the wider the curve swings around the points.",
-            Self::LocalVersusC2 => "Look at how the curve bends through each point: a sudden change of bending at a point means a local method.",
-            Self::AverageVersusCardinal => "On uniform knots finite differences and Catmull-Rom (c = 0) coincide; look at the length of the tangents at the points.",
+            Self::LocalVersusC2 => "The Description gives x″ and y″ from both sides of each knot: a local method's jump there, a C² spline's agree.",
+            Self::AverageVersusCardinal => "Look at the length of the tangents at the points, and at the direction of the curve where a short interval meets a long one.",
+            Self::AverageVersusCatmullRom => "Look at the direction of the curve where a short interval meets a long one: Catmull-Rom weights the short side's secant by the long interval, finite differences take both alike.",
+            Self::TensionShortensTangents => "Look at the length of the tangents at the points: the shorter they are, the higher c.",
         }
     }
 
-    /// The confusion between `chosen` and `truth`, settings of the same points, if it is a known one.
-    pub fn between(chosen: &Options, truth: &Options) -> Option<Self> {
+    /// The confusion between `chosen` and `truth`, settings of the same points, if it is a known one;
+    /// `evenly_spaced`: whether the drawn curve's knots are evenly spaced (every h_i the same), where
+    /// finite differences are Catmull-Rom and only a tension tells them from a cardinal spline.
+    pub fn between(chosen: &Options, truth: &Options, evenly_spaced: bool) -> Option<Self> {
         use Parametrization::{Centripetal, Chordal, Uniform};
         match (&chosen.parametrization, &truth.parametrization) {
             (Chordal, Centripetal { .. }) | (Centripetal { .. }, Chordal) => {
@@ -176,9 +193,13 @@ impl CurveSlip {
             {
                 Some(Self::TensionTooHigh)
             }
-            (Method::FiniteDifference, Method::Cardinal { .. })
-            | (Method::Cardinal { .. }, Method::FiniteDifference) => {
-                Some(Self::AverageVersusCardinal)
+            (Method::FiniteDifference, Method::Cardinal { tension })
+            | (Method::Cardinal { tension }, Method::FiniteDifference) => {
+                Some(match (evenly_spaced, *tension == 0.0) {
+                    (true, _) => Self::TensionShortensTangents,
+                    (false, true) => Self::AverageVersusCatmullRom,
+                    (false, false) => Self::AverageVersusCardinal,
+                })
             }
             (picked, made) if local(picked) != local(made) => Some(Self::LocalVersusC2),
             _ => None,
@@ -297,6 +318,16 @@ impl WhichCurve {
             .collect()
     }
 
+    /// Whether the drawn curve's knots are evenly spaced: every h_i within [`SAME_CURVE_TOLERANCE`]
+    /// of h_0, relative (uniform knots, or chordal knots of equally distant points).
+    pub fn evenly_spaced(&self) -> bool {
+        let knots = &self.spline().knots;
+        let first = knots[1] - knots[0];
+        knots
+            .windows(2)
+            .all(|pair| ((pair[1] - pair[0]) - first).abs() <= SAME_CURVE_TOLERANCE * first)
+    }
+
     /// Grades choice `choice`: right when its curve is the drawn one ([`WhichCurve::right_choices`]);
     /// otherwise the confusion between it and the drawn setting, if known ([`CurveSlip::between`]).
     ///
@@ -313,7 +344,7 @@ impl WhichCurve {
         let slip = if correct {
             None
         } else {
-            CurveSlip::between(chosen, self.options())
+            CurveSlip::between(chosen, self.options(), self.evenly_spaced())
         };
         Ok(ChoiceGrade { correct, slip })
     }

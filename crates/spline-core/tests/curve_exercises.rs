@@ -162,10 +162,27 @@ mod which_curve {
                 CurveSlip::LocalVersusC2,
             ),
             (natural(), cardinal(0.5), CurveSlip::LocalVersusC2),
+            // Evenly spaced knots: finite differences are Catmull-Rom, only (1 - c) differs.
             (
                 uniform(Method::FiniteDifference),
                 cardinal(0.5),
+                CurveSlip::TensionShortensTangents,
+            ),
+            (
+                cardinal(0.5),
+                uniform(Method::FiniteDifference),
+                CurveSlip::TensionShortensTangents,
+            ),
+            // Uneven chordal knots: the weights differ, and the length too where c > 0.
+            (
+                options(Parametrization::Chordal, Method::FiniteDifference),
+                options(Parametrization::Chordal, Method::Cardinal { tension: 0.5 }),
                 CurveSlip::AverageVersusCardinal,
+            ),
+            (
+                options(Parametrization::Chordal, Method::FiniteDifference),
+                options(Parametrization::Chordal, Method::Cardinal { tension: 0.0 }),
+                CurveSlip::AverageVersusCatmullRom,
             ),
         ];
         for (chosen, truth, expected) in cases {
@@ -175,7 +192,7 @@ mod which_curve {
                 "{chosen:?} for {truth:?}"
             );
         }
-        assert_eq!(CurveSlip::ALL.len(), 8);
+        assert_eq!(CurveSlip::ALL.len(), 10);
     }
 
     #[test]

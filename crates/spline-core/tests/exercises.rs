@@ -844,18 +844,43 @@ fn slips_have_stable_codes_and_sentences() {
         codes,
         [
             "swapped-a2-a3",
+            "difference-reversed",
             "knot-gaps-left-out",
+            "swapped-a2-a3-sign-flipped",
+            "tension-factor-left-out",
             "plain-average",
+            "same-interval-average",
+            "opposite-interval-average",
+            "finite-difference-slope",
+            "average-not-divided",
             "uniform-knots",
+            "chordal-for-centripetal",
+            "centripetal-for-chordal",
+            "distance-not-rooted",
+            "step-not-summed",
             "natural-end-row",
+            "gaps-swapped",
+            "lower-upper-swapped",
+            "factor-three-left-out",
+            "gaps-swapped-sign-flipped",
             "diagonal-instead-of-pivot",
+            "division-left-out",
             "sign-flipped",
             "off-by-one"
         ]
     );
     for slip in Slip::ALL {
         assert!(slip.template().ends_with('.') && slip.hint().ends_with('.'));
-        assert!(!slip.template().contains('{'), "templates carry no numbers");
+        // A placeholder of the catalogue is {name}; the course's subscripts, x_{i+1}, are text.
+        for sentence in [slip.template(), slip.hint()] {
+            let placeholder = sentence.split('{').skip(1).any(|after| {
+                let name = after.split('}').next().unwrap_or("");
+                let name = name.strip_prefix('^').unwrap_or(name);
+                name.starts_with(|c: char| c.is_ascii_alphabetic())
+                    && name.chars().all(|c| c.is_ascii_alphanumeric())
+            });
+            assert!(!placeholder, "sentences carry no numbers: {sentence}");
+        }
     }
 }
 

@@ -106,14 +106,30 @@ export interface Exercise extends ExerciseSpec {
   readonly answerCount: number;
 }
 
-/** The slips the core names, by their stable codes (Slip::code in exercise.rs). */
+/** The slips the core names, by their stable codes (Slip::code in exercise.rs; docs/SLIPS.md gives each one's formula). */
 export type SlipCode =
   | 'swapped-a2-a3'
+  | 'difference-reversed'
   | 'knot-gaps-left-out'
+  | 'swapped-a2-a3-sign-flipped'
+  | 'tension-factor-left-out'
   | 'plain-average'
+  | 'same-interval-average'
+  | 'opposite-interval-average'
+  | 'finite-difference-slope'
+  | 'average-not-divided'
   | 'uniform-knots'
+  | 'chordal-for-centripetal'
+  | 'centripetal-for-chordal'
+  | 'distance-not-rooted'
+  | 'step-not-summed'
   | 'natural-end-row'
+  | 'gaps-swapped'
+  | 'lower-upper-swapped'
+  | 'factor-three-left-out'
+  | 'gaps-swapped-sign-flipped'
   | 'diagonal-instead-of-pivot'
+  | 'division-left-out'
   | 'sign-flipped'
   | 'off-by-one';
 
@@ -126,7 +142,9 @@ export type CurveSlipCode =
   | 'tension-too-low'
   | 'tension-too-high'
   | 'local-versus-c2'
-  | 'average-versus-cardinal';
+  | 'average-versus-cardinal'
+  | 'average-versus-catmull-rom'
+  | 'tension-shortens-tangents';
 
 /** A slip the answer shows: what the student did and what to look at next. */
 export interface Slip {

@@ -725,20 +725,66 @@ export const en = {
   // The slips the core recognises (crates/spline-core/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'This is the value of the other one of a2 and a3: the two are swapped.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.difference-reversed':
+    'The difference of the two points is the wrong way round: x_i - x_{i+1} where the formula has x_{i+1} - x_i, or the other way.',
+  'exercise.slipHint.difference-reversed':
+    'a2 starts with 3(x_{i+1} - x_i) and a3 with 2(x_i - x_{i+1}): the next point first in a2, this one first in a3.',
   'exercise.slip.knot-gaps-left-out':
     'This is what the uniform formula gives: the knot gaps h_i were left out, but these knots are not uniform.',
   'exercise.slipHint.knot-gaps-left-out': 'Put h_i = u_{i+1} - u_i back into the formula wherever the uniform case has a 1.',
+  'exercise.slip.swapped-a2-a3-sign-flipped':
+    'This is the other one of a2 and a3 with its sign flipped: the two are swapped, and a sign too.',
+  'exercise.slipHint.swapped-a2-a3-sign-flipped':
+    'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.tension-factor-left-out': 'This is the Catmull-Rom slope: the factor (1 - c) of the tension is left out.',
+  'exercise.slipHint.tension-factor-left-out': 'The cardinal slope is (1 - c) times the Catmull-Rom slope.',
   'exercise.slip.plain-average':
     'This is the plain average of the two secant slopes; the cardinal slope weights each one by the opposite interval.',
   'exercise.slipHint.plain-average':
     'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.',
+  'exercise.slip.same-interval-average':
+    'This weights each secant slope by its own interval, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}); on these knots the intervals on both sides differ, so that is another average.',
+  'exercise.slipHint.same-interval-average':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.',
+  'exercise.slip.opposite-interval-average':
+    'This weights each secant slope by the opposite interval, as Catmull-Rom does; finite differences take the plain average.',
+  'exercise.slipHint.opposite-interval-average':
+    'm_i = (v_{i-1} + v_i)/2, the plain average of the two secant slopes v_i = (x_{i+1} - x_i)/h_i.',
+  'exercise.slip.finite-difference-slope':
+    'This is the finite-difference slope (the plain average at full length); the cardinal slope weights each secant by the opposite interval and multiplies by (1 - c).',
+  'exercise.slipHint.finite-difference-slope':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.',
+  'exercise.slip.average-not-divided': 'The sum of the two weighted secant slopes is not divided: the average is missing its denominator.',
+  'exercise.slipHint.average-not-divided': 'Divide by 2 for the plain average (v_{i-1} + v_i)/2, or by h_{i-1} + h_i for the weighted one.',
   'exercise.slip.uniform-knots': "These are uniform knots (u_i = i); this curve's knots add up the distances between the points.",
   'exercise.slipHint.uniform-knots': 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or its power α (centripetal).',
+  'exercise.slip.chordal-for-centripetal': 'This is the chordal sum of the distances; centripetal knots add up their square roots.',
+  'exercise.slipHint.chordal-for-centripetal': 'u_{i+1} = u_i + |P_{i+1} - P_i|^α with α = 1/2: the square root of each distance.',
+  'exercise.slip.centripetal-for-chordal':
+    'This adds up the square roots of the distances, as centripetal knots do; chordal knots add up the distances themselves.',
+  'exercise.slipHint.centripetal-for-chordal': 'u_{i+1} = u_i + |P_{i+1} - P_i|: the distances themselves.',
+  'exercise.slip.distance-not-rooted': 'This adds up squared distances: the square root of Δx² + Δy² is left out.',
+  'exercise.slipHint.distance-not-rooted': '|P_{i+1} - P_i| = √(Δx² + Δy²).',
+  'exercise.slip.step-not-summed': 'This is the last step alone: u_i is u_{i-1} plus that step, the sum of every step from P_0.',
+  'exercise.slipHint.step-not-summed': 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or its power α (centripetal).',
   'exercise.slip.natural-end-row': "This is the natural end's row; this end is clamped, so its row fixes the slope.",
-  'exercise.slipHint.natural-end-row': "A clamped end's row is 1 · m_0 = s_0 (and 1 · m_{n-1} = s_1 at the other end).",
+  'exercise.slipHint.natural-end-row': "A clamped end's row is 1 · x′_0 = s_0 (and 1 · x′_{n-1} = s_1 at the other end).",
+  'exercise.slip.gaps-swapped': 'h_i and h_{i-1} are swapped: in row i, h_i multiplies x′_{i-1} and h_{i-1} multiplies x′_{i+1}.',
+  'exercise.slipHint.gaps-swapped': 'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.lower-upper-swapped': 'The entries left and right of the diagonal are swapped.',
+  'exercise.slipHint.lower-upper-swapped':
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.factor-three-left-out': 'd_i is missing its factor 3.',
+  'exercise.slipHint.factor-three-left-out':
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.gaps-swapped-sign-flipped': 'h_i and h_{i-1} are swapped, and the sign of d_i is flipped.',
+  'exercise.slipHint.gaps-swapped-sign-flipped':
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
   'exercise.slip.diagonal-instead-of-pivot': 'This divides by the diagonal entry b_i; the forward sweep divides by the pivot w_i.',
   'exercise.slipHint.diagonal-instead-of-pivot':
-    "First w_i = b_i - a_i c'_{i-1}, then c'_i = c_i / w_i and d'_i = (d_i - a_i d'_{i-1}) / w_i.",
+    'First w_i = b_i - a_i c′_{i-1}, then c′_i = c_i / w_i and d′_i = (d_i - a_i d′_{i-1}) / w_i.',
+  'exercise.slip.division-left-out': 'This is not divided by the pivot w_i.',
+  'exercise.slipHint.division-left-out': 'First w_i = b_i - a_i c′_{i-1}, then c′_i = c_i / w_i and d′_i = (d_i - a_i d′_{i-1}) / w_i.',
   'exercise.slip.sign-flipped': 'A sign is flipped: the value is right up to its sign, or a minus became a plus.',
   'exercise.slipHint.sign-flipped': 'Check the order of each difference (x_{i+1} - x_i, not x_i - x_{i+1}) and each minus of the formula.',
   'exercise.slip.off-by-one': 'This is the value one interval, knot or row over: check the index.',
@@ -771,13 +817,20 @@ export const en = {
   'exercise.slipHint.tension-too-high':
     "The tangents are (1 - c) times Catmull-Rom's: the lower c, the wider the curve swings around the points.",
   'exercise.slip.local-versus-c2':
-    'A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous, and its curve swings more widely between far-apart points.',
+    'A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous.',
   'exercise.slipHint.local-versus-c2':
-    'Look at how the curve bends through each point: a sudden change of bending at a point means a local method.',
+    "The Description gives x″ and y″ from both sides of each knot: a local method's jump there, a C² spline's agree.",
   'exercise.slip.average-versus-cardinal':
     'Finite differences take the plain average of the two secant slopes at full length; the cardinal slope weights each secant by the opposite interval and shortens it by (1 - c).',
   'exercise.slipHint.average-versus-cardinal':
-    'On uniform knots finite differences and Catmull-Rom (c = 0) coincide; look at the length of the tangents at the points.',
+    'Look at the length of the tangents at the points, and at the direction of the curve where a short interval meets a long one.',
+  'exercise.slip.average-versus-catmull-rom':
+    'Finite differences take the plain average of the two secant slopes; Catmull-Rom weights each secant by the opposite interval, and these knots are not evenly spaced.',
+  'exercise.slipHint.average-versus-catmull-rom':
+    "Look at the direction of the curve where a short interval meets a long one: Catmull-Rom weights the short side's secant by the long interval, finite differences take both alike.",
+  'exercise.slip.tension-shortens-tangents':
+    'On these evenly spaced knots finite differences make the Catmull-Rom curve; a cardinal spline with c > 0 shortens every tangent by (1 - c).',
+  'exercise.slipHint.tension-shortens-tangents': 'Look at the length of the tangents at the points: the shorter they are, the higher c.',
   'exercise.goal.pass-through.off': 'The curve passes {off} from the target {target}; it must come within {tolerance}.',
   'exercise.goal.pass-through.met': 'Done: the curve passes {off} from the target {target}, within {tolerance}.',
   'exercise.goal.pass-through.hint':

@@ -749,21 +749,69 @@ export const fr = {
   // The slips the core recognises (crates/spline-core/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'C’est la valeur de l’autre coefficient, a2 ou a3 : les deux sont inversés.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.difference-reversed':
+    'La différence des deux points est prise dans le mauvais sens : x_i - x_{i+1} là où la formule a x_{i+1} - x_i, ou l’inverse.',
+  'exercise.slipHint.difference-reversed':
+    'a2 commence par 3(x_{i+1} - x_i) et a3 par 2(x_i - x_{i+1}) : le point suivant d’abord dans a2, celui-ci d’abord dans a3.',
   'exercise.slip.knot-gaps-left-out':
     'C’est ce que donne la formule uniforme : les écarts entre nœuds h_i ont été oubliés, mais ces nœuds ne sont pas uniformes.',
   'exercise.slipHint.knot-gaps-left-out': 'Remettez h_i = u_{i+1} - u_i dans la formule partout où le cas uniforme a un 1.',
+  'exercise.slip.swapped-a2-a3-sign-flipped':
+    'C’est l’autre coefficient, a2 ou a3, avec le signe inversé : les deux sont intervertis, et un signe aussi.',
+  'exercise.slipHint.swapped-a2-a3-sign-flipped':
+    'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.tension-factor-left-out': 'C’est la pente de Catmull-Rom : le facteur (1 - c) de la tension est oublié.',
+  'exercise.slipHint.tension-factor-left-out': 'La pente cardinale vaut (1 - c) fois la pente de Catmull-Rom.',
   'exercise.slip.plain-average':
     'C’est la moyenne simple des pentes des deux sécantes ; la pente cardinale pondère chacune par l’intervalle opposé.',
   'exercise.slipHint.plain-average':
     'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.same-interval-average':
+    'Ceci pondère chaque pente de sécante par son propre intervalle, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}) ; sur ces nœuds les intervalles des deux côtés diffèrent, c’est donc une autre moyenne.',
+  'exercise.slipHint.same-interval-average':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.opposite-interval-average':
+    'Ceci pondère chaque pente de sécante par l’intervalle opposé, comme Catmull-Rom ; les différences finies prennent la moyenne simple.',
+  'exercise.slipHint.opposite-interval-average':
+    'm_i = (v_{i-1} + v_i)/2, la moyenne simple des pentes des deux sécantes v_i = (x_{i+1} - x_i)/h_i.',
+  'exercise.slip.finite-difference-slope':
+    'C’est la pente des différences finies (la moyenne simple, à pleine longueur) ; la pente cardinale pondère chaque sécante par l’intervalle opposé et multiplie par (1 - c).',
+  'exercise.slipHint.finite-difference-slope':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.average-not-divided':
+    'La somme des deux pentes de sécantes pondérées n’est pas divisée : il manque son dénominateur à la moyenne.',
+  'exercise.slipHint.average-not-divided':
+    'Divisez par 2 pour la moyenne simple (v_{i-1} + v_i)/2, ou par h_{i-1} + h_i pour la moyenne pondérée.',
   'exercise.slip.uniform-knots':
     'Ce sont des nœuds uniformes (u_i = i) ; les nœuds de cette courbe cumulent les distances entre les points.',
   'exercise.slipHint.uniform-knots': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou sa puissance α (centripète).',
+  'exercise.slip.chordal-for-centripetal': 'C’est la somme chordale des distances ; des nœuds centripètes cumulent leurs racines carrées.',
+  'exercise.slipHint.chordal-for-centripetal': 'u_{i+1} = u_i + |P_{i+1} - P_i|^α avec α = 1/2 : la racine carrée de chaque distance.',
+  'exercise.slip.centripetal-for-chordal':
+    'Ceci cumule les racines carrées des distances, comme des nœuds centripètes ; des nœuds cordaux cumulent les distances elles-mêmes.',
+  'exercise.slipHint.centripetal-for-chordal': 'u_{i+1} = u_i + |P_{i+1} - P_i| : les distances elles-mêmes.',
+  'exercise.slip.distance-not-rooted': 'Ceci cumule des distances au carré : la racine carrée de Δx² + Δy² est oubliée.',
+  'exercise.slipHint.distance-not-rooted': '|P_{i+1} - P_i| = √(Δx² + Δy²).',
+  'exercise.slip.step-not-summed': 'C’est le dernier pas seul : u_i est u_{i-1} plus ce pas, la somme de tous les pas depuis P_0.',
+  'exercise.slipHint.step-not-summed': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou sa puissance α (centripète).',
   'exercise.slip.natural-end-row': 'C’est la ligne d’un bord naturel ; ce bord a une pente imposée, sa ligne fixe donc la pente.',
-  'exercise.slipHint.natural-end-row': 'La ligne d’un bord à pente imposée est 1 · m_0 = s_0 (et 1 · m_{n-1} = s_1 à l’autre bout).',
+  'exercise.slipHint.natural-end-row': 'La ligne d’un bord à pente imposée est 1 · x′_0 = s_0 (et 1 · x′_{n-1} = s_1 à l’autre bout).',
+  'exercise.slip.gaps-swapped': 'h_i et h_{i-1} sont intervertis : dans la ligne i, h_i multiplie x′_{i-1} et h_{i-1} multiplie x′_{i+1}.',
+  'exercise.slipHint.gaps-swapped': 'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.lower-upper-swapped': 'Les coefficients à gauche et à droite de la diagonale sont intervertis.',
+  'exercise.slipHint.lower-upper-swapped':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.factor-three-left-out': 'Il manque à d_i son facteur 3.',
+  'exercise.slipHint.factor-three-left-out':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.gaps-swapped-sign-flipped': 'h_i et h_{i-1} sont intervertis, et le signe de d_i est inversé.',
+  'exercise.slipHint.gaps-swapped-sign-flipped':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
   'exercise.slip.diagonal-instead-of-pivot': 'Ceci divise par le coefficient diagonal b_i ; la descente divise par le pivot w_i.',
   'exercise.slipHint.diagonal-instead-of-pivot':
     'D’abord w_i = b_i - a_i c′_{i-1}, puis c′_i = c_i / w_i et d′_i = (d_i - a_i d′_{i-1}) / w_i.',
+  'exercise.slip.division-left-out': 'Ceci n’est pas divisé par le pivot w_i.',
+  'exercise.slipHint.division-left-out': 'D’abord w_i = b_i - a_i c′_{i-1}, puis c′_i = c_i / w_i et d′_i = (d_i - a_i d′_{i-1}) / w_i.',
   'exercise.slip.sign-flipped': 'Un signe est inversé : la valeur est juste au signe près, ou un moins est devenu un plus.',
   'exercise.slipHint.sign-flipped':
     'Vérifiez l’ordre de chaque différence (x_{i+1} - x_i, et non x_i - x_{i+1}) et chaque signe moins de la formule.',
@@ -776,11 +824,11 @@ export const fr = {
   'exercise.hint.compareCurves':
     'Comparez la courbe avec chaque proposition là où elles diffèrent le plus : près des bords, autour des intervalles courts, et dans la façon dont elle se courbe aux points.',
   'exercise.slip.ends-confused':
-    'Naturelle et not-a-knot coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; not-a-knot fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
+    'Naturelle et sans nœud (not-a-knot) coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
   'exercise.slipHint.ends-confused':
-    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (not-a-knot) ?',
+    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (sans nœud) ?',
   'exercise.slip.clamped-confused':
-    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et not-a-knot calculent leurs pentes aux bords à partir des points.',
+    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et sans nœud calculent leurs pentes aux bords à partir des points.',
   'exercise.slipHint.clamped-confused':
     'Comparez la direction de la courbe en P_0 et au dernier point avec les pentes s_0 et s_1 données pour l’encastrement.',
   'exercise.slip.chordal-centripetal':
@@ -800,13 +848,21 @@ export const fr = {
   'exercise.slipHint.tension-too-high':
     'Les tangentes valent (1 - c) fois celles de Catmull-Rom : plus c est petit, plus la courbe s’écarte autour des points.',
   'exercise.slip.local-versus-c2':
-    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue, et sa courbe s’écarte davantage entre des points éloignés.',
+    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue.',
   'exercise.slipHint.local-versus-c2':
-    'Regardez comment la courbe se courbe à chaque point : un changement brusque de courbure en un point signale une méthode locale.',
+    'La description donne x″ et y″ des deux côtés de chaque nœud : ceux d’une méthode locale y sautent, ceux d’une spline C² y coïncident.',
   'exercise.slip.average-versus-cardinal':
     'Les différences finies prennent la moyenne simple des pentes des deux sécantes, à pleine longueur ; la pente cardinale pondère chaque sécante par l’intervalle opposé et la raccourcit de (1 - c).',
   'exercise.slipHint.average-versus-cardinal':
-    'Sur des nœuds uniformes, différences finies et Catmull-Rom (c = 0) coïncident ; regardez la longueur des tangentes aux points.',
+    'Regardez la longueur des tangentes aux points, et la direction de la courbe là où un intervalle court rencontre un long.',
+  'exercise.slip.average-versus-catmull-rom':
+    'Les différences finies prennent la moyenne simple des pentes des deux sécantes ; Catmull-Rom pondère chaque sécante par l’intervalle opposé, et ces nœuds ne sont pas régulièrement espacés.',
+  'exercise.slipHint.average-versus-catmull-rom':
+    'Regardez la direction de la courbe là où un intervalle court rencontre un long : Catmull-Rom pondère la sécante du côté court par l’intervalle long, les différences finies prennent les deux à égalité.',
+  'exercise.slip.tension-shortens-tangents':
+    'Sur ces nœuds régulièrement espacés, les différences finies donnent la courbe de Catmull-Rom ; une spline cardinale avec c > 0 raccourcit chaque tangente de (1 - c).',
+  'exercise.slipHint.tension-shortens-tangents':
+    'Regardez la longueur des tangentes aux points : plus elles sont courtes, plus c est grand.',
   'exercise.goal.pass-through.off': 'La courbe passe à {off} de la cible {target} ; elle doit en passer à moins de {tolerance}.',
   'exercise.goal.pass-through.met': 'C’est fait : la courbe passe à {off} de la cible {target}, à moins de {tolerance}.',
   'exercise.goal.pass-through.hint':
