@@ -13,6 +13,7 @@ import {
   type SplineCore,
   SplineError,
 } from '../../web/src/core';
+import { translatorFor } from '../../web/src/messages';
 
 let core: SplineCore;
 
@@ -135,9 +136,16 @@ describe('exercises', () => {
       correct: false,
       entries: [true, false, true, true],
       slip: null,
-      message: 'Not right yet: diagonal_i is off.',
+      message: 'Not right yet: diagonal_{1} is off.',
     });
+    // The numbers are named as the fields read them (lower₁, diagonal₁), in the student's language.
+    const many = core.gradeExercise(spec, '1.5 8 3 -22');
+    expect(many.message).toBe('Not right yet: diagonal_{1}, upper_{1} and d_{1} are off.');
+    expect(translatorFor('fr').say(many.reason)).toBe('Pas encore juste\u00a0: diagonale_{1}, supérieur_{1} et d_{1} sont faux.');
     expect(core.gradeExercise(spec, '1 4 1 -21.6').slip?.code).toBe('knot-gaps-left-out');
+    // h_0 = 2 and h_1 = 1.5 swapped, in either form of d_1 (docs/SLIPS.md).
+    expect(core.gradeExercise(spec, '2 7 1.5 -22.325').slip?.code).toBe('gaps-swapped');
+    expect(core.gradeExercise(spec, '2 7 1.5 -21.6').slip?.code).toBe('gaps-swapped');
   });
 
   it('counts a bad answer as no attempt, with one sentence', () => {
@@ -153,9 +161,9 @@ describe('exercises', () => {
       [one, '1e-400', /too small to tell from 0/],
       [one, [Number.NaN], /is not a finite number/],
       [one, ['1', '2'], /^This answer is one number; 2 were given\.$/],
-      [row, '1 2 3', /^This answer needs 4 numbers \(lower_i, diagonal_i, upper_i, d_i\); 3 were given\.$/],
+      [row, '1 2 3', /^This answer needs 4 numbers \(lower_\{1\}, diagonal_\{1\}, upper_\{1\} and d_\{1\}\); 3 were given\.$/],
       [row, '', /needs 4 numbers.*0 were given/],
-      [row, ['1', '', '1', '2'], /^diagonal_i is empty/],
+      [row, ['1', '', '1', '2'], /^diagonal_\{1\} is empty/],
       [row, '1 4 1 1,5', /needs 4 numbers.*5 were given/],
     ];
     for (const [spec, answer, message] of cases) {

@@ -188,8 +188,32 @@ export interface AnswerNumber {
   readonly digits: number;
 }
 
-/** The names of a row answer's numbers, in order, as the sentences call them (the course's notation, the same in every language). */
-const ROW_ENTRY_NAMES = ['lower_i', 'diagonal_i', 'upper_i', 'd_i'] as const;
+/**
+ * The labels of a row answer's numbers, in order, as its fields read them ("lower_{1}", shown
+ * lower₁; in French "inférieur_{1}"): the sentences about an answer name its numbers so.
+ */
+export const ROW_ENTRY_LABELS: readonly MessageKey[] = [
+  'exercise.rowEntry.lower',
+  'exercise.rowEntry.diagonal',
+  'exercise.rowEntry.upper',
+  'exercise.rowEntry.rhs',
+];
+
+/** The label of number `index` of a row answer of row `row` (the index i where the row is not known). */
+function rowEntryLabel(index: number, row: number | null): Message | undefined {
+  const key = ROW_ENTRY_LABELS[index];
+  return key === undefined ? undefined : message(key, { row: row === null ? 'i' : String(row) });
+}
+
+/** "a", "a and b", "a, b and c" of the labels, in the language the message is said in. */
+function listed(items: readonly Message[]): Message | string {
+  const [first, ...rest] = items;
+  if (first === undefined) return '';
+  return rest.reduce<Message>(
+    (list, item, i) => message(i === rest.length - 1 ? 'exercise.list.last' : 'exercise.list.next', { first: list, next: item }),
+    first,
+  );
+}
 
 /** A number as a field may hold it: sign, digits with at most one point, an optional exponent. */
 const NUMBER_SYNTAX = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
@@ -310,7 +334,8 @@ export function exerciseSlips(spec: ExerciseSpec): SlipValues[] {
 export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): ExerciseGrade {
   const code = kindCode(spec);
   const exercise = makeExercise(spec);
-  const read = readAnswerNumbers(answer, exercise.answerCount);
+  const row = exercise.target.type === 'system-row' ? exercise.target.row : null;
+  const read = readAnswerNumbers(answer, exercise.answerCount, row);
   if (!Array.isArray(read)) return graded({ attempted: false, correct: false, entries: [], slip: null }, read as Message, null);
   const grade = callingCore(() =>
     wasmGradeExercise(
@@ -327,7 +352,7 @@ export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): Exercise
     const slip = slipOf(grade.slip() as SlipCode | undefined, grade.slip_template() ?? '', grade.slip_hint() ?? '');
     return graded(
       { attempted: true, correct: false, entries, slip },
-      slip?.reason ?? notRightMessage(entries),
+      slip?.reason ?? notRightMessage(entries, row),
       slip?.hintReason ?? formulaOf(exercise),
     );
   } finally {
@@ -361,26 +386,27 @@ function slipOf(code: SlipCode | undefined, template: string, hint: string): Sli
 
 /**
  * The numbers of `answer` with their significant digits, or the one sentence that says why it
- * cannot be read (see the module comment for the rules). `count` is how many numbers it needs.
+ * cannot be read (see the module comment for the rules). `count` is how many numbers it needs;
+ * `row`, the row of a row answer, names its numbers as its fields do (lower₁, ...).
  */
-export function readAnswer(answer: AnswerInput, count: number): AnswerNumber[] | string {
-  const read = readAnswerNumbers(answer, count);
+export function readAnswer(answer: AnswerInput, count: number, row: number | null = null): AnswerNumber[] | string {
+  const read = readAnswerNumbers(answer, count, row);
   return Array.isArray(read) ? read : english.say(read as Message);
 }
 
 /** readAnswer, with the sentence as a message of the catalogue. */
-function readAnswerNumbers(answer: AnswerInput, count: number): AnswerNumber[] | Message {
+function readAnswerNumbers(answer: AnswerInput, count: number, row: number | null): AnswerNumber[] | Message {
   const fields: readonly (string | number)[] = typeof answer === 'string' ? splitAnswer(answer, count) : answer;
   if (fields.length !== count) {
+    const names = listed(ROW_ENTRY_LABELS.flatMap((_, i) => rowEntryLabel(i, row) ?? []));
     return count === 1
       ? message('exercise.oneNumber', { got: fields.length })
-      : message('exercise.rowNumbers', { count, names: ROW_ENTRY_NAMES.join(', '), got: fields.length });
+      : message('exercise.rowNumbers', { count, names, got: fields.length });
   }
   const numbers: AnswerNumber[] = [];
   for (const [index, field] of fields.entries()) {
-    const name = ROW_ENTRY_NAMES[index];
     const label =
-      count === 1 ? message('exercise.yourAnswer') : name === undefined ? message('exercise.number', { index: index + 1 }) : name;
+      count === 1 ? message('exercise.yourAnswer') : (rowEntryLabel(index, row) ?? message('exercise.number', { index: index + 1 }));
     const number = typeof field === 'number' ? fromNumber(field, label) : fromText(field, label, typeof answer !== 'string' || count === 1);
     if (!('value' in number)) return number;
     numbers.push(number);
@@ -419,11 +445,11 @@ function significantDigits(mantissa: string): number {
   return mantissa.replace(/[^0-9]/g, '').replace(/^0+/, '').length;
 }
 
-/** The sentence for a wrong answer that shows no known slip. */
-function notRightMessage(entries: readonly boolean[]): Message {
+/** The sentence for a wrong answer that shows no known slip: the numbers that are off, by their fields' labels. */
+function notRightMessage(entries: readonly boolean[], row: number | null): Message {
   if (entries.length <= 1) return message('exercise.notRight');
-  const wrong = ROW_ENTRY_NAMES.filter((_, i) => entries[i] === false);
-  return message(wrong.length === 1 ? 'exercise.offOne' : 'exercise.offMany', { wrong: wrong.join(', ') });
+  const wrong = entries.flatMap((right, i) => (right ? [] : (rowEntryLabel(i, row) ?? [])));
+  return message(wrong.length === 1 ? 'exercise.offOne' : 'exercise.offMany', { wrong: listed(wrong) });
 }
 
 /** The formula of the exercise's value, as the hint for a wrong answer without a known slip. */

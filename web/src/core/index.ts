@@ -115,7 +115,7 @@ export type {
   SlipValues,
   ThomasQuantity,
 } from './exercise';
-export { EXERCISE_KINDS, GIVEN_SYMBOLS, MAX_SEED, readAnswer } from './exercise';
+export { EXERCISE_KINDS, GIVEN_SYMBOLS, MAX_SEED, ROW_ENTRY_LABELS, readAnswer } from './exercise';
 export type { Basis, BSplineSegmentBezier, CubicForms, DeCasteljauConstruction, FourPoints, HermiteForm } from './forms';
 export { bsplineSegmentBeside, bsplineSegmentPoints, MIN_BSPLINE_POINTS_OPEN } from './forms';
 export * from './layout';

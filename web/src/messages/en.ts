@@ -701,6 +701,8 @@ export const en = {
   'exercise.offMany': 'Not right yet: {wrong} are off.',
   'exercise.oneNumber': 'This answer is one number; {got} were given.',
   'exercise.rowNumbers': 'This answer needs {count} numbers ({names}); {got} were given.',
+  'exercise.list.next': '{first}, {next}',
+  'exercise.list.last': '{first} and {next}',
   'exercise.yourAnswer': 'Your answer',
   'exercise.number': 'Number {index}',
   'exercise.notFinite': '{label} is not a finite number.',
@@ -716,7 +718,7 @@ export const en = {
     'm_i = (v_{i-1} + v_i)/2 with v_i = (x_{i+1} - x_i)/h_i; at the ends of an open curve m_0 = v_0 and m_{n-1} = v_{n-2}.',
   'exercise.formula.knot': 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or + |P_{i+1} - P_i|^α (centripetal).',
   'exercise.formula.systemRow':
-    'Row i: h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i); rows 0 and n-1 follow the end condition.',
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i); rows 0 and n-1 follow the end condition.',
   'exercise.formula.pivot': 'w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.upperPrime': 'c′_i = c_i / w_i, with w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, with w_i = b_i - a_i c′_{i-1}.',
@@ -878,7 +880,7 @@ export const en = {
   'exercise.prompt.slope': 'Give the {axis} component of the slope m_{{knot}} of this {curve} curve, by its formula.',
   'exercise.prompt.knot': "Give the knot u_{{index}} of this curve's {knots} knots (u_{0} = 0).",
   'exercise.prompt.systemRow':
-    'Fill row {row} of the system A m = d of this {curve} (the {axis} coordinate for d_{{row}}): the entry left of the diagonal, the diagonal, the entry right of it, and d_{{row}}.',
+    'Fill row {row} of the system A x′ = d of this {curve} (the {axis} coordinate for d_{{row}}): the entry left of the diagonal, the diagonal, the entry right of it, and d_{{row}}.',
   'exercise.prompt.thomas': 'Give {quantity} of the Thomas algorithm, on the system of this {curve}.',
   'exercise.prompt.thomasAxis': 'Give {quantity} (the {axis} coordinate) of the Thomas algorithm, on the system of this {curve}.',
   'exercise.thomas.pivot': 'the pivot w_{{row}} of the forward sweep',

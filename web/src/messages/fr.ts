@@ -725,6 +725,8 @@ export const fr = {
   'exercise.offMany': 'Pas encore juste : {wrong} sont faux.',
   'exercise.oneNumber': 'Cette réponse est un seul nombre ; il y en a {got}.',
   'exercise.rowNumbers': 'Cette réponse demande {count} nombres ({names}) ; il y en a {got}.',
+  'exercise.list.next': '{first}, {next}',
+  'exercise.list.last': '{first} et {next}',
   'exercise.yourAnswer': 'Votre réponse',
   'exercise.number': 'Le nombre {index}',
   'exercise.notFinite': '{label} n’est pas un nombre fini.',
@@ -740,7 +742,7 @@ export const fr = {
     'm_i = (v_{i-1} + v_i)/2 avec v_i = (x_{i+1} - x_i)/h_i ; aux extrémités d’une courbe ouverte, m_0 = v_0 et m_{n-1} = v_{n-2}.',
   'exercise.formula.knot': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou + |P_{i+1} - P_i|^α (centripète).',
   'exercise.formula.systemRow':
-    'Ligne i : h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i) ; les lignes 0 et n-1 suivent la condition aux bords.',
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i) ; les lignes 0 et n-1 suivent la condition aux bords.',
   'exercise.formula.pivot': 'w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.upperPrime': 'c′_i = c_i / w_i, avec w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, avec w_i = b_i - a_i c′_{i-1}.',
@@ -914,7 +916,7 @@ export const fr = {
   'exercise.prompt.slope': 'Donnez la composante {axis} de la pente m_{{knot}} de cette {curve}, par sa formule.',
   'exercise.prompt.knot': 'Donnez le nœud u_{{index}} de cette courbe, en paramétrisation {knots} (u_{0} = 0).',
   'exercise.prompt.systemRow':
-    'Remplissez la ligne {row} du système A m = d de cette {curve} (coordonnée {axis} pour d_{{row}}) : le coefficient à gauche de la diagonale, la diagonale, le coefficient à sa droite, et d_{{row}}.',
+    'Remplissez la ligne {row} du système A x′ = d de cette {curve} (coordonnée {axis} pour d_{{row}}) : le coefficient à gauche de la diagonale, la diagonale, le coefficient à sa droite, et d_{{row}}.',
   'exercise.prompt.thomas': 'Donnez {quantity} de l’algorithme de Thomas, sur le système de cette {curve}.',
   'exercise.prompt.thomasAxis': 'Donnez {quantity} (coordonnée {axis}) de l’algorithme de Thomas, sur le système de cette {curve}.',
   'exercise.thomas.pivot': 'le pivot w_{{row}} de la descente',

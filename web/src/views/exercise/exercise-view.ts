@@ -6,6 +6,7 @@
  * (state/exercise.ts's recordAnswer) and goes out as a `spline-lab:result` event that bubbles out
  * of the element (composed, so it crosses the shadow root), with the shape of ExerciseResult.
  * An answer the core cannot read (empty, "1,5" in a row, 1e400) shows its sentence and is no attempt.
+ * The feedback element carries the slip the answer shows as `data-slip` (its code, docs/SLIPS.md).
  *
  * Kind 5 ("which one made this curve") offers its choices as radio buttons (`exercise-choice`):
  * the curve's settings are hidden, and when it closes the view names the setting that made the
@@ -21,10 +22,11 @@ import {
   type GivenQuantity,
   isCurveKind,
   type MakeItSoExercise,
+  ROW_ENTRY_LABELS,
   readAnswer,
   type WhichCurveExercise,
 } from '../../core';
-import { type MessageKey, message, type Translator } from '../../messages';
+import { message, type Translator } from '../../messages';
 import { exerciseIsOpen, exerciseResult, recordAnswer, recordPick, showHint } from '../../state/exercise';
 import type { ExerciseState } from '../../state/exercise-setting';
 import type { EditorState } from '../../state/state';
@@ -36,14 +38,6 @@ import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 
 /** Given numbers are shown to this many significant digits (the core's rule: at least 6). */
 const GIVEN_DIGITS = 6;
-
-/** The labels of a system row's four fields, in the order the core reads them. */
-const ROW_ENTRY_LABELS: readonly MessageKey[] = [
-  'exercise.rowEntry.lower',
-  'exercise.rowEntry.diagonal',
-  'exercise.rowEntry.upper',
-  'exercise.rowEntry.rhs',
-];
 
 export const createExerciseView: ViewFactory = (root, context) => new ExerciseView(root, context);
 
@@ -210,6 +204,9 @@ class ExerciseView implements View {
     this.#setNotation(this.#feedback, grade === null ? '' : t.say(grade.reason));
     if (grade === null || !grade.attempted) delete this.#feedback.dataset.correct;
     else this.#feedback.dataset.correct = String(grade.correct);
+    // The slip's code (docs/SLIPS.md), as the result event's diagnosis carries it.
+    if (grade?.slip == null) delete this.#feedback.dataset.slip;
+    else this.#feedback.dataset.slip = grade.slip.code;
     const hint = grade?.hintReason ?? null;
     setProperty(this.#hintButton, 'hidden', !open || hint === null || progress.hintShown);
     this.#setNotation(this.#hint, progress.hintShown && hint !== null ? t('exercise.hint', { hint }) : '');
@@ -283,7 +280,8 @@ class ExerciseView implements View {
       const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed };
       const texts = this.#inputs.map((input) => input.value);
       grade = core.gradeExercise(spec, texts);
-      const read = readAnswer(texts, exercise.answerCount);
+      const row = exercise.target.type === 'system-row' ? exercise.target.row : null;
+      const read = readAnswer(texts, exercise.answerCount, row);
       const numbers = typeof read === 'string' ? null : read.map((number) => number.value);
       store.update((current) => recordAnswer(current, grade, numbers, exercise.target), { history: false });
     }
