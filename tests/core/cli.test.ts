@@ -14,6 +14,9 @@ import { expectClose, type ReferenceCase, referenceCases } from './helpers';
 const SOLVE_SCRIPT = fileURLToPath(new URL('../../scripts/solve.mjs', import.meta.url));
 /** Each run starts Vite's module runner; the machine is shared. */
 const CLI_TIMEOUT_MS = 60_000;
+/** The byte of a line's end, and how much of a long output's end is kept to look at. */
+const NEWLINE = 0x0a;
+const TAIL_BYTES = 200;
 
 const CASES = referenceCases();
 const directory = mkdtempSync(join(tmpdir(), 'spline-solve-'));
@@ -262,14 +265,15 @@ describe('npm run solve', { timeout: CLI_TIMEOUT_MS }, () => {
         const child = spawn(process.execPath, [SOLVE_SCRIPT, path]);
         let bytes = 0;
         let lines = 0;
-        let tail = '';
-        child.stdout.setEncoding('utf8');
-        child.stdout.on('data', (chunk: string) => {
+        let tail: Buffer = Buffer.alloc(0);
+        // Counted in the bytes as they come (the output is ASCII): decoding 600 MB into strings
+        // and walking them a character at a time cost the test more than the solve itself.
+        child.stdout.on('data', (chunk: Buffer) => {
           bytes += chunk.length;
-          for (const character of chunk) if (character === '\n') lines += 1;
-          tail = (tail + chunk).slice(-200);
+          for (let at = chunk.indexOf(NEWLINE); at !== -1; at = chunk.indexOf(NEWLINE, at + 1)) lines += 1;
+          tail = (chunk.length >= TAIL_BYTES ? chunk : Buffer.concat([tail, chunk])).subarray(-TAIL_BYTES);
         });
-        child.on('close', (code) => resolve({ status: code, bytes, lines, tail }));
+        child.on('close', (code) => resolve({ status: code, bytes, lines, tail: tail.toString('latin1') }));
       },
     );
     expect(status).toBe(0);
