@@ -9,8 +9,8 @@
  * over HTTP, the CDN it loads html-manager and anywidget from answered by the same npm packages)
  * and can be edited there without a kernel. The package's own Python tests run in the environment.
  *
- * The first run downloads JupyterLab into .cache/spline-lab-jupyter (minutes); later
- * runs take seconds plus JupyterLab's start.
+ * The first run on a machine downloads JupyterLab into ~/.cache/spline-lab/ (minutes); later
+ * runs, from any clone with the same requirements, take seconds plus JupyterLab's start.
  */
 import { execFile } from 'node:child_process';
 import { mkdtemp, rm, writeFile } from 'node:fs/promises';
@@ -28,6 +28,7 @@ import {
   notebookOf,
   PACKAGE_DIR,
   prepareEnvironment,
+  pythonEnv,
   serveCdnFromNpm,
   startJupyterLab,
   venvTool,
@@ -241,7 +242,10 @@ async function withNotebook(body: (page: Page) => Promise<void>): Promise<void> 
 
 describe('the Jupyter widget', () => {
   test("the installed package's own tests pass: its values, and a sentence for each it refuses (python -m unittest)", async () => {
-    const { stderr } = await run(venvTool('python'), ['-m', 'unittest', 'discover', '-s', join(PACKAGE_DIR, 'tests')], { cwd: REPO_ROOT });
+    const { stderr } = await run(venvTool('python'), ['-m', 'unittest', 'discover', '-s', join(PACKAGE_DIR, 'tests')], {
+      cwd: REPO_ROOT,
+      env: pythonEnv(),
+    });
     expect(stderr).toMatch(/^OK$/m);
   });
 

@@ -1,20 +1,28 @@
 /**
  * A real Jupyter for the widget's tests (jupyter.test.ts): a virtual environment with JupyterLab
- * and anywidget from PyPI and the package in python/, a JupyterLab server on loopback, nbconvert's
- * HTML export of an executed notebook, and the CDN that such a static page loads its widget
- * runtime from, stood in for by the same packages from npm.
+ * and anywidget from PyPI, the package in python/ beside it, a JupyterLab server on loopback,
+ * nbconvert's HTML export of an executed notebook, and the CDN that such a static page loads its
+ * widget runtime from, stood in for by the same packages from npm.
  *
- * Both are kept in .cache/spline-lab-jupyter/ (git-ignored; not under node_modules/, which npm
- * empties when it installs) between runs and made again only when python/pyproject.toml (the
- * package's dependencies), JUPYTER_PACKAGES or CDN_PACKAGES change: the first run downloads
- * JupyterLab (a minute or more), later runs reinstall only the package, from the freshly built
- * widget module, without the network (`--no-deps --no-build-isolation`).
+ * The environment and the CDN's packages are made once per machine, outside the clone, in
+ * `$XDG_CACHE_HOME/spline-lab/jupyter-<key>/` (default `~/.cache/spline-lab/`), where <key> is a
+ * hash of what they are made from: python/pyproject.toml and any python/requirements*.txt, the
+ * package's build requirements ([build-system] requires, read from pyproject.toml),
+ * JUPYTER_PACKAGES, CDN_PACKAGES and the python3 version. A change to any of them makes a new
+ * environment beside the old ones (a clone on other requirements keeps its own); one unused for
+ * UNUSED_ENVIRONMENT_DAYS is deleted. Clones and runs share an environment read-only: it is made
+ * under a lock, and only its package-free part is shared. The package itself is installed for
+ * each run into the clone's .cache/spline-lab-jupyter/package/ (git-ignored), from the freshly
+ * built widget module, offline (`--no-deps --no-build-isolation --target`), and put on the
+ * PYTHONPATH of every Python the tests start (pythonEnv, jupyterEnv). The first run on a machine
+ * downloads JupyterLab (a minute or more); later runs, fresh clones included, take seconds.
  */
 import { type ChildProcess, execFile, spawn } from 'node:child_process';
 import { createHash, randomBytes } from 'node:crypto';
 import { existsSync } from 'node:fs';
-import { mkdir, readFile, rm, writeFile } from 'node:fs/promises';
+import { mkdir, readdir, readFile, rm, stat, utimes, writeFile } from 'node:fs/promises';
 import { createServer } from 'node:net';
+import { homedir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
 import type { BrowserContext } from 'playwright-core';
@@ -23,29 +31,57 @@ import { REPO_ROOT } from './harness';
 const run = promisify(execFile);
 
 /**
- * What the environment holds besides the package: Jupyter itself, and hatchling to build the
- * package offline. anywidget's front end is one minor version on PyPI and on npm (CDN_PACKAGES).
+ * What the environment holds besides the package's build requirements (pyproject.toml's
+ * [build-system]): Jupyter itself. anywidget's front end is one minor version on PyPI and on npm
+ * (CDN_PACKAGES).
  */
-const JUPYTER_PACKAGES = ['jupyterlab', 'anywidget~=0.11.0', 'nbconvert', 'hatchling'];
+const JUPYTER_PACKAGES = ['jupyterlab', 'anywidget~=0.11.0', 'nbconvert'];
 /**
  * What a static page exported by nbconvert loads from CDNs to render its widgets: RequireJS, the
  * widget manager for HTML pages (html-manager), and the front end of each widget's model module.
  */
 const CDN_PACKAGES = ['requirejs@2.3.8', '@jupyter-widgets/html-manager@1.0.15', 'anywidget@0.11.0'];
-const CACHE_DIR = join(REPO_ROOT, '.cache', 'spline-lab-jupyter');
-const VENV_DIR = join(CACHE_DIR, 'venv');
-const CDN_DIR = join(CACHE_DIR, 'cdn');
-/** The hash of what the environment was made from; a different one makes it again. */
-const STAMP_FILE = join(CACHE_DIR, 'stamp');
 export const PACKAGE_DIR = join(REPO_ROOT, 'python');
+/** The package's name on PyPI (pyproject.toml). */
+const PACKAGE_NAME = 'spline-lab';
+/** The package's metadata: its dependencies and build requirements key the environment. */
+const PYPROJECT = join(PACKAGE_DIR, 'pyproject.toml');
+/** Where the shared environments live: one folder per key. */
+const CACHE_ROOT = join(process.env.XDG_CACHE_HOME || join(homedir(), '.cache'), 'spline-lab');
+const ENVIRONMENT_PREFIX = 'jupyter-';
+/** An environment not used for this long is deleted when another is made. */
+const UNUSED_ENVIRONMENT_DAYS = 14;
+const MS_PER_DAY = 86_400_000;
+/** This clone's build of the package, installed afresh every run (PYTHONPATH). */
+const PACKAGE_TARGET = join(REPO_ROOT, '.cache', 'spline-lab-jupyter', 'package');
 const PIP_TIMEOUT_MS = 15 * 60_000;
 /** How long JupyterLab (or nbconvert's kernel) may take to start: generous, the cores are shared. */
 const SERVER_START_MS = 180_000;
 const POLL_MS = 250;
+const LOCK_POLL_MS = 1_000;
+
+/** The environment in use, set by prepareEnvironment(). */
+let environmentDir: string | undefined;
+
+function environment(): string {
+  if (environmentDir === undefined) throw new Error('prepareEnvironment() has not run: there is no Jupyter environment yet');
+  return environmentDir;
+}
+
+/** The CDN's stand-in: CDN_PACKAGES installed by npm. */
+function cdnDir(): string {
+  return join(environment(), 'cdn');
+}
 
 /** An executable of the environment, e.g. venvTool('jupyter'). */
 export function venvTool(name: string): string {
-  return join(VENV_DIR, 'bin', name);
+  return join(environment(), 'venv', 'bin', name);
+}
+
+/** The environment for a Python of the tests' own (e.g. the package's unittest): this clone's package first on the path. */
+export function pythonEnv(): NodeJS.ProcessEnv {
+  const inherited = process.env.PYTHONPATH;
+  return { ...process.env, PYTHONPATH: inherited ? `${PACKAGE_TARGET}:${inherited}` : PACKAGE_TARGET };
 }
 
 /** Fails with what to install when python3 or its venv module is missing. */
@@ -67,39 +103,127 @@ async function runs(command: string, args: readonly string[]): Promise<boolean> 
   }
 }
 
-async function stampOf(): Promise<string> {
-  const pyproject = await readFile(join(PACKAGE_DIR, 'pyproject.toml'));
-  return createHash('sha256').update(pyproject).update(JUPYTER_PACKAGES.join(' ')).update(CDN_PACKAGES.join(' ')).digest('hex');
+/** The strings of pyproject.toml's `[build-system] requires = [...]`, e.g. ['hatchling>=1.18']. */
+function buildRequirements(pyproject: string): string[] {
+  const table = /^\[build-system\]\s*$([\s\S]*?)(?=^\[|(?![\s\S]))/m.exec(pyproject)?.[1] ?? '';
+  const list = /^requires\s*=\s*\[([^\]]*)\]/m.exec(table)?.[1] ?? '';
+  return [...list.matchAll(/["']([^"']+)["']/g)].map((match) => match[1] ?? '');
+}
+
+/** What the environment is made from: the packages to install, and the key that names it. */
+async function environmentRecipe(): Promise<{ packages: string[]; key: string }> {
+  const pyproject = await readFile(PYPROJECT, 'utf8');
+  const requirementFiles = (await readdir(PACKAGE_DIR)).filter((name) => /^requirements.*\.txt$/.test(name)).sort();
+  const packages = [...JUPYTER_PACKAGES, ...buildRequirements(pyproject)];
+  const hash = createHash('sha256').update(pyproject);
+  for (const name of requirementFiles) hash.update(`\0${name}\0`).update(await readFile(join(PACKAGE_DIR, name)));
+  const { stdout: python } = await run('python3', ['--version']);
+  hash.update(`\0${packages.join(' ')}\0${CDN_PACKAGES.join(' ')}\0${python.trim()}`);
+  const requirementArgs = requirementFiles.flatMap((name) => ['-r', join(PACKAGE_DIR, name)]);
+  return { packages: [...packages, ...requirementArgs], key: hash.digest('hex').slice(0, 16) };
+}
+
+/** Whether a process with this id is running (a lock left by one that is not is stale). */
+function processAlive(pid: number): boolean {
+  try {
+    process.kill(pid, 0);
+    return true;
+  } catch (error) {
+    return (error as NodeJS.ErrnoException).code === 'EPERM';
+  }
 }
 
 /**
- * The environment, made or brought up to date: created with JupyterLab and the package when the
- * stamp differs, else the package alone reinstalled (its Python and its widget module may be new).
+ * Runs `body` holding the lock `lockDir` (a directory: making one is atomic), waiting while
+ * another live process holds it; a lock whose process has died is taken over.
+ */
+async function withLock(lockDir: string, body: () => Promise<void>): Promise<void> {
+  const deadline = Date.now() + PIP_TIMEOUT_MS;
+  for (;;) {
+    try {
+      await mkdir(lockDir);
+      break;
+    } catch (error) {
+      if ((error as NodeJS.ErrnoException).code !== 'EEXIST') throw error;
+      const holder = Number(await readFile(join(lockDir, 'pid'), 'utf8').catch(() => 'NaN'));
+      const age = Date.now() - (await stat(lockDir).catch(() => ({ mtimeMs: Date.now() }))).mtimeMs;
+      // A lock without a pid yet is being taken (give it a moment); one whose process is gone is stale.
+      if ((Number.isNaN(holder) && age > LOCK_POLL_MS * 10) || (!Number.isNaN(holder) && !processAlive(holder))) {
+        await rm(lockDir, { recursive: true, force: true });
+        continue;
+      }
+      if (Date.now() > deadline)
+        throw new Error(`${lockDir} is held by process ${holder} for more than ${PIP_TIMEOUT_MS / 60_000} minutes`);
+      await new Promise((resolve) => setTimeout(resolve, LOCK_POLL_MS));
+    }
+  }
+  try {
+    await writeFile(join(lockDir, 'pid'), String(process.pid));
+    await body();
+  } finally {
+    await rm(lockDir, { recursive: true, force: true });
+  }
+}
+
+/** Deletes the environments (other than `keep`) that no run has used for UNUSED_ENVIRONMENT_DAYS. */
+async function pruneUnusedEnvironments(keep: string): Promise<void> {
+  for (const name of await readdir(CACHE_ROOT)) {
+    const dir = join(CACHE_ROOT, name);
+    if (!name.startsWith(ENVIRONMENT_PREFIX) || name.endsWith('.lock') || dir === keep) continue;
+    const lastUse = (await stat(join(dir, 'ready')).catch(() => stat(dir))).mtimeMs;
+    if (Date.now() - lastUse > UNUSED_ENVIRONMENT_DAYS * MS_PER_DAY) await rm(dir, { recursive: true, force: true });
+  }
+}
+
+/**
+ * Makes the environment in `dir`: the venv with Jupyter, the build requirements and the package's
+ * own dependencies (the package is installed with them, then uninstalled: what it depends on is
+ * pip's reading of pyproject.toml, not ours), the CDN's npm packages, then the mark that it is whole.
+ */
+async function makeEnvironment(dir: string, packages: readonly string[]): Promise<void> {
+  await rm(dir, { recursive: true, force: true });
+  await mkdir(dir, { recursive: true });
+  const venv = join(dir, 'venv');
+  const pip = join(venv, 'bin', 'pip');
+  await run('python3', ['-m', 'venv', venv]);
+  await run(pip, ['install', '--quiet', '--disable-pip-version-check', ...packages, PACKAGE_DIR], { timeout: PIP_TIMEOUT_MS });
+  await run(pip, ['uninstall', '--quiet', '--yes', PACKAGE_NAME]);
+  const cdn = join(dir, 'cdn');
+  await mkdir(cdn, { recursive: true });
+  await writeFile(join(cdn, 'package.json'), '{ "private": true }\n');
+  await run('npm', ['install', '--prefix', cdn, '--no-audit', '--no-fund', '--silent', ...CDN_PACKAGES], { timeout: PIP_TIMEOUT_MS });
+  await writeFile(join(dir, 'ready'), `${new Date().toISOString()}\n`);
+}
+
+/**
+ * The environment, found in the cache or made there (see the module comment), then this clone's
+ * package built and installed beside it for this run.
  */
 export async function prepareEnvironment(): Promise<void> {
   await checkPython();
-  const stamp = await stampOf();
-  const current = existsSync(STAMP_FILE) ? await readFile(STAMP_FILE, 'utf8') : null;
-  const pip = venvTool('pip');
-  if (current !== stamp || !(await runs(pip, ['--version']))) {
-    await rm(VENV_DIR, { recursive: true, force: true });
-    await mkdir(CACHE_DIR, { recursive: true });
-    await run('python3', ['-m', 'venv', VENV_DIR]);
-    await run(pip, ['install', '--quiet', '--disable-pip-version-check', ...JUPYTER_PACKAGES, PACKAGE_DIR], { timeout: PIP_TIMEOUT_MS });
-    await rm(CDN_DIR, { recursive: true, force: true });
-    await mkdir(CDN_DIR, { recursive: true });
-    await writeFile(join(CDN_DIR, 'package.json'), '{ "private": true }\n');
-    await run('npm', ['install', '--prefix', CDN_DIR, '--no-audit', '--no-fund', '--silent', ...CDN_PACKAGES], { timeout: PIP_TIMEOUT_MS });
-    await writeFile(STAMP_FILE, stamp);
-    return;
+  const { packages, key } = await environmentRecipe();
+  const dir = join(CACHE_ROOT, `${ENVIRONMENT_PREFIX}${key}`);
+  const usable = async (): Promise<boolean> =>
+    existsSync(join(dir, 'ready')) && (await runs(join(dir, 'venv', 'bin', 'pip'), ['--version']));
+  if (!(await usable())) {
+    await mkdir(CACHE_ROOT, { recursive: true });
+    await withLock(`${dir}.lock`, async () => {
+      if (!(await usable())) await makeEnvironment(dir, packages);
+    });
+    await pruneUnusedEnvironments(dir);
   }
-  await run(pip, [
+  const now = new Date();
+  await utimes(join(dir, 'ready'), now, now);
+  environmentDir = dir;
+  await rm(PACKAGE_TARGET, { recursive: true, force: true });
+  await run(venvTool('pip'), [
     'install',
     '--quiet',
     '--disable-pip-version-check',
     '--no-deps',
     '--no-build-isolation',
-    '--force-reinstall',
+    '--target',
+    PACKAGE_TARGET,
     PACKAGE_DIR,
   ]);
 }
@@ -108,7 +232,7 @@ export async function prepareEnvironment(): Promise<void> {
 function jupyterEnv(root: string): NodeJS.ProcessEnv & Record<'JUPYTERLAB_SETTINGS_DIR', string> {
   const home = join(root, '.jupyter-home');
   return {
-    ...process.env,
+    ...pythonEnv(),
     JUPYTER_CONFIG_DIR: join(home, 'config'),
     JUPYTER_RUNTIME_DIR: join(home, 'runtime'),
     JUPYTERLAB_SETTINGS_DIR: join(home, 'settings'),
@@ -139,7 +263,7 @@ const CDN_PATH = /^\/(?:npm\/)?((?:@[^/]+\/)?[^/@]+)@([^/]+)\/(.+)$/;
 export async function serveCdnFromNpm(context: BrowserContext): Promise<void> {
   await context.route(/^https:\/\/cdnjs\.cloudflare\.com\//, (route) => {
     const path = new URL(route.request().url()).pathname;
-    if (path.includes('/require.js/')) return route.fulfill({ path: join(CDN_DIR, 'node_modules', 'requirejs', 'require.js') });
+    if (path.includes('/require.js/')) return route.fulfill({ path: join(cdnDir(), 'node_modules', 'requirejs', 'require.js') });
     if (path.includes('/mathjax/')) return route.fulfill({ contentType: 'text/javascript', body: '' });
     return route.abort();
   });
@@ -147,13 +271,13 @@ export async function serveCdnFromNpm(context: BrowserContext): Promise<void> {
     const match = CDN_PATH.exec(decodeURIComponent(new URL(route.request().url()).pathname));
     if (match === null) return route.abort();
     const [, name = '', range = '', file = ''] = match;
-    const installed = JSON.parse(await readFile(join(CDN_DIR, 'node_modules', name, 'package.json'), 'utf8')) as { version: string };
+    const installed = JSON.parse(await readFile(join(cdnDir(), 'node_modules', name, 'package.json'), 'utf8')) as { version: string };
     if (!versionIn(installed.version, range)) {
       throw new Error(
         `The page asks the CDN for ${name}@${range}; the stand-in has ${installed.version} (CDN_PACKAGES in tests/browser/jupyter.ts)`,
       );
     }
-    return route.fulfill({ path: join(CDN_DIR, 'node_modules', name, file) });
+    return route.fulfill({ path: join(cdnDir(), 'node_modules', name, file) });
   });
 }
 
