@@ -286,7 +286,8 @@ async function runCase(browser, url, benchCase) {
 }
 
 const outDir = await mkdtemp(join(tmpdir(), 'spline-lab-bench-'));
-await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
+// The production build with the tests' hook kept (web/src/app/test-hook.ts, HOOK_MODE): the benchmark drives the app through it.
+await build({ configFile: VITE_CONFIG, mode: 'instrumented', logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
 const drawOutDir = await mkdtemp(join(tmpdir(), 'spline-lab-bench-draw-'));
 await build({
   configFile: false,

@@ -1,6 +1,23 @@
-/** The saved state (web/src/state/storage.ts): debounced saves, and no failure without storage. */
-import { afterEach, beforeEach, expect, test, vi } from 'vitest';
-import { openStateStorage, SAVE_DELAY_MS, STORAGE_KEY } from '../web/src/state/storage';
+/**
+ * The student's own curves: the library's changes (web/src/state/curve-library.ts) and its storage
+ * (web/src/state/storage.ts): a refused write keeps what was stored, a text this version cannot
+ * read is never overwritten, and two writers that change different curves keep both changes.
+ */
+import { expect, test } from 'vitest';
+import {
+  type CurveLibrary,
+  EMPTY_LIBRARY,
+  lastCurve,
+  MAX_CURVE_NAME_LENGTH,
+  newCurveId,
+  parseLibrary,
+  serializeLibrary,
+  withCurveRenamed,
+  withCurveSaved,
+  withLastCurve,
+  withoutCurve,
+} from '../web/src/state/curve-library';
+import { LIBRARY_KEY, openCurveStorage } from '../web/src/state/storage';
 
 /** A Storage over a Map, counting writes. */
 function memoryStorage(): Storage & { writes: number } {
@@ -21,61 +38,93 @@ function memoryStorage(): Storage & { writes: number } {
   };
 }
 
-beforeEach(() => {
-  vi.useFakeTimers();
-});
-afterEach(() => {
-  vi.useRealTimers();
+const TWO: CurveLibrary = withCurveSaved(
+  withCurveSaved(EMPTY_LIBRARY, 'a', 'Curve 1', '#points=0,0;1,1', 1000),
+  'b',
+  'Curve 2',
+  '#points=0,0;2,2',
+  2000,
+);
+
+test('a saved curve goes first and becomes the last worked on; saving again keeps its name', () => {
+  expect(TWO.curves.map((curve) => curve.id)).toEqual(['b', 'a']);
+  expect(TWO.last).toBe('b');
+  const again = withCurveSaved(TWO, 'a', 'ignored', '#points=5,5;6,6', 3000);
+  expect(again.curves.map((curve) => [curve.id, curve.name, curve.hash, curve.savedAt])).toEqual([
+    ['a', 'Curve 1', '#points=5,5;6,6', 3000],
+    ['b', 'Curve 2', '#points=0,0;2,2', 2000],
+  ]);
+  expect(lastCurve(again)?.id).toBe('a');
 });
 
-test('a burst of saves writes once, the last, after the delay', () => {
-  const storage = memoryStorage();
-  const saved = openStateStorage(() => storage);
-  expect(saved.load()).toBeNull();
-  for (let i = 0; i < 30; i++) {
-    saved.save(`#v=1&tension=${i / 100}`);
-    vi.advanceTimersByTime(SAVE_DELAY_MS / 4);
-  }
-  expect(storage.writes).toBe(0);
-  vi.advanceTimersByTime(SAVE_DELAY_MS);
-  expect(storage.writes).toBe(1);
-  expect(storage.getItem(STORAGE_KEY)).toBe('#v=1&tension=0.29');
-  expect(saved.load()).toBe('#v=1&tension=0.29');
+test('open, rename and delete: the last worked on follows, an empty or unchanged name changes nothing', () => {
+  expect(withLastCurve(TWO, 'a').last).toBe('a');
+  expect(withLastCurve(TWO, 'missing')).toBe(TWO);
+  expect(withCurveRenamed(TWO, 'a', '  Homework 3 ').curves[1]?.name).toBe('Homework 3');
+  expect(withCurveRenamed(TWO, 'a', '   ')).toBe(TWO);
+  expect(withCurveRenamed(TWO, 'a', 'x'.repeat(200)).curves[1]?.name).toHaveLength(MAX_CURVE_NAME_LENGTH);
+  const without = withoutCurve(TWO, 'b');
+  expect(without.curves.map((curve) => curve.id)).toEqual(['a']);
+  expect(without.last).toBe('a');
+  expect(withoutCurve(without, 'a')).toEqual(EMPTY_LIBRARY);
+  expect(withoutCurve(TWO, 'missing')).toBe(TWO);
 });
 
-test('flush writes a waiting save at once; dispose drops it', () => {
-  const storage = memoryStorage();
-  const saved = openStateStorage(() => storage);
-  saved.save('a');
-  saved.flush();
-  expect(storage.getItem(STORAGE_KEY)).toBe('a');
-  saved.save('b');
-  saved.dispose();
-  vi.advanceTimersByTime(10 * SAVE_DELAY_MS);
-  expect(storage.getItem(STORAGE_KEY)).toBe('a');
+test('ids are never reused, even within one millisecond', () => {
+  const first = newCurveId(EMPTY_LIBRARY, 5);
+  const library = withCurveSaved(EMPTY_LIBRARY, first, 'Curve 1', '#', 5);
+  const second = newCurveId(library, 5);
+  expect(second).not.toBe(first);
 });
 
-test('missing, blocked or full storage neither throws nor loads anything', () => {
-  const blocked = (): Storage => {
-    throw new DOMException('The operation is insecure.', 'SecurityError');
-  };
+test('the stored text reads back; damaged or later versions read as no library', () => {
+  expect(parseLibrary(serializeLibrary(TWO))).toEqual(TWO);
+  expect(parseLibrary(null)).toEqual(EMPTY_LIBRARY);
+  for (const text of ['{', '[]', '{"v":2,"curves":[]}', '{"v":1}']) expect(parseLibrary(text), text).toBeNull();
+  // A damaged entry is dropped, the others kept; a last that names no curve is none.
+  const partly = parseLibrary('{"v":1,"last":"zz","curves":[{"id":"a","name":"A","savedAt":1,"hash":"#"},{"id":3}]}');
+  expect(partly).toEqual({ curves: [{ id: 'a', name: 'A', savedAt: 1, hash: '#' }], last: null });
+});
+
+test('a change reads what is stored now: two writers of different curves keep both', () => {
+  const shared = memoryStorage();
+  const tabA = openCurveStorage(() => shared);
+  const tabB = openCurveStorage(() => shared);
+  expect(tabA.change((library) => withCurveSaved(library, 'a', 'A', '#1', 1))).toBe('saved');
+  expect(tabB.change((library) => withCurveSaved(library, 'b', 'B', '#2', 2))).toBe('saved');
+  expect(tabA.read().curves.map((curve) => curve.id)).toEqual(['b', 'a']);
+  expect(tabA.change((library) => library)).toBe('unchanged');
+  expect(shared.writes).toBe(2);
+});
+
+test('a refused write keeps what was stored; a text of a later version is never overwritten', () => {
   const full = memoryStorage();
+  full.setItem(LIBRARY_KEY, serializeLibrary(TWO));
+  const before = full.getItem(LIBRARY_KEY);
   full.setItem = () => {
     throw new DOMException('quota', 'QuotaExceededError');
   };
-  full.getItem = () => {
+  const storage = openCurveStorage(() => full);
+  expect(storage.change((library) => withCurveSaved(library, 'c', 'C', '#3', 3))).toBe('refused');
+  expect(full.getItem(LIBRARY_KEY)).toBe(before);
+  expect(storage.read()).toEqual(TWO);
+
+  const later = memoryStorage();
+  later.setItem(LIBRARY_KEY, '{"v":2,"curves":"elsewhere"}');
+  expect(openCurveStorage(() => later).change((library) => withCurveSaved(library, 'c', 'C', '#3', 3))).toBe('refused');
+  expect(later.getItem(LIBRARY_KEY)).toBe('{"v":2,"curves":"elsewhere"}');
+});
+
+test('missing or blocked storage neither throws nor reads anything', () => {
+  const blocked = (): Storage => {
     throw new DOMException('The operation is insecure.', 'SecurityError');
   };
-  for (const storage of [() => null, blocked, () => full]) {
-    const saved = openStateStorage(storage);
-    expect(saved.load()).toBeNull();
-    saved.save('#v=1');
-    expect(() => vi.advanceTimersByTime(SAVE_DELAY_MS)).not.toThrow();
-    expect(() => saved.flush()).not.toThrow();
+  for (const source of [() => null, blocked]) {
+    const storage = openCurveStorage(source);
+    expect(storage.read()).toEqual(EMPTY_LIBRARY);
+    expect(storage.readLegacy()).toBeNull();
+    expect(storage.change((library) => withCurveSaved(library, 'a', 'A', '#', 1))).toBe('refused');
   }
   // Node has no localStorage: the default is unavailable storage, not an error.
-  const page = openStateStorage();
-  expect(page.load()).toBeNull();
-  page.save('#v=1');
-  page.flush();
+  expect(openCurveStorage().read()).toEqual(EMPTY_LIBRARY);
 });

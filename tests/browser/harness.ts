@@ -59,6 +59,7 @@ import { expect, inject } from 'vitest';
 import { CHROMIUM_FLAGS, chromiumPath } from '../../scripts/lib/chromium.mjs';
 import { type StaticServer, serveStatic } from '../../scripts/lib/static-server.mjs';
 import type { SplineLab } from '../../web/src/app/mount';
+import { HOOK_MODE } from '../../web/src/app/test-hook';
 import type { EditorState } from '../../web/src/state/state';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
 
@@ -131,11 +132,13 @@ export async function startServer(): Promise<AppServer> {
 }
 
 /**
- * Builds the app for production with the repository's vite.config.ts (every page it lists) into
- * `outDir` (default dist/), and resolves to that directory.
+ * Builds the app with the repository's vite.config.ts (every page it lists) into `outDir` (default
+ * dist/), and resolves to that directory. `mode` is Vite's: by default the production build with
+ * the tests' hook kept (web/src/app/test-hook.ts, HOOK_MODE), so that appState() reads it;
+ * 'production' is the build as shipped, with no hook.
  */
-export async function buildApp(outDir: string = DIST_DIR): Promise<string> {
-  await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
+export async function buildApp(outDir: string = DIST_DIR, mode: string = HOOK_MODE): Promise<string> {
+  await build({ configFile: VITE_CONFIG, mode, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
   return outDir;
 }
 

@@ -2,12 +2,12 @@
  * Nothing a student does or opens may freeze the tab or lose their work, in Chromium:
  *   - a link whose Bézier handles reach 1e26 (knot gaps 1e-9 and 1e9) draws at once, fitted to
  *     the points, with the curve on the canvas;
- *   - a refused link leaves the saved curve in storage, and its notice opens it again;
+ *   - a refused link leaves the student's kept curves in storage, and its notice opens the last again;
  *   - a typed value beyond ±1e9 is refused with the sentence the link, the element and the CLI give;
  *   - a link whose points make no curve shows them and the message, and no other curve's numbers;
  *   - an ill-conditioned system is flagged by the canvas;
  *   - a fuzz of links: every page answers within a second, raises no error, shows no NaN, and
- *     storage keeps the last good state.
+ *     storage keeps the student's curve as they left it (a link's curve is kept only once edited).
  */
 
 import { mkdir } from 'node:fs/promises';
@@ -18,8 +18,9 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { seededRandom } from '../../web/src/cli/random-walk';
 import { beyondLimitMessage, pointSubject } from '../../web/src/core/limits';
 import { english } from '../../web/src/messages';
+import { EMPTY_LIBRARY, parseLibrary, serializeLibrary, withCurveSaved } from '../../web/src/state/curve-library';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
-import { STORAGE_KEY } from '../../web/src/state/storage';
+import { LIBRARY_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
 
@@ -97,13 +98,19 @@ describe('extreme numbers never freeze the page', () => {
   });
 });
 
-/** Leaves `saved` in the page's storage (once the page's own writes are done), then opens `hash` afresh. */
-async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<void> {
+/** The text of the student's kept curves in the page's storage (null: none). */
+function storedCurves(page: Page): Promise<string | null> {
+  return page.evaluate((key) => localStorage.getItem(key), LIBRARY_KEY);
+}
+
+/** Leaves `saved` as the student's one kept curve in the page's storage, then opens `hash` afresh. */
+async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<string> {
   await appState(page);
-  await page.waitForTimeout(800);
-  await page.evaluate(([key, value]) => localStorage.setItem(key, value), [STORAGE_KEY, encodeHash(saved)] as const);
+  const library = serializeLibrary(withCurveSaved(EMPTY_LIBRARY, 'kept', 'Curve 1', encodeHash(saved), Date.now()));
+  await page.evaluate(([key, value]) => localStorage.setItem(key, value), [LIBRARY_KEY, library] as const);
   await page.goto('about:blank');
   await page.goto(appUrl(hash));
+  return library;
 }
 
 describe('a refused link never costs the saved curve', () => {
@@ -125,33 +132,38 @@ describe('a refused link never costs the saved curve', () => {
     ['a newer version', '#v=2&points=0,0;1,1'],
     ['a number that is not one', '#points=NaN,0;1,1'],
     ['a number beyond the limit', '#points=0,0;1e10,1'],
-  ])('%s: storage is untouched until an edit, and the notice opens the saved curve', async (_, hash) => {
+  ])('%s: storage is untouched, and the notice opens the saved curve', async (_, hash) => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      await saveThenOpen(page, SAVED, hash);
+      const library = await saveThenOpen(page, SAVED, hash);
       expect(await appState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
       expect(await notice.textContent()).toContain('Your saved curve is kept until you edit this one.');
-      // Well past the storage's write delay: nothing was written.
-      await page.waitForTimeout(800);
-      expect(await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)).toBe(encodeHash(SAVED));
+      expect(await storedCurves(page)).toBe(library);
 
       await notice.getByRole('button', { name: 'Open my saved curve' }).click();
       expect(await appState(page)).toEqual(SAVED);
       expect(await notice.count()).toBe(0);
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
+      // Opening the kept curve changed nothing stored; leaving the page writes any waiting save.
+      await page.reload();
+      expect(await appState(page)).toEqual(SAVED);
+      expect(await storedCurves(page)).toBe(library);
     });
   });
 
-  test('after a refused link, the first edit saves the edited curve', async () => {
+  test('after a refused link, the first edit keeps the edited curve as a new one beside the saved one', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await saveThenOpen(page, SAVED, '#v=2');
       await appState(page);
       const y0 = page.getByLabel('y of P0');
       await y0.fill('-2');
       await y0.press('Enter');
-      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, STORAGE_KEY);
-      const saved = decodeHash(await page.evaluate((key) => localStorage.getItem(key) ?? '', STORAGE_KEY));
-      expect(saved.ok && saved.state.points[0]).toEqual([-3, -2]);
+      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, LIBRARY_KEY);
+      const curves = parseLibrary(await storedCurves(page))?.curves ?? [];
+      expect(curves.map((curve) => curve.name)).toEqual(['Curve 2', 'Curve 1']);
+      const edited = decodeHash(curves[0]?.hash ?? '');
+      expect(edited.ok && edited.state.points[0]).toEqual([-3, -2]);
+      expect(curves[1]?.hash).toBe(encodeHash(SAVED));
     });
   });
 });
@@ -247,14 +259,17 @@ describe('a fuzz of links', () => {
   /** Enough links to meet every kind of refusal, few enough for a bounded time on 2 cores. */
   const FUZZ_LINKS = 40;
 
-  test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', {
+  test("every link: the page answers within a second, no error escapes, no NaN is shown, the student's curve stays as they left it", {
     timeout: 240_000,
   }, async () => {
     const next = seededRandom(20261215);
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await appState(page);
-      let lastGood = encodeHash(await appState(page));
-      await page.waitForTimeout(600);
+      const y0 = page.getByLabel('y of P0');
+      await y0.fill('-2');
+      await y0.press('Enter');
+      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, LIBRARY_KEY);
+      const kept = await storedCurves(page);
       for (let k = 0; k < FUZZ_LINKS; k += 1) {
         const hash = fuzzedLink(next);
         await page.goto(appUrl(hash));
@@ -264,14 +279,12 @@ describe('a fuzz of links', () => {
         const text = await visibleText(page);
         expect(text, hash).not.toMatch(/\bNaN\b|Infinity/);
         const decoded = decodeHash(hash);
-        await page.waitForTimeout(500);
-        const stored = await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY);
-        if (decoded.ok) {
-          expect(state, hash).toEqual(decoded.state);
-          lastGood = encodeHash(decoded.state);
-        }
-        expect(stored, hash).toBe(lastGood);
+        if (decoded.ok) expect(state, hash).toEqual(decoded.state);
+        // Each page before this one was left (which writes any waiting save): nothing was kept.
+        expect(await storedCurves(page), hash).toBe(kept);
       }
+      await page.goto(appUrl());
+      expect((await appState(page)).points[0]).toEqual([-3, -2]);
     });
   });
 });

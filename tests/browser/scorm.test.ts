@@ -80,7 +80,10 @@ afterAll(async () => {
 async function mountedSco(page: Page): Promise<Frame> {
   const frame = page.frame({ url: /\/launch\.html$/ });
   if (frame === null) throw new Error('the host page has no package frame');
-  await frame.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
+  // Through the DOM: an exercise's element has no `lab` hook in the built package (it holds the answer).
+  await frame.waitForFunction(
+    () => document.querySelector('spline-lab')?.shadowRoot?.querySelector('[data-testid="spline-canvas"]') != null,
+  );
   return frame;
 }
 
@@ -149,7 +152,9 @@ describe('the SCORM package in scorm-again, standing in for the LMS', () => {
       await mountedSco(page);
       await page.evaluate(() => (window as unknown as { API: { reset(): void } }).API.reset());
       const [popup] = await Promise.all([context.waitForEvent('page'), page.evaluate(() => window.open('exercise/launch.html'))]);
-      await popup.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
+      await popup.waitForFunction(
+        () => document.querySelector('spline-lab')?.shadowRoot?.querySelector('[data-testid="spline-canvas"]') != null,
+      );
       expect(await recorded(page)).toMatchObject({ status: 'incomplete', terminated: false });
     });
   });

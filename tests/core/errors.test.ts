@@ -230,11 +230,18 @@ describe('parameters', () => {
       { points: SQUARE, method: 'clamped' },
       { code: 'missing-end-slopes', message: 'The clamped end condition needs both end slopes.' },
     );
-    const oneSlope = [[1, 0]] as unknown as [Vec2, Vec2];
-    expectError(
-      { points: SQUARE, method: 'clamped', endSlopes: oneSlope },
-      { code: 'missing-end-slopes', message: 'The clamped end condition needs both end slopes.' },
-    );
+  });
+
+  it('end slopes that are not two [x, y] pairs are refused, also by a method that ignores them', () => {
+    const notPairs: Expected = {
+      code: 'invalid-input',
+      message: 'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.',
+    };
+    for (const endSlopes of [[[1, 0]], [[1, 0], [1]], [[1, 0], '1,1'], 'x', 5, {}]) {
+      for (const method of ['clamped', 'natural'] as const) {
+        expectError({ points: SQUARE, method, endSlopes: endSlopes as unknown as [Vec2, Vec2] }, notPairs);
+      }
+    }
   });
 
   it.each([-0.5, 1.5])('the centripetal exponent α = %s is invalid', (alpha) => {

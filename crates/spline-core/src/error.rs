@@ -71,6 +71,14 @@ pub enum SplineError {
         /// Index of the second point (index + 1, or 0 when a closed curve wraps around).
         next: usize,
     },
+    /// In function mode, points `index` and `next` have x values so close together (e.g. 1e-300
+    /// apart) that the slopes and coefficients over that gap overflow f64, though they differ.
+    XTooClose {
+        /// Index of the first point of the pair.
+        index: usize,
+        /// Index of the second point (index + 1).
+        next: usize,
+    },
     /// The computation overflowed: the numbers are too large for f64 (e.g. coordinates near 1e308).
     Overflow,
     /// The tension, continuity or bias of knot `index` is NaN or infinite.
@@ -148,6 +156,7 @@ impl SplineError {
             Self::NonFiniteEndSlope { .. } => "non-finite-end-slope",
             Self::KnotsTooClose { .. } => "knots-too-close",
             Self::PointsTooClose { .. } => "points-too-close",
+            Self::XTooClose { .. } => "x-too-close",
             Self::Overflow => "overflow",
             Self::NonFiniteKnotShape { .. } => "non-finite-knot-shape",
             Self::KnotShapeCountMismatch { .. } => "knot-shape-count-mismatch",
@@ -177,6 +186,7 @@ impl SplineError {
             Self::NonFiniteEndSlope { .. } => "End slope {index} has a component that is not a finite number.",
             Self::KnotsTooClose { .. } => "Knots u{index} and u{next} are too close together to compute with, compared with the other knot gaps: move them apart.",
             Self::PointsTooClose { .. } => "Points P{index} and P{next} are too close together to compute with: move them apart or use uniform knots.",
+            Self::XTooClose { .. } => "Points P{index} and P{next} have x values too close together to compute with: move them apart, left or right.",
             Self::Overflow => "The numbers are too large to compute with: scale the points down.",
             Self::NonFiniteKnotShape { .. } => "The tension, continuity or bias at knot u{index} is not a finite number.",
             Self::KnotShapeCountMismatch { .. } => "Kochanek–Bartels needs a tension, continuity and bias for each of the {needed} points; {got} were given.",
@@ -200,6 +210,7 @@ impl SplineError {
             | Self::CoincidentPoints { index, .. }
             | Self::KnotsTooClose { index }
             | Self::PointsTooClose { index, .. }
+            | Self::XTooClose { index, .. }
             | Self::NonFiniteEndSlope { index }
             | Self::NonFiniteKnotShape { index }
             | Self::EqualX { index, .. }
@@ -220,6 +231,7 @@ impl SplineError {
             Self::TargetOutOfRange { got, .. } => [None, None, Some(got)],
             Self::CoincidentPoints { next, .. }
             | Self::PointsTooClose { next, .. }
+            | Self::XTooClose { next, .. }
             | Self::EqualX { next, .. }
             | Self::XNotIncreasing { next, .. } => [Some(next), None, None],
             Self::KnotsNotIncreasing { index } | Self::KnotsTooClose { index } => {

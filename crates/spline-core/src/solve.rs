@@ -213,9 +213,16 @@ pub(crate) fn each_hermite(
 /// within f64 (about 1e308) with room for the factors of the right-hand side.
 const MAX_KNOT_GAP_RATIO: f64 = 1e150;
 
-/// Why a solve overflowed: two points or knots too close together (the gap h_i is subnormal, or
-/// far smaller than the largest gap: [`MAX_KNOT_GAP_RATIO`]), named by the smallest gap;
-/// otherwise [`SplineError::Overflow`], numbers too large.
+/// Points and knots no larger than this cannot overflow a solve by their size alone: the largest
+/// products a solve forms of them (squares, and the cubes of the Hermite terms over ū) stay within
+/// f64 (about 1e308). A solve of such numbers that overflows divides by a knot gap too small.
+const MAX_MAGNITUDE_WITHOUT_OVERFLOW: f64 = 1e100;
+
+/// Why a solve overflowed: two points or knots too close together, named by the smallest gap (it
+/// is subnormal, or far smaller than the largest gap: [`MAX_KNOT_GAP_RATIO`], or the points and
+/// knots are too small to overflow by their size: [`MAX_MAGNITUDE_WITHOUT_OVERFLOW`]); otherwise
+/// [`SplineError::Overflow`], numbers too large. In function mode the knots are the points' x, and
+/// the error is [`SplineError::XTooClose`].
 pub(crate) fn overflow_error(
     points: &[DVec2],
     knots: &[f64],
@@ -226,7 +233,13 @@ pub(crate) fn overflow_error(
     let Some((index, smallest)) = gaps.enumerate().min_by(|a, b| a.1.total_cmp(&b.1)) else {
         return SplineError::Overflow;
     };
-    if smallest >= f64::MIN_POSITIVE && largest / smallest <= MAX_KNOT_GAP_RATIO {
+    let magnitude = points
+        .iter()
+        .map(|point| point.abs().max_element())
+        .chain(knots.iter().map(|knot| knot.abs()))
+        .fold(0.0_f64, f64::max);
+    let gaps_in_range = smallest >= f64::MIN_POSITIVE && largest / smallest <= MAX_KNOT_GAP_RATIO;
+    if gaps_in_range && magnitude > MAX_MAGNITUDE_WITHOUT_OVERFLOW {
         return SplineError::Overflow;
     }
     match parametrization {
@@ -236,6 +249,10 @@ pub(crate) fn overflow_error(
                 next: (index + 1) % points.len(),
             }
         }
+        Parametrization::FunctionOfX => SplineError::XTooClose {
+            index,
+            next: index + 1,
+        },
         _ => SplineError::KnotsTooClose { index },
     }
 }

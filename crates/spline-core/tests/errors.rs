@@ -193,6 +193,37 @@ fn overflow_for_coordinates_near_the_limit_of_f64() {
     );
 }
 
+/// Issue 21: x values 1e-300 apart overflow the slopes over that gap; the points are not large,
+/// and the message must say what is wrong: the points are too close together.
+#[test]
+fn x_values_too_close_in_function_mode_are_named_not_called_too_large() {
+    let points = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(1e-300, 1.0),
+        DVec2::new(2e-300, 0.0),
+    ];
+    for method in [Method::Monotone, Method::Natural, Method::FiniteDifference] {
+        let options = Options {
+            closed: false,
+            parametrization: Parametrization::FunctionOfX,
+            method: method.clone(),
+        };
+        let error = solve(&points, &options).unwrap_err();
+        assert!(
+            matches!(error, SplineError::XTooClose { index, next } if next == index + 1 && index < 2),
+            "{method:?}: {error:?}"
+        );
+        assert_eq!(error.code(), "x-too-close");
+    }
+    let error = SplineError::XTooClose { index: 0, next: 1 };
+    assert_eq!(
+        error.to_string(),
+        "Points P0 and P1 have x values too close together to compute with: move them apart, left or right."
+    );
+    // The same points as a parametric curve with uniform knots are a tiny curve, and solve.
+    assert!(solve(&points, &uniform(Method::Natural)).is_ok());
+}
+
 /// Found by the no-panic property: the slope -f64::MAX makes a2 = 3Δ - 2 m h - m h = -inf + inf = NaN
 /// in x while y stays finite.
 #[test]

@@ -1,27 +1,29 @@
 /**
  * Starts the standalone page: loads the core, adopts the styles, and mounts the full app with
- * its state from the URL hash if it has a valid one, else from local storage, else the default.
- * A hash that cannot be read is named in a notice, and the default state is shown; nothing is
- * written to the hash or to storage until the student edits, so a refused link never replaces
- * their saved curve, and the notice offers to open that curve instead.
+ * its state from the URL hash if it has a valid one, else the student's last kept curve, else the
+ * default (my-curves.ts keeps the student's curves: a link's curve becomes one of theirs only when
+ * they edit it). A hash that cannot be read is named in a notice, and the default state is shown;
+ * nothing is written to the hash until the student edits, and the notice offers to open their
+ * kept curve instead.
  *
  * As the user edits, the hash follows the state (history.replaceState, once it has rested for
  * HASH_WRITE_DELAY_MS), and an edit after a pause of HISTORY_ENTRY_INTERVAL_MS starts a new
  * history entry (history.pushState), so that Back returns to the state before it without one
  * entry per frame of a drag. Navigating (Back, Forward, or a new hash typed in) loads that
- * hash's state. The state is also saved to local storage (storage.ts). `index.html?locked` is an
+ * hash's state (each entry's history state names the kept curve it shows). `index.html?locked` is an
  * exercise, as on embed.html: the method is fixed and its controls hidden.
  */
 import { loadSplineCore } from '../core';
-import { type Message, translatorFor } from '../messages';
-import { DEFAULT_STATE, type EditorState } from '../state/state';
-import { openStateStorage, type StateStorage } from '../state/storage';
+import { translatorFor } from '../messages';
+import { type EditorState, isEdit } from '../state/state';
+import { openCurveStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
 import { isLockedQuery } from '../ui/share-links';
 import type { Frame } from '../view/frame';
 import { pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
+import { CurveKeeper } from './my-curves';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
@@ -38,12 +40,6 @@ export const HASH_WRITE_DELAY_MS = 200;
  */
 export const HISTORY_ENTRY_INTERVAL_MS = 1000;
 
-/**
- * Fields that change the view but are not edits of the curve (they are not undo steps either):
- * changing them rewrites the hash but never adds a history entry.
- */
-const VIEW_FIELDS: readonly (keyof EditorState)[] = ['selectedPoint', 'selectedInterval', 'step', 'panels', 'overlays'];
-
 export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const core = await loadSplineCore();
   adoptStyles(document);
@@ -52,13 +48,13 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   // The single-file build has no embed.html or element script beside it to share.
   const addresses = { page: page.href, appDirectory: import.meta.env.MODE === 'single' ? null : new URL('.', page).href };
 
-  const storage = openStateStorage();
-  const { state, rejection, saved } = initialState(location.hash, storage);
-  const sync = new HistorySync(storage, rejection !== null);
   const locked = isLockedQuery(page.searchParams);
   const language = pageLanguage(location);
   const t = translatorFor(language);
   setDocumentLanguage(language);
+  const keeper = new CurveKeeper(openCurveStorage(), t, () => showNotice(t, root, t('notice.storageRefused')));
+  const { state, rejection, kept } = keeper.start(location.hash);
+  const sync = new HistorySync(() => keeper.entryState(), rejection !== null);
   // The first frame is rendered inside mountSplineLab, before `mounted` is set; it starts no entry.
   let mounted: SplineLab | null = null;
   const lab = mountSplineLab(root, {
@@ -68,12 +64,17 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
     locked,
     addresses,
     language,
-    onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0),
+    myCurves: keeper,
+    onFrame: (frame) => {
+      sync.onFrame(frame, mounted?.store.stepCount ?? 0);
+      keeper.onFrame(frame.state);
+    },
   });
   mounted = lab;
+  keeper.attach(lab.store);
   if (rejection !== null) {
-    const openSaved = saved === null ? undefined : { label: t('notice.openSaved'), run: () => lab.store.update(() => saved) };
-    showNotice(t, root, linkRejectedMessage(t, rejection, saved !== null), openSaved);
+    const openKept = kept === null ? undefined : { label: t('notice.openSaved'), run: () => keeper.open(kept.id) };
+    showNotice(t, root, linkRejectedMessage(t, rejection, kept !== null), openKept);
   }
 
   const onNavigate = (): void => {
@@ -84,9 +85,9 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
     }
     if (encodeHash(result.state) === encodeHash(lab.store.state)) return;
     sync.expectExternal(result.state);
-    lab.store.update(() => result.state);
+    keeper.navigated(result.state, history.state);
   };
-  const onPageHide = (): void => storage.flush();
+  const onPageHide = (): void => keeper.flush();
   // The URL and the page's lifetime belong to the window: these listeners are unavoidable there.
   window.addEventListener('hashchange', onNavigate);
   window.addEventListener('popstate', onNavigate);
@@ -104,44 +105,16 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
       window.removeEventListener('popstate', onNavigate);
       window.removeEventListener('pagehide', onPageHide);
       sync.dispose();
-      storage.flush();
+      keeper.destroy();
       lab.destroy();
     },
   };
 }
 
-/** Where the page starts: the state, why the hash was rejected (if it was), and the saved state if there is one. */
-interface InitialState {
-  readonly state: EditorState;
-  readonly rejection: Message | null;
-  readonly saved: EditorState | null;
-}
-
-/** The state to start from: the hash's, else the saved one, else the default (a refused hash shows the default). */
-function initialState(hash: string, storage: StateStorage): InitialState {
-  const saved = savedState(storage);
-  if (hash !== '' && hash !== '#') {
-    const fromHash = decodeHash(hash);
-    return fromHash.ok ? { state: fromHash.state, rejection: null, saved } : { state: DEFAULT_STATE, rejection: fromHash.reason, saved };
-  }
-  return { state: saved ?? DEFAULT_STATE, rejection: null, saved };
-}
-
-/** The state in storage, if it can be read (a saved state from another version, or damaged, is dropped without a word). */
-function savedState(storage: StateStorage): EditorState | null {
-  const saved = storage.load();
-  if (saved === null) return null;
-  const decoded = decodeHash(saved);
-  return decoded.ok ? decoded.state : null;
-}
-
-function isEdit(before: EditorState, after: EditorState): boolean {
-  return (Object.keys(after) as (keyof EditorState)[]).some((field) => !VIEW_FIELDS.includes(field) && before[field] !== after[field]);
-}
-
-/** Writes frames' states to the URL hash and to storage (see the module comment). */
+/** Writes frames' states to the URL hash (see the module comment). */
 class HistorySync {
-  readonly #storage: StateStorage;
+  /** The history state of an entry written now. */
+  readonly #entryState: () => unknown;
   /** Nothing is written until the first edit (the page opened on a refused link). */
   #holding: boolean;
   #state: EditorState | null = null;
@@ -154,8 +127,8 @@ class HistorySync {
   #pushNext = false;
   #timer: ReturnType<typeof setTimeout> | null = null;
 
-  constructor(storage: StateStorage, holdUntilEdit: boolean) {
-    this.#storage = storage;
+  constructor(entryState: () => unknown, holdUntilEdit: boolean) {
+    this.#entryState = entryState;
     this.#holding = holdUntilEdit;
   }
 
@@ -211,13 +184,12 @@ class HistorySync {
     const state = this.#state;
     if (state === null || this.#holding) return;
     const hash = encodeHash(state);
-    if (this.#pushNext && location.hash !== hash) history.pushState(null, '', hash);
+    if (this.#pushNext && location.hash !== hash) history.pushState(this.#entryState(), '', hash);
     else this.#replaceHash(hash);
     this.#pushNext = false;
-    this.#storage.save(hash);
   }
 
   #replaceHash(hash: string): void {
-    if (location.hash !== hash) history.replaceState(history.state, '', hash);
+    history.replaceState(this.#entryState(), '', hash);
   }
 }

@@ -29,6 +29,7 @@ import { showNotice } from '../ui/notice';
 import { languageFor } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
+import { hooksInstalled } from './test-hook';
 import { APP_VIEWS } from './views';
 
 export const ELEMENT_NAME = 'spline-lab';
@@ -79,8 +80,13 @@ export class SplineLabElement extends HTMLElement {
     shadow.addEventListener('keydown', keepKeysInside);
   }
 
-  /** The element's mounted app (null until the core has loaded, and after disconnection). */
+  /**
+   * The element's mounted app (null until the core has loaded, and after disconnection). While an
+   * exercise is in it, null too: its state and solution hold the answer key and the hidden
+   * settings (the dev server's and the tests' builds keep it, test-hook.ts).
+   */
   get lab(): SplineLab | null {
+    if (this.#lab === null || (this.#lab.store.state.exercise !== null && !hooksInstalled())) return null;
     return this.#lab;
   }
 

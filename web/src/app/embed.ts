@@ -10,20 +10,23 @@
  * nothing. A host may ask again with `{ type: 'spline-lab:request-height' }`, which is answered
  * only from that origin and from the parent window. An exercise (`#exercise=kind,seed,attempts`)
  * posts each graded attempt to the same origin as `{ type: 'spline-lab:result', exercise, seed,
- * correct, attempts, answer, diagnosis }` (the fields of the element's `spline-lab:result` event).
+ * correct, attempts, answer, diagnosis }` (the fields of the element's `spline-lab:result` event),
+ * read from the lab's own store, never from events in the page, which any script could dispatch.
  * The embed never writes its own hash or history
  * (that would add entries to the host page's Back button) nor local storage.
  */
 
 import { loadSplineCore } from '../core';
 import { translatorFor } from '../messages';
+import { type ExerciseResult, exerciseResult } from '../state/exercise';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
 import { HEIGHT_MESSAGE_TYPE, isLockedQuery, RESULT_EVENT_TYPE } from '../ui/share-links';
 import { pageLanguage, setDocumentLanguage } from './language';
-import { mountSplineLab } from './mount';
+import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
+import { exposeForTests } from './test-hook';
 import { APP_VIEWS } from './views';
 
 /** The message a host page may send to be told the height again. */
@@ -56,8 +59,8 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
     language,
     addresses: { page: appDirectory, appDirectory },
   });
-  // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
-  Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
+  // As on index.html (main.ts): the tests' hook, under the dev server only (test-hook.ts).
+  exposeForTests(root, lab);
 
   // The host may switch the state by changing the frame's hash.
   window.addEventListener('hashchange', () => {
@@ -69,15 +72,27 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
   const parentOrigin = hostOrigin(query);
   if (parentOrigin !== null) {
     reportHeight(parentOrigin);
-    reportResults(root, parentOrigin);
+    reportResults(lab, parentOrigin);
   }
 }
 
-/** Posts each exercise result that bubbles up to `root` to the parent at `origin`. */
-function reportResults(root: HTMLElement, origin: string): void {
-  root.addEventListener(RESULT_EVENT_TYPE, (event) => {
-    if (event instanceof CustomEvent) window.parent.postMessage({ type: RESULT_EVENT_TYPE, ...event.detail }, origin);
+/**
+ * Posts each graded attempt of the lab's exercise to the parent at `origin`, read from the lab's own
+ * store: a `spline-lab:result` event in the page could have been dispatched by any script.
+ */
+function reportResults(lab: SplineLab, origin: string): void {
+  let reported = exerciseResult(lab.store.state.exercise);
+  lab.store.subscribe((state) => {
+    const result = exerciseResult(state.exercise);
+    if (result === null || (reported !== null && isSameAttempt(result, reported))) return;
+    reported = result;
+    window.parent.postMessage({ type: RESULT_EVENT_TYPE, ...result }, origin);
   });
+}
+
+/** Whether two results are of the same attempt at the same exercise (a hint shown changes the progress, not the attempt). */
+function isSameAttempt(a: ExerciseResult, b: ExerciseResult): boolean {
+  return a.exercise === b.exercise && a.seed === b.seed && a.attempts === b.attempts;
 }
 
 /** The host page's origin: ?parent=, else the referrer's; null when unknown or not in a frame. */

@@ -1,12 +1,11 @@
 /**
- * The standalone page (index.html): boots one Spline Lab into #spline-lab. The mounted app is
- * also the element's `splineLab` property, a per-instance hook for the browser tests and the UI
- * benchmark (never a global).
+ * The standalone page (index.html): boots one Spline Lab into #spline-lab. Under the dev server
+ * (and in the tests' builds) the mounted app is also the element's `splineLab` property, the
+ * browser tests' and the UI benchmark's hook (test-hook.ts); the production build has none.
  */
 import { bootStandalone } from './boot';
+import { exposeForTests } from './test-hook';
 
 const root = document.getElementById('spline-lab');
 if (root === null) throw new Error('index.html has no #spline-lab element');
-void bootStandalone(root).then((lab) => {
-  Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
-});
+void bootStandalone(root).then((lab) => exposeForTests(root, lab));

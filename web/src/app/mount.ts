@@ -13,7 +13,7 @@ import { exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '
 import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
-import type { ActionSlot, Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
+import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
 import { presentation } from './presentation';
 
 export interface MountOptions {
@@ -35,6 +35,8 @@ export interface MountOptions {
   readonly locked?: boolean;
   /** Whether views may keep small preferences in local storage (default true; see ViewContext). */
   readonly persistent?: boolean;
+  /** The student's own curves, where the page keeps them (default none; see ViewContext). */
+  readonly myCurves?: MyCurves;
   /** The language of every word the views show (default English; app/language.ts chooses it for a page or element). */
   readonly language?: Language;
   /** Called after each frame is rendered (e.g. to write the URL). */
@@ -119,6 +121,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     locked: options.locked ?? false,
     persistent: options.persistent ?? true,
     t: translatorFor(options.language ?? 'en'),
+    myCurves: options.myCurves ?? null,
     curveDescriptionId: uniqueId('sl-curve-description'),
     setHover(target) {
       if (sameTarget(target, hover)) return;

@@ -1,9 +1,10 @@
 /**
  * Presentation mode on the app's root: while state.present is on, the root carries
  * `data-present` (presentation.css: large type, thick lines, high contrast, the canvas large) and
- * is asked to go full screen (the Fullscreen API; a browser may refuse without a click, e.g. for
- * a link that opens in presentation mode, and the mode then stays in the window). Leaving full
- * screen (Escape, or the browser's own control) leaves presentation mode.
+ * is asked to go full screen (the Fullscreen API) when the student has just clicked or pressed a
+ * key: full screen needs that gesture, so a link that opens in presentation mode keeps it in the
+ * window and asks nothing (a browser would refuse, and warn). Leaving full screen (Escape, or the
+ * browser's own control) leaves presentation mode.
  */
 import { setPresenting } from '../state/settings';
 import type { Store } from '../state/store';
@@ -26,8 +27,7 @@ export function presentation(root: HTMLElement, store: Store): Presentation {
       if (present === presenting) return;
       presenting = present;
       root.toggleAttribute('data-present', present);
-      if (present && document.fullscreenElement !== root && document.fullscreenEnabled) {
-        // Refused without a recent click (a link opened in presentation mode): the window stays as it is.
+      if (present && document.fullscreenElement !== root && document.fullscreenEnabled && hasGesture()) {
         root.requestFullscreen().catch(() => undefined);
       } else if (!present && document.fullscreenElement === root) {
         void document.exitFullscreen();
@@ -38,4 +38,9 @@ export function presentation(root: HTMLElement, store: Store): Presentation {
       root.removeAttribute('data-present');
     },
   };
+}
+
+/** Whether the page has the transient activation of a click or key press, which full screen needs (true where the browser cannot tell). */
+function hasGesture(): boolean {
+  return navigator.userActivation?.isActive ?? true;
 }

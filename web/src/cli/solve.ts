@@ -13,7 +13,9 @@
  * length of each interval and of the curve (`{"intervals": [...], "total"}`); `"bspline": true` adds
  * `bspline`, the uniform cubic B-spline on the same points (`closed` too), as the Bézier points of
  * each segment (`{"segments": [[B0, B1, B2, B3], ...]}`: n - 3 open, n closed). Every field is validated as
- * on the page, with the same sentences (web/src/core/limits.ts).
+ * on the page, with the same sentences (web/src/core/limits.ts), also a field the method ignores;
+ * an unknown field is refused with the nearest known name ("tenson": did you mean "tension"?), as
+ * links are; a reference file's results beside the input (`slopes`, `coefficients`, ...) are ignored.
  *
  * In the many-case form a bad case prints `{"error": {"code", "message"}}` in its place and every
  * other case is still solved; a bad single case prints its one-line message on stderr and exits 1.
@@ -23,7 +25,9 @@
 
 import { accuracyWarning, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
 import { COORDINATES, NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL, pairAt } from '../core/layout';
-import { english } from '../messages';
+import { echo } from '../core/limits';
+import { nearestName } from '../core/nearest-name';
+import { english, message } from '../messages';
 import { LazyArray, writeJson } from './json-stream';
 
 /** Where the command reads and writes; `main.ts` wires it to the process. */
@@ -121,13 +125,46 @@ function messageOf(cause: unknown): string {
   return message.split('\n', 1)[0] ?? '';
 }
 
-/** A case of the reference file as the core's input, which validates every field (its expected knots are ignored unless custom). */
+/** The fields a case gives the solve, and the additions it may ask for. */
+const CASE_INPUT_FIELDS = [
+  'name',
+  'points',
+  'closed',
+  'parametrization',
+  'method',
+  'tension',
+  'alpha',
+  'knots',
+  'end_slopes',
+  'mode',
+  'continuity',
+  'bias',
+  'length',
+  'bspline',
+] as const;
+
+/** The results a reference file's case carries beside its input (tests/fixtures): accepted and ignored. */
+const CASE_RESULT_FIELDS = ['slopes', 'incoming_slopes', 'coefficients', 'system', 'trusted_digits', 'warning', 'lengths'] as const;
+
+const CASE_FIELDS: readonly string[] = [...CASE_INPUT_FIELDS, ...CASE_RESULT_FIELDS];
+
+/** Kochanek–Bartels's parameters, which a case may give as one number or as a list of one per point. */
+const PER_KNOT_FIELDS = ['tension', 'continuity', 'bias'] as const;
+
+/**
+ * A case of the reference file as the core's input, which validates every field's value (its
+ * expected knots are ignored unless custom). Here: every field is a known one (an unknown one is
+ * named, with the nearest known name), the name is a text, and a per-knot list is given only for
+ * Kochanek–Bartels, with one value per point.
+ */
 function toSplineInput(entry: unknown): SplineInput {
-  if (!isRecord(entry)) throw new SplineError('invalid-input', 'A case must be a JSON object with "points" and "method".');
+  if (!isRecord(entry)) throw new SplineError('invalid-input', message('cli.caseNotObject'));
+  for (const field of Object.keys(entry)) if (!CASE_FIELDS.includes(field)) throw unknownField(field);
   const { points, knots } = entry;
-  if (!Array.isArray(points)) throw new SplineError('invalid-input', 'A case needs "points", a list of [x, y] pairs.');
+  if (!Array.isArray(points)) throw new SplineError('invalid-input', message('cli.caseNeedsPoints'));
+  if (entry.name != null && typeof entry.name !== 'string') throw new SplineError('invalid-input', message('cli.nameNotText'));
   const parametrization = entry.parametrization ?? (knots == null || entry.mode === 'function' ? undefined : 'custom');
-  const perKnot = entry.method === 'kochanek-bartels' ? knotShapesOf(entry) : {};
+  const perKnot = knotShapesOf(entry, points.length);
   // The core's input checks the types of what it is given; the casts only name the fields.
   return {
     points: points as SplineInput['points'],
@@ -145,16 +182,39 @@ function toSplineInput(entry: unknown): SplineInput {
   };
 }
 
-/** The Kochanek–Bartels parameters of a case given as lists (one per point) as the core's knotShapes; numbers stay defaults. */
-function knotShapesOf(entry: Record<string, unknown>): Partial<SplineInput> {
-  const fields = ['tension', 'continuity', 'bias'] as const;
-  const lists = fields.filter((field) => Array.isArray(entry[field]));
-  if (lists.length === 0) return {};
-  const count = Math.max(...lists.map((field) => (entry[field] as unknown[]).length));
-  const knotShapes = Array.from({ length: count }, (_, knot) =>
+/** The error for a field no case has, with the nearest known name when one is near. */
+function unknownField(field: string): SplineError {
+  const name = JSON.stringify(echo(field));
+  const nearest = nearestName(field, CASE_FIELDS);
+  return new SplineError(
+    'invalid-input',
+    nearest === null
+      ? message('cli.unknownField', { name, known: CASE_INPUT_FIELDS.join(', ') })
+      : message('cli.unknownFieldNear', { name, nearest }),
+  );
+}
+
+/**
+ * The Kochanek–Bartels parameters of a case given as lists (one per point) as the core's
+ * knotShapes; numbers stay defaults. A list for another method, or of another length than the
+ * points', is refused (a shorter one would give its missing knots the default silently).
+ */
+function knotShapesOf(entry: Record<string, unknown>, pointCount: number): Partial<SplineInput> {
+  const lists = PER_KNOT_FIELDS.filter((field) => Array.isArray(entry[field]));
+  const [first] = lists;
+  if (first === undefined) return {};
+  if (entry.method !== 'kochanek-bartels') {
+    throw new SplineError('invalid-input', message('cli.perKnotListNotKochanekBartels', { name: `"${first}"` }));
+  }
+  for (const field of lists) {
+    const got = (entry[field] as unknown[]).length;
+    if (got !== pointCount)
+      throw new SplineError('invalid-input', message('cli.perKnotCount', { name: `"${field}"`, got, count: pointCount }));
+  }
+  const knotShapes = Array.from({ length: pointCount }, (_, knot) =>
     Object.fromEntries(lists.map((field) => [field, (entry[field] as unknown[])[knot] ?? Number.NaN])),
   );
-  const defaults = Object.fromEntries(fields.filter((field) => !lists.includes(field)).map((field) => [field, entry[field]]));
+  const defaults = Object.fromEntries(PER_KNOT_FIELDS.filter((field) => !lists.includes(field)).map((field) => [field, entry[field]]));
   return { tension: undefined, continuity: undefined, bias: undefined, ...defaults, knotShapes } as Partial<SplineInput>;
 }
 
@@ -164,7 +224,7 @@ function knotShapesOf(entry: Record<string, unknown>): Partial<SplineInput> {
  */
 function asksFor(entry: unknown, addition: 'length' | 'bspline'): boolean {
   const value = isRecord(entry) ? (entry[addition] ?? false) : false;
-  if (typeof value !== 'boolean') throw new SplineError('invalid-input', `"${addition}" must be true or false.`);
+  if (typeof value !== 'boolean') throw new SplineError('invalid-input', message('cli.additionNotBoolean', { name: `"${addition}"` }));
   return value;
 }
 

@@ -28,7 +28,7 @@ import {
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from './limits';
-import type { CurveMode, KnotShape, Method, Parametrization, SplineErrorCode, SplineInput, Vec2 } from './types';
+import type { CurveMode, KnotShape, Method, Parametrization, SplineErrorCode, SplineInput } from './types';
 import { MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
 
 /** The slope method when none is given. */
@@ -108,8 +108,9 @@ export interface WasmSolveArguments {
  * is not a boolean, a point that is not a pair, or an odd count of interleaved numbers;
  * 'beyond-limit' for a number beyond ±MAX_MAGNITUDE; 'invalid-tension' or 'invalid-alpha' outside
  * [0, 1]; 'invalid-continuity' or 'invalid-bias' outside [-1, 1] (defaults and each knot's own);
- * 'non-finite-knot' or 'non-finite-end-slope' in knots or end slopes the method ignores; for the
- * function mode, a parametrization given beside it.
+ * 'non-finite-knot' or 'non-finite-end-slope' in knots or end slopes the method ignores; end slopes
+ * that are not two [x, y] pairs, for every method; for the function mode, a parametrization given
+ * beside it.
  * Missing custom knots and missing clamped end slopes are passed on empty, for the core to report.
  */
 export function toWasmArguments(input: SplineInput): WasmSolveArguments {
@@ -292,16 +293,21 @@ function interleavedPoints(points: SplineInput['points']): Float64Array {
   return interleaved;
 }
 
-/** m_0 and m_{n-1} interleaved, or nothing (which the core reports as missing end slopes). */
-function endSlopes(slopes: readonly [Vec2, Vec2] | undefined): Float64Array {
-  if (!isArrayLike(slopes) || slopes.length !== END_SLOPE_COUNT) return NO_NUMBERS;
-  const interleaved = new Float64Array(END_SLOPE_COUNT * COORDINATES).fill(Number.NaN);
+/**
+ * m_0 and m_{n-1} interleaved, for every method (also one that ignores them): anything but two
+ * [x, y] pairs is refused; a component that is not a number becomes NaN.
+ */
+function endSlopes(slopes: unknown): Float64Array {
+  const isPair = (pair: unknown): pair is ArrayLike<unknown> =>
+    isArrayLike(pair) && typeof pair !== 'string' && pair.length === COORDINATES;
+  if (!isArrayLike(slopes) || typeof slopes === 'string' || slopes.length !== END_SLOPE_COUNT)
+    throw invalidInput(message('input.endSlopesNotPairs'));
+  const interleaved = new Float64Array(END_SLOPE_COUNT * COORDINATES);
   for (let end = 0; end < END_SLOPE_COUNT; end += 1) {
     const slope: unknown = slopes[end];
-    if (isArrayLike(slope) && slope.length === COORDINATES) {
-      interleaved[COORDINATES * end] = numberOrNaN(slope[0]);
-      interleaved[COORDINATES * end + 1] = numberOrNaN(slope[1]);
-    }
+    if (!isPair(slope)) throw invalidInput(message('input.endSlopesNotPairs'));
+    interleaved[COORDINATES * end] = numberOrNaN(slope[0]);
+    interleaved[COORDINATES * end + 1] = numberOrNaN(slope[1]);
   }
   return interleaved;
 }

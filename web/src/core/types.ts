@@ -138,6 +138,7 @@ export type SplineErrorCode =
   | 'non-finite-end-slope'
   | 'knots-too-close'
   | 'points-too-close'
+  | 'x-too-close'
   | 'overflow'
   | 'target-out-of-range'
   | 'target-not-in-method'

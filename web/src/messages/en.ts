@@ -37,6 +37,7 @@ export const en = {
   'input.knotShapesNotList': '"knotShapes" must be a list with one entry per point.',
   'input.tooManyKnotShapes': 'There are {got} knot shapes for {count} points; give at most one per point.',
   'input.knotShapeNotObject': 'The knot shape of u{knot} must be an object with tension, continuity and bias.',
+  'input.endSlopesNotPairs': 'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -44,6 +45,17 @@ export const en = {
   'accuracy.noDigit': 'not even the first significant digit',
   'accuracy.digits.one': 'only about {digits} significant digit',
   'accuracy.digits.other': 'only about {digits} significant digits',
+
+  // cli/solve.ts: what a case of npm run solve refuses beside the core's input
+  'cli.caseNotObject': 'A case must be a JSON object with "points" and "method".',
+  'cli.caseNeedsPoints': 'A case needs "points", a list of [x, y] pairs.',
+  'cli.nameNotText': '"name" must be a text.',
+  'cli.additionNotBoolean': '{name} must be true or false.',
+  'cli.unknownField': 'A case has no field {name} (its fields: {known}).',
+  'cli.unknownFieldNear': 'A case has no field {name}: did you mean "{nearest}"?',
+  'cli.perKnotListNotKochanekBartels':
+    '{name} is a list, one value per point, only for "kochanek-bartels": give one number for this method.',
+  'cli.perKnotCount': '{name} has {got} values for {count} points: give one per point, or one number for every knot.',
 
   // The core's errors (crates/spline-core/src/error.rs): the English is the core's template
   'error.too-few-points': 'This curve needs at least {needed} points; it has {got}.',
@@ -60,6 +72,7 @@ export const en = {
   'error.knots-too-close':
     'Knots u{index} and u{next} are too close together to compute with, compared with the other knot gaps: move them apart.',
   'error.points-too-close': 'Points P{index} and P{next} are too close together to compute with: move them apart or use uniform knots.',
+  'error.x-too-close': 'Points P{index} and P{next} have x values too close together to compute with: move them apart, left or right.',
   'error.overflow': 'The numbers are too large to compute with: scale the points down.',
   'error.target-out-of-range': 'The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).',
   'error.target-not-in-method':
@@ -126,6 +139,7 @@ export const en = {
   'url.checkMismatch':
     'The link is incomplete or was changed after it was made (its check does not match). Copy the whole link again, or remove "check=…" to use a hand-edited link.',
   'url.unknownSetting': 'Spline Lab has no setting {name} (known: {known}).',
+  'url.unknownSettingNear': 'Spline Lab has no setting {name}: did you mean "{nearest}"?',
   'url.settingTwice': 'The setting {name} is given twice.',
   'url.settingTooLong': 'The setting {name} is too long ({length} characters; at most {max}).',
   'url.shape.open': '{count} points',
@@ -168,6 +182,8 @@ export const en = {
   'notice.linkUnread': 'This link could not be opened. {reason} The curve is unchanged.',
   'notice.openSaved': 'Open my saved curve',
   'notice.dismiss': 'Dismiss',
+  'notice.storageRefused':
+    'This curve could not be kept: the browser refused to store it (its storage is full or blocked). The curves kept before are unchanged; copy the link to keep this one.',
 
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} needs a number, so it was not changed.',
@@ -440,6 +456,19 @@ export const en = {
   'plots.speed': 'the speed |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
+  // views/export/my-curves-section.ts and app/my-curves.ts: the student's own curves
+  'curves.title': 'My curves',
+  'curves.defaultName': 'Curve {number}',
+  'curves.otherTabName': '{name} (other tab)',
+  'curves.editing': 'Your edits are kept in “{name}”.',
+  'curves.notKept': 'This curve is not one of yours: edit it to keep it as a new curve.',
+  'curves.none': 'No curve kept yet: the curve you edit is kept here.',
+  'curves.nameLabel': 'Name of {name}',
+  'curves.open': 'Open',
+  'curves.openLabel': 'Open {name}',
+  'curves.delete': 'Delete',
+  'curves.deleteLabel': 'Delete {name}',
+  'curves.confirmDelete': 'Delete “{name}”? It cannot be brought back.',
   'share.title': 'Share and export',
   'share.shareTitle': 'Share this state',
   'share.copyLink': 'Copy link',

@@ -40,6 +40,7 @@ export const fr = {
   'input.knotShapesNotList': '« knotShapes » doit être une liste avec une entrée par point.',
   'input.tooManyKnotShapes': 'Il y a {got} formes de nœuds pour {count} points ; donnez-en au plus une par point.',
   'input.knotShapeNotObject': 'La forme du nœud u{knot} doit être un objet avec tension, continuity et bias.',
+  'input.endSlopesNotPairs': 'Les pentes aux bords doivent être deux paires [x, y] : la pente au premier nœud et au dernier.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -47,6 +48,17 @@ export const fr = {
   'accuracy.noDigit': 'pas même le premier chiffre significatif',
   'accuracy.digits.one': 'environ {digits} chiffre significatif',
   'accuracy.digits.other': 'environ {digits} chiffres significatifs',
+
+  // cli/solve.ts : ce qu'un cas de npm run solve refuse en plus de l'entrée du cœur
+  'cli.caseNotObject': 'Un cas doit être un objet JSON avec "points" et "method".',
+  'cli.caseNeedsPoints': 'Un cas demande "points", une liste de paires [x, y].',
+  'cli.nameNotText': '"name" doit être un texte.',
+  'cli.additionNotBoolean': '{name} doit valoir true ou false.',
+  'cli.unknownField': 'Un cas n’a pas de champ {name} (ses champs : {known}).',
+  'cli.unknownFieldNear': 'Un cas n’a pas de champ {name} : vouliez-vous dire "{nearest}" ?',
+  'cli.perKnotListNotKochanekBartels':
+    '{name} n’est une liste, une valeur par point, que pour "kochanek-bartels" : donnez un seul nombre pour cette méthode.',
+  'cli.perKnotCount': '{name} a {got} valeurs pour {count} points : donnez-en une par point, ou un seul nombre pour tous les nœuds.',
 
   // The core's errors (crates/spline-core/src/error.rs): the English is the core's template
   'error.too-few-points': 'Cette courbe demande au moins {needed} points ; elle en a {got}.',
@@ -64,6 +76,8 @@ export const fr = {
     'Les nœuds u{index} et u{next} sont trop proches l’un de l’autre pour le calcul, comparés aux autres écarts : éloignez-les.',
   'error.points-too-close':
     'Les points P{index} et P{next} sont trop proches l’un de l’autre pour le calcul : éloignez-les ou prenez des nœuds uniformes.',
+  'error.x-too-close':
+    'Les points P{index} et P{next} ont des x trop proches l’un de l’autre pour le calcul : éloignez-les, vers la gauche ou la droite.',
   'error.overflow': 'Les nombres sont trop grands pour le calcul : réduisez l’échelle des points.',
   'error.target-out-of-range':
     'L’exercice demande la valeur numéro {index}, mais cette courbe n’en a que {got} (numérotées à partir de 0).',
@@ -133,6 +147,7 @@ export const fr = {
   'url.checkMismatch':
     'Le lien est incomplet ou a été modifié après sa création (sa somme de contrôle ne correspond pas). Copiez de nouveau le lien en entier, ou retirez « check=… » pour utiliser un lien modifié à la main.',
   'url.unknownSetting': 'Spline Lab n’a pas de réglage {name} (réglages connus : {known}).',
+  'url.unknownSettingNear': 'Spline Lab n’a pas de réglage {name} : vouliez-vous dire "{nearest}" ?',
   'url.settingTwice': 'Le réglage {name} est donné deux fois.',
   'url.settingTooLong': 'Le réglage {name} est trop long ({length} caractères ; au plus {max}).',
   'url.shape.open': '{count} points',
@@ -176,6 +191,8 @@ export const fr = {
   'notice.linkUnread': 'Ce lien n’a pas pu être ouvert. {reason} La courbe n’a pas changé.',
   'notice.openSaved': 'Ouvrir ma courbe enregistrée',
   'notice.dismiss': 'Fermer',
+  'notice.storageRefused':
+    'Cette courbe n’a pas pu être gardée : le navigateur a refusé de l’enregistrer (son stockage est plein ou bloqué). Les courbes gardées avant sont intactes ; copiez le lien pour garder celle-ci.',
 
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} demande un nombre : la valeur n’a pas été changée.',
@@ -458,6 +475,19 @@ export const fr = {
   'plots.speed': 'la vitesse |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
+  // views/export/my-curves-section.ts et app/my-curves.ts : les courbes de l'élève
+  'curves.title': 'Mes courbes',
+  'curves.defaultName': 'Courbe {number}',
+  'curves.otherTabName': '{name} (autre onglet)',
+  'curves.editing': 'Vos modifications sont gardées dans « {name} ».',
+  'curves.notKept': 'Cette courbe n’est pas à vous : modifiez-la pour la garder comme nouvelle courbe.',
+  'curves.none': 'Aucune courbe gardée : la courbe que vous modifiez sera gardée ici.',
+  'curves.nameLabel': 'Nom de {name}',
+  'curves.open': 'Ouvrir',
+  'curves.openLabel': 'Ouvrir {name}',
+  'curves.delete': 'Supprimer',
+  'curves.deleteLabel': 'Supprimer {name}',
+  'curves.confirmDelete': 'Supprimer « {name} » ? Elle ne pourra pas être récupérée.',
   'share.title': 'Partager et exporter',
   'share.shareTitle': 'Partager cet état',
   'share.copyLink': 'Copier le lien',

@@ -182,3 +182,19 @@ export function toSplineInput(state: EditorState): SplineInput {
     mode: state.mode,
   };
 }
+
+/**
+ * The fields that change what is shown but not the curve: changing them is no edit (no history
+ * entry, nothing kept by app/my-curves.ts until the curve itself is edited).
+ */
+export const VIEW_FIELDS: readonly (keyof EditorState)[] = ['selectedPoint', 'selectedInterval', 'step', 'panels', 'overlays', 'present'];
+
+/** Whether `after` differs from `before` in a field that is not a view field (VIEW_FIELDS). */
+export function isEdit(before: EditorState, after: EditorState): boolean {
+  return (Object.keys(after) as (keyof EditorState)[]).some((field) => !VIEW_FIELDS.includes(field) && before[field] !== after[field]);
+}
+
+/** `curve` with `layout`'s open panels and presentation mode: a curve another tab saved, taken in without changing this tab's layout. */
+export function withLayoutOf(curve: EditorState, layout: EditorState): EditorState {
+  return { ...curve, panels: layout.panels, present: layout.present };
+}

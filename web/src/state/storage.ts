@@ -1,25 +1,32 @@
 /**
- * The standalone page's last state in local storage, so that the page opened again without a
- * hash resumes where the student left off. It stores the link's hash text (url.ts), which is
- * validated again when read. Storage may be missing or refuse (private windows, sandboxed
- * frames, a full quota): then nothing is saved and nothing fails.
+ * The student's own curves (curve-library.ts) in local storage, under one key, so that a write is
+ * all or nothing: a write the browser refuses (a full quota, storage blocked in a private window
+ * or a sandboxed frame) leaves the text stored before exactly as it was. Every change reads the
+ * library as stored now, applies itself and writes, so that two tabs that change different curves
+ * never undo each other's change. Nothing here throws.
  */
+import { type CurveLibrary, EMPTY_LIBRARY, parseLibrary, serializeLibrary } from './curve-library';
 
-/** The local-storage key of the saved state. */
-export const STORAGE_KEY = 'spline-lab:state';
+/** The local-storage key of the student's curves. */
+export const LIBRARY_KEY = 'spline-lab:curves';
 
-/** A save waits this long for the next one (a drag saves once, after it pauses). */
-export const SAVE_DELAY_MS = 400;
+/** The key where earlier versions kept one state's hash text: read once into the library, never written. */
+export const LEGACY_STATE_KEY = 'spline-lab:state';
 
-export interface StateStorage {
-  /** The saved text, or null when there is none or storage is unavailable. */
-  load(): string | null;
-  /** Saves `encoded` once SAVE_DELAY_MS have passed without another save. */
-  save(encoded: string): void;
-  /** Writes a waiting save now (e.g. when the page is hidden). */
-  flush(): void;
-  /** Drops a waiting save. */
-  dispose(): void;
+/**
+ * What a change did: written; nothing to write; or refused, by the browser (full, blocked), or
+ * because the stored text is not a library this version can read (a later version's), which is
+ * left as it is.
+ */
+export type SaveOutcome = 'saved' | 'unchanged' | 'refused';
+
+export interface CurveStorage {
+  /** The library as stored now (the empty one when there is none, or it cannot be read). */
+  read(): CurveLibrary;
+  /** The state an earlier version saved under LEGACY_STATE_KEY, or null. */
+  readLegacy(): string | null;
+  /** Applies `edit` to the library as stored now and writes the result. */
+  change(edit: (library: CurveLibrary) => CurveLibrary): SaveOutcome;
 }
 
 /** The page's local storage, or null where reading it throws (e.g. storage blocked in a frame). */
@@ -31,42 +38,38 @@ function pageLocalStorage(): Storage | null {
   }
 }
 
-/** A debounced store of one text under STORAGE_KEY in `storage()` (default: local storage). */
-export function openStateStorage(storage: () => Storage | null = pageLocalStorage): StateStorage {
-  let waiting: string | null = null;
-  let timer: ReturnType<typeof setTimeout> | null = null;
-
-  function write(): void {
-    if (timer !== null) clearTimeout(timer);
-    timer = null;
-    const encoded = waiting;
-    waiting = null;
-    if (encoded === null) return;
+/** The student's curves in `storage()` (default: the page's local storage). */
+export function openCurveStorage(storage: () => Storage | null = pageLocalStorage): CurveStorage {
+  /** The stored text under `key`, undefined when storage cannot be read at all. */
+  const readText = (key: string): string | null | undefined => {
     try {
-      storage()?.setItem(STORAGE_KEY, encoded);
+      const available = storage();
+      return available === null ? undefined : available.getItem(key);
     } catch {
-      // Quota exceeded or storage refused: the state still lives in the link.
+      return undefined;
     }
-  }
-
+  };
   return {
-    load() {
+    read() {
+      const text = readText(LIBRARY_KEY);
+      return text === undefined ? EMPTY_LIBRARY : (parseLibrary(text) ?? EMPTY_LIBRARY);
+    },
+    readLegacy() {
+      return readText(LEGACY_STATE_KEY) ?? null;
+    },
+    change(edit) {
+      const text = readText(LIBRARY_KEY);
+      if (text === undefined) return 'refused';
+      const library = parseLibrary(text);
+      if (library === null) return 'refused';
+      const changed = edit(library);
+      if (changed === library) return 'unchanged';
       try {
-        return storage()?.getItem(STORAGE_KEY) ?? null;
+        storage()?.setItem(LIBRARY_KEY, serializeLibrary(changed));
+        return 'saved';
       } catch {
-        return null;
+        return 'refused';
       }
-    },
-    save(encoded) {
-      waiting = encoded;
-      if (timer !== null) clearTimeout(timer);
-      timer = setTimeout(write, SAVE_DELAY_MS);
-    },
-    flush: write,
-    dispose() {
-      if (timer !== null) clearTimeout(timer);
-      timer = null;
-      waiting = null;
     },
   };
 }

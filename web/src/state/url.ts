@@ -46,6 +46,7 @@ import {
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from '../core/limits';
+import { nearestName } from '../core/nearest-name';
 import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
@@ -339,7 +340,12 @@ export function decodeHash(hash: string): DecodeResult {
 export function decodeSettings(settings: Iterable<readonly [string, string]>, base: EditorState): DecodeResult {
   const given = new Map<SettingName, string>();
   for (const [name, value] of settings) {
-    if (!isSettingName(name)) return fail('url.unknownSetting', { name: quote(name), known: SETTING_NAMES.join(', ') });
+    if (!isSettingName(name)) {
+      const nearest = nearestName(name, SETTING_NAMES);
+      return nearest === null
+        ? fail('url.unknownSetting', { name: quote(name), known: SETTING_NAMES.join(', ') })
+        : fail('url.unknownSettingNear', { name: quote(name), nearest });
+    }
     if (given.has(name)) return fail('url.settingTwice', { name: quote(name) });
     if (value.length > MAX_HASH_LENGTH)
       return fail('url.settingTooLong', { name: quote(name), length: value.length, max: MAX_HASH_LENGTH });

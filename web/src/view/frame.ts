@@ -6,6 +6,7 @@
  */
 import type { Solution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
+import type { CurveLibrary } from '../state/curve-library';
 import type { EditorState } from '../state/state';
 import type { Store } from '../state/store';
 
@@ -92,6 +93,24 @@ export interface ActionSlot {
   run(): boolean;
 }
 
+/**
+ * The student's own curves, as the standalone page keeps them (app/my-curves.ts): the list, which
+ * one is shown, and the changes a view may ask for. The element and embed.html keep none.
+ */
+export interface MyCurves {
+  /** The kept curves, the most recently saved first (this tab's changes and other tabs'). */
+  readonly library: CurveLibrary;
+  /** The kept curve the page shows and saves edits to; null for a link's or an exercise's curve, kept only once edited. */
+  readonly currentId: string | null;
+  /** Shows curve `id` (its later edits are saved to it). */
+  open(id: string): void;
+  rename(id: string, name: string): void;
+  /** Deletes curve `id` (a shown curve stays on screen, and is kept again, as a new curve, once edited). */
+  remove(id: string): void;
+  /** Calls `listener` after every change of the list or of the shown curve; returns the unsubscribe. */
+  subscribe(listener: () => void): () => void;
+}
+
 /** What a view is given when it is mounted. */
 export interface ViewContext {
   readonly store: Store;
@@ -106,6 +125,8 @@ export interface ViewContext {
   readonly persistent: boolean;
   /** The words of the app's language: every label and sentence a view shows comes from it. */
   readonly t: Translator;
+  /** The student's own curves, where the page keeps them (the standalone page); null elsewhere. */
+  readonly myCurves: MyCurves | null;
   /** The id of the curve's description (the description view's text), which the canvas names in aria-describedby. */
   readonly curveDescriptionId: string;
   /** Sets (or clears) the hover target shared by all views; causes a re-render, not a solve. */

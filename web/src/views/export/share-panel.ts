@@ -3,7 +3,8 @@
  * current state; copy or download the slopes, coefficients or system as CSV, JSON or LaTeX; the
  * canvas as PNG (at the screen's resolution, 2× or 3×), the curve as SVG (for handouts optionally
  * with axes, point labels and tangent handles); code for SciPy or d3; make an exercise
- * (./exercise-section.ts). While an exercise is open the numbers and the code, which hold its
+ * (./exercise-section.ts); on the standalone page, the student's own curves, "My curves"
+ * (./my-curves-section.ts). While an exercise is open the numbers and the code, which hold its
  * answer, are not offered. Texts are made when asked for, from the
  * frame last rendered (exports from its solved state, so they always match the numbers shown).
  * While the disclosure is closed a frame is only kept, not rendered: opening it renders the last.
@@ -19,6 +20,7 @@ import { element, setProperty, setText } from '../../ui/cells';
 import { elementSnippet, iframeSnippet, type ShareOptions, shareLink } from '../../ui/share-links';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { ExerciseSection } from './exercise-section';
+import { MyCurvesSection } from './my-curves-section';
 import { chooseD3Curve, d3Snippet, noteText, type Snippet, scipyNote, scipySnippet } from './snippets';
 import { curveSvg } from './svg';
 import { exportTables, type Table, type TableId, toCsv, toJson, toLatex } from './tables';
@@ -87,6 +89,7 @@ class SharePanel implements View {
   readonly #fallbackLabel: HTMLElement;
   readonly #embedButtons: HTMLElement;
   readonly #exerciseSection: ExerciseSection;
+  readonly #myCurves: MyCurvesSection | null;
   /** The groups that show the curve's numbers: withheld while an exercise is open. */
   readonly #numberGroups: readonly HTMLElement[];
   #statusTimer: ReturnType<typeof setTimeout> | null = null;
@@ -213,6 +216,7 @@ class SharePanel implements View {
     this.#fallbackLabel.hidden = true;
 
     this.#exerciseSection = new ExerciseSection(context, (what, text) => this.#copy(what, text));
+    this.#myCurves = context.myCurves === null ? null : new MyCurvesSection(context, context.myCurves);
     this.#numberGroups = [numbers, code];
 
     const summary = element('summary', 'sl-panel__heading sl-share__summary', t('share.title'));
@@ -224,6 +228,7 @@ class SharePanel implements View {
         'div',
         'sl-panel__body',
         this.#staleNote,
+        ...(this.#myCurves === null ? [] : [this.#myCurves.element]),
         share,
         this.#exerciseSection.element,
         numbers,
@@ -256,12 +261,14 @@ class SharePanel implements View {
     setText(this.#staleNote, this.#context.t(frame.hasValidCurve ? 'share.staleNote' : 'share.noCurveNote'));
     setProperty(this.#embedButtons, 'hidden', this.#context.addresses.appDirectory === null);
     const withheld = exerciseIsOpen(frame.state.exercise);
+    this.#myCurves?.render(frame);
     for (const group of this.#numberGroups) setProperty(group, 'hidden', withheld);
     if (!withheld) this.#showCodeNote();
   }
 
   destroy(): void {
     if (this.#statusTimer !== null) clearTimeout(this.#statusTimer);
+    this.#myCurves?.destroy();
     this.#root.replaceChildren();
   }
 

@@ -1,0 +1,21 @@
+/**
+ * The hook the browser tests and the UI benchmark drive the app with: the mounted app as its
+ * root's `splineLab` property (never a global), and `<spline-lab>`'s `lab` while an exercise is open.
+ * It reads everything, an exercise's solution and hidden settings too, so it exists only under the
+ * dev server and in a build made in HOOK_MODE (the tests' and the benchmark's builds of dist/):
+ * `vite build` in production mode folds hooksInstalled() to false and drops the hook.
+ */
+import type { SplineLab } from './mount';
+
+/** The Vite mode of a build that keeps the hook (`vite build --mode instrumented`). */
+export const HOOK_MODE = 'instrumented';
+
+/** Whether this build has the test hook: the dev server, or a build in HOOK_MODE. */
+export function hooksInstalled(): boolean {
+  return import.meta.env.DEV || import.meta.env.MODE === HOOK_MODE;
+}
+
+/** Makes `lab` the `splineLab` property of `root` where the hook is installed; elsewhere does nothing. */
+export function exposeForTests(root: HTMLElement, lab: SplineLab): void {
+  if (hooksInstalled()) Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
+}
