@@ -5,15 +5,19 @@
  *   - a refused link leaves the student's kept curves in storage, and its notice opens the last again;
  *   - a typed value beyond ±1e9 is refused with the sentence the link, the element and the CLI give;
  *   - a link whose points make no curve shows them and the message, and no other curve's numbers;
- *   - an ill-conditioned system is flagged by the canvas;
+ *   - an ill-conditioned system is flagged by the canvas, the compared curve's too;
+ *   - points too close together in function mode are named as such, not called too large;
+ *   - the production build has no hook that reads an exercise's answer, and no page asks for
+ *     /favicon.ico;
  *   - a fuzz of links: every page answers within a second, raises no error, shows no NaN, and
  *     storage keeps the student's curve as they left it (a link's curve is kept only once edited).
  */
 
-import { mkdir } from 'node:fs/promises';
+import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { seededRandom } from '../../web/src/cli/random-walk';
 import { beyondLimitMessage, pointSubject } from '../../web/src/core/limits';
@@ -22,11 +26,13 @@ import { EMPTY_LIBRARY, parseLibrary, serializeLibrary, withCurveSaved } from '.
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { LIBRARY_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, buildApp, startStaticServer, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
 const DESKTOP = { width: 1280, height: 860 };
+/** A production build on 2 shared cores. */
+const BUILD_TIMEOUT_MS = 300_000;
 /** How long a page may take to answer an evaluate() after it loaded a link. */
 const ANSWER_TIMEOUT_MS = 1000;
 
@@ -232,6 +238,31 @@ describe('results that cannot be trusted are flagged', () => {
       expect(await warning.isHidden()).toBe(true);
     });
   });
+
+  test('an ill-conditioned compared curve: the canvas gives its warning too, named for it', async () => {
+    const knots = 'parametrization=custom&knots=0,1,1.0000000001,2';
+    const hash = `#points=0,0;1,2;3,-1;4,1.5&method=finite-difference&${knots}&compare=natural,not-a-knot,custom`;
+    await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
+      const state = await appState(page);
+      expect(state.overlays.compare).toEqual({ family: 'natural', end: 'not-a-knot', parametrization: 'custom' });
+      const warning = page.locator('[data-testid="accuracy-warning"]');
+      await warning.waitFor();
+      const text = (await warning.textContent()) ?? '';
+      expect(text.startsWith('The compared curve: The system is ill-conditioned')).toBe(true);
+      await page.locator(CANVAS).screenshot({ path: join(ARTIFACTS_DIR, 'reliability-compared-warning.png') });
+    });
+  });
+
+  test('points too close together in function mode: the message says so, not that the numbers are too large', async () => {
+    await withPage({ url: '#points=0,0;1e-300,1;2e-300,0&mode=function&method=monotone', viewport: DESKTOP }, async ({ page }) => {
+      await appState(page);
+      const error = page.locator('[data-testid="spline-error"]');
+      await error.waitFor();
+      const text = (await error.textContent()) ?? '';
+      expect(text).toMatch(/^Points P[01] and P[12] have x values too close together to compute with: move them apart, left or right\./);
+      expect(text).not.toContain('too large');
+    });
+  });
 });
 
 /** Values a hostile or careless link may carry in a number's place. */
@@ -352,5 +383,49 @@ describe('what is stored is what the student sees', () => {
       for (const coordinate of moved) expect(String(coordinate).split('.')[1]?.length ?? 0).toBeLessThanOrEqual(decimals);
       expect(encodeHash(await appState(page))).toContain(`${moved[0]},${moved[1]}`);
     });
+  });
+});
+
+describe('the production build', () => {
+  let workDir: string;
+
+  beforeAll(async () => {
+    workDir = await mkdtemp(join(tmpdir(), 'spline-lab-production-'));
+    await buildApp(workDir, 'production');
+    // A course page with two elements: an exercise, and a curve to explore.
+    await writeFile(
+      join(workDir, 'course.html'),
+      '<!doctype html><title>Course</title><link rel="icon" type="image/svg+xml" href="favicon.svg"><script type="module" src="spline-lab.js"></script><spline-lab id="exercise" exercise="coefficient,7,3"></spline-lab><spline-lab id="explore" points="0,0 1,2 3,1"></spline-lab>',
+    );
+  }, BUILD_TIMEOUT_MS);
+
+  afterAll(async () => {
+    if (workDir !== undefined) await rm(workDir, { recursive: true, force: true });
+  });
+
+  test("exposes no hook to an exercise's answer or hidden settings, and no page asks for /favicon.ico", async () => {
+    const site = await startStaticServer({ root: workDir });
+    try {
+      for (const page of ['index.html', 'embed.html']) {
+        await withPage({ url: `${site.url}${page}#exercise=which-curve,4,2`, viewport: DESKTOP }, async ({ page: opened }) => {
+          const icons: string[] = [];
+          opened.on('request', (request) => {
+            if (request.url().endsWith('/favicon.ico')) icons.push(request.url());
+          });
+          await opened.reload();
+          await opened.locator('[data-testid="exercise-check"]').waitFor();
+          expect(await opened.evaluate(() => 'splineLab' in (document.getElementById('spline-lab') as HTMLElement))).toBe(false);
+          expect(icons).toEqual([]);
+        });
+      }
+      await withPage({ url: `${site.url}course.html`, viewport: DESKTOP }, async ({ page }) => {
+        await page.locator('#exercise [data-testid="exercise-check"]').waitFor();
+        await page.waitForFunction(() => (document.getElementById('explore') as HTMLElement & { lab: unknown }).lab != null);
+        // The exercise's element holds the answer key: no `lab` while it is open; the other keeps its API.
+        expect(await page.evaluate(() => (document.getElementById('exercise') as HTMLElement & { lab: unknown }).lab)).toBeNull();
+      });
+    } finally {
+      await site.close();
+    }
   });
 });

@@ -108,16 +108,22 @@ describe('per-knot lists', () => {
   test('a list for a method without per-knot values is refused (it would be ignored silently)', async () => {
     const run = await solveCase({ points: POINTS, method: 'cardinal', tension: [0, 0.5, 0.5, 0] });
     expect(run.status).toBe(1);
-    expect(run.error).toBe(
-      '"tension" is a list, one value per point, only for "kochanek-bartels": give one number for this method.',
-    );
+    expect(run.error).toBe('"tension" is a list, one value per point, only for "kochanek-bartels": give one number for this method.');
   });
 });
 
 describe('the wrong type, also in a field the method ignores', () => {
   test.each([
-    ['end slopes that are not two pairs, for natural', { end_slopes: [[1, 0]] }, 'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.'],
-    ['end slopes as a text', { end_slopes: '1,0;0,1' }, 'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.'],
+    [
+      'end slopes that are not two pairs, for natural',
+      { end_slopes: [[1, 0]] },
+      'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.',
+    ],
+    [
+      'end slopes as a text',
+      { end_slopes: '1,0;0,1' },
+      'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.',
+    ],
     ['a continuity that is a text, for natural', { continuity: 'half' }, 'The continuity c is not a finite number.'],
     ['an alpha that is a text, for uniform knots', { alpha: 'x' }, 'The centripetal exponent α is not a finite number.'],
     ['knots that are a text', { knots: '0,1,2,3' }, '"knots" must be a list of numbers.'],

@@ -18,6 +18,8 @@ export const LAUNCH_PAGE = 'launch.html';
 /** The modules the launch page loads (built by scripts/build-scorm.mjs under these names). */
 export const ELEMENT_MODULE = 'spline-lab.js';
 export const BRIDGE_MODULE = 'scorm.js';
+/** The page's icon (web/public/favicon.svg, which the build copies beside the modules): no browser asks for /favicon.ico. */
+export const ICON_FILE = 'favicon.svg';
 
 /** A state link (a Spline Lab URL, or only its hash "#points=…&method=…") read into a state. */
 export function readStateLink(link: string): DecodeResult {
@@ -37,7 +39,7 @@ function elementTag(content: ScormContent): string {
   return `<spline-lab${attributes.map(([name, value]) => `\n      ${name}="${escapeMarkup(value)}"`).join('')}\n    ></spline-lab>`;
 }
 
-/** The launch page: the title, the element, the element's module and the SCORM bridge. */
+/** The launch page: the title, the icon, the element, the element's module and the SCORM bridge. */
 export function launchPage(content: ScormContent): string {
   const title = escapeMarkup(content.title);
   return `<!doctype html>
@@ -46,6 +48,7 @@ export function launchPage(content: ScormContent): string {
   <meta charset="utf-8">
   <meta name="viewport" content="width=device-width, initial-scale=1">
   <title>${title}</title>
+  <link rel="icon" type="image/svg+xml" href="${ICON_FILE}">
   <script type="module" src="${ELEMENT_MODULE}"></script>
   <script type="module" src="${BRIDGE_MODULE}"></script>
   <style>body { margin: 1rem; font-family: system-ui, sans-serif; } h1 { font-size: 1.4rem; }</style>

@@ -207,6 +207,7 @@ export const en = {
   'canvas.tangentLegend':
     'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.',
   'canvas.endSlopeLegend': 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.',
+  'canvas.comparedWarning': 'The compared curve: {warning}',
   'canvas.lastValidShown': 'The last valid curve is shown, dashed.',
   'canvas.noCurveYet': 'No curve can be drawn through these points yet.',
   'canvas.selected': '{point} of {count} selected, at x {x}, y {y}.',

@@ -219,6 +219,7 @@ export const fr = {
     'Poignées des tangentes : le segment de P − h·m/3 à P + h·m/3 en chaque nœud (m = dP/du, h l’intervalle voisin), ce sont les points de contrôle de Bézier de la courbe.',
   'canvas.endSlopeLegend':
     'Losanges : les pentes imposées aux bords s₀ et s₁, en P + h·s/3 ; faites-les glisser, ou tapez s dans le tableau des points.',
+  'canvas.comparedWarning': 'La courbe comparée : {warning}',
   'canvas.lastValidShown': 'La dernière courbe valide est affichée en pointillés.',
   'canvas.noCurveYet': 'Aucune courbe ne peut encore passer par ces points.',
   'canvas.selected': '{point} sélectionné sur {count}, en x = {x}, y = {y}.',

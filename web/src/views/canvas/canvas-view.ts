@@ -357,9 +357,13 @@ class CanvasView implements View {
     const message = frame.error === null ? '' : `${errorSentence(t, frame.error)} ${shown}`;
     setText(this.#error, message);
     setProperty(this.#error, 'hidden', frame.error === null);
-    const warning = frame.error === null ? accuracyWarning(frame.solution) : null;
-    setText(this.#warning, warning === null ? '' : t.say(warning));
-    setProperty(this.#warning, 'hidden', warning === null);
+    // The compared curve's numbers can be as untrustworthy as the curve's: the same warning, named for it.
+    const own = frame.error === null ? accuracyWarning(frame.solution) : null;
+    const compared = frame.compare?.solution == null ? null : accuracyWarning(frame.compare.solution);
+    const warnings = [own === null ? '' : t.say(own), compared === null ? '' : t('canvas.comparedWarning', { warning: compared })];
+    const warning = warnings.filter((text) => text !== '').join(' ');
+    setText(this.#warning, warning);
+    setProperty(this.#warning, 'hidden', warning === '');
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */
