@@ -102,9 +102,10 @@ describe("the student's own curves", () => {
         page.evaluate((url) => Object.assign(window, { lab: window.open(url) }), appUrl()),
       ]);
       expect((await appState(popup)).points).toEqual(own.points);
-      await page.evaluate(() => {
-        (window as unknown as { lab: Window }).lab.location.hash = '#points=1,1;2,3;4,1';
-      });
+      // A window of another origin may not read the location, but may navigate it: to the same page, another hash.
+      await page.evaluate((url) => {
+        (window as unknown as { lab: Window }).lab.location.href = url;
+      }, appUrl('#points=1,1;2,3;4,1'));
       await expect
         .poll(async () => (await appState(popup)).points)
         .toEqual([
