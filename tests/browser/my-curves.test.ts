@@ -3,6 +3,7 @@
  *   - a state link, an exercise link and a hash set from a window of another origin show their
  *     curve and keep nothing; a plain visit opens the curve the student last worked on;
  *   - a link's curve, once edited, is kept as a new curve; "My curves" opens, renames and deletes;
+ *     Back from a link returns to the kept curve, whose next edit is saved to it;
  *   - two tabs: tab A moves P0, tab B (opened before) moves P1, and both edits are kept and shown;
  *   - storage that refuses a write says so, and what was kept stays as it was;
  *   - a `present=true` link asks for no full screen and leaves later plain visits out of
@@ -161,6 +162,24 @@ describe("the student's own curves", () => {
       await page.goto('about:blank');
       await page.goto(appUrl());
       expect((await appState(page)).points[0]).toEqual([-3, -2]);
+    });
+  });
+
+  test('Back from a link returns to the kept curve, and its next edit is saved to it, not as a new curve', async () => {
+    await withPage({ viewport: DESKTOP }, async ({ page, context }) => {
+      await appState(page);
+      await typeInto(page, 'y of P0', '-2');
+      await waitForKept(page, 'points=-3,-2');
+      await page.evaluate(() => {
+        location.hash = '#points=5,5;6,6;7,5';
+      });
+      await expect.poll(async () => (await appState(page)).points.length).toBe(3);
+      await page.goBack();
+      await expect.poll(async () => (await appState(page)).points[0]).toEqual([-3, -2]);
+      await typeInto(page, 'y of P1', '3');
+      await waitForKept(page, 'points=-3,-2;-1.5,3;');
+      const { curves } = await stored(context);
+      expect(curves.map((curve) => curve.name)).toEqual(['Curve 1']);
     });
   });
 

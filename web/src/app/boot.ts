@@ -72,6 +72,8 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   });
   mounted = lab;
   keeper.attach(lab.store);
+  // The history entry names the kept curve it shows, also once a link's curve is first kept: Back and Forward return to it.
+  const stopNamingEntries = keeper.subscribe(() => history.replaceState(keeper.entryState(), ''));
   if (rejection !== null) {
     const openKept = kept === null ? undefined : { label: t('notice.openSaved'), run: () => keeper.open(kept.id) };
     showNotice(t, root, linkRejectedMessage(t, rejection, kept !== null), openKept);
@@ -105,6 +107,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
       window.removeEventListener('popstate', onNavigate);
       window.removeEventListener('pagehide', onPageHide);
       sync.dispose();
+      stopNamingEntries();
       keeper.destroy();
       lab.destroy();
     },
