@@ -31,6 +31,7 @@ import { ELEMENT_SCRIPT } from '../ui/share-links';
 import { languageFor } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
+import { hooksInstalled } from './test-hook';
 import { APP_VIEWS } from './views';
 
 export type { ExerciseResult } from '../state/exercise';
@@ -102,10 +103,13 @@ export class SplineLabElement extends HTMLElement {
   }
 
   /**
-   * The element's mounted app (null until the core has loaded, and after disconnection).
+   * The element's mounted app (null until the core has loaded, and after disconnection). While an
+   * exercise is in it, null too: its state and solution hold the answer key and the hidden
+   * settings (the dev server's and the tests' builds keep it, test-hook.ts).
    * @internal the app's own state and frames, for the repository's tests: not in the package's declarations
    */
   get lab(): SplineLab | null {
+    if (this.#lab === null || (this.#lab.store.state.exercise !== null && !hooksInstalled())) return null;
     return this.#lab;
   }
 
