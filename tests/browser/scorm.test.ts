@@ -1,11 +1,13 @@
 /**
- * The SCORM package of `npm run build:scorm` in a SCORM 1.2 runtime: scorm-again's Scorm12API
- * stands in for the LMS as `window.API` of a host page that opens the package's launch page in
- * an iframe, as an LMS does. What the runtime records (its CMI data model, its LMSInitialize,
- * LMSCommit and LMSFinish) is read back from the host page.
+ * The SCORM packages of `npm run build:scorm` in a SCORM runtime, for SCORM 1.2 and 2004 4th
+ * edition: scorm-again's Scorm12API or Scorm2004API stands in for the LMS as `window.API` or
+ * `window.API_1484_11` of a host page that opens the package's launch page in an iframe, as an LMS
+ * does. The host is an LMS that keeps its data between launches: after each commit it stores the
+ * runtime's CMI data in its local storage, and a launch (a reload of the host) loads it back, with
+ * cmi.entry "resume" after a suspended session. What the runtime records is read back from the host.
  *
- * The student answers the package's exercise as in any page: a number typed into the exercise's
- * field and Check; the right answer is the core's (core.exerciseAnswer), a wrong one is off by 1.
+ * The student answers as in any page: a number typed into the exercise's field and Check; the
+ * right answer is the core's (core.exerciseAnswer, in Node), a wrong one is off by 1.
  */
 
 import { execFile } from 'node:child_process';
@@ -17,28 +19,73 @@ import { unzipSync } from 'fflate';
 import type { Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { StaticServer } from '../../scripts/lib/static-server.mjs';
-import { loadSplineCore } from '../../web/src/core';
+import { perStudentSeed, type ScormVersion } from '../../web/src/app/scorm';
+import { type ExerciseSpec, loadSplineCore } from '../../web/src/core';
+import { english } from '../../web/src/messages';
 import { decodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const run = promisify(execFile);
-/** Two package builds on 2 shared cores. */
-const BUILD_TIMEOUT_MS = 180_000;
+/** Four package builds on 2 shared cores. */
+const BUILD_TIMEOUT_MS = 300_000;
 const STATE_HASH = '#points=0,0;1,2;3,1;4,3;6,2&method=natural&end=not-a-knot';
+/** The packages' exercise: a coefficient of the curve the core draws for seed 7, three attempts. */
+const EXERCISE: ExerciseSpec = { kind: 'coefficient', seed: 7 };
+const ATTEMPTS = 3;
+const VIEWPORT = { width: 1280, height: 900 };
+const PROMPT = '[data-testid="exercise-prompt"]';
+const CHECK = '[data-testid="exercise-check"]';
 
-/** The LMS: scorm-again's SCORM 1.2 runtime as window.API, a log of what it is told, the package in a frame. */
-function hostPage(scoPath: string): string {
+/** Each version's runtime script, API name, and the data model's names the tests read. */
+const RUNTIMES = {
+  '1.2': { script: 'scorm12.min.js', constructor: 'Scorm12API', api: 'API', wrong: 'wrong', response: 'student_response' },
+  '2004': { script: 'scorm2004.min.js', constructor: 'Scorm2004API', api: 'API_1484_11', wrong: 'incorrect', response: 'learner_response' },
+} as const;
+
+/**
+ * The LMS for the package in `folder`: scorm-again's runtime of `version` as the window's API,
+ * loaded from and stored to local storage (one record per package and learner: ?learner=), a log
+ * of the calls and values it is told, and the package in a frame.
+ */
+function hostPage(version: ScormVersion, folder: string): string {
+  const runtime = RUNTIMES[version];
+  const names =
+    version === '1.2'
+      ? {
+          calls: ['LMSInitialize', 'LMSCommit', 'LMSFinish'],
+          set: 'LMSSetValue',
+          entry: 'core.entry',
+          exit: 'core.exit',
+          learner: 'core.student_id',
+        }
+      : { calls: ['Initialize', 'Commit', 'Terminate'], set: 'SetValue', entry: 'entry', exit: 'exit', learner: 'learner_id' };
   return `<!doctype html>
 <html lang="en">
-<head><meta charset="utf-8"><title>A course in an LMS</title><script src="scorm12.min.js"></script></head>
+<head><meta charset="utf-8"><title>A course in an LMS</title><script src="${runtime.script}"></script></head>
 <body>
   <script>
-    window.API = new Scorm12API({ autocommit: false });
+    const learner = new URLSearchParams(location.search).get('learner') ?? 'student-1';
+    const recordKey = 'lms:${folder}:' + learner;
+    const saved = JSON.parse(localStorage.getItem(recordKey) ?? 'null');
+    const api = new ${runtime.constructor}({ autocommit: false, logLevel: 5 });
+    const path = (object, name) => name.split('.').reduce((part, key) => part?.[key], object);
+    const set = (name, value) => {
+      const keys = name.split('.');
+      const last = keys.pop();
+      keys.reduce((object, key) => object[key], api.cmi)[last] = value;
+    };
+    if (saved !== null) api.loadFromJSON(saved);
+    set('${names.learner}', learner);
+    set('${names.entry}', saved === null ? 'ab-initio' : path(saved, '${names.exit}') === 'suspend' ? 'resume' : '');
+    window.${runtime.api} = api;
+    window.launches = Number(sessionStorage.getItem('launches') ?? 0) + 1;
+    sessionStorage.setItem('launches', String(window.launches));
     window.lmsLog = [];
-    for (const call of ['LMSInitialize', 'LMSCommit', 'LMSFinish']) API.on(call, () => lmsLog.push(call));
-    API.on('LMSSetValue.cmi.*', (element, value) => lmsLog.push(element + ' = ' + value));
+    const keep = () => localStorage.setItem(recordKey, JSON.stringify(api.renderCMIToJSONObject().cmi));
+    for (const call of ${JSON.stringify(names.calls)}) api.on(call, () => { lmsLog.push(call); if (call !== '${names.calls[0]}') keep(); });
+    api.on('${names.set}.cmi.*', (element, value) => lmsLog.push(element + ' = ' + value));
   </script>
-  <iframe id="sco" src="${scoPath}" title="Spline Lab" style="width: 100%; height: 860px; border: 0"></iframe>
+  <iframe id="sco" src="${folder}/launch.html" title="Spline Lab" style="width: 100%; height: 860px; border: 0"></iframe>
 </body>
 </html>`;
 }
@@ -46,28 +93,29 @@ function hostPage(scoPath: string): string {
 let siteDir: string;
 let site: StaticServer;
 
-/** Builds a package with `args` and unzips it into siteDir/`folder`/. */
-async function installPackage(args: string[], folder: string): Promise<void> {
+/** Builds a package with `args` and unzips it into siteDir/`folder`/, with its host page `folder`.html. */
+async function installPackage(version: ScormVersion, args: string[], folder: string): Promise<void> {
   const zip = join(siteDir, `${folder}.zip`);
-  await run(process.execPath, [join(REPO_ROOT, 'scripts', 'build-scorm.mjs'), ...args, '--out', zip]);
+  await run(process.execPath, [join(REPO_ROOT, 'scripts', 'build-scorm.mjs'), ...args, '--scorm', version, '--out', zip]);
   for (const [name, data] of Object.entries(unzipSync(new Uint8Array(await readFile(zip))))) {
     const path = join(siteDir, folder, name);
     await mkdir(dirname(path), { recursive: true });
     await writeFile(path, data);
   }
+  await writeFile(join(siteDir, `${folder}.html`), hostPage(version, folder));
 }
+
+const EXERCISE_ARGS = ['--exercise', `${EXERCISE.kind},${EXERCISE.seed},${ATTEMPTS}`, '--title', 'Exercise: a coefficient'];
 
 beforeAll(async () => {
   await mkdir(ARTIFACTS_DIR, { recursive: true });
   siteDir = await mkdtemp(join(tmpdir(), 'spline-lab-lms-'));
-  await installPackage(['--exercise', `${EXERCISE.kind},${EXERCISE.seed},3`, '--title', 'Exercise: a coefficient'], 'exercise');
-  await installPackage(['--state', STATE_HASH, '--title', 'Explore: not-a-knot'], 'state');
-  await writeFile(
-    join(siteDir, 'scorm12.min.js'),
-    await readFile(join(REPO_ROOT, 'node_modules', 'scorm-again', 'dist', 'scorm12.min.js')),
-  );
-  await writeFile(join(siteDir, 'exercise.html'), hostPage('exercise/launch.html'));
-  await writeFile(join(siteDir, 'state.html'), hostPage('state/launch.html'));
+  await installPackage('1.2', EXERCISE_ARGS, 'exercise-1.2');
+  await installPackage('2004', [...EXERCISE_ARGS, '--per-student'], 'exercise-2004');
+  await installPackage('1.2', ['--state', STATE_HASH, '--title', 'Explore: not-a-knot'], 'state-1.2');
+  for (const runtime of Object.values(RUNTIMES)) {
+    await writeFile(join(siteDir, runtime.script), await readFile(join(REPO_ROOT, 'node_modules', 'scorm-again', 'dist', runtime.script)));
+  }
   site = await startStaticServer({ root: siteDir });
 }, BUILD_TIMEOUT_MS);
 
@@ -76,95 +124,189 @@ afterAll(async () => {
   if (siteDir !== undefined) await rm(siteDir, { recursive: true, force: true });
 });
 
-/** The package's frame, once its element has mounted. */
-async function mountedSco(page: Page): Promise<Frame> {
+/** The package's frame, once the lab shows `ready` (the exercise's prompt, or the canvas). */
+async function mountedSco(page: Page, ready = PROMPT): Promise<Frame> {
   const frame = page.frame({ url: /\/launch\.html$/ });
   if (frame === null) throw new Error('the host page has no package frame');
-  await frame.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
+  await frame.locator(ready).waitFor();
   return frame;
 }
 
-/** The runtime's record: its log, the CMI values the bridge sets, and whether the session ended. */
-function recorded(page: Page) {
-  return page.evaluate(() => {
-    type Cmi = { core: { lesson_status: string; score: { raw: string; min: string; max: string } } };
-    const api = (window as unknown as { API: { cmi: Cmi; isTerminated(): boolean } }).API;
-    const { core } = api.cmi;
+/** What the runtime holds (its CMI data as it would commit it): its log, the standing, the score, suspend data, exit, the interactions, and whether it ended. */
+function recorded(page: Page, version: ScormVersion) {
+  return page.evaluate((version) => {
+    type Api = { renderCMIToJSONObject(): { cmi: Record<string, unknown> }; isTerminated(): boolean };
+    const host = window as unknown as { lmsLog: string[]; API?: Api; API_1484_11?: Api };
+    const api = version === '1.2' ? host.API : host.API_1484_11;
+    if (api === undefined) throw new Error('no API');
+    const cmi = api.renderCMIToJSONObject().cmi as Record<string, unknown> & { interactions: Record<string, Record<string, string>> };
+    const core = (version === '1.2' ? cmi.core : cmi) as Record<string, string> & { score: Record<string, string> };
+    const interactions = Object.values(cmi.interactions ?? {}).map((row) => ({
+      id: row.id,
+      type: row.type,
+      response: row.student_response ?? row.learner_response,
+      result: row.result,
+      latency: row.latency,
+    }));
     return {
-      log: (window as unknown as { lmsLog: string[] }).lmsLog,
-      status: core.lesson_status,
-      score: { raw: core.score.raw, min: core.score.min, max: core.score.max },
+      log: host.lmsLog,
+      status: version === '1.2' ? core.lesson_status : `${core.completion_status}/${core.success_status}`,
+      score: { raw: core.score.raw, min: core.score.min, max: core.score.max, scaled: core.score.scaled },
+      suspendData: cmi.suspend_data as string,
+      exit: core.exit,
+      sessionTime: core.session_time,
+      interactions,
       terminated: api.isTerminated(),
     };
-  });
+  }, version);
 }
 
-/** The package's exercise: a coefficient of the curve the core draws for seed 7. */
-const EXERCISE = { kind: 'coefficient', seed: 7 } as const;
-
-/** Types an answer to the package's exercise (the core's right one, or one off by 1) and checks it. */
-async function answer(frame: Frame, correct: boolean): Promise<void> {
+/** Types an answer to the package's exercise of `seed` (the core's right one, or one off by 1) and checks it. */
+async function answer(frame: Frame, correct: boolean, seed = EXERCISE.seed): Promise<void> {
   const core = await loadSplineCore();
-  const [right] = core.exerciseAnswer(EXERCISE);
-  await frame
-    .locator('[data-testid="exercise-answer"]')
-    .first()
-    .fill(String(correct ? right : (right ?? 0) + 1));
-  await frame.locator('[data-testid="exercise-check"]').click();
+  const [right = 0] = core.exerciseAnswer({ ...EXERCISE, seed });
+  await frame.locator('[data-testid="exercise-answer"]').fill(String(correct ? right : right + 1));
+  await frame.locator(CHECK).click();
   await frame.locator(`[data-testid="exercise-feedback"][data-correct="${correct}"]`).waitFor();
 }
 
-describe('the SCORM package in scorm-again, standing in for the LMS', () => {
-  test('an exercise: initialized as incomplete; a wrong answer fails with 0 of 100; a right one passes with 100 and finishes', async () => {
-    await withPage({ url: `${site.url}exercise.html`, viewport: { width: 1280, height: 900 } }, async ({ page }) => {
+/** The standing after launch, after a pass and after a fail, in each version's words. */
+const STATUS = {
+  '1.2': { open: 'incomplete', passed: 'passed', failed: 'failed' },
+  '2004': { open: 'incomplete/unknown', passed: 'completed/passed', failed: 'completed/failed' },
+} as const;
+/** The learner's seed of each package: 1.2's is the package's, 2004's is per student. */
+const LEARNER = 'student-1';
+const SEEDS = { '1.2': EXERCISE.seed, '2004': perStudentSeed(EXERCISE.seed, LEARNER) } as const;
+
+describe.each(['1.2', '2004'] as const)('SCORM %s in scorm-again, an LMS that keeps its data', (version) => {
+  const hostUrl = (): string => `${site.url}exercise-${version}.html?learner=${LEARNER}`;
+
+  test('a result dispatched by the page records nothing; the attempt of the lab does', async () => {
+    await withPage({ url: hostUrl(), viewport: VIEWPORT }, async ({ page }) => {
       const frame = await mountedSco(page);
-      expect(await recorded(page)).toMatchObject({
-        log: ['LMSInitialize', 'cmi.core.lesson_status = incomplete', 'LMSCommit'],
-        status: 'incomplete',
-        terminated: false,
+      expect(await recorded(page, version)).toMatchObject({
+        status: STATUS[version].open,
+        exit: 'suspend',
+        interactions: [],
+        suspendData: '',
       });
-      expect(await frame.title()).toBe('Exercise: a coefficient');
+      const before = (await recorded(page, version)).log;
+      await frame.evaluate(() => {
+        const detail = { exercise: 'coefficient', seed: 7, correct: true, attempts: 1, answer: [0], diagnosis: null };
+        document.dispatchEvent(new CustomEvent('spline-lab:result', { detail }));
+        document
+          .getElementById('spline-lab')
+          ?.dispatchEvent(new CustomEvent('spline-lab:result', { detail, bubbles: true, composed: true }));
+      });
+      expect((await recorded(page, version)).log).toEqual(before);
 
-      await answer(frame, false);
-      const wrong = await recorded(page);
-      expect(wrong).toMatchObject({ status: 'failed', score: { raw: '0', min: '0', max: '100' }, terminated: false });
-      expect(wrong.log.slice(3)).toEqual([
-        'cmi.core.score.min = 0',
-        'cmi.core.score.max = 100',
-        'cmi.core.score.raw = 0',
-        'cmi.core.lesson_status = failed',
-        'LMSCommit',
-      ]);
-
-      await answer(frame, true);
-      const right = await recorded(page);
-      expect(right).toMatchObject({ status: 'passed', score: { raw: '100', min: '0', max: '100' }, terminated: true });
-      expect(right.log.slice(-3)).toEqual(['cmi.core.lesson_status = passed', 'LMSCommit', 'LMSFinish']);
-      await page.screenshot({ path: join(ARTIFACTS_DIR, 'scorm-exercise.png') });
+      await answer(frame, false, SEEDS[version]);
+      const wrong = await recorded(page, version);
+      expect(wrong).toMatchObject({ status: STATUS[version].open, exit: 'suspend', terminated: false });
+      expect(wrong.interactions).toHaveLength(1);
+      expect(wrong.log.at(-1)).toBe(version === '1.2' ? 'LMSCommit' : 'Commit');
     });
+  });
+
+  test('a failed attempt, a relaunch: the attempt is still spent, and the interactions of both sessions are kept', async () => {
+    await withPage({ url: hostUrl(), viewport: VIEWPORT }, async ({ page }) => {
+      let frame = await mountedSco(page);
+      await answer(frame, false, SEEDS[version]);
+      const first = await recorded(page, version);
+      expect(first.suspendData).toMatch(/^coefficient,\d+,3\|/);
+      const [interaction] = first.interactions;
+      expect(interaction).toMatchObject({ type: 'numeric', result: RUNTIMES[version].wrong });
+      expect(interaction?.id).toBe(`coefficient-${SEEDS[version]}-3-attempt-1`);
+      const [right = 0] = (await loadSplineCore()).exerciseAnswer({ ...EXERCISE, seed: SEEDS[version] });
+      expect(Number(interaction?.response)).toBe(right + 1);
+      expect(interaction?.latency).toMatch(version === '1.2' ? /^\d{2,}:\d{2}:\d{2}\.\d{2}$/ : /^PT\d+H\d+M\d+\.\d{2}S$/);
+
+      await page.reload();
+      frame = await mountedSco(page);
+      expect(await page.evaluate(() => (window as unknown as { launches: number }).launches)).toBe(2);
+      const attempts = frame.locator('[data-testid="exercise-attempts"]');
+      expect(await attempts.textContent()).toBe(english('exercise.attempt', { used: 1, allowed: ATTEMPTS }));
+      await answer(frame, false, SEEDS[version]);
+      await answer(frame, false, SEEDS[version]);
+      const spent = await recorded(page, version);
+      expect(spent).toMatchObject({ status: STATUS[version].failed, score: { raw: '0' }, exit: version === '1.2' ? '' : 'normal' });
+      expect(spent.interactions.map((row) => row.id)).toEqual([1, 2, 3].map((n) => `coefficient-${SEEDS[version]}-3-attempt-${n}`));
+      expect(await frame.locator(CHECK).isDisabled()).toBe(true);
+    });
+  });
+
+  test('passed, relaunched: still passed (never set back to incomplete), Check disabled, the session time written', async () => {
+    await withPage({ url: hostUrl(), viewport: VIEWPORT }, async ({ page }) => {
+      let frame = await mountedSco(page);
+      await answer(frame, false, SEEDS[version]);
+      await answer(frame, true, SEEDS[version]);
+      const passed = await recorded(page, version);
+      expect(passed).toMatchObject({ status: STATUS[version].passed, score: { raw: '100', min: '0', max: '100' } });
+      if (version === '2004') expect(passed.score.scaled).toBe('1');
+      expect(passed.interactions.map((row) => row.result)).toEqual([RUNTIMES[version].wrong, 'correct']);
+      await page.screenshot({ path: join(ARTIFACTS_DIR, `scorm-${version}-passed.png`) });
+
+      await page.reload();
+      frame = await mountedSco(page);
+      const relaunched = await recorded(page, version);
+      expect(relaunched.status).toBe(STATUS[version].passed);
+      expect(relaunched.log.filter((line) => /status/.test(line))).toEqual([]);
+      expect(relaunched.sessionTime).toMatch(version === '1.2' ? /^\d{2,}:\d{2}:\d{2}(\.\d{1,2})?$/ : /^PT/);
+      expect(await frame.locator(CHECK).isDisabled()).toBe(true);
+      await frame.goto('about:blank');
+      expect(await recorded(page, version)).toMatchObject({ terminated: true, status: STATUS[version].passed });
+    });
+  });
+});
+
+describe('per student, and the other pages', () => {
+  test('a per-student package gives each learner their own seed, the same at every launch', async () => {
+    const seedsSeen: number[] = [];
+    for (const learner of ['alice', 'bob']) {
+      await withPage({ url: `${site.url}exercise-2004.html?learner=${learner}`, viewport: VIEWPORT }, async ({ page }) => {
+        const frame = await mountedSco(page);
+        const seed = perStudentSeed(EXERCISE.seed, learner);
+        await answer(frame, true, seed);
+        const [interaction] = (await recorded(page, '2004')).interactions;
+        expect(interaction).toMatchObject({ id: `coefficient-${seed}-3-attempt-1`, result: 'correct' });
+        seedsSeen.push(seed);
+      });
+    }
+    expect(new Set(seedsSeen).size).toBe(2);
   });
 
   test('launched in a new window (as some LMSs do), the bridge finds the API through the opener', async () => {
-    await withPage({ url: `${site.url}state.html`, viewport: { width: 1280, height: 900 } }, async ({ page, context }) => {
-      await mountedSco(page);
+    await withPage({ url: `${site.url}state-1.2.html`, viewport: VIEWPORT }, async ({ page, context }) => {
+      await mountedSco(page, '[data-testid="spline-canvas"]');
+      const initialized = (): Promise<boolean> =>
+        page.evaluate(() => (window as unknown as { API: { isInitialized(): boolean } }).API.isInitialized());
       await page.evaluate(() => (window as unknown as { API: { reset(): void } }).API.reset());
-      const [popup] = await Promise.all([context.waitForEvent('page'), page.evaluate(() => window.open('exercise/launch.html'))]);
-      await popup.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
-      expect(await recorded(page)).toMatchObject({ status: 'incomplete', terminated: false });
+      expect(await initialized()).toBe(false);
+      const [popup] = await Promise.all([context.waitForEvent('page'), page.evaluate(() => window.open('exercise-1.2/launch.html'))]);
+      await popup.locator(PROMPT).waitFor();
+      expect(await initialized()).toBe(true);
     });
   });
 
-  test("a state: completed on launch, the link's state shown, the session finished when the student leaves", async () => {
-    await withPage({ url: `${site.url}state.html`, viewport: { width: 1280, height: 900 } }, async ({ page }) => {
-      const frame = await mountedSco(page);
-      expect(await recorded(page)).toMatchObject({ status: 'completed', terminated: false });
-      const shown = await frame.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state);
+  test("a state: completed on launch, the link's points shown, the session finished when the student leaves", async () => {
+    await withPage({ url: `${site.url}state-1.2.html`, viewport: VIEWPORT }, async ({ page }) => {
+      const frame = await mountedSco(page, '[data-testid="spline-canvas"]');
+      expect(await recorded(page, '1.2')).toMatchObject({ status: 'completed', terminated: false });
+      const shown = await frame.evaluate(() =>
+        [...document.querySelectorAll('[data-slot="points"] tr[data-row]')].map((row) =>
+          [...row.querySelectorAll('input')]
+            .filter((input) => !input.hidden)
+            .slice(0, 2)
+            .map((input) => Number(input.value)),
+        ),
+      );
       const linked = decodeHash(STATE_HASH);
       if (!linked.ok) throw new Error(linked.message);
-      expect(shown).toEqual(linked.state);
+      expect(shown).toEqual(linked.state.points);
       await frame.goto('about:blank');
-      expect(await recorded(page)).toMatchObject({ status: 'completed', terminated: true });
-      expect((await recorded(page)).log.at(-1)).toBe('LMSFinish');
+      expect(await recorded(page, '1.2')).toMatchObject({ status: 'completed', terminated: true });
+      expect((await recorded(page, '1.2')).log.at(-1)).toBe('LMSFinish');
     });
   });
 });

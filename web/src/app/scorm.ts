@@ -1,24 +1,40 @@
 /**
- * The SCORM 1.2 bridge of the launch page that `npm run build:scorm` writes (scripts/build-scorm.mjs):
- * it finds the LMS's API object, opens the session, and reports each answer of the page's exercise.
+ * The SCORM bridge of the launch page that `npm run build:scorm` writes (scripts/build-scorm.mjs),
+ * for SCORM 1.2 and SCORM 2004 4th edition: it finds the LMS's API, opens the session, resumes
+ * the exercise where the LMS kept it, and records each attempt. It hears only the lab it mounted
+ * (app/scorm-launch.ts passes the session to mountSplineLab as the keeper of the exercise's
+ * progress): a `spline-lab:result` event dispatched by anyone in the page records nothing.
  *
- *   LMSInitialize('')                            on load; lesson_status "incomplete" for an
- *                                                exercise, "completed" for a state to explore
- *   on a `spline-lab:result` (the element's event, bubbling and composed, detail
- *   { exercise, seed, correct, attempts, answer, diagnosis }):
- *     cmi.core.score.min = 0, .max = 100, .raw = 100 if correct else 0
- *     cmi.core.lesson_status = "passed" if correct else "failed"
- *     LMSCommit(''); after a right answer LMSFinish('') (a wrong one leaves the session open for
- *     another attempt)
- *   on leaving the page (pagehide): LMSFinish('') if the session is still open
+ * On launch (both versions; 1.2's names first, 2004's after the slash):
+ *   LMSInitialize / Initialize
+ *   read cmi.core.lesson_status / cmi.completion_status and cmi.success_status: the standing
+ *   read cmi.core.entry / cmi.entry and cmi.suspend_data: the attempts to resume ("ab-initio" resumes none)
+ *   read cmi.core.student_id / cmi.learner_id: the per-student seed (perStudentSeed)
+ *   an exercise not attempted yet becomes "incomplete", a state to explore "completed"; a standing
+ *   of passed, failed or completed is never set back
+ * After each graded attempt:
+ *   cmi.interactions.n: id, type, student_response / learner_response, result, latency, time / timestamp
+ *   once the exercise closes (right, or the attempts spent): the score (raw 0 or 100 of 0..100;
+ *   2004 also score.scaled 0 or 1) and passed or failed (2004: success_status, completion_status
+ *   completed); passed is never lowered to failed
+ *   cmi.suspend_data: the exercise's key and its kept progress (state/progress.ts)
+ *   cmi.core.exit / cmi.exit: "suspend" while the exercise is open, then "" / "normal"
+ *   cmi.core.session_time / cmi.session_time, and LMSCommit / Commit
+ * On leaving the page (pagehide): the exit and the session time again, and LMSFinish / Terminate.
  *
- * The API is found as the SCORM 1.2 run-time specification (3.3.6.1) describes: `window.API` on
- * this window or the nearest parent frame that has it (at most MAX_PARENT_FRAMES up), then on the
- * window that opened this one. A page outside any LMS finds none and the element works alone.
+ * The API is found as both run-time specifications describe: `window.API` (1.2) or
+ * `window.API_1484_11` (2004) on this window or the nearest parent frame that has it (at most
+ * MAX_PARENT_FRAMES up), then on the window that opened this one. A page outside any LMS finds
+ * none and the lab works alone, keeping its progress in local storage.
  */
 
 import type { ExerciseResult } from '../state/exercise';
-import { RESULT_EVENT_TYPE } from '../ui/share-links';
+import type { ExerciseSetting } from '../state/exercise-setting';
+import { formatKeptProgress, type KeptProgress, type ProgressKeeper, progressKey, readKeptProgress, withAttempt } from '../state/progress';
+
+/** The SCORM versions a package is built for. */
+export type ScormVersion = '1.2' | '2004';
+export const SCORM_VERSIONS: readonly ScormVersion[] = ['1.2', '2004'];
 
 /** The SCORM 1.2 API an LMS puts on a parent frame as `window.API` (every value is a string). */
 export interface Scorm12Api {
@@ -30,18 +46,173 @@ export interface Scorm12Api {
   LMSGetLastError(): string;
 }
 
-/** How many parent frames the search climbs, as in the specification's sample code. */
+/** The SCORM 2004 API an LMS puts on a parent frame as `window.API_1484_11`. */
+export interface Scorm2004Api {
+  Initialize(empty: ''): string;
+  Terminate(empty: ''): string;
+  GetValue(element: string): string;
+  SetValue(element: string, value: string): string;
+  Commit(empty: ''): string;
+  GetLastError(): string;
+}
+
+/** The run-time calls, the same for both versions (each returns whether the LMS said "true"). */
+export interface LmsCalls {
+  initialize(): boolean;
+  finish(): boolean;
+  get(element: string): string;
+  set(element: string, value: string): boolean;
+  commit(): boolean;
+}
+
+/** How far the learner is, as the LMS holds it at launch. */
+export type Standing = 'not-attempted' | 'incomplete' | 'completed' | 'passed' | 'failed';
+
+/** How many parent frames the search climbs, as in the specifications' sample code. */
 const MAX_PARENT_FRAMES = 7;
 /** The score range reported: a right answer scores SCORE_MAX, a wrong one SCORE_MIN. */
 const SCORE_MIN = 0;
 const SCORE_MAX = 100;
+/** The most characters of one interaction response (1.2's CMIString255; 2004's fill-in items are as long). */
+const RESPONSE_LIMIT = 250;
+/** What separates the key from the progress in cmi.suspend_data (no exercise key has it). */
+const SUSPEND_SEPARATOR = '|';
 
-/** `window.API` of `start` or of its nearest parent frame that has one, or null (a parent of another origin ends the search). */
-function apiInFrames(start: Window): Scorm12Api | null {
+/** The names and vocabularies of one version's data model. */
+interface Dialect {
+  /** The window property the LMS's API is on. */
+  readonly apiName: 'API' | 'API_1484_11';
+  calls(api: unknown): LmsCalls;
+  readonly learnerId: string;
+  readonly entry: string;
+  readonly exit: string;
+  /** The exit of a finished exercise ("" in 1.2, "normal" in 2004). */
+  readonly normalExit: string;
+  readonly sessionTime: string;
+  /** cmi.suspend_data's length limit (4,096 characters in 1.2, 64,000 in 2004 4th edition). */
+  readonly suspendLimit: number;
+  /** A duration of `milliseconds` in the version's format (CMITimespan HHHH:MM:SS.SS, or ISO 8601 PT#H#M#S). */
+  duration(milliseconds: number): string;
+  /** The interaction's time element and its value at `date`. */
+  stamp(date: Date): readonly [element: string, value: string];
+  /** The interaction's response element. */
+  readonly response: string;
+  /** The result vocabulary of a wrong answer. */
+  readonly wrong: string;
+  /** What separates the numbers of a fill-in response. */
+  readonly separator: string;
+  /** The type of an answer that is not one number: fill-in where it fits, else 1.2's performance or 2004's other. */
+  readonly longType: string;
+  standing(calls: LmsCalls): Standing;
+  /** The writes that mark an exercise (or a state to explore: `explore`) started. */
+  started(explore: boolean): readonly (readonly [string, string])[];
+  /** The writes of a closed exercise's outcome. */
+  outcome(passed: boolean): readonly (readonly [string, string])[];
+}
+
+const TWO_DIGITS = (value: number): string => String(Math.floor(value)).padStart(2, '0');
+
+/** Milliseconds as hours, minutes and seconds to hundredths. */
+function clockParts(milliseconds: number): { hours: number; minutes: number; seconds: string } {
+  const centiseconds = Math.max(0, Math.round(milliseconds / 10));
+  const hours = Math.floor(centiseconds / 360_000);
+  const minutes = Math.floor((centiseconds % 360_000) / 6000);
+  const seconds = ((centiseconds % 6000) / 100).toFixed(2);
+  return { hours, minutes, seconds };
+}
+
+const SCORM_12: Dialect = {
+  apiName: 'API',
+  calls(api) {
+    const lms = api as Scorm12Api;
+    return {
+      initialize: () => lms.LMSInitialize('') === 'true',
+      finish: () => lms.LMSFinish('') === 'true',
+      get: (element) => String(lms.LMSGetValue(element) ?? ''),
+      set: (element, value) => lms.LMSSetValue(element, value) === 'true',
+      commit: () => lms.LMSCommit('') === 'true',
+    };
+  },
+  learnerId: 'cmi.core.student_id',
+  entry: 'cmi.core.entry',
+  exit: 'cmi.core.exit',
+  normalExit: '',
+  sessionTime: 'cmi.core.session_time',
+  suspendLimit: 4096,
+  duration(milliseconds) {
+    const { hours, minutes, seconds } = clockParts(milliseconds);
+    return `${TWO_DIGITS(hours)}:${TWO_DIGITS(minutes)}:${seconds.padStart(5, '0')}`;
+  },
+  stamp: (date) => ['time', `${TWO_DIGITS(date.getHours())}:${TWO_DIGITS(date.getMinutes())}:${TWO_DIGITS(date.getSeconds())}`],
+  response: 'student_response',
+  wrong: 'wrong',
+  separator: ',',
+  longType: 'performance',
+  standing(calls) {
+    const status = calls.get('cmi.core.lesson_status');
+    return status === 'passed' || status === 'failed' || status === 'completed' || status === 'incomplete' ? status : 'not-attempted';
+  },
+  started: (explore) => [['cmi.core.lesson_status', explore ? 'completed' : 'incomplete']],
+  outcome: (passed) => [
+    ['cmi.core.score.min', String(SCORE_MIN)],
+    ['cmi.core.score.max', String(SCORE_MAX)],
+    ['cmi.core.score.raw', String(passed ? SCORE_MAX : SCORE_MIN)],
+    ['cmi.core.lesson_status', passed ? 'passed' : 'failed'],
+  ],
+};
+
+const SCORM_2004: Dialect = {
+  apiName: 'API_1484_11',
+  calls(api) {
+    const lms = api as Scorm2004Api;
+    return {
+      initialize: () => lms.Initialize('') === 'true',
+      finish: () => lms.Terminate('') === 'true',
+      get: (element) => String(lms.GetValue(element) ?? ''),
+      set: (element, value) => lms.SetValue(element, value) === 'true',
+      commit: () => lms.Commit('') === 'true',
+    };
+  },
+  learnerId: 'cmi.learner_id',
+  entry: 'cmi.entry',
+  exit: 'cmi.exit',
+  normalExit: 'normal',
+  sessionTime: 'cmi.session_time',
+  suspendLimit: 64_000,
+  duration(milliseconds) {
+    const { hours, minutes, seconds } = clockParts(milliseconds);
+    return `PT${hours}H${minutes}M${seconds}S`;
+  },
+  stamp: (date) => ['timestamp', date.toISOString()],
+  response: 'learner_response',
+  wrong: 'incorrect',
+  separator: '[,]',
+  longType: 'other',
+  standing(calls) {
+    const success = calls.get('cmi.success_status');
+    if (success === 'passed' || success === 'failed') return success;
+    const completion = calls.get('cmi.completion_status');
+    return completion === 'completed' || completion === 'incomplete' ? completion : 'not-attempted';
+  },
+  started: (explore) => [['cmi.completion_status', explore ? 'completed' : 'incomplete']],
+  outcome: (passed) => [
+    ['cmi.score.scaled', passed ? '1' : '0'],
+    ['cmi.score.min', String(SCORE_MIN)],
+    ['cmi.score.max', String(SCORE_MAX)],
+    ['cmi.score.raw', String(passed ? SCORE_MAX : SCORE_MIN)],
+    ['cmi.success_status', passed ? 'passed' : 'failed'],
+    ['cmi.completion_status', 'completed'],
+  ],
+};
+
+const DIALECTS: Readonly<Record<ScormVersion, Dialect>> = { '1.2': SCORM_12, '2004': SCORM_2004 };
+
+/** The API named `name` on `start` or on its nearest parent frame that has one, or null (a parent of another origin ends the search). */
+function apiInFrames(start: Window, name: Dialect['apiName']): unknown {
   let current: Window = start;
   for (let climbed = 0; climbed <= MAX_PARENT_FRAMES; climbed++) {
     try {
-      const api = (current as Window & { API?: Scorm12Api }).API;
+      const api = (current as unknown as Record<string, unknown>)[name];
       if (api != null) return api;
     } catch {
       return null; // a frame of another origin: its properties cannot be read
@@ -52,72 +223,183 @@ function apiInFrames(start: Window): Scorm12Api | null {
   return null;
 }
 
-/** The LMS's SCORM 1.2 API for `view`: in its frames, else in its opener's; null outside an LMS. */
-export function findScormApi(view: Window = window): Scorm12Api | null {
+/** The LMS's API of `version` for `view`: in its frames, else in its opener's; null outside an LMS. */
+export function findScormApi(version: ScormVersion, view: Window = window): LmsCalls | null {
+  const dialect = DIALECTS[version];
   const opener = view.opener as Window | null;
-  return apiInFrames(view) ?? (opener != null ? apiInFrames(opener) : null);
+  const api = apiInFrames(view, dialect.apiName) ?? (opener != null ? apiInFrames(opener, dialect.apiName) : null);
+  return api == null ? null : dialect.calls(api);
 }
 
-/** A session with the LMS, opened by connectScorm(). */
-export interface ScormSession {
-  /** Records one answer (see the module's comment); returns whether the LMS accepted every call. */
-  report(result: ExerciseResult): boolean;
+/**
+ * The seed of a per-student variant: FNV-1a (32 bits) of "seed/learner id", a whole number from 0
+ * to 2³² - 1 like every seed; `seed` itself for an empty learner id. Each student of a package gets
+ * their own exercise, the same at every launch; an instructor gets a student's with the same formula.
+ */
+export function perStudentSeed(seed: number, learnerId: string): number {
+  if (learnerId === '') return seed;
+  let hash = 0x811c9dc5;
+  for (const byte of new TextEncoder().encode(`${seed}/${learnerId}`)) {
+    hash ^= byte;
+    hash = Math.imul(hash, 0x01000193) >>> 0;
+  }
+  return hash;
+}
+
+/** What the LMS said at launch. */
+export interface LaunchRecord {
+  readonly standing: Standing;
+  /** cmi.core.entry / cmi.entry: "ab-initio", "resume" or "". */
+  readonly entry: string;
+  readonly suspendData: string;
+  readonly learnerId: string;
+}
+
+/** A session with the LMS, opened by connectScorm(): the keeper of the exercise's progress. */
+export interface ScormSession extends ProgressKeeper {
+  readonly launch: LaunchRecord;
   /** Ends the session once (later calls do nothing). */
   finish(): void;
 }
 
+/** The page a session is for: a state to explore, or an exercise. */
+export type ScormPage = 'explore' | 'exercise';
+
 /**
- * Opens the session (LMSInitialize) and sets the starting lesson_status: "incomplete" when the
- * page holds an exercise, "completed" when it holds a state to explore. Returns null when the LMS
- * refuses to start.
+ * Opens the session on `calls` (version `version`): reads the launch record and marks the page
+ * started (see the module's comment). Returns null when the LMS refuses to start. `now` gives
+ * the time in milliseconds (the session time and each attempt's latency are measured with it).
  */
-export function connectScorm(api: Scorm12Api, hasExercise: boolean): ScormSession | null {
-  if (api.LMSInitialize('') !== 'true') return null;
+export function connectScorm(calls: LmsCalls, version: ScormVersion, page: ScormPage, now: () => number = Date.now): ScormSession | null {
+  const dialect = DIALECTS[version];
+  if (!calls.initialize()) return null;
+  const startedAt = now();
+  let lastAttemptAt = startedAt;
   let open = true;
-  api.LMSSetValue('cmi.core.lesson_status', hasExercise ? 'incomplete' : 'completed');
-  api.LMSCommit('');
-  const finish = (): void => {
-    if (!open) return;
-    open = false;
-    api.LMSFinish('');
+  const launch: LaunchRecord = {
+    standing: dialect.standing(calls),
+    entry: calls.get(dialect.entry),
+    suspendData: calls.get('cmi.suspend_data'),
+    learnerId: calls.get(dialect.learnerId),
   };
+  let passed = launch.standing === 'passed';
+  let exit = page === 'exercise' && launch.standing !== 'passed' && launch.standing !== 'failed' ? 'suspend' : dialect.normalExit;
+  /** The progress resumed or kept since, with the key of its exercise. */
+  let kept: { readonly key: string; readonly progress: KeptProgress } | null =
+    launch.entry === 'ab-initio' ? null : readSuspendData(launch.suspendData);
+
+  const explore = page === 'explore';
+  if (launch.standing === 'not-attempted' || (explore && launch.standing === 'incomplete')) {
+    for (const [element, value] of dialect.started(explore)) calls.set(element, value);
+  }
+  calls.set(dialect.exit, exit);
+  calls.commit();
+
+  /** The exit and the session time so far. */
+  const writeTimes = (): boolean =>
+    [calls.set(dialect.exit, exit), calls.set(dialect.sessionTime, dialect.duration(now() - startedAt))].every(Boolean);
+
   return {
-    report(result) {
-      if (!open) return false;
-      const accepted = [
-        api.LMSSetValue('cmi.core.score.min', String(SCORE_MIN)),
-        api.LMSSetValue('cmi.core.score.max', String(SCORE_MAX)),
-        api.LMSSetValue('cmi.core.score.raw', String(result.correct ? SCORE_MAX : SCORE_MIN)),
-        api.LMSSetValue('cmi.core.lesson_status', result.correct ? 'passed' : 'failed'),
-        api.LMSCommit(''),
-      ].every((answer) => answer === 'true');
-      if (result.correct) finish();
-      return accepted;
+    launch,
+    recall(setting) {
+      return kept !== null && kept.key === progressKey(setting) ? kept.progress : null;
     },
-    finish,
+    keep(setting, result) {
+      const key = progressKey(setting);
+      const progress = withAttempt(kept?.key === key ? kept.progress : null, result);
+      kept = { key, progress };
+      if (!open) return progress;
+      const at = now();
+      const closed = result.correct || result.attempts >= setting.attemptsAllowed;
+      const writes: (readonly [string, string])[] = [...interactionWrites(dialect, calls, key, result, at - lastAttemptAt, new Date(at))];
+      lastAttemptAt = at;
+      if (closed && (result.correct || !passed)) writes.push(...dialect.outcome(result.correct));
+      passed ||= result.correct;
+      if (closed) exit = dialect.normalExit;
+      writes.push(['cmi.suspend_data', suspendText(key, progress, dialect.suspendLimit)]);
+      for (const [element, value] of writes) calls.set(element, value);
+      writeTimes();
+      calls.commit();
+      return progress;
+    },
+    finish() {
+      if (!open) return;
+      open = false;
+      writeTimes();
+      calls.finish();
+    },
   };
 }
 
-/** Whether an event's detail is an exercise result (the fields the bridge reads). */
-function isExerciseResult(detail: unknown): detail is ExerciseResult {
-  const candidate = detail as Partial<ExerciseResult> | null;
-  return typeof candidate === 'object' && candidate !== null && typeof candidate.correct === 'boolean';
+/** The writes of `result` as the next interaction (its index the LMS's _count): id, type, response, result, latency, time. */
+function interactionWrites(
+  dialect: Dialect,
+  calls: LmsCalls,
+  key: string,
+  result: ExerciseResult,
+  latency: number,
+  date: Date,
+): (readonly [string, string])[] {
+  const count = Number.parseInt(calls.get('cmi.interactions._count'), 10);
+  const prefix = `cmi.interactions.${Number.isInteger(count) && count >= 0 ? count : result.attempts - 1}.`;
+  const [type, response] = interactionResponse(dialect, result);
+  return [
+    [`${prefix}id`, `${key.replaceAll(',', '-')}-attempt-${result.attempts}`],
+    [`${prefix}type`, type],
+    [`${prefix}${dialect.response}`, response],
+    [`${prefix}result`, result.correct ? 'correct' : dialect.wrong],
+    [`${prefix}latency`, dialect.duration(latency)],
+    [`${prefix}${dialect.stamp(date)[0]}`, dialect.stamp(date)[1]],
+  ];
 }
 
 /**
- * The launch page's wiring: finds the API, connects, reports every result event that reaches
- * `root`, and finishes when the page is left. Returns the session, or null outside an LMS.
+ * The interaction type and response of an answer: a choice (which one made this curve: the index
+ * picked), one number (numeric), or several (fill-in, numbers separated as the version says;
+ * past 2004's ten items or a number that is not a plain decimal, performance or other).
  */
-export function startScormBridge(root: Document = document): ScormSession | null {
-  const view = root.defaultView;
-  const api = view === null ? null : findScormApi(view);
-  if (api === null || view === null) return null;
-  const session = connectScorm(api, root.querySelector('spline-lab[exercise]') !== null);
-  if (session === null) return null;
-  root.addEventListener(RESULT_EVENT_TYPE, (event) => {
-    const detail = (event as CustomEvent<unknown>).detail;
-    if (isExerciseResult(detail)) session.report(detail);
-  });
-  view.addEventListener('pagehide', () => session.finish());
-  return session;
+function interactionResponse(dialect: Dialect, result: ExerciseResult): readonly [type: string, response: string] {
+  if (result.exercise === 'which-curve') return ['choice', String(result.answer[0] ?? '')];
+  const numbers = result.answer.map(decimalText);
+  const plain = numbers.every((text) => PLAIN_DECIMAL.test(text));
+  if (numbers.length === 1 && plain) return ['numeric', numbers[0] ?? ''];
+  const response = numbers.join(dialect.separator).slice(0, RESPONSE_LIMIT);
+  return numbers.length <= MAX_FILL_IN_ITEMS ? ['fill-in', response] : [dialect.longType, response];
+}
+
+/** A number both versions' numeric responses take (CMIDecimal: at most 10 digits before the point, 18 after). */
+const PLAIN_DECIMAL = /^-?\d{1,10}(?:\.\d{1,18})?$/;
+/** The most items of a 2004 fill-in response. */
+const MAX_FILL_IN_ITEMS = 10;
+
+/** `value` written without an exponent where it has at most 18 decimals (1e-7 is "0.0000001"), else as JavaScript writes it. */
+function decimalText(value: number): string {
+  const text = String(value);
+  if (!/e/i.test(text)) return text;
+  const fixed = value.toFixed(18).replace(/\.?0+$/, '');
+  return Math.abs(value) < 1e10 && Number(fixed) !== 0 ? fixed : text;
+}
+
+/** cmi.suspend_data for `progress`: the key, then the kept progress, the oldest answers dropped until it fits `limit`. */
+function suspendText(key: string, progress: KeptProgress, limit: number): string {
+  let answers = progress.answers;
+  let text = `${key}${SUSPEND_SEPARATOR}${formatKeptProgress(progress)}`;
+  while (text.length > limit && answers.length > 0) {
+    answers = answers.slice(1);
+    text = `${key}${SUSPEND_SEPARATOR}${formatKeptProgress({ ...progress, answers })}`;
+  }
+  return text;
+}
+
+/** The key and progress cmi.suspend_data holds, or null (empty, another package's, damaged). */
+function readSuspendData(text: string): { key: string; progress: KeptProgress } | null {
+  const at = text.indexOf(SUSPEND_SEPARATOR);
+  if (at < 0) return null;
+  const progress = readKeptProgress(text.slice(at + 1));
+  return progress === null ? null : { key: text.slice(0, at), progress };
+}
+
+/** The setting of the exercise `setting` for the learner `learnerId`: its per-student variant where `perStudent`. */
+export function learnersSetting(setting: ExerciseSetting, learnerId: string, perStudent: boolean): ExerciseSetting {
+  return perStudent ? { ...setting, seed: perStudentSeed(setting.seed, learnerId) } : setting;
 }
