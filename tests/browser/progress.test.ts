@@ -8,7 +8,7 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { type ExerciseSpec, loadSplineCore, type SplineCore } from '../../web/src/core';
 import { english } from '../../web/src/messages';
 import type { ExerciseResult } from '../../web/src/state/exercise';
-import { ARTIFACTS_DIR, appUrl, flushApp, recordedResults, recordResults, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, flushApp, recordedResults, recordResults, withPage } from './harness';
 
 const PROMPT = '[data-testid="exercise-prompt"]';
 const ANSWER = '[data-testid="exercise-answer"]';
@@ -82,6 +82,26 @@ describe("an exercise's attempts, once spent, stay spent", () => {
       expect(await checkState(page)).toEqual({ disabled: false, attempts: english('exercise.attempt', { used: 1, allowed: 3 }) });
       await answer(page, true);
       expect(await recordedResults<ExerciseResult>(page)).toEqual([expect.objectContaining({ correct: true, attempts: 2 })]);
+    });
+  });
+
+  test('Back leaves the exercise for the curve before it; Forward opens it again with its attempt spent', async () => {
+    await withPage({ url: '#points=0,0;1,1;2,0', viewport: VIEWPORT }, async ({ page }) => {
+      await page.evaluate((link) => {
+        location.hash = link;
+      }, exerciseLink(3));
+      await page.locator(PROMPT).waitFor();
+      await answer(page, false);
+      await page.goBack();
+      await page.locator(PROMPT).waitFor({ state: 'hidden' });
+      expect((await appState(page)).points).toEqual([
+        [0, 0],
+        [1, 1],
+        [2, 0],
+      ]);
+      await page.goForward();
+      await page.locator(PROMPT).waitFor();
+      expect(await checkState(page)).toEqual({ disabled: false, attempts: english('exercise.attempt', { used: 1, allowed: 3 }) });
     });
   });
 
