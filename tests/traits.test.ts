@@ -12,6 +12,8 @@ import { applyTraits, TRAIT_NAMES, traitsOf } from '../web/src/state/traits';
 const PYTHON_WIDGET = new URL('../python/src/spline_lab/widget.py', import.meta.url);
 /** The read-only traits the front end fills from each frame (widget.ts's ResultTraits). */
 const RESULT_TRAITS = ['coefficients', 'slopes', 'system', 'error'];
+/** The widget's own options (app/widget.ts reads them when a view is shown), which no state carries. */
+const OPTION_TRAITS = ['welcome'];
 
 /** `applyTraits`'s state, failing the test with its message if there is none. */
 function applied(state: EditorState, traits: Record<string, unknown>): EditorState {
@@ -52,7 +54,9 @@ const CUSTOM: EditorState = {
 describe('widget traits', () => {
   test('the traits are the ones the Python package declares, in its order, besides the results', () => {
     const declared = [...readFileSync(PYTHON_WIDGET, 'utf8').matchAll(/^ {4}(\w+) = traitlets\.\w+\(/gm)].map((match) => match[1]);
-    expect(declared.filter((name) => !RESULT_TRAITS.includes(name as string))).toEqual(TRAIT_NAMES);
+    expect(declared.filter((name) => !RESULT_TRAITS.includes(name as string) && !OPTION_TRAITS.includes(name as string))).toEqual(
+      TRAIT_NAMES,
+    );
   });
 
   test("a state's traits, through JSON, rebuild its curve exactly on another state", () => {

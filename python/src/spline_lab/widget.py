@@ -96,6 +96,7 @@ class SplineLab(anywidget.AnyWidget):
     The curve's settings (both ways): ``points``, ``method``, ``end``, ``end_slopes``,
     ``tension``, ``parametrization``, ``alpha``, ``knots``, ``closed``, ``panels``, and the spline
     family's ``mode`` ("function" for y(x)), ``continuity``, ``bias`` and ``knot_shapes``.
+    ``welcome=False`` hides the editor's one-line help (read when the editor is displayed).
     The core's results (read-only, sent by the editor after each change once it is shown):
     ``coefficients``, ``slopes``, ``system``, ``error``.
     """
@@ -138,6 +139,8 @@ class SplineLab(anywidget.AnyWidget):
     knot_shapes = traitlets.List(
         [], help="Kochanek–Bartels's own values of some knots, as (i, t, c, b) for knot u_i."
     ).tag(sync=True)
+
+    welcome = traitlets.Bool(True, help="Whether the editor shows its one-line help when it is displayed.").tag(sync=True)
 
     # The list traits' own validation refuses a value that is not a list ("expected a list, not
     # the int 5"; a string becomes a list of one); the validators below check what is in the list.

@@ -10,7 +10,8 @@
  * history entry (history.pushState), so that Back returns to the state before it without one
  * entry per frame of a drag. Navigating (Back, Forward, or a new hash typed in) loads that
  * hash's state. The state is also saved to local storage (storage.ts). `index.html?locked` is an
- * exercise, as on embed.html: the method is fixed and its controls hidden.
+ * exercise, as on embed.html: the method is fixed and its controls hidden; `index.html?welcome=false`
+ * shows no help line.
  */
 import { loadSplineCore } from '../core';
 import { type Message, translatorFor } from '../messages';
@@ -18,7 +19,7 @@ import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { openStateStorage, type StateStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
-import { isLockedQuery } from '../ui/share-links';
+import { isLockedQuery, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
 import type { Frame } from '../view/frame';
 import { pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
@@ -66,6 +67,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
     state,
     views: APP_VIEWS,
     locked,
+    welcome: welcomeAllowed(page.searchParams.get(WELCOME_PARAMETER)),
     addresses,
     language,
     onFrame: (frame) => sync.onFrame(frame, mounted?.store.stepCount ?? 0),

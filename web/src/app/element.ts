@@ -7,7 +7,7 @@
  * The attributes are the settings of a link (url.ts: points, method, end, end-slopes, tension,
  * parametrization, alpha, knots, closed, panels, step, selected-point, selected-interval,
  * overlays, compare, exercise), with points separated by spaces, plus `locked`, which fixes
- * method, parametrization and closed for an exercise. `exercise="kind,seed,attempts"` asks an
+ * method, parametrization and closed for an exercise, and `welcome="false"`, which hides the help line. `exercise="kind,seed,attempts"` asks an
  * exercise (state/exercise.ts), whose results leave the element as `spline-lab:result` events. Attributes that cannot be read are named in a
  * notice and the default curve is shown. Changing an attribute later applies it to the current
  * state (removing one resets the element to what its attributes say).
@@ -26,6 +26,7 @@ import { type Translator, translatorFor } from '../messages';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
 import { type DecodeResult, decodeSettings, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';
+import { WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
 import { languageFor } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
@@ -35,6 +36,10 @@ export const ELEMENT_NAME = 'spline-lab';
 const LOCKED_ATTRIBUTE = 'locked';
 /** The language of the element's words (app/language.ts); the browser's when absent. */
 const LANGUAGE_ATTRIBUTE = 'lang';
+/** `welcome="false"`: no help line (ui/share-links.ts's welcomeAllowed), e.g. on a course page. */
+const WELCOME_ATTRIBUTE = WELCOME_PARAMETER;
+/** The attributes fixed when the app is mounted: changing one mounts it again around its state. */
+const MOUNT_ATTRIBUTES: readonly string[] = [LOCKED_ATTRIBUTE, LANGUAGE_ATTRIBUTE, WELCOME_ATTRIBUTE];
 const LANDMARK_NAME = 'Spline Lab';
 
 /**
@@ -56,7 +61,7 @@ function keepKeysInside(event: Event): void {
 }
 
 export class SplineLabElement extends HTMLElement {
-  static readonly observedAttributes: readonly string[] = [...SETTING_NAMES, LOCKED_ATTRIBUTE, LANGUAGE_ATTRIBUTE];
+  static readonly observedAttributes: readonly string[] = [...SETTING_NAMES, ...MOUNT_ATTRIBUTES];
 
   readonly #container: HTMLElement;
   #lab: SplineLab | null = null;
@@ -144,6 +149,7 @@ export class SplineLabElement extends HTMLElement {
       state,
       views: APP_VIEWS,
       locked: this.hasAttribute(LOCKED_ATTRIBUTE),
+      welcome: welcomeAllowed(this.getAttribute(WELCOME_ATTRIBUTE)),
       addresses,
       language: this.#translator().language,
     });
@@ -176,7 +182,7 @@ export class SplineLabElement extends HTMLElement {
     const changed = [...this.#changed];
     this.#changed.clear();
     let state = lab.store.state;
-    const settings = changed.filter((name) => name !== LOCKED_ATTRIBUTE && name !== LANGUAGE_ATTRIBUTE);
+    const settings = changed.filter((name) => !MOUNT_ATTRIBUTES.includes(name));
     if (settings.length > 0) {
       const removed = settings.some((name) => !this.hasAttribute(name));
       const result = removed ? this.#decodeAll() : decodeSettings(this.#settings(settings), state);
@@ -186,8 +192,8 @@ export class SplineLabElement extends HTMLElement {
         showNotice(t, this.#container, t('element.newAttributesRejected', { reason: result.reason }));
       }
     }
-    if (changed.includes(LOCKED_ATTRIBUTE) || changed.includes(LANGUAGE_ATTRIBUTE)) {
-      // `locked` and `lang` are fixed when the app is mounted: mount it again around the state.
+    if (changed.some((name) => MOUNT_ATTRIBUTES.includes(name))) {
+      // `locked`, `lang` and `welcome` are fixed when the app is mounted: mount it again around the state.
       lab.destroy();
       this.#mount(state, core);
     } else if (state !== lab.store.state) {

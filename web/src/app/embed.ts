@@ -3,7 +3,7 @@
  *
  *   <iframe src="https://example.org/spline-lab/embed.html?locked#v=1&points=0,0;1,2;3,1"></iframe>
  *
- * The state comes from the hash (the settings of a link, url.ts), `?locked` fixes the controls
+ * The state comes from the hash (the settings of a link, url.ts), `?welcome=false` hides the help line, `?locked` fixes the controls
  * for an exercise. The page posts its content height to the host page as
  * `{ type: 'spline-lab:height', height }` whenever it changes, to one origin only: the one in
  * `?parent=https://host.example`, else the origin of document.referrer; with neither it posts
@@ -20,7 +20,7 @@ import { translatorFor } from '../messages';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
-import { HEIGHT_MESSAGE_TYPE, isLockedQuery, RESULT_EVENT_TYPE } from '../ui/share-links';
+import { HEIGHT_MESSAGE_TYPE, isLockedQuery, RESULT_EVENT_TYPE, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
 import { pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab } from './mount';
 import { adoptStyles } from './styles';
@@ -52,6 +52,7 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
     state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE,
     views: APP_VIEWS,
     locked,
+    welcome: welcomeAllowed(query.get(WELCOME_PARAMETER)),
     persistent: false,
     language,
     addresses: { page: appDirectory, appDirectory },

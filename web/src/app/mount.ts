@@ -35,6 +35,8 @@ export interface MountOptions {
   readonly locked?: boolean;
   /** Whether views may keep small preferences in local storage (default true; see ViewContext). */
   readonly persistent?: boolean;
+  /** Whether the first visit's help line may show (default true; see ViewContext). */
+  readonly welcome?: boolean;
   /** The language of every word the views show (default English; app/language.ts chooses it for a page or element). */
   readonly language?: Language;
   /** Called after each frame is rendered (e.g. to write the URL). */
@@ -118,6 +120,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     playAudioTrace: actionSlot(),
     locked: options.locked ?? false,
     persistent: options.persistent ?? true,
+    welcome: options.welcome ?? true,
     t: translatorFor(options.language ?? 'en'),
     curveDescriptionId: uniqueId('sl-curve-description'),
     setHover(target) {

@@ -44,8 +44,15 @@ interface ResultTraits {
   readonly error: string;
 }
 
+/** The widget's own option, read when a view is shown: whether the help line may show (python's `welcome`). */
+interface OptionTraits {
+  readonly welcome: boolean;
+}
+
+const WELCOME_TRAIT = 'welcome';
+
 /** The model's traits as this module reads and writes them. */
-type WidgetModel = AnyModel<CurveTraits & ResultTraits>;
+type WidgetModel = AnyModel<CurveTraits & ResultTraits & OptionTraits>;
 
 const WIDGET_CLASS = 'spline-lab';
 const LANDMARK_NAME = 'Spline Lab';
@@ -82,7 +89,7 @@ function resultTraits(frame: Frame): ResultTraits {
 }
 
 /** anywidget's render: mounts the app into `el` and keeps it and the model in step until the view is removed. */
-async function render({ model, el }: RenderProps<CurveTraits & ResultTraits>): Promise<() => void> {
+async function render({ model, el }: RenderProps<CurveTraits & ResultTraits & OptionTraits>): Promise<() => void> {
   const host = document.createElement('div');
   host.style.setProperty('--sl-height', WIDGET_HEIGHT);
   const shadow = host.attachShadow({ mode: 'open' });
@@ -103,6 +110,8 @@ async function render({ model, el }: RenderProps<CurveTraits & ResultTraits>): P
     language: chooseLanguage(navigator.languages),
     state: initial.ok ? initial.state : DEFAULT_STATE,
     views: [...APP_VIEWS, [KERNEL_SLOT, kernelView(model, sent)]],
+    // `SplineLab(welcome=False)`: no help line in the cell (read when the view is shown).
+    welcome: model.get(WELCOME_TRAIT) !== false,
   });
   // The notebook's language is the browser's (a kernel has none to give).
   const t = translatorFor(chooseLanguage(navigator.languages));

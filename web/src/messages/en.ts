@@ -238,6 +238,7 @@ export const en = {
   'controls.bias': 'Bias b',
   'controls.cardinalPreset': 'Cardinal (c = b = 0)',
   'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
+  'controls.settings': 'Settings',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Overshoot at a step',
@@ -270,6 +271,7 @@ export const en = {
   'slopeInspector.catmullRom': 'Catmull-Rom',
   'slopeInspector.chord': 'chord',
   'slopeInspector.slope': 'this curve',
+  'insight.overlays': 'Overlays',
   'insight.comb': 'Curvature comb',
   'insight.combHint': 'Teeth along the normal, as long as the curvature',
   'insight.locality': 'Locality',
@@ -418,7 +420,7 @@ export const en = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'cubic Hermite splines, step by step',
   'welcome.help':
-    'Double click (or double tap) the canvas to add a point, and drag a point to move it. The green segments through the points are the tangent handles, the Bézier control points of the curve; with clamped ends, the diamonds set the end slopes. Keyboard: Tab to the canvas, then ] and [ pick a point and the arrow keys move it.',
+    'Double click (or double tap) to add a point, drag a point to move it; keyboard: Tab to the canvas, then ] and [ pick a point and the arrows move it.',
   'welcome.dismiss': 'Got it',
   'welcome.dismissLabel': 'Got it: hide this help',
 

@@ -250,6 +250,7 @@ export const fr = {
   'controls.bias': 'Biais b',
   'controls.cardinalPreset': 'Cardinale (c = b = 0)',
   'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
+  'controls.settings': 'Réglages',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Dépassement à une marche',
@@ -283,6 +284,7 @@ export const fr = {
   'slopeInspector.catmullRom': 'Catmull-Rom',
   'slopeInspector.chord': 'corde',
   'slopeInspector.slope': 'cette courbe',
+  'insight.overlays': 'Superpositions',
   'insight.comb': 'Peigne de courbure',
   'insight.combHint': 'Des dents le long de la normale, aussi longues que la courbure',
   'insight.locality': 'Localité',
@@ -436,7 +438,7 @@ export const fr = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'splines cubiques de Hermite, pas à pas',
   'welcome.help':
-    'Double-cliquez (ou touchez deux fois) la zone de tracé pour ajouter un point, et faites glisser un point pour le déplacer. Les segments verts qui passent par les points sont les poignées des tangentes, les points de contrôle de Bézier de la courbe ; avec des pentes imposées aux bords, les losanges règlent ces pentes. Au clavier : Tab jusqu’à la zone de tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
+    'Double-cliquez (ou touchez deux fois) pour ajouter un point, faites glisser un point pour le déplacer ; au clavier : Tab jusqu’au tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
   'welcome.dismiss': 'Compris',
   'welcome.dismissLabel': 'Compris : masquer cette aide',
 

@@ -41,6 +41,20 @@ export function forEachTangentHandle(
 }
 
 /**
+ * The tips of an open curve's tangent handles beyond its ends, which forEachTangentHandle mirrors
+ * there: 2 P_0 − B1 of the first interval and 2 P_{n−1} − B2 of the last, interleaved [x, y, x, y]
+ * (none for a closed curve, whose handles are all Bézier points, or without an interval).
+ */
+export function outerHandleTips(solution: Solution, closed: boolean): readonly number[] {
+  const intervals = solution.intervalCount;
+  if (closed || intervals === 0) return [];
+  const bezier = solution.bezier;
+  const last = (intervals - 1) * NUMBERS_PER_INTERVAL;
+  const at = (k: number): number => bezier[k] as number;
+  return [2 * at(0) - at(2), 2 * at(1) - at(3), 2 * at(last + 6) - at(last + 4), 2 * at(last + 7) - at(last + 5)];
+}
+
+/**
  * The draggable clamped end-slope handles, when the curve is an open natural-family spline with
  * clamped ends and its solution is current: the tip T_0 = P_0 + h_0 s_0 / 3 at the start and
  * T_1 = P_{n−1} + h_{n−2} s_1 / 3 at the end, both pointing along dP/du. `scale` holds h_0/3 and

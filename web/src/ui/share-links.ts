@@ -23,12 +23,25 @@ export const HEIGHT_MESSAGE_TYPE = 'spline-lab:height';
 export const RESULT_EVENT_TYPE = 'spline-lab:result';
 /** The query parameter of embed.html that fixes the controls for an exercise. */
 export const LOCKED_PARAMETER = 'locked';
+/**
+ * The query parameter of the pages (index.html, embed.html), and the attribute of `<spline-lab>`,
+ * that turns the first visit's help line off: `?welcome=false`, `welcome="false"`.
+ */
+export const WELCOME_PARAMETER = 'welcome';
 /** The height of the iframe before it reports its own (CSS pixels). */
 const INITIAL_FRAME_HEIGHT = 720;
 
 export interface ShareOptions {
   /** Fix the method and hide its controls (an exercise). */
   readonly locked: boolean;
+}
+
+/**
+ * Whether the help line may show, by the value of the page's `welcome` parameter or the
+ * element's `welcome` attribute (null when absent): anything but "false" or "0" lets it show.
+ */
+export function welcomeAllowed(value: string | null): boolean {
+  return value === null || !['false', '0'].includes(value.trim().toLowerCase());
 }
 
 /** Whether a page's query asks for an exercise: `?locked`, with any value but "false". */

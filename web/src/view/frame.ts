@@ -104,6 +104,11 @@ export interface ViewContext {
   readonly locked: boolean;
   /** Whether views may keep small preferences in local storage (embed.html keeps nothing there). */
   readonly persistent: boolean;
+  /**
+   * Whether the first visit's help line may show (the page's `?welcome=false`, the element's
+   * `welcome="false"` and the widget's `welcome` trait turn it off, e.g. on a course page).
+   */
+  readonly welcome: boolean;
   /** The words of the app's language: every label and sentence a view shows comes from it. */
   readonly t: Translator;
   /** The id of the curve's description (the description view's text), which the canvas names in aria-describedby. */

@@ -61,7 +61,12 @@ export class PanelShell {
     this.#staleNote.setAttribute('role', 'status');
     this.#staleNote.hidden = true;
     this.body = element('div', 'sl-panel__body', this.#staleNote);
-    this.section = element('section', `sl-panel sl-panel--${options.name}`, element('h2', 'sl-panel__heading', this.#toggle), this.body);
+    this.section = element(
+      'section',
+      `sl-panel sl-tabbed sl-panel--${options.name}`,
+      element('h2', 'sl-panel__heading', this.#toggle),
+      this.body,
+    );
     this.section.setAttribute('aria-labelledby', this.#toggle.id);
     if (options.testId !== undefined) this.section.dataset.testid = options.testId;
     root.replaceChildren(this.section);

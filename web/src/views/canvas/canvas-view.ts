@@ -33,7 +33,7 @@ import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
 import { pointLabel } from '../../ui/names';
 import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
-import { type EndSlopeHandles, endSlopeHandles } from '../../ui/scene';
+import { type EndSlopeHandles, endSlopeHandles, outerHandleTips } from '../../ui/scene';
 import {
   anchorAt,
   type Bounds,
@@ -129,6 +129,8 @@ class CanvasView implements View {
   readonly #warning: HTMLElement;
   readonly #announcer: HTMLElement;
   readonly #endSlopeLegend: HTMLElement;
+  /** The legend's line under the canvas (its whole text also in its tooltip, since a narrow line cuts it). */
+  readonly #legend: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
   readonly #renderer = new SceneRenderer();
@@ -200,8 +202,9 @@ class CanvasView implements View {
     this.#warning.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#warning, this.#announcer);
-    root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
+    this.#legend = legend;
+    wrapper.append(this.#canvas, keysHint, this.#error, this.#warning, this.#announcer);
+    root.replaceChildren(element('div', 'sl-canvas-view', wrapper, element('div', 'sl-canvas-strip', legend, tools)));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
     Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
@@ -245,10 +248,14 @@ class CanvasView implements View {
       this.#fitOnResize = true;
     }
     if ((!this.#fitted || refit) && this.#width > 0) this.fit();
-    this.#showedAll = this.#gesture === null ? this.#showsAll(frame) : null;
+    // Not yet measured: unknown, the first size fits anyway.
+    this.#showedAll = this.#gesture === null && this.#width > 0 ? this.#showsAll(frame) : null;
     this.#draw();
     this.#showError(frame);
-    setProperty(this.#endSlopeLegend, 'hidden', this.#endSlopeHandles(frame) === null);
+    const endSlopesShown = this.#endSlopeHandles(frame) !== null;
+    setProperty(this.#endSlopeLegend, 'hidden', !endSlopesShown);
+    const { t } = this.#context;
+    setProperty(this.#legend, 'title', `${t('canvas.tangentLegend')}${endSlopesShown ? ` ${t('canvas.endSlopeLegend')}` : ''}`);
     if (this.#gesture === null) this.#announce(frame);
   }
 
@@ -267,6 +274,8 @@ class CanvasView implements View {
     if (frame === null || this.#width === 0) return;
     this.#transform = fitTransform(this.#contentBounds(frame), this.#width, this.#height, FIT_MARGIN_PX);
     this.#fitted = true;
+    // What a fit shows (all but a curve beyond withinReach's reach), also before the next render.
+    this.#showedAll = this.#showsAll(frame);
     this.#requestRedraw();
   }
 
@@ -286,14 +295,16 @@ class CanvasView implements View {
 
   /**
    * The box of what the student placed (the points and the end-slope handles' tips), and of the
-   * curve within reach of it (withinReach; the Bézier control points hold the curve).
+   * curve with its tangent handles within reach of it (withinReach; the Bézier control points hold
+   * the curve and the handles' inner tips, outerHandleTips the two drawn beyond an open curve's ends).
    */
   #contentBounds(frame: Frame): Bounds | null {
     const points = boundsOf(frame.state.points.flat());
     if (frame.stale) return points;
     const handles = this.#endSlopeHandles(frame);
     const placed = handles === null ? points : boundsOf(handles.tips.flat(), points);
-    return withinReach(boundsOf(frame.solution.bezier, placed), placed);
+    const curve = boundsOf(outerHandleTips(frame.solution, frame.solvedState.closed), boundsOf(frame.solution.bezier, placed));
+    return withinReach(curve, placed);
   }
 
   /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise, nor where they would name its answer). */
@@ -392,10 +403,16 @@ class CanvasView implements View {
     this.#requestRedraw();
   };
 
+  /**
+   * A new size keeps the view's centre; a view that showed all of the curve and would now cut it
+   * (the layout gave the canvas less room: a window made smaller, a font loaded) fits again.
+   */
   readonly #onResize = (size: CanvasSize): void => {
+    const showedAll = this.#showedAll;
     this.#measured = size;
     this.#applySize();
-    if (this.#fitOnResize) {
+    const frame = this.#frame;
+    if (this.#fitOnResize || (showedAll === true && frame !== null && !this.#showsAll(frame))) {
       this.#fitOnResize = false;
       this.fit();
     }

@@ -3,7 +3,13 @@
  * the Catmull-Rom and zigzag presets, natural spline with its end condition), the
  * parametrization (uniform, chordal, centripetal with α, custom), open or closed, and undo, redo
  * and delete; the curve mode (a curve P(u) or a function y(x)) and Kochanek–Bartels's tension,
- * continuity and bias with its cardinal and Catmull-Rom presets. Each is a labelled form element; every change goes through the store. In an
+ * continuity and bias with its cardinal and Catmull-Rom presets. Each is a labelled form element; every change goes through the store.
+ *
+ * One compact toolbar: the method, the knots and closed in the row; the mode and each method's
+ * parameters (tension and its presets, Kochanek–Bartels's sliders, the end condition, α) in one
+ * menu beside the method (ui/menu.ts); undo,
+ * redo, delete and present as icons with their names, the names shown where the row has room
+ * (controls.css). In an
  * exercise (context.locked) every control that changes the curve's method is disabled and hidden:
  * the method, the tension with its presets, the end condition, the parametrization with α, and closed.
  * While an exercise is open (state/exercise.ts) those controls and delete, undo and redo are
@@ -22,6 +28,7 @@ import type { EditorState } from '../../state/state';
 import { CURVE_MODES, END_CONDITIONS, FAMILIES, PARAMETRIZATIONS } from '../../state/url';
 import { element, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
+import { menu } from '../../ui/menu';
 import { END_LABELS, FAMILY_LABELS, MODE_LABELS, PARAMETRIZATION_LABELS, pointLabel } from '../../ui/names';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 
@@ -48,6 +55,13 @@ const ALPHA_GESTURE = 'controls-alpha';
 const CONTINUITY_GESTURE = 'controls-continuity';
 const BIAS_GESTURE = 'controls-bias';
 
+/** The toolbar's icons: text glyphs (no image to load), decoration beside each button's name. */
+const UNDO_ICON = '↶';
+const REDO_ICON = '↷';
+const DELETE_ICON = '✕';
+const PRESENT_ICON = '▣';
+const SETTINGS_ICON = '⚙';
+
 /** Kochanek–Bartels's continuity and bias run from -1 to 1. */
 const SIGNED_MIN = -1;
 
@@ -73,11 +87,14 @@ class Controls implements View {
   readonly #settingGroups: readonly HTMLElement[];
   readonly #shapeGroup: HTMLElement;
   readonly #shapeSliders: readonly (readonly [HTMLInputElement, HTMLOutputElement, (state: EditorState) => number])[];
+  /** The menu of the mode and the method's parameters, and the groups it holds (it is hidden when all of them are). */
+  readonly #settings: HTMLDetailsElement;
+  readonly #settingsGroups: readonly HTMLElement[];
   readonly #undo: HTMLButtonElement;
   /** Presentation mode on and off (state.present). */
-  readonly #present: HTMLButtonElement;
+  readonly #present: ActionButton;
   readonly #redo: HTMLButtonElement;
-  readonly #delete: HTMLButtonElement;
+  readonly #delete: ActionButton;
   /** The knots of the last frame, from which "custom" starts. */
   #computedKnots: Float64Array | null = null;
   /** What the last render showed (controlsShown): a frame that changes none of it, as a drag's, writes nothing. */
@@ -89,7 +106,7 @@ class Controls implements View {
 
     const { t } = context;
     this.#family = select(t, FAMILY_CHOICES, (family) => this.#edit((state) => setFamily(state, family)));
-    const familyGroup = group('sl-control', labelled(t('controls.method'), this.#family));
+    const familyGroup = group('sl-control sl-control--method', labelled(t('controls.method'), this.#family));
 
     this.#tension = range(TENSION_STEP);
     this.#tension.addEventListener('input', () => {
@@ -168,18 +185,18 @@ class Controls implements View {
       ),
     );
 
-    this.#undo = actionButton(t('controls.undo'), t('controls.undoHint'), () => context.store.undo());
-    this.#redo = actionButton(t('controls.redo'), t('controls.redoHint'), () => context.store.redo());
-    this.#delete = actionButton(t('controls.deletePoint'), t('controls.deleteHint'), () => {
+    this.#undo = actionButton(UNDO_ICON, t('controls.undo'), t('controls.undoHint'), () => context.store.undo()).button;
+    this.#redo = actionButton(REDO_ICON, t('controls.redo'), t('controls.redoHint'), () => context.store.redo()).button;
+    this.#delete = actionButton(DELETE_ICON, t('controls.deletePoint'), t('controls.deleteHint'), () => {
       const selected = context.store.state.selectedPoint;
       if (selected !== null) this.#edit((state) => deletePoint(state, selected));
     });
-    this.#present = actionButton(t('controls.present'), t('controls.presentHint'), () => {
+    this.#present = actionButton(PRESENT_ICON, t('controls.present'), t('controls.presentHint'), () => {
       const present = !context.store.state.present;
       context.store.update((state) => setPresenting(state, present), { history: false });
     });
-    this.#present.dataset.testid = 'present';
-    const actions = group('sl-control sl-control--actions', this.#undo, this.#redo, this.#delete, this.#present);
+    this.#present.button.dataset.testid = 'present';
+    const actions = group('sl-control sl-control--actions', this.#undo, this.#redo, this.#delete.button, this.#present.button);
 
     if (context.locked) {
       for (const fixed of [
@@ -197,19 +214,10 @@ class Controls implements View {
           control.disabled = true;
       }
     }
-    const form = element(
-      'form',
-      'sl-controls',
-      modeGroup,
-      familyGroup,
-      this.#tensionGroup,
-      this.#shapeGroup,
-      this.#endGroup,
-      parametrizationGroup,
-      this.#alphaGroup,
-      closedGroup,
-      actions,
-    );
+    this.#settingsGroups = [modeGroup, this.#tensionGroup, this.#shapeGroup, this.#endGroup, this.#alphaGroup];
+    this.#settings = menu(SETTINGS_ICON, t('controls.settings'), ...this.#settingsGroups);
+    this.#settings.dataset.testid = 'controls-settings';
+    const form = element('form', 'sl-controls', familyGroup, this.#settings, parametrizationGroup, closedGroup, actions);
     form.setAttribute('aria-label', t('controls.label'));
     form.addEventListener('submit', (event) => event.preventDefault());
     root.replaceChildren(form);
@@ -257,6 +265,10 @@ class Controls implements View {
       if (option.hidden === offered) option.hidden = !offered;
     }
     show(this.#shapeGroup, open && state.family === 'kochanek-bartels');
+    show(
+      this.#settings,
+      this.#settingsGroups.some((settingsGroup) => !settingsGroup.hidden),
+    );
 
     const fixed = exerciseIsOpen(state.exercise);
     for (const control of [this.#family, this.#end, this.#parametrization, this.#alpha, this.#closed, this.#mode])
@@ -268,15 +280,15 @@ class Controls implements View {
       setDisabled(control, locked || fixed);
     setDisabled(this.#undo, fixed || !store.canUndo);
     setDisabled(this.#redo, fixed || !store.canRedo);
-    setDisabled(this.#delete, fixed || selected === null);
+    setDisabled(this.#delete.button, fixed || selected === null);
     setText(
-      this.#delete,
+      this.#delete.name,
       selected === null ? this.#context.t('controls.deletePoint') : this.#context.t('controls.deleteThis', { point: pointLabel(selected) }),
     );
     const { t } = this.#context;
-    setText(this.#present, t(state.present ? 'controls.leavePresentation' : 'controls.present'));
+    setText(this.#present.name, t(state.present ? 'controls.leavePresentation' : 'controls.present'));
     const title = t(state.present ? 'controls.leaveHint' : 'controls.presentHint');
-    if (this.#present.title !== title) this.#present.title = title;
+    if (this.#present.button.title !== title) this.#present.button.title = title;
   }
 
   destroy(): void {
@@ -353,12 +365,21 @@ function presetButton(text: string, onClick: () => void): HTMLButtonElement {
   return created;
 }
 
-function actionButton(text: string, title: string, onClick: () => void): HTMLButtonElement {
-  const created = element('button', 'sl-control__action', text);
-  created.type = 'button';
-  created.title = title;
-  created.addEventListener('click', onClick);
-  return created;
+/** A toolbar button: its icon (decoration) and its name, which is its accessible name even where the layout hides it. */
+interface ActionButton {
+  readonly button: HTMLButtonElement;
+  readonly name: HTMLElement;
+}
+
+function actionButton(icon: string, text: string, title: string, onClick: () => void): ActionButton {
+  const glyph = element('span', 'sl-control__icon', icon);
+  glyph.setAttribute('aria-hidden', 'true');
+  const name = element('span', 'sl-control__action-name', text);
+  const button = element('button', 'sl-control__action', glyph, name);
+  button.type = 'button';
+  button.title = title;
+  button.addEventListener('click', onClick);
+  return { button, name };
 }
 
 function setValue(control: HTMLInputElement | HTMLSelectElement, value: string): void {

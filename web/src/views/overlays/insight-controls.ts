@@ -1,6 +1,6 @@
 /**
- * The insight controls under the canvas: the toggles of the teaching overlays (curvature comb,
- * locality, slope inspector), the compare menu (a second curve with another parametrization or
+ * The insight controls under the canvas, one row: the toggles of the teaching overlays (curvature
+ * comb, locality, slope inspector, arc length) in one menu (ui/menu.ts), the compare menu (a second curve with another parametrization or
  * method), the presets, and the slope inspector's numbers written out. Toggles are view settings
  * (no undo step); a preset is an edit (one undo step). In an exercise (context.locked) the presets,
  * which change the method, and the compare menu, which shows the curve of another method, are
@@ -16,6 +16,7 @@ import { BSPLINE_COMPARE, type CurveFamily, type EditorState, type EndCondition,
 import { element, setProperty, setText } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
+import { menu } from '../../ui/menu';
 import { FAMILY_NAMES, KNOTS_NAMES, methodName, PARAMETRIZATION_NAMES } from '../../ui/names';
 import { overlayPalette } from '../../ui/palette';
 import { subscriptDigits } from '../../ui/tex';
@@ -33,6 +34,8 @@ const TOGGLES: readonly (readonly [Toggle, MessageKey, MessageKey])[] = [
   ['arcLength', 'insight.arcLength', 'insight.arcLengthHint'],
 ];
 
+/** The overlays menu's icon (decoration beside its name). */
+const OVERLAYS_ICON = '◎';
 const NO_COMPARE = 'none';
 const PRESET_PROMPT = '';
 
@@ -160,7 +163,9 @@ class InsightControls implements View {
     this.#inspector.dataset.testid = 'slope-inspector';
     this.#inspector.hidden = true;
 
-    const bar = element('div', 'sl-insight__bar', ...toggles, compare, this.#compareNote, presetControl);
+    const overlays = menu(OVERLAYS_ICON, t('insight.overlays'), ...toggles);
+    overlays.dataset.testid = 'overlays-menu';
+    const bar = element('div', 'sl-insight__bar', overlays, compare, this.#compareNote, presetControl);
     const section = element('section', 'sl-insight', bar, this.#presetNote, this.#inspector);
     section.setAttribute('aria-label', t('insight.label'));
     section.dataset.testid = 'insight';

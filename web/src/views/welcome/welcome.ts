@@ -1,6 +1,7 @@
 /**
- * The app's title and the first visit's help line: what a double click does, what the handles
- * are, and how the keyboard reaches the points. The help line can be dismissed; where the app
+ * The app's title and, on the same line, the first visit's help: what a double click does and how
+ * the keyboard reaches the points (the canvas's legend says what the handles are). The help can be
+ * dismissed, and is not shown where the host turned it off (context.welcome); where the app
  * may keep preferences (context.persistent) the dismissal is remembered in local storage, and a
  * storage that cannot be read or written (private modes, blocked storage) is silently ignored:
  * the help line then just shows again next time.
@@ -25,7 +26,7 @@ class Welcome implements View {
     const { t } = context;
     const title = element('h1', 'sl-welcome__title', TITLE, element('span', 'sl-welcome__subtitle', ` — ${t('welcome.subtitle')}`));
     const header = element('header', 'sl-welcome', title);
-    if (!(context.persistent && wasDismissed())) {
+    if (context.welcome && !(context.persistent && wasDismissed())) {
       const dismiss = element('button', 'sl-welcome__dismiss', t('welcome.dismiss'));
       dismiss.type = 'button';
       dismiss.setAttribute('aria-label', t('welcome.dismissLabel'));
