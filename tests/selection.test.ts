@@ -3,7 +3,7 @@
  * arrow keys and a panel's heading change in the state, and nothing else.
  */
 import { describe, expect, test } from 'vitest';
-import { select, selectedIndex, selectInterval, selectPoint, togglePanel } from '../web/src/state/selection';
+import { select, selectedIndex, selectInterval, selectPanelTab, selectPoint, togglePanel } from '../web/src/state/selection';
 import { DEFAULT_STATE, type EditorState } from '../web/src/state/state';
 
 const STATE: EditorState = { ...DEFAULT_STATE, selectedPoint: 1, selectedInterval: 0 };
@@ -51,6 +51,15 @@ describe('opening and closing panels', () => {
   test('a closed panel opens, after the open ones', () => {
     const state: EditorState = { ...DEFAULT_STATE, panels: ['matrix'] };
     expect(togglePanel(state, 'points').panels).toEqual(['matrix', 'points']);
+  });
+
+  test('as tabs, a pressed tab is the one open panel, and pressed again closes it', () => {
+    const state: EditorState = { ...DEFAULT_STATE, panels: ['points', 'coefficients', 'matrix'] };
+    const matrix = selectPanelTab(state, 'matrix');
+    expect(matrix.panels).toEqual(['matrix']);
+    expect(selectPanelTab(matrix, 'matrix').panels).toEqual([]);
+    expect(selectPanelTab(matrix, 'stepper').panels).toEqual(['stepper']);
+    expect({ ...selectPanelTab(state, 'points'), panels: state.panels }).toEqual(state);
   });
 
   test('toggling twice gives the same panels, and nothing else changes', () => {

@@ -7,7 +7,8 @@
  * The attributes are the settings of a link (url.ts: points, method, end, end-slopes, tension,
  * parametrization, alpha, knots, closed, panels, step, selected-point, selected-interval,
  * overlays, compare, exercise), with points separated by spaces, plus `locked`, which fixes
- * method, parametrization and closed for an exercise, and `welcome="false"`, which hides the help line. `exercise="kind,seed,attempts"` asks an
+ * method, parametrization and closed for an exercise, and `welcome="false"`, which hides the help line;
+ * `panels=""` leaves out the side column (the canvas alone, for a slide). `exercise="kind,seed,attempts"` asks an
  * exercise (state/exercise.ts), whose results leave the element as `spline-lab:result` events. Attributes that cannot be read are named in a
  * notice and the default curve is shown. Changing an attribute later applies it to the current
  * state (removing one resets the element to what its attributes say).
@@ -38,6 +39,9 @@ const LOCKED_ATTRIBUTE = 'locked';
 const LANGUAGE_ATTRIBUTE = 'lang';
 /** `welcome="false"`: no help line (ui/share-links.ts's welcomeAllowed), e.g. on a course page. */
 const WELCOME_ATTRIBUTE = WELCOME_PARAMETER;
+/** The panels' attribute, whose empty value also leaves out the side column. */
+const PANELS_ATTRIBUTE = 'panels';
+const NO_SIDE_COLUMN = 'none';
 /** The attributes fixed when the app is mounted: changing one mounts it again around its state. */
 const MOUNT_ATTRIBUTES: readonly string[] = [LOCKED_ATTRIBUTE, LANGUAGE_ATTRIBUTE, WELCOME_ATTRIBUTE];
 const LANDMARK_NAME = 'Spline Lab';
@@ -143,6 +147,7 @@ export class SplineLabElement extends HTMLElement {
 
   #mount(state: EditorState, core: SplineCore): void {
     this.#core = core;
+    this.#showSideColumn();
     const addresses = { page: APP_DIRECTORY.href, appDirectory: APP_DIRECTORY.href };
     this.#lab = mountSplineLab(this.#container, {
       core,
@@ -153,6 +158,17 @@ export class SplineLabElement extends HTMLElement {
       addresses,
       language: this.#translator().language,
     });
+  }
+
+  /**
+   * `panels=""` (the attribute given, and empty) asks for the canvas alone, as on a slide: the app
+   * is laid out without its side column (app/layout.css, data-side="none"). A student who closes
+   * every panel of an element without it keeps the column and its headings.
+   */
+  #showSideColumn(): void {
+    const none = this.getAttribute(PANELS_ATTRIBUTE)?.trim() === '';
+    if (none) this.#container.dataset.side = NO_SIDE_COLUMN;
+    else delete this.#container.dataset.side;
   }
 
   /** The words of the element's language: its `lang` attribute's, else the browser's. */
@@ -192,6 +208,7 @@ export class SplineLabElement extends HTMLElement {
         showNotice(t, this.#container, t('element.newAttributesRejected', { reason: result.reason }));
       }
     }
+    if (changed.includes(PANELS_ATTRIBUTE)) this.#showSideColumn();
     if (changed.some((name) => MOUNT_ATTRIBUTES.includes(name))) {
       // `locked`, `lang` and `welcome` are fixed when the app is mounted: mount it again around the state.
       lab.destroy();

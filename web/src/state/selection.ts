@@ -34,3 +34,12 @@ export function togglePanel(state: EditorState, name: PanelName): EditorState {
   const panels = state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name];
   return { ...state, panels };
 }
+
+/**
+ * The panels as tabs (one shown at a time): the state with `name` the only open panel, or with
+ * none when it already is (a second press on a tab closes it).
+ */
+export function selectPanelTab(state: EditorState, name: PanelName): EditorState {
+  const alone = state.panels.length === 1 && state.panels[0] === name;
+  return { ...state, panels: alone ? [] : [name] };
+}

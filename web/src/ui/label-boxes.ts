@@ -57,6 +57,28 @@ export function placeLabel(places: readonly LabelBox[], taken: LabelBox[], width
   return null;
 }
 
+/**
+ * The boxes of the labels placed so far in a canvas's current drawing, shared by every layer that
+ * draws on it, so that the labels of different overlays (de Casteljau's over compare's) keep off
+ * each other as each one's do. The canvas view starts each drawing with startLabels.
+ */
+const drawingLabels = new WeakMap<HTMLCanvasElement | OffscreenCanvas, LabelBox[]>();
+
+/** Starts a new drawing of `canvas`: no label placed yet. */
+export function startLabels(canvas: HTMLCanvasElement | OffscreenCanvas): void {
+  drawingLabels.set(canvas, []);
+}
+
+/** The boxes placed so far in the current drawing of `canvas` (placeLabel adds to them). */
+export function labelsOf(canvas: HTMLCanvasElement | OffscreenCanvas): LabelBox[] {
+  let labels = drawingLabels.get(canvas);
+  if (labels === undefined) {
+    labels = [];
+    drawingLabels.set(canvas, labels);
+  }
+  return labels;
+}
+
 /** Keeps the boxes a drawing placed on its canvas, under `drawing` (for tests). */
 export function publishLabelBoxes(canvas: HTMLCanvasElement, drawing: string, boxes: readonly LabelBox[]): void {
   const labelled = canvas as LabelledCanvas;

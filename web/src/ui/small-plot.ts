@@ -11,6 +11,7 @@
  */
 import { formatNumber } from './format';
 import { type OverlayPalette, overlayPalette } from './palette';
+import { niceStep, roundToStepDecimals } from './view-transform';
 
 /** A colour of the app's palette (app/layout.css). */
 export type PlotColor = keyof OverlayPalette;
@@ -35,7 +36,7 @@ export interface PlotDot {
 
 export interface PlotSpec {
   readonly xRange: readonly [number, number];
-  /** The y range; the series' own range (with a margin, and including 0) when absent. */
+  /** The y range; the series' own range (niceRange, including 0) when absent. */
   readonly yRange?: readonly [number, number];
   readonly series: readonly PlotSeries[];
   readonly marks: readonly PlotMark[];
@@ -122,7 +123,7 @@ export class SmallPlot {
   }
 }
 
-/** The y range of the series, with a margin, always including 0 (so the zero line is seen). */
+/** The y range of the series, always including 0 (so the zero line is seen), as niceRange makes it. */
 function dataRange(spec: PlotSpec): readonly [number, number] {
   let low = 0;
   let high = 0;
@@ -134,10 +135,28 @@ function dataRange(spec: PlotSpec): readonly [number, number] {
       high = Math.max(high, y);
     }
   }
+  return niceRange(low, high);
+}
+
+/** About this many steps of the nice step between the ends of a plot's y range. */
+const NICE_STEPS = 4;
+
+/**
+ * The axis range of data from `low` to `high` (low ≤ 0 ≤ high): widened by Y_MARGIN_FRACTION of
+ * the span on each side that is not at 0 (by 1 when the span is nothing), then out to multiples of
+ * the nice step (1, 2 or 5 × 10^k) nearest a quarter of it, so that the labelled ends are round
+ * numbers; a side at 0 stays at 0, so that a quantity never below 0 (the speed |P′|) gets no
+ * negative label. All zero: [−1, 1].
+ */
+export function niceRange(low: number, high: number): readonly [number, number] {
+  if (low === 0 && high === 0) return [-1, 1];
   const span = high - low;
-  const floor = Math.max(Math.abs(low), Math.abs(high), 1) * MIN_RELATIVE_RANGE;
-  if (span <= floor) return [low - 1, high + 1];
-  return [low - span * Y_MARGIN_FRACTION, high + span * Y_MARGIN_FRACTION];
+  const smear = Math.max(Math.abs(low), Math.abs(high), 1) * MIN_RELATIVE_RANGE;
+  const margin = span <= smear ? 1 : span * Y_MARGIN_FRACTION;
+  const from = low === 0 ? 0 : low - margin;
+  const to = high === 0 ? 0 : high + margin;
+  const step = niceStep((to - from) / NICE_STEPS);
+  return [roundToStepDecimals(Math.floor(from / step) * step, step), roundToStepDecimals(Math.ceil(to / step) * step, step)];
 }
 
 function drawPlot(ctx: CanvasRenderingContext2D, spec: PlotSpec, width: number, height: number, palette: OverlayPalette): void {

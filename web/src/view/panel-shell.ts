@@ -1,6 +1,7 @@
 /**
  * What every side panel shares: a <section> with a heading that opens and closes it (the panel
- * is open when its name is in state.panels), and the note shown while the numbers are stale.
+ * is open when its name is in state.panels), and the note shown while the numbers are stale. On
+ * a narrow layout the headings are tabs (app/layout.css): pressing one shows that panel alone.
  *
  * A panel renders a frame only while it is open and on screen or near it: closed, or scrolled
  * far out of view (an IntersectionObserver watches), it keeps nothing but the latest frame, which
@@ -9,7 +10,7 @@
  */
 
 import { exerciseWithholdsNumbers } from '../state/exercise';
-import { togglePanel } from '../state/selection';
+import { selectPanelTab, togglePanel } from '../state/selection';
 import type { PanelName } from '../state/state';
 import { element, setText, uniqueId } from '../ui/cells';
 import type { Frame, ViewContext } from './frame';
@@ -28,6 +29,10 @@ export interface PanelShellOptions {
  * panel still counts as near it: it is rendered before it scrolls into view.
  */
 const NEAR_VIEWPORT_MARGIN = '200px';
+
+/** The custom property that names the panels' layout, and its value for tabs. */
+const PANELS_LAYOUT_PROPERTY = '--sl-panels';
+const TABS_LAYOUT = 'tabs';
 
 export class PanelShell {
   readonly section: HTMLElement;
@@ -55,7 +60,8 @@ export class PanelShell {
     this.#toggle.id = uniqueId(`sl-${options.name}-heading`);
     this.#toggle.addEventListener('click', () => {
       const name = this.#name;
-      context.store.update((state) => togglePanel(state, name), { history: false });
+      const edit = this.#asTabs() ? selectPanelTab : togglePanel;
+      context.store.update((state) => edit(state, name), { history: false });
     });
     this.#staleNote = element('p', 'sl-panel__stale');
     this.#staleNote.setAttribute('role', 'status');
@@ -108,6 +114,15 @@ export class PanelShell {
       this.section.classList.toggle('is-stale', frame.stale);
     }
     return open && this.#near;
+  }
+
+  /**
+   * Whether the layout shows the panels as tabs, one at a time (app/layout.css sets --sl-panels to
+   * "tabs" on the narrow layout's side region): read when the heading is pressed, so it follows
+   * the layout the student sees.
+   */
+  #asTabs(): boolean {
+    return getComputedStyle(this.section).getPropertyValue(PANELS_LAYOUT_PROPERTY).trim() === TABS_LAYOUT;
   }
 
   /** Renames the panel (its heading), e.g. when what it shows changes with the method. */

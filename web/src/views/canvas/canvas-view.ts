@@ -31,6 +31,7 @@ import { selectInterval, selectPoint } from '../../state/selection';
 import { element, setProperty, setText, uniqueId } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
+import { startLabels } from '../../ui/label-boxes';
 import { pointLabel } from '../../ui/names';
 import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
 import { type EndSlopeHandles, endSlopeHandles, outerHandleTips } from '../../ui/scene';
@@ -340,6 +341,7 @@ class CanvasView implements View {
       palette: this.#palette,
       endSlopes: this.#endSlopeHandles(frame),
       drawLayers: () => {
+        startLabels(ctx.canvas);
         for (const layer of this.#layers) {
           ctx.save();
           layer.draw(ctx, frame, transform, this.#context);

@@ -153,7 +153,13 @@ class InsightControls implements View {
       ...PRESETS.map((preset) => new Option(t(preset.name), preset.id)),
     );
     this.#presets.addEventListener('change', () => this.#applyPreset(this.#presets.value));
-    const presetControl = element('label', 'sl-insight__control', `${t('insight.presets')} `, this.#presets);
+    // The menu's prompt ("Choose a classic case…") says what it is: its name is for screen readers only.
+    const presetControl = element(
+      'label',
+      'sl-insight__control',
+      element('span', 'sl-visually-hidden', t('insight.presets')),
+      this.#presets,
+    );
     presetControl.hidden = context.locked;
     this.#presets.disabled = context.locked;
     this.#presetNote = element('p', 'sl-insight__preset-note');

@@ -6,7 +6,7 @@
 import type { Samples } from '../../core';
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution } from '../../core/types';
-import { type LabelBox, placeLabel, stackedPlaces } from '../../ui/label-boxes';
+import { type LabelBox, labelsOf, placeLabel, stackedPlaces } from '../../ui/label-boxes';
 import type { ViewTransform } from '../../ui/view-transform';
 import type { CoreReader } from '../../view/frame';
 
@@ -66,9 +66,10 @@ const LABEL_TRIES = 4;
 
 /**
  * Draws `text` (in ctx.font), starting at x on the baseline y, on a background of `background`
- * so that it reads over the curve and the grid. The label is kept inside the canvas and off the
- * boxes in `taken` (moved down or up by its height, else left out); returns its box, which is
- * added to `taken`, or null when it was left out.
+ * so that it reads over the curve and the grid. The label is kept inside the canvas and off every
+ * label drawn before it on the canvas in this drawing, by any layer (labelsOf; moved down or up by
+ * its height, else left out); returns its box, which is also added to `taken` (a layer's own list,
+ * e.g. to publish), or null when it was left out.
  */
 export function drawLabel(
   ctx: CanvasRenderingContext2D,
@@ -89,8 +90,10 @@ export function drawLabel(
   };
   // ctx is in CSS pixels: its transform's scale is the device pixel ratio.
   const ratio = ctx.getTransform().a || 1;
-  const box = placeLabel(stackedPlaces(wanted, wanted.height, LABEL_TRIES), taken, ctx.canvas.width / ratio, ctx.canvas.height / ratio);
+  const drawn = labelsOf(ctx.canvas);
+  const box = placeLabel(stackedPlaces(wanted, wanted.height, LABEL_TRIES), drawn, ctx.canvas.width / ratio, ctx.canvas.height / ratio);
   if (box === null) return null;
+  if (taken !== drawn) taken.push(box);
   ctx.fillStyle = background;
   ctx.globalAlpha = LABEL_BACKGROUND_ALPHA;
   ctx.fillRect(box.left, box.top, box.width, box.height);

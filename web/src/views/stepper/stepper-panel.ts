@@ -25,6 +25,7 @@ import {
   stepForward,
   ubarOf,
 } from '../../state/derivation';
+import { exerciseIsOpen } from '../../state/exercise';
 import { type EditorState, PIPELINE_STEPS } from '../../state/state';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
 import { formatComputed } from '../../ui/format';
@@ -162,8 +163,12 @@ class StepperPanel implements View {
   }
 
   render(frame: Frame): void {
+    const previous = this.#frame;
     this.#frame = frame;
-    if (!this.#shell.update(frame)) return;
+    const shown = this.#shell.update(frame);
+    // The exercise's attempts just ran out, and it opened the stepper at the worked step (recordAnswer): bring it into view.
+    if (previous !== null && closedOnWorkedStep(previous.state, frame.state)) this.#shell.section.scrollIntoView({ block: 'start' });
+    if (!shown) return;
     this.#loadMath();
     const input = this.#input(frame);
     const position = currentPosition(frame.state, input);
@@ -448,4 +453,16 @@ class StepperPanel implements View {
     );
     this.#legendMath.commit();
   }
+}
+
+/** Whether the exercise of `before` closed in `after` without a right answer, with the stepper open (its worked step). */
+function closedOnWorkedStep(before: EditorState, after: EditorState): boolean {
+  const exercise = after.exercise;
+  return (
+    exercise !== null &&
+    exerciseIsOpen(before.exercise) &&
+    !exerciseIsOpen(exercise) &&
+    exercise.progress?.correct !== true &&
+    after.panels.includes('stepper')
+  );
 }
