@@ -142,7 +142,7 @@ describe('presentation mode', () => {
         await page.waitForFunction(() => document.fullscreenElement?.id === 'spline-lab');
         expect((await appState(page)).present).toBe(true);
         expect(await page.locator('#spline-lab').getAttribute('data-present')).toBe('');
-        expect(await page.getByTestId('present').innerText()).toBe('Leave presentation');
+        expect(await page.getByRole('button', { name: 'Leave presentation' }).getAttribute('data-testid')).toBe('present');
         const scale = await page
           .locator('[data-testid="spline-canvas"]')
           .evaluate((canvas) => (canvas as unknown as { drawingScale: number }).drawingScale);

@@ -10,7 +10,7 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { loadSplineCore, type Solution, type SplineCore } from '../../web/src/core';
 import { type EditorState, toSplineInput } from '../../web/src/state/state';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
-import { appUrl, curvePixelCount, type PageSession, pageXY, withPage } from './harness';
+import { appUrl, curvePixelCount, openMenu, type PageSession, pageXY, withPage } from './harness';
 
 let core: SplineCore;
 
@@ -113,6 +113,11 @@ function canvasCurvePixels(page: Page): Promise<number> {
 }
 
 /** Moves a range slider to `value` as a pointer would: the value, then input and change events. */
+/** Opens the controls' Settings menu (the mode and the method's parameters). */
+function openSettings(page: Page): Promise<void> {
+  return openMenu(controls(page).getByTestId('controls-settings'));
+}
+
 async function setRange(slider: Locator, value: number): Promise<void> {
   await slider.evaluate((element, to) => {
     (element as HTMLInputElement).value = String(to);
@@ -396,6 +401,7 @@ describe('the controls', () => {
       // With uniform knots the Catmull-Rom slope (c = 0) is the plain average of finite differences (MATH.md).
       for (const [i, slope] of catmullRom.solution.slopes.entries())
         expect(slope).toBeCloseTo(finiteDifferences.solution.slopes[i] as number, 12);
+      await openSettings(page);
       await controls(page).getByRole('button', { name: 'Zigzag (c = 1)' }).click();
       await check(({ state, solution }) => {
         expect(state.tension).toBe(1);
@@ -408,6 +414,7 @@ describe('the controls', () => {
         // The cardinal slope is (1 − c) times the Catmull-Rom slope.
         for (const [i, slope] of solution.slopes.entries()) expect(slope).toBeCloseTo(0.5 * (catmullRom.solution.slopes[i] as number), 12);
       });
+      await openSettings(page);
       await controls(page).getByRole('button', { name: 'Catmull-Rom (c = 0)' }).click();
       await check(({ state, solution }) => {
         expect(state.tension).toBe(0);
@@ -416,6 +423,7 @@ describe('the controls', () => {
 
       await method.selectOption('natural');
       const end = controls(page).getByLabel('End condition');
+      await openSettings(page);
       await end.selectOption('not-a-knot');
       await check(({ state }) => expect([state.family, state.end]).toEqual(['natural', 'not-a-knot']));
       await end.selectOption('clamped');
@@ -628,6 +636,7 @@ describe('bad states', () => {
 describe('clamped end slopes', () => {
   test('dragging the end handle sets the slope at the first knot', async () => {
     await withEditor(async ({ page }) => {
+      await openSettings(page);
       await controls(page).getByLabel('End condition').selectOption('clamped');
       const before = await snapshot(page);
       const [px, py] = before.state.points[0] as [number, number];

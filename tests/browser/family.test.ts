@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Locator, Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import { ARTIFACTS_DIR, appState, flushApp, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, flushApp, openMenu, withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
 
@@ -99,6 +99,7 @@ describe('Kochanek–Bartels in the editor', () => {
 
   test('the cardinal preset sets continuity and bias to 0: the slopes are the cardinal spline’s', async () => {
     await withPage({ url: '#method=kochanek-bartels&tension=0.3&continuity=0.6&bias=0.5', viewport: DESKTOP }, async ({ page }) => {
+      await openMenu(controls(page).getByTestId('controls-settings'));
       await controls(page).getByRole('button', { name: 'Cardinal (c = b = 0)' }).click();
       const kb = await solved(page);
       await controls(page).getByLabel('Method').selectOption('cardinal');
@@ -116,6 +117,7 @@ describe('the function mode y(x)', () => {
     await withPage({ url: '#points=2,0;0,1;1,3', viewport: DESKTOP }, async ({ page }) => {
       const method = controls(page).getByLabel('Method');
       expect(await method.locator('option[value="monotone"]').evaluate((option) => (option as HTMLOptionElement).hidden)).toBe(true);
+      await openMenu(controls(page).getByTestId('controls-settings'));
       await controls(page).getByLabel('Mode').selectOption('function');
       const state = await appState(page);
       expect(state.points).toEqual([

@@ -230,6 +230,17 @@ export function curvePixelCount(canvas: Locator): Promise<number> {
   });
 }
 
+/**
+ * Opens a toolbar's menu (ui/menu.ts: the controls' Settings, `controls-settings`, and the
+ * overlays, `overlays-menu`), so that the controls in it can be used; it closes again when the
+ * focus leaves it, as for a student.
+ */
+export async function openMenu(menu: Locator): Promise<void> {
+  await menu.evaluate((details) => {
+    (details as HTMLDetailsElement).open = true;
+  });
+}
+
 /** Page coordinates (CSS pixels) of the world point (x, y) on the canvas. */
 export async function pageXY(page: Page, x: number, y: number): Promise<[number, number]> {
   return page.evaluate(

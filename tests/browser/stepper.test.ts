@@ -16,7 +16,7 @@ import { describe, expect, test } from 'vitest';
 import type { SplineCore } from '../../web/src/core';
 import type { toSplineInput } from '../../web/src/state/state';
 import type { formatComputed } from '../../web/src/ui/format';
-import { ARTIFACTS_DIR, buildApp, flushApp, type PageSession, setAppState, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, buildApp, flushApp, openMenu, type PageSession, setAppState, startStaticServer, withPage } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -637,6 +637,7 @@ describe('overlays and presets', () => {
         const applied = await editorState(page);
         expect(applied.points).not.toEqual(before);
         for (const toggle of ['comb', 'locality', 'slopeInspector']) {
+          await openMenu(page.locator('#spline-lab [data-testid="overlays-menu"]'));
           await page.locator(`#spline-lab [data-testid="overlay-${toggle}"]`).check();
         }
         await flushApp(page);
