@@ -39,6 +39,8 @@ export interface MountOptions {
   readonly persistent?: boolean;
   /** The student's own curves, where the page keeps them (default none; see ViewContext). */
   readonly myCurves?: MyCurves;
+  /** Whether the first visit's help line may show (default true; see ViewContext). */
+  readonly welcome?: boolean;
   /** The language of every word the views show (default English; app/language.ts chooses it for a page or element). */
   readonly language?: Language;
   /** Called after each frame is rendered (e.g. to write the URL). */
@@ -144,6 +146,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     playAudioTrace: actionSlot(),
     locked: options.locked ?? false,
     persistent: options.persistent ?? true,
+    welcome: options.welcome ?? true,
     t: translatorFor(options.language ?? 'en'),
     myCurves: options.myCurves ?? null,
     curveDescriptionId: uniqueId('sl-curve-description'),
