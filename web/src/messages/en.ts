@@ -944,6 +944,10 @@ export const en = {
   'shareExercise.element': 'Element',
   'shareExercise.badAttempts': 'Allow a whole number of attempts from 1 to {max}.',
   'shareExercise.target': 'Target (interval, knot or row, from 0)',
+  'shareExercise.slipsTitle': 'The usual wrong answers it recognises (docs/SLIPS.md gives their formulas):',
+  'shareExercise.slip': '{values}: {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice}: {sentence} ({code})',
+  'shareExercise.noSlips': 'None: its sentence says how far the curve is from the goal.',
   'shareExercise.targetNote':
     'Leave it empty for the one the seed draws; the value asked (which coefficient, which Thomas value) stays the seed’s.',
 

@@ -980,6 +980,10 @@ export const fr = {
   'shareExercise.element': 'Élément',
   'shareExercise.badAttempts': 'Permettez un nombre entier d’essais, de 1 à {max}.',
   'shareExercise.target': 'Cible (intervalle, nœud ou ligne, à partir de 0)',
+  'shareExercise.slipsTitle': 'Les erreurs courantes qu’il reconnaît (docs/SLIPS.md en donne les formules) :',
+  'shareExercise.slip': '{values} : {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice} : {sentence} ({code})',
+  'shareExercise.noSlips': 'Aucune : sa phrase dit à quelle distance du but est la courbe.',
   'shareExercise.targetNote':
     'Laissez vide pour celle que tire la graine ; la valeur demandée (quel coefficient, quelle valeur de Thomas) reste celle de la graine.',
 

@@ -52,6 +52,7 @@ export type CoreReader = Pick<
   | 'overshoots'
   | 'exercise'
   | 'gradeExercise'
+  | 'exerciseSlips'
   | 'anyExercise'
   | 'gradeWhichCurve'
   | 'checkMakeItSo'

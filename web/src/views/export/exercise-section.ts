@@ -4,19 +4,33 @@
  * the student will be asked (never the answer) and copies the exercise's link and its
  * `<spline-lab exercise="…">` snippet. The target (interval, knot or row) comes with the seed,
  * as the core draws it, unless the instructor names one (kinds 1 to 4), which the core checks
- * against the seed's curve; the preview names it, or says why the core refuses it.
+ * against the seed's curve; the preview names it, or says why the core refuses it. Below the
+ * preview, the usual wrong answers the exercise names (docs/SLIPS.md): each slip's value and
+ * sentence for kinds 1 to 4, the confusion each wrong pick shows for "which one made this curve".
  */
-import { ALL_EXERCISE_KINDS, type AnyExerciseKind, isCurveKind, MAX_SEED, SplineError } from '../../core';
+import {
+  ALL_EXERCISE_KINDS,
+  type AnyExerciseKind,
+  type CurveExercise,
+  type Exercise,
+  isCurveKind,
+  MAX_SEED,
+  SplineError,
+} from '../../core';
+import type { MessageKey } from '../../messages';
 import { setExercise, startExercise } from '../../state/exercise';
 import { DEFAULT_ATTEMPTS, type ExerciseSetting, MAX_ATTEMPTS } from '../../state/exercise-setting';
 import { DEFAULT_STATE } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
-import { curvePromptOf, promptOf } from '../../ui/exercise-prompt';
+import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
+import { formatNumber } from '../../ui/format';
 import { exerciseElementSnippet, exerciseLink } from '../../ui/share-links';
 import type { ViewContext } from '../../view/frame';
 
 /** The seed the form starts with. */
 const FIRST_SEED = 1;
+/** A slip's value is listed to this many significant digits, as the givens are shown. */
+const SLIP_DIGITS = 6;
 
 export class ExerciseSection {
   readonly element: HTMLElement;
@@ -27,6 +41,7 @@ export class ExerciseSection {
   readonly #target: HTMLInputElement;
   readonly #locked: HTMLInputElement;
   readonly #preview: HTMLElement;
+  readonly #slips: HTMLElement;
   readonly #link: HTMLInputElement;
   readonly #snippet: HTMLTextAreaElement;
   readonly #snippetField: HTMLElement;
@@ -52,6 +67,9 @@ export class ExerciseSection {
     this.#preview = element('p', 'sl-panel__note');
     this.#preview.dataset.testid = 'share-exercise-preview';
     this.#preview.setAttribute('role', 'status');
+    this.#slips = element('ul', 'sl-share__slips');
+    this.#slips.dataset.testid = 'share-exercise-slips';
+    this.#slips.setAttribute('aria-label', t('shareExercise.slipsTitle'));
     this.#link = element('input', 'sl-share__output');
     this.#link.readOnly = true;
     this.#link.dataset.testid = 'share-exercise-link';
@@ -78,6 +96,7 @@ export class ExerciseSection {
       element('p', 'sl-panel__note', t('shareExercise.targetNote')),
       element('label', 'sl-share__check', this.#locked, ` ${t('shareExercise.locked')}`),
       this.#preview,
+      this.#slips,
       element('label', 'sl-share__field', t('shareExercise.link'), this.#link),
       this.#snippetField,
       element('div', 'sl-toolbar', copyLink, this.#copyElement),
@@ -113,6 +132,7 @@ export class ExerciseSection {
     const prompt =
       exercise.kind === 'which-curve' || exercise.kind === 'make-it-so' ? curvePromptOf(t, exercise) : promptOf(t, exercise.target, state);
     this.#preview.replaceChildren(withSubscripts(t('shareExercise.preview', { prompt })));
+    this.#showSlips(exercise);
     const { addresses } = this.#context;
     const options = { locked: this.#locked.checked };
     this.#link.value = exerciseLink(new URL(addresses.page, document.baseURI), setting, options);
@@ -122,8 +142,40 @@ export class ExerciseSection {
     this.#snippet.value = app === null ? '' : exerciseElementSnippet(new URL(app, document.baseURI), setting, options);
   }
 
+  /** The usual wrong answers of `exercise`, each with its code, as the instructor's list (docs/SLIPS.md). */
+  #showSlips(exercise: Exercise | CurveExercise): void {
+    const { t, core } = this.#context;
+    const item = (text: string, code: string | null): HTMLElement => {
+      const entry = element('li', null, withSubscripts(text));
+      if (code !== null) entry.dataset.slip = code;
+      return entry;
+    };
+    const heading = element('li', 'sl-share__slips-title', t('shareExercise.slipsTitle'));
+    let items: HTMLElement[];
+    if (exercise.kind === 'make-it-so') items = [item(t('shareExercise.noSlips'), null)];
+    else if (exercise.kind === 'which-curve') {
+      const right = core.whichCurveAnswer(exercise.seed);
+      items = exercise.choices.flatMap((choice, index) => {
+        if (right.includes(index)) return [];
+        const { slip } = core.gradeWhichCurve(exercise.seed, index);
+        const sentence = slip === null ? t('exercise.notThisCurve') : t.say(slip.reason);
+        const words = choiceWords(t, choice, exercise.question);
+        return [item(t('shareExercise.curveSlip', { choice: words, sentence, code: slip?.code ?? '—' }), slip?.code ?? null)];
+      });
+    } else {
+      items = core.exerciseSlips(exercise).map(({ code, values }) => {
+        const numbers = values.map((value) => t.number(formatNumber(value, SLIP_DIGITS))).join(t('exercise.answerSeparator'));
+        const sentence = t(`exercise.slip.${code}` as MessageKey);
+        return item(t('shareExercise.slip', { values: numbers, sentence, code }), code);
+      });
+    }
+    this.#slips.replaceChildren(heading, ...items);
+    setProperty(this.#slips, 'hidden', false);
+  }
+
   /** No link or snippet, and `why` in the preview. */
   #refuse(why: string): void {
+    setProperty(this.#slips, 'hidden', true);
     for (const output of [this.#link, this.#snippet, this.#copyElement]) setProperty(output, 'disabled', true);
     setText(this.#preview, why);
     this.#link.value = '';
