@@ -7,6 +7,7 @@
  * its name, and a wrong pick is named by the rule of docs/SLIPS.md. "Make it so": an edit the goal
  * does not allow is refused with a sentence where it was made.
  */
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import {
@@ -20,7 +21,8 @@ import {
   type WhichCurveExercise,
 } from '../../web/src/core';
 import type { ExerciseResult } from '../../web/src/state/exercise';
-import { flushApp, type PageSession, recordedResults, recordResults, withPage } from './harness';
+import { formatNumber } from '../../web/src/ui/format';
+import { ARTIFACTS_DIR, flushApp, type PageSession, recordedResults, recordResults, withPage } from './harness';
 
 const PROMPT = '[data-testid="exercise-prompt"]';
 const ANSWER = '[data-testid="exercise-answer"]';
@@ -72,12 +74,7 @@ function coefficientSlips(exercise: Exercise): Typed[] {
   const h = given(exercise, 'knot', i + 1) - given(exercise, 'knot', i);
   const [m0, m1] = [given(exercise, 'slope', i), given(exercise, 'slope', i + 1)];
   const [x0, x1] = [x(exercise, axis, i), x(exercise, axis, i + 1)];
-  const hermite = (gap: number): number[] => [
-    x0,
-    m0 * gap,
-    3 * (x1 - x0) - 2 * m0 * gap - m1 * gap,
-    2 * (x0 - x1) + m0 * gap + m1 * gap,
-  ];
+  const hermite = (gap: number): number[] => [x0, m0 * gap, 3 * (x1 - x0) - 2 * m0 * gap - m1 * gap, 2 * (x0 - x1) + m0 * gap + m1 * gap];
   const a = hermite(h);
   const typed: Typed[] = [];
   if (power >= 2) {
@@ -121,7 +118,8 @@ function slopeSlips(exercise: Exercise): Typed[] {
 function knotSlips(exercise: Exercise): Typed[] {
   const { target, curve } = exercise;
   if (target.type !== 'knot') throw new Error('a knot');
-  const distance = (j: number): number => Math.hypot(x(exercise, 'x', j + 1) - x(exercise, 'x', j), x(exercise, 'y', j + 1) - x(exercise, 'y', j));
+  const distance = (j: number): number =>
+    Math.hypot(x(exercise, 'x', j + 1) - x(exercise, 'x', j), x(exercise, 'y', j + 1) - x(exercise, 'y', j));
   const steps = Array.from({ length: target.index }, (_, j) => distance(j));
   const sum = (power: number): number => steps.reduce((total, step) => total + step ** power, 0);
   const alpha = curve.parametrization === 'centripetal' ? (curve.alpha ?? 0.5) : 1;
@@ -279,6 +277,34 @@ describe('which one made this curve', () => {
       await flushApp(page);
       expect(await page.locator(FEEDBACK).getAttribute('data-correct')).toBe('true');
       expect(await shownSlip(page)).toEqual({ slip: null, diagnosis: null });
+    });
+  });
+});
+
+describe('the instructor', () => {
+  test('the Share panel lists the slips of the exercise being made, each with its value and code', async () => {
+    await withPage({ viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator('[data-testid="share"] summary').click();
+      const section = page.locator('[data-testid="share-exercise"]');
+      await section.locator('[data-testid="share-exercise-kind"]').selectOption('coefficient');
+      await section.locator('[data-testid="share-exercise-seed"]').fill('2');
+      const list = section.locator('[data-testid="share-exercise-slips"]');
+      const exercise = core.exercise({ kind: 'coefficient', seed: 2 });
+      const reversed = coefficientSlips(exercise).find((slip) => slip.code === 'difference-reversed');
+      const item = list.locator('[data-slip="difference-reversed"]');
+      expect(await item.textContent()).toContain(formatNumber(reversed?.values[0] ?? Number.NaN, 6));
+      const codes = await list.locator('[data-slip]').evaluateAll((items) => items.map((entry) => (entry as HTMLElement).dataset.slip));
+      expect(codes).toEqual(core.exerciseSlips({ kind: 'coefficient', seed: 2 }).map(({ code }) => code));
+      await section.locator('[data-testid="share-exercise-kind"]').selectOption('which-curve');
+      await section.locator('[data-testid="share-exercise-seed"]').fill('3');
+      expect(await list.locator('[data-slip]').evaluateAll((items) => items.map((entry) => (entry as HTMLElement).dataset.slip))).toEqual([
+        'tension-shortens-tangents',
+        'tension-too-low',
+        'local-versus-c2',
+      ]);
+      await section.locator('[data-testid="share-exercise-kind"]').selectOption('coefficient');
+      await section.locator('[data-testid="share-exercise-seed"]').fill('2');
+      await section.screenshot({ path: join(ARTIFACTS_DIR, 'share-exercise-slips.png') });
     });
   });
 });
