@@ -22,7 +22,8 @@ import {
 } from '../../web/src/core';
 import type { ExerciseResult } from '../../web/src/state/exercise';
 import { formatNumber } from '../../web/src/ui/format';
-import { ARTIFACTS_DIR, flushApp, type PageSession, recordedResults, recordResults, withPage } from './harness';
+import { english } from '../../web/src/messages';
+import { ARTIFACTS_DIR, appState, flushApp, type PageSession, pageXY, recordedResults, recordResults, withPage } from './harness';
 
 const PROMPT = '[data-testid="exercise-prompt"]';
 const ANSWER = '[data-testid="exercise-answer"]';
@@ -305,6 +306,44 @@ describe('the instructor', () => {
       await section.locator('[data-testid="share-exercise-kind"]').selectOption('coefficient');
       await section.locator('[data-testid="share-exercise-seed"]').fill('2');
       await section.screenshot({ path: join(ARTIFACTS_DIR, 'share-exercise-slips.png') });
+    });
+  });
+});
+
+describe('make it so: nothing silent', () => {
+  test('make-it-so 1 sets the tension: a point typed into or dragged is refused with the sentence, where it was tried', async () => {
+    const exercise = core.curveExercise({ kind: 'make-it-so', seed: 1 });
+    if (exercise.kind !== 'make-it-so') throw new Error('kind 6');
+    expect(exercise.editable).toBe('tension');
+    const why = english('exercise.fixedPoints.tension');
+    await withExercise('make-it-so,1', async ({ page }) => {
+      await flushApp(page);
+      const before = await appState(page);
+      const points = page.locator('[data-testid="points"]');
+      const x1 = points.getByRole('textbox', { name: 'x of P1' });
+      expect(await x1.evaluate((input) => (input as HTMLInputElement).readOnly)).toBe(true);
+      expect(await points.locator('[data-testid="points-fixed"]').textContent()).toBe(why);
+      // Its description says why, and a key that would change it says so there.
+      const describedBy = (await x1.getAttribute('aria-describedby')) ?? '';
+      expect(await page.locator(`[id="${describedBy}"]`).textContent()).toBe(why);
+      await x1.focus();
+      await page.keyboard.type('3');
+      await flushApp(page);
+      expect(await x1.inputValue()).toBe(formatNumber(before.points[1]?.[0] ?? Number.NaN));
+      expect(await x1.getAttribute('aria-invalid')).toBe('true');
+      expect(await page.locator(`[id="${(await x1.getAttribute('aria-describedby')) ?? ''}"]`).textContent()).toBe(why);
+      // A drag on the canvas: the point stays, and the canvas says why.
+      const point = before.points[1] ?? [0, 0];
+      const [startX, startY] = await pageXY(page, point[0], point[1]);
+      await page.mouse.move(startX, startY);
+      await page.mouse.down();
+      await page.mouse.move(startX + 60, startY + 40, { steps: 6 });
+      await page.mouse.up();
+      await flushApp(page);
+      expect(await page.locator('[data-testid="canvas-refusal"]').textContent()).toBe(why);
+      expect(await page.locator('[data-testid="canvas-refusal"]').isVisible()).toBe(true);
+      expect((await appState(page)).points).toEqual(before.points);
+      await page.screenshot({ path: join(ARTIFACTS_DIR, 'make-it-so-points-fixed.png') });
     });
   });
 });

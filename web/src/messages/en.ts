@@ -923,6 +923,9 @@ export const en = {
   'exercise.editable.points':
     'Only the points move (drag them, or select one and use the arrow keys) until you are done; then press Check.',
   'exercise.editable.tension': 'Only the tension c changes (the slider above the canvas) until you are done; then press Check.',
+  'exercise.fixedPoints.tension':
+    'The points stay where they are: this exercise asks you to set the tension c only (the slider above the canvas).',
+  'exercise.fixedPoints.other': 'The points stay where they are until the exercise is done: it is graded on this curve.',
   'exercise.checkCurve': 'Check the curve',
   'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
   'exercise.solution.points': 'One way to meet it: move {point} to {position}.',

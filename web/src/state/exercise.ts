@@ -19,6 +19,7 @@ import type { CurveChoice, CurveExercise, EditableSetting } from '../core/curve-
 import { SplineError } from '../core/error';
 import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
 import type { Method } from '../core/types';
+import { type Message, message } from '../messages';
 import type { StepPosition } from './derivation';
 import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
 import { type CurveFamily, DEFAULT_STATE, type EditorState, type EndCondition, type PanelName } from './state';
@@ -81,6 +82,16 @@ export function exerciseHidesSettings(exercise: ExerciseState | null): boolean {
 /** What the student may change of the curve while the exercise is open ("make it so"), or null. */
 export function editableSetting(exercise: ExerciseState | null): EditableSetting | null {
   return exerciseIsOpen(exercise) ? (exercise?.progress?.editable ?? null) : null;
+}
+
+/**
+ * Why an open exercise refuses a move of the points, as the sentence the field or the canvas where
+ * the student tried shows; null where the points may move (no exercise open, or a "make it so"
+ * that asks for them). Nothing is refused silently.
+ */
+export function pointsFixedReason(exercise: ExerciseState | null): Message | null {
+  if (!exerciseIsOpen(exercise) || editableSetting(exercise) === 'points') return null;
+  return message(editableSetting(exercise) === 'tension' ? 'exercise.fixedPoints.tension' : 'exercise.fixedPoints.other');
 }
 
 /** `state` with `setting` as its exercise, not started yet (the app starts it on the core's curve). */

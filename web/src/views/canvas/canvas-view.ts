@@ -25,7 +25,7 @@
 import { accuracyWarning } from '../../core/accuracy';
 import type { Vec2 } from '../../core/types';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
-import { exerciseHidesSettings } from '../../state/exercise';
+import { exerciseHidesSettings, pointsFixedReason } from '../../state/exercise';
 import { deletePoint } from '../../state/point-edits';
 import { selectInterval, selectPoint } from '../../state/selection';
 import { element, setProperty, setText, uniqueId } from '../../ui/cells';
@@ -128,6 +128,8 @@ class CanvasView implements View {
   /** The core's warning when the slopes keep few trusted digits (shown when there is no error). */
   readonly #warning: HTMLElement;
   readonly #announcer: HTMLElement;
+  /** Why a move of a point was refused (an open exercise keeps the points), shown over the canvas. */
+  readonly #refusal: HTMLElement;
   readonly #endSlopeLegend: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
@@ -200,7 +202,11 @@ class CanvasView implements View {
     this.#warning.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#warning, this.#announcer);
+    this.#refusal = element('div', 'sl-canvas-error sl-canvas-error--warning');
+    this.#refusal.dataset.testid = 'canvas-refusal';
+    this.#refusal.setAttribute('role', 'status');
+    this.#refusal.hidden = true;
+    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#warning, this.#refusal, this.#announcer);
     root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
@@ -248,6 +254,8 @@ class CanvasView implements View {
     this.#showedAll = this.#gesture === null ? this.#showsAll(frame) : null;
     this.#draw();
     this.#showError(frame);
+    // The refusal stays until the points may move again.
+    if (pointsFixedReason(frame.state.exercise) === null) setProperty(this.#refusal, 'hidden', true);
     setProperty(this.#endSlopeLegend, 'hidden', this.#endSlopeHandles(frame) === null);
     if (this.#gesture === null) this.#announce(frame);
   }
@@ -360,6 +368,16 @@ class CanvasView implements View {
     const warning = frame.error === null ? accuracyWarning(frame.solution) : null;
     setText(this.#warning, warning === null ? '' : t.say(warning));
     setProperty(this.#warning, 'hidden', warning === null);
+  }
+
+  /** Whether an open exercise keeps the points; if so the canvas says why, where the move was tried. */
+  #refusedMove(): boolean {
+    const reason = pointsFixedReason(this.#context.store.state.exercise);
+    if (reason !== null) {
+      setText(this.#refusal, this.#context.t.say(reason));
+      setProperty(this.#refusal, 'hidden', false);
+    }
+    return reason !== null;
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */
@@ -496,6 +514,7 @@ class CanvasView implements View {
     const store = this.#context.store;
     const [wx, wy] = this.#transform.toWorld(...position);
     if (gesture.kind === 'point') {
+      if (this.#refusedMove()) return;
       const point: Vec2 = [this.#toPixel(wx + gesture.offset[0]), this.#toPixel(wy + gesture.offset[1])];
       store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
     } else if (gesture.kind === 'end-slope') {
@@ -655,6 +674,7 @@ class CanvasView implements View {
         this.#requestRedraw();
         return;
       }
+      if (this.#refusedMove()) return;
       const step = niceStep((event.shiftKey ? FINE_STEP_PX : ARROW_STEP_PX) / this.#transform.scale);
       const [x, y] = state.points[selected] as Vec2;
       const moved: Vec2 = [roundToStepDecimals(x + direction[0] * step, step), roundToStepDecimals(y + direction[1] * step, step)];

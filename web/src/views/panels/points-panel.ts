@@ -8,6 +8,9 @@
  * s_0 and s_1, and are inputs too (fixed in an exercise). In every input ↑ and ↓ step the value
  * (Shift: finer). A field shows the state's value, also while it has the focus, until the student
  * types into it: then it keeps their text until it loses the focus or Escape is pressed.
+ * While an open exercise keeps the points (every kind but a "make it so" that moves them), the
+ * coordinates are read-only fields that say why (the note above the table, their description, and
+ * the message when a key tries to change one): no edit is dropped silently.
  * With Kochanek–Bartels slopes each row also has its knot's tension t_i, continuity c_i and bias
  * b_i (inputs: typing one gives the knot values of its own) and the incoming slope m⁻_i.
  */
@@ -27,7 +30,7 @@ import {
 import type { KnotShape } from '../../core/types';
 import type { Message } from '../../messages';
 import { setEndSlopeComponent } from '../../state/curve-edits';
-import { exerciseIsOpen } from '../../state/exercise';
+import { exerciseIsOpen, pointsFixedReason } from '../../state/exercise';
 import { knotShapeAt, setKnotShape } from '../../state/family-edits';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
 import type { EditorState } from '../../state/state';
@@ -118,7 +121,7 @@ export const createPointsPanel: ViewFactory = (root, context) => {
     name: 'points',
     title: context.t('points.title'),
     testId: 'points',
-    above: [points.toolbar, points.message, points.closedNote],
+    above: [points.toolbar, points.fixedNote, points.message, points.closedNote],
     tables: [panelTable(points)],
     redrawWhen: ({ solution, state, hover, stale }) => [
       solution,
@@ -129,6 +132,7 @@ export const createPointsPanel: ViewFactory = (root, context) => {
       state.closed,
       state.selectedPoint,
       state.selectedInterval,
+      state.exercise,
       hover,
       stale,
     ],
@@ -142,6 +146,9 @@ class PointsTable implements PanelTable<PointRow> {
   readonly toolbar: HTMLElement;
   readonly message: HTMLElement;
   readonly closedNote: HTMLElement;
+  /** Why the coordinates are read-only, while an open exercise keeps the points. */
+  readonly fixedNote: HTMLElement;
+  readonly #fixedNoteId = uniqueId('sl-points-fixed');
   readonly table: PanelTable<PointRow>['table'];
   /** The header cells of Kochanek–Bartels's columns, shown only for that method. */
   readonly #shapeHeaders: readonly HTMLElement[];
@@ -201,6 +208,10 @@ class PointsTable implements PanelTable<PointRow> {
     this.message.hidden = true;
     this.closedNote = element('p', 'sl-panel__note');
     this.closedNote.hidden = true;
+    this.fixedNote = element('p', 'sl-panel__note');
+    this.fixedNote.id = this.#fixedNoteId;
+    this.fixedNote.dataset.testid = 'points-fixed';
+    this.fixedNote.hidden = true;
   }
 
   selectableRows(): number {
@@ -252,6 +263,9 @@ class PointsTable implements PanelTable<PointRow> {
           ? t('points.keepAtLeast', { count: MIN_KEPT_POINTS })
           : t('points.selectFirst'),
     );
+    const fixedReason = pointsFixedReason(frame.state.exercise);
+    setText(this.fixedNote, fixedReason === null ? '' : t.say(fixedReason));
+    setProperty(this.fixedNote, 'hidden', fixedReason === null);
     const shaped = frame.state.family === 'kochanek-bartels';
     for (const header of this.#shapeHeaders) setProperty(header, 'hidden', !shaped);
     setProperty(this.closedNote, 'hidden', !closed);
@@ -282,7 +296,11 @@ class PointsTable implements PanelTable<PointRow> {
       }
     }
     const point = state.points[index];
-    for (const field of row.fields) if (point !== undefined) this.#follow(field, point[field.axis]);
+    const fixed = pointsFixedReason(state.exercise) !== null;
+    for (const field of row.fields) {
+      this.#setFixed(field, fixed);
+      if (point !== undefined) this.#follow(field, point[field.axis]);
+    }
     const { knots, slopes } = solution;
     const intervals = solution.intervalCount;
     row.knot.set(knots[index] ?? null);
@@ -433,6 +451,15 @@ class PointsTable implements PanelTable<PointRow> {
     return index === 0 ? 0 : index === n - 1 ? 1 : null;
   }
 
+  /** Makes a coordinate read-only while an open exercise keeps the points, described by the note that says why. */
+  #setFixed(field: NumberField, fixed: boolean): void {
+    if (field.input.readOnly === fixed) return;
+    field.input.readOnly = fixed;
+    this.#clearRefusal(field);
+    if (fixed) field.input.setAttribute('aria-describedby', this.#fixedNoteId);
+    else field.input.removeAttribute('aria-describedby');
+  }
+
   /** Shows `value` in the field unless the student is typing into it or it holds refused text. */
   #follow(field: NumberField, value: number): void {
     if (field.editing || field.invalid) return;
@@ -479,6 +506,16 @@ class PointsTable implements PanelTable<PointRow> {
       this.#refuse(field, refusal);
     });
     input.addEventListener('keydown', (event) => {
+      // A read-only coordinate: a key that would change it says why it does not.
+      if (input.readOnly) {
+        const changes = event.key.length === 1 || ['Backspace', 'Delete', 'ArrowUp', 'ArrowDown'].includes(event.key);
+        const reason = pointsFixedReason(store.state.exercise);
+        if (changes && reason !== null && !event.ctrlKey && !event.metaKey) {
+          event.preventDefault();
+          this.#refuse(field, this.#context.t.say(reason));
+        }
+        return;
+      }
       if (event.key === 'Escape') {
         this.#clearRefusal(field);
         field.shown = null;
@@ -512,7 +549,8 @@ class PointsTable implements PanelTable<PointRow> {
     if (!field.invalid) return;
     field.invalid = false;
     field.input.removeAttribute('aria-invalid');
-    field.input.removeAttribute('aria-describedby');
+    if (field.input.readOnly) field.input.setAttribute('aria-describedby', this.#fixedNoteId);
+    else field.input.removeAttribute('aria-describedby');
     if (this.#messageOwner === field) {
       this.#messageOwner = null;
       this.message.textContent = '';
