@@ -20,9 +20,9 @@ import {
   type SplineCore,
   type WhichCurveExercise,
 } from '../../web/src/core';
+import { english } from '../../web/src/messages';
 import type { ExerciseResult } from '../../web/src/state/exercise';
 import { formatNumber } from '../../web/src/ui/format';
-import { english } from '../../web/src/messages';
 import { ARTIFACTS_DIR, appState, flushApp, type PageSession, pageXY, recordedResults, recordResults, withPage } from './harness';
 
 const PROMPT = '[data-testid="exercise-prompt"]';

@@ -8,9 +8,9 @@
 
 use std::collections::BTreeMap;
 
-use spline_core::{
-    agrees_to_shown_digits, Answer, Axis, Exercise, ExerciseKind, Method, Parametrization,
-    Quantity, Slip, Target, ThomasQuantity,
+use spline_core::{Axis, Method, Parametrization};
+use spline_exercises::{
+    agrees_to_shown_digits, Answer, Exercise, ExerciseKind, Quantity, Slip, Target, ThomasQuantity,
 };
 
 /// The digits a student writes the slip's value with.
@@ -652,7 +652,7 @@ fn docs_slips_lists_every_slip_by_its_code() {
             "{slip:?} is not in docs/SLIPS.md"
         );
     }
-    for slip in spline_core::CurveSlip::ALL {
+    for slip in spline_exercises::CurveSlip::ALL {
         assert!(
             page.contains(&format!("`{}`", slip.code())),
             "{slip:?} is not in docs/SLIPS.md"
