@@ -6,6 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadSplineCore, type SplineCore } from '../web/src/core';
 import { english } from '../web/src/messages';
 import { movePoint } from '../web/src/state/curve-edits';
+import { setExercise, startExercise } from '../web/src/state/exercise';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { curveText, type Described, summaryOf } from '../web/src/views/description/curve-text';
 import { editAnnouncement } from '../web/src/views/description/edit-announcement';
@@ -97,5 +98,43 @@ describe('what an edit announces', () => {
     const before = described(LINE);
     expect(editAnnouncement(english, before, described({ ...LINE, selectedPoint: 1 }))).toBeNull();
     expect(editAnnouncement(english, before, described({ ...LINE, family: 'finite-difference' }))).toBe('now finite differences, uniform.');
+  });
+});
+
+describe('while "which one made this curve" is open', () => {
+  /** The open which-curve exercise of `seed`, on the curve of choice `choice` (the drawn one when null). */
+  function whichCurveState(seed: number, choice: number | null): EditorState {
+    const exercise = core.curveExercise({ kind: 'which-curve', seed });
+    if (exercise.kind !== 'which-curve') throw new Error('kind 5');
+    const started = startExercise(setExercise(DEFAULT_STATE, { kind: 'which-curve', seed, attemptsAllowed: 3 }), exercise);
+    const picked = choice === null ? null : exercise.choices[choice];
+    return picked == null ? started : { ...started, ...familyOf(picked.method), tension: picked.tension ?? started.tension };
+  }
+  function familyOf(method: string): Pick<EditorState, 'family' | 'end'> {
+    return method === 'natural' ? { family: 'natural', end: 'natural' } : { family: method as EditorState['family'], end: 'natural' };
+  }
+  /** Every label of the description, the summary first. */
+  function words(state: EditorState): string[] {
+    const text = curveText(english, described(state));
+    const nodes = text.tree.children();
+    return [text.summary, text.tree.label, ...nodes.flatMap((node) => [node.label, ...node.children().map((leaf) => leaf.label)])];
+  }
+
+  it('gives the values and x″ from both sides of every knot, and neither the continuity class nor the method', () => {
+    // which-curve 3: cardinal c = 0.5 drawn, on uniform knots; its choices include natural (C²).
+    for (const choice of [null, 3]) {
+      const all = words(whichCurveState(3, choice)).join('\n');
+      expect(all).not.toMatch(/\bC[12]\b|only C1|Cardinal|Natural|natural|cardinal|Tension/);
+      expect(all).toContain('Each knot gives x″ and y″ from both sides.');
+      expect(all).toMatch(/x″ = -?[\d.]+ from the left and -?[\d.]+ from the right: a jump of -?[\d.]+/);
+    }
+    // What a knot says reads alike whatever made the curve (a local method or a C² spline): only the numbers differ.
+    const knotWords = (state: EditorState): string[] =>
+      curveText(english, described(state))
+        .tree.children()
+        .filter((node) => node.key.startsWith('knot-'))
+        .flatMap((node) => [node.label, ...node.children().map((leaf) => leaf.label)])
+        .map((label) => label.replace(/-?\d+(\.\d+)?(e-?\d+)?/g, '#'));
+    expect(knotWords(whichCurveState(3, 3))).toEqual(knotWords(whichCurveState(3, null)));
   });
 });

@@ -2,6 +2,11 @@
  * The curve's description in words, from the state, its solution and the core's description of
  * it (Frame.description): a summary, and a tree to walk along the curve (spline → each knot and
  * interval in turn → their numbers). Pure: no DOM, so it is tested in Node.
+ *
+ * While "which one made this curve" is open (exerciseHidesSettings) it gives every student the same
+ * evidence and no verdict: what can be seen (the values, x″ and y″ from both sides of every knot
+ * with their jump) but neither the method, the knots, the tension nor the continuity class of a
+ * joint (C1 or C2), which would name the answer.
  */
 
 import type { CurveDescription, DescribedAxis, Joint, Parametrization, Solution, Vec2 } from '../../core';
@@ -128,7 +133,8 @@ export function summaryOf(t: Translator, { state, solution, description }: Descr
       : t('description.noOvershoot'),
   );
   const corners = description.joints.filter((joint) => joint.continuity < 2).length;
-  if (corners > 0) parts.push(t(corners === 1 ? 'description.corners.one' : 'description.corners.other', { count: corners }));
+  if (exerciseHidesSettings(state.exercise)) parts.push(t('description.secondEvidence'));
+  else if (corners > 0) parts.push(t(corners === 1 ? 'description.corners.one' : 'description.corners.other', { count: corners }));
   const loops = description.crossings.length;
   if (loops > 0) {
     const key = description.moreCrossings ? 'description.loops.more' : loops === 1 ? 'description.loops.one' : 'description.loops.other';
@@ -149,9 +155,13 @@ function knotNode(t: Translator, { state, solution, description }: Described, po
   const u = solution.knots[point] ?? Number.NaN;
   const joint = description.joints.find((candidate) => candidate.knot === point);
   const open = !state.closed;
+  // The continuity class is a verdict on the method while "which one made this curve" is open.
+  const verdictWithheld = exerciseHidesSettings(state.exercise);
   const where =
     joint !== undefined
-      ? t('description.joint', { continuity: message(CONTINUITY[joint.continuity] ?? 'description.continuity.none') })
+      ? verdictWithheld
+        ? ''
+        : t('description.joint', { continuity: message(CONTINUITY[joint.continuity] ?? 'description.continuity.none') })
       : open && point === 0
         ? t('description.curveStart')
         : open && point === solution.pointCount - 1
@@ -168,14 +178,31 @@ function knotNode(t: Translator, { state, solution, description }: Described, po
           leaf(`knot-${point}-u`, t('description.knotValue', { u: spoken(u) })),
           leaf(`knot-${point}-slope`, t('description.slope', { slope: spokenPair(slope) })),
         ]),
-    ...(joint === undefined ? [] : jointLeaves(t, joint)),
+    ...(joint === undefined ? [] : jointLeaves(t, joint, verdictWithheld)),
   ];
   const named = { point: spokenPoint(point), position: spokenPair(position), joint: where };
   const label = withheld ? t('description.knotItemWithheld', named) : t('description.knotItem', { ...named, u: spoken(u) });
   return branch(`knot-${point}`, label, children);
 }
 
-function jointLeaves(t: Translator, joint: Joint): TreeNode[] {
+/**
+ * x″ and y″ at a joint: from both sides with the jump; a C² joint in one sentence, unless
+ * `verdictWithheld`, where every joint reads alike (the values from both sides and the jump).
+ */
+function jointLeaves(t: Translator, joint: Joint, verdictWithheld: boolean): TreeNode[] {
+  if (verdictWithheld) {
+    return (['x', 'y'] as const).map((axis, k) =>
+      leaf(
+        `knot-${joint.knot}-second-${axis}`,
+        t('description.secondSides', {
+          axis,
+          left: spoken(joint.secondLeft[k] ?? Number.NaN),
+          right: spoken(joint.secondRight[k] ?? Number.NaN),
+          jump: spoken(joint.secondJump[k] ?? Number.NaN),
+        }),
+      ),
+    );
+  }
   if (joint.continuity === 2) {
     const second = { x: spoken(joint.secondLeft[0]), y: spoken(joint.secondLeft[1]) };
     return [leaf(`knot-${joint.knot}-second`, t('description.smoothJoint', second))];
