@@ -138,3 +138,34 @@ describe('while "which one made this curve" is open', () => {
     expect(knotWords(whichCurveState(3, 3))).toEqual(knotWords(whichCurveState(3, null)));
   });
 });
+
+describe('an overshoot on both sides', () => {
+  it('names both sides: how low and how high the coordinate goes beyond its two points', () => {
+    // Catmull-Rom through y = 1, 0, 0.1, -1 (uniform): on interval 1, y leaves [0, 0.1] below and above.
+    const state: EditorState = {
+      ...DEFAULT_STATE,
+      family: 'cardinal',
+      tension: 0,
+      points: [
+        [0, 1],
+        [1, 0],
+        [2, 0.1],
+        [3, -1],
+      ],
+    };
+    // y(ū) = Hermite of y_1 = 0, y_2 = 0.1, m_1 = (0.1 - 1)/2, m_2 = (-1 - 0)/2, h = 1, sampled finely.
+    const [y1, y2, m1, m2] = [0, 0.1, -0.45, -0.5];
+    const y = (s: number): number =>
+      (2 * s ** 3 - 3 * s ** 2 + 1) * y1 + (s ** 3 - 2 * s ** 2 + s) * m1 + (-2 * s ** 3 + 3 * s ** 2) * y2 + (s ** 3 - s ** 2) * m2;
+    const samples = Array.from({ length: 100_001 }, (_, k) => y(k / 100_000));
+    const [low, high] = [Math.min(...samples), Math.max(...samples)];
+    const interval = curveText(english, described(state))
+      .tree.children()
+      .find((node) => node.key === 'interval-1');
+    const sentence = interval?.children().find((node) => node.key.startsWith('interval-1-overshoot')) ?? null;
+    const spoken = (value: number): string => String(Number(value.toPrecision(3)));
+    expect(sentence?.label).toBe(
+      `overshoots: y reaches ${spoken(low)}, ${spoken(0 - low)} below its two points, and ${spoken(high)}, ${spoken(high - 0.1)} above them`,
+    );
+  });
+});

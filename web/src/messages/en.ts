@@ -1010,6 +1010,7 @@ export const en = {
   'description.inflection': 'inflection of {axis} ({axis}″ = 0): {axis} = {value} at ū = {ubar}',
   'description.overshoot.above': 'overshoots: {axis} reaches {value}, {beyond} above its two points',
   'description.overshoot.below': 'overshoots: {axis} reaches {value}, {beyond} below its two points',
+  'description.overshoot.both': 'overshoots: {axis} reaches {low}, {below} below its two points, and {high}, {above} above them',
   'description.overshootsShort': 'overshoots in {axes}',
   'description.cusp': 'cusp (P′ = 0) at ū = {ubar}, at {position}',
   'description.crossing': 'crosses {other} at ū = {ubar}, at {position}',

@@ -1047,6 +1047,8 @@ export const fr = {
   'description.inflection': 'inflexion de {axis} ({axis}″ = 0) : {axis} = {value} en ū = {ubar}',
   'description.overshoot.above': 'dépassement : {axis} atteint {value}, soit {beyond} au-dessus de ses deux points',
   'description.overshoot.below': 'dépassement : {axis} atteint {value}, soit {beyond} en dessous de ses deux points',
+  'description.overshoot.both':
+    'dépassement : {axis} atteint {low}, soit {below} en dessous de ses deux points, et {high}, soit {above} au-dessus',
   'description.overshootsShort': 'dépassement en {axes}',
   'description.cusp': 'point de rebroussement (P′ = 0) en ū = {ubar}, en {position}',
   'description.crossing': 'recoupe {other} en ū = {ubar}, en {position}',

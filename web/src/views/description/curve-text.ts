@@ -9,7 +9,7 @@
  * joint (C1 or C2), which would name the answer.
  */
 
-import type { CurveDescription, DescribedAxis, Joint, Parametrization, Solution, Vec2 } from '../../core';
+import type { CurveDescription, DescribedAxis, Joint, Overshoot, Parametrization, Solution, Vec2 } from '../../core';
 import { pairAt } from '../../core/layout';
 import { type Message, type MessageKey, message, type Translator } from '../../messages';
 import { exerciseHidesSettings, exerciseWithholdsNumbers } from '../../state/exercise';
@@ -42,6 +42,12 @@ export const spoken = (value: number): string => formatNumber(value, SPOKEN_DIGI
 
 /** A point or a vector as the description says it: "(1.5, 2)". */
 export const spokenPair = ([x, y]: Vec2): Message => message('format.pair', { x: spoken(x), y: spoken(y) });
+
+/**
+ * An extremum is beyond its interval's two points when it passes them by more than this fraction of
+ * their size (the core's DESCRIPTION_TOLERANCE in describe.rs): rounding is not an overshoot.
+ */
+const BEYOND_FRACTION = 1e-9;
 
 /** The knots in the description's sentences: "uniform", "custom knots". */
 const KNOTS_WORDS: Readonly<Record<Parametrization, MessageKey>> = {
@@ -221,7 +227,41 @@ function jointLeaves(t: Translator, joint: Joint, verdictWithheld: boolean): Tre
   });
 }
 
-function intervalNode(t: Translator, { solution, description }: Described, interval: number): TreeNode {
+/**
+ * Where an interval's coordinate leaves the range of its two points, on each side it does: "y
+ * reaches 0.783, 0.0167 below its two points, and 2.01, 0.0092 above them" (the core reports the
+ * furthest side; the other is its furthest extremum on the other side, if beyond).
+ */
+function overshootWords(t: Translator, state: EditorState, description: CurveDescription, overshoot: Overshoot): string {
+  const { interval, axis } = overshoot;
+  const k = axis === 'x' ? 0 : 1;
+  const ends = [state.points[interval], state.points[(interval + 1) % state.points.length]].map((point) => point?.[k] ?? Number.NaN);
+  const [low, high] = [Math.min(...ends), Math.max(...ends)];
+  const size = BEYOND_FRACTION * Math.max(1, Math.abs(low), Math.abs(high));
+  const furthest = (kind: 'maximum' | 'minimum'): { value: number; beyond: number } | null => {
+    let found: { value: number; beyond: number } | null = null;
+    for (const extremum of description.extrema) {
+      if (extremum.interval !== interval || extremum.axis !== axis || extremum.kind !== kind) continue;
+      const beyond = kind === 'maximum' ? extremum.value - high : low - extremum.value;
+      if (beyond > size && (found === null || beyond > found.beyond)) found = { value: extremum.value, beyond };
+    }
+    return found;
+  };
+  const [above, below] = [furthest('maximum'), furthest('minimum')];
+  if (above !== null && below !== null) {
+    return t('description.overshoot.both', {
+      axis,
+      high: spoken(above.value),
+      above: spoken(above.beyond),
+      low: spoken(below.value),
+      below: spoken(below.beyond),
+    });
+  }
+  const side = above !== null ? 'above' : 'below';
+  return t(`description.overshoot.${side}`, { axis, value: spoken(overshoot.value), beyond: spoken(overshoot.beyond) });
+}
+
+function intervalNode(t: Translator, { state, solution, description }: Described, interval: number): TreeNode {
   const end = (interval + 1) % solution.pointCount;
   const ofInterval = <T extends { readonly interval: number }>(items: readonly T[]): T[] =>
     items.filter((item) => item.interval === interval);
@@ -267,20 +307,7 @@ function intervalNode(t: Translator, { solution, description }: Described, inter
         t('description.inflection', { axis: inflection.axis, value: spoken(inflection.value), ubar: spoken(inflection.ubar) }),
       ),
     ),
-    ...overshoots.map((overshoot, k) => {
-      const atMaximum = description.extrema.some(
-        (extremum) =>
-          extremum.interval === interval &&
-          extremum.axis === overshoot.axis &&
-          extremum.ubar === overshoot.ubar &&
-          extremum.kind === 'maximum',
-      );
-      const side = atMaximum ? 'above' : 'below';
-      return leaf(
-        `interval-${interval}-overshoot-${k}`,
-        t(`description.overshoot.${side}`, { axis: overshoot.axis, value: spoken(overshoot.value), beyond: spoken(overshoot.beyond) }),
-      );
-    }),
+    ...overshoots.map((overshoot, k) => leaf(`interval-${interval}-overshoot-${k}`, overshootWords(t, state, description, overshoot))),
     ...ofInterval(description.cusps).map((cusp, k) =>
       leaf(`interval-${interval}-cusp-${k}`, t('description.cusp', { ubar: spoken(cusp.ubar), position: spokenPair(cusp.point) })),
     ),
