@@ -7,6 +7,7 @@ import { execFile } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import {
+  ALL_EXERCISE_KINDS,
   EXERCISE_KINDS,
   type ExerciseKind,
   type ExerciseSpec,
@@ -108,6 +109,18 @@ describe('npm run exercise', { timeout: CLI_TIMEOUT_MS }, () => {
     expect(answers).toHaveLength(4);
     for (const [, seed, answer] of answers) {
       expect(core.gradeExercise({ kind: 'coefficient', seed: Number(seed) }, answer ?? '').correct).toBe(true);
+    }
+  });
+
+  it('--help and -h print the kinds, the options and the formats, and exit 0', async () => {
+    for (const args of [['--help'], ['-h'], ['--kind', 'slope', '--help']]) {
+      const run = await exercise(args);
+      expect(run.status, args.join(' ')).toBe(0);
+      expect(run.stderr).toBe('');
+      expect(run.stdout).toMatch(/^usage: npm run exercise -- --kind /);
+      for (const kind of ALL_EXERCISE_KINDS) expect(run.stdout).toMatch(new RegExp(`\\n  ${kind} +\\S`));
+      for (const option of ['--kind', '--seed', '--count', '--target', '--format', '--help']) expect(run.stdout).toContain(`  ${option}`);
+      for (const format of ['json', 'csv', 'latex']) expect(run.stdout).toMatch(new RegExp(`\\n  ${format} +\\S`));
     }
   });
 

@@ -1,5 +1,6 @@
 /**
- * `npm run exercise -- --kind KIND --seed N [--count C] [--target T] [--format json|csv|latex]`: the
+ * `npm run exercise -- --kind KIND --seed N [--count C] [--target T] [--format json|csv|latex]`
+ * (`--help` or `-h` prints the kinds, the options and the formats, and exits 0): the
  * exercises of seeds N, N + 1, ..., N + C - 1 (C = 1 unless given, at most MAX_COUNT) of one kind,
  * at the instructor's interval, knot or row T if given (kinds 1 to 4; the core refuses a T that a
  * seed's curve does not have, and the command names the seed and the sentence), each with its
@@ -47,6 +48,9 @@ const EXIT_PRINTED = 0;
 /** Exit status: the command line is wrong. */
 const EXIT_USAGE = 2;
 
+/** What `--help` and `-h` ask for. */
+const HELP_OPTIONS = ['--help', '-h'];
+
 /** The most exercises one run prints. */
 const MAX_COUNT = 1000;
 
@@ -54,6 +58,45 @@ const FORMATS = ['json', 'csv', 'latex'] as const;
 type Format = (typeof FORMATS)[number];
 
 const USAGE = `usage: npm run exercise -- --kind ${ALL_EXERCISE_KINDS.join('|')} --seed N [--count C] [--target T] [--format ${FORMATS.join('|')}]`;
+
+/** Each kind in a line of the help. */
+const KIND_HELP: Readonly<Record<AnyExerciseKind, string>> = {
+  coefficient: 'a Hermite coefficient a_k of one interval',
+  slope: 'a finite-difference or cardinal slope m_i, or a chordal or centripetal knot u_i',
+  'system-row': "one row of the system A x' = d (lower, diagonal, upper, d)",
+  'thomas-step': "one value of the Thomas algorithm: w_i, c'_i, d'_i or x'_i",
+  'which-curve': 'which setting (method, end condition, tension, knots) made a drawn curve',
+  'make-it-so': 'move the points or set the tension until a stated goal holds',
+};
+
+/** Each format in a line of the help. */
+const FORMAT_HELP: Readonly<Record<Format, string>> = {
+  json: '{"exercises": [...]}, each with spec, link, question, curve, target, givens, answer and usual_wrong_answers (the default)',
+  csv: 'one line per exercise: kind, seed, question, answer, link, spec',
+  latex: 'a printable sheet, one question per exercise, then its answer key (6 significant digits)',
+};
+
+/** What `--help` prints: the usage, the kinds, the options and the formats. */
+const HELP = [
+  USAGE,
+  '',
+  'Prints exercises with their answers, their usual wrong answers (docs/SLIPS.md) and a link that opens each in the editor.',
+  '',
+  'Kinds:',
+  ...ALL_EXERCISE_KINDS.map((kind) => `  ${kind.padEnd(13)}${KIND_HELP[kind]}`),
+  '',
+  'Options:',
+  '  --kind KIND  the kind of exercise, one of the above (required)',
+  `  --seed N     the first seed, a whole number from 0 to ${MAX_SEED} (required)`,
+  `  --count C    how many exercises, of seeds N to N + C - 1, from 1 to ${MAX_COUNT} (default 1)`,
+  "  --target T   the interval, knot or row asked, from 0, in place of each seed's (the first four kinds)",
+  `  --format F   ${FORMATS.join(', ')} (default json)`,
+  '  --help, -h   this text',
+  '',
+  'Formats:',
+  ...FORMATS.map((format) => `  ${format.padEnd(7)}${FORMAT_HELP[format]}`),
+  '',
+].join('\n');
 
 /** The command line, read. */
 interface Request {
@@ -71,9 +114,13 @@ export async function runExercise(
   core: SplineCore,
   io: Pick<SolveIo, 'writeOut' | 'writeError'>,
 ): Promise<number> {
+  if (args.some((arg) => HELP_OPTIONS.includes(arg))) {
+    io.writeOut(HELP);
+    return EXIT_PRINTED;
+  }
   const request = readRequest(args);
   if (typeof request === 'string') {
-    io.writeError(`${request}\n${USAGE}\n`);
+    io.writeError(`${request}\n${USAGE}\n(--help lists the kinds, options and formats)\n`);
     return EXIT_USAGE;
   }
   const printed: Printed[] = [];
