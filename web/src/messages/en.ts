@@ -955,6 +955,9 @@ export const en = {
   'exercise.editable.points':
     'Only the points move (drag them, or select one and use the arrow keys) until you are done; then press Check.',
   'exercise.editable.tension': 'Only the tension c changes (the slider above the canvas) until you are done; then press Check.',
+  'exercise.fixedPoints.tension':
+    'The points stay where they are: this exercise asks you to set the tension c only (the slider above the canvas).',
+  'exercise.fixedPoints.other': 'The points stay where they are until the exercise is done: it is graded on this curve.',
   'exercise.checkCurve': 'Check the curve',
   'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
   'exercise.solution.points': 'One way to meet it: move {point} to {position}.',
@@ -976,6 +979,10 @@ export const en = {
   'shareExercise.element': 'Element',
   'shareExercise.badAttempts': 'Allow a whole number of attempts from 1 to {max}.',
   'shareExercise.target': 'Target (interval, knot or row, from 0)',
+  'shareExercise.slipsTitle': 'The usual wrong answers it recognises (docs/SLIPS.md gives their formulas):',
+  'shareExercise.slip': '{values}: {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice}: {sentence} ({code})',
+  'shareExercise.noSlips': 'None: its sentence says how far the curve is from the goal.',
   'shareExercise.targetNote':
     'Leave it empty for the one the seed draws; the value asked (which coefficient, which Thomas value) stays the seed’s.',
 
@@ -1000,6 +1007,7 @@ export const en = {
   'description.noOvershoot': 'No interval overshoots its two points.',
   'description.corners.one': '{count} knot is only C1: x″ or y″ jumps there.',
   'description.corners.other': '{count} knots are only C1: x″ or y″ jumps there.',
+  'description.secondEvidence': 'Each knot gives x″ and y″ from both sides.',
   'description.loops.one': 'The curve crosses itself once.',
   'description.loops.other': 'The curve crosses itself {count} times.',
   'description.loops.more': 'The curve crosses itself more than {count} times.',
@@ -1034,6 +1042,7 @@ export const en = {
   'description.inflection': 'inflection of {axis} ({axis}″ = 0): {axis} = {value} at ū = {ubar}',
   'description.overshoot.above': 'overshoots: {axis} reaches {value}, {beyond} above its two points',
   'description.overshoot.below': 'overshoots: {axis} reaches {value}, {beyond} below its two points',
+  'description.overshoot.both': 'overshoots: {axis} reaches {low}, {below} below its two points, and {high}, {above} above them',
   'description.overshootsShort': 'overshoots in {axes}',
   'description.cusp': 'cusp (P′ = 0) at ū = {ubar}, at {position}',
   'description.crossing': 'crosses {other} at ū = {ubar}, at {position}',
@@ -1043,6 +1052,7 @@ export const en = {
   'description.slope': 'slope dP/du = {slope}',
   'description.smoothJoint': 'C2: x″ = {x} and y″ = {y} from both sides',
   'description.secondJump': '{axis}″ jumps by {jump}: {left} from the left, {right} from the right',
+  'description.secondSides': '{axis}″ = {left} from the left and {right} from the right: a jump of {jump}',
   'description.secondAgrees': '{axis}″ = {value} from both sides',
   'description.moved': '{point} moved to {position}',
   'description.added': '{point} added at {position}',

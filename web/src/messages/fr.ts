@@ -992,6 +992,9 @@ export const fr = {
   'exercise.editable.points':
     'Seuls les points bougent (faites-les glisser, ou sélectionnez-en un et utilisez les flèches) jusqu’à la fin ; appuyez alors sur Vérifier.',
   'exercise.editable.tension': 'Seule la tension c change (le curseur au-dessus du canevas) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.fixedPoints.tension':
+    'Les points restent où ils sont : cet exercice demande de régler seulement la tension c (le curseur au-dessus de la zone de tracé).',
+  'exercise.fixedPoints.other': 'Les points restent où ils sont jusqu’à la fin de l’exercice : il est corrigé sur cette courbe.',
   'exercise.checkCurve': 'Vérifier la courbe',
   'exercise.solution.tension': 'Une tension qui convient : c = {tension}.',
   'exercise.solution.points': 'Une façon d’y arriver : déplacer {point} en {position}.',
@@ -1013,6 +1016,10 @@ export const fr = {
   'shareExercise.element': 'Élément',
   'shareExercise.badAttempts': 'Permettez un nombre entier d’essais, de 1 à {max}.',
   'shareExercise.target': 'Cible (intervalle, nœud ou ligne, à partir de 0)',
+  'shareExercise.slipsTitle': 'Les erreurs courantes qu’il reconnaît (docs/SLIPS.md en donne les formules) :',
+  'shareExercise.slip': '{values} : {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice} : {sentence} ({code})',
+  'shareExercise.noSlips': 'Aucune : sa phrase dit à quelle distance du but est la courbe.',
   'shareExercise.targetNote':
     'Laissez vide pour celle que tire la graine ; la valeur demandée (quel coefficient, quelle valeur de Thomas) reste celle de la graine.',
 
@@ -1038,6 +1045,7 @@ export const fr = {
   'description.noOvershoot': 'Aucun intervalle ne dépasse ses deux points.',
   'description.corners.one': '{count} nœud n’est que C1 : x″ ou y″ y fait un saut.',
   'description.corners.other': '{count} nœuds ne sont que C1 : x″ ou y″ y fait un saut.',
+  'description.secondEvidence': 'Chaque nœud donne x″ et y″ des deux côtés.',
   'description.loops.one': 'La courbe se recoupe une fois.',
   'description.loops.other': 'La courbe se recoupe {count} fois.',
   'description.loops.more': 'La courbe se recoupe plus de {count} fois.',
@@ -1072,6 +1080,8 @@ export const fr = {
   'description.inflection': 'inflexion de {axis} ({axis}″ = 0) : {axis} = {value} en ū = {ubar}',
   'description.overshoot.above': 'dépassement : {axis} atteint {value}, soit {beyond} au-dessus de ses deux points',
   'description.overshoot.below': 'dépassement : {axis} atteint {value}, soit {beyond} en dessous de ses deux points',
+  'description.overshoot.both':
+    'dépassement : {axis} atteint {low}, soit {below} en dessous de ses deux points, et {high}, soit {above} au-dessus',
   'description.overshootsShort': 'dépassement en {axes}',
   'description.cusp': 'point de rebroussement (P′ = 0) en ū = {ubar}, en {position}',
   'description.crossing': 'recoupe {other} en ū = {ubar}, en {position}',
@@ -1081,6 +1091,7 @@ export const fr = {
   'description.slope': 'pente dP/du = {slope}',
   'description.smoothJoint': 'C2 : x″ = {x} et y″ = {y} des deux côtés',
   'description.secondJump': '{axis}″ fait un saut de {jump} : {left} à gauche et {right} à droite',
+  'description.secondSides': '{axis}″ = {left} à gauche et {right} à droite : un saut de {jump}',
   'description.secondAgrees': '{axis}″ = {value} des deux côtés',
   'description.moved': '{point} déplacé en {position}',
   'description.added': '{point} ajouté en {position}',

@@ -54,6 +54,7 @@ export type CoreReader = Pick<
   | 'overshoots'
   | 'exercise'
   | 'gradeExercise'
+  | 'exerciseSlips'
   | 'anyExercise'
   | 'gradeWhichCurve'
   | 'checkMakeItSo'

@@ -2,9 +2,14 @@
  * The curve's description in words, from the state, its solution and the core's description of
  * it (Frame.description): a summary, and a tree to walk along the curve (spline → each knot and
  * interval in turn → their numbers). Pure: no DOM, so it is tested in Node.
+ *
+ * While "which one made this curve" is open (exerciseHidesSettings) it gives every student the same
+ * evidence and no verdict: what can be seen (the values, x″ and y″ from both sides of every knot
+ * with their jump) but neither the method, the knots, the tension nor the continuity class of a
+ * joint (C1 or C2), which would name the answer.
  */
 
-import type { CurveDescription, DescribedAxis, Joint, Parametrization, Solution, Vec2 } from '../../core';
+import type { CurveDescription, DescribedAxis, Joint, Overshoot, Parametrization, Solution, Vec2 } from '../../core';
 import { pairAt } from '../../core/layout';
 import { type Message, type MessageKey, message, type Translator } from '../../messages';
 import { exerciseHidesSettings, exerciseWithholdsNumbers } from '../../state/exercise';
@@ -37,6 +42,12 @@ export const spoken = (value: number): string => formatNumber(value, SPOKEN_DIGI
 
 /** A point or a vector as the description says it: "(1.5, 2)". */
 export const spokenPair = ([x, y]: Vec2): Message => message('format.pair', { x: spoken(x), y: spoken(y) });
+
+/**
+ * An extremum is beyond its interval's two points when it passes them by more than this fraction of
+ * their size (the core's DESCRIPTION_TOLERANCE in describe.rs): rounding is not an overshoot.
+ */
+const BEYOND_FRACTION = 1e-9;
 
 /** The knots in the description's sentences: "uniform", "custom knots". */
 const KNOTS_WORDS: Readonly<Record<Parametrization, MessageKey>> = {
@@ -128,7 +139,8 @@ export function summaryOf(t: Translator, { state, solution, description }: Descr
       : t('description.noOvershoot'),
   );
   const corners = description.joints.filter((joint) => joint.continuity < 2).length;
-  if (corners > 0) parts.push(t(corners === 1 ? 'description.corners.one' : 'description.corners.other', { count: corners }));
+  if (exerciseHidesSettings(state.exercise)) parts.push(t('description.secondEvidence'));
+  else if (corners > 0) parts.push(t(corners === 1 ? 'description.corners.one' : 'description.corners.other', { count: corners }));
   const loops = description.crossings.length;
   if (loops > 0) {
     const key = description.moreCrossings ? 'description.loops.more' : loops === 1 ? 'description.loops.one' : 'description.loops.other';
@@ -149,9 +161,13 @@ function knotNode(t: Translator, { state, solution, description }: Described, po
   const u = solution.knots[point] ?? Number.NaN;
   const joint = description.joints.find((candidate) => candidate.knot === point);
   const open = !state.closed;
+  // The continuity class is a verdict on the method while "which one made this curve" is open.
+  const verdictWithheld = exerciseHidesSettings(state.exercise);
   const where =
     joint !== undefined
-      ? t('description.joint', { continuity: message(CONTINUITY[joint.continuity] ?? 'description.continuity.none') })
+      ? verdictWithheld
+        ? ''
+        : t('description.joint', { continuity: message(CONTINUITY[joint.continuity] ?? 'description.continuity.none') })
       : open && point === 0
         ? t('description.curveStart')
         : open && point === solution.pointCount - 1
@@ -168,14 +184,31 @@ function knotNode(t: Translator, { state, solution, description }: Described, po
           leaf(`knot-${point}-u`, t('description.knotValue', { u: spoken(u) })),
           leaf(`knot-${point}-slope`, t('description.slope', { slope: spokenPair(slope) })),
         ]),
-    ...(joint === undefined ? [] : jointLeaves(t, joint)),
+    ...(joint === undefined ? [] : jointLeaves(t, joint, verdictWithheld)),
   ];
   const named = { point: spokenPoint(point), position: spokenPair(position), joint: where };
   const label = withheld ? t('description.knotItemWithheld', named) : t('description.knotItem', { ...named, u: spoken(u) });
   return branch(`knot-${point}`, label, children);
 }
 
-function jointLeaves(t: Translator, joint: Joint): TreeNode[] {
+/**
+ * x″ and y″ at a joint: from both sides with the jump; a C² joint in one sentence, unless
+ * `verdictWithheld`, where every joint reads alike (the values from both sides and the jump).
+ */
+function jointLeaves(t: Translator, joint: Joint, verdictWithheld: boolean): TreeNode[] {
+  if (verdictWithheld) {
+    return (['x', 'y'] as const).map((axis, k) =>
+      leaf(
+        `knot-${joint.knot}-second-${axis}`,
+        t('description.secondSides', {
+          axis,
+          left: spoken(joint.secondLeft[k] ?? Number.NaN),
+          right: spoken(joint.secondRight[k] ?? Number.NaN),
+          jump: spoken(joint.secondJump[k] ?? Number.NaN),
+        }),
+      ),
+    );
+  }
   if (joint.continuity === 2) {
     const second = { x: spoken(joint.secondLeft[0]), y: spoken(joint.secondLeft[1]) };
     return [leaf(`knot-${joint.knot}-second`, t('description.smoothJoint', second))];
@@ -194,7 +227,41 @@ function jointLeaves(t: Translator, joint: Joint): TreeNode[] {
   });
 }
 
-function intervalNode(t: Translator, { solution, description }: Described, interval: number): TreeNode {
+/**
+ * Where an interval's coordinate leaves the range of its two points, on each side it does: "y
+ * reaches 0.783, 0.0167 below its two points, and 2.01, 0.0092 above them" (the core reports the
+ * furthest side; the other is its furthest extremum on the other side, if beyond).
+ */
+function overshootWords(t: Translator, state: EditorState, description: CurveDescription, overshoot: Overshoot): string {
+  const { interval, axis } = overshoot;
+  const k = axis === 'x' ? 0 : 1;
+  const ends = [state.points[interval], state.points[(interval + 1) % state.points.length]].map((point) => point?.[k] ?? Number.NaN);
+  const [low, high] = [Math.min(...ends), Math.max(...ends)];
+  const size = BEYOND_FRACTION * Math.max(1, Math.abs(low), Math.abs(high));
+  const furthest = (kind: 'maximum' | 'minimum'): { value: number; beyond: number } | null => {
+    let found: { value: number; beyond: number } | null = null;
+    for (const extremum of description.extrema) {
+      if (extremum.interval !== interval || extremum.axis !== axis || extremum.kind !== kind) continue;
+      const beyond = kind === 'maximum' ? extremum.value - high : low - extremum.value;
+      if (beyond > size && (found === null || beyond > found.beyond)) found = { value: extremum.value, beyond };
+    }
+    return found;
+  };
+  const [above, below] = [furthest('maximum'), furthest('minimum')];
+  if (above !== null && below !== null) {
+    return t('description.overshoot.both', {
+      axis,
+      high: spoken(above.value),
+      above: spoken(above.beyond),
+      low: spoken(below.value),
+      below: spoken(below.beyond),
+    });
+  }
+  const side = above !== null ? 'above' : 'below';
+  return t(`description.overshoot.${side}`, { axis, value: spoken(overshoot.value), beyond: spoken(overshoot.beyond) });
+}
+
+function intervalNode(t: Translator, { state, solution, description }: Described, interval: number): TreeNode {
   const end = (interval + 1) % solution.pointCount;
   const ofInterval = <T extends { readonly interval: number }>(items: readonly T[]): T[] =>
     items.filter((item) => item.interval === interval);
@@ -240,20 +307,7 @@ function intervalNode(t: Translator, { solution, description }: Described, inter
         t('description.inflection', { axis: inflection.axis, value: spoken(inflection.value), ubar: spoken(inflection.ubar) }),
       ),
     ),
-    ...overshoots.map((overshoot, k) => {
-      const atMaximum = description.extrema.some(
-        (extremum) =>
-          extremum.interval === interval &&
-          extremum.axis === overshoot.axis &&
-          extremum.ubar === overshoot.ubar &&
-          extremum.kind === 'maximum',
-      );
-      const side = atMaximum ? 'above' : 'below';
-      return leaf(
-        `interval-${interval}-overshoot-${k}`,
-        t(`description.overshoot.${side}`, { axis: overshoot.axis, value: spoken(overshoot.value), beyond: spoken(overshoot.beyond) }),
-      );
-    }),
+    ...overshoots.map((overshoot, k) => leaf(`interval-${interval}-overshoot-${k}`, overshootWords(t, state, description, overshoot))),
     ...ofInterval(description.cusps).map((cusp, k) =>
       leaf(`interval-${interval}-cusp-${k}`, t('description.cusp', { ubar: spoken(cusp.ubar), position: spokenPair(cusp.point) })),
     ),
