@@ -46,7 +46,7 @@ console.log(JSON.stringify({
 
 /** A user's TypeScript: typed calls of the core and the element; the marked line must not type-check. */
 const TYPED_USE = `
-import 'spline-lab';
+import type { SplineLabChange, SplineLabSettings } from 'spline-lab';
 import { loadSplineCore, type Solution } from 'spline-lab/core';
 
 const core = await loadSplineCore();
@@ -57,9 +57,17 @@ let correct: boolean | null = null;
 element.addEventListener('spline-lab:result', (event) => {
   correct = event.detail.correct;
 });
+let changedPoints: number = 0;
+element.addEventListener('spline-lab:change', (event: CustomEvent<SplineLabChange>) => {
+  changedPoints = event.detail.settings.points.length;
+});
+const settings: SplineLabSettings | null = element.state;
+element.state = { method: 'cardinal', tension: 0.5 };
+// @ts-expect-error: the element's settings are validated as a link's, and typed: 'quintic' is no method
+element.state = { method: 'quintic' };
 // @ts-expect-error: 'quintic' is no method of the core
 core.solve({ points: [[0, 0], [1, 1]], method: 'quintic' });
-export { correct, knots };
+export { changedPoints, correct, knots, settings };
 `;
 
 const TYPED_USE_CONFIG = {

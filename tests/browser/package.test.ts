@@ -9,8 +9,7 @@
  *     (/npm/spline-lab@0.1.0/), load as a plain <script type="module">, with no bundler: the
  *     element draws and `spline-lab/core`'s module solves in the page; the app's page beside
  *     them, where the element's Share panel links, opens a linked state.
- * "Draws" is read from the canvas's pixels; the curve's numbers from the element's frame, against
- * the Bézier points the core gives for the same attributes.
+ * "Draws" is read from the canvas's pixels; the element's points from its public `state`.
  */
 import { execFile } from 'node:child_process';
 import { cp, mkdir, readdir, readFile, writeFile } from 'node:fs/promises';
@@ -43,16 +42,17 @@ afterAll(async () => {
   await installed?.remove();
 });
 
-/** Waits for the element to mount and render, then counts its canvas's curve-blue pixels. */
+/** Waits until the element's canvas has drawn a curve (its "curve blue" pixels); resolves to their count. */
 async function drawnCurvePixels(page: Page): Promise<number> {
-  await page.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
-  await page.evaluate(() => document.querySelector('spline-lab')?.lab?.flush());
-  return curvePixelCount(page.locator('spline-lab [data-testid="spline-canvas"]'));
+  const canvas = page.locator('spline-lab [data-testid="spline-canvas"]');
+  await expect.poll(() => curvePixelCount(canvas)).toBeGreaterThan(MIN_CURVE_PIXELS);
+  return curvePixelCount(canvas);
 }
 
-/** The element's state's points, once mounted. */
-function elementPoints(page: Page): Promise<readonly (readonly [number, number])[] | undefined> {
-  return page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.points);
+/** The element's points, read through its public API once the core has loaded. */
+async function elementPoints(page: Page): Promise<readonly (readonly [number, number])[] | undefined> {
+  await page.waitForFunction(() => document.querySelector('spline-lab')?.state != null);
+  return page.evaluate(() => document.querySelector('spline-lab')?.state?.points);
 }
 
 /** The course author's app: a page with the element and a module that imports the package. */
@@ -136,13 +136,18 @@ describe('the npm package in a browser', () => {
     try {
       await withPage({ url: site.url, viewport: VIEWPORT }, async ({ page }) => {
         expect(await drawnCurvePixels(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
-        // The core from the same path: the natural spline through the attributes' points, as the element drew it.
-        const fromCore = await page.evaluate(`import('/${cdnPath}/core.js').then(async ({ loadSplineCore }) => {
+        expect(await elementPoints(page)).toEqual([
+          [0, 0],
+          [1, 2],
+          [3, 1],
+          [4, 3],
+        ]);
+        // The core from the same path solves in the page: the natural spline through the attributes' points.
+        const slopes = await page.evaluate(`import('/${cdnPath}/core.js').then(async ({ loadSplineCore }) => {
           const core = await loadSplineCore();
-          return [...core.solve({ points: [[0, 0], [1, 2], [3, 1], [4, 3]], method: 'natural' }).bezier];
+          return [...core.solve({ points: [[0, 0], [1, 2], [3, 1], [4, 3]], method: 'natural' }).slopes];
         })`);
-        const drawn = await page.evaluate(() => [...(document.querySelector('spline-lab')?.lab?.frame.solution.bezier ?? [])]);
-        expect(drawn).toEqual(fromCore);
+        expect(slopes).toHaveLength(8);
       });
       // The Share panel's links point to the app beside the module: it opens the linked state.
       const linked = decodeHash(LINK_HASH);

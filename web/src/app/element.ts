@@ -4,13 +4,23 @@
  *   <script type="module" src="https://example.org/spline-lab/spline-lab.js"></script>
  *   <spline-lab points="0,0 1,2 3,1 4,3" method="cardinal" tension="0.5" panels="points,coefficients"></spline-lab>
  *
- * The attributes are the settings of a link (url.ts: points, method, end, end-slopes, tension,
- * parametrization, alpha, knots, closed, panels, step, selected-point, selected-interval,
- * overlays, compare, exercise), with points separated by spaces, plus `locked`, which fixes
- * method, parametrization and closed for an exercise. `exercise="kind,seed,attempts"` asks an
- * exercise (state/exercise.ts), whose results leave the element as `spline-lab:result` events. Attributes that cannot be read are named in a
+ * The attributes are the settings of a link (url.ts's SETTING_NAMES), with points separated by
+ * spaces, plus `locked`, which fixes method, parametrization and closed for an exercise, and
+ * `lang`. `exercise="kind,seed,attempts"` asks an exercise (state/exercise.ts), whose results
+ * leave the element as `spline-lab:result` events. Attributes that cannot be read are named in a
  * notice and the default curve is shown. Changing an attribute later applies it to the current
  * state (removing one resets the element to what its attributes say).
+ *
+ * The page's API (packaging/npm/README.md documents it for course authors):
+ *   element.state             the curve's settings (SplineLabSettings: the Jupyter widget's
+ *                             traits, state/traits.ts), or null before the core has loaded and
+ *                             while an exercise is open (its settings can be its answer)
+ *   element.state = {...}     applies some of them, validated as a link's settings are; a value
+ *                             refused throws an Error with the sentence, and the curve is unchanged
+ *   'spline-lab:change'       a CustomEvent<SplineLabChange> once an edit has settled (no pointer
+ *                             pressed and no change for CHANGE_SETTLE_MS: a drag sends one), when the settings differ
+ *                             from those last sent or set by the page; none while an exercise is open
+ *   'spline-lab:result'       a CustomEvent<ExerciseResult> after each graded attempt
  *
  * Each element has its own shadow root (the app's stylesheets adopted there, so that neither the
  * page's styles nor ours cross it), its own store and frame loop, and is destroyed when it
@@ -23,8 +33,9 @@
 
 import { loadSplineCore, type SplineCore } from '../core';
 import { type Translator, translatorFor } from '../messages';
-import type { ExerciseResult } from '../state/exercise';
+import { type ExerciseResult, exerciseIsOpen } from '../state/exercise';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
+import { applyTraits, type CurveTraits, traitsOf } from '../state/traits';
 import { type DecodeResult, decodeSettings, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';
 import { ELEMENT_SCRIPT } from '../ui/share-links';
@@ -34,6 +45,22 @@ import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
 export type { ExerciseResult } from '../state/exercise';
+
+/**
+ * The curve's settings, as `element.state` reads and sets them and `spline-lab:change` sends them:
+ * the names of the Jupyter widget's traits (`end_slopes`, `knot_shapes`), values as JSON.
+ */
+export type SplineLabSettings = CurveTraits;
+
+/** The detail of `spline-lab:change`. */
+export interface SplineLabChange {
+  readonly settings: SplineLabSettings;
+}
+
+/** The event sent once an edit has settled. */
+export const CHANGE_EVENT_TYPE = 'spline-lab:change';
+/** How long the state must stay unchanged, with no pointer pressed in the element, before an edit counts as settled. */
+export const CHANGE_SETTLE_MS = 250;
 
 export const ELEMENT_NAME = 'spline-lab';
 const LOCKED_ATTRIBUTE = 'locked';
@@ -65,6 +92,11 @@ function appDirectoryOf(moduleUrl: string, development: boolean): URL | null {
 
 const APP_DIRECTORY = appDirectoryOf(import.meta.url, import.meta.env.DEV);
 
+/** The settings of `state` as JSON, for comparing what was reported with what is. */
+function reportedSettings(state: EditorState): string {
+  return JSON.stringify(traitsOf(state));
+}
+
 /**
  * A key typed into one of the app's form fields, or one the app handled (it prevented the
  * default), goes no further than the element. The host page sees only the element as the key's
@@ -87,8 +119,15 @@ export class SplineLabElement extends HTMLElement {
   #connection = 0;
   /** Attributes changed since the state last took them (applied together in a microtask). */
   readonly #changed = new Set<string>();
-  /** The state the element had when it left the document (null before it first mounted). */
+  /** The state the element had when it left the document, or that the page set before it mounted (else null). */
   #kept: EditorState | null = null;
+  /** The settings last sent in a change event or set by the page, as JSON: what a settled edit is compared with. */
+  #reported = '';
+  /** The timer of the edit's settling (null when none is waiting). */
+  #settling: ReturnType<typeof setTimeout> | null = null;
+  #unsubscribe: (() => void) | null = null;
+  /** Whether a pointer is pressed inside the element (a drag): an edit settles only after it is released. */
+  #pressing = false;
 
   constructor() {
     super();
@@ -99,6 +138,15 @@ export class SplineLabElement extends HTMLElement {
     this.#container.setAttribute('role', 'region');
     shadow.append(this.#container);
     shadow.addEventListener('keydown', keepKeysInside);
+    shadow.addEventListener('pointerdown', () => {
+      this.#pressing = true;
+    });
+    for (const released of ['pointerup', 'pointercancel'] as const) {
+      shadow.addEventListener(released, () => {
+        this.#pressing = false;
+        this.#settleLater();
+      });
+    }
   }
 
   /**
@@ -107,6 +155,30 @@ export class SplineLabElement extends HTMLElement {
    */
   get lab(): SplineLab | null {
     return this.#lab;
+  }
+
+  /**
+   * The curve's settings, or null before the core has loaded and while an exercise is open.
+   * Setting it applies the settings given (the others keep their values), validated as a link's:
+   * a value refused throws an Error whose message names it, and nothing changes.
+   */
+  get state(): SplineLabSettings | null {
+    const state = this.#lab?.store.state ?? null;
+    return state === null || exerciseIsOpen(state.exercise) ? null : traitsOf(state);
+  }
+
+  set state(settings: Partial<SplineLabSettings>) {
+    const t = this.#translator();
+    const current = this.#lab?.store.state ?? this.#kept ?? this.#attributeState();
+    if (exerciseIsOpen(current.exercise)) throw new Error(t('element.settingsDuringExercise'));
+    const result = applyTraits(current, settings);
+    if (!result.ok) throw new Error(t('element.settingsRejected', { reason: result.reason }));
+    if (this.#lab === null) {
+      this.#kept = result.state; // mounted with it
+      return;
+    }
+    this.#lab.store.update(() => result.state);
+    this.#reported = reportedSettings(this.#lab.store.state);
   }
 
   connectedCallback(): void {
@@ -120,10 +192,7 @@ export class SplineLabElement extends HTMLElement {
           if (this.#changed.size > 0) this.#applyChanges();
           return;
         }
-        const result = this.#decodeAll();
-        const t = this.#translator();
-        if (!result.ok) showNotice(t, this.#container, t('element.attributesRejected', { reason: result.reason }));
-        this.#mount(result.ok ? result.state : DEFAULT_STATE, core);
+        this.#mount(this.#attributeState(true), core);
       },
       (cause: unknown) => {
         if (connection !== this.#connection) return;
@@ -146,8 +215,7 @@ export class SplineLabElement extends HTMLElement {
   disconnectedCallback(): void {
     this.#connection++;
     if (this.#lab !== null) this.#kept = this.#lab.store.state;
-    this.#lab?.destroy();
-    this.#lab = null;
+    this.#unmount();
   }
 
   attributeChangedCallback(name: string, previous: string | null, value: string | null): void {
@@ -164,7 +232,7 @@ export class SplineLabElement extends HTMLElement {
   #mount(state: EditorState, core: SplineCore): void {
     this.#core = core;
     const addresses = { page: APP_DIRECTORY?.href ?? document.baseURI, appDirectory: APP_DIRECTORY?.href ?? null };
-    this.#lab = mountSplineLab(this.#container, {
+    const lab = mountSplineLab(this.#container, {
       core,
       state,
       views: APP_VIEWS,
@@ -172,11 +240,53 @@ export class SplineLabElement extends HTMLElement {
       addresses,
       language: this.#translator().language,
     });
+    this.#lab = lab;
+    this.#reported = reportedSettings(lab.store.state);
+    this.#unsubscribe = lab.store.subscribe(() => this.#settleLater());
+  }
+
+  /** (Re)starts the wait after which the edit has settled. */
+  #settleLater(): void {
+    if (this.#lab === null) return;
+    if (this.#settling !== null) clearTimeout(this.#settling);
+    this.#settling = setTimeout(() => this.#settled(), CHANGE_SETTLE_MS);
+  }
+
+  /** Takes the app down (its frame loop, its views, a settling edit's timer). */
+  #unmount(): void {
+    if (this.#settling !== null) clearTimeout(this.#settling);
+    this.#settling = null;
+    this.#unsubscribe?.();
+    this.#unsubscribe = null;
+    this.#lab?.destroy();
+    this.#lab = null;
+  }
+
+  /** An edit has settled: sends `spline-lab:change` if the settings differ from those last reported, unless an exercise is open. */
+  #settled(): void {
+    this.#settling = null;
+    if (this.#pressing) return; // the release starts the wait again
+    const state = this.#lab?.store.state;
+    if (state === undefined || exerciseIsOpen(state.exercise)) return;
+    const reported = reportedSettings(state);
+    if (reported === this.#reported) return;
+    this.#reported = reported;
+    const detail: SplineLabChange = { settings: traitsOf(state) };
+    this.dispatchEvent(new CustomEvent(CHANGE_EVENT_TYPE, { detail, bubbles: true, composed: true }));
   }
 
   /** The words of the element's language: its `lang` attribute's, else the browser's. */
   #translator(): Translator {
     return translatorFor(languageFor(this.getAttribute(LANGUAGE_ATTRIBUTE)));
+  }
+
+  /** The state the attributes describe; the default state if they cannot be read (named in a notice when `notify`). */
+  #attributeState(notify = false): EditorState {
+    const result = this.#decodeAll();
+    if (result.ok) return result.state;
+    const t = this.#translator();
+    if (notify) showNotice(t, this.#container, t('element.attributesRejected', { reason: result.reason }));
+    return DEFAULT_STATE;
   }
 
   /** The state the attributes describe, on the default state. */
@@ -213,10 +323,11 @@ export class SplineLabElement extends HTMLElement {
     }
     if (changed.includes(LOCKED_ATTRIBUTE) || changed.includes(LANGUAGE_ATTRIBUTE)) {
       // `locked` and `lang` are fixed when the app is mounted: mount it again around the state.
-      lab.destroy();
+      this.#unmount();
       this.#mount(state, core);
     } else if (state !== lab.store.state) {
       lab.store.update(() => state);
+      this.#reported = reportedSettings(lab.store.state);
     }
   }
 }
@@ -227,6 +338,7 @@ declare global {
   }
   /** The element's events, so that `addEventListener('spline-lab:result', (event) => event.detail…)` is typed. */
   interface HTMLElementEventMap {
+    'spline-lab:change': CustomEvent<SplineLabChange>;
     'spline-lab:result': CustomEvent<ExerciseResult>;
   }
 }

@@ -178,6 +178,9 @@ export const en = {
   'element.attributesRejected': "This <spline-lab> element's attributes could not be read. {reason} The default curve is shown instead.",
   'element.newAttributesRejected': "This <spline-lab> element's new attributes could not be read. {reason} The curve is unchanged.",
   'element.coreDidNotLoad': 'Spline Lab could not start: its WebAssembly module did not load ({reason}).',
+  'element.settingsRejected': 'The settings given to this <spline-lab> element could not be applied. {reason} The curve is unchanged.',
+  'element.settingsDuringExercise':
+    'This <spline-lab> element holds an open exercise: its settings can be neither read nor set until the exercise is over.',
 
   // views/canvas: the canvas, its tools and messages
   'canvas.label': 'Spline canvas',

@@ -188,6 +188,10 @@ export const fr = {
   'element.newAttributesRejected':
     'Les nouveaux attributs de cet élément <spline-lab> n’ont pas pu être lus. {reason} La courbe n’a pas changé.',
   'element.coreDidNotLoad': 'Spline Lab n’a pas pu démarrer : son module WebAssembly ne s’est pas chargé ({reason}).',
+  'element.settingsRejected':
+    'Les réglages donnés à cet élément <spline-lab> n’ont pas pu être appliqués. {reason} La courbe est inchangée.',
+  'element.settingsDuringExercise':
+    'Cet élément <spline-lab> contient un exercice en cours : ses réglages ne peuvent être ni lus ni changés avant la fin de l’exercice.',
 
   // views/canvas: the canvas, its tools and messages
   'canvas.label': 'Zone de tracé de la spline',
