@@ -20,6 +20,8 @@ import { type InstalledPackage, installPackedPackage, PACKAGE_TIMEOUT_MS, REPO_R
 
 const run = promisify(execFile);
 let installed: InstalledPackage;
+/** npm and tsc run as child processes: seconds each on 2 shared cores. */
+const TOOL_TIMEOUT_MS = 60_000;
 
 beforeAll(async () => {
   installed = await installPackedPackage();
@@ -116,21 +118,25 @@ describe('the npm package, installed from its tarball', () => {
     expect(fonts.filter((file) => !file.endsWith('.woff2'))).toEqual([]);
   });
 
-  test("the package's files list leaves out a tarball packed before, and `npm publish --dry-run` warns of nothing but the login", async () => {
-    const folder = await mkdtemp(join(tmpdir(), 'spline-lab-republish-'));
-    try {
-      await cp(installed.packageDir, folder, { recursive: true });
-      await copyFile(installed.tarball, join(folder, 'spline-lab-0.0.0.tgz'));
-      const { stdout } = await run('npm', ['pack', '--dry-run', '--json'], { cwd: folder });
-      const [packed] = JSON.parse(stdout) as [{ files: { path: string }[] }];
-      expect(packed.files.map((file) => file.path).sort()).toEqual([...installed.files].sort());
-      const published = await run('npm', ['publish', '--dry-run'], { cwd: folder });
-      const warnings = published.stderr.split('\n').filter((line) => /npm warn/i.test(line) && !/logged in/.test(line));
-      expect(warnings).toEqual([]);
-    } finally {
-      await rm(folder, { recursive: true, force: true });
-    }
-  });
+  test(
+    "the package's files list leaves out a tarball packed before, and `npm publish --dry-run` warns of nothing but the login",
+    async () => {
+      const folder = await mkdtemp(join(tmpdir(), 'spline-lab-republish-'));
+      try {
+        await cp(installed.packageDir, folder, { recursive: true });
+        await copyFile(installed.tarball, join(folder, 'spline-lab-0.0.0.tgz'));
+        const { stdout } = await run('npm', ['pack', '--dry-run', '--json'], { cwd: folder });
+        const [packed] = JSON.parse(stdout) as [{ files: { path: string }[] }];
+        expect(packed.files.map((file) => file.path).sort()).toEqual([...installed.files].sort());
+        const published = await run('npm', ['publish', '--dry-run'], { cwd: folder });
+        const warnings = published.stderr.split('\n').filter((line) => /npm warn/i.test(line) && !/logged in/.test(line));
+        expect(warnings).toEqual([]);
+      } finally {
+        await rm(folder, { recursive: true, force: true });
+      }
+    },
+    TOOL_TIMEOUT_MS,
+  );
 
   test("Node: 'spline-lab/core' solves a reference case to SciPy's numbers", async () => {
     const [reference] = referenceCases();
@@ -145,14 +151,18 @@ describe('the npm package, installed from its tarball', () => {
     expectClose(solved.lastSample, reference.points.at(-1) ?? [], 'the last sample');
   });
 
-  test('TypeScript: the declarations type the core and the element', async () => {
-    await writeFile(join(installed.projectDir, 'use.ts'), TYPED_USE);
-    await writeFile(join(installed.projectDir, 'tsconfig.json'), JSON.stringify(TYPED_USE_CONFIG));
-    const tsc = join(REPO_ROOT, 'node_modules', '.bin', 'tsc');
-    const result = await run(tsc, ['-p', 'tsconfig.json'], { cwd: installed.projectDir }).then(
-      () => 'no errors',
-      (failure: { stdout: string }) => failure.stdout,
-    );
-    expect(result).toBe('no errors');
-  });
+  test(
+    'TypeScript: the declarations type the core and the element',
+    async () => {
+      await writeFile(join(installed.projectDir, 'use.ts'), TYPED_USE);
+      await writeFile(join(installed.projectDir, 'tsconfig.json'), JSON.stringify(TYPED_USE_CONFIG));
+      const tsc = join(REPO_ROOT, 'node_modules', '.bin', 'tsc');
+      const result = await run(tsc, ['-p', 'tsconfig.json'], { cwd: installed.projectDir }).then(
+        () => 'no errors',
+        (failure: { stdout: string }) => failure.stdout,
+      );
+      expect(result).toBe('no errors');
+    },
+    TOOL_TIMEOUT_MS,
+  );
 });
