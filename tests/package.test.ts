@@ -20,6 +20,8 @@ import { type InstalledPackage, installPackedPackage, PACKAGE_TIMEOUT_MS, REPO_R
 
 const run = promisify(execFile);
 let installed: InstalledPackage;
+/** npm and tsc run as child processes: seconds each on 2 shared cores. */
+const TOOL_TIMEOUT_MS = 60_000;
 
 beforeAll(async () => {
   installed = await installPackedPackage();
@@ -46,7 +48,7 @@ console.log(JSON.stringify({
 
 /** A user's TypeScript: typed calls of the core and the element; the marked line must not type-check. */
 const TYPED_USE = `
-import 'spline-lab';
+import type { SplineLabChange, SplineLabSettings } from 'spline-lab';
 import { loadSplineCore, type Solution } from 'spline-lab/core';
 
 const core = await loadSplineCore();
@@ -57,9 +59,17 @@ let correct: boolean | null = null;
 element.addEventListener('spline-lab:result', (event) => {
   correct = event.detail.correct;
 });
+let changedPoints: number = 0;
+element.addEventListener('spline-lab:change', (event: CustomEvent<SplineLabChange>) => {
+  changedPoints = event.detail.settings.points.length;
+});
+const settings: SplineLabSettings | null = element.state;
+element.state = { method: 'cardinal', tension: 0.5 };
+// @ts-expect-error: the element's settings are validated as a link's, and typed: 'quintic' is no method
+element.state = { method: 'quintic' };
 // @ts-expect-error: 'quintic' is no method of the core
 core.solve({ points: [[0, 0], [1, 1]], method: 'quintic' });
-export { correct, knots };
+export { changedPoints, correct, knots, settings };
 `;
 
 const TYPED_USE_CONFIG = {
@@ -125,7 +135,7 @@ describe('the npm package, installed from its tarball', () => {
         await rm(folder, { recursive: true, force: true });
       }
     },
-    PACKAGE_TIMEOUT_MS,
+    TOOL_TIMEOUT_MS,
   );
 
   test("Node: 'spline-lab/core' solves a reference case to SciPy's numbers", async () => {
@@ -153,6 +163,6 @@ describe('the npm package, installed from its tarball', () => {
       );
       expect(result).toBe('no errors');
     },
-    PACKAGE_TIMEOUT_MS,
+    TOOL_TIMEOUT_MS,
   );
 });
