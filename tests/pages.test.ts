@@ -29,9 +29,10 @@ test.each(pages)('%s links the icon', (page) => {
 });
 
 test('the SCORM launch page links the icon, which the build copies beside it', () => {
+  const options = { version: '1.2', identifier: 'spline-lab-pages-test', perStudent: false } as const;
   for (const content of [
-    { kind: 'state', title: 'A state', state: DEFAULT_STATE } as const,
-    { kind: 'exercise', title: 'An exercise', exercise: 'coefficient,7,3' } as const,
+    { ...options, kind: 'state', title: 'A state', state: DEFAULT_STATE } as const,
+    { ...options, kind: 'exercise', title: 'An exercise', exercise: 'coefficient,7,3' } as const,
   ]) {
     expect(launchPage(content)).toContain(`<link rel="icon" type="image/svg+xml" href="${ICON_FILE}">`);
   }

@@ -6,8 +6,8 @@
  */
 import type { Solution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
-import type { ExerciseResult } from '../state/exercise';
 import type { CurveLibrary } from '../state/curve-library';
+import type { ExerciseResult } from '../state/exercise';
 import type { EditorState } from '../state/state';
 import type { Store } from '../state/store';
 
