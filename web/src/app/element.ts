@@ -4,13 +4,24 @@
  *   <script type="module" src="https://example.org/spline-lab/spline-lab.js"></script>
  *   <spline-lab points="0,0 1,2 3,1 4,3" method="cardinal" tension="0.5" panels="points,coefficients"></spline-lab>
  *
- * The attributes are the settings of a link (url.ts: points, method, end, end-slopes, tension,
- * parametrization, alpha, knots, closed, panels, step, selected-point, selected-interval,
- * overlays, compare, exercise), with points separated by spaces, plus `locked`, which fixes
- * method, parametrization and closed for an exercise. `exercise="kind,seed,attempts"` asks an
- * exercise (state/exercise.ts), whose results leave the element as `spline-lab:result` events. Attributes that cannot be read are named in a
+ * The attributes are the settings of a link (url.ts's SETTING_NAMES), with points separated by
+ * spaces, plus `locked`, which fixes method, parametrization and closed for an exercise,
+ * `welcome="false"`, which hides the help line, and `lang`; `panels=""` leaves out the side column
+ * (the canvas alone, for a slide). `exercise="kind,seed,attempts"` asks an exercise
+ * (state/exercise.ts), whose results leave the element as `spline-lab:result` events. Attributes that cannot be read are named in a
  * notice and the default curve is shown. Changing an attribute later applies it to the current
  * state (removing one resets the element to what its attributes say).
+ *
+ * The page's API (packaging/npm/README.md documents it for course authors):
+ *   element.state             the curve's settings (SplineLabSettings: the Jupyter widget's
+ *                             traits, state/traits.ts), or null before the core has loaded and
+ *                             while an exercise is open (its settings can be its answer)
+ *   element.state = {...}     applies some of them, validated as a link's settings are; a value
+ *                             refused throws an Error with the sentence, and the curve is unchanged
+ *   'spline-lab:change'       a CustomEvent<SplineLabChange> once an edit has settled (no pointer
+ *                             pressed and no change for CHANGE_SETTLE_MS: a drag sends one), when the settings differ
+ *                             from those last sent or set by the page; none while an exercise is open
+ *   'spline-lab:result'       a CustomEvent<ExerciseResult> after each graded attempt
  *
  * Each element has its own shadow root (the app's stylesheets adopted there, so that neither the
  * page's styles nor ours cross it), its own store and frame loop, and is destroyed when it
@@ -23,25 +34,77 @@
 
 import { loadSplineCore, type SplineCore } from '../core';
 import { type Translator, translatorFor } from '../messages';
+import { type ExerciseResult, exerciseIsOpen } from '../state/exercise';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
+import { applyTraits, type CurveTraits, traitsOf } from '../state/traits';
 import { type DecodeResult, decodeSettings, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';
+import { ELEMENT_SCRIPT, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
 import { languageFor } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
+import { hooksInstalled } from './test-hook';
 import { APP_VIEWS } from './views';
+
+export type { ExerciseResult } from '../state/exercise';
+
+/**
+ * The curve's settings, as `element.state` reads and sets them and `spline-lab:change` sends them:
+ * the names of the Jupyter widget's traits (`end_slopes`, `knot_shapes`), values as JSON.
+ */
+export type SplineLabSettings = CurveTraits;
+
+/** The detail of `spline-lab:change`. */
+export interface SplineLabChange {
+  readonly settings: SplineLabSettings;
+}
+
+/** The event sent once an edit has settled. */
+export const CHANGE_EVENT_TYPE = 'spline-lab:change';
+/** How long the state must stay unchanged, with no pointer pressed in the element, before an edit counts as settled. */
+export const CHANGE_SETTLE_MS = 250;
 
 export const ELEMENT_NAME = 'spline-lab';
 const LOCKED_ATTRIBUTE = 'locked';
 /** The language of the element's words (app/language.ts); the browser's when absent. */
 const LANGUAGE_ATTRIBUTE = 'lang';
+/** `welcome="false"`: no help line (ui/share-links.ts's welcomeAllowed), e.g. on a course page. */
+const WELCOME_ATTRIBUTE = WELCOME_PARAMETER;
+/** The panels' attribute, whose empty value also leaves out the side column. */
+const PANELS_ATTRIBUTE = 'panels';
+const NO_SIDE_COLUMN = 'none';
+/** The attributes fixed when the app is mounted: changing one mounts it again around its state. */
+const MOUNT_ATTRIBUTES: readonly string[] = [LOCKED_ATTRIBUTE, LANGUAGE_ATTRIBUTE, WELCOME_ATTRIBUTE];
 const LANDMARK_NAME = 'Spline Lab';
 
 /**
- * The app's directory (index.html, embed.html, spline-lab.js): this module is dist/spline-lab.js
- * in the build, and web/src/element.ts under the dev server, one level below web/.
+ * The app's directory (index.html, embed.html beside spline-lab.js), or null where there is none.
+ * The package's spline-lab.js lies beside the app's pages, so when this module is that file (a CDN
+ * path, a copy of the package or of dist/), its directory is the app's; bundled into a course
+ * site (Vite, esbuild, Rollup) the module is part of one of the site's own chunks, beside which
+ * there is no app, and the Share panel offers no iframe or element snippet. Under the dev server
+ * this module is web/src/app/element.ts, two levels below web/.
+ *
+ * The module's URL is passed as a value: bundlers rewrite `new URL('literal', import.meta.url)`
+ * as an asset's address (Vite turned './' into the package's entry inlined as a data: URL, against
+ * which nothing resolves, and the element never mounted).
  */
-const APP_DIRECTORY = new URL(import.meta.env.DEV ? '../' : './', import.meta.url);
+function appDirectoryOf(moduleUrl: string, development: boolean): URL | null {
+  try {
+    if (development) return new URL('../../', moduleUrl);
+    const module = new URL(moduleUrl);
+    return module.pathname.endsWith(`/${ELEMENT_SCRIPT}`) ? new URL('.', module) : null;
+  } catch {
+    return null; // a module URL that is no base (data:, blob:)
+  }
+}
+
+const APP_DIRECTORY = appDirectoryOf(import.meta.url, import.meta.env.DEV);
+
+/** The settings of `state` as JSON, for comparing what was reported with what is. */
+function reportedSettings(state: EditorState): string {
+  return JSON.stringify(traitsOf(state));
+}
 
 /**
  * A key typed into one of the app's form fields, or one the app handled (it prevented the
@@ -56,7 +119,7 @@ function keepKeysInside(event: Event): void {
 }
 
 export class SplineLabElement extends HTMLElement {
-  static readonly observedAttributes: readonly string[] = [...SETTING_NAMES, LOCKED_ATTRIBUTE, LANGUAGE_ATTRIBUTE];
+  static readonly observedAttributes: readonly string[] = [...SETTING_NAMES, ...MOUNT_ATTRIBUTES];
 
   readonly #container: HTMLElement;
   #lab: SplineLab | null = null;
@@ -65,8 +128,15 @@ export class SplineLabElement extends HTMLElement {
   #connection = 0;
   /** Attributes changed since the state last took them (applied together in a microtask). */
   readonly #changed = new Set<string>();
-  /** The state the element had when it left the document (null before it first mounted). */
+  /** The state the element had when it left the document, or that the page set before it mounted (else null). */
   #kept: EditorState | null = null;
+  /** The settings last sent in a change event or set by the page, as JSON: what a settled edit is compared with. */
+  #reported = '';
+  /** The timer of the edit's settling (null when none is waiting). */
+  #settling: ReturnType<typeof setTimeout> | null = null;
+  #unsubscribe: (() => void) | null = null;
+  /** Whether a pointer is pressed inside the element (a drag): an edit settles only after it is released. */
+  #pressing = false;
 
   constructor() {
     super();
@@ -77,11 +147,50 @@ export class SplineLabElement extends HTMLElement {
     this.#container.setAttribute('role', 'region');
     shadow.append(this.#container);
     shadow.addEventListener('keydown', keepKeysInside);
+    shadow.addEventListener('pointerdown', () => {
+      this.#pressing = true;
+    });
+    for (const released of ['pointerup', 'pointercancel'] as const) {
+      shadow.addEventListener(released, () => {
+        this.#pressing = false;
+        this.#settleLater();
+      });
+    }
   }
 
-  /** The element's mounted app (null until the core has loaded, and after disconnection). */
+  /**
+   * The element's mounted app (null until the core has loaded, and after disconnection). While an
+   * exercise is in it, null too: its state and solution hold the answer key and the hidden
+   * settings (the dev server's and the tests' builds keep it, test-hook.ts).
+   * @internal the app's own state and frames, for the repository's tests: not in the package's declarations
+   */
   get lab(): SplineLab | null {
+    if (this.#lab === null || (this.#lab.store.state.exercise !== null && !hooksInstalled())) return null;
     return this.#lab;
+  }
+
+  /**
+   * The curve's settings, or null before the core has loaded and while an exercise is open.
+   * Setting it applies the settings given (the others keep their values), validated as a link's:
+   * a value refused throws an Error whose message names it, and nothing changes.
+   */
+  get state(): SplineLabSettings | null {
+    const state = this.#lab?.store.state ?? null;
+    return state === null || exerciseIsOpen(state.exercise) ? null : traitsOf(state);
+  }
+
+  set state(settings: Partial<SplineLabSettings>) {
+    const t = this.#translator();
+    const current = this.#lab?.store.state ?? this.#kept ?? this.#attributeState();
+    if (exerciseIsOpen(current.exercise)) throw new Error(t('element.settingsDuringExercise'));
+    const result = applyTraits(current, settings);
+    if (!result.ok) throw new Error(t('element.settingsRejected', { reason: result.reason }));
+    if (this.#lab === null) {
+      this.#kept = result.state; // mounted with it
+      return;
+    }
+    this.#lab.store.update(() => result.state);
+    this.#reported = reportedSettings(this.#lab.store.state);
   }
 
   connectedCallback(): void {
@@ -95,10 +204,7 @@ export class SplineLabElement extends HTMLElement {
           if (this.#changed.size > 0) this.#applyChanges();
           return;
         }
-        const result = this.#decodeAll();
-        const t = this.#translator();
-        if (!result.ok) showNotice(t, this.#container, t('element.attributesRejected', { reason: result.reason }));
-        this.#mount(result.ok ? result.state : DEFAULT_STATE, core);
+        this.#mount(this.#attributeState(true), core);
       },
       (cause: unknown) => {
         if (connection !== this.#connection) return;
@@ -121,8 +227,7 @@ export class SplineLabElement extends HTMLElement {
   disconnectedCallback(): void {
     this.#connection++;
     if (this.#lab !== null) this.#kept = this.#lab.store.state;
-    this.#lab?.destroy();
-    this.#lab = null;
+    this.#unmount();
   }
 
   attributeChangedCallback(name: string, previous: string | null, value: string | null): void {
@@ -138,20 +243,75 @@ export class SplineLabElement extends HTMLElement {
 
   #mount(state: EditorState, core: SplineCore): void {
     this.#core = core;
-    const addresses = { page: APP_DIRECTORY.href, appDirectory: APP_DIRECTORY.href };
-    this.#lab = mountSplineLab(this.#container, {
+    this.#showSideColumn();
+    const addresses = { page: APP_DIRECTORY?.href ?? document.baseURI, appDirectory: APP_DIRECTORY?.href ?? null };
+    const lab = mountSplineLab(this.#container, {
       core,
       state,
       views: APP_VIEWS,
       locked: this.hasAttribute(LOCKED_ATTRIBUTE),
+      welcome: welcomeAllowed(this.getAttribute(WELCOME_ATTRIBUTE)),
       addresses,
       language: this.#translator().language,
     });
+    this.#lab = lab;
+    this.#reported = reportedSettings(lab.store.state);
+    this.#unsubscribe = lab.store.subscribe(() => this.#settleLater());
+  }
+
+  /** (Re)starts the wait after which the edit has settled. */
+  #settleLater(): void {
+    if (this.#lab === null) return;
+    if (this.#settling !== null) clearTimeout(this.#settling);
+    this.#settling = setTimeout(() => this.#settled(), CHANGE_SETTLE_MS);
+  }
+
+  /** Takes the app down (its frame loop, its views, a settling edit's timer). */
+  #unmount(): void {
+    if (this.#settling !== null) clearTimeout(this.#settling);
+    this.#settling = null;
+    this.#unsubscribe?.();
+    this.#unsubscribe = null;
+    this.#lab?.destroy();
+    this.#lab = null;
+  }
+
+  /** An edit has settled: sends `spline-lab:change` if the settings differ from those last reported, unless an exercise is open. */
+  #settled(): void {
+    this.#settling = null;
+    if (this.#pressing) return; // the release starts the wait again
+    const state = this.#lab?.store.state;
+    if (state === undefined || exerciseIsOpen(state.exercise)) return;
+    const reported = reportedSettings(state);
+    if (reported === this.#reported) return;
+    this.#reported = reported;
+    const detail: SplineLabChange = { settings: traitsOf(state) };
+    this.dispatchEvent(new CustomEvent(CHANGE_EVENT_TYPE, { detail, bubbles: true, composed: true }));
+  }
+
+  /**
+   * `panels=""` (the attribute given, and empty) asks for the canvas alone, as on a slide: the app
+   * is laid out without its side column (app/layout.css, data-side="none"). A student who closes
+   * every panel of an element without it keeps the column and its headings.
+   */
+  #showSideColumn(): void {
+    const none = this.getAttribute(PANELS_ATTRIBUTE)?.trim() === '';
+    if (none) this.#container.dataset.side = NO_SIDE_COLUMN;
+    else delete this.#container.dataset.side;
   }
 
   /** The words of the element's language: its `lang` attribute's, else the browser's. */
   #translator(): Translator {
     return translatorFor(languageFor(this.getAttribute(LANGUAGE_ATTRIBUTE)));
+  }
+
+  /** The state the attributes describe; the default state if they cannot be read (named in a notice when `notify`). */
+  #attributeState(notify = false): EditorState {
+    const result = this.#decodeAll();
+    if (result.ok) return result.state;
+    const t = this.#translator();
+    if (notify) showNotice(t, this.#container, t('element.attributesRejected', { reason: result.reason }));
+    return DEFAULT_STATE;
   }
 
   /** The state the attributes describe, on the default state. */
@@ -176,7 +336,7 @@ export class SplineLabElement extends HTMLElement {
     const changed = [...this.#changed];
     this.#changed.clear();
     let state = lab.store.state;
-    const settings = changed.filter((name) => name !== LOCKED_ATTRIBUTE && name !== LANGUAGE_ATTRIBUTE);
+    const settings = changed.filter((name) => !MOUNT_ATTRIBUTES.includes(name));
     if (settings.length > 0) {
       const removed = settings.some((name) => !this.hasAttribute(name));
       const result = removed ? this.#decodeAll() : decodeSettings(this.#settings(settings), state);
@@ -186,12 +346,14 @@ export class SplineLabElement extends HTMLElement {
         showNotice(t, this.#container, t('element.newAttributesRejected', { reason: result.reason }));
       }
     }
-    if (changed.includes(LOCKED_ATTRIBUTE) || changed.includes(LANGUAGE_ATTRIBUTE)) {
-      // `locked` and `lang` are fixed when the app is mounted: mount it again around the state.
-      lab.destroy();
+    if (changed.includes(PANELS_ATTRIBUTE)) this.#showSideColumn();
+    if (changed.some((name) => MOUNT_ATTRIBUTES.includes(name))) {
+      // `locked`, `lang` and `welcome` are fixed when the app is mounted: mount it again around the state.
+      this.#unmount();
       this.#mount(state, core);
     } else if (state !== lab.store.state) {
       lab.store.update(() => state);
+      this.#reported = reportedSettings(lab.store.state);
     }
   }
 }
@@ -199,6 +361,11 @@ export class SplineLabElement extends HTMLElement {
 declare global {
   interface HTMLElementTagNameMap {
     'spline-lab': SplineLabElement;
+  }
+  /** The element's events, so that `addEventListener('spline-lab:result', (event) => event.detail…)` is typed. */
+  interface HTMLElementEventMap {
+    'spline-lab:change': CustomEvent<SplineLabChange>;
+    'spline-lab:result': CustomEvent<ExerciseResult>;
   }
 }
 

@@ -37,6 +37,7 @@ export const en = {
   'input.knotShapesNotList': '"knotShapes" must be a list with one entry per point.',
   'input.tooManyKnotShapes': 'There are {got} knot shapes for {count} points; give at most one per point.',
   'input.knotShapeNotObject': 'The knot shape of u{knot} must be an object with tension, continuity and bias.',
+  'input.endSlopesNotPairs': 'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -44,6 +45,17 @@ export const en = {
   'accuracy.noDigit': 'not even the first significant digit',
   'accuracy.digits.one': 'only about {digits} significant digit',
   'accuracy.digits.other': 'only about {digits} significant digits',
+
+  // cli/solve.ts: what a case of npm run solve refuses beside the core's input
+  'cli.caseNotObject': 'A case must be a JSON object with "points" and "method".',
+  'cli.caseNeedsPoints': 'A case needs "points", a list of [x, y] pairs.',
+  'cli.nameNotText': '"name" must be a text.',
+  'cli.additionNotBoolean': '{name} must be true or false.',
+  'cli.unknownField': 'A case has no field {name} (its fields: {known}).',
+  'cli.unknownFieldNear': 'A case has no field {name}: did you mean "{nearest}"?',
+  'cli.perKnotListNotKochanekBartels':
+    '{name} is a list, one value per point, only for "kochanek-bartels": give one number for this method.',
+  'cli.perKnotCount': '{name} has {got} values for {count} points: give one per point, or one number for every knot.',
 
   // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'This curve needs at least {needed} points; it has {got}.',
@@ -60,6 +72,7 @@ export const en = {
   'error.knots-too-close':
     'Knots u{index} and u{next} are too close together to compute with, compared with the other knot gaps: move them apart.',
   'error.points-too-close': 'Points P{index} and P{next} are too close together to compute with: move them apart or use uniform knots.',
+  'error.x-too-close': 'Points P{index} and P{next} have x values too close together to compute with: move them apart, left or right.',
   'error.overflow': 'The numbers are too large to compute with: scale the points down.',
   'error.target-out-of-range': 'The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).',
   'error.target-not-in-method':
@@ -126,6 +139,7 @@ export const en = {
   'url.checkMismatch':
     'The link is incomplete or was changed after it was made (its check does not match). Copy the whole link again, or remove "check=…" to use a hand-edited link.',
   'url.unknownSetting': 'Spline Lab has no setting {name} (known: {known}).',
+  'url.unknownSettingNear': 'Spline Lab has no setting {name}: did you mean "{nearest}"?',
   'url.settingTwice': 'The setting {name} is given twice.',
   'url.settingTooLong': 'The setting {name} is too long ({length} characters; at most {max}).',
   'url.shape.open': '{count} points',
@@ -168,6 +182,8 @@ export const en = {
   'notice.linkUnread': 'This link could not be opened. {reason} The curve is unchanged.',
   'notice.openSaved': 'Open my saved curve',
   'notice.dismiss': 'Dismiss',
+  'notice.storageRefused':
+    'This curve could not be kept: the browser refused to store it (its storage is full or blocked). The curves kept before are unchanged; copy the link to keep this one.',
 
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} needs a number, so it was not changed.',
@@ -178,6 +194,9 @@ export const en = {
   'element.attributesRejected': "This <spline-lab> element's attributes could not be read. {reason} The default curve is shown instead.",
   'element.newAttributesRejected': "This <spline-lab> element's new attributes could not be read. {reason} The curve is unchanged.",
   'element.coreDidNotLoad': 'Spline Lab could not start: its WebAssembly module did not load ({reason}).',
+  'element.settingsRejected': 'The settings given to this <spline-lab> element could not be applied. {reason} The curve is unchanged.',
+  'element.settingsDuringExercise':
+    'This <spline-lab> element holds an open exercise: its settings can be neither read nor set until the exercise is over.',
 
   // views/canvas: the canvas, its tools and messages
   'canvas.label': 'Spline canvas',
@@ -191,6 +210,7 @@ export const en = {
   'canvas.tangentLegend':
     'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.',
   'canvas.endSlopeLegend': 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.',
+  'canvas.comparedWarning': 'The compared curve: {warning}',
   'canvas.lastValidShown': 'The last valid curve is shown, dashed.',
   'canvas.noCurveYet': 'No curve can be drawn through these points yet.',
   'canvas.selected': '{point} of {count} selected, at x {x}, y {y}.',
@@ -238,6 +258,7 @@ export const en = {
   'controls.bias': 'Bias b',
   'controls.cardinalPreset': 'Cardinal (c = b = 0)',
   'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
+  'controls.settings': 'Settings',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Overshoot at a step',
@@ -270,6 +291,7 @@ export const en = {
   'slopeInspector.catmullRom': 'Catmull-Rom',
   'slopeInspector.chord': 'chord',
   'slopeInspector.slope': 'this curve',
+  'insight.overlays': 'Overlays',
   'insight.comb': 'Curvature comb',
   'insight.combHint': 'Teeth along the normal, as long as the curvature',
   'insight.locality': 'Locality',
@@ -418,7 +440,7 @@ export const en = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'cubic Hermite splines, step by step',
   'welcome.help':
-    'Double click (or double tap) the canvas to add a point, and drag a point to move it. The green segments through the points are the tangent handles, the Bézier control points of the curve; with clamped ends, the diamonds set the end slopes. Keyboard: Tab to the canvas, then ] and [ pick a point and the arrow keys move it.',
+    'Double click (or double tap) to add a point, drag a point to move it; keyboard: Tab to the canvas, then ] and [ pick a point and the arrows move it.',
   'welcome.dismiss': 'Got it',
   'welcome.dismissLabel': 'Got it: hide this help',
 
@@ -440,6 +462,19 @@ export const en = {
   'plots.speed': 'the speed |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
+  // views/export/my-curves-section.ts and app/my-curves.ts: the student's own curves
+  'curves.title': 'My curves',
+  'curves.defaultName': 'Curve {number}',
+  'curves.otherTabName': '{name} (other tab)',
+  'curves.editing': 'Your edits are kept in “{name}”.',
+  'curves.notKept': 'This curve is not one of yours: edit it to keep it as a new curve.',
+  'curves.none': 'No curve kept yet: the curve you edit is kept here.',
+  'curves.nameLabel': 'Name of {name}',
+  'curves.open': 'Open',
+  'curves.openLabel': 'Open {name}',
+  'curves.delete': 'Delete',
+  'curves.deleteLabel': 'Delete {name}',
+  'curves.confirmDelete': 'Delete “{name}”? It cannot be brought back.',
   'share.title': 'Share and export',
   'share.shareTitle': 'Share this state',
   'share.copyLink': 'Copy link',
@@ -701,6 +736,8 @@ export const en = {
   'exercise.offMany': 'Not right yet: {wrong} are off.',
   'exercise.oneNumber': 'This answer is one number; {got} were given.',
   'exercise.rowNumbers': 'This answer needs {count} numbers ({names}); {got} were given.',
+  'exercise.list.next': '{first}, {next}',
+  'exercise.list.last': '{first} and {next}',
   'exercise.yourAnswer': 'Your answer',
   'exercise.number': 'Number {index}',
   'exercise.notFinite': '{label} is not a finite number.',
@@ -716,7 +753,7 @@ export const en = {
     'm_i = (v_{i-1} + v_i)/2 with v_i = (x_{i+1} - x_i)/h_i; at the ends of an open curve m_0 = v_0 and m_{n-1} = v_{n-2}.',
   'exercise.formula.knot': 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or + |P_{i+1} - P_i|^α (centripetal).',
   'exercise.formula.systemRow':
-    'Row i: h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i); rows 0 and n-1 follow the end condition.',
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i); rows 0 and n-1 follow the end condition.',
   'exercise.formula.pivot': 'w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.upperPrime': 'c′_i = c_i / w_i, with w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, with w_i = b_i - a_i c′_{i-1}.',
@@ -725,20 +762,66 @@ export const en = {
   // The slips the core recognises (crates/spline-exercises/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'This is the value of the other one of a2 and a3: the two are swapped.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.difference-reversed':
+    'The difference of the two points is the wrong way round: x_i - x_{i+1} where the formula has x_{i+1} - x_i, or the other way.',
+  'exercise.slipHint.difference-reversed':
+    'a2 starts with 3(x_{i+1} - x_i) and a3 with 2(x_i - x_{i+1}): the next point first in a2, this one first in a3.',
   'exercise.slip.knot-gaps-left-out':
     'This is what the uniform formula gives: the knot gaps h_i were left out, but these knots are not uniform.',
   'exercise.slipHint.knot-gaps-left-out': 'Put h_i = u_{i+1} - u_i back into the formula wherever the uniform case has a 1.',
+  'exercise.slip.swapped-a2-a3-sign-flipped':
+    'This is the other one of a2 and a3 with its sign flipped: the two are swapped, and a sign too.',
+  'exercise.slipHint.swapped-a2-a3-sign-flipped':
+    'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i and a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.tension-factor-left-out': 'This is the Catmull-Rom slope: the factor (1 - c) of the tension is left out.',
+  'exercise.slipHint.tension-factor-left-out': 'The cardinal slope is (1 - c) times the Catmull-Rom slope.',
   'exercise.slip.plain-average':
     'This is the plain average of the two secant slopes; the cardinal slope weights each one by the opposite interval.',
   'exercise.slipHint.plain-average':
     'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.',
+  'exercise.slip.same-interval-average':
+    'This weights each secant slope by its own interval, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}); on these knots the intervals on both sides differ, so that is another average.',
+  'exercise.slipHint.same-interval-average':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.',
+  'exercise.slip.opposite-interval-average':
+    'This weights each secant slope by the opposite interval, as Catmull-Rom does; finite differences take the plain average.',
+  'exercise.slipHint.opposite-interval-average':
+    'm_i = (v_{i-1} + v_i)/2, the plain average of the two secant slopes v_i = (x_{i+1} - x_i)/h_i.',
+  'exercise.slip.finite-difference-slope':
+    'This is the finite-difference slope (the plain average at full length); the cardinal slope weights each secant by the opposite interval and multiplies by (1 - c).',
+  'exercise.slipHint.finite-difference-slope':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i): v_{i-1} is weighted by h_i, v_i by h_{i-1}.',
+  'exercise.slip.average-not-divided': 'The sum of the two weighted secant slopes is not divided: the average is missing its denominator.',
+  'exercise.slipHint.average-not-divided': 'Divide by 2 for the plain average (v_{i-1} + v_i)/2, or by h_{i-1} + h_i for the weighted one.',
   'exercise.slip.uniform-knots': "These are uniform knots (u_i = i); this curve's knots add up the distances between the points.",
   'exercise.slipHint.uniform-knots': 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or its power α (centripetal).',
+  'exercise.slip.chordal-for-centripetal': 'This is the chordal sum of the distances; centripetal knots add up their square roots.',
+  'exercise.slipHint.chordal-for-centripetal': 'u_{i+1} = u_i + |P_{i+1} - P_i|^α with α = 1/2: the square root of each distance.',
+  'exercise.slip.centripetal-for-chordal':
+    'This adds up the square roots of the distances, as centripetal knots do; chordal knots add up the distances themselves.',
+  'exercise.slipHint.centripetal-for-chordal': 'u_{i+1} = u_i + |P_{i+1} - P_i|: the distances themselves.',
+  'exercise.slip.distance-not-rooted': 'This adds up squared distances: the square root of Δx² + Δy² is left out.',
+  'exercise.slipHint.distance-not-rooted': '|P_{i+1} - P_i| = √(Δx² + Δy²).',
+  'exercise.slip.step-not-summed': 'This is the last step alone: u_i is u_{i-1} plus that step, the sum of every step from P_0.',
+  'exercise.slipHint.step-not-summed': 'u_0 = 0 and u_{i+1} = u_i + |P_{i+1} - P_i| (chordal), or its power α (centripetal).',
   'exercise.slip.natural-end-row': "This is the natural end's row; this end is clamped, so its row fixes the slope.",
-  'exercise.slipHint.natural-end-row': "A clamped end's row is 1 · m_0 = s_0 (and 1 · m_{n-1} = s_1 at the other end).",
+  'exercise.slipHint.natural-end-row': "A clamped end's row is 1 · x′_0 = s_0 (and 1 · x′_{n-1} = s_1 at the other end).",
+  'exercise.slip.gaps-swapped': 'h_i and h_{i-1} are swapped: in row i, h_i multiplies x′_{i-1} and h_{i-1} multiplies x′_{i+1}.',
+  'exercise.slipHint.gaps-swapped': 'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.lower-upper-swapped': 'The entries left and right of the diagonal are swapped.',
+  'exercise.slipHint.lower-upper-swapped':
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.factor-three-left-out': 'd_i is missing its factor 3.',
+  'exercise.slipHint.factor-three-left-out':
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.gaps-swapped-sign-flipped': 'h_i and h_{i-1} are swapped, and the sign of d_i is flipped.',
+  'exercise.slipHint.gaps-swapped-sign-flipped':
+    'Row i: h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
   'exercise.slip.diagonal-instead-of-pivot': 'This divides by the diagonal entry b_i; the forward sweep divides by the pivot w_i.',
   'exercise.slipHint.diagonal-instead-of-pivot':
-    "First w_i = b_i - a_i c'_{i-1}, then c'_i = c_i / w_i and d'_i = (d_i - a_i d'_{i-1}) / w_i.",
+    'First w_i = b_i - a_i c′_{i-1}, then c′_i = c_i / w_i and d′_i = (d_i - a_i d′_{i-1}) / w_i.',
+  'exercise.slip.division-left-out': 'This is not divided by the pivot w_i.',
+  'exercise.slipHint.division-left-out': 'First w_i = b_i - a_i c′_{i-1}, then c′_i = c_i / w_i and d′_i = (d_i - a_i d′_{i-1}) / w_i.',
   'exercise.slip.sign-flipped': 'A sign is flipped: the value is right up to its sign, or a minus became a plus.',
   'exercise.slipHint.sign-flipped': 'Check the order of each difference (x_{i+1} - x_i, not x_i - x_{i+1}) and each minus of the formula.',
   'exercise.slip.off-by-one': 'This is the value one interval, knot or row over: check the index.',
@@ -771,13 +854,20 @@ export const en = {
   'exercise.slipHint.tension-too-high':
     "The tangents are (1 - c) times Catmull-Rom's: the lower c, the wider the curve swings around the points.",
   'exercise.slip.local-versus-c2':
-    'A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous, and its curve swings more widely between far-apart points.',
+    'A local method (finite differences, cardinal) makes x″ jump at the knots; the natural family keeps x″ continuous.',
   'exercise.slipHint.local-versus-c2':
-    'Look at how the curve bends through each point: a sudden change of bending at a point means a local method.',
+    "The Description gives x″ and y″ from both sides of each knot: a local method's jump there, a C² spline's agree.",
   'exercise.slip.average-versus-cardinal':
     'Finite differences take the plain average of the two secant slopes at full length; the cardinal slope weights each secant by the opposite interval and shortens it by (1 - c).',
   'exercise.slipHint.average-versus-cardinal':
-    'On uniform knots finite differences and Catmull-Rom (c = 0) coincide; look at the length of the tangents at the points.',
+    'Look at the length of the tangents at the points, and at the direction of the curve where a short interval meets a long one.',
+  'exercise.slip.average-versus-catmull-rom':
+    'Finite differences take the plain average of the two secant slopes; Catmull-Rom weights each secant by the opposite interval, and these knots are not evenly spaced.',
+  'exercise.slipHint.average-versus-catmull-rom':
+    "Look at the direction of the curve where a short interval meets a long one: Catmull-Rom weights the short side's secant by the long interval, finite differences take both alike.",
+  'exercise.slip.tension-shortens-tangents':
+    'On these evenly spaced knots finite differences make the Catmull-Rom curve; a cardinal spline with c > 0 shortens every tangent by (1 - c).',
+  'exercise.slipHint.tension-shortens-tangents': 'Look at the length of the tangents at the points: the shorter they are, the higher c.',
   'exercise.goal.pass-through.off': 'The curve passes {off} from the target {target}; it must come within {tolerance}.',
   'exercise.goal.pass-through.met': 'Done: the curve passes {off} from the target {target}, within {tolerance}.',
   'exercise.goal.pass-through.hint':
@@ -825,7 +915,7 @@ export const en = {
   'exercise.prompt.slope': 'Give the {axis} component of the slope m_{{knot}} of this {curve} curve, by its formula.',
   'exercise.prompt.knot': "Give the knot u_{{index}} of this curve's {knots} knots (u_{0} = 0).",
   'exercise.prompt.systemRow':
-    'Fill row {row} of the system A m = d of this {curve} (the {axis} coordinate for d_{{row}}): the entry left of the diagonal, the diagonal, the entry right of it, and d_{{row}}.',
+    'Fill row {row} of the system A x′ = d of this {curve} (the {axis} coordinate for d_{{row}}): the entry left of the diagonal, the diagonal, the entry right of it, and d_{{row}}.',
   'exercise.prompt.thomas': 'Give {quantity} of the Thomas algorithm, on the system of this {curve}.',
   'exercise.prompt.thomasAxis': 'Give {quantity} (the {axis} coordinate) of the Thomas algorithm, on the system of this {curve}.',
   'exercise.thomas.pivot': 'the pivot w_{{row}} of the forward sweep',
@@ -868,6 +958,9 @@ export const en = {
   'exercise.editable.points':
     'Only the points move (drag them, or select one and use the arrow keys) until you are done; then press Check.',
   'exercise.editable.tension': 'Only the tension c changes (the slider above the canvas) until you are done; then press Check.',
+  'exercise.fixedPoints.tension':
+    'The points stay where they are: this exercise asks you to set the tension c only (the slider above the canvas).',
+  'exercise.fixedPoints.other': 'The points stay where they are until the exercise is done: it is graded on this curve.',
   'exercise.checkCurve': 'Check the curve',
   'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
   'exercise.solution.points': 'One way to meet it: move {point} to {position}.',
@@ -889,6 +982,10 @@ export const en = {
   'shareExercise.element': 'Element',
   'shareExercise.badAttempts': 'Allow a whole number of attempts from 1 to {max}.',
   'shareExercise.target': 'Target (interval, knot or row, from 0)',
+  'shareExercise.slipsTitle': 'The usual wrong answers it recognises (docs/SLIPS.md gives their formulas):',
+  'shareExercise.slip': '{values}: {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice}: {sentence} ({code})',
+  'shareExercise.noSlips': 'None: its sentence says how far the curve is from the goal.',
   'shareExercise.targetNote':
     'Leave it empty for the one the seed draws; the value asked (which coefficient, which Thomas value) stays the seed’s.',
 
@@ -913,6 +1010,7 @@ export const en = {
   'description.noOvershoot': 'No interval overshoots its two points.',
   'description.corners.one': '{count} knot is only C1: x″ or y″ jumps there.',
   'description.corners.other': '{count} knots are only C1: x″ or y″ jumps there.',
+  'description.secondEvidence': 'Each knot gives x″ and y″ from both sides.',
   'description.loops.one': 'The curve crosses itself once.',
   'description.loops.other': 'The curve crosses itself {count} times.',
   'description.loops.more': 'The curve crosses itself more than {count} times.',
@@ -947,6 +1045,7 @@ export const en = {
   'description.inflection': 'inflection of {axis} ({axis}″ = 0): {axis} = {value} at ū = {ubar}',
   'description.overshoot.above': 'overshoots: {axis} reaches {value}, {beyond} above its two points',
   'description.overshoot.below': 'overshoots: {axis} reaches {value}, {beyond} below its two points',
+  'description.overshoot.both': 'overshoots: {axis} reaches {low}, {below} below its two points, and {high}, {above} above them',
   'description.overshootsShort': 'overshoots in {axes}',
   'description.cusp': 'cusp (P′ = 0) at ū = {ubar}, at {position}',
   'description.crossing': 'crosses {other} at ū = {ubar}, at {position}',
@@ -956,6 +1055,7 @@ export const en = {
   'description.slope': 'slope dP/du = {slope}',
   'description.smoothJoint': 'C2: x″ = {x} and y″ = {y} from both sides',
   'description.secondJump': '{axis}″ jumps by {jump}: {left} from the left, {right} from the right',
+  'description.secondSides': '{axis}″ = {left} from the left and {right} from the right: a jump of {jump}',
   'description.secondAgrees': '{axis}″ = {value} from both sides',
   'description.moved': '{point} moved to {position}',
   'description.added': '{point} added at {position}',

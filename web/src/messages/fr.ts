@@ -40,6 +40,7 @@ export const fr = {
   'input.knotShapesNotList': '« knotShapes » doit être une liste avec une entrée par point.',
   'input.tooManyKnotShapes': 'Il y a {got} formes de nœuds pour {count} points ; donnez-en au plus une par point.',
   'input.knotShapeNotObject': 'La forme du nœud u{knot} doit être un objet avec tension, continuity et bias.',
+  'input.endSlopesNotPairs': 'Les pentes aux bords doivent être deux paires [x, y] : la pente au premier nœud et au dernier.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -47,6 +48,17 @@ export const fr = {
   'accuracy.noDigit': 'pas même le premier chiffre significatif',
   'accuracy.digits.one': 'environ {digits} chiffre significatif',
   'accuracy.digits.other': 'environ {digits} chiffres significatifs',
+
+  // cli/solve.ts : ce qu'un cas de npm run solve refuse en plus de l'entrée du cœur
+  'cli.caseNotObject': 'Un cas doit être un objet JSON avec "points" et "method".',
+  'cli.caseNeedsPoints': 'Un cas demande "points", une liste de paires [x, y].',
+  'cli.nameNotText': '"name" doit être un texte.',
+  'cli.additionNotBoolean': '{name} doit valoir true ou false.',
+  'cli.unknownField': 'Un cas n’a pas de champ {name} (ses champs : {known}).',
+  'cli.unknownFieldNear': 'Un cas n’a pas de champ {name} : vouliez-vous dire "{nearest}" ?',
+  'cli.perKnotListNotKochanekBartels':
+    '{name} n’est une liste, une valeur par point, que pour "kochanek-bartels" : donnez un seul nombre pour cette méthode.',
+  'cli.perKnotCount': '{name} a {got} valeurs pour {count} points : donnez-en une par point, ou un seul nombre pour tous les nœuds.',
 
   // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'Cette courbe demande au moins {needed} points ; elle en a {got}.',
@@ -64,6 +76,8 @@ export const fr = {
     'Les nœuds u{index} et u{next} sont trop proches l’un de l’autre pour le calcul, comparés aux autres écarts : éloignez-les.',
   'error.points-too-close':
     'Les points P{index} et P{next} sont trop proches l’un de l’autre pour le calcul : éloignez-les ou prenez des nœuds uniformes.',
+  'error.x-too-close':
+    'Les points P{index} et P{next} ont des x trop proches l’un de l’autre pour le calcul : éloignez-les, vers la gauche ou la droite.',
   'error.overflow': 'Les nombres sont trop grands pour le calcul : réduisez l’échelle des points.',
   'error.target-out-of-range':
     'L’exercice demande la valeur numéro {index}, mais cette courbe n’en a que {got} (numérotées à partir de 0).',
@@ -133,6 +147,7 @@ export const fr = {
   'url.checkMismatch':
     'Le lien est incomplet ou a été modifié après sa création (sa somme de contrôle ne correspond pas). Copiez de nouveau le lien en entier, ou retirez « check=… » pour utiliser un lien modifié à la main.',
   'url.unknownSetting': 'Spline Lab n’a pas de réglage {name} (réglages connus : {known}).',
+  'url.unknownSettingNear': 'Spline Lab n’a pas de réglage {name} : vouliez-vous dire "{nearest}" ?',
   'url.settingTwice': 'Le réglage {name} est donné deux fois.',
   'url.settingTooLong': 'Le réglage {name} est trop long ({length} caractères ; au plus {max}).',
   'url.shape.open': '{count} points',
@@ -176,6 +191,8 @@ export const fr = {
   'notice.linkUnread': 'Ce lien n’a pas pu être ouvert. {reason} La courbe n’a pas changé.',
   'notice.openSaved': 'Ouvrir ma courbe enregistrée',
   'notice.dismiss': 'Fermer',
+  'notice.storageRefused':
+    'Cette courbe n’a pas pu être gardée : le navigateur a refusé de l’enregistrer (son stockage est plein ou bloqué). Les courbes gardées avant sont intactes ; copiez le lien pour garder celle-ci.',
 
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} demande un nombre : la valeur n’a pas été changée.',
@@ -188,6 +205,10 @@ export const fr = {
   'element.newAttributesRejected':
     'Les nouveaux attributs de cet élément <spline-lab> n’ont pas pu être lus. {reason} La courbe n’a pas changé.',
   'element.coreDidNotLoad': 'Spline Lab n’a pas pu démarrer : son module WebAssembly ne s’est pas chargé ({reason}).',
+  'element.settingsRejected':
+    'Les réglages donnés à cet élément <spline-lab> n’ont pas pu être appliqués. {reason} La courbe est inchangée.',
+  'element.settingsDuringExercise':
+    'Cet élément <spline-lab> contient un exercice en cours : ses réglages ne peuvent être ni lus ni changés avant la fin de l’exercice.',
 
   // views/canvas: the canvas, its tools and messages
   'canvas.label': 'Zone de tracé de la spline',
@@ -202,6 +223,7 @@ export const fr = {
     'Poignées des tangentes : le segment de P − h·m/3 à P + h·m/3 en chaque nœud (m = dP/du, h l’intervalle voisin), ce sont les points de contrôle de Bézier de la courbe.',
   'canvas.endSlopeLegend':
     'Losanges : les pentes imposées aux bords s₀ et s₁, en P + h·s/3 ; faites-les glisser, ou tapez s dans le tableau des points.',
+  'canvas.comparedWarning': 'La courbe comparée : {warning}',
   'canvas.lastValidShown': 'La dernière courbe valide est affichée en pointillés.',
   'canvas.noCurveYet': 'Aucune courbe ne peut encore passer par ces points.',
   'canvas.selected': '{point} sélectionné sur {count}, en x = {x}, y = {y}.',
@@ -250,6 +272,7 @@ export const fr = {
   'controls.bias': 'Biais b',
   'controls.cardinalPreset': 'Cardinale (c = b = 0)',
   'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
+  'controls.settings': 'Réglages',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Dépassement à une marche',
@@ -283,6 +306,7 @@ export const fr = {
   'slopeInspector.catmullRom': 'Catmull-Rom',
   'slopeInspector.chord': 'corde',
   'slopeInspector.slope': 'cette courbe',
+  'insight.overlays': 'Superpositions',
   'insight.comb': 'Peigne de courbure',
   'insight.combHint': 'Des dents le long de la normale, aussi longues que la courbure',
   'insight.locality': 'Localité',
@@ -436,7 +460,7 @@ export const fr = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'splines cubiques de Hermite, pas à pas',
   'welcome.help':
-    'Double-cliquez (ou touchez deux fois) la zone de tracé pour ajouter un point, et faites glisser un point pour le déplacer. Les segments verts qui passent par les points sont les poignées des tangentes, les points de contrôle de Bézier de la courbe ; avec des pentes imposées aux bords, les losanges règlent ces pentes. Au clavier : Tab jusqu’à la zone de tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
+    'Double-cliquez (ou touchez deux fois) pour ajouter un point, faites glisser un point pour le déplacer ; au clavier : Tab jusqu’au tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
   'welcome.dismiss': 'Compris',
   'welcome.dismissLabel': 'Compris : masquer cette aide',
 
@@ -458,6 +482,19 @@ export const fr = {
   'plots.speed': 'la vitesse |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
+  // views/export/my-curves-section.ts et app/my-curves.ts : les courbes de l'élève
+  'curves.title': 'Mes courbes',
+  'curves.defaultName': 'Courbe {number}',
+  'curves.otherTabName': '{name} (autre onglet)',
+  'curves.editing': 'Vos modifications sont gardées dans « {name} ».',
+  'curves.notKept': 'Cette courbe n’est pas à vous : modifiez-la pour la garder comme nouvelle courbe.',
+  'curves.none': 'Aucune courbe gardée : la courbe que vous modifiez sera gardée ici.',
+  'curves.nameLabel': 'Nom de {name}',
+  'curves.open': 'Ouvrir',
+  'curves.openLabel': 'Ouvrir {name}',
+  'curves.delete': 'Supprimer',
+  'curves.deleteLabel': 'Supprimer {name}',
+  'curves.confirmDelete': 'Supprimer « {name} » ? Elle ne pourra pas être récupérée.',
   'share.title': 'Partager et exporter',
   'share.shareTitle': 'Partager cet état',
   'share.copyLink': 'Copier le lien',
@@ -725,6 +762,8 @@ export const fr = {
   'exercise.offMany': 'Pas encore juste : {wrong} sont faux.',
   'exercise.oneNumber': 'Cette réponse est un seul nombre ; il y en a {got}.',
   'exercise.rowNumbers': 'Cette réponse demande {count} nombres ({names}) ; il y en a {got}.',
+  'exercise.list.next': '{first}, {next}',
+  'exercise.list.last': '{first} et {next}',
   'exercise.yourAnswer': 'Votre réponse',
   'exercise.number': 'Le nombre {index}',
   'exercise.notFinite': '{label} n’est pas un nombre fini.',
@@ -740,7 +779,7 @@ export const fr = {
     'm_i = (v_{i-1} + v_i)/2 avec v_i = (x_{i+1} - x_i)/h_i ; aux extrémités d’une courbe ouverte, m_0 = v_0 et m_{n-1} = v_{n-2}.',
   'exercise.formula.knot': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou + |P_{i+1} - P_i|^α (centripète).',
   'exercise.formula.systemRow':
-    'Ligne i : h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i) ; les lignes 0 et n-1 suivent la condition aux bords.',
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i) ; les lignes 0 et n-1 suivent la condition aux bords.',
   'exercise.formula.pivot': 'w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.upperPrime': 'c′_i = c_i / w_i, avec w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, avec w_i = b_i - a_i c′_{i-1}.',
@@ -749,21 +788,69 @@ export const fr = {
   // The slips the core recognises (crates/spline-exercises/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'C’est la valeur de l’autre coefficient, a2 ou a3 : les deux sont inversés.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.difference-reversed':
+    'La différence des deux points est prise dans le mauvais sens : x_i - x_{i+1} là où la formule a x_{i+1} - x_i, ou l’inverse.',
+  'exercise.slipHint.difference-reversed':
+    'a2 commence par 3(x_{i+1} - x_i) et a3 par 2(x_i - x_{i+1}) : le point suivant d’abord dans a2, celui-ci d’abord dans a3.',
   'exercise.slip.knot-gaps-left-out':
     'C’est ce que donne la formule uniforme : les écarts entre nœuds h_i ont été oubliés, mais ces nœuds ne sont pas uniformes.',
   'exercise.slipHint.knot-gaps-left-out': 'Remettez h_i = u_{i+1} - u_i dans la formule partout où le cas uniforme a un 1.',
+  'exercise.slip.swapped-a2-a3-sign-flipped':
+    'C’est l’autre coefficient, a2 ou a3, avec le signe inversé : les deux sont intervertis, et un signe aussi.',
+  'exercise.slipHint.swapped-a2-a3-sign-flipped':
+    'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.tension-factor-left-out': 'C’est la pente de Catmull-Rom : le facteur (1 - c) de la tension est oublié.',
+  'exercise.slipHint.tension-factor-left-out': 'La pente cardinale vaut (1 - c) fois la pente de Catmull-Rom.',
   'exercise.slip.plain-average':
     'C’est la moyenne simple des pentes des deux sécantes ; la pente cardinale pondère chacune par l’intervalle opposé.',
   'exercise.slipHint.plain-average':
     'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.same-interval-average':
+    'Ceci pondère chaque pente de sécante par son propre intervalle, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}) ; sur ces nœuds les intervalles des deux côtés diffèrent, c’est donc une autre moyenne.',
+  'exercise.slipHint.same-interval-average':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.opposite-interval-average':
+    'Ceci pondère chaque pente de sécante par l’intervalle opposé, comme Catmull-Rom ; les différences finies prennent la moyenne simple.',
+  'exercise.slipHint.opposite-interval-average':
+    'm_i = (v_{i-1} + v_i)/2, la moyenne simple des pentes des deux sécantes v_i = (x_{i+1} - x_i)/h_i.',
+  'exercise.slip.finite-difference-slope':
+    'C’est la pente des différences finies (la moyenne simple, à pleine longueur) ; la pente cardinale pondère chaque sécante par l’intervalle opposé et multiplie par (1 - c).',
+  'exercise.slipHint.finite-difference-slope':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.average-not-divided':
+    'La somme des deux pentes de sécantes pondérées n’est pas divisée : il manque son dénominateur à la moyenne.',
+  'exercise.slipHint.average-not-divided':
+    'Divisez par 2 pour la moyenne simple (v_{i-1} + v_i)/2, ou par h_{i-1} + h_i pour la moyenne pondérée.',
   'exercise.slip.uniform-knots':
     'Ce sont des nœuds uniformes (u_i = i) ; les nœuds de cette courbe cumulent les distances entre les points.',
   'exercise.slipHint.uniform-knots': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou sa puissance α (centripète).',
+  'exercise.slip.chordal-for-centripetal': 'C’est la somme chordale des distances ; des nœuds centripètes cumulent leurs racines carrées.',
+  'exercise.slipHint.chordal-for-centripetal': 'u_{i+1} = u_i + |P_{i+1} - P_i|^α avec α = 1/2 : la racine carrée de chaque distance.',
+  'exercise.slip.centripetal-for-chordal':
+    'Ceci cumule les racines carrées des distances, comme des nœuds centripètes ; des nœuds cordaux cumulent les distances elles-mêmes.',
+  'exercise.slipHint.centripetal-for-chordal': 'u_{i+1} = u_i + |P_{i+1} - P_i| : les distances elles-mêmes.',
+  'exercise.slip.distance-not-rooted': 'Ceci cumule des distances au carré : la racine carrée de Δx² + Δy² est oubliée.',
+  'exercise.slipHint.distance-not-rooted': '|P_{i+1} - P_i| = √(Δx² + Δy²).',
+  'exercise.slip.step-not-summed': 'C’est le dernier pas seul : u_i est u_{i-1} plus ce pas, la somme de tous les pas depuis P_0.',
+  'exercise.slipHint.step-not-summed': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou sa puissance α (centripète).',
   'exercise.slip.natural-end-row': 'C’est la ligne d’un bord naturel ; ce bord a une pente imposée, sa ligne fixe donc la pente.',
-  'exercise.slipHint.natural-end-row': 'La ligne d’un bord à pente imposée est 1 · m_0 = s_0 (et 1 · m_{n-1} = s_1 à l’autre bout).',
+  'exercise.slipHint.natural-end-row': 'La ligne d’un bord à pente imposée est 1 · x′_0 = s_0 (et 1 · x′_{n-1} = s_1 à l’autre bout).',
+  'exercise.slip.gaps-swapped': 'h_i et h_{i-1} sont intervertis : dans la ligne i, h_i multiplie x′_{i-1} et h_{i-1} multiplie x′_{i+1}.',
+  'exercise.slipHint.gaps-swapped': 'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.lower-upper-swapped': 'Les coefficients à gauche et à droite de la diagonale sont intervertis.',
+  'exercise.slipHint.lower-upper-swapped':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.factor-three-left-out': 'Il manque à d_i son facteur 3.',
+  'exercise.slipHint.factor-three-left-out':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.gaps-swapped-sign-flipped': 'h_i et h_{i-1} sont intervertis, et le signe de d_i est inversé.',
+  'exercise.slipHint.gaps-swapped-sign-flipped':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
   'exercise.slip.diagonal-instead-of-pivot': 'Ceci divise par le coefficient diagonal b_i ; la descente divise par le pivot w_i.',
   'exercise.slipHint.diagonal-instead-of-pivot':
     'D’abord w_i = b_i - a_i c′_{i-1}, puis c′_i = c_i / w_i et d′_i = (d_i - a_i d′_{i-1}) / w_i.',
+  'exercise.slip.division-left-out': 'Ceci n’est pas divisé par le pivot w_i.',
+  'exercise.slipHint.division-left-out': 'D’abord w_i = b_i - a_i c′_{i-1}, puis c′_i = c_i / w_i et d′_i = (d_i - a_i d′_{i-1}) / w_i.',
   'exercise.slip.sign-flipped': 'Un signe est inversé : la valeur est juste au signe près, ou un moins est devenu un plus.',
   'exercise.slipHint.sign-flipped':
     'Vérifiez l’ordre de chaque différence (x_{i+1} - x_i, et non x_i - x_{i+1}) et chaque signe moins de la formule.',
@@ -776,11 +863,11 @@ export const fr = {
   'exercise.hint.compareCurves':
     'Comparez la courbe avec chaque proposition là où elles diffèrent le plus : près des bords, autour des intervalles courts, et dans la façon dont elle se courbe aux points.',
   'exercise.slip.ends-confused':
-    'Naturelle et not-a-knot coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; not-a-knot fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
+    'Naturelle et sans nœud (not-a-knot) coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
   'exercise.slipHint.ends-confused':
-    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (not-a-knot) ?',
+    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (sans nœud) ?',
   'exercise.slip.clamped-confused':
-    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et not-a-knot calculent leurs pentes aux bords à partir des points.',
+    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et sans nœud calculent leurs pentes aux bords à partir des points.',
   'exercise.slipHint.clamped-confused':
     'Comparez la direction de la courbe en P_0 et au dernier point avec les pentes s_0 et s_1 données pour l’encastrement.',
   'exercise.slip.chordal-centripetal':
@@ -800,13 +887,21 @@ export const fr = {
   'exercise.slipHint.tension-too-high':
     'Les tangentes valent (1 - c) fois celles de Catmull-Rom : plus c est petit, plus la courbe s’écarte autour des points.',
   'exercise.slip.local-versus-c2':
-    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue, et sa courbe s’écarte davantage entre des points éloignés.',
+    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue.',
   'exercise.slipHint.local-versus-c2':
-    'Regardez comment la courbe se courbe à chaque point : un changement brusque de courbure en un point signale une méthode locale.',
+    'La description donne x″ et y″ des deux côtés de chaque nœud : ceux d’une méthode locale y sautent, ceux d’une spline C² y coïncident.',
   'exercise.slip.average-versus-cardinal':
     'Les différences finies prennent la moyenne simple des pentes des deux sécantes, à pleine longueur ; la pente cardinale pondère chaque sécante par l’intervalle opposé et la raccourcit de (1 - c).',
   'exercise.slipHint.average-versus-cardinal':
-    'Sur des nœuds uniformes, différences finies et Catmull-Rom (c = 0) coïncident ; regardez la longueur des tangentes aux points.',
+    'Regardez la longueur des tangentes aux points, et la direction de la courbe là où un intervalle court rencontre un long.',
+  'exercise.slip.average-versus-catmull-rom':
+    'Les différences finies prennent la moyenne simple des pentes des deux sécantes ; Catmull-Rom pondère chaque sécante par l’intervalle opposé, et ces nœuds ne sont pas régulièrement espacés.',
+  'exercise.slipHint.average-versus-catmull-rom':
+    'Regardez la direction de la courbe là où un intervalle court rencontre un long : Catmull-Rom pondère la sécante du côté court par l’intervalle long, les différences finies prennent les deux à égalité.',
+  'exercise.slip.tension-shortens-tangents':
+    'Sur ces nœuds régulièrement espacés, les différences finies donnent la courbe de Catmull-Rom ; une spline cardinale avec c > 0 raccourcit chaque tangente de (1 - c).',
+  'exercise.slipHint.tension-shortens-tangents':
+    'Regardez la longueur des tangentes aux points : plus elles sont courtes, plus c est grand.',
   'exercise.goal.pass-through.off': 'La courbe passe à {off} de la cible {target} ; elle doit en passer à moins de {tolerance}.',
   'exercise.goal.pass-through.met': 'C’est fait : la courbe passe à {off} de la cible {target}, à moins de {tolerance}.',
   'exercise.goal.pass-through.hint':
@@ -858,7 +953,7 @@ export const fr = {
   'exercise.prompt.slope': 'Donnez la composante {axis} de la pente m_{{knot}} de cette {curve}, par sa formule.',
   'exercise.prompt.knot': 'Donnez le nœud u_{{index}} de cette courbe, en paramétrisation {knots} (u_{0} = 0).',
   'exercise.prompt.systemRow':
-    'Remplissez la ligne {row} du système A m = d de cette {curve} (coordonnée {axis} pour d_{{row}}) : le coefficient à gauche de la diagonale, la diagonale, le coefficient à sa droite, et d_{{row}}.',
+    'Remplissez la ligne {row} du système A x′ = d de cette {curve} (coordonnée {axis} pour d_{{row}}) : le coefficient à gauche de la diagonale, la diagonale, le coefficient à sa droite, et d_{{row}}.',
   'exercise.prompt.thomas': 'Donnez {quantity} de l’algorithme de Thomas, sur le système de cette {curve}.',
   'exercise.prompt.thomasAxis': 'Donnez {quantity} (coordonnée {axis}) de l’algorithme de Thomas, sur le système de cette {curve}.',
   'exercise.thomas.pivot': 'le pivot w_{{row}} de la descente',
@@ -901,6 +996,9 @@ export const fr = {
   'exercise.editable.points':
     'Seuls les points bougent (faites-les glisser, ou sélectionnez-en un et utilisez les flèches) jusqu’à la fin ; appuyez alors sur Vérifier.',
   'exercise.editable.tension': 'Seule la tension c change (le curseur au-dessus du canevas) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.fixedPoints.tension':
+    'Les points restent où ils sont : cet exercice demande de régler seulement la tension c (le curseur au-dessus de la zone de tracé).',
+  'exercise.fixedPoints.other': 'Les points restent où ils sont jusqu’à la fin de l’exercice : il est corrigé sur cette courbe.',
   'exercise.checkCurve': 'Vérifier la courbe',
   'exercise.solution.tension': 'Une tension qui convient : c = {tension}.',
   'exercise.solution.points': 'Une façon d’y arriver : déplacer {point} en {position}.',
@@ -922,6 +1020,10 @@ export const fr = {
   'shareExercise.element': 'Élément',
   'shareExercise.badAttempts': 'Permettez un nombre entier d’essais, de 1 à {max}.',
   'shareExercise.target': 'Cible (intervalle, nœud ou ligne, à partir de 0)',
+  'shareExercise.slipsTitle': 'Les erreurs courantes qu’il reconnaît (docs/SLIPS.md en donne les formules) :',
+  'shareExercise.slip': '{values} : {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice} : {sentence} ({code})',
+  'shareExercise.noSlips': 'Aucune : sa phrase dit à quelle distance du but est la courbe.',
   'shareExercise.targetNote':
     'Laissez vide pour celle que tire la graine ; la valeur demandée (quel coefficient, quelle valeur de Thomas) reste celle de la graine.',
 
@@ -947,6 +1049,7 @@ export const fr = {
   'description.noOvershoot': 'Aucun intervalle ne dépasse ses deux points.',
   'description.corners.one': '{count} nœud n’est que C1 : x″ ou y″ y fait un saut.',
   'description.corners.other': '{count} nœuds ne sont que C1 : x″ ou y″ y fait un saut.',
+  'description.secondEvidence': 'Chaque nœud donne x″ et y″ des deux côtés.',
   'description.loops.one': 'La courbe se recoupe une fois.',
   'description.loops.other': 'La courbe se recoupe {count} fois.',
   'description.loops.more': 'La courbe se recoupe plus de {count} fois.',
@@ -981,6 +1084,8 @@ export const fr = {
   'description.inflection': 'inflexion de {axis} ({axis}″ = 0) : {axis} = {value} en ū = {ubar}',
   'description.overshoot.above': 'dépassement : {axis} atteint {value}, soit {beyond} au-dessus de ses deux points',
   'description.overshoot.below': 'dépassement : {axis} atteint {value}, soit {beyond} en dessous de ses deux points',
+  'description.overshoot.both':
+    'dépassement : {axis} atteint {low}, soit {below} en dessous de ses deux points, et {high}, soit {above} au-dessus',
   'description.overshootsShort': 'dépassement en {axes}',
   'description.cusp': 'point de rebroussement (P′ = 0) en ū = {ubar}, en {position}',
   'description.crossing': 'recoupe {other} en ū = {ubar}, en {position}',
@@ -990,6 +1095,7 @@ export const fr = {
   'description.slope': 'pente dP/du = {slope}',
   'description.smoothJoint': 'C2 : x″ = {x} et y″ = {y} des deux côtés',
   'description.secondJump': '{axis}″ fait un saut de {jump} : {left} à gauche et {right} à droite',
+  'description.secondSides': '{axis}″ = {left} à gauche et {right} à droite : un saut de {jump}',
   'description.secondAgrees': '{axis}″ = {value} des deux côtés',
   'description.moved': '{point} déplacé en {position}',
   'description.added': '{point} ajouté en {position}',

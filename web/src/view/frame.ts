@@ -6,6 +6,8 @@
  */
 import type { HeldSolution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
+import type { CurveLibrary } from '../state/curve-library';
+import type { ExerciseResult } from '../state/exercise';
 import type { EditorState } from '../state/state';
 import type { Store } from '../state/store';
 
@@ -46,6 +48,7 @@ export type CoreReader = Pick<
   SplineCore,
   | 'exercise'
   | 'gradeExercise'
+  | 'exerciseSlips'
   | 'anyExercise'
   | 'gradeWhichCurve'
   | 'checkMakeItSo'
@@ -84,6 +87,24 @@ export interface ActionSlot {
   run(): boolean;
 }
 
+/**
+ * The student's own curves, as the standalone page keeps them (app/my-curves.ts): the list, which
+ * one is shown, and the changes a view may ask for. The element and embed.html keep none.
+ */
+export interface MyCurves {
+  /** The kept curves, the most recently saved first (this tab's changes and other tabs'). */
+  readonly library: CurveLibrary;
+  /** The kept curve the page shows and saves edits to; null for a link's or an exercise's curve, kept only once edited. */
+  readonly currentId: string | null;
+  /** Shows curve `id` (its later edits are saved to it). */
+  open(id: string): void;
+  rename(id: string, name: string): void;
+  /** Deletes curve `id` (a shown curve stays on screen, and is kept again, as a new curve, once edited). */
+  remove(id: string): void;
+  /** Calls `listener` after every change of the list or of the shown curve; returns the unsubscribe. */
+  subscribe(listener: () => void): () => void;
+}
+
 /** What a view is given when it is mounted. */
 export interface ViewContext {
   readonly store: Store;
@@ -96,14 +117,26 @@ export interface ViewContext {
   readonly locked: boolean;
   /** Whether views may keep small preferences in local storage (embed.html keeps nothing there). */
   readonly persistent: boolean;
+  /**
+   * Whether the first visit's help line may show (the page's `?welcome=false`, the element's
+   * `welcome="false"` and the widget's `welcome` trait turn it off, e.g. on a course page).
+   */
+  readonly welcome: boolean;
   /** The words of the app's language: every label and sentence a view shows comes from it. */
   readonly t: Translator;
+  /** The student's own curves, where the page keeps them (the standalone page); null elsewhere. */
+  readonly myCurves: MyCurves | null;
   /** The id of the curve's description (the description view's text), which the canvas names in aria-describedby. */
   readonly curveDescriptionId: string;
   /** Sets (or clears) the hover target shared by all views; causes a re-render, not a solve. */
   setHover(target: Target | null): void;
   /** Asks for a frame with a new solve: for a view whose needsSystem() changed without a state change. */
   solveAgain(): void;
+  /**
+   * Reports a graded attempt (the exercise view, after recording it in the store): the progress is
+   * kept, the code that mounted the app hears it, and a `spline-lab:result` event leaves the app.
+   */
+  reportResult(result: ExerciseResult): void;
 }
 
 /** A mounted view: it renders frames into its element until destroyed. */

@@ -25,15 +25,16 @@
 import { accuracyWarning } from '../../core/accuracy';
 import type { Vec2 } from '../../core/types';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
-import { exerciseHidesSettings } from '../../state/exercise';
+import { exerciseHidesSettings, pointsFixedReason } from '../../state/exercise';
 import { deletePoint } from '../../state/point-edits';
 import { selectInterval, selectPoint } from '../../state/selection';
 import { element, setProperty, setText, uniqueId } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
+import { startLabels } from '../../ui/label-boxes';
 import { pointLabel } from '../../ui/names';
 import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
-import { type EndSlopeHandles, endSlopeHandles } from '../../ui/scene';
+import { type EndSlopeHandles, endSlopeHandles, outerHandleTips } from '../../ui/scene';
 import {
   anchorAt,
   type Bounds,
@@ -128,7 +129,11 @@ class CanvasView implements View {
   /** The core's warning when the slopes keep few trusted digits (shown when there is no error). */
   readonly #warning: HTMLElement;
   readonly #announcer: HTMLElement;
+  /** Why a move of a point was refused (an open exercise keeps the points), shown over the canvas. */
+  readonly #refusal: HTMLElement;
   readonly #endSlopeLegend: HTMLElement;
+  /** The legend's line under the canvas (its whole text also in its tooltip, since a narrow line cuts it). */
+  readonly #legend: HTMLElement;
   readonly #stopObservingSize: () => void;
   readonly #pointers = new Map<number, Vec2>();
   readonly #renderer = new SceneRenderer();
@@ -200,8 +205,13 @@ class CanvasView implements View {
     this.#warning.hidden = true;
     this.#announcer = element('div', 'sl-visually-hidden');
     this.#announcer.setAttribute('aria-live', 'polite');
-    wrapper.append(this.#canvas, keysHint, tools, this.#error, this.#warning, this.#announcer);
-    root.replaceChildren(element('div', 'sl-canvas-view', wrapper, legend));
+    this.#refusal = element('div', 'sl-canvas-error sl-canvas-error--warning');
+    this.#refusal.dataset.testid = 'canvas-refusal';
+    this.#refusal.setAttribute('role', 'status');
+    this.#refusal.hidden = true;
+    this.#legend = legend;
+    wrapper.append(this.#canvas, keysHint, this.#error, this.#warning, this.#refusal, this.#announcer);
+    root.replaceChildren(element('div', 'sl-canvas-view', wrapper, element('div', 'sl-canvas-strip', legend, tools)));
 
     // Test and benchmark hook, per instance: where the world is on this canvas.
     Object.defineProperty(this.#canvas, 'viewTransform', { get: () => this.#transform, configurable: true });
@@ -245,10 +255,16 @@ class CanvasView implements View {
       this.#fitOnResize = true;
     }
     if ((!this.#fitted || refit) && this.#width > 0) this.fit();
-    this.#showedAll = this.#gesture === null ? this.#showsAll(frame) : null;
+    // Not yet measured: unknown, the first size fits anyway.
+    this.#showedAll = this.#gesture === null && this.#width > 0 ? this.#showsAll(frame) : null;
     this.#draw();
     this.#showError(frame);
-    setProperty(this.#endSlopeLegend, 'hidden', this.#endSlopeHandles(frame) === null);
+    // The refusal stays until the points may move again.
+    if (pointsFixedReason(frame.state.exercise) === null) setProperty(this.#refusal, 'hidden', true);
+    const endSlopesShown = this.#endSlopeHandles(frame) !== null;
+    setProperty(this.#endSlopeLegend, 'hidden', !endSlopesShown);
+    const { t } = this.#context;
+    setProperty(this.#legend, 'title', `${t('canvas.tangentLegend')}${endSlopesShown ? ` ${t('canvas.endSlopeLegend')}` : ''}`);
     if (this.#gesture === null) this.#announce(frame);
   }
 
@@ -267,6 +283,8 @@ class CanvasView implements View {
     if (frame === null || this.#width === 0) return;
     this.#transform = fitTransform(this.#contentBounds(frame), this.#width, this.#height, FIT_MARGIN_PX);
     this.#fitted = true;
+    // What a fit shows (all but a curve beyond withinReach's reach), also before the next render.
+    this.#showedAll = this.#showsAll(frame);
     this.#requestRedraw();
   }
 
@@ -286,14 +304,16 @@ class CanvasView implements View {
 
   /**
    * The box of what the student placed (the points and the end-slope handles' tips), and of the
-   * curve within reach of it (withinReach; the Bézier control points hold the curve).
+   * curve with its tangent handles within reach of it (withinReach; the Bézier control points hold
+   * the curve and the handles' inner tips, outerHandleTips the two drawn beyond an open curve's ends).
    */
   #contentBounds(frame: Frame): Bounds | null {
     const points = boundsOf(frame.state.points.flat());
     if (frame.stale) return points;
     const handles = this.#endSlopeHandles(frame);
     const placed = handles === null ? points : boundsOf(handles.tips.flat(), points);
-    return withinReach(boundsOf(frame.solution.bezier, placed), placed);
+    const curve = boundsOf(outerHandleTips(frame.solution, frame.solvedState.closed), boundsOf(frame.solution.bezier, placed));
+    return withinReach(curve, placed);
   }
 
   /** The clamped end-slope handles that this canvas shows and lets be dragged (none in an exercise, nor where they would name its answer). */
@@ -329,6 +349,7 @@ class CanvasView implements View {
       palette: this.#palette,
       endSlopes: this.#endSlopeHandles(frame),
       drawLayers: () => {
+        startLabels(ctx.canvas);
         for (const layer of this.#layers) {
           ctx.save();
           layer.draw(ctx, frame, transform, this.#context);
@@ -357,9 +378,23 @@ class CanvasView implements View {
     const message = frame.error === null ? '' : `${errorSentence(t, frame.error)} ${shown}`;
     setText(this.#error, message);
     setProperty(this.#error, 'hidden', frame.error === null);
-    const warning = frame.error === null ? accuracyWarning(frame.solution) : null;
-    setText(this.#warning, warning === null ? '' : t.say(warning));
-    setProperty(this.#warning, 'hidden', warning === null);
+    // The compared curve's numbers can be as untrustworthy as the curve's: the same warning, named for it.
+    const own = frame.error === null ? accuracyWarning(frame.solution) : null;
+    const compared = frame.compare?.solution == null ? null : accuracyWarning(frame.compare.solution);
+    const warnings = [own === null ? '' : t.say(own), compared === null ? '' : t('canvas.comparedWarning', { warning: compared })];
+    const warning = warnings.filter((text) => text !== '').join(' ');
+    setText(this.#warning, warning);
+    setProperty(this.#warning, 'hidden', warning === '');
+  }
+
+  /** Whether an open exercise keeps the points; if so the canvas says why, where the move was tried. */
+  #refusedMove(): boolean {
+    const reason = pointsFixedReason(this.#context.store.state.exercise);
+    if (reason !== null) {
+      setText(this.#refusal, this.#context.t.say(reason));
+      setProperty(this.#refusal, 'hidden', false);
+    }
+    return reason !== null;
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */
@@ -392,10 +427,16 @@ class CanvasView implements View {
     this.#requestRedraw();
   };
 
+  /**
+   * A new size keeps the view's centre; a view that showed all of the curve and would now cut it
+   * (the layout gave the canvas less room: a window made smaller, a font loaded) fits again.
+   */
   readonly #onResize = (size: CanvasSize): void => {
+    const showedAll = this.#showedAll;
     this.#measured = size;
     this.#applySize();
-    if (this.#fitOnResize) {
+    const frame = this.#frame;
+    if (this.#fitOnResize || (showedAll === true && frame !== null && !this.#showsAll(frame))) {
       this.#fitOnResize = false;
       this.fit();
     }
@@ -496,6 +537,7 @@ class CanvasView implements View {
     const store = this.#context.store;
     const [wx, wy] = this.#transform.toWorld(...position);
     if (gesture.kind === 'point') {
+      if (this.#refusedMove()) return;
       const point: Vec2 = [this.#toPixel(wx + gesture.offset[0]), this.#toPixel(wy + gesture.offset[1])];
       store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
     } else if (gesture.kind === 'end-slope') {
@@ -655,6 +697,7 @@ class CanvasView implements View {
         this.#requestRedraw();
         return;
       }
+      if (this.#refusedMove()) return;
       const step = niceStep((event.shiftKey ? FINE_STEP_PX : ARROW_STEP_PX) / this.#transform.scale);
       const [x, y] = state.points[selected] as Vec2;
       const moved: Vec2 = [roundToStepDecimals(x + direction[0] * step, step), roundToStepDecimals(y + direction[1] * step, step)];
