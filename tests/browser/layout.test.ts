@@ -114,7 +114,9 @@ function layoutOf(page: Page, host: string | null = null): Promise<Layout> {
 
 /** The curve's own bounding box in world coordinates: an independent solve of `state`, sampled by the core. */
 function curveBounds(state: EditorState): { minX: number; minY: number; maxX: number; maxY: number } {
-  const samples = core.sample(core.solve(toSplineInput(state)), SAMPLES_PER_INTERVAL).value;
+  const solver = core.solver();
+  const samples = solver.solve(toSplineInput(state)).sample(SAMPLES_PER_INTERVAL).value;
+  solver.release();
   let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
   for (let k = 0; k + 1 < samples.length; k += 2) {
     const [x, y] = [samples[k] as number, samples[k + 1] as number];
