@@ -24,6 +24,8 @@ import { decodeHash } from '../../web/src/state/url';
 import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
 
 const DESKTOP = { width: 1280, height: 900 };
+/** Tests that load the app five times or more, or in several tabs: room on 2 shared cores. */
+const MANY_PAGES_TIMEOUT_MS = 180_000;
 const NOTICE = '[data-testid="link-error"]';
 
 beforeAll(async () => {
@@ -74,7 +76,9 @@ async function waitForY(page: Page, index: number, y: number): Promise<void> {
 }
 
 describe("the student's own curves", () => {
-  test('a state link, an exercise link and a hash set from another window are shown and not kept; a plain visit opens the student’s curve', async () => {
+  test('a state link, an exercise link and a hash set from another window are shown and not kept; a plain visit opens the student’s curve', {
+    timeout: MANY_PAGES_TIMEOUT_MS,
+  }, async () => {
     await withPage({ viewport: DESKTOP }, async ({ page, context }) => {
       await appState(page);
       await typeInto(page, 'y of P0', '-2');
@@ -124,7 +128,9 @@ describe("the student's own curves", () => {
     });
   });
 
-  test("a link's curve is kept once edited, as a new curve; My curves opens, renames and deletes", async () => {
+  test("a link's curve is kept once edited, as a new curve; My curves opens, renames and deletes", {
+    timeout: MANY_PAGES_TIMEOUT_MS,
+  }, async () => {
     await withPage({ viewport: DESKTOP }, async ({ page, context }) => {
       await appState(page);
       await typeInto(page, 'y of P0', '-2');
@@ -183,7 +189,9 @@ describe("the student's own curves", () => {
     });
   });
 
-  test('two tabs: A moves P0, B (opened before) moves P1; each takes the other’s edit in, and both are kept', async () => {
+  test('two tabs: A moves P0, B (opened before) moves P1; each takes the other’s edit in, and both are kept', {
+    timeout: MANY_PAGES_TIMEOUT_MS,
+  }, async () => {
     await withPage({ viewport: DESKTOP }, async ({ page: tabB, context }) => {
       await appState(tabB);
       await typeInto(tabB, 'y of P2', '0');
