@@ -343,13 +343,14 @@ function interactionWrites(
   const count = Number.parseInt(calls.get('cmi.interactions._count'), 10);
   const prefix = `cmi.interactions.${Number.isInteger(count) && count >= 0 ? count : result.attempts - 1}.`;
   const [type, response] = interactionResponse(dialect, result);
+  const [timeElement, time] = dialect.stamp(date);
   return [
     [`${prefix}id`, `${key.replaceAll(',', '-')}-attempt-${result.attempts}`],
     [`${prefix}type`, type],
     [`${prefix}${dialect.response}`, response],
     [`${prefix}result`, result.correct ? 'correct' : dialect.wrong],
     [`${prefix}latency`, dialect.duration(latency)],
-    [`${prefix}${dialect.stamp(date)[0]}`, dialect.stamp(date)[1]],
+    [`${prefix}${timeElement}`, time],
   ];
 }
 
