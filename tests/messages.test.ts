@@ -238,3 +238,43 @@ describe('choosing the language', () => {
     expect(chooseLanguage([null, undefined, ''])).toBe('en');
   });
 });
+
+describe('French: none of the English wordings of issue 23 remain', () => {
+  const values = KEYS.map((key) => [key, fr[key]] as const);
+
+  test('no straight quotes: a quoted text is in guillemets', async () => {
+    expect(values.filter(([, text]) => text.includes('"'))).toEqual([]);
+    const core = await loadSplineCore();
+    const grade = core.gradeExercise({ kind: 'coefficient', seed: 7 }, 'abc');
+    expect(french.say(grade.reason)).toBe(
+      'Votre réponse, «\u00a0abc\u00a0», n’est pas un nombre\u00a0: écrivez-le comme 2,5, -0,75 ou 1,2e3.',
+    );
+    expect(english.say(grade.reason)).toBe('Your answer, "abc", is not a number: write it like 2.5, -0.75 or 1.2e3.');
+  });
+
+  test('a number too large for a feminine label agrees: « ce nombre est trop grand »', async () => {
+    const core = await loadSplineCore();
+    const said = french.say(core.gradeExercise({ kind: 'coefficient', seed: 7 }, '1e400').reason);
+    expect(said).toBe('Votre réponse, 1e400\u00a0: ce nombre est trop grand pour être représenté.');
+    expect(values.filter(([, text]) => /\{label\}[^.]*trop grand/.test(text) && !text.includes('ce nombre'))).toEqual([]);
+  });
+
+  test('the canvas has one name, « zone de tracé », and Home and End are « Début, Fin » everywhere', () => {
+    expect(values.filter(([, text]) => /canevas/i.test(text))).toEqual([]);
+    expect(values.filter(([, text]) => /Origine/.test(text))).toEqual([]);
+    const keys = values.filter(([, text]) => /Fin\u00a0: premier, dernier/.test(text)).map(([, text]) => text);
+    expect(keys.length).toBeGreaterThanOrEqual(2);
+    for (const text of keys) expect(text).toContain('Début, Fin\u00a0: premier, dernier');
+  });
+
+  test('not-a-knot is translated (« sans nœud »), and explained where it is chosen', () => {
+    // The English name may stand only as a gloss in parentheses after the French one.
+    expect(values.filter(([, text]) => /not-a-knot/i.test(text.replace(/sans nœud \(not-a-knot\)/gi, '')))).toEqual([]);
+    expect(fr['names.endLabel.not-a-knot']).toMatch(/^Sans nœud \(x‴ continue/);
+  });
+
+  test('numbers in prose have the decimal comma, in the stepper readouts and the exercise feedback', () => {
+    expect(french('format.pair', { x: french.number('1.5'), y: french.number('-0.25') })).toBe('(1,5\u202f; -0,25)');
+    expect(french('exercise.answered', { numbers: french.number('2.45') })).toContain('2,45');
+  });
+});

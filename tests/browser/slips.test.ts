@@ -347,3 +347,32 @@ describe('make it so: nothing silent', () => {
     });
   });
 });
+
+describe('in French', () => {
+  test("a row's numbers are named as its fields read, the slip is the same code, and the stepper's readouts have the decimal comma", async () => {
+    await withPage({ url: `#exercise=system-row,7,${ATTEMPTS}&lang=fr`, viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator(PROMPT).waitFor();
+      await recordResults(page);
+      expect(await page.locator(PROMPT).textContent()).toContain('A x′ = d');
+      const fields = page.locator(ANSWER);
+      for (const [i, text] of ['1,5', '8', '3', '-22'].entries()) await fields.nth(i).fill(text);
+      await fields.nth(3).press('Enter');
+      await flushApp(page);
+      expect(await page.locator(FEEDBACK).textContent()).toBe('Pas encore juste\u00a0: diagonale1, supérieur1 et d1 sont faux.');
+      const exercise = core.exercise({ kind: 'system-row', seed: 7 });
+      const [swapped] = rowSlips(exercise);
+      for (const [i, value] of (swapped?.values ?? []).entries()) await fields.nth(i).fill(typed(value).replace('.', ','));
+      await fields.nth(3).press('Enter');
+      await flushApp(page);
+      expect(await shownSlip(page)).toEqual({ slip: 'gaps-swapped', diagnosis: 'gaps-swapped' });
+      expect(await page.locator(FEEDBACK).textContent()).toMatch(/^hi et hi-1 sont intervertis/);
+    });
+    await withPage({ url: '#panels=stepper&step=3,2&lang=fr', viewport: VIEWPORT }, async ({ page }) => {
+      const values = page.locator('[data-testid="stepper-values"]');
+      await values.waitFor();
+      const text = (await values.textContent()) ?? '';
+      expect(text).toMatch(/\d,\d/);
+      expect(text).not.toMatch(/\d\.\d/);
+    });
+  });
+});

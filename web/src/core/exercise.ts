@@ -419,7 +419,8 @@ function fromText(field: string, label: Message | string, decimalComma: boolean)
   let text = field.trim().replace(/\u2212/g, '-');
   if (text === '') return message('exercise.empty', { label });
   if (decimalComma && !text.includes('.') && text.split(',').length === 2) text = text.replace(',', '.');
-  if (!NUMBER_SYNTAX.test(text)) return message('exercise.notANumber', { label, text: `"${echo(field.trim())}"` });
+  if (!NUMBER_SYNTAX.test(text))
+    return message('exercise.notANumber', { label, text: message('format.quoted', { text: echo(field.trim()) }) });
   const value = Number(text);
   const mantissa = text.split(/[eE]/)[0] ?? '';
   if (!Number.isFinite(value)) return message('exercise.tooLarge', { label, text: echo(text) });

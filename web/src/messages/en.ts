@@ -301,6 +301,7 @@ export const en = {
   'insight.arcLengthHint': 'Where a point moving at constant speed is at equal times (rings), beside one moving at constant u (dots)',
 
   // Small pieces of prose shared by the views
+  'format.quoted': '"{text}"',
   'format.pair': '({x}, {y})',
 
   // view/panel-shell.ts: every side panel

@@ -68,7 +68,7 @@ export const fr = {
   'error.target-out-of-range':
     'L’exercice demande la valeur numéro {index}, mais cette courbe n’en a que {got} (numérotées à partir de 0).',
   'error.target-not-in-method':
-    'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou not-a-knot sur une courbe ouverte.',
+    'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou sans nœud sur une courbe ouverte.',
   'error.answer-count-mismatch': 'Cette réponse demande {needed} nombres ; il y en a {got}.',
   'error.non-finite-knot-shape': 'La tension, la continuité ou le biais au nœud u{index} n’est pas un nombre fini.',
   'error.knot-shape-count-mismatch':
@@ -91,7 +91,7 @@ export const fr = {
   'names.familyLabel.akima': 'Akima',
   'names.endLabel.natural': 'Naturelle (x″ = 0)',
   'names.endLabel.clamped': 'Pentes imposées',
-  'names.endLabel.not-a-knot': 'Not-a-knot',
+  'names.endLabel.not-a-knot': 'Sans nœud (x‴ continue en u₁ et uₙ₋₂)',
   'names.parametrizationLabel.uniform': 'Uniforme',
   'names.parametrizationLabel.chordal': 'Chordale',
   'names.parametrizationLabel.centripetal': 'Centripète',
@@ -110,7 +110,7 @@ export const fr = {
   'names.familyTitle.akima': 'Spline d’Akima',
   'names.spline.natural': 'spline naturelle',
   'names.spline.clamped': 'spline à pentes imposées',
-  'names.spline.not-a-knot': 'spline not-a-knot',
+  'names.spline.not-a-knot': 'spline sans nœud',
   'names.parametrization.uniform': 'uniforme',
   'names.parametrization.chordal': 'chordale',
   'names.parametrization.centripetal': 'centripète',
@@ -316,6 +316,7 @@ export const fr = {
     'Où se trouve à intervalles de temps égaux un point qui avance à vitesse constante (anneaux), à côté d’un point qui avance à u constant (points)',
 
   // Small pieces of prose shared by the views
+  'format.quoted': '« {text} »',
   'format.pair': '({x} ; {y})',
 
   // view/panel-shell.ts: every side panel
@@ -561,11 +562,11 @@ export const fr = {
   'stepper.method.clamped':
     'Spline à pentes imposées : C² en chaque nœud intérieur, avec les deux pentes aux extrémités données. Les pentes sont données par un seul système tridiagonal.',
   'stepper.method.parabola':
-    'Spline not-a-knot à 3 points : {knot} est le seul nœud intérieur, et {third} continue en ce nœud fait des deux intervalles une seule cubique passant par les trois points : la parabole d’interpolation (MATH.md).',
+    'Spline sans nœud à 3 points : {knot} est le seul nœud intérieur, et {third} continue en ce nœud fait des deux intervalles une seule cubique passant par les trois points : la parabole d’interpolation (MATH.md).',
   'stepper.method.parabolaRows':
     'Les lignes 0 et 2 sont donc celles de la parabole : {first} et {last} (sa pente est affine en {u}, donc sur chaque intervalle la moyenne des pentes aux extrémités est la pente de la sécante) ; la ligne 1 est la ligne C². Les pentes sont données par ce système tridiagonal.',
   'stepper.method.notAKnot':
-    'Spline not-a-knot : C² en chaque nœud intérieur, et {third} continue en {first} et en {last} (le premier et le dernier nœud intérieur ne sont pas de vrais raccords). Les pentes sont données par un seul système tridiagonal.',
+    'Spline sans nœud (not-a-knot) : C² en chaque nœud intérieur, et {third} continue en {first} et en {last} (le premier et le dernier nœud intérieur ne sont pas de vrais raccords). Les pentes sont données par un seul système tridiagonal.',
   'stepper.method.functionMode':
     'Mode fonction : les points vont de gauche à droite et leurs x sont les nœuds, u_i = x_i, donc la courbe est le graphe de y(x).',
   'stepper.method.kochanekBartels':
@@ -662,12 +663,12 @@ export const fr = {
   'stepper.rows.clampedTitle': 'Ligne {row} : pente imposée, la pente au nœud {row} est donnée',
   'stepper.rows.clamped':
     'Une pente imposée au bord : la pente en {point} n’est pas calculée mais donnée, {given}. La ligne est simplement {row}.',
-  'stepper.rows.notAKnotTitle': 'Ligne {row} : not-a-knot au nœud {knot}',
+  'stepper.rows.notAKnotTitle': 'Ligne {row} : condition sans nœud au nœud {knot}',
   'stepper.rows.notAKnot':
-    'Not-a-knot : la dérivée troisième est continue en {knot}, les intervalles {first} et {second} forment donc une seule cubique. Éliminer {eliminated} à l’aide de la ligne C² {row} garde le système tridiagonal (cette ligne n’est pas à diagonale dominante) :',
-  'stepper.rows.parabolaTitle': 'Ligne {row} : not-a-knot à 3 points (la parabole)',
+    'Sans nœud : la dérivée troisième est continue en {knot}, les intervalles {first} et {second} forment donc une seule cubique. Éliminer {eliminated} à l’aide de la ligne C² {row} garde le système tridiagonal (cette ligne n’est pas à diagonale dominante) :',
+  'stepper.rows.parabolaTitle': 'Ligne {row} : sans nœud à 3 points (la parabole)',
   'stepper.rows.parabola':
-    'Avec 3 points, les deux conditions not-a-knot demandent une seule cubique passant par tous : la parabole d’interpolation. Sa pente est affine en {u}, donc sur l’intervalle {interval} la moyenne des deux pentes aux extrémités est la pente de la sécante :',
+    'Avec 3 points, les deux conditions sans nœud demandent une seule cubique passant par tous : la parabole d’interpolation. Sa pente est affine en {u}, donc sur l’intervalle {interval} la moyenne des deux pentes aux extrémités est la pente de la sécante :',
 
   // views/stepper/stage-draw.ts: stage 4, drawing by interpolation
   'stepper.draw.coefficientsTitle': 'Intervalle {interval}, de {from} à {to} : les coefficients',
@@ -732,8 +733,8 @@ export const fr = {
   'exercise.notFinite': '{label} n’est pas un nombre fini.',
   'exercise.empty': '{label} est vide : tapez un nombre.',
   'exercise.notANumber': '{label}, {text}, n’est pas un nombre : écrivez-le comme 2,5, -0,75 ou 1,2e3.',
-  'exercise.tooLarge': '{label}, {text}, est trop grand pour être un nombre.',
-  'exercise.tooSmall': '{label}, {text}, est trop petit pour être distingué de 0 : écrivez 0.',
+  'exercise.tooLarge': '{label}, {text} : ce nombre est trop grand pour être représenté.',
+  'exercise.tooSmall': '{label}, {text} : ce nombre est trop petit pour être distingué de 0, écrivez 0.',
   'exercise.formula.coefficient':
     'a0 = x_i, a1 = m_i h_i, a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i, a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i, avec h_i = u_{i+1} - u_i.',
   'exercise.formula.cardinalSlope':
@@ -947,18 +948,19 @@ export const fr = {
   'exercise.picked': 'Vous avez choisi : {choice}.',
   'exercise.madeWith': 'La courbe a été faite avec : {choice}.',
   'exercise.sameCurve': 'Sur ces points, {choices} donnent la même courbe.',
-  'exercise.compareShown': 'Le canevas montre votre choix à côté de la courbe (comparaison).',
+  'exercise.compareShown': 'La zone de tracé montre votre choix à côté de la courbe (comparaison).',
   'exercise.prompt.goal.pass-through':
-    'Réglez la tension c pour que la courbe passe par la cible {target} (l’anneau sur le canevas), à {tolerance} près.',
+    'Réglez la tension c pour que la courbe passe par la cible {target} (l’anneau dans la zone de tracé), à {tolerance} près.',
   'exercise.prompt.goal.tangent-along':
     'Déplacez les points pour que la tangente en P_{{knot}} suive la direction {direction} (la ligne en tirets par P_{{knot}}), à {tolerance}° près.',
   'exercise.prompt.goal.no-overshoot':
     'Réglez la tension c pour que l’intervalle {interval} (de P_{{interval}} à P_{{next}}) ne dépasse pas : son {axis} reste entre ceux de ses deux points (la bande ombrée), à {tolerance} près.',
   'exercise.prompt.goal.second-derivative-continuous':
-    'Déplacez les points pour que {axis}″ soit continue en P_{{knot}} (entouré sur le canevas) : son saut y reste sous {tolerance}.',
+    'Déplacez les points pour que {axis}″ soit continue en P_{{knot}} (entouré dans la zone de tracé) : son saut y reste sous {tolerance}.',
   'exercise.editable.points':
     'Seuls les points bougent (faites-les glisser, ou sélectionnez-en un et utilisez les flèches) jusqu’à la fin ; appuyez alors sur Vérifier.',
-  'exercise.editable.tension': 'Seule la tension c change (le curseur au-dessus du canevas) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.editable.tension':
+    'Seule la tension c change (le curseur au-dessus de la zone de tracé) jusqu’à la fin ; appuyez alors sur Vérifier.',
   'exercise.fixedPoints.tension':
     'Les points restent où ils sont : cet exercice demande de régler seulement la tension c (le curseur au-dessus de la zone de tracé).',
   'exercise.fixedPoints.other': 'Les points restent où ils sont jusqu’à la fin de l’exercice : il est corrigé sur cette courbe.',
@@ -994,7 +996,7 @@ export const fr = {
   'description.heading': 'Description',
   'description.treeLabel': 'La courbe, morceau par morceau : les flèches la parcourent',
   'description.keysHint':
-    'Haut et Bas : élément suivant · Droite : l’ouvrir ou y entrer · Gauche : le fermer ou en sortir · Origine, Fin : premier, dernier.',
+    'Haut et Bas : élément suivant · Droite : l’ouvrir ou y entrer · Gauche : le fermer ou en sortir · Début, Fin : premier, dernier.',
   'description.noCurve': 'Pas encore de courbe : ces points n’en forment pas.',
   'description.stale': 'Les points actuels ne forment pas de courbe ; voici la description de la dernière qui en formait une.',
   'description.knots.uniform': 'nœuds uniformes',

@@ -101,10 +101,14 @@ export function applyTraits(state: EditorState, traits: Readonly<Record<string, 
   const settings: [SettingName, string][] = [];
   for (const [name, value] of Object.entries(traits)) {
     const setting = SETTING_OF_TRAIT.get(name);
-    if (setting === undefined) return refused(message('traits.unknown', { name: `"${name}"`, known: TRAIT_NAMES.join(', ') }));
+    if (setting === undefined)
+      return refused(message('traits.unknown', { name: message('format.quoted', { text: name }), known: TRAIT_NAMES.join(', ') }));
     if (name === 'knots' && Array.isArray(value) && value.length === 0) continue;
     const text = settingText(value);
-    if (text === null) return refused(message('traits.badValue', { name: `"${name}"`, value: JSON.stringify(value) ?? String(value) }));
+    if (text === null)
+      return refused(
+        message('traits.badValue', { name: message('format.quoted', { text: name }), value: JSON.stringify(value) ?? String(value) }),
+      );
     settings.push([setting, text]);
   }
   return decodeSettings(settings, state);

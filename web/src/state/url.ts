@@ -365,7 +365,7 @@ class SettingError extends Error {
 
 /** A SettingError with the catalogue's message `key` about setting `name`. */
 function settingError(key: MessageKey, name: SettingName, params: MessageParams = {}): SettingError {
-  return new SettingError(message(key, { name: `"${name}"`, ...params }));
+  return new SettingError(message(key, { name: message('format.quoted', { text: name }), ...params }));
 }
 
 function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorState): EditorState {

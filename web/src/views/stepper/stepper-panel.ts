@@ -375,8 +375,11 @@ class StepperPanel implements View {
         return created;
       });
       const values = numbersOf(value);
-      const numbers = values.map((v, k) => formatComputed(v, value.scales?.[k] ?? 0));
-      const shown = numbers.length === 1 ? (numbers[0] ?? '') : `(${numbers.join(', ')})`;
+      // Prose, in the language's numbers: "1,5" and "(1,5 ; 2)" in French (the formulas keep the point).
+      const { t } = this.#context;
+      const numbers = values.map((v, k) => t.number(formatComputed(v, value.scales?.[k] ?? 0)));
+      const [x = '', y = ''] = numbers;
+      const shown = numbers.length === 1 ? x : t('format.pair', { x, y });
       const description = entry.lastElementChild;
       if (description !== null) setText(description, shown);
       const exact = values.map(String).join(' ');
