@@ -132,7 +132,7 @@ impl CurveSlip {
     /// What distinguishes the two settings, in a sentence.
     pub fn template(self) -> &'static str {
         match self {
-            Self::EndsConfused => "Natural and not-a-knot agree in the middle and differ at the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.",
+            Self::EndsConfused => "Natural and not-a-knot differ most near the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.",
             Self::ClampedConfused => "A clamped end leaves its end point along the given slope s_0 and arrives along s_1; natural and not-a-knot compute their end slopes from the points.",
             Self::ChordalCentripetal => "Chordal and centripetal knots both follow the distances between the points; centripetal takes their square root, so a long chord counts for less and the curve stays closer to the points there.",
             Self::UniformKnotsConfused => "Uniform knots give every interval the same length in u whatever the distance between its points; chordal and centripetal knots follow the distances.",

@@ -799,7 +799,7 @@ export const en = {
   'exercise.hint.compareCurves':
     'Compare the curve with each choice where they differ most: near the ends, around short intervals, and in how tightly it bends through the points.',
   'exercise.slip.ends-confused':
-    'Natural and not-a-knot agree in the middle and differ at the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.',
+    'Natural and not-a-knot differ most near the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.',
   'exercise.slipHint.ends-confused':
     'Look at the first and the last interval: does the curve straighten out as it reaches the end point (natural), or keep bending (not-a-knot)?',
   'exercise.slip.clamped-confused':

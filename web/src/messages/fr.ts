@@ -827,7 +827,7 @@ export const fr = {
   'exercise.hint.compareCurves':
     'Comparez la courbe avec chaque proposition là où elles diffèrent le plus : près des bords, autour des intervalles courts, et dans la façon dont elle se courbe aux points.',
   'exercise.slip.ends-confused':
-    'Naturelle et sans nœud (not-a-knot) coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
+    'Naturelle et sans nœud (not-a-knot) diffèrent surtout près des bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
   'exercise.slipHint.ends-confused':
     'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (sans nœud) ?',
   'exercise.slip.clamped-confused':
