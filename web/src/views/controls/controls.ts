@@ -59,7 +59,7 @@ const BIAS_GESTURE = 'controls-bias';
 const UNDO_ICON = '↶';
 const REDO_ICON = '↷';
 const DELETE_ICON = '✕';
-const PRESENT_ICON = '▣';
+const PRESENT_ICON = '▶';
 const SETTINGS_ICON = '⚙';
 
 /** Kochanek–Bartels's continuity and bias run from -1 to 1. */
