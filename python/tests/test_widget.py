@@ -26,6 +26,10 @@ class Values(unittest.TestCase):
             ("cardinal", 0.5, "centripetal", 0.25, True),
         )
 
+    def test_the_help_line_shows_unless_welcome_is_false(self):
+        self.assertIs(SplineLab().welcome, True)
+        self.assertIs(SplineLab(welcome=False).welcome, False)
+
     def test_results_are_empty_until_the_editor_sends_them(self):
         widget = SplineLab()
         self.assertEqual((widget.coefficients, widget.slopes, widget.system, widget.error), ([], [], None, ""))

@@ -210,8 +210,14 @@ describe('answering an exercise', () => {
       expect(await page.locator('.sl-exercise__closing').textContent()).toBe(`You answered ${formatNumber(Number(wrong[0]), 6)}.`);
       expect(await page.locator(CHECK).isDisabled()).toBe(true);
       const stepper = page.locator('[data-testid="stepper"]');
-      await stepper.scrollIntoViewIfNeeded();
       expect(await stepper.isVisible()).toBe(true);
+      // The stepper was scrolled into view, in the side column that scrolls on its own and on the screen.
+      const inView = await stepper.evaluate((section) => {
+        const box = section.getBoundingClientRect();
+        const column = (section.closest('[data-region="side"]') as HTMLElement).getBoundingClientRect();
+        return box.top >= column.top - 1 && box.top < column.bottom && box.top >= 0 && box.top < window.innerHeight;
+      });
+      expect(inView, 'the worked step is scrolled into view').toBe(true);
       const [value] = core.exerciseAnswer(spec);
       // The stepper renders once it comes near the viewport.
       await expect.poll(() => stepper.textContent()).toContain(formatNumber(value ?? Number.NaN));
