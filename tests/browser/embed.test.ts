@@ -12,7 +12,7 @@
  * own frame (the core's solution), never with stored snapshots.
  */
 import { spawnSync } from 'node:child_process';
-import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { cp, mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -22,7 +22,19 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { decodeHash, decodeSettings, encodeHash, MAX_HASH_LENGTH } from '../../web/src/state/url';
 import { iframeSnippet } from '../../web/src/ui/share-links';
-import { ARTIFACTS_DIR, appState, appUrl, buildApp, downloaded, type PageSession, REPO_ROOT, startStaticServer, withPage } from './harness';
+import {
+  ARTIFACTS_DIR,
+  afterFrames,
+  appState,
+  appUrl,
+  builtApp,
+  downloaded,
+  type PageSession,
+  passTime,
+  REPO_ROOT,
+  startStaticServer,
+  withPage,
+} from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -74,7 +86,7 @@ const PWNED = 'window.__pwned=1';
 
 describe('links: the state in the hash, history and storage', () => {
   test('edits rewrite the hash; one history entry per pause; Back, reload and a bare URL restore', async () => {
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       expect(await appState(page)).toEqual(DEFAULT_STATE);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
@@ -93,7 +105,7 @@ describe('links: the state in the hash, history and storage', () => {
       expect(await page.evaluate(() => history.length)).toBe(startLength + 1);
 
       // After a pause, the next edit starts another entry.
-      await page.waitForTimeout(1200);
+      await passTime(page, 1200);
       await page.locator('[data-slot="controls"]').getByLabel('Method').selectOption('cardinal');
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
       expect(await page.evaluate(() => history.length)).toBe(startLength + 2);
@@ -116,7 +128,7 @@ describe('links: the state in the hash, history and storage', () => {
       expect(await appState(page)).toEqual(afterSecond);
 
       // The same browser without a hash: the state saved in local storage.
-      await page.waitForTimeout(600);
+      await passTime(page, 600);
       await page.goto(appUrl());
       expect(await appState(page)).toEqual(afterSecond);
     });
@@ -424,7 +436,12 @@ describe('embed.html in an iframe', () => {
       appUrl(`embed.html?parent=${encodeURIComponent('https://elsewhere.test')}${encodeHash(SHARED_STATE)}`),
       async ({ page }) => {
         await page.frameLocator('#frame').locator(CANVAS).waitFor();
-        await page.waitForTimeout(1000);
+        // The embed posts its height when its resize observer first runs: a frame or two after
+        // it is laid out; a message it sent would be here once the host has rendered after that.
+        const embed = page.frame({ url: /embed\.html/ });
+        if (embed === null) throw new Error('the host page has no embed frame');
+        await afterFrames(embed);
+        await afterFrames(page);
         expect(await page.evaluate(() => (window as unknown as { messages: unknown[] }).messages)).toEqual([]);
       },
     );
@@ -532,7 +549,7 @@ describe('production builds', () => {
 
   beforeAll(async () => {
     workDir = await mkdtemp(join(tmpdir(), 'spline-lab-dist-'));
-    await buildApp(join(workDir, SUB_PATH));
+    await cp(await builtApp(), join(workDir, SUB_PATH), { recursive: true });
   }, BUILD_TIMEOUT_MS);
 
   afterAll(async () => {

@@ -25,9 +25,9 @@
  * and always closes the context. A test that expects errors says which: `expectErrors: [/pattern/]`
  * lets through the errors that match one of the patterns (the body may check `errors` itself).
  *
- * To test the production build under real response headers (e.g. a CSP), build it and serve it:
+ * To test the production build under real response headers (e.g. a CSP), serve it:
  *
- *   const distDir = await buildApp();         // vite build with vite.config.ts into dist/
+ *   const distDir = await builtApp();         // vite build with vite.config.ts, once for the sources
  *   const site = await startStaticServer({ root: distDir, headers: { 'Content-Security-Policy': CSP } });
  *   try {
  *     await withPage({ url: site.url }, async ({ page }) => { ... });
@@ -36,6 +36,9 @@
  *   }
  *
  * (scripts/lib/static-server.mjs: correct MIME types, application/wasm for .wasm, no caching).
+ * builtApp() builds once per change of the sources (tests/build-cache.ts), so every file that
+ * serves the build shares it: treat it as read-only (copy it to change it). buildApp(outDir)
+ * builds afresh into a directory of the test's own.
  *
  * Chromium is $CHROMIUM_PATH or /usr/bin/chromium with the team's flags (scripts/lib/chromium.mjs);
  * every withPage() gets its own browser context (no shared storage, cookies or cache), and
@@ -51,6 +54,7 @@ import {
   type BrowserServer,
   chromium,
   type Download,
+  type Frame,
   type Locator,
   type Page,
 } from 'playwright-core';
@@ -61,6 +65,7 @@ import { type StaticServer, serveStatic } from '../../scripts/lib/static-server.
 import type { SplineLab } from '../../web/src/app/mount';
 import type { EditorState } from '../../web/src/state/state';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
+import { cachedBuild, SITE_SOURCES } from '../build-cache';
 
 /** A running server: `url` ends in "/" and serves index.html. */
 export interface AppServer {
@@ -82,6 +87,12 @@ export interface PageOptions extends BrowserContextOptions {
   readonly url?: string;
   /** Errors the test expects: each error that matches one of these is let through. Default: none. */
   readonly expectErrors?: readonly RegExp[];
+  /**
+   * Whether the pages' timers run on Playwright's clock (context.clock.install(), before the first
+   * page): time still passes as it does, and passTime() makes the page live through a delay at
+   * once instead of the test sleeping through it. Default: false.
+   */
+  readonly clock?: boolean;
 }
 
 declare module 'vitest' {
@@ -137,6 +148,16 @@ export async function startServer(): Promise<AppServer> {
 export async function buildApp(outDir: string = DIST_DIR): Promise<string> {
   await build({ configFile: VITE_CONFIG, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
   return outDir;
+}
+
+/**
+ * The production build of the current sources, as buildApp() makes it, built once and shared by
+ * every test file and every run until a source changes (tests/build-cache.ts): read-only.
+ */
+export function builtApp(): Promise<string> {
+  return cachedBuild('site', SITE_SOURCES, async (outDir) => {
+    await buildApp(outDir);
+  });
 }
 
 /**
@@ -260,6 +281,27 @@ export function recordedResults<T>(page: Page): Promise<T[]> {
   return page.evaluate(() => (window as unknown as { results: never[] }).results);
 }
 
+/**
+ * Lets `ms` of the page's time pass at once, firing every timer and animation frame due in it in
+ * order (a debounced write, a settle delay, a pause between gestures), in a page opened with
+ * `clock: true`. The state the page is in afterwards is the one it would reach by waiting, without
+ * a test's sleep that is too short on a loaded machine and too long on an idle one.
+ */
+export async function passTime(page: Page, ms: number): Promise<void> {
+  await page.clock.runFor(ms);
+}
+
+/**
+ * Resolves once the page (or frame) has rendered `count` more frames: by then what the first one
+ * laid out has been observed (resize observers run in the same rendering step, after the
+ * animation frame callbacks) and what the observers scheduled has been drawn.
+ */
+export async function afterFrames(target: Page | Frame, count = 2): Promise<void> {
+  await target.evaluate(async (frames) => {
+    for (let k = 0; k < frames; k += 1) await new Promise((resolve) => requestAnimationFrame(resolve));
+  }, count);
+}
+
 /** Renders the page's app at once instead of on the next animation frame. */
 export async function flushApp(page: Page): Promise<void> {
   await page.evaluate(() => (document.getElementById('spline-lab') as LabElement).splineLab.flush());
@@ -277,9 +319,10 @@ function resolveUrl(url: string | undefined): string {
  * The context is closed in every case.
  */
 export async function withPage<T>(options: PageOptions, body: (session: PageSession) => Promise<T>): Promise<T> {
-  const { url, expectErrors = [], ...contextOptions } = options;
+  const { url, expectErrors = [], clock = false, ...contextOptions } = options;
   const context = await (await browser()).newContext(contextOptions);
   try {
+    if (clock) await context.clock.install();
     // Chromium asks for /favicon.ico on its own when a page links no icon (the app's pages link
     // favicon.svg; test pages may not): answer "no content" instead of a 404 console error.
     await context.route(FAVICON_PATTERN, (route) => route.fulfill({ status: HTTP_NO_CONTENT }));

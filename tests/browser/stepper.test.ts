@@ -10,13 +10,12 @@
  * solve the system shown; the finite-difference and cardinal slopes shown follow MATH.md's formulas;
  * the plotted one-sided second derivatives equal x'' = (2a2 + 6a3 ū)/h² from the coefficients.
  */
-import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineCore } from '../../web/src/core';
 import type { toSplineInput } from '../../web/src/state/state';
 import type { formatComputed } from '../../web/src/ui/format';
-import { ARTIFACTS_DIR, buildApp, flushApp, type PageSession, setAppState, startStaticServer, withPage } from './harness';
+import { builtApp, flushApp, type PageSession, setAppState, startStaticServer, withPage } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -738,9 +737,7 @@ describe('loading the formulas', () => {
   });
 
   test('the production build typesets under the CSP, with KaTeX fonts loaded', async () => {
-    const outDir = `${ARTIFACTS_DIR}stepper-dist/`;
-    mkdirSync(outDir, { recursive: true });
-    await buildApp(outDir);
+    const outDir = await builtApp();
     const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
     const site = await startStaticServer({ root: outDir, headers: { 'Content-Security-Policy': csp } });
     try {
