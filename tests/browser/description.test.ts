@@ -7,7 +7,7 @@ import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
 import { formatNumber } from '../../web/src/ui/format';
 import { SETTLE_MS } from '../../web/src/views/description/description-view';
-import { appState, pageXY, setAppState, withPage } from './harness';
+import { appState, pageXY, passTime, setAppState, withPage } from './harness';
 
 const DESKTOP = { width: 1280, height: 800 };
 const DESCRIPTION = '[data-testid="curve-description"]';
@@ -68,10 +68,10 @@ test('the canvas is described by the summary, and the arrow keys walk the spline
 });
 
 test('a drag is announced once, after it ends, with the new place of the point and the new overshoot', async () => {
-  await withPage({ viewport: DESKTOP }, async ({ page }) => {
+  await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
     await appState(page);
     await setAppState(page, LINE);
-    await page.waitForTimeout(SETTLE_MS + 200); // the change to LINE is announced first
+    await passTime(page, SETTLE_MS + 200); // the change to LINE is announced first
     // Count every change of the live region's text from now on.
     await page.evaluate((selector) => {
       const region = document.querySelector(selector) as HTMLElement;
@@ -90,7 +90,7 @@ test('a drag is announced once, after it ends, with the new place of the point a
     for (const y of [-0.3, -0.6, -0.9, -1.2, -1.5]) await page.mouse.move(...(await pageXY(page, 2, y)), { steps: 3 });
     expect(await announcements(), 'nothing is said during the drag').toEqual([]);
     await page.mouse.up();
-    await page.waitForTimeout(SETTLE_MS + 400);
+    await passTime(page, SETTLE_MS + 400);
 
     const [x, y] = (await appState(page)).points[2] as [number, number];
     const said = `P2 moved to (${formatNumber(x, 3)}, ${formatNumber(y, 3)}); interval 0 now overshoots.`;

@@ -21,7 +21,7 @@ import type { StaticServer } from '../../scripts/lib/static-server.mjs';
 import type { SplineLabElement } from '../../web/src/app/element';
 import type { SplineLab } from '../../web/src/app/mount';
 import { type InstalledPackage, installPackedPackage, PACKAGE_NAME, PACKAGE_TIMEOUT_MS } from '../package-fixture';
-import { ARTIFACTS_DIR, REPO_ROOT, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, afterFrames, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const EXAMPLES_DIR = join(REPO_ROOT, 'docs', 'examples');
 /** The deck's slide size (slides.html's Reveal options). */
@@ -127,7 +127,7 @@ describe('slides.html: <spline-lab> on a reveal.js slide', () => {
           element.style.width = `${width / factor}px`;
           element.style.height = `${height / factor}px`;
         }, zoom);
-        await page.waitForTimeout(100); // the resize observer, then a frame
+        await afterFrames(page); // the resize observer, then a frame
       }
       expect(await presentSlide(page)).toBe(1);
       const [, p1] = await labPoints(page);
@@ -228,7 +228,8 @@ describe('course-page.html: the element taken out of the page and put back', () 
       const [parent, next] = [element.parentNode as Node, element.nextSibling];
       element.remove();
       if (element.lab !== null) throw new Error('the element is still mounted out of the document');
-      await new Promise((resolve) => setTimeout(resolve, 50));
+      // A few frames out of the document: what a removal schedules has run.
+      for (let frame = 0; frame < 3; frame += 1) await new Promise((resolve) => requestAnimationFrame(resolve));
       if (method !== null) element.setAttribute('method', method);
       parent.insertBefore(element, next);
     }, whileOut);

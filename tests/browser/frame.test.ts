@@ -22,13 +22,16 @@ async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: num
   return page.evaluate(async () => {
     const { wasmSolveCount } = window as unknown as { wasmSolveCount: () => number };
     const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+    // Every panel has rendered the latest frame once a frame has been drawn and the page has been
+    // idle after it (some panels render in idle time, or when an intersection observer, run with
+    // the frame, finds them near the viewport).
+    const settled = () => new Promise((resolve) => requestAnimationFrame(() => requestIdleCallback(resolve)));
     lab.flush();
-    // Let every panel render its latest frame (some render in idle time or when near the viewport).
-    await new Promise((resolve) => setTimeout(resolve, 300));
+    await settled();
     const before = wasmSolveCount();
     lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 1 ? ([p[0] + 0.25, p[1]] as const) : p)) }));
     lab.flush();
-    await new Promise((resolve) => setTimeout(resolve, 300));
+    await settled();
     const afterEdit = wasmSolveCount();
     const { solution, compare } = lab.frame;
     const parts = [
@@ -52,7 +55,7 @@ async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: num
       }),
     );
     lab.flush();
-    await new Promise((resolve) => setTimeout(resolve, 100));
+    await settled();
     return { edit: afterEdit - before, reading: afterReading - afterEdit, hover: wasmSolveCount() - afterReading };
   });
 }

@@ -21,13 +21,15 @@ import { english } from '../../web/src/messages';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { STORAGE_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, passTime, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
 const DESKTOP = { width: 1280, height: 860 };
 /** How long a page may take to answer an evaluate() after it loaded a link. */
 const ANSWER_TIMEOUT_MS = 1000;
+/** How far ahead of the page's time its clock is stopped (more than a call to the page takes). */
+const CLOCK_STOP_AHEAD_MS = 5000;
 
 beforeAll(async () => {
   await mkdir(ARTIFACTS_DIR, { recursive: true });
@@ -97,10 +99,10 @@ describe('extreme numbers never freeze the page', () => {
   });
 });
 
-/** Leaves `saved` in the page's storage (once the page's own writes are done), then opens `hash` afresh. */
+/** Leaves `saved` in the page's storage (once the page's own writes are done), then opens `hash` afresh (a page with `clock: true`). */
 async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<void> {
   await appState(page);
-  await page.waitForTimeout(800);
+  await passTime(page, 800);
   await page.evaluate(([key, value]) => localStorage.setItem(key, value), [STORAGE_KEY, encodeHash(saved)] as const);
   await page.goto('about:blank');
   await page.goto(appUrl(hash));
@@ -126,13 +128,13 @@ describe('a refused link never costs the saved curve', () => {
     ['a number that is not one', '#points=NaN,0;1,1'],
     ['a number beyond the limit', '#points=0,0;1e10,1'],
   ])('%s: storage is untouched until an edit, and the notice opens the saved curve', async (_, hash) => {
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       await saveThenOpen(page, SAVED, hash);
       expect(await appState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
       expect(await notice.textContent()).toContain('Your saved curve is kept until you edit this one.');
       // Well past the storage's write delay: nothing was written.
-      await page.waitForTimeout(800);
+      await passTime(page, 800);
       expect(await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)).toBe(encodeHash(SAVED));
 
       await notice.getByRole('button', { name: 'Open my saved curve' }).click();
@@ -143,7 +145,7 @@ describe('a refused link never costs the saved curve', () => {
   });
 
   test('after a refused link, the first edit saves the edited curve', async () => {
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       await saveThenOpen(page, SAVED, '#v=2');
       await appState(page);
       const y0 = page.getByLabel('y of P0');
@@ -251,10 +253,10 @@ describe('a fuzz of links', () => {
     timeout: 240_000,
   }, async () => {
     const next = seededRandom(20261215);
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       await appState(page);
       let lastGood = encodeHash(await appState(page));
-      await page.waitForTimeout(600);
+      await passTime(page, 600);
       for (let k = 0; k < FUZZ_LINKS; k += 1) {
         const hash = fuzzedLink(next);
         await page.goto(appUrl(hash));
@@ -264,7 +266,7 @@ describe('a fuzz of links', () => {
         const text = await visibleText(page);
         expect(text, hash).not.toMatch(/\bNaN\b|Infinity/);
         const decoded = decodeHash(hash);
-        await page.waitForTimeout(500);
+        await passTime(page, 500);
         const stored = await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY);
         if (decoded.ok) {
           expect(state, hash).toEqual(decoded.state);
@@ -278,22 +280,26 @@ describe('a fuzz of links', () => {
 
 describe('history', () => {
   test('a student who never pauses still gets a Back step per gesture, not one for the whole session', async () => {
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       await appState(page);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
-      // Ten gestures, each 300 ms after the last: never a pause of a second.
-      await page.evaluate(async () => {
-        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-        for (let gesture = 0; gesture < 10; gesture += 1) {
-          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) }), {
-            coalesce: `gesture-${gesture}`,
+      // Ten gestures, each 300 ms of the page's time after the last: never a pause of a second.
+      // The page's clock stands still in between, so a slow machine cannot stretch a gap. (It is
+      // stopped a moment ahead of the page's time: that time runs on while the call travels.)
+      await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
+      for (let gesture = 0; gesture < 10; gesture += 1) {
+        await page.evaluate((index) => {
+          const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], index] as const) : p)) }), {
+            coalesce: `gesture-${index}`,
           });
           lab.store.endGesture();
           lab.flush();
-          await new Promise((resolve) => setTimeout(resolve, 300));
-        }
-      });
+        }, gesture);
+        await passTime(page, 300);
+      }
+      await page.clock.resume();
       await page.waitForFunction(() => location.hash.includes('points=-3,9;'));
       const entries = (await page.evaluate(() => history.length)) - startLength;
       expect(entries).toBeGreaterThanOrEqual(2);
