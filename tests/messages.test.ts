@@ -57,25 +57,33 @@ describe('every language is complete', () => {
 });
 
 /**
- * The Rust core's sentence of each variant, by its code ("TooFewPoints" is "too-few-points"), read
- * from the source `file` between `pub fn <from>` and `pub fn <to>`.
+ * The Rust crates' sentence of each variant, by its code ("TooFewPoints" is "too-few-points"), read
+ * from the source `file` (under crates/) between `pub fn <from>` and `pub fn <to>`.
  */
 function coreSentences(file: string, from: string, to: string): Map<string, string> {
-  const source = readFileSync(new URL(`../crates/spline-core/src/${file}`, import.meta.url), 'utf8');
+  const source = readFileSync(new URL(`../crates/${file}`, import.meta.url), 'utf8');
   const start = source.indexOf(`pub fn ${from}`);
   const body = source.slice(start, source.indexOf(`pub fn ${to}`, start));
   const sentences = new Map<string, string>();
-  for (const match of body.matchAll(/Self::(\w+)(?: \{ \.\. \})? => "([^"]+)"/g)) {
-    const variant = match[1] ?? '';
-    const code = variant.replace(/[A-Z]/g, (letter, offset: number) => `${offset === 0 ? '' : '-'}${letter.toLowerCase()}`);
-    sentences.set(code, match[2] ?? '');
+  // An arm may name several variants (`Self::A | Self::B => "..."`): each has the sentence.
+  for (const match of body.matchAll(/((?:Self::\w+(?: \{ \.\. \})?\s*\|\s*)*Self::\w+(?: \{ \.\. \})?) => "([^"]+)"/g)) {
+    for (const [, variant = ''] of (match[1] ?? '').matchAll(/Self::(\w+)/g)) {
+      const code = variant.replace(/[A-Z]/g, (letter, offset: number) => `${offset === 0 ? '' : '-'}${letter.toLowerCase()}`);
+      sentences.set(code, match[2] ?? '');
+    }
   }
   return sentences;
 }
 
-/** The Rust core's template of each error variant (crates/spline-core/src/error.rs). */
+/**
+ * The template of each error variant of the Rust core (crates/spline-core/src/error.rs) and of the
+ * exercises (crates/spline-exercises/src/error.rs).
+ */
 function coreTemplates(): Map<SplineErrorCode, string> {
-  return coreSentences('error.rs', 'template', 'index') as Map<SplineErrorCode, string>;
+  return new Map([
+    ...coreSentences('spline-core/src/error.rs', 'template', 'index'),
+    ...coreSentences('spline-exercises/src/error.rs', 'template', 'index'),
+  ]) as Map<SplineErrorCode, string>;
 }
 
 describe('the core errors', () => {
@@ -86,19 +94,19 @@ describe('the core errors', () => {
   });
 
   test('the English of every slip the core recognises in an exercise, and of its hint, is the Rust core sentence', () => {
-    const templates = coreSentences('exercise.rs', 'template', 'hint');
-    const hints = coreSentences('exercise.rs', 'hint', 'new');
-    expect(templates.size).toBe(8);
-    expect(hints.size).toBe(8);
+    const templates = coreSentences('spline-exercises/src/exercise.rs', 'template', 'hint');
+    const hints = coreSentences('spline-exercises/src/exercise.rs', 'hint', 'new');
+    expect(templates.size).toBe(24);
+    expect(hints.size).toBe(24);
     for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
     for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
   });
 
   test('the English of every confusion the core names in a "which one made this curve" pick, and of its hint, is the Rust core sentence', () => {
-    const templates = coreSentences('which_curve.rs', 'template', 'hint');
-    const hints = coreSentences('which_curve.rs', 'hint', 'between');
-    expect(templates.size).toBe(8);
-    expect(hints.size).toBe(8);
+    const templates = coreSentences('spline-exercises/src/which_curve.rs', 'template', 'hint');
+    const hints = coreSentences('spline-exercises/src/which_curve.rs', 'hint', 'between');
+    expect(templates.size).toBe(10);
+    expect(hints.size).toBe(10);
     for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
     for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
   });

@@ -47,7 +47,14 @@ export interface InstalledPackage {
  * that the test files of one run, and runs with no change in between, build and pack once
  * (tests/build-cache.ts).
  */
-const PACKAGE_SOURCES = [...SITE_SOURCES, 'packaging', 'scripts/build-package.mjs'];
+const PACKAGE_SOURCES = [
+  ...SITE_SOURCES,
+  'packaging',
+  'LICENSE',
+  'scripts/build-package.mjs',
+  'scripts/lib/katex-fonts.mjs',
+  'scripts/lib/production-build.mjs',
+];
 
 interface PackedPackage {
   readonly tarball: string;

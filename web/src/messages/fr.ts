@@ -48,7 +48,7 @@ export const fr = {
   'accuracy.digits.one': 'environ {digits} chiffre significatif',
   'accuracy.digits.other': 'environ {digits} chiffres significatifs',
 
-  // The core's errors (crates/spline-core/src/error.rs): the English is the core's template
+  // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'Cette courbe demande au moins {needed} points ; elle en a {got}.',
   'error.non-finite-coordinate': 'Le point P{index} a une coordonnée qui n’est pas un nombre fini.',
   'error.non-finite-knot': 'Le nœud u{index} n’est pas un nombre fini.',
@@ -725,6 +725,8 @@ export const fr = {
   'exercise.offMany': 'Pas encore juste : {wrong} sont faux.',
   'exercise.oneNumber': 'Cette réponse est un seul nombre ; il y en a {got}.',
   'exercise.rowNumbers': 'Cette réponse demande {count} nombres ({names}) ; il y en a {got}.',
+  'exercise.list.next': '{first}, {next}',
+  'exercise.list.last': '{first} et {next}',
   'exercise.yourAnswer': 'Votre réponse',
   'exercise.number': 'Le nombre {index}',
   'exercise.notFinite': '{label} n’est pas un nombre fini.',
@@ -740,47 +742,95 @@ export const fr = {
     'm_i = (v_{i-1} + v_i)/2 avec v_i = (x_{i+1} - x_i)/h_i ; aux extrémités d’une courbe ouverte, m_0 = v_0 et m_{n-1} = v_{n-2}.',
   'exercise.formula.knot': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou + |P_{i+1} - P_i|^α (centripète).',
   'exercise.formula.systemRow':
-    'Ligne i : h_i m_{i-1} + (2h_i + 2h_{i-1}) m_i + h_{i-1} m_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i) ; les lignes 0 et n-1 suivent la condition aux bords.',
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i) ; les lignes 0 et n-1 suivent la condition aux bords.',
   'exercise.formula.pivot': 'w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.upperPrime': 'c′_i = c_i / w_i, avec w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.rhsPrime': 'd′_i = (d_i - a_i d′_{i-1}) / w_i, avec w_i = b_i - a_i c′_{i-1}.',
   'exercise.formula.solution': 'x′_i = d′_i - c′_i x′_{i+1} (et x′_{n-1} = d′_{n-1}).',
 
-  // The slips the core recognises (crates/spline-core/src/exercise.rs): the English is the core's
+  // The slips the core recognises (crates/spline-exercises/src/exercise.rs): the English is the core's
   'exercise.slip.swapped-a2-a3': 'C’est la valeur de l’autre coefficient, a2 ou a3 : les deux sont inversés.',
   'exercise.slipHint.swapped-a2-a3': 'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.difference-reversed':
+    'La différence des deux points est prise dans le mauvais sens : x_i - x_{i+1} là où la formule a x_{i+1} - x_i, ou l’inverse.',
+  'exercise.slipHint.difference-reversed':
+    'a2 commence par 3(x_{i+1} - x_i) et a3 par 2(x_i - x_{i+1}) : le point suivant d’abord dans a2, celui-ci d’abord dans a3.',
   'exercise.slip.knot-gaps-left-out':
     'C’est ce que donne la formule uniforme : les écarts entre nœuds h_i ont été oubliés, mais ces nœuds ne sont pas uniformes.',
   'exercise.slipHint.knot-gaps-left-out': 'Remettez h_i = u_{i+1} - u_i dans la formule partout où le cas uniforme a un 1.',
+  'exercise.slip.swapped-a2-a3-sign-flipped':
+    'C’est l’autre coefficient, a2 ou a3, avec le signe inversé : les deux sont intervertis, et un signe aussi.',
+  'exercise.slipHint.swapped-a2-a3-sign-flipped':
+    'a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i et a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i.',
+  'exercise.slip.tension-factor-left-out': 'C’est la pente de Catmull-Rom : le facteur (1 - c) de la tension est oublié.',
+  'exercise.slipHint.tension-factor-left-out': 'La pente cardinale vaut (1 - c) fois la pente de Catmull-Rom.',
   'exercise.slip.plain-average':
     'C’est la moyenne simple des pentes des deux sécantes ; la pente cardinale pondère chacune par l’intervalle opposé.',
   'exercise.slipHint.plain-average':
     'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.same-interval-average':
+    'Ceci pondère chaque pente de sécante par son propre intervalle, (x_{i+1} - x_{i-1})/(u_{i+1} - u_{i-1}) ; sur ces nœuds les intervalles des deux côtés diffèrent, c’est donc une autre moyenne.',
+  'exercise.slipHint.same-interval-average':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.opposite-interval-average':
+    'Ceci pondère chaque pente de sécante par l’intervalle opposé, comme Catmull-Rom ; les différences finies prennent la moyenne simple.',
+  'exercise.slipHint.opposite-interval-average':
+    'm_i = (v_{i-1} + v_i)/2, la moyenne simple des pentes des deux sécantes v_i = (x_{i+1} - x_i)/h_i.',
+  'exercise.slip.finite-difference-slope':
+    'C’est la pente des différences finies (la moyenne simple, à pleine longueur) ; la pente cardinale pondère chaque sécante par l’intervalle opposé et multiplie par (1 - c).',
+  'exercise.slipHint.finite-difference-slope':
+    'm_i = (1 - c)(h_i v_{i-1} + h_{i-1} v_i)/(h_{i-1} + h_i) : v_{i-1} est pondérée par h_i, v_i par h_{i-1}.',
+  'exercise.slip.average-not-divided':
+    'La somme des deux pentes de sécantes pondérées n’est pas divisée : il manque son dénominateur à la moyenne.',
+  'exercise.slipHint.average-not-divided':
+    'Divisez par 2 pour la moyenne simple (v_{i-1} + v_i)/2, ou par h_{i-1} + h_i pour la moyenne pondérée.',
   'exercise.slip.uniform-knots':
     'Ce sont des nœuds uniformes (u_i = i) ; les nœuds de cette courbe cumulent les distances entre les points.',
   'exercise.slipHint.uniform-knots': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou sa puissance α (centripète).',
+  'exercise.slip.chordal-for-centripetal': 'C’est la somme chordale des distances ; des nœuds centripètes cumulent leurs racines carrées.',
+  'exercise.slipHint.chordal-for-centripetal': 'u_{i+1} = u_i + |P_{i+1} - P_i|^α avec α = 1/2 : la racine carrée de chaque distance.',
+  'exercise.slip.centripetal-for-chordal':
+    'Ceci cumule les racines carrées des distances, comme des nœuds centripètes ; des nœuds cordaux cumulent les distances elles-mêmes.',
+  'exercise.slipHint.centripetal-for-chordal': 'u_{i+1} = u_i + |P_{i+1} - P_i| : les distances elles-mêmes.',
+  'exercise.slip.distance-not-rooted': 'Ceci cumule des distances au carré : la racine carrée de Δx² + Δy² est oubliée.',
+  'exercise.slipHint.distance-not-rooted': '|P_{i+1} - P_i| = √(Δx² + Δy²).',
+  'exercise.slip.step-not-summed': 'C’est le dernier pas seul : u_i est u_{i-1} plus ce pas, la somme de tous les pas depuis P_0.',
+  'exercise.slipHint.step-not-summed': 'u_0 = 0 et u_{i+1} = u_i + |P_{i+1} - P_i| (chordale), ou sa puissance α (centripète).',
   'exercise.slip.natural-end-row': 'C’est la ligne d’un bord naturel ; ce bord a une pente imposée, sa ligne fixe donc la pente.',
-  'exercise.slipHint.natural-end-row': 'La ligne d’un bord à pente imposée est 1 · m_0 = s_0 (et 1 · m_{n-1} = s_1 à l’autre bout).',
+  'exercise.slipHint.natural-end-row': 'La ligne d’un bord à pente imposée est 1 · x′_0 = s_0 (et 1 · x′_{n-1} = s_1 à l’autre bout).',
+  'exercise.slip.gaps-swapped': 'h_i et h_{i-1} sont intervertis : dans la ligne i, h_i multiplie x′_{i-1} et h_{i-1} multiplie x′_{i+1}.',
+  'exercise.slipHint.gaps-swapped': 'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.lower-upper-swapped': 'Les coefficients à gauche et à droite de la diagonale sont intervertis.',
+  'exercise.slipHint.lower-upper-swapped':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.factor-three-left-out': 'Il manque à d_i son facteur 3.',
+  'exercise.slipHint.factor-three-left-out':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
+  'exercise.slip.gaps-swapped-sign-flipped': 'h_i et h_{i-1} sont intervertis, et le signe de d_i est inversé.',
+  'exercise.slipHint.gaps-swapped-sign-flipped':
+    'Ligne i : h_i x′_{i-1} + (2h_i + 2h_{i-1}) x′_i + h_{i-1} x′_{i+1} = 3(h_i v_{i-1} + h_{i-1} v_i).',
   'exercise.slip.diagonal-instead-of-pivot': 'Ceci divise par le coefficient diagonal b_i ; la descente divise par le pivot w_i.',
   'exercise.slipHint.diagonal-instead-of-pivot':
     'D’abord w_i = b_i - a_i c′_{i-1}, puis c′_i = c_i / w_i et d′_i = (d_i - a_i d′_{i-1}) / w_i.',
+  'exercise.slip.division-left-out': 'Ceci n’est pas divisé par le pivot w_i.',
+  'exercise.slipHint.division-left-out': 'D’abord w_i = b_i - a_i c′_{i-1}, puis c′_i = c_i / w_i et d′_i = (d_i - a_i d′_{i-1}) / w_i.',
   'exercise.slip.sign-flipped': 'Un signe est inversé : la valeur est juste au signe près, ou un moins est devenu un plus.',
   'exercise.slipHint.sign-flipped':
     'Vérifiez l’ordre de chaque différence (x_{i+1} - x_i, et non x_i - x_{i+1}) et chaque signe moins de la formule.',
   'exercise.slip.off-by-one': 'C’est la valeur de l’intervalle, du nœud ou de la ligne d’à côté : vérifiez l’indice.',
   'exercise.slipHint.off-by-one': 'L’intervalle i va de P_i à P_{i+1} ; la ligne i est l’équation au nœud u_i ; on compte à partir de 0.',
   'exercise.badTarget': 'La cible doit être un nombre entier de 0 à {max} : un intervalle, un nœud ou une ligne, compté à partir de 0.',
-  // Kinds 5 and 6 (crates/spline-core/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
+  // Kinds 5 and 6 (crates/spline-exercises/src/which_curve.rs, make_it_so.rs; core/curve-exercise.ts)
   'exercise.noChoice': 'Choisissez d’abord l’une des propositions.',
   'exercise.notThisCurve': 'Ce réglage donne une autre courbe.',
   'exercise.hint.compareCurves':
     'Comparez la courbe avec chaque proposition là où elles diffèrent le plus : près des bords, autour des intervalles courts, et dans la façon dont elle se courbe aux points.',
   'exercise.slip.ends-confused':
-    'Naturelle et not-a-knot coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; not-a-knot fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
+    'Naturelle et sans nœud (not-a-knot) coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
   'exercise.slipHint.ends-confused':
-    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (not-a-knot) ?',
+    'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (sans nœud) ?',
   'exercise.slip.clamped-confused':
-    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et not-a-knot calculent leurs pentes aux bords à partir des points.',
+    'Un bord encastré quitte son point selon la pente donnée s_0 et arrive selon s_1 ; naturelle et sans nœud calculent leurs pentes aux bords à partir des points.',
   'exercise.slipHint.clamped-confused':
     'Comparez la direction de la courbe en P_0 et au dernier point avec les pentes s_0 et s_1 données pour l’encastrement.',
   'exercise.slip.chordal-centripetal':
@@ -800,13 +850,21 @@ export const fr = {
   'exercise.slipHint.tension-too-high':
     'Les tangentes valent (1 - c) fois celles de Catmull-Rom : plus c est petit, plus la courbe s’écarte autour des points.',
   'exercise.slip.local-versus-c2':
-    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue, et sa courbe s’écarte davantage entre des points éloignés.',
+    'Une méthode locale (différences finies, cardinale) fait sauter x″ aux nœuds ; la famille naturelle garde x″ continue.',
   'exercise.slipHint.local-versus-c2':
-    'Regardez comment la courbe se courbe à chaque point : un changement brusque de courbure en un point signale une méthode locale.',
+    'La description donne x″ et y″ des deux côtés de chaque nœud : ceux d’une méthode locale y sautent, ceux d’une spline C² y coïncident.',
   'exercise.slip.average-versus-cardinal':
     'Les différences finies prennent la moyenne simple des pentes des deux sécantes, à pleine longueur ; la pente cardinale pondère chaque sécante par l’intervalle opposé et la raccourcit de (1 - c).',
   'exercise.slipHint.average-versus-cardinal':
-    'Sur des nœuds uniformes, différences finies et Catmull-Rom (c = 0) coïncident ; regardez la longueur des tangentes aux points.',
+    'Regardez la longueur des tangentes aux points, et la direction de la courbe là où un intervalle court rencontre un long.',
+  'exercise.slip.average-versus-catmull-rom':
+    'Les différences finies prennent la moyenne simple des pentes des deux sécantes ; Catmull-Rom pondère chaque sécante par l’intervalle opposé, et ces nœuds ne sont pas régulièrement espacés.',
+  'exercise.slipHint.average-versus-catmull-rom':
+    'Regardez la direction de la courbe là où un intervalle court rencontre un long : Catmull-Rom pondère la sécante du côté court par l’intervalle long, les différences finies prennent les deux à égalité.',
+  'exercise.slip.tension-shortens-tangents':
+    'Sur ces nœuds régulièrement espacés, les différences finies donnent la courbe de Catmull-Rom ; une spline cardinale avec c > 0 raccourcit chaque tangente de (1 - c).',
+  'exercise.slipHint.tension-shortens-tangents':
+    'Regardez la longueur des tangentes aux points : plus elles sont courtes, plus c est grand.',
   'exercise.goal.pass-through.off': 'La courbe passe à {off} de la cible {target} ; elle doit en passer à moins de {tolerance}.',
   'exercise.goal.pass-through.met': 'C’est fait : la courbe passe à {off} de la cible {target}, à moins de {tolerance}.',
   'exercise.goal.pass-through.hint':
@@ -858,7 +916,7 @@ export const fr = {
   'exercise.prompt.slope': 'Donnez la composante {axis} de la pente m_{{knot}} de cette {curve}, par sa formule.',
   'exercise.prompt.knot': 'Donnez le nœud u_{{index}} de cette courbe, en paramétrisation {knots} (u_{0} = 0).',
   'exercise.prompt.systemRow':
-    'Remplissez la ligne {row} du système A m = d de cette {curve} (coordonnée {axis} pour d_{{row}}) : le coefficient à gauche de la diagonale, la diagonale, le coefficient à sa droite, et d_{{row}}.',
+    'Remplissez la ligne {row} du système A x′ = d de cette {curve} (coordonnée {axis} pour d_{{row}}) : le coefficient à gauche de la diagonale, la diagonale, le coefficient à sa droite, et d_{{row}}.',
   'exercise.prompt.thomas': 'Donnez {quantity} de l’algorithme de Thomas, sur le système de cette {curve}.',
   'exercise.prompt.thomasAxis': 'Donnez {quantity} (coordonnée {axis}) de l’algorithme de Thomas, sur le système de cette {curve}.',
   'exercise.thomas.pivot': 'le pivot w_{{row}} de la descente',

@@ -3,9 +3,10 @@
  * the numbers the student is given (the points, and the knots, slopes or system values the core
  * names: never the answer), one field per number of the answer, Check (or Enter in a field), and
  * the core's sentence, with its hint on request. Each graded attempt is a state change
- * (state/exercise.ts's recordAnswer) and goes out as a `spline-lab:result` event that bubbles out
- * of the element (composed, so it crosses the shadow root), with the shape of ExerciseResult.
+ * (state/exercise.ts's recordAnswer) and is reported to the app (ViewContext.reportResult, with the
+ * shape of ExerciseResult), which keeps the progress and sends the `spline-lab:result` event.
  * An answer the core cannot read (empty, "1,5" in a row, 1e400) shows its sentence and is no attempt.
+ * The feedback element carries the slip the answer shows as `data-slip` (its code, docs/SLIPS.md).
  *
  * Kind 5 ("which one made this curve") offers its choices as radio buttons (`exercise-choice`):
  * the curve's settings are hidden, and when it closes the view names the setting that made the
@@ -21,29 +22,21 @@ import {
   type GivenQuantity,
   isCurveKind,
   type MakeItSoExercise,
+  ROW_ENTRY_LABELS,
   readAnswer,
   type WhichCurveExercise,
 } from '../../core';
-import { type MessageKey, message, type Translator } from '../../messages';
+import { message, type Translator } from '../../messages';
 import { exerciseIsOpen, exerciseResult, recordAnswer, recordPick, showHint } from '../../state/exercise';
 import type { ExerciseState } from '../../state/exercise-setting';
 import type { EditorState } from '../../state/state';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
 import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
-import { RESULT_EVENT_TYPE } from '../../ui/share-links';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 
 /** Given numbers are shown to this many significant digits (the core's rule: at least 6). */
 const GIVEN_DIGITS = 6;
-
-/** The labels of a system row's four fields, in the order the core reads them. */
-const ROW_ENTRY_LABELS: readonly MessageKey[] = [
-  'exercise.rowEntry.lower',
-  'exercise.rowEntry.diagonal',
-  'exercise.rowEntry.upper',
-  'exercise.rowEntry.rhs',
-];
 
 export const createExerciseView: ViewFactory = (root, context) => new ExerciseView(root, context);
 
@@ -210,6 +203,9 @@ class ExerciseView implements View {
     this.#setNotation(this.#feedback, grade === null ? '' : t.say(grade.reason));
     if (grade === null || !grade.attempted) delete this.#feedback.dataset.correct;
     else this.#feedback.dataset.correct = String(grade.correct);
+    // The slip's code (docs/SLIPS.md), as the result event's diagnosis carries it.
+    if (grade?.slip == null) delete this.#feedback.dataset.slip;
+    else this.#feedback.dataset.slip = grade.slip.code;
     const hint = grade?.hintReason ?? null;
     setProperty(this.#hintButton, 'hidden', !open || hint === null || progress.hintShown);
     this.#setNotation(this.#hint, progress.hintShown && hint !== null ? t('exercise.hint', { hint }) : '');
@@ -283,12 +279,13 @@ class ExerciseView implements View {
       const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed };
       const texts = this.#inputs.map((input) => input.value);
       grade = core.gradeExercise(spec, texts);
-      const read = readAnswer(texts, exercise.answerCount);
+      const row = exercise.target.type === 'system-row' ? exercise.target.row : null;
+      const read = readAnswer(texts, exercise.answerCount, row);
       const numbers = typeof read === 'string' ? null : read.map((number) => number.value);
       store.update((current) => recordAnswer(current, grade, numbers, exercise.target), { history: false });
     }
     const result = grade.attempted ? exerciseResult(store.state.exercise) : null;
-    if (result !== null) this.#root.dispatchEvent(new CustomEvent(RESULT_EVENT_TYPE, { detail: result, bubbles: true, composed: true }));
+    if (result !== null) this.#context.reportResult(result);
     if (!grade.attempted || !grade.correct) this.#returnFocus(grade.entries);
   }
 
