@@ -26,7 +26,7 @@ import { EMPTY_LIBRARY, parseLibrary, serializeLibrary, withCurveSaved } from '.
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { LIBRARY_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, appState, appUrl, buildApp, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, buildApp, passTime, startStaticServer, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
@@ -35,6 +35,8 @@ const DESKTOP = { width: 1280, height: 860 };
 const BUILD_TIMEOUT_MS = 300_000;
 /** How long a page may take to answer an evaluate() after it loaded a link. */
 const ANSWER_TIMEOUT_MS = 1000;
+/** How far ahead of the page's time its clock is stopped (more than a call to the page takes). */
+const CLOCK_STOP_AHEAD_MS = 5000;
 
 beforeAll(async () => {
   await mkdir(ARTIFACTS_DIR, { recursive: true });
@@ -322,22 +324,26 @@ describe('a fuzz of links', () => {
 
 describe('history', () => {
   test('a student who never pauses still gets a Back step per gesture, not one for the whole session', async () => {
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       await appState(page);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
-      // Ten gestures, each 300 ms after the last: never a pause of a second.
-      await page.evaluate(async () => {
-        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-        for (let gesture = 0; gesture < 10; gesture += 1) {
-          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) }), {
-            coalesce: `gesture-${gesture}`,
+      // Ten gestures, each 300 ms of the page's time after the last: never a pause of a second.
+      // The page's clock stands still in between, so a slow machine cannot stretch a gap. (It is
+      // stopped a moment ahead of the page's time: that time runs on while the call travels.)
+      await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
+      for (let gesture = 0; gesture < 10; gesture += 1) {
+        await page.evaluate((index) => {
+          const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], index] as const) : p)) }), {
+            coalesce: `gesture-${index}`,
           });
           lab.store.endGesture();
           lab.flush();
-          await new Promise((resolve) => setTimeout(resolve, 300));
-        }
-      });
+        }, gesture);
+        await passTime(page, 300);
+      }
+      await page.clock.resume();
       await page.waitForFunction(() => location.hash.includes('points=-3,9;'));
       const entries = (await page.evaluate(() => history.length)) - startLength;
       expect(entries).toBeGreaterThanOrEqual(2);
