@@ -19,7 +19,17 @@ const MS_PER_SECOND = 1000;
 const STAGES = [
   command('cargo fmt', 'cargo', ['fmt', '--all', '--check']),
   command('cargo clippy', 'cargo', ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings']),
-  command('cargo clippy (wasm32)', 'cargo', ['clippy', '--workspace', '--target', 'wasm32-unknown-unknown', '--', '-D', 'warnings']),
+  command('cargo clippy (wasm32)', 'cargo', [
+    'clippy',
+    '--workspace',
+    '--exclude',
+    'spline-python',
+    '--target',
+    'wasm32-unknown-unknown',
+    '--',
+    '-D',
+    'warnings',
+  ]),
   command('cargo test', 'cargo', ['test', '--workspace']),
   command('biome', 'npx', ['biome', 'ci', '.']),
   command('layers', 'node', ['scripts/check-layers.mjs']),

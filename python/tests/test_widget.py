@@ -26,9 +26,35 @@ class Values(unittest.TestCase):
             ("cardinal", 0.5, "centripetal", 0.25, True),
         )
 
-    def test_results_are_empty_until_the_editor_sends_them(self):
-        widget = SplineLab()
-        self.assertEqual((widget.coefficients, widget.slopes, widget.system, widget.error), ([], [], None, ""))
+    def test_results_are_computed_in_the_kernel_without_a_front_end(self):
+        widget = SplineLab(points=[(0, 0), (1, 2), (3, 1), (4, 3)], method="cardinal", tension=0.5)
+        # Cardinal slopes (1 - c) (P_{i+1} - P_{i-1}) / 2 inside, one-sided (1 - c) (P_1 - P_0) at the ends (uniform knots).
+        self.assertEqual(widget.slopes, [[0.5, 1.0], [0.75, 0.25], [0.75, 0.25], [0.5, 1.0]])
+        self.assertEqual((widget.system, widget.error), (None, ""))
+        widget.method = "natural"
+        self.assertEqual(widget.system["diagonal"], [2.0, 4.0, 4.0, 2.0])
+        # The natural spline's first row: 2 m_0 + m_1 = 3 (P1 - P0).
+        m = widget.slopes
+        self.assertAlmostEqual(2 * m[0][1] + m[1][1], 3 * 2, places=12)
+        self.assertEqual(len(widget.coefficients), 3)
+
+    def test_a_curve_the_core_cannot_solve_keeps_the_last_results_and_says_why(self):
+        widget = SplineLab(points=[(0, 0), (1, 2), (3, 1)])
+        slopes = widget.slopes
+        with widget.hold_trait_notifications():
+            widget.parametrization = "chordal"
+            widget.points = [(0, 0), (0, 0), (1, 1)]
+        self.assertIn("coincide", widget.error)
+        self.assertEqual(widget.slopes, slopes)
+
+    def test_traits_set_together_are_solved_once_for_the_last_of_them(self):
+        widget = SplineLab(points=[(0, 0), (1, 2), (3, 1)])
+        slopes = widget.slopes
+        with widget.hold_sync():
+            widget.parametrization = "chordal"  # alone, with these points, a curve of its own
+            widget.points = [(0, 0), (0, 0), (1, 1)]
+        self.assertIn("coincide", widget.error)
+        self.assertEqual(widget.slopes, slopes)
 
 
 class Refusals(unittest.TestCase):

@@ -23,6 +23,7 @@ import type { Vec2 } from '../../web/src/core';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { ARTIFACTS_DIR, REPO_ROOT, startStaticServer, withPage } from './harness';
 import {
+  executeNotebook,
   exportStaticHtml,
   type JupyterServer,
   notebookOf,
@@ -238,6 +239,49 @@ async function withNotebook(body: (page: Page) => Promise<void>): Promise<void> 
     }
   });
 }
+
+/** The case both computations of the kernel solve, and `npm run solve` too: the natural spline through POINTS, chordal knots. */
+const NATURAL_CASE = { points: POINTS, method: 'natural', parametrization: 'chordal', closed: false };
+/** The same case in Python's names (the natural family's end condition is the default, "natural"). */
+const NATURAL_ARGUMENTS = `${JSON.stringify(POINTS)}, method="natural", parametrization="chordal"`;
+/** A notebook that makes the widget in one cell and prints its slopes in the next, with no browser to compute them. */
+const KERNEL_NOTEBOOK = 'kernel.ipynb';
+
+/** The slopes `npm run solve` prints for NATURAL_CASE: the command line's numbers. */
+async function cliSlopes(): Promise<Vec2[]> {
+  const file = join(root, 'natural-case.json');
+  await writeFile(file, JSON.stringify(NATURAL_CASE));
+  const { stdout } = await run(process.execPath, [join(REPO_ROOT, 'scripts', 'solve.mjs'), file], { cwd: REPO_ROOT });
+  return (JSON.parse(stdout) as { slopes: Vec2[] }).slopes;
+}
+
+describe('the kernel computes, with no browser', () => {
+  test("a plain Python script prints the natural spline's slopes: the command line's numbers", async () => {
+    const script = join(root, 'slopes.py');
+    await writeFile(script, `import json\nfrom spline_lab import solve\nprint(json.dumps(solve(${NATURAL_ARGUMENTS}).slopes))\n`);
+    const { stdout } = await run(venvTool('python'), [script], { cwd: root });
+    expect(JSON.parse(stdout)).toEqual(await cliSlopes());
+  });
+
+  test(
+    "nbconvert --execute: the cell after SplineLab(...) prints the natural spline's slopes, computed in the kernel",
+    async () => {
+      const cells = [
+        `import json\nfrom spline_lab import SplineLab\nw = SplineLab(points=${NATURAL_ARGUMENTS})`,
+        'print(json.dumps({"slopes": w.slopes, "error": w.error, "intervals": len(w.coefficients)}))',
+      ];
+      await writeFile(join(root, KERNEL_NOTEBOOK), notebookOf(cells));
+      const executed = await executeNotebook(root, KERNEL_NOTEBOOK);
+      const printed = JSON.parse(executed.cells[1]?.outputs?.[0]?.text?.join('') ?? 'null') as {
+        slopes: Vec2[];
+        error: string;
+        intervals: number;
+      };
+      expect(printed).toEqual({ slopes: await cliSlopes(), error: '', intervals: POINTS.length - 1 });
+    },
+    NOTEBOOK_TEST_TIMEOUT_MS,
+  );
+});
 
 describe('the Jupyter widget', () => {
   test("the installed package's own tests pass: its values, and a sentence for each it refuses (python -m unittest)", async () => {

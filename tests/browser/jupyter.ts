@@ -23,10 +23,10 @@ import { REPO_ROOT } from './harness';
 const run = promisify(execFile);
 
 /**
- * What the environment holds besides the package: Jupyter itself, and hatchling to build the
- * package offline. anywidget's front end is one minor version on PyPI and on npm (CDN_PACKAGES).
+ * What the environment holds besides the package: Jupyter itself, and maturin to build the
+ * package (its Rust extension module, with cargo) offline. anywidget's front end is one minor version on PyPI and on npm (CDN_PACKAGES).
  */
-const JUPYTER_PACKAGES = ['jupyterlab', 'anywidget~=0.11.0', 'nbconvert', 'hatchling'];
+const JUPYTER_PACKAGES = ['jupyterlab', 'anywidget~=0.11.0', 'nbconvert', 'maturin~=1.16.0'];
 /**
  * What a static page exported by nbconvert loads from CDNs to render its widgets: RequireJS, the
  * widget manager for HTML pages (html-manager), and the front end of each widget's model module.
@@ -74,7 +74,7 @@ async function stampOf(): Promise<string> {
 
 /**
  * The environment, made or brought up to date: created with JupyterLab and the package when the
- * stamp differs, else the package alone reinstalled (its Python and its widget module may be new).
+ * stamp differs, else the package alone reinstalled (its Python, its Rust and its widget module may be new).
  */
 export async function prepareEnvironment(): Promise<void> {
   await checkPython();
@@ -85,7 +85,8 @@ export async function prepareEnvironment(): Promise<void> {
     await rm(VENV_DIR, { recursive: true, force: true });
     await mkdir(CACHE_DIR, { recursive: true });
     await run('python3', ['-m', 'venv', VENV_DIR]);
-    await run(pip, ['install', '--quiet', '--disable-pip-version-check', ...JUPYTER_PACKAGES, PACKAGE_DIR], { timeout: PIP_TIMEOUT_MS });
+    await run(pip, ['install', '--quiet', '--disable-pip-version-check', ...JUPYTER_PACKAGES], { timeout: PIP_TIMEOUT_MS });
+    await installPackage();
     await rm(CDN_DIR, { recursive: true, force: true });
     await mkdir(CDN_DIR, { recursive: true });
     await writeFile(join(CDN_DIR, 'package.json'), '{ "private": true }\n');
@@ -93,15 +94,18 @@ export async function prepareEnvironment(): Promise<void> {
     await writeFile(STAMP_FILE, stamp);
     return;
   }
-  await run(pip, [
-    'install',
-    '--quiet',
-    '--disable-pip-version-check',
-    '--no-deps',
-    '--no-build-isolation',
-    '--force-reinstall',
-    PACKAGE_DIR,
-  ]);
+  await installPackage();
+}
+
+/**
+ * Builds and installs the package in python/ into the environment, without the network: maturin
+ * (from the environment, on its PATH) compiles the extension module with cargo from the Rust
+ * sources, and the package takes the freshly built widget module.
+ */
+async function installPackage(): Promise<void> {
+  const args = ['install', '--quiet', '--disable-pip-version-check', '--no-deps', '--no-build-isolation', '--force-reinstall', PACKAGE_DIR];
+  const env = { ...process.env, PATH: `${join(VENV_DIR, 'bin')}:${process.env.PATH ?? ''}` };
+  await run(venvTool('pip'), args, { env, timeout: PIP_TIMEOUT_MS });
 }
 
 /** Jupyter's own directories (configuration, runtime files, settings, workspaces) inside `root`, so that nothing of the user's Jupyter or of a previous run is read. */
@@ -125,6 +129,22 @@ export async function exportStaticHtml(root: string, name: string): Promise<stri
   const startup = `--ExecutePreprocessor.startup_timeout=${SERVER_START_MS / 1000}`;
   await run(venvTool('jupyter'), ['nbconvert', '--to', 'html', '--execute', startup, name], { cwd: root, env: jupyterEnv(root) });
   return join(root, name.replace(/\.ipynb$/, '.html'));
+}
+
+/** An executed notebook's cells, with the outputs read here (a stream's text). */
+export interface ExecutedNotebook {
+  readonly cells: readonly { readonly outputs?: readonly { readonly text?: readonly string[] }[] }[];
+}
+
+/** Executes the notebook `root/name` with nbconvert, as `jupyter nbconvert --execute` does in CI or nbgrader; resolves to the executed notebook. */
+export async function executeNotebook(root: string, name: string): Promise<ExecutedNotebook> {
+  const startup = `--ExecutePreprocessor.startup_timeout=${SERVER_START_MS / 1000}`;
+  const output = name.replace(/\.ipynb$/, '.executed');
+  await run(venvTool('jupyter'), ['nbconvert', '--to', 'notebook', '--execute', startup, '--output', output, name], {
+    cwd: root,
+    env: jupyterEnv(root),
+  });
+  return JSON.parse(await readFile(join(root, `${output}.ipynb`), 'utf8')) as ExecutedNotebook;
 }
 
 /** `@scope/name@version/path` or `name@version/path` in a CDN's URL path. */

@@ -3,37 +3,47 @@
 The traits are the settings of a Spline Lab link and of the ``<spline-lab>`` element's attributes
 (web/src/state/url.ts), under Python names (``end_slopes`` for ``end-slopes``). The front end
 (web/src/app/widget.ts) applies a trait set here to the editor, and after each frame sets the
-traits the student changed (a dragged point, a method chosen) and the core's results:
-``coefficients``, ``slopes``, ``system`` and ``error``, which are read-only here.
+traits the student changed (a dragged point, a method chosen). The core's results,
+``coefficients``, ``slopes``, ``system`` and ``error`` (read-only), are computed here in the
+kernel by the Rust core (``spline_lab.solve``) the moment a curve trait changes, whether a cell
+or the editor changed it: the next cell reads them, with or without a browser.
 """
 
 from __future__ import annotations
 
-import math
-import numbers
+from contextlib import contextmanager
 from pathlib import Path
 
 import anywidget
 import traitlets
 
+from . import settings
+from .core import SplineError, solve
+from .settings import DEFAULT_END_SLOPES, END_CONDITIONS, METHODS, MODES, PARAMETRIZATIONS
+
 #: The module ``npm run build:widget`` writes: the whole app, the wasm core inlined.
 WIDGET_MODULE = Path(__file__).parent / "static" / "widget.js"
 
-#: The slope method's family; for "natural", ``end`` is the C² spline's end condition.
-METHODS = ("finite-difference", "cardinal", "natural", "kochanek-bartels", "monotone", "akima")
-#: A parametric curve P(u), or a function y(x) whose knots are the points' x.
-MODES = ("curve", "function")
-END_CONDITIONS = ("natural", "clamped", "not-a-knot")
-PARAMETRIZATIONS = ("uniform", "chordal", "centripetal", "custom")
 PANELS = ("points", "coefficients", "matrix", "stepper", "plots", "forms")
 
-#: The editor's limits (web/src/state/state.ts MAX_POINTS, web/src/core/limits.ts MAX_MAGNITUDE).
-MIN_POINTS = 2
-MAX_POINTS = 10_000
-MAX_MAGNITUDE = 1e9
-
 DEFAULT_POINTS = ((-3.0, -1.0), (-1.5, 1.5), (0.5, 0.8), (2.0, 2.2), (3.5, -0.5))
-DEFAULT_END_SLOPES = ((1.0, 1.0), (1.0, -1.0))
+
+#: The traits that make the curve: a change to any of them solves it again in the kernel.
+CURVE_TRAITS = (
+    "points",
+    "method",
+    "end",
+    "end_slopes",
+    "tension",
+    "parametrization",
+    "alpha",
+    "knots",
+    "closed",
+    "mode",
+    "continuity",
+    "bias",
+    "knot_shapes",
+)
 
 
 def _widget_module() -> Path:
@@ -46,46 +56,6 @@ def _widget_module() -> Path:
     return WIDGET_MODULE
 
 
-def _number(value, what: str) -> float:
-    """`value` as a float, if it is a real number within ±MAX_MAGNITUDE; else a TraitError naming `what`."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise traitlets.TraitError(f"{what} must be a number, not {value!r}.")
-    number = float(value)
-    if not math.isfinite(number):
-        raise traitlets.TraitError(f"{what} must be a finite number, not {value!r}.")
-    if abs(number) > MAX_MAGNITUDE:
-        raise traitlets.TraitError(f"{what} is {value!r}, beyond ±{MAX_MAGNITUDE:g}: Spline Lab keeps numbers within it.")
-    return number
-
-
-def _pair(value, what: str) -> tuple[float, float]:
-    """`value` as an (x, y) pair of floats; else a TraitError naming `what`."""
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
-        raise traitlets.TraitError(f"{what} must be a pair (x, y), not {value!r}.")
-    return (_number(value[0], f"x of {what}"), _number(value[1], f"y of {what}"))
-
-
-def _choice(value, name: str, allowed: tuple[str, ...], hint: str = "") -> str:
-    if value not in allowed:
-        names = ", ".join(repr(choice) for choice in allowed)
-        raise traitlets.TraitError(f"{name} must be one of {names}, not {value!r}.{hint}")
-    return value
-
-
-def _unit_interval(value, what: str) -> float:
-    number = _number(value, what)
-    if not 0 <= number <= 1:
-        raise traitlets.TraitError(f"{what} must be between 0 and 1, not {value!r}.")
-    return number
-
-
-def _signed_unit_interval(value, what: str) -> float:
-    number = _number(value, what)
-    if not -1 <= number <= 1:
-        raise traitlets.TraitError(f"{what} must be between -1 and 1, not {value!r}.")
-    return number
-
-
 class SplineLab(anywidget.AnyWidget):
     """The Spline Lab editor in a notebook cell.
 
@@ -96,8 +66,9 @@ class SplineLab(anywidget.AnyWidget):
     The curve's settings (both ways): ``points``, ``method``, ``end``, ``end_slopes``,
     ``tension``, ``parametrization``, ``alpha``, ``knots``, ``closed``, ``panels``, and the spline
     family's ``mode`` ("function" for y(x)), ``continuity``, ``bias`` and ``knot_shapes``.
-    The core's results (read-only, sent by the editor after each change once it is shown):
-    ``coefficients``, ``slopes``, ``system``, ``error``.
+    The core's results (read-only, computed in the kernel whenever a curve trait changes):
+    ``coefficients``, ``slopes``, ``system``, ``error`` (why the curve cannot be solved; the
+    results are then the last solved curve's).
     """
 
     _esm = _widget_module()
@@ -140,79 +111,113 @@ class SplineLab(anywidget.AnyWidget):
     ).tag(sync=True)
 
     # The list traits' own validation refuses a value that is not a list ("expected a list, not
-    # the int 5"; a string becomes a list of one); the validators below check what is in the list.
+    # the int 5"; a string becomes a list of one); the validators below check what is in the list
+    # (spline_lab.settings, which solve() checks with too).
 
     @traitlets.validate("points")
     def _valid_points(self, proposal):
-        pairs = [_pair(point, f"point P{index}") for index, point in enumerate(proposal["value"])]
-        if not MIN_POINTS <= len(pairs) <= MAX_POINTS:
-            raise traitlets.TraitError(f"points must have between {MIN_POINTS} and {MAX_POINTS} points; it has {len(pairs)}.")
-        return pairs
+        return settings.points(proposal["value"])
 
     @traitlets.validate("method")
     def _valid_method(self, proposal):
-        value = proposal["value"]
-        hint = f" ('{value}' is an end condition: set method='natural', end='{value}'.)" if value in END_CONDITIONS else ""
-        return _choice(value, "method", METHODS, hint)
+        return settings.method(proposal["value"])
 
     @traitlets.validate("end")
     def _valid_end(self, proposal):
-        return _choice(proposal["value"], "end", END_CONDITIONS)
+        return settings.choice(proposal["value"], "end", END_CONDITIONS)
 
     @traitlets.validate("parametrization")
     def _valid_parametrization(self, proposal):
-        return _choice(proposal["value"], "parametrization", PARAMETRIZATIONS)
+        return settings.choice(proposal["value"], "parametrization", PARAMETRIZATIONS)
 
     @traitlets.validate("end_slopes")
     def _valid_end_slopes(self, proposal):
-        slopes = proposal["value"]
-        if len(slopes) != 2:
-            raise traitlets.TraitError(f"end_slopes must be two (x, y) pairs, at the first and the last knot, not {slopes!r}.")
-        return [_pair(slopes[0], "the first end slope"), _pair(slopes[1], "the last end slope")]
+        return settings.end_slopes(proposal["value"])
 
     @traitlets.validate("tension")
     def _valid_tension(self, proposal):
-        return _unit_interval(proposal["value"], "tension")
+        return settings.unit_interval(proposal["value"], "tension")
 
     @traitlets.validate("alpha")
     def _valid_alpha(self, proposal):
-        return _unit_interval(proposal["value"], "alpha")
+        return settings.unit_interval(proposal["value"], "alpha")
 
     @traitlets.validate("knots")
     def _valid_knots(self, proposal):
-        values = [_number(knot, f"knot u{index}") for index, knot in enumerate(proposal["value"])]
-        for index in range(1, len(values)):
-            if values[index] <= values[index - 1]:
-                raise traitlets.TraitError(f"knots must increase: u{index} is not greater than u{index - 1}.")
-        return values
+        return settings.knots(proposal["value"])
 
     @traitlets.validate("mode")
     def _valid_mode(self, proposal):
-        return _choice(proposal["value"], "mode", MODES)
+        return settings.choice(proposal["value"], "mode", MODES)
 
     @traitlets.validate("continuity", "bias")
     def _valid_signed_unit(self, proposal):
-        return _signed_unit_interval(proposal["value"], proposal["trait"].name)
+        return settings.signed_unit_interval(proposal["value"], proposal["trait"].name)
 
     @traitlets.validate("knot_shapes")
     def _valid_knot_shapes(self, proposal):
-        shapes = []
-        for entry in proposal["value"]:
-            if isinstance(entry, (str, bytes)) or not hasattr(entry, "__len__") or len(entry) != 4:
-                raise traitlets.TraitError(f"each knot shape must be (i, t, c, b), not {entry!r}.")
-            knot = entry[0]
-            if isinstance(knot, bool) or not isinstance(knot, numbers.Integral) or knot < 0:
-                raise traitlets.TraitError(f"a knot shape's index must be a whole number from 0, not {knot!r}.")
-            shapes.append(
-                [
-                    int(knot),
-                    _unit_interval(entry[1], f"the tension t at knot u{knot}"),
-                    _signed_unit_interval(entry[2], f"the continuity c at knot u{knot}"),
-                    _signed_unit_interval(entry[3], f"the bias b at knot u{knot}"),
-                ]
-            )
-        return shapes
+        return settings.knot_shapes(proposal["value"])
 
     @traitlets.validate("panels")
     def _valid_panels(self, proposal):
-        return [_choice(panel, "each panel", PANELS) for panel in proposal["value"]]
+        return [settings.choice(panel, "each panel", PANELS) for panel in proposal["value"]]
+
+    #: Open hold_sync blocks, during which a curve trait's change waits for the block's end.
+    _solve_deferred = 0
+    #: Whether a curve trait changed during them.
+    _solve_pending = False
+
+    def __init__(self, **traits):
+        super().__init__(**traits)
+        self._solve_in_kernel()
+
+    @contextmanager
+    def hold_sync(self):
+        """ipywidgets' hold_sync (the traits set in the block reach the front end together), and the
+        curve is solved once, for the traits as the block leaves them: not for each it sets (a
+        new parametrization with the old points, say)."""
+        with super().hold_sync():
+            self._solve_deferred += 1
+            try:
+                yield
+            finally:
+                self._solve_deferred -= 1
+            if self._solve_deferred == 0 and self._solve_pending:
+                self._solve_in_kernel()
+
+    @traitlets.observe(*CURVE_TRAITS)
+    def _curve_changed(self, change):
+        if self._solve_deferred > 0:
+            self._solve_pending = True
+        else:
+            self._solve_in_kernel()
+
+    def _solve_in_kernel(self) -> None:
+        """Sets the results from the curve traits: the core's numbers, or the error (the results kept)."""
+        self._solve_pending = False
+        try:
+            spline = solve(
+                self.points,
+                self.method,
+                end=self.end,
+                end_slopes=self.end_slopes,
+                tension=self.tension,
+                parametrization=self.parametrization,
+                alpha=self.alpha,
+                knots=self.knots,
+                closed=self.closed,
+                mode=self.mode,
+                continuity=self.continuity,
+                bias=self.bias,
+                knot_shapes=self.knot_shapes,
+            )
+        except (SplineError, settings.SettingError) as refused:
+            self.set_trait("error", str(refused))
+            return
+        with self.hold_trait_notifications():
+            self.set_trait("coefficients", [[list(a) for a in interval] for interval in spline.coefficients])
+            self.set_trait("slopes", [list(slope) for slope in spline.slopes])
+            self.set_trait(
+                "system", None if spline.system is None else {**spline.system, "rhs": [list(row) for row in spline.system["rhs"]]}
+            )
+            self.set_trait("error", "")

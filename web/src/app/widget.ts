@@ -5,9 +5,11 @@
  *   kernel → widget   a trait changed in Python (w.method = "cardinal") is applied to the state
  *                     (state/traits.ts's applyTraits, the URL codec's validation): one undo step.
  *   widget → kernel   each frame, the traits that the state changed (a dragged point, a method
- *                     chosen in the controls) and the frame's results are set on the model and
- *                     saved: `coefficients`, `slopes`, `system` and `error` (read-only in Python).
- *                     The kernel is a view of the frames like the panels (kernelView).
+ *                     chosen in the controls) are set on the model and saved. The kernel is a
+ *                     view of the frames like the panels (kernelView). The results,
+ *                     `coefficients`, `slopes`, `system` and `error`, are the kernel's own: it
+ *                     solves with the same Rust core whenever a curve trait changes
+ *                     (python/src/spline_lab/widget.py), so they are there while cells run.
  *
  * `npm run build:widget` (scripts/build-widget.mjs) bundles this module, the wasm core included,
  * into the one ES module anywidget loads (python/src/spline_lab/static/widget.js). Like
@@ -15,8 +17,7 @@
  */
 
 import type { AnyModel, RenderProps } from '@anywidget/types';
-import { loadSplineCore, type Vec2 } from '../core';
-import { coefficientsOf, toPairs } from '../core/layout';
+import { loadSplineCore } from '../core';
 import { chooseLanguage, type Message, translatorFor } from '../messages';
 import { DEFAULT_STATE } from '../state/state';
 import { applyTraits, type CurveTraits, TRAIT_NAMES, traitsOf } from '../state/traits';
@@ -26,26 +27,8 @@ import { mountSplineLab } from './mount';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
-/** The results the widget sends to the kernel after each frame (read-only traits in Python). */
-interface ResultTraits {
-  /** Per interval [a0, a1, a2, a3], each [x, y]: P(ū) = a0 + a1 ū + a2 ū² + a3 ū³. */
-  readonly coefficients: readonly (readonly Vec2[])[];
-  /** m_i = dP/du at each knot, [x, y]. */
-  readonly slopes: readonly Vec2[];
-  /** The C² family's tridiagonal system A m = d (row i: lower_i m_{i-1} + diagonal_i m_i + upper_i m_{i+1} = rhs_i), or null. */
-  readonly system: {
-    readonly lower: readonly number[];
-    readonly diagonal: readonly number[];
-    readonly upper: readonly number[];
-    readonly rhs: readonly Vec2[];
-    readonly cyclic: boolean;
-  } | null;
-  /** Why the state cannot be solved ("" when it can); the results are then the last valid curve's. */
-  readonly error: string;
-}
-
 /** The model's traits as this module reads and writes them. */
-type WidgetModel = AnyModel<CurveTraits & ResultTraits>;
+type WidgetModel = AnyModel<CurveTraits>;
 
 const WIDGET_CLASS = 'spline-lab';
 const LANDMARK_NAME = 'Spline Lab';
@@ -57,32 +40,8 @@ const WIDGET_HEIGHT = '52rem';
 /** The slot of kernelView (empty, so the layout hides it). */
 const KERNEL_SLOT = 'kernel';
 
-/** The frame's results as plain JSON for the kernel. */
-function resultTraits(frame: Frame): ResultTraits {
-  const { solution } = frame;
-  const { system } = solution;
-  return {
-    coefficients: Array.from({ length: solution.intervalCount }, (_, interval) => {
-      const { a0, a1, a2, a3 } = coefficientsOf(solution, interval);
-      return [a0, a1, a2, a3];
-    }),
-    slopes: toPairs(solution.slopes),
-    system:
-      system === null
-        ? null
-        : {
-            lower: Array.from(system.lower),
-            diagonal: Array.from(system.diagonal),
-            upper: Array.from(system.upper),
-            rhs: toPairs(system.rhs),
-            cyclic: system.cyclic,
-          },
-    error: frame.error?.message ?? '',
-  };
-}
-
 /** anywidget's render: mounts the app into `el` and keeps it and the model in step until the view is removed. */
-async function render({ model, el }: RenderProps<CurveTraits & ResultTraits>): Promise<() => void> {
+async function render({ model, el }: RenderProps<CurveTraits>): Promise<() => void> {
   const host = document.createElement('div');
   host.style.setProperty('--sl-height', WIDGET_HEIGHT);
   const shadow = host.attachShadow({ mode: 'open' });
@@ -134,27 +93,23 @@ function modelTraits(model: WidgetModel, names: readonly (keyof CurveTraits)[]):
   return traits;
 }
 
-/**
- * The kernel as one more reader of the frames: a view with nothing on screen that renders each
- * frame into the model (sendFrame), and always asks for the system, which `w.system` holds.
- */
+/** The kernel as one more reader of the frames: a view with nothing on screen that renders each frame's traits into the model (sendFrame). */
 function kernelView(model: WidgetModel, sent: Map<string, string>): ViewFactory {
   return () => ({
     render: (frame) => sendFrame(model, frame, sent),
     destroy() {},
-    needsSystem: () => true,
   });
 }
 
 /** Sets on the model every trait that differs from what it last held, and saves once if any did. */
 function sendFrame(model: WidgetModel, frame: Frame, sent: Map<string, string>): void {
-  const values: Record<string, unknown> = { ...traitsOf(frame.state), ...resultTraits(frame) };
+  const values: Record<string, unknown> = { ...traitsOf(frame.state) };
   let changed = false;
   for (const [name, value] of Object.entries(values)) {
     const json = JSON.stringify(value);
     if (sent.get(name) === json) continue;
     sent.set(name, json);
-    model.set(name as keyof (CurveTraits & ResultTraits), value as never);
+    model.set(name as keyof CurveTraits, value as never);
     changed = true;
   }
   if (changed) model.save_changes();
