@@ -1,6 +1,6 @@
 /** The saved state (web/src/state/storage.ts): debounced saves, and no failure without storage. */
 import { afterEach, beforeEach, expect, test, vi } from 'vitest';
-import { openStateStorage, SAVE_DELAY_MS, STORAGE_KEY } from '../web/src/state/storage';
+import { elementStorageKey, keptElementState, keptHashFor, openStateStorage, SAVE_DELAY_MS, STORAGE_KEY } from '../web/src/state/storage';
 
 /** A Storage over a Map, counting writes. */
 function memoryStorage(): Storage & { writes: number } {
@@ -78,4 +78,24 @@ test('missing, blocked or full storage neither throws nor loads anything', () =>
   expect(page.load()).toBeNull();
   page.save('#v=1');
   page.flush();
+});
+
+test("an element's kept state is read back only for the attributes it was kept with", () => {
+  const storage = memoryStorage();
+  const key = elementStorageKey('/course/natural/', 'lab');
+  const kept = openStateStorage(() => storage, key);
+  const attributes = JSON.stringify([['points', '0,0 1,2 3,1']]);
+  kept.save(keptElementState(attributes, '#points=0,0;1,5;3,1'));
+  kept.flush();
+  expect(storage.getItem(key)).not.toBeNull();
+  expect(storage.getItem(STORAGE_KEY)).toBeNull();
+  expect(keptHashFor(kept.load(), attributes)).toBe('#points=0,0;1,5;3,1');
+  // The author changed the element's attributes since: the new ones win.
+  expect(keptHashFor(kept.load(), JSON.stringify([['points', '0,0 1,2 3,2']]))).toBeNull();
+  // Each page and each element has its own key.
+  expect(elementStorageKey('/course/natural/', '0')).not.toBe(key);
+  expect(elementStorageKey('/course/cardinal/', 'lab')).not.toBe(key);
+  for (const text of [null, '', 'not json', '42', 'null', '{"attributes": 1, "hash": "#x"}', JSON.stringify({ attributes, hash: 5 })]) {
+    expect(keptHashFor(text, attributes), String(text)).toBeNull();
+  }
 });

@@ -25,9 +25,12 @@
  * Each element has its own shadow root (the app's stylesheets adopted there, so that neither the
  * page's styles nor ours cross it), its own store and frame loop, and is destroyed when it
  * leaves the document: several on one page are independent. It keeps its state when it leaves:
- * inserted again (a static site's instant navigation moves it out of the page and back), it
- * mounts a new app, with one frame loop again, around the state it had, plus the attributes
- * changed meanwhile. Each is a region landmark named "Spline Lab", numbered in document order
+ * inserted again, it mounts a new app, with one frame loop again, around the state it had, plus
+ * the attributes changed meanwhile. It also keeps it in session storage, per page and element
+ * (state/storage.ts: the page's path and the element's id or index), whenever an edit settles
+ * and when it leaves: a static site's instant navigation (MkDocs Material's) replaces the page's
+ * content and, coming back, makes a new element, which starts from the kept state if its
+ * attributes are those it was kept with. Each is a region landmark named "Spline Lab", numbered in document order
  * when the page has more than one, so that a screen reader's list of landmarks tells them apart.
  */
 
@@ -35,8 +38,16 @@ import { loadSplineCore, type SplineCore } from '../core';
 import { type Translator, translatorFor } from '../messages';
 import { type ExerciseResult, exerciseIsOpen } from '../state/exercise';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
+import {
+  elementStorageKey,
+  keptElementState,
+  keptHashFor,
+  openStateStorage,
+  pageSessionStorage,
+  type StateStorage,
+} from '../state/storage';
 import { applyTraits, type CurveTraits, traitsOf } from '../state/traits';
-import { type DecodeResult, decodeSettings, SETTING_NAMES } from '../state/url';
+import { type DecodeResult, decodeHash, decodeSettings, encodeHash, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';
 import { ELEMENT_SCRIPT } from '../ui/share-links';
 import { languageFor } from './language';
@@ -128,6 +139,10 @@ export class SplineLabElement extends HTMLElement {
   #unsubscribe: (() => void) | null = null;
   /** Whether a pointer is pressed inside the element (a drag): an edit settles only after it is released. */
   #pressing = false;
+  /** Where the state is kept for this page and element (opened when the element mounts). */
+  #storage: StateStorage | null = null;
+  /** The attributes the kept state belongs to, as text. */
+  #keptAttributes = '';
 
   constructor() {
     super();
@@ -188,11 +203,12 @@ export class SplineLabElement extends HTMLElement {
       (core) => {
         if (connection !== this.#connection || !this.isConnected) return;
         if (this.#kept !== null) {
+          this.#openStorage();
           this.#mount(this.#kept, core);
           if (this.#changed.size > 0) this.#applyChanges();
           return;
         }
-        this.#mount(this.#attributeState(true), core);
+        this.#mount(this.#storedState() ?? this.#attributeState(true), core);
       },
       (cause: unknown) => {
         if (connection !== this.#connection) return;
@@ -214,8 +230,36 @@ export class SplineLabElement extends HTMLElement {
 
   disconnectedCallback(): void {
     this.#connection++;
-    if (this.#lab !== null) this.#kept = this.#lab.store.state;
+    if (this.#lab !== null) {
+      this.#kept = this.#lab.store.state;
+      this.#keep(this.#kept);
+      this.#storage?.flush();
+    }
     this.#unmount();
+  }
+
+  /** The state kept in this page's and element's storage for the element's attributes, if any is and it reads as a link would. */
+  #storedState(): EditorState | null {
+    const hash = keptHashFor(this.#openStorage().load(), this.#keptAttributes);
+    if (hash === null) return null;
+    const kept = decodeHash(hash);
+    return kept.ok ? kept.state : null;
+  }
+
+  /** This page's and element's storage, opened the first time, keyed by where the element is then, with the attributes it has then. */
+  #openStorage(): StateStorage {
+    if (this.#storage === null) {
+      const elements = [...document.querySelectorAll(ELEMENT_NAME)];
+      const place = this.id !== '' ? this.id : String(elements.indexOf(this));
+      this.#storage = openStateStorage(pageSessionStorage, elementStorageKey(location.pathname, place));
+      this.#keptAttributes = JSON.stringify(this.#settings(SETTING_NAMES));
+    }
+    return this.#storage;
+  }
+
+  /** Keeps `state` in this page's and element's storage (debounced; flushed when the element leaves). */
+  #keep(state: EditorState): void {
+    this.#storage?.save(keptElementState(this.#keptAttributes, encodeHash(state)));
   }
 
   attributeChangedCallback(name: string, previous: string | null, value: string | null): void {
@@ -267,7 +311,9 @@ export class SplineLabElement extends HTMLElement {
     this.#settling = null;
     if (this.#pressing) return; // the release starts the wait again
     const state = this.#lab?.store.state;
-    if (state === undefined || exerciseIsOpen(state.exercise)) return;
+    if (state === undefined) return;
+    this.#keep(state);
+    if (exerciseIsOpen(state.exercise)) return;
     const reported = reportedSettings(state);
     if (reported === this.#reported) return;
     this.#reported = reported;
