@@ -20,8 +20,6 @@ import { type InstalledPackage, installPackedPackage, PACKAGE_TIMEOUT_MS, REPO_R
 
 const run = promisify(execFile);
 let installed: InstalledPackage;
-/** npm and tsc run as child processes: seconds each on 2 shared cores. */
-const TOOL_TIMEOUT_MS = 60_000;
 
 beforeAll(async () => {
   installed = await installPackedPackage();
@@ -135,7 +133,7 @@ describe('the npm package, installed from its tarball', () => {
         await rm(folder, { recursive: true, force: true });
       }
     },
-    TOOL_TIMEOUT_MS,
+    PACKAGE_TIMEOUT_MS,
   );
 
   test("Node: 'spline-lab/core' solves a reference case to SciPy's numbers", async () => {
@@ -163,6 +161,6 @@ describe('the npm package, installed from its tarball', () => {
       );
       expect(result).toBe('no errors');
     },
-    TOOL_TIMEOUT_MS,
+    PACKAGE_TIMEOUT_MS,
   );
 });
