@@ -19,9 +19,9 @@ import { expectClose, referenceCases, referenceInput } from './core/helpers';
 import { type InstalledPackage, installPackedPackage, PACKAGE_TIMEOUT_MS, REPO_ROOT } from './package-fixture';
 
 const run = promisify(execFile);
-let installed: InstalledPackage;
-/** npm and tsc run as child processes: seconds each on 2 shared cores. */
+/** One tool run in the installed project (tsc, node), on 2 shared cores. */
 const TOOL_TIMEOUT_MS = 60_000;
+let installed: InstalledPackage;
 
 beforeAll(async () => {
   installed = await installPackedPackage();

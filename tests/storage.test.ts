@@ -17,6 +17,7 @@ import {
   withLastCurve,
   withoutCurve,
 } from '../web/src/state/curve-library';
+import { elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../web/src/state/element-storage';
 import { LIBRARY_KEY, openCurveStorage } from '../web/src/state/storage';
 
 /** A Storage over a Map, counting writes. */
@@ -127,4 +128,23 @@ test('missing or blocked storage neither throws nor reads anything', () => {
   }
   // Node has no localStorage: the default is unavailable storage, not an error.
   expect(openCurveStorage().read()).toEqual(EMPTY_LIBRARY);
+});
+
+test("an element's kept state is read back only for the attributes it was kept with", () => {
+  const storage = memoryStorage();
+  const key = elementStorageKey('/course/natural/', 'lab');
+  const kept = openElementStorage(key, () => storage);
+  const attributes = JSON.stringify([['points', '0,0 1,2 3,1']]);
+  kept.save(keptElementState(attributes, '#points=0,0;1,5;3,1'));
+  expect(storage.getItem(key)).not.toBeNull();
+  expect(storage.getItem(LIBRARY_KEY)).toBeNull();
+  expect(keptHashFor(kept.load(), attributes)).toBe('#points=0,0;1,5;3,1');
+  // The author changed the element's attributes since: the new ones win.
+  expect(keptHashFor(kept.load(), JSON.stringify([['points', '0,0 1,2 3,2']]))).toBeNull();
+  // Each page and each element has its own key.
+  expect(elementStorageKey('/course/natural/', '0')).not.toBe(key);
+  expect(elementStorageKey('/course/cardinal/', 'lab')).not.toBe(key);
+  for (const text of [null, '', 'not json', '42', 'null', '{"attributes": 1, "hash": "#x"}', JSON.stringify({ attributes, hash: 5 })]) {
+    expect(keptHashFor(text, attributes), String(text)).toBeNull();
+  }
 });

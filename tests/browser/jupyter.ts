@@ -225,7 +225,7 @@ export async function prepareEnvironment(): Promise<void> {
     '--target',
     PACKAGE_TARGET,
     PACKAGE_DIR,
-  ]);
+  ], { env: { ...process.env, PATH: `${join(dir, 'venv', 'bin')}:${process.env.PATH ?? ''}` }, timeout: PIP_TIMEOUT_MS });
 }
 
 /** Jupyter's own directories (configuration, runtime files, settings, workspaces) inside `root`, so that nothing of the user's Jupyter or of a previous run is read. */
@@ -249,6 +249,22 @@ export async function exportStaticHtml(root: string, name: string): Promise<stri
   const startup = `--ExecutePreprocessor.startup_timeout=${SERVER_START_MS / 1000}`;
   await run(venvTool('jupyter'), ['nbconvert', '--to', 'html', '--execute', startup, name], { cwd: root, env: jupyterEnv(root) });
   return join(root, name.replace(/\.ipynb$/, '.html'));
+}
+
+/** An executed notebook's cells, with the outputs read here (a stream's text). */
+export interface ExecutedNotebook {
+  readonly cells: readonly { readonly outputs?: readonly { readonly text?: readonly string[] }[] }[];
+}
+
+/** Executes the notebook `root/name` with nbconvert, as `jupyter nbconvert --execute` does in CI or nbgrader; resolves to the executed notebook. */
+export async function executeNotebook(root: string, name: string): Promise<ExecutedNotebook> {
+  const startup = `--ExecutePreprocessor.startup_timeout=${SERVER_START_MS / 1000}`;
+  const output = name.replace(/\.ipynb$/, '.executed');
+  await run(venvTool('jupyter'), ['nbconvert', '--to', 'notebook', '--execute', startup, '--output', output, name], {
+    cwd: root,
+    env: jupyterEnv(root),
+  });
+  return JSON.parse(await readFile(join(root, `${output}.ipynb`), 'utf8')) as ExecutedNotebook;
 }
 
 /** `@scope/name@version/path` or `name@version/path` in a CDN's URL path. */
