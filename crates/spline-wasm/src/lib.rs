@@ -12,30 +12,35 @@
 //!
 //! The modules follow what they serve: [`mod@solve`] (the solve and its result), [`readers`]
 //! (points, samples, lengths and the description of a solved curve), [`forms`] (one interval's
-//! forms, de Casteljau, a B-spline segment), [`settings`] (a curve's settings as codes, one
-//! [`CurveSettings`] type read back) and [`exercises`] (the exercise bindings, over
-//! `spline-exercises`). No `web-sys` or `js-sys`: nothing here touches the browser or JavaScript
-//! objects.
+//! forms, de Casteljau, a B-spline segment) and [`settings`] (a curve's settings as codes, one
+//! [`CurveSettings`] type read back). The exercise bindings are a module of their own
+//! (`crates/spline-exercises-wasm`, loaded on first use), which depends on this crate without its
+//! `curve` feature: then only [`SolveError`], [`settings`] and the point helpers are built, the
+//! boundary types both modules share. No `web-sys` or `js-sys`: nothing here touches the browser
+//! or JavaScript objects.
 #![forbid(unsafe_code)]
 
 use spline_core::{DVec2, SplineError};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-pub mod exercises;
+#[cfg(feature = "curve")]
 pub mod forms;
+#[cfg(feature = "curve")]
 pub mod readers;
 pub mod settings;
+#[cfg(feature = "curve")]
 pub mod solve;
 
-pub use exercises::curve::*;
-pub use exercises::*;
+#[cfg(feature = "curve")]
 pub use forms::*;
+#[cfg(feature = "curve")]
 pub use readers::*;
 pub use settings::{CurveSettings, MethodCode, ParametrizationCode};
+#[cfg(feature = "curve")]
 pub use solve::*;
 
 /// Why a solve or an exercise failed, thrown to JavaScript: the core's [`SplineError`] (or the
-/// exercises' [`spline_exercises::ExerciseError`]) taken apart into its code, its template and the values of the
+/// exercises' error, in the exercise module) taken apart into its code, its template and the values of the
 /// template's placeholders (`{index}`, `{next}`, `{needed}`, `{got}`), for the TypeScript wrapper
 /// to turn into a sentence.
 #[wasm_bindgen]
@@ -62,7 +67,7 @@ impl From<SplineError> for SolveError {
 impl SolveError {
     /// The error of `code` and `template` with the values of its `{index}` and of its `{next}`,
     /// `{needed}` and `{got}` placeholders (`details`).
-    fn taken_apart(
+    pub fn taken_apart(
         code: &'static str,
         template: &'static str,
         index: Option<usize>,
@@ -111,18 +116,18 @@ impl SolveError {
 }
 
 /// Points as they cross the boundary, interleaved.
-pub(crate) fn interleaved(points: &[DVec2]) -> Vec<f64> {
+pub fn interleaved(points: &[DVec2]) -> Vec<f64> {
     flat_points(points).collect()
 }
 
 /// The numbers of `points`, interleaved (x0, y0, x1, y1, ...).
-pub(crate) fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
+pub fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
     points.iter().flat_map(|point| [point.x, point.y])
 }
 
 /// Interleaved x, y pairs read in place as points (`DVec2` is `repr(C)`: x then y, aligned as
 /// f64), without a copy; a trailing odd number is dropped.
-fn to_points(interleaved: &[f64]) -> &[DVec2] {
+pub fn to_points(interleaved: &[f64]) -> &[DVec2] {
     let even = &interleaved[..interleaved.len() & !1];
     bytemuck::try_cast_slice(even).unwrap_or(&[])
 }

@@ -2,12 +2,12 @@
 //! [`Options`] for a solve (`options_of`) and read back out of an exercise's [`Options`] through
 //! one type, [`CurveSettings`], whatever the exercise.
 
-use spline_core::{
-    Method, Options, Parametrization, TensionContinuityBias, DEFAULT_CENTRIPETAL_ALPHA,
-    DEFAULT_TENSION,
-};
+use spline_core::{Method, Options, Parametrization};
+#[cfg(feature = "curve")]
+use spline_core::{TensionContinuityBias, DEFAULT_CENTRIPETAL_ALPHA, DEFAULT_TENSION};
 use wasm_bindgen::prelude::wasm_bindgen;
 
+#[cfg(feature = "curve")]
 use crate::SolveError;
 
 /// The slope method, as a number across the boundary.
@@ -49,6 +49,7 @@ pub enum ParametrizationCode {
 }
 
 /// The numbers of a curve's settings as [`crate::solve()`] takes them.
+#[cfg(feature = "curve")]
 pub(crate) struct SettingNumbers<'a> {
     pub closed: bool,
     pub parametrization: ParametrizationCode,
@@ -69,6 +70,7 @@ pub(crate) struct SettingNumbers<'a> {
 ///
 /// # Errors
 /// [`spline_core::SplineError::MissingEndSlopes`] for clamped slopes without four end-slope numbers.
+#[cfg(feature = "curve")]
 pub(crate) fn options_of(numbers: &SettingNumbers<'_>) -> Result<Options, SolveError> {
     let parametrization = match numbers.parametrization {
         ParametrizationCode::Uniform => Parametrization::Uniform,
@@ -106,6 +108,7 @@ pub(crate) fn options_of(numbers: &SettingNumbers<'_>) -> Result<Options, SolveE
 
 /// Numbers in threes (t, c, b) as one [`TensionContinuityBias`] per knot; one or two trailing
 /// numbers are dropped (the TypeScript wrapper rejects them), as in [`crate::to_points`].
+#[cfg(feature = "curve")]
 fn to_knot_shapes(numbers: &[f64]) -> Vec<TensionContinuityBias> {
     numbers
         .chunks_exact(3)
@@ -208,7 +211,7 @@ impl CurveSettings {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "curve"))]
 mod tests {
     use super::*;
 

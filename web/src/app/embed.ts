@@ -51,9 +51,12 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
   if (fromHash !== null && !fromHash.ok) showNotice(t, root, linkRejectedMessage(t, fromHash.reason, false));
+  const state = fromHash?.ok === true ? fromHash.state : DEFAULT_STATE;
+  // An exercise is shown in the first frame (any other curve does not wait for the exercises' module).
+  if (state.exercise !== null) await core.loadExercises().catch(() => undefined);
   const lab = mountSplineLab(root, {
     core,
-    state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE,
+    state,
     views: APP_VIEWS,
     locked,
     welcome: welcomeAllowed(query.get(WELCOME_PARAMETER)),

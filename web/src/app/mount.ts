@@ -14,6 +14,7 @@ import { keepProgress, openProgressStorage, type ProgressKeeper, resumeProgress 
 import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
+import { showNotice } from '../ui/notice';
 import { RESULT_EVENT_TYPE } from '../ui/share-links';
 import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
 import { presentation } from './presentation';
@@ -92,7 +93,9 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   };
   // An exercise is started on the core's curve, which stays fixed while the exercise is open, and
   // on the progress kept for it; no update (undo and redo included) gives an attempt back.
+  // Until the exercises' module has arrived (loadExercisesAfterFirstFrame) an exercise waits, unstarted.
   const startExercise = (state: EditorState): EditorState => {
+    if (!core.exercisesLoaded) return state;
     const started = withExerciseCurve(state, (spec) => core.anyExercise(spec));
     return started === state ? state : resumed(started);
   };
@@ -233,7 +236,32 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     needsSolve = true;
     schedule();
   });
+  let destroyed = false;
   flush();
+  loadExercisesAfterFirstFrame();
+
+  /**
+   * Fetches the exercises' module once the first frame is drawn (a first visit does not wait for
+   * it), then starts the exercise waiting in the state, if any; if it cannot be fetched, a notice
+   * says what is missing, and the editor goes on without exercises.
+   */
+  function loadExercisesAfterFirstFrame(): void {
+    if (core.exercisesLoaded) return;
+    // The frame after the first is painted: a task queued from an animation frame runs after its paint.
+    requestAnimationFrame(() => setTimeout(fetchExercises));
+  }
+
+  function fetchExercises(): void {
+    if (destroyed) return;
+    core.loadExercises().then(
+      () => {
+        if (!destroyed) store.update(startExercise, { history: false });
+      },
+      () => {
+        if (!destroyed) showNotice(context.t, root, context.t('notice.exercisesMissing'));
+      },
+    );
+  }
 
   return {
     store,
@@ -245,6 +273,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       timingListener = listener;
     },
     destroy() {
+      destroyed = true;
       unsubscribe();
       stopWatching?.();
       if (pending !== 0) cancelAnimationFrame(pending);

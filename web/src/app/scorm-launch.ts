@@ -35,11 +35,14 @@ async function launch(root: HTMLElement): Promise<void> {
 
   const shown = contentState(data, session);
   const core = await loadSplineCore();
+  const state = shown.ok ? shown.state : DEFAULT_STATE;
+  // An exercise is shown in the first frame (any other curve does not wait for the exercises' module).
+  if (state.exercise !== null) await core.loadExercises().catch(() => undefined);
   adoptStyles(document);
   const base = new URL('./', location.href).href;
   mountSplineLab(root, {
     core,
-    state: shown.ok ? shown.state : DEFAULT_STATE,
+    state,
     views: APP_VIEWS,
     addresses: { page: base, appDirectory: base },
     language,

@@ -13,6 +13,8 @@
  *   are answered by the wasm result itself: nothing is copied out of wasm and back in. Reading it
  *   after its lifetime throws.
  */
+
+import { message } from '../messages';
 import {
   type AnyExerciseSpec,
   type CurveExercise,
@@ -28,7 +30,7 @@ import {
 } from './curve-exercise';
 import { spanAt } from './curve-parts';
 import { type CurveDescription, NO_DESCRIPTION, readDescription } from './description';
-import { fromWasmError } from './error';
+import { fromWasmError, SplineError } from './error';
 import {
   type AnswerInput,
   type Exercise,
@@ -52,6 +54,7 @@ import {
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
+import initExercisesWasm, { initSync as initExercisesSync } from './wasm/spline_exercises_wasm.js';
 import initWasm, {
   initSync,
   Part,
@@ -180,6 +183,15 @@ export interface SplineCore {
   bspline(input: SplineInput): Solution;
   /** The Bézier points of the B-spline segment drawn by the control points D_k .. D_{k+3}, and the matrix M_SB. */
   bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier;
+  /**
+   * Fetches the exercises' wasm module (crates/spline-exercises-wasm) once, which every exercise
+   * method below needs; a failed fetch may be tried again. A browser's first visit does not carry
+   * it (the app asks for it after its first frame); in Node it is loaded with the core. Until it is
+   * loaded, the exercise methods throw an 'exercises-unavailable' SplineError.
+   */
+  loadExercises(): Promise<void>;
+  /** Whether the exercises' module is loaded (see loadExercises). */
+  readonly exercisesLoaded: boolean;
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -229,6 +241,8 @@ export interface Samples {
 
 /** The module wasm-bindgen writes next to this file (web/src/core/wasm/, built by the bootstrap). */
 const WASM_URL = new URL('./wasm/spline_wasm_bg.wasm', import.meta.url);
+/** The exercises' module, beside it: fetched on first use (loadExercises), not by a first visit. */
+const EXERCISES_WASM_URL = new URL('./wasm/spline_exercises_wasm_bg.wasm', import.meta.url);
 
 let loading: Promise<SplineCore> | null = null;
 /** The memory of the loaded module, where solve() results are read. */
@@ -256,9 +270,38 @@ async function instantiate(): Promise<void> {
     const fs = globalThis.process?.getBuiltinModule?.('node:fs');
     if (fs === undefined) throw new Error('Reading the wasm core from a file needs Node.js 20.16 or later');
     memory = initSync({ module: fs.readFileSync(WASM_URL) }).memory;
+    // The CLI and the tests call exercises at once, and a file costs no round trip.
+    initExercisesSync({ module: fs.readFileSync(EXERCISES_WASM_URL) });
+    exercises = Promise.resolve();
+    exercisesLoaded = true;
   } else {
     memory = (await initWasm({ module_or_path: WASM_URL })).memory;
   }
+}
+
+let exercises: Promise<void> | null = null;
+let exercisesLoaded = false;
+
+/** Fetches and instantiates the exercises' module once (a failure lets a later call try again). */
+function loadExercises(): Promise<void> {
+  exercises ??= initExercisesWasm({ module_or_path: EXERCISES_WASM_URL }).then(
+    () => {
+      exercisesLoaded = true;
+    },
+    (cause: unknown) => {
+      exercises = null;
+      throw cause;
+    },
+  );
+  return exercises;
+}
+
+/** `call` once the exercises' module is loaded; before, an 'exercises-unavailable' SplineError. */
+function withExercises<A extends unknown[], R>(call: (...args: A) => R): (...args: A) => R {
+  return (...args) => {
+    if (!exercisesLoaded) throw new SplineError('exercises-unavailable', message('error.exercises-unavailable'));
+    return call(...args);
+  };
 }
 
 function wasmMemory(): WebAssembly.Memory {
@@ -271,16 +314,22 @@ const CORE: SplineCore = {
   solver: createSolver,
   bspline,
   bsplineSegmentBezier,
-  exercise: makeExercise,
-  gradeExercise,
-  exerciseAnswer,
-  exerciseSlips,
-  anyExercise: ({ kind, seed, at }) => (isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at })),
-  curveExercise,
-  gradeWhichCurve,
-  whichCurveAnswer,
-  checkMakeItSo,
-  makeItSoAnswer,
+  loadExercises,
+  get exercisesLoaded() {
+    return exercisesLoaded;
+  },
+  exercise: withExercises(makeExercise),
+  gradeExercise: withExercises(gradeExercise),
+  exerciseAnswer: withExercises(exerciseAnswer),
+  exerciseSlips: withExercises(exerciseSlips),
+  anyExercise: withExercises(({ kind, seed, at }: AnyExerciseSpec) =>
+    isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at }),
+  ),
+  curveExercise: withExercises(curveExercise),
+  gradeWhichCurve: withExercises(gradeWhichCurve),
+  whichCurveAnswer: withExercises(whichCurveAnswer),
+  checkMakeItSo: withExercises(checkMakeItSo),
+  makeItSoAnswer: withExercises(makeItSoAnswer),
 };
 
 /** One wasm solve copied out as plain data; the wasm result is freed before it returns. */

@@ -154,4 +154,6 @@ export type SplineErrorCode =
   | 'equal-x'
   | 'x-not-increasing'
   | 'needs-function-mode'
-  | 'invalid-input';
+  | 'invalid-input'
+  /** The exercises' wasm module is not loaded (SplineCore.loadExercises): still on its way, or it could not be fetched. */
+  | 'exercises-unavailable';

@@ -121,7 +121,8 @@ class ExerciseView implements View {
 
   render(frame: Frame): void {
     const { exercise } = frame.state;
-    setProperty(this.#section, 'hidden', exercise === null);
+    // An exercise not started yet (its module still on its way, or missing) shows no empty question.
+    setProperty(this.#section, 'hidden', exercise === null || exercise.progress === null);
     if (exercise === null || exercise.progress === null) return;
     const key = `${exercise.kind}:${exercise.seed}`;
     if (key !== this.#specKey) {

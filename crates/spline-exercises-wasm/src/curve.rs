@@ -2,14 +2,15 @@
 //! ([`which_curve_prompt`], [`grade_which_curve`]) and "make it so" ([`make_it_so_prompt`],
 //! [`check_make_it_so`]). As for kinds 1 to 4, every export draws the exercise again from its
 //! seed, so that JavaScript keeps nothing alive in wasm, and a curve's settings cross as the codes
-//! of [`crate::solve()`] in one [`CurveSettings`].
+//! of `solve()` (of spline-wasm) in one [`CurveSettings`].
 
 use spline_core::Axis;
 use spline_exercises::{ChoiceGrade, Goal, GoalCheck, MakeItSo, WhichCurve};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::settings::CurveSettings;
-use crate::{interleaved, to_points, SolveError};
+use spline_wasm::{interleaved, to_points, CurveSettings, SolveError};
+
+use crate::exercise_error;
 
 /// What the student is shown of the "which one made this curve" exercise of `seed`: the points and
 /// the choices ([`WhichCurve::from_seed`]). The drawn choice is there for the page to draw the curve
@@ -30,7 +31,7 @@ pub fn grade_which_curve(seed: u32, choice: usize) -> Result<WhichCurveGrade, So
     WhichCurve::from_seed(u64::from(seed))
         .grade(choice)
         .map(|grade| WhichCurveGrade { grade })
-        .map_err(SolveError::from)
+        .map_err(exercise_error)
 }
 
 /// A "which one made this curve" exercise, read through its getters; choice i's settings are
@@ -135,7 +136,7 @@ pub fn check_make_it_so(
     MakeItSo::from_seed(u64::from(seed))
         .check(to_points(points), tension)
         .map(|check| GoalCheckResult { check })
-        .map_err(SolveError::from)
+        .map_err(exercise_error)
 }
 
 /// A "make it so" exercise, read through its getters.

@@ -2,27 +2,30 @@
 //! hand ([`exercise_prompt`], [`grade_exercise`], [`exercise_answer`], [`exercise_slips`]), are here;
 //! kinds 5 and 6 are in [`curve`]. Each export draws the exercise again from its kind and seed, so
 //! that JavaScript keeps no exercise alive in wasm; a curve's settings come back as one
-//! [`CurveSettings`]. Kept apart from the solve and its readers so that they can be built into a
-//! module of their own.
+//! [`CurveSettings`].
+//!
+//! A wasm module of its own, apart from the first screen's (`spline-wasm`): the page loads it on
+//! the first use of an exercise, so that a first visit does not carry it. It shares the boundary
+//! types of `spline-wasm` ([`SolveError`], [`CurveSettings`]), built here without the solve.
+#![forbid(unsafe_code)]
 
 use spline_core::Axis;
 use spline_exercises::{Answer, Exercise, ExerciseError, ExerciseKind, Given, Grade, Target};
+use spline_wasm::{interleaved, CurveSettings, SolveError};
 use wasm_bindgen::prelude::wasm_bindgen;
-
-use crate::settings::CurveSettings;
-use crate::{interleaved, SolveError};
 
 pub mod curve;
 
-impl From<ExerciseError> for SolveError {
-    fn from(error: ExerciseError) -> Self {
-        Self::taken_apart(
-            error.code(),
-            error.template(),
-            error.index(),
-            error.details(),
-        )
-    }
+pub use curve::*;
+
+/// The exercises' error taken apart for JavaScript as the core's are ([`SolveError`]).
+fn exercise_error(error: ExerciseError) -> SolveError {
+    SolveError::taken_apart(
+        error.code(),
+        error.template(),
+        error.index(),
+        error.details(),
+    )
 }
 
 /// The kind of exercise, as a number across the boundary ([`ExerciseKind`]).
@@ -55,7 +58,7 @@ fn drawn(kind: ExerciseKindCode, seed: u32, target: Option<u32>) -> Result<Exerc
     match target {
         None => Ok(Exercise::from_seed(kind, u64::from(seed))),
         Some(index) => {
-            Exercise::from_seed_at(kind, u64::from(seed), index as usize).map_err(SolveError::from)
+            Exercise::from_seed_at(kind, u64::from(seed), index as usize).map_err(exercise_error)
         }
     }
 }
@@ -136,10 +139,10 @@ pub fn grade_exercise(
     drawn(kind, seed, target)?
         .grade(&answer)
         .map(|grade| ExerciseGrade { grade })
-        .map_err(SolveError::from)
+        .map_err(exercise_error)
 }
 
-/// An exercise's prompt, read through its getters: the curve in [`crate::solve()`]'s terms, the target,
+/// An exercise's prompt, read through its getters: the curve in `solve()` (of spline-wasm)'s terms, the target,
 /// and the givens as parallel lists.
 #[wasm_bindgen]
 pub struct ExercisePrompt {
