@@ -35,6 +35,7 @@ import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state
 import { decodeHash, encodeHash } from '../web/src/state/url';
 import type { TreeNode } from '../web/src/ui/tree';
 import { curveText } from '../web/src/views/description/curve-text';
+import { stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -79,7 +80,7 @@ describe('which one made this curve', () => {
       expect(right.length).toBeGreaterThan(0);
       expect(right.length).toBeLessThan(exercise.choices.length);
       for (const [i, choice] of exercise.choices.entries()) {
-        const apart = distance(toSplineInput(state), {
+        const apart = distance(toSplineInput(state.curve), {
           points: exercise.curve.points,
           closed: exercise.curve.closed,
           ...choiceInput(choice),
@@ -127,7 +128,7 @@ describe('which one made this curve', () => {
     expect(exerciseIsOpen(state.exercise)).toBe(false);
     expect(exerciseHidesSettings(state.exercise)).toBe(false);
     const picked = exercise.choices[wrong];
-    const compare = state.overlays.compare;
+    const compare = state.view.overlays.compare;
     expect(compare).not.toBeNull();
     expect(compare).toMatchObject({ parametrization: picked?.parametrization });
     expect(exerciseResult(state.exercise)).toEqual({
@@ -148,7 +149,7 @@ describe('which one made this curve', () => {
       const decoded = decodeHash(hash);
       if (!decoded.ok) throw new Error(decoded.message);
       const reopened = withExerciseCurve(decoded.state, (setting) => core.anyExercise(setting));
-      expect(toSplineInput(reopened)).toEqual(toSplineInput(state));
+      expect(toSplineInput(reopened.curve)).toEqual(toSplineInput(state.curve));
     }
     // The links of kinds 1 to 4 are read as before.
     const old = decodeHash('#exercise=coefficient,7,3');
@@ -158,7 +159,7 @@ describe('which one made this curve', () => {
   test("the description says the curve's shape but neither its method, its knots, its tension nor its slopes", () => {
     for (const seed of SEEDS.slice(0, 8)) {
       const state = started('which-curve', seed);
-      const solution = core.solve(toSplineInput(state));
+      const solution = core.solve(toSplineInput(state.curve));
       const { summary, tree } = curveText(english, { state, solution, description: core.describe(solution) });
       const words = (node: TreeNode): string[] => [node.label, ...node.children().flatMap(words)];
       const text = [summary, ...words(tree)].join('\n');
@@ -197,12 +198,12 @@ describe('make it so', () => {
     const byTension = started('make-it-so', tensionSeed);
     expect(editableSetting(byTension.exercise)).toBe('tension');
     expect(exerciseWithholdsNumbers(byTension.exercise)).toBe(false);
-    expect(keepExerciseCurve(byTension, setTension(byTension, 0.4)).tension).toBe(0.4);
+    expect(keepExerciseCurve(byTension, setTension(byTension, 0.4)).curve.tension).toBe(0.4);
     expect(keepExerciseCurve(byTension, movePoint(byTension, 1, [9, 9]))).toBe(byTension);
     const byPoints = started('make-it-so', pointSeed);
     const moved = keepExerciseCurve(byPoints, movePoint(byPoints, 1, [0.5, 0.25]));
-    expect(moved.points[1]).toEqual([0.5, 0.25]);
-    const added = { ...byPoints, points: [...byPoints.points, [7, 7] as Vec2] };
+    expect(moved.curve.points[1]).toEqual([0.5, 0.25]);
+    const added = stateWith({ points: [...byPoints.curve.points, [7, 7] as Vec2] }, byPoints);
     expect(keepExerciseCurve(byPoints, added)).toBe(byPoints);
     expect(keepExerciseCurve(byPoints, setTension(byPoints, 0.4))).toBe(byPoints);
   });
@@ -213,8 +214,8 @@ describe('make it so', () => {
     const key = core.makeItSoAnswer(seed);
     let state = started('make-it-so', seed);
     state = keepExerciseCurve(state, setTension(state, key.tension));
-    const grade = core.checkMakeItSo(exercise, { points: state.points, tension: state.tension });
-    state = recordAnswer(state, grade, [state.tension], null);
+    const grade = core.checkMakeItSo(exercise, { points: state.curve.points, tension: state.curve.tension });
+    state = recordAnswer(state, grade, [state.curve.tension], null);
     expect(exerciseIsOpen(state.exercise)).toBe(false);
     expect(exerciseResult(state.exercise)).toEqual({
       exercise: 'make-it-so',
@@ -243,7 +244,7 @@ describe("the instructor's target", () => {
     expect(defaulted.ok && defaulted.state.exercise).toEqual({ kind: 'slope', seed: 3, attemptsAllowed: 3, at: 1, progress: null });
     if (!named.ok) throw new Error(named.message);
     const state = withExerciseCurve(named.state, (setting) => core.anyExercise(setting));
-    expect(state.selectedPoint).toBe(2);
+    expect(state.view.selectedPoint).toBe(2);
     expect(encodeHash(state)).toContain('&exercise=system-row,12,4,2');
   });
 
@@ -257,7 +258,7 @@ describe("the instructor's target", () => {
     if (!beyond.ok) throw new Error(beyond.message);
     const started = withExerciseCurve(beyond.state, (setting) => core.anyExercise(setting));
     expect(started.exercise?.at).toBeNull();
-    expect(started.points).toEqual(seedsOwn.curve.points);
+    expect(started.curve.points).toEqual(seedsOwn.curve.points);
   });
 
   test("--target: the key's answer at the named row is right in the page's grading; a row the curve lacks is refused", async () => {

@@ -19,7 +19,8 @@ import {
   stepForward,
   ubarOf,
 } from '../web/src/state/derivation';
-import { DEFAULT_STATE, type EditorState, PIPELINE_STEPS, toSplineInput } from '../web/src/state/state';
+import { DEFAULT_STATE, type EditorState, PIPELINE_STEPS, toSplineInput, type ViewState } from '../web/src/state/state';
+import { type StateChange, stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -27,12 +28,12 @@ beforeAll(async () => {
 });
 
 /** The default five points, with `overrides`, solved. */
-function solved(overrides: Partial<EditorState> = {}): Solved {
-  const state: EditorState = { ...DEFAULT_STATE, panels: ['stepper'], ...overrides };
-  return { state, solution: core.solve(toSplineInput(state)) };
+function solved(overrides: StateChange = {}): Solved & { readonly state: EditorState } {
+  const state: EditorState = stateWith({ panels: ['stepper'], ...overrides });
+  return { state, curve: state.curve, solution: core.solve(toSplineInput(state.curve)) };
 }
 
-const N = DEFAULT_STATE.points.length;
+const N = DEFAULT_STATE.curve.points.length;
 
 describe('the sub-steps of each stage', () => {
   test('open and closed, local and C2: 1; 1 + intervals; the slopes; 2 per interval', () => {
@@ -78,9 +79,9 @@ describe('the position', () => {
 
   test('in stage 4 follows the selected interval, in the same part', () => {
     const curve = solved();
-    const state: EditorState = { ...curve.state, step: { stage: 4, index: 1 }, selectedInterval: 2 };
+    const state: EditorState = stateWith({ step: { stage: 4, index: 1 }, selectedInterval: 2 }, curve.state);
     expect(currentPosition(state, curve)).toEqual({ stage: 4, index: 5 });
-    expect(currentPosition({ ...state, selectedInterval: N - 1 }, curve)).toEqual({ stage: 4, index: 1 });
+    expect(currentPosition(stateWith({ selectedInterval: N - 1 }, state), curve)).toEqual({ stage: 4, index: 1 });
   });
 });
 
@@ -93,19 +94,19 @@ describe('stepping (state changes)', () => {
     test(`${name}: forwards visits every sub-step once, in order, and back retraces them`, () => {
       const curve = solved(overrides);
       const total = [1, 2, 3, 4].reduce((sum, stage) => sum + stepCount(stage, curve), 0);
-      let state: EditorState = { ...curve.state, step: { stage: 1, index: 0 } };
-      const forward = [state.step];
+      let state: EditorState = stateWith({ step: { stage: 1, index: 0 } }, curve.state);
+      const forward = [state.view.step];
       for (let next = stepForward(state, curve); next !== state; next = stepForward(state, curve)) {
         state = next;
-        forward.push(state.step);
+        forward.push(state.view.step);
       }
       expect(forward).toHaveLength(total);
       expect(new Set(forward.map((p) => `${p.stage},${p.index}`)).size).toBe(total);
       expect(forward.at(-1)).toEqual({ stage: 4, index: stepCount(4, curve) - 1 });
-      const backward = [state.step];
+      const backward = [state.view.step];
       for (let previous = stepBack(state, curve); previous !== state; previous = stepBack(state, curve)) {
         state = previous;
-        backward.push(state.step);
+        backward.push(state.view.step);
       }
       expect(backward).toEqual([...forward].reverse());
     });
@@ -113,27 +114,30 @@ describe('stepping (state changes)', () => {
 
   test('going to a sub-step selects what it is about, and keeps ū', () => {
     const curve = solved({ family: 'natural', closed: true });
-    const start: EditorState = { ...curve.state, step: { stage: 1, index: 0, ubar: 0.25 }, selectedPoint: null, selectedInterval: null };
+    const start: EditorState = stateWith(
+      { step: { stage: 1, index: 0, ubar: 0.25 }, selectedPoint: null, selectedInterval: null },
+      curve.state,
+    );
     const forward = goToStep(start, { stage: 3, index: N + 1 + 3 }, curve);
-    expect(forward.step).toEqual({ stage: 3, index: N + 4, ubar: 0.25 });
-    expect(forward.selectedPoint).toBe(3);
+    expect(forward.view.step).toEqual({ stage: 3, index: N + 4, ubar: 0.25 });
+    expect(forward.view.selectedPoint).toBe(3);
     const back = goToStep(start, { stage: 3, index: 2 * N + 1 }, curve);
-    expect(back.selectedPoint).toBe(N - 1);
+    expect(back.view.selectedPoint).toBe(N - 1);
     // A single sub-step (γ and A') is about no row: the selection stays.
-    expect(goToStep(forward, { stage: 3, index: N }, curve).selectedPoint).toBe(3);
-    expect(goToStep(start, { stage: 2, index: 2 }, curve).selectedInterval).toBe(1);
-    expect(goToStep(start, { stage: 4, index: 7 }, curve).selectedInterval).toBe(3);
-    expect(goToStep(start, { stage: 1, index: 0 }, curve)).toMatchObject({ selectedPoint: null, selectedInterval: null });
+    expect(goToStep(forward, { stage: 3, index: N }, curve).view.selectedPoint).toBe(3);
+    expect(goToStep(start, { stage: 2, index: 2 }, curve).view.selectedInterval).toBe(1);
+    expect(goToStep(start, { stage: 4, index: 7 }, curve).view.selectedInterval).toBe(3);
+    expect(goToStep(start, { stage: 1, index: 0 }, curve)).toMatchObject({ view: { selectedPoint: null, selectedInterval: null } });
     // Out of range: clamped.
-    expect(goToStep({ ...start, step: { stage: 1, index: 0 } }, { stage: 7, index: 99 }, curve).step).toEqual({
+    expect(goToStep(stateWith({ step: { stage: 1, index: 0 } }, start), { stage: 7, index: 99 }, curve).view.step).toEqual({
       stage: 4,
       index: 2 * N - 1,
     });
   });
 
   test('ū: set when finite, read clamped to [0, 1]', () => {
-    const state = { ...DEFAULT_STATE, step: { stage: 4, index: 1 } };
-    expect(setUbar(state, 0.7).step).toEqual({ stage: 4, index: 1, ubar: 0.7 });
+    const state = stateWith({ step: { stage: 4, index: 1 } });
+    expect(setUbar(state, 0.7).view.step).toEqual({ stage: 4, index: 1, ubar: 0.7 });
     expect(setUbar(state, Number.NaN)).toBe(state);
     expect(ubarOf({ stage: 4, index: 1 })).toBe(DEFAULT_UBAR);
     expect(ubarOf({ stage: 4, index: 1, ubar: 1.5 })).toBe(1);
@@ -144,8 +148,8 @@ describe('stepping (state changes)', () => {
 describe('the evaluated point', () => {
   test('only on stage 4’s evaluation sub-step, with the stepper open', () => {
     const curve = solved();
-    const at = (step: EditorState['step'], panels: EditorState['panels'] = ['stepper']) =>
-      evaluationTarget({ ...curve.state, step, panels }, curve);
+    const at = (step: ViewState['step'], panels: ViewState['panels'] = ['stepper']) =>
+      evaluationTarget(stateWith({ step, panels }, curve.state), curve);
     expect(at({ stage: 4, index: 3, ubar: 0.2 })).toEqual({ interval: 1, ubar: 0.2 });
     expect(at({ stage: 4, index: 2, ubar: 0.2 })).toBeNull();
     expect(at({ stage: 3, index: 3 })).toBeNull();

@@ -9,6 +9,7 @@ import { movePoint } from '../web/src/state/curve-edits';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { curveText, type Described, summaryOf } from '../web/src/views/description/curve-text';
 import { editAnnouncement } from '../web/src/views/description/edit-announcement';
+import { stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -16,26 +17,24 @@ beforeAll(async () => {
 });
 
 function described(state: EditorState): Described {
-  const solution = core.solve(toSplineInput(state));
+  const solution = core.solve(toSplineInput(state.curve));
   return { state, solution, description: core.describe(solution) };
 }
 
 /** Three points on a line, x = 0, 1, 2 and y = 0, 0, 0: a straight natural spline, x = u. */
-const LINE: EditorState = {
-  ...DEFAULT_STATE,
+const LINE: EditorState = stateWith({
   points: [
     [0, 0],
     [1, 0],
     [2, 0],
   ],
-};
+});
 
 /**
  * Cardinal, tension 1/2, uniform, through x = 0, 1, 3, 4: at P1, x'' is -2 from the left and
  * 15/2 from the right (tests/describe.rs computes them by hand), a jump of -9.5.
  */
-const CARDINAL: EditorState = {
-  ...DEFAULT_STATE,
+const CARDINAL: EditorState = stateWith({
   family: 'cardinal',
   tension: 0.5,
   points: [
@@ -44,7 +43,7 @@ const CARDINAL: EditorState = {
     [3, 1],
     [4, 3],
   ],
-};
+});
 
 describe('the curve in words', () => {
   it('names the method, the knots and the counts, and that a straight line overshoots nowhere', () => {
@@ -95,7 +94,9 @@ describe('what an edit announces', () => {
 
   it('says nothing when only the selection changed, and names a new method', () => {
     const before = described(LINE);
-    expect(editAnnouncement(english, before, described({ ...LINE, selectedPoint: 1 }))).toBeNull();
-    expect(editAnnouncement(english, before, described({ ...LINE, family: 'finite-difference' }))).toBe('now finite differences, uniform.');
+    expect(editAnnouncement(english, before, described(stateWith({ selectedPoint: 1 }, LINE)))).toBeNull();
+    expect(editAnnouncement(english, before, described(stateWith({ family: 'finite-difference' }, LINE)))).toBe(
+      'now finite differences, uniform.',
+    );
   });
 });

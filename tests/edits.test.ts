@@ -17,39 +17,40 @@ import {
   useCustomKnots,
 } from '../web/src/state/curve-edits';
 import { deletePoint, insertPointAfter, setCoordinate } from '../web/src/state/point-edits';
-import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../web/src/state/state';
+import { type EditorState, MAX_POINTS } from '../web/src/state/state';
 import { decodeHash, encodeHash } from '../web/src/state/url';
 import { refusalMessage } from '../web/src/ui/number-input';
+import { stateWith } from './state-fixture';
 
 function withPoints(count: number): EditorState {
   const points = Array.from({ length: count }, (_, i) => [i, (i * 7) % 3] as const);
-  return { ...DEFAULT_STATE, points, knots: points.map((_, i) => i), parametrization: 'custom' };
+  return stateWith({ points, knots: points.map((_, i) => i), parametrization: 'custom' });
 }
 
 describe('adding points', () => {
   test('inserting on an interval puts the point and its knot between the neighbours', () => {
     const next = insertPoint(withPoints(3), 1, [1.5, 9], 0.25);
-    expect(next.points).toEqual([
+    expect(next.curve.points).toEqual([
       [0, 0],
       [1, 1],
       [1.5, 9],
       [2, 2],
     ]);
-    expect(next.knots).toEqual([0, 1, 1.25, 2]);
-    expect(next.selectedPoint).toBe(2);
+    expect(next.curve.knots).toEqual([0, 1, 1.25, 2]);
+    expect(next.view.selectedPoint).toBe(2);
   });
 
   test('appending continues the last knot step', () => {
     const next = appendPoint(withPoints(3), [5, 5]);
-    expect(next.points.at(-1)).toEqual([5, 5]);
-    expect(next.knots).toEqual([0, 1, 2, 3]);
+    expect(next.curve.points.at(-1)).toEqual([5, 5]);
+    expect(next.curve.knots).toEqual([0, 1, 2, 3]);
   });
 
   test(`a curve of MAX_POINTS (${MAX_POINTS}) points takes no more`, () => {
     const full = withPoints(MAX_POINTS);
     expect(appendPoint(full, [1, 1])).toBe(full);
     expect(insertPoint(full, 0, [0.5, 0.5], 0.5)).toBe(full);
-    expect(appendPoint(withPoints(MAX_POINTS - 1), [1, 1]).points).toHaveLength(MAX_POINTS);
+    expect(appendPoint(withPoints(MAX_POINTS - 1), [1, 1]).curve.points).toHaveLength(MAX_POINTS);
   });
 });
 
@@ -69,19 +70,18 @@ describe('the keyboard’s selection inside the canvas', () => {
 
 describe('typed end slopes', () => {
   test('one component of s0 or s1 changes, the other and the other end stay; the same value changes nothing', () => {
-    const state: EditorState = {
-      ...DEFAULT_STATE,
+    const state: EditorState = stateWith({
       end: 'clamped',
       endSlopes: [
         [1, 1],
         [1, -1],
       ],
-    };
-    expect(setEndSlopeComponent(state, 0, 1, 0).endSlopes).toEqual([
+    });
+    expect(setEndSlopeComponent(state, 0, 1, 0).curve.endSlopes).toEqual([
       [1, 0],
       [1, -1],
     ]);
-    expect(setEndSlopeComponent(state, 1, 0, -2.5).endSlopes).toEqual([
+    expect(setEndSlopeComponent(state, 1, 0, -2.5).curve.endSlopes).toEqual([
       [1, 1],
       [-2.5, -1],
     ]);
@@ -92,12 +92,12 @@ describe('typed end slopes', () => {
 describe('one limit for every way in', () => {
   test('a drag or a key carries a point, a slope or a knot no further than ±MAX_MAGNITUDE', () => {
     const state = withPoints(3);
-    expect(movePoint(state, 1, [5e12, -Infinity]).points[1]).toEqual([MAX_MAGNITUDE, -MAX_MAGNITUDE]);
-    expect(appendPoint(state, [-2e9, 3]).points[3]).toEqual([-MAX_MAGNITUDE, 3]);
-    expect(setEndSlope(state, 1, [1e300, 0]).endSlopes[1]).toEqual([MAX_MAGNITUDE, 0]);
-    expect(setKnot(state, 2, 1e25).knots[2]).toBe(MAX_MAGNITUDE);
+    expect(movePoint(state, 1, [5e12, -Infinity]).curve.points[1]).toEqual([MAX_MAGNITUDE, -MAX_MAGNITUDE]);
+    expect(appendPoint(state, [-2e9, 3]).curve.points[3]).toEqual([-MAX_MAGNITUDE, 3]);
+    expect(setEndSlope(state, 1, [1e300, 0]).curve.endSlopes[1]).toEqual([MAX_MAGNITUDE, 0]);
+    expect(setKnot(state, 2, 1e25).curve.knots[2]).toBe(MAX_MAGNITUDE);
     // Within the limit, a value is taken as it is.
-    expect(movePoint(state, 1, [-MAX_MAGNITUDE, 0.5]).points[1]).toEqual([-MAX_MAGNITUDE, 0.5]);
+    expect(movePoint(state, 1, [-MAX_MAGNITUDE, 0.5]).curve.points[1]).toEqual([-MAX_MAGNITUDE, 0.5]);
   });
 
   test('the typed field and the link refuse the same value with the same sentence', () => {
@@ -125,12 +125,12 @@ describe('one limit for every way in', () => {
 describe('the points table’s edits and opening or closing', () => {
   test('a coordinate typed changes that coordinate only', () => {
     const state = withPoints(3);
-    expect(setCoordinate(state, 1, 0, 7).points).toEqual([
+    expect(setCoordinate(state, 1, 0, 7).curve.points).toEqual([
       [0, 0],
       [7, 1],
       [2, 2],
     ]);
-    expect(setCoordinate(state, 1, 1, 7).points).toEqual([
+    expect(setCoordinate(state, 1, 1, 7).curve.points).toEqual([
       [0, 0],
       [1, 7],
       [2, 2],
@@ -140,36 +140,36 @@ describe('the points table’s edits and opening or closing', () => {
 
   test('inserting after a point puts the midpoint and the middle knot there, selected', () => {
     const next = insertPointAfter(withPoints(3), 0);
-    expect(next.points[1]).toEqual([0.5, 0.5]);
-    expect(next.knots).toEqual([0, 0.5, 1, 2]);
-    expect(next.selectedPoint).toBe(1);
+    expect(next.curve.points[1]).toEqual([0.5, 0.5]);
+    expect(next.curve.knots).toEqual([0, 0.5, 1, 2]);
+    expect(next.view.selectedPoint).toBe(1);
     // After the last point of an open curve: the last chord continued by half.
-    expect(insertPointAfter(withPoints(3), 2).points[3]).toEqual([2.5, 2.5]);
+    expect(insertPointAfter(withPoints(3), 2).curve.points[3]).toEqual([2.5, 2.5]);
   });
 
   test('deleting a point drops its knot and keeps at least two points', () => {
     const next = deletePoint(withPoints(4), 1);
-    expect(next.points).toEqual([
+    expect(next.curve.points).toEqual([
       [0, 0],
       [2, 2],
       [3, 0],
     ]);
-    expect(next.knots).toEqual([0, 2, 3]);
-    expect(next.selectedPoint).toBe(1);
+    expect(next.curve.knots).toEqual([0, 2, 3]);
+    expect(next.view.selectedPoint).toBe(1);
     const two = withPoints(2);
     expect(deletePoint(two, 0)).toBe(two);
   });
 
   test('closing adds the knot of the closing interval, opening drops it', () => {
     const closed = setClosed(withPoints(3), true);
-    expect(closed.knots).toEqual([0, 1, 2, 3]);
-    expect(setClosed(closed, false).knots).toEqual([0, 1, 2]);
+    expect(closed.curve.knots).toEqual([0, 1, 2, 3]);
+    expect(setClosed(closed, false).curve.knots).toEqual([0, 1, 2]);
   });
 
   test('custom knots start from the computed ones when they fit the points, else from 0, 1, 2, ...', () => {
-    const uniform: EditorState = { ...withPoints(3), parametrization: 'chordal' };
-    expect(useCustomKnots(uniform, [0, 1.5, 4]).knots).toEqual([0, 1.5, 4]);
-    expect(useCustomKnots(uniform, [0, 1]).knots).toEqual([0, 1, 2]);
-    expect(useCustomKnots(uniform, null).parametrization).toBe('custom');
+    const uniform: EditorState = stateWith({ parametrization: 'chordal' }, withPoints(3));
+    expect(useCustomKnots(uniform, [0, 1.5, 4]).curve.knots).toEqual([0, 1.5, 4]);
+    expect(useCustomKnots(uniform, [0, 1]).curve.knots).toEqual([0, 1, 2]);
+    expect(useCustomKnots(uniform, null).curve.parametrization).toBe('custom');
   });
 });

@@ -124,7 +124,7 @@ describe('starting an exercise', () => {
       const spec = { kind, seed };
       const state = started(spec);
       const exercise = core.exercise(spec);
-      const input = toSplineInput(state);
+      const input = toSplineInput(state.curve);
       expect(input.points).toEqual(exercise.curve.points);
       expect(input.method).toBe(exercise.curve.method);
       expect(input.parametrization).toBe(exercise.curve.parametrization);
@@ -134,7 +134,7 @@ describe('starting an exercise', () => {
       const solution = core.solve(input);
       expect(targetValues(exercise.target, solution)).toEqual(answer.map((value) => expect.closeTo(value, 9)));
       expect(exerciseIsOpen(state.exercise)).toBe(true);
-      expect(state.overlays).toEqual({ comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false });
+      expect(state.view.overlays).toEqual({ comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false });
     }
   });
 
@@ -203,12 +203,12 @@ describe('answers, attempts and the result', () => {
     state = answered(state, wrongTexts(spec));
     expect(state.exercise?.progress?.attempts).toBe(1);
     expect(exerciseIsOpen(state.exercise)).toBe(true);
-    expect(state.panels).toEqual(DEFAULT_STATE.panels);
+    expect(state.view.panels).toEqual(DEFAULT_STATE.view.panels);
     state = answered(state, wrongTexts(spec));
     expect(exerciseIsOpen(state.exercise)).toBe(false);
     expect(exerciseResult(state.exercise)).toMatchObject({ correct: false, attempts: 2, diagnosis: null });
-    expect(state.panels).toContain('stepper');
-    expect(state.step).toEqual(workedStep(core.exercise(spec).target, state.points.length));
+    expect(state.view.panels).toContain('stepper');
+    expect(state.view.step).toEqual(workedStep(core.exercise(spec).target, state.curve.points.length));
     // Closed: further answers change nothing.
     expect(answered(state, rightTexts(spec))).toBe(state);
   });
@@ -223,8 +223,8 @@ describe("the curve stays the core's while the exercise is open", () => {
     // A change of both: the selection passes, the curve stays.
     const both = selectPoint(movePoint(state, 0, [9, 9]), 1);
     const kept = keepExerciseCurve(state, both);
-    expect(kept.points).toBe(state.points);
-    expect(kept.selectedPoint).toBe(1);
+    expect(kept.curve.points).toBe(state.curve.points);
+    expect(kept.view.selectedPoint).toBe(1);
   });
 
   test("the family's settings are the curve's too: the mode, continuity, bias and knot shapes stay", () => {
@@ -239,7 +239,7 @@ describe("the curve stays the core's while the exercise is open", () => {
     const state = withExerciseCurve(setExercise(shaped, { kind: 'coefficient', seed: 11, attemptsAllowed: DEFAULT_ATTEMPTS }), (given) =>
       core.anyExercise(given),
     );
-    expect([state.mode, state.continuity, state.bias, state.knotShapes]).toEqual(['curve', 0, 0, []]);
+    expect([state.curve.mode, state.curve.continuity, state.curve.bias, state.curve.knotShapes]).toEqual(['curve', 0, 0, []]);
   });
 
   test('once the exercise is closed, or for a new exercise, edits pass', () => {
@@ -258,12 +258,12 @@ describe('the worked step', () => {
       const spec = { kind, seed };
       const state = started(spec);
       const { target } = core.exercise(spec);
-      const solution = core.solve(toSplineInput(state));
-      const position = workedStep(target, state.points.length);
+      const solution = core.solve(toSplineInput(state.curve));
+      const position = workedStep(target, state.curve.points.length);
       const step = buildStep(position, {
-        state,
+        curve: state.curve,
         solution,
-        ubar: ubarOf(state.step),
+        ubar: ubarOf(state.view.step),
         evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
         t: english,
       });

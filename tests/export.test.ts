@@ -27,6 +27,7 @@ import {
   toJson,
   toLatex,
 } from '../web/src/views/export/tables';
+import { stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -43,41 +44,48 @@ const POINTS = [
   [7, 0.4],
 ] as const;
 
-const base: EditorState = { ...DEFAULT_STATE, points: POINTS, knots: [0, 1, 2, 3, 4, 5] };
+const base: EditorState = stateWith({ points: POINTS, knots: [0, 1, 2, 3, 4, 5] });
 
 /** A named state of each method, parametrization and closure the exports treat differently. */
 const CASES: Record<string, EditorState> = {
   'natural, uniform, open': base,
-  'clamped, chordal, open': {
-    ...base,
-    end: 'clamped',
-    parametrization: 'chordal',
-    endSlopes: [
-      [0.5, 2],
-      [1, -0.25],
-    ],
-  },
-  'not-a-knot, centripetal, open': { ...base, end: 'not-a-knot', parametrization: 'centripetal' },
-  'natural, uniform, closed': { ...base, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
-  'natural, chordal, closed': { ...base, closed: true, parametrization: 'chordal', knots: [0, 1, 2, 3, 4, 5, 6] },
-  'cardinal 0.5, uniform, open': { ...base, family: 'cardinal', tension: 0.5 },
-  'cardinal 0.3, uniform, closed': { ...base, family: 'cardinal', tension: 0.3, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] },
-  'cardinal 0, centripetal, open': { ...base, family: 'cardinal', tension: 0, parametrization: 'centripetal' },
-  'cardinal 0, chordal, closed': {
-    ...base,
-    family: 'cardinal',
-    tension: 0,
-    parametrization: 'chordal',
-    closed: true,
-    knots: [0, 1, 2, 3, 4, 5, 6],
-  },
-  'cardinal 0.5, custom, open': { ...base, family: 'cardinal', tension: 0.5, parametrization: 'custom', knots: [0, 0.5, 2, 2.25, 4, 7] },
-  'finite differences, uniform, open': { ...base, family: 'finite-difference' },
-  'finite differences, chordal, open': { ...base, family: 'finite-difference', parametrization: 'chordal' },
+  'clamped, chordal, open': stateWith(
+    {
+      end: 'clamped',
+      parametrization: 'chordal',
+      endSlopes: [
+        [0.5, 2],
+        [1, -0.25],
+      ],
+    },
+    base,
+  ),
+  'not-a-knot, centripetal, open': stateWith({ end: 'not-a-knot', parametrization: 'centripetal' }, base),
+  'natural, uniform, closed': stateWith({ closed: true, knots: [0, 1, 2, 3, 4, 5, 6] }, base),
+  'natural, chordal, closed': stateWith({ closed: true, parametrization: 'chordal', knots: [0, 1, 2, 3, 4, 5, 6] }, base),
+  'cardinal 0.5, uniform, open': stateWith({ family: 'cardinal', tension: 0.5 }, base),
+  'cardinal 0.3, uniform, closed': stateWith({ family: 'cardinal', tension: 0.3, closed: true, knots: [0, 1, 2, 3, 4, 5, 6] }, base),
+  'cardinal 0, centripetal, open': stateWith({ family: 'cardinal', tension: 0, parametrization: 'centripetal' }, base),
+  'cardinal 0, chordal, closed': stateWith(
+    {
+      family: 'cardinal',
+      tension: 0,
+      parametrization: 'chordal',
+      closed: true,
+      knots: [0, 1, 2, 3, 4, 5, 6],
+    },
+    base,
+  ),
+  'cardinal 0.5, custom, open': stateWith(
+    { family: 'cardinal', tension: 0.5, parametrization: 'custom', knots: [0, 0.5, 2, 2.25, 4, 7] },
+    base,
+  ),
+  'finite differences, uniform, open': stateWith({ family: 'finite-difference' }, base),
+  'finite differences, chordal, open': stateWith({ family: 'finite-difference', parametrization: 'chordal' }, base),
 };
 
 function solved(state: EditorState): Solution {
-  return core.solve(toSplineInput(state));
+  return core.solve(toSplineInput(state.curve));
 }
 
 /** The cells of a CSV text (no quoting is needed for numbers and keys). */
@@ -105,7 +113,7 @@ function expectRounded(actual: number, expected: number): void {
 describe.each(Object.entries(CASES))('%s', (_, state) => {
   test('CSV, JSON and LaTeX of every table parse back to the same numbers', () => {
     const solution = solved(state);
-    const tables = exportTables(state, solution);
+    const tables = exportTables(state.curve, solution);
     expect(tables.map((table) => table.id)).toEqual(
       solution.system === null ? ['slopes', 'coefficients', 'bezier'] : ['slopes', 'coefficients', 'bezier', 'system'],
     );
@@ -132,7 +140,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
   test('the tables hold the points, knots, slopes and Hermite coefficients of the core', () => {
     const solution = solved(state);
-    const slopes = slopesTable(state, solution);
+    const slopes = slopesTable(state.curve, solution);
     slopes.rows.forEach(([i = -1, u, x, y, dx, dy]) => {
       expect([u, x, y, dx, dy]).toEqual([
         solution.knots[i],
@@ -143,7 +151,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
       ]);
     });
     // a0 = x_i and a1 = x'_i h_i (MATH.md, the Hermite form), for x and for y.
-    coefficientsTable(state, solution).rows.forEach(([i = -1, a0x, a1x, , , a0y, a1y]) => {
+    coefficientsTable(state.curve, solution).rows.forEach(([i = -1, a0x, a1x, , , a0y, a1y]) => {
       const h = (solution.knots[i + 1] ?? Number.NaN) - (solution.knots[i] ?? Number.NaN);
       expect(a0x).toBe(POINTS[i]?.[0]);
       expect(a0y).toBe(POINTS[i]?.[1]);
@@ -154,7 +162,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
   test("the Bézier table: each interval's B0..B3 in Bernstein form pass through the core's curve", () => {
     const solution = solved(state);
-    for (const [i = -1, ...numbers] of bezierTable(state, solution).rows) {
+    for (const [i = -1, ...numbers] of bezierTable(state.curve, solution).rows) {
       for (const ubar of [0, 0.25, 0.5, 0.8, 1]) {
         const bernstein = [(1 - ubar) ** 3, 3 * ubar * (1 - ubar) ** 2, 3 * ubar ** 2 * (1 - ubar), ubar ** 3];
         const point = [0, 1].map((axis) => bernstein.reduce((sum, weight, k) => sum + weight * (numbers[2 * k + axis] ?? NaN), 0));
@@ -167,9 +175,9 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
   test("the SVG path is the core's Bézier, y negated, with every control point", () => {
     const solution = solved(state);
-    const svg = curveSvg(state.points, solution, state.closed, 'test');
+    const svg = curveSvg(state.curve.points, solution, state.curve.closed, 'test');
     const path = /<path d="([^"]*)"/.exec(svg)?.[1] ?? '';
-    expect(path).toBe(bezierPath(solution, state.closed));
+    expect(path).toBe(bezierPath(solution, state.curve.closed));
     const numbers = path.replace(/[MCZ]/g, ' ').trim().split(/\s+/).map(Number);
     const expected: number[] = [solution.bezier[0] ?? NaN, -(solution.bezier[1] ?? NaN)];
     for (let i = 0; i < solution.intervalCount; i++) {
@@ -177,16 +185,16 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     }
     expect(numbers).toEqual(expected.map((value) => (Object.is(value, -0) ? 0 : value)));
     expect(svg.match(/<circle /g)).toHaveLength(POINTS.length);
-    expect(path.endsWith('Z')).toBe(state.closed);
+    expect(path.endsWith('Z')).toBe(state.curve.closed);
   });
 
   test('the handout SVG adds axes with their values, the labels P₀… and one tangent handle per knot; the plain one has none', () => {
     const solution = solved(state);
-    const plain = curveSvg(state.points, solution, state.closed, 'test');
+    const plain = curveSvg(state.curve.points, solution, state.curve.closed, 'test');
     expect(plain).not.toMatch(/<line |<text /);
-    const handout = curveSvg(state.points, solution, state.closed, 'test', { details: true });
+    const handout = curveSvg(state.curve.points, solution, state.curve.closed, 'test', { details: true });
     // The curve is still the core's.
-    expect(/<path d="([^"]*)"/.exec(handout)?.[1]).toBe(bezierPath(solution, state.closed));
+    expect(/<path d="([^"]*)"/.exec(handout)?.[1]).toBe(bezierPath(solution, state.curve.closed));
     const group = (name: string): string => new RegExp(`<g class="${name}"[^>]*>([\\s\\S]*?)</g>`).exec(handout)?.[1] ?? '';
     expect(group('point-labels').match(/<text /g)).toHaveLength(POINTS.length);
     expect(group('point-labels')).toContain('>P₀<');
@@ -205,7 +213,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
 
   test('the SciPy snippet has the exact knots, points, end condition or slopes', () => {
     const solution = solved(state);
-    const { code } = scipySnippet(state, solution);
+    const { code } = scipySnippet(state.curve, solution);
     const u = /^u = np\.array\(\[(.*)\]\)$/m.exec(code)?.[1]?.split(', ').map(Number);
     expect(u).toEqual(Array.from(solution.knots));
     const arrays = [...code.matchAll(/= np\.array\(\[\n((?: {4}\[.*\],\n)+)\]\)/g)].map((match) =>
@@ -214,22 +222,26 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
         .split('\n')
         .map((line) => JSON.parse(line.trim().replace(/,$/, '')) as number[]),
     );
-    const closedPoints = state.closed ? [...POINTS, POINTS[0]] : POINTS;
+    const closedPoints = state.curve.closed ? [...POINTS, POINTS[0]] : POINTS;
     expect(arrays[0]).toEqual(closedPoints);
-    if (state.family === 'natural') {
-      const expected = state.closed ? '"periodic"' : state.end === 'clamped' ? '((1, [0.5, 2]), (1, [1, -0.25]))' : `"${state.end}"`;
+    if (state.curve.family === 'natural') {
+      const expected = state.curve.closed
+        ? '"periodic"'
+        : state.curve.end === 'clamped'
+          ? '((1, [0.5, 2]), (1, [1, -0.25]))'
+          : `"${state.curve.end}"`;
       expect(code).toContain(`CubicSpline(u, points, bc_type=${expected})`);
     } else {
       const slopes = Array.from({ length: POINTS.length }, (_, i) => [solution.slopes[2 * i], solution.slopes[2 * i + 1]]);
-      expect(arrays[1]).toEqual(state.closed ? [...slopes, slopes[0]] : slopes);
+      expect(arrays[1]).toEqual(state.curve.closed ? [...slopes, slopes[0]] : slopes);
       expect(code).toContain('CubicHermiteSpline(u, points, slopes)');
     }
   });
 
   test('the d3 curve named in the snippet draws what its note says', () => {
     const solution = solved(state);
-    const choice = chooseD3Curve(state);
-    const { code, note } = d3Snippet(state, solution);
+    const choice = chooseD3Curve(state.curve);
+    const { code, note } = d3Snippet(state.curve, solution);
     const expression = choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${choice.parameter.value})`;
     expect(code).toContain(`line().curve(${expression})(points)`);
     expect(code).toContain(note);
@@ -239,7 +251,7 @@ describe.each(Object.entries(CASES))('%s', (_, state) => {
     if (choice.parameter?.name === 'alpha') factory = (d3[choice.curve] as d3.CurveCatmullRomFactory).alpha(choice.parameter.value);
     const drawn = d3Segments(factory, choice.repeatFirstPoint ? [...POINTS, POINTS[0]] : [...POINTS]);
     // d3's closed curves start drawing at another point: align the segment that ends at P_1.
-    const offset = state.closed
+    const offset = state.curve.closed
       ? Math.max(
           drawn.findIndex(([, , , , x, y]) => x === POINTS[1][0] && y === POINTS[1][1]),
           0,
@@ -323,7 +335,7 @@ function unescapeMarkup(text: string): string {
 
 describe('LaTeX of the system', () => {
   test("the uniform natural spline is the course's matrix [2 1; 1 4 1; ...; 1 2] with d = 3(x_{i+1} - x_{i-1})", () => {
-    const table = systemTable(base, solved(base)) as Table;
+    const table = systemTable(base.curve, solved(base)) as Table;
     const latex = toLatex(table);
     expect(latex).toContain(`\\left[\\begin{array}{${'c'.repeat(POINTS.length)}|cc}`);
     const rows = latex
@@ -353,7 +365,7 @@ describe('LaTeX of the system', () => {
 
   test('a closed curve has its corner entries', () => {
     const state = CASES['natural, uniform, closed'] as EditorState;
-    const rows = toLatex(systemTable(state, solved(state)) as Table)
+    const rows = toLatex(systemTable(state.curve, solved(state)) as Table)
       .split('\n')
       .filter((line) => line.trim().endsWith('\\\\'))
       .map((line) =>
@@ -370,8 +382,8 @@ describe('LaTeX of the system', () => {
 
   test(`beyond ${DENSE_LATEX_LIMIT} unknowns it is a table of the bands, which parses back`, () => {
     const points = Array.from({ length: DENSE_LATEX_LIMIT + 8 }, (_, i) => [i, Math.sin(i) * 1e-5] as const);
-    const state: EditorState = { ...DEFAULT_STATE, points, knots: points.map((_, i) => i) };
-    const table = systemTable(state, solved(state)) as Table;
+    const state: EditorState = stateWith({ points, knots: points.map((_, i) => i) });
+    const table = systemTable(state.curve, solved(state)) as Table;
     const rows = toLatex(table)
       .split('\n')
       .filter((line) => line.trim().startsWith('$') && !line.includes('$i$'))
@@ -382,7 +394,7 @@ describe('LaTeX of the system', () => {
 
   test('finite differences and cardinal have no system to export', () => {
     const state = CASES['cardinal 0.5, uniform, open'] as EditorState;
-    expect(systemTable(state, solved(state))).toBeNull();
+    expect(systemTable(state.curve, solved(state))).toBeNull();
   });
 });
 

@@ -13,49 +13,52 @@ import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state
 import { decodeHash, encodeHash } from '../web/src/state/url';
 import { scipySnippet } from '../web/src/views/export/snippets';
 import { slopesTable } from '../web/src/views/export/tables';
+import { stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
   core = await loadSplineCore();
 });
 
-const KB: EditorState = { ...DEFAULT_STATE, family: 'kochanek-bartels', tension: 0.2, continuity: 0.3, bias: -0.1 };
+const KB: EditorState = stateWith({ family: 'kochanek-bartels', tension: 0.2, continuity: 0.3, bias: -0.1 });
 
 describe('the curve mode', () => {
   test('function mode sorts the points by x, opens the curve, and takes the selection and the knot shapes along', () => {
-    const state: EditorState = {
-      ...KB,
-      closed: true,
-      points: [
-        [2, 0],
-        [0, 1],
-        [1, 3],
-      ],
-      selectedPoint: 0,
-      knotShapes: [{ tension: 1, continuity: 0, bias: 0 }],
-    };
+    const state: EditorState = stateWith(
+      {
+        closed: true,
+        points: [
+          [2, 0],
+          [0, 1],
+          [1, 3],
+        ],
+        selectedPoint: 0,
+        knotShapes: [{ tension: 1, continuity: 0, bias: 0 }],
+      },
+      KB,
+    );
     const function_ = setCurveMode(state, 'function');
-    expect(function_.points).toEqual([
+    expect(function_.curve.points).toEqual([
       [0, 1],
       [1, 3],
       [2, 0],
     ]);
-    expect(function_.closed).toBe(false);
-    expect(function_.selectedPoint).toBe(2);
-    expect(function_.knotShapes).toEqual([null, null, { tension: 1, continuity: 0, bias: 0 }]);
+    expect(function_.curve.closed).toBe(false);
+    expect(function_.view.selectedPoint).toBe(2);
+    expect(function_.curve.knotShapes).toEqual([null, null, { tension: 1, continuity: 0, bias: 0 }]);
     expect(setCurveMode(function_, 'function')).toBe(function_);
-    expect(setCurveMode(function_, 'curve').points).toBe(function_.points);
+    expect(setCurveMode(function_, 'curve').curve.points).toBe(function_.curve.points);
     // The core's input: no parametrization, the x values as knots.
-    expect(toSplineInput(function_)).toMatchObject({ mode: 'function', parametrization: undefined, knots: undefined });
+    expect(toSplineInput(function_.curve)).toMatchObject({ mode: 'function', parametrization: undefined, knots: undefined });
   });
 });
 
 describe('Kochanek–Bartels knot shapes', () => {
   test('a knot takes its own values from the defaults; the others keep following the defaults', () => {
     const shaped = setKnotShape(KB, 2, { continuity: -1 });
-    expect(shaped.knotShapes).toEqual([null, null, { tension: 0.2, continuity: -1, bias: -0.1 }]);
-    expect(knotShapeAt(setContinuity(shaped, 0.9), 1)).toEqual({ tension: 0.2, continuity: 0.9, bias: -0.1 });
-    expect(knotShapeAt(setContinuity(shaped, 0.9), 2).continuity).toBe(-1);
+    expect(shaped.curve.knotShapes).toEqual([null, null, { tension: 0.2, continuity: -1, bias: -0.1 }]);
+    expect(knotShapeAt(setContinuity(shaped, 0.9).curve, 1)).toEqual({ tension: 0.2, continuity: 0.9, bias: -0.1 });
+    expect(knotShapeAt(setContinuity(shaped, 0.9).curve, 2).continuity).toBe(-1);
     expect(setKnotShape(shaped, 2, { continuity: -1 })).toBe(shaped);
     expect(setKnotShape(shaped, 9, { bias: 1 })).toBe(shaped);
     expect(setBias(shaped, -0.1)).toBe(shaped);
@@ -64,10 +67,10 @@ describe('Kochanek–Bartels knot shapes', () => {
   test('inserting and deleting points keeps each knot’s shape with its point', () => {
     const shaped = setKnotShape(KB, 2, { bias: 1 });
     const inserted = insertPoint(shaped, 0, [-2, 0], 0.5);
-    expect(inserted.knotShapes[3]?.bias).toBe(1);
-    expect(inserted.knotShapes[1]).toBeNull();
-    expect(deletePoint(inserted, 3).knotShapes).toEqual([]);
-    expect(deletePoint(inserted, 0).knotShapes[2]?.bias).toBe(1);
+    expect(inserted.curve.knotShapes[3]?.bias).toBe(1);
+    expect(inserted.curve.knotShapes[1]).toBeNull();
+    expect(deletePoint(inserted, 3).curve.knotShapes).toEqual([]);
+    expect(deletePoint(inserted, 0).curve.knotShapes[2]?.bias).toBe(1);
   });
 
   test('a link carries the mode, continuity, bias and the knots’ own shapes, and names a bad one', () => {
@@ -90,11 +93,11 @@ describe('overshoot of a function y(x)', () => {
 
   /** The largest excursion of interval i beyond its data, from 2000 samples of the core's curve. */
   function sampledBeyond(state: EditorState): number[] {
-    const solution = core.solve(toSplineInput(state));
+    const solution = core.solve(toSplineInput(state.curve));
     const samples = core.sample(solution, 2000);
     const beyond = Array.from({ length: solution.intervalCount }, () => 0);
     samples.interval.forEach((interval, k) => {
-      const [start, end] = [state.points[interval] as Vec2, state.points[interval + 1] as Vec2];
+      const [start, end] = [state.curve.points[interval] as Vec2, state.curve.points[interval + 1] as Vec2];
       const y = samples.value[2 * k + 1] as number;
       const excursion = Math.max(y - Math.max(start[1], end[1]), Math.min(start[1], end[1]) - y);
       beyond[interval] = Math.max(beyond[interval] as number, excursion);
@@ -103,9 +106,9 @@ describe('overshoot of a function y(x)', () => {
   }
 
   test('the natural spline at a step: each flagged interval is where the samples leave the data, by as much', () => {
-    const state: EditorState = { ...DEFAULT_STATE, mode: 'function', points: STEP };
+    const state: EditorState = stateWith({ mode: 'function', points: STEP });
     const sampled = sampledBeyond(state);
-    const flagged = core.overshoots(core.solve(toSplineInput(state)));
+    const flagged = core.overshoots(core.solve(toSplineInput(state.curve)));
     expect(flagged.map((overshoot) => overshoot.interval)).toEqual(
       sampled.flatMap((beyond, interval) => (beyond > 1e-9 ? [interval] : [])),
     );
@@ -113,9 +116,9 @@ describe('overshoot of a function y(x)', () => {
   });
 
   test('the monotone cubic never overshoots; Akima keeps a straight run straight', () => {
-    const monotone = core.solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'monotone', points: STEP }));
+    const monotone = core.solve(toSplineInput(stateWith({ mode: 'function', family: 'monotone', points: STEP }).curve));
     expect(core.overshoots(monotone)).toEqual([]);
-    const akima = core.solve(toSplineInput({ ...DEFAULT_STATE, mode: 'function', family: 'akima', points: STEP }));
+    const akima = core.solve(toSplineInput(stateWith({ mode: 'function', family: 'akima', points: STEP }).curve));
     expect(core.overshoots(akima)).toEqual([]);
   });
 });
@@ -123,8 +126,8 @@ describe('overshoot of a function y(x)', () => {
 describe('exports of the family', () => {
   test('the SciPy snippet of a Kochanek–Bartels curve is PPoly of the core’s cubics', () => {
     const state = setKnotShape(KB, 2, { continuity: -0.8 });
-    const solution = core.solve(toSplineInput(state));
-    const { code } = scipySnippet(state, solution);
+    const solution = core.solve(toSplineInput(state.curve));
+    const { code } = scipySnippet(state.curve, solution);
     expect(code).toContain('spline = PPoly(c, u)');
     // Python's trailing commas dropped, the array is JSON.
     const array = /c = np\.array\((\[[\s\S]*?\n\])\)/.exec(code)?.[1] ?? '[]';
@@ -146,15 +149,15 @@ describe('exports of the family', () => {
       ['monotone', 'PchipInterpolator'],
       ['akima', 'Akima1DInterpolator'],
     ] as const) {
-      const state: EditorState = { ...DEFAULT_STATE, mode: 'function', family };
-      expect(scipySnippet(state, core.solve(toSplineInput(state))).code).toContain(`spline = ${name}(u, points)`);
+      const state: EditorState = stateWith({ mode: 'function', family });
+      expect(scipySnippet(state.curve, core.solve(toSplineInput(state.curve))).code).toContain(`spline = ${name}(u, points)`);
     }
   });
 
   test('the slopes table of a Kochanek–Bartels curve has its incoming slopes', () => {
     const state = setKnotShape(KB, 1, { continuity: 1 });
-    const solution = core.solve(toSplineInput(state));
-    const table = slopesTable(state, solution);
+    const solution = core.solve(toSplineInput(state.curve));
+    const table = slopesTable(state.curve, solution);
     expect(table.columns.map((column) => column.key)).toContain('dy_du_incoming');
     expect(table.rows[1]?.slice(-2)).toEqual(Array.from(solution.incomingSlopes?.subarray(2, 4) ?? []));
   });

@@ -8,23 +8,24 @@ import { setFormsUbar } from '../web/src/state/forms';
 import { setOverlays } from '../web/src/state/settings';
 import {
   BSPLINE_COMPARE,
-  comparedState,
+  comparedCurve,
   DEFAULT_FORMS_UBAR,
   DEFAULT_STATE,
   type EditorState,
   isBSplineCompare,
 } from '../web/src/state/state';
 import { decodeHash, encodeHash } from '../web/src/state/url';
+import { stateWith } from './state-fixture';
 
 describe('setFormsUbar', () => {
   test('sets ū and nothing else', () => {
     const after = setFormsUbar(DEFAULT_STATE, 0.3);
-    expect(after).toEqual({ ...DEFAULT_STATE, formsUbar: 0.3 });
+    expect(after).toEqual(stateWith({ formsUbar: 0.3 }));
   });
 
   test('keeps ū in [0, 1] and ignores what is not a number', () => {
-    expect(setFormsUbar(DEFAULT_STATE, 1.7).formsUbar).toBe(1);
-    expect(setFormsUbar(DEFAULT_STATE, -2).formsUbar).toBe(0);
+    expect(setFormsUbar(DEFAULT_STATE, 1.7).view.formsUbar).toBe(1);
+    expect(setFormsUbar(DEFAULT_STATE, -2).view.formsUbar).toBe(0);
     expect(setFormsUbar(DEFAULT_STATE, Number.NaN)).toBe(DEFAULT_STATE);
     expect(setFormsUbar(DEFAULT_STATE, Number.POSITIVE_INFINITY)).toBe(DEFAULT_STATE);
   });
@@ -36,7 +37,7 @@ describe('setFormsUbar', () => {
 
 describe('the link', () => {
   test('carries the open Forms panel and its ū exactly', () => {
-    const state: EditorState = { ...DEFAULT_STATE, panels: ['forms'], formsUbar: 1 / 3, selectedInterval: 2 };
+    const state: EditorState = stateWith({ panels: ['forms'], formsUbar: 1 / 3, selectedInterval: 2 });
     const hash = encodeHash(state);
     expect(hash).toContain('panels=forms');
     expect(hash).toContain(`forms-ubar=${String(1 / 3)}`);
@@ -47,7 +48,7 @@ describe('the link', () => {
   test('leaves ū out while it is the middle, and an older link opens with the middle', () => {
     expect(encodeHash(DEFAULT_STATE)).not.toContain('forms-ubar');
     const older = decodeHash('#v=1&points=0,0;1,2;3,1;4,0&panels=points');
-    expect(older.ok && older.state.formsUbar).toBe(DEFAULT_FORMS_UBAR);
+    expect(older.ok && older.state.view.formsUbar).toBe(DEFAULT_FORMS_UBAR);
   });
 
   test('refuses a ū outside [0, 1] with a sentence that names the setting', () => {
@@ -63,11 +64,11 @@ describe('the uniform B-spline as the compared curve', () => {
   const withBSpline = setOverlays(DEFAULT_STATE, { compare: BSPLINE_COMPARE });
 
   test('is no state of another method: the frame computes it from the points', () => {
-    expect(isBSplineCompare(withBSpline.overlays.compare)).toBe(true);
-    expect(comparedState(withBSpline)).toBeNull();
+    expect(isBSplineCompare(withBSpline.view.overlays.compare)).toBe(true);
+    expect(comparedCurve(withBSpline.curve, withBSpline.view.overlays.compare)).toBeNull();
     const other = setOverlays(DEFAULT_STATE, { compare: { family: 'cardinal', end: 'natural', parametrization: 'chordal' } });
-    expect(isBSplineCompare(other.overlays.compare)).toBe(false);
-    expect(comparedState(other)?.family).toBe('cardinal');
+    expect(isBSplineCompare(other.view.overlays.compare)).toBe(false);
+    expect(comparedCurve(other.curve, other.view.overlays.compare)?.family).toBe('cardinal');
   });
 
   test('goes into a link as compare=uniform-b-spline and comes back', () => {

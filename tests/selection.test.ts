@@ -4,21 +4,24 @@
  */
 import { describe, expect, test } from 'vitest';
 import { select, selectedIndex, selectInterval, selectPoint, togglePanel } from '../web/src/state/selection';
-import { DEFAULT_STATE, type EditorState } from '../web/src/state/state';
+import type { EditorState } from '../web/src/state/state';
+import { stateWith } from './state-fixture';
 
-const STATE: EditorState = { ...DEFAULT_STATE, selectedPoint: 1, selectedInterval: 0 };
+const STATE: EditorState = stateWith({ selectedPoint: 1, selectedInterval: 0 });
 
 describe('selecting a point or an interval', () => {
   test('selecting a point changes the selected point only', () => {
     const next = selectPoint(STATE, 2);
-    expect(next).toEqual({ ...STATE, selectedPoint: 2 });
-    expect(next.selectedInterval).toBe(0);
+    expect(next).toEqual(stateWith({ selectedPoint: 2 }, STATE));
+    expect(next.curve).toBe(STATE.curve);
+    expect(next.view.selectedInterval).toBe(0);
   });
 
   test('selecting an interval changes the selected interval only', () => {
     const next = selectInterval(STATE, 3);
-    expect(next).toEqual({ ...STATE, selectedInterval: 3 });
-    expect(next.selectedPoint).toBe(1);
+    expect(next).toEqual(stateWith({ selectedInterval: 3 }, STATE));
+    expect(next.curve).toBe(STATE.curve);
+    expect(next.view.selectedPoint).toBe(1);
   });
 
   test('selecting what is already selected gives the same state (no new frame)', () => {
@@ -36,7 +39,7 @@ describe('selecting a point or an interval', () => {
   test('selectedIndex reads the selection of each kind, null when there is none', () => {
     expect(selectedIndex(STATE, 'point')).toBe(1);
     expect(selectedIndex(STATE, 'interval')).toBe(0);
-    const none = { ...STATE, selectedPoint: null, selectedInterval: null };
+    const none = stateWith({ selectedPoint: null, selectedInterval: null }, STATE);
     expect(selectedIndex(none, 'point')).toBeNull();
     expect(selectedIndex(none, 'interval')).toBeNull();
   });
@@ -44,17 +47,17 @@ describe('selecting a point or an interval', () => {
 
 describe('opening and closing panels', () => {
   test('an open panel closes and the others stay in their order', () => {
-    const state: EditorState = { ...DEFAULT_STATE, panels: ['points', 'coefficients', 'matrix'] };
-    expect(togglePanel(state, 'coefficients').panels).toEqual(['points', 'matrix']);
+    const state: EditorState = stateWith({ panels: ['points', 'coefficients', 'matrix'] });
+    expect(togglePanel(state, 'coefficients').view.panels).toEqual(['points', 'matrix']);
   });
 
   test('a closed panel opens, after the open ones', () => {
-    const state: EditorState = { ...DEFAULT_STATE, panels: ['matrix'] };
-    expect(togglePanel(state, 'points').panels).toEqual(['matrix', 'points']);
+    const state: EditorState = stateWith({ panels: ['matrix'] });
+    expect(togglePanel(state, 'points').view.panels).toEqual(['matrix', 'points']);
   });
 
   test('toggling twice gives the same panels, and nothing else changes', () => {
-    const state: EditorState = { ...DEFAULT_STATE, panels: ['points'] };
+    const state: EditorState = stateWith({ panels: ['points'] });
     const twice = togglePanel(togglePanel(state, 'stepper'), 'stepper');
     expect(twice).toEqual(state);
   });

@@ -9,9 +9,10 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type Solution, type SplineCore, type Vec2 } from '../web/src/core';
 import { english } from '../web/src/messages';
 import { type Solved, stepCount, ubarOf } from '../web/src/state/derivation';
-import { DEFAULT_STATE, type EditorState, PIPELINE_STEPS, toSplineInput } from '../web/src/state/state';
+import { type EditorState, PIPELINE_STEPS, toSplineInput } from '../web/src/state/state';
 import { numbersOf, type Step, type StepInput, type StepValue, valuePath } from '../web/src/views/stepper/step-types';
 import { buildStep } from '../web/src/views/stepper/steps';
+import { type StateChange, stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -29,7 +30,7 @@ const POINTS: Vec2[] = [
 ];
 
 /** Each method of the course: a family and its settings, open or closed. */
-const METHODS: readonly (readonly [string, Partial<EditorState>])[] = [
+const METHODS: readonly (readonly [string, StateChange])[] = [
   ['finite differences', { family: 'finite-difference', closed: false }],
   ['closed finite differences', { family: 'finite-difference', closed: true }],
   ['cardinal c = 0.3', { family: 'cardinal', tension: 0.3, closed: false }],
@@ -81,7 +82,7 @@ function expected(value: StepValue, step: Step, state: EditorState, solution: So
     case 'intervalCount':
       return [solution.intervalCount];
     case 'tension':
-      return [state.tension];
+      return [state.curve.tension];
     case 'knots':
       return [solution.knots[i] as number];
     case 'h':
@@ -127,11 +128,11 @@ function expected(value: StepValue, step: Step, state: EditorState, solution: So
 
 /** Every sub-step of every stage, built for `state` as the stepper builds it. */
 function allSteps(state: EditorState, solution: Solution): Step[] {
-  const solved: Solved = { state, solution };
+  const solved: Solved = { curve: state.curve, solution };
   const input: StepInput = {
     ...solved,
     t: english,
-    ubar: ubarOf(state.step),
+    ubar: ubarOf(state.view.step),
     evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
   };
   const steps: Step[] = [];
@@ -147,15 +148,14 @@ describe('every value a step shows is the Solution’s at its key', () => {
       test(`${name}, ${parametrization}`, () => {
         const points = overrides.points ?? POINTS;
         const closed = overrides.closed === true;
-        const state: EditorState = {
-          ...DEFAULT_STATE,
+        const state: EditorState = stateWith({
           points,
           knots: [],
           ...overrides,
           parametrization,
           step: { stage: 1, index: 0, ubar: UBAR },
-        };
-        const solution = core.solve(toSplineInput(state));
+        });
+        const solution = core.solve(toSplineInput(state.curve));
         const n = points.length;
         const steps = allSteps(state, solution);
         const shown = new Set<string>();

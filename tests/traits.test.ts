@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { DEFAULT_STATE, type EditorState } from '../web/src/state/state';
 import { applyTraits, TRAIT_NAMES, traitsOf } from '../web/src/state/traits';
+import { stateWith } from './state-fixture';
 
 /** The widget's Python class, whose synced traits are the traits both ways and the results. */
 const PYTHON_WIDGET = new URL('../python/src/spline_lab/widget.py', import.meta.url);
@@ -28,8 +29,7 @@ function rejection(traits: Record<string, unknown>): string {
 }
 
 /** A state unlike DEFAULT_STATE in every field the traits carry, with numbers that have no short decimal. */
-const CUSTOM: EditorState = {
-  ...DEFAULT_STATE,
+const CUSTOM: EditorState = stateWith({
   points: [
     [0.1 + 0.2, -1 / 3],
     [1, 2],
@@ -47,7 +47,7 @@ const CUSTOM: EditorState = {
   alpha: 0.75,
   knots: [0, 1.5, 2, 3.25],
   panels: ['stepper', 'points'],
-};
+});
 
 describe('widget traits', () => {
   test('the traits are the ones the Python package declares, in its order, besides the results', () => {
@@ -59,21 +59,21 @@ describe('widget traits', () => {
     const traits = JSON.parse(JSON.stringify(traitsOf(CUSTOM))) as Record<string, unknown>;
     const rebuilt = applied(DEFAULT_STATE, traits);
     expect(traitsOf(rebuilt)).toEqual(traitsOf(CUSTOM));
-    expect(rebuilt.points[0]).toEqual([0.1 + 0.2, -1 / 3]);
-    expect(rebuilt.selectedPoint).toBe(DEFAULT_STATE.selectedPoint);
+    expect(rebuilt.curve.points[0]).toEqual([0.1 + 0.2, -1 / 3]);
+    expect(rebuilt.view.selectedPoint).toBe(DEFAULT_STATE.view.selectedPoint);
   });
 
   test('one trait changes its one field (method is the family, end the end condition)', () => {
-    expect(applied(DEFAULT_STATE, { method: 'cardinal' })).toEqual({ ...DEFAULT_STATE, family: 'cardinal' });
-    expect(applied(DEFAULT_STATE, { end: 'not-a-knot' })).toEqual({ ...DEFAULT_STATE, end: 'not-a-knot' });
-    expect(applied(DEFAULT_STATE, { tension: 0.5 })).toEqual({ ...DEFAULT_STATE, tension: 0.5 });
+    expect(applied(DEFAULT_STATE, { method: 'cardinal' })).toEqual(stateWith({ family: 'cardinal' }));
+    expect(applied(DEFAULT_STATE, { end: 'not-a-knot' })).toEqual(stateWith({ end: 'not-a-knot' }));
+    expect(applied(DEFAULT_STATE, { tension: 0.5 })).toEqual(stateWith({ tension: 0.5 }));
     expect(
       applied(DEFAULT_STATE, {
         end_slopes: [
           [0, 1],
           [1, 0],
         ],
-      }).endSlopes,
+      }).curve.endSlopes,
     ).toEqual([
       [0, 1],
       [1, 0],
@@ -88,19 +88,19 @@ describe('widget traits', () => {
         [3, 1],
       ],
     });
-    expect(state.points).toEqual([
+    expect(state.curve.points).toEqual([
       [0, 0],
       [1, 2],
       [3, 1],
     ]);
-    expect(state.knots).toEqual([0, 1, 2]);
+    expect(state.curve.knots).toEqual([0, 1, 2]);
   });
 
   test("knots are the custom ones: empty for a computed parametrization, and empty knots keep the state's", () => {
     expect(traitsOf(DEFAULT_STATE).knots).toEqual([]);
-    expect(traitsOf(CUSTOM).knots).toEqual(CUSTOM.knots);
-    expect(applied(CUSTOM, { knots: [] }).knots).toEqual(CUSTOM.knots);
-    expect(applied(DEFAULT_STATE, { parametrization: 'custom', knots: [0, 2, 3, 5, 9] }).knots).toEqual([0, 2, 3, 5, 9]);
+    expect(traitsOf(CUSTOM).knots).toEqual(CUSTOM.curve.knots);
+    expect(applied(CUSTOM, { knots: [] }).curve.knots).toEqual(CUSTOM.curve.knots);
+    expect(applied(DEFAULT_STATE, { parametrization: 'custom', knots: [0, 2, 3, 5, 9] }).curve.knots).toEqual([0, 2, 3, 5, 9]);
   });
 
   test('an unknown trait, a value of another kind and a value the codec rejects are named', () => {

@@ -6,6 +6,7 @@ import { describe, expect, test } from 'vitest';
 import { seededRandom } from '../web/src/cli/random-walk';
 import { EXERCISE_KINDS, MAX_SEED } from '../web/src/core/exercise';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
+import { END_CONDITIONS, FAMILIES } from '../web/src/core/methods';
 import { MAX_ATTEMPTS } from '../web/src/state/exercise-setting';
 import {
   ALL_PANELS,
@@ -20,15 +21,14 @@ import {
   type DecodeResult,
   decodeHash,
   decodeSettings,
-  END_CONDITIONS,
   encodeHash,
   encodeSettings,
-  FAMILIES,
   MAX_HASH_LENGTH,
   PARAMETRIZATIONS,
   SETTING_NAMES,
   SETTING_OF_FIELD,
 } from '../web/src/state/url';
+import { stateWith } from './state-fixture';
 
 /** Numbers that stress a decimal round trip: awkward fractions, tiny and huge magnitudes, -0. */
 const AWKWARD_NUMBERS = [0.1 + 0.2, 1 / 3, -2 / 3, 5e-324, -1e-300, MAX_MAGNITUDE, -MAX_MAGNITUDE, -0, 123456789.12345679, 1e-7];
@@ -51,7 +51,7 @@ function randomState(random: () => number): EditorState {
   const panels = ALL_PANELS.filter(() => random() < 0.5);
   const ubar = random() < 0.5 ? { ubar: unit() } : {};
   const shapeCount = random() < 0.5 ? Math.floor(random() * pointCount) : 0;
-  return {
+  return stateWith({
     points: Array.from({ length: pointCount }, () => [coordinate(), coordinate()] as const),
     closed,
     family: pick(FAMILIES),
@@ -96,8 +96,8 @@ function randomState(random: () => number): EditorState {
           }
         : null,
     present: random() < 0.5,
-    formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.formsUbar,
-  };
+    formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.view.formsUbar,
+  });
 }
 
 function decodedState(result: DecodeResult): EditorState {
@@ -129,8 +129,8 @@ describe('round trips', () => {
       const state = randomState(random);
       const back = decodedState(decodeHash(encodeHash(state)));
       expect(back).toEqual(state);
-      for (const [j, [x, y]] of state.points.entries()) {
-        expect(Object.is(back.points[j]?.[0], x) && Object.is(back.points[j]?.[1], y)).toBe(true);
+      for (const [j, [x, y]] of state.curve.points.entries()) {
+        expect(Object.is(back.curve.points[j]?.[0], x) && Object.is(back.curve.points[j]?.[1], y)).toBe(true);
       }
     }
   });
@@ -144,12 +144,11 @@ describe('round trips', () => {
   });
 
   test('every field of the state is written when it is set', () => {
-    const state: EditorState = {
-      ...DEFAULT_STATE,
+    const state: EditorState = stateWith({
       parametrization: 'custom',
       selectedPoint: 1,
       selectedInterval: 2,
-      overlays: { ...DEFAULT_STATE.overlays, compare: { family: 'cardinal', end: 'natural', parametrization: 'chordal' } },
+      overlays: { ...DEFAULT_STATE.view.overlays, compare: { family: 'cardinal', end: 'natural', parametrization: 'chordal' } },
       exercise: { kind: 'slope', seed: 3, attemptsAllowed: 2, progress: null },
       present: true,
       mode: 'function',
@@ -157,22 +156,22 @@ describe('round trips', () => {
       bias: -0.25,
       knotShapes: [null, { tension: 0, continuity: -1, bias: 1 }],
       formsUbar: 0.25,
-    };
+    });
     const written = new Set(encodeSettings(state).map(([name]) => name));
-    for (const field of Object.keys(state) as (keyof EditorState)[]) expect(written).toContain(SETTING_OF_FIELD[field]);
+    const fields = [...Object.keys(state.curve), ...Object.keys(state.view), 'exercise'] as (keyof typeof SETTING_OF_FIELD)[];
+    for (const field of fields) expect(written).toContain(SETTING_OF_FIELD[field]);
   });
 
   test('a state of MAX_POINTS points with custom knots, at the longest numbers, fits in a link', () => {
     const longest = -1.2345678901234567e-100;
-    const state: EditorState = {
-      ...DEFAULT_STATE,
+    const state: EditorState = stateWith({
       closed: true,
       points: Array.from({ length: MAX_POINTS }, () => [longest, longest] as const),
       parametrization: 'custom',
       knots: Array.from({ length: MAX_POINTS + 1 }, () => longest),
       selectedPoint: null,
       selectedInterval: null,
-    };
+    });
     const hash = encodeHash(state);
     expect(hash.length).toBeLessThanOrEqual(MAX_HASH_LENGTH);
     expect(decodedState(decodeHash(hash))).toEqual(state);
@@ -182,21 +181,22 @@ describe('round trips', () => {
 describe('hand-written settings', () => {
   test('a hash without a version or check is version 1, over the defaults', () => {
     const state = decodedState(decodeHash('#points=0,0;1,2;3,1&method=cardinal&tension=0.5'));
-    expect(state).toEqual({
-      ...DEFAULT_STATE,
-      points: [
-        [0, 0],
-        [1, 2],
-        [3, 1],
-      ],
-      family: 'cardinal',
-      tension: 0.5,
-      knots: [0, 1, 2],
-    });
+    expect(state).toEqual(
+      stateWith({
+        points: [
+          [0, 0],
+          [1, 2],
+          [3, 1],
+        ],
+        family: 'cardinal',
+        tension: 0.5,
+        knots: [0, 1, 2],
+      }),
+    );
   });
 
   test('points may be separated by spaces, as in an attribute, also %-escaped', () => {
-    expect(decodedState(decodeHash('#points=0,0%201,2%20%203,1')).points).toEqual([
+    expect(decodedState(decodeHash('#points=0,0%201,2%20%203,1')).curve.points).toEqual([
       [0, 0],
       [1, 2],
       [3, 1],
@@ -208,7 +208,7 @@ describe('hand-written settings', () => {
       ],
       DEFAULT_STATE,
     );
-    expect(decodedState(attributes)).toMatchObject({
+    expect(decodedState(attributes).curve).toMatchObject({
       points: [
         [0, 0],
         [1, 2],
@@ -228,16 +228,16 @@ describe('hand-written settings', () => {
   });
 
   test('settings applied to a base keep the rest, follow the point count and clear stale selections', () => {
-    const base: EditorState = { ...DEFAULT_STATE, selectedPoint: 4, selectedInterval: 3, tension: 0.25 };
+    const base: EditorState = stateWith({ selectedPoint: 4, selectedInterval: 3, tension: 0.25 });
     const state = decodedState(decodeSettings([['points', '0,0 1,1 2,0']], base));
-    expect(state).toMatchObject({ tension: 0.25, knots: [0, 1, 2], selectedPoint: null, selectedInterval: null });
+    expect(state).toMatchObject({ curve: { tension: 0.25, knots: [0, 1, 2] }, view: { selectedPoint: null, selectedInterval: null } });
   });
 
   test('custom knots must match the point count', () => {
     expect(rejection(decodeHash(hashOf({ points: '0,0;1,1;2,0', parametrization: 'custom' })))).toContain('needs 3 values');
     expect(rejection(decodeHash(hashOf({ points: '0,0;1,1', knots: '0,1,2' })))).toContain('knots');
     expect(
-      decodedState(decodeHash(hashOf({ points: '0,0;1,1', closed: 'true', parametrization: 'custom', knots: '0,1,3' }))).knots,
+      decodedState(decodeHash(hashOf({ points: '0,0;1,1', closed: 'true', parametrization: 'custom', knots: '0,1,3' }))).curve.knots,
     ).toEqual([0, 1, 3]);
   });
 });
@@ -302,7 +302,7 @@ describe('rejected hashes', () => {
     rejection(decodeHash(hashOf({ 'selected-point': '5' })));
     rejection(decodeHash(hashOf({ 'selected-interval': '4' })));
     rejection(decodeHash(hashOf({ 'selected-point': '1.5' })));
-    expect(decodedState(decodeHash(hashOf({ closed: 'true', 'selected-interval': '4' }))).selectedInterval).toBe(4);
+    expect(decodedState(decodeHash(hashOf({ closed: 'true', 'selected-interval': '4' }))).view.selectedInterval).toBe(4);
   });
 
   test('unknown names and enum values, repeats, and broken escapes', () => {
@@ -323,7 +323,7 @@ describe('rejected hashes', () => {
 
   test('more points than the editor takes', () => {
     const pointsOf = (count: number): string => Array.from({ length: count }, (_, i) => `${i},0`).join(';');
-    expect(decodedState(decodeHash(hashOf({ points: pointsOf(MAX_POINTS) }))).points).toHaveLength(MAX_POINTS);
+    expect(decodedState(decodeHash(hashOf({ points: pointsOf(MAX_POINTS) }))).curve.points).toHaveLength(MAX_POINTS);
     expect(rejection(decodeHash(hashOf({ points: pointsOf(MAX_POINTS + 1) })))).toContain(String(MAX_POINTS));
   });
 
@@ -363,7 +363,7 @@ describe('rejected hashes', () => {
   test('a link changed after it was made fails its check; without the check it is read', () => {
     const hash = encodeHash(DEFAULT_STATE).replace('tension=0', 'tension=1');
     expect(rejection(decodeHash(hash))).toContain('check');
-    expect(decodedState(decodeHash(hash.replace(/check=[0-9a-f]+&/, ''))).tension).toBe(1);
+    expect(decodedState(decodeHash(hash.replace(/check=[0-9a-f]+&/, ''))).curve.tension).toBe(1);
   });
 
   test('a newer or unknown format version', () => {
@@ -388,6 +388,6 @@ describe('rejected hashes', () => {
 
 test('the panel list keeps its order', () => {
   const panels: PanelName[] = ['matrix', 'points'];
-  expect(decodedState(decodeHash(encodeHash({ ...DEFAULT_STATE, panels }))).panels).toEqual(panels);
-  expect(decodedState(decodeHash(hashOf({ panels: '' }))).panels).toEqual([]);
+  expect(decodedState(decodeHash(encodeHash(stateWith({ panels })))).view.panels).toEqual(panels);
+  expect(decodedState(decodeHash(hashOf({ panels: '' }))).view.panels).toEqual([]);
 });

@@ -32,6 +32,7 @@ async function everythingOpen(page: Page): Promise<void> {
       compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' },
       locality: true,
       slopeInspector: true,
+      arcLength: false,
     },
     selectedPoint: 2,
   });
@@ -94,7 +95,7 @@ test('the matrix is a table with a header for every column and every row', async
         cellsPerRow: [...new Set(rows.map((row) => row.cells.length))],
       };
     });
-    const { points } = await appState(page);
+    const { points } = (await appState(page)).curve;
     expect(shape.rows).toBe(points.length);
     expect(shape.rowHeaders).toBe(shape.rows);
     expect(shape.columnHeaders).toBe(shape.columns);
@@ -140,7 +141,7 @@ describe('presentation mode', () => {
         await appState(page);
         await page.getByTestId('present').click();
         await page.waitForFunction(() => document.fullscreenElement?.id === 'spline-lab');
-        expect((await appState(page)).present).toBe(true);
+        expect((await appState(page)).view.present).toBe(true);
         expect(await page.locator('#spline-lab').getAttribute('data-present')).toBe('');
         expect(await page.getByTestId('present').innerText()).toBe('Leave presentation');
         const scale = await page
@@ -151,7 +152,7 @@ describe('presentation mode', () => {
         await expectNoAxeViolations(page, `presentation mode, ${viewport.width}×${viewport.height}`);
         await page.evaluate(() => document.exitFullscreen());
         await page.waitForFunction(() => document.fullscreenElement === null);
-        expect((await appState(page)).present).toBe(false);
+        expect((await appState(page)).view.present).toBe(false);
         expect(await page.locator('#spline-lab').getAttribute('data-present')).toBeNull();
       });
     });
@@ -159,10 +160,10 @@ describe('presentation mode', () => {
 
   test('a link in presentation mode presents in the window, and the button leaves it', async () => {
     await withPage({ viewport: DESKTOP, url: '#present=true' }, async ({ page }) => {
-      expect((await appState(page)).present).toBe(true);
+      expect((await appState(page)).view.present).toBe(true);
       expect(await page.locator('#spline-lab').getAttribute('data-present')).toBe('');
       await page.getByTestId('present').click();
-      expect((await appState(page)).present).toBe(false);
+      expect((await appState(page)).view.present).toBe(false);
     });
   });
 });

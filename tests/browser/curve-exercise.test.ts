@@ -144,7 +144,7 @@ describe('which one made this curve', () => {
       await page.locator(CHECK).click();
       await flushApp(page);
       const state = await appState(page);
-      expect(state.overlays.compare).toMatchObject({ parametrization: picked.parametrization });
+      expect(state.view.overlays.compare).toMatchObject({ parametrization: picked.parametrization });
       const closing = (await page.locator('.sl-exercise__closing').textContent()) ?? '';
       expect(closing).toBe(
         `You picked: ${choiceWords(english, picked, exercise.question)}. The curve was made with: ${choiceWords(english, made, exercise.question)}. The canvas shows your pick beside the curve (compare).`,
@@ -215,7 +215,7 @@ describe('make it so', () => {
       const slider = page.getByRole('slider', { name: /tension/i });
       await slider.focus();
       for (let step = 0; step < Math.round(key.tension * 100); step += 1) await page.keyboard.press('ArrowRight');
-      expect((await appState(page)).tension).toBeCloseTo(key.tension, 9);
+      expect((await appState(page)).curve.tension).toBeCloseTo(key.tension, 9);
       await tabTo(page, 'exercise-check');
       await page.keyboard.press('Enter');
       await flushApp(page);
@@ -264,8 +264,8 @@ describe('make it so', () => {
       await page.mouse.move(endX, endY, { steps: 12 });
       await page.mouse.up();
       const state = await appState(page);
-      expect(state.points[moved]?.[0]).toBeCloseTo(to[0], 1);
-      expect(state.points[moved]?.[1]).toBeCloseTo(to[1], 1);
+      expect(state.curve.points[moved]?.[0]).toBeCloseTo(to[0], 1);
+      expect(state.curve.points[moved]?.[1]).toBeCloseTo(to[1], 1);
       await page.locator(CHECK).click();
       await flushApp(page);
       const checked = await feedback(page);
@@ -273,8 +273,43 @@ describe('make it so', () => {
       expect(checked.correct).toBe('true');
       const [result] = await results(page);
       expect(result).toMatchObject({ exercise: 'make-it-so', seed, correct: true, attempts: 1, diagnosis: null });
-      expect(result?.answer).toEqual(state.points.flat());
+      expect(result?.answer).toEqual(state.curve.points.flat());
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'exercise-make-it-so-tangent.png') });
+    });
+  });
+
+  test('a drag, a wrong Check, then Ctrl+Z: the drag is undone and the attempt stays spent', async () => {
+    const seed = GOAL.tangent;
+    const exercise = makeItSo(seed);
+    const key = core.makeItSoAnswer(seed);
+    const moved = key.points.findIndex(([x, y], i) => x !== exercise.curve.points[i]?.[0] || y !== exercise.curve.points[i]?.[1]);
+    const [from, to] = [exercise.curve.points[moved], key.points[moved]];
+    if (from === undefined || to === undefined) throw new Error('the key moves a point');
+    await withExercise(`make-it-so,${seed},3`, async ({ page }) => {
+      await flushApp(page);
+      // Halfway to the key's point: a drag, but not the answer.
+      const halfway: [number, number] = [(from[0] + to[0]) / 2, (from[1] + to[1]) / 2];
+      await page.mouse.move(...(await pageXY(page, from[0], from[1])));
+      await page.mouse.down();
+      await page.mouse.move(...(await pageXY(page, ...halfway)), { steps: 8 });
+      await page.mouse.up();
+      const dragged = await appState(page);
+      expect(dragged.curve.points[moved]).not.toEqual(from);
+      await page.locator(CHECK).click();
+      await flushApp(page);
+      expect((await feedback(page)).correct).toBe('false');
+      expect((await appState(page)).exercise?.progress?.attempts).toBe(1);
+
+      await page.locator('[data-testid="spline-canvas"]').press('Control+z');
+      await flushApp(page);
+      const undone = await appState(page);
+      expect(undone.curve.points[moved]).toEqual(from);
+      expect(undone.exercise?.progress?.attempts).toBe(1);
+      expect((await feedback(page)).correct).toBe('false');
+      // The next Check is the second attempt, as the course page hears.
+      await page.locator(CHECK).click();
+      await flushApp(page);
+      expect((await results(page)).map(({ attempts }) => attempts)).toEqual([1, 2]);
     });
   });
 

@@ -7,6 +7,7 @@ import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
 import { formatNumber } from '../../web/src/ui/format';
 import { SETTLE_MS } from '../../web/src/views/description/description-view';
+import type { StateChange } from '../state-fixture';
 import { appState, pageXY, setAppState, withPage } from './harness';
 
 const DESKTOP = { width: 1280, height: 800 };
@@ -24,7 +25,7 @@ const LINE = {
   end: 'natural',
   parametrization: 'uniform',
   closed: false,
-};
+} as const satisfies StateChange;
 
 /** The accessible name of the focused element (a tree item's label). */
 function focusedLabel(page: Page): Promise<string | null> {
@@ -92,7 +93,7 @@ test('a drag is announced once, after it ends, with the new place of the point a
     await page.mouse.up();
     await page.waitForTimeout(SETTLE_MS + 400);
 
-    const [x, y] = (await appState(page)).points[2] as [number, number];
+    const [x, y] = (await appState(page)).curve.points[2] as [number, number];
     const said = `P2 moved to (${formatNumber(x, 3)}, ${formatNumber(y, 3)}); interval 0 now overshoots.`;
     expect(await announcements()).toEqual([said]);
     expect(await page.locator(ANNOUNCEMENT).getAttribute('aria-live')).toBe('polite');

@@ -80,7 +80,7 @@ function snapshot(page: Page): Promise<Snapshot> {
 
 /** The solution an independent solve() gives for the page's state. */
 function solveInNode(state: EditorState): SolutionNumbers {
-  return numbersOf(core.solve(toSplineInput(state)));
+  return numbersOf(core.solve(toSplineInput(state.curve)));
 }
 
 /** Page coordinates of a place on the canvas away from the default curve and the tool buttons: low on the left. */
@@ -175,7 +175,7 @@ describe('the editor page', () => {
     await withEditor(async ({ page }) => {
       const before = await snapshot(page);
       const coefficientsBefore = await page.locator(COEFFICIENTS).innerText();
-      const [x, y] = before.state.points[2] as [number, number];
+      const [x, y] = before.state.curve.points[2] as [number, number];
       const target: [number, number] = [x + 0.8, y - 0.6];
       const start = await pageXY(page, x, y);
       const end = await pageXY(page, ...target);
@@ -185,11 +185,11 @@ describe('the editor page', () => {
       await page.mouse.up();
 
       const after = await snapshot(page);
-      const moved = after.state.points[2] as [number, number];
+      const moved = after.state.curve.points[2] as [number, number];
       const tolerance = 1.5 / (await viewScale(page)); // within about a pixel
       expect(Math.abs(moved[0] - target[0])).toBeLessThan(tolerance);
       expect(Math.abs(moved[1] - target[1])).toBeLessThan(tolerance);
-      expect(after.state.selectedPoint).toBe(2);
+      expect(after.state.view.selectedPoint).toBe(2);
       expect(after.solution).toEqual(solveInNode(after.state));
       expect(after.solution.bezier).not.toEqual(before.solution.bezier);
       expect(await page.locator(COEFFICIENTS).innerText()).not.toBe(coefficientsBefore);
@@ -197,10 +197,10 @@ describe('the editor page', () => {
       // The whole drag is one undo step.
       await page.locator(CANVAS).press('Control+z');
       const undone = await snapshot(page);
-      expect(undone.state.points).toEqual(before.state.points);
+      expect(undone.state.curve.points).toEqual(before.state.curve.points);
       expect(undone.solution).toEqual(before.solution);
       await page.locator(CANVAS).press('Control+Shift+z');
-      expect((await snapshot(page)).state.points).toEqual(after.state.points);
+      expect((await snapshot(page)).state.curve.points).toEqual(after.state.curve.points);
     });
   });
 
@@ -211,14 +211,14 @@ describe('the editor page', () => {
       const coefficientsBefore = await page.locator(COEFFICIENTS).innerText();
       await canvas.focus();
       await page.keyboard.press(']');
-      expect((await snapshot(page)).state.selectedPoint).toBe(0);
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(0);
       await page.keyboard.press('PageDown');
-      expect((await snapshot(page)).state.selectedPoint).toBe(1);
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(1);
       await page.keyboard.press('ArrowRight');
       await page.keyboard.press('ArrowUp');
       const moved = await snapshot(page);
-      const [x0, y0] = before.state.points[1] as [number, number];
-      const [x1, y1] = moved.state.points[1] as [number, number];
+      const [x0, y0] = before.state.curve.points[1] as [number, number];
+      const [x1, y1] = moved.state.curve.points[1] as [number, number];
       expect(x1).toBeGreaterThan(x0);
       expect(y1).toBeGreaterThan(y0);
       expect(x1 - x0).toBeCloseTo(y1 - y0, 12);
@@ -231,27 +231,27 @@ describe('the editor page', () => {
       // Shift: a finer step.
       await page.keyboard.press('Shift+ArrowRight');
       const fine = await snapshot(page);
-      expect((fine.state.points[1] as [number, number])[0] - x1).toBeGreaterThan(0);
-      expect((fine.state.points[1] as [number, number])[0] - x1).toBeLessThan(x1 - x0);
+      expect((fine.state.curve.points[1] as [number, number])[0] - x1).toBeGreaterThan(0);
+      expect((fine.state.curve.points[1] as [number, number])[0] - x1).toBeLessThan(x1 - x0);
 
       // Delete removes the selected point, undo brings it back.
       await page.keyboard.press('Delete');
-      expect((await snapshot(page)).state.points).toHaveLength(before.state.points.length - 1);
+      expect((await snapshot(page)).state.curve.points).toHaveLength(before.state.curve.points.length - 1);
       await page.keyboard.press('Control+z');
-      expect((await snapshot(page)).state.points).toEqual(fine.state.points);
+      expect((await snapshot(page)).state.curve.points).toEqual(fine.state.curve.points);
 
       // [ goes back and stops at the first point; End and Home jump to the ends; ] stops at the last.
       await page.keyboard.press('[');
-      expect((await snapshot(page)).state.selectedPoint).toBe(0);
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(0);
       await page.keyboard.press('[');
-      expect((await snapshot(page)).state.selectedPoint).toBe(0);
-      const count = before.state.points.length;
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(0);
+      const count = before.state.curve.points.length;
       await page.keyboard.press('End');
-      expect((await snapshot(page)).state.selectedPoint).toBe(count - 1);
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(count - 1);
       await page.keyboard.press(']');
-      expect((await snapshot(page)).state.selectedPoint).toBe(count - 1);
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(count - 1);
       await page.keyboard.press('Home');
-      expect((await snapshot(page)).state.selectedPoint).toBe(0);
+      expect((await snapshot(page)).state.view.selectedPoint).toBe(0);
 
       // The canvas is one Tab stop: Tab and Shift+Tab leave it whatever is selected.
       await page.keyboard.press('Tab');
@@ -266,23 +266,23 @@ describe('the editor page', () => {
   test('double click adds a point at the end, or on the curve between the interval’s neighbours', async () => {
     await withEditor(async ({ page }) => {
       const before = await snapshot(page);
-      const n = before.state.points.length;
+      const n = before.state.curve.points.length;
       const empty = await emptySpot(page);
       await page.mouse.dblclick(...empty);
       const appended = await snapshot(page);
-      expect(appended.state.points).toHaveLength(n + 1);
-      expect(appended.state.selectedPoint).toBe(n);
+      expect(appended.state.curve.points).toHaveLength(n + 1);
+      expect(appended.state.view.selectedPoint).toBe(n);
       expect(appended.solution).toEqual(solveInNode(appended.state));
 
       // On the middle of interval 1 (from P1 to P2): inserted as the new P2.
       const onCurve = bezierPoint(appended.solution.bezier, 1, 0.5);
       await page.mouse.dblclick(...(await pageXY(page, ...onCurve)));
       const inserted = await snapshot(page);
-      expect(inserted.state.points).toHaveLength(n + 2);
-      expect(inserted.state.selectedPoint).toBe(2);
-      expect(inserted.state.points[1]).toEqual(appended.state.points[1]);
-      expect(inserted.state.points[3]).toEqual(appended.state.points[2]);
-      const [x, y] = inserted.state.points[2] as [number, number];
+      expect(inserted.state.curve.points).toHaveLength(n + 2);
+      expect(inserted.state.view.selectedPoint).toBe(2);
+      expect(inserted.state.curve.points[1]).toEqual(appended.state.curve.points[1]);
+      expect(inserted.state.curve.points[3]).toEqual(appended.state.curve.points[2]);
+      const [x, y] = inserted.state.curve.points[2] as [number, number];
       const tolerance = 1.5 / (await viewScale(page));
       expect(Math.abs(x - onCurve[0])).toBeLessThan(tolerance);
       expect(Math.abs(y - onCurve[1])).toBeLessThan(tolerance);
@@ -296,7 +296,7 @@ describe('the editor page', () => {
         const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: readonly (readonly [number, number])[]) =>
           session.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
         const before = await snapshot(page);
-        const [x, y] = before.state.points[3] as [number, number];
+        const [x, y] = before.state.curve.points[3] as [number, number];
         const start = await pageXY(page, x, y);
         const end = await pageXY(page, x + 0.5, y + 0.5);
         await touch('touchStart', [start]);
@@ -306,7 +306,7 @@ describe('the editor page', () => {
         }
         await touch('touchEnd', []);
         const dragged = await snapshot(page);
-        const [mx, my] = dragged.state.points[3] as [number, number];
+        const [mx, my] = dragged.state.curve.points[3] as [number, number];
         const tolerance = 1.5 / (await viewScale(page));
         expect(Math.abs(mx - (x + 0.5))).toBeLessThan(tolerance);
         expect(Math.abs(my - (y + 0.5))).toBeLessThan(tolerance);
@@ -317,7 +317,7 @@ describe('the editor page', () => {
           await touch('touchStart', [empty]);
           await touch('touchEnd', []);
         }
-        expect((await snapshot(page)).state.points).toHaveLength(before.state.points.length + 1);
+        expect((await snapshot(page)).state.curve.points).toHaveLength(before.state.curve.points.length + 1);
 
         // Two fingers spreading apart zoom in about their midpoint, and move no point.
         const box = await page.locator(CANVAS).boundingBox();
@@ -329,7 +329,7 @@ describe('the editor page', () => {
           return canvas.viewTransform.toWorld(x - rect.left, y - rect.top);
         }, middle);
         const scale = await viewScale(page);
-        const pointsBefore = (await snapshot(page)).state.points;
+        const pointsBefore = (await snapshot(page)).state.curve.points;
         const fingers = (spread: number): [number, number][] => [
           [middle[0] - spread, middle[1]],
           [middle[0] + spread, middle[1]],
@@ -341,7 +341,7 @@ describe('the editor page', () => {
         const stillThere = await pageXY(page, ...(worldAtMiddle as [number, number]));
         expect(Math.abs(stillThere[0] - middle[0])).toBeLessThan(1);
         expect(Math.abs(stillThere[1] - middle[1])).toBeLessThan(1);
-        expect((await snapshot(page)).state.points).toEqual(pointsBefore);
+        expect((await snapshot(page)).state.curve.points).toEqual(pointsBefore);
       },
       { hasTouch: true },
     );
@@ -350,7 +350,7 @@ describe('the editor page', () => {
   test('the wheel zooms about the pointer, and Fit shows every point again', async () => {
     await withEditor(async ({ page }) => {
       const { state } = await snapshot(page);
-      const [x, y] = state.points[1] as [number, number];
+      const [x, y] = state.curve.points[1] as [number, number];
       const at = await pageXY(page, x, y);
       const scale = await viewScale(page);
       await page.mouse.move(...at);
@@ -385,45 +385,45 @@ describe('the controls', () => {
       };
 
       await method.selectOption('finite-difference');
-      const finiteDifferences = await check(({ state }) => expect(state.family).toBe('finite-difference'));
+      const finiteDifferences = await check(({ state }) => expect(state.curve.family).toBe('finite-difference'));
       expect(await controls(page).getByLabel('Tension c').isHidden()).toBe(true);
       expect(await controls(page).getByLabel('End condition').isHidden()).toBe(true);
 
       await method.selectOption('cardinal');
       const catmullRom = await snapshot(page);
-      expect(catmullRom.state).toMatchObject({ family: 'cardinal', tension: 0 });
+      expect(catmullRom.state.curve).toMatchObject({ family: 'cardinal', tension: 0 });
       expect(catmullRom.solution).toEqual(solveInNode(catmullRom.state));
       // With uniform knots the Catmull-Rom slope (c = 0) is the plain average of finite differences (MATH.md).
       for (const [i, slope] of catmullRom.solution.slopes.entries())
         expect(slope).toBeCloseTo(finiteDifferences.solution.slopes[i] as number, 12);
       await controls(page).getByRole('button', { name: 'Zigzag (c = 1)' }).click();
       await check(({ state, solution }) => {
-        expect(state.tension).toBe(1);
+        expect(state.curve.tension).toBe(1);
         // c = 1: every slope is zero.
         for (const slope of solution.slopes) expect(Math.abs(slope)).toBe(0);
       });
       await setRange(controls(page).getByLabel('Tension c'), 0.5);
       await check(({ state, solution }) => {
-        expect(state.tension).toBe(0.5);
+        expect(state.curve.tension).toBe(0.5);
         // The cardinal slope is (1 − c) times the Catmull-Rom slope.
         for (const [i, slope] of solution.slopes.entries()) expect(slope).toBeCloseTo(0.5 * (catmullRom.solution.slopes[i] as number), 12);
       });
       await controls(page).getByRole('button', { name: 'Catmull-Rom (c = 0)' }).click();
       await check(({ state, solution }) => {
-        expect(state.tension).toBe(0);
+        expect(state.curve.tension).toBe(0);
         expect(solution).toEqual(catmullRom.solution);
       });
 
       await method.selectOption('natural');
       const end = controls(page).getByLabel('End condition');
       await end.selectOption('not-a-knot');
-      await check(({ state }) => expect([state.family, state.end]).toEqual(['natural', 'not-a-knot']));
+      await check(({ state }) => expect([state.curve.family, state.curve.end]).toEqual(['natural', 'not-a-knot']));
       await end.selectOption('clamped');
       await check(({ state, solution }) => {
-        expect(state.end).toBe('clamped');
+        expect(state.curve.end).toBe('clamped');
         // Clamped: the first and last slopes are the given end slopes.
-        expect(solution.slopes.slice(0, 2)).toEqual([...state.endSlopes[0]]);
-        expect(solution.slopes.slice(-2)).toEqual([...state.endSlopes[1]]);
+        expect(solution.slopes.slice(0, 2)).toEqual([...state.curve.endSlopes[0]]);
+        expect(solution.slopes.slice(-2)).toEqual([...state.curve.endSlopes[1]]);
       });
     });
   });
@@ -433,11 +433,11 @@ describe('the controls', () => {
       const knots = controls(page).getByLabel('Knots');
       await knots.selectOption('chordal');
       const chordal = await snapshot(page);
-      expect(chordal.state.parametrization).toBe('chordal');
+      expect(chordal.state.curve.parametrization).toBe('chordal');
       expect(chordal.solution).toEqual(solveInNode(chordal.state));
       // Chordal: u_{i+1} − u_i = |P_{i+1} − P_i|.
-      chordal.state.points.slice(1).forEach(([x, y], i) => {
-        const [px, py] = chordal.state.points[i] as [number, number];
+      chordal.state.curve.points.slice(1).forEach(([x, y], i) => {
+        const [px, py] = chordal.state.curve.points[i] as [number, number];
         expect((chordal.solution.knots[i + 1] as number) - (chordal.solution.knots[i] as number)).toBeCloseTo(
           Math.hypot(x - px, y - py),
           12,
@@ -447,7 +447,7 @@ describe('the controls', () => {
       await knots.selectOption('centripetal');
       await setRange(controls(page).getByLabel('Exponent α'), 1);
       const centripetal = await snapshot(page);
-      expect(centripetal.state.alpha).toBe(1);
+      expect(centripetal.state.curve.alpha).toBe(1);
       // α = 1 is the chordal parametrization.
       for (let i = 0; i < chordal.solution.knots.length; i++)
         expect(centripetal.solution.knots[i]).toBeCloseTo(chordal.solution.knots[i] as number, 12);
@@ -457,15 +457,15 @@ describe('the controls', () => {
 
       await knots.selectOption('custom');
       const custom = await snapshot(page);
-      expect(custom.state.parametrization).toBe('custom');
-      expect(custom.state.knots).toEqual(half.solution.knots);
+      expect(custom.state.curve.parametrization).toBe('custom');
+      expect(custom.state.curve.knots).toEqual(half.solution.knots);
       expect(custom.solution).toEqual(half.solution);
 
       await controls(page).getByLabel('Closed curve').check();
       const closed = await snapshot(page);
-      expect(closed.state.closed).toBe(true);
-      expect(closed.state.knots).toHaveLength(closed.state.points.length + 1);
-      expect(closed.solution.intervalCount).toBe(closed.state.points.length);
+      expect(closed.state.curve.closed).toBe(true);
+      expect(closed.state.curve.knots).toHaveLength(closed.state.curve.points.length + 1);
+      expect(closed.solution.intervalCount).toBe(closed.state.curve.points.length);
       expect(closed.solution).toEqual(solveInNode(closed.state));
       // A closed curve ends where it starts.
       const [endX, endY] = closed.solution.bezier.slice(-2) as [number, number];
@@ -486,7 +486,7 @@ describe('the controls', () => {
       await controls(page).getByLabel('Closed curve').uncheck();
       await knots.selectOption('uniform');
       const uniform = await snapshot(page);
-      expect(uniform.solution.knots).toEqual(uniform.state.points.map((_, i) => i));
+      expect(uniform.solution.knots).toEqual(uniform.state.curve.points.map((_, i) => i));
       expect(uniform.solution).toEqual(solveInNode(uniform.state));
     });
   });
@@ -499,13 +499,13 @@ describe('the controls', () => {
       await controls(page).getByLabel('Method').selectOption('finite-difference');
       await controls(page).getByLabel('Closed curve').check();
       await undo.click();
-      expect((await snapshot(page)).state).toMatchObject({ family: 'finite-difference', closed: false });
+      expect((await snapshot(page)).state.curve).toMatchObject({ family: 'finite-difference', closed: false });
       await undo.click();
-      expect((await snapshot(page)).state).toMatchObject({ family: 'natural', closed: false });
+      expect((await snapshot(page)).state.curve).toMatchObject({ family: 'natural', closed: false });
       expect(await undo.isDisabled()).toBe(true);
       await redo.click();
       await redo.click();
-      expect((await snapshot(page)).state).toMatchObject({ family: 'finite-difference', closed: true });
+      expect((await snapshot(page)).state.curve).toMatchObject({ family: 'finite-difference', closed: true });
     });
   });
 });
@@ -546,10 +546,10 @@ describe('bad states', () => {
       await page.keyboard.press(']');
       await page.keyboard.press(']'); // P1
       let now = await snapshot(page);
-      const [tx, ty] = now.state.points[2] as [number, number];
+      const [tx, ty] = now.state.curve.points[2] as [number, number];
       // Arrow keys (coarse, then fine steps) until P1 sits on P2; bounded.
       for (let presses = 0; presses < 400 && now.error === null; presses++) {
-        const [x, y] = now.state.points[1] as [number, number];
+        const [x, y] = now.state.curve.points[1] as [number, number];
         const scale = await viewScale(page);
         const coarse = (10 / scale) * 0.7;
         const dx = tx - x;
@@ -559,7 +559,7 @@ describe('bad states', () => {
         await page.keyboard.press(remaining > coarse ? axisKey : `Shift+${axisKey}`);
         now = await snapshot(page);
       }
-      expect(now.state.points[1]).toEqual(now.state.points[2]);
+      expect(now.state.curve.points[1]).toEqual(now.state.curve.points[2]);
       expect(now.error?.code).toBe('coincident-points');
       expect(now.error?.points).toEqual([1, 2]);
       expect(now.stale).toBe(true);
@@ -573,14 +573,14 @@ describe('bad states', () => {
       expect(await canvasCurvePixels(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
 
       // No edit is lost: undo returns to the last valid state, redo to the bad one.
-      const bad = now.state.points;
+      const bad = now.state.curve.points;
       await canvas.press('Control+z');
       const undone = await snapshot(page);
       expect(undone.error).toBeNull();
       expect(undone.solution).toEqual(solveInNode(undone.state));
       expect(await message.isHidden()).toBe(true);
       await canvas.press('Control+y');
-      expect((await snapshot(page)).state.points).toEqual(bad);
+      expect((await snapshot(page)).state.curve.points).toEqual(bad);
     });
   });
 
@@ -593,18 +593,18 @@ describe('bad states', () => {
       const value = page.locator('.sl-knots__value');
       await value.fill('two');
       await value.press('Enter');
-      expect((await snapshot(page)).state.knots).toEqual(before.state.knots);
+      expect((await snapshot(page)).state.curve.knots).toEqual(before.state.curve.knots);
       expect(await page.locator('.sl-knots__refusal').innerText()).toContain('not a number');
       await value.fill('0.5');
       await value.press('Enter');
       const now = await snapshot(page);
-      expect(now.state.knots).toEqual([0, 1, 0.5, 3, 4]);
+      expect(now.state.curve.knots).toEqual([0, 1, 0.5, 3, 4]);
       expect(now.error?.code).toBe('knots-not-increasing');
       expect(await page.locator(ERROR).innerText()).toMatch(/u2.*u1|u1.*u2/);
       expect(await canvasCurvePixels(page)).toBeGreaterThan(MIN_CURVE_PIXELS);
       await page.locator(CANVAS).press('Control+z');
       const undone = await snapshot(page);
-      expect(undone.state.knots).toEqual(before.state.knots);
+      expect(undone.state.curve.knots).toEqual(before.state.curve.knots);
       expect(undone.error).toBeNull();
     });
   });
@@ -618,8 +618,8 @@ describe('bad states', () => {
       await axis.focus();
       await page.keyboard.press('ArrowRight');
       const now = await snapshot(page);
-      expect(now.state.knots[1]).toBeGreaterThan(1);
-      expect(now.state.knots[1]).toBeLessThan(2);
+      expect(now.state.curve.knots[1]).toBeGreaterThan(1);
+      expect(now.state.curve.knots[1]).toBeLessThan(2);
       expect(now.solution).toEqual(solveInNode(now.state));
     });
   });
@@ -630,9 +630,9 @@ describe('clamped end slopes', () => {
     await withEditor(async ({ page }) => {
       await controls(page).getByLabel('End condition').selectOption('clamped');
       const before = await snapshot(page);
-      const [px, py] = before.state.points[0] as [number, number];
+      const [px, py] = before.state.curve.points[0] as [number, number];
       const h0 = (before.solution.knots[1] as number) - (before.solution.knots[0] as number);
-      const [s0x, s0y] = before.state.endSlopes[0];
+      const [s0x, s0y] = before.state.curve.endSlopes[0];
       // The handle's tip is P0 + h0 s0 / 3.
       const tip = await pageXY(page, px + (h0 * s0x) / 3, py + (h0 * s0y) / 3);
       const goal = await pageXY(page, px + 0.5, py - 0.25);
@@ -641,11 +641,11 @@ describe('clamped end slopes', () => {
       await page.mouse.move(...goal, { steps: 6 });
       await page.mouse.up();
       const now = await snapshot(page);
-      const [sx, sy] = now.state.endSlopes[0];
+      const [sx, sy] = now.state.curve.endSlopes[0];
       const tolerance = (3 * 1.5) / h0 / (await viewScale(page));
       expect(Math.abs(sx - (3 * 0.5) / h0)).toBeLessThan(tolerance);
       expect(Math.abs(sy - (3 * -0.25) / h0)).toBeLessThan(tolerance);
-      expect(now.state.points).toEqual(before.state.points);
+      expect(now.state.curve.points).toEqual(before.state.curve.points);
       expect(now.solution.slopes.slice(0, 2)).toEqual([sx, sy]);
       expect(now.solution).toEqual(solveInNode(now.state));
     });

@@ -22,6 +22,7 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { decodeHash, decodeSettings, encodeHash, MAX_HASH_LENGTH } from '../../web/src/state/url';
 import { iframeSnippet } from '../../web/src/ui/share-links';
+import { stateWith } from '../state-fixture';
 import { ARTIFACTS_DIR, appState, appUrl, buildApp, downloaded, type PageSession, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
@@ -36,8 +37,7 @@ beforeAll(async () => {
 });
 
 /** A state unlike the default in every kind of setting. */
-const SHARED_STATE: EditorState = {
-  ...DEFAULT_STATE,
+const SHARED_STATE: EditorState = stateWith({
   points: [
     [0, 0],
     [1.25, 2],
@@ -52,7 +52,7 @@ const SHARED_STATE: EditorState = {
   panels: ['coefficients', 'points'],
   selectedPoint: 2,
   step: { stage: 2, index: 1 },
-};
+});
 
 type Lab = HTMLElement & { splineLab: SplineLab };
 
@@ -84,7 +84,10 @@ describe('links: the state in the hash, history and storage', () => {
       await page.evaluate(() => {
         const lab = (document.getElementById('spline-lab') as Lab).splineLab;
         for (const x of [-1.4, -1.3, -1.2]) {
-          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 1 ? ([x, p[1]] as const) : p)) }));
+          lab.store.update((state) => ({
+            ...state,
+            curve: { ...state.curve, points: state.curve.points.map((p, i) => (i === 1 ? ([x, p[1]] as const) : p)) },
+          }));
           lab.flush();
         }
       });
@@ -131,7 +134,7 @@ describe('links: the state in the hash, history and storage', () => {
       await y3.fill('2.5');
       await y3.press('Enter');
       const edited = await appState(page);
-      expect(edited.points[3]).toEqual([4.5, 2.5]);
+      expect(edited.curve.points[3]).toEqual([4.5, 2.5]);
       await page.locator('[data-testid="share"] summary').click();
       await page.locator('[data-testid="share-link"]').click();
       await expect.poll(() => page.locator('[data-testid="share-status"]').textContent()).toBe('Copied the link.');
@@ -214,7 +217,7 @@ describe('hostile hashes', () => {
       const x0 = page.getByLabel('x of P0');
       await x0.fill('-2.5');
       await x0.press('Enter');
-      expect((await appState(page)).points[0]).toEqual([-2.5, -1]);
+      expect((await appState(page)).curve.points[0]).toEqual([-2.5, -1]);
       await notice.getByRole('button', { name: 'Dismiss' }).click();
       expect(await page.locator(NOTICE).count()).toBe(0);
     });
@@ -255,8 +258,8 @@ describe('<spline-lab> elements', () => {
       );
       expect(declared.ok).toBe(true);
       expect({ ok: true, state: first }).toEqual(declared);
-      expect(second.family).toBe('natural');
-      expect(second.points).toEqual([
+      expect(second.curve.family).toBe('natural');
+      expect(second.curve.points).toEqual([
         [0, 0],
         [2, 1],
         [4, 0],
@@ -266,15 +269,15 @@ describe('<spline-lab> elements', () => {
       const firstX = page.locator('#first').getByLabel('x of P1');
       await firstX.fill('1.5');
       await firstX.press('Enter');
-      expect((await elementState(page, 'first')).points[1]).toEqual([1.5, 2]);
+      expect((await elementState(page, 'first')).curve.points[1]).toEqual([1.5, 2]);
       expect(await elementState(page, 'second')).toEqual(second);
       await page.locator('#second').locator('[data-slot="controls"]').getByLabel('Method').selectOption('finite-difference');
-      expect((await elementState(page, 'second')).family).toBe('finite-difference');
-      expect((await elementState(page, 'first')).family).toBe('cardinal');
+      expect((await elementState(page, 'second')).curve.family).toBe('finite-difference');
+      expect((await elementState(page, 'first')).curve.family).toBe('cardinal');
       // Undo in one is not undo in the other.
       await page.locator('#first').getByRole('button', { name: 'Undo' }).click();
-      expect((await elementState(page, 'first')).points[1]).toEqual([1, 2]);
-      expect((await elementState(page, 'second')).family).toBe('finite-difference');
+      expect((await elementState(page, 'first')).curve.points[1]).toEqual([1, 2]);
+      expect((await elementState(page, 'second')).curve.family).toBe('finite-difference');
 
       // The page's red Comic Sans with dashed borders does not reach inside; ours does not reach out.
       const inside = await page
@@ -310,8 +313,8 @@ describe('<spline-lab> elements', () => {
         element.setAttribute('tension', '0.8');
         element.setAttribute('closed', '');
       });
-      await expect.poll(async () => (await elementState(page, 'first')).tension).toBe(0.8);
-      expect((await elementState(page, 'first')).closed).toBe(true);
+      await expect.poll(async () => (await elementState(page, 'first')).curve.tension).toBe(0.8);
+      expect((await elementState(page, 'first')).curve.closed).toBe(true);
 
       await page.evaluate(
         (payload) => document.getElementById('second')?.setAttribute('method', payload),
@@ -320,7 +323,7 @@ describe('<spline-lab> elements', () => {
       const notice = page.locator(`#second ${NOTICE}`);
       await notice.waitFor();
       expect(await notice.textContent()).toContain('could not be read');
-      expect((await elementState(page, 'second')).family).toBe('natural');
+      expect((await elementState(page, 'second')).curve.family).toBe('natural');
       expect(await page.evaluate(() => (window as { __pwned?: number }).__pwned)).toBeUndefined();
 
       // A new element with bad attributes from the start shows the default curve and the message.
@@ -434,7 +437,7 @@ describe('embed.html in an iframe', () => {
 describe('exports from the page', () => {
   test("CSV, JSON, LaTeX, PNG and SVG downloads parse back to the page's numbers", async () => {
     await withPage(
-      { url: `${encodeHash({ ...SHARED_STATE, family: 'natural', end: 'clamped' })}`, viewport: DESKTOP, acceptDownloads: true },
+      { url: `${encodeHash(stateWith({ family: 'natural', end: 'clamped' }, SHARED_STATE))}`, viewport: DESKTOP, acceptDownloads: true },
       async ({ page }) => {
         await appState(page);
         // Open, the Share panel exports the system too: the frame after it solves with it.
@@ -575,11 +578,13 @@ describe('production builds', () => {
     const host = await startStaticServer({ root: workDir, headers: { 'Content-Security-Policy': CSP } });
     try {
       const app = new URL(SUB_PATH, host.url).href;
-      const allPanels: EditorState = {
-        ...SHARED_STATE,
-        panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'],
-        step: { stage: 3, index: 1 },
-      };
+      const allPanels: EditorState = stateWith(
+        {
+          panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'],
+          step: { stage: 3, index: 1 },
+        },
+        SHARED_STATE,
+      );
       await withUnderCsp(`${app}${encodeHash(allPanels)}`, async (index) => {
         expect(await appState(index.page)).toEqual(allPanels);
         await index.page.locator('[data-testid="share"] summary').click();

@@ -59,7 +59,7 @@ function labPoints(page: Page): Promise<readonly Vec2[]> {
   return page.evaluate(() => {
     const lab = document.querySelector('spline-lab')?.lab as SplineLab;
     lab.flush();
-    return lab.store.state.points;
+    return lab.store.state.curve.points;
   });
 }
 
@@ -166,7 +166,7 @@ describe('slides.html: <spline-lab> on a reveal.js slide', () => {
       await page.keyboard.press('ArrowRight');
       await page.keyboard.press('Space');
       expect(await presentSlide(page)).toBe(1);
-      expect(await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.closed)).toBe(true);
+      expect(await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.curve.closed)).toBe(true);
     });
   });
 
@@ -206,7 +206,10 @@ describe('course-page.html: the element taken out of the page and put back', () 
         });
       await frames(2);
       const before = wasmSolveCount();
-      lab.store.update((state) => ({ ...state, points: state.points.map(([x, y], i) => (i === 2 ? [x, y + 0.25] : [x, y])) }));
+      lab.store.update((state) => ({
+        ...state,
+        curve: { ...state.curve, points: state.curve.points.map(([x, y], i) => (i === 2 ? [x, y + 0.25] : [x, y])) },
+      }));
       await frames(4);
       return wasmSolveCount() - before;
     });
@@ -264,7 +267,7 @@ describe('course-page.html: the element taken out of the page and put back', () 
       const points = await labPoints(page);
       await removeAndReinsert(page, 'cardinal');
       expect(await labPoints(page)).toEqual(points);
-      expect(await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.family)).toBe('cardinal');
+      expect(await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.curve.family)).toBe('cardinal');
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'course-page-reinserted.png') });
     });
   });

@@ -266,9 +266,12 @@ describe('nothing gives the answer away while the exercise is open', () => {
           await page.evaluate(() => {
             const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: import('../../web/src/app/mount').SplineLab })
               .splineLab;
-            lab.store.update((state) => ({ ...state, panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'] }), {
-              history: false,
-            });
+            lab.store.update(
+              (state) => ({ ...state, view: { ...state.view, panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'] } }),
+              {
+                history: false,
+              },
+            );
             lab.flush();
           });
           const html = await page.content();
@@ -392,10 +395,10 @@ describe('the instructor', () => {
       await page.evaluate(() => {
         const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: import('../../web/src/app/mount').SplineLab })
           .splineLab;
-        lab.store.update((state) => ({ ...state, points: [...state.points, [9, 9]] }));
+        lab.store.update((state) => ({ ...state, curve: { ...state.curve, points: [...state.curve.points, [9, 9]] } }));
       });
       const after = await appState(page);
-      expect(after.points).toEqual(before.points);
+      expect(after.curve.points).toEqual(before.curve.points);
       expect(await page.locator('[data-testid="knot-line"]').isVisible()).toBe(false);
     });
   });

@@ -40,7 +40,7 @@ function solvedByCore(page: Page): Promise<{ slopes: number[]; incoming: number[
     const { toSplineInput } = await import('/src/state/state.ts');
     const core = await loadSplineCore();
     const lab = document.getElementById('spline-lab').splineLab;
-    const solution = core.solve(toSplineInput(lab.store.state));
+    const solution = core.solve(toSplineInput(lab.store.state.curve));
     return { slopes: Array.from(solution.slopes), incoming: solution.incomingSlopes && Array.from(solution.incomingSlopes) };
   })()`);
 }
@@ -53,8 +53,8 @@ describe('Kochanek–Bartels in the editor', () => {
   test('a link opens it with its defaults and a knot of its own; the table edits a knot; the sliders show the defaults', async () => {
     await withPage({ url: KB_LINK, viewport: DESKTOP }, async ({ page }) => {
       const state = await appState(page);
-      expect(state.family).toBe('kochanek-bartels');
-      expect(state.knotShapes).toEqual([null, null, { tension: 0, continuity: -1, bias: 0 }]);
+      expect(state.curve.family).toBe('kochanek-bartels');
+      expect(state.curve.knotShapes).toEqual([null, null, { tension: 0, continuity: -1, bias: 0 }]);
       const page1 = await solved(page);
       expect(page1.error).toBeNull();
       expect(page1).toMatchObject(await solvedByCore(page));
@@ -69,7 +69,7 @@ describe('Kochanek–Bartels in the editor', () => {
       expect(await c1.inputValue()).toBe('0.4');
       await c1.fill('-0.5');
       await flushApp(page);
-      expect((await appState(page)).knotShapes[1]).toEqual({ tension: 0.1, continuity: -0.5, bias: -0.2 });
+      expect((await appState(page)).curve.knotShapes[1]).toEqual({ tension: 0.1, continuity: -0.5, bias: -0.2 });
       expect(await solved(page)).toMatchObject(await solvedByCore(page));
 
       await c1.fill('3');
@@ -77,7 +77,7 @@ describe('Kochanek–Bartels in the editor', () => {
       await expect
         .poll(() => table.locator('.sl-panel__message').textContent())
         .toBe('The continuity c at knot u1 is 3; it must be a number from -1 to 1.');
-      expect((await appState(page)).knotShapes[1]?.continuity).toBe(-0.5);
+      expect((await appState(page)).curve.knotShapes[1]?.continuity).toBe(-0.5);
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'family-kochanek-bartels.png') });
     });
   });
@@ -118,7 +118,7 @@ describe('the function mode y(x)', () => {
       expect(await method.locator('option[value="monotone"]').evaluate((option) => (option as HTMLOptionElement).hidden)).toBe(true);
       await controls(page).getByLabel('Mode').selectOption('function');
       const state = await appState(page);
-      expect(state.points).toEqual([
+      expect(state.curve.points).toEqual([
         [0, 1],
         [1, 3],
         [2, 0],
@@ -159,7 +159,7 @@ describe('arc length', () => {
   test('the overlay marks equal steps of length and of u, and the plots show the speed', async () => {
     const link = '#points=-3,-1;-1.5,1.5;0.5,0.8;2,2.2;3.5,-0.5&overlays=arc-length&panels=plots';
     await withPage({ url: link, viewport: { width: 1400, height: 1300 } }, async ({ page }) => {
-      expect((await appState(page)).overlays.arcLength).toBe(true);
+      expect((await appState(page)).view.overlays.arcLength).toBe(true);
       const toggle = page.getByLabel('Arc length');
       expect(await toggle.isChecked()).toBe(true);
       const plots = page.locator('[data-testid="plots"]');
@@ -167,7 +167,7 @@ describe('arc length', () => {
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'family-arc-length.png') });
       await toggle.uncheck();
       await flushApp(page);
-      expect((await appState(page)).overlays.arcLength).toBe(false);
+      expect((await appState(page)).view.overlays.arcLength).toBe(false);
     });
   });
   test('the coefficients panel gives each interval its length: 5 for each 3-4-5 step of a straight line', async () => {

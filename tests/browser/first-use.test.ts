@@ -60,8 +60,11 @@ function withApp(width: number, overrides: Record<string, unknown>, body: (sessi
 async function editorState(page: Page): Promise<{ step: { stage: number; index: number } }> {
   return page.evaluate(
     () =>
-      (document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: { step: { stage: number; index: number } } } } })
-        .splineLab.store.state,
+      (
+        document.getElementById('spline-lab') as unknown as {
+          splineLab: { store: { state: { view: { step: { stage: number; index: number } } } } };
+        }
+      ).splineLab.store.state.view,
   );
 }
 
@@ -76,8 +79,10 @@ function bandProblems(selector: string): { problems: string[]; rows: number } {
   const panel = document.querySelector(selector) as HTMLElement;
   const scroller = panel.querySelector('.sl-system-table-scroller') as HTMLElement;
   const { points, closed: cyclic } = (
-    document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: { points: unknown[]; closed: boolean } } } }
-  ).splineLab.store.state;
+    document.getElementById('spline-lab') as unknown as {
+      splineLab: { store: { state: { curve: { points: unknown[]; closed: boolean } } } };
+    }
+  ).splineLab.store.state.curve;
   const n = points.length;
   const clips: { left: number; right: number }[] = [];
   for (let element: HTMLElement | null = scroller; element !== null; element = element.parentElement) {
@@ -273,7 +278,7 @@ describe('rounding', () => {
         const state = document.getElementById('spline-lab').splineLab.store.state;
         for (let k = 1; k < 400; k++) {
           const points = [[0, 0], [1 + k / 97, 0.3 + k / 89], [2.5 + k / 53, -0.7], [4, 0.1 * k]];
-          const solution = core.solve(toSplineInput({ ...state, points }));
+          const solution = core.solve(toSplineInput({ ...state.curve, points }));
           const a2 = [solution.coefficients[4], solution.coefficients[5]];
           if (a2.some((value) => value !== 0 && Math.abs(value) < 1e-13)) return { points, a2 };
         }
@@ -414,6 +419,7 @@ describe('the compare label', () => {
           compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' },
           locality: false,
           slopeInspector: false,
+          arcLength: false,
         },
       });
       await flushApp(page);

@@ -14,18 +14,18 @@ import type { SplineLab } from '../../web/src/app/mount';
 import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
+import { stateWith } from '../state-fixture';
 import { ARTIFACTS_DIR, appState, appUrl, downloaded, type PageSession, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const DESKTOP = { width: 1280, height: 800 };
-const CLAMPED: EditorState = {
-  ...DEFAULT_STATE,
+const CLAMPED: EditorState = stateWith({
   end: 'clamped',
   endSlopes: [
     [1, 1],
     [1, -1],
   ],
-};
+});
 /** WCAG 2.x AA contrast for normal text. */
 const AA_CONTRAST = 4.5;
 
@@ -88,7 +88,7 @@ function textContrast(locator: Locator): Promise<number> {
 describe('the keyboard', () => {
   test(`with ${MAX_POINTS.toLocaleString('en')} points, one Tab enters the canvas and the next leaves it; ] and [ rove, announced`, async () => {
     const points = Array.from({ length: MAX_POINTS }, (_, i): [number, number] => [i / 100, Math.sin(i / 10)]);
-    await withApp({ ...DEFAULT_STATE, points, knots: points.map((_, i) => i) }, async ({ page }) => {
+    await withApp(stateWith({ points, knots: points.map((_, i) => i) }), async ({ page }) => {
       const canvas = page.locator(CANVAS);
       // The last control before the canvas (Undo, Redo and Delete are disabled).
       await page.locator('[data-slot="controls"]').getByTestId('present').focus();
@@ -101,12 +101,12 @@ describe('the keyboard', () => {
       expect(await hint.textContent()).toContain('Tab leaves the canvas');
       await page.keyboard.press(']');
       await page.keyboard.press(']');
-      expect((await appState(page)).selectedPoint).toBe(1);
+      expect((await appState(page)).view.selectedPoint).toBe(1);
       await expect
         .poll(() => page.locator('[aria-live="polite"]', { hasText: 'selected' }).first().textContent())
         .toContain('P₁ of 10000 selected');
       await page.keyboard.press('End');
-      expect((await appState(page)).selectedPoint).toBe(MAX_POINTS - 1);
+      expect((await appState(page)).view.selectedPoint).toBe(MAX_POINTS - 1);
       await page.keyboard.press('Tab');
       expect(await isFocused(canvas)).toBe(false);
       expect(await page.getByRole('button', { name: 'Zoom in' }).evaluate((element) => document.activeElement === element)).toBe(true);
@@ -123,14 +123,14 @@ describe('clamped end slopes', () => {
       await sx.fill('1');
       await sy.fill('0');
       await sy.press('Enter');
-      expect((await appState(page)).endSlopes).toEqual([
+      expect((await appState(page)).curve.endSlopes).toEqual([
         [1, 0],
         [1, -1],
       ]);
       await sy.press('ArrowUp');
-      expect((await appState(page)).endSlopes[0]).toEqual([1, 0.1]);
+      expect((await appState(page)).curve.endSlopes[0]).toEqual([1, 0.1]);
       await sy.press('Shift+ArrowDown');
-      expect((await appState(page)).endSlopes[0]).toEqual([1, 0.09]);
+      expect((await appState(page)).curve.endSlopes[0]).toEqual([1, 0.09]);
       // The middle rows' slopes are computed, not inputs.
       expect(await page.getByRole('textbox', { name: /end slope s₁/ }).count()).toBe(2);
       expect(await page.getByRole('textbox', { name: /end slope/ }).count()).toBe(4);
@@ -147,12 +147,12 @@ describe('clamped end slopes', () => {
         const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
         const knots = lab.frame.solution.knots;
         const n = knots.length;
-        const last = lab.frame.state.points[n - 1] as [number, number];
+        const last = lab.frame.state.curve.points[n - 1] as [number, number];
         const h = ((knots[n - 1] as number) - (knots[n - 2] as number)) / 3;
-        const [x, y] = canvas.viewTransform.toScreen(last[0] + h * tipX, last[1] + h * (lab.frame.state.endSlopes[1][1] as number));
+        const [x, y] = canvas.viewTransform.toScreen(last[0] + h * tipX, last[1] + h * (lab.frame.state.curve.endSlopes[1][1] as number));
         const rect = canvas.getBoundingClientRect();
         return x >= 0 && y >= 0 && x <= rect.width && y <= rect.height;
-      }, state.endSlopes[1][0]);
+      }, state.curve.endSlopes[1][0]);
       expect(inside).toBe(true);
     });
   });
@@ -173,7 +173,10 @@ describe('the points table', () => {
       const moveP1 = (x: number): Promise<void> =>
         page.evaluate((to) => {
           const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
-          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 1 ? [to, p[1]] : p)) }));
+          lab.store.update((state) => ({
+            ...state,
+            curve: { ...state.curve, points: state.curve.points.map((p, i) => (i === 1 ? [to, p[1]] : p)) },
+          }));
           lab.flush();
         }, x);
       await moveP1(-1.25);
@@ -186,7 +189,7 @@ describe('the points table', () => {
       // One naming: P₂ in the table's buttons as in the controls.
       // (Focusing the row's field selected P1.)
       await page.locator(CANVAS).press(']');
-      expect((await appState(page)).selectedPoint).toBe(2);
+      expect((await appState(page)).view.selectedPoint).toBe(2);
       expect(await page.locator('[data-testid="points"]').getByRole('button', { name: 'Delete P₂' }).count()).toBe(1);
       expect(await page.locator('[data-slot="controls"]').getByRole('button', { name: 'Delete P₂' }).count()).toBe(1);
     });
@@ -195,7 +198,7 @@ describe('the points table', () => {
 
 describe('exercises', () => {
   test('index.html?locked fixes and hides every control of the method, and its Copy link keeps the lock', async () => {
-    const cardinal: EditorState = { ...DEFAULT_STATE, family: 'cardinal', tension: 0.5 };
+    const cardinal: EditorState = stateWith({ family: 'cardinal', tension: 0.5 });
     await withApp(
       cardinal,
       async ({ page }) => {
@@ -217,7 +220,7 @@ describe('exercises', () => {
           null,
           async (opened) => {
             expect(await opened.page.locator('[data-slot="controls"]').getByLabel('Tension c').isDisabled()).toBe(true);
-            expect((await appState(opened.page)).tension).toBe(0.5);
+            expect((await appState(opened.page)).curve.tension).toBe(0.5);
           },
           { path: `${link.pathname.slice(1)}${link.search}${link.hash}` },
         );
@@ -228,7 +231,7 @@ describe('exercises', () => {
 
   test('embed.html?locked hides the tension, its presets and Compare with too', async () => {
     await withApp(
-      { ...DEFAULT_STATE, family: 'cardinal', end: 'clamped' },
+      stateWith({ family: 'cardinal', end: 'clamped' }),
       async ({ page }) => {
         expect(await page.locator('[data-slot="controls"]').getByLabel('Tension c').isHidden()).toBe(true);
         expect(await page.getByRole('button', { name: 'Zigzag (c = 1)' }).count()).toBe(0);
@@ -279,8 +282,11 @@ describe('a first visit', () => {
         const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: SplineLab }).splineLab;
         lab.store.update((state) => ({
           ...state,
-          parametrization: 'chordal',
-          points: state.points.map((p, i) => (i === 1 ? (state.points[0] ?? p) : p)),
+          curve: {
+            ...state.curve,
+            parametrization: 'chordal',
+            points: state.curve.points.map((p, i) => (i === 1 ? (state.curve.points[0] ?? p) : p)),
+          },
         }));
         lab.flush();
       });

@@ -72,7 +72,7 @@ describe('the Forms panel', () => {
       const power = await formulaValues(page, 'power');
       expect(power.slice(16)).toEqual(await coefficientCells(page, 2));
       const hermite = await formulaValues(page, 'hermite');
-      expect(hermite.slice(0, 4)).toEqual([...(state.points[2] ?? []), ...(state.points[3] ?? [])]);
+      expect(hermite.slice(0, 4)).toEqual([...(state.curve.points[2] ?? []), ...(state.curve.points[3] ?? [])]);
       // Uniform knots: h_2 = 1, so M_H's second row is (0, 0, 1, 0).
       expect(power.slice(4, 8)).toEqual([0, 0, 1, 0]);
       // Tall enough for the whole panel in one picture.
@@ -83,12 +83,12 @@ describe('the Forms panel', () => {
       await page.locator('[data-testid="forms-interval"]').fill('3');
       await page.locator('[data-testid="forms-interval"]').press('Enter');
       await flushApp(page);
-      expect((await appState(page)).selectedInterval).toBe(3);
+      expect((await appState(page)).view.selectedInterval).toBe(3);
       // A number that is no interval of the curve leaves the selection and gives the field its interval back.
       await page.locator('[data-testid="forms-interval"]').fill('9');
       await page.locator('[data-testid="forms-interval"]').press('Enter');
       await flushApp(page);
-      expect((await appState(page)).selectedInterval).toBe(3);
+      expect((await appState(page)).view.selectedInterval).toBe(3);
       expect(await page.locator('[data-testid="forms-interval"]').inputValue()).toBe('3');
       expect((await formulaValues(page, 'power')).slice(16)).toEqual(await coefficientCells(page, 3));
       // Interval 3 is the last of five points: an open B-spline has no piece beside it.
@@ -106,7 +106,7 @@ describe('the Forms panel', () => {
       ] as const) {
         await slider.fill(String(ubar));
         await flushApp(page);
-        expect((await appState(page)).formsUbar).toBe(ubar);
+        expect((await appState(page)).view.formsUbar).toBe(ubar);
         expect((await curvePointPixel(page, 1, ubar)).darkest).toBeLessThan(POINT_CHANNEL_MAX);
         expect((await curvePointPixel(page, 1, elsewhere)).darkest).toBeGreaterThan(POINT_CHANNEL_MAX);
         const levels = await formulaValues(page, 'casteljauLevels');
@@ -136,11 +136,11 @@ describe('the Forms panel', () => {
       await page.locator('[data-testid="overlay-compare"]').selectOption('uniform-b-spline');
       await flushApp(page);
       const state = await appState(page);
-      expect(state.overlays.compare).toEqual({ curve: 'uniform-b-spline' });
+      expect(state.view.overlays.compare).toEqual({ curve: 'uniform-b-spline' });
       const found = await page.evaluate(() => {
         type Lab = HTMLElement & { splineLab: SplineLab };
         const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-        const points = lab.frame.state.points;
+        const points = lab.frame.state.curve.points;
         // S_0(1/2) = (D0 + 23 D1 + 23 D2 + D3) / 48, the basis (1/6)[1 4 1 0; ...] at t = 1/2.
         const weights = [1, 23, 23, 1];
         const at = (axis: 0 | 1): number => weights.reduce((sum, w, k) => sum + w * (points[k]?.[axis] as number), 0) / 48;
@@ -159,12 +159,12 @@ describe('the Forms panel', () => {
         for (let k = 0; k < data.length; k += 4) if ((data[k] as number) - (data[k + 2] as number) > 120) orange += 1;
         return { segments: lab.frame.compare?.solution?.intervalCount ?? null, orange };
       });
-      expect(found.segments).toBe(state.points.length - 3);
+      expect(found.segments).toBe(state.curve.points.length - 3);
       expect(found.orange).toBeGreaterThan(0);
       await expect.poll(() => page.locator(`${FORMS} [data-formula="bsplineNumbers"]`).getAttribute('data-values')).not.toBeNull();
       // The panel's Bézier points of the piece beside interval 1 (drawn by P0..P3): B0 = (P0 + 4 P1 + P2)/6.
       const numbers = await formulaValues(page, 'bsplineNumbers');
-      const [p0, p1, p2] = state.points as [readonly [number, number], readonly [number, number], readonly [number, number]];
+      const [p0, p1, p2] = state.curve.points as [readonly [number, number], readonly [number, number], readonly [number, number]];
       expect(numbers[8]).toBeCloseTo((p0[0] + 4 * p1[0] + p2[0]) / 6, 12);
       expect(numbers[9]).toBeCloseTo((p0[1] + 4 * p1[1] + p2[1]) / 6, 12);
       await page.locator('[data-testid="spline-canvas"]').screenshot({ path: `${ARTIFACTS_DIR}forms-bspline-compare.png` });

@@ -1,7 +1,9 @@
 /**
  * One solve per frame, in Chromium: with every panel open, an edit makes exactly one wasm solve
  * (two with compare on: the compared curve), reading every part of the frame's solutions
- * afterwards makes none, and a frame that only moves the hover makes none. Counted at the wasm
+ * afterwards makes none, and a frame that only moves the hover makes none; nor does a change of
+ * the view alone (a selection, a stepper step, a panel or an overlay toggled): the frame solves
+ * only when the state's curve, or compare's setting, is a new object. Counted at the wasm
  * boundary (core's wasmSolveCount), so that a solve hidden anywhere in a view would show.
  */
 import type { Page } from 'playwright-core';
@@ -26,7 +28,10 @@ async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: num
     // Let every panel render its latest frame (some render in idle time or when near the viewport).
     await new Promise((resolve) => setTimeout(resolve, 300));
     const before = wasmSolveCount();
-    lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 1 ? ([p[0] + 0.25, p[1]] as const) : p)) }));
+    lab.store.update((state) => ({
+      ...state,
+      curve: { ...state.curve, points: state.curve.points.map((p, i) => (i === 1 ? ([p[0] + 0.25, p[1]] as const) : p)) },
+    }));
     lab.flush();
     await new Promise((resolve) => setTimeout(resolve, 300));
     const afterEdit = wasmSolveCount();
@@ -57,7 +62,68 @@ async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: num
   });
 }
 
+/** The named state changes the test applies in the page, from the app's own modules. */
+interface StateChanges {
+  selectPoint: typeof import('../../web/src/state/selection').selectPoint;
+  togglePanel: typeof import('../../web/src/state/selection').togglePanel;
+  setOverlays: typeof import('../../web/src/state/settings').setOverlays;
+  setTension: typeof import('../../web/src/state/settings').setTension;
+  goToStep: typeof import('../../web/src/state/derivation').goToStep;
+}
+
+/** The wasm solves of each change, each applied as the views apply it and flushed in its own frame. */
+async function solvesOfEachChange(page: Page): Promise<Record<string, number>> {
+  await page.waitForFunction(() => (document.getElementById('spline-lab') as Lab | null)?.splineLab !== undefined);
+  // Strings, so that Vitest leaves the imports alone: the dev server's one instance of each module.
+  await page.evaluate(`Promise.all([
+    import('/src/core/index.ts'), import('/src/state/selection.ts'), import('/src/state/settings.ts'), import('/src/state/derivation.ts'),
+  ]).then(([core, selection, settings, derivation]) => {
+    window.wasmSolveCount = core.wasmSolveCount;
+    window.stateChanges = { ...selection, ...settings, ...derivation };
+  })`);
+  return page.evaluate(() => {
+    const { wasmSolveCount, stateChanges: change } = window as unknown as { wasmSolveCount: () => number; stateChanges: StateChanges };
+    const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+    lab.flush();
+    const solved = () => ({ curve: lab.frame.solvedCurve, solution: lab.frame.solution });
+    const changes: [string, Parameters<typeof lab.store.update>[0], boolean][] = [
+      ['select a point', (state) => change.selectPoint(state, 2), false],
+      ['a stepper step', (state) => change.goToStep(state, { stage: 3, index: 1 }, solved()), false],
+      ['close a panel', (state) => change.togglePanel(state, 'points'), false],
+      ['open it again', (state) => change.togglePanel(state, 'points'), false],
+      ['close the matrix and the stepper', (state) => change.togglePanel(change.togglePanel(state, 'matrix'), 'stepper'), false],
+      ['open them again', (state) => change.togglePanel(change.togglePanel(state, 'matrix'), 'stepper'), false],
+      ['the comb on', (state) => change.setOverlays(state, { comb: true }), false],
+      ['the tension', (state) => change.setTension(state, 0.25), true],
+    ];
+    const counts: Record<string, number> = {};
+    for (const [name, edit, history] of changes) {
+      const before = wasmSolveCount();
+      lab.store.update(edit, { history });
+      lab.flush();
+      counts[name] = wasmSolveCount() - before;
+    }
+    return counts;
+  });
+}
+
 describe('one solve per frame', () => {
+  test('a selection, a stepper step, a panel or an overlay toggled: no solve; an edit of the curve: one', async () => {
+    await withPage({ url: `#panels=${ALL_PANELS.join(',')}&method=natural`, viewport: DESKTOP }, async ({ page }) => {
+      expect(await solvesOfEachChange(page)).toEqual({
+        'select a point': 0,
+        'a stepper step': 0,
+        'close a panel': 0,
+        'open it again': 0,
+        // The system computed for them stays while they are closed: opening them needs no solve.
+        'close the matrix and the stepper': 0,
+        'open them again': 0,
+        'the comb on': 0,
+        'the tension': 1,
+      });
+    });
+  });
+
   test('every panel open: an edit is one wasm solve, reading the frame none, a hover none', async () => {
     await withPage({ url: `#panels=${ALL_PANELS.join(',')}&method=natural&end=not-a-knot`, viewport: DESKTOP }, async ({ page }) => {
       expect(await solvesOfOneEdit(page)).toEqual({ edit: 1, reading: 0, hover: 0 });

@@ -61,6 +61,7 @@ import { type StaticServer, serveStatic } from '../../scripts/lib/static-server.
 import type { SplineLab } from '../../web/src/app/mount';
 import type { EditorState } from '../../web/src/state/state';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
+import { type StateChange, stateParts } from '../state-fixture';
 
 /** A running server: `url` ends in "/" and serves index.html. */
 export interface AppServer {
@@ -204,13 +205,20 @@ export async function appState(page: Page): Promise<EditorState> {
   });
 }
 
-/** Replaces parts of the page's app state (a view change, no undo step) and renders at once. */
-export async function setAppState(page: Page, overrides: Record<string, unknown>): Promise<void> {
-  await page.evaluate((changes) => {
+/** Replaces settings of the page's app state, each in its part (a view change, no undo step), and renders at once. */
+export async function setAppState(page: Page, overrides: StateChange): Promise<void> {
+  await page.evaluate((parts) => {
     const lab = (document.getElementById('spline-lab') as LabElement).splineLab;
-    lab.store.update((state) => ({ ...state, ...changes }), { history: false });
+    lab.store.update(
+      (state) => ({
+        curve: { ...state.curve, ...parts.curve },
+        view: { ...state.view, ...parts.view },
+        exercise: parts.exercise === undefined ? state.exercise : parts.exercise,
+      }),
+      { history: false },
+    );
     lab.flush();
-  }, overrides);
+  }, stateParts(overrides));
 }
 
 /**

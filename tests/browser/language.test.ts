@@ -140,7 +140,7 @@ describe('French everywhere', () => {
       await page.screenshot({ path: `${ARTIFACTS_DIR}french-panels.png`, fullPage: true });
       for (const [name, settings] of METHODS) {
         await setAppState(page, settings);
-        const overlays = { comb: true, locality: false, slopeInspector: true, compare: null };
+        const overlays = { comb: true, locality: false, slopeInspector: true, arcLength: false, compare: null };
         await setAppState(page, { overlays });
         expect(await walkStepper(page), name).toEqual([]);
       }
@@ -273,7 +273,7 @@ describe('choosing the language', () => {
       expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
     });
     await withPage({ url: '#lang=fr&points=0,0;1,1;2,0', locale: 'en-US', viewport: VIEWPORT }, async ({ page }) => {
-      expect((await appState(page)).points).toEqual([
+      expect((await appState(page)).curve.points).toEqual([
         [0, 0],
         [1, 1],
         [2, 0],

@@ -47,7 +47,7 @@ async function drawnCurvePixels(page: Page): Promise<number> {
 
 /** The element's state's points, once mounted. */
 function elementPoints(page: Page): Promise<readonly (readonly [number, number])[] | undefined> {
-  return page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.points);
+  return page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.curve.points);
 }
 
 describe('the npm package in a browser', () => {

@@ -10,6 +10,8 @@
 
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
+import type { EditorState } from '../../web/src/state/state';
+import { type StateChange, stateParts, stateWith } from '../state-fixture';
 import { appUrl, type PageSession, withPage } from './harness';
 
 /** A bare page on the dev server's origin, so that the app's modules can be imported into it. */
@@ -50,7 +52,7 @@ const POINTS: Pair[] = [
  * Opens the bare page (served by a route) with the three panels mounted on `overrides` of the
  * default state, and runs `body` on it (withPage: no page errors, the context closed).
  */
-function withPanels(overrides: Record<string, unknown>, body: (session: PageSession) => Promise<void>): Promise<void> {
+function withPanels(overrides: StateChange, body: (session: PageSession) => Promise<void>): Promise<void> {
   return withPage({ url: 'about:blank', viewport: VIEWPORT }, async (opened) => {
     const { page } = opened;
     await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
@@ -65,11 +67,12 @@ function withPanels(overrides: Record<string, unknown>, body: (session: PageSess
       const { DEFAULT_STATE, toSplineInput } = await import('/src/state/state.ts');
       adoptStyles(document);
       const core = await loadSplineCore();
-      const state = { ...DEFAULT_STATE, ...${JSON.stringify(overrides)} };
+      const parts = ${JSON.stringify(stateParts(overrides))};
+      const state = { curve: { ...DEFAULT_STATE.curve, ...parts.curve }, view: { ...DEFAULT_STATE.view, ...parts.view }, exercise: null };
       const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
       window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
       window.referenceSolve = () => {
-        const s = core.solve(toSplineInput(window.panelsLab.store.state));
+        const s = core.solve(toSplineInput(window.panelsLab.store.state.curve));
         const list = (a) => Array.from(a);
         return {
           knots: list(s.knots), slopes: list(s.slopes), coefficients: list(s.coefficients),
@@ -83,9 +86,10 @@ function withPanels(overrides: Record<string, unknown>, body: (session: PageSess
 }
 
 /** Replaces parts of the state (as an edit) and renders at once. */
-async function setState(page: Page, overrides: Record<string, unknown>): Promise<void> {
+async function setState(page: Page, overrides: StateChange): Promise<void> {
   await page.evaluate(`(() => {
-    window.panelsLab.store.update((s) => ({ ...s, ...${JSON.stringify(overrides)} }));
+    const parts = ${JSON.stringify(stateParts(overrides))};
+    window.panelsLab.store.update((s) => ({ ...s, curve: { ...s.curve, ...parts.curve }, view: { ...s.view, ...parts.view } }));
     window.panelsLab.flush();
   })()`);
 }
@@ -98,15 +102,8 @@ function referenceSolve(page: Page): Promise<Reference> {
   return page.evaluate('window.referenceSolve()') as Promise<Reference>;
 }
 
-function editorState(
-  page: Page,
-): Promise<{ points: Pair[]; selectedPoint: number | null; selectedInterval: number | null; panels: string[] }> {
-  return page.evaluate('window.panelsLab.store.state') as Promise<{
-    points: Pair[];
-    selectedPoint: number | null;
-    selectedInterval: number | null;
-    panels: string[];
-  }>;
+function editorState(page: Page): Promise<EditorState> {
+  return page.evaluate('window.panelsLab.store.state') as Promise<EditorState>;
 }
 
 /** The exact numbers (data-value) of the elements matching `selector`, in document order. */
@@ -238,9 +235,9 @@ describe('the panels show what solve() returns', () => {
     { family: 'natural', end: 'natural' },
     { family: 'natural', end: 'clamped' },
     { family: 'natural', end: 'not-a-knot' },
-  ];
+  ] as const satisfies readonly StateChange[];
   for (const closed of [false, true]) {
-    for (const parametrization of ['uniform', 'chordal', 'centripetal']) {
+    for (const parametrization of ['uniform', 'chordal', 'centripetal'] as const) {
       test(`every method, ${closed ? 'closed' : 'open'}, ${parametrization} knots`, async () => {
         await withPanels({ points: POINTS, closed, parametrization }, async ({ page }) => {
           for (const method of methods) {
@@ -299,7 +296,7 @@ test('a closed chordal curve shows the corner entries at their places: A[0][n−
 
 test('the slope formulas of finite differences and cardinal splines evaluate to the slopes shown', async () => {
   await withPanels({ points: POINTS, parametrization: 'chordal' }, async ({ page }) => {
-    for (const method of [{ family: 'finite-difference' }, { family: 'cardinal', tension: 0.25 }]) {
+    for (const method of [{ family: 'finite-difference' }, { family: 'cardinal', tension: 0.25 }] as const) {
       await setState(page, method);
       const lines = await page.$$eval(`${matrix} ${ROW} .sl-substitution`, (elements) =>
         elements.map((element) => element.textContent ?? ''),
@@ -329,7 +326,7 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
     await x2.fill('1.25');
     await flush(page);
     let state = await editorState(page);
-    expect(state.points[2]).toEqual([1.25, 0.8]);
+    expect(state.curve.points[2]).toEqual([1.25, 0.8]);
     expect(await cellValue(page, `${coefficients} ${ROW}[data-row="2"] [data-coefficient="a0x"]`)).toBe(1.25);
     await expectPanelsToMatchSolve(page);
 
@@ -341,7 +338,7 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
     expect(await message.textContent()).toContain('not a number');
     expect(await x2.getAttribute('aria-invalid')).toBe('true');
     state = await editorState(page);
-    expect(state.points[2]).toEqual([1.25, 0.8]);
+    expect(state.curve.points[2]).toEqual([1.25, 0.8]);
 
     for (const [text, reason] of [
       ['', 'needs a number'],
@@ -351,7 +348,7 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
       await x2.fill(text);
       await x2.press('Enter');
       expect(await message.textContent()).toContain(reason);
-      expect((await editorState(page)).points[2]).toEqual([1.25, 0.8]);
+      expect((await editorState(page)).curve.points[2]).toEqual([1.25, 0.8]);
     }
 
     // Escape restores the point's value; a valid number clears the message.
@@ -362,7 +359,7 @@ test('typing a coordinate moves the point and updates the numbers; a non-number 
     const y0 = page.getByRole('textbox', { name: 'y of P0' });
     await y0.fill('−2'); // a typographic minus
     await flush(page);
-    expect((await editorState(page)).points[0]).toEqual([-3, -2]);
+    expect((await editorState(page)).curve.points[0]).toEqual([-3, -2]);
     await expectPanelsToMatchSolve(page);
   });
 });
@@ -372,14 +369,14 @@ test('adding and deleting points from the table', async () => {
     await page.getByRole('button', { name: 'Add point after P₁' }).click();
     await flush(page);
     let state = await editorState(page);
-    expect(state.points).toHaveLength(POINTS.length + 1);
-    expect(state.points[2]).toEqual([(-1.5 + 0.5) / 2, (1.5 + 0.8) / 2]);
-    expect(state.selectedPoint).toBe(2);
+    expect(state.curve.points).toHaveLength(POINTS.length + 1);
+    expect(state.curve.points[2]).toEqual([(-1.5 + 0.5) / 2, (1.5 + 0.8) / 2]);
+    expect(state.view.selectedPoint).toBe(2);
     await expectPanelsToMatchSolve(page);
     await page.getByRole('button', { name: 'Delete P₂' }).click();
     await flush(page);
     state = await editorState(page);
-    expect(state.points).toEqual(POINTS);
+    expect(state.curve.points).toEqual(POINTS);
     await expectPanelsToMatchSolve(page);
   });
 });
@@ -408,7 +405,7 @@ test('hovering or selecting a row highlights the same knot or interval in the ot
     // Clicking a matrix row selects the knot everywhere (no undo step); a marker, not only colour.
     await page.locator(`${matrix} ${ROW}[data-row="4"] th`).click();
     await flush(page);
-    expect((await editorState(page)).selectedPoint).toBe(4);
+    expect((await editorState(page)).view.selectedPoint).toBe(4);
     const selected = page.locator(`${points} ${ROW}[data-row="4"]`);
     expect(await selected.getAttribute('class')).toContain('is-selected');
     expect(await selected.getAttribute('aria-current')).toBe('true');
@@ -421,7 +418,7 @@ test('hovering or selecting a row highlights the same knot or interval in the ot
     await page.keyboard.press('ArrowDown');
     await page.keyboard.press('ArrowDown');
     await flush(page);
-    expect((await editorState(page)).selectedInterval).toBe(1);
+    expect((await editorState(page)).view.selectedInterval).toBe(1);
     expect(await page.locator(`${coefficients} ${ROW}[data-row="1"]`).getAttribute('class')).toContain('is-selected');
 
     // Leaving the table clears the hover.
@@ -501,12 +498,12 @@ test('the heading opens and closes a panel through the state', async () => {
     expect(await toggle.getAttribute('aria-expanded')).toBe('true');
     await toggle.click();
     await flush(page);
-    expect((await editorState(page)).panels).not.toContain('coefficients');
+    expect((await editorState(page)).view.panels).not.toContain('coefficients');
     expect(await toggle.getAttribute('aria-expanded')).toBe('false');
     expect(await page.locator(`${coefficients} table`).isVisible()).toBe(false);
     await toggle.click();
     await flush(page);
-    expect((await editorState(page)).panels).toContain('coefficients');
+    expect((await editorState(page)).view.panels).toContain('coefficients');
     expect(await page.locator(`${coefficients} table`).isVisible()).toBe(true);
     await expectPanelsToMatchSolve(page);
   });
@@ -540,22 +537,21 @@ describe('the panels’ pure helpers', () => {
   });
 
   test('adding after a point inserts the midpoint (and the mid knot), after the last point of an open curve continues the chord; deleting keeps two points', async () => {
-    const { DEFAULT_STATE } = await import('../../web/src/state/state');
     const { deletePoint, insertPointAfter, MIN_KEPT_POINTS } = await import('../../web/src/state/point-edits');
-    const base = { ...DEFAULT_STATE, points: POINTS, knots: [0, 1, 2, 3, 4], parametrization: 'custom' as const };
+    const base = stateWith({ points: POINTS, knots: [0, 1, 2, 3, 4], parametrization: 'custom' });
     const inserted = insertPointAfter(base, 1);
-    expect(inserted.points[2]).toEqual([-0.5, 1.15]);
-    expect(inserted.knots).toEqual([0, 1, 1.5, 2, 3, 4]);
-    expect(inserted.selectedPoint).toBe(2);
+    expect(inserted.curve.points[2]).toEqual([-0.5, 1.15]);
+    expect(inserted.curve.knots).toEqual([0, 1, 1.5, 2, 3, 4]);
+    expect(inserted.view.selectedPoint).toBe(2);
     const appended = insertPointAfter(base, 4);
-    expect(appended.points[5]).toEqual([3.5 + 1.5 / 2, -0.5 - 2.7 / 2]);
-    const closed = insertPointAfter({ ...base, closed: true, knots: [0, 1, 2, 3, 4, 5] }, 4);
-    expect(closed.points[5]).toEqual([0.25, -0.75]); // the midpoint of P4 and P0
-    expect(closed.knots).toEqual([0, 1, 2, 3, 4, 4.5, 5]);
+    expect(appended.curve.points[5]).toEqual([3.5 + 1.5 / 2, -0.5 - 2.7 / 2]);
+    const closed = insertPointAfter(stateWith({ closed: true, knots: [0, 1, 2, 3, 4, 5] }, base), 4);
+    expect(closed.curve.points[5]).toEqual([0.25, -0.75]); // the midpoint of P4 and P0
+    expect(closed.curve.knots).toEqual([0, 1, 2, 3, 4, 4.5, 5]);
     const deleted = deletePoint(inserted, 2);
-    expect(deleted.points).toEqual(POINTS);
-    expect(deleted.knots).toEqual([0, 1, 2, 3, 4]);
-    const two = { ...base, points: POINTS.slice(0, MIN_KEPT_POINTS), knots: [0, 1] };
+    expect(deleted.curve.points).toEqual(POINTS);
+    expect(deleted.curve.knots).toEqual([0, 1, 2, 3, 4]);
+    const two = stateWith({ points: POINTS.slice(0, MIN_KEPT_POINTS), knots: [0, 1] }, base);
     expect(deletePoint(two, 0)).toBe(two);
   });
 });
@@ -623,10 +619,10 @@ describe('the one table panel', () => {
       await page.locator(`${points} .sl-scroller`).focus();
       await page.keyboard.press('End');
       await flush(page);
-      expect(await page.evaluate('window.panelsLab.store.state.selectedPoint')).toBe(last);
+      expect(await page.evaluate('window.panelsLab.store.state.view.selectedPoint')).toBe(last);
       await page.keyboard.press('ArrowDown');
       await flush(page);
-      expect(await page.evaluate('window.panelsLab.store.state.selectedPoint')).toBe(last);
+      expect(await page.evaluate('window.panelsLab.store.state.view.selectedPoint')).toBe(last);
       expect(await page.locator(`${points} ${ROW}.sl-wrap-row`).getAttribute('class')).not.toMatch(/is-(selected|hovered|related)/);
     });
   });

@@ -21,6 +21,7 @@ import { english } from '../../web/src/messages';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { STORAGE_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
+import { stateWith } from '../state-fixture';
 import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -66,7 +67,7 @@ describe('extreme numbers never freeze the page', () => {
     const link = '#method=finite-difference&parametrization=custom&knots=0,1e-9,1e9&points=0,0;1e9,1e9;0,0';
     await withPage({ url: link, viewport: DESKTOP }, async ({ page }) => {
       const state = await appState(page);
-      expect(state.points).toEqual([
+      expect(state.curve.points).toEqual([
         [0, 0],
         [1e9, 1e9],
         [0, 0],
@@ -107,8 +108,7 @@ async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promi
 }
 
 describe('a refused link never costs the saved curve', () => {
-  const SAVED: EditorState = {
-    ...DEFAULT_STATE,
+  const SAVED: EditorState = stateWith({
     points: [
       [0, 0],
       [1, 2],
@@ -118,7 +118,7 @@ describe('a refused link never costs the saved curve', () => {
     knots: [0, 1, 2, 3],
     family: 'cardinal',
     tension: 0.5,
-  };
+  });
 
   test.each([
     ['a wrong check', `${encodeHash(SAVED).replace(/check=[0-9a-f]+/, 'check=00000000')}`],
@@ -151,7 +151,7 @@ describe('a refused link never costs the saved curve', () => {
       await y0.press('Enter');
       await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, STORAGE_KEY);
       const saved = decodeHash(await page.evaluate((key) => localStorage.getItem(key) ?? '', STORAGE_KEY));
-      expect(saved.ok && saved.state.points[0]).toEqual([-3, -2]);
+      expect(saved.ok && saved.state.curve.points[0]).toEqual([-3, -2]);
     });
   });
 });
@@ -165,7 +165,7 @@ describe('one limit for every way in', () => {
       await x2.press('Enter');
       const sentence = english.say(beyondLimitMessage(pointSubject(2, 0), '1e10'));
       expect(await page.locator('[data-testid="points"] .sl-panel__message').textContent()).toBe(sentence);
-      expect((await appState(page)).points[2]).toEqual(DEFAULT_STATE.points[2]);
+      expect((await appState(page)).curve.points[2]).toEqual(DEFAULT_STATE.curve.points[2]);
       // The link with that value is refused with the same sentence.
       const link = decodeHash(
         encodeHash(DEFAULT_STATE)
@@ -177,7 +177,7 @@ describe('one limit for every way in', () => {
       await x2.fill('1e9');
       await x2.press('Enter');
       const state = await appState(page);
-      expect(state.points[2]).toEqual([1e9, 0.8]);
+      expect(state.curve.points[2]).toEqual([1e9, 0.8]);
       expect(decodeHash(encodeHash(state))).toEqual({ ok: true, state });
     });
   });
@@ -197,8 +197,8 @@ describe('no numbers of another curve', () => {
       expect(message).not.toContain('last valid curve');
       expect(await page.locator('[data-testid="coefficients"]').textContent()).toContain('No numbers yet');
       // The points table has the link's points, and the coefficients table none of the default's four intervals.
-      for (const [index] of state.points.entries()) expect(await page.getByLabel(`x of P${index}`).count()).toBe(1);
-      expect(await page.getByLabel(`x of P${state.points.length}`).count()).toBe(0);
+      for (const [index] of state.curve.points.entries()) expect(await page.getByLabel(`x of P${index}`).count()).toBe(1);
+      expect(await page.getByLabel(`x of P${state.curve.points.length}`).count()).toBe(0);
       const coefficients = (await page.locator('[data-testid="coefficients"]').innerText()).replace(/\s+/g, ' ');
       expect(coefficients).not.toMatch(/-1\.5|2\.2|3\.5/);
       expect(await visibleText(page)).not.toMatch(/NaN/);
@@ -286,9 +286,15 @@ describe('history', () => {
       await page.evaluate(async () => {
         const lab = (document.getElementById('spline-lab') as Lab).splineLab;
         for (let gesture = 0; gesture < 10; gesture += 1) {
-          lab.store.update((state) => ({ ...state, points: state.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) }), {
-            coalesce: `gesture-${gesture}`,
-          });
+          lab.store.update(
+            (state) => ({
+              ...state,
+              curve: { ...state.curve, points: state.curve.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) },
+            }),
+            {
+              coalesce: `gesture-${gesture}`,
+            },
+          );
           lab.store.endGesture();
           lab.flush();
           await new Promise((resolve) => setTimeout(resolve, 300));
@@ -301,7 +307,7 @@ describe('history', () => {
       await page.goBack();
       await page.waitForFunction(() => !location.hash.includes('points=-3,9;'));
       const back = await appState(page);
-      expect(back.points[0]?.[1]).toBeGreaterThan(0);
+      expect(back.curve.points[0]?.[1]).toBeGreaterThan(0);
     });
   });
 });
@@ -310,7 +316,7 @@ describe('what is stored is what the student sees', () => {
   test('a dragged point is stored to the decimals of one pixel, so its link and the fields are short', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       const before = await appState(page);
-      const [x, y] = before.points[2] as readonly [number, number];
+      const [x, y] = before.curve.points[2] as readonly [number, number];
       const [sx, sy] = await page.evaluate(
         ([wx, wy]) => {
           const canvas = document.querySelector('[data-testid="spline-canvas"]') as HTMLCanvasElement & {
@@ -327,7 +333,7 @@ describe('what is stored is what the student sees', () => {
       // An odd distance in small steps, so that the pointer lands between round numbers.
       for (let k = 1; k <= 7; k += 1) await page.mouse.move(sx + 4.37 * k, sy - 2.91 * k);
       await page.mouse.up();
-      const moved = (await appState(page)).points[2] as readonly [number, number];
+      const moved = (await appState(page)).curve.points[2] as readonly [number, number];
       expect(moved).not.toEqual([x, y]);
       const scale = await page.evaluate(
         () =>

@@ -91,11 +91,13 @@ function withApp(overrides: Record<string, unknown>, body: (session: PageSession
 }
 
 function editorState(page: Page): Promise<{
-  step: { stage: number; index: number; ubar?: number };
-  selectedPoint: number | null;
-  selectedInterval: number | null;
-  points: Pair[];
-  overlays: Record<string, unknown>;
+  curve: { points: Pair[] };
+  view: {
+    step: { stage: number; index: number; ubar?: number };
+    selectedPoint: number | null;
+    selectedInterval: number | null;
+    overlays: Record<string, unknown>;
+  };
 }> {
   return page.evaluate(() =>
     JSON.parse(
@@ -196,8 +198,10 @@ async function referenceValues(page: Page, requests: readonly ReferenceRequest[]
   return page.evaluate((requests) => {
     const { core, toSplineInput, formatComputed } = (window as unknown as WithReference).stepperReference;
     const state = (
-      document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }
-    ).splineLab.store.state;
+      document.getElementById('spline-lab') as unknown as {
+        splineLab: { store: { state: { curve: Parameters<typeof toSplineInput>[0] } } };
+      }
+    ).splineLab.store.state.curve;
     const solution = core.solve(toSplineInput(state));
     const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
     const system = solution.system;
@@ -345,7 +349,7 @@ describe('stepping through the derivation', () => {
         const points = (overrides.points as Pair[] | undefined) ?? POINTS;
         const closed = overrides.closed === true;
         expect(steps.length).toBe(expectedStepCount(points.length, closed, overrides.family === 'natural'));
-        const ubar = (await editorState(page)).step.ubar ?? 0.5;
+        const ubar = (await editorState(page)).view.step.ubar ?? 0.5;
         await expectCoreNumbers(page, steps, ubar);
         const shown = new Map<string, number[]>();
         for (const step of steps) for (const value of step.values) if (step.stage !== 4) shown.set(value.key, value.values);
@@ -442,7 +446,7 @@ describe('the numbers of the Thomas algorithm', () => {
       ] as const) {
         await setAppState(page, { step: { stage: 3, index: index - 1 } });
         await clickAndRender(page, 'stepper-next');
-        expect((await editorState(page)).selectedPoint).toBe(row);
+        expect((await editorState(page)).view.selectedPoint).toBe(row);
         await expect.poll(() => page.locator(`${MATRIX} [data-row="${row}"].is-selected`).count()).toBe(1);
       }
     });
@@ -498,8 +502,8 @@ describe('step 4 and the keys', () => {
           await slider.fill(String(ubar));
           await flushApp(page);
           const state = await editorState(page);
-          expect(state.step.ubar).toBe(ubar);
-          expect(state.selectedInterval ?? Math.floor(state.step.index / 2)).toBe(1);
+          expect(state.view.step.ubar).toBe(ubar);
+          expect(state.view.selectedInterval ?? Math.floor(state.view.step.index / 2)).toBe(1);
           const step = await shownStep(page);
           const evaluated = step.values.find((value) => value.key === 'evaluate.value') as ShownValue;
           const reference = await referenceValues(page, [{ key: 'evaluate.value', evaluation: { interval: 1, ubar } }]);
@@ -517,8 +521,8 @@ describe('step 4 and the keys', () => {
         await page.keyboard.press('ArrowRight');
         await flushApp(page);
         const after = await editorState(page);
-        expect(after.step.stage).toBe(4);
-        expect(after.step.ubar).toBeGreaterThan(0);
+        expect(after.view.step.stage).toBe(4);
+        expect(after.view.step.ubar).toBeGreaterThan(0);
       },
     );
   });
@@ -528,21 +532,21 @@ describe('step 4 and the keys', () => {
       await page.locator(`${STEPPER} .sl-stepper__step`).focus();
       await page.keyboard.press('ArrowRight');
       await flushApp(page);
-      expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 1 });
+      expect((await editorState(page)).view.step).toMatchObject({ stage: 2, index: 1 });
       expect((await shownStep(page)).index).toBe(1);
       await page.keyboard.press('ArrowRight');
       await page.keyboard.press('ArrowRight');
       await flushApp(page);
-      expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 3 });
+      expect((await editorState(page)).view.step).toMatchObject({ stage: 2, index: 3 });
       await page.keyboard.press('ArrowLeft');
       await flushApp(page);
-      expect((await editorState(page)).step).toMatchObject({ stage: 2, index: 2 });
+      expect((await editorState(page)).view.step).toMatchObject({ stage: 2, index: 2 });
       // From the first sub-step of a stage, ← goes to the last of the one before.
       await setAppState(page, { step: { stage: 3, index: 0 } });
       await page.locator(`${STEPPER} .sl-stepper__step`).focus();
       await page.keyboard.press('ArrowLeft');
       await flushApp(page);
-      expect((await editorState(page)).step).toMatchObject({ stage: 2, index: POINTS.length - 1 });
+      expect((await editorState(page)).view.step).toMatchObject({ stage: 2, index: POINTS.length - 1 });
       // A step is not an edit: nothing to undo.
       expect(
         await page.evaluate(
@@ -578,8 +582,10 @@ describe('continuity plots', () => {
       const coefficients = await page.evaluate(() => {
         const { core, toSplineInput } = (window as unknown as WithReference).stepperReference;
         const state = (
-          document.getElementById('spline-lab') as unknown as { splineLab: { store: { state: Parameters<typeof toSplineInput>[0] } } }
-        ).splineLab.store.state;
+          document.getElementById('spline-lab') as unknown as {
+            splineLab: { store: { state: { curve: Parameters<typeof toSplineInput>[0] } } };
+          }
+        ).splineLab.store.state.curve;
         const solution = core.solve(toSplineInput(state));
         return { coefficients: Array.from(solution.coefficients), knots: Array.from(solution.knots) };
       });
@@ -631,49 +637,52 @@ describe('overlays and presets', () => {
         .evaluateAll((options) => options.map((option) => (option as HTMLOptionElement).value).filter((value) => value !== ''));
       expect(ids.length).toBeGreaterThanOrEqual(4);
       for (const id of ids) {
-        const before = (await editorState(page)).points;
+        const before = (await editorState(page)).curve.points;
         await presets.selectOption(id);
         await flushApp(page);
         const applied = await editorState(page);
-        expect(applied.points).not.toEqual(before);
+        expect(applied.curve.points).not.toEqual(before);
         for (const toggle of ['comb', 'locality', 'slopeInspector']) {
           await page.locator(`#spline-lab [data-testid="overlay-${toggle}"]`).check();
         }
         await flushApp(page);
-        expect((await editorState(page)).overlays).toMatchObject({ comb: true, locality: true, slopeInspector: true });
+        expect((await editorState(page)).view.overlays).toMatchObject({ comb: true, locality: true, slopeInspector: true });
         await setAppState(page, { selectedPoint: 1, step: { stage: 4, index: 1 } });
         // A drag of P1, for the locality shading: three moves merged into one gesture.
         await page.evaluate(() => {
           const lab = (
             document.getElementById('spline-lab') as unknown as {
               splineLab: {
-                store: { update(edit: (s: { points: Pair[] }) => object, options: object): void; endGesture(): void };
+                store: { update(edit: (s: { curve: { points: Pair[] } }) => object, options: object): void; endGesture(): void };
                 flush(): void;
               };
             }
           ).splineLab;
           for (let k = 0; k < 3; k += 1) {
-            lab.store.update((s) => ({ ...s, points: s.points.map((p, i) => (i === 1 ? [p[0] + 0.1, p[1] + 0.2] : p)) }), {
-              coalesce: 'test-drag',
-            });
+            lab.store.update(
+              (s) => ({ ...s, curve: { ...s.curve, points: s.curve.points.map((p, i) => (i === 1 ? [p[0] + 0.1, p[1] + 0.2] : p)) } }),
+              {
+                coalesce: 'test-drag',
+              },
+            );
             lab.flush();
           }
           lab.store.endGesture();
         });
         await page.locator('#spline-lab [data-testid="overlay-compare"]').selectOption({ index: 1 });
         await flushApp(page);
-        expect((await editorState(page)).overlays.compare).not.toBeNull();
+        expect((await editorState(page)).view.overlays.compare).not.toBeNull();
         await expect.poll(() => page.locator('#spline-lab [data-testid="slope-inspector"]').textContent()).toContain('Slopes at P₁');
         // Undo: the drag, then the preset.
         await page.evaluate(() =>
           (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo(),
         );
-        expect((await editorState(page)).points).toEqual(applied.points);
+        expect((await editorState(page)).curve.points).toEqual(applied.curve.points);
         await page.evaluate(() =>
           (document.getElementById('spline-lab') as unknown as { splineLab: { store: { undo(): void } } }).splineLab.store.undo(),
         );
         await flushApp(page);
-        expect((await editorState(page)).points).toEqual(before);
+        expect((await editorState(page)).curve.points).toEqual(before);
       }
     });
   });
@@ -686,7 +695,7 @@ describe('loading the formulas', () => {
       page.on('request', (request) => requested.push(request.url()));
       await page.waitForFunction(() => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined);
       await page.waitForLoadState('networkidle');
-      expect((await editorState(page)) as unknown as { panels: string[] }).not.toMatchObject({
+      expect((await editorState(page)).view as unknown as { panels: string[] }).not.toMatchObject({
         panels: expect.arrayContaining(['stepper']),
       });
       expect(requested.filter((url) => /katex/i.test(url))).toEqual([]);
@@ -698,7 +707,7 @@ describe('loading the formulas', () => {
 
   test('two <spline-lab> elements typeset in their shadow roots and step independently; only fonts reach the page', async () => {
     await withPage({ url: 'test-pages/two-elements.html', viewport: VIEWPORT }, async ({ page }) => {
-      type LabElement = HTMLElement & { lab?: { store: { state: { step: { stage: number; index: number } } } } };
+      type LabElement = HTMLElement & { lab?: { store: { state: { view: { step: { stage: number; index: number } } } } } };
       await page.waitForFunction(() =>
         ['first', 'second'].every((id) => (document.getElementById(id) as LabElement | null)?.lab !== undefined),
       );
@@ -716,7 +725,7 @@ describe('loading the formulas', () => {
       await page.locator('#first [data-testid="stepper-next"]').click();
       const steps = async (): Promise<{ stage: number; index: number }[]> =>
         page.evaluate(() =>
-          ['first', 'second'].map((id) => (document.getElementById(id) as LabElement).lab?.store.state.step ?? { stage: 0, index: 0 }),
+          ['first', 'second'].map((id) => (document.getElementById(id) as LabElement).lab?.store.state.view.step ?? { stage: 0, index: 0 }),
         );
       await expect.poll(steps).toEqual([expect.objectContaining({ stage: 3, index: 3 }), expect.objectContaining({ stage: 4, index: 1 })]);
       const styles = await page.evaluate(async () => {

@@ -72,12 +72,15 @@ describe('npm run exercise', { timeout: CLI_TIMEOUT_MS }, () => {
         const decoded = decodeHash(printed.link);
         if (!decoded.ok) throw new Error(`${printed.link}: ${decoded.message}`);
         expect(decoded.state.exercise).toMatchObject({ kind, seed: printed.spec.seed });
-        expect(decoded.state.points).toEqual(printed.curve.points);
-        expect(decoded.state.closed).toBe(printed.curve.closed);
-        expect(decoded.state.parametrization).toBe(printed.curve.parametrization);
+        expect(decoded.state.curve.points).toEqual(printed.curve.points);
+        expect(decoded.state.curve.closed).toBe(printed.curve.closed);
+        expect(decoded.state.curve.parametrization).toBe(printed.curve.parametrization);
         const method = printed.curve.method ?? 'natural';
         const local = method === 'finite-difference' || method === 'cardinal';
-        expect([decoded.state.family, local ? null : decoded.state.end]).toEqual([local ? method : 'natural', local ? null : method]);
+        expect([decoded.state.curve.family, local ? null : decoded.state.curve.end]).toEqual([
+          local ? method : 'natural',
+          local ? null : method,
+        ]);
       }
     });
   }

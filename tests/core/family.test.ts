@@ -217,7 +217,7 @@ describe('arc length', () => {
   });
 
   it('the steps along a curve are equal: at 200 steps each chord is the step to the curvature’s 1 - κ²s²/24', () => {
-    const solution = core.solve({ points: DEFAULT_STATE.points, method: 'natural' });
+    const solution = core.solve({ points: DEFAULT_STATE.curve.points, method: 'natural' });
     const steps = 200;
     const along = core.pointsAtEqualLengths(solution, steps);
     const total = core.lengths(solution).total;

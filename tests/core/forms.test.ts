@@ -32,7 +32,7 @@ beforeAll(async () => {
 });
 
 /** The page's first curve: five unevenly spaced points. */
-const POINTS = DEFAULT_STATE.points;
+const POINTS = DEFAULT_STATE.curve.points;
 /** Chordal knots, so that every h_i differs from 1. */
 const CURVE: SplineInput = { points: POINTS, method: 'natural', parametrization: 'chordal' };
 const DIGITS = 12;
@@ -111,9 +111,9 @@ describe("de Casteljau's construction", () => {
 
 describe("the stepper's point at ū", () => {
   it('is also written as the Bézier form of the interval, with its B0..B3 and Bernstein weights', () => {
-    const state = { ...DEFAULT_STATE, step: { stage: 4, index: 3, ubar: 0.3 } };
-    const solution = core.solve(toSplineInput(state));
-    const input = { state, solution, t: english, ubar: 0.3, evaluate: (i: number, t: number) => core.evaluate(solution, i, t) };
+    const { curve } = DEFAULT_STATE;
+    const solution = core.solve(toSplineInput(curve));
+    const input = { curve, solution, t: english, ubar: 0.3, evaluate: (i: number, t: number) => core.evaluate(solution, i, t) };
     // Sub-step 3 of stage 4 is the point at ū on interval 1.
     const step = buildStep({ stage: 4, index: 3 }, input);
     const [x] = step.blocks[2]?.formulas[0]?.lines ?? [];

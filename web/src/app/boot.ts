@@ -38,12 +38,6 @@ export const HASH_WRITE_DELAY_MS = 200;
  */
 export const HISTORY_ENTRY_INTERVAL_MS = 1000;
 
-/**
- * Fields that change the view but are not edits of the curve (they are not undo steps either):
- * changing them rewrites the hash but never adds a history entry.
- */
-const VIEW_FIELDS: readonly (keyof EditorState)[] = ['selectedPoint', 'selectedInterval', 'step', 'panels', 'overlays'];
-
 export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const core = await loadSplineCore();
   adoptStyles(document);
@@ -135,8 +129,12 @@ function savedState(storage: StateStorage): EditorState | null {
   return decoded.ok ? decoded.state : null;
 }
 
+/**
+ * Whether `after` edits the curve or the exercise of `before`: a change of the view alone (a
+ * selection, a panel, an overlay) rewrites the hash but never adds a history entry.
+ */
 function isEdit(before: EditorState, after: EditorState): boolean {
-  return (Object.keys(after) as (keyof EditorState)[]).some((field) => !VIEW_FIELDS.includes(field) && before[field] !== after[field]);
+  return before.curve !== after.curve || before.exercise !== after.exercise;
 }
 
 /** Writes frames' states to the URL hash and to storage (see the module comment). */

@@ -1,8 +1,10 @@
 /**
  * Mounts one Spline Lab into an element: a store, the frame loop, and the views in their slots.
  * Flow of one edit: input -> store.update -> (next animation frame) the frame's solves -> every
- * view renders that frame. A frame solves once (twice with compare on: the compared curve, which
- * needs no system), and no view solves. The core computes the system and the Thomas records only
+ * view renders that frame. A frame solves only when the state's curve is a new object, or the
+ * compared curve (the curve and compare's setting) is, or a view now asks for the system: a
+ * selection, a stepper step or a panel toggle re-renders without a solve. Then it solves once
+ * (twice with compare on: the compared curve, which needs no system), and no view solves. The core computes the system and the Thomas records only
  * while a view asks for them (View.needsSystem: the matrix panel or the stepper open, ...), and the
  * frame's Solutions are read in place in wasm memory (one core Solver per curve), valid until the
  * next frame's solve. Two instances on a page share nothing.
@@ -10,7 +12,15 @@
 import { type Solution, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
 import { exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
-import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
+import {
+  type CurveState,
+  comparedCurve,
+  DEFAULT_STATE,
+  type EditorState,
+  isBSplineCompare,
+  type Overlays,
+  toSplineInput,
+} from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
 import type { ActionSlot, Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
@@ -72,7 +82,9 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   const startExercise = (state: EditorState): EditorState => withExerciseCurve(state, (spec) => core.anyExercise(spec));
   const initial = startExercise(options.state ?? DEFAULT_STATE);
   const store = new Store(initial, (before, after) => startExercise(keepExerciseCurve(before, after)));
-  let solvedState = initial;
+  let solvedCurve = initial.curve;
+  /** What the last solves were made from: the frame solves again only for what changes here. */
+  let solved: SolveRequest | null = null;
   const curveSolver = core.solver();
   const comparedSolver = core.solver();
   let solution: Solution = NO_CURVE;
@@ -81,25 +93,47 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let hasValidCurve = false;
   let hover: Target | null = null;
 
-  /** The solves of one frame: `state`'s curve (kept as the last valid one if it cannot be solved) and its compared curve. */
-  function solveFrame(state: EditorState): void {
-    try {
-      // An open exercise withholds the views that show the system (it holds the answers): none is computed.
-      const system = !exerciseWithholdsNumbers(state.exercise) && views.some((view) => view.needsSystem?.(state) ?? false);
-      solution = curveSolver.solve(toSplineInput(state), { system });
-      solvedState = state;
-      error = null;
-      hasValidCurve = true;
-    } catch (cause) {
-      error = asSplineError(cause);
+  /** What `state` asks the frame to solve. */
+  function requestOf(state: EditorState): SolveRequest {
+    // An open exercise withholds the views that show the system (it holds the answers): none is computed.
+    const withheld = exerciseWithholdsNumbers(state.exercise);
+    const system = !withheld && views.some((view) => view.needsSystem?.(state) ?? false);
+    return { curve: state.curve, compare: state.view.overlays.compare, system, withheld };
+  }
+
+  /**
+   * The solves of one frame, for what `state` asks that the last solves did not give: its curve when it is a new object, when a view now shows the system and it was
+   * not computed, or when it was and an open exercise now withholds it (a system no longer shown
+   * stays: closing the matrix panel costs no solve); the curve is kept as the last valid one if it
+   * cannot be solved. The compared curve when the curve or compare's setting is new. Returns
+   * whether it solved.
+   */
+  function solveFrame(state: EditorState): boolean {
+    const request = requestOf(state);
+    const last = solved;
+    const curveIsNew = last === null || last.curve !== request.curve;
+    const solveCurve = curveIsNew || (request.system && !last.system) || (last.system && request.withheld);
+    const solveCompare = curveIsNew || last.compare !== request.compare;
+    if (!solveCurve && !solveCompare) return false;
+    if (solveCurve) {
+      try {
+        solution = curveSolver.solve(toSplineInput(request.curve), { system: request.system });
+        solvedCurve = request.curve;
+        error = null;
+        hasValidCurve = true;
+      } catch (cause) {
+        error = asSplineError(cause);
+      }
     }
-    compare = solveCompared(comparedSolver, state);
+    if (solveCompare) compare = solveCompared(comparedSolver, request.curve, request.compare);
+    solved = solveCurve || last === null ? request : { ...request, system: last.system };
+    return true;
   }
 
   const frameOf = (state: EditorState): Frame => ({
     state,
     solution,
-    solvedState,
+    solvedCurve,
     stale: error !== null,
     hasValidCurve,
     error,
@@ -107,7 +141,6 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     hover,
   });
   let pending = 0;
-  let needsSolve = false;
   let markedFirstCurve = false;
 
   const context: ViewContext = {
@@ -125,10 +158,8 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       hover = target;
       schedule();
     },
-    solveAgain() {
-      needsSolve = true;
-      schedule();
-    },
+    // The next frame asks every view's needsSystem again, and solves if the answer asks for the system.
+    solveAgain: schedule,
   };
 
   root.replaceChildren();
@@ -168,12 +199,8 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     const state = store.state;
     const timing = timingListener;
     let solveTime: number | null = null;
-    if (needsSolve) {
-      needsSolve = false;
-      const started = timing === null ? 0 : performance.now();
-      solveFrame(state);
-      if (timing !== null) solveTime = performance.now() - started;
-    }
+    const started = timing === null ? 0 : performance.now();
+    if (solveFrame(state) && timing !== null) solveTime = performance.now() - started;
     frame = frameOf(state);
     if (timing === null) {
       for (const view of views) view.render(frame);
@@ -189,14 +216,11 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       markedFirstCurve = true;
       performance.mark(FIRST_CURVE_MARK);
     }
-    presenting.follow(frame.state.present);
+    presenting.follow(frame.state.view.present);
     options.onFrame?.(frame);
   }
 
-  const unsubscribe = store.subscribe(() => {
-    needsSolve = true;
-    schedule();
-  });
+  const unsubscribe = store.subscribe(schedule);
   flush();
 
   return {
@@ -245,16 +269,26 @@ function actionSlot(): ActionSlot {
   };
 }
 
-/** The compared curve of `state` (null when compare is off), or why it cannot be computed. */
-function solveCompared(solver: Solver, state: EditorState): ComparedCurve | null {
-  const bspline = isBSplineCompare(state.overlays.compare);
-  const other = comparedState(state);
+/** What one frame's solves are made from; a frame that asks what the last solves gave solves nothing. */
+interface SolveRequest {
+  readonly curve: CurveState;
+  readonly compare: Overlays['compare'];
+  /** Whether a view shows the system or the Thomas records (View.needsSystem). */
+  readonly system: boolean;
+  /** Whether an open exercise withholds the system (exerciseWithholdsNumbers). */
+  readonly withheld: boolean;
+}
+
+/** The compared curve of `curve` with compare's setting `setting` (null when compare is off), or why it cannot be computed. */
+function solveCompared(solver: Solver, curve: CurveState, setting: Overlays['compare']): ComparedCurve | null {
+  const bspline = isBSplineCompare(setting);
+  const other = comparedCurve(curve, setting);
   if (other === null && !bspline) {
     solver.release();
     return null;
   }
   try {
-    const solution = other === null ? solver.bspline(toSplineInput(state)) : solver.solve(toSplineInput(other), { system: false });
+    const solution = other === null ? solver.bspline(toSplineInput(curve)) : solver.solve(toSplineInput(other), { system: false });
     return { solution, error: null };
   } catch (cause) {
     return { solution: null, error: asSplineError(cause) };

@@ -1,5 +1,5 @@
 /**
- * Presentation mode on the app's root: while state.present is on, the root carries
+ * Presentation mode on the app's root: while state.view.present is on, the root carries
  * `data-present` (presentation.css: large type, thick lines, high contrast, the canvas large) and
  * is asked to go full screen (the Fullscreen API; a browser may refuse without a click, e.g. for
  * a link that opens in presentation mode, and the mode then stays in the window). Leaving full

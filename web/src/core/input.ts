@@ -28,25 +28,20 @@ import {
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from './limits';
+import { METHOD_ROWS, methodRow } from './methods';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineErrorCode, SplineInput, Vec2 } from './types';
-import { MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
+import { type MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
 
 /** The slope method when none is given. */
 const DEFAULT_METHOD: Method = 'natural';
 /** The parametrization when none is given. */
 const DEFAULT_PARAMETRIZATION: Parametrization = 'uniform';
 
-/** Each method's name (as in the reference file) and its code across the wasm boundary. */
-const METHOD_CODES: Readonly<Record<Method, MethodCode>> = {
-  'finite-difference': MethodCode.FiniteDifference,
-  cardinal: MethodCode.Cardinal,
-  natural: MethodCode.Natural,
-  clamped: MethodCode.Clamped,
-  'not-a-knot': MethodCode.NotAKnot,
-  'kochanek-bartels': MethodCode.KochanekBartels,
-  monotone: MethodCode.Monotone,
-  akima: MethodCode.Akima,
-};
+/** Each method's name (as in the reference file) and its code across the wasm boundary, from the registry. */
+const METHOD_CODES: Readonly<Record<Method, MethodCode>> = Object.fromEntries(METHOD_ROWS.map((row) => [row.method, row.code])) as Record<
+  Method,
+  MethodCode
+>;
 
 /** The curve modes solve() accepts. */
 const MODES: readonly CurveMode[] = ['curve', 'function'];
@@ -138,11 +133,12 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
   const knotNotFinite = (i: number): SplineError => notFinite('non-finite-knot', knotSubject(i), i);
   checkLimits(knots, (i) => beyondLimit(knotSubject(i), knots[i], i), usesKnots ? null : knotNotFinite);
   const slopes = input.endSlopes == null ? NO_NUMBERS : endSlopes(input.endSlopes);
-  const usesSlopes = method === 'clamped';
+  const { parameters } = methodRow(method);
+  const usesSlopes = parameters.includes('endSlopes');
   const slopeSubject = (i: number): Message => endSlopeSubject(pairOf(i), axisOf(i));
   const slopeNotFinite = (i: number): SplineError => notFinite('non-finite-end-slope', slopeSubject(i), pairOf(i));
   checkLimits(slopes, (i) => beyondLimit(slopeSubject(i), slopes[i], pairOf(i)), usesSlopes ? null : slopeNotFinite);
-  const shapes = knotShapes(input, points.length / COORDINATES, method === 'kochanek-bartels');
+  const shapes = knotShapes(input, points.length / COORDINATES, parameters.includes('knotShapes'));
   return {
     points,
     closed,

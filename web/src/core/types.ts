@@ -3,11 +3,10 @@
  * Every array is a flat Float64Array; "interleaved" means x0, y0, x1, y1, ...
  */
 
-/**
- * How the slopes are computed: the five methods of MATH.md (names as in the reference file), and
- * the family of issue 15: Kochanek–Bartels, and for a function y(x) the monotone cubic and Akima's.
- */
-export type Method = 'finite-difference' | 'cardinal' | 'natural' | 'clamped' | 'not-a-knot' | 'kochanek-bartels' | 'monotone' | 'akima';
+import type { Method } from './methods';
+
+/** How the slopes are computed: a method of the registry (core/methods.ts), by its name in the reference file. */
+export type { Method } from './methods';
 
 /** A parametric curve P(u) through the points, or a function y(x) whose knots are the points' x (sorted, all different, open). */
 export type CurveMode = 'curve' | 'function';

@@ -9,7 +9,7 @@
 import { clampToLimit } from '../core/limits';
 import type { Vec2 } from '../core/types';
 import { shapesWithPointInserted } from './family-edits';
-import { type EditorState, MAX_POINTS } from './state';
+import { type EditorState, editCurve, MAX_POINTS } from './state';
 
 /** The knot step used after the last knot when there is no previous step to copy. */
 const UNIT_KNOT_STEP = 1;
@@ -29,9 +29,9 @@ function clampVector(vector: Vec2): Vec2 {
 /** The state with P_index at `point`, clamped to the limit (unchanged if it is there already). */
 export function movePoint(state: EditorState, index: number, target: Vec2): EditorState {
   const point = clampVector(target);
-  const current = state.points[index];
+  const current = state.curve.points[index];
   if (current === undefined || (current[0] === point[0] && current[1] === point[1])) return state;
-  return { ...state, points: state.points.map((p, i) => (i === index ? point : p)) };
+  return editCurve(state, { points: state.curve.points.map((p, i) => (i === index ? point : p)) });
 }
 
 /**
@@ -39,9 +39,9 @@ export function movePoint(state: EditorState, index: number, target: Vec2): Edit
  * closing interval before P_0), selected. The new knot continues the last knot step.
  */
 export function appendPoint(state: EditorState, point: Vec2): EditorState {
-  const n = state.points.length;
-  if (!state.closed || n === 0) {
-    const knots = state.knots;
+  const n = state.curve.points.length;
+  if (!state.curve.closed || n === 0) {
+    const knots = state.curve.knots;
     const last = knots[n - 1];
     const step = last !== undefined && knots[n - 2] !== undefined ? last - (knots[n - 2] as number) : UNIT_KNOT_STEP;
     const knot = last !== undefined ? last + step : 0;
@@ -56,41 +56,44 @@ export function appendPoint(state: EditorState, point: Vec2): EditorState {
  * where on the interval the point was put, so that the knots keep increasing.
  */
 export function insertPoint(state: EditorState, interval: number, point: Vec2, ubar: number): EditorState {
-  const start = state.knots[interval];
-  const end = state.knots[interval + 1];
+  const start = state.curve.knots[interval];
+  const end = state.curve.knots[interval + 1];
   const knot = start !== undefined && end !== undefined ? start + ubar * (end - start) : Number.NaN;
   return withInsertedPoint(state, interval + 1, point, knot, interval + 1);
 }
 
 /** Every added point comes through here; a curve of MAX_POINTS points takes no more (unchanged state). */
 function withInsertedPoint(state: EditorState, index: number, target: Vec2, unclampedKnot: number, knotIndex: number): EditorState {
-  const { points, knots } = state;
+  const { curve } = state;
+  const { points, knots } = curve;
   if (points.length >= MAX_POINTS) return state;
   const point = clampVector(target);
   const knot = clampToLimit(unclampedKnot);
-  const keepKnots = knots.length === knotCount(points.length, state.closed) && Number.isFinite(knot);
+  const keepKnots = knots.length === knotCount(points.length, curve.closed) && Number.isFinite(knot);
   return {
     ...state,
-    points: [...points.slice(0, index), point, ...points.slice(index)],
-    knots: keepKnots ? [...knots.slice(0, knotIndex), knot, ...knots.slice(knotIndex)] : knots,
-    knotShapes: shapesWithPointInserted(state.knotShapes, index),
-    selectedPoint: index,
-    selectedInterval: null,
+    curve: {
+      ...curve,
+      points: [...points.slice(0, index), point, ...points.slice(index)],
+      knots: keepKnots ? [...knots.slice(0, knotIndex), knot, ...knots.slice(knotIndex)] : knots,
+      knotShapes: shapesWithPointInserted(curve.knotShapes, index),
+    },
+    view: { ...state.view, selectedPoint: index, selectedInterval: null },
   };
 }
 
 /** The state with the clamped end slope at the first (`end` 0) or last (1) knot set to `slope`, within the limit (unchanged if it is that already). */
 export function setEndSlope(state: EditorState, end: 0 | 1, target: Vec2): EditorState {
   const slope = clampVector(target);
-  const [first, last] = state.endSlopes;
-  const current = state.endSlopes[end];
+  const [first, last] = state.curve.endSlopes;
+  const current = state.curve.endSlopes[end];
   if (current[0] === slope[0] && current[1] === slope[1]) return state;
-  return { ...state, endSlopes: end === 0 ? [slope, last] : [first, slope] };
+  return editCurve(state, { endSlopes: end === 0 ? [slope, last] : [first, slope] });
 }
 
 /** The state with component `axis` (0 for x′, 1 for y′) of the clamped end slope at `end` set to `value`. */
 export function setEndSlopeComponent(state: EditorState, end: 0 | 1, axis: 0 | 1, value: number): EditorState {
-  const [x, y] = state.endSlopes[end];
+  const [x, y] = state.curve.endSlopes[end];
   return setEndSlope(state, end, axis === 0 ? [value, y] : [x, value]);
 }
 
@@ -111,11 +114,11 @@ export function steppedSelection(selected: number | null, pointCount: number, st
  * the closing interval (one more step like the last), opening drops it.
  */
 export function setClosed(state: EditorState, closed: boolean): EditorState {
-  if (state.closed === closed) return state;
-  const { knots } = state;
-  const n = state.points.length;
+  if (state.curve.closed === closed) return state;
+  const { knots } = state.curve;
+  const n = state.curve.points.length;
   let nextKnots = knots;
-  if (knots.length === knotCount(n, state.closed)) {
+  if (knots.length === knotCount(n, state.curve.closed)) {
     if (closed) {
       const last = knots[knots.length - 1];
       const previous = knots[knots.length - 2];
@@ -126,8 +129,12 @@ export function setClosed(state: EditorState, closed: boolean): EditorState {
     }
   }
   const intervals = closed ? n : n - 1;
-  const selectedInterval = state.selectedInterval !== null && state.selectedInterval < intervals ? state.selectedInterval : null;
-  return { ...state, closed, knots: nextKnots, selectedInterval };
+  const { selectedInterval } = state.view;
+  return {
+    ...state,
+    curve: { ...state.curve, closed, knots: nextKnots },
+    view: selectedInterval !== null && selectedInterval >= intervals ? { ...state.view, selectedInterval: null } : state.view,
+  };
 }
 
 /**
@@ -135,15 +142,15 @@ export function setClosed(state: EditorState, closed: boolean): EditorState {
  * the current parametrization) when they fit the points, else from uniform knots 0, 1, 2, ...
  */
 export function useCustomKnots(state: EditorState, computed: ArrayLike<number> | null): EditorState {
-  if (state.parametrization === 'custom') return state;
-  const count = knotCount(state.points.length, state.closed);
+  if (state.curve.parametrization === 'custom') return state;
+  const count = knotCount(state.curve.points.length, state.curve.closed);
   const knots = computed !== null && computed.length === count ? Array.from(computed) : Array.from({ length: count }, (_, i) => i);
-  return { ...state, parametrization: 'custom', knots };
+  return editCurve(state, { parametrization: 'custom', knots });
 }
 
 /** The state with custom knot u_index set to `target` within the limit (no reordering: the core names knots that stop increasing). */
 export function setKnot(state: EditorState, index: number, target: number): EditorState {
   const value = clampToLimit(target);
-  if (state.knots[index] === undefined || state.knots[index] === value) return state;
-  return { ...state, knots: state.knots.map((knot, i) => (i === index ? value : knot)) };
+  if (state.curve.knots[index] === undefined || state.curve.knots[index] === value) return state;
+  return editCurve(state, { knots: state.curve.knots.map((knot, i) => (i === index ? value : knot)) });
 }

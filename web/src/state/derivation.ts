@@ -1,16 +1,16 @@
 /**
- * The stepper's position in the derivation (state.step): the four stages of the course's pipeline
+ * The stepper's position in the derivation (state.view.step): the four stages of the course's pipeline
  * ("inside the code GNURBS", MATH.md), each cut into sub-steps, how many sub-steps each stage has
  * for a solved curve, moving between them, and the point stage 4 evaluates. Stepping is a
  * selection, not an edit: the state changes here (goToStep, stepForward, stepBack, setUbar) are
  * applied without an undo step. Both the stepper and the canvas's evaluation point read it.
  */
 import type { Solution } from '../core/types';
-import { type EditorState, PIPELINE_STEPS } from './state';
+import { type CurveState, type EditorState, editView, PIPELINE_STEPS, type ViewState } from './state';
 
-/** A solution and the state it was solved from (the stepper's numbers come from these). */
+/** A solution and the curve it was solved from (the stepper's numbers come from these). */
 export interface Solved {
-  readonly state: EditorState;
+  readonly curve: CurveState;
   readonly solution: Solution;
 }
 
@@ -72,7 +72,7 @@ const SLOPE_PHASES: readonly PhaseDeclaration[] = [
 ];
 
 /** Whether a phase of `curves` belongs to this solved curve. */
-function phaseApplies(curves: PhaseCurves, { state, solution }: Solved): boolean {
+function phaseApplies(curves: PhaseCurves, { curve, solution }: Solved): boolean {
   const system = solution.system;
   switch (curves) {
     case 'finite-difference':
@@ -80,7 +80,7 @@ function phaseApplies(curves: PhaseCurves, { state, solution }: Solved): boolean
     case 'kochanek-bartels':
     case 'monotone':
     case 'akima':
-      return system === null && state.family === curves;
+      return system === null && curve.family === curves;
     case 'system':
       return system !== null;
     case 'cyclic':
@@ -176,19 +176,19 @@ export function previousPosition(position: StepPosition, solved: Solved): StepPo
 }
 
 /**
- * The stepper's position for `state`: state.step clamped to the steps the solved curve has; in
+ * The stepper's position for `state`: state.view.step clamped to the steps the solved curve has; in
  * stage 4 the selected interval (selected on the canvas or in a panel) is the one shown.
  */
 export function currentPosition(state: EditorState, solved: Solved): StepPosition {
-  const position = clampPosition(state.step, solved);
-  const selected = state.selectedInterval;
+  const position = clampPosition(state.view.step, solved);
+  const selected = state.view.selectedInterval;
   if (position.stage === PIPELINE_STEPS && selected !== null && selected < solved.solution.intervalCount)
     return { stage: position.stage, index: drawStepOf(selected, position.index) };
   return position;
 }
 
 /** ū of the state's step, in [0, 1]. */
-export function ubarOf(step: EditorState['step']): number {
+export function ubarOf(step: ViewState['step']): number {
   const ubar = step.ubar ?? DEFAULT_UBAR;
   return Number.isFinite(ubar) ? Math.min(1, Math.max(0, ubar)) : DEFAULT_UBAR;
 }
@@ -198,10 +198,10 @@ export function ubarOf(step: EditorState['step']): number {
  * stepper is closed or elsewhere.
  */
 export function evaluationTarget(state: EditorState, solved: Solved): { readonly interval: number; readonly ubar: number } | null {
-  if (!state.panels.includes('stepper')) return null;
+  if (!state.view.panels.includes('stepper')) return null;
   const position = currentPosition(state, solved);
   if (position.stage !== PIPELINE_STEPS || !isEvaluationStep(position.index)) return null;
-  return { interval: intervalOfDrawStep(position.index), ubar: ubarOf(state.step) };
+  return { interval: intervalOfDrawStep(position.index), ubar: ubarOf(state.view.step) };
 }
 
 /** What the sub-step at `position` (in range) is about: stage 2's knot steps and stage 4 an interval, stage 3's per-row phases a knot. */
@@ -224,12 +224,12 @@ function focusOf(position: StepPosition, solved: Solved): Focus | null {
 export function goToStep(state: EditorState, position: StepPosition, solved: Solved): EditorState {
   const target = clampPosition(position, solved);
   const focus = focusOf(target, solved);
-  return {
-    ...state,
-    step: state.step.ubar === undefined ? target : { ...target, ubar: state.step.ubar },
-    selectedPoint: focus?.kind === 'point' ? focus.index : state.selectedPoint,
-    selectedInterval: focus?.kind === 'interval' ? focus.index : state.selectedInterval,
-  };
+  const { view } = state;
+  return editView(state, {
+    step: view.step.ubar === undefined ? target : { ...target, ubar: view.step.ubar },
+    selectedPoint: focus?.kind === 'point' ? focus.index : view.selectedPoint,
+    selectedInterval: focus?.kind === 'interval' ? focus.index : view.selectedInterval,
+  });
 }
 
 /** The state one sub-step on (into the next stage after a stage's last), or unchanged at the end. */
@@ -247,5 +247,5 @@ export function stepBack(state: EditorState, solved: Solved): EditorState {
 /** The state with stage 4's ū set to `ubar` (unchanged if it is not a finite number). */
 export function setUbar(state: EditorState, ubar: number): EditorState {
   if (!Number.isFinite(ubar)) return state;
-  return { ...state, step: { ...state.step, ubar } };
+  return editView(state, { step: { ...state.view.step, ubar } });
 }

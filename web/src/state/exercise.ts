@@ -21,7 +21,16 @@ import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode }
 import type { Method } from '../core/types';
 import type { StepPosition } from './derivation';
 import type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
-import { type CurveFamily, DEFAULT_STATE, type EditorState, type EndCondition, type PanelName } from './state';
+import {
+  type CurveFamily,
+  type CurveState,
+  DEFAULT_CURVE,
+  DEFAULT_VIEW,
+  type EditorState,
+  type EndCondition,
+  type PanelName,
+  sameOr,
+} from './state';
 
 export type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
 
@@ -42,24 +51,6 @@ export interface ExerciseResult {
 }
 
 const NO_PROGRESS: ExerciseProgress = { attempts: 0, correct: false, answer: null, grade: null, hintShown: false, editable: null };
-
-/** The fields of the state that make the curve: fixed while an exercise is open. */
-const CURVE_FIELDS = [
-  'points',
-  'closed',
-  'family',
-  'tension',
-  'end',
-  'endSlopes',
-  'parametrization',
-  'alpha',
-  'knots',
-  'mode',
-  'continuity',
-  'bias',
-  'knotShapes',
-  'overlays',
-] as const satisfies readonly (keyof EditorState)[];
 
 /** Whether the exercise (if any) is still to be answered: not right yet and attempts left. */
 export function exerciseIsOpen(exercise: ExerciseState | null): boolean {
@@ -101,23 +92,27 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
   const target = 'target' in exercise ? exercise.target : null;
   const selectedPoint = target === null || target.type === 'coefficient' || targetIndex(target) >= pointCount ? null : targetIndex(target);
   return {
-    ...state,
-    points: curve.points,
-    closed: curve.closed ?? false,
-    ...familyAndEnd(curve.method ?? 'natural', state.end),
-    tension: curve.tension ?? state.tension,
-    endSlopes: curve.endSlopes ?? state.endSlopes,
-    parametrization: curve.parametrization ?? 'uniform',
-    alpha: curve.alpha ?? state.alpha,
-    knots: curve.knots === undefined ? Array.from({ length: knotCount }, (_, i) => i) : Array.from(curve.knots),
-    // The core's exercise curves are parametric, with one slope per knot.
-    mode: DEFAULT_STATE.mode,
-    continuity: DEFAULT_STATE.continuity,
-    bias: DEFAULT_STATE.bias,
-    knotShapes: DEFAULT_STATE.knotShapes,
-    selectedPoint,
-    selectedInterval: target?.type === 'coefficient' ? target.interval : null,
-    overlays: DEFAULT_STATE.overlays,
+    curve: {
+      points: curve.points,
+      closed: curve.closed ?? false,
+      ...familyAndEnd(curve.method ?? 'natural', state.curve.end),
+      tension: curve.tension ?? state.curve.tension,
+      endSlopes: curve.endSlopes ?? state.curve.endSlopes,
+      parametrization: curve.parametrization ?? 'uniform',
+      alpha: curve.alpha ?? state.curve.alpha,
+      knots: curve.knots === undefined ? Array.from({ length: knotCount }, (_, i) => i) : Array.from(curve.knots),
+      // The core's exercise curves are parametric, with one slope per knot.
+      mode: DEFAULT_CURVE.mode,
+      continuity: DEFAULT_CURVE.continuity,
+      bias: DEFAULT_CURVE.bias,
+      knotShapes: DEFAULT_CURVE.knotShapes,
+    },
+    view: {
+      ...state.view,
+      selectedPoint,
+      selectedInterval: target?.type === 'coefficient' ? target.interval : null,
+      overlays: DEFAULT_VIEW.overlays,
+    },
     exercise: { ...setting, progress: { ...NO_PROGRESS, editable: exercise.kind === 'make-it-so' ? exercise.editable : null } },
   };
 }
@@ -158,8 +153,9 @@ export function recordAnswer(
   const next: ExerciseProgress = { ...progress, attempts: progress.attempts + 1, correct: grade.correct, answer, grade, hintShown: false };
   const answered = withProgress(state, exercise, next);
   if (next.correct || next.attempts < exercise.attemptsAllowed || target === null) return answered;
-  const panels: readonly PanelName[] = answered.panels.includes('stepper') ? answered.panels : [...answered.panels, 'stepper'];
-  return { ...answered, panels, step: workedStep(target, state.points.length) };
+  const { view } = answered;
+  const panels: readonly PanelName[] = view.panels.includes('stepper') ? view.panels : [...view.panels, 'stepper'];
+  return { ...answered, view: { ...view, panels, step: workedStep(target, state.curve.points.length) } };
 }
 
 /**
@@ -171,9 +167,10 @@ export function recordAnswer(
 export function recordPick(state: EditorState, grade: ExerciseGrade, choice: number | null, picked: CurveChoice | null): EditorState {
   const answered = recordAnswer(state, grade, choice === null ? null : [choice], null);
   if (picked === null || exerciseIsOpen(answered.exercise) || answered.exercise?.progress?.correct !== false) return answered;
-  const compare = { ...familyAndEnd(picked.method, answered.end), parametrization: picked.parametrization };
-  const same = compare.family === answered.family && compare.end === answered.end && compare.parametrization === answered.parametrization;
-  return same ? answered : { ...answered, overlays: { ...answered.overlays, compare } };
+  const { curve, view } = answered;
+  const compare = { ...familyAndEnd(picked.method, curve.end), parametrization: picked.parametrization };
+  const same = compare.family === curve.family && compare.end === curve.end && compare.parametrization === curve.parametrization;
+  return same ? answered : { ...answered, view: { ...view, overlays: { ...view.overlays, compare } } };
 }
 
 /** `state` with the hint of the last grade shown (nothing changes before a wrong answer). */
@@ -199,26 +196,33 @@ export function exerciseResult(exercise: ExerciseState | null): ExerciseResult |
 }
 
 /**
- * The state change allowed while an exercise is open: `after` with the curve of `before` (its
- * points, method, parametrization, knots and overlays), so that the curve stays the core's, but
- * for the setting a "make it so" exercise lets the student change (the tension, or the points
- * moved: as many as before); `before` itself when nothing else changed (no undo step), and
- * `after` when no exercise is open or `after` closes it.
+ * The state change allowed while an exercise is open: `after` with the curve and the overlays of
+ * `before`, so that the curve stays the core's, but for the setting a "make it so" exercise lets
+ * the student change (the tension, or the points moved: as many as before); `before` itself when
+ * nothing else changed (no undo step), and `after` when no exercise is open or `after` closes it.
  */
 export function keepExerciseCurve(before: EditorState, after: EditorState): EditorState {
   const exercise = before.exercise;
   if (exercise === null || exercise.progress === null || !exerciseIsOpen(exercise) || after.exercise?.progress == null) return after;
   // The answer that closes the exercise may show its worked step on the curve (compare a pick).
   if (!exerciseIsOpen(after.exercise)) return after;
-  const editable = editableSetting(exercise);
-  const free = (field: (typeof CURVE_FIELDS)[number]): boolean =>
-    field === editable && (field !== 'points' || after.points.length === before.points.length);
-  const fixed = CURVE_FIELDS.filter((field) => !free(field));
-  if (fixed.every((field) => before[field] === after[field])) return after;
-  const kept = { ...after };
-  for (const field of fixed) Object.assign(kept, { [field]: before[field] });
-  const changed = (Object.keys(kept) as (keyof EditorState)[]).some((field) => kept[field] !== before[field]);
-  return changed ? kept : before;
+  const curve = allowedCurve(before.curve, after.curve, editableSetting(exercise));
+  const { overlays } = before.view;
+  const view = after.view.overlays === overlays ? after.view : { ...after.view, overlays };
+  if (curve === after.curve && view === after.view) return after;
+  return sameOr(before, { ...after, curve, view: sameOr(before.view, view) });
+}
+
+/**
+ * `after` when it changes at most the setting `editable` names (the points: moved, as many as
+ * before); otherwise `before` with only that setting taken from `after`.
+ */
+function allowedCurve(before: CurveState, after: CurveState, editable: EditableSetting | null): CurveState {
+  if (after === before) return after;
+  const free = editable === 'points' && after.points.length !== before.points.length ? null : editable;
+  const fixedChanged = (Object.keys(after) as (keyof CurveState)[]).some((field) => field !== free && after[field] !== before[field]);
+  if (!fixedChanged) return after;
+  return free === null || after[free] === before[free] ? before : { ...before, [free]: after[free] };
 }
 
 /**

@@ -4,7 +4,7 @@
  * functions from a state to the next one; each returns the same state when nothing changes.
  */
 import type { CurveMode, KnotShape, Vec2 } from '../core/types';
-import type { EditorState } from './state';
+import { type CurveState, type EditorState, editCurve } from './state';
 
 /**
  * The state in `mode`. Entering function mode sorts the points by x (stably: the knots of y(x)
@@ -12,34 +12,39 @@ import type { EditorState } from './state';
  * shape go with their point. Equal x stay, for the core to name.
  */
 export function setCurveMode(state: EditorState, mode: CurveMode): EditorState {
-  if (state.mode === mode) return state;
-  if (mode === 'curve') return { ...state, mode };
-  const order = state.points.map((_, index) => index).sort((a, b) => (state.points[a] as Vec2)[0] - (state.points[b] as Vec2)[0]);
+  if (state.curve.mode === mode) return state;
+  if (mode === 'curve') return editCurve(state, { mode });
+  const { curve, view } = state;
+  const order = curve.points.map((_, index) => index).sort((a, b) => (curve.points[a] as Vec2)[0] - (curve.points[b] as Vec2)[0]);
   const moved = order.some((from, to) => from !== to);
   return {
     ...state,
-    mode,
-    closed: false,
-    points: moved ? order.map((from) => state.points[from] as Vec2) : state.points,
-    knotShapes: moved && state.knotShapes.length > 0 ? trimmed(order.map((from) => state.knotShapes[from] ?? null)) : state.knotShapes,
-    selectedPoint: state.selectedPoint === null ? null : order.indexOf(state.selectedPoint),
-    selectedInterval: moved ? null : state.selectedInterval,
+    curve: {
+      ...curve,
+      mode,
+      closed: false,
+      points: moved ? order.map((from) => curve.points[from] as Vec2) : curve.points,
+      knotShapes: moved && curve.knotShapes.length > 0 ? trimmed(order.map((from) => curve.knotShapes[from] ?? null)) : curve.knotShapes,
+    },
+    view: moved
+      ? { ...view, selectedPoint: view.selectedPoint === null ? null : order.indexOf(view.selectedPoint), selectedInterval: null }
+      : view,
   };
 }
 
 /** The state with Kochanek–Bartels's continuity c at every knot without its own. */
 export function setContinuity(state: EditorState, continuity: number): EditorState {
-  return state.continuity === continuity ? state : { ...state, continuity };
+  return editCurve(state, { continuity });
 }
 
 /** The state with Kochanek–Bartels's bias b at every knot without its own. */
 export function setBias(state: EditorState, bias: number): EditorState {
-  return state.bias === bias ? state : { ...state, bias };
+  return editCurve(state, { bias });
 }
 
 /** Knot `index`'s tension, continuity and bias: its own, or the state's defaults. */
-export function knotShapeAt(state: EditorState, index: number): KnotShape {
-  return state.knotShapes[index] ?? { tension: state.tension, continuity: state.continuity, bias: state.bias };
+export function knotShapeAt(curve: CurveState, index: number): KnotShape {
+  return curve.knotShapes[index] ?? { tension: curve.tension, continuity: curve.continuity, bias: curve.bias };
 }
 
 /**
@@ -47,23 +52,23 @@ export function knotShapeAt(state: EditorState, index: number): KnotShape {
  * the defaults. A knot whose own shape comes back to the defaults keeps it as its own.
  */
 export function setKnotShape(state: EditorState, index: number, change: Partial<KnotShape>): EditorState {
-  if (index < 0 || index >= state.points.length) return state;
-  const current = knotShapeAt(state, index);
+  if (index < 0 || index >= state.curve.points.length) return state;
+  const current = knotShapeAt(state.curve, index);
   const next = { ...current, ...change };
-  const own = state.knotShapes[index] ?? null;
+  const own = state.curve.knotShapes[index] ?? null;
   if (own !== null && next.tension === own.tension && next.continuity === own.continuity && next.bias === own.bias) return state;
-  const shapes = Array.from({ length: Math.max(state.knotShapes.length, index + 1) }, (_, i) => state.knotShapes[i] ?? null);
+  const shapes = Array.from({ length: Math.max(state.curve.knotShapes.length, index + 1) }, (_, i) => state.curve.knotShapes[i] ?? null);
   shapes[index] = next;
-  return { ...state, knotShapes: shapes };
+  return editCurve(state, { knotShapes: shapes });
 }
 
 /** The knots' own shapes with a point inserted at `index` (it has none of its own). */
-export function shapesWithPointInserted(shapes: EditorState['knotShapes'], index: number): EditorState['knotShapes'] {
+export function shapesWithPointInserted(shapes: CurveState['knotShapes'], index: number): CurveState['knotShapes'] {
   return index >= shapes.length ? shapes : [...shapes.slice(0, index), null, ...shapes.slice(index)];
 }
 
 /** The knots' own shapes without point `index`'s. */
-export function shapesWithPointDeleted(shapes: EditorState['knotShapes'], index: number): EditorState['knotShapes'] {
+export function shapesWithPointDeleted(shapes: CurveState['knotShapes'], index: number): CurveState['knotShapes'] {
   return index >= shapes.length ? shapes : trimmed(shapes.filter((_, i) => i !== index));
 }
 

@@ -20,7 +20,7 @@ const LONE_POINT_OFFSET: Vec2 = [1, 0];
 
 /** The state with coordinate `axis` (0 for x, 1 for y) of P_index set to `value`. */
 export function setCoordinate(state: EditorState, index: number, axis: 0 | 1, value: number): EditorState {
-  const point = state.points[index];
+  const point = state.curve.points[index];
   if (point === undefined) return state;
   return movePoint(state, index, axis === 0 ? [value, point[1]] : [point[0], value]);
 }
@@ -32,12 +32,12 @@ export function setCoordinate(state: EditorState, index: number, axis: 0 | 1, va
  * P_i + (P_i - P_{i-1})/2.
  */
 export function insertPointAfter(state: EditorState, selected: number | null): EditorState {
-  const { points } = state;
+  const { points } = state.curve;
   const n = points.length;
   if (n === 0) return state;
   const i = selected !== null && selected >= 0 && selected < n ? selected : n - 1;
   const current = points[i] as Vec2;
-  const next = i + 1 < n ? points[i + 1] : state.closed ? points[0] : undefined;
+  const next = i + 1 < n ? points[i + 1] : state.curve.closed ? points[0] : undefined;
   if (next === undefined) return appendPoint(state, continueChord(points[i - 1], current));
   return insertPoint(state, i, midpoint(current, next), MIDPOINT_UBAR);
 }
@@ -47,18 +47,26 @@ export function insertPointAfter(state: EditorState, selected: number | null): E
  * the canvas's edits keep them); the selection moves to the point after it.
  */
 export function deletePoint(state: EditorState, index: number): EditorState {
-  const n = state.points.length;
+  const n = state.curve.points.length;
   if (index < 0 || index >= n || n <= MIN_KEPT_POINTS) return state;
   const remaining = n - 1;
-  const intervalCount = state.closed ? remaining : remaining - 1;
-  const { selectedInterval, knots } = state;
+  const intervalCount = state.curve.closed ? remaining : remaining - 1;
+  const { curve, view } = state;
+  const { knots } = curve;
+  const { selectedInterval } = view;
   return {
     ...state,
-    points: state.points.filter((_, i) => i !== index),
-    knots: knots.length === knotCount(n, state.closed) ? knots.filter((_, i) => i !== index) : knots,
-    knotShapes: shapesWithPointDeleted(state.knotShapes, index),
-    selectedPoint: Math.min(index, remaining - 1),
-    selectedInterval: selectedInterval !== null && selectedInterval < intervalCount ? selectedInterval : null,
+    curve: {
+      ...curve,
+      points: curve.points.filter((_, i) => i !== index),
+      knots: knots.length === knotCount(n, curve.closed) ? knots.filter((_, i) => i !== index) : knots,
+      knotShapes: shapesWithPointDeleted(curve.knotShapes, index),
+    },
+    view: {
+      ...view,
+      selectedPoint: Math.min(index, remaining - 1),
+      selectedInterval: selectedInterval !== null && selectedInterval < intervalCount ? selectedInterval : null,
+    },
   };
 }
 

@@ -5,7 +5,7 @@
 import type { Parametrization, Vec2 } from '../core/types';
 import type { MessageKey } from '../messages';
 import { knotCount } from './curve-edits';
-import type { CurveFamily, EditorState, EndCondition, Overlays } from './state';
+import { type CurveFamily, type EditorState, type EndCondition, NO_OVERLAYS, type Overlays } from './state';
 
 export interface Preset {
   readonly id: string;
@@ -22,9 +22,6 @@ export interface Preset {
   /** The overlays that show the effect; the others are turned off. */
   readonly overlays: Partial<Overlays>;
 }
-
-/** Every overlay off: what a preset starts from. */
-const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false };
 
 export const PRESETS: readonly Preset[] = [
   {
@@ -132,17 +129,18 @@ export function applyPreset(state: EditorState, preset: Preset): EditorState {
   const count = knotCount(preset.points.length, preset.closed);
   return {
     ...state,
-    points: preset.points,
-    closed: preset.closed,
-    family: preset.family,
-    end: preset.end,
-    tension: preset.tension,
-    parametrization: preset.parametrization,
-    knots: Array.from({ length: count }, (_, k) => k),
-    mode: 'curve',
-    knotShapes: [],
-    selectedPoint: null,
-    selectedInterval: null,
-    overlays: { ...NO_OVERLAYS, ...preset.overlays },
+    curve: {
+      ...state.curve,
+      points: preset.points,
+      closed: preset.closed,
+      family: preset.family,
+      end: preset.end,
+      tension: preset.tension,
+      parametrization: preset.parametrization,
+      knots: Array.from({ length: count }, (_, k) => k),
+      mode: 'curve',
+      knotShapes: [],
+    },
+    view: { ...state.view, selectedPoint: null, selectedInterval: null, overlays: { ...NO_OVERLAYS, ...preset.overlays } },
   };
 }

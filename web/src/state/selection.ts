@@ -4,19 +4,19 @@
  * the open panels (from a panel's heading). Neither is an edit: the views apply them without an
  * undo step.
  */
-import type { EditorState, PanelName } from './state';
+import { type EditorState, editView, type PanelName } from './state';
 
 /** What a table row stands for: a knot (control point) or an interval. */
 export type SelectionKind = 'point' | 'interval';
 
 /** The state with P_index selected, or no point for null (the same state when it already is). */
 export function selectPoint(state: EditorState, index: number | null): EditorState {
-  return state.selectedPoint === index ? state : { ...state, selectedPoint: index };
+  return editView(state, { selectedPoint: index });
 }
 
 /** The state with interval `index` selected (the same state when it already is). */
 export function selectInterval(state: EditorState, index: number): EditorState {
-  return state.selectedInterval === index ? state : { ...state, selectedInterval: index };
+  return editView(state, { selectedInterval: index });
 }
 
 /** The state with `index` selected as a point or an interval. */
@@ -26,11 +26,11 @@ export function select(state: EditorState, kind: SelectionKind, index: number): 
 
 /** The selected index of `kind` in `state`. */
 export function selectedIndex(state: EditorState, kind: SelectionKind): number | null {
-  return kind === 'point' ? state.selectedPoint : state.selectedInterval;
+  return kind === 'point' ? state.view.selectedPoint : state.view.selectedInterval;
 }
 
 /** The state with panel `name` opened when it is closed, and closed when it is open. */
 export function togglePanel(state: EditorState, name: PanelName): EditorState {
-  const panels = state.panels.includes(name) ? state.panels.filter((panel) => panel !== name) : [...state.panels, name];
-  return { ...state, panels };
+  const panels = state.view.panels.includes(name) ? state.view.panels.filter((panel) => panel !== name) : [...state.view.panels, name];
+  return editView(state, { panels });
 }

@@ -3,21 +3,21 @@
  * next one. Each returns the same state when the value is the one it has.
  */
 import type { Parametrization } from '../core/types';
-import type { CurveFamily, EditorState, EndCondition, Overlays } from './state';
+import { type CurveFamily, type EditorState, type EndCondition, editCurve, editView, type Overlays } from './state';
 
 /** The state with the slope method's family (finite differences, cardinal, the C² spline). */
 export function setFamily(state: EditorState, family: CurveFamily): EditorState {
-  return state.family === family ? state : { ...state, family };
+  return editCurve(state, { family });
 }
 
 /** The state with the C² spline's end condition. */
 export function setEndCondition(state: EditorState, end: EndCondition): EditorState {
-  return state.end === end ? state : { ...state, end };
+  return editCurve(state, { end });
 }
 
 /** The state with the cardinal tension c (0 Catmull-Rom, 1 the zigzag). */
 export function setTension(state: EditorState, tension: number): EditorState {
-  return state.tension === tension ? state : { ...state, tension };
+  return editCurve(state, { tension });
 }
 
 /**
@@ -25,20 +25,20 @@ export function setTension(state: EditorState, tension: number): EditorState {
  * switching to custom knots is useCustomKnots (curve-edits.ts), which also chooses their values.
  */
 export function setParametrization(state: EditorState, parametrization: Exclude<Parametrization, 'custom'>): EditorState {
-  return state.parametrization === parametrization ? state : { ...state, parametrization };
+  return editCurve(state, { parametrization });
 }
 
 /** The state with the centripetal exponent α. */
 export function setAlpha(state: EditorState, alpha: number): EditorState {
-  return state.alpha === alpha ? state : { ...state, alpha };
+  return editCurve(state, { alpha });
 }
 
 /** The state with some of the teaching overlays changed (comb, compare, locality, slope inspector). */
 export function setOverlays(state: EditorState, change: Partial<Overlays>): EditorState {
-  return { ...state, overlays: { ...state.overlays, ...change } };
+  return editView(state, { overlays: { ...state.view.overlays, ...change } });
 }
 
 /** The state in presentation mode (for a projector) or out of it. */
 export function setPresenting(state: EditorState, present: boolean): EditorState {
-  return state.present === present ? state : { ...state, present };
+  return editView(state, { present });
 }

@@ -1,18 +1,15 @@
 /**
- * The editor's state: everything a link or an undo step must restore. Plain, immutable data;
- * every edit makes a new object. Transient view details (hover, pan and zoom) are not here.
+ * The editor's state: everything a link or an undo step must restore, in three parts (the curve,
+ * the view, the exercise). Plain, immutable data; every edit makes a new object of the parts it
+ * changes and keeps the others. Transient view details (hover, pan and zoom) are not here.
  */
+
+import { type CurveFamily, type EndCondition, methodOfFamily } from '../core/methods';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
 import type { ExerciseState } from './exercise-setting';
 
-/**
- * The three curve families the course teaches, and those of issue 15: Kochanek–Bartels, and for
- * a function y(x) the monotone cubic and Akima's.
- */
-export type CurveFamily = 'finite-difference' | 'cardinal' | 'natural' | 'kochanek-bartels' | 'monotone' | 'akima';
-
-/** End condition of the C2 (natural-family) spline on an open curve. */
-export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
+/** The editor's families and the C2 spline's end conditions, as the method registry (core/methods.ts) has them. */
+export type { CurveFamily, EndCondition } from '../core/methods';
 
 /**
  * With this many points the not-a-knot spline is the interpolating parabola: its one inner knot
@@ -34,7 +31,13 @@ export const DEFAULT_FORMS_UBAR = 0.5;
 /** The number of steps of the course's pipeline that the stepper follows. */
 export const PIPELINE_STEPS = 4;
 
-export interface EditorState {
+/**
+ * The curve: everything that changes the numbers, and nothing else. An edit that changes none of
+ * them keeps the same object (withCurve), so `before.curve === after.curve` is the one check of
+ * "did the curve change": the frame solves only then, an exercise keeps it fixed, the locality
+ * overlay follows it.
+ */
+export interface CurveState {
   readonly points: readonly Vec2[];
   readonly closed: boolean;
   readonly family: CurveFamily;
@@ -56,6 +59,10 @@ export interface EditorState {
   readonly alpha: number;
   /** Custom knots (n open, n + 1 closed); used when parametrization is 'custom'. */
   readonly knots: readonly number[];
+}
+
+/** How the curve is looked at: what is selected, open and shown. A change here never solves. */
+export interface ViewState {
   /** Selected control point, if any. */
   readonly selectedPoint: number | null;
   /** Selected interval, if any. */
@@ -66,14 +73,20 @@ export interface EditorState {
    * ū in [0, 1] of the point evaluated in step 4 (absent: the middle of the interval).
    */
   readonly step: { readonly stage: number; readonly index: number; readonly ubar?: number };
-  /** Teaching overlays on the canvas. */
+  /** Teaching overlays on the canvas (with compare's second curve, which the frame solves beside the curve). */
   readonly overlays: Overlays;
-  /** The exercise the page asks (state/exercise.ts), or null. */
-  readonly exercise: ExerciseState | null;
   /** Presentation mode, for a projector: large type, thick lines, high contrast, the canvas large (full screen where allowed). */
   readonly present: boolean;
   /** The ū in [0, 1] of the de Casteljau construction the Forms panel shows on the selected interval. */
   readonly formsUbar: number;
+}
+
+/** The editor's state in its three parts: the curve, the view of it, and the open exercise with its progress. */
+export interface EditorState {
+  readonly curve: CurveState;
+  readonly view: ViewState;
+  /** The exercise the page asks (state/exercise.ts), or null. */
+  readonly exercise: ExerciseState | null;
 }
 
 /** Compare's interpolating curve: the same points with another method or parametrization. */
@@ -110,7 +123,7 @@ export interface Overlays {
   readonly arcLength: boolean;
 }
 
-export const DEFAULT_STATE: EditorState = {
+export const DEFAULT_CURVE: CurveState = {
   points: [
     [-3, -1],
     [-1.5, 1.5],
@@ -133,52 +146,84 @@ export const DEFAULT_STATE: EditorState = {
   parametrization: 'uniform',
   alpha: 0.5,
   knots: [0, 1, 2, 3, 4],
+};
+
+export const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false };
+
+export const DEFAULT_VIEW: ViewState = {
   selectedPoint: null,
   selectedInterval: null,
   panels: ['points', 'coefficients', 'matrix'],
   step: { stage: 1, index: 0 },
-  overlays: { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false },
-  exercise: null,
+  overlays: NO_OVERLAYS,
   present: false,
   formsUbar: DEFAULT_FORMS_UBAR,
 };
 
-/** Whether `state`'s slopes come from the tridiagonal system (the C2 family: natural, clamped, not-a-knot). */
-export function solvesSystem(state: EditorState): boolean {
-  return state.family === 'natural';
+export const DEFAULT_STATE: EditorState = { curve: DEFAULT_CURVE, view: DEFAULT_VIEW, exercise: null };
+
+/** `state` with `curve` as its curve: `state` itself when `curve` is its own (no change, no solve, no undo step). */
+export function withCurve(state: EditorState, curve: CurveState): EditorState {
+  return curve === state.curve ? state : { ...state, curve };
 }
 
-/** The core method for a state: a family, and for the natural family its end condition. */
-export function methodOf(state: Pick<EditorState, 'family' | 'end'>): Method {
-  return state.family === 'natural' ? state.end : state.family;
+/** `state` with `view` as its view: `state` itself when `view` is its own. */
+export function withView(state: EditorState, view: ViewState): EditorState {
+  return view === state.view ? state : { ...state, view };
+}
+
+/** `state` with some of its curve's settings changed: `state` itself when each is the value it has. */
+export function editCurve(state: EditorState, change: Partial<CurveState>): EditorState {
+  return withCurve(state, sameOr(state.curve, { ...state.curve, ...change }));
+}
+
+/** `state` with some of its view's settings changed: `state` itself when each is the value it has. */
+export function editView(state: EditorState, change: Partial<ViewState>): EditorState {
+  return withView(state, sameOr(state.view, { ...state.view, ...change }));
+}
+
+/** `next`, or `previous` itself when every field of `next` is `previous`'s (the same values by identity). */
+export function sameOr<T extends object>(previous: T, next: T): T {
+  const keys = Object.keys(next) as (keyof T)[];
+  const same = keys.length === Object.keys(previous).length && keys.every((key) => previous[key] === next[key]);
+  return same ? previous : next;
+}
+
+/** Whether `curve`'s slopes come from the tridiagonal system (the C2 family: natural, clamped, not-a-knot). */
+export function solvesSystem(curve: CurveState): boolean {
+  return curve.family === 'natural';
+}
+
+/** The core method for a curve: a family, and for the natural family its end condition. */
+export function methodOf(curve: Pick<CurveState, 'family' | 'end'>): Method {
+  return methodOfFamily(curve.family, curve.end);
 }
 
 /**
- * The state of compare's second curve: the same points and parameters, another method or
- * parametrization; null when compare is off or is the B-spline (which no state's solve makes).
+ * Compare's second curve: the same points and parameters, another method or parametrization; null
+ * when compare is off or is the B-spline (which no curve's solve makes).
  */
-export function comparedState(state: EditorState): EditorState | null {
-  const compare = state.overlays.compare;
+export function comparedCurve(curve: CurveState, compare: Overlays['compare']): CurveState | null {
   return compare === null || isBSplineCompare(compare)
     ? null
-    : { ...state, family: compare.family, end: compare.end, parametrization: compare.parametrization };
+    : { ...curve, family: compare.family, end: compare.end, parametrization: compare.parametrization };
 }
 
-/** The core's input for a state: the one translation from editor state to solve(). */
-export function toSplineInput(state: EditorState): SplineInput {
-  const asFunction = state.mode === 'function';
+/** The core's input for a curve: the one translation from editor state to solve(). */
+export function toSplineInput(curve: CurveState): SplineInput {
+  const asFunction = curve.mode === 'function';
   return {
-    points: state.points,
-    closed: state.closed,
-    parametrization: asFunction ? undefined : state.parametrization,
-    alpha: state.alpha,
-    knots: state.parametrization === 'custom' && !asFunction ? state.knots : undefined,
-    method: methodOf(state),
-    tension: state.tension,
-    endSlopes: state.endSlopes,
-    continuity: state.continuity,
-    bias: state.bias,
-    knotShapes: state.knotShapes.slice(0, state.points.length),
-    mode: state.mode,
+    points: curve.points,
+    closed: curve.closed,
+    parametrization: asFunction ? undefined : curve.parametrization,
+    alpha: curve.alpha,
+    knots: curve.parametrization === 'custom' && !asFunction ? curve.knots : undefined,
+    method: methodOf(curve),
+    tension: curve.tension,
+    endSlopes: curve.endSlopes,
+    continuity: curve.continuity,
+    bias: curve.bias,
+    knotShapes: curve.knotShapes.slice(0, curve.points.length),
+    mode: curve.mode,
   };
 }

@@ -1,8 +1,11 @@
 /**
  * The editor's store: the current state, its undo and redo stacks, and the listeners.
- * Each instance of the app owns one store; nothing here is global.
+ * Each instance of the app owns one store; nothing here is global. Every change (an update, an
+ * undo, a redo) passes the one guard. An undo or redo restores the curve and the view of its step
+ * but keeps the exercise as it is: an exercise's progress is not in the undo history of the
+ * curve, so that no undo gives back an attempt (restoredState).
  */
-import type { EditorState } from './state';
+import { type EditorState, sameOr } from './state';
 
 export type Listener = (state: EditorState) => void;
 
@@ -57,10 +60,9 @@ export class Store {
     return this.#stepCount;
   }
 
-  /** Replaces the state with `edit(state)` and notifies the listeners. */
+  /** Replaces the state with `edit(state)` (as the guard allows it) and notifies the listeners. */
   update(edit: (state: EditorState) => EditorState, options: UpdateOptions = {}): void {
-    const asked = edit(this.#state);
-    const next = this.#guard === null ? asked : this.#guard(this.#state, asked);
+    const next = this.#guarded(edit(this.#state));
     if (next === this.#state) return;
     if (options.history !== false) {
       const merge = options.coalesce !== undefined && options.coalesce === this.#coalesceKey;
@@ -80,20 +82,32 @@ export class Store {
     this.#coalesceKey = null;
   }
 
+  /** Goes back one undo step, as far as the guard allows it (nothing when it allows nothing). */
   undo(): void {
-    const previous = this.#undo.pop();
-    if (previous === undefined) return;
-    this.#redo.push(this.#state);
-    this.#coalesceKey = null;
-    this.#set(previous);
+    this.#travel(this.#undo, this.#redo);
   }
 
+  /** Goes forward one undone step, as far as the guard allows it. */
   redo(): void {
-    const next = this.#redo.pop();
-    if (next === undefined) return;
-    this.#undo.push(this.#state);
+    this.#travel(this.#redo, this.#undo);
+  }
+
+  /** Moves from the top of `from` to the state it restores, keeping the current one on `to`. */
+  #travel(from: EditorState[], to: EditorState[]): void {
+    const step = from.at(-1);
+    if (step === undefined) return;
+    const next = this.#guarded(restoredState(step, this.#state));
+    if (next === this.#state) return;
+    from.pop();
+    to.push(this.#state);
     this.#coalesceKey = null;
     this.#set(next);
+  }
+
+  /** `asked` as the guard allows it after the current state; the current state itself when it allows no change. */
+  #guarded(asked: EditorState): EditorState {
+    const next = this.#guard === null ? asked : this.#guard(this.#state, asked);
+    return sameOr(this.#state, next);
   }
 
   /** Calls `listener` after every change; returns the function that unsubscribes it. */
@@ -106,4 +120,12 @@ export class Store {
     this.#state = state;
     for (const listener of this.#listeners) listener(state);
   }
+}
+
+/**
+ * The state an undo or redo step `step` restores from `current`: the step's curve and view, and
+ * the current exercise with its progress (attempts spent stay spent).
+ */
+export function restoredState(step: EditorState, current: EditorState): EditorState {
+  return step.exercise === current.exercise ? step : { ...step, exercise: current.exercise };
 }

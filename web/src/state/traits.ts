@@ -71,20 +71,20 @@ export const TRAIT_NAMES: readonly TraitName[] = CURVE_SETTINGS.map(traitName);
  */
 export function traitsOf(state: EditorState): CurveTraits {
   return {
-    points: state.points,
-    method: state.family,
-    end: state.end,
-    end_slopes: state.endSlopes,
-    tension: state.tension,
-    parametrization: state.parametrization,
-    alpha: state.alpha,
-    knots: state.parametrization === 'custom' ? state.knots : [],
-    closed: state.closed,
-    panels: state.panels,
-    mode: state.mode,
-    continuity: state.continuity,
-    bias: state.bias,
-    knot_shapes: state.knotShapes.flatMap((shape, knot) =>
+    points: state.curve.points,
+    method: state.curve.family,
+    end: state.curve.end,
+    end_slopes: state.curve.endSlopes,
+    tension: state.curve.tension,
+    parametrization: state.curve.parametrization,
+    alpha: state.curve.alpha,
+    knots: state.curve.parametrization === 'custom' ? state.curve.knots : [],
+    closed: state.curve.closed,
+    panels: state.view.panels,
+    mode: state.curve.mode,
+    continuity: state.curve.continuity,
+    bias: state.curve.bias,
+    knot_shapes: state.curve.knotShapes.flatMap((shape, knot) =>
       shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias] as const],
     ),
   };

@@ -46,22 +46,25 @@ import {
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from '../core/limits';
+import { END_CONDITIONS, FAMILIES } from '../core/methods';
 import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
 import {
   ALL_PANELS,
   BSPLINE_COMPARE,
-  type CurveFamily,
+  type CurveState,
+  DEFAULT_CURVE,
   DEFAULT_FORMS_UBAR,
   DEFAULT_STATE,
   type EditorState,
-  type EndCondition,
   isBSplineCompare,
   MAX_POINTS,
   type Overlays,
   type PanelName,
   PIPELINE_STEPS,
+  sameOr,
+  type ViewState,
 } from './state';
 
 /** The format this module writes. */
@@ -116,10 +119,11 @@ export const SETTING_NAMES = [
 export type SettingName = (typeof SETTING_NAMES)[number];
 
 /**
- * Which setting carries each field of the state. Adding a field to EditorState fails to compile
- * here until the codec carries it (and the unit tests check that each is written).
+ * Which setting carries each field of the state's parts (the exercise is one). Adding a field to
+ * CurveState or ViewState fails to compile here until the codec carries it (and the unit tests
+ * check that each is written).
  */
-export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
+export const SETTING_OF_FIELD: Record<keyof CurveState | keyof ViewState | 'exercise', SettingName> = {
   points: 'points',
   family: 'method',
   end: 'end',
@@ -153,9 +157,7 @@ const OVERLAY_FLAGS = {
 
 type OverlayFlagName = keyof typeof OVERLAY_FLAGS;
 
-export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural', 'kochanek-bartels', 'monotone', 'akima'];
 export const CURVE_MODES: readonly CurveMode[] = ['curve', 'function'];
-export const END_CONDITIONS: readonly EndCondition[] = ['natural', 'clamped', 'not-a-knot'];
 export const PARAMETRIZATIONS: readonly Parametrization[] = ['uniform', 'chordal', 'centripetal', 'custom'];
 
 /** The result of decoding: a complete state, or why there is none. */
@@ -190,34 +192,34 @@ const CHECK_DIGITS = 8;
  */
 export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
   // "Which one made this curve": the settings are the answer. The seed reproduces the curve.
-  if (state.exercise?.kind === 'which-curve') return exerciseOnly(state.exercise, state.present);
+  if (state.exercise?.kind === 'which-curve') return exerciseOnly(state.exercise, state.view.present);
   const settings: Setting[] = [
-    ['points', formatPairs(state.points, pointSeparator)],
-    ['method', state.family],
-    ['end', state.end],
-    ['end-slopes', formatPairs(state.endSlopes, pointSeparator)],
-    ['tension', formatExact(state.tension)],
-    ['parametrization', state.parametrization],
-    ['alpha', formatExact(state.alpha)],
+    ['points', formatPairs(state.curve.points, pointSeparator)],
+    ['method', state.curve.family],
+    ['end', state.curve.end],
+    ['end-slopes', formatPairs(state.curve.endSlopes, pointSeparator)],
+    ['tension', formatExact(state.curve.tension)],
+    ['parametrization', state.curve.parametrization],
+    ['alpha', formatExact(state.curve.alpha)],
   ];
-  if (state.parametrization === 'custom') settings.push(['knots', state.knots.map(formatExact).join(',')]);
-  settings.push(['closed', String(state.closed)], ['panels', state.panels.join(',')], ['step', formatStep(state.step)]);
-  if (state.selectedPoint !== null) settings.push(['selected-point', String(state.selectedPoint)]);
-  if (state.selectedInterval !== null) settings.push(['selected-interval', String(state.selectedInterval)]);
-  const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.overlays[OVERLAY_FLAGS[name]]);
+  if (state.curve.parametrization === 'custom') settings.push(['knots', state.curve.knots.map(formatExact).join(',')]);
+  settings.push(['closed', String(state.curve.closed)], ['panels', state.view.panels.join(',')], ['step', formatStep(state.view.step)]);
+  if (state.view.selectedPoint !== null) settings.push(['selected-point', String(state.view.selectedPoint)]);
+  if (state.view.selectedInterval !== null) settings.push(['selected-interval', String(state.view.selectedInterval)]);
+  const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.view.overlays[OVERLAY_FLAGS[name]]);
   settings.push(['overlays', flags.join(',')]);
-  const { compare } = state.overlays;
+  const { compare } = state.view.overlays;
   if (compare !== null) settings.push(['compare', formatCompare(compare)]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
-  if (state.present) settings.push(['present', 'true']);
+  if (state.view.present) settings.push(['present', 'true']);
   // The family of issue 15, written only where it differs from the defaults, so that the links of
   // the course's three methods stay as they were.
-  if (state.mode !== DEFAULT_STATE.mode) settings.push(['mode', state.mode]);
-  if (state.continuity !== DEFAULT_STATE.continuity) settings.push(['continuity', formatExact(state.continuity)]);
-  if (state.bias !== DEFAULT_STATE.bias) settings.push(['bias', formatExact(state.bias)]);
-  const shapes = formatKnotShapes(state.knotShapes, pointSeparator);
+  if (state.curve.mode !== DEFAULT_CURVE.mode) settings.push(['mode', state.curve.mode]);
+  if (state.curve.continuity !== DEFAULT_CURVE.continuity) settings.push(['continuity', formatExact(state.curve.continuity)]);
+  if (state.curve.bias !== DEFAULT_CURVE.bias) settings.push(['bias', formatExact(state.curve.bias)]);
+  const shapes = formatKnotShapes(state.curve.knotShapes, pointSeparator);
   if (shapes !== '') settings.push(['knot-shapes', shapes]);
-  if (state.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.formsUbar)]);
+  if (state.view.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.view.formsUbar)]);
   return settings;
 }
 
@@ -229,7 +231,7 @@ function exerciseOnly(exercise: ExerciseState, present: boolean): Setting[] {
 }
 
 /** The knots' own shapes as "i,t,c,b" for each knot that has one, e.g. "1,0.5,0,0;3,0,-1,0.25". */
-function formatKnotShapes(shapes: EditorState['knotShapes'], separator: PointSeparator): string {
+function formatKnotShapes(shapes: CurveState['knotShapes'], separator: PointSeparator): string {
   return shapes
     .flatMap((shape, knot) => (shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias].map(formatExact).join(',')]))
     .join(separator);
@@ -266,7 +268,7 @@ export function formatExercise(exercise: Pick<ExerciseState, 'kind' | 'seed' | '
   return (exercise.at === undefined || exercise.at === null ? parts : [...parts, exercise.at]).join(',');
 }
 
-function formatStep(step: EditorState['step']): string {
+function formatStep(step: ViewState['step']): string {
   const parts = [String(step.stage), String(step.index)];
   if (step.ubar !== undefined) parts.push(formatExact(step.ubar));
   return parts.join(',');
@@ -368,18 +370,23 @@ function settingError(key: MessageKey, name: SettingName, params: MessageParams 
   return new SettingError(message(key, { name: `"${name}"`, ...params }));
 }
 
+/**
+ * `base` with the settings `given` applied; a part none of whose fields changes is `base`'s own
+ * object (so that a link or an attribute that changes only the view costs no solve).
+ */
 function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorState): EditorState {
   const read = <T>(name: SettingName, parse: (text: string, name: SettingName) => T, fallback: T): T => {
     const text = given.get(name);
     return text === undefined ? fallback : parse(text, name);
   };
-  const points = read('points', parsePoints, base.points);
-  const closed = read('closed', parseBoolean, base.closed);
-  const parametrization = read('parametrization', (text, name) => parseEnum(text, name, PARAMETRIZATIONS), base.parametrization);
+  const was = base.curve;
+  const points = read('points', parsePoints, was.points);
+  const closed = read('closed', parseBoolean, was.closed);
+  const parametrization = read('parametrization', (text, name) => parseEnum(text, name, PARAMETRIZATIONS), was.parametrization);
   const knotCount = closed ? points.length + 1 : points.length;
   const intervalCount = closed ? points.length : Math.max(points.length - 1, 0);
 
-  let knots = read('knots', parseNumberList, base.knots);
+  let knots = read('knots', parseNumberList, was.knots);
   if (knots.length !== knotCount) {
     if (given.has('knots') || parametrization === 'custom') {
       const shape = message(closed ? 'url.shape.closed' : 'url.shape.open', { count: points.length });
@@ -387,43 +394,47 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     }
     knots = Array.from({ length: knotCount }, (_, i) => i);
   }
+  const curve: CurveState = {
+    points,
+    closed,
+    family: read('method', (text, name) => parseEnum(text, name, FAMILIES), was.family),
+    tension: read('tension', (text, name) => parseUnitInterval(text, name, TENSION_SUBJECT), was.tension),
+    end: read('end', (text, name) => parseEnum(text, name, END_CONDITIONS), was.end),
+    endSlopes: read('end-slopes', parseEndSlopes, was.endSlopes),
+    parametrization,
+    alpha: read('alpha', (text, name) => parseUnitInterval(text, name, ALPHA_SUBJECT), was.alpha),
+    knots,
+    mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), was.mode),
+    continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), was.continuity),
+    bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), was.bias),
+    knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), was.knotShapes),
+  };
 
-  const selectedPoint = readSelection(given, 'selected-point', base.selectedPoint, points.length);
-  const selectedInterval = readSelection(given, 'selected-interval', base.selectedInterval, intervalCount);
-
+  const view = base.view;
   const compareText = given.get('compare');
   const flags = read('overlays', parseOverlayFlags, null);
   const overlays: Overlays = {
-    comb: flags === null ? base.overlays.comb : flags.has('comb'),
-    locality: flags === null ? base.overlays.locality : flags.has('locality'),
-    slopeInspector: flags === null ? base.overlays.slopeInspector : flags.has('slope-inspector'),
-    arcLength: flags === null ? base.overlays.arcLength : flags.has('arc-length'),
-    compare: compareText === undefined ? base.overlays.compare : parseCompare(compareText),
+    comb: flags === null ? view.overlays.comb : flags.has('comb'),
+    locality: flags === null ? view.overlays.locality : flags.has('locality'),
+    slopeInspector: flags === null ? view.overlays.slopeInspector : flags.has('slope-inspector'),
+    arcLength: flags === null ? view.overlays.arcLength : flags.has('arc-length'),
+    compare: compareText === undefined ? view.overlays.compare : parseCompare(compareText),
+  };
+  const nextView: ViewState = {
+    selectedPoint: readSelection(given, 'selected-point', view.selectedPoint, points.length),
+    selectedInterval: readSelection(given, 'selected-interval', view.selectedInterval, intervalCount),
+    panels: read('panels', parsePanels, view.panels),
+    step: read('step', parseStep, view.step),
+    overlays: sameOr(view.overlays, overlays),
+    present: read('present', parseBoolean, view.present),
+    formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), view.formsUbar),
   };
 
-  return {
-    points,
-    closed,
-    family: read('method', (text, name) => parseEnum(text, name, FAMILIES), base.family),
-    tension: read('tension', (text, name) => parseUnitInterval(text, name, TENSION_SUBJECT), base.tension),
-    end: read('end', (text, name) => parseEnum(text, name, END_CONDITIONS), base.end),
-    endSlopes: read('end-slopes', parseEndSlopes, base.endSlopes),
-    parametrization,
-    alpha: read('alpha', (text, name) => parseUnitInterval(text, name, ALPHA_SUBJECT), base.alpha),
-    knots,
-    selectedPoint,
-    selectedInterval,
-    panels: read('panels', parsePanels, base.panels),
-    step: read('step', parseStep, base.step),
-    overlays,
+  return sameOr(base, {
+    curve: sameOr(was, curve),
+    view: sameOr(view, nextView),
     exercise: read('exercise', parseExercise, base.exercise),
-    present: read('present', parseBoolean, base.present),
-    mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), base.mode),
-    continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), base.continuity),
-    bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), base.bias),
-    knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
-    formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
-  };
+  });
 }
 
 /** A number from -1 to 1: a continuity or bias, which `subject` names for the shared sentence. */
@@ -602,7 +613,7 @@ function parseExercise(text: string, name: SettingName): ExerciseState {
 }
 
 /** "stage", "stage,index" or "stage,index,ū": stage 1..PIPELINE_STEPS, index 0.., ū in [0, 1]. */
-function parseStep(text: string, name: SettingName): EditorState['step'] {
+function parseStep(text: string, name: SettingName): ViewState['step'] {
   const parts = text.trim().split(',');
   const [stageText = '', indexText = '0', ubarText] = parts;
   if (parts.length > 3 || !INDEX.test(stageText) || !INDEX.test(indexText)) {

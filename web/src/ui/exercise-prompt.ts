@@ -50,25 +50,28 @@ export function promptOf(t: Translator, target: ExerciseTarget, state: EditorSta
 
 /** A knot exercise's parametrization: "chordal", or "centripetal (α = 0.5)". */
 function parametrizationWords(t: Translator, state: EditorState): string {
-  return state.parametrization === 'centripetal'
-    ? t('exercise.curve.centripetal', { alpha: formatNumber(state.alpha) })
-    : t(PARAMETRIZATION_NAMES[state.parametrization]);
+  return state.curve.parametrization === 'centripetal'
+    ? t('exercise.curve.centripetal', { alpha: formatNumber(state.curve.alpha) })
+    : t(PARAMETRIZATION_NAMES[state.curve.parametrization]);
 }
 
 /** The curve in words: shape, method (with c), knots and, when clamped, the end slopes. */
 function curveWords(t: Translator, state: EditorState): string {
   // A closed C² spline is periodic: it has no end condition.
-  const method = state.closed && state.family === 'natural' ? t('exercise.curve.periodic') : methodName(t, state.family, state.end);
-  const tension = state.family === 'cardinal' ? t('exercise.curve.tension', { tension: formatNumber(state.tension) }) : '';
+  const method =
+    state.curve.closed && state.curve.family === 'natural'
+      ? t('exercise.curve.periodic')
+      : methodName(t, state.curve.family, state.curve.end);
+  const tension = state.curve.family === 'cardinal' ? t('exercise.curve.tension', { tension: formatNumber(state.curve.tension) }) : '';
   const knots =
-    state.parametrization === 'centripetal'
-      ? t('exercise.curve.centripetalKnots', { alpha: formatNumber(state.alpha) })
-      : t(KNOTS_NAMES[state.parametrization]);
+    state.curve.parametrization === 'centripetal'
+      ? t('exercise.curve.centripetalKnots', { alpha: formatNumber(state.curve.alpha) })
+      : t(KNOTS_NAMES[state.curve.parametrization]);
   const clamped =
-    methodOf(state) === 'clamped' && !state.closed
-      ? t('exercise.curve.endSlopes', { start: slopePair(state.endSlopes[0]), end: slopePair(state.endSlopes[1]) })
+    methodOf(state.curve) === 'clamped' && !state.curve.closed
+      ? t('exercise.curve.endSlopes', { start: slopePair(state.curve.endSlopes[0]), end: slopePair(state.curve.endSlopes[1]) })
       : '';
-  const shape = t(state.closed ? 'exercise.curve.closed' : 'exercise.curve.open');
+  const shape = t(state.curve.closed ? 'exercise.curve.closed' : 'exercise.curve.open');
   return t('exercise.curve', { shape, method, tension, knots, clamped });
 }
 

@@ -3,20 +3,14 @@
  * and the short names running text and the overlays' labels use, as keys of the message
  * catalogue (web/src/messages), which gives each its words in each language.
  */
+import { byFamily } from '../core/methods';
 import type { CurveMode, Parametrization } from '../core/types';
 import type { MessageKey, Translator } from '../messages';
 import type { CurveFamily, EndCondition } from '../state/state';
 import { subscriptDigits } from './tex';
 
-/** The method menu's labels. */
-export const FAMILY_LABELS: Readonly<Record<CurveFamily, MessageKey>> = {
-  'finite-difference': 'names.familyLabel.finite-difference',
-  cardinal: 'names.familyLabel.cardinal',
-  natural: 'names.familyLabel.natural',
-  'kochanek-bartels': 'names.familyLabel.kochanek-bartels',
-  monotone: 'names.familyLabel.monotone',
-  akima: 'names.familyLabel.akima',
-};
+/** The method menu's labels, from the method registry. */
+export const FAMILY_LABELS: Readonly<Record<CurveFamily, MessageKey>> = byFamily((row) => row.names.label);
 
 /** The mode menu's labels. */
 export const MODE_LABELS: Readonly<Record<CurveMode, MessageKey>> = {
@@ -39,25 +33,11 @@ export const PARAMETRIZATION_LABELS: Readonly<Record<Parametrization, MessageKey
   custom: 'names.parametrizationLabel.custom',
 };
 
-/** Short names in running text. */
-export const FAMILY_NAMES: Readonly<Record<CurveFamily, MessageKey>> = {
-  'finite-difference': 'names.family.finite-difference',
-  cardinal: 'names.family.cardinal',
-  natural: 'names.family.natural',
-  'kochanek-bartels': 'names.family.kochanek-bartels',
-  monotone: 'names.family.monotone',
-  akima: 'names.family.akima',
-};
+/** Short names in running text, from the method registry. */
+export const FAMILY_NAMES: Readonly<Record<CurveFamily, MessageKey>> = byFamily((row) => row.names.name);
 
-/** The families at the start of a sentence: "Finite differences: ...", "Cardinal spline: ...". */
-export const FAMILY_TITLES: Readonly<Record<CurveFamily, MessageKey>> = {
-  'finite-difference': 'names.familyTitle.finite-difference',
-  cardinal: 'names.familyTitle.cardinal',
-  natural: 'names.familyTitle.natural',
-  'kochanek-bartels': 'names.familyTitle.kochanek-bartels',
-  monotone: 'names.familyTitle.monotone',
-  akima: 'names.familyTitle.akima',
-};
+/** The families at the start of a sentence: "Finite differences: ...", "Cardinal spline: ...", from the method registry. */
+export const FAMILY_TITLES: Readonly<Record<CurveFamily, MessageKey>> = byFamily((row) => row.names.title);
 
 /** The C² splines by their end condition, in running text: "natural spline", "not-a-knot spline". */
 export const SPLINE_NAMES: Readonly<Record<EndCondition, MessageKey>> = {

@@ -56,15 +56,15 @@ export interface EndSlopeHandles {
 const BEZIER_THIRD = 1 / 3;
 
 export function endSlopeHandles(state: EditorState, solution: Solution, stale: boolean): EndSlopeHandles | null {
-  if (stale || state.closed || state.family !== 'natural' || state.end !== 'clamped') return null;
+  if (stale || state.curve.closed || state.curve.family !== 'natural' || state.curve.end !== 'clamped') return null;
   const n = solution.pointCount;
   const knots = solution.knots;
   if (n < 2 || knots.length < n) return null;
   const firstScale = ((knots[1] as number) - (knots[0] as number)) * BEZIER_THIRD;
   const lastScale = ((knots[n - 1] as number) - (knots[n - 2] as number)) * BEZIER_THIRD;
-  const first = state.points[0] as Vec2;
-  const last = state.points[n - 1] as Vec2;
-  const [s0, s1] = state.endSlopes;
+  const first = state.curve.points[0] as Vec2;
+  const last = state.curve.points[n - 1] as Vec2;
+  const [s0, s1] = state.curve.endSlopes;
   return {
     anchors: [first, last],
     tips: [

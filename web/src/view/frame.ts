@@ -6,7 +6,7 @@
  */
 import type { Solution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
-import type { EditorState } from '../state/state';
+import type { CurveState, EditorState } from '../state/state';
 import type { Store } from '../state/store';
 
 /** A knot (control point) or an interval, hovered or selected in any view. */
@@ -19,14 +19,14 @@ export interface Frame {
    * when no state has been solved yet, NO_CURVE: no points, no numbers.
    */
   readonly solution: Solution;
-  /** The state that `solution` was computed from (equals `state` unless `stale`). */
-  readonly solvedState: EditorState;
+  /** The curve that `solution` was computed from (`state.curve` unless `stale`). */
+  readonly solvedCurve: CurveState;
   readonly stale: boolean;
   /** False while no state has been solved yet: `solution` is then NO_CURVE, the last valid curve of nothing. */
   readonly hasValidCurve: boolean;
   /** Why `state` could not be solved, if it could not. */
   readonly error: SplineError | null;
-  /** The second curve of compare (state.overlays.compare), or null when compare is off. */
+  /** The second curve of compare (state.view.overlays.compare), or null when compare is off. */
   readonly compare: ComparedCurve | null;
   /** What the pointer is over in any view (transient, not part of the state). */
   readonly hover: Target | null;
@@ -110,7 +110,7 @@ export interface ViewContext {
   readonly curveDescriptionId: string;
   /** Sets (or clears) the hover target shared by all views; causes a re-render, not a solve. */
   setHover(target: Target | null): void;
-  /** Asks for a frame with a new solve: for a view whose needsSystem() changed without a state change. */
+  /** Asks for a frame that asks needsSystem() again: for a view whose answer changed without a state change (it solves if the system is now needed). */
   solveAgain(): void;
 }
 

@@ -1,6 +1,6 @@
 /**
  * What every side panel shares: a <section> with a heading that opens and closes it (the panel
- * is open when its name is in state.panels), and the note shown while the numbers are stale.
+ * is open when its name is in state.view.panels), and the note shown while the numbers are stale.
  *
  * A panel renders a frame only while it is open and on screen or near it: closed, or scrolled
  * far out of view (an IntersectionObserver watches), it keeps nothing but the latest frame, which
@@ -87,7 +87,7 @@ export class PanelShell {
     // ("make it so" has no number to give away: its panels stay).
     const withheld = exerciseWithholdsNumbers(frame.state.exercise);
     this.section.hidden = withheld;
-    const open = !withheld && frame.state.panels.includes(this.#name);
+    const open = !withheld && frame.state.view.panels.includes(this.#name);
     if (open !== this.#open) {
       this.#open = open;
       this.body.hidden = !open;

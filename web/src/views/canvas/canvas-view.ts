@@ -236,7 +236,7 @@ class CanvasView implements View {
       this.#showedAll === true &&
       !this.#showsAll(frame);
     this.#frame = frame;
-    const scale = frame.state.present ? PRESENTATION_SCALE : 1;
+    const scale = frame.state.view.present ? PRESENTATION_SCALE : 1;
     if (scale !== this.#scale) {
       this.#scale = scale;
       this.#applySize();
@@ -289,7 +289,7 @@ class CanvasView implements View {
    * curve within reach of it (withinReach; the Bézier control points hold the curve).
    */
   #contentBounds(frame: Frame): Bounds | null {
-    const points = boundsOf(frame.state.points.flat());
+    const points = boundsOf(frame.state.curve.points.flat());
     if (frame.stale) return points;
     const handles = this.#endSlopeHandles(frame);
     const placed = handles === null ? points : boundsOf(handles.tips.flat(), points);
@@ -364,14 +364,14 @@ class CanvasView implements View {
 
   /** Tells screen readers which point is selected and where (only when that changes). */
   #announce(frame: Frame): void {
-    const index = frame.state.selectedPoint;
-    const point = index === null ? undefined : frame.state.points[index];
+    const index = frame.state.view.selectedPoint;
+    const point = index === null ? undefined : frame.state.curve.points[index];
     const text =
       index === null || point === undefined
         ? ''
         : this.#context.t('canvas.selected', {
             point: pointLabel(index),
-            count: frame.state.points.length,
+            count: frame.state.curve.points.length,
             x: formatNumber(point[0]),
             y: formatNumber(point[1]),
           });
@@ -433,7 +433,7 @@ class CanvasView implements View {
     const [sx, sy] = position;
     const endSlope = hitEndSlope(this.#endSlopeHandles(frame), this.#transform, sx, sy, radius);
     if (endSlope !== null) return { target: null, endSlope, ubar: 0 };
-    const point = hitPoint(frame.state.points, this.#transform, sx, sy, radius);
+    const point = hitPoint(frame.state.curve.points, this.#transform, sx, sy, radius);
     if (point !== null) return { target: { kind: 'point', index: point }, endSlope: null, ubar: 0 };
     const curve = frame.stale ? null : hitCurve(frame.solution.bezier, this.#transform, sx, sy, radius);
     if (curve !== null) return { target: { kind: 'interval', index: curve.interval }, endSlope: null, ubar: curve.ubar };
@@ -462,7 +462,7 @@ class CanvasView implements View {
       this.#gesture = { kind: 'end-slope', end: hit.endSlope, start: position, moved: false, coalesce };
     } else if (hit.target?.kind === 'point') {
       const index = hit.target.index;
-      const point = this.#frame?.state.points[index] as Vec2;
+      const point = this.#frame?.state.curve.points[index] as Vec2;
       const [wx, wy] = this.#transform.toWorld(...position);
       this.#gesture = { kind: 'point', index, offset: [point[0] - wx, point[1] - wy], start: position, moved: false, coalesce };
       this.#select(index);
@@ -637,7 +637,8 @@ class CanvasView implements View {
   readonly #onKeyDown = (event: KeyboardEvent): void => {
     const store = this.#context.store;
     const state = store.state;
-    const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
+    const selected =
+      state.view.selectedPoint !== null && state.view.selectedPoint < state.curve.points.length ? state.view.selectedPoint : null;
     const command = event.ctrlKey || event.metaKey;
     if (command && !event.altKey && (event.key === 'z' || event.key === 'Z' || event.key === 'y' || event.key === 'Y')) {
       event.preventDefault();
@@ -656,7 +657,7 @@ class CanvasView implements View {
         return;
       }
       const step = niceStep((event.shiftKey ? FINE_STEP_PX : ARROW_STEP_PX) / this.#transform.scale);
-      const [x, y] = state.points[selected] as Vec2;
+      const [x, y] = state.curve.points[selected] as Vec2;
       const moved: Vec2 = [roundToStepDecimals(x + direction[0] * step, step), roundToStepDecimals(y + direction[1] * step, step)];
       const coalesce = this.#keyboardMove ?? `canvas-keys-${++this.#gestureCount}`;
       this.#keyboardMove = coalesce;
@@ -666,7 +667,7 @@ class CanvasView implements View {
     const selectionStep = SELECTION_STEPS[event.key];
     if (selectionStep !== undefined) {
       event.preventDefault();
-      this.#select(steppedSelection(selected, state.points.length, selectionStep));
+      this.#select(steppedSelection(selected, state.curve.points.length, selectionStep));
       return;
     }
     switch (event.key) {
@@ -676,9 +677,9 @@ class CanvasView implements View {
         return;
       case 'Home':
       case 'End':
-        if (state.points.length === 0) return;
+        if (state.curve.points.length === 0) return;
         event.preventDefault();
-        this.#select(event.key === 'Home' ? 0 : state.points.length - 1);
+        this.#select(event.key === 'Home' ? 0 : state.curve.points.length - 1);
         return;
       case 'Delete':
       case 'Backspace':

@@ -92,7 +92,7 @@ export class SceneRenderer {
     this.#drawGridLayer(ctx, transform, options);
 
     const { solution, state, error } = frame;
-    const selectedInterval = frame.stale ? null : state.selectedInterval;
+    const selectedInterval = frame.stale ? null : state.view.selectedInterval;
     const hoveredInterval = frame.stale || frame.hover?.kind !== 'interval' ? null : frame.hover.index;
     if (hoveredInterval !== null && hoveredInterval !== selectedInterval) {
       strokeInterval(ctx, solution.bezier, hoveredInterval, transform, palette.hover, HOVER_HIGHLIGHT_WIDTH_PX);
@@ -109,12 +109,13 @@ export class SceneRenderer {
 
     options.drawLayers();
 
-    const visible = visiblePointCount(state.points, transform, width, height);
+    const visible = visiblePointCount(state.curve.points, transform, width, height);
     if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent);
     if (options.endSlopes !== null) drawEndSlopeHandles(ctx, options.endSlopes, transform, palette);
-    if (visible <= POINT_DETAIL_LIMIT) drawPoints(ctx, state.points, transform, width, height, this.#pointSpriteFor(palette, pixelRatio));
-    drawMarks(ctx, frame.hover, state.selectedPoint, error?.points ?? [], state.points, transform, palette);
-    if (visible <= LABEL_LIMIT) drawLabels(ctx, state.points, transform, width, height, palette);
+    if (visible <= POINT_DETAIL_LIMIT)
+      drawPoints(ctx, state.curve.points, transform, width, height, this.#pointSpriteFor(palette, pixelRatio));
+    drawMarks(ctx, frame.hover, state.view.selectedPoint, error?.points ?? [], state.curve.points, transform, palette);
+    if (visible <= LABEL_LIMIT) drawLabels(ctx, state.curve.points, transform, width, height, palette);
   }
 
   /**
@@ -392,7 +393,7 @@ function drawTangents(
   const { scale, offsetX, offsetY } = transform;
   const tips: number[] = [];
   ctx.beginPath();
-  forEachTangentHandle(frame.solution, frame.state.closed, (px, py, beforeX, beforeY, afterX, afterY) => {
+  forEachTangentHandle(frame.solution, frame.state.curve.closed, (px, py, beforeX, beforeY, afterX, afterY) => {
     if (!onScreen(px * scale + offsetX, offsetY - py * scale, width, height)) return;
     const bx = beforeX * scale + offsetX;
     const by = offsetY - beforeY * scale;

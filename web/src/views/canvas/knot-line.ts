@@ -150,7 +150,7 @@ class KnotLine implements View {
     this.#root.hidden = withheld;
     if (withheld) return;
     this.#frame = frame;
-    const selected = frame.state.selectedPoint;
+    const selected = frame.state.view.selectedPoint;
     if (selected !== this.#lastSelectedPoint) {
       this.#lastSelectedPoint = selected;
       if (selected !== null) this.#active = selected;
@@ -169,11 +169,11 @@ class KnotLine implements View {
 
   /** The knots shown: the state's custom knots, or the ones the core computed. */
   #knots(frame: Frame): ArrayLike<number> {
-    return this.#editable(frame) ? frame.state.knots : frame.solution.knots;
+    return this.#editable(frame) ? frame.state.curve.knots : frame.solution.knots;
   }
 
   #editable(frame: Frame): boolean {
-    return frame.state.parametrization === 'custom' && frame.state.mode !== 'function';
+    return frame.state.curve.parametrization === 'custom' && frame.state.curve.mode !== 'function';
   }
 
   #renderFields(): void {
@@ -186,14 +186,14 @@ class KnotLine implements View {
     const computed = t(
       frame.stale ? (frame.hasValidCurve ? 'knotLine.computedLastValid' : 'knotLine.computedNoneYet') : 'knotLine.computed',
       {
-        parametrization: t(PARAMETRIZATION_NAMES[frame.state.parametrization]),
+        parametrization: t(PARAMETRIZATION_NAMES[frame.state.curve.parametrization]),
       },
     );
     setText(
       this.#mode,
       editable
         ? t('knotLine.customMode')
-        : frame.state.mode === 'function'
+        : frame.state.curve.mode === 'function'
           ? t('knotLine.functionMode')
           : this.#context.locked
             ? computed
@@ -260,7 +260,7 @@ class KnotLine implements View {
     // The selected and hovered intervals [u_i, u_{i+1}] as bands.
     const bands: [number | null, string][] = [
       [frame.hover?.kind === 'interval' ? frame.hover.index : null, palette.hover],
-      [frame.state.selectedInterval, palette.selection],
+      [frame.state.view.selectedInterval, palette.selection],
     ];
     for (const [interval, colour] of bands) {
       if (interval === null) continue;
@@ -364,7 +364,7 @@ class KnotLine implements View {
       return;
     }
     this.#active = index;
-    const selectedPoint = index < frame.state.points.length ? index : null;
+    const selectedPoint = index < frame.state.curve.points.length ? index : null;
     this.#lastSelectedPoint = selectedPoint;
     this.#context.store.update((state) => selectPoint(state, selectedPoint), { history: false });
     this.#renderFields();
@@ -431,7 +431,7 @@ class KnotLine implements View {
       event.key === 'ArrowRight' || event.key === 'ArrowUp' ? 1 : event.key === 'ArrowLeft' || event.key === 'ArrowDown' ? -1 : 0;
     if (direction === 0) return;
     event.preventDefault();
-    const knots = frame.state.knots;
+    const knots = frame.state.curve.knots;
     const knot = knots[this.#active];
     if (knot === undefined) return;
     const step = this.#step(knots, event.shiftKey);

@@ -12,6 +12,7 @@
  * and shown even when locked, when its goal is reached by the tension.
  */
 
+import { type CurveFamily, END_CONDITIONS, FAMILIES, familyRow } from '../../core/methods';
 import type { MessageKey, Translator } from '../../messages';
 import { setClosed, useCustomKnots } from '../../state/curve-edits';
 import { editableSetting, exerciseHidesSettings, exerciseIsOpen } from '../../state/exercise';
@@ -19,7 +20,7 @@ import { setBias, setContinuity, setCurveMode } from '../../state/family-edits';
 import { deletePoint } from '../../state/point-edits';
 import { setAlpha, setEndCondition, setFamily, setParametrization, setPresenting, setTension } from '../../state/settings';
 import type { EditorState } from '../../state/state';
-import { CURVE_MODES, END_CONDITIONS, FAMILIES, PARAMETRIZATIONS } from '../../state/url';
+import { CURVE_MODES, PARAMETRIZATIONS } from '../../state/url';
 import { element, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { END_LABELS, FAMILY_LABELS, MODE_LABELS, PARAMETRIZATION_LABELS, pointLabel } from '../../ui/names';
@@ -32,8 +33,6 @@ const PARAMETRIZATION_CHOICES = PARAMETRIZATIONS.map(
   (parametrization) => [parametrization, PARAMETRIZATION_LABELS[parametrization]] as const,
 );
 const MODE_CHOICES = CURVE_MODES.map((mode) => [mode, MODE_LABELS[mode]] as const);
-/** The methods of a function y(x) only, offered in function mode. */
-const FUNCTION_ONLY_FAMILIES: readonly string[] = ['monotone', 'akima'];
 
 /** The tension presets of the course: c = 0 is Catmull-Rom, c = 1 gives zero slopes (the zigzag). */
 const CATMULL_ROM_TENSION = 0;
@@ -74,7 +73,7 @@ class Controls implements View {
   readonly #shapeGroup: HTMLElement;
   readonly #shapeSliders: readonly (readonly [HTMLInputElement, HTMLOutputElement, (state: EditorState) => number])[];
   readonly #undo: HTMLButtonElement;
-  /** Presentation mode on and off (state.present). */
+  /** Presentation mode on and off (state.view.present). */
   readonly #present: HTMLButtonElement;
   readonly #redo: HTMLButtonElement;
   readonly #delete: HTMLButtonElement;
@@ -153,9 +152,9 @@ class Controls implements View {
       const output = element('output', 'sl-control__value');
       return { label: labelled(label, input, output), slider: [input, output, get] as const };
     };
-    const shapeTension = slider(t('controls.shapeTension'), 0, TENSION_GESTURE, setTension, (state) => state.tension);
-    const continuity = slider(t('controls.continuity'), SIGNED_MIN, CONTINUITY_GESTURE, setContinuity, (state) => state.continuity);
-    const bias = slider(t('controls.bias'), SIGNED_MIN, BIAS_GESTURE, setBias, (state) => state.bias);
+    const shapeTension = slider(t('controls.shapeTension'), 0, TENSION_GESTURE, setTension, (state) => state.curve.tension);
+    const continuity = slider(t('controls.continuity'), SIGNED_MIN, CONTINUITY_GESTURE, setContinuity, (state) => state.curve.continuity);
+    const bias = slider(t('controls.bias'), SIGNED_MIN, BIAS_GESTURE, setBias, (state) => state.curve.bias);
     this.#shapeSliders = [shapeTension.slider, continuity.slider, bias.slider];
     this.#shapeGroup = group(
       'sl-control sl-control--tension',
@@ -171,11 +170,11 @@ class Controls implements View {
     this.#undo = actionButton(t('controls.undo'), t('controls.undoHint'), () => context.store.undo());
     this.#redo = actionButton(t('controls.redo'), t('controls.redoHint'), () => context.store.redo());
     this.#delete = actionButton(t('controls.deletePoint'), t('controls.deleteHint'), () => {
-      const selected = context.store.state.selectedPoint;
+      const selected = context.store.state.view.selectedPoint;
       if (selected !== null) this.#edit((state) => deletePoint(state, selected));
     });
     this.#present = actionButton(t('controls.present'), t('controls.presentHint'), () => {
-      const present = !context.store.state.present;
+      const present = !context.store.state.view.present;
       context.store.update((state) => setPresenting(state, present), { history: false });
     });
     this.#present.dataset.testid = 'present';
@@ -221,7 +220,8 @@ class Controls implements View {
     const store = this.#context.store;
     // The last valid curve's knots, when the current state cannot be solved (useCustomKnots checks their count).
     this.#computedKnots = frame.solution.knots;
-    const selected = state.selectedPoint !== null && state.selectedPoint < state.points.length ? state.selectedPoint : null;
+    const selected =
+      state.view.selectedPoint !== null && state.view.selectedPoint < state.curve.points.length ? state.view.selectedPoint : null;
     const shown = controlsShown(state, selected, store.canUndo, store.canRedo);
     if (shown.length === this.#shown.length && shown.every((value, k) => value === this.#shown[k])) return;
     this.#shown = shown;
@@ -232,31 +232,31 @@ class Controls implements View {
     for (const settingGroup of this.#settingGroups) show(settingGroup, open);
 
     if (!hidden) {
-      setValue(this.#family, state.family);
-      setValue(this.#end, state.end);
-      setValue(this.#parametrization, state.parametrization);
-      setValue(this.#tension, String(state.tension));
-      setText(this.#tensionValue, this.#context.t.number(formatNumber(state.tension)));
-      setValue(this.#alpha, String(state.alpha));
-      setText(this.#alphaValue, this.#context.t.number(formatNumber(state.alpha)));
-      if (this.#closed.checked !== state.closed) this.#closed.checked = state.closed;
-      setValue(this.#mode, state.mode);
+      setValue(this.#family, state.curve.family);
+      setValue(this.#end, state.curve.end);
+      setValue(this.#parametrization, state.curve.parametrization);
+      setValue(this.#tension, String(state.curve.tension));
+      setText(this.#tensionValue, this.#context.t.number(formatNumber(state.curve.tension)));
+      setValue(this.#alpha, String(state.curve.alpha));
+      setText(this.#alphaValue, this.#context.t.number(formatNumber(state.curve.alpha)));
+      if (this.#closed.checked !== state.curve.closed) this.#closed.checked = state.curve.closed;
+      setValue(this.#mode, state.curve.mode);
       for (const [input, output, get] of this.#shapeSliders) {
         setValue(input, String(get(state)));
         setText(output, this.#context.t.number(formatNumber(get(state))));
       }
     }
 
-    show(this.#tensionGroup, editable === 'tension' || (open && state.family === 'cardinal'));
-    show(this.#endGroup, open && state.family === 'natural' && !state.closed);
-    const asFunction = state.mode === 'function';
-    show(this.#alphaGroup, open && state.parametrization === 'centripetal' && !asFunction);
+    show(this.#tensionGroup, editable === 'tension' || (open && state.curve.family === 'cardinal'));
+    show(this.#endGroup, open && state.curve.family === 'natural' && !state.curve.closed);
+    const asFunction = state.curve.mode === 'function';
+    show(this.#alphaGroup, open && state.curve.parametrization === 'centripetal' && !asFunction);
     for (const functionHidden of this.#functionHidden) show(functionHidden, open && !asFunction);
     for (const option of this.#family.options) {
-      const offered = asFunction || !FUNCTION_ONLY_FAMILIES.includes(option.value);
+      const offered = asFunction || !familyRow(option.value as CurveFamily).functionsOnly;
       if (option.hidden === offered) option.hidden = !offered;
     }
-    show(this.#shapeGroup, open && state.family === 'kochanek-bartels');
+    show(this.#shapeGroup, open && state.curve.family === 'kochanek-bartels');
 
     const fixed = exerciseIsOpen(state.exercise);
     for (const control of [this.#family, this.#end, this.#parametrization, this.#alpha, this.#closed, this.#mode])
@@ -274,8 +274,8 @@ class Controls implements View {
       selected === null ? this.#context.t('controls.deletePoint') : this.#context.t('controls.deleteThis', { point: pointLabel(selected) }),
     );
     const { t } = this.#context;
-    setText(this.#present, t(state.present ? 'controls.leavePresentation' : 'controls.present'));
-    const title = t(state.present ? 'controls.leaveHint' : 'controls.presentHint');
+    setText(this.#present, t(state.view.present ? 'controls.leavePresentation' : 'controls.present'));
+    const title = t(state.view.present ? 'controls.leaveHint' : 'controls.presentHint');
     if (this.#present.title !== title) this.#present.title = title;
   }
 
@@ -294,17 +294,17 @@ class Controls implements View {
  */
 function controlsShown(state: EditorState, selected: number | null, canUndo: boolean, canRedo: boolean): readonly unknown[] {
   return [
-    state.family,
-    state.end,
-    state.parametrization,
-    state.tension,
-    state.alpha,
-    state.closed,
-    state.mode,
-    state.continuity,
-    state.bias,
+    state.curve.family,
+    state.curve.end,
+    state.curve.parametrization,
+    state.curve.tension,
+    state.curve.alpha,
+    state.curve.closed,
+    state.curve.mode,
+    state.curve.continuity,
+    state.curve.bias,
     state.exercise,
-    state.present,
+    state.view.present,
     selected,
     canUndo,
     canRedo,

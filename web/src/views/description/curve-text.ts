@@ -22,7 +22,7 @@ export interface CurveText {
   readonly tree: TreeNode;
 }
 
-/** What the description is made from: the state that was solved, its solution and its description. */
+/** What the description is made from: the state with the curve that was solved, its solution and its description. */
 export interface Described {
   readonly state: EditorState;
   readonly solution: Solution;
@@ -49,7 +49,7 @@ const KNOTS_WORDS: Readonly<Record<Parametrization, MessageKey>> = {
 /** The method and the knots of `state`, as the summary, the tree and the announcements name them (not while they are an exercise's answer). */
 export function methodWords(t: Translator, state: EditorState): { method: string; knots: string } {
   if (exerciseHidesSettings(state.exercise)) return { method: t('description.methodWithheld'), knots: t('description.knotsWithheld') };
-  return { method: methodName(t, state.family, state.end), knots: t(KNOTS_WORDS[state.parametrization]) };
+  return { method: methodName(t, state.curve.family, state.curve.end), knots: t(KNOTS_WORDS[state.curve.parametrization]) };
 }
 
 /** "a", "a and b", "a, b and c". */
@@ -116,11 +116,11 @@ export function summaryOf(t: Translator, { state, solution, description }: Descr
       ...methodWords(t, state),
       points: solution.pointCount,
       intervals,
-      shape: message(state.closed ? 'description.closed' : 'description.open'),
+      shape: message(state.curve.closed ? 'description.closed' : 'description.open'),
     }),
   ];
-  if (state.family === 'cardinal' && !exerciseHidesSettings(state.exercise))
-    parts.push(t('description.tension', { tension: spoken(state.tension) }));
+  if (state.curve.family === 'cardinal' && !exerciseHidesSettings(state.exercise))
+    parts.push(t('description.tension', { tension: spoken(state.curve.tension) }));
   const overshooting = overshootingIntervals(description);
   parts.push(
     overshooting.length > 0
@@ -145,10 +145,10 @@ export function overshootingIntervals(description: CurveDescription): number[] {
 }
 
 function knotNode(t: Translator, { state, solution, description }: Described, point: number): TreeNode {
-  const position = state.points[point] ?? [Number.NaN, Number.NaN];
+  const position = state.curve.points[point] ?? [Number.NaN, Number.NaN];
   const u = solution.knots[point] ?? Number.NaN;
   const joint = description.joints.find((candidate) => candidate.knot === point);
-  const open = !state.closed;
+  const open = !state.curve.closed;
   const where =
     joint !== undefined
       ? t('description.joint', { continuity: message(CONTINUITY[joint.continuity] ?? 'description.continuity.none') })

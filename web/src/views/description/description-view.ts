@@ -79,7 +79,7 @@ class DescriptionView implements View {
       return;
     }
     const described: Described = {
-      state: frame.solvedState,
+      state: { ...frame.state, curve: frame.solvedCurve },
       solution: copySolution(frame.solution),
       description: this.#context.core.describe(frame.solution),
     };

@@ -33,7 +33,7 @@ export function editAnnouncement(t: Translator, before: Described, after: Descri
 
 /** "P2 moved to (1.5, 0.8)", "P3 added at ...", "a point removed, 4 left", or null if the points are the same. */
 function pointChange(t: Translator, before: EditorState, after: EditorState): string | null {
-  const [old, now] = [before.points, after.points];
+  const [old, now] = [before.curve.points, after.curve.points];
   if (old === now) return null;
   const same = (a: readonly number[] | undefined, b: readonly number[] | undefined): boolean =>
     a !== undefined && b !== undefined && a[0] === b[0] && a[1] === b[1];
@@ -60,13 +60,14 @@ function pointChange(t: Translator, before: EditorState, after: EditorState): st
 
 /** What a change of the method, the knots, the tension or closing says, or null if none changed. */
 function settingsChange(t: Translator, before: EditorState, after: EditorState): string | null {
-  if (before.family !== after.family || before.end !== after.end || before.parametrization !== after.parametrization) {
+  const [was, now] = [before.curve, after.curve];
+  if (was.family !== now.family || was.end !== now.end || was.parametrization !== now.parametrization) {
     return t('description.nowMethod', methodWords(t, after));
   }
   // While the settings are the exercise's answer, the tension is not said either.
-  if (before.tension !== after.tension && !exerciseHidesSettings(after.exercise))
-    return t('description.nowTension', { tension: spoken(after.tension) });
-  if (before.closed !== after.closed) return t(after.closed ? 'description.nowClosed' : 'description.nowOpen');
+  if (before.curve.tension !== after.curve.tension && !exerciseHidesSettings(after.exercise))
+    return t('description.nowTension', { tension: spoken(after.curve.tension) });
+  if (before.curve.closed !== after.curve.closed) return t(after.curve.closed ? 'description.nowClosed' : 'description.nowOpen');
   const reshaping = ['alpha', 'knots', 'endSlopes'] as const;
-  return reshaping.some((key) => before[key] !== after[key]) ? t('description.reshaped') : null;
+  return reshaping.some((key) => before.curve[key] !== after.curve[key]) ? t('description.reshaped') : null;
 }

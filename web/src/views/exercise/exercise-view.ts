@@ -276,8 +276,8 @@ class ExerciseView implements View {
         history: false,
       });
     } else if (exercise.kind === 'make-it-so') {
-      grade = core.checkMakeItSo(exercise, { points: state.points, tension: state.tension });
-      const answer = exercise.editable === 'tension' ? [state.tension] : state.points.flat();
+      grade = core.checkMakeItSo(exercise, { points: state.curve.points, tension: state.curve.tension });
+      const answer = exercise.editable === 'tension' ? [state.curve.tension] : state.curve.points.flat();
       store.update((current) => recordAnswer(current, grade, answer, null), { history: false });
     } else {
       const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed };
@@ -319,7 +319,7 @@ function whichCurveClosing(
     t('exercise.madeWith', { choice: words(right[0] ?? 0) }),
   ];
   if (right.length > 1) parts.push(t('exercise.sameCurve', { choices: right.map(words).join(t('exercise.answerSeparator')) }));
-  if (state.overlays.compare !== null) parts.push(t('exercise.compareShown'));
+  if (state.view.overlays.compare !== null) parts.push(t('exercise.compareShown'));
   return parts;
 }
 
@@ -352,7 +352,7 @@ function attemptsWords(t: Translator, used: number, allowed: number): string {
 /** The control points as a table (i, x, y). */
 function pointsTable(t: Translator, state: EditorState): HTMLElement {
   const head = element('tr', null, element('th', null, 'i'), element('th', null, 'x'), element('th', null, 'y'));
-  const rows = state.points.map(([x, y], i) =>
+  const rows = state.curve.points.map(([x, y], i) =>
     element(
       'tr',
       null,

@@ -289,7 +289,7 @@ class SharePanel implements View {
   #withTable(action: (table: Table, format: TableFormat) => void): void {
     const frame = this.#frame;
     if (frame === null) return;
-    const table = exportTables(frame.solvedState, frame.solution).find((candidate) => candidate.id === this.#tableSelect.value);
+    const table = exportTables(frame.solvedCurve, frame.solution).find((candidate) => candidate.id === this.#tableSelect.value);
     if (table !== undefined) action(table, this.#formatSelect.value as TableFormat);
   }
 
@@ -299,7 +299,7 @@ class SharePanel implements View {
     const target = CODE_TARGETS.find(([candidate]) => candidate === this.#codeSelect.value) ?? CODE_TARGETS[0];
     if (target === undefined) return null;
     const make = target[0] === 'scipy' ? scipySnippet : d3Snippet;
-    return { snippet: make(frame.solvedState, frame.solution), extension: target[2] };
+    return { snippet: make(frame.solvedCurve, frame.solution), extension: target[2] };
   }
 
   #withSnippet(action: (snippet: Snippet, extension: string) => void): void {
@@ -311,7 +311,7 @@ class SharePanel implements View {
   #showCodeNote(): void {
     const frame = this.#frame;
     if (frame === null) return;
-    const state = frame.solvedState;
+    const state = frame.solvedCurve;
     setText(this.#codeNote, noteText(this.#context.t, this.#codeSelect.value === 'd3' ? chooseD3Curve(state).note : scipyNote(state)));
   }
 
@@ -359,8 +359,8 @@ class SharePanel implements View {
   #downloadSvg(): void {
     const frame = this.#frame;
     if (frame === null) return;
-    const { solvedState, solution } = frame;
-    const svg = curveSvg(solvedState.points.slice(0, solution.pointCount), solution, solvedState.closed, 'Spline Lab curve', {
+    const { solvedCurve, solution } = frame;
+    const svg = curveSvg(solvedCurve.points.slice(0, solution.pointCount), solution, solvedCurve.closed, 'Spline Lab curve', {
       details: this.#svgDetails.checked,
     });
     download(new Blob([svg], { type: 'image/svg+xml' }), 'spline-lab-curve.svg');

@@ -6,9 +6,10 @@
  */
 
 import { coefficientsOf } from '../../core/layout';
+import { type D3Curve, methodRow } from '../../core/methods';
 import type { Solution, Vec2 } from '../../core/types';
 import { english, type Message, message, type Translator } from '../../messages';
-import type { EditorState } from '../../state/state';
+import { type CurveState, methodOf } from '../../state/state';
 import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
 import { KNOTS_NAMES, SPLINE_NAMES } from '../../ui/names';
@@ -22,10 +23,10 @@ export interface Snippet {
   readonly note: string;
 }
 
-/** The d3 curve chosen for a state, and how much of Spline Lab's curve it reproduces. */
+/** The d3 curve chosen for Spline Lab's curve, and how much of Spline Lab's curve it reproduces. */
 export interface D3Choice {
   /** The d3-shape export, e.g. "curveCardinal". */
-  readonly curve: 'curveNatural' | 'curveCardinal' | 'curveCardinalClosed' | 'curveCatmullRom' | 'curveCatmullRomClosed' | 'curveMonotoneX';
+  readonly curve: D3Curve;
   /** Its parameter: curveCardinal's tension or curveCatmullRom's alpha. */
   readonly parameter: { readonly name: 'tension' | 'alpha'; readonly value: number } | null;
   /** d3 is given P_0 again at the end (a closed shape from an open curve). */
@@ -50,18 +51,9 @@ function pairArray(pairs: readonly Vec2[], indent: string): string {
   return `[\n${pairs.map(([x, y]) => `${indent}[${formatExact(x)}, ${formatExact(y)}],`).join('\n')}\n]`;
 }
 
-/** Where the SciPy snippet's curve differs from Spline Lab's. */
-export function scipyNote(state: EditorState): readonly Message[] {
-  switch (state.family) {
-    case 'natural':
-      return [message('snippets.scipy.same')];
-    case 'cardinal':
-      return [message('snippets.scipy.cardinal')];
-    case 'finite-difference':
-      return [message('snippets.scipy.finiteDifference')];
-    default:
-      return [message(`snippets.scipy.${state.family}`)];
-  }
+/** Where the SciPy snippet's curve differs from Spline Lab's (the method registry's note). */
+export function scipyNote(curve: CurveState): readonly Message[] {
+  return [message(methodRow(methodOf(curve)).scipy.note)];
 }
 
 /**
@@ -70,54 +62,53 @@ export function scipyNote(state: EditorState): readonly Message[] {
  * differences and cardinal as `CubicHermiteSpline(u, points, slopes)` with Spline Lab's slopes.
  * A closed curve repeats P_0 (and m_0) at u_n, as SciPy requires.
  */
-export function scipySnippet(state: EditorState, solution: Solution): Snippet {
+export function scipySnippet(curve: CurveState, solution: Solution): Snippet {
   const n = solution.pointCount;
-  const points = state.points.slice(0, n);
+  const points = curve.points.slice(0, n);
   const slopes = pairsOf(solution.slopes, n);
   const first = points[0];
-  const closedPoints = state.closed && first !== undefined ? [...points, first] : points;
-  const natural = state.family === 'natural';
+  const closedPoints = curve.closed && first !== undefined ? [...points, first] : points;
+  const { scipy } = methodRow(methodOf(curve));
   let construct: string;
   let imports: string;
   const slopeLines: string[] = [];
-  if (state.family === 'monotone' || state.family === 'akima') {
-    const scipyName = state.family === 'monotone' ? 'PchipInterpolator' : 'Akima1DInterpolator';
-    imports = `from scipy.interpolate import ${scipyName}`;
-    construct = `spline = ${scipyName}(u, points)`;
-  } else if (state.family === 'kochanek-bartels') {
+  if (scipy.kind === 'interpolator') {
+    imports = `from scipy.interpolate import ${scipy.name}`;
+    construct = `spline = ${scipy.name}(u, points)`;
+  } else if (scipy.kind === 'ppoly') {
     imports = 'from scipy.interpolate import PPoly';
     slopeLines.push(
       '# The cubics Spline Lab computed: c[k][i] multiplies (u - u_i)**(3 - k) on interval i.',
       `c = np.array(${ppolyArray(solution)})`,
     );
     construct = 'spline = PPoly(c, u)';
-  } else if (natural) {
+  } else if (scipy.kind === 'spline') {
     imports = 'from scipy.interpolate import CubicSpline';
-    const [start, end] = state.endSlopes;
-    const bcType = state.closed
+    const [start, end] = curve.endSlopes;
+    const bcType = curve.closed
       ? '"periodic"'
-      : state.end === 'clamped'
+      : curve.end === 'clamped'
         ? `((1, [${formatExact(start[0])}, ${formatExact(start[1])}]), (1, [${formatExact(end[0])}, ${formatExact(end[1])}]))`
-        : `"${state.end}"`;
+        : `"${curve.end}"`;
     construct = `spline = CubicSpline(u, points, bc_type=${bcType})`;
   } else {
     imports = 'from scipy.interpolate import CubicHermiteSpline';
     const firstSlope = slopes[0];
-    const closedSlopes = state.closed && firstSlope !== undefined ? [...slopes, firstSlope] : slopes;
+    const closedSlopes = curve.closed && firstSlope !== undefined ? [...slopes, firstSlope] : slopes;
     slopeLines.push(
-      `# The slopes m_i = dP/du that Spline Lab computed (${state.family === 'cardinal' ? 'cardinal' : 'finite differences'}).`,
+      `# The slopes m_i = dP/du that Spline Lab computed (${curve.family === 'cardinal' ? 'cardinal' : 'finite differences'}).`,
       `slopes = np.array(${pairArray(closedSlopes, '    ')})`,
     );
     construct = 'spline = CubicHermiteSpline(u, points, slopes)';
   }
-  const note = noteText(english, scipyNote(state));
+  const note = noteText(english, scipyNote(curve));
   const code = [
-    `# Spline Lab: ${describeCurve(state)}`,
+    `# Spline Lab: ${describeCurve(curve)}`,
     `# ${note}`,
     'import numpy as np',
     imports,
     '',
-    `# The knots u_i (${state.parametrization})${state.closed ? ', up to u_n where the curve is back at P_0' : ''}.`,
+    `# The knots u_i (${curve.parametrization})${curve.closed ? ', up to u_n where the curve is back at P_0' : ''}.`,
     `u = np.array([${Array.from(solution.knots, formatExact).join(', ')}])`,
     `points = np.array(${pairArray(closedPoints, '    ')})`,
     ...slopeLines,
@@ -146,17 +137,17 @@ function ppolyArray(solution: Solution): string {
 }
 
 /** The d3 exponent α of a parametrization with knot steps |P_{i+1} - P_i|^α. */
-function knotExponent(state: EditorState): number | null {
-  if (state.parametrization === 'chordal') return 1;
-  if (state.parametrization === 'centripetal') return state.alpha;
+function knotExponent(curve: CurveState): number | null {
+  if (curve.parametrization === 'chordal') return 1;
+  if (curve.parametrization === 'centripetal') return curve.alpha;
   return null;
 }
 
-/** The nearest d3-shape curve to a state, and where it differs. */
-export function chooseD3Curve(state: EditorState): D3Choice {
-  const { closed } = state;
+/** The nearest d3-shape curve to Spline Lab's, and where it differs. */
+export function chooseD3Curve(curve: CurveState): D3Choice {
+  const { closed } = curve;
   const endsNote = closed ? [] : [message('snippets.d3.ends')];
-  const knots = message(KNOTS_NAMES[state.parametrization]);
+  const knots = message(KNOTS_NAMES[curve.parametrization]);
   const inner: D3Choice['agreement'] = closed ? 'all' : 'interior';
   const cardinal = (tension: number, agreement: D3Choice['agreement'], note: readonly Message[]): D3Choice => ({
     curve: closed ? 'curveCardinalClosed' : 'curveCardinal',
@@ -172,32 +163,27 @@ export function chooseD3Curve(state: EditorState): D3Choice {
     agreement,
     note,
   });
-  const exponent = knotExponent(state);
+  const exponent = knotExponent(curve);
 
-  if (state.family === 'monotone' || state.family === 'akima') {
-    return {
-      curve: 'curveMonotoneX',
-      parameter: null,
-      repeatFirstPoint: false,
-      agreement: 'none',
-      note: [message(`snippets.d3.${state.family}`)],
-    };
+  const { d3 } = methodRow(methodOf(curve));
+  if (d3.kind === 'fixed') {
+    return { curve: d3.curve, parameter: null, repeatFirstPoint: false, agreement: 'none', note: [message(d3.note)] };
   }
-  if (state.family === 'kochanek-bartels') {
+  if (d3.kind === 'shaped') {
     const cardinalShaped =
-      state.continuity === 0 &&
-      state.bias === 0 &&
-      state.knotShapes.every((shape) => shape === null || (shape.continuity === 0 && shape.bias === 0 && shape.tension === state.tension));
-    return cardinalShaped && state.parametrization === 'uniform'
-      ? cardinal(state.tension, inner, [message('snippets.d3.cardinalShaped'), ...endsNote])
-      : cardinal(state.tension, 'none', [message('snippets.d3.kochanek-bartels')]);
+      curve.continuity === 0 &&
+      curve.bias === 0 &&
+      curve.knotShapes.every((shape) => shape === null || (shape.continuity === 0 && shape.bias === 0 && shape.tension === curve.tension));
+    return cardinalShaped && curve.parametrization === 'uniform'
+      ? cardinal(curve.tension, inner, [message('snippets.d3.cardinalShaped'), ...endsNote])
+      : cardinal(curve.tension, 'none', [message('snippets.d3.kochanek-bartels')]);
   }
 
-  if (state.family === 'natural') {
+  if (d3.kind === 'natural') {
     const differences: Message[] = [];
     if (closed) differences.push(message('snippets.d3.noPeriodic'));
-    else if (state.end !== 'natural') differences.push(message('snippets.d3.onlyNatural', { spline: message(SPLINE_NAMES[state.end]) }));
-    if (state.parametrization !== 'uniform') differences.push(message('snippets.d3.naturalUniformOnly', { knots }));
+    else if (curve.end !== 'natural') differences.push(message('snippets.d3.onlyNatural', { spline: message(SPLINE_NAMES[curve.end]) }));
+    if (curve.parametrization !== 'uniform') differences.push(message('snippets.d3.naturalUniformOnly', { knots }));
     return {
       curve: 'curveNatural',
       parameter: null,
@@ -207,9 +193,9 @@ export function chooseD3Curve(state: EditorState): D3Choice {
     };
   }
 
-  if (state.family === 'cardinal') {
-    const c = state.tension;
-    if (state.parametrization === 'uniform') {
+  if (curve.family === 'cardinal') {
+    const c = curve.tension;
+    if (curve.parametrization === 'uniform') {
       return cardinal(c, inner, [message('snippets.d3.sameTension'), ...endsNote]);
     }
     if (c === 0 && exponent !== null) {
@@ -222,7 +208,7 @@ export function chooseD3Curve(state: EditorState): D3Choice {
   }
 
   // Finite differences.
-  if (state.parametrization === 'uniform') {
+  if (curve.parametrization === 'uniform') {
     return cardinal(0, inner, [message('snippets.d3.uniformFiniteDifference'), ...endsNote]);
   }
   if (exponent !== null) {
@@ -231,23 +217,23 @@ export function chooseD3Curve(state: EditorState): D3Choice {
   return cardinal(0, 'none', [message('snippets.d3.noCustom')]);
 }
 
-/** d3-shape: `line().curve(...)` with the nearest curve to the state (see chooseD3Curve). */
-export function d3Snippet(state: EditorState, solution: Solution): Snippet {
-  const choice = chooseD3Curve(state);
-  const points = state.points.slice(0, solution.pointCount);
+/** d3-shape: `line().curve(...)` with the nearest d3 curve (see chooseD3Curve). */
+export function d3Snippet(curve: CurveState, solution: Solution): Snippet {
+  const choice = chooseD3Curve(curve);
+  const points = curve.points.slice(0, solution.pointCount);
   const first = points[0];
   const given = choice.repeatFirstPoint && first !== undefined ? [...points, first] : points;
-  const curve =
+  const d3Curve =
     choice.parameter === null ? choice.curve : `${choice.curve}.${choice.parameter.name}(${formatExact(choice.parameter.value)})`;
   const note = noteText(english, choice.note);
   const code = [
-    `// Spline Lab: ${describeCurve(state)}`,
+    `// Spline Lab: ${describeCurve(curve)}`,
     `// ${note}`,
     `import { line, ${choice.curve} } from 'd3-shape';`,
     '',
     '// d3 draws in the coordinates it is given: SVG and canvas have y down, so map the points through your scales first.',
     `const points = ${pairArray(given, '  ')};`,
-    `const path = line().curve(${curve})(points); // an SVG path "M...C..."`,
+    `const path = line().curve(${d3Curve})(points); // an SVG path "M...C..."`,
     '',
   ].join('\n');
   return { language: 'javascript', code, note };

@@ -7,7 +7,7 @@
  */
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution } from '../../core/types';
-import { type EditorState, methodOf } from '../../state/state';
+import { type CurveState, methodOf } from '../../state/state';
 import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
 
@@ -41,19 +41,19 @@ export const DENSE_LATEX_LIMIT = 12;
 const CUBIC_TERMS = 4;
 
 /** "natural, chordal knots, closed": the curve in the exports' English comments and captions. */
-export function describeCurve(state: EditorState): string {
-  const method = state.family === 'cardinal' ? `cardinal (c = ${formatNumber(state.tension)})` : methodOf(state);
-  return `${method}, ${state.mode === 'function' ? 'knots u_i = x_i (function y(x))' : `${state.parametrization} knots`}, ${state.closed ? 'closed' : 'open'}`;
+export function describeCurve(curve: CurveState): string {
+  const method = curve.family === 'cardinal' ? `cardinal (c = ${formatNumber(curve.tension)})` : methodOf(curve);
+  return `${method}, ${curve.mode === 'function' ? 'knots u_i = x_i (function y(x))' : `${curve.parametrization} knots`}, ${curve.closed ? 'closed' : 'open'}`;
 }
 
 /** One row per control point: i, u_i, P_i and the slope m_i = dP/du, and m⁻_i where the method has incoming slopes of its own. */
-export function slopesTable(state: EditorState, solution: Solution): Table {
+export function slopesTable(curve: CurveState, solution: Solution): Table {
   const incoming = solution.incomingSlopes;
   const rows = Array.from({ length: solution.pointCount }, (_, i) => [
     i,
     at(solution.knots, i),
-    state.points[i]?.[0] ?? Number.NaN,
-    state.points[i]?.[1] ?? Number.NaN,
+    curve.points[i]?.[0] ?? Number.NaN,
+    curve.points[i]?.[1] ?? Number.NaN,
     at(solution.slopes, 2 * i),
     at(solution.slopes, 2 * i + 1),
     ...(incoming === null ? [] : [at(incoming, 2 * i), at(incoming, 2 * i + 1)]),
@@ -61,7 +61,7 @@ export function slopesTable(state: EditorState, solution: Solution): Table {
   return {
     id: 'slopes',
     title: 'Slopes',
-    description: describeCurve(state),
+    description: describeCurve(curve),
     columns: [
       { key: 'i', latex: 'i', index: true },
       { key: 'u', latex: 'u_i' },
@@ -81,7 +81,7 @@ export function slopesTable(state: EditorState, solution: Solution): Table {
 }
 
 /** One row per interval: a0..a3 of x, then of y (x_[i](ū) = a0 + a1 ū + a2 ū² + a3 ū³). */
-export function coefficientsTable(state: EditorState, solution: Solution): Table {
+export function coefficientsTable(curve: CurveState, solution: Solution): Table {
   const rows = Array.from({ length: solution.intervalCount }, (_, i) => {
     const start = NUMBERS_PER_INTERVAL * i;
     const term = (power: number, axis: number): number => at(solution.coefficients, start + 2 * power + axis);
@@ -92,7 +92,7 @@ export function coefficientsTable(state: EditorState, solution: Solution): Table
   return {
     id: 'coefficients',
     title: 'Coefficients',
-    description: describeCurve(state),
+    description: describeCurve(curve),
     columns: [{ key: 'interval', latex: 'i', index: true }, ...terms('x'), ...terms('y')],
     rows,
   };
@@ -103,7 +103,7 @@ export function coefficientsTable(state: EditorState, solution: Solution): Table
  * converted (B0 = a0, B1 = a0 + a1/3, B2 = a0 + (2 a1 + a2)/3, B3 = a0 + a1 + a2 + a3), as the
  * Forms panel shows them.
  */
-export function bezierTable(state: EditorState, solution: Solution): Table {
+export function bezierTable(curve: CurveState, solution: Solution): Table {
   const rows = Array.from({ length: solution.intervalCount }, (_, i) => {
     const start = NUMBERS_PER_INTERVAL * i;
     return [i, ...Array.from({ length: NUMBERS_PER_INTERVAL }, (_, k) => at(solution.bezier, start + k))];
@@ -115,7 +115,7 @@ export function bezierTable(state: EditorState, solution: Solution): Table {
   return {
     id: 'bezier',
     title: 'Bezier control points',
-    description: describeCurve(state),
+    description: describeCurve(curve),
     columns: [{ key: 'interval', latex: 'i', index: true }, ...[0, 1, 2, 3].flatMap(point)],
     rows,
   };
@@ -127,7 +127,7 @@ export function bezierTable(state: EditorState, solution: Solution): Table {
  * are the corner entries A[0][n-1] and A[n-1][0]) and the right-hand sides for x and y.
  * Null for finite differences and cardinal, which solve no system.
  */
-export function systemTable(state: EditorState, solution: Solution): Table | null {
+export function systemTable(curve: CurveState, solution: Solution): Table | null {
   const { system } = solution;
   if (system === null) return null;
   const rows = Array.from({ length: system.diagonal.length }, (_, i) => [
@@ -141,7 +141,7 @@ export function systemTable(state: EditorState, solution: Solution): Table | nul
   return {
     id: 'system',
     title: 'Tridiagonal system',
-    description: `${describeCurve(state)}${system.cyclic ? '; cyclic: lower of row 0 and upper of the last row are the corner entries' : ''}`,
+    description: `${describeCurve(curve)}${system.cyclic ? '; cyclic: lower of row 0 and upper of the last row are the corner entries' : ''}`,
     columns: [
       { key: 'row', latex: 'i', index: true },
       { key: 'lower', latex: 'A_{i,i-1}' },
@@ -155,12 +155,12 @@ export function systemTable(state: EditorState, solution: Solution): Table | nul
 }
 
 /** The tables a solution has, in panel order (the system only for the natural family). */
-export function exportTables(state: EditorState, solution: Solution): Table[] {
-  const system = systemTable(state, solution);
+export function exportTables(curve: CurveState, solution: Solution): Table[] {
+  const system = systemTable(curve, solution);
   return [
-    slopesTable(state, solution),
-    coefficientsTable(state, solution),
-    bezierTable(state, solution),
+    slopesTable(curve, solution),
+    coefficientsTable(curve, solution),
+    bezierTable(curve, solution),
     ...(system === null ? [] : [system]),
   ];
 }

@@ -150,7 +150,7 @@ class FormsPanel implements View {
     this.#frame = frame;
     if (!this.#shell.update(frame)) return;
     this.#loadMath();
-    const { solution, solvedState } = frame;
+    const { solution, solvedCurve } = frame;
     const interval = formsInterval(frame.state, solution.intervalCount);
     setProperty(this.#content, 'hidden', interval === null);
     if (interval === null) return;
@@ -172,7 +172,7 @@ class FormsPanel implements View {
     this.#show('bezier', hermiteToBezierNumbersTex(forms), [...forms.hermiteToBezier.flat(), ...forms.bezier.flat()]);
     this.#show('bezierToPower', bezierToPowerTex(forms), forms.bezierToPower.flat());
 
-    const ubar = frame.state.formsUbar;
+    const ubar = frame.state.view.formsUbar;
     this.#slider.show(ubar, t);
     const construction = core.deCasteljau(solution, interval, ubar);
     this.#show('casteljauRule', deCasteljauRuleTex(ubar), [ubar]);
@@ -182,7 +182,7 @@ class FormsPanel implements View {
       ...construction.point,
     ]);
 
-    this.#renderBSpline(solvedState.points, solvedState.closed, interval);
+    this.#renderBSpline(solvedCurve.points, solvedCurve.closed, interval);
   }
 
   destroy(): void {

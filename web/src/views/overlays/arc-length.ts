@@ -56,7 +56,7 @@ function pointsOf(core: CoreReader, solution: Solution) {
 
 export const arcLengthLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    if (!frame.state.overlays.arcLength || frame.solution.intervalCount === 0) return;
+    if (!frame.state.view.overlays.arcLength || frame.solution.intervalCount === 0) return;
     const { equalLength, equalU, length } = pointsOf(context.core, frame.solution);
     const palette = overlayPalette(ctx.canvas);
     ctx.save();

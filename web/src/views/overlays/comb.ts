@@ -23,7 +23,7 @@ const TOOTH_WIDTH_PX = 1;
 
 export const combLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    if (!frame.state.overlays.comb) return;
+    if (!frame.state.view.overlays.comb) return;
     const samples = samplesOf(context.core, frame.solution);
     const count = samples.u.length;
     const speed = new Float64Array(count);

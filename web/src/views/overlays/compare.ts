@@ -27,7 +27,7 @@ export const COMPARE_LABELS = 'compare';
 
 /** "chordal, natural spline" or "uniform cubic B-spline (approximating)": what the second curve is. */
 export function comparedLabel(t: Translator, state: EditorState): string {
-  const compare = state.overlays.compare;
+  const compare = state.view.overlays.compare;
   if (compare === null) return '';
   if (isBSplineCompare(compare)) return t('compare.bspline');
   return t('compare.what', {
@@ -44,17 +44,17 @@ export const compareLayer: CanvasLayer = {
     const palette = overlayPalette(ctx.canvas);
     ctx.save();
     ctx.strokeStyle = palette.compare;
-    if (isBSplineCompare(frame.state.overlays.compare)) {
+    if (isBSplineCompare(frame.state.view.overlays.compare)) {
       // The B-spline's control polygon: the points it approximates, in order (closed: back to the first).
       ctx.lineWidth = POLYGON_WIDTH_PX;
       ctx.setLineDash(POLYGON_DASH);
       ctx.beginPath();
-      for (const [k, [x, y]] of frame.state.points.entries()) {
+      for (const [k, [x, y]] of frame.state.curve.points.entries()) {
         const [sx, sy] = transform.toScreen(x, y);
         if (k === 0) ctx.moveTo(sx, sy);
         else ctx.lineTo(sx, sy);
       }
-      if (frame.state.closed) ctx.closePath();
+      if (frame.state.curve.closed) ctx.closePath();
       ctx.stroke();
     }
     ctx.lineWidth = COMPARE_WIDTH_PX;

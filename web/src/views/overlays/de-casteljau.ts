@@ -57,7 +57,7 @@ export const deCasteljauLayer: CanvasLayer = {
       publishLabelBoxes(ctx.canvas, DE_CASTELJAU_LABELS, []);
       return;
     }
-    const construction = context.core.deCasteljau(solution, interval, state.formsUbar);
+    const construction = context.core.deCasteljau(solution, interval, state.view.formsUbar);
     const { control, first, second, point } = construction;
     const palette = overlayPalette(ctx.canvas);
     ctx.save();

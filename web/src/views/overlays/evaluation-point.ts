@@ -18,7 +18,7 @@ const RING_WIDTH_PX = 1.5;
 
 export const evaluationPointLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    const target = evaluationTarget(frame.state, { state: frame.solvedState, solution: frame.solution });
+    const target = evaluationTarget(frame.state, { curve: frame.solvedCurve, solution: frame.solution });
     if (target === null) return;
     const point = context.core.evaluate(frame.solution, target.interval, target.ubar);
     const [sx, sy] = transform.toScreen(point.value[0], point.value[1]);

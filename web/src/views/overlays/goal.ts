@@ -39,7 +39,7 @@ export const goalLayer: CanvasLayer = {
     }
     const palette = overlayPalette(ctx.canvas);
     const { goal } = exercise;
-    const { points } = frame.state;
+    const { points } = frame.state.curve;
     ctx.save();
     ctx.strokeStyle = palette.selection;
     ctx.lineWidth = LINE_WIDTH_PX;

@@ -3,7 +3,7 @@
  * everything, the compared curve, the curvature comb, a function's overshoot flags, the arc
  * length's equal steps, the slope inspector, de Casteljau's construction, and the point the
  * stepper evaluates on top, then the goal of a "make it so" exercise. Each draws only when its
- * toggle in state.overlays is on (de Casteljau's construction: while the Forms panel is open; the
+ * toggle in state.view.overlays is on (de Casteljau's construction: while the Forms panel is open; the
  * evaluation point: while the stepper shows step 4's point at ū; the goal: while the exercise is
  * one).
  */

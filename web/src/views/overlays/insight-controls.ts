@@ -7,12 +7,21 @@
  * disabled and hidden.
  */
 
+import { METHOD_ROWS } from '../../core/methods';
 import type { Parametrization, Vec2 } from '../../core/types';
 import type { MessageKey, Translator } from '../../messages';
 import { exerciseIsOpen } from '../../state/exercise';
 import { applyPreset, PRESETS, type Preset } from '../../state/presets';
 import { setOverlays } from '../../state/settings';
-import { BSPLINE_COMPARE, type CurveFamily, type EditorState, type EndCondition, isBSplineCompare, type Overlays } from '../../state/state';
+import {
+  BSPLINE_COMPARE,
+  type CurveFamily,
+  type CurveState,
+  type EditorState,
+  type EndCondition,
+  isBSplineCompare,
+  type Overlays,
+} from '../../state/state';
 import { element, setProperty, setText } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
@@ -58,43 +67,36 @@ function compareOptions(
   state: EditorState,
 ): { readonly group: string; readonly options: readonly (readonly [string, string])[] }[] {
   const parametrizations: Parametrization[] = ['uniform', 'chordal', 'centripetal'];
-  const methods: (readonly [CurveFamily, EndCondition])[] = [
-    ['finite-difference', state.end],
-    ['cardinal', state.end],
-    ['natural', 'natural'],
-    ['natural', 'clamped'],
-    ['natural', 'not-a-knot'],
-    ['kochanek-bartels', state.end],
-    // The methods of a function y(x) only; in function mode the knots are the x values, so there are no other knots to compare.
-    ...(state.mode === 'function'
-      ? ([
-          ['monotone', state.end],
-          ['akima', state.end],
-        ] as const)
-      : []),
-  ];
+  // Every method of the registry; those of a function y(x) only in function mode (where the knots
+  // are the x values, so there are no other knots to compare).
+  const methods: (readonly [CurveFamily, EndCondition])[] = METHOD_ROWS.filter(
+    (row) => !row.functionsOnly || state.curve.mode === 'function',
+  ).map((row) => [row.family, row.end ?? state.curve.end] as const);
   return [
-    ...(state.mode === 'function'
+    ...(state.curve.mode === 'function'
       ? []
       : [
           {
-            group: t('insight.sameMethod', { method: methodName(t, state.family, state.end) }),
+            group: t('insight.sameMethod', { method: methodName(t, state.curve.family, state.curve.end) }),
             options: parametrizations
-              .filter((p) => p !== state.parametrization)
+              .filter((p) => p !== state.curve.parametrization)
               .map(
                 (parametrization) =>
-                  [compareValue({ family: state.family, end: state.end, parametrization }), t(KNOTS_NAMES[parametrization])] as const,
+                  [
+                    compareValue({ family: state.curve.family, end: state.curve.end, parametrization }),
+                    t(KNOTS_NAMES[parametrization]),
+                  ] as const,
               ),
           },
         ]),
     {
-      group: t('insight.sameKnots', { knots: t(PARAMETRIZATION_NAMES[state.parametrization]) }),
+      group: t('insight.sameKnots', { knots: t(PARAMETRIZATION_NAMES[state.curve.parametrization]) }),
       options: methods
-        .filter(([family, end]) => family !== state.family || (family === 'natural' && end !== state.end))
+        .filter(([family, end]) => family !== state.curve.family || (family === 'natural' && end !== state.curve.end))
         .map(
           ([family, end]) =>
             [
-              compareValue({ family, end, parametrization: state.parametrization }),
+              compareValue({ family, end, parametrization: state.curve.parametrization }),
               family === 'natural' ? methodName(t, family, end) : t(FAMILY_NAMES[family]),
             ] as const,
         ),
@@ -117,7 +119,7 @@ class InsightControls implements View {
   #compareMenuKey = '';
   #inspectorKey = '';
   /** The preset applied last and the points it set: its description shows until they change. */
-  #applied: { readonly preset: Preset; readonly points: EditorState['points'] } | null = null;
+  #applied: { readonly preset: Preset; readonly points: CurveState['points'] } | null = null;
 
   constructor(root: HTMLElement, context: ViewContext) {
     this.#root = root;
@@ -173,7 +175,7 @@ class InsightControls implements View {
     const withheld = exerciseIsOpen(state.exercise);
     this.#root.hidden = withheld;
     if (withheld) return;
-    for (const [key, input] of this.#checks) input.checked = state.overlays[key];
+    for (const [key, input] of this.#checks) input.checked = state.view.overlays[key];
     this.#renderCompare(frame);
     this.#renderPresetNote(state);
     this.#renderInspector(frame);
@@ -199,12 +201,12 @@ class InsightControls implements View {
     const { state } = frame;
     const { t } = this.#context;
     const groups = compareOptions(t, state);
-    const current = compareValue(state.overlays.compare);
+    const current = compareValue(state.view.overlays.compare);
     const menuKey = JSON.stringify([groups, current]);
     if (menuKey !== this.#compareMenuKey) {
       this.#compareMenuKey = menuKey;
       const listed = groups.some(({ options }) => options.some(([value]) => value === current));
-      const extra = state.overlays.compare !== null && !listed ? [new Option(comparedLabel(t, state), current)] : [];
+      const extra = state.view.overlays.compare !== null && !listed ? [new Option(comparedLabel(t, state), current)] : [];
       this.#compare.replaceChildren(
         new Option(t('insight.compareNothing'), NO_COMPARE),
         ...extra,
@@ -226,7 +228,7 @@ class InsightControls implements View {
 
   #renderPresetNote(state: EditorState): void {
     const applied = this.#applied;
-    const showing = applied !== null && applied.points === state.points;
+    const showing = applied !== null && applied.points === state.curve.points;
     setProperty(this.#presetNote, 'hidden', !showing);
     const { t } = this.#context;
     setText(
@@ -238,12 +240,12 @@ class InsightControls implements View {
   /** The slope inspector's numbers at the selected knot, with the colours of its arrows. */
   #renderInspector(frame: Frame): void {
     const { state } = frame;
-    const knot = state.selectedPoint;
-    const on = state.overlays.slopeInspector;
+    const knot = state.view.selectedPoint;
+    const on = state.view.overlays.slopeInspector;
     setProperty(this.#inspector, 'hidden', !on);
     if (!on) return;
-    const comparison = knot === null ? null : compareSlopes(frame.solvedState.points, frame.solution, knot);
-    const key = JSON.stringify([knot, comparison, frame.solvedState.family, frame.solvedState.end]);
+    const comparison = knot === null ? null : compareSlopes(frame.solvedCurve.points, frame.solution, knot);
+    const key = JSON.stringify([knot, comparison, frame.solvedCurve.family, frame.solvedCurve.end]);
     if (key === this.#inspectorKey) return;
     this.#inspectorKey = key;
     const { t } = this.#context;
@@ -278,7 +280,7 @@ class InsightControls implements View {
         chord: `(${point(wrap(knot + 1))} − ${point(wrap(knot - 1))}) / (h${subscriptDigits(wrap(knot - 1))} + h${subscriptDigits(knot)})`,
       }),
       slope: t('insight.thisCurve', {
-        method: methodName(t, frame.solvedState.family, frame.solvedState.end),
+        method: methodName(t, frame.solvedCurve.family, frame.solvedCurve.end),
         slope: `m${subscriptDigits(knot)}`,
       }),
     };

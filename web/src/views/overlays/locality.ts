@@ -5,7 +5,7 @@
  * spline moves everywhere, less and less with distance (global control).
  *
  * A gesture is a run of edits that change the same thing (one point, the end slopes, the custom
- * knots); any other change of the curve (a method, a parameter, the number of points) ends it
+ * knots); any other change of the curve (a method, any parameter, the number of points) ends it
  * without shading. The memory is kept per app instance, keyed by its store. A frame's Solution
  * lives only until the next frame's solve, so while the overlay is on the memory keeps a copy of
  * the curve last drawn, which becomes the baseline when a gesture begins.
@@ -13,7 +13,7 @@
 
 import { copySolution } from '../../core';
 import type { Solution, Vec2 } from '../../core/types';
-import type { EditorState } from '../../state/state';
+import type { CurveState } from '../../state/state';
 import type { Store } from '../../state/store';
 import { formatNumber } from '../../ui/format';
 import { overlayPalette } from '../../ui/palette';
@@ -23,8 +23,8 @@ import type { CanvasLayer } from '../../view/layer';
 import { drawLabel, LABEL_FONT, samplesOf, traceCurve, traceInterval } from './overlay-support';
 
 interface LocalityMemory {
-  /** The solved state and a copy of its solution (null while the overlay is off), as last drawn. */
-  last: { readonly state: EditorState; readonly solution: Solution | null };
+  /** The solved curve and a copy of its solution (null while the overlay is off), as last drawn. */
+  last: { readonly curve: CurveState; readonly solution: Solution | null };
   /** The curve when the current gesture began, or null. */
   baseline: Solution | null;
   /** What the current gesture changes, e.g. "point 3"; null when there is none. */
@@ -57,29 +57,28 @@ function samePoint(a: Vec2 | undefined, b: Vec2 | undefined): boolean {
   return a !== undefined && b !== undefined && a[0] === b[0] && a[1] === b[1];
 }
 
-/** What changed from `before` to `after` in the curve's input: null (nothing), a gesture key, or RESET. */
-function changeOf(before: EditorState, after: EditorState): string | null {
+/**
+ * What changed from `before` to `after`: null (the same curve), a gesture key (one point moved,
+ * the end slopes, the custom knots), or RESET for any other change of any of the curve's settings
+ * (read from the curve itself, so that a setting added to CurveState resets too).
+ */
+function changeOf(before: CurveState, after: CurveState): string | null {
   if (before === after) return null;
-  if (
-    before.points.length !== after.points.length ||
-    before.closed !== after.closed ||
-    before.family !== after.family ||
-    before.end !== after.end ||
-    before.parametrization !== after.parametrization ||
-    before.tension !== after.tension ||
-    before.alpha !== after.alpha
-  ) {
-    return RESET;
+  const changes: string[] = [];
+  for (const field of Object.keys(after) as (keyof CurveState)[]) {
+    if (before[field] === after[field]) continue;
+    if (field === 'points' && before.points.length === after.points.length) {
+      for (let k = 0; k < after.points.length; k += 1) if (!samePoint(before.points[k], after.points[k])) changes.push(`point ${k}`);
+    } else if (field === 'endSlopes') {
+      if (!samePoint(before.endSlopes[0], after.endSlopes[0]) || !samePoint(before.endSlopes[1], after.endSlopes[1])) {
+        changes.push('end slopes');
+      }
+    } else if (field === 'knots' && before.knots.length === after.knots.length) {
+      if (after.parametrization === 'custom' && before.knots.some((u, k) => u !== after.knots[k])) changes.push('knots');
+    } else {
+      return RESET;
+    }
   }
-  const moved: number[] = [];
-  for (let k = 0; k < after.points.length; k += 1) if (!samePoint(before.points[k], after.points[k])) moved.push(k);
-  const slopesMoved = !samePoint(before.endSlopes[0], after.endSlopes[0]) || !samePoint(before.endSlopes[1], after.endSlopes[1]);
-  const knotsMoved = before.knots.length !== after.knots.length || before.knots.some((u, k) => u !== after.knots[k]);
-  const changes = [
-    ...moved.map((k) => `point ${k}`),
-    ...(slopesMoved ? ['end slopes'] : []),
-    ...(knotsMoved && after.parametrization === 'custom' ? ['knots'] : []),
-  ];
   if (changes.length === 0) return null;
   return changes.length === 1 ? (changes[0] ?? RESET) : RESET;
 }
@@ -87,13 +86,13 @@ function changeOf(before: EditorState, after: EditorState): string | null {
 /** Follows the gestures of one app instance from frame to frame. */
 function remember(store: Store, frame: Frame): LocalityMemory {
   let memory = memories.get(store);
-  const last = { state: frame.solvedState, solution: frame.state.overlays.locality ? copySolution(frame.solution) : null };
+  const last = { curve: frame.solvedCurve, solution: frame.state.view.overlays.locality ? copySolution(frame.solution) : null };
   if (memory === undefined) {
     memory = { last, baseline: null, gesture: null };
     memories.set(store, memory);
     return memory;
   }
-  const change = changeOf(memory.last.state, frame.solvedState);
+  const change = changeOf(memory.last.curve, frame.solvedCurve);
   if (change === RESET) {
     memory.baseline = null;
     memory.gesture = null;
@@ -110,7 +109,7 @@ export const localityLayer: CanvasLayer = {
     const memory = remember(context.store, frame);
     const baseline = memory.baseline;
     const current = frame.solution;
-    if (!frame.state.overlays.locality || baseline === null || baseline.intervalCount !== current.intervalCount) return;
+    if (!frame.state.view.overlays.locality || baseline === null || baseline.intervalCount !== current.intervalCount) return;
     const before = samplesOf(context.core, baseline);
     const now = samplesOf(context.core, current);
     const moved = new Float64Array(current.intervalCount);

@@ -16,13 +16,13 @@ const DASH_PX = [4, 4];
 
 export const overshootLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    if (frame.solvedState.mode !== 'function') return;
+    if (frame.solvedCurve.mode !== 'function') return;
     const palette = overlayPalette(ctx.canvas);
     ctx.save();
     ctx.font = LABEL_FONT;
     for (const { interval, point, beyond } of context.core.overshoots(frame.solution)) {
       const [sx, sy] = transform.toScreen(point[0], point[1]);
-      const data = frame.solvedState.points;
+      const data = frame.solvedCurve.points;
       const [start, end] = [data[interval], data[interval + 1]];
       if (start === undefined || end === undefined) continue;
       const above = point[1] > Math.max(start[1], end[1]);

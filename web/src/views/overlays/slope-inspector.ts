@@ -60,9 +60,9 @@ function segment(ctx: CanvasRenderingContext2D, transform: ViewTransform, a: Vec
 
 export const slopeInspectorLayer: CanvasLayer = {
   draw(ctx, frame, transform, context) {
-    const knot = frame.state.selectedPoint;
-    if (!frame.state.overlays.slopeInspector || knot === null) return;
-    const points = frame.solvedState.points;
+    const knot = frame.state.view.selectedPoint;
+    if (!frame.state.view.overlays.slopeInspector || knot === null) return;
+    const points = frame.solvedCurve.points;
     const comparison = compareSlopes(points, frame.solution, knot);
     if (comparison === null) return;
     const palette = overlayPalette(ctx.canvas);

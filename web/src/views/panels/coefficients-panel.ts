@@ -96,7 +96,13 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
     testId: 'coefficients',
     above: [caption],
     tables: [table],
-    redrawWhen: ({ solution, state, hover }) => [solution, state.closed, state.points.length, state.selectedInterval, hover],
+    redrawWhen: ({ solution, state, hover }) => [
+      solution,
+      state.curve.closed,
+      state.curve.points.length,
+      state.view.selectedInterval,
+      hover,
+    ],
   });
 };
 

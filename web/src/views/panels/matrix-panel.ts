@@ -11,7 +11,7 @@
 import type { TridiagonalSystem } from '../../core/types';
 import type { Translator } from '../../messages';
 import { knotShapeAt } from '../../state/family-edits';
-import { methodOf, PARABOLA_POINT_COUNT, solvesSystem } from '../../state/state';
+import { PARABOLA_POINT_COUNT, solvesSystem } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { FAMILY_TITLES } from '../../ui/names';
@@ -72,7 +72,7 @@ function systemFormulas(t: Translator, system: TridiagonalSystem, end: 'natural'
 
 export const createMatrixPanel: ViewFactory = (root, context) => {
   // Every knot's row can be selected, in both tables.
-  const selectableRows = (): number => context.store.state.points.length;
+  const selectableRows = (): number => context.store.state.curve.points.length;
   const { t } = context;
   const system = new SystemTable(t, selectableRows);
   const formulas = formulaTable(t, system.caption, system.windowNote, selectableRows);
@@ -81,12 +81,12 @@ export const createMatrixPanel: ViewFactory = (root, context) => {
     title: t('matrix.systemTitle'),
     testId: 'matrix',
     // Finite differences and cardinal splines solve no system: the heading says what is shown, open or closed.
-    titleOf: (frame) => t(solvesSystem(frame.solvedState) ? 'matrix.systemTitle' : 'matrix.formulasTitle'),
+    titleOf: (frame) => t(solvesSystem(frame.solvedCurve) ? 'matrix.systemTitle' : 'matrix.formulasTitle'),
     above: [system.caption.element, system.windowNote],
     tables: [panelTable(system), formulas],
-    tableOf: (frame) => (solvesSystem(frame.solvedState) ? 0 : 1),
+    tableOf: (frame) => (solvesSystem(frame.solvedCurve) ? 0 : 1),
     showsSystem: true,
-    redrawWhen: ({ solution, solvedState, state, hover }) => [solution, solvedState, state.selectedPoint, state.closed, hover],
+    redrawWhen: ({ solution, solvedCurve, state, hover }) => [solution, solvedCurve, state.view.selectedPoint, state.curve.closed, hover],
     attach: (panel) => system.fitToWidth(panel),
   });
 };
@@ -187,7 +187,7 @@ class SystemTable implements PanelTable<SystemRow> {
       this.caption.set('none', '', []);
       return () => {};
     }
-    const { end } = frame.solvedState;
+    const { end } = frame.solvedCurve;
     this.caption.set(`system:${end}:${system.cyclic}`, t('matrix.systemLead'), systemFormulas(t, system, end));
     const size = system.diagonal.length;
     if (size !== this.#narrowedSize) {
@@ -243,34 +243,34 @@ function formulaTable(t: Translator, caption: Caption, windowNote: HTMLElement, 
     selectableRows,
     rowCount: (frame) => frame.solution.pointCount,
     draw: (frame) => {
-      const { solvedState, solution } = frame;
-      const method = methodOf(solvedState) as FormulaMethod;
+      const { solvedCurve, solution } = frame;
+      const method = solvedCurve.family as FormulaMethod;
       // No curve yet (a C² state never solved has no system either): no formulas to explain.
-      if (solvedState.family === 'natural') {
+      if (solvedCurve.family === 'natural') {
         caption.set('formula:none', '', []);
         return () => {};
       }
       const family = t(FAMILY_TITLES[method]);
       const lead =
         method === 'cardinal'
-          ? t('matrix.formulaLeadTension', { family, tension: formatNumber(solvedState.tension) })
+          ? t('matrix.formulaLeadTension', { family, tension: formatNumber(solvedCurve.tension) })
           : method === 'kochanek-bartels'
             ? t('matrix.formulaLeadShapes', {
                 family,
-                tension: formatNumber(solvedState.tension),
-                continuity: formatNumber(solvedState.continuity),
-                bias: formatNumber(solvedState.bias),
+                tension: formatNumber(solvedCurve.tension),
+                continuity: formatNumber(solvedCurve.continuity),
+                bias: formatNumber(solvedCurve.bias),
               })
             : t('matrix.formulaLead', { family });
-      caption.set(`formula:${method}:${solvedState.closed}:${lead}`, lead, symbolicFormulas(t, method, solvedState.closed));
+      caption.set(`formula:${method}:${solvedCurve.closed}:${lead}`, lead, symbolicFormulas(t, method, solvedCurve.closed));
       setProperty(windowNote, 'hidden', true);
       const input = {
         method,
-        points: solvedState.points,
+        points: solvedCurve.points,
         knots: solution.knots,
-        closed: solvedState.closed,
-        tension: solvedState.tension,
-        shapeAt: (knot: number) => knotShapeAt(solvedState, knot),
+        closed: solvedCurve.closed,
+        tension: solvedCurve.tension,
+        shapeAt: (knot: number) => knotShapeAt(solvedCurve, knot),
       };
       return (row, index) => updateFormulaRow(row, index, input, solution.slopes);
     },

@@ -122,13 +122,13 @@ export const createPointsPanel: ViewFactory = (root, context) => {
     tables: [panelTable(points)],
     redrawWhen: ({ solution, state, hover, stale }) => [
       solution,
-      state.points,
-      state.family,
-      state.knotShapes,
-      state.endSlopes,
-      state.closed,
-      state.selectedPoint,
-      state.selectedInterval,
+      state.curve.points,
+      state.curve.family,
+      state.curve.knotShapes,
+      state.curve.endSlopes,
+      state.curve.closed,
+      state.view.selectedPoint,
+      state.view.selectedInterval,
       hover,
       stale,
     ],
@@ -186,12 +186,12 @@ class PointsTable implements PanelTable<PointRow> {
     this.#addButton = element('button', 'sl-button');
     this.#addButton.type = 'button';
     this.#addButton.addEventListener('click', () => {
-      context.store.update((state) => insertPointAfter(state, state.selectedPoint));
+      context.store.update((state) => insertPointAfter(state, state.view.selectedPoint));
     });
     this.#deleteButton = element('button', 'sl-button');
     this.#deleteButton.type = 'button';
     this.#deleteButton.addEventListener('click', () => {
-      const selected = context.store.state.selectedPoint;
+      const selected = context.store.state.view.selectedPoint;
       if (selected !== null) context.store.update((state) => deletePoint(state, selected));
     });
     this.toolbar = element('div', 'sl-toolbar', this.#addButton, this.#deleteButton);
@@ -204,13 +204,13 @@ class PointsTable implements PanelTable<PointRow> {
   }
 
   selectableRows(): number {
-    return this.#context.store.state.points.length;
+    return this.#context.store.state.curve.points.length;
   }
 
   /** One row per point, and on a closed curve the closing row P_n = P_0. */
   rowCount(frame: Frame): number {
-    const n = frame.state.points.length;
-    return frame.state.closed ? n + 1 : n;
+    const n = frame.state.curve.points.length;
+    return frame.state.curve.closed ? n + 1 : n;
   }
 
   draw(frame: Frame): (row: PointRow, index: number) => void {
@@ -219,7 +219,8 @@ class PointsTable implements PanelTable<PointRow> {
 
   /** Names the add and delete buttons after the selection, and explains a closed curve's last rows. */
   updateToolbar(frame: Frame): void {
-    const { points, selectedPoint, closed } = frame.state;
+    const { points, closed } = frame.state.curve;
+    const { selectedPoint } = frame.state.view;
     const n = points.length;
     const after = selectedPoint !== null && selectedPoint < n ? selectedPoint : n - 1;
     const next = after + 1 < n ? after + 1 : closed ? 0 : null;
@@ -252,7 +253,7 @@ class PointsTable implements PanelTable<PointRow> {
           ? t('points.keepAtLeast', { count: MIN_KEPT_POINTS })
           : t('points.selectFirst'),
     );
-    const shaped = frame.state.family === 'kochanek-bartels';
+    const shaped = frame.state.curve.family === 'kochanek-bartels';
     for (const header of this.#shapeHeaders) setProperty(header, 'hidden', !shaped);
     setProperty(this.closedNote, 'hidden', !closed);
     if (closed) {
@@ -265,7 +266,7 @@ class PointsTable implements PanelTable<PointRow> {
 
   #updateRow(row: PointRow, index: number, frame: Frame): void {
     const { state, solution } = frame;
-    const n = state.points.length;
+    const n = state.curve.points.length;
     const wraps = index === n;
     if (row.index !== index) {
       row.index = index;
@@ -281,7 +282,7 @@ class PointsTable implements PanelTable<PointRow> {
         field.wrapText.hidden = !wraps;
       }
     }
-    const point = state.points[index];
+    const point = state.curve.points[index];
     for (const field of row.fields) if (point !== undefined) this.#follow(field, point[field.axis]);
     const { knots, slopes } = solution;
     const intervals = solution.intervalCount;
@@ -305,7 +306,7 @@ class PointsTable implements PanelTable<PointRow> {
       cell.set(hasSlope ? (slopes[2 * index + axis] ?? null) : null, scale);
       if (end !== null) {
         setAttribute(field.input, 'aria-label', this.#context.t.say(endSlopeSubject(end, axis)));
-        this.#follow(field, state.endSlopes[end][axis]);
+        this.#follow(field, state.curve.endSlopes[end][axis]);
       }
     }
     this.#updateShapeCells(row, index, frame);
@@ -314,7 +315,7 @@ class PointsTable implements PanelTable<PointRow> {
   /** Kochanek–Bartels's cells: the knot's t, c, b (its own marked, editable unless locked) and m⁻. */
   #updateShapeCells(row: PointRow, index: number, frame: Frame): void {
     const { state, solution } = frame;
-    const view = state.family !== 'kochanek-bartels' ? 'hidden' : index < state.points.length ? 'knot' : 'empty';
+    const view = state.curve.family !== 'kochanek-bartels' ? 'hidden' : index < state.curve.points.length ? 'knot' : 'empty';
     // Cells without a knot's values stay as they are: with another method a drag's frames write nothing to them.
     if (view !== 'knot' && view === row.shapeView) return;
     row.shapeView = view;
@@ -324,8 +325,8 @@ class PointsTable implements PanelTable<PointRow> {
       for (const field of row.shapeFields) setProperty(field.input, 'hidden', true);
       return;
     }
-    const shape = knotShapeAt(state, index);
-    const own = (state.knotShapes[index] ?? null) !== null;
+    const shape = knotShapeAt(state.curve, index);
+    const own = (state.curve.knotShapes[index] ?? null) !== null;
     SHAPE_PARAMETERS.forEach(([parameter, subject], k) => {
       const field = row.shapeFields[k] as NumberField;
       setProperty(field.input, 'hidden', false);
@@ -382,7 +383,7 @@ class PointsTable implements PanelTable<PointRow> {
       const name = (): Message => atKnotSubject(subject, row.index);
       this.#listen(shapeFields[k] as NumberField, {
         name,
-        value: (state) => knotShapeAt(state, row.index)[parameter],
+        value: (state) => knotShapeAt(state.curve, row.index)[parameter],
         refusal: (value) => (value < range.min || value > range.max ? outsideMessage(name(), value) : null),
         edit: (state, value) => setKnotShape(state, row.index, { [parameter]: value } as Partial<KnotShape>),
         gesture: () => `points-panel:shape${row.index}.${parameter}`,
@@ -392,7 +393,7 @@ class PointsTable implements PanelTable<PointRow> {
       const { axis } = field;
       this.#listen(field, {
         name: () => pointSubject(row.index, axis),
-        value: (state) => state.points[row.index]?.[axis],
+        value: (state) => state.curve.points[row.index]?.[axis],
         edit: (state, value) => setCoordinate(state, row.index, axis, value),
         gesture: () => `points-panel:P${row.index}.${axis}`,
       });
@@ -403,7 +404,7 @@ class PointsTable implements PanelTable<PointRow> {
       const end = (): 0 | 1 => (row.index === 0 ? 0 : 1);
       this.#listen(field, {
         name: () => endSlopeSubject(end(), axis),
-        value: (state) => state.endSlopes[end()][axis],
+        value: (state) => state.curve.endSlopes[end()][axis],
         edit: (state, value) => setEndSlopeComponent(state, end(), axis, value),
         gesture: () => `points-panel:s${end()}.${axis}`,
       });
@@ -428,8 +429,8 @@ class PointsTable implements PanelTable<PointRow> {
 
   /** The end (0 first, 1 last) whose clamped slope row `index` edits, or null when its slopes are only shown. */
   #editableEnd(state: EditorState, index: number): 0 | 1 | null {
-    const n = state.points.length;
-    if (this.#context.locked || state.closed || state.family !== 'natural' || state.end !== 'clamped') return null;
+    const n = state.curve.points.length;
+    if (this.#context.locked || state.curve.closed || state.curve.family !== 'natural' || state.curve.end !== 'clamped') return null;
     return index === 0 ? 0 : index === n - 1 ? 1 : null;
   }
 

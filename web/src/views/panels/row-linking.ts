@@ -33,8 +33,8 @@ export function rowHighlight(frame: Frame, kind: RowKind, index: number): RowHig
   const selected = selectedIndex(state, kind) === index;
   let related = false;
   if (hover !== null && hover.kind !== kind) {
-    const n = state.points.length;
-    related = kind === 'point' ? touches(index, hover.index, n, state.closed) : touches(hover.index, index, n, state.closed);
+    const n = state.curve.points.length;
+    related = kind === 'point' ? touches(index, hover.index, n, state.curve.closed) : touches(hover.index, index, n, state.curve.closed);
   }
   return { hovered, selected, related };
 }

@@ -9,18 +9,20 @@
  * Kochanek–Bartels with t, c, b at knot i: the outgoing slope
  *   m⁺_i = (1 − t)((1 + b)(1 + c) h_i v_{i−1} + (1 − b)(1 − c) h_{i−1} v_i)/(h_{i−1} + h_i), ends (1 − t) v;
  *   its incoming slopes are in the points table.
- * The monotone and Akima cubics: their formulas in symbols, the slopes as the core computed them.
+ * The methods whose formula is not linear in the points (the registry's `substituted: false`: the
+ * cubics of a function y(x)): their formulas in symbols, the slopes as the core computed them.
  * On a closed curve every knot is interior and the indices wrap modulo n.
  */
 
+import { type FormulaFamily, familyRow } from '../../core/methods';
 import type { KnotShape, Vec2 } from '../../core/types';
 import type { Translator } from '../../messages';
 import { element, largestMagnitude, NumberCell, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import type { VirtualRow } from './virtual-rows';
 
-/** The methods whose slopes are explicit formulas. */
-export type FormulaMethod = 'finite-difference' | 'cardinal' | 'kochanek-bartels' | 'monotone' | 'akima';
+/** The methods whose slopes are explicit formulas (the registry's rows with formulas). */
+export type FormulaMethod = FormulaFamily;
 
 /** What the substitution needs: points, knots (n open, n + 1 closed), closed, tension, and Kochanek–Bartels's t, c, b of knot i. */
 export interface FormulaInput {
@@ -34,19 +36,11 @@ export interface FormulaInput {
 
 /** The symbolic formulas, in the course's notation (for withSubscripts). */
 export function symbolicFormulas(t: Translator, method: FormulaMethod, closed: boolean): readonly string[] {
-  const ends = closed ? t('formulas.closed') : null;
-  switch (method) {
-    case 'finite-difference':
-      return [t('formulas.finiteDifference'), ends ?? t('formulas.finiteDifferenceEnds')];
-    case 'cardinal':
-      return [t('formulas.cardinal'), ends ?? t('formulas.cardinalEnds')];
-    case 'kochanek-bartels':
-      return [t('formulas.kochanekBartels'), ends ?? t('formulas.kochanekBartelsEnds')];
-    case 'monotone':
-      return [t('formulas.monotone'), t('formulas.monotoneEnds')];
-    case 'akima':
-      return [t('formulas.akima'), t('formulas.akimaEnds')];
-  }
+  const formulas = familyRow(method).formulas;
+  if (formulas === null) return [];
+  // A closed curve has no ends; the cubics of a function y(x) are never closed.
+  const ends = closed && formulas.substituted ? t('formulas.closed') : t(formulas.ends);
+  return [t(formulas.formula), ends];
 }
 
 /**
@@ -69,7 +63,7 @@ export function substitutedSlope(input: FormulaInput, i: number, axis: 0 | 1): s
     if (last) return `${difference(n - 2)}/${signed(h(n - 2))}`;
     return `${difference(i)}/(2·${signed(h(i))}) + ${difference(i - 1)}/(2·${signed(h(i - 1))})`;
   }
-  if (input.method === 'monotone' || input.method === 'akima') return '';
+  if (familyRow(input.method).formulas?.substituted !== true) return '';
   const shape = input.method === 'kochanek-bartels' ? input.shapeAt(i) : { tension: input.tension, continuity: 0, bias: 0 };
   const scale = `${signed(1 - shape.tension)}·`;
   if (first) return `${scale}${difference(0)}/${signed(h(0))}`;

@@ -124,7 +124,7 @@ class TablePanel implements View, TablePanelAccess {
   }
 
   needsSystem(state: EditorState): boolean {
-    return (this.#options.showsSystem ?? false) && state.panels.includes(this.#options.name);
+    return (this.#options.showsSystem ?? false) && state.view.panels.includes(this.#options.name);
   }
 
   get scrollers(): readonly HTMLElement[] {
@@ -155,7 +155,7 @@ class TablePanel implements View, TablePanelAccess {
    */
   redraw(): void {
     const frame = this.#frame;
-    if (frame === null || !frame.state.panels.includes(this.#options.name)) return;
+    if (frame === null || !frame.state.view.panels.includes(this.#options.name)) return;
     const { spec, rows } = this.#shown(frame);
     const drawRow = spec.draw(frame, rows);
     rows.render(spec.rowCount(frame), (row, index) => {

@@ -95,7 +95,7 @@ class PlotsPanel implements View {
   render(frame: Frame): void {
     this.#frame = frame;
     if (!this.#shell.update(frame)) return;
-    const selection = frame.state.selectedInterval;
+    const selection = frame.state.view.selectedInterval;
     const coordinate = this.#coordinate;
     const plotted = this.#plotted;
     if (plotted !== null && plotted.solution === frame.solution && plotted.selection === selection && plotted.coordinate === coordinate)

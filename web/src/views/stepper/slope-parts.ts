@@ -57,18 +57,18 @@ export function slopeValue(solution: Solution, knot: number): StepValue {
 }
 
 /** v_j = (P_{j+1} - P_j)/h_j in symbols and with numbers (an input of the cardinal formula). */
-export function secantFormula(j: number, { state, solution }: StepInput): Formula {
+export function secantFormula(j: number, { curve, solution }: StepInput): Formula {
   const n = solution.pointCount;
   const closed = isClosed(solution);
   const at = (i: number): string => indexLabel(i, n, closed);
-  const secant = secantSlope(state.points, solution, j) ?? [Number.NaN, Number.NaN];
+  const secant = secantSlope(curve.points, solution, j) ?? [Number.NaN, Number.NaN];
   return {
     lhs: `v_{${at(j)}}`,
     symbols: frac(`P_{${at(j + 1)}} - P_{${at(j)}}`, `h_{${at(j)}}`),
     lines: [
       {
         substituted: frac(
-          `${texPair(pointAt(state.points, j + 1))} - ${texPair(pointAt(state.points, j))}`,
+          `${texPair(pointAt(curve.points, j + 1))} - ${texPair(pointAt(curve.points, j))}`,
           texNumber(spanAt(solution, j)),
         ),
         result: texPair(secant),

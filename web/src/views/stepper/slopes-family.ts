@@ -18,8 +18,8 @@ function isInner(k: number, input: StepInput): boolean {
 }
 
 /** v_j, NaN where the curve has no interval j. */
-function secantOf(j: number, { state, solution }: StepInput): Vec2 {
-  return secantSlope(state.points, solution, j) ?? [Number.NaN, Number.NaN];
+function secantOf(j: number, { curve, solution }: StepInput): Vec2 {
+  return secantSlope(curve.points, solution, j) ?? [Number.NaN, Number.NaN];
 }
 
 /** m⁻_k as the core computed it, rounded as m⁺ is. */
@@ -34,11 +34,11 @@ function incomingValue(k: number, input: StepInput): StepValue {
  * and m⁻_k the same with (1-c) and (1+c) exchanged; (1-t) v at an open end.
  */
 export function kochanekBartelsStep(k: number, input: StepInput): Step {
-  const { state, solution } = input;
+  const { curve, solution } = input;
   const n = solution.pointCount;
   const at = (j: number): string => indexLabel(j, n, isClosed(solution));
-  const { tension: t, continuity: c, bias: b } = knotShapeAt(state, k);
-  const own = (state.knotShapes[k] ?? null) !== null;
+  const { tension: t, continuity: c, bias: b } = knotShapeAt(curve, k);
+  const own = (curve.knotShapes[k] ?? null) !== null;
   const h = (j: number): string => texOperand(spanAt(solution, j));
   const one = (sign: '+' | '-', value: number): string => `(1 ${sign} ${texOperand(value)})`;
   const prose: Paragraph[] = [];

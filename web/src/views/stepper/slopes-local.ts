@@ -12,11 +12,11 @@ import { math, type Paragraph, paragraph, type Step, type StepInput } from './st
 
 /** Finite differences at knot k: the plain average of v_{k-1} and v_k, one-sided at open ends. */
 export function finiteDifferenceStep(k: number, input: StepInput): Step {
-  const { state, solution } = input;
+  const { curve, solution } = input;
   const n = solution.pointCount;
   const closed = isClosed(solution);
   const at = (j: number): string => indexLabel(j, n, closed);
-  const p = (j: number): Vec2 => pointAt(state.points, j);
+  const p = (j: number): Vec2 => pointAt(curve.points, j);
   const h = (j: number): number => spanAt(solution, j);
   const slope = slopeAt(solution, k);
   let formula: Formula;
@@ -53,14 +53,14 @@ export function finiteDifferenceStep(k: number, input: StepInput): Step {
 
 /** Cardinal at knot k: (1-c) times the Catmull-Rom tangent, the secants weighted by the opposite interval. */
 export function cardinalStep(k: number, input: StepInput): Step {
-  const { state, solution } = input;
+  const { curve, solution } = input;
   const n = solution.pointCount;
   const closed = isClosed(solution);
   const at = (j: number): string => indexLabel(j, n, closed);
   const h = (j: number): number => spanAt(solution, j);
   const slope = slopeAt(solution, k);
-  const scale = texOperand(1 - state.tension);
-  const secantOf = (j: number): Vec2 => secantSlope(state.points, solution, j) ?? [Number.NaN, Number.NaN];
+  const scale = texOperand(1 - curve.tension);
+  const secantOf = (j: number): Vec2 => secantSlope(curve.points, solution, j) ?? [Number.NaN, Number.NaN];
   const prose: Paragraph[] = [];
   let secants: Formula[];
   let formula: Formula;
@@ -78,7 +78,7 @@ export function cardinalStep(k: number, input: StepInput): Step {
       ),
     };
     prose.push(paragraph(input.t, 'stepper.local.innerWeighted', { scale: math('1 - c') }));
-    if (state.parametrization === 'uniform')
+    if (curve.parametrization === 'uniform')
       prose.push(
         paragraph(input.t, 'stepper.local.uniformNotes', {
           unit: math('h = 1'),

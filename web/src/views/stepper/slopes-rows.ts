@@ -67,21 +67,21 @@ export function systemRowStep(i: number, reader: SystemReader): Step {
 }
 
 function rowDerivation(i: number, reader: SystemReader): RowDerivation {
-  const { state } = reader.input;
+  const { curve } = reader.input;
   const n = reader.n;
   if (reader.cyclic || (i > 0 && i < n - 1)) return interiorRow(i, reader);
-  if (state.end === 'clamped') return clampedRow(i, reader);
-  if (state.end === 'not-a-knot') return n === PARABOLA_POINT_COUNT ? parabolaRow(i, reader) : notAKnotRow(i, reader);
+  if (curve.end === 'clamped') return clampedRow(i, reader);
+  if (curve.end === 'not-a-knot') return n === PARABOLA_POINT_COUNT ? parabolaRow(i, reader) : notAKnotRow(i, reader);
   return naturalEndRow(i, reader);
 }
 
 /** Shorthands for a derivation: labels with wrap-around, points, spans and coefficient formulas. */
 function rowTools(reader: SystemReader) {
-  const { state, solution } = reader.input;
+  const { curve, solution } = reader.input;
   const n = reader.n;
   const at = (j: number): string => indexLabel(j, n, reader.cyclic);
   const h = (j: number): number => spanAt(solution, j);
-  const p = (j: number): Vec2 => pointAt(state.points, j);
+  const p = (j: number): Vec2 => pointAt(curve.points, j);
   const coefficient = (lhs: string, symbols: string, substituted: string | null, result: number): Formula => ({
     lhs,
     symbols,
@@ -185,7 +185,7 @@ function clampedRow(i: number, reader: SystemReader): RowDerivation {
   const { coefficient } = rowTools(reader);
   const first = i === 0;
   const s = first ? 's_0' : 's_1';
-  const given = reader.input.state.endSlopes[first ? 0 : 1];
+  const given = reader.input.curve.endSlopes[first ? 0 : 1];
   const { t } = reader.input;
   return {
     title: t('stepper.rows.clampedTitle', { row: i }),
@@ -205,13 +205,13 @@ function clampedRow(i: number, reader: SystemReader): RowDerivation {
 /** Row 0 or n-1 of not-a-knot (n >= 4): x''' continuous at u_1 (or u_{n-2}), m_2 (or m_{n-3}) eliminated. */
 function notAKnotRow(i: number, reader: SystemReader): RowDerivation {
   const { h, coefficient } = rowTools(reader);
-  const { state, solution } = reader.input;
+  const { curve, solution } = reader.input;
   const first = i === 0;
   // Outer interval (at the end) and inner interval (next to it), as in the core.
   const [outer, inner] = first ? [0, 1] : [i - 1, i - 2];
   const [ho, hi] = [h(outer), h(inner)];
-  const vOuter = secantSlope(state.points, solution, outer) ?? [Number.NaN, Number.NaN];
-  const vInner = secantSlope(state.points, solution, inner) ?? [Number.NaN, Number.NaN];
+  const vOuter = secantSlope(curve.points, solution, outer) ?? [Number.NaN, Number.NaN];
+  const vInner = secantSlope(curve.points, solution, inner) ?? [Number.NaN, Number.NaN];
   const joint = first ? 1 : i - 1;
   const span = `h_{${outer}} + h_{${inner}}`;
   const rhsSymbols = `${frac(`(h_{${outer}} + 2(${span}))\\,h_{${inner}} v_{${outer}} + h_{${outer}}^2 v_{${inner}}`, span)}`;
@@ -257,9 +257,9 @@ function notAKnotRow(i: number, reader: SystemReader): RowDerivation {
 /** Not-a-knot with 3 points: the interpolating parabola, whose mean end slope on each interval is its secant. */
 function parabolaRow(i: number, reader: SystemReader): RowDerivation {
   const { coefficient } = rowTools(reader);
-  const { state, solution } = reader.input;
+  const { curve, solution } = reader.input;
   const j = i === 0 ? 0 : 1;
-  const secant = secantSlope(state.points, solution, j) ?? [Number.NaN, Number.NaN];
+  const secant = secantSlope(curve.points, solution, j) ?? [Number.NaN, Number.NaN];
   const { t } = reader.input;
   return {
     title: t('stepper.rows.parabolaTitle', { row: i }),

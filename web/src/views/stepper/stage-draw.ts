@@ -34,14 +34,14 @@ export const HERMITE_BASIS: readonly HermiteBasisFunction[] = [
 ];
 
 /** The numbers of one interval, as the core computed them (points, slopes, h, coefficients). */
-function intervalParts(interval: number, { state, solution }: StepInput) {
+function intervalParts(interval: number, { curve, solution }: StepInput) {
   const j = wrapIndex(interval + 1, solution.pointCount);
   return {
     i: interval,
     j,
     h: spanAt(solution, interval),
-    start: pointAt(state.points, interval),
-    end: pointAt(state.points, j),
+    start: pointAt(curve.points, interval),
+    end: pointAt(curve.points, j),
     slopeStart: slopeAt(solution, interval),
     slopeEnd: slopeAt(solution, j),
     coefficients: coefficientsOf(solution, interval),

@@ -5,7 +5,7 @@
 
 import { isClosed, knotAt, pointAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import type { MessageKey, Translator } from '../../messages';
-import { type EditorState, PARABOLA_POINT_COUNT } from '../../state/state';
+import { type CurveState, PARABOLA_POINT_COUNT } from '../../state/state';
 import { type Formula, sub, subscriptDigits, texNumber, texOperand, texPair, texText } from '../../ui/tex';
 import { block, type FormulaBlock, math, type Paragraph, paragraph, type Step, type StepInput, type StepValue } from './step-types';
 
@@ -19,20 +19,20 @@ export function buildSetupStep(stage: number, index: number, input: StepInput): 
 }
 
 /** What the method does, in one sentence per family (the course's words), after the function mode's. */
-function methodProse(t: Translator, state: EditorState): Paragraph[] {
-  const prose = familyProse(t, state);
-  return state.mode === 'function' ? [paragraph(t, 'stepper.method.functionMode'), ...prose] : prose;
+function methodProse(t: Translator, curve: CurveState): Paragraph[] {
+  const prose = familyProse(t, curve);
+  return curve.mode === 'function' ? [paragraph(t, 'stepper.method.functionMode'), ...prose] : prose;
 }
 
-function familyProse(t: Translator, state: EditorState): Paragraph[] {
-  const closed = state.closed;
-  switch (state.family) {
+function familyProse(t: Translator, curve: CurveState): Paragraph[] {
+  const closed = curve.closed;
+  switch (curve.family) {
     case 'kochanek-bartels':
       return [
         paragraph(t, 'stepper.method.kochanekBartels', {
-          tension: math(`t = ${texNumber(state.tension)}`),
-          continuity: math(`c = ${texNumber(state.continuity)}`),
-          bias: math(`b = ${texNumber(state.bias)}`),
+          tension: math(`t = ${texNumber(curve.tension)}`),
+          continuity: math(`c = ${texNumber(curve.continuity)}`),
+          bias: math(`b = ${texNumber(curve.bias)}`),
         }),
         paragraph(t, 'stepper.method.kochanekBartelsSlopes'),
         paragraph(t, 'stepper.method.kochanekBartelsCases'),
@@ -45,18 +45,18 @@ function familyProse(t: Translator, state: EditorState): Paragraph[] {
       return [paragraph(t, closed ? 'stepper.method.finiteDifferenceClosed' : 'stepper.method.finiteDifference', { slope: math("x'_i") })];
     case 'cardinal':
       return [
-        paragraph(t, 'stepper.method.cardinal', { tension: math(`c = ${texNumber(state.tension)}`), scale: math('(1-c)') }),
+        paragraph(t, 'stepper.method.cardinal', { tension: math(`c = ${texNumber(curve.tension)}`), scale: math('(1-c)') }),
         paragraph(t, 'stepper.method.cardinalExtremes', { catmullRom: math('c = 0'), zigzag: math('c = 1') }),
       ];
     case 'natural':
       if (closed) return [paragraph(t, 'stepper.method.periodic', { second: math("x''") })];
-      switch (state.end) {
+      switch (curve.end) {
         case 'natural':
           return [paragraph(t, 'stepper.method.natural', { second: math("x''") })];
         case 'clamped':
           return [paragraph(t, 'stepper.method.clamped')];
         case 'not-a-knot':
-          if (state.points.length === PARABOLA_POINT_COUNT) {
+          if (curve.points.length === PARABOLA_POINT_COUNT) {
             return [
               paragraph(t, 'stepper.method.parabola', { knot: math('u_1 = u_{n-2}'), third: math("x'''") }),
               paragraph(t, 'stepper.method.parabolaRows', {
@@ -72,7 +72,7 @@ function familyProse(t: Translator, state: EditorState): Paragraph[] {
 }
 
 /** Stage 1: the method, its parameters and the number of intervals. */
-function instantiateStep({ t, state, solution }: StepInput): Step {
+function instantiateStep({ t, curve, solution }: StepInput): Step {
   const n = solution.pointCount;
   const closed = isClosed(solution);
   const intervals: Formula = closed
@@ -92,12 +92,12 @@ function instantiateStep({ t, state, solution }: StepInput): Step {
     { key: 'pointCount', label: 'n', value: n },
     { key: 'intervalCount', label: texText(t('stepper.intervals')), value: solution.intervalCount },
   ];
-  if (state.family === 'cardinal') {
-    blocks.push(block([{ lhs: '1 - c', symbols: `1 - ${texOperand(state.tension)}`, lines: [{ result: texNumber(1 - state.tension) }] }]));
-    values.push({ key: 'tension', label: 'c', value: state.tension });
+  if (curve.family === 'cardinal') {
+    blocks.push(block([{ lhs: '1 - c', symbols: `1 - ${texOperand(curve.tension)}`, lines: [{ result: texNumber(1 - curve.tension) }] }]));
+    values.push({ key: 'tension', label: 'c', value: curve.tension });
   }
-  if (state.family === 'natural' && state.end === 'clamped' && !closed) {
-    const [start, end] = state.endSlopes;
+  if (curve.family === 'natural' && curve.end === 'clamped' && !closed) {
+    const [start, end] = curve.endSlopes;
     blocks.push(
       block(
         [
@@ -113,7 +113,7 @@ function instantiateStep({ t, state, solution }: StepInput): Step {
     : paragraph(t, 'stepper.openShape', { n, intervals: solution.intervalCount });
   return {
     title: t('stepper.methodTitle'),
-    prose: [...methodProse(t, state), shape, paragraph(t, 'stepper.cubicPerInterval', { ubar: math('\\bar u') })],
+    prose: [...methodProse(t, curve), shape, paragraph(t, 'stepper.cubicPerInterval', { ubar: math('\\bar u') })],
     blocks,
     values,
     evaluation: null,
@@ -121,8 +121,8 @@ function instantiateStep({ t, state, solution }: StepInput): Step {
 }
 
 /** The formula of the parametrization, in symbols. */
-function parametrizationFormula(t: Translator, state: EditorState): Formula {
-  switch (state.parametrization) {
+function parametrizationFormula(t: Translator, curve: CurveState): Formula {
+  switch (curve.parametrization) {
     case 'uniform':
       return { lhs: 'u_i', symbols: 'i', lines: [] };
     case 'chordal':
@@ -131,14 +131,14 @@ function parametrizationFormula(t: Translator, state: EditorState): Formula {
       return {
         lhs: 'u_{i+1}',
         symbols: 'u_i + \\lVert P_{i+1} - P_i \\rVert^{\\alpha}',
-        lines: [{ lhs: '\\alpha', result: texNumber(state.alpha) }],
+        lines: [{ lhs: '\\alpha', result: texNumber(curve.alpha) }],
       };
     case 'custom':
       return { lhs: 'u_i', symbols: texText(t('stepper.knotsGivenIncreasing')), lines: [] };
   }
 }
 
-const PARAMETRIZATION_PROSE: Readonly<Record<EditorState['parametrization'], MessageKey>> = {
+const PARAMETRIZATION_PROSE: Readonly<Record<CurveState['parametrization'], MessageKey>> = {
   uniform: 'stepper.knots.uniform',
   chordal: 'stepper.knots.chordal',
   centripetal: 'stepper.knots.centripetal',
@@ -146,9 +146,9 @@ const PARAMETRIZATION_PROSE: Readonly<Record<EditorState['parametrization'], Mes
 };
 
 /** Stage 2, overview: the points, and the parametrization that turns them into knots. */
-function pointsOverviewStep({ t, state, solution }: StepInput): Step {
+function pointsOverviewStep({ t, curve, solution }: StepInput): Step {
   const n = solution.pointCount;
-  const listed = state.points.slice(0, MAX_LISTED_POINTS);
+  const listed = curve.points.slice(0, MAX_LISTED_POINTS);
   const pointLines = listed.map((point, i) => ({ lhs: `P_{${i}}`, result: texPair(point) }));
   const points: Formula = {
     lhs: 'P_i',
@@ -161,14 +161,14 @@ function pointsOverviewStep({ t, state, solution }: StepInput): Step {
   const spans: Formula = { lhs: 'h_i', symbols: 'u_{i+1} - u_i', lines: [] };
   const prose: Paragraph[] = [
     paragraph(t, 'stepper.pointsFill', { n, knots: math('u_0 < u_1 < \\dots'), first: math('u_0 = 0') }),
-    [t(PARAMETRIZATION_PROSE[state.parametrization]), ' ', t('stepper.dependsOnParametrization')],
+    [t(PARAMETRIZATION_PROSE[curve.parametrization]), ' ', t('stepper.dependsOnParametrization')],
   ];
   if (isClosed(solution))
     prose.push(paragraph(t, 'stepper.closedKnot', { knot: math(`u_{${n}}`), last: math(`P_{${n - 1}}`), first: math('P_0') }));
   return {
     title: t('stepper.pointsTitle'),
     prose,
-    blocks: [block([points]), block([parametrizationFormula(t, state), spans])],
+    blocks: [block([points]), block([parametrizationFormula(t, curve), spans])],
     values: [{ key: 'knots', index: 0, label: 'u_{0}', value: knotAt(solution, 0) }],
     evaluation: null,
   };
@@ -180,10 +180,10 @@ function chordTex(from: readonly [number, number], to: readonly [number, number]
 }
 
 /** Stage 2, interval i: u_{i+1} from u_i by the parametrization, then h_i. */
-function knotStep(interval: number, { t, state, solution }: StepInput): Step {
+function knotStep(interval: number, { t, curve, solution }: StepInput): Step {
   const n = solution.pointCount;
-  const from = pointAt(state.points, interval);
-  const to = pointAt(state.points, interval + 1);
+  const from = pointAt(curve.points, interval);
+  const to = pointAt(curve.points, interval + 1);
   const a = interval;
   const b = wrapIndex(interval + 1, n);
   const next = knotAt(solution, interval + 1);
@@ -192,7 +192,7 @@ function knotStep(interval: number, { t, state, solution }: StepInput): Step {
   const lhs = sub('u', interval + 1);
   const chord = `\\lVert ${sub('P', b)} - ${sub('P', a)} \\rVert`;
   let knot: Formula;
-  switch (state.parametrization) {
+  switch (curve.parametrization) {
     case 'uniform':
       knot = { lhs, symbols: `${sub('u', a)} + 1`, lines: [{ substituted: `${texNumber(previous)} + 1`, result: texNumber(next) }] };
       break;
@@ -209,7 +209,7 @@ function knotStep(interval: number, { t, state, solution }: StepInput): Step {
         symbols: `${sub('u', a)} + ${chord}^{\\alpha}`,
         lines: [
           {
-            substituted: `${texNumber(previous)} + \\left(${chordTex(from, to)}\\right)^{${texNumber(state.alpha)}}`,
+            substituted: `${texNumber(previous)} + \\left(${chordTex(from, to)}\\right)^{${texNumber(curve.alpha)}}`,
             result: texNumber(next),
           },
         ],

@@ -90,7 +90,7 @@ export interface Step {
 }
 
 /**
- * What a step is built from: the state the solution was solved from, that solution, and for
+ * What a step is built from: the curve the solution was solved from, that solution, and for
  * stage 4 the ū of the evaluated point (the current state's: ubarOf) and the core's evaluation.
  */
 export interface StepInput extends Solved {

@@ -1,6 +1,6 @@
 /**
  * The stepper: the derivation of the curve on screen, one sub-step at a time, following the four
- * stages of the course's pipeline (./steps.ts). The position lives in state.step (a selection, not
+ * stages of the course's pipeline (./steps.ts). The position lives in state.view.step (a selection, not
  * an edit: no undo step), so a link opens it; each sub-step that concerns a knot, a row of the
  * system or an interval selects it, which highlights it in the canvas and the panels.
  *
@@ -158,7 +158,7 @@ class StepperPanel implements View {
 
   /** The steps of the C2 family show the system's rows and the Thomas records. */
   needsSystem(state: EditorState): boolean {
-    return state.panels.includes('stepper');
+    return state.view.panels.includes('stepper');
   }
 
   render(frame: Frame): void {
@@ -186,9 +186,9 @@ class StepperPanel implements View {
     const core = this.#context.core;
     return {
       t: this.#context.t,
-      state: frame.solvedState,
+      curve: frame.solvedCurve,
       solution,
-      ubar: ubarOf(frame.state.step),
+      ubar: ubarOf(frame.state.view.step),
       evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
     };
   }
