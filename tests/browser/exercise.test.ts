@@ -439,7 +439,7 @@ describe('results reach the course page', () => {
       const state = await page.evaluate(
         () => (document.getElementById('exercise') as HTMLElement & { lab: { store: { state: unknown } } }).lab.store.state,
       );
-      expect((state as { points: unknown }).points).toEqual(core.exercise({ kind: 'thomas-step', seed: 6 }).curve.points);
+      expect((state as { curve: { points: unknown } }).curve.points).toEqual(core.exercise({ kind: 'thomas-step', seed: 6 }).curve.points);
     });
   });
 

@@ -13,6 +13,7 @@ import {
   type SplineCore,
   SplineError,
 } from '../../web/src/core';
+import { translatorFor } from '../../web/src/messages';
 
 let core: SplineCore;
 
@@ -23,13 +24,30 @@ beforeAll(async () => {
 /** Enough seeds of each kind for every slip to show up. */
 const SEEDS = Array.from({ length: 120 }, (_, seed) => seed);
 
+/** Every slip of the catalogue (docs/SLIPS.md). */
 const ALL_SLIPS: readonly SlipCode[] = [
   'swapped-a2-a3',
+  'difference-reversed',
   'knot-gaps-left-out',
+  'swapped-a2-a3-sign-flipped',
+  'tension-factor-left-out',
   'plain-average',
+  'same-interval-average',
+  'opposite-interval-average',
+  'finite-difference-slope',
+  'average-not-divided',
   'uniform-knots',
+  'chordal-for-centripetal',
+  'centripetal-for-chordal',
+  'distance-not-rooted',
+  'step-not-summed',
   'natural-end-row',
+  'gaps-swapped',
+  'lower-upper-swapped',
+  'factor-three-left-out',
+  'gaps-swapped-sign-flipped',
   'diagonal-instead-of-pivot',
+  'division-left-out',
   'sign-flipped',
   'off-by-one',
 ];
@@ -80,9 +98,10 @@ describe('exercises', () => {
       for (const seed of SEEDS) {
         const spec = { kind, seed };
         for (const { code, values } of core.exerciseSlips(spec)) {
-          if (named.has(code)) continue;
+          // No two slips listed give one value, so each listed value is graded as its own slip.
           const grade = core.gradeExercise(spec, values);
-          if (grade.slip?.code !== code) continue; // an earlier, likelier slip gives the same value
+          expect(grade.slip?.code, `${kind} ${seed}`).toBe(code);
+          if (named.has(code) || grade.slip === null) continue;
           expect(grade.correct).toBe(false);
           expect(grade.message).toBe(grade.slip.message);
           expect(grade.hint).toBe(grade.slip.hint);
@@ -117,9 +136,16 @@ describe('exercises', () => {
       correct: false,
       entries: [true, false, true, true],
       slip: null,
-      message: 'Not right yet: diagonal_i is off.',
+      message: 'Not right yet: diagonal_{1} is off.',
     });
+    // The numbers are named as the fields read them (lower₁, diagonal₁), in the student's language.
+    const many = core.gradeExercise(spec, '1.5 8 3 -22');
+    expect(many.message).toBe('Not right yet: diagonal_{1}, upper_{1} and d_{1} are off.');
+    expect(translatorFor('fr').say(many.reason)).toBe('Pas encore juste\u00a0: diagonale_{1}, supérieur_{1} et d_{1} sont faux.');
     expect(core.gradeExercise(spec, '1 4 1 -21.6').slip?.code).toBe('knot-gaps-left-out');
+    // h_0 = 2 and h_1 = 1.5 swapped, in either form of d_1 (docs/SLIPS.md).
+    expect(core.gradeExercise(spec, '2 7 1.5 -22.325').slip?.code).toBe('gaps-swapped');
+    expect(core.gradeExercise(spec, '2 7 1.5 -21.6').slip?.code).toBe('gaps-swapped');
   });
 
   it('counts a bad answer as no attempt, with one sentence', () => {
@@ -135,9 +161,9 @@ describe('exercises', () => {
       [one, '1e-400', /too small to tell from 0/],
       [one, [Number.NaN], /is not a finite number/],
       [one, ['1', '2'], /^This answer is one number; 2 were given\.$/],
-      [row, '1 2 3', /^This answer needs 4 numbers \(lower_i, diagonal_i, upper_i, d_i\); 3 were given\.$/],
+      [row, '1 2 3', /^This answer needs 4 numbers \(lower_\{1\}, diagonal_\{1\}, upper_\{1\} and d_\{1\}\); 3 were given\.$/],
       [row, '', /needs 4 numbers.*0 were given/],
-      [row, ['1', '', '1', '2'], /^diagonal_i is empty/],
+      [row, ['1', '', '1', '2'], /^diagonal_\{1\} is empty/],
       [row, '1 4 1 1,5', /needs 4 numbers.*5 were given/],
     ];
     for (const [spec, answer, message] of cases) {

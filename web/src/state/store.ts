@@ -1,17 +1,17 @@
 /**
  * The editor's store: the current state, its undo and redo stacks, and the listeners.
  * Each instance of the app owns one store; nothing here is global. Every change (an update, an
- * undo, a redo) passes the one guard. An undo or redo restores the curve and the view of its step
- * but keeps the exercise as it is: an exercise's progress is not in the undo history of the
- * curve, so that no undo gives back an attempt (restoredState).
+ * undo, a redo) passes the one guard, so an undo can give back no more than an edit could: an open
+ * exercise keeps its curve, and no undo gives an attempt back (the app's guard, app/mount.ts).
  */
 import { type EditorState, sameOr } from './state';
 
 export type Listener = (state: EditorState) => void;
 
 /**
- * What every update passes through: the state an edit of `before` may give, from the state
- * `after` it asks for (e.g. state/exercise.ts's keepExerciseCurve); `before` itself is no change.
+ * What every update, undo and redo passes through: the state an edit of `before` may give, from
+ * the state `after` it asks for (e.g. state/exercise.ts's keepExerciseCurve, state/progress.ts's
+ * keepProgress: no undo gives an attempt back); `before` itself is no change.
  */
 export type Guard = (before: EditorState, after: EditorState) => EditorState;
 
@@ -96,7 +96,7 @@ export class Store {
   #travel(from: EditorState[], to: EditorState[]): void {
     const step = from.at(-1);
     if (step === undefined) return;
-    const next = this.#guarded(restoredState(step, this.#state));
+    const next = this.#guarded(step);
     if (next === this.#state) return;
     from.pop();
     to.push(this.#state);
@@ -120,12 +120,4 @@ export class Store {
     this.#state = state;
     for (const listener of this.#listeners) listener(state);
   }
-}
-
-/**
- * The state an undo or redo step `step` restores from `current`: the step's curve and view, and
- * the current exercise with its progress (attempts spent stay spent).
- */
-export function restoredState(step: EditorState, current: EditorState): EditorState {
-  return step.exercise === current.exercise ? step : { ...step, exercise: current.exercise };
 }
