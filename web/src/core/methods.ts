@@ -223,6 +223,9 @@ export type LocalPhase = Exclude<Row['stepperPhase'], 'system'>;
 /** The families whose slopes are explicit formulas (the matrix panel shows them instead of a system). */
 export type FormulaFamily = Exclude<Row, { readonly formulas: null }>['family'];
 
+/** The local methods' stepper phases, in the registry's order. */
+export const LOCAL_PHASES: readonly LocalPhase[] = METHOD_ROWS.flatMap((row) => (row.stepperPhase === 'system' ? [] : [row.stepperPhase]));
+
 /** Every method's name, in the registry's order. */
 export const METHODS: readonly Method[] = METHOD_ROWS.map((row) => row.method);
 

@@ -5,6 +5,7 @@
  * selection, not an edit: the state changes here (goToStep, stepForward, stepBack, setUbar) are
  * applied without an undo step. Both the stepper and the canvas's evaluation point read it.
  */
+import { familyRow, LOCAL_PHASES, type LocalPhase } from '../core/methods';
 import type { Solution } from '../core/types';
 import { type CurveState, type EditorState, editView, PIPELINE_STEPS, type ViewState } from './state';
 
@@ -34,15 +35,14 @@ type Focus = { readonly kind: 'point'; readonly index: number } | { readonly kin
  */
 export type SlopePhase = RowPhase | SinglePhase;
 
-/** The phases with one sub-step per row (knot) of the curve, each about its row. */
-export type RowPhase =
-  'finite-difference' | 'cardinal' | 'kochanek-bartels' | 'monotone' | 'akima' | 'row' | 'forward' | 'back' | 'corrected-slope';
+/** The phases with one sub-step per row (knot) of the curve, each about its row: a local method's formula (the registry's stepper phase), or the system's. */
+export type RowPhase = LocalPhase | 'row' | 'forward' | 'back' | 'corrected-slope';
 
 /** The phases of a single sub-step, about no row. */
 export type SinglePhase = 'sherman-morrison' | 'correction-vector' | 'factor';
 
-/** Which curves a phase belongs to. */
-type PhaseCurves = 'finite-difference' | 'cardinal' | 'kochanek-bartels' | 'monotone' | 'akima' | 'system' | 'cyclic';
+/** Which curves a phase belongs to: those of one local method, the C2 family's, or the closed C2 curve's. */
+type PhaseCurves = LocalPhase | 'system' | 'cyclic';
 
 /** A phase, the curves it belongs to, and its sub-steps: one per row (knot), or a single one. */
 type PhaseDeclaration =
@@ -57,11 +57,8 @@ type PhaseDeclaration =
 
 /** Stage 3's phases, in the order the stepper shows them. */
 const SLOPE_PHASES: readonly PhaseDeclaration[] = [
-  { phase: 'finite-difference', curves: 'finite-difference', perRow: true },
-  { phase: 'cardinal', curves: 'cardinal', perRow: true },
-  { phase: 'kochanek-bartels', curves: 'kochanek-bartels', perRow: true },
-  { phase: 'monotone', curves: 'monotone', perRow: true },
-  { phase: 'akima', curves: 'akima', perRow: true },
+  // Each local method's own phase, from the registry.
+  ...LOCAL_PHASES.map((phase): PhaseDeclaration => ({ phase, curves: phase, perRow: true })),
   { phase: 'row', curves: 'system', perRow: true },
   { phase: 'sherman-morrison', curves: 'cyclic', perRow: false },
   { phase: 'forward', curves: 'system', perRow: true },
@@ -75,16 +72,12 @@ const SLOPE_PHASES: readonly PhaseDeclaration[] = [
 function phaseApplies(curves: PhaseCurves, { curve, solution }: Solved): boolean {
   const system = solution.system;
   switch (curves) {
-    case 'finite-difference':
-    case 'cardinal':
-    case 'kochanek-bartels':
-    case 'monotone':
-    case 'akima':
-      return system === null && curve.family === curves;
     case 'system':
       return system !== null;
     case 'cyclic':
       return system?.cyclic === true;
+    default:
+      return system === null && familyRow(curve.family).stepperPhase === curves;
   }
 }
 

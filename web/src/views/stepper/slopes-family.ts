@@ -6,6 +6,7 @@
  */
 
 import { incomingSlopeAt, isClosed, secantSlope, slopeAt, spanAt } from '../../core/curve-parts';
+import type { LocalPhase } from '../../core/methods';
 import type { Vec2 } from '../../core/types';
 import { knotShapeAt } from '../../state/family-edits';
 import { type Formula, frac, texNumber, texOperand } from '../../ui/tex';
@@ -200,3 +201,10 @@ export function akimaStep(k: number, input: StepInput): Step {
   if (k < 2 || k > n - 3) prose.push(paragraph(input.t, 'stepper.akima.ends'));
   return knotSlopeStep(k, input, prose, secants, formula);
 }
+
+/** The sub-step builders of the family of issue 15's stepper phases (core/methods.ts's stepperPhase), one sub-step per knot. */
+export const FAMILY_STEPS = {
+  'kochanek-bartels': kochanekBartelsStep,
+  monotone: monotoneStep,
+  akima: akimaStep,
+} as const satisfies Partial<Record<LocalPhase, (row: number, input: StepInput) => Step>>;

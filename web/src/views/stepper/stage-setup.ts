@@ -4,6 +4,7 @@
  */
 
 import { isClosed, knotAt, pointAt, spanAt, wrapIndex } from '../../core/curve-parts';
+import { familyRow } from '../../core/methods';
 import type { MessageKey, Translator } from '../../messages';
 import { type CurveState, PARABOLA_POINT_COUNT } from '../../state/state';
 import { type Formula, sub, subscriptDigits, texNumber, texOperand, texPair, texText } from '../../ui/tex';
@@ -26,6 +27,9 @@ function methodProse(t: Translator, curve: CurveState): Paragraph[] {
 
 function familyProse(t: Translator, curve: CurveState): Paragraph[] {
   const closed = curve.closed;
+  // A method whose explanation needs no numbers has it in the registry.
+  const { stepperProse } = familyRow(curve.family);
+  if (stepperProse !== null) return stepperProse.map((key) => paragraph(t, key));
   switch (curve.family) {
     case 'kochanek-bartels':
       return [
@@ -37,10 +41,6 @@ function familyProse(t: Translator, curve: CurveState): Paragraph[] {
         paragraph(t, 'stepper.method.kochanekBartelsSlopes'),
         paragraph(t, 'stepper.method.kochanekBartelsCases'),
       ];
-    case 'monotone':
-      return [paragraph(t, 'stepper.method.monotone'), paragraph(t, 'stepper.method.monotoneSlopes')];
-    case 'akima':
-      return [paragraph(t, 'stepper.method.akima'), paragraph(t, 'stepper.method.akimaLines')];
     case 'finite-difference':
       return [paragraph(t, closed ? 'stepper.method.finiteDifferenceClosed' : 'stepper.method.finiteDifference', { slope: math("x'_i") })];
     case 'cardinal':
@@ -68,7 +68,12 @@ function familyProse(t: Translator, curve: CurveState): Paragraph[] {
           }
           return [paragraph(t, 'stepper.method.notAKnot', { third: math("x'''"), first: math('u_1'), last: math('u_{n-2}') })];
       }
+      break;
+    default:
+      break;
   }
+  // Every other family's words are its registry row's stepperProse, read above.
+  return [];
 }
 
 /** Stage 1: the method, its parameters and the number of intervals. */

@@ -7,7 +7,7 @@
  *   closed curve the Sherman-Morrison parts on top (./slopes-sherman-morrison.ts).
  */
 import { type RowPhase, type SinglePhase, type SlopePhase, slopePhaseAt } from '../../state/derivation';
-import { akimaStep, kochanekBartelsStep, monotoneStep } from './slopes-family';
+import { FAMILY_STEPS } from './slopes-family';
 import { cardinalStep, finiteDifferenceStep } from './slopes-local';
 import { systemRowStep } from './slopes-rows';
 import { correctedSlopeStep, correctionVectorStep, factorStep, shermanMorrisonSetupStep } from './slopes-sherman-morrison';
@@ -33,9 +33,7 @@ function reader(input: StepInput): SystemReader {
 const PHASE_BUILDERS: { readonly [P in SlopePhase]: PhaseBuilder<P> } = {
   'finite-difference': finiteDifferenceStep,
   cardinal: cardinalStep,
-  'kochanek-bartels': kochanekBartelsStep,
-  monotone: monotoneStep,
-  akima: akimaStep,
+  ...FAMILY_STEPS,
   row: (i, input) => systemRowStep(i, reader(input)),
   'sherman-morrison': (input) => shermanMorrisonSetupStep(reader(input)),
   forward: (i, input) => forwardStep(i, reader(input)),
