@@ -258,13 +258,13 @@ describe('the worked step', () => {
       const spec = { kind, seed };
       const state = started(spec);
       const { target } = core.exercise(spec);
-      const solution = core.solve(toSplineInput(state.curve));
+      const solution = core.solver().solve(toSplineInput(state.curve));
       const position = workedStep(target, state.curve.points.length);
       const step = buildStep(position, {
         curve: state.curve,
         solution,
         ubar: ubarOf(state.view.step),
-        evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
+        evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
         t: english,
       });
       const shown = step.values.flatMap((value) => numbersOf(value));

@@ -3,7 +3,7 @@
  * arrow keys and a panel's heading change in the state, and nothing else.
  */
 import { describe, expect, test } from 'vitest';
-import { select, selectedIndex, selectInterval, selectPoint, togglePanel } from '../web/src/state/selection';
+import { select, selectedIndex, selectInterval, selectPanelTab, selectPoint, togglePanel } from '../web/src/state/selection';
 import type { EditorState } from '../web/src/state/state';
 import { stateWith } from './state-fixture';
 
@@ -54,6 +54,17 @@ describe('opening and closing panels', () => {
   test('a closed panel opens, after the open ones', () => {
     const state: EditorState = stateWith({ panels: ['matrix'] });
     expect(togglePanel(state, 'points').view.panels).toEqual(['matrix', 'points']);
+  });
+
+  test('as tabs, a pressed tab is the one open panel, and pressed again closes it', () => {
+    const state: EditorState = stateWith({ panels: ['points', 'coefficients', 'matrix'] });
+    const matrix = selectPanelTab(state, 'matrix');
+    expect(matrix.view.panels).toEqual(['matrix']);
+    expect(selectPanelTab(matrix, 'matrix').view.panels).toEqual([]);
+    expect(selectPanelTab(matrix, 'stepper').view.panels).toEqual(['stepper']);
+    const points = selectPanelTab(state, 'points');
+    expect(points.curve).toBe(state.curve);
+    expect(stateWith({ panels: state.view.panels }, points)).toEqual(state);
   });
 
   test('toggling twice gives the same panels, and nothing else changes', () => {

@@ -2,33 +2,42 @@
  * Nothing a student does or opens may freeze the tab or lose their work, in Chromium:
  *   - a link whose Bézier handles reach 1e26 (knot gaps 1e-9 and 1e9) draws at once, fitted to
  *     the points, with the curve on the canvas;
- *   - a refused link leaves the saved curve in storage, and its notice opens it again;
+ *   - a refused link leaves the student's kept curves in storage, and its notice opens the last again;
  *   - a typed value beyond ±1e9 is refused with the sentence the link, the element and the CLI give;
  *   - a link whose points make no curve shows them and the message, and no other curve's numbers;
- *   - an ill-conditioned system is flagged by the canvas;
+ *   - an ill-conditioned system is flagged by the canvas, the compared curve's too;
+ *   - points too close together in function mode are named as such, not called too large;
+ *   - the production build has no hook that reads an exercise's answer, and no page asks for
+ *     /favicon.ico;
  *   - a fuzz of links: every page answers within a second, raises no error, shows no NaN, and
- *     storage keeps the last good state.
+ *     storage keeps the student's curve as they left it (a link's curve is kept only once edited).
  */
 
-import { mkdir } from 'node:fs/promises';
+import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { seededRandom } from '../../web/src/cli/random-walk';
 import { beyondLimitMessage, pointSubject } from '../../web/src/core/limits';
 import { english } from '../../web/src/messages';
+import { EMPTY_LIBRARY, parseLibrary, serializeLibrary, withCurveSaved } from '../../web/src/state/curve-library';
 import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
-import { STORAGE_KEY } from '../../web/src/state/storage';
+import { LIBRARY_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
 import { stateWith } from '../state-fixture';
-import { ARTIFACTS_DIR, appState, appUrl, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, buildApp, passTime, startStaticServer, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
 const DESKTOP = { width: 1280, height: 860 };
+/** A production build on 2 shared cores. */
+const BUILD_TIMEOUT_MS = 300_000;
 /** How long a page may take to answer an evaluate() after it loaded a link. */
 const ANSWER_TIMEOUT_MS = 1000;
+/** How far ahead of the page's time its clock is stopped (more than a call to the page takes). */
+const CLOCK_STOP_AHEAD_MS = 5000;
 
 beforeAll(async () => {
   await mkdir(ARTIFACTS_DIR, { recursive: true });
@@ -98,13 +107,19 @@ describe('extreme numbers never freeze the page', () => {
   });
 });
 
-/** Leaves `saved` in the page's storage (once the page's own writes are done), then opens `hash` afresh. */
-async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<void> {
+/** The text of the student's kept curves in the page's storage (null: none). */
+function storedCurves(page: Page): Promise<string | null> {
+  return page.evaluate((key) => localStorage.getItem(key), LIBRARY_KEY);
+}
+
+/** Leaves `saved` as the student's one kept curve in the page's storage, then opens `hash` afresh. */
+async function saveThenOpen(page: Page, saved: EditorState, hash: string): Promise<string> {
   await appState(page);
-  await page.waitForTimeout(800);
-  await page.evaluate(([key, value]) => localStorage.setItem(key, value), [STORAGE_KEY, encodeHash(saved)] as const);
+  const library = serializeLibrary(withCurveSaved(EMPTY_LIBRARY, 'kept', 'Curve 1', encodeHash(saved), Date.now()));
+  await page.evaluate(([key, value]) => localStorage.setItem(key, value), [LIBRARY_KEY, library] as const);
   await page.goto('about:blank');
   await page.goto(appUrl(hash));
+  return library;
 }
 
 describe('a refused link never costs the saved curve', () => {
@@ -125,33 +140,38 @@ describe('a refused link never costs the saved curve', () => {
     ['a newer version', '#v=2&points=0,0;1,1'],
     ['a number that is not one', '#points=NaN,0;1,1'],
     ['a number beyond the limit', '#points=0,0;1e10,1'],
-  ])('%s: storage is untouched until an edit, and the notice opens the saved curve', async (_, hash) => {
+  ])('%s: storage is untouched, and the notice opens the saved curve', async (_, hash) => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
-      await saveThenOpen(page, SAVED, hash);
+      const library = await saveThenOpen(page, SAVED, hash);
       expect(await appState(page)).toEqual(DEFAULT_STATE);
       const notice = page.locator(NOTICE);
       expect(await notice.textContent()).toContain('Your saved curve is kept until you edit this one.');
-      // Well past the storage's write delay: nothing was written.
-      await page.waitForTimeout(800);
-      expect(await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)).toBe(encodeHash(SAVED));
+      expect(await storedCurves(page)).toBe(library);
 
       await notice.getByRole('button', { name: 'Open my saved curve' }).click();
       expect(await appState(page)).toEqual(SAVED);
       expect(await notice.count()).toBe(0);
       await page.waitForFunction(() => location.hash.includes('method=cardinal'));
+      // Opening the kept curve changed nothing stored; leaving the page writes any waiting save.
+      await page.reload();
+      expect(await appState(page)).toEqual(SAVED);
+      expect(await storedCurves(page)).toBe(library);
     });
   });
 
-  test('after a refused link, the first edit saves the edited curve', async () => {
+  test('after a refused link, the first edit keeps the edited curve as a new one beside the saved one', async () => {
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await saveThenOpen(page, SAVED, '#v=2');
       await appState(page);
       const y0 = page.getByLabel('y of P0');
       await y0.fill('-2');
       await y0.press('Enter');
-      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, STORAGE_KEY);
-      const saved = decodeHash(await page.evaluate((key) => localStorage.getItem(key) ?? '', STORAGE_KEY));
-      expect(saved.ok && saved.state.curve.points[0]).toEqual([-3, -2]);
+      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, LIBRARY_KEY);
+      const curves = parseLibrary(await storedCurves(page))?.curves ?? [];
+      expect(curves.map((curve) => curve.name)).toEqual(['Curve 2', 'Curve 1']);
+      const edited = decodeHash(curves[0]?.hash ?? '');
+      expect(edited.ok && edited.state.curve.points[0]).toEqual([-3, -2]);
+      expect(curves[1]?.hash).toBe(encodeHash(SAVED));
     });
   });
 });
@@ -220,6 +240,31 @@ describe('results that cannot be trusted are flagged', () => {
       expect(await warning.isHidden()).toBe(true);
     });
   });
+
+  test('an ill-conditioned compared curve: the canvas gives its warning too, named for it', async () => {
+    const knots = 'parametrization=custom&knots=0,1,1.0000000001,2';
+    const hash = `#points=0,0;1,2;3,-1;4,1.5&method=finite-difference&${knots}&compare=natural,not-a-knot,custom`;
+    await withPage({ url: hash, viewport: DESKTOP }, async ({ page }) => {
+      const state = await appState(page);
+      expect(state.view.overlays.compare).toEqual({ family: 'natural', end: 'not-a-knot', parametrization: 'custom' });
+      const warning = page.locator('[data-testid="accuracy-warning"]');
+      await warning.waitFor();
+      const text = (await warning.textContent()) ?? '';
+      expect(text.startsWith('The compared curve: The system is ill-conditioned')).toBe(true);
+      await page.locator(CANVAS).screenshot({ path: join(ARTIFACTS_DIR, 'reliability-compared-warning.png') });
+    });
+  });
+
+  test('points too close together in function mode: the message says so, not that the numbers are too large', async () => {
+    await withPage({ url: '#points=0,0;1e-300,1;2e-300,0&mode=function&method=monotone', viewport: DESKTOP }, async ({ page }) => {
+      await appState(page);
+      const error = page.locator('[data-testid="spline-error"]');
+      await error.waitFor();
+      const text = (await error.textContent()) ?? '';
+      expect(text).toMatch(/^Points P[01] and P[12] have x values too close together to compute with: move them apart, left or right\./);
+      expect(text).not.toContain('too large');
+    });
+  });
 });
 
 /** Values a hostile or careless link may carry in a number's place. */
@@ -247,14 +292,17 @@ describe('a fuzz of links', () => {
   /** Enough links to meet every kind of refusal, few enough for a bounded time on 2 cores. */
   const FUZZ_LINKS = 40;
 
-  test('every link: the page answers within a second, no error escapes, no NaN is shown, storage keeps the last good state', {
+  test("every link: the page answers within a second, no error escapes, no NaN is shown, the student's curve stays as they left it", {
     timeout: 240_000,
   }, async () => {
     const next = seededRandom(20261215);
     await withPage({ viewport: DESKTOP }, async ({ page }) => {
       await appState(page);
-      let lastGood = encodeHash(await appState(page));
-      await page.waitForTimeout(600);
+      const y0 = page.getByLabel('y of P0');
+      await y0.fill('-2');
+      await y0.press('Enter');
+      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, LIBRARY_KEY);
+      const kept = await storedCurves(page);
       for (let k = 0; k < FUZZ_LINKS; k += 1) {
         const hash = fuzzedLink(next);
         await page.goto(appUrl(hash));
@@ -264,42 +312,42 @@ describe('a fuzz of links', () => {
         const text = await visibleText(page);
         expect(text, hash).not.toMatch(/\bNaN\b|Infinity/);
         const decoded = decodeHash(hash);
-        await page.waitForTimeout(500);
-        const stored = await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY);
-        if (decoded.ok) {
-          expect(state, hash).toEqual(decoded.state);
-          lastGood = encodeHash(decoded.state);
-        }
-        expect(stored, hash).toBe(lastGood);
+        if (decoded.ok) expect(state, hash).toEqual(decoded.state);
+        // Each page before this one was left (which writes any waiting save): nothing was kept.
+        expect(await storedCurves(page), hash).toBe(kept);
       }
+      await page.goto(appUrl());
+      expect((await appState(page)).curve.points[0]).toEqual([-3, -2]);
     });
   });
 });
 
 describe('history', () => {
   test('a student who never pauses still gets a Back step per gesture, not one for the whole session', async () => {
-    await withPage({ viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
       await appState(page);
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
-      // Ten gestures, each 300 ms after the last: never a pause of a second.
-      await page.evaluate(async () => {
-        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
-        for (let gesture = 0; gesture < 10; gesture += 1) {
+      // Ten gestures, each 300 ms of the page's time after the last: never a pause of a second.
+      // The page's clock stands still in between, so a slow machine cannot stretch a gap. (It is
+      // stopped a moment ahead of the page's time: that time runs on while the call travels.)
+      await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
+      for (let gesture = 0; gesture < 10; gesture += 1) {
+        await page.evaluate((index) => {
+          const lab = (document.getElementById('spline-lab') as Lab).splineLab;
           lab.store.update(
             (state) => ({
               ...state,
-              curve: { ...state.curve, points: state.curve.points.map((p, i) => (i === 0 ? ([p[0], gesture] as const) : p)) },
+              curve: { ...state.curve, points: state.curve.points.map((p, i) => (i === 0 ? ([p[0], index] as const) : p)) },
             }),
-            {
-              coalesce: `gesture-${gesture}`,
-            },
+            { coalesce: `gesture-${index}` },
           );
           lab.store.endGesture();
           lab.flush();
-          await new Promise((resolve) => setTimeout(resolve, 300));
-        }
-      });
+        }, gesture);
+        await passTime(page, 300);
+      }
+      await page.clock.resume();
       await page.waitForFunction(() => location.hash.includes('points=-3,9;'));
       const entries = (await page.evaluate(() => history.length)) - startLength;
       expect(entries).toBeGreaterThanOrEqual(2);
@@ -345,5 +393,49 @@ describe('what is stored is what the student sees', () => {
       for (const coordinate of moved) expect(String(coordinate).split('.')[1]?.length ?? 0).toBeLessThanOrEqual(decimals);
       expect(encodeHash(await appState(page))).toContain(`${moved[0]},${moved[1]}`);
     });
+  });
+});
+
+describe('the production build', () => {
+  let workDir: string;
+
+  beforeAll(async () => {
+    workDir = await mkdtemp(join(tmpdir(), 'spline-lab-production-'));
+    await buildApp(workDir, 'production');
+    // A course page with two elements: an exercise, and a curve to explore.
+    await writeFile(
+      join(workDir, 'course.html'),
+      '<!doctype html><title>Course</title><link rel="icon" type="image/svg+xml" href="favicon.svg"><script type="module" src="spline-lab.js"></script><spline-lab id="exercise" exercise="coefficient,7,3"></spline-lab><spline-lab id="explore" points="0,0 1,2 3,1"></spline-lab>',
+    );
+  }, BUILD_TIMEOUT_MS);
+
+  afterAll(async () => {
+    if (workDir !== undefined) await rm(workDir, { recursive: true, force: true });
+  });
+
+  test("exposes no hook to an exercise's answer or hidden settings, and no page asks for /favicon.ico", async () => {
+    const site = await startStaticServer({ root: workDir });
+    try {
+      for (const page of ['index.html', 'embed.html']) {
+        await withPage({ url: `${site.url}${page}#exercise=which-curve,4,2`, viewport: DESKTOP }, async ({ page: opened }) => {
+          const icons: string[] = [];
+          opened.on('request', (request) => {
+            if (request.url().endsWith('/favicon.ico')) icons.push(request.url());
+          });
+          await opened.reload();
+          await opened.locator('[data-testid="exercise-check"]').waitFor();
+          expect(await opened.evaluate(() => 'splineLab' in (document.getElementById('spline-lab') as HTMLElement))).toBe(false);
+          expect(icons).toEqual([]);
+        });
+      }
+      await withPage({ url: `${site.url}course.html`, viewport: DESKTOP }, async ({ page }) => {
+        await page.locator('#exercise [data-testid="exercise-check"]').waitFor();
+        await page.waitForFunction(() => (document.getElementById('explore') as HTMLElement & { lab: unknown }).lab != null);
+        // The exercise's element holds the answer key: no `lab` while it is open; the other keeps its API.
+        expect(await page.evaluate(() => (document.getElementById('exercise') as HTMLElement & { lab: unknown }).lab)).toBeNull();
+      });
+    } finally {
+      await site.close();
+    }
   });
 });

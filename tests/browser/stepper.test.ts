@@ -10,13 +10,12 @@
  * solve the system shown; the finite-difference and cardinal slopes shown follow MATH.md's formulas;
  * the plotted one-sided second derivatives equal x'' = (2a2 + 6a3 ū)/h² from the coefficients.
  */
-import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineCore } from '../../web/src/core';
 import type { toSplineInput } from '../../web/src/state/state';
 import type { formatComputed } from '../../web/src/ui/format';
-import { ARTIFACTS_DIR, buildApp, flushApp, type PageSession, setAppState, startStaticServer, withPage } from './harness';
+import { builtApp, flushApp, openMenu, type PageSession, setAppState, startStaticServer, withPage } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -202,7 +201,7 @@ async function referenceValues(page: Page, requests: readonly ReferenceRequest[]
         splineLab: { store: { state: { curve: Parameters<typeof toSplineInput>[0] } } };
       }
     ).splineLab.store.state.curve;
-    const solution = core.solve(toSplineInput(state));
+    const solution = core.solver().solve(toSplineInput(state));
     const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
     const system = solution.system;
     const resolve = ({ key, evaluation }: ReferenceRequest): number[] => {
@@ -229,7 +228,7 @@ async function referenceValues(page: Page, requests: readonly ReferenceRequest[]
         }
         case 'evaluate.value':
           if (evaluation === null) throw new Error('an evaluation needs its interval and ū');
-          return [...core.evaluate(solution, evaluation.interval, evaluation.ubar).value];
+          return [...solution.evaluate(evaluation.interval, evaluation.ubar).value];
       }
       if (system === null) throw new Error(`${key}: the solution has no system`);
       const steps = system.steps;
@@ -643,6 +642,7 @@ describe('overlays and presets', () => {
         const applied = await editorState(page);
         expect(applied.curve.points).not.toEqual(before);
         for (const toggle of ['comb', 'locality', 'slopeInspector']) {
+          await openMenu(page.locator('#spline-lab [data-testid="overlays-menu"]'));
           await page.locator(`#spline-lab [data-testid="overlay-${toggle}"]`).check();
         }
         await flushApp(page);
@@ -747,9 +747,7 @@ describe('loading the formulas', () => {
   });
 
   test('the production build typesets under the CSP, with KaTeX fonts loaded', async () => {
-    const outDir = `${ARTIFACTS_DIR}stepper-dist/`;
-    mkdirSync(outDir, { recursive: true });
-    await buildApp(outDir);
+    const outDir = await builtApp();
     const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
     const site = await startStaticServer({ root: outDir, headers: { 'Content-Security-Policy': csp } });
     try {

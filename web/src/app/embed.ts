@@ -3,14 +3,15 @@
  *
  *   <iframe src="https://example.org/spline-lab/embed.html?locked#v=1&points=0,0;1,2;3,1"></iframe>
  *
- * The state comes from the hash (the settings of a link, url.ts), `?locked` fixes the controls
+ * The state comes from the hash (the settings of a link, url.ts), `?welcome=false` hides the help line, `?locked` fixes the controls
  * for an exercise. The page posts its content height to the host page as
  * `{ type: 'spline-lab:height', height }` whenever it changes, to one origin only: the one in
  * `?parent=https://host.example`, else the origin of document.referrer; with neither it posts
  * nothing. A host may ask again with `{ type: 'spline-lab:request-height' }`, which is answered
  * only from that origin and from the parent window. An exercise (`#exercise=kind,seed,attempts`)
  * posts each graded attempt to the same origin as `{ type: 'spline-lab:result', exercise, seed,
- * correct, attempts, answer, diagnosis }` (the fields of the element's `spline-lab:result` event).
+ * correct, attempts, answer, diagnosis }` (the fields of the element's `spline-lab:result` event),
+ * read from the lab's own store, never from events in the page, which any script could dispatch.
  * The embed never writes its own hash or history
  * (that would add entries to the host page's Back button) nor local storage, but for the
  * exercise's progress (state/progress.ts: a reload gives no attempt back).
@@ -18,13 +19,15 @@
 
 import { loadSplineCore } from '../core';
 import { translatorFor } from '../messages';
+import { type ExerciseResult, exerciseResult } from '../state/exercise';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
-import { HEIGHT_MESSAGE_TYPE, isLockedQuery, RESULT_EVENT_TYPE } from '../ui/share-links';
+import { HEIGHT_MESSAGE_TYPE, isLockedQuery, RESULT_EVENT_TYPE, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
 import { pageLanguage, setDocumentLanguage } from './language';
-import { mountSplineLab } from './mount';
+import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
+import { exposeForTests } from './test-hook';
 import { APP_VIEWS } from './views';
 
 /** The message a host page may send to be told the height again. */
@@ -53,12 +56,13 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
     state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE,
     views: APP_VIEWS,
     locked,
+    welcome: welcomeAllowed(query.get(WELCOME_PARAMETER)),
     persistent: false,
     language,
     addresses: { page: appDirectory, appDirectory },
   });
-  // As on index.html (main.ts): the mounted app as the root's property, a per-instance test hook.
-  Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
+  // As on index.html (main.ts): the tests' hook, under the dev server only (test-hook.ts).
+  exposeForTests(root, lab);
 
   // The host may switch the state by changing the frame's hash.
   window.addEventListener('hashchange', () => {
@@ -70,15 +74,27 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
   const parentOrigin = hostOrigin(query);
   if (parentOrigin !== null) {
     reportHeight(parentOrigin);
-    reportResults(root, parentOrigin);
+    reportResults(lab, parentOrigin);
   }
 }
 
-/** Posts each exercise result that bubbles up to `root` to the parent at `origin`. */
-function reportResults(root: HTMLElement, origin: string): void {
-  root.addEventListener(RESULT_EVENT_TYPE, (event) => {
-    if (event instanceof CustomEvent) window.parent.postMessage({ type: RESULT_EVENT_TYPE, ...event.detail }, origin);
+/**
+ * Posts each graded attempt of the lab's exercise to the parent at `origin`, read from the lab's own
+ * store: a `spline-lab:result` event in the page could have been dispatched by any script.
+ */
+function reportResults(lab: SplineLab, origin: string): void {
+  let reported = exerciseResult(lab.store.state.exercise);
+  lab.store.subscribe((state) => {
+    const result = exerciseResult(state.exercise);
+    if (result === null || (reported !== null && isSameAttempt(result, reported))) return;
+    reported = result;
+    window.parent.postMessage({ type: RESULT_EVENT_TYPE, ...result }, origin);
   });
+}
+
+/** Whether two results are of the same attempt at the same exercise (a hint shown changes the progress, not the attempt). */
+function isSameAttempt(a: ExerciseResult, b: ExerciseResult): boolean {
+  return a.exercise === b.exercise && a.seed === b.seed && a.attempts === b.attempts;
 }
 
 /** The host page's origin: ?parent=, else the referrer's; null when unknown or not in a frame. */

@@ -9,7 +9,7 @@
  * frame's Solutions are read in place in wasm memory (one core Solver per curve), valid until the
  * next frame's solve. Two instances on a page share nothing.
  */
-import { type Solution, type Solver, type SplineCore, SplineError } from '../core';
+import { type HeldSolution, NO_CURVE, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
 import { type ExerciseResult, exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
 import { keepProgress, openProgressStorage, type ProgressKeeper, resumeProgress } from '../state/progress';
@@ -25,7 +25,7 @@ import {
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
 import { RESULT_EVENT_TYPE } from '../ui/share-links';
-import type { ActionSlot, Addresses, ComparedCurve, Frame, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
+import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
 import { presentation } from './presentation';
 
 export interface MountOptions {
@@ -47,6 +47,10 @@ export interface MountOptions {
   readonly locked?: boolean;
   /** Whether views may keep small preferences in local storage (default true; see ViewContext). */
   readonly persistent?: boolean;
+  /** The student's own curves, where the page keeps them (default none; see ViewContext). */
+  readonly myCurves?: MyCurves;
+  /** Whether the first visit's help line may show (default true; see ViewContext). */
+  readonly welcome?: boolean;
   /** The language of every word the views show (default English; app/language.ts chooses it for a page or element). */
   readonly language?: Language;
   /** Called after each frame is rendered (e.g. to write the URL). */
@@ -111,7 +115,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let solved: SolveRequest | null = null;
   const curveSolver = core.solver();
   const comparedSolver = core.solver();
-  let solution: Solution = NO_CURVE;
+  let solution: HeldSolution = NO_CURVE;
   let error: SplineError | null = null;
   let compare: ComparedCurve | null = null;
   let hasValidCurve = false;
@@ -175,7 +179,9 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     playAudioTrace: actionSlot(),
     locked: options.locked ?? false,
     persistent: options.persistent ?? true,
+    welcome: options.welcome ?? true,
     t: translatorFor(options.language ?? 'en'),
+    myCurves: options.myCurves ?? null,
     curveDescriptionId: uniqueId('sl-curve-description'),
     setHover(target) {
       if (sameTarget(target, hover)) return;
@@ -325,22 +331,6 @@ function solveCompared(solver: Solver, curve: CurveState, setting: Overlays['com
     return { solution: null, error: asSplineError(cause) };
   }
 }
-
-/**
- * The solution of no curve: what a frame carries while no state has been solved yet (a link whose
- * points cannot make a curve), so that no view shows another curve's numbers beside them.
- */
-export const NO_CURVE: Solution = {
-  pointCount: 0,
-  intervalCount: 0,
-  knots: new Float64Array(0),
-  slopes: new Float64Array(0),
-  coefficients: new Float64Array(0),
-  bezier: new Float64Array(0),
-  incomingSlopes: null,
-  system: null,
-  trustedDigits: null,
-};
 
 function sameTarget(a: Target | null, b: Target | null): boolean {
   return a === b || (a !== null && b !== null && a.kind === b.kind && a.index === b.index);

@@ -37,6 +37,7 @@ export const en = {
   'input.knotShapesNotList': '"knotShapes" must be a list with one entry per point.',
   'input.tooManyKnotShapes': 'There are {got} knot shapes for {count} points; give at most one per point.',
   'input.knotShapeNotObject': 'The knot shape of u{knot} must be an object with tension, continuity and bias.',
+  'input.endSlopesNotPairs': 'The end slopes must be two [x, y] pairs: the slope at the first knot and at the last.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -44,6 +45,17 @@ export const en = {
   'accuracy.noDigit': 'not even the first significant digit',
   'accuracy.digits.one': 'only about {digits} significant digit',
   'accuracy.digits.other': 'only about {digits} significant digits',
+
+  // cli/solve.ts: what a case of npm run solve refuses beside the core's input
+  'cli.caseNotObject': 'A case must be a JSON object with "points" and "method".',
+  'cli.caseNeedsPoints': 'A case needs "points", a list of [x, y] pairs.',
+  'cli.nameNotText': '"name" must be a text.',
+  'cli.additionNotBoolean': '{name} must be true or false.',
+  'cli.unknownField': 'A case has no field {name} (its fields: {known}).',
+  'cli.unknownFieldNear': 'A case has no field {name}: did you mean "{nearest}"?',
+  'cli.perKnotListNotKochanekBartels':
+    '{name} is a list, one value per point, only for "kochanek-bartels": give one number for this method.',
+  'cli.perKnotCount': '{name} has {got} values for {count} points: give one per point, or one number for every knot.',
 
   // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'This curve needs at least {needed} points; it has {got}.',
@@ -60,6 +72,7 @@ export const en = {
   'error.knots-too-close':
     'Knots u{index} and u{next} are too close together to compute with, compared with the other knot gaps: move them apart.',
   'error.points-too-close': 'Points P{index} and P{next} are too close together to compute with: move them apart or use uniform knots.',
+  'error.x-too-close': 'Points P{index} and P{next} have x values too close together to compute with: move them apart, left or right.',
   'error.overflow': 'The numbers are too large to compute with: scale the points down.',
   'error.target-out-of-range': 'The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).',
   'error.target-not-in-method':
@@ -126,6 +139,7 @@ export const en = {
   'url.checkMismatch':
     'The link is incomplete or was changed after it was made (its check does not match). Copy the whole link again, or remove "check=…" to use a hand-edited link.',
   'url.unknownSetting': 'Spline Lab has no setting {name} (known: {known}).',
+  'url.unknownSettingNear': 'Spline Lab has no setting {name}: did you mean "{nearest}"?',
   'url.settingTwice': 'The setting {name} is given twice.',
   'url.settingTooLong': 'The setting {name} is too long ({length} characters; at most {max}).',
   'url.shape.open': '{count} points',
@@ -168,6 +182,8 @@ export const en = {
   'notice.linkUnread': 'This link could not be opened. {reason} The curve is unchanged.',
   'notice.openSaved': 'Open my saved curve',
   'notice.dismiss': 'Dismiss',
+  'notice.storageRefused':
+    'This curve could not be kept: the browser refused to store it (its storage is full or blocked). The curves kept before are unchanged; copy the link to keep this one.',
 
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} needs a number, so it was not changed.',
@@ -178,6 +194,9 @@ export const en = {
   'element.attributesRejected': "This <spline-lab> element's attributes could not be read. {reason} The default curve is shown instead.",
   'element.newAttributesRejected': "This <spline-lab> element's new attributes could not be read. {reason} The curve is unchanged.",
   'element.coreDidNotLoad': 'Spline Lab could not start: its WebAssembly module did not load ({reason}).',
+  'element.settingsRejected': 'The settings given to this <spline-lab> element could not be applied. {reason} The curve is unchanged.',
+  'element.settingsDuringExercise':
+    'This <spline-lab> element holds an open exercise: its settings can be neither read nor set until the exercise is over.',
 
   // views/canvas: the canvas, its tools and messages
   'canvas.label': 'Spline canvas',
@@ -191,6 +210,7 @@ export const en = {
   'canvas.tangentLegend':
     'Tangent handles: the segment P − h·m/3 to P + h·m/3 at each knot (m = dP/du, h the neighbouring interval) — the Bézier control points of the curve.',
   'canvas.endSlopeLegend': 'Diamonds: the clamped end slopes s₀ and s₁, at P + h·s/3 — drag them, or type s in the points table.',
+  'canvas.comparedWarning': 'The compared curve: {warning}',
   'canvas.lastValidShown': 'The last valid curve is shown, dashed.',
   'canvas.noCurveYet': 'No curve can be drawn through these points yet.',
   'canvas.selected': '{point} of {count} selected, at x {x}, y {y}.',
@@ -238,6 +258,7 @@ export const en = {
   'controls.bias': 'Bias b',
   'controls.cardinalPreset': 'Cardinal (c = b = 0)',
   'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
+  'controls.settings': 'Settings',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Overshoot at a step',
@@ -270,6 +291,7 @@ export const en = {
   'slopeInspector.catmullRom': 'Catmull-Rom',
   'slopeInspector.chord': 'chord',
   'slopeInspector.slope': 'this curve',
+  'insight.overlays': 'Overlays',
   'insight.comb': 'Curvature comb',
   'insight.combHint': 'Teeth along the normal, as long as the curvature',
   'insight.locality': 'Locality',
@@ -301,6 +323,7 @@ export const en = {
   'insight.arcLengthHint': 'Where a point moving at constant speed is at equal times (rings), beside one moving at constant u (dots)',
 
   // Small pieces of prose shared by the views
+  'format.quoted': '"{text}"',
   'format.pair': '({x}, {y})',
 
   // view/panel-shell.ts: every side panel
@@ -418,7 +441,7 @@ export const en = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'cubic Hermite splines, step by step',
   'welcome.help':
-    'Double click (or double tap) the canvas to add a point, and drag a point to move it. The green segments through the points are the tangent handles, the Bézier control points of the curve; with clamped ends, the diamonds set the end slopes. Keyboard: Tab to the canvas, then ] and [ pick a point and the arrow keys move it.',
+    'Double click (or double tap) to add a point, drag a point to move it; keyboard: Tab to the canvas, then ] and [ pick a point and the arrows move it.',
   'welcome.dismiss': 'Got it',
   'welcome.dismissLabel': 'Got it: hide this help',
 
@@ -440,6 +463,19 @@ export const en = {
   'plots.speed': 'the speed |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
+  // views/export/my-curves-section.ts and app/my-curves.ts: the student's own curves
+  'curves.title': 'My curves',
+  'curves.defaultName': 'Curve {number}',
+  'curves.otherTabName': '{name} (other tab)',
+  'curves.editing': 'Your edits are kept in “{name}”.',
+  'curves.notKept': 'This curve is not one of yours: edit it to keep it as a new curve.',
+  'curves.none': 'No curve kept yet: the curve you edit is kept here.',
+  'curves.nameLabel': 'Name of {name}',
+  'curves.open': 'Open',
+  'curves.openLabel': 'Open {name}',
+  'curves.delete': 'Delete',
+  'curves.deleteLabel': 'Delete {name}',
+  'curves.confirmDelete': 'Delete “{name}”? It cannot be brought back.',
   'share.title': 'Share and export',
   'share.shareTitle': 'Share this state',
   'share.copyLink': 'Copy link',
@@ -798,7 +834,7 @@ export const en = {
   'exercise.hint.compareCurves':
     'Compare the curve with each choice where they differ most: near the ends, around short intervals, and in how tightly it bends through the points.',
   'exercise.slip.ends-confused':
-    'Natural and not-a-knot agree in the middle and differ at the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.',
+    'Natural and not-a-knot differ most near the ends: a natural end has x″ = 0, so the curve runs straight into its end point; not-a-knot makes the first two pieces (and the last two) one cubic.',
   'exercise.slipHint.ends-confused':
     'Look at the first and the last interval: does the curve straighten out as it reaches the end point (natural), or keep bending (not-a-knot)?',
   'exercise.slip.clamped-confused':
@@ -923,6 +959,9 @@ export const en = {
   'exercise.editable.points':
     'Only the points move (drag them, or select one and use the arrow keys) until you are done; then press Check.',
   'exercise.editable.tension': 'Only the tension c changes (the slider above the canvas) until you are done; then press Check.',
+  'exercise.fixedPoints.tension':
+    'The points stay where they are: this exercise asks you to set the tension c only (the slider above the canvas).',
+  'exercise.fixedPoints.other': 'The points stay where they are until the exercise is done: it is graded on this curve.',
   'exercise.checkCurve': 'Check the curve',
   'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
   'exercise.solution.points': 'One way to meet it: move {point} to {position}.',
@@ -944,6 +983,10 @@ export const en = {
   'shareExercise.element': 'Element',
   'shareExercise.badAttempts': 'Allow a whole number of attempts from 1 to {max}.',
   'shareExercise.target': 'Target (interval, knot or row, from 0)',
+  'shareExercise.slipsTitle': 'The usual wrong answers it recognises (docs/SLIPS.md gives their formulas):',
+  'shareExercise.slip': '{values}: {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice}: {sentence} ({code})',
+  'shareExercise.noSlips': 'None: its sentence says how far the curve is from the goal.',
   'shareExercise.targetNote':
     'Leave it empty for the one the seed draws; the value asked (which coefficient, which Thomas value) stays the seed’s.',
 
@@ -968,6 +1011,7 @@ export const en = {
   'description.noOvershoot': 'No interval overshoots its two points.',
   'description.corners.one': '{count} knot is only C1: x″ or y″ jumps there.',
   'description.corners.other': '{count} knots are only C1: x″ or y″ jumps there.',
+  'description.secondEvidence': 'Each knot gives x″ and y″ from both sides.',
   'description.loops.one': 'The curve crosses itself once.',
   'description.loops.other': 'The curve crosses itself {count} times.',
   'description.loops.more': 'The curve crosses itself more than {count} times.',
@@ -1002,6 +1046,7 @@ export const en = {
   'description.inflection': 'inflection of {axis} ({axis}″ = 0): {axis} = {value} at ū = {ubar}',
   'description.overshoot.above': 'overshoots: {axis} reaches {value}, {beyond} above its two points',
   'description.overshoot.below': 'overshoots: {axis} reaches {value}, {beyond} below its two points',
+  'description.overshoot.both': 'overshoots: {axis} reaches {low}, {below} below its two points, and {high}, {above} above them',
   'description.overshootsShort': 'overshoots in {axes}',
   'description.cusp': 'cusp (P′ = 0) at ū = {ubar}, at {position}',
   'description.crossing': 'crosses {other} at ū = {ubar}, at {position}',
@@ -1011,6 +1056,7 @@ export const en = {
   'description.slope': 'slope dP/du = {slope}',
   'description.smoothJoint': 'C2: x″ = {x} and y″ = {y} from both sides',
   'description.secondJump': '{axis}″ jumps by {jump}: {left} from the left, {right} from the right',
+  'description.secondSides': '{axis}″ = {left} from the left and {right} from the right: a jump of {jump}',
   'description.secondAgrees': '{axis}″ = {value} from both sides',
   'description.moved': '{point} moved to {position}',
   'description.added': '{point} added at {position}',

@@ -40,6 +40,7 @@ export const fr = {
   'input.knotShapesNotList': '« knotShapes » doit être une liste avec une entrée par point.',
   'input.tooManyKnotShapes': 'Il y a {got} formes de nœuds pour {count} points ; donnez-en au plus une par point.',
   'input.knotShapeNotObject': 'La forme du nœud u{knot} doit être un objet avec tension, continuity et bias.',
+  'input.endSlopesNotPairs': 'Les pentes aux bords doivent être deux paires [x, y] : la pente au premier nœud et au dernier.',
 
   // core/accuracy.ts: the error bound's warning
   'accuracy.illConditioned':
@@ -47,6 +48,17 @@ export const fr = {
   'accuracy.noDigit': 'pas même le premier chiffre significatif',
   'accuracy.digits.one': 'environ {digits} chiffre significatif',
   'accuracy.digits.other': 'environ {digits} chiffres significatifs',
+
+  // cli/solve.ts : ce qu'un cas de npm run solve refuse en plus de l'entrée du cœur
+  'cli.caseNotObject': 'Un cas doit être un objet JSON avec "points" et "method".',
+  'cli.caseNeedsPoints': 'Un cas demande "points", une liste de paires [x, y].',
+  'cli.nameNotText': '"name" doit être un texte.',
+  'cli.additionNotBoolean': '{name} doit valoir true ou false.',
+  'cli.unknownField': 'Un cas n’a pas de champ {name} (ses champs : {known}).',
+  'cli.unknownFieldNear': 'Un cas n’a pas de champ {name} : vouliez-vous dire "{nearest}" ?',
+  'cli.perKnotListNotKochanekBartels':
+    '{name} n’est une liste, une valeur par point, que pour "kochanek-bartels" : donnez un seul nombre pour cette méthode.',
+  'cli.perKnotCount': '{name} a {got} valeurs pour {count} points : donnez-en une par point, ou un seul nombre pour tous les nœuds.',
 
   // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
   'error.too-few-points': 'Cette courbe demande au moins {needed} points ; elle en a {got}.',
@@ -64,11 +76,13 @@ export const fr = {
     'Les nœuds u{index} et u{next} sont trop proches l’un de l’autre pour le calcul, comparés aux autres écarts : éloignez-les.',
   'error.points-too-close':
     'Les points P{index} et P{next} sont trop proches l’un de l’autre pour le calcul : éloignez-les ou prenez des nœuds uniformes.',
+  'error.x-too-close':
+    'Les points P{index} et P{next} ont des x trop proches l’un de l’autre pour le calcul : éloignez-les, vers la gauche ou la droite.',
   'error.overflow': 'Les nombres sont trop grands pour le calcul : réduisez l’échelle des points.',
   'error.target-out-of-range':
     'L’exercice demande la valeur numéro {index}, mais cette courbe n’en a que {got} (numérotées à partir de 0).',
   'error.target-not-in-method':
-    'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou not-a-knot sur une courbe ouverte.',
+    'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou sans nœud sur une courbe ouverte.',
   'error.answer-count-mismatch': 'Cette réponse demande {needed} nombres ; il y en a {got}.',
   'error.non-finite-knot-shape': 'La tension, la continuité ou le biais au nœud u{index} n’est pas un nombre fini.',
   'error.knot-shape-count-mismatch':
@@ -91,7 +105,7 @@ export const fr = {
   'names.familyLabel.akima': 'Akima',
   'names.endLabel.natural': 'Naturelle (x″ = 0)',
   'names.endLabel.clamped': 'Pentes imposées',
-  'names.endLabel.not-a-knot': 'Not-a-knot',
+  'names.endLabel.not-a-knot': 'Sans nœud (x‴ continue en u₁ et uₙ₋₂)',
   'names.parametrizationLabel.uniform': 'Uniforme',
   'names.parametrizationLabel.chordal': 'Chordale',
   'names.parametrizationLabel.centripetal': 'Centripète',
@@ -110,7 +124,7 @@ export const fr = {
   'names.familyTitle.akima': 'Spline d’Akima',
   'names.spline.natural': 'spline naturelle',
   'names.spline.clamped': 'spline à pentes imposées',
-  'names.spline.not-a-knot': 'spline not-a-knot',
+  'names.spline.not-a-knot': 'spline sans nœud',
   'names.parametrization.uniform': 'uniforme',
   'names.parametrization.chordal': 'chordale',
   'names.parametrization.centripetal': 'centripète',
@@ -133,6 +147,7 @@ export const fr = {
   'url.checkMismatch':
     'Le lien est incomplet ou a été modifié après sa création (sa somme de contrôle ne correspond pas). Copiez de nouveau le lien en entier, ou retirez « check=… » pour utiliser un lien modifié à la main.',
   'url.unknownSetting': 'Spline Lab n’a pas de réglage {name} (réglages connus : {known}).',
+  'url.unknownSettingNear': 'Spline Lab n’a pas de réglage {name} : vouliez-vous dire "{nearest}" ?',
   'url.settingTwice': 'Le réglage {name} est donné deux fois.',
   'url.settingTooLong': 'Le réglage {name} est trop long ({length} caractères ; au plus {max}).',
   'url.shape.open': '{count} points',
@@ -176,6 +191,8 @@ export const fr = {
   'notice.linkUnread': 'Ce lien n’a pas pu être ouvert. {reason} La courbe n’a pas changé.',
   'notice.openSaved': 'Ouvrir ma courbe enregistrée',
   'notice.dismiss': 'Fermer',
+  'notice.storageRefused':
+    'Cette courbe n’a pas pu être gardée : le navigateur a refusé de l’enregistrer (son stockage est plein ou bloqué). Les courbes gardées avant sont intactes ; copiez le lien pour garder celle-ci.',
 
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} demande un nombre : la valeur n’a pas été changée.',
@@ -188,6 +205,10 @@ export const fr = {
   'element.newAttributesRejected':
     'Les nouveaux attributs de cet élément <spline-lab> n’ont pas pu être lus. {reason} La courbe n’a pas changé.',
   'element.coreDidNotLoad': 'Spline Lab n’a pas pu démarrer : son module WebAssembly ne s’est pas chargé ({reason}).',
+  'element.settingsRejected':
+    'Les réglages donnés à cet élément <spline-lab> n’ont pas pu être appliqués. {reason} La courbe est inchangée.',
+  'element.settingsDuringExercise':
+    'Cet élément <spline-lab> contient un exercice en cours : ses réglages ne peuvent être ni lus ni changés avant la fin de l’exercice.',
 
   // views/canvas: the canvas, its tools and messages
   'canvas.label': 'Zone de tracé de la spline',
@@ -202,6 +223,7 @@ export const fr = {
     'Poignées des tangentes : le segment de P − h·m/3 à P + h·m/3 en chaque nœud (m = dP/du, h l’intervalle voisin), ce sont les points de contrôle de Bézier de la courbe.',
   'canvas.endSlopeLegend':
     'Losanges : les pentes imposées aux bords s₀ et s₁, en P + h·s/3 ; faites-les glisser, ou tapez s dans le tableau des points.',
+  'canvas.comparedWarning': 'La courbe comparée : {warning}',
   'canvas.lastValidShown': 'La dernière courbe valide est affichée en pointillés.',
   'canvas.noCurveYet': 'Aucune courbe ne peut encore passer par ces points.',
   'canvas.selected': '{point} sélectionné sur {count}, en x = {x}, y = {y}.',
@@ -250,6 +272,7 @@ export const fr = {
   'controls.bias': 'Biais b',
   'controls.cardinalPreset': 'Cardinale (c = b = 0)',
   'controls.catmullRomPreset': 'Catmull-Rom (t = c = b = 0)',
+  'controls.settings': 'Réglages',
 
   // state/presets.ts: the classic cases
   'preset.overshoot.name': 'Dépassement à une marche',
@@ -283,6 +306,7 @@ export const fr = {
   'slopeInspector.catmullRom': 'Catmull-Rom',
   'slopeInspector.chord': 'corde',
   'slopeInspector.slope': 'cette courbe',
+  'insight.overlays': 'Superpositions',
   'insight.comb': 'Peigne de courbure',
   'insight.combHint': 'Des dents le long de la normale, aussi longues que la courbure',
   'insight.locality': 'Localité',
@@ -316,6 +340,7 @@ export const fr = {
     'Où se trouve à intervalles de temps égaux un point qui avance à vitesse constante (anneaux), à côté d’un point qui avance à u constant (points)',
 
   // Small pieces of prose shared by the views
+  'format.quoted': '« {text} »',
   'format.pair': '({x} ; {y})',
 
   // view/panel-shell.ts: every side panel
@@ -436,7 +461,7 @@ export const fr = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'splines cubiques de Hermite, pas à pas',
   'welcome.help':
-    'Double-cliquez (ou touchez deux fois) la zone de tracé pour ajouter un point, et faites glisser un point pour le déplacer. Les segments verts qui passent par les points sont les poignées des tangentes, les points de contrôle de Bézier de la courbe ; avec des pentes imposées aux bords, les losanges règlent ces pentes. Au clavier : Tab jusqu’à la zone de tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
+    'Double-cliquez (ou touchez deux fois) pour ajouter un point, faites glisser un point pour le déplacer ; au clavier : Tab jusqu’au tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
   'welcome.dismiss': 'Compris',
   'welcome.dismissLabel': 'Compris : masquer cette aide',
 
@@ -458,6 +483,19 @@ export const fr = {
   'plots.speed': 'la vitesse |P′(u)|',
 
   // views/export/share-panel.ts: sharing and exporting
+  // views/export/my-curves-section.ts et app/my-curves.ts : les courbes de l'élève
+  'curves.title': 'Mes courbes',
+  'curves.defaultName': 'Courbe {number}',
+  'curves.otherTabName': '{name} (autre onglet)',
+  'curves.editing': 'Vos modifications sont gardées dans « {name} ».',
+  'curves.notKept': 'Cette courbe n’est pas à vous : modifiez-la pour la garder comme nouvelle courbe.',
+  'curves.none': 'Aucune courbe gardée : la courbe que vous modifiez sera gardée ici.',
+  'curves.nameLabel': 'Nom de {name}',
+  'curves.open': 'Ouvrir',
+  'curves.openLabel': 'Ouvrir {name}',
+  'curves.delete': 'Supprimer',
+  'curves.deleteLabel': 'Supprimer {name}',
+  'curves.confirmDelete': 'Supprimer « {name} » ? Elle ne pourra pas être récupérée.',
   'share.title': 'Partager et exporter',
   'share.shareTitle': 'Partager cet état',
   'share.copyLink': 'Copier le lien',
@@ -561,11 +599,11 @@ export const fr = {
   'stepper.method.clamped':
     'Spline à pentes imposées : C² en chaque nœud intérieur, avec les deux pentes aux extrémités données. Les pentes sont données par un seul système tridiagonal.',
   'stepper.method.parabola':
-    'Spline not-a-knot à 3 points : {knot} est le seul nœud intérieur, et {third} continue en ce nœud fait des deux intervalles une seule cubique passant par les trois points : la parabole d’interpolation (MATH.md).',
+    'Spline sans nœud à 3 points : {knot} est le seul nœud intérieur, et {third} continue en ce nœud fait des deux intervalles une seule cubique passant par les trois points : la parabole d’interpolation (MATH.md).',
   'stepper.method.parabolaRows':
     'Les lignes 0 et 2 sont donc celles de la parabole : {first} et {last} (sa pente est affine en {u}, donc sur chaque intervalle la moyenne des pentes aux extrémités est la pente de la sécante) ; la ligne 1 est la ligne C². Les pentes sont données par ce système tridiagonal.',
   'stepper.method.notAKnot':
-    'Spline not-a-knot : C² en chaque nœud intérieur, et {third} continue en {first} et en {last} (le premier et le dernier nœud intérieur ne sont pas de vrais raccords). Les pentes sont données par un seul système tridiagonal.',
+    'Spline sans nœud (not-a-knot) : C² en chaque nœud intérieur, et {third} continue en {first} et en {last} (le premier et le dernier nœud intérieur ne sont pas de vrais raccords). Les pentes sont données par un seul système tridiagonal.',
   'stepper.method.functionMode':
     'Mode fonction : les points vont de gauche à droite et leurs x sont les nœuds, u_i = x_i, donc la courbe est le graphe de y(x).',
   'stepper.method.kochanekBartels':
@@ -662,12 +700,12 @@ export const fr = {
   'stepper.rows.clampedTitle': 'Ligne {row} : pente imposée, la pente au nœud {row} est donnée',
   'stepper.rows.clamped':
     'Une pente imposée au bord : la pente en {point} n’est pas calculée mais donnée, {given}. La ligne est simplement {row}.',
-  'stepper.rows.notAKnotTitle': 'Ligne {row} : not-a-knot au nœud {knot}',
+  'stepper.rows.notAKnotTitle': 'Ligne {row} : condition sans nœud au nœud {knot}',
   'stepper.rows.notAKnot':
-    'Not-a-knot : la dérivée troisième est continue en {knot}, les intervalles {first} et {second} forment donc une seule cubique. Éliminer {eliminated} à l’aide de la ligne C² {row} garde le système tridiagonal (cette ligne n’est pas à diagonale dominante) :',
-  'stepper.rows.parabolaTitle': 'Ligne {row} : not-a-knot à 3 points (la parabole)',
+    'Sans nœud : la dérivée troisième est continue en {knot}, les intervalles {first} et {second} forment donc une seule cubique. Éliminer {eliminated} à l’aide de la ligne C² {row} garde le système tridiagonal (cette ligne n’est pas à diagonale dominante) :',
+  'stepper.rows.parabolaTitle': 'Ligne {row} : sans nœud à 3 points (la parabole)',
   'stepper.rows.parabola':
-    'Avec 3 points, les deux conditions not-a-knot demandent une seule cubique passant par tous : la parabole d’interpolation. Sa pente est affine en {u}, donc sur l’intervalle {interval} la moyenne des deux pentes aux extrémités est la pente de la sécante :',
+    'Avec 3 points, les deux conditions sans nœud demandent une seule cubique passant par tous : la parabole d’interpolation. Sa pente est affine en {u}, donc sur l’intervalle {interval} la moyenne des deux pentes aux extrémités est la pente de la sécante :',
 
   // views/stepper/stage-draw.ts: stage 4, drawing by interpolation
   'stepper.draw.coefficientsTitle': 'Intervalle {interval}, de {from} à {to} : les coefficients',
@@ -732,8 +770,8 @@ export const fr = {
   'exercise.notFinite': '{label} n’est pas un nombre fini.',
   'exercise.empty': '{label} est vide : tapez un nombre.',
   'exercise.notANumber': '{label}, {text}, n’est pas un nombre : écrivez-le comme 2,5, -0,75 ou 1,2e3.',
-  'exercise.tooLarge': '{label}, {text}, est trop grand pour être un nombre.',
-  'exercise.tooSmall': '{label}, {text}, est trop petit pour être distingué de 0 : écrivez 0.',
+  'exercise.tooLarge': '{label}, {text} : ce nombre est trop grand pour être représenté.',
+  'exercise.tooSmall': '{label}, {text} : ce nombre est trop petit pour être distingué de 0, écrivez 0.',
   'exercise.formula.coefficient':
     'a0 = x_i, a1 = m_i h_i, a2 = 3(x_{i+1} - x_i) - 2 m_i h_i - m_{i+1} h_i, a3 = 2(x_i - x_{i+1}) + m_i h_i + m_{i+1} h_i, avec h_i = u_{i+1} - u_i.',
   'exercise.formula.cardinalSlope':
@@ -826,7 +864,7 @@ export const fr = {
   'exercise.hint.compareCurves':
     'Comparez la courbe avec chaque proposition là où elles diffèrent le plus : près des bords, autour des intervalles courts, et dans la façon dont elle se courbe aux points.',
   'exercise.slip.ends-confused':
-    'Naturelle et sans nœud (not-a-knot) coïncident au milieu et diffèrent aux bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
+    'Naturelle et sans nœud (not-a-knot) diffèrent surtout près des bords : un bord naturel a x″ = 0, la courbe y arrive en ligne droite ; la condition sans nœud fait des deux premiers morceaux (et des deux derniers) une seule cubique.',
   'exercise.slipHint.ends-confused':
     'Regardez le premier et le dernier intervalle : la courbe se redresse-t-elle en arrivant au point du bord (naturelle), ou continue-t-elle de se courber (sans nœud) ?',
   'exercise.slip.clamped-confused':
@@ -947,18 +985,22 @@ export const fr = {
   'exercise.picked': 'Vous avez choisi : {choice}.',
   'exercise.madeWith': 'La courbe a été faite avec : {choice}.',
   'exercise.sameCurve': 'Sur ces points, {choices} donnent la même courbe.',
-  'exercise.compareShown': 'Le canevas montre votre choix à côté de la courbe (comparaison).',
+  'exercise.compareShown': 'La zone de tracé montre votre choix à côté de la courbe (comparaison).',
   'exercise.prompt.goal.pass-through':
-    'Réglez la tension c pour que la courbe passe par la cible {target} (l’anneau sur le canevas), à {tolerance} près.',
+    'Réglez la tension c pour que la courbe passe par la cible {target} (l’anneau dans la zone de tracé), à {tolerance} près.',
   'exercise.prompt.goal.tangent-along':
     'Déplacez les points pour que la tangente en P_{{knot}} suive la direction {direction} (la ligne en tirets par P_{{knot}}), à {tolerance}° près.',
   'exercise.prompt.goal.no-overshoot':
     'Réglez la tension c pour que l’intervalle {interval} (de P_{{interval}} à P_{{next}}) ne dépasse pas : son {axis} reste entre ceux de ses deux points (la bande ombrée), à {tolerance} près.',
   'exercise.prompt.goal.second-derivative-continuous':
-    'Déplacez les points pour que {axis}″ soit continue en P_{{knot}} (entouré sur le canevas) : son saut y reste sous {tolerance}.',
+    'Déplacez les points pour que {axis}″ soit continue en P_{{knot}} (entouré dans la zone de tracé) : son saut y reste sous {tolerance}.',
   'exercise.editable.points':
     'Seuls les points bougent (faites-les glisser, ou sélectionnez-en un et utilisez les flèches) jusqu’à la fin ; appuyez alors sur Vérifier.',
-  'exercise.editable.tension': 'Seule la tension c change (le curseur au-dessus du canevas) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.editable.tension':
+    'Seule la tension c change (le curseur au-dessus de la zone de tracé) jusqu’à la fin ; appuyez alors sur Vérifier.',
+  'exercise.fixedPoints.tension':
+    'Les points restent où ils sont : cet exercice demande de régler seulement la tension c (le curseur au-dessus de la zone de tracé).',
+  'exercise.fixedPoints.other': 'Les points restent où ils sont jusqu’à la fin de l’exercice : il est corrigé sur cette courbe.',
   'exercise.checkCurve': 'Vérifier la courbe',
   'exercise.solution.tension': 'Une tension qui convient : c = {tension}.',
   'exercise.solution.points': 'Une façon d’y arriver : déplacer {point} en {position}.',
@@ -980,6 +1022,10 @@ export const fr = {
   'shareExercise.element': 'Élément',
   'shareExercise.badAttempts': 'Permettez un nombre entier d’essais, de 1 à {max}.',
   'shareExercise.target': 'Cible (intervalle, nœud ou ligne, à partir de 0)',
+  'shareExercise.slipsTitle': 'Les erreurs courantes qu’il reconnaît (docs/SLIPS.md en donne les formules) :',
+  'shareExercise.slip': '{values} : {sentence} ({code})',
+  'shareExercise.curveSlip': '{choice} : {sentence} ({code})',
+  'shareExercise.noSlips': 'Aucune : sa phrase dit à quelle distance du but est la courbe.',
   'shareExercise.targetNote':
     'Laissez vide pour celle que tire la graine ; la valeur demandée (quel coefficient, quelle valeur de Thomas) reste celle de la graine.',
 
@@ -987,7 +1033,7 @@ export const fr = {
   'description.heading': 'Description',
   'description.treeLabel': 'La courbe, morceau par morceau : les flèches la parcourent',
   'description.keysHint':
-    'Haut et Bas : élément suivant · Droite : l’ouvrir ou y entrer · Gauche : le fermer ou en sortir · Origine, Fin : premier, dernier.',
+    'Haut et Bas : élément suivant · Droite : l’ouvrir ou y entrer · Gauche : le fermer ou en sortir · Début, Fin : premier, dernier.',
   'description.noCurve': 'Pas encore de courbe : ces points n’en forment pas.',
   'description.stale': 'Les points actuels ne forment pas de courbe ; voici la description de la dernière qui en formait une.',
   'description.knots.uniform': 'nœuds uniformes',
@@ -1005,6 +1051,7 @@ export const fr = {
   'description.noOvershoot': 'Aucun intervalle ne dépasse ses deux points.',
   'description.corners.one': '{count} nœud n’est que C1 : x″ ou y″ y fait un saut.',
   'description.corners.other': '{count} nœuds ne sont que C1 : x″ ou y″ y fait un saut.',
+  'description.secondEvidence': 'Chaque nœud donne x″ et y″ des deux côtés.',
   'description.loops.one': 'La courbe se recoupe une fois.',
   'description.loops.other': 'La courbe se recoupe {count} fois.',
   'description.loops.more': 'La courbe se recoupe plus de {count} fois.',
@@ -1039,6 +1086,8 @@ export const fr = {
   'description.inflection': 'inflexion de {axis} ({axis}″ = 0) : {axis} = {value} en ū = {ubar}',
   'description.overshoot.above': 'dépassement : {axis} atteint {value}, soit {beyond} au-dessus de ses deux points',
   'description.overshoot.below': 'dépassement : {axis} atteint {value}, soit {beyond} en dessous de ses deux points',
+  'description.overshoot.both':
+    'dépassement : {axis} atteint {low}, soit {below} en dessous de ses deux points, et {high}, soit {above} au-dessus',
   'description.overshootsShort': 'dépassement en {axes}',
   'description.cusp': 'point de rebroussement (P′ = 0) en ū = {ubar}, en {position}',
   'description.crossing': 'recoupe {other} en ū = {ubar}, en {position}',
@@ -1048,6 +1097,7 @@ export const fr = {
   'description.slope': 'pente dP/du = {slope}',
   'description.smoothJoint': 'C2 : x″ = {x} et y″ = {y} des deux côtés',
   'description.secondJump': '{axis}″ fait un saut de {jump} : {left} à gauche et {right} à droite',
+  'description.secondSides': '{axis}″ = {left} à gauche et {right} à droite : un saut de {jump}',
   'description.secondAgrees': '{axis}″ = {value} des deux côtés',
   'description.moved': '{point} déplacé en {position}',
   'description.added': '{point} ajouté en {position}',

@@ -34,3 +34,13 @@ export function togglePanel(state: EditorState, name: PanelName): EditorState {
   const panels = state.view.panels.includes(name) ? state.view.panels.filter((panel) => panel !== name) : [...state.view.panels, name];
   return editView(state, { panels });
 }
+
+/**
+ * The panels as tabs (one shown at a time): the state with `name` the only open panel, or with
+ * none when it already is (a second press on a tab closes it).
+ */
+export function selectPanelTab(state: EditorState, name: PanelName): EditorState {
+  const { panels } = state.view;
+  const alone = panels.length === 1 && panels[0] === name;
+  return editView(state, { panels: alone ? [] : [name] });
+}

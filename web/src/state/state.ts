@@ -227,3 +227,17 @@ export function toSplineInput(curve: CurveState): SplineInput {
     mode: curve.mode,
   };
 }
+
+/**
+ * Whether `after` edits the curve or the exercise of `before`: a change of the view alone (a
+ * selection, a panel, an overlay) is no edit (no history entry, nothing kept by app/my-curves.ts
+ * until the curve itself is edited).
+ */
+export function isEdit(before: EditorState, after: EditorState): boolean {
+  return before.curve !== after.curve || before.exercise !== after.exercise;
+}
+
+/** `kept` with `layout`'s open panels and presentation mode: a curve another tab saved, taken in without changing this tab's layout. */
+export function withLayoutOf(kept: EditorState, layout: EditorState): EditorState {
+  return editView(kept, { panels: layout.view.panels, present: layout.view.present });
+}

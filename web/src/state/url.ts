@@ -47,6 +47,7 @@ import {
   UNIT_RANGE,
 } from '../core/limits';
 import { END_CONDITIONS, FAMILIES } from '../core/methods';
+import { nearestName } from '../core/nearest-name';
 import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
@@ -341,7 +342,12 @@ export function decodeHash(hash: string): DecodeResult {
 export function decodeSettings(settings: Iterable<readonly [string, string]>, base: EditorState): DecodeResult {
   const given = new Map<SettingName, string>();
   for (const [name, value] of settings) {
-    if (!isSettingName(name)) return fail('url.unknownSetting', { name: quote(name), known: SETTING_NAMES.join(', ') });
+    if (!isSettingName(name)) {
+      const nearest = nearestName(name, SETTING_NAMES);
+      return nearest === null
+        ? fail('url.unknownSetting', { name: quote(name), known: SETTING_NAMES.join(', ') })
+        : fail('url.unknownSettingNear', { name: quote(name), nearest });
+    }
     if (given.has(name)) return fail('url.settingTwice', { name: quote(name) });
     if (value.length > MAX_HASH_LENGTH)
       return fail('url.settingTooLong', { name: quote(name), length: value.length, max: MAX_HASH_LENGTH });
@@ -367,7 +373,7 @@ class SettingError extends Error {
 
 /** A SettingError with the catalogue's message `key` about setting `name`. */
 function settingError(key: MessageKey, name: SettingName, params: MessageParams = {}): SettingError {
-  return new SettingError(message(key, { name: `"${name}"`, ...params }));
+  return new SettingError(message(key, { name: message('format.quoted', { text: name }), ...params }));
 }
 
 /**

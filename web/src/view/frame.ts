@@ -4,8 +4,9 @@
  * core reads a solution, it cannot solve one), never read each other, and change the state only
  * through the store.
  */
-import type { Solution, SplineCore, SplineError } from '../core';
+import type { HeldSolution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
+import type { CurveLibrary } from '../state/curve-library';
 import type { ExerciseResult } from '../state/exercise';
 import type { CurveState, EditorState } from '../state/state';
 import type { Store } from '../state/store';
@@ -19,7 +20,7 @@ export interface Frame {
    * The solution of `state`, or the last valid one when `error` is set (`stale` is then true), or,
    * when no state has been solved yet, NO_CURVE: no points, no numbers.
    */
-  readonly solution: Solution;
+  readonly solution: HeldSolution;
   /** The curve that `solution` was computed from (`state.curve` unless `stale`). */
   readonly solvedCurve: CurveState;
   readonly stale: boolean;
@@ -35,31 +36,24 @@ export interface Frame {
 
 /** The compared curve's solution, or why it cannot be computed. */
 export type ComparedCurve =
-  { readonly solution: Solution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
+  { readonly solution: HeldSolution; readonly error: null } | { readonly solution: null; readonly error: SplineError };
 
 /**
- * What a view may ask of the core: reading a solution (P, P', P'' at ū; samples; what it looks
- * like, `describe`; arc lengths; an interval's forms and de Casteljau's construction; a B-spline
- * segment's Bézier form) and an exercise's prompt and grade, never solving one.
+ * What a view may ask of the core besides the frame's solutions (which answer the readers of their
+ * curve themselves: P, P', P'' at ū, samples, `describe`, arc lengths, an interval's forms and de
+ * Casteljau's construction): a B-spline segment's Bézier form, and an exercise's prompt and grade,
+ * never a solve.
  */
 export type CoreReader = Pick<
   SplineCore,
-  | 'evaluate'
-  | 'sample'
-  | 'describe'
-  | 'lengths'
-  | 'intervalLengths'
-  | 'pointsAtEqualLengths'
-  | 'overshoots'
   | 'exercise'
   | 'gradeExercise'
+  | 'exerciseSlips'
   | 'anyExercise'
   | 'gradeWhichCurve'
   | 'checkMakeItSo'
   | 'whichCurveAnswer'
   | 'makeItSoAnswer'
-  | 'forms'
-  | 'deCasteljau'
   | 'bsplineSegmentBezier'
 >;
 
@@ -93,6 +87,24 @@ export interface ActionSlot {
   run(): boolean;
 }
 
+/**
+ * The student's own curves, as the standalone page keeps them (app/my-curves.ts): the list, which
+ * one is shown, and the changes a view may ask for. The element and embed.html keep none.
+ */
+export interface MyCurves {
+  /** The kept curves, the most recently saved first (this tab's changes and other tabs'). */
+  readonly library: CurveLibrary;
+  /** The kept curve the page shows and saves edits to; null for a link's or an exercise's curve, kept only once edited. */
+  readonly currentId: string | null;
+  /** Shows curve `id` (its later edits are saved to it). */
+  open(id: string): void;
+  rename(id: string, name: string): void;
+  /** Deletes curve `id` (a shown curve stays on screen, and is kept again, as a new curve, once edited). */
+  remove(id: string): void;
+  /** Calls `listener` after every change of the list or of the shown curve; returns the unsubscribe. */
+  subscribe(listener: () => void): () => void;
+}
+
 /** What a view is given when it is mounted. */
 export interface ViewContext {
   readonly store: Store;
@@ -105,8 +117,15 @@ export interface ViewContext {
   readonly locked: boolean;
   /** Whether views may keep small preferences in local storage (embed.html keeps nothing there). */
   readonly persistent: boolean;
+  /**
+   * Whether the first visit's help line may show (the page's `?welcome=false`, the element's
+   * `welcome="false"` and the widget's `welcome` trait turn it off, e.g. on a course page).
+   */
+  readonly welcome: boolean;
   /** The words of the app's language: every label and sentence a view shows comes from it. */
   readonly t: Translator;
+  /** The student's own curves, where the page keeps them (the standalone page); null elsewhere. */
+  readonly myCurves: MyCurves | null;
   /** The id of the curve's description (the description view's text), which the canvas names in aria-describedby. */
   readonly curveDescriptionId: string;
   /** Sets (or clears) the hover target shared by all views; causes a re-render, not a solve. */

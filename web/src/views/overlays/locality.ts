@@ -8,10 +8,10 @@
  * knots); any other change of the curve (a method, any parameter, the number of points) ends it
  * without shading. The memory is kept per app instance, keyed by its store. A frame's Solution
  * lives only until the next frame's solve, so while the overlay is on the memory keeps a copy of
- * the curve last drawn, which becomes the baseline when a gesture begins.
+ * the curve last drawn and its samples, which become the baseline when a gesture begins.
  */
 
-import { copySolution } from '../../core';
+import { copySolution, type HeldSolution, type Samples } from '../../core';
 import type { Solution, Vec2 } from '../../core/types';
 import type { CurveState } from '../../state/state';
 import type { Store } from '../../state/store';
@@ -22,11 +22,17 @@ import type { Frame } from '../../view/frame';
 import type { CanvasLayer } from '../../view/layer';
 import { drawLabel, LABEL_FONT, samplesOf, traceCurve, traceInterval } from './overlay-support';
 
+/** A curve as drawn: a copy of its solution (for its outline) and its samples (for how far it moved since). */
+interface DrawnCurve {
+  readonly solution: Solution;
+  readonly samples: Samples;
+}
+
 interface LocalityMemory {
-  /** The solved curve and a copy of its solution (null while the overlay is off), as last drawn. */
-  last: { readonly curve: CurveState; readonly solution: Solution | null };
+  /** The solved curve and how it was drawn (null while the overlay is off), as last drawn. */
+  last: { readonly curve: CurveState; readonly drawn: DrawnCurve | null };
   /** The curve when the current gesture began, or null. */
-  baseline: Solution | null;
+  baseline: DrawnCurve | null;
   /** What the current gesture changes, e.g. "point 3"; null when there is none. */
   gesture: string | null;
 }
@@ -83,10 +89,15 @@ function changeOf(before: CurveState, after: CurveState): string | null {
   return changes.length === 1 ? (changes[0] ?? RESET) : RESET;
 }
 
+/** `solution` as drawn now, kept beyond its solver's next solve. */
+function drawnCurve(solution: HeldSolution): DrawnCurve {
+  return { solution: copySolution(solution), samples: samplesOf(solution) };
+}
+
 /** Follows the gestures of one app instance from frame to frame. */
 function remember(store: Store, frame: Frame): LocalityMemory {
   let memory = memories.get(store);
-  const last = { curve: frame.solvedCurve, solution: frame.state.view.overlays.locality ? copySolution(frame.solution) : null };
+  const last = { curve: frame.solvedCurve, drawn: frame.state.view.overlays.locality ? drawnCurve(frame.solution) : null };
   if (memory === undefined) {
     memory = { last, baseline: null, gesture: null };
     memories.set(store, memory);
@@ -97,7 +108,7 @@ function remember(store: Store, frame: Frame): LocalityMemory {
     memory.baseline = null;
     memory.gesture = null;
   } else if (change !== null && change !== memory.gesture) {
-    memory.baseline = memory.last.solution;
+    memory.baseline = memory.last.drawn;
     memory.gesture = change;
   }
   memory.last = last;
@@ -109,9 +120,9 @@ export const localityLayer: CanvasLayer = {
     const memory = remember(context.store, frame);
     const baseline = memory.baseline;
     const current = frame.solution;
-    if (!frame.state.view.overlays.locality || baseline === null || baseline.intervalCount !== current.intervalCount) return;
-    const before = samplesOf(context.core, baseline);
-    const now = samplesOf(context.core, current);
+    if (!frame.state.view.overlays.locality || baseline === null || baseline.solution.intervalCount !== current.intervalCount) return;
+    const before = baseline.samples;
+    const now = samplesOf(current);
     const moved = new Float64Array(current.intervalCount);
     for (let k = 0; k < now.u.length && k < before.u.length; k += 1) {
       const interval = now.interval[k] ?? 0;
@@ -142,7 +153,7 @@ export const localityLayer: CanvasLayer = {
     ctx.strokeStyle = palette.label;
     ctx.setLineDash(GHOST_DASH);
     ctx.beginPath();
-    traceCurve(ctx, baseline, transform);
+    traceCurve(ctx, baseline.solution, transform);
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.globalAlpha = 1;
@@ -150,7 +161,7 @@ export const localityLayer: CanvasLayer = {
     if (current.intervalCount <= LABEL_LIMIT) {
       for (let interval = 0; interval < current.intervalCount; interval += 1) {
         const share = (moved[interval] ?? 0) / largest;
-        const middle = context.core.evaluate(current, interval, MIDDLE_UBAR).value;
+        const middle = current.evaluate(interval, MIDDLE_UBAR).value;
         const [sx, sy] = transform.toScreen(middle[0], middle[1]);
         drawLabel(
           ctx,

@@ -25,6 +25,7 @@ import {
   stepForward,
   ubarOf,
 } from '../../state/derivation';
+import { exerciseIsOpen } from '../../state/exercise';
 import { type EditorState, PIPELINE_STEPS } from '../../state/state';
 import { element, setChildren, setClass, setProperty, setText } from '../../ui/cells';
 import { formatComputed } from '../../ui/format';
@@ -162,8 +163,12 @@ class StepperPanel implements View {
   }
 
   render(frame: Frame): void {
+    const previous = this.#frame;
     this.#frame = frame;
-    if (!this.#shell.update(frame)) return;
+    const shown = this.#shell.update(frame);
+    // The exercise's attempts just ran out, and it opened the stepper at the worked step (recordAnswer): bring it into view.
+    if (previous !== null && closedOnWorkedStep(previous.state, frame.state)) this.#shell.section.scrollIntoView({ block: 'start' });
+    if (!shown) return;
     this.#loadMath();
     const input = this.#input(frame);
     const position = currentPosition(frame.state, input);
@@ -183,13 +188,12 @@ class StepperPanel implements View {
   /** The numbers come from the solved state; ū from the current one. */
   #input(frame: Frame): StepInput {
     const solution = frame.solution;
-    const core = this.#context.core;
     return {
       t: this.#context.t,
       curve: frame.solvedCurve,
       solution,
       ubar: ubarOf(frame.state.view.step),
-      evaluate: (interval, ubar) => core.evaluate(solution, interval, ubar),
+      evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
     };
   }
 
@@ -375,8 +379,11 @@ class StepperPanel implements View {
         return created;
       });
       const values = numbersOf(value);
-      const numbers = values.map((v, k) => formatComputed(v, value.scales?.[k] ?? 0));
-      const shown = numbers.length === 1 ? (numbers[0] ?? '') : `(${numbers.join(', ')})`;
+      // Prose, in the language's numbers: "1,5" and "(1,5 ; 2)" in French (the formulas keep the point).
+      const { t } = this.#context;
+      const numbers = values.map((v, k) => t.number(formatComputed(v, value.scales?.[k] ?? 0)));
+      const [x = '', y = ''] = numbers;
+      const shown = numbers.length === 1 ? x : t('format.pair', { x, y });
       const description = entry.lastElementChild;
       if (description !== null) setText(description, shown);
       const exact = values.map(String).join(' ');
@@ -448,4 +455,16 @@ class StepperPanel implements View {
     );
     this.#legendMath.commit();
   }
+}
+
+/** Whether the exercise of `before` closed in `after` without a right answer, with the stepper open (its worked step). */
+function closedOnWorkedStep(before: EditorState, after: EditorState): boolean {
+  const exercise = after.exercise;
+  return (
+    exercise !== null &&
+    exerciseIsOpen(before.exercise) &&
+    !exerciseIsOpen(exercise) &&
+    exercise.progress?.correct !== true &&
+    after.view.panels.includes('stepper')
+  );
 }
