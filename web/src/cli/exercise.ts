@@ -38,6 +38,7 @@ import {
   SplineError,
   type Vec2,
 } from '../core';
+import { methodRow } from '../core/methods';
 import { curveExercisePrinted } from './curve-exercise-key';
 import { latexText, type Printed, sheetNumber } from './exercise-printed';
 import { type ChunkSink, writeJson } from './json-stream';
@@ -200,13 +201,12 @@ function valueExercisePrinted(core: SplineCore, spec: ExerciseSpec): Printed {
 /** The editor's URL hash for the exercise's curve (see the module comment). */
 function linkOf(exercise: Exercise): string {
   const { curve } = exercise;
-  const method = curve.method ?? 'natural';
-  const c2 = method === 'natural' || method === 'clamped' || method === 'not-a-knot';
+  const { family, end } = methodRow(curve.method ?? 'natural');
   const settings: [string, string][] = [
     ['points', pairs(curve.points)],
-    ['method', c2 ? 'natural' : method],
+    ['method', family],
   ];
-  if (c2) settings.push(['end', method]);
+  if (end !== null) settings.push(['end', end]);
   if (curve.endSlopes !== undefined) settings.push(['end-slopes', pairs(curve.endSlopes)]);
   if (curve.tension !== undefined) settings.push(['tension', String(curve.tension)]);
   settings.push(['parametrization', curve.parametrization ?? 'uniform']);

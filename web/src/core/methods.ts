@@ -251,6 +251,12 @@ export function methodOfFamily(family: CurveFamily, end: EndCondition): Method {
   return (row ?? METHOD_ROWS[0]).method;
 }
 
+/** The editor's family and end condition of method `method` (methodOfFamily backwards); `end` stays for a method without one. */
+export function familyOfMethod(method: Method, end: EndCondition): { readonly family: CurveFamily; readonly end: EndCondition } {
+  const row = methodRow(method);
+  return { family: row.family as CurveFamily, end: (row.end ?? end) as EndCondition };
+}
+
 /** The row of wasm code `code`, or undefined for a code no row has. */
 export function rowOfCode(code: MethodCode): MethodRow | undefined {
   return METHOD_ROWS.find((row) => row.code === code);

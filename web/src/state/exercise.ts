@@ -18,20 +18,11 @@
 import type { CurveChoice, CurveExercise, EditableSetting } from '../core/curve-exercise';
 import { SplineError } from '../core/error';
 import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
-import type { Method } from '../core/types';
+import { familyOfMethod } from '../core/methods';
 import { type Message, message } from '../messages';
 import type { StepPosition } from './derivation';
 import { type ExerciseProgress, type ExerciseSetting, type ExerciseState, sameSetting } from './exercise-setting';
-import {
-  type CurveFamily,
-  type CurveState,
-  DEFAULT_CURVE,
-  DEFAULT_VIEW,
-  type EditorState,
-  type EndCondition,
-  type PanelName,
-  sameOr,
-} from './state';
+import { type CurveState, DEFAULT_CURVE, DEFAULT_VIEW, type EditorState, type PanelName, sameOr } from './state';
 
 export type { ExerciseProgress, ExerciseSetting, ExerciseState } from './exercise-setting';
 
@@ -106,7 +97,7 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
     curve: {
       points: curve.points,
       closed: curve.closed ?? false,
-      ...familyAndEnd(curve.method ?? 'natural', state.curve.end),
+      ...familyOfMethod(curve.method ?? 'natural', state.curve.end),
       tension: curve.tension ?? state.curve.tension,
       endSlopes: curve.endSlopes ?? state.curve.endSlopes,
       parametrization: curve.parametrization ?? 'uniform',
@@ -179,7 +170,7 @@ export function recordPick(state: EditorState, grade: ExerciseGrade, choice: num
   const answered = recordAnswer(state, grade, choice === null ? null : [choice], null);
   if (picked === null || exerciseIsOpen(answered.exercise) || answered.exercise?.progress?.correct !== false) return answered;
   const { curve, view } = answered;
-  const compare = { ...familyAndEnd(picked.method, curve.end), parametrization: picked.parametrization };
+  const compare = { ...familyOfMethod(picked.method, curve.end), parametrization: picked.parametrization };
   const same = compare.family === curve.family && compare.end === curve.end && compare.parametrization === curve.parametrization;
   return same ? answered : { ...answered, view: { ...view, overlays: { ...view.overlays, compare } } };
 }
@@ -273,13 +264,6 @@ export function targetIndex(target: ExerciseTarget): number {
     case 'thomas-step':
       return target.row;
   }
-}
-
-/** The editor's family and end condition of a core method (state.ts's methodOf backwards); `end` stays for a method without one. */
-function familyAndEnd(method: Method, end: EndCondition): { readonly family: CurveFamily; readonly end: EndCondition } {
-  return method === 'natural' || method === 'clamped' || method === 'not-a-knot'
-    ? { family: 'natural', end: method }
-    : { family: method, end };
 }
 
 function withProgress(state: EditorState, exercise: ExerciseState, progress: ExerciseProgress): EditorState {
