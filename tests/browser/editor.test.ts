@@ -631,6 +631,41 @@ describe('bad states', () => {
       expect(now.solution).toEqual(solveInNode(now.state));
     });
   });
+  test('the knot line drags a custom knot with the mouse, in one undo step; a drag on a computed knot only selects it', async () => {
+    await withEditor(async ({ page }) => {
+      const axis = page.locator('[data-testid="knot-line"]');
+      // The axis spans the knots between 22 px of padding on each side (knot-line.ts AXIS_PADDING_PX).
+      const knotX = async (u: number, knots: readonly number[]): Promise<[number, number]> => {
+        const box = await axis.boundingBox();
+        if (box === null) throw new Error('the knot line is shown');
+        const [first, last] = [knots[0] as number, knots[knots.length - 1] as number];
+        return [box.x + 22 + ((u - first) * (box.width - 44)) / (last - first), box.y + box.height / 2];
+      };
+      const uniform = await snapshot(page);
+      await page.mouse.move(...(await knotX(uniform.state.curve.knots[2] as number, uniform.state.curve.knots)));
+      await page.mouse.down();
+      await page.mouse.move(...(await knotX(2.5, uniform.state.curve.knots)), { steps: 4 });
+      await page.mouse.up();
+      const read = await snapshot(page);
+      expect(read.state.curve.knots).toEqual(uniform.state.curve.knots);
+      expect(read.state.view.selectedPoint).toBe(2);
+
+      await controls(page).getByLabel('Knots').selectOption('custom');
+      const before = await snapshot(page);
+      const knots = before.state.curve.knots;
+      await page.mouse.move(...(await knotX(knots[2] as number, knots)));
+      await page.mouse.down();
+      await page.mouse.move(...(await knotX(2.25, knots)), { steps: 3 });
+      await page.mouse.move(...(await knotX(2.5, knots)), { steps: 3 });
+      await page.mouse.up();
+      const now = await snapshot(page);
+      expect(now.state.curve.knots[2]).toBeCloseTo(2.5, 1);
+      expect(now.state.curve.knots.filter((u, i) => u !== knots[i])).toHaveLength(1);
+      expect(now.solution).toEqual(solveInNode(now.state));
+      await controls(page).getByRole('button', { name: 'Undo', exact: true }).click();
+      expect((await snapshot(page)).state.curve.knots).toEqual(knots);
+    });
+  });
 });
 
 describe('clamped end slopes', () => {

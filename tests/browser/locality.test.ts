@@ -8,7 +8,7 @@
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
-import { ARTIFACTS_DIR, appState, flushApp, pageXY, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, flushApp, openMenu, pageXY, withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
 
@@ -60,8 +60,13 @@ test('after a drag, moving the continuity ends the gesture: the next drag is sha
     expect(await shadedPixels(page)).toBeGreaterThan(0);
     expect(await shadedPixels(page, beyondP3)).toBe(0);
 
-    const continuity = page.locator('#spline-lab [data-slot="controls"]').getByLabel('Continuity c');
-    await continuity.fill('0.6');
+    // The slider is in the settings menu beside the method: opened for it, closed again for the next drag.
+    const settings = page.locator('#spline-lab [data-slot="controls"]').getByTestId('controls-settings');
+    await openMenu(settings);
+    await settings.getByLabel('Continuity c').fill('0.6');
+    await settings.evaluate((details) => {
+      (details as HTMLDetailsElement).open = false;
+    });
     await flushApp(page);
     expect((await appState(page)).curve.continuity).toBe(0.6);
     // Another setting of the curve: the gesture ends, nothing is shaded.

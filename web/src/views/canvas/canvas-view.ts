@@ -53,15 +53,21 @@ import type { Frame, Target, View, ViewContext, ViewFactory } from '../../view/f
 import type { CanvasLayer } from '../../view/layer';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
 import { SceneRenderer } from './draw';
+import { type GestureAction, GestureController, type GestureOptions, type PointerInput, type PressTarget, precision } from './gestures';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 
 /** Grab radius around points and handles, in CSS pixels, for a mouse or pen and for a finger. */
 const GRAB_RADIUS_PX = { fine: 9, coarse: 18 } as const;
-/** Movement (CSS pixels) before a press becomes a drag rather than a click or tap. */
-const DRAG_THRESHOLD_PX = { fine: 3, coarse: 8 } as const;
-/** Two taps at most this far apart in time (ms) and space (CSS pixels) are a double tap. */
-const DOUBLE_TAP_MS = 400;
-const DOUBLE_TAP_PX = 12;
+/**
+ * The canvas's gestures (gestures.ts): movement (CSS pixels) before a press becomes a drag rather
+ * than a click or tap; two taps at most 400 ms and 12 px apart are a double tap.
+ */
+const GESTURES: GestureOptions = {
+  dragThreshold: { fine: 3, coarse: 8 },
+  doubleTap: { ms: 400, px: 12 },
+  panAndPinch: true,
+  coalescePrefix: 'canvas-drag',
+};
 /** Space kept free around the points when fitting the view. */
 const FIT_MARGIN_PX = 36;
 /** Zoom per wheel pixel (exponential, so that zooming in and out again returns to the start). */
@@ -81,9 +87,6 @@ const PRESENTATION_SCALE = 1.75;
 /** Device pixels per CSS pixel while printing: about 300 dpi on paper. */
 const PRINT_PIXEL_RATIO = 3;
 const PRINT_QUERY = 'print';
-/** Main mouse button and the middle one (pans), as in PointerEvent.button. */
-const MAIN_BUTTON = 0;
-const MIDDLE_BUTTON = 1;
 
 const ARROW_DIRECTIONS: Readonly<Record<string, Vec2>> = {
   ArrowLeft: [-1, 0],
@@ -100,19 +103,21 @@ const SELECTION_STEPS: Readonly<Record<string, -1 | 1>> = {
   PageDown: 1,
 };
 
-/** What a pressed pointer is doing. */
-type Gesture =
-  | {
-      readonly kind: 'point';
-      readonly index: number;
-      readonly offset: Vec2;
-      readonly start: Vec2;
-      moved: boolean;
-      readonly coalesce: string;
-    }
-  | { readonly kind: 'end-slope'; readonly end: 0 | 1; readonly start: Vec2; moved: boolean; readonly coalesce: string }
-  | { readonly kind: 'pan'; readonly start: Vec2; last: Vec2; moved: boolean; readonly tap: Target | null; readonly ubar: number }
-  | { readonly kind: 'pinch'; readonly distance: number; readonly anchor: Vec2; readonly scale: number };
+/** What a press grabs: a point (with the world offset from the pointer to it) or a clamped end-slope handle. */
+type Grab = { readonly kind: 'point'; readonly index: number; readonly offset: Vec2 } | { readonly kind: 'end-slope'; readonly end: 0 | 1 };
+
+/** What is under a screen point: an end-slope handle, else a point or an interval (at ū), or nothing. */
+interface Hit {
+  readonly target: Target | null;
+  readonly endSlope: 0 | 1 | null;
+  readonly ubar: number;
+}
+
+/** What a tap on the canvas away from a grab selects: the interval under it (at ū) or nothing. */
+interface TapTarget {
+  readonly target: Target | null;
+  readonly ubar: number;
+}
 
 /** The factory of the canvas view, drawing `layers` (the teaching overlays) after the curve. */
 export function createCanvasView(layers: readonly CanvasLayer[]): ViewFactory {
@@ -135,7 +140,9 @@ class CanvasView implements View {
   /** The legend's line under the canvas (its whole text also in its tooltip, since a narrow line cuts it). */
   readonly #legend: HTMLElement;
   readonly #stopObservingSize: () => void;
-  readonly #pointers = new Map<number, Vec2>();
+  readonly #gestures = new GestureController<Grab, TapTarget>(GESTURES);
+  /** The world point under the fingers and the zoom when a pinch began. */
+  #pinch: { readonly anchor: Vec2; readonly scale: number } | null = null;
   readonly #renderer = new SceneRenderer();
   readonly #stopWatchingColourScheme: () => void;
   readonly #printQuery = matchMedia(PRINT_QUERY);
@@ -160,9 +167,7 @@ class CanvasView implements View {
   #width = 0;
   #height = 0;
   #pixelRatio = 1;
-  #gesture: Gesture | null = null;
   #gestureCount = 0;
-  #lastTap: { readonly at: number; readonly position: Vec2 } | null = null;
   #redraw = 0;
   #keyboardMove: string | null = null;
 
@@ -256,7 +261,7 @@ class CanvasView implements View {
     }
     if ((!this.#fitted || refit) && this.#width > 0) this.fit();
     // Not yet measured: unknown, the first size fits anyway.
-    this.#showedAll = this.#gesture === null && this.#width > 0 ? this.#showsAll(frame) : null;
+    this.#showedAll = this.#gestures.state === 'idle' && this.#width > 0 ? this.#showsAll(frame) : null;
     this.#draw();
     this.#showError(frame);
     // The refusal stays until the points may move again.
@@ -265,7 +270,7 @@ class CanvasView implements View {
     setProperty(this.#endSlopeLegend, 'hidden', !endSlopesShown);
     const { t } = this.#context;
     setProperty(this.#legend, 'title', `${t('canvas.tangentLegend')}${endSlopesShown ? ` ${t('canvas.endSlopeLegend')}` : ''}`);
-    if (this.#gesture === null) this.#announce(frame);
+    if (this.#gestures.state === 'idle') this.#announce(frame);
   }
 
   destroy(): void {
@@ -290,7 +295,7 @@ class CanvasView implements View {
 
   /** True when the last change was not made on this canvas (which has the focus while it is used). */
   #changedElsewhere(): boolean {
-    return this.#gesture === null && !this.#canvas.matches(':focus');
+    return this.#gestures.state === 'idle' && !this.#canvas.matches(':focus');
   }
 
   /** True when the frame's points and curve are all inside the canvas. */
@@ -467,7 +472,7 @@ class CanvasView implements View {
   }
 
   /** What is under a screen point, in drawing order from the top: handle, point, curve. */
-  #hit(position: Vec2, pointerType: string): { target: Target | null; endSlope: 0 | 1 | null; ubar: number } {
+  #hit(position: Vec2, pointerType: string): Hit {
     const frame = this.#frame;
     if (frame === null) return { target: null, endSlope: null, ubar: 0 };
     const radius = GRAB_RADIUS_PX[precision(pointerType)];
@@ -481,80 +486,119 @@ class CanvasView implements View {
     return { target: null, endSlope: null, ubar: 0 };
   }
 
+  /** `event` as the gesture controller reads it. */
+  #input(event: PointerEvent): PointerInput {
+    return { id: event.pointerId, type: event.pointerType, button: event.button, position: this.#position(event), time: event.timeStamp };
+  }
+
+  /** What a press at `input` is on: an end-slope handle or a point to grab, else what a tap there selects. */
+  #pressTarget(input: PointerInput): PressTarget<Grab, TapTarget> {
+    const hit = this.#hit(input.position, input.type);
+    if (hit.endSlope !== null) return { grab: { kind: 'end-slope', end: hit.endSlope } };
+    const point = hit.target?.kind === 'point' ? this.#frame?.state.curve.points[hit.target.index] : undefined;
+    if (hit.target?.kind === 'point' && point !== undefined) {
+      const [wx, wy] = this.#transform.toWorld(...input.position);
+      return { grab: { kind: 'point', index: hit.target.index, offset: [point[0] - wx, point[1] - wy] } };
+    }
+    return { tap: { target: hit.target, ubar: hit.ubar } };
+  }
+
   readonly #onPointerDown = (event: PointerEvent): void => {
-    if (event.pointerType === 'mouse' && event.button !== MAIN_BUTTON && event.button !== MIDDLE_BUTTON) return;
+    const input = this.#input(event);
+    if (!this.#gestures.accepts(input)) return;
     event.preventDefault();
     this.#canvas.focus({ preventScroll: true });
     this.#canvas.setPointerCapture(event.pointerId);
-    const position = this.#position(event);
-    this.#pointers.set(event.pointerId, position);
-    if (this.#pointers.size === 2) {
-      this.#startPinch();
-      return;
-    }
-    if (this.#pointers.size > 2 || this.#gesture !== null) return;
-    if (event.button === MIDDLE_BUTTON) {
-      this.#gesture = { kind: 'pan', start: position, last: position, moved: true, tap: null, ubar: 0 };
-      return;
-    }
-    const hit = this.#hit(position, event.pointerType);
-    const coalesce = `canvas-drag-${++this.#gestureCount}`;
-    if (hit.endSlope !== null) {
-      this.#gesture = { kind: 'end-slope', end: hit.endSlope, start: position, moved: false, coalesce };
-    } else if (hit.target?.kind === 'point') {
-      const index = hit.target.index;
-      const point = this.#frame?.state.curve.points[index] as Vec2;
-      const [wx, wy] = this.#transform.toWorld(...position);
-      this.#gesture = { kind: 'point', index, offset: [point[0] - wx, point[1] - wy], start: position, moved: false, coalesce };
-      this.#select(index);
-    } else {
-      this.#gesture = { kind: 'pan', start: position, last: position, moved: false, tap: hit.target, ubar: hit.ubar };
-    }
-    this.#setCursor();
+    this.#perform(this.#gestures.press(input, this.#gestures.startsGesture(input) ? this.#pressTarget(input) : null), input);
   };
 
   readonly #onPointerMove = (event: PointerEvent): void => {
-    const position = this.#position(event);
-    if (this.#pointers.has(event.pointerId)) this.#pointers.set(event.pointerId, position);
-    const gesture = this.#gesture;
-    if (gesture === null) {
-      if (this.#pointers.size === 0) {
-        const hit = this.#hit(position, event.pointerType);
-        this.#context.setHover(hit.target);
-        this.#setCursor(hit);
+    const input = this.#input(event);
+    this.#perform(this.#gestures.move(input), input);
+  };
+
+  readonly #onPointerUp = (event: PointerEvent): void => {
+    const input = this.#input(event);
+    this.#releaseCapture(event.pointerId);
+    this.#perform(this.#gestures.release(input), input);
+  };
+
+  readonly #onPointerCancel = (event: PointerEvent): void => {
+    const input = this.#input(event);
+    this.#releaseCapture(event.pointerId);
+    this.#perform(this.#gestures.cancel(input), input);
+  };
+
+  readonly #onPointerLeave = (): void => {
+    if (this.#gestures.state === 'idle') this.#context.setHover(null);
+  };
+
+  #releaseCapture(pointerId: number): void {
+    if (this.#canvas.hasPointerCapture(pointerId)) this.#canvas.releasePointerCapture(pointerId);
+  }
+
+  /** Carries out the gesture controller's actions for the pointer input `input`, then sets the cursor. */
+  #perform(actions: readonly GestureAction<Grab, TapTarget>[], input: PointerInput): void {
+    let hovered: Hit | undefined;
+    for (const action of actions) {
+      switch (action.kind) {
+        case 'grab':
+          if (action.grab.kind === 'point') this.#select(action.grab.index);
+          break;
+        case 'drag':
+          this.#drag(action.grab, action.position, action.coalesce);
+          break;
+        case 'drop':
+          this.#context.store.endGesture();
+          if (action.released && this.#frame !== null) this.#announce(this.#frame);
+          break;
+        case 'pan':
+          this.#transform = panBy(this.#transform, action.dx, action.dy);
+          this.#requestRedraw();
+          break;
+        case 'pinch-start':
+          this.#pinch = { anchor: this.#transform.toWorld(...action.middle), scale: this.#transform.scale };
+          break;
+        case 'pinch':
+          if (this.#pinch !== null) {
+            const [mx, my] = action.middle;
+            this.#transform = anchorAt(this.#pinch.anchor[0], this.#pinch.anchor[1], mx, my, this.#pinch.scale * action.ratio);
+            this.#requestRedraw();
+          }
+          break;
+        case 'tap':
+          this.#tap(action.target.target);
+          break;
+        case 'double-tap':
+          this.#addPoint(action.position, action.target.target, action.target.ubar);
+          break;
+        case 'hover':
+          hovered = this.#hit(action.position, input.type);
+          this.#context.setHover(hovered.target);
+          break;
       }
-      return;
     }
-    if (gesture.kind === 'pinch') {
-      this.#movePinch();
-      return;
-    }
-    if (!gesture.moved) {
-      const threshold = DRAG_THRESHOLD_PX[precision(event.pointerType)];
-      if (Math.hypot(position[0] - gesture.start[0], position[1] - gesture.start[1]) < threshold) return;
-      gesture.moved = true;
-    }
+    this.#setCursor(hovered);
+  }
+
+  /** A drag of `grab` with the pointer at `position`: the point or the end slope follows it, rounded to a pixel's decimals. */
+  #drag(grab: Grab, position: Vec2, coalesce: string): void {
     const store = this.#context.store;
     const [wx, wy] = this.#transform.toWorld(...position);
-    if (gesture.kind === 'point') {
+    if (grab.kind === 'point') {
       if (this.#refusedMove()) return;
-      const point: Vec2 = [this.#toPixel(wx + gesture.offset[0]), this.#toPixel(wy + gesture.offset[1])];
-      store.update((state) => movePoint(state, gesture.index, point), { coalesce: gesture.coalesce });
-    } else if (gesture.kind === 'end-slope') {
-      const handles = this.#frame === null ? null : this.#endSlopeHandles(this.#frame);
-      if (handles === null) return;
-      const [ax, ay] = handles.anchors[gesture.end];
-      const scale = handles.scale[gesture.end];
-      if (!(scale > 0)) return;
-      const slope: Vec2 = [this.#toPixel((wx - ax) / scale), this.#toPixel((wy - ay) / scale)];
-      store.update((state) => setEndSlope(state, gesture.end, slope), { coalesce: gesture.coalesce });
-    } else {
-      this.#transform = panBy(this.#transform, position[0] - gesture.last[0], position[1] - gesture.last[1]);
-      gesture.last = position;
-      this.#requestRedraw();
+      const point: Vec2 = [this.#toPixel(wx + grab.offset[0]), this.#toPixel(wy + grab.offset[1])];
+      store.update((state) => movePoint(state, grab.index, point), { coalesce });
+      return;
     }
-    this.#setCursor();
-  };
+    const handles = this.#frame === null ? null : this.#endSlopeHandles(this.#frame);
+    if (handles === null) return;
+    const [ax, ay] = handles.anchors[grab.end];
+    const scale = handles.scale[grab.end];
+    if (!(scale > 0)) return;
+    const slope: Vec2 = [this.#toPixel((wx - ax) / scale), this.#toPixel((wy - ay) / scale)];
+    store.update((state) => setEndSlope(state, grab.end, slope), { coalesce });
+  }
 
   /**
    * A dragged coordinate rounded to the decimals of one CSS pixel at this zoom: the same point to
@@ -563,70 +607,6 @@ class CanvasView implements View {
    */
   #toPixel(value: number): number {
     return roundToStepDecimals(value, niceStep(1 / this.#transform.scale));
-  }
-
-  readonly #onPointerUp = (event: PointerEvent): void => {
-    const gesture = this.#gesture;
-    const position = this.#position(event);
-    this.#endPointer(event.pointerId);
-    if (gesture === null || gesture.kind === 'pinch') return;
-    if (gesture.kind !== 'pan') {
-      this.#context.store.endGesture();
-      if (this.#frame !== null) this.#announce(this.#frame);
-      return;
-    }
-    if (gesture.moved) return;
-    const now = event.timeStamp;
-    const last = this.#lastTap;
-    const isDouble =
-      last !== null &&
-      now - last.at <= DOUBLE_TAP_MS &&
-      Math.hypot(position[0] - last.position[0], position[1] - last.position[1]) <= DOUBLE_TAP_PX;
-    this.#lastTap = isDouble ? null : { at: now, position };
-    if (isDouble) this.#addPoint(position, gesture.tap, gesture.ubar);
-    else this.#tap(gesture.tap);
-  };
-
-  readonly #onPointerCancel = (event: PointerEvent): void => {
-    const gesture = this.#gesture;
-    this.#endPointer(event.pointerId);
-    if (gesture !== null && (gesture.kind === 'point' || gesture.kind === 'end-slope')) this.#context.store.endGesture();
-  };
-
-  readonly #onPointerLeave = (): void => {
-    if (this.#gesture === null) this.#context.setHover(null);
-  };
-
-  #endPointer(pointerId: number): void {
-    this.#pointers.delete(pointerId);
-    if (this.#canvas.hasPointerCapture(pointerId)) this.#canvas.releasePointerCapture(pointerId);
-    // After a pinch, the remaining finger does nothing until it is lifted too.
-    if (this.#gesture?.kind !== 'pinch' || this.#pointers.size === 0) this.#gesture = null;
-    this.#setCursor();
-  }
-
-  #startPinch(): void {
-    const gesture = this.#gesture;
-    if (gesture !== null && gesture.kind !== 'pan' && gesture.kind !== 'pinch') this.#context.store.endGesture();
-    const [a, b] = [...this.#pointers.values()] as [Vec2, Vec2];
-    const middle: Vec2 = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
-    this.#gesture = {
-      kind: 'pinch',
-      distance: Math.max(Math.hypot(a[0] - b[0], a[1] - b[1]), 1),
-      anchor: this.#transform.toWorld(...middle),
-      scale: this.#transform.scale,
-    };
-  }
-
-  /** Zooms by the change of the fingers' distance, keeping the world point under their midpoint. */
-  #movePinch(): void {
-    const gesture = this.#gesture;
-    if (gesture?.kind !== 'pinch' || this.#pointers.size < 2) return;
-    const [a, b] = [...this.#pointers.values()] as [Vec2, Vec2];
-    const distance = Math.max(Math.hypot(a[0] - b[0], a[1] - b[1]), 1);
-    const scale = (gesture.scale * distance) / gesture.distance;
-    this.#transform = anchorAt(gesture.anchor[0], gesture.anchor[1], (a[0] + b[0]) / 2, (a[1] + b[1]) / 2, scale);
-    this.#requestRedraw();
   }
 
   readonly #onWheel = (event: WheelEvent): void => {
@@ -664,10 +644,10 @@ class CanvasView implements View {
     this.#context.store.update((state) => selectPoint(state, index), { history: false });
   }
 
-  #setCursor(hit?: { target: Target | null; endSlope: 0 | 1 | null }): void {
-    const gesture = this.#gesture;
+  #setCursor(hit?: Hit): void {
+    const gesture = this.#gestures.state;
     let cursor = 'crosshair';
-    if (gesture !== null) cursor = gesture.kind === 'pan' && !gesture.moved ? 'crosshair' : 'grabbing';
+    if (gesture !== 'idle') cursor = gesture === 'pressed' ? 'crosshair' : 'grabbing';
     else if (hit?.endSlope !== null && hit?.endSlope !== undefined) cursor = 'grab';
     else if (hit?.target?.kind === 'point') cursor = 'grab';
     else if (hit?.target?.kind === 'interval') cursor = 'pointer';
@@ -764,11 +744,6 @@ class CanvasView implements View {
     this.#keyboardMove = null;
     this.#context.store.endGesture();
   }
-}
-
-/** "fine" for a mouse or pen, "coarse" for a finger. */
-function precision(pointerType: string): 'fine' | 'coarse' {
-  return pointerType === 'touch' ? 'coarse' : 'fine';
 }
 
 function button(text: string, label: string, onClick: () => void): HTMLButtonElement {

@@ -22,6 +22,21 @@ import { type Palette, readPalette, watchColourScheme } from '../../ui/palette';
 import { niceStep, pointerInBox, roundToStepDecimals } from '../../ui/view-transform';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
+import { type GestureAction, GestureController, type GestureOptions, type PointerInput, precision } from './gestures';
+
+/** The knot line's gestures (gestures.ts): a knot grabbed is dragged from the first move; no pan, pinch or tap. */
+const GESTURES: GestureOptions = {
+  dragThreshold: { fine: 0, coarse: 0 },
+  doubleTap: null,
+  panAndPinch: false,
+  coalescePrefix: 'knot-drag',
+};
+
+/** A knot grabbed, with the axis's scale frozen at the press (so that the axis does not move under the pointer). */
+interface KnotGrab {
+  readonly knot: number;
+  readonly axis: AxisScale;
+}
 
 /** Space left and right of the first and last knot, in CSS pixels (room for labels). */
 const AXIS_PADDING_PX = 22;
@@ -72,8 +87,7 @@ class KnotLine implements View {
   /** The knot edited by the field, the keys and the handle. */
   #active = 0;
   #lastSelectedPoint: number | null = null;
-  /** While dragging: the pointer, the knot and the scale frozen at the press (so the axis does not move under it). */
-  #drag: { readonly pointerId: number; readonly knot: number; readonly axis: AxisScale; readonly coalesce: string } | null = null;
+  readonly #gestures = new GestureController<KnotGrab, never>(GESTURES);
   #gestureCount = 0;
   #keyboardMove: string | null = null;
 
@@ -252,7 +266,7 @@ class KnotLine implements View {
     this.#palette ??= readPalette(this.#axis);
     const palette = this.#palette;
     const knots = this.#knots(frame);
-    const axis = this.#drag?.axis ?? this.#axisScale(knots);
+    const axis = this.#gestures.grab?.axis ?? this.#axisScale(knots);
     const x = (u: number) => axis.left + (u - axis.start) * axis.scale;
     ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
     ctx.clearRect(0, 0, width, height);
@@ -375,54 +389,66 @@ class KnotLine implements View {
     this.#context.store.update((state) => setKnot(state, index, value), coalesce === undefined ? {} : { coalesce });
   }
 
-  /** The pointer's x in the axis's CSS pixels, also when a slide deck scales the page (see pointerInBox). */
-  #pointerX(event: PointerEvent): number {
-    return pointerInBox(this.#axis.getBoundingClientRect(), this.#size.width, this.#size.height, event.clientX, event.clientY)[0];
+  /** `event` as the gesture controller reads it. */
+  #input(event: PointerEvent): PointerInput {
+    const position = pointerInBox(this.#axis.getBoundingClientRect(), this.#size.width, this.#size.height, event.clientX, event.clientY);
+    return { id: event.pointerId, type: event.pointerType, button: event.button, position, time: event.timeStamp };
   }
 
-  readonly #onPointerDown = (event: PointerEvent): void => {
-    const frame = this.#frame;
-    if (frame === null || (event.pointerType === 'mouse' && event.button !== 0)) return;
-    const knots = this.#knots(frame);
-    const axis = this.#axisScale(knots);
-    const sx = this.#pointerX(event);
-    const radius = event.pointerType === 'touch' ? 2 * GRAB_RADIUS_PX : GRAB_RADIUS_PX;
+  /** The knot within grab reach of the pointer's x (the later of coinciding knots, as the canvas prefers the point on top), or null. */
+  #knotAt(input: PointerInput, knots: ArrayLike<number>, axis: AxisScale): number | null {
+    const sx = input.position[0];
     let nearest: number | null = null;
-    let nearestDistance = radius;
+    let nearestDistance = precision(input.type) === 'coarse' ? 2 * GRAB_RADIUS_PX : GRAB_RADIUS_PX;
     for (let i = 0; i < knots.length; i++) {
       const distance = Math.abs(axis.left + ((knots[i] as number) - axis.start) * axis.scale - sx);
-      // "<=" prefers the later of coinciding knots, like the canvas prefers the point on top.
       if (distance <= nearestDistance) {
         nearest = i;
         nearestDistance = distance;
       }
     }
-    if (nearest === null) return;
+    return nearest;
+  }
+
+  readonly #onPointerDown = (event: PointerEvent): void => {
+    const frame = this.#frame;
+    const input = this.#input(event);
+    if (frame === null || !this.#gestures.startsGesture(input)) return;
+    const knots = this.#knots(frame);
+    const axis = this.#axisScale(knots);
+    const knot = this.#knotAt(input, knots, axis);
+    if (knot === null) return;
     event.preventDefault();
-    this.#activate(nearest);
+    this.#activate(knot);
     if (!this.#editable(frame)) return;
     this.#axis.focus({ preventScroll: true });
     this.#axis.setPointerCapture(event.pointerId);
-    this.#drag = { pointerId: event.pointerId, knot: nearest, axis, coalesce: `knot-drag-${++this.#gestureCount}` };
+    this.#perform(this.#gestures.press(input, { grab: { knot, axis } }));
   };
 
   readonly #onPointerMove = (event: PointerEvent): void => {
-    const drag = this.#drag;
-    if (drag === null || drag.pointerId !== event.pointerId) return;
-    const sx = this.#pointerX(event);
-    const { axis } = drag;
-    // Round to about a pixel's worth of u, so that dragged knots stay short decimals.
-    const value = roundToStepDecimals(axis.start + (sx - axis.left) / axis.scale, niceStep(1 / axis.scale));
-    this.#setKnot(drag.knot, value, drag.coalesce);
+    this.#perform(this.#gestures.move(this.#input(event)));
   };
 
   readonly #onPointerUp = (event: PointerEvent): void => {
-    if (this.#drag === null || this.#drag.pointerId !== event.pointerId) return;
-    this.#drag = null;
     if (this.#axis.hasPointerCapture(event.pointerId)) this.#axis.releasePointerCapture(event.pointerId);
-    this.#context.store.endGesture();
-    this.#draw();
+    this.#perform(event.type === 'pointercancel' ? this.#gestures.cancel(this.#input(event)) : this.#gestures.release(this.#input(event)));
   };
+
+  /** Carries out the gesture controller's actions: a drag sets the knot under the pointer, a drop ends the undo step. */
+  #perform(actions: readonly GestureAction<KnotGrab, never>[]): void {
+    for (const action of actions) {
+      if (action.kind === 'drag') {
+        const { axis, knot } = action.grab;
+        // Round to about a pixel's worth of u, so that dragged knots stay short decimals.
+        const value = roundToStepDecimals(axis.start + (action.position[0] - axis.left) / axis.scale, niceStep(1 / axis.scale));
+        this.#setKnot(knot, value, action.coalesce);
+      } else if (action.kind === 'drop') {
+        this.#context.store.endGesture();
+        this.#draw();
+      }
+    }
+  }
 
   readonly #onKeyDown = (event: KeyboardEvent): void => {
     const frame = this.#frame;
