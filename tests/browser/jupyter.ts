@@ -216,16 +216,11 @@ export async function prepareEnvironment(): Promise<void> {
   await utimes(join(dir, 'ready'), now, now);
   environmentDir = dir;
   await rm(PACKAGE_TARGET, { recursive: true, force: true });
-  await run(venvTool('pip'), [
-    'install',
-    '--quiet',
-    '--disable-pip-version-check',
-    '--no-deps',
-    '--no-build-isolation',
-    '--target',
-    PACKAGE_TARGET,
-    PACKAGE_DIR,
-  ], { env: { ...process.env, PATH: `${join(dir, 'venv', 'bin')}:${process.env.PATH ?? ''}` }, timeout: PIP_TIMEOUT_MS });
+  await run(
+    venvTool('pip'),
+    ['install', '--quiet', '--disable-pip-version-check', '--no-deps', '--no-build-isolation', '--target', PACKAGE_TARGET, PACKAGE_DIR],
+    { env: { ...process.env, PATH: `${join(dir, 'venv', 'bin')}:${process.env.PATH ?? ''}` }, timeout: PIP_TIMEOUT_MS },
+  );
 }
 
 /** Jupyter's own directories (configuration, runtime files, settings, workspaces) inside `root`, so that nothing of the user's Jupyter or of a previous run is read. */
