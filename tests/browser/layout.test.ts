@@ -22,6 +22,7 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type SplineCore } from '../../web/src/core';
 import { DEFAULT_STATE, type EditorState, toSplineInput } from '../../web/src/state/state';
 import { encodeHash } from '../../web/src/state/url';
+import { stateWith } from '../state-fixture';
 import { ARTIFACTS_DIR, appState, REPO_ROOT, withPage } from './harness';
 
 let core: SplineCore;
@@ -115,7 +116,7 @@ function layoutOf(page: Page, host: string | null = null): Promise<Layout> {
 /** The curve's own bounding box in world coordinates: an independent solve of `state`, sampled by the core. */
 function curveBounds(state: EditorState): { minX: number; minY: number; maxX: number; maxY: number } {
   const solver = core.solver();
-  const samples = solver.solve(toSplineInput(state)).sample(SAMPLES_PER_INTERVAL).value;
+  const samples = solver.solve(toSplineInput(state.curve)).sample(SAMPLES_PER_INTERVAL).value;
   solver.release();
   let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
   for (let k = 0; k + 1 < samples.length; k += 2) {
@@ -142,7 +143,7 @@ function expectCurveInside(layout: Layout, state: EditorState, what: string): vo
 /** Fails if a zoom button covers one of the state's points. */
 function expectToolsCoverNoPoint(layout: Layout, state: EditorState, what: string): void {
   const { scale, offsetX, offsetY } = layout.transform;
-  for (const [index, [x, y]] of state.points.entries()) {
+  for (const [index, [x, y]] of state.curve.points.entries()) {
     const px = layout.canvas.left + (x * scale + offsetX) * layout.drawingScale;
     const py = layout.canvas.top + (offsetY - y * scale) * layout.drawingScale;
     for (const tool of layout.tools) {
@@ -250,14 +251,14 @@ describe('the canvas takes the screen', () => {
   test('on a phone a tab shows its panel alone', async () => {
     await firstVisit('', PHONE, async (page) => {
       await page.getByRole('button', { name: 'Coefficients', exact: true }).click();
-      expect((await pageState(page)).panels).toEqual(['coefficients']);
+      expect((await pageState(page)).view.panels).toEqual(['coefficients']);
       expect(await page.locator('[data-testid="coefficients"] .sl-panel__body').isVisible()).toBe(true);
       expect(await page.locator('[data-region="side"] .sl-panel__body:visible').count()).toBe(1);
     });
   });
 
   test('presentation mode on a 1920×1080 projector: the canvas at least 80 % of the width and height', async () => {
-    await firstVisit(`${encodeHash({ ...DEFAULT_STATE, present: true })}`, { width: 1920, height: 1080 }, async (page) => {
+    await firstVisit(`${encodeHash(stateWith({ present: true }))}`, { width: 1920, height: 1080 }, async (page) => {
       const state = await pageState(page);
       await expect
         .poll(async () => {
@@ -274,8 +275,7 @@ describe('the canvas takes the screen', () => {
 
 describe('the curve is in view', () => {
   /** Points far from the default ones, with a curve that reaches beyond them (a natural spline's overshoot). */
-  const FAR: EditorState = {
-    ...DEFAULT_STATE,
+  const FAR: EditorState = stateWith({
     points: [
       [100, 40],
       [130, 95],
@@ -283,7 +283,7 @@ describe('the curve is in view', () => {
       [170, 60],
     ],
     knots: [0, 1, 2, 3],
-  };
+  });
 
   test('a link and Fit frame the whole curve; the zoom buttons cover no point', async () => {
     await firstVisit(encodeHash(FAR), { width: 1366, height: 768 }, async (page) => {
@@ -308,7 +308,7 @@ describe('the curve is in view', () => {
           lab.store.update((state) => ({ ...state, points: next, knots: next.map((_, i) => i) }));
           lab.flush();
         }, points);
-      await set(FAR.points);
+      await set(FAR.curve.points);
       expectCurveInside(await layoutOf(page, '#lab'), FAR, 'points set on a shown element');
 
       // An element that is not laid out yet (a notebook's output before it is attached): its points
@@ -330,7 +330,7 @@ describe('the curve is in view', () => {
         lab.store.update((state) => ({ ...state, points: next, knots: next.map((_, i) => i) }));
         lab.flush();
         (document.getElementById('later') as HTMLElement).hidden = false;
-      }, FAR.points);
+      }, FAR.curve.points);
       await page.locator('#second [data-testid="spline-canvas"]').waitFor();
       await expect.poll(async () => (await layoutOf(page, '#second')).canvas.width).toBeGreaterThan(0);
       await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
@@ -342,7 +342,7 @@ describe('the curve is in view', () => {
     await firstVisit(COURSE_PAGE, { width: 1280, height: 800 }, async (page) => {
       await page.evaluate(() => document.querySelector('#lab')?.setAttribute('points', '100,40 130,95 135,20 170,60'));
       await expect
-        .poll(async () => (await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.points.length)) ?? 0)
+        .poll(async () => (await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state.curve.points.length)) ?? 0)
         .toBe(4);
       await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
       expectCurveInside(await layoutOf(page, '#lab'), FAR, 'the points attribute');
@@ -443,8 +443,7 @@ describe('in a course page', () => {
 
 describe('nothing overlaps', () => {
   test('French at 1366×768 with every overlay on and the Forms panel open: the rows apart, no label over another', async () => {
-    const everything: EditorState = {
-      ...DEFAULT_STATE,
+    const everything: EditorState = stateWith({
       selectedPoint: 2,
       selectedInterval: 1,
       panels: ['forms', 'points'],
@@ -455,7 +454,7 @@ describe('nothing overlaps', () => {
         arcLength: true,
         compare: { family: 'cardinal', end: 'natural', parametrization: 'uniform' },
       },
-    };
+    });
     await firstVisit(`?lang=fr${encodeHash(everything)}`, { width: 1366, height: 768 }, async (page) => {
       await expect.poll(async () => Object.keys((await layoutOf(page)).labels).length).toBeGreaterThanOrEqual(3);
       const layout = await layoutOf(page);

@@ -39,7 +39,7 @@ describe('the exercises module blocked', () => {
       await page.keyboard.press(']');
       await page.keyboard.press('ArrowRight');
       const after = await appState(page);
-      expect(after.points[0]?.[0]).toBeGreaterThan(before.points[0]?.[0] ?? Number.POSITIVE_INFINITY);
+      expect(after.curve.points[0]?.[0]).toBeGreaterThan(before.curve.points[0]?.[0] ?? Number.POSITIVE_INFINITY);
       expect(await curvePixelCount(page.locator(CANVAS))).toBeGreaterThan(0);
     });
   });

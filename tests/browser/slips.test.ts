@@ -329,11 +329,11 @@ describe('make it so: nothing silent', () => {
       await x1.focus();
       await page.keyboard.type('3');
       await flushApp(page);
-      expect(await x1.inputValue()).toBe(formatNumber(before.points[1]?.[0] ?? Number.NaN));
+      expect(await x1.inputValue()).toBe(formatNumber(before.curve.points[1]?.[0] ?? Number.NaN));
       expect(await x1.getAttribute('aria-invalid')).toBe('true');
       expect(await page.locator(`[id="${(await x1.getAttribute('aria-describedby')) ?? ''}"]`).textContent()).toBe(why);
       // A drag on the canvas: the point stays, and the canvas says why.
-      const point = before.points[1] ?? [0, 0];
+      const point = before.curve.points[1] ?? [0, 0];
       const [startX, startY] = await pageXY(page, point[0], point[1]);
       await page.mouse.move(startX, startY);
       await page.mouse.down();
@@ -342,7 +342,7 @@ describe('make it so: nothing silent', () => {
       await flushApp(page);
       expect(await page.locator('[data-testid="canvas-refusal"]').textContent()).toBe(why);
       expect(await page.locator('[data-testid="canvas-refusal"]').isVisible()).toBe(true);
-      expect((await appState(page)).points).toEqual(before.points);
+      expect((await appState(page)).curve.points).toEqual(before.curve.points);
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'make-it-so-points-fixed.png') });
     });
   });

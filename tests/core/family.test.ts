@@ -218,7 +218,7 @@ describe('arc length', () => {
   });
 
   it('the steps along a curve are equal: at 200 steps each chord is the step to the curvature’s 1 - κ²s²/24', () => {
-    const solution = core.solver().solve({ points: DEFAULT_STATE.points, method: 'natural' });
+    const solution = core.solver().solve({ points: DEFAULT_STATE.curve.points, method: 'natural' });
     const steps = 200;
     const along = solution.pointsAtEqualLengths(steps);
     const total = solution.lengths().total;

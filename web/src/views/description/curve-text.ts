@@ -27,7 +27,7 @@ export interface CurveText {
   readonly tree: TreeNode;
 }
 
-/** What the description is made from: the state that was solved, its solution and its description. */
+/** What the description is made from: the state with the curve that was solved, its solution and its description. */
 export interface Described {
   readonly state: EditorState;
   readonly solution: Solution;
@@ -60,7 +60,7 @@ const KNOTS_WORDS: Readonly<Record<Parametrization, MessageKey>> = {
 /** The method and the knots of `state`, as the summary, the tree and the announcements name them (not while they are an exercise's answer). */
 export function methodWords(t: Translator, state: EditorState): { method: string; knots: string } {
   if (exerciseHidesSettings(state.exercise)) return { method: t('description.methodWithheld'), knots: t('description.knotsWithheld') };
-  return { method: methodName(t, state.family, state.end), knots: t(KNOTS_WORDS[state.parametrization]) };
+  return { method: methodName(t, state.curve.family, state.curve.end), knots: t(KNOTS_WORDS[state.curve.parametrization]) };
 }
 
 /** "a", "a and b", "a, b and c". */
@@ -127,11 +127,11 @@ export function summaryOf(t: Translator, { state, solution, description }: Descr
       ...methodWords(t, state),
       points: solution.pointCount,
       intervals,
-      shape: message(state.closed ? 'description.closed' : 'description.open'),
+      shape: message(state.curve.closed ? 'description.closed' : 'description.open'),
     }),
   ];
-  if (state.family === 'cardinal' && !exerciseHidesSettings(state.exercise))
-    parts.push(t('description.tension', { tension: spoken(state.tension) }));
+  if (state.curve.family === 'cardinal' && !exerciseHidesSettings(state.exercise))
+    parts.push(t('description.tension', { tension: spoken(state.curve.tension) }));
   const overshooting = overshootingIntervals(description);
   parts.push(
     overshooting.length > 0
@@ -157,10 +157,10 @@ export function overshootingIntervals(description: CurveDescription): number[] {
 }
 
 function knotNode(t: Translator, { state, solution, description }: Described, point: number): TreeNode {
-  const position = state.points[point] ?? [Number.NaN, Number.NaN];
+  const position = state.curve.points[point] ?? [Number.NaN, Number.NaN];
   const u = solution.knots[point] ?? Number.NaN;
   const joint = description.joints.find((candidate) => candidate.knot === point);
-  const open = !state.closed;
+  const open = !state.curve.closed;
   // The continuity class is a verdict on the method while "which one made this curve" is open.
   const verdictWithheld = exerciseHidesSettings(state.exercise);
   const where =
@@ -235,7 +235,9 @@ function jointLeaves(t: Translator, joint: Joint, verdictWithheld: boolean): Tre
 function overshootWords(t: Translator, state: EditorState, description: CurveDescription, overshoot: Overshoot): string {
   const { interval, axis } = overshoot;
   const k = axis === 'x' ? 0 : 1;
-  const ends = [state.points[interval], state.points[(interval + 1) % state.points.length]].map((point) => point?.[k] ?? Number.NaN);
+  const ends = [state.curve.points[interval], state.curve.points[(interval + 1) % state.curve.points.length]].map(
+    (point) => point?.[k] ?? Number.NaN,
+  );
   const [low, high] = [Math.min(...ends), Math.max(...ends)];
   const size = BEYOND_FRACTION * Math.max(1, Math.abs(low), Math.abs(high));
   const furthest = (kind: 'maximum' | 'minimum'): { value: number; beyond: number } | null => {

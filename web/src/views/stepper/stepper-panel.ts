@@ -1,6 +1,6 @@
 /**
  * The stepper: the derivation of the curve on screen, one sub-step at a time, following the four
- * stages of the course's pipeline (./steps.ts). The position lives in state.step (a selection, not
+ * stages of the course's pipeline (./steps.ts). The position lives in state.view.step (a selection, not
  * an edit: no undo step), so a link opens it; each sub-step that concerns a knot, a row of the
  * system or an interval selects it, which highlights it in the canvas and the panels.
  *
@@ -159,7 +159,7 @@ class StepperPanel implements View {
 
   /** The steps of the C2 family show the system's rows and the Thomas records. */
   needsSystem(state: EditorState): boolean {
-    return state.panels.includes('stepper');
+    return state.view.panels.includes('stepper');
   }
 
   render(frame: Frame): void {
@@ -190,9 +190,9 @@ class StepperPanel implements View {
     const solution = frame.solution;
     return {
       t: this.#context.t,
-      state: frame.solvedState,
+      curve: frame.solvedCurve,
       solution,
-      ubar: ubarOf(frame.state.step),
+      ubar: ubarOf(frame.state.view.step),
       evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
     };
   }
@@ -465,6 +465,6 @@ function closedOnWorkedStep(before: EditorState, after: EditorState): boolean {
     exerciseIsOpen(before.exercise) &&
     !exerciseIsOpen(exercise) &&
     exercise.progress?.correct !== true &&
-    after.panels.includes('stepper')
+    after.view.panels.includes('stepper')
   );
 }
