@@ -609,7 +609,8 @@ describe('production builds', () => {
         await index.page.screenshot({ path: join(ARTIFACTS_DIR, 'dist-csp.png') });
         expect(await index.violations()).toEqual([]);
         expect(index.errors).toEqual([]);
-        expect(index.wasmTypes).toEqual(['application/wasm']);
+        // The first screen's wasm module and the exercises' (fetched after the first frame).
+        expect(index.wasmTypes).toEqual(['application/wasm', 'application/wasm']);
         // The icon the pages link is in the build, beside them (no /favicon.ico request, no 404).
         const icon = await index.page.locator('link[rel="icon"]').evaluate((link) => (link as HTMLLinkElement).href);
         expect(icon).toBe(`${app}favicon.svg`);
