@@ -7,7 +7,7 @@
  *   3. wasm-bindgen CLI  `cargo install wasm-bindgen-cli --version X`, X = the wasm-bindgen crate's
  *                        version in Cargo.lock (the CLI and the crate must match exactly)
  *   4. wasm modules      for each module (MODULES: the first screen's `spline-wasm`, the exercises'
- *                        `spline-exercises-wasm`, loaded on first use): `cargo build --release
+ *                        `spline-later-wasm`, loaded on first use): `cargo build --release
  *                        --target wasm32-unknown-unknown -p CRATE`, `wasm-bindgen --target web` into
  *                        web/src/core/wasm/, then `wasm-opt` (npm `binaryen`) at WASM_OPT_LEVEL, when
  *                        the output is older than any file under crates/ or Cargo.toml / Cargo.lock
@@ -35,7 +35,7 @@ const WASM_CRATE = 'spline-wasm';
  * and the exercises', fetched on first use. Each is written as NAME.js, NAME.d.ts, NAME_bg.wasm,
  * NAME being what cargo names the crate's artifact (hyphens become underscores).
  */
-const MODULES = [WASM_CRATE, 'spline-exercises-wasm'].map((crate) => ({ crate, name: crate.replaceAll('-', '_') }));
+const MODULES = [WASM_CRATE, 'spline-later-wasm'].map((crate) => ({ crate, name: crate.replaceAll('-', '_') }));
 const WASM_OUT_DIR = join(REPO_ROOT, 'web', 'src', 'core', 'wasm');
 /**
  * wasm-opt's level. Measured on the first screen's module (docs/MEASUREMENTS.md): -O3 and -Oz give

@@ -252,14 +252,15 @@ describe('the panels show what solve() returns', () => {
 
 test('a core call that grows the wasm memory while the rows are drawn leaves no cell empty: no view of it is kept across the call', async () => {
   await withPanels({ points: POINTS }, async ({ page }) => {
-    // From here on every interval-length call of a held result first grows the module's memory by
-    // one page, which detaches every typed-array view of the memory made before the call.
+    // From here on every interval-length call (the second module's, on a copy of the held curve)
+    // first grows the first module's memory by one page, which detaches every typed-array view of
+    // the held result made before the call.
     await page.evaluate(`(async () => {
-      const glue = await import('/src/core/wasm/spline_wasm.js');
-      const { memory } = await glue.default();
-      const lengths = glue.SolveResult.prototype.interval_lengths;
+      const { memory } = await (await import('/src/core/wasm/spline_wasm.js')).default();
+      const later = await import('/src/core/wasm/spline_later_wasm.js');
+      const lengths = later.HeldCurve.prototype.interval_lengths;
       window.memoryGrowths = 0;
-      glue.SolveResult.prototype.interval_lengths = function (from, to) {
+      later.HeldCurve.prototype.interval_lengths = function (from, to) {
         memory.grow(1);
         window.memoryGrowths += 1;
         return lengths.call(this, from, to);

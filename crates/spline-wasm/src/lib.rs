@@ -10,31 +10,22 @@
 //! (web/src/core/index.ts) fills the template, so the module carries no `core::fmt` for it (what
 //! `core::fmt` it has is std's panic machinery).
 //!
-//! The modules follow what they serve: [`mod@solve`] (the solve and its result), [`readers`]
-//! (points, samples, lengths and the description of a solved curve), [`forms`] (one interval's
-//! forms, de Casteljau, a B-spline segment) and [`settings`] (a curve's settings as codes, one
-//! [`CurveSettings`] type read back). The exercise bindings are a module of their own
-//! (`crates/spline-exercises-wasm`, loaded on first use), which depends on this crate without its
-//! `curve` feature: then only [`SolveError`], [`settings`] and the point helpers are built, the
-//! boundary types both modules share. No `web-sys` or `js-sys`: nothing here touches the browser
+//! This is the first screen's module: [`mod@solve`] (the solve, its result and P, P', P'' at one
+//! ū) and [`settings`] (a curve's settings as codes, one [`CurveSettings`] type read back). What
+//! the page needs only after its first paint, the exercises and the readers of the views below the
+//! first screen (samples, arc lengths, the description, the forms), is a second module
+//! (`crates/spline-later-wasm`), which depends on this crate without its `curve` feature: then
+//! only [`SolveError`], [`settings`] and the helpers below are built, what both modules share. No `web-sys` or `js-sys`: nothing here touches the browser
 //! or JavaScript objects.
 #![forbid(unsafe_code)]
 
-use spline_core::{DVec2, SplineError};
+use spline_core::{DVec2, Hermite, SplineError};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-#[cfg(feature = "curve")]
-pub mod forms;
-#[cfg(feature = "curve")]
-pub mod readers;
 pub mod settings;
 #[cfg(feature = "curve")]
 pub mod solve;
 
-#[cfg(feature = "curve")]
-pub use forms::*;
-#[cfg(feature = "curve")]
-pub use readers::*;
 pub use settings::{CurveSettings, MethodCode, ParametrizationCode};
 #[cfg(feature = "curve")]
 pub use solve::*;
@@ -130,4 +121,19 @@ pub fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
 pub fn to_points(interleaved: &[f64]) -> &[DVec2] {
     let even = &interleaved[..interleaved.len() & !1];
     bytemuck::try_cast_slice(even).unwrap_or(&[])
+}
+
+/// The cubic of an interval from its [`spline_core::NUMBERS_PER_INTERVAL`] coefficients a0..a3
+/// (interleaved) and the two knots u_i, u_{i+1} that bound it (h_i = u_{i+1} - u_i).
+#[must_use]
+pub fn hermite_of(numbers: &[f64], bounds: &[f64]) -> Hermite {
+    Hermite {
+        a: [
+            DVec2::new(numbers[0], numbers[1]),
+            DVec2::new(numbers[2], numbers[3]),
+            DVec2::new(numbers[4], numbers[5]),
+            DVec2::new(numbers[6], numbers[7]),
+        ],
+        h: bounds[1] - bounds[0],
+    }
 }

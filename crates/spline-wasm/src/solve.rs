@@ -3,11 +3,13 @@
 
 use std::slice;
 
-use spline_core::{Curve, DVec2, Hermite, Spline, TridiagonalSystem, NUMBERS_PER_INTERVAL};
+use spline_core::{
+    Curve, DVec2, Hermite, HermitePoint, Spline, TridiagonalSystem, NUMBERS_PER_INTERVAL,
+};
 use wasm_bindgen::prelude::wasm_bindgen;
 
 use crate::settings::{options_of, MethodCode, ParametrizationCode, SettingNumbers};
-use crate::{to_points, SolveError};
+use crate::{hermite_of, to_points, SolveError};
 
 /// Solves the spline through `points` (interleaved x, y; a trailing odd number is ignored, the
 /// TypeScript wrapper rejects it) in one call.
@@ -158,6 +160,20 @@ impl SolveResult {
             View::Vectors(vectors) => 2 * vectors.len(),
         }
     }
+
+    /// P, dP/du and d²P/du² (interleaved: six numbers) at `ubar` on interval `interval`; empty
+    /// beyond the last interval. (The other readers of a curve are the second module's, on its
+    /// knots and coefficients: crates/spline-later-wasm.)
+    pub fn evaluate(&self, interval: usize, ubar: f64) -> Vec<f64> {
+        self.interval(interval).map_or_else(Vec::new, |hermite| {
+            let HermitePoint {
+                value,
+                first,
+                second,
+            } = hermite.evaluate(ubar);
+            vec![value.x, value.y, first.x, first.y, second.x, second.y]
+        })
+    }
 }
 
 impl SolveResult {
@@ -180,21 +196,21 @@ impl SolveResult {
     }
 
     /// The knots u_i.
-    pub(crate) fn knots(&self) -> &[f64] {
+    #[must_use]
+    pub fn knots(&self) -> &[f64] {
         self.curve.knots()
     }
 
-    /// Whether the curve is closed (its last interval joins the last point to the first).
-    pub(crate) fn closed(&self) -> bool {
-        self.closed
+    /// a0..a3 of each interval, interleaved ([`NUMBERS_PER_INTERVAL`] numbers each).
+    #[must_use]
+    pub fn coefficients(&self) -> &[f64] {
+        self.curve.coefficients()
     }
 
-    /// Each interval's cubic, read in place from its coefficients and knots ([`hermite_of`]).
-    pub(crate) fn intervals(&self) -> impl ExactSizeIterator<Item = Hermite> + '_ {
-        let coefficients = self.curve.coefficients().chunks_exact(NUMBERS_PER_INTERVAL);
-        coefficients
-            .zip(self.curve.knots().windows(2))
-            .map(|(numbers, bounds)| hermite_of(numbers, bounds))
+    /// Whether the curve is closed (its last interval joins the last point to the first).
+    #[must_use]
+    pub fn closed(&self) -> bool {
+        self.closed
     }
 
     /// Interval `index`'s cubic (none beyond the last).
@@ -235,20 +251,6 @@ impl SolveResult {
             }
             Part::CyclicSolution => View::Vectors(cyclic.map_or(&[], |cyclic| &cyclic.solution)),
         }
-    }
-}
-
-/// The cubic of an interval from its [`NUMBERS_PER_INTERVAL`] coefficients a0..a3 (interleaved)
-/// and the two knots u_i, u_{i+1} that bound it (h_i = u_{i+1} - u_i).
-fn hermite_of(numbers: &[f64], bounds: &[f64]) -> Hermite {
-    Hermite {
-        a: [
-            DVec2::new(numbers[0], numbers[1]),
-            DVec2::new(numbers[2], numbers[3]),
-            DVec2::new(numbers[4], numbers[5]),
-            DVec2::new(numbers[6], numbers[7]),
-        ],
-        h: bounds[1] - bounds[0],
     }
 }
 

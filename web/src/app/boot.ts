@@ -57,7 +57,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const { state, rejection, kept } = keeper.start(location.hash);
   // A link to an exercise shows it in the first frame; any other first visit does not wait for
   // the exercises' module (mountSplineLab fetches it after the first frame, and says if it fails).
-  if (state.exercise !== null) await core.loadExercises().catch(() => undefined);
+  if (state.exercise !== null) await core.loadSecondModule().catch(() => undefined);
   const sync = new HistorySync(() => keeper.entryState(), rejection !== null);
   // The first frame is rendered inside mountSplineLab, before `mounted` is set; it starts no entry.
   let mounted: SplineLab | null = null;

@@ -53,7 +53,7 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
   if (fromHash !== null && !fromHash.ok) showNotice(t, root, linkRejectedMessage(t, fromHash.reason, false));
   const state = fromHash?.ok === true ? fromHash.state : DEFAULT_STATE;
   // An exercise is shown in the first frame (any other curve does not wait for the exercises' module).
-  if (state.exercise !== null) await core.loadExercises().catch(() => undefined);
+  if (state.exercise !== null) await core.loadSecondModule().catch(() => undefined);
   const lab = mountSplineLab(root, {
     core,
     state,

@@ -9,7 +9,7 @@
  * frame's Solutions are read in place in wasm memory (one core Solver per curve), valid until the
  * next frame's solve. Two instances on a page share nothing.
  */
-import { type HeldSolution, NO_CURVE, type Solver, type SplineCore, SplineError } from '../core';
+import { type HeldSolution, NO_CURVE, needsSecondModule, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
 import { type ExerciseResult, exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
 import { keepProgress, openProgressStorage, type ProgressKeeper, resumeProgress } from '../state/progress';
@@ -103,9 +103,9 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   };
   // An exercise is started on the core's curve, which stays fixed while the exercise is open, and
   // on the progress kept for it; no update (undo and redo included) gives an attempt back.
-  // Until the exercises' module has arrived (loadExercisesAfterFirstFrame) an exercise waits, unstarted.
+  // Until the exercises' module has arrived (loadSecondModuleAfterFirstFrame) an exercise waits, unstarted.
   const startExercise = (state: EditorState): EditorState => {
-    if (!core.exercisesLoaded) return state;
+    if (!core.secondModuleLoaded) return state;
     const started = withExerciseCurve(state, (spec) => core.anyExercise(spec));
     return started === state ? state : resumed(started);
   };
@@ -242,11 +242,11 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     if (solveFrame(state) && timing !== null) solveTime = performance.now() - started;
     frame = frameOf(state);
     if (timing === null) {
-      for (const view of views) view.render(frame);
+      for (const view of views) renderView(view, frame);
     } else {
       const viewTimes = views.map((view, i): readonly [string, number] => {
         const started = performance.now();
-        view.render(frame);
+        renderView(view, frame);
         return [slots[i] ?? '', performance.now() - started];
       });
       timing({ solve: solveTime, views: viewTimes });
@@ -259,30 +259,48 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     options.onFrame?.(frame);
   }
 
+  /**
+   * Renders `view`; one that reads the second module before it has arrived (or when it could not
+   * be fetched) shows what it showed before, and the others render as usual: it renders again in
+   * the frame after the module arrives.
+   */
+  function renderView(view: View, rendered: Frame): void {
+    try {
+      view.render(rendered);
+    } catch (cause) {
+      if (!needsSecondModule(cause)) throw cause;
+    }
+  }
+
   const unsubscribe = store.subscribe(schedule);
   let destroyed = false;
   flush();
-  loadExercisesAfterFirstFrame();
+  loadSecondModuleAfterFirstFrame();
 
   /**
-   * Fetches the exercises' module once the first frame is drawn (a first visit does not wait for
-   * it), then starts the exercise waiting in the state, if any; if it cannot be fetched, a notice
-   * says what is missing, and the editor goes on without exercises.
+   * Fetches the second module (the exercises and the readers below the first screen) once the
+   * first frame is drawn (a first visit does not wait for it), then starts the exercise waiting in
+   * the state, if any, and solves again so that every view reads the module; if it cannot be
+   * fetched, a notice says what is missing, and the editor goes on without it.
    */
-  function loadExercisesAfterFirstFrame(): void {
-    if (core.exercisesLoaded) return;
+  function loadSecondModuleAfterFirstFrame(): void {
+    if (core.secondModuleLoaded) return;
     // The frame after the first is painted: a task queued from an animation frame runs after its paint.
-    requestAnimationFrame(() => setTimeout(fetchExercises));
+    requestAnimationFrame(() => setTimeout(fetchSecondModule));
   }
 
-  function fetchExercises(): void {
+  function fetchSecondModule(): void {
     if (destroyed) return;
-    core.loadExercises().then(
+    core.loadSecondModule().then(
       () => {
-        if (!destroyed) store.update(startExercise, { history: false });
+        if (destroyed) return;
+        // A new Solution: the views that redraw only for a new one read the module now.
+        solved = null;
+        store.update(startExercise, { history: false });
+        schedule();
       },
       () => {
-        if (!destroyed) showNotice(context.t, root, context.t('notice.exercisesMissing'));
+        if (!destroyed) showNotice(context.t, root, context.t('notice.secondModuleMissing'));
       },
     );
   }

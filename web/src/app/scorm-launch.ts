@@ -37,7 +37,7 @@ async function launch(root: HTMLElement): Promise<void> {
   const core = await loadSplineCore();
   const state = shown.ok ? shown.state : DEFAULT_STATE;
   // An exercise is shown in the first frame (any other curve does not wait for the exercises' module).
-  if (state.exercise !== null) await core.loadExercises().catch(() => undefined);
+  if (state.exercise !== null) await core.loadSecondModule().catch(() => undefined);
   adoptStyles(document);
   const base = new URL('./', location.href).href;
   mountSplineLab(root, {

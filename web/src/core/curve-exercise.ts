@@ -21,7 +21,7 @@ import {
   grade_which_curve as wasmGradeWhichCurve,
   make_it_so_prompt as wasmMakeItSoPrompt,
   which_curve_prompt as wasmWhichCurvePrompt,
-} from './wasm/spline_exercises_wasm.js';
+} from './wasm/spline_later_wasm.js';
 
 /** The kinds whose answer is a curve rather than a number: kind 5 and kind 6. */
 export type CurveExerciseKind = 'which-curve' | 'make-it-so';

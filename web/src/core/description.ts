@@ -7,7 +7,7 @@
  * formatting (the views write the sentences).
  */
 import type { Vec2 } from './types';
-import type { CurveDescription as WasmDescription } from './wasm/spline_wasm.js';
+import type { CurveDescription as WasmDescription } from './wasm/spline_later_wasm.js';
 
 /** A coordinate of the plane. */
 export type DescribedAxis = 'x' | 'y';

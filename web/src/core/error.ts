@@ -59,6 +59,14 @@ export class SplineError extends Error {
 }
 
 /**
+ * Whether `cause` is what a reader of the second wasm module (SplineCore.loadSecondModule) throws
+ * before the module has arrived, or when it could not be fetched.
+ */
+export function needsSecondModule(cause: unknown): boolean {
+  return cause instanceof SplineError && cause.code === 'module-not-loaded';
+}
+
+/**
  * The core's error thrown by a wasm call, as a SplineError with its sentence filled in; frees the wasm object.
  * @internal the core's own reader, not in the package's declarations
  */

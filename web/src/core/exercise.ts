@@ -27,7 +27,7 @@ import {
   exercise_prompt as wasmExercisePrompt,
   exercise_slips as wasmExerciseSlips,
   grade_exercise as wasmGradeExercise,
-} from './wasm/spline_exercises_wasm.js';
+} from './wasm/spline_later_wasm.js';
 
 /** What an exercise asks for; a 'slope' exercise asks for a slope m_i or a chordal or centripetal knot u_i. */
 export type ExerciseKind = 'coefficient' | 'slope' | 'system-row' | 'thomas-step';

@@ -54,13 +54,16 @@ import {
 import { toWasmArguments, type WasmSolveArguments } from './input';
 import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
-import initExercisesWasm, { initSync as initExercisesSync } from './wasm/spline_exercises_wasm.js';
+import initLaterWasm, {
+  initSync as initLaterSync,
+  HeldCurve as LaterCurve,
+  bspline_segment_bezier as wasmBSplineSegmentBezier,
+} from './wasm/spline_later_wasm.js';
 import initWasm, {
   initSync,
   Part,
   SolveError as WasmSolveError,
   type SolveResult as WasmSolveResult,
-  bspline_segment_bezier as wasmBSplineSegmentBezier,
   solve as wasmSolve,
   uniform_bspline as wasmUniformBSpline,
 } from './wasm/spline_wasm.js';
@@ -95,7 +98,7 @@ export type {
   TrendPiece,
 } from './description';
 export { NO_DESCRIPTION } from './description';
-export { SplineError } from './error';
+export { needsSecondModule, SplineError } from './error';
 export type {
   AnswerInput,
   AnswerNumber,
@@ -184,14 +187,16 @@ export interface SplineCore {
   /** The Bézier points of the B-spline segment drawn by the control points D_k .. D_{k+3}, and the matrix M_SB. */
   bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier;
   /**
-   * Fetches the exercises' wasm module (crates/spline-exercises-wasm) once, which every exercise
-   * method below needs; a failed fetch may be tried again. A browser's first visit does not carry
-   * it (the app asks for it after its first frame); in Node it is loaded with the core. Until it is
-   * loaded, the exercise methods throw an 'exercises-unavailable' SplineError.
+   * Fetches the second wasm module (crates/spline-later-wasm) once; a failed fetch may be tried
+   * again. It holds what the first screen does not need: the exercises (every exercise method
+   * below), bsplineSegmentBezier, and the HeldSolution readers but evaluate (samples, arc lengths,
+   * the description, the overshoots, the forms, de Casteljau). A browser's first visit does not
+   * carry it (the app fetches it after its first frame); in Node it is loaded with the core. Until
+   * it is loaded, those throw a 'module-not-loaded' SplineError (needsSecondModule tells it apart).
    */
-  loadExercises(): Promise<void>;
-  /** Whether the exercises' module is loaded (see loadExercises). */
-  readonly exercisesLoaded: boolean;
+  loadSecondModule(): Promise<void>;
+  /** Whether the second module is loaded (see loadSecondModule). */
+  readonly secondModuleLoaded: boolean;
   /** The exercise of a kind and seed as the student sees it (the curve, the target, the givens; never the answer). */
   exercise(spec: ExerciseSpec): Exercise;
   /** Grades an answer (texts or numbers) to the digits it shows, naming the slip it shows; an unreadable answer is no attempt. */
@@ -241,8 +246,8 @@ export interface Samples {
 
 /** The module wasm-bindgen writes next to this file (web/src/core/wasm/, built by the bootstrap). */
 const WASM_URL = new URL('./wasm/spline_wasm_bg.wasm', import.meta.url);
-/** The exercises' module, beside it: fetched on first use (loadExercises), not by a first visit. */
-const EXERCISES_WASM_URL = new URL('./wasm/spline_exercises_wasm_bg.wasm', import.meta.url);
+/** The second module, beside it: fetched after the first frame (loadSecondModule), not by a first visit. */
+const LATER_WASM_URL = new URL('./wasm/spline_later_wasm_bg.wasm', import.meta.url);
 
 let loading: Promise<SplineCore> | null = null;
 /** The memory of the loaded module, where solve() results are read. */
@@ -270,36 +275,41 @@ async function instantiate(): Promise<void> {
     const fs = globalThis.process?.getBuiltinModule?.('node:fs');
     if (fs === undefined) throw new Error('Reading the wasm core from a file needs Node.js 20.16 or later');
     memory = initSync({ module: fs.readFileSync(WASM_URL) }).memory;
-    // The CLI and the tests call exercises at once, and a file costs no round trip.
-    initExercisesSync({ module: fs.readFileSync(EXERCISES_WASM_URL) });
-    exercises = Promise.resolve();
-    exercisesLoaded = true;
+    // The CLI and the tests read everything at once, and a file costs no round trip.
+    initLaterSync({ module: fs.readFileSync(LATER_WASM_URL) });
+    later = Promise.resolve();
+    secondModuleLoaded = true;
   } else {
     memory = (await initWasm({ module_or_path: WASM_URL })).memory;
   }
 }
 
-let exercises: Promise<void> | null = null;
-let exercisesLoaded = false;
+let later: Promise<void> | null = null;
+let secondModuleLoaded = false;
 
-/** Fetches and instantiates the exercises' module once (a failure lets a later call try again). */
-function loadExercises(): Promise<void> {
-  exercises ??= initExercisesWasm({ module_or_path: EXERCISES_WASM_URL }).then(
+/** Fetches and instantiates the second module once (a failure lets a later call try again). */
+function loadSecondModule(): Promise<void> {
+  later ??= initLaterWasm({ module_or_path: LATER_WASM_URL }).then(
     () => {
-      exercisesLoaded = true;
+      secondModuleLoaded = true;
     },
     (cause: unknown) => {
-      exercises = null;
+      later = null;
       throw cause;
     },
   );
-  return exercises;
+  return later;
 }
 
-/** `call` once the exercises' module is loaded; before, an 'exercises-unavailable' SplineError. */
-function withExercises<A extends unknown[], R>(call: (...args: A) => R): (...args: A) => R {
+/** Throws the 'module-not-loaded' SplineError unless the second module is loaded. */
+function requireSecondModule(): void {
+  if (!secondModuleLoaded) throw new SplineError('module-not-loaded', message('error.module-not-loaded'));
+}
+
+/** `call` once the second module is loaded; before, a 'module-not-loaded' SplineError. */
+function withSecondModule<A extends unknown[], R>(call: (...args: A) => R): (...args: A) => R {
   return (...args) => {
-    if (!exercisesLoaded) throw new SplineError('exercises-unavailable', message('error.exercises-unavailable'));
+    requireSecondModule();
     return call(...args);
   };
 }
@@ -313,23 +323,23 @@ const CORE: SplineCore = {
   solve,
   solver: createSolver,
   bspline,
-  bsplineSegmentBezier,
-  loadExercises,
-  get exercisesLoaded() {
-    return exercisesLoaded;
+  bsplineSegmentBezier: withSecondModule(bsplineSegmentBezier),
+  loadSecondModule,
+  get secondModuleLoaded() {
+    return secondModuleLoaded;
   },
-  exercise: withExercises(makeExercise),
-  gradeExercise: withExercises(gradeExercise),
-  exerciseAnswer: withExercises(exerciseAnswer),
-  exerciseSlips: withExercises(exerciseSlips),
-  anyExercise: withExercises(({ kind, seed, at }: AnyExerciseSpec) =>
+  exercise: withSecondModule(makeExercise),
+  gradeExercise: withSecondModule(gradeExercise),
+  exerciseAnswer: withSecondModule(exerciseAnswer),
+  exerciseSlips: withSecondModule(exerciseSlips),
+  anyExercise: withSecondModule(({ kind, seed, at }: AnyExerciseSpec) =>
     isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at }),
   ),
-  curveExercise: withExercises(curveExercise),
-  gradeWhichCurve: withExercises(gradeWhichCurve),
-  whichCurveAnswer: withExercises(whichCurveAnswer),
-  checkMakeItSo: withExercises(checkMakeItSo),
-  makeItSoAnswer: withExercises(makeItSoAnswer),
+  curveExercise: withSecondModule(curveExercise),
+  gradeWhichCurve: withSecondModule(gradeWhichCurve),
+  whichCurveAnswer: withSecondModule(whichCurveAnswer),
+  checkMakeItSo: withSecondModule(checkMakeItSo),
+  makeItSoAnswer: withSecondModule(makeItSoAnswer),
 };
 
 /** One wasm solve copied out as plain data; the wasm result is freed before it returns. */
@@ -439,6 +449,8 @@ class ResultView implements HeldSolution {
   #buffer: ArrayBufferLike | null = null;
   #parts: Map<Part, Float64Array> = new Map();
   #system: TridiagonalSystem | null = null;
+  /** This curve copied into the second module, for its readers: made on the first such read. */
+  #later: LaterCurve | null = null;
   #released = false;
 
   constructor(result: WasmSolveResult, bezierBuffer: { buffer: Float64Array }) {
@@ -495,7 +507,7 @@ class ResultView implements HeldSolution {
     if (!Number.isInteger(perInterval) || perInterval < 1) {
       throw new RangeError(`samples per interval must be a positive integer, not ${perInterval}`);
     }
-    const samples = this.#live().sample(perInterval);
+    const samples = this.#laterCurve().sample(perInterval);
     try {
       return { u: samples.u(), value: samples.value(), first: samples.first(), second: samples.second(), interval: samples.interval() };
     } finally {
@@ -505,7 +517,7 @@ class ResultView implements HeldSolution {
 
   describe(): CurveDescription {
     if (this.intervalCount === 0) return NO_DESCRIPTION;
-    const description = this.#live().describe();
+    const description = this.#laterCurve().describe();
     try {
       return readDescription(description);
     } finally {
@@ -522,16 +534,16 @@ class ResultView implements HeldSolution {
     if (!Number.isInteger(from) || !Number.isInteger(to) || from < 0 || to > this.intervalCount || from > to) {
       throw new RangeError(`intervals ${from} to ${to} are not within 0..${this.intervalCount}`);
     }
-    return this.#live().interval_lengths(from, to);
+    return this.#laterCurve().interval_lengths(from, to);
   }
 
   pointsAtEqualLengths(count: number): Float64Array {
     if (!Number.isInteger(count) || count < 1) throw new RangeError(`the number of steps must be a positive integer, not ${count}`);
-    return this.#live().points_at_equal_lengths(count);
+    return this.#laterCurve().points_at_equal_lengths(count);
   }
 
   overshoots(): FunctionOvershoot[] {
-    const records = this.#live().overshoots_in_y();
+    const records = this.#laterCurve().overshoots_in_y();
     return Array.from({ length: records.length / OVERSHOOT_RECORD }, (_, k) => {
       const at = (offset: number): number => records[OVERSHOOT_RECORD * k + offset] ?? Number.NaN;
       return { interval: at(0), ubar: at(1), point: [at(2), at(3)], beyond: at(4) };
@@ -539,14 +551,14 @@ class ResultView implements HeldSolution {
   }
 
   forms(interval: number): CubicForms {
-    const numbers = this.#live().forms(checkedInterval(this, interval));
+    const numbers = this.#laterCurve().forms(checkedInterval(this, interval));
     const { a0, a1, a2, a3 } = coefficientsOf(this, interval);
     return readCubicForms(numbers, interval, spanAt(this, interval), [a0, a1, a2, a3], bezierOf(this, interval));
   }
 
   deCasteljau(interval: number, ubar: number): DeCasteljauConstruction {
     checkUbar(ubar);
-    const numbers = this.#live().de_casteljau(checkedInterval(this, interval), ubar);
+    const numbers = this.#laterCurve().de_casteljau(checkedInterval(this, interval), ubar);
     return readDeCasteljau(numbers, interval, ubar, bezierOf(this, interval));
   }
 
@@ -555,6 +567,20 @@ class ResultView implements HeldSolution {
     this.#parts.clear();
     this.#system = null;
     this.#bezier = null;
+    this.#later?.free();
+    this.#later = null;
+  }
+
+  /**
+   * This curve in the second module (its knots and a0..a3 copied there once), whose readers answer
+   * the ones below the first screen; a 'module-not-loaded' SplineError before it has arrived. The
+   * curve is closed when it has as many intervals as points (its last joins the last to the first).
+   */
+  #laterCurve(): LaterCurve {
+    this.#live();
+    requireSecondModule();
+    this.#later ??= new LaterCurve(this.knots, this.coefficients, this.intervalCount === this.pointCount);
+    return this.#later;
   }
 
   /** The wasm result, while it is held; throws once it is released. */

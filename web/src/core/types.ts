@@ -154,5 +154,5 @@ export type SplineErrorCode =
   | 'x-not-increasing'
   | 'needs-function-mode'
   | 'invalid-input'
-  /** The exercises' wasm module is not loaded (SplineCore.loadExercises): still on its way, or it could not be fetched. */
-  | 'exercises-unavailable';
+  /** The exercises' wasm module is not loaded (SplineCore.loadSecondModule): still on its way, or it could not be fetched. */
+  | 'module-not-loaded';

@@ -86,7 +86,7 @@ export const en = {
     'Points P{index} and P{next} have the same x, so a function y(x) cannot pass through both: move one of them left or right.',
   'error.x-not-increasing': 'Point P{next} lies left of P{index}: in function mode the points go from left to right, in order of x.',
   'error.needs-function-mode': 'Monotone and Akima slopes interpolate a function y(x): switch to function mode.',
-  'error.exercises-unavailable': 'The exercises are not loaded: wait a moment, or reload the page if they could not be fetched.',
+  'error.module-not-loaded': 'This part of Spline Lab is not loaded yet: wait a moment, or reload the page if it could not be fetched.',
   'error.point-count-changed': 'This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).',
 
   // ui/names.ts: the methods, end conditions and knots
@@ -182,8 +182,8 @@ export const en = {
     'This link could not be opened. {reason} The default curve is shown instead. Your saved curve is kept until you edit this one.',
   'notice.linkUnread': 'This link could not be opened. {reason} The curve is unchanged.',
   'notice.openSaved': 'Open my saved curve',
-  'notice.exercisesMissing':
-    'The exercises could not be loaded (their module did not arrive), so no exercise can be shown or checked. The editor works as before; reload the page to try again.',
+  'notice.secondModuleMissing':
+    'Part of Spline Lab could not be loaded (its second module did not arrive): the exercises, the description, the arc lengths, the plots and the forms are missing. The editor works as before; reload the page to try again.',
   'notice.dismiss': 'Dismiss',
   'notice.storageRefused':
     'This curve could not be kept: the browser refused to store it (its storage is full or blocked). The curves kept before are unchanged; copy the link to keep this one.',

@@ -93,8 +93,8 @@ export const fr = {
   'error.x-not-increasing':
     'Le point P{next} est à gauche de P{index} : en mode fonction les points vont de gauche à droite, dans l’ordre des x.',
   'error.needs-function-mode': 'Les pentes monotones et d’Akima interpolent une fonction y(x) : passez en mode fonction.',
-  'error.exercises-unavailable':
-    'Les exercices ne sont pas chargés : patientez un instant, ou rechargez la page s’ils n’ont pas pu être téléchargés.',
+  'error.module-not-loaded':
+    'Cette partie de Spline Lab n’est pas encore chargée : patientez un instant, ou rechargez la page si elle n’a pas pu être téléchargée.',
   'error.point-count-changed':
     'Cet exercice garde ses {needed} points : déplacez-les, sans en ajouter ni en supprimer (la courbe en a {got}).',
 
@@ -192,8 +192,8 @@ export const fr = {
     'Ce lien n’a pas pu être ouvert. {reason} La courbe par défaut est affichée à la place. Votre courbe enregistrée est conservée tant que vous ne modifiez pas celle-ci.',
   'notice.linkUnread': 'Ce lien n’a pas pu être ouvert. {reason} La courbe n’a pas changé.',
   'notice.openSaved': 'Ouvrir ma courbe enregistrée',
-  'notice.exercisesMissing':
-    'Les exercices n’ont pas pu être chargés (leur module n’est pas arrivé) : aucun exercice ne peut être affiché ni vérifié. L’éditeur fonctionne comme avant ; rechargez la page pour réessayer.',
+  'notice.secondModuleMissing':
+    'Une partie de Spline Lab n’a pas pu être chargée (son second module n’est pas arrivé) : les exercices, la description, les longueurs d’arc, les graphes et les formes manquent. L’éditeur fonctionne comme avant ; rechargez la page pour réessayer.',
   'notice.dismiss': 'Fermer',
   'notice.storageRefused':
     'Cette courbe n’a pas pu être gardée : le navigateur a refusé de l’enregistrer (son stockage est plein ou bloqué). Les courbes gardées avant sont intactes ; copiez le lien pour garder celle-ci.',

@@ -23,6 +23,7 @@
  */
 
 import { accuracyWarning } from '../../core/accuracy';
+import { needsSecondModule } from '../../core/error';
 import type { Vec2 } from '../../core/types';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
 import { exerciseHidesSettings, pointsFixedReason } from '../../state/exercise';
@@ -357,8 +358,14 @@ class CanvasView implements View {
         startLabels(ctx.canvas);
         for (const layer of this.#layers) {
           ctx.save();
-          layer.draw(ctx, frame, transform, this.#context);
-          ctx.restore();
+          try {
+            layer.draw(ctx, frame, transform, this.#context);
+          } catch (cause) {
+            // A layer that reads the second module draws nothing until it arrives (mount.ts draws again then).
+            if (!needsSecondModule(cause)) throw cause;
+          } finally {
+            ctx.restore();
+          }
         }
       },
     });

@@ -8,6 +8,7 @@
  */
 
 import type { HeldSolution } from '../../core';
+import { needsSecondModule } from '../../core/error';
 import { NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL } from '../../core/layout';
 import { element, largestMagnitude, NumberCell, setText, withSubscripts } from '../../ui/cells';
 import type { ViewFactory } from '../../view/frame';
@@ -113,14 +114,23 @@ export const createCoefficientsPanel: ViewFactory = (root, context) => {
 /** Intervals whose lengths one core call computes: about the rows a panel shows at once. */
 const LENGTH_CHUNK = 16;
 
-/** L_i of the rows a frame draws, read from the core LENGTH_CHUNK intervals at a time from the first row that needs them (the rows come in order: one call for a screen of rows). */
-function lengthsInChunks(solution: HeldSolution): (interval: number) => number {
+/**
+ * L_i of the rows a frame draws, read from the core LENGTH_CHUNK intervals at a time from the first
+ * row that needs them (the rows come in order: one call for a screen of rows); null (an empty cell)
+ * while the core's second module, which computes them, has not arrived.
+ */
+function lengthsInChunks(solution: HeldSolution): (interval: number) => number | null {
   let from = 0;
   let chunk: Float64Array = new Float64Array(0);
   return (interval) => {
     if (interval < from || interval >= from + chunk.length) {
       from = interval;
-      chunk = solution.intervalLengths(from, Math.min(from + LENGTH_CHUNK, solution.intervalCount));
+      try {
+        chunk = solution.intervalLengths(from, Math.min(from + LENGTH_CHUNK, solution.intervalCount));
+      } catch (cause) {
+        if (!needsSecondModule(cause)) throw cause;
+        return null;
+      }
     }
     return chunk[interval - from] ?? Number.NaN;
   };

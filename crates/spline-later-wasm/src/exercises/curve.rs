@@ -10,7 +10,7 @@ use wasm_bindgen::prelude::wasm_bindgen;
 
 use spline_wasm::{interleaved, to_points, CurveSettings, SolveError};
 
-use crate::exercise_error;
+use super::exercise_error;
 
 /// What the student is shown of the "which one made this curve" exercise of `seed`: the points and
 /// the choices ([`WhichCurve::from_seed`]). The drawn choice is there for the page to draw the curve

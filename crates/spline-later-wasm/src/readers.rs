@@ -1,27 +1,36 @@
-//! Readers of a solved curve, answered by the held [`SolveResult`] itself so that nothing is copied
-//! out of wasm and back in: its points and derivatives ([`SolveResult::evaluate`],
-//! [`SolveResult::sample`]), its arc lengths ([`SolveResult::interval_lengths`],
-//! [`SolveResult::points_at_equal_lengths`]) and what it looks like ([`SolveResult::describe`],
-//! [`SolveResult::overshoots_in_y`]).
+//! Readers of a solved curve held in this module ([`HeldCurve`]: its knots and coefficients, copied
+//! in from the first screen's module once per curve): its samples ([`HeldCurve::sample`]), its arc
+//! lengths ([`HeldCurve::interval_lengths`], [`HeldCurve::points_at_equal_lengths`]) and what it
+//! looks like ([`HeldCurve::describe`], [`HeldCurve::overshoots_in_y`]). P, P', P'' at one ū is
+//! the first screen's (`SolveResult::evaluate` in spline-wasm).
 
-use spline_core::{Axis, Continuity, Description, Hermite, HermitePoint, Sample, Spline, Trend};
+use spline_core::{
+    Axis, Continuity, Description, Hermite, Sample, Spline, Trend, NUMBERS_PER_INTERVAL,
+};
+use spline_wasm::{hermite_of, interleaved};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::{interleaved, SolveResult};
+/// A solved curve as the readers below the first screen read it: the knots u_i and a0..a3 of each
+/// interval (interleaved, [`NUMBERS_PER_INTERVAL`] numbers each), as a solve's result lays them
+/// out, and whether its last interval joins the last point to the first.
+#[wasm_bindgen]
+pub struct HeldCurve {
+    knots: Vec<f64>,
+    coefficients: Vec<f64>,
+    closed: bool,
+}
 
 #[wasm_bindgen]
-impl SolveResult {
-    /// P, dP/du and d²P/du² (interleaved: six numbers) at `ubar` on interval `interval`; empty
-    /// beyond the last interval.
-    pub fn evaluate(&self, interval: usize, ubar: f64) -> Vec<f64> {
-        self.interval(interval).map_or_else(Vec::new, |hermite| {
-            let HermitePoint {
-                value,
-                first,
-                second,
-            } = hermite.evaluate(ubar);
-            vec![value.x, value.y, first.x, first.y, second.x, second.y]
-        })
+impl HeldCurve {
+    /// The curve of `knots` and `coefficients` (copied); an interval without its two knots or its
+    /// eight numbers is left out.
+    #[wasm_bindgen(constructor)]
+    pub fn new(knots: &[f64], coefficients: &[f64], closed: bool) -> HeldCurve {
+        HeldCurve {
+            knots: knots.to_vec(),
+            coefficients: coefficients.to_vec(),
+            closed,
+        }
     }
 
     /// The length of intervals `from` to `to` - 1, as many as there are ([`Hermite::length`]:
@@ -47,7 +56,7 @@ impl SolveResult {
     pub fn sample(&self, per_interval: usize) -> Samples {
         // Sampling reads only the intervals and their knots.
         let spline = Spline {
-            knots: self.knots().to_vec(),
+            knots: self.knots.clone(),
             slopes: Vec::new(),
             incoming_slopes: None,
             intervals: self.intervals().collect(),
@@ -70,7 +79,7 @@ impl SolveResult {
     pub fn describe(&self) -> CurveDescription {
         let intervals: Vec<Hermite> = self.intervals().collect();
         CurveDescription {
-            description: spline_core::describe_intervals(&intervals, self.closed()),
+            description: spline_core::describe_intervals(&intervals, self.closed),
         }
     }
 
@@ -92,6 +101,26 @@ impl SolveResult {
                 ]
             })
             .collect()
+    }
+}
+
+impl HeldCurve {
+    /// Each interval's cubic, read in place from its coefficients and knots ([`hermite_of`]).
+    pub(crate) fn intervals(&self) -> impl ExactSizeIterator<Item = Hermite> + '_ {
+        self.coefficients
+            .chunks_exact(NUMBERS_PER_INTERVAL)
+            .zip(self.knots.windows(2))
+            .map(|(numbers, bounds)| hermite_of(numbers, bounds))
+    }
+
+    /// Interval `index`'s cubic (none beyond the last).
+    pub(crate) fn interval(&self, index: usize) -> Option<Hermite> {
+        let numbers = self
+            .coefficients
+            .chunks_exact(NUMBERS_PER_INTERVAL)
+            .nth(index)?;
+        let bounds = self.knots.get(index..index + 2)?;
+        Some(hermite_of(numbers, bounds))
     }
 }
 
@@ -278,25 +307,32 @@ impl CurveDescription {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
-    use crate::{solve, MethodCode, ParametrizationCode};
+    use spline_wasm::{solve, MethodCode, ParametrizationCode, SolveResult};
 
-    /// The curve through `points` (interleaved) with `method`'s slopes on uniform knots.
-    fn solved(points: &[f64], method: MethodCode, tension: Option<f64>) -> SolveResult {
-        solve(
-            points,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            method,
-            tension,
-            &[],
-            &[],
-            false,
+    /// The curve through `points` (interleaved) with `method`'s slopes on uniform knots, held here.
+    fn solved(points: &[f64], method: MethodCode, tension: Option<f64>) -> HeldCurve {
+        held(
+            &solve(
+                points,
+                false,
+                ParametrizationCode::Uniform,
+                None,
+                &[],
+                method,
+                tension,
+                &[],
+                &[],
+                false,
+            )
+            .expect("a valid curve"),
         )
-        .expect("a valid curve")
+    }
+
+    /// `result` copied into this module, as the page does.
+    pub(crate) fn held(result: &SolveResult) -> HeldCurve {
+        HeldCurve::new(result.knots(), result.coefficients(), result.closed())
     }
 
     /// Whether `numbers` are `expected` to within rounding.
@@ -309,15 +345,10 @@ mod tests {
     }
 
     #[test]
-    fn evaluate_sample_and_lengths_read_the_held_intervals() {
+    fn sample_and_lengths_read_the_held_intervals() {
         // Finite differences through (0, 0), (1, 0), (2, 0) on uniform knots: x(u) = u, y(u) = 0.
         let points = [0.0, 0.0, 1.0, 0.0, 2.0, 0.0];
         let result = solved(&points, MethodCode::FiniteDifference, None);
-        assert!(close_to(
-            &result.evaluate(1, 0.5),
-            &[1.5, 0.0, 1.0, 0.0, 0.0, 0.0]
-        ));
-        assert!(result.evaluate(2, 0.5).is_empty());
         let samples = result.sample(2);
         assert!(close_to(&samples.u(), &[0.0, 0.5, 1.0, 1.5, 2.0]));
         assert_eq!(samples.interval(), [0, 0, 1, 1, 1]);

@@ -1,15 +1,17 @@
-//! The forms of one interval of a held curve ([`SolveResult::forms`]: Hermite, power and Bézier,
+//! The forms of one interval of a held curve ([`HeldCurve::forms`]: Hermite, power and Bézier,
 //! with the basis matrices between them), de Casteljau's construction on it
-//! ([`SolveResult::de_casteljau`]), and the Bézier form of a B-spline segment
+//! ([`HeldCurve::de_casteljau`]), and the Bézier form of a B-spline segment
 //! ([`bspline_segment_bezier`]).
 
 use spline_core::{Basis, DeCasteljau, BEZIER_TO_POWER, BSPLINE_TO_BEZIER};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::{flat_points, to_points, SolveResult};
+use spline_wasm::{flat_points, to_points};
+
+use crate::HeldCurve;
 
 #[wasm_bindgen]
-impl SolveResult {
+impl HeldCurve {
     /// The forms of interval `interval` (its power form is its coefficients a0..a3, its Bézier form
     /// B = M_B⁻¹ a), 56 numbers: its Hermite form P_i, P_{i+1}, m_i, m_{i+1} interleaved
     /// ([`spline_core::Hermite::hermite_form`]), then, row by row, M_H(h)
@@ -74,20 +76,22 @@ mod tests {
 
     /// The held curve x(ū) = ū³, y = 0 on u in [2, 4] (a3 = 1, h = 2), made from its two points,
     /// its slopes and its knots with clamped end slopes: x'(u) = 3ū²/h, so m_0 = 0 and m_1 = 3/2.
-    fn cube() -> SolveResult {
-        crate::solve(
-            &[0.0, 0.0, 1.0, 0.0],
-            false,
-            crate::ParametrizationCode::Custom,
-            None,
-            &[2.0, 4.0],
-            crate::MethodCode::Clamped,
-            None,
-            &[0.0, 0.0, 1.5, 0.0],
-            &[],
-            false,
+    fn cube() -> HeldCurve {
+        crate::readers::tests::held(
+            &spline_wasm::solve(
+                &[0.0, 0.0, 1.0, 0.0],
+                false,
+                spline_wasm::ParametrizationCode::Custom,
+                None,
+                &[2.0, 4.0],
+                spline_wasm::MethodCode::Clamped,
+                None,
+                &[0.0, 0.0, 1.5, 0.0],
+                &[],
+                false,
+            )
+            .expect("two points solve"),
         )
-        .expect("two points solve")
     }
 
     #[test]

@@ -3,11 +3,6 @@
 //! kinds 5 and 6 are in [`curve`]. Each export draws the exercise again from its kind and seed, so
 //! that JavaScript keeps no exercise alive in wasm; a curve's settings come back as one
 //! [`CurveSettings`].
-//!
-//! A wasm module of its own, apart from the first screen's (`spline-wasm`): the page loads it on
-//! the first use of an exercise, so that a first visit does not carry it. It shares the boundary
-//! types of `spline-wasm` ([`SolveError`], [`CurveSettings`]), built here without the solve.
-#![forbid(unsafe_code)]
 
 use spline_core::Axis;
 use spline_exercises::{Answer, Exercise, ExerciseError, ExerciseKind, Given, Grade, Target};
