@@ -39,7 +39,8 @@ const MODULES = [WASM_CRATE, 'spline-later-wasm'].map((crate) => ({ crate, name:
 const WASM_OUT_DIR = join(REPO_ROOT, 'web', 'src', 'core', 'wasm');
 /**
  * wasm-opt's level. Measured on the first screen's module (docs/MEASUREMENTS.md): -O3 and -Oz give
- * the same size within 0.3 % gzipped (54.7 against 54.5 kB before the split), so the faster is kept.
+ * the same size within 0.3 % gzipped (31.4 against 31.3 kB; 54.7 against 54.5 before the split),
+ * so the faster is kept. The producers and target_features sections, which no browser reads, go.
  */
 const WASM_OPT_LEVEL = '-O3';
 const WASM_OPT = join(REPO_ROOT, 'node_modules', '.bin', process.platform === 'win32' ? 'wasm-opt.cmd' : 'wasm-opt');
@@ -154,7 +155,7 @@ function buildWasmModules() {
     runTool('wasm-bindgen', ['--target', 'web', '--out-dir', WASM_OUT_DIR, '--out-name', name, artifact]);
     const module = join(WASM_OUT_DIR, `${name}_bg.wasm`);
     // wasm-opt reads the module's target_features section for the features it may use.
-    runTool(WASM_OPT, [WASM_OPT_LEVEL, module, '-o', module], { installHint: 'run `npm ci`: wasm-opt comes with the binaryen package' });
+    runTool(WASM_OPT, [WASM_OPT_LEVEL, '--strip-producers', '--strip-target-features', module, '-o', module], { installHint: 'run `npm ci`: wasm-opt comes with the binaryen package' });
   }
   reportDone('wasm modules built (web/src/core/wasm)');
 }
