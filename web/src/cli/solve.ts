@@ -26,6 +26,7 @@
 import { type ArcLengths, accuracyWarning, copySolution, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
 import { COORDINATES, NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL, pairAt } from '../core/layout';
 import { echo } from '../core/limits';
+import { METHOD_ROWS } from '../core/methods';
 import { nearestName } from '../core/nearest-name';
 import { english, message } from '../messages';
 import { LazyArray, writeJson } from './json-stream';
@@ -214,7 +215,7 @@ function knotShapesOf(entry: Record<string, unknown>, pointCount: number): Parti
   const lists = PER_KNOT_FIELDS.filter((field) => Array.isArray(entry[field]));
   const [first] = lists;
   if (first === undefined) return {};
-  if (entry.method !== 'kochanek-bartels') {
+  if (!METHOD_ROWS.some((row) => row.method === entry.method && (row.parameters as readonly string[]).includes('knotShapes'))) {
     throw new SplineError('invalid-input', message('cli.perKnotListNotKochanekBartels', { name: `"${first}"` }));
   }
   for (const field of lists) {

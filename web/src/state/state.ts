@@ -4,7 +4,7 @@
  * changes and keeps the others. Transient view details (hover, pan and zoom) are not here.
  */
 
-import { type CurveFamily, type EndCondition, methodOfFamily } from '../core/methods';
+import { type CurveFamily, type EndCondition, methodOfFamily, methodRow } from '../core/methods';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
 import type { ExerciseState } from './exercise-setting';
 
@@ -197,6 +197,11 @@ export function solvesSystem(curve: CurveState): boolean {
 /** The core method for a curve: a family, and for the natural family its end condition. */
 export function methodOf(curve: Pick<CurveState, 'family' | 'end'>): Method {
   return methodOfFamily(curve.family, curve.end);
+}
+
+/** Whether `curve`'s method reads its end slopes (the clamped C2 spline): the registry's parameters. */
+export function readsEndSlopes(curve: Pick<CurveState, 'family' | 'end'>): boolean {
+  return methodRow(methodOf(curve)).parameters.includes('endSlopes');
 }
 
 /**

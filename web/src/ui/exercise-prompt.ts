@@ -9,7 +9,7 @@
 import { type CurveChoice, type CurveExercise, type CurveQuestion, goalValues } from '../core/curve-exercise';
 import type { ExerciseTarget, ThomasQuantity } from '../core/exercise';
 import { type Message, type MessageKey, message, type Translator } from '../messages';
-import { type EditorState, methodOf } from '../state/state';
+import { type EditorState, readsEndSlopes } from '../state/state';
 import { formatNumber } from './format';
 import { END_LABELS, FAMILY_LABELS, KNOTS_NAMES, methodName, PARAMETRIZATION_LABELS, PARAMETRIZATION_NAMES } from './names';
 
@@ -68,7 +68,7 @@ function curveWords(t: Translator, state: EditorState): string {
       ? t('exercise.curve.centripetalKnots', { alpha: formatNumber(state.curve.alpha) })
       : t(KNOTS_NAMES[state.curve.parametrization]);
   const clamped =
-    methodOf(state.curve) === 'clamped' && !state.curve.closed
+    readsEndSlopes(state.curve) && !state.curve.closed
       ? t('exercise.curve.endSlopes', { start: slopePair(state.curve.endSlopes[0]), end: slopePair(state.curve.endSlopes[1]) })
       : '';
   const shape = t(state.curve.closed ? 'exercise.curve.closed' : 'exercise.curve.open');

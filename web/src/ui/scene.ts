@@ -6,7 +6,7 @@
 
 import { NUMBERS_PER_INTERVAL } from '../core/layout';
 import type { Solution, Vec2 } from '../core/types';
-import type { EditorState } from '../state/state';
+import { type EditorState, readsEndSlopes } from '../state/state';
 
 /**
  * Calls `visit` with the Bézier handles of every knot i, from the solution: `before` = B2 of
@@ -70,7 +70,7 @@ export interface EndSlopeHandles {
 const BEZIER_THIRD = 1 / 3;
 
 export function endSlopeHandles(state: EditorState, solution: Solution, stale: boolean): EndSlopeHandles | null {
-  if (stale || state.curve.closed || state.curve.family !== 'natural' || state.curve.end !== 'clamped') return null;
+  if (stale || state.curve.closed || !readsEndSlopes(state.curve)) return null;
   const n = solution.pointCount;
   const knots = solution.knots;
   if (n < 2 || knots.length < n) return null;

@@ -11,7 +11,7 @@
 import type { TridiagonalSystem } from '../../core/types';
 import type { Translator } from '../../messages';
 import { knotShapeAt } from '../../state/family-edits';
-import { PARABOLA_POINT_COUNT, solvesSystem } from '../../state/state';
+import { type EndCondition, PARABOLA_POINT_COUNT, solvesSystem } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { FAMILY_TITLES } from '../../ui/names';
@@ -48,7 +48,7 @@ const INTERIOR_ROW =
   'h_i x′_{i−1} + 2(h_{i−1} + h_i) x′_i + h_{i−1} x′_{i+1} = 3(h_i/h_{i−1})(x_i − x_{i−1}) + 3(h_{i−1}/h_i)(x_{i+1} − x_i)';
 
 /** The rows of the system for each end condition (a closed curve has only interior rows). */
-function systemFormulas(t: Translator, system: TridiagonalSystem, end: 'natural' | 'clamped' | 'not-a-knot'): readonly string[] {
+function systemFormulas(t: Translator, system: TridiagonalSystem, end: EndCondition): readonly string[] {
   const interior = INTERIOR_ROW;
   if (system.cyclic) return [t('matrix.cyclic.rows', { interior }), t('matrix.cyclic.corners')];
   const interiorRow = t('matrix.interiorRow', { interior });

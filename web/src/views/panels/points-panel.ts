@@ -33,7 +33,7 @@ import { setEndSlopeComponent } from '../../state/curve-edits';
 import { exerciseIsOpen, pointsFixedReason } from '../../state/exercise';
 import { knotShapeAt, setKnotShape } from '../../state/family-edits';
 import { deletePoint, insertPointAfter, MIN_KEPT_POINTS, setCoordinate } from '../../state/point-edits';
-import type { EditorState } from '../../state/state';
+import { type EditorState, readsEndSlopes } from '../../state/state';
 import { element, largestMagnitude, NumberCell, setAttribute, setClass, setProperty, setText, subscripted, uniqueId } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { pointLabel } from '../../ui/names';
@@ -448,7 +448,7 @@ class PointsTable implements PanelTable<PointRow> {
   /** The end (0 first, 1 last) whose clamped slope row `index` edits, or null when its slopes are only shown. */
   #editableEnd(state: EditorState, index: number): 0 | 1 | null {
     const n = state.curve.points.length;
-    if (this.#context.locked || state.curve.closed || state.curve.family !== 'natural' || state.curve.end !== 'clamped') return null;
+    if (this.#context.locked || state.curve.closed || !readsEndSlopes(state.curve)) return null;
     return index === 0 ? 0 : index === n - 1 ? 1 : null;
   }
 

@@ -6,7 +6,7 @@
 import { isClosed, knotAt, pointAt, spanAt, wrapIndex } from '../../core/curve-parts';
 import { familyRow } from '../../core/methods';
 import type { MessageKey, Translator } from '../../messages';
-import { type CurveState, PARABOLA_POINT_COUNT } from '../../state/state';
+import { type CurveState, PARABOLA_POINT_COUNT, readsEndSlopes } from '../../state/state';
 import { type Formula, sub, subscriptDigits, texNumber, texOperand, texPair, texText } from '../../ui/tex';
 import { block, type FormulaBlock, math, type Paragraph, paragraph, type Step, type StepInput, type StepValue } from './step-types';
 
@@ -101,7 +101,7 @@ function instantiateStep({ t, curve, solution }: StepInput): Step {
     blocks.push(block([{ lhs: '1 - c', symbols: `1 - ${texOperand(curve.tension)}`, lines: [{ result: texNumber(1 - curve.tension) }] }]));
     values.push({ key: 'tension', label: 'c', value: curve.tension });
   }
-  if (curve.family === 'natural' && curve.end === 'clamped' && !closed) {
+  if (readsEndSlopes(curve) && !closed) {
     const [start, end] = curve.endSlopes;
     blocks.push(
       block(
