@@ -113,11 +113,8 @@ interface Hit {
   readonly ubar: number;
 }
 
-/** What a tap on the canvas away from a grab selects: the interval under it (at ū) or nothing. */
-interface TapTarget {
-  readonly target: Target | null;
-  readonly ubar: number;
-}
+/** What a tap on the canvas away from a grab selects (or, on a double tap, where it inserts): the interval under it (at ū) or nothing. */
+type TapTarget = Pick<Hit, 'target' | 'ubar'>;
 
 /** The factory of the canvas view, drawing `layers` (the teaching overlays) after the curve. */
 export function createCanvasView(layers: readonly CanvasLayer[]): ViewFactory {
