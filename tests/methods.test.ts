@@ -8,6 +8,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { loadSplineCore, type SplineCore, SplineError, type SplineInput } from '../web/src/core';
+import { methodOf } from '../web/src/core/input';
 import { END_CONDITIONS, FAMILIES, METHOD_ROWS, type MethodParameter, type MethodRow } from '../web/src/core/methods';
 import { MethodCode } from '../web/src/core/wasm/spline_wasm.js';
 
@@ -81,8 +82,9 @@ function pythonTuple(source: string, name: string): string[] {
 describe('the method registry', () => {
   test("has one row per method of the wasm core's MethodCode, under the method's own name", () => {
     const members = Object.entries(MethodCode).filter((entry): entry is [string, number] => typeof entry[1] === 'number');
-    expect(METHOD_ROWS.map((row) => row.code).sort()).toEqual(members.map(([, code]) => code).sort());
-    for (const [name, code] of members) expect(METHOD_ROWS.find((row) => row.code === code)?.method).toBe(kebab(name));
+    expect(METHOD_ROWS.map((row) => row.method).sort()).toEqual(members.map(([name]) => kebab(name)).sort());
+    // Each code of the core reads back as the row of its own name.
+    for (const [name, code] of members) expect(methodOf(code as MethodCode)).toBe(kebab(name));
     expect(new Set(METHOD_ROWS.map((row) => row.method)).size).toBe(METHOD_ROWS.length);
   });
 

@@ -30,18 +30,25 @@ import {
 } from './limits';
 import { METHOD_ROWS, methodRow } from './methods';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineErrorCode, SplineInput } from './types';
-import { type CurveSettings, type MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
+import { type CurveSettings, MethodCode, ParametrizationCode } from './wasm/spline_wasm.js';
 
 /** The slope method when none is given. */
 const DEFAULT_METHOD: Method = 'natural';
 /** The parametrization when none is given. */
 const DEFAULT_PARAMETRIZATION: Parametrization = 'uniform';
 
-/** Each method's name (as in the reference file) and its code across the wasm boundary, from the registry. */
-const METHOD_CODES: Readonly<Record<Method, MethodCode>> = Object.fromEntries(METHOD_ROWS.map((row) => [row.method, row.code])) as Record<
-  Method,
-  MethodCode
+/** Each method's name (as in the reference file) and its code across the wasm boundary, for every row of the registry. */
+const METHOD_CODES = Object.fromEntries(METHOD_ROWS.map((row) => [row.method, wasmMethodCode(row.method)])) as Readonly<
+  Record<Method, MethodCode>
 >;
+
+/** The wasm core's code of method `method`: its member of MethodCode, the name in PascalCase (finite-difference: FiniteDifference). */
+function wasmMethodCode(method: string): MethodCode {
+  const member = method.replace(/(?:^|-)([a-z])/g, (_, letter: string) => letter.toUpperCase());
+  const code: unknown = MethodCode[member as keyof typeof MethodCode];
+  if (typeof code !== 'number') throw new Error(`the registry's method ${method} is not one of the wasm core's (MethodCode.${member})`);
+  return code as MethodCode;
+}
 
 /** The curve modes solve() accepts. */
 const MODES: readonly CurveMode[] = ['curve', 'function'];

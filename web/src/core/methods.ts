@@ -10,7 +10,6 @@
  * its own (d3-shape's model: one curve, one row).
  */
 import type { MessageKey } from '../messages';
-import { MethodCode } from './wasm/spline_wasm.js';
 
 /** A setting of the curve a method reads besides the points and the knots. */
 export type MethodParameter = 'tension' | 'continuity' | 'bias' | 'knotShapes' | 'endSlopes';
@@ -38,10 +37,11 @@ export type D3Equivalent =
 
 /** One method of the core. */
 export interface MethodRow {
-  /** Its name in links, the CLI, the reference file and SplineInput's `method`. */
+  /**
+   * Its name in links, the CLI, the reference file and SplineInput's `method`; in PascalCase, its
+   * member of the wasm core's MethodCode (core/input.ts).
+   */
   readonly method: string;
-  /** Its code across the wasm boundary. */
-  readonly code: MethodCode;
   /** The editor's family (the method menu). */
   readonly family: string;
   /** The C2 family's end condition; null for the other families. */
@@ -75,7 +75,6 @@ const C2_NAMES = { label: 'names.familyLabel.natural', name: 'names.family.natur
 export const METHOD_ROWS = [
   {
     method: 'finite-difference',
-    code: MethodCode.FiniteDifference,
     family: 'finite-difference',
     end: null,
     functionsOnly: false,
@@ -94,7 +93,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'cardinal',
-    code: MethodCode.Cardinal,
     family: 'cardinal',
     end: null,
     functionsOnly: false,
@@ -109,7 +107,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'natural',
-    code: MethodCode.Natural,
     family: 'natural',
     end: 'natural',
     functionsOnly: false,
@@ -124,7 +121,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'clamped',
-    code: MethodCode.Clamped,
     family: 'natural',
     end: 'clamped',
     functionsOnly: false,
@@ -139,7 +135,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'not-a-knot',
-    code: MethodCode.NotAKnot,
     family: 'natural',
     end: 'not-a-knot',
     functionsOnly: false,
@@ -154,7 +149,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'kochanek-bartels',
-    code: MethodCode.KochanekBartels,
     family: 'kochanek-bartels',
     end: null,
     functionsOnly: false,
@@ -173,7 +167,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'monotone',
-    code: MethodCode.Monotone,
     family: 'monotone',
     end: null,
     functionsOnly: true,
@@ -188,7 +181,6 @@ export const METHOD_ROWS = [
   },
   {
     method: 'akima',
-    code: MethodCode.Akima,
     family: 'akima',
     end: null,
     functionsOnly: true,
@@ -255,11 +247,6 @@ export function methodOfFamily(family: CurveFamily, end: EndCondition): Method {
 export function familyOfMethod(method: Method, end: EndCondition): { readonly family: CurveFamily; readonly end: EndCondition } {
   const row = methodRow(method);
   return { family: row.family as CurveFamily, end: (row.end ?? end) as EndCondition };
-}
-
-/** The row of wasm code `code`, or undefined for a code no row has. */
-export function rowOfCode(code: MethodCode): MethodRow | undefined {
-  return METHOD_ROWS.find((row) => row.code === code);
 }
 
 /** `pick` of each family's first row, by family. */
