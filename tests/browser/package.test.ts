@@ -19,7 +19,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { decodeHash } from '../../web/src/state/url';
 import { type InstalledPackage, installPackedPackage, PACKAGE_NAME, PACKAGE_TIMEOUT_MS } from '../package-fixture';
-import { ARTIFACTS_DIR, appState, curvePixelCount, REPO_ROOT, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, curvePixelCount, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const run = promisify(execFile);
 
@@ -53,6 +53,18 @@ async function drawnCurvePixels(page: Page): Promise<number> {
 async function elementPoints(page: Page): Promise<readonly (readonly [number, number])[] | undefined> {
   await page.waitForFunction(() => document.querySelector('spline-lab')?.state != null);
   return page.evaluate(() => document.querySelector('spline-lab')?.state?.points);
+}
+
+/** The points the app's page shows in its points table (x and y of each row's fields). */
+async function shownPoints(page: Page): Promise<number[][]> {
+  const rows = page.locator('#spline-lab .sl-points-table tbody tr');
+  await rows.first().waitFor({ state: 'attached' });
+  // The virtual rows' spacer rows hold no fields.
+  return rows.evaluateAll((found) =>
+    found
+      .map((row) => [...row.querySelectorAll('input')].slice(0, 2).map((input) => Number(input.value)))
+      .filter((fields) => fields.length > 0),
+  );
 }
 
 /** The course author's app: a page with the element and a module that imports the package. */
@@ -149,11 +161,15 @@ describe('the npm package in a browser', () => {
         })`);
         expect(slopes).toHaveLength(8);
       });
-      // The Share panel's links point to the app beside the module: it opens the linked state.
+      // The Share panel's links point to the app beside the module: it opens the linked state,
+      // read from what the page shows (a production page has no test hook: test-hook.ts).
       const linked = decodeHash(LINK_HASH);
       if (!linked.ok) throw new Error(linked.message);
       await withPage({ url: `${site.url}${cdnPath}/index.html${LINK_HASH}`, viewport: VIEWPORT }, async ({ page }) => {
-        expect(await appState(page)).toEqual(linked.state);
+        const controls = page.locator('#spline-lab [data-slot="controls"]');
+        await expect.poll(() => controls.getByLabel('Method').inputValue()).toBe(linked.state.family);
+        expect(Number(await controls.getByLabel('Tension c').inputValue())).toBe(linked.state.tension);
+        expect(await shownPoints(page)).toEqual(linked.state.points);
       });
     } finally {
       await site.close();
