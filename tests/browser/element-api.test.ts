@@ -7,14 +7,17 @@
  *     settings hold the dropped point where the pointer left it;
  *   - setting `element.state` applies the settings given, validated as a link's (a refused value
  *     throws with its sentence and changes nothing) and sends no change event;
- *   - while an exercise is open, the settings can be neither read nor set, and no change is sent.
+ *   - while an exercise is open, the settings can be neither read nor set, and no change is sent;
+ *   - every attribute the element observes has its row in the package README's table.
  */
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLabChange, SplineLabElement, SplineLabSettings } from '../../web/src/app/element';
 import type { Vec2 } from '../../web/src/core';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
-import { withPage } from './harness';
+import { REPO_ROOT, withPage } from './harness';
 
 const PAGE = 'test-pages/element-api.html';
 const VIEWPORT = { width: 1280, height: 1000 };
@@ -154,6 +157,22 @@ describe("<spline-lab>'s API", () => {
       expect(await page.evaluate(() => (document.getElementById('exercise') as SplineLabElement).state)).toBeNull();
       expect(await setSettings(page, 'exercise', { tension: 0.5 })).toMatch(/open exercise/);
       expect(await changes(page)).toEqual([]);
+    });
+  });
+
+  test("every attribute the element observes is documented in the package README's table", async () => {
+    const readme = await readFile(join(REPO_ROOT, 'packaging', 'npm', 'README.md'), 'utf8');
+    const table = readme.slice(readme.indexOf('### Attributes'), readme.indexOf('**Method names'));
+    const documented = [...table.matchAll(/^\| (.+?) \|/gm)].flatMap(([, names]) =>
+      [...(names ?? '').matchAll(/`([a-z-]+)`/g)].map(([, name]) => name),
+    );
+    await withPage({ url: PAGE, viewport: VIEWPORT }, async ({ page }) => {
+      const observed = await page.evaluate(async () => {
+        await customElements.whenDefined('spline-lab');
+        return [...((customElements.get('spline-lab') as unknown as { observedAttributes: string[] }).observedAttributes ?? [])];
+      });
+      expect(observed.length).toBeGreaterThan(20);
+      expect(observed.filter((name) => !documented.includes(name))).toEqual([]);
     });
   });
 });
