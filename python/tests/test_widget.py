@@ -14,6 +14,22 @@ import traitlets
 from spline_lab import SplineLab
 
 
+class FrontEnd(unittest.TestCase):
+    def test_widgets_share_one_front_end_and_carry_only_the_loader(self):
+        first, second = SplineLab(), SplineLab(points=[(0, 0), (2, 1), (4, 0)])
+        self.assertIs(first._front_end, second._front_end)
+        code = first._front_end.code
+        self.assertGreater(len(code), 100_000)
+        # A widget's own saved state names the front end's model; the code is in that model alone.
+        state = first.get_state()
+        self.assertEqual(state["_front_end"], f"IPY_MODEL_{first._front_end.model_id}")
+        self.assertLess(len(state["_esm"]), 5_000)
+        self.assertNotIn(code[:1000], str(state))
+        # Closed (as Widget.close_all() closes it), it is made again for the next widget.
+        first._front_end.close()
+        self.assertIsNot(SplineLab()._front_end, first._front_end)
+
+
 class Values(unittest.TestCase):
     def test_points_are_kept_as_pairs_of_floats(self):
         widget = SplineLab(points=[(0, 0), (Fraction(1, 2), 2), [3, 1.25]])

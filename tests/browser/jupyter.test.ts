@@ -5,15 +5,17 @@
  * the pointer (the canvas's view transform); `w.method = "natural"` set in Python changes the
  * curve, and the results the kernel then reads satisfy the defining equations of MATH.md (the
  * cardinal slopes' formula, the natural spline's rows, the Hermite form's ends). The README's one
- * line, executed and exported by nbconvert with its widget state, renders in a static page (served
- * over HTTP, the CDN it loads html-manager and anywidget from answered by the same npm packages)
- * and can be edited there without a kernel. The package's own Python tests run in the environment.
+ * line, executed and exported by nbconvert with its widget state beside a second widget, renders
+ * in a static page (served over HTTP, the CDN it loads html-manager and anywidget from answered by
+ * the same npm packages) and can be edited there without a kernel; the export carries the front
+ * end once, not once per widget. Points set from Python are framed on the canvas. The package's
+ * own Python tests run in the environment.
  *
  * The first run on a machine downloads JupyterLab into ~/.cache/spline-lab/ (minutes); later
  * runs, from any clone with the same requirements, take seconds plus JupyterLab's start.
  */
 import { execFile } from 'node:child_process';
-import { mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
 import { promisify } from 'node:util';
@@ -59,14 +61,22 @@ const DRAGGED = 1;
 const TARGET: Vec2 = [1.5, 1.25];
 
 const NOTEBOOK = 'widget.ipynb';
+/** Points far from the default view, set from Python: the canvas frames them. */
+const FAR_POINTS: readonly Vec2[] = [
+  [100, 40],
+  [130, 95],
+  [135, 20],
+  [170, 60],
+];
 /** The notebook's cells: make the widget; print what the kernel reads (JSON); set the method; make a curve the core cannot solve. */
 const CELLS = [
   `import json\nfrom spline_lab import SplineLab\nw = SplineLab(points=${JSON.stringify(POINTS)}, method="cardinal", tension=${TENSION}, panels=${JSON.stringify(PANELS)})\nw`,
   'print(json.dumps({"method": w.method, "points": w.points, "slopes": w.slopes, "coefficients": w.coefficients, "system": w.system, "error": w.error}))',
   'w.method = "natural"',
   'with w.hold_sync():\n    w.parametrization = "chordal"\n    w.points = [(0, 0), (0, 0), (1, 1)]',
+  `w.points = ${JSON.stringify(FAR_POINTS)}`,
 ];
-const [MAKE_WIDGET, READ_KERNEL, SET_NATURAL, MAKE_UNSOLVABLE] = [0, 1, 2, 3];
+const [MAKE_WIDGET, READ_KERNEL, SET_NATURAL, MAKE_UNSOLVABLE, SET_FAR] = [0, 1, 2, 3, 4];
 
 /**
  * html-manager asks the page's own directory for a widget's module (RequireJS: ./anywidget.js)
@@ -82,6 +92,10 @@ const README_POINTS: readonly Vec2[] = [
   [1, 2],
   [3, 1],
 ];
+/** A second widget in the static page's notebook: the front end they share is exported once. */
+const SECOND_WIDGET = 'SplineLab(points=[(0, 0), (2, 1), (4, 0)], welcome=False)';
+/** The front end's module (npm run build:widget), which the export must carry once. */
+const FRONT_END = join(PACKAGE_DIR, 'src', 'spline_lab', 'static', 'widget.js');
 
 /** What cell READ_KERNEL prints. */
 interface KernelValues {
@@ -94,6 +108,8 @@ interface KernelValues {
 }
 
 const CANVAS = '[data-testid="spline-canvas"]';
+/** Pixels a framed point keeps from the canvas's edges (the fit keeps more). */
+const FRAME_MARGIN_PX = 8;
 const TOLERANCE = 1e-9;
 
 let root: string;
@@ -106,7 +122,7 @@ beforeAll(async () => {
   await prepareEnvironment();
   root = await mkdtemp(join(tmpdir(), 'spline-lab-jupyter-'));
   await writeFile(join(root, NOTEBOOK), notebookOf(CELLS));
-  await writeFile(join(root, STATIC_NOTEBOOK), notebookOf([README_SNIPPET]));
+  await writeFile(join(root, STATIC_NOTEBOOK), notebookOf([README_SNIPPET, SECOND_WIDGET]));
   staticPage = exportStaticHtml(root, STATIC_NOTEBOOK);
   staticPage.catch(() => undefined); // awaited (and reported) by its test
   jupyter = await startJupyterLab(root);
@@ -173,10 +189,30 @@ function pageXY(canvas: Locator, at: Vec2): Promise<[number, number]> {
   }, at);
 }
 
-/** P_index as the points panel's inputs show it ("x of P1", "y of P1"). */
-async function pointShown(page: Page, index: number): Promise<Vec2> {
-  const coordinate = async (axis: string) => Number(await page.getByLabel(`${axis} of P${index}`, { exact: true }).inputValue());
+/** P_index as the points panel's inputs of the widget in `scope` show it ("x of P1", "y of P1"). */
+async function pointShown(scope: Locator, index: number): Promise<Vec2> {
+  const coordinate = async (axis: string) => Number(await scope.getByLabel(`${axis} of P${index}`, { exact: true }).inputValue());
   return [await coordinate('x'), await coordinate('y')];
+}
+
+/** Whether every one of `points` is drawn inside the canvas, at least `margin` pixels from its edges. */
+async function allInside(canvas: Locator, points: readonly Vec2[], margin: number): Promise<boolean> {
+  const box = await canvas.boundingBox();
+  if (box === null || box.width === 0) return false;
+  for (const point of points) {
+    const [x, y] = await pageXY(canvas, point);
+    if (x < box.x + margin || x > box.x + box.width - margin || y < box.y + margin || y > box.y + box.height - margin) return false;
+  }
+  return true;
+}
+
+/**
+ * A run of 60 letters and spaces that occurs once in `text` (a sentence of the message
+ * catalogue, say): a mark of the front end's code that JSON does not escape.
+ */
+function uniqueMark(text: string): string {
+  for (const [mark] of text.matchAll(/[A-Za-z ]{60}/g)) if (text.indexOf(mark) === text.lastIndexOf(mark)) return mark;
+  throw new Error('the front end has no unique run of 60 letters');
 }
 
 /** The uniform cardinal slopes of MATH.md: (1-c)(P_{i+1} - P_{i-1})/2 inside, (1-c) times the secant at the ends. */
@@ -260,7 +296,7 @@ describe('the kernel computes, with no browser', () => {
   test("a plain Python script prints the natural spline's slopes: the command line's numbers", async () => {
     const script = join(root, 'slopes.py');
     await writeFile(script, `import json\nfrom spline_lab import solve\nprint(json.dumps(solve(${NATURAL_ARGUMENTS}).slopes))\n`);
-    const { stdout } = await run(venvTool('python'), [script], { cwd: root });
+    const { stdout } = await run(venvTool('python'), [script], { cwd: root, env: pythonEnv() });
     expect(JSON.parse(stdout)).toEqual(await cliSlopes());
   });
 
@@ -294,7 +330,7 @@ describe('the Jupyter widget', () => {
   });
 
   test(
-    'in JupyterLab, a dragged point arrives in w.points; w.method = "natural" in Python changes the curve; w.error says why a curve cannot be solved',
+    'in JupyterLab, a dragged point arrives in w.points; w.method = "natural" in Python changes the curve; w.error says why a curve cannot be solved; points set from Python are framed',
     async () => {
       await withNotebook(async (page) => {
         await runCell(page, MAKE_WIDGET);
@@ -351,14 +387,24 @@ describe('the Jupyter widget', () => {
         );
         expect(refused.coefficients).toEqual(natural.coefficients);
         await cell(page, MAKE_WIDGET).screenshot({ path: join(ARTIFACTS_DIR, 'jupyter-widget-refused.png') });
+
+        // Points set from Python far from the view: the canvas frames them.
+        await runCell(page, SET_FAR);
+        await expect.poll(() => allInside(canvas, FAR_POINTS, FRAME_MARGIN_PX), { timeout: KERNEL_WAIT_MS }).toBe(true);
+        await cell(page, MAKE_WIDGET).screenshot({ path: join(ARTIFACTS_DIR, 'jupyter-widget-far.png') });
       });
     },
     NOTEBOOK_TEST_TIMEOUT_MS,
   );
 
   test(
-    "the README's line renders in a static page exported with its widget state, and edits there without a kernel",
+    "the README's line renders in a static page exported with its widget state, and edits there without a kernel; the export carries the front end once for two widgets",
     async () => {
+      // The export carries the front end once for its two widgets.
+      const exported = await readFile(await staticPage, 'utf8');
+      const code = await readFile(FRONT_END, 'utf8');
+      expect(exported.split(uniqueMark(code)).length - 1, 'copies of the front end in the export').toBe(1);
+      expect(exported.length).toBeLessThan(1.5 * JSON.stringify(code).length);
       const site = await startStaticServer({ root });
       try {
         const pageUrl = new URL(basename(await staticPage), site.url).href;
@@ -366,9 +412,11 @@ describe('the Jupyter widget', () => {
         await withPage(options, async ({ page, context }) => {
           await serveCdnFromNpm(context);
           await page.goto(pageUrl);
-          const canvas = page.locator(`.jupyter-widgets ${CANVAS}`);
-          await canvas.waitFor({ timeout: KERNEL_WAIT_MS });
-          expect(await Promise.all(README_POINTS.map((_, i) => pointShown(page, i)))).toEqual(README_POINTS);
+          // Both widgets render from the one front end; the first is the README's.
+          await expect.poll(() => page.locator(`.jupyter-widgets ${CANVAS}`).count(), { timeout: KERNEL_WAIT_MS }).toBe(2);
+          const first = page.locator('.jp-Cell').first();
+          const canvas = first.locator(`.jupyter-widgets ${CANVAS}`);
+          expect(await Promise.all(README_POINTS.map((_, i) => pointShown(first, i)))).toEqual(README_POINTS);
 
           const end = await pageXY(canvas, TARGET);
           await page.mouse.move(...(await pageXY(canvas, README_POINTS[DRAGGED] as Vec2)));
@@ -376,7 +424,7 @@ describe('the Jupyter widget', () => {
           await page.mouse.move(...end, { steps: 8 });
           await page.mouse.up();
           const pixel = Math.abs((await pageXY(canvas, [1, 0]))[0] - (await pageXY(canvas, [0, 0]))[0]);
-          const moved = await pointShown(page, DRAGGED);
+          const moved = await pointShown(first, DRAGGED);
           expect(Math.abs(moved[0] - TARGET[0])).toBeLessThan(1.5 / pixel);
           expect(Math.abs(moved[1] - TARGET[1])).toBeLessThan(1.5 / pixel);
           await page.screenshot({ path: join(ARTIFACTS_DIR, 'jupyter-static-page.png') });

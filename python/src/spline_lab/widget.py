@@ -15,6 +15,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import anywidget
+import ipywidgets
 import traitlets
 
 from . import settings
@@ -23,6 +24,8 @@ from .settings import DEFAULT_END_SLOPES, END_CONDITIONS, METHODS, MODES, PARAME
 
 #: The module ``npm run build:widget`` writes: the whole app, the wasm core inlined.
 WIDGET_MODULE = Path(__file__).parent / "static" / "widget.js"
+#: Each widget's own ES module: it imports WIDGET_MODULE's code from the kernel's one FrontEnd.
+LOADER_MODULE = Path(__file__).parent / "loader.js"
 
 PANELS = ("points", "coefficients", "matrix", "stepper", "plots", "forms")
 
@@ -56,6 +59,30 @@ def _widget_module() -> Path:
     return WIDGET_MODULE
 
 
+class FrontEnd(ipywidgets.Widget):
+    """The widget's front end (WIDGET_MODULE's text) as the ``code`` of a model of its own, never
+    displayed: one per kernel (front_end()), named by every SplineLab's ``_front_end``, so that a
+    notebook's saved widget state (a static HTML export) carries the 1.7 MB front end once, not
+    once per widget. Each widget's ``_esm`` is loader.js, which imports this code."""
+
+    code = traitlets.Unicode("", help="The front end's ES module, as text.").tag(sync=True)
+
+
+#: Checked at import, so that `import spline_lab` says what to run when the front end was not built.
+_FRONT_END_FILE = _widget_module()
+
+#: The kernel's FrontEnd, made by the first widget (front_end()).
+_shared_front_end = None
+
+
+def front_end() -> FrontEnd:
+    """The kernel's one FrontEnd, made (again, after Widget.close_all()) when there is none open."""
+    global _shared_front_end
+    if _shared_front_end is None or _shared_front_end.comm is None:
+        _shared_front_end = FrontEnd(code=_FRONT_END_FILE.read_text(encoding="utf-8"))
+    return _shared_front_end
+
+
 class SplineLab(anywidget.AnyWidget):
     """The Spline Lab editor in a notebook cell.
 
@@ -72,7 +99,12 @@ class SplineLab(anywidget.AnyWidget):
     results are then the last solved curve's).
     """
 
-    _esm = _widget_module()
+    _esm = LOADER_MODULE
+    _front_end = traitlets.Instance(FrontEnd).tag(sync=True, **ipywidgets.widget_serialization)
+
+    @traitlets.default("_front_end")
+    def _default_front_end(self):
+        return front_end()
 
     points = traitlets.List(list(DEFAULT_POINTS), help="Control points P_0 .. P_{n-1} as (x, y) pairs.").tag(sync=True)
     method = traitlets.Unicode("natural", help=f"The slope method: one of {', '.join(METHODS)}.").tag(sync=True)
