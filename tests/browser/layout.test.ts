@@ -7,11 +7,12 @@
  *     Node, mapped through the page's view transform, lies inside the canvas with a margin, after
  *     the first frame, a link, an element's attributes, points set from outside (as the widget's
  *     kernel sets them) and Fit; the zoom buttons cover no point;
- *   - a course page's 660 px column (at most 900 px tall, the panels as tabs), `welcome="false"`,
- *     `panels=""`, `--sl-height`, and a reveal.js slide's geometry;
+ *   - a course page's 660 px column (at most 900 px tall, the panels as tabs) and a reveal.js
+ *     slide's geometry, in English and French (the browser's language), `welcome="false"`,
+ *     `panels=""`, `--sl-height`;
  *   - nothing overlaps: the rows of the main column (the canvas's legend, the knot line, the overlay
  *     and compare row), French at 1366×768 with every overlay on, the labels of different overlays;
- *   - presentation mode on 1920×1080: the canvas at least 80 % of the width and height.
+ *   - presentation mode on 1920×1080, in English and French: the canvas at least 80 % of the width and height.
  * Screenshots go to tests/artifacts/; with UPDATE_SCREENSHOTS=1 the laptop and phone ones also
  * replace the README's (docs/screenshots/editor-laptop.png, editor-phone.png).
  */
@@ -180,12 +181,29 @@ function expectRowsApart(layout: Layout, what: string): void {
   if (surface !== undefined && strip !== undefined) expect(overlap(surface, strip), `${what}: the legend is over the canvas`).toBe(false);
 }
 
-/** Opens the app at `path` with a fresh context (a first visit) at `viewport`, then runs `run`. */
-function firstVisit(path: string, viewport: { width: number; height: number }, run: (page: Page) => Promise<void>): Promise<void> {
-  return withPage({ url: path, viewport }, async ({ page }) => {
+/** The browser's language for each of the app's: an element without `lang` speaks the browser's. */
+const LOCALES = { en: 'en-US', fr: 'fr-FR' } as const;
+
+/**
+ * Opens the app at `path` with a fresh context (a first visit) at `viewport`, the browser's
+ * language `language`'s, then runs `run`.
+ */
+function firstVisit(
+  path: string,
+  viewport: { width: number; height: number },
+  run: (page: Page) => Promise<void>,
+  language: (typeof LANGUAGES)[number] = 'en',
+): Promise<void> {
+  return withPage({ url: path, viewport, locale: LOCALES[language] }, async ({ page }) => {
     await page.locator('[data-testid="spline-canvas"]').first().waitFor();
     await run(page);
   });
+}
+
+/** Fails unless the app in `host` speaks `language` (its Settings menu's name). */
+async function expectLanguage(page: Page, host: string, language: (typeof LANGUAGES)[number]): Promise<void> {
+  const settings = page.locator(`${host} [data-testid="controls-settings"]`).first();
+  await expect.poll(() => settings.innerText()).toMatch(language === 'fr' ? /Réglages/ : /Settings/);
 }
 
 /** The page's app rendered at once (its store's state). */
@@ -256,20 +274,27 @@ describe('the canvas takes the screen', () => {
     });
   });
 
-  test('presentation mode on a 1920×1080 projector: the canvas at least 80 % of the width and height', async () => {
-    await firstVisit(`${encodeHash({ ...DEFAULT_STATE, present: true })}`, { width: 1920, height: 1080 }, async (page) => {
-      const state = await pageState(page);
-      await expect
-        .poll(async () => {
-          const { canvas } = await layoutOf(page);
-          return Math.min(canvas.width / 1920, canvas.height / 1080);
-        })
-        .toBeGreaterThanOrEqual(PRESENTATION_SHARE);
-      const layout = await layoutOf(page);
-      expectCurveInside(layout, state, 'presentation mode');
-      console.info(`canvas presenting at 1920×1080: ${JSON.stringify(layout.canvas)}`);
-    });
-  });
+  test.each(LANGUAGES)(
+    'presentation mode on a 1920×1080 projector, %s: the canvas at least 80 % of the width and height',
+    async (language) => {
+      await firstVisit(
+        `?lang=${language}${encodeHash({ ...DEFAULT_STATE, present: true })}`,
+        { width: 1920, height: 1080 },
+        async (page) => {
+          const state = await pageState(page);
+          await expect
+            .poll(async () => {
+              const { canvas } = await layoutOf(page);
+              return Math.min(canvas.width / 1920, canvas.height / 1080);
+            })
+            .toBeGreaterThanOrEqual(PRESENTATION_SHARE);
+          const layout = await layoutOf(page);
+          expectCurveInside(layout, state, 'presentation mode');
+          console.info(`canvas presenting at 1920×1080 ${language}: ${JSON.stringify(layout.canvas)}`);
+        },
+      );
+    },
+  );
 });
 
 describe('the curve is in view', () => {
@@ -351,21 +376,32 @@ describe('the curve is in view', () => {
 });
 
 describe('in a course page', () => {
-  test('in a 660 px column: at most 900 px tall with the default attributes, the panels as tabs, the curve in view', async () => {
-    await firstVisit(COURSE_PAGE, { width: 1280, height: 800 }, async (page) => {
-      await page.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
-      const element = await page.locator('#lab').boundingBox();
-      expect(element?.width).toBe(660);
-      expect(element?.height ?? Infinity, 'the element’s height').toBeLessThanOrEqual(COURSE_COLUMN_MAX_HEIGHT);
-      const layout = await layoutOf(page, '#lab');
-      expect(layout.helpShown).toBe(true);
-      expect(await page.locator('#lab [data-region="side"] .sl-panel__body:visible').count(), 'one tab’s body').toBe(1);
-      expectCurveInside(layout, DEFAULT_STATE, 'the column');
-      expectRowsApart(layout, 'the column');
-      console.info(`element in a 660 px column: ${element?.width}×${element?.height}, canvas ${JSON.stringify(layout.canvas)}`);
-      await page.screenshot({ path: join(ARTIFACTS_DIR, 'layout-course-column.png'), fullPage: true });
-    });
-  });
+  test.each(LANGUAGES)(
+    'in a 660 px column, %s: at most 900 px tall with the default attributes, the panels as tabs, the curve in view',
+    async (language) => {
+      await firstVisit(
+        COURSE_PAGE,
+        { width: 1280, height: 800 },
+        async (page) => {
+          await page.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
+          await expectLanguage(page, '#lab', language);
+          await page.screenshot({ path: join(ARTIFACTS_DIR, `layout-course-column-${language}.png`), fullPage: true });
+          const element = await page.locator('#lab').boundingBox();
+          expect(element?.width).toBe(660);
+          expect(element?.height ?? Infinity, 'the element’s height').toBeLessThanOrEqual(COURSE_COLUMN_MAX_HEIGHT);
+          const layout = await layoutOf(page, '#lab');
+          expect(layout.helpShown).toBe(true);
+          expect(await page.locator('#lab [data-region="side"] .sl-panel__body:visible').count(), 'one tab’s body').toBe(1);
+          expectCurveInside(layout, DEFAULT_STATE, 'the column');
+          expectRowsApart(layout, 'the column');
+          console.info(
+            `element in a 660 px column, ${language}: ${element?.width}×${element?.height}, canvas ${JSON.stringify(layout.canvas)}`,
+          );
+        },
+        language,
+      );
+    },
+  );
 
   test('welcome="false" hides the help line', async () => {
     await firstVisit(COURSE_PAGE, { width: 1280, height: 800 }, async (page) => {
@@ -421,24 +457,37 @@ describe('in a course page', () => {
     });
   });
 
-  test('on a reveal.js slide (docs/examples/slides.html’s element) the canvas takes most of the slide', async () => {
-    const tag = (html: string): string => html.match(/<spline-lab [^>]*>/)?.[0] ?? '';
-    const example = readFileSync(join(REPO_ROOT, 'docs', 'examples', 'slides.html'), 'utf8');
-    const mirror = readFileSync(join(REPO_ROOT, 'web', SLIDE_PAGE), 'utf8');
-    expect(tag(mirror), 'the test page has the example’s element').toBe(tag(example));
-    await firstVisit(SLIDE_PAGE, { width: 1200, height: 760 }, async (page) => {
-      await page.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
-      const slide = await page.locator('.slide').boundingBox();
-      const layout = await layoutOf(page, 'spline-lab');
-      if (slide === null) throw new Error('no slide');
-      const share = (layout.canvas.width * layout.canvas.height) / (slide.width * slide.height);
-      expect(layout.canvas.width / slide.width, 'the canvas’s share of the slide’s width').toBeGreaterThanOrEqual(0.9);
-      expect(share, 'the canvas’s share of the slide').toBeGreaterThanOrEqual(0.5);
-      expectRowsApart(layout, 'the slide');
-      console.info(`canvas on a 1200×760 slide: ${JSON.stringify(layout.canvas)}, ${(share * 100).toFixed(0)} % of the slide`);
-      await page.screenshot({ path: join(ARTIFACTS_DIR, 'layout-slide.png') });
-    });
-  });
+  test.each(LANGUAGES)(
+    'on a reveal.js slide (docs/examples/slides.html’s element), %s: the canvas takes most of the slide',
+    async (language) => {
+      const tag = (html: string): string => html.match(/<spline-lab [^>]*>/)?.[0] ?? '';
+      const example = readFileSync(join(REPO_ROOT, 'docs', 'examples', 'slides.html'), 'utf8');
+      const mirror = readFileSync(join(REPO_ROOT, 'web', SLIDE_PAGE), 'utf8');
+      expect(tag(mirror), 'the test page has the example’s element').toBe(tag(example));
+      await firstVisit(
+        SLIDE_PAGE,
+        { width: 1200, height: 760 },
+        async (page) => {
+          await page.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
+          await expectLanguage(page, 'spline-lab', language);
+          const slide = await page.locator('.slide').boundingBox();
+          const layout = await layoutOf(page, 'spline-lab');
+          if (slide === null) throw new Error('no slide');
+          const share = (layout.canvas.width * layout.canvas.height) / (slide.width * slide.height);
+          expect(layout.canvas.width / slide.width, 'the canvas’s share of the slide’s width').toBeGreaterThanOrEqual(0.9);
+          expect(share, 'the canvas’s share of the slide').toBeGreaterThanOrEqual(0.5);
+          expectRowsApart(layout, 'the slide');
+          const slideState = (await page.evaluate(() => document.querySelector('spline-lab')?.lab?.store.state)) as EditorState;
+          expectCurveInside(layout, slideState, 'the slide');
+          console.info(
+            `canvas on a 1200×760 slide, ${language}: ${JSON.stringify(layout.canvas)}, ${(share * 100).toFixed(0)} % of the slide`,
+          );
+          await page.screenshot({ path: join(ARTIFACTS_DIR, `layout-slide-${language}.png`) });
+        },
+        language,
+      );
+    },
+  );
 });
 
 describe('nothing overlaps', () => {

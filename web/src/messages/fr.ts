@@ -461,7 +461,7 @@ export const fr = {
   // views/welcome: the title and the first visit's help
   'welcome.subtitle': 'splines cubiques de Hermite, pas à pas',
   'welcome.help':
-    'Double-cliquez (ou touchez deux fois) pour ajouter un point, faites glisser un point pour le déplacer ; au clavier : Tab jusqu’au tracé, puis ] et [ choisissent un point et les flèches le déplacent.',
+    'Double-cliquez (ou touchez deux fois) pour ajouter un point, glissez un point pour le déplacer ; au clavier : Tab vers le tracé, puis ] et [ choisissent un point, les flèches le déplacent.',
   'welcome.dismiss': 'Compris',
   'welcome.dismissLabel': 'Compris : masquer cette aide',
 

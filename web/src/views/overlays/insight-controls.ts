@@ -156,7 +156,7 @@ class InsightControls implements View {
     // The menu's prompt ("Choose a classic case…") says what it is: its name is for screen readers only.
     const presetControl = element(
       'label',
-      'sl-insight__control',
+      'sl-insight__control sl-insight__presets',
       element('span', 'sl-visually-hidden', t('insight.presets')),
       this.#presets,
     );
