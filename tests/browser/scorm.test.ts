@@ -23,7 +23,7 @@ import { perStudentSeed, type ScormVersion } from '../../web/src/app/scorm';
 import { type ExerciseSpec, loadSplineCore } from '../../web/src/core';
 import { english } from '../../web/src/messages';
 import { decodeHash } from '../../web/src/state/url';
-import { ARTIFACTS_DIR, REPO_ROOT, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, curvePixelCount, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const run = promisify(execFile);
 /** Four package builds on 2 shared cores. */
@@ -35,6 +35,11 @@ const ATTEMPTS = 3;
 const VIEWPORT = { width: 1280, height: 900 };
 const PROMPT = '[data-testid="exercise-prompt"]';
 const CHECK = '[data-testid="exercise-check"]';
+const CANVAS = '[data-testid="spline-canvas"]';
+/** Half the host page's 860-pixel frame: the canvas, not a strip. */
+const MIN_CANVAS_HEIGHT = 430;
+/** The number of "curve blue" pixels a drawn curve covers at least. */
+const MIN_CURVE_PIXELS = 300;
 
 /** Each version's runtime script, API name, and the data model's names the tests read. */
 const RUNTIMES = {
@@ -124,11 +129,16 @@ afterAll(async () => {
   if (siteDir !== undefined) await rm(siteDir, { recursive: true, force: true });
 });
 
-/** The package's frame, once the lab shows `ready` (the exercise's prompt, or the canvas). */
+/**
+ * The package's frame, once the lab shows `ready` (the exercise's prompt, or the canvas), and its
+ * canvas takes most of the frame's height (the launch page gives the lab its container).
+ */
 async function mountedSco(page: Page, ready = PROMPT): Promise<Frame> {
   const frame = page.frame({ url: /\/launch\.html$/ });
   if (frame === null) throw new Error('the host page has no package frame');
   await frame.locator(ready).waitFor();
+  const canvas = await frame.locator(CANVAS).boundingBox();
+  expect(canvas?.height ?? 0, "the canvas's height in the package's frame").toBeGreaterThan(MIN_CANVAS_HEIGHT);
   return frame;
 }
 
@@ -278,7 +288,7 @@ describe('per student, and the other pages', () => {
 
   test('launched in a new window (as some LMSs do), the bridge finds the API through the opener', async () => {
     await withPage({ url: `${site.url}state-1.2.html`, viewport: VIEWPORT }, async ({ page, context }) => {
-      await mountedSco(page, '[data-testid="spline-canvas"]');
+      await mountedSco(page, CANVAS);
       const initialized = (): Promise<boolean> =>
         page.evaluate(() => (window as unknown as { API: { isInitialized(): boolean } }).API.isInitialized());
       await page.evaluate(() => (window as unknown as { API: { reset(): void } }).API.reset());
@@ -291,7 +301,8 @@ describe('per student, and the other pages', () => {
 
   test("a state: completed on launch, the link's points shown, the session finished when the student leaves", async () => {
     await withPage({ url: `${site.url}state-1.2.html`, viewport: VIEWPORT }, async ({ page }) => {
-      const frame = await mountedSco(page, '[data-testid="spline-canvas"]');
+      const frame = await mountedSco(page, CANVAS);
+      await expect.poll(() => curvePixelCount(frame.locator(CANVAS))).toBeGreaterThan(MIN_CURVE_PIXELS);
       expect(await recorded(page, '1.2')).toMatchObject({ status: 'completed', terminated: false });
       const shown = await frame.evaluate(() =>
         [...document.querySelectorAll('[data-slot="points"] tr[data-row]')].map((row) =>

@@ -130,7 +130,13 @@ export function launchPage(content: ScormContent): string {
   <link rel="icon" type="image/svg+xml" href="${ICON_FILE}">
   <script type="application/json" id="${LAUNCH_DATA_ID}">${data}</script>
   <script type="module" src="${BRIDGE_MODULE}"></script>
-  <style>body { margin: 1rem; font-family: system-ui, sans-serif; } h1 { font-size: 1.4rem; }</style>
+  <style>
+    body { margin: 1rem; font-family: system-ui, sans-serif; }
+    h1 { font-size: 1.4rem; margin-block: 0 0.5rem; }
+    /* The lab's container (its width picks its layout, layout.css); on a wide screen it fills the frame under the title. */
+    main { container: spline-lab / inline-size; display: flex; flex-direction: column; min-block-size: calc(100dvh - 2rem); }
+    main > .spline-lab { flex: 1 1 0; }
+  </style>
 </head>
 <body>
   <main>
