@@ -272,9 +272,12 @@ describe('nothing gives the answer away while the exercise is open', () => {
           await page.evaluate(() => {
             const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: import('../../web/src/app/mount').SplineLab })
               .splineLab;
-            lab.store.update((state) => ({ ...state, panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'] }), {
-              history: false,
-            });
+            lab.store.update(
+              (state) => ({ ...state, view: { ...state.view, panels: ['points', 'coefficients', 'matrix', 'stepper', 'plots'] } }),
+              {
+                history: false,
+              },
+            );
             lab.flush();
           });
           const html = await page.content();
@@ -398,10 +401,10 @@ describe('the instructor', () => {
       await page.evaluate(() => {
         const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab: import('../../web/src/app/mount').SplineLab })
           .splineLab;
-        lab.store.update((state) => ({ ...state, points: [...state.points, [9, 9]] }));
+        lab.store.update((state) => ({ ...state, curve: { ...state.curve, points: [...state.curve.points, [9, 9]] } }));
       });
       const after = await appState(page);
-      expect(after.points).toEqual(before.points);
+      expect(after.curve.points).toEqual(before.curve.points);
       expect(await page.locator('[data-testid="knot-line"]').isVisible()).toBe(false);
     });
   });
@@ -442,7 +445,7 @@ describe('results reach the course page', () => {
       const state = await page.evaluate(
         () => (document.getElementById('exercise') as HTMLElement & { lab: { store: { state: unknown } } }).lab.store.state,
       );
-      expect((state as { points: unknown }).points).toEqual(core.exercise({ kind: 'thomas-step', seed: 6 }).curve.points);
+      expect((state as { curve: { points: unknown } }).curve.points).toEqual(core.exercise({ kind: 'thomas-step', seed: 6 }).curve.points);
     });
   });
 

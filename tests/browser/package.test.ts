@@ -167,9 +167,9 @@ describe('the npm package in a browser', () => {
       if (!linked.ok) throw new Error(linked.message);
       await withPage({ url: `${site.url}${cdnPath}/index.html${LINK_HASH}`, viewport: VIEWPORT }, async ({ page }) => {
         const controls = page.locator('#spline-lab [data-slot="controls"]');
-        await expect.poll(() => controls.getByLabel('Method').inputValue()).toBe(linked.state.family);
-        expect(Number(await controls.getByLabel('Tension c').inputValue())).toBe(linked.state.tension);
-        expect(await shownPoints(page)).toEqual(linked.state.points);
+        await expect.poll(() => controls.getByLabel('Method').inputValue()).toBe(linked.state.curve.family);
+        expect(Number(await controls.getByLabel('Tension c').inputValue())).toBe(linked.state.curve.tension);
+        expect(await shownPoints(page)).toEqual(linked.state.curve.points);
       });
     } finally {
       await site.close();

@@ -314,7 +314,7 @@ describe('per student, and the other pages', () => {
       );
       const linked = decodeHash(STATE_HASH);
       if (!linked.ok) throw new Error(linked.message);
-      expect(shown).toEqual(linked.state.points);
+      expect(shown).toEqual(linked.state.curve.points);
       await frame.goto('about:blank');
       expect(await recorded(page, '1.2')).toMatchObject({ status: 'completed', terminated: true });
       expect((await recorded(page, '1.2')).log.at(-1)).toBe('LMSFinish');

@@ -1,8 +1,10 @@
 /**
  * The editor's store: the current state, its undo and redo stacks, and the listeners.
- * Each instance of the app owns one store; nothing here is global.
+ * Each instance of the app owns one store; nothing here is global. Every change (an update, an
+ * undo, a redo) passes the one guard, so an undo can give back no more than an edit could: an open
+ * exercise keeps its curve, and no undo gives an attempt back (the app's guard, app/mount.ts).
  */
-import type { EditorState } from './state';
+import { type EditorState, sameOr } from './state';
 
 export type Listener = (state: EditorState) => void;
 
@@ -58,7 +60,7 @@ export class Store {
     return this.#stepCount;
   }
 
-  /** Replaces the state with `edit(state)` and notifies the listeners. */
+  /** Replaces the state with `edit(state)` (as the guard allows it) and notifies the listeners. */
   update(edit: (state: EditorState) => EditorState, options: UpdateOptions = {}): void {
     const next = this.#guarded(edit(this.#state));
     if (next === this.#state) return;
@@ -80,31 +82,38 @@ export class Store {
     this.#coalesceKey = null;
   }
 
+  /** Goes back one undo step, as far as the guard allows it (nothing when it allows nothing). */
   undo(): void {
-    const previous = this.#undo.pop();
-    if (previous === undefined) return;
-    this.#redo.push(this.#state);
-    this.#coalesceKey = null;
-    this.#set(this.#guarded(previous));
+    this.#travel(this.#undo, this.#redo);
   }
 
+  /** Goes forward one undone step, as far as the guard allows it. */
   redo(): void {
-    const next = this.#redo.pop();
-    if (next === undefined) return;
-    this.#undo.push(this.#state);
+    this.#travel(this.#redo, this.#undo);
+  }
+
+  /** Moves from the top of `from` to the state it restores, keeping the current one on `to`. */
+  #travel(from: EditorState[], to: EditorState[]): void {
+    const step = from.at(-1);
+    if (step === undefined) return;
+    const next = this.#guarded(step);
+    if (next === this.#state) return;
+    from.pop();
+    to.push(this.#state);
     this.#coalesceKey = null;
-    this.#set(this.#guarded(next));
+    this.#set(next);
+  }
+
+  /** `asked` as the guard allows it after the current state; the current state itself when it allows no change. */
+  #guarded(asked: EditorState): EditorState {
+    const next = this.#guard === null ? asked : this.#guard(this.#state, asked);
+    return sameOr(this.#state, next);
   }
 
   /** Calls `listener` after every change; returns the function that unsubscribes it. */
   subscribe(listener: Listener): () => void {
     this.#listeners.add(listener);
     return () => this.#listeners.delete(listener);
-  }
-
-  /** The state the guard lets `asked` become from the current one. */
-  #guarded(asked: EditorState): EditorState {
-    return this.#guard === null ? asked : this.#guard(this.#state, asked);
   }
 
   #set(state: EditorState): void {
