@@ -155,7 +155,9 @@ function buildWasmModules() {
     runTool('wasm-bindgen', ['--target', 'web', '--out-dir', WASM_OUT_DIR, '--out-name', name, artifact]);
     const module = join(WASM_OUT_DIR, `${name}_bg.wasm`);
     // wasm-opt reads the module's target_features section for the features it may use.
-    runTool(WASM_OPT, [WASM_OPT_LEVEL, '--strip-producers', '--strip-target-features', module, '-o', module], { installHint: 'run `npm ci`: wasm-opt comes with the binaryen package' });
+    runTool(WASM_OPT, [WASM_OPT_LEVEL, '--strip-producers', '--strip-target-features', module, '-o', module], {
+      installHint: 'run `npm ci`: wasm-opt comes with the binaryen package',
+    });
   }
   reportDone('wasm modules built (web/src/core/wasm)');
 }
