@@ -9,7 +9,7 @@
  * frame's Solutions are read in place in wasm memory (one core Solver per curve), valid until the
  * next frame's solve. Two instances on a page share nothing.
  */
-import { type HeldSolution, NO_CURVE, needsSecondModule, type Solver, type SplineCore, SplineError } from '../core';
+import { type HeldSolution, NO_CURVE, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
 import { type ExerciseResult, exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
 import { keepProgress, openProgressStorage, type ProgressKeeper, resumeProgress } from '../state/progress';
@@ -26,7 +26,19 @@ import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
 import { showNotice } from '../ui/notice';
 import { RESULT_EVENT_TYPE } from '../ui/share-links';
-import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
+import {
+  type ActionSlot,
+  type Addresses,
+  type ComparedCurve,
+  type Frame,
+  type MyCurves,
+  type Picture,
+  renderUnlessWaiting,
+  type Target,
+  type View,
+  type ViewContext,
+  type ViewFactory,
+} from '../view/frame';
 import { presentation } from './presentation';
 
 export interface MountOptions {
@@ -265,11 +277,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
    * the frame after the module arrives.
    */
   function renderView(view: View, rendered: Frame): void {
-    try {
-      view.render(rendered);
-    } catch (cause) {
-      if (!needsSecondModule(cause)) throw cause;
-    }
+    renderUnlessWaiting(() => view.render(rendered));
   }
 
   const unsubscribe = store.subscribe(schedule);

@@ -5,6 +5,7 @@
  * through the store.
  */
 import type { HeldSolution, SplineCore, SplineError } from '../core';
+import { needsSecondModule } from '../core/error';
 import type { Translator } from '../messages';
 import type { CurveLibrary } from '../state/curve-library';
 import type { ExerciseResult } from '../state/exercise';
@@ -152,3 +153,17 @@ export interface View {
 
 /** Mounts a view into `root`; the view owns `root`'s content and nothing else. */
 export type ViewFactory = (root: HTMLElement, context: ViewContext) => View;
+
+/**
+ * Runs a view's `render`, in the frame loop or out of it (a panel come into view, its math
+ * loaded, a control of its own). A render that reads the core's second module before it has
+ * arrived (SplineCore.loadSecondModule), or when it could not be fetched, stops there and leaves
+ * what it showed: the frame loop renders every view again once the module has arrived.
+ */
+export function renderUnlessWaiting(render: () => void): void {
+  try {
+    render();
+  } catch (cause) {
+    if (!needsSecondModule(cause)) throw cause;
+  }
+}

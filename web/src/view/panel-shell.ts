@@ -14,6 +14,7 @@ import { selectPanelTab, togglePanel } from '../state/selection';
 import type { PanelName } from '../state/state';
 import { element, setText, uniqueId } from '../ui/cells';
 import type { Frame, ViewContext } from './frame';
+import { renderUnlessWaiting } from './frame';
 
 export interface PanelShellOptions {
   readonly name: PanelName;
@@ -81,7 +82,8 @@ export class PanelShell {
         const near = entries[entries.length - 1]?.isIntersecting ?? this.#near;
         const cameNear = near && !this.#near;
         this.#near = near;
-        if (cameNear && this.#latest !== null) options.render(this.#latest);
+        const latest = this.#latest;
+        if (cameNear && latest !== null) renderUnlessWaiting(() => options.render(latest));
       },
       { rootMargin: NEAR_VIEWPORT_MARGIN, scrollMargin: NEAR_VIEWPORT_MARGIN },
     );

@@ -19,7 +19,7 @@ import { selectInterval } from '../../state/selection';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
 import { MathLoader } from '../../ui/math-renderer';
 import { UbarSlider } from '../../ui/ubar-slider';
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { type Frame, renderUnlessWaiting, type View, type ViewContext, type ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import {
   bezierToPowerTex,
@@ -247,7 +247,8 @@ class FormsPanel implements View {
     this.#math.load(
       this.#shell.section,
       () => {
-        if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
+        const latest = this.#frame;
+        if (!this.#destroyed && latest !== null) renderUnlessWaiting(() => this.render(latest));
       },
       (reason) => {
         this.#mathNote.hidden = false;

@@ -13,7 +13,7 @@ import { element, setText } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { type PlotDot, type PlotMark, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { subscriptDigits } from '../../ui/tex';
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { type Frame, renderUnlessWaiting, type View, type ViewContext, type ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import {
   type ContinuityData,
@@ -86,7 +86,8 @@ class PlotsPanel implements View {
     chooser.dataset.testid = 'plots-coordinate';
     chooser.addEventListener('change', () => {
       this.#coordinate = chooser.value === COORDINATE_NAMES[1] ? 1 : 0;
-      if (this.#frame !== null) this.render(this.#frame);
+      const latest = this.#frame;
+      if (latest !== null) renderUnlessWaiting(() => this.render(latest));
     });
     const chooserLabel = element('label', 'sl-plots__chooser', `${t('plots.derivativesOf')} `, chooser);
     this.#shell.body.append(element('p', 'sl-plots__intro', t('plots.intro')), chooserLabel, ...figures, this.#verdict);

@@ -33,7 +33,7 @@ import { MathLoader } from '../../ui/math-renderer';
 import { type PlotColor, type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import { blockTex, texNumber } from '../../ui/tex';
 import { UbarSlider } from '../../ui/ubar-slider';
-import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { type Frame, renderUnlessWaiting, type View, type ViewContext, type ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
 import { type IdleTask, type IdleWork, runWhenIdle } from './idle-work';
 import { HERMITE_BASIS } from './stage-draw';
@@ -237,7 +237,8 @@ class StepperPanel implements View {
         this.#articleMath.clear();
         this.#valueMath.clear();
         this.#legendMath.clear();
-        if (!this.#destroyed && this.#frame !== null) this.render(this.#frame);
+        const latest = this.#frame;
+        if (!this.#destroyed && latest !== null) renderUnlessWaiting(() => this.render(latest));
       },
       (reason) => {
         this.#shownKey = '';
