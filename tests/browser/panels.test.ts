@@ -252,6 +252,8 @@ describe('the panels show what solve() returns', () => {
 
 test('a core call that grows the wasm memory while the rows are drawn leaves no cell empty: no view of it is kept across the call', async () => {
   await withPanels({ points: POINTS }, async ({ page }) => {
+    // The lengths are the second module's: wait until it has arrived and filled them in.
+    await expect.poll(() => page.locator(`${coefficients} [data-testid="interval-length"]`).first().innerText()).not.toBe('');
     // From here on every interval-length call (the second module's, on a copy of the held curve)
     // first grows the first module's memory by one page, which detaches every typed-array view of
     // the held result made before the call.
