@@ -111,7 +111,11 @@ describe('the npm package, installed from its tarball', () => {
     for (const file of [...entries, 'types/app/element.d.ts', 'types/core/index.d.ts']) {
       expect(files, file).toContain(file);
     }
-    expect(files.filter((file) => file.endsWith('.wasm'))).toHaveLength(1);
+    // The first screen's wasm module and the second (the exercises and the readers below the first screen).
+    const modules = files.filter((file) => file.endsWith('.wasm'));
+    expect(modules).toHaveLength(2);
+    expect(modules.some((file) => file.includes('spline_wasm_bg'))).toBe(true);
+    expect(modules.some((file) => file.includes('spline_later_wasm_bg'))).toBe(true);
     for (const internal of INTERNAL_DECLARATIONS) expect(files, internal).not.toContain(internal);
     const fonts = files.filter((file) => /\.(woff2?|ttf|otf|eot)$/.test(file));
     expect(fonts.length).toBeGreaterThan(0);
