@@ -22,7 +22,9 @@ import { runnerImport } from 'vite';
 
 const REPO_ROOT = fileURLToPath(new URL('..', import.meta.url));
 const JS_BENCH = fileURLToPath(new URL('../web/src/cli/bench.ts', import.meta.url));
-const WASM_OUTPUTS = ['spline_wasm.js', 'spline_wasm_bg.wasm'].map((name) => new URL(`../web/src/core/wasm/${name}`, import.meta.url));
+const WASM_OUTPUTS = ['spline_wasm.js', 'spline_wasm_bg.wasm', 'spline_later_wasm.js', 'spline_later_wasm_bg.wasm'].map(
+  (name) => new URL(`../web/src/core/wasm/${name}`, import.meta.url),
+);
 const SIZES = [1_000, 10_000, 100_000, 1_000_000];
 
 /** Targets: wasm curve >= 2.5x faster than d3, wasm <= 1.15x native, native <= 2.5x the floor, <= 120 B/pt. */

@@ -8,8 +8,10 @@ import { fileURLToPath } from 'node:url';
 import { runnerImport } from 'vite';
 
 const REPO_ROOT = fileURLToPath(new URL('../..', import.meta.url));
-/** What wasm-bindgen writes for web/src/core to load. */
-const WASM_OUTPUTS = ['spline_wasm.js', 'spline_wasm_bg.wasm'].map((name) => new URL(`../../web/src/core/wasm/${name}`, import.meta.url));
+/** What wasm-bindgen writes for web/src/core to load: both modules (the CLI reads the second too). */
+const WASM_OUTPUTS = ['spline_wasm.js', 'spline_wasm_bg.wasm', 'spline_later_wasm.js', 'spline_later_wasm_bg.wasm'].map(
+  (name) => new URL(`../../web/src/core/wasm/${name}`, import.meta.url),
+);
 
 /** Imports the TypeScript entry `entry` (a path from the repository's root, e.g. "web/src/cli/main.ts"). */
 export async function runCli(entry) {
