@@ -147,7 +147,7 @@ describe('the core errors', () => {
     expect(french.say(result.reason)).toBe('La tension c vaut 5\u202f; ce doit être un nombre de 0 à 1.');
     const unknown = decodeHash('#colour=red');
     expect(unknown.ok ? '' : french.say(unknown.reason)).toMatch(
-      /^Spline Lab n’a pas de réglage "colour" \(réglages connus\u00a0: points, /,
+      /^Spline Lab n’a pas de réglage «\u00a0colour\u00a0» \(réglages connus\u00a0: points, /,
     );
   });
 

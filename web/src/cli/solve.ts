@@ -195,7 +195,7 @@ function toSplineInput(entry: unknown): SplineInput {
 
 /** The error for a field no case has, with the nearest known name when one is near. */
 function unknownField(field: string): SplineError {
-  const name = JSON.stringify(echo(field));
+  const name = message('format.quoted', { text: JSON.stringify(echo(field)).slice(1, -1) });
   const nearest = nearestName(field, CASE_FIELDS);
   return new SplineError(
     'invalid-input',

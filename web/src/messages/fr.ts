@@ -50,14 +50,14 @@ export const fr = {
   'accuracy.digits.other': 'environ {digits} chiffres significatifs',
 
   // cli/solve.ts : ce qu'un cas de npm run solve refuse en plus de l'entrée du cœur
-  'cli.caseNotObject': 'Un cas doit être un objet JSON avec "points" et "method".',
-  'cli.caseNeedsPoints': 'Un cas demande "points", une liste de paires [x, y].',
-  'cli.nameNotText': '"name" doit être un texte.',
+  'cli.caseNotObject': 'Un cas doit être un objet JSON avec « points » et « method ».',
+  'cli.caseNeedsPoints': 'Un cas demande « points », une liste de paires [x, y].',
+  'cli.nameNotText': '« name » doit être un texte.',
   'cli.additionNotBoolean': '{name} doit valoir true ou false.',
   'cli.unknownField': 'Un cas n’a pas de champ {name} (ses champs : {known}).',
-  'cli.unknownFieldNear': 'Un cas n’a pas de champ {name} : vouliez-vous dire "{nearest}" ?',
+  'cli.unknownFieldNear': 'Un cas n’a pas de champ {name} : vouliez-vous dire « {nearest} » ?',
   'cli.perKnotListNotKochanekBartels':
-    '{name} n’est une liste, une valeur par point, que pour "kochanek-bartels" : donnez un seul nombre pour cette méthode.',
+    '{name} n’est une liste, une valeur par point, que pour « kochanek-bartels » : donnez un seul nombre pour cette méthode.',
   'cli.perKnotCount': '{name} a {got} valeurs pour {count} points : donnez-en une par point, ou un seul nombre pour tous les nœuds.',
 
   // The errors of the core and the exercises (crates/spline-core/src/error.rs, crates/spline-exercises/src/error.rs): the English is their template
@@ -147,7 +147,7 @@ export const fr = {
   'url.checkMismatch':
     'Le lien est incomplet ou a été modifié après sa création (sa somme de contrôle ne correspond pas). Copiez de nouveau le lien en entier, ou retirez « check=… » pour utiliser un lien modifié à la main.',
   'url.unknownSetting': 'Spline Lab n’a pas de réglage {name} (réglages connus : {known}).',
-  'url.unknownSettingNear': 'Spline Lab n’a pas de réglage {name} : vouliez-vous dire "{nearest}" ?',
+  'url.unknownSettingNear': 'Spline Lab n’a pas de réglage {name} : vouliez-vous dire « {nearest} » ?',
   'url.settingTwice': 'Le réglage {name} est donné deux fois.',
   'url.settingTooLong': 'Le réglage {name} est trop long ({length} caractères ; au plus {max}).',
   'url.shape.open': '{count} points',

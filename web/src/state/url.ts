@@ -634,9 +634,12 @@ function readSelection(given: ReadonlyMap<SettingName, string>, name: SettingNam
   return index;
 }
 
-/** `text` in quotes, cut short (core/limits.ts's echo); shown with textContent, never as markup. */
-function quote(text: string): string {
-  return JSON.stringify(echo(text));
+/**
+ * `text` cut short (core/limits.ts's echo), its control characters escaped as in JSON, in the
+ * language's quotation marks (`format.quoted`); shown with textContent, never as markup.
+ */
+function quote(text: string): Message {
+  return message('format.quoted', { text: JSON.stringify(echo(text)).slice(1, -1) });
 }
 
 function fail(key: MessageKey, params?: MessageParams): DecodeResult {
