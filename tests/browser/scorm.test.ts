@@ -185,6 +185,8 @@ describe.each(['1.2', '2004'] as const)('SCORM %s in scorm-again, an LMS that ke
   test('a result dispatched by the page records nothing; the attempt of the lab does', async () => {
     await withPage({ url: hostUrl(), viewport: VIEWPORT }, async ({ page }) => {
       const frame = await mountedSco(page);
+      // The student sees the curve: the canvas has its height in the launch page's layout.
+      expect(await frame.locator('[data-testid="spline-canvas"]').isVisible()).toBe(true);
       expect(await recorded(page, version)).toMatchObject({
         status: STATUS[version].open,
         exit: 'suspend',

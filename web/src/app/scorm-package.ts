@@ -116,7 +116,11 @@ export function readLaunchData(text: string | null | undefined): LaunchData | nu
   return { version: scorm, perStudent, exercise, settings };
 }
 
-/** The launch page: the title, the lab's root, its data, and the bridge that mounts the lab into it. */
+/**
+ * The launch page: the title, the lab's root, its data, and the bridge that mounts the lab into it.
+ * Its main element is the container "spline-lab" whose width picks the app's layout (layout.css),
+ * as the body is on index.html: without one the canvas would have no height.
+ */
 export function launchPage(content: ScormContent): string {
   const title = escapeMarkup(content.title);
   // JSON in a script element: "<" escaped, so that no "</script>" in a title or a value ends it.
@@ -130,7 +134,7 @@ export function launchPage(content: ScormContent): string {
   <link rel="icon" type="image/svg+xml" href="${ICON_FILE}">
   <script type="application/json" id="${LAUNCH_DATA_ID}">${data}</script>
   <script type="module" src="${BRIDGE_MODULE}"></script>
-  <style>body { margin: 1rem; font-family: system-ui, sans-serif; } h1 { font-size: 1.4rem; }</style>
+  <style>body { margin: 1rem; font-family: system-ui, sans-serif; } h1 { font-size: 1.4rem; } main { container: spline-lab / inline-size; }</style>
 </head>
 <body>
   <main>
