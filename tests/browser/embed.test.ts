@@ -19,6 +19,7 @@ import { pathToFileURL } from 'node:url';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
+import { loadSplineCore } from '../../web/src/core';
 import { DEFAULT_STATE, type EditorState, MAX_POINTS } from '../../web/src/state/state';
 import { decodeHash, decodeSettings, encodeHash, MAX_HASH_LENGTH } from '../../web/src/state/url';
 import { iframeSnippet } from '../../web/src/ui/share-links';
@@ -428,6 +429,39 @@ describe('embed.html in an iframe', () => {
       const contentHeight = await frame.locator('html').evaluate((html) => Math.ceil(html.getBoundingClientRect().height));
       await expect.poll(() => page.locator('iframe').evaluate((iframe) => iframe.clientHeight)).toBe(contentHeight);
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'iframe-snippet.png'), fullPage: true });
+    });
+  });
+
+  test('results come from its own lab only: a result event dispatched in the frame posts nothing, an attempt posts one', async () => {
+    const spec = { kind: 'coefficient', seed: 7 } as const;
+    const core = await loadSplineCore();
+    const [right = 0] = core.exerciseAnswer(spec);
+    const diagnosis = core.gradeExercise(spec, String(right + 1)).slip?.code ?? null;
+    await withHost(appUrl(`embed.html#exercise=${spec.kind},${spec.seed},3`), async ({ page }) => {
+      const frame = page.frameLocator('#frame');
+      await frame.locator('[data-testid="exercise-prompt"]').waitFor();
+      const embed = page.frame({ url: /embed\.html/ });
+      if (embed === null) throw new Error('the host page has no embed frame');
+      // Anyone in the frame's document may dispatch the element's event: the embed does not hear it.
+      await embed.evaluate(() => {
+        const detail = { exercise: 'coefficient', seed: 7, correct: true, attempts: 1, answer: [0], diagnosis: null };
+        document.dispatchEvent(new CustomEvent('spline-lab:result', { detail }));
+        document.getElementById('spline-lab')?.dispatchEvent(new CustomEvent('spline-lab:result', { detail, bubbles: true }));
+      });
+      await frame.locator('[data-testid="exercise-answer"]').fill(String(right + 1));
+      await frame.locator('[data-testid="exercise-check"]').click();
+      const results = (): Promise<unknown[]> =>
+        page.evaluate(() =>
+          (window as unknown as { messages: { data: { type?: string } }[] }).messages
+            .filter((message) => message.data?.type === 'spline-lab:result')
+            .map((message) => message.data),
+        );
+      await expect.poll(async () => (await results()).length).toBeGreaterThan(0);
+      await afterFrames(embed);
+      await afterFrames(page);
+      expect(await results()).toEqual([
+        { type: 'spline-lab:result', exercise: 'coefficient', seed: 7, correct: false, attempts: 1, answer: [right + 1], diagnosis },
+      ]);
     });
   });
 

@@ -1,7 +1,8 @@
 /**
  * The student's own curves (web/src/app/my-curves.ts), in Chromium:
- *   - a state link, an exercise link and a hash set from a window of another origin show their
- *     curve and keep nothing; a plain visit opens the curve the student last worked on;
+ *   - a state link, an exercise link, a hash set from a window of another origin and a course
+ *     page's element (edited there) show their curve and keep nothing; a plain visit opens the
+ *     curve the student last worked on;
  *   - a link's curve, once edited, is kept as a new curve; "My curves" opens, renames and deletes;
  *     Back from a link returns to the kept curve, whose next edit is saved to it;
  *   - two tabs: tab A moves P0, tab B (opened before) moves P1, and both edits are kept and shown;
@@ -76,7 +77,7 @@ async function waitForY(page: Page, index: number, y: number): Promise<void> {
 }
 
 describe("the student's own curves", () => {
-  test('a state link, an exercise link and a hash set from another window are shown and not kept; a plain visit opens the student’s curve', {
+  test('a state link, an exercise link, a hash set from another window and an element are shown and not kept; a plain visit opens the student’s curve', {
     timeout: MANY_PAGES_TIMEOUT_MS,
   }, async () => {
     await withPage({ viewport: DESKTOP }, async ({ page, context }) => {
@@ -119,6 +120,17 @@ describe("the student's own curves", () => {
           [4, 1],
         ]);
       await popup.goto('about:blank');
+      expect(await storedText(context)).toBe(kept);
+
+      // A course page's element, made from its attributes and edited there: it keeps its own curve, never the student's.
+      await page.goto(appUrl('test-pages/element-api.html'));
+      const inElement = page.locator('#lab').getByLabel('y of P0', { exact: true });
+      await inElement.fill('5');
+      await inElement.press('Enter');
+      await page.waitForFunction(
+        () => (document.getElementById('lab') as HTMLElement & { state: { points: number[][] } | null }).state?.points[0]?.[1] === 5,
+      );
+      await page.goto('about:blank');
       expect(await storedText(context)).toBe(kept);
 
       // A plain visit opens the student's curve.
