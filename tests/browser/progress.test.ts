@@ -1,13 +1,15 @@
 /**
  * An exercise's progress in Chromium (web/src/state/progress.ts): the attempts spent are spent
  * after a reload, in a second tab, and in a tab that was already open; the result event counts the
- * attempts spent before the reload. The wrong answer is the core's (in Node) off by 1.
+ * attempts spent before the reload; Back from an exercise brings the student's own curve back.
+ * The wrong answer is the core's (in Node) off by 1.
  */
 import type { BrowserContext, Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { type ExerciseSpec, loadSplineCore, type SplineCore } from '../../web/src/core';
 import { english } from '../../web/src/messages';
 import type { ExerciseResult } from '../../web/src/state/exercise';
+import { LIBRARY_KEY } from '../../web/src/state/storage';
 import { ARTIFACTS_DIR, appState, appUrl, flushApp, recordedResults, recordResults, withPage } from './harness';
 
 const PROMPT = '[data-testid="exercise-prompt"]';
@@ -85,8 +87,16 @@ describe("an exercise's attempts, once spent, stay spent", () => {
     });
   });
 
-  test('Back leaves the exercise for the curve before it; Forward opens it again with its attempt spent', async () => {
-    await withPage({ url: '#points=0,0;1,1;2,0', viewport: VIEWPORT }, async ({ page }) => {
+  test("Back leaves the exercise for the student's own curve before it; Forward opens it again with its attempt spent", async () => {
+    await withPage({ viewport: VIEWPORT }, async ({ page }) => {
+      // The student's own curve: P0 moved, and kept.
+      await appState(page);
+      const own = page.getByLabel('y of P0', { exact: true });
+      await own.fill('-2');
+      await own.press('Enter');
+      await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, LIBRARY_KEY);
+      const before = (await appState(page)).points;
+      expect(before[0]).toEqual([-3, -2]);
       await page.evaluate((link) => {
         location.hash = link;
       }, exerciseLink(3));
@@ -94,11 +104,7 @@ describe("an exercise's attempts, once spent, stay spent", () => {
       await answer(page, false);
       await page.goBack();
       await page.locator(PROMPT).waitFor({ state: 'hidden' });
-      expect((await appState(page)).points).toEqual([
-        [0, 0],
-        [1, 1],
-        [2, 0],
-      ]);
+      expect((await appState(page)).points).toEqual(before);
       await page.goForward();
       await page.locator(PROMPT).waitFor();
       expect(await checkState(page)).toEqual({ disabled: false, attempts: english('exercise.attempt', { used: 1, allowed: 3 }) });
