@@ -1,7 +1,8 @@
 /**
  * The curve's description in Chromium: the canvas is described by it, the tree is walked with the
  * arrow keys, and a drag is announced once, after it ends, with the point's new place and what
- * changed in the curve.
+ * changed in the curve; while "which one made this curve" is open it names no continuity class and
+ * no method.
  */
 import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
@@ -97,5 +98,27 @@ test('a drag is announced once, after it ends, with the new place of the point a
     expect(await announcements()).toEqual([said]);
     expect(await page.locator(ANNOUNCEMENT).getAttribute('aria-live')).toBe('polite');
     expect(await page.locator(`${DESCRIPTION} .sl-description__summary`).innerText()).toContain('Overshoots in interval 0.');
+  });
+});
+
+test('"which one made this curve" (which-curve 3): the description gives the evidence from both sides, and neither the continuity class nor the method', async () => {
+  await withPage({ url: '#exercise=which-curve,3,9', viewport: DESKTOP }, async ({ page }) => {
+    await page.locator('[data-testid="exercise-prompt"]').waitFor();
+    const description = page.locator(DESCRIPTION);
+    await expect.poll(() => description.textContent()).toContain('Each knot gives x″ and y″ from both sides.');
+    // The tree opened: the spline, then its second knot P1 (root, P0, interval 0, P1).
+    await page.locator(`${DESCRIPTION} [role="treeitem"][tabindex="0"]`).focus();
+    await page.keyboard.press('ArrowRight');
+    for (let step = 0; step < 3; step += 1) await page.keyboard.press('ArrowDown');
+    expect(await focusedLabel(page)).toMatch(/^P1 at /);
+    await page.keyboard.press('ArrowRight');
+    const words = await description.evaluate((element) =>
+      [
+        element.textContent ?? '',
+        ...[...element.querySelectorAll('[aria-label]')].map((item) => item.getAttribute('aria-label') ?? ''),
+      ].join('\n'),
+    );
+    expect(words).toMatch(/x″ = -?[\d.]+ from the left and -?[\d.]+ from the right: a jump of -?[\d.]+/);
+    expect(words).not.toMatch(/\bC[12]\b|C¹|C²|only C1|[Cc]ardinal|[Nn]atural|Catmull|[Tt]ension|finite difference/);
   });
 });
