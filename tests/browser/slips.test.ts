@@ -348,6 +348,21 @@ describe('make it so: nothing silent', () => {
   });
 });
 
+describe('the notation of the panel', () => {
+  test("a row's numbers are named as its fields read (diagonal₁, not diagonal_i), and the system is A x′ = d", async () => {
+    await withExercise('system-row,7', async ({ page }) => {
+      expect(await page.locator(PROMPT).textContent()).toContain('A x′ = d');
+      expect(await page.locator(PROMPT).textContent()).not.toContain('A m = d');
+      const fields = page.locator(ANSWER);
+      for (const [i, text] of ['1.5', '8', '3', '-22'].entries()) await fields.nth(i).fill(text);
+      await fields.nth(3).press('Enter');
+      await flushApp(page);
+      expect(await page.locator(FEEDBACK).textContent()).toBe('Not right yet: diagonal1, upper1 and d1 are off.');
+      expect(await page.locator(`${FEEDBACK} sub`).allTextContents()).toEqual(['1', '1', '1']);
+    });
+  });
+});
+
 describe('in French', () => {
   test("a row's numbers are named as its fields read, the slip is the same code, and the stepper's readouts have the decimal comma", async () => {
     await withPage({ url: `#exercise=system-row,7,${ATTEMPTS}&lang=fr`, viewport: VIEWPORT }, async ({ page }) => {
