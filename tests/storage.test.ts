@@ -1,9 +1,12 @@
 /**
  * The student's own curves: the library's changes (web/src/state/curve-library.ts) and its storage
  * (web/src/state/storage.ts): a refused write keeps what was stored, a text this version cannot
- * read is never overwritten, and two writers that change different curves keep both changes.
+ * read is never overwritten, and two writers that change different curves keep both changes; two
+ * tabs' keepers (app/my-curves.ts) that save one curve at once keep both versions.
  */
 import { expect, test } from 'vitest';
+import { CurveKeeper } from '../web/src/app/my-curves';
+import { english } from '../web/src/messages';
 import {
   type CurveLibrary,
   EMPTY_LIBRARY,
@@ -18,7 +21,9 @@ import {
   withoutCurve,
 } from '../web/src/state/curve-library';
 import { elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../web/src/state/element-storage';
+import { DEFAULT_STATE, type EditorState } from '../web/src/state/state';
 import { LIBRARY_KEY, openCurveStorage } from '../web/src/state/storage';
+import { encodeHash } from '../web/src/state/url';
 
 /** A Storage over a Map, counting writes. */
 function memoryStorage(): Storage & { writes: number } {
@@ -147,4 +152,38 @@ test("an element's kept state is read back only for the attributes it was kept w
   for (const text of [null, '', 'not json', '42', 'null', '{"attributes": 1, "hash": "#x"}', JSON.stringify({ attributes, hash: 5 })]) {
     expect(keptHashFor(text, attributes), String(text)).toBeNull();
   }
+});
+
+test('two tabs that save one curve within the save delay keep both versions: the one saved first as "… (other tab)"', () => {
+  const shared = memoryStorage();
+  openCurveStorage(() => shared).change((library) => withCurveSaved(library, 'a', 'Curve 1', encodeHash(DEFAULT_STATE), 1000));
+  // Two tabs on the same kept curve (app/my-curves.ts's keeper, driven by frames as the page does).
+  const tabs = [0, 1].map(
+    () =>
+      new CurveKeeper(
+        openCurveStorage(() => shared),
+        english,
+        () => undefined,
+      ),
+  );
+  const moved = (state: EditorState, index: number, y: number): EditorState => ({
+    ...state,
+    points: state.points.map((point, i) => (i === index ? ([point[0], y] as const) : point)),
+  });
+  const [tabA, tabB] = tabs as [CurveKeeper, CurveKeeper];
+  const [startA, startB] = [tabA.start('').state, tabB.start('').state];
+  expect(startA).toEqual(DEFAULT_STATE);
+  tabA.onFrame(startA);
+  tabB.onFrame(startB);
+  const [editA, editB] = [moved(startA, 0, -2), moved(startB, 1, 3)];
+  tabA.onFrame(editA);
+  tabB.onFrame(editB);
+  // A saves first; B saves before it has taken A's save in: neither edit is lost.
+  tabA.flush();
+  tabB.flush();
+  const { curves } = openCurveStorage(() => shared).read();
+  expect(curves.map((curve) => [curve.name, curve.hash])).toEqual([
+    ['Curve 1', encodeHash(editB)],
+    ['Curve 1 (other tab)', encodeHash(editA)],
+  ]);
 });
