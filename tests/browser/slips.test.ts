@@ -348,6 +348,55 @@ describe('make it so: nothing silent', () => {
   });
 });
 
+describe('make it so, the points to move: nothing silent', () => {
+  test('a point added or deleted on the canvas is refused with the sentence, where it was tried; a move is made and clears it', async () => {
+    const seed = Array.from({ length: 100 }, (_, s) => s).find((candidate) => {
+      const drawn = core.curveExercise({ kind: 'make-it-so', seed: candidate });
+      return drawn.kind === 'make-it-so' && drawn.editable === 'points';
+    });
+    if (seed === undefined) throw new Error('no make-it-so seed asks for the points');
+    const why = english('exercise.fixedPointCount');
+    await withExercise(`make-it-so,${seed}`, async ({ page }) => {
+      await flushApp(page);
+      const before = await appState(page);
+      const refusal = page.locator('[data-testid="canvas-refusal"]');
+      expect(await refusal.isVisible()).toBe(false);
+      // A double click away from the points would add one: refused, said on the canvas.
+      const box = await page.locator('[data-testid="spline-canvas"]').boundingBox();
+      if (box === null) throw new Error('the canvas has no box');
+      const onScreen = await Promise.all(before.points.map((point) => pageXY(page, point[0], point[1])));
+      const candidates = [0.3, 0.5, 0.7].flatMap((fx) =>
+        [0.15, 0.5, 0.85].map((fy) => [box.x + fx * box.width, box.y + fy * box.height] as const),
+      );
+      const away = candidates.find(([cx, cy]) => onScreen.every(([sx, sy]) => Math.hypot(cx - sx, cy - sy) > 40));
+      if (away === undefined) throw new Error('no spot on the canvas away from the points');
+      await page.mouse.dblclick(...away);
+      await flushApp(page);
+      expect(await refusal.textContent()).toBe(why);
+      expect(await refusal.isVisible()).toBe(true);
+      expect((await appState(page)).points).toEqual(before.points);
+      // Delete on a selected point: the same.
+      const point = before.points[1] ?? [0, 0];
+      const [px, py] = await pageXY(page, point[0], point[1]);
+      await page.mouse.click(px, py);
+      await flushApp(page);
+      expect((await appState(page)).selectedPoint).toBe(1);
+      await page.keyboard.press('Delete');
+      await flushApp(page);
+      expect(await refusal.isVisible()).toBe(true);
+      expect((await appState(page)).points).toEqual(before.points);
+      // A move is what the goal asks: it is made, and the sentence goes.
+      await page.mouse.move(px, py);
+      await page.mouse.down();
+      await page.mouse.move(px + 30, py - 20, { steps: 5 });
+      await page.mouse.up();
+      await flushApp(page);
+      expect((await appState(page)).points[1]).not.toEqual(point);
+      expect(await refusal.isVisible()).toBe(false);
+    });
+  });
+});
+
 describe('the notation of the panel', () => {
   test("a row's numbers are named as its fields read (diagonal₁, not diagonal_i), and the system is A x′ = d", async () => {
     await withExercise('system-row,7', async ({ page }) => {

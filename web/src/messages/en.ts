@@ -962,6 +962,7 @@ export const en = {
   'exercise.fixedPoints.tension':
     'The points stay where they are: this exercise asks you to set the tension c only (the slider above the canvas).',
   'exercise.fixedPoints.other': 'The points stay where they are until the exercise is done: it is graded on this curve.',
+  'exercise.fixedPointCount': 'Move the points, but add or delete none: the goal is set for these points.',
   'exercise.checkCurve': 'Check the curve',
   'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
   'exercise.solution.points': 'One way to meet it: move {point} to {position}.',

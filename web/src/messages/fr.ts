@@ -1001,6 +1001,7 @@ export const fr = {
   'exercise.fixedPoints.tension':
     'Les points restent où ils sont : cet exercice demande de régler seulement la tension c (le curseur au-dessus de la zone de tracé).',
   'exercise.fixedPoints.other': 'Les points restent où ils sont jusqu’à la fin de l’exercice : il est corrigé sur cette courbe.',
+  'exercise.fixedPointCount': 'Déplacez les points, sans en ajouter ni en supprimer : l’objectif porte sur ces points.',
   'exercise.checkCurve': 'Vérifier la courbe',
   'exercise.solution.tension': 'Une tension qui convient : c = {tension}.',
   'exercise.solution.points': 'Une façon d’y arriver : déplacer {point} en {position}.',

@@ -94,6 +94,16 @@ export function pointsFixedReason(exercise: ExerciseState | null): Message | nul
   return message(editableSetting(exercise) === 'tension' ? 'exercise.fixedPoints.tension' : 'exercise.fixedPoints.other');
 }
 
+/**
+ * Why an open exercise refuses a point added or deleted: it is graded on these points, and "make it
+ * so" moves them but keeps their number (keepExerciseCurve). pointsFixedReason's sentence where the
+ * points are fixed, else the count's; null with no exercise open.
+ */
+export function pointCountFixedReason(exercise: ExerciseState | null): Message | null {
+  if (!exerciseIsOpen(exercise)) return null;
+  return pointsFixedReason(exercise) ?? message('exercise.fixedPointCount');
+}
+
 /** `state` with `setting` as its exercise, not started yet (the app starts it on the core's curve). */
 export function setExercise(state: EditorState, setting: ExerciseSetting | null): EditorState {
   return { ...state, exercise: setting === null ? null : { ...setting, progress: null } };

@@ -24,10 +24,12 @@
 
 import { accuracyWarning } from '../../core/accuracy';
 import type { Vec2 } from '../../core/types';
+import type { Message } from '../../messages';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
-import { exerciseHidesSettings, pointsFixedReason } from '../../state/exercise';
+import { exerciseHidesSettings, pointCountFixedReason, pointsFixedReason } from '../../state/exercise';
 import { deletePoint } from '../../state/point-edits';
 import { selectInterval, selectPoint } from '../../state/selection';
+import type { EditorState } from '../../state/state';
 import { element, setProperty, setText, uniqueId } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
@@ -131,6 +133,8 @@ class CanvasView implements View {
   readonly #announcer: HTMLElement;
   /** Why a move of a point was refused (an open exercise keeps the points), shown over the canvas. */
   readonly #refusal: HTMLElement;
+  /** The points when the refusal was shown (null: none shown). */
+  #refusedAt: EditorState['points'] | null = null;
   readonly #endSlopeLegend: HTMLElement;
   /** The legend's line under the canvas (its whole text also in its tooltip, since a narrow line cuts it). */
   readonly #legend: HTMLElement;
@@ -259,8 +263,11 @@ class CanvasView implements View {
     this.#showedAll = this.#gesture === null && this.#width > 0 ? this.#showsAll(frame) : null;
     this.#draw();
     this.#showError(frame);
-    // The refusal stays until the points may move again.
-    if (pointsFixedReason(frame.state.exercise) === null) setProperty(this.#refusal, 'hidden', true);
+    // A refusal stays until the points change or the exercise no longer refuses.
+    if (this.#refusedAt !== null && (pointCountFixedReason(frame.state.exercise) === null || frame.state.points !== this.#refusedAt)) {
+      setProperty(this.#refusal, 'hidden', true);
+      this.#refusedAt = null;
+    }
     const endSlopesShown = this.#endSlopeHandles(frame) !== null;
     setProperty(this.#endSlopeLegend, 'hidden', !endSlopesShown);
     const { t } = this.#context;
@@ -389,12 +396,21 @@ class CanvasView implements View {
 
   /** Whether an open exercise keeps the points; if so the canvas says why, where the move was tried. */
   #refusedMove(): boolean {
-    const reason = pointsFixedReason(this.#context.store.state.exercise);
-    if (reason !== null) {
-      setText(this.#refusal, this.#context.t.say(reason));
-      setProperty(this.#refusal, 'hidden', false);
-    }
-    return reason !== null;
+    return this.#refused(pointsFixedReason(this.#context.store.state.exercise));
+  }
+
+  /** Whether an open exercise keeps the number of points; if so the canvas says why, where the point was added or deleted. */
+  #refusedPointCount(): boolean {
+    return this.#refused(pointCountFixedReason(this.#context.store.state.exercise));
+  }
+
+  /** Shows `reason` over the canvas, if there is one: the edit tried is refused. */
+  #refused(reason: Message | null): boolean {
+    if (reason === null) return false;
+    setText(this.#refusal, this.#context.t.say(reason));
+    setProperty(this.#refusal, 'hidden', false);
+    this.#refusedAt = this.#context.store.state.points;
+    return true;
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */
@@ -654,6 +670,7 @@ class CanvasView implements View {
 
   /** Double click or tap: insert on the interval under the pointer, else add after the last point. */
   #addPoint(position: Vec2, target: Target | null, ubar: number): void {
+    if (this.#refusedPointCount()) return;
     const point = this.#transform.toWorld(...position);
     const store = this.#context.store;
     if (target?.kind === 'interval') store.update((state) => insertPoint(state, target.index, point, ubar));
@@ -727,6 +744,7 @@ class CanvasView implements View {
       case 'Backspace':
         if (selected === null) return;
         event.preventDefault();
+        if (this.#refusedPointCount()) return;
         store.update((current) => deletePoint(current, selected));
         return;
       case 'Escape':
