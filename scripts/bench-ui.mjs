@@ -135,15 +135,8 @@ async function runCase(browser, url, benchCase) {
       const lab = root.splineLab;
       lab.store.update((state) => ({
         ...state,
-        points,
-        panels,
-        step: step ?? state.step,
-        parametrization: 'uniform',
-        family: 'natural',
-        end: 'natural',
-        closed: false,
-        selectedPoint: null,
-        selectedInterval: null,
+        curve: { ...state.curve, points, parametrization: 'uniform', family: 'natural', end: 'natural', closed: false },
+        view: { ...state.view, panels, step: step ?? state.view.step, selectedPoint: null, selectedInterval: null },
       }));
       lab.flush();
       root.querySelector('button[aria-label="Fit the view to the points"]').click();
@@ -185,7 +178,7 @@ async function runCase(browser, url, benchCase) {
     const root = document.getElementById('spline-lab');
     const canvas = root.querySelector('[data-testid="spline-canvas"]');
     const rect = canvas.getBoundingClientRect();
-    const [sx, sy] = canvas.viewTransform.toScreen(...root.splineLab.store.state.points[index]);
+    const [sx, sy] = canvas.viewTransform.toScreen(...root.splineLab.store.state.curve.points[index]);
     return [rect.left + sx, rect.top + sy];
   }, middle);
   const nextFrame = () => page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => resolve())));
@@ -219,7 +212,7 @@ async function runCase(browser, url, benchCase) {
           const width = canvas.getBoundingClientRect().width;
           const height = canvas.getBoundingClientRect().height;
           const ratio = canvas.width / width;
-          const points = lab.store.state.points;
+          const points = lab.store.state.curve.points;
           const bezier = lab.frame.solution.bezier;
           const line = window.d3.line().curve(window.d3.curveNatural).context(ctx);
           const { strokeCurve } = window[drawGlobal];

@@ -21,7 +21,7 @@ import {
   withoutCurve,
 } from '../web/src/state/curve-library';
 import { elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../web/src/state/element-storage';
-import { DEFAULT_STATE, type EditorState } from '../web/src/state/state';
+import { DEFAULT_STATE, type EditorState, editCurve } from '../web/src/state/state';
 import { LIBRARY_KEY, openCurveStorage } from '../web/src/state/storage';
 import { encodeHash } from '../web/src/state/url';
 
@@ -166,10 +166,8 @@ test('two tabs that save one curve within the save delay keep both versions: the
         () => undefined,
       ),
   );
-  const moved = (state: EditorState, index: number, y: number): EditorState => ({
-    ...state,
-    points: state.points.map((point, i) => (i === index ? ([point[0], y] as const) : point)),
-  });
+  const moved = (state: EditorState, index: number, y: number): EditorState =>
+    editCurve(state, { points: state.curve.points.map((point, i) => (i === index ? ([point[0], y] as const) : point)) });
   const [tabA, tabB] = tabs as [CurveKeeper, CurveKeeper];
   const [startA, startB] = [tabA.start('').state, tabB.start('').state];
   expect(startA).toEqual(DEFAULT_STATE);

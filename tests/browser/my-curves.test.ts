@@ -70,7 +70,7 @@ async function waitForY(page: Page, index: number, y: number): Promise<void> {
   await page.waitForFunction(
     ([i, value]) => {
       const lab = (document.getElementById('spline-lab') as HTMLElement & { splineLab?: { store: { state: EditorState } } }).splineLab;
-      return lab?.store.state.points[i]?.[1] === value;
+      return lab?.store.state.curve.points[i]?.[1] === value;
     },
     [index, y] as const,
   );
@@ -90,7 +90,7 @@ describe("the student's own curves", () => {
       // A state link, opened afresh.
       await page.goto('about:blank');
       await page.goto(appUrl('#points=5,5;6,6;7,5'));
-      expect((await appState(page)).points).toEqual([
+      expect((await appState(page)).curve.points).toEqual([
         [5, 5],
         [6, 6],
         [7, 5],
@@ -107,13 +107,13 @@ describe("the student's own curves", () => {
         context.waitForEvent('page'),
         page.evaluate((url) => Object.assign(window, { lab: window.open(url) }), appUrl()),
       ]);
-      expect((await appState(popup)).points).toEqual(own.points);
+      expect((await appState(popup)).curve.points).toEqual(own.curve.points);
       // A window of another origin may not read the location, but may navigate it: to the same page, another hash.
       await page.evaluate((url) => {
         (window as unknown as { lab: Window }).lab.location.href = url;
       }, appUrl('#points=1,1;2,3;4,1'));
       await expect
-        .poll(async () => (await appState(popup)).points)
+        .poll(async () => (await appState(popup)).curve.points)
         .toEqual([
           [1, 1],
           [2, 3],
@@ -136,7 +136,7 @@ describe("the student's own curves", () => {
       // A plain visit opens the student's curve.
       await page.goto(appUrl());
       expect(await appState(page)).toEqual(own);
-      expect(own.points[0]).toEqual([-3, -2]);
+      expect(own.curve.points[0]).toEqual([-3, -2]);
     });
   });
 
@@ -154,7 +154,7 @@ describe("the student's own curves", () => {
       await waitForKept(page, 'points=5,5;6,7;7,5');
       const library = await stored(context);
       expect(library.curves.map((curve) => curve.name)).toEqual(['Curve 2', 'Curve 1']);
-      expect(stateOf(library.curves[0]?.hash).family).toBe('cardinal');
+      expect(stateOf(library.curves[0]?.hash).curve.family).toBe('cardinal');
 
       await page.locator('[data-testid="share"] summary').click();
       const section = page.locator('[data-testid="my-curves"]');
@@ -169,7 +169,7 @@ describe("the student's own curves", () => {
       await firstName.press('Tab');
       await expect.poll(async () => (await stored(context)).curves.map((curve) => curve.name)).toEqual(['Curve 2', 'Homework 3']);
       await section.getByRole('button', { name: 'Open Homework 3', exact: true }).click();
-      expect((await appState(page)).points[0]).toEqual([-3, -2]);
+      expect((await appState(page)).curve.points[0]).toEqual([-3, -2]);
       expect((await stored(context)).last).toBe(library.curves[1]?.id);
       await section.screenshot({ path: join(ARTIFACTS_DIR, 'my-curves.png') });
 
@@ -179,7 +179,7 @@ describe("the student's own curves", () => {
       await expect.poll(async () => (await stored(context)).curves.map((curve) => curve.name)).toEqual(['Homework 3']);
       await page.goto('about:blank');
       await page.goto(appUrl());
-      expect((await appState(page)).points[0]).toEqual([-3, -2]);
+      expect((await appState(page)).curve.points[0]).toEqual([-3, -2]);
     });
   });
 
@@ -191,9 +191,9 @@ describe("the student's own curves", () => {
       await page.evaluate(() => {
         location.hash = '#points=5,5;6,6;7,5';
       });
-      await expect.poll(async () => (await appState(page)).points.length).toBe(3);
+      await expect.poll(async () => (await appState(page)).curve.points.length).toBe(3);
       await page.goBack();
-      await expect.poll(async () => (await appState(page)).points[0]).toEqual([-3, -2]);
+      await expect.poll(async () => (await appState(page)).curve.points[0]).toEqual([-3, -2]);
       await typeInto(page, 'y of P1', '3');
       await waitForKept(page, 'points=-3,-2;-1.5,3;');
       const { curves } = await stored(context);
@@ -211,7 +211,7 @@ describe("the student's own curves", () => {
       const tabA = await context.newPage();
       await tabA.setViewportSize(DESKTOP);
       await tabA.goto(appUrl());
-      expect((await appState(tabA)).points[2]).toEqual([0.5, 0]);
+      expect((await appState(tabA)).curve.points[2]).toEqual([0.5, 0]);
 
       await typeInto(tabA, 'y of P0', '-2');
       await waitForY(tabB, 0, -2);
@@ -220,7 +220,7 @@ describe("the student's own curves", () => {
 
       const reopened = await context.newPage();
       await reopened.goto(appUrl());
-      const points = (await appState(reopened)).points;
+      const points = (await appState(reopened)).curve.points;
       expect(points.slice(0, 3)).toEqual([
         [-3, -2],
         [-1.5, 3],
@@ -246,7 +246,7 @@ describe("the student's own curves", () => {
       const notice = page.locator(NOTICE);
       await notice.waitFor();
       expect(await notice.textContent()).toContain(english('notice.storageRefused'));
-      expect((await appState(page)).points[1]).toEqual([-1.5, 4]);
+      expect((await appState(page)).curve.points[1]).toEqual([-1.5, 4]);
       expect(await storedText(context)).toBe(kept);
     });
   });
@@ -258,7 +258,7 @@ describe('presentation mode from a link', () => {
       const messages: string[] = [];
       page.on('console', (message) => messages.push(message.text()));
       await page.goto(appUrl('#points=0,0;1,2;2,0&present=true'));
-      expect((await appState(page)).present).toBe(true);
+      expect((await appState(page)).view.present).toBe(true);
       expect(await page.locator('#spline-lab').getAttribute('data-present')).toBe('');
       expect(await page.evaluate(() => document.fullscreenElement)).toBeNull();
       await typeInto(page, 'y of P1', '3');
@@ -266,8 +266,8 @@ describe('presentation mode from a link', () => {
       await page.goto('about:blank');
       await page.goto(appUrl());
       const state = await appState(page);
-      expect(state.points[1]).toEqual([1, 3]);
-      expect(state.present).toBe(false);
+      expect(state.curve.points[1]).toEqual([1, 3]);
+      expect(state.view.present).toBe(false);
       expect(await page.locator('#spline-lab').getAttribute('data-present')).toBeNull();
       expect(messages.filter((text) => /full ?screen/i.test(text))).toEqual([]);
     });

@@ -95,7 +95,7 @@ describe("an exercise's attempts, once spent, stay spent", () => {
       await own.fill('-2');
       await own.press('Enter');
       await page.waitForFunction((key) => localStorage.getItem(key)?.includes('points=-3,-2') === true, LIBRARY_KEY);
-      const before = (await appState(page)).points;
+      const before = (await appState(page)).curve.points;
       expect(before[0]).toEqual([-3, -2]);
       await page.evaluate((link) => {
         location.hash = link;
@@ -104,7 +104,7 @@ describe("an exercise's attempts, once spent, stay spent", () => {
       await answer(page, false);
       await page.goBack();
       await page.locator(PROMPT).waitFor({ state: 'hidden' });
-      expect((await appState(page)).points).toEqual(before);
+      expect((await appState(page)).curve.points).toEqual(before);
       await page.goForward();
       await page.locator(PROMPT).waitFor();
       expect(await checkState(page)).toEqual({ disabled: false, attempts: english('exercise.attempt', { used: 1, allowed: 3 }) });

@@ -329,11 +329,11 @@ describe('make it so: nothing silent', () => {
       await x1.focus();
       await page.keyboard.type('3');
       await flushApp(page);
-      expect(await x1.inputValue()).toBe(formatNumber(before.points[1]?.[0] ?? Number.NaN));
+      expect(await x1.inputValue()).toBe(formatNumber(before.curve.points[1]?.[0] ?? Number.NaN));
       expect(await x1.getAttribute('aria-invalid')).toBe('true');
       expect(await page.locator(`[id="${(await x1.getAttribute('aria-describedby')) ?? ''}"]`).textContent()).toBe(why);
       // A drag on the canvas: the point stays, and the canvas says why.
-      const point = before.points[1] ?? [0, 0];
+      const point = before.curve.points[1] ?? [0, 0];
       const [startX, startY] = await pageXY(page, point[0], point[1]);
       await page.mouse.move(startX, startY);
       await page.mouse.down();
@@ -342,7 +342,7 @@ describe('make it so: nothing silent', () => {
       await flushApp(page);
       expect(await page.locator('[data-testid="canvas-refusal"]').textContent()).toBe(why);
       expect(await page.locator('[data-testid="canvas-refusal"]').isVisible()).toBe(true);
-      expect((await appState(page)).points).toEqual(before.points);
+      expect((await appState(page)).curve.points).toEqual(before.curve.points);
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'make-it-so-points-fixed.png') });
     });
   });
@@ -364,7 +364,7 @@ describe('make it so, the points to move: nothing silent', () => {
       // A double click away from the points would add one: refused, said on the canvas.
       const box = await page.locator('[data-testid="spline-canvas"]').boundingBox();
       if (box === null) throw new Error('the canvas has no box');
-      const onScreen = await Promise.all(before.points.map((point) => pageXY(page, point[0], point[1])));
+      const onScreen = await Promise.all(before.curve.points.map((point) => pageXY(page, point[0], point[1])));
       const candidates = [0.3, 0.5, 0.7].flatMap((fx) =>
         [0.15, 0.5, 0.85].map((fy) => [box.x + fx * box.width, box.y + fy * box.height] as const),
       );
@@ -374,24 +374,24 @@ describe('make it so, the points to move: nothing silent', () => {
       await flushApp(page);
       expect(await refusal.textContent()).toBe(why);
       expect(await refusal.isVisible()).toBe(true);
-      expect((await appState(page)).points).toEqual(before.points);
+      expect((await appState(page)).curve.points).toEqual(before.curve.points);
       // Delete on a selected point: the same.
-      const point = before.points[1] ?? [0, 0];
+      const point = before.curve.points[1] ?? [0, 0];
       const [px, py] = await pageXY(page, point[0], point[1]);
       await page.mouse.click(px, py);
       await flushApp(page);
-      expect((await appState(page)).selectedPoint).toBe(1);
+      expect((await appState(page)).view.selectedPoint).toBe(1);
       await page.keyboard.press('Delete');
       await flushApp(page);
       expect(await refusal.isVisible()).toBe(true);
-      expect((await appState(page)).points).toEqual(before.points);
+      expect((await appState(page)).curve.points).toEqual(before.curve.points);
       // A move is what the goal asks: it is made, and the sentence goes.
       await page.mouse.move(px, py);
       await page.mouse.down();
       await page.mouse.move(px + 30, py - 20, { steps: 5 });
       await page.mouse.up();
       await flushApp(page);
-      expect((await appState(page)).points[1]).not.toEqual(point);
+      expect((await appState(page)).curve.points[1]).not.toEqual(point);
       expect(await refusal.isVisible()).toBe(false);
     });
   });

@@ -28,7 +28,7 @@ import {
   withLastCurve,
   withoutCurve,
 } from '../state/curve-library';
-import { DEFAULT_STATE, type EditorState, isEdit, withLayoutOf } from '../state/state';
+import { DEFAULT_STATE, type EditorState, editView, isEdit, withLayoutOf } from '../state/state';
 import { type CurveStorage, LIBRARY_KEY } from '../state/storage';
 import type { Store } from '../state/store';
 import { decodeHash, encodeHash } from '../state/url';
@@ -157,7 +157,7 @@ export class CurveKeeper implements MyCurves {
     const state = this.#waiting;
     this.#waiting = null;
     if (state === null) return;
-    const hash = encodeHash({ ...state, present: false });
+    const hash = encodeHash(editView(state, { present: false }));
     const now = Date.now();
     const id = this.#currentId ?? newCurveId(this.#storage.read(), now);
     const keptHash = this.#keptHash;
