@@ -14,6 +14,8 @@ import { appState, pageXY, passTime, setAppState, withPage } from './harness';
 const DESKTOP = { width: 1280, height: 800 };
 const DESCRIPTION = '[data-testid="curve-description"]';
 const ANNOUNCEMENT = '[data-testid="curve-announcement"]';
+/** How far ahead of the page's time its clock is stopped (more than a call to the page takes). */
+const CLOCK_STOP_AHEAD_MS = 5000;
 
 /** A straight natural spline through three points on the x axis: x rises, y stays 0. */
 const LINE = {
@@ -74,6 +76,10 @@ test('a drag is announced once, after it ends, with the new place of the point a
     await appState(page);
     await setAppState(page, LINE);
     await passTime(page, SETTLE_MS + 200); // the change to LINE is announced first
+    // The page's clock stands still during the drag (stopped a moment ahead of the page's time,
+    // which runs on while the call travels), so a slow machine cannot stretch a gap between two
+    // moves to SETTLE_MS; passTime lets the time pass once the pointer is up.
+    await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
     // Count every change of the live region's text from now on.
     await page.evaluate((selector) => {
       const region = document.querySelector(selector) as HTMLElement;
