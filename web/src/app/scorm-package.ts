@@ -116,11 +116,7 @@ export function readLaunchData(text: string | null | undefined): LaunchData | nu
   return { version: scorm, perStudent, exercise, settings };
 }
 
-/**
- * The launch page: the title, the lab's root, its data, and the bridge that mounts the lab into it.
- * Its main element is the container "spline-lab" whose width picks the app's layout (layout.css),
- * as the body is on index.html: without one the canvas would have no height.
- */
+/** The launch page: the title, the lab's root, its data, and the bridge that mounts the lab into it. */
 export function launchPage(content: ScormContent): string {
   const title = escapeMarkup(content.title);
   // JSON in a script element: "<" escaped, so that no "</script>" in a title or a value ends it.
@@ -134,7 +130,13 @@ export function launchPage(content: ScormContent): string {
   <link rel="icon" type="image/svg+xml" href="${ICON_FILE}">
   <script type="application/json" id="${LAUNCH_DATA_ID}">${data}</script>
   <script type="module" src="${BRIDGE_MODULE}"></script>
-  <style>body { margin: 1rem; font-family: system-ui, sans-serif; } h1 { font-size: 1.4rem; } main { container: spline-lab / inline-size; }</style>
+  <style>
+    body { margin: 1rem; font-family: system-ui, sans-serif; }
+    h1 { font-size: 1.4rem; margin-block: 0 0.5rem; }
+    /* The lab's container (its width picks its layout, layout.css); on a wide screen it fills the frame under the title. */
+    main { container: spline-lab / inline-size; display: flex; flex-direction: column; min-block-size: calc(100dvh - 2rem); }
+    main > .spline-lab { flex: 1 1 0; }
+  </style>
 </head>
 <body>
   <main>
