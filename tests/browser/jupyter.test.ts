@@ -417,6 +417,9 @@ describe('the Jupyter widget', () => {
           const first = page.locator('.jp-Cell').first();
           const canvas = first.locator(`.jupyter-widgets ${CANVAS}`);
           expect(await Promise.all(README_POINTS.map((_, i) => pointShown(first, i)))).toEqual(README_POINTS);
+          // The second widget's welcome=False hides the help line the first one shows.
+          expect(await first.locator('[data-testid="help"]').count()).toBe(1);
+          expect(await page.locator('.jp-Cell').nth(1).locator('[data-testid="help"]').count()).toBe(0);
 
           const end = await pageXY(canvas, TARGET);
           await page.mouse.move(...(await pageXY(canvas, README_POINTS[DRAGGED] as Vec2)));

@@ -324,9 +324,11 @@ describe('the curve is in view', () => {
       const set = (points: readonly (readonly [number, number])[]) =>
         page.evaluate((next) => {
           const lab = (
-            document.querySelector('#lab') as HTMLElement & { lab: { store: { update(edit: (s: object) => object): void }; flush(): void } }
+            document.querySelector('#lab') as HTMLElement & {
+              lab: { store: { update(edit: (s: { curve: object }) => object): void }; flush(): void };
+            }
           ).lab;
-          lab.store.update((state) => ({ ...state, points: next, knots: next.map((_, i) => i) }));
+          lab.store.update((state) => ({ ...state, curve: { ...state.curve, points: next, knots: next.map((_, i) => i) } }));
           lab.flush();
         }, points);
       await set(FAR.curve.points);
@@ -345,10 +347,10 @@ describe('the curve is in view', () => {
       await page.evaluate((next) => {
         const lab = (
           document.querySelector('#second') as HTMLElement & {
-            lab: { store: { update(edit: (s: object) => object): void }; flush(): void };
+            lab: { store: { update(edit: (s: { curve: object }) => object): void }; flush(): void };
           }
         ).lab;
-        lab.store.update((state) => ({ ...state, points: next, knots: next.map((_, i) => i) }));
+        lab.store.update((state) => ({ ...state, curve: { ...state.curve, points: next, knots: next.map((_, i) => i) } }));
         lab.flush();
         (document.getElementById('later') as HTMLElement).hidden = false;
       }, FAR.curve.points);
