@@ -97,6 +97,8 @@ function randomState(random: () => number): EditorState {
         : null,
     present: random() < 0.5,
     formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.formsUbar,
+    // An assignment writes itself alone (tests/assignment.test.ts).
+    assignment: null,
   };
 }
 
@@ -159,7 +161,9 @@ describe('round trips', () => {
       formsUbar: 0.25,
     };
     const written = new Set(encodeSettings(state).map(([name]) => name));
-    for (const field of Object.keys(state) as (keyof EditorState)[]) expect(written).toContain(SETTING_OF_FIELD[field]);
+    // An assignment is written alone, its items drawing their own curves (tests/assignment.test.ts).
+    const fields = (Object.keys(state) as (keyof EditorState)[]).filter((field) => field !== 'assignment');
+    for (const field of fields) expect(written).toContain(SETTING_OF_FIELD[field]);
   });
 
   test('a state of MAX_POINTS points with custom knots, at the longest numbers, fits in a link', () => {

@@ -12,6 +12,8 @@
  * posts each graded attempt to the same origin as `{ type: 'spline-lab:result', exercise, seed,
  * correct, attempts, answer, diagnosis }` (the fields of the element's `spline-lab:result` event),
  * read from the lab's own store, never from events in the page, which any script could dispatch.
+ * An assignment (`#assignment=…`) posts, after each of those, `{ type: 'spline-lab:assignment',
+ * items, done, correct, total, score, current }` (the element's `spline-lab:assignment` event).
  * The embed never writes its own hash or history
  * (that would add entries to the host page's Back button) nor local storage, but for the
  * exercise's progress (state/progress.ts: a reload gives no attempt back).
@@ -23,7 +25,14 @@ import { type ExerciseResult, exerciseResult } from '../state/exercise';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
-import { HEIGHT_MESSAGE_TYPE, isLockedQuery, RESULT_EVENT_TYPE, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
+import {
+  ASSIGNMENT_EVENT_TYPE,
+  HEIGHT_MESSAGE_TYPE,
+  isLockedQuery,
+  RESULT_EVENT_TYPE,
+  WELCOME_PARAMETER,
+  welcomeAllowed,
+} from '../ui/share-links';
 import { pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
@@ -51,6 +60,7 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
   if (fromHash !== null && !fromHash.ok) showNotice(t, root, linkRejectedMessage(t, fromHash.reason, false));
+  const parentOrigin = hostOrigin(query);
   const lab = mountSplineLab(root, {
     core,
     state: fromHash?.ok === true ? fromHash.state : DEFAULT_STATE,
@@ -60,6 +70,10 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
     persistent: false,
     language,
     addresses: { page: appDirectory, appDirectory },
+    // The lab's own results (never an event in the page): the assignment's score after each attempt.
+    onAssignment: (result) => {
+      if (parentOrigin !== null) window.parent.postMessage({ type: ASSIGNMENT_EVENT_TYPE, ...result }, parentOrigin);
+    },
   });
   // As on index.html (main.ts): the tests' hook, under the dev server only (test-hook.ts).
   exposeForTests(root, lab);
@@ -71,7 +85,6 @@ async function bootEmbed(root: HTMLElement): Promise<void> {
     else showNotice(t, root, linkUnreadMessage(t, result.reason));
   });
 
-  const parentOrigin = hostOrigin(query);
   if (parentOrigin !== null) {
     reportHeight(parentOrigin);
     reportResults(lab, parentOrigin);

@@ -9,12 +9,23 @@
  */
 import { type HeldSolution, NO_CURVE, type Solver, type SplineCore, SplineError } from '../core';
 import { type Language, translatorFor } from '../messages';
+import {
+  type AssignmentResult,
+  assignmentResult,
+  currentItemKept,
+  keepAssignmentProgress,
+  openFirstUnfinished,
+  recallAssignment,
+  sameAssignment,
+  withItemProgress,
+} from '../state/assignment';
 import { type ExerciseResult, exerciseWithholdsNumbers, keepExerciseCurve, withExerciseCurve } from '../state/exercise';
+import type { ExerciseSetting, KeptProgress } from '../state/exercise-setting';
 import { keepProgress, openProgressStorage, type ProgressKeeper, resumeProgress } from '../state/progress';
 import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSplineInput } from '../state/state';
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
-import { RESULT_EVENT_TYPE } from '../ui/share-links';
+import { ASSIGNMENT_EVENT_TYPE, RESULT_EVENT_TYPE } from '../ui/share-links';
 import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
 import { presentation } from './presentation';
 
@@ -55,6 +66,8 @@ export interface MountOptions {
    * this lab to hear its results (a `spline-lab:result` event, which any script can dispatch, is for pages).
    */
   readonly onResult?: (result: ExerciseResult) => void;
+  /** Called after each graded attempt of an assignment's item, once it is kept: every item's result and the score. */
+  readonly onAssignment?: (result: AssignmentResult) => void;
 }
 
 /**
@@ -85,21 +98,29 @@ export interface SplineLab {
 export function mountSplineLab(root: HTMLElement, options: MountOptions): SplineLab {
   const { core } = options;
   const keeper = options.progress === undefined ? openProgressStorage() : options.progress;
-  /** `state` with the kept progress of its exercise, where it is further on. */
+  const recall = (setting: ExerciseSetting): KeptProgress | null => keeper?.recall(setting) ?? null;
+  /** `state` with the kept progress of its exercise, where it is further on: the keeper's, or its assignment's copy. */
   const resumed = (state: EditorState): EditorState => {
-    const kept = state.exercise === null ? null : (keeper?.recall(state.exercise) ?? null);
-    return kept === null ? state : resumeProgress(state, kept);
+    const kept = [state.exercise === null ? null : recall(state.exercise), currentItemKept(state)];
+    return kept.reduce((next, progress) => (progress === null ? next : resumeProgress(next, progress)), state);
   };
+  /** A new assignment (or a student named) on what is kept of each item, at the first item not done. */
+  const recalled = (before: EditorState | null, state: EditorState): EditorState =>
+    state.assignment === null || (before !== null && sameAssignment(before.assignment, state.assignment))
+      ? state
+      : openFirstUnfinished(recallAssignment(state, recall));
   // An exercise is started on the core's curve, which stays fixed while the exercise is open, and
   // on the progress kept for it; no update (undo and redo included) gives an attempt back.
   const startExercise = (state: EditorState): EditorState => {
     const started = withExerciseCurve(state, (spec) => core.anyExercise(spec));
     return started === state ? state : resumed(started);
   };
-  const initial = startExercise(options.state ?? DEFAULT_STATE);
-  const store = new Store(initial, (before, after) => startExercise(keepProgress(before, keepExerciseCurve(before, after))));
-  // Another tab's attempt at the same exercise moves this one on.
-  const stopWatching = keeper?.watch?.(() => store.update(resumed, { history: false }));
+  const initial = withItemProgress(startExercise(recalled(null, options.state ?? DEFAULT_STATE)));
+  const store = new Store(initial, (before, after) =>
+    withItemProgress(startExercise(recalled(before, keepAssignmentProgress(before, keepProgress(before, keepExerciseCurve(before, after)))))),
+  );
+  // Another tab's attempt at the same exercise (or another item of the assignment) moves this one on.
+  const stopWatching = keeper?.watch?.(() => store.update((state) => resumed(recallAssignment(state, recall)), { history: false }));
   let solvedState = initial;
   const curveSolver = core.solver();
   const comparedSolver = core.solver();
@@ -164,6 +185,11 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       if (setting !== null) keeper?.keep(setting, result);
       options.onResult?.(result);
       root.dispatchEvent(new CustomEvent(RESULT_EVENT_TYPE, { detail: result, bubbles: true, composed: true }));
+      const assignment = store.state.assignment;
+      if (assignment === null) return;
+      const scored = assignmentResult(assignment);
+      options.onAssignment?.(scored);
+      root.dispatchEvent(new CustomEvent(ASSIGNMENT_EVENT_TYPE, { detail: scored, bubbles: true, composed: true }));
     },
   };
 

@@ -28,6 +28,7 @@
  * none and the lab works alone, keeping its progress in local storage.
  */
 
+import { perStudentSeed } from '../state/assignment';
 import type { ExerciseResult } from '../state/exercise';
 import type { ExerciseSetting } from '../state/exercise-setting';
 import { formatKeptProgress, type KeptProgress, type ProgressKeeper, progressKey, readKeptProgress, withAttempt } from '../state/progress';
@@ -231,20 +232,8 @@ export function findScormApi(version: ScormVersion, view: Window = window): LmsC
   return api == null ? null : dialect.calls(api);
 }
 
-/**
- * The seed of a per-student variant: FNV-1a (32 bits) of "seed/learner id", a whole number from 0
- * to 2³² - 1 like every seed; `seed` itself for an empty learner id. Each student of a package gets
- * their own exercise, the same at every launch; an instructor gets a student's with the same formula.
- */
-export function perStudentSeed(seed: number, learnerId: string): number {
-  if (learnerId === '') return seed;
-  let hash = 0x811c9dc5;
-  for (const byte of new TextEncoder().encode(`${seed}/${learnerId}`)) {
-    hash ^= byte;
-    hash = Math.imul(hash, 0x01000193) >>> 0;
-  }
-  return hash;
-}
+// The per-student seed is the assignment's rule too (state/assignment.ts).
+export { perStudentSeed } from '../state/assignment';
 
 /** What the LMS said at launch. */
 export interface LaunchRecord {

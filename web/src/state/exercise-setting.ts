@@ -5,10 +5,8 @@
 import type { AnyExerciseKind, EditableSetting } from '../core/curve-exercise';
 import type { ExerciseGrade } from '../core/exercise';
 
-/** The attempts a student has when the instructor names none. */
-export const DEFAULT_ATTEMPTS = 3;
-/** The most attempts an exercise allows. */
-export const MAX_ATTEMPTS = 20;
+// The attempts' default and limit belong to the exercise's text (core/exercise-text.ts).
+export { DEFAULT_ATTEMPTS, MAX_ATTEMPTS } from '../core/exercise-text';
 
 /** What the instructor sets: the exercise (kind and seed) and the attempts allowed. */
 export interface ExerciseSetting {
@@ -52,4 +50,18 @@ export interface ExerciseProgress {
 /** An exercise of the state; `progress` is null until it is started on the core's curve (startExercise). */
 export interface ExerciseState extends ExerciseSetting {
   readonly progress: ExerciseProgress | null;
+}
+
+/** What is kept of one exercise (state/progress.ts): every graded attempt's answer, in order, and whether the last was right. */
+export interface KeptProgress {
+  /** Graded attempts used (at most MAX_ATTEMPTS). */
+  readonly attempts: number;
+  readonly correct: boolean;
+  /** The answers given, oldest first (ExerciseResult's `answer`); fewer than `attempts` where a keeper had to drop the oldest. */
+  readonly answers: readonly (readonly number[])[];
+}
+
+/** Whether `a` is further on than `b`: more attempts used, or right where `b` is not (no keeper, undo or reload goes back). */
+export function isAhead(a: Pick<KeptProgress, 'attempts' | 'correct'>, b: Pick<KeptProgress, 'attempts' | 'correct'>): boolean {
+  return a.attempts > b.attempts || (a.correct && !b.correct);
 }

@@ -10,18 +10,11 @@
  * it is read back through readKeptProgress, which refuses anything but the shape written.
  */
 import type { ExerciseResult } from './exercise';
-import { type ExerciseProgress, type ExerciseSetting, MAX_ATTEMPTS, sameSetting } from './exercise-setting';
+import { type ExerciseProgress, type ExerciseSetting, isAhead, type KeptProgress, MAX_ATTEMPTS, sameSetting } from './exercise-setting';
 import type { EditorState } from './state';
 import { formatExercise } from './url';
 
-/** What is kept of one exercise: every graded attempt's answer, in order, and whether the last was right. */
-export interface KeptProgress {
-  /** Graded attempts used (at most MAX_ATTEMPTS). */
-  readonly attempts: number;
-  readonly correct: boolean;
-  /** The answers given, oldest first (ExerciseResult's `answer`); fewer than `attempts` where a keeper had to drop the oldest. */
-  readonly answers: readonly (readonly number[])[];
-}
+export type { KeptProgress } from './exercise-setting';
 
 /** Where the progress of exercises is kept. */
 export interface ProgressKeeper {
@@ -47,11 +40,6 @@ export function progressKey(setting: ExerciseSetting): string {
 export function withAttempt(previous: KeptProgress | null, result: ExerciseResult): KeptProgress {
   const answers = previous?.answers ?? [];
   return { attempts: result.attempts, correct: result.correct, answers: [...answers, result.answer] };
-}
-
-/** Whether `a` is further on than `b`: more attempts used, or right where `b` is not. */
-function isAhead(a: Pick<KeptProgress, 'attempts' | 'correct'>, b: Pick<KeptProgress, 'attempts' | 'correct'>): boolean {
-  return a.attempts > b.attempts || (a.correct && !b.correct);
 }
 
 /**

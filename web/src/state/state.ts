@@ -3,6 +3,7 @@
  * every edit makes a new object. Transient view details (hover, pan and zoom) are not here.
  */
 import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
+import type { AssignmentState } from './assignment-setting';
 import type { ExerciseState } from './exercise-setting';
 
 /**
@@ -74,6 +75,8 @@ export interface EditorState {
   readonly present: boolean;
   /** The ū in [0, 1] of the de Casteljau construction the Forms panel shows on the selected interval. */
   readonly formsUbar: number;
+  /** The assignment the page asks (state/assignment.ts): its items, the one shown as `exercise`; or null. */
+  readonly assignment: AssignmentState | null;
 }
 
 /** Compare's interpolating curve: the same points with another method or parametrization. */
@@ -141,6 +144,7 @@ export const DEFAULT_STATE: EditorState = {
   exercise: null,
   present: false,
   formsUbar: DEFAULT_FORMS_UBAR,
+  assignment: null,
 };
 
 /** Whether `state`'s slopes come from the tridiagonal system (the C2 family: natural, clamped, not-a-knot). */

@@ -26,8 +26,7 @@
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
 
-import { ALL_EXERCISE_KINDS, isCurveKind } from '../core/curve-exercise';
-import { MAX_SEED } from '../core/exercise';
+import { formatAssignmentText, formatExerciseText, readAssignmentText, readExerciseText } from '../core/exercise-text';
 import {
   ALPHA_SUBJECT,
   atKnotSubject,
@@ -49,7 +48,9 @@ import {
 import { nearestName } from '../core/nearest-name';
 import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
-import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
+import { assignmentOf, currentExercise } from './assignment';
+import type { AssignmentState } from './assignment-setting';
+import type { ExerciseState } from './exercise-setting';
 import {
   ALL_PANELS,
   BSPLINE_COMPARE,
@@ -112,6 +113,7 @@ export const SETTING_NAMES = [
   'bias',
   'knot-shapes',
   'forms-ubar',
+  'assignment',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
@@ -142,6 +144,7 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   bias: 'bias',
   knotShapes: 'knot-shapes',
   formsUbar: 'forms-ubar',
+  assignment: 'assignment',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -192,6 +195,8 @@ const CHECK_DIGITS = 8;
 export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
   // "Which one made this curve": the settings are the answer. The seed reproduces the curve.
   if (state.exercise?.kind === 'which-curve') return exerciseOnly(state.exercise, state.present);
+  // An assignment: its items draw their own curves; the one shown follows from the progress kept.
+  if (state.assignment !== null) return assignmentOnly(state.assignment, state.present);
   const settings: Setting[] = [
     ['points', formatPairs(state.points, pointSeparator)],
     ['method', state.family],
@@ -225,6 +230,13 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
 /** The settings of a state whose exercise draws its own curve and must not name its settings: the exercise (and presentation mode). */
 function exerciseOnly(exercise: ExerciseState, present: boolean): Setting[] {
   const settings: Setting[] = [['exercise', formatExercise(exercise)]];
+  if (present) settings.push(['present', 'true']);
+  return settings;
+}
+
+/** The settings of a state with an assignment: the assignment (and presentation mode); never the student's progress or name. */
+function assignmentOnly(assignment: AssignmentState, present: boolean): Setting[] {
+  const settings: Setting[] = [['assignment', formatAssignmentText(assignment)]];
   if (present) settings.push(['present', 'true']);
   return settings;
 }
@@ -263,8 +275,7 @@ function formatCompare(compare: NonNullable<Overlays['compare']>): string {
  * instructor names one, e.g. "system-row,12,4,2" (what it asks and how often; never its progress).
  */
 export function formatExercise(exercise: Pick<ExerciseState, 'kind' | 'seed' | 'attemptsAllowed' | 'at'>): string {
-  const parts = [exercise.kind, exercise.seed, exercise.attemptsAllowed];
-  return (exercise.at === undefined || exercise.at === null ? parts : [...parts, exercise.at]).join(',');
+  return formatExerciseText(exercise);
 }
 
 function formatStep(step: EditorState['step']): string {
@@ -422,7 +433,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     panels: read('panels', parsePanels, base.panels),
     step: read('step', parseStep, base.step),
     overlays,
-    exercise: read('exercise', parseExercise, base.exercise),
+    ...exerciseAndAssignment(given, base),
     present: read('present', parseBoolean, base.present),
     mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), base.mode),
     continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), base.continuity),
@@ -430,6 +441,23 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
     formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
   };
+}
+
+/**
+ * The exercise and the assignment `given` names: an assignment opens on its first item (its
+ * exercise); a link names one or the other, never both.
+ */
+function exerciseAndAssignment(given: ReadonlyMap<SettingName, string>, base: EditorState): Pick<EditorState, 'exercise' | 'assignment'> {
+  const assignmentText = given.get('assignment');
+  const exerciseText = given.get('exercise');
+  if (assignmentText === undefined) {
+    const exercise = exerciseText === undefined ? base.exercise : parseExercise(exerciseText, 'exercise');
+    return { exercise, assignment: exerciseText === undefined ? base.assignment : null };
+  }
+  if (exerciseText !== undefined)
+    throw new SettingError(message('url.assignmentAndExercise', { assignment: quote('assignment'), exercise: quote('exercise') }));
+  const assignment = parseAssignment(assignmentText, 'assignment');
+  return { assignment, exercise: currentExercise(assignment) };
 }
 
 /** A number from -1 to 1: a continuity or bias, which `subject` names for the shared sentence. */
@@ -467,8 +495,6 @@ function isSettingName(name: string): name is SettingName {
 /** A decimal number: optional sign, digits with an optional point, optional exponent. */
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 const INDEX = /^\d{1,9}$/;
-/** A seed's digits: at most 10, as MAX_SEED has. */
-const SEED = /^\d{1,10}$/;
 
 /**
  * A finite number written in decimal ("1e400", "NaN", "0x1" are refused) and, where it is one of
@@ -580,31 +606,25 @@ function parseCompare(text: string): Overlays['compare'] {
 }
 
 /**
- * "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target": a kind of core/curve-exercise.ts's
- * ALL_EXERCISE_KINDS, a whole seed from 0 to MAX_SEED, the attempts allowed, 1 to MAX_ATTEMPTS
- * (default DEFAULT_ATTEMPTS, also when left empty: "slope,3,,2"), and the instructor's interval, knot or row (a whole number; only for
- * the kinds that ask for a value: the core checks it against the seed's curve when it starts).
- * The exercise starts afresh: its progress is not part of a link.
+ * "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target" (core/exercise-text.ts's
+ * readExerciseText): the core checks a target against the seed's curve when it starts. The
+ * exercise starts afresh: its progress is not part of a link.
  */
 function parseExercise(text: string, name: SettingName): ExerciseState {
-  const parts = text.trim().split(',');
-  const [kindText = '', seedText = '', given = '', targetText] = parts;
-  // Attempts left out, or left empty before a target ("slope,3,,2"): the default.
-  const attemptsText = given === '' ? String(DEFAULT_ATTEMPTS) : given;
-  if (parts.length < 2 || parts.length > 4) throw settingError('url.exerciseShape', name, { value: quote(text) });
-  const kind = ALL_EXERCISE_KINDS.find((candidate) => candidate === kindText);
-  if (kind === undefined) throw settingError('url.exerciseKind', name, { value: quote(kindText), known: ALL_EXERCISE_KINDS.join(', ') });
-  if (!SEED.test(seedText) || Number(seedText) > MAX_SEED)
-    throw settingError('url.exerciseSeed', name, { value: quote(seedText), max: MAX_SEED });
-  const attemptsAllowed = Number(attemptsText);
-  if (!INDEX.test(attemptsText) || attemptsAllowed < 1 || attemptsAllowed > MAX_ATTEMPTS) {
-    throw settingError('url.exerciseAttempts', name, { value: quote(attemptsText), max: MAX_ATTEMPTS });
-  }
-  const setting = { kind, seed: Number(seedText), attemptsAllowed, progress: null };
-  if (targetText === undefined) return setting;
-  if (!SEED.test(targetText) || Number(targetText) > MAX_SEED) throw settingError('url.exerciseTarget', name, { value: quote(targetText) });
-  if (isCurveKind(kind)) throw settingError('url.exerciseTargetKind', name, { kind });
-  return { ...setting, at: Number(targetText) };
+  const read = readExerciseText(text, message('format.quoted', { text: name }));
+  if (!read.ok) throw new SettingError(read.reason);
+  return { ...read.value, progress: null };
+}
+
+/**
+ * An assignment (core/exercise-text.ts's readAssignmentText: items as exercises separated by ";",
+ * and the optional "weights:…" and "per-student"), opened on its first item; its progress is not
+ * part of a link (the app finds it where it was kept).
+ */
+function parseAssignment(text: string, name: SettingName): AssignmentState {
+  const read = readAssignmentText(text, name);
+  if (!read.ok) throw new SettingError(read.reason);
+  return assignmentOf(read.value);
 }
 
 /** "stage", "stage,index" or "stage,index,ū": stage 1..PIPELINE_STEPS, index 0.., ū in [0, 1]. */

@@ -21,6 +21,12 @@ export const HEIGHT_MESSAGE_TYPE = 'spline-lab:height';
  * message embed.html posts to its parent with the same fields.
  */
 export const RESULT_EVENT_TYPE = 'spline-lab:result';
+/**
+ * The event an assignment sends after each graded attempt of one of its items (after that item's
+ * `spline-lab:result`), with every item's result and the weighted score (state/assignment.ts's
+ * AssignmentResult), and the message embed.html posts to its parent with the same fields.
+ */
+export const ASSIGNMENT_EVENT_TYPE = 'spline-lab:assignment';
 /** The query parameter of embed.html that fixes the controls for an exercise. */
 export const LOCKED_PARAMETER = 'locked';
 /**
