@@ -37,9 +37,9 @@
 
 import { loadSplineCore, type SplineCore } from '../core';
 import { type Translator, translatorFor } from '../messages';
+import { type ElementStorage, elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../state/element-storage';
 import { type ExerciseResult, exerciseIsOpen } from '../state/exercise';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
-import { type ElementStorage, elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../state/element-storage';
 import { applyTraits, type CurveTraits, traitsOf } from '../state/traits';
 import { type DecodeResult, decodeHash, decodeSettings, encodeHash, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';

@@ -117,7 +117,9 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   };
   const initial = withItemProgress(startExercise(recalled(null, options.state ?? DEFAULT_STATE)));
   const store = new Store(initial, (before, after) =>
-    withItemProgress(startExercise(recalled(before, keepAssignmentProgress(before, keepProgress(before, keepExerciseCurve(before, after)))))),
+    withItemProgress(
+      startExercise(recalled(before, keepAssignmentProgress(before, keepProgress(before, keepExerciseCurve(before, after))))),
+    ),
   );
   // Another tab's attempt at the same exercise (or another item of the assignment) moves this one on.
   const stopWatching = keeper?.watch?.(() => store.update((state) => resumed(recallAssignment(state, recall)), { history: false }));

@@ -4,6 +4,7 @@
  */
 
 import type { ViewFactory } from '../view/frame';
+import { createAssignmentView } from '../views/assignment/assignment-view';
 import { createAudioView } from '../views/audio/audio-view';
 import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
@@ -30,6 +31,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],
   ['insight', createInsightControls],
+  ['assignment', createAssignmentView, SIDE],
   ['exercise', createExerciseView, SIDE],
   ['points', createPointsPanel, SIDE],
   ['coefficients', createCoefficientsPanel, SIDE],

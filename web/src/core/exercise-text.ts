@@ -93,7 +93,8 @@ export function readExerciseText(text: string, subject: Message | string): TextR
 /** An assignment as its text: the items, then "weights:…" unless every weight is 1, then "per-student" if so. */
 export function formatAssignmentText(assignment: AssignmentText): string {
   const parts = assignment.items.map(formatExerciseText);
-  if (assignment.items.some((item) => item.weight !== 1)) parts.push(`${WEIGHTS_PREFIX}${assignment.items.map((item) => item.weight).join(',')}`);
+  if (assignment.items.some((item) => item.weight !== 1))
+    parts.push(`${WEIGHTS_PREFIX}${assignment.items.map((item) => item.weight).join(',')}`);
   if (assignment.perStudent) parts.push(PER_STUDENT_PART);
   return parts.join(';');
 }

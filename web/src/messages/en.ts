@@ -1146,6 +1146,7 @@ export const en = {
   'assignment.studentIs': 'The numbers of {student}.',
   'assignment.summaryTitle': 'Summary',
   'assignment.finished': 'Every item is done: {correct} of {total} right, a score of {score} %.',
+  'assignment.summaryItem': '{index}. {kind}: {outcome}',
   'assignment.summaryRight': 'Right, in {attempts} of {allowed} attempts.',
   'assignment.summaryOut': 'Not right in {allowed} attempts.',
   'assignment.summarySlip': 'Your last answer: {slip}',

@@ -1188,6 +1188,7 @@ export const fr = {
   'assignment.studentIs': 'Les nombres de {student}.',
   'assignment.summaryTitle': 'Bilan',
   'assignment.finished': 'Tous les éléments sont terminés : {correct} justes sur {total}, une note de {score} %.',
+  'assignment.summaryItem': '{index}. {kind} : {outcome}',
   'assignment.summaryRight': 'Juste, en {attempts} essais sur {allowed}.',
   'assignment.summaryOut': 'Pas juste en {allowed} essais.',
   'assignment.summarySlip': 'Votre dernière réponse : {slip}',

@@ -11,8 +11,10 @@
  *   score = Σ_i w_i · [item i right] / Σ_i w_i.
  * An item is done once it is right or its attempts are spent.
  */
+import type { ExerciseTarget } from '../core/exercise';
 import type { AssignmentText } from '../core/exercise-text';
 import type { AssignmentState } from './assignment-setting';
+import { workedStep } from './exercise';
 import { type ExerciseSetting, type ExerciseState, isAhead, type KeptProgress, sameSetting } from './exercise-setting';
 import type { EditorState } from './state';
 
@@ -125,6 +127,20 @@ export function setStudent(state: EditorState, name: string): EditorState {
   return { ...state, assignment: named, exercise: currentExercise(named) };
 }
 
+/**
+ * `state` showing item `index` with the stepper open at the worked step of its `target` on a curve
+ * of `pointCount` points (the summary's "Show the worked step"); `state` itself while that item
+ * is not done (its exercise would withhold the stepper).
+ */
+export function showWorkedStep(state: EditorState, index: number, target: ExerciseTarget, pointCount: number): EditorState {
+  const assignment = state.assignment;
+  const item = assignment?.items[index];
+  if (assignment == null || item === undefined || !isDone(itemStatus(assignment.kept[index] ?? null, item.attemptsAllowed))) return state;
+  const shown = goToItem(state, index);
+  const panels = shown.panels.includes('stepper') ? shown.panels : [...shown.panels, 'stepper' as const];
+  return { ...shown, panels, step: workedStep(target, pointCount) };
+}
+
 /** `kept`, or `other` where it is further on (null counts as nothing done). */
 function furtherOf(kept: KeptProgress | null, other: KeptProgress | null): KeptProgress | null {
   if (other === null) return kept;
@@ -153,7 +169,7 @@ export function openFirstUnfinished(state: EditorState): EditorState {
   const assignment = state.assignment;
   if (assignment === null) return state;
   const first = itemStatuses(assignment).findIndex((status) => !isDone(status));
-  return goToItem(state, first < 0 ? 0 : first);
+  return goToItem(state, Math.max(first, 0));
 }
 
 /** What the assignment keeps of the item shown, or null (none shown, nothing kept). */
@@ -176,7 +192,11 @@ export function withItemProgress(state: EditorState): EditorState {
   if (previous === null && progress.attempts === 0) return state;
   const answers = previous?.answers ?? [];
   const answered = progress.answer !== null && progress.attempts > (previous?.attempts ?? 0);
-  const item: KeptProgress = { attempts: progress.attempts, correct: progress.correct, answers: answered ? [...answers, progress.answer ?? []] : answers };
+  const item: KeptProgress = {
+    attempts: progress.attempts,
+    correct: progress.correct,
+    answers: answered ? [...answers, progress.answer ?? []] : answers,
+  };
   return withKept(
     state,
     assignment,
@@ -186,7 +206,8 @@ export function withItemProgress(state: EditorState): EditorState {
 
 /** Whether `a` and `b` are the same assignment for the same student: the same items in the same order. */
 export function sameAssignment(a: AssignmentState | null, b: AssignmentState | null): boolean {
-  if (a === null || b === null || a.items.length !== b.items.length || a.perStudent !== b.perStudent || a.student !== b.student) return false;
+  if (a === null || b === null || a.items.length !== b.items.length || a.perStudent !== b.perStudent || a.student !== b.student)
+    return false;
   return a.items.every((item, i) => {
     const other = b.items[i];
     return other !== undefined && item.weight === other.weight && sameSetting(item, other);

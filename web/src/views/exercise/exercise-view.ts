@@ -30,6 +30,7 @@ import { message, type Translator } from '../../messages';
 import { exerciseIsOpen, exerciseResult, recordAnswer, recordPick, showHint } from '../../state/exercise';
 import type { ExerciseState } from '../../state/exercise-setting';
 import type { EditorState } from '../../state/state';
+import { formatExercise } from '../../state/url';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
 import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
@@ -123,7 +124,8 @@ class ExerciseView implements View {
     const { exercise } = frame.state;
     setProperty(this.#section, 'hidden', exercise === null);
     if (exercise === null || exercise.progress === null) return;
-    const key = `${exercise.kind}:${exercise.seed}`;
+    // The exercise's own key (an assignment's items may share a kind and seed, with other targets).
+    const key = formatExercise(exercise);
     if (key !== this.#specKey) {
       this.#specKey = key;
       const drawn = this.#context.core.anyExercise(exercise);
@@ -276,7 +278,7 @@ class ExerciseView implements View {
       const answer = exercise.editable === 'tension' ? [state.tension] : state.points.flat();
       store.update((current) => recordAnswer(current, grade, answer, null), { history: false });
     } else {
-      const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed };
+      const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed, at: exercise.at ?? null };
       const texts = this.#inputs.map((input) => input.value);
       grade = core.gradeExercise(spec, texts);
       const row = exercise.target.type === 'system-row' ? exercise.target.row : null;
