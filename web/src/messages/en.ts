@@ -178,8 +178,10 @@ export const en = {
   'url.assignmentPartTwice': 'The setting {name} gives {part} twice.',
   'url.assignmentWeight': 'The setting {name} has the weight {value}; a weight is a whole number from 1 to {max}.',
   'url.assignmentTooMany': 'The setting {name} has more than {max} items; an assignment has at most {max}.',
-  'url.assignmentPart': 'The setting {name} has {value}, which is neither an exercise ("kind,seed,attempts") nor "weights:…" nor "per-student".',
-  'url.assignmentEmpty': 'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;slope,12,2".',
+  'url.assignmentPart':
+    'The setting {name} has {value}, which is neither an exercise ("kind,seed,attempts") nor "weights:…" nor "per-student".',
+  'url.assignmentEmpty':
+    'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;slope,12,2".',
   'url.assignmentWeights': 'The setting {name} gives {count} weights for {items} items; give one weight per item, e.g. "weights:1,2,1".',
   'url.assignmentAndExercise': 'A link names {assignment} or {exercise}, not both.',
 
@@ -1140,7 +1142,8 @@ export const en = {
   'assignment.shown': 'Item {index} of {total}.',
   'assignment.previous': 'Previous',
   'assignment.next': 'Next',
-  'assignment.studentPrompt': 'Each student has their own numbers in this assignment: type your name (or the identifier your course gives you) to start. Use the same one each time you come back.',
+  'assignment.studentPrompt':
+    'Each student has their own numbers in this assignment: type your name (or the identifier your course gives you) to start. Use the same one each time you come back.',
   'assignment.studentLabel': 'Your name',
   'assignment.studentStart': 'Start',
   'assignment.studentIs': 'The numbers of {student}.',
@@ -1152,7 +1155,8 @@ export const en = {
   'assignment.summarySlip': 'Your last answer: {slip}',
   'assignment.workedStep': 'Show the worked step',
   'shareAssignment.title': 'Make an assignment',
-  'shareAssignment.intro': 'Several exercises, one score. Add the exercise made above as an item (as many as you like), put the items in order and weigh them: the students see them in this order, and the score is the weighted share of the items right.',
+  'shareAssignment.intro':
+    'Several exercises, one score. Add the exercise made above as an item (as many as you like), put the items in order and weigh them: the students see them in this order, and the score is the weighted share of the items right.',
   'shareAssignment.add': 'Add this exercise',
   'shareAssignment.empty': 'No item yet: make an exercise above and add it.',
   'shareAssignment.full': 'An assignment has at most {max} items.',
@@ -1168,7 +1172,8 @@ export const en = {
   'shareAssignment.copyElement': 'Copy the element',
   'shareAssignment.keyTitle': 'Answer key',
   'shareAssignment.keyItem': '{index}. {answer}',
-  'shareAssignment.keyPerStudent': 'Each student has their own seeds: this key is for the seeds as written. The command line prints a student’s (npm run exercise -- --assignment … --student NAME).',
+  'shareAssignment.keyPerStudent':
+    'Each student has their own seeds: this key is for the seeds as written. The command line prints a student’s (npm run exercise -- --assignment … --student NAME).',
   'shareAssignment.pick': 'the choice {choices}',
   'shareAssignment.goal': 'a curve that meets the goal, e.g. {solution}',
   'shareAssignment.print': 'Print the key',

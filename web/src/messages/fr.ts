@@ -187,9 +187,12 @@ export const fr = {
   'url.assignmentPartTwice': 'Le réglage {name} donne {part} deux fois.',
   'url.assignmentWeight': 'Le réglage {name} a le poids {value} ; un poids est un nombre entier de 1 à {max}.',
   'url.assignmentTooMany': 'Le réglage {name} a plus de {max} éléments ; un devoir en a au plus {max}.',
-  'url.assignmentPart': 'Le réglage {name} contient {value}, qui n’est ni un exercice (« type,graine,essais ») ni « weights:… » ni « per-student ».',
-  'url.assignmentEmpty': 'Le réglage {name} ne désigne aucun exercice ; donnez ses éléments comme des exercices séparés par « ; », par exemple « coefficient,7,2;slope,12,2 ».',
-  'url.assignmentWeights': 'Le réglage {name} donne {count} poids pour {items} éléments ; donnez un poids par élément, par exemple « weights:1,2,1 ».',
+  'url.assignmentPart':
+    'Le réglage {name} contient {value}, qui n’est ni un exercice (« type,graine,essais ») ni « weights:… » ni « per-student ».',
+  'url.assignmentEmpty':
+    'Le réglage {name} ne désigne aucun exercice ; donnez ses éléments comme des exercices séparés par « ; », par exemple « coefficient,7,2;slope,12,2 ».',
+  'url.assignmentWeights':
+    'Le réglage {name} donne {count} poids pour {items} éléments ; donnez un poids par élément, par exemple « weights:1,2,1 ».',
   'url.assignmentAndExercise': 'Un lien désigne {assignment} ou {exercise}, pas les deux.',
 
   // ui/notice.ts: the notice above the app
@@ -1182,7 +1185,8 @@ export const fr = {
   'assignment.shown': 'Élément {index} sur {total}.',
   'assignment.previous': 'Précédent',
   'assignment.next': 'Suivant',
-  'assignment.studentPrompt': 'Chaque élève a ses propres nombres dans ce devoir : tapez votre nom (ou l’identifiant que votre cours vous donne) pour commencer. Reprenez le même à chaque retour.',
+  'assignment.studentPrompt':
+    'Chaque élève a ses propres nombres dans ce devoir : tapez votre nom (ou l’identifiant que votre cours vous donne) pour commencer. Reprenez le même à chaque retour.',
   'assignment.studentLabel': 'Votre nom',
   'assignment.studentStart': 'Commencer',
   'assignment.studentIs': 'Les nombres de {student}.',
@@ -1194,7 +1198,8 @@ export const fr = {
   'assignment.summarySlip': 'Votre dernière réponse : {slip}',
   'assignment.workedStep': 'Montrer l’étape détaillée',
   'shareAssignment.title': 'Créer un devoir',
-  'shareAssignment.intro': 'Plusieurs exercices, une note. Ajoutez l’exercice créé ci-dessus comme élément (autant que vous voulez), mettez les éléments dans l’ordre et pondérez-les : les élèves les voient dans cet ordre, et la note est la part pondérée des éléments justes.',
+  'shareAssignment.intro':
+    'Plusieurs exercices, une note. Ajoutez l’exercice créé ci-dessus comme élément (autant que vous voulez), mettez les éléments dans l’ordre et pondérez-les : les élèves les voient dans cet ordre, et la note est la part pondérée des éléments justes.',
   'shareAssignment.add': 'Ajouter cet exercice',
   'shareAssignment.empty': 'Aucun élément : créez un exercice ci-dessus et ajoutez-le.',
   'shareAssignment.full': 'Un devoir a au plus {max} éléments.',
@@ -1210,7 +1215,8 @@ export const fr = {
   'shareAssignment.copyElement': 'Copier l’élément',
   'shareAssignment.keyTitle': 'Corrigé',
   'shareAssignment.keyItem': '{index}. {answer}',
-  'shareAssignment.keyPerStudent': 'Chaque élève a ses propres graines : ce corrigé est celui des graines écrites. La ligne de commande imprime celui d’un élève (npm run exercise -- --assignment … --student NOM).',
+  'shareAssignment.keyPerStudent':
+    'Chaque élève a ses propres graines : ce corrigé est celui des graines écrites. La ligne de commande imprime celui d’un élève (npm run exercise -- --assignment … --student NOM).',
   'shareAssignment.pick': 'le choix {choices}',
   'shareAssignment.goal': 'une courbe qui atteint le but, par exemple {solution}',
   'shareAssignment.print': 'Imprimer le corrigé',
