@@ -28,7 +28,7 @@
  * none and the lab works alone, keeping its progress in local storage.
  */
 
-import { perStudentSeed } from '../state/assignment';
+import { perStudentSeed } from '../core/exercise-text';
 import type { ExerciseResult } from '../state/exercise';
 import type { ExerciseSetting } from '../state/exercise-setting';
 import { formatKeptProgress, type KeptProgress, type ProgressKeeper, progressKey, readKeptProgress, withAttempt } from '../state/progress';
@@ -232,8 +232,8 @@ export function findScormApi(version: ScormVersion, view: Window = window): LmsC
   return api == null ? null : dialect.calls(api);
 }
 
-// The per-student seed is the assignment's rule too (state/assignment.ts).
-export { perStudentSeed } from '../state/assignment';
+// The per-student seed is the assignment's rule too (core/exercise-text.ts).
+export { perStudentSeed } from '../core/exercise-text';
 
 /** What the LMS said at launch. */
 export interface LaunchRecord {

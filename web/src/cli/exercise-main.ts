@@ -1,8 +1,14 @@
 /**
  * The Node entry of `npm run exercise` (scripts/exercise.mjs imports it through Vite's module
- * runner): runExercise on the process (process-io.ts).
+ * runner): runExercise on the process (process-io.ts), or with `--assignment` an assignment's key
+ * (assignment-key.ts).
  */
+import { runAssignmentKey } from './assignment-key';
 import { runExercise } from './exercise';
 import { runOnProcess } from './process-io';
 
-await runOnProcess('exercise', runExercise);
+await runOnProcess('exercise', (args, core, io) =>
+  args.includes('--assignment') && !args.some((arg) => arg === '--help' || arg === '-h')
+    ? runAssignmentKey(args, core, io)
+    : runExercise(args, core, io),
+);

@@ -93,6 +93,11 @@ const HELP = [
   `  --format F   ${FORMATS.join(', ')} (default json)`,
   '  --help, -h   this text',
   '',
+  "  --assignment 'ITEM;ITEM;...[;weights:W,W,...][;per-student]' [--student NAME] [--format F]",
+  "               an assignment's key instead: each item (kind,seed,attempts[,target], as in a link's",
+  "               exercise=) with its weight, answer and link, and the assignment's own link; --student",
+  '               prints the seeds of that student of a per-student assignment',
+  '',
   'Formats:',
   ...FORMATS.map((format) => `  ${format.padEnd(7)}${FORMAT_HELP[format]}`),
   '',
@@ -169,8 +174,8 @@ function wholeNumber(text: string | undefined): number | null {
   return text !== undefined && /^\d{1,10}$/.test(text) ? Number(text) : null;
 }
 
-/** Everything printed of the exercise of `kind` and `seed`. */
-function printable(core: SplineCore, kind: AnyExerciseKind, seed: number, at: number | null): Printed {
+/** Everything printed of the exercise of `kind` and `seed` (an assignment's items too: ./assignment-key.ts). */
+export function printable(core: SplineCore, kind: AnyExerciseKind, seed: number, at: number | null): Printed {
   return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at });
 }
 
@@ -264,7 +269,7 @@ function csvRow({ kind, seed, spec, link, question, answerText }: Printed): stri
 }
 
 /** A CSV field, quoted (with doubled quotes) when it holds a comma, a quote or a line break. */
-function csvField(field: string): string {
+export function csvField(field: string): string {
   return /[",\n]/.test(field) ? `"${field.replaceAll('"', '""')}"` : field;
 }
 

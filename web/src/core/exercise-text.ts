@@ -143,6 +143,21 @@ export function readAssignmentText(text: string, name: string): TextRead<Assignm
   return { ok: true, value: { items: items.map((item, i) => ({ ...item, weight: weights?.[i] ?? 1 })), perStudent } };
 }
 
+/**
+ * The seed of a per-student variant: FNV-1a (32 bits) of "seed/student", a whole number from 0 to
+ * 2³² - 1 like every seed; `seed` itself for an empty student. Each student gets their own
+ * exercise, the same at every launch; an instructor gets a student's with the same formula.
+ */
+export function perStudentSeed(seed: number, student: string): number {
+  if (student === '') return seed;
+  let hash = 0x811c9dc5;
+  for (const byte of new TextEncoder().encode(`${seed}/${student}`)) {
+    hash ^= byte;
+    hash = Math.imul(hash, 0x01000193) >>> 0;
+  }
+  return hash;
+}
+
 /** `text` in quotes, cut short (./limits.ts's echo). */
 function quote(text: string): string {
   return JSON.stringify(echo(text));

@@ -12,12 +12,13 @@
  * An item is done once it is right or its attempts are spent.
  */
 import type { ExerciseTarget } from '../core/exercise';
-import type { AssignmentText } from '../core/exercise-text';
+import { type AssignmentText, perStudentSeed } from '../core/exercise-text';
 import type { AssignmentState } from './assignment-setting';
 import { workedStep } from './exercise';
 import { type ExerciseSetting, type ExerciseState, isAhead, type KeptProgress, sameSetting } from './exercise-setting';
 import type { EditorState } from './state';
 
+export { perStudentSeed } from '../core/exercise-text';
 export type { AssignmentItem, AssignmentState } from './assignment-setting';
 
 /** Where an item stands. */
@@ -48,21 +49,6 @@ export interface AssignmentItemResult {
   readonly status: ItemStatus;
   /** The last answer graded, or null. */
   readonly answer: readonly number[] | null;
-}
-
-/**
- * The seed of a per-student variant: FNV-1a (32 bits) of "seed/student", a whole number from 0 to
- * 2³² - 1 like every seed; `seed` itself for an empty student. Each student gets their own
- * exercise, the same at every launch; an instructor gets a student's with the same formula.
- */
-export function perStudentSeed(seed: number, student: string): number {
-  if (student === '') return seed;
-  let hash = 0x811c9dc5;
-  for (const byte of new TextEncoder().encode(`${seed}/${student}`)) {
-    hash ^= byte;
-    hash = Math.imul(hash, 0x01000193) >>> 0;
-  }
-  return hash;
 }
 
 /** The assignment of `text` for `student` (null: not known yet, or none needed), on its first item, nothing kept yet. */
