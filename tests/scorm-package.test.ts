@@ -172,7 +172,14 @@ describe('build:scorm', () => {
       const { launch, scormType, identifier } = manifestParts(manifest);
       identifiers.push(identifier);
       expect({ launch, scormType }).toEqual({ launch: 'launch.html', scormType: 'sco' });
-      expect(launchDataOf(files)).toEqual({ version: '2004', perStudent: true, exercise: 'slope,3,2', settings: [] });
+      expect(launchDataOf(files)).toEqual({
+        version: '2004',
+        perStudent: true,
+        exercise: 'slope,3,2',
+        settings: [],
+        assignment: null,
+        mastery: null,
+      });
     },
     BUILD_TIMEOUT_MS,
   );
@@ -184,7 +191,14 @@ describe('build:scorm', () => {
       expect(await schemaErrors(files, '1.2', 'exercise')).toEqual([]);
       const manifest = strFromU8(files['imsmanifest.xml'] ?? new Uint8Array());
       expect(manifest).toContain('<adlcp:masteryscore>100</adlcp:masteryscore>');
-      expect(launchDataOf(files)).toEqual({ version: '1.2', perStudent: false, exercise: 'coefficient,7,3', settings: [] });
+      expect(launchDataOf(files)).toEqual({
+        version: '1.2',
+        perStudent: false,
+        exercise: 'coefficient,7,3',
+        settings: [],
+        assignment: null,
+        mastery: null,
+      });
       identifiers.push(manifestParts(manifest).identifier);
       expect(new Set(identifiers).size).toBe(3);
       for (const identifier of identifiers) expect(identifier).toMatch(NC_NAME);
@@ -194,17 +208,23 @@ describe('build:scorm', () => {
 
   test.each([
     [['--state', '#points=0,0;1,x'], 'The --state link could not be read. The setting "points" has "x" where a number belongs.'],
-    [[], 'Give either --state (a link or its hash) or --exercise, and not both.'],
+    [[], 'Give one of --state (a link or its hash), --exercise or --assignment.'],
     [
       ['--state', '#points=0,0;1,1', '--exercise', 'coefficient:7'],
-      'Give either --state (a link or its hash) or --exercise, and not both.',
+      'Give one of --state (a link or its hash), --exercise or --assignment.',
     ],
+    [
+      ['--assignment', 'coefficient,7,2;slope,x'],
+      'The --assignment could not be read. The setting "assignment" (item 2) has the seed "x"; a seed is a whole number from 0 to 4294967295.',
+    ],
+    [['--assignment', 'coefficient,7,2', '--mastery', '101'], '--mastery is a whole percentage from 0 to 100, not "101".'],
+    [['--exercise', 'coefficient,7,2', '--mastery', '80'], '--mastery is for an --assignment package.'],
     [
       ['--exercise', 'coefficient,x,3'],
       'The --exercise could not be read. The setting "exercise" has the seed "x"; a seed is a whole number from 0 to 4294967295.',
     ],
     [['--exercise', 'coefficient,7,3', '--scorm', '2004.4'], '--scorm is 1.2 or 2004, not "2004.4".'],
-    [['--state', '#points=0,0;1,1', '--per-student'], '--per-student is for an --exercise package.'],
+    [['--state', '#points=0,0;1,1', '--per-student'], '--per-student is for an --exercise or --assignment package.'],
     [['--colour', 'red'], '"--colour" is not an option of build:scorm.'],
     [['--state'], '--state needs a value.'],
   ])(

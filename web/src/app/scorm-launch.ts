@@ -3,11 +3,14 @@
  * the page shows (its LaunchData, scorm-package.ts), opens the session with the LMS (scorm.ts),
  * and mounts the lab into #spline-lab with that session as the keeper of the exercise's progress:
  * the bridge records the attempts of this lab only, resumed where the LMS kept them. For a
- * per-student package the exercise's seed is the learner's variant. Outside an LMS the lab keeps
+ * per-student package the exercise's seed is the learner's variant. An assignment's package
+ * reports its weighted score after each attempt (the session's recordScore, with the package's
+ * mastery score); a per-student assignment's student is the learner. Outside an LMS the lab keeps
  * its progress in local storage, as any page does. No hook to the lab is left on the page.
  */
 import { loadSplineCore } from '../core';
 import { translatorFor } from '../messages';
+import { setStudent } from '../state/assignment';
 import { setExercise } from '../state/exercise';
 import { DEFAULT_STATE } from '../state/state';
 import { type DecodeResult, decodeSettings } from '../state/url';
@@ -15,7 +18,7 @@ import { showNotice } from '../ui/notice';
 import { pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab } from './mount';
 import { connectScorm, findScormApi, learnersSetting, type ScormSession } from './scorm';
-import { LAUNCH_DATA_ID, type LaunchData, readExercise, readLaunchData } from './scorm-package';
+import { LAUNCH_DATA_ID, type LaunchData, readAssignment, readExercise, readLaunchData } from './scorm-package';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
 
@@ -30,7 +33,8 @@ async function launch(root: HTMLElement): Promise<void> {
   const data = readLaunchData(document.getElementById(LAUNCH_DATA_ID)?.textContent);
   if (data === null) throw new Error(`the launch page's #${LAUNCH_DATA_ID} cannot be read`);
   const calls = findScormApi(data.version);
-  const session = calls === null ? null : connectScorm(calls, data.version, data.exercise === null ? 'explore' : 'exercise');
+  const page = data.assignment !== null ? 'assignment' : data.exercise !== null ? 'exercise' : 'explore';
+  const session = calls === null ? null : connectScorm(calls, data.version, page);
   if (session !== null) window.addEventListener('pagehide', () => session.finish());
 
   const shown = contentState(data, session);
@@ -45,12 +49,19 @@ async function launch(root: HTMLElement): Promise<void> {
     language,
     // Outside an LMS (no session), local storage.
     ...(session === null ? {} : { progress: session }),
+    onAssignment: (result) => session?.recordScore(result, data.mastery ?? 100),
   });
   if (!shown.ok) showNotice(t, root, t('element.attributesRejected', { reason: shown.reason }));
 }
 
 /** The state the page shows: its exercise (the learner's variant where the package is per student) or its settings. */
 function contentState(data: LaunchData, session: ScormSession | null): DecodeResult {
+  if (data.assignment !== null) {
+    const read = readAssignment(data.assignment);
+    // A per-student assignment's student is the learner (outside an LMS the student types a name).
+    const learner = session?.launch.learnerId ?? '';
+    return read.ok && learner !== '' ? { ok: true, state: setStudent(read.state, learner) } : read;
+  }
   if (data.exercise === null) return decodeSettings(data.settings, DEFAULT_STATE);
   const read = readExercise(data.exercise);
   if (!read.ok || read.state.exercise === null) return read;

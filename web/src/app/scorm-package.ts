@@ -10,10 +10,14 @@ import { type DecodeResult, decodeHash, encodeSettings } from '../state/url';
 import { escapeMarkup } from '../ui/markup';
 import { SCORM_VERSIONS, type ScormVersion } from './scorm';
 
-/** What one package shows: a state to explore, or an exercise (a link's `exercise=` text). */
+/**
+ * What one package shows: a state to explore, an exercise (a link's `exercise=` text), or an
+ * assignment (a link's `assignment=` text) with the mastery score that passes it (a percentage).
+ */
 export type ScormContent =
   | (PackageOptions & { readonly kind: 'state'; readonly state: EditorState })
-  | (PackageOptions & { readonly kind: 'exercise'; readonly exercise: string });
+  | (PackageOptions & { readonly kind: 'exercise'; readonly exercise: string })
+  | (PackageOptions & { readonly kind: 'assignment'; readonly assignment: string; readonly mastery: number });
 
 /** What every package has besides its content. */
 export interface PackageOptions {
@@ -32,6 +36,9 @@ export interface LaunchData {
   /** The exercise (a link's `exercise=` text), or the state's settings as a link has them. */
   readonly exercise: string | null;
   readonly settings: readonly (readonly [string, string])[];
+  /** The assignment (a link's `assignment=` text) and its mastery score (0 to 100), or null. */
+  readonly assignment: string | null;
+  readonly mastery: number | null;
 }
 
 /** The launch page's file, the SCO the manifest points to. */
@@ -83,6 +90,16 @@ export function readExercise(text: string): DecodeResult {
   return decodeHash(`#exercise=${text}`);
 }
 
+/** An assignment as a link writes it ("item;item;…[;weights:…][;per-student]"), read by the link codec. */
+export function readAssignment(text: string): DecodeResult {
+  return decodeHash(`#assignment=${text}`);
+}
+
+/** A --mastery value: a percentage, a whole number from 0 to 100, or null. */
+export function masteryOf(text: string): number | null {
+  return /^\d{1,3}$/.test(text) && Number(text) <= 100 ? Number(text) : null;
+}
+
 /** A --scorm value: a version, or null. */
 export function scormVersionOf(text: string): ScormVersion | null {
   return SCORM_VERSIONS.find((version) => version === text) ?? null;
@@ -95,6 +112,8 @@ function launchData(content: ScormContent): LaunchData {
     perStudent: content.perStudent,
     exercise: content.kind === 'exercise' ? content.exercise : null,
     settings: content.kind === 'state' ? encodeSettings(content.state, ' ') : [],
+    assignment: content.kind === 'assignment' ? content.assignment : null,
+    mastery: content.kind === 'assignment' ? content.mastery : null,
   };
 }
 
@@ -107,13 +126,15 @@ export function readLaunchData(text: string | null | undefined): LaunchData | nu
     return null;
   }
   if (typeof value !== 'object' || value === null) return null;
-  const { version, perStudent, exercise, settings } = value as Record<string, unknown>;
+  const { version, perStudent, exercise, settings, assignment = null, mastery = null } = value as Record<string, unknown>;
   const isPair = (pair: unknown): pair is [string, string] =>
     Array.isArray(pair) && pair.length === 2 && pair.every((part) => typeof part === 'string');
   const scorm = typeof version === 'string' ? scormVersionOf(version) : null;
   if (scorm === null || typeof perStudent !== 'boolean') return null;
   if ((exercise !== null && typeof exercise !== 'string') || !Array.isArray(settings) || !settings.every(isPair)) return null;
-  return { version: scorm, perStudent, exercise, settings };
+  if (assignment !== null && (typeof assignment !== 'string' || typeof mastery !== 'number' || masteryOf(String(mastery)) === null))
+    return null;
+  return { version: scorm, perStudent, exercise, settings, assignment, mastery: assignment === null ? null : (mastery as number) };
 }
 
 /** The launch page: the title, the lab's root, its data, and the bridge that mounts the lab into it. */
@@ -160,7 +181,8 @@ function fileLines(files: readonly string[]): string {
 /**
  * imsmanifest.xml of `content`'s version: one organization with one item, whose resource is the
  * launch page, a SCO, listing `files` (the package's files but the manifest and the XSDs). A 1.2
- * exercise has a mastery score of 100: only a right answer passes (2004's SCO reports its success).
+ * exercise has a mastery score of 100: only a right answer passes; a 1.2 assignment has the
+ * instructor's (2004's SCO reports its success).
  */
 export function scormManifest(content: ScormContent, files: readonly string[]): string {
   const title = escapeMarkup(content.title);
@@ -194,7 +216,8 @@ export function scormManifest(content: ScormContent, files: readonly string[]): 
 </manifest>
 `;
   }
-  const mastery = content.kind === 'exercise' ? '\n        <adlcp:masteryscore>100</adlcp:masteryscore>' : '';
+  const masteryScore = content.kind === 'exercise' ? 100 : content.kind === 'assignment' ? content.mastery : null;
+  const mastery = masteryScore === null ? '' : `\n        <adlcp:masteryscore>${masteryScore}</adlcp:masteryscore>`;
   return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="${id.manifest}" version="1.0"
   xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2"

@@ -22,6 +22,13 @@
  *   cmi.core.session_time / cmi.session_time, and LMSCommit / Commit
  * On leaving the page (pagehide): the exit and the session time again, and LMSFinish / Terminate.
  *
+ * An assignment (page "assignment") is one activity of several items: each attempt is an
+ * interaction as above, cmi.suspend_data holds every item's key and progress (one line each), and
+ * after each attempt recordScore writes the weighted score (raw 0..100, 2004 also scaled 0..1; the
+ * score never goes down). The standing is passed once the score reaches the mastery score the
+ * instructor set (a percentage; 1.2's manifest names it too), failed once every item is done below
+ * it; the exit stays "suspend" until every item is done.
+ *
  * The API is found as both run-time specifications describe: `window.API` (1.2) or
  * `window.API_1484_11` (2004) on this window or the nearest parent frame that has it (at most
  * MAX_PARENT_FRAMES up), then on the window that opened this one. A page outside any LMS finds
@@ -29,6 +36,7 @@
  */
 
 import { perStudentSeed } from '../core/exercise-text';
+import type { AssignmentResult } from '../state/assignment';
 import type { ExerciseResult } from '../state/exercise';
 import type { ExerciseSetting } from '../state/exercise-setting';
 import { formatKeptProgress, type KeptProgress, type ProgressKeeper, progressKey, readKeptProgress, withAttempt } from '../state/progress';
@@ -78,6 +86,8 @@ const SCORE_MAX = 100;
 const RESPONSE_LIMIT = 250;
 /** What separates the key from the progress in cmi.suspend_data (no exercise key has it). */
 const SUSPEND_SEPARATOR = '|';
+/** What separates the items of an assignment in cmi.suspend_data (one line per item). */
+const SUSPEND_LINE = '\n';
 
 /** The names and vocabularies of one version's data model. */
 interface Dialect {
@@ -109,6 +119,8 @@ interface Dialect {
   started(explore: boolean): readonly (readonly [string, string])[];
   /** The writes of a closed exercise's outcome. */
   outcome(passed: boolean): readonly (readonly [string, string])[];
+  /** The writes of an assignment's `score` (0..1) and, once decided, its standing. */
+  scored(score: number, standing: 'passed' | 'failed' | null): readonly (readonly [string, string])[];
 }
 
 const TWO_DIGITS = (value: number): string => String(Math.floor(value)).padStart(2, '0');
@@ -160,6 +172,12 @@ const SCORM_12: Dialect = {
     ['cmi.core.score.raw', String(passed ? SCORE_MAX : SCORE_MIN)],
     ['cmi.core.lesson_status', passed ? 'passed' : 'failed'],
   ],
+  scored: (score, standing) => [
+    ['cmi.core.score.min', String(SCORE_MIN)],
+    ['cmi.core.score.max', String(SCORE_MAX)],
+    ['cmi.core.score.raw', rawScore(score)],
+    ...(standing === null ? [] : ([['cmi.core.lesson_status', standing]] as const)),
+  ],
 };
 
 const SCORM_2004: Dialect = {
@@ -204,7 +222,24 @@ const SCORM_2004: Dialect = {
     ['cmi.success_status', passed ? 'passed' : 'failed'],
     ['cmi.completion_status', 'completed'],
   ],
+  scored: (score, standing) => [
+    ['cmi.score.scaled', String(Math.round(score * 10_000) / 10_000)],
+    ['cmi.score.min', String(SCORE_MIN)],
+    ['cmi.score.max', String(SCORE_MAX)],
+    ['cmi.score.raw', rawScore(score)],
+    ...(standing === null
+      ? []
+      : ([
+          ['cmi.success_status', standing],
+          ['cmi.completion_status', 'completed'],
+        ] as const)),
+  ],
 };
+
+/** A score of 0..1 as the raw score of SCORE_MIN..SCORE_MAX, to two decimals. */
+function rawScore(score: number): string {
+  return String(Math.round(score * (SCORE_MAX - SCORE_MIN) * 100) / 100 + SCORE_MIN);
+}
 
 const DIALECTS: Readonly<Record<ScormVersion, Dialect>> = { '1.2': SCORM_12, '2004': SCORM_2004 };
 
@@ -247,12 +282,17 @@ export interface LaunchRecord {
 /** A session with the LMS, opened by connectScorm(): the keeper of the exercise's progress. */
 export interface ScormSession extends ProgressKeeper {
   readonly launch: LaunchRecord;
+  /**
+   * An assignment's page: writes `result`'s weighted score and the standing it gives against
+   * `mastery` (a percentage, 0 to 100), after the attempt kept (see the module's comment).
+   */
+  recordScore(result: AssignmentResult, mastery: number): void;
   /** Ends the session once (later calls do nothing). */
   finish(): void;
 }
 
-/** The page a session is for: a state to explore, or an exercise. */
-export type ScormPage = 'explore' | 'exercise';
+/** The page a session is for: a state to explore, an exercise, or an assignment. */
+export type ScormPage = 'explore' | 'exercise' | 'assignment';
 
 /**
  * Opens the session on `calls` (version `version`): reads the launch record and marks the page
@@ -272,10 +312,11 @@ export function connectScorm(calls: LmsCalls, version: ScormVersion, page: Scorm
     learnerId: calls.get(dialect.learnerId),
   };
   let passed = launch.standing === 'passed';
-  let exit = page === 'exercise' && launch.standing !== 'passed' && launch.standing !== 'failed' ? 'suspend' : dialect.normalExit;
-  /** The progress resumed or kept since, with the key of its exercise. */
-  let kept: { readonly key: string; readonly progress: KeptProgress } | null =
-    launch.entry === 'ab-initio' ? null : readSuspendData(launch.suspendData);
+  let exit = page !== 'explore' && launch.standing !== 'passed' && launch.standing !== 'failed' ? 'suspend' : dialect.normalExit;
+  /** The progress resumed or kept since, by the key of its exercise (one exercise, or an assignment's items). */
+  const kept = new Map<string, KeptProgress>(launch.entry === 'ab-initio' ? [] : readSuspendData(launch.suspendData));
+  /** The best score written (an assignment's score never goes down). */
+  let bestScore = -1;
 
   const explore = page === 'explore';
   if (launch.standing === 'not-attempted' || (explore && launch.standing === 'incomplete')) {
@@ -291,25 +332,43 @@ export function connectScorm(calls: LmsCalls, version: ScormVersion, page: Scorm
   return {
     launch,
     recall(setting) {
-      return kept !== null && kept.key === progressKey(setting) ? kept.progress : null;
+      return kept.get(progressKey(setting)) ?? null;
     },
     keep(setting, result) {
       const key = progressKey(setting);
-      const progress = withAttempt(kept?.key === key ? kept.progress : null, result);
-      kept = { key, progress };
+      const progress = withAttempt(kept.get(key) ?? null, result);
+      // One exercise keeps its own progress alone; an assignment every item's.
+      if (page !== 'assignment') kept.clear();
+      kept.set(key, progress);
       if (!open) return progress;
       const at = now();
       const closed = result.correct || result.attempts >= setting.attemptsAllowed;
       const writes: (readonly [string, string])[] = [...interactionWrites(dialect, calls, key, result, at - lastAttemptAt, new Date(at))];
       lastAttemptAt = at;
-      if (closed && (result.correct || !passed)) writes.push(...dialect.outcome(result.correct));
-      passed ||= result.correct;
-      if (closed) exit = dialect.normalExit;
-      writes.push(['cmi.suspend_data', suspendText(key, progress, dialect.suspendLimit)]);
+      if (page === 'exercise') {
+        if (closed && (result.correct || !passed)) writes.push(...dialect.outcome(result.correct));
+        passed ||= result.correct;
+        if (closed) exit = dialect.normalExit;
+      }
+      writes.push(['cmi.suspend_data', suspendText(kept, dialect.suspendLimit)]);
       for (const [element, value] of writes) calls.set(element, value);
       writeTimes();
       calls.commit();
       return progress;
+    },
+    recordScore(result, mastery) {
+      if (!open || page !== 'assignment') return;
+      const score = Math.max(result.score, bestScore);
+      const reached = score * 100 >= mastery;
+      const allDone = result.done === result.total;
+      const standing = reached && !passed ? 'passed' : allDone && !reached && !passed ? 'failed' : null;
+      if (score === bestScore && standing === null && !allDone) return;
+      bestScore = score;
+      passed ||= reached;
+      if (allDone) exit = dialect.normalExit;
+      for (const [element, value] of dialect.scored(score, standing)) calls.set(element, value);
+      writeTimes();
+      calls.commit();
     },
     finish() {
       if (!open) return;
@@ -370,23 +429,36 @@ function decimalText(value: number): string {
   return Math.abs(value) < 1e10 && Number(fixed) !== 0 ? fixed : text;
 }
 
-/** cmi.suspend_data for `progress`: the key, then the kept progress, the oldest answers dropped until it fits `limit`. */
-function suspendText(key: string, progress: KeptProgress, limit: number): string {
-  let answers = progress.answers;
-  let text = `${key}${SUSPEND_SEPARATOR}${formatKeptProgress(progress)}`;
-  while (text.length > limit && answers.length > 0) {
-    answers = answers.slice(1);
-    text = `${key}${SUSPEND_SEPARATOR}${formatKeptProgress({ ...progress, answers })}`;
+/**
+ * cmi.suspend_data for `kept`: one line per exercise, its key and its kept progress; the oldest
+ * answers of the longest line dropped until it fits `limit` (the attempts and rightness stay).
+ */
+function suspendText(kept: ReadonlyMap<string, KeptProgress>, limit: number): string {
+  const entries = [...kept].map(([key, progress]) => ({ key, progress }));
+  const lineOf = ({ key, progress }: { key: string; progress: KeptProgress }): string =>
+    `${key}${SUSPEND_SEPARATOR}${formatKeptProgress(progress)}`;
+  let text = entries.map(lineOf).join(SUSPEND_LINE);
+  while (text.length > limit) {
+    const longest = entries.reduce<(typeof entries)[number] | undefined>(
+      (found, entry) =>
+        entry.progress.answers.length > 0 && (found === undefined || lineOf(entry).length > lineOf(found).length) ? entry : found,
+      undefined,
+    );
+    if (longest === undefined) break;
+    longest.progress = { ...longest.progress, answers: longest.progress.answers.slice(1) };
+    text = entries.map(lineOf).join(SUSPEND_LINE);
   }
   return text;
 }
 
-/** The key and progress cmi.suspend_data holds, or null (empty, another package's, damaged). */
-function readSuspendData(text: string): { key: string; progress: KeptProgress } | null {
-  const at = text.indexOf(SUSPEND_SEPARATOR);
-  if (at < 0) return null;
-  const progress = readKeptProgress(text.slice(at + 1));
-  return progress === null ? null : { key: text.slice(0, at), progress };
+/** The keys and progress cmi.suspend_data holds (none: empty, another package's, damaged lines left out). */
+function readSuspendData(text: string): [string, KeptProgress][] {
+  return text.split(SUSPEND_LINE).flatMap((line): [string, KeptProgress][] => {
+    const at = line.indexOf(SUSPEND_SEPARATOR);
+    if (at < 0) return [];
+    const progress = readKeptProgress(line.slice(at + 1));
+    return progress === null ? [] : [[line.slice(0, at), progress]];
+  });
 }
 
 /** The setting of the exercise `setting` for the learner `learnerId`: its per-student variant where `perStudent`. */
