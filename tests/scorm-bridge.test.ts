@@ -17,6 +17,7 @@ import {
   type ScormVersion,
 } from '../web/src/app/scorm';
 import { MAX_SEED } from '../web/src/core';
+import { type AssignmentResult, assignmentOf, assignmentResult } from '../web/src/state/assignment';
 import type { ExerciseResult } from '../web/src/state/exercise';
 import type { ExerciseSetting } from '../web/src/state/exercise-setting';
 import { readKeptProgress } from '../web/src/state/progress';
@@ -177,6 +178,107 @@ describe.each(['1.2', '2004'] as const)('SCORM %s', (version) => {
     const progress = readKeptProgress(suspend.slice(suspend.indexOf('|') + 1));
     expect(progress?.attempts).toBe(20);
     expect(progress?.answers.at(-1)).toEqual(long);
+  });
+});
+
+/** An assignment's result with `kept` (per item: attempts, right) of items of `weights`, each allowing 2 attempts. */
+function scored(weights: readonly number[], kept: readonly (readonly [number, boolean])[]): AssignmentResult {
+  const assignment = assignmentOf({
+    items: weights.map((weight, i) => ({ kind: 'coefficient', seed: i, attemptsAllowed: 2, weight })),
+    perStudent: false,
+  });
+  return assignmentResult({ ...assignment, kept: kept.map(([attempts, correct]) => ({ attempts, correct, answers: [] })) });
+}
+
+describe.each(['1.2', '2004'] as const)('SCORM %s, an assignment', (version) => {
+  const status = version === '1.2' ? 'cmi.core.lesson_status' : 'cmi.success_status';
+  const raw = version === '1.2' ? 'cmi.core.score.raw' : 'cmi.score.raw';
+  const exitElement = version === '1.2' ? 'cmi.core.exit' : 'cmi.exit';
+  const items: ExerciseSetting[] = [0, 1, 2].map((seed) => ({ kind: 'coefficient', seed, attemptsAllowed: 2 }));
+
+  test('every item kept in suspend data and resumed by a relaunch; the weighted score, passed at the mastery score', () => {
+    const first = runtime(version);
+    const session = connectScorm(first.calls, version, 'assignment');
+    if (session === null) throw new Error('refused');
+    session.keep(items[0] as ExerciseSetting, { ...RESULT, seed: 0, attempts: 1, correct: true });
+    session.recordScore(scored([1, 2, 1], [[1, true]]), 50);
+    session.keep(items[1] as ExerciseSetting, { ...RESULT, seed: 1, attempts: 1 });
+    session.recordScore(
+      scored(
+        [1, 2, 1],
+        [
+          [1, true],
+          [1, false],
+        ],
+      ),
+      50,
+    );
+    // Score 1/4: 25 of 100, below the mastery score of 50: no standing yet, the session suspended.
+    expect(first.writes).toContain(`${raw} = 25`);
+    expect(first.writes.filter((line) => line === `${status} = passed` || line === `${status} = failed`)).toEqual([]);
+    if (version === '2004') expect(first.writes).toContain('cmi.score.scaled = 0.25');
+    expect(first.writes.filter((line) => line.startsWith(exitElement)).at(-1)).toBe(`${exitElement} = suspend`);
+    const suspend = String((first.data() as Record<string, string>).suspend_data);
+    expect(suspend.split('\n').map((line) => line.slice(0, line.indexOf('|')))).toEqual(['coefficient,0,2', 'coefficient,1,2']);
+
+    // A relaunch resumes both items.
+    const cmi = first.data() as Record<string, unknown>;
+    const again = runtime(version, {
+      ...cmi,
+      ...(version === '1.2' ? { core: { ...(cmi.core as object), entry: 'resume' } } : { entry: 'resume' }),
+    });
+    const relaunched = connectScorm(again.calls, version, 'assignment');
+    if (relaunched === null) throw new Error('refused');
+    expect(relaunched.recall(items[0] as ExerciseSetting)).toMatchObject({ attempts: 1, correct: true });
+    expect(relaunched.recall(items[1] as ExerciseSetting)).toMatchObject({ attempts: 1, correct: false });
+    expect(relaunched.recall(items[2] as ExerciseSetting)).toBeNull();
+    relaunched.keep(items[2] as ExerciseSetting, { ...RESULT, seed: 2, attempts: 1, correct: true });
+    relaunched.recordScore(
+      scored(
+        [1, 2, 1],
+        [
+          [1, true],
+          [1, false],
+          [1, true],
+        ],
+      ),
+      50,
+    );
+    expect(again.writes).toContain(`${raw} = 50`);
+    expect(again.writes).toContain(`${status} = passed`);
+    expect(again.writes.filter((line) => line.startsWith('refused'))).toEqual([]);
+  });
+
+  test('every item done below the mastery score: failed, and the exit normal; a lower score is never written', () => {
+    const { calls, writes } = runtime(version);
+    const session = connectScorm(calls, version, 'assignment');
+    if (session === null) throw new Error('refused');
+    session.recordScore(scored([1, 1], [[1, true]]), 100);
+    session.recordScore(
+      scored(
+        [1, 1],
+        [
+          [1, true],
+          [2, false],
+        ],
+      ),
+      100,
+    );
+    expect(writes).toContain(`${raw} = 50`);
+    expect(writes).toContain(`${status} = failed`);
+    expect(writes.filter((line) => line.startsWith(exitElement)).at(-1)).toBe(`${exitElement} = ${version === '1.2' ? '' : 'normal'}`);
+    writes.length = 0;
+    session.recordScore(
+      scored(
+        [1, 1],
+        [
+          [1, false],
+          [2, false],
+        ],
+      ),
+      100,
+    );
+    expect(writes.some((line) => line.startsWith(raw) && !line.endsWith('= 50'))).toBe(false);
   });
 });
 
