@@ -105,6 +105,21 @@ async function installPackage(version: ScormVersion, args: string[], folder: str
   await writeFile(join(siteDir, `${folder}.html`), hostPage(version, folder));
 }
 
+/** The assignment package's items (two attempts each, the second weighing 2) and its mastery score. */
+const ASSIGNMENT_ITEMS: readonly ExerciseSpec[] = [
+  { kind: 'coefficient', seed: 7 },
+  { kind: 'slope', seed: 12 },
+  { kind: 'system-row', seed: 7 },
+];
+const ASSIGNMENT_ARGS = [
+  '--assignment',
+  'coefficient,7,2;slope,12,2;system-row,7,2;weights:1,2,1',
+  '--mastery',
+  '50',
+  '--title',
+  'Assignment: three items',
+];
+
 const EXERCISE_ARGS = ['--exercise', `${EXERCISE.kind},${EXERCISE.seed},${ATTEMPTS}`, '--title', 'Exercise: a coefficient'];
 
 beforeAll(async () => {
@@ -113,6 +128,7 @@ beforeAll(async () => {
   await installPackage('1.2', EXERCISE_ARGS, 'exercise-1.2');
   await installPackage('2004', [...EXERCISE_ARGS, '--per-student'], 'exercise-2004');
   await installPackage('1.2', ['--state', STATE_HASH, '--title', 'Explore: not-a-knot'], 'state-1.2');
+  await installPackage('2004', ASSIGNMENT_ARGS, 'assignment-2004');
   for (const runtime of Object.values(RUNTIMES)) {
     await writeFile(join(siteDir, runtime.script), await readFile(join(REPO_ROOT, 'node_modules', 'scorm-again', 'dist', runtime.script)));
   }
@@ -307,6 +323,75 @@ describe('per student, and the other pages', () => {
       await frame.goto('about:blank');
       expect(await recorded(page, '1.2')).toMatchObject({ status: 'completed', terminated: true });
       expect((await recorded(page, '1.2')).log.at(-1)).toBe('LMSFinish');
+    });
+  });
+});
+
+describe('an assignment for SCORM 2004 in scorm-again', () => {
+  /** Answers the item shown (`index` of ASSIGNMENT_ITEMS) right or off by 1 in every number. */
+  async function answerItem(frame: Frame, index: number, correct: boolean): Promise<void> {
+    const core = await loadSplineCore();
+    const spec = ASSIGNMENT_ITEMS[index];
+    if (spec === undefined) throw new Error(`no item ${index}`);
+    const numbers = core.exerciseAnswer(spec);
+    const fields = frame.locator('[data-testid="exercise-answer"]');
+    for (const [i, value] of numbers.entries()) await fields.nth(i).fill(String(correct ? value : value + 1));
+    const attemptsBefore = await frame.locator('[data-testid="exercise-attempts"]').textContent();
+    await frame.locator(CHECK).click();
+    await frame.waitForFunction(
+      (before) => document.querySelector('[data-testid="exercise-attempts"]')?.textContent !== before,
+      attemptsBefore,
+    );
+  }
+
+  /** The progress line's counts. */
+  async function progressOf(frame: Frame): Promise<string[]> {
+    const line = frame.locator('[data-testid="assignment-progress"]');
+    return Promise.all(['data-done', 'data-correct', 'data-total'].map(async (name) => (await line.getAttribute(name)) ?? ''));
+  }
+
+  test('one item right, one out of attempts, one right: the weighted score, passed at the mastery score, resumed after a relaunch', async () => {
+    await withPage({ url: `${site.url}assignment-2004.html?learner=${LEARNER}`, viewport: VIEWPORT }, async ({ page }) => {
+      let frame = await mountedSco(page);
+      await answerItem(frame, 0, true);
+      const first = await recorded(page, '2004');
+      expect(first).toMatchObject({ status: 'incomplete/unknown', score: { raw: '25', scaled: '0.25' }, exit: 'suspend' });
+      await frame.locator('[data-testid="assignment-next"]').click();
+      await answerItem(frame, 1, false);
+      await answerItem(frame, 1, false);
+      await frame.locator('[data-testid="assignment-next"]').click();
+      await answerItem(frame, 2, true);
+      const done = await recorded(page, '2004');
+      // (1·1 + 2·0 + 1·1) / (1 + 2 + 1) = 0.5: the mastery score of 50 is reached.
+      expect(done).toMatchObject({ status: 'completed/passed', score: { raw: '50', min: '0', max: '100', scaled: '0.5' }, exit: 'normal' });
+      expect(done.interactions.map((row) => row.result)).toEqual(['correct', 'incorrect', 'incorrect', 'correct']);
+      expect(done.suspendData.split('\n')).toHaveLength(3);
+      expect(await progressOf(frame)).toEqual(['3', '2', '3']);
+
+      await page.reload();
+      frame = await mountedSco(page);
+      expect(await progressOf(frame)).toEqual(['3', '2', '3']);
+      const relaunched = await recorded(page, '2004');
+      expect(relaunched.status).toBe('completed/passed');
+      expect(relaunched.log.filter((line) => /status|score/.test(line))).toEqual([]);
+      expect(await frame.locator(CHECK).isDisabled()).toBe(true);
+    });
+  });
+
+  test('a relaunch part way goes on at the item not done, its spent attempt still spent', async () => {
+    await withPage({ url: `${site.url}assignment-2004.html?learner=student-2`, viewport: VIEWPORT }, async ({ page }) => {
+      let frame = await mountedSco(page);
+      await answerItem(frame, 0, true);
+      await frame.locator('[data-testid="assignment-next"]').click();
+      await answerItem(frame, 1, false);
+      await page.reload();
+      frame = await mountedSco(page);
+      expect(await progressOf(frame)).toEqual(['1', '1', '3']);
+      expect(await frame.locator('[data-testid="exercise-attempts"]').textContent()).toBe(
+        english('exercise.attempt', { used: 1, allowed: 2 }),
+      );
+      await answerItem(frame, 1, true);
+      expect(await recorded(page, '2004')).toMatchObject({ status: 'incomplete/passed', score: { raw: '75' }, exit: 'suspend' });
     });
   });
 });

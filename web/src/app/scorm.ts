@@ -119,8 +119,8 @@ interface Dialect {
   started(explore: boolean): readonly (readonly [string, string])[];
   /** The writes of a closed exercise's outcome. */
   outcome(passed: boolean): readonly (readonly [string, string])[];
-  /** The writes of an assignment's `score` (0..1) and, once decided, its standing. */
-  scored(score: number, standing: 'passed' | 'failed' | null): readonly (readonly [string, string])[];
+  /** The writes of an assignment's `score` (0..1), its standing once decided, and whether every item is done. */
+  scored(score: number, standing: 'passed' | 'failed' | null, allDone: boolean): readonly (readonly [string, string])[];
 }
 
 const TWO_DIGITS = (value: number): string => String(Math.floor(value)).padStart(2, '0');
@@ -222,17 +222,13 @@ const SCORM_2004: Dialect = {
     ['cmi.success_status', passed ? 'passed' : 'failed'],
     ['cmi.completion_status', 'completed'],
   ],
-  scored: (score, standing) => [
+  scored: (score, standing, allDone) => [
     ['cmi.score.scaled', String(Math.round(score * 10_000) / 10_000)],
     ['cmi.score.min', String(SCORE_MIN)],
     ['cmi.score.max', String(SCORE_MAX)],
     ['cmi.score.raw', rawScore(score)],
-    ...(standing === null
-      ? []
-      : ([
-          ['cmi.success_status', standing],
-          ['cmi.completion_status', 'completed'],
-        ] as const)),
+    ...(standing === null ? [] : ([['cmi.success_status', standing]] as const)),
+    ...(allDone ? ([['cmi.completion_status', 'completed']] as const) : []),
   ],
 };
 
@@ -366,7 +362,7 @@ export function connectScorm(calls: LmsCalls, version: ScormVersion, page: Scorm
       bestScore = score;
       passed ||= reached;
       if (allDone) exit = dialect.normalExit;
-      for (const [element, value] of dialect.scored(score, standing)) calls.set(element, value);
+      for (const [element, value] of dialect.scored(score, standing, allDone)) calls.set(element, value);
       writeTimes();
       calls.commit();
     },
