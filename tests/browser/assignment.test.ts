@@ -5,12 +5,15 @@
  * `spline-lab:assignment` event carries every item's result and the weighted score after each
  * attempt. The right answers are the core's (in Node), a wrong one is off by 1.
  */
+import { mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { type ExerciseSpec, loadSplineCore, type SplineCore } from '../../web/src/core';
 import { english } from '../../web/src/messages';
 import type { AssignmentResult } from '../../web/src/state/assignment';
-import { ARTIFACTS_DIR, appState, flushApp, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, flushApp, startStaticServer, withPage } from './harness';
 
 const PROMPT = '[data-testid="exercise-prompt"]';
 const ANSWER = '[data-testid="exercise-answer"]';
@@ -178,6 +181,129 @@ describe('an assignment of three items', () => {
       await page.reload();
       await page.locator(PROMPT).waitFor();
       expect((await appState(page)).assignment?.student).toBe('Ada');
+    });
+  });
+});
+
+describe('delivered as an element and in embed.html', () => {
+  test('<spline-lab assignment="…">: a spline-lab:assignment event after each attempt, with the score', async () => {
+    await withPage({ url: 'test-pages/exercise-element.html', viewport: VIEWPORT }, async ({ page }) => {
+      const element = page.locator('#exercise');
+      await element.locator(PROMPT).waitFor();
+      await page.evaluate(() => {
+        const lab = document.getElementById('exercise');
+        Object.assign(window, { scores: [] as unknown[] });
+        document.addEventListener('spline-lab:assignment', (event) =>
+          (window as unknown as { scores: unknown[] }).scores.push((event as CustomEvent).detail),
+        );
+        lab?.removeAttribute('exercise');
+        lab?.setAttribute('assignment', 'coefficient,7,2;slope,12,2;weights:3,1');
+      });
+      await element.locator('[data-testid="assignment-progress"][data-total="2"]').waitFor();
+      const [right = 0] = core.exerciseAnswer({ kind: 'coefficient', seed: 7 });
+      await element.locator(ANSWER).fill(String(right));
+      await element.locator(CHECK).click();
+      await expect.poll(() => recordedScores(page).then((scores) => scores.length)).toBe(1);
+      const [score] = await recordedScores(page);
+      expect(score).toMatchObject({ done: 1, correct: 1, total: 2, score: 0.75, current: 0 });
+      expect(score?.items.map((item) => item.status)).toEqual(['right', 'not-started']);
+      await element.locator(NEXT).click();
+      await expect.poll(async () => (await element.locator(PROMPT).textContent()) ?? '').toContain('slope');
+    });
+  });
+
+  describe('embed.html', () => {
+    let hostDir: string;
+    let host: { url: string; close(): Promise<void> };
+
+    beforeAll(async () => {
+      hostDir = await mkdtemp(join(tmpdir(), 'spline-lab-assignment-host-'));
+      await writeFile(
+        join(hostDir, 'host.html'),
+        `<!doctype html><title>Host</title><script>window.messages = []; addEventListener('message', (event) => { if (event.data?.type === 'spline-lab:assignment') messages.push({ origin: event.origin, data: event.data }); }); const frame = document.createElement('iframe'); frame.id = 'frame'; frame.width = 1200; frame.height = 800; frame.src = new URLSearchParams(location.search).get('src'); document.addEventListener('DOMContentLoaded', () => document.body.append(frame));</script>`,
+      );
+      host = await startStaticServer({ root: hostDir });
+    });
+
+    afterAll(async () => {
+      await host?.close();
+      if (hostDir !== undefined) await rm(hostDir, { recursive: true, force: true });
+    });
+
+    test('posts every item and the score to the parent after each attempt', async () => {
+      const src = appUrl('embed.html#assignment=coefficient,7,2;slope,12,2');
+      await withPage({ url: `${host.url}host.html?src=${encodeURIComponent(src)}`, viewport: VIEWPORT }, async ({ page }) => {
+        const frame = page.frameLocator('#frame');
+        await frame.locator(PROMPT).waitFor();
+        const [right = 0] = core.exerciseAnswer({ kind: 'coefficient', seed: 7 });
+        await frame.locator(ANSWER).fill(String(right + 1));
+        await frame.locator(CHECK).click();
+        await frame.locator(ANSWER).fill(String(right));
+        await frame.locator(CHECK).click();
+        await expect.poll(() => page.evaluate(() => (window as unknown as { messages: unknown[] }).messages.length)).toBe(2);
+        const messages = await page.evaluate(
+          () => (window as unknown as { messages: { origin: string; data: AssignmentResult }[] }).messages,
+        );
+        expect(messages.map((message) => [message.origin, message.data.score, message.data.done])).toEqual([
+          [new URL(appUrl()).origin, 0, 0],
+          [new URL(appUrl()).origin, 0.5, 1],
+        ]);
+        expect(messages[1]?.data.items[0]).toMatchObject({ exercise: 'coefficient', seed: 7, attempts: 2, correct: true, status: 'right' });
+      });
+    });
+  });
+});
+
+describe('the instructor makes an assignment in the Share panel', () => {
+  test('add, weigh and reorder items: the link opens the assignment, the key gives each answer', async () => {
+    await withPage({ viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator('[data-testid="spline-canvas"]').waitFor();
+      await page.locator('[data-testid="share"] summary').click();
+      const exercise = page.locator('[data-testid="share-exercise"]');
+      const section = page.locator('[data-testid="share-assignment"]');
+      const add = async (kind: string, seed: number, attempts: number): Promise<void> => {
+        await exercise.locator('[data-testid="share-exercise-kind"]').selectOption(kind);
+        await exercise.locator('[data-testid="share-exercise-seed"]').fill(String(seed));
+        await exercise.locator('[data-testid="share-exercise-attempts"]').fill(String(attempts));
+        await section.locator('[data-testid="share-assignment-add"]').click();
+      };
+      await add('slope', 12, 2);
+      await add('coefficient', 7, 2);
+      await add('system-row', 7, 2);
+      const items = section.locator('[data-testid="share-assignment-item"]');
+      expect(await items.evaluateAll((rows) => rows.map((row) => row.getAttribute('data-exercise')))).toEqual([
+        'slope,12,2',
+        'coefficient,7,2',
+        'system-row,7,2',
+      ]);
+      // The question as the student sees it (never its answer).
+      const { target } = core.exercise({ kind: 'system-row', seed: 7 });
+      expect(await items.nth(2).textContent()).toContain(`Fill row ${target.type === 'system-row' ? target.row : -1} of the system`);
+      await items.nth(1).locator('[data-testid="share-assignment-up"]').click();
+      await items.nth(1).locator('[data-testid="share-assignment-weight"]').fill('2');
+      await items.nth(1).locator('[data-testid="share-assignment-weight"]').dispatchEvent('change');
+      const link = await section.locator('[data-testid="share-assignment-link"]').inputValue();
+      expect(link).toBe(appUrl('#assignment=coefficient,7,2;slope,12,2;system-row,7,2;weights:1,2,1'));
+      expect(await section.locator('[data-testid="share-assignment-element"]').inputValue()).toContain(
+        '<spline-lab assignment="coefficient,7,2;slope,12,2;system-row,7,2;weights:1,2,1"></spline-lab>',
+      );
+      const key = await section.locator('[data-testid="share-assignment-key-item"]').allTextContents();
+      expect(key).toHaveLength(3);
+      const [coefficient = 0] = core.exerciseAnswer({ kind: 'coefficient', seed: 7 });
+      expect(key[0]).toBe(`1. ${Number(coefficient.toPrecision(6))}`);
+      const [download] = await Promise.all([
+        page.waitForEvent('download'),
+        section.locator('[data-testid="share-assignment-csv"]').click(),
+      ]);
+      expect(download.suggestedFilename()).toBe('spline-lab-assignment-key.csv');
+      await section.locator('[data-testid="share-assignment-items"] [data-testid="share-assignment-remove"]').first().click();
+      expect(await items.count()).toBe(2);
+      await page.screenshot({ path: `${ARTIFACTS_DIR}assignment-share.png` });
+      // The link opens the assignment.
+      await page.goto(link);
+      await page.reload();
+      await page.locator(PROGRESS).waitFor();
+      expect(await page.locator(PROGRESS).getAttribute('data-total')).toBe('3');
     });
   });
 });

@@ -22,6 +22,9 @@
  *                             pressed and no change for CHANGE_SETTLE_MS: a drag sends one), when the settings differ
  *                             from those last sent or set by the page; none while an exercise is open
  *   'spline-lab:result'       a CustomEvent<ExerciseResult> after each graded attempt
+ *   'spline-lab:assignment'   with `assignment="coefficient,7,2;slope,12,2"` (state/assignment.ts), a
+ *                             CustomEvent<AssignmentResult> after each graded attempt of an item:
+ *                             every item's result and the weighted score
  *
  * Each element has its own shadow root (the app's stylesheets adopted there, so that neither the
  * page's styles nor ours cross it), its own store and frame loop, and is destroyed when it
@@ -37,6 +40,7 @@
 
 import { loadSplineCore, type SplineCore } from '../core';
 import { type Translator, translatorFor } from '../messages';
+import type { AssignmentResult } from '../state/assignment';
 import { type ElementStorage, elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../state/element-storage';
 import { type ExerciseResult, exerciseIsOpen } from '../state/exercise';
 import { DEFAULT_STATE, type EditorState } from '../state/state';
@@ -50,6 +54,7 @@ import { adoptStyles } from './styles';
 import { hooksInstalled } from './test-hook';
 import { APP_VIEWS } from './views';
 
+export type { AssignmentResult } from '../state/assignment';
 export type { ExerciseResult } from '../state/exercise';
 
 /**
@@ -404,6 +409,7 @@ declare global {
   interface HTMLElementEventMap {
     'spline-lab:change': CustomEvent<SplineLabChange>;
     'spline-lab:result': CustomEvent<ExerciseResult>;
+    'spline-lab:assignment': CustomEvent<AssignmentResult>;
   }
 }
 

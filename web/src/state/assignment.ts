@@ -12,7 +12,7 @@
  * An item is done once it is right or its attempts are spent.
  */
 import type { ExerciseTarget } from '../core/exercise';
-import { type AssignmentText, perStudentSeed } from '../core/exercise-text';
+import { type AssignmentText, MAX_ASSIGNMENT_ITEMS, MAX_WEIGHT, perStudentSeed } from '../core/exercise-text';
 import type { AssignmentState } from './assignment-setting';
 import { workedStep } from './exercise';
 import { type ExerciseSetting, type ExerciseState, isAhead, type KeptProgress, sameSetting } from './exercise-setting';
@@ -248,4 +248,37 @@ export function assignmentResult(assignment: AssignmentState): AssignmentResult 
     score: assignmentScore(assignment),
     current: assignment.current,
   };
+}
+
+// The instructor's draft (the Share panel's "Make an assignment"): an assignment's text, changed
+// one step at a time.
+
+/** `draft` with `item` added last (weight 1); `draft` itself once it has MAX_ASSIGNMENT_ITEMS items. */
+export function addItem(draft: AssignmentText, item: ExerciseSetting): AssignmentText {
+  if (draft.items.length >= MAX_ASSIGNMENT_ITEMS) return draft;
+  const { kind, seed, attemptsAllowed, at } = item;
+  const added =
+    at === undefined || at === null ? { kind, seed, attemptsAllowed, weight: 1 } : { kind, seed, attemptsAllowed, at, weight: 1 };
+  return { ...draft, items: [...draft.items, added] };
+}
+
+/** `draft` with item `index` moved `step` places (-1 up, 1 down); `draft` itself at either end. */
+export function moveItem(draft: AssignmentText, index: number, step: number): AssignmentText {
+  const to = index + step;
+  const item = draft.items[index];
+  if (item === undefined || to < 0 || to >= draft.items.length) return draft;
+  const items = draft.items.filter((_, i) => i !== index);
+  items.splice(to, 0, item);
+  return { ...draft, items };
+}
+
+/** `draft` without item `index`. */
+export function removeItem(draft: AssignmentText, index: number): AssignmentText {
+  return index < 0 || index >= draft.items.length ? draft : { ...draft, items: draft.items.filter((_, i) => i !== index) };
+}
+
+/** `draft` with item `index` weighing `weight` (a whole number from 1 to MAX_WEIGHT; another weight changes nothing). */
+export function setWeight(draft: AssignmentText, index: number, weight: number): AssignmentText {
+  if (!Number.isInteger(weight) || weight < 1 || weight > MAX_WEIGHT || draft.items[index] === undefined) return draft;
+  return { ...draft, items: draft.items.map((item, i) => (i === index ? { ...item, weight } : item)) };
 }

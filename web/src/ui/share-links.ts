@@ -4,6 +4,7 @@
  * Pure text; attribute values are escaped, and the settings are url.ts's, so a snippet opens
  * exactly the state it was made from.
  */
+import { type AssignmentText, formatAssignmentText } from '../core/exercise-text';
 import type { ExerciseSetting } from '../state/exercise-setting';
 import type { EditorState } from '../state/state';
 import { encodeHash, encodeSettings, formatExercise } from '../state/url';
@@ -133,4 +134,19 @@ export function exerciseElementSnippet(appDirectory: URL, setting: ExerciseSetti
 /** The script tag that loads the element from `appDirectory`. */
 function elementScript(appDirectory: URL): string {
   return `<script type="module" src="${escapeMarkup(new URL(ELEMENT_SCRIPT, appDirectory).href)}"></script>`;
+}
+
+/** A link to `assignment` at `page`: "#assignment=item;item;…" and nothing else (`?locked` as for shareLink). */
+export function assignmentLink(page: URL, assignment: AssignmentText, options: ShareOptions): string {
+  const url = new URL(page.href);
+  setLocked(url, options.locked);
+  url.hash = `assignment=${formatAssignmentText(assignment)}`;
+  return url.href;
+}
+
+/** The script tag of the element and one `<spline-lab assignment="item;item;…">` (and `locked`). */
+export function assignmentElementSnippet(appDirectory: URL, assignment: AssignmentText, options: ShareOptions): string {
+  const locked = options.locked ? ' locked' : '';
+  const text = escapeMarkup(formatAssignmentText(assignment));
+  return [elementScript(appDirectory), `<spline-lab assignment="${text}"${locked}></spline-lab>`, ''].join('\n');
 }

@@ -41,14 +41,15 @@ export type ComparedCurve =
 /**
  * What a view may ask of the core besides the frame's solutions (which answer the readers of their
  * curve themselves: P, P', P'' at ū, samples, `describe`, arc lengths, an interval's forms and de
- * Casteljau's construction): a B-spline segment's Bézier form, and an exercise's prompt and grade,
- * never a solve.
+ * Casteljau's construction): a B-spline segment's Bézier form, and an exercise's prompt, grade and
+ * answer (for the instructor's key in the Share panel, withheld while an exercise is open), never a solve.
  */
 export type CoreReader = Pick<
   SplineCore,
   | 'exercise'
   | 'gradeExercise'
   | 'exerciseSlips'
+  | 'exerciseAnswer'
   | 'anyExercise'
   | 'gradeWhichCurve'
   | 'checkMakeItSo'

@@ -182,6 +182,11 @@ export class ExerciseSection {
     this.#snippet.value = '';
   }
 
+  /** The form's exercise, or why it has none (what "Make an assignment" adds). */
+  setting(): ExerciseSetting | string {
+    return this.#setting();
+  }
+
   /** The form's exercise, or why it has none. */
   #setting(): ExerciseSetting | string {
     const seed = wholeNumber(this.#seed.value, 0, MAX_SEED);

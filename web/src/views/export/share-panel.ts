@@ -19,6 +19,7 @@ import { exerciseIsOpen } from '../../state/exercise';
 import { element, setProperty, setText } from '../../ui/cells';
 import { elementSnippet, iframeSnippet, type ShareOptions, shareLink } from '../../ui/share-links';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { AssignmentSection } from './assignment-section';
 import { ExerciseSection } from './exercise-section';
 import { MyCurvesSection } from './my-curves-section';
 import { chooseD3Curve, d3Snippet, noteText, type Snippet, scipyNote, scipySnippet } from './snippets';
@@ -89,6 +90,7 @@ class SharePanel implements View {
   readonly #fallbackLabel: HTMLElement;
   readonly #embedButtons: HTMLElement;
   readonly #exerciseSection: ExerciseSection;
+  readonly #assignmentSection: AssignmentSection;
   readonly #myCurves: MyCurvesSection | null;
   /** The groups that show the curve's numbers: withheld while an exercise is open. */
   readonly #numberGroups: readonly HTMLElement[];
@@ -216,6 +218,11 @@ class SharePanel implements View {
     this.#fallbackLabel.hidden = true;
 
     this.#exerciseSection = new ExerciseSection(context, (what, text) => this.#copy(what, text));
+    this.#assignmentSection = new AssignmentSection(context, {
+      exercise: () => this.#exerciseSection.setting(),
+      copy: (what, text) => this.#copy(what, text),
+      download: (text, name, type) => download(new Blob([text], { type }), name),
+    });
     this.#myCurves = context.myCurves === null ? null : new MyCurvesSection(context, context.myCurves);
     this.#numberGroups = [numbers, code];
 
@@ -231,6 +238,7 @@ class SharePanel implements View {
         ...(this.#myCurves === null ? [] : [this.#myCurves.element]),
         share,
         this.#exerciseSection.element,
+        this.#assignmentSection.element,
         numbers,
         picture,
         code,
@@ -263,6 +271,8 @@ class SharePanel implements View {
     const withheld = exerciseIsOpen(frame.state.exercise);
     this.#myCurves?.render(frame);
     for (const group of this.#numberGroups) setProperty(group, 'hidden', withheld);
+    // The answer key too: an open exercise could be added to an assignment to read its answer.
+    this.#assignmentSection.withholdKey(withheld);
     if (!withheld) this.#showCodeNote();
   }
 
