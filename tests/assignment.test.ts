@@ -216,9 +216,9 @@ describe('the model', () => {
     state = answered(state, false);
     const shown = showWorkedStep(goToItem(state, 1), 0, exercise.target, exercise.curve.points.length);
     expect(shown.assignment?.current).toBe(0);
-    expect(shown.panels).toContain('stepper');
+    expect(shown.view.panels).toContain('stepper');
     expect(exercise.target.type).toBe('system-row');
-    if (exercise.target.type === 'system-row') expect(shown.step).toEqual({ stage: 3, index: exercise.target.row });
+    if (exercise.target.type === 'system-row') expect(shown.view.step).toEqual({ stage: 3, index: exercise.target.row });
   });
 
   test('in the store, an undo never gives an item its attempts back', () => {

@@ -19,6 +19,7 @@ import {
   readKeptProgress,
   resumeProgress,
 } from '../web/src/state/progress';
+import { setTension } from '../web/src/state/settings';
 import { DEFAULT_STATE, type EditorState } from '../web/src/state/state';
 import { Store } from '../web/src/state/store';
 
@@ -170,9 +171,9 @@ describe("the store's guard: no attempt given back", () => {
     const exercise = core.anyExercise(setting);
     if (exercise.kind !== 'make-it-so') throw new Error('not a make-it-so exercise');
     const editable = exercise.editable;
-    store.update((state) => (editable === 'points' ? movePoint(state, 0, [state.points[0]?.[0] ?? 0, 5]) : { ...state, tension: 0.9 }));
+    store.update((state) => (editable === 'points' ? movePoint(state, 0, [state.curve.points[0]?.[0] ?? 0, 5]) : setTension(state, 0.9)));
     store.update(
-      (state) => recordAnswer(state, core.checkMakeItSo(exercise, { points: state.points, tension: state.tension }), [1], null),
+      (state) => recordAnswer(state, core.checkMakeItSo(exercise, { points: state.curve.points, tension: state.curve.tension }), [1], null),
       { history: false },
     );
     expect(store.state.exercise?.progress?.attempts).toBe(1);

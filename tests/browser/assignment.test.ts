@@ -121,7 +121,7 @@ describe('an assignment of three items', () => {
       await flushApp(page);
       const shown = await appState(page);
       expect(shown.assignment?.current).toBe(1);
-      expect(shown.panels).toContain('stepper');
+      expect(shown.view.panels).toContain('stepper');
 
       await page.reload();
       await page.locator(PROMPT).waitFor();

@@ -123,8 +123,9 @@ export function showWorkedStep(state: EditorState, index: number, target: Exerci
   const item = assignment?.items[index];
   if (assignment == null || item === undefined || !isDone(itemStatus(assignment.kept[index] ?? null, item.attemptsAllowed))) return state;
   const shown = goToItem(state, index);
-  const panels = shown.panels.includes('stepper') ? shown.panels : [...shown.panels, 'stepper' as const];
-  return { ...shown, panels, step: workedStep(target, pointCount) };
+  const { view } = shown;
+  const panels = view.panels.includes('stepper') ? view.panels : [...view.panels, 'stepper' as const];
+  return { ...shown, view: { ...view, panels, step: workedStep(target, pointCount) } };
 }
 
 /** `kept`, or `other` where it is further on (null counts as nothing done). */
