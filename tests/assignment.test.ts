@@ -140,6 +140,54 @@ describe('the text of an assignment', () => {
   });
 });
 
+describe('a shared curve', () => {
+  const SHARED = 'coefficient,7,2;system-row,3,2;thomas-step,4,2;curve:7';
+
+  test('"curve:" gives every item the curve of its seed: the coefficient, the row and the Thomas step of one spline', () => {
+    const assignment = read(SHARED);
+    expect(assignment.sharedCurve).toBe(7);
+    expect(formatAssignmentText(assignment)).toBe(SHARED);
+    const state = assignmentOf(assignment);
+    const drawn = [0, 1, 2].map((i) => {
+      const setting = itemSetting(state, i);
+      if (setting === null) throw new Error('no item');
+      return core.anyExercise(setting);
+    });
+    // The shared curve is the curve of the system-row exercise of seed 7.
+    const curve = core.exercise({ kind: 'system-row', seed: 7 }).curve;
+    for (const exercise of drawn) expect(exercise.curve).toEqual(curve);
+    expect(drawn.map((exercise) => ('target' in exercise ? exercise.target.type : null))).toEqual([
+      'coefficient',
+      'system-row',
+      'thomas-step',
+    ]);
+    // Each item's answer is graded right on it, and its key is its own (the progress of another curve is not its).
+    for (const [i, exercise] of drawn.entries()) {
+      const setting = itemSetting(state, i);
+      if (setting === null || exercise.kind === 'which-curve' || exercise.kind === 'make-it-so') throw new Error('a value item');
+      expect(core.gradeExercise(setting as ExerciseSpec, core.exerciseAnswer(setting as ExerciseSpec)).correct).toBe(true);
+    }
+    expect(decoded('#exercise=coefficient,7,2,,7').exercise).toEqual({
+      kind: 'coefficient',
+      seed: 7,
+      attemptsAllowed: 2,
+      sharedCurve: 7,
+      progress: null,
+    });
+    expect(decoded('#exercise=system-row,3,2,1,7').exercise).toMatchObject({ at: 1, sharedCurve: 7 });
+  });
+
+  test.each([
+    ['#assignment=coefficient,7,2;slope,1,2;curve:7', 'item 2 is a slope exercise'],
+    ['#assignment=coefficient,7,2,,7', 'give the curve the items share once'],
+    ['#assignment=coefficient,7,2;curve:x', 'the shared curve "x"'],
+    ['#assignment=coefficient,7,2;curve:1;curve:2', 'gives "curve:" twice'],
+    ['#exercise=which-curve,3,2,,7', 'a which-curve exercise cannot be asked of one'],
+  ])('%s is refused: %s', (hash, words) => {
+    expect(refusal(hash)).toContain(words);
+  });
+});
+
 describe('the model', () => {
   test('one right, one out of attempts, one right: 2 of 3 right, the weighted score by its formula', () => {
     let state = started(decoded(`#assignment=${TEXT};weights:1,2,1`));

@@ -186,6 +186,7 @@ function scored(weights: readonly number[], kept: readonly (readonly [number, bo
   const assignment = assignmentOf({
     items: weights.map((weight, i) => ({ kind: 'coefficient', seed: i, attemptsAllowed: 2, weight })),
     perStudent: false,
+    sharedCurve: null,
   });
   return assignmentResult({ ...assignment, kept: kept.map(([attempts, correct]) => ({ attempts, correct, answers: [] })) });
 }

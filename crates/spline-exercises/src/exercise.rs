@@ -1261,9 +1261,45 @@ impl Exercise {
         seed: u64,
         index: usize,
     ) -> Result<Self, ExerciseError> {
-        let drawn = Self::from_seed(kind, seed);
-        let target = drawn.target.at(index);
-        Self::new(drawn.points, drawn.options, target)
+        Self::from_seed(kind, seed).at(index)
+    }
+}
+
+impl Exercise {
+    /// The exercise of `kind` on a shared curve: the curve of the system-row exercise drawn from
+    /// `curve_seed` (open; natural, clamped or not-a-knot; uniform or custom knots), its target
+    /// drawn from `seed` as [`Exercise::from_seed`] draws the target of `kind`. An assignment's
+    /// coefficient, system row and Thomas step of one spline share a `curve_seed`.
+    ///
+    /// # Errors
+    /// [`ExerciseError::TargetNotInMethod`] for a slope or knot exercise: a C2 curve has no
+    /// formula slope, and uniform or custom knots no computed knot.
+    pub fn from_seed_on_curve(
+        kind: ExerciseKind,
+        seed: u64,
+        curve_seed: u64,
+    ) -> Result<Self, ExerciseError> {
+        let curve = Self::from_seed(ExerciseKind::SystemRow, curve_seed);
+        let count = curve.points.len();
+        let mut random = SplitMix64::new(seed);
+        let target = match kind {
+            ExerciseKind::Coefficient => coefficient_target(&mut random, count),
+            ExerciseKind::SystemRow | ExerciseKind::ThomasStep => {
+                system_target(kind, &mut random, count)
+            }
+            ExerciseKind::Slope => return Err(ExerciseError::TargetNotInMethod),
+        };
+        Self::new(curve.points, curve.options, target)
+    }
+
+    /// This exercise with the instructor's target `index` in place of its own (the same value
+    /// asked, at that interval, knot or row).
+    ///
+    /// # Errors
+    /// [`ExerciseError::TargetOutOfRange`] if the curve has no such interval, knot or row.
+    pub fn at(self, index: usize) -> Result<Self, ExerciseError> {
+        let target = self.target.at(index);
+        Self::new(self.points, self.options, target)
     }
 }
 
@@ -1331,12 +1367,11 @@ fn draw(kind: ExerciseKind, random: &mut SplitMix64) -> Result<Exercise, Exercis
         ExerciseKind::Coefficient => {
             let method = any_method(random);
             let parametrization = any_parametrization(random, knot_count);
-            let target = Target::Coefficient {
-                interval: random.below(knot_count - 1),
-                power: random.below(4),
-                axis: axis(random),
-            };
-            (parametrization, method, target)
+            (
+                parametrization,
+                method,
+                coefficient_target(random, knot_count),
+            )
         }
         ExerciseKind::Slope if random.one_in(KNOT_ODDS) => {
             let parametrization = random.pick(&[
@@ -1364,25 +1399,7 @@ fn draw(kind: ExerciseKind, random: &mut SplitMix64) -> Result<Exercise, Exercis
             } else {
                 custom_knots(random, knot_count)
             };
-            let target = if kind == ExerciseKind::SystemRow {
-                Target::SystemRow {
-                    row: random.below(count),
-                    axis: axis(random),
-                }
-            } else {
-                let quantity = random.pick(&ThomasQuantity::ALL);
-                let row = match quantity {
-                    ThomasQuantity::Pivot | ThomasQuantity::RhsPrime => 1 + random.below(count - 1),
-                    ThomasQuantity::UpperPrime => 1 + random.below(count - 2),
-                    ThomasQuantity::Solution => random.below(count - 1),
-                };
-                Target::ThomasStep {
-                    quantity,
-                    row,
-                    axis: axis(random),
-                }
-            };
-            (parametrization, method, target)
+            (parametrization, method, system_target(kind, random, count))
         }
     };
     let options = Options {
@@ -1391,6 +1408,37 @@ fn draw(kind: ExerciseKind, random: &mut SplitMix64) -> Result<Exercise, Exercis
         method,
     };
     Exercise::new(points, options, target)
+}
+
+/// The target of a coefficient exercise on a curve of `knot_count` knots: any interval, a0..a3, x or y.
+fn coefficient_target(random: &mut SplitMix64, knot_count: usize) -> Target {
+    Target::Coefficient {
+        interval: random.below(knot_count - 1),
+        power: random.below(4),
+        axis: random.pick(&[Axis::X, Axis::Y]),
+    }
+}
+
+/// The target of a system-row or Thomas-step exercise (`kind`) on an open curve of `count`
+/// points: any row, x or y; w_i, d'_i at rows 1..n-1, c'_i at rows 1..n-2, x'_i at rows 0..n-2.
+fn system_target(kind: ExerciseKind, random: &mut SplitMix64, count: usize) -> Target {
+    if kind == ExerciseKind::SystemRow {
+        return Target::SystemRow {
+            row: random.below(count),
+            axis: random.pick(&[Axis::X, Axis::Y]),
+        };
+    }
+    let quantity = random.pick(&ThomasQuantity::ALL);
+    let row = match quantity {
+        ThomasQuantity::Pivot | ThomasQuantity::RhsPrime => 1 + random.below(count - 1),
+        ThomasQuantity::UpperPrime => 1 + random.below(count - 2),
+        ThomasQuantity::Solution => random.below(count - 1),
+    };
+    Target::ThomasStep {
+        quantity,
+        row,
+        axis: random.pick(&[Axis::X, Axis::Y]),
+    }
 }
 
 /// `count` friendly points, no two consecutive ones equal (nor the last and the first, closed).

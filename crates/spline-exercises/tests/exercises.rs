@@ -992,3 +992,33 @@ fn the_instructor_names_the_target_on_the_seed_s_curve_and_an_index_beyond_it_is
         }
     }
 }
+
+#[test]
+fn an_assignment_s_items_share_one_curve_the_system_row_curve_of_its_seed() {
+    for curve_seed in 0..30 {
+        let curve = Exercise::from_seed(ExerciseKind::SystemRow, curve_seed);
+        for kind in [
+            ExerciseKind::Coefficient,
+            ExerciseKind::SystemRow,
+            ExerciseKind::ThomasStep,
+        ] {
+            for seed in 0..10 {
+                let shared = Exercise::from_seed_on_curve(kind, seed, curve_seed).unwrap();
+                assert_eq!(shared.points(), curve.points());
+                assert_eq!(shared.options(), curve.options());
+                assert_eq!(shared.target().kind(), kind);
+                // The answer is the core's value on that curve, graded right; the draw is the same every time.
+                assert!(shared.grade(&answers(&shared.answer())).unwrap().correct);
+                assert_eq!(
+                    shared,
+                    Exercise::from_seed_on_curve(kind, seed, curve_seed).unwrap()
+                );
+            }
+        }
+        // A formula slope or a computed knot: a C2 curve on uniform or custom knots has neither.
+        assert_eq!(
+            Exercise::from_seed_on_curve(ExerciseKind::Slope, 1, curve_seed),
+            Err(ExerciseError::TargetNotInMethod)
+        );
+    }
+}

@@ -68,7 +68,7 @@ export async function runAssignmentKey(
         item: index + 1,
         weight: item.weight,
         attempts: item.attemptsAllowed,
-        printed: printable(core, item.kind, seed, item.at ?? null),
+        printed: printable(core, item.kind, seed, item.at ?? null, assignment.sharedCurve),
       });
     } catch (cause) {
       if (!(cause instanceof SplineError)) throw cause;

@@ -12,7 +12,7 @@ export interface Printed {
   readonly kind: AnyExerciseKind;
   readonly seed: number;
   /** What opens it again: kind and seed, and the instructor's target where one was named. */
-  readonly spec: { readonly kind: AnyExerciseKind; readonly seed: number; readonly at?: number };
+  readonly spec: { readonly kind: AnyExerciseKind; readonly seed: number; readonly at?: number; readonly sharedCurve?: number };
   readonly link: string;
   /** Its record in the JSON output. */
   readonly json: object;

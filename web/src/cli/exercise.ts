@@ -176,8 +176,14 @@ function wholeNumber(text: string | undefined): number | null {
 }
 
 /** Everything printed of the exercise of `kind` and `seed` (an assignment's items too: ./assignment-key.ts). */
-export function printable(core: SplineCore, kind: AnyExerciseKind, seed: number, at: number | null): Printed {
-  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at });
+export function printable(
+  core: SplineCore,
+  kind: AnyExerciseKind,
+  seed: number,
+  at: number | null,
+  sharedCurve: number | null = null,
+): Printed {
+  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at, sharedCurve });
 }
 
 /** An exercise of kinds 1 to 4: its question, answer and usual wrong answers. */
@@ -218,17 +224,18 @@ function linkOf(exercise: Exercise): string {
   if (curve.alpha !== undefined) settings.push(['alpha', String(curve.alpha)]);
   if (curve.knots !== undefined) settings.push(['knots', Array.from(curve.knots, String).join(',')]);
   const at = exercise.at ?? null;
-  settings.push(
-    ['closed', String(curve.closed ?? false)],
-    ['exercise', `${exercise.kind},${exercise.seed}${at === null ? '' : `,,${at}`}`],
-  );
+  const shared = exercise.sharedCurve ?? null;
+  // The attempts left empty (the editor's default); a shared curve is the fifth part.
+  const tail = shared !== null ? `,,${at ?? ''},${shared}` : at === null ? '' : `,,${at}`;
+  settings.push(['closed', String(curve.closed ?? false)], ['exercise', `${exercise.kind},${exercise.seed}${tail}`]);
   return `#${settings.map(([name, value]) => `${name}=${value}`).join('&')}`;
 }
 
-/** The spec as printed: kind and seed, and the target where the instructor named one. */
+/** The spec as printed: kind and seed, the target where the instructor named one, and the shared curve of an assignment's item. */
 function exerciseSpecOf(exercise: Exercise): Printed['spec'] {
-  const { kind, seed, at } = exercise;
-  return at === undefined || at === null ? { kind, seed } : { kind, seed, at };
+  const { kind, seed, at, sharedCurve } = exercise;
+  const spec = at === undefined || at === null ? { kind, seed } : { kind, seed, at };
+  return sharedCurve === undefined || sharedCurve === null ? spec : { ...spec, sharedCurve };
 }
 
 function pairs(points: readonly Vec2[]): string {

@@ -42,6 +42,8 @@ export interface AnyExerciseSpec {
   readonly kind: AnyExerciseKind;
   readonly seed: number;
   readonly at?: number | null;
+  /** Kinds 1, 3 and 4: a shared curve (./exercise.ts's ExerciseSpec `sharedCurve`). */
+  readonly sharedCurve?: number | null;
 }
 
 /** A curve as solve() takes it, with its points as pairs. */

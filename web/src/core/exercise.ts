@@ -55,6 +55,12 @@ export interface ExerciseSpec {
    * the same value asked there); absent or null: the seed's. One the curve lacks is refused.
    */
   readonly at?: number | null;
+  /**
+   * A shared curve: the seed of the curve the system-row exercise of that seed has (open, C2), on
+   * which this exercise's target is drawn from its own seed (an assignment's coefficient, system
+   * row and Thomas step of one spline); absent or null: the seed's own curve. A slope is refused.
+   */
+  readonly sharedCurve?: number | null;
 }
 
 /** A coordinate: every formula acts on x and y separately. */
@@ -239,6 +245,16 @@ export function callingCore<T>(call: () => T): T {
   }
 }
 
+/** The shared curve's seed across the boundary, or undefined for the seed's own curve. */
+function sharedCurve(spec: ExerciseSpec): number | undefined {
+  const curve = spec.sharedCurve;
+  if (curve === undefined || curve === null) return undefined;
+  if (!Number.isInteger(curve) || curve < 0 || curve > MAX_SEED) {
+    throw new SplineError('invalid-input', message('exercise.badSeed', { max: String(MAX_SEED) }));
+  }
+  return curve;
+}
+
 /** The spec checked: a known kind and a whole seed from 0 to MAX_SEED; throws an 'invalid-input' SplineError otherwise. */
 function kindCode(spec: ExerciseSpec): ExerciseKindCode {
   const { kind, seed } = spec;
@@ -254,7 +270,7 @@ function kindCode(spec: ExerciseSpec): ExerciseKindCode {
 /** The exercise of `spec` as the student sees it; a target its curve lacks throws the core's 'target-out-of-range' SplineError. */
 export function makeExercise(spec: ExerciseSpec): Exercise {
   const code = kindCode(spec);
-  const prompt = callingCore(() => wasmExercisePrompt(code, spec.seed, namedIndex(spec)));
+  const prompt = callingCore(() => wasmExercisePrompt(code, spec.seed, namedIndex(spec), sharedCurve(spec)));
   try {
     const curve = { points: toPairs(prompt.points()), ...readCurveSettings(prompt.curve()) };
     const [quantities, indices, axes, values] = [
@@ -279,10 +295,12 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
       prompt.target_quantity(),
     );
     const at = namedIndex(spec);
+    const shared = sharedCurve(spec);
     return {
       kind: spec.kind,
       seed: spec.seed,
       ...(at === undefined ? {} : { at }),
+      ...(shared === undefined ? {} : { sharedCurve: shared }),
       curve,
       target,
       givens,
@@ -296,13 +314,13 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
 /** The right value(s) of the exercise of `spec`: for the answer key only. */
 export function exerciseAnswer(spec: ExerciseSpec): number[] {
   const code = kindCode(spec);
-  return Array.from(callingCore(() => wasmExerciseAnswer(code, spec.seed, namedIndex(spec))));
+  return Array.from(callingCore(() => wasmExerciseAnswer(code, spec.seed, namedIndex(spec), sharedCurve(spec))));
 }
 
 /** The slips the core recognises in the exercise of `spec`, in the order grading tries them, with their values. */
 export function exerciseSlips(spec: ExerciseSpec): SlipValues[] {
   const code = kindCode(spec);
-  const slips = callingCore(() => wasmExerciseSlips(code, spec.seed, namedIndex(spec)));
+  const slips = callingCore(() => wasmExerciseSlips(code, spec.seed, namedIndex(spec), sharedCurve(spec)));
   try {
     const codes = slips.codes() as SlipCode[];
     const values = slips.values();
@@ -329,6 +347,7 @@ export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): Exercise
       code,
       spec.seed,
       namedIndex(spec),
+      sharedCurve(spec),
       Float64Array.from(read, (number) => number.value),
       Uint32Array.from(read, (number) => number.digits),
     ),

@@ -275,7 +275,8 @@ const CORE: SplineCore = {
   gradeExercise,
   exerciseAnswer,
   exerciseSlips,
-  anyExercise: ({ kind, seed, at }) => (isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at })),
+  anyExercise: ({ kind, seed, at, sharedCurve }) =>
+    isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at, sharedCurve }),
   curveExercise,
   gradeWhichCurve,
   whichCurveAnswer,

@@ -184,6 +184,11 @@ export const en = {
     'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;slope,12,2".',
   'url.assignmentWeights': 'The setting {name} gives {count} weights for {items} items; give one weight per item, e.g. "weights:1,2,1".',
   'url.assignmentAndExercise': 'A link names {assignment} or {exercise}, not both.',
+  'url.exerciseCurve': 'The setting {name} names the shared curve {value}; a shared curve is a seed, a whole number from 0 to {max}.',
+  'url.exerciseCurveKind':
+    'The setting {name} names a shared curve, but a {kind} exercise cannot be asked of one: the shared curve is a natural, clamped or not-a-knot spline, for {known}.',
+  'url.assignmentItemCurve': 'The setting {name} gives a curve in item {index}; give the curve the items share once, as "curve:…".',
+  'url.assignmentCurveKind': 'The setting {name} shares one curve, but item {index} is a {kind} exercise; a shared curve is for {known}.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'This link could not be opened. {reason} The default curve is shown instead.',

@@ -194,6 +194,14 @@ export const fr = {
   'url.assignmentWeights':
     'Le réglage {name} donne {count} poids pour {items} éléments ; donnez un poids par élément, par exemple « weights:1,2,1 ».',
   'url.assignmentAndExercise': 'Un lien désigne {assignment} ou {exercise}, pas les deux.',
+  'url.exerciseCurve':
+    'Le réglage {name} désigne la courbe partagée {value} ; une courbe partagée est une graine, un nombre entier de 0 à {max}.',
+  'url.exerciseCurveKind':
+    'Le réglage {name} désigne une courbe partagée, mais un exercice {kind} ne peut pas porter sur elle : la courbe partagée est une spline naturelle, encastrée ou not-a-knot, pour {known}.',
+  'url.assignmentItemCurve':
+    'Le réglage {name} donne une courbe dans l’élément {index} ; donnez une seule fois la courbe que partagent les éléments, sous la forme « curve:… ».',
+  'url.assignmentCurveKind':
+    'Le réglage {name} partage une courbe, mais l’élément {index} est un exercice {kind} ; une courbe partagée sert à {known}.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'Ce lien n’a pas pu être ouvert. {reason} La courbe par défaut est affichée à la place.',

@@ -53,7 +53,14 @@ export interface AssignmentItemResult {
 
 /** The assignment of `text` for `student` (null: not known yet, or none needed), on its first item, nothing kept yet. */
 export function assignmentOf(text: AssignmentText, student: string | null = null): AssignmentState {
-  return { items: text.items, perStudent: text.perStudent, current: 0, student, kept: text.items.map(() => null) };
+  return {
+    items: text.items,
+    perStudent: text.perStudent,
+    sharedCurve: text.sharedCurve,
+    current: 0,
+    student,
+    kept: text.items.map(() => null),
+  };
 }
 
 /**
@@ -66,8 +73,10 @@ export function itemSetting(assignment: AssignmentState, index: number): Exercis
   if (item === undefined) return null;
   if (assignment.perStudent && assignment.student === null) return null;
   const seed = assignment.perStudent ? perStudentSeed(item.seed, assignment.student ?? '') : item.seed;
-  const setting = { kind: item.kind, seed, attemptsAllowed: item.attemptsAllowed };
-  return item.at === undefined || item.at === null ? setting : { ...setting, at: item.at };
+  const setting: ExerciseSetting = { kind: item.kind, seed, attemptsAllowed: item.attemptsAllowed };
+  const at = item.at ?? null;
+  const targeted = at === null ? setting : { ...setting, at };
+  return assignment.sharedCurve === null ? targeted : { ...targeted, sharedCurve: assignment.sharedCurve };
 }
 
 /** The exercise of the item shown, not started yet (the app starts it on the core's curve), or null. */
@@ -195,6 +204,7 @@ export function withItemProgress(state: EditorState): EditorState {
 export function sameAssignment(a: AssignmentState | null, b: AssignmentState | null): boolean {
   if (a === null || b === null || a.items.length !== b.items.length || a.perStudent !== b.perStudent || a.student !== b.student)
     return false;
+  if (a.sharedCurve !== b.sharedCurve) return false;
   return a.items.every((item, i) => {
     const other = b.items[i];
     return other !== undefined && item.weight === other.weight && sameSetting(item, other);

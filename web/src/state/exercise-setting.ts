@@ -16,6 +16,8 @@ export interface ExerciseSetting {
   readonly seed: number;
   /** Kinds 1 to 4: the instructor's interval, knot or row in place of the seed's (core/exercise.ts's ExerciseSpec `at`); absent or null: the seed's. */
   readonly at?: number | null;
+  /** Kinds coefficient, system-row and thomas-step: the seed of a curve an assignment's items share (core/exercise.ts's ExerciseSpec `sharedCurve`); absent or null: the seed's own. */
+  readonly sharedCurve?: number | null;
   /** Graded attempts before the exercise closes and shows the worked step (1 to MAX_ATTEMPTS). */
   readonly attemptsAllowed: number;
 }
@@ -28,6 +30,7 @@ export function sameSetting(a: ExerciseSetting | null, b: ExerciseSetting | null
     a.kind === b.kind &&
     a.seed === b.seed &&
     (a.at ?? null) === (b.at ?? null) &&
+    (a.sharedCurve ?? null) === (b.sharedCurve ?? null) &&
     a.attemptsAllowed === b.attemptsAllowed
   );
 }

@@ -39,24 +39,35 @@ pub enum ExerciseKindCode {
     ThomasStep = 3,
 }
 
-/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]), at the instructor's
-/// `target` index if one is named ([`Exercise::from_seed_at`]): every export below draws it again
-/// from these numbers, so that JavaScript keeps no exercise alive in wasm.
+/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]), on the shared curve of
+/// `curve` if one is named ([`Exercise::from_seed_on_curve`]), at the instructor's `target` index
+/// if one is named ([`Exercise::at`]): every export below draws it again from these numbers, so
+/// that JavaScript keeps no exercise alive in wasm.
 ///
 /// # Errors
-/// [`ExerciseError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
-fn drawn(kind: ExerciseKindCode, seed: u32, target: Option<u32>) -> Result<Exercise, SolveError> {
+/// [`ExerciseError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row;
+/// [`ExerciseError::TargetNotInMethod`] for a slope on a shared curve.
+fn drawn(
+    kind: ExerciseKindCode,
+    seed: u32,
+    target: Option<u32>,
+    curve: Option<u32>,
+) -> Result<Exercise, SolveError> {
     let kind = match kind {
         ExerciseKindCode::Coefficient => ExerciseKind::Coefficient,
         ExerciseKindCode::Slope => ExerciseKind::Slope,
         ExerciseKindCode::SystemRow => ExerciseKind::SystemRow,
         ExerciseKindCode::ThomasStep => ExerciseKind::ThomasStep,
     };
-    match target {
-        None => Ok(Exercise::from_seed(kind, u64::from(seed))),
-        Some(index) => {
-            Exercise::from_seed_at(kind, u64::from(seed), index as usize).map_err(SolveError::from)
+    let exercise = match curve {
+        None => Exercise::from_seed(kind, u64::from(seed)),
+        Some(curve_seed) => {
+            Exercise::from_seed_on_curve(kind, u64::from(seed), u64::from(curve_seed))?
         }
+    };
+    match target {
+        None => Ok(exercise),
+        Some(index) => exercise.at(index as usize).map_err(SolveError::from),
     }
 }
 
@@ -70,8 +81,9 @@ pub fn exercise_prompt(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
 ) -> Result<ExercisePrompt, SolveError> {
-    drawn(kind, seed, target).map(|exercise| ExercisePrompt { exercise })
+    drawn(kind, seed, target, curve).map(|exercise| ExercisePrompt { exercise })
 }
 
 /// The right value(s) of the exercise of `kind` and `seed` ([`Exercise::answer`]): for the answer
@@ -84,8 +96,9 @@ pub fn exercise_answer(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
 ) -> Result<Vec<f64>, SolveError> {
-    drawn(kind, seed, target).map(|exercise| exercise.answer())
+    drawn(kind, seed, target, curve).map(|exercise| exercise.answer())
 }
 
 /// The slips the core recognises in the exercise of `kind` and `seed` and the value(s) each gives
@@ -98,8 +111,9 @@ pub fn exercise_slips(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
 ) -> Result<ExerciseSlips, SolveError> {
-    let (codes, values) = drawn(kind, seed, target)?
+    let (codes, values) = drawn(kind, seed, target, curve)?
         .slips()
         .into_iter()
         .map(|(slip, values)| (slip.code().to_owned(), values))
@@ -122,6 +136,7 @@ pub fn grade_exercise(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
     values: &[f64],
     digits: &[u32],
 ) -> Result<ExerciseGrade, SolveError> {
@@ -133,7 +148,7 @@ pub fn grade_exercise(
             digits: digits.get(index).copied().unwrap_or(0),
         })
         .collect();
-    drawn(kind, seed, target)?
+    drawn(kind, seed, target, curve)?
         .grade(&answer)
         .map(|grade| ExerciseGrade { grade })
         .map_err(SolveError::from)

@@ -207,7 +207,7 @@ class AssignmentView implements View {
       row.dataset.status = statuses[i] ?? 'not-started';
       const answer = kept?.answers.at(-1);
       if (!right && setting !== null && !isCurveKind(setting.kind) && answer !== undefined) {
-        const spec = { kind: setting.kind, seed: setting.seed, at: setting.at ?? null };
+        const spec = { kind: setting.kind, seed: setting.seed, at: setting.at ?? null, sharedCurve: setting.sharedCurve ?? null };
         const slip = core.gradeExercise(spec, answer).slip;
         if (slip !== null) {
           const said = element('span', 'sl-assignment__slip', withSubscripts(` ${t('assignment.summarySlip', { slip: slip.reason })}`));

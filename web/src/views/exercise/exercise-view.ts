@@ -278,7 +278,12 @@ class ExerciseView implements View {
       const answer = exercise.editable === 'tension' ? [state.curve.tension] : state.curve.points.flat();
       store.update((current) => recordAnswer(current, grade, answer, null), { history: false });
     } else {
-      const spec: ExerciseSpec = { kind: exercise.kind, seed: exercise.seed, at: exercise.at ?? null };
+      const spec: ExerciseSpec = {
+        kind: exercise.kind,
+        seed: exercise.seed,
+        at: exercise.at ?? null,
+        sharedCurve: exercise.sharedCurve ?? null,
+      };
       const texts = this.#inputs.map((input) => input.value);
       grade = core.gradeExercise(spec, texts);
       const row = exercise.target.type === 'system-row' ? exercise.target.row : null;

@@ -57,7 +57,7 @@ export class AssignmentSection {
   readonly #outputs: HTMLElement;
   readonly #key: HTMLOListElement;
   readonly #keyNote: HTMLElement;
-  #draft: AssignmentText = { items: [], perStudent: false };
+  #draft: AssignmentText = { items: [], perStudent: false, sharedCurve: null };
   /** The key's heading, list and buttons, withheld while an exercise is open. */
   readonly #keyParts: readonly HTMLElement[];
   #keyWithheld = false;
