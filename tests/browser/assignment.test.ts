@@ -296,6 +296,12 @@ describe('the instructor makes an assignment in the Share panel', () => {
         section.locator('[data-testid="share-assignment-csv"]').click(),
       ]);
       expect(download.suggestedFilename()).toBe('spline-lab-assignment-key.csv');
+      // A shared curve cannot carry the slope item: the section says why and hands nothing out.
+      await section.locator('[data-testid="share-assignment-curve"]').fill('7');
+      expect(await section.locator('[data-testid="share-assignment-refusal"]').textContent()).toContain('item 2 is a slope exercise');
+      expect(await section.locator('[data-testid="share-assignment-link"]').isVisible()).toBe(false);
+      await section.locator('[data-testid="share-assignment-curve"]').fill('');
+      expect(await section.locator('[data-testid="share-assignment-refusal"]').textContent()).toBe('');
       await section.locator('[data-testid="share-assignment-items"] [data-testid="share-assignment-remove"]').first().click();
       expect(await items.count()).toBe(2);
       await page.screenshot({ path: `${ARTIFACTS_DIR}assignment-share.png` });

@@ -1171,6 +1171,9 @@ export const en = {
   'shareAssignment.weight': 'Weight of item {index}',
   'shareAssignment.itemPreview': '{index}. {prompt}',
   'shareAssignment.perStudent': ' Each student gets their own seeds (from the name they type, or the LMS’s learner id)',
+  'shareAssignment.sharedCurve': 'A curve the items share (its seed; empty: each item its own)',
+  'shareAssignment.sharedCurveNote':
+    'With a shared curve, the coefficient, the system row and the Thomas step are asked of one spline (the natural, clamped or not-a-knot curve the system-row exercise of that seed has); each item’s seed draws what it asks.',
   'shareAssignment.link': 'Link to the assignment',
   'shareAssignment.element': 'Element for a course page',
   'shareAssignment.copyLink': 'Copy the link',

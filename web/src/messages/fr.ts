@@ -1217,6 +1217,9 @@ export const fr = {
   'shareAssignment.weight': 'Poids de l’élément {index}',
   'shareAssignment.itemPreview': '{index}. {prompt}',
   'shareAssignment.perStudent': ' Chaque élève a ses propres graines (d’après le nom qu’il tape, ou l’identifiant de la plateforme)',
+  'shareAssignment.sharedCurve': 'Une courbe commune aux éléments (sa graine ; vide : chacun la sienne)',
+  'shareAssignment.sharedCurveNote':
+    'Avec une courbe commune, le coefficient, la ligne du système et l’étape de Thomas portent sur une seule spline (la courbe naturelle, encastrée ou not-a-knot de l’exercice de ligne du système de cette graine) ; la graine de chaque élément tire ce qu’il demande.',
   'shareAssignment.link': 'Lien vers le devoir',
   'shareAssignment.element': 'Élément pour une page de cours',
   'shareAssignment.copyLink': 'Copier le lien',

@@ -293,3 +293,8 @@ export function setWeight(draft: AssignmentText, index: number, weight: number):
   if (!Number.isInteger(weight) || weight < 1 || weight > MAX_WEIGHT || draft.items[index] === undefined) return draft;
   return { ...draft, items: draft.items.map((item, i) => (i === index ? { ...item, weight } : item)) };
 }
+
+/** `draft` with its items on the shared curve of seed `curve` (null: each item on its own seed's curve). */
+export function setSharedCurve(draft: AssignmentText, curve: number | null): AssignmentText {
+  return draft.sharedCurve === curve ? draft : { ...draft, sharedCurve: curve };
+}

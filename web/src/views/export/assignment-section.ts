@@ -8,8 +8,9 @@
  * The draft is the section's own (state/assignment.ts's addItem, moveItem, removeItem, setWeight).
  */
 import { type CurveExercise, type Exercise, SplineError } from '../../core';
-import { type AssignmentText, MAX_ASSIGNMENT_ITEMS, MAX_WEIGHT } from '../../core/exercise-text';
-import { addItem, moveItem, removeItem, setWeight } from '../../state/assignment';
+import { MAX_SEED } from '../../core/exercise';
+import { type AssignmentText, formatAssignmentText, MAX_ASSIGNMENT_ITEMS, MAX_WEIGHT, readAssignmentText } from '../../core/exercise-text';
+import { addItem, moveItem, removeItem, setSharedCurve, setWeight } from '../../state/assignment';
 import { setExercise, startExercise } from '../../state/exercise';
 import type { ExerciseSetting } from '../../state/exercise-setting';
 import { DEFAULT_STATE } from '../../state/state';
@@ -51,6 +52,9 @@ export class AssignmentSection {
   readonly #addNote: HTMLElement;
   readonly #items: HTMLOListElement;
   readonly #perStudent: HTMLInputElement;
+  readonly #sharedCurve: HTMLInputElement;
+  /** Why the draft cannot be handed out (a shared curve with a slope item, say), or empty. */
+  readonly #refusal: HTMLElement;
   readonly #link: HTMLInputElement;
   readonly #snippet: HTMLTextAreaElement;
   readonly #snippetField: HTMLElement;
@@ -75,6 +79,20 @@ export class AssignmentSection {
     this.#perStudent.type = 'checkbox';
     this.#perStudent.dataset.testid = 'share-assignment-per-student';
     this.#perStudent.addEventListener('input', () => this.#change({ ...this.#draft, perStudent: this.#perStudent.checked }));
+    this.#sharedCurve = element('input', null);
+    this.#sharedCurve.type = 'number';
+    this.#sharedCurve.min = '0';
+    this.#sharedCurve.max = String(MAX_SEED);
+    this.#sharedCurve.step = '1';
+    this.#sharedCurve.dataset.testid = 'share-assignment-curve';
+    this.#sharedCurve.addEventListener('input', () => {
+      const text = this.#sharedCurve.value.trim();
+      const seed = /^\d{1,10}$/.test(text) && Number(text) <= MAX_SEED ? Number(text) : null;
+      this.#change(setSharedCurve(this.#draft, seed));
+    });
+    this.#refusal = element('p', 'sl-panel__note');
+    this.#refusal.dataset.testid = 'share-assignment-refusal';
+    this.#refusal.setAttribute('role', 'status');
     this.#link = element('input', 'sl-share__output');
     this.#link.readOnly = true;
     this.#link.dataset.testid = 'share-assignment-link';
@@ -121,6 +139,9 @@ export class AssignmentSection {
       this.#addNote,
       this.#items,
       element('label', 'sl-share__check', this.#perStudent, t('shareAssignment.perStudent')),
+      element('label', 'sl-share__field', t('shareAssignment.sharedCurve'), this.#sharedCurve),
+      element('p', 'sl-panel__note', t('shareAssignment.sharedCurveNote')),
+      this.#refusal,
       this.#outputs,
     );
     this.element.dataset.testid = 'share-assignment';
@@ -160,12 +181,17 @@ export class AssignmentSection {
     const { t, addresses } = this.#context;
     const draft = this.#draft;
     const empty = draft.items.length === 0;
-    setProperty(this.#outputs, 'hidden', empty);
+    // The draft as a link reads it: what the link refuses, the section says and hands out nothing.
+    const read = empty ? null : readAssignmentText(formatAssignmentText(draft), 'assignment');
+    const refused = read !== null && !read.ok ? read.reason : null;
+    setText(this.#refusal, refused === null ? '' : t.say(refused));
+    setProperty(this.#outputs, 'hidden', empty || refused !== null);
     if (empty) {
       this.#items.replaceChildren(element('li', 'sl-panel__note', t('shareAssignment.empty')));
       return;
     }
     this.#items.replaceChildren(...draft.items.map((item, i) => this.#itemRow(item, i)));
+    if (refused !== null) return;
     this.#link.value = assignmentLink(new URL(addresses.page, document.baseURI), draft, { locked: false });
     const app = addresses.appDirectory;
     setProperty(this.#snippetField, 'hidden', app === null);
@@ -209,7 +235,8 @@ export class AssignmentSection {
   }
 
   /** The question of `setting` as the student will see it, or the core's sentence for a target the seed's curve lacks. */
-  #prompt(setting: ExerciseSetting): string {
+  #prompt(item: ExerciseSetting): string {
+    const setting = this.#draft.sharedCurve === null ? item : { ...item, sharedCurve: this.#draft.sharedCurve };
     const { t } = this.#context;
     const exercise = this.#drawn(setting);
     if (typeof exercise === 'string') return exercise;
@@ -230,8 +257,9 @@ export class AssignmentSection {
   /** Each item's answer, in words and numbers. */
   #keyRows(): KeyRow[] {
     const { t, core } = this.#context;
+    const { sharedCurve } = this.#draft;
     return this.#draft.items.map((setting, i) => {
-      const exercise = this.#drawn(setting);
+      const exercise = this.#drawn(sharedCurve === null ? setting : { ...setting, sharedCurve });
       const row = { index: i + 1, setting };
       if (typeof exercise === 'string') return { ...row, words: exercise, numbers: [] };
       if (exercise.kind === 'which-curve') {
