@@ -95,7 +95,7 @@ describe('the exercise setting of a link', () => {
     ['slope,1.5', /seed/, /whole number/],
     ['slope,1,0', /attempts/, /1 to 20/],
     [`slope,1,${MAX_ATTEMPTS + 1}`, /attempts/, /1 to 20/],
-    ['slope,1,2,3,4', /kind,seed/, /coefficient,7,3/],
+    ['slope,1,2,3,4,5', /kind,seed/, /coefficient,7,3/],
     ['slope,1,2,x', /target/, /whole number counted from 0/],
     ['which-curve,1,2,0', /target/, /its answer is a curve/],
   ])('"%s" is refused with a sentence that names what is wrong', (value, names, says) => {

@@ -165,7 +165,7 @@ export const en = {
   'traits.unknown': 'Spline Lab has no trait {name} (known: {known}).',
   'traits.badValue': 'The trait {name} cannot be {value}.',
   'url.exerciseShape':
-    'The setting {name} needs "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target", e.g. "coefficient,7,3" (it is {value}).',
+    'The setting {name} needs "kind,seed", "kind,seed,attempts", "kind,seed,attempts,target" or "kind,seed,attempts,target,curve", e.g. "coefficient,7,3" (it is {value}).',
   'url.exerciseKind': 'The setting {name} names the kind {value}; the kinds are {known}.',
   'url.exerciseSeed': 'The setting {name} has the seed {value}; a seed is a whole number from 0 to {max}.',
   'url.exerciseAttempts': 'The setting {name} allows {value} attempts; allow a whole number from 1 to {max}.',

@@ -197,7 +197,7 @@ export const fr = {
   'url.exerciseCurve':
     'Le réglage {name} désigne la courbe partagée {value} ; une courbe partagée est une graine, un nombre entier de 0 à {max}.',
   'url.exerciseCurveKind':
-    'Le réglage {name} désigne une courbe partagée, mais un exercice {kind} ne peut pas porter sur elle : la courbe partagée est une spline naturelle, encastrée ou not-a-knot, pour {known}.',
+    'Le réglage {name} désigne une courbe partagée, mais un exercice {kind} ne peut pas porter sur elle : la courbe partagée est une spline naturelle, encastrée ou sans nœud (not-a-knot), pour {known}.',
   'url.assignmentItemCurve':
     'Le réglage {name} donne une courbe dans l’élément {index} ; donnez une seule fois la courbe que partagent les éléments, sous la forme « curve:… ».',
   'url.assignmentCurveKind':
@@ -1219,7 +1219,7 @@ export const fr = {
   'shareAssignment.perStudent': ' Chaque élève a ses propres graines (d’après le nom qu’il tape, ou l’identifiant de la plateforme)',
   'shareAssignment.sharedCurve': 'Une courbe commune aux éléments (sa graine ; vide : chacun la sienne)',
   'shareAssignment.sharedCurveNote':
-    'Avec une courbe commune, le coefficient, la ligne du système et l’étape de Thomas portent sur une seule spline (la courbe naturelle, encastrée ou not-a-knot de l’exercice de ligne du système de cette graine) ; la graine de chaque élément tire ce qu’il demande.',
+    'Avec une courbe commune, le coefficient, la ligne du système et l’étape de Thomas portent sur une seule spline (la courbe naturelle, encastrée ou sans nœud (not-a-knot) de l’exercice de ligne du système de cette graine) ; la graine de chaque élément tire ce qu’il demande.',
   'shareAssignment.link': 'Lien vers le devoir',
   'shareAssignment.element': 'Élément pour une page de cours',
   'shareAssignment.copyLink': 'Copier le lien',
