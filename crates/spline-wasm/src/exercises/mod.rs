@@ -311,17 +311,20 @@ mod tests {
             ExerciseKindCode::SystemRow,
             ExerciseKindCode::ThomasStep,
         ] {
-            let prompt = exercise_prompt(kind, 7, None).expect("drawn");
+            let prompt = exercise_prompt(kind, 7, None, None).expect("drawn");
             assert_eq!(
                 prompt.points(),
-                exercise_prompt(kind, 7, None).expect("drawn").points()
+                exercise_prompt(kind, 7, None, None)
+                    .expect("drawn")
+                    .points()
             );
-            let answer = exercise_answer(kind, 7, None).expect("drawn");
+            let answer = exercise_answer(kind, 7, None, None).expect("drawn");
             assert_eq!(answer.len(), prompt.answer_count());
-            let grade = grade_exercise(kind, 7, None, &answer, &[17; 4]).expect("the right count");
+            let grade =
+                grade_exercise(kind, 7, None, None, &answer, &[17; 4]).expect("the right count");
             assert!(grade.correct() && grade.slip().is_none());
             assert!(grade.entries().iter().all(|&right| right == 1));
-            let slips = exercise_slips(kind, 7, None).expect("drawn");
+            let slips = exercise_slips(kind, 7, None, None).expect("drawn");
             assert_eq!(slips.values().len(), slips.codes().len() * answer.len());
             let count = prompt.given_values().len();
             assert_eq!(prompt.given_quantities().len(), count);
@@ -331,22 +334,32 @@ mod tests {
 
     #[test]
     fn a_slip_comes_with_its_sentences_and_a_wrong_count_is_an_error() {
-        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7, None).expect("drawn");
+        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7, None, None).expect("drawn");
         let answer = &slips.values()[..1];
-        let grade = grade_exercise(ExerciseKindCode::Coefficient, 7, None, answer, &[17])
+        let grade = grade_exercise(ExerciseKindCode::Coefficient, 7, None, None, answer, &[17])
             .expect("one number");
         assert!(!grade.correct());
         assert_eq!(grade.slip().as_deref(), Some(slips.codes()[0].as_str()));
         assert!(grade.slip_template().is_some() && grade.slip_hint().is_some());
-        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, None, &[1.0], &[3])
+        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, None, None, &[1.0], &[3])
             .err()
             .expect("a row needs four numbers");
         assert_eq!(error.code(), "answer-count-mismatch");
-        let beyond = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(99))
+        let beyond = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(99), None)
             .err()
             .expect("no interval 99");
         assert_eq!(beyond.code(), "target-out-of-range");
-        let named = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(1)).expect("interval 1");
+        let named =
+            exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(1), None).expect("interval 1");
         assert_eq!(named.target_index(), 1);
+        // A shared curve: the system-row exercise's curve of that seed; a slope is refused there.
+        let shared =
+            exercise_prompt(ExerciseKindCode::Coefficient, 3, None, Some(7)).expect("shared");
+        let row = exercise_prompt(ExerciseKindCode::SystemRow, 7, None, None).expect("drawn");
+        assert_eq!(shared.points(), row.points());
+        let slope = exercise_prompt(ExerciseKindCode::Slope, 3, None, Some(7))
+            .err()
+            .expect("no formula slope on a C2 curve");
+        assert_eq!(slope.code(), "target-not-in-method");
     }
 }
