@@ -94,6 +94,11 @@ const HELP = [
   `  --format F   ${FORMATS.join(', ')} (default json)`,
   '  --help, -h   this text',
   '',
+  "  --assignment 'ITEM;ITEM;...[;weights:W,W,...][;per-student]' [--student NAME] [--format F]",
+  "               an assignment's key instead: each item (kind,seed,attempts[,target], as in a link's",
+  "               exercise=) with its weight, answer and link, and the assignment's own link; --student",
+  '               prints the seeds of that student of a per-student assignment',
+  '',
   'Formats:',
   ...FORMATS.map((format) => `  ${format.padEnd(7)}${FORMAT_HELP[format]}`),
   '',
@@ -170,9 +175,15 @@ function wholeNumber(text: string | undefined): number | null {
   return text !== undefined && /^\d{1,10}$/.test(text) ? Number(text) : null;
 }
 
-/** Everything printed of the exercise of `kind` and `seed`. */
-function printable(core: SplineCore, kind: AnyExerciseKind, seed: number, at: number | null): Printed {
-  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at });
+/** Everything printed of the exercise of `kind` and `seed` (an assignment's items too: ./assignment-key.ts). */
+export function printable(
+  core: SplineCore,
+  kind: AnyExerciseKind,
+  seed: number,
+  at: number | null,
+  sharedCurve: number | null = null,
+): Printed {
+  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at, sharedCurve });
 }
 
 /** An exercise of kinds 1 to 4: its question, answer and usual wrong answers. */
@@ -213,17 +224,18 @@ function linkOf(exercise: Exercise): string {
   if (curve.alpha !== undefined) settings.push(['alpha', String(curve.alpha)]);
   if (curve.knots !== undefined) settings.push(['knots', Array.from(curve.knots, String).join(',')]);
   const at = exercise.at ?? null;
-  settings.push(
-    ['closed', String(curve.closed ?? false)],
-    ['exercise', `${exercise.kind},${exercise.seed}${at === null ? '' : `,,${at}`}`],
-  );
+  const shared = exercise.sharedCurve ?? null;
+  // The attempts left empty (the editor's default); a shared curve is the fifth part.
+  const tail = shared !== null ? `,,${at ?? ''},${shared}` : at === null ? '' : `,,${at}`;
+  settings.push(['closed', String(curve.closed ?? false)], ['exercise', `${exercise.kind},${exercise.seed}${tail}`]);
   return `#${settings.map(([name, value]) => `${name}=${value}`).join('&')}`;
 }
 
-/** The spec as printed: kind and seed, and the target where the instructor named one. */
+/** The spec as printed: kind and seed, the target where the instructor named one, and the shared curve of an assignment's item. */
 function exerciseSpecOf(exercise: Exercise): Printed['spec'] {
-  const { kind, seed, at } = exercise;
-  return at === undefined || at === null ? { kind, seed } : { kind, seed, at };
+  const { kind, seed, at, sharedCurve } = exercise;
+  const spec = at === undefined || at === null ? { kind, seed } : { kind, seed, at };
+  return sharedCurve === undefined || sharedCurve === null ? spec : { ...spec, sharedCurve };
 }
 
 function pairs(points: readonly Vec2[]): string {
@@ -264,7 +276,7 @@ function csvRow({ kind, seed, spec, link, question, answerText }: Printed): stri
 }
 
 /** A CSV field, quoted (with doubled quotes) when it holds a comma, a quote or a line break. */
-function csvField(field: string): string {
+export function csvField(field: string): string {
   return /[",\n]/.test(field) ? `"${field.replaceAll('"', '""')}"` : field;
 }
 

@@ -165,7 +165,7 @@ export const en = {
   'traits.unknown': 'Spline Lab has no trait {name} (known: {known}).',
   'traits.badValue': 'The trait {name} cannot be {value}.',
   'url.exerciseShape':
-    'The setting {name} needs "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target", e.g. "coefficient,7,3" (it is {value}).',
+    'The setting {name} needs "kind,seed", "kind,seed,attempts", "kind,seed,attempts,target" or "kind,seed,attempts,target,curve", e.g. "coefficient,7,3" (it is {value}).',
   'url.exerciseKind': 'The setting {name} names the kind {value}; the kinds are {known}.',
   'url.exerciseSeed': 'The setting {name} has the seed {value}; a seed is a whole number from 0 to {max}.',
   'url.exerciseAttempts': 'The setting {name} allows {value} attempts; allow a whole number from 1 to {max}.',
@@ -174,6 +174,21 @@ export const en = {
   'url.knotShapeTwice': 'The setting {name} names knot u{knot} twice.',
   'url.exerciseTarget': 'The setting {name} names the target {value}; a target is an interval, knot or row, a whole number counted from 0.',
   'url.exerciseTargetKind': 'The setting {name} names a target, but a {kind} exercise has none: its answer is a curve.',
+  'url.assignmentItemName': '{name} (item {index})',
+  'url.assignmentPartTwice': 'The setting {name} gives {part} twice.',
+  'url.assignmentWeight': 'The setting {name} has the weight {value}; a weight is a whole number from 1 to {max}.',
+  'url.assignmentTooMany': 'The setting {name} has more than {max} items; an assignment has at most {max}.',
+  'url.assignmentPart':
+    'The setting {name} has {value}, which is neither an exercise ("kind,seed,attempts") nor "weights:…" nor "per-student".',
+  'url.assignmentEmpty':
+    'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;slope,12,2".',
+  'url.assignmentWeights': 'The setting {name} gives {count} weights for {items} items; give one weight per item, e.g. "weights:1,2,1".',
+  'url.assignmentAndExercise': 'A link names {assignment} or {exercise}, not both.',
+  'url.exerciseCurve': 'The setting {name} names the shared curve {value}; a shared curve is a seed, a whole number from 0 to {max}.',
+  'url.exerciseCurveKind':
+    'The setting {name} names a shared curve, but a {kind} exercise cannot be asked of one: the shared curve is a natural, clamped or not-a-knot spline, for {known}.',
+  'url.assignmentItemCurve': 'The setting {name} gives a curve in item {index}; give the curve the items share once, as "curve:…".',
+  'url.assignmentCurveKind': 'The setting {name} shares one curve, but item {index} is a {kind} exercise; a shared curve is for {known}.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'This link could not be opened. {reason} The default curve is shown instead.',
@@ -1118,6 +1133,61 @@ export const en = {
   'forms.bsplineNone': 'An open B-spline has no piece beside the first or the last interval: choose an interval from 1 to {last}.',
   'forms.bsplineFewPoints': 'An open uniform B-spline needs at least 4 points; this curve has {count}.',
   'forms.casteljauLabel': 'de Casteljau at ū = {ubar}',
+
+  // views/assignment, views/export/assignment-section.ts: an assignment
+  'assignment.heading': 'Assignment',
+  'assignment.progress': '{done} of {total} done, {correct} right. Score: {score} %.',
+  'assignment.listLabel': 'The items of the assignment',
+  'assignment.item': '{index}. {kind}: {status}',
+  'assignment.itemWeighted': '{index}. {kind} (weight {weight}): {status}',
+  'assignment.status.not-started': 'not started',
+  'assignment.status.open.one': '1 attempt left',
+  'assignment.status.open.other': '{left} attempts left',
+  'assignment.status.right': 'right',
+  'assignment.status.out-of-attempts': 'out of attempts',
+  'assignment.shown': 'Item {index} of {total}.',
+  'assignment.previous': 'Previous',
+  'assignment.next': 'Next',
+  'assignment.studentPrompt':
+    'Each student has their own numbers in this assignment: type your name (or the identifier your course gives you) to start. Use the same one each time you come back.',
+  'assignment.studentLabel': 'Your name',
+  'assignment.studentStart': 'Start',
+  'assignment.studentIs': 'The numbers of {student}.',
+  'assignment.summaryTitle': 'Summary',
+  'assignment.finished': 'Every item is done: {correct} of {total} right, a score of {score} %.',
+  'assignment.summaryItem': '{index}. {kind}: {outcome}',
+  'assignment.summaryRight': 'Right, in {attempts} of {allowed} attempts.',
+  'assignment.summaryOut': 'Not right in {allowed} attempts.',
+  'assignment.summarySlip': 'Your last answer: {slip}',
+  'assignment.workedStep': 'Show the worked step',
+  'shareAssignment.title': 'Make an assignment',
+  'shareAssignment.intro':
+    'Several exercises, one score. Add the exercise made above as an item (as many as you like), put the items in order and weigh them: the students see them in this order, and the score is the weighted share of the items right.',
+  'shareAssignment.add': 'Add this exercise',
+  'shareAssignment.empty': 'No item yet: make an exercise above and add it.',
+  'shareAssignment.full': 'An assignment has at most {max} items.',
+  'shareAssignment.up': 'Move up',
+  'shareAssignment.down': 'Move down',
+  'shareAssignment.remove': 'Remove',
+  'shareAssignment.weight': 'Weight of item {index}',
+  'shareAssignment.itemPreview': '{index}. {prompt}',
+  'shareAssignment.perStudent': ' Each student gets their own seeds (from the name they type, or the LMS’s learner id)',
+  'shareAssignment.sharedCurve': 'A curve the items share (its seed; empty: each item its own)',
+  'shareAssignment.sharedCurveNote':
+    'With a shared curve, the coefficient, the system row and the Thomas step are asked of one spline (the natural, clamped or not-a-knot curve the system-row exercise of that seed has); each item’s seed draws what it asks.',
+  'shareAssignment.link': 'Link to the assignment',
+  'shareAssignment.element': 'Element for a course page',
+  'shareAssignment.copyLink': 'Copy the link',
+  'shareAssignment.copyElement': 'Copy the element',
+  'shareAssignment.keyTitle': 'Answer key',
+  'shareAssignment.keyItem': '{index}. {answer}',
+  'shareAssignment.keyPerStudent':
+    'Each student has their own seeds: this key is for the seeds as written. The command line prints a student’s (npm run exercise -- --assignment … --student NAME).',
+  'shareAssignment.pick': 'the choice {choices}',
+  'shareAssignment.goal': 'a curve that meets the goal, e.g. {solution}',
+  'shareAssignment.print': 'Print the key',
+  'shareAssignment.csv': 'Download the key (CSV)',
+  'shareAssignment.latex': 'Download the sheet and key (LaTeX)',
 } as const;
 
 /** A language's messages: every key of the English catalogue, no other. */

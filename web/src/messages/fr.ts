@@ -183,6 +183,25 @@ export const fr = {
   'url.exerciseTarget':
     'Le réglage {name} désigne la cible {value} ; une cible est un intervalle, un nœud ou une ligne, un nombre entier compté à partir de 0.',
   'url.exerciseTargetKind': 'Le réglage {name} désigne une cible, mais un exercice {kind} n’en a pas : sa réponse est une courbe.',
+  'url.assignmentItemName': '{name} (élément {index})',
+  'url.assignmentPartTwice': 'Le réglage {name} donne {part} deux fois.',
+  'url.assignmentWeight': 'Le réglage {name} a le poids {value} ; un poids est un nombre entier de 1 à {max}.',
+  'url.assignmentTooMany': 'Le réglage {name} a plus de {max} éléments ; un devoir en a au plus {max}.',
+  'url.assignmentPart':
+    'Le réglage {name} contient {value}, qui n’est ni un exercice (« type,graine,essais ») ni « weights:… » ni « per-student ».',
+  'url.assignmentEmpty':
+    'Le réglage {name} ne désigne aucun exercice ; donnez ses éléments comme des exercices séparés par « ; », par exemple « coefficient,7,2;slope,12,2 ».',
+  'url.assignmentWeights':
+    'Le réglage {name} donne {count} poids pour {items} éléments ; donnez un poids par élément, par exemple « weights:1,2,1 ».',
+  'url.assignmentAndExercise': 'Un lien désigne {assignment} ou {exercise}, pas les deux.',
+  'url.exerciseCurve':
+    'Le réglage {name} désigne la courbe partagée {value} ; une courbe partagée est une graine, un nombre entier de 0 à {max}.',
+  'url.exerciseCurveKind':
+    'Le réglage {name} désigne une courbe partagée, mais un exercice {kind} ne peut pas porter sur elle : la courbe partagée est une spline naturelle, encastrée ou sans nœud (not-a-knot), pour {known}.',
+  'url.assignmentItemCurve':
+    'Le réglage {name} donne une courbe dans l’élément {index} ; donnez une seule fois la courbe que partagent les éléments, sous la forme « curve:… ».',
+  'url.assignmentCurveKind':
+    'Le réglage {name} partage une courbe, mais l’élément {index} est un exercice {kind} ; une courbe partagée sert à {known}.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'Ce lien n’a pas pu être ouvert. {reason} La courbe par défaut est affichée à la place.',
@@ -1160,4 +1179,59 @@ export const fr = {
     'Une B-spline ouverte n’a pas de morceau à côté du premier ni du dernier intervalle : choisissez un intervalle de 1 à {last}.',
   'forms.bsplineFewPoints': 'Une B-spline uniforme ouverte demande au moins 4 points ; cette courbe en a {count}.',
   'forms.casteljauLabel': 'De Casteljau en ū = {ubar}',
+
+  // views/assignment, views/export/assignment-section.ts: an assignment
+  'assignment.heading': 'Devoir',
+  'assignment.progress': '{done} sur {total} terminés, {correct} justes. Note : {score} %.',
+  'assignment.listLabel': 'Les éléments du devoir',
+  'assignment.item': '{index}. {kind} : {status}',
+  'assignment.itemWeighted': '{index}. {kind} (poids {weight}) : {status}',
+  'assignment.status.not-started': 'pas commencé',
+  'assignment.status.open.one': '1 essai restant',
+  'assignment.status.open.other': '{left} essais restants',
+  'assignment.status.right': 'juste',
+  'assignment.status.out-of-attempts': 'plus d’essai',
+  'assignment.shown': 'Élément {index} sur {total}.',
+  'assignment.previous': 'Précédent',
+  'assignment.next': 'Suivant',
+  'assignment.studentPrompt':
+    'Chaque élève a ses propres nombres dans ce devoir : tapez votre nom (ou l’identifiant que votre cours vous donne) pour commencer. Reprenez le même à chaque retour.',
+  'assignment.studentLabel': 'Votre nom',
+  'assignment.studentStart': 'Commencer',
+  'assignment.studentIs': 'Les nombres de {student}.',
+  'assignment.summaryTitle': 'Bilan',
+  'assignment.finished': 'Tous les éléments sont terminés : {correct} justes sur {total}, une note de {score} %.',
+  'assignment.summaryItem': '{index}. {kind} : {outcome}',
+  'assignment.summaryRight': 'Juste, en {attempts} essais sur {allowed}.',
+  'assignment.summaryOut': 'Pas juste en {allowed} essais.',
+  'assignment.summarySlip': 'Votre dernière réponse : {slip}',
+  'assignment.workedStep': 'Montrer l’étape détaillée',
+  'shareAssignment.title': 'Créer un devoir',
+  'shareAssignment.intro':
+    'Plusieurs exercices, une note. Ajoutez l’exercice créé ci-dessus comme élément (autant que vous voulez), mettez les éléments dans l’ordre et pondérez-les : les élèves les voient dans cet ordre, et la note est la part pondérée des éléments justes.',
+  'shareAssignment.add': 'Ajouter cet exercice',
+  'shareAssignment.empty': 'Aucun élément : créez un exercice ci-dessus et ajoutez-le.',
+  'shareAssignment.full': 'Un devoir a au plus {max} éléments.',
+  'shareAssignment.up': 'Monter',
+  'shareAssignment.down': 'Descendre',
+  'shareAssignment.remove': 'Retirer',
+  'shareAssignment.weight': 'Poids de l’élément {index}',
+  'shareAssignment.itemPreview': '{index}. {prompt}',
+  'shareAssignment.perStudent': ' Chaque élève a ses propres graines (d’après le nom qu’il tape, ou l’identifiant de la plateforme)',
+  'shareAssignment.sharedCurve': 'Une courbe commune aux éléments (sa graine ; vide : chacun la sienne)',
+  'shareAssignment.sharedCurveNote':
+    'Avec une courbe commune, le coefficient, la ligne du système et l’étape de Thomas portent sur une seule spline (la courbe naturelle, encastrée ou sans nœud (not-a-knot) de l’exercice de ligne du système de cette graine) ; la graine de chaque élément tire ce qu’il demande.',
+  'shareAssignment.link': 'Lien vers le devoir',
+  'shareAssignment.element': 'Élément pour une page de cours',
+  'shareAssignment.copyLink': 'Copier le lien',
+  'shareAssignment.copyElement': 'Copier l’élément',
+  'shareAssignment.keyTitle': 'Corrigé',
+  'shareAssignment.keyItem': '{index}. {answer}',
+  'shareAssignment.keyPerStudent':
+    'Chaque élève a ses propres graines : ce corrigé est celui des graines écrites. La ligne de commande imprime celui d’un élève (npm run exercise -- --assignment … --student NOM).',
+  'shareAssignment.pick': 'le choix {choices}',
+  'shareAssignment.goal': 'une courbe qui atteint le but, par exemple {solution}',
+  'shareAssignment.print': 'Imprimer le corrigé',
+  'shareAssignment.csv': 'Télécharger le corrigé (CSV)',
+  'shareAssignment.latex': 'Télécharger la feuille et le corrigé (LaTeX)',
 } as const satisfies Catalogue;

@@ -104,6 +104,8 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
   const target = 'target' in exercise ? exercise.target : null;
   const selectedPoint = target === null || target.type === 'coefficient' || targetIndex(target) >= pointCount ? null : targetIndex(target);
   return {
+    // An assignment stays as it is: this is its item shown.
+    assignment: state.assignment,
     curve: {
       points: curve.points,
       closed: curve.closed ?? false,

@@ -6,6 +6,7 @@
 
 import { type CurveFamily, type EndCondition, methodOfFamily, methodRow } from '../core/methods';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
+import type { AssignmentState } from './assignment-setting';
 import type { ExerciseState } from './exercise-setting';
 
 /** The editor's families and the C2 spline's end conditions, as the method registry (core/methods.ts) has them. */
@@ -87,6 +88,8 @@ export interface EditorState {
   readonly view: ViewState;
   /** The exercise the page asks (state/exercise.ts), or null. */
   readonly exercise: ExerciseState | null;
+  /** The assignment the page asks (state/assignment.ts): its items, the one shown as `exercise`; or null. */
+  readonly assignment: AssignmentState | null;
 }
 
 /** Compare's interpolating curve: the same points with another method or parametrization. */
@@ -160,7 +163,7 @@ export const DEFAULT_VIEW: ViewState = {
   formsUbar: DEFAULT_FORMS_UBAR,
 };
 
-export const DEFAULT_STATE: EditorState = { curve: DEFAULT_CURVE, view: DEFAULT_VIEW, exercise: null };
+export const DEFAULT_STATE: EditorState = { curve: DEFAULT_CURVE, view: DEFAULT_VIEW, exercise: null, assignment: null };
 
 /** `state` with `curve` as its curve: `state` itself when `curve` is its own (no change, no solve, no undo step). */
 export function withCurve(state: EditorState, curve: CurveState): EditorState {

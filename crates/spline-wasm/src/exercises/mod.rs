@@ -39,24 +39,35 @@ pub enum ExerciseKindCode {
     ThomasStep = 3,
 }
 
-/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]), at the instructor's
-/// `target` index if one is named ([`Exercise::from_seed_at`]): every export below draws it again
-/// from these numbers, so that JavaScript keeps no exercise alive in wasm.
+/// The exercise of `kind` drawn from `seed` ([`Exercise::from_seed`]), on the shared curve of
+/// `curve` if one is named ([`Exercise::from_seed_on_curve`]), at the instructor's `target` index
+/// if one is named ([`Exercise::at`]): every export below draws it again from these numbers, so
+/// that JavaScript keeps no exercise alive in wasm.
 ///
 /// # Errors
-/// [`ExerciseError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row.
-fn drawn(kind: ExerciseKindCode, seed: u32, target: Option<u32>) -> Result<Exercise, SolveError> {
+/// [`ExerciseError::TargetOutOfRange`] if the seed's curve has no such interval, knot or row;
+/// [`ExerciseError::TargetNotInMethod`] for a slope on a shared curve.
+fn drawn(
+    kind: ExerciseKindCode,
+    seed: u32,
+    target: Option<u32>,
+    curve: Option<u32>,
+) -> Result<Exercise, SolveError> {
     let kind = match kind {
         ExerciseKindCode::Coefficient => ExerciseKind::Coefficient,
         ExerciseKindCode::Slope => ExerciseKind::Slope,
         ExerciseKindCode::SystemRow => ExerciseKind::SystemRow,
         ExerciseKindCode::ThomasStep => ExerciseKind::ThomasStep,
     };
-    match target {
-        None => Ok(Exercise::from_seed(kind, u64::from(seed))),
-        Some(index) => {
-            Exercise::from_seed_at(kind, u64::from(seed), index as usize).map_err(SolveError::from)
+    let exercise = match curve {
+        None => Exercise::from_seed(kind, u64::from(seed)),
+        Some(curve_seed) => {
+            Exercise::from_seed_on_curve(kind, u64::from(seed), u64::from(curve_seed))?
         }
+    };
+    match target {
+        None => Ok(exercise),
+        Some(index) => exercise.at(index as usize).map_err(SolveError::from),
     }
 }
 
@@ -70,8 +81,9 @@ pub fn exercise_prompt(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
 ) -> Result<ExercisePrompt, SolveError> {
-    drawn(kind, seed, target).map(|exercise| ExercisePrompt { exercise })
+    drawn(kind, seed, target, curve).map(|exercise| ExercisePrompt { exercise })
 }
 
 /// The right value(s) of the exercise of `kind` and `seed` ([`Exercise::answer`]): for the answer
@@ -84,8 +96,9 @@ pub fn exercise_answer(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
 ) -> Result<Vec<f64>, SolveError> {
-    drawn(kind, seed, target).map(|exercise| exercise.answer())
+    drawn(kind, seed, target, curve).map(|exercise| exercise.answer())
 }
 
 /// The slips the core recognises in the exercise of `kind` and `seed` and the value(s) each gives
@@ -98,8 +111,9 @@ pub fn exercise_slips(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
 ) -> Result<ExerciseSlips, SolveError> {
-    let (codes, values) = drawn(kind, seed, target)?
+    let (codes, values) = drawn(kind, seed, target, curve)?
         .slips()
         .into_iter()
         .map(|(slip, values)| (slip.code().to_owned(), values))
@@ -122,6 +136,7 @@ pub fn grade_exercise(
     kind: ExerciseKindCode,
     seed: u32,
     target: Option<u32>,
+    curve: Option<u32>,
     values: &[f64],
     digits: &[u32],
 ) -> Result<ExerciseGrade, SolveError> {
@@ -133,7 +148,7 @@ pub fn grade_exercise(
             digits: digits.get(index).copied().unwrap_or(0),
         })
         .collect();
-    drawn(kind, seed, target)?
+    drawn(kind, seed, target, curve)?
         .grade(&answer)
         .map(|grade| ExerciseGrade { grade })
         .map_err(SolveError::from)
@@ -296,17 +311,20 @@ mod tests {
             ExerciseKindCode::SystemRow,
             ExerciseKindCode::ThomasStep,
         ] {
-            let prompt = exercise_prompt(kind, 7, None).expect("drawn");
+            let prompt = exercise_prompt(kind, 7, None, None).expect("drawn");
             assert_eq!(
                 prompt.points(),
-                exercise_prompt(kind, 7, None).expect("drawn").points()
+                exercise_prompt(kind, 7, None, None)
+                    .expect("drawn")
+                    .points()
             );
-            let answer = exercise_answer(kind, 7, None).expect("drawn");
+            let answer = exercise_answer(kind, 7, None, None).expect("drawn");
             assert_eq!(answer.len(), prompt.answer_count());
-            let grade = grade_exercise(kind, 7, None, &answer, &[17; 4]).expect("the right count");
+            let grade =
+                grade_exercise(kind, 7, None, None, &answer, &[17; 4]).expect("the right count");
             assert!(grade.correct() && grade.slip().is_none());
             assert!(grade.entries().iter().all(|&right| right == 1));
-            let slips = exercise_slips(kind, 7, None).expect("drawn");
+            let slips = exercise_slips(kind, 7, None, None).expect("drawn");
             assert_eq!(slips.values().len(), slips.codes().len() * answer.len());
             let count = prompt.given_values().len();
             assert_eq!(prompt.given_quantities().len(), count);
@@ -316,22 +334,32 @@ mod tests {
 
     #[test]
     fn a_slip_comes_with_its_sentences_and_a_wrong_count_is_an_error() {
-        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7, None).expect("drawn");
+        let slips = exercise_slips(ExerciseKindCode::Coefficient, 7, None, None).expect("drawn");
         let answer = &slips.values()[..1];
-        let grade = grade_exercise(ExerciseKindCode::Coefficient, 7, None, answer, &[17])
+        let grade = grade_exercise(ExerciseKindCode::Coefficient, 7, None, None, answer, &[17])
             .expect("one number");
         assert!(!grade.correct());
         assert_eq!(grade.slip().as_deref(), Some(slips.codes()[0].as_str()));
         assert!(grade.slip_template().is_some() && grade.slip_hint().is_some());
-        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, None, &[1.0], &[3])
+        let error = grade_exercise(ExerciseKindCode::SystemRow, 7, None, None, &[1.0], &[3])
             .err()
             .expect("a row needs four numbers");
         assert_eq!(error.code(), "answer-count-mismatch");
-        let beyond = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(99))
+        let beyond = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(99), None)
             .err()
             .expect("no interval 99");
         assert_eq!(beyond.code(), "target-out-of-range");
-        let named = exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(1)).expect("interval 1");
+        let named =
+            exercise_prompt(ExerciseKindCode::Coefficient, 7, Some(1), None).expect("interval 1");
         assert_eq!(named.target_index(), 1);
+        // A shared curve: the system-row exercise's curve of that seed; a slope is refused there.
+        let shared =
+            exercise_prompt(ExerciseKindCode::Coefficient, 3, None, Some(7)).expect("shared");
+        let row = exercise_prompt(ExerciseKindCode::SystemRow, 7, None, None).expect("drawn");
+        assert_eq!(shared.points(), row.points());
+        let slope = exercise_prompt(ExerciseKindCode::Slope, 3, None, Some(7))
+            .err()
+            .expect("no formula slope on a C2 curve");
+        assert_eq!(slope.code(), "target-not-in-method");
     }
 }
