@@ -70,7 +70,8 @@ impl TridiagonalSystem {
     ///
     /// The rows come in as the four equally long columns of [`TridiagonalSystem`]; a cyclic system has
     /// at least 3 rows (a closed curve at least 3 points).
-    pub(crate) fn solved(
+    #[must_use]
+    pub fn solved(
         lower: Vec<f64>,
         diagonal: Vec<f64>,
         upper: Vec<f64>,
