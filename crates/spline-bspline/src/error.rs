@@ -30,7 +30,7 @@ pub enum BSplineError {
         index: usize,
     },
     /// The knot vector has `got` knots; n control points of degree p need n + p + 1.
-    KnotCountMismatch {
+    KnotVectorLength {
         /// n + p + 1.
         needed: usize,
         /// Knots given.
@@ -96,8 +96,8 @@ impl BSplineError {
             Self::DegreeOutOfRange { .. } => "degree-out-of-range",
             Self::TooFewControlPoints { .. } => "too-few-control-points",
             Self::NonFiniteControlPoint { .. } => "non-finite-control-point",
-            Self::KnotCountMismatch { .. } => "bspline-knot-count-mismatch",
-            Self::NonFiniteKnot { .. } => "bspline-non-finite-knot",
+            Self::KnotVectorLength { .. } => "knot-vector-length",
+            Self::NonFiniteKnot { .. } => "non-finite-knot",
             Self::KnotsDecreasing { .. } => "knots-decreasing",
             Self::KnotMultiplicity { .. } => "knot-multiplicity",
             Self::EmptyDomain => "empty-domain",
@@ -117,7 +117,7 @@ impl BSplineError {
             Self::DegreeOutOfRange { .. } => "The degree must be a whole number from 1 to 5; it is {got}.",
             Self::TooFewControlPoints { .. } => "A B-spline of this degree needs at least {needed} control points; it has {got}.",
             Self::NonFiniteControlPoint { .. } => "Control point P{index} has a coordinate that is not a finite number.",
-            Self::KnotCountMismatch { .. } => "The knot vector needs {needed} knots (control points + degree + 1); it has {got}.",
+            Self::KnotVectorLength { .. } => "The knot vector needs {needed} knots (control points + degree + 1); it has {got}.",
             Self::NonFiniteKnot { .. } => "Knot u{index} is not a finite number.",
             Self::KnotsDecreasing { .. } => "A knot vector never decreases: u{next} is smaller than u{index}.",
             Self::KnotMultiplicity { .. } => "Knot u{index} is repeated {got} times; at most {needed} copies are allowed there (the degree inside the curve, the degree + 1 at its ends).",
@@ -150,7 +150,7 @@ impl BSplineError {
     pub fn details(&self) -> [Option<usize>; 3] {
         match *self {
             Self::TooFewControlPoints { needed, got }
-            | Self::KnotCountMismatch { needed, got }
+            | Self::KnotVectorLength { needed, got }
             | Self::WeightCountMismatch { needed, got }
             | Self::InsertionTooManyCopies { needed, got } => [None, Some(needed), Some(got)],
             Self::KnotMultiplicity { needed, got, .. } => [None, Some(needed), Some(got)],

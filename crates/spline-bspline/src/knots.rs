@@ -83,7 +83,7 @@ pub fn check_degree(degree: usize) -> Result<(), BSplineError> {
 ///
 /// # Errors
 /// In this order: [`BSplineError::DegreeOutOfRange`], [`BSplineError::TooFewControlPoints`],
-/// [`BSplineError::KnotCountMismatch`], [`BSplineError::NonFiniteKnot`],
+/// [`BSplineError::KnotVectorLength`], [`BSplineError::NonFiniteKnot`],
 /// [`BSplineError::KnotsDecreasing`], [`BSplineError::EmptyDomain`],
 /// [`BSplineError::KnotMultiplicity`].
 pub fn check_knots(knots: &[f64], degree: usize, control_count: usize) -> Result<(), BSplineError> {
@@ -97,7 +97,7 @@ pub fn check_knots(knots: &[f64], degree: usize, control_count: usize) -> Result
     }
     let needed = control_count + p + 1;
     if knots.len() != needed {
-        return Err(BSplineError::KnotCountMismatch {
+        return Err(BSplineError::KnotVectorLength {
             needed,
             got: knots.len(),
         });

@@ -28,7 +28,7 @@ fn knot_vectors_are_checked() {
     );
     assert_eq!(
         check_knots(&[0.0; 7], 3, 4),
-        Err(BSplineError::KnotCountMismatch { needed: 8, got: 7 })
+        Err(BSplineError::KnotVectorLength { needed: 8, got: 7 })
     );
     let mut knots = vec![0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
     knots[4] = f64::NAN;
