@@ -6,9 +6,11 @@
  *   2. Rust target       `rustup target add wasm32-unknown-unknown` when not installed
  *   3. wasm-bindgen CLI  `cargo install wasm-bindgen-cli --version X`, X = the wasm-bindgen crate's
  *                        version in Cargo.lock (the CLI and the crate must match exactly)
- *   4. wasm core         `cargo build --release --target wasm32-unknown-unknown -p spline-wasm`, then
- *                        `wasm-bindgen --target web` into web/src/core/wasm/, when the output is older
- *                        than any file under crates/ or Cargo.toml / Cargo.lock
+ *   4. wasm modules      for each module (MODULES: the first screen's `spline-wasm`, the B-spline
+ *                        mode's `spline-bspline-wasm`, loaded on first use): `cargo build --release
+ *                        --target wasm32-unknown-unknown -p CRATE`, then `wasm-bindgen --target web`
+ *                        into web/src/core/wasm/, when the output is older than any file under crates/
+ *                        or Cargo.toml / Cargo.lock
  *
  * Prints one line per step; on failure, names the step and the missing tool, and exits 1.
  */
@@ -28,12 +30,17 @@ import {
 
 const WASM_TARGET = 'wasm32-unknown-unknown';
 const WASM_CRATE = 'spline-wasm';
-/** What cargo names the crate's artifact (hyphens become underscores). */
-const WASM_ARTIFACT = join(REPO_ROOT, 'target', WASM_TARGET, 'release', 'spline_wasm.wasm');
+/**
+ * The wasm modules web/src/core loads, by crate: the first screen's (the solve and its readers)
+ * and the B-spline mode's, fetched on first use. Each is written as NAME.js, NAME.d.ts,
+ * NAME_bg.wasm, NAME being what cargo names the crate's artifact (hyphens become underscores).
+ */
+const MODULES = [WASM_CRATE, 'spline-bspline-wasm'].map((crate) => ({ crate, name: crate.replaceAll('-', '_') }));
 const WASM_OUT_DIR = join(REPO_ROOT, 'web', 'src', 'core', 'wasm');
-const WASM_OUT_NAME = 'spline_wasm';
 /** The files wasm-bindgen writes that web/src/core loads; all must be newer than the sources. */
-const WASM_OUTPUTS = [`${WASM_OUT_NAME}.js`, `${WASM_OUT_NAME}.d.ts`, `${WASM_OUT_NAME}_bg.wasm`].map((name) => join(WASM_OUT_DIR, name));
+const WASM_OUTPUTS = MODULES.flatMap(({ name }) => [`${name}.js`, `${name}.d.ts`, `${name}_bg.wasm`]).map((file) =>
+  join(WASM_OUT_DIR, file),
+);
 /** Everything a change to which must rebuild the wasm. */
 const RUST_SOURCES = ['crates', 'Cargo.toml', 'Cargo.lock'].map((name) => join(REPO_ROOT, name));
 
@@ -127,17 +134,20 @@ function ensureWasmBindgenCli(version) {
   reportDone(`wasm-bindgen ${version} installed`);
 }
 
-/** 4. The wasm core and its JavaScript glue in web/src/core/wasm/, unless newer than every source. */
-function buildWasmCore() {
+/** 4. The wasm modules and their JavaScript glue in web/src/core/wasm/, unless newer than every source. */
+function buildWasmModules() {
   const builtAt = oldestModification(WASM_OUTPUTS);
   if (builtAt !== null && builtAt > newestModification(RUST_SOURCES)) {
-    reportDone('wasm core up to date (web/src/core/wasm)');
+    reportDone('wasm modules up to date (web/src/core/wasm)');
     return;
   }
-  reportStarting(`building the wasm core (cargo build --release -p ${WASM_CRATE})`);
-  runTool('cargo', ['build', '--release', '--target', WASM_TARGET, '-p', WASM_CRATE], { installHint: CARGO_HINT });
-  runTool('wasm-bindgen', ['--target', 'web', '--out-dir', WASM_OUT_DIR, '--out-name', WASM_OUT_NAME, WASM_ARTIFACT]);
-  reportDone('wasm core built (web/src/core/wasm)');
+  for (const { crate, name } of MODULES) {
+    reportStarting(`building the wasm module ${name} (cargo build --release -p ${crate})`);
+    runTool('cargo', ['build', '--release', '--target', WASM_TARGET, '-p', crate], { installHint: CARGO_HINT });
+    const artifact = join(REPO_ROOT, 'target', WASM_TARGET, 'release', `${name}.wasm`);
+    runTool('wasm-bindgen', ['--target', 'web', '--out-dir', WASM_OUT_DIR, '--out-name', name, artifact]);
+  }
+  reportDone('wasm modules built (web/src/core/wasm)');
 }
 
 /** Fails early, with a sentence, when the wasm crate the build needs is not in the tree. */
@@ -152,7 +162,7 @@ try {
   ensureWasmTarget();
   requireWasmCrate();
   ensureWasmBindgenCli(lockedWasmBindgenVersion());
-  buildWasmCore();
+  buildWasmModules();
 } catch (error) {
   reportFailure(`bootstrap: ${error instanceof Error ? error.message : String(error)}`);
   process.exit(1);

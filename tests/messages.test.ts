@@ -77,12 +77,13 @@ function coreSentences(file: string, from: string, to: string): Map<string, stri
 
 /**
  * The template of each error variant of the Rust core (crates/spline-core/src/error.rs) and of the
- * exercises (crates/spline-exercises/src/error.rs).
+ * exercises (crates/spline-exercises/src/error.rs) and of the B-splines (crates/spline-bspline/src/error.rs).
  */
 function coreTemplates(): Map<SplineErrorCode, string> {
   return new Map([
     ...coreSentences('spline-core/src/error.rs', 'template', 'index'),
     ...coreSentences('spline-exercises/src/error.rs', 'template', 'index'),
+    ...coreSentences('spline-bspline/src/error.rs', 'template', 'index'),
   ]) as Map<SplineErrorCode, string>;
 }
 

@@ -6,7 +6,6 @@
  */
 import { english, type Message, type MessageKey, message } from '../messages';
 import type { SplineErrorCode } from './types';
-import type { SolveError as WasmSolveError } from './wasm/spline_wasm.js';
 
 /** The values of a core template's placeholders `{index}`, `{next}`, `{needed}` and `{got}`. */
 export interface TemplateValues {
@@ -59,10 +58,25 @@ export class SplineError extends Error {
 }
 
 /**
+ * An error a wasm module throws (spline_wasm's SolveError, spline_bspline_wasm's BSplineWasmError):
+ * the core's code, its template and the values of its placeholders.
+ * @internal
+ */
+export interface WasmError {
+  code(): string;
+  template(): string;
+  index(): number | undefined;
+  next(): number | undefined;
+  needed(): number | undefined;
+  got(): number | undefined;
+  free(): void;
+}
+
+/**
  * The core's error thrown by a wasm call, as a SplineError with its sentence filled in; frees the wasm object.
  * @internal the core's own reader, not in the package's declarations
  */
-export function fromWasmError(error: WasmSolveError): SplineError {
+export function fromWasmError(error: WasmError): SplineError {
   try {
     return SplineError.fromTemplate(error.code() as SplineErrorCode, error.template(), {
       index: error.index(),

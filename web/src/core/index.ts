@@ -64,6 +64,23 @@ import initWasm, {
 
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
 export type {
+  BezierSpan,
+  BSplineCore,
+  BSplineCurve,
+  BSplineEnd,
+  BSplineInput,
+  BSplineInterpolation,
+  BSplineInterpolationInput,
+  BSplinePoint,
+  DeBoorConstruction,
+  DeBoorStep,
+  HermiteSpan,
+  Homogeneous,
+  KnotInsertion,
+  KnotKind,
+} from './bspline';
+export { CIRCLE_CORNER_WEIGHT, KNOT_KINDS, loadBSplineCore, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from './bspline';
+export type {
   AnyExerciseKind,
   AnyExerciseSpec,
   CurveChoice,

@@ -86,6 +86,18 @@ export const en = {
     'Points P{index} and P{next} have the same x, so a function y(x) cannot pass through both: move one of them left or right.',
   'error.x-not-increasing': 'Point P{next} lies left of P{index}: in function mode the points go from left to right, in order of x.',
   'error.needs-function-mode': 'Monotone and Akima slopes interpolate a function y(x): switch to function mode.',
+  'error.degree-out-of-range': 'The degree must be a whole number from 1 to 5; it is {got}.',
+  'error.too-few-control-points': 'A B-spline of this degree needs at least {needed} control points; it has {got}.',
+  'error.non-finite-control-point': 'Control point P{index} has a coordinate that is not a finite number.',
+  'error.knot-vector-length': 'The knot vector needs {needed} knots (control points + degree + 1); it has {got}.',
+  'error.knots-decreasing': 'A knot vector never decreases: u{next} is smaller than u{index}.',
+  'error.knot-multiplicity':
+    'Knot u{index} is repeated {got} times; at most {needed} copies are allowed there (the degree inside the curve, the degree + 1 at its ends).',
+  'error.empty-domain': "The curve's domain [u_p, u_n] is a single value: spread the knots apart.",
+  'error.weight-count-mismatch': 'There must be one weight per control point: {needed}; {got} were given.',
+  'error.non-positive-weight': 'Weight w{index} must be a number greater than 0.',
+  'error.parameter-outside-domain': "The parameter u must be a number inside the curve's domain [u_p, u_n].",
+  'error.insertion-too-many-copies': 'This knot is already there {got} times; inserting it again would exceed the {needed} copies allowed.',
   'error.point-count-changed': 'This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).',
 
   // ui/names.ts: the methods, end conditions and knots

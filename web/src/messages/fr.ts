@@ -93,6 +93,18 @@ export const fr = {
   'error.x-not-increasing':
     'Le point P{next} est à gauche de P{index} : en mode fonction les points vont de gauche à droite, dans l’ordre des x.',
   'error.needs-function-mode': 'Les pentes monotones et d’Akima interpolent une fonction y(x) : passez en mode fonction.',
+  'error.degree-out-of-range': 'Le degré doit être un nombre entier de 1 à 5 ; il vaut {got}.',
+  'error.too-few-control-points': 'Une B-spline de ce degré demande au moins {needed} points de contrôle ; elle en a {got}.',
+  'error.non-finite-control-point': 'Le point de contrôle P{index} a une coordonnée qui n’est pas un nombre fini.',
+  'error.knot-vector-length': 'Le vecteur nodal demande {needed} nœuds (points de contrôle + degré + 1) ; il en a {got}.',
+  'error.knots-decreasing': 'Un vecteur nodal ne décroît jamais : u{next} est plus petit que u{index}.',
+  'error.knot-multiplicity':
+    'Le nœud u{index} est répété {got} fois ; au plus {needed} copies y sont permises (le degré à l’intérieur de la courbe, le degré + 1 à ses extrémités).',
+  'error.empty-domain': 'Le domaine [u_p, u_n] de la courbe se réduit à une valeur : écartez les nœuds.',
+  'error.weight-count-mismatch': 'Il faut un poids par point de contrôle : {needed} ; {got} ont été donnés.',
+  'error.non-positive-weight': 'Le poids w{index} doit être un nombre supérieur à 0.',
+  'error.parameter-outside-domain': 'Le paramètre u doit être un nombre dans le domaine [u_p, u_n] de la courbe.',
+  'error.insertion-too-many-copies': 'Ce nœud est déjà présent {got} fois ; l’insérer encore dépasserait les {needed} copies permises.',
   'error.point-count-changed':
     'Cet exercice garde ses {needed} points : déplacez-les, sans en ajouter ni en supprimer (la courbe en a {got}).',
 
