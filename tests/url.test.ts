@@ -4,6 +4,7 @@
  */
 import { describe, expect, test } from 'vitest';
 import { seededRandom } from '../web/src/cli/random-walk';
+import { KNOT_KINDS } from '../web/src/core/bspline';
 import { EXERCISE_KINDS, MAX_SEED } from '../web/src/core/exercise';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
 import { MAX_ATTEMPTS } from '../web/src/state/exercise-setting';
@@ -97,6 +98,13 @@ function randomState(random: () => number): EditorState {
         : null,
     present: random() < 0.5,
     formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.formsUbar,
+    bspline: {
+      degree: 1 + Math.floor(random() * 5),
+      kind: pick(KNOT_KINDS),
+      knots: Array.from({ length: Math.floor(random() * 12) }, (_, i) => i + pick([0, 0.5, 1 / 3])),
+      weights: Array.from({ length: Math.floor(random() * pointCount) }, () => pick([1, 0.5, Math.SQRT1_2, 2 + unit()])),
+      at: unit(),
+    },
   };
 }
 
@@ -157,6 +165,7 @@ describe('round trips', () => {
       bias: -0.25,
       knotShapes: [null, { tension: 0, continuity: -1, bias: 1 }],
       formsUbar: 0.25,
+      bspline: { degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 1, 1], weights: [1, 0.5, 1], at: 0.25 },
     };
     const written = new Set(encodeSettings(state).map(([name]) => name));
     for (const field of Object.keys(state) as (keyof EditorState)[]) expect(written).toContain(SETTING_OF_FIELD[field]);

@@ -15,7 +15,20 @@ import { comparedState, DEFAULT_STATE, type EditorState, isBSplineCompare, toSpl
 import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
 import { RESULT_EVENT_TYPE } from '../ui/share-links';
-import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
+import type {
+  ActionSlot,
+  Addresses,
+  BSplineFrame,
+  ComparedCurve,
+  Frame,
+  MyCurves,
+  Picture,
+  Target,
+  View,
+  ViewContext,
+  ViewFactory,
+} from '../view/frame';
+import { BSplineSolver } from './bspline-frame';
 import { presentation } from './presentation';
 
 export interface MountOptions {
@@ -108,6 +121,8 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let compare: ComparedCurve | null = null;
   let hasValidCurve = false;
   let hover: Target | null = null;
+  const bsplineSolver = new BSplineSolver();
+  let bspline: BSplineFrame | null = null;
 
   /** The solves of one frame: `state`'s curve (kept as the last valid one if it cannot be solved) and its compared curve. */
   function solveFrame(state: EditorState): void {
@@ -122,6 +137,10 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
       error = asSplineError(cause);
     }
     compare = solveCompared(comparedSolver, state);
+    bspline = bsplineSolver.solve(state, () => {
+      needsSolve = true;
+      schedule();
+    });
   }
 
   const frameOf = (state: EditorState): Frame => ({
@@ -133,6 +152,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     error,
     compare,
     hover,
+    bspline,
   });
   let pending = 0;
   let needsSolve = false;

@@ -5,6 +5,7 @@
 
 import type { ViewFactory } from '../view/frame';
 import { createAudioView } from '../views/audio/audio-view';
+import { createBSplinePanel } from '../views/bspline/bspline-panel';
 import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
 import { createControls } from '../views/controls/controls';
@@ -37,6 +38,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['stepper', createStepperPanel, SIDE],
   ['plots', createPlotsPanel, SIDE],
   ['forms', createFormsPanel, SIDE],
+  ['bspline', createBSplinePanel, SIDE],
   ['share', createSharePanel, SIDE],
   // Last in the column, so that the panels keep their places; the canvas names the description
   // (aria-describedby), so a screen reader hears it wherever it is.

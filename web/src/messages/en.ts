@@ -165,6 +165,7 @@ export const en = {
   'url.endSlopeCount': 'The setting {name} needs two slopes "x,y x,y" (start and end; it has {got}).',
   'url.tooManyValues': 'The setting {name} has {count} values; at most {max} are used.',
   'url.notBoolean': 'The setting {name} must be true or false (it is {value}).',
+  'url.weightNotPositive': 'The setting {name} needs weights greater than 0 (one is {value}).',
   'url.notOneOf': 'The setting {name} must be one of {known} (it is {value}).',
   'url.namedTwice': 'The setting {name} names {value} twice.',
   'url.compareShape':
@@ -1104,6 +1105,45 @@ export const en = {
   'audio.noAudio': 'This browser cannot play sound (no Web Audio).',
 
   // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'bspline.title': 'B-splines and NURBS',
+  'bspline.intro':
+    "The points become control points: the curve follows them without passing through them. The four steps of the course: instantiate, set the control points and weights, evaluate with de Boor's algorithm, draw.",
+  'bspline.loading': 'Loading the B-spline module…',
+  'bspline.unavailable': 'The B-spline module could not be loaded: check the connection, then close and open the panel again.',
+  'bspline.step.instantiate': '1. Instantiate: the degree and the knot vector',
+  'bspline.degree': 'Degree p',
+  'bspline.kind': 'Knot vector',
+  'bspline.kind.clamped': 'clamped (through the end points)',
+  'bspline.kind.uniform': 'uniform',
+  'bspline.kind.periodic': 'periodic (closed)',
+  'bspline.kind.custom': 'custom',
+  'bspline.knots': 'Knots',
+  'bspline.knotsHelp':
+    '{count} knots (control points + degree + 1), never decreasing; press Enter to apply. A knot repeated k times leaves the curve C^(p−k) there.',
+  'bspline.knotsUnreadable': 'Write the knots as numbers separated by spaces or commas: {value} is not a number.',
+  'bspline.continuity': 'Continuity at the inner knots: {list}.',
+  'bspline.continuityNone': 'No inner knot: the curve is one polynomial piece.',
+  'bspline.step.control': '2. Control points and weights',
+  'bspline.weight': 'Weight w{index} of P{index}',
+  'bspline.selectPoint': 'Select a control point on the canvas to set its weight.',
+  'bspline.weightRefused': 'A weight must be a number greater than 0.',
+  'bspline.homogeneous':
+    'A weight pulls the curve towards its point. The rational curve is the polynomial B-spline of the homogeneous points (w x, w y, w), divided by its last coordinate: C(u) = Σ N_i,p(u) w_i P_i / Σ N_i,p(u) w_i.',
+  'bspline.presets': 'Exact conics (nine control points, weights √2/2 at the corners):',
+  'bspline.preset.circle': 'Circle',
+  'bspline.preset.ellipse': 'Ellipse',
+  'bspline.basis': "Basis functions N_i,p(u) by Cox–de Boor; the selected point's is highlighted",
+  'bspline.step.evaluate': "3. Evaluate: de Boor's algorithm",
+  'bspline.parameter': 'u along the domain',
+  'bspline.span':
+    'u = {u} lies in span {span}: u{span} ≤ u < u{next}. De Boor starts from P{first} … P{span} and makes p(p+1)/2 = {count} affine combinations d_j^r = (1 − α) d_(j−1)^(r−1) + α d_j^(r−1), α = (u − u_j)/(u_(j+p+1−r) − u_j).',
+  'bspline.rationalSteps':
+    'The weights make the curve rational: each step combines the homogeneous points (w x, w y, w), and C(u) is the last one divided by its w.',
+  'bspline.step.draw': '4. Draw: Bézier spans and the Hermite coefficients',
+  'bspline.bezier': 'Inserting every inner knot until it is there p times (Boehm) splits the curve into {count} Bézier spans.',
+  'bspline.hermite': "Each span in the course's form a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h: the numbers of the coefficients panel.",
+  'bspline.hermiteNone': 'The Hermite coefficients a0..a3 are those of a cubic with every weight 1 (a rational span is not a polynomial).',
+  'bspline.spanColumn': 'Span',
   'forms.title': 'Forms of one cubic',
   'forms.intro':
     'The cubic of one interval written three ways: by its end points and slopes (the Hermite form), by its coefficients (the power form) and by four control points (the Bézier form). A basis matrix turns one form into another. The knots enter through h_i: the slopes m are per unit of u, while ū runs from 0 to 1.',

@@ -173,6 +173,7 @@ export const fr = {
   'url.endSlopeCount': 'Le réglage {name} demande deux pentes « x,y x,y » (au début et à la fin ; il en a {got}).',
   'url.tooManyValues': 'Le réglage {name} a {count} valeurs ; au plus {max} sont utilisées.',
   'url.notBoolean': 'Le réglage {name} doit valoir true ou false (il vaut {value}).',
+  'url.weightNotPositive': 'Le réglage {name} demande des poids supérieurs à 0 (l’un vaut {value}).',
   'url.notOneOf': 'Le réglage {name} doit être l’une des valeurs {known} (il vaut {value}).',
   'url.namedTwice': 'Le réglage {name} nomme deux fois {value}.',
   'url.compareShape':
@@ -1145,6 +1146,48 @@ export const fr = {
   'audio.noAudio': 'Ce navigateur ne peut pas jouer de son (pas de Web Audio).',
 
   // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'bspline.title': 'B-splines et NURBS',
+  'bspline.intro':
+    'Les points deviennent des points de contrôle : la courbe les suit sans passer par eux. Les quatre étapes du cours : instancier, placer les points de contrôle et les poids, évaluer par l’algorithme de de Boor, tracer.',
+  'bspline.loading': 'Chargement du module des B-splines…',
+  'bspline.unavailable': 'Le module des B-splines n’a pas pu être chargé : vérifiez la connexion, puis fermez et rouvrez le panneau.',
+  'bspline.step.instantiate': '1. Instancier : le degré et le vecteur nodal',
+  'bspline.degree': 'Degré p',
+  'bspline.kind': 'Vecteur nodal',
+  'bspline.kind.clamped': 'ancré (passe par les extrémités)',
+  'bspline.kind.uniform': 'uniforme',
+  'bspline.kind.periodic': 'périodique (fermé)',
+  'bspline.kind.custom': 'personnalisé',
+  'bspline.knots': 'Nœuds',
+  'bspline.knotsHelp':
+    '{count} nœuds (points de contrôle + degré + 1), jamais décroissants ; appuyez sur Entrée pour appliquer. Un nœud répété k fois laisse la courbe C^(p−k) en ce point.',
+  'bspline.knotsUnreadable': 'Écrivez les nœuds comme des nombres séparés par des espaces ou des virgules : {value} n’est pas un nombre.',
+  'bspline.continuity': 'Continuité aux nœuds intérieurs : {list}.',
+  'bspline.continuityNone': 'Aucun nœud intérieur : la courbe est un seul morceau polynomial.',
+  'bspline.step.control': '2. Points de contrôle et poids',
+  'bspline.weight': 'Poids w{index} de P{index}',
+  'bspline.selectPoint': 'Sélectionnez un point de contrôle dans la zone de tracé pour régler son poids.',
+  'bspline.weightRefused': 'Un poids doit être un nombre supérieur à 0.',
+  'bspline.homogeneous':
+    'Un poids attire la courbe vers son point. La courbe rationnelle est la B-spline polynomiale des points homogènes (w x, w y, w), divisée par sa dernière coordonnée : C(u) = Σ N_i,p(u) w_i P_i / Σ N_i,p(u) w_i.',
+  'bspline.presets': 'Coniques exactes (neuf points de contrôle, poids √2/2 aux coins) :',
+  'bspline.preset.circle': 'Cercle',
+  'bspline.preset.ellipse': 'Ellipse',
+  'bspline.basis': 'Fonctions de base N_i,p(u) par Cox–de Boor ; celle du point sélectionné est mise en évidence',
+  'bspline.step.evaluate': '3. Évaluer : l’algorithme de de Boor',
+  'bspline.parameter': 'u le long du domaine',
+  'bspline.span':
+    'u = {u} est dans l’intervalle {span} : u{span} ≤ u < u{next}. De Boor part de P{first} … P{span} et fait p(p+1)/2 = {count} combinaisons affines d_j^r = (1 − α) d_(j−1)^(r−1) + α d_j^(r−1), α = (u − u_j)/(u_(j+p+1−r) − u_j).',
+  'bspline.rationalSteps':
+    'Les poids rendent la courbe rationnelle : chaque étape combine les points homogènes (w x, w y, w), et C(u) est le dernier divisé par son w.',
+  'bspline.step.draw': '4. Tracer : morceaux de Bézier et coefficients d’Hermite',
+  'bspline.bezier':
+    'Insérer chaque nœud intérieur jusqu’à ce qu’il soit présent p fois (Boehm) découpe la courbe en {count} morceaux de Bézier.',
+  'bspline.hermite':
+    'Chaque morceau sous la forme du cours a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h : les nombres du panneau des coefficients.',
+  'bspline.hermiteNone':
+    'Les coefficients d’Hermite a0..a3 sont ceux d’une cubique dont tous les poids valent 1 (un morceau rationnel n’est pas un polynôme).',
+  'bspline.spanColumn': 'Morceau',
   'forms.title': 'Les formes d’une cubique',
   'forms.intro':
     'La cubique d’un intervalle écrite de trois façons : par ses extrémités et ses pentes (la forme de Hermite), par ses coefficients (la forme polynomiale) et par quatre points de contrôle (la forme de Bézier). Une matrice de base fait passer d’une forme à l’autre. Les nœuds interviennent par h_i : les pentes m sont par unité de u, tandis que ū va de 0 à 1.',

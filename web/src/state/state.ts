@@ -3,6 +3,7 @@
  * every edit makes a new object. Transient view details (hover, pan and zoom) are not here.
  */
 import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
+import { type BSplineSettings, DEFAULT_BSPLINE } from './bspline-settings';
 import type { ExerciseState } from './exercise-setting';
 
 /**
@@ -21,9 +22,9 @@ export type EndCondition = 'natural' | 'clamped' | 'not-a-knot';
 export const PARABOLA_POINT_COUNT = 3;
 
 /** Side panels that can be shown. */
-export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots' | 'forms';
+export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots' | 'forms' | 'bspline';
 
-export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms'];
+export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms', 'bspline'];
 
 /** The most control points the editor takes (adding, loading a link, or an element attribute). */
 export const MAX_POINTS = 10_000;
@@ -74,6 +75,8 @@ export interface EditorState {
   readonly present: boolean;
   /** The ū in [0, 1] of the de Casteljau construction the Forms panel shows on the selected interval. */
   readonly formsUbar: number;
+  /** The B-spline panel's degree, knot vector, weights and de Boor parameter (state/bspline.ts). */
+  readonly bspline: BSplineSettings;
 }
 
 /** Compare's interpolating curve: the same points with another method or parametrization. */
@@ -141,6 +144,7 @@ export const DEFAULT_STATE: EditorState = {
   exercise: null,
   present: false,
   formsUbar: DEFAULT_FORMS_UBAR,
+  bspline: DEFAULT_BSPLINE,
 };
 
 /** Whether `state`'s slopes come from the tridiagonal system (the C2 family: natural, clamped, not-a-knot). */

@@ -26,6 +26,7 @@
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
 
+import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from '../core/bspline';
 import { ALL_EXERCISE_KINDS, isCurveKind } from '../core/curve-exercise';
 import { MAX_SEED } from '../core/exercise';
 import {
@@ -49,6 +50,7 @@ import {
 import { nearestName } from '../core/nearest-name';
 import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
+import { type BSplineSettings, DEFAULT_BSPLINE } from './bspline-settings';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
 import {
   ALL_PANELS,
@@ -112,6 +114,9 @@ export const SETTING_NAMES = [
   'bias',
   'knot-shapes',
   'forms-ubar',
+  'bspline',
+  'bspline-knots',
+  'bspline-weights',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
@@ -142,6 +147,7 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   bias: 'bias',
   knotShapes: 'knot-shapes',
   formsUbar: 'forms-ubar',
+  bspline: 'bspline',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -219,7 +225,23 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   const shapes = formatKnotShapes(state.knotShapes, pointSeparator);
   if (shapes !== '') settings.push(['knot-shapes', shapes]);
   if (state.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.formsUbar)]);
+  settings.push(...bsplineSettings(state.bspline));
   return settings;
+}
+
+/**
+ * The B-spline panel's settings, only where they differ from the defaults: "bspline=degree,kind,at",
+ * and the custom knots and the weights, where there are any, as lists of numbers.
+ */
+function bsplineSettings(settings: BSplineSettings): Setting[] {
+  const written: Setting[] = [];
+  const { degree, kind, at } = settings;
+  if (degree !== DEFAULT_BSPLINE.degree || kind !== DEFAULT_BSPLINE.kind || at !== DEFAULT_BSPLINE.at) {
+    written.push(['bspline', [String(degree), kind, formatExact(at)].join(',')]);
+  }
+  if (settings.knots.length > 0) written.push(['bspline-knots', settings.knots.map(formatExact).join(',')]);
+  if (settings.weights.length > 0) written.push(['bspline-weights', settings.weights.map(formatExact).join(',')]);
+  return written;
 }
 
 /** The settings of a state whose exercise draws its own curve and must not name its settings: the exercise (and presentation mode). */
@@ -429,7 +451,33 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), base.bias),
     knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
     formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
+    bspline: {
+      ...read('bspline', parseBSpline, { degree: base.bspline.degree, kind: base.bspline.kind, at: base.bspline.at }),
+      knots: read('bspline-knots', parseNumberList, base.bspline.knots),
+      weights: read('bspline-weights', parseWeights, base.bspline.weights),
+    },
   };
+}
+
+/** The B-spline's degrees as the setting names them. */
+const BSPLINE_DEGREES = Array.from({ length: MAX_BSPLINE_DEGREE - MIN_BSPLINE_DEGREE + 1 }, (_, i) => String(MIN_BSPLINE_DEGREE + i));
+
+/** "degree,kind,at", e.g. "3,clamped,0.5" (at may be left out). */
+function parseBSpline(text: string, name: SettingName): Pick<BSplineSettings, 'degree' | 'kind' | 'at'> {
+  const [degreeText = '', kindText = DEFAULT_BSPLINE.kind, atText] = text.split(',');
+  return {
+    degree: Number(parseEnum(degreeText, name, BSPLINE_DEGREES)),
+    kind: parseEnum(kindText, name, KNOT_KINDS),
+    at: atText === undefined ? DEFAULT_BSPLINE.at : parseUnitInterval(atText, name),
+  };
+}
+
+/** The weights, each a number greater than 0. */
+function parseWeights(text: string, name: SettingName): number[] {
+  const weights = parseNumberList(text, name);
+  const bad = weights.find((w) => !(w > 0));
+  if (bad !== undefined) throw settingError('url.weightNotPositive', name, { value: quote(String(bad)) });
+  return weights;
 }
 
 /** A number from -1 to 1: a continuity or bias, which `subject` names for the shared sentence. */

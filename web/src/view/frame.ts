@@ -4,7 +4,7 @@
  * core reads a solution, it cannot solve one), never read each other, and change the state only
  * through the store.
  */
-import type { HeldSolution, SplineCore, SplineError } from '../core';
+import type { BSplineCore, BSplineCurve, HeldSolution, SplineCore, SplineError } from '../core';
 import type { Translator } from '../messages';
 import type { CurveLibrary } from '../state/curve-library';
 import type { ExerciseResult } from '../state/exercise';
@@ -32,6 +32,19 @@ export interface Frame {
   readonly compare: ComparedCurve | null;
   /** What the pointer is over in any view (transient, not part of the state). */
   readonly hover: Target | null;
+  /** The B-spline of the state's points while the B-spline panel is open; null while it is closed. */
+  readonly bspline: BSplineFrame | null;
+}
+
+/**
+ * The B-spline panel's curve: `core` is null until its module is loaded (on the panel's first
+ * opening); `curve` is null when the settings cannot make one, and `error` says why.
+ */
+export interface BSplineFrame {
+  /** The loaded B-spline core, for the panel's readings of the curve and its presets (never the state's curve). */
+  readonly core: BSplineCore | null;
+  readonly curve: BSplineCurve | null;
+  readonly error: SplineError | null;
 }
 
 /** The compared curve's solution, or why it cannot be computed. */

@@ -1,0 +1,89 @@
+/**
+ * The B-spline panel's settings (issue 27): the degree, the knot vector's kind (and the custom
+ * knots), a weight per point and the parameter u of de Boor's construction. The control points
+ * are the editor's points, and the selected point's basis function N_i,p is the one highlighted.
+ * Every change is a named pure function of the state.
+ */
+import type { BSplineInput, KnotKind } from '../core/bspline';
+import type { Vec2 } from '../core/types';
+import type { BSplineSettings } from './bspline-settings';
+import type { EditorState } from './state';
+
+export { type BSplineSettings, DEFAULT_BSPLINE, WEIGHT_SLIDER_RANGE } from './bspline-settings';
+
+/** Whether the B-spline panel is open (its curve is drawn and computed only then). */
+export function bsplineOpen(state: EditorState): boolean {
+  return state.panels.includes('bspline');
+}
+
+/** The weight of point `index`. */
+export function weightOf(settings: BSplineSettings, index: number): number {
+  return settings.weights[index] ?? 1;
+}
+
+/** The core's input for the state's B-spline: its points as control points, one weight each. */
+export function bsplineInput(state: EditorState): BSplineInput {
+  const settings = state.bspline;
+  const weights = state.points.map((_, index) => weightOf(settings, index));
+  return {
+    degree: settings.degree,
+    kind: settings.kind,
+    knots: settings.kind === 'custom' ? settings.knots : undefined,
+    control: state.points,
+    weights: weights.every((w) => w === 1) ? undefined : weights,
+  };
+}
+
+function withSettings(state: EditorState, change: Partial<BSplineSettings>): EditorState {
+  return { ...state, bspline: { ...state.bspline, ...change } };
+}
+
+export function setBSplineDegree(state: EditorState, degree: number): EditorState {
+  return withSettings(state, { degree });
+}
+
+/**
+ * Another kind of knot vector; for 'custom', `currentKnots` (the curve's knots now) become the
+ * custom ones, so that the student edits from what they see.
+ */
+export function setBSplineKind(state: EditorState, kind: KnotKind, currentKnots: readonly number[]): EditorState {
+  return withSettings(state, kind === 'custom' ? { kind, knots: [...currentKnots] } : { kind });
+}
+
+/** The student's own knot vector (the kind becomes 'custom'). */
+export function setBSplineKnots(state: EditorState, knots: readonly number[]): EditorState {
+  return withSettings(state, { kind: 'custom', knots: [...knots] });
+}
+
+/** w_i of point `index` (the list grows with 1s as needed). */
+export function setBSplineWeight(state: EditorState, index: number, weight: number): EditorState {
+  const weights = Array.from({ length: Math.max(state.bspline.weights.length, index + 1) }, (_, i) => weightOf(state.bspline, i));
+  weights[index] = weight;
+  return withSettings(state, { weights });
+}
+
+/** Where de Boor's construction is shown, 0..1 along the domain. */
+export function setBSplineParameter(state: EditorState, at: number): EditorState {
+  return withSettings(state, { at: Math.min(1, Math.max(0, at)) });
+}
+
+/** A preset curve (the circle or the ellipse): its control points become the points. */
+export interface BSplinePreset {
+  readonly degree: number;
+  readonly knots: readonly number[];
+  readonly control: readonly Vec2[];
+  readonly weights: readonly number[];
+}
+
+/** Puts the preset on the canvas: its control points, degree, knots and weights (one undo step). */
+export function applyBSplinePreset(state: EditorState, preset: BSplinePreset): EditorState {
+  return {
+    ...state,
+    points: preset.control.map(([x, y]) => [x, y] as const),
+    closed: false,
+    selectedPoint: null,
+    selectedInterval: null,
+    knotShapes: [],
+    bspline: { ...state.bspline, degree: preset.degree, kind: 'custom', knots: [...preset.knots], weights: [...preset.weights] },
+  };
+}

@@ -1,0 +1,66 @@
+/**
+ * The B-spline on the canvas while the B-spline panel is open (issue 27): its control polygon,
+ * dashed, the curve of the frame's B-spline (frame.bspline, never solved here) and the point
+ * C(u) of the panel's de Boor construction, with the last level's leg it lies on.
+ */
+
+import type { Vec2 } from '../../core/types';
+import { exerciseIsOpen } from '../../state/exercise';
+import { overlayPalette } from '../../ui/palette';
+import type { ViewTransform } from '../../ui/view-transform';
+import type { CanvasLayer } from '../../view/layer';
+
+const POLYGON_WIDTH_PX = 1.25;
+const POLYGON_DASH: readonly number[] = [4, 4];
+const CURVE_WIDTH_PX = 2.5;
+const LEG_WIDTH_PX = 2;
+const POINT_RADIUS_PX = 6;
+const RING_WIDTH_PX = 2;
+/** Samples per span of the drawn curve. */
+const SAMPLES_PER_SPAN = 48;
+
+function polyline(ctx: CanvasRenderingContext2D, transform: ViewTransform, points: readonly Vec2[]): void {
+  ctx.beginPath();
+  for (const [k, [x, y]] of points.entries()) {
+    const [sx, sy] = transform.toScreen(x, y);
+    if (k === 0) ctx.moveTo(sx, sy);
+    else ctx.lineTo(sx, sy);
+  }
+  ctx.stroke();
+}
+
+export const bsplineLayer: CanvasLayer = {
+  draw(ctx, frame, transform) {
+    const curve = frame.bspline?.curve ?? null;
+    if (curve === null || exerciseIsOpen(frame.state.exercise)) return;
+    const palette = overlayPalette(ctx.canvas);
+    ctx.save();
+    ctx.strokeStyle = palette.label;
+    ctx.lineWidth = POLYGON_WIDTH_PX;
+    ctx.setLineDash(POLYGON_DASH);
+    polyline(ctx, transform, curve.control);
+    ctx.setLineDash([]);
+    ctx.strokeStyle = palette.compare;
+    ctx.lineWidth = CURVE_WIDTH_PX;
+    polyline(ctx, transform, curve.sample(SAMPLES_PER_SPAN));
+    const [start, end] = curve.domain;
+    const at = frame.state.bspline.at;
+    const construction = curve.deBoor(at >= 1 ? end : start + (end - start) * at);
+    const last = construction.steps[construction.steps.length - 1];
+    if (last !== undefined) {
+      const projected = (point: readonly [number, number, number]): Vec2 => [point[0] / point[2], point[1] / point[2]];
+      ctx.strokeStyle = palette.hover;
+      ctx.lineWidth = LEG_WIDTH_PX;
+      polyline(ctx, transform, [projected(last.left), projected(last.right)]);
+    }
+    const [sx, sy] = transform.toScreen(construction.point[0], construction.point[1]);
+    ctx.fillStyle = palette.point;
+    ctx.strokeStyle = palette.background;
+    ctx.lineWidth = RING_WIDTH_PX;
+    ctx.beginPath();
+    ctx.arc(sx, sy, POINT_RADIUS_PX, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+    ctx.restore();
+  },
+};
