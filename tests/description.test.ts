@@ -7,9 +7,10 @@ import { loadSplineCore, type SplineCore } from '../web/src/core';
 import { english } from '../web/src/messages';
 import { movePoint } from '../web/src/state/curve-edits';
 import { setExercise, startExercise } from '../web/src/state/exercise';
-import { DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
+import { type CurveState, DEFAULT_STATE, type EditorState, toSplineInput } from '../web/src/state/state';
 import { curveText, type Described, summaryOf } from '../web/src/views/description/curve-text';
 import { editAnnouncement } from '../web/src/views/description/edit-announcement';
+import { stateWith } from './state-fixture';
 
 let core: SplineCore;
 beforeAll(async () => {
@@ -17,26 +18,24 @@ beforeAll(async () => {
 });
 
 function described(state: EditorState): Described {
-  const solution = core.solver().solve(toSplineInput(state));
+  const solution = core.solver().solve(toSplineInput(state.curve));
   return { state, solution, description: solution.describe() };
 }
 
 /** Three points on a line, x = 0, 1, 2 and y = 0, 0, 0: a straight natural spline, x = u. */
-const LINE: EditorState = {
-  ...DEFAULT_STATE,
+const LINE: EditorState = stateWith({
   points: [
     [0, 0],
     [1, 0],
     [2, 0],
   ],
-};
+});
 
 /**
  * Cardinal, tension 1/2, uniform, through x = 0, 1, 3, 4: at P1, x'' is -2 from the left and
  * 15/2 from the right (tests/describe.rs computes them by hand), a jump of -9.5.
  */
-const CARDINAL: EditorState = {
-  ...DEFAULT_STATE,
+const CARDINAL: EditorState = stateWith({
   family: 'cardinal',
   tension: 0.5,
   points: [
@@ -45,7 +44,7 @@ const CARDINAL: EditorState = {
     [3, 1],
     [4, 3],
   ],
-};
+});
 
 describe('the curve in words', () => {
   it('names the method, the knots and the counts, and that a straight line overshoots nowhere', () => {
@@ -96,8 +95,10 @@ describe('what an edit announces', () => {
 
   it('says nothing when only the selection changed, and names a new method', () => {
     const before = described(LINE);
-    expect(editAnnouncement(english, before, described({ ...LINE, selectedPoint: 1 }))).toBeNull();
-    expect(editAnnouncement(english, before, described({ ...LINE, family: 'finite-difference' }))).toBe('now finite differences, uniform.');
+    expect(editAnnouncement(english, before, described(stateWith({ selectedPoint: 1 }, LINE)))).toBeNull();
+    expect(editAnnouncement(english, before, described(stateWith({ family: 'finite-difference' }, LINE)))).toBe(
+      'now finite differences, uniform.',
+    );
   });
 });
 
@@ -108,10 +109,10 @@ describe('while "which one made this curve" is open', () => {
     if (exercise.kind !== 'which-curve') throw new Error('kind 5');
     const started = startExercise(setExercise(DEFAULT_STATE, { kind: 'which-curve', seed, attemptsAllowed: 3 }), exercise);
     const picked = choice === null ? null : exercise.choices[choice];
-    return picked == null ? started : { ...started, ...familyOf(picked.method), tension: picked.tension ?? started.tension };
+    return picked == null ? started : stateWith({ ...familyOf(picked.method), tension: picked.tension ?? started.curve.tension }, started);
   }
-  function familyOf(method: string): Pick<EditorState, 'family' | 'end'> {
-    return method === 'natural' ? { family: 'natural', end: 'natural' } : { family: method as EditorState['family'], end: 'natural' };
+  function familyOf(method: string): Pick<CurveState, 'family' | 'end'> {
+    return method === 'natural' ? { family: 'natural', end: 'natural' } : { family: method as CurveState['family'], end: 'natural' };
   }
   /** Every label of the description, the summary first. */
   function words(state: EditorState): string[] {
@@ -142,8 +143,7 @@ describe('while "which one made this curve" is open', () => {
 describe('an overshoot on both sides', () => {
   it('names both sides: how low and how high the coordinate goes beyond its two points', () => {
     // Catmull-Rom through y = 1, 0, 0.1, -1 (uniform): on interval 1, y leaves [0, 0.1] below and above.
-    const state: EditorState = {
-      ...DEFAULT_STATE,
+    const state: EditorState = stateWith({
       family: 'cardinal',
       tension: 0,
       points: [
@@ -152,7 +152,7 @@ describe('an overshoot on both sides', () => {
         [2, 0.1],
         [3, -1],
       ],
-    };
+    });
     // y(ū) = Hermite of y_1 = 0, y_2 = 0.1, m_1 = (0.1 - 1)/2, m_2 = (-1 - 0)/2, h = 1, sampled finely.
     const [y1, y2, m1, m2] = [0, 0.1, -0.45, -0.5];
     const y = (s: number): number =>

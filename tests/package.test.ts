@@ -111,7 +111,9 @@ describe('the npm package, installed from its tarball', () => {
     for (const file of [...entries, 'types/app/element.d.ts', 'types/core/index.d.ts']) {
       expect(files, file).toContain(file);
     }
-    expect(files.filter((file) => file.endsWith('.wasm'))).toHaveLength(1);
+    // The core's module, and the B-spline panel's, which a page fetches only when the panel opens.
+    const modules = files.filter((file) => file.endsWith('.wasm')).map((file) => file.replace(/-[\w-]+\.wasm$/, ''));
+    expect(modules.sort()).toEqual(['assets/spline_bspline_wasm_bg', 'assets/spline_wasm_bg']);
     for (const internal of INTERNAL_DECLARATIONS) expect(files, internal).not.toContain(internal);
     const fonts = files.filter((file) => /\.(woff2?|ttf|otf|eot)$/.test(file));
     expect(fonts.length).toBeGreaterThan(0);

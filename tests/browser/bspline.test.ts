@@ -49,7 +49,7 @@ describe('the B-spline panel', () => {
       expect(await page.locator(`${PANEL} [data-testid="bspline-hermite"] tbody tr`).count()).toBe(2);
       await page.locator(`${PANEL} [data-testid="bspline-degree"]`).selectOption('2');
       await stepsShown(page, 3);
-      expect((await appState(page)).bspline.degree).toBe(2);
+      expect((await appState(page)).curve.bspline.degree).toBe(2);
       // A quadratic has no Hermite coefficients to show.
       expect(await page.locator(`${PANEL} [data-testid="bspline-hermite"] tbody tr`).count()).toBe(0);
       await page.setViewportSize({ width: VIEWPORT.width, height: 2400 });
@@ -64,13 +64,13 @@ describe('the B-spline panel', () => {
       const field = page.locator(`${PANEL} [data-testid="bspline-weight"]`);
       await field.fill('4');
       await field.press('Enter');
-      await expect.poll(async () => (await appState(page)).bspline.weights[2]).toBe(4);
+      await expect.poll(async () => (await appState(page)).curve.bspline.weights[2]).toBe(4);
       // P2 = (0.5, 0.8) pulls C(u) towards it: the point moves, and the steps are homogeneous.
       await expect.poll(async () => (await shownPoint(page))[0] !== before[0]).toBe(true);
       const [x, y] = await shownPoint(page);
       expect(Math.hypot(x - 0.5, y - 0.8)).toBeLessThan(Math.hypot(before[0] - 0.5, before[1] - 0.8));
       await page.locator(`${PANEL} [data-testid="bspline-circle"]`).click();
-      await expect.poll(async () => (await appState(page)).points.length).toBe(9);
+      await expect.poll(async () => (await appState(page)).curve.points.length).toBe(9);
       await stepsShown(page, 3);
       const [cx, cy] = await shownPoint(page);
       expect(Math.abs(Math.hypot(cx, cy) - 1)).toBeLessThan(1e-12);

@@ -94,7 +94,7 @@ describe("an exercise's attempts, once spent, stay spent", () => {
       await answer(page, false);
       await page.goBack();
       await page.locator(PROMPT).waitFor({ state: 'hidden' });
-      expect((await appState(page)).points).toEqual([
+      expect((await appState(page)).curve.points).toEqual([
         [0, 0],
         [1, 1],
         [2, 0],

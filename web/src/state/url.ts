@@ -47,24 +47,27 @@ import {
   TENSION_SUBJECT,
   UNIT_RANGE,
 } from '../core/limits';
+import { END_CONDITIONS, FAMILIES } from '../core/methods';
 import { nearestName } from '../core/nearest-name';
 import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
-import { type BSplineSettings, DEFAULT_BSPLINE } from './bspline-settings';
+import { type BSplineSettings, DEFAULT_BSPLINE, DEFAULT_BSPLINE_AT } from './bspline-settings';
 import { DEFAULT_ATTEMPTS, type ExerciseState, MAX_ATTEMPTS } from './exercise-setting';
 import {
   ALL_PANELS,
   BSPLINE_COMPARE,
-  type CurveFamily,
+  type CurveState,
+  DEFAULT_CURVE,
   DEFAULT_FORMS_UBAR,
   DEFAULT_STATE,
   type EditorState,
-  type EndCondition,
   isBSplineCompare,
   MAX_POINTS,
   type Overlays,
   type PanelName,
   PIPELINE_STEPS,
+  sameOr,
+  type ViewState,
 } from './state';
 
 /** The format this module writes. */
@@ -117,15 +120,17 @@ export const SETTING_NAMES = [
   'bspline',
   'bspline-knots',
   'bspline-weights',
+  'bspline-at',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
 
 /**
- * Which setting carries each field of the state. Adding a field to EditorState fails to compile
- * here until the codec carries it (and the unit tests check that each is written).
+ * Which setting carries each field of the state's parts (the exercise is one). Adding a field to
+ * CurveState or ViewState fails to compile here until the codec carries it (and the unit tests
+ * check that each is written).
  */
-export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
+export const SETTING_OF_FIELD: Record<keyof CurveState | keyof ViewState | 'exercise', SettingName> = {
   points: 'points',
   family: 'method',
   end: 'end',
@@ -148,6 +153,7 @@ export const SETTING_OF_FIELD: Record<keyof EditorState, SettingName> = {
   knotShapes: 'knot-shapes',
   formsUbar: 'forms-ubar',
   bspline: 'bspline',
+  bsplineAt: 'bspline-at',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -160,9 +166,7 @@ const OVERLAY_FLAGS = {
 
 type OverlayFlagName = keyof typeof OVERLAY_FLAGS;
 
-export const FAMILIES: readonly CurveFamily[] = ['finite-difference', 'cardinal', 'natural', 'kochanek-bartels', 'monotone', 'akima'];
 export const CURVE_MODES: readonly CurveMode[] = ['curve', 'function'];
-export const END_CONDITIONS: readonly EndCondition[] = ['natural', 'clamped', 'not-a-knot'];
 export const PARAMETRIZATIONS: readonly Parametrization[] = ['uniform', 'chordal', 'centripetal', 'custom'];
 
 /** The result of decoding: a complete state, or why there is none. */
@@ -197,48 +201,47 @@ const CHECK_DIGITS = 8;
  */
 export function encodeSettings(state: EditorState, pointSeparator: PointSeparator = HASH_POINT_SEPARATOR): Setting[] {
   // "Which one made this curve": the settings are the answer. The seed reproduces the curve.
-  if (state.exercise?.kind === 'which-curve') return exerciseOnly(state.exercise, state.present);
+  if (state.exercise?.kind === 'which-curve') return exerciseOnly(state.exercise, state.view.present);
   const settings: Setting[] = [
-    ['points', formatPairs(state.points, pointSeparator)],
-    ['method', state.family],
-    ['end', state.end],
-    ['end-slopes', formatPairs(state.endSlopes, pointSeparator)],
-    ['tension', formatExact(state.tension)],
-    ['parametrization', state.parametrization],
-    ['alpha', formatExact(state.alpha)],
+    ['points', formatPairs(state.curve.points, pointSeparator)],
+    ['method', state.curve.family],
+    ['end', state.curve.end],
+    ['end-slopes', formatPairs(state.curve.endSlopes, pointSeparator)],
+    ['tension', formatExact(state.curve.tension)],
+    ['parametrization', state.curve.parametrization],
+    ['alpha', formatExact(state.curve.alpha)],
   ];
-  if (state.parametrization === 'custom') settings.push(['knots', state.knots.map(formatExact).join(',')]);
-  settings.push(['closed', String(state.closed)], ['panels', state.panels.join(',')], ['step', formatStep(state.step)]);
-  if (state.selectedPoint !== null) settings.push(['selected-point', String(state.selectedPoint)]);
-  if (state.selectedInterval !== null) settings.push(['selected-interval', String(state.selectedInterval)]);
-  const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.overlays[OVERLAY_FLAGS[name]]);
+  if (state.curve.parametrization === 'custom') settings.push(['knots', state.curve.knots.map(formatExact).join(',')]);
+  settings.push(['closed', String(state.curve.closed)], ['panels', state.view.panels.join(',')], ['step', formatStep(state.view.step)]);
+  if (state.view.selectedPoint !== null) settings.push(['selected-point', String(state.view.selectedPoint)]);
+  if (state.view.selectedInterval !== null) settings.push(['selected-interval', String(state.view.selectedInterval)]);
+  const flags = (Object.keys(OVERLAY_FLAGS) as OverlayFlagName[]).filter((name) => state.view.overlays[OVERLAY_FLAGS[name]]);
   settings.push(['overlays', flags.join(',')]);
-  const { compare } = state.overlays;
+  const { compare } = state.view.overlays;
   if (compare !== null) settings.push(['compare', formatCompare(compare)]);
   if (state.exercise !== null) settings.push(['exercise', formatExercise(state.exercise)]);
-  if (state.present) settings.push(['present', 'true']);
+  if (state.view.present) settings.push(['present', 'true']);
   // The family of issue 15, written only where it differs from the defaults, so that the links of
   // the course's three methods stay as they were.
-  if (state.mode !== DEFAULT_STATE.mode) settings.push(['mode', state.mode]);
-  if (state.continuity !== DEFAULT_STATE.continuity) settings.push(['continuity', formatExact(state.continuity)]);
-  if (state.bias !== DEFAULT_STATE.bias) settings.push(['bias', formatExact(state.bias)]);
-  const shapes = formatKnotShapes(state.knotShapes, pointSeparator);
+  if (state.curve.mode !== DEFAULT_CURVE.mode) settings.push(['mode', state.curve.mode]);
+  if (state.curve.continuity !== DEFAULT_CURVE.continuity) settings.push(['continuity', formatExact(state.curve.continuity)]);
+  if (state.curve.bias !== DEFAULT_CURVE.bias) settings.push(['bias', formatExact(state.curve.bias)]);
+  const shapes = formatKnotShapes(state.curve.knotShapes, pointSeparator);
   if (shapes !== '') settings.push(['knot-shapes', shapes]);
-  if (state.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.formsUbar)]);
-  settings.push(...bsplineSettings(state.bspline));
+  if (state.view.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.view.formsUbar)]);
+  settings.push(...bsplineSettings(state.curve.bspline));
+  if (state.view.bsplineAt !== DEFAULT_BSPLINE_AT) settings.push(['bspline-at', formatExact(state.view.bsplineAt)]);
   return settings;
 }
 
 /**
- * The B-spline panel's settings, only where they differ from the defaults: "bspline=degree,kind,at",
+ * The B-spline's settings, only where they differ from the defaults: "bspline=degree,kind",
  * and the custom knots and the weights, where there are any, as lists of numbers.
  */
 function bsplineSettings(settings: BSplineSettings): Setting[] {
   const written: Setting[] = [];
-  const { degree, kind, at } = settings;
-  if (degree !== DEFAULT_BSPLINE.degree || kind !== DEFAULT_BSPLINE.kind || at !== DEFAULT_BSPLINE.at) {
-    written.push(['bspline', [String(degree), kind, formatExact(at)].join(',')]);
-  }
+  const { degree, kind } = settings;
+  if (degree !== DEFAULT_BSPLINE.degree || kind !== DEFAULT_BSPLINE.kind) written.push(['bspline', `${degree},${kind}`]);
   if (settings.knots.length > 0) written.push(['bspline-knots', settings.knots.map(formatExact).join(',')]);
   if (settings.weights.length > 0) written.push(['bspline-weights', settings.weights.map(formatExact).join(',')]);
   return written;
@@ -252,7 +255,7 @@ function exerciseOnly(exercise: ExerciseState, present: boolean): Setting[] {
 }
 
 /** The knots' own shapes as "i,t,c,b" for each knot that has one, e.g. "1,0.5,0,0;3,0,-1,0.25". */
-function formatKnotShapes(shapes: EditorState['knotShapes'], separator: PointSeparator): string {
+function formatKnotShapes(shapes: CurveState['knotShapes'], separator: PointSeparator): string {
   return shapes
     .flatMap((shape, knot) => (shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias].map(formatExact).join(',')]))
     .join(separator);
@@ -289,7 +292,7 @@ export function formatExercise(exercise: Pick<ExerciseState, 'kind' | 'seed' | '
   return (exercise.at === undefined || exercise.at === null ? parts : [...parts, exercise.at]).join(',');
 }
 
-function formatStep(step: EditorState['step']): string {
+function formatStep(step: ViewState['step']): string {
   const parts = [String(step.stage), String(step.index)];
   if (step.ubar !== undefined) parts.push(formatExact(step.ubar));
   return parts.join(',');
@@ -396,18 +399,23 @@ function settingError(key: MessageKey, name: SettingName, params: MessageParams 
   return new SettingError(message(key, { name: message('format.quoted', { text: name }), ...params }));
 }
 
+/**
+ * `base` with the settings `given` applied; a part none of whose fields changes is `base`'s own
+ * object (so that a link or an attribute that changes only the view costs no solve).
+ */
 function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorState): EditorState {
   const read = <T>(name: SettingName, parse: (text: string, name: SettingName) => T, fallback: T): T => {
     const text = given.get(name);
     return text === undefined ? fallback : parse(text, name);
   };
-  const points = read('points', parsePoints, base.points);
-  const closed = read('closed', parseBoolean, base.closed);
-  const parametrization = read('parametrization', (text, name) => parseEnum(text, name, PARAMETRIZATIONS), base.parametrization);
+  const was = base.curve;
+  const points = read('points', parsePoints, was.points);
+  const closed = read('closed', parseBoolean, was.closed);
+  const parametrization = read('parametrization', (text, name) => parseEnum(text, name, PARAMETRIZATIONS), was.parametrization);
   const knotCount = closed ? points.length + 1 : points.length;
   const intervalCount = closed ? points.length : Math.max(points.length - 1, 0);
 
-  let knots = read('knots', parseNumberList, base.knots);
+  let knots = read('knots', parseNumberList, was.knots);
   if (knots.length !== knotCount) {
     if (given.has('knots') || parametrization === 'custom') {
       const shape = message(closed ? 'url.shape.closed' : 'url.shape.open', { count: points.length });
@@ -415,61 +423,63 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     }
     knots = Array.from({ length: knotCount }, (_, i) => i);
   }
+  const curve: CurveState = {
+    points,
+    closed,
+    family: read('method', (text, name) => parseEnum(text, name, FAMILIES), was.family),
+    tension: read('tension', (text, name) => parseUnitInterval(text, name, TENSION_SUBJECT), was.tension),
+    end: read('end', (text, name) => parseEnum(text, name, END_CONDITIONS), was.end),
+    endSlopes: read('end-slopes', parseEndSlopes, was.endSlopes),
+    parametrization,
+    alpha: read('alpha', (text, name) => parseUnitInterval(text, name, ALPHA_SUBJECT), was.alpha),
+    knots,
+    mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), was.mode),
+    continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), was.continuity),
+    bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), was.bias),
+    knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), was.knotShapes),
+    bspline: sameOr(was.bspline, {
+      ...read('bspline', parseBSpline, { degree: was.bspline.degree, kind: was.bspline.kind }),
+      knots: read('bspline-knots', parseNumberList, was.bspline.knots),
+      weights: read('bspline-weights', parseWeights, was.bspline.weights),
+    }),
+  };
 
-  const selectedPoint = readSelection(given, 'selected-point', base.selectedPoint, points.length);
-  const selectedInterval = readSelection(given, 'selected-interval', base.selectedInterval, intervalCount);
-
+  const view = base.view;
   const compareText = given.get('compare');
   const flags = read('overlays', parseOverlayFlags, null);
   const overlays: Overlays = {
-    comb: flags === null ? base.overlays.comb : flags.has('comb'),
-    locality: flags === null ? base.overlays.locality : flags.has('locality'),
-    slopeInspector: flags === null ? base.overlays.slopeInspector : flags.has('slope-inspector'),
-    arcLength: flags === null ? base.overlays.arcLength : flags.has('arc-length'),
-    compare: compareText === undefined ? base.overlays.compare : parseCompare(compareText),
+    comb: flags === null ? view.overlays.comb : flags.has('comb'),
+    locality: flags === null ? view.overlays.locality : flags.has('locality'),
+    slopeInspector: flags === null ? view.overlays.slopeInspector : flags.has('slope-inspector'),
+    arcLength: flags === null ? view.overlays.arcLength : flags.has('arc-length'),
+    compare: compareText === undefined ? view.overlays.compare : parseCompare(compareText),
+  };
+  const nextView: ViewState = {
+    selectedPoint: readSelection(given, 'selected-point', view.selectedPoint, points.length),
+    selectedInterval: readSelection(given, 'selected-interval', view.selectedInterval, intervalCount),
+    panels: read('panels', parsePanels, view.panels),
+    step: read('step', parseStep, view.step),
+    overlays: sameOr(view.overlays, overlays),
+    present: read('present', parseBoolean, view.present),
+    formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), view.formsUbar),
+    bsplineAt: read('bspline-at', (text, name) => parseUnitInterval(text, name), view.bsplineAt),
   };
 
-  return {
-    points,
-    closed,
-    family: read('method', (text, name) => parseEnum(text, name, FAMILIES), base.family),
-    tension: read('tension', (text, name) => parseUnitInterval(text, name, TENSION_SUBJECT), base.tension),
-    end: read('end', (text, name) => parseEnum(text, name, END_CONDITIONS), base.end),
-    endSlopes: read('end-slopes', parseEndSlopes, base.endSlopes),
-    parametrization,
-    alpha: read('alpha', (text, name) => parseUnitInterval(text, name, ALPHA_SUBJECT), base.alpha),
-    knots,
-    selectedPoint,
-    selectedInterval,
-    panels: read('panels', parsePanels, base.panels),
-    step: read('step', parseStep, base.step),
-    overlays,
+  return sameOr(base, {
+    curve: sameOr(was, curve),
+    view: sameOr(view, nextView),
     exercise: read('exercise', parseExercise, base.exercise),
-    present: read('present', parseBoolean, base.present),
-    mode: read('mode', (text, name) => parseEnum(text, name, CURVE_MODES), base.mode),
-    continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), base.continuity),
-    bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), base.bias),
-    knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), base.knotShapes),
-    formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), base.formsUbar),
-    bspline: {
-      ...read('bspline', parseBSpline, { degree: base.bspline.degree, kind: base.bspline.kind, at: base.bspline.at }),
-      knots: read('bspline-knots', parseNumberList, base.bspline.knots),
-      weights: read('bspline-weights', parseWeights, base.bspline.weights),
-    },
-  };
+  });
 }
 
 /** The B-spline's degrees as the setting names them. */
 const BSPLINE_DEGREES = Array.from({ length: MAX_BSPLINE_DEGREE - MIN_BSPLINE_DEGREE + 1 }, (_, i) => String(MIN_BSPLINE_DEGREE + i));
 
-/** "degree,kind,at", e.g. "3,clamped,0.5" (at may be left out). */
-function parseBSpline(text: string, name: SettingName): Pick<BSplineSettings, 'degree' | 'kind' | 'at'> {
-  const [degreeText = '', kindText = DEFAULT_BSPLINE.kind, atText] = text.split(',');
-  return {
-    degree: Number(parseEnum(degreeText, name, BSPLINE_DEGREES)),
-    kind: parseEnum(kindText, name, KNOT_KINDS),
-    at: atText === undefined ? DEFAULT_BSPLINE.at : parseUnitInterval(atText, name),
-  };
+/** "degree,kind", e.g. "3,clamped" (the kind may be left out). */
+function parseBSpline(text: string, name: SettingName): Pick<BSplineSettings, 'degree' | 'kind'> {
+  const [degreeText = '', kindText = DEFAULT_BSPLINE.kind, ...rest] = text.split(',');
+  if (rest.length > 0) throw settingError('url.notOneOf', name, { known: 'degree,kind', value: quote(text) });
+  return { degree: Number(parseEnum(degreeText, name, BSPLINE_DEGREES)), kind: parseEnum(kindText, name, KNOT_KINDS) };
 }
 
 /** The weights, each a number greater than 0. */
@@ -656,7 +666,7 @@ function parseExercise(text: string, name: SettingName): ExerciseState {
 }
 
 /** "stage", "stage,index" or "stage,index,ū": stage 1..PIPELINE_STEPS, index 0.., ū in [0, 1]. */
-function parseStep(text: string, name: SettingName): EditorState['step'] {
+function parseStep(text: string, name: SettingName): ViewState['step'] {
   const parts = text.trim().split(',');
   const [stageText = '', indexText = '0', ubarText] = parts;
   if (parts.length > 3 || !INDEX.test(stageText) || !INDEX.test(indexText)) {

@@ -233,7 +233,7 @@ class BSplinePanel implements View {
     if (!this.#shell.update(frame)) return;
     const { t } = this.#context;
     const bspline = frame.bspline;
-    const settings = frame.state.bspline;
+    const settings = frame.state.curve.bspline;
     setProperty(this.#degree, 'value', String(settings.degree));
     setProperty(this.#kind, 'value', settings.kind);
     const curve = bspline?.curve ?? null;
@@ -247,7 +247,7 @@ class BSplinePanel implements View {
       const knots = settings.kind === 'custom' ? settings.knots : (curve?.knots ?? []);
       setProperty(this.#knots, 'value', knots.map((u) => formatNumber(u)).join(' '));
     }
-    const controlCount = frame.state.points.length + (settings.kind === 'periodic' ? settings.degree : 0);
+    const controlCount = frame.state.curve.points.length + (settings.kind === 'periodic' ? settings.degree : 0);
     setText(this.#knotsHelp, t('bspline.knotsHelp', { count: controlCount + settings.degree + 1 }));
     this.#renderWeight(frame);
     if (curve === null) {
@@ -256,8 +256,8 @@ class BSplinePanel implements View {
       return;
     }
     this.#renderContinuity(curve);
-    this.#renderBasis(curve, frame.state.selectedPoint);
-    this.#renderDeBoor(curve, settings.at);
+    this.#renderBasis(curve, frame.state.view.selectedPoint);
+    this.#renderDeBoor(curve, frame.state.view.bsplineAt);
     this.#renderSpans(curve);
   }
 
@@ -283,7 +283,7 @@ class BSplinePanel implements View {
   }
 
   #setWeight(weight: number, keep: boolean): void {
-    const index = this.#frame?.state.selectedPoint ?? null;
+    const index = this.#frame?.state.view.selectedPoint ?? null;
     if (index === null) return;
     const refused = !(Number.isFinite(weight) && weight > 0);
     setText(this.#weightNote, refused ? this.#context.t('bspline.weightRefused') : '');
@@ -293,13 +293,13 @@ class BSplinePanel implements View {
 
   #renderWeight(frame: Frame): void {
     const { t } = this.#context;
-    const index = frame.state.selectedPoint;
-    const selected = index !== null && index < frame.state.points.length;
+    const index = frame.state.view.selectedPoint;
+    const selected = index !== null && index < frame.state.curve.points.length;
     setProperty(this.#weightSlider, 'disabled', !selected);
     setProperty(this.#weightField, 'disabled', !selected);
     setText(this.#weightLabel, selected ? t('bspline.weight', { index }) : t('bspline.selectPoint'));
     if (!selected) return;
-    const weight = weightOf(frame.state.bspline, index);
+    const weight = weightOf(frame.state.curve.bspline, index);
     if (document.activeElement !== this.#weightSlider) setProperty(this.#weightSlider, 'value', String(weight));
     if (document.activeElement !== this.#weightField) setProperty(this.#weightField, 'value', String(weight));
   }
@@ -327,13 +327,13 @@ class BSplinePanel implements View {
     const rows = curve.basis(at);
     const count = curve.control.length;
     // A periodic curve's wrapped points are P_0 .. P_{p-1} again: their basis functions are the selected point's too.
-    const points = this.#frame?.state.points.length ?? count;
+    const points = this.#frame?.state.curve.points.length ?? count;
     const series: PlotSeries[] = Array.from({ length: count }, (_, i) => ({
       points: at.flatMap((u, k) => [u, rows[k]?.[i] ?? 0]),
       color: selected !== null && i % points === selected ? 'selection' : 'tangent',
     }));
     series.sort((a, b) => Number(a.color === 'selection') - Number(b.color === 'selection'));
-    const u = parameterAt(curve, this.#frame?.state.bspline.at ?? 0);
+    const u = parameterAt(curve, this.#frame?.state.view.bsplineAt ?? 0);
     this.#plot.draw({ xRange: [start, end], yRange: [0, 1], series, marks: [{ x: u, color: 'curve', dashed: true }], dots: [] });
   }
 

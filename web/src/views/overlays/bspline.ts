@@ -44,7 +44,7 @@ export const bsplineLayer: CanvasLayer = {
     ctx.lineWidth = CURVE_WIDTH_PX;
     polyline(ctx, transform, curve.sample(SAMPLES_PER_SPAN));
     const [start, end] = curve.domain;
-    const at = frame.state.bspline.at;
+    const at = frame.state.view.bsplineAt;
     const construction = curve.deBoor(at >= 1 ? end : start + (end - start) * at);
     const last = construction.steps[construction.steps.length - 1];
     if (last !== undefined) {

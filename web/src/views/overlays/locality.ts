@@ -5,7 +5,7 @@
  * spline moves everywhere, less and less with distance (global control).
  *
  * A gesture is a run of edits that change the same thing (one point, the end slopes, the custom
- * knots); any other change of the curve (a method, a parameter, the number of points) ends it
+ * knots); any other change of the curve (a method, any parameter, the number of points) ends it
  * without shading. The memory is kept per app instance, keyed by its store. A frame's Solution
  * lives only until the next frame's solve, so while the overlay is on the memory keeps a copy of
  * the curve last drawn and its samples, which become the baseline when a gesture begins.
@@ -13,7 +13,7 @@
 
 import { copySolution, type HeldSolution, type Samples } from '../../core';
 import type { Solution, Vec2 } from '../../core/types';
-import type { EditorState } from '../../state/state';
+import type { CurveState } from '../../state/state';
 import type { Store } from '../../state/store';
 import { formatNumber } from '../../ui/format';
 import { overlayPalette } from '../../ui/palette';
@@ -29,8 +29,8 @@ interface DrawnCurve {
 }
 
 interface LocalityMemory {
-  /** The solved state and its curve (null while the overlay is off), as last drawn. */
-  last: { readonly state: EditorState; readonly curve: DrawnCurve | null };
+  /** The solved curve and how it was drawn (null while the overlay is off), as last drawn. */
+  last: { readonly curve: CurveState; readonly drawn: DrawnCurve | null };
   /** The curve when the current gesture began, or null. */
   baseline: DrawnCurve | null;
   /** What the current gesture changes, e.g. "point 3"; null when there is none. */
@@ -63,29 +63,28 @@ function samePoint(a: Vec2 | undefined, b: Vec2 | undefined): boolean {
   return a !== undefined && b !== undefined && a[0] === b[0] && a[1] === b[1];
 }
 
-/** What changed from `before` to `after` in the curve's input: null (nothing), a gesture key, or RESET. */
-function changeOf(before: EditorState, after: EditorState): string | null {
+/**
+ * What changed from `before` to `after`: null (the same curve), a gesture key (one point moved,
+ * the end slopes, the custom knots), or RESET for any other change of any of the curve's settings
+ * (read from the curve itself, so that a setting added to CurveState resets too).
+ */
+function changeOf(before: CurveState, after: CurveState): string | null {
   if (before === after) return null;
-  if (
-    before.points.length !== after.points.length ||
-    before.closed !== after.closed ||
-    before.family !== after.family ||
-    before.end !== after.end ||
-    before.parametrization !== after.parametrization ||
-    before.tension !== after.tension ||
-    before.alpha !== after.alpha
-  ) {
-    return RESET;
+  const changes: string[] = [];
+  for (const field of Object.keys(after) as (keyof CurveState)[]) {
+    if (before[field] === after[field]) continue;
+    if (field === 'points' && before.points.length === after.points.length) {
+      for (let k = 0; k < after.points.length; k += 1) if (!samePoint(before.points[k], after.points[k])) changes.push(`point ${k}`);
+    } else if (field === 'endSlopes') {
+      if (!samePoint(before.endSlopes[0], after.endSlopes[0]) || !samePoint(before.endSlopes[1], after.endSlopes[1])) {
+        changes.push('end slopes');
+      }
+    } else if (field === 'knots' && before.knots.length === after.knots.length) {
+      if (after.parametrization === 'custom' && before.knots.some((u, k) => u !== after.knots[k])) changes.push('knots');
+    } else {
+      return RESET;
+    }
   }
-  const moved: number[] = [];
-  for (let k = 0; k < after.points.length; k += 1) if (!samePoint(before.points[k], after.points[k])) moved.push(k);
-  const slopesMoved = !samePoint(before.endSlopes[0], after.endSlopes[0]) || !samePoint(before.endSlopes[1], after.endSlopes[1]);
-  const knotsMoved = before.knots.length !== after.knots.length || before.knots.some((u, k) => u !== after.knots[k]);
-  const changes = [
-    ...moved.map((k) => `point ${k}`),
-    ...(slopesMoved ? ['end slopes'] : []),
-    ...(knotsMoved && after.parametrization === 'custom' ? ['knots'] : []),
-  ];
   if (changes.length === 0) return null;
   return changes.length === 1 ? (changes[0] ?? RESET) : RESET;
 }
@@ -98,18 +97,18 @@ function drawnCurve(solution: HeldSolution): DrawnCurve {
 /** Follows the gestures of one app instance from frame to frame. */
 function remember(store: Store, frame: Frame): LocalityMemory {
   let memory = memories.get(store);
-  const last = { state: frame.solvedState, curve: frame.state.overlays.locality ? drawnCurve(frame.solution) : null };
+  const last = { curve: frame.solvedCurve, drawn: frame.state.view.overlays.locality ? drawnCurve(frame.solution) : null };
   if (memory === undefined) {
     memory = { last, baseline: null, gesture: null };
     memories.set(store, memory);
     return memory;
   }
-  const change = changeOf(memory.last.state, frame.solvedState);
+  const change = changeOf(memory.last.curve, frame.solvedCurve);
   if (change === RESET) {
     memory.baseline = null;
     memory.gesture = null;
   } else if (change !== null && change !== memory.gesture) {
-    memory.baseline = memory.last.curve;
+    memory.baseline = memory.last.drawn;
     memory.gesture = change;
   }
   memory.last = last;
@@ -121,7 +120,7 @@ export const localityLayer: CanvasLayer = {
     const memory = remember(context.store, frame);
     const baseline = memory.baseline;
     const current = frame.solution;
-    if (!frame.state.overlays.locality || baseline === null || baseline.solution.intervalCount !== current.intervalCount) return;
+    if (!frame.state.view.overlays.locality || baseline === null || baseline.solution.intervalCount !== current.intervalCount) return;
     const before = baseline.samples;
     const now = samplesOf(current);
     const moved = new Float64Array(current.intervalCount);
