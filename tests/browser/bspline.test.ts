@@ -89,16 +89,14 @@ describe('the B-spline panel', () => {
     });
   });
 
-  test('axe finds nothing to fix with the panel open, in English and in French', async () => {
-    for (const language of ['en', 'fr']) {
-      await withPage({ url: `?lang=${language}#v=1&panels=bspline&selected-point=1`, viewport: VIEWPORT }, async ({ page }) => {
-        await stepsShown(page, 6);
-        if (language === 'fr') {
-          expect(await page.locator(`${PANEL} .sl-panel__toggle`).textContent()).toBe('B-splines et NURBS');
-          await page.locator(PANEL).screenshot({ path: `${ARTIFACTS_DIR}bspline-panel-fr.png` });
-        }
-        await expectNoAxeViolations(page, `B-spline panel open, ${language}`);
-      });
-    }
+  test.each(['en', 'fr'])('axe finds nothing to fix with the panel open, in %s', async (language) => {
+    await withPage({ url: `?lang=${language}#v=1&panels=bspline&selected-point=1`, viewport: VIEWPORT }, async ({ page }) => {
+      await stepsShown(page, 6);
+      if (language === 'fr') {
+        expect(await page.locator(`${PANEL} .sl-panel__toggle`).textContent()).toBe('B-splines et NURBS');
+        await page.locator(PANEL).screenshot({ path: `${ARTIFACTS_DIR}bspline-panel-fr.png` });
+      }
+      await expectNoAxeViolations(page, `B-spline panel open, ${language}`);
+    });
   });
 });
