@@ -189,6 +189,21 @@ describe('round trips', () => {
 });
 
 describe('hand-written settings', () => {
+  test("the B-spline panel's settings: degree and kind, knots, weights and de Boor's u; a bad one named", () => {
+    const state = decodedState(
+      decodeHash(hashOf({ bspline: '2,custom', 'bspline-knots': '0,0,0,1,2,2,2', 'bspline-weights': '1,0.5,2', 'bspline-at': '0.25' })),
+    );
+    expect(state.curve.bspline).toEqual({ degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 2, 2, 2], weights: [1, 0.5, 2] });
+    expect(state.view.bsplineAt).toBe(0.25);
+    expect(decodedState(decodeHash(hashOf({ bspline: '4' }))).curve.bspline.kind).toBe('clamped');
+    expect(rejection(decodeHash(hashOf({ 'bspline-weights': '1,0,1' })))).toBe(
+      'The setting "bspline-weights" needs weights greater than 0 (one is "0").',
+    );
+    expect(rejection(decodeHash(hashOf({ bspline: '6,clamped' })))).toContain('"bspline" must be one of 1, 2, 3, 4, 5');
+    rejection(decodeHash(hashOf({ bspline: '3,closed' })));
+    rejection(decodeHash(hashOf({ 'bspline-at': '2' })));
+  });
+
   test('a hash without a version or check is version 1, over the defaults', () => {
     const state = decodedState(decodeHash('#points=0,0;1,2;3,1&method=cardinal&tension=0.5'));
     expect(state).toEqual(
