@@ -6,6 +6,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { runSolve, type SolveIo } from '../../web/src/cli/solve';
 import {
   type BSplineCore,
   type BSplineCurve,
@@ -234,5 +235,63 @@ describe('bad input', () => {
     expect(degree.message).toBe('The degree must be a whole number from 1 to 5; it is 6.');
     const outside = refusal(() => bsplines.curve({ degree: 3, kind: 'clamped', control }).points([2]));
     expect(outside.code).toBe('parameter-outside-domain');
+  });
+});
+
+/** `npm run solve` on one document given on standard input: its exit status, output and error. */
+async function solveDocument(document: unknown): Promise<{ status: number; out: string; error: string }> {
+  let out = '';
+  let error = '';
+  const io: SolveIo = {
+    readFile: () => Promise.reject(new Error('no files here')),
+    readStdin: () => Promise.resolve(JSON.stringify(document)),
+    writeOut: (chunk) => {
+      out += chunk;
+    },
+    writeError: (chunk) => {
+      error += chunk;
+    },
+  };
+  const status = await runSolve(['-'], core, io);
+  return { status, out, error: error.trim() };
+}
+
+describe('the command line', () => {
+  it("prints SciPy's values and first derivatives of every reference case, weights left out where they are 1", async () => {
+    const cases = CASES.map((reference, number) => ({
+      name: `case ${number}`,
+      nurbs: { degree: reference.degree, knots: reference.knots, control: reference.control, weights: reference.weights ?? undefined },
+      at: reference.at,
+    }));
+    const { status, out } = await solveDocument({ cases });
+    expect(status).toBe(0);
+    const printed = (JSON.parse(out) as { cases: { name: string; values: Vec2[]; derivatives: Vec2[] }[] }).cases;
+    for (const [number, reference] of CASES.entries()) {
+      const result = printed[number];
+      expect(result?.name).toBe(`case ${number}`);
+      expectClose(result?.values.flat() ?? [], reference.values.flat(), `case ${number} values`, TOLERANCE);
+      expectClose(result?.derivatives.flat() ?? [], reference.first.flat(), `case ${number} derivatives`, TOLERANCE);
+    }
+  });
+
+  it.each([
+    [{ knots: [0, 0, 0, 2, 1, 3, 3] }, 'A knot vector never decreases: u4 is smaller than u3.'],
+    [{ knots: [0, 0, 1, 1] }, 'The knot vector needs 7 knots (control points + degree + 1); it has 4.'],
+    [{ weights: [1, -1, 1, 1] }, 'Weight w1 must be a number greater than 0.'],
+    [{ degree: 2.5 }, '"degree" must be a whole number from 1 to 5.'],
+    [{ control: [[0, 0], [1]] }, '"control" must be a list of [x, y] pairs of numbers.'],
+  ])('refuses %j with a sentence', async (change, sentence) => {
+    const nurbs = {
+      degree: 2,
+      knots: [0, 0, 0, 1, 2, 2, 2],
+      control: [
+        [0, 0],
+        [1, 1],
+        [2, 0],
+        [3, 1],
+      ],
+      ...change,
+    };
+    expect(await solveDocument({ nurbs, at: [0.5] })).toEqual({ status: 1, out: '', error: sentence });
   });
 });

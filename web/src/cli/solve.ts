@@ -12,7 +12,9 @@
  * `incoming_slopes` (m_i⁻) beside `slopes` (m_i⁺); `"length": true` adds `lengths`, the arc
  * length of each interval and of the curve (`{"intervals": [...], "total"}`); `"bspline": true` adds
  * `bspline`, the uniform cubic B-spline on the same points (`closed` too), as the Bézier points of
- * each segment (`{"segments": [[B0, B1, B2, B3], ...]}`: n - 3 open, n closed). Every field is validated as
+ * each segment (`{"segments": [[B0, B1, B2, B3], ...]}`: n - 3 open, n closed). A NURBS case,
+ * `{"nurbs": {"degree", "knots", "control", "weights"}, "at": [...]}`, prints `values` and
+ * `derivatives` (cli/nurbs.ts). Every field is validated as
  * on the page, with the same sentences (web/src/core/limits.ts), also a field the method ignores;
  * an unknown field is refused with the nearest known name ("tenson": did you mean "tension"?), as
  * links are; a reference file's results beside the input (`slopes`, `coefficients`, ...) are ignored.
@@ -23,12 +25,23 @@
  * solution of any size fits in memory.
  */
 
-import { type ArcLengths, accuracyWarning, copySolution, type Solution, type SplineCore, SplineError, type SplineInput } from '../core';
+import {
+  type ArcLengths,
+  accuracyWarning,
+  type BSplineCore,
+  copySolution,
+  loadBSplineCore,
+  type Solution,
+  type SplineCore,
+  SplineError,
+  type SplineInput,
+} from '../core';
 import { COORDINATES, NUMBERS_PER_INTERVAL, PAIRS_PER_INTERVAL, pairAt } from '../core/layout';
 import { echo } from '../core/limits';
 import { nearestName } from '../core/nearest-name';
 import { english, message } from '../messages';
 import { LazyArray, writeJson } from './json-stream';
+import { hasNurbsCase, isNurbsCase, solvedNurbs } from './nurbs';
 
 /** Where the command reads and writes; `main.ts` wires it to the process. */
 export interface SolveIo {
@@ -80,15 +93,17 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
     io.writeError(`${label} is not valid JSON: ${messageOf(cause)}\n`);
     return EXIT_FAILED;
   }
+  // The B-spline core is a module of its own, loaded only for a NURBS case.
+  const bsplines = hasNurbsCase(document) ? await loadBSplineCore() : null;
   if (isRecord(document) && Array.isArray(document.cases)) {
     const cases: unknown[] = document.cases;
     // Each case is solved as it is written, so only one solution is held at a time.
-    writeJson({ cases: new LazyArray(cases.length, (index) => solveOrReport(cases[index], core)) }, io.writeOut);
+    writeJson({ cases: new LazyArray(cases.length, (index) => solveOrReport(cases[index], core, bsplines)) }, io.writeOut);
     return EXIT_SOLVED;
   }
   let solved: object;
   try {
-    solved = solvedCase(document, core);
+    solved = solvedCase(document, core, bsplines);
   } catch (cause) {
     io.writeError(`${failureOf(cause).message}\n`);
     return EXIT_FAILED;
@@ -97,8 +112,12 @@ export async function runSolve(args: readonly string[], core: SplineCore, io: So
   return EXIT_SOLVED;
 }
 
-/** One case solved and printable: its name, its solution, and its arc lengths and B-spline when it asks for them. */
-function solvedCase(entry: unknown, core: SplineCore): object {
+/**
+ * One case solved and printable: its name, its solution, and its arc lengths and B-spline when it
+ * asks for them; a NURBS case's points and derivatives (cli/nurbs.ts).
+ */
+function solvedCase(entry: unknown, core: SplineCore, bsplines: BSplineCore | null): object {
+  if (isNurbsCase(entry) && bsplines !== null) return solvedNurbs(entry, bsplines);
   const input = toSplineInput(entry);
   const bspline = asksFor(entry, 'bspline') ? { bspline: bsplineSegments(core.bspline(input)) } : {};
   return { ...nameOf(entry), ...solvedWithLengths(input, core, asksFor(entry, 'length')), ...bspline };
@@ -116,9 +135,9 @@ function solvedWithLengths(input: SplineInput, core: SplineCore, withLengths: bo
 }
 
 /** One case of the many-case form: its solution, or its error in its place. */
-function solveOrReport(entry: unknown, core: SplineCore): object {
+function solveOrReport(entry: unknown, core: SplineCore, bsplines: BSplineCore | null): object {
   try {
-    return solvedCase(entry, core);
+    return solvedCase(entry, core, bsplines);
   } catch (cause) {
     return { ...nameOf(entry), error: failureOf(cause) } satisfies FailedCase;
   }

@@ -48,6 +48,10 @@ export const en = {
 
   // cli/solve.ts: what a case of npm run solve refuses beside the core's input
   'cli.caseNotObject': 'A case must be a JSON object with "points" and "method".',
+  'cli.nurbsNotObject': '"nurbs" must be an object with "degree", "knots" and "control" (and "weights" if they are not all 1).',
+  'cli.nurbsDegree': '"degree" must be a whole number from 1 to 5.',
+  'cli.nurbsNumbers': '{name} must be a list of numbers.',
+  'cli.nurbsControl': '"control" must be a list of [x, y] pairs of numbers.',
   'cli.caseNeedsPoints': 'A case needs "points", a list of [x, y] pairs.',
   'cli.nameNotText': '"name" must be a text.',
   'cli.additionNotBoolean': '{name} must be true or false.',

@@ -51,6 +51,11 @@ export const fr = {
 
   // cli/solve.ts : ce qu'un cas de npm run solve refuse en plus de l'entrée du cœur
   'cli.caseNotObject': 'Un cas doit être un objet JSON avec « points » et « method ».',
+  'cli.nurbsNotObject':
+    '« nurbs » doit être un objet avec « degree », « knots » et « control » (et « weights » s’ils ne valent pas tous 1).',
+  'cli.nurbsDegree': '« degree » doit être un nombre entier de 1 à 5.',
+  'cli.nurbsNumbers': '{name} doit être une liste de nombres.',
+  'cli.nurbsControl': '« control » doit être une liste de paires de nombres [x, y].',
   'cli.caseNeedsPoints': 'Un cas demande « points », une liste de paires [x, y].',
   'cli.nameNotText': '« name » doit être un texte.',
   'cli.additionNotBoolean': '{name} doit valoir true ou false.',
