@@ -89,6 +89,16 @@ describe('the B-spline panel', () => {
     });
   });
 
+  test("an element takes the panel's settings as attributes", async () => {
+    await withPage({ url: 'test-pages/bspline-element.html', viewport: VIEWPORT }, async ({ page }) => {
+      await stepsShown(page, 3);
+      expect(await page.locator(`${PANEL} [data-testid="bspline-kind"]`).inputValue()).toBe('uniform');
+      expect(await page.locator(`${PANEL} [data-testid="bspline-weight"]`).inputValue()).toBe('3');
+      // Uniform knots u_j = j, j = 0..n + p = 7, for five points of degree 2: the domain [2, 5].
+      expect(await page.locator(`${PANEL} [data-testid="bspline-knots"]`).inputValue()).toBe('0 1 2 3 4 5 6 7');
+    });
+  });
+
   test.each(['en', 'fr'])('axe finds nothing to fix with the panel open, in %s', async (language) => {
     await withPage({ url: `?lang=${language}#v=1&panels=bspline&selected-point=1`, viewport: VIEWPORT }, async ({ page }) => {
       await stepsShown(page, 6);
