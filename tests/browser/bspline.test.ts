@@ -47,6 +47,7 @@ describe('the B-spline panel', () => {
       expect(await fetchedBSplineModule(page)).toBe(true);
       // The default five points, clamped cubic: two spans, each with its Hermite a0..a3.
       expect(await page.locator(`${PANEL} [data-testid="bspline-hermite"] tbody tr`).count()).toBe(2);
+      await page.locator('[data-testid="spline-canvas"]').screenshot({ path: `${ARTIFACTS_DIR}bspline-canvas.png` });
       await page.locator(`${PANEL} [data-testid="bspline-degree"]`).selectOption('2');
       await stepsShown(page, 3);
       expect((await appState(page)).curve.bspline.degree).toBe(2);

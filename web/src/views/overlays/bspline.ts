@@ -1,7 +1,7 @@
 /**
  * The B-spline on the canvas while the B-spline panel is open (issue 27): its control polygon,
- * dashed, the curve of the frame's B-spline (frame.bspline, never solved here) and the point
- * C(u) of the panel's de Boor construction, with the last level's leg it lies on.
+ * dashed, the curve of the frame's B-spline (frame.bspline, never solved here), and the panel's
+ * de Boor construction at u: the points d_j^r of each level r < p, joined, and C(u) = d_k^p.
  */
 
 import type { Vec2 } from '../../core/types';
@@ -15,6 +15,7 @@ const POLYGON_DASH: readonly number[] = [4, 4];
 const CURVE_WIDTH_PX = 2.5;
 const LEG_WIDTH_PX = 2;
 const POINT_RADIUS_PX = 6;
+const LEVEL_POINT_RADIUS_PX = 4;
 const RING_WIDTH_PX = 2;
 /** Samples per span of the drawn curve. */
 const SAMPLES_PER_SPAN = 48;
@@ -46,12 +47,22 @@ export const bsplineLayer: CanvasLayer = {
     const [start, end] = curve.domain;
     const at = frame.state.view.bsplineAt;
     const construction = curve.deBoor(at >= 1 ? end : start + (end - start) * at);
-    const last = construction.steps[construction.steps.length - 1];
-    if (last !== undefined) {
-      const projected = (point: readonly [number, number, number]): Vec2 => [point[0] / point[2], point[1] / point[2]];
-      ctx.strokeStyle = palette.hover;
+    // Each level r of de Boor's construction: the points d_j^r on the legs of the level below.
+    const projected = (point: readonly [number, number, number]): Vec2 => [point[0] / point[2], point[1] / point[2]];
+    const colors = [palette.hover, palette.tangent];
+    for (let level = 1; level < curve.degree; level += 1) {
+      const points = construction.steps.filter((step) => step.level === level).map((step) => projected(step.point));
+      const color = colors[(level - 1) % colors.length] ?? palette.hover;
+      ctx.strokeStyle = color;
+      ctx.fillStyle = color;
       ctx.lineWidth = LEG_WIDTH_PX;
-      polyline(ctx, transform, [projected(last.left), projected(last.right)]);
+      polyline(ctx, transform, points);
+      for (const [x, y] of points) {
+        const [px, py] = transform.toScreen(x, y);
+        ctx.beginPath();
+        ctx.arc(px, py, LEVEL_POINT_RADIUS_PX, 0, 2 * Math.PI);
+        ctx.fill();
+      }
     }
     const [sx, sy] = transform.toScreen(construction.point[0], construction.point[1]);
     ctx.fillStyle = palette.point;
