@@ -1,7 +1,7 @@
 /**
  * Browser tests of the B-spline panel (issue 27): the first visit does not fetch the B-spline
  * module, opening the panel does; de Boor's steps follow the degree (p(p+1)/2 of them) and end on
- * the curve's point; a weight typed for the selected point changes the curve; the circle preset's
+ * the curve's point; Boehm's insertion keeps the curve; a weight typed for the selected point changes the curve; the circle preset's
  * point lies at radius 1; the cubic's spans show the Hermite coefficients; and axe finds nothing
  * to fix with the panel open, in English and in French. Screenshots go to tests/artifacts/.
  */
@@ -75,6 +75,26 @@ describe('the B-spline panel', () => {
       await stepsShown(page, 3);
       const [cx, cy] = await shownPoint(page);
       expect(Math.abs(Math.hypot(cx, cy) - 1)).toBeLessThan(1e-12);
+    });
+  });
+
+  test('inserts the knot u: one more control point, the same curve, until the knot is there p times', async () => {
+    await withPage({ url: '#v=1&panels=bspline', viewport: VIEWPORT }, async ({ page }) => {
+      await stepsShown(page, 6);
+      const before = await shownPoint(page);
+      const insert = page.locator(`${PANEL} [data-testid="bspline-insert"]`);
+      for (let copies = 2; copies <= 3; copies += 1) {
+        await insert.click();
+        await expect.poll(async () => (await appState(page)).curve.points.length).toBe(4 + copies);
+        const after = await shownPoint(page);
+        expect(Math.hypot(after[0] - before[0], after[1] - before[1])).toBeLessThan(1e-12);
+      }
+      expect((await appState(page)).curve.bspline.knots.filter((u) => u === 1)).toHaveLength(3);
+      await insert.click();
+      await expect
+        .poll(() => page.locator(`${PANEL} .sl-panel__message[role="alert"]`).last().textContent())
+        .toBe('This knot is already there 3 times; inserting it again would exceed the 3 copies allowed.');
+      expect((await appState(page)).curve.points).toHaveLength(7);
     });
   });
 

@@ -1145,6 +1145,7 @@ export const en = {
     'The weights make the curve rational: each step combines the homogeneous points (w x, w y, w), and C(u) is the last one divided by its w.',
   'bspline.step.draw': '4. Draw: Bézier spans and the Hermite coefficients',
   'bspline.bezier': 'Inserting every inner knot until it is there p times (Boehm) splits the curve into {count} Bézier spans.',
+  'bspline.insert': 'Insert the knot u (Boehm): the same curve, one more control point',
   'bspline.hermite': "Each span in the course's form a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h: the numbers of the coefficients panel.",
   'bspline.hermiteNone': 'The Hermite coefficients a0..a3 are those of a cubic with every weight 1 (a rational span is not a polynomial).',
   'bspline.spanColumn': 'Span',

@@ -1188,6 +1188,7 @@ export const fr = {
   'bspline.step.draw': '4. Tracer : morceaux de Bézier et coefficients d’Hermite',
   'bspline.bezier':
     'Insérer chaque nœud intérieur jusqu’à ce qu’il soit présent p fois (Boehm) découpe la courbe en {count} morceaux de Bézier.',
+  'bspline.insert': 'Insérer le nœud u (Boehm) : la même courbe, un point de contrôle de plus',
   'bspline.hermite':
     'Chaque morceau sous la forme du cours a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h : les nombres du panneau des coefficients.',
   'bspline.hermiteNone':

@@ -76,7 +76,11 @@ export interface BSplinePreset {
   readonly weights: readonly number[];
 }
 
-/** Puts the preset on the canvas: its control points, degree, knots and weights (one undo step). */
+/**
+ * Puts a curve's control points, degree, knots and weights on the canvas (one undo step): a preset
+ * (the circle or the ellipse), or the curve after a knot insertion, which is the same curve on one
+ * more control point.
+ */
 export function applyBSplinePreset(state: EditorState, preset: BSplinePreset): EditorState {
   const edited = editCurve(state, {
     points: preset.control.map(([x, y]) => [x, y] as const),

@@ -3,15 +3,16 @@
  * points as control points. 1. the degree and the knot vector (its kind, the knots themselves and
  * the continuity they leave); 2. the selected point's weight (a slider and a field) and the exact
  * conics; the basis functions N_i,p(u) with the selected point's highlighted; 3. de Boor's
- * algorithm at u, each affine combination with its numbers; 4. the Bézier spans and each cubic
- * span's Hermite a0..a3. The curve is drawn on the canvas while the panel is open
+ * algorithm at u, each affine combination with its numbers; 4. the Bézier spans, Boehm's
+ * insertion of the knot u (the same curve on one more control point) and each cubic span's
+ * Hermite a0..a3. The curve is drawn on the canvas while the panel is open
  * (views/overlays/bspline.ts).
  *
  * Everything comes from the frame's B-spline (frame.bspline, made by the frame loop with the
  * B-spline core, which it loads when the panel first opens); the presets are the core's.
  */
 import type { BSplineCurve, DeBoorStep, Homogeneous, KnotKind } from '../../core';
-import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from '../../core';
+import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE, SplineError } from '../../core';
 import {
   applyBSplinePreset,
   setBSplineDegree,
@@ -80,6 +81,8 @@ class BSplinePanel implements View {
   readonly #plot: SmallPlot;
   readonly #parameter: HTMLInputElement;
   readonly #span: HTMLElement;
+  readonly #insert: HTMLButtonElement;
+  readonly #insertNote: HTMLElement;
   readonly #rational: HTMLElement;
   readonly #steps: HTMLOListElement;
   readonly #point: HTMLElement;
@@ -169,6 +172,13 @@ class BSplinePanel implements View {
     this.#parameter.addEventListener('input', () =>
       store.update((state) => setBSplineParameter(state, Number(this.#parameter.value) / PARAMETER_STEPS), { history: false }),
     );
+    this.#insert = element('button', 'sl-bspline__insert', t('bspline.insert'));
+    this.#insert.type = 'button';
+    this.#insert.dataset.testid = 'bspline-insert';
+    this.#insert.addEventListener('click', () => this.#insertKnot());
+    this.#insertNote = element('p', 'sl-panel__message');
+    this.#insertNote.setAttribute('role', 'alert');
+    this.#insertNote.hidden = true;
     this.#span = element('p', 'sl-bspline__span');
     this.#rational = element('p', 'sl-bspline__help', t('bspline.rationalSteps'));
     this.#steps = element('ol', 'sl-bspline__steps');
@@ -223,7 +233,14 @@ class BSplinePanel implements View {
         this.#steps,
         this.#point,
       ),
-      section(t('bspline.step.draw'), this.#bezier, this.#hermiteText, this.#table),
+      section(
+        t('bspline.step.draw'),
+        this.#bezier,
+        element('p', 'sl-bspline__row', this.#insert),
+        this.#insertNote,
+        this.#hermiteText,
+        this.#table,
+      ),
     );
     this.#shell.body.append(element('p', 'sl-bspline__intro', t('bspline.intro')), this.#status, this.#content);
   }
@@ -280,6 +297,24 @@ class BSplinePanel implements View {
     }
     const knots = parts.map(Number);
     this.#context.store.update((state) => setBSplineKnots(state, knots));
+  }
+
+  /** Boehm's insertion of the knot u where de Boor's construction is: the same curve on one more control point. */
+  #insertKnot(): void {
+    const frame = this.#frame;
+    const curve = frame?.bspline?.curve ?? null;
+    if (frame === null || curve === null) return;
+    let inserted: BSplineCurve;
+    try {
+      inserted = curve.insertKnot(parameterAt(curve, frame.state.view.bsplineAt)).curve;
+    } catch (cause) {
+      if (!(cause instanceof SplineError) || cause.reason === null) throw cause;
+      this.#insertNote.hidden = false;
+      setText(this.#insertNote, this.#context.t.say(cause.reason));
+      return;
+    }
+    this.#insertNote.hidden = true;
+    this.#context.store.update((state) => applyBSplinePreset(state, inserted));
   }
 
   #setWeight(weight: number, keep: boolean): void {
