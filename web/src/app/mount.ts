@@ -37,6 +37,7 @@ import { Store } from '../state/store';
 import { uniqueId } from '../ui/cells';
 import { ASSIGNMENT_EVENT_TYPE, RESULT_EVENT_TYPE } from '../ui/share-links';
 import type { ActionSlot, Addresses, ComparedCurve, Frame, MyCurves, Picture, Target, View, ViewContext, ViewFactory } from '../view/frame';
+import { BSplineSolver } from './bspline-frame';
 import { presentation } from './presentation';
 
 export interface MountOptions {
@@ -143,6 +144,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let compare: ComparedCurve | null = null;
   let hasValidCurve = false;
   let hover: Target | null = null;
+  const bsplineSolver = new BSplineSolver();
 
   /** What `state` asks the frame to solve. */
   function requestOf(state: EditorState): SolveRequest {
@@ -190,6 +192,8 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     error,
     compare,
     hover,
+    // Made again only for a new curve, or when the panel opens or its module arrives.
+    bspline: bsplineSolver.solve(state, schedule),
   });
   let pending = 0;
   let markedFirstCurve = false;

@@ -120,6 +120,7 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
       continuity: DEFAULT_CURVE.continuity,
       bias: DEFAULT_CURVE.bias,
       knotShapes: DEFAULT_CURVE.knotShapes,
+      bspline: DEFAULT_CURVE.bspline,
     },
     view: {
       ...state.view,

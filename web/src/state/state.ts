@@ -7,6 +7,7 @@
 import { type CurveFamily, type EndCondition, methodOfFamily, methodRow } from '../core/methods';
 import type { CurveMode, KnotShape, Method, Parametrization, SplineInput, Vec2 } from '../core/types';
 import type { AssignmentState } from './assignment-setting';
+import { type BSplineSettings, DEFAULT_BSPLINE, DEFAULT_BSPLINE_AT } from './bspline-settings';
 import type { ExerciseState } from './exercise-setting';
 
 /** The editor's families and the C2 spline's end conditions, as the method registry (core/methods.ts) has them. */
@@ -19,9 +20,9 @@ export type { CurveFamily, EndCondition } from '../core/methods';
 export const PARABOLA_POINT_COUNT = 3;
 
 /** Side panels that can be shown. */
-export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots' | 'forms';
+export type PanelName = 'points' | 'coefficients' | 'matrix' | 'stepper' | 'plots' | 'forms' | 'bspline';
 
-export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms'];
+export const ALL_PANELS: readonly PanelName[] = ['points', 'coefficients', 'matrix', 'stepper', 'plots', 'forms', 'bspline'];
 
 /** The most control points the editor takes (adding, loading a link, or an element attribute). */
 export const MAX_POINTS = 10_000;
@@ -60,6 +61,8 @@ export interface CurveState {
   readonly alpha: number;
   /** Custom knots (n open, n + 1 closed); used when parametrization is 'custom'. */
   readonly knots: readonly number[];
+  /** The B-spline panel's curve on the same points: degree, knot vector, weights (state/bspline.ts). */
+  readonly bspline: BSplineSettings;
 }
 
 /** How the curve is looked at: what is selected, open and shown. A change here never solves. */
@@ -80,6 +83,8 @@ export interface ViewState {
   readonly present: boolean;
   /** The ū in [0, 1] of the de Casteljau construction the Forms panel shows on the selected interval. */
   readonly formsUbar: number;
+  /** Where the B-spline panel shows de Boor's construction: 0 at the domain's start, 1 at its end. */
+  readonly bsplineAt: number;
 }
 
 /** The editor's state in its three parts: the curve, the view of it, and the open exercise with its progress. */
@@ -149,6 +154,7 @@ export const DEFAULT_CURVE: CurveState = {
   parametrization: 'uniform',
   alpha: 0.5,
   knots: [0, 1, 2, 3, 4],
+  bspline: DEFAULT_BSPLINE,
 };
 
 export const NO_OVERLAYS: Overlays = { comb: false, compare: null, locality: false, slopeInspector: false, arcLength: false };
@@ -161,6 +167,7 @@ export const DEFAULT_VIEW: ViewState = {
   overlays: NO_OVERLAYS,
   present: false,
   formsUbar: DEFAULT_FORMS_UBAR,
+  bsplineAt: DEFAULT_BSPLINE_AT,
 };
 
 export const DEFAULT_STATE: EditorState = { curve: DEFAULT_CURVE, view: DEFAULT_VIEW, exercise: null, assignment: null };

@@ -27,6 +27,7 @@
  */
 
 import { formatAssignmentText, formatExerciseText, readAssignmentText, readExerciseText } from '../core/exercise-text';
+import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from '../core/bspline';
 import {
   ALPHA_SUBJECT,
   atKnotSubject,
@@ -51,6 +52,7 @@ import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types'
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { assignmentOf, currentExercise } from './assignment';
 import type { AssignmentState } from './assignment-setting';
+import { type BSplineSettings, DEFAULT_BSPLINE, DEFAULT_BSPLINE_AT } from './bspline-settings';
 import type { ExerciseState } from './exercise-setting';
 import {
   ALL_PANELS,
@@ -117,6 +119,10 @@ export const SETTING_NAMES = [
   'knot-shapes',
   'forms-ubar',
   'assignment',
+  'bspline',
+  'bspline-knots',
+  'bspline-weights',
+  'bspline-at',
 ] as const;
 
 export type SettingName = (typeof SETTING_NAMES)[number];
@@ -149,6 +155,8 @@ export const SETTING_OF_FIELD: Record<keyof CurveState | keyof ViewState | 'exer
   knotShapes: 'knot-shapes',
   formsUbar: 'forms-ubar',
   assignment: 'assignment',
+  bspline: 'bspline',
+  bsplineAt: 'bspline-at',
 };
 
 /** The overlay flags by their names in the `overlays` setting (the compare curve has its own). */
@@ -226,7 +234,22 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
   const shapes = formatKnotShapes(state.curve.knotShapes, pointSeparator);
   if (shapes !== '') settings.push(['knot-shapes', shapes]);
   if (state.view.formsUbar !== DEFAULT_FORMS_UBAR) settings.push(['forms-ubar', formatExact(state.view.formsUbar)]);
+  settings.push(...bsplineSettings(state.curve.bspline));
+  if (state.view.bsplineAt !== DEFAULT_BSPLINE_AT) settings.push(['bspline-at', formatExact(state.view.bsplineAt)]);
   return settings;
+}
+
+/**
+ * The B-spline's settings, only where they differ from the defaults: "bspline=degree,kind",
+ * and the custom knots and the weights, where there are any, as lists of numbers.
+ */
+function bsplineSettings(settings: BSplineSettings): Setting[] {
+  const written: Setting[] = [];
+  const { degree, kind } = settings;
+  if (degree !== DEFAULT_BSPLINE.degree || kind !== DEFAULT_BSPLINE.kind) written.push(['bspline', `${degree},${kind}`]);
+  if (settings.knots.length > 0) written.push(['bspline-knots', settings.knots.map(formatExact).join(',')]);
+  if (settings.weights.length > 0) written.push(['bspline-weights', settings.weights.map(formatExact).join(',')]);
+  return written;
 }
 
 /** The settings of a state whose exercise draws its own curve and must not name its settings: the exercise (and presentation mode). */
@@ -425,6 +448,11 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     continuity: read('continuity', (text, name) => parseSignedUnitInterval(text, name, CONTINUITY_SUBJECT), was.continuity),
     bias: read('bias', (text, name) => parseSignedUnitInterval(text, name, BIAS_SUBJECT), was.bias),
     knotShapes: read('knot-shapes', (text, name) => parseKnotShapes(text, name, points.length), was.knotShapes),
+    bspline: sameOr(was.bspline, {
+      ...read('bspline', parseBSpline, { degree: was.bspline.degree, kind: was.bspline.kind }),
+      knots: read('bspline-knots', parseNumberList, was.bspline.knots),
+      weights: read('bspline-weights', parseWeights, was.bspline.weights),
+    }),
   };
 
   const view = base.view;
@@ -445,6 +473,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     overlays: sameOr(view.overlays, overlays),
     present: read('present', parseBoolean, view.present),
     formsUbar: read('forms-ubar', (text, name) => parseUnitInterval(text, name), view.formsUbar),
+    bsplineAt: read('bspline-at', (text, name) => parseUnitInterval(text, name), view.bsplineAt),
   };
 
   return sameOr(base, {
@@ -452,6 +481,24 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
     view: sameOr(view, nextView),
     ...exerciseAndAssignment(given, base),
   });
+}
+
+/** The B-spline's degrees as the setting names them. */
+const BSPLINE_DEGREES = Array.from({ length: MAX_BSPLINE_DEGREE - MIN_BSPLINE_DEGREE + 1 }, (_, i) => String(MIN_BSPLINE_DEGREE + i));
+
+/** "degree,kind", e.g. "3,clamped" (the kind may be left out). */
+function parseBSpline(text: string, name: SettingName): Pick<BSplineSettings, 'degree' | 'kind'> {
+  const [degreeText = '', kindText = DEFAULT_BSPLINE.kind, ...rest] = text.split(',');
+  if (rest.length > 0) throw settingError('url.notOneOf', name, { known: 'degree,kind', value: quote(text) });
+  return { degree: Number(parseEnum(degreeText, name, BSPLINE_DEGREES)), kind: parseEnum(kindText, name, KNOT_KINDS) };
+}
+
+/** The weights, each a number greater than 0. */
+function parseWeights(text: string, name: SettingName): number[] {
+  const weights = parseNumberList(text, name);
+  const bad = weights.find((w) => !(w > 0));
+  if (bad !== undefined) throw settingError('url.weightNotPositive', name, { value: quote(String(bad)) });
+  return weights;
 }
 
 /** A number from -1 to 1: a continuity or bias, which `subject` names for the shared sentence. */

@@ -1,0 +1,92 @@
+/**
+ * The B-spline panel's edits (issue 27): the curve's degree, knot vector's kind (and custom
+ * knots) and a weight per point, and the view's parameter u of de Boor's construction. The control
+ * points are the curve's points, and the selected point's basis function N_i,p is the one
+ * highlighted. Every change is a named pure function of the state.
+ */
+import type { BSplineInput, KnotKind } from '../core/bspline';
+import type { Vec2 } from '../core/types';
+import type { BSplineSettings } from './bspline-settings';
+import { type CurveState, type EditorState, editCurve, editView } from './state';
+
+export { type BSplineSettings, DEFAULT_BSPLINE, DEFAULT_BSPLINE_AT, WEIGHT_SLIDER_RANGE } from './bspline-settings';
+
+/** Whether the B-spline panel is open (its curve is drawn and computed only then). */
+export function bsplineOpen(state: EditorState): boolean {
+  return state.view.panels.includes('bspline');
+}
+
+/** The weight of point `index`. */
+export function weightOf(settings: BSplineSettings, index: number): number {
+  return settings.weights[index] ?? 1;
+}
+
+/** The core's input for the curve's B-spline: its points as control points, one weight each. */
+export function bsplineInput(curve: CurveState): BSplineInput {
+  const settings = curve.bspline;
+  const weights = curve.points.map((_, index) => weightOf(settings, index));
+  return {
+    degree: settings.degree,
+    kind: settings.kind,
+    knots: settings.kind === 'custom' ? settings.knots : undefined,
+    control: curve.points,
+    weights: weights.every((w) => w === 1) ? undefined : weights,
+  };
+}
+
+function withSettings(state: EditorState, change: Partial<BSplineSettings>): EditorState {
+  return editCurve(state, { bspline: { ...state.curve.bspline, ...change } });
+}
+
+export function setBSplineDegree(state: EditorState, degree: number): EditorState {
+  return withSettings(state, { degree });
+}
+
+/**
+ * Another kind of knot vector; for 'custom', `currentKnots` (the curve's knots now) become the
+ * custom ones, so that the student edits from what they see.
+ */
+export function setBSplineKind(state: EditorState, kind: KnotKind, currentKnots: readonly number[]): EditorState {
+  return withSettings(state, kind === 'custom' ? { kind, knots: [...currentKnots] } : { kind });
+}
+
+/** The student's own knot vector (the kind becomes 'custom'). */
+export function setBSplineKnots(state: EditorState, knots: readonly number[]): EditorState {
+  return withSettings(state, { kind: 'custom', knots: [...knots] });
+}
+
+/** w_i of point `index` (the list grows with 1s as needed). */
+export function setBSplineWeight(state: EditorState, index: number, weight: number): EditorState {
+  const settings = state.curve.bspline;
+  const weights = Array.from({ length: Math.max(settings.weights.length, index + 1) }, (_, i) => weightOf(settings, i));
+  weights[index] = weight;
+  return withSettings(state, { weights });
+}
+
+/** Where de Boor's construction is shown, 0..1 along the domain. */
+export function setBSplineParameter(state: EditorState, at: number): EditorState {
+  return editView(state, { bsplineAt: Math.min(1, Math.max(0, at)) });
+}
+
+/** A preset curve (the circle or the ellipse): its control points become the points. */
+export interface BSplinePreset {
+  readonly degree: number;
+  readonly knots: readonly number[];
+  readonly control: readonly Vec2[];
+  readonly weights: readonly number[];
+}
+
+/**
+ * Puts a curve's control points, degree, knots and weights on the canvas (one undo step): a preset
+ * (the circle or the ellipse), or the curve after a knot insertion, which is the same curve on one
+ * more control point.
+ */
+export function applyBSplinePreset(state: EditorState, preset: BSplinePreset): EditorState {
+  const edited = editCurve(state, {
+    points: preset.control.map(([x, y]) => [x, y] as const),
+    closed: false,
+    knotShapes: [],
+    bspline: { degree: preset.degree, kind: 'custom', knots: [...preset.knots], weights: [...preset.weights] },
+  });
+  return editView(edited, { selectedPoint: null, selectedInterval: null });
+}
