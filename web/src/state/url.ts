@@ -26,8 +26,8 @@
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
 
-import { formatAssignmentText, formatExerciseText, readAssignmentText, readExerciseText } from '../core/exercise-text';
 import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from '../core/bspline';
+import { formatAssignmentText, formatExerciseText, readAssignmentText, readExerciseText } from '../core/exercise-text';
 import {
   ALPHA_SUBJECT,
   atKnotSubject,
