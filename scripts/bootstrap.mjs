@@ -6,11 +6,13 @@
  *   2. Rust target       `rustup target add wasm32-unknown-unknown` when not installed
  *   3. wasm-bindgen CLI  `cargo install wasm-bindgen-cli --version X`, X = the wasm-bindgen crate's
  *                        version in Cargo.lock (the CLI and the crate must match exactly)
- *   4. wasm modules      for each module (MODULES: the first screen's `spline-wasm`, the exercises'
- *                        `spline-later-wasm`, loaded on first use): `cargo build --release
- *                        --target wasm32-unknown-unknown -p CRATE`, `wasm-bindgen --target web` into
- *                        web/src/core/wasm/, then `wasm-opt` (npm `binaryen`) at WASM_OPT_LEVEL, when
- *                        the output is older than any file under crates/ or Cargo.toml / Cargo.lock
+ *   4. wasm modules      for each module (MODULES: the first screen's `spline-wasm`; fetched after
+ *                        the first frame, `spline-later-wasm` (the exercises and the readers below
+ *                        the first screen); the B-spline mode's `spline-bspline-wasm`, loaded on
+ *                        first use): `cargo build --release --target wasm32-unknown-unknown -p
+ *                        CRATE`, `wasm-bindgen --target web` into web/src/core/wasm/, then
+ *                        `wasm-opt` (npm `binaryen`) at WASM_OPT_LEVEL, when the output is older
+ *                        than any file under crates/ or Cargo.toml / Cargo.lock
  *
  * Prints one line per step; on failure, names the step and the missing tool, and exits 1.
  */
@@ -31,11 +33,12 @@ import {
 const WASM_TARGET = 'wasm32-unknown-unknown';
 const WASM_CRATE = 'spline-wasm';
 /**
- * The wasm modules web/src/core loads, by crate: the first screen's (the solve and its readers)
- * and the exercises', fetched on first use. Each is written as NAME.js, NAME.d.ts, NAME_bg.wasm,
+ * The wasm modules web/src/core loads, by crate: the first screen's (the solve)
+ * (crates/spline-wasm), the second, fetched after the first frame (crates/spline-later-wasm), and the
+ * B-spline mode's, fetched on first use. Each is written as NAME.js, NAME.d.ts, NAME_bg.wasm,
  * NAME being what cargo names the crate's artifact (hyphens become underscores).
  */
-const MODULES = [WASM_CRATE, 'spline-later-wasm'].map((crate) => ({ crate, name: crate.replaceAll('-', '_') }));
+const MODULES = [WASM_CRATE, 'spline-later-wasm', 'spline-bspline-wasm'].map((crate) => ({ crate, name: crate.replaceAll('-', '_') }));
 const WASM_OUT_DIR = join(REPO_ROOT, 'web', 'src', 'core', 'wasm');
 /**
  * wasm-opt's level. Measured on the first screen's module (docs/MEASUREMENTS.md): -O3 and -Oz give

@@ -4,6 +4,7 @@
  */
 import { describe, expect, test } from 'vitest';
 import { seededRandom } from '../web/src/cli/random-walk';
+import { KNOT_KINDS } from '../web/src/core/bspline';
 import { EXERCISE_KINDS, MAX_SEED } from '../web/src/core/exercise';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
 import { END_CONDITIONS, FAMILIES } from '../web/src/core/methods';
@@ -97,6 +98,13 @@ function randomState(random: () => number): EditorState {
         : null,
     present: random() < 0.5,
     formsUbar: random() < 0.5 ? unit() : DEFAULT_STATE.view.formsUbar,
+    bspline: {
+      degree: 1 + Math.floor(random() * 5),
+      kind: pick(KNOT_KINDS),
+      knots: Array.from({ length: Math.floor(random() * 12) }, (_, i) => i + pick([0, 0.5, 1 / 3])),
+      weights: Array.from({ length: Math.floor(random() * pointCount) }, () => pick([1, 0.5, Math.SQRT1_2, 2 + unit()])),
+    },
+    bsplineAt: random() < 0.5 ? unit() : DEFAULT_STATE.view.bsplineAt,
   });
 }
 
@@ -156,6 +164,8 @@ describe('round trips', () => {
       bias: -0.25,
       knotShapes: [null, { tension: 0, continuity: -1, bias: 1 }],
       formsUbar: 0.25,
+      bspline: { degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 1, 1], weights: [1, 0.5, 1] },
+      bsplineAt: 0.25,
     });
     const written = new Set(encodeSettings(state).map(([name]) => name));
     const fields = [...Object.keys(state.curve), ...Object.keys(state.view), 'exercise'] as (keyof typeof SETTING_OF_FIELD)[];
@@ -179,6 +189,21 @@ describe('round trips', () => {
 });
 
 describe('hand-written settings', () => {
+  test("the B-spline panel's settings: degree and kind, knots, weights and de Boor's u; a bad one named", () => {
+    const state = decodedState(
+      decodeHash(hashOf({ bspline: '2,custom', 'bspline-knots': '0,0,0,1,2,2,2', 'bspline-weights': '1,0.5,2', 'bspline-at': '0.25' })),
+    );
+    expect(state.curve.bspline).toEqual({ degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 2, 2, 2], weights: [1, 0.5, 2] });
+    expect(state.view.bsplineAt).toBe(0.25);
+    expect(decodedState(decodeHash(hashOf({ bspline: '4' }))).curve.bspline.kind).toBe('clamped');
+    expect(rejection(decodeHash(hashOf({ 'bspline-weights': '1,0,1' })))).toBe(
+      'The setting "bspline-weights" needs weights greater than 0 (one is "0").',
+    );
+    expect(rejection(decodeHash(hashOf({ bspline: '6,clamped' })))).toContain('"bspline" must be one of 1, 2, 3, 4, 5');
+    rejection(decodeHash(hashOf({ bspline: '3,closed' })));
+    rejection(decodeHash(hashOf({ 'bspline-at': '2' })));
+  });
+
   test('a hash without a version or check is version 1, over the defaults', () => {
     const state = decodedState(decodeHash('#points=0,0;1,2;3,1&method=cardinal&tension=0.5'));
     expect(state).toEqual(

@@ -1,7 +1,8 @@
 /**
  * The curve's description in Chromium: the canvas is described by it, the tree is walked with the
  * arrow keys, and a drag is announced once, after it ends, with the point's new place and what
- * changed in the curve.
+ * changed in the curve; while "which one made this curve" is open it names no continuity class and
+ * no method.
  */
 import type { Page } from 'playwright-core';
 import { expect, test } from 'vitest';
@@ -13,6 +14,8 @@ import { appState, pageXY, passTime, setAppState, withPage } from './harness';
 const DESKTOP = { width: 1280, height: 800 };
 const DESCRIPTION = '[data-testid="curve-description"]';
 const ANNOUNCEMENT = '[data-testid="curve-announcement"]';
+/** How far ahead of the page's time its clock is stopped (more than a call to the page takes). */
+const CLOCK_STOP_AHEAD_MS = 5000;
 
 /** A straight natural spline through three points on the x axis: x rises, y stays 0. */
 const LINE = {
@@ -73,6 +76,10 @@ test('a drag is announced once, after it ends, with the new place of the point a
     await appState(page);
     await setAppState(page, LINE);
     await passTime(page, SETTLE_MS + 200); // the change to LINE is announced first
+    // The page's clock stands still during the drag (stopped a moment ahead of the page's time,
+    // which runs on while the call travels), so a slow machine cannot stretch a gap between two
+    // moves to SETTLE_MS; passTime lets the time pass once the pointer is up.
+    await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
     // Count every change of the live region's text from now on.
     await page.evaluate((selector) => {
       const region = document.querySelector(selector) as HTMLElement;
@@ -98,5 +105,27 @@ test('a drag is announced once, after it ends, with the new place of the point a
     expect(await announcements()).toEqual([said]);
     expect(await page.locator(ANNOUNCEMENT).getAttribute('aria-live')).toBe('polite');
     expect(await page.locator(`${DESCRIPTION} .sl-description__summary`).innerText()).toContain('Overshoots in interval 0.');
+  });
+});
+
+test('"which one made this curve" (which-curve 3): the description gives the evidence from both sides, and neither the continuity class nor the method', async () => {
+  await withPage({ url: '#exercise=which-curve,3,9', viewport: DESKTOP }, async ({ page }) => {
+    await page.locator('[data-testid="exercise-prompt"]').waitFor();
+    const description = page.locator(DESCRIPTION);
+    await expect.poll(() => description.textContent()).toContain('Each knot gives x″ and y″ from both sides.');
+    // The tree opened: the spline, then its second knot P1 (root, P0, interval 0, P1).
+    await page.locator(`${DESCRIPTION} [role="treeitem"][tabindex="0"]`).focus();
+    await page.keyboard.press('ArrowRight');
+    for (let step = 0; step < 3; step += 1) await page.keyboard.press('ArrowDown');
+    expect(await focusedLabel(page)).toMatch(/^P1 at /);
+    await page.keyboard.press('ArrowRight');
+    const words = await description.evaluate((element) =>
+      [
+        element.textContent ?? '',
+        ...[...element.querySelectorAll('[aria-label]')].map((item) => item.getAttribute('aria-label') ?? ''),
+      ].join('\n'),
+    );
+    expect(words).toMatch(/x″ = -?[\d.]+ from the left and -?[\d.]+ from the right: a jump of -?[\d.]+/);
+    expect(words).not.toMatch(/\bC[12]\b|C¹|C²|only C1|[Cc]ardinal|[Nn]atural|Catmull|[Tt]ension|finite difference/);
   });
 });

@@ -4,7 +4,9 @@
  */
 
 import type { ViewFactory } from '../view/frame';
+import { createAssignmentView } from '../views/assignment/assignment-view';
 import { createAudioView } from '../views/audio/audio-view';
+import { createBSplinePanel } from '../views/bspline/bspline-panel';
 import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
 import { createControls } from '../views/controls/controls';
@@ -30,6 +32,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],
   ['insight', createInsightControls],
+  ['assignment', createAssignmentView, SIDE],
   ['exercise', createExerciseView, SIDE],
   ['points', createPointsPanel, SIDE],
   ['coefficients', createCoefficientsPanel, SIDE],
@@ -37,6 +40,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['stepper', createStepperPanel, SIDE],
   ['plots', createPlotsPanel, SIDE],
   ['forms', createFormsPanel, SIDE],
+  ['bspline', createBSplinePanel, SIDE],
   ['share', createSharePanel, SIDE],
   // Last in the column, so that the panels keep their places; the canvas names the description
   // (aria-describedby), so a screen reader hears it wherever it is.

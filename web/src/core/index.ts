@@ -70,6 +70,23 @@ import initWasm, {
 
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
 export type {
+  BezierSpan,
+  BSplineCore,
+  BSplineCurve,
+  BSplineEnd,
+  BSplineInput,
+  BSplineInterpolation,
+  BSplineInterpolationInput,
+  BSplinePoint,
+  DeBoorConstruction,
+  DeBoorStep,
+  HermiteSpan,
+  Homogeneous,
+  KnotInsertion,
+  KnotKind,
+} from './bspline';
+export { CIRCLE_CORNER_WEIGHT, KNOT_KINDS, loadBSplineCore, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from './bspline';
+export type {
   AnyExerciseKind,
   AnyExerciseSpec,
   CurveChoice,
@@ -332,8 +349,8 @@ const CORE: SplineCore = {
   gradeExercise: withSecondModule(gradeExercise),
   exerciseAnswer: withSecondModule(exerciseAnswer),
   exerciseSlips: withSecondModule(exerciseSlips),
-  anyExercise: withSecondModule(({ kind, seed, at }: AnyExerciseSpec) =>
-    isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at }),
+  anyExercise: withSecondModule(({ kind, seed, at, sharedCurve }: AnyExerciseSpec) =>
+    isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at, sharedCurve }),
   ),
   curveExercise: withSecondModule(curveExercise),
   gradeWhichCurve: withSecondModule(gradeWhichCurve),
