@@ -53,7 +53,9 @@ const CUSTOM: EditorState = stateWith({
 
 describe('widget traits', () => {
   test('the traits are the ones the Python package declares, in its order, besides the results', () => {
-    const declared = [...readFileSync(PYTHON_WIDGET, 'utf8').matchAll(/^ {4}(\w+) = traitlets\.\w+\(/gm)].map((match) => match[1]);
+    // The public traits of the SplineLab class (a private one, as _front_end, is the widget's own).
+    const widgetClass = readFileSync(PYTHON_WIDGET, 'utf8').split(/^class SplineLab\b/m)[1] ?? '';
+    const declared = [...widgetClass.matchAll(/^ {4}([a-z]\w*) = traitlets\.\w+\(/gm)].map((match) => match[1]);
     expect(declared.filter((name) => !RESULT_TRAITS.includes(name as string) && !OPTION_TRAITS.includes(name as string))).toEqual(
       TRAIT_NAMES,
     );

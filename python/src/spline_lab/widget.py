@@ -92,7 +92,8 @@ class SplineLab(anywidget.AnyWidget):
 
     The curve's settings (both ways): ``points``, ``method``, ``end``, ``end_slopes``,
     ``tension``, ``parametrization``, ``alpha``, ``knots``, ``closed``, ``panels``, and the spline
-    family's ``mode`` ("function" for y(x)), ``continuity``, ``bias`` and ``knot_shapes``.
+    family's ``mode`` ("function" for y(x)), ``continuity``, ``bias`` and ``knot_shapes``, and
+    the B-spline panel's ``bspline`` ([degree, kind]), ``bspline_knots`` and ``bspline_weights``.
     ``welcome=False`` hides the editor's one-line help (read when the editor is displayed).
     The core's results (read-only, computed in the kernel whenever a curve trait changes):
     ``coefficients``, ``slopes``, ``system``, ``error`` (why the curve cannot be solved; the
@@ -142,6 +143,11 @@ class SplineLab(anywidget.AnyWidget):
     knot_shapes = traitlets.List(
         [], help="Kochanek–Bartels's own values of some knots, as (i, t, c, b) for knot u_i."
     ).tag(sync=True)
+    bspline = traitlets.List(
+        [3, "clamped"], help="The B-spline panel's degree p (1 to 5) and knot vector kind (clamped, uniform, periodic, custom)."
+    ).tag(sync=True)
+    bspline_knots = traitlets.List([], help="The B-spline's knot vector of the custom kind.").tag(sync=True)
+    bspline_weights = traitlets.List([], help="The B-spline's weight w_i > 0 of each point (beyond the list: 1).").tag(sync=True)
 
     welcome = traitlets.Bool(True, help="Whether the editor shows its one-line help when it is displayed.").tag(sync=True)
 

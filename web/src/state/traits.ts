@@ -9,6 +9,7 @@
  * a link and an element validate alike and reject a value with the same sentence.
  */
 
+import type { KnotKind } from '../core/bspline';
 import type { CurveMode, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, message } from '../messages';
 import type { CurveFamily, EditorState, EndCondition, PanelName } from './state';
@@ -31,6 +32,12 @@ export interface CurveTraits {
   readonly bias: number;
   /** Kochanek–Bartels: [i, t, c, b] of each knot i that has values of its own. */
   readonly knot_shapes: readonly (readonly [number, number, number, number])[];
+  /** The B-spline panel's degree p and the kind of its knot vector. */
+  readonly bspline: readonly [number, KnotKind];
+  /** The B-spline's knots of the 'custom' kind (empty for a kind that makes its own). */
+  readonly bspline_knots: readonly number[];
+  /** The B-spline's weight w_i of each point (beyond the list: 1). */
+  readonly bspline_weights: readonly number[];
 }
 
 export type TraitName = keyof CurveTraits;
@@ -48,6 +55,8 @@ const VIEW_SETTINGS = [
   'exercise',
   'present',
   'forms-ubar',
+  'assignment',
+  'bspline-at',
 ] as const satisfies readonly SettingName[];
 
 type CurveSetting = Exclude<SettingName, (typeof VIEW_SETTINGS)[number]>;
@@ -56,7 +65,7 @@ type CurveSetting = Exclude<SettingName, (typeof VIEW_SETTINGS)[number]>;
 const CURVE_SETTINGS = SETTING_NAMES.filter((name): name is CurveSetting => !(VIEW_SETTINGS as readonly string[]).includes(name));
 
 function traitName(setting: CurveSetting): TraitName {
-  return setting.replace('-', '_') as TraitName;
+  return setting.replaceAll('-', '_') as TraitName;
 }
 
 /** Each trait's setting in the URL codec. */
@@ -87,6 +96,9 @@ export function traitsOf(state: EditorState): CurveTraits {
     knot_shapes: state.curve.knotShapes.flatMap((shape, knot) =>
       shape === null ? [] : [[knot, shape.tension, shape.continuity, shape.bias] as const],
     ),
+    bspline: [state.curve.bspline.degree, state.curve.bspline.kind],
+    bspline_knots: state.curve.bspline.knots,
+    bspline_weights: state.curve.bspline.weights,
   };
 }
 
