@@ -206,6 +206,33 @@ async function allInside(canvas: Locator, points: readonly Vec2[], margin: numbe
   return true;
 }
 
+/** The pairs of the app's rows (its root's slots: the toolbar, the canvas with its caption, the knot line, the overlay and compare row, the side column) whose boxes overlap. */
+function overlappingRows(canvas: Locator): Promise<string[]> {
+  return canvas.evaluate((element) => {
+    const root = element.closest('.spline-lab');
+    if (root === null) throw new Error('the canvas is in no .spline-lab');
+    const rows = [...root.querySelectorAll(':scope > [data-slot], :scope > [data-region]')]
+      .map((row) => ({
+        name: (row as HTMLElement).dataset.slot ?? (row as HTMLElement).dataset.region ?? '',
+        box: row.getBoundingClientRect(),
+      }))
+      .filter(({ box }) => box.height > 0);
+    const EPSILON = 0.5;
+    const overlaps: string[] = [];
+    for (const [k, a] of rows.entries()) {
+      for (const b of rows.slice(k + 1)) {
+        const apart =
+          a.box.right <= b.box.left + EPSILON ||
+          b.box.right <= a.box.left + EPSILON ||
+          a.box.bottom <= b.box.top + EPSILON ||
+          b.box.bottom <= a.box.top + EPSILON;
+        if (!apart) overlaps.push(`${a.name} over ${b.name}`);
+      }
+    }
+    return overlaps;
+  });
+}
+
 /**
  * A run of 60 letters and spaces that occurs once in `text` (a sentence of the message
  * catalogue, say): a mark of the front end's code that JSON does not escape.
@@ -377,6 +404,10 @@ describe('the Jupyter widget', () => {
         }
         expectInterpolates(natural);
         await cell(page, MAKE_WIDGET).screenshot({ path: join(ARTIFACTS_DIR, 'jupyter-widget.png') });
+        expect(
+          await overlappingRows(canvas),
+          "the widget's rows that overlap (the canvas's caption, the knot line, the overlay and compare row)",
+        ).toEqual([]);
         expect(natural.coefficients).not.toEqual(dragged.coefficients);
 
         // Points the core refuses (a zero chordal step; both traits in one message): the kernel reads why, and the last valid curve's results.
