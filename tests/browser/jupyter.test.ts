@@ -217,6 +217,7 @@ function overlappingRows(canvas: Locator): Promise<string[]> {
         box: row.getBoundingClientRect(),
       }))
       .filter(({ box }) => box.height > 0);
+    if (rows.length < 4) throw new Error(`the app shows ${rows.length} rows: ${rows.map(({ name }) => name).join(', ')}`);
     const EPSILON = 0.5;
     const overlaps: string[] = [];
     for (const [k, a] of rows.entries()) {
