@@ -64,6 +64,23 @@ import initWasm, {
 
 export { accuracyWarning, MIN_TRUSTED_DIGITS } from './accuracy';
 export type {
+  BezierSpan,
+  BSplineCore,
+  BSplineCurve,
+  BSplineEnd,
+  BSplineInput,
+  BSplineInterpolation,
+  BSplineInterpolationInput,
+  BSplinePoint,
+  DeBoorConstruction,
+  DeBoorStep,
+  HermiteSpan,
+  Homogeneous,
+  KnotInsertion,
+  KnotKind,
+} from './bspline';
+export { CIRCLE_CORNER_WEIGHT, KNOT_KINDS, loadBSplineCore, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from './bspline';
+export type {
   AnyExerciseKind,
   AnyExerciseSpec,
   CurveChoice,
@@ -275,7 +292,8 @@ const CORE: SplineCore = {
   gradeExercise,
   exerciseAnswer,
   exerciseSlips,
-  anyExercise: ({ kind, seed, at }) => (isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at })),
+  anyExercise: ({ kind, seed, at, sharedCurve }) =>
+    isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at, sharedCurve }),
   curveExercise,
   gradeWhichCurve,
   whichCurveAnswer,

@@ -48,6 +48,10 @@ export const en = {
 
   // cli/solve.ts: what a case of npm run solve refuses beside the core's input
   'cli.caseNotObject': 'A case must be a JSON object with "points" and "method".',
+  'cli.nurbsNotObject': '"nurbs" must be an object with "degree", "knots" and "control" (and "weights" if they are not all 1).',
+  'cli.nurbsDegree': '"degree" must be a whole number from 1 to 5.',
+  'cli.nurbsNumbers': '{name} must be a list of numbers.',
+  'cli.nurbsControl': '"control" must be a list of [x, y] pairs of numbers.',
   'cli.caseNeedsPoints': 'A case needs "points", a list of [x, y] pairs.',
   'cli.nameNotText': '"name" must be a text.',
   'cli.additionNotBoolean': '{name} must be true or false.',
@@ -86,6 +90,18 @@ export const en = {
     'Points P{index} and P{next} have the same x, so a function y(x) cannot pass through both: move one of them left or right.',
   'error.x-not-increasing': 'Point P{next} lies left of P{index}: in function mode the points go from left to right, in order of x.',
   'error.needs-function-mode': 'Monotone and Akima slopes interpolate a function y(x): switch to function mode.',
+  'error.degree-out-of-range': 'The degree must be a whole number from 1 to 5; it is {got}.',
+  'error.too-few-control-points': 'A B-spline of this degree needs at least {needed} control points; it has {got}.',
+  'error.non-finite-control-point': 'Control point P{index} has a coordinate that is not a finite number.',
+  'error.knot-vector-length': 'The knot vector needs {needed} knots (control points + degree + 1); it has {got}.',
+  'error.knots-decreasing': 'A knot vector never decreases: u{next} is smaller than u{index}.',
+  'error.knot-multiplicity':
+    'Knot u{index} is repeated {got} times; at most {needed} copies are allowed there (the degree inside the curve, the degree + 1 at its ends).',
+  'error.empty-domain': "The curve's domain [u_p, u_n] is a single value: spread the knots apart.",
+  'error.weight-count-mismatch': 'There must be one weight per control point: {needed}; {got} were given.',
+  'error.non-positive-weight': 'Weight w{index} must be a number greater than 0.',
+  'error.parameter-outside-domain': "The parameter u must be a number inside the curve's domain [u_p, u_n].",
+  'error.insertion-too-many-copies': 'This knot is already there {got} times; inserting it again would exceed the {needed} copies allowed.',
   'error.point-count-changed': 'This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).',
 
   // ui/names.ts: the methods, end conditions and knots
@@ -153,6 +169,7 @@ export const en = {
   'url.endSlopeCount': 'The setting {name} needs two slopes "x,y x,y" (start and end; it has {got}).',
   'url.tooManyValues': 'The setting {name} has {count} values; at most {max} are used.',
   'url.notBoolean': 'The setting {name} must be true or false (it is {value}).',
+  'url.weightNotPositive': 'The setting {name} needs weights greater than 0 (one is {value}).',
   'url.notOneOf': 'The setting {name} must be one of {known} (it is {value}).',
   'url.namedTwice': 'The setting {name} names {value} twice.',
   'url.compareShape':
@@ -165,7 +182,7 @@ export const en = {
   'traits.unknown': 'Spline Lab has no trait {name} (known: {known}).',
   'traits.badValue': 'The trait {name} cannot be {value}.',
   'url.exerciseShape':
-    'The setting {name} needs "kind,seed", "kind,seed,attempts" or "kind,seed,attempts,target", e.g. "coefficient,7,3" (it is {value}).',
+    'The setting {name} needs "kind,seed", "kind,seed,attempts", "kind,seed,attempts,target" or "kind,seed,attempts,target,curve", e.g. "coefficient,7,3" (it is {value}).',
   'url.exerciseKind': 'The setting {name} names the kind {value}; the kinds are {known}.',
   'url.exerciseSeed': 'The setting {name} has the seed {value}; a seed is a whole number from 0 to {max}.',
   'url.exerciseAttempts': 'The setting {name} allows {value} attempts; allow a whole number from 1 to {max}.',
@@ -174,6 +191,21 @@ export const en = {
   'url.knotShapeTwice': 'The setting {name} names knot u{knot} twice.',
   'url.exerciseTarget': 'The setting {name} names the target {value}; a target is an interval, knot or row, a whole number counted from 0.',
   'url.exerciseTargetKind': 'The setting {name} names a target, but a {kind} exercise has none: its answer is a curve.',
+  'url.assignmentItemName': '{name} (item {index})',
+  'url.assignmentPartTwice': 'The setting {name} gives {part} twice.',
+  'url.assignmentWeight': 'The setting {name} has the weight {value}; a weight is a whole number from 1 to {max}.',
+  'url.assignmentTooMany': 'The setting {name} has more than {max} items; an assignment has at most {max}.',
+  'url.assignmentPart':
+    'The setting {name} has {value}, which is neither an exercise ("kind,seed,attempts") nor "weights:…" nor "per-student".',
+  'url.assignmentEmpty':
+    'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;slope,12,2".',
+  'url.assignmentWeights': 'The setting {name} gives {count} weights for {items} items; give one weight per item, e.g. "weights:1,2,1".',
+  'url.assignmentAndExercise': 'A link names {assignment} or {exercise}, not both.',
+  'url.exerciseCurve': 'The setting {name} names the shared curve {value}; a shared curve is a seed, a whole number from 0 to {max}.',
+  'url.exerciseCurveKind':
+    'The setting {name} names a shared curve, but a {kind} exercise cannot be asked of one: the shared curve is a natural, clamped or not-a-knot spline, for {known}.',
+  'url.assignmentItemCurve': 'The setting {name} gives a curve in item {index}; give the curve the items share once, as "curve:…".',
+  'url.assignmentCurveKind': 'The setting {name} shares one curve, but item {index} is a {kind} exercise; a shared curve is for {known}.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'This link could not be opened. {reason} The default curve is shown instead.',
@@ -962,6 +994,7 @@ export const en = {
   'exercise.fixedPoints.tension':
     'The points stay where they are: this exercise asks you to set the tension c only (the slider above the canvas).',
   'exercise.fixedPoints.other': 'The points stay where they are until the exercise is done: it is graded on this curve.',
+  'exercise.fixedPointCount': 'Move the points, but add or delete none: the goal is set for these points.',
   'exercise.checkCurve': 'Check the curve',
   'exercise.solution.tension': 'A tension that meets it: c = {tension}.',
   'exercise.solution.points': 'One way to meet it: move {point} to {position}.',
@@ -1092,6 +1125,46 @@ export const en = {
   'audio.noAudio': 'This browser cannot play sound (no Web Audio).',
 
   // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'bspline.title': 'B-splines and NURBS',
+  'bspline.intro':
+    "The points become control points: the curve follows them without passing through them. The four steps of the course: instantiate, set the control points and weights, evaluate with de Boor's algorithm, draw.",
+  'bspline.loading': 'Loading the B-spline module…',
+  'bspline.unavailable': 'The B-spline module could not be loaded: check the connection, then close and open the panel again.',
+  'bspline.step.instantiate': '1. Instantiate: the degree and the knot vector',
+  'bspline.degree': 'Degree p',
+  'bspline.kind': 'Knot vector',
+  'bspline.kind.clamped': 'clamped (through the end points)',
+  'bspline.kind.uniform': 'uniform',
+  'bspline.kind.periodic': 'periodic (closed)',
+  'bspline.kind.custom': 'custom',
+  'bspline.knots': 'Knots',
+  'bspline.knotsHelp':
+    '{count} knots (control points + degree + 1), never decreasing; press Enter to apply. A knot repeated k times leaves the curve C^(p−k) there.',
+  'bspline.knotsUnreadable': 'Write the knots as numbers separated by spaces or commas: {value} is not a number.',
+  'bspline.continuity': 'Continuity at the inner knots: {list}.',
+  'bspline.continuityNone': 'No inner knot: the curve is one polynomial piece.',
+  'bspline.step.control': '2. Control points and weights',
+  'bspline.weight': 'Weight w{index} of P{index}',
+  'bspline.selectPoint': 'Select a control point on the canvas to set its weight.',
+  'bspline.weightRefused': 'A weight must be a number greater than 0.',
+  'bspline.homogeneous':
+    'A weight pulls the curve towards its point. The rational curve is the polynomial B-spline of the homogeneous points (w x, w y, w), divided by its last coordinate: C(u) = Σ N_i,p(u) w_i P_i / Σ N_i,p(u) w_i.',
+  'bspline.presets': 'Exact conics (nine control points, weights √2/2 at the corners):',
+  'bspline.preset.circle': 'Circle',
+  'bspline.preset.ellipse': 'Ellipse',
+  'bspline.basis': "Basis functions N_i,p(u) by Cox–de Boor; the selected point's is highlighted",
+  'bspline.step.evaluate': "3. Evaluate: de Boor's algorithm",
+  'bspline.parameter': 'u along the domain',
+  'bspline.span':
+    'u = {u} lies in span {span}: u{span} ≤ u < u{next}. De Boor starts from P{first} … P{span} and makes p(p+1)/2 = {count} affine combinations d_j^r = (1 − α) d_(j−1)^(r−1) + α d_j^(r−1), α = (u − u_j)/(u_(j+p+1−r) − u_j).',
+  'bspline.rationalSteps':
+    'The weights make the curve rational: each step combines the homogeneous points (w x, w y, w), and C(u) is the last one divided by its w.',
+  'bspline.step.draw': '4. Draw: Bézier spans and the Hermite coefficients',
+  'bspline.bezier': 'Inserting every inner knot until it is there p times (Boehm) splits the curve into {count} Bézier spans.',
+  'bspline.insert': 'Insert the knot u (Boehm): the same curve, one more control point',
+  'bspline.hermite': "Each span in the course's form a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h: the numbers of the coefficients panel.",
+  'bspline.hermiteNone': 'The Hermite coefficients a0..a3 are those of a cubic with every weight 1 (a rational span is not a polynomial).',
+  'bspline.spanColumn': 'Span',
   'forms.title': 'Forms of one cubic',
   'forms.intro':
     'The cubic of one interval written three ways: by its end points and slopes (the Hermite form), by its coefficients (the power form) and by four control points (the Bézier form). A basis matrix turns one form into another. The knots enter through h_i: the slopes m are per unit of u, while ū runs from 0 to 1.',
@@ -1117,6 +1190,61 @@ export const en = {
   'forms.bsplineNone': 'An open B-spline has no piece beside the first or the last interval: choose an interval from 1 to {last}.',
   'forms.bsplineFewPoints': 'An open uniform B-spline needs at least 4 points; this curve has {count}.',
   'forms.casteljauLabel': 'de Casteljau at ū = {ubar}',
+
+  // views/assignment, views/export/assignment-section.ts: an assignment
+  'assignment.heading': 'Assignment',
+  'assignment.progress': '{done} of {total} done, {correct} right. Score: {score} %.',
+  'assignment.listLabel': 'The items of the assignment',
+  'assignment.item': '{index}. {kind}: {status}',
+  'assignment.itemWeighted': '{index}. {kind} (weight {weight}): {status}',
+  'assignment.status.not-started': 'not started',
+  'assignment.status.open.one': '1 attempt left',
+  'assignment.status.open.other': '{left} attempts left',
+  'assignment.status.right': 'right',
+  'assignment.status.out-of-attempts': 'out of attempts',
+  'assignment.shown': 'Item {index} of {total}.',
+  'assignment.previous': 'Previous',
+  'assignment.next': 'Next',
+  'assignment.studentPrompt':
+    'Each student has their own numbers in this assignment: type your name (or the identifier your course gives you) to start. Use the same one each time you come back.',
+  'assignment.studentLabel': 'Your name',
+  'assignment.studentStart': 'Start',
+  'assignment.studentIs': 'The numbers of {student}.',
+  'assignment.summaryTitle': 'Summary',
+  'assignment.finished': 'Every item is done: {correct} of {total} right, a score of {score} %.',
+  'assignment.summaryItem': '{index}. {kind}: {outcome}',
+  'assignment.summaryRight': 'Right, in {attempts} of {allowed} attempts.',
+  'assignment.summaryOut': 'Not right in {allowed} attempts.',
+  'assignment.summarySlip': 'Your last answer: {slip}',
+  'assignment.workedStep': 'Show the worked step',
+  'shareAssignment.title': 'Make an assignment',
+  'shareAssignment.intro':
+    'Several exercises, one score. Add the exercise made above as an item (as many as you like), put the items in order and weigh them: the students see them in this order, and the score is the weighted share of the items right.',
+  'shareAssignment.add': 'Add this exercise',
+  'shareAssignment.empty': 'No item yet: make an exercise above and add it.',
+  'shareAssignment.full': 'An assignment has at most {max} items.',
+  'shareAssignment.up': 'Move up',
+  'shareAssignment.down': 'Move down',
+  'shareAssignment.remove': 'Remove',
+  'shareAssignment.weight': 'Weight of item {index}',
+  'shareAssignment.itemPreview': '{index}. {prompt}',
+  'shareAssignment.perStudent': ' Each student gets their own seeds (from the name they type, or the LMS’s learner id)',
+  'shareAssignment.sharedCurve': 'A curve the items share (its seed; empty: each item its own)',
+  'shareAssignment.sharedCurveNote':
+    'With a shared curve, the coefficient, the system row and the Thomas step are asked of one spline (the natural, clamped or not-a-knot curve the system-row exercise of that seed has); each item’s seed draws what it asks.',
+  'shareAssignment.link': 'Link to the assignment',
+  'shareAssignment.element': 'Element for a course page',
+  'shareAssignment.copyLink': 'Copy the link',
+  'shareAssignment.copyElement': 'Copy the element',
+  'shareAssignment.keyTitle': 'Answer key',
+  'shareAssignment.keyItem': '{index}. {answer}',
+  'shareAssignment.keyPerStudent':
+    'Each student has their own seeds: this key is for the seeds as written. The command line prints a student’s (npm run exercise -- --assignment … --student NAME).',
+  'shareAssignment.pick': 'the choice {choices}',
+  'shareAssignment.goal': 'a curve that meets the goal, e.g. {solution}',
+  'shareAssignment.print': 'Print the key',
+  'shareAssignment.csv': 'Download the key (CSV)',
+  'shareAssignment.latex': 'Download the sheet and key (LaTeX)',
 } as const;
 
 /** A language's messages: every key of the English catalogue, no other. */

@@ -51,6 +51,11 @@ export const fr = {
 
   // cli/solve.ts : ce qu'un cas de npm run solve refuse en plus de l'entrée du cœur
   'cli.caseNotObject': 'Un cas doit être un objet JSON avec « points » et « method ».',
+  'cli.nurbsNotObject':
+    '« nurbs » doit être un objet avec « degree », « knots » et « control » (et « weights » s’ils ne valent pas tous 1).',
+  'cli.nurbsDegree': '« degree » doit être un nombre entier de 1 à 5.',
+  'cli.nurbsNumbers': '{name} doit être une liste de nombres.',
+  'cli.nurbsControl': '« control » doit être une liste de paires de nombres [x, y].',
   'cli.caseNeedsPoints': 'Un cas demande « points », une liste de paires [x, y].',
   'cli.nameNotText': '« name » doit être un texte.',
   'cli.additionNotBoolean': '{name} doit valoir true ou false.',
@@ -93,6 +98,18 @@ export const fr = {
   'error.x-not-increasing':
     'Le point P{next} est à gauche de P{index} : en mode fonction les points vont de gauche à droite, dans l’ordre des x.',
   'error.needs-function-mode': 'Les pentes monotones et d’Akima interpolent une fonction y(x) : passez en mode fonction.',
+  'error.degree-out-of-range': 'Le degré doit être un nombre entier de 1 à 5 ; il vaut {got}.',
+  'error.too-few-control-points': 'Une B-spline de ce degré demande au moins {needed} points de contrôle ; elle en a {got}.',
+  'error.non-finite-control-point': 'Le point de contrôle P{index} a une coordonnée qui n’est pas un nombre fini.',
+  'error.knot-vector-length': 'Le vecteur nodal demande {needed} nœuds (points de contrôle + degré + 1) ; il en a {got}.',
+  'error.knots-decreasing': 'Un vecteur nodal ne décroît jamais : u{next} est plus petit que u{index}.',
+  'error.knot-multiplicity':
+    'Le nœud u{index} est répété {got} fois ; au plus {needed} copies y sont permises (le degré à l’intérieur de la courbe, le degré + 1 à ses extrémités).',
+  'error.empty-domain': 'Le domaine [u_p, u_n] de la courbe se réduit à une valeur : écartez les nœuds.',
+  'error.weight-count-mismatch': 'Il faut un poids par point de contrôle : {needed} ; {got} ont été donnés.',
+  'error.non-positive-weight': 'Le poids w{index} doit être un nombre supérieur à 0.',
+  'error.parameter-outside-domain': 'Le paramètre u doit être un nombre dans le domaine [u_p, u_n] de la courbe.',
+  'error.insertion-too-many-copies': 'Ce nœud est déjà présent {got} fois ; l’insérer encore dépasserait les {needed} copies permises.',
   'error.point-count-changed':
     'Cet exercice garde ses {needed} points : déplacez-les, sans en ajouter ni en supprimer (la courbe en a {got}).',
 
@@ -161,6 +178,7 @@ export const fr = {
   'url.endSlopeCount': 'Le réglage {name} demande deux pentes « x,y x,y » (au début et à la fin ; il en a {got}).',
   'url.tooManyValues': 'Le réglage {name} a {count} valeurs ; au plus {max} sont utilisées.',
   'url.notBoolean': 'Le réglage {name} doit valoir true ou false (il vaut {value}).',
+  'url.weightNotPositive': 'Le réglage {name} demande des poids supérieurs à 0 (l’un vaut {value}).',
   'url.notOneOf': 'Le réglage {name} doit être l’une des valeurs {known} (il vaut {value}).',
   'url.namedTwice': 'Le réglage {name} nomme deux fois {value}.',
   'url.compareShape':
@@ -183,6 +201,25 @@ export const fr = {
   'url.exerciseTarget':
     'Le réglage {name} désigne la cible {value} ; une cible est un intervalle, un nœud ou une ligne, un nombre entier compté à partir de 0.',
   'url.exerciseTargetKind': 'Le réglage {name} désigne une cible, mais un exercice {kind} n’en a pas : sa réponse est une courbe.',
+  'url.assignmentItemName': '{name} (élément {index})',
+  'url.assignmentPartTwice': 'Le réglage {name} donne {part} deux fois.',
+  'url.assignmentWeight': 'Le réglage {name} a le poids {value} ; un poids est un nombre entier de 1 à {max}.',
+  'url.assignmentTooMany': 'Le réglage {name} a plus de {max} éléments ; un devoir en a au plus {max}.',
+  'url.assignmentPart':
+    'Le réglage {name} contient {value}, qui n’est ni un exercice (« type,graine,essais ») ni « weights:… » ni « per-student ».',
+  'url.assignmentEmpty':
+    'Le réglage {name} ne désigne aucun exercice ; donnez ses éléments comme des exercices séparés par « ; », par exemple « coefficient,7,2;slope,12,2 ».',
+  'url.assignmentWeights':
+    'Le réglage {name} donne {count} poids pour {items} éléments ; donnez un poids par élément, par exemple « weights:1,2,1 ».',
+  'url.assignmentAndExercise': 'Un lien désigne {assignment} ou {exercise}, pas les deux.',
+  'url.exerciseCurve':
+    'Le réglage {name} désigne la courbe partagée {value} ; une courbe partagée est une graine, un nombre entier de 0 à {max}.',
+  'url.exerciseCurveKind':
+    'Le réglage {name} désigne une courbe partagée, mais un exercice {kind} ne peut pas porter sur elle : la courbe partagée est une spline naturelle, encastrée ou sans nœud (not-a-knot), pour {known}.',
+  'url.assignmentItemCurve':
+    'Le réglage {name} donne une courbe dans l’élément {index} ; donnez une seule fois la courbe que partagent les éléments, sous la forme « curve:… ».',
+  'url.assignmentCurveKind':
+    'Le réglage {name} partage une courbe, mais l’élément {index} est un exercice {kind} ; une courbe partagée sert à {known}.',
 
   // ui/notice.ts: the notice above the app
   'notice.linkRejected': 'Ce lien n’a pas pu être ouvert. {reason} La courbe par défaut est affichée à la place.',
@@ -1001,6 +1038,7 @@ export const fr = {
   'exercise.fixedPoints.tension':
     'Les points restent où ils sont : cet exercice demande de régler seulement la tension c (le curseur au-dessus de la zone de tracé).',
   'exercise.fixedPoints.other': 'Les points restent où ils sont jusqu’à la fin de l’exercice : il est corrigé sur cette courbe.',
+  'exercise.fixedPointCount': 'Déplacez les points, sans en ajouter ni en supprimer : l’objectif porte sur ces points.',
   'exercise.checkCurve': 'Vérifier la courbe',
   'exercise.solution.tension': 'Une tension qui convient : c = {tension}.',
   'exercise.solution.points': 'Une façon d’y arriver : déplacer {point} en {position}.',
@@ -1133,6 +1171,49 @@ export const fr = {
   'audio.noAudio': 'Ce navigateur ne peut pas jouer de son (pas de Web Audio).',
 
   // views/forms: the forms of one cubic, de Casteljau and the uniform B-spline
+  'bspline.title': 'B-splines et NURBS',
+  'bspline.intro':
+    'Les points deviennent des points de contrôle : la courbe les suit sans passer par eux. Les quatre étapes du cours : instancier, placer les points de contrôle et les poids, évaluer par l’algorithme de de Boor, tracer.',
+  'bspline.loading': 'Chargement du module des B-splines…',
+  'bspline.unavailable': 'Le module des B-splines n’a pas pu être chargé : vérifiez la connexion, puis fermez et rouvrez le panneau.',
+  'bspline.step.instantiate': '1. Instancier : le degré et le vecteur nodal',
+  'bspline.degree': 'Degré p',
+  'bspline.kind': 'Vecteur nodal',
+  'bspline.kind.clamped': 'ancré (passe par les extrémités)',
+  'bspline.kind.uniform': 'uniforme',
+  'bspline.kind.periodic': 'périodique (fermé)',
+  'bspline.kind.custom': 'personnalisé',
+  'bspline.knots': 'Nœuds',
+  'bspline.knotsHelp':
+    '{count} nœuds (points de contrôle + degré + 1), jamais décroissants ; appuyez sur Entrée pour appliquer. Un nœud répété k fois laisse la courbe C^(p−k) en ce point.',
+  'bspline.knotsUnreadable': 'Écrivez les nœuds comme des nombres séparés par des espaces ou des virgules : {value} n’est pas un nombre.',
+  'bspline.continuity': 'Continuité aux nœuds intérieurs : {list}.',
+  'bspline.continuityNone': 'Aucun nœud intérieur : la courbe est un seul morceau polynomial.',
+  'bspline.step.control': '2. Points de contrôle et poids',
+  'bspline.weight': 'Poids w{index} de P{index}',
+  'bspline.selectPoint': 'Sélectionnez un point de contrôle dans la zone de tracé pour régler son poids.',
+  'bspline.weightRefused': 'Un poids doit être un nombre supérieur à 0.',
+  'bspline.homogeneous':
+    'Un poids attire la courbe vers son point. La courbe rationnelle est la B-spline polynomiale des points homogènes (w x, w y, w), divisée par sa dernière coordonnée : C(u) = Σ N_i,p(u) w_i P_i / Σ N_i,p(u) w_i.',
+  'bspline.presets': 'Coniques exactes (neuf points de contrôle, poids √2/2 aux coins) :',
+  'bspline.preset.circle': 'Cercle',
+  'bspline.preset.ellipse': 'Ellipse',
+  'bspline.basis': 'Fonctions de base N_i,p(u) par Cox–de Boor ; celle du point sélectionné est mise en évidence',
+  'bspline.step.evaluate': '3. Évaluer : l’algorithme de de Boor',
+  'bspline.parameter': 'u le long du domaine',
+  'bspline.span':
+    'u = {u} est dans l’intervalle {span} : u{span} ≤ u < u{next}. De Boor part de P{first} … P{span} et fait p(p+1)/2 = {count} combinaisons affines d_j^r = (1 − α) d_(j−1)^(r−1) + α d_j^(r−1), α = (u − u_j)/(u_(j+p+1−r) − u_j).',
+  'bspline.rationalSteps':
+    'Les poids rendent la courbe rationnelle : chaque étape combine les points homogènes (w x, w y, w), et C(u) est le dernier divisé par son w.',
+  'bspline.step.draw': '4. Tracer : morceaux de Bézier et coefficients d’Hermite',
+  'bspline.bezier':
+    'Insérer chaque nœud intérieur jusqu’à ce qu’il soit présent p fois (Boehm) découpe la courbe en {count} morceaux de Bézier.',
+  'bspline.insert': 'Insérer le nœud u (Boehm) : la même courbe, un point de contrôle de plus',
+  'bspline.hermite':
+    'Chaque morceau sous la forme du cours a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h : les nombres du panneau des coefficients.',
+  'bspline.hermiteNone':
+    'Les coefficients d’Hermite a0..a3 sont ceux d’une cubique dont tous les poids valent 1 (un morceau rationnel n’est pas un polynôme).',
+  'bspline.spanColumn': 'Morceau',
   'forms.title': 'Les formes d’une cubique',
   'forms.intro':
     'La cubique d’un intervalle écrite de trois façons : par ses extrémités et ses pentes (la forme de Hermite), par ses coefficients (la forme polynomiale) et par quatre points de contrôle (la forme de Bézier). Une matrice de base fait passer d’une forme à l’autre. Les nœuds interviennent par h_i : les pentes m sont par unité de u, tandis que ū va de 0 à 1.',
@@ -1159,4 +1240,59 @@ export const fr = {
     'Une B-spline ouverte n’a pas de morceau à côté du premier ni du dernier intervalle : choisissez un intervalle de 1 à {last}.',
   'forms.bsplineFewPoints': 'Une B-spline uniforme ouverte demande au moins 4 points ; cette courbe en a {count}.',
   'forms.casteljauLabel': 'De Casteljau en ū = {ubar}',
+
+  // views/assignment, views/export/assignment-section.ts: an assignment
+  'assignment.heading': 'Devoir',
+  'assignment.progress': '{done} sur {total} terminés, {correct} justes. Note : {score} %.',
+  'assignment.listLabel': 'Les éléments du devoir',
+  'assignment.item': '{index}. {kind} : {status}',
+  'assignment.itemWeighted': '{index}. {kind} (poids {weight}) : {status}',
+  'assignment.status.not-started': 'pas commencé',
+  'assignment.status.open.one': '1 essai restant',
+  'assignment.status.open.other': '{left} essais restants',
+  'assignment.status.right': 'juste',
+  'assignment.status.out-of-attempts': 'plus d’essai',
+  'assignment.shown': 'Élément {index} sur {total}.',
+  'assignment.previous': 'Précédent',
+  'assignment.next': 'Suivant',
+  'assignment.studentPrompt':
+    'Chaque élève a ses propres nombres dans ce devoir : tapez votre nom (ou l’identifiant que votre cours vous donne) pour commencer. Reprenez le même à chaque retour.',
+  'assignment.studentLabel': 'Votre nom',
+  'assignment.studentStart': 'Commencer',
+  'assignment.studentIs': 'Les nombres de {student}.',
+  'assignment.summaryTitle': 'Bilan',
+  'assignment.finished': 'Tous les éléments sont terminés : {correct} justes sur {total}, une note de {score} %.',
+  'assignment.summaryItem': '{index}. {kind} : {outcome}',
+  'assignment.summaryRight': 'Juste, en {attempts} essais sur {allowed}.',
+  'assignment.summaryOut': 'Pas juste en {allowed} essais.',
+  'assignment.summarySlip': 'Votre dernière réponse : {slip}',
+  'assignment.workedStep': 'Montrer l’étape détaillée',
+  'shareAssignment.title': 'Créer un devoir',
+  'shareAssignment.intro':
+    'Plusieurs exercices, une note. Ajoutez l’exercice créé ci-dessus comme élément (autant que vous voulez), mettez les éléments dans l’ordre et pondérez-les : les élèves les voient dans cet ordre, et la note est la part pondérée des éléments justes.',
+  'shareAssignment.add': 'Ajouter cet exercice',
+  'shareAssignment.empty': 'Aucun élément : créez un exercice ci-dessus et ajoutez-le.',
+  'shareAssignment.full': 'Un devoir a au plus {max} éléments.',
+  'shareAssignment.up': 'Monter',
+  'shareAssignment.down': 'Descendre',
+  'shareAssignment.remove': 'Retirer',
+  'shareAssignment.weight': 'Poids de l’élément {index}',
+  'shareAssignment.itemPreview': '{index}. {prompt}',
+  'shareAssignment.perStudent': ' Chaque élève a ses propres graines (d’après le nom qu’il tape, ou l’identifiant de la plateforme)',
+  'shareAssignment.sharedCurve': 'Une courbe commune aux éléments (sa graine ; vide : chacun la sienne)',
+  'shareAssignment.sharedCurveNote':
+    'Avec une courbe commune, le coefficient, la ligne du système et l’étape de Thomas portent sur une seule spline (la courbe naturelle, encastrée ou sans nœud (not-a-knot) de l’exercice de ligne du système de cette graine) ; la graine de chaque élément tire ce qu’il demande.',
+  'shareAssignment.link': 'Lien vers le devoir',
+  'shareAssignment.element': 'Élément pour une page de cours',
+  'shareAssignment.copyLink': 'Copier le lien',
+  'shareAssignment.copyElement': 'Copier l’élément',
+  'shareAssignment.keyTitle': 'Corrigé',
+  'shareAssignment.keyItem': '{index}. {answer}',
+  'shareAssignment.keyPerStudent':
+    'Chaque élève a ses propres graines : ce corrigé est celui des graines écrites. La ligne de commande imprime celui d’un élève (npm run exercise -- --assignment … --student NOM).',
+  'shareAssignment.pick': 'le choix {choices}',
+  'shareAssignment.goal': 'une courbe qui atteint le but, par exemple {solution}',
+  'shareAssignment.print': 'Imprimer le corrigé',
+  'shareAssignment.csv': 'Télécharger le corrigé (CSV)',
+  'shareAssignment.latex': 'Télécharger la feuille et le corrigé (LaTeX)',
 } as const satisfies Catalogue;
