@@ -68,7 +68,7 @@ function withPanels(overrides: StateChange, body: (session: PageSession) => Prom
       adoptStyles(document);
       const core = await loadSplineCore();
       const parts = ${JSON.stringify(stateParts(overrides))};
-      const state = { curve: { ...DEFAULT_STATE.curve, ...parts.curve }, view: { ...DEFAULT_STATE.view, ...parts.view }, exercise: null };
+      const state = { ...DEFAULT_STATE, curve: { ...DEFAULT_STATE.curve, ...parts.curve }, view: { ...DEFAULT_STATE.view, ...parts.view } };
       const views = [['points', createPointsPanel], ['coefficients', createCoefficientsPanel], ['matrix', createMatrixPanel]];
       window.panelsLab = mountSplineLab(document.getElementById('root'), { core, state, views });
       window.referenceSolve = () => {
