@@ -15,7 +15,9 @@
  * While an exercise is open (state/exercise.ts) those controls and delete, undo and redo are
  * disabled: the curve is the one the core drew for it. "Which one made this curve" hides them and
  * leaves their values unwritten (they are its answer); "make it so" leaves the tension enabled,
- * and shown even when locked, when its goal is reached by the tension.
+ * and shown even when locked, when its goal is reached by the tension: then the tension stands in
+ * the toolbar's row beside the Settings menu, not in it, so the setting asked is in sight and
+ * reached by Tab.
  */
 
 import { type CurveFamily, END_CONDITIONS, FAMILIES, familyRow } from '../../core/methods';
@@ -89,6 +91,9 @@ class Controls implements View {
   /** The menu of the mode and the method's parameters, and the groups it holds (it is hidden when all of them are). */
   readonly #settings: HTMLDetailsElement;
   readonly #settingsGroups: readonly HTMLElement[];
+  /** The menu's panel, and the toolbar's row, where the tension stands while an exercise asks for it. */
+  readonly #settingsPanel: HTMLElement;
+  readonly #form: HTMLFormElement;
   readonly #undo: HTMLButtonElement;
   /** Presentation mode on and off (state.view.present). */
   readonly #present: ActionButton;
@@ -216,10 +221,11 @@ class Controls implements View {
     this.#settingsGroups = [modeGroup, this.#tensionGroup, this.#shapeGroup, this.#endGroup, this.#alphaGroup];
     this.#settings = menu(SETTINGS_ICON, t('controls.settings'), ...this.#settingsGroups);
     this.#settings.dataset.testid = 'controls-settings';
-    const form = element('form', 'sl-controls', familyGroup, this.#settings, parametrizationGroup, closedGroup, actions);
-    form.setAttribute('aria-label', t('controls.label'));
-    form.addEventListener('submit', (event) => event.preventDefault());
-    root.replaceChildren(form);
+    this.#settingsPanel = this.#tensionGroup.parentElement as HTMLElement;
+    this.#form = element('form', 'sl-controls', familyGroup, this.#settings, parametrizationGroup, closedGroup, actions);
+    this.#form.setAttribute('aria-label', t('controls.label'));
+    this.#form.addEventListener('submit', (event) => event.preventDefault());
+    root.replaceChildren(this.#form);
   }
 
   render(frame: Frame): void {
@@ -255,7 +261,13 @@ class Controls implements View {
       }
     }
 
-    show(this.#tensionGroup, editable === 'tension' || (open && state.curve.family === 'cardinal'));
+    // The tension an exercise asks for stands in the row, in sight and in the Tab order; else it is in the menu.
+    const asked = editable === 'tension';
+    if (asked !== (this.#tensionGroup.parentElement === this.#form)) {
+      if (asked) this.#settings.after(this.#tensionGroup);
+      else this.#settingsPanel.insertBefore(this.#tensionGroup, this.#shapeGroup);
+    }
+    show(this.#tensionGroup, asked || (open && state.curve.family === 'cardinal'));
     show(this.#endGroup, open && state.curve.family === 'natural' && !state.curve.closed);
     const asFunction = state.curve.mode === 'function';
     show(this.#alphaGroup, open && state.curve.parametrization === 'centripetal' && !asFunction);
@@ -267,7 +279,7 @@ class Controls implements View {
     show(this.#shapeGroup, open && state.curve.family === 'kochanek-bartels');
     show(
       this.#settings,
-      this.#settingsGroups.some((settingsGroup) => !settingsGroup.hidden),
+      this.#settingsGroups.some((settingsGroup) => settingsGroup.parentElement === this.#settingsPanel && !settingsGroup.hidden),
     );
 
     const fixed = exerciseIsOpen(state.exercise);
