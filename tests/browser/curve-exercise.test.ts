@@ -213,6 +213,12 @@ describe('make it so', () => {
       expect(start.correct).toBe('false');
       expect(start.text).toMatch(/^The curve passes [0-9.]+ from the target \(-?[0-9.]+, -?[0-9.]+\); it must come within 0\.05\.$/);
       const slider = page.getByRole('slider', { name: /tension/i });
+      expect(
+        await page
+          .getByTestId('controls-settings')
+          .getByRole('slider', { name: english('controls.tension'), exact: true, includeHidden: true })
+          .count(),
+      ).toBe(0);
       await slider.focus();
       for (let step = 0; step < Math.round(key.tension * 100); step += 1) await page.keyboard.press('ArrowRight');
       expect((await appState(page)).curve.tension).toBeCloseTo(key.tension, 9);
@@ -222,6 +228,14 @@ describe('make it so', () => {
       const done = await feedback(page);
       expect(done.correct).toBe('true');
       expect(done.text).toMatch(/^Done: the curve passes [0-9.e-]+ from the target/);
+      // Open, the exercise showed the tension in the toolbar's row; closed, it is back in the Settings menu.
+      await flushApp(page);
+      expect(
+        await page
+          .getByTestId('controls-settings')
+          .getByRole('slider', { name: english('controls.tension'), exact: true, includeHidden: true })
+          .count(),
+      ).toBe(1);
       const recorded = await results(page);
       expect(recorded.map(({ correct, attempts }) => [correct, attempts])).toEqual([
         [false, 1],
