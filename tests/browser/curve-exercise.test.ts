@@ -154,8 +154,10 @@ describe('which one made this curve', () => {
     });
   });
 
-  test('while it is open the page names none of the settings asked, the link holds the exercise alone, and axe passes', async () => {
-    for (const seed of Object.values(WHICH)) {
+  // One test per question: each loads the app and runs axe (about 10 s and 3 s at a load of 30),
+  // four of them in one test took the whole of its 60 s.
+  for (const [question, seed] of Object.entries(WHICH)) {
+    test(`while it asks for the ${question}, the page names none of the settings asked, the link holds the exercise alone, and axe passes`, async () => {
       const exercise = which(seed);
       const drawn = exercise.choices[core.whichCurveAnswer(seed)[0] ?? 0];
       if (drawn === undefined) throw new Error('a drawn choice');
@@ -193,8 +195,8 @@ describe('which one made this curve', () => {
         await page.screenshot({ path: join(ARTIFACTS_DIR, `exercise-which-curve-${exercise.question}.png`) });
         await expectNoAxeViolations(page, `which-curve ${seed} open`);
       });
-    }
-  });
+    });
+  }
 });
 
 describe('make it so', () => {
