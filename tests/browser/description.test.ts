@@ -8,11 +8,13 @@ import { expect, test } from 'vitest';
 import { formatNumber } from '../../web/src/ui/format';
 import { SETTLE_MS } from '../../web/src/views/description/description-view';
 import type { StateChange } from '../state-fixture';
-import { appState, pageXY, passTime, setAppState, withPage } from './harness';
+import { appState, pageXY, passTime, pauseTime, setAppState, withPage } from './harness';
 
 const DESKTOP = { width: 1280, height: 800 };
 const DESCRIPTION = '[data-testid="curve-description"]';
 const ANNOUNCEMENT = '[data-testid="curve-announcement"]';
+/** The page's time between two moves of a drag: under SETTLE_MS, five of them over it. */
+const MOVE_GAP_MS = SETTLE_MS / 3;
 
 /** A straight natural spline through three points on the x axis: x rises, y stays 0. */
 const LINE = {
@@ -72,6 +74,8 @@ test('a drag is announced once, after it ends, with the new place of the point a
   await withPage({ viewport: DESKTOP, clock: true }, async ({ page }) => {
     await appState(page);
     await setAppState(page, LINE);
+    // The page's time moves only as the test lets it, not while a loaded machine is slow between two moves.
+    await pauseTime(page);
     await passTime(page, SETTLE_MS + 200); // the change to LINE is announced first
     // Count every change of the live region's text from now on.
     await page.evaluate((selector) => {
@@ -88,7 +92,11 @@ test('a drag is announced once, after it ends, with the new place of the point a
 
     await page.mouse.move(...(await pageXY(page, 2, 0)));
     await page.mouse.down();
-    for (const y of [-0.3, -0.6, -0.9, -1.2, -1.5]) await page.mouse.move(...(await pageXY(page, 2, y)), { steps: 3 });
+    // Each move comes a fraction of SETTLE_MS after the last; the drag lasts longer than SETTLE_MS in all.
+    for (const y of [-0.3, -0.6, -0.9, -1.2, -1.5]) {
+      await page.mouse.move(...(await pageXY(page, 2, y)), { steps: 3 });
+      await passTime(page, MOVE_GAP_MS);
+    }
     expect(await announcements(), 'nothing is said during the drag').toEqual([]);
     await page.mouse.up();
     await passTime(page, SETTLE_MS + 400);

@@ -313,6 +313,19 @@ export async function passTime(page: Page, ms: number): Promise<void> {
   await page.clock.runFor(ms);
 }
 
+/** How far ahead of the page's time pauseTime() stops its clock (more than a call to the page takes). */
+const CLOCK_STOP_AHEAD_MS = 5000;
+
+/**
+ * Stops the clock of a page opened with `clock: true`, a moment ahead of the page's time (that
+ * time runs on while the call travels; the timers due by then fire once): from then on the
+ * page's time moves only by passTime(), so a slow machine cannot stretch the gap between two of a
+ * test's actions into one of the app's delays. `page.clock.resume()` lets it run again.
+ */
+export async function pauseTime(page: Page): Promise<void> {
+  await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
+}
+
 /**
  * Resolves once the page (or frame) has rendered `count` more frames: by then what the first one
  * laid out has been observed (resize observers run in the same rendering step, after the

@@ -27,7 +27,7 @@ import { DEFAULT_STATE, type EditorState } from '../../web/src/state/state';
 import { LIBRARY_KEY } from '../../web/src/state/storage';
 import { decodeHash, encodeHash } from '../../web/src/state/url';
 import { stateWith } from '../state-fixture';
-import { ARTIFACTS_DIR, appState, appUrl, buildApp, passTime, startStaticServer, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, appUrl, buildApp, passTime, pauseTime, startStaticServer, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
@@ -36,8 +36,6 @@ const DESKTOP = { width: 1280, height: 860 };
 const BUILD_TIMEOUT_MS = 300_000;
 /** How long a page may take to answer an evaluate() after it loaded a link. */
 const ANSWER_TIMEOUT_MS = 1000;
-/** How far ahead of the page's time its clock is stopped (more than a call to the page takes). */
-const CLOCK_STOP_AHEAD_MS = 5000;
 
 beforeAll(async () => {
   await mkdir(ARTIFACTS_DIR, { recursive: true });
@@ -329,9 +327,8 @@ describe('history', () => {
       await page.waitForFunction(() => location.hash.startsWith('#v=1&'));
       const startLength = await page.evaluate(() => history.length);
       // Ten gestures, each 300 ms of the page's time after the last: never a pause of a second.
-      // The page's clock stands still in between, so a slow machine cannot stretch a gap. (It is
-      // stopped a moment ahead of the page's time: that time runs on while the call travels.)
-      await page.clock.pauseAt(await page.evaluate((ahead) => Date.now() + ahead, CLOCK_STOP_AHEAD_MS));
+      // The page's clock stands still in between, so a slow machine cannot stretch a gap.
+      await pauseTime(page);
       for (let gesture = 0; gesture < 10; gesture += 1) {
         await page.evaluate((index) => {
           const lab = (document.getElementById('spline-lab') as Lab).splineLab;
