@@ -77,12 +77,13 @@ function coreSentences(file: string, from: string, to: string): Map<string, stri
 
 /**
  * The template of each error variant of the Rust core (crates/spline-core/src/error.rs) and of the
- * exercises (crates/spline-exercises/src/error.rs).
+ * exercises (crates/spline-exercises/src/error.rs) and of the B-splines (crates/spline-bspline/src/error.rs).
  */
 function coreTemplates(): Map<SplineErrorCode, string> {
   return new Map([
     ...coreSentences('spline-core/src/error.rs', 'template', 'index'),
     ...coreSentences('spline-exercises/src/error.rs', 'template', 'index'),
+    ...coreSentences('spline-bspline/src/error.rs', 'template', 'index'),
   ]) as Map<SplineErrorCode, string>;
 }
 
@@ -147,7 +148,7 @@ describe('the core errors', () => {
     expect(french.say(result.reason)).toBe('La tension c vaut 5\u202f; ce doit être un nombre de 0 à 1.');
     const unknown = decodeHash('#colour=red');
     expect(unknown.ok ? '' : french.say(unknown.reason)).toMatch(
-      /^Spline Lab n’a pas de réglage "colour" \(réglages connus\u00a0: points, /,
+      /^Spline Lab n’a pas de réglage «\u00a0colour\u00a0» \(réglages connus\u00a0: points, /,
     );
   });
 

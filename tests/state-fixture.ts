@@ -33,5 +33,6 @@ export function stateWith(change: StateChange, base: EditorState = DEFAULT_STATE
     curve: { ...base.curve, ...parts.curve },
     view: { ...base.view, ...parts.view },
     exercise: parts.exercise === undefined ? base.exercise : parts.exercise,
+    assignment: base.assignment,
   };
 }

@@ -238,6 +238,7 @@ export async function setAppState(page: Page, overrides: StateChange): Promise<v
         curve: { ...state.curve, ...parts.curve },
         view: { ...state.view, ...parts.view },
         exercise: parts.exercise === undefined ? state.exercise : parts.exercise,
+        assignment: state.assignment,
       }),
       { history: false },
     );

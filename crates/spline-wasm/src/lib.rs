@@ -10,32 +10,28 @@
 //! (web/src/core/index.ts) fills the template, so the module carries no `core::fmt` for it (what
 //! `core::fmt` it has is std's panic machinery).
 //!
-//! The modules follow what they serve: [`mod@solve`] (the solve and its result), [`readers`]
-//! (points, samples, lengths and the description of a solved curve), [`forms`] (one interval's
-//! forms, de Casteljau, a B-spline segment), [`settings`] (a curve's settings as codes, one
-//! [`CurveSettings`] type read back) and [`exercises`] (the exercise bindings, over
-//! `spline-exercises`). No `web-sys` or `js-sys`: nothing here touches the browser or JavaScript
-//! objects.
+//! This is the first screen's module: [`mod@solve`] (the solve, its result and P, P', P'' at one
+//! ū) and [`settings`] (a curve's settings as codes, one [`CurveSettings`] type read back). What
+//! the page needs only after its first paint, the exercises and the readers of the views below the
+//! first screen (samples, arc lengths, the description, the forms), is a second module
+//! (`crates/spline-later-wasm`), which depends on this crate without its `curve` feature: then
+//! only [`SolveError`], [`settings`] and the helpers below are built, what both modules share. No `web-sys` or `js-sys`: nothing here touches the browser
+//! or JavaScript objects.
 #![forbid(unsafe_code)]
 
-use spline_core::{DVec2, SplineError};
+use spline_core::{DVec2, Hermite, SplineError};
 use wasm_bindgen::prelude::wasm_bindgen;
 
-pub mod exercises;
-pub mod forms;
-pub mod readers;
 pub mod settings;
+#[cfg(feature = "curve")]
 pub mod solve;
 
-pub use exercises::curve::*;
-pub use exercises::*;
-pub use forms::*;
-pub use readers::*;
 pub use settings::{CurveSettings, MethodCode, ParametrizationCode};
+#[cfg(feature = "curve")]
 pub use solve::*;
 
 /// Why a solve or an exercise failed, thrown to JavaScript: the core's [`SplineError`] (or the
-/// exercises' [`spline_exercises::ExerciseError`]) taken apart into its code, its template and the values of the
+/// exercises' error, in the exercise module) taken apart into its code, its template and the values of the
 /// template's placeholders (`{index}`, `{next}`, `{needed}`, `{got}`), for the TypeScript wrapper
 /// to turn into a sentence.
 #[wasm_bindgen]
@@ -62,7 +58,7 @@ impl From<SplineError> for SolveError {
 impl SolveError {
     /// The error of `code` and `template` with the values of its `{index}` and of its `{next}`,
     /// `{needed}` and `{got}` placeholders (`details`).
-    fn taken_apart(
+    pub fn taken_apart(
         code: &'static str,
         template: &'static str,
         index: Option<usize>,
@@ -111,18 +107,33 @@ impl SolveError {
 }
 
 /// Points as they cross the boundary, interleaved.
-pub(crate) fn interleaved(points: &[DVec2]) -> Vec<f64> {
+pub fn interleaved(points: &[DVec2]) -> Vec<f64> {
     flat_points(points).collect()
 }
 
 /// The numbers of `points`, interleaved (x0, y0, x1, y1, ...).
-pub(crate) fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
+pub fn flat_points(points: &[DVec2]) -> impl Iterator<Item = f64> + '_ {
     points.iter().flat_map(|point| [point.x, point.y])
 }
 
 /// Interleaved x, y pairs read in place as points (`DVec2` is `repr(C)`: x then y, aligned as
 /// f64), without a copy; a trailing odd number is dropped.
-fn to_points(interleaved: &[f64]) -> &[DVec2] {
+pub fn to_points(interleaved: &[f64]) -> &[DVec2] {
     let even = &interleaved[..interleaved.len() & !1];
     bytemuck::try_cast_slice(even).unwrap_or(&[])
+}
+
+/// The cubic of an interval from its [`spline_core::NUMBERS_PER_INTERVAL`] coefficients a0..a3
+/// (interleaved) and the two knots u_i, u_{i+1} that bound it (h_i = u_{i+1} - u_i).
+#[must_use]
+pub fn hermite_of(numbers: &[f64], bounds: &[f64]) -> Hermite {
+    Hermite {
+        a: [
+            DVec2::new(numbers[0], numbers[1]),
+            DVec2::new(numbers[2], numbers[3]),
+            DVec2::new(numbers[4], numbers[5]),
+            DVec2::new(numbers[6], numbers[7]),
+        ],
+        h: bounds[1] - bounds[0],
+    }
 }

@@ -153,4 +153,17 @@ export type SplineErrorCode =
   | 'equal-x'
   | 'x-not-increasing'
   | 'needs-function-mode'
-  | 'invalid-input';
+  | 'degree-out-of-range'
+  | 'too-few-control-points'
+  | 'non-finite-control-point'
+  | 'knot-vector-length'
+  | 'knots-decreasing'
+  | 'knot-multiplicity'
+  | 'empty-domain'
+  | 'weight-count-mismatch'
+  | 'non-positive-weight'
+  | 'parameter-outside-domain'
+  | 'insertion-too-many-copies'
+  | 'invalid-input'
+  /** The second wasm module is not loaded (SplineCore.loadSecondModule): still on its way, or it could not be fetched. */
+  | 'module-not-loaded';

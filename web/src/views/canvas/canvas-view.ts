@@ -23,11 +23,14 @@
  */
 
 import { accuracyWarning } from '../../core/accuracy';
+import { needsSecondModule } from '../../core/error';
 import type { Vec2 } from '../../core/types';
+import type { Message } from '../../messages';
 import { appendPoint, insertPoint, movePoint, setEndSlope, steppedSelection } from '../../state/curve-edits';
-import { exerciseHidesSettings, pointsFixedReason } from '../../state/exercise';
+import { exerciseHidesSettings, pointCountFixedReason, pointsFixedReason } from '../../state/exercise';
 import { deletePoint } from '../../state/point-edits';
 import { selectInterval, selectPoint } from '../../state/selection';
+import type { CurveState } from '../../state/state';
 import { element, setProperty, setText, uniqueId } from '../../ui/cells';
 import { errorSentence } from '../../ui/error-text';
 import { formatNumber } from '../../ui/format';
@@ -133,6 +136,8 @@ class CanvasView implements View {
   readonly #announcer: HTMLElement;
   /** Why a move of a point was refused (an open exercise keeps the points), shown over the canvas. */
   readonly #refusal: HTMLElement;
+  /** The points when the refusal was shown (null: none shown). */
+  #refusedAt: CurveState['points'] | null = null;
   readonly #endSlopeLegend: HTMLElement;
   /** The legend's line under the canvas (its whole text also in its tooltip, since a narrow line cuts it). */
   readonly #legend: HTMLElement;
@@ -261,8 +266,14 @@ class CanvasView implements View {
     this.#showedAll = this.#gestures.state === 'idle' && this.#width > 0 ? this.#showsAll(frame) : null;
     this.#draw();
     this.#showError(frame);
-    // The refusal stays until the points may move again.
-    if (pointsFixedReason(frame.state.exercise) === null) setProperty(this.#refusal, 'hidden', true);
+    // A refusal stays until the points change or the exercise no longer refuses.
+    if (
+      this.#refusedAt !== null &&
+      (pointCountFixedReason(frame.state.exercise) === null || frame.state.curve.points !== this.#refusedAt)
+    ) {
+      setProperty(this.#refusal, 'hidden', true);
+      this.#refusedAt = null;
+    }
     const endSlopesShown = this.#endSlopeHandles(frame) !== null;
     setProperty(this.#endSlopeLegend, 'hidden', !endSlopesShown);
     const { t } = this.#context;
@@ -354,8 +365,14 @@ class CanvasView implements View {
         startLabels(ctx.canvas);
         for (const layer of this.#layers) {
           ctx.save();
-          layer.draw(ctx, frame, transform, this.#context);
-          ctx.restore();
+          try {
+            layer.draw(ctx, frame, transform, this.#context);
+          } catch (cause) {
+            // A layer that reads the second module draws nothing until it arrives (mount.ts draws again then).
+            if (!needsSecondModule(cause)) throw cause;
+          } finally {
+            ctx.restore();
+          }
         }
       },
     });
@@ -391,12 +408,21 @@ class CanvasView implements View {
 
   /** Whether an open exercise keeps the points; if so the canvas says why, where the move was tried. */
   #refusedMove(): boolean {
-    const reason = pointsFixedReason(this.#context.store.state.exercise);
-    if (reason !== null) {
-      setText(this.#refusal, this.#context.t.say(reason));
-      setProperty(this.#refusal, 'hidden', false);
-    }
-    return reason !== null;
+    return this.#refused(pointsFixedReason(this.#context.store.state.exercise));
+  }
+
+  /** Whether an open exercise keeps the number of points; if so the canvas says why, where the point was added or deleted. */
+  #refusedPointCount(): boolean {
+    return this.#refused(pointCountFixedReason(this.#context.store.state.exercise));
+  }
+
+  /** Shows `reason` over the canvas, if there is one: the edit tried is refused. */
+  #refused(reason: Message | null): boolean {
+    if (reason === null) return false;
+    setText(this.#refusal, this.#context.t.say(reason));
+    setProperty(this.#refusal, 'hidden', false);
+    this.#refusedAt = this.#context.store.state.curve.points;
+    return true;
   }
 
   /** Tells screen readers which point is selected and where (only when that changes). */
@@ -631,6 +657,7 @@ class CanvasView implements View {
 
   /** Double click or tap: insert on the interval under the pointer, else add after the last point. */
   #addPoint(position: Vec2, target: Target | null, ubar: number): void {
+    if (this.#refusedPointCount()) return;
     const point = this.#transform.toWorld(...position);
     const store = this.#context.store;
     if (target?.kind === 'interval') store.update((state) => insertPoint(state, target.index, point, ubar));
@@ -705,6 +732,7 @@ class CanvasView implements View {
       case 'Backspace':
         if (selected === null) return;
         event.preventDefault();
+        if (this.#refusedPointCount()) return;
         store.update((current) => deletePoint(current, selected));
         return;
       case 'Escape':
