@@ -702,8 +702,23 @@ describe('production builds', () => {
         const requests: string[] = [];
         opened.page.on('request', (request) => requests.push(request.url().slice(0, 40)));
         await opened.page.goto(url, { waitUntil: 'load' });
-        expect(await appState(opened.page)).toEqual(SHARED_STATE);
         await opened.page.locator(CANVAS).waitFor();
+        // The file a student opens has no test hook (test-hook.ts: only the dev server and HOOK_MODE
+        // builds): the link's state is read from the points table it shows.
+        const points = opened.page.locator('[data-testid="points"]');
+        await points.getByLabel('x of P0', { exact: true }).waitFor();
+        expect(await opened.page.evaluate(() => 'splineLab' in (document.getElementById('spline-lab') ?? {}))).toBe(false);
+        const shown = await Promise.all(
+          SHARED_STATE.curve.points.map(async (_, index) =>
+            Promise.all(
+              ['x', 'y'].map(async (axis) => Number(await points.getByLabel(`${axis} of P${index}`, { exact: true }).inputValue())),
+            ),
+          ),
+        );
+        for (const [index, [x, y]] of SHARED_STATE.curve.points.entries()) {
+          expect(shown[index]?.[0]).toBeCloseTo(x, 3);
+          expect(shown[index]?.[1]).toBeCloseTo(y, 3);
+        }
         expect(requests.filter((request) => !request.startsWith('file:') && !request.startsWith('data:'))).toEqual([]);
         // The icon is in the file too, as a data: URL.
         expect(await opened.page.locator('link[rel="icon"]').getAttribute('href')).toMatch(/^data:image\/svg\+xml;base64,/);
