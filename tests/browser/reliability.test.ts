@@ -149,7 +149,8 @@ describe('a refused link never costs the saved curve', () => {
       await notice.getByRole('button', { name: 'Open my saved curve' }).click();
       expect(await appState(page)).toEqual(SAVED);
       expect(await notice.count()).toBe(0);
-      await page.waitForFunction(() => location.hash.includes('method=cardinal'));
+      // The saved curve's own hash (a wrong check's link already names the method: that would not wait).
+      await page.waitForFunction((saved) => location.hash === saved, encodeHash(SAVED));
       // Opening the kept curve changed nothing stored; leaving the page writes any waiting save.
       await page.reload();
       expect(await appState(page)).toEqual(SAVED);
