@@ -154,8 +154,10 @@ describe('which one made this curve', () => {
     });
   });
 
-  test('while it is open the page names none of the settings asked, the link holds the exercise alone, and axe passes', async () => {
-    for (const seed of Object.values(WHICH)) {
+  // One test per question: each loads the app and runs axe (about 10 s and 3 s at a load of 30),
+  // four of them in one test took the whole of its 60 s.
+  for (const [question, seed] of Object.entries(WHICH)) {
+    test(`while it asks for the ${question}, the page names none of the settings asked, the link holds the exercise alone, and axe passes`, async () => {
       const exercise = which(seed);
       const drawn = exercise.choices[core.whichCurveAnswer(seed)[0] ?? 0];
       if (drawn === undefined) throw new Error('a drawn choice');
@@ -193,8 +195,8 @@ describe('which one made this curve', () => {
         await page.screenshot({ path: join(ARTIFACTS_DIR, `exercise-which-curve-${exercise.question}.png`) });
         await expectNoAxeViolations(page, `which-curve ${seed} open`);
       });
-    }
-  });
+    });
+  }
 });
 
 describe('make it so', () => {
@@ -213,6 +215,12 @@ describe('make it so', () => {
       expect(start.correct).toBe('false');
       expect(start.text).toMatch(/^The curve passes [0-9.]+ from the target \(-?[0-9.]+, -?[0-9.]+\); it must come within 0\.05\.$/);
       const slider = page.getByRole('slider', { name: /tension/i });
+      expect(
+        await page
+          .getByTestId('controls-settings')
+          .getByRole('slider', { name: english('controls.tension'), exact: true, includeHidden: true })
+          .count(),
+      ).toBe(0);
       await slider.focus();
       for (let step = 0; step < Math.round(key.tension * 100); step += 1) await page.keyboard.press('ArrowRight');
       expect((await appState(page)).curve.tension).toBeCloseTo(key.tension, 9);
@@ -222,6 +230,14 @@ describe('make it so', () => {
       const done = await feedback(page);
       expect(done.correct).toBe('true');
       expect(done.text).toMatch(/^Done: the curve passes [0-9.e-]+ from the target/);
+      // Open, the exercise showed the tension in the toolbar's row; closed, it is back in the Settings menu.
+      await flushApp(page);
+      expect(
+        await page
+          .getByTestId('controls-settings')
+          .getByRole('slider', { name: english('controls.tension'), exact: true, includeHidden: true })
+          .count(),
+      ).toBe(1);
       const recorded = await results(page);
       expect(recorded.map(({ correct, attempts }) => [correct, attempts])).toEqual([
         [false, 1],
