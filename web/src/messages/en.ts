@@ -199,7 +199,7 @@ export const en = {
   'url.assignmentPart':
     'The setting {name} has {value}, which is neither an exercise ("kind,seed,attempts") nor "weights:…" nor "per-student".',
   'url.assignmentEmpty':
-    'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;slope,12,2".',
+    'The setting {name} names no exercise; give its items as exercises separated by ";", e.g. "coefficient,7,2;system-row,7,2".',
   'url.assignmentWeights': 'The setting {name} gives {count} weights for {items} items; give one weight per item, e.g. "weights:1,2,1".',
   'url.assignmentAndExercise': 'A link names {assignment} or {exercise}, not both.',
   'url.exerciseCurve': 'The setting {name} names the shared curve {value}; a shared curve is a seed, a whole number from 0 to {max}.',

@@ -210,7 +210,7 @@ export const fr = {
   'url.assignmentPart':
     'Le réglage {name} contient {value}, qui n’est ni un exercice (« type,graine,essais ») ni « weights:… » ni « per-student ».',
   'url.assignmentEmpty':
-    'Le réglage {name} ne désigne aucun exercice ; donnez ses éléments comme des exercices séparés par « ; », par exemple « coefficient,7,2;slope,12,2 ».',
+    'Le réglage {name} ne désigne aucun exercice ; donnez ses éléments comme des exercices séparés par « ; », par exemple « coefficient,7,2;system-row,7,2 ».',
   'url.assignmentWeights':
     'Le réglage {name} donne {count} poids pour {items} éléments ; donnez un poids par élément, par exemple « weights:1,2,1 ».',
   'url.assignmentAndExercise': 'Un lien désigne {assignment} ou {exercise}, pas les deux.',
