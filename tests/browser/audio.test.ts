@@ -39,6 +39,8 @@ function renderInPage(input: SplineInput, quantity: string): string {
     const { traceSchedule, TRACE_SAMPLES_PER_INTERVAL } = await import('/src/views/audio/audio-schedule.ts');
     const { playTrace } = await import('/src/views/audio/audio-player.ts');
     const core = await loadSplineCore();
+    // Sampling is the second module's (fetched after the first frame).
+    await core.loadSecondModule();
     const solution = core.solver().solve(${JSON.stringify(input)});
     const schedule = traceSchedule(solution.sample(TRACE_SAMPLES_PER_INTERVAL), solution.knots, '${quantity}');
     const context = new OfflineAudioContext(2, Math.ceil(${SAMPLE_RATE} * schedule.duration), ${SAMPLE_RATE});

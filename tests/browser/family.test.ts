@@ -167,6 +167,8 @@ describe('arc length', () => {
       const plots = page.locator('[data-testid="plots"]');
       await expect.poll(() => plots.textContent()).toContain('|P′(u)|');
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'family-arc-length.png') });
+      // The overlays are in the toolbar's Overlays menu.
+      await openMenu(page.locator('#spline-lab [data-testid="overlays-menu"]'));
       await toggle.uncheck();
       await flushApp(page);
       expect((await appState(page)).view.overlays.arcLength).toBe(false);

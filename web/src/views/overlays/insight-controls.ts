@@ -169,6 +169,8 @@ class InsightControls implements View {
 
     this.#inspector = element('div', 'sl-insight__inspector');
     this.#inspector.dataset.testid = 'slope-inspector';
+    // Its lines scroll in a few rows of their own on a wide layout: focusable, so that the keyboard scrolls them.
+    this.#inspector.tabIndex = 0;
     this.#inspector.hidden = true;
 
     const overlays = menu(OVERLAYS_ICON, t('insight.overlays'), ...toggles);

@@ -323,7 +323,10 @@ class StepperPanel implements View {
     if (this.#math.state !== 'failed') {
       for (const [k, block] of step.blocks.entries()) {
         if (block.caption !== undefined) formulas.push(this.#paragraph(block.caption, pool));
-        formulas.push(this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true));
+        const formula = this.#typeset(pool, 'div', 'sl-stepper__formula', texts[k] ?? '', true);
+        // A formula wider than the column scrolls sideways: focusable, so that the arrow keys scroll it.
+        formula.tabIndex = 0;
+        formulas.push(formula);
         yield;
       }
     }
