@@ -180,8 +180,10 @@ describe('arc length', () => {
     await withPage({ url: link, viewport: DESKTOP }, async ({ page }) => {
       const lengths = page.locator('[data-testid="coefficients"] [data-testid="interval-length"]');
       await expect.poll(() => lengths.count()).toBe(3);
-      for (const value of await lengths.evaluateAll((cells) => cells.map((cell) => Number((cell as HTMLElement).dataset.value))))
-        expect(value).toBeCloseTo(5, 12);
+      // The lengths are the second module's: their cells fill once it has arrived.
+      const values = () => lengths.evaluateAll((cells) => cells.map((cell) => Number((cell as HTMLElement).dataset.value)));
+      await expect.poll(async () => (await values()).every((value) => Number.isFinite(value))).toBe(true);
+      for (const value of await values()) expect(value).toBeCloseTo(5, 12);
       expect(await lengths.first().textContent()).toBe('5');
     });
   });
