@@ -7,8 +7,8 @@
 import type { Vec2 } from '../../core/types';
 import { exerciseIsOpen } from '../../state/exercise';
 import { overlayPalette } from '../../ui/palette';
-import type { ViewTransform } from '../../ui/view-transform';
 import type { CanvasLayer } from '../../view/layer';
+import { polyline } from './de-casteljau';
 
 const POLYGON_WIDTH_PX = 1.25;
 const POLYGON_DASH: readonly number[] = [4, 4];
@@ -19,16 +19,6 @@ const LEVEL_POINT_RADIUS_PX = 4;
 const RING_WIDTH_PX = 2;
 /** Samples per span of the drawn curve. */
 const SAMPLES_PER_SPAN = 48;
-
-function polyline(ctx: CanvasRenderingContext2D, transform: ViewTransform, points: readonly Vec2[]): void {
-  ctx.beginPath();
-  for (const [k, [x, y]] of points.entries()) {
-    const [sx, sy] = transform.toScreen(x, y);
-    if (k === 0) ctx.moveTo(sx, sy);
-    else ctx.lineTo(sx, sy);
-  }
-  ctx.stroke();
-}
 
 export const bsplineLayer: CanvasLayer = {
   draw(ctx, frame, transform) {

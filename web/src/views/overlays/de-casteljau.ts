@@ -27,8 +27,8 @@ const LABEL_OFFSET_PX = 12;
 /** The name its label's box is kept under on the canvas (label-boxes.ts). */
 export const DE_CASTELJAU_LABELS = 'deCasteljau';
 
-/** A polyline through `points`, stroked in the current style. */
-function polyline(ctx: CanvasRenderingContext2D, transform: ViewTransform, points: readonly Vec2[]): void {
+/** A polyline through `points`, stroked in the current style (de Casteljau's and de Boor's levels). */
+export function polyline(ctx: CanvasRenderingContext2D, transform: ViewTransform, points: readonly Vec2[]): void {
   ctx.beginPath();
   for (const [k, [x, y]] of points.entries()) {
     const [sx, sy] = transform.toScreen(x, y);
