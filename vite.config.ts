@@ -7,10 +7,12 @@
  *     unit     tests/**\/*.test.ts outside tests/browser   npx vitest run --project unit
  *     browser  tests/browser/**\/*.test.ts                 npx vitest run --project browser
  *   The browser tests drive the system Chromium through playwright-core (tests/browser/harness.ts).
- *   One Vite dev server and one Chromium serve every browser file: the project's globalSetup
- *   (tests/browser/global-setup.ts) starts both before the first file and closes both after the
+ *   One server of the production build (with the tests' hook), one Vite dev server (for the pages
+ *   that import sources) and one Chromium serve every browser file: the project's globalSetup
+ *   (tests/browser/global-setup.ts) starts them before the first file and closes them after the
  *   last, and each file connects to them (setupFiles: tests/browser/setup.ts disconnects it).
- *   The files run one at a time (2 cores, one Chromium), with long timeouts.
+ *   Two files run at a time (one per core; each waits on Chromium as much as it computes), with
+ *   long timeouts.
  *
  * To add a page (e.g. embed.html), add it to `build.rollupOptions.input` below.
  */
@@ -31,6 +33,8 @@ const ELEMENT_ENTRY = 'spline-lab';
 
 /** Browser tests drive a real Chromium (and some build the app): generous limits, since CI has 2 shared cores. */
 const BROWSER_TEST_TIMEOUT_MS = 60_000;
+/** Browser test files run at once: CI's 2 cores, each file's Node side idle while Chromium works. */
+const BROWSER_FILES_AT_ONCE = 2;
 
 export default defineConfig({
   root: webRoot,
@@ -82,7 +86,7 @@ export default defineConfig({
           environment: 'node',
           testTimeout: BROWSER_TEST_TIMEOUT_MS,
           hookTimeout: BROWSER_TEST_TIMEOUT_MS,
-          fileParallelism: false,
+          maxWorkers: BROWSER_FILES_AT_ONCE,
           globalSetup: ['tests/browser/global-setup.ts'],
           setupFiles: ['tests/browser/setup.ts'],
         },

@@ -25,6 +25,7 @@ export const SITE_SOURCES: readonly string[] = [
   'web/public',
   'web/index.html',
   'web/embed.html',
+  'web/test-pages',
   'vite.config.ts',
   'package.json',
   'package-lock.json',

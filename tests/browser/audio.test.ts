@@ -6,7 +6,7 @@
  */
 import { describe, expect, test } from 'vitest';
 import type { SplineInput } from '../../web/src/core';
-import { appState, setAppState, withPage } from './harness';
+import { appState, devUrl, setAppState, withPage } from './harness';
 
 const SAMPLE_RATE = 44_100;
 /** Pitch is measured over windows this long (s): about 7 to 26 periods of LOW_HZ..HIGH_HZ. */
@@ -98,7 +98,7 @@ function ratiosAtKnots(rendered: Rendered, mono: readonly number[]): number[] {
 
 describe('the audio trace in an OfflineAudioContext', () => {
   test('the rendered pitch follows y(u) as scheduled, and the stereo position follows x', async () => {
-    await withPage({}, async ({ page }) => {
+    await withPage({ url: devUrl() }, async ({ page }) => {
       const rendered = (await page.evaluate(renderInPage({ points: POINTS, method: 'natural' }, 'y'))) as Rendered;
       // Equal-power panning of one source: left ∝ cos θ, right ∝ sin θ with θ = π (pan + 1)/4, both ≥ 0,
       // so their sum crosses zero where the source does.
@@ -124,7 +124,7 @@ describe('the audio trace in an OfflineAudioContext', () => {
   });
 
   test("for x'' the pitch jumps at a cardinal spline's knots and not at a natural spline's", async () => {
-    await withPage({}, async ({ page }) => {
+    await withPage({ url: devUrl() }, async ({ page }) => {
       const ratios = async (input: SplineInput): Promise<number[]> => {
         const rendered = (await page.evaluate(renderInPage(input, 'second'))) as Rendered;
         return ratiosAtKnots(

@@ -524,7 +524,7 @@ describe('an exercise', () => {
       await page.evaluate(() =>
         document.body.insertAdjacentHTML('beforeend', '<spline-lab locked method="cardinal" tension="0.5"></spline-lab>'),
       );
-      await page.addScriptTag({ type: 'module', url: appUrl('src/app/element.ts') });
+      await page.addScriptTag({ type: 'module', url: appUrl('spline-lab.js') });
       const exercise = page.locator('spline-lab[locked] [data-slot="controls"]');
       await exercise.locator('form').waitFor();
       for (const selector of ['select', 'input', '.sl-control__preset']) {

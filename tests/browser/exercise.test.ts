@@ -319,8 +319,8 @@ describe('nothing gives the answer away while the exercise is open', () => {
 });
 
 describe("the CLI's answer key against the page's grading", () => {
-  test("each key's link opens its exercise; its answer is right there, and each usual wrong answer names its slip", async () => {
-    for (const kind of KINDS) {
+  for (const kind of KINDS) {
+    test(`${kind}: each key's link opens its exercise; its answer is right there, and each usual wrong answer names its slip`, async () => {
       let out = '';
       expect(
         await runExercise(['--kind', kind, '--seed', '40', '--count', '2'], core, {
@@ -350,8 +350,8 @@ describe("the CLI's answer key against the page's grading", () => {
           expect((await feedback(page)).correct).toBe('true');
         });
       }
-    }
-  });
+    });
+  }
 });
 
 describe('the instructor', () => {

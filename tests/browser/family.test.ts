@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Locator, Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
-import { ARTIFACTS_DIR, appState, flushApp, openMenu, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, devUrl, flushApp, openMenu, withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
 
@@ -51,7 +51,7 @@ const KB_LINK =
 
 describe('Kochanek–Bartels in the editor', () => {
   test('a link opens it with its defaults and a knot of its own; the table edits a knot; the sliders show the defaults', async () => {
-    await withPage({ url: KB_LINK, viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ url: devUrl(KB_LINK), viewport: DESKTOP }, async ({ page }) => {
       const state = await appState(page);
       expect(state.curve.family).toBe('kochanek-bartels');
       expect(state.curve.knotShapes).toEqual([null, null, { tension: 0, continuity: -1, bias: 0 }]);
@@ -135,7 +135,7 @@ describe('the function mode y(x)', () => {
   });
 
   test('a step: the natural spline is flagged where it overshoots, the monotone cubic is not', async () => {
-    await withPage({ url: `${STEP}&mode=function&method=natural`, viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ url: devUrl(`${STEP}&mode=function&method=natural`), viewport: DESKTOP }, async ({ page }) => {
       expect((await solved(page)).error).toBeNull();
       await page.screenshot({ path: join(ARTIFACTS_DIR, 'family-function-natural-overshoot.png') });
       await controls(page).getByLabel('Method').selectOption('monotone');

@@ -1,5 +1,5 @@
 /**
- * Browser tests of what a new user hit (issue 9), on the full app page of the Vite dev server
+ * Browser tests of what a new user hit (issue 9), on the full app page (the production build with the tests' hook)
  * (driven through the per-instance `splineLab` property of #spline-lab), at a phone's width and
  * two desktop widths:
  *
@@ -17,8 +17,10 @@
 import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
+import { loadSplineCore } from '../../web/src/core';
+import { toSplineInput } from '../../web/src/state/state';
 import type { LabelBox } from '../../web/src/ui/label-boxes';
-import { ARTIFACTS_DIR, flushApp, type PageSession, setAppState, withPage } from './harness';
+import { ARTIFACTS_DIR, appState, flushApp, type PageSession, setAppState, withPage } from './harness';
 
 /** A phone, a laptop and a desktop. */
 const WIDTHS = [390, 1280, 1400] as const;
@@ -276,21 +278,22 @@ describe('rounding', () => {
       1400,
       { panels: ['points', 'coefficients', 'stepper'], family: 'natural', end: 'natural', parametrization: 'chordal' },
       async ({ page }) => {
-        // A curve whose a2 on interval 0 (0 exactly, by the natural end) comes out as rounding noise.
-        // A string, because Vitest rewrites import() in functions it compiles.
-        const noisy = (await page.evaluate(`(async () => {
-        const { loadSplineCore } = await import('/src/core/index.ts');
-        const { toSplineInput } = await import('/src/state/state.ts');
+        // A curve whose a2 on interval 0 (0 exactly, by the natural end) comes out as rounding
+        // noise, found by the core in Node (the same wasm module as the page's).
         const core = await loadSplineCore();
-        const state = document.getElementById('spline-lab').splineLab.store.state;
-        for (let k = 1; k < 400; k++) {
-          const points = [[0, 0], [1 + k / 97, 0.3 + k / 89], [2.5 + k / 53, -0.7], [4, 0.1 * k]];
-          const solution = core.solve(toSplineInput({ ...state.curve, points }));
-          const a2 = [solution.coefficients[4], solution.coefficients[5]];
-          if (a2.some((value) => value !== 0 && Math.abs(value) < 1e-13)) return { points, a2 };
+        const { curve } = await appState(page);
+        let noisy: { points: Pair[]; a2: number[] } | null = null;
+        for (let k = 1; k < 400 && noisy === null; k++) {
+          const points: Pair[] = [
+            [0, 0],
+            [1 + k / 97, 0.3 + k / 89],
+            [2.5 + k / 53, -0.7],
+            [4, 0.1 * k],
+          ];
+          const { coefficients } = core.solve(toSplineInput({ ...curve, points }));
+          const a2 = [coefficients[4] as number, coefficients[5] as number];
+          if (a2.some((value) => value !== 0 && Math.abs(value) < 1e-13)) noisy = { points, a2 };
         }
-        return null;
-      })()`)) as { points: Pair[]; a2: number[] } | null;
         expect(noisy, 'a curve with rounding noise in a2').not.toBeNull();
         if (noisy === null) return;
         await setAppState(page, { points: noisy.points, step: { stage: 4, index: 0 }, selectedInterval: 0 });

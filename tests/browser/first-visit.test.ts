@@ -314,7 +314,7 @@ describe('a first visit', () => {
       await page.evaluate(() =>
         document.body.insertAdjacentHTML('beforeend', '<spline-lab id="one"></spline-lab><spline-lab id="two" locked></spline-lab>'),
       );
-      await page.addScriptTag({ type: 'module', url: appUrl('src/app/element.ts') });
+      await page.addScriptTag({ type: 'module', url: appUrl('spline-lab.js') });
       await page.locator('#two [data-slot="canvas"] canvas').waitFor();
       const names = await page
         .locator('spline-lab')

@@ -10,7 +10,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { ALL_PANELS } from '../../web/src/state/state';
-import { withPage } from './harness';
+import { devUrl, withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
 
@@ -19,7 +19,7 @@ type Lab = HTMLElement & { splineLab: SplineLab };
 /** The wasm solves made by an edit of P1 (and the frame it schedules), then by reading the whole frame, then by a hover. */
 async function solvesOfOneEdit(page: Page): Promise<{ edit: number; reading: number; hover: number }> {
   await page.waitForFunction(() => (document.getElementById('spline-lab') as Lab | null)?.splineLab !== undefined);
-  // The app's own core module (the dev server serves one instance); a string, so that Vitest leaves the import alone.
+  // The app's own core module (the dev server serves one instance, which the app uses: so these pages are the dev server's); a string, so that Vitest leaves the import alone.
   await page.evaluate(`import('/src/core/index.ts').then((core) => { window.wasmSolveCount = core.wasmSolveCount; })`);
   return page.evaluate(async () => {
     const { wasmSolveCount } = window as unknown as { wasmSolveCount: () => number };
@@ -112,7 +112,7 @@ async function solvesOfEachChange(page: Page): Promise<Record<string, number>> {
 
 describe('one solve per frame', () => {
   test('a selection, a stepper step, a panel or an overlay toggled: no solve; an edit of the curve: one', async () => {
-    await withPage({ url: `#panels=${ALL_PANELS.join(',')}&method=natural`, viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ url: devUrl(`#panels=${ALL_PANELS.join(',')}&method=natural`), viewport: DESKTOP }, async ({ page }) => {
       expect(await solvesOfEachChange(page)).toEqual({
         'select a point': 0,
         'a stepper step': 0,
@@ -128,20 +128,23 @@ describe('one solve per frame', () => {
   });
 
   test('every panel open: an edit is one wasm solve, reading the frame none, a hover none', async () => {
-    await withPage({ url: `#panels=${ALL_PANELS.join(',')}&method=natural&end=not-a-knot`, viewport: DESKTOP }, async ({ page }) => {
-      expect(await solvesOfOneEdit(page)).toEqual({ edit: 1, reading: 0, hover: 0 });
-    });
+    await withPage(
+      { url: devUrl(`#panels=${ALL_PANELS.join(',')}&method=natural&end=not-a-knot`), viewport: DESKTOP },
+      async ({ page }) => {
+        expect(await solvesOfOneEdit(page)).toEqual({ edit: 1, reading: 0, hover: 0 });
+      },
+    );
   });
 
   test('with compare on: two, the curve and the compared curve', async () => {
     const url = `#panels=${ALL_PANELS.join(',')}&compare=natural,natural,chordal&overlays=comb,slope-inspector`;
-    await withPage({ url, viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ url: devUrl(url), viewport: DESKTOP }, async ({ page }) => {
       expect(await solvesOfOneEdit(page)).toEqual({ edit: 2, reading: 0, hover: 0 });
     });
   });
 
   test('the core computes the system only while a view that shows it is open', async () => {
-    await withPage({ url: '#panels=points,coefficients&method=natural', viewport: DESKTOP }, async ({ page }) => {
+    await withPage({ url: devUrl('#panels=points,coefficients&method=natural'), viewport: DESKTOP }, async ({ page }) => {
       const hasSystem = () =>
         page.evaluate(() => {
           const lab = (document.getElementById('spline-lab') as Lab).splineLab;

@@ -1,22 +1,30 @@
 /**
- * The browser project's globalSetup (vite.config.ts): before the first browser test file, one
- * Vite dev server over web/ and one system Chromium; after the last, whether tests passed or
- * failed, both are closed. The files reach them through `inject('appUrl')` and
- * `inject('chromiumEndpoint')`, as tests/browser/harness.ts's withPage() and appUrl() do.
+ * The browser project's globalSetup (vite.config.ts): before the first browser test file, the
+ * production build of the app served over HTTP (built once for the sources: tests/build-cache.ts),
+ * one Vite dev server over web/ (for the tests that import source modules into a page, and the
+ * test pages under web/test-pages/), and one system Chromium; after the last, whether tests passed
+ * or failed, all are closed. The files reach them through `inject('appUrl')`, `inject('devUrl')`
+ * and `inject('chromiumEndpoint')`, as tests/browser/harness.ts's withPage(), appUrl(), devUrl()
+ * and browser() do.
  */
 import type { TestProject } from 'vitest/node';
-import { launchBrowserServer, startServer } from './harness';
+import { builtApp, launchBrowserServer, startServer, startStaticServer } from './harness';
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
-  const [server, chromium] = await Promise.allSettled([startServer(), launchBrowserServer()]);
-  if (server.status === 'rejected' || chromium.status === 'rejected') {
-    if (server.status === 'fulfilled') await server.value.close();
-    if (chromium.status === 'fulfilled') await chromium.value.close();
-    throw server.status === 'rejected' ? server.reason : (chromium as PromiseRejectedResult).reason;
+  const started = await Promise.allSettled([
+    builtApp().then((root) => startStaticServer({ root })),
+    startServer(),
+    launchBrowserServer(),
+  ] as const);
+  const [site, dev, chromium] = started;
+  if (site.status === 'rejected' || dev.status === 'rejected' || chromium.status === 'rejected') {
+    await Promise.allSettled(started.map((result) => (result.status === 'fulfilled' ? result.value.close() : undefined)));
+    throw (started.find((result) => result.status === 'rejected') as PromiseRejectedResult).reason;
   }
-  project.provide('appUrl', server.value.url);
+  project.provide('appUrl', site.value.url);
+  project.provide('devUrl', dev.value.url);
   project.provide('chromiumEndpoint', chromium.value.wsEndpoint());
   return async () => {
-    await Promise.allSettled([chromium.value.close(), server.value.close()]);
+    await Promise.allSettled([chromium.value.close(), dev.value.close(), site.value.close()]);
   };
 }

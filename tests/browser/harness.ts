@@ -2,11 +2,12 @@
  * Browser-test harness: one server for the app and one Chromium for every test file, and pages
  * that fail their test when they report an error.
  *
- * The browser project's globalSetup (tests/browser/global-setup.ts, named in vite.config.ts) starts
- * the Vite dev server over web/ and the system Chromium once, before the first file, and closes
- * both after the last, whether tests passed or not. Each test file connects to that Chromium
- * (tests/browser/setup.ts disconnects after the file). Usage in a test file under tests/browser/
- * (run with `npx vitest run --project browser`):
+ * The browser project's globalSetup (tests/browser/global-setup.ts, named in vite.config.ts) starts,
+ * once before the first file, a server of the app's production build (builtApp(), with the tests'
+ * hook), a Vite dev server over web/ (devUrl(): for pages that import the sources) and the system
+ * Chromium, and closes them after the last, whether tests passed or not. Each test file connects
+ * to that Chromium (tests/browser/setup.ts disconnects after the file). Usage in a test file under
+ * tests/browser/ (run with `npx vitest run --project browser`):
  *
  *   import { expect, test } from 'vitest';
  *   import { appUrl, withPage } from './harness';
@@ -14,7 +15,7 @@
  *   test('the page loads', async () => {
  *     await withPage({ viewport: { width: 1280, height: 800 } }, async ({ page }) => {   // the app: index.html
  *       await page.locator('[data-testid="spline-canvas"]').waitFor();
- *       expect(page.url()).toBe(appUrl());    // the dev server, e.g. http://127.0.0.1:41234/
+ *       expect(page.url()).toBe(appUrl());    // the built app, e.g. http://127.0.0.1:41234/
  *     });
  *   });
  *
@@ -46,6 +47,8 @@
  * answered with 204 rather than a 404 error.
  * Screenshots for a human to look at go to tests/artifacts/ (ignored by git): see ARTIFACTS_DIR.
  */
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import {
   type Browser,
@@ -100,8 +103,10 @@ export interface PageOptions extends BrowserContextOptions {
 declare module 'vitest' {
   /** What tests/browser/global-setup.ts provides to the browser test files. */
   export interface ProvidedContext {
-    /** The Vite dev server's URL, ending in "/". */
+    /** The production build's URL (with the tests' hook: HOOK_MODE), ending in "/". */
     appUrl: string;
+    /** The Vite dev server's URL, ending in "/": the sources as modules, and web/test-pages/. */
+    devUrl: string;
     /** The shared Chromium's Playwright endpoint, for chromium.connect(). */
     chromiumEndpoint: string;
   }
@@ -144,23 +149,45 @@ export async function startServer(): Promise<AppServer> {
 }
 
 /**
- * Builds the app with the repository's vite.config.ts (every page it lists) into `outDir` (default
- * dist/), and resolves to that directory. `mode` is Vite's: by default the production build with
- * the tests' hook kept (web/src/app/test-hook.ts, HOOK_MODE), so that appState() reads it;
- * 'production' is the build as shipped, with no hook.
+ * Builds the app with the repository's vite.config.ts (every page it lists, and the `extraPages`:
+ * name → HTML file) into `outDir` (default dist/), and resolves to that directory. `mode` is
+ * Vite's: by default the production build with the tests' hook kept (web/src/app/test-hook.ts,
+ * HOOK_MODE), so that appState() reads it; 'production' is the build as shipped, with no hook.
  */
-export async function buildApp(outDir: string = DIST_DIR, mode: string = HOOK_MODE): Promise<string> {
-  await build({ configFile: VITE_CONFIG, mode, logLevel: 'error', clearScreen: false, build: { outDir, emptyOutDir: true } });
+export async function buildApp(
+  outDir: string = DIST_DIR,
+  mode: string = HOOK_MODE,
+  extraPages: Readonly<Record<string, string>> = {},
+): Promise<string> {
+  await build({
+    configFile: VITE_CONFIG,
+    mode,
+    logLevel: 'error',
+    clearScreen: false,
+    build: { outDir, emptyOutDir: true, rollupOptions: { input: { ...extraPages } } },
+  });
   return outDir;
 }
 
+/** The course pages of the tests (web/test-pages/*.html, each a host page for `<spline-lab>`), as build inputs named test-pages/NAME. */
+function testPageInputs(): Record<string, string> {
+  const folder = join(REPO_ROOT, 'web', 'test-pages');
+  return Object.fromEntries(
+    readdirSync(folder)
+      .filter((file) => file.endsWith('.html'))
+      .map((file) => [`test-pages/${file.slice(0, -'.html'.length)}`, join(folder, file)]),
+  );
+}
+
 /**
- * The production build of the current sources, as buildApp() makes it, built once and shared by
- * every test file and every run until a source changes (tests/build-cache.ts): read-only.
+ * The production build of the current sources, as buildApp() makes it, with the test pages beside
+ * the app (web/test-pages/, at test-pages/NAME.html), built once and shared by every test file and
+ * every run until a source changes (tests/build-cache.ts): read-only. The browser tests' pages
+ * come from it (appUrl()).
  */
 export function builtApp(): Promise<string> {
   return cachedBuild('site', SITE_SOURCES, async (outDir) => {
-    await buildApp(outDir);
+    await buildApp(outDir, HOOK_MODE, testPageInputs());
   });
 }
 
@@ -185,9 +212,22 @@ export function launchBrowserServer(): Promise<BrowserServer> {
   });
 }
 
-/** The app on the shared dev server, followed by `path` (e.g. 'embed.html' or '#points=0,0;1,1'), as text. */
+/**
+ * The app as built for production (builtApp(), with the tests' hook), on the shared server,
+ * followed by `path` (e.g. 'embed.html' or '#points=0,0;1,1'), as text: what withPage() opens.
+ */
 export function appUrl(path = ''): string {
   return `${inject('appUrl')}${path}`;
+}
+
+/**
+ * The shared Vite dev server, followed by `path`: for a test that imports the app's source
+ * modules into its page (`import('/src/core/index.ts')`, the same module instances as the app's)
+ * or opens one of web/test-pages/, which load the sources. Slower to open than appUrl(): every
+ * module is a request of its own.
+ */
+export function devUrl(path = ''): string {
+  return `${inject('devUrl')}${path}`;
 }
 
 /** This test file's connection to the shared Chromium, made on first use. */

@@ -12,7 +12,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { EditorState } from '../../web/src/state/state';
 import { type StateChange, stateParts, stateWith } from '../state-fixture';
-import { appUrl, type PageSession, withPage } from './harness';
+import { devUrl, type PageSession, withPage } from './harness';
 
 /** A bare page on the dev server's origin, so that the app's modules can be imported into it. */
 const FIXTURE_PATH = 'panels-under-test.html';
@@ -56,7 +56,7 @@ function withPanels(overrides: StateChange, body: (session: PageSession) => Prom
   return withPage({ url: 'about:blank', viewport: VIEWPORT }, async (opened) => {
     const { page } = opened;
     await page.route(`**/${FIXTURE_PATH}`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: FIXTURE_HTML }));
-    await page.goto(appUrl(FIXTURE_PATH), { waitUntil: 'load' });
+    await page.goto(devUrl(FIXTURE_PATH), { waitUntil: 'load' });
     await page.evaluate(`(async () => {
       const { mountSplineLab } = await import('/src/app/mount.ts');
       const { loadSplineCore } = await import('/src/core/index.ts');

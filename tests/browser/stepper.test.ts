@@ -1,6 +1,6 @@
 /**
  * Browser tests of the step-through of the derivation, the continuity plots and the teaching
- * overlays, on the full app page of the Vite dev server (driven through the per-instance
+ * overlays, on the full app page (the production build with the tests' hook) (driven through the per-instance
  * `splineLab` property of #spline-lab).
  *
  * Independent truths: every number a step shows equals what the core's solve() / evaluate()
@@ -12,10 +12,10 @@
  */
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
-import type { SplineCore } from '../../web/src/core';
-import type { toSplineInput } from '../../web/src/state/state';
-import type { formatComputed } from '../../web/src/ui/format';
-import { builtApp, flushApp, openMenu, type PageSession, setAppState, startStaticServer, withPage } from './harness';
+import { loadSplineCore } from '../../web/src/core';
+import { toSplineInput } from '../../web/src/state/state';
+import { formatComputed } from '../../web/src/ui/format';
+import { appState, builtApp, flushApp, openMenu, type PageSession, setAppState, startStaticServer, withPage } from './harness';
 
 const VIEWPORT = { width: 1400, height: 1000 };
 const STEPPER = '#spline-lab [data-testid="stepper"]';
@@ -51,29 +51,6 @@ const METHODS: readonly (readonly [string, Record<string, unknown>])[] = [
   ['closed cardinal, custom knots', { family: 'cardinal', tension: 0, parametrization: 'custom', closed: true, knots: [0, 1, 3, 4, 6, 7] }],
 ];
 
-/** The modules the tests compute their references with, as the page has them (see loadReference). */
-interface Reference {
-  core: SplineCore;
-  toSplineInput: typeof toSplineInput;
-  formatComputed: typeof formatComputed;
-}
-
-type WithReference = Window & { stepperReference: Reference };
-
-/**
- * Imports the core, the state's translation to solve() input and formatComputed into the page, as
- * window.stepperReference (test scaffolding only). A string, because Vitest rewrites import() in
- * functions it compiles.
- */
-async function loadReference(page: Page): Promise<void> {
-  await page.evaluate(`(async () => {
-    const { loadSplineCore } = await import('/src/core/index.ts');
-    const { toSplineInput } = await import('/src/state/state.ts');
-    const { formatComputed } = await import('/src/ui/format.ts');
-    window.stepperReference = { core: await loadSplineCore(), toSplineInput, formatComputed };
-  })()`);
-}
-
 /**
  * Opens the app and sets `overrides` of its state (no undo step), with the stepper and the matrix
  * open, and runs `body` on it (withPage: no page errors, the context closed).
@@ -83,7 +60,6 @@ function withApp(overrides: Record<string, unknown>, body: (session: PageSession
     await opened.page.waitForFunction(
       () => (document.getElementById('spline-lab') as { splineLab?: unknown } | null)?.splineLab !== undefined,
     );
-    await loadReference(opened.page);
     await setAppState(opened.page, { points: POINTS, panels: ['stepper', 'matrix'], ...overrides });
     await body(opened);
   });
@@ -188,99 +164,92 @@ interface ReferenceRequest {
 }
 
 /**
- * What the core returns for each request in the current state (solve() again, in the page): the
+ * What the core returns for each request in the current state (solve() again, by the same wasm core in Node): the
  * independent reference of every number a step shows, and how formatComputed writes it: with the
  * scale the panels round it with (an interval's largest |a0..a3| per coordinate for a coefficient,
  * the larger of |x′| and |y′| for a slope; none for the rest), so that noise about 0 reads 0.
  */
 async function referenceValues(page: Page, requests: readonly ReferenceRequest[]): Promise<{ values: number[][]; formatted: string[] }> {
-  return page.evaluate((requests) => {
-    const { core, toSplineInput, formatComputed } = (window as unknown as WithReference).stepperReference;
-    const state = (
-      document.getElementById('spline-lab') as unknown as {
-        splineLab: { store: { state: { curve: Parameters<typeof toSplineInput>[0] } } };
+  const state = (await appState(page)).curve;
+  const solution = (await loadSplineCore()).solver().solve(toSplineInput(state));
+  const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
+  const system = solution.system;
+  const resolve = ({ key, evaluation }: ReferenceRequest): number[] => {
+    const match = /^([a-zA-Z.]+)(?:\[(\d+)\])?(?:\.(a[0-3]))?$/.exec(key);
+    if (match === null) throw new Error(`unknown key ${key}`);
+    const [, path = '', indexText, coefficient] = match;
+    const i = Number(indexText);
+    switch (path) {
+      case 'pointCount':
+        return [solution.pointCount];
+      case 'intervalCount':
+        return [solution.intervalCount];
+      case 'tension':
+        return [state.tension];
+      case 'knots':
+        return [solution.knots[i] as number];
+      case 'h':
+        return [(solution.knots[i + 1] as number) - (solution.knots[i] as number)];
+      case 'slopes':
+        return pair(solution.slopes, i);
+      case 'coefficients': {
+        const k = Number((coefficient ?? 'a0').slice(1));
+        return [solution.coefficients[8 * i + 2 * k] as number, solution.coefficients[8 * i + 2 * k + 1] as number];
       }
-    ).splineLab.store.state.curve;
-    const solution = core.solver().solve(toSplineInput(state));
-    const pair = (array: ArrayLike<number>, i: number): number[] => [array[2 * i] as number, array[2 * i + 1] as number];
-    const system = solution.system;
-    const resolve = ({ key, evaluation }: ReferenceRequest): number[] => {
-      const match = /^([a-zA-Z.]+)(?:\[(\d+)\])?(?:\.(a[0-3]))?$/.exec(key);
-      if (match === null) throw new Error(`unknown key ${key}`);
-      const [, path = '', indexText, coefficient] = match;
-      const i = Number(indexText);
-      switch (path) {
-        case 'pointCount':
-          return [solution.pointCount];
-        case 'intervalCount':
-          return [solution.intervalCount];
-        case 'tension':
-          return [state.tension];
-        case 'knots':
-          return [solution.knots[i] as number];
-        case 'h':
-          return [(solution.knots[i + 1] as number) - (solution.knots[i] as number)];
-        case 'slopes':
-          return pair(solution.slopes, i);
-        case 'coefficients': {
-          const k = Number((coefficient ?? 'a0').slice(1));
-          return [solution.coefficients[8 * i + 2 * k] as number, solution.coefficients[8 * i + 2 * k + 1] as number];
-        }
-        case 'evaluate.value':
-          if (evaluation === null) throw new Error('an evaluation needs its interval and ū');
-          return [...solution.evaluate(evaluation.interval, evaluation.ubar).value];
-      }
-      if (system === null) throw new Error(`${key}: the solution has no system`);
-      const steps = system.steps;
-      switch (path) {
-        case 'system.lower':
-          return [system.lower[i] as number];
-        case 'system.diagonal':
-          return [system.diagonal[i] as number];
-        case 'system.upper':
-          return [system.upper[i] as number];
-        case 'system.rhs':
-          return pair(system.rhs, i);
-        case 'system.steps.pivot':
-          return [steps.pivot[i] as number];
-        case 'system.steps.upperPrime':
-          return [steps.upperPrime[i] as number];
-        case 'system.steps.rhsPrime':
-          return pair(steps.rhsPrime, i);
-        case 'system.steps.solution':
-          return pair(steps.solution, i);
-      }
-      const cyclic = steps.cyclic;
-      if (cyclic === null) throw new Error(`${key}: the system is not cyclic`);
-      switch (path) {
-        case 'system.steps.cyclic.gamma':
-          return [cyclic.gamma];
-        case 'system.steps.cyclic.z':
-          return [cyclic.z[i] as number];
-        case 'system.steps.cyclic.factor':
-          return [...cyclic.factor];
-        case 'system.steps.cyclic.solution':
-          return pair(cyclic.solution, i);
-      }
-      throw new Error(`unknown key ${key}`);
-    };
-    const scales = ({ key }: ReferenceRequest, value: number[]): number[] => {
-      const coefficient = /^coefficients\[(\d+)\]/.exec(key);
-      if (coefficient !== null) {
-        const base = 8 * Number(coefficient[1]);
-        return [0, 1].map((axis) => Math.max(...[0, 1, 2, 3].map((k) => Math.abs(solution.coefficients[base + 2 * k + axis] as number))));
-      }
-      if (key.startsWith('slopes[')) return value.map(() => Math.max(...value.map(Math.abs)));
-      return value.map(() => 0);
-    };
-    const values = requests.map(resolve);
-    const formatted = values.map((value, r) => {
-      const scale = scales(requests[r] as ReferenceRequest, value);
-      const texts = value.map((v, k) => formatComputed(v, scale[k] as number));
-      return texts.length === 1 ? (texts[0] as string) : `(${texts.join(', ')})`;
-    });
-    return { values, formatted };
-  }, requests);
+      case 'evaluate.value':
+        if (evaluation === null) throw new Error('an evaluation needs its interval and ū');
+        return [...solution.evaluate(evaluation.interval, evaluation.ubar).value];
+    }
+    if (system === null) throw new Error(`${key}: the solution has no system`);
+    const steps = system.steps;
+    switch (path) {
+      case 'system.lower':
+        return [system.lower[i] as number];
+      case 'system.diagonal':
+        return [system.diagonal[i] as number];
+      case 'system.upper':
+        return [system.upper[i] as number];
+      case 'system.rhs':
+        return pair(system.rhs, i);
+      case 'system.steps.pivot':
+        return [steps.pivot[i] as number];
+      case 'system.steps.upperPrime':
+        return [steps.upperPrime[i] as number];
+      case 'system.steps.rhsPrime':
+        return pair(steps.rhsPrime, i);
+      case 'system.steps.solution':
+        return pair(steps.solution, i);
+    }
+    const cyclic = steps.cyclic;
+    if (cyclic === null) throw new Error(`${key}: the system is not cyclic`);
+    switch (path) {
+      case 'system.steps.cyclic.gamma':
+        return [cyclic.gamma];
+      case 'system.steps.cyclic.z':
+        return [cyclic.z[i] as number];
+      case 'system.steps.cyclic.factor':
+        return [...cyclic.factor];
+      case 'system.steps.cyclic.solution':
+        return pair(cyclic.solution, i);
+    }
+    throw new Error(`unknown key ${key}`);
+  };
+  const scales = ({ key }: ReferenceRequest, value: number[]): number[] => {
+    const coefficient = /^coefficients\[(\d+)\]/.exec(key);
+    if (coefficient !== null) {
+      const base = 8 * Number(coefficient[1]);
+      return [0, 1].map((axis) => Math.max(...[0, 1, 2, 3].map((k) => Math.abs(solution.coefficients[base + 2 * k + axis] as number))));
+    }
+    if (key.startsWith('slopes[')) return value.map(() => Math.max(...value.map(Math.abs)));
+    return value.map(() => 0);
+  };
+  const values = requests.map(resolve);
+  const formatted = values.map((value, r) => {
+    const scale = scales(requests[r] as ReferenceRequest, value);
+    const texts = value.map((v, k) => formatComputed(v, scale[k] as number));
+    return texts.length === 1 ? (texts[0] as string) : `(${texts.join(', ')})`;
+  });
+  return { values, formatted };
 }
 
 /** The numbers a set of steps shows equal the core's, exactly, and on screen as formatComputed writes them. */
@@ -578,16 +547,8 @@ describe('continuity plots', () => {
       const cardinal = await plottedData(page);
       expect(cardinal.joins.map((join) => join.knot)).toEqual([1, 2, 3]);
       // The one-sided values are those of the Hermite form: x''(1) = (2a2 + 6a3)/h² on the left, 2a2/h² on the right.
-      const coefficients = await page.evaluate(() => {
-        const { core, toSplineInput } = (window as unknown as WithReference).stepperReference;
-        const state = (
-          document.getElementById('spline-lab') as unknown as {
-            splineLab: { store: { state: { curve: Parameters<typeof toSplineInput>[0] } } };
-          }
-        ).splineLab.store.state.curve;
-        const solution = core.solve(toSplineInput(state));
-        return { coefficients: Array.from(solution.coefficients), knots: Array.from(solution.knots) };
-      });
+      const solution = (await loadSplineCore()).solve(toSplineInput((await appState(page)).curve));
+      const coefficients = { coefficients: Array.from(solution.coefficients), knots: Array.from(solution.knots) };
       const a = (interval: number, k: number): number => coefficients.coefficients[8 * interval + 2 * k] as number;
       const h = (interval: number): number => (coefficients.knots[interval + 1] as number) - (coefficients.knots[interval] as number);
       let largestJump = 0;
