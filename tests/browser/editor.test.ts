@@ -298,8 +298,10 @@ describe('the editor page', () => {
     await withEditor(
       async ({ page }) => {
         const session = await page.context().newCDPSession(page);
-        const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: readonly (readonly [number, number])[]) =>
-          session.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+        // `timestamp` (seconds since the epoch) is the event's own time, which the gestures read
+        // (event.timeStamp): a double tap's two taps are 100 ms apart however slow the machine.
+        const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: readonly (readonly [number, number])[], timestamp?: number) =>
+          session.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })), timestamp });
         const before = await snapshot(page);
         const [x, y] = before.state.curve.points[3] as [number, number];
         const start = await pageXY(page, x, y);
@@ -318,9 +320,10 @@ describe('the editor page', () => {
         expect(dragged.solution).toEqual(solveInNode(dragged.state));
 
         const empty = await emptySpot(page);
-        for (let tap = 0; tap < 2; tap++) {
-          await touch('touchStart', [empty]);
-          await touch('touchEnd', []);
+        const firstTap = Date.now() / 1000;
+        for (const tapAt of [firstTap, firstTap + 0.1]) {
+          await touch('touchStart', [empty], tapAt);
+          await touch('touchEnd', [], tapAt + 0.05);
         }
         expect((await snapshot(page)).state.curve.points).toHaveLength(before.state.curve.points.length + 1);
 

@@ -9,7 +9,8 @@
  * in a static page (served over HTTP, the CDN it loads html-manager and anywidget from answered by
  * the same npm packages) and can be edited there without a kernel; the export carries the front
  * end once, not once per widget. Points set from Python are framed on the canvas. The package's
- * own Python tests run in the environment.
+ * own Python tests run in the environment, and again in a fresh virtual environment that pip
+ * installs the package's wheel into, with its dependencies from PyPI, as a user's `pip install`.
  *
  * The first run on a machine downloads JupyterLab into ~/.cache/spline-lab/ (minutes); later
  * runs, from any clone with the same requirements, take seconds plus JupyterLab's start.
@@ -25,6 +26,7 @@ import type { Vec2 } from '../../web/src/core';
 import type { ViewTransform } from '../../web/src/ui/view-transform';
 import { ARTIFACTS_DIR, REPO_ROOT, startStaticServer, withPage } from './harness';
 import {
+  builtWheel,
   executeNotebook,
   exportStaticHtml,
   type JupyterServer,
@@ -345,6 +347,38 @@ describe('the kernel computes, with no browser', () => {
       expect(printed).toEqual({ slopes: await cliSlopes(), error: '', intervals: POINTS.length - 1 });
     },
     NOTEBOOK_TEST_TIMEOUT_MS,
+  );
+});
+
+describe('the wheel', () => {
+  test(
+    'installed by pip into a fresh virtual environment, with its dependencies from PyPI: its own tests pass there, on that copy',
+    async () => {
+      const home = await mkdtemp(join(tmpdir(), 'spline-lab-wheel-'));
+      try {
+        const venv = join(home, 'venv');
+        await run('python3', ['-m', 'venv', venv]);
+        const python = join(venv, 'bin', 'python');
+        await run(python, ['-m', 'pip', 'install', '--quiet', '--disable-pip-version-check', await builtWheel()], {
+          timeout: SETUP_TIMEOUT_MS,
+        });
+        // Outside the clone and with no PYTHONPATH: only the venv's copy of the package can be imported.
+        const { PYTHONPATH: _, ...environment } = process.env;
+        const { stdout: location } = await run(python, ['-c', 'import spline_lab, spline_lab._core; print(spline_lab._core.__file__)'], {
+          cwd: home,
+          env: environment,
+        });
+        expect(location.trim().startsWith(join(venv, 'lib'))).toBe(true);
+        const { stderr } = await run(python, ['-m', 'unittest', 'discover', '-s', join(PACKAGE_DIR, 'tests')], {
+          cwd: home,
+          env: environment,
+        });
+        expect(stderr).toMatch(/^OK$/m);
+      } finally {
+        await rm(home, { recursive: true, force: true });
+      }
+    },
+    SETUP_TIMEOUT_MS,
   );
 });
 

@@ -11,10 +11,12 @@
  * JUPYTER_PACKAGES, CDN_PACKAGES and the python3 version. A change to any of them makes a new
  * environment beside the old ones (a clone on other requirements keeps its own); one unused for
  * UNUSED_ENVIRONMENT_DAYS is deleted. Clones and runs share an environment read-only: it is made
- * under a lock, and only its package-free part is shared. The package itself is installed for
- * each run into the clone's .cache/spline-lab-jupyter/package/ (git-ignored), from the freshly
- * built widget module, offline (`--no-deps --no-build-isolation --target`), and put on the
- * PYTHONPATH of every Python the tests start (pythonEnv, jupyterEnv). The first run on a machine
+ * under a lock, and only its package-free part is shared. The package itself is built for
+ * each run as a wheel, as `pip install` builds it for a user, into the clone's
+ * .cache/spline-lab-jupyter/wheel/ (git-ignored), from the freshly built widget module, offline
+ * (`--no-deps --no-build-isolation`: maturin compiles crates/spline-python), then installed into
+ * .cache/spline-lab-jupyter/package/ and put on the PYTHONPATH of every Python the tests start
+ * (pythonEnv, jupyterEnv); builtWheel() names it for a test that installs it elsewhere. The first run on a machine
  * downloads JupyterLab (a minute or more); later runs, fresh clones included, take seconds.
  */
 import { type ChildProcess, execFile, spawn } from 'node:child_process';
@@ -52,7 +54,9 @@ const ENVIRONMENT_PREFIX = 'jupyter-';
 /** An environment not used for this long is deleted when another is made. */
 const UNUSED_ENVIRONMENT_DAYS = 14;
 const MS_PER_DAY = 86_400_000;
-/** This clone's build of the package, installed afresh every run (PYTHONPATH). */
+/** This clone's wheel of the package, built afresh every run. */
+const WHEEL_DIR = join(REPO_ROOT, '.cache', 'spline-lab-jupyter', 'wheel');
+/** That wheel installed for the Jupyter tests, afresh every run (PYTHONPATH). */
 const PACKAGE_TARGET = join(REPO_ROOT, '.cache', 'spline-lab-jupyter', 'package');
 const PIP_TIMEOUT_MS = 15 * 60_000;
 /** How long JupyterLab (or nbconvert's kernel) may take to start: generous, the cores are shared. */
@@ -215,12 +219,27 @@ export async function prepareEnvironment(): Promise<void> {
   const now = new Date();
   await utimes(join(dir, 'ready'), now, now);
   environmentDir = dir;
+  await rm(WHEEL_DIR, { recursive: true, force: true });
+  await run(
+    venvTool('pip'),
+    ['wheel', '--quiet', '--disable-pip-version-check', '--no-deps', '--no-build-isolation', '--wheel-dir', WHEEL_DIR, PACKAGE_DIR],
+    { env: { ...process.env, PATH: `${join(dir, 'venv', 'bin')}:${process.env.PATH ?? ''}` }, timeout: PIP_TIMEOUT_MS },
+  );
   await rm(PACKAGE_TARGET, { recursive: true, force: true });
   await run(
     venvTool('pip'),
-    ['install', '--quiet', '--disable-pip-version-check', '--no-deps', '--no-build-isolation', '--target', PACKAGE_TARGET, PACKAGE_DIR],
-    { env: { ...process.env, PATH: `${join(dir, 'venv', 'bin')}:${process.env.PATH ?? ''}` }, timeout: PIP_TIMEOUT_MS },
+    ['install', '--quiet', '--disable-pip-version-check', '--no-deps', '--target', PACKAGE_TARGET, await builtWheel()],
+    {
+      timeout: PIP_TIMEOUT_MS,
+    },
   );
+}
+
+/** The wheel prepareEnvironment() built of python/ (its extension module compiled from crates/spline-python by maturin). */
+export async function builtWheel(): Promise<string> {
+  const wheels = (await readdir(WHEEL_DIR)).filter((name) => name.endsWith('.whl'));
+  if (wheels.length !== 1) throw new Error(`${WHEEL_DIR} holds ${wheels.length} wheels, not one: has prepareEnvironment() run?`);
+  return join(WHEEL_DIR, wheels[0] as string);
 }
 
 /** Jupyter's own directories (configuration, runtime files, settings, workspaces) inside `root`, so that nothing of the user's Jupyter or of a previous run is read. */

@@ -13,6 +13,7 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import { loadSplineCore } from '../../web/src/core';
+import { PRESETS } from '../../web/src/state/presets';
 import { toSplineInput } from '../../web/src/state/state';
 import { formatComputed } from '../../web/src/ui/format';
 import { appState, builtApp, flushApp, openMenu, type PageSession, setAppState, startStaticServer, withPage } from './harness';
@@ -589,14 +590,10 @@ describe('continuity plots', () => {
 });
 
 describe('overlays and presets', () => {
-  test('every overlay draws for every preset without an error, and a preset is one undo step', async () => {
-    await withApp({ panels: ['stepper', 'plots'], selectedPoint: 2 }, async ({ page }) => {
-      const presets = page.locator('#spline-lab [data-testid="presets"]');
-      const ids = await presets
-        .locator('option')
-        .evaluateAll((options) => options.map((option) => (option as HTMLOptionElement).value).filter((value) => value !== ''));
-      expect(ids.length).toBeGreaterThanOrEqual(4);
-      for (const id of ids) {
+  for (const { id } of PRESETS) {
+    test(`every overlay draws for the preset ${id} without an error, and the preset is one undo step`, async () => {
+      await withApp({ panels: ['stepper', 'plots'], selectedPoint: 2 }, async ({ page }) => {
+        const presets = page.locator('#spline-lab [data-testid="presets"]');
         const before = (await editorState(page)).curve.points;
         await presets.selectOption(id);
         await flushApp(page);
@@ -644,9 +641,9 @@ describe('overlays and presets', () => {
         );
         await flushApp(page);
         expect((await editorState(page)).curve.points).toEqual(before);
-      }
+      });
     });
-  });
+  }
 });
 
 describe('loading the formulas', () => {
