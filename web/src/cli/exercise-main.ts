@@ -1,6 +1,6 @@
 /**
- * The Node entry of `npm run exercise` (scripts/exercise.mjs imports it through Vite's module
- * runner): runExercise on the process (process-io.ts), or with `--assignment` an assignment's key
+ * The Node entry of `npm run exercise` (scripts/exercise.mjs runs it, bundled:
+ * scripts/lib/run-cli.mjs): runExercise on the process (process-io.ts), or with `--assignment` an assignment's key
  * (assignment-key.ts).
  */
 import { runAssignmentKey } from './assignment-key';

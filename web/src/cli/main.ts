@@ -1,5 +1,5 @@
 /**
- * The Node entry of `npm run solve` (scripts/solve.mjs imports it through Vite's module runner):
+ * The Node entry of `npm run solve` (scripts/solve.mjs runs it, bundled: scripts/lib/run-cli.mjs):
  * runSolve on the process (process-io.ts).
  */
 import { runOnProcess } from './process-io';
