@@ -8,6 +8,7 @@ import { KNOT_KINDS } from '../web/src/core/bspline';
 import { EXERCISE_KINDS, MAX_SEED } from '../web/src/core/exercise';
 import { MAX_MAGNITUDE } from '../web/src/core/limits';
 import { END_CONDITIONS, FAMILIES } from '../web/src/core/methods';
+import { BSPLINE_ENDS } from '../web/src/state/bspline-settings';
 import { MAX_ATTEMPTS } from '../web/src/state/exercise-setting';
 import {
   ALL_PANELS,
@@ -103,6 +104,7 @@ function randomState(random: () => number): EditorState {
       kind: pick(KNOT_KINDS),
       knots: Array.from({ length: Math.floor(random() * 12) }, (_, i) => i + pick([0, 0.5, 1 / 3])),
       weights: Array.from({ length: Math.floor(random() * pointCount) }, () => pick([1, 0.5, Math.SQRT1_2, 2 + unit()])),
+      interpolate: pick([null, ...BSPLINE_ENDS]),
     },
     bsplineAt: random() < 0.5 ? unit() : DEFAULT_STATE.view.bsplineAt,
   });
@@ -164,7 +166,7 @@ describe('round trips', () => {
       bias: -0.25,
       knotShapes: [null, { tension: 0, continuity: -1, bias: 1 }],
       formsUbar: 0.25,
-      bspline: { degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 1, 1], weights: [1, 0.5, 1] },
+      bspline: { degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 1, 1], weights: [1, 0.5, 1], interpolate: 'not-a-knot' },
       bsplineAt: 0.25,
     });
     const written = new Set(encodeSettings(state).map(([name]) => name));
@@ -193,7 +195,13 @@ describe('hand-written settings', () => {
     const state = decodedState(
       decodeHash(hashOf({ bspline: '2,custom', 'bspline-knots': '0,0,0,1,2,2,2', 'bspline-weights': '1,0.5,2', 'bspline-at': '0.25' })),
     );
-    expect(state.curve.bspline).toEqual({ degree: 2, kind: 'custom', knots: [0, 0, 0, 1, 2, 2, 2], weights: [1, 0.5, 2] });
+    expect(state.curve.bspline).toEqual({
+      degree: 2,
+      kind: 'custom',
+      knots: [0, 0, 0, 1, 2, 2, 2],
+      weights: [1, 0.5, 2],
+      interpolate: null,
+    });
     expect(state.view.bsplineAt).toBe(0.25);
     expect(decodedState(decodeHash(hashOf({ bspline: '4' }))).curve.bspline.kind).toBe('clamped');
     expect(rejection(decodeHash(hashOf({ 'bspline-weights': '1,0,1' })))).toBe(
@@ -202,6 +210,20 @@ describe('hand-written settings', () => {
     expect(rejection(decodeHash(hashOf({ bspline: '6,clamped' })))).toContain('"bspline" must be one of 1, 2, 3, 4, 5');
     rejection(decodeHash(hashOf({ bspline: '3,closed' })));
     rejection(decodeHash(hashOf({ 'bspline-at': '2' })));
+  });
+
+  test('interpolate mode: an end condition, or "off" (the default, which a link leaves out)', () => {
+    for (const end of BSPLINE_ENDS) {
+      const state = decodedState(decodeHash(hashOf({ 'bspline-interpolate': end })));
+      expect(state.curve.bspline.interpolate).toBe(end);
+      expect(encodeSettings(state)).toContainEqual(['bspline-interpolate', end]);
+    }
+    const off = decodedState(decodeHash(hashOf({ 'bspline-interpolate': 'off' })));
+    expect(off.curve.bspline).toBe(DEFAULT_STATE.curve.bspline);
+    expect(encodeSettings(off).map(([name]) => name)).not.toContain('bspline-interpolate');
+    expect(rejection(decodeHash(hashOf({ 'bspline-interpolate': 'periodic' })))).toContain(
+      '"bspline-interpolate" must be one of off, natural, clamped, not-a-knot',
+    );
   });
 
   test('a hash without a version or check is version 1, over the defaults', () => {

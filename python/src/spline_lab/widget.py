@@ -93,7 +93,8 @@ class SplineLab(anywidget.AnyWidget):
     The curve's settings (both ways): ``points``, ``method``, ``end``, ``end_slopes``,
     ``tension``, ``parametrization``, ``alpha``, ``knots``, ``closed``, ``panels``, and the spline
     family's ``mode`` ("function" for y(x)), ``continuity``, ``bias`` and ``knot_shapes``, and
-    the B-spline panel's ``bspline`` ([degree, kind]), ``bspline_knots`` and ``bspline_weights``.
+    the B-spline panel's ``bspline`` ([degree, kind]), ``bspline_knots``, ``bspline_weights`` and
+    ``bspline_interpolate`` ("natural", "clamped" or "not-a-knot": the points as data points).
     ``welcome=False`` hides the editor's one-line help (read when the editor is displayed).
     The core's results (read-only, computed in the kernel whenever a curve trait changes):
     ``coefficients``, ``slopes``, ``system``, ``error`` (why the curve cannot be solved; the
@@ -148,6 +149,11 @@ class SplineLab(anywidget.AnyWidget):
     ).tag(sync=True)
     bspline_knots = traitlets.List([], help="The B-spline's knot vector of the custom kind.").tag(sync=True)
     bspline_weights = traitlets.List([], help="The B-spline's weight w_i > 0 of each point (beyond the list: 1).").tag(sync=True)
+    bspline_interpolate = traitlets.Unicode(
+        "off",
+        help="'off' (the points are the B-spline's control points), or 'natural', 'clamped' or 'not-a-knot': "
+        "the points are data points of the cubic B-spline through them, the C² spline of that end condition.",
+    ).tag(sync=True)
 
     welcome = traitlets.Bool(True, help="Whether the editor shows its one-line help when it is displayed.").tag(sync=True)
 

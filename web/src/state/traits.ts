@@ -9,9 +9,10 @@
  * a link and an element validate alike and reject a value with the same sentence.
  */
 
-import type { KnotKind } from '../core/bspline';
+import type { BSplineEnd, KnotKind } from '../core/bspline';
 import type { CurveMode, Parametrization, Vec2 } from '../core/types';
 import { english, type Message, message } from '../messages';
+import { BSPLINE_INTERPOLATE_OFF } from './bspline-settings';
 import type { CurveFamily, EditorState, EndCondition, PanelName } from './state';
 import { type DecodeResult, decodeSettings, formatExact, SETTING_NAMES, type SettingName } from './url';
 
@@ -38,6 +39,8 @@ export interface CurveTraits {
   readonly bspline_knots: readonly number[];
   /** The B-spline's weight w_i of each point (beyond the list: 1). */
   readonly bspline_weights: readonly number[];
+  /** "off" (the points are control points), or the end condition of the cubic B-spline through them. */
+  readonly bspline_interpolate: BSplineEnd | typeof BSPLINE_INTERPOLATE_OFF;
 }
 
 export type TraitName = keyof CurveTraits;
@@ -99,6 +102,7 @@ export function traitsOf(state: EditorState): CurveTraits {
     bspline: [state.curve.bspline.degree, state.curve.bspline.kind],
     bspline_knots: state.curve.bspline.knots,
     bspline_weights: state.curve.bspline.weights,
+    bspline_interpolate: state.curve.bspline.interpolate ?? BSPLINE_INTERPOLATE_OFF,
   };
 }
 

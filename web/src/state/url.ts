@@ -26,7 +26,7 @@
  * says what is wrong. Callers show that sentence with textContent: nothing decoded here is markup.
  */
 
-import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from '../core/bspline';
+import { type BSplineEnd, KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from '../core/bspline';
 import { formatAssignmentText, formatExerciseText, readAssignmentText, readExerciseText } from '../core/exercise-text';
 import {
   ALPHA_SUBJECT,
@@ -52,7 +52,7 @@ import type { CurveMode, KnotShape, Parametrization, Vec2 } from '../core/types'
 import { english, type Message, type MessageKey, type MessageParams, message } from '../messages';
 import { assignmentOf, currentExercise } from './assignment';
 import type { AssignmentState } from './assignment-setting';
-import { type BSplineSettings, DEFAULT_BSPLINE, DEFAULT_BSPLINE_AT } from './bspline-settings';
+import { BSPLINE_ENDS, BSPLINE_INTERPOLATE_OFF, type BSplineSettings, DEFAULT_BSPLINE, DEFAULT_BSPLINE_AT } from './bspline-settings';
 import type { ExerciseState } from './exercise-setting';
 import {
   ALL_PANELS,
@@ -122,6 +122,7 @@ export const SETTING_NAMES = [
   'bspline',
   'bspline-knots',
   'bspline-weights',
+  'bspline-interpolate',
   'bspline-at',
 ] as const;
 
@@ -241,7 +242,8 @@ export function encodeSettings(state: EditorState, pointSeparator: PointSeparato
 
 /**
  * The B-spline's settings, only where they differ from the defaults: "bspline=degree,kind",
- * and the custom knots and the weights, where there are any, as lists of numbers.
+ * and the custom knots and the weights, where there are any, as lists of numbers; interpolate
+ * mode as "bspline-interpolate=natural" (or clamped, not-a-knot; "off", the default, is not written).
  */
 function bsplineSettings(settings: BSplineSettings): Setting[] {
   const written: Setting[] = [];
@@ -249,6 +251,7 @@ function bsplineSettings(settings: BSplineSettings): Setting[] {
   if (degree !== DEFAULT_BSPLINE.degree || kind !== DEFAULT_BSPLINE.kind) written.push(['bspline', `${degree},${kind}`]);
   if (settings.knots.length > 0) written.push(['bspline-knots', settings.knots.map(formatExact).join(',')]);
   if (settings.weights.length > 0) written.push(['bspline-weights', settings.weights.map(formatExact).join(',')]);
+  if (settings.interpolate !== null) written.push(['bspline-interpolate', settings.interpolate]);
   return written;
 }
 
@@ -452,6 +455,7 @@ function applySettings(given: ReadonlyMap<SettingName, string>, base: EditorStat
       ...read('bspline', parseBSpline, { degree: was.bspline.degree, kind: was.bspline.kind }),
       knots: read('bspline-knots', parseNumberList, was.bspline.knots),
       weights: read('bspline-weights', parseWeights, was.bspline.weights),
+      interpolate: read('bspline-interpolate', parseBSplineInterpolate, was.bspline.interpolate),
     }),
   };
 
@@ -491,6 +495,15 @@ function parseBSpline(text: string, name: SettingName): Pick<BSplineSettings, 'd
   const [degreeText = '', kindText = DEFAULT_BSPLINE.kind, ...rest] = text.split(',');
   if (rest.length > 0) throw settingError('url.notOneOf', name, { known: 'degree,kind', value: quote(text) });
   return { degree: Number(parseEnum(degreeText, name, BSPLINE_DEGREES)), kind: parseEnum(kindText, name, KNOT_KINDS) };
+}
+
+/** The names of bspline-interpolate: the points as control points, or the end condition of the interpolating cubic. */
+const BSPLINE_INTERPOLATE_NAMES = [BSPLINE_INTERPOLATE_OFF, ...BSPLINE_ENDS] as const;
+
+/** "off" (the points are control points), or interpolate mode's end condition. */
+function parseBSplineInterpolate(text: string, name: SettingName): BSplineEnd | null {
+  const value = parseEnum(text, name, BSPLINE_INTERPOLATE_NAMES);
+  return value === BSPLINE_INTERPOLATE_OFF ? null : value;
 }
 
 /** The weights, each a number greater than 0. */
