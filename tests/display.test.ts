@@ -1,7 +1,7 @@
 /**
  * The pure helpers behind what issue 9's new users saw: the one rounding rule for displayed
  * numbers (web/src/ui/format.ts), the matrix layouts of the system panel
- * (web/src/views/panels/system-table.ts) and the placement of canvas labels
+ * (web/src/ui/system-table.ts) and the placement of canvas labels
  * (web/src/ui/label-boxes.ts).
  */
 import { describe, expect, test } from 'vitest';
@@ -15,7 +15,7 @@ import {
   matrixColumns,
   narrowerLayout,
   widestLayout,
-} from '../web/src/views/panels/system-table';
+} from '../web/src/ui/system-table';
 
 describe('formatNumber', () => {
   test('numbers in [1e-4, 1e6) are written without an exponent, however many digits they have', () => {

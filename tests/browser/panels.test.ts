@@ -552,7 +552,7 @@ describe('the panels’ pure helpers', () => {
   });
 
   test('the drawn matrix columns: all of a small matrix; the band, gaps and, when cyclic, the corner columns of a large one', async () => {
-    const { matrixColumns } = await import('../../web/src/views/panels/system-table');
+    const { matrixColumns } = await import('../../web/src/ui/system-table');
     const shown = (columns: ReturnType<typeof matrixColumns>): string =>
       columns.map((column) => (column.kind === 'gap' ? '…' : column.index)).join(' ');
     expect(shown(matrixColumns(5, true, { first: 0, last: 5 }))).toBe('0 1 2 3 4');

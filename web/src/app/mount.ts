@@ -159,7 +159,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
   let compare: ComparedCurve | null = null;
   let hasValidCurve = false;
   let hover: Target | null = null;
-  const bsplineSolver = new BSplineSolver();
+  const bsplineSolver = new BSplineSolver(core);
 
   /** What `state` asks the frame to solve. */
   function requestOf(state: EditorState): SolveRequest {

@@ -157,6 +157,29 @@ export interface BSplineInterpolation {
     /** The control points P_1 .. (all but the first and last). */
     readonly solution: readonly Vec2[];
   };
+  /**
+   * The curve's a0..a3 on each interval [u_i, u_(i+1)] of the course's knots, as the Hermite
+   * methods write them (ū = (u − u_i)/h_i): its spans after inserting (Boehm) each u_i its knot
+   * vector leaves out (not-a-knot leaves out u_1 and u_(n−2)), which changes no point of the curve.
+   */
+  intervalSpans(): HermiteSpan[];
+}
+
+/**
+ * The largest |a_B − a_H| over every coordinate of every coefficient of two lists of spans' a0..a3
+ * (the interpolating B-spline's and the Hermite spline's, interval by interval); Infinity when
+ * their lengths differ.
+ */
+export function largestSpanDifference(spans: readonly HermiteSpan[], others: readonly (readonly [Vec2, Vec2, Vec2, Vec2])[]): number {
+  if (spans.length !== others.length) return Number.POSITIVE_INFINITY;
+  let largest = 0;
+  spans.forEach((span, i) => {
+    span.a.forEach(([x, y], k) => {
+      const [ox, oy] = others[i]?.[k] ?? [Number.NaN, Number.NaN];
+      largest = Math.max(largest, Math.abs(x - ox), Math.abs(y - oy));
+    });
+  });
+  return largest;
 }
 
 /** The B-spline core. */
@@ -254,9 +277,17 @@ function bsplineCore(glue: typeof Glue): BSplineCore {
         ),
       );
       try {
+        const curve = readCurve(result.curve());
+        const parameters = [...result.parameters()];
         return {
-          curve: readCurve(result.curve()),
-          parameters: [...result.parameters()],
+          curve,
+          parameters,
+          intervalSpans: () =>
+            checked(() => {
+              let split = curve;
+              for (const u of parameters.slice(1, -1)) if (!split.knots.includes(u)) split = split.insertKnot(u).curve;
+              return split.hermiteSpans() ?? [];
+            }),
           system: {
             lower: [...result.lower()],
             diagonal: [...result.diagonal()],

@@ -85,7 +85,14 @@ export type {
   KnotInsertion,
   KnotKind,
 } from './bspline';
-export { CIRCLE_CORNER_WEIGHT, KNOT_KINDS, loadBSplineCore, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from './bspline';
+export {
+  CIRCLE_CORNER_WEIGHT,
+  KNOT_KINDS,
+  largestSpanDifference,
+  loadBSplineCore,
+  MAX_BSPLINE_DEGREE,
+  MIN_BSPLINE_DEGREE,
+} from './bspline';
 export type {
   AnyExerciseKind,
   AnyExerciseSpec,

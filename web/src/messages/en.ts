@@ -461,7 +461,7 @@ export const en = {
     'y′_i = (|v_{i+1} − v_i| v_{i−1} + |v_{i−1} − v_{i−2}| v_i)/(|v_{i+1} − v_i| + |v_{i−1} − v_{i−2}|), the mean of v_{i−2} and v_{i+1} where both weights are 0;',
   'formulas.akimaEnds': 'beyond the ends the secants continue along straight lines (as SciPy’s Akima1DInterpolator); x′_i = 1.',
 
-  // views/panels/system-table.ts: the rows of the system
+  // ui/system-table.ts: the rows of the system
   'system.solved': 'solved: x′{index} = {x}, y′{index} = {y}',
   'system.entry': 'A[{i}][{j}]: the coefficient of x′{j} in row {i}',
   'system.zerosLeftOut': 'zeros left out',
@@ -1168,6 +1168,45 @@ export const en = {
   'bspline.hermite': "Each span in the course's form a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h: the numbers of the coefficients panel.",
   'bspline.hermiteNone': 'The Hermite coefficients a0..a3 are those of a cubic with every weight 1 (a rational span is not a polynomial).',
   'bspline.spanColumn': 'Span',
+  'bspline.mode': 'The points are',
+  'bspline.mode.control': 'control points',
+  'bspline.mode.interpolate': 'data points: the cubic B-spline through them',
+  'bspline.end': 'End condition',
+  'bspline.interpolateSettings':
+    'Through the points, the curve is a cubic with knots of its own and every weight 1: choose “control points” to set the degree, the knots and the weights.',
+  'bspline.bridge.closed': 'The B-spline through the points is made for an open curve: open the curve, or choose “control points”.',
+  'bspline.bridge.heading': 'The bridge to the course: the C² spline is a cubic B-spline',
+  'bspline.bridge.lead':
+    'The {count} points are data points Q_0 … Q_{{last}} at the curve’s knots u_i ({knots}). The cubic B-spline through them has the knot vector {vector}: u_0 and u_{n−1} four times, every other u_i once, and {controls} control points. P_0 = Q_0 and P_{{controlLast}} = Q_{{last}} (a clamped end passes through its control point); P_1 … P_{{unknownLast}} solve the tridiagonal system below.',
+  'bspline.bridge.leadNotAKnot':
+    'The {count} points are data points Q_0 … Q_{{last}} at the curve’s knots u_i ({knots}). The not-a-knot cubic B-spline through them leaves u_1 and u_{n−2} out of its knot vector, {vector}, so that it is one cubic on [u_0, u_2] and on [u_{n−3}, u_{n−1}], and has {controls} control points. P_0 = Q_0 and P_{{controlLast}} = Q_{{last}}; P_1 … P_{{unknownLast}} solve the tridiagonal system below.',
+  'bspline.bridge.rows.natural':
+    'Row 0: C″(u_0) = 0. Row i from 1 to n−2: C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, since only three basis functions are not 0 at a simple knot. Row n−1: C″(u_{n−1}) = 0. The known P_0 and P_{n+1} move to the right-hand side.',
+  'bspline.bridge.rows.clamped':
+    'Row 0: C′(u_0) = m_0, the curve’s clamped end slope. Row i from 1 to n−2: C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, since only three basis functions are not 0 at a simple knot. Row n−1: C′(u_{n−1}) = m_{n−1}. The known P_0 and P_{n+1} move to the right-hand side.',
+  'bspline.bridge.rows.notAKnot':
+    'Row i: C(u_{i+1}) = Q_{i+1}, three basis functions at a simple knot. The first and the last row have four, as the Hermite not-a-knot rows do: subtracting a multiple of the next (or the previous) row removes the fourth. The known P_0 and P_{n−1} move to the right-hand side.',
+  'bspline.bridge.systemLabel': 'The tridiagonal system of the control points',
+  'bspline.bridge.window': 'Rows {first} to {last} of {count}: select a point on the canvas to see the rows near it.',
+  'bspline.bridge.functionKnots': 'u_i = x_i, a function y(x)',
+  'bspline.bridge.control': 'Its control points (the dashed polygon on the canvas):',
+  'bspline.bridge.useControl': 'Make these the control points',
+  'bspline.bridge.compare':
+    'Interval by interval, the B-spline’s a0..a3 (its Bézier spans, every u_i a knot) beside those of the Hermite methods’ {method} of the same points and knots:',
+  'bspline.bridge.compareLabel': 'The B-spline’s coefficients beside the Hermite spline’s',
+  'bspline.bridge.intervalColumn': 'Interval',
+  'bspline.bridge.curveColumn': 'Curve',
+  'bspline.bridge.differenceColumn': 'Largest |Δ|',
+  'bspline.bridge.bspline': 'B-spline',
+  'bspline.bridge.same':
+    'The largest difference over every coefficient is {difference}: the B-spline is the {method}, number for number, to the rounding of floating point.',
+  'bspline.bridge.differs': 'The largest difference over every coefficient is {difference}: beyond rounding, the two curves differ.',
+  'bspline.system.rowHint': 'Row i: one condition on the curve at a knot (the rows are explained above)',
+  'bspline.system.column': 'Column {j}: the coefficient of P{j}',
+  'bspline.system.entry': 'A[{i}][{j}]: the coefficient of P{j} in row {i}',
+  'bspline.system.equation':
+    'The unknown control point and the right-hand sides d_x and d_y (the same matrix with d_y gives its y); hover a row for the solved point',
+  'bspline.system.solved': 'solved: P{index} = ({x}, {y})',
   'forms.title': 'Forms of one cubic',
   'forms.intro':
     'The cubic of one interval written three ways: by its end points and slopes (the Hermite form), by its coefficients (the power form) and by four control points (the Bézier form). A basis matrix turns one form into another. The knots enter through h_i: the slopes m are per unit of u, while ū runs from 0 to 1.',

@@ -487,7 +487,7 @@ export const fr = {
   'formulas.akimaEnds':
     'au-delà des extrémités les sécantes se prolongent en ligne droite (comme Akima1DInterpolator de SciPy) ; x′_i = 1.',
 
-  // views/panels/system-table.ts: the rows of the system
+  // ui/system-table.ts: the rows of the system
   'system.solved': 'solution : x′{index} = {x}, y′{index} = {y}',
   'system.entry': 'A[{i}][{j}] : le coefficient de x′{j} dans la ligne {i}',
   'system.zerosLeftOut': 'zéros omis',
@@ -1218,6 +1218,48 @@ export const fr = {
   'bspline.hermiteNone':
     'Les coefficients d’Hermite a0..a3 sont ceux d’une cubique dont tous les poids valent 1 (un morceau rationnel n’est pas un polynôme).',
   'bspline.spanColumn': 'Morceau',
+  'bspline.mode': 'Les points sont',
+  'bspline.mode.control': 'des points de contrôle',
+  'bspline.mode.interpolate': 'des données : la B-spline cubique qui passe par eux',
+  'bspline.end': 'Condition aux extrémités',
+  'bspline.interpolateSettings':
+    'Par les points, la courbe est une cubique avec ses propres nœuds et tous les poids à 1 : choisissez « des points de contrôle » pour régler le degré, les nœuds et les poids.',
+  'bspline.bridge.closed':
+    'La B-spline qui passe par les points est faite pour une courbe ouverte : ouvrez la courbe, ou choisissez « des points de contrôle ».',
+  'bspline.bridge.heading': 'Le pont avec le cours : la spline C² est une B-spline cubique',
+  'bspline.bridge.lead':
+    'Les {count} points sont des données Q_0 … Q_{{last}} aux nœuds u_i de la courbe ({knots}). La B-spline cubique qui passe par eux a le vecteur nodal {vector} : u_0 et u_{n−1} quatre fois, chaque autre u_i une fois, et {controls} points de contrôle. P_0 = Q_0 et P_{{controlLast}} = Q_{{last}} (une extrémité ancrée passe par son point de contrôle) ; P_1 … P_{{unknownLast}} sont la solution du système tridiagonal ci-dessous.',
+  'bspline.bridge.leadNotAKnot':
+    'Les {count} points sont des données Q_0 … Q_{{last}} aux nœuds u_i de la courbe ({knots}). La B-spline cubique sans nœud qui passe par eux omet u_1 et u_{n−2} de son vecteur nodal, {vector}, si bien qu’elle est une seule cubique sur [u_0, u_2] et sur [u_{n−3}, u_{n−1}], et a {controls} points de contrôle. P_0 = Q_0 et P_{{controlLast}} = Q_{{last}} ; P_1 … P_{{unknownLast}} sont la solution du système tridiagonal ci-dessous.',
+  'bspline.bridge.rows.natural':
+    'Ligne 0 : C″(u_0) = 0. Ligne i de 1 à n−2 : C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, car seules trois fonctions de base ne sont pas nulles en un nœud simple. Ligne n−1 : C″(u_{n−1}) = 0. Les points connus P_0 et P_{n+1} passent au second membre.',
+  'bspline.bridge.rows.clamped':
+    'Ligne 0 : C′(u_0) = m_0, la pente imposée de la courbe. Ligne i de 1 à n−2 : C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, car seules trois fonctions de base ne sont pas nulles en un nœud simple. Ligne n−1 : C′(u_{n−1}) = m_{n−1}. Les points connus P_0 et P_{n+1} passent au second membre.',
+  'bspline.bridge.rows.notAKnot':
+    'Ligne i : C(u_{i+1}) = Q_{i+1}, trois fonctions de base en un nœud simple. La première et la dernière ligne en ont quatre, comme les lignes sans nœud de Hermite : retrancher un multiple de la ligne suivante (ou précédente) élimine la quatrième. Les points connus P_0 et P_{n−1} passent au second membre.',
+  'bspline.bridge.systemLabel': 'Le système tridiagonal des points de contrôle',
+  'bspline.bridge.window':
+    'Lignes {first} à {last} sur {count} : sélectionnez un point dans la zone de tracé pour voir les lignes voisines.',
+  'bspline.bridge.functionKnots': 'u_i = x_i, une fonction y(x)',
+  'bspline.bridge.control': 'Ses points de contrôle (le polygone en pointillés dans la zone de tracé) :',
+  'bspline.bridge.useControl': 'En faire les points de contrôle',
+  'bspline.bridge.compare':
+    'Intervalle par intervalle, les a0..a3 de la B-spline (ses morceaux de Bézier, chaque u_i étant un nœud) à côté de ceux de la {method} des méthodes de Hermite, sur les mêmes points et les mêmes nœuds :',
+  'bspline.bridge.compareLabel': 'Les coefficients de la B-spline à côté de ceux de la spline de Hermite',
+  'bspline.bridge.intervalColumn': 'Intervalle',
+  'bspline.bridge.curveColumn': 'Courbe',
+  'bspline.bridge.differenceColumn': 'Plus grand |Δ|',
+  'bspline.bridge.bspline': 'B-spline',
+  'bspline.bridge.same':
+    'Le plus grand écart sur tous les coefficients est {difference} : la B-spline est la {method}, nombre pour nombre, aux arrondis de la virgule flottante près.',
+  'bspline.bridge.differs':
+    'Le plus grand écart sur tous les coefficients est {difference} : au-delà des arrondis, les deux courbes diffèrent.',
+  'bspline.system.rowHint': 'Ligne i : une condition sur la courbe en un nœud (les lignes sont expliquées au-dessus)',
+  'bspline.system.column': 'Colonne {j} : le coefficient de P{j}',
+  'bspline.system.entry': 'A[{i}][{j}] : le coefficient de P{j} à la ligne {i}',
+  'bspline.system.equation':
+    'Le point de contrôle inconnu et les seconds membres d_x et d_y (la même matrice avec d_y donne son y) ; survolez une ligne pour le point obtenu',
+  'bspline.system.solved': 'solution : P{index} = ({x} ; {y})',
   'forms.title': 'Les formes d’une cubique',
   'forms.intro':
     'La cubique d’un intervalle écrite de trois façons : par ses extrémités et ses pentes (la forme de Hermite), par ses coefficients (la forme polynomiale) et par quatre points de contrôle (la forme de Bézier). Une matrice de base fait passer d’une forme à l’autre. Les nœuds interviennent par h_i : les pentes m sont par unité de u, tandis que ū va de 0 à 1.',

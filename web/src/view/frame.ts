@@ -4,7 +4,17 @@
  * core reads a solution, it cannot solve one), never read each other, and change the state only
  * through the store.
  */
-import type { BSplineCore, BSplineCurve, HeldSolution, SplineCore, SplineError } from '../core';
+import type {
+  BSplineCore,
+  BSplineCurve,
+  BSplineEnd,
+  BSplineInterpolation,
+  HeldSolution,
+  HermiteSpan,
+  SplineCore,
+  SplineError,
+  Vec2,
+} from '../core';
 import { needsSecondModule } from '../core/error';
 import type { Translator } from '../messages';
 import type { CurveLibrary } from '../state/curve-library';
@@ -46,6 +56,24 @@ export interface BSplineFrame {
   readonly core: BSplineCore | null;
   readonly curve: BSplineCurve | null;
   readonly error: SplineError | null;
+  /** In interpolate mode (the state's bspline.interpolate), the bridge to the course once made (`curve` is its curve); otherwise null. */
+  readonly bridge: BSplineBridge | null;
+}
+
+/**
+ * The bridge to the course: the cubic B-spline through the points (the B-spline core's
+ * interpolation, with its tridiagonal system) beside the Hermite methods' C² spline of the same
+ * points, knots and end condition (the curve core's solve), interval by interval.
+ */
+export interface BSplineBridge {
+  readonly end: BSplineEnd;
+  readonly interpolation: BSplineInterpolation;
+  /** The B-spline's a0..a3 on each interval [u_i, u_(i+1)] (interpolation.intervalSpans()). */
+  readonly spans: readonly HermiteSpan[];
+  /** The Hermite spline's a0..a3 on each interval, copied out of its solve. */
+  readonly hermite: readonly (readonly [Vec2, Vec2, Vec2, Vec2])[];
+  /** The largest |a_B − a_H| over every coefficient (largestSpanDifference). */
+  readonly largestDifference: number;
 }
 
 /** The compared curve's solution, or why it cannot be computed. */

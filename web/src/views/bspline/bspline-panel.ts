@@ -6,16 +6,20 @@
  * algorithm at u, each affine combination with its numbers; 4. the Bézier spans, Boehm's
  * insertion of the knot u (the same curve on one more control point) and each cubic span's
  * Hermite a0..a3. The curve is drawn on the canvas while the panel is open
- * (views/overlays/bspline.ts).
+ * (views/overlays/bspline.ts). In interpolate mode the points are data points instead: the curve
+ * is the cubic B-spline through them, and the bridge to the course (./bridge-section.ts) shows its
+ * tridiagonal system and that it is the Hermite methods' C² spline, number for number.
  *
  * Everything comes from the frame's B-spline (frame.bspline, made by the frame loop with the
  * B-spline core, which it loads when the panel first opens); the presets are the core's.
  */
-import type { BSplineCurve, DeBoorStep, Homogeneous, KnotKind } from '../../core';
+import type { BSplineCurve, BSplineEnd, DeBoorStep, Homogeneous, KnotKind } from '../../core';
 import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE, SplineError } from '../../core';
 import {
   applyBSplinePreset,
+  BSPLINE_ENDS,
   setBSplineDegree,
+  setBSplineInterpolate,
   setBSplineKind,
   setBSplineKnots,
   setBSplineParameter,
@@ -25,9 +29,11 @@ import {
 } from '../../state/bspline';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
+import { END_LABELS } from '../../ui/names';
 import { type PlotSeries, SmallPlot } from '../../ui/small-plot';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { PanelShell } from '../../view/panel-shell';
+import { BridgeSection } from './bridge-section';
 
 /** Samples of each basis function across the domain. */
 const BASIS_SAMPLES = 160;
@@ -68,6 +74,10 @@ class BSplinePanel implements View {
   readonly #shell: PanelShell;
   readonly #status: HTMLElement;
   readonly #content: HTMLElement;
+  readonly #mode: HTMLSelectElement;
+  readonly #end: HTMLSelectElement;
+  readonly #interpolateNote: HTMLElement;
+  readonly #bridge: BridgeSection;
   readonly #degree: HTMLSelectElement;
   readonly #kind: HTMLSelectElement;
   readonly #knots: HTMLInputElement;
@@ -109,6 +119,24 @@ class BSplinePanel implements View {
     };
     this.#status = element('p', 'sl-panel__message');
     this.#status.setAttribute('role', 'status');
+
+    this.#mode = element('select', 'sl-bspline__mode');
+    this.#mode.dataset.testid = 'bspline-mode';
+    this.#mode.append(new Option(t('bspline.mode.control'), 'control'), new Option(t('bspline.mode.interpolate'), 'interpolate'));
+    this.#end = element('select', 'sl-bspline__end');
+    this.#end.dataset.testid = 'bspline-end';
+    for (const end of BSPLINE_ENDS) this.#end.append(new Option(t(END_LABELS[end]), end));
+    const setMode = (): void => {
+      const end = this.#mode.value === 'interpolate' ? (this.#end.value as BSplineEnd) : null;
+      store.update((state) => setBSplineInterpolate(state, end));
+    };
+    this.#mode.addEventListener('change', setMode);
+    this.#end.addEventListener('change', setMode);
+    this.#interpolateNote = element('p', 'sl-bspline__help', t('bspline.interpolateSettings'));
+    this.#bridge = new BridgeSection(context, () => {
+      const curve = this.#frame?.bspline?.curve ?? null;
+      if (curve !== null) store.update((state) => applyBSplinePreset(state, curve));
+    });
 
     this.#degree = element('select', 'sl-bspline__degree');
     this.#degree.dataset.testid = 'bspline-degree';
@@ -201,6 +229,15 @@ class BSplinePanel implements View {
     this.#content = element(
       'div',
       'sl-bspline',
+      element(
+        'div',
+        'sl-bspline__row',
+        labelled(t('bspline.mode'), this.#mode),
+        this.#mode,
+        labelled(t('bspline.end'), this.#end),
+        this.#end,
+      ),
+      this.#bridge.element,
       section(
         t('bspline.step.instantiate'),
         element(
@@ -214,6 +251,7 @@ class BSplinePanel implements View {
         element('div', 'sl-bspline__row', labelled(t('bspline.knots'), this.#knots), this.#knots),
         this.#knotsNote,
         this.#knotsHelp,
+        this.#interpolateNote,
         this.#continuity,
       ),
       section(
@@ -251,8 +289,17 @@ class BSplinePanel implements View {
     const { t } = this.#context;
     const bspline = frame.bspline;
     const settings = frame.state.curve.bspline;
-    setProperty(this.#degree, 'value', String(settings.degree));
-    setProperty(this.#kind, 'value', settings.kind);
+    const interpolating = settings.interpolate !== null;
+    setProperty(this.#mode, 'value', interpolating ? 'interpolate' : 'control');
+    setProperty(this.#end, 'disabled', !interpolating);
+    if (settings.interpolate !== null) setProperty(this.#end, 'value', settings.interpolate);
+    // Interpolation makes its own cubic with its own knots and weights 1: the settings wait.
+    setProperty(this.#degree, 'value', String(interpolating ? 3 : settings.degree));
+    setProperty(this.#kind, 'value', interpolating ? 'custom' : settings.kind);
+    for (const control of [this.#degree, this.#kind, this.#knots]) setProperty(control, 'disabled', interpolating);
+    setProperty(this.#knotsHelp, 'hidden', interpolating);
+    setProperty(this.#interpolateNote, 'hidden', !interpolating);
+    this.#bridge.render(frame);
     const curve = bspline?.curve ?? null;
     const error = bspline?.error ?? null;
     const loading = bspline === null || (bspline.core === null && error === null);
@@ -261,7 +308,7 @@ class BSplinePanel implements View {
     this.#status.hidden = status === '';
     setProperty(this.#content, 'hidden', bspline === null || bspline.core === null);
     if (document.activeElement !== this.#knots) {
-      const knots = settings.kind === 'custom' ? settings.knots : (curve?.knots ?? []);
+      const knots = settings.kind === 'custom' && !interpolating ? settings.knots : (curve?.knots ?? []);
       setProperty(this.#knots, 'value', knots.map((u) => formatNumber(u)).join(' '));
     }
     const controlCount = frame.state.curve.points.length + (settings.kind === 'periodic' ? settings.degree : 0);
@@ -329,7 +376,7 @@ class BSplinePanel implements View {
   #renderWeight(frame: Frame): void {
     const { t } = this.#context;
     const index = frame.state.view.selectedPoint;
-    const selected = index !== null && index < frame.state.curve.points.length;
+    const selected = index !== null && index < frame.state.curve.points.length && frame.state.curve.bspline.interpolate === null;
     setProperty(this.#weightSlider, 'disabled', !selected);
     setProperty(this.#weightField, 'disabled', !selected);
     setText(this.#weightLabel, selected ? t('bspline.weight', { index }) : t('bspline.selectPoint'));

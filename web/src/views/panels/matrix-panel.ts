@@ -15,15 +15,6 @@ import { type EndCondition, PARABOLA_POINT_COUNT, solvesSystem } from '../../sta
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
 import { FAMILY_TITLES } from '../../ui/names';
-import type { Frame, ViewFactory } from '../../view/frame';
-import {
-  createFormulaRow,
-  FORMULA_ROW_HEIGHT_PX,
-  type FormulaMethod,
-  type FormulaRow,
-  symbolicFormulas,
-  updateFormulaRow,
-} from './slope-formulas';
 import {
   BAND_COLUMNS,
   columnsKey,
@@ -36,7 +27,16 @@ import {
   systemHeaderCells,
   updateSystemRow,
   widestLayout,
-} from './system-table';
+} from '../../ui/system-table';
+import type { Frame, ViewFactory } from '../../view/frame';
+import {
+  createFormulaRow,
+  FORMULA_ROW_HEIGHT_PX,
+  type FormulaMethod,
+  type FormulaRow,
+  symbolicFormulas,
+  updateFormulaRow,
+} from './slope-formulas';
 import { createTablePanel, type PanelTable, panelTable, type TablePanelAccess } from './table-panel';
 import { columnHeader, type VirtualRow, type VirtualRows } from './virtual-rows';
 
@@ -211,7 +211,7 @@ class SystemTable implements PanelTable<SystemRow> {
       const near = { size, first: String(visible.first), last: String(Math.max(visible.first, visible.last - 1)) };
       setText(this.windowNote, t(system.cyclic ? 'matrix.windowNoteCyclic' : 'matrix.windowNote', near));
     }
-    const input = { system, columns, columnsKey: key, slopes: frame.solution.slopes };
+    const input = { system, columns, columnsKey: key, unknowns: frame.solution.slopes };
     return (row, index) => updateSystemRow(t, row, index, input);
   }
 }

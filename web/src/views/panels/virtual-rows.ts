@@ -11,10 +11,10 @@
  * (scroll event, ResizeObserver), so that rendering never forces a layout.
  */
 
-/** A row element that the helper positions; panels extend it with their cells. */
-export interface VirtualRow {
-  readonly element: HTMLTableRowElement;
-}
+import type { RowRange, VirtualRow } from '../../ui/table-rows';
+
+// The row pieces live in ui/ so that the system's table (ui/system-table.ts) shares them.
+export { columnHeader, type RowRange, type VirtualRow } from '../../ui/table-rows';
 
 /** Rows rendered beyond each edge of the viewport, so that small scrolls show no blank rows. */
 export const OVERSCAN_ROWS = 3;
@@ -39,12 +39,6 @@ export interface VirtualRowsOptions<R extends VirtualRow> {
   readonly createRow: () => R;
   /** Called when scrolling or resizing changed the window: re-render the rows. */
   readonly onWindowChange: () => void;
-}
-
-/** A half-open range of row indices [first, last). */
-export interface RowRange {
-  readonly first: number;
-  readonly last: number;
 }
 
 export class VirtualRows<R extends VirtualRow> {
@@ -257,14 +251,4 @@ export function createVirtualTable<R extends VirtualRow>(options: VirtualTableOp
     onWindowChange: options.onWindowChange,
   });
   return { scroller, rows };
-}
-
-/** A column header cell (scope col) with a tooltip that spells out its symbol, and optional classes. */
-export function columnHeader(content: Node | string, description: string, className: string | null = null): HTMLTableCellElement {
-  const cell = document.createElement('th');
-  cell.append(content);
-  cell.scope = 'col';
-  if (className !== null) cell.className = className;
-  if (description !== '') cell.title = description;
-  return cell;
 }

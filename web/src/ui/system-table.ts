@@ -1,5 +1,6 @@
 /**
- * The tridiagonal system A m = d of the C2 family as a banded grid. Row i is the equation of
+ * The tridiagonal system A m = d of the C2 family as a banded grid (and any other tridiagonal
+ * system, with its own SystemNotation: the B-spline panel's control points). Row i is the equation of
  * knot i: lower_i x'_{i-1} + diagonal_i x'_i + upper_i x'_{i+1} = d_i (the same A for y' with d_y).
  * A closed curve's matrix is cyclic: the corner entries A[0][n-1] = lower_0 and
  * A[n-1][0] = upper_{n-1} sit at their real places, top right and bottom left.
@@ -12,11 +13,59 @@
  * of the rows in view is on screen at any width.
  */
 
-import type { TridiagonalSystem } from '../../core/types';
-import type { Translator } from '../../messages';
-import { element, NumberCell, setClass, setText, withSubscripts } from '../../ui/cells';
-import { formatNumber } from '../../ui/format';
-import { columnHeader, type RowRange, type VirtualRow } from './virtual-rows';
+import type { MessageKey, Translator } from '../messages';
+import { element, NumberCell, setClass, setText, withSubscripts } from './cells';
+import { formatNumber } from './format';
+import { columnHeader, type RowRange, type VirtualRow } from './table-rows';
+
+/**
+ * How a system's unknowns are written: row i solves for `symbol` with the index i + `first`; its
+ * hints name them (the messages' {j} and {index} are that index).
+ */
+export interface SystemNotation {
+  /** The unknown's symbol before its index, e.g. "x′". */
+  readonly symbol: string;
+  /** The index of row 0's unknown. */
+  readonly first: number;
+  readonly keys: {
+    /** The row header's hint. */
+    readonly rowHint: MessageKey;
+    /** Column j's hint ({j}). */
+    readonly column: MessageKey;
+    /** A band cell's hint ({i}, {j}). */
+    readonly entry: MessageKey;
+    /** The equation column's hint. */
+    readonly equation: MessageKey;
+    /** A row's solved unknown ({index}, {x}, {y}). */
+    readonly solved: MessageKey;
+  };
+}
+
+/**
+ * What the table reads of a tridiagonal system (a solve's TridiagonalSystem, or the B-spline
+ * interpolation's): its three bands, its right-hand sides for x and y interleaved, and whether it
+ * is cyclic (corner entries lower_0 and upper_(n−1)).
+ */
+export interface BandedSystem {
+  readonly lower: ArrayLike<number>;
+  readonly diagonal: ArrayLike<number>;
+  readonly upper: ArrayLike<number>;
+  readonly rhs: ArrayLike<number>;
+  readonly cyclic: boolean;
+}
+
+/** The C2 family's system: the slopes x′_i (and y′_i with d_y), row i for knot i. */
+export const SLOPE_NOTATION: SystemNotation = {
+  symbol: 'x′',
+  first: 0,
+  keys: {
+    rowHint: 'system.rowHeaderHint',
+    column: 'system.columnHint',
+    entry: 'system.entry',
+    equation: 'system.equationHint',
+    solved: 'system.solved',
+  },
+};
 
 /** Up to this many unknowns the whole matrix is drawn. */
 export const DENSE_MATRIX_LIMIT = 12;
@@ -91,7 +140,7 @@ export function matrixColumns(size: number, cyclic: boolean, visible: RowRange, 
 }
 
 /** A[i][j] of the system, or null where the matrix has a structural zero. */
-export function matrixEntry(system: TridiagonalSystem, i: number, j: number): number | null {
+export function matrixEntry(system: BandedSystem, i: number, j: number): number | null {
   const size = system.diagonal.length;
   if (j === i) return system.diagonal[i] ?? null;
   if (j === i - 1) return system.lower[i] ?? null;
@@ -128,7 +177,7 @@ export interface SystemRow extends VirtualRow {
   readonly rhsY: NumberCell<HTMLSpanElement>;
 }
 
-export function createSystemRow(): SystemRow {
+export function createSystemRow(notation: SystemNotation = SLOPE_NOTATION): SystemRow {
   const label = element('th', 'sl-index');
   label.scope = 'row';
   const unknownIndex = element('sub', null);
@@ -141,27 +190,30 @@ export function createSystemRow(): SystemRow {
   const equation = element(
     'td',
     'sl-equation',
-    element('span', 'sl-equation__grid', element('span', 'sl-unknown', 'x′', unknownIndex), equals, rhsX.element, rhsY.element),
+    element('span', 'sl-equation__grid', element('span', 'sl-unknown', notation.symbol, unknownIndex), equals, rhsX.element, rhsY.element),
   );
   const tr = element('tr', 'sl-row', label, equation);
   tr.style.height = `${SYSTEM_ROW_HEIGHT_PX}px`;
   return { element: tr, index: -1, columns: '', label, matrixCells: [], equation, unknownIndex, rhsX, rhsY };
 }
 
-/** What a system row shows: the system, the drawn columns, the slopes (the solved unknowns). */
+/** What a system row shows: the system, the drawn columns, the solved unknowns (interleaved x, y), how they are written. */
 export interface SystemRowInput {
-  readonly system: TridiagonalSystem;
+  readonly system: BandedSystem;
   readonly columns: readonly MatrixColumn[];
   readonly columnsKey: string;
-  readonly slopes: ArrayLike<number>;
+  readonly unknowns: ArrayLike<number>;
+  /** Absent: SLOPE_NOTATION. */
+  readonly notation?: SystemNotation;
 }
 
 export function updateSystemRow(t: Translator, row: SystemRow, index: number, input: SystemRowInput): void {
+  const notation = input.notation ?? SLOPE_NOTATION;
   if (row.index !== index) {
     row.index = index;
     row.element.dataset.row = String(index);
     setText(row.label, String(index));
-    setText(row.unknownIndex, String(index));
+    setText(row.unknownIndex, String(index + notation.first));
   }
   if (row.columns !== input.columnsKey) layOutMatrixCells(t, row, input.columns);
   const { system, columns } = input;
@@ -170,15 +222,15 @@ export function updateSystemRow(t: Translator, row: SystemRow, index: number, in
     const cell = row.matrixCells[k] as NumberCell;
     if (column.kind === 'gap') return;
     const j = column.kind === 'column' ? column.index : bandColumnIndex(size, system.cyclic, index, column.offset);
-    if (column.kind === 'diagonal') placeBandCell(t, cell, index, j);
+    if (column.kind === 'diagonal') placeBandCell(t, notation, cell, index, j);
     const entry = j === null ? null : matrixEntry(system, index, j);
     cell.set(entry);
     setClass(cell.element, 'is-zero', j !== null && entry === null);
   });
-  const solved = t('system.solved', {
-    index: String(index),
-    x: formatNumber(input.slopes[2 * index] ?? Number.NaN),
-    y: formatNumber(input.slopes[2 * index + 1] ?? Number.NaN),
+  const solved = t(notation.keys.solved, {
+    index: String(index + notation.first),
+    x: formatNumber(input.unknowns[2 * index] ?? Number.NaN),
+    y: formatNumber(input.unknowns[2 * index + 1] ?? Number.NaN),
   });
   if (row.equation.title !== solved) row.equation.title = solved;
   row.rhsX.set(system.rhs[2 * index] ?? null);
@@ -186,13 +238,13 @@ export function updateSystemRow(t: Translator, row: SystemRow, index: number, in
 }
 
 /** Names the column j of A that a band cell of row i shows (data-col and its tooltip); none outside A. */
-function placeBandCell(t: Translator, cell: NumberCell, i: number, j: number | null): void {
+function placeBandCell(t: Translator, notation: SystemNotation, cell: NumberCell, i: number, j: number | null): void {
   const { dataset } = cell.element;
   const column = j === null ? undefined : String(j);
   if (dataset.col === column) return;
   if (column === undefined) delete dataset.col;
   else dataset.col = column;
-  cell.element.title = j === null ? '' : t('system.entry', { i: String(i), j: String(j) });
+  cell.element.title = j === null ? '' : t(notation.keys.entry, { i: String(i), j: String(j + notation.first) });
 }
 
 /** Makes the row's matrix cells match the drawn columns (reusing the cells it has). */
@@ -227,26 +279,37 @@ function layOutMatrixCells(t: Translator, row: SystemRow, columns: readonly Matr
 /** The band columns' headers: their column index in row i. */
 const BAND_COLUMN_NAMES = ['i−1', 'i', 'i+1'] as const;
 
-/** The header row for the drawn columns: the row label, j for each column of A, then the equation. */
-export function systemHeaderCells(t: Translator, columns: readonly MatrixColumn[]): HTMLTableCellElement[] {
+/**
+ * The header row for the drawn columns: the row label, the index of each column's unknown (j for
+ * column j of the slopes' A), then the equation.
+ */
+export function systemHeaderCells(
+  t: Translator,
+  columns: readonly MatrixColumn[],
+  notation: SystemNotation = SLOPE_NOTATION,
+): HTMLTableCellElement[] {
+  const { symbol, first, keys } = notation;
   return [
-    columnHeader(t('system.rowHeader'), t('system.rowHeaderHint')),
+    columnHeader(t('system.rowHeader'), t(keys.rowHint)),
     ...columns.map((column) => {
       if (column.kind === 'gap') return columnHeader('⋯', t('system.gapHint'), 'sl-gap');
-      if (column.kind === 'column') return columnHeader(String(column.index), t('system.columnHint', { j: String(column.index) }));
+      if (column.kind === 'column') {
+        const unknown = String(column.index + first);
+        return columnHeader(unknown, t(keys.column, { j: unknown }));
+      }
       const name = BAND_COLUMN_NAMES[column.offset + 1] ?? '';
-      return columnHeader(name, t('system.bandColumnHint', { name, unknown: `x′${name === 'i' ? 'i' : `(${name})`}` }));
+      return columnHeader(name, t('system.bandColumnHint', { name, unknown: `${symbol}${name === 'i' ? 'i' : `(${name})`}` }));
     }),
     columnHeader(
       element(
         'span',
         'sl-equation__grid',
-        element('span', 'sl-unknown', 'x′'),
+        element('span', 'sl-unknown', symbol),
         element('span', 'sl-equals'),
         element('span', 'sl-rhs', withSubscripts('d_x')),
         element('span', 'sl-rhs', withSubscripts('d_y')),
       ),
-      t('system.equationHint'),
+      t(keys.equation),
       'sl-equation',
     ),
   ];

@@ -1,0 +1,101 @@
+/**
+ * Browser tests of the B-spline panel's bridge to the course (issue 27, items 4 and 5): in
+ * interpolate mode the panel shows the tridiagonal system of the control points (the matrix
+ * panel's table, with the core's numbers) and, interval by interval, the B-spline's a0..a3 beside
+ * the coefficients of the Hermite methods' spline, which the core solves here independently; the
+ * mode comes back from a link; the Share panel's B-spline tables and SVG carry the curve's numbers.
+ * Screenshots go to tests/artifacts/.
+ */
+
+import type { Page } from 'playwright-core';
+import { describe, expect, test } from 'vitest';
+import type { SplineLab } from '../../web/src/app/mount';
+import { loadSplineCore } from '../../web/src/core';
+import { ARTIFACTS_DIR, appState, downloaded, withPage } from './harness';
+
+const VIEWPORT = { width: 1280, height: 900 };
+const PANEL = '[data-testid="bspline"]';
+const BRIDGE = `${PANEL} [data-testid="bspline-bridge"]`;
+const TOLERANCE = 1e-12;
+
+type Lab = HTMLElement & { splineLab: SplineLab };
+
+/** The numbers cells of a locator's matches, exactly (data-value or data-values). */
+async function values(page: Page, selector: string, attribute: 'data-value' | 'data-values'): Promise<number[]> {
+  const texts = await page.locator(selector).evaluateAll((cells, name) => cells.map((cell) => cell.getAttribute(name) ?? ''), attribute);
+  return texts.flatMap((text) => text.split(',').map(Number));
+}
+
+/** The largest |a_k − b_k| (NaN, and so no pass, where a number is missing). */
+function largestDifference(a: readonly number[], b: readonly number[]): number {
+  return Math.max(...a.map((value, k) => Math.abs(value - (b[k] ?? Number.NaN))));
+}
+
+/** The page's points' C² spline with end condition `end`, as the curve core solves it here in Node: a0..a3 interleaved. */
+async function hermiteSpline(page: Page, end: 'natural' | 'clamped' | 'not-a-knot'): Promise<number[]> {
+  const { curve } = await appState(page);
+  const core = await loadSplineCore();
+  const solution = core.solve({ points: curve.points, parametrization: curve.parametrization, method: end, endSlopes: curve.endSlopes });
+  return Array.from(solution.coefficients);
+}
+
+describe("the B-spline panel's bridge", () => {
+  test('interpolate mode shows the system of the control points and equals the natural spline, and a link keeps it', async () => {
+    await withPage({ url: '#v=1&panels=bspline&parametrization=chordal', viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator(`${PANEL} [data-testid="bspline-steps"] li`).first().waitFor();
+      await page.locator(`${PANEL} [data-testid="bspline-mode"]`).selectOption('interpolate');
+      await page.locator(`${BRIDGE} [data-testid="bspline-system"] tbody tr`).first().waitFor();
+      expect((await appState(page)).curve.bspline.interpolate).toBe('natural');
+      // Five points, natural: n + 2 = 7 control points, 5 unknowns P_1 .. P_5, a 5 × 5 matrix.
+      const rows = page.locator(`${BRIDGE} [data-testid="bspline-system"] tbody tr`);
+      expect(await rows.count()).toBe(5);
+      const frame = await page.evaluate(() => {
+        const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+        lab.flush();
+        const interpolation = lab.frame.bspline?.bridge?.interpolation;
+        return { diagonal: interpolation?.system.diagonal ?? [], control: interpolation?.curve.control ?? [] };
+      });
+      expect(frame.control).toHaveLength(7);
+      const diagonal = await Promise.all(
+        Array.from({ length: 5 }, (_, i) => rows.nth(i).locator(`td[data-col="${i}"]`).getAttribute('data-value')),
+      );
+      expect(diagonal.map(Number)).toEqual(frame.diagonal);
+      // Row 0 is C''(u_0) = 0: its right-hand side is 0 - N''_0 P_0; its unknown is P_1.
+      expect(await rows.nth(0).locator('.sl-unknown').textContent()).toBe('P1');
+      expect(await values(page, `${BRIDGE} [data-testid="bspline-control"] td[data-values]`, 'data-values')).toEqual(frame.control.flat());
+
+      // The B-spline's a0..a3 beside the natural spline's, which the core solves here on its own.
+      const natural = await hermiteSpline(page, 'natural');
+      const bsplineRows = `${BRIDGE} [data-testid="bspline-compare"] tr[data-curve="bspline"] td[data-values]`;
+      const hermiteRows = `${BRIDGE} [data-testid="bspline-compare"] tr[data-curve="hermite"] td[data-values]`;
+      const shownBSpline = await values(page, bsplineRows, 'data-values');
+      const shownHermite = await values(page, hermiteRows, 'data-values');
+      expect(shownHermite).toEqual(natural);
+      expect(shownBSpline).toHaveLength(natural.length);
+      expect(largestDifference(shownBSpline, natural)).toBeLessThan(TOLERANCE);
+      const largest = Number(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).getAttribute('data-value'));
+      expect(largest).toBeLessThan(TOLERANCE);
+      expect(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).textContent()).toContain('natural spline, number for number');
+      await page.setViewportSize({ width: VIEWPORT.width, height: 2400 });
+      await page.locator(BRIDGE).screenshot({ path: `${ARTIFACTS_DIR}bspline-bridge.png` });
+      await page.setViewportSize(VIEWPORT);
+
+      // Not-a-knot: n - 2 unknowns, and the same curve as the Hermite not-a-knot spline.
+      await page.locator(`${PANEL} [data-testid="bspline-end"]`).selectOption('not-a-knot');
+      await expect.poll(() => rows.count()).toBe(3);
+      const notAKnot = await hermiteSpline(page, 'not-a-knot');
+      const shown = await values(page, bsplineRows, 'data-values');
+      expect(shown).toHaveLength(notAKnot.length);
+      expect(largestDifference(shown, notAKnot)).toBeLessThan(TOLERANCE);
+
+      // The link keeps the mode: reloaded, the page shows the same system.
+      await expect.poll(() => page.evaluate(() => location.hash)).toContain('bspline-interpolate=not-a-knot');
+      await page.reload();
+      await page.locator(`${BRIDGE} [data-testid="bspline-system"] tbody tr`).first().waitFor();
+      expect((await appState(page)).curve.bspline.interpolate).toBe('not-a-knot');
+      expect(await page.locator(`${PANEL} [data-testid="bspline-mode"]`).inputValue()).toBe('interpolate');
+      expect(await page.locator(`${PANEL} [data-testid="bspline-end"]`).inputValue()).toBe('not-a-knot');
+      await expect.poll(() => rows.count()).toBe(3);
+    });
+  });
+});
