@@ -98,4 +98,76 @@ describe("the B-spline panel's bridge", () => {
       await expect.poll(() => rows.count()).toBe(3);
     });
   });
+
+  test("the Share panel exports the B-spline's tables and draws it in the SVG", async () => {
+    await withPage(
+      { url: '#v=1&panels=bspline&bspline-interpolate=clamped&parametrization=chordal', viewport: VIEWPORT, acceptDownloads: true },
+      async ({ page }) => {
+        await page.locator(`${BRIDGE} [data-testid="bspline-system"] tbody tr`).first().waitFor();
+        await page.locator('[data-testid="share"] summary').click();
+        const frame = await page.evaluate(() => {
+          const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+          lab.flush();
+          const curve = lab.frame.bspline?.curve;
+          return {
+            knots: curve?.knots ?? [],
+            control: curve?.control ?? [],
+            weights: curve?.weights ?? [],
+            bezier: (curve?.bezierSpans() ?? []).map((span) => [span.start, span.end, ...span.points.flat()]),
+            spans: (curve?.hermiteSpans() ?? []).map((span) => [span.h, ...span.a.flat()]),
+          };
+        });
+        expect(frame.control).toHaveLength(7);
+
+        async function download(table: string, format: string): Promise<string> {
+          await page.locator('[data-testid="export-table"]').selectOption(table);
+          await page.locator('[data-testid="export-format"]').selectOption(format);
+          const [file] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-download"]').click()]);
+          expect(file.suggestedFilename()).toBe(`spline-lab-${table}.${format === 'latex' ? 'tex' : format}`);
+          return (await downloaded(file)).toString('utf8');
+        }
+        const csvRows = (text: string): number[][] =>
+          text
+            .trim()
+            .split('\r\n')
+            .slice(1)
+            .map((line) => line.split(',').map(Number));
+
+        expect(csvRows(await download('bspline-knots', 'csv')).map(([, u]) => u)).toEqual(frame.knots);
+        const control = csvRows(await download('bspline-control', 'csv'));
+        expect(control.map(([, x, y]) => [x, y])).toEqual(frame.control);
+        expect(control.map((row) => row[3])).toEqual(frame.weights);
+        // Each span: start, end, then B_k as (x, y, w).
+        const bezier = csvRows(await download('bspline-bezier', 'csv'));
+        expect(bezier.map(([, start, end, ...points]) => [start, end, ...points.filter((_, k) => k % 3 !== 2)])).toEqual(frame.bezier);
+        const spans = JSON.parse(await download('bspline-spans', 'json')) as { rows: Record<string, number>[] };
+        expect(spans.rows.map((row) => [row.h, ...[0, 1, 2, 3].flatMap((k) => [row[`a${k}_x`], row[`a${k}_y`]])])).toEqual(frame.spans);
+        expect(await download('bspline-control', 'latex')).toContain(
+          '% B-spline control points and weights: cubic B-spline through the points, clamped, chordal knots',
+        );
+
+        const [svg] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-svg"]').click()]);
+        const text = (await downloaded(svg)).toString('utf8');
+        const path = /<path class="bspline-curve" d="([^"]*)"/.exec(text)?.[1] ?? '';
+        const numbers = path.replace(/[MC]/g, ' ').trim().split(/\s+/).map(Number);
+        // The cubic's Bézier spans, y negated: M B_0 of the first span, then C B_1 B_2 B_3 of each.
+        const expected = frame.bezier
+          .flatMap(([, , ...points], s) => (s === 0 ? points : points.slice(2)))
+          .map((v, k) => (k % 2 === 1 ? -v + 0 : v));
+        expect(numbers).toEqual(expected);
+        const polygon = /<polyline class="control-polygon" points="([^"]*)"/.exec(text)?.[1] ?? '';
+        expect(polygon.split(/\s+/).map(Number)).toEqual(frame.control.flatMap(([x, y]) => [x, -y + 0]));
+
+        await page.locator('[data-testid="export-code-target"]').selectOption('scipy-bspline');
+        const [code] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export-code-download"]').click()]);
+        const python = (await downloaded(code)).toString('utf8');
+        expect(python).toContain(`t = np.array([${frame.knots.map(String).join(', ')}])`);
+        expect(python).toContain('make_interp_spline(u, points, k=3, bc_type=([(1, ');
+
+        // Closed, the B-spline panel takes its tables and code away again.
+        await page.locator(`${PANEL} .sl-panel__toggle`).click();
+        await expect.poll(() => page.locator('[data-testid="export-table"] option[value="bspline-knots"]').isDisabled()).toBe(true);
+      },
+    );
+  });
 });

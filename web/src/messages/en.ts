@@ -523,6 +523,10 @@ export const en = {
   'share.table.slopes': 'Points, knots and slopes',
   'share.table.coefficients': 'Coefficients a0..a3',
   'share.table.bezier': 'Bézier control points B0..B3',
+  'share.table.bsplineKnots': 'B-spline: knot vector',
+  'share.table.bsplineControl': 'B-spline: control points and weights',
+  'share.table.bsplineBezier': 'B-spline: Bézier spans',
+  'share.table.bsplineSpans': 'B-spline: a0..a3 of each span',
   'share.table.system': 'Matrix and right-hand sides',
   'share.copy': 'Copy',
   'share.download': 'Download',
@@ -549,11 +553,20 @@ export const en = {
   'share.copied.slopes': 'the points, knots and slopes',
   'share.copied.coefficients': 'the coefficients a0..a3',
   'share.copied.bezier': 'the Bézier control points',
+  'share.copied.bsplineKnots': 'the B-spline’s knot vector',
+  'share.copied.bsplineControl': 'the B-spline’s control points and weights',
+  'share.copied.bsplineBezier': 'the B-spline’s Bézier spans',
+  'share.copied.bsplineSpans': 'the a0..a3 of the B-spline’s spans',
   'share.copied.system': 'the matrix and right-hand sides',
   'share.noCanvas': 'There is no canvas to export.',
   'share.pngFailed': 'The canvas could not be exported.',
 
   // views/export/snippets.ts: where the code's curve differs (the code's comments stay English)
+  'snippets.bspline.same': "The same curve: SciPy's BSpline with the same knot vector, control points and degree.",
+  'snippets.bspline.rational':
+    'The same curve: SciPy has no rational B-spline, so the code divides the BSpline of the homogeneous points (w x, w y) by the BSpline of the weights.',
+  'snippets.bspline.interpolate':
+    'Through the points, make_interp_spline with the same knots and end condition makes the same B-spline: it is the {spline}.',
   'snippets.scipy.same': 'The same curve: SciPy solves the same C2 system on the same knots with the same end condition.',
   'snippets.scipy.cardinal':
     "The same curve, but SciPy has no cardinal method: the slopes are Spline Lab's numbers, so moving a point in Python does not update them.",
@@ -1032,6 +1045,17 @@ export const en = {
   'description.keysHint': 'Up and Down: next item · Right: open it or go in · Left: close it or go out · Home, End: first, last.',
   'description.noCurve': 'No curve yet: these points do not make one.',
   'description.stale': 'The current points do not make a curve; this describes the last one that did.',
+  'description.bspline.control':
+    'B-spline panel: a {rational} B-spline of degree {degree} with the {count} points as its control points; {kind} knot vector {knots}.',
+  'description.bspline.interpolate':
+    'B-spline panel: the cubic B-spline through the {count} points as data points, with {controls} control points and the knot vector {knots}; it is the {spline} of the same points and knots.',
+  'description.bspline.polynomial': 'polynomial',
+  'description.bspline.rational': 'rational (NURBS)',
+  'description.bspline.kind.clamped': 'clamped',
+  'description.bspline.kind.uniform': 'uniform',
+  'description.bspline.kind.periodic': 'periodic',
+  'description.bspline.kind.custom': 'custom',
+  'description.bspline.error': 'B-spline panel: {reason}',
   'description.knots.uniform': 'uniform',
   'description.knots.chordal': 'chordal',
   'description.knots.centripetal': 'centripetal',

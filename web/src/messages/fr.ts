@@ -549,6 +549,10 @@ export const fr = {
   'share.table.slopes': 'Points, nœuds et pentes',
   'share.table.coefficients': 'Coefficients a0..a3',
   'share.table.bezier': 'Points de contrôle de Bézier B0..B3',
+  'share.table.bsplineKnots': 'B-spline : vecteur nodal',
+  'share.table.bsplineControl': 'B-spline : points de contrôle et poids',
+  'share.table.bsplineBezier': 'B-spline : morceaux de Bézier',
+  'share.table.bsplineSpans': 'B-spline : a0..a3 de chaque morceau',
   'share.table.system': 'Matrice et seconds membres',
   'share.copy': 'Copier',
   'share.download': 'Télécharger',
@@ -575,11 +579,21 @@ export const fr = {
   'share.copied.slopes': 'le tableau des points, nœuds et pentes',
   'share.copied.coefficients': 'le tableau des coefficients a0..a3',
   'share.copied.bezier': 'les points de contrôle de Bézier',
+  'share.copied.bsplineKnots': 'le vecteur nodal de la B-spline',
+  'share.copied.bsplineControl': 'les points de contrôle et les poids de la B-spline',
+  'share.copied.bsplineBezier': 'les morceaux de Bézier de la B-spline',
+  'share.copied.bsplineSpans': 'les a0..a3 des morceaux de la B-spline',
   'share.copied.system': 'le tableau de la matrice et des seconds membres',
   'share.noCanvas': 'Il n’y a pas de zone de tracé à exporter.',
   'share.pngFailed': 'La zone de tracé n’a pas pu être exportée.',
 
   // views/export/snippets.ts: where the code's curve differs (the code's comments stay English)
+  'snippets.bspline.same':
+    'La même courbe : la BSpline de SciPy avec le même vecteur nodal, les mêmes points de contrôle et le même degré.',
+  'snippets.bspline.rational':
+    'La même courbe : SciPy n’a pas de B-spline rationnelle, le code divise donc la BSpline des points homogènes (w x, w y) par la BSpline des poids.',
+  'snippets.bspline.interpolate':
+    'Par les points, make_interp_spline avec les mêmes nœuds et la même condition aux extrémités donne la même B-spline : c’est la {spline}.',
   'snippets.scipy.same': 'La même courbe : SciPy résout le même système C2 sur les mêmes nœuds avec la même condition aux bords.',
   'snippets.scipy.cardinal':
     'La même courbe, mais SciPy n’a pas de méthode cardinale : les pentes sont les nombres de Spline Lab, et déplacer un point en Python ne les met pas à jour.',
@@ -1078,6 +1092,17 @@ export const fr = {
     'Haut et Bas : élément suivant · Droite : l’ouvrir ou y entrer · Gauche : le fermer ou en sortir · Début, Fin : premier, dernier.',
   'description.noCurve': 'Pas encore de courbe : ces points n’en forment pas.',
   'description.stale': 'Les points actuels ne forment pas de courbe ; voici la description de la dernière qui en formait une.',
+  'description.bspline.control':
+    'Panneau des B-splines : une B-spline {rational} de degré {degree} dont les {count} points sont les points de contrôle ; vecteur nodal {kind} {knots}.',
+  'description.bspline.interpolate':
+    'Panneau des B-splines : la B-spline cubique qui passe par les {count} points, pris comme données, avec {controls} points de contrôle et le vecteur nodal {knots} ; c’est la {spline} des mêmes points et des mêmes nœuds.',
+  'description.bspline.polynomial': 'polynomiale',
+  'description.bspline.rational': 'rationnelle (NURBS)',
+  'description.bspline.kind.clamped': 'ancré',
+  'description.bspline.kind.uniform': 'uniforme',
+  'description.bspline.kind.periodic': 'périodique',
+  'description.bspline.kind.custom': 'personnalisé',
+  'description.bspline.error': 'Panneau des B-splines : {reason}',
   'description.knots.uniform': 'nœuds uniformes',
   'description.knots.chordal': 'nœuds chordaux',
   'description.knots.centripetal': 'nœuds centripètes',

@@ -15,6 +15,7 @@ import { copySolution, type Solution } from '../../core';
 import { element } from '../../ui/cells';
 import { KeyboardTree } from '../../ui/tree';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
+import { bsplineText } from './bspline-text';
 import { curveText, type Described } from './curve-text';
 import { editAnnouncement } from './edit-announcement';
 
@@ -28,6 +29,9 @@ class DescriptionView implements View {
   readonly #context: ViewContext;
   readonly #summary: HTMLElement;
   readonly #note: HTMLElement;
+  /** What the B-spline panel's curve is, while the panel is open. */
+  readonly #bspline: HTMLElement;
+  #describedBSpline: Frame['bspline'] | undefined;
   readonly #tree: KeyboardTree;
   readonly #announcer: HTMLElement;
   /** The curve last announced (or first shown): the next announcement says what changed since. */
@@ -45,8 +49,11 @@ class DescriptionView implements View {
     this.#summary = element('p', 'sl-description__summary');
     this.#note = element('p', 'sl-description__note', t('description.stale'));
     this.#note.hidden = true;
+    this.#bspline = element('p', 'sl-description__bspline');
+    this.#bspline.dataset.testid = 'bspline-description';
+    this.#bspline.hidden = true;
     const keys = element('p', 'sl-description__keys', t('description.keysHint'));
-    const description = element('div', 'sl-description__text', this.#summary, this.#note, this.#tree.element);
+    const description = element('div', 'sl-description__text', this.#summary, this.#note, this.#bspline, this.#tree.element);
     description.id = context.curveDescriptionId;
     description.dataset.testid = 'curve-description';
     this.#announcer = element('div', 'sl-visually-hidden');
@@ -60,6 +67,12 @@ class DescriptionView implements View {
   render(frame: Frame): void {
     this.#note.hidden = !(frame.stale && frame.hasValidCurve);
     this.#frame = frame;
+    if (frame.bspline !== this.#describedBSpline) {
+      this.#describedBSpline = frame.bspline;
+      const text = bsplineText(this.#context.t, frame.state.curve, frame.bspline);
+      this.#bspline.textContent = text;
+      this.#bspline.hidden = text === '';
+    }
     if (frame.solution === this.#seen) return;
     this.#seen = frame.solution;
     if (this.#settling !== null) clearTimeout(this.#settling);

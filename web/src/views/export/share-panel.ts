@@ -2,7 +2,8 @@
  * The share and export panel: copy a link, an iframe snippet or a `<spline-lab>` snippet of the
  * current state; copy or download the slopes, coefficients or system as CSV, JSON or LaTeX; the
  * canvas as PNG (at the screen's resolution, 2× or 3×), the curve as SVG (for handouts optionally
- * with axes, point labels and tangent handles); code for SciPy or d3; make an exercise
+ * with axes, point labels and tangent handles); code for SciPy or d3; with the B-spline panel in
+ * use, the B-spline's tables, its curve and control polygon in the SVG and its SciPy code; make an exercise
  * (./exercise-section.ts); on the standalone page, the student's own curves, "My curves"
  * (./my-curves-section.ts). While an exercise is open the numbers and the code, which hold its
  * answer, are not offered. Texts are made when asked for, from the
@@ -22,9 +23,9 @@ import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { AssignmentSection } from './assignment-section';
 import { ExerciseSection } from './exercise-section';
 import { MyCurvesSection } from './my-curves-section';
-import { chooseD3Curve, d3Snippet, noteText, type Snippet, scipyNote, scipySnippet } from './snippets';
+import { bsplineNote, bsplineSnippet, chooseD3Curve, d3Snippet, noteText, type Snippet, scipyNote, scipySnippet } from './snippets';
 import { curveSvg } from './svg';
-import { exportTables, type Table, type TableId, toCsv, toJson, toLatex } from './tables';
+import { BSPLINE_TABLE_IDS, type BSplineExport, exportTables, type Table, type TableId, toCsv, toJson, toLatex } from './tables';
 
 /** How long "Copied …" stays in the status line. */
 const STATUS_CLEAR_MS = 4000;
@@ -32,7 +33,7 @@ const STATUS_CLEAR_MS = 4000;
 const REVOKE_DELAY_MS = 1000;
 
 type TableFormat = 'csv' | 'json' | 'latex';
-type CodeTarget = 'scipy' | 'd3';
+type CodeTarget = 'scipy' | 'd3' | 'scipy-bspline';
 
 const TABLE_FORMATS: readonly (readonly [TableFormat, string, string, string])[] = [
   // format, label, file extension, MIME type
@@ -46,6 +47,10 @@ const TABLE_LABELS: Readonly<Record<TableId, MessageKey>> = {
   coefficients: 'share.table.coefficients',
   bezier: 'share.table.bezier',
   system: 'share.table.system',
+  'bspline-knots': 'share.table.bsplineKnots',
+  'bspline-control': 'share.table.bsplineControl',
+  'bspline-bezier': 'share.table.bsplineBezier',
+  'bspline-spans': 'share.table.bsplineSpans',
 };
 
 /** What "Copied …" names for each table. */
@@ -54,6 +59,10 @@ const TABLE_COPIED: Readonly<Record<TableId, MessageKey>> = {
   coefficients: 'share.copied.coefficients',
   bezier: 'share.copied.bezier',
   system: 'share.copied.system',
+  'bspline-knots': 'share.copied.bsplineKnots',
+  'bspline-control': 'share.copied.bsplineControl',
+  'bspline-bezier': 'share.copied.bsplineBezier',
+  'bspline-spans': 'share.copied.bsplineSpans',
 };
 
 /** The PNG's resolutions: the canvas as the screen shows it, or 2 and 3 device pixels per CSS pixel. */
@@ -67,6 +76,7 @@ const SCREEN_SCALE = 'screen';
 const CODE_TARGETS: readonly (readonly [CodeTarget, string, string])[] = [
   ['scipy', 'SciPy', 'py'],
   ['d3', 'd3-shape', 'js'],
+  ['scipy-bspline', 'SciPy BSpline', 'py'],
 ];
 
 export const createSharePanel: ViewFactory = (root, context) => new SharePanel(root, context);
@@ -79,6 +89,8 @@ class SharePanel implements View {
   readonly #locked: HTMLInputElement;
   readonly #tableSelect: HTMLSelectElement;
   readonly #systemOption: HTMLOptionElement;
+  /** The B-spline's tables and code, offered while the B-spline panel is in use. */
+  readonly #bsplineOptions: readonly HTMLOptionElement[];
   readonly #formatSelect: HTMLSelectElement;
   readonly #pngScale: HTMLSelectElement;
   readonly #svgDetails: HTMLInputElement;
@@ -127,7 +139,9 @@ class SharePanel implements View {
     this.#tableSelect.setAttribute('aria-label', t('share.tableLabel'));
     this.#tableSelect.dataset.testid = 'export-table';
     for (const id of Object.keys(TABLE_LABELS) as TableId[]) this.#tableSelect.append(option(id, t(TABLE_LABELS[id])));
-    this.#systemOption = this.#tableSelect.options[2] as HTMLOptionElement;
+    const optionOf = (select: HTMLSelectElement, value: string): HTMLOptionElement =>
+      [...select.options].find((candidate) => candidate.value === value) as HTMLOptionElement;
+    this.#systemOption = optionOf(this.#tableSelect, 'system');
     this.#formatSelect = element('select', null);
     this.#formatSelect.setAttribute('aria-label', t('share.formatLabel'));
     this.#formatSelect.dataset.testid = 'export-format';
@@ -183,6 +197,7 @@ class SharePanel implements View {
     this.#codeSelect.setAttribute('aria-label', t('share.libraryLabel'));
     this.#codeSelect.dataset.testid = 'export-code-target';
     for (const [target, label] of CODE_TARGETS) this.#codeSelect.append(option(target, label));
+    this.#bsplineOptions = [...BSPLINE_TABLE_IDS.map((id) => optionOf(this.#tableSelect, id)), optionOf(this.#codeSelect, 'scipy-bspline')];
     this.#codeSelect.addEventListener('change', () => this.#showCodeNote());
     this.#codeNote = element('p', 'sl-panel__note');
     this.#codeNote.dataset.testid = 'export-code-note';
@@ -265,6 +280,15 @@ class SharePanel implements View {
       this.#systemOption.disabled = !hasSystem;
       if (!hasSystem && this.#tableSelect.value === 'system') this.#tableSelect.value = 'coefficients';
     }
+    const bspline = this.#bspline();
+    const spans = bspline !== null && bspline.curve.degree === 3 && !bspline.curve.rational;
+    for (const candidate of this.#bsplineOptions) {
+      const offered = candidate.value === 'bspline-spans' ? spans : bspline !== null;
+      setProperty(candidate, 'disabled', !offered);
+      setProperty(candidate, 'hidden', bspline === null);
+      const select = candidate.parentElement as HTMLSelectElement | null;
+      if (!offered && select !== null && select.value === candidate.value) select.selectedIndex = 0;
+    }
     setProperty(this.#staleNote, 'hidden', !frame.stale);
     setText(this.#staleNote, this.#context.t(frame.hasValidCurve ? 'share.staleNote' : 'share.noCurveNote'));
     setProperty(this.#embedButtons, 'hidden', this.#context.addresses.appDirectory === null);
@@ -303,10 +327,19 @@ class SharePanel implements View {
     this.#copy(what, snippet(new URL(app, document.baseURI), this.#frame.state, { locked: this.#locked.checked }));
   }
 
+  /** The B-spline panel's curve while it is in use (never while an exercise is open, which hides it from the canvas too). */
+  #bspline(): BSplineExport | null {
+    const frame = this.#frame;
+    const curve = frame?.bspline?.curve ?? null;
+    if (frame === null || curve === null || exerciseIsOpen(frame.state.exercise)) return null;
+    return { state: frame.state.curve, curve };
+  }
+
   #withTable(action: (table: Table, format: TableFormat) => void): void {
     const frame = this.#frame;
     if (frame === null) return;
-    const table = exportTables(frame.solvedCurve, frame.solution).find((candidate) => candidate.id === this.#tableSelect.value);
+    const tables = exportTables(frame.solvedCurve, frame.solution, this.#bspline());
+    const table = tables.find((candidate) => candidate.id === this.#tableSelect.value);
     if (table !== undefined) action(table, this.#formatSelect.value as TableFormat);
   }
 
@@ -315,6 +348,12 @@ class SharePanel implements View {
     if (frame === null) return null;
     const target = CODE_TARGETS.find(([candidate]) => candidate === this.#codeSelect.value) ?? CODE_TARGETS[0];
     if (target === undefined) return null;
+    if (target[0] === 'scipy-bspline') {
+      const bspline = this.#bspline();
+      if (bspline === null) return null;
+      const parameters = frame.bspline?.bridge?.interpolation.parameters ?? null;
+      return { snippet: bsplineSnippet(bspline.curve, bspline.state, parameters), extension: target[2] };
+    }
     const make = target[0] === 'scipy' ? scipySnippet : d3Snippet;
     return { snippet: make(frame.solvedCurve, frame.solution), extension: target[2] };
   }
@@ -329,7 +368,15 @@ class SharePanel implements View {
     const frame = this.#frame;
     if (frame === null) return;
     const state = frame.solvedCurve;
-    setText(this.#codeNote, noteText(this.#context.t, this.#codeSelect.value === 'd3' ? chooseD3Curve(state).note : scipyNote(state)));
+    const bspline = this.#bspline();
+    const target = this.#codeSelect.value as CodeTarget;
+    const note =
+      target === 'd3'
+        ? chooseD3Curve(state).note
+        : target === 'scipy-bspline' && bspline !== null
+          ? bsplineNote(bspline.curve, bspline.state)
+          : scipyNote(state);
+    setText(this.#codeNote, noteText(this.#context.t, note));
   }
 
   #copy(what: string, text: string): void {
@@ -379,6 +426,7 @@ class SharePanel implements View {
     const { solvedCurve, solution } = frame;
     const svg = curveSvg(solvedCurve.points.slice(0, solution.pointCount), solution, solvedCurve.closed, 'Spline Lab curve', {
       details: this.#svgDetails.checked,
+      bspline: this.#bspline()?.curve ?? null,
     });
     download(new Blob([svg], { type: 'image/svg+xml' }), 'spline-lab-curve.svg');
   }

@@ -5,6 +5,7 @@
  * and slopes.
  */
 
+import type { BSplineCurve } from '../../core/bspline';
 import { coefficientsOf } from '../../core/layout';
 import { type D3Curve, methodRow } from '../../core/methods';
 import type { Solution, Vec2 } from '../../core/types';
@@ -13,7 +14,7 @@ import { type CurveState, methodOf } from '../../state/state';
 import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
 import { KNOTS_NAMES, SPLINE_NAMES } from '../../ui/names';
-import { describeCurve } from './tables';
+import { describeBSpline, describeCurve } from './tables';
 
 export interface Snippet {
   readonly language: 'python' | 'javascript';
@@ -237,4 +238,68 @@ export function d3Snippet(curve: CurveState, solution: Solution): Snippet {
     '',
   ].join('\n');
   return { language: 'javascript', code, note };
+}
+
+/** Where SciPy's BSpline differs from the B-spline panel's curve (nowhere), sentence by sentence. */
+export function bsplineNote(curve: BSplineCurve, state: CurveState): readonly Message[] {
+  const note = [message(curve.rational ? 'snippets.bspline.rational' : 'snippets.bspline.same')];
+  const end = state.bspline.interpolate;
+  if (end !== null) note.push(message('snippets.bspline.interpolate', { spline: message(SPLINE_NAMES[end]) }));
+  return note;
+}
+
+/**
+ * SciPy: the B-spline panel's curve as `BSpline(t, c, k)` with its knot vector, control points
+ * and degree (a periodic curve's wrapped control points written out); a rational curve as the
+ * ratio of the B-splines of the homogeneous points (w x, w y) and of the weights w. In interpolate
+ * mode (`parameters`: the points' knots u_i, null otherwise), also `make_interp_spline` through
+ * the points with the same knots and end condition, which gives the same knot vector and control
+ * points.
+ */
+export function bsplineSnippet(curve: BSplineCurve, state: CurveState, parameters: readonly number[] | null): Snippet {
+  const note = noteText(english, bsplineNote(curve, state));
+  const end = state.bspline.interpolate;
+  const lines = [
+    `# Spline Lab: ${describeBSpline(state, curve)}`,
+    `# ${note}`,
+    'import numpy as np',
+    `from scipy.interpolate import BSpline${end === null ? '' : ', make_interp_spline'}`,
+    '',
+    `k = ${curve.degree}`,
+    `t = np.array([${curve.knots.map(formatExact).join(', ')}])`,
+    `control = np.array(${pairArray(curve.control, '    ')})`,
+  ];
+  if (curve.rational) {
+    lines.push(
+      `w = np.array([${curve.weights.map(formatExact).join(', ')}])`,
+      '# Homogeneous coordinates: the B-spline of (w x, w y), divided by the B-spline of w.',
+      'numerator = BSpline(t, control * w[:, None], k)',
+      'denominator = BSpline(t, w, k)',
+      '',
+      'def curve(u):',
+      '    return numerator(u) / np.asarray(denominator(u))[..., None]',
+    );
+  } else {
+    lines.push('curve = BSpline(t, control, k)');
+  }
+  lines.push(`# curve(u) is C(u) for u in [t[k], t[-k-1]] = [${formatExact(curve.domain[0])}, ${formatExact(curve.domain[1])}].`);
+  if (end !== null && parameters !== null) {
+    const [start, finish] = state.endSlopes;
+    const bcType =
+      end === 'natural'
+        ? '"natural"'
+        : end === 'clamped'
+          ? `([(1, [${formatExact(start[0])}, ${formatExact(start[1])}])], [(1, [${formatExact(finish[0])}, ${formatExact(finish[1])}])])`
+          : 'None';
+    lines.push(
+      '',
+      `# The same curve through the points: the knots u_i and the ${end} end condition${end === 'not-a-knot' ? ' (SciPy: bc_type=None)' : ''}.`,
+      `u = np.array([${parameters.map(formatExact).join(', ')}])`,
+      `points = np.array(${pairArray(state.points, '    ')})`,
+      `through = make_interp_spline(u, points, k=3, bc_type=${bcType})`,
+      '# through.t equals t and through.c equals control.',
+    );
+  }
+  lines.push('');
+  return { language: 'python', code: lines.join('\n'), note };
 }

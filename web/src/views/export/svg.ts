@@ -2,10 +2,14 @@
  * The curve as an SVG file: one path of the exact cubic Bézier segments the core computed
  * (Solution.bezier) and the control points as circles; for a handout (`details`) also the x and
  * y axes with ticks at nice steps and their values, the labels P₀, P₁, … and the tangent handles
- * (the segments from B2 of one interval to B1 of the next, as on the canvas). y points up in the
- * spline's coordinates and down in SVG's, so every y is negated; coordinates keep full precision.
+ * (the segments from B2 of one interval to B1 of the next, as on the canvas). With the B-spline
+ * panel in use, also the B-spline (its exact Bézier spans for a polynomial curve of degree 1 to 3,
+ * a fine polyline otherwise) and its control polygon, dashed, as the canvas draws them. y points up
+ * in the spline's coordinates and down in SVG's, so every y is negated; coordinates keep full
+ * precision.
  */
 
+import type { BSplineCurve } from '../../core/bspline';
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution, Vec2 } from '../../core/types';
 import { escapeMarkup } from '../../ui/markup';
@@ -16,6 +20,8 @@ import { niceStep, roundToStepDecimals } from '../../ui/view-transform';
 export interface SvgOptions {
   /** Axes with ticks and values, point labels and tangent handles (for printed handouts). */
   readonly details: boolean;
+  /** The B-spline panel's curve, drawn beside the Hermite curve with its control polygon (absent: none). */
+  readonly bspline?: BSplineCurve | null;
 }
 
 /** Width of the SVG in CSS pixels; the height follows the curve's aspect ratio. */
@@ -33,6 +39,14 @@ const CURVE_COLOUR = '#0072b2';
 const POINT_COLOUR = '#d55e00';
 /** Okabe-Ito bluish green, as the canvas's tangent handles; the axes a neutral grey. */
 const TANGENT_COLOUR = '#009e73';
+/** Okabe-Ito orange, as the canvas's B-spline (the compare colour). */
+const BSPLINE_COLOUR = '#e69f00';
+/** The control polygon's dash, in output pixels. */
+const POLYGON_DASH = '4 4';
+/** Points per span of a B-spline that no Bézier command draws exactly (rational, or degree 4 and 5). */
+const BSPLINE_SAMPLES_PER_SPAN = 64;
+/** The SVG path commands of a Bézier span of degree 1, 2 and 3. */
+const BEZIER_COMMANDS: Readonly<Record<number, string>> = { 1: 'L', 2: 'Q', 3: 'C' };
 const AXIS_COLOUR = '#6b7079';
 const TEXT_COLOUR = '#1b1d21';
 /** Thin strokes of the axes and the handles, in output pixels. */
@@ -62,6 +76,38 @@ export function bezierPath(solution: Solution, closed: boolean): string {
   return `M ${point(0)} ${segments.join(' ')}${closed ? ' Z' : ''}`;
 }
 
+/** "x y" of a point, y negated. */
+function svgPoint([x, y]: Vec2): string {
+  return `${svgNumber(x)} ${svgNumber(-y)}`;
+}
+
+/**
+ * The path of a B-spline, y negated: its Bézier spans as L, Q or C commands (exact) for a
+ * polynomial curve of degree 1 to 3, otherwise BSPLINE_SAMPLES_PER_SPAN points a span joined by L.
+ */
+export function bsplinePath(curve: BSplineCurve): string {
+  const command = BEZIER_COMMANDS[curve.degree];
+  if (command === undefined || curve.rational) {
+    const [first, ...rest] = curve.sample(BSPLINE_SAMPLES_PER_SPAN);
+    return first === undefined ? '' : `M ${svgPoint(first)}${rest.map((point) => ` L ${svgPoint(point)}`).join('')}`;
+  }
+  const spans = curve.bezierSpans();
+  const start = spans[0]?.points[0];
+  if (start === undefined) return '';
+  return `M ${svgPoint(start)} ${spans.map((span) => `${command} ${span.points.slice(1).map(svgPoint).join(' ')}`).join(' ')}`;
+}
+
+/** The B-spline's path and its control polygon (dashed), as the canvas draws them. */
+function bsplineSvg(curve: BSplineCurve): string[] {
+  const polygon = curve.control.map(svgPoint).join(' ');
+  return [
+    `  <g class="bspline" fill="none" stroke="${BSPLINE_COLOUR}" vector-effect="non-scaling-stroke">`,
+    `    <polyline class="control-polygon" points="${polygon}" stroke-width="${THIN_STROKE_PX}" stroke-dasharray="${POLYGON_DASH}" vector-effect="non-scaling-stroke"/>`,
+    `    <path class="bspline-curve" d="${bsplinePath(curve)}" stroke-width="${STROKE_PX}" vector-effect="non-scaling-stroke"/>`,
+    '  </g>',
+  ];
+}
+
 /** A standalone SVG document of the curve and its control points (and with `details`, the axes, labels and handles). */
 export function curveSvg(
   points: readonly Vec2[],
@@ -82,6 +128,9 @@ export function curveSvg(
   };
   for (const [x, y] of points) include(x, y);
   for (let i = 0; i + 1 < solution.bezier.length; i += 2) include(solution.bezier[i] ?? 0, solution.bezier[i + 1] ?? 0);
+  const bspline = options.bspline ?? null;
+  // The curve lies in the convex hull of its control points (every weight is positive).
+  for (const [x, y] of bspline?.control ?? []) include(x, y);
   if (!Number.isFinite(minX)) {
     minX = minY = 0;
     maxX = maxY = 0;
@@ -104,6 +153,7 @@ export function curveSvg(
     `<svg xmlns="http://www.w3.org/2000/svg" width="${SVG_WIDTH}" height="${Math.round((SVG_WIDTH * height) / width)}" viewBox="${svgNumber(minX - margin)} ${svgNumber(minY - margin)} ${svgNumber(width)} ${svgNumber(height)}">`,
     `  <title>${escapeMarkup(title)}</title>`,
     ...details,
+    ...(bspline === null ? [] : bsplineSvg(bspline)),
     `  <path d="${bezierPath(solution, closed)}" fill="none" stroke="${CURVE_COLOUR}" stroke-width="${STROKE_PX}" vector-effect="non-scaling-stroke"/>`,
     `  <g fill="${POINT_COLOUR}">`,
     ...circles,

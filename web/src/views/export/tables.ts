@@ -1,17 +1,24 @@
 /**
  * The numbers of a solved curve as tables (the slopes, the coefficients, the Bézier control points,
- * the tridiagonal system)
+ * the tridiagonal system; with the B-spline panel in use, the B-spline's knot vector, control
+ * points and weights, Bézier spans and each cubic span's a0..a3)
  * and each table as CSV, JSON and LaTeX. Pure functions of the solution: CSV and JSON carry every
  * number at full precision (JavaScript's shortest round-trip form), LaTeX at LATEX_DIGITS
  * significant digits for a document.
  */
+import type { BSplineCurve } from '../../core/bspline';
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
 import type { Solution } from '../../core/types';
 import { type CurveState, methodOf } from '../../state/state';
 import { formatExact } from '../../state/url';
 import { formatNumber } from '../../ui/format';
 
-export type TableId = 'slopes' | 'coefficients' | 'bezier' | 'system';
+export type TableId = 'slopes' | 'coefficients' | 'bezier' | 'system' | BSplineTableId;
+
+/** The B-spline's tables. */
+export type BSplineTableId = 'bspline-knots' | 'bspline-control' | 'bspline-bezier' | 'bspline-spans';
+
+export const BSPLINE_TABLE_IDS: readonly BSplineTableId[] = ['bspline-knots', 'bspline-control', 'bspline-bezier', 'bspline-spans'];
 
 export interface TableColumn {
   /** The CSV header and JSON key, e.g. "a1_x". */
@@ -154,14 +161,122 @@ export function systemTable(curve: CurveState, solution: Solution): Table | null
   };
 }
 
-/** The tables a solution has, in panel order (the system only for the natural family). */
-export function exportTables(curve: CurveState, solution: Solution): Table[] {
+/**
+ * "cubic B-spline through the points, natural, chordal knots" or "degree 2, custom knot vector,
+ * rational": the B-spline panel's curve in the exports' English comments and captions.
+ */
+export function describeBSpline(curve: CurveState, bspline: BSplineCurve): string {
+  const end = curve.bspline.interpolate;
+  if (end !== null) {
+    const knots = curve.mode === 'function' ? 'knots u_i = x_i (function y(x))' : `${curve.parametrization} knots`;
+    return `cubic B-spline through the points, ${end}, ${knots}`;
+  }
+  return `degree ${bspline.degree}, ${curve.bspline.kind} knot vector, ${bspline.rational ? 'rational (NURBS)' : 'polynomial'}`;
+}
+
+/** One row per knot: j and u_j of the knot vector u_0 .. u_(n+p). */
+export function bsplineKnotsTable(curve: CurveState, bspline: BSplineCurve): Table {
+  return {
+    id: 'bspline-knots',
+    title: 'B-spline knot vector',
+    description: describeBSpline(curve, bspline),
+    columns: [
+      { key: 'j', latex: 'j', index: true },
+      { key: 'u', latex: 'u_j' },
+    ],
+    rows: bspline.knots.map((u, j) => [j, u]),
+  };
+}
+
+/** One row per control point: i, P_i and its weight w_i (1 for a polynomial B-spline). */
+export function bsplineControlTable(curve: CurveState, bspline: BSplineCurve): Table {
+  return {
+    id: 'bspline-control',
+    title: 'B-spline control points and weights',
+    description: describeBSpline(curve, bspline),
+    columns: [
+      { key: 'i', latex: 'i', index: true },
+      { key: 'x', latex: 'x_i' },
+      { key: 'y', latex: 'y_i' },
+      { key: 'w', latex: 'w_i' },
+    ],
+    rows: bspline.control.map(([x, y], i) => [i, x, y, bspline.weights[i] ?? Number.NaN]),
+  };
+}
+
+/** One row per Bézier span (Boehm's insertion of every inner knot p times): its u range and its points B_0 .. B_p with their weights. */
+export function bsplineBezierTable(curve: CurveState, bspline: BSplineCurve): Table {
+  const points = Array.from({ length: bspline.degree + 1 }, (_, k) => k);
+  return {
+    id: 'bspline-bezier',
+    title: 'B-spline Bezier spans',
+    description: describeBSpline(curve, bspline),
+    columns: [
+      { key: 'span', latex: 'k', index: true },
+      { key: 'u_start', latex: 'u_{start}' },
+      { key: 'u_end', latex: 'u_{end}' },
+      ...points.flatMap((k) => [
+        { key: `B${k}_x`, latex: `B_{${k},x}` },
+        { key: `B${k}_y`, latex: `B_{${k},y}` },
+        { key: `B${k}_w`, latex: `w_{${k}}` },
+      ]),
+    ],
+    rows: bspline
+      .bezierSpans()
+      .map((span, s) => [
+        s,
+        span.start,
+        span.end,
+        ...points.flatMap((k) => [...(span.points[k] ?? [Number.NaN, Number.NaN]), span.weights[k] ?? Number.NaN]),
+      ]),
+  };
+}
+
+/**
+ * One row per span of a polynomial cubic: its h and a0..a3 of x, then of y (C(u) = a0 + a1 ū +
+ * a2 ū² + a3 ū³, ū = (u − u_k)/h), as the coefficients table has them; null for another degree or
+ * a rational curve.
+ */
+export function bsplineSpansTable(curve: CurveState, bspline: BSplineCurve): Table | null {
+  const spans = bspline.hermiteSpans();
+  if (spans === null) return null;
+  const terms = (axis: 'x' | 'y'): TableColumn[] =>
+    Array.from({ length: CUBIC_TERMS }, (_, power) => ({ key: `a${power}_${axis}`, latex: `a_{${power},${axis}}` }));
+  return {
+    id: 'bspline-spans',
+    title: 'B-spline spans a0..a3',
+    description: describeBSpline(curve, bspline),
+    columns: [{ key: 'span', latex: 'k', index: true }, { key: 'h', latex: 'h_k' }, ...terms('x'), ...terms('y')],
+    rows: spans.map((span, k) => [k, span.h, ...span.a.map(([x]) => x), ...span.a.map(([, y]) => y)]),
+  };
+}
+
+/** The B-spline panel's curve and the state's curve it was made from (the frame's state, which a stale solution's curve is not). */
+export interface BSplineExport {
+  readonly state: CurveState;
+  readonly curve: BSplineCurve;
+}
+
+/**
+ * The tables a solution has, in panel order (the system only for the natural family), and with
+ * the B-spline panel's curve, its tables (the spans' a0..a3 only for a polynomial cubic).
+ */
+export function exportTables(curve: CurveState, solution: Solution, bspline: BSplineExport | null = null): Table[] {
   const system = systemTable(curve, solution);
+  const spans = bspline === null ? null : bsplineSpansTable(bspline.state, bspline.curve);
   return [
     slopesTable(curve, solution),
     coefficientsTable(curve, solution),
     bezierTable(curve, solution),
     ...(system === null ? [] : [system]),
+    ...(bspline === null
+      ? []
+      : [
+          bsplineKnotsTable(bspline.state, bspline.curve),
+          bsplineControlTable(bspline.state, bspline.curve),
+          bsplineBezierTable(bspline.state, bspline.curve),
+        ]),
+    ...(spans === null ? [] : [spans]),
   ];
 }
 

@@ -1,0 +1,32 @@
+/**
+ * The B-spline panel's curve in words, for the description (issue 27): what the B-spline is (its
+ * degree, knot vector, whether it is rational, and whether the points are its control points or
+ * data points it passes through, with the end condition and the Hermite spline it then equals).
+ * Empty while the panel is closed or its module is loading.
+ */
+import type { Translator } from '../../messages';
+import type { CurveState } from '../../state/state';
+import { formatNumber } from '../../ui/format';
+import { SPLINE_NAMES } from '../../ui/names';
+import type { BSplineFrame } from '../../view/frame';
+
+export function bsplineText(t: Translator, curve: CurveState, frame: BSplineFrame | null): string {
+  if (frame === null) return '';
+  if (frame.error !== null)
+    return t('description.bspline.error', { reason: frame.error.reason === null ? frame.error.message : t.say(frame.error.reason) });
+  const bspline = frame.curve;
+  if (bspline === null) return '';
+  const knots = bspline.knots.map((u) => t.number(formatNumber(u))).join(' ');
+  const count = curve.points.length;
+  const end = curve.bspline.interpolate;
+  if (end !== null) {
+    return t('description.bspline.interpolate', { count, controls: bspline.control.length, knots, spline: t(SPLINE_NAMES[end]) });
+  }
+  return t('description.bspline.control', {
+    rational: t(bspline.rational ? 'description.bspline.rational' : 'description.bspline.polynomial'),
+    degree: bspline.degree,
+    count,
+    kind: t(`description.bspline.kind.${curve.bspline.kind}`),
+    knots,
+  });
+}
