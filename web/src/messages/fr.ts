@@ -549,10 +549,10 @@ export const fr = {
   'share.table.slopes': 'Points, nœuds et pentes',
   'share.table.coefficients': 'Coefficients a0..a3',
   'share.table.bezier': 'Points de contrôle de Bézier B0..B3',
-  'share.table.bsplineKnots': 'B-spline : vecteur nodal',
-  'share.table.bsplineControl': 'B-spline : points de contrôle et poids',
-  'share.table.bsplineBezier': 'B-spline : morceaux de Bézier',
-  'share.table.bsplineSpans': 'B-spline : a0..a3 de chaque morceau',
+  'share.table.bsplineKnots': 'B-spline : vecteur nodal',
+  'share.table.bsplineControl': 'B-spline : points de contrôle et poids',
+  'share.table.bsplineBezier': 'B-spline : morceaux de Bézier',
+  'share.table.bsplineSpans': 'B-spline : a0..a3 de chaque morceau',
   'share.table.system': 'Matrice et seconds membres',
   'share.copy': 'Copier',
   'share.download': 'Télécharger',
@@ -589,11 +589,11 @@ export const fr = {
 
   // views/export/snippets.ts: where the code's curve differs (the code's comments stay English)
   'snippets.bspline.same':
-    'La même courbe : la BSpline de SciPy avec le même vecteur nodal, les mêmes points de contrôle et le même degré.',
+    'La même courbe : la BSpline de SciPy avec le même vecteur nodal, les mêmes points de contrôle et le même degré.',
   'snippets.bspline.rational':
-    'La même courbe : SciPy n’a pas de B-spline rationnelle, le code divise donc la BSpline des points homogènes (w x, w y) par la BSpline des poids.',
+    'La même courbe : SciPy n’a pas de B-spline rationnelle, le code divise donc la BSpline des points homogènes (w x, w y) par la BSpline des poids.',
   'snippets.bspline.interpolate':
-    'Par les points, make_interp_spline avec les mêmes nœuds et la même condition aux extrémités donne la même B-spline : c’est la {spline}.',
+    'Par les points, make_interp_spline avec les mêmes nœuds et la même condition aux extrémités donne la même B-spline : c’est la {spline}.',
   'snippets.scipy.same': 'La même courbe : SciPy résout le même système C2 sur les mêmes nœuds avec la même condition aux bords.',
   'snippets.scipy.cardinal':
     'La même courbe, mais SciPy n’a pas de méthode cardinale : les pentes sont les nombres de Spline Lab, et déplacer un point en Python ne les met pas à jour.',
@@ -1093,16 +1093,16 @@ export const fr = {
   'description.noCurve': 'Pas encore de courbe : ces points n’en forment pas.',
   'description.stale': 'Les points actuels ne forment pas de courbe ; voici la description de la dernière qui en formait une.',
   'description.bspline.control':
-    'Panneau des B-splines : une B-spline {rational} de degré {degree} dont les {count} points sont les points de contrôle ; vecteur nodal {kind} {knots}.',
+    'Panneau des B-splines : une B-spline {rational} de degré {degree} dont les {count} points sont les points de contrôle ; vecteur nodal {kind} {knots}.',
   'description.bspline.interpolate':
-    'Panneau des B-splines : la B-spline cubique qui passe par les {count} points, pris comme données, avec {controls} points de contrôle et le vecteur nodal {knots} ; c’est la {spline} des mêmes points et des mêmes nœuds.',
+    'Panneau des B-splines : la B-spline cubique qui passe par les {count} points, pris comme données, avec {controls} points de contrôle et le vecteur nodal {knots} ; c’est la {spline} des mêmes points et des mêmes nœuds.',
   'description.bspline.polynomial': 'polynomiale',
   'description.bspline.rational': 'rationnelle (NURBS)',
   'description.bspline.kind.clamped': 'ancré',
   'description.bspline.kind.uniform': 'uniforme',
   'description.bspline.kind.periodic': 'périodique',
   'description.bspline.kind.custom': 'personnalisé',
-  'description.bspline.error': 'Panneau des B-splines : {reason}',
+  'description.bspline.error': 'Panneau des B-splines : {reason}',
   'description.knots.uniform': 'nœuds uniformes',
   'description.knots.chordal': 'nœuds chordaux',
   'description.knots.centripetal': 'nœuds centripètes',
@@ -1245,46 +1245,46 @@ export const fr = {
   'bspline.spanColumn': 'Morceau',
   'bspline.mode': 'Les points sont',
   'bspline.mode.control': 'des points de contrôle',
-  'bspline.mode.interpolate': 'des données : la B-spline cubique qui passe par eux',
+  'bspline.mode.interpolate': 'des données : la B-spline cubique qui passe par eux',
   'bspline.end': 'Condition aux extrémités',
   'bspline.interpolateSettings':
-    'Par les points, la courbe est une cubique avec ses propres nœuds et tous les poids à 1 : choisissez « des points de contrôle » pour régler le degré, les nœuds et les poids.',
+    'Par les points, la courbe est une cubique avec ses propres nœuds et tous les poids à 1 : choisissez « des points de contrôle » pour régler le degré, les nœuds et les poids.',
   'bspline.bridge.closed':
-    'La B-spline qui passe par les points est faite pour une courbe ouverte : ouvrez la courbe, ou choisissez « des points de contrôle ».',
-  'bspline.bridge.heading': 'Le pont avec le cours : la spline C² est une B-spline cubique',
+    'La B-spline qui passe par les points est faite pour une courbe ouverte : ouvrez la courbe, ou choisissez « des points de contrôle ».',
+  'bspline.bridge.heading': 'Le pont avec le cours : la spline C² est une B-spline cubique',
   'bspline.bridge.lead':
-    'Les {count} points sont des données Q_0 … Q_{{last}} aux nœuds u_i de la courbe ({knots}). La B-spline cubique qui passe par eux a le vecteur nodal {vector} : u_0 et u_{n−1} quatre fois, chaque autre u_i une fois, et {controls} points de contrôle. P_0 = Q_0 et P_{{controlLast}} = Q_{{last}} (une extrémité ancrée passe par son point de contrôle) ; P_1 … P_{{unknownLast}} sont la solution du système tridiagonal ci-dessous.',
+    'Les {count} points sont des données Q_0 … Q_{{last}} aux nœuds u_i de la courbe ({knots}). La B-spline cubique qui passe par eux a le vecteur nodal {vector} : u_0 et u_{n−1} quatre fois, chaque autre u_i une fois, et {controls} points de contrôle. P_0 = Q_0 et P_{{controlLast}} = Q_{{last}} (une extrémité ancrée passe par son point de contrôle) ; P_1 … P_{{unknownLast}} sont la solution du système tridiagonal ci-dessous.',
   'bspline.bridge.leadNotAKnot':
-    'Les {count} points sont des données Q_0 … Q_{{last}} aux nœuds u_i de la courbe ({knots}). La B-spline cubique sans nœud qui passe par eux omet u_1 et u_{n−2} de son vecteur nodal, {vector}, si bien qu’elle est une seule cubique sur [u_0, u_2] et sur [u_{n−3}, u_{n−1}], et a {controls} points de contrôle. P_0 = Q_0 et P_{{controlLast}} = Q_{{last}} ; P_1 … P_{{unknownLast}} sont la solution du système tridiagonal ci-dessous.',
+    'Les {count} points sont des données Q_0 … Q_{{last}} aux nœuds u_i de la courbe ({knots}). La B-spline cubique sans nœud qui passe par eux omet u_1 et u_{n−2} de son vecteur nodal, {vector}, si bien qu’elle est une seule cubique sur [u_0, u_2] et sur [u_{n−3}, u_{n−1}], et a {controls} points de contrôle. P_0 = Q_0 et P_{{controlLast}} = Q_{{last}} ; P_1 … P_{{unknownLast}} sont la solution du système tridiagonal ci-dessous.',
   'bspline.bridge.rows.natural':
-    'Ligne 0 : C″(u_0) = 0. Ligne i de 1 à n−2 : C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, car seules trois fonctions de base ne sont pas nulles en un nœud simple. Ligne n−1 : C″(u_{n−1}) = 0. Les points connus P_0 et P_{n+1} passent au second membre.',
+    'Ligne 0 : C″(u_0) = 0. Ligne i de 1 à n−2 : C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, car seules trois fonctions de base ne sont pas nulles en un nœud simple. Ligne n−1 : C″(u_{n−1}) = 0. Les points connus P_0 et P_{n+1} passent au second membre.',
   'bspline.bridge.rows.clamped':
-    'Ligne 0 : C′(u_0) = m_0, la pente imposée de la courbe. Ligne i de 1 à n−2 : C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, car seules trois fonctions de base ne sont pas nulles en un nœud simple. Ligne n−1 : C′(u_{n−1}) = m_{n−1}. Les points connus P_0 et P_{n+1} passent au second membre.',
+    'Ligne 0 : C′(u_0) = m_0, la pente imposée de la courbe. Ligne i de 1 à n−2 : C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, car seules trois fonctions de base ne sont pas nulles en un nœud simple. Ligne n−1 : C′(u_{n−1}) = m_{n−1}. Les points connus P_0 et P_{n+1} passent au second membre.',
   'bspline.bridge.rows.notAKnot':
-    'Ligne i : C(u_{i+1}) = Q_{i+1}, trois fonctions de base en un nœud simple. La première et la dernière ligne en ont quatre, comme les lignes sans nœud de Hermite : retrancher un multiple de la ligne suivante (ou précédente) élimine la quatrième. Les points connus P_0 et P_{n−1} passent au second membre.',
+    'Ligne i : C(u_{i+1}) = Q_{i+1}, trois fonctions de base en un nœud simple. La première et la dernière ligne en ont quatre, comme les lignes sans nœud de Hermite : retrancher un multiple de la ligne suivante (ou précédente) élimine la quatrième. Les points connus P_0 et P_{n−1} passent au second membre.',
   'bspline.bridge.systemLabel': 'Le système tridiagonal des points de contrôle',
   'bspline.bridge.window':
-    'Lignes {first} à {last} sur {count} : sélectionnez un point dans la zone de tracé pour voir les lignes voisines.',
+    'Lignes {first} à {last} sur {count} : sélectionnez un point dans la zone de tracé pour voir les lignes voisines.',
   'bspline.bridge.functionKnots': 'u_i = x_i, une fonction y(x)',
-  'bspline.bridge.control': 'Ses points de contrôle (le polygone en pointillés dans la zone de tracé) :',
+  'bspline.bridge.control': 'Ses points de contrôle (le polygone en pointillés dans la zone de tracé) :',
   'bspline.bridge.useControl': 'En faire les points de contrôle',
   'bspline.bridge.compare':
-    'Intervalle par intervalle, les a0..a3 de la B-spline (ses morceaux de Bézier, chaque u_i étant un nœud) à côté de ceux de la {method} des méthodes de Hermite, sur les mêmes points et les mêmes nœuds :',
+    'Intervalle par intervalle, les a0..a3 de la B-spline (ses morceaux de Bézier, chaque u_i étant un nœud) à côté de ceux de la {method} des méthodes de Hermite, sur les mêmes points et les mêmes nœuds :',
   'bspline.bridge.compareLabel': 'Les coefficients de la B-spline à côté de ceux de la spline de Hermite',
   'bspline.bridge.intervalColumn': 'Intervalle',
   'bspline.bridge.curveColumn': 'Courbe',
   'bspline.bridge.differenceColumn': 'Plus grand |Δ|',
   'bspline.bridge.bspline': 'B-spline',
   'bspline.bridge.same':
-    'Le plus grand écart sur tous les coefficients est {difference} : la B-spline est la {method}, nombre pour nombre, aux arrondis de la virgule flottante près.',
+    'Le plus grand écart sur tous les coefficients est {difference} : la B-spline est la {method}, nombre pour nombre, aux arrondis de la virgule flottante près.',
   'bspline.bridge.differs':
-    'Le plus grand écart sur tous les coefficients est {difference} : au-delà des arrondis, les deux courbes diffèrent.',
-  'bspline.system.rowHint': 'Ligne i : une condition sur la courbe en un nœud (les lignes sont expliquées au-dessus)',
-  'bspline.system.column': 'Colonne {j} : le coefficient de P{j}',
-  'bspline.system.entry': 'A[{i}][{j}] : le coefficient de P{j} à la ligne {i}',
+    'Le plus grand écart sur tous les coefficients est {difference} : au-delà des arrondis, les deux courbes diffèrent.',
+  'bspline.system.rowHint': 'Ligne i : une condition sur la courbe en un nœud (les lignes sont expliquées au-dessus)',
+  'bspline.system.column': 'Colonne {j} : le coefficient de P{j}',
+  'bspline.system.entry': 'A[{i}][{j}] : le coefficient de P{j} à la ligne {i}',
   'bspline.system.equation':
-    'Le point de contrôle inconnu et les seconds membres d_x et d_y (la même matrice avec d_y donne son y) ; survolez une ligne pour le point obtenu',
-  'bspline.system.solved': 'solution : P{index} = ({x} ; {y})',
+    'Le point de contrôle inconnu et les seconds membres d_x et d_y (la même matrice avec d_y donne son y) ; survolez une ligne pour le point obtenu',
+  'bspline.system.solved': 'solution : P{index} = ({x} ; {y})',
   'forms.title': 'Les formes d’une cubique',
   'forms.intro':
     'La cubique d’un intervalle écrite de trois façons : par ses extrémités et ses pentes (la forme de Hermite), par ses coefficients (la forme polynomiale) et par quatre points de contrôle (la forme de Bézier). Une matrice de base fait passer d’une forme à l’autre. Les nœuds interviennent par h_i : les pentes m sont par unité de u, tandis que ū va de 0 à 1.',
