@@ -148,21 +148,24 @@ describe('the description of the B-spline', () => {
   test('says its degree, knots, whether it is rational and whether the points are control or data points, in English and French', async () => {
     const [en, fr] = [translatorFor('en'), translatorFor('fr')];
     const control = await bsplineFrame(DEFAULT_STATE);
-    expect(bsplineText(en, DEFAULT_STATE.curve, control)).toBe(
+    expect(bsplineText(en, DEFAULT_STATE, control)).toBe(
       'B-spline panel: a polynomial B-spline of degree 3 with the 5 points as its control points; clamped knot vector 0 0 0 0 1 2 2 2 2.',
     );
     const weighted = stateWith({ bspline: { ...DEFAULT_STATE.curve.bspline, degree: 2, weights: [1, 0.5] } });
-    expect(bsplineText(fr, weighted.curve, await bsplineFrame(weighted))).toBe(
-      'Panneau des B-splines : une B-spline rationnelle (NURBS) de degré 2 dont les 5 points sont les points de contrôle ; vecteur nodal ancré 0 0 0 1 2 3 3 3.',
+    expect(bsplineText(fr, weighted, await bsplineFrame(weighted))).toBe(
+      'Panneau des B-splines : une B-spline rationnelle (NURBS) de degré 2 dont les 5 points sont les points de contrôle ; vecteur nodal ancré 0 0 0 1 2 3 3 3.',
     );
     const interpolating = setBSplineInterpolate(stateWith({ parametrization: 'uniform' }), 'natural');
     const frame = await bsplineFrame(interpolating);
-    expect(bsplineText(en, interpolating.curve, frame)).toBe(
+    expect(bsplineText(en, interpolating, frame)).toBe(
       'B-spline panel: the cubic B-spline through the 5 points as data points, with 7 control points and the knot vector 0 0 0 0 1 2 3 4 4 4 4; it is the natural spline of the same points and knots.',
     );
-    expect(bsplineText(fr, interpolating.curve, frame)).toBe(
-      'Panneau des B-splines : la B-spline cubique qui passe par les 5 points, pris comme données, avec 7 points de contrôle et le vecteur nodal 0 0 0 0 1 2 3 4 4 4 4 ; c’est la spline naturelle des mêmes points et des mêmes nœuds.',
+    expect(bsplineText(fr, interpolating, frame)).toBe(
+      'Panneau des B-splines : la B-spline cubique qui passe par les 5 points, pris comme données, avec 7 points de contrôle et le vecteur nodal 0 0 0 0 1 2 3 4 4 4 4 ; c’est la spline naturelle des mêmes points et des mêmes nœuds.',
     );
-    expect(bsplineText(en, DEFAULT_STATE.curve, null)).toBe('');
+    expect(bsplineText(en, DEFAULT_STATE, null)).toBe('');
+    // An exercise that withholds the numbers withholds the knot vector too.
+    const exercise = stateWith({ exercise: { kind: 'slope', seed: 3, attemptsAllowed: 2, progress: null } }, interpolating);
+    expect(bsplineText(en, exercise, frame)).toBe('');
   });
 });

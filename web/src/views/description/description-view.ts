@@ -69,7 +69,7 @@ class DescriptionView implements View {
     this.#frame = frame;
     if (frame.bspline !== this.#describedBSpline) {
       this.#describedBSpline = frame.bspline;
-      const text = bsplineText(this.#context.t, frame.state.curve, frame.bspline);
+      const text = bsplineText(this.#context.t, frame.state, frame.bspline);
       this.#bspline.textContent = text;
       this.#bspline.hidden = text === '';
     }
