@@ -109,6 +109,14 @@ describe('widget traits', () => {
     expect(applied(DEFAULT_STATE, { parametrization: 'custom', knots: [0, 2, 3, 5, 9] }).curve.knots).toEqual([0, 2, 3, 5, 9]);
   });
 
+  test("bspline_interpolate is interpolate mode's end condition, or 'off'", () => {
+    expect(traitsOf(DEFAULT_STATE).bspline_interpolate).toBe('off');
+    const interpolating = applied(DEFAULT_STATE, { bspline_interpolate: 'clamped' });
+    expect(interpolating.curve.bspline.interpolate).toBe('clamped');
+    expect(traitsOf(interpolating).bspline_interpolate).toBe('clamped');
+    expect(applied(interpolating, { bspline_interpolate: 'off' }).curve.bspline.interpolate).toBeNull();
+  });
+
   test('an unknown trait, a value of another kind and a value the codec rejects are named', () => {
     expect(rejection({ colour: 'red' })).toBe(`Spline Lab has no trait "colour" (known: ${TRAIT_NAMES.join(', ')}).`);
     expect(rejection({ points: { x: 1 } })).toBe('The trait "points" cannot be {"x":1}.');

@@ -221,6 +221,10 @@ describe('hand-written settings', () => {
     const off = decodedState(decodeHash(hashOf({ 'bspline-interpolate': 'off' })));
     expect(off.curve.bspline).toBe(DEFAULT_STATE.curve.bspline);
     expect(encodeSettings(off).map(([name]) => name)).not.toContain('bspline-interpolate');
+    // An element's attribute takes the same words.
+    expect(decodedState(decodeSettings([['bspline-interpolate', 'not-a-knot']], DEFAULT_STATE)).curve.bspline.interpolate).toBe(
+      'not-a-knot',
+    );
     expect(rejection(decodeHash(hashOf({ 'bspline-interpolate': 'periodic' })))).toContain(
       '"bspline-interpolate" must be one of off, natural, clamped, not-a-knot',
     );

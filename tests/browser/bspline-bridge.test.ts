@@ -76,6 +76,10 @@ describe("the B-spline panel's bridge", () => {
       const largest = Number(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).getAttribute('data-value'));
       expect(largest).toBeLessThan(TOLERANCE);
       expect(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).textContent()).toContain('natural spline, number for number');
+      // The description says what the B-spline is, for a screen reader.
+      await expect
+        .poll(() => page.locator('[data-testid="bspline-description"]').textContent())
+        .toContain('the cubic B-spline through the 5 points as data points, with 7 control points');
       await page.setViewportSize({ width: VIEWPORT.width, height: 2400 });
       await page.locator(BRIDGE).screenshot({ path: `${ARTIFACTS_DIR}bspline-bridge.png` });
       await page.setViewportSize(VIEWPORT);
