@@ -284,8 +284,9 @@ function bsplineCore(glue: typeof Glue): BSplineCore {
           parameters,
           intervalSpans: () =>
             checked(() => {
+              const knots = new Set(curve.knots);
               let split = curve;
-              for (const u of parameters.slice(1, -1)) if (!split.knots.includes(u)) split = split.insertKnot(u).curve;
+              for (const u of parameters.slice(1, -1)) if (!knots.has(u)) split = split.insertKnot(u).curve;
               return split.hermiteSpans() ?? [];
             }),
           system: {

@@ -10,7 +10,7 @@
  * interpolation and the curve core's solve of the same points, made by the frame loop); a long
  * curve shows the rows near the selected point.
  */
-import type { BSplineEnd, Vec2 } from '../../core';
+import { type BSplineEnd, largestSpanDifference, type Vec2 } from '../../core';
 import type { MessageKey } from '../../messages';
 import { element, NumberCell, setProperty, setText, withSubscripts } from '../../ui/cells';
 import { formatNumber } from '../../ui/format';
@@ -41,6 +41,14 @@ const CONTROL_NOTATION: SystemNotation = {
     solved: 'bspline.system.solved',
   },
 };
+
+/** An interval the Hermite spline lacks (never, for the same points): no numbers. */
+const MISSING_SPAN: readonly [Vec2, Vec2, Vec2, Vec2] = [
+  [Number.NaN, Number.NaN],
+  [Number.NaN, Number.NaN],
+  [Number.NaN, Number.NaN],
+  [Number.NaN, Number.NaN],
+];
 
 /** At most this many rows of each table; a longer curve shows the rows near the selection. */
 const WINDOW_ROWS = DENSE_MATRIX_LIMIT;
@@ -235,10 +243,8 @@ export class BridgeSection {
     const method = t(SPLINE_NAMES[bridge.end]);
     const bodies = bridge.spans.slice(rows.first, rows.last).map((span, k) => {
       const i = rows.first + k;
-      const hermite = bridge.hermite[i] ?? span.a;
-      const difference = Math.max(
-        ...span.a.flatMap(([x, y], j) => [Math.abs(x - (hermite[j]?.[0] ?? Number.NaN)), Math.abs(y - (hermite[j]?.[1] ?? Number.NaN))]),
-      );
+      const hermite = bridge.hermite[i] ?? MISSING_SPAN;
+      const difference = largestSpanDifference([span], [hermite]);
       const index = element('th', null, String(i));
       index.scope = 'rowgroup';
       index.rowSpan = 2;
@@ -261,7 +267,8 @@ export class BridgeSection {
       return body;
     });
     this.#compare.replaceChildren(this.#compare.tHead ?? element('thead', null), ...bodies);
-    const scale = Math.max(1, ...bridge.hermite.flatMap((a) => a.flatMap(([x, y]) => [Math.abs(x), Math.abs(y)])));
+    let scale = 1;
+    for (const a of bridge.hermite) for (const [x, y] of a) scale = Math.max(scale, Math.abs(x), Math.abs(y));
     const same = bridge.largestDifference <= SAME_CURVE_TOLERANCE * scale;
     const difference = formatNumber(bridge.largestDifference);
     setText(this.#largest, t(same ? 'bspline.bridge.same' : 'bspline.bridge.differs', { difference, method }));

@@ -88,6 +88,8 @@ class BSplinePanel implements View {
   readonly #weightSlider: HTMLInputElement;
   readonly #weightField: HTMLInputElement;
   readonly #weightNote: HTMLElement;
+  /** The weight's label, slider and field, hidden in interpolate mode (every weight is 1 there). */
+  readonly #weightRow: HTMLElement;
   readonly #plot: SmallPlot;
   readonly #parameter: HTMLInputElement;
   readonly #span: HTMLElement;
@@ -178,6 +180,7 @@ class BSplinePanel implements View {
     this.#weightLabel.id = uniqueId('sl-bspline-weight');
     this.#weightSlider.setAttribute('aria-labelledby', this.#weightLabel.id);
     this.#weightNote = element('p', 'sl-bspline__help');
+    this.#weightRow = element('div', 'sl-bspline__row', this.#weightLabel, this.#weightSlider, this.#weightField);
     const preset = (key: 'circle' | 'ellipse', radii: readonly [number, number]): HTMLButtonElement => {
       const button = element('button', 'sl-bspline__preset', t(`bspline.preset.${key}`));
       button.type = 'button';
@@ -256,7 +259,7 @@ class BSplinePanel implements View {
       ),
       section(
         t('bspline.step.control'),
-        element('div', 'sl-bspline__row', this.#weightLabel, this.#weightSlider, this.#weightField),
+        this.#weightRow,
         this.#weightNote,
         element('p', 'sl-bspline__help', withSubscripts(t('bspline.homogeneous'))),
         element('p', 'sl-bspline__row', t('bspline.presets'), preset('circle', [1, 1]), preset('ellipse', [2, 1])),
@@ -299,6 +302,7 @@ class BSplinePanel implements View {
     for (const control of [this.#degree, this.#kind, this.#knots]) setProperty(control, 'disabled', interpolating);
     setProperty(this.#knotsHelp, 'hidden', interpolating);
     setProperty(this.#interpolateNote, 'hidden', !interpolating);
+    setProperty(this.#weightRow, 'hidden', interpolating);
     this.#bridge.render(frame);
     const curve = bspline?.curve ?? null;
     const error = bspline?.error ?? null;
