@@ -11,6 +11,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { loadSplineCore } from '../../web/src/core';
+import { expectNoAxeViolations } from './axe';
 import { ARTIFACTS_DIR, appState, downloaded, withPage } from './harness';
 
 const VIEWPORT = { width: 1280, height: 900 };
@@ -171,6 +172,24 @@ describe("the B-spline panel's bridge", () => {
         // Closed, the B-spline panel takes its tables and code away again.
         await page.locator(`${PANEL} .sl-panel__toggle`).click();
         await expect.poll(() => page.locator('[data-testid="export-table"] option[value="bspline-knots"]').isDisabled()).toBe(true);
+      },
+    );
+  });
+
+  test.each(['en', 'fr'])('axe finds nothing to fix in interpolate mode, in %s', async (language) => {
+    await withPage(
+      { url: `?lang=${language}#v=1&panels=bspline&bspline-interpolate=natural&selected-point=1`, viewport: VIEWPORT },
+      async ({ page }) => {
+        await page.locator(`${BRIDGE} [data-testid="bspline-compare"] tbody`).first().waitFor();
+        if (language === 'fr') {
+          expect(await page.locator(`${BRIDGE} h3`).first().textContent()).toBe(
+            'Le pont avec le cours\u00a0: la spline C² est une B-spline cubique',
+          );
+          await page.setViewportSize({ width: VIEWPORT.width, height: 2400 });
+          await page.locator(BRIDGE).screenshot({ path: `${ARTIFACTS_DIR}bspline-bridge-fr.png` });
+          await page.setViewportSize(VIEWPORT);
+        }
+        await expectNoAxeViolations(page, `B-spline panel in interpolate mode, ${language}`);
       },
     );
   });
