@@ -164,6 +164,12 @@ describe('the description of the B-spline', () => {
       'Panneau des B-splines : la B-spline cubique qui passe par les 5 points, pris comme données, avec 7 points de contrôle et le vecteur nodal 0 0 0 0 1 2 3 4 4 4 4 ; c’est la spline naturelle des mêmes points et des mêmes nœuds.',
     );
     expect(bsplineText(en, DEFAULT_STATE, null)).toBe('');
+    // A long knot vector is listed by its ends.
+    const long = setBSplineInterpolate(
+      stateWith({ points: Array.from({ length: 20 }, (_, i) => [i, (i * 7) % 5] as const), parametrization: 'uniform' }),
+      'natural',
+    );
+    expect(bsplineText(en, long, await bsplineFrame(long))).toContain('knot vector 0 0 0 0 1 2 3 4 … 15 16 17 18 19 19 19 19;');
     // An exercise that withholds the numbers withholds the knot vector too.
     const exercise = stateWith({ exercise: { kind: 'slope', seed: 3, attemptsAllowed: 2, progress: null } }, interpolating);
     expect(bsplineText(en, exercise, frame)).toBe('');

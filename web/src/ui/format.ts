@@ -44,3 +44,17 @@ export function formatComputed(value: number, scale: number): string {
 function trimZeros(text: string): string {
   return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
 }
+
+/** A list of numbers in running text shows at most this many, the first and the last half of them. */
+export const LISTED_NUMBERS = 16;
+
+/**
+ * Numbers separated by spaces (a knot vector), each as `write` writes it; a longer list than
+ * LISTED_NUMBERS keeps its first and last LISTED_NUMBERS / 2 with "…" between them.
+ */
+export function numberList(values: readonly number[], write: (value: number) => string = (value) => formatNumber(value)): string {
+  const half = LISTED_NUMBERS / 2;
+  const shown =
+    values.length <= LISTED_NUMBERS ? values.map(write) : [...values.slice(0, half).map(write), '…', ...values.slice(-half).map(write)];
+  return shown.join(' ');
+}

@@ -13,7 +13,7 @@
 import { type BSplineEnd, largestSpanDifference, type Vec2 } from '../../core';
 import type { MessageKey } from '../../messages';
 import { element, NumberCell, setProperty, setText, withSubscripts } from '../../ui/cells';
-import { formatNumber } from '../../ui/format';
+import { formatNumber, numberList } from '../../ui/format';
 import { KNOTS_NAMES, SPLINE_NAMES } from '../../ui/names';
 import {
   type BandedSystem,
@@ -205,7 +205,7 @@ export class BridgeSection {
           controls,
           controlLast: controls - 1,
           unknownLast: controls - 2,
-          vector: bridge.interpolation.curve.knots.map((u) => formatNumber(u)).join(' '),
+          vector: numberList(bridge.interpolation.curve.knots),
         }),
       ),
     );

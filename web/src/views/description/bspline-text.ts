@@ -8,7 +8,7 @@
 import type { Translator } from '../../messages';
 import { exerciseWithholdsNumbers } from '../../state/exercise';
 import type { EditorState } from '../../state/state';
-import { formatNumber } from '../../ui/format';
+import { formatNumber, numberList } from '../../ui/format';
 import { SPLINE_NAMES } from '../../ui/names';
 import type { BSplineFrame } from '../../view/frame';
 
@@ -19,7 +19,7 @@ export function bsplineText(t: Translator, state: EditorState, frame: BSplineFra
     return t('description.bspline.error', { reason: frame.error.reason === null ? frame.error.message : t.say(frame.error.reason) });
   const bspline = frame.curve;
   if (bspline === null) return '';
-  const knots = bspline.knots.map((u) => t.number(formatNumber(u))).join(' ');
+  const knots = numberList(bspline.knots, (u) => t.number(formatNumber(u)));
   const count = curve.points.length;
   const end = curve.bspline.interpolate;
   if (end !== null) {
