@@ -1,7 +1,9 @@
 /**
  * The B-spline on the canvas while the B-spline panel is open (issue 27): its control polygon,
  * dashed, the curve of the frame's B-spline (frame.bspline, never solved here), and the panel's
- * de Boor construction at u: the points d_j^r of each level r < p, joined, and C(u) = d_k^p.
+ * de Boor construction at u: the points d_j^r of each level r < p, joined, and C(u) = d_k^p. In
+ * interpolate mode the points are data points, and the interpolating B-spline's own control
+ * points, the corners of its polygon, are marked with small squares.
  */
 
 import type { Vec2 } from '../../core/types';
@@ -17,6 +19,8 @@ const LEG_WIDTH_PX = 2;
 const POINT_RADIUS_PX = 6;
 const LEVEL_POINT_RADIUS_PX = 4;
 const RING_WIDTH_PX = 2;
+/** Half the side of an interpolating B-spline's control point mark. */
+const CONTROL_MARK_PX = 3.5;
 /** Samples per span of the drawn curve. */
 const SAMPLES_PER_SPAN = 48;
 
@@ -31,6 +35,12 @@ export const bsplineLayer: CanvasLayer = {
     ctx.setLineDash(POLYGON_DASH);
     polyline(ctx, transform, curve.control);
     ctx.setLineDash([]);
+    if ((frame.bspline?.bridge ?? null) !== null) {
+      for (const [x, y] of curve.control) {
+        const [px, py] = transform.toScreen(x, y);
+        ctx.strokeRect(px - CONTROL_MARK_PX, py - CONTROL_MARK_PX, 2 * CONTROL_MARK_PX, 2 * CONTROL_MARK_PX);
+      }
+    }
     ctx.strokeStyle = palette.compare;
     ctx.lineWidth = CURVE_WIDTH_PX;
     polyline(ctx, transform, curve.sample(SAMPLES_PER_SPAN));
