@@ -77,6 +77,8 @@ describe("the B-spline panel's bridge", () => {
       const largest = Number(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).getAttribute('data-value'));
       expect(largest).toBeLessThan(TOLERANCE);
       expect(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).textContent()).toContain('natural spline, number for number');
+      // The canvas draws the interpolating B-spline's control polygon, its corners marked.
+      await page.locator('[data-testid="spline-canvas"]').screenshot({ path: `${ARTIFACTS_DIR}bspline-bridge-canvas.png` });
       // The description says what the B-spline is, for a screen reader.
       await expect
         .poll(() => page.locator('[data-testid="bspline-description"]').textContent())
