@@ -134,6 +134,28 @@ describe("the frame's bridge", () => {
     );
   });
 
+  test('interpolate mode solves the Hermite spline once per new curve, and never for a change of the view', async () => {
+    let solves = 0;
+    const counting: Pick<SplineCore, 'solve'> = {
+      solve(input, options) {
+        solves += 1;
+        return core.solve(input, options);
+      },
+    };
+    const solver = new BSplineSolver(counting);
+    const state = editView(setBSplineInterpolate(DEFAULT_STATE, 'natural'), { panels: ['bspline'] });
+    await new Promise<void>((resolve) => solver.solve(state, resolve));
+    const first = solver.solve(state, () => {});
+    expect(solves).toBe(1);
+    expect(solver.solve(editView(state, { selectedPoint: 2 }), () => {})).toBe(first);
+    expect(solves).toBe(1);
+    const moved = { ...state, curve: { ...state.curve, points: state.curve.points.map(([x, y], i) => [x, i === 1 ? y + 1 : y] as const) } };
+    expect(solver.solve(moved, () => {})).not.toBe(first);
+    expect(solves).toBe(2);
+    solver.solve(setBSplineInterpolate(moved, null), () => {});
+    expect(solves).toBe(2);
+  });
+
   test('a closed curve is refused with a sentence, and control mode has no bridge', async () => {
     const closed = await bsplineFrame(setBSplineInterpolate(stateWith({ closed: true }), 'natural'));
     expect([closed.curve, closed.bridge]).toEqual([null, null]);
