@@ -178,6 +178,31 @@ describe("the B-spline panel's bridge", () => {
     );
   });
 
+  test('a long curve shows the rows near the selected point, and the point moves them', async () => {
+    const points = Array.from({ length: 30 }, (_, i) => `${i},${(i * 7) % 5}`).join(';');
+    await withPage(
+      { url: `#v=1&panels=bspline&bspline-interpolate=natural&points=${points}&selected-point=20`, viewport: VIEWPORT },
+      async ({ page }) => {
+        const rows = page.locator(`${BRIDGE} [data-testid="bspline-system"] tbody tr`);
+        await rows.first().waitFor();
+        // 30 unknowns: the 12 rows 14 .. 25 around point 20, the band's columns with gaps for the zeros.
+        expect(await rows.count()).toBe(12);
+        expect(await rows.first().getAttribute('data-row')).toBe('14');
+        expect(await page.locator(`${BRIDGE} .sl-panel__note`).textContent()).toBe(
+          'Rows 14 to 25 of 30: select a point on the canvas to see the rows near it.',
+        );
+        expect(await page.locator(`${BRIDGE} [data-testid="bspline-compare"] tbody`).first().getAttribute('data-interval')).toBe('14');
+        await page.evaluate(() => {
+          const lab = (document.getElementById('spline-lab') as Lab).splineLab;
+          lab.store.update((state) => ({ ...state, view: { ...state.view, selectedPoint: 0 } }));
+        });
+        await expect.poll(() => rows.first().getAttribute('data-row')).toBe('0');
+        const largest = Number(await page.locator(`${BRIDGE} [data-testid="bspline-largest"]`).getAttribute('data-value'));
+        expect(largest).toBeLessThan(TOLERANCE);
+      },
+    );
+  });
+
   test.each(['en', 'fr'])('axe finds nothing to fix in interpolate mode, in %s', async (language) => {
     await withPage(
       { url: `?lang=${language}#v=1&panels=bspline&bspline-interpolate=natural&selected-point=1`, viewport: VIEWPORT },

@@ -1155,6 +1155,8 @@ export const en = {
   'bspline.title': 'B-splines and NURBS',
   'bspline.intro':
     "The points become control points: the curve follows them without passing through them. The four steps of the course: instantiate, set the control points and weights, evaluate with de Boor's algorithm, draw.",
+  'bspline.introInterpolate':
+    "The points are data points: the cubic B-spline passes through them, and its control points are computed. The course's C² spline is this curve: the bridge below shows how.",
   'bspline.loading': 'Loading the B-spline module…',
   'bspline.unavailable': 'The B-spline module could not be loaded: check the connection, then close and open the panel again.',
   'bspline.step.instantiate': '1. Instantiate: the degree and the knot vector',

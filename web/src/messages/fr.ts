@@ -1203,6 +1203,8 @@ export const fr = {
   'bspline.title': 'B-splines et NURBS',
   'bspline.intro':
     'Les points deviennent des points de contrôle : la courbe les suit sans passer par eux. Les quatre étapes du cours : instancier, placer les points de contrôle et les poids, évaluer par l’algorithme de de Boor, tracer.',
+  'bspline.introInterpolate':
+    'Les points sont des données : la B-spline cubique passe par eux, et ses points de contrôle sont calculés. La spline C² du cours est cette courbe : le pont ci-dessous montre comment.',
   'bspline.loading': 'Chargement du module des B-splines…',
   'bspline.unavailable': 'Le module des B-splines n’a pas pu être chargé : vérifiez la connexion, puis fermez et rouvrez le panneau.',
   'bspline.step.instantiate': '1. Instancier : le degré et le vecteur nodal',

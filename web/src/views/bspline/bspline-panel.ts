@@ -74,6 +74,8 @@ class BSplinePanel implements View {
   readonly #shell: PanelShell;
   readonly #status: HTMLElement;
   readonly #content: HTMLElement;
+  /** What the points are to the curve: control points, or data points it passes through. */
+  readonly #intro: HTMLElement;
   readonly #mode: HTMLSelectElement;
   readonly #end: HTMLSelectElement;
   readonly #interpolateNote: HTMLElement;
@@ -283,7 +285,8 @@ class BSplinePanel implements View {
         this.#table,
       ),
     );
-    this.#shell.body.append(element('p', 'sl-bspline__intro', t('bspline.intro')), this.#status, this.#content);
+    this.#intro = element('p', 'sl-bspline__intro', t('bspline.intro'));
+    this.#shell.body.append(this.#intro, this.#status, this.#content);
   }
 
   render(frame: Frame): void {
@@ -294,6 +297,7 @@ class BSplinePanel implements View {
     const settings = frame.state.curve.bspline;
     const interpolating = settings.interpolate !== null;
     setProperty(this.#mode, 'value', interpolating ? 'interpolate' : 'control');
+    setText(this.#intro, t(interpolating ? 'bspline.introInterpolate' : 'bspline.intro'));
     setProperty(this.#end, 'disabled', !interpolating);
     if (settings.interpolate !== null) setProperty(this.#end, 'value', settings.interpolate);
     // Interpolation makes its own cubic with its own knots and weights 1: the settings wait.
