@@ -101,7 +101,7 @@ export function bsplinePath(curve: BSplineCurve): string {
 function bsplineSvg(curve: BSplineCurve): string[] {
   const polygon = curve.control.map(svgPoint).join(' ');
   return [
-    `  <g class="bspline" fill="none" stroke="${BSPLINE_COLOUR}" vector-effect="non-scaling-stroke">`,
+    `  <g class="bspline" fill="none" stroke="${BSPLINE_COLOUR}">`,
     `    <polyline class="control-polygon" points="${polygon}" stroke-width="${THIN_STROKE_PX}" stroke-dasharray="${POLYGON_DASH}" vector-effect="non-scaling-stroke"/>`,
     `    <path class="bspline-curve" d="${bsplinePath(curve)}" stroke-width="${STROKE_PX}" vector-effect="non-scaling-stroke"/>`,
     '  </g>',
