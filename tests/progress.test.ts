@@ -74,15 +74,30 @@ describe('kept in a storage, per exercise', () => {
     const result = exerciseResult(afterWrong.exercise);
     if (result === null) throw new Error('no result');
     page.keep(SETTING, result);
-    expect(storage.getItem(`${PROGRESS_KEY_PREFIX}coefficient,7,3`)).not.toBeNull();
-    expect(progressKey({ ...SETTING, at: 2 })).toBe('coefficient,7,3,2');
+    expect(storage.getItem(`${PROGRESS_KEY_PREFIX}coefficient,7`)).not.toBeNull();
+    expect(progressKey({ ...SETTING, at: 2 })).toBe('coefficient,7,2');
+    expect(progressKey({ ...SETTING, sharedCurve: 5 })).toBe('coefficient,7,,5');
 
     const reloaded = openProgressStorage(() => storage);
-    expect(reloaded.recall(SETTING)).toEqual({ attempts: 1, correct: false, answers: [result.answer] });
-    // Another number of attempts allowed, another seed, another target: another exercise.
-    expect(reloaded.recall({ ...SETTING, attemptsAllowed: 4 })).toBeNull();
+    const kept = { attempts: 1, correct: false, answers: [result.answer] };
+    expect(reloaded.recall(SETTING)).toEqual(kept);
+    // The link edited to allow more attempts asks the same exercise: the attempt spent is still spent.
+    expect(reloaded.recall({ ...SETTING, attemptsAllowed: 9 })).toEqual(kept);
+    // Another seed, another target, another shared curve: another exercise.
     expect(reloaded.recall({ ...SETTING, seed: 8 })).toBeNull();
     expect(reloaded.recall({ ...SETTING, at: 0 })).toBeNull();
+    expect(reloaded.recall({ ...SETTING, sharedCurve: 5 })).toBeNull();
+  });
+
+  test('progress an earlier version kept under the whole exercise= text (attempts allowed in it) is found, and kept on under the new key', () => {
+    const storage = memoryStorage();
+    const former = { attempts: 2, correct: false, answers: [[1], [2]] };
+    storage.setItem('spline-lab:exercise:coefficient,7,3', formatKeptProgress(former));
+    const page = openProgressStorage(() => storage);
+    expect(page.recall(SETTING)).toEqual(former);
+    const third = { exercise: 'coefficient', seed: 7, correct: false, attempts: 3, answer: [3], diagnosis: null } as const;
+    expect(page.keep(SETTING, third)).toEqual({ attempts: 3, correct: false, answers: [[1], [2], [3]] });
+    expect(readKeptProgress(storage.getItem(`${PROGRESS_KEY_PREFIX}coefficient,7`))?.attempts).toBe(3);
   });
 
   test('every answer is kept in order; a tab that is behind does not lower what another kept', () => {

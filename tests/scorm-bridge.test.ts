@@ -99,7 +99,7 @@ describe.each(['1.2', '2004'] as const)('SCORM %s', (version) => {
     const cmi = data() as Record<string, Record<string, Record<string, string>>>;
     const interaction = cmi.interactions?.['0'];
     expect(interaction).toMatchObject({
-      id: 'coefficient-7-3-attempt-1',
+      id: 'coefficient-7-attempt-1',
       type: 'numeric',
       [NAMES[version].response]: '1.5',
       result: NAMES[version].wrong,
@@ -220,7 +220,7 @@ describe.each(['1.2', '2004'] as const)('SCORM %s, an assignment', (version) => 
     if (version === '2004') expect(first.writes).toContain('cmi.score.scaled = 0.25');
     expect(first.writes.filter((line) => line.startsWith(exitElement)).at(-1)).toBe(`${exitElement} = suspend`);
     const suspend = String((first.data() as Record<string, string>).suspend_data);
-    expect(suspend.split('\n').map((line) => line.slice(0, line.indexOf('|')))).toEqual(['coefficient,0,2', 'coefficient,1,2']);
+    expect(suspend.split('\n').map((line) => line.slice(0, line.indexOf('|')))).toEqual(['coefficient,0', 'coefficient,1']);
 
     // A relaunch resumes both items.
     const cmi = first.data() as Record<string, unknown>;

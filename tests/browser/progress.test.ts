@@ -87,6 +87,21 @@ describe("an exercise's attempts, once spent, stay spent", () => {
     });
   });
 
+  test('the link edited to allow more attempts opens the same exercise with the attempts spent still spent', async () => {
+    await withPage({ url: exerciseLink(2), viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator(PROMPT).waitFor();
+      await answer(page, false);
+      await answer(page, false);
+      await page.goto(appUrl(exerciseLink(5)));
+      await page.reload();
+      await page.locator(PROMPT).waitFor();
+      await recordResults(page);
+      expect(await checkState(page)).toEqual({ disabled: false, attempts: english('exercise.attempt', { used: 2, allowed: 5 }) });
+      await answer(page, false);
+      expect(await recordedResults<ExerciseResult>(page)).toEqual([expect.objectContaining({ correct: false, attempts: 3 })]);
+    });
+  });
+
   test("Back leaves the exercise for the student's own curve before it; Forward opens it again with its attempt spent", async () => {
     await withPage({ viewport: VIEWPORT }, async ({ page }) => {
       // The student's own curve: P0 moved, and kept.

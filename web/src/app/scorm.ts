@@ -39,7 +39,15 @@ import { perStudentSeed } from '../core/exercise-text';
 import type { AssignmentResult } from '../state/assignment';
 import type { ExerciseResult } from '../state/exercise';
 import type { ExerciseSetting } from '../state/exercise-setting';
-import { formatKeptProgress, type KeptProgress, type ProgressKeeper, progressKey, readKeptProgress, withAttempt } from '../state/progress';
+import {
+  formatKeptProgress,
+  formerProgressKey,
+  type KeptProgress,
+  type ProgressKeeper,
+  progressKey,
+  readKeptProgress,
+  withAttempt,
+} from '../state/progress';
 
 /** The SCORM versions a package is built for. */
 export type ScormVersion = '1.2' | '2004';
@@ -325,14 +333,15 @@ export function connectScorm(calls: LmsCalls, version: ScormVersion, page: Scorm
   const writeTimes = (): boolean =>
     [calls.set(dialect.exit, exit), calls.set(dialect.sessionTime, dialect.duration(now() - startedAt))].every(Boolean);
 
+  const recall = (setting: ExerciseSetting): KeptProgress | null =>
+    kept.get(progressKey(setting)) ?? kept.get(formerProgressKey(setting)) ?? null;
+
   return {
     launch,
-    recall(setting) {
-      return kept.get(progressKey(setting)) ?? null;
-    },
+    recall,
     keep(setting, result) {
       const key = progressKey(setting);
-      const progress = withAttempt(kept.get(key) ?? null, result);
+      const progress = withAttempt(recall(setting), result);
       // One exercise keeps its own progress alone; an assignment every item's.
       if (page !== 'assignment') kept.clear();
       kept.set(key, progress);

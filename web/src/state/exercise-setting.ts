@@ -22,17 +22,25 @@ export interface ExerciseSetting {
   readonly attemptsAllowed: number;
 }
 
-/** Whether `a` and `b` are the same exercise: kind, seed, target and attempts allowed (state/progress.ts's key). */
+/**
+ * The exercise a setting asks, as text: its kind, seed, target and shared curve, and not the
+ * attempts allowed, which say how long the exercise stays open, not what it asks (a link edited to
+ * allow more attempts asks the same exercise, with the attempts spent on it still spent):
+ * "coefficient,7", "coefficient,7,2" (a target), "coefficient,7,,5" (a shared curve, no target).
+ * State/progress.ts keeps each exercise's progress under it.
+ */
+export function exerciseIdentity(setting: ExerciseSetting): string {
+  const parts: (string | number)[] = [setting.kind, setting.seed];
+  const at = setting.at ?? null;
+  const curve = setting.sharedCurve ?? null;
+  if (at !== null || curve !== null) parts.push(at ?? '');
+  if (curve !== null) parts.push(curve);
+  return parts.join(',');
+}
+
+/** Whether `a` and `b` ask the same exercise (exerciseIdentity), whatever attempts each allows. */
 export function sameSetting(a: ExerciseSetting | null, b: ExerciseSetting | null): boolean {
-  return (
-    a !== null &&
-    b !== null &&
-    a.kind === b.kind &&
-    a.seed === b.seed &&
-    (a.at ?? null) === (b.at ?? null) &&
-    (a.sharedCurve ?? null) === (b.sharedCurve ?? null) &&
-    a.attemptsAllowed === b.attemptsAllowed
-  );
+  return a !== null && b !== null && exerciseIdentity(a) === exerciseIdentity(b);
 }
 
 /** How far the student got. */

@@ -1,16 +1,26 @@
 /**
  * Each exercise's progress, kept apart from the curve and from the undo history: the attempts
  * used, the answers given and whether one was right, under the exercise's key (kind, seed, target
- * and attempts allowed: the link's `exercise=` text, url.ts's formatExercise). A reload, a new tab
- * or Back opens the same exercise on the progress kept; undo and redo never give an attempt back
- * (keepProgress, in the store's guard); another tab's attempt reaches this one (watch).
+ * and shared curve: exerciseIdentity, without the attempts allowed, so that a link edited to allow
+ * more attempts resumes the attempts spent). A reload, a new tab or Back opens the same exercise
+ * on the progress kept; undo and redo never give an attempt back (keepProgress, in the store's
+ * guard); another tab's attempt reaches this one (watch). Progress kept by an earlier version, under
+ * the link's whole `exercise=` text (formerProgressKey), is still found.
  *
  * Where it is kept is the keeper's business: local storage for a page (openProgressStorage), the
  * LMS's `cmi.suspend_data` for a SCORM package (app/scorm.ts). Kept progress is data from outside:
  * it is read back through readKeptProgress, which refuses anything but the shape written.
  */
 import type { ExerciseResult } from './exercise';
-import { type ExerciseProgress, type ExerciseSetting, isAhead, type KeptProgress, MAX_ATTEMPTS, sameSetting } from './exercise-setting';
+import {
+  type ExerciseProgress,
+  type ExerciseSetting,
+  exerciseIdentity,
+  isAhead,
+  type KeptProgress,
+  MAX_ATTEMPTS,
+  sameSetting,
+} from './exercise-setting';
 import type { EditorState } from './state';
 import { formatExercise } from './url';
 
@@ -26,13 +36,20 @@ export interface ProgressKeeper {
   watch?(listener: () => void): () => void;
 }
 
-/** The prefix of each exercise's local-storage key; the exercise's key follows it ("spline-lab:exercise:coefficient,7,3"). */
-export const PROGRESS_KEY_PREFIX = 'spline-lab:exercise:';
+/** The prefix of each exercise's local-storage key; the exercise's key follows it ("spline-lab:progress:coefficient,7"). */
+export const PROGRESS_KEY_PREFIX = 'spline-lab:progress:';
+/** The prefix an earlier version kept progress under, before formerProgressKey. */
+const FORMER_KEY_PREFIX = 'spline-lab:exercise:';
 /** The version of the kept text's shape: a text of another version is not read. */
 const KEPT_VERSION = 1;
 
-/** The key of an exercise's progress: its kind, seed, attempts allowed and target, as a link writes them. */
+/** The key of an exercise's progress: exerciseIdentity (kind, seed, target, shared curve; not the attempts allowed). */
 export function progressKey(setting: ExerciseSetting): string {
+  return exerciseIdentity(setting);
+}
+
+/** The key an earlier version kept the progress of `setting` under: the link's `exercise=` text, attempts allowed included. */
+export function formerProgressKey(setting: ExerciseSetting): string {
   return formatExercise(setting);
 }
 
@@ -124,7 +141,8 @@ export function openProgressStorage(storage: () => Storage | null = localStorage
   const storageKey = (setting: ExerciseSetting): string => PROGRESS_KEY_PREFIX + progressKey(setting);
   const recall = (setting: ExerciseSetting): KeptProgress | null => {
     try {
-      return readKeptProgress(storage()?.getItem(storageKey(setting)) ?? null);
+      const kept = storage();
+      return readKeptProgress(kept?.getItem(storageKey(setting)) ?? kept?.getItem(FORMER_KEY_PREFIX + formerProgressKey(setting)) ?? null);
     } catch {
       return null;
     }
