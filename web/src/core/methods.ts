@@ -71,6 +71,31 @@ export interface MethodRow {
 /** The C2 family's name keys, which its three end conditions share. */
 const C2_NAMES = { label: 'names.familyLabel.natural', name: 'names.family.natural', title: 'names.familyTitle.natural' } as const;
 
+/**
+ * The row of the C2 family's method for the end condition `end` (which names the method), with
+ * the `parameters` that end reads: the three share their names, their system in the stepper and
+ * their SciPy and d3 equivalents.
+ */
+function c2Row<const End extends 'natural' | 'clamped' | 'not-a-knot', const Parameters extends readonly MethodParameter[]>(
+  end: End,
+  parameters: Parameters,
+) {
+  return {
+    method: end,
+    family: 'natural',
+    end,
+    functionsOnly: false,
+    parameters,
+    slopesPerKnot: 1,
+    names: C2_NAMES,
+    formulas: null,
+    stepperProse: null,
+    scipy: { kind: 'spline', note: 'snippets.scipy.same' },
+    d3: { kind: 'natural' },
+    stepperPhase: 'system',
+  } as const;
+}
+
 /** Every method, in the method menu's order (the C2 family by its end conditions). */
 export const METHOD_ROWS = [
   {
@@ -105,48 +130,9 @@ export const METHOD_ROWS = [
     d3: { kind: 'cardinal' },
     stepperPhase: 'cardinal',
   },
-  {
-    method: 'natural',
-    family: 'natural',
-    end: 'natural',
-    functionsOnly: false,
-    parameters: [],
-    slopesPerKnot: 1,
-    names: C2_NAMES,
-    formulas: null,
-    stepperProse: null,
-    scipy: { kind: 'spline', note: 'snippets.scipy.same' },
-    d3: { kind: 'natural' },
-    stepperPhase: 'system',
-  },
-  {
-    method: 'clamped',
-    family: 'natural',
-    end: 'clamped',
-    functionsOnly: false,
-    parameters: ['endSlopes'],
-    slopesPerKnot: 1,
-    names: C2_NAMES,
-    formulas: null,
-    stepperProse: null,
-    scipy: { kind: 'spline', note: 'snippets.scipy.same' },
-    d3: { kind: 'natural' },
-    stepperPhase: 'system',
-  },
-  {
-    method: 'not-a-knot',
-    family: 'natural',
-    end: 'not-a-knot',
-    functionsOnly: false,
-    parameters: [],
-    slopesPerKnot: 1,
-    names: C2_NAMES,
-    formulas: null,
-    stepperProse: null,
-    scipy: { kind: 'spline', note: 'snippets.scipy.same' },
-    d3: { kind: 'natural' },
-    stepperPhase: 'system',
-  },
+  c2Row('natural', []),
+  c2Row('clamped', ['endSlopes']),
+  c2Row('not-a-knot', []),
   {
     method: 'kochanek-bartels',
     family: 'kochanek-bartels',
