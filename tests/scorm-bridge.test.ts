@@ -109,7 +109,7 @@ describe.each(['1.2', '2004'] as const)('SCORM %s', (version) => {
     expect(writes).toContain(version === '1.2' ? 'cmi.core.exit = suspend' : 'cmi.exit = suspend');
     expect(writes).toContain(version === '1.2' ? 'cmi.core.session_time = 00:00:05.25' : 'cmi.session_time = PT0H0M5.25S');
     const suspend = String((cmi as unknown as Record<string, string>).suspend_data);
-    expect(suspend.startsWith('coefficient,7,3|')).toBe(true);
+    expect(suspend.startsWith('coefficient,7|')).toBe(true);
     expect(readKeptProgress(suspend.slice(suspend.indexOf('|') + 1))).toEqual({ attempts: 1, correct: false, answers: [[1.5]] });
   });
 
@@ -157,6 +157,7 @@ describe.each(['1.2', '2004'] as const)('SCORM %s', (version) => {
   });
 
   test('a launch after a failure is raised by a pass; ab-initio resumes nothing', () => {
+    // Kept by an earlier version, under the former key (the attempts allowed in it): still resumed.
     const kept = 'coefficient,7,3|{"v":1,"attempts":1,"correct":false,"answers":[[2]]}';
     expect(connected(version, runtime(version, launchData(version, 'failed', 'ab-initio', kept)).calls).recall(SETTING)).toBeNull();
     const { calls, writes } = runtime(version, launchData(version, 'failed', 'resume', kept));

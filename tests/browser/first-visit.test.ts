@@ -368,9 +368,9 @@ describe('printing and handouts', () => {
 });
 
 describe('screenshots for people to look at', () => {
-  test('390, 1280 and 1400 px wide, light and dark, clamped with the canvas focused', async () => {
-    for (const width of [390, 1280, 1400]) {
-      for (const colorScheme of ['light', 'dark'] as const) {
+  for (const width of [390, 1280, 1400]) {
+    for (const colorScheme of ['light', 'dark'] as const) {
+      test(`${width} px wide, ${colorScheme}, clamped with the canvas focused`, async () => {
         await withApp(
           CLAMPED,
           async ({ page }) => {
@@ -382,7 +382,7 @@ describe('screenshots for people to look at', () => {
           },
           { viewport: { width, height: 820 } },
         );
-      }
+      });
     }
-  });
+  }
 });

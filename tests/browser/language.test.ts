@@ -128,7 +128,7 @@ describe('French everywhere', () => {
     });
   });
 
-  test('every panel, every step of every method, the Share panel and the help speak French, with nothing for axe to find', async () => {
+  test('every panel, the Share panel and the help speak French, with nothing for axe to find', async () => {
     await withPage({ url: '?lang=fr', viewport: VIEWPORT }, async ({ page }) => {
       await openEverything(page);
       expect(await page.evaluate(() => document.documentElement.lang)).toBe('fr');
@@ -138,18 +138,24 @@ describe('French everywhere', () => {
       await expectNoAxeViolations(page, 'every panel open, in French');
       mkdirSync(ARTIFACTS_DIR, { recursive: true });
       await page.screenshot({ path: `${ARTIFACTS_DIR}french-panels.png`, fullPage: true });
-      for (const [name, settings] of METHODS) {
-        await setAppState(page, settings);
-        const overlays = { comb: true, locality: false, slopeInspector: true, arcLength: false, compare: null };
-        await setAppState(page, { overlays });
-        expect(await walkStepper(page), name).toEqual([]);
-      }
       await setAppState(page, { ...METHODS[1]?.[1], step: { stage: 3, index: 2 } });
       await flushApp(page);
       await page.locator('[data-testid="stepper"]').screenshot({ path: `${ARTIFACTS_DIR}french-stepper.png` });
       await page.locator('[data-testid="share"]').screenshot({ path: `${ARTIFACTS_DIR}french-share.png` });
     });
   });
+
+  for (const [name, settings] of METHODS) {
+    test(`every step of the stepper speaks French, with nothing for axe to find: ${name}`, async () => {
+      await withPage({ url: '?lang=fr', viewport: VIEWPORT }, async ({ page }) => {
+        await openEverything(page);
+        await setAppState(page, settings);
+        const overlays = { comb: true, locality: false, slopeInspector: true, arcLength: false, compare: null };
+        await setAppState(page, { overlays });
+        expect(await walkStepper(page), name).toEqual([]);
+      });
+    });
+  }
 
   test('the notices a student can provoke speak French: a bad link, a bad typed number, a curve that cannot be computed', async () => {
     await withPage({ url: '?lang=fr#v=1&tension=5', viewport: VIEWPORT }, async ({ page }) => {

@@ -240,10 +240,10 @@ describe.each(['1.2', '2004'] as const)('SCORM %s in scorm-again, an LMS that ke
       let frame = await mountedSco(page);
       await answer(frame, false, SEEDS[version]);
       const first = await recorded(page, version);
-      expect(first.suspendData).toMatch(/^coefficient,\d+,3\|/);
+      expect(first.suspendData).toMatch(/^coefficient,\d+\|/);
       const [interaction] = first.interactions;
       expect(interaction).toMatchObject({ type: 'numeric', result: RUNTIMES[version].wrong });
-      expect(interaction?.id).toBe(`coefficient-${SEEDS[version]}-3-attempt-1`);
+      expect(interaction?.id).toBe(`coefficient-${SEEDS[version]}-attempt-1`);
       const [right = 0] = (await loadSplineCore()).exerciseAnswer({ ...EXERCISE, seed: SEEDS[version] });
       expect(Number(interaction?.response)).toBe(right + 1);
       expect(interaction?.latency).toMatch(version === '1.2' ? /^\d{2,}:\d{2}:\d{2}\.\d{2}$/ : /^PT\d+H\d+M\d+\.\d{2}S$/);
@@ -257,7 +257,7 @@ describe.each(['1.2', '2004'] as const)('SCORM %s in scorm-again, an LMS that ke
       await answer(frame, false, SEEDS[version]);
       const spent = await recorded(page, version);
       expect(spent).toMatchObject({ status: STATUS[version].failed, score: { raw: '0' }, exit: version === '1.2' ? '' : 'normal' });
-      expect(spent.interactions.map((row) => row.id)).toEqual([1, 2, 3].map((n) => `coefficient-${SEEDS[version]}-3-attempt-${n}`));
+      expect(spent.interactions.map((row) => row.id)).toEqual([1, 2, 3].map((n) => `coefficient-${SEEDS[version]}-attempt-${n}`));
       expect(await frame.locator(CHECK).isDisabled()).toBe(true);
     });
   });
@@ -295,7 +295,7 @@ describe('per student, and the other pages', () => {
         const seed = perStudentSeed(EXERCISE.seed, learner);
         await answer(frame, true, seed);
         const [interaction] = (await recorded(page, '2004')).interactions;
-        expect(interaction).toMatchObject({ id: `coefficient-${seed}-3-attempt-1`, result: 'correct' });
+        expect(interaction).toMatchObject({ id: `coefficient-${seed}-attempt-1`, result: 'correct' });
         seedsSeen.push(seed);
       });
     }
