@@ -33,6 +33,8 @@ const ELEMENT_ENTRY = 'spline-lab';
 
 /** Browser tests drive a real Chromium (and some build the app): generous limits, since CI has 2 shared cores. */
 const BROWSER_TEST_TIMEOUT_MS = 60_000;
+/** How long expect.poll() retries its condition in a browser test. */
+const BROWSER_POLL_TIMEOUT_MS = 15_000;
 /** Browser test files run at once: CI's 2 cores, each file's Node side idle while Chromium works. */
 const BROWSER_FILES_AT_ONCE = 2;
 
@@ -86,6 +88,9 @@ export default defineConfig({
           environment: 'node',
           testTimeout: BROWSER_TEST_TIMEOUT_MS,
           hookTimeout: BROWSER_TEST_TIMEOUT_MS,
+          // expect.poll() gives up after 1 s by default: too soon for a lazy chunk on 2 busy cores
+          // (a poll returns as soon as its condition holds, so a passing test is no slower).
+          expect: { poll: { timeout: BROWSER_POLL_TIMEOUT_MS } },
           maxWorkers: BROWSER_FILES_AT_ONCE,
           globalSetup: ['tests/browser/global-setup.ts'],
           setupFiles: ['tests/browser/setup.ts'],

@@ -178,7 +178,10 @@ describe('the Forms panel', () => {
   test("the stepper's point at ū is written in the Bézier form too", async () => {
     await withPage({ url: '#v=1&panels=stepper&step=4,3,0.3', viewport: VIEWPORT }, async ({ page }) => {
       const stepper = page.locator('[data-testid="stepper"]');
-      await expect.poll(() => stepper.locator('.sl-stepper__formula .katex').count()).toBe(3);
+      // KaTeX arrives on first use (and the Bézier form with the second module): wait for the third formula.
+      const formulas = stepper.locator('.sl-stepper__formula .katex');
+      await formulas.nth(2).waitFor();
+      expect(await formulas.count()).toBe(3);
       expect(await stepper.textContent()).toContain('And from the interval’s Bézier points');
       await page.setViewportSize({ width: VIEWPORT.width, height: 2000 });
       await stepper.screenshot({ path: `${ARTIFACTS_DIR}forms-stepper-bezier.png` });
