@@ -16,7 +16,8 @@ use glam::DVec2;
 use crate::accuracy::{trusted_digits_of, DominantBound};
 use crate::slopes::{for_each_row, natural_system, EndCondition, Intervals, Row};
 use crate::solve::{
-    checked_input, each_hermite, is_function, overflow_error, slope_source, SlopeSource,
+    checked_input, each_hermite, end_condition, is_function, overflow_error, slope_source,
+    SlopeSource,
 };
 use crate::{Hermite, Options, Spline, SplineError};
 
@@ -33,7 +34,6 @@ pub struct Curve {
     slope_count: usize,
     /// slope_count for a method with one-sided slopes, otherwise 0.
     incoming_count: usize,
-    trusted_digits: Option<u32>,
 }
 
 impl Curve {
@@ -76,13 +76,6 @@ impl Curve {
         self.knot_count - 1
     }
 
-    /// The significant digits of the C2 slopes that the error bound guarantees (see
-    /// [`crate::TridiagonalSystem::trusted_digits`]); none for the local methods.
-    #[must_use]
-    pub fn trusted_digits(&self) -> Option<u32> {
-        self.trusted_digits
-    }
-
     /// The curve of a spline solved with its system, laid out the same way.
     #[must_use]
     pub fn of_spline(spline: &Spline) -> Self {
@@ -98,7 +91,6 @@ impl Curve {
         for (i, hermite) in spline.intervals.iter().enumerate() {
             write_interval(coefficients, i, hermite);
         }
-        curve.trusted_digits = spline.system.as_ref().map(|system| system.trusted_digits());
         curve
     }
 
@@ -112,7 +104,6 @@ impl Curve {
             knot_count,
             slope_count,
             incoming_count,
-            trusted_digits: None,
         }
     }
 
@@ -202,8 +193,9 @@ pub fn solve_curve(points: &[DVec2], options: &Options) -> Result<Curve, SplineE
             write_pairs(curve.incoming_slopes_mut(), &slopes.incoming);
         }
         SlopeSource::System(end) => {
-            let digits = c2_slopes(&mut curve, &intervals, end).ok_or_else(overflow)?;
-            curve.trusted_digits = Some(digits);
+            if !c2_slopes(&mut curve, &intervals, end) {
+                return Err(overflow());
+            }
         }
     }
     if is_function(options) {
@@ -216,27 +208,60 @@ pub fn solve_curve(points: &[DVec2], options: &Options) -> Result<Curve, SplineE
     }
 }
 
-/// Writes the C2 slopes into `curve` and returns their trusted digits, or None if a number of the
-/// system overflowed. Not-a-knot's open end rows are not diagonally dominant, so its error bound
-/// needs the stored system (Hager's estimator); every other C2 system is swept without storing it.
-fn c2_slopes(curve: &mut Curve, intervals: &Intervals, end: EndCondition) -> Option<u32> {
+/// Writes the C2 slopes into `curve`; returns whether every number of the system was finite.
+/// Not-a-knot's open system is solved with the stored system (its sweep is `natural_system`'s);
+/// every other C2 system is swept without storing it. No error bound: that is [`trusted_digits`],
+/// computed only when it is read.
+fn c2_slopes(curve: &mut Curve, intervals: &Intervals, end: EndCondition) -> bool {
     let closed = intervals.closed();
     if end == EndCondition::NotAKnot && !closed {
         let system = natural_system(intervals, end);
         write_pairs(curve.slopes_mut(), system.solution());
-        return system.is_finite().then(|| system.trusted_digits());
+        return system.is_finite();
     }
     let (slopes, scratch) = curve.slopes_and_scratch();
-    let finite = if closed {
+    if closed {
         sweep_cyclic(intervals, end, slopes, scratch)
     } else {
         sweep_open(intervals, end, slopes, scratch)
-    };
-    let slopes = curve.slopes();
-    let mut dominant = DominantBound::new(|i| pair(slopes, i), slopes.len() / 2);
-    for_each_row(intervals, end, |row| dominant.add(row));
-    let bound = dominant.finish(closed)?;
-    finite.then(|| trusted_digits_of(bound))
+    }
+}
+
+/// The significant digits of the C2 slopes `slopes` (m̂_i, one per point, as a solve computed them
+/// for `points`, `knots` and `options`) that the forward error bound guarantees (see
+/// [`crate::TridiagonalSystem::trusted_digits`]): one pass over the rows with [`DominantBound`], or,
+/// for an open not-a-knot system, whose end rows are not diagonally dominant, and for a function
+/// y(x), whose slopes' x is not the system's, the system solved again and stored (Hager's estimator
+/// where the rows are not dominant). None for the local methods, whose slopes are formulas rather than the
+/// solution of a system, and for inputs that do not match (a slope count that is not the point
+/// count, knots that are not one per interval bound). A separate call from the solve, so that a
+/// curve whose bound no view shows does not pay for it.
+#[must_use]
+pub fn trusted_digits(
+    points: &[DVec2],
+    knots: &[f64],
+    slopes: &[DVec2],
+    options: &Options,
+) -> Option<u32> {
+    let closed = options.closed;
+    let count_matches = knots.len() == points.len() + usize::from(closed);
+    if points.len() < 2 || slopes.len() != points.len() || !count_matches {
+        return None;
+    }
+    let end = end_condition(&options.method)?;
+    let intervals = Intervals::new(points, knots);
+    let stored = || natural_system(&intervals, end).trusted_digits();
+    // A function's slopes have dx/du = 1 in place of the system's own x (`make_function_slopes`).
+    if end == EndCondition::NotAKnot && !closed || is_function(options) {
+        return Some(stored());
+    }
+    let mut dominant = DominantBound::new(|i| slopes[i], slopes.len());
+    for_each_row(&intervals, end, |row| dominant.add(row));
+    Some(
+        dominant
+            .finish(closed)
+            .map_or_else(stored, trusted_digits_of),
+    )
 }
 
 /// The Thomas sweep of an open system, fused with its assembly and recording nothing: forward

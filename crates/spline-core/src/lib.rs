@@ -40,7 +40,7 @@ pub use bspline::{
     bspline_min_points, bspline_segment_points, uniform_bspline, BSPLINE_TO_BEZIER,
     BSPLINE_TO_POWER, MIN_POINTS_BSPLINE_CLOSED, MIN_POINTS_BSPLINE_OPEN,
 };
-pub use curve::{solve_curve, Curve, NUMBERS_PER_INTERVAL};
+pub use curve::{solve_curve, trusted_digits, Curve, NUMBERS_PER_INTERVAL};
 pub use describe::{
     describe, describe_intervals, overshoots, quadratic_roots_inside, Axis, Continuity, Crossing,
     Cusp, Description, Extremum, Inflection, Joint, Overshoot, Piece, Trend, DESCRIPTION_TOLERANCE,

@@ -140,6 +140,16 @@ pub(crate) fn slope_source(method: &Method, intervals: &Intervals) -> SlopeSourc
     }
 }
 
+/// The end condition of a C2 method's system (as [`slope_source`] gives it); None for the local methods.
+pub(crate) fn end_condition(method: &Method) -> Option<EndCondition> {
+    match *method {
+        Method::Natural => Some(EndCondition::Natural),
+        Method::Clamped { start, end } => Some(EndCondition::Clamped { start, end }),
+        Method::NotAKnot => Some(EndCondition::NotAKnot),
+        _ => None,
+    }
+}
+
 /// The slopes of a function y(x), whose curve is (u, y(u)) with u = x: dx/du = 1 exactly at every
 /// knot (every method gives 1 for the x of points whose knots are their x, up to rounding; the
 /// clamped end slopes give dy/dx in their y and nothing in their x), dy/du = dy/dx as computed.

@@ -1,11 +1,12 @@
 //! `solve_curve`, which keeps no system, against `solve`, which keeps it: the same knots, slopes,
-//! coefficients and trusted digits to the last bit, and the same error, for every
+//! coefficients to the last bit, the trusted digits of its slopes (computed apart) those of the stored system, and the same error, for every
 //! method (Kochanek–Bartels's two slopes per knot included), parametrization (the function mode
 //! included) and open or closed curve, including points that make it fail.
 
 use proptest::prelude::*;
 use spline_core::{
-    solve, solve_curve, Curve, DVec2, Method, Options, Parametrization, TensionContinuityBias,
+    solve, solve_curve, trusted_digits, Curve, DVec2, Method, Options, Parametrization,
+    TensionContinuityBias,
 };
 
 fn any_method() -> impl Strategy<Value = Method> {
@@ -102,7 +103,13 @@ proptest! {
             (Ok(curve), Ok(full)) => {
                 let bits = |curve: &Curve| curve.numbers().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 prop_assert_eq!(bits(curve), bits(full));
-                prop_assert_eq!(curve.trusted_digits(), full.trusted_digits());
+                // The bound of the curve's own slopes, computed apart, is the stored system's.
+                let slopes: Vec<DVec2> = curve.slopes().chunks_exact(2).map(DVec2::from_slice).collect();
+                let system = solve(&points, &options).ok().and_then(|spline| spline.system);
+                prop_assert_eq!(
+                    trusted_digits(&points, curve.knots(), &slopes, &options),
+                    system.map(|system| system.trusted_digits())
+                );
             }
             _ => prop_assert_eq!(curve, full),
         }
@@ -135,5 +142,5 @@ fn the_layout_is_knots_slopes_then_coefficients() {
         .collect();
     assert_eq!(curve.coefficients(), &coefficients[..]);
     // Natural rows are strictly diagonally dominant: the slopes are good to nearly every digit.
-    assert!(curve.trusted_digits().unwrap() >= 13);
+    assert!(trusted_digits(&points, curve.knots(), &spline.slopes, &options).unwrap() >= 13);
 }

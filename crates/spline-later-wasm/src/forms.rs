@@ -77,21 +77,15 @@ mod tests {
     /// The held curve x(ū) = ū³, y = 0 on u in [2, 4] (a3 = 1, h = 2), made from its two points,
     /// its slopes and its knots with clamped end slopes: x'(u) = 3ū²/h, so m_0 = 0 and m_1 = 3/2.
     fn cube() -> HeldCurve {
-        crate::readers::tests::held(
-            &spline_wasm::solve(
-                &[0.0, 0.0, 1.0, 0.0],
-                false,
-                spline_wasm::ParametrizationCode::Custom,
-                None,
-                &[2.0, 4.0],
-                spline_wasm::MethodCode::Clamped,
-                None,
-                &[0.0, 0.0, 1.5, 0.0],
-                &[],
-                false,
-            )
-            .expect("two points solve"),
-        )
+        let mut settings = spline_wasm::CurveSettings::new(
+            false,
+            spline_wasm::ParametrizationCode::Custom,
+            spline_wasm::MethodCode::Clamped,
+        );
+        settings.set_knots(&[2.0, 4.0]);
+        settings.set_end_slopes(&[0.0, 0.0, 1.5, 0.0]);
+        let solved = spline_wasm::solve(&[0.0, 0.0, 1.0, 0.0], &settings, f64::MAX, false);
+        crate::readers::tests::held(&solved.expect("two points solve"))
     }
 
     #[test]

@@ -2,13 +2,30 @@
 //! in from the first screen's module once per curve): its samples ([`HeldCurve::sample`]), its arc
 //! lengths ([`HeldCurve::interval_lengths`], [`HeldCurve::points_at_equal_lengths`]) and what it
 //! looks like ([`HeldCurve::describe`], [`HeldCurve::overshoots_in_y`]). P, P', P'' at one ū is
-//! the first screen's (`SolveResult::evaluate` in spline-wasm).
+//! the first screen's (`SolveResult::evaluate` in spline-wasm). Beside them, the error bound of a
+//! C2 solve's slopes ([`trusted_digits`]), which the first screen's solve does not compute.
 
 use spline_core::{
     Axis, Continuity, Description, Hermite, Sample, Spline, Trend, NUMBERS_PER_INTERVAL,
 };
-use spline_wasm::{hermite_of, interleaved};
+use spline_wasm::{hermite_of, interleaved, to_points, CurveSettings};
 use wasm_bindgen::prelude::wasm_bindgen;
+
+/// The significant digits of a C2 solve's slopes that the core's forward error bound guarantees
+/// ([`spline_core::trusted_digits`]), for the curve solved through `points` (interleaved) with
+/// `settings`, whose result had `knots` and `slopes` (interleaved); none for the local methods and
+/// for numbers that are not one solve's. Asked for only by what shows the bound (the accuracy
+/// warning), so that a solve does not pay for it.
+#[wasm_bindgen]
+pub fn trusted_digits(
+    points: &[f64],
+    knots: &[f64],
+    slopes: &[f64],
+    settings: &CurveSettings,
+) -> Option<u32> {
+    let options = settings.options().ok()?;
+    spline_core::trusted_digits(to_points(points), knots, to_points(slopes), &options)
+}
 
 /// A solved curve as the readers below the first screen read it: the knots u_i and a0..a3 of each
 /// interval (interleaved, [`NUMBERS_PER_INTERVAL`] numbers each), as a solve's result lays them
@@ -311,23 +328,38 @@ pub(crate) mod tests {
     use super::*;
     use spline_wasm::{solve, MethodCode, ParametrizationCode, SolveResult};
 
+    /// The settings of an open curve on uniform knots with `method`'s slopes (and `tension`).
+    fn uniform(method: MethodCode, tension: Option<f64>) -> CurveSettings {
+        let mut settings = CurveSettings::new(false, ParametrizationCode::Uniform, method);
+        if let Some(tension) = tension {
+            settings.set_tension(tension);
+        }
+        settings
+    }
+
     /// The curve through `points` (interleaved) with `method`'s slopes on uniform knots, held here.
     fn solved(points: &[f64], method: MethodCode, tension: Option<f64>) -> HeldCurve {
-        held(
-            &solve(
-                points,
-                false,
-                ParametrizationCode::Uniform,
-                None,
-                &[],
-                method,
-                tension,
-                &[],
-                &[],
-                false,
-            )
-            .expect("a valid curve"),
-        )
+        let result = solve(points, &uniform(method, tension), f64::MAX, false);
+        held(&result.expect("a valid curve"))
+    }
+
+    #[test]
+    fn the_error_bound_is_computed_apart_for_the_c2_methods_only() {
+        let points = [0.0, 0.0, 1.0, 2.0, 3.0, 1.0, 4.0, 1.5];
+        let natural = uniform(MethodCode::Natural, None);
+        let options = natural.options().expect("no end slopes needed");
+        let spline = spline_core::solve(to_points(&points), &options).expect("four points solve");
+        let (knots, slopes) = (&spline.knots, interleaved(&spline.slopes));
+        // Natural rows are strictly diagonally dominant: nearly every digit is good.
+        let digits = trusted_digits(&points, knots, &slopes, &natural);
+        assert_eq!(digits, spline.system.map(|system| system.trusted_digits()));
+        assert!(digits.is_some_and(|digits| digits >= 13), "{digits:?}");
+        let cardinal = uniform(MethodCode::Cardinal, None);
+        assert_eq!(trusted_digits(&points, knots, &slopes, &cardinal), None);
+        assert_eq!(
+            trusted_digits(&points, &knots[..2], &slopes, &natural),
+            None
+        );
     }
 
     /// `result` copied into this module, as the page does.

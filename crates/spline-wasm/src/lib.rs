@@ -33,7 +33,7 @@ pub use solve::*;
 /// Why a solve or an exercise failed, thrown to JavaScript: the core's [`SplineError`] (or the
 /// exercises' error, in the exercise module) taken apart into its code, its template and the values of the
 /// template's placeholders (`{index}`, `{next}`, `{needed}`, `{got}`), for the TypeScript wrapper
-/// to turn into a sentence.
+/// to turn into a sentence; or a coordinate beyond the limits ([`SolveError::beyond_limit`]).
 #[wasm_bindgen]
 #[derive(Debug)]
 pub struct SolveError {
@@ -42,7 +42,13 @@ pub struct SolveError {
     index: Option<usize>,
     /// `{next}`, `{needed}` and `{got}`.
     details: [Option<usize>; 3],
+    /// The coordinate refused (0 for x, 1 for y) and its value, for [`BEYOND_LIMIT`].
+    refused: Option<(usize, f64)>,
 }
+
+/// The code of a point's coordinate beyond ±`max_magnitude` ([`SolveError::beyond_limit`]); the
+/// TypeScript wrapper says it with the same sentence as for every other number beyond the limits.
+pub const BEYOND_LIMIT: &str = "beyond-limit";
 
 impl From<SplineError> for SolveError {
     fn from(error: SplineError) -> Self {
@@ -69,6 +75,21 @@ impl SolveError {
             template,
             index,
             details,
+            refused: None,
+        }
+    }
+
+    /// Coordinate `axis` (0 for x, 1 for y) of point `index` is `value`, beyond the limit.
+    #[must_use]
+    pub fn beyond_limit(index: usize, axis: usize, value: f64) -> Self {
+        Self {
+            refused: Some((axis, value)),
+            ..Self::taken_apart(
+                BEYOND_LIMIT,
+                "Coordinate {axis} of point P{index} is {value}, beyond the limit.",
+                Some(index),
+                [None; 3],
+            )
         }
     }
 }
@@ -104,6 +125,39 @@ impl SolveError {
     pub fn got(&self) -> Option<usize> {
         self.details[2]
     }
+
+    /// The coordinate beyond the limit (0 for x, 1 for y), for [`BEYOND_LIMIT`].
+    pub fn axis(&self) -> Option<usize> {
+        self.refused.map(|(axis, _)| axis)
+    }
+
+    /// The number beyond the limit, for [`BEYOND_LIMIT`].
+    pub fn value(&self) -> Option<f64> {
+        self.refused.map(|(_, value)| value)
+    }
+}
+
+/// The points of `interleaved` (see [`to_points`]) once every number is within ±`max_magnitude`,
+/// checked in one pass without a branch; only when one is not, a second look names the first
+/// finite number beyond the limit ([`SolveError::beyond_limit`]). NaN and infinities pass, for the
+/// core to name as non-finite after its own first checks (the order of the errors the typed entry
+/// documents: a number beyond the limit, then the core's).
+///
+/// # Errors
+/// [`SolveError::beyond_limit`] for the first finite coordinate beyond ±`max_magnitude`.
+pub fn points_within(interleaved: &[f64], max_magnitude: f64) -> Result<&[DVec2], SolveError> {
+    let within = interleaved.iter().fold(true, |within, value| {
+        within & (value.abs() <= max_magnitude)
+    });
+    if !within {
+        let beyond = interleaved
+            .iter()
+            .position(|value| value.is_finite() && value.abs() > max_magnitude);
+        if let Some(at) = beyond {
+            return Err(SolveError::beyond_limit(at / 2, at % 2, interleaved[at]));
+        }
+    }
+    Ok(to_points(interleaved))
 }
 
 /// Points as they cross the boundary, interleaved.

@@ -8,52 +8,36 @@ use spline_core::{
 };
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::settings::{options_of, MethodCode, ParametrizationCode, SettingNumbers};
-use crate::{hermite_of, to_points, SolveError};
+use crate::settings::CurveSettings;
+use crate::{hermite_of, points_within, SolveError};
 
 /// Solves the spline through `points` (interleaved x, y; a trailing odd number is ignored, the
-/// TypeScript wrapper rejects it) in one call.
-///
-/// `alpha` is read only for centripetal knots (absent: [`spline_core::DEFAULT_CENTRIPETAL_ALPHA`]), `knots` only
-/// for custom ones, `tension` only for cardinal slopes (absent: [`spline_core::DEFAULT_TENSION`]) and
-/// `end_slopes` (m_0 then m_{n-1}, interleaved) only for clamped slopes, where fewer than four
-/// numbers are [`spline_core::SplineError::MissingEndSlopes`], and `knot_shapes` (t_i, c_i, b_i of each knot,
-/// in threes) only for Kochanek–Bartels slopes, where a count that is not three per point is
-/// [`spline_core::SplineError::KnotShapeCountMismatch`].
+/// TypeScript wrapper rejects it) with `settings` in one call: the points are checked against
+/// ±`max_magnitude` first ([`crate::points_within`]), then the core checks the rest.
 ///
 /// With `with_system`, the C2 family's system and the Thomas (and Sherman–Morrison) steps are kept
 /// for [`Part::Lower`] .. [`Part::CyclicSolution`] ([`spline_core::solve`]); without, only the curve
-/// is computed and nothing of the derivation is stored ([`spline_core::solve_curve`]).
-#[allow(clippy::too_many_arguments)]
+/// is computed and nothing of the derivation is stored ([`spline_core::solve_curve`]). The slopes'
+/// error bound is not computed here: it is the second module's, asked for by the view that shows
+/// it (`trusted_digits` in crates/spline-later-wasm).
+///
+/// # Errors
+/// [`crate::BEYOND_LIMIT`], the settings' ([`CurveSettings::options`]) and the core's.
 #[wasm_bindgen]
 pub fn solve(
     points: &[f64],
-    closed: bool,
-    parametrization: ParametrizationCode,
-    alpha: Option<f64>,
-    knots: &[f64],
-    method: MethodCode,
-    tension: Option<f64>,
-    end_slopes: &[f64],
-    knot_shapes: &[f64],
+    settings: &CurveSettings,
+    max_magnitude: f64,
     with_system: bool,
 ) -> Result<SolveResult, SolveError> {
-    let options = options_of(&SettingNumbers {
-        closed,
-        parametrization,
-        alpha,
-        knots,
-        method,
-        tension,
-        end_slopes,
-        knot_shapes,
-    })?;
-    let points = to_points(points);
+    let points = points_within(points, max_magnitude)?;
+    let options = settings.options()?;
     let result = if with_system {
-        spline_core::solve(points, &options).map(|spline| SolveResult::with_system(spline, closed))
+        spline_core::solve(points, &options)
+            .map(|spline| SolveResult::with_system(spline, options.closed))
     } else {
         spline_core::solve_curve(points, &options)
-            .map(|curve| SolveResult::curve_only(curve, closed))
+            .map(|curve| SolveResult::curve_only(curve, options.closed))
     };
     result.map_err(SolveError::from)
 }
@@ -143,13 +127,6 @@ impl SolveResult {
             View::Numbers(numbers) => numbers.as_ptr(),
             View::Vectors(vectors) => vectors.as_ptr().cast(),
         }
-    }
-
-    /// The significant digits of the slopes that the core's error bound guarantees
-    /// ([`TridiagonalSystem::trusted_digits`]); none for the local methods, whose slopes are
-    /// formulas rather than the solution of a system.
-    pub fn trusted_digits(&self) -> Option<u32> {
-        self.curve.trusted_digits()
     }
 
     /// How many f64s `part` has (0 where the spline does not have it: the system of a cardinal
@@ -263,10 +240,18 @@ enum View<'a> {
 
 /// The uniform cubic B-spline on the control points `points` (interleaved), read like a solve's
 /// result: its joints' knots 0, 1, .., the slopes there and a0..a3 of each segment
-/// ([`spline_core::uniform_bspline`]); no system.
+/// ([`spline_core::uniform_bspline`]); no system. The points are checked against ±`max_magnitude`
+/// first, as for [`solve()`].
+///
+/// # Errors
+/// [`crate::BEYOND_LIMIT`] and the core's.
 #[wasm_bindgen]
-pub fn uniform_bspline(points: &[f64], closed: bool) -> Result<SolveResult, SolveError> {
-    spline_core::uniform_bspline(to_points(points), closed)
+pub fn uniform_bspline(
+    points: &[f64],
+    closed: bool,
+    max_magnitude: f64,
+) -> Result<SolveResult, SolveError> {
+    spline_core::uniform_bspline(points_within(points, max_magnitude)?, closed)
         .map(|spline| SolveResult::with_system(spline, closed))
         .map_err(SolveError::from)
 }
@@ -274,8 +259,45 @@ pub fn uniform_bspline(points: &[f64], closed: bool) -> Result<SolveResult, Solv
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::{MethodCode, ParametrizationCode, BEYOND_LIMIT};
 
     pub(crate) const SQUARE: [f64; 8] = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
+
+    /// The typed entry's limit of every coordinate (web/src/core/limits.ts).
+    pub(crate) const LIMIT: f64 = 1e9;
+
+    /// The settings of a curve with none of its method's numbers ([`CurveSettings::new`]).
+    pub(crate) fn settings(
+        closed: bool,
+        parametrization: ParametrizationCode,
+        method: MethodCode,
+    ) -> CurveSettings {
+        CurveSettings::new(closed, parametrization, method)
+    }
+
+    /// The settings' setters, chained.
+    trait Chained {
+        fn with_tension(self, tension: f64) -> Self;
+        fn with_end_slopes(self, end_slopes: &[f64]) -> Self;
+        fn with_knot_shapes(self, knot_shapes: &[f64]) -> Self;
+    }
+
+    impl Chained for CurveSettings {
+        fn with_tension(mut self, tension: f64) -> Self {
+            self.set_tension(tension);
+            self
+        }
+
+        fn with_end_slopes(mut self, end_slopes: &[f64]) -> Self {
+            self.set_end_slopes(end_slopes);
+            self
+        }
+
+        fn with_knot_shapes(mut self, knot_shapes: &[f64]) -> Self {
+            self.set_knot_shapes(knot_shapes);
+            self
+        }
+    }
 
     /// The numbers of `part`, as JavaScript reads them.
     pub(crate) fn part(result: &SolveResult, part: Part) -> Vec<f64> {
@@ -302,14 +324,8 @@ pub(crate) mod tests {
         let points = [0.0, 0.0, 1.0, 2.0, 3.0, 1.0];
         let result = solve(
             &points,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::Natural,
-            None,
-            &[],
-            &[],
+            &settings(false, ParametrizationCode::Uniform, MethodCode::Natural),
+            LIMIT,
             true,
         )
         .expect("three points solve");
@@ -331,14 +347,8 @@ pub(crate) mod tests {
         let solved = |with_system| {
             solve(
                 &SQUARE,
-                true,
-                ParametrizationCode::Chordal,
-                None,
-                &[],
-                MethodCode::Natural,
-                None,
-                &[],
-                &[],
+                &settings(true, ParametrizationCode::Chordal, MethodCode::Natural),
+                LIMIT,
                 with_system,
             )
             .expect("a square solves")
@@ -347,7 +357,6 @@ pub(crate) mod tests {
         for which in [Part::Knots, Part::Slopes, Part::Coefficients] {
             assert_eq!(part(&curve, which), part(&full, which), "{which:?}");
         }
-        assert_eq!(curve.trusted_digits(), full.trusted_digits());
         for &which in &Part::ALL[3..15] {
             assert!(part(&curve, which).is_empty(), "{which:?}");
             assert!(!part(&full, which).is_empty(), "{which:?}");
@@ -360,14 +369,8 @@ pub(crate) mod tests {
         let solved = |method, shapes: &[f64]| {
             solve(
                 &points,
-                false,
-                ParametrizationCode::Uniform,
-                None,
-                &[],
-                method,
-                None,
-                &[],
-                shapes,
+                &settings(false, ParametrizationCode::Uniform, method).with_knot_shapes(shapes),
+                LIMIT,
                 false,
             )
         };
@@ -399,14 +402,8 @@ pub(crate) mod tests {
     fn knots_slopes_and_coefficients_lie_back_to_back() {
         let result = solve(
             &SQUARE,
-            true,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::Natural,
-            None,
-            &[],
-            &[],
+            &settings(true, ParametrizationCode::Uniform, MethodCode::Natural),
+            LIMIT,
             true,
         )
         .expect("a square solves");
@@ -419,14 +416,8 @@ pub(crate) mod tests {
     fn a_closed_natural_spline_has_the_cyclic_correction() {
         let result = solve(
             &SQUARE,
-            true,
-            ParametrizationCode::Chordal,
-            None,
-            &[],
-            MethodCode::Natural,
-            None,
-            &[],
-            &[],
+            &settings(true, ParametrizationCode::Chordal, MethodCode::Natural),
+            LIMIT,
             true,
         )
         .expect("a square solves");
@@ -444,14 +435,8 @@ pub(crate) mod tests {
     fn a_cardinal_spline_has_no_system() {
         let result = solve(
             &SQUARE,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::Cardinal,
-            Some(1.0),
-            &[],
-            &[],
+            &settings(false, ParametrizationCode::Uniform, MethodCode::Cardinal).with_tension(1.0),
+            LIMIT,
             true,
         )
         .expect("a square solves");
@@ -464,14 +449,9 @@ pub(crate) mod tests {
     fn clamped_without_four_end_slope_numbers_is_missing_end_slopes() {
         let error = solve(
             &SQUARE,
-            false,
-            ParametrizationCode::Uniform,
-            None,
-            &[],
-            MethodCode::Clamped,
-            None,
-            &[1.0, 0.0],
-            &[],
+            &settings(false, ParametrizationCode::Uniform, MethodCode::Clamped)
+                .with_end_slopes(&[1.0, 0.0]),
+            LIMIT,
             true,
         )
         .err()
@@ -485,14 +465,8 @@ pub(crate) mod tests {
         let points = [0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
         let error = solve(
             &points,
-            false,
-            ParametrizationCode::Chordal,
-            None,
-            &[],
-            MethodCode::Natural,
-            None,
-            &[],
-            &[],
+            &settings(false, ParametrizationCode::Chordal, MethodCode::Natural),
+            LIMIT,
             true,
         )
         .err()
@@ -506,15 +480,49 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn a_coordinate_beyond_the_limit_is_named_before_the_core_s_errors() {
+        // Too few points, and P0 is NaN: the finite number beyond the limit is named first.
+        let points = [f64::NAN, 0.0, 1.0, -2e9];
+        let natural = settings(false, ParametrizationCode::Chordal, MethodCode::Natural);
+        let error = solve(&points, &natural, LIMIT, false)
+            .err()
+            .expect("y of P1 is beyond ±1e9");
+        assert_eq!(error.code(), BEYOND_LIMIT);
+        assert_eq!(
+            (error.index(), error.axis(), error.value()),
+            (Some(1), Some(1), Some(-2e9))
+        );
+        let error = solve(&points[..2], &natural, LIMIT, false)
+            .err()
+            .expect("one point is too few");
+        assert_eq!(
+            (error.code(), error.axis()),
+            ("too-few-points".into(), None)
+        );
+        let error = uniform_bspline(&[0.0, 0.0, 1.0, 1.0, 2.0, 0.0, 3e9, 1.0], false, LIMIT)
+            .err()
+            .expect("x of P3 is beyond ±1e9");
+        assert_eq!((error.index(), error.axis()), (Some(3), Some(0)));
+        let points = [0.0, 0.0, f64::INFINITY, 0.0, 2.0, 0.0];
+        let error = solve(&points, &natural, LIMIT, false)
+            .err()
+            .expect("an infinite coordinate");
+        assert_eq!(
+            (error.code(), error.index()),
+            ("non-finite-coordinate".into(), Some(1))
+        );
+    }
+
+    #[test]
     fn a_uniform_bspline_reads_like_a_curve_without_a_system() {
-        let result = uniform_bspline(&SQUARE, true).expect("a closed square");
+        let result = uniform_bspline(&SQUARE, true, LIMIT).expect("a closed square");
         assert_eq!(part(&result, Part::Knots), [0.0, 1.0, 2.0, 3.0, 4.0]);
         assert_eq!(
             part(&result, Part::Coefficients).len(),
             4 * NUMBERS_PER_INTERVAL
         );
         assert!(part(&result, Part::Diagonal).is_empty());
-        let error = uniform_bspline(&SQUARE[..6], false)
+        let error = uniform_bspline(&SQUARE[..6], false, LIMIT)
             .err()
             .expect("three points are too few open");
         assert_eq!(

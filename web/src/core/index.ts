@@ -51,15 +51,20 @@ import {
   readCubicForms,
   readDeCasteljau,
 } from './forms';
-import { toWasmArguments, type WasmSolveArguments } from './input';
+import { beyondLimitOfPoint, methodOf, toWasmArguments, type WasmSolveArguments, writeSettings } from './input';
 import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
+import { MAX_MAGNITUDE } from './limits';
+import { methodRow } from './methods';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
 import initLaterWasm, {
   initSync as initLaterSync,
   HeldCurve as LaterCurve,
+  CurveSettings as LaterCurveSettings,
+  trusted_digits as laterTrustedDigits,
   bspline_segment_bezier as wasmBSplineSegmentBezier,
 } from './wasm/spline_later_wasm.js';
 import initWasm, {
+  CurveSettings,
   initSync,
   Part,
   SolveError as WasmSolveError,
@@ -361,9 +366,10 @@ const CORE: SplineCore = {
 
 /** One wasm solve copied out as plain data; the wasm result is freed before it returns. */
 function solve(input: SplineInput, options: SolveOptions = {}): Solution {
-  const result = solveInWasm(toWasmArguments(input), options);
+  const args = toWasmArguments(input);
+  const result = solveInWasm(args, options);
   try {
-    return copySolution(new ResultView(result, { buffer: new Float64Array(0) }));
+    return copySolution(new ResultView(result, { buffer: new Float64Array(0) }, args));
   } finally {
     result.free();
   }
@@ -380,17 +386,18 @@ function createSolver(): Solver {
     held = null;
   };
   /** Keeps `result` (freeing the one held before) and returns its HeldSolution. */
-  const hold = (result: WasmSolveResult): HeldSolution => {
+  const hold = (result: WasmSolveResult, args: WasmSolveArguments | null): HeldSolution => {
     release();
-    held = { result, view: new ResultView(result, bezier) };
+    held = { result, view: new ResultView(result, bezier, args) };
     return held.view;
   };
   return {
     solve(input, options = {}) {
-      return hold(solveInWasm(toWasmArguments(input), options));
+      const args = toWasmArguments(input);
+      return hold(solveInWasm(args, options), args);
     },
     bspline(input) {
-      return hold(bsplineInWasm(toWasmArguments(input)));
+      return hold(bsplineInWasm(toWasmArguments(input)), null);
     },
     release,
   };
@@ -404,25 +411,24 @@ export function wasmSolveCount(): number {
   return wasmSolves;
 }
 
+/** The settings each module's calls read, one object per module set again for each call (writeSettings). */
+let solveSettings: CurveSettings | null = null;
+let laterSettings: LaterCurveSettings | null = null;
+
+/** The first screen's module's settings object, set to `args`. */
+function settingsOf(args: WasmSolveArguments): CurveSettings {
+  solveSettings ??= new CurveSettings(args.closed, args.parametrization, args.method);
+  return writeSettings(solveSettings, args);
+}
+
 /** The wasm solve of `args`; the core's error becomes a SplineError. */
 function solveInWasm(args: WasmSolveArguments, options: SolveOptions): WasmSolveResult {
   wasmSolves += 1;
   const withSystem = options.system ?? true;
   try {
-    return wasmSolve(
-      args.points,
-      args.closed,
-      args.parametrization,
-      args.alpha,
-      args.knots,
-      args.method,
-      args.tension,
-      args.endSlopes,
-      args.knotShapes,
-      withSystem,
-    );
+    return wasmSolve(args.points, settingsOf(args), MAX_MAGNITUDE, withSystem);
   } catch (cause) {
-    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+    throw cause instanceof WasmSolveError ? solveError(cause) : cause;
   }
 }
 
@@ -430,17 +436,35 @@ function solveInWasm(args: WasmSolveArguments, options: SolveOptions): WasmSolve
 function bsplineInWasm(args: WasmSolveArguments): WasmSolveResult {
   wasmSolves += 1;
   try {
-    return wasmUniformBSpline(args.points, args.closed);
+    return wasmUniformBSpline(args.points, args.closed, MAX_MAGNITUDE);
   } catch (cause) {
-    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+    throw cause instanceof WasmSolveError ? solveError(cause) : cause;
   }
+}
+
+/** A solve's wasm error as a SplineError: a point beyond ±MAX_MAGNITUDE, or the core's own (fromWasmError). */
+function solveError(error: WasmSolveError): SplineError {
+  const [index, axis, value] = [error.index(), error.axis(), error.value()];
+  if (error.code() !== 'beyond-limit' || index === undefined || axis === undefined || value === undefined) return fromWasmError(error);
+  error.free();
+  return beyondLimitOfPoint(index, axis === 0 ? 0 : 1, value);
+}
+
+/**
+ * The trusted digits of a C2 solve's slopes (the core's error bound, computed by the second
+ * module); null for the local methods, and while the second module has not arrived.
+ */
+function trustedDigitsOf(args: WasmSolveArguments, knots: Float64Array, slopes: Float64Array): number | null {
+  if (methodRow(methodOf(args.method)).end === null || !secondModuleLoaded) return null;
+  laterSettings ??= new LaterCurveSettings(args.closed, args.parametrization, args.method);
+  return laterTrustedDigits(args.points, knots, slopes, writeSettings(laterSettings, args)) ?? null;
 }
 
 /** The uniform cubic B-spline on `input`'s points, copied out; the wasm result is freed before it returns. */
 function bspline(input: SplineInput): Solution {
   const result = bsplineInWasm(toWasmArguments(input));
   try {
-    return copySolution(new ResultView(result, { buffer: new Float64Array(0) }));
+    return copySolution(new ResultView(result, { buffer: new Float64Array(0) }, null));
   } finally {
     result.free();
   }
@@ -451,14 +475,19 @@ function bspline(input: SplineInput): Solution {
  * The views are made again when the memory has grown (which detaches the old ones); after
  * release() every read throws, so that a Solution read beyond its lifetime cannot show another
  * curve's numbers. The Bézier points, which the core does not store, are computed from a0..a3 on
- * the first read (writeBezier) into a buffer the solver keeps from solve to solve. The readers are
- * methods of the wasm result, which holds the numbers they read.
+ * the first read (writeBezier) into a buffer the solver keeps from solve to solve; the slopes'
+ * error bound (trustedDigits) on the first read too, by the second module, from the solve's input
+ * (`args`, kept: its points are not read again before then). The readers are methods of the wasm
+ * result, which holds the numbers they read.
  */
 class ResultView implements HeldSolution {
   readonly pointCount: number;
   readonly intervalCount: number;
-  readonly trustedDigits: number | null;
   readonly #result: WasmSolveResult;
+  /** What was solved, for the error bound; null for a uniform B-spline, which solves no system. */
+  readonly #args: WasmSolveArguments | null;
+  /** The trusted digits once read (undefined: not yet asked for, or asked before the second module arrived). */
+  #trustedDigits: number | null | undefined;
   readonly #hasSystem: boolean;
   readonly #hasIncomingSlopes: boolean;
   readonly #bezierBuffer: { buffer: Float64Array };
@@ -470,12 +499,12 @@ class ResultView implements HeldSolution {
   #later: LaterCurve | null = null;
   #released = false;
 
-  constructor(result: WasmSolveResult, bezierBuffer: { buffer: Float64Array }) {
+  constructor(result: WasmSolveResult, bezierBuffer: { buffer: Float64Array }, args: WasmSolveArguments | null) {
     this.#result = result;
     this.#bezierBuffer = bezierBuffer;
+    this.#args = args;
     this.pointCount = result.length(Part.Slopes) / COORDINATES;
     this.intervalCount = result.length(Part.Coefficients) / NUMBERS_PER_INTERVAL;
-    this.trustedDigits = result.trusted_digits() ?? null;
     this.#hasSystem = result.length(Part.Diagonal) > 0;
     this.#hasIncomingSlopes = result.length(Part.IncomingSlopes) > 0;
   }
@@ -505,6 +534,14 @@ class ResultView implements HeldSolution {
       writeBezier(coefficients, this.#bezier);
     }
     return this.#bezier;
+  }
+
+  /** Computed on the first read (trustedDigitsOf), and again while the second module has not arrived. */
+  get trustedDigits(): number | null {
+    if (this.#trustedDigits !== undefined) return this.#trustedDigits;
+    const digits = this.#args === null ? null : trustedDigitsOf(this.#args, this.knots, this.slopes);
+    if (secondModuleLoaded || digits !== null) this.#trustedDigits = digits;
+    return digits;
   }
 
   get system(): TridiagonalSystem | null {

@@ -1,10 +1,13 @@
 /**
  * The TypeScript half of input validation: what the wasm module cannot check because it only
  * sees numbers (names of methods and parametrizations, the shape of points, knots and end slopes),
- * and the limits every entry shares (limits.ts): numbers within ±MAX_MAGNITUDE, tension and α in
- * [0, 1], continuity and bias in [-1, 1], checked in every field given, also those the method ignores. `null` is the same as
- * absent. Anything else that is not a number becomes NaN, so that the core reports it as
- * non-finite with the index of the point, knot or end slope it belongs to.
+ * and the limits every entry shares (limits.ts) on the numbers that are not the points: knots and
+ * end slopes within ±MAX_MAGNITUDE, tension and α in [0, 1], continuity and bias in [-1, 1],
+ * checked in every field given, also those the method ignores. The points, the one input as long
+ * as the curve, are checked against ±MAX_MAGNITUDE inside the wasm solve, in its first pass over
+ * them (crates/spline-wasm, `points_within`), with the same sentence (index.ts says it). `null` is
+ * the same as absent. Anything else that is not a number becomes NaN, so that the core reports it
+ * as non-finite with the index of the point, knot or end slope it belongs to.
  */
 import { type Message, message } from '../messages';
 import { SplineError } from './error';
@@ -142,7 +145,8 @@ export interface WasmSolveArguments {
  * own for α and the tension).
  * Throws a SplineError: 'invalid-input' for an unknown method or parametrization, a `closed` that
  * is not a boolean, a point that is not a pair, or an odd count of interleaved numbers;
- * 'beyond-limit' for a number beyond ±MAX_MAGNITUDE; 'invalid-tension' or 'invalid-alpha' outside
+ * 'beyond-limit' for a knot or end slope beyond ±MAX_MAGNITUDE (a point's coordinate is the wasm
+ * solve's to refuse: beyondLimitOfPoint); 'invalid-tension' or 'invalid-alpha' outside
  * [0, 1]; 'invalid-continuity' or 'invalid-bias' outside [-1, 1] (defaults and each knot's own);
  * 'non-finite-knot' or 'non-finite-end-slope' in knots or end slopes the method ignores; end slopes
  * that are not two [x, y] pairs, for every method; for the function mode, a parametrization given
@@ -169,7 +173,6 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
   const closed = input.closed ?? false;
   if (typeof closed !== 'boolean') throw invalidInput(message('input.closedNotBoolean'));
   const points = interleavedPoints(input.points);
-  checkLimits(points, (i) => beyondLimit(pointSubject(pairOf(i), axisOf(i)), points[i], pairOf(i), [pairOf(i)]));
   const knots = optionalNumbers(input.knots, message('input.knotsNotList'));
   const usesKnots = parametrization === 'custom';
   const knotNotFinite = (i: number): SplineError => notFinite('non-finite-knot', knotSubject(i), i);
@@ -192,6 +195,39 @@ export function toWasmArguments(input: SplineInput): WasmSolveArguments {
     endSlopes: usesSlopes ? slopes : NO_NUMBERS,
     knotShapes: shapes,
   };
+}
+
+/** What a module's CurveSettings offers to be set for one solve (the first screen's and the second module's alike). */
+interface SettableCurveSettings {
+  reset(closed: boolean, parametrization: ParametrizationCode, method: MethodCode): void;
+  set_alpha(alpha: number): void;
+  set_knots(knots: Float64Array): void;
+  set_tension(tension: number): void;
+  set_end_slopes(endSlopes: Float64Array): void;
+  set_knot_shapes(knotShapes: Float64Array): void;
+}
+
+/**
+ * `settings` set to the settings of `args` (every number of the settings before forgotten), for
+ * the wasm call that reads them; the numbers a method or parametrization does not read are empty
+ * in `args` and not set.
+ */
+export function writeSettings<Settings extends SettableCurveSettings>(settings: Settings, args: WasmSolveArguments): Settings {
+  settings.reset(args.closed, args.parametrization, args.method);
+  if (args.alpha !== undefined) settings.set_alpha(args.alpha);
+  if (args.tension !== undefined) settings.set_tension(args.tension);
+  if (args.knots.length > 0) settings.set_knots(args.knots);
+  if (args.endSlopes.length > 0) settings.set_end_slopes(args.endSlopes);
+  if (args.knotShapes.length > 0) settings.set_knot_shapes(args.knotShapes);
+  return settings;
+}
+
+/**
+ * The SplineError of a point's coordinate beyond ±MAX_MAGNITUDE, as the wasm solve reports it
+ * (point `index`, coordinate `axis`, `value`): the sentence of every number beyond the limits.
+ */
+export function beyondLimitOfPoint(index: number, axis: 0 | 1, value: number): SplineError {
+  return beyondLimit(pointSubject(index, axis), value, index, [index]);
 }
 
 /** Kochanek–Bartels's tension, continuity and bias where no knot has its own. */

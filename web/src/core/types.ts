@@ -111,7 +111,9 @@ export interface Solution {
   /**
    * For the C2 family: the significant digits of the largest slopes that the core's forward error
    * bound guarantees (0 to 15; see crates/spline-core/src/accuracy.rs). Null for the local methods,
-   * whose slopes are formulas rather than the solution of a system.
+   * whose slopes are formulas rather than the solution of a system. Not part of the solve: a held
+   * Solution computes it on its first read, in the second wasm module (null until that module has
+   * arrived: SplineCore.loadSecondModule); a copied one carries the number.
    */
   readonly trustedDigits: number | null;
 }
