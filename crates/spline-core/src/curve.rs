@@ -14,12 +14,13 @@
 use glam::DVec2;
 
 use crate::accuracy::{trusted_digits_of, DominantBound};
+use crate::knots::{check_point_count, check_points_finite, knot_count, write_checked_knots};
 use crate::slopes::{for_each_row, natural_system, EndCondition, Intervals, Row};
 use crate::solve::{
-    checked_input, each_hermite, end_condition, is_function, overflow_error, slope_source,
+    check_method_input, each_hermite, end_condition, is_function, overflow_error, slope_source,
     SlopeSource,
 };
-use crate::{Hermite, Options, Spline, SplineError};
+use crate::{Hermite, Method, Options, Spline, SplineError};
 
 /// Numbers per interval in the coefficients: a0x, a0y, ..., a3x, a3y.
 pub const NUMBERS_PER_INTERVAL: usize = 8;
@@ -34,6 +35,18 @@ pub struct Curve {
     slope_count: usize,
     /// slope_count for a method with one-sided slopes, otherwise 0.
     incoming_count: usize,
+    /// The largest |coordinate| of the points, found in the pass that builds the intervals.
+    largest_coordinate: f64,
+}
+
+/// The parts of a curve's buffer while it is filled: the knots (computed first, then read), the
+/// slopes m⁺, the slopes m⁻ (empty but for a method with one-sided slopes) and the coefficients
+/// (the sweeps' scratch before they are written).
+struct Parts<'a> {
+    knots: &'a [f64],
+    slopes: &'a mut [f64],
+    incoming: &'a mut [f64],
+    coefficients: &'a mut [f64],
 }
 
 impl Curve {
@@ -76,21 +89,31 @@ impl Curve {
         self.knot_count - 1
     }
 
-    /// The curve of a spline solved with its system, laid out the same way.
+    /// The largest magnitude of a coordinate of the points, max |x_i|, |y_i|: found by the pass
+    /// that builds the intervals, for a front end to check its own limit on the points without a
+    /// pass of its own (spline-wasm's `solve`).
     #[must_use]
-    pub fn of_spline(spline: &Spline) -> Self {
+    pub fn largest_coordinate(&self) -> f64 {
+        self.largest_coordinate
+    }
+
+    /// The curve of a spline solved with its system through `points`, laid out the same way.
+    #[must_use]
+    pub fn of_spline(spline: &Spline, points: &[DVec2]) -> Self {
         let incoming = spline.incoming_slopes.as_deref();
         let mut curve = Self::zeroed(spline.knots.len(), spline.slopes.len(), incoming.is_some());
-        curve.knots_mut().copy_from_slice(&spline.knots);
-        write_pairs(curve.slopes_mut(), &spline.slopes);
+        curve.numbers[..curve.knot_count].copy_from_slice(&spline.knots);
+        let parts = curve.parts();
+        write_pairs(parts.slopes, &spline.slopes);
         if let Some(incoming) = incoming {
-            write_pairs(curve.incoming_slopes_mut(), incoming);
+            write_pairs(parts.incoming, incoming);
         }
-        let coefficients_start = curve.coefficients_start();
-        let coefficients = &mut curve.numbers[coefficients_start..];
         for (i, hermite) in spline.intervals.iter().enumerate() {
-            write_interval(coefficients, i, hermite);
+            write_interval(parts.coefficients, i, hermite);
         }
+        curve.largest_coordinate = points
+            .iter()
+            .fold(0.0, |largest, point| largest.max(point.abs().max_element()));
         curve
     }
 
@@ -104,6 +127,7 @@ impl Curve {
             knot_count,
             slope_count,
             incoming_count,
+            largest_coordinate: 0.0,
         }
     }
 
@@ -115,116 +139,193 @@ impl Curve {
         self.incoming_start() + 2 * self.incoming_count
     }
 
-    fn knots_mut(&mut self) -> &mut [f64] {
-        &mut self.numbers[..self.knot_count]
+    /// The buffer split into its parts.
+    fn parts(&mut self) -> Parts<'_> {
+        let (knots, rest) = self.numbers.split_at_mut(self.knot_count);
+        let (slopes, rest) = rest.split_at_mut(2 * self.slope_count);
+        let (incoming, coefficients) = rest.split_at_mut(2 * self.incoming_count);
+        Parts {
+            knots,
+            slopes,
+            incoming,
+            coefficients,
+        }
     }
+}
 
-    fn slopes_mut(&mut self) -> &mut [f64] {
-        let start = self.knot_count;
-        &mut self.numbers[start..start + 2 * self.slope_count]
-    }
-
-    fn incoming_slopes_mut(&mut self) -> &mut [f64] {
-        let (start, end) = (self.incoming_start(), self.coefficients_start());
-        &mut self.numbers[start..end]
-    }
-
+impl Parts<'_> {
     /// A function y(x)'s slopes, both kinds: dx/du = 1 ([`crate::solve`]'s `as_function_slopes`).
     fn make_function_slopes(&mut self) {
-        let (start, end) = (self.knot_count, self.coefficients_start());
-        for x in self.numbers[start..end].iter_mut().step_by(2) {
+        let xs = self.slopes.iter_mut().chain(self.incoming.iter_mut());
+        for x in xs.step_by(2) {
             *x = 1.0;
         }
     }
 
-    /// The slopes, and the coefficients' part as scratch for the sweeps: 8 numbers per interval,
-    /// room for c′ and z′ (n numbers each) on every curve of 2 or more points.
-    fn slopes_and_scratch(&mut self) -> (&mut [f64], &mut [f64]) {
-        let start = self.knot_count;
-        let (slopes, rest) = self.numbers[start..].split_at_mut(2 * self.slope_count);
-        (slopes, rest)
-    }
-
-    /// Writes a0..a3 of every interval from the points, the knots and the slopes in
-    /// the buffer ([`each_hermite`]); returns whether all of them are finite.
-    fn fill_intervals(&mut self, points: &[DVec2], knots: &[f64]) -> bool {
-        let coefficients_start = self.coefficients_start();
-        let (head, coefficients) = self.numbers.split_at_mut(coefficients_start);
-        let slopes = &head[self.knot_count..];
-        // m⁻ follows m⁺ in the buffer when the method has both, else it is the same slope.
-        let incoming_offset = if self.incoming_count > 0 {
-            self.slope_count
+    /// Writes a0..a3 of every interval from `points`, the knots and the slopes ([`each_hermite`]);
+    /// returns whether all of them are finite, and the largest |coordinate| of the points.
+    fn fill_intervals(&mut self, points: &[DVec2]) -> (bool, f64) {
+        let (slopes, coefficients) = (&*self.slopes, &mut *self.coefficients);
+        // m⁻ is its own part when the method has both, else it is the same slope.
+        let incoming: &[f64] = if self.incoming.is_empty() {
+            slopes
         } else {
-            0
+            self.incoming
         };
-        let mut interval = 0;
-        each_hermite(
+        let (mut interval, mut largest) = (0, 0.0_f64);
+        let finite = each_hermite(
             points,
-            knots,
+            self.knots,
             |i| pair(slopes, i),
-            |i| pair(slopes, incoming_offset + i),
+            |i| pair(incoming, i),
             |hermite| {
+                largest = largest.max(hermite.a[0].abs().max_element());
                 write_interval(coefficients, interval, &hermite);
                 interval += 1;
             },
-        )
+        );
+        let last = points.last().map_or(0.0, |point| point.abs().max_element());
+        (finite, largest.max(last))
     }
 }
 
 /// Computes the curve through `points` as [`crate::solve`] does, with the same errors in the same
 /// order, but keeps only the curve: no system and no Thomas steps are stored. O(n) time; besides
-/// the returned buffer, it allocates only the knots (and the slopes of the local methods, and
-/// not-a-knot's system), each freed before it returns.
+/// the returned buffer, it allocates only the slopes of the local methods (and not-a-knot's
+/// system), freed before it returns: the knots are computed in the buffer.
+///
+/// The points are not checked for NaN and infinities in a pass of their own: a point that is not
+/// finite makes its interval's coefficients not finite, which the pass that builds them checks,
+/// and on any error the points are looked at first, so that the error is the one [`crate::solve`]
+/// gives ([`SplineError::NonFiniteCoordinate`] before every error but too few points).
 ///
 /// # Errors
 /// Those of [`crate::solve`].
 pub fn solve_curve(points: &[DVec2], options: &Options) -> Result<Curve, SplineError> {
-    let knots = checked_input(points, options)?;
-    let intervals = Intervals::new(points, &knots);
-    let source = slope_source(&options.method, &intervals);
-    let one_sided = matches!(source, SlopeSource::OneSided(_));
-    let mut curve = Curve::zeroed(knots.len(), points.len(), one_sided);
-    curve.knots_mut().copy_from_slice(&knots);
-    let overflow = || overflow_error(points, &knots, &options.parametrization);
-    match source {
-        SlopeSource::Local(slopes) => write_pairs(curve.slopes_mut(), &slopes),
+    check_point_count(points.len(), options.method.min_points(options.closed))?;
+    curve_of(points, options).map_err(|error| check_points_finite(points).err().unwrap_or(error))
+}
+
+/// [`solve_curve`] for enough points, not yet checked to be finite.
+fn curve_of(points: &[DVec2], options: &Options) -> Result<Curve, SplineError> {
+    check_method_input(points, options)?;
+    let one_sided = matches!(options.method, Method::KochanekBartels(_));
+    let knot_count = knot_count(points.len(), options.closed);
+    let mut curve = Curve::zeroed(knot_count, points.len(), one_sided);
+    write_checked_knots(
+        points,
+        &options.parametrization,
+        &mut curve.numbers[..knot_count],
+    )?;
+    let (finite, largest) = fill_curve(points, options, curve.parts());
+    if !finite {
+        return Err(overflow_error(
+            points,
+            curve.knots(),
+            &options.parametrization,
+        ));
+    }
+    curve.largest_coordinate = largest;
+    Ok(curve)
+}
+
+/// Writes the slopes and the intervals into `parts`, whose knots are computed; returns whether
+/// every number is finite, and the largest |coordinate| of the points.
+fn fill_curve(points: &[DVec2], options: &Options, mut parts: Parts) -> (bool, f64) {
+    let intervals = Intervals::new(points, parts.knots);
+    let function = is_function(options);
+    match slope_source(&options.method, &intervals) {
+        SlopeSource::Local(slopes) => write_pairs(parts.slopes, &slopes),
         SlopeSource::OneSided(slopes) => {
-            write_pairs(curve.slopes_mut(), &slopes.outgoing);
-            write_pairs(curve.incoming_slopes_mut(), &slopes.incoming);
+            write_pairs(parts.slopes, &slopes.outgoing);
+            write_pairs(parts.incoming, &slopes.incoming);
+        }
+        SlopeSource::System(end) if !intervals.closed() && end != EndCondition::NotAKnot => {
+            return open_c2_curve(points, &intervals, end, function, parts);
         }
         SlopeSource::System(end) => {
-            if !c2_slopes(&mut curve, &intervals, end) {
-                return Err(overflow());
+            if !c2_slopes(&intervals, end, &mut parts) {
+                return (false, 0.0);
             }
         }
     }
-    if is_function(options) {
-        curve.make_function_slopes();
+    if function {
+        parts.make_function_slopes();
     }
-    if curve.fill_intervals(points, &knots) {
-        Ok(curve)
-    } else {
-        Err(overflow())
-    }
+    parts.fill_intervals(points)
 }
 
-/// Writes the C2 slopes into `curve`; returns whether every number of the system was finite.
-/// Not-a-knot's open system is solved with the stored system (its sweep is `natural_system`'s);
-/// every other C2 system is swept without storing it. No error bound: that is [`trusted_digits`],
-/// computed only when it is read.
-fn c2_slopes(curve: &mut Curve, intervals: &Intervals, end: EndCondition) -> bool {
-    let closed = intervals.closed();
-    if end == EndCondition::NotAKnot && !closed {
-        let system = natural_system(intervals, end);
-        write_pairs(curve.slopes_mut(), system.solution());
-        return system.is_finite();
+/// Writes the C2 slopes of a closed curve, or of an open not-a-knot one, into `curve`; returns
+/// whether every number of the system was finite. Not-a-knot's open system is solved with the
+/// stored system (its sweep is `natural_system`'s); a closed curve's is swept without storing it.
+/// No error bound: that is [`trusted_digits`], computed only when it is read.
+fn c2_slopes(intervals: &Intervals, end: EndCondition, parts: &mut Parts) -> bool {
+    if intervals.closed() {
+        return sweep_cyclic(intervals, end, parts.slopes, parts.coefficients);
     }
-    let (slopes, scratch) = curve.slopes_and_scratch();
-    if closed {
-        sweep_cyclic(intervals, end, slopes, scratch)
-    } else {
-        sweep_open(intervals, end, slopes, scratch)
+    let system = natural_system(intervals, end);
+    write_pairs(parts.slopes, system.solution());
+    system.is_finite()
+}
+
+/// The whole curve of an open natural or clamped spline in two passes, storing no system: the
+/// forward sweep fused with the assembly of the rows ([`sweep_open`]), then the back substitution
+/// fused with the intervals ([`back_substitute_with_intervals`]). Returns whether every entry,
+/// pivot, step, slope and interval is finite, and the largest |coordinate| of the points.
+fn open_c2_curve(
+    points: &[DVec2],
+    intervals: &Intervals,
+    end: EndCondition,
+    function: bool,
+    parts: Parts,
+) -> (bool, f64) {
+    let Parts {
+        knots,
+        slopes,
+        coefficients,
+        ..
+    } = parts;
+    let system_finite = sweep_open(intervals, end, slopes, coefficients);
+    let (curve_finite, largest) =
+        back_substitute_with_intervals(points, knots, slopes, coefficients, function);
+    (system_finite & curve_finite, largest)
+}
+
+/// From the last row of an open system up: x_{n-1} = d′_{n-1}, x_i = d′_i - c′_i x_{i+1} in place
+/// (`slopes` holds d′, interleaved; c′_i is `coefficients[i]`, where [`sweep_open`] left it), and as
+/// soon as m_i and m_{i+1} are known, interval i's a0..a3 ([`Hermite::new`]), written over the c′
+/// it no longer needs (interval i's eight numbers start at 8i ≥ i; c′_i is read first). For a
+/// function y(x) each slope's x is 1 (dx/du; `make_function_slopes`), while the substitution runs
+/// on the system's own x. The operations of `back_substitute` and [`each_hermite`], in their order,
+/// so that the numbers are the full solve's to the bit. Returns whether every slope and every
+/// interval is finite ([`Hermite::is_finite_on_the_interval`]), and the largest |coordinate| of
+/// the points.
+fn back_substitute_with_intervals(
+    points: &[DVec2],
+    knots: &[f64],
+    slopes: &mut [f64],
+    coefficients: &mut [f64],
+    function: bool,
+) -> (bool, f64) {
+    let as_slope = |x: DVec2| if function { DVec2::new(1.0, x.y) } else { x };
+    let last = points.len() - 1;
+    let mut next = pair(slopes, last);
+    let mut next_slope = as_slope(next);
+    set_pair(slopes, last, next_slope);
+    let mut finite = next_slope.is_finite();
+    let mut largest = points[last].abs().max_element();
+    for i in (0..last).rev() {
+        let x = pair(slopes, i) - next * coefficients[i];
+        let slope = as_slope(x);
+        set_pair(slopes, i, slope);
+        let h = knots[i + 1] - knots[i];
+        let hermite = Hermite::new(points[i], points[i + 1], slope, next_slope, h);
+        finite &= slope.is_finite() & hermite.is_finite_on_the_interval();
+        largest = largest.max(points[i].abs().max_element());
+        write_interval(coefficients, i, &hermite);
+        (next, next_slope) = (x, slope);
     }
+    (finite, largest)
 }
 
 /// The significant digits of the C2 slopes `slopes` (m̂_i, one per point, as a solve computed them
@@ -264,12 +365,12 @@ pub fn trusted_digits(
     )
 }
 
-/// The Thomas sweep of an open system, fused with its assembly and recording nothing: forward
-/// elimination w_i = b_i - a_i c′_{i-1}, c′_i = c_i / w_i, d′_i = (d_i - a_i d′_{i-1}) / w_i, then
-/// back substitution x_{n-1} = d′_{n-1}, x_i = d′_i - c′_i x_{i+1} (the operations of
-/// `tridiagonal::sweep`, in its order). The open rows have a_0 = c_{n-1} = 0. d′ and then x are
-/// written into `slopes` (interleaved), c′ into `upper_prime`. Returns whether every entry, pivot
-/// and step is finite (what [`crate::TridiagonalSystem::is_finite`] checks of a stored system).
+/// The forward elimination of an open system's Thomas sweep, fused with its assembly and
+/// recording nothing: w_i = b_i - a_i c′_{i-1}, c′_i = c_i / w_i, d′_i = (d_i - a_i d′_{i-1}) / w_i
+/// (the operations of `tridiagonal::sweep`, in its order; [`back_substitute_with_intervals`] goes
+/// back up). The open rows have a_0 = c_{n-1} = 0. d′ is written into `slopes` (interleaved), c′
+/// into `upper_prime`. Returns whether every entry, pivot and step is finite (what
+/// [`crate::TridiagonalSystem::is_finite`] checks of a stored system).
 fn sweep_open(
     intervals: &Intervals,
     end: EndCondition,
@@ -289,7 +390,6 @@ fn sweep_open(
         set_pair(slopes, i, previous_rhs);
         i += 1;
     });
-    back_substitute(slopes, &upper_prime[..i]);
     finite
 }
 

@@ -87,29 +87,47 @@ pub(crate) fn checked_knots(
     closed: bool,
     parametrization: &Parametrization,
 ) -> Result<Vec<f64>, SplineError> {
-    let count = knot_count(points.len(), closed);
+    let mut knots = vec![0.0; knot_count(points.len(), closed)];
+    write_checked_knots(points, parametrization, &mut knots)?;
+    Ok(knots)
+}
+
+/// [`checked_knots`] written into `knots`, whose length is the knot count (n open, n + 1 closed):
+/// how a curve solve computes its knots in place, in its own buffer. On an error `knots` holds
+/// what was computed before it.
+pub(crate) fn write_checked_knots(
+    points: &[DVec2],
+    parametrization: &Parametrization,
+    knots: &mut [f64],
+) -> Result<(), SplineError> {
     match parametrization {
-        Parametrization::Uniform => Ok((0..count).map(|i| i as f64).collect()),
-        Parametrization::Chordal => accumulated_steps(points, count, distance),
+        Parametrization::Uniform => {
+            for (i, knot) in knots.iter_mut().enumerate() {
+                *knot = i as f64;
+            }
+            Ok(())
+        }
+        Parametrization::Chordal => accumulated_steps(points, knots, distance),
         Parametrization::Centripetal { alpha } => {
             if !ALPHA_RANGE.contains(alpha) {
                 return Err(SplineError::InvalidAlpha);
             }
-            accumulated_steps(points, count, |from, to| distance(from, to).powf(*alpha))
+            accumulated_steps(points, knots, |from, to| distance(from, to).powf(*alpha))
         }
-        Parametrization::Custom(knots) => {
-            check_custom_knots(knots, count)?;
-            Ok(knots.clone())
+        Parametrization::Custom(custom) => {
+            check_custom_knots(custom, knots.len())?;
+            knots.copy_from_slice(custom);
+            Ok(())
         }
-        Parametrization::FunctionOfX => function_knots(points, closed),
+        Parametrization::FunctionOfX => function_knots(points, knots),
     }
 }
 
-/// u_i = x_i for the function mode: [`SplineError::ClosedFunction`] for a closed curve,
-/// [`SplineError::EqualX`] for two neighbours with the same x, [`SplineError::XNotIncreasing`]
-/// for a point left of the one before it.
-fn function_knots(points: &[DVec2], closed: bool) -> Result<Vec<f64>, SplineError> {
-    if closed {
+/// u_i = x_i for the function mode: [`SplineError::ClosedFunction`] for a closed curve (one knot
+/// more than points), [`SplineError::EqualX`] for two neighbours with the same x,
+/// [`SplineError::XNotIncreasing`] for a point left of the one before it.
+fn function_knots(points: &[DVec2], knots: &mut [f64]) -> Result<(), SplineError> {
+    if knots.len() > points.len() {
         return Err(SplineError::ClosedFunction);
     }
     for (index, pair) in points.windows(2).enumerate() {
@@ -121,27 +139,30 @@ fn function_knots(points: &[DVec2], closed: bool) -> Result<Vec<f64>, SplineErro
             return Err(SplineError::XNotIncreasing { index, next });
         }
     }
-    Ok(points.iter().map(|point| point.x).collect())
+    for (knot, point) in knots.iter_mut().zip(points) {
+        *knot = point.x;
+    }
+    Ok(())
 }
 
 /// n knots for n points on an open curve, n + 1 on a closed one (u_n belongs to P_n = P_0).
-fn knot_count(point_count: usize, closed: bool) -> usize {
+pub(crate) fn knot_count(point_count: usize, closed: bool) -> usize {
     point_count + usize::from(closed)
 }
 
-/// u_0 = 0, u_{i+1} = u_i + step(P_i, P_{i+1}) for `count` knots, wrapping to P_0 at the end.
+/// u_0 = 0, u_{i+1} = u_i + step(P_i, P_{i+1}) into every entry of `knots`, wrapping to P_0 at the
+/// end.
 ///
 /// A step that does not increase the knot (coincident points, or a step too small to change u_i
 /// in f64) is [`SplineError::CoincidentPoints`]; an infinite knot is [`SplineError::Overflow`].
 fn accumulated_steps(
     points: &[DVec2],
-    count: usize,
+    knots: &mut [f64],
     step: impl Fn(DVec2, DVec2) -> f64,
-) -> Result<Vec<f64>, SplineError> {
-    let mut knots = Vec::with_capacity(count);
+) -> Result<(), SplineError> {
     let mut knot = 0.0;
-    knots.push(knot);
-    for index in 0..count - 1 {
+    knots[0] = knot;
+    for index in 0..knots.len() - 1 {
         let next = if index + 1 == points.len() {
             0
         } else {
@@ -155,9 +176,9 @@ fn accumulated_steps(
             return Err(SplineError::CoincidentPoints { index, next });
         }
         knot = following;
-        knots.push(knot);
+        knots[index + 1] = knot;
     }
-    Ok(knots)
+    Ok(())
 }
 
 /// |to - from|, without overflow or underflow of the squared length for very large or very small

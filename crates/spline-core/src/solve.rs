@@ -98,11 +98,18 @@ pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError>
 pub(crate) fn checked_input(points: &[DVec2], options: &Options) -> Result<Vec<f64>, SplineError> {
     check_point_count(points.len(), options.method.min_points(options.closed))?;
     check_points_finite(points)?;
+    check_method_input(points, options)?;
+    checked_knots(points, options.closed, &options.parametrization)
+}
+
+/// The checks of [`checked_input`] between the points' and the parametrization's: the method's
+/// own numbers, and whether it needs the function mode.
+pub(crate) fn check_method_input(points: &[DVec2], options: &Options) -> Result<(), SplineError> {
     check_method(&options.method, points.len())?;
     if options.method.is_for_functions_only() && !is_function(options) {
         return Err(SplineError::NeedsFunctionMode);
     }
-    checked_knots(points, options.closed, &options.parametrization)
+    Ok(())
 }
 
 /// Whether the curve is a function y(x) ([`Parametrization::FunctionOfX`]).

@@ -69,6 +69,10 @@ fn any_points() -> impl Strategy<Value = Vec<DVec2>> {
         -1e6..1e6,
         Just(1e300),
         Just(-1e-320),
+        // `solve_curve` checks the points for these only once something fails: the error must be
+        // the one `solve` names first.
+        Just(f64::NAN),
+        Just(f64::NEG_INFINITY),
     ];
     prop::collection::vec(
         (coordinate.clone(), coordinate).prop_map(|(x, y)| DVec2::new(x, y)),
@@ -78,7 +82,7 @@ fn any_points() -> impl Strategy<Value = Vec<DVec2>> {
 
 /// The full solve's curve, as [`Curve::of_spline`] lays it out.
 fn full(points: &[DVec2], options: &Options) -> Result<Curve, spline_core::SplineError> {
-    solve(points, options).map(|spline| Curve::of_spline(&spline))
+    solve(points, options).map(|spline| Curve::of_spline(&spline, points))
 }
 
 proptest! {

@@ -137,11 +137,11 @@ impl SolveError {
     }
 }
 
-/// The points of `interleaved` (see [`to_points`]) once every number is within ±`max_magnitude`,
-/// checked in one pass without a branch; only when one is not, a second look names the first
-/// finite number beyond the limit ([`SolveError::beyond_limit`]). NaN and infinities pass, for the
-/// core to name as non-finite after its own first checks (the order of the errors the typed entry
-/// documents: a number beyond the limit, then the core's).
+/// The points of `interleaved` (see [`to_points`]) once no finite number is beyond
+/// ±`max_magnitude`, checked in one pass without a branch; only when one may be, a second look
+/// names the first ([`SolveError::beyond_limit`]). NaN and infinities pass, for the core to name
+/// as non-finite after its own first checks (the order of the errors the typed entry documents: a
+/// number beyond the limit, then the core's).
 ///
 /// # Errors
 /// [`SolveError::beyond_limit`] for the first finite coordinate beyond ±`max_magnitude`.

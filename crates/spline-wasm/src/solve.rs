@@ -9,11 +9,14 @@ use spline_core::{
 use wasm_bindgen::prelude::wasm_bindgen;
 
 use crate::settings::CurveSettings;
-use crate::{hermite_of, points_within, SolveError};
+use crate::{hermite_of, points_within, to_points, SolveError};
 
 /// Solves the spline through `points` (interleaved x, y; a trailing odd number is ignored, the
-/// TypeScript wrapper rejects it) with `settings` in one call: the points are checked against
-/// ±`max_magnitude` first ([`crate::points_within`]), then the core checks the rest.
+/// TypeScript wrapper rejects it) with `settings` in one call. A coordinate beyond
+/// ±`max_magnitude` is refused first ([`crate::BEYOND_LIMIT`], before the core's errors), but not
+/// in a pass of its own: the curve solve finds the largest coordinate in the pass that builds the
+/// intervals ([`Curve::largest_coordinate`]), and the points are looked at ([`points_within`])
+/// only when it is beyond the limit or the solve fails.
 ///
 /// With `with_system`, the C2 family's system and the Thomas (and Sherman–Morrison) steps are kept
 /// for [`Part::Lower`] .. [`Part::CyclicSolution`] ([`spline_core::solve`]); without, only the curve
@@ -25,21 +28,29 @@ use crate::{hermite_of, points_within, SolveError};
 /// [`crate::BEYOND_LIMIT`], the settings' ([`CurveSettings::options`]) and the core's.
 #[wasm_bindgen]
 pub fn solve(
-    points: &[f64],
+    interleaved: &[f64],
     settings: &CurveSettings,
     max_magnitude: f64,
     with_system: bool,
 ) -> Result<SolveResult, SolveError> {
-    let points = points_within(points, max_magnitude)?;
-    let options = settings.options()?;
-    let result = if with_system {
-        spline_core::solve(points, &options)
-            .map(|spline| SolveResult::with_system(spline, options.closed))
-    } else {
-        spline_core::solve_curve(points, &options)
-            .map(|curve| SolveResult::curve_only(curve, options.closed))
-    };
-    result.map_err(SolveError::from)
+    let points = to_points(interleaved);
+    let options = settings.options();
+    if with_system {
+        points_within(interleaved, max_magnitude)?;
+        let spline = spline_core::solve(points, &options?)?;
+        return Ok(SolveResult::with_system(spline, points, settings.closed()));
+    }
+    match options.and_then(|options| spline_core::solve_curve(points, &options)) {
+        Ok(curve) if curve.largest_coordinate() <= max_magnitude => {
+            Ok(SolveResult::curve_only(curve, settings.closed()))
+        }
+        solved => {
+            points_within(interleaved, max_magnitude)?;
+            solved
+                .map(|curve| SolveResult::curve_only(curve, settings.closed()))
+                .map_err(SolveError::from)
+        }
+    }
 }
 
 /// The parts of a solved spline, each read through [`SolveResult::pointer`] and [`SolveResult::length`].
@@ -154,10 +165,10 @@ impl SolveResult {
 }
 
 impl SolveResult {
-    /// The curve of `spline` laid out in one buffer (O(n)), and its system.
-    fn with_system(spline: Spline, closed: bool) -> Self {
+    /// The curve of `spline` through `points` laid out in one buffer (O(n)), and its system.
+    fn with_system(spline: Spline, points: &[DVec2], closed: bool) -> Self {
         Self {
-            curve: Curve::of_spline(&spline),
+            curve: Curve::of_spline(&spline, points),
             system: spline.system,
             closed,
         }
@@ -251,8 +262,9 @@ pub fn uniform_bspline(
     closed: bool,
     max_magnitude: f64,
 ) -> Result<SolveResult, SolveError> {
-    spline_core::uniform_bspline(points_within(points, max_magnitude)?, closed)
-        .map(|spline| SolveResult::with_system(spline, closed))
+    let points = points_within(points, max_magnitude)?;
+    spline_core::uniform_bspline(points, closed)
+        .map(|spline| SolveResult::with_system(spline, points, closed))
         .map_err(SolveError::from)
 }
 
