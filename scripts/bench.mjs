@@ -4,13 +4,14 @@
  *   floor       a bare native 2-D Thomas sweep over the same system, recording nothing,
  *   native      the Rust core's curve-only solve (`cargo bench -p spline-core --bench natural`),
  *   wasm curve  the same core through web/src/core, read in place (what the editor does while no
- *               view shows the system),
+ *               view shows the system), the solve alone: the Bézier points are a view's read,
+ *   wasm + Bézier  the same with the Bézier points read (what the canvas adds to stroke it),
  *   wasm full   the same with the system and the Thomas steps kept,
  *   d3          d3-shape's curveNatural into a no-op path context,
  *   plain TS    a plain TypeScript system + Thomas solve + Hermite coefficients,
  * in ns per point, with the wasm memory one curve solve needs per point (measured in a fresh
  * process per size) and the gzipped size of the wasm module, each beside its target. With --json,
- * one JSON object `{ "sizes": [{ "n", "floor", "native", "wasm_curve", "wasm_full", "d3",
+ * one JSON object `{ "sizes": [{ "n", "floor", "native", "wasm_curve", "wasm_bezier", "wasm_full", "d3",
  * "plain_ts", "wasm_bytes_per_point" }] }` instead of the table. Not a test: it never fails on a
  * missed target. The JavaScript half is web/src/cli/bench.ts, run by Vite's module runner.
  */
@@ -62,6 +63,7 @@ await jsBench.measureJs(SIZES, (timings) => {
     floor: nativeRow?.floor ?? Number.NaN,
     native: nativeRow?.curve ?? Number.NaN,
     wasm_curve: timings.wasmCurve,
+    wasm_bezier: timings.wasmBezier,
     wasm_full: timings.wasmFull,
     d3: timings.d3,
     plain_ts: timings.plain,
@@ -111,6 +113,7 @@ function printTable(rows) {
     'floor',
     'native',
     'wasm curve',
+    'wasm + Bézier',
     'wasm full',
     'd3',
     'plain TS',
@@ -125,7 +128,7 @@ function printTable(rows) {
     const nativeOverFloor = row.native / row.floor;
     return [
       String(row.n),
-      ...[row.floor, row.native, row.wasm_curve, row.wasm_full, row.d3, row.plain_ts].map((value) => value.toFixed(1)),
+      ...[row.floor, row.native, row.wasm_curve, row.wasm_bezier, row.wasm_full, row.d3, row.plain_ts].map((value) => value.toFixed(1)),
       `${d3OverWasm.toFixed(2)} ${mark(d3OverWasm >= MIN_D3_OVER_WASM)}`,
       `${wasmOverNative.toFixed(2)} ${mark(wasmOverNative <= MAX_WASM_OVER_NATIVE)}`,
       `${nativeOverFloor.toFixed(2)} ${mark(nativeOverFloor <= MAX_NATIVE_OVER_FLOOR)}`,

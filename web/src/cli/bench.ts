@@ -1,9 +1,11 @@
 /**
  * The JavaScript half of `npm run bench` (scripts/bench.mjs adds the native core and prints the
  * table): the open natural spline through n random-walk points, uniform knots, timed
- *   - wasm curve: a core Solver's solve without the system (points copied in; the knots, slopes,
- *                 coefficients and Bézier points read in place in wasm memory, as the editor reads
- *                 them while no view shows the system);
+ *   - wasm curve: a core Solver's solve without the system (points copied in; the knots, slopes and
+ *                 coefficients read in place in wasm memory, as the editor reads them while no
+ *                 view shows the system): what the solve computes, no more;
+ *   - wasm + Bézier: the same, and the Bézier points read (computed from a0..a3 on that first
+ *                 read, as the canvas reads them to stroke the curve);
  *   - wasm full:  the same with the system and the Thomas steps computed and kept;
  *   - d3:         d3-shape's curveNatural drawing into a context that does nothing;
  *   - plain:      the plain TypeScript system, Thomas solve and Hermite coefficients (plain-natural.ts).
@@ -32,6 +34,7 @@ export interface JsTimings {
   readonly n: number;
   readonly runs: number;
   readonly wasmCurve: number;
+  readonly wasmBezier: number;
   readonly wasmFull: number;
   readonly d3: number;
   readonly plain: number;
@@ -70,7 +73,8 @@ export async function measureJs(sizes: readonly number[], report: (timings: JsTi
     const { points, xs, ys } = walkOf(n);
     const knots = uniformKnots(n);
     const runs = Math.min(MAX_RUNS, Math.max(MIN_RUNS, Math.floor(POINTS_PER_SIZE / n)));
-    const [wasmCurve, wasmFull, d3, plain] = medianMilliseconds(runs, [
+    const [wasmCurve, wasmBezier, wasmFull, d3, plain] = medianMilliseconds(runs, [
+      () => curveSolver.solve({ points, method: 'natural' }, { system: false }).coefficients,
       () => curveSolver.solve({ points, method: 'natural' }, { system: false }).bezier,
       () => fullSolver.solve({ points, method: 'natural' }).system,
       () => {
@@ -80,8 +84,8 @@ export async function measureJs(sizes: readonly number[], report: (timings: JsTi
         curve.lineEnd();
       },
       () => hermiteCoefficients(points, thomas(naturalSystem(points, knots)).solution, knots),
-    ]).map((milliseconds) => milliseconds * (NANOSECONDS_PER_MILLISECOND / n)) as [number, number, number, number];
-    report({ n, runs, wasmCurve, wasmFull, d3, plain });
+    ]).map((milliseconds) => milliseconds * (NANOSECONDS_PER_MILLISECOND / n)) as [number, number, number, number, number];
+    report({ n, runs, wasmCurve, wasmBezier, wasmFull, d3, plain });
   }
   curveSolver.release();
   fullSolver.release();
