@@ -471,10 +471,11 @@ fn back_substitute(values: &mut [f64], upper_prime: &[f64]) {
 
 /// Writes interval i's a0..a3 into `coefficients` (interleaved).
 fn write_interval(coefficients: &mut [f64], i: usize, hermite: &Hermite) {
+    let [a0, a1, a2, a3] = hermite.a;
+    let numbers = [a0.x, a0.y, a1.x, a1.y, a2.x, a2.y, a3.x, a3.y];
     let start = NUMBERS_PER_INTERVAL * i;
-    for (k, a) in hermite.a.iter().enumerate() {
-        set_pair(&mut coefficients[start..], k, *a);
-    }
+    // One bounds check for the eight numbers.
+    coefficients[start..start + NUMBERS_PER_INTERVAL].copy_from_slice(&numbers);
 }
 
 /// Whether a row's entries and right-hand side are finite.
