@@ -1,5 +1,5 @@
-//! The open natural 2-D spline (knots, slopes by the tridiagonal solve, Hermite coefficients and
-//! Bézier points) at n = 10^3 .. 10^6 random-walk points, natively, three ways:
+//! The open natural 2-D spline (knots, slopes by the tridiagonal solve, Hermite coefficients; the
+//! Bézier points are a reader's) at n = 10^3 .. 10^6 random-walk points, natively, three ways:
 //!   floor   a bare 2-D Thomas sweep over the same system, assembled beforehand, recording nothing:
 //!           the least any solve of it can do;
 //!   curve   `solve_curve`, the curve alone (what the editor asks for while no view shows the system);
