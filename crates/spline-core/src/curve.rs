@@ -9,7 +9,9 @@
 //! The numbers are the same, to the last bit, as those of [`crate::solve`]: the C2 slopes come from
 //! the same Thomas recurrences in the same order of operations, fused with the assembly of the rows
 //! so that the system is never stored (the scratch c′_i, and z′_i of a closed curve, live in the
-//! part of the buffer the coefficients later fill).
+//! part of the buffer the coefficients later fill); an open curve's back substitution builds each
+//! interval as soon as its two slopes are known. The slopes' error bound is not part of the solve:
+//! [`trusted_digits`] computes it apart, for what shows it.
 
 use glam::DVec2;
 
