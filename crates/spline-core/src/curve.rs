@@ -332,7 +332,7 @@ fn back_substitute_with_intervals(
 
 /// The significant digits of the C2 slopes `slopes` (m̂_i, one per point, as a solve computed them
 /// for `points`, `knots` and `options`) that the forward error bound guarantees (see
-/// [`crate::TridiagonalSystem::trusted_digits`]): one pass over the rows with [`DominantBound`], or,
+/// [`crate::TridiagonalSystem::trusted_digits`]): one pass over the rows with Varah's bound, or,
 /// for an open not-a-knot system, whose end rows are not diagonally dominant, and for a function
 /// y(x), whose slopes' x is not the system's, the system solved again and stored (Hager's estimator
 /// where the rows are not dominant). None for the local methods, whose slopes are formulas rather than the
