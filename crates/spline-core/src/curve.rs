@@ -294,9 +294,9 @@ fn open_c2_curve(
 }
 
 /// From the last row of an open system up: x_{n-1} = d′_{n-1}, x_i = d′_i - c′_i x_{i+1} in place
-/// (`slopes` holds d′, interleaved; c′_i is `coefficients[i]`, where [`sweep_open`] left it), and as
-/// soon as m_i and m_{i+1} are known, interval i's a0..a3 ([`Hermite::new`]), written over the c′
-/// it no longer needs (interval i's eight numbers start at 8i ≥ i; c′_i is read first). For a
+/// (`slopes` holds d′, interleaved; c′_i is the first number of interval i's place in
+/// `coefficients`, where [`sweep_open`] left it), and as soon as m_i and m_{i+1} are known,
+/// interval i's a0..a3 ([`Hermite::new`]), written over that c′_i once it is read. For a
 /// function y(x) each slope's x is 1 (dx/du; `make_function_slopes`), while the substitution runs
 /// on the system's own x. The operations of `back_substitute` and [`each_hermite`], in their order,
 /// so that the numbers are the full solve's to the bit. Returns whether every slope and every
@@ -310,22 +310,35 @@ fn back_substitute_with_intervals(
     function: bool,
 ) -> (bool, f64) {
     let as_slope = |x: DVec2| if function { DVec2::new(1.0, x.y) } else { x };
-    let last = points.len() - 1;
-    let mut next = pair(slopes, last);
+    let (Some((&last_point, _)), Some((earlier, last))) =
+        (points.split_last(), slopes.split_last_chunk_mut::<2>())
+    else {
+        return (false, 0.0);
+    };
+    let mut next = DVec2::from_array(*last);
     let mut next_slope = as_slope(next);
-    set_pair(slopes, last, next_slope);
+    *last = next_slope.to_array();
     let mut finite = next_slope.is_finite();
-    let mut largest = points[last].abs().max_element();
-    for i in (0..last).rev() {
-        let x = pair(slopes, i) - next * coefficients[i];
-        let slope = as_slope(x);
-        set_pair(slopes, i, slope);
-        let h = knots[i + 1] - knots[i];
-        let hermite = Hermite::new(points[i], points[i + 1], slope, next_slope, h);
-        finite &= slope.is_finite() & hermite.is_finite_on_the_interval();
-        largest = largest.max(points[i].abs().max_element());
-        write_interval(coefficients, i, &hermite);
-        (next, next_slope) = (x, slope);
+    let mut largest = last_point.abs().max_element();
+    // Interval i with its numbers (c′_i first, then a0..a3), m_i, P_i and P_{i+1}, u_i and u_{i+1}.
+    let intervals = coefficients
+        .chunks_exact_mut(NUMBERS_PER_INTERVAL)
+        .zip(earlier.chunks_exact_mut(2))
+        .zip(points.windows(2).zip(knots.windows(2)));
+    for ((numbers, slope), (ends, bounds)) in intervals.rev() {
+        let (&[start, end], &[from, to], &[upper_prime, ..], &mut [x, y]) =
+            (ends, bounds, &*numbers, &mut *slope)
+        else {
+            return (false, largest);
+        };
+        let x = DVec2::new(x, y) - next * upper_prime;
+        let m = as_slope(x);
+        slope.copy_from_slice(&m.to_array());
+        let hermite = Hermite::new(start, end, m, next_slope, to - from);
+        finite &= m.is_finite() & hermite.is_finite_on_the_interval();
+        largest = largest.max(start.abs().max_element());
+        numbers.copy_from_slice(&interval_numbers(&hermite));
+        (next, next_slope) = (x, m);
     }
     (finite, largest)
 }
@@ -370,27 +383,35 @@ pub fn trusted_digits(
 /// The forward elimination of an open system's Thomas sweep, fused with its assembly and
 /// recording nothing: w_i = b_i - a_i c′_{i-1}, c′_i = c_i / w_i, d′_i = (d_i - a_i d′_{i-1}) / w_i
 /// (the operations of `tridiagonal::sweep`, in its order; [`back_substitute_with_intervals`] goes
-/// back up). The open rows have a_0 = c_{n-1} = 0. d′ is written into `slopes` (interleaved), c′
-/// into `upper_prime`. Returns whether every entry, pivot and step is finite (what
-/// [`crate::TridiagonalSystem::is_finite`] checks of a stored system).
+/// back up). The open rows have a_0 = c_{n-1} = 0. d′ is written into `slopes` (interleaved), c′_i
+/// into the first number of interval i's place in `coefficients`. Returns whether every entry,
+/// pivot and step is finite (what [`crate::TridiagonalSystem::is_finite`] checks of a stored
+/// system).
 fn sweep_open(
     intervals: &Intervals,
     end: EndCondition,
     slopes: &mut [f64],
-    upper_prime: &mut [f64],
+    coefficients: &mut [f64],
 ) -> bool {
     let (mut previous_upper, mut previous_rhs) = (0.0, DVec2::ZERO);
     let mut finite = true;
-    let mut i = 0;
+    let (mut slope_slots, mut interval_slots) = (
+        slopes.chunks_exact_mut(2),
+        coefficients.chunks_exact_mut(NUMBERS_PER_INTERVAL),
+    );
     for_each_row(intervals, end, |row| {
         let w = row.diagonal - row.lower * previous_upper;
         previous_upper = row.upper / w;
         previous_rhs = (row.rhs - previous_rhs * row.lower) * (1.0 / w);
         finite &= row_is_finite(&row) & w.is_finite() & previous_upper.is_finite();
         finite &= previous_rhs.is_finite();
-        upper_prime[i] = previous_upper;
-        set_pair(slopes, i, previous_rhs);
-        i += 1;
+        if let Some(slot) = slope_slots.next() {
+            slot.copy_from_slice(&previous_rhs.to_array());
+        }
+        // c′_{n-1} (of the last row, whose c_{n-1} is 0) is not read: it has no interval's place.
+        if let Some([upper_prime, ..]) = interval_slots.next() {
+            *upper_prime = previous_upper;
+        }
     });
     finite
 }
@@ -473,11 +494,15 @@ fn back_substitute(values: &mut [f64], upper_prime: &[f64]) {
 
 /// Writes interval i's a0..a3 into `coefficients` (interleaved).
 fn write_interval(coefficients: &mut [f64], i: usize, hermite: &Hermite) {
-    let [a0, a1, a2, a3] = hermite.a;
-    let numbers = [a0.x, a0.y, a1.x, a1.y, a2.x, a2.y, a3.x, a3.y];
     let start = NUMBERS_PER_INTERVAL * i;
     // One bounds check for the eight numbers.
-    coefficients[start..start + NUMBERS_PER_INTERVAL].copy_from_slice(&numbers);
+    coefficients[start..start + NUMBERS_PER_INTERVAL].copy_from_slice(&interval_numbers(hermite));
+}
+
+/// a0x, a0y, ..., a3x, a3y of an interval.
+fn interval_numbers(hermite: &Hermite) -> [f64; NUMBERS_PER_INTERVAL] {
+    let [a0, a1, a2, a3] = hermite.a;
+    [a0.x, a0.y, a1.x, a1.y, a2.x, a2.y, a3.x, a3.y]
 }
 
 /// Whether a row's entries and right-hand side are finite.
