@@ -153,14 +153,9 @@ describe('the system for the slopes', () => {
     [`${MANY_POINTS} points, closed uniform`, { points: zigzag(MANY_POINTS), parametrization: 'uniform', closed: true }],
   ];
 
-  /**
-   * Known bug, left open: in a 390 px phone's panel tab the matrix's window layout draws the
-   * columns for fewer rows than are in view (row 4 of a 12-point chordal system misses A[4][5]);
-   * the test is marked to fail there until it is fixed, so that the fix shows.
-   */
-  const bandTest = (width: number) => (width === 390 ? test.fails : test);
+  // At 390 px the panel is a tab whose section is `display: contents` (no box): the screenshot is of its body.
   for (const width of WIDTHS)
-    bandTest(width)(`at ${width} px every entry of the band in the rows shown is visible, for 5, 12 and many points`, async () => {
+    test(`at ${width} px every entry of the band in the rows shown is visible, for 5, 12 and many points`, async () => {
       await withApp(width, { panels: ['matrix'], family: 'natural', end: 'natural' }, async ({ page }) => {
         for (const [name, overrides] of cases) {
           await setAppState(page, overrides);
@@ -179,7 +174,7 @@ describe('the system for the slopes', () => {
           if (pointCount === 12) {
             for (const scheme of ['light', 'dark'] as const) {
               await page.emulateMedia({ colorScheme: scheme });
-              await screenshot(page, MATRIX, `matrix-${width}-${name.replaceAll(/[ ,]+/g, '-')}-${scheme}`);
+              await screenshot(page, `${MATRIX} .sl-panel__body`, `matrix-${width}-${name.replaceAll(/[ ,]+/g, '-')}-${scheme}`);
             }
             await page.emulateMedia({ colorScheme: 'light' });
           }

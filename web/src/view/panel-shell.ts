@@ -4,7 +4,7 @@
  * On a narrow layout the headings are tabs (app/layout.css): pressing one shows that panel alone.
  *
  * A panel renders a frame only while it is open and on screen or near it: closed, or scrolled
- * far out of view (an IntersectionObserver watches), it keeps nothing but the latest frame, which
+ * far out of view (an IntersectionObserver watches its heading and its body), it keeps nothing but the latest frame, which
  * it renders when it is opened or comes near the viewport again. So a drag costs only what the
  * student can see.
  */
@@ -77,9 +77,17 @@ export class PanelShell {
     this.section.setAttribute('aria-labelledby', this.#toggle.id);
     if (options.testId !== undefined) this.section.dataset.testid = options.testId;
     root.replaceChildren(this.section);
+    // The heading and the body, not the section: on the narrow layout the section is `display:
+    // contents` (its heading a tab, its body below the row of tabs), a box that never intersects.
+    const heading = this.#toggle.parentElement as HTMLElement;
+    const nearParts = new Set<Element>();
     this.#nearObserver = new IntersectionObserver(
       (entries) => {
-        const near = entries[entries.length - 1]?.isIntersecting ?? this.#near;
+        for (const entry of entries) {
+          if (entry.isIntersecting) nearParts.add(entry.target);
+          else nearParts.delete(entry.target);
+        }
+        const near = nearParts.size > 0;
         const cameNear = near && !this.#near;
         this.#near = near;
         const latest = this.#latest;
@@ -87,7 +95,8 @@ export class PanelShell {
       },
       { rootMargin: NEAR_VIEWPORT_MARGIN, scrollMargin: NEAR_VIEWPORT_MARGIN },
     );
-    this.#nearObserver.observe(this.section);
+    this.#nearObserver.observe(heading);
+    this.#nearObserver.observe(this.body);
   }
 
   /**
