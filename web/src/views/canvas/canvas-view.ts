@@ -55,7 +55,7 @@ import {
 import type { Frame, Target, View, ViewContext, ViewFactory } from '../../view/frame';
 import type { CanvasLayer } from '../../view/layer';
 import { type CanvasSize, observeCanvasSize } from './canvas-size';
-import { SceneRenderer } from './draw';
+import { DRAG_TOLERANCE_PX, type SceneOptions, SceneRenderer } from './draw';
 import { type GestureAction, GestureController, type GestureOptions, type PointerInput, type PressTarget, precision } from './gestures';
 import { hitCurve, hitEndSlope, hitPoint } from './hit-test';
 
@@ -130,6 +130,8 @@ class CanvasView implements View {
   readonly #root: HTMLElement;
   readonly #canvas: HTMLCanvasElement;
   readonly #ctx: CanvasRenderingContext2D;
+  /** The screen's context as the overlay layers get it (watchedContext). */
+  readonly #screenLayers: { readonly ctx: CanvasRenderingContext2D; used: boolean };
   readonly #error: HTMLElement;
   /** The core's warning when the slopes keep few trusted digits (shown when there is no error). */
   readonly #warning: HTMLElement;
@@ -192,6 +194,7 @@ class CanvasView implements View {
     const ctx = this.#canvas.getContext('2d');
     if (ctx === null) throw new Error('This browser cannot draw on a canvas (no 2D context).');
     this.#ctx = ctx;
+    this.#screenLayers = watchedContext(ctx);
 
     const tools = element('div', 'sl-canvas-tools');
     tools.append(
@@ -344,18 +347,24 @@ class CanvasView implements View {
       pixelRatio = Math.max(pixelRatio, PRINT_PIXEL_RATIO);
       this.#canvas.width = Math.round(this.#width * pixelRatio);
       this.#canvas.height = Math.round(this.#height * pixelRatio);
+      this.#renderer.invalidate();
     }
-    this.#drawInto(this.#ctx, pixelRatio);
+    this.#drawInto(this.#ctx, pixelRatio, true);
   }
 
-  /** Draws the last frame into `ctx`, whose canvas is the view's size times `pixelRatio`. */
-  #drawInto(ctx: CanvasRenderingContext2D, pixelRatio: number): void {
+  /**
+   * Draws the last frame into `ctx`, whose canvas is the view's size times `pixelRatio`: on
+   * screen, only what moved since the last time (exactly, or within DRAG_TOLERANCE_PX while a
+   * point or handle is dragged: see draw.ts); a picture of its own, whole.
+   */
+  #drawInto(ctx: CanvasRenderingContext2D, pixelRatio: number, onScreen: boolean): void {
     const frame = this.#frame;
     if (frame === null) return;
     const transform = this.#transform;
     ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
     this.#palette ??= readPalette(this.#canvas);
-    this.#renderer.draw(ctx, frame, transform, {
+    const layerContext = onScreen ? this.#screenLayers : watchedContext(ctx);
+    const options: SceneOptions = {
       width: this.#width,
       height: this.#height,
       pixelRatio,
@@ -363,10 +372,11 @@ class CanvasView implements View {
       endSlopes: this.#endSlopeHandles(frame),
       drawLayers: () => {
         startLabels(ctx.canvas);
+        layerContext.used = false;
         for (const layer of this.#layers) {
           ctx.save();
           try {
-            layer.draw(ctx, frame, transform, this.#context);
+            layer.draw(layerContext.ctx, frame, transform, this.#context);
           } catch (cause) {
             // A layer that reads the second module draws nothing until it arrives (mount.ts draws again then).
             if (!needsSecondModule(cause)) throw cause;
@@ -374,8 +384,11 @@ class CanvasView implements View {
             ctx.restore();
           }
         }
+        return layerContext.used;
       },
-    });
+    };
+    if (!onScreen) this.#renderer.draw(ctx, frame, transform, options);
+    else this.#renderer.redraw(ctx, frame, transform, options, this.#gestures.state === 'dragging' ? DRAG_TOLERANCE_PX : 0);
   }
 
   #renderImage(pixelRatio: number): HTMLCanvasElement {
@@ -383,7 +396,7 @@ class CanvasView implements View {
     image.width = Math.round(this.#width * pixelRatio);
     image.height = Math.round(this.#height * pixelRatio);
     const ctx = image.getContext('2d');
-    if (ctx !== null) this.#drawInto(ctx, pixelRatio);
+    if (ctx !== null) this.#drawInto(ctx, pixelRatio, false);
     return image;
   }
 
@@ -446,6 +459,7 @@ class CanvasView implements View {
     if (!this.#printQuery.matches) {
       this.#canvas.width = Math.round(this.#width * this.#pixelRatio);
       this.#canvas.height = Math.round(this.#height * this.#pixelRatio);
+      this.#renderer.invalidate();
     }
     this.#draw();
   };
@@ -478,6 +492,8 @@ class CanvasView implements View {
     const { width: measuredWidth, height: measuredHeight, pixelRatio: measuredRatio } = this.#measured;
     const [width, height, pixelRatio] = [measuredWidth / this.#scale, measuredHeight / this.#scale, measuredRatio * this.#scale];
     this.#palette = null;
+    // observeCanvasSize has set the backing store's size, which clears it.
+    this.#renderer.invalidate();
     // Keep the world point at the centre where it was.
     if (this.#width > 0) this.#transform = panBy(this.#transform, (width - this.#width) / 2, (height - this.#height) / 2);
     this.#width = width;
@@ -573,6 +589,8 @@ class CanvasView implements View {
           break;
         case 'drop':
           this.#context.store.endGesture();
+          // What the drag's frames left within DRAG_TOLERANCE_PX of its place is drawn exactly.
+          this.#requestRedraw();
           if (action.released && this.#frame !== null) this.#announce(this.#frame);
           break;
         case 'pan':
@@ -778,4 +796,34 @@ function button(text: string, label: string, onClick: () => void): HTMLButtonEle
   created.setAttribute('aria-label', label);
   created.addEventListener('click', onClick);
   return created;
+}
+
+/**
+ * `ctx` as the overlay layers get it, noting whether one used it (anything but reading its
+ * canvas): a layer whose overlay is off returns before it touches the context, so an unused
+ * context means that no overlay is on the picture.
+ */
+function watchedContext(ctx: CanvasRenderingContext2D): { readonly ctx: CanvasRenderingContext2D; used: boolean } {
+  const methods = new Map<PropertyKey, unknown>();
+  const watched = {
+    used: false,
+    ctx: new Proxy(ctx, {
+      get(target, key) {
+        if (key !== 'canvas') watched.used = true;
+        const value: unknown = Reflect.get(target, key, target);
+        if (typeof value !== 'function') return value;
+        let bound = methods.get(key);
+        if (bound === undefined) {
+          bound = value.bind(target);
+          methods.set(key, bound);
+        }
+        return bound;
+      },
+      set(target, key, value) {
+        watched.used = true;
+        return Reflect.set(target, key, value, target);
+      },
+    }),
+  };
+  return watched;
 }

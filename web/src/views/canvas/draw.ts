@@ -13,6 +13,16 @@
  * view moves) and the control points' dot (a sprite; many small antialiased circles in one path
  * cost far more to rasterize than as many small copies). Tangents are hairlines, which rasterize
  * several times faster than wider strokes. (All measured in headless Chromium.)
+ *
+ * On screen (SceneRenderer.redraw) the canvas keeps what it drew: a frame redraws only the box
+ * around what moved, clipped to it, and everything inside that box in full and in order, so the
+ * picture there is the one a whole redraw gives. What moved is what the frame's intervals,
+ * points, tangent handles and end-slope handles moved by more than a tolerance (in CSS pixels)
+ * from where they were last drawn: 0 (exact) but during a drag, where it is DRAG_TOLERANCE_PX, so
+ * that the far intervals of a C2 spline, whose change decays by about 0.27 per knot, are not
+ * redrawn for a hundredth of a pixel; the frame after the drop redraws exactly. Anything else that
+ * the picture shows changed (the view, the size, the colours, the hover, the selection, the
+ * detail, a stale curve), or an overlay layer draws: the whole canvas is drawn.
  */
 
 import { NUMBERS_PER_INTERVAL } from '../../core/layout';
@@ -56,7 +66,18 @@ const STALE_ALPHA = 0.6;
 const LABEL_FONT = '12px system-ui, sans-serif';
 const AXIS_FONT = '11px system-ui, sans-serif';
 const LABEL_OFFSET_PX = 8;
-/** Subscript digits for labels such as P₁₂. */
+/**
+ * How far beyond its geometry each thing may paint (stroke half-widths, rings, tips, antialiasing),
+ * in CSS pixels: the box around what moved, and the culling of what is redrawn inside it.
+ */
+const CURVE_REACH_PX = HIGHLIGHT_WIDTH_PX / 2 + 2;
+const POINT_REACH_PX = ERROR_RING_PX + 3;
+const HANDLE_REACH_PX = HANDLE_TIP_PX + 2;
+const END_HANDLE_REACH_PX = END_HANDLE_PX + 3;
+/** A label's box beside its point (the text starts LABEL_OFFSET_PX right of it; "P₉₉₉₉" is about 35 px wide). */
+const LABEL_BOX = { left: 2, right: LABEL_OFFSET_PX + 60, above: 28, below: 2 } as const;
+/** What a dragged frame may leave up to this far (CSS pixels) from where a whole redraw would put it. */
+export const DRAG_TOLERANCE_PX = 0.25;
 
 /** Everything a frame's drawing needs besides the frame and the transform. */
 export interface SceneOptions {
@@ -66,8 +87,44 @@ export interface SceneOptions {
   readonly pixelRatio: number;
   readonly palette: Palette;
   readonly endSlopes: EndSlopeHandles | null;
-  /** Drawn after the curve and before the handles and points (the teaching overlays). */
-  readonly drawLayers: () => void;
+  /** Draws the teaching overlays, after the curve and before the handles and points; returns whether any of them drew. */
+  readonly drawLayers: () => boolean;
+}
+
+/** A box in the canvas's CSS pixels. */
+interface Box {
+  minX: number;
+  minY: number;
+  maxX: number;
+  maxY: number;
+}
+
+/** What the canvas shows as last drawn on it, for the next frame's redraw of what moved. */
+interface DrawnScene {
+  readonly transform: ViewTransform;
+  readonly width: number;
+  readonly height: number;
+  readonly pixelRatio: number;
+  readonly palette: Palette;
+  readonly hover: Target | null;
+  readonly selectedPoint: number | null;
+  readonly selectedInterval: number | null;
+  readonly closed: boolean;
+  readonly detail: Detail;
+  /** Whether an overlay layer drew: then every frame draws the whole canvas. */
+  readonly layersDrew: boolean;
+  /** In world coordinates, as drawn: each interval's Bézier, each point, each knot's tangent handle (before, point, after), the end-slope handles. */
+  readonly bezier: Float64Array;
+  readonly points: Float64Array;
+  readonly handles: Float64Array;
+  readonly endSlopes: Float64Array | null;
+}
+
+/** What is drawn at the density on screen (see the limits above). */
+interface Detail {
+  readonly tangents: boolean;
+  readonly points: boolean;
+  readonly labels: boolean;
 }
 
 /**
@@ -85,11 +142,80 @@ export class SceneRenderer {
     readonly pixelRatio: number;
     readonly palette: Palette;
   } | null = null;
+  /** What the on-screen canvas shows (redraw), or null when it must be drawn whole. */
+  #drawn: DrawnScene | null = null;
 
-  /** Draws `frame` in a canvas of options.width × options.height CSS pixels (ctx scaled by the pixel ratio). */
+  /** Draws `frame` whole in a canvas of options.width × options.height CSS pixels (ctx scaled by the pixel ratio): a picture of its own (an export). */
   draw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions): void {
+    this.#drawScene(ctx, frame, transform, options, detailOf(frame, transform, options), null);
+  }
+
+  /**
+   * Brings the on-screen canvas `ctx` (which shows what this renderer last drew on it, unless
+   * invalidated) to `frame`: redraws the box around what moved by more than `tolerancePx`, or the
+   * whole canvas (see the module comment).
+   */
+  redraw(ctx: CanvasRenderingContext2D, frame: Frame, transform: ViewTransform, options: SceneOptions, tolerancePx: number): void {
+    const detail = detailOf(frame, transform, options);
+    const drawn = this.#drawn;
+    if (drawn !== null && showsTheSame(drawn, frame, transform, options, detail)) {
+      const moved = movedBox(drawn, frame, transform, options, tolerancePx);
+      if (!this.#drawInside(ctx, frame, transform, options, detail, moved)) return;
+    }
+    const layersDrew = this.#drawScene(ctx, frame, transform, options, detail, null);
+    this.#drawn = frame.stale ? null : sceneOf(frame, transform, options, detail, layersDrew, drawn);
+  }
+
+  /** Forgets what the on-screen canvas shows (its backing store was reset): the next redraw draws it whole. */
+  invalidate(): void {
+    this.#drawn = null;
+  }
+
+  /**
+   * Redraws the device pixels of `box` (none: an empty clip, in which the overlay layers are still
+   * asked whether they draw), clipped to them. Returns true when an overlay layer drew, so that
+   * the whole canvas must be drawn instead.
+   */
+  #drawInside(
+    ctx: CanvasRenderingContext2D,
+    frame: Frame,
+    transform: ViewTransform,
+    options: SceneOptions,
+    detail: Detail,
+    box: Box | null,
+  ): boolean {
+    const { pixelRatio, width, height } = options;
+    const left = box === null ? 0 : Math.max(0, Math.floor(box.minX * pixelRatio));
+    const top = box === null ? 0 : Math.max(0, Math.floor(box.minY * pixelRatio));
+    const right = box === null ? 0 : Math.min(Math.round(width * pixelRatio), Math.ceil(box.maxX * pixelRatio));
+    const bottom = box === null ? 0 : Math.min(Math.round(height * pixelRatio), Math.ceil(box.maxY * pixelRatio));
+    const inside = right > left && bottom > top;
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.beginPath();
+    ctx.rect(left, top, inside ? right - left : 0, inside ? bottom - top : 0);
+    ctx.clip();
+    ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+    const cull: Box = { minX: left / pixelRatio, minY: top / pixelRatio, maxX: right / pixelRatio, maxY: bottom / pixelRatio };
+    const layersDrew = inside ? this.#drawScene(ctx, frame, transform, options, detail, cull) : options.drawLayers();
+    ctx.restore();
+    return layersDrew;
+  }
+
+  /**
+   * Draws the frame's scene; with `cull`, only what reaches into that box (the caller clips to
+   * it). Returns whether an overlay layer drew.
+   */
+  #drawScene(
+    ctx: CanvasRenderingContext2D,
+    frame: Frame,
+    transform: ViewTransform,
+    options: SceneOptions,
+    detail: Detail,
+    cull: Box | null,
+  ): boolean {
     const { width, height, palette, pixelRatio } = options;
-    this.#drawGridLayer(ctx, transform, options);
+    this.#drawGridLayer(ctx, transform, options, cull);
 
     const { solution, state, error } = frame;
     const selectedInterval = frame.stale ? null : state.view.selectedInterval;
@@ -104,26 +230,25 @@ export class SceneRenderer {
       ctx.setLineDash(STALE_DASH);
       ctx.globalAlpha = STALE_ALPHA;
     }
-    strokeCurve(ctx, solution.bezier, transform, width, height, palette.curve);
+    strokeCurve(ctx, solution.bezier, transform, width, height, palette.curve, cull);
     ctx.restore();
 
-    options.drawLayers();
+    const layersDrew = options.drawLayers();
 
-    const visible = visiblePointCount(state.curve.points, transform, width, height);
-    if (!frame.stale && visible <= TANGENT_DETAIL_LIMIT) drawTangents(ctx, frame, transform, width, height, palette.tangent);
+    if (!frame.stale && detail.tangents) drawTangents(ctx, frame, transform, width, height, palette.tangent, cull);
     if (options.endSlopes !== null) drawEndSlopeHandles(ctx, options.endSlopes, transform, palette);
-    if (visible <= POINT_DETAIL_LIMIT)
-      drawPoints(ctx, state.curve.points, transform, width, height, this.#pointSpriteFor(palette, pixelRatio));
+    if (detail.points) drawPoints(ctx, state.curve.points, transform, width, height, this.#pointSpriteFor(palette, pixelRatio), cull);
     drawMarks(ctx, frame.hover, state.view.selectedPoint, error?.points ?? [], state.curve.points, transform, palette);
-    if (visible <= LABEL_LIMIT) drawLabels(ctx, state.curve.points, transform, width, height, palette);
+    if (detail.labels) drawLabels(ctx, state.curve.points, transform, width, height, palette, cull);
+    return layersDrew;
   }
 
   /**
    * Copies the grid layer (background, grid, axes and their numbers), drawing it first when the
    * view, the size or the palette changed: during a drag it is one copy instead of dozens of
-   * lines and texts.
+   * lines and texts. With `cull`, only that box's device pixels are copied.
    */
-  #drawGridLayer(ctx: CanvasRenderingContext2D, transform: ViewTransform, options: SceneOptions): void {
+  #drawGridLayer(ctx: CanvasRenderingContext2D, transform: ViewTransform, options: SceneOptions, cull: Box | null): void {
     const { width, height, pixelRatio, palette } = options;
     let layer = this.#grid;
     const current =
@@ -147,7 +272,13 @@ export class SceneRenderer {
     }
     ctx.save();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(layer.canvas, 0, 0);
+    if (cull === null) {
+      ctx.drawImage(layer.canvas, 0, 0);
+    } else {
+      const [x, y] = [cull.minX * pixelRatio, cull.minY * pixelRatio];
+      const [w, h] = [(cull.maxX - cull.minX) * pixelRatio, (cull.maxY - cull.minY) * pixelRatio];
+      ctx.drawImage(layer.canvas, x, y, w, h, x, y, w, h);
+    }
     ctx.restore();
   }
 
@@ -157,6 +288,182 @@ export class SceneRenderer {
     this.#pointSprite = makeSprite(POINT_RADIUS_PX, palette, pixelRatio);
     return this.#pointSprite;
   }
+}
+
+/** What `frame` shows at its density on screen. */
+function detailOf(frame: Frame, transform: ViewTransform, options: SceneOptions): Detail {
+  const visible = visiblePointCount(frame.state.curve.points, transform, options.width, options.height);
+  return { tangents: visible <= TANGENT_DETAIL_LIMIT, points: visible <= POINT_DETAIL_LIMIT, labels: visible <= LABEL_LIMIT };
+}
+
+/**
+ * Whether the canvas as `drawn` differs from `frame` only where things moved: the same view,
+ * size, colours, hover, selection, detail and numbers of things, a current curve, no overlay drawn.
+ * (The hover is a new object only when it changes: app/mount.ts.)
+ */
+function showsTheSame(drawn: DrawnScene, frame: Frame, transform: ViewTransform, options: SceneOptions, detail: Detail): boolean {
+  const { view, curve } = frame.state;
+  return (
+    !frame.stale &&
+    !drawn.layersDrew &&
+    drawn.transform === transform &&
+    drawn.width === options.width &&
+    drawn.height === options.height &&
+    drawn.pixelRatio === options.pixelRatio &&
+    drawn.palette === options.palette &&
+    drawn.hover === frame.hover &&
+    drawn.selectedPoint === view.selectedPoint &&
+    drawn.selectedInterval === view.selectedInterval &&
+    drawn.closed === curve.closed &&
+    drawn.detail.tangents === detail.tangents &&
+    drawn.detail.points === detail.points &&
+    drawn.detail.labels === detail.labels &&
+    drawn.bezier.length === frame.solution.bezier.length &&
+    drawn.points.length === 2 * curve.points.length &&
+    (drawn.endSlopes === null) === (options.endSlopes === null)
+  );
+}
+
+/** The scene `frame` draws, as DrawnScene keeps it (reusing `previous`'s arrays where they fit). */
+function sceneOf(
+  frame: Frame,
+  transform: ViewTransform,
+  options: SceneOptions,
+  detail: Detail,
+  layersDrew: boolean,
+  previous: DrawnScene | null,
+): DrawnScene {
+  const { solution, state } = frame;
+  const points = state.curve.points;
+  const pointNumbers = reuse(previous?.points, 2 * points.length);
+  points.forEach(([x, y], k) => {
+    pointNumbers[2 * k] = x;
+    pointNumbers[2 * k + 1] = y;
+  });
+  const handles = reuse(previous?.handles, detail.tangents ? 6 * solution.pointCount : 0);
+  if (detail.tangents) {
+    let k = 0;
+    forEachTangentHandle(solution, state.curve.closed, (...handle) => {
+      handles.set(handle, 6 * k++);
+    });
+  }
+  const bezier = reuse(previous?.bezier, solution.bezier.length);
+  bezier.set(solution.bezier);
+  return {
+    transform,
+    width: options.width,
+    height: options.height,
+    pixelRatio: options.pixelRatio,
+    palette: options.palette,
+    hover: frame.hover,
+    selectedPoint: state.view.selectedPoint,
+    selectedInterval: state.view.selectedInterval,
+    closed: state.curve.closed,
+    detail,
+    layersDrew,
+    bezier,
+    points: pointNumbers,
+    handles,
+    endSlopes: options.endSlopes === null ? null : endSlopeNumbers(options.endSlopes),
+  };
+}
+
+function reuse(array: Float64Array | undefined, length: number): Float64Array {
+  return array !== undefined && array.length === length ? array : new Float64Array(length);
+}
+
+/** The end-slope handles' anchors and tips, [x, y] each. */
+function endSlopeNumbers(handles: EndSlopeHandles): Float64Array {
+  return Float64Array.from([...handles.anchors[0], ...handles.tips[0], ...handles.anchors[1], ...handles.tips[1]]);
+}
+
+/**
+ * The box (CSS pixels) around everything of `frame` that moved more than `tolerancePx` from where
+ * `drawn` has it, where it was and where it is, with what it paints around it; null when nothing
+ * did. What moved is then kept in `drawn` as drawn where it is now.
+ */
+function movedBox(drawn: DrawnScene, frame: Frame, transform: ViewTransform, options: SceneOptions, tolerancePx: number): Box | null {
+  const limit = tolerancePx / transform.scale;
+  const box: Box = {
+    minX: Number.POSITIVE_INFINITY,
+    minY: Number.POSITIVE_INFINITY,
+    maxX: Number.NEGATIVE_INFINITY,
+    maxY: Number.NEGATIVE_INFINITY,
+  };
+  /** Adds the screen box [minX, maxX] × [minY, maxY] grown by `reach` and the tolerance. */
+  const addBox = (minX: number, minY: number, maxX: number, maxY: number, reach: number): void => {
+    if (![minX, minY, maxX, maxY].every(Number.isFinite)) return;
+    box.minX = Math.min(box.minX, minX - reach - tolerancePx);
+    box.maxX = Math.max(box.maxX, maxX + reach + tolerancePx);
+    box.minY = Math.min(box.minY, minY - reach - tolerancePx);
+    box.maxY = Math.max(box.maxY, maxY + reach + tolerancePx);
+  };
+  /** Adds the world points numbers[offset, offset + count) (x, y pairs), each grown by `reach`. */
+  const add = (numbers: ArrayLike<number>, offset: number, count: number, reach: number): void => {
+    for (let k = offset; k < offset + count; k += 2) {
+      const [sx, sy] = transform.toScreen(numbers[k] as number, numbers[k + 1] as number);
+      addBox(sx, sy, sx, sy, reach);
+    }
+  };
+  /** Adds the numbers[offset, offset + count) that moved, where they were and are, and keeps them as drawn. */
+  const compare = (
+    numbers: ArrayLike<number>,
+    kept: Float64Array,
+    offset: number,
+    count: number,
+    reach: number,
+    extra?: () => void,
+  ): void => {
+    for (let k = offset; k < offset + count; k++) {
+      if (Math.abs((numbers[k] as number) - (kept[k] as number)) <= limit) continue;
+      add(kept, offset, count, reach);
+      add(numbers, offset, count, reach);
+      extra?.();
+      for (let j = offset; j < offset + count; j++) kept[j] = numbers[j] as number;
+      return;
+    }
+  };
+
+  const bezier = frame.solution.bezier;
+  for (let o = 0; o < bezier.length; o += NUMBERS_PER_INTERVAL) compare(bezier, drawn.bezier, o, NUMBERS_PER_INTERVAL, CURVE_REACH_PX);
+
+  const points = frame.state.curve.points;
+  const current = new Float64Array(2);
+  points.forEach(([x, y], k) => {
+    current[0] = x;
+    current[1] = y;
+    const kept = drawn.points.subarray(2 * k, 2 * k + 2);
+    // The label beside the point, where it was and where it is (before `compare` keeps the new place).
+    const label = (sx: number, sy: number): void =>
+      addBox(sx + LABEL_BOX.left, sy - LABEL_BOX.above, sx + LABEL_BOX.right, sy + LABEL_BOX.below, 0);
+    compare(current, kept, 0, 2, POINT_REACH_PX, () => {
+      if (!drawn.detail.labels) return;
+      label(...transform.toScreen(kept[0] as number, kept[1] as number));
+      label(...transform.toScreen(x, y));
+    });
+  });
+
+  if (drawn.detail.tangents) {
+    const handle = new Float64Array(6);
+    let k = 0;
+    forEachTangentHandle(frame.solution, frame.state.curve.closed, (...numbers) => {
+      handle.set(numbers);
+      compare(handle, drawn.handles.subarray(6 * k, 6 * k + 6), 0, 6, HANDLE_REACH_PX);
+      k++;
+    });
+  }
+
+  if (options.endSlopes !== null && drawn.endSlopes !== null) {
+    compare(endSlopeNumbers(options.endSlopes), drawn.endSlopes, 0, 8, END_HANDLE_REACH_PX);
+  }
+  return box.minX <= box.maxX ? box : null;
+}
+
+/** Whether the screen box [minX, maxX] × [minY, maxY] grown by `reach` meets `cull` (always, without one). */
+function meets(cull: Box | null, minX: number, minY: number, maxX: number, maxY: number, reach: number): boolean {
+  return (
+    cull === null || (maxX + reach >= cull.minX && minX - reach <= cull.maxX && maxY + reach >= cull.minY && minY - reach <= cull.maxY)
+  );
 }
 
 /** A dot drawn once at device resolution, copied centred on each position it marks. */
@@ -274,7 +581,7 @@ export function gridMultiples(from: number, to: number, step: number, limit: num
 
 /**
  * The whole curve as one path: each interval's Bézier, straight when flat within a fraction of a
- * pixel. (Exported for `npm run bench:ui`, which times it alone beside d3-shape's curveNatural.)
+ * pixel; with `cull`, only the intervals that reach into that box. (Exported for `npm run bench:ui`, which times it alone beside d3-shape's curveNatural.)
  */
 export function strokeCurve(
   ctx: CanvasRenderingContext2D,
@@ -283,6 +590,7 @@ export function strokeCurve(
   width: number,
   height: number,
   colour: string,
+  cull: Box | null = null,
 ): void {
   const { scale, offsetX, offsetY } = transform;
   const intervals = Math.floor(bezier.length / NUMBERS_PER_INTERVAL);
@@ -302,7 +610,8 @@ export function strokeCurve(
     const maxX = Math.max(x0, x1, x2, x3);
     const minY = Math.min(y0, y1, y2, y3);
     const maxY = Math.max(y0, y1, y2, y3);
-    if (maxX < -CULL_MARGIN_PX || minX > width + CULL_MARGIN_PX || maxY < -CULL_MARGIN_PX || minY > height + CULL_MARGIN_PX) {
+    const outside = maxX < -CULL_MARGIN_PX || minX > width + CULL_MARGIN_PX || maxY < -CULL_MARGIN_PX || minY > height + CULL_MARGIN_PX;
+    if (outside || !meets(cull, minX, minY, maxX, maxY, CURVE_REACH_PX)) {
       penDown = false;
       continue;
     }
@@ -389,18 +698,22 @@ function drawTangents(
   width: number,
   height: number,
   colour: string,
+  cull: Box | null,
 ): void {
   const { scale, offsetX, offsetY } = transform;
   const tips: number[] = [];
   ctx.beginPath();
   forEachTangentHandle(frame.solution, frame.state.curve.closed, (px, py, beforeX, beforeY, afterX, afterY) => {
-    if (!onScreen(px * scale + offsetX, offsetY - py * scale, width, height)) return;
+    const sx = px * scale + offsetX;
+    const sy = offsetY - py * scale;
+    if (!onScreen(sx, sy, width, height)) return;
     const bx = beforeX * scale + offsetX;
     const by = offsetY - beforeY * scale;
     const ax = afterX * scale + offsetX;
     const ay = offsetY - afterY * scale;
+    if (!meets(cull, Math.min(bx, sx, ax), Math.min(by, sy, ay), Math.max(bx, sx, ax), Math.max(by, sy, ay), HANDLE_REACH_PX)) return;
     ctx.moveTo(bx, by);
-    ctx.lineTo(px * scale + offsetX, offsetY - py * scale);
+    ctx.lineTo(sx, sy);
     ctx.lineTo(ax, ay);
     tips.push(bx, by, ax, ay);
   });
@@ -446,12 +759,13 @@ function drawPoints(
   width: number,
   height: number,
   dot: Sprite,
+  cull: Box | null,
 ): void {
   const { scale, offsetX, offsetY } = transform;
   for (const [x, y] of points) {
     const sx = x * scale + offsetX;
     const sy = offsetY - y * scale;
-    if (onScreen(sx, sy, width, height)) stamp(ctx, dot, sx, sy);
+    if (onScreen(sx, sy, width, height) && meets(cull, sx, sy, sx, sy, POINT_REACH_PX)) stamp(ctx, dot, sx, sy);
   }
 }
 
@@ -514,6 +828,7 @@ function drawLabels(
   width: number,
   height: number,
   palette: Palette,
+  cull: Box | null,
 ): void {
   ctx.font = LABEL_FONT;
   ctx.textAlign = 'left';
@@ -524,7 +839,11 @@ function drawLabels(
   ctx.fillStyle = palette.point;
   points.forEach(([x, y], i) => {
     const [sx, sy] = transform.toScreen(x, y);
-    if (!onScreen(sx, sy, width, height)) return;
+    if (
+      !onScreen(sx, sy, width, height) ||
+      !meets(cull, sx + LABEL_BOX.left, sy - LABEL_BOX.above, sx + LABEL_BOX.right, sy + LABEL_BOX.below, 0)
+    )
+      return;
     const label = pointLabel(i);
     ctx.strokeText(label, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX / 2);
     ctx.fillText(label, sx + LABEL_OFFSET_PX, sy - LABEL_OFFSET_PX / 2);
