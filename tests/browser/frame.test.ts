@@ -6,11 +6,13 @@
  * only when the state's curve, or compare's setting, is a new object. Counted at the wasm
  * boundary (core's wasmSolveCount), so that a solve hidden anywhere in a view would show.
  */
+
+import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { ALL_PANELS } from '../../web/src/state/state';
-import { withPage } from './harness';
+import { ARTIFACTS_DIR, afterFrames, appState, pageXY, setAppState, withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
 
@@ -154,4 +156,131 @@ describe('one solve per frame', () => {
       expect(await hasSystem()).toBe(true);
     });
   });
+});
+
+/** n points along a smooth wave over x in [−10, 10] (scripts/bench-ui.mjs drags the same). */
+function wave(n: number): [number, number][] {
+  return Array.from({ length: n }, (_, i) => {
+    const x = -10 + (20 * i) / (n - 1);
+    return [x, 2 * Math.sin(0.9 * x) + 0.6 * Math.cos(2.3 * x)];
+  });
+}
+
+const CANVAS = '[data-testid="spline-canvas"]';
+
+/** Keeps the canvas's pixels in the page under `name`. */
+async function keepPixels(page: Page, name: string): Promise<void> {
+  await page.locator(CANVAS).evaluate((canvas, key) => {
+    const surface = canvas as HTMLCanvasElement;
+    const data = (surface.getContext('2d') as CanvasRenderingContext2D).getImageData(0, 0, surface.width, surface.height).data;
+    Object.assign(window, { [`pixels-${key}`]: data });
+  }, name);
+}
+
+/**
+ * The pixels of those kept as `a` and `b` (a canvas `width` device pixels wide) where a channel
+ * differs by more than `levels`, but the mark's (0, 0): how many, and their box in device pixels.
+ */
+function differingPixels(
+  page: Page,
+  a: string,
+  b: string,
+  width: number,
+  levels: number,
+): Promise<{ count: number; box: number[] | null }> {
+  return page.evaluate(
+    ([first, second, columns, most]) => {
+      const kept = window as unknown as Record<string, Uint8ClampedArray>;
+      const [x, y] = [kept[`pixels-${first}`] as Uint8ClampedArray, kept[`pixels-${second}`] as Uint8ClampedArray];
+      if (x.length !== y.length) return { count: Math.max(x.length, y.length) / 4, box: null };
+      let count = 0;
+      const box = [Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY, -1, -1];
+      for (let pixel = 1; pixel < x.length / 4; pixel++) {
+        let differs = false;
+        for (let channel = 4 * pixel; channel < 4 * pixel + 4; channel++)
+          differs ||= Math.abs((x[channel] as number) - (y[channel] as number)) > most;
+        if (!differs) continue;
+        count++;
+        const [px, py] = [pixel % columns, Math.floor(pixel / columns)];
+        box[0] = Math.min(box[0] as number, px);
+        box[1] = Math.min(box[1] as number, py);
+        box[2] = Math.max(box[2] as number, px);
+        box[3] = Math.max(box[3] as number, py);
+      }
+      return { count, box: count === 0 ? null : box };
+    },
+    [a, b, width, levels] as const,
+  );
+}
+
+/** Whether the canvas's top-left device pixel is pure red (the mark the test paints there). */
+function markIsThere(page: Page): Promise<boolean> {
+  return page.locator(CANVAS).evaluate((canvas) => {
+    const [r, g, b] = (canvas as HTMLCanvasElement).getContext('2d')?.getImageData(0, 0, 1, 1).data ?? [];
+    return r === 255 && g === 0 && b === 0;
+  });
+}
+
+/** Draws the whole canvas again: a new palette (the colour scheme changes and back) draws it whole. */
+async function redrawWhole(page: Page): Promise<void> {
+  await page.emulateMedia({ colorScheme: 'dark' });
+  await afterFrames(page);
+  await page.emulateMedia({ colorScheme: 'light' });
+  await afterFrames(page);
+}
+
+describe('the canvas redraws what moved', () => {
+  for (const count of [50, 10_000]) {
+    test(`${count} points: a drag redraws only around what moved, and after the drop the picture is a whole redraw's`, async () => {
+      await withPage({ viewport: DESKTOP }, async ({ page }) => {
+        await appState(page);
+        await setAppState(page, {
+          points: wave(count),
+          family: 'natural',
+          end: 'natural',
+          parametrization: 'uniform',
+          closed: false,
+          panels: [],
+          selectedPoint: null,
+        });
+        await page.getByRole('button', { name: 'Fit the view to the points' }).click();
+        await afterFrames(page);
+        const middle = Math.floor(count / 2);
+        const [x, y] = wave(count)[middle] as [number, number];
+        const start = await pageXY(page, x, y);
+        await page.mouse.move(...start);
+        await page.mouse.down();
+        // A mark on the canvas, far from the point: a frame that redraws only around what moved leaves it.
+        await page.locator(CANVAS).evaluate((canvas) => {
+          const ctx = (canvas as HTMLCanvasElement).getContext('2d') as CanvasRenderingContext2D;
+          ctx.save();
+          ctx.setTransform(1, 0, 0, 1, 0, 0);
+          ctx.fillStyle = '#ff0000';
+          ctx.fillRect(0, 0, 1, 1);
+          ctx.restore();
+        });
+        for (let step = 1; step <= 12; step++) {
+          const angle = (2 * Math.PI * step) / 12;
+          await page.mouse.move(start[0] + 40 * Math.sin(angle), start[1] + 40 * (1 - Math.cos(angle)) + 30);
+          await afterFrames(page, 1);
+        }
+        expect(await markIsThere(page)).toBe(true);
+        await page.mouse.up();
+        await afterFrames(page);
+        mkdirSync(ARTIFACTS_DIR, { recursive: true });
+        await page.locator(CANVAS).screenshot({ path: `${ARTIFACTS_DIR}canvas-after-drag-${count}.png` });
+        await keepPixels(page, 'dropped');
+        await redrawWhole(page);
+
+        expect(await markIsThere(page)).toBe(false);
+        await page.locator(CANVAS).screenshot({ path: `${ARTIFACTS_DIR}canvas-whole-${count}.png` });
+        await keepPixels(page, 'whole');
+        // Every pixel but the mark's (which only the whole redraw paints over) is the same. At
+        // 10,000 points the curve's path in the redrawn box starts where the box does, and the
+        // antialiasing of its subpixel segments differs by up to 3 levels of 255 in a few pixels.
+        const width = await page.locator(CANVAS).evaluate((canvas) => (canvas as HTMLCanvasElement).width);
+        expect(await differingPixels(page, 'dropped', 'whole', width, count > 50 ? 4 : 0)).toEqual({ count: 0, box: null });
+      });
+    });
+  }
 });

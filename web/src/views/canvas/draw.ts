@@ -263,9 +263,11 @@ export class SceneRenderer {
       canvas.height = Math.round(height * pixelRatio);
       const gridCtx = canvas.getContext('2d');
       if (gridCtx === null) return;
-      gridCtx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+      // The background over every device pixel (a backing store a fraction of a CSS pixel taller
+      // than width × height would keep an edge row half painted, showing what was drawn before).
       gridCtx.fillStyle = palette.background;
-      gridCtx.fillRect(0, 0, width, height);
+      gridCtx.fillRect(0, 0, canvas.width, canvas.height);
+      gridCtx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
       drawGrid(gridCtx, transform, width, height, palette);
       layer = { canvas, transform, width, height, pixelRatio, palette };
       this.#grid = layer;
@@ -405,56 +407,56 @@ function movedBox(drawn: DrawnScene, frame: Frame, transform: ViewTransform, opt
       addBox(sx, sy, sx, sy, reach);
     }
   };
-  /** Adds the numbers[offset, offset + count) that moved, where they were and are, and keeps them as drawn. */
-  const compare = (
-    numbers: ArrayLike<number>,
-    kept: Float64Array,
-    offset: number,
-    count: number,
-    reach: number,
-    extra?: () => void,
-  ): void => {
-    for (let k = offset; k < offset + count; k++) {
-      if (Math.abs((numbers[k] as number) - (kept[k] as number)) <= limit) continue;
-      add(kept, offset, count, reach);
-      add(numbers, offset, count, reach);
-      extra?.();
-      for (let j = offset; j < offset + count; j++) kept[j] = numbers[j] as number;
-      return;
-    }
+  /**
+   * Whether numbers[from, from + count) moved from kept[at, at + count) (x, y pairs): if so, adds
+   * both places, grown by `reach`, and keeps the new one as drawn.
+   */
+  const compare = (numbers: ArrayLike<number>, from: number, kept: Float64Array, at: number, count: number, reach: number): boolean => {
+    let k = 0;
+    while (k < count && Math.abs((numbers[from + k] as number) - (kept[at + k] as number)) <= limit) k++;
+    if (k === count) return false;
+    add(kept, at, count, reach);
+    add(numbers, from, count, reach);
+    for (let j = 0; j < count; j++) kept[at + j] = numbers[from + j] as number;
+    return true;
   };
+  /** The label beside a point at (sx, sy) on screen. */
+  const addLabel = (sx: number, sy: number): void =>
+    addBox(sx + LABEL_BOX.left, sy - LABEL_BOX.above, sx + LABEL_BOX.right, sy + LABEL_BOX.below, 0);
 
   const bezier = frame.solution.bezier;
-  for (let o = 0; o < bezier.length; o += NUMBERS_PER_INTERVAL) compare(bezier, drawn.bezier, o, NUMBERS_PER_INTERVAL, CURVE_REACH_PX);
+  const keptBezier = drawn.bezier;
+  for (let o = 0; o < bezier.length; o += NUMBERS_PER_INTERVAL) {
+    // The common case inline: an interval that did not move (10,000 of them at every frame).
+    let k = 0;
+    while (k < NUMBERS_PER_INTERVAL && Math.abs((bezier[o + k] as number) - (keptBezier[o + k] as number)) <= limit) k++;
+    if (k < NUMBERS_PER_INTERVAL) compare(bezier, o, keptBezier, o, NUMBERS_PER_INTERVAL, CURVE_REACH_PX);
+  }
 
   const points = frame.state.curve.points;
-  const current = new Float64Array(2);
-  points.forEach(([x, y], k) => {
-    current[0] = x;
-    current[1] = y;
-    const kept = drawn.points.subarray(2 * k, 2 * k + 2);
-    // The label beside the point, where it was and where it is (before `compare` keeps the new place).
-    const label = (sx: number, sy: number): void =>
-      addBox(sx + LABEL_BOX.left, sy - LABEL_BOX.above, sx + LABEL_BOX.right, sy + LABEL_BOX.below, 0);
-    compare(current, kept, 0, 2, POINT_REACH_PX, () => {
-      if (!drawn.detail.labels) return;
-      label(...transform.toScreen(kept[0] as number, kept[1] as number));
-      label(...transform.toScreen(x, y));
-    });
-  });
+  const point = new Float64Array(2);
+  for (let k = 0; k < points.length; k++) {
+    const [x, y] = points[k] as Vec2;
+    const [keptX, keptY] = [drawn.points[2 * k] as number, drawn.points[2 * k + 1] as number];
+    point[0] = x;
+    point[1] = y;
+    if (compare(point, 0, drawn.points, 2 * k, 2, POINT_REACH_PX) && drawn.detail.labels) {
+      addLabel(...transform.toScreen(keptX, keptY));
+      addLabel(...transform.toScreen(x, y));
+    }
+  }
 
   if (drawn.detail.tangents) {
     const handle = new Float64Array(6);
     let k = 0;
     forEachTangentHandle(frame.solution, frame.state.curve.closed, (...numbers) => {
       handle.set(numbers);
-      compare(handle, drawn.handles.subarray(6 * k, 6 * k + 6), 0, 6, HANDLE_REACH_PX);
-      k++;
+      compare(handle, 0, drawn.handles, 6 * k++, 6, HANDLE_REACH_PX);
     });
   }
 
   if (options.endSlopes !== null && drawn.endSlopes !== null) {
-    compare(endSlopeNumbers(options.endSlopes), drawn.endSlopes, 0, 8, END_HANDLE_REACH_PX);
+    compare(endSlopeNumbers(options.endSlopes), 0, drawn.endSlopes, 0, 8, END_HANDLE_REACH_PX);
   }
   return box.minX <= box.maxX ? box : null;
 }
