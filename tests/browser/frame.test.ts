@@ -5,6 +5,11 @@
  * the view alone (a selection, a stepper step, a panel or an overlay toggled): the frame solves
  * only when the state's curve, or compare's setting, is a new object. Counted at the wasm
  * boundary (core's wasmSolveCount), so that a solve hidden anywhere in a view would show.
+ *
+ * And no more rendering than the change asks for: a change of the view writes to the page only in
+ * the views that show it (DOM changes counted per slot), and the canvas redraws only around what
+ * moved: a mark painted on it far away survives a drag's frames, and after the drop its picture is
+ * the one a whole redraw gives (at 50 and 10,000 points; screenshots in tests/artifacts/).
  */
 
 import { mkdirSync } from 'node:fs';
@@ -12,7 +17,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import type { SplineLab } from '../../web/src/app/mount';
 import { ALL_PANELS } from '../../web/src/state/state';
-import { ARTIFACTS_DIR, afterFrames, appState, pageXY, setAppState, withPage } from './harness';
+import { ARTIFACTS_DIR, afterFrames, appState, pageXY, setAppState, setViewState, withPage } from './harness';
 
 const DESKTOP = { width: 1400, height: 900 };
 
@@ -283,4 +288,73 @@ describe('the canvas redraws what moved', () => {
       });
     });
   }
+});
+
+/**
+ * Starts counting, per slot of the app, the DOM changes (mutation records) made from now on: what
+ * a view writes when it renders again (readRenders).
+ */
+async function countRenders(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const counts: Record<string, number> = {};
+    const observers: MutationObserver[] = [];
+    for (const slot of document.querySelectorAll<HTMLElement>('#spline-lab [data-slot]')) {
+      const name = slot.dataset.slot as string;
+      counts[name] = 0;
+      const observer = new MutationObserver((records) => {
+        counts[name] = (counts[name] ?? 0) + records.length;
+      });
+      observer.observe(slot, { subtree: true, childList: true, attributes: true, characterData: true });
+      observers.push(observer);
+    }
+    Object.assign(window, { renderCounts: counts, renderObservers: observers });
+  });
+}
+
+/** The slots that changed their DOM since countRenders, once the frame and the idle work after it are done. */
+async function renderedSlots(page: Page): Promise<string[]> {
+  return page.evaluate(async () => {
+    await new Promise((resolve) => requestAnimationFrame(() => requestIdleCallback(resolve)));
+    const { renderCounts, renderObservers } = window as unknown as {
+      renderCounts: Record<string, number>;
+      renderObservers: MutationObserver[];
+    };
+    for (const observer of renderObservers) {
+      for (const record of observer.takeRecords()) void record;
+      observer.disconnect();
+    }
+    return Object.entries(renderCounts)
+      .filter(([, count]) => count > 0)
+      .map(([slot]) => slot)
+      .sort();
+  });
+}
+
+describe('a change renders again only the views that show it', () => {
+  test('every panel open: an overlay, a stepper step, a selection, a panel closed: only the views that show them write to the page', async () => {
+    await withPage({ url: `#panels=${ALL_PANELS.join(',')}&method=natural`, viewport: DESKTOP }, async ({ page }) => {
+      const state = await appState(page);
+      const rendersOf = async (change: () => Promise<void>): Promise<string[]> => {
+        await afterFrames(page);
+        await countRenders(page);
+        await change();
+        return renderedSlots(page);
+      };
+      expect({
+        // The canvas draws the comb (a canvas's drawing is no DOM change) and the overlay's box is ticked (a property).
+        'the comb on': await rendersOf(() => setViewState(page, { overlays: { ...state.view.overlays, comb: true } })),
+        // The stepper is below the side column's fold: it renders the step when it comes near the view.
+        'a stepper step': await rendersOf(() => setViewState(page, { step: { stage: 3, index: 1 } })),
+        'select a point': await rendersOf(() => setViewState(page, { selectedPoint: 2 })),
+        'close the plots': await rendersOf(() => setViewState(page, { panels: ALL_PANELS.filter((panel) => panel !== 'plots') })),
+      }).toEqual({
+        'the comb on': [],
+        'a stepper step': [],
+        // The canvas's live region names the point; the controls show its own shape settings; the
+        // knot line, the matrix and the points table highlight it.
+        'select a point': ['canvas', 'controls', 'knot-line', 'matrix', 'points'],
+        'close the plots': ['plots'],
+      });
+    });
+  });
 });

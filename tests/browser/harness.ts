@@ -247,6 +247,18 @@ export async function setAppState(page: Page, overrides: StateChange): Promise<v
 }
 
 /**
+ * Replaces settings of the view part of the page's app state alone, keeping the curve as the same
+ * object (as the app's own view changes do: no solve), with no undo step, and renders at once.
+ */
+export async function setViewState(page: Page, view: Partial<EditorState['view']>): Promise<void> {
+  await page.evaluate((overrides) => {
+    const lab = (document.getElementById('spline-lab') as LabElement).splineLab;
+    lab.store.update((state) => ({ ...state, view: { ...state.view, ...overrides } }), { history: false });
+    lab.flush();
+  }, view);
+}
+
+/**
  * How many pixels of a canvas (a locator: it reaches into an element's shadow root) are "curve
  * blue", clearly bluer than red and green: the drawn curve.
  */

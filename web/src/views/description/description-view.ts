@@ -12,7 +12,7 @@
  * what it described, since a frame's solution lives only until the next frame's solve.
  */
 import { copySolution, type Solution } from '../../core';
-import { element } from '../../ui/cells';
+import { element, setProperty } from '../../ui/cells';
 import { KeyboardTree } from '../../ui/tree';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 import { curveText, type Described } from './curve-text';
@@ -58,7 +58,7 @@ class DescriptionView implements View {
   }
 
   render(frame: Frame): void {
-    this.#note.hidden = !(frame.stale && frame.hasValidCurve);
+    setProperty(this.#note, 'hidden', !(frame.stale && frame.hasValidCurve));
     this.#frame = frame;
     if (frame.solution === this.#seen) return;
     this.#seen = frame.solution;
