@@ -461,7 +461,7 @@ export const en = {
     'y′_i = (|v_{i+1} − v_i| v_{i−1} + |v_{i−1} − v_{i−2}| v_i)/(|v_{i+1} − v_i| + |v_{i−1} − v_{i−2}|), the mean of v_{i−2} and v_{i+1} where both weights are 0;',
   'formulas.akimaEnds': 'beyond the ends the secants continue along straight lines (as SciPy’s Akima1DInterpolator); x′_i = 1.',
 
-  // views/panels/system-table.ts: the rows of the system
+  // ui/system-table.ts: the rows of the system
   'system.solved': 'solved: x′{index} = {x}, y′{index} = {y}',
   'system.entry': 'A[{i}][{j}]: the coefficient of x′{j} in row {i}',
   'system.zerosLeftOut': 'zeros left out',
@@ -523,6 +523,10 @@ export const en = {
   'share.table.slopes': 'Points, knots and slopes',
   'share.table.coefficients': 'Coefficients a0..a3',
   'share.table.bezier': 'Bézier control points B0..B3',
+  'share.table.bsplineKnots': 'B-spline: knot vector',
+  'share.table.bsplineControl': 'B-spline: control points and weights',
+  'share.table.bsplineBezier': 'B-spline: Bézier spans',
+  'share.table.bsplineSpans': 'B-spline: a0..a3 of each span',
   'share.table.system': 'Matrix and right-hand sides',
   'share.copy': 'Copy',
   'share.download': 'Download',
@@ -549,11 +553,20 @@ export const en = {
   'share.copied.slopes': 'the points, knots and slopes',
   'share.copied.coefficients': 'the coefficients a0..a3',
   'share.copied.bezier': 'the Bézier control points',
+  'share.copied.bsplineKnots': 'the B-spline’s knot vector',
+  'share.copied.bsplineControl': 'the B-spline’s control points and weights',
+  'share.copied.bsplineBezier': 'the B-spline’s Bézier spans',
+  'share.copied.bsplineSpans': 'the a0..a3 of the B-spline’s spans',
   'share.copied.system': 'the matrix and right-hand sides',
   'share.noCanvas': 'There is no canvas to export.',
   'share.pngFailed': 'The canvas could not be exported.',
 
   // views/export/snippets.ts: where the code's curve differs (the code's comments stay English)
+  'snippets.bspline.same': "The same curve: SciPy's BSpline with the same knot vector, control points and degree.",
+  'snippets.bspline.rational':
+    'The same curve: SciPy has no rational B-spline, so the code divides the BSpline of the homogeneous points (w x, w y) by the BSpline of the weights.',
+  'snippets.bspline.interpolate':
+    'Through the points, make_interp_spline with the same knots and end condition makes the same B-spline: it is the {spline}.',
   'snippets.scipy.same': 'The same curve: SciPy solves the same C2 system on the same knots with the same end condition.',
   'snippets.scipy.cardinal':
     "The same curve, but SciPy has no cardinal method: the slopes are Spline Lab's numbers, so moving a point in Python does not update them.",
@@ -1032,6 +1045,17 @@ export const en = {
   'description.keysHint': 'Up and Down: next item · Right: open it or go in · Left: close it or go out · Home, End: first, last.',
   'description.noCurve': 'No curve yet: these points do not make one.',
   'description.stale': 'The current points do not make a curve; this describes the last one that did.',
+  'description.bspline.control':
+    'B-spline panel: a {rational} B-spline of degree {degree} with the {count} points as its control points; {kind} knot vector {knots}.',
+  'description.bspline.interpolate':
+    'B-spline panel: the cubic B-spline through the {count} points as data points, with {controls} control points and the knot vector {knots}; it is the {spline} of the same points and knots.',
+  'description.bspline.polynomial': 'polynomial',
+  'description.bspline.rational': 'rational (NURBS)',
+  'description.bspline.kind.clamped': 'clamped',
+  'description.bspline.kind.uniform': 'uniform',
+  'description.bspline.kind.periodic': 'periodic',
+  'description.bspline.kind.custom': 'custom',
+  'description.bspline.error': 'B-spline panel: {reason}',
   'description.knots.uniform': 'uniform',
   'description.knots.chordal': 'chordal',
   'description.knots.centripetal': 'centripetal',
@@ -1131,6 +1155,8 @@ export const en = {
   'bspline.title': 'B-splines and NURBS',
   'bspline.intro':
     "The points become control points: the curve follows them without passing through them. The four steps of the course: instantiate, set the control points and weights, evaluate with de Boor's algorithm, draw.",
+  'bspline.introInterpolate':
+    "The points are data points: the cubic B-spline passes through them, and its control points are computed. The course's C² spline is this curve: the bridge below shows how.",
   'bspline.loading': 'Loading the B-spline module…',
   'bspline.unavailable': 'The B-spline module could not be loaded: check the connection, then close and open the panel again.',
   'bspline.step.instantiate': '1. Instantiate: the degree and the knot vector',
@@ -1168,6 +1194,45 @@ export const en = {
   'bspline.hermite': "Each span in the course's form a0 + a1 ū + a2 ū² + a3 ū³, ū = (u − u_k)/h: the numbers of the coefficients panel.",
   'bspline.hermiteNone': 'The Hermite coefficients a0..a3 are those of a cubic with every weight 1 (a rational span is not a polynomial).',
   'bspline.spanColumn': 'Span',
+  'bspline.mode': 'The points are',
+  'bspline.mode.control': 'control points',
+  'bspline.mode.interpolate': 'data points: the cubic B-spline through them',
+  'bspline.end': 'End condition',
+  'bspline.interpolateSettings':
+    'Through the points, the curve is a cubic with knots of its own and every weight 1: choose “control points” to set the degree, the knots and the weights.',
+  'bspline.bridge.closed': 'The B-spline through the points is made for an open curve: open the curve, or choose “control points”.',
+  'bspline.bridge.heading': 'The bridge to the course: the C² spline is a cubic B-spline',
+  'bspline.bridge.lead':
+    'The {count} points are data points Q_0 … Q_{{last}} at the curve’s knots u_i ({knots}). The cubic B-spline through them has the knot vector {vector}: u_0 and u_{n−1} four times, every other u_i once, and {controls} control points. P_0 = Q_0 and P_{{controlLast}} = Q_{{last}} (a clamped end passes through its control point); P_1 … P_{{unknownLast}} solve the tridiagonal system below.',
+  'bspline.bridge.leadNotAKnot':
+    'The {count} points are data points Q_0 … Q_{{last}} at the curve’s knots u_i ({knots}). The not-a-knot cubic B-spline through them leaves u_1 and u_{n−2} out of its knot vector, {vector}, so that it is one cubic on [u_0, u_2] and on [u_{n−3}, u_{n−1}], and has {controls} control points. P_0 = Q_0 and P_{{controlLast}} = Q_{{last}}; P_1 … P_{{unknownLast}} solve the tridiagonal system below.',
+  'bspline.bridge.rows.natural':
+    'Row 0: C″(u_0) = 0. Row i from 1 to n−2: C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, since only three basis functions are not 0 at a simple knot. Row n−1: C″(u_{n−1}) = 0. The known P_0 and P_{n+1} move to the right-hand side.',
+  'bspline.bridge.rows.clamped':
+    'Row 0: C′(u_0) = m_0, the curve’s clamped end slope. Row i from 1 to n−2: C(u_i) = N_{i,3}(u_i) P_i + N_{i+1,3}(u_i) P_{i+1} + N_{i+2,3}(u_i) P_{i+2} = Q_i, since only three basis functions are not 0 at a simple knot. Row n−1: C′(u_{n−1}) = m_{n−1}. The known P_0 and P_{n+1} move to the right-hand side.',
+  'bspline.bridge.rows.notAKnot':
+    'Row i: C(u_{i+1}) = Q_{i+1}, three basis functions at a simple knot. The first and the last row have four, as the Hermite not-a-knot rows do: subtracting a multiple of the next (or the previous) row removes the fourth. The known P_0 and P_{n−1} move to the right-hand side.',
+  'bspline.bridge.systemLabel': 'The tridiagonal system of the control points',
+  'bspline.bridge.window': 'Rows {first} to {last} of {count}: select a point on the canvas to see the rows near it.',
+  'bspline.bridge.functionKnots': 'u_i = x_i, a function y(x)',
+  'bspline.bridge.control': 'Its control points (the dashed polygon on the canvas):',
+  'bspline.bridge.useControl': 'Make these the control points',
+  'bspline.bridge.compare':
+    'Interval by interval, the B-spline’s a0..a3 (its Bézier spans, every u_i a knot) beside those of the Hermite methods’ {method} of the same points and knots:',
+  'bspline.bridge.compareLabel': 'The B-spline’s coefficients beside the Hermite spline’s',
+  'bspline.bridge.intervalColumn': 'Interval',
+  'bspline.bridge.curveColumn': 'Curve',
+  'bspline.bridge.differenceColumn': 'Largest |Δ|',
+  'bspline.bridge.bspline': 'B-spline',
+  'bspline.bridge.same':
+    'The largest difference over every coefficient is {difference}: the B-spline is the {method}, number for number, to the rounding of floating point.',
+  'bspline.bridge.differs': 'The largest difference over every coefficient is {difference}: beyond rounding, the two curves differ.',
+  'bspline.system.rowHint': 'Row i: one condition on the curve at a knot (the rows are explained above)',
+  'bspline.system.column': 'Column {j}: the coefficient of P{j}',
+  'bspline.system.entry': 'A[{i}][{j}]: the coefficient of P{j} in row {i}',
+  'bspline.system.equation':
+    'The unknown control point and the right-hand sides d_x and d_y (the same matrix with d_y gives its y); hover a row for the solved point',
+  'bspline.system.solved': 'solved: P{index} = ({x}, {y})',
   'forms.title': 'Forms of one cubic',
   'forms.intro':
     'The cubic of one interval written three ways: by its end points and slopes (the Hermite form), by its coefficients (the power form) and by four control points (the Bézier form). A basis matrix turns one form into another. The knots enter through h_i: the slopes m are per unit of u, while ū runs from 0 to 1.',
