@@ -3,6 +3,7 @@
 
 use core::fmt;
 
+use spline_bspline::BSplineError;
 use spline_core::{fill_template, SplineError};
 
 /// Why an exercise could not be made, graded or checked.
@@ -15,6 +16,8 @@ use spline_core::{fill_template, SplineError};
 pub enum ExerciseError {
     /// The exercise's curve (or the student's, for "make it so") cannot be solved.
     Curve(SplineError),
+    /// A B-spline exercise's curve cannot be made or evaluated at its parameter.
+    BSpline(BSplineError),
     /// An exercise asks for entry `index` (an interval, knot, row or power k of a_k) of a curve that
     /// has only `got` of them.
     TargetOutOfRange {
@@ -24,8 +27,8 @@ pub enum ExerciseError {
         got: usize,
     },
     /// An exercise asks for a value its curve does not compute: a formula slope of a C2 method, a
-    /// computed knot of uniform or custom knots, or a system row or Thomas step of a local method or
-    /// a closed curve.
+    /// computed knot of uniform or custom knots, a system row or Thomas step of a local method or
+    /// a closed curve, or a de Boor step of a rational B-spline.
     TargetNotInMethod,
     /// An answer to an exercise has `got` numbers where it needs `needed` (one, or four for a row).
     AnswerCountMismatch {
@@ -50,6 +53,12 @@ impl From<SplineError> for ExerciseError {
     }
 }
 
+impl From<BSplineError> for ExerciseError {
+    fn from(error: BSplineError) -> Self {
+        Self::BSpline(error)
+    }
+}
+
 impl ExerciseError {
     /// A stable kebab-case name for programs and tests, e.g. `"target-out-of-range"`; the core's
     /// [`SplineError::code`] for a curve that cannot be solved.
@@ -57,6 +66,7 @@ impl ExerciseError {
     pub fn code(&self) -> &'static str {
         match self {
             Self::Curve(error) => error.code(),
+            Self::BSpline(error) => error.code(),
             Self::TargetOutOfRange { .. } => "target-out-of-range",
             Self::TargetNotInMethod => "target-not-in-method",
             Self::AnswerCountMismatch { .. } => "answer-count-mismatch",
@@ -69,8 +79,9 @@ impl ExerciseError {
     pub fn template(&self) -> &'static str {
         match self {
             Self::Curve(error) => error.template(),
+            Self::BSpline(error) => error.template(),
             Self::TargetOutOfRange { .. } => "The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).",
-            Self::TargetNotInMethod => "The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.",
+            Self::TargetNotInMethod => "The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, system rows and Thomas steps need natural, clamped or not-a-knot on an open curve, and a de Boor step needs a B-spline whose weights are all 1.",
             Self::AnswerCountMismatch { .. } => "This answer needs {needed} numbers; {got} were given.",
             Self::PointCountChanged { .. } => "This exercise keeps its {needed} points: move them, but do not add or delete any (the curve has {got}).",
         }
@@ -81,6 +92,7 @@ impl ExerciseError {
     pub fn index(&self) -> Option<usize> {
         match *self {
             Self::Curve(error) => error.index(),
+            Self::BSpline(error) => error.index(),
             Self::TargetOutOfRange { index, .. } => Some(index),
             _ => None,
         }
@@ -91,6 +103,7 @@ impl ExerciseError {
     pub fn details(&self) -> [Option<usize>; 3] {
         match *self {
             Self::Curve(error) => error.details(),
+            Self::BSpline(error) => error.details(),
             Self::AnswerCountMismatch { needed, got } | Self::PointCountChanged { needed, got } => {
                 [None, Some(needed), Some(got)]
             }
@@ -114,6 +127,7 @@ impl std::error::Error for ExerciseError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Self::Curve(error) => Some(error),
+            Self::BSpline(error) => Some(error),
             _ => None,
         }
     }

@@ -1192,7 +1192,7 @@ fn values_of(spline: &Spline, target: Target) -> Option<Vec<f64>> {
 
 /// Whether two lists of values agree to [`MAX_GRADED_DIGITS`] (a slip that gives the right value
 /// is no slip).
-fn same_values(values: &[f64], right: &[f64], size: f64) -> bool {
+pub(crate) fn same_values(values: &[f64], right: &[f64], size: f64) -> bool {
     values.iter().zip(right).all(|(&value, &right)| {
         let answer = Answer {
             value,

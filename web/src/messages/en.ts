@@ -80,7 +80,7 @@ export const en = {
   'error.overflow': 'The numbers are too large to compute with: scale the points down.',
   'error.target-out-of-range': 'The exercise asks for number {index}, but this curve has only {got} of them (counted from 0).',
   'error.target-not-in-method':
-    'The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, and system rows and Thomas steps need natural, clamped or not-a-knot on an open curve.',
+    'The exercise asks for a value this curve does not compute: formula slopes need finite differences or cardinal, computed knots need chordal or centripetal, system rows and Thomas steps need natural, clamped or not-a-knot on an open curve, and a de Boor step needs a B-spline whose weights are all 1.',
   'error.answer-count-mismatch': 'This answer needs {needed} numbers; {got} were given.',
   'error.non-finite-knot-shape': 'The tension, continuity or bias at knot u{index} is not a finite number.',
   'error.knot-shape-count-mismatch':

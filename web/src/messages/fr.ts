@@ -87,7 +87,7 @@ export const fr = {
   'error.target-out-of-range':
     'L’exercice demande la valeur numéro {index}, mais cette courbe n’en a que {got} (numérotées à partir de 0).',
   'error.target-not-in-method':
-    'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, et les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou sans nœud sur une courbe ouverte.',
+    'L’exercice demande une valeur que cette courbe ne calcule pas : les pentes par formule demandent les différences finies ou la spline cardinale, les nœuds calculés une paramétrisation chordale ou centripète, les lignes du système et les étapes de Thomas une spline naturelle, à pentes imposées ou sans nœud sur une courbe ouverte, et une étape de de Boor une B-spline dont tous les poids valent 1.',
   'error.answer-count-mismatch': 'Cette réponse demande {needed} nombres ; il y en a {got}.',
   'error.non-finite-knot-shape': 'La tension, la continuité ou le biais au nœud u{index} n’est pas un nombre fini.',
   'error.knot-shape-count-mismatch':
