@@ -9,8 +9,10 @@ use spline_exercises::{Answer, Exercise, ExerciseError, ExerciseKind, Given, Gra
 use spline_wasm::{interleaved, CurveSettings, SolveError};
 use wasm_bindgen::prelude::wasm_bindgen;
 
+pub mod bspline;
 pub mod curve;
 
+pub use bspline::*;
 pub use curve::*;
 
 /// The exercises' error taken apart for JavaScript as the core's are ([`SolveError`]).
@@ -243,8 +245,8 @@ impl ExercisePrompt {
 /// [`ExercisePrompt::answer_count`] numbers at i · answer_count in [`ExerciseSlips::values`].
 #[wasm_bindgen]
 pub struct ExerciseSlips {
-    codes: Vec<String>,
-    values: Vec<f64>,
+    pub(crate) codes: Vec<String>,
+    pub(crate) values: Vec<f64>,
 }
 
 #[wasm_bindgen]
