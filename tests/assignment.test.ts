@@ -155,7 +155,7 @@ describe('a shared curve', () => {
     });
     // The shared curve is the curve of the system-row exercise of seed 7.
     const curve = core.exercise({ kind: 'system-row', seed: 7 }).curve;
-    for (const exercise of drawn) expect(exercise.curve).toEqual(curve);
+    for (const exercise of drawn) expect('curve' in exercise ? exercise.curve : null).toEqual(curve);
     expect(drawn.map((exercise) => ('target' in exercise ? exercise.target.type : null))).toEqual([
       'coefficient',
       'system-row',

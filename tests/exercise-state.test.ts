@@ -11,6 +11,7 @@ import {
   type ExerciseKind,
   type ExerciseSpec,
   type ExerciseTarget,
+  isBSplineKind,
   isCurveKind,
   loadSplineCore,
   MAX_SEED,
@@ -57,7 +58,7 @@ function started(spec: ExerciseSpec, attempts = DEFAULT_ATTEMPTS): EditorState {
 /** `state` after the answer `texts`, graded by the core. */
 function answered(state: EditorState, texts: readonly string[]): EditorState {
   const exercise = state.exercise;
-  if (exercise === null || isCurveKind(exercise.kind)) throw new Error('no exercise of a value');
+  if (exercise === null || isCurveKind(exercise.kind) || isBSplineKind(exercise.kind)) throw new Error('no exercise of a value');
   const spec = { kind: exercise.kind, seed: exercise.seed };
   const grade = core.gradeExercise(spec, texts);
   const numbers = grade.attempted ? texts.map(Number) : null;
@@ -208,7 +209,7 @@ describe('answers, attempts and the result', () => {
     expect(exerciseIsOpen(state.exercise)).toBe(false);
     expect(exerciseResult(state.exercise)).toMatchObject({ correct: false, attempts: 2, diagnosis: null });
     expect(state.view.panels).toContain('stepper');
-    expect(state.view.step).toEqual(workedStep(core.exercise(spec).target, state.curve.points.length));
+    expect(state.view.step).toEqual(workedStep(core.exercise(spec).target, state.curve.points.length, state.curve.bspline.degree));
     // Closed: further answers change nothing.
     expect(answered(state, rightTexts(spec))).toBe(state);
   });
@@ -259,7 +260,7 @@ describe('the worked step', () => {
       const state = started(spec);
       const { target } = core.exercise(spec);
       const solution = core.solver().solve(toSplineInput(state.curve));
-      const position = workedStep(target, state.curve.points.length);
+      const position = workedStep(target, state.curve.points.length, state.curve.bspline.degree);
       const step = buildStep(position, {
         curve: state.curve,
         solution,

@@ -123,6 +123,9 @@ function expected(value: StepValue, step: Step, state: EditorState, solution: He
       return [...need(cyclic).factor];
     case 'system.steps.cyclic.solution':
       return pair(need(cyclic).solution, i);
+    default:
+      // The B-spline walk's values are the B-spline core's (tests/bspline-stepper.test.ts).
+      throw new Error(`${valuePath(value)} is not a value of the Hermite pipeline`);
   }
 }
 

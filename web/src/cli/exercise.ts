@@ -22,7 +22,8 @@
  * Kinds 5 and 6 (./curve-exercise-key.ts) print the same way: "which one made this curve" its
  * choices, the right ones and the confusion each wrong one shows, with a link that is the
  * exercise alone (the curve's settings are its answer); "make it so" its goal, its tolerance and a
- * curve that meets it.
+ * curve that meets it. The B-spline kinds (./bspline-exercise-key.ts) print their curve, u, target,
+ * givens, answer and usual wrong answers, with a link that is the exercise alone.
  */
 import {
   ALL_EXERCISE_KINDS,
@@ -32,6 +33,7 @@ import {
   type ExerciseTarget,
   GIVEN_SYMBOLS,
   type Given,
+  isBSplineKind,
   isCurveKind,
   MAX_SEED,
   type SplineCore,
@@ -39,6 +41,7 @@ import {
   type Vec2,
 } from '../core';
 import { methodRow } from '../core/methods';
+import { bsplineExercisePrinted } from './bspline-exercise-key';
 import { curveExercisePrinted } from './curve-exercise-key';
 import { latexText, type Printed, sheetNumber } from './exercise-printed';
 import { type ChunkSink, writeJson } from './json-stream';
@@ -68,6 +71,9 @@ const KIND_HELP: Readonly<Record<AnyExerciseKind, string>> = {
   'thomas-step': "one value of the Thomas algorithm: w_i, c'_i, d'_i or x'_i",
   'which-curve': 'which setting (method, end condition, tension, knots) made a drawn curve',
   'make-it-so': 'move the points or set the tension until a stated goal holds',
+  'basis-value': 'a B-spline basis function N_i,p(u) by the Cox-de Boor recursion',
+  'de-boor-step': "one combination of de Boor's algorithm: alpha and the point d_j^r",
+  'weight-effect': "a weight's effect on a NURBS: a coordinate of C(u) once w_i changes",
 };
 
 /** Each format in a line of the help. */
@@ -164,7 +170,8 @@ function readRequest(args: readonly string[]): Request | string {
   const at = options.has('--target') ? wholeNumber(options.get('--target')) : null;
   if (options.has('--target') && (at === null || at > MAX_SEED))
     return `--target must be a whole number (an interval, knot or row, from 0).`;
-  if (at !== null && isCurveKind(kind as AnyExerciseKind)) return `--target names an interval, knot or row: ${kind} has none.`;
+  if (at !== null && (isCurveKind(kind as AnyExerciseKind) || isBSplineKind(kind)))
+    return `--target names an interval, knot or row: ${kind} has none.`;
   const format = options.get('--format') ?? 'json';
   if (!(FORMATS as readonly string[]).includes(format)) return `--format must be one of ${FORMATS.join(', ')}.`;
   return { kind: kind as AnyExerciseKind, seed, count, at, format: format as Format };
@@ -183,7 +190,9 @@ export function printable(
   at: number | null,
   sharedCurve: number | null = null,
 ): Printed {
-  return isCurveKind(kind) ? curveExercisePrinted(core, kind, seed) : valueExercisePrinted(core, { kind, seed, at, sharedCurve });
+  if (isCurveKind(kind)) return curveExercisePrinted(core, kind, seed);
+  if (isBSplineKind(kind)) return bsplineExercisePrinted(core, kind, seed);
+  return valueExercisePrinted(core, { kind, seed, at, sharedCurve });
 }
 
 /** An exercise of kinds 1 to 4: its question, answer and usual wrong answers. */

@@ -10,8 +10,9 @@
  * course page treat every kind alike. Nothing is kept alive in wasm.
  */
 import { english, type Message, type MessageKey, message } from '../messages';
+import { BSPLINE_EXERCISE_KINDS, type BSplineExercise, type BSplineExerciseKind } from './bspline-exercise';
 import { SplineError } from './error';
-import type { Axis, CurveSlipCode, ExerciseGrade, ExerciseKind } from './exercise';
+import type { Axis, CurveSlipCode, Exercise, ExerciseGrade, ExerciseKind } from './exercise';
 import { callingCore, EXERCISE_KINDS, MAX_SEED } from './exercise';
 import { readCurveSettings } from './input';
 import { toPairs } from './layout';
@@ -26,11 +27,11 @@ import {
 /** The kinds whose answer is a curve rather than a number: kind 5 and kind 6. */
 export type CurveExerciseKind = 'which-curve' | 'make-it-so';
 
-/** Every kind of exercise: the four that ask for a value (./exercise.ts), then these two. */
-export type AnyExerciseKind = ExerciseKind | CurveExerciseKind;
+/** Every kind of exercise: the four that ask for a value (./exercise.ts), then these two, then the B-spline ones (./bspline-exercise.ts). */
+export type AnyExerciseKind = ExerciseKind | CurveExerciseKind | BSplineExerciseKind;
 
-/** Every kind, in the order of the issue's list. */
-export const ALL_EXERCISE_KINDS: readonly AnyExerciseKind[] = [...EXERCISE_KINDS, 'which-curve', 'make-it-so'];
+/** Every kind, in the order of the issues' lists. */
+export const ALL_EXERCISE_KINDS: readonly AnyExerciseKind[] = [...EXERCISE_KINDS, 'which-curve', 'make-it-so', ...BSPLINE_EXERCISE_KINDS];
 
 /** Whether `kind` is one of the two curve kinds. */
 export function isCurveKind(kind: AnyExerciseKind): kind is CurveExerciseKind {
@@ -101,6 +102,9 @@ export interface StudentCurve {
 
 /** An exercise of either curve kind. */
 export type CurveExercise = WhichCurveExercise | MakeItSoExercise;
+
+/** An exercise of any kind, as the student sees it. */
+export type AnyExercise = Exercise | CurveExercise | BSplineExercise;
 
 /** The seed checked (a whole number from 0 to MAX_SEED); throws an 'invalid-input' SplineError otherwise. */
 function checkedSeed(seed: number): number {

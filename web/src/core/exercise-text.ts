@@ -15,6 +15,7 @@
  * validates everything and returns the value or one sentence (a Message) naming what is wrong.
  */
 import { type Message, type MessageKey, type MessageParams, message } from '../messages';
+import { isBSplineKind } from './bspline-exercise';
 import { ALL_EXERCISE_KINDS, type AnyExerciseKind, isCurveKind } from './curve-exercise';
 import { MAX_SEED } from './exercise';
 import { echo } from './limits';
@@ -103,6 +104,7 @@ export function readExerciseText(text: string, subject: Message | string): TextR
   if (targetText !== undefined) {
     if (!WHOLE.test(targetText) || Number(targetText) > MAX_SEED) return refuse('url.exerciseTarget', { value: quote(targetText) });
     if (isCurveKind(kind)) return refuse('url.exerciseTargetKind', { kind });
+    if (isBSplineKind(kind)) return refuse('url.exerciseTargetBSpline', { kind });
     value = { ...value, at: Number(targetText) };
   }
   if (curveText === undefined) return { ok: true, value };

@@ -114,6 +114,7 @@ export interface Exercise extends ExerciseSpec {
 
 /** The slips the core names, by their stable codes (Slip::code in exercise.rs; docs/SLIPS.md gives each one's formula). */
 export type SlipCode =
+  | BSplineSlipCode
   | 'swapped-a2-a3'
   | 'difference-reversed'
   | 'knot-gaps-left-out'
@@ -138,6 +139,19 @@ export type SlipCode =
   | 'division-left-out'
   | 'sign-flipped'
   | 'off-by-one';
+
+/** The slips the core names in the B-spline exercises (BSplineSlip::code in bspline.rs; see ./bspline-exercise.ts). */
+export type BSplineSlipCode =
+  | 'degree-below'
+  | 'left-term-only'
+  | 'right-term-only'
+  | 'neighbour-basis'
+  | 'alpha-complement'
+  | 'points-swapped'
+  | 'level-left-out'
+  | 'denominator-left-out'
+  | 'weight-unchanged'
+  | 'neighbour-weight';
 
 /** The confusions the core names in a wrong pick of kind 5 (CurveSlip::code in which_curve.rs; see ./curve-exercise.ts). */
 export type CurveSlipCode =
@@ -212,7 +226,7 @@ function rowEntryLabel(index: number, row: number | null): Message | undefined {
 }
 
 /** "a", "a and b", "a, b and c" of the labels, in the language the message is said in. */
-function listed(items: readonly Message[]): Message | string {
+export function listed(items: readonly Message[]): Message | string {
   const [first, ...rest] = items;
   if (first === undefined) return '';
   return rest.reduce<Message>(
@@ -366,8 +380,8 @@ export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): Exercise
   }
 }
 
-/** A grade with its sentence and hint, in English and as messages. */
-function graded(
+/** A grade with its sentence and hint, in English and as messages (./bspline-exercise.ts's grades too). */
+export function graded(
   grade: Omit<ExerciseGrade, 'message' | 'hint' | 'reason' | 'hintReason'>,
   reason: Message,
   hintReason: Message | null,
@@ -379,7 +393,7 @@ function graded(
  * The slip of code `code`, with the core's sentences (`template`, `hint`): they are the English of
  * the catalogue's `exercise.slip.<code>` messages (tests/messages.test.ts checks it).
  */
-function slipOf(code: SlipCode | undefined, template: string, hint: string): Slip | null {
+export function slipOf(code: SlipCode | undefined, template: string, hint: string): Slip | null {
   if (code === undefined) return null;
   return {
     code,
@@ -402,17 +416,25 @@ export function readAnswer(answer: AnswerInput, count: number, row: number | nul
 
 /** readAnswer, with the sentence as a message of the catalogue. */
 function readAnswerNumbers(answer: AnswerInput, count: number, row: number | null): AnswerNumber[] | Message {
+  const labels = count === 1 ? [] : ROW_ENTRY_LABELS.flatMap((_, i) => rowEntryLabel(i, row) ?? []);
+  return readLabelledAnswer(answer, count, labels);
+}
+
+/**
+ * The `count` numbers of `answer` read by the rules of readAnswer, each field named by its label
+ * in `labels` (none for a one-number answer: "your answer"), or the sentence that says why it
+ * cannot be read. The B-spline exercises (./bspline-exercise.ts) name their numbers so too.
+ */
+export function readLabelledAnswer(answer: AnswerInput, count: number, labels: readonly Message[]): AnswerNumber[] | Message {
   const fields: readonly (string | number)[] = typeof answer === 'string' ? splitAnswer(answer, count) : answer;
   if (fields.length !== count) {
-    const names = listed(ROW_ENTRY_LABELS.flatMap((_, i) => rowEntryLabel(i, row) ?? []));
     return count === 1
       ? message('exercise.oneNumber', { got: fields.length })
-      : message('exercise.rowNumbers', { count, names, got: fields.length });
+      : message('exercise.rowNumbers', { count, names: listed(labels), got: fields.length });
   }
   const numbers: AnswerNumber[] = [];
   for (const [index, field] of fields.entries()) {
-    const label =
-      count === 1 ? message('exercise.yourAnswer') : (rowEntryLabel(index, row) ?? message('exercise.number', { index: index + 1 }));
+    const label = count === 1 ? message('exercise.yourAnswer') : (labels[index] ?? message('exercise.number', { index: index + 1 }));
     const number = typeof field === 'number' ? fromNumber(field, label) : fromText(field, label, typeof answer !== 'string' || count === 1);
     if (!('value' in number)) return number;
     numbers.push(number);

@@ -16,6 +16,16 @@
 
 import { message } from '../messages';
 import {
+  type BSplineExercise,
+  type BSplineExerciseSpec,
+  bsplineExerciseAnswer,
+  bsplineExerciseSlips,
+  gradeBSplineExercise,
+  isBSplineKind,
+  makeBSplineExercise,
+} from './bspline-exercise';
+import {
+  type AnyExercise,
   type AnyExerciseSpec,
   type CurveExercise,
   type CurveExerciseKind,
@@ -87,6 +97,17 @@ export type {
 } from './bspline';
 export { CIRCLE_CORNER_WEIGHT, KNOT_KINDS, loadBSplineCore, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE } from './bspline';
 export type {
+  BSplineExercise,
+  BSplineExerciseCurve,
+  BSplineExerciseKind,
+  BSplineExerciseSpec,
+  BSplineGiven,
+  BSplineGivenQuantity,
+  BSplineTarget,
+} from './bspline-exercise';
+export { answerLabels, BSPLINE_EXERCISE_KINDS, DE_BOOR_ENTRY_LABELS, isBSplineKind } from './bspline-exercise';
+export type {
+  AnyExercise,
   AnyExerciseKind,
   AnyExerciseSpec,
   CurveChoice,
@@ -222,8 +243,16 @@ export interface SplineCore {
   exerciseAnswer(spec: ExerciseSpec): number[];
   /** The slips the core recognises in an exercise, in the order grading tries them, and the value(s) each gives. */
   exerciseSlips(spec: ExerciseSpec): SlipValues[];
-  /** The exercise of any of the six kinds, as the student sees it (exercise() or curveExercise()). */
-  anyExercise(spec: AnyExerciseSpec): Exercise | CurveExercise;
+  /** The exercise of any kind, as the student sees it (exercise(), curveExercise() or bsplineExercise()). */
+  anyExercise(spec: AnyExerciseSpec): AnyExercise;
+  /** A B-spline exercise (a basis value, a de Boor step, a weight's effect) as the student sees it (./bspline-exercise.ts). */
+  bsplineExercise(spec: BSplineExerciseSpec): BSplineExercise;
+  /** Grades an answer to a B-spline exercise as gradeExercise grades the others. */
+  gradeBSplineExercise(spec: BSplineExerciseSpec, answer: AnswerInput): ExerciseGrade;
+  /** The right value(s) of a B-spline exercise: for the answer key only. */
+  bsplineExerciseAnswer(spec: BSplineExerciseSpec): number[];
+  /** The slips the core recognises in a B-spline exercise and the value(s) each gives. */
+  bsplineExerciseSlips(spec: BSplineExerciseSpec): { readonly code: SlipValues['code']; readonly values: number[] }[];
   /** Kind 5 or 6 of a seed as the student sees it (./curve-exercise.ts). */
   curveExercise(spec: { readonly kind: CurveExerciseKind; readonly seed: number }): CurveExercise;
   /** Grades a pick of kind 5 by comparing its curve with the drawn one; no pick (null) is no attempt. */
@@ -349,9 +378,15 @@ const CORE: SplineCore = {
   gradeExercise: withSecondModule(gradeExercise),
   exerciseAnswer: withSecondModule(exerciseAnswer),
   exerciseSlips: withSecondModule(exerciseSlips),
-  anyExercise: withSecondModule(({ kind, seed, at, sharedCurve }: AnyExerciseSpec) =>
-    isCurveKind(kind) ? curveExercise({ kind, seed }) : makeExercise({ kind, seed, at, sharedCurve }),
-  ),
+  anyExercise: withSecondModule(({ kind, seed, at, sharedCurve }: AnyExerciseSpec) => {
+    if (isCurveKind(kind)) return curveExercise({ kind, seed });
+    if (isBSplineKind(kind)) return makeBSplineExercise({ kind, seed });
+    return makeExercise({ kind, seed, at, sharedCurve });
+  }),
+  bsplineExercise: withSecondModule(makeBSplineExercise),
+  gradeBSplineExercise: withSecondModule(gradeBSplineExercise),
+  bsplineExerciseAnswer: withSecondModule(bsplineExerciseAnswer),
+  bsplineExerciseSlips: withSecondModule(bsplineExerciseSlips),
   curveExercise: withSecondModule(curveExercise),
   gradeWhichCurve: withSecondModule(gradeWhichCurve),
   whichCurveAnswer: withSecondModule(whichCurveAnswer),

@@ -1248,6 +1248,81 @@ export const en = {
   'shareAssignment.print': 'Print the key',
   'shareAssignment.csv': 'Download the key (CSV)',
   'shareAssignment.latex': 'Download the sheet and key (LaTeX)',
+  'exercise.slip.degree-below': 'This is N_{i,p-1}(u): the recursion stopped one degree short of p.',
+  'exercise.slipHint.degree-below':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), from N_{j,0} up to degree p.',
+  'exercise.slip.left-term-only': 'This is the first term of the recursion alone: the term of N_{i+1,p-1} is left out.',
+  'exercise.slipHint.left-term-only':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), from N_{j,0} up to degree p.',
+  'exercise.slip.right-term-only': 'This is the second term of the recursion alone: the term of N_{i,p-1} is left out.',
+  'exercise.slipHint.right-term-only':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), from N_{j,0} up to degree p.',
+  'exercise.slip.neighbour-basis': 'This is the value of the neighbouring basis function, N_{i-1,p} or N_{i+1,p}: check the index.',
+  'exercise.slipHint.neighbour-basis': 'N_{i,p} is nonzero on [u_i, u_{i+p+1}); counting starts at 0.',
+  'exercise.slip.alpha-complement': 'This is 1 - α for α, with the point to match: α is measured from u_j, the left knot.',
+  'exercise.slipHint.alpha-complement': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) and d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}.',
+  'exercise.slip.points-swapped':
+    'α is right, but the two weights are on the wrong points: 1 - α goes with d_{j-1}^{r-1}, α with d_j^{r-1}.',
+  'exercise.slipHint.points-swapped': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) and d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}.',
+  'exercise.slip.level-left-out': 'This α uses the denominator of level 1, u_{j+p+1} - u_j; at level r it is u_{j+p+1-r} - u_j.',
+  'exercise.slipHint.level-left-out': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) and d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}.',
+  'exercise.slip.denominator-left-out': 'This is the weighted sum Σ N_j w_j x_j, not divided by Σ N_j w_j.',
+  'exercise.slipHint.denominator-left-out': 'C(u) = Σ N_j w_j P_j / Σ N_j w_j, with the new w_i in both sums.',
+  'exercise.slip.weight-unchanged': 'This is the point before the change: the new weight w_i is not in the sums.',
+  'exercise.slipHint.weight-unchanged': 'C(u) = Σ N_j w_j P_j / Σ N_j w_j, with the new w_i in both sums.',
+  'exercise.slip.neighbour-weight': 'This puts the new weight on the neighbouring control point, P_{i-1} or P_{i+1}: check the index.',
+  'exercise.slipHint.neighbour-weight': 'Change w_i of P_i only; the other weights stay.',
+  'url.exerciseTargetBSpline': 'The setting {name} names a target, but a {kind} exercise draws its own from the seed.',
+  'exercise.kind.basis-value': 'A B-spline basis function',
+  'exercise.kind.de-boor-step': "A step of de Boor's algorithm",
+  'exercise.kind.weight-effect': "A weight's effect (NURBS)",
+  'exercise.prompt.basisValue':
+    'Give N_{{index},{degree}}({u}), the basis function of degree {degree} on this knot vector, by the Cox–de Boor recursion.',
+  'exercise.prompt.deBoorStep':
+    "On this B-spline of degree {degree}, de Boor's algorithm at u = {u} runs on span k = {span}. Give α_{{index},{level}} and the point d_{{index}}^{{level}} = (1 − α) d_{{previous}}^{{below}} + α d_{{index}}^{{below}}.",
+  'exercise.prompt.weightEffect':
+    'On this NURBS of degree {degree}, the weight w_{{index}} of P_{{index}} becomes {weight}; the other weights stay. Give the {axis} coordinate of the new point C({u}).',
+  'exercise.bspline.knots': 'Knot vector: ({knots}).',
+  'exercise.bspline.weights': 'Weights: ({weights}).',
+  'exercise.deBoorEntry.alpha': 'α_{{index},{level}}',
+  'exercise.deBoorEntry.x': 'x of d_{{index}}^{{level}}',
+  'exercise.deBoorEntry.y': 'y of d_{{index}}^{{level}}',
+  'exercise.formula.basis':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), from N_{j,0}(u) = 1 on [u_j, u_{j+1}), 0 elsewhere.',
+  'exercise.formula.deBoor': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) and d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}, for x and y alike.',
+  'exercise.formula.rational':
+    "C(u) = Σ N_j w_j P_j / Σ N_j w_j over the p + 1 basis functions of u's span, with the new weight in both sums.",
+  'stepper.bspline.stage.1': 'Degree and knots',
+  'stepper.bspline.stage.2': 'Control points and weights',
+  'stepper.bspline.stage.3': "De Boor's algorithm",
+  'stepper.bspline.stage.4': 'Draw',
+  'stepper.bspline.note': 'The B-spline panel is open: the stepper walks its B-spline, with de Boor at its u.',
+  'stepper.bspline.knots.title': 'Degree {degree} and {count} knots',
+  'stepper.bspline.knots.intro':
+    'A B-spline of degree p = {degree} on n = {points} control points needs n + p + 1 = {count} knots, which never decrease; the curve is drawn on the domain {domain}.',
+  'stepper.bspline.knots.table':
+    'The Cox–de Boor table of {basis} at u = {u}: at degree 0 a function is 1 on the span that holds u and 0 elsewhere, and each value of degree q comes from the two below it, {recursion}.',
+  'stepper.bspline.knots.select': 'Select a control point on the canvas to see the table of its basis function here.',
+  'stepper.bspline.control.title': 'The points of span {span}',
+  'stepper.bspline.control.intro':
+    'u = {u} lies in span k = {span}: there only the p + 1 = {count} basis functions {functions} are not 0, so only {points} pull on C(u).',
+  'stepper.bspline.control.rational':
+    'A rational curve is the projection of a polynomial B-spline in one more dimension: each point becomes its homogeneous point {homogeneous}, and de Boor runs on these.',
+  'stepper.bspline.control.polynomial': 'Every weight is 1: de Boor runs on the points themselves, {start}.',
+  'stepper.bspline.span.title': 'The span of u = {u}',
+  'stepper.bspline.span.intro':
+    "De Boor's algorithm finds the span k with {condition}, and starts from the p + 1 = {count} points of stage 2. Each of the p = {degree} levels makes one point fewer, each new point an affine combination of two neighbours: {total} combinations in all.",
+  'stepper.bspline.combination.title': 'Level r = {level}, point j = {index}',
+  'stepper.bspline.combination.intro':
+    'At level r = {level}, {alpha} measures where u lies between the knots {left} and {right}; the new point {point} divides the leg from {from} to {to} in that ratio.',
+  'stepper.bspline.combination.homogeneous': 'The points are homogeneous, (w x, w y, w): the weight is combined like the coordinates.',
+  'stepper.bspline.result.title': 'The point C(u)',
+  'stepper.bspline.result.polynomial': 'After p = {degree} levels one point is left, {last}: it is the point of the curve at u.',
+  'stepper.bspline.result.rational':
+    'After p = {degree} levels one homogeneous point is left, {last}: dividing its coordinates by its weight W projects it back onto the plane, onto the curve.',
+  'stepper.bspline.draw.title': 'The curve, span by span',
+  'stepper.bspline.draw.intro':
+    'On each of its {spans} spans of positive length the curve is one piece of degree {degree}, polynomial or, with weights, rational; the canvas samples each span. Move u in the B-spline panel to follow the construction there.',
 } as const;
 
 /** A language's messages: every key of the English catalogue, no other. */

@@ -1299,4 +1299,79 @@ export const fr = {
   'shareAssignment.print': 'Imprimer le corrigé',
   'shareAssignment.csv': 'Télécharger le corrigé (CSV)',
   'shareAssignment.latex': 'Télécharger la feuille et le corrigé (LaTeX)',
+  'exercise.slip.degree-below': 'C’est N_{i,p-1}(u) : la récurrence s’est arrêtée un degré avant p.',
+  'exercise.slipHint.degree-below':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), de N_{j,0} jusqu’au degré p.',
+  'exercise.slip.left-term-only': 'C’est le premier terme de la récurrence seul : le terme de N_{i+1,p-1} est oublié.',
+  'exercise.slipHint.left-term-only':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), de N_{j,0} jusqu’au degré p.',
+  'exercise.slip.right-term-only': 'C’est le second terme de la récurrence seul : le terme de N_{i,p-1} est oublié.',
+  'exercise.slipHint.right-term-only':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), de N_{j,0} jusqu’au degré p.',
+  'exercise.slip.neighbour-basis': 'C’est la valeur de la fonction de base voisine, N_{i-1,p} ou N_{i+1,p} : vérifiez l’indice.',
+  'exercise.slipHint.neighbour-basis': 'N_{i,p} est non nulle sur [u_i, u_{i+p+1}) ; on compte à partir de 0.',
+  'exercise.slip.alpha-complement': 'C’est 1 - α au lieu de α, avec le point qui va avec : α se mesure depuis u_j, le nœud de gauche.',
+  'exercise.slipHint.alpha-complement': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) et d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}.',
+  'exercise.slip.points-swapped':
+    'α est juste, mais les deux poids sont sur les mauvais points : 1 - α va avec d_{j-1}^{r-1}, α avec d_j^{r-1}.',
+  'exercise.slipHint.points-swapped': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) et d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}.',
+  'exercise.slip.level-left-out': 'Cet α prend le dénominateur du niveau 1, u_{j+p+1} - u_j ; au niveau r c’est u_{j+p+1-r} - u_j.',
+  'exercise.slipHint.level-left-out': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) et d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}.',
+  'exercise.slip.denominator-left-out': 'C’est la somme pondérée Σ N_j w_j x_j, sans la division par Σ N_j w_j.',
+  'exercise.slipHint.denominator-left-out': 'C(u) = Σ N_j w_j P_j / Σ N_j w_j, avec le nouveau w_i dans les deux sommes.',
+  'exercise.slip.weight-unchanged': 'C’est le point d’avant le changement : le nouveau poids w_i n’est pas dans les sommes.',
+  'exercise.slipHint.weight-unchanged': 'C(u) = Σ N_j w_j P_j / Σ N_j w_j, avec le nouveau w_i dans les deux sommes.',
+  'exercise.slip.neighbour-weight': 'Ceci met le nouveau poids sur le point de contrôle voisin, P_{i-1} ou P_{i+1} : vérifiez l’indice.',
+  'exercise.slipHint.neighbour-weight': 'Changez seulement w_i de P_i ; les autres poids restent.',
+  'url.exerciseTargetBSpline': 'Le réglage {name} désigne une cible, mais un exercice {kind} tire la sienne de la graine.',
+  'exercise.kind.basis-value': 'Une fonction de base de B-spline',
+  'exercise.kind.de-boor-step': 'Une étape de l’algorithme de de Boor',
+  'exercise.kind.weight-effect': 'L’effet d’un poids (NURBS)',
+  'exercise.prompt.basisValue':
+    'Donnez N_{{index},{degree}}({u}), la fonction de base de degré {degree} sur ce vecteur de nœuds, par la récurrence de Cox–de Boor.',
+  'exercise.prompt.deBoorStep':
+    'Sur cette B-spline de degré {degree}, l’algorithme de de Boor en u = {u} opère sur l’intervalle k = {span}. Donnez α_{{index},{level}} et le point d_{{index}}^{{level}} = (1 − α) d_{{previous}}^{{below}} + α d_{{index}}^{{below}}.',
+  'exercise.prompt.weightEffect':
+    'Sur cette NURBS de degré {degree}, le poids w_{{index}} de P_{{index}} devient {weight} ; les autres poids restent. Donnez la coordonnée {axis} du nouveau point C({u}).',
+  'exercise.bspline.knots': 'Vecteur de nœuds : ({knots}).',
+  'exercise.bspline.weights': 'Poids : ({weights}).',
+  'exercise.deBoorEntry.alpha': 'α_{{index},{level}}',
+  'exercise.deBoorEntry.x': 'x de d_{{index}}^{{level}}',
+  'exercise.deBoorEntry.y': 'y de d_{{index}}^{{level}}',
+  'exercise.formula.basis':
+    'N_{i,p}(u) = (u - u_i)/(u_{i+p} - u_i) N_{i,p-1}(u) + (u_{i+p+1} - u)/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1}(u), à partir de N_{j,0}(u) = 1 sur [u_j, u_{j+1}), 0 ailleurs.',
+  'exercise.formula.deBoor': 'α = (u - u_j)/(u_{j+p+1-r} - u_j) et d_j^r = (1 - α) d_{j-1}^{r-1} + α d_j^{r-1}, pour x comme pour y.',
+  'exercise.formula.rational':
+    'C(u) = Σ N_j w_j P_j / Σ N_j w_j sur les p + 1 fonctions de base de l’intervalle de u, avec le nouveau poids dans les deux sommes.',
+  'stepper.bspline.stage.1': 'Degré et nœuds',
+  'stepper.bspline.stage.2': 'Points de contrôle et poids',
+  'stepper.bspline.stage.3': 'Algorithme de de Boor',
+  'stepper.bspline.stage.4': 'Tracer',
+  'stepper.bspline.note': 'Le panneau B-spline est ouvert : le pas à pas suit sa B-spline, avec de Boor en son u.',
+  'stepper.bspline.knots.title': 'Degré {degree} et {count} nœuds',
+  'stepper.bspline.knots.intro':
+    'Une B-spline de degré p = {degree} sur n = {points} points de contrôle demande n + p + 1 = {count} nœuds, jamais décroissants ; la courbe est tracée sur le domaine {domain}.',
+  'stepper.bspline.knots.table':
+    'La table de Cox–de Boor de {basis} en u = {u} : au degré 0 une fonction vaut 1 sur l’intervalle qui contient u et 0 ailleurs, et chaque valeur de degré q vient des deux en dessous, {recursion}.',
+  'stepper.bspline.knots.select': 'Sélectionnez un point de contrôle sur le canevas pour voir ici la table de sa fonction de base.',
+  'stepper.bspline.control.title': 'Les points de l’intervalle {span}',
+  'stepper.bspline.control.intro':
+    'u = {u} est dans l’intervalle k = {span} : seules les p + 1 = {count} fonctions de base {functions} y sont non nulles, donc seuls {points} tirent sur C(u).',
+  'stepper.bspline.control.rational':
+    'Une courbe rationnelle est la projection d’une B-spline polynomiale dans une dimension de plus : chaque point devient son point homogène {homogeneous}, et de Boor opère sur ceux-ci.',
+  'stepper.bspline.control.polynomial': 'Tous les poids valent 1 : de Boor opère sur les points eux-mêmes, {start}.',
+  'stepper.bspline.span.title': 'L’intervalle de u = {u}',
+  'stepper.bspline.span.intro':
+    'L’algorithme de de Boor trouve l’intervalle k tel que {condition}, et part des p + 1 = {count} points de l’étape 2. Chacun des p = {degree} niveaux fait un point de moins, chaque nouveau point une combinaison affine de deux voisins : {total} combinaisons en tout.',
+  'stepper.bspline.combination.title': 'Niveau r = {level}, point j = {index}',
+  'stepper.bspline.combination.intro':
+    'Au niveau r = {level}, {alpha} mesure où se trouve u entre les nœuds {left} et {right} ; le nouveau point {point} partage le segment de {from} à {to} dans ce rapport.',
+  'stepper.bspline.combination.homogeneous': 'Les points sont homogènes, (w x, w y, w) : le poids se combine comme les coordonnées.',
+  'stepper.bspline.result.title': 'Le point C(u)',
+  'stepper.bspline.result.polynomial': 'Après p = {degree} niveaux il reste un point, {last} : c’est le point de la courbe en u.',
+  'stepper.bspline.result.rational':
+    'Après p = {degree} niveaux il reste un point homogène, {last} : diviser ses coordonnées par son poids W le ramène dans le plan, sur la courbe.',
+  'stepper.bspline.draw.title': 'La courbe, intervalle par intervalle',
+  'stepper.bspline.draw.intro':
+    'Sur chacun de ses {spans} intervalles de longueur non nulle la courbe est un morceau de degré {degree}, polynomial ou, avec des poids, rationnel ; le canevas échantillonne chaque intervalle. Déplacez u dans le panneau B-spline pour y suivre la construction.',
 } as const satisfies Catalogue;

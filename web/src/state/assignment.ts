@@ -11,6 +11,7 @@
  *   score = Σ_i w_i · [item i right] / Σ_i w_i.
  * An item is done once it is right or its attempts are spent.
  */
+import type { BSplineTarget } from '../core/bspline-exercise';
 import type { ExerciseTarget } from '../core/exercise';
 import { type AssignmentText, MAX_ASSIGNMENT_ITEMS, MAX_WEIGHT, perStudentSeed } from '../core/exercise-text';
 import type { AssignmentState } from './assignment-setting';
@@ -127,14 +128,14 @@ export function setStudent(state: EditorState, name: string): EditorState {
  * of `pointCount` points (the summary's "Show the worked step"); `state` itself while that item
  * is not done (its exercise would withhold the stepper).
  */
-export function showWorkedStep(state: EditorState, index: number, target: ExerciseTarget, pointCount: number): EditorState {
+export function showWorkedStep(state: EditorState, index: number, target: ExerciseTarget | BSplineTarget, pointCount: number): EditorState {
   const assignment = state.assignment;
   const item = assignment?.items[index];
   if (assignment == null || item === undefined || !isDone(itemStatus(assignment.kept[index] ?? null, item.attemptsAllowed))) return state;
   const shown = goToItem(state, index);
   const { view } = shown;
   const panels = view.panels.includes('stepper') ? view.panels : [...view.panels, 'stepper' as const];
-  return { ...shown, view: { ...view, panels, step: workedStep(target, pointCount) } };
+  return { ...shown, view: { ...view, panels, step: workedStep(target, pointCount, shown.curve.bspline.degree) } };
 }
 
 /** `kept`, or `other` where it is further on (null counts as nothing done). */

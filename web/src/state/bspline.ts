@@ -63,6 +63,11 @@ export function setBSplineWeight(state: EditorState, index: number, weight: numb
   return withSettings(state, { weights });
 }
 
+/** The parameter u at `fraction` (0..1) of the domain [start, end]: where de Boor's construction is shown (ViewState.bsplineAt). */
+export function parameterAt([start, end]: readonly [number, number], fraction: number): number {
+  return fraction >= 1 ? end : start + (end - start) * fraction;
+}
+
 /** Where de Boor's construction is shown, 0..1 along the domain. */
 export function setBSplineParameter(state: EditorState, at: number): EditorState {
   return editView(state, { bsplineAt: Math.min(1, Math.max(0, at)) });

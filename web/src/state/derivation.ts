@@ -13,6 +13,57 @@ import { type CurveState, type EditorState, editView, PIPELINE_STEPS, type ViewS
 export interface Solved {
   readonly curve: CurveState;
   readonly solution: Solution;
+  /**
+   * The B-spline the stepper walks instead while the B-spline panel is in use (issue 27): the four
+   * stages are then its own (see DE_BOOR_PHASES); absent or null: the Hermite pipeline's.
+   */
+  readonly deBoor?: DeBoorShape | null;
+}
+
+/** What the B-spline walk's step counts depend on: the degree p. */
+export interface DeBoorShape {
+  readonly degree: number;
+}
+
+/**
+ * The B-spline walk, one sub-step each but in stage 3: 1. the degree and the knot vector, with
+ * the Cox–de Boor table of the selected point's N_{i,p}(u); 2. the control points, weights and
+ * homogeneous points d_j^0 of u's span; 3. de Boor's algorithm: the span k, then each affine
+ * combination d_j^r = (1 − α) d_{j−1}^{r−1} + α d_j^{r−1}, level by level (j increasing within
+ * a level), then the result C(u) = d_k^p (for a rational curve, the division by its weight);
+ * 4. the curve drawn, span by span.
+ */
+export type DeBoorPhase =
+  | { readonly phase: 'span' }
+  | { readonly phase: 'combination'; readonly level: number; readonly offset: number; readonly step: number }
+  | { readonly phase: 'result' };
+
+/** The number of affine combinations of de Boor's algorithm of degree p: p(p+1)/2. */
+export function deBoorCombinations(degree: number): number {
+  return (degree * (degree + 1)) / 2;
+}
+
+/**
+ * Stage 3's sub-step of the combination at level r (1..p), the `offset`-th of its level (j = k − p
+ * + r + offset); level p + 1 is the result's step (after the p(p+1)/2 combinations).
+ */
+export function deBoorStepIndex(degree: number, level: number, offset: number): number {
+  let index = 1;
+  for (let q = 1; q < level; q += 1) index += degree + 1 - q;
+  return index + offset;
+}
+
+/** Stage 3's sub-step `index` of the B-spline walk of degree `degree`. */
+export function deBoorPhaseAt(index: number, degree: number): DeBoorPhase {
+  if (index <= 0) return { phase: 'span' };
+  if (index > deBoorCombinations(degree)) return { phase: 'result' };
+  let first = 1;
+  for (let level = 1; level <= degree; level += 1) {
+    const count = degree + 1 - level;
+    if (index < first + count) return { phase: 'combination', level, offset: index - first, step: index - 1 };
+    first += count;
+  }
+  return { phase: 'result' };
 }
 
 /** A position in the pipeline: stage 1..4 and the 0-based sub-step within it. */
@@ -131,7 +182,8 @@ function drawStepOf(interval: number, index: number): number {
  * interval.
  */
 export function stepCount(stage: number, solved: Solved): number {
-  const { solution } = solved;
+  const { solution, deBoor } = solved;
+  if (deBoor != null) return stage === 3 ? deBoorCombinations(deBoor.degree) + 2 : 1;
   switch (stage) {
     case 1:
       return 1;
@@ -175,7 +227,7 @@ export function previousPosition(position: StepPosition, solved: Solved): StepPo
 export function currentPosition(state: EditorState, solved: Solved): StepPosition {
   const position = clampPosition(state.view.step, solved);
   const selected = state.view.selectedInterval;
-  if (position.stage === PIPELINE_STEPS && selected !== null && selected < solved.solution.intervalCount)
+  if (solved.deBoor == null && position.stage === PIPELINE_STEPS && selected !== null && selected < solved.solution.intervalCount)
     return { stage: position.stage, index: drawStepOf(selected, position.index) };
   return position;
 }
@@ -191,7 +243,7 @@ export function ubarOf(step: ViewState['step']): number {
  * stepper is closed or elsewhere.
  */
 export function evaluationTarget(state: EditorState, solved: Solved): { readonly interval: number; readonly ubar: number } | null {
-  if (!state.view.panels.includes('stepper')) return null;
+  if (!state.view.panels.includes('stepper') || solved.deBoor != null) return null;
   const position = currentPosition(state, solved);
   if (position.stage !== PIPELINE_STEPS || !isEvaluationStep(position.index)) return null;
   return { interval: intervalOfDrawStep(position.index), ubar: ubarOf(state.view.step) };
@@ -199,6 +251,8 @@ export function evaluationTarget(state: EditorState, solved: Solved): { readonly
 
 /** What the sub-step at `position` (in range) is about: stage 2's knot steps and stage 4 an interval, stage 3's per-row phases a knot. */
 function focusOf(position: StepPosition, solved: Solved): Focus | null {
+  // The B-spline walk keeps the selection: the selected point's basis function is stage 1's.
+  if (solved.deBoor != null) return null;
   switch (position.stage) {
     case 1:
       return null;

@@ -15,12 +15,13 @@
  * pick with the curve; "make it so" withholds nothing and lets the student change the one setting
  * its goal needs (the points, moved but not added or deleted, or the tension: editableSetting).
  */
-import type { CurveChoice, CurveExercise, EditableSetting } from '../core/curve-exercise';
+import type { BSplineExercise, BSplineTarget } from '../core/bspline-exercise';
+import type { AnyExercise, CurveChoice, EditableSetting } from '../core/curve-exercise';
 import { SplineError } from '../core/error';
-import type { CurveSlipCode, Exercise, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
+import type { CurveSlipCode, ExerciseGrade, ExerciseTarget, SlipCode } from '../core/exercise';
 import { familyOfMethod } from '../core/methods';
 import { type Message, message } from '../messages';
-import type { StepPosition } from './derivation';
+import { deBoorStepIndex, type StepPosition } from './derivation';
 import { type ExerciseProgress, type ExerciseSetting, type ExerciseState, sameSetting } from './exercise-setting';
 import { type CurveState, DEFAULT_CURVE, DEFAULT_VIEW, type EditorState, type PanelName, sameOr } from './state';
 
@@ -93,11 +94,15 @@ export function setExercise(state: EditorState, setting: ExerciseSetting | null)
 
 /**
  * `state` with the curve of the core's `exercise` (points and every setting), its overlays off,
- * the target's knot or interval selected (kinds 1 to 4), and the attempts counted from zero.
+ * the target's knot or interval selected (kinds 1 to 4), and the attempts counted from zero. A
+ * B-spline exercise puts its control points on the canvas as the points, its degree, knots and
+ * weights in the B-spline settings, opens the B-spline panel (which the exercise withholds while
+ * it is open: the canvas draws the curve) at the exercise's u, and selects the point asked about.
  */
-export function startExercise(state: EditorState, exercise: Exercise | CurveExercise): EditorState {
+export function startExercise(state: EditorState, exercise: AnyExercise): EditorState {
   const setting = state.exercise;
   if (setting === null) return state;
+  if ('bspline' in exercise) return startBSplineExercise(state, setting, exercise);
   const { curve } = exercise;
   const pointCount = curve.points.length;
   const knotCount = curve.closed ? pointCount + 1 : pointCount;
@@ -132,12 +137,37 @@ export function startExercise(state: EditorState, exercise: Exercise | CurveExer
   };
 }
 
+function startBSplineExercise(state: EditorState, setting: ExerciseState, exercise: BSplineExercise): EditorState {
+  const { degree, knots, control, weights } = exercise.bspline;
+  const [start = 0, end = 1] = [knots[degree], knots[control.length]];
+  const { target } = exercise;
+  const panels: readonly PanelName[] = state.view.panels.includes('bspline') ? state.view.panels : [...state.view.panels, 'bspline'];
+  return {
+    assignment: state.assignment,
+    curve: {
+      ...DEFAULT_CURVE,
+      points: control,
+      knots: control.map((_, i) => i),
+      bspline: { degree, kind: 'custom', knots: [...knots], weights: [...weights] },
+    },
+    view: {
+      ...state.view,
+      panels,
+      bsplineAt: end > start ? (exercise.parameter - start) / (end - start) : 0,
+      selectedPoint: target.type === 'de-boor-step' ? null : target.index,
+      selectedInterval: null,
+      overlays: DEFAULT_VIEW.overlays,
+    },
+    exercise: { ...setting, progress: { ...NO_PROGRESS, editable: null } },
+  };
+}
+
 /**
  * `state` with its exercise started by `exerciseOf` if it is not started yet; otherwise `state`
  * itself. A target the seed's curve does not have (a link edited by hand: the Share panel and the
  * CLI refuse one with the core's sentence) gives way to the seed's own.
  */
-export function withExerciseCurve(state: EditorState, exerciseOf: (setting: ExerciseSetting) => Exercise | CurveExercise): EditorState {
+export function withExerciseCurve(state: EditorState, exerciseOf: (setting: ExerciseSetting) => AnyExercise): EditorState {
   const exercise = state.exercise;
   if (exercise === null || exercise.progress !== null) return state;
   try {
@@ -159,7 +189,7 @@ export function recordAnswer(
   state: EditorState,
   grade: ExerciseGrade,
   answer: readonly number[] | null,
-  target: ExerciseTarget | null,
+  target: ExerciseTarget | BSplineTarget | null,
 ): EditorState {
   const exercise = state.exercise;
   if (exercise === null || !exerciseIsOpen(exercise)) return state;
@@ -170,7 +200,7 @@ export function recordAnswer(
   if (next.correct || next.attempts < exercise.attemptsAllowed || target === null) return answered;
   const { view } = answered;
   const panels: readonly PanelName[] = view.panels.includes('stepper') ? view.panels : [...view.panels, 'stepper'];
-  return { ...answered, view: { ...view, panels, step: workedStep(target, state.curve.points.length) } };
+  return { ...answered, view: { ...view, panels, step: workedStep(target, state.curve.points.length, state.curve.bspline.degree) } };
 }
 
 /**
@@ -246,11 +276,20 @@ function allowedCurve(before: CurveState, after: CurveState, editable: EditableS
  * The stepper's sub-step that works out `target` on a curve of `pointCount` points (state/derivation.ts's
  * order): a knot u_i is stage 2's step i (from u_{i-1}), a slope or a row of the system stage 3's
  * step i, a Thomas value of the forward sweep the step n + i after the n rows, one of the back
- * substitution the step 2n + (n - 1 - i) (it runs upwards), a coefficient stage 4's step 2i.
+ * substitution the step 2n + (n - 1 - i) (it runs upwards), a coefficient stage 4's step 2i. The
+ * B-spline targets are the de Boor walk's (a B-spline of degree `degree`): a basis value its stage 1
+ * (the Cox–de Boor table of the selected point's N_{i,p}), a de Boor step its combination in
+ * stage 3, a weight's effect stage 3's last step (the division by the weight).
  */
-export function workedStep(target: ExerciseTarget, pointCount: number): StepPosition {
+export function workedStep(target: ExerciseTarget | BSplineTarget, pointCount: number, degree: number): StepPosition {
   const n = pointCount;
   switch (target.type) {
+    case 'basis-value':
+      return { stage: 1, index: 0 };
+    case 'de-boor-step':
+      return { stage: 3, index: deBoorStepIndex(degree, target.level, target.index - target.span + degree - target.level) };
+    case 'weight-effect':
+      return { stage: 3, index: deBoorStepIndex(degree, degree + 1, 0) };
     case 'knot':
       return { stage: 2, index: Math.max(target.index, 1) };
     case 'slope':

@@ -131,16 +131,19 @@ export function uniqueId(prefix: string): string {
 
 /**
  * Text in the course's plain notation with subscripts written as in TeX, "x_{i+1} − x_i", turned
- * into text nodes and <sub> elements (never parsed as markup).
+ * into text nodes and <sub> elements, and braced superscripts, "d_{j}^{r}", into <sup> elements
+ * (never parsed as markup).
  */
 export function withSubscripts(text: string): DocumentFragment {
   const fragment = document.createDocumentFragment();
-  const pattern = /_(\{[^}]*\}|.)/gu;
+  const pattern = /_(\{[^}]*\}|.)|\^(\{[^}]*\})/gu;
   let start = 0;
   for (const match of text.matchAll(pattern)) {
     if (match.index > start) fragment.append(text.slice(start, match.index));
-    const subscript = match[1] ?? '';
-    fragment.append(element('sub', null, subscript.startsWith('{') ? subscript.slice(1, -1) : subscript));
+    const superscript = match[2];
+    const script = superscript ?? match[1] ?? '';
+    const body = script.startsWith('{') ? script.slice(1, -1) : script;
+    fragment.append(element(superscript === undefined ? 'sub' : 'sup', null, body));
     start = match.index + match[0].length;
   }
   if (start < text.length) fragment.append(text.slice(start));

@@ -6,6 +6,7 @@
  * withSubscripts renders. Kinds 5 and 6 (core/curve-exercise.ts) have their own questions: the
  * question of what to pick (curvePromptOf) with each choice's words (choiceWords), and the goal.
  */
+import type { BSplineExercise } from '../core/bspline-exercise';
 import { type CurveChoice, type CurveExercise, type CurveQuestion, goalValues } from '../core/curve-exercise';
 import type { ExerciseTarget, ThomasQuantity } from '../core/exercise';
 import { type Message, type MessageKey, message, type Translator } from '../messages';
@@ -77,6 +78,37 @@ function curveWords(t: Translator, state: EditorState): string {
 
 function slopePair([x, y]: readonly [number, number]): Message {
   return message('format.pair', { x: formatNumber(x), y: formatNumber(y) });
+}
+
+/** The question of a B-spline exercise: the value asked at u, on the curve of its degree. */
+export function bsplinePromptOf(t: Translator, exercise: BSplineExercise): string {
+  const { target, bspline, parameter, span } = exercise;
+  const common = { degree: String(bspline.degree), u: formatNumber(parameter), index: String(target.index) };
+  switch (target.type) {
+    case 'basis-value':
+      return t('exercise.prompt.basisValue', common);
+    case 'de-boor-step':
+      return t('exercise.prompt.deBoorStep', {
+        ...common,
+        span,
+        level: String(target.level),
+        previous: String(target.index - 1),
+        below: String(target.level - 1),
+      });
+    case 'weight-effect':
+      return t('exercise.prompt.weightEffect', { ...common, weight: formatNumber(target.weight), axis: target.axis });
+  }
+}
+
+/** The knot vector (and, where they are not all 1 or the question is about one, the weights) of a B-spline exercise, in sentences. */
+export function bsplineCurveWords(t: Translator, exercise: BSplineExercise): string[] {
+  const list = (values: readonly number[]): string =>
+    values.map((value) => t.number(formatNumber(value))).join(t('exercise.answerSeparator'));
+  const { knots, weights } = exercise.bspline;
+  const words = [t('exercise.bspline.knots', { knots: list(knots) })];
+  if (exercise.kind === 'weight-effect' || weights.some((w) => w !== 1))
+    words.push(t('exercise.bspline.weights', { weights: list(weights) }));
+  return words;
 }
 
 /**

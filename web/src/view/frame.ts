@@ -69,6 +69,10 @@ export type CoreReader = Pick<
   | 'checkMakeItSo'
   | 'whichCurveAnswer'
   | 'makeItSoAnswer'
+  | 'bsplineExercise'
+  | 'gradeBSplineExercise'
+  | 'bsplineExerciseAnswer'
+  | 'bsplineExerciseSlips'
   | 'bsplineSegmentBezier'
 >;
 

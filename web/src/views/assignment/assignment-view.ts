@@ -11,7 +11,7 @@
  * the view may keep preferences (ViewContext.persistent), the name is kept for the assignment, so
  * that a reload finds the same numbers.
  */
-import { isCurveKind } from '../../core';
+import { isBSplineKind, isCurveKind } from '../../core';
 import { formatAssignmentText } from '../../core/exercise-text';
 import { message, type Translator } from '../../messages';
 import {
@@ -207,19 +207,23 @@ class AssignmentView implements View {
       row.dataset.status = statuses[i] ?? 'not-started';
       const answer = kept?.answers.at(-1);
       if (!right && setting !== null && !isCurveKind(setting.kind) && answer !== undefined) {
-        const spec = { kind: setting.kind, seed: setting.seed, at: setting.at ?? null, sharedCurve: setting.sharedCurve ?? null };
-        const slip = core.gradeExercise(spec, answer).slip;
+        const { kind, seed } = setting;
+        const spec = { kind, seed, at: setting.at ?? null, sharedCurve: setting.sharedCurve ?? null };
+        const slip = isBSplineKind(kind)
+          ? core.gradeBSplineExercise({ kind, seed }, answer).slip
+          : core.gradeExercise({ ...spec, kind }, answer).slip;
         if (slip !== null) {
           const said = element('span', 'sl-assignment__slip', withSubscripts(` ${t('assignment.summarySlip', { slip: slip.reason })}`));
           row.dataset.slip = slip.code;
           parts.push(said);
         }
-        const exercise = core.exercise(spec);
+        const exercise = isBSplineKind(kind) ? core.bsplineExercise({ kind, seed }) : core.exercise({ ...spec, kind });
+        const pointCount = 'bspline' in exercise ? exercise.bspline.control.length : exercise.curve.points.length;
         const button = element('button', null, t('assignment.workedStep'));
         button.type = 'button';
         button.dataset.testid = 'assignment-worked-step';
         button.addEventListener('click', () =>
-          this.#context.store.update((state) => showWorkedStep(state, i, exercise.target, exercise.curve.points.length), {
+          this.#context.store.update((state) => showWorkedStep(state, i, exercise.target, pointCount), {
             history: false,
           }),
         );

@@ -15,6 +15,7 @@ import type { BSplineCurve, DeBoorStep, Homogeneous, KnotKind } from '../../core
 import { KNOT_KINDS, MAX_BSPLINE_DEGREE, MIN_BSPLINE_DEGREE, SplineError } from '../../core';
 import {
   applyBSplinePreset,
+  parameterAt,
   setBSplineDegree,
   setBSplineKind,
   setBSplineKnots,
@@ -55,12 +56,6 @@ function stepText(step: DeBoorStep, u: number, knots: readonly number[]): string
     `α = (${formatNumber(u)} − ${formatNumber(left)}) / (${formatNumber(right)} − ${formatNumber(left)}) = ${formatNumber(alpha)}; ` +
     `d_${index}^${level} = ${formatNumber(1 - alpha)} · ${homogeneousText(step.left)} + ${formatNumber(alpha)} · ${homogeneousText(step.right)} = ${homogeneousText(step.point)}`
   );
-}
-
-/** The parameter at `fraction` of the domain. */
-function parameterAt(curve: BSplineCurve, fraction: number): number {
-  const [start, end] = curve.domain;
-  return fraction >= 1 ? end : start + (end - start) * fraction;
 }
 
 class BSplinePanel implements View {
@@ -306,7 +301,7 @@ class BSplinePanel implements View {
     if (frame === null || curve === null) return;
     let inserted: BSplineCurve;
     try {
-      inserted = curve.insertKnot(parameterAt(curve, frame.state.view.bsplineAt)).curve;
+      inserted = curve.insertKnot(parameterAt(curve.domain, frame.state.view.bsplineAt)).curve;
     } catch (cause) {
       if (!(cause instanceof SplineError) || cause.reason === null) throw cause;
       this.#insertNote.hidden = false;
@@ -368,13 +363,13 @@ class BSplinePanel implements View {
       color: selected !== null && i % points === selected ? 'selection' : 'tangent',
     }));
     series.sort((a, b) => Number(a.color === 'selection') - Number(b.color === 'selection'));
-    const u = parameterAt(curve, this.#frame?.state.view.bsplineAt ?? 0);
+    const u = parameterAt(curve.domain, this.#frame?.state.view.bsplineAt ?? 0);
     this.#plot.draw({ xRange: [start, end], yRange: [0, 1], series, marks: [{ x: u, color: 'curve', dashed: true }], dots: [] });
   }
 
   #renderDeBoor(curve: BSplineCurve, at: number): void {
     const { t } = this.#context;
-    const u = parameterAt(curve, at);
+    const u = parameterAt(curve.domain, at);
     if (document.activeElement !== this.#parameter) setProperty(this.#parameter, 'value', String(Math.round(at * PARAMETER_STEPS)));
     const construction = curve.deBoor(u);
     const { span } = construction;

@@ -14,8 +14,11 @@
  * the curve (the points or the tension) and Check grades the current curve.
  */
 import {
+  type AnyExercise,
   type Axis,
-  type CurveExercise,
+  answerLabels,
+  type BSplineExercise,
+  type BSplineGiven,
   type Exercise,
   type ExerciseSpec,
   GIVEN_SYMBOLS,
@@ -32,7 +35,7 @@ import type { ExerciseState } from '../../state/exercise-setting';
 import type { EditorState } from '../../state/state';
 import { formatExercise } from '../../state/url';
 import { element, setProperty, setText, uniqueId, withSubscripts } from '../../ui/cells';
-import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
+import { bsplineCurveWords, bsplinePromptOf, choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
 import type { Frame, View, ViewContext, ViewFactory } from '../../view/frame';
 
@@ -58,7 +61,7 @@ class ExerciseView implements View {
   readonly #closing: HTMLElement;
   #inputs: HTMLInputElement[] = [];
   /** The exercise drawn for the spec last shown, and that spec's key. */
-  #exercise: Exercise | CurveExercise | null = null;
+  #exercise: AnyExercise | null = null;
   /** The text each sentence in the course's notation shows (so that it is rebuilt only when it changes). */
   readonly #notations = new Map<HTMLElement, string>();
   #specKey = '';
@@ -141,7 +144,7 @@ class ExerciseView implements View {
   }
 
   /** The title, the question, the givens and fresh answer fields of `exercise`. */
-  #showQuestion(exercise: Exercise | CurveExercise, state: EditorState): void {
+  #showQuestion(exercise: AnyExercise, state: EditorState): void {
     const { t } = this.#context;
     setText(this.#title, t('exercise.heading', { kind: message(`exercise.kind.${exercise.kind}`) }));
     setText(this.#check, t(exercise.kind === 'make-it-so' ? 'exercise.checkCurve' : 'exercise.check'));
@@ -152,10 +155,26 @@ class ExerciseView implements View {
       if (exercise.kind === 'make-it-so') this.#fields.replaceChildren();
       return;
     }
+    if ('bspline' in exercise) {
+      this.#prompt.replaceChildren(withSubscripts(bsplinePromptOf(t, exercise)));
+      this.#givens.replaceChildren(pointsTable(t, state), bsplineGivenList(t, exercise));
+      this.#answerFields(
+        answerLabels(exercise.target).map((label) => t.say(label)),
+        exercise.answerCount,
+      );
+      return;
+    }
     this.#prompt.replaceChildren(withSubscripts(promptOf(t, exercise.target, state)));
     this.#givens.replaceChildren(pointsTable(t, state), givenList(t, exercise));
     const row = exercise.target.type === 'system-row' ? exercise.target.row : null;
-    this.#inputs = Array.from({ length: exercise.answerCount }, () => {
+    const labels = row === null ? [] : ROW_ENTRY_LABELS.map((entry) => t(entry, { row: String(row) }));
+    this.#answerFields(labels, exercise.answerCount);
+  }
+
+  /** `count` answer fields, each with its label (or "your answer"). */
+  #answerFields(labels: readonly string[], count: number): void {
+    const { t } = this.#context;
+    this.#inputs = Array.from({ length: count }, () => {
       const input = element('input', 'sl-exercise__answer');
       input.type = 'text';
       input.inputMode = 'decimal';
@@ -166,8 +185,7 @@ class ExerciseView implements View {
     });
     this.#fields.replaceChildren(
       ...this.#inputs.map((input, i) => {
-        const entry = ROW_ENTRY_LABELS[i];
-        const label = row === null || entry === undefined ? t('exercise.yourAnswer') : t(entry, { row: String(row) });
+        const label = labels[i] ?? t('exercise.yourAnswer');
         return element('label', 'sl-exercise__field', element('span', null, withSubscripts(label)), input);
       }),
     );
@@ -278,6 +296,12 @@ class ExerciseView implements View {
       grade = core.checkMakeItSo(exercise, { points: state.curve.points, tension: state.curve.tension });
       const answer = exercise.editable === 'tension' ? [state.curve.tension] : state.curve.points.flat();
       store.update((current) => recordAnswer(current, grade, answer, null), { history: false });
+    } else if ('bspline' in exercise) {
+      const texts = this.#inputs.map((input) => input.value);
+      grade = core.gradeBSplineExercise(exercise, texts);
+      const read = readAnswer(texts, exercise.answerCount);
+      const numbers = typeof read === 'string' ? null : read.map((number) => number.value);
+      store.update((current) => recordAnswer(current, grade, numbers, exercise.target), { history: false });
     } else {
       const spec: ExerciseSpec = {
         kind: exercise.kind,
@@ -391,6 +415,34 @@ function givenList(t: Translator, exercise: Exercise): HTMLElement {
   const block = element('div', null, heading, list);
   block.hidden = items.length === 0;
   return block;
+}
+
+/** The knot vector (and the weights) and the core's givens of a B-spline exercise: knots, de Boor points, basis values. */
+function bsplineGivenList(t: Translator, exercise: BSplineExercise): HTMLElement {
+  const degree = exercise.bspline.degree;
+  const items = exercise.givens.map((given) =>
+    element('li', null, withSubscripts(`${bsplineGivenSymbol(given, degree)} = `), t.number(formatNumber(given.value, GIVEN_DIGITS))),
+  );
+  const words = bsplineCurveWords(t, exercise).map((sentence) => element('p', 'sl-exercise__bspline', t.number(sentence)));
+  const list = element('ul', 'sl-exercise__given-list', ...items);
+  const heading = element('h3', 'sl-exercise__given-title', t('exercise.givenTitle'));
+  list.hidden = items.length === 0;
+  return element('div', null, heading, ...words, list);
+}
+
+/** The symbol of a B-spline given, e.g. "u_{3}", "d_{2}^{0} (x)", "N_{1,2}(u)". */
+function bsplineGivenSymbol(given: BSplineGiven, degree: number): string {
+  const axis = given.axis === null ? '' : ` (${given.axis})`;
+  switch (given.quantity) {
+    case 'knot':
+      return `u_{${given.index}}`;
+    case 'de-boor-point':
+      return `d_{${given.index}}^{${given.level ?? 0}}${axis}`;
+    case 'basis':
+      return `N_{${given.index},${degree}}(u)`;
+    case 'weight':
+      return `w_{${given.index}}`;
+  }
 }
 
 /** The symbol of a given number, e.g. "m_{2} (x)", "c′_{1}". */

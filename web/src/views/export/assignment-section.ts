@@ -7,7 +7,7 @@
  * as LaTeX (the command line prints the same key with `npm run exercise -- --assignment`).
  * The draft is the section's own (state/assignment.ts's addItem, moveItem, removeItem, setWeight).
  */
-import { type CurveExercise, type Exercise, SplineError } from '../../core';
+import { type AnyExercise, SplineError } from '../../core';
 import { MAX_SEED } from '../../core/exercise';
 import { type AssignmentText, formatAssignmentText, MAX_ASSIGNMENT_ITEMS, MAX_WEIGHT, readAssignmentText } from '../../core/exercise-text';
 import { addItem, moveItem, removeItem, setSharedCurve, setWeight } from '../../state/assignment';
@@ -16,7 +16,7 @@ import type { ExerciseSetting } from '../../state/exercise-setting';
 import { DEFAULT_STATE } from '../../state/state';
 import { formatExercise } from '../../state/url';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
-import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
+import { bsplinePromptOf, choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
 import { assignmentElementSnippet, assignmentLink } from '../../ui/share-links';
 import type { ViewContext } from '../../view/frame';
@@ -241,11 +241,12 @@ export class AssignmentSection {
     const exercise = this.#drawn(setting);
     if (typeof exercise === 'string') return exercise;
     if (exercise.kind === 'which-curve' || exercise.kind === 'make-it-so') return curvePromptOf(t, exercise);
+    if ('bspline' in exercise) return bsplinePromptOf(t, exercise);
     return promptOf(t, exercise.target, startExercise(setExercise(DEFAULT_STATE, setting), exercise));
   }
 
   /** The exercise the core draws for `setting`, or its refusal in words. */
-  #drawn(setting: ExerciseSetting): Exercise | CurveExercise | string {
+  #drawn(setting: ExerciseSetting): AnyExercise | string {
     try {
       return this.#context.core.anyExercise(setting);
     } catch (cause) {
@@ -276,7 +277,7 @@ export class AssignmentSection {
         const text = exercise.editable === 'tension' ? `c = ${t.number(formatNumber(solution.tension))}` : numbersText(t, numbers);
         return { ...row, words: t('shareAssignment.goal', { solution: text }), numbers };
       }
-      const numbers = core.exerciseAnswer(exercise);
+      const numbers = 'bspline' in exercise ? core.bsplineExerciseAnswer(exercise) : core.exerciseAnswer(exercise);
       return { ...row, words: numbersText(t, numbers), numbers };
     });
   }

@@ -8,21 +8,13 @@
  * preview, the usual wrong answers the exercise names (docs/SLIPS.md): each slip's value and
  * sentence for kinds 1 to 4, the confusion each wrong pick shows for "which one made this curve".
  */
-import {
-  ALL_EXERCISE_KINDS,
-  type AnyExerciseKind,
-  type CurveExercise,
-  type Exercise,
-  isCurveKind,
-  MAX_SEED,
-  SplineError,
-} from '../../core';
+import { ALL_EXERCISE_KINDS, type AnyExercise, type AnyExerciseKind, isBSplineKind, isCurveKind, MAX_SEED, SplineError } from '../../core';
 import type { MessageKey } from '../../messages';
 import { setExercise, startExercise } from '../../state/exercise';
 import { DEFAULT_ATTEMPTS, type ExerciseSetting, MAX_ATTEMPTS } from '../../state/exercise-setting';
 import { DEFAULT_STATE } from '../../state/state';
 import { element, setProperty, setText, withSubscripts } from '../../ui/cells';
-import { choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
+import { bsplinePromptOf, choiceWords, curvePromptOf, promptOf } from '../../ui/exercise-prompt';
 import { formatNumber } from '../../ui/format';
 import { exerciseElementSnippet, exerciseLink } from '../../ui/share-links';
 import type { ViewContext } from '../../view/frame';
@@ -109,7 +101,7 @@ export class ExerciseSection {
 
   /** The preview, the link and the snippet for the form's values (or the sentence that says which value is wrong). */
   update(): void {
-    setProperty(this.#target, 'disabled', isCurveKind(this.#kind.value as AnyExerciseKind));
+    setProperty(this.#target, 'disabled', !takesTarget(this.#kind.value as AnyExerciseKind));
     const setting = this.#setting();
     const valid = typeof setting !== 'string';
     if (!valid) {
@@ -130,7 +122,11 @@ export class ExerciseSection {
     const state = startExercise(setExercise(DEFAULT_STATE, setting), exercise);
     const { t } = this.#context;
     const prompt =
-      exercise.kind === 'which-curve' || exercise.kind === 'make-it-so' ? curvePromptOf(t, exercise) : promptOf(t, exercise.target, state);
+      exercise.kind === 'which-curve' || exercise.kind === 'make-it-so'
+        ? curvePromptOf(t, exercise)
+        : 'bspline' in exercise
+          ? bsplinePromptOf(t, exercise)
+          : promptOf(t, exercise.target, state);
     this.#preview.replaceChildren(withSubscripts(t('shareExercise.preview', { prompt })));
     this.#showSlips(exercise);
     const { addresses } = this.#context;
@@ -143,7 +139,7 @@ export class ExerciseSection {
   }
 
   /** The usual wrong answers of `exercise`, each with its code, as the instructor's list (docs/SLIPS.md). */
-  #showSlips(exercise: Exercise | CurveExercise): void {
+  #showSlips(exercise: AnyExercise): void {
     const { t, core } = this.#context;
     const item = (text: string, code: string | null): HTMLElement => {
       const entry = element('li', null, withSubscripts(text));
@@ -163,7 +159,8 @@ export class ExerciseSection {
         return [item(t('shareExercise.curveSlip', { choice: words, sentence, code: slip?.code ?? '—' }), slip?.code ?? null)];
       });
     } else {
-      items = core.exerciseSlips(exercise).map(({ code, values }) => {
+      const slips = 'bspline' in exercise ? core.bsplineExerciseSlips(exercise) : core.exerciseSlips(exercise);
+      items = slips.map(({ code, values }) => {
         const numbers = values.map((value) => t.number(formatNumber(value, SLIP_DIGITS))).join(t('exercise.answerSeparator'));
         const sentence = t(`exercise.slip.${code}` as MessageKey);
         return item(t('shareExercise.slip', { values: numbers, sentence, code }), code);
@@ -194,7 +191,7 @@ export class ExerciseSection {
     const attemptsAllowed = wholeNumber(this.#attempts.value, 1, MAX_ATTEMPTS);
     if (attemptsAllowed === null) return this.#context.t('shareExercise.badAttempts', { max: MAX_ATTEMPTS });
     const kind = this.#kind.value as AnyExerciseKind;
-    if (isCurveKind(kind) || this.#target.value.trim() === '') return { kind, seed, attemptsAllowed };
+    if (!takesTarget(kind) || this.#target.value.trim() === '') return { kind, seed, attemptsAllowed };
     const at = wholeNumber(this.#target.value, 0, MAX_SEED);
     if (at === null) return this.#context.t('exercise.badTarget', { max: String(MAX_SEED) });
     return { kind, seed, attemptsAllowed, at };
@@ -227,4 +224,9 @@ function button(label: string, testId: string, action: () => void): HTMLButtonEl
   created.dataset.testid = testId;
   created.addEventListener('click', action);
   return created;
+}
+
+/** Whether an exercise of `kind` takes the instructor's target (the kinds that ask for a value of a Hermite curve). */
+function takesTarget(kind: AnyExerciseKind): boolean {
+  return !isCurveKind(kind) && !isBSplineKind(kind);
 }

@@ -2,6 +2,7 @@
  * The types of the stepper's model (see ./steps.ts): a sub-step's prose, formulas and values, as
  * plain data (TeX strings and numbers) that the panel renders; nothing here needs the DOM.
  */
+import type { BSplineCurve, DeBoorConstruction } from '../../core/bspline';
 import type { CurvePoint, Vec2 } from '../../core/types';
 import type { MessageKey, MessageValue, Translator } from '../../messages';
 import type { Solved } from '../../state/derivation';
@@ -47,7 +48,21 @@ export type ValueKey =
   | 'system.steps.cyclic.gamma'
   | 'system.steps.cyclic.z'
   | 'system.steps.cyclic.factor'
-  | 'system.steps.cyclic.solution';
+  | 'system.steps.cyclic.solution'
+  // The B-spline walk (./stage-bspline.ts): the B-spline core's numbers, not the Solution's.
+  | 'bspline.knots'
+  | 'bspline.basis'
+  | 'bspline.weight'
+  | 'bspline.start'
+  | 'bspline.span'
+  | 'bspline.alpha'
+  | 'bspline.left'
+  | 'bspline.right'
+  | 'bspline.point'
+  | 'bspline.pointWeight'
+  | 'bspline.homogeneousValue'
+  | 'bspline.weightValue'
+  | 'bspline.value';
 
 /**
  * A number the step shows, as the core computed it, with the part of the Solution it is (`key`,
@@ -98,6 +113,16 @@ export interface StepInput extends Solved {
   readonly t: Translator;
   readonly ubar: number;
   readonly evaluate: (interval: number, ubar: number) => CurvePoint;
+  /** While the B-spline panel is in use: the B-spline the stepper walks instead (state/derivation.ts's Solved.deBoor). */
+  readonly bspline?: BSplineWalk | null;
+}
+
+/** The B-spline the stepper walks: the frame's curve, the panel's u and de Boor's construction there, the selected point. */
+export interface BSplineWalk {
+  readonly curve: BSplineCurve;
+  readonly parameter: number;
+  readonly construction: DeBoorConstruction;
+  readonly selected: number | null;
 }
 
 /** Where `value` lives, as one string (e.g. "system.steps.pivot[2]", "coefficients[0].a2"): the key the panel shows it under. */

@@ -13,6 +13,8 @@
  * numbers again.
  */
 
+import { SplineError } from '../../core/error';
+import { bsplineOpen, parameterAt } from '../../state/bspline';
 import {
   currentPosition,
   goToStep,
@@ -37,8 +39,8 @@ import { type Frame, renderUnlessWaiting, type View, type ViewContext, type View
 import { PanelShell } from '../../view/panel-shell';
 import { type IdleTask, type IdleWork, runWhenIdle } from './idle-work';
 import { HERMITE_BASIS } from './stage-draw';
-import { numbersOf, type Paragraph, type Step, type StepInput, valuePath } from './step-types';
-import { buildStep, STAGE_TITLES } from './steps';
+import { type BSplineWalk, numbersOf, type Paragraph, type Step, type StepInput, valuePath } from './step-types';
+import { BSPLINE_STAGE_TITLES, buildStep, STAGE_TITLES } from './steps';
 import { TypesetPool } from './typeset-pool';
 
 /** Samples of each basis function in the basis plot. */
@@ -87,6 +89,8 @@ class StepperPanel implements View {
   readonly #math = new MathLoader();
   #frame: Frame | null = null;
   readonly #article: HTMLElement;
+  /** Says that the stepper walks the B-spline panel's curve. */
+  readonly #walkNote: HTMLElement;
   /** What the article shows now, to skip rebuilding it when nothing in it changed. */
   #shownKey = '';
   /** The position and math state the article was last built for. */
@@ -153,7 +157,10 @@ class StepperPanel implements View {
     article.tabIndex = 0;
     article.setAttribute('aria-label', t('stepper.articleLabel'));
     this.#article = article;
-    this.#shell.body.append(stages, navigation, this.#announcer, article);
+    this.#walkNote = element('p', 'sl-panel__note', t('stepper.bspline.note'));
+    this.#walkNote.dataset.testid = 'stepper-bspline-note';
+    this.#walkNote.hidden = true;
+    this.#shell.body.append(this.#walkNote, stages, navigation, this.#announcer, article);
     section.addEventListener('keydown', (event) => this.#onKey(event));
   }
 
@@ -174,7 +181,7 @@ class StepperPanel implements View {
     const position = currentPosition(frame.state, input);
     const step = buildStep(position, input);
     this.#renderNavigation(position, input);
-    this.#renderStep(position, step);
+    this.#renderStep(position, step, input.bspline != null);
     this.#renderEvaluation(step);
   }
 
@@ -185,15 +192,21 @@ class StepperPanel implements View {
     this.#shell.destroy();
   }
 
-  /** The numbers come from the solved state; ū from the current one. */
+  /**
+   * The numbers come from the solved state; ū from the current one. While the B-spline panel is
+   * in use (open, its curve made), the stepper walks that B-spline instead, de Boor at its u.
+   */
   #input(frame: Frame): StepInput {
     const solution = frame.solution;
+    const walk = bsplineWalk(frame);
     return {
       t: this.#context.t,
       curve: frame.solvedCurve,
       solution,
       ubar: ubarOf(frame.state.view.step),
       evaluate: (interval, ubar) => solution.evaluate(interval, ubar),
+      bspline: walk,
+      deBoor: walk === null ? null : { degree: walk.curve.degree },
     };
   }
 
@@ -249,7 +262,12 @@ class StepperPanel implements View {
   }
 
   #renderNavigation(position: StepPosition, input: StepInput): void {
+    const walking = input.bspline != null;
+    setProperty(this.#walkNote, 'hidden', !walking);
+    const titles = walking ? BSPLINE_STAGE_TITLES : STAGE_TITLES;
     for (const [k, tab] of this.#tabs.entries()) {
+      const title = titles[k];
+      if (title !== undefined) setText(tab, `${k + 1} ${this.#context.t(title)}`);
       const current = k + 1 === position.stage;
       if (tab.classList.contains('is-current') === current) continue;
       tab.classList.toggle('is-current', current);
@@ -265,10 +283,12 @@ class StepperPanel implements View {
     setUnavailable(this.#next, nextPosition(position, input) === null);
   }
 
-  #renderStep(position: StepPosition, step: Step): void {
+  /** `walking`: the step is the B-spline walk's (its stages have their own names). */
+  #renderStep(position: StepPosition, step: Step, walking: boolean): void {
     const texts = step.blocks.map((block) => blockTex(block.formulas));
     const key = JSON.stringify([
       position,
+      walking,
       this.#math.state,
       step.title,
       step.prose,
@@ -278,13 +298,13 @@ class StepperPanel implements View {
     ]);
     if (key === this.#shownKey) return;
     this.#shownKey = key;
-    const place = JSON.stringify([position, this.#math.state]);
+    const place = JSON.stringify([position, this.#math.state, walking]);
     const onlyNumbersChanged = place === this.#shownPlace;
     this.#shownPlace = place;
     const section = this.#shell.section;
     section.dataset.stage = String(position.stage);
     section.dataset.index = String(position.index);
-    const stageTitle = STAGE_TITLES[position.stage - 1];
+    const stageTitle = (walking ? BSPLINE_STAGE_TITLES : STAGE_TITLES)[position.stage - 1];
     const heading = this.#context.t('stepper.heading', {
       stage: position.stage,
       stageTitle: stageTitle === undefined ? '' : this.#context.t(stageTitle),
@@ -458,6 +478,22 @@ class StepperPanel implements View {
       }),
     );
     this.#legendMath.commit();
+  }
+}
+
+/**
+ * The B-spline the stepper walks: the frame's, while the B-spline panel is open and its curve is
+ * made (null otherwise, or where de Boor cannot run at u), de Boor's construction at the panel's u.
+ */
+function bsplineWalk(frame: Frame): BSplineWalk | null {
+  const curve = frame.bspline?.curve ?? null;
+  if (curve === null || !bsplineOpen(frame.state)) return null;
+  const parameter = parameterAt(curve.domain, frame.state.view.bsplineAt);
+  try {
+    return { curve, parameter, construction: curve.deBoor(parameter), selected: frame.state.view.selectedPoint };
+  } catch (cause) {
+    if (cause instanceof SplineError) return null;
+    throw cause;
   }
 }
 
