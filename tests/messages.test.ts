@@ -103,6 +103,15 @@ describe('the core errors', () => {
     for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
   });
 
+  test('the English of every slip the core names in a B-spline exercise, and of its hint, is the Rust core sentence', () => {
+    const templates = coreSentences('spline-exercises/src/bspline.rs', 'template', 'hint');
+    const hints = coreSentences('spline-exercises/src/bspline.rs', 'hint', 'new');
+    expect(templates.size).toBe(10);
+    expect(hints.size).toBe(10);
+    for (const [code, template] of templates) expect(en[`exercise.slip.${code}` as MessageKey]).toBe(template);
+    for (const [code, hint] of hints) expect(en[`exercise.slipHint.${code}` as MessageKey]).toBe(hint);
+  });
+
   test('the English of every confusion the core names in a "which one made this curve" pick, and of its hint, is the Rust core sentence', () => {
     const templates = coreSentences('spline-exercises/src/which_curve.rs', 'template', 'hint');
     const hints = coreSentences('spline-exercises/src/which_curve.rs', 'hint', 'between');
