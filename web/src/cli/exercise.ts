@@ -90,7 +90,7 @@ const HELP = [
   'Prints exercises with their answers, their usual wrong answers (docs/SLIPS.md) and a link that opens each in the editor.',
   '',
   'Kinds:',
-  ...ALL_EXERCISE_KINDS.map((kind) => `  ${kind.padEnd(13)}${KIND_HELP[kind]}`),
+  ...ALL_EXERCISE_KINDS.map((kind) => `  ${kind.padEnd(15)}${KIND_HELP[kind]}`),
   '',
   'Options:',
   '  --kind KIND  the kind of exercise, one of the above (required)',
