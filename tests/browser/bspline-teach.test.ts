@@ -103,6 +103,29 @@ describe('the B-spline exercises in a page', () => {
   });
 });
 
+describe('the instructor and the French page', () => {
+  test('the Share panel previews a B-spline exercise and lists its slips; the French page asks it in French', async () => {
+    const spec: BSplineExerciseSpec = { kind: 'weight-effect', seed: 6 };
+    await withPage({ viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator('[data-testid="share"] summary').click();
+      const section = page.locator('[data-testid="share-exercise"]');
+      await section.locator('[data-testid="share-exercise-kind"]').selectOption(spec.kind);
+      await section.locator('[data-testid="share-exercise-seed"]').fill(String(spec.seed));
+      const list = section.locator('[data-testid="share-exercise-slips"]');
+      await expect
+        .poll(() => list.locator('[data-slip]').evaluateAll((items) => items.map((entry) => (entry as HTMLElement).dataset.slip)))
+        .toEqual(core.bsplineExerciseSlips(spec).map(({ code }) => code));
+      expect(await section.textContent()).toContain('NURBS');
+    });
+    await withPage({ url: `?lang=fr#exercise=${spec.kind},${spec.seed},2`, viewport: VIEWPORT }, async ({ page }) => {
+      await page.locator(PROMPT).waitFor();
+      const prompt = (await page.locator(PROMPT).textContent()) ?? '';
+      expect(prompt).toContain('Donnez la coordonnée');
+      expect(prompt).not.toMatch(/\{|\}/);
+    });
+  });
+});
+
 /** De Boor's triangle from its definition on `knots` and homogeneous points: level[r][j - (k - p)] = d_j^r. */
 function deBoorTriangle(knots: readonly number[], p: number, k: number, u: number, start: readonly (readonly number[])[]): number[][][] {
   const levels = [start.map((point) => [...point])];
