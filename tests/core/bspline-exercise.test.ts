@@ -268,7 +268,7 @@ describe("the stepper's walk of de Boor", () => {
       const expected = rationalPoint(exercise, weights);
       expect(close(value[0], expected[0]) && close(value[1], expected[1])).toBe(true);
       if (weights.some((w) => w !== 1)) {
-        const [x, y] = result.values.find((v) => v.key === 'bspline.homogeneousValue')?.value as Vec2;
+        const [x, y] = (result.values.find((v) => v.key === 'bspline.homogeneousValue')?.value ?? [Number.NaN, Number.NaN]) as Vec2;
         const w = Number(result.values.find((v) => v.key === 'bspline.weightValue')?.value);
         expect(close(x / w, value[0]) && close(y / w, value[1])).toBe(true);
         expect(result.prose.flat().join(' ')).toContain('dividing its coordinates by its weight W');

@@ -125,17 +125,23 @@ export function setStudent(state: EditorState, name: string): EditorState {
 
 /**
  * `state` showing item `index` with the stepper open at the worked step of its `target` on a curve
- * of `pointCount` points (the summary's "Show the worked step"); `state` itself while that item
+ * of `pointCount` points, a B-spline item's of `degree` (the summary's "Show the worked step"); `state` itself while that item
  * is not done (its exercise would withhold the stepper).
  */
-export function showWorkedStep(state: EditorState, index: number, target: ExerciseTarget | BSplineTarget, pointCount: number): EditorState {
+export function showWorkedStep(
+  state: EditorState,
+  index: number,
+  target: ExerciseTarget | BSplineTarget,
+  pointCount: number,
+  degree: number = state.curve.bspline.degree,
+): EditorState {
   const assignment = state.assignment;
   const item = assignment?.items[index];
   if (assignment == null || item === undefined || !isDone(itemStatus(assignment.kept[index] ?? null, item.attemptsAllowed))) return state;
   const shown = goToItem(state, index);
   const { view } = shown;
   const panels = view.panels.includes('stepper') ? view.panels : [...view.panels, 'stepper' as const];
-  return { ...shown, view: { ...view, panels, step: workedStep(target, pointCount, shown.curve.bspline.degree) } };
+  return { ...shown, view: { ...view, panels, step: workedStep(target, pointCount, degree) } };
 }
 
 /** `kept`, or `other` where it is further on (null counts as nothing done). */

@@ -218,12 +218,13 @@ class AssignmentView implements View {
           parts.push(said);
         }
         const exercise = isBSplineKind(kind) ? core.bsplineExercise({ kind, seed }) : core.exercise({ ...spec, kind });
-        const pointCount = 'bspline' in exercise ? exercise.bspline.control.length : exercise.curve.points.length;
+        const [pointCount, degree] =
+          'bspline' in exercise ? [exercise.bspline.control.length, exercise.bspline.degree] : [exercise.curve.points.length, undefined];
         const button = element('button', null, t('assignment.workedStep'));
         button.type = 'button';
         button.dataset.testid = 'assignment-worked-step';
         button.addEventListener('click', () =>
-          this.#context.store.update((state) => showWorkedStep(state, i, exercise.target, pointCount), {
+          this.#context.store.update((state) => showWorkedStep(state, i, exercise.target, pointCount, degree), {
             history: false,
           }),
         );
