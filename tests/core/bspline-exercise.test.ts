@@ -17,7 +17,7 @@ import {
   type SplineCore,
   type Vec2,
 } from '../../web/src/core';
-import { readExerciseText } from '../../web/src/core/exercise-text';
+import { readAssignmentText, readExerciseText } from '../../web/src/core/exercise-text';
 import { english, translatorFor } from '../../web/src/messages';
 
 const french = translatorFor('fr');
@@ -177,6 +177,16 @@ describe('the exercise text, the state and the worked step', () => {
     const refused = readExerciseText('basis-value,12,2,1', 'exercise');
     expect(refused.ok).toBe(false);
     if (!refused.ok) expect(english.say(refused.reason)).toContain('draws its own from the seed');
+  });
+
+  it("is an assignment's item like any other, but not on a shared curve", () => {
+    const read = readAssignmentText('basis-value,3,2;de-boor-step,4,1;coefficient,7,2;weights:1,2,1', 'assignment');
+    expect(read.ok && read.value.items.map((item) => [item.kind, item.seed, item.attemptsAllowed, item.weight])).toEqual([
+      ['basis-value', 3, 2, 1],
+      ['de-boor-step', 4, 1, 2],
+      ['coefficient', 7, 2, 1],
+    ]);
+    expect(readAssignmentText('weight-effect,3,2;curve:7', 'assignment').ok).toBe(false);
   });
 
   it('starts on the core curve with the B-spline panel at u, and closes on the worked de Boor step', () => {
