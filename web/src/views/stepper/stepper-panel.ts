@@ -4,6 +4,10 @@
  * an edit: no undo step), so a link opens it; each sub-step that concerns a knot, a row of the
  * system or an interval selects it, which highlights it in the canvas and the panels.
  *
+ * While the B-spline panel is open and its curve is made, the stepper walks that B-spline instead
+ * on the same four stages (./stage-bspline.ts): de Boor's algorithm at the panel's u, one affine
+ * combination per sub-step.
+ *
  * Previous / next: the buttons, or ← and → while the stepper has focus. Formulas are typeset by
  * KaTeX, loaded the first time the panel is open (ui/math-renderer.ts).
  *
