@@ -194,7 +194,7 @@ describe('the exercise text, the state and the worked step', () => {
     const exercise = core.bsplineExercise(spec);
     const state = startExercise(setExercise(DEFAULT_STATE, { ...spec, attemptsAllowed: 1 }), exercise);
     expect(state.curve.points).toEqual(exercise.bspline.control);
-    expect(state.curve.bspline).toEqual({
+    expect(state.curve.bspline).toMatchObject({
       degree: exercise.bspline.degree,
       kind: 'custom',
       knots: exercise.bspline.knots,

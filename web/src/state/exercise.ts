@@ -148,7 +148,7 @@ function startBSplineExercise(state: EditorState, setting: ExerciseState, exerci
       ...DEFAULT_CURVE,
       points: control,
       knots: control.map((_, i) => i),
-      bspline: { degree, kind: 'custom', knots: [...knots], weights: [...weights] },
+      bspline: { ...DEFAULT_CURVE.bspline, degree, kind: 'custom', knots: [...knots], weights: [...weights] },
     },
     view: {
       ...state.view,

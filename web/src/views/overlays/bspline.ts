@@ -5,7 +5,9 @@
  * While the stepper walks de Boor's algorithm (stage 3), the combination of its step is marked: the
  * two points d_{j−1}^{r−1} and d_j^{r−1} ringed, the new d_j^r between them. An open B-spline
  * exercise keeps the polygon and the curve but withholds the construction (it holds the answers);
- * any other open exercise withholds the whole layer.
+ * any other open exercise withholds the whole layer. In interpolate mode the points are data
+ * points, and the interpolating B-spline's own control points, the corners of its polygon, are
+ * marked with small squares.
  */
 
 import { isBSplineKind } from '../../core/bspline-exercise';
@@ -27,6 +29,8 @@ const RING_WIDTH_PX = 2;
 /** The stepper's current combination: the rings around its two points and its new point. */
 const STEP_RING_RADIUS_PX = 9;
 const STEP_POINT_RADIUS_PX = 5;
+/** Half the side of an interpolating B-spline's control point mark. */
+const CONTROL_MARK_PX = 3.5;
 /** Samples per span of the drawn curve. */
 const SAMPLES_PER_SPAN = 48;
 
@@ -43,6 +47,12 @@ export const bsplineLayer: CanvasLayer = {
     ctx.setLineDash(POLYGON_DASH);
     polyline(ctx, transform, curve.control);
     ctx.setLineDash([]);
+    if ((frame.bspline?.bridge ?? null) !== null) {
+      for (const [x, y] of curve.control) {
+        const [px, py] = transform.toScreen(x, y);
+        ctx.strokeRect(px - CONTROL_MARK_PX, py - CONTROL_MARK_PX, 2 * CONTROL_MARK_PX, 2 * CONTROL_MARK_PX);
+      }
+    }
     ctx.strokeStyle = palette.compare;
     ctx.lineWidth = CURVE_WIDTH_PX;
     polyline(ctx, transform, curve.sample(SAMPLES_PER_SPAN));
