@@ -3,7 +3,8 @@
  * wrong (its slip named, its attempts counted), then closed on the stepper's worked step with the
  * core's numbers; a basis value answered right; and the stepper walking de Boor's algorithm one
  * combination at a time on the B-spline panel's curve, every α and point read from the page and
- * checked against de Boor's recursion computed here, the rational circle's division by W included.
+ * checked against de Boor's recursion computed here, the rational circle's division by W included
+ * (and axe finds nothing to fix in the walking stepper).
  * Expected values come from the core in Node (the answer key) or from the definitions, never from
  * the page.
  */
@@ -11,6 +12,7 @@ import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { type BSplineExerciseSpec, loadBSplineCore, loadSplineCore, type SplineCore } from '../../web/src/core';
 import { bsplineInput } from '../../web/src/state/bspline';
+import { expectNoAxeViolations } from './axe';
 import { ARTIFACTS_DIR, appState, flushApp, withPage } from './harness';
 
 const VIEWPORT = { width: 1280, height: 900 };
@@ -194,6 +196,7 @@ describe("the stepper walks de Boor's algorithm on the B-spline panel's curve", 
       expect(await page.locator(`${STEPPER} .sl-stepper__stage[data-stage="3"]`).textContent()).toContain("De Boor's algorithm");
       const cubic = await walkDeBoor(page);
       expect(cubic.has('bspline.weightValue')).toBe(false);
+      await expectNoAxeViolations(page, "the stepper walking de Boor's algorithm", STEPPER);
       await page.locator('[data-testid="spline-canvas"]').screenshot({ path: `${ARTIFACTS_DIR}bspline-stepper.png` });
       // The circle: a rational quadratic; the last step divides (X, Y) by W and lands at radius 1.
       await page.locator('[data-testid="bspline-circle"]').click();
