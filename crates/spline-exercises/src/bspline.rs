@@ -357,7 +357,7 @@ impl BSplineExercise {
             Some(weights),
         )
         .ok()?;
-        curve.evaluate(self.parameter).ok()
+        point_at(&curve, self.parameter)
     }
 
     /// The right value(s): N_{i,p}(u); α, x and y of d_j^r; or the coordinate of the new C(u).
@@ -506,7 +506,7 @@ impl BSplineExercise {
                     })
                     .sum();
                 slips.push((BSplineSlip::DenominatorLeftOut, vec![numerator]));
-                if let Ok(before) = self.curve.evaluate(u) {
+                if let Some(before) = point_at(&self.curve, u) {
                     slips.push((BSplineSlip::WeightUnchanged, vec![axis.of(before)]));
                 }
                 let count = self.curve.control().len();
@@ -574,6 +574,12 @@ impl BSplineExercise {
             slip,
         })
     }
+}
+
+/// C(u) by de Boor's algorithm on the homogeneous points (the same point as [`BSpline::evaluate`],
+/// without the derivatives' machinery in the wasm module that serves the exercises).
+fn point_at(curve: &BSpline, u: f64) -> Option<DVec2> {
+    curve.de_boor(u).ok().map(|construction| construction.point)
 }
 
 /// a / b, 0 where b = 0 (Cox–de Boor's convention).
