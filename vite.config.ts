@@ -29,6 +29,26 @@ const cacheDir = fileURLToPath(new URL('./node_modules/.vite', import.meta.url))
  */
 const ELEMENT_ENTRY = 'spline-lab';
 
+/**
+ * The chunk every page shares, which holds the mounted app (app/mount.ts) and what the first screen
+ * needs, is written as assets/app-HASH.js: by default a shared chunk is named after one of its
+ * modules (it was test-hook-HASH.js). The chunks loaded later keep their module's name
+ * (fr-HASH.js, stepper-panel-HASH.js, ...).
+ */
+const APP_CHUNK = 'app';
+const MOUNT_MODULE = fileURLToPath(new URL('./web/src/app/mount.ts', import.meta.url));
+
+/** The file name of a chunk that is not an entry (see APP_CHUNK). */
+function chunkFileName(chunk: {
+  readonly isEntry: boolean;
+  readonly isDynamicEntry: boolean;
+  readonly name: string;
+  readonly moduleIds: readonly string[];
+}): string {
+  const shared = !chunk.isEntry && !chunk.isDynamicEntry && chunk.moduleIds.includes(MOUNT_MODULE);
+  return `assets/${shared ? APP_CHUNK : chunk.name}-[hash].js`;
+}
+
 /** Browser tests drive a real Chromium (and some build the app): generous limits, since CI has 2 shared cores. */
 const BROWSER_TEST_TIMEOUT_MS = 60_000;
 
@@ -56,6 +76,7 @@ export default defineConfig({
       },
       output: {
         entryFileNames: (chunk) => (chunk.name === ELEMENT_ENTRY ? `${ELEMENT_ENTRY}.js` : 'assets/[name]-[hash].js'),
+        chunkFileNames: chunkFileName,
       },
     },
   },

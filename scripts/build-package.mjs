@@ -86,7 +86,10 @@ function sitePlugin(modules) {
         input: { ...APP_PAGES, ...modules },
         // Keep every export of the modules (a library, not an app that uses only some).
         preserveEntrySignatures: 'strict',
-        output: { entryFileNames: (chunk) => (Object.hasOwn(modules, chunk.name) ? '[name].js' : 'assets/[name]-[hash].js') },
+        output: {
+          ...config.build.rollupOptions?.output,
+          entryFileNames: (chunk) => (Object.hasOwn(modules, chunk.name) ? '[name].js' : 'assets/[name]-[hash].js'),
+        },
       };
     },
   };

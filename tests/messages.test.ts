@@ -9,22 +9,26 @@ import { describe, expect, test } from 'vitest';
 import { loadSplineCore, SplineError } from '../web/src/core';
 import type { SplineErrorCode } from '../web/src/core/types';
 import {
-  CATALOGUES,
   chooseLanguage,
   english,
+  isLanguageLoaded,
   LANGUAGES,
+  loadCatalogue,
+  loadLanguage,
   type MessageKey,
   message,
   placeholdersOf,
   proseNumber,
-  translatorFor,
 } from '../web/src/messages';
 import { en } from '../web/src/messages/en';
 import { fr } from '../web/src/messages/fr';
 import { decodeHash } from '../web/src/state/url';
 import { math, paragraph } from '../web/src/views/stepper/step-types';
 
-const french = translatorFor('fr');
+// Every language but English is fetched on demand (a chunk of its own in the app); English is always there.
+const englishAlone = LANGUAGES.filter(isLanguageLoaded);
+const CATALOGUES = Object.fromEntries(await Promise.all(LANGUAGES.map(async (language) => [language, await loadCatalogue(language)])));
+const french = await loadLanguage('fr');
 const KEYS = Object.keys(en).sort() as MessageKey[];
 
 describe('every language is complete', () => {
@@ -44,6 +48,11 @@ describe('every language is complete', () => {
     const words = (text: string): number => text.match(/\p{L}{3,}/gu)?.length ?? 0;
     const sameSentences = KEYS.filter((key) => en[key] === fr[key] && words(en[key]) > 2);
     expect(sameSentences).toEqual([]);
+  });
+
+  test('only English is loaded before a language is asked for; the others are loaded once asked', () => {
+    expect(englishAlone).toEqual(['en']);
+    expect(LANGUAGES.every(isLanguageLoaded)).toBe(true);
   });
 
   test('a key no catalogue has (only a cast can make one) is named, not a crash', () => {

@@ -7,7 +7,7 @@
  * arrives late, the arc lengths fill in and an exercise opened meanwhile starts.
  */
 import { describe, expect, test } from 'vitest';
-import { english, translatorFor } from '../../web/src/messages';
+import { english, loadLanguage } from '../../web/src/messages';
 import { appState, appUrl, curvePixelCount, type PageSession, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
@@ -53,7 +53,7 @@ describe('the second module blocked', () => {
   test('in French, the notice is French', async () => {
     await withoutExercises('?lang=fr', async ({ page }) => {
       await page.locator(NOTICE).waitFor();
-      expect(await page.locator(NOTICE).innerText()).toContain(translatorFor('fr')('notice.secondModuleMissing'));
+      expect(await page.locator(NOTICE).innerText()).toContain((await loadLanguage('fr'))('notice.secondModuleMissing'));
     });
   });
 

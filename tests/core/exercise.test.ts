@@ -13,7 +13,10 @@ import {
   type SplineCore,
   SplineError,
 } from '../../web/src/core';
-import { translatorFor } from '../../web/src/messages';
+import { loadLanguage } from '../../web/src/messages';
+
+/** French is fetched on demand, as in the app. */
+const french = await loadLanguage('fr');
 
 let core: SplineCore;
 
@@ -141,7 +144,7 @@ describe('exercises', () => {
     // The numbers are named as the fields read them (lower₁, diagonal₁), in the student's language.
     const many = core.gradeExercise(spec, '1.5 8 3 -22');
     expect(many.message).toBe('Not right yet: diagonal_{1}, upper_{1} and d_{1} are off.');
-    expect(translatorFor('fr').say(many.reason)).toBe('Pas encore juste\u00a0: diagonale_{1}, supérieur_{1} et d_{1} sont faux.');
+    expect(french.say(many.reason)).toBe('Pas encore juste\u00a0: diagonale_{1}, supérieur_{1} et d_{1} sont faux.');
     expect(core.gradeExercise(spec, '1 4 1 -21.6').slip?.code).toBe('knot-gaps-left-out');
     // h_0 = 2 and h_1 = 1.5 swapped, in either form of d_1 (docs/SLIPS.md).
     expect(core.gradeExercise(spec, '2 7 1.5 -22.325').slip?.code).toBe('gaps-swapped');

@@ -15,14 +15,13 @@
  * shows no help line.
  */
 import { loadSplineCore } from '../core';
-import { translatorFor } from '../messages';
 import { type EditorState, isEdit } from '../state/state';
 import { openCurveStorage } from '../state/storage';
 import { decodeHash, encodeHash } from '../state/url';
 import { linkRejectedMessage, linkUnreadMessage, showNotice } from '../ui/notice';
 import { isLockedQuery, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
 import type { Frame } from '../view/frame';
-import { pageLanguage, setDocumentLanguage } from './language';
+import { loadWords, missingLanguageText, pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { CurveKeeper } from './my-curves';
 import { adoptStyles } from './styles';
@@ -42,7 +41,8 @@ export const HASH_WRITE_DELAY_MS = 200;
 export const HISTORY_ENTRY_INTERVAL_MS = 1000;
 
 export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
-  const core = await loadSplineCore();
+  // The page's language is fetched beside the core when it is not English (the only one in the script).
+  const [core, { t, missing }] = await Promise.all([loadSplineCore(), loadWords(pageLanguage(location))]);
   adoptStyles(document);
   const page = new URL(location.href);
   page.hash = '';
@@ -50,8 +50,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   const addresses = { page: page.href, appDirectory: import.meta.env.MODE === 'single' ? null : new URL('.', page).href };
 
   const locked = isLockedQuery(page.searchParams);
-  const language = pageLanguage(location);
-  const t = translatorFor(language);
+  const language = t.language;
   setDocumentLanguage(language);
   const keeper = new CurveKeeper(openCurveStorage(), t, () => showNotice(t, root, t('notice.storageRefused')));
   const { state, rejection, kept } = keeper.start(location.hash);
@@ -79,6 +78,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
   keeper.attach(lab.store);
   // The history entry names the kept curve it shows, also once a link's curve is first kept: Back and Forward return to it.
   const stopNamingEntries = keeper.subscribe(() => history.replaceState(keeper.entryState(), ''));
+  if (missing !== null) showNotice(t, root, missingLanguageText(t, missing));
   if (rejection !== null) {
     const openKept = kept === null ? undefined : { label: t('notice.openSaved'), run: () => keeper.open(kept.id) };
     showNotice(t, root, linkRejectedMessage(t, rejection, kept !== null), openKept);

@@ -39,7 +39,7 @@
  */
 
 import { loadSplineCore, type SplineCore } from '../core';
-import { type Translator, translatorFor } from '../messages';
+import { english, isLanguageLoaded, type Language, type Translator, translatorFor } from '../messages';
 import type { AssignmentResult } from '../state/assignment';
 import { type ElementStorage, elementStorageKey, keptElementState, keptHashFor, openElementStorage } from '../state/element-storage';
 import { type ExerciseResult, exerciseIsOpen } from '../state/exercise';
@@ -48,7 +48,7 @@ import { applyTraits, type CurveTraits, traitsOf } from '../state/traits';
 import { type DecodeResult, decodeHash, decodeSettings, encodeHash, SETTING_NAMES } from '../state/url';
 import { showNotice } from '../ui/notice';
 import { ELEMENT_SCRIPT, WELCOME_PARAMETER, welcomeAllowed } from '../ui/share-links';
-import { languageFor } from './language';
+import { languageFor, loadWords, missingLanguageText } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
 import { hooksInstalled } from './test-hook';
@@ -209,16 +209,16 @@ export class SplineLabElement extends HTMLElement {
   connectedCallback(): void {
     const connection = ++this.#connection;
     this.#nameLandmarks();
-    loadSplineCore().then(
-      (core) => {
+    // The element's language is fetched beside the core when it is not English (the only one in the script).
+    Promise.all([loadSplineCore(), loadWords(this.#language())]).then(
+      ([core, { missing }]) => {
         if (connection !== this.#connection || !this.isConnected) return;
         if (this.#kept !== null) {
           this.#openStorage();
           this.#mount(this.#kept, core);
           if (this.#changed.size > 0) this.#applyChanges();
-          return;
-        }
-        this.#mount(this.#storedState() ?? this.#attributeState(true), core);
+        } else this.#mount(this.#storedState() ?? this.#attributeState(true), core);
+        this.#sayIfMissing(missing);
       },
       (cause: unknown) => {
         if (connection !== this.#connection) return;
@@ -343,9 +343,22 @@ export class SplineLabElement extends HTMLElement {
     else delete this.#container.dataset.side;
   }
 
-  /** The words of the element's language: its `lang` attribute's, else the browser's. */
+  /** The element's language: its `lang` attribute's, else the browser's (app/language.ts). */
+  #language(): Language {
+    return languageFor(this.getAttribute(LANGUAGE_ATTRIBUTE));
+  }
+
+  /** The words of the element's language, or English while (or when) its catalogue cannot be had. */
   #translator(): Translator {
-    return translatorFor(languageFor(this.getAttribute(LANGUAGE_ATTRIBUTE)));
+    const language = this.#language();
+    return isLanguageLoaded(language) ? translatorFor(language) : english;
+  }
+
+  /** Says in a notice that the words of `missing` (when not null) could not be fetched. */
+  #sayIfMissing(missing: Language | null): void {
+    if (missing === null) return;
+    const t = this.#translator();
+    showNotice(t, this.#container, missingLanguageText(t, missing));
   }
 
   /** The state the attributes describe; the default state if they cannot be read (named in a notice when `notify`). */
@@ -391,9 +404,18 @@ export class SplineLabElement extends HTMLElement {
     }
     if (changed.includes(PANELS_ATTRIBUTE)) this.#showSideColumn();
     if (changed.some((name) => MOUNT_ATTRIBUTES.includes(name))) {
-      // `locked`, `lang` and `welcome` are fixed when the app is mounted: mount it again around the state.
-      this.#unmount();
-      this.#mount(state, core);
+      // `locked`, `lang` and `welcome` are fixed when the app is mounted: mount it again around the
+      // state, once a new language's words have been fetched (the app goes on in the old one meanwhile).
+      if (state !== lab.store.state) lab.store.update(() => state);
+      const connection = this.#connection;
+      void loadWords(this.#language()).then(({ missing }) => {
+        const current = this.#lab;
+        if (connection !== this.#connection || current === null) return;
+        const kept = current.store.state;
+        this.#unmount();
+        this.#mount(kept, core);
+        this.#sayIfMissing(missing);
+      });
     } else if (state !== lab.store.state) {
       lab.store.update(() => state);
       this.#reported = reportedSettings(lab.store.state);

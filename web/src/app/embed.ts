@@ -20,7 +20,6 @@
  */
 
 import { loadSplineCore } from '../core';
-import { translatorFor } from '../messages';
 import { type ExerciseResult, exerciseResult } from '../state/exercise';
 import { DEFAULT_STATE } from '../state/state';
 import { decodeHash } from '../state/url';
@@ -33,7 +32,7 @@ import {
   WELCOME_PARAMETER,
   welcomeAllowed,
 } from '../ui/share-links';
-import { pageLanguage, setDocumentLanguage } from './language';
+import { loadWords, missingLanguageText, pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab, type SplineLab } from './mount';
 import { adoptStyles } from './styles';
 import { exposeForTests } from './test-hook';
@@ -49,14 +48,14 @@ if (root === null) throw new Error('embed.html has no #spline-lab element');
 void bootEmbed(root);
 
 async function bootEmbed(root: HTMLElement): Promise<void> {
-  const core = await loadSplineCore();
+  const [core, { t, missing }] = await Promise.all([loadSplineCore(), loadWords(pageLanguage(location))]);
   adoptStyles(document);
   const query = new URLSearchParams(location.search);
   const locked = isLockedQuery(query);
   const appDirectory = new URL('.', location.href).href;
-  const language = pageLanguage(location);
-  const t = translatorFor(language);
+  const language = t.language;
   setDocumentLanguage(language);
+  if (missing !== null) showNotice(t, root, missingLanguageText(t, missing));
 
   const fromHash = location.hash === '' ? null : decodeHash(location.hash);
   if (fromHash !== null && !fromHash.ok) showNotice(t, root, linkRejectedMessage(t, fromHash.reason, false));

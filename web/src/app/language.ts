@@ -10,8 +10,33 @@
  * from the page's address); `#lang=` is read when the page opens, for a host that sets only the
  * hash of embed.html. The language is not part of the curve's state (state/url.ts leaves it out).
  */
-import { chooseLanguage, type Language } from '../messages';
+import { chooseLanguage, english, type Language, loadLanguage, type MessageKey, type Translator } from '../messages';
 import { LANGUAGE_KEY } from '../state/url';
+
+/** The words an app speaks: its language's translator, and the language asked for whose words could not be fetched, if any. */
+export interface Words {
+  readonly t: Translator;
+  /** The language asked for when its catalogue could not be fetched (`t` is then English), else null. */
+  readonly missing: Language | null;
+}
+
+/**
+ * The words of `language`: its catalogue is fetched first where it is not in the script (every
+ * language but English is a chunk of its own). If it cannot be fetched the app speaks English, and
+ * `missing` names the language, for missingLanguageText.
+ */
+export async function loadWords(language: Language): Promise<Words> {
+  try {
+    return { t: await loadLanguage(language), missing: null };
+  } catch {
+    return { t: english, missing: language };
+  }
+}
+
+/** The sentence that says the words of `missing` could not be fetched, in `t`'s language. */
+export function missingLanguageText(t: Translator, missing: Language): string {
+  return t('language.missing', { language: t(`language.name.${missing}` satisfies MessageKey) });
+}
 
 /** The browser's languages, most wanted first. */
 function browserLanguages(): readonly string[] {

@@ -9,13 +9,12 @@
  * its progress in local storage, as any page does. No hook to the lab is left on the page.
  */
 import { loadSplineCore } from '../core';
-import { translatorFor } from '../messages';
 import { setStudent } from '../state/assignment';
 import { setExercise } from '../state/exercise';
 import { DEFAULT_STATE } from '../state/state';
 import { type DecodeResult, decodeSettings } from '../state/url';
 import { showNotice } from '../ui/notice';
-import { pageLanguage, setDocumentLanguage } from './language';
+import { loadWords, missingLanguageText, pageLanguage, setDocumentLanguage } from './language';
 import { mountSplineLab } from './mount';
 import { connectScorm, findScormApi, learnersSetting, type ScormSession } from './scorm';
 import { LAUNCH_DATA_ID, type LaunchData, readAssignment, readExercise, readLaunchData } from './scorm-package';
@@ -27,8 +26,8 @@ if (root === null) throw new Error('the launch page has no #spline-lab element')
 void launch(root);
 
 async function launch(root: HTMLElement): Promise<void> {
-  const language = pageLanguage(location);
-  const t = translatorFor(language);
+  const { t, missing } = await loadWords(pageLanguage(location));
+  const language = t.language;
   setDocumentLanguage(language);
   const data = readLaunchData(document.getElementById(LAUNCH_DATA_ID)?.textContent);
   if (data === null) throw new Error(`the launch page's #${LAUNCH_DATA_ID} cannot be read`);
@@ -54,6 +53,7 @@ async function launch(root: HTMLElement): Promise<void> {
     ...(session === null ? {} : { progress: session }),
     onAssignment: (result) => session?.recordScore(result, data.mastery ?? 100),
   });
+  if (missing !== null) showNotice(t, root, missingLanguageText(t, missing));
   if (!shown.ok) showNotice(t, root, t('element.attributesRejected', { reason: shown.reason }));
 }
 

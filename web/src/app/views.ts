@@ -1,27 +1,21 @@
 /**
  * The views of the full app, by slot, in document order. Each module owns its slot's content.
  * The panels share the region "side": one column that the layout scrolls beside the canvas.
+ *
+ * A first visit carries only what draws the first screen: the help line, the controls, the canvas
+ * with its overlays and knot line, and the overlays' menu. Every other view is a chunk of its own
+ * (lazyView), fetched right after the first paint: the side column's panels (beside the canvas, or
+ * below it as tabs on a phone), the Share panel, the description, the audio, an exercise's question.
  */
 
 import type { ViewFactory } from '../view/frame';
-import { createAssignmentView } from '../views/assignment/assignment-view';
-import { createAudioView } from '../views/audio/audio-view';
-import { createBSplinePanel } from '../views/bspline/bspline-panel';
 import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
 import { createControls } from '../views/controls/controls';
-import { createDescriptionView } from '../views/description/description-view';
-import { createExerciseView } from '../views/exercise/exercise-view';
-import { createSharePanel } from '../views/export/share-panel';
-import { createFormsPanel } from '../views/forms/forms-panel';
 import { overlayLayers } from '../views/overlays';
 import { createInsightControls } from '../views/overlays/insight-controls';
-import { createCoefficientsPanel } from '../views/panels/coefficients-panel';
-import { createMatrixPanel } from '../views/panels/matrix-panel';
-import { createPointsPanel } from '../views/panels/points-panel';
-import { createPlotsPanel } from '../views/plots/plots-panel';
-import { createStepperPanel } from '../views/stepper/stepper-panel';
 import { createWelcome } from '../views/welcome/welcome';
+import { lazyView } from './lazy-view';
 
 /** The region of the panels beside the canvas. */
 const SIDE = 'side';
@@ -32,18 +26,89 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],
   ['insight', createInsightControls],
-  ['assignment', createAssignmentView, SIDE],
-  ['exercise', createExerciseView, SIDE],
-  ['points', createPointsPanel, SIDE],
-  ['coefficients', createCoefficientsPanel, SIDE],
-  ['matrix', createMatrixPanel, SIDE],
-  ['stepper', createStepperPanel, SIDE],
-  ['plots', createPlotsPanel, SIDE],
-  ['forms', createFormsPanel, SIDE],
-  ['bspline', createBSplinePanel, SIDE],
-  ['share', createSharePanel, SIDE],
+  [
+    'assignment',
+    lazyView({
+      load: () => import('../views/assignment/assignment-view').then((module) => module.createAssignmentView),
+      part: 'lazy.part.assignment',
+      shownWhen: (state) => state.assignment !== null,
+    }),
+    SIDE,
+  ],
+  [
+    'exercise',
+    lazyView({
+      load: () => import('../views/exercise/exercise-view').then((module) => module.createExerciseView),
+      part: 'lazy.part.exercise',
+      shownWhen: (state) => state.exercise !== null,
+    }),
+    SIDE,
+  ],
+  [
+    'points',
+    lazyView({ load: () => import('../views/panels/points-panel').then((module) => module.createPointsPanel), part: 'lazy.part.points' }),
+    SIDE,
+  ],
+  [
+    'coefficients',
+    lazyView({
+      load: () => import('../views/panels/coefficients-panel').then((module) => module.createCoefficientsPanel),
+      part: 'lazy.part.coefficients',
+    }),
+    SIDE,
+  ],
+  [
+    'matrix',
+    lazyView({
+      load: () => import('../views/panels/matrix-panel').then((module) => module.createMatrixPanel),
+      part: 'lazy.part.matrix',
+    }),
+    SIDE,
+  ],
+  [
+    'stepper',
+    lazyView({
+      load: () => import('../views/stepper/stepper-panel').then((module) => module.createStepperPanel),
+      part: 'lazy.part.stepper',
+    }),
+    SIDE,
+  ],
+  [
+    'plots',
+    lazyView({ load: () => import('../views/plots/plots-panel').then((module) => module.createPlotsPanel), part: 'lazy.part.plots' }),
+    SIDE,
+  ],
+  [
+    'forms',
+    lazyView({ load: () => import('../views/forms/forms-panel').then((module) => module.createFormsPanel), part: 'lazy.part.forms' }),
+    SIDE,
+  ],
+  [
+    'bspline',
+    lazyView({
+      load: () => import('../views/bspline/bspline-panel').then((module) => module.createBSplinePanel),
+      part: 'lazy.part.bspline',
+    }),
+    SIDE,
+  ],
+  [
+    'share',
+    lazyView({ load: () => import('../views/export/share-panel').then((module) => module.createSharePanel), part: 'lazy.part.share' }),
+    SIDE,
+  ],
   // Last in the column, so that the panels keep their places; the canvas names the description
   // (aria-describedby), so a screen reader hears it wherever it is.
-  ['description', createDescriptionView, SIDE],
-  ['audio', createAudioView, SIDE],
+  [
+    'description',
+    lazyView({
+      load: () => import('../views/description/description-view').then((module) => module.createDescriptionView),
+      part: 'lazy.part.description',
+    }),
+    SIDE,
+  ],
+  [
+    'audio',
+    lazyView({ load: () => import('../views/audio/audio-view').then((module) => module.createAudioView), part: 'lazy.part.audio' }),
+    SIDE,
+  ],
 ];

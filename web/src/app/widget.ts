@@ -18,11 +18,12 @@
 
 import type { AnyModel, RenderProps } from '@anywidget/types';
 import { loadSplineCore } from '../core';
-import { chooseLanguage, type Message, translatorFor } from '../messages';
+import { chooseLanguage, type Message } from '../messages';
 import { DEFAULT_STATE } from '../state/state';
 import { applyTraits, type CurveTraits, TRAIT_NAMES, traitsOf } from '../state/traits';
 import { showNotice } from '../ui/notice';
 import type { Frame, ViewFactory } from '../view/frame';
+import { loadWords, missingLanguageText } from './language';
 import { mountSplineLab } from './mount';
 import { adoptStyles } from './styles';
 import { APP_VIEWS } from './views';
@@ -60,20 +61,20 @@ async function render({ model, el }: RenderProps<CurveTraits & OptionTraits>): P
   shadow.append(container);
   el.replaceChildren(host);
 
-  const core = await loadSplineCore();
+  // The notebook's language is the browser's (a kernel has none to give).
+  const [core, { t, missing }] = await Promise.all([loadSplineCore(), loadWords(chooseLanguage(navigator.languages))]);
   const initial = applyTraits(DEFAULT_STATE, modelTraits(model, TRAIT_NAMES));
   /** What the model last held, as JSON, by trait: what the frame compares with before it sends. */
   const sent = new Map<string, string>();
   const lab = mountSplineLab(container, {
     core,
-    language: chooseLanguage(navigator.languages),
+    language: t.language,
     state: initial.ok ? initial.state : DEFAULT_STATE,
     views: [...APP_VIEWS, [KERNEL_SLOT, kernelView(model, sent)]],
     // `SplineLab(welcome=False)`: no help line in the cell (read when the view is shown).
     welcome: model.get(WELCOME_TRAIT) !== false,
   });
-  // The notebook's language is the browser's (a kernel has none to give).
-  const t = translatorFor(chooseLanguage(navigator.languages));
+  if (missing !== null) showNotice(t, container, missingLanguageText(t, missing));
   const traitsRejected = (reason: Message): string => t('widget.traitsRejected', { reason });
   if (!initial.ok) showNotice(t, container, traitsRejected(initial.reason));
 

@@ -14,14 +14,10 @@ import { SplineError } from './error';
 import type { Axis, CurveSlipCode, ExerciseGrade, ExerciseKind } from './exercise';
 import { callingCore, EXERCISE_KINDS, MAX_SEED } from './exercise';
 import { readCurveSettings } from './input';
+import { laterBindings } from './later-bindings';
 import { toPairs } from './layout';
 import type { Method, Parametrization, SplineInput, Vec2 } from './types';
-import {
-  check_make_it_so as wasmCheckMakeItSo,
-  grade_which_curve as wasmGradeWhichCurve,
-  make_it_so_prompt as wasmMakeItSoPrompt,
-  which_curve_prompt as wasmWhichCurvePrompt,
-} from './wasm/spline_later_wasm.js';
+import type { check_make_it_so as wasmCheckMakeItSo } from './wasm/spline_later_wasm.js';
 
 /** The kinds whose answer is a curve rather than a number: kind 5 and kind 6. */
 export type CurveExerciseKind = 'which-curve' | 'make-it-so';
@@ -112,7 +108,7 @@ function checkedSeed(seed: number): number {
 
 /** The "which one made this curve" exercise of `seed`. */
 export function makeWhichCurve(seed: number): WhichCurveExercise {
-  const prompt = wasmWhichCurvePrompt(checkedSeed(seed));
+  const prompt = laterBindings().which_curve_prompt(checkedSeed(seed));
   try {
     const choices = Array.from({ length: prompt.choice_count() }, (_, index): CurveChoice => {
       const settings = prompt.choice(index);
@@ -147,7 +143,7 @@ export function choiceInput(choice: CurveChoice): Omit<SplineInput, 'points'> {
 
 /** Every choice that makes the drawn curve (the drawn one among them): for the answer key only. */
 export function whichCurveAnswer(seed: number): number[] {
-  const prompt = wasmWhichCurvePrompt(checkedSeed(seed));
+  const prompt = laterBindings().which_curve_prompt(checkedSeed(seed));
   try {
     return Array.from(prompt.right_choices());
   } finally {
@@ -158,7 +154,7 @@ export function whichCurveAnswer(seed: number): number[] {
 /** Grades pick `choice` (an index of the exercise's choices); no pick (null) is no attempt. */
 export function gradeWhichCurve(seed: number, choice: number | null): ExerciseGrade {
   if (choice === null) return graded({ attempted: false, correct: false, slip: null }, message('exercise.noChoice'), null);
-  const grade = callingCore(() => wasmGradeWhichCurve(checkedSeed(seed), choice));
+  const grade = callingCore(() => laterBindings().grade_which_curve(checkedSeed(seed), choice));
   try {
     if (grade.correct()) return graded({ attempted: true, correct: true, slip: null }, message('exercise.right'), null);
     const code = grade.slip() as CurveSlipCode | undefined;
@@ -183,7 +179,7 @@ export function gradeWhichCurve(seed: number, choice: number | null): ExerciseGr
 
 /** The "make it so" exercise of `seed`. */
 export function makeMakeItSo(seed: number): MakeItSoExercise {
-  const prompt = wasmMakeItSoPrompt(checkedSeed(seed));
+  const prompt = laterBindings().make_it_so_prompt(checkedSeed(seed));
   try {
     const curve = { points: toPairs(prompt.points()), ...readCurveSettings(prompt.curve()) };
     const goal = readGoal(prompt.goal(), prompt.goal_index(), prompt.goal_axis(), toPairs(prompt.goal_vector())[0]);
@@ -195,7 +191,7 @@ export function makeMakeItSo(seed: number): MakeItSoExercise {
 
 /** A curve that meets the goal of the exercise of `seed`: for the answer key only. */
 export function makeItSoAnswer(seed: number): StudentCurve {
-  const prompt = wasmMakeItSoPrompt(checkedSeed(seed));
+  const prompt = laterBindings().make_it_so_prompt(checkedSeed(seed));
   try {
     return { points: toPairs(prompt.solution_points()), tension: prompt.solution_tension() ?? 0 };
   } finally {
@@ -212,7 +208,7 @@ export function checkMakeItSo(exercise: MakeItSoExercise, curve: StudentCurve): 
   const points = Float64Array.from(curve.points.flat());
   let check: ReturnType<typeof wasmCheckMakeItSo>;
   try {
-    check = callingCore(() => wasmCheckMakeItSo(checkedSeed(exercise.seed), points, curve.tension));
+    check = callingCore(() => laterBindings().check_make_it_so(checkedSeed(exercise.seed), points, curve.tension));
   } catch (cause) {
     if (!(cause instanceof SplineError) || cause.reason === null || cause.code === 'invalid-input') throw cause;
     return graded({ attempted: false, correct: false, slip: null }, cause.reason, null);

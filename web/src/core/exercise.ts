@@ -17,27 +17,21 @@
 import { english, type Message, type MessageKey, message } from '../messages';
 import { fromWasmError, SplineError } from './error';
 import { readCurveSettings } from './input';
+import { laterBindings } from './later-bindings';
 import { toPairs } from './layout';
 import { echo } from './limits';
 import type { SplineInput, Vec2 } from './types';
-import {
-  ExerciseKindCode,
-  SolveError as WasmSolveError,
-  exercise_answer as wasmExerciseAnswer,
-  exercise_prompt as wasmExercisePrompt,
-  exercise_slips as wasmExerciseSlips,
-  grade_exercise as wasmGradeExercise,
-} from './wasm/spline_later_wasm.js';
+import type { ExerciseKindCode } from './wasm/spline_later_wasm.js';
 
 /** What an exercise asks for; a 'slope' exercise asks for a slope m_i or a chordal or centripetal knot u_i. */
 export type ExerciseKind = 'coefficient' | 'slope' | 'system-row' | 'thomas-step';
 
-/** Each kind and its code across the wasm boundary. */
-const KIND_CODES: Readonly<Record<ExerciseKind, ExerciseKindCode>> = {
-  coefficient: ExerciseKindCode.Coefficient,
-  slope: ExerciseKindCode.Slope,
-  'system-row': ExerciseKindCode.SystemRow,
-  'thomas-step': ExerciseKindCode.ThomasStep,
+/** Each kind and the name of its code across the wasm boundary (the second module's ExerciseKindCode). */
+const KIND_CODES: Readonly<Record<ExerciseKind, keyof typeof ExerciseKindCode>> = {
+  coefficient: 'Coefficient',
+  slope: 'Slope',
+  'system-row': 'SystemRow',
+  'thomas-step': 'ThomasStep',
 };
 
 /** The kinds, in the core's order. */
@@ -241,7 +235,7 @@ export function callingCore<T>(call: () => T): T {
   try {
     return call();
   } catch (cause) {
-    throw cause instanceof WasmSolveError ? fromWasmError(cause) : cause;
+    throw cause instanceof laterBindings().SolveError ? fromWasmError(cause) : cause;
   }
 }
 
@@ -264,13 +258,13 @@ function kindCode(spec: ExerciseSpec): ExerciseKindCode {
   if (!Number.isInteger(seed) || seed < 0 || seed > MAX_SEED) {
     throw new SplineError('invalid-input', message('exercise.badSeed', { max: String(MAX_SEED) }));
   }
-  return KIND_CODES[kind];
+  return laterBindings().ExerciseKindCode[KIND_CODES[kind]];
 }
 
 /** The exercise of `spec` as the student sees it; a target its curve lacks throws the core's 'target-out-of-range' SplineError. */
 export function makeExercise(spec: ExerciseSpec): Exercise {
   const code = kindCode(spec);
-  const prompt = callingCore(() => wasmExercisePrompt(code, spec.seed, namedIndex(spec), sharedCurve(spec)));
+  const prompt = callingCore(() => laterBindings().exercise_prompt(code, spec.seed, namedIndex(spec), sharedCurve(spec)));
   try {
     const curve = { points: toPairs(prompt.points()), ...readCurveSettings(prompt.curve()) };
     const [quantities, indices, axes, values] = [
@@ -314,13 +308,13 @@ export function makeExercise(spec: ExerciseSpec): Exercise {
 /** The right value(s) of the exercise of `spec`: for the answer key only. */
 export function exerciseAnswer(spec: ExerciseSpec): number[] {
   const code = kindCode(spec);
-  return Array.from(callingCore(() => wasmExerciseAnswer(code, spec.seed, namedIndex(spec), sharedCurve(spec))));
+  return Array.from(callingCore(() => laterBindings().exercise_answer(code, spec.seed, namedIndex(spec), sharedCurve(spec))));
 }
 
 /** The slips the core recognises in the exercise of `spec`, in the order grading tries them, with their values. */
 export function exerciseSlips(spec: ExerciseSpec): SlipValues[] {
   const code = kindCode(spec);
-  const slips = callingCore(() => wasmExerciseSlips(code, spec.seed, namedIndex(spec), sharedCurve(spec)));
+  const slips = callingCore(() => laterBindings().exercise_slips(code, spec.seed, namedIndex(spec), sharedCurve(spec)));
   try {
     const codes = slips.codes() as SlipCode[];
     const values = slips.values();
@@ -343,7 +337,7 @@ export function gradeExercise(spec: ExerciseSpec, answer: AnswerInput): Exercise
   const read = readAnswerNumbers(answer, exercise.answerCount, row);
   if (!Array.isArray(read)) return graded({ attempted: false, correct: false, entries: [], slip: null }, read as Message, null);
   const grade = callingCore(() =>
-    wasmGradeExercise(
+    laterBindings().grade_exercise(
       code,
       spec.seed,
       namedIndex(spec),

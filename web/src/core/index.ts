@@ -52,13 +52,10 @@ import {
   readDeCasteljau,
 } from './forms';
 import { toWasmArguments, type WasmSolveArguments } from './input';
+import { instantiateLaterModule, laterBindings } from './later-bindings';
 import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
-import initLaterWasm, {
-  initSync as initLaterSync,
-  HeldCurve as LaterCurve,
-  bspline_segment_bezier as wasmBSplineSegmentBezier,
-} from './wasm/spline_later_wasm.js';
+import type { HeldCurve as LaterCurve } from './wasm/spline_later_wasm.js';
 import initWasm, {
   initSync,
   Part,
@@ -293,7 +290,7 @@ async function instantiate(): Promise<void> {
     if (fs === undefined) throw new Error('Reading the wasm core from a file needs Node.js 20.16 or later');
     memory = initSync({ module: fs.readFileSync(WASM_URL) }).memory;
     // The CLI and the tests read everything at once, and a file costs no round trip.
-    initLaterSync({ module: fs.readFileSync(LATER_WASM_URL) });
+    await instantiateLaterModule({ bytes: fs.readFileSync(LATER_WASM_URL) });
     later = Promise.resolve();
     secondModuleLoaded = true;
   } else {
@@ -306,7 +303,7 @@ let secondModuleLoaded = false;
 
 /** Fetches and instantiates the second module once (a failure lets a later call try again). */
 function loadSecondModule(): Promise<void> {
-  later ??= initLaterWasm({ module_or_path: LATER_WASM_URL }).then(
+  later ??= instantiateLaterModule({ url: LATER_WASM_URL }).then(
     () => {
       secondModuleLoaded = true;
     },
@@ -596,7 +593,7 @@ class ResultView implements HeldSolution {
   #laterCurve(): LaterCurve {
     this.#live();
     requireSecondModule();
-    this.#later ??= new LaterCurve(this.knots, this.coefficients, this.intervalCount === this.pointCount);
+    this.#later ??= new (laterBindings().HeldCurve)(this.knots, this.coefficients, this.intervalCount === this.pointCount);
     return this.#later;
   }
 
@@ -746,5 +743,5 @@ function checkUbar(ubar: number): void {
 }
 
 function bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier {
-  return readBSplineSegmentBezier(wasmBSplineSegmentBezier(Float64Array.from(control.flat())), control);
+  return readBSplineSegmentBezier(laterBindings().bspline_segment_bezier(Float64Array.from(control.flat())), control);
 }

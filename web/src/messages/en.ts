@@ -220,6 +220,29 @@ export const en = {
   'notice.storageRefused':
     'This curve could not be kept: the browser refused to store it (its storage is full or blocked). The curves kept before are unchanged; copy the link to keep this one.',
 
+  // app/lazy-view.ts: a view whose chunk is fetched after the first paint, while it loads or when it could not be
+  'lazy.loading': 'Loading {part}…',
+  'lazy.missing':
+    '{^part} could not be loaded (the network did not deliver it). The rest of the editor works as before; reload the page to try again.',
+  'lazy.part.assignment': 'the assignment',
+  'lazy.part.exercise': 'the exercise',
+  'lazy.part.points': 'the points and knots',
+  'lazy.part.coefficients': 'the coefficients',
+  'lazy.part.matrix': 'the system for the slopes',
+  'lazy.part.stepper': 'the derivation step by step',
+  'lazy.part.plots': 'the continuity plots',
+  'lazy.part.forms': 'the forms of one cubic',
+  'lazy.part.bspline': 'the B-splines and NURBS',
+  'lazy.part.share': 'sharing and exporting',
+  'lazy.part.description': 'the description of the curve',
+  'lazy.part.audio': 'listening to the curve',
+
+  // app/language.ts: a language whose words could not be fetched
+  'language.missing':
+    'The {language} words of Spline Lab could not be loaded (the network did not deliver them), so it speaks English. Reload the page to try again.',
+  'language.name.en': 'English',
+  'language.name.fr': 'French',
+
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} needs a number, so it was not changed.',
   'numberInput.notANumber': '“{text}” is not a number, so {what} was not changed. Type a decimal number such as -1.25 or 3e-2.',

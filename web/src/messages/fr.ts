@@ -235,6 +235,29 @@ export const fr = {
   'notice.storageRefused':
     'Cette courbe n’a pas pu être gardée : le navigateur a refusé de l’enregistrer (son stockage est plein ou bloqué). Les courbes gardées avant sont intactes ; copiez le lien pour garder celle-ci.',
 
+  // app/lazy-view.ts: a view whose chunk is fetched after the first paint, while it loads or when it could not be
+  'lazy.loading': 'Chargement en cours : {part}…',
+  'lazy.missing':
+    '{^part} n’a pas pu être chargé (le réseau ne l’a pas livré). Le reste de l’éditeur fonctionne comme avant ; rechargez la page pour réessayer.',
+  'lazy.part.assignment': 'le devoir',
+  'lazy.part.exercise': 'l’exercice',
+  'lazy.part.points': 'le panneau des points et des nœuds',
+  'lazy.part.coefficients': 'le panneau des coefficients',
+  'lazy.part.matrix': 'le panneau du système des pentes',
+  'lazy.part.stepper': 'le panneau de la dérivation pas à pas',
+  'lazy.part.plots': 'le panneau des courbes de continuité',
+  'lazy.part.forms': 'le panneau des formes d’une cubique',
+  'lazy.part.bspline': 'le panneau des B-splines et NURBS',
+  'lazy.part.share': 'le panneau de partage et d’export',
+  'lazy.part.description': 'le panneau de description de la courbe',
+  'lazy.part.audio': 'le panneau d’écoute de la courbe',
+
+  // app/language.ts: a language whose words could not be fetched
+  'language.missing':
+    'Les mots en {language} de Spline Lab n’ont pas pu être chargés (le réseau ne les a pas livrés) : il parle anglais. Rechargez la page pour réessayer.',
+  'language.name.en': 'anglais',
+  'language.name.fr': 'français',
+
   // ui/number-input.ts: a typed number refused
   'numberInput.empty': '{^what} demande un nombre : la valeur n’a pas été changée.',
   'numberInput.notANumber': '« {text} » n’est pas un nombre : {what} n’a pas été changé. Tapez un nombre décimal comme -1,25 ou 3e-2.',

@@ -14,20 +14,70 @@
  * (CSV, JSON, TeX, SVG) or a link keeps the point, because it never goes through a translator.
  */
 import { type Catalogue, en } from './en';
-import { fr } from './fr';
 
 /** The name of every message; en.ts is the reference every other language matches. */
 export type MessageKey = keyof typeof en;
 
 export type { Catalogue };
 
-/** The languages of the catalogue, by their BCP 47 primary subtag. */
-export const CATALOGUES = { en, fr } as const satisfies Record<string, Catalogue>;
+/**
+ * The languages of the catalogue, by their BCP 47 primary subtag, each with how its file is
+ * loaded. English is part of every script (it is the reference, and the English of errors'
+ * `.message`); every other language is a chunk of its own, fetched only by a page that speaks it
+ * (loadLanguage), so that a first visit carries one language.
+ */
+const CATALOGUE_LOADERS = {
+  en: () => Promise.resolve(en),
+  fr: () => import('./fr').then((module) => module.fr),
+} as const satisfies Record<string, () => Promise<Catalogue>>;
 
-export type Language = keyof typeof CATALOGUES;
+export type Language = keyof typeof CATALOGUE_LOADERS;
 
 /** The languages there are, in the order the README lists them. */
-export const LANGUAGES = Object.keys(CATALOGUES) as readonly Language[];
+export const LANGUAGES = Object.keys(CATALOGUE_LOADERS) as readonly Language[];
+
+/** The catalogues loaded so far (English from the start). */
+const loaded: Partial<Record<Language, Catalogue>> = { en };
+/** The loads under way or done, so that a language is fetched once (a failed one may be tried again). */
+const loading: Partial<Record<Language, Promise<Catalogue>>> = {};
+
+/** The catalogue of `language`, fetched once; rejects when its file cannot be fetched. */
+export function loadCatalogue(language: Language): Promise<Catalogue> {
+  const done = loaded[language];
+  if (done !== undefined) return Promise.resolve(done);
+  const pending =
+    loading[language] ??
+    CATALOGUE_LOADERS[language]().then(
+      (catalogue) => {
+        loaded[language] = catalogue;
+        return catalogue;
+      },
+      (cause: unknown) => {
+        delete loading[language];
+        throw cause;
+      },
+    );
+  loading[language] = pending;
+  return pending;
+}
+
+/** The translator of `language`, its catalogue fetched first if it has not been (see translatorFor). */
+export async function loadLanguage(language: Language): Promise<Translator> {
+  await loadCatalogue(language);
+  return translatorFor(language);
+}
+
+/** Whether the catalogue of `language` is loaded (translatorFor may be called for it). */
+export function isLanguageLoaded(language: Language): boolean {
+  return loaded[language] !== undefined;
+}
+
+/** The loaded catalogue of `language`; throws a programming error when it is not loaded. */
+function loadedCatalogue(language: Language): Catalogue {
+  const catalogue = loaded[language];
+  if (catalogue === undefined) throw new Error(`The catalogue "${language}" is not loaded: await loadLanguage("${language}") first`);
+  return catalogue;
+}
 
 /** The language when none asked for is in the catalogue. */
 export const DEFAULT_LANGUAGE: Language = 'en';
@@ -78,7 +128,7 @@ export function placeholdersOf(template: string): string[] {
 export function proseNumber(written: string | number, language: Language): string {
   const text = String(written);
   if (!/^[+\-−]?\d*\.?\d+(?:[eE][+-]?\d+)?$/.test(text)) return text;
-  return text.replace('.', CATALOGUES[language]['number.decimalSeparator']);
+  return text.replace('.', loadedCatalogue(language)['number.decimalSeparator']);
 }
 
 /**
@@ -89,9 +139,12 @@ export function capitalize(text: string): string {
   return /^[xy]′? /.test(text) ? text : text.charAt(0).toUpperCase() + text.slice(1);
 }
 
-/** The translator of `language`. */
+/**
+ * The translator of `language`, whose catalogue must be loaded (English always is; any other
+ * language once loadLanguage or loadCatalogue has resolved): a programming error otherwise.
+ */
 export function translatorFor(language: Language): Translator {
-  const catalogue: Catalogue = CATALOGUES[language];
+  const catalogue = loadedCatalogue(language);
   const valueText = (value: MessageValue): string => (typeof value === 'object' ? say(value) : proseNumber(value, language));
   const fill = (template: string, params: MessageParams | undefined): string =>
     template.replace(PLACEHOLDER, (placeholder, capital: string, name: string) => {
@@ -120,7 +173,7 @@ export const english: Translator = translatorFor('en');
 export function chooseLanguage(wanted: readonly (string | null | undefined)[]): Language {
   for (const tag of wanted) {
     const primary = tag?.trim().toLowerCase().split(/[-_]/)[0];
-    if (primary !== undefined && Object.hasOwn(CATALOGUES, primary)) return primary as Language;
+    if (primary !== undefined && Object.hasOwn(CATALOGUE_LOADERS, primary)) return primary as Language;
   }
   return DEFAULT_LANGUAGE;
 }
