@@ -3,10 +3,13 @@
  * the first curve (HTML, JS, CSS, wasm; fonts apart), measured by loading it: dist/ is served by
  * scripts/lib/static-server.mjs, the system Chromium opens index.html in a fresh profile, and every
  * file it requests until the app marks its first curve (FIRST_CURVE_MARK of app/mount.ts) is
- * counted, gzipped here at level 9 (what a host that pre-compresses would send). What it fetches
- * after that, until the network is idle (the exercises' module, the panels below the first
- * screen), is listed apart, and so are the files of dist/ it did not load (chunks loaded on first
- * use, e.g. by the stepper, and the other entries: embed.html, spline-lab.js).
+ * counted, gzipped here at level 9 (what a host that pre-compresses would send): the page, its entry
+ * script, the app chunk (assets/app-*.js) and the first screen's wasm. What it fetches after that,
+ * until the network is idle (the second module and its glue, the views loaded after the first
+ * paint and their sheets: app/views.ts), is listed apart, and so are the files of dist/ it did not
+ * load (chunks loaded on first use, e.g. KaTeX and the B-spline module, the other language, and
+ * the other entries: embed.html, spline-lab.js). A second visit, to index.html?lang=fr, gives the
+ * total of a page in the other language (its catalogue is fetched before its first curve).
  *
  * Run `npm run build` first. Exits 1 when the first visit is above TARGET_BYTES or its wasm above
  * WASM_TARGET_BYTES.
@@ -27,6 +30,8 @@ const WASM_TARGET_BYTES = 30_000;
 /** The performance mark of the first drawn curve (FIRST_CURVE_MARK in web/src/app/mount.ts). */
 const FIRST_CURVE_MARK = 'spline-lab:first-curve';
 const BYTES_PER_KB = 1000;
+/** The query of a page in the other language. */
+const FRENCH_QUERY = 'lang=fr';
 const GZIP_LEVEL = 9;
 const FONT_EXTENSIONS = new Set(['.woff', '.woff2', '.ttf', '.otf']);
 /** What a page loads besides fonts and images, for the list of files not loaded. */
@@ -94,8 +99,10 @@ async function main() {
   }
   const server = await serveStatic({ root: DIST_DIR });
   let visit;
+  let frenchVisit;
   try {
     visit = await firstVisit(server.url);
+    frenchVisit = await firstVisit(`${server.url}?${FRENCH_QUERY}`);
   } finally {
     await server.close();
   }
@@ -117,6 +124,11 @@ async function main() {
   console.log(
     `  ${kb(total)}  total (target ${kb(TARGET_BYTES).trim()}), of which wasm ${kb(wasm).trim()} (target ${kb(WASM_TARGET_BYTES).trim()})`,
   );
+  const frenchCounted = frenchVisit.first.filter((path) => files.includes(path) && !FONT_EXTENSIONS.has(extname(path)));
+  let frenchTotal = 0;
+  for (const path of frenchCounted) frenchTotal += await gzippedSize(path);
+  const frenchOnly = frenchCounted.filter((path) => !visit.first.includes(path) && !visit.after.includes(path));
+  console.log(`  ${kb(frenchTotal)}  total of index.html?${FRENCH_QUERY}, which fetches ${frenchOnly.join(', ') || 'nothing more'} too`);
   if (fonts.length > 0) {
     console.log('Fonts loaded, not counted:');
     for (const path of fonts) console.log(`  ${kb(await gzippedSize(path))}  ${path}`);

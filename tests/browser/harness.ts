@@ -219,9 +219,17 @@ export async function downloaded(download: Download): Promise<Buffer> {
 /** The app mounted on the page's #spline-lab (index.html, embed.html), as main.ts and embed.ts expose it. */
 type LabElement = HTMLElement & { splineLab: SplineLab };
 
+/**
+ * Waits until the page's app is mounted with every view (the hook is set once the views loaded
+ * after the first paint are there: web/src/app/test-hook.ts).
+ */
+async function labMounted(page: Page): Promise<void> {
+  await page.waitForFunction(() => (document.getElementById('spline-lab') as LabElement | null)?.splineLab !== undefined);
+}
+
 /** The page's app state after the next frame, once the app is mounted. */
 export async function appState(page: Page): Promise<EditorState> {
-  await page.waitForFunction(() => (document.getElementById('spline-lab') as LabElement | null)?.splineLab !== undefined);
+  await labMounted(page);
   return page.evaluate(() => {
     const lab = (document.getElementById('spline-lab') as LabElement).splineLab;
     lab.flush();
@@ -231,6 +239,7 @@ export async function appState(page: Page): Promise<EditorState> {
 
 /** Replaces settings of the page's app state, each in its part (a view change, no undo step), and renders at once. */
 export async function setAppState(page: Page, overrides: StateChange): Promise<void> {
+  await labMounted(page);
   await page.evaluate((parts) => {
     const lab = (document.getElementById('spline-lab') as LabElement).splineLab;
     lab.store.update(
@@ -340,6 +349,7 @@ export async function afterFrames(target: Page | Frame, count = 2): Promise<void
 
 /** Renders the page's app at once instead of on the next animation frame. */
 export async function flushApp(page: Page): Promise<void> {
+  await labMounted(page);
   await page.evaluate(() => (document.getElementById('spline-lab') as LabElement).splineLab.flush());
 }
 

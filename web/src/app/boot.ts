@@ -107,6 +107,7 @@ export async function bootStandalone(root: HTMLElement): Promise<SplineLab> {
     },
     flush: lab.flush,
     observeTiming: lab.observeTiming,
+    viewsLoaded: lab.viewsLoaded,
     destroy() {
       window.removeEventListener('hashchange', onNavigate);
       window.removeEventListener('popstate', onNavigate);

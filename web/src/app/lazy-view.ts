@@ -48,6 +48,8 @@ class LazyView implements View {
   #failed = false;
   #destroyed = false;
   #latest: Frame | null = null;
+  readonly loaded: Promise<void>;
+  #settle: () => void = () => undefined;
 
   constructor(root: HTMLElement, context: ViewContext, options: LazyViewOptions) {
     this.#root = root;
@@ -58,6 +60,9 @@ class LazyView implements View {
     this.#placeholder.dataset.testid = LAZY_PLACEHOLDER_TEST_ID;
     this.#placeholder.hidden = true;
     root.replaceChildren(this.#placeholder);
+    this.loaded = new Promise((resolve) => {
+      this.#settle = resolve;
+    });
     requestAnimationFrame(() => setTimeout(() => this.#load()));
   }
 
@@ -76,32 +81,36 @@ class LazyView implements View {
 
   destroy(): void {
     this.#destroyed = true;
+    this.#settle();
     this.#view?.destroy();
     this.#view = null;
   }
 
   #load(): void {
     if (this.#destroyed) return;
-    Promise.all([this.#options.load(), loadLaterStyles()]).then(
-      ([factory]) => {
-        if (this.#destroyed) return;
-        // The later views' sheets, into the document or the shadow root the view is in.
-        const where = this.#root.getRootNode();
-        if (where instanceof Document || where instanceof ShadowRoot) adoptStyles(where);
-        this.#placeholder = null;
-        const view = factory(this.#root, this.#context);
-        this.#view = view;
-        const latest = this.#latest;
-        if (latest !== null) renderUnlessWaiting(() => view.render(latest));
-        // A view that shows the system now (e.g. the matrix panel open) needs a frame that solves with it.
-        if (view.needsSystem !== undefined) this.#context.solveAgain();
-      },
-      () => {
-        if (this.#destroyed) return;
-        this.#failed = true;
-        if (this.#latest !== null) this.#showPlaceholder(this.#latest.state);
-      },
-    );
+    const loading = Promise.all([this.#options.load(), loadLaterStyles()]);
+    loading
+      .then(
+        ([factory]) => {
+          if (this.#destroyed) return;
+          // The later views' sheets, into the document or the shadow root the view is in.
+          const where = this.#root.getRootNode();
+          if (where instanceof Document || where instanceof ShadowRoot) adoptStyles(where);
+          this.#placeholder = null;
+          const view = factory(this.#root, this.#context);
+          this.#view = view;
+          const latest = this.#latest;
+          if (latest !== null) renderUnlessWaiting(() => view.render(latest));
+          // A view that shows the system now (e.g. the matrix panel open) needs a frame that solves with it.
+          if (view.needsSystem !== undefined) this.#context.solveAgain();
+        },
+        () => {
+          if (this.#destroyed) return;
+          this.#failed = true;
+          if (this.#latest !== null) this.#showPlaceholder(this.#latest.state);
+        },
+      )
+      .finally(() => this.#settle());
   }
 
   /** The placeholder's sentence for `state`: loading, or missing, or nothing where the view would show nothing. */

@@ -116,6 +116,8 @@ export interface SplineLab {
   flush(): void;
   /** Reports the timing of every later frame to `listener` (null stops it). */
   observeTiming(listener: ((timing: FrameTiming) => void) | null): void;
+  /** Settles once every view loaded after the first paint (View.loaded) has arrived and is mounted, or could not be fetched. */
+  readonly viewsLoaded: Promise<void>;
   destroy(): void;
 }
 
@@ -354,6 +356,7 @@ export function mountSplineLab(root: HTMLElement, options: MountOptions): Spline
     observeTiming(listener) {
       timingListener = listener;
     },
+    viewsLoaded: Promise.all(views.map((view) => view.loaded)).then(() => undefined),
     destroy() {
       destroyed = true;
       unsubscribe();

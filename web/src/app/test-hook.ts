@@ -22,7 +22,12 @@ export function hooksInstalled(): boolean {
   return import.meta.env.MODE === DEV_SERVER_MODE || import.meta.env.MODE === HOOK_MODE;
 }
 
-/** Makes `lab` the `splineLab` property of `root` where the hook is installed; elsewhere does nothing. */
+/**
+ * Makes `lab` the `splineLab` property of `root` where the hook is installed, once every view that
+ * arrives after the first paint is mounted (or could not be fetched: SplineLab.viewsLoaded), so
+ * that what a test drives is all there; elsewhere does nothing.
+ */
 export function exposeForTests(root: HTMLElement, lab: SplineLab): void {
-  if (hooksInstalled()) Object.defineProperty(root, 'splineLab', { value: lab, configurable: true });
+  if (!hooksInstalled()) return;
+  void lab.viewsLoaded.then(() => Object.defineProperty(root, 'splineLab', { value: lab, configurable: true }));
 }

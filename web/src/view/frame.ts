@@ -163,6 +163,11 @@ export interface View {
    * is open): the frame loop asks the core for them only then. Absent: never.
    */
   needsSystem?(state: EditorState): boolean;
+  /**
+   * A view whose code arrives after the first paint (app/lazy-view.ts): settles once its code has
+   * arrived and it is mounted, or once its code could not be fetched. Absent: mounted at once.
+   */
+  readonly loaded?: Promise<void>;
 }
 
 /** Mounts a view into `root`; the view owns `root`'s content and nothing else. */
