@@ -116,6 +116,17 @@ function missingText(t: Translator, part: MessageKey): string {
   return t('lazy.missing', { part: t(part) });
 }
 
+/** The first point moved with the keyboard on the canvas (] selects it, → moves it right), and the curve still drawn. */
+async function expectEditing(page: Page): Promise<void> {
+  const before = await appState(page);
+  await page.locator(CANVAS).focus();
+  await page.keyboard.press(']');
+  await page.keyboard.press('ArrowRight');
+  const after = await appState(page);
+  expect(after.curve.points[0]?.[0]).toBeGreaterThan(before.curve.points[0]?.[0] ?? Number.POSITIVE_INFINITY);
+  expect(await curvePixelCount(page.locator(CANVAS))).toBeGreaterThan(0);
+}
+
 describe('a first visit fetches what the first screen needs', () => {
   test('no other language and no later view before the first curve; the later views right after it, French never', async () => {
     await withBuild('', async ({ page }) => {
@@ -176,14 +187,9 @@ describe('a later view on its way, or missing', () => {
       }
       // The first curve, the other panels (the coefficients read the first screen's module) and the editor.
       expect(await curvePixelCount(page.locator(CANVAS))).toBeGreaterThan(0);
-      await page.locator('[data-testid="coefficients"] td').first().waitFor();
-      const before = await appState(page);
-      await page.locator(CANVAS).focus();
-      await page.keyboard.press(']');
-      await page.keyboard.press('ArrowRight');
-      const after = await appState(page);
-      expect(after.curve.points[0]?.[0]).toBeGreaterThan(before.curve.points[0]?.[0] ?? Number.POSITIVE_INFINITY);
-      expect(await curvePixelCount(page.locator(CANVAS))).toBeGreaterThan(0);
+      await appState(page);
+      expect(await page.locator('[data-testid="coefficients"] td').count()).toBeGreaterThan(0);
+      await expectEditing(page);
     });
   });
 
@@ -201,9 +207,10 @@ describe('a later view on its way, or missing', () => {
       const notice = page.locator(NOTICE);
       await notice.waitFor();
       expect(await notice.innerText()).toContain(english('language.missing', { language: english('language.name.fr') }));
+      await appState(page);
       expect(await page.locator('html').getAttribute('lang')).toBe('en');
       expect(await page.getByRole('button', { name: english('points.title'), exact: true }).count()).toBe(1);
-      expect(await curvePixelCount(page.locator(CANVAS))).toBeGreaterThan(0);
+      await expectEditing(page);
     });
   });
 });

@@ -8,6 +8,8 @@
  * below it as tabs on a phone), the Share panel, the description, the audio, an exercise's question.
  */
 
+import { exerciseWithholdsNumbers } from '../state/exercise';
+import type { EditorState } from '../state/state';
 import type { ViewFactory } from '../view/frame';
 import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
@@ -19,6 +21,9 @@ import { lazyView } from './lazy-view';
 
 /** The region of the panels beside the canvas. */
 const SIDE = 'side';
+
+/** Whether the side panels show for `state`: an open exercise withholds them (view/panel-shell.ts), and their slots say nothing then. */
+const panelShown = (state: EditorState): boolean => !exerciseWithholdsNumbers(state.exercise);
 
 export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, region?: string])[] = [
   ['welcome', createWelcome],
@@ -46,7 +51,11 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ],
   [
     'points',
-    lazyView({ load: () => import('../views/panels/points-panel').then((module) => module.createPointsPanel), part: 'lazy.part.points' }),
+    lazyView({
+      load: () => import('../views/panels/points-panel').then((module) => module.createPointsPanel),
+      part: 'lazy.part.points',
+      shownWhen: panelShown,
+    }),
     SIDE,
   ],
   [
@@ -54,6 +63,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
     lazyView({
       load: () => import('../views/panels/coefficients-panel').then((module) => module.createCoefficientsPanel),
       part: 'lazy.part.coefficients',
+      shownWhen: panelShown,
     }),
     SIDE,
   ],
@@ -62,6 +72,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
     lazyView({
       load: () => import('../views/panels/matrix-panel').then((module) => module.createMatrixPanel),
       part: 'lazy.part.matrix',
+      shownWhen: panelShown,
     }),
     SIDE,
   ],
@@ -70,17 +81,26 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
     lazyView({
       load: () => import('../views/stepper/stepper-panel').then((module) => module.createStepperPanel),
       part: 'lazy.part.stepper',
+      shownWhen: panelShown,
     }),
     SIDE,
   ],
   [
     'plots',
-    lazyView({ load: () => import('../views/plots/plots-panel').then((module) => module.createPlotsPanel), part: 'lazy.part.plots' }),
+    lazyView({
+      load: () => import('../views/plots/plots-panel').then((module) => module.createPlotsPanel),
+      part: 'lazy.part.plots',
+      shownWhen: panelShown,
+    }),
     SIDE,
   ],
   [
     'forms',
-    lazyView({ load: () => import('../views/forms/forms-panel').then((module) => module.createFormsPanel), part: 'lazy.part.forms' }),
+    lazyView({
+      load: () => import('../views/forms/forms-panel').then((module) => module.createFormsPanel),
+      part: 'lazy.part.forms',
+      shownWhen: panelShown,
+    }),
     SIDE,
   ],
   [
@@ -88,6 +108,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
     lazyView({
       load: () => import('../views/bspline/bspline-panel').then((module) => module.createBSplinePanel),
       part: 'lazy.part.bspline',
+      shownWhen: panelShown,
     }),
     SIDE,
   ],
