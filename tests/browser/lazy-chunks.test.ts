@@ -145,7 +145,7 @@ describe('a first visit fetches what the first screen needs', () => {
     });
   });
 
-  test('a French page fetches French before its first curve, and no English word is missing', async () => {
+  test('a French page fetches French before its first curve, and speaks it', async () => {
     await withBuild('?lang=fr', async ({ page }) => {
       const { before } = await fetchedAroundFirstCurve(page);
       expect(before.filter((address) => FRENCH.test(address))).toHaveLength(1);
