@@ -81,6 +81,10 @@ function sitePlugin(modules) {
     name: 'spline-lab:site-with-modules',
     config(config) {
       config.build ??= {};
+      // No preloading of a lazy chunk's imports (Vite's helper lists them by their file names): a
+      // bundler that builds an app from the package names the chunks anew, and the old names
+      // would be fetched in vain. Each chunk's own imports load it all the same.
+      config.build.modulePreload = false;
       config.build.rollupOptions = {
         ...config.build.rollupOptions,
         input: { ...APP_PAGES, ...modules },

@@ -10,11 +10,13 @@
  * first curve, the other views and the editing go on. A language whose words cannot be fetched
  * leaves the page in English with a notice that says so.
  */
+import { readdir } from 'node:fs/promises';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, test } from 'vitest';
 import { FIRST_CURVE_MARK } from '../../web/src/app/mount';
 import { english, loadLanguage, type MessageKey, type Translator } from '../../web/src/messages';
-import { appState, appUrl, builtApp, curvePixelCount, type PageSession, startStaticServer, withPage } from './harness';
+import { appState, appUrl, builtApp, curvePixelCount, type PageSession, REPO_ROOT, startStaticServer, withPage } from './harness';
 
 const CANVAS = '[data-testid="spline-canvas"]';
 const NOTICE = '[data-testid="link-error"]';
@@ -142,6 +144,9 @@ describe('a first visit fetches what the first screen needs', () => {
       expect(fetchedOf(after, Object.keys(LAZY_VIEWS)).sort()).toEqual(Object.keys(LAZY_VIEWS).sort());
       expect(after.filter((address) => FRENCH.test(address))).toEqual([]);
       expect(await page.locator(PLACEHOLDER).count()).toBe(0);
+      // Every sheet of web/src is adopted once: the first screen's and, with the later views, theirs.
+      const sheets = (await readdir(join(REPO_ROOT, 'web', 'src'), { recursive: true })).filter((file) => file.endsWith('.css'));
+      expect(await page.evaluate(() => document.adoptedStyleSheets.length)).toBe(sheets.length);
     });
   });
 

@@ -127,6 +127,8 @@ describe('the npm package in a browser', () => {
             [3, 1],
             [4, 3],
           ]);
+          // The views loaded after the first paint, chunks the bundler made anew, are mounted: the points table shows them.
+          await expect.poll(() => page.locator('spline-lab .sl-points-table tbody input').count()).toBeGreaterThanOrEqual(8);
           await page.screenshot({ path: join(ARTIFACTS_DIR, `package-${bundler}-app.png`) });
         });
       } finally {
