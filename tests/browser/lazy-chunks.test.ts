@@ -26,7 +26,6 @@ const BLOCKED_FETCH = [/Failed to load resource/, /ERR_FAILED/, /Failed to fetch
 
 /** The modules app/views.ts loads after the first paint, with the parts their slots name. */
 const LAZY_VIEWS = {
-  'insight-controls': 'lazy.part.insight',
   'points-panel': 'lazy.part.points',
   'coefficients-panel': 'lazy.part.coefficients',
   'matrix-panel': 'lazy.part.matrix',

@@ -10,11 +10,19 @@
 
 /**
  * The first screen's sheets by path, e.g. "../app/layout.css": the app, the shared pieces, and the
- * views of the first screen (the canvas and knot line, the controls, the help line). Every other
- * folder of views/ is in later-styles.ts, which must name the same folders.
+ * views of the first screen (the canvas and knot line, the controls, the overlays' menu, the help
+ * line). Every other folder of views/ is in later-styles.ts, which must name the same folders.
  */
 const FIRST_SCREEN_STYLE_TEXTS = import.meta.glob<string>(
-  ['../app/*.css', '../ui/*.css', '../view/*.css', '../views/canvas/*.css', '../views/controls/*.css', '../views/welcome/*.css'],
+  [
+    '../app/*.css',
+    '../ui/*.css',
+    '../view/*.css',
+    '../views/canvas/*.css',
+    '../views/controls/*.css',
+    '../views/overlays/*.css',
+    '../views/welcome/*.css',
+  ],
   { query: '?inline', import: 'default', eager: true },
 );
 

@@ -3,10 +3,9 @@
  * The panels share the region "side": one column that the layout scrolls beside the canvas.
  *
  * A first visit carries only what draws the first screen: the help line, the controls, the canvas
- * with its overlays and knot line. Every other view is a chunk of its own (lazyView), fetched right
- * after the first paint: the row of menus under the canvas (the overlays' toggles, compare, the
- * presets), the side column's panels (beside the canvas, or below it as tabs on a phone), the
- * Share panel, the description, the audio, an exercise's question.
+ * with its overlays and knot line, and the overlays' menu. Every other view is a chunk of its own
+ * (lazyView), fetched right after the first paint: the side column's panels (beside the canvas, or
+ * below it as tabs on a phone), the Share panel, the description, the audio, an exercise's question.
  */
 
 import { exerciseWithholdsNumbers } from '../state/exercise';
@@ -16,6 +15,7 @@ import { createCanvasView } from '../views/canvas/canvas-view';
 import { createKnotLine } from '../views/canvas/knot-line';
 import { createControls } from '../views/controls/controls';
 import { overlayLayers } from '../views/overlays';
+import { createInsightControls } from '../views/overlays/insight-controls';
 import { createWelcome } from '../views/welcome/welcome';
 import { lazyView } from './lazy-view';
 
@@ -30,13 +30,7 @@ export const APP_VIEWS: readonly (readonly [slot: string, factory: ViewFactory, 
   ['controls', createControls],
   ['canvas', createCanvasView(overlayLayers)],
   ['knot-line', createKnotLine],
-  [
-    'insight',
-    lazyView({
-      load: () => import('../views/overlays/insight-controls').then((module) => module.createInsightControls),
-      part: 'lazy.part.insight',
-    }),
-  ],
+  ['insight', createInsightControls],
   [
     'assignment',
     lazyView({

@@ -226,7 +226,6 @@ export const en = {
     '{^part} could not be loaded (the network did not deliver it). The rest of the editor works as before; reload the page to try again.',
   'lazy.part.assignment': 'the assignment',
   'lazy.part.exercise': 'the exercise',
-  'lazy.part.insight': 'the overlays, compare and the presets',
   'lazy.part.points': 'the points and knots',
   'lazy.part.coefficients': 'the coefficients',
   'lazy.part.matrix': 'the system for the slopes',

@@ -241,7 +241,6 @@ export const fr = {
     '{^part} n’a pas pu être chargé (le réseau ne l’a pas livré). Le reste de l’éditeur fonctionne comme avant ; rechargez la page pour réessayer.',
   'lazy.part.assignment': 'le devoir',
   'lazy.part.exercise': 'l’exercice',
-  'lazy.part.insight': 'le menu des superpositions, de la comparaison et des exemples',
   'lazy.part.points': 'le panneau des points et des nœuds',
   'lazy.part.coefficients': 'le panneau des coefficients',
   'lazy.part.matrix': 'le panneau du système des pentes',
