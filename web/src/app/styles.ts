@@ -9,15 +9,21 @@
  */
 
 /**
- * The first screen's sheets by path, e.g. "../app/layout.css": the app, the shared pieces, and the
- * views of the first screen (the canvas and knot line, the controls, the overlays' menu, the help
- * line). Every other folder of views/ is in later-styles.ts, which must name the same folders.
+ * The first screen's sheets by path, e.g. "../app/layout.css": the app, the shared pieces the
+ * first screen uses, and the views of the first screen (the canvas and knot line, the controls,
+ * the overlays' row, the help line). The rest, in later-styles.ts (which must name the same
+ * files): presentation mode's and print's sheets (a page opened in presentation mode takes its
+ * large type with the later views, right after the first paint), every other folder of views/,
+ * the panels' shell (view/) and the pieces only the later views use (the system's table, the ū slider).
  */
 const FIRST_SCREEN_STYLE_TEXTS = import.meta.glob<string>(
   [
     '../app/*.css',
+    '!../app/presentation.css',
+    '!../app/print.css',
     '../ui/*.css',
-    '../view/*.css',
+    '!../ui/system-table.css',
+    '!../ui/ubar-slider.css',
     '../views/canvas/*.css',
     '../views/controls/*.css',
     '../views/overlays/*.css',
