@@ -503,6 +503,8 @@ describe('nothing overlaps', () => {
       },
     });
     await firstVisit(`?lang=fr${encodeHash(everything)}`, { width: 1366, height: 768 }, async (page) => {
+      // The app with every view (those loaded after the first paint, whose chunks the second module's shares the network with).
+      await pageState(page);
       await expect.poll(async () => Object.keys((await layoutOf(page)).labels).length).toBeGreaterThanOrEqual(3);
       const layout = await layoutOf(page);
       expectRowsApart(layout, 'French, every overlay');
