@@ -9,16 +9,20 @@
 //! The numbers are the same, to the last bit, as those of [`crate::solve`]: the C2 slopes come from
 //! the same Thomas recurrences in the same order of operations, fused with the assembly of the rows
 //! so that the system is never stored (the scratch c′_i, and z′_i of a closed curve, live in the
-//! part of the buffer the coefficients later fill).
+//! part of the buffer the coefficients later fill); an open curve's back substitution builds each
+//! interval as soon as its two slopes are known. The slopes' error bound is not part of the solve:
+//! [`trusted_digits`] computes it apart, for what shows it.
 
 use glam::DVec2;
 
 use crate::accuracy::{trusted_digits_of, DominantBound};
+use crate::knots::{check_point_count, check_points_finite, knot_count, write_checked_knots};
 use crate::slopes::{for_each_row, natural_system, EndCondition, Intervals, Row};
 use crate::solve::{
-    checked_input, each_hermite, is_function, overflow_error, slope_source, SlopeSource,
+    check_method_input, each_hermite, end_condition, is_function, overflow_error, slope_source,
+    SlopeSource,
 };
-use crate::{Hermite, Options, Spline, SplineError};
+use crate::{Hermite, Method, Options, Spline, SplineError};
 
 /// Numbers per interval in the coefficients: a0x, a0y, ..., a3x, a3y.
 pub const NUMBERS_PER_INTERVAL: usize = 8;
@@ -33,7 +37,18 @@ pub struct Curve {
     slope_count: usize,
     /// slope_count for a method with one-sided slopes, otherwise 0.
     incoming_count: usize,
-    trusted_digits: Option<u32>,
+    /// The largest |coordinate| of the points, found in the pass that builds the intervals.
+    largest_coordinate: f64,
+}
+
+/// The parts of a curve's buffer while it is filled: the knots (computed first, then read), the
+/// slopes m⁺, the slopes m⁻ (empty but for a method with one-sided slopes) and the coefficients
+/// (the sweeps' scratch before they are written).
+struct Parts<'a> {
+    knots: &'a [f64],
+    slopes: &'a mut [f64],
+    incoming: &'a mut [f64],
+    coefficients: &'a mut [f64],
 }
 
 impl Curve {
@@ -76,29 +91,31 @@ impl Curve {
         self.knot_count - 1
     }
 
-    /// The significant digits of the C2 slopes that the error bound guarantees (see
-    /// [`crate::TridiagonalSystem::trusted_digits`]); none for the local methods.
+    /// The largest magnitude of a coordinate of the points, max |x_i|, |y_i|: found by the pass
+    /// that builds the intervals, for a front end to check its own limit on the points without a
+    /// pass of its own (spline-wasm's `solve`).
     #[must_use]
-    pub fn trusted_digits(&self) -> Option<u32> {
-        self.trusted_digits
+    pub fn largest_coordinate(&self) -> f64 {
+        self.largest_coordinate
     }
 
-    /// The curve of a spline solved with its system, laid out the same way.
+    /// The curve of a spline solved with its system through `points`, laid out the same way.
     #[must_use]
-    pub fn of_spline(spline: &Spline) -> Self {
+    pub fn of_spline(spline: &Spline, points: &[DVec2]) -> Self {
         let incoming = spline.incoming_slopes.as_deref();
         let mut curve = Self::zeroed(spline.knots.len(), spline.slopes.len(), incoming.is_some());
-        curve.knots_mut().copy_from_slice(&spline.knots);
-        write_pairs(curve.slopes_mut(), &spline.slopes);
+        curve.numbers[..curve.knot_count].copy_from_slice(&spline.knots);
+        let parts = curve.parts();
+        write_pairs(parts.slopes, &spline.slopes);
         if let Some(incoming) = incoming {
-            write_pairs(curve.incoming_slopes_mut(), incoming);
+            write_pairs(parts.incoming, incoming);
         }
-        let coefficients_start = curve.coefficients_start();
-        let coefficients = &mut curve.numbers[coefficients_start..];
         for (i, hermite) in spline.intervals.iter().enumerate() {
-            write_interval(coefficients, i, hermite);
+            write_interval(parts.coefficients, i, hermite);
         }
-        curve.trusted_digits = spline.system.as_ref().map(|system| system.trusted_digits());
+        curve.largest_coordinate = points
+            .iter()
+            .fold(0.0, |largest, point| largest.max(point.abs().max_element()));
         curve
     }
 
@@ -112,7 +129,7 @@ impl Curve {
             knot_count,
             slope_count,
             incoming_count,
-            trusted_digits: None,
+            largest_coordinate: 0.0,
         }
     }
 
@@ -124,147 +141,278 @@ impl Curve {
         self.incoming_start() + 2 * self.incoming_count
     }
 
-    fn knots_mut(&mut self) -> &mut [f64] {
-        &mut self.numbers[..self.knot_count]
+    /// The buffer split into its parts.
+    fn parts(&mut self) -> Parts<'_> {
+        let (knots, rest) = self.numbers.split_at_mut(self.knot_count);
+        let (slopes, rest) = rest.split_at_mut(2 * self.slope_count);
+        let (incoming, coefficients) = rest.split_at_mut(2 * self.incoming_count);
+        Parts {
+            knots,
+            slopes,
+            incoming,
+            coefficients,
+        }
     }
+}
 
-    fn slopes_mut(&mut self) -> &mut [f64] {
-        let start = self.knot_count;
-        &mut self.numbers[start..start + 2 * self.slope_count]
-    }
-
-    fn incoming_slopes_mut(&mut self) -> &mut [f64] {
-        let (start, end) = (self.incoming_start(), self.coefficients_start());
-        &mut self.numbers[start..end]
-    }
-
+impl Parts<'_> {
     /// A function y(x)'s slopes, both kinds: dx/du = 1 ([`crate::solve`]'s `as_function_slopes`).
     fn make_function_slopes(&mut self) {
-        let (start, end) = (self.knot_count, self.coefficients_start());
-        for x in self.numbers[start..end].iter_mut().step_by(2) {
+        let xs = self.slopes.iter_mut().chain(self.incoming.iter_mut());
+        for x in xs.step_by(2) {
             *x = 1.0;
         }
     }
 
-    /// The slopes, and the coefficients' part as scratch for the sweeps: 8 numbers per interval,
-    /// room for c′ and z′ (n numbers each) on every curve of 2 or more points.
-    fn slopes_and_scratch(&mut self) -> (&mut [f64], &mut [f64]) {
-        let start = self.knot_count;
-        let (slopes, rest) = self.numbers[start..].split_at_mut(2 * self.slope_count);
-        (slopes, rest)
-    }
-
-    /// Writes a0..a3 of every interval from the points, the knots and the slopes in
-    /// the buffer ([`each_hermite`]); returns whether all of them are finite.
-    fn fill_intervals(&mut self, points: &[DVec2], knots: &[f64]) -> bool {
-        let coefficients_start = self.coefficients_start();
-        let (head, coefficients) = self.numbers.split_at_mut(coefficients_start);
-        let slopes = &head[self.knot_count..];
-        // m⁻ follows m⁺ in the buffer when the method has both, else it is the same slope.
-        let incoming_offset = if self.incoming_count > 0 {
-            self.slope_count
+    /// Writes a0..a3 of every interval from `points`, the knots and the slopes ([`each_hermite`]);
+    /// returns whether all of them are finite, and the largest |coordinate| of the points.
+    fn fill_intervals(&mut self, points: &[DVec2]) -> (bool, f64) {
+        let (slopes, coefficients) = (&*self.slopes, &mut *self.coefficients);
+        // m⁻ is its own part when the method has both, else it is the same slope.
+        let incoming: &[f64] = if self.incoming.is_empty() {
+            slopes
         } else {
-            0
+            self.incoming
         };
-        let mut interval = 0;
-        each_hermite(
+        let (mut interval, mut largest) = (0, 0.0_f64);
+        let finite = each_hermite(
             points,
-            knots,
+            self.knots,
             |i| pair(slopes, i),
-            |i| pair(slopes, incoming_offset + i),
+            |i| pair(incoming, i),
             |hermite| {
+                largest = largest.max(hermite.a[0].abs().max_element());
                 write_interval(coefficients, interval, &hermite);
                 interval += 1;
             },
-        )
+        );
+        let last = points.last().map_or(0.0, |point| point.abs().max_element());
+        (finite, largest.max(last))
     }
 }
 
 /// Computes the curve through `points` as [`crate::solve`] does, with the same errors in the same
 /// order, but keeps only the curve: no system and no Thomas steps are stored. O(n) time; besides
-/// the returned buffer, it allocates only the knots (and the slopes of the local methods, and
-/// not-a-knot's system), each freed before it returns.
+/// the returned buffer, it allocates only the slopes of the local methods (and not-a-knot's
+/// system), freed before it returns: the knots are computed in the buffer.
+///
+/// The points are not checked for NaN and infinities in a pass of their own: a point that is not
+/// finite makes its interval's coefficients not finite, which the pass that builds them checks,
+/// and on any error the points are looked at first, so that the error is the one [`crate::solve`]
+/// gives ([`SplineError::NonFiniteCoordinate`] before every error but too few points).
 ///
 /// # Errors
 /// Those of [`crate::solve`].
 pub fn solve_curve(points: &[DVec2], options: &Options) -> Result<Curve, SplineError> {
-    let knots = checked_input(points, options)?;
-    let intervals = Intervals::new(points, &knots);
-    let source = slope_source(&options.method, &intervals);
-    let one_sided = matches!(source, SlopeSource::OneSided(_));
-    let mut curve = Curve::zeroed(knots.len(), points.len(), one_sided);
-    curve.knots_mut().copy_from_slice(&knots);
-    let overflow = || overflow_error(points, &knots, &options.parametrization);
-    match source {
-        SlopeSource::Local(slopes) => write_pairs(curve.slopes_mut(), &slopes),
+    check_point_count(points.len(), options.method.min_points(options.closed))?;
+    curve_of(points, options).map_err(|error| check_points_finite(points).err().unwrap_or(error))
+}
+
+/// [`solve_curve`] for enough points, not yet checked to be finite.
+fn curve_of(points: &[DVec2], options: &Options) -> Result<Curve, SplineError> {
+    check_method_input(points, options)?;
+    let one_sided = matches!(options.method, Method::KochanekBartels(_));
+    let knot_count = knot_count(points.len(), options.closed);
+    let mut curve = Curve::zeroed(knot_count, points.len(), one_sided);
+    write_checked_knots(
+        points,
+        &options.parametrization,
+        &mut curve.numbers[..knot_count],
+    )?;
+    let (finite, largest) = fill_curve(points, options, curve.parts());
+    if !finite {
+        return Err(overflow_error(
+            points,
+            curve.knots(),
+            &options.parametrization,
+        ));
+    }
+    curve.largest_coordinate = largest;
+    Ok(curve)
+}
+
+/// Writes the slopes and the intervals into `parts`, whose knots are computed; returns whether
+/// every number is finite, and the largest |coordinate| of the points.
+fn fill_curve(points: &[DVec2], options: &Options, mut parts: Parts) -> (bool, f64) {
+    let intervals = Intervals::new(points, parts.knots);
+    let function = is_function(options);
+    match slope_source(&options.method, &intervals) {
+        SlopeSource::Local(slopes) => write_pairs(parts.slopes, &slopes),
         SlopeSource::OneSided(slopes) => {
-            write_pairs(curve.slopes_mut(), &slopes.outgoing);
-            write_pairs(curve.incoming_slopes_mut(), &slopes.incoming);
+            write_pairs(parts.slopes, &slopes.outgoing);
+            write_pairs(parts.incoming, &slopes.incoming);
+        }
+        SlopeSource::System(end) if !intervals.closed() && end != EndCondition::NotAKnot => {
+            return open_c2_curve(points, &intervals, end, function, parts);
         }
         SlopeSource::System(end) => {
-            let digits = c2_slopes(&mut curve, &intervals, end).ok_or_else(overflow)?;
-            curve.trusted_digits = Some(digits);
+            if !c2_slopes(&intervals, end, &mut parts) {
+                return (false, 0.0);
+            }
         }
     }
-    if is_function(options) {
-        curve.make_function_slopes();
+    if function {
+        parts.make_function_slopes();
     }
-    if curve.fill_intervals(points, &knots) {
-        Ok(curve)
-    } else {
-        Err(overflow())
-    }
+    parts.fill_intervals(points)
 }
 
-/// Writes the C2 slopes into `curve` and returns their trusted digits, or None if a number of the
-/// system overflowed. Not-a-knot's open end rows are not diagonally dominant, so its error bound
-/// needs the stored system (Hager's estimator); every other C2 system is swept without storing it.
-fn c2_slopes(curve: &mut Curve, intervals: &Intervals, end: EndCondition) -> Option<u32> {
-    let closed = intervals.closed();
-    if end == EndCondition::NotAKnot && !closed {
-        let system = natural_system(intervals, end);
-        write_pairs(curve.slopes_mut(), system.solution());
-        return system.is_finite().then(|| system.trusted_digits());
+/// Writes the C2 slopes of a closed curve, or of an open not-a-knot one, into `curve`; returns
+/// whether every number of the system was finite. Not-a-knot's open system is solved with the
+/// stored system (its sweep is `natural_system`'s); a closed curve's is swept without storing it.
+/// No error bound: that is [`trusted_digits`], computed only when it is read.
+fn c2_slopes(intervals: &Intervals, end: EndCondition, parts: &mut Parts) -> bool {
+    if intervals.closed() {
+        return sweep_cyclic(intervals, end, parts.slopes, parts.coefficients);
     }
-    let (slopes, scratch) = curve.slopes_and_scratch();
-    let finite = if closed {
-        sweep_cyclic(intervals, end, slopes, scratch)
-    } else {
-        sweep_open(intervals, end, slopes, scratch)
+    let system = natural_system(intervals, end);
+    write_pairs(parts.slopes, system.solution());
+    system.is_finite()
+}
+
+/// The whole curve of an open natural or clamped spline in two passes, storing no system: the
+/// forward sweep fused with the assembly of the rows ([`sweep_open`]), then the back substitution
+/// fused with the intervals ([`back_substitute_with_intervals`]). Returns whether every entry,
+/// pivot, step, slope and interval is finite, and the largest |coordinate| of the points.
+fn open_c2_curve(
+    points: &[DVec2],
+    intervals: &Intervals,
+    end: EndCondition,
+    function: bool,
+    parts: Parts,
+) -> (bool, f64) {
+    let Parts {
+        knots,
+        slopes,
+        coefficients,
+        ..
+    } = parts;
+    let system_finite = sweep_open(intervals, end, slopes, coefficients);
+    let (curve_finite, largest) =
+        back_substitute_with_intervals(points, knots, slopes, coefficients, function);
+    (system_finite & curve_finite, largest)
+}
+
+/// From the last row of an open system up: x_{n-1} = d′_{n-1}, x_i = d′_i - c′_i x_{i+1} in place
+/// (`slopes` holds d′, interleaved; c′_i is the first number of interval i's place in
+/// `coefficients`, where [`sweep_open`] left it), and as soon as m_i and m_{i+1} are known,
+/// interval i's a0..a3 ([`Hermite::new`]), written over that c′_i once it is read. For a
+/// function y(x) each slope's x is 1 (dx/du; `make_function_slopes`), while the substitution runs
+/// on the system's own x. The operations of `back_substitute` and [`each_hermite`], in their order,
+/// so that the numbers are the full solve's to the bit. Returns whether every slope and every
+/// interval is finite ([`Hermite::is_finite_on_the_interval`]), and the largest |coordinate| of
+/// the points.
+fn back_substitute_with_intervals(
+    points: &[DVec2],
+    knots: &[f64],
+    slopes: &mut [f64],
+    coefficients: &mut [f64],
+    function: bool,
+) -> (bool, f64) {
+    let as_slope = |x: DVec2| if function { DVec2::new(1.0, x.y) } else { x };
+    let (Some((&last_point, _)), Some((earlier, last))) =
+        (points.split_last(), slopes.split_last_chunk_mut::<2>())
+    else {
+        return (false, 0.0);
     };
-    let slopes = curve.slopes();
-    let mut dominant = DominantBound::new(|i| pair(slopes, i), slopes.len() / 2);
-    for_each_row(intervals, end, |row| dominant.add(row));
-    let bound = dominant.finish(closed)?;
-    finite.then(|| trusted_digits_of(bound))
+    let mut next = DVec2::from_array(*last);
+    let mut next_slope = as_slope(next);
+    *last = next_slope.to_array();
+    let mut finite = next_slope.is_finite();
+    let mut largest = last_point.abs().max_element();
+    // Interval i with its numbers (c′_i first, then a0..a3), m_i, P_i and P_{i+1}, u_i and u_{i+1}.
+    let intervals = coefficients
+        .chunks_exact_mut(NUMBERS_PER_INTERVAL)
+        .zip(earlier.chunks_exact_mut(2))
+        .zip(points.windows(2).zip(knots.windows(2)));
+    for ((numbers, slope), (ends, bounds)) in intervals.rev() {
+        let (&[start, end], &[from, to], &[upper_prime, ..], &mut [x, y]) =
+            (ends, bounds, &*numbers, &mut *slope)
+        else {
+            return (false, largest);
+        };
+        let x = DVec2::new(x, y) - next * upper_prime;
+        let m = as_slope(x);
+        slope.copy_from_slice(&m.to_array());
+        let hermite = Hermite::new(start, end, m, next_slope, to - from);
+        finite &= m.is_finite() & hermite.is_finite_on_the_interval();
+        largest = largest.max(start.abs().max_element());
+        numbers.copy_from_slice(&interval_numbers(&hermite));
+        (next, next_slope) = (x, m);
+    }
+    (finite, largest)
 }
 
-/// The Thomas sweep of an open system, fused with its assembly and recording nothing: forward
-/// elimination w_i = b_i - a_i c′_{i-1}, c′_i = c_i / w_i, d′_i = (d_i - a_i d′_{i-1}) / w_i, then
-/// back substitution x_{n-1} = d′_{n-1}, x_i = d′_i - c′_i x_{i+1} (the operations of
-/// `tridiagonal::sweep`, in its order). The open rows have a_0 = c_{n-1} = 0. d′ and then x are
-/// written into `slopes` (interleaved), c′ into `upper_prime`. Returns whether every entry, pivot
-/// and step is finite (what [`crate::TridiagonalSystem::is_finite`] checks of a stored system).
+/// The significant digits of the C2 slopes `slopes` (m̂_i, one per point, as a solve computed them
+/// for `points`, `knots` and `options`) that the forward error bound guarantees (see
+/// [`crate::TridiagonalSystem::trusted_digits`]): one pass over the rows with Varah's bound, or,
+/// for an open not-a-knot system, whose end rows are not diagonally dominant, and for a function
+/// y(x), whose slopes' x is not the system's, the system solved again and stored (Hager's estimator
+/// where the rows are not dominant). None for the local methods, whose slopes are formulas rather than the
+/// solution of a system, and for inputs that do not match (a slope count that is not the point
+/// count, knots that are not one per interval bound). A separate call from the solve, so that a
+/// curve whose bound no view shows does not pay for it.
+#[must_use]
+pub fn trusted_digits(
+    points: &[DVec2],
+    knots: &[f64],
+    slopes: &[DVec2],
+    options: &Options,
+) -> Option<u32> {
+    let closed = options.closed;
+    let count_matches = knots.len() == points.len() + usize::from(closed);
+    if points.len() < 2 || slopes.len() != points.len() || !count_matches {
+        return None;
+    }
+    let end = end_condition(&options.method)?;
+    let intervals = Intervals::new(points, knots);
+    let stored = || natural_system(&intervals, end).trusted_digits();
+    // A function's slopes have dx/du = 1 in place of the system's own x (`make_function_slopes`).
+    if end == EndCondition::NotAKnot && !closed || is_function(options) {
+        return Some(stored());
+    }
+    let mut dominant = DominantBound::new(|i| slopes[i], slopes.len());
+    for_each_row(&intervals, end, |row| dominant.add(row));
+    Some(
+        dominant
+            .finish(closed)
+            .map_or_else(stored, trusted_digits_of),
+    )
+}
+
+/// The forward elimination of an open system's Thomas sweep, fused with its assembly and
+/// recording nothing: w_i = b_i - a_i c′_{i-1}, c′_i = c_i / w_i, d′_i = (d_i - a_i d′_{i-1}) / w_i
+/// (the operations of `tridiagonal::sweep`, in its order; [`back_substitute_with_intervals`] goes
+/// back up). The open rows have a_0 = c_{n-1} = 0. d′ is written into `slopes` (interleaved), c′_i
+/// into the first number of interval i's place in `coefficients`. Returns whether every entry,
+/// pivot and step is finite (what [`crate::TridiagonalSystem::is_finite`] checks of a stored
+/// system).
 fn sweep_open(
     intervals: &Intervals,
     end: EndCondition,
     slopes: &mut [f64],
-    upper_prime: &mut [f64],
+    coefficients: &mut [f64],
 ) -> bool {
     let (mut previous_upper, mut previous_rhs) = (0.0, DVec2::ZERO);
     let mut finite = true;
-    let mut i = 0;
+    let (mut slope_slots, mut interval_slots) = (
+        slopes.chunks_exact_mut(2),
+        coefficients.chunks_exact_mut(NUMBERS_PER_INTERVAL),
+    );
     for_each_row(intervals, end, |row| {
         let w = row.diagonal - row.lower * previous_upper;
         previous_upper = row.upper / w;
         previous_rhs = (row.rhs - previous_rhs * row.lower) * (1.0 / w);
         finite &= row_is_finite(&row) & w.is_finite() & previous_upper.is_finite();
         finite &= previous_rhs.is_finite();
-        upper_prime[i] = previous_upper;
-        set_pair(slopes, i, previous_rhs);
-        i += 1;
+        if let Some(slot) = slope_slots.next() {
+            slot.copy_from_slice(&previous_rhs.to_array());
+        }
+        // c′_{n-1} (of the last row, whose c_{n-1} is 0) is not read: it has no interval's place.
+        if let Some([upper_prime, ..]) = interval_slots.next() {
+            *upper_prime = previous_upper;
+        }
     });
-    back_substitute(slopes, &upper_prime[..i]);
     finite
 }
 
@@ -347,9 +495,14 @@ fn back_substitute(values: &mut [f64], upper_prime: &[f64]) {
 /// Writes interval i's a0..a3 into `coefficients` (interleaved).
 fn write_interval(coefficients: &mut [f64], i: usize, hermite: &Hermite) {
     let start = NUMBERS_PER_INTERVAL * i;
-    for (k, a) in hermite.a.iter().enumerate() {
-        set_pair(&mut coefficients[start..], k, *a);
-    }
+    // One bounds check for the eight numbers.
+    coefficients[start..start + NUMBERS_PER_INTERVAL].copy_from_slice(&interval_numbers(hermite));
+}
+
+/// a0x, a0y, ..., a3x, a3y of an interval.
+fn interval_numbers(hermite: &Hermite) -> [f64; NUMBERS_PER_INTERVAL] {
+    let [a0, a1, a2, a3] = hermite.a;
+    [a0.x, a0.y, a1.x, a1.y, a2.x, a2.y, a3.x, a3.y]
 }
 
 /// Whether a row's entries and right-hand side are finite.

@@ -98,11 +98,18 @@ pub fn solve(points: &[DVec2], options: &Options) -> Result<Spline, SplineError>
 pub(crate) fn checked_input(points: &[DVec2], options: &Options) -> Result<Vec<f64>, SplineError> {
     check_point_count(points.len(), options.method.min_points(options.closed))?;
     check_points_finite(points)?;
+    check_method_input(points, options)?;
+    checked_knots(points, options.closed, &options.parametrization)
+}
+
+/// The checks of [`checked_input`] between the points' and the parametrization's: the method's
+/// own numbers, and whether it needs the function mode.
+pub(crate) fn check_method_input(points: &[DVec2], options: &Options) -> Result<(), SplineError> {
     check_method(&options.method, points.len())?;
     if options.method.is_for_functions_only() && !is_function(options) {
         return Err(SplineError::NeedsFunctionMode);
     }
-    checked_knots(points, options.closed, &options.parametrization)
+    Ok(())
 }
 
 /// Whether the curve is a function y(x) ([`Parametrization::FunctionOfX`]).
@@ -137,6 +144,16 @@ pub(crate) fn slope_source(method: &Method, intervals: &Intervals) -> SlopeSourc
         }
         Method::Monotone => SlopeSource::Local(monotone_slopes(intervals)),
         Method::Akima => SlopeSource::Local(akima_slopes(intervals)),
+    }
+}
+
+/// The end condition of a C2 method's system (as [`slope_source`] gives it); None for the local methods.
+pub(crate) fn end_condition(method: &Method) -> Option<EndCondition> {
+    match *method {
+        Method::Natural => Some(EndCondition::Natural),
+        Method::Clamped { start, end } => Some(EndCondition::Clamped { start, end }),
+        Method::NotAKnot => Some(EndCondition::NotAKnot),
+        _ => None,
     }
 }
 

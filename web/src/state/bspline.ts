@@ -95,6 +95,11 @@ export function setBSplineWeight(state: EditorState, index: number, weight: numb
   return withSettings(state, { weights });
 }
 
+/** The parameter u at `fraction` (0..1) of the domain [start, end]: where de Boor's construction is shown (ViewState.bsplineAt). */
+export function parameterAt([start, end]: readonly [number, number], fraction: number): number {
+  return fraction >= 1 ? end : start + (end - start) * fraction;
+}
+
 /** Interpolate mode with the end condition `end` (the points become data points), or null: the points are control points again. */
 export function setBSplineInterpolate(state: EditorState, end: BSplineEnd | null): EditorState {
   return withSettings(state, { interpolate: end });

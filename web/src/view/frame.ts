@@ -97,6 +97,10 @@ export type CoreReader = Pick<
   | 'checkMakeItSo'
   | 'whichCurveAnswer'
   | 'makeItSoAnswer'
+  | 'bsplineExercise'
+  | 'gradeBSplineExercise'
+  | 'bsplineExerciseAnswer'
+  | 'bsplineExerciseSlips'
   | 'bsplineSegmentBezier'
 >;
 
