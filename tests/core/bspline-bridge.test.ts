@@ -18,7 +18,7 @@ import {
   type SplineCore,
   type Vec2,
 } from '../../web/src/core';
-import { translatorFor } from '../../web/src/messages';
+import { loadLanguage } from '../../web/src/messages';
 import { setBSplineInterpolate } from '../../web/src/state/bspline';
 import { DEFAULT_STATE, type EditorState, editView } from '../../web/src/state/state';
 import type { BSplineFrame } from '../../web/src/view/frame';
@@ -168,7 +168,7 @@ describe("the frame's bridge", () => {
 
 describe('the description of the B-spline', () => {
   test('says its degree, knots, whether it is rational and whether the points are control or data points, in English and French', async () => {
-    const [en, fr] = [translatorFor('en'), translatorFor('fr')];
+    const [en, fr] = await Promise.all([loadLanguage('en'), loadLanguage('fr')]);
     const control = await bsplineFrame(DEFAULT_STATE);
     expect(bsplineText(en, DEFAULT_STATE, control)).toBe(
       'B-spline panel: a polynomial B-spline of degree 3 with the 5 points as its control points; clamped knot vector 0 0 0 0 1 2 2 2 2.',

@@ -18,9 +18,10 @@ import {
   type Vec2,
 } from '../../web/src/core';
 import { readAssignmentText, readExerciseText } from '../../web/src/core/exercise-text';
-import { english, translatorFor } from '../../web/src/messages';
+import { english, loadLanguage } from '../../web/src/messages';
 
-const french = translatorFor('fr');
+/** French is fetched on demand, as in the app. */
+const french = await loadLanguage('fr');
 
 import { deBoorCombinations, deBoorPhaseAt, deBoorStepIndex } from '../../web/src/state/derivation';
 import { recordAnswer, setExercise, startExercise, workedStep } from '../../web/src/state/exercise';
