@@ -81,12 +81,19 @@ function sitePlugin(modules) {
     name: 'spline-lab:site-with-modules',
     config(config) {
       config.build ??= {};
+      // No preloading of a lazy chunk's imports (Vite's helper lists them by their file names): a
+      // bundler that builds an app from the package names the chunks anew, and the old names
+      // would be fetched in vain. Each chunk's own imports load it all the same.
+      config.build.modulePreload = false;
       config.build.rollupOptions = {
         ...config.build.rollupOptions,
         input: { ...APP_PAGES, ...modules },
         // Keep every export of the modules (a library, not an app that uses only some).
         preserveEntrySignatures: 'strict',
-        output: { entryFileNames: (chunk) => (Object.hasOwn(modules, chunk.name) ? '[name].js' : 'assets/[name]-[hash].js') },
+        output: {
+          ...config.build.rollupOptions?.output,
+          entryFileNames: (chunk) => (Object.hasOwn(modules, chunk.name) ? '[name].js' : 'assets/[name]-[hash].js'),
+        },
       };
     },
   };

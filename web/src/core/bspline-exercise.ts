@@ -20,23 +20,18 @@ import {
   readLabelledAnswer,
   slipOf,
 } from './exercise';
+import { laterBindings } from './later-bindings';
 import { toPairs } from './layout';
 import type { Vec2 } from './types';
-import {
-  BSplineExerciseKindCode,
-  bspline_exercise_answer as wasmAnswer,
-  grade_bspline_exercise as wasmGrade,
-  bspline_exercise_prompt as wasmPrompt,
-  bspline_exercise_slips as wasmSlips,
-} from './wasm/spline_later_wasm.js';
+import type { BSplineExerciseKindCode } from './wasm/spline_later_wasm.js';
 
 /** What a B-spline exercise asks for. */
 export type BSplineExerciseKind = 'basis-value' | 'de-boor-step' | 'weight-effect';
 
-const KIND_CODES: Readonly<Record<BSplineExerciseKind, BSplineExerciseKindCode>> = {
-  'basis-value': BSplineExerciseKindCode.BasisValue,
-  'de-boor-step': BSplineExerciseKindCode.DeBoorStep,
-  'weight-effect': BSplineExerciseKindCode.WeightEffect,
+const KIND_CODES: Readonly<Record<BSplineExerciseKind, keyof typeof BSplineExerciseKindCode>> = {
+  'basis-value': 'BasisValue',
+  'de-boor-step': 'DeBoorStep',
+  'weight-effect': 'WeightEffect',
 };
 
 /** The B-spline kinds, in the core's order. */
@@ -118,7 +113,7 @@ function kindCode(spec: BSplineExerciseSpec): BSplineExerciseKindCode {
   if (!Number.isInteger(spec.seed) || spec.seed < 0 || spec.seed > MAX_SEED) {
     throw new SplineError('invalid-input', message('exercise.badSeed', { max: String(MAX_SEED) }));
   }
-  return KIND_CODES[spec.kind];
+  return laterBindings().BSplineExerciseKindCode[KIND_CODES[spec.kind]];
 }
 
 function axisOrNull(axis: string | undefined): Axis | null {
@@ -128,7 +123,7 @@ function axisOrNull(axis: string | undefined): Axis | null {
 /** The B-spline exercise of `spec` as the student sees it. */
 export function makeBSplineExercise(spec: BSplineExerciseSpec): BSplineExercise {
   const code = kindCode(spec);
-  const prompt = wasmPrompt(code, spec.seed);
+  const prompt = laterBindings().bspline_exercise_prompt(code, spec.seed);
   try {
     const [quantities, indices, levels, axes, values] = [
       prompt.given_quantities(),
@@ -176,12 +171,12 @@ export function makeBSplineExercise(spec: BSplineExerciseSpec): BSplineExercise 
 
 /** The right value(s): for the answer key only. */
 export function bsplineExerciseAnswer(spec: BSplineExerciseSpec): number[] {
-  return Array.from(wasmAnswer(kindCode(spec), spec.seed));
+  return Array.from(laterBindings().bspline_exercise_answer(kindCode(spec), spec.seed));
 }
 
 /** The slips the core recognises, in the order grading tries them, with their values. */
 export function bsplineExerciseSlips(spec: BSplineExerciseSpec): { readonly code: BSplineSlipCode; readonly values: number[] }[] {
-  const slips = wasmSlips(kindCode(spec), spec.seed);
+  const slips = laterBindings().bspline_exercise_slips(kindCode(spec), spec.seed);
   try {
     const codes = slips.codes() as BSplineSlipCode[];
     const values = slips.values();
@@ -211,7 +206,7 @@ export function gradeBSplineExercise(spec: BSplineExerciseSpec, answer: AnswerIn
   const read = readLabelledAnswer(answer, exercise.answerCount, labels);
   if (!Array.isArray(read)) return graded({ attempted: false, correct: false, entries: [], slip: null }, read as Message, null);
   const grade = callingCore(() =>
-    wasmGrade(
+    laterBindings().grade_bspline_exercise(
       code,
       spec.seed,
       Float64Array.from(read, (number) => number.value),

@@ -62,17 +62,12 @@ import {
   readDeCasteljau,
 } from './forms';
 import { beyondLimitOfPoint, methodOf, toWasmArguments, type WasmSolveArguments, writeSettings } from './input';
+import { instantiateLaterModule, laterBindings } from './later-bindings';
 import { bezierOf, COORDINATES, coefficientsOf, NUMBERS_PER_INTERVAL, pairAt, writeBezier } from './layout';
 import { MAX_MAGNITUDE } from './limits';
 import { methodRow } from './methods';
 import type { CurvePoint, Solution, SplineInput, TridiagonalSystem, Vec2 } from './types';
-import initLaterWasm, {
-  initSync as initLaterSync,
-  HeldCurve as LaterCurve,
-  CurveSettings as LaterCurveSettings,
-  trusted_digits as laterTrustedDigits,
-  bspline_segment_bezier as wasmBSplineSegmentBezier,
-} from './wasm/spline_later_wasm.js';
+import type { HeldCurve as LaterCurve, CurveSettings as LaterCurveSettings } from './wasm/spline_later_wasm.js';
 import initWasm, {
   CurveSettings,
   initSync,
@@ -334,7 +329,7 @@ async function instantiate(): Promise<void> {
     if (fs === undefined) throw new Error('Reading the wasm core from a file needs Node.js 20.16 or later');
     memory = initSync({ module: fs.readFileSync(WASM_URL) }).memory;
     // The CLI and the tests read everything at once, and a file costs no round trip.
-    initLaterSync({ module: fs.readFileSync(LATER_WASM_URL) });
+    await instantiateLaterModule({ bytes: fs.readFileSync(LATER_WASM_URL) });
     later = Promise.resolve();
     secondModuleLoaded = true;
   } else {
@@ -347,7 +342,7 @@ let secondModuleLoaded = false;
 
 /** Fetches and instantiates the second module once (a failure lets a later call try again). */
 function loadSecondModule(): Promise<void> {
-  later ??= initLaterWasm({ module_or_path: LATER_WASM_URL }).then(
+  later ??= instantiateLaterModule({ url: LATER_WASM_URL }).then(
     () => {
       secondModuleLoaded = true;
     },
@@ -498,8 +493,9 @@ function solveError(error: WasmSolveError): SplineError {
  */
 function trustedDigitsOf(args: WasmSolveArguments, knots: Float64Array, slopes: Float64Array): number | null {
   if (methodRow(methodOf(args.method)).end === null || !secondModuleLoaded) return null;
-  laterSettings ??= new LaterCurveSettings(args.closed, args.parametrization, args.method);
-  return laterTrustedDigits(args.points, knots, slopes, writeSettings(laterSettings, args)) ?? null;
+  const later = laterBindings();
+  laterSettings ??= new later.CurveSettings(args.closed, args.parametrization, args.method);
+  return later.trusted_digits(args.points, knots, slopes, writeSettings(laterSettings, args)) ?? null;
 }
 
 /** The uniform cubic B-spline on `input`'s points, copied out; the wasm result is freed before it returns. */
@@ -675,7 +671,7 @@ class ResultView implements HeldSolution {
   #laterCurve(): LaterCurve {
     this.#live();
     requireSecondModule();
-    this.#later ??= new LaterCurve(this.knots, this.coefficients, this.intervalCount === this.pointCount);
+    this.#later ??= new (laterBindings().HeldCurve)(this.knots, this.coefficients, this.intervalCount === this.pointCount);
     return this.#later;
   }
 
@@ -825,5 +821,5 @@ function checkUbar(ubar: number): void {
 }
 
 function bsplineSegmentBezier(control: FourPoints): BSplineSegmentBezier {
-  return readBSplineSegmentBezier(wasmBSplineSegmentBezier(Float64Array.from(control.flat())), control);
+  return readBSplineSegmentBezier(laterBindings().bspline_segment_bezier(Float64Array.from(control.flat())), control);
 }
