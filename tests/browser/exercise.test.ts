@@ -19,6 +19,7 @@ import type { ExerciseResult } from '../../web/src/state/exercise';
 import { formatNumber } from '../../web/src/ui/format';
 import {
   ARTIFACTS_DIR,
+  afterFrames,
   appState,
   appUrl,
   flushApp,
@@ -211,7 +212,9 @@ describe('answering an exercise', () => {
       expect(await page.locator(CHECK).isDisabled()).toBe(true);
       const stepper = page.locator('[data-testid="stepper"]');
       expect(await stepper.isVisible()).toBe(true);
-      // The stepper was scrolled into view, in the side column that scrolls on its own and on the screen.
+      // The stepper was scrolled into view (in the frame after the panels above it rendered), in the
+      // side column that scrolls on its own and on the screen.
+      await afterFrames(page);
       const inView = await stepper.evaluate((section) => {
         const box = section.getBoundingClientRect();
         const column = (section.closest('[data-region="side"]') as HTMLElement).getBoundingClientRect();

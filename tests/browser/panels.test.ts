@@ -60,11 +60,13 @@ function withPanels(overrides: StateChange, body: (session: PageSession) => Prom
     await page.evaluate(`(async () => {
       const { mountSplineLab } = await import('/src/app/mount.ts');
       const { loadSplineCore } = await import('/src/core/index.ts');
-      const { adoptStyles } = await import('/src/app/styles.ts');
+      const { adoptStyles, loadLaterStyles } = await import('/src/app/styles.ts');
       const { createPointsPanel } = await import('/src/views/panels/points-panel.ts');
       const { createCoefficientsPanel } = await import('/src/views/panels/coefficients-panel.ts');
       const { createMatrixPanel } = await import('/src/views/panels/matrix-panel.ts');
       const { DEFAULT_STATE, toSplineInput } = await import('/src/state/state.ts');
+      // The panels' sheets come after the first paint (app/later-styles.ts), as in the app.
+      await loadLaterStyles();
       adoptStyles(document);
       const core = await loadSplineCore();
       const parts = ${JSON.stringify(stateParts(overrides))};

@@ -100,8 +100,11 @@ class LazyView implements View {
           const view = factory(this.#root, this.#context);
           this.#view = view;
           const latest = this.#latest;
-          if (latest !== null) renderUnlessWaiting(() => view.render(latest));
-          // A view that shows the system now (e.g. the matrix panel open) needs a frame that solves with it.
+          // The latest frame was solved while this view asked for nothing: a view that shows the
+          // system now (the matrix panel, the stepper) waits for the frame that solves with it
+          // (solveAgain) rather than render a frame without it.
+          const lacksSystem = latest !== null && view.needsSystem?.(latest.state) === true && latest.solution.system === null;
+          if (latest !== null && !lacksSystem) renderUnlessWaiting(() => view.render(latest));
           if (view.needsSystem !== undefined) this.#context.solveAgain();
         },
         () => {

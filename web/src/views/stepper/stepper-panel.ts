@@ -177,8 +177,11 @@ class StepperPanel implements View {
     const previous = this.#frame;
     this.#frame = frame;
     const shown = this.#shell.update(frame);
-    // The exercise's attempts just ran out, and it opened the stepper at the worked step (recordAnswer): bring it into view.
-    if (previous !== null && closedOnWorkedStep(previous.state, frame.state)) this.#shell.section.scrollIntoView({ block: 'start' });
+    // The exercise's attempts just ran out, and it opened the stepper at the worked step (recordAnswer): bring it into view,
+    // once the panels above it, no longer withheld, have rendered and been laid out (the next frame).
+    if (previous !== null && closedOnWorkedStep(previous.state, frame.state)) {
+      requestAnimationFrame(() => this.#shell.section.scrollIntoView({ block: 'start' }));
+    }
     if (!shown) return;
     this.#loadMath();
     const input = this.#input(frame);
