@@ -156,13 +156,15 @@ describe('an assignment of three items', () => {
     await withPage({ url: LINK, viewport: VIEWPORT }, async ({ page }) => {
       await page.locator(PROMPT).waitFor();
       await answer(page, 0, true);
-      await page.goto(page.url().replace(/#.*$/, '#assignment=coefficient,7,2;slope,x,2'));
-      await page.reload();
+      // Each link opened as a student opens one: a page loaded afresh from it (a hash changed in
+      // place is the app's to rewrite before a reload could read it).
+      await page.goto('about:blank');
+      await page.goto(appUrl('#assignment=coefficient,7,2;slope,x,2'));
       const notice = page.locator('[data-testid="link-error"]');
       await notice.waitFor();
       expect(await notice.textContent()).toContain('"assignment" (item 2)');
-      await page.goto(page.url().replace(/#.*$/, LINK));
-      await page.reload();
+      await page.goto('about:blank');
+      await page.goto(appUrl(LINK));
       await page.locator(PROMPT).waitFor();
       expect(await progress(page)).toEqual({ done: '1', correct: '1', total: '3' });
     });

@@ -50,8 +50,10 @@ afterAll(async () => {
 type Vec2 = readonly [number, number];
 
 /** The page's (first) <spline-lab>, once it has mounted. */
+/** Waits until the page's element is mounted, with its views loaded after the first paint (SplineLab.viewsLoaded). */
 async function waitForLab(page: Page): Promise<void> {
   await page.waitForFunction(() => document.querySelector('spline-lab')?.lab != null);
+  await page.evaluate(() => document.querySelector('spline-lab')?.lab?.viewsLoaded);
 }
 
 /** The element's points after a flush. */
