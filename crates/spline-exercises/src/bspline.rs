@@ -1,5 +1,5 @@
 //! The B-spline exercises (issue 27): a value of a B-spline or NURBS computed by hand, graded by
-//! [`spline_bspline`]'s own mathematics with the digit rule of [`agrees_to_shown_digits`], a wrong
+//! [`spline_bspline`]'s own mathematics with the digit rule of [`crate::agrees_to_shown_digits`], a wrong
 //! answer named by the usual [`BSplineSlip`] that gives it.
 //!
 //! - [`BSplineExerciseKind::BasisValue`]: N_{i,p}(u) by Cox–de Boor on the curve's knot vector;
@@ -17,8 +17,8 @@ use glam::DVec2;
 use spline_bspline::{basis_function, BSpline, DeBoorStep, KnotKind};
 use spline_core::Axis;
 
-use crate::exercise::{friendly_points, same_values, SplitMix64};
-use crate::{agrees_to_shown_digits, Answer, ExerciseError};
+use crate::exercise::{distinct_slips, friendly_points, grade_by_slips, SplitMix64};
+use crate::{Answer, ExerciseError};
 
 /// What a B-spline exercise asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -320,7 +320,7 @@ impl BSplineExercise {
     }
 
     /// The curve's size: max(1, the largest |coordinate|, |knot| and weight), the scale below which
-    /// a right value counts as 0 ([`agrees_to_shown_digits`]).
+    /// a right value counts as 0 ([`crate::agrees_to_shown_digits`]).
     pub fn size(&self) -> f64 {
         let coordinates = self
             .curve
@@ -520,23 +520,11 @@ impl BSplineExercise {
                 }
             }
         }
-        let (right, size) = (self.answer(), self.size());
-        let mut kept: Vec<(BSplineSlip, Vec<f64>)> = Vec::with_capacity(slips.len());
-        for (slip, values) in slips {
-            let finite = values.iter().all(|value| value.is_finite());
-            let known = same_values(&values, &right, size)
-                || kept
-                    .iter()
-                    .any(|(_, earlier)| same_values(&values, earlier, size));
-            if finite && !known {
-                kept.push((slip, values));
-            }
-        }
-        kept
+        distinct_slips(slips, &self.answer(), self.size())
     }
 
     /// Grades `answer` as [`crate::Exercise::grade`] does: right when every number agrees with its
-    /// right value by [`agrees_to_shown_digits`]; otherwise the first slip of
+    /// right value by [`crate::agrees_to_shown_digits`]; otherwise the first slip of
     /// [`BSplineExercise::slips`] whose values the answer agrees with, if any.
     ///
     /// # Errors
@@ -550,24 +538,8 @@ impl BSplineExercise {
                 got: answer.len(),
             });
         }
-        let size = self.size();
-        let agreement = |values: &[f64]| -> Vec<bool> {
-            answer
-                .iter()
-                .zip(values)
-                .map(|(&answer, &value)| agrees_to_shown_digits(answer, value, size))
-                .collect()
-        };
-        let entries = agreement(&self.answer());
-        let correct = entries.iter().all(|&agrees| agrees);
-        let slip = if correct {
-            None
-        } else {
-            self.slips()
-                .into_iter()
-                .find(|(_, values)| agreement(values).iter().all(|&agrees| agrees))
-                .map(|(slip, _)| slip)
-        };
+        let (entries, correct, slip) =
+            grade_by_slips(answer, &self.answer(), self.size(), || self.slips());
         Ok(BSplineGrade {
             correct,
             entries,

@@ -707,19 +707,7 @@ impl Exercise {
                 slips.push((Slip::OffByOne, values));
             }
         }
-        let (right, size) = (self.answer(), self.size());
-        let mut kept: Vec<(Slip, Vec<f64>)> = Vec::with_capacity(slips.len());
-        for (slip, values) in slips {
-            let finite = values.iter().all(|value| value.is_finite());
-            let known = same_values(&values, &right, size)
-                || kept
-                    .iter()
-                    .any(|(_, earlier)| same_values(&values, earlier, size));
-            if finite && !known {
-                kept.push((slip, values));
-            }
-        }
-        kept
+        distinct_slips(slips, &self.answer(), self.size())
     }
 
     /// Grades `answer` (one number, or four for a row): right when every number agrees with its
@@ -736,24 +724,8 @@ impl Exercise {
                 got: answer.len(),
             });
         }
-        let size = self.size();
-        let agreement = |values: &[f64]| -> Vec<bool> {
-            answer
-                .iter()
-                .zip(values)
-                .map(|(&answer, &value)| agrees_to_shown_digits(answer, value, size))
-                .collect()
-        };
-        let entries = agreement(&self.answer());
-        let correct = entries.iter().all(|&agrees| agrees);
-        let slip = if correct {
-            None
-        } else {
-            self.slips()
-                .into_iter()
-                .find(|(_, values)| agreement(values).iter().all(|&agrees| agrees))
-                .map(|(slip, _)| slip)
-        };
+        let (entries, correct, slip) =
+            grade_by_slips(answer, &self.answer(), self.size(), || self.slips());
         Ok(Grade {
             correct,
             entries,
@@ -1188,6 +1160,56 @@ fn values_of(spline: &Spline, target: Target) -> Option<Vec<f64>> {
             Some(vec![value])
         }
     }
+}
+
+/// The slips worth naming among `candidates`, in order: each whose values are all finite and
+/// differ ([`same_values`]) from the `right` values and from every slip kept before it.
+pub(crate) fn distinct_slips<S>(
+    candidates: Vec<(S, Vec<f64>)>,
+    right: &[f64],
+    size: f64,
+) -> Vec<(S, Vec<f64>)> {
+    let mut kept: Vec<(S, Vec<f64>)> = Vec::with_capacity(candidates.len());
+    for (slip, values) in candidates {
+        let finite = values.iter().all(|value| value.is_finite());
+        let known = same_values(&values, right, size)
+            || kept
+                .iter()
+                .any(|(_, earlier)| same_values(&values, earlier, size));
+        if finite && !known {
+            kept.push((slip, values));
+        }
+    }
+    kept
+}
+
+/// An answer graded against the `right` values: whether each number agrees by
+/// [`agrees_to_shown_digits`], whether all do, and for a wrong answer the first of `slips` whose
+/// values it agrees with by the same rule (the slips computed only then).
+pub(crate) fn grade_by_slips<S>(
+    answer: &[Answer],
+    right: &[f64],
+    size: f64,
+    slips: impl FnOnce() -> Vec<(S, Vec<f64>)>,
+) -> (Vec<bool>, bool, Option<S>) {
+    let agreement = |values: &[f64]| -> Vec<bool> {
+        answer
+            .iter()
+            .zip(values)
+            .map(|(&answer, &value)| agrees_to_shown_digits(answer, value, size))
+            .collect()
+    };
+    let entries = agreement(right);
+    let correct = entries.iter().all(|&agrees| agrees);
+    let slip = if correct {
+        None
+    } else {
+        slips()
+            .into_iter()
+            .find(|(_, values)| agreement(values).iter().all(|&agrees| agrees))
+            .map(|(slip, _)| slip)
+    };
+    (entries, correct, slip)
 }
 
 /// Whether two lists of values agree to [`MAX_GRADED_DIGITS`] (a slip that gives the right value
